@@ -1,0 +1,39 @@
+"""NURBS Interpolation Workbench for FreeCAD.
+
+Import-light: importing ``nurbs_wb`` loads neither FreeCAD nor numpy.  The
+console API (``make_interpolated_curve`` and friends) is resolved lazily, so
+``import nurbs_wb`` works from plain Python as well as inside FreeCAD.
+"""
+import os
+
+__version__ = "0.1.0"
+
+PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
+ROOT_DIR = os.path.dirname(PACKAGE_DIR)
+RESOURCES_DIR = os.path.join(ROOT_DIR, "resources")
+ICONS_DIR = os.path.join(RESOURCES_DIR, "icons")
+
+from nurbs_wb.errors import (  # noqa: E402  (pure Python, cheap)
+    NurbsError, InputError, MethodDomainError, SingularSystemError, FileFormatError)
+
+
+def icon_path(name):
+    """Absolute path of the SVG icon ``name`` (with or without extension)."""
+    if not name.endswith(".svg"):
+        name += ".svg"
+    return os.path.join(ICONS_DIR, name)
+
+
+# Lazily resolved console API: name -> "module:attribute".
+_LAZY_API = {
+    "interpolate_curve": "nurbs_wb.core.interpolate:interpolate_curve",
+}
+
+
+def __getattr__(name):
+    target = _LAZY_API.get(name)
+    if target is None:
+        raise AttributeError("module 'nurbs_wb' has no attribute %r" % name)
+    import importlib
+    module_name, attr = target.split(":")
+    return getattr(importlib.import_module(module_name), attr)
