@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# FreeCAD 1.0 lane: a Debian 13 (trixie) root with freecad-python3 1.0.x, cached outside the
+# repository, in which the core and headless FreeCAD test levels run under chroot.
+#   scripts/fc10_lane.sh            create the root once (if missing) and run the tests
+#   scripts/fc10_lane.sh --setup    only create the root
+# Cache location: $NURBS_WB_FC10_ROOT (default /var/cache/nurbs_wb/fc10-root).
+set -euo pipefail
+REPO=$(cd "$(dirname "$0")/.." && pwd)
+ROOTFS=${NURBS_WB_FC10_ROOT:-/var/cache/nurbs_wb/fc10-root}
+MNT=/mnt/nurbs_wb
+log() { echo "[fc10] $*"; }
+
+need_root() {
+  if [ "$(id -u)" != 0 ]; then echo "[fc10] must run as root (debootstrap/chroot)"; exit 2; fi
+}
+
+setup_root() {
+  if [ -f "$ROOTFS/.nurbs_wb_ready" ]; then return 0; fi
+  need_root
+  command -v debootstrap >/dev/null || { apt-get update -qq; DEBIAN_FRONTEND=noninteractive apt-get install -y -qq debootstrap; }
+  local t0=$SECONDS
+  if [ ! -x "$ROOTFS/usr/bin/apt-get" ]; then
+    rm -rf "$ROOTFS"; mkdir -p "$ROOTFS"
+    log "debootstrap trixie -> $ROOTFS"
+    debootstrap --variant=minbase trixie "$ROOTFS" http://deb.debian.org/debian > "$ROOTFS.debootstrap.log" 2>&1 \
+      || { tail -20 "$ROOTFS.debootstrap.log"; exit 1; }
+    log "debootstrap took $((SECONDS - t0)) s"
+  fi
+  mount_all
+  local t1=$SECONDS
+  cp /etc/resolv.conf "$ROOTFS/etc/resolv.conf" 2>/dev/null || true
+  chroot "$ROOTFS" /usr/bin/env DEBIAN_FRONTEND=noninteractive bash -c \
+    "apt-get update -qq && apt-get install -y -qq --no-install-recommends freecad-python3 python3-numpy python3-scipy python3-pytest python3-matplotlib" \
+    > "$ROOTFS.apt.log" 2>&1 || { tail -20 "$ROOTFS.apt.log"; umount_all; exit 1; }
+  log "package install took $((SECONDS - t1)) s"
+  umount_all
+  touch "$ROOTFS/.nurbs_wb_ready"
+}
+
+mount_all() {
+  mkdir -p "$ROOTFS/proc" "$ROOTFS$MNT" "$ROOTFS/dev"
+  mountpoint -q "$ROOTFS/proc" || mount -t proc proc "$ROOTFS/proc"
+  mountpoint -q "$ROOTFS/dev" || mount --bind /dev "$ROOTFS/dev"
+  mountpoint -q "$ROOTFS$MNT" || mount --bind "$REPO" "$ROOTFS$MNT"
+}
+
+umount_all() {
+  for m in "$ROOTFS$MNT" "$ROOTFS/dev" "$ROOTFS/proc"; do
+    mountpoint -q "$m" && umount -l "$m" || true
+  done
+}
+
+run_tests() {
+  need_root
+  mount_all
+  trap umount_all EXIT
+  local fclib
+  fclib=$(chroot "$ROOTFS" bash -c 'ls -d /usr/lib/freecad-python3/lib /usr/lib/freecad/lib 2>/dev/null | head -1')
+  log "FreeCAD: $(chroot "$ROOTFS" /usr/bin/env FREECAD_USER_HOME=/tmp/fc10home python3 -c "import sys; sys.path.append('$fclib'); import FreeCAD; print('.'.join(FreeCAD.Version()[:3]))" 2>/dev/null | tail -1)"
+  chroot "$ROOTFS" /usr/bin/env -i HOME=/root PATH=/usr/bin:/bin FREECAD_LIB="$fclib" MPLBACKEND=Agg \
+    bash -c "cd $MNT && python3 -m pytest -q -p no:cacheprovider tests/core tests/freecad"
+}
+
+case "${1:-}" in
+  --setup) setup_root ;;
+  *) setup_root; run_tests ;;
+esac

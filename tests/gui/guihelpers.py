@@ -1,0 +1,36 @@
+"""Helpers shared by the GUI tests (run inside FreeCAD under Xvfb)."""
+import os
+
+import nurbs_wb
+
+
+def out_dir(*parts):
+    """Artefact folder (``$NURBS_WB_OUT`` or ``<repo>/out``), created on demand."""
+    base = os.environ.get("NURBS_WB_OUT") or os.path.join(nurbs_wb.ROOT_DIR, "out")
+    path = os.path.join(base, *parts)
+    os.makedirs(path, exist_ok=True)
+    return path
+
+
+def activate_workbench():
+    """Activate the NURBS workbench (runs Initialize the first time)."""
+    import FreeCADGui
+    FreeCADGui.activateWorkbench("NurbsWorkbench")
+    return FreeCADGui.activeWorkbench()
+
+
+def process_events():
+    from PySide import QtGui
+    QtGui.QApplication.processEvents()
+
+
+def save_screenshot(name, width=800, height=600):
+    """Fit the active 3D view and save it as ``out/screenshots/<name>``; returns the path."""
+    import FreeCADGui
+    view = FreeCADGui.ActiveDocument.ActiveView
+    view.viewIsometric()
+    view.fitAll()
+    process_events()
+    path = os.path.join(out_dir("screenshots"), name)
+    view.saveImage(path, width, height, "White")
+    return path
