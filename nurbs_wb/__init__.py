@@ -12,6 +12,8 @@ PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
 ROOT_DIR = os.path.dirname(PACKAGE_DIR)
 RESOURCES_DIR = os.path.join(ROOT_DIR, "resources")
 ICONS_DIR = os.path.join(RESOURCES_DIR, "icons")
+DATA_DIR = os.path.join(RESOURCES_DIR, "data")
+TEAPOT_BPT = os.path.join(DATA_DIR, "utah_teapot.bpt")
 
 from nurbs_wb.errors import (  # noqa: E402  (pure Python, cheap)
     NurbsError, InputError, MethodDomainError, SingularSystemError, FileFormatError)

@@ -42,10 +42,15 @@ mount_all() {
   mountpoint -q "$ROOTFS/proc" || mount -t proc proc "$ROOTFS/proc"
   mountpoint -q "$ROOTFS/dev" || mount --bind /dev "$ROOTFS/dev"
   mountpoint -q "$ROOTFS$MNT" || mount --bind "$REPO" "$ROOTFS$MNT"
+  # the project's shared folder (specs, data) sits beside the repository
+  if [ -d "$REPO/../shared" ]; then
+    mkdir -p "$ROOTFS$MNT/../shared"
+    mountpoint -q "$ROOTFS$MNT/../shared" || mount --bind "$REPO/../shared" "$ROOTFS$MNT/../shared"
+  fi
 }
 
 umount_all() {
-  for m in "$ROOTFS$MNT" "$ROOTFS/dev" "$ROOTFS/proc"; do
+  for m in "$ROOTFS$MNT/../shared" "$ROOTFS$MNT" "$ROOTFS/dev" "$ROOTFS/proc"; do
     mountpoint -q "$m" && umount -l "$m" || true
   done
 }
@@ -58,7 +63,7 @@ run_tests() {
   fclib=$(chroot "$ROOTFS" bash -c 'ls -d /usr/lib/freecad-python3/lib /usr/lib/freecad/lib 2>/dev/null | head -1')
   log "FreeCAD: $(chroot "$ROOTFS" /usr/bin/env FREECAD_USER_HOME=/tmp/fc10home python3 -c "import sys; sys.path.append('$fclib'); import FreeCAD; print('.'.join(FreeCAD.Version()[:3]))" 2>/dev/null | tail -1)"
   chroot "$ROOTFS" /usr/bin/env -i HOME=/root PATH=/usr/bin:/bin FREECAD_LIB="$fclib" MPLBACKEND=Agg \
-    bash -c "cd $MNT && python3 -m pytest -q -p no:cacheprovider tests/core tests/freecad"
+    bash -c "cd $MNT && rc=0; python3 -m pytest -q -p no:cacheprovider tests/core || rc=1; python3 -m pytest -q -p no:cacheprovider tests/freecad || rc=1; exit \$rc"
 }
 
 case "${1:-}" in

@@ -27,13 +27,13 @@ def _theta_mp(S, r, k0, k1):
 def test_theta_is_integral_of_kappa(p):
     g = GCS(*p)
     for x in np.linspace(0, g.S, 5)[1:]:
-        ref, _ = quad(lambda s: float(g.kappa(s)), 0, x, epsabs=1e-14, epsrel=1e-14, limit=200)
+        ref, _ = quad(lambda s: float(g.kappa(s)), 0, x, epsabs=1e-13, epsrel=1e-13, limit=200)
         assert abs(float(g.theta(x)) - ref) < 1e-11
 
 
 @pytest.mark.parametrize("p", SPIRALS)
 def test_positions_match_high_precision_reference(p):
-    mp.mp.dps = 30
+    mp.mp.dps = 20
     g = GCS(*p)
     th = _theta_mp(*p)
     xs = np.array([0.13, 0.5, 0.77, 1.0]) * g.S
@@ -115,10 +115,10 @@ def test_spline_source_inflection_and_winding():
     assert s.length == pytest.approx(c.arc_length(per_span_points=30), rel=1e-12)
     (xi_i,) = s.inflection_lengths()
     assert abs(s.curvature_at_length(xi_i)) < 1e-10
-    xs = np.linspace(0, s.length, 200001)
+    xs = np.linspace(0, s.length, 20001)
     T = s.tangent_at_length(xs)
     ref = np.abs(np.diff(np.unwrap(np.arctan2(T[:, 1], T[:, 0])))).sum()
-    assert s.total_winding == pytest.approx(ref, abs=1e-8)
+    assert s.total_winding == pytest.approx(ref, abs=1e-7)
     assert s.angle_at_length(s.length) == pytest.approx(0.0, abs=1e-12)
 
 

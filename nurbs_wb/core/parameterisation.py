@@ -1,0 +1,354 @@
+"""Data parameterisations (thesis §2.2 and Ch.3; spec §3), all vectorised over segments.
+
+``parameterise(points, method, tangents=None, closed=False, custom=None)`` returns a
+:class:`ParamResult`.  Open data ``Q_0..Q_M`` get ``M + 1`` parameters on [0, 1];
+closed data (``N`` distinct points, the segment ``Q_{N-1} -> Q_0`` included) get
+``N + 1`` parameters, the last (= 1) for the return to ``Q_0``.
+
+* point-only: ``ES`` (2.18), ``CL`` (2.19), ``Cent`` (2.20), ``Geom`` (2.21),
+  ``Harm`` (2.22), ``CA`` (2.23)-(2.25) with the collinearity guard
+  ``delta = 0.0002`` rad, ``CO`` (3.19)-(3.21);
+* segment-magnitude methods (need a unit tangent at every point): ``FSimp`` (2.29),
+  ``W0`` (3.13)-(3.14), ``W0RP`` (3.15)-(3.16), ``W0RC`` (3.17)-(3.18), ``W1``
+  (3.22)-(3.24), ``W2a`` (3.25)-(3.28), ``W2b`` (= Farin sophisticated, (2.33)-(2.34)),
+  ``W2c`` (3.29)-(3.30).  Their ``a_k, b_k`` (:func:`segment_magnitudes`) give the
+  parameters by the C1 rule (2.32)/(3.3) and the own end magnitudes (3.4)-(3.5);
+* ``Custom``: user parameters, affinely normalised to [0, 1].
+
+Caps (spec §3.2, §10 item 7): ``W0`` clamps ``x, y`` to ``>= 0.5`` and keeps ``z``;
+``W0RP``, ``W0RC``, ``W2c`` cap ``theta, phi`` at 60 deg; ``W2b`` clamps the dot
+products at 0.5; ``W1`` and ``W2a`` have no cap.
+
+Domain behaviour (documented choice): any method that yields a non-positive or
+non-real ``a_k``/``b_k`` raises :class:`MethodDomainError` naming the segment and its
+angles.  In particular ``W2a`` raises where ``25x^2y^2 - 16xyz < 0`` (no real
+solution, e.g. equal tangents beyond 36.9 deg); use ``W2b``, ``W2c`` or ``W1``
+there.  ``W1`` raises if ``phi >= 90 deg`` (``y <= 0``: (3.22) gives no ``b > 0``);
+``CO`` raises where ``d_k.e_k <= 0`` or ``d_{k+1}.e_k <= 0`` (Table 3.2).
+Closed W/CO curves apply the rule (3.3) cyclically from segment 0 (C1 consistency at
+the seam segment is not imposed; the spline itself is C2 there).
+"""
+from dataclasses import dataclass, field
+from typing import List, Optional
+
+import numpy as np
+
+from nurbs_wb.errors import InputError, MethodDomainError
+
+PARAMETERISATIONS = ("ES", "CL", "Cent", "Geom", "Harm", "CA", "FSimp", "W0", "W0RP",
+                     "W0RC", "CO", "W1", "W2a", "W2b", "W2c", "Custom")
+#: methods that need a unit tangent at every data point
+TANGENT_METHODS_NEEDED = ("FSimp", "W0", "W0RP", "W0RC", "W1", "W2a", "W2b", "W2c")
+SEGMENT_METHODS = TANGENT_METHODS_NEEDED
+CA_DELTA = 0.0002                       # rad, collinearity guard of CA (spec §3.1)
+_CAP = np.pi / 3.0                      # the 60 deg cap
+
+
+@dataclass
+class ParamResult:
+    """Parameters and what the method derived on the way."""
+    params: np.ndarray                  # normalised, (M+1,) open / (N+1,) closed
+    a: Optional[np.ndarray] = None      # per-segment magnitudes (segments,) or None
+    b: Optional[np.ndarray] = None
+    tau0: Optional[float] = None        # own end-derivative magnitudes (3.4)-(3.5)
+    tau1: Optional[float] = None
+    warnings: List[str] = field(default_factory=list)
+
+
+def check_method(method):
+    """Return ``method`` or raise :class:`InputError` listing the valid names."""
+    if method not in PARAMETERISATIONS:
+        raise InputError("unknown parameterisation %r; valid: %s"
+                         % (method, ", ".join(PARAMETERISATIONS)))
+    return method
+
+
+# --------------------------------------------------------------------- geometry
+def chords(points, closed=False):
+    """Chord vectors ``Q_{k+1} - Q_k`` (the closing chord included if ``closed``)."""
+    Q = np.asarray(points, dtype=float)
+    return np.roll(Q, -1, axis=0) - Q if closed else np.diff(Q, axis=0)
+
+
+def segment_cosines(chord_vectors, tangents, closed=False):
+    """``(c, x, y, z)`` per segment: chord length, ``s.t_k``, ``s.t_{k+1}``, ``t_k.t_{k+1}``."""
+    D = np.asarray(chord_vectors, dtype=float)
+    T = np.asarray(tangents, dtype=float)
+    c = np.linalg.norm(D, axis=1)
+    s = D / c[:, None]
+    t0 = T
+    t1 = np.roll(T, -1, axis=0) if closed else T[1:]
+    if not closed:
+        t0 = T[:-1]
+    x = np.einsum("ij,ij->i", s, t0)
+    y = np.einsum("ij,ij->i", s, t1)
+    z = np.einsum("ij,ij->i", t0, t1)
+    return c, x, y, z
+
+
+def _angle(cosine):
+    return np.arccos(np.clip(cosine, -1.0, 1.0))
+
+
+# ------------------------------------------------------------ segment magnitudes
+def w1_root(x, y):
+    """``a/c`` of W=1: the root of ``g(a) = a^4 - 4a^2 + a x y^2 + 4 - 2y^2`` on (0, sqrt 2).
+
+    (3.24) with ``c = 1``; ``g(0) > 0 > g(sqrt 2)`` when ``0 < y``, ``x < sqrt 2``.
+    Vectorised bracketed Newton (falls back to bisection when a step leaves the
+    bracket), converged to machine precision.
+    """
+    x = np.asarray(x, dtype=float)
+    y2 = np.asarray(y, dtype=float) ** 2
+    xy2 = x * y2
+    const = 4.0 - 2.0 * y2
+    lo = np.zeros(np.broadcast(x, y2).shape)
+    hi = np.full(lo.shape, np.sqrt(2.0))
+    a = np.ones(lo.shape)
+    for _ in range(100):
+        a2 = a * a
+        g = a2 * a2 - 4.0 * a2 + a * xy2 + const
+        pos = g > 0
+        lo = np.where(pos, a, lo)
+        hi = np.where(pos, hi, a)
+        dg = 4.0 * a2 * a - 8.0 * a + xy2
+        with np.errstate(divide="ignore", invalid="ignore"):
+            new = a - g / dg
+        inside = (new > lo) & (new < hi)
+        new = np.where(inside, new, 0.5 * (lo + hi))
+        step = np.abs(new - a)
+        a = new
+        if np.all((step <= 4e-16) | (hi - lo <= 4e-16)):
+            break
+    return a
+
+
+def segment_magnitudes(method, c, x, y, z):
+    """Per-segment ``(a, b)`` of a segment-magnitude method, vectorised.
+
+    ``c`` chord lengths, ``x = s.t_k``, ``y = s.t_{k+1}``, ``z = t_k.t_{k+1}``
+    (``theta = acos x``, ``phi = acos y``).  See the module docstring for caps and
+    domain errors.
+    """
+    c, x, y, z = (np.asarray(v, dtype=float) for v in (c, x, y, z))
+    c, x, y, z = np.broadcast_arrays(c, x, y, z)
+    if method == "FSimp":                                       # (2.29)
+        a = b = 1.2 * c
+    elif method == "W0":                                        # (3.13)-(3.14)
+        xc, yc = np.maximum(x, 0.5), np.maximum(y, 0.5)
+        den = 4.0 - z * z
+        a = 3.0 * c * (2.0 * xc - yc * z) / den
+        b = 3.0 * c * (2.0 * yc - xc * z) / den
+    elif method in ("W0RP", "W0RC", "W2c"):
+        th = np.minimum(_angle(x), _CAP)
+        ph = np.minimum(_angle(y), _CAP)
+        if method == "W0RP":                                    # (3.15)-(3.16)
+            cz = np.cos(th + ph)
+            den = 4.0 - cz * cz
+            a = 3.0 * c * (2.0 * np.cos(th) - np.cos(ph) * cz) / den
+            b = 3.0 * c * (2.0 * np.cos(ph) - np.cos(th) * cz) / den
+        elif method == "W0RC":                                  # (3.17)-(3.18)
+            a = 3.0 * c * np.cos(th) / (2.0 + np.cos(2.0 * th))
+            b = 3.0 * c * np.cos(ph) / (2.0 + np.cos(2.0 * ph))
+        else:                                                   # (3.29)-(3.30)
+            root = 5.0 + np.sqrt(9.0 + 16.0 * np.tan(th) * np.tan(ph))
+            a = 8.0 * c / (np.cos(th) * root)
+            b = 8.0 * c / (np.cos(ph) * root)
+    elif method == "W1":                                        # (3.22)-(3.24)
+        _require(y > 0, "W1", c, x, y, "phi >= 90 deg gives no positive b (3.22)")
+        alpha = w1_root(x, y)
+        a = alpha * c
+        b = (2.0 - alpha * alpha) * c / y
+    elif method == "W2a":                                       # (3.28)
+        rad = 25.0 * x * x * y * y - 16.0 * x * y * z
+        _require(rad >= 0, "W2a", c, x, y,
+                 "no real solution (25x^2y^2 - 16xyz < 0); use W2b, W2c or W1")
+        den = 5.0 * x * y + np.sqrt(np.maximum(rad, 0.0))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            a = 8.0 * c * y / den
+            b = 8.0 * c * x / den
+    elif method == "W2b":                                       # (2.33)-(2.34)
+        a = c / np.maximum(x, 0.5)
+        b = c / np.maximum(y, 0.5)
+    else:
+        raise InputError("%r has no segment magnitudes; valid: %s"
+                         % (method, ", ".join(SEGMENT_METHODS)))
+    _require(np.isfinite(a) & np.isfinite(b) & (a > 0) & (b > 0), method, c, x, y,
+             "non-positive segment magnitude (degenerate tangents)")
+    return a, b
+
+
+def _require(ok, method, c, x, y, why):
+    ok = np.asarray(ok)
+    if np.all(ok):
+        return
+    k = int(np.flatnonzero(~ok.ravel())[0])
+    th = np.degrees(_angle(np.ravel(x)[k]))
+    ph = np.degrees(_angle(np.ravel(y)[k]))
+    raise MethodDomainError(
+        "%s fails on segment %d (theta=%.2f deg, phi=%.2f deg; %d segment(s) affected): %s"
+        % (method, k, th, ph, int((~ok).sum()), why))
+
+
+def params_from_intervals(delta):
+    """Normalised parameters from positive interval lengths (cumulative sum)."""
+    delta = np.asarray(delta, dtype=float)
+    s = np.concatenate([[0.0], np.cumsum(delta)])
+    s /= s[-1]
+    s[-1] = 1.0
+    return s
+
+
+def intervals_from_ratios(log_ratio):
+    """Intervals with ``Delta_0 = 1`` and ``Delta_k = Delta_{k-1} r_k`` (in logs, no overflow)."""
+    L = np.concatenate([[0.0], np.cumsum(log_ratio)])
+    return np.exp(L - L.max())
+
+
+def params_from_magnitudes(a, b):
+    """(2.32)/(3.3): ``Delta_k / Delta_{k-1} = a_k / b_{k-1}``; returns normalised ``s``."""
+    return params_from_intervals(intervals_from_ratios(np.log(a[1:]) - np.log(b[:-1])))
+
+
+# ------------------------------------------------------------ point-only methods
+def ca_arc_lengths(points, closed=False, delta=CA_DELTA):
+    """Span arc lengths ``l_k`` of CA (2.23)-(2.24), with the collinearity guard."""
+    Q = np.asarray(points, dtype=float)
+    D = chords(Q, closed)
+    c = np.linalg.norm(D, axis=1)
+    M = len(c)
+    if M < 2:
+        return c.copy()
+    u = D if closed else D[:-1]                    # Q_{k+1} - Q_k
+    v = u + (np.roll(D, -1, axis=0) if closed else D[1:])   # Q_{k+2} - Q_k
+    cu, cv = np.linalg.norm(u, axis=1), np.linalg.norm(v, axis=1)
+    w = np.roll(c, -1) if closed else c[1:]        # |Q_{k+2} - Q_{k+1}|
+    cross = np.linalg.norm(np.cross(u, v), axis=1)
+    collinear = np.arcsin(np.clip(cross / (cu * cv), 0.0, 1.0)) < delta
+    with np.errstate(divide="ignore", invalid="ignore"):
+        r = np.where(collinear, np.inf, cu * cv * w / (2.0 * cross))
+    if closed:                                     # span k lies in triples k-1 and k
+        r_sum = np.roll(r, 1) + r
+        guard = np.roll(collinear, 1) | collinear
+    else:
+        r_sum = np.concatenate([[2.0 * r[0]], r[:-1] + r[1:], [2.0 * r[-1]]])
+        guard = np.concatenate([[collinear[0]], collinear[:-1] | collinear[1:],
+                                [collinear[-1]]])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        arc = r_sum * np.arcsin(np.clip(c / r_sum, 0.0, 1.0))
+    return np.where(guard, c, arc)
+
+
+def co_params(points, closed=False):
+    """Circle-orthogonal parameters (3.19)-(3.21), needing no tangents."""
+    D = chords(points, closed)
+    dk, dk1 = D[:-1], D[1:]                        # d_k, d_{k+1} around point k
+    e = dk + dk1
+    de0 = np.einsum("ij,ij->i", dk, e)
+    de1 = np.einsum("ij,ij->i", dk1, e)
+    bad = ~((de0 > 0) & (de1 > 0))
+    if np.any(bad):
+        k = int(np.flatnonzero(bad)[0]) + 1
+        raise MethodDomainError(
+            "CO is unstable/degenerate at point %d (d_k.e_k or d_(k+1).e_k <= 0: the data "
+            "turn by 90 deg or more there; %d point(s) affected); use CL, CA or W1"
+            % (k, int(bad.sum())))
+    e2 = np.einsum("ij,ij->i", e, e)
+    phi = 0.5 * np.einsum("ij,ij->i", dk1, dk1) * e2
+    psi = 0.5 * np.einsum("ij,ij->i", dk, dk) * e2
+    log_r = (np.log(de1 * de1 + phi) + np.log(de0) - np.log(de0 * de0 + psi) - np.log(de1))
+    return params_from_intervals(intervals_from_ratios(log_r))
+
+
+def _power_chord_params(points, closed, power):
+    c = np.linalg.norm(chords(points, closed), axis=1)
+    return params_from_intervals(c ** power)
+
+
+def point_only_params(method, points, closed=False):
+    """Parameters of ES, CL, Cent, Geom, Harm, CA, CO (see the module docstring)."""
+    Q = np.asarray(points, dtype=float)
+    if method == "ES":
+        n_seg = Q.shape[0] if closed else Q.shape[0] - 1
+        return np.linspace(0.0, 1.0, n_seg + 1)
+    if method == "CL":
+        return _power_chord_params(Q, closed, 1.0)
+    if method == "Cent":
+        return _power_chord_params(Q, closed, 0.5)
+    if method in ("Geom", "Harm"):
+        es, cl, ce = (point_only_params(m, Q, closed) for m in ("ES", "CL", "Cent"))
+        if method == "Geom":
+            s = np.cbrt(es * cl * ce)
+        else:
+            with np.errstate(divide="ignore"):
+                s = 3.0 / (1.0 / es + 1.0 / cl + 1.0 / ce)
+            s[0] = 0.0
+        s[-1] = 1.0
+        return s
+    if method == "CA":
+        return params_from_intervals(ca_arc_lengths(Q, closed))
+    if method == "CO":
+        return co_params(Q, closed)
+    raise InputError("%r is not a point-only parameterisation" % (method,))
+
+
+def custom_params(custom, n_params):
+    """User parameters (strictly increasing, finite) affinely mapped onto [0, 1]."""
+    if custom is None:
+        raise InputError("the Custom parameterisation needs the parameter values "
+                         "(one per point, plus one for the return to the start if closed)")
+    s = np.asarray(custom, dtype=float).ravel()
+    if s.shape != (n_params,):
+        raise InputError("Custom parameters: expected %d values, got %d" % (n_params, s.size))
+    if not np.all(np.isfinite(s)):
+        raise InputError("Custom parameters contain NaN or inf")
+    if np.any(np.diff(s) <= 0):
+        k = int(np.flatnonzero(np.diff(s) <= 0)[0])
+        raise InputError("Custom parameters must be strictly increasing (values %d and %d "
+                         "are %r, %r)" % (k, k + 1, s[k], s[k + 1]))
+    out = (s - s[0]) / (s[-1] - s[0])
+    out[-1] = 1.0
+    return out
+
+
+# ------------------------------------------------------------------ entry point
+def parameterise(points, method, tangents=None, closed=False, custom=None):
+    """Parameters of ``points`` ((N, 3), validated by the caller) by ``method``.
+
+    ``tangents``: unit tangents (N, 3), required by FSimp/W*; for CO they (or, if
+    None, circle estimates) give the own end magnitudes (W=0 end values, spec §4).
+    Own end magnitudes are returned for open curves only.
+    """
+    check_method(method)
+    Q = np.asarray(points, dtype=float)
+    n_params = Q.shape[0] + (1 if closed else 0)
+    res = ParamResult(params=np.zeros(0))
+    if method == "Custom":
+        res.params = custom_params(custom, n_params)
+        return res
+    if method not in TANGENT_METHODS_NEEDED:
+        res.params = point_only_params(method, Q, closed)
+        if method == "CO" and not closed:
+            res.tau0, res.tau1 = _co_own(Q, res.params, tangents)
+        return res
+    if tangents is None:
+        raise InputError("%s needs a unit tangent at every point" % method)
+    c, x, y, z = segment_cosines(chords(Q, closed), tangents, closed)
+    a, b = segment_magnitudes(method, c, x, y, z)
+    res.params, res.a, res.b = params_from_magnitudes(a, b), a, b
+    if not closed:
+        d = np.diff(res.params)
+        res.tau0, res.tau1 = float(a[0] / d[0]), float(b[-1] / d[-1])
+    return res
+
+
+def _co_own(Q, params, tangents):
+    """CO's own end magnitudes: W=0 end values with circle-derived tangents (spec §4 [D])."""
+    if tangents is None:
+        from nurbs_wb.core.tangents import estimate_tangents
+        tangents = estimate_tangents(Q, "circle")
+    ends = [0, len(Q) - 2]
+    c, x, y, z = (v[ends] for v in segment_cosines(chords(Q), tangents))
+    a, b = segment_magnitudes("W0", c, x, y, z)
+    d = np.diff(params)
+    return float(a[0] / d[0]), float(b[1] / d[-1])
