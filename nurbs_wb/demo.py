@@ -15,6 +15,7 @@ DEMO_PARTS = (
     "nurbs_wb.demos.foundation",
     "nurbs_wb.demos.curves",
     "nurbs_wb.demos.spacing",
+    "nurbs_wb.demos.quality",
     "nurbs_wb.demos.surfaces",
     "nurbs_wb.demos.fill",
     "nurbs_wb.demos.teaching",

@@ -161,3 +161,41 @@ class GCS(CurveSource):
 
     def length_at_parameter(self, t):
         return np.clip(np.asarray(t, float), 0.0, self.S)
+
+
+def gcs_bspline(gcs, tolerance=1e-7, max_points=1 << 15, check_per_span=8):
+    """Cubic B-spline approximation of a GCS (or any curve source) to ``tolerance``.
+
+    Interpolates points at equal arc-length steps with the exact end tangents
+    (constrained cubic, thesis (2.6)-(2.8), parameters ξ/S, natural knots); the
+    knots are then scaled by the length so the parameter approximates ξ.  The
+    point count is doubled until the deviation — the largest distance between
+    ``C(ξ)`` and the source point at ξ over ``check_per_span`` samples per span,
+    an upper bound of the geometric deviation — is within ``tolerance``.
+
+    Returns ``(BSplineCurve, deviation, n_points)``.
+    """
+    from nurbs_wb.core.bspline import BSplineCurve
+    from nurbs_wb.core.interpolate import interpolate_with_parameters
+    tolerance = float(tolerance)
+    if not (np.isfinite(tolerance) and tolerance > 0):
+        raise InputError("the approximation tolerance must be positive, got %r" % tolerance)
+    L = float(gcs.length)
+    n = int(max(9, np.ceil(gcs.total_winding / 0.1) + 1))
+    check = (np.arange(1, check_per_span) / check_per_span)
+    while True:
+        xi = np.linspace(0.0, L, n)
+        Q = gcs.point_at_length(xi)
+        T = gcs.tangent_at_length(np.array([0.0, L])) * L
+        c = interpolate_with_parameters(Q, xi / L, 3, "natural", T)
+        c = BSplineCurve(3, c.knots * L, c.poles)
+        s = (xi[:-1, None] + np.diff(xi)[:, None] * check[None, :]).ravel()
+        dev = float(np.max(np.linalg.norm(c.evaluate(s) - gcs.point_at_length(s), axis=1)))
+        if dev <= tolerance or n >= max_points:
+            if dev > tolerance:
+                raise InputError("could not approximate the curve to %.3g with %d points "
+                                 "(reached %.3g): use a larger tolerance" % (tolerance, n, dev))
+            return c, dev, n
+        # error ~ h^4: estimate the count needed, at least double
+        need = (n - 1) * (dev / tolerance) ** 0.25 * 1.1
+        n = int(min(max_points, max(2 * n - 1, np.ceil(need) + 1)))

@@ -11,7 +11,9 @@
   parameters have no own magnitudes (:class:`InputError`);
 * ``FO`` (3.31)-(3.37): force ``C''.t = 0`` at both ends, a 2x2 solve over three
   auxiliary splines ``(tau_0, tau_M) = (c,c), (0,c), (c,0)`` (``c`` = total chord);
-  the three auxiliary right-hand sides and the final curve share ONE factorisation.
+  the three auxiliary splines and the final curve come from ONE factorisation and
+  one 5-column solve (:func:`end_derivative_basis`: the constrained interpolant is
+  affine in the end derivatives, (3.33)).
   If FO yields a non-positive magnitude (possible on very short or wild data) the
   Own (else TCL) values are used instead and a warning is recorded;
 * ``Custom``: user values.
@@ -19,7 +21,7 @@
 import numpy as np
 
 from nurbs_wb.core.bspline import ders_basis_funs, find_span
-from nurbs_wb.core.parameterisation import ca_arc_lengths, chords
+from nurbs_wb.core.parameterisation import ca_arc_lengths, chords, row_norms
 from nurbs_wb.errors import InputError, SingularSystemError
 
 MAGNITUDES = ("TCL", "TAL", "FSimp", "Own", "FO", "Custom")
@@ -38,7 +40,7 @@ def check_method(method):
 
 def total_chord(points):
     """``sum ||Q_k - Q_{k-1}||`` (2.36)."""
-    return float(np.linalg.norm(chords(points), axis=1).sum())
+    return float(row_norms(chords(points)).sum())
 
 
 def end_second_derivative_rows(degree, knots):
@@ -51,37 +53,65 @@ def end_second_derivative_rows(degree, knots):
     return span - degree, ders[:, 2, :]
 
 
-def fo_magnitudes(system, knots, degree, points, t0, t1, rhs_builder):
+def end_derivative_basis(system, points):
+    """One multi-RHS solve giving every constrained interpolant at once.
+
+    Returns ``(PQ, G0, G1)``: the poles for zero end derivatives ``(n, 3)`` and the
+    responses ``(n,)`` to a unit value in the ``C_u(0)`` and ``C_u(1)`` rows, so
+    that the interpolant with ``C_u(0) = d0``, ``C_u(1) = d1`` has poles
+    ``PQ + G0 d0 + G1 d1`` (the system is linear; spec §4 FO).
+    """
+    Q = np.asarray(points, dtype=float)
+    n = system.n
+    rhs = np.zeros((n, 5))
+    rhs[0, :3] = Q[0]
+    rhs[2:n - 2, :3] = Q[1:-1]
+    rhs[n - 1, :3] = Q[-1]
+    rhs[1, 3] = 1.0
+    rhs[n - 2, 4] = 1.0
+    X = system.solve(rhs)
+    return X[:, :3], X[:, 3], X[:, 4]
+
+
+def poles_from_basis(basis, d0, d1):
+    """Poles of the interpolant with end derivatives ``d0, d1`` from :func:`end_derivative_basis`."""
+    PQ, G0, G1 = basis
+    return PQ + G0[:, None] * np.asarray(d0, float)[None, :] + G1[:, None] * np.asarray(d1, float)[None, :]
+
+
+def fo_magnitudes(basis, knots, degree, points, t0, t1):
     """FO end magnitudes (3.31)-(3.37) -> ``(tau0, tau1)``.
 
-    ``system``: the factorised constrained system; ``rhs_builder(points,
-    end_derivatives)`` its right-hand side layout (see
-    :func:`nurbs_wb.core.interpolate.assemble_rhs`).  The three auxiliary splines
-    are solved as nine columns of one call.
+    The three auxiliary splines ``(tau_0, tau_M) = (c,c), (0,c), (c,0)`` are taken
+    from ``basis`` (:func:`end_derivative_basis`, one factorisation and one solve
+    for all of them and for the final curve); only their end poles are formed.
     """
     c = total_chord(points)
     t0, t1 = np.asarray(t0, float), np.asarray(t1, float)
-    combos = ((c, c), (0.0, c), (c, 0.0))       # (phi, psi) = (1,1), (0,1), (1,0)
-    rhs = np.concatenate([rhs_builder(points, np.array([a * t0, b * t1])) for a, b in combos],
-                         axis=1)
-    poles = system.solve(rhs).reshape(system.n, 3, 3)      # (n, spline, xyz)
     first, rows = end_second_derivative_rows(degree, knots)
     p = degree
-    d0 = np.einsum("j,jsd->sd", rows[0], poles[first[0]:first[0] + p + 1]) @ t0
-    d1 = np.einsum("j,jsd->sd", rows[1], poles[first[1]:first[1] + p + 1]) @ t1
+    PQ, G0, G1 = basis
+    D = []
+    for end, t in ((0, t0), (1, t1)):
+        sl = slice(first[end], first[end] + p + 1)
+        sub = (PQ[sl], G0[sl], G1[sl])
+        vals = []
+        for a, b in ((c, c), (0.0, c), (c, 0.0)):   # (phi, psi) = (1,1), (0,1), (1,0)
+            vals.append(float(rows[end] @ poles_from_basis(sub, a * t0, b * t1) @ t))
+        D.append(vals)
+    (d00, d01, d02), (d10, d11, d12) = D
     # D(phi, psi) = D11 + (phi-1)(D11 - D01) + (psi-1)(D11 - D10)  (3.36)-(3.37)
-    A = np.array([[d0[0] - d0[1], d0[0] - d0[2]], [d1[0] - d1[1], d1[0] - d1[2]]])
-    rhs2 = -np.array([d0[0], d1[0]])
+    A = np.array([[d00 - d01, d00 - d02], [d10 - d11, d10 - d12]])
     det = np.linalg.det(A)
-    if not np.isfinite(det) or abs(det) <= 1e-14 * max(1.0, np.abs(A).max() ** 2):
+    if not np.isfinite(det) or abs(det) <= 1e-14 * max(1e-300, np.abs(A).max() ** 2):
         raise SingularSystemError("FO: the 2x2 end-orthogonality system is singular for "
                                   "these points and tangents; use Own or TCL magnitudes")
-    dphi, dpsi = np.linalg.solve(A, rhs2)
+    dphi, dpsi = np.linalg.solve(A, -np.array([d00, d10]))
     return float((1.0 + dphi) * c), float((1.0 + dpsi) * c)
 
 
 def end_magnitudes(method, points, params, parameterisation, param_result, t0, t1,
-                   system=None, knots=None, degree=3, custom=None, rhs_builder=None):
+                   basis=None, knots=None, degree=3, custom=None):
     """``(tau0, tau1, warnings)`` for an open constrained interpolant (see module doc)."""
     check_method(method)
     Q = np.asarray(points, dtype=float)
@@ -101,7 +131,7 @@ def end_magnitudes(method, points, params, parameterisation, param_result, t0, t
         length = float(ca_arc_lengths(Q).sum())
         return length, length, warnings
     if method == "FSimp":
-        c = np.linalg.norm(chords(Q[[0, 1, -2, -1]]), axis=1)
+        c = row_norms(chords(Q[[0, 1, -2, -1]]))
         return 1.2 * c[0] / d[0], 1.2 * c[2] / d[-1], warnings
     if method == "Custom":
         if custom is None:
@@ -112,7 +142,7 @@ def end_magnitudes(method, points, params, parameterisation, param_result, t0, t
             raise InputError("end_magnitudes must be two finite positive numbers, got %r"
                              % (custom,))
         return float(tau[0]), float(tau[1]), warnings
-    tau0, tau1 = fo_magnitudes(system, knots, degree, Q, t0, t1, rhs_builder)
+    tau0, tau1 = fo_magnitudes(basis, knots, degree, Q, t0, t1)
     if tau0 <= 0 or tau1 <= 0:
         try:
             alt = end_magnitudes("Own", Q, params, parameterisation, param_result, t0, t1)

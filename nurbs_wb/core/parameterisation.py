@@ -74,16 +74,18 @@ def segment_cosines(chord_vectors, tangents, closed=False):
     """``(c, x, y, z)`` per segment: chord length, ``s.t_k``, ``s.t_{k+1}``, ``t_k.t_{k+1}``."""
     D = np.asarray(chord_vectors, dtype=float)
     T = np.asarray(tangents, dtype=float)
-    c = np.linalg.norm(D, axis=1)
-    s = D / c[:, None]
-    t0 = T
+    c = row_norms(D)
+    t0 = T if closed else T[:-1]
     t1 = np.roll(T, -1, axis=0) if closed else T[1:]
-    if not closed:
-        t0 = T[:-1]
-    x = np.einsum("ij,ij->i", s, t0)
-    y = np.einsum("ij,ij->i", s, t1)
+    x = np.einsum("ij,ij->i", D, t0) / c
+    y = np.einsum("ij,ij->i", D, t1) / c
     z = np.einsum("ij,ij->i", t0, t1)
     return c, x, y, z
+
+
+def row_norms(v):
+    """Euclidean norms of the rows of an (n, 3) array (faster than ``np.linalg.norm``)."""
+    return np.sqrt(np.einsum("ij,ij->i", v, v))
 
 
 def _angle(cosine):
@@ -95,32 +97,33 @@ def w1_root(x, y):
     """``a/c`` of W=1: the root of ``g(a) = a^4 - 4a^2 + a x y^2 + 4 - 2y^2`` on (0, sqrt 2).
 
     (3.24) with ``c = 1``; ``g(0) > 0 > g(sqrt 2)`` when ``0 < y``, ``x < sqrt 2``.
-    Vectorised bracketed Newton (falls back to bisection when a step leaves the
-    bracket), converged to machine precision.
+    Vectorised bracketed Newton from ``a = 1`` (exact for straight data); a step
+    that leaves the bracket is replaced by bisection; converged to machine precision.
     """
-    x = np.asarray(x, dtype=float)
-    y2 = np.asarray(y, dtype=float) ** 2
-    xy2 = x * y2
-    const = 4.0 - 2.0 * y2
-    lo = np.zeros(np.broadcast(x, y2).shape)
-    hi = np.full(lo.shape, np.sqrt(2.0))
-    a = np.ones(lo.shape)
-    for _ in range(100):
+    x, y = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
+    shape = x.shape
+    xy2 = (x * y * y).ravel()
+    const = 4.0 - 2.0 * (y * y).ravel()
+    root2 = np.sqrt(2.0)
+    a = np.ones(xy2.shape)
+    lo = np.zeros(xy2.shape)
+    hi = np.full(xy2.shape, root2)
+    for _ in range(200):
         a2 = a * a
-        g = a2 * a2 - 4.0 * a2 + a * xy2 + const
-        pos = g > 0
-        lo = np.where(pos, a, lo)
-        hi = np.where(pos, hi, a)
-        dg = 4.0 * a2 * a - 8.0 * a + xy2
+        g = (a2 - 4.0) * a2 + a * xy2 + const
+        pos = g > 0                                   # a lies left of the root
+        lo = np.maximum(lo, a * pos)
+        hi = np.minimum(hi, a + (root2 - a) * pos)
         with np.errstate(divide="ignore", invalid="ignore"):
-            new = a - g / dg
-        inside = (new > lo) & (new < hi)
-        new = np.where(inside, new, 0.5 * (lo + hi))
-        step = np.abs(new - a)
+            new = a - g / ((4.0 * a2 - 8.0) * a + xy2)
+        bad = ~((new > lo) & (new < hi)) & (new != a)   # left the bracket (or NaN)
+        if bad.any():
+            new[bad] = 0.5 * (lo[bad] + hi[bad])
+        step = np.abs(new - a).max() if a.size else 0.0
         a = new
-        if np.all((step <= 4e-16) | (hi - lo <= 4e-16)):
+        if step <= 1e-15 or (hi - lo).max() <= 1e-15:
             break
-    return a
+    return a.reshape(shape)
 
 
 def segment_magnitudes(method, c, x, y, z):
@@ -215,15 +218,15 @@ def ca_arc_lengths(points, closed=False, delta=CA_DELTA):
     """Span arc lengths ``l_k`` of CA (2.23)-(2.24), with the collinearity guard."""
     Q = np.asarray(points, dtype=float)
     D = chords(Q, closed)
-    c = np.linalg.norm(D, axis=1)
+    c = row_norms(D)
     M = len(c)
     if M < 2:
         return c.copy()
     u = D if closed else D[:-1]                    # Q_{k+1} - Q_k
     v = u + (np.roll(D, -1, axis=0) if closed else D[1:])   # Q_{k+2} - Q_k
-    cu, cv = np.linalg.norm(u, axis=1), np.linalg.norm(v, axis=1)
+    cu, cv = row_norms(u), row_norms(v)
     w = np.roll(c, -1) if closed else c[1:]        # |Q_{k+2} - Q_{k+1}|
-    cross = np.linalg.norm(np.cross(u, v), axis=1)
+    cross = row_norms(np.cross(u, v))
     collinear = np.arcsin(np.clip(cross / (cu * cv), 0.0, 1.0)) < delta
     with np.errstate(divide="ignore", invalid="ignore"):
         r = np.where(collinear, np.inf, cu * cv * w / (2.0 * cross))
@@ -251,7 +254,7 @@ def co_params(points, closed=False):
         k = int(np.flatnonzero(bad)[0]) + 1
         raise MethodDomainError(
             "CO is unstable/degenerate at point %d (d_k.e_k or d_(k+1).e_k <= 0: the data "
-            "turn by 90 deg or more there; %d point(s) affected); use CL, CA or W1"
+            "turn back sharply there; %d point(s) affected); use CL, CA or W1"
             % (k, int(bad.sum())))
     e2 = np.einsum("ij,ij->i", e, e)
     phi = 0.5 * np.einsum("ij,ij->i", dk1, dk1) * e2
@@ -261,7 +264,7 @@ def co_params(points, closed=False):
 
 
 def _power_chord_params(points, closed, power):
-    c = np.linalg.norm(chords(points, closed), axis=1)
+    c = row_norms(chords(points, closed))
     return params_from_intervals(c ** power)
 
 

@@ -25,9 +25,9 @@ TANGENT_METHODS = ("circle", "bessel")
 
 
 def _unit(v):
-    n = np.linalg.norm(v, axis=-1, keepdims=True)
+    n = np.sqrt(np.einsum("ij,ij->i", v, v))
     with np.errstate(divide="ignore", invalid="ignore"):
-        return v / n, n[..., 0]
+        return v / n[:, None], n
 
 
 def estimate_tangents(points, method="circle", closed=False, return_warnings=False):
@@ -40,47 +40,52 @@ def estimate_tangents(points, method="circle", closed=False, return_warnings=Fal
         raise InputError("tangent estimation needs an (N, 3) array with N >= 2")
     N = Q.shape[0]
     warnings = []
-    if closed:
-        chords = np.roll(Q, -1, axis=0) - Q            # chord k: Q_k -> Q_{k+1}, N of them
-        prev, nxt = np.roll(chords, 1, axis=0), chords  # a_k, b_k for every point
-    else:
-        chords = np.diff(Q, axis=0)
-        prev, nxt = chords[:-1], chords[1:]           # interior points 1..N-2
-    d_prev, c_prev = _unit(prev)
-    d_next, c_next = _unit(nxt)
+    D = np.roll(Q, -1, axis=0) - Q if closed else np.diff(Q, axis=0)   # chord k: Q_k -> Q_k+1
+    c2 = np.einsum("ij,ij->i", D, D)
     if method == "circle":
-        with np.errstate(divide="ignore", invalid="ignore"):
-            raw = d_prev / c_prev[:, None] + d_next / c_next[:, None]
+        w = D / c2[:, None]                      # d / |d|^2 = unit chord / length
     else:
-        raw = (c_next[:, None] * d_prev + c_prev[:, None] * d_next)
-    t, norm = _unit(raw)
-    scale = 1.0 / np.minimum(c_prev, c_next) if method == "circle" else np.maximum(c_prev, c_next)
-    bad = ~(norm > 1e-9 * scale)
+        w = D / np.sqrt(c2)[:, None]             # unit chords
+    if closed:
+        w_prev, w_next, c2_prev, c2_next = np.roll(w, 1, axis=0), w, np.roll(c2, 1), c2
+    else:
+        w_prev, w_next, c2_prev, c2_next = w[:-1], w[1:], c2[:-1], c2[1:]
+    if method == "circle":
+        raw = w_prev + w_next                    # a/|a|^2 + b/|b|^2
+        size2 = 1.0 / np.minimum(c2_prev, c2_next)
+    else:                                        # (c_k d_{k-1} + c_{k-1} d_k) / (c_{k-1} + c_k)
+        cp, cn = np.sqrt(c2_prev), np.sqrt(c2_next)
+        raw = cn[:, None] * w_prev + cp[:, None] * w_next
+        size2 = np.maximum(c2_prev, c2_next)
+    n2 = np.einsum("ij,ij->i", raw, raw)
+    bad = ~(n2 > 1e-18 * size2)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = raw / np.sqrt(n2)[:, None]
     if np.any(bad):
-        fallback, fn = _unit(prev[bad] + nxt[bad])
-        fb2, _ = _unit(nxt[bad])
-        fallback = np.where((fn > 0)[:, None], fallback, fb2)
-        t[bad] = fallback
-        first = int(np.flatnonzero(bad)[0]) + (0 if closed else 1)
+        k = np.flatnonzero(bad)
+        prev = D[k - 1] if closed else D[k]       # interior point k+1 (open) sits between D[k], D[k+1]
+        nxt = D[k] if closed else D[k + 1]
+        fb, fn = _unit(prev + nxt)
+        t[k] = np.where((fn > 0)[:, None], fb, _unit(nxt)[0])
         warnings.append("tangent undefined at %d point(s) where the data double back "
                         "(first: point %d); the chord direction was used"
-                        % (int(bad.sum()), first))
+                        % (k.size, int(k[0]) + (0 if closed else 1)))
     if not closed:
-        s = _unit(chords)[0]
+        s_end = _unit(D[[0, -1]])[0]
         if N == 2:
-            t = s.copy()
+            t = s_end[:1].repeat(2, axis=0)
         else:
             t1, tm = t[0], t[-1]
-            s0, sm = s[0], s[-1]
-            if method == "circle":
+            s0, sm = s_end
+            if method == "circle":                # mirror the neighbour in the end chord
                 t0 = 2.0 * np.dot(t1, s0) * s0 - t1
                 te = 2.0 * np.dot(tm, sm) * sm - tm
             else:
                 t0 = 2.0 * s0 - t1
                 te = 2.0 * sm - tm
             ends = _unit(np.array([t0, te]))[0]
-            for i, (e, ch) in enumerate(zip(ends, (s0, sm))):
-                if not np.all(np.isfinite(e)):
+            for i, ch in enumerate(s_end):
+                if not np.all(np.isfinite(ends[i])):
                     ends[i] = ch
-            t = np.vstack([ends[:1], t, ends[1:]])
+            t = np.concatenate([ends[:1], t, ends[1:]])
     return (t, warnings) if return_warnings else t

@@ -3,15 +3,14 @@
 A comb tooth at a sample ``C(u)`` runs from the curve point to
 ``C(u) - scale * k(u)``, with the curvature vector ``k = (C' x C'') x C' / |C'|^4``
 (|k| = thesis (4.8)); the teeth stand on the convex side, and a negative scale flips them.
-Every edge is converted to a core :class:`~nurbs_wb.core.bspline.BSplineCurve` over its
-parameter range (B-spline edges directly, any other curve by ``toBSpline``), so the
-sampling and curvature are vectorised numpy.
+B-spline edges are converted to a core :class:`~nurbs_wb.core.bspline.BSplineCurve`
+(vectorised sampling); other curve types are sampled exactly through ``getD2``
+(``toBSpline`` would approximate a circle's curvature only to ~1e-5).
 """
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from nurbs_wb.core.bspline import BSplineCurve  # noqa: F401  (documented return type)
 from nurbs_wb.errors import InputError
 from nurbs_wb.fc.convert import curve_from_part
 
@@ -30,45 +29,44 @@ class CombData:
         return float(self.curvature.max()) if self.curvature.size else 0.0
 
 
-def curvature_vectors(curve, u):
-    """Points and curvature vectors ``(P, k)`` of a core curve at parameters ``u``."""
-    d = curve.derivatives(np.asarray(u, dtype=float), 2)
-    c1, c2 = d[:, 1, :], d[:, 2, :]
+def _curvature_from_derivatives(p, c1, c2, scale):
+    """:class:`CombData` from points and first/second derivatives ``(N, 3)``."""
     s2 = np.einsum("ij,ij->i", c1, c1)
     with np.errstate(divide="ignore", invalid="ignore"):
         k = np.cross(np.cross(c1, c2), c1) / np.where(s2 > 0, s2 * s2, np.inf)[:, None]
-    return d[:, 0, :], k
-
-
-def curve_comb(curve, u, scale=1.0):
-    """:class:`CombData` of one core curve sampled at ``u``."""
-    p, k = curvature_vectors(curve, u)
     return CombData(points=p, tips=p - float(scale) * k,
                     curvature=np.linalg.norm(k, axis=1), counts=[len(p)])
 
 
-def geom_to_core(geom, first, last):
-    """Core B-spline of a Part curve on ``[first, last]`` (parameters preserved for
-    B-spline curves; other curves go through ``toBSpline(first, last)``)."""
+def curve_comb(curve, u, scale=1.0):
+    """:class:`CombData` of a core curve sampled at ``u`` (vectorised)."""
+    d = curve.derivatives(np.asarray(u, dtype=float), 2)
+    return _curvature_from_derivatives(d[:, 0, :], d[:, 1, :], d[:, 2, :], scale)
+
+
+def geom_comb(geom, first, last, density=100, scale=1.0):
+    """:class:`CombData` of a Part curve on ``[first, last]``.
+
+    B-spline curves are converted to the core and sampled vectorised; any other curve
+    (lines, circles, conics, offsets...) is sampled exactly through ``getD2``.
+    """
     import Part
-    if not isinstance(geom, Part.BSplineCurve):
-        geom = geom.toBSpline(first, last)
-    return curve_from_part(geom)
-
-
-def edge_core_curve(edge):
-    """``(core_curve, (first, last))`` of a ``Part.Edge`` in global coordinates."""
-    first, last = edge.ParameterRange
-    return geom_to_core(edge.Curve, first, last), (first, last)
+    if int(density) < 2:
+        raise InputError("comb density must be at least 2 samples per edge")
+    u = np.linspace(float(first), float(last), int(density))
+    if isinstance(geom, Part.BSplineCurve):
+        curve = curve_from_part(geom)
+        a, b = curve.domain
+        return curve_comb(curve, np.clip(u, a, b), scale)
+    d = np.array([[[v.x, v.y, v.z] for v in geom.getD2(float(x))] for x in u])
+    return _curvature_from_derivatives(d[:, 0, :], d[:, 1, :], d[:, 2, :], scale)
 
 
 def edge_comb(edge, density=100, scale=1.0):
-    """:class:`CombData` of one edge with ``density`` samples over its parameter range."""
-    if int(density) < 2:
-        raise InputError("comb density must be at least 2 samples per edge")
-    curve, (a, b) = edge_core_curve(edge)
-    a, b = max(a, curve.domain[0]), min(b, curve.domain[1])
-    return curve_comb(curve, np.linspace(a, b, int(density)), scale)
+    """:class:`CombData` of one ``Part.Edge`` (global coordinates) with ``density``
+    samples over its parameter range."""
+    first, last = edge.ParameterRange
+    return geom_comb(edge.Curve, first, last, density, scale)
 
 
 def face_combs(face, iso_curves=5, density=100, scale=1.0):
@@ -84,9 +82,7 @@ def face_combs(face, iso_curves=5, density=100, scale=1.0):
     for f in frac:
         for iso, lo, hi in ((surf.uIso(u0 + f * (u1 - u0)), v0, v1),
                             (surf.vIso(v0 + f * (v1 - v0)), u0, u1)):
-            curve = geom_to_core(iso, lo, hi)
-            a, b = max(lo, curve.domain[0]), min(hi, curve.domain[1])
-            out.append(curve_comb(curve, np.linspace(a, b, int(density)), scale))
+            out.append(geom_comb(iso, lo, hi, density, scale))
     return out
 
 

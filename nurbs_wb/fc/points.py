@@ -6,9 +6,12 @@ Supported sources (``points_from_object``):
   geometry in geometry order: ``Part.Point`` geometries, and the two end points of
   every open curve (line segments, arcs, open B-splines), chained so that connected
   segments drawn in either direction give each shared point once.  **Construction
-  geometry is skipped** (it is the sketcher's helper geometry, and it is not in the
-  sketch's Shape either); full circles/ellipses are skipped too (they have no end
-  points); pass ``include_construction=True`` to keep construction geometry.
+  curves are skipped** (the sketcher's helper geometry, not in the sketch's Shape
+  either), and so are internal-alignment geometry (B-spline poles, ellipse foci)
+  and full circles/ellipses (they have no end points).  Sketch **points are always
+  data points**: Sketcher 0.20 flags every ``Part.Point`` as construction, so the
+  flag says nothing about them.  ``include_construction=True`` keeps construction
+  curves too.
   With sub-elements (``"Vertex3"``, ``"Edge2"``): those elements of the sketch's
   Shape, in the given order;
 * any object with a Shape: the selected ``VertexN`` (a point) / ``EdgeN`` (its end
@@ -72,11 +75,15 @@ def points_from_links(links, include_construction=False):
 def sketch_points(sketch, include_construction=False):
     """Vertices of a sketch's geometry in geometry order (see module docstring)."""
     pieces = []  # each an (k, 3) array: a point, or a segment's (start, end)
+    flags = _sketch_flags(sketch)
     for geo_id, geo in enumerate(sketch.Geometry):
-        if not include_construction and _is_construction(sketch, geo_id, geo):
+        construction, internal = flags[geo_id]
+        if internal:
             continue
         if isinstance(geo, Part.Point):
             pieces.append(np.array([[geo.X, geo.Y, geo.Z]]))
+        elif construction and not include_construction:
+            continue
         elif hasattr(geo, "StartPoint") and not _geo_closed(geo):
             pieces.append(to_array([geo.StartPoint, geo.EndPoint]))
     if not pieces:
@@ -182,11 +189,13 @@ def _normalise_links(links):
     return out
 
 
-def _is_construction(sketch, geo_id, geo):
-    try:
-        return bool(sketch.getConstruction(geo_id))
-    except (AttributeError, Exception):  # older API: the geometry flag
-        return bool(getattr(geo, "Construction", False))
+def _sketch_flags(sketch):
+    """[(construction, internal alignment)] per geometry of a sketch."""
+    facades = getattr(sketch, "GeometryFacadeList", None)
+    if facades is not None and len(facades) == len(sketch.Geometry):
+        return [(bool(f.Construction), str(f.InternalType) not in ("None", ""))
+                for f in facades]
+    return [(bool(sketch.getConstruction(i)), False) for i in range(len(sketch.Geometry))]
 
 
 def _geo_closed(geo):

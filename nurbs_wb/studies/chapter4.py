@@ -12,6 +12,8 @@ Measures: positional error (4.1)-(4.7) and relative curvature error (4.9) from
 :mod:`nurbs_wb.core.quality`.
 
 Run ``/usr/bin/python3 -m nurbs_wb.studies.chapter4 --case 1 [--json]``.
+
+Departures from the thesis's method (see :data:`DEPARTURES`).
 """
 import argparse
 import json
@@ -36,6 +38,29 @@ NEEDS_TANGENTS = ("W0", "W0RP", "W0RC", "W1", "W2a", "W2b", "W2c")
 
 CASES = (1, 2, 4)
 CURVATURE_VARIANT = "unsigned-denominator"
+
+#: Where this study departs from (or has to guess) the thesis's method.
+DEPARTURES = (
+    "Case 3 is omitted: its GCS parameters and points are not in the text (spec §10.16).",
+    "Case 4 points are placed by CPD (spec §5.2 reading); the thesis does not list them, so "
+    "its numbers are reproducible only approximately.",
+    "CO's own end magnitudes are undefined in the thesis (Table 4.1b '(CO)'); the core uses "
+    "the W=0 end values with circle-derived tangents (spec §4 [D]); the interpolated end "
+    "tangent directions are still the exact ones. On circle data this equals W=0.",
+    "Curvature error (4.9): unsigned curvature, inflection guard (rho+|k|)/2 on the "
+    "denominator only, rho = 0.05 max|k_true| of the true curve (spec §10.15 leaves this "
+    "open); the JSON also gives the other variants. The spec quotes ~28 % for the "
+    "thesis's case-4 curvature column; no variant reproduces it (here 31-52 %, as the spec "
+    "author found).",
+    "Positional error: the thesis iteration (4.4)-(4.6) with T=129 and tol 1e-4 (chord-based "
+    "geometric parameterisation of each span), for all spans at once; the dense inversion "
+    "and T=257 change the maxima by < 2e-4 relative.",
+    "The spec gives no numeric values of Tables 4.2-4.5, so the numbers are checked only "
+    "against identities (equal methods give equal rows) and the Chapter 4 conclusion (W=0 "
+    "and W=1 beat CL on positional error in every case).",
+    "Tangents: exact tangents of the true curve at every data point for the W methods; the "
+    "point-only methods get none (they do not use them).",
+)
 
 
 class CaseData:
@@ -140,6 +165,10 @@ def format_table(number, rows):
     return "\n".join(lines)
 
 
+def departures_text():
+    return "Departures from the thesis:\n" + "\n".join("  * " + d for d in DEPARTURES)
+
+
 # ---------------------------------------------------------------------------------------
 # report section (matplotlib, Agg)
 
@@ -224,7 +253,9 @@ def report_section(out_dir):
              "directions (exact tangents at every point for the W methods). Positional "
              "error: thesis (4.1)-(4.7), T=129 samples per span, iteration to 1e-4. "
              "Curvature error (4.9), variant: %s. Case 3 is omitted (no data in the "
-             "thesis).</p>" % CURVATURE_VARIANT]
+             "thesis).</p>" % CURVATURE_VARIANT,
+             "<p>Departures from the thesis:</p><ul>%s</ul>"
+             % "".join("<li>%s</li>" % d for d in DEPARTURES)]
     for n in CASES:
         rows = run_case(n, keep=True)
         parts.append("<h3>%s</h3>" % case_data(n).title)
@@ -252,6 +283,7 @@ def main(argv=None):
         for n in cases:
             print(format_table(n, run_case(n, args.samples)))
             print()
+        print(departures_text())
     return 0
 
 

@@ -37,12 +37,16 @@ table{{border-collapse:collapse;font-size:12px}} td,th{{padding:2px 6px}}
 
 
 class ReportSections(list):
-    """The section entries; ``.path`` (also ``os.fspath(result)``) is the written page."""
+    """The section entries; ``.path`` (also ``os.fspath(result)`` and ``str(result)``) is
+    the written page, so callers that expect ``write_report(...) -> path`` keep working."""
 
     path = None
 
     def __fspath__(self):
         return self.path
+
+    def __str__(self):
+        return str(self.path)
 
 
 def _section(module_name, out_dir):

@@ -143,3 +143,17 @@ def test_surface_deviation():
     pts = np.array([[0.0, 1.5, 1.0], [-0.5, 0.0, 0.3]])
     d = q.points_to_surface_distance(pts, Cylinder(1.0))
     assert np.allclose(d.distances, [0.5, 0.5], atol=1e-6)
+
+
+def test_surface_deviation_with_core_bspline_surface():
+    from nurbs_wb.core.bspline_surface import BSplineSurface
+    k = [0, 0, 0, 0, 1, 1, 1, 1]
+    g = np.linspace(0, 3, 4)
+    P = np.stack(np.meshgrid(g, g, indexing="ij") + [np.zeros((4, 4))], axis=-1)
+    P[1:3, 1:3, 2] = 0.0
+    Q = P.copy()
+    Q[..., 2] += 0.1                                   # parallel plane, 0.1 above
+    dev = q.surface_to_surface_deviation(BSplineSurface(3, 3, k, k, P),
+                                         BSplineSurface(3, 3, k, k, Q), n=9)
+    assert dev.max == pytest.approx(0.1, abs=1e-9)
+    assert np.allclose(dev.distances, 0.1, atol=1e-9)

@@ -1,0 +1,67 @@
+"""Console API facade: the functions a FreeCAD console user or a macro calls.
+
+Everything is imported lazily, so ``import nurbs_wb.api`` is cheap and works in
+plain Python (``read_points`` and ``interpolate_curve`` need no FreeCAD).
+
+>>> import FreeCAD, nurbs_wb.api as nw
+>>> pts = [FreeCAD.Vector(0, 0, 0), FreeCAD.Vector(10, 5, 0), FreeCAD.Vector(20, 0, 0),
+...        FreeCAD.Vector(30, -4, 0)]
+>>> bs = nw.bspline_curve_from_points(pts, parameterisation="W1", magnitudes="FO")
+>>> obj = nw.make_interpolated_curve(points=pts, parameterisation="CL", magnitudes="TCL")
+>>> obj.CrossCheckPoleDifference < 1e-12       # same system as OCC's interpolator
+True
+"""
+
+_FUNCTIONS = {
+    "make_interpolated_curve": "nurbs_wb.features.interpolated_curve",
+    "bspline_curve_from_points": "nurbs_wb.fc.curves",
+    "occ_crosscheck": "nurbs_wb.fc.curves",
+    "read_points": "nurbs_wb.io.points_file",
+    "write_points": "nurbs_wb.io.points_file",
+    "points_from_object": "nurbs_wb.fc.points",
+    "interpolate_curve": "nurbs_wb.core.interpolate",
+}
+
+__all__ = sorted(_FUNCTIONS)
+
+
+def _load(name):
+    import importlib
+    return getattr(importlib.import_module(_FUNCTIONS[name]), name)
+
+
+def make_interpolated_curve(source=None, points=None, file=None, doc=None, **options):
+    """Parametric interpolated curve object (see
+    :func:`nurbs_wb.features.interpolated_curve.make_interpolated_curve`)."""
+    return _load("make_interpolated_curve")(source=source, points=points, file=file, doc=doc,
+                                            **options)
+
+
+def bspline_curve_from_points(vectors, **method):
+    """``Part.BSplineCurve`` through ``vectors`` (keywords of ``interpolate_curve``)."""
+    return _load("bspline_curve_from_points")(vectors, **method)
+
+
+def occ_crosscheck(points, curve, build, **kw):
+    """Compare a curve with OCC's interpolant (see :func:`nurbs_wb.fc.curves.occ_crosscheck`)."""
+    return _load("occ_crosscheck")(points, curve, build, **kw)
+
+
+def read_points(path_or_text, columns=None):
+    """(N, 3) array from a CSV/TXT/XYZ file or text (see :mod:`nurbs_wb.io.points_file`)."""
+    return _load("read_points")(path_or_text, columns=columns)
+
+
+def write_points(path, points, sep=",", header=True):
+    """Write points as a CSV/TXT file."""
+    return _load("write_points")(path, points, sep=sep, header=header)
+
+
+def points_from_object(obj, subelements=None, include_construction=False):
+    """Data points of a sketch, shape, Points object or Draft wire (global coordinates)."""
+    return _load("points_from_object")(obj, subelements, include_construction)
+
+
+def interpolate_curve(points, **method):
+    """Core interpolation ``-> (BSplineCurve, CurveBuild)`` (no FreeCAD needed)."""
+    return _load("interpolate_curve")(points, **method)

@@ -1,0 +1,334 @@
+"""Least-squares B-spline approximation of points (Piegl & Tiller §9.4.1), polyfit.
+
+:func:`approximate_curve` fits a clamped B-spline with a chosen number of poles and
+degree to ``M`` points: minimise ``sum_k w_k |C(u_k) - Q_k|^2`` (teapot spec section 1,
+weighted least squares; Piegl & Tiller (9.63)-(9.67)) with the parameters ``u_k`` from
+any parameterisation of the curve core (:mod:`nurbs_wb.core.parameterisation`) or given
+explicitly, optionally with the end points interpolated (``P_0 = Q_0``, ``P_{n} = Q_M``,
+P&T (9.63)).  Knots by the averaging technique of P&T (9.68)-(9.69) unless given (with a
+well-conditioned fallback as the number of poles approaches the number of points).
+
+The normal matrix ``N^T W N`` is banded (half-bandwidth ``p``) and symmetric positive
+definite when every basis function sees data (Schoenberg-Whitney for least squares): it is
+factorised by banded Cholesky (LAPACK ``pbtrf`` via ``scipy.linalg.solveh_banded``) and the
+solution is refined by one step of corrected semi-normal equations, so accuracy is close
+to that of a QR solve without forming a dense matrix.
+
+:func:`polyfit` is MATLAB's ``polyfit``/``polyval`` (1-D polynomial least squares, report
+section 1), solved by QR on the scaled Vandermonde matrix.
+"""
+from dataclasses import dataclass, field
+from typing import List, Optional
+
+import numpy as np
+from scipy.linalg import LinAlgError, cho_solve_banded, cholesky_banded
+
+from nurbs_wb.core.banded import collocation_rows
+from nurbs_wb.core.bspline import BSplineCurve, validate_knots
+from nurbs_wb.errors import InputError, SingularSystemError
+
+
+@dataclass
+class ApproxRecord:
+    """What a least-squares fit produced, besides the curve."""
+    params: np.ndarray                 # (M,) data parameters used
+    knots: np.ndarray                  # flat knot vector
+    residuals: np.ndarray              # (M,) distances |C(u_k) - Q_k|
+    max_residual: float
+    rms_residual: float
+    n_poles: int
+    degree: int
+    method: str
+    interpolate_ends: bool
+    weighted: bool
+    warnings: List[str] = field(default_factory=list)
+
+    def summary(self):
+        return ("%d poles, degree %d, %s parameters%s: max residual %.3g, RMS %.3g"
+                % (self.n_poles, self.degree, self.method,
+                   ", ends interpolated" if self.interpolate_ends else "",
+                   self.max_residual, self.rms_residual))
+
+
+def _points(points):
+    Q = np.asarray(points, dtype=float)
+    if Q.ndim != 2 or Q.shape[1] not in (2, 3):
+        raise InputError("points must be an (M, 2) or (M, 3) array")
+    if not np.all(np.isfinite(Q)):
+        raise InputError("points contain NaN or inf")
+    if Q.shape[1] == 2:
+        Q = np.hstack([Q, np.zeros((Q.shape[0], 1))])
+    return Q
+
+
+def averaged_knots(params, n_poles, degree):
+    """Clamped knots for least squares by averaging, Piegl & Tiller (9.68)-(9.69).
+
+    ``d = M / (n - p)`` for ``M`` parameters and ``n`` poles; interior knot ``j``
+    (``j = 1 .. n-p-1``) is ``(1 - a) u_{i-1} + a u_i`` with ``i = int(j d)``,
+    ``a = j d - i``.  Every knot span then holds at least one parameter.
+    """
+    u = np.asarray(params, dtype=float)
+    M, n, p = len(u), int(n_poles), int(degree)
+    j = np.arange(1, n - p)
+    d = M / float(n - p)
+    i = np.floor(j * d).astype(int)
+    a = j * d - i
+    inner = (1.0 - a) * u[i - 1] + a * u[np.minimum(i, M - 1)]
+    return np.concatenate([np.full(p + 1, u[0]), inner, np.full(p + 1, u[-1])])
+
+
+def resampled_averaged_knots(params, n_poles, degree):
+    """Clamped knots by averaging ``p`` consecutive *resampled* parameters (P&T (9.8)).
+
+    The ``M`` parameters are linearly resampled to ``n`` values (by index) and the
+    interpolation averaging rule (9.8) is applied to those.  For ``n = M`` these are
+    exactly the interpolation knots; unlike (9.68) they stay well conditioned when ``n``
+    approaches ``M`` (measured: collocation condition 5-15 for 60 points and 5..60 poles,
+    where (9.68) reaches 1e8 at 55 poles).
+    """
+    u = np.asarray(params, dtype=float)
+    M, n, p = len(u), int(n_poles), int(degree)
+    r = np.interp(np.linspace(0.0, M - 1.0, n), np.arange(M), u)
+    c = np.concatenate([[0.0], np.cumsum(r)])
+    means = (c[p:] - c[:-p]) / p                  # n - p + 1 windows
+    return np.concatenate([np.full(p + 1, u[0]), means[1:-1], np.full(p + 1, u[-1])])
+
+
+KNOT_METHODS = ("auto", "averaging", "resampled")
+#: ``auto`` leaves (9.68) when the normal matrix's condition estimate exceeds this
+#: (i.e. the collocation matrix's exceeds about 1e5)
+ILL_CONDITIONED = 1e10
+
+
+def data_parameters(points, method="CL", tangents=None, params=None):
+    """Parameters of the data: explicit ``params`` (normalised to [0, 1]) or ``method``."""
+    Q = _points(points)
+    if params is not None:
+        u = np.asarray(params, dtype=float).ravel()
+        if u.shape != (Q.shape[0],) or not np.all(np.isfinite(u)):
+            raise InputError("need one finite parameter per point (%d), got %d"
+                             % (Q.shape[0], u.size))
+        if np.any(np.diff(u) < 0) or u[-1] <= u[0]:
+            raise InputError("parameters must be non-decreasing and not all equal")
+        return (u - u[0]) / (u[-1] - u[0])
+    from nurbs_wb.core.parameterisation import parameterise
+    if Q.shape[0] > 1 and np.any(np.linalg.norm(np.diff(Q, axis=0), axis=1) == 0):
+        raise InputError("consecutive points coincide; remove duplicates before fitting")
+    return np.asarray(parameterise(Q, method, tangents=tangents).params, dtype=float)
+
+
+def approximate_curve(points, n_poles, degree=3, method="CL", params=None, tangents=None,
+                      weights=None, interpolate_ends=True, knots=None, knot_method="auto"):
+    """Least-squares B-spline with ``n_poles`` poles of ``degree`` through ``points``.
+
+    ``method`` names a parameterisation (ES, CL, Cent, ... of the curve core) unless
+    ``params`` gives the parameters; ``weights`` (M,) > 0 weight the squared distances;
+    ``interpolate_ends`` pins the first/last pole on the first/last point; ``knots`` (flat,
+    clamped, on the parameter range) override the knot rule ``knot_method``:
+    ``"averaging"`` = P&T (9.68); ``"resampled"`` = :func:`resampled_averaged_knots`;
+    ``"auto"`` (default) = (9.68), switching to the resampled rule (with a warning in the
+    record) when (9.68) makes the system ill-conditioned, which happens as ``n_poles``
+    approaches the number of points, and for ``n_poles = M`` (then the fit is the
+    interpolant with the knots (9.8)).
+    Returns ``(BSplineCurve, ApproxRecord)``.
+    """
+    Q = _points(points)
+    M, p, n = Q.shape[0], int(degree), int(n_poles)
+    if p < 1:
+        raise InputError("degree must be at least 1 (got %d)" % p)
+    if n < p + 1:
+        raise InputError("a degree-%d curve needs at least %d poles (got %d)" % (p, p + 1, n))
+    if n > M:
+        raise InputError("least squares needs at least as many points as poles: %d points, "
+                         "%d poles; reduce the number of poles" % (M, n))
+    u = data_parameters(Q, method, tangents, params)
+    if knot_method not in KNOT_METHODS:
+        raise InputError("unknown knot method %r; use one of %s"
+                         % (knot_method, ", ".join(KNOT_METHODS)))
+    warnings = []
+    if knots is None:
+        if knot_method == "resampled" or (knot_method == "auto" and n == M):
+            U = resampled_averaged_knots(u, n, p)
+        else:
+            U = averaged_knots(u, n, p)
+    else:
+        U = validate_knots(p, knots, n)
+        if U[p] > u[0] + 1e-12 or U[n] < u[-1] - 1e-12:
+            raise InputError("the knot vector's domain [%g, %g] must contain the parameters"
+                             % (U[p], U[n]))
+    if weights is None:
+        w = np.ones(M)
+    else:
+        w = np.asarray(weights, dtype=float).ravel()
+        if w.shape != (M,) or not np.all(np.isfinite(w)) or np.any(w <= 0):
+            raise InputError("need one finite positive weight per point (%d)" % M)
+    first, coeffs = collocation_rows(p, U, u)
+    poles, cond = _solve_lsq(first, coeffs, Q, w, n, interpolate_ends)
+    if cond > ILL_CONDITIONED and knots is None and knot_method == "auto" \
+            and n != M:
+        warnings.append("the averaging knots (9.68) are ill-conditioned with %d poles for "
+                        "%d points (condition %.2g); used resampled averaging knots"
+                        % (n, M, cond))
+        U = resampled_averaged_knots(u, n, p)
+        first, coeffs = collocation_rows(p, U, u)
+        poles, cond = _solve_lsq(first, coeffs, Q, w, n, interpolate_ends)
+    if cond > ILL_CONDITIONED:
+        warnings.append("the least-squares system is ill-conditioned (condition %.2g): "
+                        "the poles may be inaccurate; use fewer poles" % cond)
+    curve = BSplineCurve(p, U, poles)
+    res = np.linalg.norm(curve.evaluate(u) - Q, axis=1)
+    rec = ApproxRecord(params=u, knots=U, residuals=res, max_residual=float(res.max()),
+                       rms_residual=float(np.sqrt(np.mean(res ** 2))), n_poles=n, degree=p,
+                       method="given" if params is not None else method,
+                       interpolate_ends=bool(interpolate_ends), weighted=weights is not None,
+                       warnings=warnings)
+    return curve, rec
+
+
+def _solve_lsq(first, coeffs, Q, w, n, fix_ends):
+    """Poles minimising ``sum w_k |sum_j N_j(u_k) P_j - Q_k|^2`` (banded normal equations).
+
+    Returns ``(poles, condition)`` with an estimate of the normal matrix's 2-norm
+    condition number (:func:`_condition_estimate`).
+    """
+    p1 = coeffs.shape[1]
+    cols = first[:, None] + np.arange(p1)[None, :]
+    coeffs = coeffs.copy()
+    rhs = Q.copy()
+    P = np.zeros((n, Q.shape[1]))
+    if fix_ends:
+        P[0], P[-1] = Q[0], Q[-1]
+        for end in (0, n - 1):
+            mask = cols == end
+            rhs -= (coeffs * mask).sum(axis=1)[:, None] * P[end]
+            coeffs[mask] = 0.0
+        lo, hi = 1, n - 1
+    else:
+        lo, hi = 0, n
+    nu = hi - lo
+    if nu == 0:
+        return P, 1.0
+    loc = cols - lo                                   # column in the unknown vector
+    keep = (loc >= 0) & (loc < nu)
+    coeffs = np.where(keep, coeffs, 0.0)
+    loc = np.clip(loc, 0, nu - 1)
+    sw = np.sqrt(w)[:, None]
+    A = coeffs * sw                                   # rows of sqrt(W) N
+    b = rhs * sw
+    bw = p1 - 1
+    ab = np.zeros((bw + 1, nu))                       # upper band storage
+    for a in range(p1):
+        for c in range(a, p1):
+            np.add.at(ab, (bw + a - c, loc[:, c]), A[:, a] * A[:, c])
+    diag = ab[bw]
+    if np.any(diag <= 0.0):
+        j = int(np.flatnonzero(diag <= 0.0)[0]) + lo
+        raise SingularSystemError(
+            "pole %d has no data point in its support: use fewer poles or other knots "
+            "(each knot span needs data)" % j)
+
+    def apply(x):                                     # A @ x for x (nu, d)
+        return np.einsum("kj,kjd->kd", A, x[loc])
+
+    def apply_t(r):                                   # A^T @ r
+        out = np.zeros((nu, r.shape[1]))
+        np.add.at(out, loc.ravel(), (A[:, :, None] * r[:, None, :]).reshape(-1, r.shape[1]))
+        return out
+
+    try:
+        chol = cholesky_banded(ab, lower=False, check_finite=False)
+        x = cho_solve_banded((chol, False), apply_t(b), check_finite=False)
+        x = x + cho_solve_banded((chol, False), apply_t(b - apply(x)), check_finite=False)
+    except LinAlgError:
+        raise SingularSystemError(
+            "the least-squares system is singular: some knot span holds no data; use "
+            "fewer poles or the averaging knots")
+    if not np.all(np.isfinite(x)):
+        raise SingularSystemError("the least-squares system is numerically singular")
+    P[lo:hi] = x
+    return P, _condition_estimate(ab, chol)
+
+
+def _condition_estimate(ab, chol, iterations=8):
+    """Condition of the SPD banded matrix ``ab``: Gershgorin bound of the largest
+    eigenvalue over the smallest one from inverse iteration with the Cholesky factor."""
+    bw, n = ab.shape[0] - 1, ab.shape[1]
+    rows = np.zeros(n)
+    for k in range(bw + 1):                       # diagonal offset k: entries N[j-k, j]
+        v = np.abs(ab[bw - k, k:])
+        rows[:n - k] += v
+        if k:
+            rows[k:] += v
+    x = np.cos(np.arange(n) * 2.3) + 1.5          # deterministic, not an eigenvector
+    lam_inv = 0.0
+    for _ in range(iterations):
+        x = x / np.linalg.norm(x)
+        y = cho_solve_banded((chol, False), x, check_finite=False)
+        lam_inv = float(np.linalg.norm(y))
+        x = y
+    return float(rows.max() * lam_inv) if np.isfinite(lam_inv) else np.inf
+
+
+# -- polynomial least squares (MATLAB polyfit / polyval) --------------------------------
+
+
+@dataclass
+class PolyFit:
+    """``polyfit`` result: coefficients highest power first (MATLAB order)."""
+    coefficients: np.ndarray
+    residuals: np.ndarray
+    max_residual: float
+    rms_residual: float
+    degree: int
+
+    def __call__(self, x):
+        return polyval(self.coefficients, x)
+
+
+def polyfit(x, y, degree, weights=None):
+    """Weighted polynomial least squares: minimise ``sum w_i (f(x_i) - y_i)^2``.
+
+    QR (``numpy.linalg.lstsq``) on the Vandermonde matrix of the centred and scaled
+    abscissae, coefficients converted back to powers of ``x`` (highest first).  The
+    problem must not be under-determined: ``len(x) >= degree + 1``.
+    """
+    x = np.asarray(x, dtype=float).ravel()
+    y = np.asarray(y, dtype=float).ravel()
+    deg = int(degree)
+    if x.shape != y.shape or x.size == 0:
+        raise InputError("x and y must be non-empty and of equal length")
+    if not (np.all(np.isfinite(x)) and np.all(np.isfinite(y))):
+        raise InputError("x and y must be finite")
+    if deg < 0:
+        raise InputError("the degree must be >= 0")
+    if len(np.unique(x)) < deg + 1:
+        raise InputError("degree %d needs at least %d distinct x values (got %d): the problem "
+                         "is under-determined" % (deg, deg + 1, len(np.unique(x))))
+    w = np.ones_like(x) if weights is None else np.asarray(weights, dtype=float).ravel()
+    if w.shape != x.shape or np.any(w <= 0) or not np.all(np.isfinite(w)):
+        raise InputError("need one finite positive weight per point")
+    mu, sigma = x.mean(), (x.std() or 1.0)
+    z = (x - mu) / sigma
+    V = np.vander(z, deg + 1)
+    sw = np.sqrt(w)
+    cz = np.linalg.lstsq(V * sw[:, None], y * sw, rcond=None)[0]
+    # expand sum_k cz_k ((x - mu)/sigma)^(deg-k) into powers of x
+    poly = np.poly1d([0.0])
+    base = np.poly1d([1.0 / sigma, -mu / sigma])
+    for k, c in enumerate(cz):
+        poly = poly + c * base ** (deg - k)
+    coef = np.concatenate([np.zeros(deg + 1 - len(poly.coeffs)), poly.coeffs])
+    res = np.abs(np.polyval(cz, z) - y)
+    return PolyFit(coefficients=coef, residuals=res, max_residual=float(res.max()),
+                   rms_residual=float(np.sqrt(np.mean(res ** 2))), degree=deg)
+
+
+def polyval(coefficients, x):
+    """MATLAB ``polyval``: evaluate coefficients (highest power first) at ``x``."""
+    return np.polyval(np.asarray(coefficients, dtype=float), np.asarray(x, dtype=float))
+
+
+#: The report's polyfit example (degree 4 on 5 points: it interpolates).
+REPORT_POLYFIT_X = np.array([-55.0, -25.0, 5.0, 35.0, 65.0])
+REPORT_POLYFIT_Y = np.array([-3.25, -3.2, -3.02, -3.32, -3.1])

@@ -1,0 +1,361 @@
+"""Global curve interpolation (thesis Ch.2-3, spec §2.1-2.2, §3, §4): the public entry point.
+
+>>> import numpy as np
+>>> from nurbs_wb.core.interpolate import interpolate_curve
+>>> pts = [[np.cos(a), np.sin(a), 0.0] for a in np.linspace(0, np.pi, 6)]
+>>> curve, build = interpolate_curve(pts)             # W1 + FO, natural knots, cubic
+>>> build.parameterisation, build.magnitudes, build.tangent_source
+('W1', 'FO', 'estimated:circle')
+>>> curve, build = interpolate_curve(pts, parameterisation="CL", magnitudes="TCL")
+>>> curve, build = interpolate_curve(pts, closed=True)   # periodic, C2 at the seam
+
+Building blocks, reusable by the surface code:
+
+* :func:`curve_system` -> ``(BandedSystem, knots)`` factorised once; its
+  right-hand side layout is :func:`assemble_rhs`: constrained rows are
+  ``[Q_0, C_u(0), Q_1 .. Q_{N-2}, C_u(1), Q_{N-1}]`` (spec §2.2, the derivative
+  rows second and penultimate), unconstrained rows are the points.  Any trailing
+  shape is allowed, e.g. ``(N, 3 * rows)`` to solve many curves at once.
+* :func:`periodic_system` -> ``(PeriodicSystem, knots)`` for closed curves
+  (cyclic banded, solved by sparse LU: no dense inverse); RHS = the ``N``
+  distinct points.
+* :func:`interpolate_with_parameters` -> :class:`BSplineCurve` for given parameters.
+"""
+from dataclasses import dataclass, field
+from typing import List, Optional
+
+import numpy as np
+
+from nurbs_wb.core import knots as _knots
+from nurbs_wb.core import magnitudes as _mag
+from nurbs_wb.core import parameterisation as _par
+from nurbs_wb.core.banded import BandedSystem, collocation_rows
+from nurbs_wb.core.bspline import BSplineCurve, find_span
+from nurbs_wb.core.tangents import TANGENT_METHODS, estimate_tangents
+from nurbs_wb.errors import InputError, SingularSystemError
+
+
+@dataclass
+class CurveBuild:
+    """How an interpolated curve was built (everything needed to explain or rebuild it)."""
+    parameterisation: str
+    magnitudes: Optional[str]           # None when no end derivatives are imposed
+    knot_method: str                    # "natural" | "averaged" | "uniform" | "given" | "periodic"
+    degree: int
+    constrained: bool
+    closed: bool
+    params: np.ndarray                  # (N,) open, (N+1,) closed (last = 1)
+    knots: np.ndarray                   # flat
+    tau0: Optional[float] = None
+    tau1: Optional[float] = None
+    end_derivatives: Optional[np.ndarray] = None      # (2, 3)
+    tangents: Optional[np.ndarray] = None             # unit tangents used, (N, 3)
+    tangent_source: Optional[str] = None              # "given" | "estimated:circle" | ...
+    warnings: List[str] = field(default_factory=list)
+
+
+# ---------------------------------------------------------------- validation
+def _as_points(arr, what, n_rows=None, allow_nan_rows=False):
+    try:
+        a = np.array(arr, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise InputError("%s must be a numeric (N, 3) array: %s" % (what, exc))
+    if a.ndim != 2 or a.shape[1] not in (2, 3):
+        raise InputError("%s must have shape (N, 2) or (N, 3), got %r" % (what, a.shape))
+    if n_rows is not None and a.shape[0] != n_rows:
+        raise InputError("%s must have %d rows, got %d" % (what, n_rows, a.shape[0]))
+    if a.shape[1] == 2:
+        a = np.hstack([a, np.zeros((a.shape[0], 1))])
+    finite = np.isfinite(a)
+    ok = np.all(finite, axis=1) | (allow_nan_rows & np.all(np.isnan(a), axis=1))
+    if not np.all(ok):
+        raise InputError("%s row %d contains NaN or inf%s" % (
+            what, int(np.flatnonzero(~ok)[0]),
+            " (a whole row of NaN means 'estimate')" if allow_nan_rows else ""))
+    return a
+
+
+def validate_points(points, closed=False):
+    """(N, 3) float array of data points, or :class:`InputError`; returns ``(Q, warnings)``.
+
+    Closed curves: a last point equal to the first is dropped (with a warning).
+    """
+    Q = _as_points(points, "points")
+    warnings = []
+    if Q.shape[0] < 2:
+        raise InputError("at least 2 points are needed, got %d" % Q.shape[0])
+    scale = max(float((Q.max(axis=0) - Q.min(axis=0)).max()), np.finfo(float).tiny)
+    tol = 1e-12 * scale
+    if closed and Q.shape[0] > 2 and np.linalg.norm(Q[-1] - Q[0]) <= tol:
+        Q = Q[:-1]
+        warnings.append("closed curve: the last point repeats the first and was dropped")
+    c = _par.row_norms(_par.chords(Q, closed))
+    bad = c <= tol
+    if np.any(bad):
+        k = int(np.flatnonzero(bad)[0])
+        raise InputError("points %d and %d coincide (%d coincident consecutive pair(s)); "
+                         "remove duplicate points" % (k, (k + 1) % len(Q), int(bad.sum())))
+    return Q, warnings
+
+
+def _unit_rows(T, what):
+    n = _par.row_norms(T)
+    given = ~np.isnan(n)
+    zero = given & ~(n > 1e-300)
+    if np.any(zero):
+        raise InputError("%s row %d is a zero vector; give a direction or NaN to estimate it"
+                         % (what, int(np.flatnonzero(zero)[0])))
+    out = T.copy()
+    out[given] /= n[given, None]
+    return out, n
+
+
+def _check_degree(degree):
+    if isinstance(degree, bool) or int(degree) != degree or degree < 1:
+        raise InputError("degree must be a positive integer, got %r" % (degree,))
+    return int(degree)
+
+
+# ------------------------------------------------------------ open systems
+def basis_rows(degree, knots, u):
+    """Collocation rows ``(first_cols, coeffs (len(u), p+1))`` of ``N_{i,p}(u)``.
+
+    Lean Cox-de Boor (Piegl & Tiller A2.2) on (p+1, n) arrays; the same values as
+    :func:`nurbs_wb.core.banded.collocation_rows` for order 0, several times faster
+    for large ``n`` (no zero-denominator guards are needed inside a non-empty span).
+    """
+    p = int(degree)
+    U = np.asarray(knots, dtype=float)
+    u = np.asarray(u, dtype=float)
+    span = find_span(p, U, u)
+    N = np.empty((p + 1, u.size))
+    N[0] = 1.0
+    left = np.empty((p + 1, u.size))
+    right = np.empty((p + 1, u.size))
+    for j in range(1, p + 1):
+        left[j] = u - U[span + 1 - j]
+        right[j] = U[span + j] - u
+        saved = 0.0
+        for r in range(j):
+            temp = N[r] / (right[r + 1] + left[j - r])
+            N[r] = saved + right[r + 1] * temp
+            saved = left[j - r] * temp
+        N[j] = saved
+    return span - p, N.T
+
+
+def assemble_rhs(points, end_derivatives=None):
+    """Right-hand side in :func:`curve_system` row order (any trailing shape).
+
+    ``end_derivatives`` (2, ...) = ``C_u(0), C_u(1)``; None for unconstrained.
+    """
+    Q = np.asarray(points, dtype=float)
+    if end_derivatives is None:
+        return Q
+    d = np.asarray(end_derivatives, dtype=float)
+    return np.concatenate([Q[:1], d[:1], Q[1:-1], d[1:], Q[-1:]], axis=0)
+
+
+def curve_system(params, degree=3, knots="natural", constrained=True):
+    """Factorised open interpolation matrix -> ``(BandedSystem, knots)``.
+
+    ``knots``: a method name of :data:`nurbs_wb.core.knots.KNOT_METHODS` (None =
+    natural) or a flat knot vector.  Rows follow :func:`assemble_rhs`; derivative
+    rows are ``N'_{i,p}(s_0)`` and ``N'_{i,p}(s_{N-1})`` (spec §2.2).
+    """
+    p = _check_degree(degree)
+    s = np.asarray(params, dtype=float)
+    if knots is None or isinstance(knots, str):
+        U = _knots.make_knots(s, p, knots or "natural", constrained)
+    else:
+        U = np.asarray(knots, dtype=float)
+        _knots.check_schoenberg_whitney(s, p, U, constrained)
+    first, coeffs = basis_rows(p, U, s)
+    if constrained:
+        f_d, c_d = collocation_rows(p, U, s[[0, -1]], np.array([1, 1]))
+        first = np.concatenate([first[:1], f_d[:1], first[1:-1], f_d[1:], first[-1:]])
+        coeffs = np.concatenate([coeffs[:1], c_d[:1], coeffs[1:-1], c_d[1:], coeffs[-1:]])
+    what = "%s degree-%d interpolation system" % (
+        "constrained" if constrained else "unconstrained", p)
+    return BandedSystem(first, coeffs, what), U
+
+
+def interpolate_with_parameters(points, params, degree=3, knots=None, end_derivatives=None):
+    """Open interpolant of ``points`` at ``params`` -> :class:`BSplineCurve`.
+
+    Constrained (thesis (2.6)-(2.8)) when ``end_derivatives`` (2, 3) is given,
+    otherwise unconstrained (2.1)-(2.5).  ``knots`` as in :func:`curve_system`.
+    """
+    Q = np.asarray(points, dtype=float)
+    constrained = end_derivatives is not None
+    system, U = curve_system(params, degree, knots, constrained)
+    poles = system.solve(assemble_rhs(Q, end_derivatives))
+    return BSplineCurve(degree, U, poles)
+
+
+# --------------------------------------------------------------- periodic
+class PeriodicSystem:
+    """Cyclic banded collocation matrix of a periodic spline, sparse LU (SuperLU)."""
+
+    def __init__(self, rows, cols, vals, n, what="periodic interpolation system"):
+        from scipy.sparse import csc_matrix
+        from scipy.sparse.linalg import splu
+        self.n, self.what = n, what
+        A = csc_matrix((vals, (rows, cols)), shape=(n, n))
+        try:
+            self._lu = splu(A)
+        except RuntimeError as exc:
+            raise SingularSystemError("the %s is singular (%s): choose other parameters"
+                                      % (what, exc))
+        diag = np.abs(self._lu.U.diagonal())
+        if not np.all(np.isfinite(diag)) or diag.min() <= 1e-14 * np.abs(vals).max():
+            raise SingularSystemError("the %s is numerically singular" % what)
+
+    def solve(self, rhs):
+        """Solve for ``rhs`` (n,) or (n, k)."""
+        rhs = np.asarray(rhs, dtype=float)
+        return self._lu.solve(rhs if rhs.ndim <= 2 else rhs.reshape(self.n, -1)).reshape(rhs.shape)
+
+
+def periodic_system(params, degree=3):
+    """Periodic interpolation matrix -> ``(PeriodicSystem, unwrapped knots)``.
+
+    ``params``: ``N + 1`` closed-curve parameters; unknowns: the ``N`` distinct poles
+    (the curve repeats the first ``p``).  See :func:`nurbs_wb.core.knots.periodic_knots`.
+    """
+    p = _check_degree(degree)
+    s = np.asarray(params, dtype=float)
+    N = len(s) - 1
+    U = _knots.periodic_knots(s, p)
+    sites = s[:-1].copy()
+    sites[sites < U[p]] += 1.0                   # even degree: s_0 lies at u = 1
+    first, coeffs = basis_rows(p, U, sites)
+    cols = (first[:, None] + np.arange(p + 1)[None, :]) % N
+    rows = np.repeat(np.arange(N), p + 1)
+    return PeriodicSystem(rows, cols.ravel(), coeffs.ravel(), N), U
+
+
+def interpolate_periodic(points, params, degree=3):
+    """Closed periodic interpolant (C^{p-1} everywhere, also at the seam) -> BSplineCurve."""
+    Q = np.asarray(points, dtype=float)
+    system, U = periodic_system(params, degree)
+    P = system.solve(Q)
+    return BSplineCurve(degree, U, np.vstack([P, P[:degree]]), periodic=True)
+
+
+# ------------------------------------------------------------ entry point
+def _tangent_field(Q, tangents, end_tangents, closed, method, warnings):
+    """Unit tangents at every point: given rows override estimates -> ``(T, source)``."""
+    N = Q.shape[0]
+    T = np.full((N, 3), np.nan)
+    if tangents is not None:
+        T = _unit_rows(_as_points(tangents, "tangents", N, allow_nan_rows=True), "tangents")[0]
+    if end_tangents is not None and not closed:
+        E = _unit_rows(_as_points(end_tangents, "end_tangents", 2, allow_nan_rows=True),
+                       "end_tangents")[0]
+        for row, e in zip((0, N - 1), E):
+            if not np.isnan(e[0]):
+                T[row] = e
+    missing = np.isnan(T[:, 0])
+    if not np.any(missing):
+        return T, "given"
+    est, w = estimate_tangents(Q, method, closed, return_warnings=True)
+    warnings.extend(w)
+    T[missing] = est[missing]
+    return T, ("estimated:%s" % method if np.all(missing) else "given+estimated:%s" % method)
+
+
+def interpolate_curve(points, degree=3, parameterisation="W1", magnitudes="FO",
+                      knots="natural", tangents=None, end_tangents=None, constrained=True,
+                      closed=False, parameters=None, end_magnitudes=None,
+                      tangent_method="circle"):
+    """Interpolate ``points`` -> ``(BSplineCurve, CurveBuild)``.
+
+    Parameters
+    ----------
+    points : (N, 2|3) array.
+    degree : any degree the data allow (constrained: N >= max(2, p-1); unconstrained:
+        N >= p+1; closed: N >= max(3, p+1) distinct points).
+    parameterisation : one of :data:`~nurbs_wb.core.parameterisation.PARAMETERISATIONS`
+        (default W1, the thesis recommendation).  ``parameters`` given implies Custom.
+    magnitudes : one of :data:`~nurbs_wb.core.magnitudes.MAGNITUDES` (default FO);
+        only used for open constrained curves.  ``end_magnitudes`` given implies Custom;
+        Custom without ``end_magnitudes`` takes the lengths of ``end_tangents``.
+    knots : natural | averaged | uniform, or a flat knot vector (open curves).
+    tangents : (N, 3) directions; rows of NaN are estimated with ``tangent_method``.
+    end_tangents : (2, 3) end directions (override ``tangents`` rows 0 and N-1).
+    constrained : impose end derivatives ``tau t`` (thesis (2.6)-(2.8)); else the
+        parameters alone are used ("discard derivative info", spec §4).
+    closed : periodic interpolation through all points, C^{p-1} at the seam
+        (point-only methods cyclic, W family with cyclic tangents); ``constrained``
+        and the magnitudes are then not used.
+    tangent_method : circle | bessel (see :mod:`nurbs_wb.core.tangents`).
+    """
+    p = _check_degree(degree)
+    _par.check_method(parameterisation)
+    _mag.check_method(magnitudes)
+    if tangent_method not in TANGENT_METHODS:
+        raise InputError("unknown tangent method %r; valid: %s"
+                         % (tangent_method, ", ".join(TANGENT_METHODS)))
+    if isinstance(knots, str):
+        _knots.check_method(knots)
+    Q, warnings = validate_points(points, closed)
+    if closed and tangents is not None and len(tangents) == Q.shape[0] + 1:
+        tangents = np.asarray(tangents, dtype=float)[:-1]   # matches the dropped point
+    if parameters is not None:
+        parameterisation = "Custom"
+    if closed:
+        constrained = False
+        if end_tangents is not None:
+            warnings.append("end_tangents are ignored for a closed curve")
+    if closed and Q.shape[0] < max(3, p + 1):
+        raise InputError("a closed degree-%d curve needs at least %d distinct points, got %d"
+                         % (p, max(3, p + 1), Q.shape[0]))
+    if not closed:
+        _knots._check_counts(Q.shape[0], p, constrained)
+    if end_magnitudes is not None:
+        magnitudes = "Custom"
+
+    need_all = parameterisation in _par.TANGENT_METHODS_NEEDED
+    need_T = need_all or constrained or tangents is not None
+    T, source = (None, None)
+    if need_T:
+        T, source = _tangent_field(Q, tangents, end_tangents, closed, tangent_method, warnings)
+
+    res = _par.parameterise(Q, parameterisation, T, closed, parameters)
+    warnings.extend(res.warnings)
+    s = res.params
+
+    if closed:
+        curve = interpolate_periodic(Q, s, p)
+        return curve, CurveBuild(parameterisation, None, "periodic", p, False, True, s,
+                                 curve.knots, tangents=T, tangent_source=source,
+                                 warnings=warnings)
+
+    system, U = curve_system(s, p, knots, constrained)
+    knot_method = knots if isinstance(knots, str) else "given"
+    if not constrained:
+        poles = system.solve(Q)
+        return BSplineCurve(p, U, poles), CurveBuild(
+            parameterisation, None, knot_method, p, False, False, s, U,
+            tangents=T if need_all or tangents is not None else None,
+            tangent_source=source if need_all or tangents is not None else None,
+            warnings=warnings)
+
+    custom = end_magnitudes
+    if magnitudes == "Custom" and custom is None and end_tangents is not None:
+        E = _as_points(end_tangents, "end_tangents", 2)
+        custom = _par.row_norms(E)
+    t0, t1 = T[0], T[-1]
+    basis = _mag.end_derivative_basis(system, Q) if magnitudes == "FO" else None
+    tau0, tau1, w = _mag.end_magnitudes(magnitudes, Q, s, parameterisation, res, t0, t1,
+                                        basis, U, p, custom)
+    warnings.extend(w)
+    D = np.array([tau0 * t0, tau1 * t1])
+    if basis is not None:
+        poles = _mag.poles_from_basis(basis, D[0], D[1])
+    else:
+        poles = system.solve(assemble_rhs(Q, D))
+    return BSplineCurve(p, U, poles), CurveBuild(
+        parameterisation, magnitudes, knot_method, p, True, False, s, U, tau0, tau1, D,
+        T, source, warnings)

@@ -1,0 +1,179 @@
+"""Number of data points (thesis §5.5, spec §6.6) and resampling of a curve source.
+
+* :func:`winding_rule_count` — the thesis rule (5.12) ``N = 1 + int(5ω/π)`` (one
+  extra point per 36° of winding; ``factor=6`` gives Cripps–Lockyer (5.11)),
+  applied to each convex section of an inflecting curve; the section counts are
+  summed and the shared boundary points subtracted; ``extra_per_section=True``
+  adds one point per section (for strongly varying curvature).
+* :func:`resample` — space ``n`` points on a source, interpolate them with the
+  curve core (exact unit tangents at the points, constrained cubic, natural
+  knots; W1 + FO by default) and measure the positional and relative curvature
+  errors against the source with :mod:`nurbs_wb.core.quality`.
+* :func:`count_for_tolerance` — the smallest N whose interpolant meets a positional
+  and/or relative curvature tolerance.
+"""
+from dataclasses import dataclass, field
+from typing import List, Optional
+
+import numpy as np
+
+from nurbs_wb.core.spacing import space_points
+from nurbs_wb.errors import InputError, NurbsError
+
+#: ω within this many degrees below a multiple of 180°/factor counts as reaching it
+#: (the thesis treats the Table 5.3 winding 179.97° as 180°, spec §10 item 18).
+ANGLE_TOLERANCE_DEG = 0.05
+
+
+@dataclass
+class WindingCount:
+    """Result of the winding rule: total ``n`` and the per-section data (radians)."""
+    n: int
+    section_windings: np.ndarray
+    section_counts: List[int]
+    factor: int
+    extra_per_section: bool
+
+
+def count_for_winding(omega, factor=5, angle_tol_deg=ANGLE_TOLERANCE_DEG):
+    """``1 + int(factor ω / π)`` for one convex section (5.12); ω in radians (>= 0)."""
+    om = abs(float(omega)) + np.radians(angle_tol_deg)
+    return 1 + int(factor * om / np.pi)
+
+
+def winding_rule_count(source, factor=5, extra_per_section=False,
+                       angle_tol_deg=ANGLE_TOLERANCE_DEG, minimum=2):
+    """Point count from the winding rule (5.12), per convex section (spec §6.6)."""
+    w = np.abs(np.asarray(source.section_windings(), float))
+    counts = [count_for_winding(x, factor, angle_tol_deg) + (1 if extra_per_section else 0)
+              for x in w]
+    n = sum(counts) - (len(counts) - 1)
+    return WindingCount(n=max(int(n), minimum), section_windings=w, section_counts=counts,
+                        factor=factor, extra_per_section=extra_per_section)
+
+
+@dataclass
+class Resampled:
+    """Points spaced on a source, their interpolant and its errors."""
+    n: int
+    spacing: object                 # SpacingResult
+    curve: object                   # BSplineCurve
+    build: object                   # CurveBuild
+    positional: object              # quality.ErrorResult
+    curvature: object               # quality.CurvatureErrorResult or None
+    warnings: List[str] = field(default_factory=list)
+
+    @property
+    def max_positional_error(self):
+        return self.positional.max
+
+    @property
+    def max_curvature_error(self):
+        return None if self.curvature is None else self.curvature.max_percent
+
+
+def resample(source, n, spacing="cpd", parameterisation="W1", magnitudes="FO",
+             knots="natural", degree=3, samples=129, curvature=True, truth=None,
+             truth_lengths=None, **interp_options):
+    """Space ``n`` points by ``spacing``, interpolate, and measure the errors.
+
+    The interpolant uses the exact source tangents at the points (thesis Chapter 5
+    set-up).  Errors are measured against ``truth`` (default: the source) at the
+    data arc lengths ``truth_lengths`` (default: the spacing's ξ_k) — pass both to
+    compare a data-reduction result with the analytic curve.
+    """
+    from nurbs_wb.core.interpolate import interpolate_curve
+    from nurbs_wb.core.quality import curvature_error, positional_error
+    sp = space_points(source, n, spacing)
+    curve, build = interpolate_curve(sp.points, degree=degree,
+                                     parameterisation=parameterisation,
+                                     magnitudes=magnitudes, knots=knots,
+                                     tangents=sp.tangents, constrained=True,
+                                     **interp_options)
+    truth = source if truth is None else truth
+    lengths = sp.lengths if truth_lengths is None else np.asarray(truth_lengths, float)
+    pos = positional_error(curve, truth, build.params, lengths, samples=samples)
+    cur = None
+    if curvature:
+        normal = truth.normal if truth.normal is not None else (0.0, 0.0, 1.0)
+        cur = curvature_error(curve, truth, build.params, lengths, samples=samples,
+                              positional=pos, normal=normal)
+    return Resampled(n=n, spacing=sp, curve=curve, build=build, positional=pos,
+                     curvature=cur, warnings=list(sp.warnings) + list(build.warnings))
+
+
+@dataclass
+class ToleranceCount:
+    """Smallest N meeting the tolerances, with its resampling and the trials made."""
+    n: int
+    result: Resampled
+    trials: dict                    # n -> (positional max, curvature max %)
+    met: bool
+
+
+def count_for_tolerance(source, positional_tol=None, curvature_tol=None, spacing="cpd",
+                        parameterisation="W1", magnitudes="FO", n_min=None, n_max=200,
+                        **options):
+    """Smallest N whose interpolant meets ``positional_tol`` (absolute) and/or
+    ``curvature_tol`` (relative, percent, thesis (4.9)).
+
+    Search: from ``n_min`` (default: the winding-rule count minus 2, at least 3)
+    the count is doubled until the tolerances hold, then bisected between the
+    last failing and the first passing count, and finally stepped down while
+    the next lower count also passes.  The errors are not strictly monotone in
+    N, so "smallest" is with respect to this search.  If even ``n_max`` fails,
+    returns ``met=False`` with the ``n_max`` result.
+    """
+    if positional_tol is None and curvature_tol is None:
+        raise InputError("give a positional and/or a curvature tolerance")
+    for name, v in (("positional", positional_tol), ("curvature", curvature_tol)):
+        if v is not None and not (np.isfinite(v) and v > 0):
+            raise InputError("the %s tolerance must be a positive number, got %r" % (name, v))
+    trials, cache = {}, {}
+
+    def run(n):
+        if n not in cache:
+            try:
+                r = resample(source, n, spacing, parameterisation, magnitudes,
+                             curvature=curvature_tol is not None, **options)
+                trials[n] = (r.max_positional_error, r.max_curvature_error)
+                cache[n] = r
+            except NurbsError:
+                trials[n] = (np.inf, np.inf)
+                cache[n] = None
+        return cache[n]
+
+    def ok(n):
+        r = run(n)
+        if r is None:
+            return False
+        if positional_tol is not None and not r.max_positional_error <= positional_tol:
+            return False
+        if curvature_tol is not None and not r.max_curvature_error <= curvature_tol:
+            return False
+        return True
+
+    n_max = int(n_max)
+    if n_min is None:
+        n_min = max(3, winding_rule_count(source).n - 2)
+    lo = max(2, int(n_min))
+    if ok(lo):
+        hi = lo
+        while hi > 3 and ok(hi - 1):
+            hi -= 1
+        return ToleranceCount(n=hi, result=cache[hi], trials=trials, met=True)
+    hi = lo
+    while True:
+        if hi >= n_max:
+            met = ok(n_max)
+            return ToleranceCount(n=n_max, result=cache[n_max], trials=trials, met=met)
+        lo, hi = hi, min(2 * hi, n_max)
+        if ok(hi):
+            break
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if ok(mid):
+            hi = mid
+        else:
+            lo = mid
+    return ToleranceCount(n=hi, result=cache[hi], trials=trials, met=True)

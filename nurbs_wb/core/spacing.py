@@ -1,0 +1,479 @@
+"""Spacing of data points on a curve source (thesis Chapter 5, spec §6).
+
+``space_points(source, n, method)`` places ``n`` points on a
+:class:`~nurbs_wb.core.curve_source.CurveSource` with fixed end points:
+
+* ``distance`` (5.3): equal arc-length steps ξ_k = k ξ_total/(N−1);
+* ``angle`` (5.4): equal steps of the cumulative *absolute* turning ω (monotone
+  through inflections, spec §6 [D]);
+* ``weighted`` (5.5): ξ_k = ⅓ ξ_k^distance + ⅔ ξ_k^angle;
+* ``mia`` (5.6): maximum inscribed area — at every interior point the tangent is
+  parallel to the chord of its neighbours; strictly convex planar curves only
+  (:class:`MethodDomainError` otherwise); red–black Gauss–Seidel with a
+  bracketed root per point, polished by a Newton-type solve of the whole system;
+* ``cpd`` (5.7)–(5.9): constant projected distance — d_k + e_k equal on all N−1
+  spans, with d_k = |c_k × t_{k+1}|, e_k = |c_k × t_k|, c_k = Q_{k+1} − Q_k (spec
+  §10 item 21); shooting from ξ_0 = 0 for a trial D (first crossing of
+  g(ξ_k, ξ) = D), bisection on D over many trial values at once until the last
+  span also equals D;
+* ``icpd``: CPD where a span containing an inflection uses the end point and
+  tangent reflected in the tangent line at the inflection (spec §6.4); equal to
+  CPD on non-inflecting curves.
+
+For a :class:`~nurbs_wb.core.curve_source.PointString` the continuous solution
+is snapped to the nearest given samples (distinct; spec §6.5 test 3), and the
+points and tangents are those of the samples.
+
+The solvers run on the source's native parameter where it has one (no arc
+length inversion inside the iterations).
+"""
+from dataclasses import dataclass, field
+from typing import List, Optional
+
+import numpy as np
+
+from nurbs_wb.errors import InputError, MethodDomainError
+
+SPACING_METHODS = ("distance", "angle", "weighted", "mia", "cpd", "icpd")
+
+
+@dataclass
+class SpacingResult:
+    """Points placed on a source.
+
+    ``lengths`` ξ_k, ``points``/``tangents`` (N, 3), ``condition`` measures how well
+    the defining condition holds (see :func:`condition_of`), ``condition_name``
+    says what it is; ``indices`` are the chosen sample indices for point strings.
+    """
+    lengths: np.ndarray
+    points: np.ndarray
+    tangents: np.ndarray
+    method: str
+    condition: float
+    condition_name: str = ""
+    warnings: List[str] = field(default_factory=list)
+    indices: Optional[np.ndarray] = None
+    iterations: int = 0
+
+
+# ----------------------------------------------------------------- native parameter
+class _Native:
+    """The source seen through its native parameter u (or ξ when it has none)."""
+
+    def __init__(self, source):
+        self.source = source
+        if hasattr(source, "_pts_t") and hasattr(source, "_param"):
+            self.u0, self.u1 = source.t0, source.t1
+            self.points = source._pts_t
+            d1 = source._d1
+            from nurbs_wb.core.curve_source import _as3
+
+            def tangents(u):
+                d = _as3(d1(u))
+                return d / np.linalg.norm(d, axis=1)[:, None]
+            self.tangents = tangents
+            self.u_of_xi = source._param
+            self.xi_of_u = source._length_t
+        else:
+            self.u0, self.u1 = 0.0, float(source.length)
+            self.points = source._points
+            self.tangents = source._tangents
+            self.u_of_xi = lambda x: np.asarray(x, float)
+            self.xi_of_u = lambda u: np.asarray(u, float)
+
+
+def _illinois(f, a, b, fa, fb, xtol, maxit=200):
+    """Vectorised bracketed root of ``f(x, idx)`` with ``fa <= 0 < fb`` (Illinois, with
+    a bisection step every fourth iteration)."""
+    a, b, fa, fb = (np.array(v, dtype=float) for v in (a, b, fa, fb))
+    x = 0.5 * (a + b)
+    active = np.nonzero(b - a > xtol)[0]
+    side = np.zeros(a.shape, int)
+    for it in range(maxit):
+        if active.size == 0:
+            break
+        A, B, FA, FB = a[active], b[active], fa[active], fb[active]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            c = (A * FB - B * FA) / (FB - FA)
+        bad = ~np.isfinite(c) | (c <= A) | (c >= B)
+        if it % 4 == 3:
+            bad[:] = True
+        c = np.where(bad, 0.5 * (A + B), c)
+        fc = f(c, active)
+        left = fc <= 0
+        sd = side[active]
+        # Illinois: halve the retained end's value when the same side is kept twice
+        FB = np.where(left & (sd == -1), 0.5 * FB, FB)
+        FA = np.where(~left & (sd == 1), 0.5 * FA, FA)
+        A = np.where(left, c, A)
+        FA = np.where(left, fc, FA)
+        B = np.where(left, B, c)
+        FB = np.where(left, FB, fc)
+        a[active], b[active], fa[active], fb[active] = A, B, FA, FB
+        side[active] = np.where(left, -1, 1)
+        x[active] = c
+        done = (B - A <= xtol) | (fc == 0)
+        active = active[~done]
+    return np.where(fa == 0, a, x)
+
+
+# ----------------------------------------------------------------- helpers
+def _check(source, n, method):
+    if method not in SPACING_METHODS:
+        raise InputError("unknown spacing method %r; valid: %s"
+                         % (method, ", ".join(SPACING_METHODS)))
+    if int(n) != n or n < 2:
+        raise InputError("the number of points must be an integer >= 2, got %r" % (n,))
+    if not getattr(source, "length", 0) > 0:
+        raise InputError("the source curve has zero length")
+    return int(n)
+
+
+def length_at_winding(source, omega):
+    """Arc lengths ξ with ω(ξ) = ``omega`` (absolute turning; vectorised).
+
+    Uses the source's winding table: inside a table interval the tangent angle is
+    monotone, so the root is bracketed and found by Illinois iteration.
+    """
+    nodes, _, _, wind, tang = source._table()
+    omega = np.atleast_1d(np.asarray(omega, float))
+    total = source.total_winding
+    om = np.clip(omega, 0.0, total)
+    w_nodes = np.maximum.accumulate(source._windings(nodes))
+    j = np.clip(np.searchsorted(w_nodes, om, side="left") - 1, 0, len(nodes) - 2)
+    a, b = nodes[j], nodes[j + 1]
+    fa, fb = w_nodes[j] - om, w_nodes[j + 1] - om
+
+    def f(x, idx):
+        return source._windings(x) - om[idx]
+    exact_a = fa >= 0
+    fa = np.where(exact_a, -0.0, fa)
+    x = _illinois(f, a, b, fa, np.maximum(fb, 1e-300), 1e-15 * source.length)
+    return np.where(exact_a, a, np.where(om >= total, source.length, x))
+
+
+def cpd_sums(source, lengths, inflecting=False):
+    """The span sums d_k + e_k of (5.7) at the arc lengths ``lengths``.
+
+    ``inflecting=True`` uses the ICPD reflection for spans containing inflections.
+    """
+    nat = _Native(source)
+    u = nat.u_of_xi(np.asarray(lengths, float))
+    P, T = nat.points(u), nat.tangents(u)
+    refl = _reflections(source, nat) if inflecting else []
+    return _g(P[:-1], T[:-1], u[:-1], P[1:], T[1:], u[1:], refl)
+
+
+def mia_residuals(points, tangents):
+    """|(Q_{k+1} − Q_{k−1}) × t_k| / |Q_{k+1} − Q_{k−1}| at the interior points (5.6)."""
+    chord = points[2:] - points[:-2]
+    cr = np.linalg.norm(np.cross(chord, tangents[1:-1]), axis=1)
+    return cr / np.linalg.norm(chord, axis=1)
+
+
+def _reflections(source, nat):
+    """(u_f, F, b) per inflection: tangent-line reflection data (ICPD, spec §6.4)."""
+    if source.normal is None:
+        return []
+    out = []
+    for xi_f in source.inflection_lengths():
+        uf = float(nat.u_of_xi(np.array([xi_f]))[0])
+        F = nat.points(np.array([uf]))[0]
+        t = nat.tangents(np.array([uf]))[0]
+        b = np.cross(source.normal, t)
+        out.append((uf, F, b / np.linalg.norm(b)))
+    return out
+
+
+def _g(Ps, Ts, us, Pe, Te, ue, refl):
+    """d + e of the chord from (Ps, Ts) to (Pe, Te); ICPD reflections when given."""
+    if refl:
+        Pe, Te = Pe.copy(), Te.copy()
+        for uf, F, b in reversed(refl):     # farthest inflection first
+            m = (us < uf) & (uf < ue)
+            if m.any():
+                off = (Pe[m] - F) @ b
+                Pe[m] -= 2 * off[:, None] * b
+                Te[m] -= 2 * (Te[m] @ b)[:, None] * b
+    c = Pe - Ps
+    return np.linalg.norm(np.cross(c, Te), axis=1) + np.linalg.norm(np.cross(c, Ts), axis=1)
+
+
+# ----------------------------------------------------------------- methods
+def _distance(source, n):
+    return np.linspace(0.0, source.length, n), 0, []
+
+
+def _angle(source, n):
+    total = source.total_winding
+    if not total > 1e-12:
+        return (np.linspace(0.0, source.length, n), 0,
+                ["the curve does not turn (total winding 0): angle spacing degenerates "
+                 "to distance spacing"])
+    xi = length_at_winding(source, np.linspace(0.0, total, n))
+    xi[0], xi[-1] = 0.0, source.length
+    return xi, 0, []
+
+
+def _weighted(source, n):
+    xa, _, w = _angle(source, n)
+    return np.linspace(0.0, source.length, n) / 3.0 + 2.0 * xa / 3.0, 0, w
+
+
+def _check_convex(source):
+    if source.normal is None:
+        raise MethodDomainError("MIA spacing needs a planar, strictly convex curve; this "
+                                "curve is not planar: use 'cpd' or 'weighted'")
+    infl = source.inflection_lengths()
+    if infl.size:
+        raise MethodDomainError(
+            "MIA spacing needs a strictly convex curve, but this curve inflects at "
+            "xi = %s (of length %.6g): use 'cpd' or 'icpd' (thesis §5.3.2)"
+            % (", ".join("%.6g" % x for x in infl), source.length))
+    k = source.curvature_at_length(np.linspace(0.0, source.length, 2049))
+    kmax = np.max(np.abs(k))
+    if not kmax > 0 or np.min(np.abs(k)) <= 1e-12 * kmax:
+        raise MethodDomainError("MIA spacing needs a strictly convex curve, but the "
+                                "curvature vanishes (a straight part): use 'cpd'")
+
+
+def _mia(source, n):
+    _check_convex(source)
+    if n < 3:
+        return np.array([0.0, source.length]), 0, []
+    nat = _Native(source)
+    nrm = source.normal
+    xi0, _, warn = _weighted(source, n)
+    u = nat.u_of_xi(xi0)
+    u[0], u[-1] = nat.u0, nat.u1
+    P = nat.points(u)
+    span = nat.u1 - nat.u0
+    xtol = 1e-15 * span
+
+    def residual_at(uk, k, P):
+        chord = P[k + 1] - P[k - 1]
+        return np.cross(chord, nat.tangents(uk)) @ nrm
+
+    sign = np.sign(np.cross(P[-1] - P[0], nat.tangents(np.array([0.5 * (nat.u0 + nat.u1)]))[0]) @ nrm)
+    it = 0
+    for it in range(1, 201):
+        umax = 0.0
+        for parity in (1, 2):
+            k = np.arange(parity, n - 1, 2)
+            if k.size == 0:
+                continue
+            a, b = u[k - 1], u[k + 1]
+            fa = -sign * residual_at(a, k, P)
+            fb = -sign * residual_at(b, k, P)
+            ok = (fa <= 0) & (fb >= 0)
+            if not ok.all():
+                raise MethodDomainError("MIA spacing did not bracket a solution (a span turns "
+                                        "by more than 180 degrees?): use 'cpd' or more points")
+            f = lambda x, idx: -sign * residual_at(x, k[idx], P)
+            new = _illinois(f, a, b, fa, np.maximum(fb, 1e-300), xtol)
+            umax = max(umax, np.max(np.abs(new - u[k])))
+            u[k] = new
+            P[k] = nat.points(new)
+        if umax < 1e-13 * span:
+            break
+        if it % 10 == 0:
+            u, P = _mia_polish(nat, u, P, nrm, sign)
+    return nat.xi_of_u(u), it, warn
+
+
+def _mia_polish(nat, u, P, nrm, sign):
+    """Solve the whole MIA system (5.6) from a Gauss–Seidel start (scipy hybr)."""
+    from scipy.optimize import root
+    n = u.size
+
+    def F(x):
+        uu = np.concatenate([[u[0]], x, [u[-1]]])
+        PP = nat.points(uu)
+        return np.cross(PP[2:] - PP[:-2], nat.tangents(x)) @ nrm
+    sol = root(F, u[1:-1], method="hybr", options={"xtol": 1e-15})
+    x = sol.x
+    uu = np.concatenate([[u[0]], x, [u[-1]]])
+    if np.all(np.isfinite(x)) and np.all(np.diff(uu) > 0) and \
+            np.max(np.abs(F(x))) <= np.max(np.abs(F(u[1:-1]))):
+        return uu, nat.points(uu)
+    return u, P
+
+
+def _cpd(source, n, inflecting=False, trials=12, grid=24):
+    nat = _Native(source)
+    refl = _reflections(source, nat) if inflecting else []
+    u0, u1 = nat.u0, nat.u1
+    P0, T0 = nat.points(np.array([u0])), nat.tangents(np.array([u0]))
+    P1, T1 = nat.points(np.array([u1])), nat.tangents(np.array([u1]))
+    G = float(_g(P0, T0, np.array([u0]), P1, T1, np.array([u1]), refl)[0])
+    span = u1 - u0
+    if not G > 1e-14 * source.length:
+        return (np.linspace(0.0, source.length, n), 0,
+                ["the curve is straight (d+e = 0): CPD degenerates to distance spacing"])
+    if n == 2:
+        return np.array([0.0, source.length]), 0, []
+    q = (np.arange(1, grid + 1) / grid) ** 2
+    xtol = 1e-15 * span
+
+    def march(D):
+        """Shoot n−2 interior points for each trial D; return u (m, n) and h = g_last − D."""
+        m = D.size
+        U = np.empty((m, n))
+        U[:, 0], U[:, -1] = u0, u1
+        alive = np.ones(m, bool)
+        us = np.full(m, u0)
+        Ps, Ts = np.repeat(P0, m, 0), np.repeat(T0, m, 0)
+        for k in range(1, n - 1):
+            ends = us[:, None] + (u1 - us)[:, None] * q[None, :]
+            E = ends.ravel()
+            rep = np.repeat(np.arange(m), grid)
+            gv = _g(Ps[rep], Ts[rep], us[rep], nat.points(E), nat.tangents(E), E, refl)
+            fv = gv.reshape(m, grid) - D[:, None]
+            hit = fv >= 0
+            reach = hit.any(axis=1) & alive
+            j = np.argmax(hit, axis=1)
+            rows = np.arange(m)
+            a = np.where(j > 0, ends[rows, np.maximum(j - 1, 0)], us)
+            fa = np.where(j > 0, fv[rows, np.maximum(j - 1, 0)], -D)
+            b, fb = ends[rows, j], fv[rows, j]
+            alive &= reach
+            new = us.copy()
+            idx = np.nonzero(alive)[0]
+            if idx.size:
+                def f(x, ii, idx=idx):
+                    r = idx[ii]
+                    return _g(Ps[r], Ts[r], us[r], nat.points(x), nat.tangents(x), x,
+                              refl) - D[r]
+                new[idx] = _illinois(f, a[idx], b[idx], np.minimum(fa[idx], 0.0),
+                                     np.maximum(fb[idx], 1e-300), xtol)
+            new[~alive] = u1
+            us = new
+            U[:, k] = us
+            Ps, Ts = nat.points(us), nat.tangents(us)
+        h = _g(Ps, Ts, us, np.repeat(P1, m, 0), np.repeat(T1, m, 0), np.full(m, u1),
+               refl) - D
+        h[~alive] = -np.inf
+        return U, h
+
+    # h(D) = g_last - D decreases with D; h(0) > 0, h(G) < 0 (or unreachable).
+    lo, hi, h_lo, h_hi = 0.0, G, G, -np.inf
+    offsets = np.array([1e-1, 1e-2, 1e-3, 1e-5, 1e-7, 1e-10])
+    offsets = np.concatenate([-offsets, offsets[::-1]])
+    rounds = 0
+    best = None
+    while hi - lo > 4e-16 * hi and rounds < 80:
+        rounds += 1
+        if np.isfinite(h_hi) and rounds > 1:
+            # trials around the secant estimate, at several scales of the bracket
+            est = lo + (hi - lo) * h_lo / (h_lo - h_hi)
+            D = np.clip(est + (hi - lo) * offsets, lo, hi)
+            D = np.unique(D[(D > lo) & (D < hi)])
+            if D.size == 0:
+                break
+        else:
+            D = lo + (hi - lo) * np.arange(1, trials + 1) / (trials + 1)
+        U, h = march(D)
+        pos = np.nonzero(h > 0)[0]
+        jl = pos[-1] if pos.size else -1
+        if jl >= 0:
+            lo, h_lo = D[jl], h[jl]
+        if jl + 1 < D.size:
+            hi, h_hi = D[jl + 1], h[jl + 1]
+        k = int(np.argmin(np.abs(h)))
+        if best is None or abs(h[k]) < abs(best[1]):
+            best = (U[k].copy(), h[k], D[k])
+        if abs(h[k]) <= 1e-14 * D[k]:
+            break
+    if best is None or not np.isfinite(best[1]):
+        raise MethodDomainError("CPD shooting found no solution for %d points on this curve" % n)
+    u = best[0]
+    return nat.xi_of_u(u), rounds, []
+
+
+_SOLVERS = {
+    "distance": _distance,
+    "angle": _angle,
+    "weighted": _weighted,
+    "mia": _mia,
+    "cpd": lambda s, n: _cpd(s, n, False),
+    "icpd": lambda s, n: _cpd(s, n, True),
+}
+
+
+def condition_of(source, lengths, method, points=None, tangents=None):
+    """How well the defining condition of ``method`` holds at ``lengths``.
+
+    distance: relative spread of Δξ; angle: relative spread of Δω; weighted:
+    max |ξ − (⅓ξ^d + ⅔ξ^a)| / length; mia: max |chord × t_k| / |chord| (sine of the
+    chord–tangent angle); cpd/icpd: relative spread (max − min)/mean of d_k + e_k.
+    Returns ``(value, description)``.
+    """
+    xi = np.asarray(lengths, float)
+
+    def spread(v):
+        m = np.mean(v)
+        return float((v.max() - v.min()) / m) if m > 0 else 0.0
+    if method == "distance":
+        return spread(np.diff(xi)), "relative spread of the arc-length steps"
+    if method == "angle":
+        w = source.winding_at_length(xi)
+        return spread(np.diff(w)), "relative spread of the winding steps"
+    if method == "weighted":
+        ref = _weighted(source, xi.size)[0]
+        return float(np.max(np.abs(xi - ref)) / source.length), \
+            "max deviation from (5.5), relative to the length"
+    if method == "mia":
+        if points is None:
+            points, tangents = source.point_at_length(xi), source.tangent_at_length(xi)
+        r = mia_residuals(points, tangents)
+        return (float(r.max()) if r.size else 0.0), "max |chord x tangent| / |chord| (5.6)"
+    s = cpd_sums(source, xi, inflecting=(method == "icpd"))
+    return spread(s), "relative spread of d_k + e_k (5.7)"
+
+
+def space_points(source, n, method="cpd"):
+    """Place ``n`` points on ``source`` by ``method`` (one of :data:`SPACING_METHODS`).
+
+    End points are fixed (ξ_0 = 0, ξ_{N−1} = length).  Returns a
+    :class:`SpacingResult`.  Raises :class:`MethodDomainError` for MIA on a curve
+    that is not strictly convex.
+    """
+    n = _check(source, n, method)
+    xi, iters, warnings = _SOLVERS[method](source, n)
+    xi = np.asarray(xi, float)
+    xi[0], xi[-1] = 0.0, source.length
+    if np.any(np.diff(xi) <= 0):
+        raise MethodDomainError("%s spacing produced coincident points (%d points on a curve "
+                                "of length %.6g): use fewer points" % (method, n, source.length))
+    indices = None
+    if hasattr(source, "nearest_samples"):
+        indices, warnings = _snap(source, xi, warnings)
+        xi = source.sample_lengths[indices]
+        pts = source.samples[indices]
+        tng = source.sample_tangents[indices]
+    else:
+        pts, tng = source.point_at_length(xi), source.tangent_at_length(xi)
+    cond, name = condition_of(source, xi, method, pts, tng)
+    return SpacingResult(lengths=xi, points=pts, tangents=tng, method=method,
+                         condition=cond, condition_name=name, warnings=list(warnings),
+                         indices=indices, iterations=iters)
+
+
+def _snap(source, xi, warnings):
+    """Nearest distinct samples of a point string (ends fixed)."""
+    m = len(source.sample_lengths)
+    n = xi.size
+    if n > m:
+        raise InputError("cannot choose %d points from a string of %d samples" % (n, m))
+    idx = source.nearest_samples(xi)
+    idx[0], idx[-1] = 0, m - 1
+    if np.any(np.diff(idx) <= 0):
+        # push duplicates apart, forwards then backwards
+        for k in range(1, n):
+            idx[k] = max(idx[k], idx[k - 1] + 1)
+        idx[-1] = m - 1
+        for k in range(n - 2, -1, -1):
+            idx[k] = min(idx[k], idx[k + 1] - 1)
+        warnings = list(warnings) + ["some points were moved to neighbouring samples to "
+                                     "keep them distinct (the string is too coarse)"]
+    return idx, warnings

@@ -1,0 +1,152 @@
+"""Interpolated curves as ``Part.BSplineCurve`` and their cross-check against OCC.
+
+``bspline_curve_from_points`` is the console entry point: a list of vectors and the
+method keywords of :func:`nurbs_wb.core.interpolate.interpolate_curve` in, a native
+``Part.BSplineCurve`` out.
+
+``occ_crosscheck`` builds OpenCASCADE's own interpolant (``GeomAPI_Interpolate``
+through ``Part.BSplineCurve.interpolate``) through the same points and measures how far
+it is from ours:
+
+* mode ``"same-system"``: open constrained cubic with natural knots (thesis (2.45)).
+  OCC gets the same parameters and the same end derivatives ``C_u(0), C_u(1)``
+  (``Scale=False``): both solve the same linear system (thesis (2.6)-(2.8)), so the
+  poles must agree to round-off; ``pole_difference`` is the max pole distance
+  divided by the size of the data (bounding-box diagonal);
+* mode ``"occ-defaults"``: any other construction (other degree, knots,
+  magnitudes, unconstrained -- OCC's unconstrained interpolant imposes its own end
+  conditions, N + 2 poles, so it is a different system): OCC's interpolant with its
+  own defaults (chord-length parameters,
+  ``PeriodicFlag`` for closed curves) -- a shape comparison only, no pole comparison.
+
+The deviation is :func:`nurbs_wb.core.quality.curve_to_curve_deviation` (dense
+sampling per span of our curve, projection onto the other curve, both ways).
+"""
+import numpy as np
+
+import FreeCAD  # noqa: F401  (Part needs the FreeCAD runtime)
+import Part
+
+from nurbs_wb.core.interpolate import interpolate_curve
+from nurbs_wb.core.quality import curve_to_curve_deviation
+from nurbs_wb.errors import InputError
+from nurbs_wb.fc.convert import curve_from_part, curve_to_part, to_array, to_vectors
+
+#: samples per span of the deviation measurement
+CROSSCHECK_SAMPLES = 64
+
+
+def points_array(vectors):
+    """(N, 3) float array from ``FreeCAD.Vector``s, 2/3-sequences or an array."""
+    if isinstance(vectors, np.ndarray):
+        pts = np.asarray(vectors, dtype=float)
+    else:
+        try:
+            pts = to_array(vectors) if len(vectors) and hasattr(vectors[0], "x") \
+                else np.asarray(vectors, dtype=float)
+        except (TypeError, ValueError) as exc:
+            raise InputError("points must be FreeCAD vectors or (x, y, z) triples: %s" % exc)
+    if pts.ndim == 2 and pts.shape[1] == 2:
+        pts = np.hstack([pts, np.zeros((len(pts), 1))])
+    if pts.ndim != 2 or pts.shape[1] != 3:
+        raise InputError("points must be a list of (x, y, z) points, got shape %s"
+                         % (pts.shape,))
+    return pts
+
+
+def interpolate_to_part(points, **method):
+    """``(Part.BSplineCurve, core BSplineCurve, CurveBuild)`` for ``interpolate_curve``."""
+    curve, build = interpolate_curve(points_array(points), **method)
+    return curve_to_part(curve), curve, build
+
+
+def bspline_curve_from_points(vectors, **method):
+    """A ``Part.BSplineCurve`` interpolating ``vectors``.
+
+    ``method``: the keywords of :func:`nurbs_wb.core.interpolate.interpolate_curve`
+    (``degree``, ``parameterisation``, ``magnitudes``, ``knots``, ``tangents``,
+    ``end_tangents``, ``constrained``, ``closed``, ``parameters``,
+    ``end_magnitudes``, ``tangent_method``).  Raises a ``NurbsError`` on bad input.
+    """
+    return interpolate_to_part(vectors, **method)[0]
+
+
+def crosscheck_mode(build):
+    """Which OCC construction is comparable with ``build`` (see module docstring)."""
+    if (build.degree == 3 and build.knot_method == "natural" and not build.closed
+            and build.constrained and build.end_derivatives is not None):
+        return "same-system"
+    return "occ-defaults"
+
+
+def occ_interpolant(points, build, mode=None):
+    """OCC's ``Part.BSplineCurve`` through ``points`` for the given cross-check mode."""
+    Q = points_array(points)
+    mode = mode or crosscheck_mode(build)
+    occ = Part.BSplineCurve()
+    if mode == "same-system":
+        d0, d1 = to_vectors(build.end_derivatives)
+        occ.interpolate(Points=to_vectors(Q), Parameters=[float(s) for s in build.params],
+                        InitialTangent=d0, FinalTangent=d1, Scale=False)
+    else:
+        if build.closed:
+            Q = _without_closing_point(Q)
+        occ.interpolate(Points=to_vectors(Q), PeriodicFlag=bool(build.closed))
+    return occ
+
+
+def occ_crosscheck(points, curve, build, samples_per_span=CROSSCHECK_SAMPLES):
+    """Compare our curve with OCC's interpolant through the same ``points``.
+
+    ``curve``: our core ``BSplineCurve`` or a ``Part.BSplineCurve``; ``build``: its
+    ``CurveBuild``.  Returns ``dict(max_deviation, relative_deviation, per_span,
+    mode, pole_difference, occ_curve, note)``; ``pole_difference`` (relative to the
+    data size) is None in mode ``occ-defaults``.  If OCC refuses the points the
+    mode is ``"occ-failed"``, the deviations are NaN and ``note`` holds OCC's message.
+    """
+    Q = points_array(points)
+    ours = curve if hasattr(curve, "evaluate") else curve_from_part(curve)
+    size = max(float(np.linalg.norm(np.ptp(Q, axis=0))), np.finfo(float).tiny)
+    mode = crosscheck_mode(build)
+    try:
+        occ = occ_interpolant(Q, build, mode)
+    except Exception as exc:  # Part.OCCError and friends: report, don't fail the curve
+        nan = float("nan")
+        return dict(max_deviation=nan, relative_deviation=nan, per_span=[], mode="occ-failed",
+                    pole_difference=None, occ_curve=None,
+                    note="OCC interpolation failed: %s" % exc)
+    theirs = curve_from_part(_clamped_copy(occ))
+    dev = curve_to_curve_deviation(ours, theirs, samples_per_span=samples_per_span)
+    pole_diff = None
+    note = "poles compared" if mode == "same-system" else \
+        "OCC defaults (chord-length parameters%s): shape deviation only" % (
+            ", periodic" if build.closed else "")
+    if mode == "same-system":
+        if theirs.n_poles == ours.n_poles:
+            pole_diff = float(np.max(np.linalg.norm(theirs.poles - ours.poles, axis=1))) / size
+        else:
+            note = "OCC built %d poles, ours %d: shape deviation only" % (theirs.n_poles,
+                                                                         ours.n_poles)
+    return dict(max_deviation=float(dev.max), relative_deviation=float(dev.max) / size,
+                per_span=[float(x) for x in dev.per_span], mode=mode,
+                pole_difference=pole_diff, occ_curve=occ, note=note)
+
+
+def _clamped_copy(bs):
+    """Non-periodic copy of a periodic ``Part.BSplineCurve`` (same geometry).
+
+    OCC's periodic interpolant can carry end multiplicity 2, which
+    ``convert.curve_from_part`` does not unwrap; the clamped form is exact.
+    """
+    if not bs.isPeriodic():
+        return bs
+    c = bs.copy()
+    c.setNotPeriodic()
+    return c
+
+
+def _without_closing_point(Q, tol=1e-12):
+    scale = max(float(np.ptp(Q, axis=0).max()), np.finfo(float).tiny)
+    if len(Q) > 2 and np.linalg.norm(Q[-1] - Q[0]) <= tol * scale:
+        return Q[:-1]
+    return Q

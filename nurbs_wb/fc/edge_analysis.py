@@ -1,0 +1,142 @@
+"""Quality analysis of an interpolated edge against a reference edge (issue 7 item 7).
+
+``analyse_edge`` measures a B-spline edge with the thesis measures of
+:mod:`nurbs_wb.core.quality` ((4.1)-(4.9)) against a reference curve, which is either a
+chosen edge or, by default, OCC's interpolant through the same data points
+(``Part.BSplineCurve.interpolate``).  No GUI.
+
+* Data points: the source object's ``DataPoints``/``Points`` property when it has one
+  (tried in global and in the object's local coordinates, whichever lies on the edge),
+  else the curve at its knots (natural knots: knots = data parameters, thesis (2.45)).
+* Data parameters ``s_k``: foot points of the data points on the analysed curve.
+* True arc lengths ``xi_k``: arc length of the foot points on the reference curve
+  (the reference is reversed if it runs the other way).
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+from nurbs_wb.core import quality
+from nurbs_wb.core.curve_source import SplineSource
+from nurbs_wb.errors import InputError
+from nurbs_wb.fc.convert import curve_from_part, to_array, to_vectors
+
+
+@dataclass
+class EdgeAnalysis:
+    """Result of :func:`analyse_edge`."""
+    positional: quality.ErrorResult
+    curvature: quality.CurvatureErrorResult
+    deviation: quality.DeviationResult
+    params: np.ndarray
+    data_lengths: np.ndarray
+    data_points: np.ndarray
+    reference_name: str
+    data_source: str
+
+    def summary_lines(self):
+        return [
+            "reference: %s" % self.reference_name,
+            "data points: %d (%s)" % (len(self.data_points), self.data_source),
+            "max positional error (4.7): %.6g" % self.positional.max,
+            "max curvature error (4.9): %.4g %%" % self.curvature.max_percent,
+            "curvature error variant: %s" % self.curvature.description,
+            "max curve-to-curve distance: %.6g" % self.deviation.max,
+            "data parameters: " + ", ".join("%.5f" % s for s in self.params),
+        ]
+
+
+def edge_bspline(edge):
+    """Core curve of an edge whose geometry is a B-spline (InputError otherwise)."""
+    import Part
+    geom = getattr(edge, "Curve", None)
+    if not isinstance(geom, Part.BSplineCurve):
+        raise InputError("the selected edge is a %s, not a B-spline: select an interpolated "
+                         "curve or a sketch B-spline" % type(geom).__name__)
+    return curve_from_part(geom)
+
+
+def object_data_points(obj, curve, tol=1e-6):
+    """Data points of ``obj`` (``DataPoints``/``Points`` property) in global coordinates,
+    or None.  Tries the values as stored and transformed by the object's placement."""
+    for name in ("DataPoints", "Points"):
+        vals = getattr(obj, name, None)
+        if not vals or len(vals) < 2:
+            continue
+        candidates = [to_array(vals)]
+        pl = getattr(obj, "Placement", None)
+        if pl is not None and not pl.isIdentity():
+            candidates.append(to_array([pl.multVec(v) for v in vals]))
+        best = min(candidates,
+                   key=lambda p: quality.points_to_curve_distance(p, curve).max)
+        scale = max(1.0, float(np.ptp(best, axis=0).max()))
+        if quality.points_to_curve_distance(best, curve).max <= tol * scale:
+            return best
+    return None
+
+
+def occ_interpolant(points):
+    """OCC's interpolant through ``points`` (chord-length parameters, no tangents)."""
+    import Part
+    bs = Part.BSplineCurve()
+    bs.interpolate(Points=to_vectors(points))
+    return bs
+
+
+def analyse_edge(edge, reference_edge=None, data_points=None, samples=129,
+                 variant=quality.CURVATURE_VARIANTS[0], data_source="given", tol=1e-9):
+    """:class:`EdgeAnalysis` of ``edge`` against ``reference_edge`` (a ``Part.Edge``, a
+    ``Part.BSplineCurve`` or None for the OCC interpolant through the data points).
+
+    ``tol`` is the stop criterion of the (4.6) iteration; tighter than the thesis's 1e-4 so
+    that nearly identical curves show errors near zero (with 1e-4 the floor is ~1e-5; the
+    chord-based (4.5) sampling itself leaves ~1e-7 relative to the span length)."""
+    import Part
+    curve = edge_bspline(edge)
+    if data_points is None:
+        params = curve.span_parameters()
+        data_points = curve.evaluate(params)
+        data_source = "curve at its knots"
+    data_points = np.asarray(data_points, dtype=float)
+    if len(data_points) < 2:
+        raise InputError("need at least 2 data points to analyse a curve")
+    params = quality.project_points_to_curve(data_points, curve)[0]
+    if np.any(np.diff(params) <= 0):
+        raise InputError("the data points are not in order along the curve (or repeat): "
+                         "cannot form spans for the error measures")
+    if reference_edge is None:
+        ref_geom, ref_name = occ_interpolant(data_points), "OCC interpolant through the data points"
+    elif isinstance(reference_edge, Part.BSplineCurve):
+        ref_geom, ref_name = reference_edge, "given B-spline"
+    else:
+        geom = reference_edge.Curve
+        first, last = reference_edge.ParameterRange
+        ref_geom = geom if isinstance(geom, Part.BSplineCurve) else geom.toBSpline(first, last)
+        ref_name = "reference edge (%s)" % type(geom).__name__
+    ref = curve_from_part(ref_geom)
+    ref_u = quality.project_points_to_curve(data_points, ref)[0]
+    if ref_u[-1] < ref_u[0]:
+        ref = ref.reversed()
+        ref_u = quality.project_points_to_curve(data_points, ref)[0]
+    source = SplineSource(ref)
+    lengths = source.length_at_parameter(ref_u)
+    pos = quality.positional_error(curve, source, params, lengths, samples, tol)
+    curv = quality.curvature_error(curve, source, params, lengths, samples, variant=variant,
+                                   positional=pos)
+    dev = quality.curve_to_curve_deviation(curve, ref)
+    return EdgeAnalysis(pos, curv, dev, params, lengths, data_points, ref_name, data_source)
+
+
+def analyse_object_edge(obj, sub=None, reference=None, samples=129):
+    """:func:`analyse_edge` for ``obj``'s edge ``sub`` (default its first edge); the data
+    points come from the object's properties when it has them.  ``reference``: None or an
+    ``(object, "EdgeN")`` pair."""
+    edge = obj.getSubObject(sub) if sub else obj.Shape.Edges[0]
+    curve = edge_bspline(edge)
+    pts = object_data_points(obj, curve)
+    ref_edge = None
+    if reference is not None:
+        robj, rsub = reference
+        ref_edge = robj.getSubObject(rsub) if rsub else robj.Shape.Edges[0]
+    return analyse_edge(edge, ref_edge, pts, samples,
+                        data_source="object property" if pts is not None else "given")

@@ -1,0 +1,142 @@
+"""Least-squares approximated curve: the approximation counterpart of the interpolated curve.
+
+Data points come from linked objects (``Source``: sketch, vertices, Points object, wire --
+:func:`nurbs_wb.fc.points.points_from_links`), a points file (``PointsFile``: CSV / TXT /
+XYZ, :func:`nurbs_wb.io.points_file.read_points`) or the ``Points`` vector list, in that
+order of precedence.  The fit is :func:`nurbs_wb.core.approximate.approximate_curve`
+(Piegl & Tiller §9.4.1, averaging knots (9.68)); residuals are outputs.  Parameterisations
+that need tangents (FSimp, W*) use tangents estimated by the circle method
+(:func:`nurbs_wb.core.tangents.estimate_tangents`).
+"""
+import FreeCAD
+import numpy as np
+
+from nurbs_wb.core.approximate import approximate_curve
+from nurbs_wb.core.parameterisation import PARAMETERISATIONS, TANGENT_METHODS_NEEDED
+from nurbs_wb.errors import InputError
+from nurbs_wb.fc.convert import curve_to_part, to_array, to_vector
+
+OUTPUTS = ("MaxResidual", "RMSResidual", "NumberOfDataPoints", "Residuals", "Summary")
+
+
+def data_points(obj):
+    """(M, 3) data points of an approximated-curve object (Source, PointsFile, Points)."""
+    if obj.Source:
+        from nurbs_wb.fc.points import points_from_links
+        return points_from_links(obj.Source)
+    if obj.PointsFile:
+        from nurbs_wb.io.points_file import read_points
+        return read_points(obj.PointsFile)
+    if obj.Points:
+        return to_array(obj.Points)
+    raise InputError("no data points: link a sketch/Points object in Source, choose a "
+                     "PointsFile, or fill Points")
+
+
+class ApproximatedCurve:
+    """Proxy: least-squares B-spline through data points."""
+
+    def __init__(self, obj):
+        obj.addProperty("App::PropertyLinkSubList", "Source", "Data",
+                        "Sketch, vertices, Points object or wire giving the data points")
+        obj.addProperty("App::PropertyFile", "PointsFile", "Data",
+                        "CSV/TXT/XYZ file of points (used when Source is empty)")
+        obj.addProperty("App::PropertyVectorList", "Points", "Data",
+                        "Data points (used when Source and PointsFile are empty)")
+        obj.addProperty("App::PropertyIntegerConstraint", "NumberOfPoles", "Approximation",
+                        "Number of control points (<= number of data points)")
+        obj.addProperty("App::PropertyIntegerConstraint", "Degree", "Approximation", "Degree")
+        obj.addProperty("App::PropertyEnumeration", "Parameterisation", "Approximation",
+                        "How the data parameters are chosen (Custom: Parameters)")
+        obj.addProperty("App::PropertyFloatList", "Parameters", "Approximation",
+                        "One parameter per data point for the Custom parameterisation")
+        obj.addProperty("App::PropertyFloatList", "PointWeights", "Approximation",
+                        "Optional positive weight per data point (empty: all 1)")
+        obj.addProperty("App::PropertyBool", "InterpolateEnds", "Approximation",
+                        "Pass exactly through the first and last data point")
+        obj.addProperty("App::PropertyFloat", "MaxResidual", "Result",
+                        "Largest distance from a data point to its curve point")
+        obj.addProperty("App::PropertyFloat", "RMSResidual", "Result", "RMS of the distances")
+        obj.addProperty("App::PropertyInteger", "NumberOfDataPoints", "Result", "Data points")
+        obj.addProperty("App::PropertyFloatList", "Residuals", "Result",
+                        "Distance of each data point to C(u_k)")
+        obj.addProperty("App::PropertyString", "Summary", "Result", "One-line fit summary")
+        obj.NumberOfPoles = (8, 2, 100000, 1)
+        obj.Degree = (3, 1, 25, 1)
+        obj.Parameterisation = list(PARAMETERISATIONS)
+        obj.Parameterisation = "CL"
+        obj.InterpolateEnds = True
+        for name in OUTPUTS:
+            obj.setEditorMode(name, 1)
+        obj.Proxy = self
+
+    def execute(self, obj):
+        Q = data_points(obj)
+        method = obj.Parameterisation
+        params = tangents = None
+        if method == "Custom":
+            params = list(obj.Parameters)
+            if len(params) != len(Q):
+                raise InputError("the Custom parameterisation needs one parameter per data "
+                                 "point (%d), %d given in Parameters" % (len(Q), len(params)))
+        elif method in TANGENT_METHODS_NEEDED:
+            from nurbs_wb.core.tangents import estimate_tangents
+            tangents = estimate_tangents(Q, "circle")
+        weights = list(obj.PointWeights) or None
+        curve, rec = approximate_curve(Q, obj.NumberOfPoles, obj.Degree, method,
+                                       params=params, tangents=tangents, weights=weights,
+                                       interpolate_ends=obj.InterpolateEnds)
+        obj.Shape = curve_to_part(curve).toShape()
+        obj.MaxResidual = rec.max_residual
+        obj.RMSResidual = rec.rms_residual
+        obj.NumberOfDataPoints = len(Q)
+        obj.Residuals = [float(r) for r in rec.residuals]
+        obj.Summary = rec.summary()
+
+    def onDocumentRestored(self, obj):
+        obj.Proxy = self
+
+    def dumps(self):
+        return None
+
+    def loads(self, state):
+        return None
+
+    __getstate__ = dumps
+    __setstate__ = loads
+
+
+def make_approximated_curve(source, n_poles=8, degree=3, parameterisation="CL",
+                            weights=None, interpolate_ends=True, parameters=None, doc=None,
+                            name="ApproximatedCurve"):
+    """Least-squares curve object.
+
+    ``source``: an (M, 2|3) point array / list of vectors, a document object (sketch,
+    Points object, wire), a ``[(obj, subelements)]`` link list, or a path to a points file.
+    """
+    doc = doc or FreeCAD.ActiveDocument or FreeCAD.newDocument()
+    obj = doc.addObject("Part::FeaturePython", name)
+    ApproximatedCurve(obj)
+    if isinstance(source, str):
+        obj.PointsFile = source
+    elif hasattr(source, "TypeId"):
+        obj.Source = [(source, "")]
+    elif isinstance(source, list) and source and isinstance(source[0], tuple) \
+            and hasattr(source[0][0], "TypeId"):
+        obj.Source = source
+    else:
+        obj.Points = [to_vector(p) for p in np.asarray(
+            [[v[0], v[1], v[2]] if hasattr(v, "x") else v for v in source], dtype=float)]
+    obj.NumberOfPoles = int(n_poles)
+    obj.Degree = int(degree)
+    obj.Parameterisation = parameterisation
+    if parameters is not None:
+        obj.Parameters = [float(u) for u in parameters]
+    if weights is not None:
+        obj.PointWeights = [float(w) for w in weights]
+    obj.InterpolateEnds = bool(interpolate_ends)
+    if FreeCAD.GuiUp:
+        from nurbs_wb.gui.vp_teaching import TeachingViewProvider
+        TeachingViewProvider(obj.ViewObject, "NurbsWB_ApproximateCurve")
+    doc.recompute()
+    return obj

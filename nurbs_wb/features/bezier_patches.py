@@ -1,0 +1,137 @@
+"""Bézier patches from a Newell .bpt file as a parametric object, with a continuity report.
+
+The shape is :func:`nurbs_wb.fc.bpt_import.patches_shape`: one native ``Part.BezierSurface``
+face per patch, sewn along shared edges (a shell, or a compound of shells for models made
+of separate surfaces such as the teapot).  The continuity report measures every shared
+patch edge (:func:`nurbs_wb.core.continuity.assembly_continuity`): positional gap (C0) and
+angle between the unit normals (G1), and lists the collapsed edges (lid apex, bottom).
+"""
+import os
+
+import FreeCAD
+import numpy as np
+
+from nurbs_wb.errors import InputError
+from nurbs_wb.fc.bpt_import import patches_shape
+from nurbs_wb.io.bpt import read_bpt
+
+OUTPUTS = ("NumberOfPatches", "NumberOfShells", "SharedEdges", "CollapsedEdges", "MaxC0Gap",
+           "MaxG1AngleDeg", "ContinuityReport")
+
+#: the Utah teapot shipped with the project
+TEAPOT_BPT = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
+    os.path.dirname(os.path.abspath(__file__))))), "shared", "data", "utah_teapot.bpt")
+
+
+def teapot_path():
+    """Path of the Utah teapot .bpt: ``resources/data/utah_teapot.bpt`` if present, else the
+    shared data folder."""
+    import nurbs_wb
+    own = os.path.join(nurbs_wb.RESOURCES_DIR, "data", "utah_teapot.bpt")
+    return own if os.path.isfile(own) else TEAPOT_BPT
+
+
+def continuity_report(nets, samples=17, tol=1e-9):
+    """``(summary dict, text lines)`` of the continuity along all shared patch edges."""
+    from nurbs_wb.core.continuity import assembly_continuity, degenerate_edges
+    pairs = assembly_continuity(nets, tol=tol, samples=samples)
+    collapsed = degenerate_edges(nets, tol)
+    gaps = [m["c0_gap"] for *_, m in pairs]
+    angles = [m["g1_angle_deg"] for *_, m in pairs if np.isfinite(m["g1_angle_deg"])]
+    summary = {"shared_edges": len(pairs), "collapsed_edges": len(collapsed),
+               "max_c0_gap": max(gaps) if gaps else 0.0,
+               "max_g1_angle_deg": max(angles) if angles else 0.0}
+    lines = ["%d patches, %d shared edges, %d collapsed edges"
+             % (len(nets), len(pairs), len(collapsed)),
+             "max C0 gap %.3g, max G1 normal angle %.3g deg"
+             % (summary["max_c0_gap"], summary["max_g1_angle_deg"])]
+    for i, ei, j, ej, rev, m in pairs:
+        lines.append("patch %d %s - patch %d %s%s: gap %.2g, angle %.3g deg"
+                     % (i + 1, ei, j + 1, ej, " (reversed)" if rev else "",
+                        m["c0_gap"], m["g1_angle_deg"]))
+    return summary, lines
+
+
+class BezierPatches:
+    """Proxy: the patches of a .bpt file (re-read on recompute)."""
+
+    def __init__(self, obj):
+        obj.addProperty("App::PropertyFile", "FileName", "Patches", "Newell .bpt file")
+        obj.addProperty("App::PropertyBool", "Sew", "Patches",
+                        "Sew the faces along shared edges into shells")
+        obj.addProperty("App::PropertyBool", "CheckContinuity", "Patches",
+                        "Measure C0/G1 along the shared patch edges")
+        obj.addProperty("App::PropertyInteger", "NumberOfPatches", "Result", "Faces")
+        obj.addProperty("App::PropertyInteger", "NumberOfShells", "Result",
+                        "Connected sewn parts")
+        obj.addProperty("App::PropertyInteger", "SharedEdges", "Result",
+                        "Patch edges shared by two patches")
+        obj.addProperty("App::PropertyInteger", "CollapsedEdges", "Result",
+                        "Patch edges collapsed to a point")
+        obj.addProperty("App::PropertyFloat", "MaxC0Gap", "Result",
+                        "Largest positional gap along shared edges")
+        obj.addProperty("App::PropertyFloat", "MaxG1AngleDeg", "Result",
+                        "Largest angle between the normals across shared edges (deg)")
+        obj.addProperty("App::PropertyStringList", "ContinuityReport", "Result",
+                        "One line per shared edge")
+        obj.Sew = True
+        obj.CheckContinuity = True
+        for name in OUTPUTS:
+            obj.setEditorMode(name, 1)
+        obj.Proxy = self
+
+    def execute(self, obj):
+        if not obj.FileName:
+            raise InputError("no .bpt file: set FileName")
+        nets = read_bpt(obj.FileName)
+        shape = patches_shape(nets, sew=obj.Sew)
+        if obj.CheckContinuity:
+            summary, lines = continuity_report(nets)
+        else:
+            summary, lines = {"shared_edges": 0, "collapsed_edges": 0, "max_c0_gap": 0.0,
+                              "max_g1_angle_deg": 0.0}, ["continuity not checked"]
+        obj.Shape = shape
+        obj.NumberOfPatches = len(nets)
+        obj.NumberOfShells = len(shape.Shells)
+        obj.SharedEdges = summary["shared_edges"]
+        obj.CollapsedEdges = summary["collapsed_edges"]
+        obj.MaxC0Gap = float(summary["max_c0_gap"])
+        obj.MaxG1AngleDeg = float(summary["max_g1_angle_deg"])
+        obj.ContinuityReport = lines
+
+    def onDocumentRestored(self, obj):
+        obj.Proxy = self
+
+    def dumps(self):
+        return None
+
+    def loads(self, state):
+        return None
+
+    __getstate__ = dumps
+    __setstate__ = loads
+
+
+def make_bezier_patches(path, doc=None, name="BezierPatches", sew=True, check_continuity=True):
+    """Parametric Bézier-patch object reading ``path``."""
+    doc = doc or FreeCAD.ActiveDocument or FreeCAD.newDocument()
+    obj = doc.addObject("Part::FeaturePython", name)
+    BezierPatches(obj)
+    obj.FileName = os.fspath(path)
+    obj.Sew = bool(sew)
+    obj.CheckContinuity = bool(check_continuity)
+    obj.Label = os.path.splitext(os.path.basename(os.fspath(path)))[0] or name
+    if FreeCAD.GuiUp:
+        from nurbs_wb.gui.vp_teaching import TeachingViewProvider
+        TeachingViewProvider(obj.ViewObject, "NurbsWB_ImportBPT")
+    doc.recompute()
+    return obj
+
+
+def make_teapot(doc=None):
+    """The Utah teapot (32 bicubic patches) with its continuity report."""
+    obj = make_bezier_patches(teapot_path(), doc, name="Teapot")
+    obj.Label = "Utah teapot"
+    if FreeCAD.GuiUp:
+        obj.ViewObject.IconName = "NurbsWB_Teapot"
+    return obj

@@ -1,0 +1,235 @@
+"""Control-polygon curve: one set of control points, a Bézier / B-spline / NURBS switch.
+
+The teaching object of the course report (sections 2, 4, 5): the same control points give a
+native ``Part.BezierCurve`` (degree = points - 1, global control), a clamped or unclamped
+``Part.BSplineCurve`` of any degree (local control) or a rational ``Part.BSplineCurve``
+(weights), so editing one point shows local versus global behaviour.  Optionally the de
+Casteljau construction at a parameter ``t`` (Bézier type) is added to the shape as extra
+edges (one polyline per level) and a vertex at ``C(t)``; the curve is always the first edge.
+
+Control points come from the ``Points`` vector list or, when ``Source`` links objects, from
+those (sketch vertices, Points objects, wires -- :func:`nurbs_wb.fc.points.points_from_links`).
+"""
+import FreeCAD
+import Part
+import numpy as np
+
+from nurbs_wb.core.bezier import de_casteljau
+from nurbs_wb.core.bspline import BSplineCurve
+from nurbs_wb.errors import InputError
+from nurbs_wb.fc.convert import bezier_curve_to_part, curve_to_part, to_array, to_vector
+
+CURVE_TYPES = ("Bezier", "BSpline", "NURBS")
+#: ClampedUniform: end knots of multiplicity p+1 (the curve touches the end points);
+#: Uniform: equally spaced, unclamped (the curve starts inside the polygon);
+#: Custom: the flat knot vector in ``Knots``.
+KNOT_STYLES = ("ClampedUniform", "Uniform", "Custom")
+#: OCC's Bézier limit (Geom_BezierCurve::MaxDegree)
+MAX_BEZIER_DEGREE = 25
+
+
+def control_polygon_knots(n_poles, degree, style="ClampedUniform", custom=None):
+    """Flat knot vector of ``n_poles + degree + 1`` values on [0, 1] for ``style``."""
+    n, p = int(n_poles), int(degree)
+    if style == "ClampedUniform":
+        inner = np.arange(1, n - p) / float(n - p)
+        return np.concatenate([np.zeros(p + 1), inner, np.ones(p + 1)])
+    if style == "Uniform":
+        return np.arange(n + p + 1) / float(n + p)
+    if style == "Custom":
+        k = np.asarray(custom if custom is not None else [], dtype=float).ravel()
+        if k.size != n + p + 1:
+            raise InputError("custom knots: a degree-%d curve with %d control points needs "
+                             "%d knots, %d given" % (p, n, n + p + 1, k.size))
+        return k
+    raise InputError("unknown knot style %r; use one of %s" % (style, ", ".join(KNOT_STYLES)))
+
+
+def _check_points(points):
+    P = np.asarray(points, dtype=float)
+    if P.ndim != 2 or P.shape[0] < 2:
+        raise InputError("a control polygon needs at least 2 points")
+    if P.shape[1] == 2:
+        P = np.hstack([P, np.zeros((len(P), 1))])
+    if not np.all(np.isfinite(P)):
+        raise InputError("control points contain NaN or inf")
+    return P
+
+
+def control_polygon_core(points, curve_type="Bezier", degree=3, knot_style="ClampedUniform",
+                         knots=None, weights=None):
+    """Core description: ``("Bezier", poles)`` or ``(type, BSplineCurve)`` (pure, testable)."""
+    P = _check_points(points)
+    n = len(P)
+    if curve_type == "Bezier":
+        if n - 1 > MAX_BEZIER_DEGREE:
+            raise InputError("a Bézier curve of %d points has degree %d; FreeCAD allows at "
+                             "most %d: use the BSpline type" % (n, n - 1, MAX_BEZIER_DEGREE))
+        return "Bezier", P
+    if curve_type not in CURVE_TYPES:
+        raise InputError("unknown curve type %r; use one of %s"
+                         % (curve_type, ", ".join(CURVE_TYPES)))
+    p = int(degree)
+    if p < 1 or p > n - 1:
+        raise InputError("degree %d is impossible with %d control points: use 1 .. %d"
+                         % (p, n, n - 1))
+    U = control_polygon_knots(n, p, knot_style, knots)
+    w = None
+    if curve_type == "NURBS":
+        w = np.ones(n) if weights is None or len(weights) == 0 else np.asarray(weights, float)
+        if w.shape != (n,):
+            raise InputError("NURBS needs one weight per control point (%d), %d given"
+                             % (n, w.size))
+        if np.any(w <= 0) or not np.all(np.isfinite(w)):
+            raise InputError("weights must be positive numbers")
+    return curve_type, BSplineCurve(p, U, P, w)
+
+
+def control_polygon_geometry(points, curve_type="Bezier", degree=3,
+                             knot_style="ClampedUniform", knots=None, weights=None):
+    """Native ``Part.BezierCurve`` or ``Part.BSplineCurve`` for the control polygon."""
+    kind, data = control_polygon_core(points, curve_type, degree, knot_style, knots, weights)
+    if kind == "Bezier":
+        return bezier_curve_to_part(data)
+    return curve_to_part(data)
+
+
+def polyline_edges(points, tol=1e-12):
+    """Line-segment edges of a polyline (zero-length legs skipped)."""
+    P = np.asarray(points, dtype=float)
+    edges = []
+    for a, b in zip(P[:-1], P[1:]):
+        if np.linalg.norm(b - a) > tol:
+            edges.append(Part.LineSegment(to_vector(a), to_vector(b)).toShape())
+    return edges
+
+
+def de_casteljau_edges(points, t):
+    """The de Casteljau construction at ``t``: polyline edges of each level and ``C(t)``.
+
+    Returns ``(edges, vertex)``; level 0 (the control polygon) is included.
+    """
+    P = _check_points(points)
+    pt, levels = de_casteljau(P, float(t))
+    edges = []
+    for lv in levels[:-1]:
+        edges.extend(polyline_edges(lv))
+    return edges, Part.Vertex(to_vector(pt))
+
+
+class ControlPolygonCurve:
+    """Proxy: Bézier / B-spline / NURBS curve on editable control points."""
+
+    def __init__(self, obj):
+        obj.addProperty("App::PropertyVectorList", "Points", "ControlPolygon",
+                        "Control points (used when Source is empty)")
+        obj.addProperty("App::PropertyLinkSubList", "Source", "ControlPolygon",
+                        "Sketch, vertices or Points object giving the control points")
+        obj.addProperty("App::PropertyEnumeration", "CurveType", "Curve",
+                        "Bezier (degree = points - 1), BSpline (any degree) or NURBS (weights)")
+        obj.addProperty("App::PropertyIntegerConstraint", "Degree", "Curve",
+                        "B-spline/NURBS degree (ignored by the Bezier type)")
+        obj.addProperty("App::PropertyEnumeration", "KnotStyle", "Curve",
+                        "ClampedUniform (touches the end points), Uniform (unclamped) or "
+                        "Custom (Knots)")
+        obj.addProperty("App::PropertyFloatList", "Knots", "Curve",
+                        "Flat knot vector for the Custom knot style (points + degree + 1)")
+        obj.addProperty("App::PropertyFloatList", "Weights", "Curve",
+                        "NURBS weights, one per control point (empty: all 1)")
+        obj.addProperty("App::PropertyBool", "ShowDeCasteljau", "Construction",
+                        "Add the de Casteljau construction at Parameter (Bezier type)")
+        obj.addProperty("App::PropertyFloatConstraint", "Parameter", "Construction",
+                        "Parameter t of the de Casteljau construction")
+        obj.addProperty("App::PropertyBool", "ShowPolygon", "Construction",
+                        "Add the control polygon edges to the shape")
+        obj.addProperty("App::PropertyInteger", "ActualDegree", "Result", "Degree of the curve")
+        obj.addProperty("App::PropertyVector", "PointAtParameter", "Result",
+                        "Curve point at Parameter")
+        obj.addProperty("App::PropertyString", "Note", "Result", "What the shape holds")
+        obj.CurveType = list(CURVE_TYPES)
+        obj.KnotStyle = list(KNOT_STYLES)
+        obj.Degree = (3, 1, 25, 1)
+        obj.Parameter = (0.5, 0.0, 1.0, 0.05)
+        for name in ("ActualDegree", "PointAtParameter", "Note"):
+            obj.setEditorMode(name, 1)
+        obj.Proxy = self
+
+    def control_points(self, obj):
+        """(n, 3) control points from ``Source`` if linked, else ``Points``."""
+        if obj.Source:
+            from nurbs_wb.fc.points import points_from_links
+            return points_from_links(obj.Source)
+        if not obj.Points:
+            raise InputError("no control points: fill Points or link a sketch in Source")
+        return to_array(obj.Points)
+
+    def execute(self, obj):
+        P = self.control_points(obj)
+        geom = control_polygon_geometry(P, obj.CurveType, obj.Degree, obj.KnotStyle,
+                                        list(obj.Knots), list(obj.Weights))
+        edges = [geom.toShape()]
+        notes = ["%s curve of degree %d on %d control points" % (obj.CurveType, geom.Degree,
+                                                                  len(P))]
+        t = float(obj.Parameter)
+        a, b = geom.FirstParameter, geom.LastParameter
+        point = geom.value(a + t * (b - a))
+        vertex = []
+        if obj.ShowDeCasteljau:
+            if obj.CurveType == "Bezier":
+                cons, v = de_casteljau_edges(P, t)
+                edges.extend(cons)
+                vertex.append(v)
+                notes.append("de Casteljau construction at t = %g" % t)
+            else:
+                notes.append("de Casteljau construction shown for the Bezier type only")
+        if obj.ShowPolygon and not obj.ShowDeCasteljau:
+            edges.extend(polyline_edges(P))
+            notes.append("control polygon")
+        shape = edges[0] if len(edges) == 1 and not vertex else Part.Compound(edges + vertex)
+        obj.Shape = shape
+        obj.ActualDegree = int(geom.Degree)
+        obj.PointAtParameter = point
+        obj.Note = "; ".join(notes)
+
+    def onDocumentRestored(self, obj):
+        obj.Proxy = self
+
+    def dumps(self):
+        return None
+
+    def loads(self, state):
+        return None
+
+    __getstate__ = dumps
+    __setstate__ = loads
+
+
+def make_control_polygon_curve(points, curve_type="Bezier", degree=3,
+                               knot_style="ClampedUniform", weights=None,
+                               show_de_casteljau=False, t=0.5, knots=None, doc=None,
+                               name="ControlPolygonCurve"):
+    """Create a control-polygon curve from points (or a document object such as a sketch)."""
+    doc = doc or FreeCAD.ActiveDocument or FreeCAD.newDocument()
+    obj = doc.addObject("Part::FeaturePython", name)
+    ControlPolygonCurve(obj)
+    if hasattr(points, "TypeId"):
+        obj.Source = [(points, "")]
+    elif isinstance(points, (list, tuple)) and points and isinstance(points[0], tuple) \
+            and len(points[0]) == 2 and hasattr(points[0][0], "TypeId"):
+        obj.Source = list(points)
+    else:
+        obj.Points = [to_vector(p) for p in np.asarray(points, dtype=float)]
+    obj.CurveType = curve_type
+    obj.Degree = int(degree)
+    obj.KnotStyle = knot_style
+    if knots is not None:
+        obj.Knots = [float(k) for k in knots]
+    if weights is not None:
+        obj.Weights = [float(w) for w in weights]
+    obj.ShowDeCasteljau = bool(show_de_casteljau)
+    obj.Parameter = float(t)
+    if FreeCAD.GuiUp:
+        from nurbs_wb.gui.vp_teaching import TeachingViewProvider
+        TeachingViewProvider(obj.ViewObject, "NurbsWB_ControlPolygonCurve")
+    doc.recompute()
+    return obj

@@ -1,0 +1,99 @@
+"""Parametric Generalised Cornu Spiral (spec §5.3) as a native B-spline edge.
+
+The shape is a cubic ``Part.BSplineCurve`` interpolating the exact spiral
+(:class:`nurbs_wb.core.gcs.GCS`) at equal arc-length steps with the exact end
+tangents, refined until the deviation from the spiral is within ``Tolerance``
+(:func:`nurbs_wb.core.gcs.gcs_bspline`); its parameter approximates arc length.
+The spiral starts at the origin with tangent +x in the object's Placement.
+Usable as the source of a resampled curve.
+"""
+import FreeCAD
+
+from nurbs_wb.errors import InputError
+
+OUTPUTS = ("AchievedDeviation", "PoleCount", "Winding", "InflectionLength")
+
+
+def build_gcs_shape(S, r, k0, k1, tolerance):
+    """``(Part.Edge, deviation, n_poles, gcs)`` of the spiral (pure function)."""
+    from nurbs_wb.core.gcs import GCS, gcs_bspline
+    from nurbs_wb.fc.convert import curve_to_part
+    g = GCS(S, r, k0, k1)
+    curve, dev, _n = gcs_bspline(g, tolerance)
+    return curve_to_part(curve).toShape(), dev, curve.n_poles, g
+
+
+class GCSCurve:
+    """Proxy of the GCS curve object (``Part::FeaturePython``)."""
+
+    def __init__(self, obj):
+        obj.addProperty("App::PropertyLength", "S", "GCS", "Arc length of the spiral")
+        obj.addProperty("App::PropertyFloat", "r", "GCS",
+                        "Shape factor r > -1 (0 = clothoid, curvature linear in arc length)")
+        obj.addProperty("App::PropertyFloat", "Kappa0", "GCS", "Signed curvature at the start")
+        obj.addProperty("App::PropertyFloat", "Kappa1", "GCS", "Signed curvature at the end")
+        obj.addProperty("App::PropertyFloat", "Tolerance", "GCS",
+                        "Largest allowed deviation of the B-spline from the exact spiral")
+        obj.addProperty("App::PropertyFloat", "AchievedDeviation", "Result",
+                        "Measured deviation of the B-spline from the exact spiral")
+        obj.addProperty("App::PropertyInteger", "PoleCount", "Result",
+                        "Number of control points of the B-spline")
+        obj.addProperty("App::PropertyAngle", "Winding", "Result",
+                        "Signed total winding angle theta(S)")
+        obj.addProperty("App::PropertyFloat", "InflectionLength", "Result",
+                        "Arc length of the inflection (-1 if none)")
+        obj.S = 10.0
+        obj.r = 0.0
+        obj.Kappa0 = 0.0
+        obj.Kappa1 = 0.5
+        obj.Tolerance = 1e-7
+        for name in OUTPUTS:
+            obj.setEditorMode(name, 1)
+        obj.Proxy = self
+
+    def execute(self, obj):
+        S = float(obj.S.Value if hasattr(obj.S, "Value") else obj.S)
+        edge, dev, n, g = build_gcs_shape(S, obj.r, obj.Kappa0, obj.Kappa1, obj.Tolerance)
+        edge.Placement = obj.Placement
+        obj.Shape = edge
+        obj.AchievedDeviation = float(dev)
+        obj.PoleCount = int(n)
+        import math
+        obj.Winding = math.degrees(g.winding())
+        xi = g.inflection_length()
+        obj.InflectionLength = -1.0 if xi is None else float(xi)
+
+    def onDocumentRestored(self, obj):
+        obj.Proxy = self
+
+    def dumps(self):
+        return None
+
+    def loads(self, state):
+        return None
+
+    __getstate__ = dumps
+    __setstate__ = loads
+
+
+def make_gcs_curve(S, r, k0, k1, tolerance=1e-7, doc=None):
+    """Create a GCS curve object ``GCS(S, r, k0, k1)`` approximated to ``tolerance``."""
+    doc = doc or FreeCAD.ActiveDocument
+    if doc is None:
+        raise InputError("no active document: open or create one first")
+    from nurbs_wb.core.gcs import GCS
+    GCS(S, r, k0, k1)                       # validate before creating anything
+    if not tolerance > 0:
+        raise InputError("the tolerance must be positive, got %r" % (tolerance,))
+    obj = doc.addObject("Part::FeaturePython", "GCSCurve")
+    GCSCurve(obj)
+    obj.S = float(S)
+    obj.r = float(r)
+    obj.Kappa0 = float(k0)
+    obj.Kappa1 = float(k1)
+    obj.Tolerance = float(tolerance)
+    if FreeCAD.GuiUp:
+        from nurbs_wb.gui.vp_spacing import ViewProviderGCSCurve
+        ViewProviderGCSCurve(obj.ViewObject)
+    obj.recompute()
+    return obj

@@ -1,0 +1,410 @@
+"""Interpolated curve: a parametric ``Part::FeaturePython`` (thesis Ch.2-3, spec §2-§4).
+
+Source of the data points (the first non-empty one is used):
+
+* ``Source`` (``App::PropertyLinkSubList``): objects and/or sub-elements, read in
+  order by :func:`nurbs_wb.fc.points.points_from_links` -- a sketch (all its
+  vertices, or the selected ``VertexN``/``EdgeN``), vertices/edges of any shape, a
+  Points object, a Draft wire/B-spline, a wire;
+* ``PointsFile`` (``App::PropertyFile``): a CSV/TXT/XYZ file
+  (:func:`nurbs_wb.io.points_file.read_points`; a relative path is taken relative
+  to the document's folder);
+* ``TypedPoints`` (``App::PropertyVectorList``).
+
+The method properties are the core's identifiers (the enumerations are built from
+the core's tuples).  The link makes the curve recompute when its source changes (move
+a sketch point: the curve follows).  Bad input raises a ``NurbsError`` in
+``execute``: FreeCAD marks the object invalid, shows the message in the report view
+and keeps the last good shape; no output property is touched by a failed recompute.
+
+The shape is one edge in global coordinates (``Placement`` is reset by each
+recompute).  ``Part::FeaturePython`` stores its Shape in the file, so a document
+opened without the workbench still shows the last curve.
+"""
+import os
+
+import numpy as np
+
+import FreeCAD
+
+from nurbs_wb.core.interpolate import interpolate_curve
+from nurbs_wb.core.knots import KNOT_METHODS
+from nurbs_wb.core.magnitudes import MAGNITUDES
+from nurbs_wb.core.parameterisation import PARAMETERISATIONS
+from nurbs_wb.core.tangents import TANGENT_METHODS
+from nurbs_wb.errors import InputError, NurbsError
+from nurbs_wb.fc.convert import curve_to_part, to_vectors
+from nurbs_wb.fc.curves import occ_crosscheck
+from nurbs_wb.fc.points import (edge_from_link, end_tangents_from_edges,
+                                points_from_links)
+from nurbs_wb.io.points_file import read_points
+
+TYPE = "NurbsWB::InterpolatedCurve"
+END_TANGENT_MODES = ("Estimated", "Typed", "FromAdjacentEdges")
+
+PARAMETERISATION_TEXT = {
+    "ES": "equally spaced (2.18)", "CL": "chord length (2.19)",
+    "Cent": "centripetal, Lee (2.20)", "Geom": "geometric mean of ES/CL/Cent (2.21)",
+    "Harm": "harmonic mean of ES/CL/Cent (2.22)", "CA": "circular arc (2.23)-(2.25)",
+    "FSimp": "Farin simple, a=b=1.2c (2.29)", "W0": "Ball orthogonal W=0 (3.13)-(3.14)",
+    "W0RP": "W=0 relaxed planar (3.15)-(3.16)", "W0RC": "W=0 relaxed circular (3.17)-(3.18)",
+    "CO": "circle orthogonal, Cripps & Ball (3.19)-(3.21)",
+    "W1": "Ball orthogonal W=1 (3.22)-(3.24), the thesis recommendation",
+    "W2a": "W=2a (3.25)-(3.28), only below 36.9 deg", "W2b": "W=2b = Farin sophisticated "
+    "(2.33)-(2.34)", "W2c": "W=2c (3.29)-(3.30)", "Custom": "the CustomParameters list",
+}
+MAGNITUDE_TEXT = {
+    "TCL": "total chord length (2.36)", "TAL": "total arc length of CA (2.37)",
+    "FSimp": "Farin simple 1.2c/Delta (2.38)-(2.39)",
+    "Own": "the parameterisation's own end values (3.4)-(3.5)",
+    "FO": "force orthogonality at the ends, Ball (3.31)-(3.37), the thesis recommendation",
+    "Custom": "CustomEndMagnitudes (or the lengths of typed end tangents)",
+}
+KNOT_TEXT = {"natural": "data parameters as knots, de Boor (2.45)/(2.46), the thesis default",
+             "averaged": "Piegl-Tiller averaging (2.44)", "uniform": "equally spaced (2.43)"}
+TANGENT_TEXT = {"circle": "tangent of the circle through three consecutive points",
+                "bessel": "Bessel (chord-length parabola) tangents"}
+
+OUTPUTS = ("NumberOfPoints", "DataPoints", "DataParameters", "KnotVector", "EndMagnitudes",
+           "TangentSource", "CrossCheckDeviation", "CrossCheckRelative",
+           "CrossCheckPoleDifference", "CrossCheckMode", "CrossCheckPerSpan", "Warnings")
+
+
+def _choices_tip(title, ids, text):
+    return "%s: %s" % (title, "; ".join("%s = %s" % (i, text.get(i, i)) for i in ids))
+
+
+# Property table: (type, name, group, tooltip).  Read by _add_properties, so a
+# file saved by an older version gains new properties on restore.
+PROPERTIES = (
+    ("App::PropertyLinkSubList", "Source", "Source",
+     "Objects or sub-elements giving the data points, in order: a sketch (all vertices, "
+     "or its VertexN/EdgeN), vertices or edges of any shape, a Points object, a Draft "
+     "wire/B-spline, a wire"),
+    ("App::PropertyFile", "PointsFile", "Source",
+     "CSV/TXT/XYZ points file (used when Source is empty); relative to the document"),
+    ("App::PropertyVectorList", "TypedPoints", "Source",
+     "Points typed in (used when Source and PointsFile are empty)"),
+    ("App::PropertyBool", "IncludeConstruction", "Source",
+     "Also read the construction lines/arcs of linked sketches (points always count)"),
+    ("App::PropertyEnumeration", "Parameterisation", "Interpolation",
+     _choices_tip("Data parameterisation (thesis Ch.2-3)", PARAMETERISATIONS,
+                  PARAMETERISATION_TEXT)),
+    ("App::PropertyEnumeration", "Magnitudes", "Interpolation",
+     _choices_tip("End derivative magnitudes of a constrained curve (thesis §2.3)",
+                  MAGNITUDES, MAGNITUDE_TEXT)),
+    ("App::PropertyEnumeration", "Knots", "Interpolation",
+     _choices_tip("Knot vector (thesis §2.6)", KNOT_METHODS, KNOT_TEXT)),
+    ("App::PropertyIntegerConstraint", "Degree", "Interpolation",
+     "Degree of the B-spline (3 = cubic, the thesis's choice)"),
+    ("App::PropertyBool", "Constrained", "Interpolation",
+     "Impose end derivatives (thesis (2.6)-(2.8)); off = unconstrained (2.1)-(2.5)"),
+    ("App::PropertyBool", "Closed", "Interpolation",
+     "Closed periodic curve through all points (C2 at the seam for cubics)"),
+    ("App::PropertyEnumeration", "TangentMethod", "Interpolation",
+     _choices_tip("Tangent estimate for point-only data (needed by the W/Farin methods and "
+                  "estimated end tangents)", TANGENT_METHODS, TANGENT_TEXT)),
+    ("App::PropertyFloatList", "CustomParameters", "Interpolation",
+     "Parameters for Parameterisation = Custom (one per point, increasing)"),
+    ("App::PropertyFloatList", "CustomEndMagnitudes", "Interpolation",
+     "tau_0, tau_M for Magnitudes = Custom"),
+    ("App::PropertyEnumeration", "EndTangentMode", "End tangents",
+     "End tangent directions: Estimated (TangentMethod), Typed (StartTangent/EndTangent; "
+     "a zero vector is estimated), FromAdjacentEdges (tangent of the linked edges)"),
+    ("App::PropertyVector", "StartTangent", "End tangents", "Typed start tangent direction"),
+    ("App::PropertyVector", "EndTangent", "End tangents", "Typed end tangent direction"),
+    ("App::PropertyLinkSub", "StartTangentEdge", "End tangents",
+     "Edge whose tangent at the first point continues into the curve"),
+    ("App::PropertyLinkSub", "EndTangentEdge", "End tangents",
+     "Edge whose tangent at the last point the curve continues into"),
+    ("App::PropertyInteger", "NumberOfPoints", "Results", "Number of data points used"),
+    ("App::PropertyVectorList", "DataPoints", "Results", "The data points used (global)"),
+    ("App::PropertyFloatList", "DataParameters", "Results",
+     "Data parameters s_k on [0, 1] (closed: one more, for the return to the first point)"),
+    ("App::PropertyFloatList", "KnotVector", "Results", "Flat knot vector"),
+    ("App::PropertyFloatList", "EndMagnitudes", "Results",
+     "End derivative magnitudes tau_0, tau_M (empty when unconstrained or closed)"),
+    ("App::PropertyString", "TangentSource", "Results", "Where the tangents came from"),
+    ("App::PropertyFloat", "CrossCheckDeviation", "Results",
+     "Max distance between this curve and OpenCASCADE's interpolant through the same points"),
+    ("App::PropertyFloat", "CrossCheckRelative", "Results",
+     "CrossCheckDeviation divided by the data's bounding-box diagonal"),
+    ("App::PropertyFloat", "CrossCheckPoleDifference", "Results",
+     "Same-system mode: max pole difference / data size (round-off expected); else -1"),
+    ("App::PropertyString", "CrossCheckMode", "Results",
+     "same-system (OCC given our parameters and end derivatives: poles must agree) or "
+     "occ-defaults (OCC's own interpolant: shape deviation only)"),
+    ("App::PropertyFloatList", "CrossCheckPerSpan", "Results",
+     "Max cross-check deviation on each span"),
+    ("App::PropertyStringList", "Warnings", "Results", "Warnings of the last build"),
+)
+
+DEFAULTS = dict(Parameterisation="W1", Magnitudes="FO", Knots="natural", Constrained=True,
+                Closed=False, TangentMethod="circle", EndTangentMode="Estimated",
+                IncludeConstruction=False)
+
+ENUMERATIONS = {"Parameterisation": PARAMETERISATIONS, "Magnitudes": MAGNITUDES,
+                "Knots": KNOT_METHODS, "TangentMethod": TANGENT_METHODS,
+                "EndTangentMode": END_TANGENT_MODES}
+
+
+class InterpolatedCurve:
+    """Proxy of the interpolated curve (never rename: files store this class path)."""
+
+    Type = TYPE
+
+    def __init__(self, obj):
+        _add_properties(obj, set_defaults=True)
+        obj.Proxy = self
+
+    # -- FreeCAD hooks --------------------------------------------------------
+    def execute(self, obj):
+        result = build_curve(obj)          # raises NurbsError: nothing assigned
+        _assign(obj, result)
+
+    def onDocumentRestored(self, obj):
+        _add_properties(obj, set_defaults=False)
+
+    def dumps(self):
+        return None
+
+    def loads(self, state):
+        return None
+
+    __getstate__ = dumps
+    __setstate__ = loads
+
+
+# -- property set-up -------------------------------------------------------------------
+
+def _add_properties(obj, set_defaults):
+    """Add missing properties (migration-safe) and refresh the enumerations."""
+    for ptype, name, group, tip in PROPERTIES:
+        if name not in obj.PropertiesList:
+            obj.addProperty(ptype, name, group, tip)
+            if name in OUTPUTS:
+                obj.setEditorMode(name, 1)
+            if not set_defaults and name in DEFAULTS and name not in ENUMERATIONS:
+                setattr(obj, name, DEFAULTS[name])
+    for name, choices in ENUMERATIONS.items():
+        old = getattr(obj, name, None)
+        setattr(obj, name, list(choices))
+        value = old if (not set_defaults and old in choices) else DEFAULTS[name]
+        setattr(obj, name, value)
+    if set_defaults:
+        for name, value in DEFAULTS.items():
+            if name not in ENUMERATIONS:
+                setattr(obj, name, value)
+        obj.Degree = (3, 1, 25, 1)
+        obj.CrossCheckPoleDifference = -1.0
+    for name in ("DataPoints", "CrossCheckPerSpan", "KnotVector"):
+        obj.setEditorMode(name, 1)
+
+
+# -- the pure build --------------------------------------------------------------------
+
+class CurveResult:
+    """Everything one recompute produces (assigned in one go by ``_assign``)."""
+
+    def __init__(self, points, part_curve, build, check):
+        self.points, self.part_curve, self.build, self.check = points, part_curve, build, check
+
+
+def source_points(obj):
+    """(N, 3) data points of the curve's source (links, else file, else typed points)."""
+    links = [(o, s) for o, s in (obj.Source or []) if o is not None]
+    if links:
+        return points_from_links(links, include_construction=bool(obj.IncludeConstruction))
+    if obj.PointsFile:
+        return read_points(resolve_path(obj.PointsFile, obj.Document))
+    if len(obj.TypedPoints):
+        return np.array([[v.x, v.y, v.z] for v in obj.TypedPoints], dtype=float)
+    raise InputError("the curve has no points: link a sketch, vertices, a Points object or a "
+                     "wire (Source), or set PointsFile, or type TypedPoints")
+
+
+def resolve_path(path, doc=None):
+    """Absolute path of a points file (relative paths: to the document's folder)."""
+    path = os.path.expanduser(str(path))
+    if not os.path.isabs(path) and doc is not None and doc.FileName:
+        path = os.path.join(os.path.dirname(doc.FileName), path)
+    return path
+
+
+def method_keywords(obj, points):
+    """The ``interpolate_curve`` keywords described by the object's properties."""
+    kw = dict(degree=int(obj.Degree), parameterisation=str(obj.Parameterisation),
+              magnitudes=str(obj.Magnitudes), knots=str(obj.Knots),
+              constrained=bool(obj.Constrained), closed=bool(obj.Closed),
+              tangent_method=str(obj.TangentMethod))
+    if kw["parameterisation"] == "Custom":
+        if not len(obj.CustomParameters):
+            raise InputError("Parameterisation is Custom but CustomParameters is empty: give "
+                             "one increasing parameter per data point")
+        kw["parameters"] = list(obj.CustomParameters)
+    if kw["magnitudes"] == "Custom" and len(obj.CustomEndMagnitudes):
+        if len(obj.CustomEndMagnitudes) != 2:
+            raise InputError("CustomEndMagnitudes needs exactly 2 values (tau_0, tau_M), got %d"
+                             % len(obj.CustomEndMagnitudes))
+        kw["end_magnitudes"] = list(obj.CustomEndMagnitudes)
+    if not kw["closed"]:
+        ends = end_tangents(obj, points)
+        if ends is not None:
+            kw["end_tangents"] = ends
+    return kw
+
+
+def end_tangents(obj, points):
+    """(2, 3) end tangents (NaN row = estimate) for the EndTangentMode, or None."""
+    mode = obj.EndTangentMode
+    if mode == "Estimated":
+        return None
+    if mode == "Typed":
+        rows = [np.array([v.x, v.y, v.z]) for v in (obj.StartTangent, obj.EndTangent)]
+        if not any(np.linalg.norm(r) > 0 for r in rows):
+            raise InputError("EndTangentMode is Typed but StartTangent and EndTangent are both "
+                             "zero: type the end directions (a zero vector is estimated)")
+        return np.array([r if np.linalg.norm(r) > 0 else np.full(3, np.nan) for r in rows])
+    e0, e1 = edge_from_link(obj.StartTangentEdge), edge_from_link(obj.EndTangentEdge)
+    if e0 is None and e1 is None:
+        raise InputError("EndTangentMode is FromAdjacentEdges but neither StartTangentEdge nor "
+                         "EndTangentEdge is linked: link the adjacent edges")
+    if len(points) < 2:
+        raise InputError("at least 2 points are needed, got %d" % len(points))
+    t0, t1 = end_tangents_from_edges(points, e0, e1)
+    return np.array([np.full(3, np.nan) if t is None else t for t in (t0, t1)])
+
+
+def build_curve(obj):
+    """Read the source, interpolate, cross-check -> :class:`CurveResult` (no side effect)."""
+    points = source_points(obj)
+    curve, build = interpolate_curve(points, **method_keywords(obj, points))
+    part_curve = curve_to_part(curve)
+    used = points
+    if build.closed and len(points) > len(build.params) - 1:
+        used = points[:len(build.params) - 1]     # the core dropped a closing duplicate
+    check = occ_crosscheck(used, curve, build)
+    return CurveResult(used, part_curve, build, check)
+
+
+def _assign(obj, r):
+    b, c = r.build, r.check
+    obj.Shape = r.part_curve.toShape()
+    obj.NumberOfPoints = len(r.points)
+    obj.DataPoints = to_vectors(r.points)
+    obj.DataParameters = [float(s) for s in b.params]
+    obj.KnotVector = [float(u) for u in b.knots]
+    obj.EndMagnitudes = [] if b.tau0 is None else [float(b.tau0), float(b.tau1)]
+    obj.TangentSource = b.tangent_source or "none"
+    obj.CrossCheckDeviation = _finite(c["max_deviation"])
+    obj.CrossCheckRelative = _finite(c["relative_deviation"])
+    obj.CrossCheckPoleDifference = -1.0 if c["pole_difference"] is None else \
+        float(c["pole_difference"])
+    obj.CrossCheckMode = "%s (%s)" % (c["mode"], c["note"])
+    obj.CrossCheckPerSpan = list(c["per_span"])
+    obj.Warnings = [str(w) for w in b.warnings]
+
+
+def _finite(x):
+    return float(x) if np.isfinite(x) else -1.0
+
+
+# -- factory ---------------------------------------------------------------------------
+
+KEYWORDS = {"parameterisation": "Parameterisation", "magnitudes": "Magnitudes",
+            "knots": "Knots", "degree": "Degree", "constrained": "Constrained",
+            "closed": "Closed", "tangent_method": "TangentMethod",
+            "include_construction": "IncludeConstruction"}
+
+
+def links_value(source):
+    """``PropertyLinkSubList`` value from an object, ``(obj, subs)`` or a list of them."""
+    if source is None:
+        return []
+    if not isinstance(source, (list, tuple)) or (len(source) == 2 and isinstance(
+            source[1], (str, list, tuple)) and hasattr(source[0], "TypeId")):
+        source = [source]
+    out = []
+    for item in source:
+        if hasattr(item, "TypeId"):
+            out.append((item, ""))        # a whole object ([] would drop the entry)
+        else:
+            obj, subs = item[0], item[1] if len(item) > 1 else ""
+            subs = [subs] if isinstance(subs, str) else list(subs)
+            out.append((obj, subs if any(subs) else ""))
+    return out
+
+
+def apply_options(obj, options):
+    """Set properties from core keywords (``parameterisation=``...) or property names."""
+    for key, value in options.items():
+        if key == "parameters":
+            obj.CustomParameters = [float(v) for v in value]
+            obj.Parameterisation = "Custom"
+        elif key == "end_magnitudes":
+            obj.CustomEndMagnitudes = [float(v) for v in value]
+            obj.Magnitudes = "Custom"
+        elif key == "end_tangents":
+            t = np.asarray(value, dtype=float).reshape(2, 3)
+            obj.StartTangent, obj.EndTangent = to_vectors(np.nan_to_num(t))
+            obj.EndTangentMode = "Typed"
+        elif key in ("start_edge", "end_edge"):
+            prop = "StartTangentEdge" if key == "start_edge" else "EndTangentEdge"
+            setattr(obj, prop, value)
+            obj.EndTangentMode = "FromAdjacentEdges"
+        elif key in KEYWORDS or key in obj.PropertiesList:
+            name = KEYWORDS.get(key, key)
+            if name in OUTPUTS:
+                raise InputError("%s is a result, it cannot be set" % name)
+            try:
+                setattr(obj, name, value)
+            except (ValueError, TypeError) as exc:
+                choices = ENUMERATIONS.get(name)
+                hint = "; valid: %s" % ", ".join(choices) if choices else ""
+                raise InputError("bad value %r for %s (%s)%s" % (value, name, exc, hint))
+        else:
+            raise InputError("unknown option %r; valid: %s, parameters, end_magnitudes, "
+                             "end_tangents, start_edge, end_edge, or a property name"
+                             % (key, ", ".join(KEYWORDS)))
+
+
+def make_interpolated_curve(source=None, points=None, file=None, doc=None,
+                            name="InterpolatedCurve", **options):
+    """Create an interpolated curve object; returns it, built and valid.
+
+    ``source``: a document object, ``(obj, ["Vertex1", ...])`` or a list of these;
+    ``points``: FreeCAD vectors / (x, y, z) triples; ``file``: a CSV/TXT/XYZ path.
+    ``options``: core keywords (``parameterisation="CL"``, ``magnitudes="TCL"``,
+    ``knots``, ``degree``, ``constrained``, ``closed``, ``tangent_method``,
+    ``parameters``, ``end_magnitudes``, ``end_tangents``, ``start_edge``,
+    ``end_edge``) or property names.  On bad input a ``NurbsError`` is raised and
+    no object is left in the document.
+    """
+    doc = doc or FreeCAD.ActiveDocument or FreeCAD.newDocument()
+    obj = doc.addObject("Part::FeaturePython", name)
+    try:
+        InterpolatedCurve(obj)
+        obj.Source = links_value(source)
+        if file is not None:
+            obj.PointsFile = os.fspath(file)
+        if points is not None:
+            obj.TypedPoints = to_vectors(np.asarray(
+                [[p[0], p[1], p[2] if len(p) > 2 else 0.0] for p in points], dtype=float))
+        apply_options(obj, options)
+        obj.Proxy.execute(obj)
+    except Exception:
+        doc.removeObject(obj.Name)
+        raise
+    if FreeCAD.GuiUp:
+        from nurbs_wb.gui.vp_interpolated_curve import ViewProviderInterpolatedCurve
+        ViewProviderInterpolatedCurve(obj.ViewObject)
+    return obj
+
+
+def is_interpolated_curve(obj):
+    """True for an object made by :func:`make_interpolated_curve`."""
+    return getattr(getattr(obj, "Proxy", None), "Type", None) == TYPE
+
+
+__all__ = ["InterpolatedCurve", "make_interpolated_curve", "build_curve", "source_points",
+           "is_interpolated_curve", "NurbsError"]

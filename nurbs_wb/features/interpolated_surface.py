@@ -1,0 +1,329 @@
+"""Interpolated surface: a parametric ``Part::FeaturePython`` (thesis §2.1.3-2.1.4, §2.7, Ch.6).
+
+Grid source (the first non-empty one is used; see :mod:`nurbs_wb.fc.surface_sources`):
+
+* ``Source`` (``App::PropertyLinkSubList``): sketches, wires or edges used as grid
+  rows (``RowMode`` Resample at ``PointsPerRow`` points, or Vertices), or a single
+  (structured) Points object (``GridColumns`` points per row if not structured);
+* ``GridFile`` (``App::PropertyFile``): a CSV grid file (blank-line separated rows or
+  row/col index columns); a relative path is taken relative to the document;
+* ``TypedGrid`` (``App::PropertyVectorList``, row-major) with ``GridColumns``.
+
+Options are the core's identifiers (:func:`nurbs_wb.core.surface_interpolate.interpolate_surface`).
+Outputs (read-only): parameters, knots, the corner twists used (and Adini's), λ, the
+cross-check deviation against ``Part.BSplineSurface.interpolate`` on the same grid,
+warnings.  Bad input raises a ``NurbsError`` in ``execute``: FreeCAD marks the object
+invalid and keeps its last good shape; no output is touched.
+"""
+import os
+
+import numpy as np
+
+import FreeCAD
+
+from nurbs_wb.core.knots import KNOT_METHODS
+from nurbs_wb.core.parameterisation import PARAMETERISATIONS
+from nurbs_wb.core.surface_interpolate import interpolate_surface
+from nurbs_wb.core.tangents import TANGENT_METHODS
+from nurbs_wb.core.twist import CORNER_LABELS, TWIST_METHODS, twist_method_doc
+from nurbs_wb.errors import InputError, NurbsError
+from nurbs_wb.fc.convert import surface_to_part, to_vectors
+from nurbs_wb.fc.surface_crosscheck import surface_crosscheck
+from nurbs_wb.fc.surface_sources import (ROW_MODES, grid_from_points_object, grid_from_rows,
+                                         is_points_object, read_grid)
+
+TYPE = "NurbsWB::InterpolatedSurface"
+#: magnitudes usable for surfaces (Custom needs explicit cross derivatives: console API only)
+SURFACE_MAGNITUDES = ("FO", "TCL", "TAL", "FSimp", "Own")
+
+PROPERTIES = (
+    ("App::PropertyLinkSubList", "Source", "Source",
+     "Grid rows: sketches, wires or edges (one per row, in order), or one Points object "
+     "(structured, or with GridColumns)"),
+    ("App::PropertyFile", "GridFile", "Source",
+     "CSV grid file (rows separated by blank lines, or row,col,x,y,z columns); used when "
+     "Source is empty; relative to the document"),
+    ("App::PropertyVectorList", "TypedGrid", "Source",
+     "Grid points typed in, row by row (GridColumns points per row); used last"),
+    ("App::PropertyEnumeration", "RowMode", "Source",
+     "Rows from sketches/wires: Resample = PointsPerRow points equally spaced by arc "
+     "length; Vertices = the row's vertices (same count in every row)"),
+    ("App::PropertyInteger", "PointsPerRow", "Source",
+     "Points per row for RowMode Resample (0 = the largest vertex count, at least 4)"),
+    ("App::PropertyInteger", "GridColumns", "Source",
+     "Points per row of an unstructured Points object or of TypedGrid"),
+    ("App::PropertyBool", "Transpose", "Source", "Swap grid rows and columns (u and v)"),
+    ("App::PropertyEnumeration", "Parameterisation", "Interpolation",
+     "Per-row and per-column parameterisation, averaged (thesis (2.47)-(2.48)); W methods "
+     "use tangents estimated from the grid; Custom = CustomParametersU/V"),
+    ("App::PropertyEnumeration", "Magnitudes", "Interpolation",
+     "Cross-boundary derivative magnitudes: the curve method applied to each row and "
+     "column (thesis §2.7)"),
+    ("App::PropertyEnumeration", "Knots", "Interpolation", "Knot vectors (thesis §2.6)"),
+    ("App::PropertyEnumeration", "Twist", "Interpolation",
+     "Corner twist vectors: " + "; ".join("%s = %s" % (m, twist_method_doc(m))
+                                          for m in TWIST_METHODS)),
+    ("App::PropertyBool", "Constrained", "Interpolation",
+     "Constrained (cross-boundary derivatives and twists, thesis (2.13)-(2.14)); off = "
+     "unconstrained (2.9)-(2.12), any degree"),
+    ("App::PropertyIntegerConstraint", "DegreeU", "Interpolation", "Degree along the rows' index (u)"),
+    ("App::PropertyIntegerConstraint", "DegreeV", "Interpolation", "Degree along a row (v)"),
+    ("App::PropertyEnumeration", "TangentMethod", "Interpolation",
+     "Tangent estimate for the W methods and the cross-boundary directions"),
+    ("App::PropertyBool", "LambdaLimit", "Interpolation",
+     "Improved twist: use the limit λ (6.21) instead of λ_s for the span count (6.18)"),
+    ("App::PropertyFloatList", "CustomParametersU", "Interpolation",
+     "Row parameters for Parameterisation = Custom (one per row, increasing)"),
+    ("App::PropertyFloatList", "CustomParametersV", "Interpolation",
+     "Column parameters for Parameterisation = Custom (one per column, increasing)"),
+    ("App::PropertyInteger", "Rows", "Results", "Number of grid rows (u)"),
+    ("App::PropertyInteger", "Columns", "Results", "Number of grid columns (v)"),
+    ("App::PropertyVectorList", "GridPoints", "Results", "The grid used, row by row"),
+    ("App::PropertyFloatList", "ParametersU", "Results", "Row parameters s_k on [0, 1]"),
+    ("App::PropertyFloatList", "ParametersV", "Results", "Column parameters t_l on [0, 1]"),
+    ("App::PropertyFloatList", "KnotsU", "Results", "Flat knot vector in u"),
+    ("App::PropertyFloatList", "KnotsV", "Results", "Flat knot vector in v"),
+    ("App::PropertyVectorList", "Twists", "Results",
+     "Corner twists S_uv used, in the order of TwistCorners (empty if unconstrained)"),
+    ("App::PropertyStringList", "TwistCorners", "Results",
+     "Corner labels of Twists: u0v0, u1v0, u0v1, u1v1 (u1 = last row, v1 = last column)"),
+    ("App::PropertyVectorList", "AdiniTwists", "Results", "Adini twists, for comparison"),
+    ("App::PropertyFloat", "Lambda", "Results", "λ used by the improved twist (-1 if none)"),
+    ("App::PropertyFloat", "CrossCheckDeviation", "Results",
+     "Max distance from this surface to Part.BSplineSurface.interpolate on the same grid"),
+    ("App::PropertyFloat", "CrossCheckRelative", "Results",
+     "CrossCheckDeviation divided by the grid's bounding-box diagonal"),
+    ("App::PropertyString", "CrossCheckNote", "Results", "How the cross-check was made"),
+    ("App::PropertyStringList", "Warnings", "Results", "Warnings of the last build"),
+)
+OUTPUTS = ("Rows", "Columns", "GridPoints", "ParametersU", "ParametersV", "KnotsU", "KnotsV",
+           "Twists", "TwistCorners", "AdiniTwists", "Lambda", "CrossCheckDeviation",
+           "CrossCheckRelative", "CrossCheckNote", "Warnings")
+DEFAULTS = dict(Parameterisation="W1", Magnitudes="FO", Knots="natural", Twist="improved",
+                Constrained=True, TangentMethod="circle", RowMode="Resample", PointsPerRow=0,
+                GridColumns=0, Transpose=False, LambdaLimit=False)
+ENUMERATIONS = {"Parameterisation": PARAMETERISATIONS, "Magnitudes": SURFACE_MAGNITUDES,
+                "Knots": KNOT_METHODS, "Twist": TWIST_METHODS, "TangentMethod": TANGENT_METHODS,
+                "RowMode": ROW_MODES}
+
+
+class InterpolatedSurface:
+    """Proxy of the interpolated surface (never rename: files store this class path)."""
+
+    Type = TYPE
+
+    def __init__(self, obj):
+        _add_properties(obj, set_defaults=True)
+        obj.Proxy = self
+
+    def execute(self, obj):
+        result = build_surface(obj)       # raises NurbsError: nothing assigned
+        _assign(obj, result)
+
+    def onDocumentRestored(self, obj):
+        _add_properties(obj, set_defaults=False)
+
+    def dumps(self):
+        return None
+
+    def loads(self, state):
+        return None
+
+    __getstate__ = dumps
+    __setstate__ = loads
+
+
+def _add_properties(obj, set_defaults):
+    """Add missing properties (migration-safe) and refresh the enumerations."""
+    for ptype, name, group, tip in PROPERTIES:
+        if name not in obj.PropertiesList:
+            obj.addProperty(ptype, name, group, tip)
+            if not set_defaults and name in DEFAULTS and name not in ENUMERATIONS:
+                setattr(obj, name, DEFAULTS[name])
+        if name in OUTPUTS:
+            obj.setEditorMode(name, 1)
+    for name, choices in ENUMERATIONS.items():
+        old = getattr(obj, name, None)
+        setattr(obj, name, list(choices))
+        setattr(obj, name, old if (not set_defaults and old in choices) else DEFAULTS[name])
+    if set_defaults:
+        for name, value in DEFAULTS.items():
+            if name not in ENUMERATIONS:
+                setattr(obj, name, value)
+        obj.DegreeU = (3, 1, 25, 1)
+        obj.DegreeV = (3, 1, 25, 1)
+        obj.Lambda = -1.0
+
+
+# -- the pure build ----------------------------------------------------------------------
+class SurfaceResult:
+    """Everything one recompute produces (assigned in one go by ``_assign``)."""
+
+    def __init__(self, grid, part_surface, surface, build, check, warnings):
+        self.grid, self.part_surface, self.surface = grid, part_surface, surface
+        self.build, self.check, self.warnings = build, check, warnings
+
+
+def resolve_path(path, doc=None):
+    """Absolute path of a grid file (relative paths: to the document's folder)."""
+    path = os.path.expanduser(str(path))
+    if not os.path.isabs(path) and doc is not None and doc.FileName:
+        path = os.path.join(os.path.dirname(doc.FileName), path)
+    return path
+
+
+def source_grid(obj):
+    """``(grid (R, C, 3), warnings)`` of the object's source (links, file, typed grid)."""
+    links = [(o, s) for o, s in (obj.Source or []) if o is not None]
+    warnings = []
+    if links:
+        if len(links) == 1 and is_points_object(links[0][0]):
+            grid = grid_from_points_object(links[0][0], int(obj.GridColumns))
+        else:
+            grid, warnings = grid_from_rows(links, str(obj.RowMode), int(obj.PointsPerRow))
+    elif obj.GridFile:
+        grid = read_grid(resolve_path(obj.GridFile, obj.Document))
+    elif len(obj.TypedGrid):
+        cols = int(obj.GridColumns)
+        pts = np.array([[v.x, v.y, v.z] for v in obj.TypedGrid], dtype=float)
+        if cols <= 1 or len(pts) % cols:
+            raise InputError("TypedGrid has %d points: set GridColumns to the number of points "
+                             "per row (a divisor, at least 2)" % len(pts))
+        grid = pts.reshape(-1, cols, 3)
+    else:
+        raise InputError("the surface has no grid: link sketches/wires (one per row) or a "
+                         "Points object (Source), or set GridFile, or type TypedGrid")
+    if obj.Transpose:
+        grid = grid.transpose(1, 0, 2)
+    return np.ascontiguousarray(grid), warnings
+
+
+def method_keywords(obj):
+    """The ``interpolate_surface`` keywords described by the object's properties."""
+    kw = dict(parameterisation=str(obj.Parameterisation), magnitudes=str(obj.Magnitudes),
+              twist=str(obj.Twist), constrained=bool(obj.Constrained),
+              degree=(int(obj.DegreeU), int(obj.DegreeV)), knots=str(obj.Knots),
+              tangent_method=str(obj.TangentMethod), lambda_limit=bool(obj.LambdaLimit))
+    if kw["parameterisation"] == "Custom":
+        if not (len(obj.CustomParametersU) and len(obj.CustomParametersV)):
+            raise InputError("Parameterisation is Custom: give CustomParametersU (one per row) "
+                             "and CustomParametersV (one per column)")
+        kw["params"] = (list(obj.CustomParametersU), list(obj.CustomParametersV))
+    return kw
+
+
+def build_surface(obj):
+    """Read the grid, interpolate, cross-check -> :class:`SurfaceResult` (no side effect)."""
+    grid, warnings = source_grid(obj)
+    surface, build = interpolate_surface(grid, **method_keywords(obj))
+    part = surface_to_part(surface)
+    check = surface_crosscheck(grid, surface, build)
+    return SurfaceResult(grid, part, surface, build, check, warnings + list(build.warnings))
+
+
+def _finite(x):
+    return float(x) if np.isfinite(x) else -1.0
+
+
+def _assign(obj, r):
+    b, c = r.build, r.check
+    obj.Shape = r.part_surface.toShape()
+    obj.Rows, obj.Columns = int(r.grid.shape[0]), int(r.grid.shape[1])
+    obj.GridPoints = to_vectors(r.grid.reshape(-1, 3))
+    obj.ParametersU = [float(x) for x in b.params_u]
+    obj.ParametersV = [float(x) for x in b.params_v]
+    obj.KnotsU = [float(x) for x in b.knots_u]
+    obj.KnotsV = [float(x) for x in b.knots_v]
+    obj.Twists = [] if b.twists is None else to_vectors(b.twists)
+    obj.TwistCorners = [] if b.twists is None else list(CORNER_LABELS)
+    obj.AdiniTwists = [] if b.adini_twists is None else to_vectors(b.adini_twists)
+    obj.Lambda = -1.0 if b.lam is None else float(b.lam)
+    obj.CrossCheckDeviation = _finite(c["max_deviation"])
+    obj.CrossCheckRelative = _finite(c["relative_deviation"])
+    obj.CrossCheckNote = str(c["note"])
+    obj.Warnings = [str(w) for w in r.warnings]
+
+
+# -- factory -----------------------------------------------------------------------------
+KEYWORDS = {"parameterisation": "Parameterisation", "magnitudes": "Magnitudes",
+            "knots": "Knots", "twist": "Twist", "constrained": "Constrained",
+            "tangent_method": "TangentMethod", "lambda_limit": "LambdaLimit",
+            "row_mode": "RowMode", "points_per_row": "PointsPerRow",
+            "grid_columns": "GridColumns", "transpose": "Transpose"}
+
+
+def links_value(source):
+    """``PropertyLinkSubList`` value from an object, ``(obj, subs)`` or a list of them."""
+    from nurbs_wb.features.interpolated_curve import links_value as _lv
+    return _lv(source)
+
+
+def apply_options(obj, options):
+    """Set properties from core keywords (``twist="adini"``, ``degree=(3, 3)``...) or names."""
+    for key, value in options.items():
+        if key == "degree":
+            p, q = (value, value) if np.ndim(value) == 0 else value
+            obj.DegreeU, obj.DegreeV = int(p), int(q)
+        elif key == "params":
+            obj.CustomParametersU = [float(x) for x in value[0]]
+            obj.CustomParametersV = [float(x) for x in value[1]]
+            obj.Parameterisation = "Custom"
+        elif key in KEYWORDS or key in obj.PropertiesList:
+            name = KEYWORDS.get(key, key)
+            if name in OUTPUTS:
+                raise InputError("%s is a result, it cannot be set" % name)
+            try:
+                setattr(obj, name, value)
+            except (ValueError, TypeError) as exc:
+                choices = ENUMERATIONS.get(name)
+                hint = "; valid: %s" % ", ".join(choices) if choices else ""
+                raise InputError("bad value %r for %s (%s)%s" % (value, name, exc, hint))
+        else:
+            raise InputError("unknown option %r; valid: %s, degree, params, or a property name"
+                             % (key, ", ".join(KEYWORDS)))
+
+
+def make_interpolated_surface(source=None, file=None, grid=None, doc=None,
+                              name="InterpolatedSurface", **options):
+    """Create an interpolated surface object; returns it, built and valid.
+
+    ``source``: sketches/wires/edges (one per row) or a Points object (see
+    :mod:`nurbs_wb.fc.surface_sources`); ``file``: a CSV grid file; ``grid``: an
+    ``(R, C, 3)`` array (stored in ``TypedGrid``).  ``options``: core keywords of
+    :func:`~nurbs_wb.core.surface_interpolate.interpolate_surface` (``parameterisation``,
+    ``magnitudes``, ``twist``, ``constrained``, ``degree``, ``knots``,
+    ``tangent_method``, ``lambda_limit``, ``params``) or source options (``row_mode``,
+    ``points_per_row``, ``grid_columns``, ``transpose``) or property names.  On bad
+    input a ``NurbsError`` is raised and no object is left in the document.
+    """
+    doc = doc or FreeCAD.ActiveDocument or FreeCAD.newDocument()
+    obj = doc.addObject("Part::FeaturePython", name)
+    try:
+        InterpolatedSurface(obj)
+        obj.Source = links_value(source)
+        if file is not None:
+            obj.GridFile = os.fspath(file)
+        if grid is not None:
+            g = np.asarray(grid, dtype=float)
+            if g.ndim != 3 or g.shape[2] != 3:
+                raise InputError("grid must be an (R, C, 3) array, got shape %r" % (g.shape,))
+            obj.TypedGrid = to_vectors(g.reshape(-1, 3))
+            obj.GridColumns = int(g.shape[1])
+        apply_options(obj, options)
+        obj.Proxy.execute(obj)
+    except Exception:
+        doc.removeObject(obj.Name)
+        raise
+    if FreeCAD.GuiUp:
+        from nurbs_wb.gui.vp_interpolated_surface import ViewProviderInterpolatedSurface
+        ViewProviderInterpolatedSurface(obj.ViewObject)
+    return obj
+
+
+def is_interpolated_surface(obj):
+    """True for an object made by :func:`make_interpolated_surface`."""
+    return getattr(getattr(obj, "Proxy", None), "Type", None) == TYPE
+
+
+__all__ = ["InterpolatedSurface", "make_interpolated_surface", "build_surface", "source_grid",
+           "is_interpolated_surface", "NurbsError"]

@@ -1,0 +1,194 @@
+"""Parametric N-sided fill: N G1-joined bicubic Bézier patches in an N-sided hole
+(thesis Ch. 7; spec §8.2–8.4; core :func:`nurbs_wb.core.nsided.fill_nsided`).
+
+Input: N boundary edges forming a closed loop (any order and orientation).  Options: a
+custom centre, split parameters (one per edge, along the edge's own direction; empty = 0.5).
+Output: a sewn shell of N ``Part.BezierSurface`` faces and read-only measurements: α_k, β_k,
+the determinant of the cyclic system, C0 gap / G1 angle / normal-curvature mismatch on every
+internal (spoke) edge, the deviation of every boundary edge of the fill from its source edge
+(cubic approximation + construction, measured by OCC), and the G2 diagnostic of spec §8.4.
+"""
+import FreeCAD
+import numpy as np
+import Part
+
+from nurbs_wb.core.nsided import fill_nsided, g2_diagnostic
+from nurbs_wb.errors import InputError
+from nurbs_wb.fc.bpt_import import patches_shape
+from nurbs_wb.fc.convert import bezier_curve_to_part, to_array, to_vector
+from nurbs_wb.fc.fill_sources import boundary_sides, edges_from_links
+
+OUTPUTS = ("NumberOfSides", "Alphas", "Betas", "Determinant", "InternalC0Gaps",
+           "InternalG1AnglesDeg", "InternalCurvatureMismatch", "MaxInternalC0Gap",
+           "MaxInternalG1AngleDeg", "InitialMaxG1AngleDeg", "BoundaryDeviations",
+           "BoundaryApproximation", "MaxBoundaryDeviation", "UsedSplitParameters",
+           "UsedCentre", "G2Diagnostic", "Warnings")
+
+#: samples per source edge for the OCC boundary check
+BOUNDARY_SAMPLES = 17
+
+
+def outer_edges_compound(nets):
+    """Compound of the fill's outer patch edges (u = 1 and v = 1 of every patch)."""
+    edges = []
+    for net in nets:
+        edges.append(bezier_curve_to_part(net[3, :]).toShape())
+        edges.append(bezier_curve_to_part(net[:, 3]).toShape())
+    return Part.Compound(edges)
+
+
+def boundary_deviations(links, nets, samples=BOUNDARY_SAMPLES):
+    """Per source edge: max distance (OCC) from points of the edge to the fill's outer edges."""
+    outer = outer_edges_compound(nets)
+    out = []
+    for _, edge in edges_from_links(links):
+        a, b = edge.FirstParameter, edge.LastParameter
+        d = 0.0
+        for t in np.linspace(a, b, samples):
+            d = max(d, outer.distToShape(Part.Vertex(edge.valueAt(float(t))))[0])
+        out.append(float(d))
+    return out
+
+
+def build_fill(links, centre=None, split=None, samples=33):
+    """``(shape, nets, record, extra)`` for the linked edges (pure function of its inputs)."""
+    names, sides, fit_dev, exact = boundary_sides(links)
+    nets, rec = fill_nsided(sides, centre=centre, split=split, samples=samples)
+    shape = patches_shape(nets, sew=True)
+    if shape.ShapeType != "Shell" or len(shape.Faces) != len(nets):
+        raise InputError("the %d patches did not sew into one shell (got %s)"
+                         % (len(nets), shape.ShapeType))
+    extra = {"names": names, "fit_deviation": fit_dev, "exact": exact,
+             "boundary": boundary_deviations(links, nets),
+             "g2": g2_diagnostic(nets, rec.alphas, rec.betas)}
+    return shape, nets, rec, extra
+
+
+class NSidedFill:
+    """Proxy of the N-sided fill (never rename: files store this class path)."""
+
+    def __init__(self, obj):
+        obj.addProperty("App::PropertyLinkSubList", "Edges", "Boundary",
+                        "The N boundary edges of the hole (a closed loop, any order)")
+        obj.addProperty("App::PropertyBool", "UseCentre", "Options",
+                        "Use Centre as the common corner (else the centroid of the split "
+                        "points; for N = 4 the crossing of the diagonals)")
+        obj.addProperty("App::PropertyVector", "Centre", "Options",
+                        "Common corner of the N patches (when UseCentre)")
+        obj.addProperty("App::PropertyFloatList", "SplitParameters", "Options",
+                        "One split parameter in (0, 1) per edge, along the edge's direction "
+                        "(empty: 0.5 each)")
+        obj.addProperty("App::PropertyInteger", "Samples", "Options",
+                        "Samples per edge for the continuity measurements")
+        obj.addProperty("App::PropertyInteger", "NumberOfSides", "Result", "N")
+        obj.addProperty("App::PropertyFloatList", "Alphas", "Result",
+                        "alpha_k of (7.12) per patch (their product is 1)")
+        obj.addProperty("App::PropertyFloatList", "Betas", "Result", "beta_k of (7.12)")
+        obj.addProperty("App::PropertyFloat", "Determinant", "Result",
+                        "det of the cyclic P11 system, 1 - (-1)^N prod(alpha)")
+        obj.addProperty("App::PropertyFloatList", "InternalC0Gaps", "Result",
+                        "Max positional gap along each internal (spoke) edge")
+        obj.addProperty("App::PropertyFloatList", "InternalG1AnglesDeg", "Result",
+                        "Max angle between the normals across each internal edge (deg)")
+        obj.addProperty("App::PropertyFloatList", "InternalCurvatureMismatch", "Result",
+                        "Max normal-curvature difference across each internal edge (G2 check)")
+        obj.addProperty("App::PropertyFloat", "MaxInternalC0Gap", "Result",
+                        "Largest gap on the internal edges")
+        obj.addProperty("App::PropertyFloat", "MaxInternalG1AngleDeg", "Result",
+                        "Largest normal angle on the internal edges (deg)")
+        obj.addProperty("App::PropertyFloat", "InitialMaxG1AngleDeg", "Result",
+                        "Largest normal angle of the initial (Coons) patches, before the G1 step")
+        obj.addProperty("App::PropertyFloatList", "BoundaryDeviations", "Result",
+                        "Per boundary edge: max distance from the source edge to the fill (OCC)")
+        obj.addProperty("App::PropertyFloatList", "BoundaryApproximation", "Result",
+                        "Per boundary edge: deviation of its cubic Bézier (0 = exact)")
+        obj.addProperty("App::PropertyFloat", "MaxBoundaryDeviation", "Result",
+                        "Largest boundary deviation")
+        obj.addProperty("App::PropertyFloatList", "UsedSplitParameters", "Result",
+                        "Split parameters used (per edge; sigma = 1/(1+alpha))")
+        obj.addProperty("App::PropertyVector", "UsedCentre", "Result", "Centre used")
+        obj.addProperty("App::PropertyString", "G2Diagnostic", "Result",
+                        "Whether a G2 assembly exists (spec §8.4)")
+        obj.addProperty("App::PropertyStringList", "Warnings", "Result", "Notes from the fill")
+        obj.Samples = 33
+        for name in OUTPUTS:
+            obj.setEditorMode(name, 1)
+        obj.Proxy = self
+
+    def execute(self, obj):
+        centre = to_array([obj.Centre])[0] if obj.UseCentre else None
+        split = list(obj.SplitParameters) or None
+        samples = max(3, int(obj.Samples))
+        shape, nets, rec, extra = build_fill(obj.Edges, centre, split, samples)
+        obj.Shape = shape
+        obj.NumberOfSides = rec.n_sides
+        obj.Alphas = [float(a) for a in rec.alphas]
+        obj.Betas = [float(b) for b in rec.betas]
+        obj.Determinant = float(rec.det)
+        obj.InternalC0Gaps = [m["c0_gap"] for m in rec.internal]
+        obj.InternalG1AnglesDeg = [m["g1_angle_deg"] for m in rec.internal]
+        obj.InternalCurvatureMismatch = [m["curvature_mismatch"] for m in rec.internal]
+        obj.MaxInternalC0Gap = float(rec.max_gap)
+        obj.MaxInternalG1AngleDeg = float(rec.max_angle_deg)
+        obj.InitialMaxG1AngleDeg = float(max(m["g1_angle_deg"] for m in rec.internal_before))
+        obj.BoundaryDeviations = extra["boundary"]
+        obj.BoundaryApproximation = [float(d) for d in extra["fit_deviation"]]
+        obj.MaxBoundaryDeviation = float(max(extra["boundary"]))
+        obj.UsedSplitParameters = [float(s) for s in rec.split]
+        obj.UsedCentre = to_vector(rec.centre)
+        obj.G2Diagnostic = extra["g2"]["message"]
+        obj.Warnings = list(rec.warnings) + [
+            "%s approximated by a cubic (deviation %.3g)" % (n, d)
+            for n, d, x in zip(extra["names"], extra["fit_deviation"], extra["exact"]) if not x]
+
+    def onDocumentRestored(self, obj):
+        obj.Proxy = self
+
+    def dumps(self):
+        return None
+
+    def loads(self, state):
+        return None
+
+    __getstate__ = dumps
+    __setstate__ = loads
+
+
+def _links(edges):
+    """PropertyLinkSubList value from ``[(obj, "EdgeN"), ...]`` (subs grouped per object)."""
+    grouped = []
+    for item in edges:
+        obj, sub = item[0], item[1]
+        subs = [sub] if isinstance(sub, str) else list(sub)
+        for g in grouped:
+            if g[0] is obj:
+                g[1].extend(subs)
+                break
+        else:
+            grouped.append((obj, subs))
+    return [(o, tuple(s)) for o, s in grouped]
+
+
+def make_nsided_fill(edges, centre=None, split=None, doc=None, name="NSidedFill"):
+    """N-sided fill of the hole bounded by ``edges`` = ``[(obj, "EdgeN"), ...]``.
+
+    ``centre``: optional common corner (3-sequence or ``FreeCAD.Vector``); ``split``: optional
+    list of one parameter per edge in the order given.  Recomputes; check ``obj.isValid()``.
+    """
+    doc = doc or FreeCAD.ActiveDocument or FreeCAD.newDocument()
+    obj = doc.addObject("Part::FeaturePython", name)
+    NSidedFill(obj)
+    obj.Edges = _links(edges)
+    if split is not None:
+        # split follows the given edge order; the link list groups per object, so reorder
+        order = [(e[0].Name, e[1] if isinstance(e[1], str) else e[1][0]) for e in edges]
+        stored = [(o.Name, s) for o, subs in obj.Edges for s in subs]
+        obj.SplitParameters = [float(split[order.index(k)]) for k in stored]
+    if centre is not None:
+        obj.UseCentre = True
+        obj.Centre = to_vector(centre)
+    if FreeCAD.GuiUp:
+        from nurbs_wb.gui.vp_nsided_fill import ViewProviderNSidedFill
+        ViewProviderNSidedFill(obj.ViewObject)
+    doc.recompute()
+    return obj

@@ -1,0 +1,222 @@
+"""Resampled curve: data points spaced on a source edge, interpolated, with its errors.
+
+On recompute the linked edge becomes a curve source (:mod:`nurbs_wb.fc.edge_source`);
+``Spacing`` places the points (thesis Chapter 5, :mod:`nurbs_wb.core.spacing`),
+their number is fixed (``Count``), from the winding rule (5.12) or the smallest
+count meeting the tolerances (:mod:`nurbs_wb.core.point_count`); the points are
+interpolated with exact tangents (``Parameterisation`` + ``Magnitudes``, cubic,
+natural knots) and the maximum positional (4.7) and relative curvature (4.9)
+errors against the source are stored.  Shape = compound of the interpolated
+edge and the points as vertices.
+"""
+import FreeCAD
+
+from nurbs_wb.errors import InputError
+
+COUNT_MODES = ("fixed", "winding", "tolerance")
+OUTPUTS = ("Points", "PointCount", "MaxPositionalError", "MaxCurvatureError", "Condition",
+           "SourceKind", "Warnings")
+
+
+def _spacing_methods():
+    from nurbs_wb.core.spacing import SPACING_METHODS
+    return list(SPACING_METHODS)
+
+
+def _parameterisations():
+    from nurbs_wb.core.parameterisation import PARAMETERISATIONS
+    return [p for p in PARAMETERISATIONS if p != "Custom"]
+
+
+def _magnitudes():
+    from nurbs_wb.core.magnitudes import MAGNITUDES
+    return [m for m in MAGNITUDES if m != "Custom"]
+
+
+def resample_edge(edge, spacing="cpd", count_mode="fixed", count=8, positional_tol=0.0,
+                  curvature_tol=0.0, parameterisation="W1", magnitudes="FO",
+                  extra_per_section=False, max_count=200):
+    """Pure function: ``(Resampled, source)`` for a ``Part.Edge`` (see the module doc)."""
+    from nurbs_wb.core import point_count as pc
+    from nurbs_wb.fc.edge_source import edge_source
+    if count_mode not in COUNT_MODES:
+        raise InputError("unknown count mode %r; valid: %s" % (count_mode, ", ".join(COUNT_MODES)))
+    src = edge_source(edge)
+    if count_mode == "fixed":
+        n = int(count)
+        if n < 2:
+            raise InputError("Count must be at least 2, got %d" % n)
+        res = pc.resample(src, n, spacing, parameterisation, magnitudes)
+    elif count_mode == "winding":
+        n = pc.winding_rule_count(src, extra_per_section=extra_per_section).n
+        res = pc.resample(src, n, spacing, parameterisation, magnitudes)
+    else:
+        ptol = positional_tol if positional_tol and positional_tol > 0 else None
+        ctol = curvature_tol if curvature_tol and curvature_tol > 0 else None
+        if ptol is None and ctol is None:
+            raise InputError("count mode 'tolerance' needs PositionalTolerance > 0 and/or "
+                             "CurvatureTolerance > 0")
+        tc = pc.count_for_tolerance(src, ptol, ctol, spacing, parameterisation, magnitudes,
+                                    n_max=max_count)
+        res = tc.result
+        if res is None:
+            raise InputError("no point count up to %d could be interpolated" % max_count)
+        if not tc.met:
+            res.warnings.append("the tolerance is not met with the maximum of %d points"
+                                % max_count)
+    return res, src
+
+
+def build_shape(res):
+    """Compound of the interpolated edge and the data points as vertices."""
+    import Part
+    from nurbs_wb.fc.convert import curve_to_part, to_vector
+    parts = [curve_to_part(res.curve).toShape()]
+    parts += [Part.Vertex(to_vector(p)) for p in res.spacing.points]
+    return Part.Compound(parts)
+
+
+class ResampledCurve:
+    """Proxy of the resampled curve (``Part::FeaturePython``)."""
+
+    def __init__(self, obj):
+        obj.addProperty("App::PropertyLinkSub", "Source", "Source",
+                        "Source edge (object + EdgeN), or an object with a single edge")
+        obj.addProperty("App::PropertyEnumeration", "Spacing", "Spacing",
+                        "Spacing method (thesis Ch.5): distance, angle, weighted (5.5), mia "
+                        "(strictly convex only), cpd (5.7-5.9, recommended), icpd (inflections)")
+        obj.addProperty("App::PropertyEnumeration", "CountMode", "Spacing",
+                        "fixed = Count points; winding = rule (5.12) per convex section; "
+                        "tolerance = smallest count meeting the tolerances")
+        obj.addProperty("App::PropertyIntegerConstraint", "Count", "Spacing",
+                        "Number of points for CountMode = fixed")
+        obj.addProperty("App::PropertyBool", "ExtraPerSection", "Spacing",
+                        "Winding rule: one extra point per convex section (strongly varying "
+                        "curvature)")
+        obj.addProperty("App::PropertyFloat", "PositionalTolerance", "Spacing",
+                        "CountMode = tolerance: max positional error (0 = not used)")
+        obj.addProperty("App::PropertyFloat", "CurvatureTolerance", "Spacing",
+                        "CountMode = tolerance: max relative curvature error in % (0 = not used)")
+        obj.addProperty("App::PropertyIntegerConstraint", "MaxCount", "Spacing",
+                        "CountMode = tolerance: largest count tried")
+        obj.addProperty("App::PropertyEnumeration", "Parameterisation", "Interpolation",
+                        "Data parameterisation (W1 recommended, thesis Ch.4)")
+        obj.addProperty("App::PropertyEnumeration", "Magnitudes", "Interpolation",
+                        "End derivative magnitudes (FO recommended)")
+        obj.addProperty("App::PropertyVectorList", "Points", "Result", "The spaced data points")
+        obj.addProperty("App::PropertyInteger", "PointCount", "Result", "Number of points")
+        obj.addProperty("App::PropertyFloat", "MaxPositionalError", "Result",
+                        "Max positional error against the source (thesis (4.7))")
+        obj.addProperty("App::PropertyFloat", "MaxCurvatureError", "Result",
+                        "Max relative curvature error against the source, % (thesis (4.9))")
+        obj.addProperty("App::PropertyFloat", "Condition", "Result",
+                        "How well the spacing condition holds (CPD: spread of d+e)")
+        obj.addProperty("App::PropertyString", "SourceKind", "Result",
+                        "How the source edge is evaluated")
+        obj.addProperty("App::PropertyStringList", "Warnings", "Result", "Warnings")
+        obj.Spacing = _spacing_methods()
+        obj.Spacing = "cpd"
+        obj.CountMode = list(COUNT_MODES)
+        obj.CountMode = "fixed"
+        obj.Count = (8, 2, 10000, 1)
+        obj.MaxCount = (200, 3, 10000, 1)
+        obj.PositionalTolerance = 0.0
+        obj.CurvatureTolerance = 0.0
+        obj.Parameterisation = _parameterisations()
+        obj.Parameterisation = "W1"
+        obj.Magnitudes = _magnitudes()
+        obj.Magnitudes = "FO"
+        for name in OUTPUTS:
+            obj.setEditorMode(name, 1)
+        obj.Proxy = self
+
+    def compute(self, obj):
+        """``(Resampled, source)`` from the properties (no side effects)."""
+        from nurbs_wb.fc.edge_source import linked_edge
+        if obj.Source is None:
+            raise InputError("the resampled curve has no source: link an edge")
+        src_obj, subs = obj.Source
+        edge = linked_edge(src_obj, subs)
+        return resample_edge(edge, obj.Spacing, obj.CountMode, obj.Count,
+                             obj.PositionalTolerance, obj.CurvatureTolerance,
+                             obj.Parameterisation, obj.Magnitudes, obj.ExtraPerSection,
+                             obj.MaxCount)
+
+    def execute(self, obj):
+        from nurbs_wb.fc.convert import to_vectors
+        res, src = self.compute(obj)
+        shape = build_shape(res)
+        obj.Shape = shape
+        obj.Points = to_vectors(res.spacing.points)
+        obj.PointCount = int(res.n)
+        obj.MaxPositionalError = float(res.max_positional_error)
+        cur = res.max_curvature_error
+        obj.MaxCurvatureError = float(cur) if cur is not None else -1.0
+        obj.Condition = float(res.spacing.condition)
+        obj.SourceKind = str(getattr(src, "kind", ""))
+        obj.Warnings = [str(w) for w in res.warnings]
+
+    def onDocumentRestored(self, obj):
+        obj.Proxy = self
+
+    def dumps(self):
+        return None
+
+    def loads(self, state):
+        return None
+
+    __getstate__ = dumps
+    __setstate__ = loads
+
+
+def make_resampled_curve(source_edge_link, spacing="cpd", count_mode="fixed", count=8,
+                         tolerance=None, curvature_tolerance=None, parameterisation="W1",
+                         magnitudes="FO", extra_per_section=False, doc=None):
+    """Create a resampled curve.
+
+    ``source_edge_link``: ``(obj, "EdgeN")``, ``(obj, ["EdgeN"])`` or an object with one
+    edge.  ``tolerance`` (positional) / ``curvature_tolerance`` (%) are used with
+    ``count_mode="tolerance"``.
+    """
+    from nurbs_wb.core.spacing import SPACING_METHODS
+    if isinstance(source_edge_link, (tuple, list)):
+        src_obj, subs = source_edge_link
+        if isinstance(subs, str):
+            subs = [subs] if subs else []
+    else:
+        src_obj, subs = source_edge_link, []
+    if src_obj is None:
+        raise InputError("no source curve: give an object (and its EdgeN)")
+    doc = doc or src_obj.Document or FreeCAD.ActiveDocument
+    if spacing not in SPACING_METHODS:
+        raise InputError("unknown spacing method %r; valid: %s"
+                         % (spacing, ", ".join(SPACING_METHODS)))
+    if count_mode not in COUNT_MODES:
+        raise InputError("unknown count mode %r; valid: %s" % (count_mode, ", ".join(COUNT_MODES)))
+    if parameterisation not in _parameterisations():
+        raise InputError("unknown parameterisation %r; valid: %s"
+                         % (parameterisation, ", ".join(_parameterisations())))
+    if magnitudes not in _magnitudes():
+        raise InputError("unknown magnitudes %r; valid: %s"
+                         % (magnitudes, ", ".join(_magnitudes())))
+    from nurbs_wb.fc.edge_source import linked_edge
+    linked_edge(src_obj, subs)              # validate the link before creating anything
+    obj = doc.addObject("Part::FeaturePython", "ResampledCurve")
+    ResampledCurve(obj)
+    obj.Source = (src_obj, list(subs))
+    obj.Spacing = spacing
+    obj.CountMode = count_mode
+    obj.Count = max(2, int(count))
+    obj.ExtraPerSection = bool(extra_per_section)
+    if tolerance is not None:
+        obj.PositionalTolerance = float(tolerance)
+    if curvature_tolerance is not None:
+        obj.CurvatureTolerance = float(curvature_tolerance)
+    obj.Parameterisation = parameterisation
+    obj.Magnitudes = magnitudes
+    obj.Label = "Resampled_" + src_obj.Label
+    if FreeCAD.GuiUp:
+        from nurbs_wb.gui.vp_spacing import ViewProviderResampledCurve
+        ViewProviderResampledCurve(obj.ViewObject)
+    obj.recompute()
+    return obj

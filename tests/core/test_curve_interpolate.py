@@ -1,0 +1,224 @@
+"""interpolate_curve and its building blocks: interpolation, end derivatives, periodic, errors."""
+import numpy as np
+import pytest
+from scipy.interpolate import make_interp_spline
+
+from nurbs_wb.core.interpolate import (
+    CurveBuild, assemble_rhs, curve_system, interpolate_curve, interpolate_with_parameters,
+    periodic_system)
+from nurbs_wb.core.knots import KNOT_METHODS
+from nurbs_wb.core.magnitudes import MAGNITUDES
+from nurbs_wb.core.parameterisation import PARAMETERISATIONS
+from nurbs_wb.core.tangents import estimate_tangents
+from nurbs_wb.errors import InputError, MethodDomainError, NurbsError, SingularSystemError
+
+METHODS = [m for m in PARAMETERISATIONS if m != "Custom"]
+
+
+def spiral(n=11, closed=False):
+    a = np.linspace(0, 2 * np.pi if closed else 1.6 * np.pi, n, endpoint=not closed)
+    r = 1 + 0.25 * np.sin(3 * a) if closed else 1 + 0.1 * a
+    return np.c_[r * np.cos(a), r * np.sin(a), 0.2 * np.sin(a)]
+
+
+def rel_err(curve, u, Q):
+    return np.abs(curve.evaluate(u) - Q).max() / np.abs(Q).max()
+
+
+@pytest.mark.parametrize("method", METHODS)
+@pytest.mark.parametrize("mag", [m for m in MAGNITUDES if m != "Custom"])
+def test_constrained_all_methods_pass_through_points(method, mag):
+    Q = spiral()
+    curve, b = interpolate_curve(Q, parameterisation=method, magnitudes=mag)
+    assert rel_err(curve, b.params, Q) < 1e-10
+    d = curve.derivative(np.array([0.0, 1.0]), 1)
+    assert np.allclose(d, b.end_derivatives, rtol=1e-10, atol=1e-12 * np.abs(d).max())
+    assert np.allclose(b.end_derivatives, [b.tau0 * b.tangents[0], b.tau1 * b.tangents[-1]])
+
+
+@pytest.mark.parametrize("degree", [2, 3, 4, 5, 6])
+@pytest.mark.parametrize("knots", KNOT_METHODS)
+@pytest.mark.parametrize("constrained", [True, False])
+@pytest.mark.parametrize("method", ["W1", "CL", "ES", "CA"])
+def test_every_degree_and_knot_choice(degree, knots, constrained, method):
+    Q = spiral(13)
+    if knots == "uniform":
+        method = "ES"      # uniform knots are only safe with near-uniform parameters
+    curve, b = interpolate_curve(Q, degree=degree, parameterisation=method, knots=knots,
+                                 constrained=constrained)
+    assert curve.degree == degree and b.knot_method == knots
+    assert rel_err(curve, b.params, Q) < 1e-10
+    if constrained:
+        assert np.allclose(curve.derivative(np.array([0.0, 1.0])), b.end_derivatives,
+                           rtol=1e-9, atol=1e-9)
+    else:
+        assert b.magnitudes is None and b.end_derivatives is None
+
+
+def test_degree_one_unconstrained_is_the_polyline():
+    Q = spiral(6)
+    curve, b = interpolate_curve(Q, degree=1, parameterisation="CL", constrained=False)
+    assert np.allclose(curve.poles, Q)
+
+
+@pytest.mark.parametrize("method", METHODS)
+@pytest.mark.parametrize("degree", [1, 2, 3, 4, 5])
+def test_closed_periodic_passes_through_points_and_is_smooth_at_seam(method, degree):
+    Q = spiral(12, closed=True)
+    curve, b = interpolate_curve(Q, degree=degree, parameterisation=method, closed=True)
+    assert curve.periodic and b.closed and not b.constrained and b.params.shape == (13,)
+    assert rel_err(curve, b.params[1:], np.roll(Q, -1, axis=0)) < 1e-10
+    lo, hi = curve.domain
+    assert hi - lo == pytest.approx(1.0)
+    assert np.allclose(curve.poles[-degree:], curve.poles[:degree]) if degree else True
+    for k in range(0, degree):                     # C^{p-1} at the seam (C2 for cubics)
+        d_lo, d_hi = curve.derivative(lo, k), curve.derivative(hi, k)
+        assert np.abs(d_lo - d_hi).max() <= 1e-9 * max(1.0, np.abs(d_lo).max()), k
+    if degree == 3:                                # numerically: one-sided differences agree
+        h = 1e-5
+        left = curve.derivative(hi - h, 2)
+        right = curve.derivative(lo + h, 2)
+        assert np.abs(left - right).max() < 1e-3 * np.abs(left).max()
+
+
+def test_closed_drops_repeated_last_point_and_uses_cyclic_tangents():
+    Q = spiral(10, closed=True)
+    a = np.linspace(0, 2 * np.pi, 10, endpoint=False)
+    c1, b1 = interpolate_curve(np.vstack([Q, Q[:1]]), closed=True)
+    c2, b2 = interpolate_curve(Q, closed=True)
+    assert any("dropped" in w for w in b1.warnings)
+    assert np.allclose(c1.poles, c2.poles)
+    assert np.allclose(b2.tangents, estimate_tangents(Q, "circle", closed=True))
+    # exact circle tangents on a circle: W0 and CO parameters are uniform
+    C = np.c_[np.cos(a), np.sin(a), 0 * a]
+    _, bc = interpolate_curve(C, parameterisation="W1", closed=True)
+    assert np.allclose(bc.params, np.linspace(0, 1, 11))
+
+
+def test_polynomial_reproduced_with_custom_params_and_exact_end_derivatives():
+    coef = np.array([[1.0, -2.0, 0.5], [0.3, 1.0, -1.0], [2.0, 0.1, 0.7], [-1.5, 0.4, 0.2]])
+
+    def f(u, k=0):
+        powers = np.array([[1, u, u * u, u ** 3], [0, 1, 2 * u, 3 * u * u]][k])
+        return powers @ coef
+    u = np.array([0.0, 0.13, 0.3, 0.38, 0.6, 0.77, 1.0])
+    Q = np.array([f(x) for x in u])
+    D = np.array([f(0.0, 1), f(1.0, 1)])
+    curve, b = interpolate_curve(Q, parameters=u * 3 + 2, magnitudes="Custom", end_tangents=D)
+    assert b.parameterisation == "Custom" and np.allclose(b.params, u)
+    uu = np.linspace(0, 1, 101)
+    assert np.abs(curve.evaluate(uu) - np.array([f(x) for x in uu])).max() < 1e-13
+
+
+def test_equals_scipy_make_interp_spline():
+    Q = spiral(15)
+    for method, mag in (("CL", "TCL"), ("W1", "FO"), ("CA", "TAL")):
+        curve, b = interpolate_curve(Q, parameterisation=method, magnitudes=mag)
+        d0, d1 = b.end_derivatives
+        ref = make_interp_spline(b.params, Q, k=3, t=b.knots, bc_type=([(1, d0)], [(1, d1)]))
+        assert np.abs(ref.c - curve.poles).max() < 1e-12 * np.abs(curve.poles).max()
+        uc, bu = interpolate_curve(Q, parameterisation=method, constrained=False)
+        ref = make_interp_spline(bu.params, Q, k=3)
+        assert np.allclose(ref.t, bu.knots)
+        assert np.abs(ref.c - uc.poles).max() < 1e-12 * np.abs(uc.poles).max()
+
+
+def test_build_record():
+    Q = spiral()
+    curve, b = interpolate_curve(Q)
+    assert isinstance(b, CurveBuild)
+    assert (b.parameterisation, b.magnitudes, b.knot_method, b.degree) == ("W1", "FO", "natural", 3)
+    assert b.constrained and not b.closed and b.tangent_source == "estimated:circle"
+    assert np.array_equal(b.knots, curve.knots) and b.params.shape == (11,)
+    assert b.end_derivatives.shape == (2, 3) and b.tangents.shape == (11, 3)
+    _, b = interpolate_curve(Q, parameterisation="CL", constrained=False)
+    assert b.tangents is None and b.tangent_source is None
+
+
+def test_given_tangents_override_and_nan_rows_are_estimated():
+    Q = spiral()
+    est = estimate_tangents(Q, "bessel")
+    T = np.full((11, 3), np.nan)
+    T[4] = 2.0 * (est[4] + [0.0, 0.0, 0.1])
+    _, b = interpolate_curve(Q, tangents=T, tangent_method="bessel")
+    assert b.tangent_source == "given+estimated:bessel"
+    assert np.allclose(b.tangents[4], T[4] / np.linalg.norm(T[4]))
+    assert np.allclose(b.tangents[5], est[5])
+    _, b = interpolate_curve(Q, tangents=est * 3.0, end_tangents=[[1, 0, 0], [np.nan] * 3])
+    assert b.tangent_source == "given"
+    assert np.allclose(b.tangents[0], [1, 0, 0]) and np.allclose(b.tangents[-1], est[-1])
+
+
+def test_curve_system_many_rhs_and_layout():
+    Q = spiral(9)
+    s = np.linspace(0, 1, 9)
+    sys_, U = curve_system(s, 3, "natural", constrained=True)
+    assert sys_.n == 11 and len(U) == 15
+    D1 = np.array([[1.0, 0, 0], [0, 1.0, 0]])
+    D2 = np.array([[0, 2.0, 0], [0, 0, 3.0]])
+    rhs = np.concatenate([assemble_rhs(Q, D1), assemble_rhs(2 * Q, D2)], axis=1)
+    X = sys_.solve(rhs)
+    assert np.allclose(X[:, :3], interpolate_with_parameters(Q, s, 3, U, D1).poles)
+    assert np.allclose(X[:, 3:], interpolate_with_parameters(2 * Q, s, 3, U, D2).poles)
+    assert np.array_equal(assemble_rhs(Q, D1)[[1, -2]], D1)
+    dense = sys_.to_dense()
+    assert np.allclose(dense[1, :2], [-3 / U[4], 3 / U[4]])     # spec §2.2 row 2
+    assert np.allclose(dense[-2, -2:], [-3 / (1 - U[-5]), 3 / (1 - U[-5])])
+    psys, PU = periodic_system(np.linspace(0, 1, 10), 3)
+    assert psys.n == 9 and len(PU) == 9 + 3 + 4
+
+
+def test_singular_knots_are_reported():
+    Q = spiral(8)
+    with pytest.raises(SingularSystemError):
+        interpolate_with_parameters(Q, np.r_[0, 0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 1.0],
+                                    3, "uniform")
+
+
+def bad_inputs():
+    Q = spiral(6)
+    dup = Q.copy()
+    dup[3] = dup[2]
+    nan = Q.copy()
+    nan[2, 1] = np.nan
+    inf = Q.copy()
+    inf[0, 0] = np.inf
+    zero_t = np.tile([1.0, 0, 0], (6, 1))
+    zero_t[2] = 0
+    return [
+        (dict(points=Q[:3], degree=3, constrained=False), "at least 4 points"),
+        (dict(points=Q[:1]), "at least 2 points"),
+        (dict(points=Q[:3], degree=3, closed=True), "at least 4 distinct points"),
+        (dict(points=dup), "points 2 and 3 coincide"),
+        (dict(points=nan), "NaN or inf"),
+        (dict(points=inf), "NaN or inf"),
+        (dict(points=Q, tangents=zero_t), "tangents row 2 is a zero vector"),
+        (dict(points=Q, end_tangents=[[0, 0, 0], [1, 0, 0]]), "end_tangents row 0 is a zero"),
+        (dict(points=Q[:, 0]), "shape"),
+        (dict(points=np.zeros((5, 4))), "shape"),
+        (dict(points=Q, tangents=np.ones((5, 3))), "tangents must have 6 rows"),
+        (dict(points=Q, end_tangents=np.ones((3, 3))), "end_tangents must have 2 rows"),
+        (dict(points=[["a", 1, 2]] * 4), "numeric"),
+        (dict(points=Q, degree=0), "positive integer"),
+        (dict(points=Q, degree=2.5), "positive integer"),
+        (dict(points=Q, parameterisation="Chord"), "valid: ES, CL, Cent"),
+        (dict(points=Q, knots="open"), "natural, averaged, uniform"),
+        (dict(points=Q, tangent_method="spline"), "circle, bessel"),
+        (dict(points=Q, parameterisation="Custom"), "Custom parameterisation needs"),
+        (dict(points=Q, parameters=[0, 1, 2, 3, 3, 4]), "strictly increasing"),
+    ]
+
+
+@pytest.mark.parametrize("kwargs,match", bad_inputs())
+def test_bad_input_rejected(kwargs, match):
+    with pytest.raises(NurbsError, match=match) as info:
+        interpolate_curve(**kwargs)
+    assert isinstance(info.value, InputError)
+
+
+def test_method_domain_errors_propagate():
+    a = np.linspace(0, np.pi, 5)
+    Q = np.c_[np.cos(a), np.sin(a), 0 * a]
+    T = np.tile([1.0, 0.0, 0.0], (5, 1))           # tangents far from the data: W2a fails
+    with pytest.raises(MethodDomainError, match="W2a fails on segment"):
+        interpolate_curve(Q, parameterisation="W2a", tangents=T)

@@ -1,0 +1,24 @@
+"""Report generator: collects study sections; a missing study is reported, not fatal."""
+import os
+
+from nurbs_wb.studies import report
+
+
+def test_module_list():
+    assert report.STUDY_MODULES[0] == "nurbs_wb.studies.chapter4"
+    for name in ("chapter5", "chapter6", "chapter7", "course_demos"):
+        assert "nurbs_wb.studies." + name in report.STUDY_MODULES
+
+
+def test_write_report_with_a_missing_study(tmp_path, monkeypatch):
+    from nurbs_wb.studies import chapter4
+    monkeypatch.setattr(chapter4, "CASES", (1,))
+    res = report.write_report(str(tmp_path / "rep"),
+                              modules=["nurbs_wb.studies.chapter4", "nurbs_wb.studies.nope"])
+    assert [s["status"] for s in res] == ["ok", "not available"]
+    assert "nope" in res[1]["error"]
+    assert os.fspath(res) == str(res) == res.path == str(tmp_path / "rep" / "index.html")
+    page = open(res.path, encoding="utf-8").read()
+    assert "Chapter 4" in page and "not available: ModuleNotFoundError" in page
+    assert "<img src='chapter4_case1_error.png'>" in page
+    assert (tmp_path / "rep" / "chapter4_case1_error.png").exists()

@@ -1,0 +1,159 @@
+"""Spacing methods of thesis Chapter 5 (spec §6)."""
+import numpy as np
+import pytest
+
+from nurbs_wb.core.bspline import BSplineCurve, clamped_knots
+from nurbs_wb.core.curve_source import AnalyticCurve, CircleArc, PointString, SplineSource
+from nurbs_wb.core.gcs import GCS
+from nurbs_wb.core.spacing import (SPACING_METHODS, cpd_sums, length_at_winding,
+                                   mia_residuals, space_points)
+from nurbs_wb.errors import InputError, MethodDomainError
+
+T51 = GCS(1.393465, -0.952602, 0.000002, 20.587628)
+T52 = GCS(24.0, -0.58, 0.16, -0.65)
+
+
+def _ellipse(a=3.0, b=1.0):
+    return AnalyticCurve(lambda t: np.stack([a * np.cos(t), b * np.sin(t)], 1),
+                         lambda t: np.stack([-a * np.sin(t), b * np.cos(t)], 1),
+                         lambda t: np.stack([-a * np.cos(t), -b * np.sin(t)], 1),
+                         0.0, 0.8 * np.pi)
+
+
+def _s_spline():
+    P = np.array([[0, 0, 0], [1, 1, 0], [2, 1, 0], [3, -1, 0], [4, -1, 0], [5, 0, 0]], float)
+    return SplineSource(BSplineCurve(3, clamped_knots(3, [1 / 3, 2 / 3]), P))
+
+
+def _spread(v):
+    return (v.max() - v.min()) / v.mean()
+
+
+@pytest.mark.parametrize("src,n", [(T51, 8), (T52, 10), (_ellipse(), 9), (_s_spline(), 7)])
+def test_cpd_sums_are_equal(src, n):
+    r = space_points(src, n, "cpd")
+    s = cpd_sums(src, r.lengths)
+    assert s.size == n - 1
+    assert _spread(s) < 1e-9
+    assert r.condition < 1e-9
+    # recompute d_k + e_k directly from the returned points and tangents
+    c = np.diff(r.points, axis=0)
+    d = np.linalg.norm(np.cross(c, r.tangents[1:]), axis=1)
+    e = np.linalg.norm(np.cross(c, r.tangents[:-1]), axis=1)
+    assert _spread(d + e) < 1e-9
+
+
+def test_icpd_condition_with_reflection_and_differs_on_inflecting_curve():
+    r = space_points(T52, 10, "icpd")
+    assert _spread(cpd_sums(T52, r.lengths, inflecting=True)) < 1e-9
+    c = space_points(T52, 10, "cpd")
+    assert np.max(np.abs(r.lengths - c.lengths)) > 1e-3
+
+
+@pytest.mark.parametrize("src", [T51, _ellipse()])
+def test_icpd_equals_cpd_without_inflections(src):
+    a, b = space_points(src, 8, "cpd"), space_points(src, 8, "icpd")
+    assert np.allclose(a.lengths, b.lengths, rtol=0, atol=1e-12)
+
+
+def test_on_a_circle_cpd_distance_angle_coincide():
+    c = CircleArc((1.0, -2.0), 2.5, 0.3, 4.0)
+    ref = np.linspace(0, c.length, 9)
+    for m in SPACING_METHODS:
+        r = space_points(c, 9, m)
+        assert np.allclose(r.lengths, ref, atol=1e-11), m
+    g = GCS(3.0, 0.4, 0.8, 0.8)     # the GCS circle special case
+    r = space_points(g, 7, "cpd")
+    assert np.allclose(r.lengths, np.linspace(0, 3.0, 7), atol=1e-11)
+
+
+@pytest.mark.parametrize("m", [m for m in SPACING_METHODS if m != "mia"])
+def test_end_points_fixed_and_increasing(m):
+    for src in (T51, T52):
+        r = space_points(src, 9, m)
+        assert r.lengths[0] == 0.0 and r.lengths[-1] == src.length
+        assert np.allclose(r.points[[0, -1]], src.point_at_length([0.0, src.length]))
+        assert np.all(np.diff(r.lengths) > 0)
+        assert np.allclose(np.linalg.norm(r.tangents, axis=1), 1.0)
+
+
+def test_mia_tangent_parallel_to_neighbour_chord():
+    for src, n in ((T51, 8), (_ellipse(), 10)):
+        r = space_points(src, n, "mia")
+        assert r.lengths[0] == 0.0 and r.lengths[-1] == src.length
+        assert np.max(mia_residuals(r.points, r.tangents)) < 1e-10
+        assert r.condition < 1e-10
+
+
+def test_mia_on_full_ellipse_quarter_matches_equal_parameter_steps():
+    # Smith (1971): equal steps of the ellipse parameter maximise the inscribed area.
+    a, b = 3.0, 1.0
+    e = AnalyticCurve(lambda t: np.stack([a * np.cos(t), b * np.sin(t)], 1),
+                      lambda t: np.stack([-a * np.sin(t), b * np.cos(t)], 1),
+                      lambda t: np.stack([-a * np.cos(t), -b * np.sin(t)], 1), 0.0, np.pi)
+    r = space_points(e, 7, "mia")
+    assert np.allclose(e.parameter_at_length(r.lengths), np.linspace(0, np.pi, 7), atol=1e-10)
+
+
+@pytest.mark.parametrize("src", [T52, _s_spline()])
+def test_mia_refuses_non_convex(src):
+    with pytest.raises(MethodDomainError, match="strictly convex"):
+        space_points(src, 8, "mia")
+
+
+def test_mia_refuses_straight_line():
+    line = AnalyticCurve(lambda t: np.stack([t, 2 * t], 1), lambda t: np.stack([1 + 0 * t, 2 + 0 * t], 1),
+                         lambda t: np.zeros((np.size(t), 2)), 0.0, 1.0)
+    with pytest.raises(MethodDomainError):
+        space_points(line, 5, "mia")
+    r = space_points(line, 5, "cpd")            # degenerates to distance with a warning
+    assert np.allclose(r.lengths, np.linspace(0, line.length, 5)) and r.warnings
+
+
+def test_angle_is_monotone_through_inflections_and_equal_in_absolute_turning():
+    r = space_points(T52, 10, "angle")
+    w = T52.winding_at_length(r.lengths)
+    assert np.allclose(np.diff(w), T52.total_winding / 9, rtol=1e-10)
+    assert np.all(np.diff(r.lengths) > 0)
+    xi = np.linspace(0, T52.length, 50)
+    assert np.allclose(length_at_winding(T52, T52.winding_at_length(xi)), xi, atol=1e-10)
+
+
+def test_weighted_is_formula_5_5():
+    for src in (T51, T52):
+        d = space_points(src, 8, "distance").lengths
+        a = space_points(src, 8, "angle").lengths
+        w = space_points(src, 8, "weighted").lengths
+        assert np.allclose(w, d / 3 + 2 * a / 3, atol=1e-14)
+
+
+def _damped():
+    x = np.linspace(0, 12, 121)
+    q = np.sqrt(3) / 2
+    y = 1 - np.exp(-x / 2) * np.cos(q * x) + 19 / np.sqrt(3) * np.exp(-x / 2) * np.sin(q * x)
+    dy = (0.5 * np.exp(-x / 2) * np.cos(q * x) + q * np.exp(-x / 2) * np.sin(q * x)
+          + 19 / np.sqrt(3) * np.exp(-x / 2) * (-0.5 * np.sin(q * x) + q * np.cos(q * x)))
+    return x, np.stack([x, y], 1), np.stack([np.ones_like(x), dy], 1)
+
+
+@pytest.mark.parametrize("m", ["distance", "angle", "weighted", "cpd", "icpd"])
+def test_point_string_results_are_samples(m):
+    x, P, T = _damped()
+    ps = PointString(P, tangents=T)
+    r = space_points(ps, 15, m)
+    assert r.indices[0] == 0 and r.indices[-1] == 120 and np.all(np.diff(r.indices) > 0)
+    assert np.array_equal(r.points, ps.samples[r.indices])
+    Tn = T / np.linalg.norm(T, axis=1)[:, None]
+    assert np.allclose(r.tangents[:, :2], Tn[r.indices], atol=1e-14)
+    with pytest.raises(MethodDomainError):
+        space_points(ps, 15, "mia")
+
+
+def test_bad_input():
+    with pytest.raises(InputError, match="unknown spacing method"):
+        space_points(T51, 8, "chord")
+    with pytest.raises(InputError, match="integer >= 2"):
+        space_points(T51, 1, "cpd")
+    x, P, T = _damped()
+    with pytest.raises(InputError, match="cannot choose"):
+        space_points(PointString(P[:10]), 11, "distance")

@@ -1,0 +1,160 @@
+"""Surface interpolation (thesis (2.9)-(2.14), (2.47)-(2.48)) and its input checks."""
+import numpy as np
+import pytest
+
+from nurbs_wb.core import twist as tw
+from nurbs_wb.core.bspline_surface import BSplineSurface
+from nurbs_wb.core.knots import make_knots
+from nurbs_wb.core.parameterisation import parameterise
+from nurbs_wb.core.surface_interpolate import (ConstrainedLayout, interpolate_surface,
+                                               reconcile_parameters, validate_grid)
+from nurbs_wb.errors import InputError, NurbsError
+
+
+def wavy_grid(R=6, C=7):
+    """A smooth doubly curved grid with uneven spacing (no method's domain limits hit)."""
+    x = np.linspace(0, 1, R) ** 1.15
+    y = np.linspace(0, 1, C) ** 0.9
+    X, Y = np.meshgrid(3 * x, 2 * y, indexing="ij")
+    Z = 0.3 * np.sin(1.3 * X) * np.cos(1.1 * Y) + 0.1 * X * Y
+    return np.stack([X + 0.1 * Y, Y, Z], axis=-1)
+
+
+def max_rel_residual(surf, build, Q):
+    uu, vv = np.meshgrid(build.params_u, build.params_v, indexing="ij")
+    return np.abs(surf.evaluate(uu, vv) - Q).max() / np.abs(Q).max()
+
+
+POINT_ONLY = ("ES", "CL", "Cent", "Geom", "Harm", "CA", "CO")
+W_FAMILY = ("FSimp", "W0", "W0RP", "W0RC", "W1", "W2a", "W2b", "W2c")
+
+
+@pytest.mark.parametrize("par", POINT_ONLY + W_FAMILY)
+@pytest.mark.parametrize("twist", tw.TWIST_METHODS)
+def test_constrained_passes_through_every_point(par, twist):
+    Q = wavy_grid()
+    for mag in ("FO", "TCL", "FSimp", "Own", "TAL"):
+        surf, build = interpolate_surface(Q, parameterisation=par, magnitudes=mag, twist=twist)
+        assert max_rel_residual(surf, build, Q) < 1e-10, (par, mag, twist)
+        assert build.twists.shape == (4, 3) and build.twist_method == twist
+        Du, Dv = build.cross_derivatives
+        assert Du.shape == (2, Q.shape[1], 3) and Dv.shape == (Q.shape[0], 2, 3)
+
+
+@pytest.mark.parametrize("par", POINT_ONLY + W_FAMILY)
+@pytest.mark.parametrize("degree", [(1, 1), (2, 3), (3, 3), (4, 5), (5, 2)])
+def test_unconstrained_passes_through_every_point(par, degree):
+    Q = wavy_grid()
+    surf, build = interpolate_surface(Q, parameterisation=par, constrained=False, degree=degree)
+    assert (surf.degree_u, surf.degree_v) == degree
+    assert max_rel_residual(surf, build, Q) < 1e-10
+    assert build.twists is None
+
+
+@pytest.mark.parametrize("knots", ["natural", "averaged"])
+@pytest.mark.parametrize("degree", [(2, 2), (3, 3), (4, 3), (5, 5)])
+def test_other_knots_and_degrees(knots, degree):
+    Q = wavy_grid(8, 9)
+    for constrained in (True, False):
+        surf, build = interpolate_surface(Q, parameterisation="CL", knots=knots,
+                                          degree=degree, constrained=constrained)
+        assert max_rel_residual(surf, build, Q) < 1e-10
+
+
+def test_reconciled_parameters_are_row_and_column_means():
+    Q = wavy_grid()
+    s, t, _ = reconcile_parameters(Q, "CL")
+    cols = [parameterise(Q[:, l], "CL").params for l in range(Q.shape[1])]
+    rows = [parameterise(Q[k], "CL").params for k in range(Q.shape[0])]
+    np.testing.assert_allclose(s, np.mean(cols, axis=0), atol=1e-15)
+    np.testing.assert_allclose(t, np.mean(rows, axis=0), atol=1e-15)
+    _, build = interpolate_surface(Q, parameterisation="CL")
+    np.testing.assert_allclose(build.params_u, s)
+    np.testing.assert_allclose(build.knots_u, make_knots(s, 3, "natural", True))
+
+
+def bicubic_case(R=5, C=6, seed=1):
+    rng = np.random.default_rng(seed)
+    s = np.sort(np.r_[0, rng.uniform(0.05, 0.95, R - 2), 1])
+    t = np.sort(np.r_[0, rng.uniform(0.05, 0.95, C - 2), 1])
+    ku, kv = make_knots(s, 3, "natural", True), make_knots(t, 3, "natural", True)
+    true = BSplineSurface(3, 3, ku, kv, rng.normal(size=(R + 2, C + 2, 3)))
+    uu, vv = np.meshgrid(s, t, indexing="ij")
+    Du = np.stack([true.partial(np.full(C, s[0]), t, 1, 0), true.partial(np.full(C, 1.0), t, 1, 0)])
+    Dv = np.stack([true.partial(s, np.full(R, 0.0), 0, 1), true.partial(s, np.full(R, 1.0), 0, 1)],
+                  axis=1)
+    T = np.array([true.twist(float(a), float(b)) for a, b in tw.CORNERS])
+    return true, true.evaluate(uu, vv), s, t, Du, Dv, T
+
+
+@pytest.mark.parametrize("shape", [(2, 2), (3, 2), (5, 6), (9, 4)])
+def test_true_derivatives_and_twists_reproduce_a_bicubic_spline(shape):
+    true, Q, s, t, Du, Dv, T = bicubic_case(*shape)
+    surf, build = interpolate_surface(Q, params=(s, t), cross_derivatives=(Du, Dv), twists=T)
+    np.testing.assert_allclose(surf.poles, true.poles, atol=1e-11 * np.abs(true.poles).max())
+    assert build.twist_method == "given" and build.magnitudes == "given"
+    np.testing.assert_allclose(build.twists, T)
+
+
+def test_twist_influence_is_the_response_to_a_unit_twist():
+    _, Q, s, t, Du, Dv, T = bicubic_case(6, 5)
+    lay = ConstrainedLayout(s, t, (3, 3), make_knots(s, 3), make_knots(t, 3))
+    G = lay.twist_influence()
+    mid = tw.corner_midparams(s, t)
+    zero = np.zeros((4, 3))
+    for c2 in range(4):
+        unit = zero.copy()
+        unit[c2, 0] = 1.0
+        surf = lay.surface(np.zeros_like(Q), np.zeros_like(Du), np.zeros_like(Dv), unit)
+        np.testing.assert_allclose(surf.evaluate(mid[:, 0], mid[:, 1])[:, 0], G[:, c2],
+                                   atol=1e-15)
+
+
+def test_build_record_labels_and_dict():
+    surf, build = interpolate_surface(wavy_grid(), twist="adini")
+    d = build.twists_by_corner()
+    assert list(d) == list(tw.CORNER_LABELS)
+    np.testing.assert_allclose(build.twists, build.adini_twists)
+    assert build.knots[0] is build.knots_u
+
+
+@pytest.mark.parametrize("grid, fragment", [
+    ([[[0, 0, 0], [1, 0, 0]], [[0, 1, 0]]], "ragged"),
+    ([[[0, 0, 0], [1, 0, 0]]], "at least"),
+    ([[[0, 0, 0], [1, 0, 0]], [[0, 1, 0], [np.nan, 1, 0]]], "NaN"),
+    ([[[0, 0, 0], [1, 0, 0]], [[0, 0, 0], [1, 1, 0]]], "coincident"),
+    ([[[0, 0, 0], [1, 0, 0]], [[0, 1, 0], [0, 1, 0]]], "coincident"),
+    (np.zeros((3, 3)), "shape"),
+    ([], "empty"),
+    ("not a grid", "grid"),
+])
+def test_bad_grids_are_rejected(grid, fragment):
+    with pytest.raises(InputError, match=fragment):
+        interpolate_surface(grid, parameterisation="CL")
+
+
+def test_bad_options_are_rejected():
+    Q = wavy_grid()
+    with pytest.raises(InputError, match="twist"):
+        interpolate_surface(Q, twist="energy")
+    with pytest.raises(InputError, match="at least"):
+        interpolate_surface(Q[:3], constrained=False, degree=3)
+    with pytest.raises(InputError):
+        interpolate_surface(Q, params=(np.linspace(0, 1, 5), np.linspace(0, 1, 7)))
+    with pytest.raises(InputError, match="increasing"):
+        interpolate_surface(Q, params=(np.r_[0, .5, .4, .6, .8, 1], np.linspace(0, 1, 7)))
+    with pytest.raises(InputError, match="cross_derivatives"):
+        interpolate_surface(Q, cross_derivatives=(np.zeros((2, 3, 3)), np.zeros((6, 2, 3))))
+    with pytest.raises(InputError, match="twists"):
+        interpolate_surface(Q, twists=np.zeros((3, 3)))
+    with pytest.raises(InputError, match="degree"):
+        interpolate_surface(Q, degree=(1, 3))
+    with pytest.raises(NurbsError, match="column|row"):
+        bad = Q.copy()
+        bad[2, 3] = bad[2, 1]   # row 2 doubles back on itself: CO is undefined there
+        interpolate_surface(bad, parameterisation="CO")
+
+
+def test_validate_grid_accepts_lists_and_2d_points():
+    g = validate_grid([[(0, 0), (1, 0)], [(0, 1), (1, 1.2)]])
+    assert g.shape == (2, 2, 3) and np.all(g[..., 2] == 0)

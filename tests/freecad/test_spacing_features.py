@@ -1,0 +1,150 @@
+"""Headless FreeCAD: edge sources, GCS curve objects and resampled curves."""
+import math
+
+import numpy as np
+import pytest
+
+import FreeCAD
+import Part
+from FreeCAD import Vector as V
+
+from conftest import assert_valid
+from nurbs_wb.errors import InputError
+from nurbs_wb.fc.edge_source import edge_source
+from nurbs_wb.features.gcs_curve import make_gcs_curve
+from nurbs_wb.features.resampled_curve import make_resampled_curve
+
+
+def _feature(doc, shape, name):
+    f = doc.addObject("Part::Feature", name)
+    f.Shape = shape
+    doc.recompute()
+    return f
+
+
+def _edges():
+    circle = Part.makeCircle(2.0, V(1, 2, 3), V(0, 1, 1), 10, 200)
+    circle.Placement = FreeCAD.Placement(V(5, 0, 0), FreeCAD.Rotation(V(0, 0, 1), 30))
+    ellipse = Part.Ellipse(V(0, 0, 0), 3, 1).toShape(0.5, 2.5)
+    ellipse.Placement = FreeCAD.Placement(V(1, 1, 1), FreeCAD.Rotation(V(1, 0, 0), 40))
+    bs = Part.BSplineCurve()
+    bs.interpolate([V(0, 0, 0), V(1, 1, 0), V(2, 0.5, 0), V(3, 2, 0), V(4, 1, 0)])
+    bz = Part.BezierCurve()
+    bz.setPoles([V(0, 0, 0), V(1, 2, 0), V(3, 2, 0), V(4, 0, 0)])
+    line = Part.makeLine(V(0, 0, 0), V(1, 2, 3))
+    offset = Part.OffsetCurve(bs, 0.2, V(0, 0, 1)).toShape()
+    return {"circle": circle, "ellipse": ellipse, "bspline": bs.toShape(),
+            "bezier": bz.toShape(), "line": line, "generic": offset}
+
+
+@pytest.mark.parametrize("kind", ["circle", "ellipse", "bspline", "bezier", "line", "generic"])
+def test_edge_source_matches_the_edge(kind):
+    e = _edges()[kind]
+    s = edge_source(e)
+    assert s.kind == kind
+    assert s.length == pytest.approx(e.Length, rel=1e-7)
+    for t in np.linspace(e.FirstParameter, e.LastParameter, 5):
+        xi = s.length_at_parameter(t)
+        p = s.point_at_length(xi)
+        assert np.allclose(p, list(e.valueAt(t)), atol=1e-9)
+        tg = list(e.tangentAt(t))
+        assert np.allclose(s.tangent_at_length(xi), tg, atol=1e-8)
+        if kind != "line":
+            assert abs(s.curvature_at_length(xi)) == pytest.approx(e.curvatureAt(t), rel=1e-6)
+
+
+def test_edge_source_arc_length_by_part():
+    e = _edges()["ellipse"]
+    s = edge_source(e)
+    xi = 0.37 * s.length
+    t = e.getParameterByLength(xi)
+    assert s.parameter_at_length(xi) == pytest.approx(t, abs=1e-7)
+
+
+def test_gcs_object_and_reopen(doc, reopen):
+    g = make_gcs_curve(24.0, -0.58, 0.16, -0.65, tolerance=1e-7, doc=doc)
+    doc.recompute()
+    assert_valid(g)
+    assert 0 < g.AchievedDeviation <= 1e-7
+    assert g.Shape.Edges[0].Length == pytest.approx(24.0, abs=1e-6)
+    assert g.InflectionLength == pytest.approx(8.868, abs=1e-3)
+    assert "ReadOnly" in g.getEditorMode("AchievedDeviation")
+    from nurbs_wb.core.gcs import GCS
+    ref = GCS(24.0, -0.58, 0.16, -0.65).point_at_length(24.0)
+    assert np.allclose(list(g.Shape.Edges[0].valueAt(g.Shape.Edges[0].LastParameter)),
+                       ref, atol=1e-7)
+    r = make_resampled_curve((g, "Edge1"), spacing="icpd", count=10, doc=doc)
+    assert_valid(r)
+    assert r.PointCount == 10 and len(r.Points) == 10
+    assert r.MaxPositionalError == pytest.approx(6.43e-3, rel=0.05)   # chapter 5 test 2
+    g.Kappa1 = -0.5
+    doc.recompute()
+    assert_valid(g) and assert_valid(r)
+    name_g, name_r, err = g.Name, r.Name, r.MaxPositionalError
+    d2 = reopen(doc)
+    g2, r2 = d2.getObject(name_g), d2.getObject(name_r)
+    d2.recompute()
+    assert_valid(g2)
+    assert_valid(r2)
+    assert r2.MaxPositionalError == pytest.approx(err, rel=1e-9)
+    assert r2.Spacing == "icpd"
+
+
+def test_resample_circle_ellipse_bspline(doc):
+    e = _edges()
+    circle = _feature(doc, Part.makeCircle(2.0, V(0, 0, 0), V(0, 0, 1), 0, 180), "Arc")
+    rc = make_resampled_curve(circle, spacing="cpd", count_mode="winding", doc=doc)
+    assert_valid(rc)
+    assert rc.PointCount == 6                                    # (5.12) on 180 degrees
+    pts = np.array([list(p) for p in rc.Points])
+    ang = np.arctan2(pts[:, 1], pts[:, 0])
+    assert np.allclose(ang, np.linspace(0, math.pi, 6), atol=1e-9)  # CPD = equal on a circle
+    assert len(rc.Shape.Vertexes) >= 6 and len(rc.Shape.Edges) == 1
+    ell = _feature(doc, e["ellipse"], "Ell")
+    for m in ("distance", "angle", "weighted", "mia", "cpd", "icpd"):
+        r = make_resampled_curve((ell, "Edge1"), spacing=m, count=7, doc=doc)
+        assert_valid(r)
+        assert 0 < r.MaxPositionalError < 0.05
+    bs = _feature(doc, e["bspline"], "BS")
+    r = make_resampled_curve((bs, ["Edge1"]), spacing="cpd", count_mode="tolerance",
+                             tolerance=1e-3, doc=doc)
+    assert_valid(r)
+    assert r.MaxPositionalError <= 1e-3 and r.PointCount >= 3
+    assert r.Condition < 1e-9
+
+
+def test_resample_sketch_edge(doc):
+    sk = doc.addObject("Sketcher::SketchObject", "Sketch")
+    import Part as P
+    sk.addGeometry(P.ArcOfCircle(P.Circle(V(0, 0, 0), V(0, 0, 1), 3.0), 0.0, 2.0))
+    doc.recompute()
+    r = make_resampled_curve((sk, "Edge1"), spacing="cpd", count=5, doc=doc)
+    assert_valid(r)
+    assert r.MaxPositionalError < 1e-3
+
+
+def test_bad_input_gives_invalid_object_or_no_object(doc):
+    n0 = len(doc.Objects)
+    with pytest.raises(InputError, match="spacing"):
+        make_resampled_curve((None, "Edge1"), doc=doc) if False else \
+            make_resampled_curve(_feature(doc, _edges()["line"], "L"), spacing="bogus", doc=doc)
+    n1 = len(doc.Objects)
+    assert n1 == n0 + 1                                        # only the line feature
+    two = _feature(doc, Part.Compound([_edges()["line"], _edges()["bspline"]]), "Two")
+    with pytest.raises(InputError, match="2 edges"):
+        make_resampled_curve(two, doc=doc)
+    assert len(doc.Objects) == n1 + 1
+    with pytest.raises(InputError, match="r must be > -1"):
+        make_gcs_curve(1.0, -2.0, 0.0, 1.0, doc=doc)
+    assert len(doc.Objects) == n1 + 1
+    # MIA on an inflecting source: the object exists but is invalid, with a message
+    bs = _feature(doc, _edges()["bspline"], "BS")
+    r = make_resampled_curve((bs, "Edge1"), spacing="mia", count=7, doc=doc)
+    doc.recompute()
+    assert not r.isValid()
+    assert "Invalid" in r.State
+    g = make_gcs_curve(2.0, 0.0, 0.0, 1.0, doc=doc)
+    assert_valid(g)
+    g.r = -3.0
+    doc.recompute()
+    assert not g.isValid()

@@ -1,0 +1,171 @@
+"""GUI: the Interpolate-curve command on a prepared selection, the task panel (live method
+change, accept, undo, redo, edit + cancel), the parameter table, the file path, bad input,
+and a screenshot with the control polygon in out/screenshots/curve.png."""
+import os
+import tempfile
+import unittest
+
+import FreeCAD
+import FreeCADGui
+import Part
+
+import guihelpers
+
+V = FreeCAD.Vector
+POINTS = ((0, 0), (12, 9), (25, 13), (38, 9), (50, 0), (62, -9), (75, -13))
+
+
+def point_sketch(doc, pts=POINTS, name="PointSketch"):
+    import Sketcher  # noqa: F401
+    sk = doc.addObject("Sketcher::SketchObject", name)
+    for x, y in pts:
+        sk.addGeometry(Part.Point(V(x, y, 0)))
+    doc.recompute()
+    return sk
+
+
+def curves(doc):
+    return [o for o in doc.Objects if getattr(getattr(o, "Proxy", None), "Type", "")
+            == "NurbsWB::InterpolatedCurve"]
+
+
+class CurveGui(unittest.TestCase):
+
+    def setUp(self):
+        guihelpers.activate_workbench()
+        from nurbs_wb.gui import curve_commands
+        self.commands = curve_commands.COMMANDS
+        self.doc = FreeCAD.newDocument("CurveGui")
+        FreeCADGui.Selection.clearSelection()
+
+    def tearDown(self):
+        if FreeCADGui.Control.activeDialog():
+            FreeCADGui.Control.closeDialog()
+        FreeCADGui.Selection.clearSelection()
+        FreeCAD.closeDocument(self.doc.Name)
+
+    def _run_interpolate(self):
+        cmd = self.commands["NurbsWB_InterpolateCurve"]
+        self.assertTrue(cmd.IsActive())
+        obj = cmd.Activated()
+        guihelpers.process_events()
+        return obj, cmd.last_panel
+
+    def test_command_taskpanel_accept_undo_redo_and_screenshot(self):
+        sk = point_sketch(self.doc)
+        FreeCADGui.Selection.addSelection(sk)
+        obj, panel = self._run_interpolate()
+        self.assertIsNotNone(obj)
+        self.assertTrue(obj.isValid(), obj.getStatusString())
+        self.assertTrue(FreeCADGui.Control.activeDialog())
+        self.assertEqual(obj.NumberOfPoints, len(POINTS))
+        self.assertEqual(obj.Parameterisation, "W1")
+        # live method change in the panel
+        box = panel.combos["Parameterisation"]
+        box.setCurrentIndex(box.findText("CL"))
+        box = panel.combos["Magnitudes"]
+        box.setCurrentIndex(box.findText("TCL"))
+        guihelpers.process_events()
+        self.assertEqual((obj.Parameterisation, obj.Magnitudes), ("CL", "TCL"))
+        self.assertTrue(obj.isValid())
+        self.assertIn("same-system", panel.info.toPlainText())
+        self.assertTrue(panel.accept())
+        guihelpers.process_events()
+        self.assertFalse(FreeCADGui.Control.activeDialog())
+        name = obj.Name
+        # one undo step removes the curve, redo brings it back with the panel's choice
+        self.doc.undo()
+        self.doc.recompute()
+        self.assertIsNone(self.doc.getObject(name))
+        self.doc.redo()
+        self.doc.recompute()
+        obj = self.doc.getObject(name)
+        self.assertIsNotNone(obj)
+        self.assertEqual(obj.Parameterisation, "CL")
+        self.assertTrue(obj.isValid(), obj.getStatusString())
+        # the control polygon is drawn with the curve's poles
+        vp = obj.ViewObject.Proxy
+        obj.ViewObject.ShowControlPolygon = True
+        self.assertEqual(vp.polygon_coords.point.getNum(), obj.Shape.Edges[0].Curve.NbPoles)
+        self.assertEqual(vp.polygon_switch.whichChild.getValue(), 0)
+        self.assertEqual(vp.points_coords.point.getNum(), len(POINTS))
+        FreeCADGui.Selection.clearSelection()
+        path = guihelpers.save_screenshot("curve.png")
+        self.assertGreater(os.path.getsize(path), 1000)
+        obj.ViewObject.ShowControlPolygon = False
+        self.assertEqual(vp.polygon_switch.whichChild.getValue(), -1)
+
+    def test_edit_reopens_panel_and_cancel_restores(self):
+        from nurbs_wb.features.interpolated_curve import make_interpolated_curve
+        obj = make_interpolated_curve(point_sketch(self.doc), doc=self.doc)
+        self.doc.recompute()
+        poles = [tuple(p) for p in obj.Shape.Edges[0].Curve.getPoles()]
+        FreeCADGui.ActiveDocument.setEdit(obj.Name, 0)
+        guihelpers.process_events()
+        self.assertTrue(FreeCADGui.Control.activeDialog())
+        from nurbs_wb.gui import curve_taskpanel
+        panel = curve_taskpanel.CurveTaskPanel.last_instance
+        box = panel.combos["Knots"]
+        box.setCurrentIndex(box.findText("averaged"))
+        guihelpers.process_events()
+        self.assertEqual(obj.Knots, "averaged")
+        self.assertNotEqual([tuple(p) for p in obj.Shape.Edges[0].Curve.getPoles()], poles)
+        panel.reject()
+        guihelpers.process_events()
+        self.assertFalse(FreeCADGui.Control.activeDialog())
+        self.assertEqual(obj.Knots, "natural")
+        self.assertEqual([tuple(p) for p in obj.Shape.Edges[0].Curve.getPoles()], poles)
+
+    def test_selected_vertices_file_fallback_and_parameter_table(self):
+        import Sketcher  # noqa: F401
+        sk = self.doc.addObject("Sketcher::SketchObject", "Poly")
+        corners = [V(0, 0, 0), V(10, 4, 0), V(20, 3, 0), V(30, 8, 0), V(40, 0, 0)]
+        for a, b in zip(corners[:-1], corners[1:]):
+            sk.addGeometry(Part.LineSegment(a, b))
+        self.doc.recompute()
+        for sub in ("Vertex1", "Vertex3", "Vertex5"):
+            FreeCADGui.Selection.addSelection(self.doc.Name, sk.Name, sub)
+        from nurbs_wb.gui.curve_commands import links_from_selection, points_from_selection
+        self.assertEqual(len(links_from_selection()), 1)
+        self.assertEqual(len(points_from_selection()), 3)
+        obj, panel = self._run_interpolate()
+        self.assertEqual(obj.NumberOfPoints, 3)
+        self.assertTrue(panel.accept())
+        # the data-parameter table
+        FreeCADGui.Selection.addSelection(obj)
+        show = self.commands["NurbsWB_ShowParameters"]
+        self.assertTrue(show.IsActive())
+        dialogs = show.Activated()
+        self.assertEqual(dialogs[0].table.rowCount(), len(obj.DataParameters))
+        self.assertEqual(float(dialogs[0].table.item(2, 1).text()), 1.0)
+        dialogs[0].close()
+        FreeCADGui.Selection.clearSelection()
+        # nothing selected: the command asks for a file; Cancel removes the new curve
+        path = os.path.join(tempfile.mkdtemp(), "pts.csv")
+        with open(path, "w") as fh:
+            fh.write("x,y,z\n0,0,0\n10,5,1\n20,0,2\n30,-4,3\n")
+        cmd = self.commands["NurbsWB_InterpolateCurve"]
+        cmd.ask_file = lambda: path
+        try:
+            n = len(curves(self.doc))
+            obj2, panel2 = self._run_interpolate()
+            self.assertEqual(obj2.NumberOfPoints, 4)
+            self.assertEqual(len(curves(self.doc)), n + 1)
+            panel2.reject()
+            guihelpers.process_events()
+            self.assertEqual(len(curves(self.doc)), n)
+        finally:
+            del cmd.ask_file
+
+    def test_bad_selection_reports_and_creates_nothing(self):
+        sk = point_sketch(self.doc, pts=((0, 0),), name="OnePoint")
+        FreeCADGui.Selection.addSelection(sk)
+        n = len(self.doc.Objects)
+        obj, _ = self._run_interpolate()
+        self.assertIsNone(obj)
+        self.assertEqual(len(self.doc.Objects), n)
+        self.assertFalse(FreeCADGui.Control.activeDialog())
+        from nurbs_wb.gui import curve_commands
+        box = curve_commands._open_dialogs[-1]
+        self.assertIn("at least 2 points", box.text())
+        box.close()
