@@ -12,7 +12,7 @@ N = 10 .. 10^6:
   (``Parameters``, ``InitialTangent``, ``FinalTangent``, ``Scale=False``);
 * the numpy -> ``FreeCAD.Vector`` conversion a numpy caller of OCC pays on top.
 
-Best of several repeats (fewer for big N).  Prints ratios ours/OCC and the
+Best of several interleaved repeats (fewer for big N).  Prints ratios ours/OCC and the
 fitted log-log scaling exponents between 10^4 and 10^6.
 """
 import os
@@ -39,13 +39,16 @@ def points(n):
     return np.c_[np.cos(t) * (1 + 0.1 * np.sin(0.3 * t)), np.sin(t), 0.05 * t + 0.02 * np.sin(5 * t)]
 
 
-def best(fn, repeats):
-    times = []
+def best_interleaved(fns, repeats):
+    """Best time of each function; the repeats are interleaved so that load changes on a
+    shared machine hit every contender alike."""
+    times = [[] for _ in fns]
     for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return min(times)
+        for k, fn in enumerate(fns):
+            t0 = time.perf_counter()
+            fn()
+            times[k].append(time.perf_counter() - t0)
+    return [min(t) for t in times]
 
 
 def run(max_exp=6):
@@ -54,11 +57,13 @@ def run(max_exp=6):
     for n in sizes:
         reps = 7 if n <= 10 ** 4 else (5 if n <= 10 ** 5 else 3)
         Q = points(n)
-        conv = best(lambda: [FreeCAD.Vector(*p) for p in Q.tolist()], reps)
-        V = [FreeCAD.Vector(*p) for p in Q.tolist()]
         _, b = interpolate_curve(Q, parameterisation="CL", magnitudes="TCL")
         P = b.params.tolist()
         d0, d1 = (FreeCAD.Vector(*d) for d in b.end_derivatives.tolist())
+        V = [FreeCAD.Vector(*p) for p in Q.tolist()]
+
+        def convert():
+            return [FreeCAD.Vector(*p) for p in Q.tolist()]
 
         def occ_default():
             Part.BSplineCurve().interpolate(Points=V)
@@ -66,10 +71,10 @@ def run(max_exp=6):
         def occ_same():
             Part.BSplineCurve().interpolate(Points=V, Parameters=P, InitialTangent=d0,
                                             FinalTangent=d1, Scale=False)
-        t_w1 = best(lambda: interpolate_curve(Q), reps)
-        t_cl = best(lambda: interpolate_curve(Q, parameterisation="CL", magnitudes="TCL"), reps)
-        t_occ = best(occ_default, reps)
-        t_occ2 = best(occ_same, reps)
+        t_w1, t_cl, t_occ, t_occ2, conv = best_interleaved(
+            [lambda: interpolate_curve(Q),
+             lambda: interpolate_curve(Q, parameterisation="CL", magnitudes="TCL"),
+             occ_default, occ_same, convert], reps)
         rows.append((n, t_w1, t_cl, t_occ, t_occ2, conv))
         print_row(rows[-1])
         sys.stdout.flush()

@@ -18,7 +18,7 @@ to that of a QR solve without forming a dense matrix.
 section 1), solved by QR on the scaled Vandermonde matrix.
 """
 from dataclasses import dataclass, field
-from typing import List, Optional
+from typing import List
 
 import numpy as np
 from scipy.linalg import LinAlgError, cho_solve_banded, cholesky_banded
@@ -101,8 +101,9 @@ KNOT_METHODS = ("auto", "averaging", "resampled")
 ILL_CONDITIONED = 1e10
 
 
-def data_parameters(points, method="CL", tangents=None, params=None):
-    """Parameters of the data: explicit ``params`` (normalised to [0, 1]) or ``method``."""
+def data_parameters(points, method="CL", tangents=None, params=None, normalise=True):
+    """Parameters of the data: explicit ``params`` (normalised to [0, 1] unless
+    ``normalise`` is False) or those of the parameterisation ``method``."""
     Q = _points(points)
     if params is not None:
         u = np.asarray(params, dtype=float).ravel()
@@ -111,7 +112,7 @@ def data_parameters(points, method="CL", tangents=None, params=None):
                              % (Q.shape[0], u.size))
         if np.any(np.diff(u) < 0) or u[-1] <= u[0]:
             raise InputError("parameters must be non-decreasing and not all equal")
-        return (u - u[0]) / (u[-1] - u[0])
+        return (u - u[0]) / (u[-1] - u[0]) if normalise else u
     from nurbs_wb.core.parameterisation import parameterise
     if Q.shape[0] > 1 and np.any(np.linalg.norm(np.diff(Q, axis=0), axis=1) == 0):
         raise InputError("consecutive points coincide; remove duplicates before fitting")
@@ -125,7 +126,8 @@ def approximate_curve(points, n_poles, degree=3, method="CL", params=None, tange
     ``method`` names a parameterisation (ES, CL, Cent, ... of the curve core) unless
     ``params`` gives the parameters; ``weights`` (M,) > 0 weight the squared distances;
     ``interpolate_ends`` pins the first/last pole on the first/last point; ``knots`` (flat,
-    clamped, on the parameter range) override the knot rule ``knot_method``:
+    clamped, on the parameter range; explicit ``params`` are then used as given, not
+    normalised) override the knot rule ``knot_method``:
     ``"averaging"`` = P&T (9.68); ``"resampled"`` = :func:`resampled_averaged_knots`;
     ``"auto"`` (default) = (9.68), switching to the resampled rule (with a warning in the
     record) when (9.68) makes the system ill-conditioned, which happens as ``n_poles``
@@ -142,7 +144,7 @@ def approximate_curve(points, n_poles, degree=3, method="CL", params=None, tange
     if n > M:
         raise InputError("least squares needs at least as many points as poles: %d points, "
                          "%d poles; reduce the number of poles" % (M, n))
-    u = data_parameters(Q, method, tangents, params)
+    u = data_parameters(Q, method, tangents, params, normalise=knots is None)
     if knot_method not in KNOT_METHODS:
         raise InputError("unknown knot method %r; use one of %s"
                          % (knot_method, ", ".join(KNOT_METHODS)))
@@ -255,7 +257,7 @@ def _condition_estimate(ab, chol, iterations=8):
     eigenvalue over the smallest one from inverse iteration with the Cholesky factor."""
     bw, n = ab.shape[0] - 1, ab.shape[1]
     rows = np.zeros(n)
-    for k in range(bw + 1):                       # diagonal offset k: entries N[j-k, j]
+    for k in range(min(bw, n - 1) + 1):           # diagonal offset k: entries N[j-k, j]
         v = np.abs(ab[bw - k, k:])
         rows[:n - k] += v
         if k:

@@ -208,6 +208,38 @@ def _check_weights(weights, n):
     return w
 
 
+def de_boor(degree, knots, poles, u, weights=None):
+    """De Boor's construction, the B-spline analogue of :func:`de_casteljau`.
+
+    For ``u`` in the span ``[U_k, U_{k+1})`` the ``p + 1`` poles ``d_{k-p} .. d_k`` are
+    blended ``p`` times, ``d_i^r = (1 - a) d_{i-1}^{r-1} + a d_i^{r-1}`` with
+    ``a = (u - U_i) / (U_{i+p+1-r} - U_i)`` (de Boor 1972; Piegl & Tiller §5.2, ch. 3 exercise).
+    Rational curves are blended in homogeneous coordinates and every level is projected.
+    Returns ``(point, levels)`` like :func:`de_casteljau` (``levels[0]`` = the active poles).
+    """
+    from nurbs_wb.core.bspline import find_span
+    P = _poles(poles)
+    U = np.asarray(knots, dtype=float)
+    p = int(degree)
+    if len(U) != P.shape[0] + p + 1:
+        raise InputError("need %d knots for %d poles of degree %d"
+                         % (P.shape[0] + p + 1, P.shape[0], p))
+    u = float(u)
+    if not U[p] <= u <= U[P.shape[0]]:
+        raise InputError("u = %g lies outside the domain [%g, %g]" % (u, U[p], U[P.shape[0]]))
+    w = np.ones(P.shape[0]) if weights is None else np.asarray(weights, dtype=float)
+    k = find_span(p, U, u)
+    H = np.hstack([P[k - p:k + 1] * w[k - p:k + 1, None], w[k - p:k + 1, None]])
+    levels = [H[:, :-1] / H[:, -1:]]
+    for r in range(1, p + 1):
+        i = np.arange(k - p + r, k + 1)
+        den = U[i + p + 1 - r] - U[i]
+        a = np.where(den > 0, (u - U[i]) / np.where(den > 0, den, 1.0), 0.0)[:, None]
+        H = (1.0 - a) * H[:-1] + a * H[1:]
+        levels.append(H[:, :-1] / H[:, -1:])
+    return levels[-1][0], levels
+
+
 def bezier_to_bspline(poles, weights=None):
     """The Bézier curve as a core ``BSplineCurve`` (knots ``0^(n+1) 1^(n+1)``)."""
     from nurbs_wb.core.bspline import BSplineCurve

@@ -319,7 +319,7 @@ def _detect_reversed(A, B):
     return bool(flip < same)
 
 
-def _normal_curvature(d, Su, Sv, Suu, Suv, Svv, n):
+def normal_curvature(d, Su, Sv, Suu, Suv, Svv, n):
     """κ_n in the tangent direction ``d`` (least-squares a S_u + b S_v = d), spec §8.6."""
     E = np.einsum("...i,...i", Su, Su)
     F = np.einsum("...i,...i", Su, Sv)
@@ -367,6 +367,19 @@ def edge_continuity(net_a, edge_a, net_b, edge_b, samples=33, reversed=None):
     w = np.linspace(0.0, 1.0, int(samples))
     dA = bezier_surface_derivatives(A, np.ones_like(w), w, 2)
     dB = bezier_surface_derivatives(B, np.zeros_like(w), w, 2)
+    out = continuity_from_derivatives(dA, dB, _scale([A, B]))
+    out["reversed"] = bool(reversed)
+    return out
+
+
+def continuity_from_derivatives(dA, dB, scale=1.0):
+    """The measurements of :func:`edge_continuity` from sampled derivatives.
+
+    ``dA``, ``dB`` = ``(S, S_u, S_v, S_uu, S_uv, S_vv)`` arrays ``(M, 3)`` of the two sides at
+    the same M edge points, with ``S_v`` along the edge (any surface type: used for OCC
+    surfaces across knot lines by the Chapter 7 study).  ``scale`` = model size for the
+    degeneracy thresholds.
+    """
     gap = np.linalg.norm(dA[0] - dB[0], axis=-1)
 
     def _unit(x):
@@ -374,7 +387,6 @@ def edge_continuity(net_a, edge_a, net_b, edge_b, samples=33, reversed=None):
         with np.errstate(divide="ignore", invalid="ignore"):
             return np.where(length > 0, x / length, 0.0), length[..., 0]
 
-    scale = _scale([A, B])
     nA, lA = _unit(np.cross(dA[1], dA[2]))
     nB, lB = _unit(np.cross(dB[1], dB[2]))
     tA, lt = _unit(dA[2])
@@ -390,8 +402,8 @@ def edge_continuity(net_a, edge_a, net_b, edge_b, samples=33, reversed=None):
             "diagonal-": s * (tA - p)}
     by_dir, kmax = {}, 0.0
     for name, d in dirs.items():
-        ka = _normal_curvature(d, *dA[1:], nA)
-        kb = _normal_curvature(d, *dB[1:], nB)
+        ka = normal_curvature(d, *dA[1:], nA)
+        kb = normal_curvature(d, *dB[1:], nB)
         diff = np.abs(ka - kb)
         ok = good & np.isfinite(diff)
         by_dir[name] = float(diff[ok].max()) if np.any(ok) else float("nan")
@@ -404,8 +416,8 @@ def edge_continuity(net_a, edge_a, net_b, edge_b, samples=33, reversed=None):
         "curvature_mismatch": float(max(finite)) if finite else float("nan"),
         "curvature_by_direction": by_dir,
         "max_curvature": kmax,
-        "reversed": bool(reversed),
-        "samples": int(samples),
+        "reversed": False,
+        "samples": int(gap.shape[0]),
         "skipped": int(np.count_nonzero(~good)),
     }
 

@@ -343,6 +343,15 @@ class SplineSource(AnalyticCurve):
         super().__init__(curve.evaluate, lambda t: curve.derivative(t, 1),
                          lambda t: curve.derivative(t, 2), a, b, breaks=fine,
                          normal=normal)
+        self._frame_t = _spline_frame(curve)
+
+
+def _spline_frame(curve):
+    """``t -> (points, first derivatives)`` in one basis evaluation."""
+    def frame(t):
+        d = curve.derivatives(np.atleast_1d(t), 1)
+        return d[:, 0, :], d[:, 1, :]
+    return frame
 
 
 class CircleArc(CurveSource):

@@ -17,8 +17,8 @@ Building blocks, reusable by the surface code:
   rows second and penultimate), unconstrained rows are the points.  Any trailing
   shape is allowed, e.g. ``(N, 3 * rows)`` to solve many curves at once.
 * :func:`periodic_system` -> ``(PeriodicSystem, knots)`` for closed curves
-  (cyclic banded, solved by sparse LU: no dense inverse); RHS = the ``N``
-  distinct points.
+  (cyclic banded; a zig-zag reordering makes it an ordinary :class:`BandedSystem`,
+  no dense inverse); RHS = the ``N`` distinct points.
 * :func:`interpolate_with_parameters` -> :class:`BSplineCurve` for given parameters.
 """
 from dataclasses import dataclass, field
@@ -66,12 +66,13 @@ def _as_points(arr, what, n_rows=None, allow_nan_rows=False):
         raise InputError("%s must have %d rows, got %d" % (what, n_rows, a.shape[0]))
     if a.shape[1] == 2:
         a = np.hstack([a, np.zeros((a.shape[0], 1))])
-    finite = np.isfinite(a)
-    ok = np.all(finite, axis=1) | (allow_nan_rows & np.all(np.isnan(a), axis=1))
-    if not np.all(ok):
-        raise InputError("%s row %d contains NaN or inf%s" % (
-            what, int(np.flatnonzero(~ok)[0]),
-            " (a whole row of NaN means 'estimate')" if allow_nan_rows else ""))
+    if not np.isfinite(a).all():
+        finite = np.isfinite(a)
+        ok = np.all(finite, axis=1) | (allow_nan_rows & np.all(np.isnan(a), axis=1))
+        if not np.all(ok):
+            raise InputError("%s row %d contains NaN or inf%s" % (
+                what, int(np.flatnonzero(~ok)[0]),
+                " (a whole row of NaN means 'estimate')" if allow_nan_rows else ""))
     return a
 
 
@@ -84,8 +85,7 @@ def validate_points(points, closed=False):
     warnings = []
     if Q.shape[0] < 2:
         raise InputError("at least 2 points are needed, got %d" % Q.shape[0])
-    scale = max(float((Q.max(axis=0) - Q.min(axis=0)).max()), np.finfo(float).tiny)
-    tol = 1e-12 * scale
+    tol = 1e-12 * max(float(np.abs(Q).max()), np.finfo(float).tiny)   # coincident to ~1e-12
     if closed and Q.shape[0] > 2 and np.linalg.norm(Q[-1] - Q[0]) <= tol:
         Q = Q[:-1]
         warnings.append("closed curve: the last point repeats the first and was dropped")
@@ -117,17 +117,19 @@ def _check_degree(degree):
 
 
 # ------------------------------------------------------------ open systems
-def basis_rows(degree, knots, u):
+def basis_rows(degree, knots, u, span=None):
     """Collocation rows ``(first_cols, coeffs (len(u), p+1))`` of ``N_{i,p}(u)``.
 
     Lean Cox-de Boor (Piegl & Tiller A2.2) on (p+1, n) arrays; the same values as
     :func:`nurbs_wb.core.banded.collocation_rows` for order 0, several times faster
     for large ``n`` (no zero-denominator guards are needed inside a non-empty span).
+    ``span``: the knot spans of ``u`` if known (else found by binary search).
     """
     p = int(degree)
     U = np.asarray(knots, dtype=float)
     u = np.asarray(u, dtype=float)
-    span = find_span(p, U, u)
+    if span is None:
+        span = find_span(p, U, u)
     N = np.empty((p + 1, u.size))
     N[0] = 1.0
     left = np.empty((p + 1, u.size))
@@ -165,12 +167,15 @@ def curve_system(params, degree=3, knots="natural", constrained=True):
     """
     p = _check_degree(degree)
     s = np.asarray(params, dtype=float)
+    span = None
     if knots is None or isinstance(knots, str):
         U = _knots.make_knots(s, p, knots or "natural", constrained)
+        if (knots or "natural") == "natural":
+            span = _knots.natural_spans(len(s), p, constrained)
     else:
         U = np.asarray(knots, dtype=float)
         _knots.check_schoenberg_whitney(s, p, U, constrained)
-    first, coeffs = basis_rows(p, U, s)
+    first, coeffs = basis_rows(p, U, s, span)
     if constrained:
         f_d, c_d = collocation_rows(p, U, s[[0, -1]], np.array([1, 1]))
         first = np.concatenate([first[:1], f_d[:1], first[1:-1], f_d[1:], first[-1:]])
@@ -194,27 +199,42 @@ def interpolate_with_parameters(points, params, degree=3, knots=None, end_deriva
 
 
 # --------------------------------------------------------------- periodic
-class PeriodicSystem:
-    """Cyclic banded collocation matrix of a periodic spline, sparse LU (SuperLU)."""
+def zigzag_positions(n):
+    """Position of index ``i`` in the order ``0, n-1, 1, n-2, 2, ...``.
 
-    def __init__(self, rows, cols, vals, n, what="periodic interpolation system"):
-        from scipy.sparse import csc_matrix
-        from scipy.sparse.linalg import splu
-        self.n, self.what = n, what
-        A = csc_matrix((vals, (rows, cols)), shape=(n, n))
-        try:
-            self._lu = splu(A)
-        except RuntimeError as exc:
-            raise SingularSystemError("the %s is singular (%s): choose other parameters"
-                                      % (what, exc))
-        diag = np.abs(self._lu.U.diagonal())
-        if not np.all(np.isfinite(diag)) or diag.min() <= 1e-14 * np.abs(vals).max():
-            raise SingularSystemError("the %s is numerically singular" % what)
+    Applied to the rows and columns of a cyclic banded matrix (half-bandwidth b)
+    it gives an ordinary banded matrix (half-bandwidth <= 2b + 1).
+    """
+    i = np.arange(n)
+    return np.where(i < (n + 1) // 2, 2 * i, 2 * (n - 1 - i) + 1)
+
+
+class PeriodicSystem:
+    """Cyclic banded matrix, factorised once as a :class:`BandedSystem` after a
+    zig-zag reordering of rows and columns (:func:`zigzag_positions`); no dense
+    inverse, linear cost.  ``solve(rhs)`` takes and returns the original order.
+    """
+
+    def __init__(self, first_cols, coeffs, what="periodic interpolation system"):
+        coeffs = np.asarray(coeffs, dtype=float)
+        n, w = coeffs.shape
+        self.n = n
+        self._pos = zigzag_positions(n)
+        cols = self._pos[(np.asarray(first_cols)[:, None] + np.arange(w)[None, :]) % n]
+        lo = cols.min(axis=1)
+        width = int((cols.max(axis=1) - lo).max()) + 1
+        band = np.zeros((n, width))
+        band[self._pos[:, None], cols - lo[:, None]] = coeffs
+        first = np.empty(n, dtype=int)
+        first[self._pos] = lo
+        self._system = BandedSystem(first, band, what)
 
     def solve(self, rhs):
-        """Solve for ``rhs`` (n,) or (n, k)."""
+        """Solve for ``rhs`` (n,) or (n, k) in the original row order."""
         rhs = np.asarray(rhs, dtype=float)
-        return self._lu.solve(rhs if rhs.ndim <= 2 else rhs.reshape(self.n, -1)).reshape(rhs.shape)
+        permuted = np.empty_like(rhs)
+        permuted[self._pos] = rhs
+        return self._system.solve(permuted)[self._pos]
 
 
 def periodic_system(params, degree=3):
@@ -225,14 +245,11 @@ def periodic_system(params, degree=3):
     """
     p = _check_degree(degree)
     s = np.asarray(params, dtype=float)
-    N = len(s) - 1
     U = _knots.periodic_knots(s, p)
     sites = s[:-1].copy()
     sites[sites < U[p]] += 1.0                   # even degree: s_0 lies at u = 1
     first, coeffs = basis_rows(p, U, sites)
-    cols = (first[:, None] + np.arange(p + 1)[None, :]) % N
-    rows = np.repeat(np.arange(N), p + 1)
-    return PeriodicSystem(rows, cols.ravel(), coeffs.ravel(), N), U
+    return PeriodicSystem(first, coeffs), U
 
 
 def interpolate_periodic(points, params, degree=3):

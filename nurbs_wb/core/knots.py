@@ -79,6 +79,21 @@ def interior_knots(params, degree, method="natural", constrained=True):
     return out
 
 
+def natural_spans(n_points, degree, constrained):
+    """Knot-span index of every data parameter under natural knots (no search needed).
+
+    Site ``s_k`` lies in span ``p + k - h`` (clipped to the first/last span), with
+    the ``h`` of :func:`interior_knots` for both parities.
+    """
+    p = int(degree)
+    if p % 2:
+        h = (p - 3) // 2 if constrained else (p - 1) // 2
+    else:
+        h = (p - 2) // 2 if constrained else p // 2
+    last = n_poles(n_points, constrained) - 1
+    return np.clip(p + np.arange(n_points) - h, p, last)
+
+
 def make_knots(params, degree, method="natural", constrained=True):
     """Flat clamped knot vector on [0, 1] for interpolating at ``params``.
 

@@ -56,27 +56,30 @@ def end_second_derivative_rows(degree, knots):
 def end_derivative_basis(system, points):
     """One multi-RHS solve giving every constrained interpolant at once.
 
-    Returns ``(PQ, G0, G1)``: the poles for zero end derivatives ``(n, 3)`` and the
+    Returns ``(PQ, G0, G1)``: the poles for zero end derivatives (as ``(3, n)``
+    coordinate rows) and the
     responses ``(n,)`` to a unit value in the ``C_u(0)`` and ``C_u(1)`` rows, so
     that the interpolant with ``C_u(0) = d0``, ``C_u(1) = d1`` has poles
     ``PQ + G0 d0 + G1 d1`` (the system is linear; spec §4 FO).
     """
     Q = np.asarray(points, dtype=float)
     n = system.n
-    rhs = np.zeros((n, 5))
+    rhs = np.zeros((n, 5), order="F")          # LAPACK's layout: no copy on the way in
     rhs[0, :3] = Q[0]
     rhs[2:n - 2, :3] = Q[1:-1]
     rhs[n - 1, :3] = Q[-1]
     rhs[1, 3] = 1.0
     rhs[n - 2, 4] = 1.0
-    X = system.solve(rhs)
-    return X[:, :3], X[:, 3], X[:, 4]
+    X = system.solve(rhs).T                      # (5, n), contiguous rows
+    return X[:3], X[3], X[4]
 
 
 def poles_from_basis(basis, d0, d1):
-    """Poles of the interpolant with end derivatives ``d0, d1`` from :func:`end_derivative_basis`."""
-    PQ, G0, G1 = basis
-    return PQ + G0[:, None] * np.asarray(d0, float)[None, :] + G1[:, None] * np.asarray(d1, float)[None, :]
+    """Poles ``(n, 3)`` of the interpolant with end derivatives ``d0, d1`` (see above)."""
+    PQ, G0, G1 = basis                           # PQ is stored as (3, n) coordinate rows
+    out = PQ + np.asarray(d0, dtype=float)[:, None] * G0
+    out += np.asarray(d1, dtype=float)[:, None] * G1
+    return out.T
 
 
 def fo_magnitudes(basis, knots, degree, points, t0, t1):
@@ -94,7 +97,7 @@ def fo_magnitudes(basis, knots, degree, points, t0, t1):
     D = []
     for end, t in ((0, t0), (1, t1)):
         sl = slice(first[end], first[end] + p + 1)
-        sub = (PQ[sl], G0[sl], G1[sl])
+        sub = (PQ[:, sl], G0[sl], G1[sl])
         vals = []
         for a, b in ((c, c), (0.0, c), (c, 0.0)):   # (phi, psi) = (1,1), (0,1), (1,0)
             vals.append(float(rows[end] @ poles_from_basis(sub, a * t0, b * t1) @ t))

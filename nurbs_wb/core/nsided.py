@@ -8,9 +8,10 @@ common centre; patch ``k``'s edge ``v = 0`` (``P^k_{i,0}``, "spoke k") is patch
 
 * :func:`g1_nsided` — the G1 algorithm of spec §8.3 on given nets: central tangent plane,
   α_k, β_k (γ_k = 0), the cyclic N×N solve for the ``P^k_11`` (O(N), vector right-hand
-  sides), the remaining second-row points from (7.14).  Even N raises
-  :class:`MethodDomainError` (det = 1 − (−1)^N Πα_k = 0) unless the geometry is the C1
-  special case α = 1, β = γ = 0, which is solved.
+  sides), the remaining second-row points from (7.14).  For even N the system is singular
+  (det = 1 − (−1)^N Πα_k = 0): it is solved when its right-hand side is consistent — always
+  so in the C1 special case α = 1, β = γ = 0 — and raises :class:`MethodDomainError`
+  otherwise.
 * :func:`initial_patches` / :func:`fill_nsided` — the recipe of spec §8.3 for a hole bounded
   by N cubic sides: split points, centre, cubic spokes whose first legs lie in one plane and
   are sized so that α_k = (1 − σ_k)/σ_k, i.e. each side is split at σ* = 1/(1+α_k) and the
@@ -194,21 +195,28 @@ def _is_c1_case(alpha, beta, tol=1e-9):
     return bool(np.all(np.abs(alpha - 1.0) <= tol) and np.all(np.abs(beta) <= tol))
 
 
-def even_n_error(N, alpha, beta):
-    """The MethodDomainError for an even N that is not the C1 special case."""
+def even_n_error(N, alpha, beta, residual=None):
+    """The MethodDomainError for an even N whose singular P11 system has no solution."""
+    rhs = ("" if residual is None else
+           " and the right-hand side of the singular system is inconsistent (residual %.3g)"
+           % residual)
     return MethodDomainError(
         "N-sided G1 fill with N = %d sides: for even N the cyclic system for the P11 points "
         "is singular (det = 1 - (-1)^N prod(alpha_k) = 0, because prod(alpha_k) = 1 for every "
         "geometry), so in general there is no G1 solution.  This geometry is not the solvable "
         "C1 special case alpha_k = 1, beta_k = 0 (opposite spokes collinear with equal first "
-        "legs; here max|alpha-1| = %.3g, max|beta| = %.3g).  Use an odd number of sides "
+        "legs; here max|alpha-1| = %.3g, max|beta| = %.3g)%s.  Use an odd number of sides "
         "(split one boundary edge in two), or for N = 4 place the centre and split points so "
         "that opposite spokes are collinear." % (N, float(np.max(np.abs(alpha - 1.0))),
-                                                 float(np.max(np.abs(beta)))))
+                                                 float(np.max(np.abs(beta))), rhs))
 
 
 def g1_nsided(nets, normal=None, tol=1e-9):
     """Apply the G1 algorithm of spec §8.3 (steps 1–6) to N bicubic nets around a centre.
+
+    Even N: the singular cyclic system is solved (the member of its one-parameter family
+    closest to the initial ``P^k_11``) when its right-hand side is consistent, as in the C1
+    case α = 1, β = 0; otherwise :func:`even_n_error` is raised.
 
     Returns ``(new_nets (N, 4, 4, 3), info)`` with ``info`` = dict(alphas, betas, gammas,
     det, normal, angles_deg, c1_special_case, free_p11).  Modified points per patch:
@@ -231,13 +239,15 @@ def g1_nsided(nets, normal=None, tol=1e-9):
     gamma = np.zeros(N)
     det = cyclic_determinant(alpha)
     c1 = _is_c1_case(alpha, beta, 1e-7)
-    if N % 2 == 0 and not c1:
-        raise even_n_error(N, alpha, beta)
     # step 4: P^k_11 + alpha_k P^c_11 = R_k (spec §8.3, c = k-1; P^c_{0,j} = P^k_{j,0})
     S1, S2, S0 = P[:, 1, 0], P[:, 2, 0], P[:, 0, 0]
     rhs = (alpha[:, None] * S1 + beta[:, None] * (2.0 / 3.0) * (S2 - S1)
            + gamma[:, None] / 3.0 * (S1 - S0) + S1)
-    x, det, free = solve_cyclic(alpha, rhs, initial=P[:, 1, 1], tol=tol)
+    try:
+        x, det, free = solve_cyclic(alpha, rhs, initial=P[:, 1, 1], tol=tol)
+    except MethodDomainError:
+        p, _ = _cyclic_forward(alpha, rhs)
+        raise even_n_error(N, alpha, beta, float(np.max(np.abs(p[-1])))) from None
     P[:, 1, 1] = x
     # step 5: P^k_21, P^k_31 from (7.14) with patch c's (fixed) second column as data
     for k in range(N):
@@ -728,9 +738,11 @@ def fill_nsided(boundary_curves, centre=None, split=None, samples=33):
         dev_in[i] = dev_loop[p]
         split_in[i] = 1 - init.split[p] if f else init.split[p]
     warnings = list(init.warnings)
-    if info["c1_special_case"] and N % 2 == 0:
-        warnings.append("even N = %d solved as the C1 special case (alpha = 1, beta = 0); the "
-                        "free P11 parameter was set closest to the initial patches" % N)
+    if N % 2 == 0:
+        warnings.append("even N = %d: the singular P11 system was consistent%s; the free P11 "
+                        "parameter was set closest to the initial patches"
+                        % (N, " (the C1 special case alpha = 1, beta = 0)"
+                           if info["c1_special_case"] else ""))
     rec = FillRecord(N, info["alphas"], info["betas"], info["gammas"], info["det"],
                      info["normal"], init.centre, split_in, info["angles_deg"],
                      info["c1_special_case"], after, before, kres, dev_in, list(fit_dev),

@@ -72,15 +72,17 @@ def chords(points, closed=False):
 
 def segment_cosines(chord_vectors, tangents, closed=False):
     """``(c, x, y, z)`` per segment: chord length, ``s.t_k``, ``s.t_{k+1}``, ``t_k.t_{k+1}``."""
-    D = np.asarray(chord_vectors, dtype=float)
-    T = np.asarray(tangents, dtype=float)
-    c = row_norms(D)
-    t0 = T if closed else T[:-1]
-    t1 = np.roll(T, -1, axis=0) if closed else T[1:]
-    x = np.einsum("ij,ij->i", D, t0) / c
-    y = np.einsum("ij,ij->i", D, t1) / c
-    z = np.einsum("ij,ij->i", t0, t1)
-    return c, x, y, z
+    D = np.ascontiguousarray(np.asarray(chord_vectors, dtype=float).T)    # (3, M)
+    T = np.ascontiguousarray(np.asarray(tangents, dtype=float).T)         # (3, N)
+    t0 = T if closed else T[:, :-1]
+    t1 = np.roll(T, -1, axis=1) if closed else T[:, 1:]
+    c = np.sqrt(_dot(D, D))
+    return c, _dot(D, t0) / c, _dot(D, t1) / c, _dot(t0, t1)
+
+
+def _dot(A, B):
+    """Column-wise dot products of two (3, M) arrays."""
+    return A[0] * B[0] + A[1] * B[1] + A[2] * B[2]
 
 
 def row_norms(v):

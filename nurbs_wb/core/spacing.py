@@ -72,6 +72,12 @@ class _Native:
                 d = _as3(d1(u))
                 return d / np.linalg.norm(d, axis=1)[:, None]
             self.tangents = tangents
+            frame = getattr(source, "_frame_t", None)
+            if frame is not None:
+                def frames(u):
+                    P, d = frame(u)
+                    return P, d / np.linalg.norm(d, axis=1)[:, None]
+                self.frames = frames
             self.u_of_xi = source._param
             self.xi_of_u = source._length_t
         else:
@@ -81,10 +87,14 @@ class _Native:
             self.u_of_xi = lambda x: np.asarray(x, float)
             self.xi_of_u = lambda u: np.asarray(u, float)
 
+    def frames(self, u):
+        """Points and unit tangents at ``u``."""
+        return self.points(u), self.tangents(u)
+
 
 def _illinois(f, a, b, fa, fb, xtol, maxit=200):
     """Vectorised bracketed root of ``f(x, idx)`` with ``fa <= 0 < fb`` (Illinois, with
-    a bisection step every fourth iteration)."""
+    a bisection step every eighth iteration)."""
     a, b, fa, fb = (np.array(v, dtype=float) for v in (a, b, fa, fb))
     x = 0.5 * (a + b)
     active = np.nonzero(b - a > xtol)[0]
@@ -96,7 +106,7 @@ def _illinois(f, a, b, fa, fb, xtol, maxit=200):
         with np.errstate(divide="ignore", invalid="ignore"):
             c = (A * FB - B * FA) / (FB - FA)
         bad = ~np.isfinite(c) | (c <= A) | (c >= B)
-        if it % 4 == 3:
+        if it % 8 == 7:
             bad[:] = True
         c = np.where(bad, 0.5 * (A + B), c)
         fc = f(c, active)
@@ -327,7 +337,7 @@ def _cpd(source, n, inflecting=False, trials=12, grid=24):
             ends = us[:, None] + (u1 - us)[:, None] * q[None, :]
             E = ends.ravel()
             rep = np.repeat(np.arange(m), grid)
-            gv = _g(Ps[rep], Ts[rep], us[rep], nat.points(E), nat.tangents(E), E, refl)
+            gv = _g(Ps[rep], Ts[rep], us[rep], *nat.frames(E), E, refl)
             fv = gv.reshape(m, grid) - D[:, None]
             hit = fv >= 0
             reach = hit.any(axis=1) & alive
@@ -342,14 +352,13 @@ def _cpd(source, n, inflecting=False, trials=12, grid=24):
             if idx.size:
                 def f(x, ii, idx=idx):
                     r = idx[ii]
-                    return _g(Ps[r], Ts[r], us[r], nat.points(x), nat.tangents(x), x,
-                              refl) - D[r]
+                    return _g(Ps[r], Ts[r], us[r], *nat.frames(x), x, refl) - D[r]
                 new[idx] = _illinois(f, a[idx], b[idx], np.minimum(fa[idx], 0.0),
                                      np.maximum(fb[idx], 1e-300), xtol)
             new[~alive] = u1
             us = new
             U[:, k] = us
-            Ps, Ts = nat.points(us), nat.tangents(us)
+            Ps, Ts = nat.frames(us)
         h = _g(Ps, Ts, us, np.repeat(P1, m, 0), np.repeat(T1, m, 0), np.full(m, u1),
                refl) - D
         h[~alive] = -np.inf
@@ -370,8 +379,11 @@ def _cpd(source, n, inflecting=False, trials=12, grid=24):
             D = np.unique(D[(D > lo) & (D < hi)])
             if D.size == 0:
                 break
-        else:
+        elif lo > 0 and np.isfinite(h_hi):
             D = lo + (hi - lo) * np.arange(1, trials + 1) / (trials + 1)
+        else:
+            # D ~ G / n^2 spans many scales: geometric trials inside the bracket
+            D = np.geomspace(max(lo, hi * 1e-9), hi, trials + 2)[1:-1]
         U, h = march(D)
         pos = np.nonzero(h > 0)[0]
         jl = pos[-1] if pos.size else -1

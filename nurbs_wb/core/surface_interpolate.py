@@ -302,6 +302,8 @@ def estimate_cross_derivatives(Q, s, t, degree=(3, 3), parameterisation="W1",
                                magnitudes="FO", knots="natural", tangent_method="circle"):
     """``(Du (2, C, 3), Dv (R, 2, 3), warnings)`` from the curve core (thesis §2.7).
 
+    ``knots``: a knot method, or the pair ``(knots_u, knots_v)`` of flat vectors.
+
     Column ``l`` (points ``Q[:, l]`` at parameters ``s``) is interpolated by
     :func:`nurbs_wb.core.interpolate.interpolate_curve` with tangents estimated from
     the grid and magnitudes by ``magnitudes``; its end derivatives are ``S_u`` on the
@@ -315,21 +317,23 @@ def estimate_cross_derivatives(Q, s, t, degree=(3, 3), parameterisation="W1",
     Dv = np.zeros((R, 2, 3))
     warnings = []
 
-    def ends(points, params, deg, what):
+    ku, kv = (knots, knots) if isinstance(knots, str) else knots
+
+    def ends(points, params, deg, what, kn):
         mag, custom = magnitudes, None
         if magnitudes == "Own":
             mag, custom = _own_magnitudes(points, params, parameterisation, tangent_method)
         _, build = interpolate_curve(points, degree=deg, parameterisation=parameterisation,
-                                     magnitudes=mag, knots=knots, constrained=True,
+                                     magnitudes=mag, knots=kn, constrained=True,
                                      parameters=params, end_magnitudes=custom,
                                      tangent_method=tangent_method)
         warnings.extend("%s: %s" % (what, w) for w in (build.warnings or []))
         return np.asarray(build.end_derivatives, dtype=float)
 
     for l in range(C):
-        Du[:, l] = _along("column", l, ends, Q[:, l], s, degree[0], "column %d" % l)
+        Du[:, l] = _along("column", l, ends, Q[:, l], s, degree[0], "column %d" % l, ku)
     for k in range(R):
-        Dv[k] = _along("row", k, ends, Q[k], t, degree[1], "row %d" % k)
+        Dv[k] = _along("row", k, ends, Q[k], t, degree[1], "row %d" % k, kv)
     return Du, Dv, warnings
 
 
@@ -439,7 +443,7 @@ def interpolate_surface(grid, parameterisation="W1", magnitudes="FO", twist="imp
         build.magnitudes = "given"
     else:
         Du, Dv, w = estimate_cross_derivatives(Q, s, t, (p, q), parameterisation, magnitudes,
-                                               knots if isinstance(knots, str) else "natural",
+                                               knots if isinstance(knots, str) else (ku, kv),
                                                tangent_method)
         warnings += w
         build.magnitudes = magnitudes

@@ -31,52 +31,53 @@ def _unit(v):
 
 
 def estimate_tangents(points, method="circle", closed=False, return_warnings=False):
-    """Unit tangents ``(N, 3)`` at every point (``(tangents, warnings)`` if asked)."""
+    """Unit tangents ``(N, 3)`` at every point (``(tangents, warnings)`` if asked).
+
+    Computed on ``(3, N)`` coordinate rows (long inner loops); the result is the
+    transpose of such an array.
+    """
     if method not in TANGENT_METHODS:
         raise InputError("unknown tangent method %r; valid: %s"
                          % (method, ", ".join(TANGENT_METHODS)))
     Q = np.asarray(points, dtype=float)
-    if Q.ndim != 2 or Q.shape[0] < 2:
+    if Q.ndim != 2 or Q.shape[0] < 2 or Q.shape[1] != 3:
         raise InputError("tangent estimation needs an (N, 3) array with N >= 2")
     N = Q.shape[0]
     warnings = []
-    D = np.roll(Q, -1, axis=0) - Q if closed else np.diff(Q, axis=0)   # chord k: Q_k -> Q_k+1
-    c2 = np.einsum("ij,ij->i", D, D)
-    if method == "circle":
-        w = D / c2[:, None]                      # d / |d|^2 = unit chord / length
-    else:
-        w = D / np.sqrt(c2)[:, None]             # unit chords
+    QT = np.ascontiguousarray(Q.T)
+    D = np.roll(QT, -1, axis=1) - QT if closed else np.diff(QT, axis=1)  # chord k: Q_k -> Q_k+1
+    c2 = D[0] * D[0] + D[1] * D[1] + D[2] * D[2]
+    w = D / (c2 if method == "circle" else np.sqrt(c2))   # circle: d/|d|^2, bessel: unit d
     if closed:
-        w_prev, w_next, c2_prev, c2_next = np.roll(w, 1, axis=0), w, np.roll(c2, 1), c2
+        w_prev, w_next, c2_prev, c2_next = np.roll(w, 1, axis=1), w, np.roll(c2, 1), c2
     else:
-        w_prev, w_next, c2_prev, c2_next = w[:-1], w[1:], c2[:-1], c2[1:]
+        w_prev, w_next, c2_prev, c2_next = w[:, :-1], w[:, 1:], c2[:-1], c2[1:]
     if method == "circle":
         raw = w_prev + w_next                    # a/|a|^2 + b/|b|^2
         size2 = 1.0 / np.minimum(c2_prev, c2_next)
     else:                                        # (c_k d_{k-1} + c_{k-1} d_k) / (c_{k-1} + c_k)
-        cp, cn = np.sqrt(c2_prev), np.sqrt(c2_next)
-        raw = cn[:, None] * w_prev + cp[:, None] * w_next
+        raw = np.sqrt(c2_next) * w_prev + np.sqrt(c2_prev) * w_next
         size2 = np.maximum(c2_prev, c2_next)
-    n2 = np.einsum("ij,ij->i", raw, raw)
+    n2 = raw[0] * raw[0] + raw[1] * raw[1] + raw[2] * raw[2]
     bad = ~(n2 > 1e-18 * size2)
     with np.errstate(divide="ignore", invalid="ignore"):
-        t = raw / np.sqrt(n2)[:, None]
+        t = raw / np.sqrt(n2)
     if np.any(bad):
         k = np.flatnonzero(bad)
-        prev = D[k - 1] if closed else D[k]       # interior point k+1 (open) sits between D[k], D[k+1]
-        nxt = D[k] if closed else D[k + 1]
+        DD = D.T
+        prev = DD[k - 1] if closed else DD[k]     # open: interior point k+1 lies between D[k], D[k+1]
+        nxt = DD[k] if closed else DD[k + 1]
         fb, fn = _unit(prev + nxt)
-        t[k] = np.where((fn > 0)[:, None], fb, _unit(nxt)[0])
+        t[:, k] = np.where((fn > 0)[:, None], fb, _unit(nxt)[0]).T
         warnings.append("tangent undefined at %d point(s) where the data double back "
                         "(first: point %d); the chord direction was used"
                         % (k.size, int(k[0]) + (0 if closed else 1)))
     if not closed:
-        s_end = _unit(D[[0, -1]])[0]
+        s0, sm = _unit(np.array([D[:, 0], D[:, -1]]))[0]
         if N == 2:
-            t = s_end[:1].repeat(2, axis=0)
+            t = np.array([s0, s0]).T
         else:
-            t1, tm = t[0], t[-1]
-            s0, sm = s_end
+            t1, tm = t[:, 0], t[:, -1]
             if method == "circle":                # mirror the neighbour in the end chord
                 t0 = 2.0 * np.dot(t1, s0) * s0 - t1
                 te = 2.0 * np.dot(tm, sm) * sm - tm
@@ -84,8 +85,10 @@ def estimate_tangents(points, method="circle", closed=False, return_warnings=Fal
                 t0 = 2.0 * s0 - t1
                 te = 2.0 * sm - tm
             ends = _unit(np.array([t0, te]))[0]
-            for i, ch in enumerate(s_end):
+            for i, ch in enumerate((s0, sm)):
                 if not np.all(np.isfinite(ends[i])):
                     ends[i] = ch
-            t = np.concatenate([ends[:1], t, ends[1:]])
-    return (t, warnings) if return_warnings else t
+            full = np.empty((3, N))
+            full[:, 0], full[:, 1:-1], full[:, -1] = ends[0], t, ends[1]
+            t = full
+    return (t.T, warnings) if return_warnings else t.T

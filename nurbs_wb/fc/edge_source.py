@@ -19,7 +19,7 @@ import numpy as np
 
 import Part
 
-from nurbs_wb.core.curve_source import AnalyticCurve
+from nurbs_wb.core.curve_source import AnalyticCurve, _spline_frame
 from nurbs_wb.errors import InputError
 from nurbs_wb.fc.convert import curve_from_part, to_array
 
@@ -86,7 +86,7 @@ def _functions(edge, kind):
         breaks = np.concatenate([np.linspace(x, y, 5)[:-1] for x, y in
                                  zip(edges[:-1], edges[1:])] + [[t1]])
         return (core.evaluate, lambda t: core.derivative(t, 1),
-                lambda t: core.derivative(t, 2)), breaks
+                lambda t: core.derivative(t, 2), _spline_frame(core)), breaks
     return _generic(edge), None
 
 
@@ -115,8 +115,6 @@ def edge_source(edge, panels=256):
         raise InputError("a curve source needs an edge, got %s" % type(edge).__name__)
     if edge.isNull() or edge.Length <= 0:
         raise InputError("the edge has zero length; pick a proper curve edge")
-    if getattr(edge, "Degenerated", False):
-        raise InputError("the edge is degenerated (a point); pick a proper curve edge")
     kind = edge_kind(edge)
     t0, t1 = float(edge.FirstParameter), float(edge.LastParameter)
     if not (np.isfinite(t0) and np.isfinite(t1)):
@@ -130,6 +128,8 @@ def edge_source(edge, panels=256):
         kind = kind + "(generic)" if kind != "generic" else kind
         fns, breaks = _generic(edge), None
     src = AnalyticCurve(fns[0], fns[1], fns[2], t0, t1, panels=panels, breaks=breaks)
+    if len(fns) > 3:
+        src._frame_t = fns[3]
     src.kind = kind
     src.edge_length = float(edge.Length)
     return src

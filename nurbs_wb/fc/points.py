@@ -87,7 +87,7 @@ def sketch_points(sketch, include_construction=False):
         elif hasattr(geo, "StartPoint") and not _geo_closed(geo):
             pieces.append(to_array([geo.StartPoint, geo.EndPoint]))
     if not pieces:
-        raise InputError("sketch %s has no vertices (construction geometry and full circles "
+        raise InputError("sketch %s has no vertices (construction curves and full circles "
                          "are skipped): draw points or line segments in it" % sketch.Label)
     local = _chain(pieces)
     return apply_placement(sketch.getGlobalPlacement(), local)
@@ -257,9 +257,12 @@ def _container_shape(obj, shape):
     pl = _container_placement(obj)
     if pl.isIdentity():
         return shape
-    shape = shape.copy()
-    shape.transformShape(pl.toMatrix())
-    return shape
+    # ``transformed`` behaves the same on 0.20 and 1.0 (``copy().transformShape``
+    # and setting ``Placement`` do not: 1.0 applies the own placement twice)
+    moved = shape.transformed(pl.toMatrix())
+    kind = shape.ShapeType
+    typed = {"Vertex": moved.Vertexes, "Edge": moved.Edges, "Wire": moved.Wires}.get(kind)
+    return typed[0] if typed and len(typed) == 1 else moved
 
 
 def _sub_shape(obj, sub):

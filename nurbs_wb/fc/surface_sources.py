@@ -22,8 +22,9 @@ Malformed files raise :class:`~nurbs_wb.errors.FileFormatError` with the line nu
 edge (or sub-element list) is one grid row, either ``Resample`` (its edges joined
 into one wire and sampled at ``count`` points equally spaced by arc length) or
 ``Vertices`` (its vertices, read by :func:`nurbs_wb.fc.points.points_from_object`;
-every row must have the same count).  Rows drawn in the opposite direction to the
-first are reversed (recorded in the warnings).
+every row must have the same count).  A single linked object with several picked
+edges (or, not a sketch, with several wires) gives one row per edge (wire).  Rows
+drawn in the opposite direction to the first are reversed (recorded in the warnings).
 
 **Structured Points object** (:func:`grid_from_points_object`): a
 ``Points::Structured`` (``Height`` rows of ``Width`` points, row-major), or any
@@ -220,6 +221,21 @@ def _resample_row(obj, subs, count):
     return np.array([[p.x, p.y, p.z] for p in pts], dtype=float)
 
 
+def _expand_single(items):
+    """One linked object holding several rows: its listed edges, else its wires, one per row."""
+    if len(items) != 1:
+        return items
+    obj, subs = items[0]
+    if len(subs) >= 2 and all(x.startswith("Edge") for x in subs):
+        return [(obj, [x]) for x in subs]
+    if not subs and not obj.isDerivedFrom("Sketcher::SketchObject"):
+        shape = getattr(obj, "Shape", None)
+        wires = shape.Wires if shape is not None and not shape.isNull() else []
+        if len(wires) >= 2:
+            return [(obj, ["Wire%d" % (i + 1)]) for i in range(len(wires))]
+    return items
+
+
 def grid_from_rows(links, mode="Resample", count=0):
     """``(grid, warnings)`` with one grid row per linked object (module docstring).
 
@@ -236,6 +252,7 @@ def grid_from_rows(links, mode="Resample", count=0):
         subs = [subs] if isinstance(subs, str) else [s for s in subs if s]
         if obj is not None:
             items.append((obj, subs))
+    items = _expand_single(items)
     if len(items) < 2:
         raise InputError("a grid needs at least 2 rows: link 2 or more sketches, wires or "
                          "edges (one per row), got %d" % len(items))

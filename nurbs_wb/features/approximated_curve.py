@@ -11,12 +11,13 @@ that need tangents (FSimp, W*) use tangents estimated by the circle method
 import FreeCAD
 import numpy as np
 
-from nurbs_wb.core.approximate import approximate_curve
+from nurbs_wb.core.approximate import KNOT_METHODS, approximate_curve
 from nurbs_wb.core.parameterisation import PARAMETERISATIONS, TANGENT_METHODS_NEEDED
 from nurbs_wb.errors import InputError
 from nurbs_wb.fc.convert import curve_to_part, to_array, to_vector
 
-OUTPUTS = ("MaxResidual", "RMSResidual", "NumberOfDataPoints", "Residuals", "Summary")
+OUTPUTS = ("MaxResidual", "RMSResidual", "NumberOfDataPoints", "Residuals", "Summary",
+           "Warnings")
 
 
 def data_points(obj):
@@ -54,6 +55,9 @@ class ApproximatedCurve:
                         "Optional positive weight per data point (empty: all 1)")
         obj.addProperty("App::PropertyBool", "InterpolateEnds", "Approximation",
                         "Pass exactly through the first and last data point")
+        obj.addProperty("App::PropertyEnumeration", "KnotMethod", "Approximation",
+                        "averaging: Piegl-Tiller (9.68); resampled: (9.8) on resampled "
+                        "parameters; auto: (9.68) unless ill-conditioned")
         obj.addProperty("App::PropertyFloat", "MaxResidual", "Result",
                         "Largest distance from a data point to its curve point")
         obj.addProperty("App::PropertyFloat", "RMSResidual", "Result", "RMS of the distances")
@@ -61,11 +65,15 @@ class ApproximatedCurve:
         obj.addProperty("App::PropertyFloatList", "Residuals", "Result",
                         "Distance of each data point to C(u_k)")
         obj.addProperty("App::PropertyString", "Summary", "Result", "One-line fit summary")
+        obj.addProperty("App::PropertyStringList", "Warnings", "Result",
+                        "What the fit had to adjust (e.g. the knot rule)")
         obj.NumberOfPoles = (8, 2, 100000, 1)
         obj.Degree = (3, 1, 25, 1)
         obj.Parameterisation = list(PARAMETERISATIONS)
         obj.Parameterisation = "CL"
         obj.InterpolateEnds = True
+        obj.KnotMethod = list(KNOT_METHODS)
+        obj.KnotMethod = "auto"
         for name in OUTPUTS:
             obj.setEditorMode(name, 1)
         obj.Proxy = self
@@ -85,13 +93,15 @@ class ApproximatedCurve:
         weights = list(obj.PointWeights) or None
         curve, rec = approximate_curve(Q, obj.NumberOfPoles, obj.Degree, method,
                                        params=params, tangents=tangents, weights=weights,
-                                       interpolate_ends=obj.InterpolateEnds)
+                                       interpolate_ends=obj.InterpolateEnds,
+                                       knot_method=obj.KnotMethod)
         obj.Shape = curve_to_part(curve).toShape()
         obj.MaxResidual = rec.max_residual
         obj.RMSResidual = rec.rms_residual
         obj.NumberOfDataPoints = len(Q)
         obj.Residuals = [float(r) for r in rec.residuals]
         obj.Summary = rec.summary()
+        obj.Warnings = list(rec.warnings)
 
     def onDocumentRestored(self, obj):
         obj.Proxy = self
@@ -106,13 +116,14 @@ class ApproximatedCurve:
     __setstate__ = loads
 
 
-def make_approximated_curve(source, n_poles=8, degree=3, parameterisation="CL",
+def make_approximated_curve(source, n_poles=None, degree=3, parameterisation="CL",
                             weights=None, interpolate_ends=True, parameters=None, doc=None,
                             name="ApproximatedCurve"):
     """Least-squares curve object.
 
     ``source``: an (M, 2|3) point array / list of vectors, a document object (sketch,
     Points object, wire), a ``[(obj, subelements)]`` link list, or a path to a points file.
+    ``n_poles=None`` picks ``min(8, M)`` (at least ``degree + 1``) from the data.
     """
     doc = doc or FreeCAD.ActiveDocument or FreeCAD.newDocument()
     obj = doc.addObject("Part::FeaturePython", name)
@@ -127,6 +138,12 @@ def make_approximated_curve(source, n_poles=8, degree=3, parameterisation="CL",
     else:
         obj.Points = [to_vector(p) for p in np.asarray(
             [[v[0], v[1], v[2]] if hasattr(v, "x") else v for v in source], dtype=float)]
+    if n_poles is None:
+        try:
+            n_poles = min(8, len(data_points(obj)))
+        except Exception:  # unreadable data: execute reports it
+            n_poles = 8
+        n_poles = max(int(degree) + 1, n_poles)
     obj.NumberOfPoles = int(n_poles)
     obj.Degree = int(degree)
     obj.Parameterisation = parameterisation

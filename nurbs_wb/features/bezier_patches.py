@@ -3,8 +3,9 @@
 The shape is :func:`nurbs_wb.fc.bpt_import.patches_shape`: one native ``Part.BezierSurface``
 face per patch, sewn along shared edges (a shell, or a compound of shells for models made
 of separate surfaces such as the teapot).  The continuity report measures every shared
-patch edge (:func:`nurbs_wb.core.continuity.assembly_continuity`): positional gap (C0) and
-angle between the unit normals (G1), and lists the collapsed edges (lid apex, bottom).
+patch edge (:func:`nurbs_wb.core.continuity.assembly_continuity`): positional gap (C0),
+angle between the unit normals (G1) and the jump of the normal curvature (G2), and counts
+the collapsed edges (lid apex, bottom).
 """
 import os
 
@@ -16,7 +17,7 @@ from nurbs_wb.fc.bpt_import import patches_shape
 from nurbs_wb.io.bpt import read_bpt
 
 OUTPUTS = ("NumberOfPatches", "NumberOfShells", "SharedEdges", "CollapsedEdges", "MaxC0Gap",
-           "MaxG1AngleDeg", "ContinuityReport")
+           "MaxG1AngleDeg", "MaxCurvatureMismatch", "ContinuityReport")
 
 #: the Utah teapot shipped with the project
 TEAPOT_BPT = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
@@ -38,17 +39,20 @@ def continuity_report(nets, samples=17, tol=1e-9):
     collapsed = degenerate_edges(nets, tol)
     gaps = [m["c0_gap"] for *_, m in pairs]
     angles = [m["g1_angle_deg"] for *_, m in pairs if np.isfinite(m["g1_angle_deg"])]
+    curv = [m["curvature_mismatch"] for *_, m in pairs if np.isfinite(m["curvature_mismatch"])]
     summary = {"shared_edges": len(pairs), "collapsed_edges": len(collapsed),
                "max_c0_gap": max(gaps) if gaps else 0.0,
-               "max_g1_angle_deg": max(angles) if angles else 0.0}
+               "max_g1_angle_deg": max(angles) if angles else 0.0,
+               "max_curvature_mismatch": max(curv) if curv else 0.0}
     lines = ["%d patches, %d shared edges, %d collapsed edges"
              % (len(nets), len(pairs), len(collapsed)),
-             "max C0 gap %.3g, max G1 normal angle %.3g deg"
-             % (summary["max_c0_gap"], summary["max_g1_angle_deg"])]
+             "max C0 gap %.3g, max G1 normal angle %.3g deg, max normal-curvature jump %.3g"
+             % (summary["max_c0_gap"], summary["max_g1_angle_deg"],
+                summary["max_curvature_mismatch"])]
     for i, ei, j, ej, rev, m in pairs:
-        lines.append("patch %d %s - patch %d %s%s: gap %.2g, angle %.3g deg"
-                     % (i + 1, ei, j + 1, ej, " (reversed)" if rev else "",
-                        m["c0_gap"], m["g1_angle_deg"]))
+        lines.append("patch %d %s - patch %d %s%s: gap %.2g, angle %.3g deg, curvature jump "
+                     "%.3g" % (i + 1, ei, j + 1, ej, " (reversed)" if rev else "",
+                               m["c0_gap"], m["g1_angle_deg"], m["curvature_mismatch"]))
     return summary, lines
 
 
@@ -72,6 +76,8 @@ class BezierPatches:
                         "Largest positional gap along shared edges")
         obj.addProperty("App::PropertyFloat", "MaxG1AngleDeg", "Result",
                         "Largest angle between the normals across shared edges (deg)")
+        obj.addProperty("App::PropertyFloat", "MaxCurvatureMismatch", "Result",
+                        "Largest jump of the normal curvature across shared edges (G2 check)")
         obj.addProperty("App::PropertyStringList", "ContinuityReport", "Result",
                         "One line per shared edge")
         obj.Sew = True
@@ -89,7 +95,8 @@ class BezierPatches:
             summary, lines = continuity_report(nets)
         else:
             summary, lines = {"shared_edges": 0, "collapsed_edges": 0, "max_c0_gap": 0.0,
-                              "max_g1_angle_deg": 0.0}, ["continuity not checked"]
+                              "max_g1_angle_deg": 0.0, "max_curvature_mismatch": 0.0}, \
+                ["continuity not checked"]
         obj.Shape = shape
         obj.NumberOfPatches = len(nets)
         obj.NumberOfShells = len(shape.Shells)
@@ -97,6 +104,7 @@ class BezierPatches:
         obj.CollapsedEdges = summary["collapsed_edges"]
         obj.MaxC0Gap = float(summary["max_c0_gap"])
         obj.MaxG1AngleDeg = float(summary["max_g1_angle_deg"])
+        obj.MaxCurvatureMismatch = float(summary["max_curvature_mismatch"])
         obj.ContinuityReport = lines
 
     def onDocumentRestored(self, obj):

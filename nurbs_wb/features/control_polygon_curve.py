@@ -4,8 +4,10 @@ The teaching object of the course report (sections 2, 4, 5): the same control po
 native ``Part.BezierCurve`` (degree = points - 1, global control), a clamped or unclamped
 ``Part.BSplineCurve`` of any degree (local control) or a rational ``Part.BSplineCurve``
 (weights), so editing one point shows local versus global behaviour.  Optionally the de
-Casteljau construction at a parameter ``t`` (Bézier type) is added to the shape as extra
-edges (one polyline per level) and a vertex at ``C(t)``; the curve is always the first edge.
+Casteljau construction at a parameter ``t`` (Bézier type; de Boor's construction for the
+B-spline and NURBS types, ``t`` scaled to the domain) is added to the shape as extra edges
+(one polyline per level) and a vertex at ``C(t)``; the curve is always the first edge.
+The Bézier type also outputs the subdivision at ``t`` (``LeftPoles``, ``RightPoles``).
 
 Control points come from the ``Points`` vector list or, when ``Source`` links objects, from
 those (sketch vertices, Points objects, wires -- :func:`nurbs_wb.fc.points.points_from_links`).
@@ -14,7 +16,7 @@ import FreeCAD
 import Part
 import numpy as np
 
-from nurbs_wb.core.bezier import de_casteljau
+from nurbs_wb.core.bezier import bezier_split, de_boor, de_casteljau
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.errors import InputError
 from nurbs_wb.fc.convert import bezier_curve_to_part, curve_to_part, to_array, to_vector
@@ -111,6 +113,19 @@ def de_casteljau_edges(points, t):
     """
     P = _check_points(points)
     pt, levels = de_casteljau(P, float(t))
+    return _level_edges(pt, levels)
+
+
+def de_boor_edges(curve, u):
+    """De Boor's construction at ``u`` of a core B-spline/NURBS: ``(edges, vertex)``.
+
+    Level 0 is the part of the control polygon that acts on ``u`` (``p + 1`` poles).
+    """
+    pt, levels = de_boor(curve.degree, curve.knots, curve.poles, u, curve.weights)
+    return _level_edges(pt, levels)
+
+
+def _level_edges(pt, levels):
     edges = []
     for lv in levels[:-1]:
         edges.extend(polyline_edges(lv))
@@ -137,7 +152,8 @@ class ControlPolygonCurve:
         obj.addProperty("App::PropertyFloatList", "Weights", "Curve",
                         "NURBS weights, one per control point (empty: all 1)")
         obj.addProperty("App::PropertyBool", "ShowDeCasteljau", "Construction",
-                        "Add the de Casteljau construction at Parameter (Bezier type)")
+                        "Add the construction at Parameter: de Casteljau (Bezier type) or "
+                        "de Boor (BSpline, NURBS)")
         obj.addProperty("App::PropertyFloatConstraint", "Parameter", "Construction",
                         "Parameter t of the de Casteljau construction")
         obj.addProperty("App::PropertyBool", "ShowPolygon", "Construction",
@@ -146,11 +162,15 @@ class ControlPolygonCurve:
         obj.addProperty("App::PropertyVector", "PointAtParameter", "Result",
                         "Curve point at Parameter")
         obj.addProperty("App::PropertyString", "Note", "Result", "What the shape holds")
+        obj.addProperty("App::PropertyVectorList", "LeftPoles", "Result",
+                        "Bezier type: control points of the part [0, t] (subdivision at t)")
+        obj.addProperty("App::PropertyVectorList", "RightPoles", "Result",
+                        "Bezier type: control points of the part [t, 1] (subdivision at t)")
         obj.CurveType = list(CURVE_TYPES)
         obj.KnotStyle = list(KNOT_STYLES)
         obj.Degree = (3, 1, 25, 1)
         obj.Parameter = (0.5, 0.0, 1.0, 0.05)
-        for name in ("ActualDegree", "PointAtParameter", "Note"):
+        for name in ("ActualDegree", "PointAtParameter", "Note", "LeftPoles", "RightPoles"):
             obj.setEditorMode(name, 1)
         obj.Proxy = self
 
@@ -177,16 +197,25 @@ class ControlPolygonCurve:
         if obj.ShowDeCasteljau:
             if obj.CurveType == "Bezier":
                 cons, v = de_casteljau_edges(P, t)
-                edges.extend(cons)
-                vertex.append(v)
                 notes.append("de Casteljau construction at t = %g" % t)
             else:
-                notes.append("de Casteljau construction shown for the Bezier type only")
+                _, core = control_polygon_core(P, obj.CurveType, obj.Degree, obj.KnotStyle,
+                                               list(obj.Knots), list(obj.Weights))
+                cons, v = de_boor_edges(core, a + t * (b - a))
+                notes.append("de Boor construction at t = %g (u = %g)" % (t, a + t * (b - a)))
+            edges.extend(cons)
+            vertex.append(v)
         if obj.ShowPolygon and not obj.ShowDeCasteljau:
             edges.extend(polyline_edges(P))
             notes.append("control polygon")
         shape = edges[0] if len(edges) == 1 and not vertex else Part.Compound(edges + vertex)
+        if obj.CurveType == "Bezier":
+            left, right = bezier_split(P, t)
+        else:
+            left = right = np.zeros((0, 3))
         obj.Shape = shape
+        obj.LeftPoles = [to_vector(p) for p in left]
+        obj.RightPoles = [to_vector(p) for p in right]
         obj.ActualDegree = int(geom.Degree)
         obj.PointAtParameter = point
         obj.Note = "; ".join(notes)
@@ -233,3 +262,15 @@ def make_control_polygon_curve(points, curve_type="Bezier", degree=3,
         TeachingViewProvider(obj.ViewObject, "NurbsWB_ControlPolygonCurve")
     doc.recompute()
     return obj
+
+
+def make_subdivided_curves(obj, t=None, doc=None):
+    """Subdivision at ``t`` (default: the object's Parameter) of a Bézier control-polygon
+    curve: two new Bézier control-polygon curves on ``[0, t]`` and ``[t, 1]``."""
+    if obj.CurveType != "Bezier":
+        raise InputError("subdivision by de Casteljau needs the Bezier curve type")
+    t = float(obj.Parameter if t is None else t)
+    left, right = bezier_split(obj.Proxy.control_points(obj), t)
+    doc = doc or obj.Document
+    return (make_control_polygon_curve(left, "Bezier", doc=doc, name=obj.Name + "_left"),
+            make_control_polygon_curve(right, "Bezier", doc=doc, name=obj.Name + "_right"))

@@ -356,12 +356,13 @@ def apply_options(obj, options):
             name = KEYWORDS.get(key, key)
             if name in OUTPUTS:
                 raise InputError("%s is a result, it cannot be set" % name)
+            choices = ENUMERATIONS.get(name)
+            if choices is not None and value not in choices:
+                raise InputError("unknown %s %r; valid: %s" % (name, value, ", ".join(choices)))
             try:
                 setattr(obj, name, value)
             except (ValueError, TypeError) as exc:
-                choices = ENUMERATIONS.get(name)
-                hint = "; valid: %s" % ", ".join(choices) if choices else ""
-                raise InputError("bad value %r for %s (%s)%s" % (value, name, exc, hint))
+                raise InputError("bad value %r for %s: %s" % (value, name, exc))
         else:
             raise InputError("unknown option %r; valid: %s, parameters, end_magnitudes, "
                              "end_tangents, start_edge, end_edge, or a property name"

@@ -66,7 +66,8 @@ PROPERTIES = (
     ("App::PropertyBool", "Constrained", "Interpolation",
      "Constrained (cross-boundary derivatives and twists, thesis (2.13)-(2.14)); off = "
      "unconstrained (2.9)-(2.12), any degree"),
-    ("App::PropertyIntegerConstraint", "DegreeU", "Interpolation", "Degree along the rows' index (u)"),
+    ("App::PropertyIntegerConstraint", "DegreeU", "Interpolation",
+     "Degree across the rows (u, the row index)"),
     ("App::PropertyIntegerConstraint", "DegreeV", "Interpolation", "Degree along a row (v)"),
     ("App::PropertyEnumeration", "TangentMethod", "Interpolation",
      "Tangent estimate for the W methods and the cross-boundary directions"),

@@ -17,6 +17,17 @@ COMBOS = (("Parameterisation", "Parameterisation"), ("Magnitudes", "Cross-deriva
           ("RowMode", "Rows from sketches/wires"))
 CHECKS = (("Constrained", "Constrained (cross-boundary derivatives + twists)"),
           ("LambdaLimit", "Improved twist: limit λ (6.21)"), ("Transpose", "Swap u and v"))
+_ACTIVE = []   # the panel on screen (FreeCAD holds it; kept here for scripts and tests)
+
+
+def active_panel():
+    """The :class:`SurfaceTaskPanel` currently shown, or None."""
+    import FreeCADGui
+    if _ACTIVE and FreeCADGui.Control.activeDialog():
+        return _ACTIVE[-1]
+    return None
+
+
 SPINS = (("DegreeU", "Degree u", 1, 25), ("DegreeV", "Degree v", 1, 25),
          ("PointsPerRow", "Points per row (0 = auto)", 0, 10000))
 
@@ -102,6 +113,7 @@ class SurfaceTaskPanel:
         self.info.setMinimumHeight(180)
         layout.addRow(self.info)
         self.update_info()
+        _ACTIVE[:] = [self]
 
     # -- live preview ------------------------------------------------------------------
     def _combo_changed(self, prop):

@@ -40,9 +40,9 @@ class ViewProviderInterpolatedCurve:
         self.polygon_switch = coin.SoSwitch()
         sep = coin.SoSeparator()
         self.polygon_color = coin.SoBaseColor()
-        self.polygon_color.rgb.setValue(0.85, 0.3, 0.1)
+        self.polygon_color.rgb.setValue(0.9, 0.35, 0.0)
         style = coin.SoDrawStyle()
-        style.lineWidth = 1.0
+        style.lineWidth = 1.5
         style.linePattern = 0xF0F0
         self.polygon_coords = coin.SoCoordinate3()
         self.polygon_lines = coin.SoLineSet()

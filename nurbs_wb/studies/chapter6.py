@@ -164,6 +164,12 @@ def summary(rows, a="adini", b="improved"):
             "max_ratio": float(np.max(finite)) if finite.size else float("nan")}
 
 
+def per_surface(rows, a="adini", b="improved"):
+    """``{surface: summary(...)}`` of the ratio ``a/b`` over its 6 configurations × 4 corners."""
+    return {name: summary([r for r in rows if r["surface"] == name], a, b)
+            for name in PRIMITIVES}
+
+
 def format_table(rows):
     head = "%-9s %-3s %-5s " % ("surface", "cfg", "corner") + " ".join(
         "%12s" % m for m in METHODS)
@@ -173,6 +179,11 @@ def format_table(rows):
                      + " ".join("%12.4e" % r[m] for m in METHODS))
     lines.append("")
     lines.append("configurations: " + "; ".join("(%s) %s" % (k, v[0]) for k, v in CONFIGS.items()))
+    for name, sm in per_surface(rows).items():
+        lines.append("%-9s adini/improved: improved better in %d of %d non-zero cases; ratio "
+                     "mean %.3g, min %.3g, max %.3g" % (name, sm["wins"], sm["nonzero_cases"],
+                                                       sm["mean_ratio"], sm["min_ratio"],
+                                                       sm["max_ratio"]))
     for a, b in (("adini", "improved"), ("adini", "improved_limit"), ("adini", "bessel"),
                  ("zero", "adini")):
         sm = summary(rows, a, b)
@@ -196,7 +207,8 @@ def _plot(rows, out_dir):
     ax.set_xticklabels([rows[i]["surface"] for i in ticks])
     ax.set_ylabel("corner mid-point error (m)")
     ax.legend(fontsize=8)
-    ax.set_title("Chapter 6: corner sub-patch mid-point errors, 4 primitives x 6 configs x 4 corners")
+    ax.set_title("Chapter 6: corner sub-patch mid-point errors "
+                 "(4 primitives x 6 configurations x 4 corners)")
     fig.tight_layout()
     name = "chapter6_errors.png"
     fig.savefig(os.path.join(out_dir, name), dpi=90)
@@ -229,6 +241,11 @@ def report_section(out_dir):
         "configurations) Improved better than Adini in all 96 cases, ratio mean 4.95, "
         "min 0.0, max 61.8.</p>" % "; ".join("(%s) %s" % (k, v[0]) for k, v in CONFIGS.items()),
         "<ul>%s</ul>" % "".join(stats),
+        "<table border='1' cellspacing='0'><tr><th>surface</th><th>improved better</th>"
+        "<th>mean Adini/Improved</th><th>min</th><th>max</th></tr>%s</table>" % "".join(
+            "<tr><td>%s</td><td>%d / %d</td><td>%.3g</td><td>%.3g</td><td>%.3g</td></tr>"
+            % (n, sm["wins"], sm["nonzero_cases"], sm["mean_ratio"], sm["min_ratio"],
+               sm["max_ratio"]) for n, sm in per_surface(rows).items()),
         "<p><img src='%s'></p>" % _plot(rows, out_dir),
         "<table border='1' cellspacing='0'><tr>%s</tr>%s</table>" % (cells, "".join(body)),
     ])

@@ -117,3 +117,28 @@ def test_knot_rules_and_ill_conditioning_fallback():
     assert ok.warnings == []
     with pytest.raises(InputError):
         approximate_curve(DATA, 20, 3, "CL", knot_method="magic")
+
+
+@pytest.mark.parametrize("ends", [True, False])
+def test_fewest_poles_is_bezier_least_squares(ends):
+    """p + 1 poles: a single Bézier segment; compare with a dense lstsq on the Bernstein basis."""
+    from nurbs_wb.core.bezier import bernstein_all
+    curve, rec = approximate_curve(DATA, 4, 3, "CL", interpolate_ends=ends)
+    B = bernstein_all(3, rec.params)
+    if ends:
+        rhs = DATA - np.outer(B[:, 0], DATA[0]) - np.outer(B[:, 3], DATA[-1])
+        inner = np.linalg.lstsq(B[:, 1:3], rhs, rcond=None)[0]
+        ref = np.vstack([DATA[0], inner, DATA[-1]])
+    else:
+        ref = np.linalg.lstsq(B, DATA, rcond=None)[0]
+    np.testing.assert_allclose(curve.poles, ref, atol=1e-12)
+
+
+def test_explicit_knots_keep_the_parameter_range():
+    u = np.linspace(0.0, 3.0, len(DATA))
+    U = np.concatenate([[0] * 4, [0.75, 1.5, 2.25], [3] * 4])
+    c, rec = approximate_curve(DATA, 7, 3, params=u, knots=U)
+    assert c.domain == (0.0, 3.0)
+    np.testing.assert_allclose(rec.params, u)
+    c01, _ = approximate_curve(DATA, 7, 3, params=u / 3.0, knots=U / 3.0)
+    np.testing.assert_allclose(c.poles, c01.poles, atol=1e-12)

@@ -154,3 +154,20 @@ def test_bad_input():
         bz.bezier_surface_eval(np.zeros((1, 4, 3)), 0.5, 0.5)
     with pytest.raises(InputError):
         bz.bezier_split(P9, 1.5)
+
+
+@pytest.mark.parametrize("rational", [False, True])
+def test_de_boor_equals_bspline_evaluation(rational):
+    knots = np.array([0, 0, 0, 0, .2, .5, .5, .8, 1, 1, 1, 1.0])
+    w = np.array([1, 2, .5, 1, 3, 1, 1, .7]) if rational else None
+    curve = BSplineCurve(3, knots, P9[:8], w)
+    for u in (0.0, 0.1, 0.2, 0.5, 0.65, 0.999, 1.0):
+        pt, levels = bz.de_boor(3, knots, P9[:8], u, w)
+        np.testing.assert_allclose(pt, curve.evaluate(u), atol=1e-12)
+        assert [len(lv) for lv in levels] == [4, 3, 2, 1]
+    # on a single Bézier segment de Boor is de Casteljau
+    bez_knots = np.array([0, 0, 0, 0, 1, 1, 1, 1.0])
+    for lv_a, lv_b in zip(bz.de_boor(3, bez_knots, P9[:4], 0.3)[1], bz.de_casteljau(P9[:4], 0.3)[1]):
+        np.testing.assert_allclose(lv_a, lv_b, atol=1e-14)
+    with pytest.raises(InputError):
+        bz.de_boor(3, knots, P9[:8], 1.5)

@@ -222,3 +222,15 @@ def test_method_domain_errors_propagate():
     T = np.tile([1.0, 0.0, 0.0], (5, 1))           # tangents far from the data: W2a fails
     with pytest.raises(MethodDomainError, match="W2a fails on segment"):
         interpolate_curve(Q, parameterisation="W2a", tangents=T)
+
+
+@pytest.mark.parametrize("degree", [1, 2, 3, 4, 5])
+def test_periodic_minimum_point_count(degree):
+    n = max(3, degree + 1)
+    a = np.linspace(0, 2 * np.pi, n, endpoint=False) + 0.1 * np.arange(n) ** 2 / n
+    Q = np.c_[np.cos(a), np.sin(a), 0.2 * np.sin(2 * a)]
+    curve, b = interpolate_curve(Q, degree=degree, parameterisation="CL", closed=True)
+    assert rel_err(curve, b.params[1:], np.roll(Q, -1, axis=0)) < 1e-10
+    lo, hi = curve.domain
+    for k in range(degree):
+        assert np.allclose(curve.derivative(lo, k), curve.derivative(hi, k), atol=1e-9)

@@ -86,3 +86,15 @@ def test_periodic_knots(p):
         assert U[p] == 0 and U[N + p] == 1
     with pytest.raises(InputError, match="closed"):
         periodic_knots(np.linspace(0, 1, p + 1), p)
+
+
+@pytest.mark.parametrize("p", [1, 2, 3, 4, 5, 6])
+@pytest.mark.parametrize("constrained", [True, False])
+def test_natural_spans_equal_binary_search(p, constrained):
+    from nurbs_wb.core.bspline import find_span
+    from nurbs_wb.core.knots import natural_spans
+    if constrained and p < 2:
+        return
+    s = params(14)
+    U = make_knots(s, p, "natural", constrained)
+    assert np.array_equal(natural_spans(14, p, constrained), find_span(p, U, s))

@@ -235,3 +235,11 @@ def test_g2_planar_assembly_is_consistent():
     nets, _ = fill_nsided(sides)
     d = g2_diagnostic(nets)
     assert d["rank"] < d["size"] and d["consistent"]
+
+
+def test_even_n_four_with_collinear_spokes_and_unequal_legs_is_solved():
+    """beta = 0 with alpha != 1 (simple G1 across opposite spokes): consistent, solved."""
+    nets, rec = fill_nsided(polygon_sides(4), split=[0.4, 0.5, 0.6, 0.5])
+    assert np.allclose(rec.alphas, [1.5, 1.0, 2 / 3, 1.0]) and np.allclose(rec.betas, 0, atol=1e-12)
+    assert not rec.c1_special_case and abs(rec.det) < 1e-12
+    assert rec.max_angle_deg < TOL_DEG and rec.max_boundary_deviation < 1e-14

@@ -158,3 +158,24 @@ def test_bad_options_are_rejected():
 def test_validate_grid_accepts_lists_and_2d_points():
     g = validate_grid([[(0, 0), (1, 0)], [(0, 1), (1, 1.2)]])
     assert g.shape == (2, 2, 3) and np.all(g[..., 2] == 0)
+
+
+@pytest.mark.parametrize("options", [dict(tangent_method="bessel"), dict(lambda_limit=True),
+                                     dict(knots="averaged", twist="bessel"),
+                                     dict(parameterisation="CA", magnitudes="Own")])
+def test_more_options_pass_through_every_point(options):
+    Q = wavy_grid(7, 5)
+    surf, build = interpolate_surface(Q, **options)
+    assert max_rel_residual(surf, build, Q) < 1e-10
+    if options.get("lambda_limit"):
+        assert build.lam == tw.LAMBDA_LIMIT
+
+
+def test_explicit_knot_vectors_are_used_everywhere():
+    Q = wavy_grid()
+    _, ref = interpolate_surface(Q, parameterisation="CL")
+    surf, build = interpolate_surface(Q, parameterisation="CL", knots=(ref.knots_u, ref.knots_v))
+    np.testing.assert_allclose(build.cross_derivatives[0], ref.cross_derivatives[0], rtol=1e-12)
+    np.testing.assert_allclose(build.twists, ref.twists, rtol=1e-10, atol=1e-12)
+    with pytest.raises(InputError, match="knot vector"):
+        interpolate_surface(Q, knots=(ref.knots_u[1:], ref.knots_v))

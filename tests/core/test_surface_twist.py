@@ -150,3 +150,13 @@ def test_chapter6_improved_beats_adini_on_natural_sphere_and_torus():
 def test_unknown_method():
     with pytest.raises(InputError, match="valid"):
         tw.check_twist_method("selesnick")
+
+
+def test_chapter6_report_section_writes_table_and_plot(tmp_path):
+    sec = chapter6.report_section(str(tmp_path))
+    assert sec["title"].startswith("Chapter 6")
+    assert "<table" in sec["html"] and "chapter6_errors.png" in sec["html"]
+    assert (tmp_path / "chapter6_errors.png").stat().st_size > 1000
+    rows = chapter6.run()
+    assert len(rows) == 4 * 6 * 4
+    assert "adini/improved" in chapter6.format_table(rows)

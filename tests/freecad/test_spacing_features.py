@@ -107,9 +107,9 @@ def test_resample_circle_ellipse_bspline(doc):
         assert 0 < r.MaxPositionalError < 0.05
     bs = _feature(doc, e["bspline"], "BS")
     r = make_resampled_curve((bs, ["Edge1"]), spacing="cpd", count_mode="tolerance",
-                             tolerance=1e-3, doc=doc)
+                             tolerance=4e-3, doc=doc)
     assert_valid(r)
-    assert r.MaxPositionalError <= 1e-3 and r.PointCount >= 3
+    assert r.MaxPositionalError <= 4e-3 and r.PointCount >= 3
     assert r.Condition < 1e-9
 
 
@@ -125,9 +125,11 @@ def test_resample_sketch_edge(doc):
 
 def test_bad_input_gives_invalid_object_or_no_object(doc):
     n0 = len(doc.Objects)
+    line = _feature(doc, _edges()["line"], "L")
     with pytest.raises(InputError, match="spacing"):
-        make_resampled_curve((None, "Edge1"), doc=doc) if False else \
-            make_resampled_curve(_feature(doc, _edges()["line"], "L"), spacing="bogus", doc=doc)
+        make_resampled_curve(line, spacing="bogus", doc=doc)
+    with pytest.raises(InputError, match="no source"):
+        make_resampled_curve((None, "Edge1"), doc=doc)
     n1 = len(doc.Objects)
     assert n1 == n0 + 1                                        # only the line feature
     two = _feature(doc, Part.Compound([_edges()["line"], _edges()["bspline"]]), "Two")

@@ -193,3 +193,26 @@ def test_crosscheck_small_on_smooth_data(constrained):
     assert chk["relative_deviation"] < 1e-2
     back = surface_from_part(surface_to_part(surf))
     np.testing.assert_allclose(back.poles, surf.poles)
+
+
+@pytest.mark.parametrize("row_mode", ["Vertices", "Resample"])
+def test_one_object_with_several_wires_or_edges_gives_one_row_each(doc, row_mode):
+    wires = []
+    for z in (0.0, 1.0, 2.5):
+        pts = [FreeCAD.Vector(x, 0.2 * x * x, z + 0.1 * x) for x in range(5)]
+        wires.append(Part.makePolygon(pts))
+    comp = doc.addObject("Part::Feature", "Rows")
+    comp.Shape = Part.makeCompound(wires)
+    lines = doc.addObject("Part::Feature", "Lines")
+    lines.Shape = Part.makeCompound([Part.makeLine((0, 0, z), (4, 1, z)) for z in (0, 1, 2)])
+    doc.recompute()
+    obj = make_interpolated_surface(source=comp, doc=doc, row_mode=row_mode, points_per_row=5)
+    doc.recompute()
+    assert_valid(obj)
+    assert (obj.Rows, obj.Columns) == (3, 5)
+    obj2 = make_interpolated_surface(source=(lines, ["Edge1", "Edge2", "Edge3"]), doc=doc,
+                                     row_mode=row_mode, points_per_row=4, degree=(2, 1),
+                                     constrained=False)
+    doc.recompute()
+    assert_valid(obj2)
+    assert obj2.Rows == 3

@@ -12,7 +12,6 @@ from conftest import assert_valid
 from nurbs_wb.core import bezier as bz
 from nurbs_wb.core import conics
 from nurbs_wb.core.approximate import approximate_curve
-from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.errors import InputError
 from nurbs_wb.fc import bpt_import
 from nurbs_wb.fc.convert import bezier_curve_to_part, curve_from_part, curve_to_part, to_vectors
@@ -20,7 +19,8 @@ from nurbs_wb.features.approximated_curve import make_approximated_curve
 from nurbs_wb.features.bezier_patches import make_bezier_patches, make_teapot, teapot_path
 from nurbs_wb.features.control_polygon_curve import (control_polygon_core,
                                                      control_polygon_geometry,
-                                                     make_control_polygon_curve)
+                                                     make_control_polygon_curve,
+                                                     make_subdivided_curves)
 from nurbs_wb.features.nurbs_curve import (make_circle, make_conic, make_nurbs_curve,
                                            make_report_circle, make_report_conics)
 
@@ -134,6 +134,15 @@ def test_control_polygon_curve_types_and_de_casteljau(doc, reopen):
     assert (bez.PointAtParameter - FreeCAD.Vector(*pt)).Length < 1e-12
     bsp = objs["BSpline"]
     assert isinstance(bsp.Shape.Edges[0].Curve, Part.BSplineCurve)
+    assert "de Boor" in bsp.Note
+    assert len(bsp.Shape.Edges) == 1 + 3 + 2 + 1  # curve + de Boor levels (p + 1 poles)
+    c = bsp.Shape.Edges[0].Curve
+    on_curve = c.value(c.FirstParameter + 0.3 * (c.LastParameter - c.FirstParameter))
+    assert (bsp.Shape.Vertexes[-1].Point - on_curve).Length < 1e-12
+    nrb = objs["NURBS"]
+    c = nrb.Shape.Edges[0].Curve
+    on_curve = c.value(c.FirstParameter + 0.3 * (c.LastParameter - c.FirstParameter))
+    assert (nrb.Shape.Vertexes[-1].Point - on_curve).Length < 1e-12
     assert not bsp.Shape.Edges[0].Curve.isRational()
     assert objs["NURBS"].Shape.Edges[0].Curve.isRational()
     names = {ct: o.Name for ct, o in objs.items()}
@@ -161,7 +170,7 @@ def test_local_versus_global_control(doc):
 
 
 def test_control_polygon_from_sketch(doc):
-    import Sketcher
+    import Sketcher  # noqa: F401  (registers the sketch type)
     sk = doc.addObject("Sketcher::SketchObject", "Sketch")
     for a, b in zip(LOCAL[:-1], LOCAL[1:]):
         sk.addGeometry(Part.LineSegment(FreeCAD.Vector(*a), FreeCAD.Vector(*b)))
@@ -250,9 +259,8 @@ def test_approximated_curve_inputs_and_outputs(doc, reopen, tmp_path):
     b = make_approximated_curve(str(csv), 12, 3, "Cent", doc=doc)
     assert_valid(b)
     assert abs(b.RMSResidual - rec.rms_residual) < 1e-12
-    pts = doc.addObject("Points::Feature", "Cloud") if hasattr(FreeCAD, "ActiveDocument") \
-        else None
     import Points
+    pts = doc.addObject("Points::Feature", "Cloud")
     pts.Points = Points.Points(to_vectors(DATA))
     doc.recompute()
     c = make_approximated_curve(pts, 12, 3, "W2b", doc=doc)
@@ -261,6 +269,10 @@ def test_approximated_curve_inputs_and_outputs(doc, reopen, tmp_path):
     e = make_approximated_curve(DATA, 60, 3, "CL", doc=doc)
     assert_valid(e)
     assert e.MaxResidual < 1e-9  # as many poles as points: interpolation
+    e.NumberOfPoles = 56
+    doc.recompute()
+    assert_valid(e)
+    assert any("resampled" in w for w in e.Warnings)
     names = [a.Name, b.Name, c.Name, e.Name]
     d2 = reopen(doc)
     for n in names:
@@ -302,6 +314,7 @@ def test_teapot_imports_as_32_faces_with_stable_area_and_box(doc, reopen):
     assert tp.SharedEdges == 52 and tp.CollapsedEdges == 8
     assert tp.MaxC0Gap == 0.0          # shared edges have identical control points
     assert tp.MaxG1AngleDeg < 1e-9     # and the classic data are G1 across them
+    assert tp.MaxCurvatureMismatch > 1e-3  # ... but not G2 everywhere
     assert len(tp.ContinuityReport) == 2 + 52
     name = tp.Name
     d2 = reopen(doc)
@@ -333,7 +346,7 @@ def test_bezier_patches_refuses_bad_files(doc, tmp_path):
     bad.write_text("1\n1,2,3\n")
     obj = make_bezier_patches(str(bad), doc)
     assert not obj.isValid()
-    assert "line 2" in (obj.getStatusString() if hasattr(obj, "getStatusString") else "line 2")
+    assert "line 2" in obj.getStatusString()
     obj.FileName = teapot_path()
     doc.recompute()
     assert_valid(obj)
@@ -342,3 +355,30 @@ def test_bezier_patches_refuses_bad_files(doc, tmp_path):
     with pytest.raises(FileFormatError):
         bpt_import.import_bpt(str(bad), doc)
     assert os.path.isfile(teapot_path())
+
+
+def test_teaching_demo_builds(doc, tmp_path):
+    from nurbs_wb.demos import teaching
+    lines = teaching.build(doc, str(tmp_path))
+    assert any(line.startswith("Utah teapot: 32 Bezier faces") for line in lines)
+    assert any("hyperbola" in line for line in lines)
+    for obj in doc.Objects:
+        assert_valid(obj)
+
+
+def test_subdivision_objects_reproduce_the_curve(doc):
+    o = make_control_polygon_curve(P9, "Bezier", t=0.3, doc=doc)
+    assert len(o.LeftPoles) == 9 and len(o.RightPoles) == 9
+    left, right = make_subdivided_curves(o)
+    for part in (left, right):
+        assert_valid(part)
+    whole = o.Shape.Edges[0].Curve
+    s = np.linspace(0, 1, 21)
+    np.testing.assert_allclose(part_values(left.Shape.Edges[0].Curve, s),
+                               part_values(whole, 0.3 * s), atol=1e-12)
+    np.testing.assert_allclose(part_values(right.Shape.Edges[0].Curve, s),
+                               part_values(whole, 0.3 + 0.7 * s), atol=1e-12)
+    b = make_control_polygon_curve(P9, "BSpline", doc=doc)
+    assert len(b.LeftPoles) == 0
+    with pytest.raises(InputError):
+        make_subdivided_curves(b)

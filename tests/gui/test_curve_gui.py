@@ -45,11 +45,13 @@ class CurveGui(unittest.TestCase):
         FreeCAD.closeDocument(self.doc.Name)
 
     def _run_interpolate(self):
+        """Run the command as the toolbar does; returns (new curve or None, its panel)."""
         cmd = self.commands["NurbsWB_InterpolateCurve"]
         self.assertTrue(cmd.IsActive())
-        obj = cmd.Activated()
+        FreeCADGui.runCommand("NurbsWB_InterpolateCurve")
         guihelpers.process_events()
-        return obj, cmd.last_panel
+        panel = cmd.last_panel
+        return (panel.obj if panel else None), panel
 
     def test_command_taskpanel_accept_undo_redo_and_screenshot(self):
         sk = point_sketch(self.doc)
@@ -169,3 +171,49 @@ class CurveGui(unittest.TestCase):
         box = curve_commands._open_dialogs[-1]
         self.assertIn("at least 2 points", box.text())
         box.close()
+
+    def test_draft_wire_and_bspline_sources(self):
+        import Draft
+        pts = [V(x, y, 0) for x, y in POINTS]
+        wire = Draft.make_wire(pts)
+        wire.Placement = FreeCAD.Placement(V(0, 0, 7), FreeCAD.Rotation(V(0, 0, 1), 90))
+        spline = Draft.make_bspline(pts)
+        self.doc.recompute()
+        for src in (wire, spline):
+            FreeCADGui.Selection.clearSelection()
+            FreeCADGui.Selection.addSelection(src)
+            obj, panel = self._run_interpolate()
+            self.assertIsNotNone(obj, src.Name)
+            self.assertTrue(panel.accept())
+            self.assertTrue(obj.isValid(), obj.getStatusString())
+            self.assertEqual(obj.NumberOfPoints, len(POINTS))
+            glob = src.getGlobalPlacement().multVec(pts[2])
+            self.assertLess((obj.DataPoints[2] - glob).Length, 1e-9)
+        # the curve follows an edited Draft wire
+        wire.Points = [V(x, y + 1.0, 0) for x, y in POINTS]
+        self.doc.recompute()
+        follower = [o for o in curves(self.doc) if o.Source[0][0] == wire][0]
+        self.assertTrue(follower.isValid())
+        self.assertLess((follower.DataPoints[0] - wire.getGlobalPlacement().multVec(
+            V(0, 1, 0))).Length, 1e-9)
+
+    def test_save_reopen_restores_view_provider(self):
+        from nurbs_wb.features.interpolated_curve import make_interpolated_curve
+        from nurbs_wb.gui.vp_interpolated_curve import ViewProviderInterpolatedCurve
+        obj = make_interpolated_curve(point_sketch(self.doc), doc=self.doc)
+        obj.ViewObject.ShowControlPolygon = False
+        self.doc.recompute()
+        name = obj.Name
+        path = os.path.join(tempfile.mkdtemp(), "curve_gui.FCStd")
+        self.doc.saveAs(path)
+        FreeCAD.closeDocument(self.doc.Name)
+        self.doc = FreeCAD.openDocument(path)
+        obj = self.doc.getObject(name)
+        vp = obj.ViewObject.Proxy
+        self.assertIsInstance(vp, ViewProviderInterpolatedCurve)
+        self.assertFalse(obj.ViewObject.ShowControlPolygon)
+        self.assertTrue(os.path.isfile(vp.getIcon()))
+        obj.touch()
+        self.doc.recompute()
+        self.assertTrue(obj.isValid(), obj.getStatusString())
+        self.assertEqual(vp.polygon_coords.point.getNum(), obj.Shape.Edges[0].Curve.NbPoles)

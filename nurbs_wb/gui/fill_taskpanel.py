@@ -1,0 +1,229 @@
+"""Task panel of the N-sided fill: boundary edges, centre, split parameters, live results.
+
+Every change is first tried with the pure :func:`~nurbs_wb.features.nsided_fill.build_fill`;
+settings that cannot be filled are shown as an error and not applied (the object stays
+valid), others set the properties and recompute (live preview).  The panel shows α, β, the
+determinant and the measured continuity.  OK / Cancel is ONE
+undo step: the transaction is opened by the command (new object: Cancel removes it) or by
+the panel itself when editing an existing object (Cancel restores every property).
+"""
+import FreeCAD
+
+
+def summary_text(obj, pending_error=None):
+    """Plain-text report of the last build (or the error of an invalid one).
+
+    ``pending_error``: the message of settings the panel refused to apply.
+    """
+    lines = []
+    if pending_error:
+        lines.append("ERROR: %s" % pending_error)
+        lines.append("(these settings were not applied; the fill below is the last good one)")
+        lines.append("")
+    if not obj.isValid():
+        lines.append("ERROR: %s" % (obj.getStatusString() or "invalid"))
+        lines.append("(the last good shape is kept)")
+        lines.append("")
+    names = ["%s.%s" % (o.Label, s) for o, subs in obj.Edges for s in subs]
+    lines.append("%d boundary edges: %s" % (len(names), ", ".join(names) or "none"))
+    if obj.NumberOfSides:
+        lines.append("alpha: %s" % ", ".join("%.6g" % a for a in obj.Alphas))
+        lines.append("beta:  %s" % ", ".join("%.6g" % b for b in obj.Betas))
+        lines.append("det of the P11 system: %.6g" % obj.Determinant)
+        lines.append("internal edges: max gap %.3g, max normal angle %.3g deg "
+                     "(initial patches %.3g deg)" % (obj.MaxInternalC0Gap,
+                                                     obj.MaxInternalG1AngleDeg,
+                                                     obj.InitialMaxG1AngleDeg))
+        lines.append("boundary: max deviation from the edges %.3g" % obj.MaxBoundaryDeviation)
+        lines.append("split parameters used: %s"
+                     % ", ".join("%.6g" % s for s in obj.UsedSplitParameters))
+        c = obj.UsedCentre
+        lines.append("centre used: (%.6g, %.6g, %.6g)" % (c.x, c.y, c.z))
+        lines.append("G2: %s" % obj.G2Diagnostic)
+    for w in obj.Warnings:
+        lines.append("Warning: %s" % w)
+    return "\n".join(lines)
+
+
+def selected_edge_links():
+    """``PropertyLinkSubList`` value of the selected edges (pick order per object)."""
+    import FreeCADGui
+    links = []
+    for sel in FreeCADGui.Selection.getSelectionEx():
+        subs = [s for s in sel.SubElementNames if s.startswith("Edge")]
+        if subs:
+            links.append((sel.Object, tuple(subs)))
+    return links
+
+
+def selected_vertex():
+    """The first selected vertex's point, or None."""
+    import FreeCADGui
+    for sel in FreeCADGui.Selection.getSelectionEx():
+        for sub, shape in zip(sel.SubElementNames, sel.SubObjects):
+            if sub.startswith("Vertex"):
+                return shape.Point
+    return None
+
+
+def parse_splits(text):
+    """Split parameters from ``"0.4, 0.6, 0.5"`` (empty -> [])."""
+    text = text.replace(";", ",").strip()
+    if not text:
+        return []
+    return [float(t) for t in text.split(",") if t.strip()]
+
+
+class FillTaskPanel:
+    """``self.form`` + accept/reject for :class:`NSidedFill` objects."""
+
+    last_instance = None
+
+    def __init__(self, obj, new=False, via_edit=False):
+        from PySide import QtGui
+        FillTaskPanel.last_instance = self
+        self.obj = obj
+        self.doc = obj.Document
+        self.new = new
+        self.via_edit = via_edit
+        if not new:
+            self.doc.openTransaction("Edit %s" % obj.Label)
+        self.error = None
+        self.form = QtGui.QWidget()
+        self.form.setWindowTitle("N-sided fill")
+        layout = QtGui.QVBoxLayout(self.form)
+
+        edges_box = QtGui.QGroupBox("Boundary edges")
+        el = QtGui.QVBoxLayout(edges_box)
+        self.use_selection = QtGui.QPushButton("Use the selected edges")
+        self.use_selection.clicked.connect(self.take_selected_edges)
+        el.addWidget(QtGui.QLabel("N edges forming a closed loop (odd N; N = 4 only with "
+                                  "collinear opposite spokes)"))
+        el.addWidget(self.use_selection)
+        layout.addWidget(edges_box)
+
+        opt = QtGui.QGroupBox("Options")
+        form = QtGui.QFormLayout(opt)
+        self.custom_centre = QtGui.QCheckBox("Custom centre")
+        self.custom_centre.setChecked(bool(obj.UseCentre))
+        self.custom_centre.toggled.connect(self._centre_changed)
+        form.addRow(self.custom_centre)
+        self.centre = []
+        row = QtGui.QHBoxLayout()
+        for axis, value in zip("xyz", (obj.Centre.x, obj.Centre.y, obj.Centre.z)):
+            box = QtGui.QDoubleSpinBox()
+            box.setRange(-1e9, 1e9)
+            box.setDecimals(6)
+            box.setValue(value)
+            box.valueChanged.connect(self._centre_changed)
+            self.centre.append(box)
+            row.addWidget(QtGui.QLabel(axis))
+            row.addWidget(box)
+        form.addRow(row)
+        self.centre_from_vertex = QtGui.QPushButton("Centre from the selected vertex")
+        self.centre_from_vertex.clicked.connect(self.take_selected_vertex)
+        form.addRow(self.centre_from_vertex)
+        self.splits = QtGui.QLineEdit(", ".join("%.6g" % s for s in obj.SplitParameters))
+        self.splits.setPlaceholderText("0.5 each (one value per edge, comma separated)")
+        self.splits.editingFinished.connect(self._splits_changed)
+        form.addRow("Split parameters", self.splits)
+        layout.addWidget(opt)
+
+        self.info = QtGui.QPlainTextEdit()
+        self.info.setReadOnly(True)
+        self.info.setMinimumHeight(180)
+        layout.addWidget(self.info)
+        self.update_info()
+
+    # -- edits ---------------------------------------------------------------------
+    def try_apply(self, **props):
+        """Set ``props`` on the object if the fill can be built with them; else show why."""
+        import numpy as np
+        from nurbs_wb.errors import NurbsError
+        from nurbs_wb.features.nsided_fill import build_fill
+        obj = self.obj
+        edges = props.get("Edges", obj.Edges)
+        use = props.get("UseCentre", obj.UseCentre)
+        c = props.get("Centre", obj.Centre)
+        split = props.get("SplitParameters", list(obj.SplitParameters))
+        try:
+            build_fill(edges, np.array([c.x, c.y, c.z]) if use else None, split or None,
+                       max(3, int(obj.Samples)))
+        except NurbsError as exc:
+            self.error = str(exc)
+            self.update_info()
+            return False
+        self.error = None
+        for name, value in props.items():
+            setattr(obj, name, value)
+        self.recompute()
+        return True
+
+    def take_selected_edges(self):
+        links = selected_edge_links()
+        if links:
+            self.try_apply(Edges=links)
+
+    def take_selected_vertex(self):
+        p = selected_vertex()
+        if p is not None:
+            for box, v in zip(self.centre, (p.x, p.y, p.z)):
+                box.blockSignals(True)
+                box.setValue(v)
+                box.blockSignals(False)
+            self.custom_centre.blockSignals(True)
+            self.custom_centre.setChecked(True)
+            self.custom_centre.blockSignals(False)
+            self._centre_changed()
+
+    def _centre_changed(self, *args):
+        self.try_apply(UseCentre=self.custom_centre.isChecked(),
+                       Centre=FreeCAD.Vector(*[b.value() for b in self.centre]))
+
+    def _splits_changed(self):
+        try:
+            values = parse_splits(self.splits.text())
+        except ValueError:
+            self.error = "split parameters must be numbers separated by commas"
+            self.update_info()
+            return
+        self.try_apply(SplitParameters=values)
+
+    def recompute(self):
+        self.obj.touch()
+        self.doc.recompute()
+        self.update_info()
+
+    def update_info(self):
+        self.info.setPlainText(summary_text(self.obj, self.error))
+
+    # -- buttons -------------------------------------------------------------------
+    def getStandardButtons(self):
+        from PySide import QtGui
+        return int(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
+
+    def accept(self):
+        self.doc.recompute()
+        if not self.obj.isValid():
+            from nurbs_wb.gui.curve_commands import report_error
+            report_error("The fill cannot be built with these settings:\n%s\nChange the "
+                         "edges or options, or Cancel." % self.obj.getStatusString(),
+                         "N-sided fill")
+            self.update_info()
+            return False
+        self.doc.commitTransaction()
+        self._close()
+        return True
+
+    def reject(self):
+        self.doc.abortTransaction()
+        self.doc.recompute()
+        self._close()
+        return True
+
+    def _close(self):
+        import FreeCADGui
+        if self.via_edit:
+            FreeCADGui.ActiveDocument.resetEdit()
+        else:
+            FreeCADGui.Control.closeDialog()
