@@ -32,7 +32,7 @@ from nurbs_wb.core import parameterisation as _par
 from nurbs_wb.core.banded import BandedSystem, collocation_rows
 from nurbs_wb.core.bspline import BSplineCurve, find_span
 from nurbs_wb.core.tangents import TANGENT_METHODS, estimate_tangents
-from nurbs_wb.errors import InputError, SingularSystemError
+from nurbs_wb.errors import InputError
 
 
 @dataclass
@@ -264,6 +264,10 @@ def interpolate_periodic(points, params, degree=3):
 def _tangent_field(Q, tangents, end_tangents, closed, method, warnings):
     """Unit tangents at every point: given rows override estimates -> ``(T, source)``."""
     N = Q.shape[0]
+    if tangents is None and (end_tangents is None or closed):
+        est, w = estimate_tangents(Q, method, closed, return_warnings=True)
+        warnings.extend(w)
+        return est, "estimated:%s" % method
     T = np.full((N, 3), np.nan)
     if tangents is not None:
         T = _unit_rows(_as_points(tangents, "tangents", N, allow_nan_rows=True), "tangents")[0]
@@ -314,6 +318,7 @@ def interpolate_curve(points, degree=3, parameterisation="W1", magnitudes="FO",
     if tangent_method not in TANGENT_METHODS:
         raise InputError("unknown tangent method %r; valid: %s"
                          % (tangent_method, ", ".join(TANGENT_METHODS)))
+    knots = "natural" if knots is None else knots
     if isinstance(knots, str):
         _knots.check_method(knots)
     Q, warnings = validate_points(points, closed)

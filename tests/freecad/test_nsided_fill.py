@@ -120,3 +120,16 @@ def test_bad_loops_are_refused(doc):
     ok = make_nsided_fill(_edge_links(src4), doc=doc, name="C1Quad")
     assert_valid(ok)
     assert ok.MaxInternalG1AngleDeg < 1e-5
+
+
+def test_chapter7_study_compares_with_surface_filling(doc):
+    from nurbs_wb.studies.chapter7 import compare, g1_algorithm_rows
+    ours, occ = compare(doc, 3)
+    assert ours["faces"] == 3 and occ["faces"] == 1
+    assert ours["g1"] < 1e-5 and ours["c0"] < 1e-12 and ours["gap"] < 1e-9
+    assert occ["pieces"] > 0 and occ["g1"] < 1e-6          # C1 inside one B-spline surface
+    assert occ["gap"] > ours["gap"]                        # GeomPlate approximates the edges
+    rows = {r["N"]: r for r in g1_algorithm_rows((3, 4, 5))}
+    assert rows[3]["after_deg"] < 1e-5 < rows[3]["before_deg"]
+    assert "N = 4" in rows[4]["error"] and abs(rows[4]["det"]) < 1e-12
+    assert rows[5]["det"] == pytest.approx(2.0)
