@@ -288,23 +288,26 @@ def shared_edges(nets, tol=1e-9):
                 rows.append(bezier_surface_boundary(P, e))
     if not rows:
         return []
+    from scipy.spatial import cKDTree
     deg = max(r.shape[0] for r in rows) - 1
     R = np.array([bezier_elevate(r, deg - (r.shape[0] - 1)) for r in rows])   # (E, deg+1, 3)
-    Rr = R[:, ::-1]
-    same = np.max(np.linalg.norm(R[:, None] - R[None, :], axis=-1), axis=-1) <= t
-    flip = np.max(np.linalg.norm(R[:, None] - Rr[None, :], axis=-1), axis=-1) <= t
+    # candidates: control-polygon centroids (invariant under reversal) within the tolerance
+    pairs = sorted(cKDTree(R.mean(axis=1)).query_pairs(r=2 * t))
     out = []
-    E = len(owners)
-    for a in range(E):
-        for b in range(a + 1, E):
-            (i, ei), (j, ej) = owners[a], owners[b]
-            if i == j:
-                continue
-            if same[a, b]:
-                out.append((i, ei, j, ej, False))
-            elif flip[a, b]:
-                out.append((i, ei, j, ej, True))
-    return out
+    for a, b in pairs:
+        (i, ei), (j, ej) = owners[a], owners[b]
+        if i == j:
+            continue
+        if np.max(np.linalg.norm(R[a] - R[b], axis=-1)) <= t:
+            rev = False
+        elif np.max(np.linalg.norm(R[a] - R[b][::-1], axis=-1)) <= t:
+            rev = True
+        else:
+            continue
+        if i > j:
+            i, ei, j, ej = j, ej, i, ei
+        out.append((i, ei, j, ej, rev))
+    return sorted(out, key=lambda x: (x[0], EDGES.index(x[1]), x[2], EDGES.index(x[3])))
 
 
 # -- measuring continuity along an edge -----------------------------------------------

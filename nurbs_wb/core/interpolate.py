@@ -110,6 +110,17 @@ def _unit_rows(T, what):
     return out, n
 
 
+def _check_params(params):
+    """Normalised parameters: finite, strictly increasing, from 0 to 1."""
+    s = np.asarray(params, dtype=float).ravel()
+    if s.size < 2 or not np.all(np.isfinite(s)) or np.any(np.diff(s) <= 0):
+        raise InputError("parameters must be finite and strictly increasing")
+    if s[0] != 0.0 or s[-1] != 1.0:
+        raise InputError("parameters must run from 0 to 1 (got %r .. %r); normalise them "
+                         "or use interpolate_curve(parameters=...)" % (s[0], s[-1]))
+    return s
+
+
 def _check_degree(degree):
     if isinstance(degree, bool) or int(degree) != degree or degree < 1:
         raise InputError("degree must be a positive integer, got %r" % (degree,))
@@ -127,9 +138,17 @@ def basis_rows(degree, knots, u, span=None):
     """
     p = int(degree)
     U = np.asarray(knots, dtype=float)
-    u = np.asarray(u, dtype=float)
+    u = np.asarray(u, dtype=float).ravel()
     if span is None:
         span = find_span(p, U, u)
+    coeffs = np.empty((u.size, p + 1))
+    for i in range(0, u.size, _par.BLOCK):      # cache-sized blocks
+        sl = slice(i, i + _par.BLOCK)
+        coeffs[sl] = _basis_block(p, U, u[sl], span[sl]).T
+    return span - p, coeffs
+
+
+def _basis_block(p, U, u, span):
     N = np.empty((p + 1, u.size))
     N[0] = 1.0
     left = np.empty((p + 1, u.size))
@@ -143,7 +162,7 @@ def basis_rows(degree, knots, u, span=None):
             N[r] = saved + right[r + 1] * temp
             saved = left[j - r] * temp
         N[j] = saved
-    return span - p, N.T
+    return N
 
 
 def assemble_rhs(points, end_derivatives=None):
@@ -166,7 +185,7 @@ def curve_system(params, degree=3, knots="natural", constrained=True):
     rows are ``N'_{i,p}(s_0)`` and ``N'_{i,p}(s_{N-1})`` (spec §2.2).
     """
     p = _check_degree(degree)
-    s = np.asarray(params, dtype=float)
+    s = _check_params(params)
     span = None
     if knots is None or isinstance(knots, str):
         U = _knots.make_knots(s, p, knots or "natural", constrained)
@@ -244,7 +263,7 @@ def periodic_system(params, degree=3):
     (the curve repeats the first ``p``).  See :func:`nurbs_wb.core.knots.periodic_knots`.
     """
     p = _check_degree(degree)
-    s = np.asarray(params, dtype=float)
+    s = _check_params(params)
     U = _knots.periodic_knots(s, p)
     sites = s[:-1].copy()
     sites[sites < U[p]] += 1.0                   # even degree: s_0 lies at u = 1

@@ -145,6 +145,8 @@ def end_magnitudes(method, points, params, parameterisation, param_result, t0, t
             raise InputError("end_magnitudes must be two finite positive numbers, got %r"
                              % (custom,))
         return float(tau[0]), float(tau[1]), warnings
+    if basis is None or knots is None:
+        raise ValueError("FO needs basis=end_derivative_basis(system, points) and the knots")
     tau0, tau1 = fo_magnitudes(basis, knots, degree, Q, t0, t1)
     if tau0 <= 0 or tau1 <= 0:
         try:

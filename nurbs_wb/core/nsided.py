@@ -27,8 +27,8 @@ import numpy as np
 
 from nurbs_wb.core.bezier import (bernstein_all, bezier_derivatives, bezier_eval,
                                   bezier_split)
-from nurbs_wb.core.continuity import edge_continuity, kahmann_residual, kahmann_g1_rows, \
-    orient_for_join
+from nurbs_wb.core.continuity import (edge_continuity, kahmann_g1_rows, kahmann_residual,
+                                      orient_for_join)
 from nurbs_wb.errors import InputError, MethodDomainError
 
 # -- validation ---------------------------------------------------------------------
@@ -315,16 +315,46 @@ def g2_system(nets, alphas, betas, gammas=None, eta=0.0, sigma=0.0):
     return M, R
 
 
+def _g2_real_system(P, M, R, free_eta_sigma):
+    """The real (6N × 6N or 6N × 8N) form of the G2 centre equations (coordinates interleaved);
+    with ``free_eta_sigma`` the scalars η_k, σ_k of (7.15) are extra unknowns."""
+    N = P.shape[0]
+    A = np.kron(M, np.eye(3))
+    if free_eta_sigma:
+        extra = np.zeros((6 * N, 2 * N))
+        for k in range(N):
+            C = P[(k - 1) % N]
+            rows = slice(3 * (N + k), 3 * (N + k) + 3)
+            extra[rows, k] = 0.5 * (C[1, 0] - C[0, 0])        # + eta/(m-1) (P^c_10 - P^c_00)
+            extra[rows, N + k] = -0.5 * (C[0, 1] - C[0, 0])   # - sigma n/(m(m-1)) (P^c_01 - P^c_00)
+        A = np.hstack([A, extra])
+    return A, R.ravel()
+
+
+def _consistency(A, b):
+    x, *_ = np.linalg.lstsq(A, b, rcond=None)
+    res = float(np.max(np.abs(A @ x - b)))
+    return res <= 1e-8 * max(1.0, float(np.max(np.abs(b)))), res
+
+
 def g2_diagnostic(nets, alphas=None, betas=None, eta=0.0, sigma=0.0, tol=1e-9):
     """Report on the G2 system of spec §8.4 for the given (G1) assembly.
 
-    Returns dict(det, rank, size, singular_values, consistent, residual, message).  With
-    Πα = 1 the determinant is 0 for every N; the system then has a solution only if its
-    right-hand side happens to be consistent (e.g. planar patches, or N = 4 with α = 1 and
-    all other constants 0) — **in general no G2 solution exists**, and this function says so
-    instead of returning one.
+    The square 2N×2N system (unknowns ``P^k_11``, ``P^k_02``; ``η_k = eta``,
+    ``σ_k = sigma``) as in the thesis: its determinant (0 for every N, because Πα = 1), its
+    rank, and whether this right-hand side is consistent.  In general it is not: **no G2
+    solution exists**, and the message says so instead of returning one.
+
+    Also reported: ``consistent_free_eta_sigma`` — whether the same 2N centre equations
+    become consistent when η_k and σ_k are unknowns too (the freedom (7.15) keeps).  That is
+    a necessary condition only (the rows j >= 1 of (7.15) and the shared second-column points
+    are not in this system), so it is not presented as a G2 construction.
+
+    Returns dict(det, rank, size, singular_values, consistent, residual,
+    consistent_free_eta_sigma, residual_free_eta_sigma, message).
     """
     P = _check_nets(nets)
+    N = P.shape[0]
     if alphas is None or betas is None:
         E = spoke_legs(P)
         n = central_normal(E)
@@ -334,23 +364,24 @@ def g2_diagnostic(nets, alphas=None, betas=None, eta=0.0, sigma=0.0, tol=1e-9):
     sv = np.linalg.svd(M, compute_uv=False)
     rank = int(np.sum(sv > tol * sv[0]))
     det = float(np.linalg.det(M))
-    x, *_ = np.linalg.lstsq(M, R, rcond=None)
-    res = float(np.max(np.linalg.norm(M @ x - R, axis=-1)))
-    scale = max(1.0, float(np.max(np.abs(R))))
-    consistent = res <= 1e-8 * scale
-    N = P.shape[0]
+    consistent, res = _consistency(*_g2_real_system(P, M, R, False))
+    consistent_free, res_free = _consistency(*_g2_real_system(P, M, R, True))
     if rank == 2 * N:
         msg = "the G2 system is regular (det = %.3g): a G2 solution exists" % det
     elif consistent:
-        msg = ("the G2 system is singular (det = %.3g, rank %d of %d) but this right-hand side "
-               "is consistent: a (non-unique) G2 solution exists for this special geometry"
+        msg = ("the G2 system is singular (det = %.3g, rank %d of %d) but consistent for this "
+               "geometry: a (non-unique) G2 solution of the centre equations exists"
                % (det, rank, 2 * N))
     else:
         msg = ("no G2 solution: the G2 system is singular (det = %.3g, rank %d of %d, since "
-               "prod(alpha) = 1) and the right-hand side is inconsistent (residual %.3g); "
-               "the thesis finds the same for N = 3, 4, 5 (spec §8.4)" % (det, rank, 2 * N, res))
+               "prod(alpha) = 1) and inconsistent (residual %.3g); the thesis finds the same "
+               "for N = 3, 4, 5 (spec §8.4)" % (det, rank, 2 * N, res))
+    if not consistent:
+        msg += ("; with eta_k, sigma_k free the centre equations are %s (a necessary "
+                "condition only)" % ("consistent" if consistent_free else "inconsistent too"))
     return dict(det=det, rank=rank, size=2 * N, singular_values=sv, consistent=bool(consistent),
-                residual=res, message=msg)
+                residual=res, consistent_free_eta_sigma=bool(consistent_free),
+                residual_free_eta_sigma=res_free, message=msg)
 
 
 # -- input normalisation ----------------------------------------------------------------
@@ -712,6 +743,11 @@ def fill_nsided(boundary_curves, centre=None, split=None, samples=33):
     N = len(sides_in)
     order, flipped = order_boundary_loop(sides_in)
     sides = np.array([sides_in[i][::-1] if f else sides_in[i] for i, f in zip(order, flipped)])
+    # snap the corners (ends matched within the loop tolerance) so the loop closes exactly
+    for k in range(N):
+        k1 = (k + 1) % N
+        corner = 0.5 * (sides[k][-1] + sides[k1][0])
+        sides[k][-1] = sides[k1][0] = corner
     sig_loop = None
     if split is not None:
         s_in = np.asarray(split, dtype=float).ravel()

@@ -40,6 +40,7 @@ PARAMETERISATIONS = ("ES", "CL", "Cent", "Geom", "Harm", "CA", "FSimp", "W0", "W
 #: methods that need a unit tangent at every data point
 TANGENT_METHODS_NEEDED = ("FSimp", "W0", "W0RP", "W0RC", "W1", "W2a", "W2b", "W2c")
 SEGMENT_METHODS = TANGENT_METHODS_NEEDED
+BLOCK = 16384                           # elements per block of the vectorised kernels
 CA_DELTA = 0.0002                       # rad, collinearity guard of CA (spec §3.1)
 _CAP = np.pi / 3.0                      # the 60 deg cap
 
@@ -103,9 +104,16 @@ def w1_root(x, y):
     that leaves the bracket is replaced by bisection; converged to machine precision.
     """
     x, y = np.broadcast_arrays(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
-    shape = x.shape
-    xy2 = (x * y * y).ravel()
-    const = 4.0 - 2.0 * (y * y).ravel()
+    xf, yf = x.ravel(), y.ravel()
+    a = np.empty(xf.shape)
+    for i in range(0, xf.size, BLOCK):          # cache-sized blocks
+        a[i:i + BLOCK] = _w1_block(xf[i:i + BLOCK], yf[i:i + BLOCK])
+    return a.reshape(x.shape)
+
+
+def _w1_block(x, y):
+    xy2 = x * y * y
+    const = 4.0 - 2.0 * y * y
     root2 = np.sqrt(2.0)
     a = np.ones(xy2.shape)
     lo = np.zeros(xy2.shape)
@@ -125,7 +133,7 @@ def w1_root(x, y):
         a = new
         if step <= 1e-15 or (hi - lo).max() <= 1e-15:
             break
-    return a.reshape(shape)
+    return a
 
 
 def segment_magnitudes(method, c, x, y, z):
@@ -334,7 +342,10 @@ def parameterise(points, method, tangents=None, closed=False, custom=None):
     if method not in TANGENT_METHODS_NEEDED:
         res.params = point_only_params(method, Q, closed)
         if method == "CO" and not closed:
-            res.tau0, res.tau1 = _co_own(Q, res.params, tangents)
+            try:
+                res.tau0, res.tau1 = _co_own(Q, res.params, tangents)
+            except MethodDomainError as exc:
+                res.warnings.append("CO has no own end magnitudes here (%s)" % exc)
         return res
     if tangents is None:
         raise InputError("%s needs a unit tangent at every point" % method)
@@ -348,12 +359,17 @@ def parameterise(points, method, tangents=None, closed=False, custom=None):
 
 
 def _co_own(Q, params, tangents):
-    """CO's own end magnitudes: W=0 end values with circle-derived tangents (spec §4 [D])."""
-    if tangents is None:
-        from nurbs_wb.core.tangents import estimate_tangents
-        tangents = estimate_tangents(Q, "circle")
-    ends = [0, len(Q) - 2]
-    c, x, y, z = (v[ends] for v in segment_cosines(chords(Q), tangents))
+    """CO's own end magnitudes: W=0 end values with circle-derived tangents (spec §4 [D]).
+
+    Uses ``tangents`` (the ones in use) or, if None, the circle tangents of the first
+    and last three points.  Only the two end segments are evaluated.
+    """
+    from nurbs_wb.core.tangents import estimate_tangents
+    ends = []
+    for sl in (slice(0, 3), slice(len(Q) - 3, len(Q))) if len(Q) > 2 else (slice(0, 2),) * 2:
+        T = estimate_tangents(Q[sl], "circle") if tangents is None else np.asarray(tangents)[sl]
+        ends.append(segment_cosines(chords(Q[sl]), T))
+    c, x, y, z = (np.array([ends[0][i][0], ends[1][i][-1]]) for i in range(4))
     a, b = segment_magnitudes("W0", c, x, y, z)
     d = np.diff(params)
     return float(a[0] / d[0]), float(b[1] / d[-1])

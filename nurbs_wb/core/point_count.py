@@ -13,7 +13,7 @@
   and/or relative curvature tolerance.
 """
 from dataclasses import dataclass, field
-from typing import List, Optional
+from typing import List
 
 import numpy as np
 
@@ -94,12 +94,17 @@ def resample(source, n, spacing="cpd", parameterisation="W1", magnitudes="FO",
     lengths = sp.lengths if truth_lengths is None else np.asarray(truth_lengths, float)
     pos = positional_error(curve, truth, build.params, lengths, samples=samples)
     cur = None
+    warnings = list(sp.warnings) + list(build.warnings)
     if curvature:
         normal = truth.normal if truth.normal is not None else (0.0, 0.0, 1.0)
         cur = curvature_error(curve, truth, build.params, lengths, samples=samples,
                               positional=pos, normal=normal)
+        if not cur.rho > 0:
+            cur = None
+            warnings.append("the source is straight: the relative curvature error (4.9) "
+                            "is undefined")
     return Resampled(n=n, spacing=sp, curve=curve, build=build, positional=pos,
-                     curvature=cur, warnings=list(sp.warnings) + list(build.warnings))
+                     curvature=cur, warnings=warnings)
 
 
 @dataclass
@@ -115,12 +120,13 @@ def count_for_tolerance(source, positional_tol=None, curvature_tol=None, spacing
                         parameterisation="W1", magnitudes="FO", n_min=None, n_max=200,
                         **options):
     """Smallest N whose interpolant meets ``positional_tol`` (absolute) and/or
-    ``curvature_tol`` (relative, percent, thesis (4.9)).
+    ``curvature_tol`` (relative, percent, thesis (4.9); ignored where it is undefined,
+    i.e. on a straight source).
 
     Search: from ``n_min`` (default: the winding-rule count minus 2, at least 3)
     the count is doubled until the tolerances hold, then bisected between the
-    last failing and the first passing count, and finally stepped down while
-    the next lower count also passes.  The errors are not strictly monotone in
+    last failing and the first passing count; if ``n_min`` already passes, the
+    count is stepped down while the next lower count also passes.  The errors are not strictly monotone in
     N, so "smallest" is with respect to this search.  If even ``n_max`` fails,
     returns ``met=False`` with the ``n_max`` result.
     """
@@ -149,7 +155,8 @@ def count_for_tolerance(source, positional_tol=None, curvature_tol=None, spacing
             return False
         if positional_tol is not None and not r.max_positional_error <= positional_tol:
             return False
-        if curvature_tol is not None and not r.max_curvature_error <= curvature_tol:
+        if curvature_tol is not None and r.max_curvature_error is not None and \
+                not r.max_curvature_error <= curvature_tol:
             return False
         return True
 

@@ -157,8 +157,7 @@ def length_at_winding(source, omega):
     def f(x, idx):
         return source._windings(x) - om[idx]
     exact_a = fa >= 0
-    fa = np.where(exact_a, -0.0, fa)
-    x = _illinois(f, a, b, fa, np.maximum(fb, 1e-300), 1e-15 * source.length)
+    x = _illinois(f, a, b, np.minimum(fa, 0.0), np.maximum(fb, 1e-300), 1e-15 * source.length)
     return np.where(exact_a, a, np.where(om >= total, source.length, x))
 
 
@@ -264,7 +263,9 @@ def _mia(source, n):
         chord = P[k + 1] - P[k - 1]
         return np.cross(chord, nat.tangents(uk)) @ nrm
 
-    sign = np.sign(np.cross(P[-1] - P[0], nat.tangents(np.array([0.5 * (nat.u0 + nat.u1)]))[0]) @ nrm)
+    # convex curve turning left (kappa > 0): chord x t < 0 at Q_{k-1}, > 0 at Q_{k+1}
+    kmid = source.curvature_at_length(0.5 * source.length)
+    sign = -1.0 if kmid > 0 else 1.0
     it = 0
     for it in range(1, 201):
         umax = 0.0
@@ -287,14 +288,16 @@ def _mia(source, n):
         if umax < 1e-13 * span:
             break
         if it % 10 == 0:
-            u, P = _mia_polish(nat, u, P, nrm, sign)
+            u, P = _mia_polish(nat, u, P, nrm)
+    else:
+        warn = list(warn) + ["MIA iteration stopped after %d sweeps (last change %.2g)"
+                             % (it, umax)]
     return nat.xi_of_u(u), it, warn
 
 
-def _mia_polish(nat, u, P, nrm, sign):
+def _mia_polish(nat, u, P, nrm):
     """Solve the whole MIA system (5.6) from a Gauss–Seidel start (scipy hybr)."""
     from scipy.optimize import root
-    n = u.size
 
     def F(x):
         uu = np.concatenate([[u[0]], x, [u[-1]]])
@@ -315,7 +318,12 @@ def _cpd(source, n, inflecting=False, trials=12, grid=24):
     u0, u1 = nat.u0, nat.u1
     P0, T0 = nat.points(np.array([u0])), nat.tangents(np.array([u0]))
     P1, T1 = nat.points(np.array([u1])), nat.tangents(np.array([u1]))
-    G = float(_g(P0, T0, np.array([u0]), P1, T1, np.array([u1]), refl)[0])
+    # upper bound of D: the largest single-span value from the start (closed curves:
+    # the chord to the end point vanishes, so g(u0, u1) alone is no bound)
+    uu = np.linspace(u0, u1, 65)[1:]
+    Pu, Tu = nat.frames(uu)
+    G = float(np.max(_g(np.repeat(P0, uu.size, 0), np.repeat(T0, uu.size, 0),
+                        np.full(uu.size, u0), Pu, Tu, uu, refl)))
     span = u1 - u0
     if not G > 1e-14 * source.length:
         return (np.linspace(0.0, source.length, n), 0,

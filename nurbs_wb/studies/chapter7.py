@@ -103,7 +103,9 @@ def g1_algorithm_rows(Ns=(3, 4, 5, 6, 7), seed=0):
             nets, info = g1_nsided(nets0)
         except MethodDomainError as exc:
             row.update(after_deg=float("nan"), kahmann=float("nan"), g2="-",
-                       error=str(exc).split(":")[0])
+                       error="MethodDomainError: even N, det = 0 and the right-hand side is "
+                             "inconsistent: no G1 solution" if "inconsistent" in str(exc)
+                       else "MethodDomainError: %s" % exc)
         else:
             meas = internal_continuity(nets)
             g2 = g2_diagnostic(nets, info["alphas"], info["betas"])
@@ -228,6 +230,25 @@ def knot_line_continuity(face, samples=EDGE_SAMPLES, rel_delta=1e-12):
     return out
 
 
+def _lift_deviation(points, radius=10.0):
+    """Max |z - radius f(x/radius, y/radius)|: distance (in z) from the generating lift."""
+    P = np.asarray(points, dtype=float)
+    z = radius * _lift_scalar(P[:, 0] / radius, P[:, 1] / radius)
+    return float(np.max(np.abs(P[:, 2] - z)))
+
+
+def _face_points(face, n=15):
+    """Points of a face's surface on an n×n parameter grid, inside the trimmed face."""
+    u0, u1, v0, v1 = face.ParameterRange
+    pts = []
+    for u in np.linspace(u0, u1, n):
+        for v in np.linspace(v0, v1, n):
+            if face.isPartOfDomain(float(u), float(v)):
+                p = face.Surface.value(float(u), float(v))
+                pts.append((p.x, p.y, p.z))
+    return pts
+
+
 def _max(ms, key):
     vals = [m[key] for m in ms if np.isfinite(m[key])]
     return max(vals) if vals else float("nan")
@@ -257,7 +278,9 @@ def compare(doc, N, multi_span=False):
               "c0": rec.max_gap, "g1": rec.max_angle_deg,
               "curv": _max(rec.internal, "curvature_mismatch"),
               "kmax": _max(rec.internal, "max_curvature"),
-              "gap": boundary_gap(src, our_surfaces), "time": t_ours}
+              "gap": boundary_gap(src, our_surfaces),
+              "lift": _lift_deviation([p for f in ours.Shape.Faces for p in _face_points(f)]),
+              "time": t_ours}
 
     t0 = time.perf_counter()
     fill = doc.addObject("Surface::Filling", "SurfaceFilling%d" % N)
@@ -277,7 +300,8 @@ def compare(doc, N, multi_span=False):
               "poles": s.NbUPoles * s.NbVPoles, "pieces": len(lines),
               "c0": _max(lines, "c0_gap"), "g1": _max(lines, "g1_angle_deg"),
               "curv": _max(lines, "curvature_mismatch"), "kmax": _max(lines, "max_curvature"),
-              "gap": boundary_gap(src, [s]), "time": t_fill}
+              "gap": boundary_gap(src, [s]), "lift": _lift_deviation(_face_points(face, 25)),
+              "time": t_fill}
     # distance between the two results: our patch grid points to the Filling surface
     grid = np.linspace(0, 1, 7)
     diff = 0.0
@@ -304,12 +328,13 @@ def comparison_rows():
 
 COLUMNS = (("boundary", "%s"), ("method", "%s"), ("faces", "%d"), ("degree", "%s"),
            ("poles", "%d"), ("pieces", "%d"), ("c0", "%.2e"), ("g1", "%.2e"), ("curv", "%.3g"),
-           ("kmax", "%.3g"), ("gap", "%.2e"), ("difference", "%.3g"), ("time", "%.3f"))
+           ("kmax", "%.3g"), ("gap", "%.2e"), ("lift", "%.3g"), ("difference", "%.3g"),
+           ("time", "%.3f"))
 HEADERS = {"boundary": "boundary", "method": "method", "faces": "faces", "degree": "degree",
            "poles": "poles", "pieces": "internal piece edges",
            "c0": "max C0 gap (internal)", "g1": "max normal angle (deg, internal)",
            "curv": "max normal-curvature jump (internal)", "kmax": "max |kappa_n| seen",
-           "gap": "max boundary gap", "difference": "ours vs Filling (max dist)",
+           "gap": "max boundary gap", "lift": "max |z - lift(x,y)|", "difference": "ours vs Filling (max dist)",
            "time": "build time (s)"}
 
 
@@ -333,7 +358,7 @@ def _plot(rows, out_dir):
     ax.set_xticks(x)
     ax.set_xticklabels(["N=%d" % r["N"] for r in ok])
     ax.set_ylabel("max normal angle across internal edges (deg)")
-    ax.legend()
+    ax.legend(loc="center right")
     fig.tight_layout()
     name = "chapter7_g1_angles.png"
     fig.savefig(os.path.join(out_dir, name), dpi=90)
@@ -374,7 +399,13 @@ def report_section(out_dir):
             "<p>Same boundaries (B-spline edges), same measurements. Internal piece edges: "
             "the N spokes of our fill; the interior knot lines (inside the trimmed face) of "
             "Surface Filling's single B-spline surface. Boundary gap: distance from 33 points "
-            "per source edge to the untrimmed result surface(s).</p>")
+            "per source edge to the untrimmed result surface(s). Surface Filling's internal "
+            "values are measured at knot &plusmn; &delta; (&delta; = 1e-12 of the parameter "
+            "range), so its C0 gap and normal angle are that evaluation floor, i.e. zero: its "
+            "surface is C1 at the knots; our spokes are G1 (normal angle at round-off), "
+            "neither is G2 (normal-curvature jumps). The boundaries lie on the lift z = 10 f(x/10, y/10) "
+            "of part A; the distance of each result from it shows how the two fills differ in "
+            "shape.</p>")
         parts.append(_html_table([HEADERS[c] for c, _ in COLUMNS],
                                  [[f % r[c] for c, f in COLUMNS] for r in rows]))
     return {"title": "Chapter 7: N-sided G1 fills and Surface Filling", "html": "\n".join(parts)}

@@ -234,3 +234,28 @@ def test_periodic_minimum_point_count(degree):
     lo, hi = curve.domain
     for k in range(degree):
         assert np.allclose(curve.derivative(lo, k), curve.derivative(hi, k), atol=1e-9)
+
+
+def test_low_level_parameter_checks():
+    Q = spiral(5)
+    with pytest.raises(InputError, match="from 0 to 1"):
+        interpolate_with_parameters(Q, [0, 1, 2, 3, 4])
+    with pytest.raises(InputError, match="strictly increasing"):
+        interpolate_with_parameters(Q, [0, 0.5, 0.5, 0.7, 1])
+    c = interpolate_with_parameters(Q, np.linspace(0, 1, 5))
+    assert rel_err(c, np.linspace(0, 1, 5), Q) < 1e-12
+
+
+def test_closed_custom_parameters_and_given_knot_vector():
+    Q = spiral(8, closed=True)
+    u = np.r_[0, np.cumsum(np.arange(1, 9))]                     # 9 values: N + 1
+    curve, b = interpolate_curve(Q, parameters=u, closed=True)
+    assert np.allclose(b.params, u / u[-1])
+    assert rel_err(curve, b.params[1:], np.roll(Q, -1, axis=0)) < 1e-10
+    with pytest.raises(InputError, match="expected 9"):
+        interpolate_curve(Q, parameters=u[:-1], closed=True)
+    Q = spiral(9)
+    _, ref = interpolate_curve(Q, knots="averaged")
+    curve, b = interpolate_curve(Q, knots=ref.knots)
+    assert b.knot_method == "given" and np.array_equal(curve.knots, ref.knots)
+    assert rel_err(curve, b.params, Q) < 1e-10

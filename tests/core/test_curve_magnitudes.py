@@ -107,3 +107,15 @@ def test_custom_magnitudes():
     with pytest.raises(InputError, match="TCL, TAL, FSimp, Own, FO, Custom"):
         interpolate_curve(Q, magnitudes="Chord")
     assert MAGNITUDES == ("TCL", "TAL", "FSimp", "Own", "FO", "Custom")
+
+
+def test_fo_falls_back_to_own_when_non_positive():
+    rng = np.random.default_rng(0)          # random data with wild end tangents
+    n = rng.integers(3, 6)
+    Q = np.cumsum(rng.normal(size=(n, 3)), axis=0)
+    T = rng.normal(size=(2, 3))
+    curve, b = interpolate_curve(Q, parameterisation="CL", magnitudes="FO", end_tangents=T)
+    assert any("FO gave non-positive" in w for w in b.warnings)
+    chord = np.linalg.norm(np.diff(Q, axis=0), axis=1).sum()
+    assert (b.tau0, b.tau1) == pytest.approx((chord, chord))   # CL's own = TCL
+    assert np.abs(curve.evaluate(b.params) - Q).max() < 1e-12 * np.abs(Q).max()

@@ -240,3 +240,10 @@ def test_tangents_on_lines_and_degenerate_data():
     assert w and "point 1" in w[0]
     with pytest.raises(InputError, match="circle, bessel"):
         estimate_tangents(L, "spline")
+
+
+def test_co_own_uses_end_circles_only():
+    Q = np.c_[np.linspace(0, 3, 9), np.sin(np.linspace(0, 3, 9)), np.zeros(9)]
+    r1 = parameterise(Q, "CO")
+    r2 = parameterise(Q, "CO", tangents=estimate_tangents(Q, "circle"))
+    assert (r1.tau0, r1.tau1) == pytest.approx((r2.tau0, r2.tau1), rel=1e-14)

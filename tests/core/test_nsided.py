@@ -229,12 +229,14 @@ def test_g2_has_no_general_solution(N):
     assert not d["consistent"] and "no G2 solution" in d["message"]
 
 
-def test_g2_planar_assembly_is_consistent():
-    sides = polygon_sides(5)
+@pytest.mark.parametrize("N", [3, 5])
+def test_g2_planar_assembly_is_consistent_with_free_eta_sigma(N):
+    sides = polygon_sides(N, jitter=0.2, seed=N)
     sides[..., 2] = 0.0
     nets, _ = fill_nsided(sides)
     d = g2_diagnostic(nets)
-    assert d["rank"] < d["size"] and d["consistent"]
+    assert d["rank"] < d["size"] and abs(d["det"]) < 1e-10
+    assert d["consistent_free_eta_sigma"]
 
 
 def test_even_n_four_with_collinear_spokes_and_unequal_legs_is_solved():

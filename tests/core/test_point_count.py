@@ -54,3 +54,35 @@ def test_count_for_tolerance_bad_input():
         count_for_tolerance(c)
     with pytest.raises(InputError, match="positive"):
         count_for_tolerance(c, positional_tol=-1.0)
+
+
+def test_chapter5_study_reproduces_the_thesis_ranking():
+    """Thesis §5.4.4: CPD/ICPD beat every other method in all three experiments; ICPD is
+    slightly better than CPD on the inflecting curves; ICPD = CPD on test 1."""
+    from nurbs_wb.studies import chapter5 as c5
+    _, t1 = c5.run_spiral_test(c5.TABLE_5_1, 8)
+    _, t2 = c5.run_spiral_test(c5.TABLE_5_2, 10)
+    _, t3 = c5.run_damped_test(15)
+    for rows in (t1, t2, t3):
+        err = {r["method"]: r["positional_error"] for r in rows}
+        best = min(err["cpd"], err["icpd"])
+        others = [v for k, v in err.items() if k not in ("cpd", "icpd") and v is not None]
+        assert best < min(others)
+    e1 = {r["method"]: r["positional_error"] for r in t1}
+    assert e1["icpd"] == pytest.approx(e1["cpd"], rel=1e-9)
+    for rows in (t2, t3):
+        e = {r["method"]: r["positional_error"] for r in rows}
+        assert e["icpd"] < e["cpd"]
+        assert e["mia"] is None                      # not applicable (inflections)
+
+
+def test_straight_source_has_no_relative_curvature_error():
+    from nurbs_wb.core.curve_source import AnalyticCurve
+    line = AnalyticCurve(lambda t: np.stack([t, 2 * t], 1),
+                         lambda t: np.stack([1 + 0 * t, 2 + 0 * t], 1),
+                         lambda t: np.zeros((np.size(t), 2)), 0.0, 1.0)
+    r = resample(line, 4)
+    assert r.max_curvature_error is None and r.max_positional_error < 1e-12
+    assert any("undefined" in w for w in r.warnings)
+    tc = count_for_tolerance(line, curvature_tol=1.0)
+    assert tc.met

@@ -157,3 +157,23 @@ def test_bad_input():
     x, P, T = _damped()
     with pytest.raises(InputError, match="cannot choose"):
         space_points(PointString(P[:10]), 11, "distance")
+
+
+@pytest.mark.parametrize("sweep", [np.pi, 2 * np.pi, -np.pi, -2 * np.pi + 0.1])
+def test_closed_and_half_circles_all_methods_equal_steps(sweep):
+    c = CircleArc((0, 0), 1.5, 0.3, sweep)
+    for m in ("mia", "cpd", "icpd", "angle"):
+        r = space_points(c, 9, m)
+        assert np.allclose(r.lengths, np.linspace(0, c.length, 9), atol=1e-11), m
+        assert not r.warnings
+
+
+def test_mia_on_closed_ellipse_is_smith_equal_parameter_steps():
+    a, b = 3.0, 1.0
+    e = AnalyticCurve(lambda t: np.stack([a * np.cos(t), b * np.sin(t)], 1),
+                      lambda t: np.stack([-a * np.sin(t), b * np.cos(t)], 1),
+                      lambda t: np.stack([-a * np.cos(t), -b * np.sin(t)], 1), 0.0, 2 * np.pi)
+    r = space_points(e, 13, "mia")
+    assert np.allclose(e.parameter_at_length(r.lengths), np.linspace(0, 2 * np.pi, 13),
+                       atol=1e-10)
+    assert space_points(e, 13, "cpd").condition < 1e-9

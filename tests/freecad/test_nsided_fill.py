@@ -131,5 +131,5 @@ def test_chapter7_study_compares_with_surface_filling(doc):
     assert occ["gap"] > ours["gap"]                        # GeomPlate approximates the edges
     rows = {r["N"]: r for r in g1_algorithm_rows((3, 4, 5))}
     assert rows[3]["after_deg"] < 1e-5 < rows[3]["before_deg"]
-    assert "N = 4" in rows[4]["error"] and abs(rows[4]["det"]) < 1e-12
+    assert "even N" in rows[4]["error"] and abs(rows[4]["det"]) < 1e-12
     assert rows[5]["det"] == pytest.approx(2.0)

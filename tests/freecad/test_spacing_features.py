@@ -78,8 +78,12 @@ def test_gcs_object_and_reopen(doc, reopen):
     assert r.PointCount == 10 and len(r.Points) == 10
     assert r.MaxPositionalError == pytest.approx(6.43e-3, rel=0.05)   # chapter 5 test 2
     g.Kappa1 = -0.5
+    g.Placement = FreeCAD.Placement(V(3, 4, 5), FreeCAD.Rotation(V(0, 0, 1), 90))
     doc.recompute()
-    assert_valid(g) and assert_valid(r)
+    assert_valid(g)
+    assert_valid(r)
+    assert np.allclose(list(r.Points[0]), [3, 4, 5], atol=1e-9)      # follows the placement
+    assert np.allclose(list(g.Shape.Edges[0].tangentAt(0.0)), [0, 1, 0], atol=1e-9)
     name_g, name_r, err = g.Name, r.Name, r.MaxPositionalError
     d2 = reopen(doc)
     g2, r2 = d2.getObject(name_g), d2.getObject(name_r)
@@ -145,8 +149,27 @@ def test_bad_input_gives_invalid_object_or_no_object(doc):
     doc.recompute()
     assert not r.isValid()
     assert "Invalid" in r.State
+    assert "strictly convex" in r.getStatusString()
     g = make_gcs_curve(2.0, 0.0, 0.0, 1.0, doc=doc)
     assert_valid(g)
     g.r = -3.0
     doc.recompute()
     assert not g.isValid()
+
+
+def test_closed_edges_full_circle_and_periodic_bspline():
+    circle = Part.makeCircle(2.0)
+    s = edge_source(circle)
+    assert s.length == pytest.approx(4 * math.pi, rel=1e-12)
+    from nurbs_wb.core.spacing import space_points
+    r = space_points(s, 9, "cpd")
+    assert np.allclose(r.lengths, np.linspace(0, s.length, 9), atol=1e-10)
+    bs = Part.BSplineCurve()
+    bs.interpolate([V(0, 0, 0), V(2, 1, 0), V(3, 3, 0), V(1, 4, 0), V(-1, 2, 0)],
+                   PeriodicFlag=True)
+    e = bs.toShape()
+    s = edge_source(e)
+    assert s.kind == "bspline"
+    assert s.length == pytest.approx(e.Length, rel=1e-9)
+    r = space_points(s, 12, "cpd")
+    assert r.condition < 1e-9
