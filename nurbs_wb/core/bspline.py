@@ -31,6 +31,11 @@ def find_span(degree, knots, u):
     u_arr = np.asarray(u, dtype=float)
     span = np.searchsorted(knots, u_arr, side="right") - 1
     span = np.clip(span, degree, n)
+    # At (or beyond) the right end of the domain use the last *non-empty* span: with a
+    # repeated end knot inside the vector (unwrapped periodic curves) U[n] may equal U[n+1].
+    end = knots[n + 1]
+    last = int(np.searchsorted(knots, end, side="left")) - 1
+    span = np.where(u_arr >= end, max(last, degree), span)
     return span if u_arr.ndim else int(span)
 
 

@@ -58,9 +58,12 @@ def curve_to_part(curve):
     bs = Part.BSplineCurve()
     if curve.periodic:
         n = curve.n_poles - p
-        knots, mults = knots_and_mults(curve.knots[p:n + p + 1])
-        end = min(mults[0], mults[-1])
-        mults[0] = mults[-1] = end
+        a, b = curve.domain
+        all_knots, all_mults = knots_and_mults(curve.knots)
+        tol = 1e-12 * max(1.0, abs(a), abs(b))
+        keep = [i for i, k in enumerate(all_knots) if a - tol <= k <= b + tol]
+        knots = [all_knots[i] for i in keep]
+        mults = [all_mults[i] for i in keep]
         poles = to_vectors(curve.poles[:n])
         if weights is not None:
             weights = weights[:n]
@@ -71,15 +74,32 @@ def curve_to_part(curve):
     return bs
 
 
+def periodic_flat_knots(knots, mults, degree):
+    """Unwrapped flat knots of an OCC periodic curve (one period of ``knots``/``mults``).
+
+    One period holds ``n = sum(mults[:-1])`` knots; they are extended periodically so
+    that ``U[p]`` is the last copy of the first knot (the pole order then matches OCC's).
+    """
+    knots = np.asarray(knots, dtype=float)
+    mults = np.asarray(mults, dtype=int)
+    period = knots[-1] - knots[0]
+    one = np.repeat(knots[:-1], mults[:-1])
+    n = len(one)
+    idx = np.arange(n + 2 * degree + 1) - degree + (mults[0] - 1)
+    return one[idx % n] + period * (idx // n)
+
+
 def curve_from_part(bs):
     """Core :class:`BSplineCurve` from a ``Part.BSplineCurve`` (periodic unwrapped)."""
     p = bs.Degree
     poles = to_array(bs.getPoles())
     weights = np.array(bs.getWeights(), dtype=float)
-    flat = np.array(bs.KnotSequence, dtype=float)
     if bs.isPeriodic():
+        flat = periodic_flat_knots(bs.getKnots(), bs.getMultiplicities(), p)
         poles = np.vstack([poles, poles[:p]])
         weights = np.concatenate([weights, weights[:p]])
+    else:
+        flat = np.array(bs.KnotSequence, dtype=float)
     w = None if np.allclose(weights, 1.0) else weights
     return BSplineCurve(p, flat, poles, w, periodic=bs.isPeriodic())
 
