@@ -56,7 +56,7 @@ PASSED=0; FAILED=0; LEVEL_FAIL=()
 
 count_pytest() {  # parse the last pytest summary in file $1
   local line p f e
-  line=$(grep -E "^=+ .*(passed|failed|error).* in [0-9.]+s" "$1" | tail -1)
+  line=$(grep -E "^(=+ )?[0-9]+ (passed|failed|errors?).* in [0-9.]+s" "$1" | tail -1)
   p=$(echo "$line" | grep -oE "[0-9]+ passed" | grep -oE "[0-9]+"); p=${p:-0}
   f=$(echo "$line" | grep -oE "[0-9]+ failed" | grep -oE "[0-9]+"); f=${f:-0}
   e=$(echo "$line" | grep -oE "[0-9]+ errors?" | grep -oE "[0-9]+"); e=${e:-0}
@@ -74,7 +74,7 @@ run_pytest_level() {  # name, paths...
   local rc=${PIPESTATUS[0]}
   rm -rf "$home"
   count_pytest "$log"
-  grep -E "^=+ .* in [0-9.]+s" "$log" | tail -1 | sed "s/^/[nurbs_wb] $name: /"
+  grep -E "^(=+ )?[0-9]+ (passed|failed|errors?).* in [0-9.]+s" "$log" | tail -1 | sed "s/^/[nurbs_wb] $name: /"
   if [ "$rc" -ne 0 ]; then LEVEL_FAIL+=("$name"); fi
   return "$rc"
 }

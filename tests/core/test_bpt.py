@@ -1,11 +1,13 @@
 """Newell .bpt reader/writer: the teapot, round trip, bad files refused with line numbers."""
 import numpy as np
+
+import nurbs_wb
 import pytest
 
 from nurbs_wb.errors import FileFormatError
 from nurbs_wb.io.bpt import bpt_text, read_bpt, read_bpt_indexed, write_bpt
 
-TEAPOT = "/work/shared/data/utah_teapot.bpt"
+TEAPOT = nurbs_wb.TEAPOT_BPT
 GOOD = """2
 1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16
 4,3,2,1,8,7,6,5,12,11,10,9,16,15,14,13

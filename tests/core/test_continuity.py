@@ -2,6 +2,8 @@
 import os
 
 import numpy as np
+
+import nurbs_wb
 import pytest
 
 from nurbs_wb.core.bezier import (EDGES, bezier_surface_derivatives, bezier_surface_elevate,
@@ -12,7 +14,7 @@ from nurbs_wb.core.continuity import (assembly_continuity, degenerate_edges, edg
                                       restore_orientation, shared_edges)
 from nurbs_wb.errors import InputError
 
-TEAPOT = "/work/shared/data/utah_teapot.bpt"
+TEAPOT = nurbs_wb.TEAPOT_BPT
 
 
 def _pair(seed=0, mA=3, mB=3, n=3):

@@ -149,7 +149,7 @@ def test_surface_deviation_with_core_bspline_surface():
     from nurbs_wb.core.bspline_surface import BSplineSurface
     k = [0, 0, 0, 0, 1, 1, 1, 1]
     g = np.linspace(0, 3, 4)
-    P = np.stack(np.meshgrid(g, g, indexing="ij") + [np.zeros((4, 4))], axis=-1)
+    P = np.stack(list(np.meshgrid(g, g, indexing="ij")) + [np.zeros((4, 4))], axis=-1)
     P[1:3, 1:3, 2] = 0.0
     Q = P.copy()
     Q[..., 2] += 0.1                                   # parallel plane, 0.1 above
