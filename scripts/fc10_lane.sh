@@ -3,6 +3,7 @@
 # repository, in which the core and headless FreeCAD test levels run under chroot.
 #   scripts/fc10_lane.sh            create the root once (if missing) and run the tests
 #   scripts/fc10_lane.sh --setup    only create the root
+#   scripts/fc10_lane.sh --pytest ARGS...   run only `python3 -m pytest ARGS` in the root
 # Cache location: $NURBS_WB_FC10_ROOT (default /var/cache/nurbs_wb/fc10-root).
 set -euo pipefail
 REPO=$(cd "$(dirname "$0")/.." && pwd)
@@ -56,6 +57,9 @@ umount_all() {
 }
 
 run_tests() {
+  # $1 (optional): a shell-quoted pytest argument string; default = the two test levels
+  local cmd="rc=0; python3 -m pytest -q -p no:cacheprovider tests/core || rc=1; python3 -m pytest -q -p no:cacheprovider tests/freecad || rc=1; exit \$rc"
+  if [ -n "${1:-}" ]; then cmd="python3 -m pytest -p no:cacheprovider $1"; fi
   need_root
   mount_all
   trap umount_all EXIT
@@ -63,10 +67,11 @@ run_tests() {
   fclib=$(chroot "$ROOTFS" bash -c 'ls -d /usr/lib/freecad-python3/lib /usr/lib/freecad/lib 2>/dev/null | head -1')
   log "FreeCAD: $(chroot "$ROOTFS" /usr/bin/env FREECAD_USER_HOME=/tmp/fc10home python3 -c "import sys; sys.path.append('$fclib'); import FreeCAD; print('.'.join(FreeCAD.Version()[:3]))" 2>/dev/null | tail -1)"
   chroot "$ROOTFS" /usr/bin/env -i HOME=/root PATH=/usr/bin:/bin FREECAD_LIB="$fclib" MPLBACKEND=Agg \
-    bash -c "cd $MNT && rc=0; python3 -m pytest -q -p no:cacheprovider tests/core || rc=1; python3 -m pytest -q -p no:cacheprovider tests/freecad || rc=1; exit \$rc"
+    bash -c "cd $MNT && $cmd"
 }
 
 case "${1:-}" in
   --setup) setup_root ;;
+  --pytest) shift; setup_root; run_tests "$(printf '%q ' "$@")" ;;
   *) setup_root; run_tests ;;
 esac

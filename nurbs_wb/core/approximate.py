@@ -12,7 +12,9 @@ The normal matrix ``N^T W N`` is banded (half-bandwidth ``p``) and symmetric pos
 definite when every basis function sees data (Schoenberg-Whitney for least squares): it is
 factorised by banded Cholesky (LAPACK ``pbtrf`` via ``scipy.linalg.solveh_banded``) and the
 solution is refined by one step of corrected semi-normal equations, so accuracy is close
-to that of a QR solve without forming a dense matrix.
+to that of a QR solve without forming a dense matrix.  When the Cholesky factorisation
+breaks down (condition near ``1/eps``) the system is solved by ``numpy.linalg.lstsq``
+instead and reported as ill-conditioned.
 
 :func:`polyfit` is MATLAB's ``polyfit``/``polyval`` (1-D polynomial least squares, report
 section 1), solved by QR on the scaled Vandermonde matrix.
@@ -242,14 +244,30 @@ def _solve_lsq(first, coeffs, Q, w, n, fix_ends):
         chol = cholesky_banded(ab, lower=False, check_finite=False)
         x = cho_solve_banded((chol, False), apply_t(b), check_finite=False)
         x = x + cho_solve_banded((chol, False), apply_t(b - apply(x)), check_finite=False)
+        cond = _condition_estimate(ab, chol)
     except LinAlgError:
-        raise SingularSystemError(
-            "the least-squares system is singular: some knot span holds no data; use "
-            "fewer poles or the averaging knots")
+        # the normal matrix is numerically indefinite (condition ~ 1/eps, which squares
+        # that of sqrt(W) N): solve sqrt(W) N x = sqrt(W) Q by QR/SVD instead
+        x, cond = _lstsq_fallback(A, loc, b, nu)
     if not np.all(np.isfinite(x)):
         raise SingularSystemError("the least-squares system is numerically singular")
     P[lo:hi] = x
-    return P, _condition_estimate(ab, chol)
+    return P, cond
+
+
+def _lstsq_fallback(A, loc, b, nu):
+    """Least-squares solution of the (M, nu) system with rows ``A`` at columns ``loc``
+    (``numpy.linalg.lstsq``, SVD) and the condition of its normal matrix, used when the
+    banded Cholesky of the normal equations breaks down.  Raises
+    :class:`SingularSystemError` when the system is rank deficient."""
+    dense = np.zeros((A.shape[0], nu))
+    np.add.at(dense, (np.repeat(np.arange(A.shape[0]), A.shape[1]), loc.ravel()), A.ravel())
+    x, _, rank, sv = np.linalg.lstsq(dense, b, rcond=None)
+    if rank < nu:
+        raise SingularSystemError(
+            "the least-squares system is singular: some knot span holds no data; use "
+            "fewer poles or the averaging knots")
+    return x, float((sv[0] / sv[-1]) ** 2)
 
 
 def _condition_estimate(ab, chol, iterations=8):

@@ -71,9 +71,10 @@ def build(doc, out_dir):
         _colour(obj, k)
         made.append((obj, label))
 
-    os.makedirs(out_dir, exist_ok=True)
-    csv_path = shutil.copy(os.path.join(DATA_DIR, "curve_points.csv"), out_dir)
-    loop_path = shutil.copy(os.path.join(DATA_DIR, "closed_loop.txt"), out_dir)
+    data_dir = os.path.join(out_dir, "curve_data")   # the document links these copies
+    os.makedirs(data_dir, exist_ok=True)
+    csv_path = shutil.copy(os.path.join(DATA_DIR, "curve_points.csv"), data_dir)
+    loop_path = shutil.copy(os.path.join(DATA_DIR, "closed_loop.txt"), data_dir)
     file_made = []
     for k, (label, options) in enumerate(FILE_METHODS):
         obj = make_interpolated_curve(file=csv_path, doc=doc, name="FileCurve", **options)

@@ -142,3 +142,19 @@ def test_explicit_knots_keep_the_parameter_range():
     np.testing.assert_allclose(rec.params, u)
     c01, _ = approximate_curve(DATA, 7, 3, params=u / 3.0, knots=U / 3.0)
     np.testing.assert_allclose(c.poles, c01.poles, atol=1e-12)
+
+
+def test_cholesky_breakdown_falls_back_to_lstsq(monkeypatch):
+    """If the banded Cholesky of N^T W N fails (as on some LAPACK builds near 1/eps), the
+    poles come from a QR/SVD least-squares solve: same curve, flagged ill-conditioned."""
+    import nurbs_wb.core.approximate as approx
+    from scipy.linalg import LinAlgError
+    ref, _ = approximate_curve(DATA, 20, 3, "CL")
+
+    def broken(*args, **kwargs):
+        raise LinAlgError("leading minor not positive definite")
+    monkeypatch.setattr(approx, "cholesky_banded", broken)
+    monkeypatch.setattr(approx, "ILL_CONDITIONED", 1.0)
+    curve, rec = approximate_curve(DATA, 20, 3, "CL", knot_method="averaging")
+    np.testing.assert_allclose(curve.poles, ref.poles, atol=1e-10)
+    assert any("ill-conditioned" in w for w in rec.warnings)

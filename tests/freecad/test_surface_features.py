@@ -38,10 +38,11 @@ def test_grid_file_round_trip_and_layouts(tmp_path):
     write_grid(path, g)
     np.testing.assert_array_equal(read_grid(path), g)
     text = "# indexed, 1-based, shuffled\nrow;col;z;x;y\n" + "\n".join(
-        "%d;%d;%r;%r;%r" % (k + 1, l + 1, g[k, l, 2], g[k, l, 0], g[k, l, 1])
+        "%d;%d;%r;%r;%r" % (k + 1, l + 1, *map(float, g[k, l, [2, 0, 1]]))
         for k, l in sorted(np.ndindex(g.shape[:2]), key=lambda kl: (kl[1], -kl[0])))
     np.testing.assert_array_equal(read_grid(text), g)
-    plain = "\n".join("%d %d %r %r %r" % (k, l, *g[k, l]) for k, l in np.ndindex(g.shape[:2]))
+    plain = "\n".join("%d %d %r %r %r" % (k, l, *map(float, g[k, l]))
+                      for k, l in np.ndindex(g.shape[:2]))
     np.testing.assert_array_equal(read_grid(plain + "\n"), g)
     xy = "0 0\n1 0\n\n\n0 1\n1 1.5  # comment\n"
     np.testing.assert_array_equal(read_grid(xy)[..., 2], 0.0)
