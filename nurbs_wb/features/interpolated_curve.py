@@ -11,7 +11,8 @@ Source of the data points (the first non-empty one is used):
   to the document's folder);
 * ``TypedPoints`` (``App::PropertyVectorList``).
 
-The method properties are the core's identifiers (the enumerations are built from
+A points file edited on disk is picked up by the next recompute (``mustExecute``
+compares its time stamp and size).  The method properties are the core's identifiers (the enumerations are built from
 the core's tuples).  The link makes the curve recompute when its source changes (move
 a sketch point: the curve follows).  Bad input raises a ``NurbsError`` in
 ``execute``: FreeCAD marks the object invalid, shows the message in the report view
@@ -161,6 +162,13 @@ class InterpolatedCurve:
     def execute(self, obj):
         result = build_curve(obj)          # raises NurbsError: nothing assigned
         _assign(obj, result)
+        self._file_stamp = file_stamp(obj)
+
+    def mustExecute(self, obj):
+        """Recompute when the points file changed on disk since the last build."""
+        if not obj.PointsFile or len(obj.Source):
+            return False
+        return file_stamp(obj) != getattr(self, "_file_stamp", None)
 
     def onDocumentRestored(self, obj):
         _add_properties(obj, set_defaults=False)
@@ -221,6 +229,15 @@ def source_points(obj):
         return np.array([[v.x, v.y, v.z] for v in obj.TypedPoints], dtype=float)
     raise InputError("the curve has no points: link a sketch, vertices, a Points object or a "
                      "wire (Source), or set PointsFile, or type TypedPoints")
+
+
+def file_stamp(obj):
+    """(mtime, size) of the object's points file, or None."""
+    try:
+        st = os.stat(resolve_path(obj.PointsFile, obj.Document))
+    except (OSError, ValueError):
+        return None
+    return (st.st_mtime_ns, st.st_size)
 
 
 def resolve_path(path, doc=None):

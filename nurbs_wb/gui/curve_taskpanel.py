@@ -6,8 +6,6 @@ the error message of an invalid build.  OK / Cancel is ONE undo step: the panel
 runs inside a document transaction opened by the command (new object: Cancel
 removes it) or by ``setEdit`` (existing object: Cancel restores every property).
 """
-import FreeCAD
-
 from nurbs_wb.features.interpolated_curve import ENUMERATIONS
 
 #: (property, label) of the combo boxes, in display order

@@ -5,8 +5,6 @@ Coin nodes added under the object's root node, each behind an ``SoSwitch`` drive
 the view properties ``ShowControlPolygon`` and ``ShowDataPoints``; ``updateData``
 refreshes them whenever the Shape or the data points change.
 """
-import FreeCAD
-
 import nurbs_wb
 
 

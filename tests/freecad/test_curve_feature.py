@@ -408,3 +408,52 @@ def test_crosscheck_deviation_agrees_with_bruteforce_quality_measure(options):
                                    samples_per_span=64)
     assert check["max_deviation"] == pytest.approx(ref.max, rel=1e-3, abs=1e-12)
     assert len(check["per_span"]) == len(curve.span_parameters()) - 1
+
+
+def test_sketch_reading_rules(doc):
+    """Geometry order, segments chained whichever way they were drawn, arcs' end points,
+    points always, construction curves and full circles skipped."""
+    sk = doc.addObject("Sketcher::SketchObject", "Rules")
+    sk.addGeometry(Part.LineSegment(V(10, 0, 0), V(0, 0, 0)))      # drawn backwards
+    sk.addGeometry(Part.LineSegment(V(10, 0, 0), V(20, 5, 0)))
+    sk.addGeometry(Part.LineSegment(V(30, 0, 0), V(20, 5, 0)))     # drawn backwards
+    arc = Part.ArcOfCircle(Part.Circle(V(40, 0, 0), V(0, 0, 1), 10), 3.14159265358979, 4.0)
+    sk.addGeometry(arc)
+    sk.addGeometry(Part.LineSegment(V(0, 50, 0), V(9, 50, 0)), True)  # construction
+    sk.addGeometry(Part.Circle(V(0, 0, 0), V(0, 0, 1), 3))            # full circle
+    sk.addGeometry(Part.Point(V(60, 0, 0)))
+    doc.recompute()
+    pts = points_from_object(sk)
+    np.testing.assert_allclose(pts[:4], [[0, 0, 0], [10, 0, 0], [20, 5, 0], [30, 0, 0]],
+                               atol=1e-9)
+    np.testing.assert_allclose(pts[4], [40 + 10 * np.cos(4.0), 10 * np.sin(4.0), 0], atol=1e-9)
+    np.testing.assert_allclose(pts[5], [60, 0, 0])
+    assert len(pts) == 6
+    assert len(points_from_object(sk, include_construction=True)) == 8
+
+
+def test_demo_part_builds(doc, tmp_path):
+    from nurbs_wb.demos import curves
+    lines = curves.build(doc, str(tmp_path))
+    assert any("same-system" in line for line in lines)
+    assert all(o.isValid() for o in doc.Objects)
+    assert os.path.isfile(tmp_path / "curve_data" / "curve_points.csv")
+
+
+def test_points_file_edited_on_disk_is_picked_up_by_recompute(doc, tmp_path):
+    path = tmp_path / "edit.csv"
+    write_points(path, DATA)
+    obj = make_interpolated_curve(file=str(path), doc=doc)
+    doc.recompute()
+    assert_valid(obj)
+    moved = DATA.copy()
+    moved[3, 1] += 1.0
+    write_points(path, moved)
+    os.utime(path, ns=(1, 10 ** 18))                 # a surely different time stamp
+    doc.recompute()
+    assert_valid(obj)
+    assert abs(obj.DataPoints[3].y - moved[3, 1]) < 1e-12
+    path.write_text("0,0,0\n1,x,1\n")
+    os.utime(path, ns=(1, 2 * 10 ** 18))
+    doc.recompute()
+    assert not obj.isValid() and "line 2" in _status(obj)

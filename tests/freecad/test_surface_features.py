@@ -203,9 +203,9 @@ def test_one_object_with_several_wires_or_edges_gives_one_row_each(doc, row_mode
         pts = [FreeCAD.Vector(x, 0.2 * x * x, z + 0.1 * x) for x in range(5)]
         wires.append(Part.makePolygon(pts))
     comp = doc.addObject("Part::Feature", "Rows")
-    comp.Shape = Part.makeCompound(wires)
+    comp.Shape = Part.Compound(wires)  # Part.makeCompound crashes FreeCAD 1.0.0
     lines = doc.addObject("Part::Feature", "Lines")
-    lines.Shape = Part.makeCompound([Part.makeLine((0, 0, z), (4, 1, z)) for z in (0, 1, 2)])
+    lines.Shape = Part.Compound([Part.makeLine((0, 0, z), (4, 1, z)) for z in (0, 1, 2)])
     doc.recompute()
     obj = make_interpolated_surface(source=comp, doc=doc, row_mode=row_mode, points_per_row=5)
     doc.recompute()
