@@ -26,16 +26,13 @@ def icon_path(name):
     return os.path.join(ICONS_DIR, name)
 
 
-# Lazily resolved console API: name -> "module:attribute".
-_LAZY_API = {
-    "interpolate_curve": "nurbs_wb.core.interpolate:interpolate_curve",
-}
-
-
 def __getattr__(name):
-    target = _LAZY_API.get(name)
-    if target is None:
-        raise AttributeError("module 'nurbs_wb' has no attribute %r" % name)
+    """The console API (``nurbs_wb.make_interpolated_curve`` etc.), resolved lazily from
+    :mod:`nurbs_wb.api` so that ``import nurbs_wb`` stays free of FreeCAD and numpy."""
+    if name.startswith("__"):
+        raise AttributeError(name)
     import importlib
-    module_name, attr = target.split(":")
-    return getattr(importlib.import_module(module_name), attr)
+    api = importlib.import_module("nurbs_wb.api")
+    if name in api.__all__:
+        return getattr(api, name)
+    raise AttributeError("module 'nurbs_wb' has no attribute %r" % name)

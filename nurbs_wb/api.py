@@ -20,9 +20,34 @@ _FUNCTIONS = {
     "write_points": "nurbs_wb.io.points_file",
     "points_from_object": "nurbs_wb.fc.points",
     "interpolate_curve": "nurbs_wb.core.interpolate",
+    # The other areas' entry points, resolved on first use (see ``__getattr__``).
+    "interpolate_surface": "nurbs_wb.core.surface_interpolate",
+    "make_interpolated_surface": "nurbs_wb.features.interpolated_surface",
+    "space_points": "nurbs_wb.core.spacing",
+    "make_gcs_curve": "nurbs_wb.features.gcs_curve",
+    "make_resampled_curve": "nurbs_wb.features.resampled_curve",
+    "fill_nsided": "nurbs_wb.core.nsided",
+    "make_nsided_fill": "nurbs_wb.features.nsided_fill",
+    "make_curvature_comb": "nurbs_wb.features.curvature_comb",
+    "approximate_curve": "nurbs_wb.core.approximate",
+    "make_approximated_curve": "nurbs_wb.features.approximated_curve",
+    "make_control_polygon_curve": "nurbs_wb.features.control_polygon_curve",
+    "make_nurbs_curve": "nurbs_wb.features.nurbs_curve",
+    "make_conic": "nurbs_wb.features.nurbs_curve",
+    "make_circle": "nurbs_wb.features.nurbs_curve",
+    "import_bpt": "nurbs_wb.fc.bpt_import",
+    "make_teapot": "nurbs_wb.features.bezier_patches",
+    "write_report": "nurbs_wb.studies.report",
 }
 
 __all__ = sorted(_FUNCTIONS)
+
+
+def __getattr__(name):
+    """Lazy access to the entry points without a wrapper below (PEP 562)."""
+    if name in _FUNCTIONS:
+        return _load(name)
+    raise AttributeError("module 'nurbs_wb.api' has no attribute %r" % name)
 
 
 def _load(name):

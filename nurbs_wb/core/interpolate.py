@@ -177,12 +177,59 @@ def assemble_rhs(points, end_derivatives=None):
     return np.concatenate([Q[:1], d[:1], Q[1:-1], d[1:], Q[-1:]], axis=0)
 
 
+def _natural_cubic_band(s, U):
+    """Band storage ``(kl=1, ku=1, ab)`` of the constrained cubic system, or None.
+
+    With natural knots (2.45) every interior data parameter ``s_k`` is the knot
+    ``U[3+k]``, so its row has 3 non-zeros (columns ``k .. k+2``) and the matrix is
+    tridiagonal.  The point rows are Cox-de Boor (Piegl & Tiller A2.2) at ``u = U[i]``
+    with the terms that vanish there (``u - U[i] = 0``) dropped - the same values
+    as :func:`basis_rows`, without a search or a (p+1)-wide array.  The 4 end rows
+    come from the general routines.  None if ``U`` is not natural for ``s``.
+    """
+    N = len(s)
+    n = N + 2
+    if len(U) != n + 4 or not np.array_equal(U[4:n], s[1:-1]):
+        return None
+    ab = np.zeros((3, n))
+    if N > 2:
+        u = U[4:n]                               # spans i = 4 .. n-1: s_1 .. s_{N-2}
+        h = U[5:n + 1] - u                       # right[1]; left[1] = 0
+        left2, right2, left3 = u - U[3:n - 1], U[6:n + 2] - u, u - U[2:n - 2]
+        a0 = h * (1.0 / h)                       # degree 1: N_{i-1,1}
+        a0 /= h + left2                          # degree 2: N_{i-2,2} = h a0 ...
+        b1 = left2 * a0                          # ... N_{i-1,2}
+        b1 /= right2 + left2                     # degree 3
+        a0 *= h
+        a0 /= h + left3
+        np.multiply(h, a0, out=ab[2, 1:N - 1])   # N_{i-3}: sub-diagonal, rows 2 .. N-1
+        diag = ab[1, 2:N]                        # N_{i-2}: diagonal
+        np.multiply(left3, a0, out=diag)
+        right2 *= b1
+        diag += right2
+        np.multiply(left2, b1, out=ab[0, 3:N + 1])   # N_{i-1}: super-diagonal
+    ends = s[[0, -1]]
+    f_p, c_p = basis_rows(3, U, ends, np.array([3, n - 1]))
+    f_d, c_d = collocation_rows(3, U, ends, np.array([1, 1]))
+    for row, first, coeffs in ((0, f_p[0], c_p[0]), (1, f_d[0], c_d[0]),
+                               (n - 2, f_d[1], c_d[1]), (n - 1, f_p[1], c_p[1])):
+        for j, v in enumerate(coeffs):
+            off = first + j - row
+            if v != 0.0:
+                if abs(off) > 1:
+                    return None
+                ab[1 - off, row + off] = v
+    return ab
+
+
 def curve_system(params, degree=3, knots="natural", constrained=True):
     """Factorised open interpolation matrix -> ``(BandedSystem, knots)``.
 
     ``knots``: a method name of :data:`nurbs_wb.core.knots.KNOT_METHODS` (None =
     natural) or a flat knot vector.  Rows follow :func:`assemble_rhs`; derivative
-    rows are ``N'_{i,p}(s_0)`` and ``N'_{i,p}(s_{N-1})`` (spec §2.2).
+    rows are ``N'_{i,p}(s_0)`` and ``N'_{i,p}(s_{N-1})`` (spec §2.2).  The
+    constrained cubic with natural knots is built directly as a tridiagonal band
+    (:func:`_natural_cubic_band`).
     """
     p = _check_degree(degree)
     s = _check_params(params)
@@ -194,13 +241,17 @@ def curve_system(params, degree=3, knots="natural", constrained=True):
     else:
         U = np.asarray(knots, dtype=float)
         _knots.check_schoenberg_whitney(s, p, U, constrained)
+    what = "%s degree-%d interpolation system" % (
+        "constrained" if constrained else "unconstrained", p)
+    if constrained and p == 3:
+        ab = _natural_cubic_band(s, U)
+        if ab is not None:
+            return BandedSystem.from_band(1, 1, ab, what), U
     first, coeffs = basis_rows(p, U, s, span)
     if constrained:
         f_d, c_d = collocation_rows(p, U, s[[0, -1]], np.array([1, 1]))
         first = np.concatenate([first[:1], f_d[:1], first[1:-1], f_d[1:], first[-1:]])
         coeffs = np.concatenate([coeffs[:1], c_d[:1], coeffs[1:-1], c_d[1:], coeffs[-1:]])
-    what = "%s degree-%d interpolation system" % (
-        "constrained" if constrained else "unconstrained", p)
     return BandedSystem(first, coeffs, what), U
 
 
