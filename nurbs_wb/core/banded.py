@@ -115,15 +115,18 @@ class BandedSystem:
                 "the %s is numerically singular (pivot %.3g): choose other knots or "
                 "parameters" % (what, dmin))
 
-    def solve(self, rhs):
-        """Solve ``A x = rhs`` for ``rhs`` of shape ``(n,)`` or ``(n, k)``."""
+    def solve(self, rhs, overwrite=False):
+        """Solve ``A x = rhs`` for ``rhs`` of shape ``(n,)`` or ``(n, k)``.
+
+        ``overwrite=True`` lets LAPACK reuse a Fortran-ordered ``rhs`` for the result."""
         rhs = np.asarray(rhs, dtype=float)
         vec = rhs.ndim == 1
         b = rhs.reshape(self.n, -1)
+        ow = int(bool(overwrite))
         if self._tri:
-            x, info = lapack.dgttrs(*self._lu, b)
+            x, info = lapack.dgttrs(*self._lu, b, overwrite_b=ow)
         else:
-            x, info = lapack.dgbtrs(self._lu, self.kl, self.ku, b, self._piv)
+            x, info = lapack.dgbtrs(self._lu, self.kl, self.ku, b, self._piv, overwrite_b=ow)
         if info != 0:
             raise SingularSystemError("banded solve failed for the %s" % self.what)
         return x[:, 0] if vec else x

@@ -222,14 +222,14 @@ def _natural_cubic_band(s, U):
     return ab
 
 
-def curve_system(params, degree=3, knots="natural", constrained=True):
+def curve_system(params, degree=3, knots="natural", constrained=True, what=None):
     """Factorised open interpolation matrix -> ``(BandedSystem, knots)``.
 
     ``knots``: a method name of :data:`nurbs_wb.core.knots.KNOT_METHODS` (None =
     natural) or a flat knot vector.  Rows follow :func:`assemble_rhs`; derivative
     rows are ``N'_{i,p}(s_0)`` and ``N'_{i,p}(s_{N-1})`` (spec §2.2).  The
     constrained cubic with natural knots is built directly as a tridiagonal band
-    (:func:`_natural_cubic_band`).
+    (:func:`_natural_cubic_band`).  ``what`` names the system in error messages.
     """
     p = _check_degree(degree)
     s = _check_params(params)
@@ -241,7 +241,7 @@ def curve_system(params, degree=3, knots="natural", constrained=True):
     else:
         U = np.asarray(knots, dtype=float)
         _knots.check_schoenberg_whitney(s, p, U, constrained)
-    what = "%s degree-%d interpolation system" % (
+    what = what or "%s degree-%d interpolation system" % (
         "constrained" if constrained else "unconstrained", p)
     if constrained and p == 3:
         ab = _natural_cubic_band(s, U)

@@ -61,25 +61,74 @@ def end_derivative_basis(system, points):
     responses ``(n,)`` to a unit value in the ``C_u(0)`` and ``C_u(1)`` rows, so
     that the interpolant with ``C_u(0) = d0``, ``C_u(1) = d1`` has poles
     ``PQ + G0 d0 + G1 d1`` (the system is linear; spec §4 FO).
+
+    ``points`` may be a stack ``(B, N, 3)`` of curves sharing the parameters (the
+    rows of a surface): still one solve, ``PQ`` is then ``(B, 3, n)``.
     """
     Q = np.asarray(points, dtype=float)
-    n = system.n
-    rhs = np.zeros((n, 5), order="F")          # LAPACK's layout: no copy on the way in
-    rhs[0, :3] = Q[0]
-    rhs[2:n - 2, :3] = Q[1:-1]
-    rhs[n - 1, :3] = Q[-1]
-    rhs[1, 3] = 1.0
-    rhs[n - 2, 4] = 1.0
-    X = system.solve(rhs).T                      # (5, n), contiguous rows
-    return X[:3], X[3], X[4]
+    single = Q.ndim == 2
+    Qs = Q[None] if single else Q
+    B, N = Qs.shape[:2]
+    n, k = system.n, 3 * Qs.shape[0]
+    rhs = np.zeros((n, k + 2), order="F")      # LAPACK's layout: no copy on the way in
+    data = Qs.transpose(1, 0, 2).reshape(N, k)   # column 3 b + j: coordinate j of curve b
+    rhs[0, :k] = data[0]
+    rhs[2:n - 2, :k] = data[1:-1]
+    rhs[n - 1, :k] = data[-1]
+    rhs[1, k] = 1.0
+    rhs[n - 2, k + 1] = 1.0
+    X = system.solve(rhs, overwrite=True).T      # (k + 2, n), contiguous rows
+    PQ = X[:k].reshape(B, 3, n)
+    return (PQ[0] if single else PQ), X[k], X[k + 1]
 
 
 def poles_from_basis(basis, d0, d1):
-    """Poles ``(n, 3)`` of the interpolant with end derivatives ``d0, d1`` (see above)."""
+    """Poles ``(n, 3)`` of the interpolant with end derivatives ``d0, d1`` (see above).
+
+    Stacks: ``PQ`` (B, 3, n), ``d0``/``d1`` (B, 3) -> (B, n, 3)."""
     PQ, G0, G1 = basis                           # PQ is stored as (3, n) coordinate rows
-    out = PQ + np.asarray(d0, dtype=float)[:, None] * G0
-    out += np.asarray(d1, dtype=float)[:, None] * G1
-    return out.T
+    out = PQ + np.asarray(d0, dtype=float)[..., :, None] * G0
+    out += np.asarray(d1, dtype=float)[..., :, None] * G1
+    return np.swapaxes(out, -1, -2)
+
+
+FO_SINGULAR = ("FO: the 2x2 end-orthogonality system is singular for these points and "
+               "tangents; use Own or TCL magnitudes")
+
+
+def fo_magnitudes_many(basis, knots, degree, totals, t0, t1):
+    """FO end magnitudes of a stack of curves sharing parameters and knots.
+
+    ``basis`` from :func:`end_derivative_basis` of the stack (``PQ`` (B, 3, n));
+    ``totals`` (B,) total chords ``c``; ``t0``, ``t1`` (B, 3) unit end tangents.
+    Returns ``(tau0, tau1)`` arrays (B,), NaN where the 2x2 system (3.36)-(3.37) is
+    singular.  Only the end poles of the auxiliary splines
+    ``(tau_0, tau_M) = (c,c), (0,c), (c,0)`` are formed.
+    """
+    PQ, G0, G1 = basis
+    c = np.asarray(totals, dtype=float)
+    t0, t1 = np.asarray(t0, float), np.asarray(t1, float)
+    first, rows = end_second_derivative_rows(degree, knots)
+    p = degree
+    D = np.empty((2, 3, c.shape[0]))
+    for end, t in ((0, t0), (1, t1)):
+        sl = slice(first[end], first[end] + p + 1)
+        sub = (PQ[..., sl], G0[sl], G1[sl])
+        for i, (a, b) in enumerate(((1.0, 1.0), (0.0, 1.0), (1.0, 0.0))):  # (phi, psi)
+            poles = poles_from_basis(sub, (a * c)[:, None] * t0, (b * c)[:, None] * t1)
+            D[end, i] = np.einsum("bj,bj->b", rows[end] @ poles, t)
+    (d00, d01, d02), (d10, d11, d12) = D
+    # D(phi, psi) = D11 + (phi-1)(D11 - D01) + (psi-1)(D11 - D10)  (3.36)-(3.37)
+    A = np.empty((c.shape[0], 2, 2))
+    A[:, 0, 0], A[:, 0, 1], A[:, 1, 0], A[:, 1, 1] = d00 - d01, d00 - d02, d10 - d11, d10 - d12
+    det = np.linalg.det(A)
+    scale = np.maximum(1e-300, np.abs(A).max(axis=(1, 2)) ** 2)
+    bad = ~np.isfinite(det) | (np.abs(det) <= 1e-14 * scale)
+    A[bad] = np.eye(2)
+    sol = np.linalg.solve(A, -np.stack([d00, d10], axis=1)[:, :, None])[:, :, 0]
+    tau0, tau1 = (1.0 + sol[:, 0]) * c, (1.0 + sol[:, 1]) * c
+    tau0[bad] = tau1[bad] = np.nan
+    return tau0, tau1
 
 
 def fo_magnitudes(basis, knots, degree, points, t0, t1):
@@ -87,30 +136,16 @@ def fo_magnitudes(basis, knots, degree, points, t0, t1):
 
     The three auxiliary splines ``(tau_0, tau_M) = (c,c), (0,c), (c,0)`` are taken
     from ``basis`` (:func:`end_derivative_basis`, one factorisation and one solve
-    for all of them and for the final curve); only their end poles are formed.
+    for all of them and for the final curve); only their end poles are formed
+    (:func:`fo_magnitudes_many` with one curve).
     """
-    c = total_chord(points)
-    t0, t1 = np.asarray(t0, float), np.asarray(t1, float)
-    first, rows = end_second_derivative_rows(degree, knots)
-    p = degree
     PQ, G0, G1 = basis
-    D = []
-    for end, t in ((0, t0), (1, t1)):
-        sl = slice(first[end], first[end] + p + 1)
-        sub = (PQ[:, sl], G0[sl], G1[sl])
-        vals = []
-        for a, b in ((c, c), (0.0, c), (c, 0.0)):   # (phi, psi) = (1,1), (0,1), (1,0)
-            vals.append(float(rows[end] @ poles_from_basis(sub, a * t0, b * t1) @ t))
-        D.append(vals)
-    (d00, d01, d02), (d10, d11, d12) = D
-    # D(phi, psi) = D11 + (phi-1)(D11 - D01) + (psi-1)(D11 - D10)  (3.36)-(3.37)
-    A = np.array([[d00 - d01, d00 - d02], [d10 - d11, d10 - d12]])
-    det = np.linalg.det(A)
-    if not np.isfinite(det) or abs(det) <= 1e-14 * max(1e-300, np.abs(A).max() ** 2):
-        raise SingularSystemError("FO: the 2x2 end-orthogonality system is singular for "
-                                  "these points and tangents; use Own or TCL magnitudes")
-    dphi, dpsi = np.linalg.solve(A, -np.array([d00, d10]))
-    return float((1.0 + dphi) * c), float((1.0 + dpsi) * c)
+    tau0, tau1 = fo_magnitudes_many((PQ[None], G0, G1), knots, degree,
+                                    np.array([total_chord(points)]),
+                                    np.asarray(t0, float)[None], np.asarray(t1, float)[None])
+    if np.isnan(tau0[0]):
+        raise SingularSystemError(FO_SINGULAR)
+    return float(tau0[0]), float(tau1[0])
 
 
 def end_magnitudes(method, points, params, parameterisation, param_result, t0, t1,

@@ -66,17 +66,26 @@ def check_method(method):
 
 # --------------------------------------------------------------------- geometry
 def chords(points, closed=False):
-    """Chord vectors ``Q_{k+1} - Q_k`` (the closing chord included if ``closed``)."""
+    """Chord vectors ``Q_{k+1} - Q_k`` (the closing chord included if ``closed``).
+
+    ``points`` (N, 3) or a stack (B, N, 3) (chords along the point axis)."""
     Q = np.asarray(points, dtype=float)
-    return np.roll(Q, -1, axis=0) - Q if closed else np.diff(Q, axis=0)
+    return np.roll(Q, -1, axis=-2) - Q if closed else np.diff(Q, axis=-2)
+
+
+def _coordinate_rows(v):
+    """``(..., n, 3)`` -> contiguous ``(3, ..., n)`` (long inner loops)."""
+    return np.ascontiguousarray(np.moveaxis(np.asarray(v, dtype=float), -1, 0))
 
 
 def segment_cosines(chord_vectors, tangents, closed=False):
-    """``(c, x, y, z)`` per segment: chord length, ``s.t_k``, ``s.t_{k+1}``, ``t_k.t_{k+1}``."""
-    D = np.ascontiguousarray(np.asarray(chord_vectors, dtype=float).T)    # (3, M)
-    T = np.ascontiguousarray(np.asarray(tangents, dtype=float).T)         # (3, N)
-    t0 = T if closed else T[:, :-1]
-    t1 = np.roll(T, -1, axis=1) if closed else T[:, 1:]
+    """``(c, x, y, z)`` per segment: chord length, ``s.t_k``, ``s.t_{k+1}``, ``t_k.t_{k+1}``.
+
+    Shapes ``(M, 3)``/``(N, 3)``, or stacks ``(B, M, 3)``/``(B, N, 3)`` -> ``(B, M)``."""
+    D = _coordinate_rows(chord_vectors)          # (3, ..., M)
+    T = _coordinate_rows(tangents)               # (3, ..., N)
+    t0 = T if closed else T[..., :-1]
+    t1 = np.roll(T, -1, axis=-1) if closed else T[..., 1:]
     c = np.sqrt(_dot(D, D))
     return c, _dot(D, t0) / c, _dot(D, t1) / c, _dot(t0, t1)
 
@@ -87,8 +96,8 @@ def _dot(A, B):
 
 
 def row_norms(v):
-    """Euclidean norms of the rows of an (n, 3) array (faster than ``np.linalg.norm``)."""
-    return np.sqrt(np.einsum("ij,ij->i", v, v))
+    """Euclidean norms of the rows of an (..., n, 3) array (faster than ``np.linalg.norm``)."""
+    return np.sqrt(np.einsum("...j,...j->...", v, v))
 
 
 def _angle(cosine):
@@ -195,32 +204,46 @@ def _require(ok, method, c, x, y, why):
     ok = np.asarray(ok)
     if np.all(ok):
         return
-    k = int(np.flatnonzero(~ok.ravel())[0])
-    th = np.degrees(_angle(np.ravel(x)[k]))
-    ph = np.degrees(_angle(np.ravel(y)[k]))
+    flat = int(np.flatnonzero(~ok.ravel())[0])
+    th = np.degrees(_angle(np.ravel(x)[flat]))
+    ph = np.degrees(_angle(np.ravel(y)[flat]))
+    where = "segment %d" % flat
+    if ok.ndim > 1:                              # a stack of curves
+        idx = np.unravel_index(flat, ok.shape)
+        where = "curve %d, segment %d" % (int(np.ravel_multi_index(idx[:-1], ok.shape[:-1])),
+                                          idx[-1])
     raise MethodDomainError(
-        "%s fails on segment %d (theta=%.2f deg, phi=%.2f deg; %d segment(s) affected): %s"
-        % (method, k, th, ph, int((~ok).sum()), why))
+        "%s fails on %s (theta=%.2f deg, phi=%.2f deg; %d segment(s) affected): %s"
+        % (method, where, th, ph, int((~ok).sum()), why))
 
 
 def params_from_intervals(delta):
-    """Normalised parameters from positive interval lengths (cumulative sum)."""
+    """Normalised parameters from positive interval lengths (cumulative sum).
+
+    ``delta`` (M,) or a stack (B, M) (one curve per row) -> (M+1,) or (B, M+1)."""
     delta = np.asarray(delta, dtype=float)
-    s = np.concatenate([[0.0], np.cumsum(delta)])
-    s /= s[-1]
-    s[-1] = 1.0
+    s = np.zeros(delta.shape[:-1] + (delta.shape[-1] + 1,))
+    np.cumsum(delta, axis=-1, out=s[..., 1:])
+    s /= s[..., -1:]
+    s[..., -1] = 1.0
     return s
 
 
 def intervals_from_ratios(log_ratio):
-    """Intervals with ``Delta_0 = 1`` and ``Delta_k = Delta_{k-1} r_k`` (in logs, no overflow)."""
-    L = np.concatenate([[0.0], np.cumsum(log_ratio)])
-    return np.exp(L - L.max())
+    """Intervals with ``Delta_0 = 1`` and ``Delta_k = Delta_{k-1} r_k`` (in logs, no overflow).
+
+    Along the last axis (stacks of curves allowed)."""
+    log_ratio = np.asarray(log_ratio, dtype=float)
+    L = np.zeros(log_ratio.shape[:-1] + (log_ratio.shape[-1] + 1,))
+    np.cumsum(log_ratio, axis=-1, out=L[..., 1:])
+    L -= L.max(axis=-1, keepdims=True)
+    return np.exp(L, out=L)
 
 
 def params_from_magnitudes(a, b):
     """(2.32)/(3.3): ``Delta_k / Delta_{k-1} = a_k / b_{k-1}``; returns normalised ``s``."""
-    return params_from_intervals(intervals_from_ratios(np.log(a[1:]) - np.log(b[:-1])))
+    return params_from_intervals(intervals_from_ratios(np.log(a[..., 1:])
+                                                       - np.log(b[..., :-1])))
 
 
 # ------------------------------------------------------------ point-only methods
@@ -281,9 +304,12 @@ def _power_chord_params(points, closed, power):
 def point_only_params(method, points, closed=False):
     """Parameters of ES, CL, Cent, Geom, Harm, CA, CO (see the module docstring)."""
     Q = np.asarray(points, dtype=float)
+    if Q.ndim > 2 and method in ("CA", "CO"):   # stack of curves: one at a time
+        return np.array([point_only_params(method, q, closed) for q in Q])
     if method == "ES":
-        n_seg = Q.shape[0] if closed else Q.shape[0] - 1
-        return np.linspace(0.0, 1.0, n_seg + 1)
+        n_seg = Q.shape[-2] if closed else Q.shape[-2] - 1
+        return np.broadcast_to(np.linspace(0.0, 1.0, n_seg + 1),
+                               Q.shape[:-2] + (n_seg + 1,)).copy()
     if method == "CL":
         return _power_chord_params(Q, closed, 1.0)
     if method == "Cent":
@@ -295,8 +321,8 @@ def point_only_params(method, points, closed=False):
         else:
             with np.errstate(divide="ignore"):
                 s = 3.0 / (1.0 / es + 1.0 / cl + 1.0 / ce)
-            s[0] = 0.0
-        s[-1] = 1.0
+            s[..., 0] = 0.0
+        s[..., -1] = 1.0
         return s
     if method == "CA":
         return params_from_intervals(ca_arc_lengths(Q, closed))
@@ -331,10 +357,17 @@ def parameterise(points, method, tangents=None, closed=False, custom=None):
     ``tangents``: unit tangents (N, 3), required by FSimp/W*; for CO they (or, if
     None, circle estimates) give the own end magnitudes (W=0 end values, spec §4).
     Own end magnitudes are returned for open curves only.
+
+    ``points`` may be a stack ``(B, N, 3)`` of curves with the same point count (and
+    ``tangents`` then ``(B, N, 3)``): one vectorised call; ``params`` is ``(B, N)``,
+    ``a``/``b`` ``(B, M)``, ``tau0``/``tau1`` arrays ``(B,)`` and each warning names
+    its curve.  Custom is not available for stacks; CA and CO loop over the curves.
     """
     check_method(method)
     Q = np.asarray(points, dtype=float)
-    n_params = Q.shape[0] + (1 if closed else 0)
+    if Q.ndim == 3 and method in ("Custom", "CO"):
+        return _parameterise_each(Q, method, tangents, closed, custom)
+    n_params = Q.shape[-2] + (1 if closed else 0)
     res = ParamResult(params=np.zeros(0))
     if method == "Custom":
         res.params = custom_params(custom, n_params)
@@ -353,9 +386,26 @@ def parameterise(points, method, tangents=None, closed=False, custom=None):
     a, b = segment_magnitudes(method, c, x, y, z)
     res.params, res.a, res.b = params_from_magnitudes(a, b), a, b
     if not closed:
-        d = np.diff(res.params)
-        res.tau0, res.tau1 = float(a[0] / d[0]), float(b[-1] / d[-1])
+        d0 = res.params[..., 1] - res.params[..., 0]
+        d1 = res.params[..., -1] - res.params[..., -2]
+        res.tau0, res.tau1 = a[..., 0] / d0, b[..., -1] / d1
+        if Q.ndim == 2:
+            res.tau0, res.tau1 = float(res.tau0), float(res.tau1)
     return res
+
+
+def _parameterise_each(Q, method, tangents, closed, custom):
+    """:func:`parameterise` of a stack, one curve at a time (methods with per-curve logic)."""
+    if method == "Custom":
+        raise InputError("the Custom parameterisation takes one curve at a time")
+    results = [parameterise(q, method, None if tangents is None else tangents[i], closed)
+               for i, q in enumerate(Q)]
+    out = ParamResult(params=np.array([r.params for r in results]))
+    if results[0].tau0 is not None and all(r.tau0 is not None for r in results):
+        out.tau0 = np.array([r.tau0 for r in results])
+        out.tau1 = np.array([r.tau1 for r in results])
+    out.warnings = ["curve %d: %s" % (i, w) for i, r in enumerate(results) for w in r.warnings]
+    return out
 
 
 def _co_own(Q, params, tangents):

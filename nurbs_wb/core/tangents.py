@@ -30,28 +30,35 @@ def _unit(v):
         return v / n[:, None], n
 
 
-def estimate_tangents(points, method="circle", closed=False, return_warnings=False):
+def estimate_tangents(points, method="circle", closed=False, return_warnings=False,
+                      label="curve"):
     """Unit tangents ``(N, 3)`` at every point (``(tangents, warnings)`` if asked).
 
-    Computed on ``(3, N)`` coordinate rows (long inner loops); the result is the
-    transpose of such an array.
+    ``points`` may also be a stack ``(B, N, 3)`` of curves with the same point
+    count (e.g. the rows of a surface grid): the result is then ``(B, N, 3)`` and
+    each warning names its curve (``"<label> <index>: "``).  Computed on ``(3, B, N)`` coordinate rows (long
+    inner loops); the result is a transposed view of such an array.
     """
     if method not in TANGENT_METHODS:
         raise InputError("unknown tangent method %r; valid: %s"
                          % (method, ", ".join(TANGENT_METHODS)))
     Q = np.asarray(points, dtype=float)
-    if Q.ndim != 2 or Q.shape[0] < 2 or Q.shape[1] != 3:
-        raise InputError("tangent estimation needs an (N, 3) array with N >= 2")
-    N = Q.shape[0]
+    if Q.ndim not in (2, 3) or Q.shape[-2] < 2 or Q.shape[-1] != 3:
+        raise InputError("tangent estimation needs an (N, 3) array (or a stack (B, N, 3)) "
+                         "with N >= 2")
+    single = Q.ndim == 2
+    N = Q.shape[-2]
     warnings = []
-    QT = np.ascontiguousarray(Q.T)
-    D = np.roll(QT, -1, axis=1) - QT if closed else np.diff(QT, axis=1)  # chord k: Q_k -> Q_k+1
+    QT = np.ascontiguousarray(np.moveaxis(Q[None] if single else Q, -1, 0))   # (3, B, N)
+    # chord k: Q_k -> Q_k+1
+    D = np.roll(QT, -1, axis=2) - QT if closed else np.diff(QT, axis=2)
     c2 = D[0] * D[0] + D[1] * D[1] + D[2] * D[2]
     w = D / (c2 if method == "circle" else np.sqrt(c2))   # circle: d/|d|^2, bessel: unit d
     if closed:
-        w_prev, w_next, c2_prev, c2_next = np.roll(w, 1, axis=1), w, np.roll(c2, 1), c2
+        w_prev, w_next = np.roll(w, 1, axis=2), w
+        c2_prev, c2_next = np.roll(c2, 1, axis=1), c2
     else:
-        w_prev, w_next, c2_prev, c2_next = w[:, :-1], w[:, 1:], c2[:-1], c2[1:]
+        w_prev, w_next, c2_prev, c2_next = w[..., :-1], w[..., 1:], c2[:, :-1], c2[:, 1:]
     if method == "circle":
         raw = w_prev + w_next                    # a/|a|^2 + b/|b|^2
         size2 = 1.0 / np.minimum(c2_prev, c2_next)
@@ -63,32 +70,40 @@ def estimate_tangents(points, method="circle", closed=False, return_warnings=Fal
     with np.errstate(divide="ignore", invalid="ignore"):
         t = raw / np.sqrt(n2)
     if np.any(bad):
-        k = np.flatnonzero(bad)
-        DD = D.T
-        prev = DD[k - 1] if closed else DD[k]     # open: interior point k+1 lies between D[k], D[k+1]
-        nxt = DD[k] if closed else DD[k + 1]
+        bi, k = np.nonzero(bad)
+        DD = np.moveaxis(D, 0, -1)               # (B, M, 3)
+        prev = DD[bi, k - 1] if closed else DD[bi, k]   # open: point k+1 lies between D[k], D[k+1]
+        nxt = DD[bi, k] if closed else DD[bi, k + 1]
         fb, fn = _unit(prev + nxt)
-        t[:, k] = np.where((fn > 0)[:, None], fb, _unit(nxt)[0]).T
-        warnings.append("tangent undefined at %d point(s) where the data double back "
-                        "(first: point %d); the chord direction was used"
-                        % (k.size, int(k[0]) + (0 if closed else 1)))
+        t[:, bi, k] = np.where((fn > 0)[:, None], fb, _unit(nxt)[0]).T
+        for b in np.unique(bi):
+            kb = k[bi == b]
+            warnings.append("%stangent undefined at %d point(s) where the data double back "
+                            "(first: point %d); the chord direction was used"
+                            % ("" if single else "%s %d: " % (label, b), kb.size,
+                               int(kb[0]) + (0 if closed else 1)))
     if not closed:
-        s0, sm = _unit(np.array([D[:, 0], D[:, -1]]))[0]
+        s0 = _unit(np.ascontiguousarray(D[:, :, 0].T))[0]        # (B, 3) end chords
+        sm = _unit(np.ascontiguousarray(D[:, :, -1].T))[0]
         if N == 2:
-            t = np.array([s0, s0]).T
+            t = np.stack([s0.T, s0.T], axis=2)
         else:
-            t1, tm = t[:, 0], t[:, -1]
+            t1, tm = t[:, :, 0].T, t[:, :, -1].T
             if method == "circle":                # mirror the neighbour in the end chord
-                t0 = 2.0 * np.dot(t1, s0) * s0 - t1
-                te = 2.0 * np.dot(tm, sm) * sm - tm
+                t0 = 2.0 * np.einsum("ij,ij->i", t1, s0)[:, None] * s0 - t1
+                te = 2.0 * np.einsum("ij,ij->i", tm, sm)[:, None] * sm - tm
             else:
                 t0 = 2.0 * s0 - t1
                 te = 2.0 * sm - tm
-            ends = _unit(np.array([t0, te]))[0]
-            for i, ch in enumerate((s0, sm)):
-                if not np.all(np.isfinite(ends[i])):
-                    ends[i] = ch
-            full = np.empty((3, N))
-            full[:, 0], full[:, 1:-1], full[:, -1] = ends[0], t, ends[1]
+            full = np.empty(t.shape[:2] + (N,))
+            for col, e, ch in ((0, t0, s0), (N - 1, te, sm)):
+                e = _unit(e)[0]
+                bad_end = ~np.all(np.isfinite(e), axis=1)
+                e[bad_end] = ch[bad_end]
+                full[:, :, col] = e.T
+            full[:, :, 1:-1] = t
             t = full
-    return (t.T, warnings) if return_warnings else t.T
+    t = np.moveaxis(t, 0, -1)                    # (B, N, 3) view
+    if single:
+        t = t[0]
+    return (t, warnings) if return_warnings else t
