@@ -34,3 +34,15 @@ def save_screenshot(name, width=800, height=600):
     path = os.path.join(out_dir("screenshots"), name)
     view.saveImage(path, width, height, "White")
     return path
+
+
+def close_message_boxes():
+    """Close message boxes that earlier steps left open (non-blocking error boxes)."""
+    from PySide import QtGui
+    closed = 0
+    for widget in QtGui.QApplication.topLevelWidgets():
+        if isinstance(widget, QtGui.QMessageBox) and widget.isVisible():
+            widget.close()
+            closed += 1
+    process_events()
+    return closed

@@ -40,6 +40,7 @@ class WorkbenchGui(unittest.TestCase):
             FreeCAD.closeDocument(doc.Name)
 
     def test_screenshot_of_activated_workbench(self):
+        from PySide import QtGui
         guihelpers.activate_workbench()
         doc = FreeCAD.newDocument("WorkbenchShot")
         try:
@@ -49,11 +50,16 @@ class WorkbenchGui(unittest.TestCase):
             c.interpolate(pts)
             doc.addObject("Part::Feature", "Sample").Shape = c.toShape()
             doc.recompute()
+            FreeCADGui.ActiveDocument.ActiveView.viewIsometric()
+            FreeCADGui.ActiveDocument.ActiveView.fitAll()
+            guihelpers.close_message_boxes()
             guihelpers.process_events()
             path = guihelpers.out_dir("screenshots")
             main = FreeCADGui.getMainWindow()
             shot = os.path.join(path, "workbench.png")
-            main.grab().save(shot)
+            # grab the screen, not the widget: the widget grab leaves the OpenGL view blank
+            screen = QtGui.QGuiApplication.primaryScreen()
+            screen.grabWindow(main.winId()).save(shot)
             self.assertTrue(os.path.getsize(shot) > 1000)
             view_shot = guihelpers.save_screenshot("workbench_view.png")
             self.assertTrue(os.path.getsize(view_shot) > 1000)
