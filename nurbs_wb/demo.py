@@ -32,10 +32,37 @@ def _import_freecad():
     return FreeCAD
 
 
+def save_screenshots(doc_path, shots_dir):
+    """Photograph the saved demo document with FreeCAD's GUI under Xvfb (if available)."""
+    import shutil
+    import subprocess
+    if not (shutil.which("xvfb-run") and shutil.which("freecad")):
+        print("[demo] screenshots skipped: xvfb-run or freecad not found")
+        return False
+    env = dict(os.environ, NURBS_WB_DEMO_DOC=doc_path, NURBS_WB_SHOTS_DIR=shots_dir,
+               QTWEBENGINE_DISABLE_SANDBOX="1")
+    t0 = time.time()
+    res = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24", "freecad", "-t",
+                          "nurbs_wb.gui.demo_views"], env=env, capture_output=True, text=True,
+                         timeout=600)
+    index = os.path.join(shots_dir, "screens.txt")
+    ok = res.returncode == 0 and os.path.isfile(index)
+    if ok:
+        with open(index, encoding="utf-8") as fh:
+            n = sum(1 for line in fh if line.strip())
+        print("[demo] screenshots: %d views in %s (%.1f s)" % (n, shots_dir, time.time() - t0))
+    else:
+        tail = (res.stdout + res.stderr).strip().splitlines()[-8:]
+        print("[demo] screenshots FAILED (rc %d):\n    %s" % (res.returncode, "\n    ".join(tail)))
+    return ok
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default="out", help="output folder (default: out)")
     parser.add_argument("--no-report", action="store_true", help="skip the study report")
+    parser.add_argument("--no-screenshots", action="store_true",
+                        help="skip the GUI step that photographs the demo document")
     args = parser.parse_args(argv)
     out = os.path.abspath(args.out)
     os.makedirs(out, exist_ok=True)
@@ -77,6 +104,8 @@ def main(argv=None):
     if invalid or invalid_after:
         print("[demo] invalid objects: %s" % sorted(set(invalid + invalid_after)))
         failures.append("invalid objects")
+    if not args.no_report and not args.no_screenshots:
+        save_screenshots(path, os.path.join(out, "report", "screens"))
     if not args.no_report:
         try:
             report = importlib.import_module("nurbs_wb.studies.report")
@@ -84,8 +113,14 @@ def main(argv=None):
             print("[demo] report generator not available: %s" % exc)
         else:
             t0 = time.time()
-            index = report.write_report(os.path.join(out, "report"))
-            print("[demo] report: %s (%.1f s)" % (index, time.time() - t0))
+            sections = report.write_report(os.path.join(out, "report"))
+            print("[demo] report: %s (%.1f s)" % (sections.path, time.time() - t0))
+            for sec in sections:
+                print("    %-32s %s" % (sec["module"].rsplit(".", 1)[-1],
+                                        sec["status"] if sec["status"] != "ok" else sec["title"]))
+            broken = [s["module"] for s in sections if s["status"] != "ok"]
+            if broken:
+                failures.append("report sections " + ", ".join(broken))
     if failures:
         print("[demo] FAILED parts: %s" % ", ".join(failures))
         return 1

@@ -21,6 +21,7 @@ STUDY_MODULES = (
     "nurbs_wb.studies.chapter6",
     "nurbs_wb.studies.chapter7",
     "nurbs_wb.studies.course_demos",
+    "nurbs_wb.studies.screenshots",
 )
 
 _PAGE = """<!DOCTYPE html>

@@ -1,0 +1,93 @@
+"""Screenshots of the demo document for the report (run by ``./run.sh demo`` under Xvfb).
+
+FreeCAD's GUI only exits by itself when it runs a test module, so this job is
+written as one: ``freecad -t nurbs_wb.gui.demo_views`` opens ``$NURBS_WB_DEMO_DOC``
+and saves one PNG per view into ``$NURBS_WB_SHOTS_DIR`` (``screens.txt`` lists
+them with their captions, for the report).
+"""
+import os
+import unittest
+
+# (file name, caption, view, object names or group names; a group shows its members)
+VIEWS = (
+    ("curves.png", "Interpolated curves through a sketch and a CSV file, several methods",
+     "top", ("SketchCurve", "FileCurve", "ClosedCurve")),
+    ("spacing.png", "A Cornu spiral resampled by every spacing method (thesis Ch. 5)",
+     "top", ("SpacingDemo",)),
+    ("comb.png", "Curvature comb on a W1 + FO interpolant", "top", ("CurvatureComb",)),
+    ("surfaces.png", "Surfaces with each twist method side by side (zero, Adini, Bessel, "
+     "improved)", "iso", ("Surfaces_TwistMethods",)),
+    ("surface_rows.png", "Surface through four sketches used as rows", "iso",
+     ("Surface_FromSketches",)),
+    ("fill.png", "N-sided G1 fills (N = 3, 5, 7)", "iso", ("NSidedFillDemo",)),
+    ("teapot.png", "The Utah teapot: 32 Bezier patches", "iso", ("Teapot",)),
+    ("conics.png", "Conics from one quadratic rational segment (w = 0, 0.5, 1, 2)", "top",
+     ("Conic_line", "Conic_ellipse", "Conic_parabola", "Conic_hyperbola")),
+    ("circle.png", "The course report's exact NURBS circle", "top", ("ReportCircle",)),
+    ("control_polygon.png", "Bezier and B-spline on the same control points", "top",
+     ("PolygonBezier", "PolygonBSpline")),
+)
+
+
+def _matching(doc, keys):
+    """Objects named (or name-prefixed) by ``keys``; groups bring their members."""
+    found = []
+    for obj in doc.Objects:
+        if any(obj.Name == k or (obj.Name.startswith(k) and obj.Name[len(k):].isdigit())
+               for k in keys) or obj.Name in keys:
+            found.append(obj)
+    out = []
+    for obj in found:
+        out.append(obj)
+        out.extend(getattr(obj, "Group", []) or [])
+        # a comb is drawn on its source: show the source too
+        src = getattr(obj, "Source", None)
+        if isinstance(src, tuple) and src:
+            src = src[0]
+        if hasattr(src, "ViewObject"):
+            out.append(src)
+    return out
+
+
+class DemoViews(unittest.TestCase):
+
+    def test_save_demo_views(self):
+        import FreeCAD
+        import FreeCADGui
+        from PySide import QtGui
+        path = os.environ.get("NURBS_WB_DEMO_DOC")
+        shots = os.environ.get("NURBS_WB_SHOTS_DIR")
+        if not path or not shots:
+            self.skipTest("NURBS_WB_DEMO_DOC / NURBS_WB_SHOTS_DIR not set")
+        os.makedirs(shots, exist_ok=True)
+        FreeCADGui.activateWorkbench("NurbsWorkbench")
+        doc = FreeCAD.openDocument(path)
+        gdoc = FreeCADGui.getDocument(doc.Name)
+        view = gdoc.ActiveView
+        lines = []
+        try:
+            for name, caption, direction, keys in VIEWS:
+                objs = _matching(doc, keys)
+                if not objs:
+                    continue
+                for o in doc.Objects:
+                    if o.ViewObject is not None:
+                        o.ViewObject.Visibility = False
+                for o in objs:
+                    if o.ViewObject is not None:
+                        o.ViewObject.Visibility = True
+                QtGui.QApplication.processEvents()
+                view.viewTop() if direction == "top" else view.viewIsometric()
+                view.fitAll()
+                QtGui.QApplication.processEvents()
+                view.saveImage(os.path.join(shots, name), 900, 600, "White")
+                lines.append("%s\t%s" % (name, caption))
+        finally:
+            FreeCAD.closeDocument(doc.Name)
+        with open(os.path.join(shots, "screens.txt"), "w", encoding="utf-8") as fh:
+            fh.write("\n".join(lines) + "\n")
+        self.assertTrue(lines, "no demo object found to show")
+
+
+if __name__ == "__main__":
+    unittest.main()
