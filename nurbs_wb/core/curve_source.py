@@ -187,12 +187,19 @@ class CurveSource:
         kmax = np.max(np.abs(k)) if k.size else 0.0
         tol = 1e-9 * (kmax + 1.0 / max(self.length, 1e-300))
         idx = np.nonzero(np.abs(k) > tol)[0]
-        roots = []
-        for a, b in zip(idx[:-1], idx[1:]):
-            if np.sign(k[a]) != np.sign(k[b]):
-                f = lambda s: float(self._curvatures(np.array([s]))[0])
-                roots.append(brentq(f, xi[a], xi[b], xtol=1e-15 * self.length + 1e-300,
-                                    rtol=1e-15, maxiter=200))
+        # sign changes between consecutive clearly non-zero samples bracket the roots
+        flips = np.flatnonzero(np.sign(k[idx[:-1]]) != np.sign(k[idx[1:]]))
+
+        def f(s):
+            return float(self._curvatures(np.array([s]))[0])
+
+        roots = [brentq(f, xi[idx[j]], xi[idx[j + 1]], xtol=1e-15 * self.length + 1e-300,
+                        rtol=1e-15, maxiter=200) for j in flips]
+        # a zero of curvature at an end point is not an inflection of the curve: roots
+        # closer to an end than half the first/last table step are not resolved from it
+        lo_tol = max(1e-9 * self.length, 0.5 * (xi[1] - xi[0])) if xi.size > 1 else 0.0
+        hi_tol = max(1e-9 * self.length, 0.5 * (xi[-1] - xi[-2])) if xi.size > 1 else 0.0
+        roots = [r for r in roots if lo_tol < r < self.length - hi_tol]
         return np.array(roots)
 
     def _locate(self, xi):
@@ -227,7 +234,7 @@ class AnalyticCurve(CurveSource):
                  breaks=None, normal="auto"):
         t0, t1 = float(t0), float(t1)
         if not (np.isfinite(t0) and np.isfinite(t1) and t1 > t0):
-            raise InputError("need a finite parameter range t0 < t1, got [%r, %r]" % (t0, t1))
+            raise InputError("need a finite parameter range t0 < t1, got [%s, %s]" % (t0, t1))
         self._f, self._d1, self._d2 = point_fn, deriv_fn, second_deriv_fn
         self.t0, self.t1 = t0, t1
         if breaks is None:
@@ -367,7 +374,7 @@ class CircleArc(CurveSource):
         c[:cc.size] = cc
         radius, sweep = float(radius), float(sweep)
         if not radius > 0 or not np.isfinite(radius):
-            raise InputError("circle radius must be positive, got %r" % radius)
+            raise InputError("circle radius must be positive, got %s" % radius)
         if sweep == 0 or not np.isfinite(sweep):
             raise InputError("circle sweep must be non-zero and finite")
         self.center, self.radius = c, radius

@@ -18,7 +18,7 @@ from typing import List
 import numpy as np
 
 from nurbs_wb.core.spacing import space_points
-from nurbs_wb.errors import InputError, NurbsError
+from nurbs_wb.errors import InputError, MethodDomainError, NurbsError
 
 #: ω within this many degrees below a multiple of 180°/factor counts as reaching it
 #: (the thesis treats the Table 5.3 winding 179.97° as 180°, spec §10 item 18).
@@ -134,8 +134,8 @@ def count_for_tolerance(source, positional_tol=None, curvature_tol=None, spacing
         raise InputError("give a positional and/or a curvature tolerance")
     for name, v in (("positional", positional_tol), ("curvature", curvature_tol)):
         if v is not None and not (np.isfinite(v) and v > 0):
-            raise InputError("the %s tolerance must be a positive number, got %r" % (name, v))
-    trials, cache = {}, {}
+            raise InputError("the %s tolerance must be a positive number, got %s" % (name, v))
+    trials, cache, errors = {}, {}, {}
 
     def run(n):
         if n not in cache:
@@ -144,9 +144,12 @@ def count_for_tolerance(source, positional_tol=None, curvature_tol=None, spacing
                              curvature=curvature_tol is not None, **options)
                 trials[n] = (r.max_positional_error, r.max_curvature_error)
                 cache[n] = r
-            except NurbsError:
+            except MethodDomainError:
+                raise           # the method can never apply to this source: say so
+            except NurbsError as exc:
                 trials[n] = (np.inf, np.inf)
                 cache[n] = None
+                errors.setdefault("first", exc)
         return cache[n]
 
     def ok(n):
@@ -173,6 +176,8 @@ def count_for_tolerance(source, positional_tol=None, curvature_tol=None, spacing
     while True:
         if hi >= n_max:
             met = ok(n_max)
+            if cache[n_max] is None and all(r is None for r in cache.values()):
+                raise errors["first"]     # nothing could be built: report why
             return ToleranceCount(n=n_max, result=cache[n_max], trials=trials, met=met)
         lo, hi = hi, min(2 * hi, n_max)
         if ok(hi):

@@ -132,8 +132,9 @@ def _check(source, n, method):
     if method not in SPACING_METHODS:
         raise InputError("unknown spacing method %r; valid: %s"
                          % (method, ", ".join(SPACING_METHODS)))
-    if int(n) != n or n < 2:
-        raise InputError("the number of points must be an integer >= 2, got %r" % (n,))
+    if not isinstance(n, (int, np.integer, float, np.floating)) or not np.isfinite(n) \
+            or int(n) != n or n < 2:
+        raise InputError("the number of points must be an integer >= 2, got %s" % (n,))
     if not getattr(source, "length", 0) > 0:
         raise InputError("the source curve has zero length")
     return int(n)

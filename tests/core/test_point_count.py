@@ -86,3 +86,13 @@ def test_straight_source_has_no_relative_curvature_error():
     assert any("undefined" in w for w in r.warnings)
     tc = count_for_tolerance(line, curvature_tol=1.0)
     assert tc.met
+
+
+def test_tolerance_search_reports_a_method_that_cannot_apply():
+    """MIA on an inflecting spiral is refused with the reason, not 'tolerance not met'."""
+    import pytest
+    from nurbs_wb.core.gcs import GCS
+    from nurbs_wb.core.point_count import count_for_tolerance
+    from nurbs_wb.errors import MethodDomainError
+    with pytest.raises(MethodDomainError, match="convex"):
+        count_for_tolerance(GCS(24.0, -0.58, 0.16, -0.65), 1e-3, spacing="mia", n_max=40)

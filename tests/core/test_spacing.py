@@ -177,3 +177,17 @@ def test_mia_on_closed_ellipse_is_smith_equal_parameter_steps():
     assert np.allclose(e.parameter_at_length(r.lengths), np.linspace(0, 2 * np.pi, 13),
                        atol=1e-10)
     assert space_points(e, 13, "cpd").condition < 1e-9
+
+
+def test_point_string_has_no_spurious_inflection_at_an_end():
+    """y = sin x from x = 0: curvature is zero at the start point, which is no inflection."""
+    import numpy as np
+    from nurbs_wb.core.curve_source import PointString
+    x = np.linspace(0.0, 6.0, 401)
+    src = PointString(np.c_[x, np.sin(x), 0 * x])
+    infl = src.inflection_lengths()
+    assert infl.size == 1
+    # the inflection at x = pi, measured along the curve
+    xs = np.linspace(0, np.pi, 20001)
+    ref = np.sum(np.hypot(np.diff(xs), np.diff(np.sin(xs))))
+    assert abs(infl[0] - ref) < 1e-3
