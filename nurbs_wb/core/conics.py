@@ -65,7 +65,7 @@ def conic_segment(poles=REPORT_CONIC_POLES, weight=1.0):
     P = _pts3(poles, 3, "the conic's control points")
     w = float(weight)
     if not math.isfinite(w) or w < 0:
-        raise InputError("the conic weight must be finite and >= 0 (got %r)" % weight)
+        raise InputError("the conic weight must be finite and >= 0 (got %s)" % weight)
     return P, np.array([1.0, w, 1.0])
 
 
@@ -133,7 +133,7 @@ def arc_curve(center=(0.0, 0.0, 0.0), radius=1.0, start_deg=0.0, end_deg=360.0,
     r = float(radius)
     r2 = r if radius2 is None else float(radius2)
     if not (math.isfinite(r) and r > 0 and math.isfinite(r2) and r2 > 0):
-        raise InputError("radii must be positive numbers (got %r, %r)" % (radius, radius2))
+        raise InputError("radii must be positive numbers (got %s, %s)" % (radius, radius2))
     sweep = math.radians(float(end_deg) - float(start_deg))
     if not (0.0 < sweep <= 2.0 * math.pi + 1e-12):
         raise InputError("the arc sweep end - start must be in (0, 360] degrees")

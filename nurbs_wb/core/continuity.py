@@ -126,7 +126,7 @@ def join_g1(net_a, net_b, alpha):
     α is the ratio of control legs (it absorbs ``m_A / m_B``).
     """
     if not alpha > 0:
-        raise InputError("G1 needs alpha > 0 (got %r)" % (alpha,))
+        raise InputError("G1 needs alpha > 0 (got %s)" % (alpha,))
     A, B = _pair(net_a, net_b)
     B[0] = A[-1]
     B[1] = B[0] + alpha * (A[-1] - A[-2])
@@ -184,7 +184,7 @@ def join_kahmann_g1(net_a, net_b, alpha, beta=0.0, gamma=0.0):
     ``q(v) = β(1-v) + γ v``.  β = γ = 0 gives (7.6); α = 1 as well gives C1.
     """
     if not alpha > 0:
-        raise InputError("Kahmann G1 needs alpha > 0 (got %r)" % (alpha,))
+        raise InputError("Kahmann G1 needs alpha > 0 (got %s)" % (alpha,))
     A, B = _pair(net_a, net_b, need_equal_cross=True)
     B[0] = A[-1]
     B[1] = kahmann_g1_rows(A, B[0], alpha, beta, gamma)

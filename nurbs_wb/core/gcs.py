@@ -179,7 +179,7 @@ def gcs_bspline(gcs, tolerance=1e-7, max_points=1 << 15, check_per_span=8):
     from nurbs_wb.core.interpolate import interpolate_with_parameters
     tolerance = float(tolerance)
     if not (np.isfinite(tolerance) and tolerance > 0):
-        raise InputError("the approximation tolerance must be positive, got %r" % tolerance)
+        raise InputError("the approximation tolerance must be positive, got %s" % tolerance)
     L = float(gcs.length)
     n = int(max(9, np.ceil(gcs.total_winding / 0.1) + 1))
     check = (np.arange(1, check_per_span) / check_per_span)

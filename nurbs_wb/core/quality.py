@@ -35,6 +35,7 @@ Curvature error (thesis (4.9), spec §10 item 15)
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 from nurbs_wb.errors import InputError
 
@@ -232,7 +233,8 @@ def curvature_error(curve, source, params, data_lengths, samples=129,
 
 
 # ---------------------------------------------------------------------------------------
-# deviation helpers (projection by Newton steps from a dense initial guess)
+# deviation helpers (projection by Newton steps from the nearest of dense samples,
+# found with a k-d tree)
 
 def _as_points(points):
     p = np.atleast_2d(np.asarray(points, dtype=float))
@@ -241,13 +243,9 @@ def _as_points(points):
     return p
 
 
-def _nearest(points, samples, chunk=2048):
-    """Index of the nearest sample for each point (chunked to bound memory)."""
-    out = np.empty(points.shape[0], dtype=int)
-    for i in range(0, points.shape[0], chunk):
-        d = ((points[i:i + chunk, None, :] - samples[None, :, :]) ** 2).sum(axis=2)
-        out[i:i + chunk] = np.argmin(d, axis=1)
-    return out
+def _nearest(points, samples):
+    """Index of the nearest sample for each point: a k-d tree, O((N + M) log M)."""
+    return cKDTree(samples).query(points)[1]
 
 
 def _curve_sample_params(curve, samples_per_span):

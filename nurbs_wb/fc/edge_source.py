@@ -79,10 +79,6 @@ def _functions(edge, kind):
         return _conic(center, X, Y, a, b), None
     if kind in ("bspline", "bezier"):
         bs = c if kind == "bspline" else c.toBSpline()
-        if bs.isPeriodic():
-            # same geometry and parameter range, as a non-periodic (unclamped) spline
-            bs = bs.copy()
-            bs.setNotPeriodic()
         core = curve_from_part(bs)
         spans = core.span_parameters()
         inner = spans[(spans > t0) & (spans < t1)]

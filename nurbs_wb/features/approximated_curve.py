@@ -14,6 +14,7 @@ import numpy as np
 from nurbs_wb.core.approximate import KNOT_METHODS, approximate_curve
 from nurbs_wb.core.parameterisation import PARAMETERISATIONS, TANGENT_METHODS_NEEDED
 from nurbs_wb.errors import InputError
+from nurbs_wb.features.base import FeatureProxy, add_feature, add_properties, set_enumeration
 from nurbs_wb.fc.convert import curve_to_part, to_array, to_vector
 
 OUTPUTS = ("MaxResidual", "RMSResidual", "NumberOfDataPoints", "Residuals", "Summary",
@@ -34,48 +35,49 @@ def data_points(obj):
                      "PointsFile, or fill Points")
 
 
-class ApproximatedCurve:
+PROPERTIES = (
+    ("App::PropertyLinkSubList", "Source", "Data",
+     "Sketch, vertices, Points object or wire giving the data points"),
+    ("App::PropertyFile", "PointsFile", "Data",
+     "CSV/TXT/XYZ file of points (used when Source is empty)"),
+    ("App::PropertyVectorList", "Points", "Data",
+     "Data points (used when Source and PointsFile are empty)"),
+    ("App::PropertyIntegerConstraint", "NumberOfPoles", "Approximation",
+     "Number of control points (<= number of data points)"),
+    ("App::PropertyIntegerConstraint", "Degree", "Approximation", "Degree"),
+    ("App::PropertyEnumeration", "Parameterisation", "Approximation",
+     "How the data parameters are chosen (Custom: Parameters)"),
+    ("App::PropertyFloatList", "Parameters", "Approximation",
+     "One parameter per data point for the Custom parameterisation"),
+    ("App::PropertyFloatList", "PointWeights", "Approximation",
+     "Optional positive weight per data point (empty: all 1)"),
+    ("App::PropertyBool", "InterpolateEnds", "Approximation",
+     "Pass exactly through the first and last data point"),
+    ("App::PropertyEnumeration", "KnotMethod", "Approximation",
+     "averaging: Piegl-Tiller (9.68); resampled: (9.8) on resampled "
+     "parameters; auto: (9.68) unless ill-conditioned"),
+    ("App::PropertyFloat", "MaxResidual", "Result",
+     "Largest distance from a data point to its curve point"),
+    ("App::PropertyFloat", "RMSResidual", "Result", "RMS of the distances"),
+    ("App::PropertyInteger", "NumberOfDataPoints", "Result", "Data points"),
+    ("App::PropertyFloatList", "Residuals", "Result",
+     "Distance of each data point to C(u_k)"),
+    ("App::PropertyString", "Summary", "Result", "One-line fit summary"),
+    ("App::PropertyStringList", "Warnings", "Result",
+     "What the fit had to adjust (e.g. the knot rule)"),
+)
+
+
+class ApproximatedCurve(FeatureProxy):
     """Proxy: least-squares B-spline through data points."""
 
     def __init__(self, obj):
-        obj.addProperty("App::PropertyLinkSubList", "Source", "Data",
-                        "Sketch, vertices, Points object or wire giving the data points")
-        obj.addProperty("App::PropertyFile", "PointsFile", "Data",
-                        "CSV/TXT/XYZ file of points (used when Source is empty)")
-        obj.addProperty("App::PropertyVectorList", "Points", "Data",
-                        "Data points (used when Source and PointsFile are empty)")
-        obj.addProperty("App::PropertyIntegerConstraint", "NumberOfPoles", "Approximation",
-                        "Number of control points (<= number of data points)")
-        obj.addProperty("App::PropertyIntegerConstraint", "Degree", "Approximation", "Degree")
-        obj.addProperty("App::PropertyEnumeration", "Parameterisation", "Approximation",
-                        "How the data parameters are chosen (Custom: Parameters)")
-        obj.addProperty("App::PropertyFloatList", "Parameters", "Approximation",
-                        "One parameter per data point for the Custom parameterisation")
-        obj.addProperty("App::PropertyFloatList", "PointWeights", "Approximation",
-                        "Optional positive weight per data point (empty: all 1)")
-        obj.addProperty("App::PropertyBool", "InterpolateEnds", "Approximation",
-                        "Pass exactly through the first and last data point")
-        obj.addProperty("App::PropertyEnumeration", "KnotMethod", "Approximation",
-                        "averaging: Piegl-Tiller (9.68); resampled: (9.8) on resampled "
-                        "parameters; auto: (9.68) unless ill-conditioned")
-        obj.addProperty("App::PropertyFloat", "MaxResidual", "Result",
-                        "Largest distance from a data point to its curve point")
-        obj.addProperty("App::PropertyFloat", "RMSResidual", "Result", "RMS of the distances")
-        obj.addProperty("App::PropertyInteger", "NumberOfDataPoints", "Result", "Data points")
-        obj.addProperty("App::PropertyFloatList", "Residuals", "Result",
-                        "Distance of each data point to C(u_k)")
-        obj.addProperty("App::PropertyString", "Summary", "Result", "One-line fit summary")
-        obj.addProperty("App::PropertyStringList", "Warnings", "Result",
-                        "What the fit had to adjust (e.g. the knot rule)")
+        add_properties(obj, PROPERTIES, OUTPUTS)
         obj.NumberOfPoles = (8, 2, 100000, 1)
         obj.Degree = (3, 1, 25, 1)
-        obj.Parameterisation = list(PARAMETERISATIONS)
-        obj.Parameterisation = "CL"
+        set_enumeration(obj, "Parameterisation", PARAMETERISATIONS, "CL")
         obj.InterpolateEnds = True
-        obj.KnotMethod = list(KNOT_METHODS)
-        obj.KnotMethod = "auto"
-        for name in OUTPUTS:
-            obj.setEditorMode(name, 1)
+        set_enumeration(obj, "KnotMethod", KNOT_METHODS, "auto")
         obj.Proxy = self
 
     def execute(self, obj):
@@ -103,18 +105,6 @@ class ApproximatedCurve:
         obj.Summary = rec.summary()
         obj.Warnings = list(rec.warnings)
 
-    def onDocumentRestored(self, obj):
-        obj.Proxy = self
-
-    def dumps(self):
-        return None
-
-    def loads(self, state):
-        return None
-
-    __getstate__ = dumps
-    __setstate__ = loads
-
 
 def make_approximated_curve(source, n_poles=None, degree=3, parameterisation="CL",
                             weights=None, interpolate_ends=True, parameters=None, doc=None,
@@ -125,9 +115,7 @@ def make_approximated_curve(source, n_poles=None, degree=3, parameterisation="CL
     Points object, wire), a ``[(obj, subelements)]`` link list, or a path to a points file.
     ``n_poles=None`` picks ``min(8, M)`` (at least ``degree + 1``) from the data.
     """
-    doc = doc or FreeCAD.ActiveDocument or FreeCAD.newDocument()
-    obj = doc.addObject("Part::FeaturePython", name)
-    ApproximatedCurve(obj)
+    obj = add_feature(doc, ApproximatedCurve, name)
     if isinstance(source, str):
         obj.PointsFile = source
     elif hasattr(source, "TypeId"):
@@ -155,5 +143,5 @@ def make_approximated_curve(source, n_poles=None, degree=3, parameterisation="CL
     if FreeCAD.GuiUp:
         from nurbs_wb.gui.vp_teaching import TeachingViewProvider
         TeachingViewProvider(obj.ViewObject, "NurbsWB_ApproximateCurve")
-    doc.recompute()
+    obj.Document.recompute()
     return obj

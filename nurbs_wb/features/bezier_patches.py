@@ -13,6 +13,7 @@ import FreeCAD
 import numpy as np
 
 from nurbs_wb.errors import InputError
+from nurbs_wb.features.base import FeatureProxy, add_feature, add_properties
 from nurbs_wb.fc.bpt_import import patches_shape
 from nurbs_wb.io.bpt import read_bpt
 
@@ -56,34 +57,37 @@ def continuity_report(nets, samples=17, tol=1e-9):
     return summary, lines
 
 
-class BezierPatches:
+PROPERTIES = (
+    ("App::PropertyFile", "FileName", "Patches", "Newell .bpt file"),
+    ("App::PropertyBool", "Sew", "Patches",
+     "Sew the faces along shared edges into shells"),
+    ("App::PropertyBool", "CheckContinuity", "Patches",
+     "Measure C0/G1 along the shared patch edges"),
+    ("App::PropertyInteger", "NumberOfPatches", "Result", "Faces"),
+    ("App::PropertyInteger", "NumberOfShells", "Result",
+     "Connected sewn parts"),
+    ("App::PropertyInteger", "SharedEdges", "Result",
+     "Patch edges shared by two patches"),
+    ("App::PropertyInteger", "CollapsedEdges", "Result",
+     "Patch edges collapsed to a point"),
+    ("App::PropertyFloat", "MaxC0Gap", "Result",
+     "Largest positional gap along shared edges"),
+    ("App::PropertyFloat", "MaxG1AngleDeg", "Result",
+     "Largest angle between the normals across shared edges (deg)"),
+    ("App::PropertyFloat", "MaxCurvatureMismatch", "Result",
+     "Largest jump of the normal curvature across shared edges (G2 check)"),
+    ("App::PropertyStringList", "ContinuityReport", "Result",
+     "One line per shared edge"),
+)
+
+
+class BezierPatches(FeatureProxy):
     """Proxy: the patches of a .bpt file (re-read on recompute)."""
 
     def __init__(self, obj):
-        obj.addProperty("App::PropertyFile", "FileName", "Patches", "Newell .bpt file")
-        obj.addProperty("App::PropertyBool", "Sew", "Patches",
-                        "Sew the faces along shared edges into shells")
-        obj.addProperty("App::PropertyBool", "CheckContinuity", "Patches",
-                        "Measure C0/G1 along the shared patch edges")
-        obj.addProperty("App::PropertyInteger", "NumberOfPatches", "Result", "Faces")
-        obj.addProperty("App::PropertyInteger", "NumberOfShells", "Result",
-                        "Connected sewn parts")
-        obj.addProperty("App::PropertyInteger", "SharedEdges", "Result",
-                        "Patch edges shared by two patches")
-        obj.addProperty("App::PropertyInteger", "CollapsedEdges", "Result",
-                        "Patch edges collapsed to a point")
-        obj.addProperty("App::PropertyFloat", "MaxC0Gap", "Result",
-                        "Largest positional gap along shared edges")
-        obj.addProperty("App::PropertyFloat", "MaxG1AngleDeg", "Result",
-                        "Largest angle between the normals across shared edges (deg)")
-        obj.addProperty("App::PropertyFloat", "MaxCurvatureMismatch", "Result",
-                        "Largest jump of the normal curvature across shared edges (G2 check)")
-        obj.addProperty("App::PropertyStringList", "ContinuityReport", "Result",
-                        "One line per shared edge")
+        add_properties(obj, PROPERTIES, OUTPUTS)
         obj.Sew = True
         obj.CheckContinuity = True
-        for name in OUTPUTS:
-            obj.setEditorMode(name, 1)
         obj.Proxy = self
 
     def execute(self, obj):
@@ -107,24 +111,10 @@ class BezierPatches:
         obj.MaxCurvatureMismatch = float(summary["max_curvature_mismatch"])
         obj.ContinuityReport = lines
 
-    def onDocumentRestored(self, obj):
-        obj.Proxy = self
-
-    def dumps(self):
-        return None
-
-    def loads(self, state):
-        return None
-
-    __getstate__ = dumps
-    __setstate__ = loads
-
 
 def make_bezier_patches(path, doc=None, name="BezierPatches", sew=True, check_continuity=True):
     """Parametric Bézier-patch object reading ``path``."""
-    doc = doc or FreeCAD.ActiveDocument or FreeCAD.newDocument()
-    obj = doc.addObject("Part::FeaturePython", name)
-    BezierPatches(obj)
+    obj = add_feature(doc, BezierPatches, name)
     obj.FileName = os.fspath(path)
     obj.Sew = bool(sew)
     obj.CheckContinuity = bool(check_continuity)
@@ -132,7 +122,7 @@ def make_bezier_patches(path, doc=None, name="BezierPatches", sew=True, check_co
     if FreeCAD.GuiUp:
         from nurbs_wb.gui.vp_teaching import TeachingViewProvider
         TeachingViewProvider(obj.ViewObject, "NurbsWB_ImportBPT")
-    doc.recompute()
+    obj.Document.recompute()
     return obj
 
 

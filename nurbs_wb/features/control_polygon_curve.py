@@ -19,6 +19,7 @@ import numpy as np
 from nurbs_wb.core.bezier import bezier_split, de_boor, de_casteljau
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.errors import InputError
+from nurbs_wb.features.base import FeatureProxy, add_feature, add_properties, set_enumeration
 from nurbs_wb.fc.convert import bezier_curve_to_part, curve_to_part, to_array, to_vector
 
 CURVE_TYPES = ("Bezier", "BSpline", "NURBS")
@@ -132,46 +133,50 @@ def _level_edges(pt, levels):
     return edges, Part.Vertex(to_vector(pt))
 
 
-class ControlPolygonCurve:
+OUTPUTS = ("ActualDegree", "PointAtParameter", "Note", "LeftPoles", "RightPoles")
+PROPERTIES = (
+    ("App::PropertyVectorList", "Points", "ControlPolygon",
+     "Control points (used when Source is empty)"),
+    ("App::PropertyLinkSubList", "Source", "ControlPolygon",
+     "Sketch, vertices or Points object giving the control points"),
+    ("App::PropertyEnumeration", "CurveType", "Curve",
+     "Bezier (degree = points - 1), BSpline (any degree) or NURBS (weights)"),
+    ("App::PropertyIntegerConstraint", "Degree", "Curve",
+     "B-spline/NURBS degree (ignored by the Bezier type)"),
+    ("App::PropertyEnumeration", "KnotStyle", "Curve",
+     "ClampedUniform (touches the end points), Uniform (unclamped) or "
+     "Custom (Knots)"),
+    ("App::PropertyFloatList", "Knots", "Curve",
+     "Flat knot vector for the Custom knot style (points + degree + 1)"),
+    ("App::PropertyFloatList", "Weights", "Curve",
+     "NURBS weights, one per control point (empty: all 1)"),
+    ("App::PropertyBool", "ShowDeCasteljau", "Construction",
+     "Add the construction at Parameter: de Casteljau (Bezier type) or "
+     "de Boor (BSpline, NURBS)"),
+    ("App::PropertyFloatConstraint", "Parameter", "Construction",
+     "Parameter t of the de Casteljau construction"),
+    ("App::PropertyBool", "ShowPolygon", "Construction",
+     "Add the control polygon edges to the shape"),
+    ("App::PropertyInteger", "ActualDegree", "Result", "Degree of the curve"),
+    ("App::PropertyVector", "PointAtParameter", "Result",
+     "Curve point at Parameter"),
+    ("App::PropertyString", "Note", "Result", "What the shape holds"),
+    ("App::PropertyVectorList", "LeftPoles", "Result",
+     "Bezier type: control points of the part [0, t] (subdivision at t)"),
+    ("App::PropertyVectorList", "RightPoles", "Result",
+     "Bezier type: control points of the part [t, 1] (subdivision at t)"),
+)
+
+
+class ControlPolygonCurve(FeatureProxy):
     """Proxy: Bézier / B-spline / NURBS curve on editable control points."""
 
     def __init__(self, obj):
-        obj.addProperty("App::PropertyVectorList", "Points", "ControlPolygon",
-                        "Control points (used when Source is empty)")
-        obj.addProperty("App::PropertyLinkSubList", "Source", "ControlPolygon",
-                        "Sketch, vertices or Points object giving the control points")
-        obj.addProperty("App::PropertyEnumeration", "CurveType", "Curve",
-                        "Bezier (degree = points - 1), BSpline (any degree) or NURBS (weights)")
-        obj.addProperty("App::PropertyIntegerConstraint", "Degree", "Curve",
-                        "B-spline/NURBS degree (ignored by the Bezier type)")
-        obj.addProperty("App::PropertyEnumeration", "KnotStyle", "Curve",
-                        "ClampedUniform (touches the end points), Uniform (unclamped) or "
-                        "Custom (Knots)")
-        obj.addProperty("App::PropertyFloatList", "Knots", "Curve",
-                        "Flat knot vector for the Custom knot style (points + degree + 1)")
-        obj.addProperty("App::PropertyFloatList", "Weights", "Curve",
-                        "NURBS weights, one per control point (empty: all 1)")
-        obj.addProperty("App::PropertyBool", "ShowDeCasteljau", "Construction",
-                        "Add the construction at Parameter: de Casteljau (Bezier type) or "
-                        "de Boor (BSpline, NURBS)")
-        obj.addProperty("App::PropertyFloatConstraint", "Parameter", "Construction",
-                        "Parameter t of the de Casteljau construction")
-        obj.addProperty("App::PropertyBool", "ShowPolygon", "Construction",
-                        "Add the control polygon edges to the shape")
-        obj.addProperty("App::PropertyInteger", "ActualDegree", "Result", "Degree of the curve")
-        obj.addProperty("App::PropertyVector", "PointAtParameter", "Result",
-                        "Curve point at Parameter")
-        obj.addProperty("App::PropertyString", "Note", "Result", "What the shape holds")
-        obj.addProperty("App::PropertyVectorList", "LeftPoles", "Result",
-                        "Bezier type: control points of the part [0, t] (subdivision at t)")
-        obj.addProperty("App::PropertyVectorList", "RightPoles", "Result",
-                        "Bezier type: control points of the part [t, 1] (subdivision at t)")
-        obj.CurveType = list(CURVE_TYPES)
-        obj.KnotStyle = list(KNOT_STYLES)
+        add_properties(obj, PROPERTIES, OUTPUTS)
+        set_enumeration(obj, "CurveType", CURVE_TYPES, CURVE_TYPES[0])
+        set_enumeration(obj, "KnotStyle", KNOT_STYLES, KNOT_STYLES[0])
         obj.Degree = (3, 1, 25, 1)
         obj.Parameter = (0.5, 0.0, 1.0, 0.05)
-        for name in ("ActualDegree", "PointAtParameter", "Note", "LeftPoles", "RightPoles"):
-            obj.setEditorMode(name, 1)
         obj.Proxy = self
 
     def control_points(self, obj):
@@ -220,27 +225,13 @@ class ControlPolygonCurve:
         obj.PointAtParameter = point
         obj.Note = "; ".join(notes)
 
-    def onDocumentRestored(self, obj):
-        obj.Proxy = self
-
-    def dumps(self):
-        return None
-
-    def loads(self, state):
-        return None
-
-    __getstate__ = dumps
-    __setstate__ = loads
-
 
 def make_control_polygon_curve(points, curve_type="Bezier", degree=3,
                                knot_style="ClampedUniform", weights=None,
                                show_de_casteljau=False, t=0.5, knots=None, doc=None,
                                name="ControlPolygonCurve"):
     """Create a control-polygon curve from points (or a document object such as a sketch)."""
-    doc = doc or FreeCAD.ActiveDocument or FreeCAD.newDocument()
-    obj = doc.addObject("Part::FeaturePython", name)
-    ControlPolygonCurve(obj)
+    obj = add_feature(doc, ControlPolygonCurve, name)
     if hasattr(points, "TypeId"):
         obj.Source = [(points, "")]
     elif isinstance(points, (list, tuple)) and points and isinstance(points[0], tuple) \
@@ -260,7 +251,7 @@ def make_control_polygon_curve(points, curve_type="Bezier", degree=3,
     if FreeCAD.GuiUp:
         from nurbs_wb.gui.vp_teaching import TeachingViewProvider
         TeachingViewProvider(obj.ViewObject, "NurbsWB_ControlPolygonCurve")
-    doc.recompute()
+    obj.Document.recompute()
     return obj
 
 

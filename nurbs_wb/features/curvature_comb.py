@@ -9,36 +9,40 @@ recompute whenever its source changes.
 import FreeCAD
 
 from nurbs_wb.errors import InputError
+from nurbs_wb.features.base import FeatureProxy, add_feature, add_properties
 from nurbs_wb.fc import comb_data
 from nurbs_wb.fc.convert import to_vectors
 
 OUTPUTS = ("MaxCurvature", "CombPoints", "CombTips", "CombCounts")
 
 
-class CurvatureComb:
+PROPERTIES = (
+    ("App::PropertyLinkSub", "Source", "Comb",
+     "Edges or faces whose curvature is shown"),
+    ("App::PropertyFloat", "Scale", "Comb",
+     "Tooth length per unit curvature (negative flips the teeth)"),
+    ("App::PropertyIntegerConstraint", "Density", "Comb",
+     "Samples per edge (or per iso-curve)"),
+    ("App::PropertyIntegerConstraint", "IsoCurves", "Comb",
+     "Iso-curves per direction for faces"),
+    ("App::PropertyFloat", "MaxCurvature", "Result",
+     "Largest curvature found on the source"),
+    ("App::PropertyVectorList", "CombPoints", "Result",
+     "Sample points on the source (all curves stacked)"),
+    ("App::PropertyVectorList", "CombTips", "Result", "Tooth tips"),
+    ("App::PropertyIntegerList", "CombCounts", "Result",
+     "Number of samples of each combed curve"),
+)
+
+
+class CurvatureComb(FeatureProxy):
     """Proxy of the curvature comb display object."""
 
     def __init__(self, obj):
-        obj.addProperty("App::PropertyLinkSub", "Source", "Comb",
-                        "Edges or faces whose curvature is shown")
-        obj.addProperty("App::PropertyFloat", "Scale", "Comb",
-                        "Tooth length per unit curvature (negative flips the teeth)")
-        obj.addProperty("App::PropertyIntegerConstraint", "Density", "Comb",
-                        "Samples per edge (or per iso-curve)")
-        obj.addProperty("App::PropertyIntegerConstraint", "IsoCurves", "Comb",
-                        "Iso-curves per direction for faces")
-        obj.addProperty("App::PropertyFloat", "MaxCurvature", "Result",
-                        "Largest curvature found on the source")
-        obj.addProperty("App::PropertyVectorList", "CombPoints", "Result",
-                        "Sample points on the source (all curves stacked)")
-        obj.addProperty("App::PropertyVectorList", "CombTips", "Result", "Tooth tips")
-        obj.addProperty("App::PropertyIntegerList", "CombCounts", "Result",
-                        "Number of samples of each combed curve")
+        add_properties(obj, PROPERTIES, OUTPUTS)
         obj.Scale = 1.0
         obj.Density = (100, 2, 10000, 10)
         obj.IsoCurves = (5, 1, 100, 1)
-        for name in OUTPUTS:
-            obj.setEditorMode(name, 1)
         for name in ("CombPoints", "CombTips", "CombCounts"):
             obj.setEditorMode(name, 2)
         obj.Proxy = self
@@ -64,18 +68,6 @@ class CurvatureComb:
         obj.CombTips = to_vectors(comb.tips)
         obj.CombCounts = [int(n) for n in comb.counts]
 
-    def onDocumentRestored(self, obj):
-        obj.Proxy = self
-
-    def dumps(self):
-        return None
-
-    def loads(self, state):
-        return None
-
-    __getstate__ = dumps
-    __setstate__ = loads
-
 
 def make_curvature_comb(source_obj, sub_elements=None, scale=None, density=100,
                         iso_curves=5, doc=None):
@@ -88,8 +80,7 @@ def make_curvature_comb(source_obj, sub_elements=None, scale=None, density=100,
     if isinstance(sub_elements, str):
         sub_elements = [sub_elements]
     subs = list(sub_elements or [])
-    obj = doc.addObject("App::FeaturePython", "CurvatureComb")
-    CurvatureComb(obj)
+    obj = add_feature(doc, CurvatureComb, "CurvatureComb", "App::FeaturePython")
     obj.Source = (source_obj, subs)
     obj.Density = max(2, int(density))
     obj.IsoCurves = max(1, int(iso_curves))

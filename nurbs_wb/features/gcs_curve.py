@@ -10,6 +10,7 @@ Usable as the source of a resampled curve.
 import FreeCAD
 
 from nurbs_wb.errors import InputError
+from nurbs_wb.features.base import FeatureProxy, add_feature, add_properties
 
 OUTPUTS = ("AchievedDeviation", "PoleCount", "Winding", "InflectionLength")
 
@@ -23,32 +24,35 @@ def build_gcs_shape(S, r, k0, k1, tolerance):
     return curve_to_part(curve).toShape(), dev, curve.n_poles, g
 
 
-class GCSCurve:
+PROPERTIES = (
+    ("App::PropertyLength", "S", "GCS", "Arc length of the spiral"),
+    ("App::PropertyFloat", "r", "GCS",
+     "Shape factor r > -1 (0 = clothoid, curvature linear in arc length)"),
+    ("App::PropertyFloat", "Kappa0", "GCS", "Signed curvature at the start"),
+    ("App::PropertyFloat", "Kappa1", "GCS", "Signed curvature at the end"),
+    ("App::PropertyFloat", "Tolerance", "GCS",
+     "Largest allowed deviation of the B-spline from the exact spiral"),
+    ("App::PropertyFloat", "AchievedDeviation", "Result",
+     "Measured deviation of the B-spline from the exact spiral"),
+    ("App::PropertyInteger", "PoleCount", "Result",
+     "Number of control points of the B-spline"),
+    ("App::PropertyAngle", "Winding", "Result",
+     "Signed total winding angle theta(S)"),
+    ("App::PropertyFloat", "InflectionLength", "Result",
+     "Arc length of the inflection (-1 if none)"),
+)
+
+
+class GCSCurve(FeatureProxy):
     """Proxy of the GCS curve object (``Part::FeaturePython``)."""
 
     def __init__(self, obj):
-        obj.addProperty("App::PropertyLength", "S", "GCS", "Arc length of the spiral")
-        obj.addProperty("App::PropertyFloat", "r", "GCS",
-                        "Shape factor r > -1 (0 = clothoid, curvature linear in arc length)")
-        obj.addProperty("App::PropertyFloat", "Kappa0", "GCS", "Signed curvature at the start")
-        obj.addProperty("App::PropertyFloat", "Kappa1", "GCS", "Signed curvature at the end")
-        obj.addProperty("App::PropertyFloat", "Tolerance", "GCS",
-                        "Largest allowed deviation of the B-spline from the exact spiral")
-        obj.addProperty("App::PropertyFloat", "AchievedDeviation", "Result",
-                        "Measured deviation of the B-spline from the exact spiral")
-        obj.addProperty("App::PropertyInteger", "PoleCount", "Result",
-                        "Number of control points of the B-spline")
-        obj.addProperty("App::PropertyAngle", "Winding", "Result",
-                        "Signed total winding angle theta(S)")
-        obj.addProperty("App::PropertyFloat", "InflectionLength", "Result",
-                        "Arc length of the inflection (-1 if none)")
+        add_properties(obj, PROPERTIES, OUTPUTS)
         obj.S = 10.0
         obj.r = 0.0
         obj.Kappa0 = 0.0
         obj.Kappa1 = 0.5
         obj.Tolerance = 1e-7
-        for name in OUTPUTS:
-            obj.setEditorMode(name, 1)
         obj.Proxy = self
 
     def execute(self, obj):
@@ -63,18 +67,6 @@ class GCSCurve:
         xi = g.inflection_length()
         obj.InflectionLength = -1.0 if xi is None else float(xi)
 
-    def onDocumentRestored(self, obj):
-        obj.Proxy = self
-
-    def dumps(self):
-        return None
-
-    def loads(self, state):
-        return None
-
-    __getstate__ = dumps
-    __setstate__ = loads
-
 
 def make_gcs_curve(S, r, k0, k1, tolerance=1e-7, doc=None):
     """Create a GCS curve object ``GCS(S, r, k0, k1)`` approximated to ``tolerance``."""
@@ -84,9 +76,8 @@ def make_gcs_curve(S, r, k0, k1, tolerance=1e-7, doc=None):
     from nurbs_wb.core.gcs import GCS
     GCS(S, r, k0, k1)                       # validate before creating anything
     if not tolerance > 0:
-        raise InputError("the tolerance must be positive, got %r" % (tolerance,))
-    obj = doc.addObject("Part::FeaturePython", "GCSCurve")
-    GCSCurve(obj)
+        raise InputError("the tolerance must be positive, got %s" % (tolerance,))
+    obj = add_feature(doc, GCSCurve, "GCSCurve")
     obj.S = float(S)
     obj.r = float(r)
     obj.Kappa0 = float(k0)

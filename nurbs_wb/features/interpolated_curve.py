@@ -34,6 +34,9 @@ from nurbs_wb.core.magnitudes import MAGNITUDES
 from nurbs_wb.core.parameterisation import PARAMETERISATIONS
 from nurbs_wb.core.tangents import TANGENT_METHODS
 from nurbs_wb.errors import InputError, NurbsError
+from nurbs_wb.features.base import (FeatureProxy, add_feature, finite_or_minus_one,
+                                    has_proxy_type, removed_on_error, resolve_path, set_option,
+                                    setup_properties)
 from nurbs_wb.fc.convert import curve_to_part, to_vectors
 from nurbs_wb.fc.curves import occ_crosscheck
 from nurbs_wb.fc.points import (edge_from_link, end_tangents_from_edges,
@@ -75,8 +78,9 @@ def _choices_tip(title, ids, text):
     return "%s: %s" % (title, "; ".join("%s = %s" % (i, text.get(i, i)) for i in ids))
 
 
-# Property table: (type, name, group, tooltip).  Read by _add_properties, so a
-# file saved by an older version gains new properties on restore.
+# Property table: (type, name, group, tooltip).  Read by _add_properties
+# (features.base.setup_properties), so a file saved by an older version gains new
+# properties on restore.
 PROPERTIES = (
     ("App::PropertyLinkSubList", "Source", "Source",
      "Objects or sub-elements giving the data points, in order: a sketch (all vertices, "
@@ -149,7 +153,7 @@ ENUMERATIONS = {"Parameterisation": PARAMETERISATIONS, "Magnitudes": MAGNITUDES,
                 "EndTangentMode": END_TANGENT_MODES}
 
 
-class InterpolatedCurve:
+class InterpolatedCurve(FeatureProxy):
     """Proxy of the interpolated curve (never rename: files store this class path)."""
 
     Type = TYPE
@@ -173,40 +177,16 @@ class InterpolatedCurve:
     def onDocumentRestored(self, obj):
         _add_properties(obj, set_defaults=False)
 
-    def dumps(self):
-        return None
-
-    def loads(self, state):
-        return None
-
-    __getstate__ = dumps
-    __setstate__ = loads
-
 
 # -- property set-up -------------------------------------------------------------------
 
 def _add_properties(obj, set_defaults):
     """Add missing properties (migration-safe) and refresh the enumerations."""
-    for ptype, name, group, tip in PROPERTIES:
-        if name not in obj.PropertiesList:
-            obj.addProperty(ptype, name, group, tip)
-            if name in OUTPUTS:
-                obj.setEditorMode(name, 1)
-            if not set_defaults and name in DEFAULTS and name not in ENUMERATIONS:
-                setattr(obj, name, DEFAULTS[name])
-    for name, choices in ENUMERATIONS.items():
-        old = getattr(obj, name, None)
-        setattr(obj, name, list(choices))
-        value = old if (not set_defaults and old in choices) else DEFAULTS[name]
-        setattr(obj, name, value)
+    setup_properties(obj, PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS,
+                     restoring=not set_defaults)
     if set_defaults:
-        for name, value in DEFAULTS.items():
-            if name not in ENUMERATIONS:
-                setattr(obj, name, value)
         obj.Degree = (3, 1, 25, 1)
         obj.CrossCheckPoleDifference = -1.0
-    for name in ("DataPoints", "CrossCheckPerSpan", "KnotVector"):
-        obj.setEditorMode(name, 1)
 
 
 # -- the pure build --------------------------------------------------------------------
@@ -238,14 +218,6 @@ def file_stamp(obj):
     except (OSError, ValueError):
         return None
     return (st.st_mtime_ns, st.st_size)
-
-
-def resolve_path(path, doc=None):
-    """Absolute path of a points file (relative paths: to the document's folder)."""
-    path = os.path.expanduser(str(path))
-    if not os.path.isabs(path) and doc is not None and doc.FileName:
-        path = os.path.join(os.path.dirname(doc.FileName), path)
-    return path
 
 
 def method_keywords(obj, points):
@@ -313,17 +285,13 @@ def _assign(obj, r):
     obj.KnotVector = [float(u) for u in b.knots]
     obj.EndMagnitudes = [] if b.tau0 is None else [float(b.tau0), float(b.tau1)]
     obj.TangentSource = b.tangent_source or "none"
-    obj.CrossCheckDeviation = _finite(c["max_deviation"])
-    obj.CrossCheckRelative = _finite(c["relative_deviation"])
+    obj.CrossCheckDeviation = finite_or_minus_one(c["max_deviation"])
+    obj.CrossCheckRelative = finite_or_minus_one(c["relative_deviation"])
     obj.CrossCheckPoleDifference = -1.0 if c["pole_difference"] is None else \
         float(c["pole_difference"])
     obj.CrossCheckMode = "%s (%s)" % (c["mode"], c["note"])
     obj.CrossCheckPerSpan = list(c["per_span"])
     obj.Warnings = [str(w) for w in b.warnings]
-
-
-def _finite(x):
-    return float(x) if np.isfinite(x) else -1.0
 
 
 # -- factory ---------------------------------------------------------------------------
@@ -370,16 +338,7 @@ def apply_options(obj, options):
             setattr(obj, prop, value)
             obj.EndTangentMode = "FromAdjacentEdges"
         elif key in KEYWORDS or key in obj.PropertiesList:
-            name = KEYWORDS.get(key, key)
-            if name in OUTPUTS:
-                raise InputError("%s is a result, it cannot be set" % name)
-            choices = ENUMERATIONS.get(name)
-            if choices is not None and value not in choices:
-                raise InputError("unknown %s %r; valid: %s" % (name, value, ", ".join(choices)))
-            try:
-                setattr(obj, name, value)
-            except (ValueError, TypeError) as exc:
-                raise InputError("bad value %r for %s: %s" % (value, name, exc))
+            set_option(obj, KEYWORDS.get(key, key), value, OUTPUTS, ENUMERATIONS)
         else:
             raise InputError("unknown option %r; valid: %s, parameters, end_magnitudes, "
                              "end_tangents, start_edge, end_edge, or a property name"
@@ -398,10 +357,8 @@ def make_interpolated_curve(source=None, points=None, file=None, doc=None,
     ``end_edge``) or property names.  On bad input a ``NurbsError`` is raised and
     no object is left in the document.
     """
-    doc = doc or FreeCAD.ActiveDocument or FreeCAD.newDocument()
-    obj = doc.addObject("Part::FeaturePython", name)
-    try:
-        InterpolatedCurve(obj)
+    obj = add_feature(doc, InterpolatedCurve, name)
+    with removed_on_error(obj):
         obj.Source = links_value(source)
         if file is not None:
             obj.PointsFile = os.fspath(file)
@@ -410,9 +367,6 @@ def make_interpolated_curve(source=None, points=None, file=None, doc=None,
                 [[p[0], p[1], p[2] if len(p) > 2 else 0.0] for p in points], dtype=float))
         apply_options(obj, options)
         obj.Proxy.execute(obj)
-    except Exception:
-        doc.removeObject(obj.Name)
-        raise
     if FreeCAD.GuiUp:
         from nurbs_wb.gui.vp_interpolated_curve import ViewProviderInterpolatedCurve
         ViewProviderInterpolatedCurve(obj.ViewObject)
@@ -421,7 +375,7 @@ def make_interpolated_curve(source=None, points=None, file=None, doc=None,
 
 def is_interpolated_curve(obj):
     """True for an object made by :func:`make_interpolated_curve`."""
-    return getattr(getattr(obj, "Proxy", None), "Type", None) == TYPE
+    return has_proxy_type(obj, TYPE)
 
 
 __all__ = ["InterpolatedCurve", "make_interpolated_curve", "build_curve", "source_points",

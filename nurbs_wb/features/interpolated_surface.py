@@ -27,6 +27,9 @@ from nurbs_wb.core.surface_interpolate import interpolate_surface
 from nurbs_wb.core.tangents import TANGENT_METHODS
 from nurbs_wb.core.twist import CORNER_LABELS, TWIST_METHODS, twist_method_doc
 from nurbs_wb.errors import InputError, NurbsError
+from nurbs_wb.features.base import (FeatureProxy, add_feature, finite_or_minus_one,
+                                    has_proxy_type, removed_on_error, resolve_path, set_option,
+                                    setup_properties)
 from nurbs_wb.fc.convert import surface_to_part, to_vectors
 from nurbs_wb.fc.surface_crosscheck import surface_crosscheck
 from nurbs_wb.fc.surface_sources import (ROW_MODES, grid_from_points_object, grid_from_rows,
@@ -108,7 +111,7 @@ ENUMERATIONS = {"Parameterisation": PARAMETERISATIONS, "Magnitudes": SURFACE_MAG
                 "RowMode": ROW_MODES}
 
 
-class InterpolatedSurface:
+class InterpolatedSurface(FeatureProxy):
     """Proxy of the interpolated surface (never rename: files store this class path)."""
 
     Type = TYPE
@@ -124,33 +127,12 @@ class InterpolatedSurface:
     def onDocumentRestored(self, obj):
         _add_properties(obj, set_defaults=False)
 
-    def dumps(self):
-        return None
-
-    def loads(self, state):
-        return None
-
-    __getstate__ = dumps
-    __setstate__ = loads
-
 
 def _add_properties(obj, set_defaults):
     """Add missing properties (migration-safe) and refresh the enumerations."""
-    for ptype, name, group, tip in PROPERTIES:
-        if name not in obj.PropertiesList:
-            obj.addProperty(ptype, name, group, tip)
-            if not set_defaults and name in DEFAULTS and name not in ENUMERATIONS:
-                setattr(obj, name, DEFAULTS[name])
-        if name in OUTPUTS:
-            obj.setEditorMode(name, 1)
-    for name, choices in ENUMERATIONS.items():
-        old = getattr(obj, name, None)
-        setattr(obj, name, list(choices))
-        setattr(obj, name, old if (not set_defaults and old in choices) else DEFAULTS[name])
+    setup_properties(obj, PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS,
+                     restoring=not set_defaults)
     if set_defaults:
-        for name, value in DEFAULTS.items():
-            if name not in ENUMERATIONS:
-                setattr(obj, name, value)
         obj.DegreeU = (3, 1, 25, 1)
         obj.DegreeV = (3, 1, 25, 1)
         obj.Lambda = -1.0
@@ -163,14 +145,6 @@ class SurfaceResult:
     def __init__(self, grid, part_surface, surface, build, check, warnings):
         self.grid, self.part_surface, self.surface = grid, part_surface, surface
         self.build, self.check, self.warnings = build, check, warnings
-
-
-def resolve_path(path, doc=None):
-    """Absolute path of a grid file (relative paths: to the document's folder)."""
-    path = os.path.expanduser(str(path))
-    if not os.path.isabs(path) and doc is not None and doc.FileName:
-        path = os.path.join(os.path.dirname(doc.FileName), path)
-    return path
 
 
 def source_grid(obj):
@@ -222,10 +196,6 @@ def build_surface(obj):
     return SurfaceResult(grid, part, surface, build, check, warnings + list(build.warnings))
 
 
-def _finite(x):
-    return float(x) if np.isfinite(x) else -1.0
-
-
 def _assign(obj, r):
     b, c = r.build, r.check
     obj.Shape = r.part_surface.toShape()
@@ -239,8 +209,8 @@ def _assign(obj, r):
     obj.TwistCorners = [] if b.twists is None else list(CORNER_LABELS)
     obj.AdiniTwists = [] if b.adini_twists is None else to_vectors(b.adini_twists)
     obj.Lambda = -1.0 if b.lam is None else float(b.lam)
-    obj.CrossCheckDeviation = _finite(c["max_deviation"])
-    obj.CrossCheckRelative = _finite(c["relative_deviation"])
+    obj.CrossCheckDeviation = finite_or_minus_one(c["max_deviation"])
+    obj.CrossCheckRelative = finite_or_minus_one(c["relative_deviation"])
     obj.CrossCheckNote = str(c["note"])
     obj.Warnings = [str(w) for w in r.warnings]
 
@@ -270,15 +240,7 @@ def apply_options(obj, options):
             obj.CustomParametersV = [float(x) for x in value[1]]
             obj.Parameterisation = "Custom"
         elif key in KEYWORDS or key in obj.PropertiesList:
-            name = KEYWORDS.get(key, key)
-            if name in OUTPUTS:
-                raise InputError("%s is a result, it cannot be set" % name)
-            try:
-                setattr(obj, name, value)
-            except (ValueError, TypeError) as exc:
-                choices = ENUMERATIONS.get(name)
-                hint = "; valid: %s" % ", ".join(choices) if choices else ""
-                raise InputError("bad value %r for %s (%s)%s" % (value, name, exc, hint))
+            set_option(obj, KEYWORDS.get(key, key), value, OUTPUTS, ENUMERATIONS)
         else:
             raise InputError("unknown option %r; valid: %s, degree, params, or a property name"
                              % (key, ", ".join(KEYWORDS)))
@@ -297,10 +259,8 @@ def make_interpolated_surface(source=None, file=None, grid=None, doc=None,
     ``points_per_row``, ``grid_columns``, ``transpose``) or property names.  On bad
     input a ``NurbsError`` is raised and no object is left in the document.
     """
-    doc = doc or FreeCAD.ActiveDocument or FreeCAD.newDocument()
-    obj = doc.addObject("Part::FeaturePython", name)
-    try:
-        InterpolatedSurface(obj)
+    obj = add_feature(doc, InterpolatedSurface, name)
+    with removed_on_error(obj):
         obj.Source = links_value(source)
         if file is not None:
             obj.GridFile = os.fspath(file)
@@ -312,9 +272,6 @@ def make_interpolated_surface(source=None, file=None, grid=None, doc=None,
             obj.GridColumns = int(g.shape[1])
         apply_options(obj, options)
         obj.Proxy.execute(obj)
-    except Exception:
-        doc.removeObject(obj.Name)
-        raise
     if FreeCAD.GuiUp:
         from nurbs_wb.gui.vp_interpolated_surface import ViewProviderInterpolatedSurface
         ViewProviderInterpolatedSurface(obj.ViewObject)
@@ -323,7 +280,7 @@ def make_interpolated_surface(source=None, file=None, grid=None, doc=None,
 
 def is_interpolated_surface(obj):
     """True for an object made by :func:`make_interpolated_surface`."""
-    return getattr(getattr(obj, "Proxy", None), "Type", None) == TYPE
+    return has_proxy_type(obj, TYPE)
 
 
 __all__ = ["InterpolatedSurface", "make_interpolated_surface", "build_surface", "source_grid",

@@ -14,6 +14,7 @@ import Part
 
 from nurbs_wb.core.nsided import fill_nsided, g2_diagnostic
 from nurbs_wb.errors import InputError
+from nurbs_wb.features.base import FeatureProxy, add_feature, add_properties
 from nurbs_wb.fc.bpt_import import patches_shape
 from nurbs_wb.fc.convert import bezier_curve_to_part, to_array, to_vector
 from nurbs_wb.fc.fill_sources import boundary_sides, edges_from_links
@@ -64,55 +65,58 @@ def build_fill(links, centre=None, split=None, samples=33):
     return shape, nets, rec, extra
 
 
-class NSidedFill:
+PROPERTIES = (
+    ("App::PropertyLinkSubList", "Edges", "Boundary",
+     "The N boundary edges of the hole (a closed loop, any order)"),
+    ("App::PropertyBool", "UseCentre", "Options",
+     "Use Centre as the common corner (else the centroid of the split "
+     "points; for N = 4 the crossing of the diagonals)"),
+    ("App::PropertyVector", "Centre", "Options",
+     "Common corner of the N patches (when UseCentre)"),
+    ("App::PropertyFloatList", "SplitParameters", "Options",
+     "One split parameter in (0, 1) per edge, along the edge's direction "
+     "(empty: 0.5 each)"),
+    ("App::PropertyInteger", "Samples", "Options",
+     "Samples per edge for the continuity measurements"),
+    ("App::PropertyInteger", "NumberOfSides", "Result", "N"),
+    ("App::PropertyFloatList", "Alphas", "Result",
+     "alpha_k of (7.12) per patch (their product is 1)"),
+    ("App::PropertyFloatList", "Betas", "Result", "beta_k of (7.12)"),
+    ("App::PropertyFloat", "Determinant", "Result",
+     "det of the cyclic P11 system, 1 - (-1)^N prod(alpha)"),
+    ("App::PropertyFloatList", "InternalC0Gaps", "Result",
+     "Max positional gap along each internal (spoke) edge"),
+    ("App::PropertyFloatList", "InternalG1AnglesDeg", "Result",
+     "Max angle between the normals across each internal edge (deg)"),
+    ("App::PropertyFloatList", "InternalCurvatureMismatch", "Result",
+     "Max normal-curvature difference across each internal edge (G2 check)"),
+    ("App::PropertyFloat", "MaxInternalC0Gap", "Result",
+     "Largest gap on the internal edges"),
+    ("App::PropertyFloat", "MaxInternalG1AngleDeg", "Result",
+     "Largest normal angle on the internal edges (deg)"),
+    ("App::PropertyFloat", "InitialMaxG1AngleDeg", "Result",
+     "Largest normal angle of the initial (Coons) patches, before the G1 step"),
+    ("App::PropertyFloatList", "BoundaryDeviations", "Result",
+     "Per boundary edge: max distance from the source edge to the fill (OCC)"),
+    ("App::PropertyFloatList", "BoundaryApproximation", "Result",
+     "Per boundary edge: deviation of its cubic Bézier (0 = exact)"),
+    ("App::PropertyFloat", "MaxBoundaryDeviation", "Result",
+     "Largest boundary deviation"),
+    ("App::PropertyFloatList", "UsedSplitParameters", "Result",
+     "Split parameters used (per edge; sigma = 1/(1+alpha))"),
+    ("App::PropertyVector", "UsedCentre", "Result", "Centre used"),
+    ("App::PropertyString", "G2Diagnostic", "Result",
+     "Whether a G2 assembly exists (spec §8.4)"),
+    ("App::PropertyStringList", "Warnings", "Result", "Notes from the fill"),
+)
+
+
+class NSidedFill(FeatureProxy):
     """Proxy of the N-sided fill (never rename: files store this class path)."""
 
     def __init__(self, obj):
-        obj.addProperty("App::PropertyLinkSubList", "Edges", "Boundary",
-                        "The N boundary edges of the hole (a closed loop, any order)")
-        obj.addProperty("App::PropertyBool", "UseCentre", "Options",
-                        "Use Centre as the common corner (else the centroid of the split "
-                        "points; for N = 4 the crossing of the diagonals)")
-        obj.addProperty("App::PropertyVector", "Centre", "Options",
-                        "Common corner of the N patches (when UseCentre)")
-        obj.addProperty("App::PropertyFloatList", "SplitParameters", "Options",
-                        "One split parameter in (0, 1) per edge, along the edge's direction "
-                        "(empty: 0.5 each)")
-        obj.addProperty("App::PropertyInteger", "Samples", "Options",
-                        "Samples per edge for the continuity measurements")
-        obj.addProperty("App::PropertyInteger", "NumberOfSides", "Result", "N")
-        obj.addProperty("App::PropertyFloatList", "Alphas", "Result",
-                        "alpha_k of (7.12) per patch (their product is 1)")
-        obj.addProperty("App::PropertyFloatList", "Betas", "Result", "beta_k of (7.12)")
-        obj.addProperty("App::PropertyFloat", "Determinant", "Result",
-                        "det of the cyclic P11 system, 1 - (-1)^N prod(alpha)")
-        obj.addProperty("App::PropertyFloatList", "InternalC0Gaps", "Result",
-                        "Max positional gap along each internal (spoke) edge")
-        obj.addProperty("App::PropertyFloatList", "InternalG1AnglesDeg", "Result",
-                        "Max angle between the normals across each internal edge (deg)")
-        obj.addProperty("App::PropertyFloatList", "InternalCurvatureMismatch", "Result",
-                        "Max normal-curvature difference across each internal edge (G2 check)")
-        obj.addProperty("App::PropertyFloat", "MaxInternalC0Gap", "Result",
-                        "Largest gap on the internal edges")
-        obj.addProperty("App::PropertyFloat", "MaxInternalG1AngleDeg", "Result",
-                        "Largest normal angle on the internal edges (deg)")
-        obj.addProperty("App::PropertyFloat", "InitialMaxG1AngleDeg", "Result",
-                        "Largest normal angle of the initial (Coons) patches, before the G1 step")
-        obj.addProperty("App::PropertyFloatList", "BoundaryDeviations", "Result",
-                        "Per boundary edge: max distance from the source edge to the fill (OCC)")
-        obj.addProperty("App::PropertyFloatList", "BoundaryApproximation", "Result",
-                        "Per boundary edge: deviation of its cubic Bézier (0 = exact)")
-        obj.addProperty("App::PropertyFloat", "MaxBoundaryDeviation", "Result",
-                        "Largest boundary deviation")
-        obj.addProperty("App::PropertyFloatList", "UsedSplitParameters", "Result",
-                        "Split parameters used (per edge; sigma = 1/(1+alpha))")
-        obj.addProperty("App::PropertyVector", "UsedCentre", "Result", "Centre used")
-        obj.addProperty("App::PropertyString", "G2Diagnostic", "Result",
-                        "Whether a G2 assembly exists (spec §8.4)")
-        obj.addProperty("App::PropertyStringList", "Warnings", "Result", "Notes from the fill")
+        add_properties(obj, PROPERTIES, OUTPUTS)
         obj.Samples = 33
-        for name in OUTPUTS:
-            obj.setEditorMode(name, 1)
         obj.Proxy = self
 
     def execute(self, obj):
@@ -141,18 +145,6 @@ class NSidedFill:
             "%s approximated by a cubic (deviation %.3g)" % (n, d)
             for n, d, x in zip(extra["names"], extra["fit_deviation"], extra["exact"]) if not x]
 
-    def onDocumentRestored(self, obj):
-        obj.Proxy = self
-
-    def dumps(self):
-        return None
-
-    def loads(self, state):
-        return None
-
-    __getstate__ = dumps
-    __setstate__ = loads
-
 
 def _links(edges):
     """PropertyLinkSubList value from ``[(obj, "EdgeN"), ...]`` (subs grouped per object)."""
@@ -175,9 +167,7 @@ def make_nsided_fill(edges, centre=None, split=None, doc=None, name="NSidedFill"
     ``centre``: optional common corner (3-sequence or ``FreeCAD.Vector``); ``split``: optional
     list of one parameter per edge in the order given.  Recomputes; check ``obj.isValid()``.
     """
-    doc = doc or FreeCAD.ActiveDocument or FreeCAD.newDocument()
-    obj = doc.addObject("Part::FeaturePython", name)
-    NSidedFill(obj)
+    obj = add_feature(doc, NSidedFill, name)
     obj.Edges = _links(edges)
     if split is not None:
         # split follows the given edge order; the link list groups per object, so reorder
@@ -190,5 +180,5 @@ def make_nsided_fill(edges, centre=None, split=None, doc=None, name="NSidedFill"
     if FreeCAD.GuiUp:
         from nurbs_wb.gui.vp_nsided_fill import ViewProviderNSidedFill
         ViewProviderNSidedFill(obj.ViewObject)
-    doc.recompute()
+    obj.Document.recompute()
     return obj

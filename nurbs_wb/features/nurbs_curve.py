@@ -17,23 +17,8 @@ import numpy as np
 from nurbs_wb.core import conics
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.errors import InputError
+from nurbs_wb.features.base import FeatureProxy, add_feature, add_properties
 from nurbs_wb.fc.convert import curve_to_part, to_array, to_vector
-
-
-def _proxy_common(cls):
-    def onDocumentRestored(self, obj):
-        obj.Proxy = self
-
-    def dumps(self):
-        return None
-
-    def loads(self, state):
-        return None
-
-    cls.onDocumentRestored = onDocumentRestored
-    cls.dumps = cls.__getstate__ = dumps
-    cls.loads = cls.__setstate__ = loads
-    return cls
 
 
 def _attach_vp(obj, icon):
@@ -69,22 +54,24 @@ def nurbs_from_data(poles, weights, knots, degree):
     return curve
 
 
-@_proxy_common
-class NurbsCurve:
+NURBS_CURVE_PROPERTIES = (
+    ("App::PropertyVectorList", "Poles", "NURBS", "Control points"),
+    ("App::PropertyFloatList", "Weights", "NURBS",
+     "One positive weight per pole (empty: all 1)"),
+    ("App::PropertyFloatList", "Knots", "NURBS",
+     "Flat knot vector: poles + degree + 1 non-decreasing values"),
+    ("App::PropertyIntegerConstraint", "Degree", "NURBS", "Degree"),
+    ("App::PropertyBool", "IsRational", "Result", "Weights not all equal"),
+    ("App::PropertyInteger", "NumberOfPoles", "Result", "Pole count"),
+)
+
+
+class NurbsCurve(FeatureProxy):
     """Proxy: NURBS curve from poles, weights and a flat knot vector."""
 
     def __init__(self, obj):
-        obj.addProperty("App::PropertyVectorList", "Poles", "NURBS", "Control points")
-        obj.addProperty("App::PropertyFloatList", "Weights", "NURBS",
-                        "One positive weight per pole (empty: all 1)")
-        obj.addProperty("App::PropertyFloatList", "Knots", "NURBS",
-                        "Flat knot vector: poles + degree + 1 non-decreasing values")
-        obj.addProperty("App::PropertyIntegerConstraint", "Degree", "NURBS", "Degree")
-        obj.addProperty("App::PropertyBool", "IsRational", "Result", "Weights not all equal")
-        obj.addProperty("App::PropertyInteger", "NumberOfPoles", "Result", "Pole count")
+        add_properties(obj, NURBS_CURVE_PROPERTIES, ("IsRational", "NumberOfPoles"))
         obj.Degree = (2, 1, 25, 1)
-        for name in ("IsRational", "NumberOfPoles"):
-            obj.setEditorMode(name, 1)
         obj.Proxy = self
 
     def execute(self, obj):
@@ -95,16 +82,19 @@ class NurbsCurve:
         obj.NumberOfPoles = curve.n_poles
 
 
-@_proxy_common
-class Conic:
+CONIC_PROPERTIES = (
+    ("App::PropertyVectorList", "Poles", "Conic", "P0, P1, P2"),
+    ("App::PropertyFloat", "Weight", "Conic",
+     "Middle weight: 0 line, < 1 ellipse, 1 parabola, > 1 hyperbola"),
+    ("App::PropertyString", "ConicType", "Result", "Kind of conic"),
+)
+
+
+class Conic(FeatureProxy):
     """Proxy: quadratic rational segment with weights (1, w, 1)."""
 
     def __init__(self, obj):
-        obj.addProperty("App::PropertyVectorList", "Poles", "Conic", "P0, P1, P2")
-        obj.addProperty("App::PropertyFloat", "Weight", "Conic",
-                        "Middle weight: 0 line, < 1 ellipse, 1 parabola, > 1 hyperbola")
-        obj.addProperty("App::PropertyString", "ConicType", "Result", "Kind of conic")
-        obj.setEditorMode("ConicType", 1)
+        add_properties(obj, CONIC_PROPERTIES, ("ConicType",))
         obj.Proxy = self
 
     def execute(self, obj):
@@ -117,29 +107,31 @@ class Conic:
         obj.ConicType = conics.classify_conic(obj.Weight)
 
 
-@_proxy_common
-class NurbsCircle:
+CIRCLE_PROPERTIES = (
+    ("App::PropertyVector", "Center", "Circle", "Centre"),
+    ("App::PropertyFloat", "Radius", "Circle", "Radius (> 0)"),
+    ("App::PropertyVector", "Normal", "Circle", "Plane normal"),
+    ("App::PropertyVector", "XDirection", "Circle",
+     "Direction of angle 0 (projected into the plane)"),
+    ("App::PropertyAngle", "StartAngle", "Circle", "Start angle"),
+    ("App::PropertyAngle", "EndAngle", "Circle",
+     "End angle (start + 360 for a full circle)"),
+    ("App::PropertyInteger", "NumberOfPoles", "Result", "Pole count"),
+    ("App::PropertyFloat", "MaxRadiusError", "Result",
+     "Largest | |C(t) - centre| - radius | at 200 samples"),
+)
+
+
+class NurbsCircle(FeatureProxy):
     """Proxy: exact circle or arc as a rational quadratic B-spline."""
 
     def __init__(self, obj):
-        obj.addProperty("App::PropertyVector", "Center", "Circle", "Centre")
-        obj.addProperty("App::PropertyFloat", "Radius", "Circle", "Radius (> 0)")
-        obj.addProperty("App::PropertyVector", "Normal", "Circle", "Plane normal")
-        obj.addProperty("App::PropertyVector", "XDirection", "Circle",
-                        "Direction of angle 0 (projected into the plane)")
-        obj.addProperty("App::PropertyAngle", "StartAngle", "Circle", "Start angle")
-        obj.addProperty("App::PropertyAngle", "EndAngle", "Circle",
-                        "End angle (start + 360 for a full circle)")
-        obj.addProperty("App::PropertyInteger", "NumberOfPoles", "Result", "Pole count")
-        obj.addProperty("App::PropertyFloat", "MaxRadiusError", "Result",
-                        "Largest | |C(t) - centre| - radius | at 200 samples")
+        add_properties(obj, CIRCLE_PROPERTIES, ("NumberOfPoles", "MaxRadiusError"))
         obj.Radius = 1.0
         obj.Normal = FreeCAD.Vector(0, 0, 1)
         obj.XDirection = FreeCAD.Vector(1, 0, 0)
         obj.StartAngle = 0.0
         obj.EndAngle = 360.0
-        for name in ("NumberOfPoles", "MaxRadiusError"):
-            obj.setEditorMode(name, 1)
         obj.Proxy = self
 
     def execute(self, obj):
@@ -153,21 +145,15 @@ class NurbsCircle:
         obj.MaxRadiusError = float(np.max(np.abs(d - obj.Radius)))
 
 
-def _doc(doc):
-    return doc or FreeCAD.ActiveDocument or FreeCAD.newDocument()
-
-
 def make_nurbs_curve(poles, weights=None, knots=None, degree=2, doc=None, name="NurbsCurve"):
     """NURBS curve object from poles, weights and a flat knot vector."""
-    doc = _doc(doc)
-    obj = doc.addObject("Part::FeaturePython", name)
-    NurbsCurve(obj)
+    obj = add_feature(doc, NurbsCurve, name)
     obj.Poles = [to_vector(p) for p in np.asarray(poles, dtype=float)]
     obj.Weights = [] if weights is None else [float(w) for w in weights]
     obj.Knots = [] if knots is None else [float(k) for k in knots]
     obj.Degree = int(degree)
     _attach_vp(obj, "NurbsWB_NurbsCurve")
-    doc.recompute()
+    obj.Document.recompute()
     return obj
 
 
@@ -181,14 +167,12 @@ def make_report_circle(doc=None):
 
 def make_conic(poles=None, weight=1.0, doc=None, name="Conic"):
     """Conic segment object; default poles are the report's (0,1), (2,3), (4,1)."""
-    doc = _doc(doc)
-    obj = doc.addObject("Part::FeaturePython", name)
-    Conic(obj)
+    obj = add_feature(doc, Conic, name)
     P = conics.REPORT_CONIC_POLES if poles is None else poles
     obj.Poles = [to_vector(p) for p in np.asarray(P, dtype=float)]
     obj.Weight = float(weight)
     _attach_vp(obj, "NurbsWB_Conic")
-    doc.recompute()
+    obj.Document.recompute()
     obj.Label = "Conic (%s, w=%g)" % (obj.ConicType or "?", weight)
     return obj
 
@@ -202,9 +186,7 @@ def make_report_conics(doc=None):
 def make_circle(center=(0.0, 0.0, 0.0), radius=1.0, start_deg=0.0, end_deg=360.0,
                 normal=(0.0, 0.0, 1.0), xdir=(1.0, 0.0, 0.0), doc=None, name="NurbsCircle"):
     """Exact NURBS circle/arc object."""
-    doc = _doc(doc)
-    obj = doc.addObject("Part::FeaturePython", name)
-    NurbsCircle(obj)
+    obj = add_feature(doc, NurbsCircle, name)
     obj.Center = to_vector(center)
     obj.Radius = float(radius)
     obj.Normal = to_vector(normal)
@@ -212,5 +194,5 @@ def make_circle(center=(0.0, 0.0, 0.0), radius=1.0, start_deg=0.0, end_deg=360.0
     obj.StartAngle = float(start_deg)
     obj.EndAngle = float(end_deg)
     _attach_vp(obj, "NurbsWB_Circle")
-    doc.recompute()
+    obj.Document.recompute()
     return obj

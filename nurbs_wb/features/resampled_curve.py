@@ -12,6 +12,7 @@ edge and the points as vertices.
 import FreeCAD
 
 from nurbs_wb.errors import InputError
+from nurbs_wb.features.base import FeatureProxy, add_feature, add_properties, set_enumeration
 
 COUNT_MODES = ("fixed", "winding", "tolerance")
 OUTPUTS = ("Points", "PointCount", "MaxPositionalError", "MaxCurvatureError", "Condition",
@@ -76,58 +77,57 @@ def build_shape(res):
     return Part.Compound(parts)
 
 
-class ResampledCurve:
+PROPERTIES = (
+    ("App::PropertyLinkSub", "Source", "Source",
+     "Source edge (object + EdgeN), or an object with a single edge"),
+    ("App::PropertyEnumeration", "Spacing", "Spacing",
+     "Spacing method (thesis Ch.5): distance, angle, weighted (5.5), mia "
+     "(strictly convex only), cpd (5.7-5.9, recommended), icpd (inflections)"),
+    ("App::PropertyEnumeration", "CountMode", "Spacing",
+     "fixed = Count points; winding = rule (5.12) per convex section; "
+     "tolerance = smallest count meeting the tolerances"),
+    ("App::PropertyIntegerConstraint", "Count", "Spacing",
+     "Number of points for CountMode = fixed"),
+    ("App::PropertyBool", "ExtraPerSection", "Spacing",
+     "Winding rule: one extra point per convex section (strongly varying "
+     "curvature)"),
+    ("App::PropertyFloat", "PositionalTolerance", "Spacing",
+     "CountMode = tolerance: max positional error (0 = not used)"),
+    ("App::PropertyFloat", "CurvatureTolerance", "Spacing",
+     "CountMode = tolerance: max relative curvature error in % (0 = not used)"),
+    ("App::PropertyIntegerConstraint", "MaxCount", "Spacing",
+     "CountMode = tolerance: largest count tried"),
+    ("App::PropertyEnumeration", "Parameterisation", "Interpolation",
+     "Data parameterisation (W1 recommended, thesis Ch.4)"),
+    ("App::PropertyEnumeration", "Magnitudes", "Interpolation",
+     "End derivative magnitudes (FO recommended)"),
+    ("App::PropertyVectorList", "Points", "Result", "The spaced data points"),
+    ("App::PropertyInteger", "PointCount", "Result", "Number of points"),
+    ("App::PropertyFloat", "MaxPositionalError", "Result",
+     "Max positional error against the source (thesis (4.7))"),
+    ("App::PropertyFloat", "MaxCurvatureError", "Result",
+     "Max relative curvature error against the source, % (thesis (4.9))"),
+    ("App::PropertyFloat", "Condition", "Result",
+     "How well the spacing condition holds (CPD: spread of d+e)"),
+    ("App::PropertyString", "SourceKind", "Result",
+     "How the source edge is evaluated"),
+    ("App::PropertyStringList", "Warnings", "Result", "Warnings"),
+)
+
+
+class ResampledCurve(FeatureProxy):
     """Proxy of the resampled curve (``Part::FeaturePython``)."""
 
     def __init__(self, obj):
-        obj.addProperty("App::PropertyLinkSub", "Source", "Source",
-                        "Source edge (object + EdgeN), or an object with a single edge")
-        obj.addProperty("App::PropertyEnumeration", "Spacing", "Spacing",
-                        "Spacing method (thesis Ch.5): distance, angle, weighted (5.5), mia "
-                        "(strictly convex only), cpd (5.7-5.9, recommended), icpd (inflections)")
-        obj.addProperty("App::PropertyEnumeration", "CountMode", "Spacing",
-                        "fixed = Count points; winding = rule (5.12) per convex section; "
-                        "tolerance = smallest count meeting the tolerances")
-        obj.addProperty("App::PropertyIntegerConstraint", "Count", "Spacing",
-                        "Number of points for CountMode = fixed")
-        obj.addProperty("App::PropertyBool", "ExtraPerSection", "Spacing",
-                        "Winding rule: one extra point per convex section (strongly varying "
-                        "curvature)")
-        obj.addProperty("App::PropertyFloat", "PositionalTolerance", "Spacing",
-                        "CountMode = tolerance: max positional error (0 = not used)")
-        obj.addProperty("App::PropertyFloat", "CurvatureTolerance", "Spacing",
-                        "CountMode = tolerance: max relative curvature error in % (0 = not used)")
-        obj.addProperty("App::PropertyIntegerConstraint", "MaxCount", "Spacing",
-                        "CountMode = tolerance: largest count tried")
-        obj.addProperty("App::PropertyEnumeration", "Parameterisation", "Interpolation",
-                        "Data parameterisation (W1 recommended, thesis Ch.4)")
-        obj.addProperty("App::PropertyEnumeration", "Magnitudes", "Interpolation",
-                        "End derivative magnitudes (FO recommended)")
-        obj.addProperty("App::PropertyVectorList", "Points", "Result", "The spaced data points")
-        obj.addProperty("App::PropertyInteger", "PointCount", "Result", "Number of points")
-        obj.addProperty("App::PropertyFloat", "MaxPositionalError", "Result",
-                        "Max positional error against the source (thesis (4.7))")
-        obj.addProperty("App::PropertyFloat", "MaxCurvatureError", "Result",
-                        "Max relative curvature error against the source, % (thesis (4.9))")
-        obj.addProperty("App::PropertyFloat", "Condition", "Result",
-                        "How well the spacing condition holds (CPD: spread of d+e)")
-        obj.addProperty("App::PropertyString", "SourceKind", "Result",
-                        "How the source edge is evaluated")
-        obj.addProperty("App::PropertyStringList", "Warnings", "Result", "Warnings")
-        obj.Spacing = _spacing_methods()
-        obj.Spacing = "cpd"
-        obj.CountMode = list(COUNT_MODES)
-        obj.CountMode = "fixed"
+        add_properties(obj, PROPERTIES, OUTPUTS)
+        set_enumeration(obj, "Spacing", _spacing_methods(), "cpd")
+        set_enumeration(obj, "CountMode", COUNT_MODES, "fixed")
         obj.Count = (8, 2, 10000, 1)
         obj.MaxCount = (200, 3, 10000, 1)
         obj.PositionalTolerance = 0.0
         obj.CurvatureTolerance = 0.0
-        obj.Parameterisation = _parameterisations()
-        obj.Parameterisation = "W1"
-        obj.Magnitudes = _magnitudes()
-        obj.Magnitudes = "FO"
-        for name in OUTPUTS:
-            obj.setEditorMode(name, 1)
+        set_enumeration(obj, "Parameterisation", _parameterisations(), "W1")
+        set_enumeration(obj, "Magnitudes", _magnitudes(), "FO")
         obj.Proxy = self
 
     def compute(self, obj):
@@ -155,18 +155,6 @@ class ResampledCurve:
         obj.Condition = float(res.spacing.condition)
         obj.SourceKind = str(getattr(src, "kind", ""))
         obj.Warnings = [str(w) for w in res.warnings]
-
-    def onDocumentRestored(self, obj):
-        obj.Proxy = self
-
-    def dumps(self):
-        return None
-
-    def loads(self, state):
-        return None
-
-    __getstate__ = dumps
-    __setstate__ = loads
 
 
 def make_resampled_curve(source_edge_link, spacing="cpd", count_mode="fixed", count=8,
@@ -201,8 +189,7 @@ def make_resampled_curve(source_edge_link, spacing="cpd", count_mode="fixed", co
                          % (magnitudes, ", ".join(_magnitudes())))
     from nurbs_wb.fc.edge_source import linked_edge
     linked_edge(src_obj, subs)              # validate the link before creating anything
-    obj = doc.addObject("Part::FeaturePython", "ResampledCurve")
-    ResampledCurve(obj)
+    obj = add_feature(doc, ResampledCurve, "ResampledCurve")
     obj.Source = (src_obj, list(subs))
     obj.Spacing = spacing
     obj.CountMode = count_mode

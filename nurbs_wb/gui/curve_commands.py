@@ -5,26 +5,15 @@ show its data parameters as a table.
 """
 import FreeCAD
 
-import nurbs_wb
-from nurbs_wb.errors import NurbsError
+from nurbs_wb.gui.command_base import (OPEN_DIALOGS, Command, ask_open_file,
+                                      create_in_transaction, edit_new_object, report_error,
+                                      selection_links, selection_or_file)
 
 FILE_FILTER = "Points files (*.csv *.txt *.xyz *.asc *.dat);;All files (*)"
-_open_dialogs = []  # keep non-modal dialogs alive
+_open_dialogs = OPEN_DIALOGS  # keep non-modal dialogs alive (report_error's too)
 
-
-def links_from_selection():
-    """``PropertyLinkSubList`` value of the current selection, in selection order.
-
-    Whole objects (sketch, Points object, wire) give ``(obj, "")``; picked vertices
-    or edges give ``(obj, ("Vertex3", "Vertex1", ...))`` in pick order.  FreeCAD groups
-    the sub-elements of one object together (its selection API reports per object).
-    """
-    import FreeCADGui
-    links = []
-    for sel in FreeCADGui.Selection.getSelectionEx():
-        subs = [s for s in sel.SubElementNames if s.startswith(("Vertex", "Edge"))]
-        links.append((sel.Object, subs if subs else ""))
-    return links
+#: ``PropertyLinkSubList`` value of the selection (whole objects, picked vertices/edges)
+links_from_selection = selection_links
 
 
 def points_from_selection():
@@ -33,74 +22,36 @@ def points_from_selection():
     return points_from_links(links_from_selection())
 
 
-def report_error(message, title="NURBS workbench"):
-    """Report view + a non-modal message box (never blocks a script or a test)."""
-    FreeCAD.Console.PrintError("%s: %s\n" % (title, message))
-    if FreeCAD.GuiUp:
-        from PySide import QtGui
-        import FreeCADGui
-        box = QtGui.QMessageBox(QtGui.QMessageBox.Warning, title, str(message),
-                                QtGui.QMessageBox.Ok, FreeCADGui.getMainWindow())
-        box.setModal(False)
-        box.show()
-        _open_dialogs.append(box)
-
-
 def ask_points_file():
     """Path chosen in a file dialog, or '' if cancelled."""
-    from PySide import QtGui
-    import FreeCADGui
-    result = QtGui.QFileDialog.getOpenFileName(FreeCADGui.getMainWindow(),
-                                               "Points file to interpolate", "", FILE_FILTER)
-    return result[0] if isinstance(result, tuple) else result
+    return ask_open_file("Points file to interpolate", FILE_FILTER)
 
 
-class InterpolateCurveCommand:
+class InterpolateCurveCommand(Command):
     """Interpolated curve from the selected sketch / vertices / Points object / wire,
     or from a points file when nothing is selected."""
 
+    name = "NurbsWB_InterpolateCurve"
+    menu = "Interpolate curve"
+    tip = ("B-spline through the selected sketch, vertices, Points object or wire (or a "
+           "CSV/TXT/XYZ file if nothing is selected), with the thesis's parameterisation, "
+           "magnitude and knot methods")
     ask_file = staticmethod(ask_points_file)   # replaceable in tests
     last_panel = None                          # the task panel of the last run
 
-    def GetResources(self):
-        return {"Pixmap": nurbs_wb.icon_path("NurbsWB_InterpolateCurve"),
-                "MenuText": "Interpolate curve",
-                "ToolTip": "B-spline through the selected sketch, vertices, Points object or "
-                           "wire (or a CSV/TXT/XYZ file if nothing is selected), with the "
-                           "thesis's parameterisation, magnitude and knot methods"}
-
-    def IsActive(self):
-        return FreeCAD.ActiveDocument is not None
-
     def Activated(self):
-        import FreeCADGui
         from nurbs_wb.features.interpolated_curve import make_interpolated_curve
         from nurbs_wb.gui.curve_taskpanel import CurveTaskPanel
         doc = FreeCAD.ActiveDocument
         self.last_panel = None
-        links = links_from_selection()
-        path = None
-        if not links:
-            path = self.ask_file()
-            if not path:
-                return None
-        doc.openTransaction("Interpolate curve")
-        try:
-            obj = make_interpolated_curve(source=links or None, file=path, doc=doc)
-            doc.recompute()
-        except NurbsError as exc:
-            doc.abortTransaction()
-            report_error(str(exc), "Interpolate curve")
+        chosen = selection_or_file(self.ask_file)
+        if chosen is None:
             return None
-        except Exception:
-            doc.abortTransaction()
-            raise
-        FreeCADGui.Selection.clearSelection()
-        if FreeCADGui.Control.activeDialog():
-            doc.commitTransaction()      # another task panel is open: no live editing
-            return obj
-        self.last_panel = CurveTaskPanel(obj, new=True)
-        FreeCADGui.Control.showDialog(self.last_panel)
+        links, path = chosen
+        obj = create_in_transaction(doc, self.menu, lambda: make_interpolated_curve(
+            source=links, file=path, doc=doc))
+        if obj is not None:
+            self.last_panel = edit_new_object(doc, obj, CurveTaskPanel)
         return obj
 
 
@@ -121,20 +72,14 @@ def parameter_rows(obj):
     return rows
 
 
-class ShowParametersCommand:
+class ShowParametersCommand(Command):
     """Table of the data parameters (and magnitudes, cross-check) of a curve."""
 
-    def GetResources(self):
-        return {"Pixmap": nurbs_wb.icon_path("NurbsWB_ShowParameters"),
-                "MenuText": "Show data parameters",
-                "ToolTip": "Table of the data points, their parameters s_k, the end "
-                           "magnitudes and the OCC cross-check of the selected curve"}
-
-    def IsActive(self):
-        if FreeCAD.ActiveDocument is None:
-            return False
-        import FreeCADGui
-        return bool(FreeCADGui.Selection.getSelection())
+    name = "NurbsWB_ShowParameters"
+    menu = "Show data parameters"
+    tip = ("Table of the data points, their parameters s_k, the end magnitudes and the OCC "
+           "cross-check of the selected curve")
+    needs_selection = True
 
     def Activated(self):
         curves = selected_curves()

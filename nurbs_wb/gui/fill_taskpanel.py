@@ -9,6 +9,8 @@ the panel itself when editing an existing object (Cancel restores every property
 """
 import FreeCAD
 
+from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel
+
 
 def summary_text(obj, pending_error=None):
     """Plain-text report of the last build (or the error of an invalid one).
@@ -74,23 +76,19 @@ def parse_splits(text):
     return [float(t) for t in text.split(",") if t.strip()]
 
 
-class FillTaskPanel:
+class FillTaskPanel(ObjectTaskPanel):
     """``self.form`` + accept/reject for :class:`NSidedFill` objects."""
 
     last_instance = None
+    title = "N-sided fill"
+    invalid_message = "The fill cannot be built with these settings:\n%s\nChange the " \
+                      "edges or options, or Cancel."
 
     def __init__(self, obj, new=False, via_edit=False):
         from PySide import QtGui
+        super().__init__(obj, new, via_edit)
         FillTaskPanel.last_instance = self
-        self.obj = obj
-        self.doc = obj.Document
-        self.new = new
-        self.via_edit = via_edit
-        if not new:
-            self.doc.openTransaction("Edit %s" % obj.Label)
         self.error = None
-        self.form = QtGui.QWidget()
-        self.form.setWindowTitle("N-sided fill")
         layout = QtGui.QVBoxLayout(self.form)
 
         edges_box = QtGui.QGroupBox("Boundary edges")
@@ -129,10 +127,7 @@ class FillTaskPanel:
         form.addRow("Split parameters", self.splits)
         layout.addWidget(opt)
 
-        self.info = QtGui.QPlainTextEdit()
-        self.info.setReadOnly(True)
-        self.info.setMinimumHeight(180)
-        layout.addWidget(self.info)
+        layout.addWidget(self.add_info(180))
         self.update_info()
 
     # -- edits ---------------------------------------------------------------------
@@ -194,36 +189,9 @@ class FillTaskPanel:
         self.doc.recompute()
         self.update_info()
 
-    def update_info(self):
-        self.info.setPlainText(summary_text(self.obj, self.error))
+    def summary(self):
+        return summary_text(self.obj, self.error)
 
-    # -- buttons -------------------------------------------------------------------
-    def getStandardButtons(self):
-        from PySide import QtGui
-        return int(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
-
-    def accept(self):
-        self.doc.recompute()
-        if not self.obj.isValid():
-            from nurbs_wb.gui.curve_commands import report_error
-            report_error("The fill cannot be built with these settings:\n%s\nChange the "
-                         "edges or options, or Cancel." % self.obj.getStatusString(),
-                         "N-sided fill")
-            self.update_info()
-            return False
-        self.doc.commitTransaction()
-        self._close()
-        return True
-
-    def reject(self):
-        self.doc.abortTransaction()
-        self.doc.recompute()
-        self._close()
-        return True
-
-    def _close(self):
-        import FreeCADGui
-        if self.via_edit:
-            FreeCADGui.ActiveDocument.resetEdit()
-        else:
-            FreeCADGui.Control.closeDialog()
+    def warn_invalid(self, message):
+        from nurbs_wb.gui.command_base import report_error
+        report_error(message, self.title)

@@ -4,7 +4,7 @@ Exposes ``COMMANDS`` and ``TOOLBAR`` for :mod:`nurbs_wb.gui.workbench`.
 """
 import FreeCAD
 
-import nurbs_wb
+from nurbs_wb.gui.command_base import Command
 
 
 def _selected_items(kinds=("Edge", "Face")):
@@ -46,18 +46,14 @@ def toggle_combs(items, doc):
     return created, removed
 
 
-class ToggleCurvatureCombCommand:
+class ToggleCurvatureCombCommand(Command):
     """Create (or remove) curvature combs on the selected edges/faces."""
 
-    def GetResources(self):
-        return {"Pixmap": nurbs_wb.icon_path("NurbsWB_ToggleCurvatureComb"),
-                "MenuText": "Toggle curvature comb",
-                "ToolTip": "Show a curvature comb on the selected edges (iso-curves for "
-                           "faces); run again on the same selection to remove it"}
-
-    def IsActive(self):
-        import FreeCADGui
-        return FreeCAD.ActiveDocument is not None and bool(FreeCADGui.Selection.getSelection())
+    name = "NurbsWB_ToggleCurvatureComb"
+    menu = "Toggle curvature comb"
+    tip = ("Show a curvature comb on the selected edges (iso-curves for faces); run again on "
+           "the same selection to remove it")
+    needs_selection = True
 
     def Activated(self):
         doc = FreeCAD.ActiveDocument
@@ -74,20 +70,16 @@ class ToggleCurvatureCombCommand:
                                      % (len(created), len(removed)))
 
 
-class AnalyseCurveCommand:
+class AnalyseCurveCommand(Command):
     """Open the analysis panel for the selected B-spline edge (a second selected edge is
     preselected as the reference)."""
 
-    def GetResources(self):
-        return {"Pixmap": nurbs_wb.icon_path("NurbsWB_AnalyseCurve"),
-                "MenuText": "Analyse curve",
-                "ToolTip": "Positional and curvature error (thesis 4.1-4.9) of the selected "
-                           "B-spline edge against a reference edge or OCC's interpolant, with "
-                           "a curvature plot and the data parameters"}
-
-    def IsActive(self):
-        import FreeCADGui
-        return FreeCAD.ActiveDocument is not None and bool(FreeCADGui.Selection.getSelection())
+    name = "NurbsWB_AnalyseCurve"
+    menu = "Analyse curve"
+    tip = ("Positional and curvature error (thesis 4.1-4.9) of the selected B-spline edge "
+           "against a reference edge or OCC's interpolant, with a curvature plot and the data "
+           "parameters")
+    needs_selection = True
 
     def Activated(self):
         from nurbs_wb.gui.analysis_panel import show_panel

@@ -7,9 +7,7 @@ ONE undo step: the panel runs inside a document transaction opened by the comman
 (new object: Cancel removes it) or by ``setEdit`` (existing object: Cancel restores
 every property).
 """
-import FreeCAD
-
-from nurbs_wb.features.interpolated_surface import ENUMERATIONS
+from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel
 
 #: (property, label) of the combo boxes, in display order
 COMBOS = (("Parameterisation", "Parameterisation"), ("Magnitudes", "Cross-derivative magnitudes"),
@@ -65,62 +63,28 @@ def summary_text(obj):
     return "\n".join(lines)
 
 
-class SurfaceTaskPanel:
+class SurfaceTaskPanel(ObjectTaskPanel):
     """``self.form`` + accept/reject for :class:`InterpolatedSurface` objects."""
+
+    title = "Interpolated surface"
+    invalid_message = "The surface cannot be built with these settings:\n%s\n" \
+                      "Change a method or Cancel."
 
     def __init__(self, obj, new=False, via_edit=False):
         from PySide import QtGui
-        self.obj = obj
-        self.doc = obj.Document
-        self.new = new
-        self.via_edit = via_edit
-        if not new:  # the command opened the transaction of a new object already
-            self.doc.openTransaction("Edit %s" % obj.Label)
-        self.form = QtGui.QWidget()
-        self.form.setWindowTitle("Interpolated surface")
+        super().__init__(obj, new, via_edit)
         layout = QtGui.QFormLayout(self.form)
-        self.combos, self.checks, self.spins = {}, {}, {}
-        for prop, label in COMBOS:
-            box = QtGui.QComboBox()
-            box.addItems(list(ENUMERATIONS[prop]))
-            box.setToolTip(obj.getDocumentationOfProperty(prop))
-            box.setCurrentIndex(box.findText(str(getattr(obj, prop))))
-            box.currentIndexChanged.connect(lambda _i, p=prop: self._combo_changed(p))
-            layout.addRow(label, box)
-            self.combos[prop] = box
-        for prop, label, lo, hi in SPINS:
-            spin = QtGui.QSpinBox()
-            spin.setRange(lo, hi)
-            spin.setValue(int(getattr(obj, prop)))
-            spin.setToolTip(obj.getDocumentationOfProperty(prop))
-            spin.valueChanged.connect(lambda v, p=prop: self.set_property(p, int(v)))
-            layout.addRow(label, spin)
-            self.spins[prop] = spin
-        for prop, label in CHECKS:
-            box = QtGui.QCheckBox(label)
-            box.setChecked(bool(getattr(obj, prop)))
-            box.setToolTip(obj.getDocumentationOfProperty(prop))
-            box.toggled.connect(lambda _v, p=prop: self._check_changed(p))
-            layout.addRow(box)
-            self.checks[prop] = box
+        self.combos = self.add_combos(layout, COMBOS)
+        self.spins = self.add_spins(layout, SPINS)
+        self.checks = self.add_checks(layout, CHECKS)
         self.net = QtGui.QCheckBox("Show control net and data points")
         vobj = getattr(obj, "ViewObject", None)
         self.net.setChecked(bool(getattr(vobj, "ShowControlNet", False)))
         self.net.toggled.connect(self._net_toggled)
         layout.addRow(self.net)
-        self.info = QtGui.QPlainTextEdit()
-        self.info.setReadOnly(True)
-        self.info.setMinimumHeight(180)
-        layout.addRow(self.info)
+        layout.addRow(self.add_info(180))
         self.update_info()
         _ACTIVE[:] = [self]
-
-    # -- live preview ------------------------------------------------------------------
-    def _combo_changed(self, prop):
-        self.set_property(prop, self.combos[prop].currentText())
-
-    def _check_changed(self, prop):
-        self.set_property(prop, self.checks[prop].isChecked())
 
     def _net_toggled(self, value):
         vobj = getattr(self.obj, "ViewObject", None)
@@ -128,43 +92,5 @@ class SurfaceTaskPanel:
             vobj.ShowControlNet = bool(value)
             vobj.ShowDataPoints = bool(value)
 
-    def set_property(self, prop, value):
-        """Set one property and recompute (a failed build keeps the last good shape)."""
-        if getattr(self.obj, prop) != value:
-            setattr(self.obj, prop, value)
-            self.obj.recompute()
-        self.update_info()
-
-    def update_info(self):
-        self.info.setPlainText(summary_text(self.obj))
-
-    # -- buttons -----------------------------------------------------------------------
-    def getStandardButtons(self):
-        from PySide import QtGui
-        return int(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
-
-    def accept(self):
-        self.doc.recompute()
-        if not self.obj.isValid():
-            from PySide import QtGui
-            QtGui.QMessageBox.warning(self.form, "Interpolated surface",
-                                      "The surface cannot be built with these settings:\n%s\n"
-                                      "Change a method or Cancel." % self.obj.getStatusString())
-            self.update_info()
-            return False
-        self.doc.commitTransaction()
-        self._close()
-        return True
-
-    def reject(self):
-        self.doc.abortTransaction()
-        self.doc.recompute()
-        self._close()
-        return True
-
-    def _close(self):
-        import FreeCADGui
-        if self.via_edit:
-            FreeCADGui.ActiveDocument.resetEdit()
-        else:
-            FreeCADGui.Control.closeDialog()
+    def summary(self):
+        return summary_text(self.obj)

@@ -6,20 +6,10 @@ error).  Objects are built by the ``make_*`` factories of ``nurbs_wb.features``.
 """
 import FreeCAD
 
-import nurbs_wb
+from nurbs_wb.gui.command_base import Command, ask_open_file, selection_links
 
 #: the report's local-control example (section 4)
 DEFAULT_POLYGON = [(3, 4, 0), (5, 3, 0), (7, 2, 0), (4, -5, 0), (-3, 3, 0), (1, 1, 0)]
-
-
-def _selection_links():
-    """``[(obj, subelements)]`` of the current selection (empty list if none)."""
-    import FreeCADGui
-    links = []
-    for sel in FreeCADGui.Selection.getSelectionEx():
-        subs = [s for s in sel.SubElementNames if s]
-        links.append((sel.Object, subs if subs else ""))
-    return links
 
 
 def _run(title, build):
@@ -36,21 +26,7 @@ def _run(title, build):
     return result
 
 
-class _Command:
-    name = ""
-    menu = ""
-    tip = ""
-    needs_document = True
-
-    def GetResources(self):
-        return {"Pixmap": nurbs_wb.icon_path(self.name), "MenuText": self.menu,
-                "ToolTip": self.tip}
-
-    def IsActive(self):
-        return (not self.needs_document) or FreeCAD.ActiveDocument is not None
-
-
-class ControlPolygonCurveCommand(_Command):
+class ControlPolygonCurveCommand(Command):
     name = "NurbsWB_ControlPolygonCurve"
     menu = "Control-polygon curve"
     tip = ("Bézier / B-spline / NURBS curve on control points: select a sketch or vertices "
@@ -58,14 +34,14 @@ class ControlPolygonCurveCommand(_Command):
 
     def Activated(self):
         from nurbs_wb.features.control_polygon_curve import make_control_polygon_curve
-        links = _selection_links()
+        links = selection_links(prefixes=None)
         src = links if links else DEFAULT_POLYGON
         _run(self.menu, lambda doc: make_control_polygon_curve(src, "Bezier",
                                                                show_de_casteljau=True,
                                                                doc=doc))
 
 
-class NurbsCurveCommand(_Command):
+class NurbsCurveCommand(Command):
     name = "NurbsWB_NurbsCurve"
     menu = "NURBS curve from data"
     tip = ("NURBS curve from poles, weights and a flat knot vector (starts with the report's "
@@ -76,7 +52,7 @@ class NurbsCurveCommand(_Command):
         _run(self.menu, make_report_circle)
 
 
-class ConicCommand(_Command):
+class ConicCommand(Command):
     name = "NurbsWB_Conic"
     menu = "Conics from one weight"
     tip = ("The report's four conics on P=(0,1),(2,3),(4,1): weight 0 line, 0.5 ellipse, "
@@ -87,7 +63,7 @@ class ConicCommand(_Command):
         _run(self.menu, make_report_conics)
 
 
-class CircleCommand(_Command):
+class CircleCommand(Command):
     name = "NurbsWB_Circle"
     menu = "Exact NURBS circle"
     tip = "Exact circle or arc as a rational quadratic B-spline (edit centre, radius, angles)"
@@ -97,7 +73,7 @@ class CircleCommand(_Command):
         _run(self.menu, lambda doc: make_circle(doc=doc))
 
 
-class ApproximateCurveCommand(_Command):
+class ApproximateCurveCommand(Command):
     name = "NurbsWB_ApproximateCurve"
     menu = "Least-squares curve"
     tip = ("Least-squares B-spline through the selected sketch / vertices / Points object "
@@ -105,33 +81,29 @@ class ApproximateCurveCommand(_Command):
 
     def Activated(self):
         from nurbs_wb.features.approximated_curve import make_approximated_curve
-        links = _selection_links()
+        links = selection_links(prefixes=None)
         if links:
             _run(self.menu, lambda doc: make_approximated_curve(links, doc=doc))
             return
-        from PySide import QtGui
-        path, _ = QtGui.QFileDialog.getOpenFileName(
-            None, "Points file", "", "Point files (*.csv *.txt *.xyz);;All files (*)")
+        path = ask_open_file("Points file", "Point files (*.csv *.txt *.xyz);;All files (*)")
         if path:
             _run(self.menu, lambda doc: make_approximated_curve(str(path), doc=doc))
 
 
-class ImportBptCommand(_Command):
+class ImportBptCommand(Command):
     name = "NurbsWB_ImportBPT"
     menu = "Import Bézier patches (.bpt)"
     tip = "Newell .bpt file as native Bézier faces with a patch-continuity report"
     needs_document = False
 
     def Activated(self):
-        from PySide import QtGui
         from nurbs_wb.features.bezier_patches import make_bezier_patches
-        path, _ = QtGui.QFileDialog.getOpenFileName(
-            None, "Bézier patch file", "", "Bezier patches (*.bpt);;All files (*)")
+        path = ask_open_file("Bézier patch file", "Bezier patches (*.bpt);;All files (*)")
         if path:
             _run(self.menu, lambda doc: make_bezier_patches(str(path), doc))
 
 
-class TeapotCommand(_Command):
+class TeapotCommand(Command):
     name = "NurbsWB_Teapot"
     menu = "Utah teapot"
     tip = "The Utah teapot: 32 bicubic Bézier patches, with the continuity of its patch edges"

@@ -6,13 +6,7 @@ curve joined) whenever they change, so the display follows its source on recompu
 """
 import FreeCAD
 
-import nurbs_wb
-
-
-def _line_nodes(coin):
-    coords = coin.SoCoordinate3()
-    lines = coin.SoLineSet()
-    return coords, lines
+from nurbs_wb.gui.vp_base import ViewProviderBase, set_polylines
 
 
 def comb_line_data(points, tips, counts):
@@ -29,8 +23,10 @@ def comb_line_data(points, tips, counts):
     return teeth, [2] * len(pts), tps, counts
 
 
-class ViewProviderCurvatureComb:
+class ViewProviderCurvatureComb(ViewProviderBase):
     """Coin display of a :class:`nurbs_wb.features.curvature_comb.CurvatureComb`."""
+
+    icon = "NurbsWB_CurvatureComb"
 
     def __init__(self, vobj):
         vobj.addProperty("App::PropertyColor", "CombColor", "Comb", "Colour of the teeth")
@@ -44,14 +40,14 @@ class ViewProviderCurvatureComb:
 
     def attach(self, vobj):
         from pivy import coin
-        self.Object = vobj.Object
+        super().attach(vobj)
         self.root = coin.SoSeparator()
         self.style = coin.SoDrawStyle()
         self.root.addChild(self.style)
         self.teeth_color = coin.SoBaseColor()
-        self.teeth_coords, self.teeth_lines = _line_nodes(coin)
+        self.teeth_coords, self.teeth_lines = coin.SoCoordinate3(), coin.SoLineSet()
         self.env_color = coin.SoBaseColor()
-        self.env_coords, self.env_lines = _line_nodes(coin)
+        self.env_coords, self.env_lines = coin.SoCoordinate3(), coin.SoLineSet()
         for node in (self.teeth_color, self.teeth_coords, self.teeth_lines,
                      self.env_color, self.env_coords, self.env_lines):
             self.root.addChild(node)
@@ -74,13 +70,8 @@ class ViewProviderCurvatureComb:
             return
         teeth, tcounts, env, ecounts = comb_line_data(obj.CombPoints, obj.CombTips,
                                                       obj.CombCounts)
-        for coords, lines, xyz, counts in ((self.teeth_coords, self.teeth_lines, teeth, tcounts),
-                                           (self.env_coords, self.env_lines, env, ecounts)):
-            coords.point.deleteValues(0)
-            lines.numVertices.deleteValues(0)
-            if xyz:
-                coords.point.setValues(0, len(xyz), xyz)
-                lines.numVertices.setValues(0, len(counts), counts)
+        set_polylines(self.teeth_coords, self.teeth_lines, teeth, tcounts)
+        set_polylines(self.env_coords, self.env_lines, env, ecounts)
 
     def updateData(self, obj, prop):
         if prop in ("CombTips", "CombPoints", "CombCounts"):
@@ -98,18 +89,6 @@ class ViewProviderCurvatureComb:
 
     def setDisplayMode(self, mode):
         return mode
-
-    def getIcon(self):
-        return nurbs_wb.icon_path("NurbsWB_CurvatureComb")
-
-    def dumps(self):
-        return None
-
-    def loads(self, state):
-        return None
-
-    __getstate__ = dumps
-    __setstate__ = loads
 
 
 def attach_view_provider(obj):

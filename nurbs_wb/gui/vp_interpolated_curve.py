@@ -5,7 +5,9 @@ Coin nodes added under the object's root node, each behind an ``SoSwitch`` drive
 the view properties ``ShowControlPolygon`` and ``ShowDataPoints``; ``updateData``
 refreshes them whenever the Shape or the data points change.
 """
-import nurbs_wb
+from nurbs_wb.features.base import add_properties
+from nurbs_wb.gui.vp_base import (EditableViewProvider, markers_switch, polyline_switch,
+                                 set_points, set_polylines, show)
 
 
 def polygon_coordinates(obj):
@@ -22,8 +24,11 @@ def polygon_coordinates(obj):
     return poles
 
 
-class ViewProviderInterpolatedCurve:
+class ViewProviderInterpolatedCurve(EditableViewProvider):
     """View provider proxy (never rename: files store this class path)."""
+
+    icon = "NurbsWB_InterpolatedCurve"
+    edit_text = "Edit interpolated curve"
 
     def __init__(self, vobj):
         _add_view_properties(vobj)
@@ -32,38 +37,11 @@ class ViewProviderInterpolatedCurve:
     # -- set-up ------------------------------------------------------------------------
     def attach(self, vobj):
         from pivy import coin
-        self.Object = vobj.Object
-        self.ViewObject = vobj
+        super().attach(vobj)
         _add_view_properties(vobj)
-        self.polygon_switch = coin.SoSwitch()
-        sep = coin.SoSeparator()
-        self.polygon_color = coin.SoBaseColor()
-        self.polygon_color.rgb.setValue(0.9, 0.35, 0.0)
-        style = coin.SoDrawStyle()
-        style.lineWidth = 1.5
-        style.linePattern = 0xF0F0
-        self.polygon_coords = coin.SoCoordinate3()
-        self.polygon_lines = coin.SoLineSet()
-        markers = coin.SoMarkerSet()
-        markers.markerIndex = coin.SoMarkerSet.SQUARE_FILLED_7_7 \
-            if hasattr(coin.SoMarkerSet, "SQUARE_FILLED_7_7") else 0
-        for node in (self.polygon_color, style, self.polygon_coords, self.polygon_lines,
-                     markers):
-            sep.addChild(node)
-        self.polygon_switch.addChild(sep)
-
-        self.points_switch = coin.SoSwitch()
-        psep = coin.SoSeparator()
-        pcolor = coin.SoBaseColor()
-        pcolor.rgb.setValue(0.1, 0.2, 0.9)
-        self.points_coords = coin.SoCoordinate3()
-        pmarkers = coin.SoMarkerSet()
-        pmarkers.markerIndex = coin.SoMarkerSet.CIRCLE_FILLED_7_7 \
-            if hasattr(coin.SoMarkerSet, "CIRCLE_FILLED_7_7") else 0
-        for node in (pcolor, self.points_coords, pmarkers):
-            psep.addChild(node)
-        self.points_switch.addChild(psep)
-
+        self.polygon_switch, self.polygon_coords, self.polygon_lines = polyline_switch(
+            coin, (0.9, 0.35, 0.0), 1.5, pattern=0xF0F0, marker="SQUARE_FILLED_7_7")
+        self.points_switch, self.points_coords = markers_switch(coin, (0.1, 0.2, 0.9))
         vobj.RootNode.addChild(self.polygon_switch)
         vobj.RootNode.addChild(self.points_switch)
         self._refresh(vobj.Object)
@@ -72,23 +50,16 @@ class ViewProviderInterpolatedCurve:
     def _apply_switches(self, vobj):
         if not hasattr(self, "polygon_switch"):
             return
-        self.polygon_switch.whichChild = 0 if getattr(vobj, "ShowControlPolygon", False) else -1
-        self.points_switch.whichChild = 0 if getattr(vobj, "ShowDataPoints", False) else -1
+        show(self.polygon_switch, getattr(vobj, "ShowControlPolygon", False))
+        show(self.points_switch, getattr(vobj, "ShowDataPoints", False))
 
     def _refresh(self, obj):
         if not hasattr(self, "polygon_coords"):
             return
         poles = polygon_coordinates(obj)
-        self.polygon_coords.point.deleteValues(0)
-        if poles:
-            self.polygon_coords.point.setValues(0, len(poles), poles)
-        self.polygon_lines.numVertices.deleteValues(0)
-        if len(poles) > 1:
-            self.polygon_lines.numVertices.setValues(0, 1, [len(poles)])
-        pts = [(v.x, v.y, v.z) for v in getattr(obj, "DataPoints", [])]
-        self.points_coords.point.deleteValues(0)
-        if pts:
-            self.points_coords.point.setValues(0, len(pts), pts)
+        set_polylines(self.polygon_coords, self.polygon_lines, poles,
+                      [len(poles)] if len(poles) > 1 else [])
+        set_points(self.points_coords, [(v.x, v.y, v.z) for v in getattr(obj, "DataPoints", [])])
 
     # -- FreeCAD hooks -----------------------------------------------------------------
     def updateData(self, obj, prop):
@@ -99,53 +70,19 @@ class ViewProviderInterpolatedCurve:
         if prop in ("ShowControlPolygon", "ShowDataPoints"):
             self._apply_switches(vobj)
 
-    def getIcon(self):
-        return nurbs_wb.icon_path("NurbsWB_InterpolatedCurve")
-
-    def setEdit(self, vobj, mode=0):
-        if mode != 0:
-            return None
-        import FreeCADGui
+    def task_panel(self, obj):
         from nurbs_wb.gui.curve_taskpanel import CurveTaskPanel
-        FreeCADGui.Control.showDialog(CurveTaskPanel(vobj.Object, via_edit=True))
-        return True
+        return CurveTaskPanel(obj, via_edit=True)
 
-    def unsetEdit(self, vobj, mode=0):
-        if mode != 0:
-            return None
-        import FreeCADGui
-        FreeCADGui.Control.closeDialog()
-        return True
 
-    def doubleClicked(self, vobj):
-        import FreeCADGui
-        if FreeCADGui.Control.activeDialog():
-            return False
-        FreeCADGui.ActiveDocument.setEdit(vobj.Object.Name, 0)
-        return True
-
-    def setupContextMenu(self, vobj, menu):
-        from PySide import QtGui
-        action = QtGui.QAction("Edit interpolated curve", menu)
-        action.triggered.connect(lambda: self.doubleClicked(vobj))
-        menu.addAction(action)
-
-    def dumps(self):
-        return None
-
-    def loads(self, state):
-        return None
-
-    __getstate__ = dumps
-    __setstate__ = loads
+VIEW_PROPERTIES = (
+    ("App::PropertyBool", "ShowControlPolygon", "Interpolated curve",
+     "Show the poles and the control polygon"),
+    ("App::PropertyBool", "ShowDataPoints", "Interpolated curve",
+     "Show the data points the curve interpolates"),
+)
 
 
 def _add_view_properties(vobj):
-    if "ShowControlPolygon" not in vobj.PropertiesList:
-        vobj.addProperty("App::PropertyBool", "ShowControlPolygon", "Interpolated curve",
-                         "Show the poles and the control polygon")
-        vobj.ShowControlPolygon = True
-    if "ShowDataPoints" not in vobj.PropertiesList:
-        vobj.addProperty("App::PropertyBool", "ShowDataPoints", "Interpolated curve",
-                         "Show the data points the curve interpolates")
-        vobj.ShowDataPoints = True
+    for name in add_properties(vobj, VIEW_PROPERTIES):   # both shown by default
+        setattr(vobj, name, True)

@@ -3,9 +3,10 @@ circle, approximated curve, Bézier patches): the standard Part display plus the
 own icon, thicker lines for curves and the data points of approximations as markers.
 """
 import nurbs_wb
+from nurbs_wb.gui.vp_base import ViewProviderBase
 
 
-class TeachingViewProvider:
+class TeachingViewProvider(ViewProviderBase):
     """Part view provider with an icon chosen per object kind (stored as a property)."""
 
     def __init__(self, vobj, icon="NurbsWB_ControlPolygonCurve"):
@@ -23,9 +24,6 @@ class TeachingViewProvider:
         except Exception:  # a display property missing on some versions: keep defaults
             pass
 
-    def attach(self, vobj):
-        self.Object = vobj.Object
-
     def getIcon(self):
         vobj = getattr(getattr(self, "Object", None), "ViewObject", None)
         name = getattr(vobj, "IconName", "") if vobj is not None else ""
@@ -40,12 +38,3 @@ class TeachingViewProvider:
             if target is not None and target.isDerivedFrom("Sketcher::SketchObject"):
                 out.append(target)
         return out
-
-    def dumps(self):
-        return None
-
-    def loads(self, state):
-        return None
-
-    __getstate__ = dumps
-    __setstate__ = loads

@@ -178,8 +178,8 @@ def _choose_columns(columns, header_cols):
     if columns is not None:
         cols = [int(c) for c in columns]
         if len(cols) not in (2, 3) or min(cols) < 0:
-            raise FileFormatError("columns must be 2 or 3 non-negative column indices, got %r"
-                                  % (columns,))
+            raise FileFormatError("columns must be 2 or 3 non-negative column indices, got %s"
+                                  % (cols,))
         return cols
     return header_cols
 

@@ -397,14 +397,14 @@ def test_crosscheck_deviation_agrees_with_bruteforce_quality_measure(options):
     from nurbs_wb.core.interpolate import interpolate_curve
     from nurbs_wb.core.quality import curve_to_curve_deviation
     from nurbs_wb.fc.convert import curve_from_part
-    from nurbs_wb.fc.curves import _clamped_copy, occ_crosscheck
+    from nurbs_wb.fc.curves import occ_crosscheck
     pts = DATA
     if options.get("closed"):
         a = np.linspace(0, 2 * np.pi, 9, endpoint=False)
         pts = np.c_[30 * np.cos(a), 20 * np.sin(a), 3 * np.sin(2 * a)]
     curve, build = interpolate_curve(pts, **options)
     check = occ_crosscheck(pts, curve, build)
-    ref = curve_to_curve_deviation(curve, curve_from_part(_clamped_copy(check["occ_curve"])),
+    ref = curve_to_curve_deviation(curve, curve_from_part(check["occ_curve"]),
                                    samples_per_span=64)
     assert check["max_deviation"] == pytest.approx(ref.max, rel=1e-3, abs=1e-12)
     assert len(check["per_span"]) == len(curve.span_parameters()) - 1

@@ -1,0 +1,118 @@
+"""What the workbench commands share: resources, the selection as links, error reports,
+file dialogs, and "create an object in one undo step, then edit it in its task panel".
+"""
+import FreeCAD
+
+import nurbs_wb
+from nurbs_wb.errors import NurbsError
+
+#: non-modal dialogs and message boxes kept alive (Qt would delete them otherwise)
+OPEN_DIALOGS = []
+
+
+class Command:
+    """A command named ``name`` (also its icon), with ``menu`` text and ``tip``; active
+    when a document is open (``needs_document``) and, with ``needs_selection``, when
+    something is selected."""
+
+    name = ""
+    menu = ""
+    tip = ""
+    needs_document = True
+    needs_selection = False
+
+    def GetResources(self):
+        return {"Pixmap": nurbs_wb.icon_path(self.name), "MenuText": self.menu,
+                "ToolTip": self.tip}
+
+    def IsActive(self):
+        if self.needs_document and FreeCAD.ActiveDocument is None:
+            return False
+        if self.needs_selection:
+            import FreeCADGui
+            return bool(FreeCADGui.Selection.getSelection())
+        return True
+
+
+def selection_links(prefixes=("Vertex", "Edge")):
+    """``PropertyLinkSubList`` value of the selection, in selection order.
+
+    Whole objects give ``(obj, "")``; picked sub-elements whose names start with one of
+    ``prefixes`` (None: any) give ``(obj, ["Vertex3", "Vertex1", ...])`` in pick order.
+    """
+    import FreeCADGui
+    links = []
+    for sel in FreeCADGui.Selection.getSelectionEx():
+        subs = [s for s in sel.SubElementNames
+                if s and (prefixes is None or s.startswith(prefixes))]
+        links.append((sel.Object, subs if subs else ""))
+    return links
+
+
+def selection_or_file(ask_file):
+    """``(links, path)``: the selection's links, or (nothing selected) ``(None, path)`` of a
+    file chosen with ``ask_file()``; None if that dialog is cancelled."""
+    links = selection_links()
+    if links:
+        return links, None
+    path = ask_file()
+    return (None, path) if path else None
+
+
+def report_error(message, title="NURBS workbench"):
+    """Report view + a non-modal message box (never blocks a script or a test)."""
+    FreeCAD.Console.PrintError("%s: %s\n" % (title, message))
+    if FreeCAD.GuiUp:
+        from PySide import QtGui
+        import FreeCADGui
+        box = QtGui.QMessageBox(QtGui.QMessageBox.Warning, title, str(message),
+                                QtGui.QMessageBox.Ok, FreeCADGui.getMainWindow())
+        box.setModal(False)
+        box.show()
+        OPEN_DIALOGS.append(box)
+
+
+def ask_open_file(caption, file_filter):
+    """Path chosen in a file dialog, or '' if cancelled."""
+    from PySide import QtGui
+    import FreeCADGui
+    result = QtGui.QFileDialog.getOpenFileName(FreeCADGui.getMainWindow(), caption, "",
+                                               file_filter)
+    return result[0] if isinstance(result, tuple) else result
+
+
+def create_in_transaction(doc, title, build):
+    """Open the transaction ``title`` and return ``build()`` (recomputed).
+
+    A ``NurbsError`` aborts the transaction, is reported and gives None; any other error
+    aborts and propagates.  On success the transaction stays open: commit it, or hand it
+    to a task panel with :func:`edit_new_object`.
+    """
+    doc.openTransaction(title)
+    try:
+        obj = build()
+        doc.recompute()
+    except NurbsError as exc:
+        doc.abortTransaction()
+        report_error(str(exc), title)
+        return None
+    except Exception:
+        doc.abortTransaction()
+        raise
+    return obj
+
+
+def edit_new_object(doc, obj, panel_class):
+    """Show ``panel_class(obj, new=True)``, which finishes the open transaction (OK/Cancel).
+
+    If another task panel is open the transaction is committed instead (no live editing)
+    and None is returned; else the panel.
+    """
+    import FreeCADGui
+    FreeCADGui.Selection.clearSelection()
+    if FreeCADGui.Control.activeDialog():
+        doc.commitTransaction()
+        return None
+    panel = panel_class(obj, new=True)
+    FreeCADGui.Control.showDialog(panel)
+    return panel

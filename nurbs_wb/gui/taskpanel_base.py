@@ -1,0 +1,128 @@
+"""The task panel of one object: live preview, summary text, OK / Cancel as ONE undo step.
+
+Every edit sets a property and recomputes the object (a failed build keeps the last good
+shape); the summary below the controls shows the results or the error.  The transaction is
+opened by the command that created the object (``new=True``: Cancel removes it) or by the
+panel itself when an existing object is edited (Cancel restores every property).
+Subclasses build their controls with the ``add_*`` helpers and define :meth:`summary`.
+"""
+
+
+class ObjectTaskPanel:
+    """``self.form`` + accept/reject for one object (see the module docstring)."""
+
+    #: window title, also the title of the warning shown on OK with an invalid build
+    title = ""
+    #: that warning, ``%s`` = the object's status string
+    invalid_message = "The object cannot be built with these settings:\n%s\nChange a " \
+                      "method or Cancel."
+
+    def __init__(self, obj, new=False, via_edit=False):
+        from PySide import QtGui
+        self.obj = obj
+        self.doc = obj.Document
+        self.new = new
+        self.via_edit = via_edit
+        if not new:  # the command opened the transaction of a new object already
+            self.doc.openTransaction("Edit %s" % obj.Label)
+        self.form = QtGui.QWidget()
+        self.form.setWindowTitle(self.title)
+
+    # -- controls ----------------------------------------------------------------------
+    def add_combos(self, layout, combos):
+        """One combo box per ``(property, label)`` of an enumeration; returns them by name."""
+        from PySide import QtGui
+        boxes = {}
+        for prop, label in combos:
+            box = QtGui.QComboBox()
+            box.addItems(list(self.obj.getEnumerationsOfProperty(prop)))
+            box.setToolTip(self.obj.getDocumentationOfProperty(prop))
+            box.setCurrentIndex(box.findText(str(getattr(self.obj, prop))))
+            box.currentIndexChanged.connect(
+                lambda _i, p=prop, b=box: self.set_property(p, b.currentText()))
+            layout.addRow(label, box)
+            boxes[prop] = box
+        return boxes
+
+    def add_checks(self, layout, checks):
+        """One check box per ``(property, label)`` of a boolean; returns them by name."""
+        from PySide import QtGui
+        boxes = {}
+        for prop, label in checks:
+            box = QtGui.QCheckBox(label)
+            box.setChecked(bool(getattr(self.obj, prop)))
+            box.setToolTip(self.obj.getDocumentationOfProperty(prop))
+            box.toggled.connect(lambda v, p=prop: self.set_property(p, bool(v)))
+            layout.addRow(box)
+            boxes[prop] = box
+        return boxes
+
+    def add_spins(self, layout, spins):
+        """One spin box per ``(property, label, min, max)`` of an integer; returns them."""
+        from PySide import QtGui
+        boxes = {}
+        for prop, label, lo, hi in spins:
+            spin = QtGui.QSpinBox()
+            spin.setRange(lo, hi)
+            spin.setValue(int(getattr(self.obj, prop)))
+            spin.setToolTip(self.obj.getDocumentationOfProperty(prop))
+            spin.valueChanged.connect(lambda v, p=prop: self.set_property(p, int(v)))
+            layout.addRow(label, spin)
+            boxes[prop] = spin
+        return boxes
+
+    def add_info(self, min_height):
+        """The read-only summary text (added to the layout by the caller), filled now."""
+        from PySide import QtGui
+        self.info = QtGui.QPlainTextEdit()
+        self.info.setReadOnly(True)
+        self.info.setMinimumHeight(min_height)
+        return self.info
+
+    # -- live preview ------------------------------------------------------------------
+    def set_property(self, prop, value):
+        """Set one property and recompute (a failed build keeps the last good shape)."""
+        if getattr(self.obj, prop) != value:
+            setattr(self.obj, prop, value)
+            self.obj.recompute()
+        self.update_info()
+
+    def summary(self):
+        """Plain-text report of the last build shown below the controls."""
+        raise NotImplementedError
+
+    def update_info(self):
+        self.info.setPlainText(self.summary())
+
+    # -- buttons -----------------------------------------------------------------------
+    def getStandardButtons(self):
+        from PySide import QtGui
+        return int(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
+
+    def warn_invalid(self, message):
+        """Tell why OK was refused (a warning box over the panel)."""
+        from PySide import QtGui
+        QtGui.QMessageBox.warning(self.form, self.title, message)
+
+    def accept(self):
+        self.doc.recompute()
+        if not self.obj.isValid():
+            self.warn_invalid(self.invalid_message % self.obj.getStatusString())
+            self.update_info()
+            return False
+        self.doc.commitTransaction()
+        self._close()
+        return True
+
+    def reject(self):
+        self.doc.abortTransaction()
+        self.doc.recompute()
+        self._close()
+        return True
+
+    def _close(self):
+        import FreeCADGui
+        if self.via_edit:
+            FreeCADGui.ActiveDocument.resetEdit()
+        else:
+            FreeCADGui.Control.closeDialog()

@@ -1,0 +1,130 @@
+"""What the view providers share: icon, no pickled state, editing in a task panel, and
+the Coin nodes of point markers and polylines.
+
+* :class:`ViewProviderBase`: keeps ``Object``/``ViewObject`` on attach, ``getIcon`` from
+  the class attribute ``icon``, ``dumps``/``loads`` save nothing
+  (:class:`nurbs_wb.features.base.NoSavedState`).
+* :class:`EditableViewProvider`: ``setEdit`` shows ``task_panel(obj)`` (double click or
+  the context-menu action ``edit_text``), ``unsetEdit`` closes it.
+* :func:`polyline_switch`, :func:`markers_switch`, :func:`set_points`,
+  :func:`set_polylines`, :func:`show`: the Coin pieces (``pivy.coin`` passed in, so this
+  module imports without a GUI).
+"""
+import nurbs_wb
+from nurbs_wb.features.base import NoSavedState
+
+
+class ViewProviderBase(NoSavedState):
+    """Icon ``icon`` (a name under resources/icons), no state of its own."""
+
+    icon = "NurbsWB"
+
+    def __init__(self, vobj):
+        vobj.Proxy = self
+
+    def attach(self, vobj):
+        self.Object = vobj.Object
+        self.ViewObject = vobj
+
+    def getIcon(self):
+        return nurbs_wb.icon_path(self.icon)
+
+
+class EditableViewProvider(ViewProviderBase):
+    """Edits the object in ``task_panel(obj)`` (double click, or ``edit_text`` in the menu)."""
+
+    edit_text = "Edit"
+
+    def task_panel(self, obj):
+        """The task panel editing ``obj`` (opened by ``setEdit``)."""
+        raise NotImplementedError
+
+    def setEdit(self, vobj, mode=0):
+        if mode != 0:
+            return None
+        import FreeCADGui
+        FreeCADGui.Control.showDialog(self.task_panel(vobj.Object))
+        return True
+
+    def unsetEdit(self, vobj, mode=0):
+        if mode != 0:
+            return None
+        import FreeCADGui
+        FreeCADGui.Control.closeDialog()
+        return True
+
+    def doubleClicked(self, vobj):
+        import FreeCADGui
+        if FreeCADGui.Control.activeDialog():
+            return False
+        FreeCADGui.ActiveDocument.setEdit(vobj.Object.Name, 0)
+        return True
+
+    def setupContextMenu(self, vobj, menu):
+        from PySide import QtGui
+        action = QtGui.QAction(self.edit_text, menu)
+        action.triggered.connect(lambda: self.doubleClicked(vobj))
+        menu.addAction(action)
+
+
+# -- Coin nodes ---------------------------------------------------------------------------
+
+def _switch(coin, nodes):
+    switch = coin.SoSwitch()
+    sep = coin.SoSeparator()
+    for node in nodes:
+        sep.addChild(node)
+    switch.addChild(sep)
+    return switch
+
+
+def _color(coin, rgb):
+    color = coin.SoBaseColor()
+    color.rgb.setValue(*rgb)
+    return color
+
+
+def _markers(coin, kind):
+    markers = coin.SoMarkerSet()
+    markers.markerIndex = getattr(coin.SoMarkerSet, kind, 0)
+    return markers
+
+
+def polyline_switch(coin, rgb, line_width=1.0, pattern=None, marker=None):
+    """``(switch, coords, lines)``: polylines in colour ``rgb``, optionally dashed
+    (``pattern``) and with a ``marker`` (e.g. ``"SQUARE_FILLED_7_7"``) at each vertex."""
+    style = coin.SoDrawStyle()
+    style.lineWidth = line_width
+    if pattern is not None:
+        style.linePattern = pattern
+    coords, lines = coin.SoCoordinate3(), coin.SoLineSet()
+    nodes = [_color(coin, rgb), style, coords, lines]
+    if marker:
+        nodes.append(_markers(coin, marker))
+    return _switch(coin, nodes), coords, lines
+
+
+def markers_switch(coin, rgb, marker="CIRCLE_FILLED_7_7"):
+    """``(switch, coords)``: point markers in colour ``rgb``."""
+    coords = coin.SoCoordinate3()
+    return _switch(coin, [_color(coin, rgb), coords, _markers(coin, marker)]), coords
+
+
+def set_points(coords, xyz):
+    """Replace the points of an ``SoCoordinate3`` by ``xyz`` ``[(x, y, z)]``."""
+    coords.point.deleteValues(0)
+    if len(xyz):
+        coords.point.setValues(0, len(xyz), xyz)
+
+
+def set_polylines(coords, lines, xyz, counts):
+    """Polylines of ``counts`` consecutive points of ``xyz`` each."""
+    set_points(coords, xyz)
+    lines.numVertices.deleteValues(0)
+    if len(xyz) and len(counts):
+        lines.numVertices.setValues(0, len(counts), counts)
+
+
+def show(switch, visible):
+    """Show or hide the children of an ``SoSwitch``."""
+    switch.whichChild = 0 if visible else -1
