@@ -14,7 +14,7 @@ import numpy as np
 from nurbs_wb.core.approximate import KNOT_METHODS, approximate_curve
 from nurbs_wb.core.parameterisation import PARAMETERISATIONS, TANGENT_METHODS_NEEDED
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, add_feature, add_properties, set_enumeration
+from nurbs_wb.features.base import FeatureProxy, attach_view_provider, add_feature, add_properties, set_enumeration
 from nurbs_wb.fc.convert import curve_to_part, to_array, to_vector
 
 OUTPUTS = ("MaxResidual", "RMSResidual", "NumberOfDataPoints", "Residuals", "Summary",
@@ -70,6 +70,8 @@ PROPERTIES = (
 
 class ApproximatedCurve(FeatureProxy):
     """Proxy: least-squares B-spline through data points."""
+
+    VIEW_PROVIDER = ("nurbs_wb.gui.vp_teaching", "TeachingViewProvider", ("NurbsWB_ApproximateCurve",))
 
     def __init__(self, obj):
         add_properties(obj, PROPERTIES, OUTPUTS)
@@ -140,8 +142,6 @@ def make_approximated_curve(source, n_poles=None, degree=3, parameterisation="CL
     if weights is not None:
         obj.PointWeights = [float(w) for w in weights]
     obj.InterpolateEnds = bool(interpolate_ends)
-    if FreeCAD.GuiUp:
-        from nurbs_wb.gui.vp_teaching import TeachingViewProvider
-        TeachingViewProvider(obj.ViewObject, "NurbsWB_ApproximateCurve")
+    attach_view_provider(obj)
     obj.Document.recompute()
     return obj

@@ -124,7 +124,31 @@ class NoSavedState:
 
 
 class FeatureProxy(NoSavedState):
-    """Base of the feature proxies (``obj.Proxy`` re-bound when a document is restored)."""
+    """Base of the feature proxies (``obj.Proxy`` re-bound when a document is restored).
+
+    ``VIEW_PROVIDER = ("module", "Class", args)`` names the view provider that
+    :func:`attach_view_provider` attaches when the GUI is up; a document made headless
+    (no view providers saved) gets it when it is opened in the GUI.
+    """
+
+    VIEW_PROVIDER = None
 
     def onDocumentRestored(self, obj):
         obj.Proxy = self
+        attach_view_provider(obj)
+
+
+def attach_view_provider(obj, *args):
+    """Attach ``obj.Proxy.VIEW_PROVIDER`` if the GUI is up and the object has none yet.
+
+    ``args`` (default: the ones in ``VIEW_PROVIDER``) go to the view provider's
+    constructor after the view object.  Returns True if one was attached.
+    """
+    spec = getattr(getattr(obj, "Proxy", None), "VIEW_PROVIDER", None)
+    vobj = getattr(obj, "ViewObject", None) if FreeCAD.GuiUp else None
+    if spec is None or vobj is None or getattr(vobj, "Proxy", None) is not None:
+        return False
+    import importlib
+    module, cls, default_args = spec
+    getattr(importlib.import_module(module), cls)(vobj, *(args or default_args))
+    return True

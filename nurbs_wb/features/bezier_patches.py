@@ -13,7 +13,7 @@ import FreeCAD
 import numpy as np
 
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, add_feature, add_properties
+from nurbs_wb.features.base import FeatureProxy, attach_view_provider, add_feature, add_properties
 from nurbs_wb.fc.bpt_import import patches_shape
 from nurbs_wb.io.bpt import read_bpt
 
@@ -84,6 +84,8 @@ PROPERTIES = (
 class BezierPatches(FeatureProxy):
     """Proxy: the patches of a .bpt file (re-read on recompute)."""
 
+    VIEW_PROVIDER = ("nurbs_wb.gui.vp_teaching", "TeachingViewProvider", ("NurbsWB_ImportBPT",))
+
     def __init__(self, obj):
         add_properties(obj, PROPERTIES, OUTPUTS)
         obj.Sew = True
@@ -119,9 +121,7 @@ def make_bezier_patches(path, doc=None, name="BezierPatches", sew=True, check_co
     obj.Sew = bool(sew)
     obj.CheckContinuity = bool(check_continuity)
     obj.Label = os.path.splitext(os.path.basename(os.fspath(path)))[0] or name
-    if FreeCAD.GuiUp:
-        from nurbs_wb.gui.vp_teaching import TeachingViewProvider
-        TeachingViewProvider(obj.ViewObject, "NurbsWB_ImportBPT")
+    attach_view_provider(obj)
     obj.Document.recompute()
     return obj
 

@@ -19,7 +19,7 @@ import numpy as np
 from nurbs_wb.core.bezier import bezier_split, de_boor, de_casteljau
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, add_feature, add_properties, set_enumeration
+from nurbs_wb.features.base import FeatureProxy, attach_view_provider, add_feature, add_properties, set_enumeration
 from nurbs_wb.fc.convert import bezier_curve_to_part, curve_to_part, to_array, to_vector
 
 CURVE_TYPES = ("Bezier", "BSpline", "NURBS")
@@ -171,6 +171,8 @@ PROPERTIES = (
 class ControlPolygonCurve(FeatureProxy):
     """Proxy: Bézier / B-spline / NURBS curve on editable control points."""
 
+    VIEW_PROVIDER = ("nurbs_wb.gui.vp_teaching", "TeachingViewProvider", ("NurbsWB_ControlPolygonCurve",))
+
     def __init__(self, obj):
         add_properties(obj, PROPERTIES, OUTPUTS)
         set_enumeration(obj, "CurveType", CURVE_TYPES, CURVE_TYPES[0])
@@ -248,9 +250,7 @@ def make_control_polygon_curve(points, curve_type="Bezier", degree=3,
         obj.Weights = [float(w) for w in weights]
     obj.ShowDeCasteljau = bool(show_de_casteljau)
     obj.Parameter = float(t)
-    if FreeCAD.GuiUp:
-        from nurbs_wb.gui.vp_teaching import TeachingViewProvider
-        TeachingViewProvider(obj.ViewObject, "NurbsWB_ControlPolygonCurve")
+    attach_view_provider(obj)
     obj.Document.recompute()
     return obj
 

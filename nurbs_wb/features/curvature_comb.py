@@ -9,7 +9,7 @@ recompute whenever its source changes.
 import FreeCAD
 
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, add_feature, add_properties
+from nurbs_wb.features.base import FeatureProxy, attach_view_provider, add_feature, add_properties
 from nurbs_wb.fc import comb_data
 from nurbs_wb.fc.convert import to_vectors
 
@@ -37,6 +37,8 @@ PROPERTIES = (
 
 class CurvatureComb(FeatureProxy):
     """Proxy of the curvature comb display object."""
+
+    VIEW_PROVIDER = ("nurbs_wb.gui.vp_curvature_comb", "ViewProviderCurvatureComb", ())
 
     def __init__(self, obj):
         add_properties(obj, PROPERTIES, OUTPUTS)
@@ -90,9 +92,7 @@ def make_curvature_comb(source_obj, sub_elements=None, scale=None, density=100,
         scale = comb_data.auto_scale(shapes, unit)
     obj.Scale = float(scale)
     obj.Label = "Comb_" + source_obj.Label
-    if FreeCAD.GuiUp:
-        from nurbs_wb.gui.vp_curvature_comb import ViewProviderCurvatureComb
-        ViewProviderCurvatureComb(obj.ViewObject)
+    attach_view_provider(obj)
     obj.recompute()
     return obj
 

@@ -10,7 +10,7 @@ Usable as the source of a resampled curve.
 import FreeCAD
 
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, add_feature, add_properties
+from nurbs_wb.features.base import FeatureProxy, attach_view_provider, add_feature, add_properties
 
 OUTPUTS = ("AchievedDeviation", "PoleCount", "Winding", "InflectionLength")
 
@@ -45,6 +45,8 @@ PROPERTIES = (
 
 class GCSCurve(FeatureProxy):
     """Proxy of the GCS curve object (``Part::FeaturePython``)."""
+
+    VIEW_PROVIDER = ("nurbs_wb.gui.vp_spacing", "ViewProviderGCSCurve", ())
 
     def __init__(self, obj):
         add_properties(obj, PROPERTIES, OUTPUTS)
@@ -83,8 +85,6 @@ def make_gcs_curve(S, r, k0, k1, tolerance=1e-7, doc=None):
     obj.Kappa0 = float(k0)
     obj.Kappa1 = float(k1)
     obj.Tolerance = float(tolerance)
-    if FreeCAD.GuiUp:
-        from nurbs_wb.gui.vp_spacing import ViewProviderGCSCurve
-        ViewProviderGCSCurve(obj.ViewObject)
+    attach_view_provider(obj)
     obj.recompute()
     return obj

@@ -34,7 +34,8 @@ from nurbs_wb.core.magnitudes import MAGNITUDES
 from nurbs_wb.core.parameterisation import PARAMETERISATIONS
 from nurbs_wb.core.tangents import TANGENT_METHODS
 from nurbs_wb.errors import InputError, NurbsError
-from nurbs_wb.features.base import (FeatureProxy, add_feature, finite_or_minus_one,
+from nurbs_wb.features.base import (FeatureProxy, add_feature, attach_view_provider,
+                                    finite_or_minus_one,
                                     has_proxy_type, removed_on_error, resolve_path, set_option,
                                     setup_properties)
 from nurbs_wb.fc.convert import curve_to_part, to_vectors
@@ -156,6 +157,8 @@ ENUMERATIONS = {"Parameterisation": PARAMETERISATIONS, "Magnitudes": MAGNITUDES,
 class InterpolatedCurve(FeatureProxy):
     """Proxy of the interpolated curve (never rename: files store this class path)."""
 
+    VIEW_PROVIDER = ("nurbs_wb.gui.vp_interpolated_curve", "ViewProviderInterpolatedCurve", ())
+
     Type = TYPE
 
     def __init__(self, obj):
@@ -176,6 +179,7 @@ class InterpolatedCurve(FeatureProxy):
 
     def onDocumentRestored(self, obj):
         _add_properties(obj, set_defaults=False)
+        super().onDocumentRestored(obj)
 
 
 # -- property set-up -------------------------------------------------------------------
@@ -367,9 +371,7 @@ def make_interpolated_curve(source=None, points=None, file=None, doc=None,
                 [[p[0], p[1], p[2] if len(p) > 2 else 0.0] for p in points], dtype=float))
         apply_options(obj, options)
         obj.Proxy.execute(obj)
-    if FreeCAD.GuiUp:
-        from nurbs_wb.gui.vp_interpolated_curve import ViewProviderInterpolatedCurve
-        ViewProviderInterpolatedCurve(obj.ViewObject)
+    attach_view_provider(obj)
     return obj
 
 

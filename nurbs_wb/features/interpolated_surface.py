@@ -27,7 +27,8 @@ from nurbs_wb.core.surface_interpolate import interpolate_surface
 from nurbs_wb.core.tangents import TANGENT_METHODS
 from nurbs_wb.core.twist import CORNER_LABELS, TWIST_METHODS, twist_method_doc
 from nurbs_wb.errors import InputError, NurbsError
-from nurbs_wb.features.base import (FeatureProxy, add_feature, finite_or_minus_one,
+from nurbs_wb.features.base import (FeatureProxy, add_feature, attach_view_provider,
+                                    finite_or_minus_one,
                                     has_proxy_type, removed_on_error, resolve_path, set_option,
                                     setup_properties)
 from nurbs_wb.fc.convert import surface_to_part, to_vectors
@@ -114,6 +115,8 @@ ENUMERATIONS = {"Parameterisation": PARAMETERISATIONS, "Magnitudes": SURFACE_MAG
 class InterpolatedSurface(FeatureProxy):
     """Proxy of the interpolated surface (never rename: files store this class path)."""
 
+    VIEW_PROVIDER = ("nurbs_wb.gui.vp_interpolated_surface", "ViewProviderInterpolatedSurface", ())
+
     Type = TYPE
 
     def __init__(self, obj):
@@ -126,6 +129,7 @@ class InterpolatedSurface(FeatureProxy):
 
     def onDocumentRestored(self, obj):
         _add_properties(obj, set_defaults=False)
+        super().onDocumentRestored(obj)
 
 
 def _add_properties(obj, set_defaults):
@@ -272,9 +276,7 @@ def make_interpolated_surface(source=None, file=None, grid=None, doc=None,
             obj.GridColumns = int(g.shape[1])
         apply_options(obj, options)
         obj.Proxy.execute(obj)
-    if FreeCAD.GuiUp:
-        from nurbs_wb.gui.vp_interpolated_surface import ViewProviderInterpolatedSurface
-        ViewProviderInterpolatedSurface(obj.ViewObject)
+    attach_view_provider(obj)
     return obj
 
 

@@ -14,7 +14,7 @@ import Part
 
 from nurbs_wb.core.nsided import fill_nsided, g2_diagnostic
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, add_feature, add_properties
+from nurbs_wb.features.base import FeatureProxy, attach_view_provider, add_feature, add_properties
 from nurbs_wb.fc.bpt_import import patches_shape
 from nurbs_wb.fc.convert import bezier_curve_to_part, to_array, to_vector
 from nurbs_wb.fc.fill_sources import boundary_sides, edges_from_links
@@ -114,6 +114,8 @@ PROPERTIES = (
 class NSidedFill(FeatureProxy):
     """Proxy of the N-sided fill (never rename: files store this class path)."""
 
+    VIEW_PROVIDER = ("nurbs_wb.gui.vp_nsided_fill", "ViewProviderNSidedFill", ())
+
     def __init__(self, obj):
         add_properties(obj, PROPERTIES, OUTPUTS)
         obj.Samples = 33
@@ -177,8 +179,6 @@ def make_nsided_fill(edges, centre=None, split=None, doc=None, name="NSidedFill"
     if centre is not None:
         obj.UseCentre = True
         obj.Centre = to_vector(centre)
-    if FreeCAD.GuiUp:
-        from nurbs_wb.gui.vp_nsided_fill import ViewProviderNSidedFill
-        ViewProviderNSidedFill(obj.ViewObject)
+    attach_view_provider(obj)
     obj.Document.recompute()
     return obj

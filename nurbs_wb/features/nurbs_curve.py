@@ -17,14 +17,8 @@ import numpy as np
 from nurbs_wb.core import conics
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, add_feature, add_properties
+from nurbs_wb.features.base import FeatureProxy, attach_view_provider, add_feature, add_properties
 from nurbs_wb.fc.convert import curve_to_part, to_array, to_vector
-
-
-def _attach_vp(obj, icon):
-    if FreeCAD.GuiUp:
-        from nurbs_wb.gui.vp_teaching import TeachingViewProvider
-        TeachingViewProvider(obj.ViewObject, icon)
 
 
 def nurbs_from_data(poles, weights, knots, degree):
@@ -69,6 +63,8 @@ NURBS_CURVE_PROPERTIES = (
 class NurbsCurve(FeatureProxy):
     """Proxy: NURBS curve from poles, weights and a flat knot vector."""
 
+    VIEW_PROVIDER = ("nurbs_wb.gui.vp_teaching", "TeachingViewProvider", ("NurbsWB_NurbsCurve",))
+
     def __init__(self, obj):
         add_properties(obj, NURBS_CURVE_PROPERTIES, ("IsRational", "NumberOfPoles"))
         obj.Degree = (2, 1, 25, 1)
@@ -92,6 +88,8 @@ CONIC_PROPERTIES = (
 
 class Conic(FeatureProxy):
     """Proxy: quadratic rational segment with weights (1, w, 1)."""
+
+    VIEW_PROVIDER = ("nurbs_wb.gui.vp_teaching", "TeachingViewProvider", ("NurbsWB_Conic",))
 
     def __init__(self, obj):
         add_properties(obj, CONIC_PROPERTIES, ("ConicType",))
@@ -125,6 +123,8 @@ CIRCLE_PROPERTIES = (
 class NurbsCircle(FeatureProxy):
     """Proxy: exact circle or arc as a rational quadratic B-spline."""
 
+    VIEW_PROVIDER = ("nurbs_wb.gui.vp_teaching", "TeachingViewProvider", ("NurbsWB_Circle",))
+
     def __init__(self, obj):
         add_properties(obj, CIRCLE_PROPERTIES, ("NumberOfPoles", "MaxRadiusError"))
         obj.Radius = 1.0
@@ -152,7 +152,7 @@ def make_nurbs_curve(poles, weights=None, knots=None, degree=2, doc=None, name="
     obj.Weights = [] if weights is None else [float(w) for w in weights]
     obj.Knots = [] if knots is None else [float(k) for k in knots]
     obj.Degree = int(degree)
-    _attach_vp(obj, "NurbsWB_NurbsCurve")
+    attach_view_provider(obj)
     obj.Document.recompute()
     return obj
 
@@ -171,7 +171,7 @@ def make_conic(poles=None, weight=1.0, doc=None, name="Conic"):
     P = conics.REPORT_CONIC_POLES if poles is None else poles
     obj.Poles = [to_vector(p) for p in np.asarray(P, dtype=float)]
     obj.Weight = float(weight)
-    _attach_vp(obj, "NurbsWB_Conic")
+    attach_view_provider(obj)
     obj.Document.recompute()
     obj.Label = "Conic (%s, w=%g)" % (obj.ConicType or "?", weight)
     return obj
@@ -193,6 +193,6 @@ def make_circle(center=(0.0, 0.0, 0.0), radius=1.0, start_deg=0.0, end_deg=360.0
     obj.XDirection = to_vector(xdir)
     obj.StartAngle = float(start_deg)
     obj.EndAngle = float(end_deg)
-    _attach_vp(obj, "NurbsWB_Circle")
+    attach_view_provider(obj)
     obj.Document.recompute()
     return obj

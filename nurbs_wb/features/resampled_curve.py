@@ -12,7 +12,7 @@ edge and the points as vertices.
 import FreeCAD
 
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, add_feature, add_properties, set_enumeration
+from nurbs_wb.features.base import FeatureProxy, attach_view_provider, add_feature, add_properties, set_enumeration
 
 COUNT_MODES = ("fixed", "winding", "tolerance")
 OUTPUTS = ("Points", "PointCount", "MaxPositionalError", "MaxCurvatureError", "Condition",
@@ -118,6 +118,8 @@ PROPERTIES = (
 class ResampledCurve(FeatureProxy):
     """Proxy of the resampled curve (``Part::FeaturePython``)."""
 
+    VIEW_PROVIDER = ("nurbs_wb.gui.vp_spacing", "ViewProviderResampledCurve", ())
+
     def __init__(self, obj):
         add_properties(obj, PROPERTIES, OUTPUTS)
         set_enumeration(obj, "Spacing", _spacing_methods(), "cpd")
@@ -202,8 +204,6 @@ def make_resampled_curve(source_edge_link, spacing="cpd", count_mode="fixed", co
     obj.Parameterisation = parameterisation
     obj.Magnitudes = magnitudes
     obj.Label = "Resampled_" + src_obj.Label
-    if FreeCAD.GuiUp:
-        from nurbs_wb.gui.vp_spacing import ViewProviderResampledCurve
-        ViewProviderResampledCurve(obj.ViewObject)
+    attach_view_provider(obj)
     obj.recompute()
     return obj
