@@ -150,5 +150,9 @@ def attach_view_provider(obj, *args):
         return False
     import importlib
     module, cls, default_args = spec
-    getattr(importlib.import_module(module), cls)(vobj, *(args or default_args))
+    vp = getattr(importlib.import_module(module), cls)(vobj, *(args or default_args))
+    # attached late (document restored): select the view provider's own display mode
+    default_mode = getattr(vobj.Proxy or vp, "getDefaultDisplayMode", None)
+    if default_mode is not None and default_mode() in vobj.listDisplayModes():
+        vobj.DisplayMode = default_mode()
     return True

@@ -50,8 +50,10 @@ class ViewProviderInterpolatedCurve(EditableViewProvider):
     def _apply_switches(self, vobj):
         if not hasattr(self, "polygon_switch"):
             return
-        show(self.polygon_switch, getattr(vobj, "ShowControlPolygon", False))
-        show(self.points_switch, getattr(vobj, "ShowDataPoints", False))
+        # the overlays hang under RootNode, so they follow the object's visibility here
+        visible = bool(getattr(vobj, "Visibility", True))
+        show(self.polygon_switch, visible and getattr(vobj, "ShowControlPolygon", False))
+        show(self.points_switch, visible and getattr(vobj, "ShowDataPoints", False))
 
     def _refresh(self, obj):
         if not hasattr(self, "polygon_coords"):
@@ -67,7 +69,7 @@ class ViewProviderInterpolatedCurve(EditableViewProvider):
             self._refresh(obj)
 
     def onChanged(self, vobj, prop):
-        if prop in ("ShowControlPolygon", "ShowDataPoints"):
+        if prop in ("ShowControlPolygon", "ShowDataPoints", "Visibility"):
             self._apply_switches(vobj)
 
     def task_panel(self, obj):

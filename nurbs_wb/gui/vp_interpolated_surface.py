@@ -50,8 +50,10 @@ class ViewProviderInterpolatedSurface(EditableViewProvider):
     def _apply_switches(self, vobj):
         if not hasattr(self, "net_switch"):
             return
-        show(self.net_switch, getattr(vobj, "ShowControlNet", False))
-        show(self.points_switch, getattr(vobj, "ShowDataPoints", False))
+        # the overlays hang under RootNode, so they follow the object's visibility here
+        visible = bool(getattr(vobj, "Visibility", True))
+        show(self.net_switch, visible and getattr(vobj, "ShowControlNet", False))
+        show(self.points_switch, visible and getattr(vobj, "ShowDataPoints", False))
 
     def _refresh(self, obj):
         if not hasattr(self, "net_coords"):
@@ -64,7 +66,7 @@ class ViewProviderInterpolatedSurface(EditableViewProvider):
             self._refresh(obj)
 
     def onChanged(self, vobj, prop):
-        if prop in ("ShowControlNet", "ShowDataPoints"):
+        if prop in ("ShowControlNet", "ShowDataPoints", "Visibility"):
             self._apply_switches(vobj)
 
     def task_panel(self, obj):

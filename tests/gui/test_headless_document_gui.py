@@ -46,6 +46,14 @@ class HeadlessDocumentGui(unittest.TestCase):
                 self.assertIsNotNone(obj, name)
                 proxy = obj.ViewObject.Proxy
                 self.assertEqual(type(proxy).__name__, vp, name)
+            comb = doc.getObject("CurvatureComb").ViewObject
+            self.assertEqual(comb.DisplayMode, "Comb")
+            self.assertGreater(comb.Proxy.teeth_coords.point.getNum(), 10)
+            curve = doc.getObject("InterpolatedCurve").ViewObject
+            curve.Visibility = False
+            self.assertEqual(curve.Proxy.polygon_switch.whichChild.getValue(), -1)
+            curve.Visibility = True
+            self.assertEqual(curve.Proxy.polygon_switch.whichChild.getValue(), 0)
             FreeCADGui.getDocument(doc.Name).ActiveView.fitAll()
         finally:
             FreeCAD.closeDocument(doc.Name)
