@@ -101,6 +101,9 @@ def _check_spans(params, data_lengths):
     if s.size < 2 or s.size != xi.size:
         raise InputError("need matching parameter and arc-length arrays of at least 2 "
                          "values (got %d and %d)" % (s.size, xi.size))
+    if not (np.all(np.isfinite(s)) and np.all(np.isfinite(xi))):
+        raise InputError("data parameters and arc lengths must be finite numbers (NaN or inf "
+                         "given)")
     if np.any(np.diff(s) <= 0) or np.any(np.diff(xi) < 0):
         raise InputError("data parameters must increase strictly and arc lengths must not "
                          "decrease; pass the interpolant's data parameters s_k in order")

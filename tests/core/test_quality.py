@@ -157,3 +157,16 @@ def test_surface_deviation_with_core_bspline_surface():
                                          BSplineSurface(3, 3, k, k, Q), n=9)
     assert dev.max == pytest.approx(0.1, abs=1e-9)
     assert np.allclose(dev.distances, 0.1, atol=1e-9)
+
+
+def test_nan_parameters_are_refused():
+    import numpy as np
+    import pytest
+    from nurbs_wb.core.bspline import BSplineCurve, clamped_knots
+    from nurbs_wb.core.curve_source import CircleArc
+    from nurbs_wb.core.quality import positional_error
+    from nurbs_wb.errors import InputError
+    arc = CircleArc((0, 0, 0), 1.0, 0.0, np.pi / 2)
+    line = BSplineCurve(1, clamped_knots(1, []), [[1, 0, 0], [0, 1, 0]])
+    with pytest.raises(InputError, match="finite"):
+        positional_error(line, arc, [0.0, np.nan], [0.0, arc.length])
