@@ -57,7 +57,7 @@ def band_from_rows(first_cols, coeffs):
     for o in range(-kl, ku + 1):                     # diagonal col - row = o
         j = o - offsets
         valid = (j >= 0) & (j < w)
-        vals = np.where(valid, flat[base + np.clip(j, 0, w - 1)], 0.0)
+        vals = np.where(valid, flat[base + np.minimum(np.maximum(j, 0), w - 1)], 0.0)
         if o >= 0:
             ab[ku - o, o:] = vals[:n - o]
         else:
@@ -130,6 +130,51 @@ class BandedSystem:
         if info != 0:
             raise SingularSystemError("banded solve failed for the %s" % self.what)
         return x[:, 0] if vec else x
+
+    def unit_responses(self, rows):
+        """``A^-1 e_r`` for each ``r`` in ``rows`` -> ``(n, len(rows))``.
+
+        For a long tridiagonal matrix and ``r`` near one end, the response decays
+        geometrically away from ``r`` (B-spline collocation matrices are totally
+        positive), so it is computed on a leading/trailing block that is grown until
+        its far end is below ``1e-18`` of its maximum (beyond which the true values
+        are negligible at round-off level); the full solve otherwise.
+        """
+        rows = [int(r) for r in rows]
+        n = self.n
+        out = np.zeros((n, len(rows)), order="F")
+        full = []
+        for i, r in enumerate(rows):
+            y = self._local_response(r) if self._tri else None
+            if y is None:
+                full.append(i)
+            else:
+                lo, vals = y
+                out[lo:lo + vals.size, i] = vals
+        if full:
+            E = np.zeros((n, len(full)), order="F")
+            E[[rows[i] for i in full], np.arange(len(full))] = 1.0
+            out[:, full] = self.solve(E, overwrite=True)
+        return out
+
+    def _local_response(self, r, first=64):
+        n, ab = self.n, self._ab
+        m = first
+        while 4 * m <= n:
+            lo = 0 if 2 * r < n else n - m
+            if not lo <= r < lo + m:
+                return None                      # not near an end
+            e = np.zeros(m)
+            e[r - lo] = 1.0
+            dl, d, du = ab[2, lo:lo + m - 1], ab[1, lo:lo + m], ab[0, lo + 1:lo + m]
+            _, _, _, y, info = lapack.dgtsv(dl, d, du, e)
+            if info != 0 or not np.all(np.isfinite(y)):
+                return None
+            far = y[-1] if lo == 0 else y[0]
+            if abs(far) <= 1e-18 * np.abs(y).max():
+                return lo, y
+            m *= 4
+        return None
 
     def _diagonals(self):
         """``(offset o, rows i, values A[i, i+o])`` for every stored diagonal."""

@@ -30,7 +30,7 @@ def find_span(degree, knots, u):
     n = len(knots) - degree - 2  # index of the last basis function
     u_arr = np.asarray(u, dtype=float)
     span = np.searchsorted(knots, u_arr, side="right") - 1
-    span = np.clip(span, degree, n)
+    span = np.minimum(np.maximum(span, degree), n)      # (np.clip is slow on small arrays)
     # At (or beyond) the right end of the domain use the last *non-empty* span: with a
     # repeated end knot inside the vector (unwrapped periodic curves) U[n] may equal U[n+1].
     end = knots[n + 1]
@@ -51,6 +51,11 @@ def ders_basis_funs(span, u, degree, knots, nders):
     ``(len(u), nders + 1, p + 1)``; ``out[:, k, j]`` is the k-th derivative of
     ``N_{span-p+j, p}`` at ``u``.
     """
+    with np.errstate(divide="ignore", invalid="ignore"):   # once: zero spans are guarded
+        return _ders_basis_funs(span, u, degree, knots, nders)
+
+
+def _ders_basis_funs(span, u, degree, knots, nders):
     knots = np.asarray(knots, dtype=float)
     u = np.atleast_1d(np.asarray(u, dtype=float))
     span = np.atleast_1d(np.asarray(span, dtype=int))
@@ -67,8 +72,7 @@ def ders_basis_funs(span, u, degree, knots, nders):
         for r in range(j):
             ndu[:, j, r] = right[:, r + 1] + left[:, j - r]
             denom = ndu[:, j, r]
-            with np.errstate(divide="ignore", invalid="ignore"):
-                temp = np.where(denom != 0.0, ndu[:, r, j - 1] / denom, 0.0)
+            temp = np.where(denom != 0.0, ndu[:, r, j - 1] / denom, 0.0)
             ndu[:, r, j] = saved + right[:, r + 1] * temp
             saved = left[:, j - r] * temp
         ndu[:, j, j] = saved
@@ -87,22 +91,19 @@ def ders_basis_funs(span, u, degree, knots, nders):
             d = np.zeros(npts)
             rk, pk = r - k, p - k
             if r >= k:
-                with np.errstate(divide="ignore", invalid="ignore"):
-                    a[:, s2, 0] = np.where(ndu[:, pk + 1, rk] != 0.0,
-                                           a[:, s1, 0] / ndu[:, pk + 1, rk], 0.0)
+                a[:, s2, 0] = np.where(ndu[:, pk + 1, rk] != 0.0,
+                                       a[:, s1, 0] / ndu[:, pk + 1, rk], 0.0)
                 d = a[:, s2, 0] * ndu[:, rk, pk]
             j1 = 1 if rk >= -1 else -rk
             j2 = k - 1 if r - 1 <= pk else p - r
             for j in range(j1, j2 + 1):
-                with np.errstate(divide="ignore", invalid="ignore"):
-                    a[:, s2, j] = np.where(ndu[:, pk + 1, rk + j] != 0.0,
-                                           (a[:, s1, j] - a[:, s1, j - 1])
-                                           / ndu[:, pk + 1, rk + j], 0.0)
+                a[:, s2, j] = np.where(ndu[:, pk + 1, rk + j] != 0.0,
+                                       (a[:, s1, j] - a[:, s1, j - 1])
+                                       / ndu[:, pk + 1, rk + j], 0.0)
                 d = d + a[:, s2, j] * ndu[:, rk + j, pk]
             if r <= pk:
-                with np.errstate(divide="ignore", invalid="ignore"):
-                    a[:, s2, k] = np.where(ndu[:, pk + 1, r] != 0.0,
-                                           -a[:, s1, k - 1] / ndu[:, pk + 1, r], 0.0)
+                a[:, s2, k] = np.where(ndu[:, pk + 1, r] != 0.0,
+                                       -a[:, s1, k - 1] / ndu[:, pk + 1, r], 0.0)
                 d = d + a[:, s2, k] * ndu[:, r, pk]
             ders[:, k, r] = d
             s1, s2 = s2, s1

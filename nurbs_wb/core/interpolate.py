@@ -66,7 +66,7 @@ def _as_points(arr, what, n_rows=None, allow_nan_rows=False):
         raise InputError("%s must have %d rows, got %d" % (what, n_rows, a.shape[0]))
     if a.shape[1] == 2:
         a = np.hstack([a, np.zeros((a.shape[0], 1))])
-    if not np.isfinite(a).all():
+    if not np.isfinite(a.sum()) and not np.isfinite(a).all():
         finite = np.isfinite(a)
         ok = np.all(finite, axis=1) | (allow_nan_rows & np.all(np.isnan(a), axis=1))
         if not np.all(ok):
@@ -81,21 +81,28 @@ def validate_points(points, closed=False):
 
     Closed curves: a last point equal to the first is dropped (with a warning).
     """
+    return _validated_points(points, closed)[:2]
+
+
+def _validated_points(points, closed):
+    """:func:`validate_points` plus ``(chords (3, M), squared lengths)`` and the lengths:
+    ``(Q, warnings, chord_data, lengths)``."""
     Q = _as_points(points, "points")
     warnings = []
     if Q.shape[0] < 2:
         raise InputError("at least 2 points are needed, got %d" % Q.shape[0])
-    tol = 1e-12 * max(float(np.abs(Q).max()), np.finfo(float).tiny)   # coincident to ~1e-12
+    tol = 1e-12 * max(float(Q.max()), -float(Q.min()), np.finfo(float).tiny)  # ~1e-12
     if closed and Q.shape[0] > 2 and np.linalg.norm(Q[-1] - Q[0]) <= tol:
         Q = Q[:-1]
         warnings.append("closed curve: the last point repeats the first and was dropped")
-    c = _par.row_norms(_par.chords(Q, closed))
+    chord_data = _par.chord_rows(Q, closed)
+    c = np.sqrt(chord_data[1])
     bad = c <= tol
     if np.any(bad):
         k = int(np.flatnonzero(bad)[0])
         raise InputError("points %d and %d coincide (%d coincident consecutive pair(s)); "
                          "remove duplicate points" % (k, (k + 1) % len(Q), int(bad.sum())))
-    return Q, warnings
+    return Q, warnings, chord_data, c
 
 
 def _unit_rows(T, what):
@@ -331,11 +338,12 @@ def interpolate_periodic(points, params, degree=3):
 
 
 # ------------------------------------------------------------ entry point
-def _tangent_field(Q, tangents, end_tangents, closed, method, warnings):
+def _tangent_field(Q, tangents, end_tangents, closed, method, warnings, chord_data=None):
     """Unit tangents at every point: given rows override estimates -> ``(T, source)``."""
     N = Q.shape[0]
     if tangents is None and (end_tangents is None or closed):
-        est, w = estimate_tangents(Q, method, closed, return_warnings=True)
+        est, w = estimate_tangents(Q, method, closed, return_warnings=True,
+                                   chord_data=chord_data)
         warnings.extend(w)
         return est, "estimated:%s" % method
     T = np.full((N, 3), np.nan)
@@ -391,7 +399,7 @@ def interpolate_curve(points, degree=3, parameterisation="W1", magnitudes="FO",
     knots = "natural" if knots is None else knots
     if isinstance(knots, str):
         _knots.check_method(knots)
-    Q, warnings = validate_points(points, closed)
+    Q, warnings, chord_data, chord_lengths = _validated_points(points, closed)
     if closed and tangents is not None and len(tangents) == Q.shape[0] + 1:
         tangents = np.asarray(tangents, dtype=float)[:-1]   # matches the dropped point
     if parameters is not None:
@@ -412,9 +420,10 @@ def interpolate_curve(points, degree=3, parameterisation="W1", magnitudes="FO",
     need_T = need_all or constrained or tangents is not None
     T, source = (None, None)
     if need_T:
-        T, source = _tangent_field(Q, tangents, end_tangents, closed, tangent_method, warnings)
+        T, source = _tangent_field(Q, tangents, end_tangents, closed, tangent_method, warnings,
+                                   chord_data)
 
-    res = _par.parameterise(Q, parameterisation, T, closed, parameters)
+    res = _par.parameterise(Q, parameterisation, T, closed, parameters, chord_data)
     warnings.extend(res.warnings)
     s = res.params
 
@@ -441,7 +450,7 @@ def interpolate_curve(points, degree=3, parameterisation="W1", magnitudes="FO",
     t0, t1 = T[0], T[-1]
     basis = _mag.end_derivative_basis(system, Q) if magnitudes == "FO" else None
     tau0, tau1, w = _mag.end_magnitudes(magnitudes, Q, s, parameterisation, res, t0, t1,
-                                        basis, U, p, custom)
+                                        basis, U, p, custom, float(chord_lengths.sum()))
     warnings.extend(w)
     D = np.array([tau0 * t0, tau1 * t1])
     if basis is not None:

@@ -91,7 +91,7 @@ def natural_spans(n_points, degree, constrained):
     else:
         h = (p - 2) // 2 if constrained else p // 2
     last = n_poles(n_points, constrained) - 1
-    return np.clip(p + np.arange(n_points) - h, p, last)
+    return np.minimum(np.maximum(p + np.arange(n_points) - h, p), last)
 
 
 def make_knots(params, degree, method="natural", constrained=True):

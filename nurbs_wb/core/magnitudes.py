@@ -70,16 +70,20 @@ def end_derivative_basis(system, points):
     Qs = Q[None] if single else Q
     B, N = Qs.shape[:2]
     n, k = system.n, 3 * Qs.shape[0]
-    rhs = np.zeros((n, k + 2), order="F")      # LAPACK's layout: no copy on the way in
+    # long curves: the unit responses come from short end blocks (BandedSystem.unit_responses)
+    local = n >= 1024
+    rhs = np.zeros((n, k if local else k + 2), order="F")   # LAPACK's layout: no copy
     data = Qs.transpose(1, 0, 2).reshape(N, k)   # column 3 b + j: coordinate j of curve b
     rhs[0, :k] = data[0]
     rhs[2:n - 2, :k] = data[1:-1]
     rhs[n - 1, :k] = data[-1]
-    rhs[1, k] = 1.0
-    rhs[n - 2, k + 1] = 1.0
-    X = system.solve(rhs, overwrite=True).T      # (k + 2, n), contiguous rows
+    if not local:
+        rhs[1, k] = 1.0
+        rhs[n - 2, k + 1] = 1.0
+    X = system.solve(rhs, overwrite=True).T      # (k [+ 2], n), contiguous rows
+    G = system.unit_responses([1, n - 2]).T if local else X[k:]
     PQ = X[:k].reshape(B, 3, n)
-    return (PQ[0] if single else PQ), X[k], X[k + 1]
+    return (PQ[0] if single else PQ), G[0], G[1]
 
 
 def poles_from_basis(basis, d0, d1):
@@ -113,15 +117,17 @@ def fo_magnitudes_many(basis, knots, degree, totals, t0, t1):
     D = np.empty((2, 3, c.shape[0]))
     for end, t in ((0, t0), (1, t1)):
         sl = slice(first[end], first[end] + p + 1)
-        sub = (PQ[..., sl], G0[sl], G1[sl])
-        for i, (a, b) in enumerate(((1.0, 1.0), (0.0, 1.0), (1.0, 0.0))):  # (phi, psi)
-            poles = poles_from_basis(sub, (a * c)[:, None] * t0, (b * c)[:, None] * t1)
-            D[end, i] = np.einsum("bj,bj->b", rows[end] @ poles, t)
+        # C''(end) . t of the spline with C'(0) = phi c t0, C'(1) = psi c t1 is affine in
+        # (phi, psi): q.t + phi c g0 (t0.t) + psi c g1 (t1.t)
+        qt = np.einsum("bjk,k,bj->b", PQ[..., sl], rows[end], t)
+        g0 = c * (rows[end] @ G0[sl]) * np.einsum("bj,bj->b", t0, t)
+        g1 = c * (rows[end] @ G1[sl]) * np.einsum("bj,bj->b", t1, t)
+        D[end] = qt + g0 + g1, qt + g1, qt + g0      # (phi, psi) = (1,1), (0,1), (1,0)
     (d00, d01, d02), (d10, d11, d12) = D
     # D(phi, psi) = D11 + (phi-1)(D11 - D01) + (psi-1)(D11 - D10)  (3.36)-(3.37)
     A = np.empty((c.shape[0], 2, 2))
     A[:, 0, 0], A[:, 0, 1], A[:, 1, 0], A[:, 1, 1] = d00 - d01, d00 - d02, d10 - d11, d10 - d12
-    det = np.linalg.det(A)
+    det = A[:, 0, 0] * A[:, 1, 1] - A[:, 0, 1] * A[:, 1, 0]
     scale = np.maximum(1e-300, np.abs(A).max(axis=(1, 2)) ** 2)
     bad = ~np.isfinite(det) | (np.abs(det) <= 1e-14 * scale)
     A[bad] = np.eye(2)
@@ -131,17 +137,19 @@ def fo_magnitudes_many(basis, knots, degree, totals, t0, t1):
     return tau0, tau1
 
 
-def fo_magnitudes(basis, knots, degree, points, t0, t1):
+def fo_magnitudes(basis, knots, degree, points, t0, t1, total=None):
     """FO end magnitudes (3.31)-(3.37) -> ``(tau0, tau1)``.
 
     The three auxiliary splines ``(tau_0, tau_M) = (c,c), (0,c), (c,0)`` are taken
     from ``basis`` (:func:`end_derivative_basis`, one factorisation and one solve
     for all of them and for the final curve); only their end poles are formed
-    (:func:`fo_magnitudes_many` with one curve).
+    (:func:`fo_magnitudes_many` with one curve).  ``total``: the total chord of
+    ``points`` if already known.
     """
     PQ, G0, G1 = basis
     tau0, tau1 = fo_magnitudes_many((PQ[None], G0, G1), knots, degree,
-                                    np.array([total_chord(points)]),
+                                    np.array([total_chord(points) if total is None
+                                              else float(total)]),
                                     np.asarray(t0, float)[None], np.asarray(t1, float)[None])
     if np.isnan(tau0[0]):
         raise SingularSystemError(FO_SINGULAR)
@@ -149,8 +157,10 @@ def fo_magnitudes(basis, knots, degree, points, t0, t1):
 
 
 def end_magnitudes(method, points, params, parameterisation, param_result, t0, t1,
-                   basis=None, knots=None, degree=3, custom=None):
-    """``(tau0, tau1, warnings)`` for an open constrained interpolant (see module doc)."""
+                   basis=None, knots=None, degree=3, custom=None, total=None):
+    """``(tau0, tau1, warnings)`` for an open constrained interpolant (see module doc).
+
+    ``total``: the total chord (2.36) of ``points`` if already known."""
     check_method(method)
     Q = np.asarray(points, dtype=float)
     d = np.diff(np.asarray(params, dtype=float))
@@ -163,7 +173,7 @@ def end_magnitudes(method, points, params, parameterisation, param_result, t0, t
                              "choose one of TCL, TAL, FSimp, FO, Custom" % parameterisation)
         method = OWN_PAIRING[parameterisation]
     if method == "TCL":
-        c = total_chord(Q)
+        c = total_chord(Q) if total is None else float(total)
         return c, c, warnings
     if method == "TAL":
         length = float(ca_arc_lengths(Q).sum())
@@ -182,14 +192,14 @@ def end_magnitudes(method, points, params, parameterisation, param_result, t0, t
         return float(tau[0]), float(tau[1]), warnings
     if basis is None or knots is None:
         raise ValueError("FO needs basis=end_derivative_basis(system, points) and the knots")
-    tau0, tau1 = fo_magnitudes(basis, knots, degree, Q, t0, t1)
+    tau0, tau1 = fo_magnitudes(basis, knots, degree, Q, t0, t1, total)
     if tau0 <= 0 or tau1 <= 0:
         try:
             alt = end_magnitudes("Own", Q, params, parameterisation, param_result, t0, t1)
             name = "Own"
         except InputError:
             alt, name = end_magnitudes("TCL", Q, params, parameterisation, param_result,
-                                       t0, t1), "TCL"
+                                       t0, t1, total=total), "TCL"
         warnings.append("FO gave non-positive end magnitudes (%.4g, %.4g); %s magnitudes "
                         "used instead" % (tau0, tau1, name))
         tau0, tau1 = alt[0], alt[1]

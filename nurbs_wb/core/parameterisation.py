@@ -78,16 +78,32 @@ def _coordinate_rows(v):
     return np.ascontiguousarray(np.moveaxis(np.asarray(v, dtype=float), -1, 0))
 
 
-def segment_cosines(chord_vectors, tangents, closed=False):
+def chord_rows(points, closed=False):
+    """Chords as coordinate rows and their squared lengths: ``(D (3, ..., M), c2 (..., M))``.
+
+    Computed once by :func:`nurbs_wb.core.interpolate.interpolate_curve` and shared
+    with the tangent estimate and the parameterisation (``chords=`` arguments)."""
+    QT = _coordinate_rows(points)
+    D = np.roll(QT, -1, axis=-1) - QT if closed else np.diff(QT, axis=-1)
+    return D, _dot(D, D)
+
+
+def segment_cosines(chord_vectors, tangents, closed=False, c2=None):
     """``(c, x, y, z)`` per segment: chord length, ``s.t_k``, ``s.t_{k+1}``, ``t_k.t_{k+1}``.
 
-    Shapes ``(M, 3)``/``(N, 3)``, or stacks ``(B, M, 3)``/``(B, N, 3)`` -> ``(B, M)``."""
-    D = _coordinate_rows(chord_vectors)          # (3, ..., M)
+    Shapes ``(M, 3)``/``(N, 3)``, or stacks ``(B, M, 3)``/``(B, N, 3)`` -> ``(B, M)``.
+    With ``c2`` (squared chord lengths) the chords are taken as coordinate rows
+    ``(3, ..., M)`` (:func:`chord_rows`)."""
+    D = _coordinate_rows(chord_vectors) if c2 is None else chord_vectors   # (3, ..., M)
     T = _coordinate_rows(tangents)               # (3, ..., N)
     t0 = T if closed else T[..., :-1]
     t1 = np.roll(T, -1, axis=-1) if closed else T[..., 1:]
-    c = np.sqrt(_dot(D, D))
-    return c, _dot(D, t0) / c, _dot(D, t1) / c, _dot(t0, t1)
+    c = np.sqrt(_dot(D, D) if c2 is None else c2)
+    x = _dot(D, t0)
+    x /= c
+    y = _dot(D, t1)
+    y /= c
+    return c, x, y, _dot(t0, t1)
 
 
 def _dot(A, B):
@@ -123,6 +139,42 @@ def w1_root(x, y):
 def _w1_block(x, y):
     xy2 = x * y * y
     const = 4.0 - 2.0 * y * y
+    a = _w1_newton(xy2, const)
+    return _w1_bracketed(xy2, const) if a is None else a
+
+
+def _w1_newton(xy2, const, max_iter=30):
+    """Plain Newton from ``a = 1`` (in place, no bracket bookkeeping); None unless it
+    converges inside ``(0, sqrt 2)`` for every element.  The root there is unique
+    (``g`` rises then falls for ``x > 0``, falls for ``x <= 0``), so it is the
+    bracketed method's root; without bisection steps the iterates are the same."""
+    a = np.ones(xy2.shape)
+    a2, g, tmp = np.empty_like(a), np.empty_like(a), np.empty_like(a)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        for _ in range(max_iter):
+            np.multiply(a, a, out=a2)
+            np.subtract(a2, 4.0, out=g)             # g = (a2 - 4) a2 + a x y^2 + const
+            g *= a2
+            np.multiply(a, xy2, out=tmp)
+            g += tmp
+            g += const
+            np.multiply(a2, 4.0, out=tmp)           # g' = (4 a2 - 8) a + x y^2
+            tmp -= 8.0
+            tmp *= a
+            tmp += xy2
+            g /= tmp
+            np.subtract(a, g, out=tmp)              # new = a - g / g'
+            np.subtract(tmp, a, out=g)
+            np.abs(g, out=g)
+            step = g.max() if a.size else 0.0
+            a, tmp = tmp, a
+            if step <= 1e-15:
+                return a if np.all((a > 0.0) & (a < np.sqrt(2.0))) else None
+    return None
+
+
+def _w1_bracketed(xy2, const):
+    """Bracketed Newton on ``(0, sqrt 2)`` (bisection where a step leaves the bracket)."""
     root2 = np.sqrt(2.0)
     a = np.ones(xy2.shape)
     lo = np.zeros(xy2.shape)
@@ -260,7 +312,8 @@ def ca_arc_lengths(points, closed=False, delta=CA_DELTA):
     cu, cv = row_norms(u), row_norms(v)
     w = np.roll(c, -1) if closed else c[1:]        # |Q_{k+2} - Q_{k+1}|
     cross = row_norms(np.cross(u, v))
-    collinear = np.arcsin(np.clip(cross / (cu * cv), 0.0, 1.0)) < delta
+    with np.errstate(divide="ignore", invalid="ignore"):   # Q_{k+2} = Q_k: no circle
+        collinear = ~(np.arcsin(np.clip(cross / (cu * cv), 0.0, 1.0)) >= delta)
     with np.errstate(divide="ignore", invalid="ignore"):
         r = np.where(collinear, np.inf, cu * cv * w / (2.0 * cross))
     if closed:                                     # span k lies in triples k-1 and k
@@ -351,7 +404,7 @@ def custom_params(custom, n_params):
 
 
 # ------------------------------------------------------------------ entry point
-def parameterise(points, method, tangents=None, closed=False, custom=None):
+def parameterise(points, method, tangents=None, closed=False, custom=None, chord_data=None):
     """Parameters of ``points`` ((N, 3), validated by the caller) by ``method``.
 
     ``tangents``: unit tangents (N, 3), required by FSimp/W*; for CO they (or, if
@@ -362,6 +415,7 @@ def parameterise(points, method, tangents=None, closed=False, custom=None):
     ``tangents`` then ``(B, N, 3)``): one vectorised call; ``params`` is ``(B, N)``,
     ``a``/``b`` ``(B, M)``, ``tau0``/``tau1`` arrays ``(B,)`` and each warning names
     its curve.  Custom is not available for stacks; CA and CO loop over the curves.
+    ``chord_data``: ``(D, c2)`` of :func:`chord_rows` if already computed.
     """
     check_method(method)
     Q = np.asarray(points, dtype=float)
@@ -382,7 +436,9 @@ def parameterise(points, method, tangents=None, closed=False, custom=None):
         return res
     if tangents is None:
         raise InputError("%s needs a unit tangent at every point" % method)
-    c, x, y, z = segment_cosines(chords(Q, closed), tangents, closed)
+    if chord_data is None:
+        chord_data = chord_rows(Q, closed)
+    c, x, y, z = segment_cosines(chord_data[0], tangents, closed, chord_data[1])
     a, b = segment_magnitudes(method, c, x, y, z)
     res.params, res.a, res.b = params_from_magnitudes(a, b), a, b
     if not closed:

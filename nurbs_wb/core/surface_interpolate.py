@@ -16,9 +16,13 @@ column index (v direction, ``t_l``).
   curve method of :mod:`nurbs_wb.core.parameterisation` (W methods get
   tangents estimated by :mod:`nurbs_wb.core.tangents`), then arithmetic means.
 * Cross-boundary derivatives, when not supplied: the curve interpolation of each
-  boundary-crossing row/column (:func:`nurbs_wb.core.interpolate.interpolate_curve`
-  at the reconciled parameters) gives its end derivative - directions estimated
-  from the grid, magnitudes by the chosen curve magnitude method (thesis §2.7).
+  boundary-crossing row/column at the reconciled parameters gives its end
+  derivative - directions estimated from the grid, magnitudes by the chosen curve
+  magnitude method (thesis §2.7).  All columns share ``s`` and all rows share
+  ``t``, so each direction is ONE factorisation (the one of ``[M]``/``[N]``) and
+  one multi-RHS solve; FO is then a vectorised 2x2 solve per row/column.
+* Rows and columns are processed as stacks ``(curves, points, 3)`` by the batched
+  curve kernels (tangents, parameterisations): no Python loop per row.
 * Twists: :mod:`nurbs_wb.core.twist`.
 """
 from dataclasses import dataclass, field
@@ -28,7 +32,7 @@ import numpy as np
 from nurbs_wb.core.banded import BandedSystem, collocation_rows
 from nurbs_wb.core.bspline_surface import BSplineSurface, basis_matrix
 from nurbs_wb.core import twist as tw
-from nurbs_wb.errors import InputError, NurbsError
+from nurbs_wb.errors import InputError, NurbsError, SingularSystemError
 
 
 # -- the build record -----------------------------------------------------------------
@@ -91,13 +95,16 @@ def validate_grid(grid, min_rows=2, min_cols=2):
     if R < min_rows or C < min_cols:
         raise InputError("the grid is %d x %d; this interpolation needs at least %d x %d "
                          "points" % (R, C, min_rows, min_cols))
-    if not np.all(np.isfinite(arr)):
+    if not np.isfinite(arr.sum()) and not np.all(np.isfinite(arr)):
         k, l = np.argwhere(~np.isfinite(arr).all(axis=2))[0]
         raise InputError("the grid contains NaN or inf (first at row %d, column %d)" % (k, l))
-    scale = max(float(np.ptp(arr.reshape(-1, 3), axis=0).max()), 1e-300)
+    coords = np.ascontiguousarray(arr.reshape(-1, 3).T)   # fast contiguous reductions
+    scale = max(float((coords.max(axis=1) - coords.min(axis=1)).max()), 1e-300)
+    tol2 = (1e-12 * scale) ** 2
     for axis, what in ((0, "rows %d and %d of column %d"), (1, "columns %d and %d of row %d")):
-        d = np.linalg.norm(np.diff(arr, axis=axis), axis=2)
-        bad = np.argwhere(d <= 1e-12 * scale)
+        v = np.diff(arr, axis=axis)
+        d2 = np.einsum("ijk,ijk->ij", v, v)          # squared neighbour distances
+        bad = np.argwhere(d2 <= tol2)
         if bad.size:
             i, j = bad[0]
             where = (what % (i, i + 1, j)) if axis == 0 else (what % (j, j + 1, i))
@@ -136,28 +143,96 @@ def _along(what, index, func, *args):
         raise type(exc)("%s %d: %s" % (what, index, exc)) from exc
 
 
-def reconcile_parameters(Q, method="W1", tangent_method="circle"):
+class GridCurves:
+    """The columns and rows of a grid as curve stacks, with their chords and unit
+    tangents computed once (lazily) and shared by the parameterisation and the
+    cross-boundary derivative estimation.
+
+    ``chords(what)`` -> ``(D (3, B, M), c2 (B, M))`` (coordinate rows,
+    :func:`~nurbs_wb.core.parameterisation.chord_rows`); ``tangents(what)`` ->
+    ``(T (B, N, 3), warnings)`` (warnings name their column/row); ``what`` is
+    ``"column"`` (stack ``(C, R, 3)``) or ``"row"`` (stack ``(R, C, 3)``).
+    """
+
+    def __init__(self, Q, method="circle"):
+        self.Q, self.method = Q, method
+        self._cache = {}
+
+    def stack(self, what):
+        return np.swapaxes(self.Q, 0, 1) if what == "column" else self.Q
+
+    def chords(self, what):
+        key = ("chords", what)
+        if key not in self._cache:
+            from nurbs_wb.core.parameterisation import chord_rows
+            self._cache[key] = chord_rows(self.stack(what))
+        return self._cache[key]
+
+    def tangents(self, what):
+        key = ("tangents", what)
+        if key not in self._cache:
+            from nurbs_wb.core.tangents import estimate_tangents
+            self._cache[key] = estimate_tangents(self.stack(what), self.method,
+                                                 return_warnings=True, label=what,
+                                                 chord_data=self.chords(what))
+        return self._cache[key]
+
+
+def stack_params(P, method, tangent_method="circle", what="curve", tangents=None,
+                 chord_data=None):
+    """Parameterisation of every curve of a stack ``P`` (B, N, 3) -> ``(params (B, N),
+    tau0 (B,), tau1 (B,), warnings)`` (own end magnitudes NaN where a method has none).
+
+    One vectorised :func:`~nurbs_wb.core.parameterisation.parameterise` call for the
+    point-only and segment methods; CA and CO run curve by curve.  Errors name the
+    first failing curve (``"<what> <index>: ..."``).  ``tangents`` (B, N, 3): the
+    unit tangents to use (else estimated with ``tangent_method``); ``chord_data``:
+    the stack's :func:`~nurbs_wb.core.parameterisation.chord_rows` if known.
+    """
+    from nurbs_wb.core.parameterisation import TANGENT_METHODS_NEEDED, parameterise
+    B = P.shape[0]
+    if method in ("CA", "CO", "Custom"):
+        res = [_along(what, i, _curve_params, P[i], method, tangent_method) for i in range(B)]
+        tau = np.array([[np.nan if r.tau0 is None else r.tau0,
+                         np.nan if r.tau1 is None else r.tau1] for r in res]).reshape(B, 2)
+        return (np.array([r.params for r in res]), tau[:, 0], tau[:, 1],
+                ["%s %d: %s" % (what, i, x) for i, r in enumerate(res) for x in r.warnings])
+    T = None
+    if method in TANGENT_METHODS_NEEDED:
+        if tangents is None:
+            from nurbs_wb.core.tangents import estimate_tangents
+            tangents = estimate_tangents(P, tangent_method)
+        T = tangents
+    try:
+        res = parameterise(P, method, tangents=T, chord_data=chord_data)
+    except NurbsError:
+        for i in range(B):          # rare: redo one by one to name the failing curve
+            _along(what, i, _curve_params, P[i], method, tangent_method)
+        raise
+    nan = np.full(B, np.nan)
+    return (res.params, nan if res.tau0 is None else res.tau0,
+            nan if res.tau1 is None else res.tau1, list(res.warnings))
+
+
+def reconcile_parameters(Q, method="W1", tangent_method="circle", curves=None):
     """Row and column parameters by arithmetic averaging (2.47)-(2.48).
 
     ``s_k`` = mean over columns ``l`` of the parameterisation of column ``l``
     (the points ``Q[:, l]``); ``t_l`` = mean over rows of the row parameterisations.
-    Returns ``(s, t, warnings)``.
+    All columns (rows) are parameterised in one vectorised call (:func:`stack_params`).
+    ``curves``: a :class:`GridCurves` of ``Q`` to reuse.  Returns ``(s, t, warnings)``.
     """
     Q = np.asarray(Q, dtype=float)
-    warnings = []
-    cols = []
-    for l in range(Q.shape[1]):
-        res = _along("column", l, _curve_params, Q[:, l], method, tangent_method)
-        cols.append(res.params)
-        warnings += ["column %d: %s" % (l, x) for x in res.warnings]
-    rows = []
-    for k in range(Q.shape[0]):
-        res = _along("row", k, _curve_params, Q[k], method, tangent_method)
-        rows.append(res.params)
-        warnings += ["row %d: %s" % (k, x) for x in res.warnings]
-    s = np.mean(cols, axis=0)
-    t = np.mean(rows, axis=0)
-    return s, t, warnings
+    curves = curves or GridCurves(Q, tangent_method)
+    from nurbs_wb.core.parameterisation import TANGENT_METHODS_NEEDED
+    need = method in TANGENT_METHODS_NEEDED
+    cols, rows = (stack_params(curves.stack(what), method, tangent_method, what,
+                               curves.tangents(what)[0] if need else None,
+                               curves.chords(what) if need else None)
+                  for what in ("column", "row"))
+    s = np.mean(cols[0], axis=0)
+    t = np.mean(rows[0], axis=0)
+    return s, t, cols[3] + rows[3]
 
 
 # -- knots -------------------------------------------------------------------------------
@@ -193,15 +268,6 @@ def unconstrained_surface(Q, s, t, degree, knots_u, knots_v):
 
 
 # -- constrained (2.13)-(2.14) -----------------------------------------------------------
-def _constrained_rows(degree, knots, params):
-    n = len(params)
-    sites = np.concatenate([params[:1], params, params[-1:]])
-    orders = np.zeros(n + 2, dtype=int)
-    orders[1] = orders[-2] = 1
-    # row order (2.14): N(s0), N'(s0), N(s1).., N'(s_last), N(s_last)
-    return collocation_rows(degree, knots, sites, orders)
-
-
 def layout_index(n):
     """Row (column) of ``[S]`` holding data row ``k``, for ``k = 0..n-1``, and the two
     derivative rows: ``(data_rows (n,), (first_derivative_row, last_derivative_row))``."""
@@ -223,10 +289,12 @@ class ConstrainedLayout:
         self.degree = tuple(degree)
         self.knots_u, self.knots_v = np.asarray(knots_u, float), np.asarray(knots_v, float)
         p, q = self.degree
-        self.Mu = BandedSystem(*_constrained_rows(p, self.knots_u, self.s),
-                               what="constrained u interpolation system")
-        self.Mv = BandedSystem(*_constrained_rows(q, self.knots_v, self.t),
-                               what="constrained v interpolation system")
+        # the rows of (2.14) are those of the constrained curve system (same order)
+        from nurbs_wb.core.interpolate import curve_system
+        self.Mu = curve_system(self.s, p, self.knots_u, True,
+                               what="constrained u interpolation system")[0]
+        self.Mv = curve_system(self.t, q, self.knots_v, True,
+                               what="constrained v interpolation system")[0]
 
     @property
     def shape(self):
@@ -253,20 +321,64 @@ class ConstrainedLayout:
         p, q = self.degree
         return BSplineSurface(p, q, self.knots_u, self.knots_v, self.poles(Q, Du, Dv, twists))
 
+    def surface_from_poles(self, poles):
+        p, q = self.degree
+        return BSplineSurface(p, q, self.knots_u, self.knots_v, poles)
+
+    def zero_twist_poles(self, Q, Du, Dv, column_basis=None):
+        """Poles of the surface with zero corner twists.
+
+        ``column_basis``: the FO basis ``(PQ (C, 3, R+2), G0, G1)`` of the data columns
+        for THIS ``[M]`` (from the cross-derivative estimate): the u-direction solve of
+        the data columns is then ``PQ + G0 D^u_0 + G1 D^u_1`` (linear, no solve); only
+        the two derivative columns are solved, then the v direction as usual.
+        """
+        if column_basis is None:
+            return self.poles(Q, Du, Dv, np.zeros((4, 3)))
+        PQ, G0, G1 = column_basis
+        R, C = self.shape
+        ri, _ = layout_index(R)
+        ci, (c0, c1) = layout_index(C)
+        X = np.empty((R + 2, C + 2, 3))
+        X[:, ci] = (np.moveaxis(PQ, 2, 0) + G0[:, None, None] * Du[0]
+                    + G1[:, None, None] * Du[1])
+        rhs = np.zeros((R + 2, 2, 3))
+        rhs[ri] = Dv                                  # zero twists in rows r0, r1
+        X[:, [c0, c1]] = self.Mu.solve(rhs.reshape(R + 2, 6)).reshape(R + 2, 2, 3)
+        P = self.Mv.solve(X.transpose(1, 0, 2).reshape(C + 2, -1)).reshape(C + 2, R + 2, 3)
+        return P.transpose(1, 0, 2)
+
+    def twist_responses(self):
+        """``(au (R+2, 2), av (C+2, 2))``: ``M^-1 e_r``, ``N^-1 e_c`` for the derivative
+        rows/columns ``r0, r1`` / ``c0, c1`` (two small solves, computed once)."""
+        if getattr(self, "_responses", None) is None:
+            R, C = self.shape
+            _, (r0, r1) = layout_index(R)
+            _, (c0, c1) = layout_index(C)
+            eu = np.zeros((R + 2, 2))
+            eu[[r0, r1], [0, 1]] = 1.0
+            ev = np.zeros((C + 2, 2))
+            ev[[c0, c1], [0, 1]] = 1.0
+            self._responses = self.Mu.solve(eu), self.Mv.solve(ev)
+        return self._responses
+
+    def add_twists(self, poles, twists):
+        """Poles of the same data with ``twists`` added to ``poles`` (the system is
+        linear: each unit twist adds the rank-one array ``(M^-1 e_r)(N^-1 e_c)^T``)."""
+        au, av = self.twist_responses()
+        T = np.zeros((2, 2, 3))
+        for (a, b), tv in zip(tw.CORNERS, np.asarray(twists, float)):
+            T[a, b] = tv
+        return poles + np.einsum("jb,ibk->ijk", av, np.einsum("ia,abk->ibk", au, T))
+
     def twist_influence(self):
         """``G`` (4, 4): mid-point of corner patch ``c`` for a unit scalar twist at ``c'``.
 
         A unit twist at ``[S]`` entry ``(r, c)`` gives the rank-one pole array
-        ``(M^-1 e_r)(N^-1 e_c)^T`` (two extra solves with the stored factors).
+        ``(M^-1 e_r)(N^-1 e_c)^T`` (:meth:`twist_responses`).
         """
         R, C = self.shape
-        _, (r0, r1) = layout_index(R)
-        _, (c0, c1) = layout_index(C)
-        eu = np.zeros((R + 2, 2))
-        eu[[r0, r1], [0, 1]] = 1.0
-        ev = np.zeros((C + 2, 2))
-        ev[[c0, c1], [0, 1]] = 1.0
-        au, av = self.Mu.solve(eu), self.Mv.solve(ev)   # (R+2, 2), (C+2, 2)
+        au, av = self.twist_responses()                 # (R+2, 2), (C+2, 2)
         mid = tw.corner_midparams(self.s, self.t)
         p, q = self.degree
         bu = basis_matrix(p, self.knots_u, R + 2, mid[:, 0])[0] @ au   # (4, 2)
@@ -279,62 +391,140 @@ class ConstrainedLayout:
 
 
 # -- cross-boundary derivatives ---------------------------------------------------------
-def _own_magnitudes(points, params, parameterisation, tangent_method):
+def _own_magnitudes(points, params, parameterisation, tangent_method, own=None):
     """``(magnitude method, custom values)`` for "Own" at reconciled parameters.
 
     A W/FSimp/CO method's own end values (3.4)-(3.5) are ``a_0/Δ_0`` and
     ``b_{M-1}/Δ_{M-1}``; the segment magnitudes ``a, b`` are geometric, so the
     reconciled intervals replace the row's own ones.  Point-only methods use their
-    thesis pairing (TCL/TAL).
+    thesis pairing (TCL/TAL).  ``own``: ``(own params, tau0, tau1)`` of the curve if
+    already known (from :func:`stack_params`).
     """
     from nurbs_wb.core.magnitudes import OWN_PAIRING
-    res = _curve_params(points, parameterisation, tangent_method)
-    if res.tau0 is not None:
-        d_own, d = np.diff(res.params), np.diff(params)
-        return "Custom", (res.tau0 * d_own[0] / d[0], res.tau1 * d_own[-1] / d[-1])
+    if own is None:
+        res = _curve_params(points, parameterisation, tangent_method)
+        own = (res.params, res.tau0, res.tau1)
+    own_params, tau0, tau1 = own
+    if tau0 is not None and np.isfinite(tau0):
+        d_own, d = np.diff(own_params), np.diff(params)
+        return "Custom", (tau0 * d_own[0] / d[0], tau1 * d_own[-1] / d[-1])
     if parameterisation not in OWN_PAIRING:
         raise InputError("the %s parameterisation has no own derivative magnitudes; "
                          "choose TCL, TAL, FSimp or FO" % parameterisation)
     return OWN_PAIRING[parameterisation], None
 
 
+def stack_end_derivatives(P, params, degree, knots, magnitudes="FO", parameterisation="W1",
+                          tangent_method="circle", what="curve", tangents=None,
+                          system=None, return_basis=False, chord_data=None):
+    """End derivatives ``(B, 2, 3)`` of the constrained interpolants of a stack of
+    curves ``P`` (B, N, 3) sharing ``params`` and ``knots``, and the warnings.
+
+    The same result as :func:`nurbs_wb.core.interpolate.interpolate_curve` with
+    ``parameters=params`` on each curve (directions: estimated unit end tangents;
+    magnitudes: ``magnitudes``), but FO makes ONE factorisation and one multi-RHS
+    solve for the whole stack (:func:`~nurbs_wb.core.magnitudes.end_derivative_basis`)
+    and a vectorised 2x2 solve per curve.  ``tangents``: ``(T (B, N, 3), warnings)``
+    if known; ``system``: ``(BandedSystem, flat knots)`` of ``params`` if built.
+    ``chord_data``: the stack's ``chord_rows`` if known.
+    ``return_basis``: also return the FO basis ``(PQ (B, 3, n), G0, G1)`` (None for
+    other magnitudes), i.e. the solve of every curve along this direction.
+    """
+    from nurbs_wb.core import knots as _knots
+    from nurbs_wb.core import magnitudes as _mag
+    from nurbs_wb.core.interpolate import curve_system, validate_points
+    from nurbs_wb.core.parameterisation import ParamResult, chord_rows, custom_params
+    B, N = P.shape[:2]
+    _mag.check_method(magnitudes)
+    s = _along(what, 0, custom_params, params, N)
+    _along(what, 0, _knots._check_counts, N, degree, True)
+    if chord_data is None:
+        chord_data = chord_rows(P)
+    c = np.sqrt(chord_data[1])                                     # (B, N-1)
+    tol = 1e-12 * np.maximum(np.abs(P).max(axis=(1, 2)), np.finfo(float).tiny)
+    for i in np.flatnonzero((c <= tol[:, None]).any(axis=1))[:1]:
+        _along(what, i, validate_points, P[i])                     # names the coincidence
+    if tangents is None:
+        from nurbs_wb.core.tangents import estimate_tangents
+        tangents = estimate_tangents(P, tangent_method, return_warnings=True, label=what)
+    T, t_warn = tangents
+    t0, t1 = T[:, 0], T[:, -1]
+    basis = None
+    per_curve = [[] for _ in range(B)]
+    for w in t_warn:                             # "<what> <index>: message"
+        head, msg = w.split(": ", 1)
+        per_curve[int(head.split()[-1])].append(msg)
+    if system is None:                           # (also checks the knots, as the curve core)
+        system = _along(what, 0, curve_system, s, degree, knots, True)
+    if magnitudes == "FO":
+        M, U = system
+        totals = c.sum(axis=1)
+        basis = _mag.end_derivative_basis(M, P)
+        tau0, tau1 = _mag.fo_magnitudes_many(basis, U, degree, totals, t0, t1)
+        for i in np.flatnonzero(np.isnan(tau0))[:1]:
+            raise SingularSystemError("%s %d: %s" % (what, i, _mag.FO_SINGULAR))
+        for i in np.flatnonzero((tau0 <= 0) | (tau1 <= 0)):
+            per_curve[i].append("FO gave non-positive end magnitudes (%.4g, %.4g); TCL "
+                                "magnitudes used instead" % (tau0[i], tau1[i]))
+            tau0[i] = tau1[i] = totals[i]
+    else:
+        own = None
+        if magnitudes == "Own":
+            own = stack_params(P, parameterisation, tangent_method, what, T)
+        tau0, tau1 = np.empty(B), np.empty(B)
+        custom_res = ParamResult(params=s)
+        for i in range(B):
+            mag, custom = magnitudes, None
+            if own is not None:
+                mag, custom = _along(what, i, _own_magnitudes, P[i], s, parameterisation,
+                                     tangent_method, (own[0][i], own[1][i], own[2][i]))
+            tau0[i], tau1[i], w = _along(what, i, _mag.end_magnitudes, mag, P[i], s,
+                                         "Custom", custom_res, t0[i], t1[i], None, None,
+                                         degree, custom)
+            per_curve[i].extend(w)
+    D = np.stack([tau0[:, None] * t0, tau1[:, None] * t1], axis=1)
+    warnings = ["%s %d: %s" % (what, i, w) for i, ws in enumerate(per_curve) for w in ws]
+    return (D, warnings, basis) if return_basis else (D, warnings)
+
+
 def estimate_cross_derivatives(Q, s, t, degree=(3, 3), parameterisation="W1",
-                               magnitudes="FO", knots="natural", tangent_method="circle"):
+                               magnitudes="FO", knots="natural", tangent_method="circle",
+                               curves=None, systems=None):
     """``(Du (2, C, 3), Dv (R, 2, 3), warnings)`` from the curve core (thesis §2.7).
 
     ``knots``: a knot method, or the pair ``(knots_u, knots_v)`` of flat vectors.
 
-    Column ``l`` (points ``Q[:, l]`` at parameters ``s``) is interpolated by
+    Column ``l`` (points ``Q[:, l]`` at parameters ``s``) is interpolated as by
     :func:`nurbs_wb.core.interpolate.interpolate_curve` with tangents estimated from
     the grid and magnitudes by ``magnitudes``; its end derivatives are ``S_u`` on the
-    first and last rows.  Rows likewise give ``S_v``.
+    first and last rows.  Rows likewise give ``S_v``.  All columns (rows) at once
+    (:func:`stack_end_derivatives`).  ``curves``: a :class:`GridCurves` of ``Q`` to reuse;
+    ``systems``: ``((Mu, knots_u), (Mv, knots_v))`` already factorised for ``s, t``.
     """
-    from nurbs_wb.core.interpolate import interpolate_curve
+    return _cross_derivatives(Q, s, t, degree, parameterisation, magnitudes, knots,
+                              tangent_method, curves, systems)[:3]
+
+
+def _cross_derivatives(Q, s, t, degree=(3, 3), parameterisation="W1", magnitudes="FO",
+                       knots="natural", tangent_method="circle", curves=None,
+                       systems=None):
+    """:func:`estimate_cross_derivatives` plus the columns' FO basis (or None)."""
     if magnitudes == "Custom":
         raise InputError("Custom magnitudes: supply cross_derivatives=(Du, Dv) instead")
-    R, C = Q.shape[:2]
-    Du = np.zeros((2, C, 3))
-    Dv = np.zeros((R, 2, 3))
-    warnings = []
-
+    Q = np.asarray(Q, dtype=float)
     ku, kv = (knots, knots) if isinstance(knots, str) else knots
-
-    def ends(points, params, deg, what, kn):
-        mag, custom = magnitudes, None
-        if magnitudes == "Own":
-            mag, custom = _own_magnitudes(points, params, parameterisation, tangent_method)
-        _, build = interpolate_curve(points, degree=deg, parameterisation=parameterisation,
-                                     magnitudes=mag, knots=kn, constrained=True,
-                                     parameters=params, end_magnitudes=custom,
-                                     tangent_method=tangent_method)
-        warnings.extend("%s: %s" % (what, w) for w in (build.warnings or []))
-        return np.asarray(build.end_derivatives, dtype=float)
-
-    for l in range(C):
-        Du[:, l] = _along("column", l, ends, Q[:, l], s, degree[0], "column %d" % l, ku)
-    for k in range(R):
-        Dv[k] = _along("row", k, ends, Q[k], t, degree[1], "row %d" % k, kv)
-    return Du, Dv, warnings
+    curves = curves or GridCurves(Q, tangent_method)
+    su, sv = systems if systems is not None else (None, None)
+    common = dict(magnitudes=magnitudes, parameterisation=parameterisation,
+                  tangent_method=tangent_method)
+    Dc, wc, basis = stack_end_derivatives(curves.stack("column"), s, degree[0], ku,
+                                          what="column", tangents=curves.tangents("column"),
+                                          system=su, return_basis=True,
+                                          chord_data=curves.chords("column"), **common)
+    Dr, wr = stack_end_derivatives(curves.stack("row"), t, degree[1], kv, what="row",
+                                   tangents=curves.tangents("row"), system=sv,
+                                   chord_data=curves.chords("row"), **common)
+    return np.ascontiguousarray(Dc.transpose(1, 0, 2)), Dr, wc + wr, basis
 
 
 def _check_cross(cross, R, C):
@@ -351,8 +541,10 @@ def _check_cross(cross, R, C):
 
 
 # -- twists --------------------------------------------------------------------------------
-def corner_twists(layout, Q, Du, Dv, method, lambda_limit=False):
-    """``(twists (4, 3), adini (4, 3), λ or None, warnings)`` for a twist method."""
+def corner_twists(layout, Q, Du, Dv, method, lambda_limit=False, zero_poles=None):
+    """``(twists (4, 3), adini (4, 3), λ or None, warnings)`` for a twist method.
+
+    ``zero_poles``: the poles of the zero-twist surface of this data, if known."""
     tw.check_twist_method(method)
     s, t = layout.s, layout.t
     adini = tw.adini_twists(Q, Du, Dv, s, t)
@@ -370,7 +562,9 @@ def corner_twists(layout, Q, Du, Dv, method, lambda_limit=False):
         warnings.append("the improved twist's λ is derived for bicubic surfaces; degree %r "
                         "uses it as an approximation" % (layout.degree,))
     lam = tw.lambda_spans(su, sv, limit=lambda_limit)
-    zero = layout.surface(Q, Du, Dv, np.zeros((4, 3)))
+    if zero_poles is None:
+        zero_poles = layout.poles(Q, Du, Dv, np.zeros((4, 3)))
+    zero = layout.surface_from_poles(zero_poles)
     mid = tw.corner_midparams(s, t)
     B0 = zero.evaluate(mid[:, 0], mid[:, 1])
     coons = tw.coons_midpoints(Q, s, t, zero.evaluate)
@@ -423,6 +617,7 @@ def interpolate_surface(grid, parameterisation="W1", magnitudes="FO", twist="imp
         Q = validate_grid(grid, p + 1, q + 1)
     R, C = Q.shape[:2]
     warnings = []
+    curves = GridCurves(Q, tangent_method)
     if params is not None:
         try:
             ps, pt = params
@@ -430,7 +625,7 @@ def interpolate_surface(grid, parameterisation="W1", magnitudes="FO", twist="imp
             raise InputError("params must be a pair (s, t) of parameter arrays")
         s, t = _check_params(ps, R, "u (row)"), _check_params(pt, C, "v (column)")
     else:
-        s, t, w = reconcile_parameters(Q, parameterisation, tangent_method)
+        s, t, w = reconcile_parameters(Q, parameterisation, tangent_method, curves)
         warnings += w
     ku, kv = _knots_for(knots, s, t, (p, q), constrained)
     build = SurfaceBuild(s, t, ku, kv, (p, q), constrained,
@@ -438,13 +633,15 @@ def interpolate_surface(grid, parameterisation="W1", magnitudes="FO", twist="imp
     if not constrained:
         return unconstrained_surface(Q, s, t, (p, q), ku, kv), build
     layout = ConstrainedLayout(s, t, (p, q), ku, kv)
+    column_basis = None
     if cross_derivatives is not None:
         Du, Dv = _check_cross(cross_derivatives, R, C)
         build.magnitudes = "given"
     else:
-        Du, Dv, w = estimate_cross_derivatives(Q, s, t, (p, q), parameterisation, magnitudes,
-                                               knots if isinstance(knots, str) else (ku, kv),
-                                               tangent_method)
+        Du, Dv, w, column_basis = _cross_derivatives(
+            Q, s, t, (p, q), parameterisation, magnitudes,
+            knots if isinstance(knots, str) else (ku, kv), tangent_method, curves,
+            ((layout.Mu, ku), (layout.Mv, kv)))
         warnings += w
         build.magnitudes = magnitudes
     build.cross_derivatives = (Du, Dv)
@@ -455,9 +652,10 @@ def interpolate_surface(grid, parameterisation="W1", magnitudes="FO", twist="imp
                              % ", ".join(tw.CORNER_LABELS))
         build.twist_method = "given"
         build.adini_twists = tw.adini_twists(Q, Du, Dv, s, t)
-    else:
-        T, adini, lam, w = corner_twists(layout, Q, Du, Dv, twist, lambda_limit)
+    zero_poles = layout.zero_twist_poles(Q, Du, Dv, column_basis)   # twists added linearly
+    if twists is None:
+        T, adini, lam, w = corner_twists(layout, Q, Du, Dv, twist, lambda_limit, zero_poles)
         warnings += w
         build.twist_method, build.adini_twists, build.lam = twist, adini, lam
     build.twists = T
-    return layout.surface(Q, Du, Dv, T), build
+    return layout.surface_from_poles(layout.add_twists(zero_poles, T)), build

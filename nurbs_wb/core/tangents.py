@@ -31,13 +31,14 @@ def _unit(v):
 
 
 def estimate_tangents(points, method="circle", closed=False, return_warnings=False,
-                      label="curve"):
+                      label="curve", chord_data=None):
     """Unit tangents ``(N, 3)`` at every point (``(tangents, warnings)`` if asked).
 
     ``points`` may also be a stack ``(B, N, 3)`` of curves with the same point
     count (e.g. the rows of a surface grid): the result is then ``(B, N, 3)`` and
     each warning names its curve (``"<label> <index>: "``).  Computed on ``(3, B, N)`` coordinate rows (long
-    inner loops); the result is a transposed view of such an array.
+    inner loops); the result is a transposed view of such an array.  ``chord_data``:
+    ``(D, c2)`` of :func:`nurbs_wb.core.parameterisation.chord_rows` if already computed.
     """
     if method not in TANGENT_METHODS:
         raise InputError("unknown tangent method %r; valid: %s"
@@ -49,10 +50,14 @@ def estimate_tangents(points, method="circle", closed=False, return_warnings=Fal
     single = Q.ndim == 2
     N = Q.shape[-2]
     warnings = []
-    QT = np.ascontiguousarray(np.moveaxis(Q[None] if single else Q, -1, 0))   # (3, B, N)
-    # chord k: Q_k -> Q_k+1
-    D = np.roll(QT, -1, axis=2) - QT if closed else np.diff(QT, axis=2)
-    c2 = D[0] * D[0] + D[1] * D[1] + D[2] * D[2]
+    if chord_data is None:                       # chord k: Q_k -> Q_k+1, as (3, B, M) rows
+        QT = np.ascontiguousarray(np.moveaxis(Q[None] if single else Q, -1, 0))
+        D = np.roll(QT, -1, axis=2) - QT if closed else np.diff(QT, axis=2)
+        c2 = D[0] * D[0] + D[1] * D[1] + D[2] * D[2]
+    else:
+        D, c2 = chord_data
+        if single:
+            D, c2 = D[:, None], c2[None]
     w = D / (c2 if method == "circle" else np.sqrt(c2))   # circle: d/|d|^2, bessel: unit d
     if closed:
         w_prev, w_next = np.roll(w, 1, axis=2), w

@@ -194,13 +194,17 @@ def coons_midpoints(Q, s, t, iso_point):
     - ¼ (P00 + P10 + P01 + P11)`` (2.49).
     """
     R, C = Q.shape[:2]
-    out = np.zeros((4, 3))
-    for c, ((k0, k1), (l0, l1), _, _) in enumerate(corner_spans(R, C)):
+    spans = corner_spans(R, C)
+    uu, vv = [], []
+    for (k0, k1), (l0, l1), _, _ in spans:
         um, vm = 0.5 * (s[k0] + s[k1]), 0.5 * (t[l0] + t[l1])
-        uu = np.array([um, um, s[k0], s[k1]])
-        vv = np.array([t[l0], t[l1], vm, vm])
-        bound = iso_point(uu, vv)
-        out[c] = 0.5 * bound.sum(axis=0) - 0.25 * (Q[k0, l0] + Q[k1, l0] + Q[k0, l1] + Q[k1, l1])
+        uu += [um, um, s[k0], s[k1]]
+        vv += [t[l0], t[l1], vm, vm]
+    bound = np.asarray(iso_point(np.array(uu), np.array(vv))).reshape(4, 4, -1)  # one call
+    out = np.zeros((4, 3))
+    for c, ((k0, k1), (l0, l1), _, _) in enumerate(spans):
+        out[c] = (0.5 * bound[c].sum(axis=0)
+                  - 0.25 * (Q[k0, l0] + Q[k1, l0] + Q[k0, l1] + Q[k1, l1]))
     return out
 
 

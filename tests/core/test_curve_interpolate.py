@@ -259,3 +259,87 @@ def test_closed_custom_parameters_and_given_knot_vector():
     curve, b = interpolate_curve(Q, knots=ref.knots)
     assert b.knot_method == "given" and np.array_equal(curve.knots, ref.knots)
     assert rel_err(curve, b.params, Q) < 1e-10
+
+
+# -- fast paths of the banded systems (performance work; results must not change) -------
+def _general_constrained_system(s, degree=3):
+    from nurbs_wb.core.banded import BandedSystem, collocation_rows
+    from nurbs_wb.core.interpolate import basis_rows
+    from nurbs_wb.core.knots import make_knots
+    U = make_knots(s, degree, "natural", True)
+    first, coeffs = basis_rows(degree, U, s)
+    f_d, c_d = collocation_rows(degree, U, s[[0, -1]], np.array([1, 1]))
+    first = np.concatenate([first[:1], f_d[:1], first[1:-1], f_d[1:], first[-1:]])
+    coeffs = np.concatenate([coeffs[:1], c_d[:1], coeffs[1:-1], c_d[1:], coeffs[-1:]])
+    return BandedSystem(first, coeffs)
+
+
+@pytest.mark.parametrize("N", [2, 3, 4, 7, 60])
+def test_natural_cubic_band_is_the_general_matrix(N):
+    from nurbs_wb.core.interpolate import curve_system
+    rng = np.random.default_rng(N)
+    s = np.concatenate([[0.0], np.cumsum(rng.uniform(0.1, 2.0, N - 1))])
+    s /= s[-1]
+    s[-1] = 1.0
+    fast, _ = curve_system(s)
+    general = _general_constrained_system(s)
+    assert (fast.kl, fast.ku) == (1, 1) and fast._tri
+    assert np.array_equal(fast.to_dense(), general.to_dense())     # bit for bit
+    rhs = rng.normal(size=(N + 2, 4))
+    assert np.allclose(fast.solve(rhs), np.linalg.solve(general.to_dense(), rhs),
+                       rtol=1e-12, atol=1e-12)
+    assert np.allclose(fast.matvec(fast.solve(rhs)), rhs, atol=1e-12)
+
+
+def test_band_from_rows_matches_dense_and_rejects_outside_entries():
+    from nurbs_wb.core.banded import BandedSystem
+    rng = np.random.default_rng(3)
+    n, w = 9, 4
+    first = np.clip(np.arange(n) - 1, 0, n - w)
+    coeffs = rng.uniform(0.5, 1.0, (n, w)) + 2.0 * (np.arange(w)[None] == 1)
+    dense = np.zeros((n, n))
+    for i in range(n):
+        dense[i, first[i]:first[i] + w] = coeffs[i]
+    sys_ = BandedSystem(first, coeffs)
+    assert np.array_equal(sys_.to_dense(), dense)
+    b = rng.normal(size=n)
+    assert np.allclose(sys_.solve(b), np.linalg.solve(dense, b), rtol=1e-10, atol=1e-12)
+    bad = first.copy()
+    bad[-1] = n - w + 1                       # a non-zero in column n
+    with pytest.raises(ValueError):
+        BandedSystem(bad, coeffs)
+    with pytest.raises(SingularSystemError):
+        BandedSystem(first, np.where(np.arange(n)[:, None] == 4, 0.0, coeffs))
+
+
+def test_unit_responses_of_long_system_equal_full_solve():
+    from nurbs_wb.core.interpolate import curve_system
+    rng = np.random.default_rng(5)
+    for spread in (1.0, 1e-3):
+        s = np.concatenate([[0.0], np.cumsum(rng.uniform(spread, 1.0, 4999))])
+        s /= s[-1]
+        s[-1] = 1.0
+        system, _ = curve_system(s)
+        n = system.n
+        E = np.zeros((n, 2))
+        E[1, 0] = E[n - 2, 1] = 1.0
+        full = system.solve(E)
+        assert system._local_response(1) is not None          # the short-block path ran
+        assert np.allclose(system.unit_responses([1, n - 2]), full, rtol=0, atol=1e-16)
+        mid = np.zeros((n, 1))
+        mid[n // 2] = 1.0
+        assert np.allclose(system.unit_responses([n // 2]), system.solve(mid), rtol=0,
+                           atol=1e-15)
+
+
+def test_long_w1_fo_curve_interpolates_and_matches_small_block_basis():
+    t = np.linspace(0.0, 40.0, 3000)
+    Q = np.c_[np.cos(t), np.sin(t), 0.05 * t + 0.02 * np.sin(5 * t)]
+    curve, build = interpolate_curve(Q)
+    assert rel_err(curve, build.params, Q) < 1e-10
+    d = curve.derivative(np.array([0.0, 1.0]), 1)
+    assert np.allclose(d, build.end_derivatives, rtol=1e-10, atol=1e-12)
+    # FO (3.31): the second derivative is orthogonal to the tangent at both ends
+    d2 = curve.derivative(np.array([0.0, 1.0]), 2)
+    T = build.tangents[[0, -1]]
+    assert np.all(np.abs(np.einsum("ij,ij->i", d2, T)) <= 1e-8 * np.abs(d2).max())

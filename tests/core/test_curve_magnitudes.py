@@ -5,7 +5,7 @@ import pytest
 from nurbs_wb.core.interpolate import interpolate_curve, interpolate_with_parameters
 from nurbs_wb.core.magnitudes import MAGNITUDES, OWN_PAIRING
 from nurbs_wb.core.parameterisation import SEGMENT_METHODS, parameterise
-from nurbs_wb.errors import InputError
+from nurbs_wb.errors import InputError, SingularSystemError
 
 SEMI = np.linspace(0, np.pi, 6)                                 # thesis case 1 (4.10)
 CASE2 = np.pi * (np.exp(np.arange(6) / 5) - 1) / (np.e - 1)     # thesis case 2 (4.12)
@@ -119,3 +119,43 @@ def test_fo_falls_back_to_own_when_non_positive():
     chord = np.linalg.norm(np.diff(Q, axis=0), axis=1).sum()
     assert (b.tau0, b.tau1) == pytest.approx((chord, chord))   # CL's own = TCL
     assert np.abs(curve.evaluate(b.params) - Q).max() < 1e-12 * np.abs(Q).max()
+
+
+def test_fo_of_a_stack_equals_curve_by_curve():
+    """One factorisation and one multi-RHS solve for many curves sharing parameters."""
+    from nurbs_wb.core.interpolate import curve_system
+    from nurbs_wb.core.magnitudes import (end_derivative_basis, fo_magnitudes,
+                                          fo_magnitudes_many, poles_from_basis, total_chord)
+    Q, T = wavy()
+    stack = np.array([Q * (1 + 0.1 * b) + [0, 0.05 * b * b, 0] for b in range(5)])
+    s = np.linspace(0.0, 1.0, len(Q)) ** 1.1
+    system, U = curve_system(s)
+    PQ, G0, G1 = end_derivative_basis(system, stack)
+    assert PQ.shape == (5, 3, len(Q) + 2)
+    t0 = np.repeat(T[:1], 5, axis=0)
+    t1 = np.repeat(T[-1:], 5, axis=0)
+    tau0, tau1 = fo_magnitudes_many((PQ, G0, G1), U, 3,
+                                    [total_chord(q) for q in stack], t0, t1)
+    for b, q in enumerate(stack):
+        one = end_derivative_basis(system, q)
+        assert np.allclose(one[0], PQ[b], rtol=0, atol=1e-14)
+        a0, a1 = fo_magnitudes(one, U, 3, q, T[0], T[-1])
+        assert np.isclose(a0, tau0[b], rtol=1e-13) and np.isclose(a1, tau1[b], rtol=1e-13)
+        poles = poles_from_basis((PQ, G0, G1), tau0[:, None] * t0, tau1[:, None] * t1)[b]
+        direct = system.solve(np.concatenate([q[:1], [a0 * T[0]], q[1:-1], [a1 * T[-1]],
+                                              q[-1:]]))
+        assert np.allclose(poles, direct, rtol=0, atol=1e-13)
+
+
+def test_fo_many_flags_singular_curves_with_nan():
+    from nurbs_wb.core.interpolate import curve_system
+    from nurbs_wb.core.magnitudes import fo_magnitudes, fo_magnitudes_many
+    Q, T = wavy(6)
+    system, U = curve_system(np.linspace(0.0, 1.0, 6))
+    n = system.n
+    # C'' independent of the end magnitudes (all responses zero): the 2x2 is singular
+    zero = (np.zeros((2, 3, n)), np.zeros(n), np.zeros(n))
+    tau0, tau1 = fo_magnitudes_many(zero, U, 3, [2.0, 1.0], T[[0, 0]], T[[-1, -1]])
+    assert np.all(np.isnan(tau0)) and np.all(np.isnan(tau1))
+    with pytest.raises(SingularSystemError, match="FO"):
+        fo_magnitudes((zero[0][0], zero[1], zero[2]), U, 3, Q, T[0], T[-1])

@@ -247,3 +247,77 @@ def test_co_own_uses_end_circles_only():
     r1 = parameterise(Q, "CO")
     r2 = parameterise(Q, "CO", tangents=estimate_tangents(Q, "circle"))
     assert (r1.tau0, r1.tau1) == pytest.approx((r2.tau0, r2.tau1), rel=1e-14)
+
+
+# -- stacks of curves (one vectorised call; used by the surface code) -------------------
+def _wavy_stack(B=4, N=9):
+    t = np.linspace(0.0, 2.0, N)
+    return np.array([np.c_[np.cos(t + 0.1 * b), np.sin(t) * (1 + 0.05 * b), 0.1 * t * b]
+                     for b in range(B)])
+
+
+@pytest.mark.parametrize("method", ["circle", "bessel"])
+@pytest.mark.parametrize("closed", [False, True])
+def test_tangents_of_a_stack_equal_curve_by_curve(method, closed):
+    G = _wavy_stack()
+    G[2, 4] = G[2, 2]                       # curve 2 doubles back at point 3
+    T, w = estimate_tangents(G, method, closed, return_warnings=True, label="row")
+    assert T.shape == G.shape
+    for b in range(len(G)):
+        Tb, wb = estimate_tangents(G[b], method, closed, return_warnings=True)
+        assert np.allclose(T[b], Tb, rtol=0, atol=1e-15)
+        assert ["row %d: %s" % (b, x) for x in wb] == [x for x in w if x.startswith("row %d:" % b)]
+    assert any(x.startswith("row 2: tangent undefined") for x in w)
+
+
+def test_parameterise_a_stack_equals_curve_by_curve():
+    from nurbs_wb.core.parameterisation import PARAMETERISATIONS
+    G = _wavy_stack()
+    T = estimate_tangents(G, "circle")
+    for method in PARAMETERISATIONS:
+        if method == "Custom":
+            continue
+        rs = parameterise(G, method, T)
+        assert rs.params.shape == G.shape[:2]
+        for b in range(len(G)):
+            r = parameterise(G[b], method, T[b])
+            assert np.allclose(rs.params[b], r.params, rtol=0, atol=1e-15), method
+            if r.tau0 is not None:
+                assert np.isclose(rs.tau0[b], r.tau0, rtol=1e-13)
+                assert np.isclose(rs.tau1[b], r.tau1, rtol=1e-13)
+
+
+def test_domain_error_in_a_stack_names_curve_and_segment():
+    G = _wavy_stack()
+    T = estimate_tangents(G, "circle")
+    T[1, 5] = -T[1, 5]                       # phi > 90 deg on curve 1, segment 4
+    with pytest.raises(MethodDomainError, match="curve 1, segment 4"):
+        parameterise(G, "W1", T)
+
+
+def test_w1_plain_newton_and_bracketed_roots_agree():
+    from nurbs_wb.core.parameterisation import _w1_bracketed, _w1_newton, w1_root
+    rng = np.random.default_rng(2)
+    x = np.cos(rng.uniform(0.0, 1.2, 5000))
+    y = np.cos(rng.uniform(0.0, 1.2, 5000))
+    xy2, const = x * y * y, 4.0 - 2.0 * y * y
+    a_newton, a_bracket = _w1_newton(xy2, const), _w1_bracketed(xy2, const)
+    assert a_newton is not None
+    assert np.allclose(a_newton, a_bracket, rtol=0, atol=4e-15)
+    a = w1_root(x, y)
+    g = a ** 4 - 4 * a ** 2 + a * x * y * y + 4 - 2 * y * y      # (3.24), c = 1
+    assert np.abs(g).max() < 1e-13 and np.all((a > 0) & (a < np.sqrt(2)))
+    # wide angles (theta up to 144 deg): the bracketed fallback must give the root too
+    x = np.cos(rng.uniform(0.0, 0.8 * np.pi, 5000))
+    y = np.cos(rng.uniform(0.0, 0.49 * np.pi, 5000))
+    a = w1_root(x, y)
+    g = a ** 4 - 4 * a ** 2 + a * x * y * y + 4 - 2 * y * y
+    assert np.abs(g).max() < 1e-12 and np.all((a > 0) & (a < np.sqrt(2)))
+
+
+def test_ca_arc_lengths_finite_where_the_data_return_to_a_point():
+    from nurbs_wb.core.parameterisation import ca_arc_lengths
+    Q = np.array([[0.0, 0, 0], [1, 0, 0], [2, 0.5, 0], [1, 0, 0], [0, 1, 0]])  # Q3 = Q1
+    arc = ca_arc_lengths(Q)
+    assert np.all(np.isfinite(arc)) and np.all(arc > 0)
+    assert np.isclose(arc[1], np.linalg.norm(Q[2] - Q[1]))    # guarded span: the chord

@@ -179,3 +179,77 @@ def test_explicit_knot_vectors_are_used_everywhere():
     np.testing.assert_allclose(build.twists, ref.twists, rtol=1e-10, atol=1e-12)
     with pytest.raises(InputError, match="knot vector"):
         interpolate_surface(Q, knots=(ref.knots_u[1:], ref.knots_v))
+
+
+# -- batched rows/columns (one factorisation per direction) ------------------------------
+def _cross_by_curves(Q, s, t, par, mag, tangent_method="circle"):
+    """The definition: interpolate_curve on every column and row at the shared parameters."""
+    from nurbs_wb.core.interpolate import interpolate_curve
+    from nurbs_wb.core.surface_interpolate import _own_magnitudes
+    R, C = Q.shape[:2]
+    Du, Dv = np.zeros((2, C, 3)), np.zeros((R, 2, 3))
+    for out, curves, params in ((Du, np.swapaxes(Q, 0, 1), s), (Dv, Q, t)):
+        for i, q in enumerate(curves):
+            m, custom = mag, None
+            if mag == "Own":
+                m, custom = _own_magnitudes(q, params, par, tangent_method)
+            _, b = interpolate_curve(q, parameterisation=par, magnitudes=m, parameters=params,
+                                     end_magnitudes=custom, tangent_method=tangent_method)
+            if out is Du:
+                out[:, i] = b.end_derivatives
+            else:
+                out[i] = b.end_derivatives
+    return Du, Dv
+
+
+@pytest.mark.parametrize("mag", ["FO", "TCL", "TAL", "FSimp", "Own"])
+@pytest.mark.parametrize("par", ["W1", "CL", "CO"])
+def test_batched_cross_derivatives_equal_curve_by_curve(mag, par):
+    from nurbs_wb.core.surface_interpolate import estimate_cross_derivatives, reconcile_parameters
+    Q = wavy_grid(7, 6)
+    s, t, _ = reconcile_parameters(Q, par)
+    Du, Dv, _ = estimate_cross_derivatives(Q, s, t, parameterisation=par, magnitudes=mag)
+    rDu, rDv = _cross_by_curves(Q, s, t, par, mag)
+    scale = np.abs(rDu).max() + np.abs(rDv).max()
+    assert np.abs(Du - rDu).max() <= 1e-12 * scale
+    assert np.abs(Dv - rDv).max() <= 1e-12 * scale
+
+
+@pytest.mark.parametrize("par", POINT_ONLY + W_FAMILY)
+def test_batched_reconciled_parameters_equal_curve_by_curve(par):
+    from nurbs_wb.core.surface_interpolate import reconcile_parameters
+    from nurbs_wb.core.tangents import estimate_tangents
+    Q = wavy_grid(6, 8)
+
+    def one(q):
+        T = estimate_tangents(q) if par in W_FAMILY else None
+        return parameterise(q, par, tangents=T).params
+    s_ref = np.mean([one(Q[:, l]) for l in range(Q.shape[1])], axis=0)
+    t_ref = np.mean([one(Q[k]) for k in range(Q.shape[0])], axis=0)
+    s, t, _ = reconcile_parameters(Q, par)
+    assert np.allclose(s, s_ref, rtol=0, atol=1e-15)
+    assert np.allclose(t, t_ref, rtol=0, atol=1e-15)
+
+
+def test_batched_errors_name_the_row_or_column():
+    Q = wavy_grid(6, 6)
+    Q[2, 4] = Q[2, 3] + [1e-3, 2.0, 0.0]     # a kink: W2a has no solution on column 4
+    with pytest.raises(NurbsError, match=r"^column 4: W2a fails on segment 1 "):
+        interpolate_surface(Q, parameterisation="W2a")
+
+
+def test_zero_twist_poles_from_column_basis_and_added_twists_equal_direct_solves():
+    from nurbs_wb.core.magnitudes import end_derivative_basis
+    from nurbs_wb.core.surface_interpolate import estimate_cross_derivatives, reconcile_parameters
+    Q = wavy_grid(7, 5)
+    s, t, _ = reconcile_parameters(Q, "W1")
+    ku, kv = make_knots(s, 3, "natural", True), make_knots(t, 3, "natural", True)
+    layout = ConstrainedLayout(s, t, (3, 3), ku, kv)
+    Du, Dv, _ = estimate_cross_derivatives(Q, s, t)
+    basis = end_derivative_basis(layout.Mu, np.swapaxes(Q, 0, 1))
+    direct = layout.poles(Q, Du, Dv, np.zeros((4, 3)))
+    assert np.allclose(layout.zero_twist_poles(Q, Du, Dv, basis), direct, rtol=0,
+                       atol=1e-13 * np.abs(direct).max())
+    T = np.arange(12.0).reshape(4, 3) - 5.0
+    assert np.allclose(layout.add_twists(direct, T), layout.poles(Q, Du, Dv, T), rtol=0,
+                       atol=1e-13 * np.abs(direct).max())
