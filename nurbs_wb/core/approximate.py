@@ -115,9 +115,12 @@ def data_parameters(points, method="CL", tangents=None, params=None, normalise=T
         if np.any(np.diff(u) < 0) or u[-1] <= u[0]:
             raise InputError("parameters must be non-decreasing and not all equal")
         return (u - u[0]) / (u[-1] - u[0]) if normalise else u
-    from nurbs_wb.core.parameterisation import parameterise
+    from nurbs_wb.core.interpolate import unit_tangents
+    from nurbs_wb.core.parameterisation import TANGENT_METHODS_NEEDED, parameterise
     if Q.shape[0] > 1 and np.any(np.linalg.norm(np.diff(Q, axis=0), axis=1) == 0):
         raise InputError("consecutive points coincide; remove duplicates before fitting")
+    if tangents is not None or method in TANGENT_METHODS_NEEDED:
+        tangents = unit_tangents(Q, tangents)[0]      # validated, normalised or estimated
     return np.asarray(parameterise(Q, method, tangents=tangents).params, dtype=float)
 
 
@@ -138,6 +141,10 @@ def approximate_curve(points, n_poles, degree=3, method="CL", params=None, tange
     Returns ``(BSplineCurve, ApproxRecord)``.
     """
     Q = _points(points)
+    for what, v in (("degree", degree), ("n_poles", n_poles)):
+        if isinstance(v, bool) or not isinstance(v, (int, np.integer)) and not (
+                isinstance(v, (float, np.floating)) and float(v).is_integer()):
+            raise InputError("%s must be a whole number, got %s" % (what, v))
     M, p, n = Q.shape[0], int(degree), int(n_poles)
     if p < 1:
         raise InputError("degree must be at least 1 (got %d)" % p)

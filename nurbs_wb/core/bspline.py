@@ -133,7 +133,7 @@ def validate_knots(degree, knots, n_poles):
     """Raise :class:`InputError` unless ``knots`` is a valid flat knot vector."""
     knots = np.asarray(knots, dtype=float)
     if degree < 1:
-        raise InputError("degree must be at least 1 (got %r)" % degree)
+        raise InputError("degree must be at least 1 (got %s)" % degree)
     if knots.ndim != 1 or len(knots) != n_poles + degree + 1:
         raise InputError("a degree-%d curve with %d poles needs %d knots, got %d"
                          % (degree, n_poles, n_poles + degree + 1, len(knots)))
@@ -157,6 +157,8 @@ class BSplineCurve:
         poles = np.asarray(poles, dtype=float)
         if poles.ndim != 2:
             raise InputError("poles must be an (n, dim) array")
+        if not np.all(np.isfinite(poles)):
+            raise InputError("poles contain NaN or inf")
         if poles.shape[1] < 3:
             poles = np.hstack([poles, np.zeros((poles.shape[0], 3 - poles.shape[1]))])
         self.degree = int(degree)
@@ -212,7 +214,7 @@ class BSplineCurve:
 
         Rational curves use the quotient rule (Piegl & Tiller A4.2).
         """
-        u = np.atleast_1d(np.asarray(u, dtype=float))
+        u = self._in_domain(np.atleast_1d(np.asarray(u, dtype=float)))
         p = self.degree
         span = find_span(p, self.knots, u)
         ders = ders_basis_funs(span, u, p, self.knots, order)
@@ -231,6 +233,17 @@ class BSplineCurve:
                 v -= math.comb(k, i) * W[:, i, None] * out[:, k - i, :]
             out[:, k, :] = v / W[:, 0, None]
         return out
+
+    def _in_domain(self, u):
+        """``u`` clamped to the domain within round-off; a value further out (or NaN) is an
+        :class:`InputError` (a B-spline is not extrapolated)."""
+        a, b = self.domain
+        tol = 1e-9 * (b - a)
+        if u.size and not (u.min() >= a - tol and u.max() <= b + tol):
+            bad = u[~((u >= a - tol) & (u <= b + tol))][0]
+            raise InputError("parameter %s is outside the curve's domain [%s, %s]"
+                             % (float(bad), a, b))
+        return np.minimum(np.maximum(u, a), b)
 
     def evaluate(self, u):
         """Points at ``u``: ``(len(u), 3)`` for an array, ``(3,)`` for a scalar."""

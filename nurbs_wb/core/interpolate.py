@@ -123,14 +123,14 @@ def _check_params(params):
     if s.size < 2 or not np.all(np.isfinite(s)) or np.any(np.diff(s) <= 0):
         raise InputError("parameters must be finite and strictly increasing")
     if s[0] != 0.0 or s[-1] != 1.0:
-        raise InputError("parameters must run from 0 to 1 (got %r .. %r); normalise them "
+        raise InputError("parameters must run from 0 to 1 (got %s .. %s); normalise them "
                          "or use interpolate_curve(parameters=...)" % (s[0], s[-1]))
     return s
 
 
 def _check_degree(degree):
     if isinstance(degree, bool) or int(degree) != degree or degree < 1:
-        raise InputError("degree must be a positive integer, got %r" % (degree,))
+        raise InputError("degree must be a positive integer, got %s" % (degree,))
     return int(degree)
 
 
@@ -362,6 +362,22 @@ def _tangent_field(Q, tangents, end_tangents, closed, method, warnings, chord_da
     warnings.extend(w)
     T[missing] = est[missing]
     return T, ("estimated:%s" % method if np.all(missing) else "given+estimated:%s" % method)
+
+
+def unit_tangents(points, tangents=None, method="circle", closed=False):
+    """Unit tangents at every point for the W and Farin methods: the given rows
+    (normalised; rows of NaN are estimated) or estimates by ``method``.
+
+    Returns ``(T, source, warnings)``; bad shapes, NaN/inf and zero rows raise
+    :class:`InputError` (the same rules as :func:`interpolate_curve`).
+    """
+    if method not in TANGENT_METHODS:
+        raise InputError("unknown tangent method %r; valid: %s"
+                         % (method, ", ".join(TANGENT_METHODS)))
+    Q = _validated_points(points, closed)[0]
+    warnings = []
+    T, source = _tangent_field(Q, tangents, None, closed, method, warnings)
+    return T, source, warnings
 
 
 def interpolate_curve(points, degree=3, parameterisation="W1", magnitudes="FO",

@@ -44,7 +44,7 @@ def n_poles(n_points, constrained):
 
 def _check_counts(n_points, degree, constrained):
     if int(degree) != degree or degree < 1:
-        raise InputError("degree must be a positive integer (got %r)" % (degree,))
+        raise InputError("degree must be a positive integer (got %s)" % (degree,))
     if constrained and degree < 2:
         raise InputError("constrained interpolation (end derivatives) needs degree >= 2")
     need = max(2, degree - 1) if constrained else degree + 1

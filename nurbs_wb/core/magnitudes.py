@@ -187,7 +187,7 @@ def end_magnitudes(method, points, params, parameterisation, param_result, t0, t
                              "end derivative vectors in end_tangents")
         tau = np.asarray(custom, dtype=float).ravel()
         if tau.shape != (2,) or not np.all(np.isfinite(tau)) or np.any(tau <= 0):
-            raise InputError("end_magnitudes must be two finite positive numbers, got %r"
+            raise InputError("end_magnitudes must be two finite positive numbers, got %s"
                              % (custom,))
         return float(tau[0]), float(tau[1]), warnings
     if basis is None or knots is None:

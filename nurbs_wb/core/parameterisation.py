@@ -397,7 +397,7 @@ def custom_params(custom, n_params):
     if np.any(np.diff(s) <= 0):
         k = int(np.flatnonzero(np.diff(s) <= 0)[0])
         raise InputError("Custom parameters must be strictly increasing (values %d and %d "
-                         "are %r, %r)" % (k, k + 1, s[k], s[k + 1]))
+                         "are %s, %s)" % (k, k + 1, s[k], s[k + 1]))
     out = (s - s[0]) / (s[-1] - s[0])
     out[-1] = 1.0
     return out

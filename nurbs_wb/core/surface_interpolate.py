@@ -78,6 +78,9 @@ def validate_grid(grid, min_rows=2, min_cols=2):
             raise InputError("the grid must be a list of rows of (x, y, z) points: %s" % exc)
         if not rows:
             raise InputError("the grid is empty; give at least %d rows" % min_rows)
+        if any(r.ndim != 2 for r in rows):
+            raise InputError("the grid must be a list of rows of (x, y, z) points; a row is "
+                             "not a list of points")
         lens = [len(r) for r in rows]
         if len(set(lens)) != 1:
             bad = next(i for i, n in enumerate(lens) if n != lens[0])
@@ -554,12 +557,16 @@ def corner_twists(layout, Q, Du, Dv, method, lambda_limit=False, zero_poles=None
     if method == "adini":
         return adini, adini, None, warnings
     if method == "bessel":
+        if min(Q.shape[0], Q.shape[1]) < 3:
+            warnings.append("Bessel twists: only one row of grid cells in one direction, so the "
+                            "twist cannot vary along it and is taken constant; Adini or "
+                            "improved twists are more accurate here")
         return tw.bessel_twists(Q, s, t), adini, None, warnings
     su, sv = len(s) - 1, len(t) - 1
     if su == 1 and sv == 1:
         return adini, adini, None, ["single patch: the improved twist equals the Adini twist"]
     if layout.degree != (3, 3):
-        warnings.append("the improved twist's λ is derived for bicubic surfaces; degree %r "
+        warnings.append("the improved twist's λ is derived for bicubic surfaces; degree %s "
                         "uses it as an approximation" % (layout.degree,))
     lam = tw.lambda_spans(su, sv, limit=lambda_limit)
     if zero_poles is None:
@@ -584,9 +591,9 @@ def _degree_pair(degree):
     try:
         p, q = (int(d) for d in degree)
     except (TypeError, ValueError):
-        raise InputError("degree must be an integer or a pair (p, q), got %r" % (degree,))
+        raise InputError("degree must be an integer or a pair (p, q), got %s" % (degree,))
     if p < 1 or q < 1 or (p, q) != tuple(degree):
-        raise InputError("degrees must be positive integers, got %r" % (degree,))
+        raise InputError("degrees must be positive integers, got %s" % (degree,))
     return p, q
 
 

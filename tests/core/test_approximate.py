@@ -158,3 +158,26 @@ def test_cholesky_breakdown_falls_back_to_lstsq(monkeypatch):
     curve, rec = approximate_curve(DATA, 20, 3, "CL", knot_method="averaging")
     np.testing.assert_allclose(curve.poles, ref.poles, atol=1e-10)
     assert any("ill-conditioned" in w for w in rec.warnings)
+
+
+def test_tangents_are_validated_normalised_or_estimated():
+    """W methods get unit tangents: scaling them changes nothing, none -> estimated, bad -> error."""
+    import numpy as np
+    import pytest
+    from nurbs_wb.core.approximate import approximate_curve
+    from nurbs_wb.errors import InputError
+    a = np.pi * (np.exp(np.arange(9) / 8.0) - 1) / (np.e - 1)
+    Q = np.c_[np.cos(a), np.sin(a), 0 * a]
+    T = np.c_[-np.sin(a), np.cos(a), 0 * a]
+    for method in ("W1", "W0"):
+        _, r1 = approximate_curve(Q, 6, method=method, tangents=T)
+        _, r2 = approximate_curve(Q, 6, method=method, tangents=1.5 * T)
+        np.testing.assert_allclose(r1.params, r2.params, atol=1e-15)
+        _, r3 = approximate_curve(Q, 6, method=method)        # circle tangents: exact here
+        np.testing.assert_allclose(r3.params, r1.params, atol=1e-12)
+    with pytest.raises(InputError):
+        approximate_curve(Q, 6, method="W1", tangents=np.ones((3, 3)))
+    with pytest.raises(InputError, match="zero"):
+        approximate_curve(Q, 6, method="W1", tangents=np.zeros((9, 3)))
+    with pytest.raises(InputError, match="whole number"):
+        approximate_curve(Q, 4.5)
