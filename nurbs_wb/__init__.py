@@ -15,7 +15,7 @@ ICONS_DIR = os.path.join(RESOURCES_DIR, "icons")
 DATA_DIR = os.path.join(RESOURCES_DIR, "data")
 TEAPOT_BPT = os.path.join(DATA_DIR, "utah_teapot.bpt")
 
-from nurbs_wb.errors import (  # noqa: E402  (pure Python, cheap)
+from nurbs_wb.errors import (  # noqa: E402,F401  (re-exported; pure Python, cheap)
     NurbsError, InputError, MethodDomainError, SingularSystemError, FileFormatError)
 
 

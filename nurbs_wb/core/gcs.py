@@ -124,7 +124,7 @@ class GCS(CurveSource):
 
     def _points(self, xi):
         if self.is_circle:
-            k, a = self.k0, 0.5 * self.k0 * xi
+            a = 0.5 * self.k0 * xi
             x = xi * np.sinc(2 * a / np.pi)
             y = xi * np.sin(a) * np.sinc(a / np.pi)
             return np.stack([x, y, 0 * xi], axis=1)

@@ -166,7 +166,6 @@ def solve_cyclic(alpha, rhs, initial=None, tol=1e-9):
     """
     alpha = np.asarray(alpha, dtype=float)
     rhs = np.asarray(rhs, dtype=float)
-    N = len(alpha)
     det = cyclic_determinant(alpha)
     p, q = _cyclic_forward(alpha, rhs)
     scale = max(1.0, float(np.max(np.abs(rhs))))

@@ -106,7 +106,7 @@ def edge_to_cubic(edge, samples=FIT_SAMPLES):
     poles = _exact_cubic(edge)
     if poles is not None:
         return poles, 0.0, True
-    a, b = edge.FirstParameter, edge.LastParameter
+    a = edge.FirstParameter
     pts = to_array(edge.discretize(Number=int(samples)))
     p0 = to_array([edge.valueAt(a)])[0]
     if np.linalg.norm(pts[0] - p0) > np.linalg.norm(pts[-1] - p0):

@@ -74,7 +74,7 @@ def _floats(fields):
 def read_grid(path_or_text):
     """``(R, C, 3)`` grid from a CSV grid file (path) or its text (module docstring)."""
     text, path = _load(path_or_text)
-    blocks, current, header, lines_of = [], [], None, []
+    blocks, current, header = [], [], None
     for number, raw in enumerate(text.splitlines(), 1):
         line = _strip(raw)
         if not line:

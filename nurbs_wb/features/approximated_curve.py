@@ -8,7 +8,6 @@ order of precedence.  The fit is :func:`nurbs_wb.core.approximate.approximate_cu
 that need tangents (FSimp, W*) use tangents estimated by the circle method
 (:func:`nurbs_wb.core.tangents.estimate_tangents`).
 """
-import FreeCAD
 import numpy as np
 
 from nurbs_wb.core.approximate import KNOT_METHODS, approximate_curve

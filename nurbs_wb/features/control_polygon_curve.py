@@ -12,7 +12,6 @@ The Bézier type also outputs the subdivision at ``t`` (``LeftPoles``, ``RightPo
 Control points come from the ``Points`` vector list or, when ``Source`` links objects, from
 those (sketch vertices, Points objects, wires -- :func:`nurbs_wb.fc.points.points_from_links`).
 """
-import FreeCAD
 import Part
 import numpy as np
 

@@ -26,7 +26,6 @@ import os
 
 import numpy as np
 
-import FreeCAD
 
 from nurbs_wb.core.interpolate import interpolate_curve
 from nurbs_wb.core.knots import KNOT_METHODS

@@ -19,7 +19,6 @@ import os
 
 import numpy as np
 
-import FreeCAD
 
 from nurbs_wb.core.knots import KNOT_METHODS
 from nurbs_wb.core.parameterisation import PARAMETERISATIONS

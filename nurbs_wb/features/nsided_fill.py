@@ -8,7 +8,6 @@ the determinant of the cyclic system, C0 gap / G1 angle / normal-curvature misma
 internal (spoke) edge, the deviation of every boundary edge of the fill from its source edge
 (cubic approximation + construction, measured by OCC), and the G2 diagnostic of spec §8.4.
 """
-import FreeCAD
 import numpy as np
 import Part
 

@@ -254,7 +254,6 @@ def _plots(key, source, rows, out_dir):
 
 def report_section(out_dir):
     """HTML fragment: a table and two plots per test, and the Table 5.3 study."""
-    from nurbs_wb.core.gcs import GCS
     os.makedirs(out_dir, exist_ok=True)
     parts = ["<p>W1 + FO, exact tangents at the points, constrained cubic, natural knots. "
              "Positional error (4.1)-(4.7), T=129; curvature error (4.9), variant %s. "

@@ -46,3 +46,34 @@ def close_message_boxes():
             closed += 1
     process_events()
     return closed
+
+
+class GuiTestCase(__import__("unittest").TestCase):
+    """A test with the workbench active, a fresh document ``self.doc`` and an empty selection.
+
+    ``command_module`` (e.g. ``"nurbs_wb.gui.curve_commands"``) puts that module's
+    ``COMMANDS`` in ``self.commands``.  ``tearDown`` closes any task dialog and message box
+    left open, clears the selection and closes the document.
+    """
+
+    document_name = "GuiTest"
+    command_module = None
+
+    def setUp(self):
+        import importlib
+        import FreeCAD
+        import FreeCADGui
+        activate_workbench()
+        if self.command_module:
+            self.commands = importlib.import_module(self.command_module).COMMANDS
+        self.doc = FreeCAD.newDocument(self.document_name)
+        FreeCADGui.Selection.clearSelection()
+
+    def tearDown(self):
+        import FreeCAD
+        import FreeCADGui
+        if FreeCADGui.Control.activeDialog():
+            FreeCADGui.Control.closeDialog()
+        close_message_boxes()
+        FreeCADGui.Selection.clearSelection()
+        FreeCAD.closeDocument(self.doc.Name)

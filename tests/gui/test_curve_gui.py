@@ -3,7 +3,6 @@ change, accept, undo, redo, edit + cancel), the parameter table, the file path, 
 and a screenshot with the control polygon in out/screenshots/curve.png."""
 import os
 import tempfile
-import unittest
 
 import FreeCAD
 import FreeCADGui
@@ -29,20 +28,10 @@ def curves(doc):
             == "NurbsWB::InterpolatedCurve"]
 
 
-class CurveGui(unittest.TestCase):
+class CurveGui(guihelpers.GuiTestCase):
 
-    def setUp(self):
-        guihelpers.activate_workbench()
-        from nurbs_wb.gui import curve_commands
-        self.commands = curve_commands.COMMANDS
-        self.doc = FreeCAD.newDocument("CurveGui")
-        FreeCADGui.Selection.clearSelection()
-
-    def tearDown(self):
-        if FreeCADGui.Control.activeDialog():
-            FreeCADGui.Control.closeDialog()
-        FreeCADGui.Selection.clearSelection()
-        FreeCAD.closeDocument(self.doc.Name)
+    document_name = "CurveGui"
+    command_module = "nurbs_wb.gui.curve_commands"
 
     def _run_interpolate(self):
         """Run the command as the toolbar does; returns (new curve or None, its panel)."""

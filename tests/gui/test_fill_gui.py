@@ -34,20 +34,10 @@ def fills(doc):
     return [o for o in doc.Objects if "MaxInternalG1AngleDeg" in o.PropertiesList]
 
 
-class FillGui(unittest.TestCase):
+class FillGui(guihelpers.GuiTestCase):
 
-    def setUp(self):
-        guihelpers.activate_workbench()
-        from nurbs_wb.gui import fill_commands
-        self.commands = fill_commands.COMMANDS
-        self.doc = FreeCAD.newDocument("FillGui")
-        FreeCADGui.Selection.clearSelection()
-
-    def tearDown(self):
-        if FreeCADGui.Control.activeDialog():
-            FreeCADGui.Control.closeDialog()
-        FreeCADGui.Selection.clearSelection()
-        FreeCAD.closeDocument(self.doc.Name)
+    document_name = "FillGui"
+    command_module = "nurbs_wb.gui.fill_commands"
 
     def _select_edges(self, obj, count):
         FreeCADGui.Selection.clearSelection()

@@ -1,7 +1,6 @@
 """A document built headless (no view providers saved) gets its view providers in the GUI."""
 import os
 import subprocess
-import sys
 import tempfile
 import unittest
 

@@ -35,16 +35,9 @@ def sketch_bspline(doc):
     return sk
 
 
-class QualityGui(unittest.TestCase):
+class QualityGui(guihelpers.GuiTestCase):
 
-    def setUp(self):
-        guihelpers.activate_workbench()
-        self.doc = FreeCAD.newDocument("QualityGui")
-        FreeCADGui.Selection.clearSelection()
-
-    def tearDown(self):
-        FreeCADGui.Selection.clearSelection()
-        FreeCAD.closeDocument(self.doc.Name)
+    document_name = "QualityGui"
 
     def _teeth(self, comb):
         vp = comb.ViewObject.Proxy

@@ -11,20 +11,10 @@ import guihelpers
 V = FreeCAD.Vector
 
 
-class SpacingGui(unittest.TestCase):
+class SpacingGui(guihelpers.GuiTestCase):
 
-    def setUp(self):
-        guihelpers.activate_workbench()
-        from nurbs_wb.gui import spacing_commands
-        self.commands = spacing_commands.COMMANDS
-        self.doc = FreeCAD.newDocument("SpacingGui")
-        FreeCADGui.Selection.clearSelection()
-
-    def tearDown(self):
-        if FreeCADGui.Control.activeDialog():
-            FreeCADGui.Control.closeDialog()
-        FreeCADGui.Selection.clearSelection()
-        FreeCAD.closeDocument(self.doc.Name)
+    document_name = "SpacingGui"
+    command_module = "nurbs_wb.gui.spacing_commands"
 
     def test_commands_exist_and_are_active(self):
         known = FreeCADGui.listCommands()

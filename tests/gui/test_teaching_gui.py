@@ -9,16 +9,9 @@ import FreeCADGui
 import guihelpers
 
 
-class TeachingGui(unittest.TestCase):
+class TeachingGui(guihelpers.GuiTestCase):
 
-    def setUp(self):
-        guihelpers.activate_workbench()
-        self.doc = FreeCAD.newDocument("TeachingGui")
-        FreeCADGui.Selection.clearSelection()
-
-    def tearDown(self):
-        FreeCADGui.Selection.clearSelection()
-        FreeCAD.closeDocument(self.doc.Name)
+    document_name = "TeachingGui"
 
     def _new_objects(self, before):
         return [o for o in self.doc.Objects if o.Name not in before]
