@@ -1,6 +1,8 @@
 """What the workbench commands share: resources, the selection as links, error reports,
 file dialogs, and "create an object in one undo step, then edit it in its task panel".
 """
+import contextlib
+
 import FreeCAD
 
 import nurbs_wb
@@ -35,18 +37,57 @@ class Command:
 
 
 def selection_links(prefixes=("Vertex", "Edge")):
-    """``PropertyLinkSubList`` value of the selection, in selection order.
+    """``PropertyLinkSubList`` value of the selection, in pick order across objects.
 
     Whole objects give ``(obj, "")``; picked sub-elements whose names start with one of
-    ``prefixes`` (None: any) give ``(obj, ["Vertex3", "Vertex1", ...])`` in pick order.
+    ``prefixes`` (None: any) give ``(obj, ["Vertex3", "Vertex1", ...])``.  Picks that
+    alternate between objects give one entry per run (``[(A, [V1]), (B, [V1]), (A, [V2])]``):
+    ``getSelectionEx`` would group them per object, a ``PropertyLinkSubList`` keeps the
+    runs in order (it merges consecutive entries of one object only).
+    """
+    picks = ordered_picks()
+    wanted = lambda s: bool(s) and (prefixes is None or s.startswith(prefixes))  # noqa: E731
+    key = lambda o: (o.Document.Name, o.Name)  # noqa: E731
+    with_subs = {key(o) for o, s in picks if wanted(s)}
+    links, whole = [], set()
+    for obj, sub in picks:
+        if wanted(sub):
+            if links and links[-1][1] != "" and key(links[-1][0]) == key(obj):
+                links[-1][1].append(sub)
+            else:
+                links.append((obj, [sub]))
+        elif key(obj) not in with_subs and key(obj) not in whole:
+            whole.add(key(obj))
+            links.append((obj, ""))
+    return links
+
+
+def ordered_picks():
+    """``[(obj, sub)]`` of the active document's selection, one per picked sub-element
+    (``""`` for a whole object), in the order they were picked.
+
+    ``Selection.getCompleteSelection`` lists the selection entries in pick order (one per
+    sub-element); ``getSelectionEx`` is the fallback (grouped per object).
     """
     import FreeCADGui
-    links = []
+    doc = FreeCAD.ActiveDocument
+    picks = []
+    try:
+        entries = FreeCADGui.Selection.getCompleteSelection()
+    except (AttributeError, TypeError):   # not in this FreeCAD version
+        entries = None
+    if entries is not None and all(hasattr(e, "SubElementNames") for e in entries):
+        for e in entries:
+            obj = e.Object
+            if doc is not None and obj.Document.Name != doc.Name:
+                continue
+            for sub in (e.SubElementNames or ("",)):
+                picks.append((obj, sub))
+        return picks
     for sel in FreeCADGui.Selection.getSelectionEx():
-        subs = [s for s in sel.SubElementNames
-                if s and (prefixes is None or s.startswith(prefixes))]
-        links.append((sel.Object, subs if subs else ""))
-    return links
+        for sub in (sel.SubElementNames or ("",)):
+            picks.append((sel.Object, sub))
+    return picks
 
 
 def selection_or_file(ask_file):
@@ -57,6 +98,17 @@ def selection_or_file(ask_file):
         return links, None
     path = ask_file()
     return (None, path) if path else None
+
+
+@contextlib.contextmanager
+def busy_cursor():
+    """Wait cursor while the block runs (long recomputes in task panels); always restored."""
+    from PySide import QtCore, QtGui
+    QtGui.QApplication.setOverrideCursor(QtCore.Qt.WaitCursor)
+    try:
+        yield
+    finally:
+        QtGui.QApplication.restoreOverrideCursor()
 
 
 def report_error(message, title="NURBS workbench"):

@@ -22,6 +22,25 @@ def points_from_selection():
     return points_from_links(links_from_selection())
 
 
+def sketch_in_edit_mode(links):
+    """The linked sketch that is open in edit mode with sub-elements picked, or None.
+
+    Inside Sketcher edit mode ``EdgeN``/``VertexN`` number the sketch's geometry and its
+    vertex list (``getGeoVertexIndex(N - 1)``), not the elements of its Shape, so such
+    picks would name the wrong points.
+    """
+    import FreeCADGui
+    gdoc = FreeCADGui.ActiveDocument
+    vp = gdoc.getInEdit() if gdoc is not None else None
+    sketch = getattr(vp, "Object", None)
+    if sketch is None or not sketch.isDerivedFrom("Sketcher::SketchObject"):
+        return None
+    for obj, subs in links or []:
+        if obj.Name == sketch.Name and subs:
+            return sketch
+    return None
+
+
 def ask_points_file():
     """Path chosen in a file dialog, or '' if cancelled."""
     return ask_open_file("Points file to interpolate", FILE_FILTER)
@@ -48,6 +67,12 @@ class InterpolateCurveCommand(Command):
         if chosen is None:
             return None
         links, path = chosen
+        sketch = sketch_in_edit_mode(links)
+        if sketch is not None:
+            report_error("%s is open in edit mode, where EdgeN/VertexN number the sketch's "
+                         "geometry, not its shape: close the sketch and pick the vertices in "
+                         "the 3D view, or select the whole sketch" % sketch.Label, self.menu)
+            return None
         obj = create_in_transaction(doc, self.menu, lambda: make_interpolated_curve(
             source=links, file=path, doc=doc))
         if obj is not None:

@@ -3,8 +3,24 @@ with a live preview (every change recomputes the object) and the measured errors
 
 OK / Cancel is one undo step: the panel runs inside a transaction opened by the
 command (new object: Cancel removes it) or by itself on edit (Cancel restores).
+
+Only the fields of the chosen count mode are enabled: Count (fixed), the extra-point
+option (winding), the tolerances (tolerance).  A tolerance of 0 means "not used" in the
+feature; outside tolerance mode the panel shows defaults (:func:`default_tolerances`),
+applied when tolerance mode is chosen with both tolerances 0 (in tolerance mode the
+fields show the values in use, 0 as "not used").  Recomputes run under a
+busy cursor (the tolerance search tries many point counts).
 """
+from nurbs_wb.gui.command_base import busy_cursor
 from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel
+
+#: count mode -> the panel fields it uses
+MODE_FIELDS = {"fixed": ("Count",), "winding": ("ExtraPerSection",),
+               "tolerance": ("PositionalTolerance", "CurvatureTolerance")}
+#: relative curvature error (%) shown/applied when CurvatureTolerance is 0
+DEFAULT_CURVATURE_TOLERANCE = 5.0
+#: positional tolerance shown/applied when PositionalTolerance is 0, per unit source length
+DEFAULT_POSITIONAL_FRACTION = 1e-3
 
 COMBOS = (("Spacing", "Spacing method"), ("CountMode", "Point count"),
           ("Parameterisation", "Parameterisation"), ("Magnitudes", "End magnitudes"))
@@ -29,6 +45,26 @@ def summary_text(obj):
     return "\n".join(lines)
 
 
+def default_tolerances(obj):
+    """``{property: value}``: the object's tolerances, 0 ("not used") replaced by a default
+    (positional: 1e-3 of the source edge's length; curvature: 5 %)."""
+    size = 0.0
+    try:
+        from nurbs_wb.fc.edge_source import linked_edge
+        src_obj, subs = obj.Source
+        size = float(linked_edge(src_obj, subs).Length)
+    except Exception:            # no/broken source: fall back to the result's size
+        shape = getattr(obj, "Shape", None)
+        if shape is not None and not shape.isNull():
+            size = float(shape.BoundBox.DiagonalLength)
+    positional = DEFAULT_POSITIONAL_FRACTION * size if size > 0 else 1e-3
+    values = {"PositionalTolerance": float(obj.PositionalTolerance),
+              "CurvatureTolerance": float(obj.CurvatureTolerance)}
+    defaults = {"PositionalTolerance": float("%.2g" % positional),
+                "CurvatureTolerance": DEFAULT_CURVATURE_TOLERANCE}
+    return {p: (v if v > 0 else defaults[p]) for p, v in values.items()}
+
+
 class ResampleTaskPanel(ObjectTaskPanel):
     """``self.form`` + accept/reject for resampled curves."""
 
@@ -49,21 +85,54 @@ class ResampleTaskPanel(ObjectTaskPanel):
         self.extra.toggled.connect(lambda v: self.set_property("ExtraPerSection", bool(v)))
         layout.addRow(self.extra)
         self.tols = {}
+        shown = (default_tolerances(obj) if str(obj.CountMode) != "tolerance" else
+                 {p: float(getattr(obj, p)) for p in MODE_FIELDS["tolerance"]})
         for prop, label in (("PositionalTolerance", "Positional tolerance"),
                             ("CurvatureTolerance", "Curvature tolerance %")):
             box = QtGui.QDoubleSpinBox()
-            box.setDecimals(8)
+            box.setDecimals(6 if prop == "PositionalTolerance" else 3)
             box.setRange(0.0, 1e6)
+            box.setSpecialValueText("not used")      # 0 = not used by the feature
             box.setSingleStep(1e-4 if prop == "PositionalTolerance" else 0.5)
-            box.setValue(float(getattr(obj, prop)))
+            box.setValue(shown[prop])
             box.setToolTip(obj.getDocumentationOfProperty(prop))
             box.editingFinished.connect(lambda p=prop: self._tol_changed(p))
             layout.addRow(label, box)
             self.tols[prop] = box
         layout.addRow(self.add_info(140))
+        self.fields = dict(self.tols, Count=self.count, ExtraPerSection=self.extra)
+        self.enable_fields()
         self.update_info()
 
+    def enable_fields(self):
+        """Enable the fields of the current count mode only (see ``MODE_FIELDS``)."""
+        used = MODE_FIELDS.get(str(self.obj.CountMode), ())
+        for prop, widget in self.fields.items():
+            widget.setEnabled(prop in used)
+
+    def set_property(self, prop, value):
+        """Preview under a busy cursor; entering tolerance mode with both tolerances 0
+        first applies the shown defaults (the feature would refuse two zeros)."""
+        with busy_cursor():
+            if prop == "CountMode" and value == "tolerance" and getattr(self.obj, prop) != value:
+                if self.obj.PositionalTolerance <= 0 and self.obj.CurvatureTolerance <= 0:
+                    for p, box in self.tols.items():
+                        setattr(self.obj, p, float(box.value()))
+            super().set_property(prop, value)
+        if prop == "CountMode":
+            if value == "tolerance":   # show what is applied (0 = "not used")
+                for p, box in self.tols.items():
+                    box.setValue(float(getattr(self.obj, p)))
+            self.enable_fields()
+
+    def accept(self):
+        with busy_cursor():        # the final recompute; the base's repeat is a no-op
+            self.doc.recompute()
+        return super().accept()
+
     def _tol_changed(self, prop):
+        if str(self.obj.CountMode) != "tolerance":
+            return    # the field is disabled outside tolerance mode
         self.set_property(prop, float(self.tols[prop].value()))
 
     def summary(self):

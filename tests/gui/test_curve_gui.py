@@ -148,6 +148,73 @@ class CurveGui(guihelpers.GuiTestCase):
         finally:
             del cmd.ask_file
 
+    def test_vertices_picked_alternately_on_two_objects_keep_pick_order(self):
+        """Vertices picked A, B, A, B, A: the curve passes them in that order, also after
+        save and reopen (getSelectionEx would group them per object)."""
+        a = self.doc.addObject("Part::Feature", "RowA")
+        a.Shape = Part.makePolygon([V(0, 0, 0), V(10, 0, 0), V(20, 0, 0)])
+        b = self.doc.addObject("Part::Feature", "RowB")
+        b.Shape = Part.makePolygon([V(5, 6, 0), V(15, 6, 0)])
+        self.doc.recompute()
+        picks = ((a, "Vertex1"), (b, "Vertex1"), (a, "Vertex2"), (b, "Vertex2"),
+                 (a, "Vertex3"))
+        for o, sub in picks:
+            FreeCADGui.Selection.addSelection(self.doc.Name, o.Name, sub)
+        expected = [o.Shape.getElement(sub).Point for o, sub in picks]
+        obj, panel = self._run_interpolate()
+        self.assertIsNotNone(obj)
+        self.assertTrue(panel.accept())
+        self.assertTrue(obj.isValid(), obj.getStatusString())
+        self.assertEqual([(o.Name, tuple(s)) for o, s in obj.Source],
+                         [(o.Name, (sub,)) for o, sub in picks])
+        got = list(obj.DataPoints)
+        self.assertEqual(len(got), len(expected))
+        for p, q in zip(got, expected):
+            self.assertLess((p - q).Length, 1e-12)
+        # a removed pick drops out, the rest keeps its order
+        FreeCADGui.Selection.clearSelection()
+        for o, sub in picks:
+            FreeCADGui.Selection.addSelection(self.doc.Name, o.Name, sub)
+        FreeCADGui.Selection.removeSelection(self.doc.Name, b.Name, "Vertex1")
+        from nurbs_wb.gui.curve_commands import links_from_selection
+        self.assertEqual([(o.Name, list(s)) for o, s in links_from_selection()],
+                         [("RowA", ["Vertex1", "Vertex2"]), ("RowB", ["Vertex2"]),
+                          ("RowA", ["Vertex3"])])
+        FreeCADGui.Selection.clearSelection()
+        name = obj.Name
+        path = os.path.join(tempfile.mkdtemp(), "pick_order.FCStd")
+        self.doc.saveAs(path)
+        FreeCAD.closeDocument(self.doc.Name)
+        self.doc = FreeCAD.openDocument(path)
+        obj = self.doc.getObject(name)
+        obj.touch()
+        self.doc.recompute()
+        self.assertTrue(obj.isValid(), obj.getStatusString())
+        for p, q in zip(obj.DataPoints, expected):
+            self.assertLess((p - q).Length, 1e-12)
+
+    def test_picks_inside_sketch_edit_mode_are_refused(self):
+        """Edit-mode names number the sketch geometry: refused with the fix, nothing made."""
+        sk = point_sketch(self.doc)
+        FreeCADGui.ActiveDocument.setEdit(sk.Name, 0)
+        guihelpers.process_events()
+        try:
+            FreeCADGui.Selection.clearSelection()
+            for sub in ("Vertex2", "Vertex4"):
+                FreeCADGui.Selection.addSelection(self.doc.Name, sk.Name, sub)
+            n = len(self.doc.Objects)
+            FreeCADGui.runCommand("NurbsWB_InterpolateCurve")
+            guihelpers.process_events()
+            self.assertEqual(len(self.doc.Objects), n)
+            from nurbs_wb.gui import curve_commands
+            box = curve_commands._open_dialogs[-1]
+            self.assertIn("edit mode", box.text())
+            box.close()
+        finally:
+            FreeCADGui.Selection.clearSelection()
+            FreeCADGui.ActiveDocument.resetEdit()
+            guihelpers.process_events()
+
     def test_bad_selection_reports_and_creates_nothing(self):
         sk = point_sketch(self.doc, pts=((0, 0),), name="OnePoint")
         FreeCADGui.Selection.addSelection(sk)

@@ -60,6 +60,73 @@ class SpacingGui(guihelpers.GuiTestCase):
         self.doc.undo()
         self.assertIsNone(self.doc.getObject(name))
 
+    def _resample_panel(self):
+        FreeCADGui.runCommand("NurbsWB_GCSCurve")
+        guihelpers.process_events()
+        g = [o for o in self.doc.Objects if o.Name.startswith("GCSCurve")][0]
+        FreeCADGui.Selection.addSelection(g, "Edge1")
+        cmd = self.commands["NurbsWB_ResampleCurve"]
+        FreeCADGui.runCommand("NurbsWB_ResampleCurve")
+        guihelpers.process_events()
+        self.assertIsNotNone(cmd.last_panel)
+        return cmd.last_panel
+
+    def _enabled(self, panel):
+        return {p: w.isEnabled() for p, w in panel.fields.items()}
+
+    def test_panel_enables_the_fields_of_the_count_mode(self):
+        from PySide import QtGui
+        panel = self._resample_panel()
+        obj = panel.obj
+        self.assertEqual(obj.CountMode, "fixed")
+        self.assertEqual((obj.PositionalTolerance, obj.CurvatureTolerance), (0.0, 0.0))
+        self.assertEqual(self._enabled(panel), {"Count": True, "ExtraPerSection": False,
+                                                "PositionalTolerance": False,
+                                                "CurvatureTolerance": False})
+        # 0 ("not used") is shown as a usable default, not 0.00000000
+        shown = {p: box.value() for p, box in panel.tols.items()}
+        self.assertGreater(shown["PositionalTolerance"], 0.0)
+        self.assertGreater(shown["CurvatureTolerance"], 0.0)
+        box = panel.combos["CountMode"]
+        box.setCurrentIndex(box.findText("winding"))
+        guihelpers.process_events()
+        self.assertEqual(obj.CountMode, "winding")
+        self.assertTrue(obj.isValid(), obj.getStatusString())
+        self.assertEqual(self._enabled(panel), {"Count": False, "ExtraPerSection": True,
+                                                "PositionalTolerance": False,
+                                                "CurvatureTolerance": False})
+        # tolerance mode with both tolerances 0: the shown defaults are applied
+        box.setCurrentIndex(box.findText("tolerance"))
+        guihelpers.process_events()
+        self.assertTrue(obj.isValid(), obj.getStatusString())
+        self.assertEqual(self._enabled(panel), {"Count": False, "ExtraPerSection": False,
+                                                "PositionalTolerance": True,
+                                                "CurvatureTolerance": True})
+        self.assertAlmostEqual(obj.PositionalTolerance, shown["PositionalTolerance"])
+        self.assertAlmostEqual(obj.CurvatureTolerance, shown["CurvatureTolerance"])
+        self.assertIsNone(QtGui.QApplication.overrideCursor())   # busy cursor restored
+        # "not used" curvature: the field shows 0 as "not used" and the property follows
+        tol = panel.tols["CurvatureTolerance"]
+        tol.setValue(0.0)
+        tol.editingFinished.emit()
+        guihelpers.process_events()
+        self.assertEqual(obj.CurvatureTolerance, 0.0)
+        self.assertEqual(tol.text(), "not used")
+        self.assertTrue(obj.isValid(), obj.getStatusString())
+        self.assertTrue(panel.accept())
+        self.assertIsNone(QtGui.QApplication.overrideCursor())
+        # reopened in tolerance mode: the fields show the values in use
+        FreeCADGui.ActiveDocument.setEdit(obj.Name, 0)
+        guihelpers.process_events()
+        from nurbs_wb.gui.spacing_taskpanel import ResampleTaskPanel
+        panel = ResampleTaskPanel.last_instance
+        self.assertIs(panel.obj, obj)
+        self.assertEqual(panel.tols["CurvatureTolerance"].value(), 0.0)
+        self.assertAlmostEqual(panel.tols["PositionalTolerance"].value(),
+                               obj.PositionalTolerance)
+        self.assertTrue(panel.fields["PositionalTolerance"].isEnabled())
+        panel.reject()
+
     def test_bad_selection_creates_nothing(self):
         two = self.doc.addObject("Part::Feature", "Two")
         two.Shape = Part.Compound([Part.makeLine(V(0, 0, 0), V(1, 0, 0)),
