@@ -11,7 +11,6 @@ applied when tolerance mode is chosen with both tolerances 0 (in tolerance mode 
 fields show the values in use, 0 as "not used").  Recomputes run under a
 busy cursor (the tolerance search tries many point counts).
 """
-from nurbs_wb.gui.command_base import busy_cursor
 from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel
 
 #: count mode -> the panel fields it uses
@@ -111,24 +110,18 @@ class ResampleTaskPanel(ObjectTaskPanel):
             widget.setEnabled(prop in used)
 
     def set_property(self, prop, value):
-        """Preview under a busy cursor; entering tolerance mode with both tolerances 0
-        first applies the shown defaults (the feature would refuse two zeros)."""
-        with busy_cursor():
-            if prop == "CountMode" and value == "tolerance" and getattr(self.obj, prop) != value:
-                if self.obj.PositionalTolerance <= 0 and self.obj.CurvatureTolerance <= 0:
-                    for p, box in self.tols.items():
-                        setattr(self.obj, p, float(box.value()))
-            super().set_property(prop, value)
+        """Entering tolerance mode with both tolerances 0 first applies the shown defaults
+        (the feature would refuse two zeros); the base previews under a busy cursor."""
+        if prop == "CountMode" and value == "tolerance" and getattr(self.obj, prop) != value:
+            if self.obj.PositionalTolerance <= 0 and self.obj.CurvatureTolerance <= 0:
+                for p, box in self.tols.items():
+                    setattr(self.obj, p, float(box.value()))
+        super().set_property(prop, value)
         if prop == "CountMode":
             if value == "tolerance":   # show what is applied (0 = "not used")
                 for p, box in self.tols.items():
                     box.setValue(float(getattr(self.obj, p)))
             self.enable_fields()
-
-    def accept(self):
-        with busy_cursor():        # the final recompute; the base's repeat is a no-op
-            self.doc.recompute()
-        return super().accept()
 
     def _tol_changed(self, prop):
         if str(self.obj.CountMode) != "tolerance":

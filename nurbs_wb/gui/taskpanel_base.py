@@ -82,9 +82,11 @@ class ObjectTaskPanel:
     # -- live preview ------------------------------------------------------------------
     def set_property(self, prop, value):
         """Set one property and recompute (a failed build keeps the last good shape)."""
+        from nurbs_wb.gui.command_base import busy_cursor
         if getattr(self.obj, prop) != value:
-            setattr(self.obj, prop, value)
-            self.obj.recompute()
+            with busy_cursor():
+                setattr(self.obj, prop, value)
+                self.obj.recompute()
         self.update_info()
 
     def summary(self):
@@ -105,7 +107,9 @@ class ObjectTaskPanel:
         QtGui.QMessageBox.warning(self.form, self.title, message)
 
     def accept(self):
-        self.doc.recompute()
+        from nurbs_wb.gui.command_base import busy_cursor
+        with busy_cursor():
+            self.doc.recompute()
         if not self.obj.isValid():
             self.warn_invalid(self.invalid_message % self.obj.getStatusString())
             self.update_info()
