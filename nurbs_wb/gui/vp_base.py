@@ -6,12 +6,14 @@ the Coin nodes of point markers and polylines.
   (:class:`nurbs_wb.features.base.NoSavedState`).
 * :class:`EditableViewProvider`: ``setEdit`` shows ``task_panel(obj)`` (double click or
   the context-menu action ``edit_text``), ``unsetEdit`` closes it.
+* :class:`PolesAndPointsViewProvider`: an editable one that overlays the poles and the
+  data points (curves, surfaces).
 * :func:`polyline_switch`, :func:`markers_switch`, :func:`set_points`,
   :func:`set_polylines`, :func:`show`: the Coin pieces (``pivy.coin`` passed in, so this
   module imports without a GUI).
 """
 import nurbs_wb
-from nurbs_wb.features.base import NoSavedState
+from nurbs_wb.features.base import NoSavedState, add_properties
 
 
 class ViewProviderBase(NoSavedState):
@@ -128,3 +130,68 @@ def set_polylines(coords, lines, xyz, counts):
 def show(switch, visible):
     """Show or hide the children of an ``SoSwitch``."""
     switch.whichChild = 0 if visible else -1
+
+
+class PolesAndPointsViewProvider(EditableViewProvider):
+    """Editable view provider that overlays the poles (as polylines) and the data points.
+
+    Both overlays are Coin nodes under the object's ``RootNode``, each behind an
+    ``SoSwitch`` driven by a boolean view property (``poles_property``,
+    ``"ShowDataPoints"``) *and* the object's visibility.  Subclasses give
+    ``pole_polylines(obj) -> (xyz, counts)``, the name of the object's point list
+    (``points_property``) and the properties (``view_properties``, ``shown_by_default``).
+    """
+
+    poles_property = "ShowControlPolygon"
+    points_property = "DataPoints"
+    view_properties = ()
+    shown_by_default = ()
+    poles_style = {"rgb": (0.85, 0.3, 0.1)}
+
+    def __init__(self, vobj):
+        self._add_view_properties(vobj)
+        vobj.Proxy = self
+
+    def _add_view_properties(self, vobj):
+        for name in add_properties(vobj, self.view_properties):
+            if name in self.shown_by_default:
+                setattr(vobj, name, True)
+
+    def pole_polylines(self, obj):
+        """``(points [(x, y, z)], polyline lengths)`` of the poles to draw."""
+        raise NotImplementedError
+
+    def attach(self, vobj):
+        from pivy import coin
+        super().attach(vobj)
+        self._add_view_properties(vobj)
+        self.poles_switch, self.poles_coords, self.poles_lines = polyline_switch(
+            coin, **self.poles_style)
+        self.points_switch, self.points_coords = markers_switch(coin, (0.1, 0.2, 0.9))
+        vobj.RootNode.addChild(self.poles_switch)
+        vobj.RootNode.addChild(self.points_switch)
+        self._refresh(vobj.Object)
+        self._apply_switches(vobj)
+
+    def _apply_switches(self, vobj):
+        if not hasattr(self, "poles_switch"):
+            return
+        # the overlays hang under RootNode, so they follow the object's visibility here
+        visible = bool(getattr(vobj, "Visibility", True))
+        show(self.poles_switch, visible and getattr(vobj, self.poles_property, False))
+        show(self.points_switch, visible and getattr(vobj, "ShowDataPoints", False))
+
+    def _refresh(self, obj):
+        if not hasattr(self, "poles_coords"):
+            return
+        set_polylines(self.poles_coords, self.poles_lines, *self.pole_polylines(obj))
+        set_points(self.points_coords,
+                   [(v.x, v.y, v.z) for v in getattr(obj, self.points_property, [])])
+
+    def updateData(self, obj, prop):
+        if prop in ("Shape", self.points_property):
+            self._refresh(obj)
+
+    def onChanged(self, vobj, prop):
+        if prop in (self.poles_property, "ShowDataPoints", "Visibility"):
+            self._apply_switches(vobj)

@@ -1,9 +1,7 @@
 """View provider of the interpolated surface: icon, task panel on edit, control net and
-data points (Coin nodes behind ``SoSwitch``es driven by ``ShowControlNet`` and
-``ShowDataPoints``; refreshed by ``updateData`` when the Shape or the grid changes)."""
-from nurbs_wb.features.base import add_properties
-from nurbs_wb.gui.vp_base import (EditableViewProvider, markers_switch, polyline_switch,
-                                 set_points, set_polylines, show)
+data points (overlays driven by ``ShowControlNet`` and ``ShowDataPoints``,
+:class:`nurbs_wb.gui.vp_base.PolesAndPointsViewProvider`)."""
+from nurbs_wb.gui.vp_base import PolesAndPointsViewProvider
 
 
 def control_net(obj):
@@ -25,49 +23,23 @@ def control_net(obj):
     return pts, lengths
 
 
-class ViewProviderInterpolatedSurface(EditableViewProvider):
+class ViewProviderInterpolatedSurface(PolesAndPointsViewProvider):
     """View provider proxy (never rename: files store this class path)."""
 
     icon = "NurbsWB_InterpolatedSurface"
     edit_text = "Edit interpolated surface"
+    poles_property = "ShowControlNet"
+    points_property = "GridPoints"
+    view_properties = (
+        ("App::PropertyBool", "ShowControlNet", "Interpolated surface",
+         "Show the poles' control net"),
+        ("App::PropertyBool", "ShowDataPoints", "Interpolated surface",
+         "Show the grid points the surface interpolates"),
+    )
+    shown_by_default = ("ShowDataPoints",)          # the net stays hidden
 
-    def __init__(self, vobj):
-        _add_view_properties(vobj)
-        vobj.Proxy = self
-
-    def attach(self, vobj):
-        from pivy import coin
-        super().attach(vobj)
-        _add_view_properties(vobj)
-        self.net_switch, self.net_coords, self.net_lines = polyline_switch(coin,
-                                                                           (0.85, 0.3, 0.1))
-        self.points_switch, self.points_coords = markers_switch(coin, (0.1, 0.2, 0.9))
-        vobj.RootNode.addChild(self.net_switch)
-        vobj.RootNode.addChild(self.points_switch)
-        self._refresh(vobj.Object)
-        self._apply_switches(vobj)
-
-    def _apply_switches(self, vobj):
-        if not hasattr(self, "net_switch"):
-            return
-        # the overlays hang under RootNode, so they follow the object's visibility here
-        visible = bool(getattr(vobj, "Visibility", True))
-        show(self.net_switch, visible and getattr(vobj, "ShowControlNet", False))
-        show(self.points_switch, visible and getattr(vobj, "ShowDataPoints", False))
-
-    def _refresh(self, obj):
-        if not hasattr(self, "net_coords"):
-            return
-        set_polylines(self.net_coords, self.net_lines, *control_net(obj))
-        set_points(self.points_coords, [(v.x, v.y, v.z) for v in getattr(obj, "GridPoints", [])])
-
-    def updateData(self, obj, prop):
-        if prop in ("Shape", "GridPoints"):
-            self._refresh(obj)
-
-    def onChanged(self, vobj, prop):
-        if prop in ("ShowControlNet", "ShowDataPoints", "Visibility"):
-            self._apply_switches(vobj)
+    def pole_polylines(self, obj):
+        return control_net(obj)
 
     def task_panel(self, obj):
         from nurbs_wb.gui.surface_taskpanel import SurfaceTaskPanel
@@ -78,15 +50,3 @@ class ViewProviderInterpolatedSurface(EditableViewProvider):
         if obj is None:
             return []
         return [o for o, _ in (obj.Source or []) if o is not None]
-
-
-VIEW_PROPERTIES = (
-    ("App::PropertyBool", "ShowControlNet", "Interpolated surface", "Show the poles' control net"),
-    ("App::PropertyBool", "ShowDataPoints", "Interpolated surface",
-     "Show the grid points the surface interpolates"),
-)
-
-
-def _add_view_properties(vobj):
-    if "ShowDataPoints" in add_properties(vobj, VIEW_PROPERTIES):   # the net stays hidden
-        vobj.ShowDataPoints = True

@@ -77,14 +77,14 @@ class CurveGui(guihelpers.GuiTestCase):
         # the control polygon is drawn with the curve's poles
         vp = obj.ViewObject.Proxy
         obj.ViewObject.ShowControlPolygon = True
-        self.assertEqual(vp.polygon_coords.point.getNum(), obj.Shape.Edges[0].Curve.NbPoles)
-        self.assertEqual(vp.polygon_switch.whichChild.getValue(), 0)
+        self.assertEqual(vp.poles_coords.point.getNum(), obj.Shape.Edges[0].Curve.NbPoles)
+        self.assertEqual(vp.poles_switch.whichChild.getValue(), 0)
         self.assertEqual(vp.points_coords.point.getNum(), len(POINTS))
         FreeCADGui.Selection.clearSelection()
         path = guihelpers.save_screenshot("curve.png")
         self.assertGreater(os.path.getsize(path), 1000)
         obj.ViewObject.ShowControlPolygon = False
-        self.assertEqual(vp.polygon_switch.whichChild.getValue(), -1)
+        self.assertEqual(vp.poles_switch.whichChild.getValue(), -1)
 
     def test_edit_reopens_panel_and_cancel_restores(self):
         from nurbs_wb.features.interpolated_curve import make_interpolated_curve
@@ -272,4 +272,4 @@ class CurveGui(guihelpers.GuiTestCase):
         obj.touch()
         self.doc.recompute()
         self.assertTrue(obj.isValid(), obj.getStatusString())
-        self.assertEqual(vp.polygon_coords.point.getNum(), obj.Shape.Edges[0].Curve.NbPoles)
+        self.assertEqual(vp.poles_coords.point.getNum(), obj.Shape.Edges[0].Curve.NbPoles)

@@ -50,9 +50,9 @@ class HeadlessDocumentGui(unittest.TestCase):
             self.assertGreater(comb.Proxy.teeth_coords.point.getNum(), 10)
             curve = doc.getObject("InterpolatedCurve").ViewObject
             curve.Visibility = False
-            self.assertEqual(curve.Proxy.polygon_switch.whichChild.getValue(), -1)
+            self.assertEqual(curve.Proxy.poles_switch.whichChild.getValue(), -1)
             curve.Visibility = True
-            self.assertEqual(curve.Proxy.polygon_switch.whichChild.getValue(), 0)
+            self.assertEqual(curve.Proxy.poles_switch.whichChild.getValue(), 0)
             FreeCADGui.getDocument(doc.Name).ActiveView.fitAll()
         finally:
             FreeCAD.closeDocument(doc.Name)

@@ -62,7 +62,7 @@ class SurfaceGui(unittest.TestCase):
         self.assertIn("adini", dialog.info.toPlainText())
         dialog.net.setChecked(True)
         self.assertTrue(obj.ViewObject.ShowControlNet)
-        self.assertGreater(obj.ViewObject.Proxy.net_coords.point.getNum(), 0)
+        self.assertGreater(obj.ViewObject.Proxy.poles_coords.point.getNum(), 0)
         self.assertTrue(dialog.accept())
         self.assertEqual(len(self._surfaces()), 1)
         self.doc.undo()
