@@ -229,7 +229,9 @@ def segment_magnitudes(method, c, x, y, z):
             a = 8.0 * c / (np.cos(th) * root)
             b = 8.0 * c / (np.cos(ph) * root)
     elif method == "W1":                                        # (3.22)-(3.24)
-        _require(y > 0, "W1", c, x, y, "phi >= 90 deg gives no positive b (3.22)")
+        _require(y > 0, "W1", c, x, y, "phi >= 90 deg gives no positive b (3.22): the "
+                 "tangent turns by 90 deg or more along this chord; add points there, or "
+                 "use a point-only parameterisation (CL, Cent, CA)")
         alpha = w1_root(x, y)
         a = alpha * c
         b = (2.0 - alpha * alpha) * c / y

@@ -9,13 +9,19 @@
 * ``weighted`` (5.5): ξ_k = ⅓ ξ_k^distance + ⅔ ξ_k^angle;
 * ``mia`` (5.6): maximum inscribed area — at every interior point the tangent is
   parallel to the chord of its neighbours; strictly convex planar curves only
-  (:class:`MethodDomainError` otherwise); red–black Gauss–Seidel with a
-  bracketed root per point, polished by a Newton-type solve of the whole system;
+  (:class:`MethodDomainError` otherwise); Newton on all interior points at once
+  (tridiagonal Jacobian, :class:`~nurbs_wb.core.banded.BandedSystem`) from the
+  weighted spacing; fallback: red–black Gauss–Seidel with a bracketed root per
+  point, polished by a Newton-type solve of the whole system;
 * ``cpd`` (5.7)–(5.9): constant projected distance — d_k + e_k equal on all N−1
   spans, with d_k = |c_k × t_{k+1}|, e_k = |c_k × t_k|, c_k = Q_{k+1} − Q_k (spec
-  §10 item 21); shooting from ξ_0 = 0 for a trial D (first crossing of
+  §10 item 21); Newton on the N−2 equations g_k − g_{k+1} = 0 for all interior
+  points at once (tridiagonal Jacobian from analytic derivatives, dt/du = κ n |C'|;
+  damped, gaps kept positive) from equal steps of ∫√|κ| (then from the weighted
+  spacing); fallback: shooting from ξ_0 = 0 for a trial D (first crossing of
   g(ξ_k, ξ) = D), bisection on D over many trial values at once until the last
-  span also equals D;
+  span also equals D.  A Newton solution is used only if it is the shooting one
+  (first crossings), unless shooting fails;
 * ``icpd``: CPD where a span containing an inflection uses the end point and
   tangent reflected in the tangent line at the inflection (spec §6.4); equal to
   CPD on non-inflecting curves.
@@ -90,6 +96,45 @@ class _Native:
     def frames(self, u):
         """Points and unit tangents at ``u``."""
         return self.points(u), self.tangents(u)
+
+    def jets(self, u):
+        """``(P, T, dP/du, dT/du)`` at ``u`` (each (N, 3)) in one pass for all points.
+
+        Native parameter: ``dP/du = C'``, ``dT/du = (C'' − (C''·T) T)/|C'|``; arc
+        length: ``dP/dξ = t``, ``dT/dξ = κ n`` with ``n = normal × t`` (planar), else
+        a central difference of the tangent.
+        """
+        src = self.source
+        u = np.asarray(u, float)
+        if hasattr(src, "_pts_t") and hasattr(src, "_d2"):
+            from nurbs_wb.core.curve_source import _as3
+            frame = getattr(src, "_frame_t", None)
+            if frame is not None:
+                P, d = frame(u)
+                P, d = _as3(P), _as3(d)
+            else:
+                P, d = src._pts_t(u), _as3(src._d1(u))
+            d2 = _as3(src._d2(u))
+            sp = np.linalg.norm(d, axis=1)[:, None]
+            T = d / sp
+            dT = (d2 - np.sum(d2 * T, axis=1)[:, None] * T) / sp
+            return P, T, d, dT
+        if hasattr(src, "_pts_t"):
+            P, T = self.frames(u)
+            h = 1e-6 * (self.u1 - self.u0)
+            a, b = np.maximum(u - h, self.u0), np.minimum(u + h, self.u1)
+            Pa, Ta = self.frames(a)
+            Pb, Tb = self.frames(b)
+            w = (b - a)[:, None]
+            return P, T, (Pb - Pa) / w, (Tb - Ta) / w
+        P, T = src._points(u), src._tangents(u)
+        if src.normal is not None:
+            dT = src._curvatures(u)[:, None] * np.cross(src.normal, T)
+        else:
+            h = 1e-6 * self.u1
+            a, b = np.maximum(u - h, 0.0), np.minimum(u + h, self.u1)
+            dT = (src._tangents(b) - src._tangents(a)) / (b - a)[:, None]
+        return P, T, T, dT
 
 
 def _illinois(f, a, b, fa, fb, xtol, maxit=200):
@@ -197,16 +242,176 @@ def _reflections(source, nat):
 
 def _g(Ps, Ts, us, Pe, Te, ue, refl):
     """d + e of the chord from (Ps, Ts) to (Pe, Te); ICPD reflections when given."""
-    if refl:
-        Pe, Te = Pe.copy(), Te.copy()
-        for uf, F, b in reversed(refl):     # farthest inflection first
-            m = (us < uf) & (uf < ue)
-            if m.any():
-                off = (Pe[m] - F) @ b
-                Pe[m] -= 2 * off[:, None] * b
-                Te[m] -= 2 * (Te[m] @ b)[:, None] * b
+    Pe, (Te,) = _reflect_ends(us, ue, [Te], Pe, refl)
     c = Pe - Ps
     return np.linalg.norm(np.cross(c, Te), axis=1) + np.linalg.norm(np.cross(c, Ts), axis=1)
+
+
+def _reflect_ends(us, ue, vectors, points, refl):
+    """ICPD: reflect the span end data in the tangent line of each inflection inside
+    the span (farthest first, spec §6.4).  ``points`` are reflected about ``F``,
+    ``vectors`` (tangents and derivatives) by the linear part only."""
+    if not refl:
+        return points, vectors
+    points, vectors = points.copy(), [v.copy() for v in vectors]
+    for uf, F, b in reversed(refl):
+        m = (us < uf) & (uf < ue)
+        if m.any():
+            points[m] -= 2 * ((points[m] - F) @ b)[:, None] * b
+            for v in vectors:
+                v[m] -= 2 * (v[m] @ b)[:, None] * b
+    return points, vectors
+
+
+def _cpd_sums_and_slopes(P, T, dP, dT, u, refl):
+    """g_k = d_k + e_k (5.7) of every span and its derivatives ∂g_k/∂u_k, ∂g_k/∂u_{k+1}.
+
+    With c = Q_e − Q_s, w = c × t: ∂|w| = ŵ · ∂w (ŵ = 0 where w = 0)."""
+    us, ue = u[:-1], u[1:]
+    Ps, Ts, dPs, dTs = P[:-1], T[:-1], dP[:-1], dT[:-1]
+    Pe, (Te, dPe, dTe) = _reflect_ends(us, ue, [T[1:], dP[1:], dT[1:]], P[1:], refl)
+    c = Pe - Ps
+    we, ws = np.cross(c, Te), np.cross(c, Ts)
+    ne, ns = np.linalg.norm(we, axis=1), np.linalg.norm(ws, axis=1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        he = np.where(ne[:, None] > 0, we / ne[:, None], 0.0)
+        hs = np.where(ns[:, None] > 0, ws / ns[:, None], 0.0)
+    dPsT = np.cross(dPs, Te), np.cross(dPs, Ts)
+    a = -np.sum(he * dPsT[0], 1) + np.sum(hs * (np.cross(c, dTs) - dPsT[1]), 1)
+    b = np.sum(he * (np.cross(dPe, Te) + np.cross(c, dTe)), 1) + np.sum(hs * np.cross(dPe, Ts), 1)
+    return ne + ns, a, b
+
+
+def _tridiagonal(lower, diag, upper):
+    """LAPACK band storage (kl = ku = 1) of rows ``lower·x_{i−1} + diag·x_i + upper·x_{i+1}``."""
+    ab = np.zeros((3, diag.size))
+    ab[0, 1:], ab[1], ab[2, :-1] = upper[:-1], diag, lower[1:]
+    return ab
+
+
+def _newton_spacing(system, u, span, maxit=60):
+    """Damped Newton on the interior parameters ``u[1:-1]`` (ends fixed).
+
+    ``system(u) -> (F, ab, scale)``: the residuals of the N−2 interior equations,
+    their tridiagonal Jacobian in band storage (solved by
+    :class:`~nurbs_wb.core.banded.BandedSystem`) and the size of a typical residual.
+    Steps are cut so that no gap between neighbours shrinks by more than half
+    (ξ stays strictly increasing); a full step is taken unless ‖F‖ grows beyond ten
+    times its recent maximum, otherwise it is backtracked until ‖F‖ falls below that
+    maximum (non-monotone line search: Newton may climb briefly out of a poor start).
+    Returns ``(u, iterations)`` or ``(None, iterations)`` when it does not converge.
+    """
+    from nurbs_wb.core.banded import BandedSystem
+    from nurbs_wb.errors import SingularSystemError
+    u = np.array(u, float)
+    F, ab, scale = system(u)
+    fn = np.linalg.norm(F)
+    recent = [fn]
+    floor = 1e-12 * scale * np.sqrt(F.size)
+    best, last_step = (fn, u), np.inf
+    for it in range(1, maxit + 1):
+        if not (np.all(np.isfinite(F)) and np.all(np.isfinite(ab))):
+            return None, it
+        try:
+            step = -BandedSystem.from_band(1, 1, ab, "spacing Newton system").solve(F)
+        except SingularSystemError:
+            return None, it
+        if not np.all(np.isfinite(step)):
+            return None, it
+        full = np.concatenate([[0.0], step, [0.0]])
+        gaps, dg = np.diff(u), np.diff(full)
+        closing = dg < -0.5 * gaps
+        alpha = min(1.0, float(np.min(0.5 * gaps[closing] / -dg[closing]))) \
+            if closing.any() else 1.0
+        size = np.max(np.abs(step))
+        tiny = size <= 1e-13 * span
+        if fn <= floor and size >= 0.5 * last_step:
+            return best[1], it - 1          # round-off level: steps no longer shrink
+        last_step = size
+        ref = max(recent[-5:])
+        bound = 10.0 * ref
+        while True:
+            un = u.copy()
+            un[1:-1] += alpha * step
+            Fn, abn, _ = system(un)
+            fnn = np.linalg.norm(Fn)
+            if tiny or fnn <= bound:
+                break
+            alpha *= 0.5
+            bound = (1.0 - 1e-4 * alpha) * ref
+            if alpha < 1e-5:
+                return (u, it) if fn <= floor else (None, it)
+        u, F, ab, fn = un, Fn, abn, fnn
+        recent.append(fn)
+        if fn < best[0]:
+            best = (fn, u)
+        if tiny:
+            return u, it
+    return None, maxit
+
+
+def _cpd_newton(nat, n, refl, u_start):
+    """CPD (5.7)–(5.9) by Newton on (d_k+e_k) − (d_{k+1}+e_{k+1}) = 0, k = 0..N−3.
+
+    Row k involves u_k, u_{k+1}, u_{k+2}: a tridiagonal Jacobian from
+    :func:`_cpd_sums_and_slopes`.  Returns ``(u, iterations, first)`` — ``u`` is
+    ``None`` when Newton fails; ``first`` says whether the solution is the shooting
+    one (each Q_{k+1} the first point after Q_k where g reaches D, checked at a few
+    points inside every span)."""
+    span = nat.u1 - nat.u0
+
+    def system(u):
+        g, a, b = _cpd_sums_and_slopes(*nat.jets(u), u, refl)
+        F = g[:-1] - g[1:]
+        lower, diag, upper = a[:-1], b[:-1] - a[1:], -b[1:]
+        return F, _tridiagonal(lower, diag, upper), float(np.mean(g))
+    u, it = _newton_spacing(system, u_start, span)
+    if u is None or not np.all(np.diff(u) > 0):
+        return None, it, False
+    g = _g(*_frames_pair(nat, u), refl)
+    D = float(np.mean(g))
+    if not (D > 0 and (g.max() - g.min()) <= 1e-10 * D):
+        return None, it, False
+    q = np.linspace(0.0, 1.0, 9)[1:-1]
+    us = np.repeat(u[:-1], q.size)
+    x = us + np.repeat(np.diff(u), q.size) * np.tile(q, n - 1)
+    Ps, Ts = nat.frames(us)
+    gi = _g(Ps, Ts, us, *nat.frames(x), x, refl)
+    return u, it, not np.any(gi >= D * (1 + 1e-12))
+
+
+def _frames_pair(nat, u):
+    """``(Ps, Ts, us, Pe, Te, ue)`` of consecutive points, for :func:`_g`."""
+    P, T = nat.frames(u)
+    return P[:-1], T[:-1], u[:-1], P[1:], T[1:], u[1:]
+
+
+def _mia_newton(nat, nrm, u_start):
+    """MIA (5.6) by Newton on ((Q_{k+1} − Q_{k−1}) × t_k)·n = 0 (tridiagonal Jacobian).
+
+    Returns ``(u, iterations)`` or ``(None, it)``; a solution is accepted only where
+    the Gauss–Seidel bracket holds (the chord crosses the tangent direction between
+    the neighbours), so the fallback reports a span turning too far."""
+    span = nat.u1 - nat.u0
+
+    def system(u):
+        P, T, dP, dT = nat.jets(u)
+        chord = P[2:] - P[:-2]
+        Tk = T[1:-1]
+        F = np.cross(chord, Tk) @ nrm
+        lower = -(np.cross(dP[:-2], Tk) @ nrm)
+        diag = np.cross(chord, dT[1:-1]) @ nrm
+        upper = np.cross(dP[2:], Tk) @ nrm
+        return F, _tridiagonal(lower, diag, upper), float(np.mean(np.linalg.norm(chord, axis=1)))
+    u, it = _newton_spacing(system, u_start, span)
+    if u is None or not np.all(np.diff(u) > 0):
+        return None, it
+    P, T = nat.frames(u)
+    chord = P[2:] - P[:-2]
+    fa, fb = np.cross(chord, T[:-2]) @ nrm, np.cross(chord, T[2:]) @ nrm
+    if not np.all(fa * fb < 0):
+        return None, it
+    return u, it
 
 
 # ----------------------------------------------------------------- methods
@@ -230,6 +435,18 @@ def _weighted(source, n):
     return np.linspace(0.0, source.length, n) / 3.0 + 2.0 * xa / 3.0, 0, w
 
 
+def _sqrt_curvature_lengths(source, n, samples=4097):
+    """Start for CPD: equal steps of ∫ √|κ| dξ (short spans: d + e ≈ |κ| Δξ², so
+    equal d + e means Δξ ∝ |κ|^(−1/2)); a small floor keeps straight parts finite."""
+    xi = np.linspace(0.0, source.length, max(samples, 8 * n + 1))
+    w = np.sqrt(np.abs(source.curvature_at_length(xi)))
+    w = w + 1e-2 * np.mean(w) + 1e-300
+    c = np.concatenate([[0.0], np.cumsum(0.5 * (w[1:] + w[:-1]) * np.diff(xi))])
+    out = np.interp(np.linspace(0.0, c[-1], n), c, xi)
+    out[0], out[-1] = 0.0, source.length
+    return out, 0, []
+
+
 def _check_convex(source):
     if source.normal is None:
         raise MethodDomainError("MIA spacing needs a planar, strictly convex curve; this "
@@ -247,7 +464,9 @@ def _check_convex(source):
                                 "curvature vanishes (a straight part): use 'cpd'")
 
 
-def _mia(source, n):
+def _mia(source, n, newton=True):
+    """MIA arc lengths: Newton (:func:`_mia_newton`) from the weighted spacing, else
+    red–black Gauss–Seidel (``newton=False`` forces it)."""
     _check_convex(source)
     if n < 3:
         return np.array([0.0, source.length]), 0, []
@@ -265,6 +484,10 @@ def _mia(source, n):
         return np.cross(chord, nat.tangents(uk)) @ nrm
 
     # convex curve turning left (kappa > 0): chord x t < 0 at Q_{k-1}, > 0 at Q_{k+1}
+    u_new, it = _mia_newton(nat, nrm, u) if newton else (None, 0)
+    if u_new is not None:
+        return nat.xi_of_u(u_new), it, warn
+    # fallback: red-black Gauss-Seidel with a bracketed root per point
     kmid = source.curvature_at_length(0.5 * source.length)
     sign = -1.0 if kmid > 0 else 1.0
     it = 0
@@ -313,7 +536,9 @@ def _mia_polish(nat, u, P, nrm):
     return u, P
 
 
-def _cpd(source, n, inflecting=False, trials=12, grid=24):
+def _cpd(source, n, inflecting=False, trials=12, grid=24, newton=True):
+    """CPD/ICPD arc lengths: Newton (:func:`_cpd_newton`), else shooting on D
+    (``newton=False`` forces the shooting solver)."""
     nat = _Native(source)
     refl = _reflections(source, nat) if inflecting else []
     u0, u1 = nat.u0, nat.u1
@@ -331,6 +556,18 @@ def _cpd(source, n, inflecting=False, trials=12, grid=24):
                 ["the curve is straight (d+e = 0): CPD degenerates to distance spacing"])
     if n == 2:
         return np.array([0.0, source.length]), 0, []
+    # Newton on the whole system from the curvature start, then from the weighted
+    # spacing (5.5); shooting if both fail
+    it_newton, other = 0, None
+    for start in ((_sqrt_curvature_lengths, _weighted) if newton else ()):
+        u_start = nat.u_of_xi(start(source, n)[0])
+        u_start[0], u_start[-1] = u0, u1
+        u, it, first = _cpd_newton(nat, n, refl, u_start)
+        it_newton += it
+        if u is not None and first:
+            return nat.xi_of_u(u), it_newton, []
+        if u is not None and other is None:
+            other = u           # equal sums, but not the first crossings of shooting
     q = (np.arange(1, grid + 1) / grid) ** 2
     xtol = 1e-15 * span
 
@@ -405,10 +642,20 @@ def _cpd(source, n, inflecting=False, trials=12, grid=24):
             best = (U[k].copy(), h[k], D[k])
         if abs(h[k]) <= 1e-14 * D[k]:
             break
+    if (best is None or not np.isfinite(best[1])) and other is not None:
+        return nat.xi_of_u(other), rounds + it_newton, []
     if best is None or not np.isfinite(best[1]):
         raise MethodDomainError("CPD shooting found no solution for %d points on this curve" % n)
     u = best[0]
-    return nat.xi_of_u(u), rounds, []
+    warn = []
+    g = _g(*_frames_pair(nat, u), refl)
+    if not (g.max() - g.min()) <= 1e-9 * np.mean(g):
+        if other is not None:       # shooting failed; Newton's solution does satisfy (5.9)
+            return nat.xi_of_u(other), rounds + it_newton, []
+        warn = ["CPD did not converge for %d points: the span sums d+e differ by %.2g "
+                "(relative); try another number of points or 'weighted'"
+                % (n, (g.max() - g.min()) / np.mean(g))]
+    return nat.xi_of_u(u), rounds, warn
 
 
 _SOLVERS = {

@@ -155,12 +155,18 @@ def apply_placement(placement, points):
 
 
 def drop_consecutive_duplicates(points, tol=COINCIDENT):
-    """Points without repeats of the previous point (shared segment ends)."""
+    """Points without repeats of the previous point (shared segment ends).
+
+    Several points that all coincide are an :class:`InputError` (merging them would
+    leave one point and a misleading "too few points" later)."""
     pts = np.asarray(points, dtype=float)
     if len(pts) < 2:
         return pts
     keep = np.ones(len(pts), dtype=bool)
     keep[1:] = np.linalg.norm(np.diff(pts, axis=0), axis=1) > tol
+    if keep.sum() < 2:
+        raise InputError("the %d source points all coincide (repeats of the previous point "
+                         "are merged): give at least 2 distinct points" % len(pts))
     return pts[keep]
 
 

@@ -209,6 +209,13 @@ def _row_shape(obj, subs):
     return edges
 
 
+def _has_edges(obj, subs):
+    import Part
+    if subs:
+        return any(Part.getShape(obj, x, needSubElement=True).Edges for x in subs)
+    return bool(Part.getShape(obj).Edges)
+
+
 def _resample_row(obj, subs, count):
     import Part
     edges = _row_shape(obj, subs)
@@ -267,12 +274,25 @@ def grid_from_rows(links, mode="Resample", count=0):
                              % (items[0][0].Label, counts[0], bad, items[bad][0].Label,
                                 counts[bad]))
     else:
+        # rows without edges (e.g. sketches of points) are taken point by point
+        fixed = {i: points_from_object(o, s) for i, (o, s) in enumerate(items)
+                 if not _has_edges(o, s)}
         n = int(count)
         if n <= 0:
-            n = max(4, max(len(points_from_object(o, s)) for o, s in items))
+            n = (len(next(iter(fixed.values()))) if fixed else
+                 max(4, max(len(points_from_object(o, s)) for o, s in items)))
         if n < 2:
             raise InputError("PointsPerRow must be at least 2 (got %d)" % n)
-        rows = [_resample_row(o, s, n) for o, s in items]
+        for i, pts in fixed.items():
+            if len(pts) != n:
+                raise InputError("ragged grid: %s has no edges, so its %d points are used as "
+                                 "they are, but the rows need %d points each; give every "
+                                 "point row the same count" % (items[i][0].Label, len(pts), n))
+        if fixed:
+            warnings.append("%d row(s) without edges are used point by point (%s)"
+                            % (len(fixed), ", ".join(items[i][0].Label for i in fixed)))
+        rows = [fixed[i] if i in fixed else _resample_row(o, s, n)
+                for i, (o, s) in enumerate(items)]
     grid = np.array(rows, dtype=float)
     for k in range(1, len(grid)):
         same = np.linalg.norm(grid[k] - grid[k - 1], axis=1).sum()

@@ -6,7 +6,7 @@ import contextlib
 import FreeCAD
 
 import nurbs_wb
-from nurbs_wb.errors import NurbsError
+from nurbs_wb.errors import InputError, NurbsError
 
 #: non-modal dialogs and message boxes kept alive (Qt would delete them otherwise)
 OPEN_DIALOGS = []
@@ -28,10 +28,13 @@ class Command:
                 "ToolTip": self.tip}
 
     def IsActive(self):
+        import FreeCADGui
         if self.needs_document and FreeCAD.ActiveDocument is None:
             return False
+        from nurbs_wb.gui.taskpanel_base import panel_is_open
+        if panel_is_open():
+            return False     # finish the open task panel first (its transaction is pending)
         if self.needs_selection:
-            import FreeCADGui
             return bool(FreeCADGui.Selection.getSelection())
         return True
 
@@ -47,6 +50,11 @@ def selection_links(prefixes=("Vertex", "Edge")):
     """
     picks = ordered_picks()
     wanted = lambda s: bool(s) and (prefixes is None or s.startswith(prefixes))  # noqa: E731
+    wrong = [(o, s) for o, s in picks if s and not wanted(s)]
+    if wrong:
+        obj, sub = wrong[0]
+        raise InputError("%s.%s cannot be used here: select %s (or the whole object)"
+                         % (obj.Label, sub, " or ".join(p.lower() + "s" for p in prefixes)))
     key = lambda o: (o.Document.Name, o.Name)  # noqa: E731
     with_subs = {key(o) for o, s in picks if wanted(s)}
     links, whole = [], set()
@@ -90,10 +98,15 @@ def ordered_picks():
     return picks
 
 
-def selection_or_file(ask_file):
+def selection_or_file(ask_file, title="NURBS workbench"):
     """``(links, path)``: the selection's links, or (nothing selected) ``(None, path)`` of a
-    file chosen with ``ask_file()``; None if that dialog is cancelled."""
-    links = selection_links()
+    file chosen with ``ask_file()``; None if that dialog is cancelled or the selection holds
+    something that cannot be used (reported)."""
+    try:
+        links = selection_links()
+    except NurbsError as exc:
+        report_error(str(exc), title)
+        return None
     if links:
         return links, None
     path = ask_file()
@@ -144,8 +157,13 @@ def create_in_transaction(doc, title, build):
     try:
         obj = build()
         doc.recompute()
+        invalid = [o for o in (obj if isinstance(obj, (list, tuple)) else [obj])
+                   if o is not None and not o.isValid()]
+        if invalid:
+            raise NurbsError("%s: %s" % (invalid[0].Label, invalid[0].getStatusString()))
     except NurbsError as exc:
         doc.abortTransaction()
+        doc.recompute()
         report_error(str(exc), title)
         return None
     except Exception:

@@ -63,7 +63,7 @@ class InterpolateCurveCommand(Command):
         from nurbs_wb.gui.curve_taskpanel import CurveTaskPanel
         doc = FreeCAD.ActiveDocument
         self.last_panel = None
-        chosen = selection_or_file(self.ask_file)
+        chosen = selection_or_file(self.ask_file, self.menu)
         if chosen is None:
             return None
         links, path = chosen

@@ -3,7 +3,8 @@
 FreeCAD's GUI only exits by itself when it runs a test module, so this job is
 written as one: ``freecad -t nurbs_wb.gui.demo_views`` opens ``$NURBS_WB_DEMO_DOC``
 and saves one PNG per view into ``$NURBS_WB_SHOTS_DIR`` (``screens.txt`` lists
-them with their captions, for the report).
+them with their captions, for the report); then it saves the document again with its
+results shown, so that it does not open with every object hidden.
 """
 import os
 import unittest
@@ -49,6 +50,11 @@ def _matching(doc, keys):
     return out
 
 
+def _is_input(obj):
+    """True if another (non-group) object uses ``obj`` as its input."""
+    return any(not u.isDerivedFrom("App::DocumentObjectGroup") for u in obj.InList)
+
+
 class DemoViews(unittest.TestCase):
 
     def test_save_demo_views(self):
@@ -82,6 +88,14 @@ class DemoViews(unittest.TestCase):
                 QtGui.QApplication.processEvents()
                 view.saveImage(os.path.join(shots, name), 900, 600, "White")
                 lines.append("%s\t%s" % (name, caption))
+            # a document saved headless has no view data (everything opens hidden): save it
+            # once more with the results shown and their inputs hidden, as FreeCAD does
+            for o in doc.Objects:
+                if o.ViewObject is not None:
+                    o.ViewObject.Visibility = not _is_input(o)
+            view.viewIsometric()
+            view.fitAll()
+            doc.save()
         finally:
             FreeCAD.closeDocument(doc.Name)
         with open(os.path.join(shots, "screens.txt"), "w", encoding="utf-8") as fh:

@@ -4,16 +4,24 @@ Exposes ``COMMANDS`` and ``TOOLBAR`` for :mod:`nurbs_wb.gui.workbench`.
 """
 import FreeCAD
 
-from nurbs_wb.gui.command_base import Command
+from nurbs_wb.errors import InputError, NurbsError
+from nurbs_wb.gui.command_base import Command, report_error
 
 
 def _selected_items(kinds=("Edge", "Face")):
-    """``[(obj, [sub, ...])]`` of the selection; an object without sub-elements gives []."""
+    """``[(obj, [sub, ...])]`` of the selection; an object without sub-elements gives [].
+
+    A picked sub-element of another kind (a vertex for a comb, say) is an
+    :class:`InputError` naming it, rather than being dropped silently."""
     import FreeCADGui
     out = []
     for sel in FreeCADGui.Selection.getSelectionEx():
-        subs = [s for s in sel.SubElementNames if s.rstrip("0123456789") in kinds]
-        out.append((sel.Object, subs))
+        wrong = [s for s in sel.SubElementNames if s.rstrip("0123456789") not in kinds]
+        if wrong:
+            raise InputError("%s.%s cannot be used here: select %s (or the whole object)"
+                             % (sel.Object.Label, wrong[0],
+                                " or ".join(k.lower() + "s" for k in kinds)))
+        out.append((sel.Object, list(sel.SubElementNames)))
     return out
 
 
@@ -61,10 +69,17 @@ class ToggleCurvatureCombCommand(Command):
         try:
             created, removed = toggle_combs(_selected_items(), doc)
             doc.recompute()
-        except Exception as exc:
+            bad = [doc.getObject(n) for n in created if not doc.getObject(n).isValid()]
+            if bad:
+                raise InputError(bad[0].getStatusString())
+        except NurbsError as exc:
             doc.abortTransaction()
-            FreeCAD.Console.PrintError("Curvature comb: %s\n" % exc)
+            doc.recompute()
+            report_error(str(exc), self.menu)
             return
+        except Exception:
+            doc.abortTransaction()
+            raise
         doc.commitTransaction()
         FreeCAD.Console.PrintMessage("Curvature comb: %d created, %d removed\n"
                                      % (len(created), len(removed)))
@@ -84,11 +99,17 @@ class AnalyseCurveCommand(Command):
     def Activated(self):
         from nurbs_wb.gui.analysis_panel import show_panel
         picks = []
-        for obj, subs in _selected_items(("Edge",)):
+        try:
+            items = _selected_items(("Edge",))
+        except NurbsError as exc:
+            report_error(str(exc), self.menu)
+            return
+        for obj, subs in items:
             if hasattr(obj, "Shape") and obj.Shape.Edges:
                 picks.extend((obj, s) for s in (subs or ["Edge1"]))
         if not picks:
-            FreeCAD.Console.PrintError("Analyse curve: select an edge with a B-spline curve\n")
+            report_error("select an edge with a B-spline curve (an interpolated curve, a "
+                         "sketch B-spline, ...)", self.menu)
             return
         show_panel(picks[0][0], picks[0][1], picks[1] if len(picks) > 1 else None)
 

@@ -34,7 +34,7 @@ class InterpolateSurfaceCommand(Command):
         from nurbs_wb.features.interpolated_surface import make_interpolated_surface
         from nurbs_wb.gui.surface_taskpanel import SurfaceTaskPanel
         doc = FreeCAD.ActiveDocument
-        chosen = selection_or_file(self.ask_file)
+        chosen = selection_or_file(self.ask_file, self.menu)
         if chosen is None:
             return None
         links, path = chosen

@@ -6,6 +6,17 @@ opened by the command that created the object (``new=True``: Cancel removes it) 
 panel itself when an existing object is edited (Cancel restores every property).
 Subclasses build their controls with the ``add_*`` helpers and define :meth:`summary`.
 """
+import weakref
+
+_OPEN = []      # weak reference to the panel shown last, while it is open
+
+
+def panel_is_open():
+    """True while one of these object panels is open: its transaction is still pending, so
+    the workbench's creating commands wait until it is closed."""
+    import FreeCADGui
+    panel = _OPEN[0]() if _OPEN else None
+    return panel is not None and bool(FreeCADGui.Control.activeDialog())
 
 
 class ObjectTaskPanel:
@@ -27,6 +38,7 @@ class ObjectTaskPanel:
             self.doc.openTransaction("Edit %s" % obj.Label)
         self.form = QtGui.QWidget()
         self.form.setWindowTitle(self.title)
+        _OPEN[:] = [weakref.ref(self)]
 
     # -- controls ----------------------------------------------------------------------
     def add_combos(self, layout, combos):
@@ -126,6 +138,7 @@ class ObjectTaskPanel:
 
     def _close(self):
         import FreeCADGui
+        _OPEN[:] = []
         if self.via_edit:
             FreeCADGui.ActiveDocument.resetEdit()
         else:

@@ -6,24 +6,36 @@ error).  Objects are built by the ``make_*`` factories of ``nurbs_wb.features``.
 """
 import FreeCAD
 
-from nurbs_wb.gui.command_base import Command, ask_open_file, selection_links
+from nurbs_wb.errors import NurbsError
+from nurbs_wb.gui.command_base import (Command, ask_open_file, create_in_transaction,
+                                      report_error, selection_links)
 
 #: the report's local-control example (section 4)
 DEFAULT_POLYGON = [(3, 4, 0), (5, 3, 0), (7, 2, 0), (4, -5, 0), (-3, 3, 0), (1, 1, 0)]
 
 
 def _run(title, build):
+    """Build in one transaction (one undo step); a failure or an invalid result leaves
+    nothing behind (a document opened for it is closed again) and is reported."""
+    new_doc = FreeCAD.ActiveDocument is None
     doc = FreeCAD.ActiveDocument or FreeCAD.newDocument()
-    doc.openTransaction(title)
-    try:
-        result = build(doc)
-    except Exception as exc:
-        doc.abortTransaction()
-        FreeCAD.Console.PrintError("%s: %s\n" % (title, exc))
+    result = create_in_transaction(doc, title, lambda: build(doc))
+    if result is None:
+        if new_doc:
+            FreeCAD.closeDocument(doc.Name)
         return None
     doc.commitTransaction()
-    doc.recompute()
     return result
+
+
+def _selected(title, prefixes):
+    """The selection's links (``[]`` if nothing is selected), or None after reporting a
+    selection that cannot be used."""
+    try:
+        return selection_links(prefixes=prefixes)
+    except NurbsError as exc:
+        report_error(str(exc), title)
+        return None
 
 
 class ControlPolygonCurveCommand(Command):
@@ -34,7 +46,9 @@ class ControlPolygonCurveCommand(Command):
 
     def Activated(self):
         from nurbs_wb.features.control_polygon_curve import make_control_polygon_curve
-        links = selection_links(prefixes=None)
+        links = _selected(self.menu, ("Vertex", "Edge"))
+        if links is None:
+            return
         src = links if links else DEFAULT_POLYGON
         _run(self.menu, lambda doc: make_control_polygon_curve(src, "Bezier",
                                                                show_de_casteljau=True,
@@ -81,7 +95,9 @@ class ApproximateCurveCommand(Command):
 
     def Activated(self):
         from nurbs_wb.features.approximated_curve import make_approximated_curve
-        links = selection_links(prefixes=None)
+        links = _selected(self.menu, ("Vertex", "Edge"))
+        if links is None:
+            return
         if links:
             _run(self.menu, lambda doc: make_approximated_curve(links, doc=doc))
             return

@@ -2,6 +2,7 @@
 import numpy as np
 import pytest
 
+from nurbs_wb.core import spacing as _sp      # private solvers, compared below
 from nurbs_wb.core.bspline import BSplineCurve, clamped_knots
 from nurbs_wb.core.curve_source import AnalyticCurve, CircleArc, PointString, SplineSource
 from nurbs_wb.core.gcs import GCS
@@ -191,3 +192,78 @@ def test_point_string_has_no_spurious_inflection_at_an_end():
     xs = np.linspace(0, np.pi, 20001)
     ref = np.sum(np.hypot(np.diff(xs), np.diff(np.sin(xs))))
     assert abs(infl[0] - ref) < 1e-3
+
+
+# ---------------------------------------------------------------- Newton vs shooting
+
+
+@pytest.mark.parametrize("src,n,infl", [(T51, 8, False), (T52, 10, False), (T52, 10, True),
+                                        (T52, 150, False), (T52, 150, True)])
+def test_cpd_newton_equals_shooting(src, n, infl):
+    nat = _sp._Native(src)
+    refl = _sp._reflections(src, nat) if infl else []
+    start = nat.u_of_xi(_sp._sqrt_curvature_lengths(src, n)[0])
+    u, it, first = _sp._cpd_newton(nat, n, refl, start)
+    assert u is not None and first and it < 30          # the fast path is taken
+    fast = _sp._cpd(src, n, infl)[0]
+    slow = _sp._cpd(src, n, infl, newton=False)[0]
+    assert np.allclose(fast, nat.xi_of_u(u), rtol=0, atol=1e-12)
+    assert np.max(np.abs(fast - slow)) < 1e-9
+    r = space_points(src, n, "icpd" if infl else "cpd")
+    assert np.array_equal(r.lengths[1:-1], fast[1:-1]) and not r.warnings
+
+
+@pytest.mark.parametrize("src,n", [(T51, 8), (T51, 150), (_ellipse(), 40)])
+def test_mia_newton_equals_gauss_seidel(src, n):
+    fast, it, _ = _sp._mia(src, n)
+    slow = _sp._mia(src, n, newton=False)[0]
+    assert it < 30
+    assert np.max(np.abs(fast - slow)) < 1e-9
+
+
+@pytest.mark.parametrize("src", [T52, _s_spline(), _ellipse(), CircleArc((0, 0), 2.0, 0.1, 2.0)])
+def test_newton_jacobian_matches_finite_differences(src):
+    nat = _sp._Native(src)
+    u = nat.u_of_xi(np.linspace(0.05, 0.95, 7) * src.length)
+    P, T, dP, dT = nat.jets(u)
+    h = 1e-6 * (nat.u1 - nat.u0)
+    Pa, Ta = nat.frames(u - h)
+    Pb, Tb = nat.frames(u + h)
+    assert np.allclose(dP, (Pb - Pa) / (2 * h), atol=1e-6 * np.abs(dP).max())
+    assert np.allclose(dT, (Tb - Ta) / (2 * h), atol=1e-6 * np.abs(dT).max() + 1e-12)
+    refl = _sp._reflections(src, nat)
+    g, a, b = _sp._cpd_sums_and_slopes(P, T, dP, dT, u, refl)
+    assert np.allclose(g, _sp._g(P[:-1], T[:-1], u[:-1], P[1:], T[1:], u[1:], refl))
+    # ∂g_k/∂u_k: move the even points (span starts 0, 2, 4; their ends stay put);
+    # ∂g_k/∂u_{k+1}: move the odd points (span ends 1, 3, 5; their starts stay put)
+    for slope, moved in ((a, np.arange(0, u.size - 1, 2)), (b, np.arange(1, u.size, 2))):
+        spans = moved - (moved % 2)
+        up, um = u.copy(), u.copy()
+        up[moved] += h
+        um[moved] -= h
+        fd = (_sp._g(*_sp._frames_pair(nat, up), refl)
+              - _sp._g(*_sp._frames_pair(nat, um), refl))[spans] / (2 * h)
+        assert np.allclose(slope[spans], fd, atol=1e-6 * np.abs(slope).max())
+
+
+def test_cpd_on_inflecting_spiral_with_8_points_meets_the_condition():
+    # shooting alone cannot reach the last span here (relative spread 0.1); Newton can
+    r = space_points(T52, 8, "cpd")
+    assert r.condition < 1e-9 and not r.warnings
+    assert np.all(np.diff(r.lengths) > 0)
+
+
+def test_many_points_are_solved_by_newton():
+    for m, src in (("cpd", T52), ("icpd", T52), ("mia", T51)):
+        r = space_points(src, 1000, m)
+        assert r.iterations < 40, m
+        assert r.condition < 1e-9 and not r.warnings
+
+
+def test_shooting_fallback_warns_when_it_fails(monkeypatch):
+    monkeypatch.setattr(_sp, "_cpd_newton", lambda *a: (None, 1, False))
+    r = space_points(T52, 8, "cpd")          # shooting alone: the last span misses D
+    assert r.warnings and "did not converge" in r.warnings[0]
+    assert r.condition > 1e-3
+    ok = space_points(T51, 8, "cpd")         # shooting alone works here: no warning
+    assert ok.condition < 1e-9 and not ok.warnings

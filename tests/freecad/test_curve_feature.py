@@ -457,3 +457,16 @@ def test_points_file_edited_on_disk_is_picked_up_by_recompute(doc, tmp_path):
     os.utime(path, ns=(1, 2 * 10 ** 18))
     doc.recompute()
     assert not obj.isValid() and "line 2" in _status(obj)
+
+
+def test_coincident_source_points_are_named(doc):
+    import pytest
+    from nurbs_wb.errors import InputError
+    from nurbs_wb.features.interpolated_curve import make_interpolated_curve
+    sk = doc.addObject("Sketcher::SketchObject", "Twice")
+    for _ in range(2):
+        sk.addGeometry(Part.Point(FreeCAD.Vector(1, 2, 0)))
+    doc.recompute()
+    with pytest.raises(InputError, match="coincide"):
+        make_interpolated_curve(sk, doc=doc)
+    assert [o.Name for o in doc.Objects] == ["Twice"]

@@ -77,3 +77,33 @@ class GuiTestCase(__import__("unittest").TestCase):
         close_message_boxes()
         FreeCADGui.Selection.clearSelection()
         FreeCAD.closeDocument(self.doc.Name)
+
+
+class expected_errors:
+    """Mute FreeCAD's console error channel while a test feeds deliberately bad input.
+
+    FreeCAD prints a Python traceback for every exception raised in a feature's
+    ``execute`` (that is how an object is marked invalid); the GUI level fails on any
+    Traceback in FreeCAD's output, so the tests that provoke such errors on purpose mute
+    the channel around that step only.  Returns the number of observers muted.
+    """
+
+    OBSERVERS = ("Console", "Report", "ReportOutput")
+
+    def __enter__(self):
+        import FreeCAD
+        self.muted = []
+        for name in self.OBSERVERS:
+            try:
+                if FreeCAD.Console.GetStatus(name, "Err"):
+                    FreeCAD.Console.SetStatus(name, "Err", False)
+                    self.muted.append(name)
+            except Exception:   # observer not present in this FreeCAD
+                pass
+        return len(self.muted)
+
+    def __exit__(self, *exc):
+        import FreeCAD
+        for name in self.muted:
+            FreeCAD.Console.SetStatus(name, "Err", True)
+        return False
