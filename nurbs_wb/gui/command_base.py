@@ -54,7 +54,7 @@ def selection_links(prefixes=("Vertex", "Edge")):
     if wrong:
         obj, sub = wrong[0]
         raise InputError("%s.%s cannot be used here: select %s (or the whole object)"
-                         % (obj.Label, sub, " or ".join(p.lower() + "s" for p in prefixes)))
+                         % (obj.Label, sub, element_kinds(prefixes)))
     key = lambda o: (o.Document.Name, o.Name)  # noqa: E731
     with_subs = {key(o) for o, s in picks if wanted(s)}
     links, whole = [], set()
@@ -68,6 +68,12 @@ def selection_links(prefixes=("Vertex", "Edge")):
             whole.add(key(obj))
             links.append((obj, ""))
     return links
+
+
+def element_kinds(prefixes):
+    """``("Vertex", "Edge")`` -> ``"vertices or edges"`` (for messages)."""
+    plural = {"Vertex": "vertices", "Edge": "edges", "Face": "faces"}
+    return " or ".join(plural.get(p, p.lower() + "s") for p in prefixes)
 
 
 def ordered_picks():

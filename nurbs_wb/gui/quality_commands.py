@@ -5,7 +5,7 @@ Exposes ``COMMANDS`` and ``TOOLBAR`` for :mod:`nurbs_wb.gui.workbench`.
 import FreeCAD
 
 from nurbs_wb.errors import InputError, NurbsError
-from nurbs_wb.gui.command_base import Command, report_error
+from nurbs_wb.gui.command_base import Command, element_kinds, report_error
 
 
 def _selected_items(kinds=("Edge", "Face")):
@@ -19,8 +19,7 @@ def _selected_items(kinds=("Edge", "Face")):
         wrong = [s for s in sel.SubElementNames if s.rstrip("0123456789") not in kinds]
         if wrong:
             raise InputError("%s.%s cannot be used here: select %s (or the whole object)"
-                             % (sel.Object.Label, wrong[0],
-                                " or ".join(k.lower() + "s" for k in kinds)))
+                             % (sel.Object.Label, wrong[0], element_kinds(kinds)))
         out.append((sel.Object, list(sel.SubElementNames)))
     return out
 
