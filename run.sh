@@ -137,7 +137,7 @@ case "$cmd" in
   test-core) install_deps || exit 1; test_core; finish ;;
   test-freecad) install_deps || exit 1; test_freecad; finish ;;
   test-gui) install_deps || exit 1; test_gui; finish ;;
-  fc10) exec "$REPO/scripts/fc10_lane.sh" ;;
+  fc10) exec "$REPO/scripts/fc10_lane.sh" "${@:2}" ;;
   gui)
     install_deps || exit 1
     home="$OUT/freecad-home"; make_user_home "$home"

@@ -42,7 +42,9 @@ mount_all() {
   mkdir -p "$ROOTFS/proc" "$ROOTFS$MNT" "$ROOTFS/dev"
   mountpoint -q "$ROOTFS/proc" || mount -t proc proc "$ROOTFS/proc"
   mountpoint -q "$ROOTFS/dev" || mount --bind /dev "$ROOTFS/dev"
-  mountpoint -q "$ROOTFS$MNT" || mount --bind "$REPO" "$ROOTFS$MNT"
+  # always this checkout (a stale mount of another checkout must not be tested instead)
+  mountpoint -q "$ROOTFS$MNT" && umount -l "$ROOTFS$MNT"
+  mount --bind "$REPO" "$ROOTFS$MNT"
   # the project's shared folder (specs, data) sits beside the repository
   if [ -d "$REPO/../shared" ]; then
     mkdir -p "$ROOTFS$MNT/../shared"
@@ -61,6 +63,9 @@ run_tests() {
   local cmd="rc=0; python3 -m pytest -q -p no:cacheprovider tests/core || rc=1; python3 -m pytest -q -p no:cacheprovider tests/freecad || rc=1; exit \$rc"
   if [ -n "${1:-}" ]; then cmd="python3 -m pytest -p no:cacheprovider $1"; fi
   need_root
+  # one lane at a time: several checkouts (worktrees) share the cached root and its mount point
+  exec 9>"$ROOTFS.lock"
+  flock 9
   mount_all
   trap umount_all EXIT
   local fclib
