@@ -25,29 +25,35 @@ from typing import List
 import numpy as np
 from scipy.linalg import LinAlgError, cho_solve_banded, cholesky_banded
 
+from nurbs_wb.core import methods as _methods
 from nurbs_wb.core.banded import collocation_rows
 from nurbs_wb.core.bspline import BSplineCurve, validate_knots
+from nurbs_wb.core.records import BuildWarning
+from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
 from nurbs_wb.errors import InputError, SingularSystemError
 
 
 @dataclass
-class ApproxRecord:
+class ApproximationRecord:
     """What a least-squares fit produced, besides the curve."""
-    params: np.ndarray                 # (M,) data parameters used
+    parameters: np.ndarray             # (M,) data parameters used
     knots: np.ndarray                  # flat knot vector
     residuals: np.ndarray              # (M,) distances |C(u_k) - Q_k|
     max_residual: float
     rms_residual: float
     n_poles: int
     degree: int
-    method: str
+    parameterisation: str              # the method, or "given" for explicit parameters
     interpolate_ends: bool
     weighted: bool
-    warnings: List[str] = field(default_factory=list)
+    warnings: List[BuildWarning] = field(default_factory=list)
+    knot_method: str = "given"         # the knot rule used, or "given"
+    params = renamed_field("parameters")
+    method = renamed_field("parameterisation")
 
     def summary(self):
         return ("%d poles, degree %d, %s parameters%s: max residual %.3g, RMS %.3g"
-                % (self.n_poles, self.degree, self.method,
+                % (self.n_poles, self.degree, self.parameterisation,
                    ", ends interpolated" if self.interpolate_ends else "",
                    self.max_residual, self.rms_residual))
 
@@ -97,18 +103,31 @@ def resampled_averaged_knots(params, n_poles, degree):
     return np.concatenate([np.full(p + 1, u[0]), means[1:-1], np.full(p + 1, u[-1])])
 
 
-KNOT_METHODS = ("auto", "averaging", "resampled")
+def auto_knots(params, n_poles, degree):
+    """The first choice of ``auto``: (9.68) (:func:`averaged_knots`), or the resampled
+    rule for as many poles as points; :func:`approximate_curve` moves to the resampled
+    rule when (9.68) turns out ill-conditioned."""
+    if int(n_poles) == len(params):
+        return resampled_averaged_knots(params, n_poles, degree)
+    return averaged_knots(params, n_poles, degree)
+
+
+KNOT_METHODS = _methods.ids("knots", scope="approx")
 #: ``auto`` leaves (9.68) when the normal matrix's condition estimate exceeds this
 #: (i.e. the collocation matrix's exceeds about 1e5)
 ILL_CONDITIONED = 1e10
 
 
-def data_parameters(points, method="CL", tangents=None, params=None, normalise=True):
-    """Parameters of the data: explicit ``params`` (normalised to [0, 1] unless
-    ``normalise`` is False) or those of the parameterisation ``method``."""
+@renamed_options(old_positional=("method", "tangents", "params", "normalise"),
+                 renamed={"method": "parameterisation", "params": "parameters"})
+def data_parameters(points, *, parameterisation="CL", tangents=None, parameters=None,
+                    normalise=True, tangent_method="circle"):
+    """Parameters of the data: explicit ``parameters`` (normalised to [0, 1] unless
+    ``normalise`` is False) or those of ``parameterisation`` (tangents estimated with
+    ``tangent_method`` where it needs them and none are given)."""
     Q = _points(points)
-    if params is not None:
-        u = np.asarray(params, dtype=float).ravel()
+    if parameters is not None:
+        u = np.asarray(parameters, dtype=float).ravel()
         if u.shape != (Q.shape[0],) or not np.all(np.isfinite(u)):
             raise InputError("need one finite parameter per point (%d), got %d"
                              % (Q.shape[0], u.size))
@@ -116,35 +135,26 @@ def data_parameters(points, method="CL", tangents=None, params=None, normalise=T
             raise InputError("parameters must be non-decreasing and not all equal")
         return (u - u[0]) / (u[-1] - u[0]) if normalise else u
     from nurbs_wb.core.interpolate import unit_tangents
-    from nurbs_wb.core.parameterisation import TANGENT_METHODS_NEEDED, parameterise
+    from nurbs_wb.core.parameterisation import parameterise
+    rec = _methods.get("param", parameterisation)
     if Q.shape[0] > 1 and np.any(np.linalg.norm(np.diff(Q, axis=0), axis=1) == 0):
         raise InputError("consecutive points coincide; remove duplicates before fitting")
-    if tangents is not None or method in TANGENT_METHODS_NEEDED:
-        tangents = unit_tangents(Q, tangents)[0]      # validated, normalised or estimated
-    return np.asarray(parameterise(Q, method, tangents=tangents).params, dtype=float)
+    if tangents is not None or rec.needs_tangents:
+        # validated, normalised or estimated
+        tangents = unit_tangents(Q, tangents=tangents, tangent_method=tangent_method)[0]
+    return np.asarray(parameterise(Q, parameterisation=rec.id, tangents=tangents).parameters,
+                      dtype=float)
 
 
-def approximate_curve(points, n_poles, degree=3, method="CL", params=None, tangents=None,
-                      weights=None, interpolate_ends=True, knots=None, knot_method="auto"):
-    """Least-squares B-spline with ``n_poles`` poles of ``degree`` through ``points``.
+def _whole_number(what, v):
+    if isinstance(v, bool) or not isinstance(v, (int, np.integer)) and not (
+            isinstance(v, (float, np.floating)) and float(v).is_integer()):
+        raise InputError("%s must be a whole number, got %s" % (what, v))
 
-    ``method`` names a parameterisation (ES, CL, Cent, ... of the curve core) unless
-    ``params`` gives the parameters; ``weights`` (M,) > 0 weight the squared distances;
-    ``interpolate_ends`` pins the first/last pole on the first/last point; ``knots`` (flat,
-    clamped, on the parameter range; explicit ``params`` are then used as given, not
-    normalised) override the knot rule ``knot_method``:
-    ``"averaging"`` = P&T (9.68); ``"resampled"`` = :func:`resampled_averaged_knots`;
-    ``"auto"`` (default) = (9.68), switching to the resampled rule (with a warning in the
-    record) when (9.68) makes the system ill-conditioned, which happens as ``n_poles``
-    approaches the number of points, and for ``n_poles = M`` (then the fit is the
-    interpolant with the knots (9.8)).
-    Returns ``(BSplineCurve, ApproxRecord)``.
-    """
-    Q = _points(points)
+
+def _checked_sizes(Q, n_poles, degree):
     for what, v in (("degree", degree), ("n_poles", n_poles)):
-        if isinstance(v, bool) or not isinstance(v, (int, np.integer)) and not (
-                isinstance(v, (float, np.floating)) and float(v).is_integer()):
-            raise InputError("%s must be a whole number, got %s" % (what, v))
+        _whole_number(what, v)
     M, p, n = Q.shape[0], int(degree), int(n_poles)
     if p < 1:
         raise InputError("degree must be at least 1 (got %d)" % p)
@@ -153,47 +163,79 @@ def approximate_curve(points, n_poles, degree=3, method="CL", params=None, tange
     if n > M:
         raise InputError("least squares needs at least as many points as poles: %d points, "
                          "%d poles; reduce the number of poles" % (M, n))
-    u = data_parameters(Q, method, tangents, params, normalise=knots is None)
-    if knot_method not in KNOT_METHODS:
-        raise InputError("unknown knot method %r; use one of %s"
-                         % (knot_method, ", ".join(KNOT_METHODS)))
+    return M, p, n
+
+
+def _checked_weights(weights, M):
+    if weights is None:
+        return np.ones(M)
+    w = np.asarray(weights, dtype=float).ravel()
+    if w.shape != (M,) or not np.all(np.isfinite(w)) or np.any(w <= 0):
+        raise InputError("need one finite positive weight per point (%d)" % M)
+    return w
+
+
+@renamed_options(old_positional=("degree", "method", "params", "tangents", "weights",
+                                 "interpolate_ends", "knots", "knot_method"),
+                 renamed={"method": "parameterisation", "params": "parameters",
+                          "knot_method": "knots"})
+def approximate_curve(points, n_poles, *, degree=3, parameterisation="CL", parameters=None,
+                      tangents=None, weights=None, interpolate_ends=True, knots="auto",
+                      tangent_method="circle"):
+    """Least-squares B-spline with ``n_poles`` poles of ``degree`` through ``points``
+    -> ``(BSplineCurve, ApproximationRecord)``.
+
+    ``parameterisation`` names a parameterisation (ES, CL, Cent, ... of the curve core)
+    unless ``parameters`` gives the parameters; ``weights`` (M,) > 0 weight the squared
+    distances; ``interpolate_ends`` pins the first/last pole on the first/last point;
+    ``knots``: a flat clamped knot vector on the parameter range (explicit ``parameters``
+    are then used as given, not normalised), or a least-squares knot rule (kind
+    ``knots``, scope ``approx`` of :mod:`nurbs_wb.core.methods`): ``"averaged-ls"`` =
+    P&T (9.68); ``"resampled"`` = :func:`resampled_averaged_knots`; ``"auto"``
+    (default) = (9.68), switching to the resampled rule (with a warning in the record)
+    when (9.68) makes the system ill-conditioned, which happens as ``n_poles`` approaches
+    the number of points, and for ``n_poles = M`` (then the fit is the interpolant with
+    the knots (9.8)).
+    """
+    Q = _points(points)
+    M, p, n = _checked_sizes(Q, n_poles, degree)
+    given = knots is not None and not isinstance(knots, str)
+    u = data_parameters(Q, parameterisation=parameterisation, tangents=tangents,
+                        parameters=parameters, normalise=not given,
+                        tangent_method=tangent_method)
+    rule = None if given else _methods.get("knots", knots or "auto", scope="approx")
     warnings = []
-    if knots is None:
-        if knot_method == "resampled" or (knot_method == "auto" and n == M):
-            U = resampled_averaged_knots(u, n, p)
-        else:
-            U = averaged_knots(u, n, p)
-    else:
+    if given:
         U = validate_knots(p, knots, n)
         if U[p] > u[0] + 1e-12 or U[n] < u[-1] - 1e-12:
             raise InputError("the knot vector's domain [%g, %g] must contain the parameters"
                              % (U[p], U[n]))
-    if weights is None:
-        w = np.ones(M)
     else:
-        w = np.asarray(weights, dtype=float).ravel()
-        if w.shape != (M,) or not np.all(np.isfinite(w)) or np.any(w <= 0):
-            raise InputError("need one finite positive weight per point (%d)" % M)
+        U = rule.function(u, n, p)
+    w = _checked_weights(weights, M)
     first, coeffs = collocation_rows(p, U, u)
     poles, cond = _solve_lsq(first, coeffs, Q, w, n, interpolate_ends)
-    if cond > ILL_CONDITIONED and knots is None and knot_method == "auto" \
-            and n != M:
-        warnings.append("the averaging knots (9.68) are ill-conditioned with %d poles for "
-                        "%d points (condition %.2g); used resampled averaging knots"
-                        % (n, M, cond))
+    knot_method = "given" if given else rule.id
+    if cond > ILL_CONDITIONED and knot_method == "auto" and n != M:
+        warnings.append(BuildWarning(
+            "the averaging knots (9.68) are ill-conditioned with %d poles for %d points "
+            "(condition %.2g); used resampled averaging knots" % (n, M, cond)))
         U = resampled_averaged_knots(u, n, p)
         first, coeffs = collocation_rows(p, U, u)
         poles, cond = _solve_lsq(first, coeffs, Q, w, n, interpolate_ends)
     if cond > ILL_CONDITIONED:
-        warnings.append("the least-squares system is ill-conditioned (condition %.2g): "
-                        "the poles may be inaccurate; use fewer poles" % cond)
+        warnings.append(BuildWarning("the least-squares system is ill-conditioned "
+                                     "(condition %.2g): the poles may be inaccurate; use "
+                                     "fewer poles" % cond))
     curve = BSplineCurve(p, U, poles)
     res = np.linalg.norm(curve.evaluate(u) - Q, axis=1)
-    rec = ApproxRecord(params=u, knots=U, residuals=res, max_residual=float(res.max()),
-                       rms_residual=float(np.sqrt(np.mean(res ** 2))), n_poles=n, degree=p,
-                       method="given" if params is not None else method,
-                       interpolate_ends=bool(interpolate_ends), weighted=weights is not None,
-                       warnings=warnings)
+    rec = ApproximationRecord(
+        parameters=u, knots=U, residuals=res, max_residual=float(res.max()),
+        rms_residual=float(np.sqrt(np.mean(res ** 2))), n_poles=n, degree=p,
+        parameterisation="given" if parameters is not None else
+        _methods.get("param", parameterisation).id,
+        interpolate_ends=bool(interpolate_ends), weighted=weights is not None,
+        warnings=warnings, knot_method=knot_method)
     return curve, rec
 
 
@@ -359,3 +401,6 @@ def polyval(coefficients, x):
 #: The report's polyfit example (degree 4 on 5 points: it interpolates).
 REPORT_POLYFIT_X = np.array([-55.0, -25.0, 5.0, 35.0, 65.0])
 REPORT_POLYFIT_Y = np.array([-3.25, -3.2, -3.02, -3.32, -3.1])
+
+
+__getattr__ = renamed_module_names(globals(), {"ApproxRecord": "ApproximationRecord"})

@@ -209,6 +209,11 @@ class BSplineCurve:
         return k[(k >= a) & (k <= b)]
 
     # -- evaluation -------------------------------------------------------
+    def point_and_derivative(self, u):
+        """``(points (N, 3), first derivatives (N, 3))`` at ``u`` in one basis evaluation."""
+        d = self.derivatives(np.atleast_1d(u), 1)
+        return d[:, 0, :], d[:, 1, :]
+
     def derivatives(self, u, order=1):
         """Points and derivatives up to ``order``: array ``(len(u), order+1, 3)``.
 

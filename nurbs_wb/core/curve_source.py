@@ -1,37 +1,70 @@
-"""Curve sources for point spacing: curves parameterised by arc length.
+"""Curve sources: the ``CurveSource`` protocol and its implementations.
 
-The spacing methods of thesis Chapter 5 (spec §6) place data points on a known
-curve by arc length ξ ∈ [0, length] and cumulative winding ω(ξ).  A
-:class:`CurveSource` provides, vectorised over ξ:
+The spacing methods of thesis Chapter 5 place data points on a known curve by arc length
+ξ ∈ [0, length] and cumulative winding ω(ξ); the solvers iterate on the curve's native
+parameter where it has one.  A source provides (all vectorised):
 
-* ``point_at_length(xi)``      points ``(..., 3)``
-* ``tangent_at_length(xi)``    unit tangents ``(..., 3)``
-* ``curvature_at_length(xi)``  curvature ``(...)``, signed about the plane normal
-  (``+z`` for curves in the xy-plane); unsigned for non-planar curves
-* ``winding_at_length(xi)``    cumulative *absolute* turning ∫|κ|dξ (monotone through
-  inflections, spec §6 [D])
-* ``angle_at_length(xi)``      signed tangent angle relative to the start tangent (planar)
-* ``parameter_at_length`` / ``length_at_parameter`` where a native parameter exists.
+**Arc-length queries** - scalar ``xi`` gives a ``(3,)`` point / a float, an array of
+shape ``(N,)`` gives ``(N, 3)`` / ``(N,)``; ``xi`` is clipped to ``[0, length]``:
 
-Scalar ``xi`` gives a ``(3,)`` point / a float; an array of shape ``(N,)`` gives
-``(N, 3)`` / ``(N,)``.
+* ``length``, ``normal`` (unit plane normal, ``None`` if the curve is not planar);
+* ``point_at_length(xi)``, ``tangent_at_length(xi)`` (unit),
+  ``curvature_at_length(xi)`` (signed about ``normal`` for planar curves, ``+z`` for the
+  xy-plane; unsigned otherwise);
+* ``winding_at_length(xi)``: cumulative *absolute* turning ∫|κ|dξ (monotone through
+  inflections), ``total_winding``; ``angle_at_length(xi)``: signed tangent angle from the
+  start tangent (planar curves);
+* ``inflection_lengths()``, ``convex_sections()``, ``section_windings()``;
+* ``winding_table()``: the :class:`WindingTable` these come from (nodes that include the
+  inflections; between nodes the tangent angle is monotone).
 
-Implementations: :class:`AnalyticCurve` (any parametric curve with derivatives;
-arc length by composite Gauss–Legendre quadrature, inverted by safeguarded
-Newton), :class:`SplineSource` (a core :class:`~nurbs_wb.core.bspline.BSplineCurve`),
-:class:`CircleArc` (exact) and :class:`PointString` (a dense point string for
-data reduction, see its docstring for how tangents and lengths are obtained —
-spec §10 item 22).  The generalised Cornu spiral lives in :mod:`nurbs_wb.core.gcs`.
+**Native parameter** ``t`` (increasing with ξ; the arc length itself for sources without
+one) - 1-D arrays in, ``(N, 3)`` arrays out, ``t`` inside ``domain``:
+
+* ``domain``: ``(t0, t1)``; ``parameter_at_length(xi)``, ``length_at_parameter(t)``;
+* ``point_at_parameter(t)``, ``tangent_at_parameter(t)`` (unit),
+  ``frame_at_parameter(t)`` -> ``(points, unit tangents)`` in one evaluation;
+* ``jet_at_parameter(t)`` -> ``(P, T, dP/dt, dT/dt)``: native parameter ``dP/dt = C'``,
+  ``dT/dt = (C'' - (C''·T) T)/|C'|``; arc length ``dP/dξ = T``, ``dT/dξ = κ n`` with
+  ``n = normal × T`` (planar), else a central difference of the tangent.
+
+A point string (:class:`PointString`) also has ``samples``, ``sample_lengths``,
+``sample_tangents`` and ``nearest_samples(xi)``: spacing results on it are snapped to the
+given samples.
+
+Implementations: :class:`CurveSource` itself is the arc-length base (subclasses set
+``length`` and ``normal`` and implement ``_points``, ``_tangents``, ``_curvatures`` on 1-D
+arrays of arc lengths); :class:`AnalyticCurve` (any parametric curve with derivatives;
+arc length by composite Gauss–Legendre quadrature, inverted by safeguarded Newton);
+:class:`SplineSource` (a core :class:`~nurbs_wb.core.bspline.BSplineCurve`);
+:class:`CircleArc` (exact) and :class:`PointString` (a dense point string for data
+reduction, see its docstring for how tangents and lengths are obtained).  The
+generalised Cornu spiral is :class:`nurbs_wb.core.gcs.GCS`; any FreeCAD edge is
+:func:`nurbs_wb.fc.edge_source.edge_source`.
 """
+from typing import NamedTuple
+
 import numpy as np
 
+from nurbs_wb.deprecation import renamed_field, renamed_options
 from nurbs_wb.errors import InputError
 
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(16)
 
 
-def _as3(a):
-    """Pad an ``(N, 2)`` array to ``(N, 3)``."""
+class WindingTable(NamedTuple):
+    """The winding table of a source: arc lengths of the nodes (the inflections among
+    them), signed tangent angles, the inflections, absolute windings and unit tangents at
+    the nodes."""
+    nodes: np.ndarray
+    angles: np.ndarray
+    inflections: np.ndarray
+    windings: np.ndarray
+    tangents: np.ndarray
+
+
+def as_points3(a):
+    """Pad an ``(N, 2)`` array (or one point) to ``(N, 3)``."""
     a = np.asarray(a, dtype=float)
     if a.ndim == 1:
         a = a[None, :]
@@ -46,7 +79,7 @@ def _plane_normal(points, rel_tol=1e-9):
     Oriented with a non-negative z component (``+z`` for xy-plane curves).
     Collinear point sets get ``+z`` (or ``+x`` for lines along z).
     """
-    p = _as3(points)
+    p = as_points3(points)
     c = p - p.mean(axis=0)
     scale = max(np.abs(c).max(), 1e-300)
     _, s, vt = np.linalg.svd(c / scale, full_matrices=False)
@@ -120,10 +153,6 @@ class CurveSource:
         return self._call(self._angles, xi)
 
     @property
-    def is_planar(self):
-        return self.normal is not None
-
-    @property
     def total_winding(self):
         """Total absolute turning ω over the whole curve (radians)."""
         return float(self.winding_at_length(self.length))
@@ -143,11 +172,47 @@ class CurveSource:
         ends = self.winding_at_length(np.array([s[1] for s in sec]))
         return np.diff(np.concatenate([[0.0], ends]))
 
+    def winding_table(self):
+        """The :class:`WindingTable` (built once)."""
+        return WindingTable(*self._table())
+
+    # -- native parameter (here: the arc length) -----------------------------------------
+    @property
+    def domain(self):
+        """``(t0, t1)`` of the native parameter."""
+        return 0.0, float(self.length)
+
     def parameter_at_length(self, xi):
-        raise NotImplementedError("%s has no native parameter" % type(self).__name__)
+        """Native parameter at arc lengths ``xi`` (here the arc length, clipped)."""
+        return np.clip(np.asarray(xi, float), 0.0, self.length)
 
     def length_at_parameter(self, t):
-        raise NotImplementedError("%s has no native parameter" % type(self).__name__)
+        """Arc length at native parameters ``t`` (here the arc length, clipped)."""
+        return np.clip(np.asarray(t, float), 0.0, self.length)
+
+    def point_at_parameter(self, t):
+        """Points ``(N, 3)`` at native parameters ``t`` (1-D)."""
+        return self._points(np.asarray(t, float))
+
+    def tangent_at_parameter(self, t):
+        """Unit tangents ``(N, 3)`` at native parameters ``t`` (1-D)."""
+        return self._tangents(np.asarray(t, float))
+
+    def frame_at_parameter(self, t):
+        """``(points, unit tangents)`` at native parameters ``t`` (1-D)."""
+        return self.point_at_parameter(t), self.tangent_at_parameter(t)
+
+    def jet_at_parameter(self, t):
+        """``(P, T, dP/dt, dT/dt)`` at native parameters ``t`` (see the module docstring)."""
+        u = np.asarray(t, float)
+        P, T = self._points(u), self._tangents(u)
+        if self.normal is not None:
+            dT = self._curvatures(u)[:, None] * np.cross(self.normal, T)
+        else:
+            h = 1e-6 * self.length
+            a, b = np.maximum(u - h, 0.0), np.minimum(u + h, self.length)
+            dT = (self._tangents(b) - self._tangents(a)) / (b - a)[:, None]
+        return P, T, T, dT
 
     # -- winding / angle table -----------------------------------------
     def _turn(self, t_from, t_to):
@@ -227,15 +292,17 @@ class AnalyticCurve(CurveSource):
     ``ξ(t)`` is computed by composite 16-point Gauss–Legendre quadrature of
     ``|C'(t)|`` on ``panels`` equal panels (or on the given ``breaks``) plus a
     partial panel, accurate to rounding for smooth curves; ``t(ξ)`` by a
-    bracketed Newton iteration.
+    bracketed Newton iteration.  ``point_and_derivative_fn`` (optional): ``t ->
+    (points, first derivatives)`` in one evaluation, used for frames and jets.
     """
 
     def __init__(self, point_fn, deriv_fn, second_deriv_fn, t0, t1, panels=256,
-                 breaks=None, normal="auto"):
+                 breaks=None, normal="auto", point_and_derivative_fn=None):
         t0, t1 = float(t0), float(t1)
         if not (np.isfinite(t0) and np.isfinite(t1) and t1 > t0):
             raise InputError("need a finite parameter range t0 < t1, got [%s, %s]" % (t0, t1))
         self._f, self._d1, self._d2 = point_fn, deriv_fn, second_deriv_fn
+        self._fd = point_and_derivative_fn
         self.t0, self.t1 = t0, t1
         if breaks is None:
             breaks = np.linspace(t0, t1, int(panels) + 1)
@@ -254,15 +321,41 @@ class AnalyticCurve(CurveSource):
             raise InputError("the curve has zero length")
         if isinstance(normal, str) and normal == "auto":
             ts = np.linspace(t0, t1, 257)
-            normal = _plane_normal(self._pts_t(ts))
+            normal = _plane_normal(self.point_at_parameter(ts))
         self.normal = None if normal is None else np.asarray(normal, float)
 
-    # native-parameter evaluation
-    def _pts_t(self, t):
-        return _as3(self._f(t))
+    # native-parameter evaluation (the protocol)
+    @property
+    def domain(self):
+        return self.t0, self.t1
+
+    def point_at_parameter(self, t):
+        return as_points3(self._f(t))
+
+    def tangent_at_parameter(self, t):
+        d = as_points3(self._d1(t))
+        return d / np.linalg.norm(d, axis=1)[:, None]
+
+    def frame_at_parameter(self, t):
+        if self._fd is None:
+            return self.point_at_parameter(t), self.tangent_at_parameter(t)
+        P, d = self._fd(t)
+        return P, d / np.linalg.norm(d, axis=1)[:, None]
+
+    def jet_at_parameter(self, t):
+        u = np.asarray(t, float)
+        if self._fd is not None:
+            P, d = self._fd(u)
+            P, d = as_points3(P), as_points3(d)
+        else:
+            P, d = self.point_at_parameter(u), as_points3(self._d1(u))
+        d2 = as_points3(self._d2(u))
+        sp = np.linalg.norm(d, axis=1)[:, None]
+        T = d / sp
+        return P, T, d, (d2 - np.sum(d2 * T, axis=1)[:, None] * T) / sp
 
     def _speed(self, t):
-        return np.linalg.norm(_as3(self._d1(t)), axis=1)
+        return np.linalg.norm(as_points3(self._d1(t)), axis=1)
 
     def length_at_parameter(self, t):
         """Arc length ξ(t) from ``t0`` (vectorised)."""
@@ -318,15 +411,15 @@ class AnalyticCurve(CurveSource):
 
     # arc-length evaluation
     def _points(self, xi):
-        return self._pts_t(self._param(xi))
+        return self.point_at_parameter(self._param(xi))
 
     def _tangents(self, xi):
-        d = _as3(self._d1(self._param(xi)))
+        d = as_points3(self._d1(self._param(xi)))
         return d / np.linalg.norm(d, axis=1)[:, None]
 
     def _curvatures(self, xi):
         t = self._param(xi)
-        d1, d2 = _as3(self._d1(t)), _as3(self._d2(t))
+        d1, d2 = as_points3(self._d1(t)), as_points3(self._d2(t))
         cr = np.cross(d1, d2)
         sp3 = np.linalg.norm(d1, axis=1) ** 3
         num = np.linalg.norm(cr, axis=1) if self.normal is None else cr @ self.normal
@@ -349,49 +442,38 @@ class SplineSource(AnalyticCurve):
         normal = _plane_normal(curve.poles) if curve.weights is None else "auto"
         super().__init__(curve.evaluate, lambda t: curve.derivative(t, 1),
                          lambda t: curve.derivative(t, 2), a, b, breaks=fine,
-                         normal=normal)
-        self._frame_t = _spline_frame(curve)
-
-
-def _spline_frame(curve):
-    """``t -> (points, first derivatives)`` in one basis evaluation."""
-    def frame(t):
-        d = curve.derivatives(np.atleast_1d(t), 1)
-        return d[:, 0, :], d[:, 1, :]
-    return frame
+                         normal=normal, point_and_derivative_fn=curve.point_and_derivative)
 
 
 class CircleArc(CurveSource):
-    """Exact circular arc in the xy-plane (parallel to it at ``center[2]``).
+    """Exact circular arc in the xy-plane (parallel to it at ``centre[2]``).
 
     ``sweep`` is signed: positive turns anticlockwise (curvature ``+1/radius``).
-    The native parameter is the polar angle.
+    The native parameter is the arc length (the polar angle is
+    ``start_angle + sign(sweep) * xi / radius``).
     """
 
-    def __init__(self, center, radius, start_angle, sweep):
+    center = renamed_field("centre")
+
+    @renamed_options(renamed={"center": "centre"})
+    def __init__(self, centre, radius, start_angle, sweep):
         c = np.zeros(3)
-        cc = np.asarray(center, float).ravel()
+        cc = np.asarray(centre, float).ravel()
         c[:cc.size] = cc
         radius, sweep = float(radius), float(sweep)
         if not radius > 0 or not np.isfinite(radius):
             raise InputError("circle radius must be positive, got %s" % radius)
         if sweep == 0 or not np.isfinite(sweep):
             raise InputError("circle sweep must be non-zero and finite")
-        self.center, self.radius = c, radius
+        self.centre, self.radius = c, radius
         self.start_angle, self.sweep = float(start_angle), sweep
         self._sgn = 1.0 if sweep > 0 else -1.0
         self.length = radius * abs(sweep)
         self.normal = np.array([0.0, 0.0, 1.0])
 
-    def parameter_at_length(self, xi):
-        return self.start_angle + self._sgn * np.asarray(xi, float) / self.radius
-
-    def length_at_parameter(self, t):
-        return self._sgn * (np.asarray(t, float) - self.start_angle) * self.radius
-
     def _points(self, xi):
         a = self.start_angle + self._sgn * xi / self.radius
-        return self.center + self.radius * np.stack([np.cos(a), np.sin(a), 0 * a], axis=1)
+        return self.centre + self.radius * np.stack([np.cos(a), np.sin(a), 0 * a], axis=1)
 
     def _tangents(self, xi):
         a = self.start_angle + self._sgn * xi / self.radius
@@ -432,7 +514,7 @@ class PointString(AnalyticCurve):
 
     def __init__(self, points, tangents=None):
         from scipy.interpolate import CubicSpline, CubicHermiteSpline
-        p = _as3(points)
+        p = as_points3(points)
         if p.shape[0] < 4 or not np.all(np.isfinite(p)):
             raise InputError("a point string needs at least 4 finite points")
         chord = np.linalg.norm(np.diff(p, axis=0), axis=1)
@@ -444,7 +526,7 @@ class PointString(AnalyticCurve):
             sp = CubicSpline(t, p, axis=0, bc_type="not-a-knot")
             self.has_given_tangents = False
         else:
-            tg = _as3(tangents)
+            tg = as_points3(tangents)
             if tg.shape != p.shape:
                 raise InputError("need one tangent per point: got %d tangents for %d points"
                                  % (tg.shape[0], p.shape[0]))
@@ -460,7 +542,7 @@ class PointString(AnalyticCurve):
                          normal=_plane_normal(p))
         self.sample_parameters = t
         self.sample_lengths = self._cum.copy()
-        st = _as3(d1(t))
+        st = as_points3(d1(t))
         self.sample_tangents = st / np.linalg.norm(st, axis=1)[:, None]
 
     def nearest_samples(self, xi):

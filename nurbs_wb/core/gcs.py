@@ -14,9 +14,12 @@ start tangent +x; ``x(ξ) = ∫cos θ``, ``y(ξ) = ∫sin θ`` by composite 20-p
 Gauss–Legendre quadrature on a fine panel grid (|θ| change per panel ≤ 0.02
 rad), accurate to ~1e-15.  κ0 == κ1 is a circle (closed-form positions).
 """
+from dataclasses import dataclass
+
 import numpy as np
 
 from nurbs_wb.core.curve_source import CurveSource
+from nurbs_wb.deprecation import renamed_options, warn
 from nurbs_wb.errors import InputError
 
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(20)
@@ -163,8 +166,18 @@ class GCS(CurveSource):
         return np.clip(np.asarray(t, float), 0.0, self.S)
 
 
-def gcs_bspline(gcs, tolerance=1e-7, max_points=1 << 15, check_per_span=8):
-    """Cubic B-spline approximation of a GCS (or any curve source) to ``tolerance``.
+@dataclass
+class SourceFitRecord:
+    """How :func:`source_bspline` approximated a source: the deviation reached (an upper
+    bound of the geometric one) and the number of interpolated points."""
+    deviation: float
+    n_points: int
+
+
+@renamed_options(old_positional=("tolerance", "max_points", "check_per_span"))
+def source_bspline(source, *, tolerance=1e-7, max_points=1 << 15, check_per_span=8):
+    """Cubic B-spline approximation of a GCS (or any curve source) to ``tolerance``
+    -> ``(BSplineCurve, SourceFitRecord)``.
 
     Interpolates points at equal arc-length steps with the exact end tangents
     (constrained cubic, thesis (2.6)-(2.8), parameters ξ/S, natural knots); the
@@ -172,30 +185,38 @@ def gcs_bspline(gcs, tolerance=1e-7, max_points=1 << 15, check_per_span=8):
     point count is doubled until the deviation — the largest distance between
     ``C(ξ)`` and the source point at ξ over ``check_per_span`` samples per span,
     an upper bound of the geometric deviation — is within ``tolerance``.
-
-    Returns ``(BSplineCurve, deviation, n_points)``.
     """
     from nurbs_wb.core.bspline import BSplineCurve
     from nurbs_wb.core.interpolate import interpolate_with_parameters
     tolerance = float(tolerance)
     if not (np.isfinite(tolerance) and tolerance > 0):
         raise InputError("the approximation tolerance must be positive, got %s" % tolerance)
-    L = float(gcs.length)
-    n = int(max(9, np.ceil(gcs.total_winding / 0.1) + 1))
+    L = float(source.length)
+    n = int(max(9, np.ceil(source.total_winding / 0.1) + 1))
     check = (np.arange(1, check_per_span) / check_per_span)
     while True:
         xi = np.linspace(0.0, L, n)
-        Q = gcs.point_at_length(xi)
-        T = gcs.tangent_at_length(np.array([0.0, L])) * L
-        c = interpolate_with_parameters(Q, xi / L, 3, "natural", T)
+        Q = source.point_at_length(xi)
+        T = source.tangent_at_length(np.array([0.0, L])) * L
+        c = interpolate_with_parameters(Q, xi / L, degree=3, knots="natural",
+                                        end_derivatives=T)
         c = BSplineCurve(3, c.knots * L, c.poles)
         s = (xi[:-1, None] + np.diff(xi)[:, None] * check[None, :]).ravel()
-        dev = float(np.max(np.linalg.norm(c.evaluate(s) - gcs.point_at_length(s), axis=1)))
+        dev = float(np.max(np.linalg.norm(c.evaluate(s) - source.point_at_length(s), axis=1)))
         if dev <= tolerance or n >= max_points:
             if dev > tolerance:
                 raise InputError("could not approximate the curve to %.3g with %d points "
                                  "(reached %.3g): use a larger tolerance" % (tolerance, n, dev))
-            return c, dev, n
+            return c, SourceFitRecord(dev, n)
         # error ~ h^4: estimate the count needed, at least double
         need = (n - 1) * (dev / tolerance) ** 0.25 * 1.1
         n = int(min(max_points, max(2 * n - 1, np.ceil(need) + 1)))
+
+
+def gcs_bspline(gcs, tolerance=1e-7, max_points=1 << 15, check_per_span=8):
+    """Deprecated form of :func:`source_bspline` returning ``(curve, deviation, n_points)``."""
+    warn("gcs_bspline() is deprecated; use source_bspline(), which returns "
+         "(curve, SourceFitRecord)")
+    curve, rec = source_bspline(gcs, tolerance=tolerance, max_points=max_points,
+                                check_per_span=check_per_span)
+    return curve, rec.deviation, rec.n_points

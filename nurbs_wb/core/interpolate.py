@@ -3,11 +3,11 @@
 >>> import numpy as np
 >>> from nurbs_wb.core.interpolate import interpolate_curve
 >>> pts = [[np.cos(a), np.sin(a), 0.0] for a in np.linspace(0, np.pi, 6)]
->>> curve, build = interpolate_curve(pts)             # W1 + FO, natural knots, cubic
->>> build.parameterisation, build.magnitudes, build.tangent_source
+>>> curve, record = interpolate_curve(pts)            # W1 + FO, natural knots, cubic
+>>> record.parameterisation, record.magnitudes, record.tangent_source
 ('W1', 'FO', 'estimated:circle')
->>> curve, build = interpolate_curve(pts, parameterisation="CL", magnitudes="TCL")
->>> curve, build = interpolate_curve(pts, closed=True)   # periodic, C2 at the seam
+>>> curve, record = interpolate_curve(pts, parameterisation="CL", magnitudes="TCL")
+>>> curve, record = interpolate_curve(pts, closed=True)   # periodic, C2 at the seam
 
 Building blocks, reusable by the surface code:
 
@@ -28,15 +28,18 @@ import numpy as np
 
 from nurbs_wb.core import knots as _knots
 from nurbs_wb.core import magnitudes as _mag
+from nurbs_wb.core import methods as _methods
 from nurbs_wb.core import parameterisation as _par
 from nurbs_wb.core.banded import BandedSystem, collocation_rows
 from nurbs_wb.core.bspline import BSplineCurve, find_span
-from nurbs_wb.core.tangents import TANGENT_METHODS, estimate_tangents
+from nurbs_wb.core.records import BuildWarning
+from nurbs_wb.core.tangents import estimate_tangents_with_warnings
+from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
 from nurbs_wb.errors import InputError
 
 
 @dataclass
-class CurveBuild:
+class CurveRecord:
     """How an interpolated curve was built (everything needed to explain or rebuild it)."""
     parameterisation: str
     magnitudes: Optional[str]           # None when no end derivatives are imposed
@@ -44,14 +47,15 @@ class CurveBuild:
     degree: int
     constrained: bool
     closed: bool
-    params: np.ndarray                  # (N,) open, (N+1,) closed (last = 1)
+    parameters: np.ndarray              # (N,) open, (N+1,) closed (last = 1)
     knots: np.ndarray                   # flat
     tau0: Optional[float] = None
     tau1: Optional[float] = None
     end_derivatives: Optional[np.ndarray] = None      # (2, 3)
     tangents: Optional[np.ndarray] = None             # unit tangents used, (N, 3)
     tangent_source: Optional[str] = None              # "given" | "estimated:circle" | ...
-    warnings: List[str] = field(default_factory=list)
+    warnings: List[BuildWarning] = field(default_factory=list)
+    params = renamed_field("parameters")
 
 
 # ---------------------------------------------------------------- validation
@@ -94,7 +98,8 @@ def _validated_points(points, closed):
     tol = 1e-12 * max(float(Q.max()), -float(Q.min()), np.finfo(float).tiny)  # ~1e-12
     if closed and Q.shape[0] > 2 and np.linalg.norm(Q[-1] - Q[0]) <= tol:
         Q = Q[:-1]
-        warnings.append("closed curve: the last point repeats the first and was dropped")
+        warnings.append(BuildWarning("closed curve: the last point repeats the first and "
+                                     "was dropped"))
     chord_data = _par.chord_rows(Q, closed)
     c = np.sqrt(chord_data[1])
     bad = c <= tol
@@ -229,7 +234,8 @@ def _natural_cubic_band(s, U):
     return ab
 
 
-def curve_system(params, degree=3, knots="natural", constrained=True, what=None):
+@renamed_options(old_positional=("degree", "knots", "constrained", "what"))
+def curve_system(parameters, *, degree=3, knots="natural", constrained=True, what=None):
     """Factorised open interpolation matrix -> ``(BandedSystem, knots)``.
 
     ``knots``: a method name of :data:`nurbs_wb.core.knots.KNOT_METHODS` (None =
@@ -239,7 +245,7 @@ def curve_system(params, degree=3, knots="natural", constrained=True, what=None)
     (:func:`_natural_cubic_band`).  ``what`` names the system in error messages.
     """
     p = _check_degree(degree)
-    s = _check_params(params)
+    s = _check_params(parameters)
     span = None
     if knots is None or isinstance(knots, str):
         U = _knots.make_knots(s, p, knots or "natural", constrained)
@@ -262,15 +268,17 @@ def curve_system(params, degree=3, knots="natural", constrained=True, what=None)
     return BandedSystem(first, coeffs, what), U
 
 
-def interpolate_with_parameters(points, params, degree=3, knots=None, end_derivatives=None):
-    """Open interpolant of ``points`` at ``params`` -> :class:`BSplineCurve`.
+@renamed_options(old_positional=("degree", "knots", "end_derivatives"))
+def interpolate_with_parameters(points, parameters, *, degree=3, knots=None,
+                                end_derivatives=None):
+    """Open interpolant of ``points`` at ``parameters`` -> :class:`BSplineCurve`.
 
     Constrained (thesis (2.6)-(2.8)) when ``end_derivatives`` (2, 3) is given,
     otherwise unconstrained (2.1)-(2.5).  ``knots`` as in :func:`curve_system`.
     """
     Q = np.asarray(points, dtype=float)
     constrained = end_derivatives is not None
-    system, U = curve_system(params, degree, knots, constrained)
+    system, U = curve_system(parameters, degree=degree, knots=knots, constrained=constrained)
     poles = system.solve(assemble_rhs(Q, end_derivatives))
     return BSplineCurve(degree, U, poles)
 
@@ -314,14 +322,15 @@ class PeriodicSystem:
         return self._system.solve(permuted)[self._pos]
 
 
-def periodic_system(params, degree=3):
+@renamed_options(old_positional=("degree",))
+def periodic_system(parameters, *, degree=3):
     """Periodic interpolation matrix -> ``(PeriodicSystem, unwrapped knots)``.
 
-    ``params``: ``N + 1`` closed-curve parameters; unknowns: the ``N`` distinct poles
+    ``parameters``: ``N + 1`` closed-curve parameters; unknowns: the ``N`` distinct poles
     (the curve repeats the first ``p``).  See :func:`nurbs_wb.core.knots.periodic_knots`.
     """
     p = _check_degree(degree)
-    s = _check_params(params)
+    s = _check_params(parameters)
     U = _knots.periodic_knots(s, p)
     sites = s[:-1].copy()
     sites[sites < U[p]] += 1.0                   # even degree: s_0 lies at u = 1
@@ -329,10 +338,11 @@ def periodic_system(params, degree=3):
     return PeriodicSystem(first, coeffs), U
 
 
-def interpolate_periodic(points, params, degree=3):
+@renamed_options(old_positional=("degree",))
+def interpolate_periodic(points, parameters, *, degree=3):
     """Closed periodic interpolant (C^{p-1} everywhere, also at the seam) -> BSplineCurve."""
     Q = np.asarray(points, dtype=float)
-    system, U = periodic_system(params, degree)
+    system, U = periodic_system(parameters, degree=degree)
     P = system.solve(Q)
     return BSplineCurve(degree, U, np.vstack([P, P[:degree]]), periodic=True)
 
@@ -342,8 +352,8 @@ def _tangent_field(Q, tangents, end_tangents, closed, method, warnings, chord_da
     """Unit tangents at every point: given rows override estimates -> ``(T, source)``."""
     N = Q.shape[0]
     if tangents is None and (end_tangents is None or closed):
-        est, w = estimate_tangents(Q, method, closed, return_warnings=True,
-                                   chord_data=chord_data)
+        est, w = estimate_tangents_with_warnings(Q, tangent_method=method, closed=closed,
+                                                 chord_data=chord_data)
         warnings.extend(w)
         return est, "estimated:%s" % method
     T = np.full((N, 3), np.nan)
@@ -358,121 +368,141 @@ def _tangent_field(Q, tangents, end_tangents, closed, method, warnings, chord_da
     missing = np.isnan(T[:, 0])
     if not np.any(missing):
         return T, "given"
-    est, w = estimate_tangents(Q, method, closed, return_warnings=True)
+    est, w = estimate_tangents_with_warnings(Q, tangent_method=method, closed=closed)
     warnings.extend(w)
     T[missing] = est[missing]
     return T, ("estimated:%s" % method if np.all(missing) else "given+estimated:%s" % method)
 
 
-def unit_tangents(points, tangents=None, method="circle", closed=False):
-    """Unit tangents at every point for the W and Farin methods: the given rows
-    (normalised; rows of NaN are estimated) or estimates by ``method``.
+@dataclass
+class TangentRecord:
+    """Where the unit tangents came from (``"given"``, ``"estimated:circle"``, ...) and
+    the warnings of the estimate."""
+    source: str
+    warnings: List[BuildWarning] = field(default_factory=list)
 
-    Returns ``(T, source, warnings)``; bad shapes, NaN/inf and zero rows raise
-    :class:`InputError` (the same rules as :func:`interpolate_curve`).
+
+@renamed_options(old_positional=("tangents", "method", "closed"),
+                 renamed={"method": "tangent_method"})
+def unit_tangents(points, *, tangents=None, tangent_method="circle", closed=False):
+    """Unit tangents at every point for the W and Farin methods: the given rows
+    (normalised; rows of NaN are estimated) or estimates by ``tangent_method``
+    -> ``(T (N, 3), TangentRecord)``.
+
+    Bad shapes, NaN/inf and zero rows raise :class:`InputError` (the same rules as
+    :func:`interpolate_curve`).
     """
-    if method not in TANGENT_METHODS:
-        raise InputError("unknown tangent method %r; valid: %s"
-                         % (method, ", ".join(TANGENT_METHODS)))
+    _methods.get("tangent", tangent_method)
     Q = _validated_points(points, closed)[0]
     warnings = []
-    T, source = _tangent_field(Q, tangents, None, closed, method, warnings)
-    return T, source, warnings
+    T, source = _tangent_field(Q, tangents, None, closed, tangent_method, warnings)
+    return T, TangentRecord(source, warnings)
 
 
-def interpolate_curve(points, degree=3, parameterisation="W1", magnitudes="FO",
+@renamed_options(old_positional=("degree", "parameterisation", "magnitudes", "knots",
+                                 "tangents", "end_tangents", "constrained", "closed",
+                                 "parameters", "end_magnitudes", "tangent_method"))
+def interpolate_curve(points, *, degree=3, parameterisation="W1", magnitudes="FO",
                       knots="natural", tangents=None, end_tangents=None, constrained=True,
                       closed=False, parameters=None, end_magnitudes=None,
                       tangent_method="circle"):
-    """Interpolate ``points`` -> ``(BSplineCurve, CurveBuild)``.
+    """Interpolate ``points`` -> ``(BSplineCurve, CurveRecord)``.
 
     Parameters
     ----------
     points : (N, 2|3) array.
     degree : any degree the data allow (constrained: N >= max(2, p-1); unconstrained:
         N >= p+1; closed: N >= max(3, p+1) distinct points).
-    parameterisation : one of :data:`~nurbs_wb.core.parameterisation.PARAMETERISATIONS`
+    parameterisation : an identifier of kind ``param`` of :mod:`nurbs_wb.core.methods`
         (default W1, the thesis recommendation).  ``parameters`` given implies Custom.
-    magnitudes : one of :data:`~nurbs_wb.core.magnitudes.MAGNITUDES` (default FO);
-        only used for open constrained curves.  ``end_magnitudes`` given implies Custom;
-        Custom without ``end_magnitudes`` takes the lengths of ``end_tangents``.
-    knots : natural | averaged | uniform, or a flat knot vector (open curves).
+    magnitudes : an identifier of kind ``mag`` (default FO); only used for open
+        constrained curves.  ``end_magnitudes`` given implies Custom; Custom without
+        ``end_magnitudes`` takes the lengths of ``end_tangents``.
+    knots : natural | averaged | uniform (kind ``knots``), or a flat knot vector (open).
     tangents : (N, 3) directions; rows of NaN are estimated with ``tangent_method``.
     end_tangents : (2, 3) end directions (override ``tangents`` rows 0 and N-1).
     constrained : impose end derivatives ``tau t`` (thesis (2.6)-(2.8)); else the
-        parameters alone are used ("discard derivative info", spec §4).
+        parameters alone are used (the derivative information is discarded).
     closed : periodic interpolation through all points, C^{p-1} at the seam
         (point-only methods cyclic, W family with cyclic tangents); ``constrained``
         and the magnitudes are then not used.
-    tangent_method : circle | bessel (see :mod:`nurbs_wb.core.tangents`).
+    tangent_method : circle | bessel (kind ``tangent``, :mod:`nurbs_wb.core.tangents`).
     """
     p = _check_degree(degree)
-    _par.check_method(parameterisation)
-    _mag.check_method(magnitudes)
-    if tangent_method not in TANGENT_METHODS:
-        raise InputError("unknown tangent method %r; valid: %s"
-                         % (tangent_method, ", ".join(TANGENT_METHODS)))
+    par = _methods.get("param", parameterisation)
+    parameterisation = par.id
+    magnitudes = _methods.get("mag", magnitudes).id
+    _methods.get("tangent", tangent_method)
     knots = "natural" if knots is None else knots
     if isinstance(knots, str):
-        _knots.check_method(knots)
+        knots = _knots.check_method(knots)
     Q, warnings, chord_data, chord_lengths = _validated_points(points, closed)
     if closed and tangents is not None and len(tangents) == Q.shape[0] + 1:
         tangents = np.asarray(tangents, dtype=float)[:-1]   # matches the dropped point
     if parameters is not None:
-        parameterisation = "Custom"
+        par = _methods.get("param", "Custom")
+        parameterisation = par.id
     if closed:
         constrained = False
         if end_tangents is not None:
-            warnings.append("end_tangents are ignored for a closed curve")
+            warnings.append(BuildWarning("end_tangents are ignored for a closed curve"))
     if closed and Q.shape[0] < max(3, p + 1):
         raise InputError("a closed degree-%d curve needs at least %d distinct points, got %d"
                          % (p, max(3, p + 1), Q.shape[0]))
     if not closed:
-        _knots._check_counts(Q.shape[0], p, constrained)
+        _knots.check_point_count(Q.shape[0], p, constrained)
     if end_magnitudes is not None:
         magnitudes = "Custom"
 
-    need_all = parameterisation in _par.TANGENT_METHODS_NEEDED
-    need_T = need_all or constrained or tangents is not None
-    T, source = (None, None)
-    if need_T:
+    need_all = par.needs_tangents
+    T, source = None, None
+    if need_all or constrained or tangents is not None:
         T, source = _tangent_field(Q, tangents, end_tangents, closed, tangent_method, warnings,
                                    chord_data)
-
-    res = _par.parameterise(Q, parameterisation, T, closed, parameters, chord_data)
+    res = _par.parameterise(Q, parameterisation=parameterisation, tangents=T, closed=closed,
+                            parameters=parameters, chord_data=chord_data)
     warnings.extend(res.warnings)
-    s = res.params
-
+    s = res.parameters
     if closed:
-        curve = interpolate_periodic(Q, s, p)
-        return curve, CurveBuild(parameterisation, None, "periodic", p, False, True, s,
-                                 curve.knots, tangents=T, tangent_source=source,
-                                 warnings=warnings)
-
-    system, U = curve_system(s, p, knots, constrained)
+        curve = interpolate_periodic(Q, s, degree=p)
+        return curve, CurveRecord(parameterisation, None, "periodic", p, False, True, s,
+                                  curve.knots, tangents=T, tangent_source=source,
+                                  warnings=warnings)
+    system, U = curve_system(s, degree=p, knots=knots, constrained=constrained)
     knot_method = knots if isinstance(knots, str) else "given"
     if not constrained:
-        poles = system.solve(Q)
-        return BSplineCurve(p, U, poles), CurveBuild(
+        keep = need_all or tangents is not None
+        return BSplineCurve(p, U, system.solve(Q)), CurveRecord(
             parameterisation, None, knot_method, p, False, False, s, U,
-            tangents=T if need_all or tangents is not None else None,
-            tangent_source=source if need_all or tangents is not None else None,
+            tangents=T if keep else None, tangent_source=source if keep else None,
             warnings=warnings)
+    return _constrained_curve(Q, s, T, source, system, U, p, parameterisation, magnitudes,
+                              knot_method, res, end_tangents, end_magnitudes,
+                              float(chord_lengths.sum()), warnings)
 
+
+def _constrained_curve(Q, s, T, source, system, U, p, parameterisation, magnitudes,
+                       knot_method, res, end_tangents, end_magnitudes, total, warnings):
+    """The open constrained interpolant (2.6)-(2.8): end magnitudes by ``magnitudes``,
+    poles from the factorised ``system`` (FO: from its end-derivative basis)."""
     custom = end_magnitudes
     if magnitudes == "Custom" and custom is None and end_tangents is not None:
-        E = _as_points(end_tangents, "end_tangents", 2)
-        custom = _par.row_norms(E)
+        custom = _par.row_norms(_as_points(end_tangents, "end_tangents", 2))
     t0, t1 = T[0], T[-1]
     basis = _mag.end_derivative_basis(system, Q) if magnitudes == "FO" else None
-    tau0, tau1, w = _mag.end_magnitudes(magnitudes, Q, s, parameterisation, res, t0, t1,
-                                        basis, U, p, custom, float(chord_lengths.sum()))
+    tau0, tau1, w = _mag.end_magnitudes(magnitudes, Q, parameters=s, t0=t0, t1=t1,
+                                        parameterisation=parameterisation,
+                                        parameter_record=res, basis=basis, knots=U, degree=p,
+                                        end_magnitudes=custom, total=total)
     warnings.extend(w)
     D = np.array([tau0 * t0, tau1 * t1])
     if basis is not None:
         poles = _mag.poles_from_basis(basis, D[0], D[1])
     else:
         poles = system.solve(assemble_rhs(Q, D))
-    return BSplineCurve(p, U, poles), CurveBuild(
+    return BSplineCurve(p, U, poles), CurveRecord(
         parameterisation, magnitudes, knot_method, p, True, False, s, U, tau0, tau1, D,
         T, source, warnings)
+
+
+__getattr__ = renamed_module_names(globals(), {"CurveBuild": "CurveRecord"})

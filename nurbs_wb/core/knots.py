@@ -25,16 +25,16 @@ choice makes the collocation matrix singular.
 """
 import numpy as np
 
+from nurbs_wb.core import methods as _methods
 from nurbs_wb.errors import InputError, SingularSystemError
 
-KNOT_METHODS = ("natural", "averaged", "uniform")
+KNOT_METHODS = _methods.ids("knots", scope="curve")
 
 
 def check_method(method):
-    """Return ``method`` or raise :class:`InputError` listing the valid knot methods."""
-    if method not in KNOT_METHODS:
-        raise InputError("unknown knot method %r; valid: %s" % (method, ", ".join(KNOT_METHODS)))
-    return method
+    """Return the identifier of a knot method of interpolation or raise
+    :class:`InputError` listing the valid ones (:func:`nurbs_wb.core.methods.get`)."""
+    return _methods.get("knots", method, scope="curve").id
 
 
 def n_poles(n_points, constrained):
@@ -42,7 +42,9 @@ def n_poles(n_points, constrained):
     return n_points + 2 if constrained else n_points
 
 
-def _check_counts(n_points, degree, constrained):
+def check_point_count(n_points, degree, constrained):
+    """Raise :class:`InputError` unless ``n_points`` points can be interpolated with this
+    degree (constrained: ``N >= max(2, p - 1)``, degree >= 2; unconstrained: ``N >= p + 1``)."""
     if int(degree) != degree or degree < 1:
         raise InputError("degree must be a positive integer (got %s)" % (degree,))
     if constrained and degree < 2:
@@ -54,27 +56,47 @@ def _check_counts(n_points, degree, constrained):
                             need, n_points))
 
 
+def _natural_drop(p, constrained):
+    """``h`` of the natural rule: parameters (odd p) or midpoints (even p) dropped at
+    each end beyond the cubic case (see the module docstring)."""
+    if p % 2:
+        return (p - 3) // 2 if constrained else (p - 1) // 2
+    return (p - 2) // 2 if constrained else p // 2
+
+
+def natural_interior_knots(params, degree, constrained):
+    """Natural knots (2.45)/(2.46) and their degree-p generalisation (module docstring)."""
+    s, p = np.asarray(params, dtype=float), int(degree)
+    N, h = len(s), _natural_drop(p, constrained)
+    if p % 2:
+        return s[1 + h:N - 1 - h]
+    mid = 0.5 * (s[1:] + s[:-1])
+    return mid[h:N - 1 - h]
+
+
+def averaged_interior_knots(params, degree, constrained):
+    """Averaged knots (2.44), Piegl & Tiller (9.8): means of ``p`` consecutive parameters."""
+    s, p = np.asarray(params, dtype=float), int(degree)
+    c = np.concatenate([[0.0], np.cumsum(s)])
+    means = (c[p:] - c[:-p]) / p          # N - p + 1 windows
+    return means if constrained else means[1:-1]
+
+
+def uniform_interior_knots(params, degree, constrained):
+    """Uniform knots (2.43): ``i / (n - p)``."""
+    count = n_poles(len(params), constrained) - int(degree) - 1
+    return np.arange(1, count + 1) / (count + 1.0)
+
+
 def interior_knots(params, degree, method="natural", constrained=True):
-    """The ``n - p - 1`` interior knots (see the module docstring for each method)."""
-    check_method(method)
+    """The ``n - p - 1`` interior knots of the knot rule ``method`` (its function in
+    :mod:`nurbs_wb.core.methods`; see the module docstring for each rule)."""
+    rec = _methods.get("knots", method, scope="curve")
     s = np.asarray(params, dtype=float)
     N, p = len(s), int(degree)
-    _check_counts(N, p, constrained)
+    check_point_count(N, p, constrained)
+    out = rec.function(s, p, constrained)
     count = n_poles(N, constrained) - p - 1
-    if method == "uniform":
-        return np.arange(1, count + 1) / (count + 1.0)
-    if method == "averaged":
-        c = np.concatenate([[0.0], np.cumsum(s)])
-        means = (c[p:] - c[:-p]) / p          # N - p + 1 windows
-        return means if constrained else means[1:-1]
-    # natural
-    if p % 2:
-        h = (p - 3) // 2 if constrained else (p - 1) // 2
-        out = s[1 + h:N - 1 - h]
-    else:
-        h = (p - 2) // 2 if constrained else p // 2
-        mid = 0.5 * (s[1:] + s[:-1])
-        out = mid[h:N - 1 - h]
     assert len(out) == count, (len(out), count)
     return out
 
@@ -86,10 +108,7 @@ def natural_spans(n_points, degree, constrained):
     the ``h`` of :func:`interior_knots` for both parities.
     """
     p = int(degree)
-    if p % 2:
-        h = (p - 3) // 2 if constrained else (p - 1) // 2
-    else:
-        h = (p - 2) // 2 if constrained else p // 2
+    h = _natural_drop(p, constrained)
     last = n_poles(n_points, constrained) - 1
     return np.minimum(np.maximum(p + np.arange(n_points) - h, p), last)
 

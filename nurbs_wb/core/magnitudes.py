@@ -18,24 +18,26 @@
   Own (else TCL) values are used instead and a warning is recorded;
 * ``Custom``: user values.
 """
+from dataclasses import dataclass, replace
+
 import numpy as np
 
+from nurbs_wb.core import methods as _methods
 from nurbs_wb.core.bspline import ders_basis_funs, find_span
+from nurbs_wb.core.records import BuildWarning
+from nurbs_wb.deprecation import renamed_options
 from nurbs_wb.core.parameterisation import ca_arc_lengths, chords, row_norms
 from nurbs_wb.errors import InputError, SingularSystemError
 
-MAGNITUDES = ("TCL", "TAL", "FSimp", "Own", "FO", "Custom")
+MAGNITUDES = _methods.ids("mag")
 #: Own magnitudes of the point-only parameterisations (thesis Table 4.1a pairings)
-OWN_PAIRING = {"ES": "TCL", "CL": "TCL", "Cent": "TCL", "Geom": "TCL", "Harm": "TCL",
-               "CA": "TAL"}
+OWN_PAIRING = _methods.own_pairing()
 
 
 def check_method(method):
-    """Return ``method`` or raise :class:`InputError` listing the valid names."""
-    if method not in MAGNITUDES:
-        raise InputError("unknown derivative-magnitude method %r; valid: %s"
-                         % (method, ", ".join(MAGNITUDES)))
-    return method
+    """Return the identifier of ``method`` or raise :class:`InputError` listing the valid
+    names (:func:`nurbs_wb.core.methods.get`)."""
+    return _methods.get("mag", method).id
 
 
 def total_chord(points):
@@ -156,51 +158,105 @@ def fo_magnitudes(basis, knots, degree, points, t0, t1, total=None):
     return float(tau0[0]), float(tau1[0])
 
 
-def end_magnitudes(method, points, params, parameterisation, param_result, t0, t1,
-                   basis=None, knots=None, degree=3, custom=None, total=None):
+@dataclass
+class MagnitudeInputs:
+    """What a magnitude method may read (``Method.needs`` says which it does)."""
+    points: np.ndarray                  # (N, 3)
+    parameters: np.ndarray              # (N,)
+    parameterisation: str = "Custom"
+    parameter_record: object = None     # ParameterRecord of the parameterisation, if any
+    t0: np.ndarray = None               # unit end tangents
+    t1: np.ndarray = None
+    basis: tuple = None                 # end_derivative_basis(system, points) (FO)
+    knots: np.ndarray = None
+    degree: int = 3
+    end_magnitudes: object = None       # Custom values
+    total: float = None                 # total chord (2.36), if known
+
+    @property
+    def intervals(self):
+        return np.diff(np.asarray(self.parameters, dtype=float))
+
+
+def tcl_magnitudes(inputs):
+    """TCL (2.36): the total chord length at both ends."""
+    c = total_chord(inputs.points) if inputs.total is None else float(inputs.total)
+    return c, c
+
+
+def tal_magnitudes(inputs):
+    """TAL (2.37): the total CA arc length at both ends."""
+    length = float(ca_arc_lengths(inputs.points).sum())
+    return length, length
+
+
+def fsimp_end_magnitudes(inputs):
+    """FSimp (2.38)-(2.39): ``1.2 c_0 / Delta_0`` and ``1.2 c_{M-1} / Delta_{M-1}``."""
+    d = inputs.intervals
+    c = row_norms(chords(inputs.points[[0, 1, -2, -1]]))
+    return 1.2 * c[0] / d[0], 1.2 * c[2] / d[-1]
+
+
+def own_magnitudes(inputs):
+    """Own: the parameterisation's own end values (3.4)-(3.5), else its thesis pairing
+    (Table 4.1a: TCL or TAL); Custom parameters have none (:class:`InputError`)."""
+    rec = inputs.parameter_record
+    if rec is not None and rec.tau0 is not None:
+        return rec.tau0, rec.tau1
+    pairing = _methods.own_pairing()
+    if inputs.parameterisation not in pairing:
+        raise InputError("the %s parameterisation has no own derivative magnitudes; "
+                         "choose one of TCL, TAL, FSimp, FO, Custom" % inputs.parameterisation)
+    return _methods.get("mag", pairing[inputs.parameterisation]).function(inputs)
+
+
+def custom_magnitudes(inputs):
+    """Custom: two finite positive values."""
+    custom = inputs.end_magnitudes
+    if custom is None:
+        raise InputError("Custom magnitudes need end_magnitudes=(tau0, tau1) or full "
+                         "end derivative vectors in end_tangents")
+    tau = np.asarray(custom, dtype=float).ravel()
+    if tau.shape != (2,) or not np.all(np.isfinite(tau)) or np.any(tau <= 0):
+        raise InputError("end_magnitudes must be two finite positive numbers, got %s"
+                         % (custom,))
+    return float(tau[0]), float(tau[1])
+
+
+def fo_end_magnitudes(inputs):
+    """FO (3.31)-(3.37) from the end-derivative basis (:func:`fo_magnitudes`)."""
+    if inputs.basis is None or inputs.knots is None:
+        raise ValueError("FO needs basis=end_derivative_basis(system, points) and the knots")
+    return fo_magnitudes(inputs.basis, inputs.knots, inputs.degree, inputs.points,
+                         inputs.t0, inputs.t1, inputs.total)
+
+
+@renamed_options(
+    old_positional=("params", "parameterisation", "param_result", "t0", "t1", "basis",
+                    "knots", "degree", "custom", "total"),
+    renamed={"params": "parameters", "param_result": "parameter_record",
+             "custom": "end_magnitudes"})
+def end_magnitudes(method, points, *, parameters, t0=None, t1=None, parameterisation="Custom",
+                   parameter_record=None, basis=None, knots=None, degree=3,
+                   end_magnitudes=None, total=None):
     """``(tau0, tau1, warnings)`` for an open constrained interpolant (see module doc).
 
-    ``total``: the total chord (2.36) of ``points`` if already known."""
-    check_method(method)
-    Q = np.asarray(points, dtype=float)
-    d = np.diff(np.asarray(params, dtype=float))
+    ``method``: a magnitude identifier (:mod:`nurbs_wb.core.methods`, kind ``mag``); its
+    function reads the :class:`MagnitudeInputs` built from the keywords.  ``total``: the
+    total chord (2.36) of ``points`` if already known.  FO giving a non-positive value
+    falls back to Own (else TCL), with a warning."""
+    rec = _methods.get("mag", method)
+    inputs = MagnitudeInputs(np.asarray(points, dtype=float), parameters, parameterisation,
+                             parameter_record, t0, t1, basis, knots, degree, end_magnitudes,
+                             total)
+    tau0, tau1 = rec.function(inputs)
     warnings = []
-    if method == "Own":
-        if param_result is not None and param_result.tau0 is not None:
-            return param_result.tau0, param_result.tau1, warnings
-        if parameterisation not in OWN_PAIRING:
-            raise InputError("the %s parameterisation has no own derivative magnitudes; "
-                             "choose one of TCL, TAL, FSimp, FO, Custom" % parameterisation)
-        method = OWN_PAIRING[parameterisation]
-    if method == "TCL":
-        c = total_chord(Q) if total is None else float(total)
-        return c, c, warnings
-    if method == "TAL":
-        length = float(ca_arc_lengths(Q).sum())
-        return length, length, warnings
-    if method == "FSimp":
-        c = row_norms(chords(Q[[0, 1, -2, -1]]))
-        return 1.2 * c[0] / d[0], 1.2 * c[2] / d[-1], warnings
-    if method == "Custom":
-        if custom is None:
-            raise InputError("Custom magnitudes need end_magnitudes=(tau0, tau1) or full "
-                             "end derivative vectors in end_tangents")
-        tau = np.asarray(custom, dtype=float).ravel()
-        if tau.shape != (2,) or not np.all(np.isfinite(tau)) or np.any(tau <= 0):
-            raise InputError("end_magnitudes must be two finite positive numbers, got %s"
-                             % (custom,))
-        return float(tau[0]), float(tau[1]), warnings
-    if basis is None or knots is None:
-        raise ValueError("FO needs basis=end_derivative_basis(system, points) and the knots")
-    tau0, tau1 = fo_magnitudes(basis, knots, degree, Q, t0, t1, total)
-    if tau0 <= 0 or tau1 <= 0:
-        try:
-            alt = end_magnitudes("Own", Q, params, parameterisation, param_result, t0, t1)
-            name = "Own"
+    if rec.id == "FO" and (tau0 <= 0 or tau1 <= 0):
+        try:        # (the Own pairing measures the total chord itself, as it always did)
+            alt, name = own_magnitudes(replace(inputs, total=None)), "Own"
         except InputError:
-            alt, name = end_magnitudes("TCL", Q, params, parameterisation, param_result,
-                                       t0, t1, total=total), "TCL"
-        warnings.append("FO gave non-positive end magnitudes (%.4g, %.4g); %s magnitudes "
-                        "used instead" % (tau0, tau1, name))
+            alt, name = tcl_magnitudes(inputs), "TCL"
+        warnings.append(BuildWarning("FO gave non-positive end magnitudes (%.4g, %.4g); %s "
+                                     "magnitudes used instead" % (tau0, tau1, name)))
         tau0, tau1 = alt[0], alt[1]
     return tau0, tau1, warnings

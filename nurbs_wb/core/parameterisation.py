@@ -33,35 +33,38 @@ from typing import List, Optional
 
 import numpy as np
 
+from nurbs_wb.core import methods as _methods
+from nurbs_wb.core.records import BuildWarning
+from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
 from nurbs_wb.errors import InputError, MethodDomainError
 
-PARAMETERISATIONS = ("ES", "CL", "Cent", "Geom", "Harm", "CA", "FSimp", "W0", "W0RP",
-                     "W0RC", "CO", "W1", "W2a", "W2b", "W2c", "Custom")
+PARAMETERISATIONS = _methods.ids("param")
 #: methods that need a unit tangent at every data point
-TANGENT_METHODS_NEEDED = ("FSimp", "W0", "W0RP", "W0RC", "W1", "W2a", "W2b", "W2c")
-SEGMENT_METHODS = TANGENT_METHODS_NEEDED
+TANGENT_METHODS_NEEDED = tuple(m.id for m in _methods.records("param") if m.needs_tangents)
+#: methods defined by per-segment magnitudes a_k, b_k (:func:`segment_magnitudes`)
+SEGMENT_METHODS = tuple(m.id for m in _methods.records("param") if m.family == "segment")
 BLOCK = 16384                           # elements per block of the vectorised kernels
 CA_DELTA = 0.0002                       # rad, collinearity guard of CA (spec §3.1)
 _CAP = np.pi / 3.0                      # the 60 deg cap
 
 
 @dataclass
-class ParamResult:
+class ParameterRecord:
     """Parameters and what the method derived on the way."""
-    params: np.ndarray                  # normalised, (M+1,) open / (N+1,) closed
+    parameters: np.ndarray              # normalised, (M+1,) open / (N+1,) closed
     a: Optional[np.ndarray] = None      # per-segment magnitudes (segments,) or None
     b: Optional[np.ndarray] = None
     tau0: Optional[float] = None        # own end-derivative magnitudes (3.4)-(3.5)
     tau1: Optional[float] = None
-    warnings: List[str] = field(default_factory=list)
+    warnings: List[BuildWarning] = field(default_factory=list)
+    params = renamed_field("parameters")
 
 
 def check_method(method):
-    """Return ``method`` or raise :class:`InputError` listing the valid names."""
-    if method not in PARAMETERISATIONS:
-        raise InputError("unknown parameterisation %r; valid: %s"
-                         % (method, ", ".join(PARAMETERISATIONS)))
-    return method
+    """Return the identifier of ``method`` or raise :class:`InputError` listing the valid
+    names (:func:`nurbs_wb.core.methods.get`)."""
+    from nurbs_wb.core import methods
+    return methods.get("param", method).id
 
 
 # --------------------------------------------------------------------- geometry
@@ -201,57 +204,96 @@ def segment_magnitudes(method, c, x, y, z):
     """Per-segment ``(a, b)`` of a segment-magnitude method, vectorised.
 
     ``c`` chord lengths, ``x = s.t_k``, ``y = s.t_{k+1}``, ``z = t_k.t_{k+1}``
-    (``theta = acos x``, ``phi = acos y``).  See the module docstring for caps and
-    domain errors.
+    (``theta = acos x``, ``phi = acos y``).  The method's record
+    (:mod:`nurbs_wb.core.methods`) gives its domain test and its function; see the
+    module docstring for caps and domain errors.
     """
-    c, x, y, z = (np.asarray(v, dtype=float) for v in (c, x, y, z))
-    c, x, y, z = np.broadcast_arrays(c, x, y, z)
-    if method == "FSimp":                                       # (2.29)
-        a = b = 1.2 * c
-    elif method == "W0":                                        # (3.13)-(3.14)
-        xc, yc = np.maximum(x, 0.5), np.maximum(y, 0.5)
-        den = 4.0 - z * z
-        a = 3.0 * c * (2.0 * xc - yc * z) / den
-        b = 3.0 * c * (2.0 * yc - xc * z) / den
-    elif method in ("W0RP", "W0RC", "W2c"):
-        th = np.minimum(_angle(x), _CAP)
-        ph = np.minimum(_angle(y), _CAP)
-        if method == "W0RP":                                    # (3.15)-(3.16)
-            cz = np.cos(th + ph)
-            den = 4.0 - cz * cz
-            a = 3.0 * c * (2.0 * np.cos(th) - np.cos(ph) * cz) / den
-            b = 3.0 * c * (2.0 * np.cos(ph) - np.cos(th) * cz) / den
-        elif method == "W0RC":                                  # (3.17)-(3.18)
-            a = 3.0 * c * np.cos(th) / (2.0 + np.cos(2.0 * th))
-            b = 3.0 * c * np.cos(ph) / (2.0 + np.cos(2.0 * ph))
-        else:                                                   # (3.29)-(3.30)
-            root = 5.0 + np.sqrt(9.0 + 16.0 * np.tan(th) * np.tan(ph))
-            a = 8.0 * c / (np.cos(th) * root)
-            b = 8.0 * c / (np.cos(ph) * root)
-    elif method == "W1":                                        # (3.22)-(3.24)
-        _require(y > 0, "W1", c, x, y, "phi >= 90 deg gives no positive b (3.22): the "
-                 "tangent turns by 90 deg or more along this chord; add points there, or "
-                 "use a point-only parameterisation (CL, Cent, CA)")
-        alpha = w1_root(x, y)
-        a = alpha * c
-        b = (2.0 - alpha * alpha) * c / y
-    elif method == "W2a":                                       # (3.28)
-        rad = 25.0 * x * x * y * y - 16.0 * x * y * z
-        _require(rad >= 0, "W2a", c, x, y,
-                 "no real solution (25x^2y^2 - 16xyz < 0); use W2b, W2c or W1")
-        den = 5.0 * x * y + np.sqrt(np.maximum(rad, 0.0))
-        with np.errstate(divide="ignore", invalid="ignore"):
-            a = 8.0 * c * y / den
-            b = 8.0 * c * x / den
-    elif method == "W2b":                                       # (2.33)-(2.34)
-        a = c / np.maximum(x, 0.5)
-        b = c / np.maximum(y, 0.5)
-    else:
+    from nurbs_wb.core import methods
+    rec = methods.get("param", method)
+    if rec.family != "segment":
         raise InputError("%r has no segment magnitudes; valid: %s"
                          % (method, ", ".join(SEGMENT_METHODS)))
+    c, x, y, z = (np.asarray(v, dtype=float) for v in (c, x, y, z))
+    c, x, y, z = np.broadcast_arrays(c, x, y, z)
+    if rec.domain is not None:
+        rec.domain(c, x, y, z)
+    a, b = rec.function(c, x, y, z)
     _require(np.isfinite(a) & np.isfinite(b) & (a > 0) & (b > 0), method, c, x, y,
              "non-positive segment magnitude (degenerate tangents)")
     return a, b
+
+
+def _capped_angles(x, y):
+    """``theta, phi`` capped at 60 deg (W0RP, W0RC, W2c)."""
+    return np.minimum(_angle(x), _CAP), np.minimum(_angle(y), _CAP)
+
+
+def fsimp_magnitudes(c, x, y, z):
+    """FSimp (2.29): ``a = b = 1.2 c``."""
+    a = b = 1.2 * c
+    return a, b
+
+
+def w0_magnitudes(c, x, y, z):
+    """W=0 (3.13)-(3.14), with ``x, y`` clamped to ``>= 0.5``."""
+    xc, yc = np.maximum(x, 0.5), np.maximum(y, 0.5)
+    den = 4.0 - z * z
+    return 3.0 * c * (2.0 * xc - yc * z) / den, 3.0 * c * (2.0 * yc - xc * z) / den
+
+
+def w0rp_magnitudes(c, x, y, z):
+    """W=0 relaxed planar (3.15)-(3.16)."""
+    th, ph = _capped_angles(x, y)
+    cz = np.cos(th + ph)
+    den = 4.0 - cz * cz
+    return (3.0 * c * (2.0 * np.cos(th) - np.cos(ph) * cz) / den,
+            3.0 * c * (2.0 * np.cos(ph) - np.cos(th) * cz) / den)
+
+
+def w0rc_magnitudes(c, x, y, z):
+    """W=0 relaxed circular (3.17)-(3.18)."""
+    th, ph = _capped_angles(x, y)
+    return (3.0 * c * np.cos(th) / (2.0 + np.cos(2.0 * th)),
+            3.0 * c * np.cos(ph) / (2.0 + np.cos(2.0 * ph)))
+
+
+def w2c_magnitudes(c, x, y, z):
+    """W=2c (3.29)-(3.30)."""
+    th, ph = _capped_angles(x, y)
+    root = 5.0 + np.sqrt(9.0 + 16.0 * np.tan(th) * np.tan(ph))
+    return 8.0 * c / (np.cos(th) * root), 8.0 * c / (np.cos(ph) * root)
+
+
+def w1_domain(c, x, y, z):
+    """W=1 needs ``phi < 90 deg`` on every segment ((3.22) has no ``b > 0`` otherwise)."""
+    _require(y > 0, "W1", c, x, y, "phi >= 90 deg gives no positive b (3.22): the "
+             "tangent turns by 90 deg or more along this chord; add points there, or "
+             "use a point-only parameterisation (CL, Cent, CA)")
+
+
+def w1_magnitudes(c, x, y, z):
+    """W=1 (3.22)-(3.24): ``a = alpha c`` with ``alpha`` the root of (3.24)."""
+    alpha = w1_root(x, y)
+    return alpha * c, (2.0 - alpha * alpha) * c / y
+
+
+def w2a_domain(c, x, y, z):
+    """W=2a needs a real solution of (3.28): ``25x^2y^2 - 16xyz >= 0``."""
+    _require(25.0 * x * x * y * y - 16.0 * x * y * z >= 0, "W2a", c, x, y,
+             "no real solution (25x^2y^2 - 16xyz < 0); use W2b, W2c or W1")
+
+
+def w2a_magnitudes(c, x, y, z):
+    """W=2a (3.28)."""
+    rad = 25.0 * x * x * y * y - 16.0 * x * y * z
+    den = 5.0 * x * y + np.sqrt(np.maximum(rad, 0.0))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return 8.0 * c * y / den, 8.0 * c * x / den
+
+
+def w2b_magnitudes(c, x, y, z):
+    """W=2b = Farin sophisticated (2.33)-(2.34), dot products clamped at 0.5."""
+    return c / np.maximum(x, 0.5), c / np.maximum(y, 0.5)
 
 
 def _require(ok, method, c, x, y, why):
@@ -330,13 +372,10 @@ def ca_arc_lengths(points, closed=False, delta=CA_DELTA):
     return np.where(guard, c, arc)
 
 
-def co_params(points, closed=False):
-    """Circle-orthogonal parameters (3.19)-(3.21), needing no tangents."""
-    D = chords(points, closed)
-    dk, dk1 = D[:-1], D[1:]                        # d_k, d_{k+1} around point k
-    e = dk + dk1
-    de0 = np.einsum("ij,ij->i", dk, e)
-    de1 = np.einsum("ij,ij->i", dk1, e)
+def co_domain(points, closed=False):
+    """CO needs ``d_k.e_k > 0`` and ``d_{k+1}.e_k > 0`` at every interior point (Table 3.2);
+    raises :class:`MethodDomainError` naming the first point where the data turn back."""
+    de0, de1 = _co_dots(chords(points, closed))[3:]
     bad = ~((de0 > 0) & (de1 > 0))
     if np.any(bad):
         k = int(np.flatnonzero(bad)[0]) + 1
@@ -344,6 +383,18 @@ def co_params(points, closed=False):
             "CO is unstable/degenerate at point %d (d_k.e_k or d_(k+1).e_k <= 0: the data "
             "turn back sharply there; %d point(s) affected); use CL, CA or W1"
             % (k, int(bad.sum())))
+
+
+def _co_dots(D):
+    dk, dk1 = D[:-1], D[1:]                        # d_k, d_{k+1} around point k
+    e = dk + dk1
+    return dk, dk1, e, np.einsum("ij,ij->i", dk, e), np.einsum("ij,ij->i", dk1, e)
+
+
+def co_params(points, closed=False):
+    """Circle-orthogonal parameters (3.19)-(3.21), needing no tangents (inside
+    :func:`co_domain`)."""
+    dk, dk1, e, de0, de1 = _co_dots(chords(points, closed))
     e2 = np.einsum("ij,ij->i", e, e)
     phi = 0.5 * np.einsum("ij,ij->i", dk1, dk1) * e2
     psi = 0.5 * np.einsum("ij,ij->i", dk, dk) * e2
@@ -356,34 +407,66 @@ def _power_chord_params(points, closed, power):
     return params_from_intervals(c ** power)
 
 
-def point_only_params(method, points, closed=False):
-    """Parameters of ES, CL, Cent, Geom, Harm, CA, CO (see the module docstring)."""
+def es_params(points, closed=False):
+    """Equally spaced (2.18)."""
     Q = np.asarray(points, dtype=float)
-    if Q.ndim > 2 and method in ("CA", "CO"):   # stack of curves: one at a time
+    n_seg = Q.shape[-2] if closed else Q.shape[-2] - 1
+    return np.broadcast_to(np.linspace(0.0, 1.0, n_seg + 1),
+                           Q.shape[:-2] + (n_seg + 1,)).copy()
+
+
+def cl_params(points, closed=False):
+    """Chord length (2.19)."""
+    return _power_chord_params(points, closed, 1.0)
+
+
+def centripetal_params(points, closed=False):
+    """Centripetal (2.20): square roots of the chord lengths."""
+    return _power_chord_params(points, closed, 0.5)
+
+
+def _means_inputs(points, closed):
+    return (es_params(points, closed), cl_params(points, closed),
+            centripetal_params(points, closed))
+
+
+def geometric_mean_params(points, closed=False):
+    """Geometric mean of ES, CL and Cent (2.21)."""
+    es, cl, ce = _means_inputs(points, closed)
+    s = np.cbrt(es * cl * ce)
+    s[..., -1] = 1.0
+    return s
+
+
+def harmonic_mean_params(points, closed=False):
+    """Harmonic mean of ES, CL and Cent (2.22)."""
+    es, cl, ce = _means_inputs(points, closed)
+    with np.errstate(divide="ignore"):
+        s = 3.0 / (1.0 / es + 1.0 / cl + 1.0 / ce)
+    s[..., 0] = 0.0
+    s[..., -1] = 1.0
+    return s
+
+
+def ca_params(points, closed=False):
+    """Circular arc (2.23)-(2.25)."""
+    return params_from_intervals(ca_arc_lengths(points, closed))
+
+
+def point_only_params(method, points, closed=False):
+    """Parameters of a point-only method (ES, CL, Cent, Geom, Harm, CA, CO): its domain
+    test, then its function (:mod:`nurbs_wb.core.methods`); a stack of curves goes curve
+    by curve for the methods that are not vectorised."""
+    from nurbs_wb.core import methods
+    rec = methods.get("param", method)
+    if rec.family != "point":
+        raise InputError("%r is not a point-only parameterisation" % (method,))
+    Q = np.asarray(points, dtype=float)
+    if Q.ndim > 2 and not rec.vectorised:      # stack of curves: one at a time
         return np.array([point_only_params(method, q, closed) for q in Q])
-    if method == "ES":
-        n_seg = Q.shape[-2] if closed else Q.shape[-2] - 1
-        return np.broadcast_to(np.linspace(0.0, 1.0, n_seg + 1),
-                               Q.shape[:-2] + (n_seg + 1,)).copy()
-    if method == "CL":
-        return _power_chord_params(Q, closed, 1.0)
-    if method == "Cent":
-        return _power_chord_params(Q, closed, 0.5)
-    if method in ("Geom", "Harm"):
-        es, cl, ce = (point_only_params(m, Q, closed) for m in ("ES", "CL", "Cent"))
-        if method == "Geom":
-            s = np.cbrt(es * cl * ce)
-        else:
-            with np.errstate(divide="ignore"):
-                s = 3.0 / (1.0 / es + 1.0 / cl + 1.0 / ce)
-            s[..., 0] = 0.0
-        s[..., -1] = 1.0
-        return s
-    if method == "CA":
-        return params_from_intervals(ca_arc_lengths(Q, closed))
-    if method == "CO":
-        return co_params(Q, closed)
-    raise InputError("%r is not a point-only parameterisation" % (method,))
+    if rec.domain is not None:
+        rec.domain(Q, closed)
+    return rec.function(Q, closed)
 
 
 def custom_params(custom, n_params):
@@ -406,35 +489,43 @@ def custom_params(custom, n_params):
 
 
 # ------------------------------------------------------------------ entry point
-def parameterise(points, method, tangents=None, closed=False, custom=None, chord_data=None):
-    """Parameters of ``points`` ((N, 3), validated by the caller) by ``method``.
+@renamed_options(old_positional=("method", "tangents", "closed", "custom", "chord_data"),
+                 renamed={"method": "parameterisation", "custom": "parameters"})
+def parameterise(points, *, parameterisation, tangents=None, closed=False, parameters=None,
+                 chord_data=None):
+    """Parameters of ``points`` ((N, 3), validated by the caller) -> :class:`ParameterRecord`.
 
-    ``tangents``: unit tangents (N, 3), required by FSimp/W*; for CO they (or, if
-    None, circle estimates) give the own end magnitudes (W=0 end values, spec §4).
+    ``parameterisation``: an identifier of :mod:`nurbs_wb.core.methods` (kind ``param``).
+    ``tangents``: unit tangents (N, 3), required by the methods that need them (FSimp,
+    W*); for CO they (or, if None, circle estimates) give the own end magnitudes (the W=0
+    end values, see ``docs/methods.md#mag-own``).  ``parameters``: the values of Custom.
     Own end magnitudes are returned for open curves only.
 
     ``points`` may be a stack ``(B, N, 3)`` of curves with the same point count (and
-    ``tangents`` then ``(B, N, 3)``): one vectorised call; ``params`` is ``(B, N)``,
+    ``tangents`` then ``(B, N, 3)``): one vectorised call; ``parameters`` is ``(B, N)``,
     ``a``/``b`` ``(B, M)``, ``tau0``/``tau1`` arrays ``(B,)`` and each warning names
     its curve.  Custom is not available for stacks; CA and CO loop over the curves.
     ``chord_data``: ``(D, c2)`` of :func:`chord_rows` if already computed.
     """
-    check_method(method)
+    from nurbs_wb.core import methods
+    rec = methods.get("param", parameterisation)
+    method = rec.id
     Q = np.asarray(points, dtype=float)
-    if Q.ndim == 3 and method in ("Custom", "CO"):
-        return _parameterise_each(Q, method, tangents, closed, custom)
+    if Q.ndim == 3 and (rec.family == "custom" or method == "CO"):
+        return _parameterise_each(Q, method, tangents, closed, parameters)
     n_params = Q.shape[-2] + (1 if closed else 0)
-    res = ParamResult(params=np.zeros(0))
-    if method == "Custom":
-        res.params = custom_params(custom, n_params)
+    res = ParameterRecord(parameters=np.zeros(0))
+    if rec.family == "custom":
+        res.parameters = rec.function(parameters, n_params)
         return res
-    if method not in TANGENT_METHODS_NEEDED:
-        res.params = point_only_params(method, Q, closed)
-        if method == "CO" and not closed:
+    if rec.family == "point":
+        res.parameters = point_only_params(method, Q, closed)
+        if rec.pairing == "Own" and not closed:
             try:
-                res.tau0, res.tau1 = _co_own(Q, res.params, tangents)
+                res.tau0, res.tau1 = _co_own(Q, res.parameters, tangents)
             except MethodDomainError as exc:
-                res.warnings.append("CO has no own end magnitudes here (%s)" % exc)
+                res.warnings.append(BuildWarning("CO has no own end magnitudes here (%s)"
+                                                 % exc))
         return res
     if tangents is None:
         raise InputError("%s needs a unit tangent at every point" % method)
@@ -442,10 +533,10 @@ def parameterise(points, method, tangents=None, closed=False, custom=None, chord
         chord_data = chord_rows(Q, closed)
     c, x, y, z = segment_cosines(chord_data[0], tangents, closed, chord_data[1])
     a, b = segment_magnitudes(method, c, x, y, z)
-    res.params, res.a, res.b = params_from_magnitudes(a, b), a, b
+    res.parameters, res.a, res.b = params_from_magnitudes(a, b), a, b
     if not closed:
-        d0 = res.params[..., 1] - res.params[..., 0]
-        d1 = res.params[..., -1] - res.params[..., -2]
+        d0 = res.parameters[..., 1] - res.parameters[..., 0]
+        d1 = res.parameters[..., -1] - res.parameters[..., -2]
         res.tau0, res.tau1 = a[..., 0] / d0, b[..., -1] / d1
         if Q.ndim == 2:
             res.tau0, res.tau1 = float(res.tau0), float(res.tau1)
@@ -456,13 +547,15 @@ def _parameterise_each(Q, method, tangents, closed, custom):
     """:func:`parameterise` of a stack, one curve at a time (methods with per-curve logic)."""
     if method == "Custom":
         raise InputError("the Custom parameterisation takes one curve at a time")
-    results = [parameterise(q, method, None if tangents is None else tangents[i], closed)
+    results = [parameterise(q, parameterisation=method, closed=closed,
+                            tangents=None if tangents is None else tangents[i])
                for i, q in enumerate(Q)]
-    out = ParamResult(params=np.array([r.params for r in results]))
+    out = ParameterRecord(parameters=np.array([r.parameters for r in results]))
     if results[0].tau0 is not None and all(r.tau0 is not None for r in results):
         out.tau0 = np.array([r.tau0 for r in results])
         out.tau1 = np.array([r.tau1 for r in results])
-    out.warnings = ["curve %d: %s" % (i, w) for i, r in enumerate(results) for w in r.warnings]
+    out.warnings = [w.located("curve %d" % i) for i, r in enumerate(results)
+                    for w in r.warnings]
     return out
 
 
@@ -475,9 +568,12 @@ def _co_own(Q, params, tangents):
     from nurbs_wb.core.tangents import estimate_tangents
     ends = []
     for sl in (slice(0, 3), slice(len(Q) - 3, len(Q))) if len(Q) > 2 else (slice(0, 2),) * 2:
-        T = estimate_tangents(Q[sl], "circle") if tangents is None else np.asarray(tangents)[sl]
+        T = estimate_tangents(Q[sl]) if tangents is None else np.asarray(tangents)[sl]
         ends.append(segment_cosines(chords(Q[sl]), T))
     c, x, y, z = (np.array([ends[0][i][0], ends[1][i][-1]]) for i in range(4))
     a, b = segment_magnitudes("W0", c, x, y, z)
     d = np.diff(params)
     return float(a[0] / d[0]), float(b[1] / d[-1])
+
+
+__getattr__ = renamed_module_names(globals(), {"ParamResult": "ParameterRecord"})

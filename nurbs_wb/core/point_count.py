@@ -17,7 +17,9 @@ from typing import List
 
 import numpy as np
 
+from nurbs_wb.core.records import BuildWarning, Built
 from nurbs_wb.core.spacing import space_points
+from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
 from nurbs_wb.errors import InputError, MethodDomainError, NurbsError
 
 #: ω within this many degrees below a multiple of 180°/factor counts as reaching it
@@ -26,7 +28,7 @@ ANGLE_TOLERANCE_DEG = 0.05
 
 
 @dataclass
-class WindingCount:
+class WindingCountRecord:
     """Result of the winding rule: total ``n`` and the per-section data (radians)."""
     n: int
     section_windings: np.ndarray
@@ -48,20 +50,22 @@ def winding_rule_count(source, factor=5, extra_per_section=False,
     counts = [count_for_winding(x, factor, angle_tol_deg) + (1 if extra_per_section else 0)
               for x in w]
     n = sum(counts) - (len(counts) - 1)
-    return WindingCount(n=max(int(n), minimum), section_windings=w, section_counts=counts,
+    return WindingCountRecord(n=max(int(n), minimum), section_windings=w, section_counts=counts,
                         factor=factor, extra_per_section=extra_per_section)
 
 
 @dataclass
-class Resampled:
+class ResampleRecord:
     """Points spaced on a source, their interpolant and its errors."""
     n: int
-    spacing: object                 # SpacingResult
-    curve: object                   # BSplineCurve
-    build: object                   # CurveBuild
-    positional: object              # quality.ErrorResult
-    curvature: object               # quality.CurvatureErrorResult or None
-    warnings: List[str] = field(default_factory=list)
+    spacing_record: object          # SpacingRecord
+    curve: object                   # BSplineCurve (also the first element of the result)
+    curve_record: object            # CurveRecord
+    positional: object              # quality.PositionalErrorRecord
+    curvature: object               # quality.CurvatureErrorRecord or None
+    warnings: List[BuildWarning] = field(default_factory=list)
+    spacing = renamed_field("spacing_record")
+    build = renamed_field("curve_record")
 
     @property
     def max_positional_error(self):
@@ -72,10 +76,13 @@ class Resampled:
         return None if self.curvature is None else self.curvature.max_percent
 
 
-def resample(source, n, spacing="cpd", parameterisation="W1", magnitudes="FO",
+@renamed_options(old_positional=("spacing", "parameterisation", "magnitudes", "knots",
+                                 "degree", "samples", "curvature", "truth", "truth_lengths"))
+def resample(source, n, *, spacing="cpd", parameterisation="W1", magnitudes="FO",
              knots="natural", degree=3, samples=129, curvature=True, truth=None,
              truth_lengths=None, **interp_options):
-    """Space ``n`` points by ``spacing``, interpolate, and measure the errors.
+    """Space ``n`` points by ``spacing``, interpolate, and measure the errors
+    -> ``(BSplineCurve, ResampleRecord)``.
 
     The interpolant uses the exact source tangents at the points (thesis Chapter 5
     set-up).  Errors are measured against ``truth`` (default: the source) at the
@@ -84,39 +91,42 @@ def resample(source, n, spacing="cpd", parameterisation="W1", magnitudes="FO",
     """
     from nurbs_wb.core.interpolate import interpolate_curve
     from nurbs_wb.core.quality import curvature_error, positional_error
-    sp = space_points(source, n, spacing)
-    curve, build = interpolate_curve(sp.points, degree=degree,
+    pts, sp = space_points(source, n, spacing=spacing)
+    curve, build = interpolate_curve(pts, degree=degree,
                                      parameterisation=parameterisation,
                                      magnitudes=magnitudes, knots=knots,
                                      tangents=sp.tangents, constrained=True,
                                      **interp_options)
     truth = source if truth is None else truth
     lengths = sp.lengths if truth_lengths is None else np.asarray(truth_lengths, float)
-    pos = positional_error(curve, truth, build.params, lengths, samples=samples)
+    pos = positional_error(curve, truth, build.parameters, lengths, samples=samples)
     cur = None
     warnings = list(sp.warnings) + list(build.warnings)
     if curvature:
         normal = truth.normal if truth.normal is not None else (0.0, 0.0, 1.0)
-        cur = curvature_error(curve, truth, build.params, lengths, samples=samples,
+        cur = curvature_error(curve, truth, build.parameters, lengths, samples=samples,
                               positional=pos, normal=normal)
         if not cur.rho > 0:
             cur = None
-            warnings.append("the source is straight: the relative curvature error (4.9) "
-                            "is undefined")
-    return Resampled(n=n, spacing=sp, curve=curve, build=build, positional=pos,
-                     curvature=cur, warnings=warnings)
+            warnings.append(BuildWarning("the source is straight: the relative curvature "
+                                         "error (4.9) is undefined"))
+    return Built(curve, ResampleRecord(n=n, spacing_record=sp, curve=curve,
+                                       curve_record=build, positional=pos, curvature=cur,
+                                       warnings=warnings))
 
 
 @dataclass
-class ToleranceCount:
+class ToleranceCountRecord:
     """Smallest N meeting the tolerances, with its resampling and the trials made."""
     n: int
-    result: Resampled
+    result: ResampleRecord
     trials: dict                    # n -> (positional max, curvature max %)
     met: bool
 
 
-def count_for_tolerance(source, positional_tol=None, curvature_tol=None, spacing="cpd",
+@renamed_options(old_positional=("positional_tol", "curvature_tol", "spacing",
+                                 "parameterisation", "magnitudes", "n_min", "n_max"))
+def count_for_tolerance(source, *, positional_tol=None, curvature_tol=None, spacing="cpd",
                         parameterisation="W1", magnitudes="FO", n_min=None, n_max=200,
                         **options):
     """Smallest N whose interpolant meets ``positional_tol`` (absolute) and/or
@@ -140,8 +150,9 @@ def count_for_tolerance(source, positional_tol=None, curvature_tol=None, spacing
     def run(n):
         if n not in cache:
             try:
-                r = resample(source, n, spacing, parameterisation, magnitudes,
-                             curvature=curvature_tol is not None, **options)
+                r = resample(source, n, spacing=spacing, parameterisation=parameterisation,
+                             magnitudes=magnitudes, curvature=curvature_tol is not None,
+                             **options)[1]
                 trials[n] = (r.max_positional_error, r.max_curvature_error)
                 cache[n] = r
             except MethodDomainError:
@@ -171,14 +182,14 @@ def count_for_tolerance(source, positional_tol=None, curvature_tol=None, spacing
         hi = lo
         while hi > 3 and ok(hi - 1):
             hi -= 1
-        return ToleranceCount(n=hi, result=cache[hi], trials=trials, met=True)
+        return ToleranceCountRecord(n=hi, result=cache[hi], trials=trials, met=True)
     hi = lo
     while True:
         if hi >= n_max:
             met = ok(n_max)
             if cache[n_max] is None and all(r is None for r in cache.values()):
                 raise errors["first"]     # nothing could be built: report why
-            return ToleranceCount(n=n_max, result=cache[n_max], trials=trials, met=met)
+            return ToleranceCountRecord(n=n_max, result=cache[n_max], trials=trials, met=met)
         lo, hi = hi, min(2 * hi, n_max)
         if ok(hi):
             break
@@ -188,4 +199,9 @@ def count_for_tolerance(source, positional_tol=None, curvature_tol=None, spacing
             hi = mid
         else:
             lo = mid
-    return ToleranceCount(n=hi, result=cache[hi], trials=trials, met=True)
+    return ToleranceCountRecord(n=hi, result=cache[hi], trials=trials, met=True)
+
+
+__getattr__ = renamed_module_names(globals(), {
+    "WindingCount": "WindingCountRecord", "Resampled": "ResampleRecord",
+    "ToleranceCount": "ToleranceCountRecord"})

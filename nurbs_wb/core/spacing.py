@@ -1,7 +1,8 @@
 """Spacing of data points on a curve source (thesis Chapter 5, spec §6).
 
-``space_points(source, n, method)`` places ``n`` points on a
-:class:`~nurbs_wb.core.curve_source.CurveSource` with fixed end points:
+``space_points(source, n, spacing=...)`` places ``n`` points on any source implementing
+the ``CurveSource`` protocol (:mod:`nurbs_wb.core.curve_source`) with fixed end points;
+the methods are the records of kind ``spacing`` in :mod:`nurbs_wb.core.methods`:
 
 * ``distance`` (5.3): equal arc-length steps ξ_k = k ξ_total/(N−1);
 * ``angle`` (5.4): equal steps of the cumulative *absolute* turning ω (monotone
@@ -30,21 +31,25 @@ For a :class:`~nurbs_wb.core.curve_source.PointString` the continuous solution
 is snapped to the nearest given samples (distinct; spec §6.5 test 3), and the
 points and tangents are those of the samples.
 
-The solvers run on the source's native parameter where it has one (no arc
-length inversion inside the iterations).
+The solvers run on the source's native parameter (``domain``,
+``frame_at_parameter``, ``jet_at_parameter``; no arc length inversion inside the
+iterations).
 """
 from dataclasses import dataclass, field
 from typing import List, Optional
 
 import numpy as np
 
+from nurbs_wb.core import methods as _methods
+from nurbs_wb.core.records import BuildWarning, Built, as_warnings
+from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
 from nurbs_wb.errors import InputError, MethodDomainError
 
-SPACING_METHODS = ("distance", "angle", "weighted", "mia", "cpd", "icpd")
+SPACING_METHODS = _methods.ids("spacing")
 
 
 @dataclass
-class SpacingResult:
+class SpacingRecord:
     """Points placed on a source.
 
     ``lengths`` ξ_k, ``points``/``tangents`` (N, 3), ``condition`` measures how well
@@ -54,87 +59,13 @@ class SpacingResult:
     lengths: np.ndarray
     points: np.ndarray
     tangents: np.ndarray
-    method: str
+    spacing: str
     condition: float
     condition_name: str = ""
-    warnings: List[str] = field(default_factory=list)
+    warnings: List[BuildWarning] = field(default_factory=list)
     indices: Optional[np.ndarray] = None
     iterations: int = 0
-
-
-# ----------------------------------------------------------------- native parameter
-class _Native:
-    """The source seen through its native parameter u (or ξ when it has none)."""
-
-    def __init__(self, source):
-        self.source = source
-        if hasattr(source, "_pts_t") and hasattr(source, "_param"):
-            self.u0, self.u1 = source.t0, source.t1
-            self.points = source._pts_t
-            d1 = source._d1
-            from nurbs_wb.core.curve_source import _as3
-
-            def tangents(u):
-                d = _as3(d1(u))
-                return d / np.linalg.norm(d, axis=1)[:, None]
-            self.tangents = tangents
-            frame = getattr(source, "_frame_t", None)
-            if frame is not None:
-                def frames(u):
-                    P, d = frame(u)
-                    return P, d / np.linalg.norm(d, axis=1)[:, None]
-                self.frames = frames
-            self.u_of_xi = source._param
-            self.xi_of_u = source._length_t
-        else:
-            self.u0, self.u1 = 0.0, float(source.length)
-            self.points = source._points
-            self.tangents = source._tangents
-            self.u_of_xi = lambda x: np.asarray(x, float)
-            self.xi_of_u = lambda u: np.asarray(u, float)
-
-    def frames(self, u):
-        """Points and unit tangents at ``u``."""
-        return self.points(u), self.tangents(u)
-
-    def jets(self, u):
-        """``(P, T, dP/du, dT/du)`` at ``u`` (each (N, 3)) in one pass for all points.
-
-        Native parameter: ``dP/du = C'``, ``dT/du = (C'' − (C''·T) T)/|C'|``; arc
-        length: ``dP/dξ = t``, ``dT/dξ = κ n`` with ``n = normal × t`` (planar), else
-        a central difference of the tangent.
-        """
-        src = self.source
-        u = np.asarray(u, float)
-        if hasattr(src, "_pts_t") and hasattr(src, "_d2"):
-            from nurbs_wb.core.curve_source import _as3
-            frame = getattr(src, "_frame_t", None)
-            if frame is not None:
-                P, d = frame(u)
-                P, d = _as3(P), _as3(d)
-            else:
-                P, d = src._pts_t(u), _as3(src._d1(u))
-            d2 = _as3(src._d2(u))
-            sp = np.linalg.norm(d, axis=1)[:, None]
-            T = d / sp
-            dT = (d2 - np.sum(d2 * T, axis=1)[:, None] * T) / sp
-            return P, T, d, dT
-        if hasattr(src, "_pts_t"):
-            P, T = self.frames(u)
-            h = 1e-6 * (self.u1 - self.u0)
-            a, b = np.maximum(u - h, self.u0), np.minimum(u + h, self.u1)
-            Pa, Ta = self.frames(a)
-            Pb, Tb = self.frames(b)
-            w = (b - a)[:, None]
-            return P, T, (Pb - Pa) / w, (Tb - Ta) / w
-        P, T = src._points(u), src._tangents(u)
-        if src.normal is not None:
-            dT = src._curvatures(u)[:, None] * np.cross(src.normal, T)
-        else:
-            h = 1e-6 * self.u1
-            a, b = np.maximum(u - h, 0.0), np.minimum(u + h, self.u1)
-            dT = (src._tangents(b) - src._tangents(a)) / (b - a)[:, None]
-        return P, T, T, dT
+    method = renamed_field("spacing")
 
 
 def _illinois(f, a, b, fa, fb, xtol, maxit=200):
@@ -173,10 +104,7 @@ def _illinois(f, a, b, fa, fb, xtol, maxit=200):
 
 
 # ----------------------------------------------------------------- helpers
-def _check(source, n, method):
-    if method not in SPACING_METHODS:
-        raise InputError("unknown spacing method %r; valid: %s"
-                         % (method, ", ".join(SPACING_METHODS)))
+def _check(source, n):
     if not isinstance(n, (int, np.integer, float, np.floating)) or not np.isfinite(n) \
             or int(n) != n or n < 2:
         raise InputError("the number of points must be an integer >= 2, got %s" % (n,))
@@ -191,17 +119,17 @@ def length_at_winding(source, omega):
     Uses the source's winding table: inside a table interval the tangent angle is
     monotone, so the root is bracketed and found by Illinois iteration.
     """
-    nodes, _, _, wind, tang = source._table()
+    nodes = source.winding_table().nodes
     omega = np.atleast_1d(np.asarray(omega, float))
     total = source.total_winding
     om = np.clip(omega, 0.0, total)
-    w_nodes = np.maximum.accumulate(source._windings(nodes))
+    w_nodes = np.maximum.accumulate(source.winding_at_length(nodes))
     j = np.clip(np.searchsorted(w_nodes, om, side="left") - 1, 0, len(nodes) - 2)
     a, b = nodes[j], nodes[j + 1]
     fa, fb = w_nodes[j] - om, w_nodes[j + 1] - om
 
     def f(x, idx):
-        return source._windings(x) - om[idx]
+        return source.winding_at_length(x) - om[idx]
     exact_a = fa >= 0
     x = _illinois(f, a, b, np.minimum(fa, 0.0), np.maximum(fb, 1e-300), 1e-15 * source.length)
     return np.where(exact_a, a, np.where(om >= total, source.length, x))
@@ -212,10 +140,9 @@ def cpd_sums(source, lengths, inflecting=False):
 
     ``inflecting=True`` uses the ICPD reflection for spans containing inflections.
     """
-    nat = _Native(source)
-    u = nat.u_of_xi(np.asarray(lengths, float))
-    P, T = nat.points(u), nat.tangents(u)
-    refl = _reflections(source, nat) if inflecting else []
+    u = source.parameter_at_length(np.asarray(lengths, float))
+    P, T = source.point_at_parameter(u), source.tangent_at_parameter(u)
+    refl = _reflections(source) if inflecting else []
     return _g(P[:-1], T[:-1], u[:-1], P[1:], T[1:], u[1:], refl)
 
 
@@ -226,15 +153,15 @@ def mia_residuals(points, tangents):
     return cr / np.linalg.norm(chord, axis=1)
 
 
-def _reflections(source, nat):
+def _reflections(source):
     """(u_f, F, b) per inflection: tangent-line reflection data (ICPD, spec §6.4)."""
     if source.normal is None:
         return []
     out = []
     for xi_f in source.inflection_lengths():
-        uf = float(nat.u_of_xi(np.array([xi_f]))[0])
-        F = nat.points(np.array([uf]))[0]
-        t = nat.tangents(np.array([uf]))[0]
+        uf = float(source.parameter_at_length(np.array([xi_f]))[0])
+        F = source.point_at_parameter(np.array([uf]))[0]
+        t = source.tangent_at_parameter(np.array([uf]))[0]
         b = np.cross(source.normal, t)
         out.append((uf, F, b / np.linalg.norm(b)))
     return out
@@ -350,7 +277,7 @@ def _newton_spacing(system, u, span, maxit=60):
     return None, maxit
 
 
-def _cpd_newton(nat, n, refl, u_start):
+def _cpd_newton(source, n, refl, u_start):
     """CPD (5.7)–(5.9) by Newton on (d_k+e_k) − (d_{k+1}+e_{k+1}) = 0, k = 0..N−3.
 
     Row k involves u_k, u_{k+1}, u_{k+2}: a tridiagonal Jacobian from
@@ -358,44 +285,46 @@ def _cpd_newton(nat, n, refl, u_start):
     ``None`` when Newton fails; ``first`` says whether the solution is the shooting
     one (each Q_{k+1} the first point after Q_k where g reaches D, checked at a few
     points inside every span)."""
-    span = nat.u1 - nat.u0
+    u0, u1 = source.domain
+    span = u1 - u0
 
     def system(u):
-        g, a, b = _cpd_sums_and_slopes(*nat.jets(u), u, refl)
+        g, a, b = _cpd_sums_and_slopes(*source.jet_at_parameter(u), u, refl)
         F = g[:-1] - g[1:]
         lower, diag, upper = a[:-1], b[:-1] - a[1:], -b[1:]
         return F, _tridiagonal(lower, diag, upper), float(np.mean(g))
     u, it = _newton_spacing(system, u_start, span)
     if u is None or not np.all(np.diff(u) > 0):
         return None, it, False
-    g = _g(*_frames_pair(nat, u), refl)
+    g = _g(*_frames_pair(source, u), refl)
     D = float(np.mean(g))
     if not (D > 0 and (g.max() - g.min()) <= 1e-10 * D):
         return None, it, False
     q = np.linspace(0.0, 1.0, 9)[1:-1]
     us = np.repeat(u[:-1], q.size)
     x = us + np.repeat(np.diff(u), q.size) * np.tile(q, n - 1)
-    Ps, Ts = nat.frames(us)
-    gi = _g(Ps, Ts, us, *nat.frames(x), x, refl)
+    Ps, Ts = source.frame_at_parameter(us)
+    gi = _g(Ps, Ts, us, *source.frame_at_parameter(x), x, refl)
     return u, it, not np.any(gi >= D * (1 + 1e-12))
 
 
-def _frames_pair(nat, u):
+def _frames_pair(source, u):
     """``(Ps, Ts, us, Pe, Te, ue)`` of consecutive points, for :func:`_g`."""
-    P, T = nat.frames(u)
+    P, T = source.frame_at_parameter(u)
     return P[:-1], T[:-1], u[:-1], P[1:], T[1:], u[1:]
 
 
-def _mia_newton(nat, nrm, u_start):
+def _mia_newton(source, nrm, u_start):
     """MIA (5.6) by Newton on ((Q_{k+1} − Q_{k−1}) × t_k)·n = 0 (tridiagonal Jacobian).
 
     Returns ``(u, iterations)`` or ``(None, it)``; a solution is accepted only where
     the Gauss–Seidel bracket holds (the chord crosses the tangent direction between
     the neighbours), so the fallback reports a span turning too far."""
-    span = nat.u1 - nat.u0
+    u0, u1 = source.domain
+    span = u1 - u0
 
     def system(u):
-        P, T, dP, dT = nat.jets(u)
+        P, T, dP, dT = source.jet_at_parameter(u)
         chord = P[2:] - P[:-2]
         Tk = T[1:-1]
         F = np.cross(chord, Tk) @ nrm
@@ -406,7 +335,7 @@ def _mia_newton(nat, nrm, u_start):
     u, it = _newton_spacing(system, u_start, span)
     if u is None or not np.all(np.diff(u) > 0):
         return None, it
-    P, T = nat.frames(u)
+    P, T = source.frame_at_parameter(u)
     chord = P[2:] - P[:-2]
     fa, fb = np.cross(chord, T[:-2]) @ nrm, np.cross(chord, T[2:]) @ nrm
     if not np.all(fa * fb < 0):
@@ -415,23 +344,26 @@ def _mia_newton(nat, nrm, u_start):
 
 
 # ----------------------------------------------------------------- methods
-def _distance(source, n):
+def distance_spacing(source, n):
+    """Distance (5.3): equal arc-length steps."""
     return np.linspace(0.0, source.length, n), 0, []
 
 
-def _angle(source, n):
+def angle_spacing(source, n):
+    """Angle (5.4): equal steps of the cumulative absolute turning."""
     total = source.total_winding
     if not total > 1e-12:
         return (np.linspace(0.0, source.length, n), 0,
-                ["the curve does not turn (total winding 0): angle spacing degenerates "
-                 "to distance spacing"])
+                [BuildWarning("the curve does not turn (total winding 0): angle spacing "
+                              "degenerates to distance spacing")])
     xi = length_at_winding(source, np.linspace(0.0, total, n))
     xi[0], xi[-1] = 0.0, source.length
     return xi, 0, []
 
 
-def _weighted(source, n):
-    xa, _, w = _angle(source, n)
+def weighted_spacing(source, n):
+    """Weighted (5.5): ⅓ distance + ⅔ angle."""
+    xa, _, w = angle_spacing(source, n)
     return np.linspace(0.0, source.length, n) / 3.0 + 2.0 * xa / 3.0, 0, w
 
 
@@ -447,7 +379,9 @@ def _sqrt_curvature_lengths(source, n, samples=4097):
     return out, 0, []
 
 
-def _check_convex(source):
+def check_convex(source):
+    """The domain of MIA: a planar, strictly convex source, else
+    :class:`MethodDomainError` naming what fails and the method to use instead."""
     if source.normal is None:
         raise MethodDomainError("MIA spacing needs a planar, strictly convex curve; this "
                                 "curve is not planar: use 'cpd' or 'weighted'")
@@ -464,29 +398,33 @@ def _check_convex(source):
                                 "curvature vanishes (a straight part): use 'cpd'")
 
 
+def mia_spacing(source, n):
+    """MIA (5.6) on a source inside :func:`check_convex` (see :func:`_mia`)."""
+    return _mia(source, n)
+
+
 def _mia(source, n, newton=True):
     """MIA arc lengths: Newton (:func:`_mia_newton`) from the weighted spacing, else
     red–black Gauss–Seidel (``newton=False`` forces it)."""
-    _check_convex(source)
     if n < 3:
         return np.array([0.0, source.length]), 0, []
-    nat = _Native(source)
     nrm = source.normal
-    xi0, _, warn = _weighted(source, n)
-    u = nat.u_of_xi(xi0)
-    u[0], u[-1] = nat.u0, nat.u1
-    P = nat.points(u)
-    span = nat.u1 - nat.u0
+    xi0, _, warn = weighted_spacing(source, n)
+    u0, u1 = source.domain
+    u = source.parameter_at_length(xi0)
+    u[0], u[-1] = u0, u1
+    P = source.point_at_parameter(u)
+    span = u1 - u0
     xtol = 1e-15 * span
 
     def residual_at(uk, k, P):
         chord = P[k + 1] - P[k - 1]
-        return np.cross(chord, nat.tangents(uk)) @ nrm
+        return np.cross(chord, source.tangent_at_parameter(uk)) @ nrm
 
     # convex curve turning left (kappa > 0): chord x t < 0 at Q_{k-1}, > 0 at Q_{k+1}
-    u_new, it = _mia_newton(nat, nrm, u) if newton else (None, 0)
+    u_new, it = _mia_newton(source, nrm, u) if newton else (None, 0)
     if u_new is not None:
-        return nat.xi_of_u(u_new), it, warn
+        return source.length_at_parameter(u_new), it, warn
     # fallback: red-black Gauss-Seidel with a bracketed root per point
     kmid = source.curvature_at_length(0.5 * source.length)
     sign = -1.0 if kmid > 0 else 1.0
@@ -508,129 +446,193 @@ def _mia(source, n, newton=True):
             new = _illinois(f, a, b, fa, np.maximum(fb, 1e-300), xtol)
             umax = max(umax, np.max(np.abs(new - u[k])))
             u[k] = new
-            P[k] = nat.points(new)
+            P[k] = source.point_at_parameter(new)
         if umax < 1e-13 * span:
             break
         if it % 10 == 0:
-            u, P = _mia_polish(nat, u, P, nrm)
+            u, P = _mia_polish(source, u, P, nrm)
     else:
-        warn = list(warn) + ["MIA iteration stopped after %d sweeps (last change %.2g)"
-                             % (it, umax)]
-    return nat.xi_of_u(u), it, warn
+        warn = list(warn) + [BuildWarning("MIA iteration stopped after %d sweeps (last "
+                                          "change %.2g)" % (it, umax))]
+    return source.length_at_parameter(u), it, warn
 
 
-def _mia_polish(nat, u, P, nrm):
+def _mia_polish(source, u, P, nrm):
     """Solve the whole MIA system (5.6) from a Gauss–Seidel start (scipy hybr)."""
     from scipy.optimize import root
 
     def F(x):
         uu = np.concatenate([[u[0]], x, [u[-1]]])
-        PP = nat.points(uu)
-        return np.cross(PP[2:] - PP[:-2], nat.tangents(x)) @ nrm
+        PP = source.point_at_parameter(uu)
+        return np.cross(PP[2:] - PP[:-2], source.tangent_at_parameter(x)) @ nrm
     sol = root(F, u[1:-1], method="hybr", options={"xtol": 1e-15})
     x = sol.x
     uu = np.concatenate([[u[0]], x, [u[-1]]])
     if np.all(np.isfinite(x)) and np.all(np.diff(uu) > 0) and \
             np.max(np.abs(F(x))) <= np.max(np.abs(F(u[1:-1]))):
-        return uu, nat.points(uu)
+        return uu, source.point_at_parameter(uu)
     return u, P
 
 
+def cpd_spacing(source, n):
+    """CPD (5.7)–(5.9) (see :func:`_cpd`)."""
+    return _cpd(source, n, False)
+
+
+def icpd_spacing(source, n):
+    """ICPD: CPD with the end data of spans containing an inflection reflected in the
+    tangent line there (see :func:`_cpd`)."""
+    return _cpd(source, n, True)
+
+
+class _CpdEnds:
+    """The fixed ends of a CPD problem: native range, end points and tangents, and the
+    ICPD reflections."""
+
+    def __init__(self, source, inflecting):
+        self.source = source
+        self.refl = _reflections(source) if inflecting else []
+        self.u0, self.u1 = source.domain
+        self.P0, self.T0 = self._frame(self.u0)
+        self.P1, self.T1 = self._frame(self.u1)
+
+    def _frame(self, u):
+        u = np.array([u])
+        return self.source.point_at_parameter(u), self.source.tangent_at_parameter(u)
+
+    def upper_bound(self):
+        """The largest single-span value ``g`` from the start: an upper bound of D (for a
+        closed curve the chord to the end point vanishes, so g(u0, u1) alone is none)."""
+        uu = np.linspace(self.u0, self.u1, 65)[1:]
+        Pu, Tu = self.source.frame_at_parameter(uu)
+        return float(np.max(_g(np.repeat(self.P0, uu.size, 0), np.repeat(self.T0, uu.size, 0),
+                               np.full(uu.size, self.u0), Pu, Tu, uu, self.refl)))
+
+
 def _cpd(source, n, inflecting=False, trials=12, grid=24, newton=True):
-    """CPD/ICPD arc lengths: Newton (:func:`_cpd_newton`), else shooting on D
-    (``newton=False`` forces the shooting solver)."""
-    nat = _Native(source)
-    refl = _reflections(source, nat) if inflecting else []
-    u0, u1 = nat.u0, nat.u1
-    P0, T0 = nat.points(np.array([u0])), nat.tangents(np.array([u0]))
-    P1, T1 = nat.points(np.array([u1])), nat.tangents(np.array([u1]))
-    # upper bound of D: the largest single-span value from the start (closed curves:
-    # the chord to the end point vanishes, so g(u0, u1) alone is no bound)
-    uu = np.linspace(u0, u1, 65)[1:]
-    Pu, Tu = nat.frames(uu)
-    G = float(np.max(_g(np.repeat(P0, uu.size, 0), np.repeat(T0, uu.size, 0),
-                        np.full(uu.size, u0), Pu, Tu, uu, refl)))
-    span = u1 - u0
+    """CPD/ICPD arc lengths: Newton (:func:`_cpd_by_newton`), else shooting on D
+    (:func:`_cpd_by_shooting`; ``newton=False`` forces it).  A Newton solution that is
+    not the shooting one (first crossings) is used only when shooting fails."""
+    ends = _CpdEnds(source, inflecting)
+    G = ends.upper_bound()
     if not G > 1e-14 * source.length:
         return (np.linspace(0.0, source.length, n), 0,
-                ["the curve is straight (d+e = 0): CPD degenerates to distance spacing"])
+                [BuildWarning("the curve is straight (d+e = 0): CPD degenerates to distance "
+                              "spacing")])
     if n == 2:
         return np.array([0.0, source.length]), 0, []
-    # Newton on the whole system from the curvature start, then from the weighted
-    # spacing (5.5); shooting if both fail
+    u, it_newton, other = _cpd_by_newton(ends, n) if newton else (None, 0, None)
+    if u is not None:
+        return source.length_at_parameter(u), it_newton, []
+    best, rounds = _cpd_by_shooting(ends, n, G, trials, grid)
+    if (best is None or not np.isfinite(best[1])) and other is not None:
+        return source.length_at_parameter(other), rounds + it_newton, []
+    if best is None or not np.isfinite(best[1]):
+        raise MethodDomainError("CPD shooting found no solution for %d points on this curve" % n)
+    u = best[0]
+    g = _g(*_frames_pair(source, u), ends.refl)
+    if (g.max() - g.min()) <= 1e-9 * np.mean(g):
+        return source.length_at_parameter(u), rounds, []
+    if other is not None:       # shooting failed; Newton's solution does satisfy (5.9)
+        return source.length_at_parameter(other), rounds + it_newton, []
+    return source.length_at_parameter(u), rounds, [BuildWarning(
+        "CPD did not converge for %d points: the span sums d+e differ by %.2g (relative); "
+        "try another number of points or 'weighted'" % (n, (g.max() - g.min()) / np.mean(g)))]
+
+
+def _cpd_by_newton(ends, n):
+    """Newton on the whole system from the curvature start, then from the weighted spacing
+    (5.5) -> ``(u or None, iterations, other)``: ``u`` is a first-crossing solution;
+    ``other`` an equal-sums solution that is not (or None)."""
+    source = ends.source
     it_newton, other = 0, None
-    for start in ((_sqrt_curvature_lengths, _weighted) if newton else ()):
-        u_start = nat.u_of_xi(start(source, n)[0])
-        u_start[0], u_start[-1] = u0, u1
-        u, it, first = _cpd_newton(nat, n, refl, u_start)
+    for start in (_sqrt_curvature_lengths, weighted_spacing):
+        u_start = source.parameter_at_length(start(source, n)[0])
+        u_start[0], u_start[-1] = ends.u0, ends.u1
+        u, it, first = _cpd_newton(source, n, ends.refl, u_start)
         it_newton += it
         if u is not None and first:
-            return nat.xi_of_u(u), it_newton, []
+            return u, it_newton, other
         if u is not None and other is None:
             other = u           # equal sums, but not the first crossings of shooting
+    return None, it_newton, other
+
+
+def _cpd_march(ends, n, D, q):
+    """Shoot n−2 interior points for each trial D (first crossing of g = D on the grid
+    ``q`` of each remaining span, then Illinois); returns u (m, n) and h = g_last − D."""
+    source, refl, u0, u1 = ends.source, ends.refl, ends.u0, ends.u1
+    grid = q.size
+    xtol = 1e-15 * (u1 - u0)
+    m = D.size
+    U = np.empty((m, n))
+    U[:, 0], U[:, -1] = u0, u1
+    alive = np.ones(m, bool)
+    us = np.full(m, u0)
+    Ps, Ts = np.repeat(ends.P0, m, 0), np.repeat(ends.T0, m, 0)
+    for k in range(1, n - 1):
+        span_ends = us[:, None] + (u1 - us)[:, None] * q[None, :]
+        E = span_ends.ravel()
+        rep = np.repeat(np.arange(m), grid)
+        gv = _g(Ps[rep], Ts[rep], us[rep], *source.frame_at_parameter(E), E, refl)
+        fv = gv.reshape(m, grid) - D[:, None]
+        hit = fv >= 0
+        reach = hit.any(axis=1) & alive
+        j = np.argmax(hit, axis=1)
+        rows = np.arange(m)
+        a = np.where(j > 0, span_ends[rows, np.maximum(j - 1, 0)], us)
+        fa = np.where(j > 0, fv[rows, np.maximum(j - 1, 0)], -D)
+        b, fb = span_ends[rows, j], fv[rows, j]
+        alive &= reach
+        new = us.copy()
+        idx = np.nonzero(alive)[0]
+        if idx.size:
+            def f(x, ii, idx=idx):
+                r = idx[ii]
+                return _g(Ps[r], Ts[r], us[r], *source.frame_at_parameter(x), x, refl) - D[r]
+            new[idx] = _illinois(f, a[idx], b[idx], np.minimum(fa[idx], 0.0),
+                                 np.maximum(fb[idx], 1e-300), xtol)
+        new[~alive] = u1
+        us = new
+        U[:, k] = us
+        Ps, Ts = source.frame_at_parameter(us)
+    h = _g(Ps, Ts, us, np.repeat(ends.P1, m, 0), np.repeat(ends.T1, m, 0), np.full(m, u1),
+           refl) - D
+    h[~alive] = -np.inf
+    return U, h
+
+
+_OFFSETS = np.array([1e-1, 1e-2, 1e-3, 1e-5, 1e-7, 1e-10])
+_OFFSETS = np.concatenate([-_OFFSETS, _OFFSETS[::-1]])
+
+
+def _cpd_trials(lo, hi, h_lo, h_hi, rounds, trials):
+    """The next trial values of D inside the bracket ``[lo, hi]`` (empty: stop)."""
+    if np.isfinite(h_hi) and rounds > 1:
+        # trials around the secant estimate, at several scales of the bracket
+        est = lo + (hi - lo) * h_lo / (h_lo - h_hi)
+        D = np.clip(est + (hi - lo) * _OFFSETS, lo, hi)
+        return np.unique(D[(D > lo) & (D < hi)])
+    if lo > 0 and np.isfinite(h_hi):
+        return lo + (hi - lo) * np.arange(1, trials + 1) / (trials + 1)
+    # D ~ G / n^2 spans many scales: geometric trials inside the bracket
+    return np.geomspace(max(lo, hi * 1e-9), hi, trials + 2)[1:-1]
+
+
+def _cpd_by_shooting(ends, n, G, trials, grid):
+    """Bisection on D over many trial values at once until the last span also equals D
+    -> ``(best (u, h, D) or None, rounds)``.  h(D) = g_last − D decreases with D; h(0) > 0,
+    h(G) < 0 (or unreachable)."""
     q = (np.arange(1, grid + 1) / grid) ** 2
-    xtol = 1e-15 * span
-
-    def march(D):
-        """Shoot n−2 interior points for each trial D; return u (m, n) and h = g_last − D."""
-        m = D.size
-        U = np.empty((m, n))
-        U[:, 0], U[:, -1] = u0, u1
-        alive = np.ones(m, bool)
-        us = np.full(m, u0)
-        Ps, Ts = np.repeat(P0, m, 0), np.repeat(T0, m, 0)
-        for k in range(1, n - 1):
-            ends = us[:, None] + (u1 - us)[:, None] * q[None, :]
-            E = ends.ravel()
-            rep = np.repeat(np.arange(m), grid)
-            gv = _g(Ps[rep], Ts[rep], us[rep], *nat.frames(E), E, refl)
-            fv = gv.reshape(m, grid) - D[:, None]
-            hit = fv >= 0
-            reach = hit.any(axis=1) & alive
-            j = np.argmax(hit, axis=1)
-            rows = np.arange(m)
-            a = np.where(j > 0, ends[rows, np.maximum(j - 1, 0)], us)
-            fa = np.where(j > 0, fv[rows, np.maximum(j - 1, 0)], -D)
-            b, fb = ends[rows, j], fv[rows, j]
-            alive &= reach
-            new = us.copy()
-            idx = np.nonzero(alive)[0]
-            if idx.size:
-                def f(x, ii, idx=idx):
-                    r = idx[ii]
-                    return _g(Ps[r], Ts[r], us[r], *nat.frames(x), x, refl) - D[r]
-                new[idx] = _illinois(f, a[idx], b[idx], np.minimum(fa[idx], 0.0),
-                                     np.maximum(fb[idx], 1e-300), xtol)
-            new[~alive] = u1
-            us = new
-            U[:, k] = us
-            Ps, Ts = nat.frames(us)
-        h = _g(Ps, Ts, us, np.repeat(P1, m, 0), np.repeat(T1, m, 0), np.full(m, u1),
-               refl) - D
-        h[~alive] = -np.inf
-        return U, h
-
-    # h(D) = g_last - D decreases with D; h(0) > 0, h(G) < 0 (or unreachable).
     lo, hi, h_lo, h_hi = 0.0, G, G, -np.inf
-    offsets = np.array([1e-1, 1e-2, 1e-3, 1e-5, 1e-7, 1e-10])
-    offsets = np.concatenate([-offsets, offsets[::-1]])
     rounds = 0
     best = None
     while hi - lo > 4e-16 * hi and rounds < 80:
         rounds += 1
-        if np.isfinite(h_hi) and rounds > 1:
-            # trials around the secant estimate, at several scales of the bracket
-            est = lo + (hi - lo) * h_lo / (h_lo - h_hi)
-            D = np.clip(est + (hi - lo) * offsets, lo, hi)
-            D = np.unique(D[(D > lo) & (D < hi)])
-            if D.size == 0:
-                break
-        elif lo > 0 and np.isfinite(h_hi):
-            D = lo + (hi - lo) * np.arange(1, trials + 1) / (trials + 1)
-        else:
-            # D ~ G / n^2 spans many scales: geometric trials inside the bracket
-            D = np.geomspace(max(lo, hi * 1e-9), hi, trials + 2)[1:-1]
-        U, h = march(D)
+        D = _cpd_trials(lo, hi, h_lo, h_hi, rounds, trials)
+        if D.size == 0:
+            break
+        U, h = _cpd_march(ends, n, D, q)
         pos = np.nonzero(h > 0)[0]
         jl = pos[-1] if pos.size else -1
         if jl >= 0:
@@ -642,34 +644,13 @@ def _cpd(source, n, inflecting=False, trials=12, grid=24, newton=True):
             best = (U[k].copy(), h[k], D[k])
         if abs(h[k]) <= 1e-14 * D[k]:
             break
-    if (best is None or not np.isfinite(best[1])) and other is not None:
-        return nat.xi_of_u(other), rounds + it_newton, []
-    if best is None or not np.isfinite(best[1]):
-        raise MethodDomainError("CPD shooting found no solution for %d points on this curve" % n)
-    u = best[0]
-    warn = []
-    g = _g(*_frames_pair(nat, u), refl)
-    if not (g.max() - g.min()) <= 1e-9 * np.mean(g):
-        if other is not None:       # shooting failed; Newton's solution does satisfy (5.9)
-            return nat.xi_of_u(other), rounds + it_newton, []
-        warn = ["CPD did not converge for %d points: the span sums d+e differ by %.2g "
-                "(relative); try another number of points or 'weighted'"
-                % (n, (g.max() - g.min()) / np.mean(g))]
-    return nat.xi_of_u(u), rounds, warn
+    return best, rounds
 
 
-_SOLVERS = {
-    "distance": _distance,
-    "angle": _angle,
-    "weighted": _weighted,
-    "mia": _mia,
-    "cpd": lambda s, n: _cpd(s, n, False),
-    "icpd": lambda s, n: _cpd(s, n, True),
-}
-
-
-def condition_of(source, lengths, method, points=None, tangents=None):
-    """How well the defining condition of ``method`` holds at ``lengths``.
+@renamed_options(old_positional=("method", "points", "tangents"),
+                 renamed={"method": "spacing"})
+def condition_of(source, lengths, *, spacing, points=None, tangents=None):
+    """How well the defining condition of ``spacing`` holds at ``lengths``.
 
     distance: relative spread of Δξ; angle: relative spread of Δω; weighted:
     max |ξ − (⅓ξ^d + ⅔ξ^a)| / length; mia: max |chord × t_k| / |chord| (sine of the
@@ -677,6 +658,7 @@ def condition_of(source, lengths, method, points=None, tangents=None):
     Returns ``(value, description)``.
     """
     xi = np.asarray(lengths, float)
+    method = _methods.get("spacing", spacing).id
 
     def spread(v):
         m = np.mean(v)
@@ -687,7 +669,7 @@ def condition_of(source, lengths, method, points=None, tangents=None):
         w = source.winding_at_length(xi)
         return spread(np.diff(w)), "relative spread of the winding steps"
     if method == "weighted":
-        ref = _weighted(source, xi.size)[0]
+        ref = weighted_spacing(source, xi.size)[0]
         return float(np.max(np.abs(xi - ref)) / source.length), \
             "max deviation from (5.5), relative to the length"
     if method == "mia":
@@ -699,20 +681,26 @@ def condition_of(source, lengths, method, points=None, tangents=None):
     return spread(s), "relative spread of d_k + e_k (5.7)"
 
 
-def space_points(source, n, method="cpd"):
-    """Place ``n`` points on ``source`` by ``method`` (one of :data:`SPACING_METHODS`).
+@renamed_options(old_positional=("method",), renamed={"method": "spacing"})
+def space_points(source, n, *, spacing="cpd"):
+    """Place ``n`` points on ``source`` (a ``CurveSource``) by ``spacing``
+    -> ``(points (n, 3), SpacingRecord)``.
 
-    End points are fixed (ξ_0 = 0, ξ_{N−1} = length).  Returns a
-    :class:`SpacingResult`.  Raises :class:`MethodDomainError` for MIA on a curve
-    that is not strictly convex.
+    ``spacing``: an identifier of :mod:`nurbs_wb.core.methods` (kind ``spacing``): its
+    domain test, then its function.  End points are fixed (ξ_0 = 0, ξ_{N−1} = length).
+    Raises :class:`MethodDomainError` for MIA on a curve that is not strictly convex.
     """
-    n = _check(source, n, method)
-    xi, iters, warnings = _SOLVERS[method](source, n)
+    rec = _methods.get("spacing", spacing)
+    n = _check(source, n)
+    if rec.domain is not None:
+        rec.domain(source)
+    xi, iters, warnings = rec.function(source, n)
     xi = np.asarray(xi, float)
     xi[0], xi[-1] = 0.0, source.length
     if np.any(np.diff(xi) <= 0):
         raise MethodDomainError("%s spacing produced coincident points (%d points on a curve "
-                                "of length %.6g): use fewer points" % (method, n, source.length))
+                                "of length %.6g): use fewer points"
+                                % (rec.id, n, source.length))
     indices = None
     if hasattr(source, "nearest_samples"):
         indices, warnings = _snap(source, xi, warnings)
@@ -721,10 +709,11 @@ def space_points(source, n, method="cpd"):
         tng = source.sample_tangents[indices]
     else:
         pts, tng = source.point_at_length(xi), source.tangent_at_length(xi)
-    cond, name = condition_of(source, xi, method, pts, tng)
-    return SpacingResult(lengths=xi, points=pts, tangents=tng, method=method,
-                         condition=cond, condition_name=name, warnings=list(warnings),
-                         indices=indices, iterations=iters)
+    cond, name = condition_of(source, xi, spacing=rec.id, points=pts, tangents=tng)
+    return Built(pts, SpacingRecord(lengths=xi, points=pts, tangents=tng, spacing=rec.id,
+                                    condition=cond, condition_name=name,
+                                    warnings=as_warnings(warnings), indices=indices,
+                                    iterations=iters))
 
 
 def _snap(source, xi, warnings):
@@ -742,6 +731,10 @@ def _snap(source, xi, warnings):
         idx[-1] = m - 1
         for k in range(n - 2, -1, -1):
             idx[k] = min(idx[k], idx[k + 1] - 1)
-        warnings = list(warnings) + ["some points were moved to neighbouring samples to "
-                                     "keep them distinct (the string is too coarse)"]
+        warnings = list(warnings) + [BuildWarning("some points were moved to neighbouring "
+                                                  "samples to keep them distinct (the "
+                                                  "string is too coarse)")]
     return idx, warnings
+
+
+__getattr__ = renamed_module_names(globals(), {"SpacingResult": "SpacingRecord"})

@@ -29,7 +29,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from nurbs_wb.core import methods as _methods
 from nurbs_wb.core.banded import BandedSystem, collocation_rows
+from nurbs_wb.core.records import BuildWarning
+from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
 from nurbs_wb.core.bspline_surface import BSplineSurface, basis_matrix
 from nurbs_wb.core import twist as tw
 from nurbs_wb.errors import InputError, NurbsError, SingularSystemError
@@ -37,10 +40,10 @@ from nurbs_wb.errors import InputError, NurbsError, SingularSystemError
 
 # -- the build record -----------------------------------------------------------------
 @dataclass
-class SurfaceBuild:
+class SurfaceRecord:
     """How a surface was built: parameters, knots, twists and derivatives used."""
-    params_u: np.ndarray
-    params_v: np.ndarray
+    parameters_u: np.ndarray
+    parameters_v: np.ndarray
     knots_u: np.ndarray
     knots_v: np.ndarray
     degree: tuple
@@ -54,6 +57,8 @@ class SurfaceBuild:
     cross_derivatives: tuple = None     # (Du (2, C, 3), Dv (R, 2, 3)) or None
     adini_twists: np.ndarray = None
     warnings: list = field(default_factory=list)
+    params_u = renamed_field("parameters_u")
+    params_v = renamed_field("parameters_v")
 
     @property
     def knots(self):
@@ -127,21 +132,22 @@ def _check_params(params, n, what):
 
 # -- parameters (2.47)-(2.48) -----------------------------------------------------------
 def _curve_params(points, method, tangent_method):
-    """``ParamResult`` of one row/column (W family: tangents estimated from the grid)."""
-    from nurbs_wb.core.parameterisation import TANGENT_METHODS_NEEDED, parameterise
-    if method == "Custom":
-        raise InputError("the Custom parameterisation needs explicit params=(s, t)")
+    """``ParameterRecord`` of one row/column (W family: tangents estimated from the grid)."""
+    from nurbs_wb.core.parameterisation import parameterise
+    rec = _methods.get("param", method)
+    if rec.family == "custom":
+        raise InputError("the Custom parameterisation needs explicit parameters=(s, t)")
     tangents = None
-    if method in TANGENT_METHODS_NEEDED:
+    if rec.needs_tangents:
         from nurbs_wb.core.tangents import estimate_tangents
-        tangents = estimate_tangents(points, tangent_method)
-    return parameterise(points, method, tangents=tangents)
+        tangents = estimate_tangents(points, tangent_method=tangent_method)
+    return parameterise(points, parameterisation=method, tangents=tangents)
 
 
-def _along(what, index, func, *args):
-    """Run ``func(*args)``; re-raise a project error with the row/column named."""
+def _along(what, index, func, *args, **kwargs):
+    """Run ``func(*args, **kwargs)``; re-raise a project error with the row/column named."""
     try:
-        return func(*args)
+        return func(*args, **kwargs)
     except NurbsError as exc:
         raise type(exc)("%s %d: %s" % (what, index, exc)) from exc
 
@@ -174,10 +180,10 @@ class GridCurves:
     def tangents(self, what):
         key = ("tangents", what)
         if key not in self._cache:
-            from nurbs_wb.core.tangents import estimate_tangents
-            self._cache[key] = estimate_tangents(self.stack(what), self.method,
-                                                 return_warnings=True, label=what,
-                                                 chord_data=self.chords(what))
+            from nurbs_wb.core.tangents import estimate_tangents_with_warnings
+            self._cache[key] = estimate_tangents_with_warnings(
+                self.stack(what), tangent_method=self.method, label=what,
+                chord_data=self.chords(what))
         return self._cache[key]
 
 
@@ -192,32 +198,36 @@ def stack_params(P, method, tangent_method="circle", what="curve", tangents=None
     unit tangents to use (else estimated with ``tangent_method``); ``chord_data``:
     the stack's :func:`~nurbs_wb.core.parameterisation.chord_rows` if known.
     """
-    from nurbs_wb.core.parameterisation import TANGENT_METHODS_NEEDED, parameterise
+    from nurbs_wb.core.parameterisation import parameterise
     B = P.shape[0]
-    if method in ("CA", "CO", "Custom"):
+    rec = _methods.get("param", method)
+    if not rec.vectorised:
         res = [_along(what, i, _curve_params, P[i], method, tangent_method) for i in range(B)]
         tau = np.array([[np.nan if r.tau0 is None else r.tau0,
                          np.nan if r.tau1 is None else r.tau1] for r in res]).reshape(B, 2)
-        return (np.array([r.params for r in res]), tau[:, 0], tau[:, 1],
-                ["%s %d: %s" % (what, i, x) for i, r in enumerate(res) for x in r.warnings])
+        return (np.array([r.parameters for r in res]), tau[:, 0], tau[:, 1],
+                [x.located("%s %d" % (what, i)) for i, r in enumerate(res)
+                 for x in r.warnings])
     T = None
-    if method in TANGENT_METHODS_NEEDED:
+    if rec.needs_tangents:
         if tangents is None:
             from nurbs_wb.core.tangents import estimate_tangents
-            tangents = estimate_tangents(P, tangent_method)
+            tangents = estimate_tangents(P, tangent_method=tangent_method)
         T = tangents
     try:
-        res = parameterise(P, method, tangents=T, chord_data=chord_data)
+        res = parameterise(P, parameterisation=method, tangents=T, chord_data=chord_data)
     except NurbsError:
         for i in range(B):          # rare: redo one by one to name the failing curve
             _along(what, i, _curve_params, P[i], method, tangent_method)
         raise
     nan = np.full(B, np.nan)
-    return (res.params, nan if res.tau0 is None else res.tau0,
+    return (res.parameters, nan if res.tau0 is None else res.tau0,
             nan if res.tau1 is None else res.tau1, list(res.warnings))
 
 
-def reconcile_parameters(Q, method="W1", tangent_method="circle", curves=None):
+@renamed_options(old_positional=("method", "tangent_method", "curves"),
+                 renamed={"method": "parameterisation"})
+def reconcile_parameters(Q, *, parameterisation="W1", tangent_method="circle", curves=None):
     """Row and column parameters by arithmetic averaging (2.47)-(2.48).
 
     ``s_k`` = mean over columns ``l`` of the parameterisation of column ``l``
@@ -227,9 +237,8 @@ def reconcile_parameters(Q, method="W1", tangent_method="circle", curves=None):
     """
     Q = np.asarray(Q, dtype=float)
     curves = curves or GridCurves(Q, tangent_method)
-    from nurbs_wb.core.parameterisation import TANGENT_METHODS_NEEDED
-    need = method in TANGENT_METHODS_NEEDED
-    cols, rows = (stack_params(curves.stack(what), method, tangent_method, what,
+    need = _methods.get("param", parameterisation).needs_tangents
+    cols, rows = (stack_params(curves.stack(what), parameterisation, tangent_method, what,
                                curves.tangents(what)[0] if need else None,
                                curves.chords(what) if need else None)
                   for what in ("column", "row"))
@@ -294,9 +303,9 @@ class ConstrainedLayout:
         p, q = self.degree
         # the rows of (2.14) are those of the constrained curve system (same order)
         from nurbs_wb.core.interpolate import curve_system
-        self.Mu = curve_system(self.s, p, self.knots_u, True,
+        self.Mu = curve_system(self.s, degree=p, knots=self.knots_u, constrained=True,
                                what="constrained u interpolation system")[0]
-        self.Mv = curve_system(self.t, q, self.knots_v, True,
+        self.Mv = curve_system(self.t, degree=q, knots=self.knots_v, constrained=True,
                                what="constrained v interpolation system")[0]
 
     @property
@@ -403,25 +412,36 @@ def _own_magnitudes(points, params, parameterisation, tangent_method, own=None):
     thesis pairing (TCL/TAL).  ``own``: ``(own params, tau0, tau1)`` of the curve if
     already known (from :func:`stack_params`).
     """
-    from nurbs_wb.core.magnitudes import OWN_PAIRING
     if own is None:
         res = _curve_params(points, parameterisation, tangent_method)
-        own = (res.params, res.tau0, res.tau1)
+        own = (res.parameters, res.tau0, res.tau1)
     own_params, tau0, tau1 = own
     if tau0 is not None and np.isfinite(tau0):
         d_own, d = np.diff(own_params), np.diff(params)
         return "Custom", (tau0 * d_own[0] / d[0], tau1 * d_own[-1] / d[-1])
-    if parameterisation not in OWN_PAIRING:
+    pairing = _methods.own_pairing()
+    if parameterisation not in pairing:
         raise InputError("the %s parameterisation has no own derivative magnitudes; "
                          "choose TCL, TAL, FSimp or FO" % parameterisation)
-    return OWN_PAIRING[parameterisation], None
+    return pairing[parameterisation], None
 
 
-def stack_end_derivatives(P, params, degree, knots, magnitudes="FO", parameterisation="W1",
-                          tangent_method="circle", what="curve", tangents=None,
-                          system=None, return_basis=False, chord_data=None):
+@dataclass
+class EndDerivativeRecord:
+    """Warnings of :func:`stack_end_derivatives` (``where`` names the curve) and, for FO,
+    the end-derivative basis ``(PQ (B, 3, n), G0, G1)`` of the stack (else None), i.e. the
+    solve of every curve along this direction."""
+    warnings: list = field(default_factory=list)
+    basis: tuple = None
+
+
+@renamed_options(old_positional=("magnitudes", "parameterisation", "tangent_method", "what",
+                                 "tangents", "system", "return_basis", "chord_data"))
+def stack_end_derivatives(P, params, degree, knots, *, magnitudes="FO", parameterisation="W1",
+                          tangent_method="circle", what="curve", tangents=None, system=None,
+                          chord_data=None, return_basis=None):
     """End derivatives ``(B, 2, 3)`` of the constrained interpolants of a stack of
-    curves ``P`` (B, N, 3) sharing ``params`` and ``knots``, and the warnings.
+    curves ``P`` (B, N, 3) sharing ``params`` and ``knots`` -> ``(D, EndDerivativeRecord)``.
 
     The same result as :func:`nurbs_wb.core.interpolate.interpolate_curve` with
     ``parameters=params`` on each curve (directions: estimated unit end tangents;
@@ -429,18 +449,17 @@ def stack_end_derivatives(P, params, degree, knots, magnitudes="FO", parameteris
     solve for the whole stack (:func:`~nurbs_wb.core.magnitudes.end_derivative_basis`)
     and a vectorised 2x2 solve per curve.  ``tangents``: ``(T (B, N, 3), warnings)``
     if known; ``system``: ``(BandedSystem, flat knots)`` of ``params`` if built.
-    ``chord_data``: the stack's ``chord_rows`` if known.
-    ``return_basis``: also return the FO basis ``(PQ (B, 3, n), G0, G1)`` (None for
-    other magnitudes), i.e. the solve of every curve along this direction.
+    ``chord_data``: the stack's ``chord_rows`` if known.  (``return_basis`` is the old
+    form of reading ``record.basis``: it returns ``(D, warnings[, basis])``.)
     """
     from nurbs_wb.core import knots as _knots
     from nurbs_wb.core import magnitudes as _mag
     from nurbs_wb.core.interpolate import curve_system, validate_points
-    from nurbs_wb.core.parameterisation import ParamResult, chord_rows, custom_params
+    from nurbs_wb.core.parameterisation import chord_rows, custom_params
     B, N = P.shape[:2]
-    _mag.check_method(magnitudes)
+    magnitudes = _methods.get("mag", magnitudes).id
     s = _along(what, 0, custom_params, params, N)
-    _along(what, 0, _knots._check_counts, N, degree, True)
+    _along(what, 0, _knots.check_point_count, N, degree, True)
     if chord_data is None:
         chord_data = chord_rows(P)
     c = np.sqrt(chord_data[1])                                     # (B, N-1)
@@ -448,49 +467,76 @@ def stack_end_derivatives(P, params, degree, knots, magnitudes="FO", parameteris
     for i in np.flatnonzero((c <= tol[:, None]).any(axis=1))[:1]:
         _along(what, i, validate_points, P[i])                     # names the coincidence
     if tangents is None:
-        from nurbs_wb.core.tangents import estimate_tangents
-        tangents = estimate_tangents(P, tangent_method, return_warnings=True, label=what)
+        from nurbs_wb.core.tangents import estimate_tangents_with_warnings
+        tangents = estimate_tangents_with_warnings(P, tangent_method=tangent_method,
+                                                   label=what)
     T, t_warn = tangents
-    t0, t1 = T[:, 0], T[:, -1]
-    basis = None
-    per_curve = [[] for _ in range(B)]
-    for w in t_warn:                             # "<what> <index>: message"
-        head, msg = w.split(": ", 1)
-        per_curve[int(head.split()[-1])].append(msg)
     if system is None:                           # (also checks the knots, as the curve core)
-        system = _along(what, 0, curve_system, s, degree, knots, True)
+        system = _along(what, 0, curve_system, s, degree=degree, knots=knots,
+                        constrained=True)
+    labels = ["%s %d" % (what, i) for i in range(B)]
     if magnitudes == "FO":
-        M, U = system
-        totals = c.sum(axis=1)
-        basis = _mag.end_derivative_basis(M, P)
-        tau0, tau1 = _mag.fo_magnitudes_many(basis, U, degree, totals, t0, t1)
-        for i in np.flatnonzero(np.isnan(tau0))[:1]:
-            raise SingularSystemError("%s %d: %s" % (what, i, _mag.FO_SINGULAR))
-        for i in np.flatnonzero((tau0 <= 0) | (tau1 <= 0)):
-            per_curve[i].append("FO gave non-positive end magnitudes (%.4g, %.4g); TCL "
-                                "magnitudes used instead" % (tau0[i], tau1[i]))
-            tau0[i] = tau1[i] = totals[i]
+        tau0, tau1, mag_warn, basis = _stack_fo(P, c, T, system, degree, what, labels)
     else:
-        own = None
-        if magnitudes == "Own":
-            own = stack_params(P, parameterisation, tangent_method, what, T)
-        tau0, tau1 = np.empty(B), np.empty(B)
-        custom_res = ParamResult(params=s)
-        for i in range(B):
-            mag, custom = magnitudes, None
-            if own is not None:
-                mag, custom = _along(what, i, _own_magnitudes, P[i], s, parameterisation,
-                                     tangent_method, (own[0][i], own[1][i], own[2][i]))
-            tau0[i], tau1[i], w = _along(what, i, _mag.end_magnitudes, mag, P[i], s,
-                                         "Custom", custom_res, t0[i], t1[i], None, None,
-                                         degree, custom)
-            per_curve[i].extend(w)
-    D = np.stack([tau0[:, None] * t0, tau1[:, None] * t1], axis=1)
-    warnings = ["%s %d: %s" % (what, i, w) for i, ws in enumerate(per_curve) for w in ws]
-    return (D, warnings, basis) if return_basis else (D, warnings)
+        tau0, tau1, mag_warn = _stack_magnitudes(P, s, T, degree, magnitudes,
+                                                 parameterisation, tangent_method, what)
+        basis = None
+    D = np.stack([tau0[:, None] * T[:, 0], tau1[:, None] * T[:, -1]], axis=1)
+    warnings = [w for label, ws in zip(labels, mag_warn)
+                for w in [x for x in t_warn if x.where == label] + ws]
+    if return_basis is not None:
+        from nurbs_wb.deprecation import warn
+        warn("stack_end_derivatives(return_basis=...) is deprecated; read record.basis")
+        return (D, warnings, basis) if return_basis else (D, warnings)
+    return D, EndDerivativeRecord(warnings, basis)
 
 
-def estimate_cross_derivatives(Q, s, t, degree=(3, 3), parameterisation="W1",
+def _stack_fo(P, c, T, system, degree, what, labels):
+    """FO end magnitudes of every curve of a stack from one solve (see above); a curve
+    where FO gives a non-positive value takes TCL (with a warning)."""
+    from nurbs_wb.core import magnitudes as _mag
+    M, U = system
+    totals = c.sum(axis=1)
+    basis = _mag.end_derivative_basis(M, P)
+    tau0, tau1 = _mag.fo_magnitudes_many(basis, U, degree, totals, T[:, 0], T[:, -1])
+    for i in np.flatnonzero(np.isnan(tau0))[:1]:
+        raise SingularSystemError("%s %d: %s" % (what, i, _mag.FO_SINGULAR))
+    warnings = [[] for _ in labels]
+    for i in np.flatnonzero((tau0 <= 0) | (tau1 <= 0)):
+        warnings[i].append(BuildWarning("FO gave non-positive end magnitudes (%.4g, %.4g); "
+                                        "TCL magnitudes used instead" % (tau0[i], tau1[i]),
+                                        labels[i]))
+        tau0[i] = tau1[i] = totals[i]
+    return tau0, tau1, warnings, basis
+
+
+def _stack_magnitudes(P, s, T, degree, magnitudes, parameterisation, tangent_method, what):
+    """Non-FO end magnitudes, curve by curve (Own: each curve's own values rescaled to the
+    shared parameters, :func:`_own_magnitudes`)."""
+    from nurbs_wb.core import magnitudes as _mag
+    from nurbs_wb.core.parameterisation import ParameterRecord
+    B = P.shape[0]
+    own = None
+    if magnitudes == "Own":
+        own = stack_params(P, parameterisation, tangent_method, what, T)
+    tau0, tau1 = np.empty(B), np.empty(B)
+    custom_res = ParameterRecord(parameters=s)
+    warnings = []
+    for i in range(B):
+        mag, custom = magnitudes, None
+        if own is not None:
+            mag, custom = _along(what, i, _own_magnitudes, P[i], s, parameterisation,
+                                 tangent_method, (own[0][i], own[1][i], own[2][i]))
+        tau0[i], tau1[i], w = _along(what, i, _mag.end_magnitudes, mag, P[i], parameters=s,
+                                     t0=T[i, 0], t1=T[i, -1], parameter_record=custom_res,
+                                     degree=degree, end_magnitudes=custom)
+        warnings.append([x.located("%s %d" % (what, i)) for x in w])
+    return tau0, tau1, warnings
+
+
+@renamed_options(old_positional=("degree", "parameterisation", "magnitudes", "knots",
+                                 "tangent_method", "curves", "systems"))
+def estimate_cross_derivatives(Q, s, t, *, degree=(3, 3), parameterisation="W1",
                                magnitudes="FO", knots="natural", tangent_method="circle",
                                curves=None, systems=None):
     """``(Du (2, C, 3), Dv (R, 2, 3), warnings)`` from the curve core (thesis §2.7).
@@ -508,9 +554,8 @@ def estimate_cross_derivatives(Q, s, t, degree=(3, 3), parameterisation="W1",
                               tangent_method, curves, systems)[:3]
 
 
-def _cross_derivatives(Q, s, t, degree=(3, 3), parameterisation="W1", magnitudes="FO",
-                       knots="natural", tangent_method="circle", curves=None,
-                       systems=None):
+def _cross_derivatives(Q, s, t, degree, parameterisation, magnitudes, knots, tangent_method,
+                       curves, systems):
     """:func:`estimate_cross_derivatives` plus the columns' FO basis (or None)."""
     if magnitudes == "Custom":
         raise InputError("Custom magnitudes: supply cross_derivatives=(Du, Dv) instead")
@@ -520,14 +565,14 @@ def _cross_derivatives(Q, s, t, degree=(3, 3), parameterisation="W1", magnitudes
     su, sv = systems if systems is not None else (None, None)
     common = dict(magnitudes=magnitudes, parameterisation=parameterisation,
                   tangent_method=tangent_method)
-    Dc, wc, basis = stack_end_derivatives(curves.stack("column"), s, degree[0], ku,
-                                          what="column", tangents=curves.tangents("column"),
-                                          system=su, return_basis=True,
-                                          chord_data=curves.chords("column"), **common)
-    Dr, wr = stack_end_derivatives(curves.stack("row"), t, degree[1], kv, what="row",
-                                   tangents=curves.tangents("row"), system=sv,
-                                   chord_data=curves.chords("row"), **common)
-    return np.ascontiguousarray(Dc.transpose(1, 0, 2)), Dr, wc + wr, basis
+    Dc, col = stack_end_derivatives(curves.stack("column"), s, degree[0], ku, what="column",
+                                    tangents=curves.tangents("column"), system=su,
+                                    chord_data=curves.chords("column"), **common)
+    Dr, row = stack_end_derivatives(curves.stack("row"), t, degree[1], kv, what="row",
+                                    tangents=curves.tangents("row"), system=sv,
+                                    chord_data=curves.chords("row"), **common)
+    return (np.ascontiguousarray(Dc.transpose(1, 0, 2)), Dr, col.warnings + row.warnings,
+            col.basis)
 
 
 def _check_cross(cross, R, C):
@@ -545,43 +590,15 @@ def _check_cross(cross, R, C):
 
 # -- twists --------------------------------------------------------------------------------
 def corner_twists(layout, Q, Du, Dv, method, lambda_limit=False, zero_poles=None):
-    """``(twists (4, 3), adini (4, 3), λ or None, warnings)`` for a twist method.
+    """``(twists (4, 3), adini (4, 3), λ or None, warnings)`` of the twist ``method`` (its
+    function in :mod:`nurbs_wb.core.methods`, fed :class:`~nurbs_wb.core.twist.TwistInputs`).
 
     ``zero_poles``: the poles of the zero-twist surface of this data, if known."""
-    tw.check_twist_method(method)
-    s, t = layout.s, layout.t
-    adini = tw.adini_twists(Q, Du, Dv, s, t)
-    warnings = []
-    if method == "zero":
-        return np.zeros((4, 3)), adini, None, warnings
-    if method == "adini":
-        return adini, adini, None, warnings
-    if method == "bessel":
-        if min(Q.shape[0], Q.shape[1]) < 3:
-            warnings.append("Bessel twists: only one row of grid cells in one direction, so the "
-                            "twist cannot vary along it and is taken constant; Adini or "
-                            "improved twists are more accurate here")
-        return tw.bessel_twists(Q, s, t), adini, None, warnings
-    su, sv = len(s) - 1, len(t) - 1
-    if su == 1 and sv == 1:
-        return adini, adini, None, ["single patch: the improved twist equals the Adini twist"]
-    if layout.degree != (3, 3):
-        warnings.append("the improved twist's λ is derived for bicubic surfaces; degree %s "
-                        "uses it as an approximation" % (layout.degree,))
-    lam = tw.lambda_spans(su, sv, limit=lambda_limit)
-    if zero_poles is None:
-        zero_poles = layout.poles(Q, Du, Dv, np.zeros((4, 3)))
-    zero = layout.surface_from_poles(zero_poles)
-    mid = tw.corner_midparams(s, t)
-    B0 = zero.evaluate(mid[:, 0], mid[:, 1])
-    coons = tw.coons_midpoints(Q, s, t, zero.evaluate)
-    G = layout.twist_influence()
-    try:
-        imp = tw.improved_twists(adini, coons, B0, G, lam)
-    except NurbsError as exc:
-        warnings.append("%s; the Adini twists were used" % exc)
-        return adini, adini, lam, warnings
-    return imp, adini, lam, warnings
+    rec = _methods.get("twist", method)
+    adini = tw.adini_twists(Q, Du, Dv, layout.s, layout.t)
+    twists, lam, warnings = rec.function(tw.TwistInputs(layout, Q, Du, Dv, adini,
+                                                        lambda_limit, zero_poles))
+    return twists, adini, lam, warnings
 
 
 # -- public entry point ---------------------------------------------------------------
@@ -597,72 +614,92 @@ def _degree_pair(degree):
     return p, q
 
 
-def interpolate_surface(grid, parameterisation="W1", magnitudes="FO", twist="improved",
+@renamed_options(old_positional=("parameterisation", "magnitudes", "twist", "constrained",
+                                 "degree", "knots", "cross_derivatives", "twists", "params",
+                                 "tangent_method", "lambda_limit"),
+                 renamed={"params": "parameters"})
+def interpolate_surface(grid, *, parameterisation="W1", magnitudes="FO", twist="improved",
                         constrained=True, degree=(3, 3), knots="natural",
-                        cross_derivatives=None, twists=None, params=None,
+                        cross_derivatives=None, twists=None, parameters=None,
                         tangent_method="circle", lambda_limit=False):
-    """Interpolate a point grid; returns ``(BSplineSurface, SurfaceBuild)``.
+    """Interpolate a point grid; returns ``(BSplineSurface, SurfaceRecord)``.
 
-    ``grid``: ``(R, C, 3)`` array or list of equal-length rows.  ``params``:
+    ``grid``: ``(R, C, 3)`` array or list of equal-length rows.  ``parameters``:
     optional ``(s, t)`` (else :func:`reconcile_parameters` with
     ``parameterisation``).  ``knots``: a method of :mod:`nurbs_wb.core.knots` or an
     explicit pair of flat knot vectors.  ``constrained=True``: (2.13)-(2.14), with
     ``cross_derivatives=(Du, Dv)`` supplied or estimated (``magnitudes``), and
-    ``twists`` (4, 3) supplied or made by the ``twist`` method
-    (:data:`nurbs_wb.core.twist.TWIST_METHODS`); ``lambda_limit`` uses λ (6.21)
-    instead of λ_s (6.18).  ``constrained=False``: (2.9)-(2.12), any degree.
+    ``twists`` (4, 3) supplied or made by the ``twist`` method (kind ``twist`` of
+    :mod:`nurbs_wb.core.methods`); ``lambda_limit`` uses λ (6.21) instead of λ_s (6.18).
+    ``constrained=False``: (2.9)-(2.12), any degree.
     """
     p, q = _degree_pair(degree)
-    if constrained:
-        if p < 2 or q < 2:
-            raise InputError("constrained surface interpolation needs degree >= 2 in both "
-                             "directions (got %r)" % ((p, q),))
-        Q = validate_grid(grid, max(2, p - 1), max(2, q - 1))
-        if twists is None:
-            tw.check_twist_method(twist)
-    else:
-        Q = validate_grid(grid, p + 1, q + 1)
+    Q = _validated_surface_grid(grid, p, q, constrained, twists, twist)
     R, C = Q.shape[:2]
     warnings = []
     curves = GridCurves(Q, tangent_method)
-    if params is not None:
+    if parameters is not None:
         try:
-            ps, pt = params
+            ps, pt = parameters
         except (TypeError, ValueError):
-            raise InputError("params must be a pair (s, t) of parameter arrays")
+            raise InputError("parameters must be a pair (s, t) of parameter arrays")
         s, t = _check_params(ps, R, "u (row)"), _check_params(pt, C, "v (column)")
     else:
-        s, t, w = reconcile_parameters(Q, parameterisation, tangent_method, curves)
+        s, t, w = reconcile_parameters(Q, parameterisation=parameterisation,
+                                       tangent_method=tangent_method, curves=curves)
         warnings += w
     ku, kv = _knots_for(knots, s, t, (p, q), constrained)
-    build = SurfaceBuild(s, t, ku, kv, (p, q), constrained,
-                         parameterisation if params is None else "given", warnings=warnings)
+    record = SurfaceRecord(s, t, ku, kv, (p, q), constrained,
+                           parameterisation if parameters is None else "given",
+                           warnings=warnings)
     if not constrained:
-        return unconstrained_surface(Q, s, t, (p, q), ku, kv), build
+        return unconstrained_surface(Q, s, t, (p, q), ku, kv), record
     layout = ConstrainedLayout(s, t, (p, q), ku, kv)
     column_basis = None
     if cross_derivatives is not None:
         Du, Dv = _check_cross(cross_derivatives, R, C)
-        build.magnitudes = "given"
+        record.magnitudes = "given"
     else:
         Du, Dv, w, column_basis = _cross_derivatives(
             Q, s, t, (p, q), parameterisation, magnitudes,
             knots if isinstance(knots, str) else (ku, kv), tangent_method, curves,
             ((layout.Mu, ku), (layout.Mv, kv)))
         warnings += w
-        build.magnitudes = magnitudes
-    build.cross_derivatives = (Du, Dv)
+        record.magnitudes = magnitudes
+    record.cross_derivatives = (Du, Dv)
     if twists is not None:
-        T = np.asarray(twists, dtype=float)
-        if T.shape != (4, 3) or not np.all(np.isfinite(T)):
-            raise InputError("twists must be a finite (4, 3) array in corner order %s"
-                             % ", ".join(tw.CORNER_LABELS))
-        build.twist_method = "given"
-        build.adini_twists = tw.adini_twists(Q, Du, Dv, s, t)
+        T = _check_twists(twists)
+        record.twist_method = "given"
+        record.adini_twists = tw.adini_twists(Q, Du, Dv, s, t)
     zero_poles = layout.zero_twist_poles(Q, Du, Dv, column_basis)   # twists added linearly
     if twists is None:
         T, adini, lam, w = corner_twists(layout, Q, Du, Dv, twist, lambda_limit, zero_poles)
         warnings += w
-        build.twist_method, build.adini_twists, build.lam = twist, adini, lam
-    build.twists = T
-    return layout.surface_from_poles(layout.add_twists(zero_poles, T)), build
+        record.twist_method, record.adini_twists, record.lam = twist, adini, lam
+    record.twists = T
+    return layout.surface_from_poles(layout.add_twists(zero_poles, T)), record
+
+
+def _validated_surface_grid(grid, p, q, constrained, twists, twist):
+    """The grid, checked for the point counts this interpolation needs (and the twist
+    method, when the twists are not given)."""
+    if not constrained:
+        return validate_grid(grid, p + 1, q + 1)
+    if p < 2 or q < 2:
+        raise InputError("constrained surface interpolation needs degree >= 2 in both "
+                         "directions (got %r)" % ((p, q),))
+    Q = validate_grid(grid, max(2, p - 1), max(2, q - 1))
+    if twists is None:
+        tw.check_twist_method(twist)
+    return Q
+
+
+def _check_twists(twists):
+    T = np.asarray(twists, dtype=float)
+    if T.shape != (4, 3) or not np.all(np.isfinite(T)):
+        raise InputError("twists must be a finite (4, 3) array in corner order %s"
+                         % ", ".join(tw.CORNER_LABELS))
+    return T
+
+
+__getattr__ = renamed_module_names(globals(), {"SurfaceBuild": "SurfaceRecord"})

@@ -39,14 +39,17 @@ Methods (:data:`TWIST_METHODS`):
 propagation ratio of (6.15)); for ``s_u = s_v`` this is exactly (6.18).  When
 both directions have one span, Improved ≡ Adini (spec §7.4).
 """
+from dataclasses import dataclass
 from fractions import Fraction
 import math
 
 import numpy as np
 
-from nurbs_wb.errors import InputError, SingularSystemError
+from nurbs_wb.core import methods as _methods
+from nurbs_wb.core.records import BuildWarning
+from nurbs_wb.errors import InputError, NurbsError, SingularSystemError
 
-TWIST_METHODS = ("zero", "adini", "bessel", "improved")
+TWIST_METHODS = _methods.ids("twist")
 CORNERS = ((0, 0), (1, 0), (0, 1), (1, 1))
 CORNER_LABELS = ("u0v0", "u1v0", "u0v1", "u1v1")
 LAMBDA_LIMIT = 0.5 * (3.0 * math.sqrt(3.0) - 4.0)   # (6.21)
@@ -54,11 +57,9 @@ F_LIMIT = 2.0 - math.sqrt(3.0)                        # (6.20)
 
 
 def check_twist_method(method):
-    """Return ``method`` or raise :class:`InputError` listing the valid twist methods."""
-    if method not in TWIST_METHODS:
-        raise InputError("unknown twist method %r; valid: %s"
-                         % (method, ", ".join(TWIST_METHODS)))
-    return method
+    """Return the identifier of ``method`` or raise :class:`InputError` listing the valid
+    twist methods (:func:`nurbs_wb.core.methods.get`)."""
+    return _methods.get("twist", method).id
 
 
 # -- constants of the improved method (thesis (6.15)-(6.21), Appendix B) ------------
@@ -231,10 +232,73 @@ def improved_twists(adini, coons_mid, zero_mid, influence, lam):
 
 
 def twist_method_doc(method):
-    """One-line description of a twist method (for UIs and reports)."""
-    return {
-        "zero": "zero twist (Ferguson)",
-        "adini": "Adini: twist of the corner Coons patch (2.49)-(2.51)",
-        "bessel": "Bessel: bilinear extrapolation of the grid's bilinear-patch twists",
-        "improved": "improved (thesis Ch.6): exact 4x4 scalar influence system, λ_s (6.18)",
-    }[method]
+    """One-line description of a twist method (for UIs and reports): its registry text."""
+    return _methods.get("twist", method).text
+
+
+# -- the methods as the surface builder calls them (registry functions) -------------------
+@dataclass
+class TwistInputs:
+    """What a twist method may read: the constrained layout of the surface (its
+    parameters, factorised systems and zero-twist solve), the grid and its
+    cross-boundary derivatives, the Adini twists and the improved method's options."""
+    layout: object                      # surface_interpolate.ConstrainedLayout
+    points: np.ndarray                  # (R, C, 3)
+    cross_u: np.ndarray                 # (2, C, 3)
+    cross_v: np.ndarray                 # (R, 2, 3)
+    adini: np.ndarray                   # (4, 3)
+    lambda_limit: bool = False
+    zero_poles: np.ndarray = None       # poles of the zero-twist surface, if known
+
+
+def zero_method(inputs):
+    """Zero twists (Ferguson)."""
+    return np.zeros((4, 3)), None, []
+
+
+def adini_method(inputs):
+    """Adini twists (2.49)-(2.51)."""
+    return inputs.adini, None, []
+
+
+def bessel_method(inputs):
+    """Bessel twists (see the module docstring)."""
+    Q, layout = inputs.points, inputs.layout
+    warnings = []
+    if min(Q.shape[0], Q.shape[1]) < 3:
+        warnings.append(BuildWarning(
+            "Bessel twists: only one row of grid cells in one direction, so the twist cannot "
+            "vary along it and is taken constant; Adini or improved twists are more accurate "
+            "here"))
+    return bessel_twists(Q, layout.s, layout.t), None, warnings
+
+
+def improved_method(inputs):
+    """Improved twists (thesis Ch.6, :func:`improved_twists`); Adini for a single patch,
+    or where the 4x4 system is singular (with a warning)."""
+    layout, Q, adini = inputs.layout, inputs.points, inputs.adini
+    s, t = layout.s, layout.t
+    su, sv = len(s) - 1, len(t) - 1
+    if su == 1 and sv == 1:
+        return adini, None, [BuildWarning("single patch: the improved twist equals the "
+                                          "Adini twist")]
+    warnings = []
+    if layout.degree != (3, 3):
+        warnings.append(BuildWarning("the improved twist's λ is derived for bicubic "
+                                     "surfaces; degree %s uses it as an approximation"
+                                     % (layout.degree,)))
+    lam = lambda_spans(su, sv, limit=inputs.lambda_limit)
+    zero_poles = inputs.zero_poles
+    if zero_poles is None:
+        zero_poles = layout.poles(Q, inputs.cross_u, inputs.cross_v, np.zeros((4, 3)))
+    zero = layout.surface_from_poles(zero_poles)
+    mid = corner_midparams(s, t)
+    B0 = zero.evaluate(mid[:, 0], mid[:, 1])
+    coons = coons_midpoints(Q, s, t, zero.evaluate)
+    influence = layout.twist_influence()
+    try:
+        imp = improved_twists(adini, coons, B0, influence, lam)
+    except NurbsError as exc:
+        warnings.append(BuildWarning("%s; the Adini twists were used" % exc))
+        return adini, lam, warnings
+    return imp, lam, warnings

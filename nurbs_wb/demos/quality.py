@@ -21,8 +21,8 @@ def build(doc, out_dir):
     for o in (obj, comb):
         if not o.isValid():
             raise RuntimeError("%s is invalid after recompute" % o.Name)
-    pos = quality.positional_error(curve, data.source, build_info.params, data.lengths)
-    curv = quality.curvature_error(curve, data.source, build_info.params, data.lengths,
+    pos = quality.positional_error(curve, data.source, build_info.parameters, data.lengths)
+    curv = quality.curvature_error(curve, data.source, build_info.parameters, data.lengths,
                                    positional=pos)
     occ = analyse_edge(obj.Shape.Edges[0], None, data.points)
     return ["GCS S=10 r=2 k0=0.4 k1=-0.4, 10 CPD points, W1 + FO",

@@ -11,7 +11,8 @@ parameter:
   ``valueAt`` / ``derivative1At`` / ``derivative2At`` evaluated point by point.
 
 Every fast form is checked against ``Edge.valueAt`` at a few parameters; on a
-mismatch the point-by-point form is used.  Arc length comes from the source's
+mismatch the point-by-point form is used.  The result implements the ``CurveSource``
+protocol (see :mod:`nurbs_wb.core.curve_source`) on the edge parameter.  Arc length comes from the source's
 Gauss–Legendre quadrature (compare ``Edge.Length``).  The source follows the
 curve's parameter direction (the edge orientation flag is ignored).
 """
@@ -19,9 +20,9 @@ import numpy as np
 
 import Part
 
-from nurbs_wb.core.curve_source import AnalyticCurve, _spline_frame
+from nurbs_wb.core.curve_source import AnalyticCurve
 from nurbs_wb.errors import InputError
-from nurbs_wb.fc.convert import curve_from_part, to_array
+from nurbs_wb.fc.convert import curve_from_part
 
 #: kinds reported by :func:`edge_kind`
 KINDS = ("line", "circle", "ellipse", "bspline", "bezier", "generic")
@@ -86,7 +87,7 @@ def _functions(edge, kind):
         breaks = np.concatenate([np.linspace(x, y, 5)[:-1] for x, y in
                                  zip(edges[:-1], edges[1:])] + [[t1]])
         return (core.evaluate, lambda t: core.derivative(t, 1),
-                lambda t: core.derivative(t, 2), _spline_frame(core)), breaks
+                lambda t: core.derivative(t, 2), core.point_and_derivative), breaks
     return _generic(edge), None
 
 
@@ -127,9 +128,8 @@ def edge_source(edge, panels=256):
     except Exception:
         kind = kind + "(generic)" if kind != "generic" else kind
         fns, breaks = _generic(edge), None
-    src = AnalyticCurve(fns[0], fns[1], fns[2], t0, t1, panels=panels, breaks=breaks)
-    if len(fns) > 3:
-        src._frame_t = fns[3]
+    src = AnalyticCurve(fns[0], fns[1], fns[2], t0, t1, panels=panels, breaks=breaks,
+                        point_and_derivative_fn=fns[3] if len(fns) > 3 else None)
     src.kind = kind
     src.edge_length = float(edge.Length)
     return src
@@ -162,7 +162,3 @@ def linked_edge(obj, subs=None):
                          % (obj.Label, len(edges)))
     return edges[0]
 
-
-def edge_points(edge, n=64):
-    """``n`` points along an edge (for previews), ``(n, 3)``."""
-    return to_array(edge.discretize(Number=int(n)))

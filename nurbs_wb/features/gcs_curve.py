@@ -3,7 +3,7 @@
 The shape is a cubic ``Part.BSplineCurve`` interpolating the exact spiral
 (:class:`nurbs_wb.core.gcs.GCS`) at equal arc-length steps with the exact end
 tangents, refined until the deviation from the spiral is within ``Tolerance``
-(:func:`nurbs_wb.core.gcs.gcs_bspline`); its parameter approximates arc length.
+(:func:`nurbs_wb.core.gcs.source_bspline`); its parameter approximates arc length.
 The spiral starts at the origin with tangent +x in the object's Placement.
 Usable as the source of a resampled curve.
 """
@@ -17,10 +17,11 @@ OUTPUTS = ("AchievedDeviation", "PoleCount", "Winding", "InflectionLength")
 
 def build_gcs_shape(S, r, k0, k1, tolerance):
     """``(Part.Edge, deviation, n_poles, gcs)`` of the spiral (pure function)."""
-    from nurbs_wb.core.gcs import GCS, gcs_bspline
+    from nurbs_wb.core.gcs import GCS, source_bspline
     from nurbs_wb.fc.convert import curve_to_part
     g = GCS(S, r, k0, k1)
-    curve, dev, _n = gcs_bspline(g, tolerance)
+    curve, fit = source_bspline(g, tolerance=tolerance)
+    dev = fit.deviation
     return curve_to_part(curve).toShape(), dev, curve.n_poles, g
 
 

@@ -25,16 +25,26 @@ import numpy as np
 
 from nurbs_wb.errors import NurbsError
 
-#: (parameterisation, magnitudes) in the order of thesis Tables 4.1a/4.1b.
-ROWS = (
-    [(p, "TCL") for p in ("ES", "CL", "Cent", "Geom", "Harm")]
-    + [("CA", "TAL"), ("FSimp", "FSimp")]
-    + [(w, m) for w in ("W0", "W0RP", "W0RC", "W1", "W2a", "W2b", "W2c") for m in ("Own", "FO")]
-    + [("CO", "Own")]
-)
+#: The parameterisations in the order of thesis Tables 4.1a/4.1b (CO last).
+TABLE_ORDER = ("ES", "CL", "Cent", "Geom", "Harm", "CA", "FSimp", "W0", "W0RP", "W0RC", "W1",
+               "W2a", "W2b", "W2c", "CO")
 
-#: Parameterisations that use the tangent at every data point (spec §3.2).
-NEEDS_TANGENTS = ("W0", "W0RP", "W0RC", "W1", "W2a", "W2b", "W2c")
+
+def table_rows(order=TABLE_ORDER):
+    """``(parameterisation, magnitudes)`` rows: each method with its thesis pairing
+    (:mod:`nurbs_wb.core.methods`), each segment method with its own values again with FO."""
+    from nurbs_wb.core import methods
+    rows = []
+    for ident in order:
+        m = methods.get("param", ident)
+        rows.append((m.id, m.pairing))
+        if m.family == "segment" and m.pairing == "Own":
+            rows.append((m.id, "FO"))
+    return rows
+
+
+#: (parameterisation, magnitudes) in the order of thesis Tables 4.1a/4.1b.
+ROWS = table_rows()
 
 CASES = (1, 2, 4)
 CURVATURE_VARIANT = "unsigned-denominator"
@@ -88,7 +98,7 @@ def case_data(number):
         from nurbs_wb.core.gcs import GCS
         from nurbs_wb.core.spacing import space_points
         src = GCS(10.0, 2.0, 0.4, -0.4)
-        sp = space_points(src, 10, method="cpd")
+        sp = space_points(src, 10, spacing="cpd")[1]
         return CaseData(4, "Case 4: 10 CPD-spaced points on the inflecting GCS "
                            "S=10, r=2, k0=0.4, k1=-0.4", src, sp.lengths)
     raise NurbsError("unknown Chapter 4 case %r: choose 1, 2 or 4 (case 3 has no data "
@@ -102,7 +112,9 @@ def run_row(data, parameterisation, magnitudes, samples=129, keep=False):
     from nurbs_wb.core import quality
     row = {"case": data.number, "parameterisation": parameterisation,
            "magnitudes": magnitudes}
-    tangents = data.tangents if parameterisation in NEEDS_TANGENTS else None
+    from nurbs_wb.core import methods
+    needs = methods.get("param", parameterisation).needs_tangents
+    tangents = data.tangents if needs else None
     try:
         curve, build = interpolate_curve(
             data.points, degree=3, parameterisation=parameterisation, magnitudes=magnitudes,
@@ -112,7 +124,7 @@ def run_row(data, parameterisation, magnitudes, samples=129, keep=False):
         row.update(positional_error=None, curvature_error_percent=None, parameters=None,
                    tau0=None, tau1=None, error="%s: %s" % (type(exc).__name__, exc))
         return row
-    params = np.asarray(build.params, dtype=float)
+    params = np.asarray(build.parameters, dtype=float)
     pos = quality.positional_error(curve, data.source, params, data.lengths, samples)
     by_variant = {v: quality.curvature_error(curve, data.source, params, data.lengths,
                                              samples, variant=v, positional=pos)

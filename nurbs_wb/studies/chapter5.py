@@ -28,6 +28,8 @@ import sys
 
 import numpy as np
 
+from nurbs_wb.core import methods as _methods
+
 from nurbs_wb.errors import NurbsError
 
 TABLE_5_1 = (1.393465, -0.952602, 0.000002, 20.587628)
@@ -35,7 +37,7 @@ TABLE_5_2 = (24.0, -0.58, 0.16, -0.65)
 TABLE_5_3_K1 = (0.1, 0.3, 0.5, 0.7, 1.0, 1.4, 2.0)
 #: N column of the thesis's table where it differs from (5.12) (spec §10 item 18).
 TABLE_5_3_THESIS_N = {0.3: 4, 0.5: 5}
-METHODS = ("distance", "angle", "weighted", "mia", "cpd", "icpd")
+METHODS = _methods.ids("spacing")
 CURVATURE_VARIANT = "unsigned-denominator"
 
 
@@ -69,7 +71,8 @@ def damped_samples():
     """121 samples of (5.10) and their analytic tangents (1, y')."""
     src = damped_oscillation()
     x = np.linspace(0.0, 12.0, 121)
-    return x, src._f(x), src._d1(x), src
+    points, _, derivatives, _ = src.jet_at_parameter(x)
+    return x, points, derivatives, src
 
 
 def _row(method, res=None, error=None, **extra):
@@ -80,9 +83,9 @@ def _row(method, res=None, error=None, **extra):
     else:
         r.update(positional_error=res.max_positional_error,
                  curvature_error_percent=res.max_curvature_error,
-                 condition=res.spacing.condition,
-                 condition_name=res.spacing.condition_name,
-                 lengths=[float(v) for v in res.spacing.lengths],
+                 condition=res.spacing_record.condition,
+                 condition_name=res.spacing_record.condition_name,
+                 lengths=[float(v) for v in res.spacing_record.lengths],
                  warnings=res.warnings, _res=res)
     r.update(extra)
     return r
@@ -96,7 +99,7 @@ def run_spiral_test(params, n):
     rows = []
     for m in METHODS:
         try:
-            rows.append(_row(m, resample(g, n, m)))
+            rows.append(_row(m, resample(g, n, spacing=m)[1]))
         except NurbsError as e:
             rows.append(_row(m, error=str(e)))
     return g, rows
@@ -112,9 +115,9 @@ def run_damped_test(n=15):
     for m in METHODS:
         try:
             from nurbs_wb.core.spacing import space_points
-            idx = space_points(ps, n, m).indices
-            res = resample(ps, n, m, truth=truth,
-                           truth_lengths=truth.length_at_parameter(x[idx]))
+            idx = space_points(ps, n, spacing=m)[1].indices
+            res = resample(ps, n, spacing=m, truth=truth,
+                           truth_lengths=truth.length_at_parameter(x[idx]))[1]
             rows.append(_row(m, res, x_chosen=[float(v) for v in x[idx]]))
         except NurbsError as e:
             rows.append(_row(m, error=str(e)))
@@ -134,7 +137,7 @@ def run_table_5_3():
         if tn is not None and tn not in counts:
             counts.append(tn)
         for n in counts:
-            res = resample(g, n, "cpd")
+            res = resample(g, n, spacing="cpd")[1]
             rows.append({"kappa1": k1, "winding_deg": math.degrees(g.winding()),
                          "n_rule": n_rule, "n_thesis": tn or n_rule, "n": n,
                          "positional_error": res.max_positional_error,
@@ -227,7 +230,7 @@ def _plots(key, source, rows, out_dir):
     dense = source.point_at_length(np.linspace(0, source.length, 600))
     for ax, r in zip(axes, ok):
         ax.plot(dense[:, 0], dense[:, 1], "k-", lw=1)
-        p = r["_res"].spacing.points
+        p = r["_res"].spacing_record.points
         ax.plot(p[:, 0], p[:, 1], "o", ms=4)
         ax.set_title("%s\n%.3e" % (r["method"], r["positional_error"]), fontsize=9)
         ax.set_aspect("equal", adjustable="datalim")

@@ -35,10 +35,12 @@ import numpy as np
 
 from nurbs_wb.core import twist as tw
 from nurbs_wb.core.knots import make_knots
+from nurbs_wb.core import methods as _methods
 from nurbs_wb.core.surface_interpolate import (interpolate_surface, reconcile_parameters,
                                                unconstrained_surface)
 
-METHODS = ("zero", "adini", "bessel", "improved", "improved_limit")
+#: every twist method of the registry, and the improved one again with the limit λ (6.21)
+METHODS = _methods.ids("twist") + ("improved_limit",)
 N_DATA = 6
 
 
@@ -103,7 +105,7 @@ def corner_errors(func, config="a", parameterisation="CL"):
     X, Y = np.meshgrid(x, x, indexing="ij")
     A, B = mapping(X, Y)
     Q = func(A, B)
-    s, t, _ = reconcile_parameters(Q, parameterisation)
+    s, t, _ = reconcile_parameters(Q, parameterisation=parameterisation)
     # 8 x 8 "true" data: extra points at the parametric mid-points next to the ends
     xm = np.concatenate([[x[0], 0.5 * (x[0] + x[1])], x[1:-1], [0.5 * (x[-2] + x[-1]), x[-1]]])
     X8, Y8 = np.meshgrid(xm, xm, indexing="ij")
@@ -126,7 +128,7 @@ def corner_errors(func, config="a", parameterisation="CL"):
     out = {"true_twists": np.array([true.twist(s[-1] if a else s[0], t[-1] if b else t[0])
                                     for a, b in tw.CORNERS])}
     for m in METHODS:
-        surf, _ = interpolate_surface(Qd, params=(s, t), cross_derivatives=(Du, Dv),
+        surf, _ = interpolate_surface(Qd, parameters=(s, t), cross_derivatives=(Du, Dv),
                                       twist=m.replace("_limit", ""),
                                       lambda_limit=m.endswith("_limit"))
         out[m] = np.linalg.norm(surf.evaluate(mid[:, 0], mid[:, 1]) - b_true, axis=1)

@@ -90,7 +90,7 @@ def lsq_table(poles=(4, 6, 8, 12, 16, 24)):
     noisy = profile + rng.normal(scale=0.005, size=profile.shape)
     rows = []
     for n in poles:
-        _, rec = approximate_curve(noisy, n, 3, "CL")
+        _, rec = approximate_curve(noisy, n, degree=3, parameterisation="CL")
         rows.append((n, rec.max_residual, rec.rms_residual))
     return noisy, rows
 

@@ -226,14 +226,14 @@ def _curve_fields(curve, rec):
     return out
 
 
+#: record fields renamed since the recording (recorded name -> current name)
+RENAMED = {"params": "parameters", "params_u": "parameters_u", "params_v": "parameters_v",
+           "method": "parameterisation"}
+
+
 def _get(rec, name):
-    """A record field by its name at recording time (renamed fields are looked up too)."""
-    renamed = {"params": "parameters", "params_u": "parameters_u",
-               "params_v": "parameters_v", "method": "parameterisation"}
-    if name in renamed and hasattr(type(rec), "__dataclass_fields__") and \
-            renamed[name] in type(rec).__dataclass_fields__:
-        return getattr(rec, renamed[name])
-    return getattr(rec, name)
+    """A record field by its recorded name."""
+    return getattr(rec, RENAMED.get(name, name))
 
 
 def _curve(data, opts):
@@ -246,7 +246,7 @@ def _curve(data, opts):
         opts["end_magnitudes"] = (2.5, 1.5)
     if opts.get("tangents") == "half-nan":
         from nurbs_wb.core.tangents import estimate_tangents
-        T = estimate_tangents(Q, "bessel")
+        T = estimate_tangents(Q, tangent_method="bessel")
         T[::2] = np.nan
         opts["tangents"] = T
     if opts.get("knots") == "vector":
@@ -280,8 +280,6 @@ def _surface(data, opts):
         opts["cross_derivatives"] = (np.concatenate([1 + k, 2 - k]) * [[[5.0, 0, 1]]],
                                      np.concatenate([1 + l, 2 - l], axis=1) * [[[0, 4.0, 1]]])
         opts["twists"] = np.arange(12.0).reshape(4, 3) / 7.0
-    if "parameters" in opts:                      # the name at recording time
-        opts["params"] = opts.pop("parameters")
     surface, rec = interpolate_surface(Q, **opts)
     out = {"poles": surface.poles, "knots_u": surface.knots_u, "knots_v": surface.knots_v,
            "degree": list(surface.degree) if hasattr(surface, "degree") else
@@ -305,14 +303,14 @@ def _approx(data, opts):
     par = opts.pop("parameterisation", "CL")
     kw = {}
     if par == "Custom":
-        kw["params"] = np.linspace(0.0, 1.0, len(Q)) ** 1.3
+        kw["parameters"] = np.linspace(0.0, 1.0, len(Q)) ** 1.3
     else:
-        kw["method"] = par
+        kw["parameterisation"] = par
     knots = opts.pop("knots", "auto")
     if knots == "vector":
         kw["knots"] = np.r_[np.zeros(4), np.linspace(0.2, 0.8, n_poles - 4), np.ones(4)]
     else:
-        kw["knot_method"] = knots
+        kw["knots"] = {"averaging": "averaged-ls"}.get(knots, knots)   # renamed rule
     if opts.get("weights") == "ramp":
         opts["weights"] = np.linspace(1.0, 3.0, len(Q))
     kw.update(opts)
@@ -334,19 +332,15 @@ def _spacing_fields(res):
 
 def _spacing(data, opts):
     from nurbs_wb.core.spacing import space_points
-    res = space_points(sources()[data], opts["n"], opts["spacing"])
-    if isinstance(res, tuple):
-        res = res[1]
+    points, res = space_points(sources()[data], opts["n"], spacing=opts["spacing"])
     return _spacing_fields(res)
 
 
 def _gcs_bspline(data, opts):
-    from nurbs_wb.core.gcs import gcs_bspline
-    out = gcs_bspline(sources()[data])
-    curve, rec = out[0], out[1:]
-    if len(rec) == 1:
-        rec = (rec[0].deviation, rec[0].n_points)
-    return {"poles": curve.poles, "knots": curve.knots, "deviation": rec[0], "n": rec[1]}
+    from nurbs_wb.core.gcs import source_bspline
+    curve, rec = source_bspline(sources()[data])
+    return {"poles": curve.poles, "knots": curve.knots, "deviation": rec.deviation,
+            "n": rec.n_points}
 
 
 def _winding_count(data, opts):
@@ -360,22 +354,20 @@ def _resampled_fields(r):
     out = {"n": r.n, "poles": r.curve.poles, "knots": r.curve.knots,
            "positional": r.max_positional_error, "curvature": r.max_curvature_error,
            "warnings": [str(w) for w in r.warnings]}
-    sp = r.spacing
-    out["spacing.lengths"] = sp.lengths
+    out["spacing.lengths"] = r.spacing_record.lengths
     return out
 
 
 def _resample(data, opts):
     from nurbs_wb.core.point_count import resample
-    r = resample(sources()[data], opts["n"], opts["spacing"])
-    if isinstance(r, tuple):
-        r = r[1]
+    curve, r = resample(sources()[data], opts["n"], spacing=opts["spacing"])
     return _resampled_fields(r)
 
 
 def _tolerance(data, opts):
     from nurbs_wb.core.point_count import count_for_tolerance
-    t = count_for_tolerance(sources()[data], opts["positional_tol"], opts["curvature_tol"])
+    t = count_for_tolerance(sources()[data], positional_tol=opts["positional_tol"],
+                            curvature_tol=opts["curvature_tol"])
     out = {"n": t.n, "met": bool(t.met)}
     out.update({"result." + k: v for k, v in _resampled_fields(t.result).items()})
     out["trials"] = [[float(n), float(p), float(c)] for n, (p, c) in sorted(t.trials.items())]

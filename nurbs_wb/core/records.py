@@ -1,0 +1,64 @@
+"""What every core builder returns: ``(geometry, record)``, and the warnings in records.
+
+* :class:`BuildWarning` - one warning: ``where`` (e.g. ``"column 3"``, empty when it
+  concerns the whole input) and ``message``.  It *is* the text ``"where: message"`` (a
+  ``str``), so it can be shown, stored in a FreeCAD string list or searched as before;
+  code that needs the parts reads ``.where`` and ``.message`` - never parses the text.
+* :class:`Built` - the ``(geometry, record)`` pair.  Builders that used to return a
+  single result object (``space_points``, ``resample``) return it; reading the record's
+  attributes on the pair still works for one release, with a deprecation warning.
+"""
+from nurbs_wb.deprecation import warn
+
+
+class BuildWarning(str):
+    """A warning of a build: ``where`` + ``message``; its text is ``"where: message"``."""
+
+    def __new__(cls, message, where=""):
+        where, message = str(where or ""), str(message)
+        self = super().__new__(cls, "%s: %s" % (where, message) if where else message)
+        self.where, self.message = where, message
+        return self
+
+    def located(self, where):
+        """The same warning placed inside ``where`` (e.g. ``"row 2"``): an existing
+        ``where`` becomes ``"row 2, curve 1"``."""
+        return BuildWarning(self.message, "%s, %s" % (where, self.where) if self.where
+                            else where)
+
+    def __getnewargs__(self):
+        return self.message, self.where
+
+    def __repr__(self):
+        return "BuildWarning(%r, where=%r)" % (self.message, self.where)
+
+
+def as_warnings(items, where=""):
+    """``[BuildWarning]`` from warnings or plain strings (strings get ``where``)."""
+    return [w if isinstance(w, BuildWarning) else BuildWarning(w, where) for w in items]
+
+
+class Built(tuple):
+    """``(geometry, record)``; the record's attributes are readable on the pair for one
+    release (deprecated: unpack it, ``geometry, record = builder(...)``)."""
+
+    __slots__ = ()
+
+    def __new__(cls, geometry, record):
+        return super().__new__(cls, (geometry, record))
+
+    @property
+    def geometry(self):
+        return self[0]
+
+    @property
+    def record(self):
+        return self[1]
+
+    def __getattr__(self, name):
+        record = tuple.__getitem__(self, 1)
+        if name.startswith("__") or not hasattr(record, name):
+            raise AttributeError(name)
+        warn("the result is now (geometry, %s): read .%s on the record "
+             "(geometry, record = ...)" % (type(record).__name__, name), stacklevel=3)
+        return getattr(record, name)
