@@ -15,10 +15,10 @@ DATA = np.column_stack([np.cos(t) * (1 + 0.3 * np.sin(3 * t)), np.sin(t), 0.2 * 
 @pytest.mark.parametrize("ends", [True, False])
 def test_as_many_poles_as_points_interpolates(p, ends):
     Q = DATA[::4]
-    curve, rec = approximate_curve(Q, len(Q), p, "CL", interpolate_ends=ends)
+    curve, rec = approximate_curve(Q, len(Q), degree=p, parameterisation="CL", interpolate_ends=ends)
     assert rec.max_residual < 1e-10
     # ... and equals the interpolant with the same knots (banded collocation solve)
-    first, coeffs = collocation_rows(p, rec.knots, rec.params)
+    first, coeffs = collocation_rows(p, rec.knots, rec.parameters)
     poles = BandedSystem(first, coeffs).solve(Q)
     np.testing.assert_allclose(curve.poles, poles, atol=1e-9)
 
@@ -27,7 +27,7 @@ def test_as_many_poles_as_points_interpolates(p, ends):
 def test_residuals_decrease_with_more_poles(method):
     prev_max, prev_rms = np.inf, np.inf
     for n in (5, 8, 12, 18, 27, 40):
-        _, rec = approximate_curve(DATA, n, 3, method)
+        _, rec = approximate_curve(DATA, n, degree=3, parameterisation=method)
         assert rec.max_residual < prev_max and rec.rms_residual < prev_rms, n
         prev_max, prev_rms = rec.max_residual, rec.rms_residual
     assert prev_max < 2e-3
@@ -36,30 +36,30 @@ def test_residuals_decrease_with_more_poles(method):
 def test_end_interpolation_and_weights():
     rng = np.random.default_rng(1)
     noisy = DATA + rng.normal(scale=0.01, size=DATA.shape)
-    c, rec = approximate_curve(noisy, 10, 3, "CL", interpolate_ends=True)
+    c, rec = approximate_curve(noisy, 10, degree=3, parameterisation="CL", interpolate_ends=True)
     np.testing.assert_allclose(c.evaluate(0.0), noisy[0], atol=1e-14)
     np.testing.assert_allclose(c.evaluate(1.0), noisy[-1], atol=1e-14)
-    c2, rec2 = approximate_curve(noisy, 10, 3, "CL", interpolate_ends=False)
+    c2, rec2 = approximate_curve(noisy, 10, degree=3, parameterisation="CL", interpolate_ends=False)
     assert rec2.rms_residual <= rec.rms_residual + 1e-15  # more freedom, smaller LSQ error
     w = np.ones(len(noisy))
     w[30] = 1e6
-    _, rec3 = approximate_curve(noisy, 10, 3, "CL", weights=w)
+    _, rec3 = approximate_curve(noisy, 10, degree=3, parameterisation="CL", weights=w)
     assert rec3.residuals[30] < 0.1 * rec.residuals[30] + 1e-9
     assert rec3.weighted and "max residual" in rec3.summary()
 
 
 def test_least_squares_optimality():
     """Perturbing any free pole increases the sum of squares (normal equations hold)."""
-    c, rec = approximate_curve(DATA, 9, 3, params=np.linspace(0, 3, len(DATA)),
+    c, rec = approximate_curve(DATA, 9, degree=3, parameters=np.linspace(0, 3, len(DATA)),
                                interpolate_ends=False)
     from nurbs_wb.core.bspline import BSplineCurve
     base = np.sum(rec.residuals ** 2)
     for j in (0, 4, 8):
         P = c.poles.copy()
         P[j] += 1e-4
-        r = BSplineCurve(3, c.knots, P).evaluate(rec.params) - DATA
+        r = BSplineCurve(3, c.knots, P).evaluate(rec.parameters) - DATA
         assert np.sum(r ** 2) > base
-    np.testing.assert_allclose(rec.params[[0, -1]], [0, 1])
+    np.testing.assert_allclose(rec.parameters[[0, -1]], [0, 1])
 
 
 def test_averaged_knots_every_span_has_data():
@@ -73,16 +73,16 @@ def test_averaged_knots_every_span_has_data():
 
 def test_bad_input():
     with pytest.raises(InputError):
-        approximate_curve(DATA[:5], 6, 3)
+        approximate_curve(DATA[:5], 6, degree=3)
     with pytest.raises(InputError):
-        approximate_curve(DATA, 3, 3)
+        approximate_curve(DATA, 3, degree=3)
     with pytest.raises(InputError):
-        approximate_curve(DATA, 8, 3, weights=np.zeros(len(DATA)))
+        approximate_curve(DATA, 8, degree=3, weights=np.zeros(len(DATA)))
     with pytest.raises(InputError):
-        approximate_curve(np.vstack([DATA[:3], DATA[2:3], DATA[3:]]), 8, 3)
+        approximate_curve(np.vstack([DATA[:3], DATA[2:3], DATA[3:]]), 8, degree=3)
     U = np.concatenate([[0] * 4, [0.01, 0.02, 0.03], [1] * 4])  # empty spans -> singular
     with pytest.raises(SingularSystemError):
-        approximate_curve(DATA, 7, 3, params=np.r_[0.0, np.linspace(0.5, 1, 59)], knots=U)
+        approximate_curve(DATA, 7, degree=3, parameters=np.r_[0.0, np.linspace(0.5, 1, 59)], knots=U)
 
 
 def test_polyfit_report_example_interpolates():
@@ -103,28 +103,28 @@ def test_polyfit_report_example_interpolates():
 def test_knot_rules_and_ill_conditioning_fallback():
     from nurbs_wb.core.approximate import resampled_averaged_knots
     from nurbs_wb.core.knots import make_knots
-    _, rec = approximate_curve(DATA, 10, 3, "CL")
-    u = rec.params
+    _, rec = approximate_curve(DATA, 10, degree=3, parameterisation="CL")
+    u = rec.parameters
     # n = M: the resampled rule is the interpolation averaging rule (P&T (9.8))
     np.testing.assert_allclose(resampled_averaged_knots(u, len(u), 3),
                                make_knots(u, 3, "averaged", constrained=False), atol=1e-15)
     # (9.68) degenerates as n approaches M; "auto" detects it and switches, with a warning
-    _, bad = approximate_curve(DATA, 56, 3, "CL", knot_method="averaging")
-    _, auto = approximate_curve(DATA, 56, 3, "CL")
+    _, bad = approximate_curve(DATA, 56, degree=3, parameterisation="CL", knots="averaged-ls")
+    _, auto = approximate_curve(DATA, 56, degree=3, parameterisation="CL")
     assert any("ill-conditioned" in w for w in bad.warnings)
     assert any("resampled" in w for w in auto.warnings)
-    _, ok = approximate_curve(DATA, 20, 3, "CL")
+    _, ok = approximate_curve(DATA, 20, degree=3, parameterisation="CL")
     assert ok.warnings == []
     with pytest.raises(InputError):
-        approximate_curve(DATA, 20, 3, "CL", knot_method="magic")
+        approximate_curve(DATA, 20, degree=3, parameterisation="CL", knots="magic")
 
 
 @pytest.mark.parametrize("ends", [True, False])
 def test_fewest_poles_is_bezier_least_squares(ends):
     """p + 1 poles: a single Bézier segment; compare with a dense lstsq on the Bernstein basis."""
     from nurbs_wb.core.bezier import bernstein_all
-    curve, rec = approximate_curve(DATA, 4, 3, "CL", interpolate_ends=ends)
-    B = bernstein_all(3, rec.params)
+    curve, rec = approximate_curve(DATA, 4, degree=3, parameterisation="CL", interpolate_ends=ends)
+    B = bernstein_all(3, rec.parameters)
     if ends:
         rhs = DATA - np.outer(B[:, 0], DATA[0]) - np.outer(B[:, 3], DATA[-1])
         inner = np.linalg.lstsq(B[:, 1:3], rhs, rcond=None)[0]
@@ -137,10 +137,10 @@ def test_fewest_poles_is_bezier_least_squares(ends):
 def test_explicit_knots_keep_the_parameter_range():
     u = np.linspace(0.0, 3.0, len(DATA))
     U = np.concatenate([[0] * 4, [0.75, 1.5, 2.25], [3] * 4])
-    c, rec = approximate_curve(DATA, 7, 3, params=u, knots=U)
+    c, rec = approximate_curve(DATA, 7, degree=3, parameters=u, knots=U)
     assert c.domain == (0.0, 3.0)
-    np.testing.assert_allclose(rec.params, u)
-    c01, _ = approximate_curve(DATA, 7, 3, params=u / 3.0, knots=U / 3.0)
+    np.testing.assert_allclose(rec.parameters, u)
+    c01, _ = approximate_curve(DATA, 7, degree=3, parameters=u / 3.0, knots=U / 3.0)
     np.testing.assert_allclose(c.poles, c01.poles, atol=1e-12)
 
 
@@ -149,13 +149,13 @@ def test_cholesky_breakdown_falls_back_to_lstsq(monkeypatch):
     poles come from a QR/SVD least-squares solve: same curve, flagged ill-conditioned."""
     import nurbs_wb.core.approximate as approx
     from scipy.linalg import LinAlgError
-    ref, _ = approximate_curve(DATA, 20, 3, "CL")
+    ref, _ = approximate_curve(DATA, 20, degree=3, parameterisation="CL")
 
     def broken(*args, **kwargs):
         raise LinAlgError("leading minor not positive definite")
     monkeypatch.setattr(approx, "cholesky_banded", broken)
     monkeypatch.setattr(approx, "ILL_CONDITIONED", 1.0)
-    curve, rec = approximate_curve(DATA, 20, 3, "CL", knot_method="averaging")
+    curve, rec = approximate_curve(DATA, 20, degree=3, parameterisation="CL", knots="averaged-ls")
     np.testing.assert_allclose(curve.poles, ref.poles, atol=1e-10)
     assert any("ill-conditioned" in w for w in rec.warnings)
 
@@ -170,14 +170,14 @@ def test_tangents_are_validated_normalised_or_estimated():
     Q = np.c_[np.cos(a), np.sin(a), 0 * a]
     T = np.c_[-np.sin(a), np.cos(a), 0 * a]
     for method in ("W1", "W0"):
-        _, r1 = approximate_curve(Q, 6, method=method, tangents=T)
-        _, r2 = approximate_curve(Q, 6, method=method, tangents=1.5 * T)
-        np.testing.assert_allclose(r1.params, r2.params, atol=1e-15)
-        _, r3 = approximate_curve(Q, 6, method=method)        # circle tangents: exact here
-        np.testing.assert_allclose(r3.params, r1.params, atol=1e-12)
+        _, r1 = approximate_curve(Q, 6, parameterisation=method, tangents=T)
+        _, r2 = approximate_curve(Q, 6, parameterisation=method, tangents=1.5 * T)
+        np.testing.assert_allclose(r1.parameters, r2.parameters, atol=1e-15)
+        _, r3 = approximate_curve(Q, 6, parameterisation=method)        # circle tangents: exact here
+        np.testing.assert_allclose(r3.parameters, r1.parameters, atol=1e-12)
     with pytest.raises(InputError):
-        approximate_curve(Q, 6, method="W1", tangents=np.ones((3, 3)))
+        approximate_curve(Q, 6, parameterisation="W1", tangents=np.ones((3, 3)))
     with pytest.raises(InputError, match="zero"):
-        approximate_curve(Q, 6, method="W1", tangents=np.zeros((9, 3)))
+        approximate_curve(Q, 6, parameterisation="W1", tangents=np.zeros((9, 3)))
     with pytest.raises(InputError, match="whole number"):
         approximate_curve(Q, 4.5)

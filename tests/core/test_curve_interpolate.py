@@ -4,7 +4,7 @@ import pytest
 from scipy.interpolate import make_interp_spline
 
 from nurbs_wb.core.interpolate import (
-    CurveBuild, assemble_rhs, curve_system, interpolate_curve, interpolate_with_parameters,
+    CurveRecord, assemble_rhs, curve_system, interpolate_curve, interpolate_with_parameters,
     periodic_system)
 from nurbs_wb.core.knots import KNOT_METHODS
 from nurbs_wb.core.magnitudes import MAGNITUDES
@@ -30,7 +30,7 @@ def rel_err(curve, u, Q):
 def test_constrained_all_methods_pass_through_points(method, mag):
     Q = spiral()
     curve, b = interpolate_curve(Q, parameterisation=method, magnitudes=mag)
-    assert rel_err(curve, b.params, Q) < 1e-10
+    assert rel_err(curve, b.parameters, Q) < 1e-10
     d = curve.derivative(np.array([0.0, 1.0]), 1)
     assert np.allclose(d, b.end_derivatives, rtol=1e-10, atol=1e-12 * np.abs(d).max())
     assert np.allclose(b.end_derivatives, [b.tau0 * b.tangents[0], b.tau1 * b.tangents[-1]])
@@ -47,7 +47,7 @@ def test_every_degree_and_knot_choice(degree, knots, constrained, method):
     curve, b = interpolate_curve(Q, degree=degree, parameterisation=method, knots=knots,
                                  constrained=constrained)
     assert curve.degree == degree and b.knot_method == knots
-    assert rel_err(curve, b.params, Q) < 1e-10
+    assert rel_err(curve, b.parameters, Q) < 1e-10
     if constrained:
         assert np.allclose(curve.derivative(np.array([0.0, 1.0])), b.end_derivatives,
                            rtol=1e-9, atol=1e-9)
@@ -66,8 +66,8 @@ def test_degree_one_unconstrained_is_the_polyline():
 def test_closed_periodic_passes_through_points_and_is_smooth_at_seam(method, degree):
     Q = spiral(12, closed=True)
     curve, b = interpolate_curve(Q, degree=degree, parameterisation=method, closed=True)
-    assert curve.periodic and b.closed and not b.constrained and b.params.shape == (13,)
-    assert rel_err(curve, b.params[1:], np.roll(Q, -1, axis=0)) < 1e-10
+    assert curve.periodic and b.closed and not b.constrained and b.parameters.shape == (13,)
+    assert rel_err(curve, b.parameters[1:], np.roll(Q, -1, axis=0)) < 1e-10
     lo, hi = curve.domain
     assert hi - lo == pytest.approx(1.0)
     assert np.allclose(curve.poles[-degree:], curve.poles[:degree]) if degree else True
@@ -88,11 +88,11 @@ def test_closed_drops_repeated_last_point_and_uses_cyclic_tangents():
     c2, b2 = interpolate_curve(Q, closed=True)
     assert any("dropped" in w for w in b1.warnings)
     assert np.allclose(c1.poles, c2.poles)
-    assert np.allclose(b2.tangents, estimate_tangents(Q, "circle", closed=True))
+    assert np.allclose(b2.tangents, estimate_tangents(Q, tangent_method="circle", closed=True))
     # exact circle tangents on a circle: W0 and CO parameters are uniform
     C = np.c_[np.cos(a), np.sin(a), 0 * a]
     _, bc = interpolate_curve(C, parameterisation="W1", closed=True)
-    assert np.allclose(bc.params, np.linspace(0, 1, 11))
+    assert np.allclose(bc.parameters, np.linspace(0, 1, 11))
 
 
 def test_polynomial_reproduced_with_custom_params_and_exact_end_derivatives():
@@ -105,7 +105,7 @@ def test_polynomial_reproduced_with_custom_params_and_exact_end_derivatives():
     Q = np.array([f(x) for x in u])
     D = np.array([f(0.0, 1), f(1.0, 1)])
     curve, b = interpolate_curve(Q, parameters=u * 3 + 2, magnitudes="Custom", end_tangents=D)
-    assert b.parameterisation == "Custom" and np.allclose(b.params, u)
+    assert b.parameterisation == "Custom" and np.allclose(b.parameters, u)
     uu = np.linspace(0, 1, 101)
     assert np.abs(curve.evaluate(uu) - np.array([f(x) for x in uu])).max() < 1e-13
 
@@ -115,10 +115,10 @@ def test_equals_scipy_make_interp_spline():
     for method, mag in (("CL", "TCL"), ("W1", "FO"), ("CA", "TAL")):
         curve, b = interpolate_curve(Q, parameterisation=method, magnitudes=mag)
         d0, d1 = b.end_derivatives
-        ref = make_interp_spline(b.params, Q, k=3, t=b.knots, bc_type=([(1, d0)], [(1, d1)]))
+        ref = make_interp_spline(b.parameters, Q, k=3, t=b.knots, bc_type=([(1, d0)], [(1, d1)]))
         assert np.abs(ref.c - curve.poles).max() < 1e-12 * np.abs(curve.poles).max()
         uc, bu = interpolate_curve(Q, parameterisation=method, constrained=False)
-        ref = make_interp_spline(bu.params, Q, k=3)
+        ref = make_interp_spline(bu.parameters, Q, k=3)
         assert np.allclose(ref.t, bu.knots)
         assert np.abs(ref.c - uc.poles).max() < 1e-12 * np.abs(uc.poles).max()
 
@@ -126,10 +126,10 @@ def test_equals_scipy_make_interp_spline():
 def test_build_record():
     Q = spiral()
     curve, b = interpolate_curve(Q)
-    assert isinstance(b, CurveBuild)
+    assert isinstance(b, CurveRecord)
     assert (b.parameterisation, b.magnitudes, b.knot_method, b.degree) == ("W1", "FO", "natural", 3)
     assert b.constrained and not b.closed and b.tangent_source == "estimated:circle"
-    assert np.array_equal(b.knots, curve.knots) and b.params.shape == (11,)
+    assert np.array_equal(b.knots, curve.knots) and b.parameters.shape == (11,)
     assert b.end_derivatives.shape == (2, 3) and b.tangents.shape == (11, 3)
     _, b = interpolate_curve(Q, parameterisation="CL", constrained=False)
     assert b.tangents is None and b.tangent_source is None
@@ -137,7 +137,7 @@ def test_build_record():
 
 def test_given_tangents_override_and_nan_rows_are_estimated():
     Q = spiral()
-    est = estimate_tangents(Q, "bessel")
+    est = estimate_tangents(Q, tangent_method="bessel")
     T = np.full((11, 3), np.nan)
     T[4] = 2.0 * (est[4] + [0.0, 0.0, 0.1])
     _, b = interpolate_curve(Q, tangents=T, tangent_method="bessel")
@@ -152,19 +152,20 @@ def test_given_tangents_override_and_nan_rows_are_estimated():
 def test_curve_system_many_rhs_and_layout():
     Q = spiral(9)
     s = np.linspace(0, 1, 9)
-    sys_, U = curve_system(s, 3, "natural", constrained=True)
+    sys_, U = curve_system(s, degree=3, knots="natural", constrained=True)
     assert sys_.n == 11 and len(U) == 15
     D1 = np.array([[1.0, 0, 0], [0, 1.0, 0]])
     D2 = np.array([[0, 2.0, 0], [0, 0, 3.0]])
     rhs = np.concatenate([assemble_rhs(Q, D1), assemble_rhs(2 * Q, D2)], axis=1)
     X = sys_.solve(rhs)
-    assert np.allclose(X[:, :3], interpolate_with_parameters(Q, s, 3, U, D1).poles)
-    assert np.allclose(X[:, 3:], interpolate_with_parameters(2 * Q, s, 3, U, D2).poles)
+    assert np.allclose(X[:, :3], interpolate_with_parameters(Q, s, degree=3, knots=U, end_derivatives=D1).poles)
+    assert np.allclose(X[:, 3:], interpolate_with_parameters(2 * Q, s, degree=3, knots=U,
+                                                               end_derivatives=D2).poles)
     assert np.array_equal(assemble_rhs(Q, D1)[[1, -2]], D1)
     dense = sys_.to_dense()
     assert np.allclose(dense[1, :2], [-3 / U[4], 3 / U[4]])     # spec §2.2 row 2
     assert np.allclose(dense[-2, -2:], [-3 / (1 - U[-5]), 3 / (1 - U[-5])])
-    psys, PU = periodic_system(np.linspace(0, 1, 10), 3)
+    psys, PU = periodic_system(np.linspace(0, 1, 10), degree=3)
     assert psys.n == 9 and len(PU) == 9 + 3 + 4
 
 
@@ -172,7 +173,7 @@ def test_singular_knots_are_reported():
     Q = spiral(8)
     with pytest.raises(SingularSystemError):
         interpolate_with_parameters(Q, np.r_[0, 0.01, 0.02, 0.03, 0.04, 0.05, 0.06, 1.0],
-                                    3, "uniform")
+                                    degree=3, knots="uniform")
 
 
 def bad_inputs():
@@ -230,7 +231,7 @@ def test_periodic_minimum_point_count(degree):
     a = np.linspace(0, 2 * np.pi, n, endpoint=False) + 0.1 * np.arange(n) ** 2 / n
     Q = np.c_[np.cos(a), np.sin(a), 0.2 * np.sin(2 * a)]
     curve, b = interpolate_curve(Q, degree=degree, parameterisation="CL", closed=True)
-    assert rel_err(curve, b.params[1:], np.roll(Q, -1, axis=0)) < 1e-10
+    assert rel_err(curve, b.parameters[1:], np.roll(Q, -1, axis=0)) < 1e-10
     lo, hi = curve.domain
     for k in range(degree):
         assert np.allclose(curve.derivative(lo, k), curve.derivative(hi, k), atol=1e-9)
@@ -250,15 +251,15 @@ def test_closed_custom_parameters_and_given_knot_vector():
     Q = spiral(8, closed=True)
     u = np.r_[0, np.cumsum(np.arange(1, 9))]                     # 9 values: N + 1
     curve, b = interpolate_curve(Q, parameters=u, closed=True)
-    assert np.allclose(b.params, u / u[-1])
-    assert rel_err(curve, b.params[1:], np.roll(Q, -1, axis=0)) < 1e-10
+    assert np.allclose(b.parameters, u / u[-1])
+    assert rel_err(curve, b.parameters[1:], np.roll(Q, -1, axis=0)) < 1e-10
     with pytest.raises(InputError, match="expected 9"):
         interpolate_curve(Q, parameters=u[:-1], closed=True)
     Q = spiral(9)
     _, ref = interpolate_curve(Q, knots="averaged")
     curve, b = interpolate_curve(Q, knots=ref.knots)
     assert b.knot_method == "given" and np.array_equal(curve.knots, ref.knots)
-    assert rel_err(curve, b.params, Q) < 1e-10
+    assert rel_err(curve, b.parameters, Q) < 1e-10
 
 
 # -- fast paths of the banded systems (performance work; results must not change) -------
@@ -336,7 +337,7 @@ def test_long_w1_fo_curve_interpolates_and_matches_small_block_basis():
     t = np.linspace(0.0, 40.0, 3000)
     Q = np.c_[np.cos(t), np.sin(t), 0.05 * t + 0.02 * np.sin(5 * t)]
     curve, build = interpolate_curve(Q)
-    assert rel_err(curve, build.params, Q) < 1e-10
+    assert rel_err(curve, build.parameters, Q) < 1e-10
     d = curve.derivative(np.array([0.0, 1.0]), 1)
     assert np.allclose(d, build.end_derivatives, rtol=1e-10, atol=1e-12)
     # FO (3.31): the second derivative is orthogonal to the tangent at both ends

@@ -30,7 +30,7 @@ def test_tcl_tal_fsimp_values():
     _, b = interpolate_curve(Q, parameterisation="CA", magnitudes="TAL", tangents=T)
     assert b.tau0 == pytest.approx(np.pi, abs=1e-12)          # CA arcs are exact on a circle
     _, b = interpolate_curve(Q, parameterisation="FSimp", magnitudes="FSimp", tangents=T)
-    d = np.diff(b.params)
+    d = np.diff(b.parameters)
     assert b.tau0 == pytest.approx(1.2 * chord[0] / d[0])
     assert b.tau1 == pytest.approx(1.2 * chord[-1] / d[-1])
 
@@ -38,7 +38,7 @@ def test_tcl_tal_fsimp_values():
 def test_own_values():
     Q, T = wavy()
     for m in SEGMENT_METHODS:
-        r = parameterise(Q, m, tangents=T)
+        r = parameterise(Q, parameterisation=m, tangents=T)
         _, b = interpolate_curve(Q, parameterisation=m, magnitudes="Own", tangents=T)
         assert (b.tau0, b.tau1) == pytest.approx((r.tau0, r.tau1))
     for m, pair in OWN_PAIRING.items():
@@ -53,7 +53,7 @@ def test_co_own_is_w0_on_circle():
     Q, T = circle(CASE2)
     _, co = interpolate_curve(Q, parameterisation="CO", magnitudes="Own", end_tangents=T[[0, -1]])
     _, w0 = interpolate_curve(Q, parameterisation="W0", magnitudes="Own", tangents=T)
-    assert np.allclose(co.params, w0.params, atol=1e-13)
+    assert np.allclose(co.parameters, w0.parameters, atol=1e-13)
     assert (co.tau0, co.tau1) == pytest.approx((w0.tau0, w0.tau1), abs=1e-12)
 
 
@@ -77,8 +77,9 @@ def test_fo_equals_literal_three_auxiliary_splines():
     t0, t1 = T[0], T[-1]
     D = {}
     for phi, psi in ((1, 1), (0, 1), (1, 0)):
-        aux = interpolate_with_parameters(Q, b.params, 3, "natural",
-                                          np.array([phi * c * t0, psi * c * t1]))
+        aux = interpolate_with_parameters(Q, b.parameters, degree=3, knots="natural",
+                                          end_derivatives=np.array([phi * c * t0,
+                                                                    psi * c * t1]))
         dd = aux.derivatives(np.array([0.0, 1.0]), 2)[:, 2]
         D[phi, psi] = (dd[0] @ t0, dd[1] @ t1)
     A = np.array([[D[1, 1][e] - D[0, 1][e], D[1, 1][e] - D[1, 0][e]] for e in (0, 1)])
@@ -86,8 +87,8 @@ def test_fo_equals_literal_three_auxiliary_splines():
     assert b.tau0 == pytest.approx((1 + dphi) * c, rel=1e-10)
     assert b.tau1 == pytest.approx((1 + dpsi) * c, rel=1e-10)
     # affine structure (3.33): C(phi, psi) = (phi+psi-1)C(1,1) + (1-psi)C(1,0) + (1-phi)C(0,1)
-    ref = interpolate_with_parameters(Q, b.params, 3, "natural",
-                                      np.array([b.tau0 * t0, b.tau1 * t1]))
+    ref = interpolate_with_parameters(Q, b.parameters, degree=3, knots="natural",
+                                      end_derivatives=np.array([b.tau0 * t0, b.tau1 * t1]))
     assert np.allclose(curve.poles, ref.poles, atol=1e-12)
 
 
@@ -118,7 +119,7 @@ def test_fo_falls_back_to_own_when_non_positive():
     assert any("FO gave non-positive" in w for w in b.warnings)
     chord = np.linalg.norm(np.diff(Q, axis=0), axis=1).sum()
     assert (b.tau0, b.tau1) == pytest.approx((chord, chord))   # CL's own = TCL
-    assert np.abs(curve.evaluate(b.params) - Q).max() < 1e-12 * np.abs(Q).max()
+    assert np.abs(curve.evaluate(b.parameters) - Q).max() < 1e-12 * np.abs(Q).max()
 
 
 def test_fo_of_a_stack_equals_curve_by_curve():

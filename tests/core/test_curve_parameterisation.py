@@ -130,34 +130,34 @@ def test_point_only_formulas():
     es = np.linspace(0, 1, 9)
     cl = np.r_[0, np.cumsum(c)] / c.sum()
     ce = np.r_[0, np.cumsum(np.sqrt(c))] / np.sqrt(c).sum()
-    assert np.allclose(parameterise(Q, "ES").params, es)
-    assert np.allclose(parameterise(Q, "CL").params, cl)
-    assert np.allclose(parameterise(Q, "Cent").params, ce)
-    assert np.allclose(parameterise(Q, "Geom").params, np.cbrt(es * cl * ce))
-    harm = parameterise(Q, "Harm").params
+    assert np.allclose(parameterise(Q, parameterisation="ES").parameters, es)
+    assert np.allclose(parameterise(Q, parameterisation="CL").parameters, cl)
+    assert np.allclose(parameterise(Q, parameterisation="Cent").parameters, ce)
+    assert np.allclose(parameterise(Q, parameterisation="Geom").parameters, np.cbrt(es * cl * ce))
+    harm = parameterise(Q, parameterisation="Harm").parameters
     assert harm[0] == 0 and np.allclose(harm[1:], 3 / (1 / es[1:] + 1 / cl[1:] + 1 / ce[1:]))
 
 
 def test_ca_exact_on_circle_and_guarded_on_lines():
     Q, _ = circle_points(CASE2)
     assert np.allclose(ca_arc_lengths(Q), np.diff(CASE2), atol=1e-13)
-    assert np.allclose(parameterise(Q, "CA").params, CASE2 / np.pi, atol=1e-13)
+    assert np.allclose(parameterise(Q, parameterisation="CA").parameters, CASE2 / np.pi, atol=1e-13)
     # collinear data: l_k = c_k, i.e. CA = CL
     L = np.c_[np.array([0, 1, 3, 3.5, 6.0]), np.zeros(5), np.zeros(5)]
-    assert np.allclose(parameterise(L, "CA").params, parameterise(L, "CL").params)
+    assert np.allclose(parameterise(L, parameterisation="CA").parameters, parameterise(L, parameterisation="CL").parameters)
     # a nearly straight triple (angle below delta = 0.0002 rad) is guarded too
     bent = L.copy()
     bent[2, 1] = 1e-5
-    assert np.allclose(parameterise(bent, "CA").params, parameterise(bent, "CL").params)
+    assert np.allclose(parameterise(bent, parameterisation="CA").parameters, parameterise(bent, parameterisation="CL").parameters)
 
 
 def test_co_on_circle():
     Q, T = circle_points(np.linspace(0, np.pi, 6))
-    assert np.allclose(parameterise(Q, "CO").params, np.linspace(0, 1, 6), atol=1e-14)
+    assert np.allclose(parameterise(Q, parameterisation="CO").parameters, np.linspace(0, 1, 6), atol=1e-14)
     Q, T = circle_points(CASE2)          # uneven spacing: CO = W0 with exact tangents
-    co = parameterise(Q, "CO", tangents=T)
-    w0 = parameterise(Q, "W0", tangents=T)
-    assert np.allclose(co.params, w0.params, atol=1e-13)
+    co = parameterise(Q, parameterisation="CO", tangents=T)
+    w0 = parameterise(Q, parameterisation="W0", tangents=T)
+    assert np.allclose(co.parameters, w0.parameters, atol=1e-13)
     assert np.allclose([co.tau0, co.tau1], [w0.tau0, w0.tau1], atol=1e-12)
 
 
@@ -165,20 +165,20 @@ def test_co_domain_error():
     # d_2 . e_1 = 0 at point 1 (a 135 deg turn): unstable (Table 3.2)
     Q = np.array([[0, 0, 0], [1, 0, 0], [0.5, 0.5, 0], [0, 2, 0.0]])
     with pytest.raises(MethodDomainError, match="CO is unstable/degenerate at point 1"):
-        parameterise(Q, "CO")
+        parameterise(Q, parameterisation="CO")
 
 
 def test_segment_methods_params_and_own_magnitudes():
     Q, T = circle_points(CASE2)
     for m in SEGMENT_METHODS:
-        r = parameterise(Q, m, tangents=T)
-        d = np.diff(r.params)
-        assert r.params[0] == 0 and r.params[-1] == 1 and np.all(d > 0)
+        r = parameterise(Q, parameterisation=m, tangents=T)
+        d = np.diff(r.parameters)
+        assert r.parameters[0] == 0 and r.parameters[-1] == 1 and np.all(d > 0)
         # C1 rule (3.2): a_k / Delta_k = b_{k-1} / Delta_{k-1}
         assert np.allclose(r.a[1:] / d[1:], r.b[:-1] / d[:-1])
         assert r.tau0 == pytest.approx(r.a[0] / d[0]) and r.tau1 == pytest.approx(r.b[-1] / d[-1])
-    fs = parameterise(Q, "FSimp", tangents=T)
-    assert np.allclose(fs.params, parameterise(Q, "CL").params)
+    fs = parameterise(Q, parameterisation="FSimp", tangents=T)
+    assert np.allclose(fs.parameters, parameterise(Q, parameterisation="CL").parameters)
     c = np.linalg.norm(np.diff(Q, axis=0), axis=1).sum()
     assert fs.tau0 == pytest.approx(1.2 * c) and fs.tau1 == pytest.approx(1.2 * c)
 
@@ -188,30 +188,31 @@ def test_closed_parameterisations():
     for m in PARAMETERISATIONS:
         if m == "Custom":
             continue
-        r = parameterise(Q, m, tangents=T, closed=True)
-        assert r.params.shape == (9,)
-        assert np.allclose(r.params, np.linspace(0, 1, 9), atol=1e-13), m
+        r = parameterise(Q, parameterisation=m, tangents=T, closed=True)
+        assert r.parameters.shape == (9,)
+        assert np.allclose(r.parameters, np.linspace(0, 1, 9), atol=1e-13), m
     R = np.array([[0, 0, 0], [2, 0, 0], [2, 1, 0], [0, 1, 0.0]])
-    assert np.allclose(parameterise(R, "CL", closed=True).params, [0, 1 / 3, 1 / 2, 5 / 6, 1])
+    assert np.allclose(parameterise(R, parameterisation="CL", closed=True).parameters, [0, 1 / 3, 1 / 2, 5 / 6, 1])
 
 
 def test_custom_and_errors():
     Q = np.eye(3)
-    assert np.allclose(parameterise(Q, "Custom", custom=[2, 3, 6]).params, [0, 0.25, 1])
+    assert np.allclose(parameterise(Q, parameterisation="Custom", parameters=[2, 3, 6]).parameters, [0, 0.25, 1])
     with pytest.raises(InputError):
-        parameterise(Q, "Custom")
+        parameterise(Q, parameterisation="Custom")
     with pytest.raises(InputError, match="strictly increasing"):
-        parameterise(Q, "Custom", custom=[0, 0, 1])
+        parameterise(Q, parameterisation="Custom", parameters=[0, 0, 1])
     with pytest.raises(InputError, match="expected 3"):
-        parameterise(Q, "Custom", custom=[0, 1])
+        parameterise(Q, parameterisation="Custom", parameters=[0, 1])
     with pytest.raises(InputError, match="valid: ES, CL"):
-        parameterise(Q, "Chord")
+        parameterise(Q, parameterisation="Chord")
     with pytest.raises(NurbsError, match="tangent"):
-        parameterise(Q, "W1")
+        parameterise(Q, parameterisation="W1")
 
 
 # ------------------------------------------------------------------ tangents
-from nurbs_wb.core.tangents import TANGENT_METHODS, estimate_tangents  # noqa: E402
+from nurbs_wb.core.tangents import (TANGENT_METHODS, estimate_tangents,  # noqa: E402
+                                    estimate_tangents_with_warnings)
 
 
 def tilted(P):
@@ -222,30 +223,30 @@ def tilted(P):
 def test_circle_tangents_exact_on_circle_including_ends():
     Q, T = circle_points(CASE2)
     Qt, R = tilted(Q)
-    assert np.allclose(estimate_tangents(Qt, "circle"), T @ R.T, atol=1e-13)
+    assert np.allclose(estimate_tangents(Qt, tangent_method="circle"), T @ R.T, atol=1e-13)
     a = np.sort(np.random.default_rng(4).uniform(0, 2 * np.pi, 9))
     Q, T = circle_points(a)
-    assert np.allclose(estimate_tangents(Q, "circle", closed=True), T, atol=1e-13)
-    assert np.allclose(estimate_tangents(Q, "bessel", closed=True), T, atol=0.1)
+    assert np.allclose(estimate_tangents(Q, tangent_method="circle", closed=True), T, atol=1e-13)
+    assert np.allclose(estimate_tangents(Q, tangent_method="bessel", closed=True), T, atol=0.1)
 
 
 def test_tangents_on_lines_and_degenerate_data():
     L = np.c_[[0, 1, 3, 3.5, 6.0], np.zeros(5), np.zeros(5)]
     for m in TANGENT_METHODS:
-        assert np.allclose(estimate_tangents(L, m), [[1, 0, 0]] * 5)
-        assert np.allclose(estimate_tangents(L[:2], m), [[1, 0, 0]] * 2)
+        assert np.allclose(estimate_tangents(L, tangent_method=m), [[1, 0, 0]] * 5)
+        assert np.allclose(estimate_tangents(L[:2], tangent_method=m), [[1, 0, 0]] * 2)
     hairpin = np.array([[0, 0, 0], [1, 0, 0], [0, 0, 0.0], [0, 1, 0]])
-    t, w = estimate_tangents(hairpin[:3], "circle", return_warnings=True)
+    t, w = estimate_tangents_with_warnings(hairpin[:3], tangent_method="circle")
     assert np.all(np.isfinite(t)) and np.allclose(np.linalg.norm(t, axis=1), 1)
     assert w and "point 1" in w[0]
     with pytest.raises(InputError, match="circle, bessel"):
-        estimate_tangents(L, "spline")
+        estimate_tangents(L, tangent_method="spline")
 
 
 def test_co_own_uses_end_circles_only():
     Q = np.c_[np.linspace(0, 3, 9), np.sin(np.linspace(0, 3, 9)), np.zeros(9)]
-    r1 = parameterise(Q, "CO")
-    r2 = parameterise(Q, "CO", tangents=estimate_tangents(Q, "circle"))
+    r1 = parameterise(Q, parameterisation="CO")
+    r2 = parameterise(Q, parameterisation="CO", tangents=estimate_tangents(Q, tangent_method="circle"))
     assert (r1.tau0, r1.tau1) == pytest.approx((r2.tau0, r2.tau1), rel=1e-14)
 
 
@@ -261,10 +262,11 @@ def _wavy_stack(B=4, N=9):
 def test_tangents_of_a_stack_equal_curve_by_curve(method, closed):
     G = _wavy_stack()
     G[2, 4] = G[2, 2]                       # curve 2 doubles back at point 3
-    T, w = estimate_tangents(G, method, closed, return_warnings=True, label="row")
+    T, w = estimate_tangents_with_warnings(G, tangent_method=method, closed=closed,
+                                          label="row")
     assert T.shape == G.shape
     for b in range(len(G)):
-        Tb, wb = estimate_tangents(G[b], method, closed, return_warnings=True)
+        Tb, wb = estimate_tangents_with_warnings(G[b], tangent_method=method, closed=closed)
         assert np.allclose(T[b], Tb, rtol=0, atol=1e-15)
         assert ["row %d: %s" % (b, x) for x in wb] == [x for x in w if x.startswith("row %d:" % b)]
     assert any(x.startswith("row 2: tangent undefined") for x in w)
@@ -273,15 +275,15 @@ def test_tangents_of_a_stack_equal_curve_by_curve(method, closed):
 def test_parameterise_a_stack_equals_curve_by_curve():
     from nurbs_wb.core.parameterisation import PARAMETERISATIONS
     G = _wavy_stack()
-    T = estimate_tangents(G, "circle")
+    T = estimate_tangents(G, tangent_method="circle")
     for method in PARAMETERISATIONS:
         if method == "Custom":
             continue
-        rs = parameterise(G, method, T)
-        assert rs.params.shape == G.shape[:2]
+        rs = parameterise(G, parameterisation=method, tangents=T)
+        assert rs.parameters.shape == G.shape[:2]
         for b in range(len(G)):
-            r = parameterise(G[b], method, T[b])
-            assert np.allclose(rs.params[b], r.params, rtol=0, atol=1e-15), method
+            r = parameterise(G[b], parameterisation=method, tangents=T[b])
+            assert np.allclose(rs.parameters[b], r.parameters, rtol=0, atol=1e-15), method
             if r.tau0 is not None:
                 assert np.isclose(rs.tau0[b], r.tau0, rtol=1e-13)
                 assert np.isclose(rs.tau1[b], r.tau1, rtol=1e-13)
@@ -289,10 +291,10 @@ def test_parameterise_a_stack_equals_curve_by_curve():
 
 def test_domain_error_in_a_stack_names_curve_and_segment():
     G = _wavy_stack()
-    T = estimate_tangents(G, "circle")
+    T = estimate_tangents(G, tangent_method="circle")
     T[1, 5] = -T[1, 5]                       # phi > 90 deg on curve 1, segment 4
     with pytest.raises(MethodDomainError, match="curve 1, segment 4"):
-        parameterise(G, "W1", T)
+        parameterise(G, parameterisation="W1", tangents=T)
 
 
 def test_w1_plain_newton_and_bracketed_roots_agree():

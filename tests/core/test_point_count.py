@@ -32,11 +32,11 @@ def test_table_5_3_counts_from_closed_form_winding(k1, n):
 
 def test_resample_errors_vanish_at_data_and_decrease_with_n():
     g = GCS(3.141, 1.0, 1.0, 1.0)
-    r6, r5 = resample(g, 6), resample(g, 5)
+    r6, r5 = resample(g, 6)[1], resample(g, 5)[1]
     assert np.allclose(r6.positional.errors[:, 0], 0, atol=1e-12)
     assert r6.max_positional_error < r5.max_positional_error
     assert r6.max_curvature_error < r5.max_curvature_error
-    assert r6.build.tangent_source == "given"
+    assert r6.curve_record.tangent_source == "given"
 
 
 def test_count_for_tolerance_is_the_smallest_passing_count():
@@ -81,7 +81,7 @@ def test_straight_source_has_no_relative_curvature_error():
     line = AnalyticCurve(lambda t: np.stack([t, 2 * t], 1),
                          lambda t: np.stack([1 + 0 * t, 2 + 0 * t], 1),
                          lambda t: np.zeros((np.size(t), 2)), 0.0, 1.0)
-    r = resample(line, 4)
+    r = resample(line, 4)[1]
     assert r.max_curvature_error is None and r.max_positional_error < 1e-12
     assert any("undefined" in w for w in r.warnings)
     tc = count_for_tolerance(line, curvature_tol=1.0)
@@ -95,4 +95,4 @@ def test_tolerance_search_reports_a_method_that_cannot_apply():
     from nurbs_wb.core.point_count import count_for_tolerance
     from nurbs_wb.errors import MethodDomainError
     with pytest.raises(MethodDomainError, match="convex"):
-        count_for_tolerance(GCS(24.0, -0.58, 0.16, -0.65), 1e-3, spacing="mia", n_max=40)
+        count_for_tolerance(GCS(24.0, -0.58, 0.16, -0.65), positional_tol=1e-3, spacing="mia", n_max=40)

@@ -21,7 +21,7 @@ def wavy_grid(R=6, C=7):
 
 
 def max_rel_residual(surf, build, Q):
-    uu, vv = np.meshgrid(build.params_u, build.params_v, indexing="ij")
+    uu, vv = np.meshgrid(build.parameters_u, build.parameters_v, indexing="ij")
     return np.abs(surf.evaluate(uu, vv) - Q).max() / np.abs(Q).max()
 
 
@@ -63,13 +63,13 @@ def test_other_knots_and_degrees(knots, degree):
 
 def test_reconciled_parameters_are_row_and_column_means():
     Q = wavy_grid()
-    s, t, _ = reconcile_parameters(Q, "CL")
-    cols = [parameterise(Q[:, l], "CL").params for l in range(Q.shape[1])]
-    rows = [parameterise(Q[k], "CL").params for k in range(Q.shape[0])]
+    s, t, _ = reconcile_parameters(Q, parameterisation="CL")
+    cols = [parameterise(Q[:, l], parameterisation="CL").parameters for l in range(Q.shape[1])]
+    rows = [parameterise(Q[k], parameterisation="CL").parameters for k in range(Q.shape[0])]
     np.testing.assert_allclose(s, np.mean(cols, axis=0), atol=1e-15)
     np.testing.assert_allclose(t, np.mean(rows, axis=0), atol=1e-15)
     _, build = interpolate_surface(Q, parameterisation="CL")
-    np.testing.assert_allclose(build.params_u, s)
+    np.testing.assert_allclose(build.parameters_u, s)
     np.testing.assert_allclose(build.knots_u, make_knots(s, 3, "natural", True))
 
 
@@ -90,7 +90,7 @@ def bicubic_case(R=5, C=6, seed=1):
 @pytest.mark.parametrize("shape", [(2, 2), (3, 2), (5, 6), (9, 4)])
 def test_true_derivatives_and_twists_reproduce_a_bicubic_spline(shape):
     true, Q, s, t, Du, Dv, T = bicubic_case(*shape)
-    surf, build = interpolate_surface(Q, params=(s, t), cross_derivatives=(Du, Dv), twists=T)
+    surf, build = interpolate_surface(Q, parameters=(s, t), cross_derivatives=(Du, Dv), twists=T)
     np.testing.assert_allclose(surf.poles, true.poles, atol=1e-11 * np.abs(true.poles).max())
     assert build.twist_method == "given" and build.magnitudes == "given"
     np.testing.assert_allclose(build.twists, T)
@@ -140,9 +140,9 @@ def test_bad_options_are_rejected():
     with pytest.raises(InputError, match="at least"):
         interpolate_surface(Q[:3], constrained=False, degree=3)
     with pytest.raises(InputError):
-        interpolate_surface(Q, params=(np.linspace(0, 1, 5), np.linspace(0, 1, 7)))
+        interpolate_surface(Q, parameters=(np.linspace(0, 1, 5), np.linspace(0, 1, 7)))
     with pytest.raises(InputError, match="increasing"):
-        interpolate_surface(Q, params=(np.r_[0, .5, .4, .6, .8, 1], np.linspace(0, 1, 7)))
+        interpolate_surface(Q, parameters=(np.r_[0, .5, .4, .6, .8, 1], np.linspace(0, 1, 7)))
     with pytest.raises(InputError, match="cross_derivatives"):
         interpolate_surface(Q, cross_derivatives=(np.zeros((2, 3, 3)), np.zeros((6, 2, 3))))
     with pytest.raises(InputError, match="twists"):
@@ -207,7 +207,7 @@ def _cross_by_curves(Q, s, t, par, mag, tangent_method="circle"):
 def test_batched_cross_derivatives_equal_curve_by_curve(mag, par):
     from nurbs_wb.core.surface_interpolate import estimate_cross_derivatives, reconcile_parameters
     Q = wavy_grid(7, 6)
-    s, t, _ = reconcile_parameters(Q, par)
+    s, t, _ = reconcile_parameters(Q, parameterisation=par)
     Du, Dv, _ = estimate_cross_derivatives(Q, s, t, parameterisation=par, magnitudes=mag)
     rDu, rDv = _cross_by_curves(Q, s, t, par, mag)
     scale = np.abs(rDu).max() + np.abs(rDv).max()
@@ -223,10 +223,10 @@ def test_batched_reconciled_parameters_equal_curve_by_curve(par):
 
     def one(q):
         T = estimate_tangents(q) if par in W_FAMILY else None
-        return parameterise(q, par, tangents=T).params
+        return parameterise(q, parameterisation=par, tangents=T).parameters
     s_ref = np.mean([one(Q[:, l]) for l in range(Q.shape[1])], axis=0)
     t_ref = np.mean([one(Q[k]) for k in range(Q.shape[0])], axis=0)
-    s, t, _ = reconcile_parameters(Q, par)
+    s, t, _ = reconcile_parameters(Q, parameterisation=par)
     assert np.allclose(s, s_ref, rtol=0, atol=1e-15)
     assert np.allclose(t, t_ref, rtol=0, atol=1e-15)
 
@@ -242,7 +242,7 @@ def test_zero_twist_poles_from_column_basis_and_added_twists_equal_direct_solves
     from nurbs_wb.core.magnitudes import end_derivative_basis
     from nurbs_wb.core.surface_interpolate import estimate_cross_derivatives, reconcile_parameters
     Q = wavy_grid(7, 5)
-    s, t, _ = reconcile_parameters(Q, "W1")
+    s, t, _ = reconcile_parameters(Q, parameterisation="W1")
     ku, kv = make_knots(s, 3, "natural", True), make_knots(t, 3, "natural", True)
     layout = ConstrainedLayout(s, t, (3, 3), ku, kv)
     Du, Dv, _ = estimate_cross_derivatives(Q, s, t)

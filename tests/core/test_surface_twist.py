@@ -63,12 +63,12 @@ def biquadratic_data(su, sv, seed=2, power=1.0):
 @pytest.mark.parametrize("spans", range(2, 8))
 def test_improved_recovers_true_twists_of_biquadratic_data(spans):
     Q, params, cross, T = biquadratic_data(spans, spans)
-    _, build = interpolate_surface(Q, params=params, cross_derivatives=cross, twist="improved")
+    _, build = interpolate_surface(Q, parameters=params, cross_derivatives=cross, twist="improved")
     assert build.lam == tw.lambda_s(spans)
     assert np.abs(build.twists - T).max() <= 1e-12 * np.abs(T).max()
     # ... while Adini is not exact there, and Bessel (parabolic) is
     assert np.abs(build.adini_twists - T).max() > 1e-3
-    _, bes = interpolate_surface(Q, params=params, cross_derivatives=cross, twist="bessel")
+    _, bes = interpolate_surface(Q, parameters=params, cross_derivatives=cross, twist="bessel")
     assert np.abs(bes.twists - T).max() <= 1e-11 * max(1.0, np.abs(T).max())
 
 
@@ -76,21 +76,21 @@ def test_improved_recovers_true_twists_of_biquadratic_data(spans):
 def test_improved_exact_on_rectangular_span_counts(su, sv):
     """The [D] generalisation λ = 1 - (1+α_u)(1+α_v)/4 is exact too."""
     Q, params, cross, T = biquadratic_data(su, sv, seed=5)
-    _, build = interpolate_surface(Q, params=params, cross_derivatives=cross, twist="improved")
+    _, build = interpolate_surface(Q, parameters=params, cross_derivatives=cross, twist="improved")
     assert np.abs(build.twists - T).max() <= 1e-11 * max(1.0, np.abs(T).max())
 
 
 def test_single_patch_improved_equals_adini():
     Q, params, cross, T = biquadratic_data(1, 1, seed=3)
-    _, imp = interpolate_surface(Q, params=params, cross_derivatives=cross, twist="improved")
-    _, ada = interpolate_surface(Q, params=params, cross_derivatives=cross, twist="adini")
+    _, imp = interpolate_surface(Q, parameters=params, cross_derivatives=cross, twist="improved")
+    _, ada = interpolate_surface(Q, parameters=params, cross_derivatives=cross, twist="adini")
     np.testing.assert_array_equal(imp.twists, ada.twists)
     assert np.abs(ada.twists - T).max() > 1e-3
 
 
 def test_improved_beats_adini_on_non_uniform_biquadratic_data():
     Q, params, cross, T = biquadratic_data(5, 5, seed=4, power=1.3)
-    _, imp = interpolate_surface(Q, params=params, cross_derivatives=cross, twist="improved")
+    _, imp = interpolate_surface(Q, parameters=params, cross_derivatives=cross, twist="improved")
     e_imp = np.linalg.norm(imp.twists - T, axis=1)
     e_ada = np.linalg.norm(imp.adini_twists - T, axis=1)
     assert np.all(e_imp < e_ada / 5)
@@ -110,7 +110,7 @@ def test_adini_formula_matches_coons_patch_twist():
     """(2.50): the Adini twist is the uv-derivative of the corner Coons patch."""
     Q, params, cross, _ = biquadratic_data(3, 4, seed=7, power=1.2)
     s, t = params
-    surf, build = interpolate_surface(Q, params=params, cross_derivatives=cross, twist="zero")
+    surf, build = interpolate_surface(Q, parameters=params, cross_derivatives=cross, twist="zero")
     h = 1e-5
 
     def coons(c, up, vp):

@@ -25,7 +25,7 @@ def occ_interpolant(Q, params, d0, d1):
 def test_constrained_cubic_equals_occ(method, mag):
     Q = data()
     curve, b = interpolate_curve(Q, parameterisation=method, magnitudes=mag)
-    occ = curve_from_part(occ_interpolant(Q, b.params, *b.end_derivatives))
+    occ = curve_from_part(occ_interpolant(Q, b.parameters, *b.end_derivatives))
     assert occ.degree == 3
     assert np.allclose(occ.knots, curve.knots, atol=1e-14)
     scale = np.abs(curve.poles).max()
@@ -44,7 +44,7 @@ def test_curve_to_part_round_trip_open_and_periodic():
     closed, b = interpolate_curve(C, closed=True)
     bs = curve_to_part(closed)
     assert bs.isPeriodic() and bs.isClosed()
-    for x in b.params[1:]:
+    for x in b.parameters[1:]:
         p = bs.value(float(x))
         assert np.allclose([p.x, p.y, p.z], closed.evaluate(x), atol=1e-12)
     assert bs.Continuity in ("C2", "CN")

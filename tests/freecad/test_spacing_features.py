@@ -162,7 +162,7 @@ def test_closed_edges_full_circle_and_periodic_bspline():
     s = edge_source(circle)
     assert s.length == pytest.approx(4 * math.pi, rel=1e-12)
     from nurbs_wb.core.spacing import space_points
-    r = space_points(s, 9, "cpd")
+    r = space_points(s, 9, spacing="cpd")[1]
     assert np.allclose(r.lengths, np.linspace(0, s.length, 9), atol=1e-10)
     bs = Part.BSplineCurve()
     bs.interpolate([V(0, 0, 0), V(2, 1, 0), V(3, 3, 0), V(1, 4, 0), V(-1, 2, 0)],
@@ -171,5 +171,5 @@ def test_closed_edges_full_circle_and_periodic_bspline():
     s = edge_source(e)
     assert s.kind == "bspline"
     assert s.length == pytest.approx(e.Length, rel=1e-9)
-    r = space_points(s, 12, "cpd")
+    r = space_points(s, 12, spacing="cpd")[1]
     assert r.condition < 1e-9

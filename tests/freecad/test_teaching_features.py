@@ -87,15 +87,15 @@ DATA = np.column_stack([np.cos(_t) * (1 + 0.3 * np.sin(3 * _t)), np.sin(_t), 0.2
 
 @pytest.mark.parametrize("continuity", ["C0", "C1", "C2"])
 def test_lsq_equals_occ_approximate_with_the_same_knots(continuity):
-    _, rec = approximate_curve(DATA, 10, 3, "CL")
+    _, rec = approximate_curve(DATA, 10, degree=3, parameterisation="CL")
     bs = Part.BSplineCurve()
-    bs.approximate(Points=to_vectors(DATA), Parameters=[float(u) for u in rec.params],
+    bs.approximate(Points=to_vectors(DATA), Parameters=[float(u) for u in rec.parameters],
                    DegMin=3, DegMax=3, Continuity=continuity, Tolerance=1e-2)
     occ = curve_from_part(bs)
-    mine, rec2 = approximate_curve(DATA, occ.n_poles, 3, params=rec.params, knots=occ.knots,
+    mine, rec2 = approximate_curve(DATA, occ.n_poles, degree=3, parameters=rec.parameters, knots=occ.knots,
                                    interpolate_ends=True)
     assert np.max(np.abs(mine.poles - occ.poles)) < 1e-10
-    occ_rms = np.sqrt(np.mean(np.linalg.norm(occ.evaluate(rec.params) - DATA, axis=1) ** 2))
+    occ_rms = np.sqrt(np.mean(np.linalg.norm(occ.evaluate(rec.parameters) - DATA, axis=1) ** 2))
     assert abs(rec2.rms_residual - occ_rms) < 1e-12
 
 
@@ -103,13 +103,13 @@ def test_lsq_differs_from_occ_where_settings_differ():
     """OCC picks uniform knots (and adds poles until its tolerance holds); we use averaging
     knots (9.68).  Same pole count, same parameters: the difference is reported."""
     bs = Part.BSplineCurve()
-    _, rec = approximate_curve(DATA, 10, 3, "CL")
-    bs.approximate(Points=to_vectors(DATA), Parameters=[float(u) for u in rec.params],
+    _, rec = approximate_curve(DATA, 10, degree=3, parameterisation="CL")
+    bs.approximate(Points=to_vectors(DATA), Parameters=[float(u) for u in rec.parameters],
                    DegMin=3, DegMax=3, Continuity="C2", Tolerance=1e-1)
     occ = curve_from_part(bs)
-    mine, rec2 = approximate_curve(DATA, occ.n_poles, 3, params=rec.params)
+    mine, rec2 = approximate_curve(DATA, occ.n_poles, degree=3, parameters=rec.parameters)
     gap = np.max(np.linalg.norm(mine.evaluate(T) - occ.evaluate(T), axis=1))
-    occ_res = np.linalg.norm(occ.evaluate(rec.params) - DATA, axis=1)
+    occ_res = np.linalg.norm(occ.evaluate(rec.parameters) - DATA, axis=1)
     print("\nLSQ vs OCC approximate (%d poles, C2): max curve distance %.4g; RMS ours %.4g, "
           "OCC %.4g; OCC knots %s" % (occ.n_poles, gap, rec2.rms_residual,
                                       np.sqrt(np.mean(occ_res ** 2)), bs.getKnots()))
@@ -251,7 +251,7 @@ def test_nurbs_objects_refuse_bad_data(doc):
 def test_approximated_curve_inputs_and_outputs(doc, reopen, tmp_path):
     a = make_approximated_curve(DATA, 12, 3, "Cent", doc=doc)
     assert_valid(a)
-    _, rec = approximate_curve(DATA, 12, 3, "Cent")
+    _, rec = approximate_curve(DATA, 12, degree=3, parameterisation="Cent")
     assert abs(a.MaxResidual - rec.max_residual) < 1e-14 and a.NumberOfDataPoints == 60
     assert len(a.Residuals) == 60
     csv = tmp_path / "pts.csv"
