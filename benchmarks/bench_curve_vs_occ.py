@@ -58,7 +58,7 @@ def run(max_exp=6):
         reps = 7 if n <= 10 ** 4 else (5 if n <= 10 ** 5 else 3)
         Q = points(n)
         _, b = interpolate_curve(Q, parameterisation="CL", magnitudes="TCL")
-        P = b.params.tolist()
+        P = b.parameters.tolist()
         d0, d1 = (FreeCAD.Vector(*d) for d in b.end_derivatives.tolist())
         V = [FreeCAD.Vector(*p) for p in Q.tolist()]
 

@@ -8,7 +8,7 @@ inflecting spiral of Table 5.2 follows with CPD and ICPD (10 points).
 """
 import FreeCAD
 
-from nurbs_wb.core.spacing import SPACING_METHODS
+from nurbs_wb.core.methods import ids as method_ids
 from nurbs_wb.features.gcs_curve import make_gcs_curve
 from nurbs_wb.features.resampled_curve import make_resampled_curve
 
@@ -53,7 +53,7 @@ def build(doc, out_dir):
              "(10 points), W1 + FO:"]
     group = doc.addObject("App::DocumentObjectGroup", "SpacingDemo")
     group.Label = "Spacing demo (thesis Ch.5)"
-    lines += _row(doc, group, TABLE_5_1, SPACING_METHODS, 8, (1.5, 0.0), "T5.1")
+    lines += _row(doc, group, TABLE_5_1, method_ids("spacing"), 8, (1.5, 0.0), "T5.1")
     lines += _row(doc, group, TABLE_5_2, ("distance", "weighted", "cpd", "icpd"), 10,
                   (20.0, -20.0), "T5.2")
     doc.recompute()

@@ -89,7 +89,7 @@ def occ_interpolant(points, build, mode=None):
     occ = Part.BSplineCurve()
     if mode == "same-system":
         d0, d1 = to_vectors(build.end_derivatives)
-        occ.interpolate(Points=to_vectors(Q), Parameters=[float(s) for s in build.params],
+        occ.interpolate(Points=to_vectors(Q), Parameters=[float(s) for s in build.parameters],
                         InitialTangent=d0, FinalTangent=d1, Scale=False)
     else:
         if build.closed:

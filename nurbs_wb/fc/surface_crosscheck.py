@@ -46,8 +46,8 @@ def surface_crosscheck(grid, surface, build, max_samples=MAX_SAMPLES):
     except Exception as exc:  # Part.OCCError and friends: report, don't fail the surface
         return dict(max_deviation=nan, relative_deviation=nan, mean_deviation=nan, samples=0,
                     note="OCC interpolation failed: %s" % exc, occ_surface=None)
-    us = _sample_params(np.asarray(build.params_u), max_samples)
-    vs = _sample_params(np.asarray(build.params_v), max_samples)
+    us = _sample_params(np.asarray(build.parameters_u), max_samples)
+    vs = _sample_params(np.asarray(build.parameters_v), max_samples)
     pts = surface.evaluate_grid(us, vs).reshape(-1, 3)
     dist = np.empty(len(pts))
     for i, p in enumerate(pts):

@@ -10,8 +10,8 @@ that need tangents (FSimp, W*) use tangents estimated by the circle method
 """
 import numpy as np
 
-from nurbs_wb.core.approximate import KNOT_METHODS, approximate_curve
-from nurbs_wb.core.parameterisation import PARAMETERISATIONS, TANGENT_METHODS_NEEDED
+from nurbs_wb.core import methods
+from nurbs_wb.core.approximate import approximate_curve
 from nurbs_wb.errors import InputError
 from nurbs_wb.features.base import FeatureProxy, attach_view_provider, add_feature, add_properties, set_enumeration
 from nurbs_wb.fc.convert import curve_to_part, to_array, to_vector
@@ -45,7 +45,8 @@ PROPERTIES = (
      "Number of control points (<= number of data points)"),
     ("App::PropertyIntegerConstraint", "Degree", "Approximation", "Degree"),
     ("App::PropertyEnumeration", "Parameterisation", "Approximation",
-     "How the data parameters are chosen (Custom: Parameters)"),
+     "How the data parameters are chosen (Custom: Parameters): "
+     + methods.choices_text("param", "approx")),
     ("App::PropertyFloatList", "Parameters", "Approximation",
      "One parameter per data point for the Custom parameterisation"),
     ("App::PropertyFloatList", "PointWeights", "Approximation",
@@ -53,8 +54,7 @@ PROPERTIES = (
     ("App::PropertyBool", "InterpolateEnds", "Approximation",
      "Pass exactly through the first and last data point"),
     ("App::PropertyEnumeration", "KnotMethod", "Approximation",
-     "averaging: Piegl-Tiller (9.68); resampled: (9.8) on resampled "
-     "parameters; auto: (9.68) unless ill-conditioned"),
+     "Knot rule: " + methods.choices_text("knots", "approx")),
     ("App::PropertyFloat", "MaxResidual", "Result",
      "Largest distance from a data point to its curve point"),
     ("App::PropertyFloat", "RMSResidual", "Result", "RMS of the distances"),
@@ -76,10 +76,18 @@ class ApproximatedCurve(FeatureProxy):
         add_properties(obj, PROPERTIES, OUTPUTS)
         obj.NumberOfPoles = (8, 2, 100000, 1)
         obj.Degree = (3, 1, 25, 1)
-        set_enumeration(obj, "Parameterisation", PARAMETERISATIONS, "CL")
+        set_enumeration(obj, "Parameterisation", methods.ids("param", "approx"), "CL")
         obj.InterpolateEnds = True
-        set_enumeration(obj, "KnotMethod", KNOT_METHODS, "auto")
+        set_enumeration(obj, "KnotMethod", methods.ids("knots", "approx"), "auto")
         obj.Proxy = self
+
+    def onDocumentRestored(self, obj):
+        super().onDocumentRestored(obj)
+        # documents saved before a knot rule was renamed ("averaging" is "averaged-ls")
+        choices = methods.ids("knots", "approx")
+        if tuple(obj.getEnumerationsOfProperty("KnotMethod")) != choices:
+            set_enumeration(obj, "KnotMethod", choices,
+                            methods.current_id("knots", str(obj.KnotMethod)))
 
     def execute(self, obj):
         Q = data_points(obj)
@@ -90,14 +98,15 @@ class ApproximatedCurve(FeatureProxy):
             if len(params) != len(Q):
                 raise InputError("the Custom parameterisation needs one parameter per data "
                                  "point (%d), %d given in Parameters" % (len(Q), len(params)))
-        elif method in TANGENT_METHODS_NEEDED:
+        elif methods.get("param", method).needs_tangents:
             from nurbs_wb.core.tangents import estimate_tangents
-            tangents = estimate_tangents(Q, "circle")
+            tangents = estimate_tangents(Q, tangent_method="circle")
         weights = list(obj.PointWeights) or None
-        curve, rec = approximate_curve(Q, obj.NumberOfPoles, obj.Degree, method,
-                                       params=params, tangents=tangents, weights=weights,
+        curve, rec = approximate_curve(Q, obj.NumberOfPoles, degree=obj.Degree,
+                                       parameterisation=method, parameters=params,
+                                       tangents=tangents, weights=weights,
                                        interpolate_ends=obj.InterpolateEnds,
-                                       knot_method=obj.KnotMethod)
+                                       knots=methods.current_id("knots", obj.KnotMethod))
         obj.Shape = curve_to_part(curve).toShape()
         obj.MaxResidual = rec.max_residual
         obj.RMSResidual = rec.rms_residual

@@ -27,11 +27,8 @@ import os
 import numpy as np
 
 
+from nurbs_wb.core import methods
 from nurbs_wb.core.interpolate import interpolate_curve
-from nurbs_wb.core.knots import KNOT_METHODS
-from nurbs_wb.core.magnitudes import MAGNITUDES
-from nurbs_wb.core.parameterisation import PARAMETERISATIONS
-from nurbs_wb.core.tangents import TANGENT_METHODS
 from nurbs_wb.errors import InputError, NurbsError
 from nurbs_wb.features.base import (FeatureProxy, add_feature, attach_view_provider,
                                     finite_or_minus_one,
@@ -46,36 +43,14 @@ from nurbs_wb.io.points_file import read_points
 TYPE = "NurbsWB::InterpolatedCurve"
 END_TANGENT_MODES = ("Estimated", "Typed", "FromAdjacentEdges")
 
-PARAMETERISATION_TEXT = {
-    "ES": "equally spaced (2.18)", "CL": "chord length (2.19)",
-    "Cent": "centripetal, Lee (2.20)", "Geom": "geometric mean of ES/CL/Cent (2.21)",
-    "Harm": "harmonic mean of ES/CL/Cent (2.22)", "CA": "circular arc (2.23)-(2.25)",
-    "FSimp": "Farin simple, a=b=1.2c (2.29)", "W0": "Ball orthogonal W=0 (3.13)-(3.14)",
-    "W0RP": "W=0 relaxed planar (3.15)-(3.16)", "W0RC": "W=0 relaxed circular (3.17)-(3.18)",
-    "CO": "circle orthogonal, Cripps & Ball (3.19)-(3.21)",
-    "W1": "Ball orthogonal W=1 (3.22)-(3.24), the thesis recommendation",
-    "W2a": "W=2a (3.25)-(3.28), only below 36.9 deg", "W2b": "W=2b = Farin sophisticated "
-    "(2.33)-(2.34)", "W2c": "W=2c (3.29)-(3.30)", "Custom": "the CustomParameters list",
-}
-MAGNITUDE_TEXT = {
-    "TCL": "total chord length (2.36)", "TAL": "total arc length of CA (2.37)",
-    "FSimp": "Farin simple 1.2c/Delta (2.38)-(2.39)",
-    "Own": "the parameterisation's own end values (3.4)-(3.5)",
-    "FO": "force orthogonality at the ends, Ball (3.31)-(3.37), the thesis recommendation",
-    "Custom": "CustomEndMagnitudes (or the lengths of typed end tangents)",
-}
-KNOT_TEXT = {"natural": "data parameters as knots, de Boor (2.45)/(2.46), the thesis default",
-             "averaged": "Piegl-Tiller averaging (2.44)", "uniform": "equally spaced (2.43)"}
-TANGENT_TEXT = {"circle": "tangent of the circle through three consecutive points",
-                "bessel": "Bessel (chord-length parabola) tangents"}
-
 OUTPUTS = ("NumberOfPoints", "DataPoints", "DataParameters", "KnotVector", "EndMagnitudes",
            "TangentSource", "CrossCheckDeviation", "CrossCheckRelative",
            "CrossCheckPoleDifference", "CrossCheckMode", "CrossCheckPerSpan", "Warnings")
 
 
-def _choices_tip(title, ids, text):
-    return "%s: %s" % (title, "; ".join("%s = %s" % (i, text.get(i, i)) for i in ids))
+def _choices_tip(title, kind):
+    """Tooltip of a method enumeration: the registry's plain-words choices."""
+    return "%s: %s" % (title, methods.choices_text(kind, "curve"))
 
 
 # Property table: (type, name, group, tooltip).  Read by _add_properties
@@ -93,13 +68,11 @@ PROPERTIES = (
     ("App::PropertyBool", "IncludeConstruction", "Source",
      "Also read the construction lines/arcs of linked sketches (points always count)"),
     ("App::PropertyEnumeration", "Parameterisation", "Interpolation",
-     _choices_tip("Data parameterisation (thesis Ch.2-3)", PARAMETERISATIONS,
-                  PARAMETERISATION_TEXT)),
+     _choices_tip("Data parameterisation (thesis Ch.2-3)", "param")),
     ("App::PropertyEnumeration", "Magnitudes", "Interpolation",
-     _choices_tip("End derivative magnitudes of a constrained curve (thesis §2.3)",
-                  MAGNITUDES, MAGNITUDE_TEXT)),
+     _choices_tip("End derivative magnitudes of a constrained curve (thesis §2.3)", "mag")),
     ("App::PropertyEnumeration", "Knots", "Interpolation",
-     _choices_tip("Knot vector (thesis §2.6)", KNOT_METHODS, KNOT_TEXT)),
+     _choices_tip("Knot vector (thesis §2.6)", "knots")),
     ("App::PropertyIntegerConstraint", "Degree", "Interpolation",
      "Degree of the B-spline (3 = cubic, the thesis's choice)"),
     ("App::PropertyBool", "Constrained", "Interpolation",
@@ -108,7 +81,7 @@ PROPERTIES = (
      "Closed periodic curve through all points (C2 at the seam for cubics)"),
     ("App::PropertyEnumeration", "TangentMethod", "Interpolation",
      _choices_tip("Tangent estimate for point-only data (needed by the W/Farin methods and "
-                  "estimated end tangents)", TANGENT_METHODS, TANGENT_TEXT)),
+                  "estimated end tangents)", "tangent")),
     ("App::PropertyFloatList", "CustomParameters", "Interpolation",
      "Parameters for Parameterisation = Custom (one per point, increasing)"),
     ("App::PropertyFloatList", "CustomEndMagnitudes", "Interpolation",
@@ -148,9 +121,12 @@ DEFAULTS = dict(Parameterisation="W1", Magnitudes="FO", Knots="natural", Constra
                 Closed=False, TangentMethod="circle", EndTangentMode="Estimated",
                 IncludeConstruction=False)
 
-ENUMERATIONS = {"Parameterisation": PARAMETERISATIONS, "Magnitudes": MAGNITUDES,
-                "Knots": KNOT_METHODS, "TangentMethod": TANGENT_METHODS,
-                "EndTangentMode": END_TANGENT_MODES}
+#: the method enumerations: property -> kind of :mod:`nurbs_wb.core.methods`
+METHOD_PROPERTIES = {"Parameterisation": "param", "Magnitudes": "mag", "Knots": "knots",
+                     "TangentMethod": "tangent"}
+ENUMERATIONS = dict({prop: methods.ids(kind, "curve")
+                     for prop, kind in METHOD_PROPERTIES.items()},
+                    EndTangentMode=END_TANGENT_MODES)
 
 
 class InterpolatedCurve(FeatureProxy):
@@ -273,8 +249,8 @@ def build_curve(obj):
     curve, build = interpolate_curve(points, **method_keywords(obj, points))
     part_curve = curve_to_part(curve)
     used = points
-    if build.closed and len(points) > len(build.params) - 1:
-        used = points[:len(build.params) - 1]     # the core dropped a closing duplicate
+    if build.closed and len(points) > len(build.parameters) - 1:
+        used = points[:len(build.parameters) - 1]     # the core dropped a closing duplicate
     check = occ_crosscheck(used, curve, build)
     return CurveResult(used, part_curve, build, check)
 
@@ -284,7 +260,7 @@ def _assign(obj, r):
     obj.Shape = r.part_curve.toShape()
     obj.NumberOfPoints = len(r.points)
     obj.DataPoints = to_vectors(r.points)
-    obj.DataParameters = [float(s) for s in b.params]
+    obj.DataParameters = [float(s) for s in b.parameters]
     obj.KnotVector = [float(u) for u in b.knots]
     obj.EndMagnitudes = [] if b.tau0 is None else [float(b.tau0), float(b.tau1)]
     obj.TangentSource = b.tangent_source or "none"

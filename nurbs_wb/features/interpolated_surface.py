@@ -20,11 +20,9 @@ import os
 import numpy as np
 
 
-from nurbs_wb.core.knots import KNOT_METHODS
-from nurbs_wb.core.parameterisation import PARAMETERISATIONS
+from nurbs_wb.core import methods
 from nurbs_wb.core.surface_interpolate import interpolate_surface
-from nurbs_wb.core.tangents import TANGENT_METHODS
-from nurbs_wb.core.twist import CORNER_LABELS, TWIST_METHODS, twist_method_doc
+from nurbs_wb.core.twist import CORNER_LABELS
 from nurbs_wb.errors import InputError, NurbsError
 from nurbs_wb.features.base import (FeatureProxy, add_feature, attach_view_provider,
                                     finite_or_minus_one,
@@ -37,7 +35,7 @@ from nurbs_wb.fc.surface_sources import (ROW_MODES, grid_from_points_object, gri
 
 TYPE = "NurbsWB::InterpolatedSurface"
 #: magnitudes usable for surfaces (Custom needs explicit cross derivatives: console API only)
-SURFACE_MAGNITUDES = ("FO", "TCL", "TAL", "FSimp", "Own")
+SURFACE_MAGNITUDES = methods.ids("mag", "surface")
 
 PROPERTIES = (
     ("App::PropertyLinkSubList", "Source", "Source",
@@ -58,14 +56,15 @@ PROPERTIES = (
     ("App::PropertyBool", "Transpose", "Source", "Swap grid rows and columns (u and v)"),
     ("App::PropertyEnumeration", "Parameterisation", "Interpolation",
      "Per-row and per-column parameterisation, averaged (thesis (2.47)-(2.48)); W methods "
-     "use tangents estimated from the grid; Custom = CustomParametersU/V"),
+     "use tangents estimated from the grid; Custom = CustomParametersU/V: "
+     + methods.choices_text("param", "surface")),
     ("App::PropertyEnumeration", "Magnitudes", "Interpolation",
      "Cross-boundary derivative magnitudes: the curve method applied to each row and "
-     "column (thesis §2.7)"),
-    ("App::PropertyEnumeration", "Knots", "Interpolation", "Knot vectors (thesis §2.6)"),
+     "column (thesis §2.7): " + methods.choices_text("mag", "surface")),
+    ("App::PropertyEnumeration", "Knots", "Interpolation",
+     "Knot vectors (thesis §2.6): " + methods.choices_text("knots", "surface")),
     ("App::PropertyEnumeration", "Twist", "Interpolation",
-     "Corner twist vectors: " + "; ".join("%s = %s" % (m, twist_method_doc(m))
-                                          for m in TWIST_METHODS)),
+     "Corner twist vectors: " + methods.choices_text("twist", "surface")),
     ("App::PropertyBool", "Constrained", "Interpolation",
      "Constrained (cross-boundary derivatives and twists, thesis (2.13)-(2.14)); off = "
      "unconstrained (2.9)-(2.12), any degree"),
@@ -73,7 +72,8 @@ PROPERTIES = (
      "Degree across the rows (u, the row index)"),
     ("App::PropertyIntegerConstraint", "DegreeV", "Interpolation", "Degree along a row (v)"),
     ("App::PropertyEnumeration", "TangentMethod", "Interpolation",
-     "Tangent estimate for the W methods and the cross-boundary directions"),
+     "Tangent estimate for the W methods and the cross-boundary directions: "
+     + methods.choices_text("tangent", "surface")),
     ("App::PropertyBool", "LambdaLimit", "Interpolation",
      "Improved twist: use the limit λ (6.21) instead of λ_s for the span count (6.18)"),
     ("App::PropertyFloatList", "CustomParametersU", "Interpolation",
@@ -106,9 +106,11 @@ OUTPUTS = ("Rows", "Columns", "GridPoints", "ParametersU", "ParametersV", "Knots
 DEFAULTS = dict(Parameterisation="W1", Magnitudes="FO", Knots="natural", Twist="improved",
                 Constrained=True, TangentMethod="circle", RowMode="Resample", PointsPerRow=0,
                 GridColumns=0, Transpose=False, LambdaLimit=False)
-ENUMERATIONS = {"Parameterisation": PARAMETERISATIONS, "Magnitudes": SURFACE_MAGNITUDES,
-                "Knots": KNOT_METHODS, "Twist": TWIST_METHODS, "TangentMethod": TANGENT_METHODS,
-                "RowMode": ROW_MODES}
+#: the method enumerations: property -> kind of :mod:`nurbs_wb.core.methods`
+METHOD_PROPERTIES = {"Parameterisation": "param", "Magnitudes": "mag", "Knots": "knots",
+                     "Twist": "twist", "TangentMethod": "tangent"}
+ENUMERATIONS = dict({prop: methods.ids(kind, "surface")
+                     for prop, kind in METHOD_PROPERTIES.items()}, RowMode=ROW_MODES)
 
 
 class InterpolatedSurface(FeatureProxy):
@@ -204,8 +206,8 @@ def _assign(obj, r):
     obj.Shape = r.part_surface.toShape()
     obj.Rows, obj.Columns = int(r.grid.shape[0]), int(r.grid.shape[1])
     obj.GridPoints = to_vectors(r.grid.reshape(-1, 3))
-    obj.ParametersU = [float(x) for x in b.params_u]
-    obj.ParametersV = [float(x) for x in b.params_v]
+    obj.ParametersU = [float(x) for x in b.parameters_u]
+    obj.ParametersV = [float(x) for x in b.parameters_v]
     obj.KnotsU = [float(x) for x in b.knots_u]
     obj.KnotsV = [float(x) for x in b.knots_v]
     obj.Twists = [] if b.twists is None else to_vectors(b.twists)

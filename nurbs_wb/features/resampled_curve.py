@@ -19,26 +19,21 @@ OUTPUTS = ("Points", "PointCount", "MaxPositionalError", "MaxCurvatureError", "C
            "SourceKind", "Warnings")
 
 
-def _spacing_methods():
-    from nurbs_wb.core.spacing import SPACING_METHODS
-    return list(SPACING_METHODS)
+#: the method enumerations: property -> kind of :mod:`nurbs_wb.core.methods`
+METHOD_PROPERTIES = {"Spacing": "spacing", "Parameterisation": "param", "Magnitudes": "mag"}
 
 
-def _parameterisations():
-    from nurbs_wb.core.parameterisation import PARAMETERISATIONS
-    return [p for p in PARAMETERISATIONS if p != "Custom"]
-
-
-def _magnitudes():
-    from nurbs_wb.core.magnitudes import MAGNITUDES
-    return [m for m in MAGNITUDES if m != "Custom"]
+def _choices(prop):
+    from nurbs_wb.core import methods
+    return list(methods.ids(METHOD_PROPERTIES[prop], "resample"))
 
 
 def resample_edge(edge, spacing="cpd", count_mode="fixed", count=8, positional_tol=0.0,
                   curvature_tol=0.0, parameterisation="W1", magnitudes="FO",
                   extra_per_section=False, max_count=200):
-    """Pure function: ``(Resampled, source)`` for a ``Part.Edge`` (see the module doc)."""
+    """Pure function: ``(ResampleRecord, source)`` for a ``Part.Edge`` (see the module doc)."""
     from nurbs_wb.core import point_count as pc
+    from nurbs_wb.core.records import BuildWarning
     from nurbs_wb.fc.edge_source import edge_source
     if count_mode not in COUNT_MODES:
         raise InputError("unknown count mode %r; valid: %s" % (count_mode, ", ".join(COUNT_MODES)))
@@ -47,24 +42,27 @@ def resample_edge(edge, spacing="cpd", count_mode="fixed", count=8, positional_t
         n = int(count)
         if n < 2:
             raise InputError("Count must be at least 2, got %d" % n)
-        res = pc.resample(src, n, spacing, parameterisation, magnitudes)
+        res = pc.resample(src, n, spacing=spacing, parameterisation=parameterisation,
+                          magnitudes=magnitudes)[1]
     elif count_mode == "winding":
         n = pc.winding_rule_count(src, extra_per_section=extra_per_section).n
-        res = pc.resample(src, n, spacing, parameterisation, magnitudes)
+        res = pc.resample(src, n, spacing=spacing, parameterisation=parameterisation,
+                          magnitudes=magnitudes)[1]
     else:
         ptol = positional_tol if positional_tol and positional_tol > 0 else None
         ctol = curvature_tol if curvature_tol and curvature_tol > 0 else None
         if ptol is None and ctol is None:
             raise InputError("count mode 'tolerance' needs PositionalTolerance > 0 and/or "
                              "CurvatureTolerance > 0")
-        tc = pc.count_for_tolerance(src, ptol, ctol, spacing, parameterisation, magnitudes,
-                                    n_max=max_count)
+        tc = pc.count_for_tolerance(src, positional_tol=ptol, curvature_tol=ctol,
+                                    spacing=spacing, parameterisation=parameterisation,
+                                    magnitudes=magnitudes, n_max=max_count)
         res = tc.result
         if res is None:
             raise InputError("no point count up to %d could be interpolated" % max_count)
         if not tc.met:
-            res.warnings.append("the tolerance is not met with the maximum of %d points"
-                                % max_count)
+            res.warnings.append(BuildWarning("the tolerance is not met with the maximum of "
+                                             "%d points" % max_count))
     return res, src
 
 
@@ -73,7 +71,7 @@ def build_shape(res):
     import Part
     from nurbs_wb.fc.convert import curve_to_part, to_vector
     parts = [curve_to_part(res.curve).toShape()]
-    parts += [Part.Vertex(to_vector(p)) for p in res.spacing.points]
+    parts += [Part.Vertex(to_vector(p)) for p in res.spacing_record.points]
     return Part.Compound(parts)
 
 
@@ -122,18 +120,18 @@ class ResampledCurve(FeatureProxy):
 
     def __init__(self, obj):
         add_properties(obj, PROPERTIES, OUTPUTS)
-        set_enumeration(obj, "Spacing", _spacing_methods(), "cpd")
+        set_enumeration(obj, "Spacing", _choices("Spacing"), "cpd")
         set_enumeration(obj, "CountMode", COUNT_MODES, "fixed")
         obj.Count = (8, 2, 10000, 1)
         obj.MaxCount = (200, 3, 10000, 1)
         obj.PositionalTolerance = 0.0
         obj.CurvatureTolerance = 0.0
-        set_enumeration(obj, "Parameterisation", _parameterisations(), "W1")
-        set_enumeration(obj, "Magnitudes", _magnitudes(), "FO")
+        set_enumeration(obj, "Parameterisation", _choices("Parameterisation"), "W1")
+        set_enumeration(obj, "Magnitudes", _choices("Magnitudes"), "FO")
         obj.Proxy = self
 
     def compute(self, obj):
-        """``(Resampled, source)`` from the properties (no side effects)."""
+        """``(ResampleRecord, source)`` from the properties (no side effects)."""
         from nurbs_wb.fc.edge_source import linked_edge
         if obj.Source is None:
             raise InputError("the resampled curve has no source: link an edge")
@@ -149,12 +147,12 @@ class ResampledCurve(FeatureProxy):
         res, src = self.compute(obj)
         shape = build_shape(res)
         obj.Shape = shape
-        obj.Points = to_vectors(res.spacing.points)
+        obj.Points = to_vectors(res.spacing_record.points)
         obj.PointCount = int(res.n)
         obj.MaxPositionalError = float(res.max_positional_error)
         cur = res.max_curvature_error
         obj.MaxCurvatureError = float(cur) if cur is not None else -1.0
-        obj.Condition = float(res.spacing.condition)
+        obj.Condition = float(res.spacing_record.condition)
         obj.SourceKind = str(getattr(src, "kind", ""))
         obj.Warnings = [str(w) for w in res.warnings]
 
@@ -168,7 +166,7 @@ def make_resampled_curve(source_edge_link, spacing="cpd", count_mode="fixed", co
     edge.  ``tolerance`` (positional) / ``curvature_tolerance`` (%) are used with
     ``count_mode="tolerance"``.
     """
-    from nurbs_wb.core.spacing import SPACING_METHODS
+    from nurbs_wb.core import methods
     if isinstance(source_edge_link, (tuple, list)):
         src_obj, subs = source_edge_link
         if isinstance(subs, str):
@@ -178,17 +176,11 @@ def make_resampled_curve(source_edge_link, spacing="cpd", count_mode="fixed", co
     if src_obj is None:
         raise InputError("no source curve: give an object (and its EdgeN)")
     doc = doc or src_obj.Document or FreeCAD.ActiveDocument
-    if spacing not in SPACING_METHODS:
-        raise InputError("unknown spacing method %r; valid: %s"
-                         % (spacing, ", ".join(SPACING_METHODS)))
+    methods.get("spacing", spacing, "resample")
     if count_mode not in COUNT_MODES:
         raise InputError("unknown count mode %r; valid: %s" % (count_mode, ", ".join(COUNT_MODES)))
-    if parameterisation not in _parameterisations():
-        raise InputError("unknown parameterisation %r; valid: %s"
-                         % (parameterisation, ", ".join(_parameterisations())))
-    if magnitudes not in _magnitudes():
-        raise InputError("unknown magnitudes %r; valid: %s"
-                         % (magnitudes, ", ".join(_magnitudes())))
+    methods.get("param", parameterisation, "resample")
+    methods.get("mag", magnitudes, "resample")
     from nurbs_wb.fc.edge_source import linked_edge
     linked_edge(src_obj, subs)              # validate the link before creating anything
     obj = add_feature(doc, ResampledCurve, "ResampledCurve")
