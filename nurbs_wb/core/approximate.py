@@ -26,7 +26,7 @@ import numpy as np
 from scipy.linalg import LinAlgError, cho_solve_banded, cholesky_banded
 
 from nurbs_wb.core import methods as _methods
-from nurbs_wb.core.banded import collocation_rows
+from nurbs_wb.core.basis import collocation_rows
 from nurbs_wb.core.bspline import BSplineCurve, validate_knots
 from nurbs_wb.core.records import BuildWarning
 from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options

@@ -199,17 +199,12 @@ class BandedSystem:
         return a
 
 
-def collocation_rows(degree, knots, params, orders=None):
-    """Rows of a collocation matrix: ``N^{(order)}_{i,p}(u_k)`` for each parameter.
-
-    Returns ``(first_cols, coeffs)`` ready for :class:`BandedSystem`; ``orders``
-    (default all 0) gives the derivative order of each row, so derivative
-    constraints (thesis (2.6)-(2.8), (2.14)) are rows like any other.
-    """
-    from nurbs_wb.core.bspline import ders_basis_funs, find_span
-    params = np.atleast_1d(np.asarray(params, dtype=float))
-    orders = np.zeros(len(params), dtype=int) if orders is None else np.asarray(orders, int)
-    span = find_span(degree, knots, params)
-    ders = ders_basis_funs(span, params, degree, knots, int(orders.max()) if orders.size else 0)
-    coeffs = ders[np.arange(len(params)), orders, :]
-    return span - degree, coeffs
+def __getattr__(name):
+    """``banded.collocation_rows`` moved to :mod:`nurbs_wb.core.basis` (deprecated here)."""
+    if name == "collocation_rows":
+        from nurbs_wb.core.basis import collocation_rows
+        from nurbs_wb.deprecation import warn
+        warn("nurbs_wb.core.banded.collocation_rows is deprecated; use "
+             "nurbs_wb.core.basis.collocation_rows")
+        return collocation_rows
+    raise AttributeError("module 'nurbs_wb.core.banded' has no attribute %r" % name)

@@ -17,110 +17,16 @@ import math
 
 import numpy as np
 
+from nurbs_wb.core.basis import basis_derivatives, find_span  # noqa: F401 (re-exported)
+from nurbs_wb.deprecation import warn
 from nurbs_wb.errors import InputError
 
 
-def find_span(degree, knots, u):
-    """Knot span index ``i`` with ``U[i] <= u < U[i+1]`` for each ``u`` (array or scalar).
-
-    The right end of the domain belongs to the last non-empty span, as in
-    Piegl & Tiller A2.1.
-    """
-    knots = np.asarray(knots, dtype=float)
-    n = len(knots) - degree - 2  # index of the last basis function
-    u_arr = np.asarray(u, dtype=float)
-    span = np.searchsorted(knots, u_arr, side="right") - 1
-    span = np.minimum(np.maximum(span, degree), n)      # (np.clip is slow on small arrays)
-    # At (or beyond) the right end of the domain use the last *non-empty* span: with a
-    # repeated end knot inside the vector (unwrapped periodic curves) U[n] may equal U[n+1].
-    end = knots[n + 1]
-    last = int(np.searchsorted(knots, end, side="left")) - 1
-    span = np.where(u_arr >= end, max(last, degree), span)
-    return span if u_arr.ndim else int(span)
-
-
-def basis_funs(span, u, degree, knots):
-    """Non-zero basis functions ``N_{span-p..span, p}(u)``, shape ``(len(u), p+1)``."""
-    return ders_basis_funs(span, u, degree, knots, 0)[:, 0, :]
-
-
 def ders_basis_funs(span, u, degree, knots, nders):
-    """Basis functions and derivatives up to ``nders`` (thesis (1.5)-(1.6)).
-
-    Vectorised Piegl & Tiller A2.3. Returns an array of shape
-    ``(len(u), nders + 1, p + 1)``; ``out[:, k, j]`` is the k-th derivative of
-    ``N_{span-p+j, p}`` at ``u``.
-    """
-    with np.errstate(divide="ignore", invalid="ignore"):   # once: zero spans are guarded
-        return _ders_basis_funs(span, u, degree, knots, nders)
-
-
-def _ders_basis_funs(span, u, degree, knots, nders):
-    knots = np.asarray(knots, dtype=float)
-    u = np.atleast_1d(np.asarray(u, dtype=float))
-    span = np.atleast_1d(np.asarray(span, dtype=int))
-    npts = u.shape[0]
-    p = degree
-    ndu = np.zeros((npts, p + 1, p + 1))
-    ndu[:, 0, 0] = 1.0
-    left = np.zeros((npts, p + 1))
-    right = np.zeros((npts, p + 1))
-    for j in range(1, p + 1):
-        left[:, j] = u - knots[span + 1 - j]
-        right[:, j] = knots[span + j] - u
-        saved = np.zeros(npts)
-        for r in range(j):
-            ndu[:, j, r] = right[:, r + 1] + left[:, j - r]
-            denom = ndu[:, j, r]
-            temp = np.where(denom != 0.0, ndu[:, r, j - 1] / denom, 0.0)
-            ndu[:, r, j] = saved + right[:, r + 1] * temp
-            saved = left[:, j - r] * temp
-        ndu[:, j, j] = saved
-    nd = min(nders, p)
-    ders = np.zeros((npts, nders + 1, p + 1))
-    ders[:, 0, :] = ndu[:, :, p]
-    if nd == 0:
-        return ders
-    a = np.zeros((npts, 2, p + 1))
-    for r in range(p + 1):
-        s1, s2 = 0, 1
-        a[:, 0, :] = 0.0
-        a[:, 1, :] = 0.0
-        a[:, 0, 0] = 1.0
-        for k in range(1, nd + 1):
-            d = np.zeros(npts)
-            rk, pk = r - k, p - k
-            if r >= k:
-                a[:, s2, 0] = np.where(ndu[:, pk + 1, rk] != 0.0,
-                                       a[:, s1, 0] / ndu[:, pk + 1, rk], 0.0)
-                d = a[:, s2, 0] * ndu[:, rk, pk]
-            j1 = 1 if rk >= -1 else -rk
-            j2 = k - 1 if r - 1 <= pk else p - r
-            for j in range(j1, j2 + 1):
-                a[:, s2, j] = np.where(ndu[:, pk + 1, rk + j] != 0.0,
-                                       (a[:, s1, j] - a[:, s1, j - 1])
-                                       / ndu[:, pk + 1, rk + j], 0.0)
-                d = d + a[:, s2, j] * ndu[:, rk + j, pk]
-            if r <= pk:
-                a[:, s2, k] = np.where(ndu[:, pk + 1, r] != 0.0,
-                                       -a[:, s1, k - 1] / ndu[:, pk + 1, r], 0.0)
-                d = d + a[:, s2, k] * ndu[:, r, pk]
-            ders[:, k, r] = d
-            s1, s2 = s2, s1
-    fac = p
-    for k in range(1, nd + 1):
-        ders[:, k, :] *= fac
-        fac *= (p - k)
-    return ders
-
-
-def basis_matrix_rows(degree, knots, u, nders=0):
-    """Dense-free description of collocation rows: ``(span, ders)`` for each ``u``.
-
-    ``ders[:, k, j]`` multiplies pole ``span - p + j``; used by the banded solvers.
-    """
-    span = find_span(degree, knots, np.atleast_1d(u))
-    return span, ders_basis_funs(span, u, degree, knots, nders)
+    """Deprecated (old argument order): :func:`nurbs_wb.core.basis.basis_derivatives`."""
+    warn("bspline.ders_basis_funs(span, u, degree, knots, nders) is deprecated; use "
+         "basis.basis_derivatives(degree, knots, u, order, span=span)")
+    return basis_derivatives(degree, knots, u, nders, span=span)[1]
 
 
 def clamped_knots(degree, interior, start=0.0, end=1.0):
@@ -222,7 +128,7 @@ class BSplineCurve:
         u = self._in_domain(np.atleast_1d(np.asarray(u, dtype=float)))
         p = self.degree
         span = find_span(p, self.knots, u)
-        ders = ders_basis_funs(span, u, p, self.knots, order)
+        ders = basis_derivatives(p, self.knots, u, order, span=span)[1]
         idx = span[:, None] - p + np.arange(p + 1)[None, :]
         if self.weights is None:
             P = self.poles[idx]  # (N, p+1, 3)

@@ -10,21 +10,18 @@ import math
 
 import numpy as np
 
-from nurbs_wb.core.bspline import ders_basis_funs, find_span, validate_knots
+from nurbs_wb.core.basis import basis_derivatives, find_span
+from nurbs_wb.core.basis import basis_matrix as dense_basis
+from nurbs_wb.core.bspline import validate_knots
+from nurbs_wb.deprecation import warn
 from nurbs_wb.errors import InputError
 
 
 def basis_matrix(degree, knots, n_poles, u, order=0):
-    """Dense ``(order+1, len(u), n_poles)`` array of ``N^{(k)}_{i,p}(u)`` (thesis (1.5)-(1.6))."""
-    u = np.atleast_1d(np.asarray(u, dtype=float))
-    span = find_span(degree, knots, u)
-    ders = ders_basis_funs(span, u, degree, knots, order)  # (N, order+1, p+1)
-    out = np.zeros((order + 1, len(u), n_poles))
-    cols = span[:, None] - degree + np.arange(degree + 1)[None, :]
-    rows = np.broadcast_to(np.arange(len(u))[:, None], cols.shape)
-    for k in range(order + 1):
-        out[k, rows, cols] = ders[:, k, :]
-    return out
+    """Deprecated (old argument order): :func:`nurbs_wb.core.basis.basis_matrix`."""
+    warn("bspline_surface.basis_matrix(degree, knots, n_poles, u, order) is deprecated; use "
+         "basis.basis_matrix(degree, knots, u, order)")
+    return dense_basis(degree, knots, u, order)
 
 
 class BSplineSurface:
@@ -95,8 +92,8 @@ class BSplineSurface:
         p, q = self.degree_u, self.degree_v
         su = find_span(p, self.knots_u, u)
         sv = find_span(q, self.knots_v, v)
-        du = ders_basis_funs(su, u, p, self.knots_u, order)  # (N, K, p+1)
-        dv = ders_basis_funs(sv, v, q, self.knots_v, order)  # (N, L, q+1)
+        du = basis_derivatives(p, self.knots_u, u, order, span=su)[1]  # (N, K, p+1)
+        dv = basis_derivatives(q, self.knots_v, v, order, span=sv)[1]  # (N, L, q+1)
         iu = su[:, None] - p + np.arange(p + 1)[None, :]
         iv = sv[:, None] - q + np.arange(q + 1)[None, :]
         P = self.poles[iu[:, :, None], iv[:, None, :]]  # (N, p+1, q+1, 3)
@@ -148,8 +145,8 @@ class BSplineSurface:
             uu, vv = np.meshgrid(us, vs, indexing="ij")
             return self.evaluate(uu, vv)
         nu, nv = self.n_poles
-        bu = basis_matrix(self.degree_u, self.knots_u, nu, us)[0]
-        bv = basis_matrix(self.degree_v, self.knots_v, nv, vs)[0]
+        bu = dense_basis(self.degree_u, self.knots_u, us)[0]
+        bv = dense_basis(self.degree_v, self.knots_v, vs)[0]
         tmp = bu @ self.poles.reshape(nu, -1)  # (Nu, nv*3)
         tmp = tmp.reshape(len(bu), nv, 3)
         return np.einsum("bj,ajd->abd", bv, tmp)
@@ -218,9 +215,9 @@ class BSplineSurface:
         if self.weights is not None:
             raise InputError("iso_curve supports non-rational surfaces only")
         if direction == "u":
-            b = basis_matrix(self.degree_u, self.knots_u, nu, [value])[0, 0]
+            b = dense_basis(self.degree_u, self.knots_u, [value])[0, 0]
             return BSplineCurve(self.degree_v, self.knots_v, np.einsum("i,ijd->jd", b, self.poles))
-        b = basis_matrix(self.degree_v, self.knots_v, nv, [value])[0, 0]
+        b = dense_basis(self.degree_v, self.knots_v, [value])[0, 0]
         return BSplineCurve(self.degree_u, self.knots_u, np.einsum("j,ijd->id", b, self.poles))
 
     def __repr__(self):

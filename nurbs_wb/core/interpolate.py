@@ -30,8 +30,9 @@ from nurbs_wb.core import knots as _knots
 from nurbs_wb.core import magnitudes as _mag
 from nurbs_wb.core import methods as _methods
 from nurbs_wb.core import parameterisation as _par
-from nurbs_wb.core.banded import BandedSystem, collocation_rows
-from nurbs_wb.core.bspline import BSplineCurve, find_span
+from nurbs_wb.core.banded import BandedSystem
+from nurbs_wb.core.basis import basis_functions, collocation_rows
+from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.core.records import BuildWarning
 from nurbs_wb.core.tangents import estimate_tangents_with_warnings
 from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
@@ -140,43 +141,6 @@ def _check_degree(degree):
 
 
 # ------------------------------------------------------------ open systems
-def basis_rows(degree, knots, u, span=None):
-    """Collocation rows ``(first_cols, coeffs (len(u), p+1))`` of ``N_{i,p}(u)``.
-
-    Lean Cox-de Boor (Piegl & Tiller A2.2) on (p+1, n) arrays; the same values as
-    :func:`nurbs_wb.core.banded.collocation_rows` for order 0, several times faster
-    for large ``n`` (no zero-denominator guards are needed inside a non-empty span).
-    ``span``: the knot spans of ``u`` if known (else found by binary search).
-    """
-    p = int(degree)
-    U = np.asarray(knots, dtype=float)
-    u = np.asarray(u, dtype=float).ravel()
-    if span is None:
-        span = find_span(p, U, u)
-    coeffs = np.empty((u.size, p + 1))
-    for i in range(0, u.size, _par.BLOCK):      # cache-sized blocks
-        sl = slice(i, i + _par.BLOCK)
-        coeffs[sl] = _basis_block(p, U, u[sl], span[sl]).T
-    return span - p, coeffs
-
-
-def _basis_block(p, U, u, span):
-    N = np.empty((p + 1, u.size))
-    N[0] = 1.0
-    left = np.empty((p + 1, u.size))
-    right = np.empty((p + 1, u.size))
-    for j in range(1, p + 1):
-        left[j] = u - U[span + 1 - j]
-        right[j] = U[span + j] - u
-        saved = 0.0
-        for r in range(j):
-            temp = N[r] / (right[r + 1] + left[j - r])
-            N[r] = saved + right[r + 1] * temp
-            saved = left[j - r] * temp
-        N[j] = saved
-    return N
-
-
 def assemble_rhs(points, end_derivatives=None):
     """Right-hand side in :func:`curve_system` row order (any trailing shape).
 
@@ -196,7 +160,7 @@ def _natural_cubic_band(s, U):
     ``U[3+k]``, so its row has 3 non-zeros (columns ``k .. k+2``) and the matrix is
     tridiagonal.  The point rows are Cox-de Boor (Piegl & Tiller A2.2) at ``u = U[i]``
     with the terms that vanish there (``u - U[i] = 0``) dropped - the same values
-    as :func:`basis_rows`, without a search or a (p+1)-wide array.  The 4 end rows
+    as :func:`~nurbs_wb.core.basis.basis_functions`, without a search or a (p+1)-wide array.  The 4 end rows
     come from the general routines.  None if ``U`` is not natural for ``s``.
     """
     N = len(s)
@@ -221,7 +185,7 @@ def _natural_cubic_band(s, U):
         diag += right2
         np.multiply(left2, b1, out=ab[0, 3:N + 1])   # N_{i-1}: super-diagonal
     ends = s[[0, -1]]
-    f_p, c_p = basis_rows(3, U, ends, np.array([3, n - 1]))
+    f_p, c_p = basis_functions(3, U, ends, np.array([3, n - 1]))
     f_d, c_d = collocation_rows(3, U, ends, np.array([1, 1]))
     for row, first, coeffs in ((0, f_p[0], c_p[0]), (1, f_d[0], c_d[0]),
                                (n - 2, f_d[1], c_d[1]), (n - 1, f_p[1], c_p[1])):
@@ -260,7 +224,7 @@ def curve_system(parameters, *, degree=3, knots="natural", constrained=True, wha
         ab = _natural_cubic_band(s, U)
         if ab is not None:
             return BandedSystem.from_band(1, 1, ab, what), U
-    first, coeffs = basis_rows(p, U, s, span)
+    first, coeffs = basis_functions(p, U, s, span)
     if constrained:
         f_d, c_d = collocation_rows(p, U, s[[0, -1]], np.array([1, 1]))
         first = np.concatenate([first[:1], f_d[:1], first[1:-1], f_d[1:], first[-1:]])
@@ -334,7 +298,7 @@ def periodic_system(parameters, *, degree=3):
     U = _knots.periodic_knots(s, p)
     sites = s[:-1].copy()
     sites[sites < U[p]] += 1.0                   # even degree: s_0 lies at u = 1
-    first, coeffs = basis_rows(p, U, sites)
+    first, coeffs = basis_functions(p, U, sites)
     return PeriodicSystem(first, coeffs), U
 
 
@@ -505,4 +469,5 @@ def _constrained_curve(Q, s, T, source, system, U, p, parameterisation, magnitud
         T, source, warnings)
 
 
-__getattr__ = renamed_module_names(globals(), {"CurveBuild": "CurveRecord"})
+__getattr__ = renamed_module_names(globals(), {"CurveBuild": "CurveRecord",
+                                               "basis_rows": "basis_functions"})

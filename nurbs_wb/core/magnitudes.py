@@ -23,7 +23,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from nurbs_wb.core import methods as _methods
-from nurbs_wb.core.bspline import ders_basis_funs, find_span
+from nurbs_wb.core.basis import basis_derivatives
 from nurbs_wb.core.records import BuildWarning
 from nurbs_wb.deprecation import renamed_options
 from nurbs_wb.core.parameterisation import ca_arc_lengths, chords, row_norms
@@ -50,9 +50,8 @@ def end_second_derivative_rows(degree, knots):
     knots = np.asarray(knots, dtype=float)
     n = len(knots) - degree - 1
     ends = np.array([knots[degree], knots[n]])
-    span = find_span(degree, knots, ends)
-    ders = ders_basis_funs(span, ends, degree, knots, 2)
-    return span - degree, ders[:, 2, :]
+    first, ders = basis_derivatives(degree, knots, ends, 2)
+    return first, ders[:, 2, :]
 
 
 def end_derivative_basis(system, points):

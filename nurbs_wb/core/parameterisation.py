@@ -34,6 +34,7 @@ from typing import List, Optional
 import numpy as np
 
 from nurbs_wb.core import methods as _methods
+from nurbs_wb.core.basis import BLOCK  # noqa: F401 (elements per block of the kernels)
 from nurbs_wb.core.records import BuildWarning
 from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
 from nurbs_wb.errors import InputError, MethodDomainError
@@ -43,7 +44,6 @@ PARAMETERISATIONS = _methods.ids("param")
 TANGENT_METHODS_NEEDED = tuple(m.id for m in _methods.records("param") if m.needs_tangents)
 #: methods defined by per-segment magnitudes a_k, b_k (:func:`segment_magnitudes`)
 SEGMENT_METHODS = tuple(m.id for m in _methods.records("param") if m.family == "segment")
-BLOCK = 16384                           # elements per block of the vectorised kernels
 CA_DELTA = 0.0002                       # rad, collinearity guard of CA (spec §3.1)
 _CAP = np.pi / 3.0                      # the 60 deg cap
 

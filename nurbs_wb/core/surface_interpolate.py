@@ -30,10 +30,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from nurbs_wb.core import methods as _methods
-from nurbs_wb.core.banded import BandedSystem, collocation_rows
+from nurbs_wb.core.banded import BandedSystem
+from nurbs_wb.core.basis import basis_matrix, collocation_rows
 from nurbs_wb.core.records import BuildWarning
 from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
-from nurbs_wb.core.bspline_surface import BSplineSurface, basis_matrix
+from nurbs_wb.core.bspline_surface import BSplineSurface
 from nurbs_wb.core import twist as tw
 from nurbs_wb.errors import InputError, NurbsError, SingularSystemError
 
@@ -393,8 +394,8 @@ class ConstrainedLayout:
         au, av = self.twist_responses()                 # (R+2, 2), (C+2, 2)
         mid = tw.corner_midparams(self.s, self.t)
         p, q = self.degree
-        bu = basis_matrix(p, self.knots_u, R + 2, mid[:, 0])[0] @ au   # (4, 2)
-        bv = basis_matrix(q, self.knots_v, C + 2, mid[:, 1])[0] @ av   # (4, 2)
+        bu = basis_matrix(p, self.knots_u, mid[:, 0])[0] @ au   # (4, 2)
+        bv = basis_matrix(q, self.knots_v, mid[:, 1])[0] @ av   # (4, 2)
         G = np.zeros((4, 4))
         for c in range(4):
             for c2, (a, b) in enumerate(tw.CORNERS):

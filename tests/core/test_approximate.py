@@ -4,7 +4,8 @@ import pytest
 
 from nurbs_wb.core.approximate import (REPORT_POLYFIT_X, REPORT_POLYFIT_Y, approximate_curve,
                                        averaged_knots, polyfit, polyval)
-from nurbs_wb.core.banded import BandedSystem, collocation_rows
+from nurbs_wb.core.banded import BandedSystem
+from nurbs_wb.core.basis import collocation_rows
 from nurbs_wb.errors import InputError, SingularSystemError
 
 t = np.linspace(0, 2 * np.pi, 60)

@@ -264,11 +264,11 @@ def test_closed_custom_parameters_and_given_knot_vector():
 
 # -- fast paths of the banded systems (performance work; results must not change) -------
 def _general_constrained_system(s, degree=3):
-    from nurbs_wb.core.banded import BandedSystem, collocation_rows
-    from nurbs_wb.core.interpolate import basis_rows
+    from nurbs_wb.core.banded import BandedSystem
+    from nurbs_wb.core.basis import basis_functions, collocation_rows
     from nurbs_wb.core.knots import make_knots
     U = make_knots(s, degree, "natural", True)
-    first, coeffs = basis_rows(degree, U, s)
+    first, coeffs = basis_functions(degree, U, s)
     f_d, c_d = collocation_rows(degree, U, s[[0, -1]], np.array([1, 1]))
     first = np.concatenate([first[:1], f_d[:1], first[1:-1], f_d[1:], first[-1:]])
     coeffs = np.concatenate([coeffs[:1], c_d[:1], coeffs[1:-1], c_d[1:], coeffs[-1:]])
