@@ -247,18 +247,7 @@ def _solve_lsq(first, coeffs, Q, w, n, fix_ends):
     """
     p1 = coeffs.shape[1]
     cols = first[:, None] + np.arange(p1)[None, :]
-    coeffs = coeffs.copy()
-    rhs = Q.copy()
-    P = np.zeros((n, Q.shape[1]))
-    if fix_ends:
-        P[0], P[-1] = Q[0], Q[-1]
-        for end in (0, n - 1):
-            mask = cols == end
-            rhs -= (coeffs * mask).sum(axis=1)[:, None] * P[end]
-            coeffs[mask] = 0.0
-        lo, hi = 1, n - 1
-    else:
-        lo, hi = 0, n
+    P, coeffs, rhs, lo, hi = _pinned_ends(cols, coeffs, Q, n, fix_ends)
     nu = hi - lo
     if nu == 0:
         return P, 1.0
@@ -269,8 +258,41 @@ def _solve_lsq(first, coeffs, Q, w, n, fix_ends):
     sw = np.sqrt(w)[:, None]
     A = coeffs * sw                                   # rows of sqrt(W) N
     b = rhs * sw
+    ab = _normal_band(A, loc, nu, lo)
+    try:
+        x, cond = _cholesky_refined(ab, A, loc, b, nu)
+    except LinAlgError:
+        # the normal matrix is numerically indefinite (condition ~ 1/eps, which squares
+        # that of sqrt(W) N): solve sqrt(W) N x = sqrt(W) Q by QR/SVD instead
+        x, cond = _lstsq_fallback(A, loc, b, nu)
+    if not np.all(np.isfinite(x)):
+        raise SingularSystemError("the least-squares system is numerically singular")
+    P[lo:hi] = x
+    return P, cond
+
+
+def _pinned_ends(cols, coeffs, Q, n, fix_ends):
+    """``(poles, coeffs, rhs, lo, hi)``: with ``fix_ends`` the first and last pole are the
+    end points and move to the right-hand side; the unknowns are poles ``lo .. hi-1``."""
+    coeffs = coeffs.copy()
+    rhs = Q.copy()
+    P = np.zeros((n, Q.shape[1]))
+    if not fix_ends:
+        return P, coeffs, rhs, 0, n
+    P[0], P[-1] = Q[0], Q[-1]
+    for end in (0, n - 1):
+        mask = cols == end
+        rhs -= (coeffs * mask).sum(axis=1)[:, None] * P[end]
+        coeffs[mask] = 0.0
+    return P, coeffs, rhs, 1, n - 1
+
+
+def _normal_band(A, loc, nu, lo):
+    """Upper band storage of ``A^T A`` (half-bandwidth p); a pole without data in its
+    support (zero diagonal) is named in a :class:`SingularSystemError`."""
+    p1 = A.shape[1]
     bw = p1 - 1
-    ab = np.zeros((bw + 1, nu))                       # upper band storage
+    ab = np.zeros((bw + 1, nu))
     for a in range(p1):
         for c in range(a, p1):
             np.add.at(ab, (bw + a - c, loc[:, c]), A[:, a] * A[:, c])
@@ -280,7 +302,12 @@ def _solve_lsq(first, coeffs, Q, w, n, fix_ends):
         raise SingularSystemError(
             "pole %d has no data point in its support: use fewer poles or other knots "
             "(each knot span needs data)" % j)
+    return ab
 
+
+def _cholesky_refined(ab, A, loc, b, nu):
+    """Banded Cholesky solve of the normal equations plus one step of corrected
+    semi-normal equations -> ``(x, condition estimate)`` (``LinAlgError`` on breakdown)."""
     def apply(x):                                     # A @ x for x (nu, d)
         return np.einsum("kj,kjd->kd", A, x[loc])
 
@@ -289,19 +316,10 @@ def _solve_lsq(first, coeffs, Q, w, n, fix_ends):
         np.add.at(out, loc.ravel(), (A[:, :, None] * r[:, None, :]).reshape(-1, r.shape[1]))
         return out
 
-    try:
-        chol = cholesky_banded(ab, lower=False, check_finite=False)
-        x = cho_solve_banded((chol, False), apply_t(b), check_finite=False)
-        x = x + cho_solve_banded((chol, False), apply_t(b - apply(x)), check_finite=False)
-        cond = _condition_estimate(ab, chol)
-    except LinAlgError:
-        # the normal matrix is numerically indefinite (condition ~ 1/eps, which squares
-        # that of sqrt(W) N): solve sqrt(W) N x = sqrt(W) Q by QR/SVD instead
-        x, cond = _lstsq_fallback(A, loc, b, nu)
-    if not np.all(np.isfinite(x)):
-        raise SingularSystemError("the least-squares system is numerically singular")
-    P[lo:hi] = x
-    return P, cond
+    chol = cholesky_banded(ab, lower=False, check_finite=False)
+    x = cho_solve_banded((chol, False), apply_t(b), check_finite=False)
+    x = x + cho_solve_banded((chol, False), apply_t(b - apply(x)), check_finite=False)
+    return x, _condition_estimate(ab, chol)
 
 
 def _lstsq_fallback(A, loc, b, nu):

@@ -95,19 +95,6 @@ class BSplineCurve:
     def is_rational(self):
         return self.weights is not None
 
-    def unique_knots(self):
-        """Distinct knots in the domain with their multiplicities (OCC's form)."""
-        a, b = self.domain
-        k = self.knots
-        vals, mults = [], []
-        for x in k:
-            if vals and abs(x - vals[-1]) <= 1e-14 * max(1.0, abs(x)):
-                mults[-1] += 1
-            else:
-                vals.append(float(x))
-                mults.append(1)
-        return np.array(vals), np.array(mults)
-
     def span_parameters(self):
         """Distinct knots inside the domain (span boundaries), ascending."""
         a, b = self.domain

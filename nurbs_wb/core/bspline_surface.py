@@ -200,14 +200,6 @@ class BSplineSurface:
             k = np.where(den > 0, (L * N - M * M) / den, 0.0)
         return self._shaped(k, u, v)
 
-    def mean_curvature(self, u, v):
-        """Mean curvature ``(EN - 2FM + GL) / (2(EG - F^2))`` (sign follows the normal)."""
-        E, F, G, L, M, N = self.fundamental_forms(u, v)
-        den = E * G - F * F
-        with np.errstate(divide="ignore", invalid="ignore"):
-            k = np.where(den > 0, (E * N - 2 * F * M + G * L) / (2 * den), 0.0)
-        return self._shaped(k, u, v)
-
     def iso_curve(self, direction, value):
         """The iso-parametric ``BSplineCurve`` at ``u = value`` ("u") or ``v = value`` ("v")."""
         from nurbs_wb.core.bspline import BSplineCurve

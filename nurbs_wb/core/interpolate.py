@@ -392,31 +392,21 @@ def interpolate_curve(points, *, degree=3, parameterisation="W1", magnitudes="FO
         and the magnitudes are then not used.
     tangent_method : circle | bessel (kind ``tangent``, :mod:`nurbs_wb.core.tangents`).
     """
-    p = _check_degree(degree)
-    par = _methods.get("param", parameterisation)
+    p, par, magnitudes, knots = _checked_options(degree, parameterisation, magnitudes, knots,
+                                                 tangent_method, parameters, end_magnitudes)
     parameterisation = par.id
-    magnitudes = _methods.get("mag", magnitudes).id
-    _methods.get("tangent", tangent_method)
-    knots = "natural" if knots is None else knots
-    if isinstance(knots, str):
-        knots = _knots.check_method(knots)
     Q, warnings, chord_data, chord_lengths = _validated_points(points, closed)
     if closed and tangents is not None and len(tangents) == Q.shape[0] + 1:
         tangents = np.asarray(tangents, dtype=float)[:-1]   # matches the dropped point
-    if parameters is not None:
-        par = _methods.get("param", "Custom")
-        parameterisation = par.id
     if closed:
         constrained = False
         if end_tangents is not None:
             warnings.append(BuildWarning("end_tangents are ignored for a closed curve"))
-    if closed and Q.shape[0] < max(3, p + 1):
-        raise InputError("a closed degree-%d curve needs at least %d distinct points, got %d"
-                         % (p, max(3, p + 1), Q.shape[0]))
-    if not closed:
+        if Q.shape[0] < max(3, p + 1):
+            raise InputError("a closed degree-%d curve needs at least %d distinct points, "
+                             "got %d" % (p, max(3, p + 1), Q.shape[0]))
+    else:
         _knots.check_point_count(Q.shape[0], p, constrained)
-    if end_magnitudes is not None:
-        magnitudes = "Custom"
 
     need_all = par.needs_tangents
     T, source = None, None
@@ -443,6 +433,25 @@ def interpolate_curve(points, *, degree=3, parameterisation="W1", magnitudes="FO
     return _constrained_curve(Q, s, T, source, system, U, p, parameterisation, magnitudes,
                               knot_method, res, end_tangents, end_magnitudes,
                               float(chord_lengths.sum()), warnings)
+
+
+def _checked_options(degree, parameterisation, magnitudes, knots, tangent_method, parameters,
+                     end_magnitudes):
+    """``(degree, parameterisation record, magnitudes id, knots)``, or :class:`InputError`
+    naming the bad option; given ``parameters`` imply Custom, given ``end_magnitudes``
+    Custom magnitudes."""
+    p = _check_degree(degree)
+    par = _methods.get("param", parameterisation)
+    magnitudes = _methods.get("mag", magnitudes).id
+    _methods.get("tangent", tangent_method)
+    knots = "natural" if knots is None else knots
+    if isinstance(knots, str):
+        knots = _knots.check_method(knots)
+    if parameters is not None:
+        par = _methods.get("param", "Custom")
+    if end_magnitudes is not None:
+        magnitudes = "Custom"
+    return p, par, magnitudes, knots
 
 
 def _constrained_curve(Q, s, T, source, system, U, p, parameterisation, magnitudes,

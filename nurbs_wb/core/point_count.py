@@ -145,51 +145,64 @@ def count_for_tolerance(source, *, positional_tol=None, curvature_tol=None, spac
     for name, v in (("positional", positional_tol), ("curvature", curvature_tol)):
         if v is not None and not (np.isfinite(v) and v > 0):
             raise InputError("the %s tolerance must be a positive number, got %s" % (name, v))
-    trials, cache, errors = {}, {}, {}
+    trials = _ToleranceTrials(
+        lambda n: resample(source, n, spacing=spacing, parameterisation=parameterisation,
+                           magnitudes=magnitudes, curvature=curvature_tol is not None,
+                           **options)[1], positional_tol, curvature_tol)
+    if n_min is None:
+        n_min = max(3, winding_rule_count(source).n - 2)
+    n, met = _smallest_passing(trials, max(2, int(n_min)), int(n_max))
+    return ToleranceCountRecord(n=n, result=trials.cache[n], trials=trials.errors, met=met)
 
-    def run(n):
-        if n not in cache:
+
+class _ToleranceTrials:
+    """Resample at a count once, remember its errors, and say whether it passes."""
+
+    def __init__(self, build, positional_tol, curvature_tol):
+        self.build, self.positional_tol, self.curvature_tol = build, positional_tol, curvature_tol
+        self.cache, self.errors, self.first_error = {}, {}, None
+
+    def run(self, n):
+        if n not in self.cache:
             try:
-                r = resample(source, n, spacing=spacing, parameterisation=parameterisation,
-                             magnitudes=magnitudes, curvature=curvature_tol is not None,
-                             **options)[1]
-                trials[n] = (r.max_positional_error, r.max_curvature_error)
-                cache[n] = r
+                r = self.build(n)
+                self.errors[n] = (r.max_positional_error, r.max_curvature_error)
+                self.cache[n] = r
             except MethodDomainError:
                 raise           # the method can never apply to this source: say so
             except NurbsError as exc:
-                trials[n] = (np.inf, np.inf)
-                cache[n] = None
-                errors.setdefault("first", exc)
-        return cache[n]
+                self.errors[n] = (np.inf, np.inf)
+                self.cache[n] = None
+                self.first_error = self.first_error or exc
+        return self.cache[n]
 
-    def ok(n):
-        r = run(n)
+    def ok(self, n):
+        r = self.run(n)
         if r is None:
             return False
-        if positional_tol is not None and not r.max_positional_error <= positional_tol:
+        if self.positional_tol is not None and not r.max_positional_error <= self.positional_tol:
             return False
-        if curvature_tol is not None and r.max_curvature_error is not None and \
-                not r.max_curvature_error <= curvature_tol:
+        if self.curvature_tol is not None and r.max_curvature_error is not None and \
+                not r.max_curvature_error <= self.curvature_tol:
             return False
         return True
 
-    n_max = int(n_max)
-    if n_min is None:
-        n_min = max(3, winding_rule_count(source).n - 2)
-    lo = max(2, int(n_min))
+
+def _smallest_passing(trials, lo, n_max):
+    """``(n, met)`` by the search of :func:`count_for_tolerance`."""
+    ok = trials.ok
     if ok(lo):
         hi = lo
         while hi > 3 and ok(hi - 1):
             hi -= 1
-        return ToleranceCountRecord(n=hi, result=cache[hi], trials=trials, met=True)
+        return hi, True
     hi = lo
     while True:
         if hi >= n_max:
             met = ok(n_max)
-            if cache[n_max] is None and all(r is None for r in cache.values()):
-                raise errors["first"]     # nothing could be built: report why
-            return ToleranceCountRecord(n=n_max, result=cache[n_max], trials=trials, met=met)
+            if trials.cache[n_max] is None and all(r is None for r in trials.cache.values()):
+                raise trials.first_error     # nothing could be built: report why
+            return n_max, met
         lo, hi = hi, min(2 * hi, n_max)
         if ok(hi):
             break
@@ -199,7 +212,7 @@ def count_for_tolerance(source, *, positional_tol=None, curvature_tol=None, spac
             hi = mid
         else:
             lo = mid
-    return ToleranceCountRecord(n=hi, result=cache[hi], trials=trials, met=True)
+    return hi, True
 
 
 __getattr__ = renamed_module_names(globals(), {

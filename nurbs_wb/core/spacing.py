@@ -228,8 +228,6 @@ def _newton_spacing(system, u, span, maxit=60):
     maximum (non-monotone line search: Newton may climb briefly out of a poor start).
     Returns ``(u, iterations)`` or ``(None, iterations)`` when it does not converge.
     """
-    from nurbs_wb.core.banded import BandedSystem
-    from nurbs_wb.errors import SingularSystemError
     u = np.array(u, float)
     F, ab, scale = system(u)
     fn = np.linalg.norm(F)
@@ -237,44 +235,67 @@ def _newton_spacing(system, u, span, maxit=60):
     floor = 1e-12 * scale * np.sqrt(F.size)
     best, last_step = (fn, u), np.inf
     for it in range(1, maxit + 1):
-        if not (np.all(np.isfinite(F)) and np.all(np.isfinite(ab))):
+        step = _newton_step(F, ab)
+        if step is None:
             return None, it
-        try:
-            step = -BandedSystem.from_band(1, 1, ab, "spacing Newton system").solve(F)
-        except SingularSystemError:
-            return None, it
-        if not np.all(np.isfinite(step)):
-            return None, it
-        full = np.concatenate([[0.0], step, [0.0]])
-        gaps, dg = np.diff(u), np.diff(full)
-        closing = dg < -0.5 * gaps
-        alpha = min(1.0, float(np.min(0.5 * gaps[closing] / -dg[closing]))) \
-            if closing.any() else 1.0
+        alpha = _gap_keeping_fraction(u, step)
         size = np.max(np.abs(step))
         tiny = size <= 1e-13 * span
         if fn <= floor and size >= 0.5 * last_step:
             return best[1], it - 1          # round-off level: steps no longer shrink
         last_step = size
-        ref = max(recent[-5:])
-        bound = 10.0 * ref
-        while True:
-            un = u.copy()
-            un[1:-1] += alpha * step
-            Fn, abn, _ = system(un)
-            fnn = np.linalg.norm(Fn)
-            if tiny or fnn <= bound:
-                break
-            alpha *= 0.5
-            bound = (1.0 - 1e-4 * alpha) * ref
-            if alpha < 1e-5:
-                return (u, it) if fn <= floor else (None, it)
-        u, F, ab, fn = un, Fn, abn, fnn
+        taken = _line_search(system, u, step, alpha, max(recent[-5:]), tiny)
+        if taken is None:
+            return (u, it) if fn <= floor else (None, it)
+        u, F, ab, fn = taken
         recent.append(fn)
         if fn < best[0]:
             best = (fn, u)
         if tiny:
             return u, it
     return None, maxit
+
+
+def _newton_step(F, ab):
+    """The Newton step ``-J^-1 F`` (tridiagonal ``J`` in band storage), or None when the
+    system is not finite or singular."""
+    from nurbs_wb.core.banded import BandedSystem
+    from nurbs_wb.errors import SingularSystemError
+    if not (np.all(np.isfinite(F)) and np.all(np.isfinite(ab))):
+        return None
+    try:
+        step = -BandedSystem.from_band(1, 1, ab, "spacing Newton system").solve(F)
+    except SingularSystemError:
+        return None
+    return step if np.all(np.isfinite(step)) else None
+
+
+def _gap_keeping_fraction(u, step):
+    """The largest fraction (<= 1) of the interior ``step`` that shrinks no gap between
+    neighbours by more than half."""
+    full = np.concatenate([[0.0], step, [0.0]])
+    gaps, dg = np.diff(u), np.diff(full)
+    closing = dg < -0.5 * gaps
+    return min(1.0, float(np.min(0.5 * gaps[closing] / -dg[closing])))\
+        if closing.any() else 1.0
+
+
+def _line_search(system, u, step, alpha, ref, tiny):
+    """Take ``alpha * step`` unless ‖F‖ grows beyond ten times ``ref`` (its recent maximum);
+    then halve it until ‖F‖ falls below ``ref`` -> ``(u, F, ab, ‖F‖)``, or None when the
+    step vanishes first."""
+    bound = 10.0 * ref
+    while True:
+        un = u.copy()
+        un[1:-1] += alpha * step
+        Fn, abn, _ = system(un)
+        fnn = np.linalg.norm(Fn)
+        if tiny or fnn <= bound:
+            return un, Fn, abn, fnn
+        alpha *= 0.5
+        bound = (1.0 - 1e-4 * alpha) * ref
+        if alpha < 1e-5:
+            return None
 
 
 def _cpd_newton(source, n, refl, u_start):

@@ -232,7 +232,9 @@ def improved_twists(adini, coons_mid, zero_mid, influence, lam):
 
 
 def twist_method_doc(method):
-    """One-line description of a twist method (for UIs and reports): its registry text."""
+    """Deprecated: the registry's text, ``methods.get("twist", method).text``."""
+    from nurbs_wb.deprecation import warn
+    warn("twist.twist_method_doc() is deprecated; use methods.get('twist', id).text")
     return _methods.get("twist", method).text
 
 

@@ -46,11 +46,6 @@ def knots_and_mults(flat, tol=1e-12):
     return knots, mults
 
 
-def flat_knots(knots, mults):
-    """Flat knot vector from distinct knots and multiplicities."""
-    return np.repeat(np.asarray(knots, dtype=float), np.asarray(mults, dtype=int))
-
-
 def curve_to_part(curve):
     """``Part.BSplineCurve`` equal to a core :class:`BSplineCurve`."""
     p = curve.degree

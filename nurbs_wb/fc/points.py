@@ -170,14 +170,6 @@ def drop_consecutive_duplicates(points, tol=COINCIDENT):
     return pts[keep]
 
 
-def drop_closing_duplicate(points, tol=COINCIDENT):
-    """(points without a last point equal to the first, True if one was dropped)."""
-    pts = np.asarray(points, dtype=float)
-    if len(pts) > 2 and np.linalg.norm(pts[-1] - pts[0]) <= tol:
-        return pts[:-1], True
-    return pts, False
-
-
 # -- helpers --------------------------------------------------------------------
 
 def _normalise_links(links):

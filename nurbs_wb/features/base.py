@@ -19,6 +19,7 @@ import numpy as np
 
 import FreeCAD
 
+from nurbs_wb.core import methods
 from nurbs_wb.errors import InputError
 
 
@@ -51,8 +52,10 @@ def setup_properties(obj, table, outputs, defaults, enumerations, restoring=Fals
     core, keeping the stored value if it is still a choice.
     """
     added = add_properties(obj, table, outputs)
+    renamed = {old_id: new_id for (_, old_id), new_id in methods.renamed_ids().items()}
     for name, choices in enumerations.items():
         old = getattr(obj, name, None)
+        old = renamed.get(old, old)               # a method identifier renamed since
         set_enumeration(obj, name, choices,
                         old if restoring and old in choices else defaults[name])
     for name, value in defaults.items():
