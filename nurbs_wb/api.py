@@ -72,9 +72,10 @@ def occ_crosscheck(points, curve, build, **kw):
     return _load("occ_crosscheck")(points, curve, build, **kw)
 
 
-def read_points(path_or_text, columns=None):
-    """(N, 3) array from a CSV/TXT/XYZ file or text (see :mod:`nurbs_wb.io.points_file`)."""
-    return _load("read_points")(path_or_text, columns=columns)
+def read_points(source=None, *args, **options):
+    """(N, 3) array from a CSV/TXT/XYZ file - a path or a file object, or its content as
+    ``text=`` - (see :mod:`nurbs_wb.io.points_file`; options ``columns``, ``text``)."""
+    return _load("read_points")(source, *args, **options)
 
 
 def write_points(path, points, sep=",", header=True):
@@ -88,5 +89,5 @@ def points_from_object(obj, subelements=None, include_construction=False):
 
 
 def interpolate_curve(points, **method):
-    """Core interpolation ``-> (BSplineCurve, CurveBuild)`` (no FreeCAD needed)."""
+    """Core interpolation ``-> (BSplineCurve, CurveRecord)`` (no FreeCAD needed)."""
     return _load("interpolate_curve")(points, **method)

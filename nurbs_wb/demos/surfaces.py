@@ -43,7 +43,7 @@ def _row_sketches(doc, group):
 
 
 def build(doc, out_dir):
-    from nurbs_wb.fc.surface_sources import write_grid
+    from nurbs_wb.io.grid_file import write_grid
     from nurbs_wb.features.interpolated_surface import make_interpolated_surface
     from nurbs_wb.studies import chapter6
     os.makedirs(out_dir, exist_ok=True)

@@ -49,9 +49,10 @@ def patches_shape(nets, sew=True, tolerance=SEW_TOLERANCE):
     return parts[0] if len(parts) == 1 else Part.Compound(parts)
 
 
-def bpt_shape(path_or_text, sew=True):
-    """The shape of a .bpt file (path or text): see :func:`patches_shape`."""
-    return patches_shape(read_bpt(path_or_text), sew=sew)
+def bpt_shape(source=None, *, sew=True, text=None):
+    """The shape of a .bpt file (a path or a file object) or of its ``text``: see
+    :func:`patches_shape`."""
+    return patches_shape(read_bpt(source, text=text), sew=sew)
 
 
 def import_bpt(path, doc=None, name=None):

@@ -31,7 +31,8 @@ from nurbs_wb.features.base import (FeatureProxy, add_feature, attach_view_provi
 from nurbs_wb.fc.convert import surface_to_part, to_vectors
 from nurbs_wb.fc.surface_crosscheck import surface_crosscheck
 from nurbs_wb.fc.surface_sources import (ROW_MODES, grid_from_points_object, grid_from_rows,
-                                         is_points_object, read_grid)
+                                         is_points_object)
+from nurbs_wb.io.grid_file import read_grid
 
 TYPE = "NurbsWB::InterpolatedSurface"
 #: magnitudes usable for surfaces (Custom needs explicit cross derivatives: console API only)

@@ -20,26 +20,15 @@ import re
 import numpy as np
 
 from nurbs_wb.errors import FileFormatError
+from nurbs_wb.io.text_source import load_text
 
 _SPLIT = re.compile(r"[,\s]+")
 
 
-def _lines(path_or_text):
-    """``(path, [(line_number, tokens)])`` for non-blank, non-comment lines.
-
-    A string without a newline is a path; otherwise it is the file's text.
-    """
-    path = None
-    if isinstance(path_or_text, os.PathLike) or (
-            isinstance(path_or_text, str) and "\n" not in path_or_text):
-        path = os.fspath(path_or_text)
-        try:
-            with open(path, "r", encoding="utf-8", errors="replace") as fh:
-                text = fh.read()
-        except OSError as exc:
-            raise FileFormatError("cannot read the file (%s)" % exc.strerror, path=path)
-    else:
-        text = str(path_or_text)
+def _lines(source, text, reader):
+    """``(path, [(line_number, tokens)])`` for non-blank, non-comment lines (the file is read
+    by :func:`~nurbs_wb.io.text_source.load_text`)."""
+    text, path = load_text(source, text=text, what=".bpt file", reader=reader)
     out = []
     for number, line in enumerate(text.splitlines(), start=1):
         line = line.split("#", 1)[0].strip()
@@ -64,9 +53,10 @@ def _count(entry, what, path):
     return value
 
 
-def read_bpt_indexed(path_or_text):
-    """``(vertices (V, 3), indices (P, 4, 4) zero-based)`` from a .bpt file or its text."""
-    path, lines = _lines(path_or_text)
+def read_bpt_indexed(source=None, *, text=None):
+    """``(vertices (V, 3), indices (P, 4, 4) zero-based)`` from a .bpt file (a path or a
+    file object) or its ``text``."""
+    path, lines = _lines(source, text, "read_bpt_indexed")
     if not lines:
         raise FileFormatError("the file is empty; a .bpt file starts with the patch count",
                               line=1, path=path)
@@ -143,9 +133,10 @@ def _is_float(t):
         return False
 
 
-def read_bpt(path_or_text):
-    """List of ``(4, 4, 3)`` control nets from a .bpt file path or the file's text."""
-    vertices, indices = read_bpt_indexed(path_or_text)
+def read_bpt(source=None, *, text=None):
+    """List of ``(4, 4, 3)`` control nets from a .bpt file (a path or a file object) or its
+    ``text``."""
+    vertices, indices = read_bpt_indexed(source, text=text)
     return [vertices[idx] for idx in indices]
 
 

@@ -20,20 +20,23 @@ import re
 
 import numpy as np
 
+from nurbs_wb.deprecation import renamed_options
 from nurbs_wb.errors import FileFormatError
+from nurbs_wb.io.text_source import load_text
 
 _COMMENT_PREFIXES = ("#", "//")
 _MAX_LISTED = 8
 
 
-def read_points(path_or_text, columns=None):
-    """(N, 3) float array of the points in a file (path) or in a text.
+@renamed_options(old_positional=("columns",))
+def read_points(source=None, *, columns=None, text=None):
+    """(N, 3) float array of the points in a file (a path or a file object) or in ``text``.
 
-    ``path_or_text``: a path (``str`` or ``os.PathLike``) or the file's content
-    (a ``str`` holding a newline).  ``columns``: optional 2 or 3 zero-based column
-    indices to read instead of the first 2/3 (or the header's x, y, z).
+    ``columns``: optional 2 or 3 zero-based column indices to read instead of the first
+    2/3 (or the header's x, y, z).  Paths, file objects, encodings: :func:`load_text`.
     """
-    text, path = _load(path_or_text)
+    text, path = load_text(source, text=text, what="CSV/TXT/XYZ file",
+                           looks_like_text=_old_text, reader="read_points")
     rows = _data_rows(text)
     if not rows:
         raise FileFormatError("no points found (only blank or comment lines); "
@@ -66,30 +69,10 @@ def write_points(path, points, sep=",", header=True):
 
 # -- helpers -------------------------------------------------------------------
 
-def _load(source):
-    """(text, path or None) from a path or a text."""
-    if isinstance(source, bytes):
-        source = source.decode("utf-8-sig", errors="replace")
-    if isinstance(source, os.PathLike):
-        source = os.fspath(source)
-    if not isinstance(source, str):
-        raise FileFormatError("expected a file path or the text of a points file, got %s"
-                              % type(source).__name__)
-    if "\n" in source or "\r" in source:
-        return source, None
-    if os.path.isfile(source):
-        try:
-            with open(source, "rb") as fh:
-                raw = fh.read()
-        except OSError as exc:
-            raise FileFormatError("cannot read the file (%s)" % exc.strerror, path=source)
-        try:
-            return raw.decode("utf-8-sig"), source
-        except UnicodeDecodeError:
-            return raw.decode("latin-1"), source
-    if _looks_like_data(source):
-        return source, None
-    raise FileFormatError("file not found; give an existing CSV/TXT/XYZ file", path=source)
+def _old_text(source):
+    """How earlier releases told the content from a path: a line break, or one line that
+    looks like data."""
+    return "\n" in source or "\r" in source or _looks_like_data(source)
 
 
 def _looks_like_data(line):

@@ -27,7 +27,7 @@ def test_teapot_reads_32_patches_306_vertices():
 
 
 def test_row_major_layout_and_text_input():
-    nets = read_bpt(GOOD)
+    nets = read_bpt(text=GOOD)
     np.testing.assert_array_equal(nets[0][1, 2], [2, 1, 0.5])  # index 7 -> vertex 7 (0-based 6)
     np.testing.assert_array_equal(nets[1][0, 0], nets[0][0, 3])
 
@@ -56,7 +56,7 @@ def test_round_trip(tmp_path):
 ])
 def test_bad_files_refused_with_line_numbers(text, line, words):
     with pytest.raises(FileFormatError) as info:
-        read_bpt(text + "\n" if text else "\n")
+        read_bpt(text=text + "\n" if text else "\n")
     assert info.value.line == line
     assert words in str(info.value)
     assert ("line %d" % line) in str(info.value)
@@ -75,4 +75,4 @@ def test_bad_file_names_path(tmp_path):
 def test_writer_refuses_non_bicubic():
     with pytest.raises(FileFormatError):
         bpt_text([np.zeros((3, 4, 3))])
-    assert bpt_text(read_bpt(GOOD)).splitlines()[0] == "2"
+    assert bpt_text(read_bpt(text=GOOD)).splitlines()[0] == "2"

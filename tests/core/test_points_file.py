@@ -22,22 +22,22 @@ EXPECTED = np.array([[0.0, 0.0, 0.0], [1.5, 2.0, -0.25], [3.0, 1.0, 1e-3]])
     "\ufeffx,y,z\r\n0,0,0\r\n1.5,2,-0.25\r\n3,1,0.001\r\n",  # BOM, CRLF
 ])
 def test_separators_headers_comments(text):
-    np.testing.assert_allclose(read_points(text), EXPECTED)
+    np.testing.assert_allclose(read_points(text=text), EXPECTED)
 
 
 def test_two_d_rows_get_zero_z():
-    pts = read_points("0 0\n1 2\n3 4\n")
+    pts = read_points(text="0 0\n1 2\n3 4\n")
     assert pts.shape == (3, 3)
     np.testing.assert_array_equal(pts[:, 2], 0.0)
 
 
 def test_header_selects_named_columns():
-    pts = read_points("id,z,x,y,intensity\n1,9,0,0,5\n2,8,1,2,5\n3,7,3,4,5\n")
+    pts = read_points(text="id,z,x,y,intensity\n1,9,0,0,5\n2,8,1,2,5\n3,7,3,4,5\n")
     np.testing.assert_allclose(pts, [[0, 0, 9], [1, 2, 8], [3, 4, 7]])
 
 
 def test_explicit_columns():
-    pts = read_points("1 0 0 0 7\n2 1 2 3 7\n", columns=(1, 2, 3))
+    pts = read_points(text="1 0 0 0 7\n2 1 2 3 7\n", columns=(1, 2, 3))
     np.testing.assert_allclose(pts, [[0, 0, 0], [1, 2, 3]])
 
 
@@ -74,7 +74,7 @@ def test_malformed_rows_name_every_line(tmp_path):
 ])
 def test_bad_rows(text, fragment, line):
     with pytest.raises(FileFormatError) as info:
-        read_points(text)
+        read_points(text=text)
     assert fragment in str(info.value)
     assert info.value.line == line
 
@@ -87,9 +87,12 @@ def test_bad_rows(text, fragment, line):
 ])
 def test_empty_missing_wrong_type(source, fragment):
     with pytest.raises(FileFormatError) as info:
-        read_points(source)
+        if isinstance(source, str) and "\n" in source:
+            read_points(text=source)
+        else:
+            read_points(source)
     assert fragment in str(info.value)
 
 
 def test_single_line_text_is_data():
-    np.testing.assert_allclose(read_points("1,2,3"), [[1, 2, 3]])
+    np.testing.assert_allclose(read_points(text="1,2,3"), [[1, 2, 3]])

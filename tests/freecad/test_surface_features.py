@@ -14,7 +14,8 @@ from nurbs_wb.core.twist import lambda_spans
 from nurbs_wb.errors import FileFormatError, InputError, NurbsError
 from nurbs_wb.fc.convert import surface_from_part, surface_to_part
 from nurbs_wb.fc.surface_crosscheck import surface_crosscheck
-from nurbs_wb.fc.surface_sources import grid_from_rows, read_grid, write_grid
+from nurbs_wb.fc.surface_sources import grid_from_rows
+from nurbs_wb.io.grid_file import read_grid, write_grid
 from nurbs_wb.features.interpolated_surface import (is_interpolated_surface,
                                                     make_interpolated_surface)
 
@@ -40,12 +41,12 @@ def test_grid_file_round_trip_and_layouts(tmp_path):
     text = "# indexed, 1-based, shuffled\nrow;col;z;x;y\n" + "\n".join(
         "%d;%d;%r;%r;%r" % (k + 1, l + 1, *map(float, g[k, l, [2, 0, 1]]))
         for k, l in sorted(np.ndindex(g.shape[:2]), key=lambda kl: (kl[1], -kl[0])))
-    np.testing.assert_array_equal(read_grid(text), g)
+    np.testing.assert_array_equal(read_grid(text=text), g)
     plain = "\n".join("%d %d %r %r %r" % (k, l, *map(float, g[k, l]))
                       for k, l in np.ndindex(g.shape[:2]))
-    np.testing.assert_array_equal(read_grid(plain + "\n"), g)
+    np.testing.assert_array_equal(read_grid(text=plain + "\n"), g)
     xy = "0 0\n1 0\n\n\n0 1\n1 1.5  # comment\n"
-    np.testing.assert_array_equal(read_grid(xy)[..., 2], 0.0)
+    np.testing.assert_array_equal(read_grid(text=xy)[..., 2], 0.0)
 
 
 @pytest.mark.parametrize("text, line, fragment", [
@@ -58,7 +59,7 @@ def test_grid_file_round_trip_and_layouts(tmp_path):
 ])
 def test_bad_grid_files(text, line, fragment):
     with pytest.raises(FileFormatError, match=fragment) as err:
-        read_grid(text)
+        read_grid(text=text)
     assert err.value.line == line
 
 
