@@ -15,6 +15,7 @@ import numpy as np
 
 from nurbs_wb.core.bezier import rational_bezier_eval
 from nurbs_wb.core.bspline import BSplineCurve
+from nurbs_wb.deprecation import renamed_module_names, renamed_options
 from nurbs_wb.errors import InputError
 
 #: The report's conic polygon and the weight of each named conic.
@@ -26,7 +27,7 @@ REPORT_CIRCLE_POLES = np.array([[1, 2, 0], [1, 3, 0], [3, 3, 0], [3, 2, 0], [3, 
                                 [1, 1, 0], [1, 2, 0]], dtype=float)
 REPORT_CIRCLE_KNOTS = np.array([0, 0, 0, .25, .5, .5, .75, 1, 1, 1], dtype=float)
 REPORT_CIRCLE_WEIGHTS = np.array([1, .5, .5, 1, .5, .5, 1], dtype=float)
-REPORT_CIRCLE_CENTER = np.array([2.0, 2.0, 0.0])
+REPORT_CIRCLE_CENTRE = np.array([2.0, 2.0, 0.0])
 
 
 def classify_conic(weights, tol=1e-12):
@@ -122,7 +123,8 @@ def _frame(normal, xdir):
     return x, np.cross(z, x), z
 
 
-def arc_curve(center=(0.0, 0.0, 0.0), radius=1.0, start_deg=0.0, end_deg=360.0,
+@renamed_options(renamed={"center": "centre"})
+def arc_curve(centre=(0.0, 0.0, 0.0), radius=1.0, start_deg=0.0, end_deg=360.0,
               normal=(0.0, 0.0, 1.0), xdir=None, radius2=None):
     """Exact circular (or elliptic, with ``radius2``) arc as a rational quadratic B-spline.
 
@@ -137,7 +139,7 @@ def arc_curve(center=(0.0, 0.0, 0.0), radius=1.0, start_deg=0.0, end_deg=360.0,
     sweep = math.radians(float(end_deg) - float(start_deg))
     if not (0.0 < sweep <= 2.0 * math.pi + 1e-12):
         raise InputError("the arc sweep end - start must be in (0, 360] degrees")
-    c = np.asarray(center, dtype=float).ravel()
+    c = np.asarray(centre, dtype=float).ravel()
     if c.size == 2:
         c = np.append(c, 0.0)
     if c.shape != (3,) or not np.all(np.isfinite(c)):
@@ -161,15 +163,17 @@ def arc_curve(center=(0.0, 0.0, 0.0), radius=1.0, start_deg=0.0, end_deg=360.0,
     return BSplineCurve(2, knots, poles, weights)
 
 
-def circle_curve(center=(0.0, 0.0, 0.0), radius=1.0, normal=(0.0, 0.0, 1.0), xdir=None):
+@renamed_options(renamed={"center": "centre"})
+def circle_curve(centre=(0.0, 0.0, 0.0), radius=1.0, normal=(0.0, 0.0, 1.0), xdir=None):
     """Full exact circle (nine poles, four quarter arcs), starting on ``xdir``."""
-    return arc_curve(center, radius, 0.0, 360.0, normal, xdir)
+    return arc_curve(centre, radius, 0.0, 360.0, normal, xdir)
 
 
-def ellipse_curve(center=(0.0, 0.0, 0.0), major=2.0, minor=1.0, normal=(0.0, 0.0, 1.0),
+@renamed_options(renamed={"center": "centre"})
+def ellipse_curve(centre=(0.0, 0.0, 0.0), major=2.0, minor=1.0, normal=(0.0, 0.0, 1.0),
                   xdir=None):
     """Full exact ellipse with semi-axes ``major`` (along ``xdir``) and ``minor``."""
-    return arc_curve(center, major, 0.0, 360.0, normal, xdir, radius2=minor)
+    return arc_curve(centre, major, 0.0, 360.0, normal, xdir, radius2=minor)
 
 
 def arc_through_points(p0, p1, p2):
@@ -181,11 +185,14 @@ def arc_through_points(p0, p1, p2):
     if den <= 1e-24 * max(1.0, float(np.abs(P).max())) ** 4:
         raise InputError("the three points are collinear or coincident: no circle passes "
                          "through them")
-    center = P[1] + (np.cross(a @ a * b - b @ b * a, axb)) / den
+    centre = P[1] + (np.cross(a @ a * b - b @ b * a, axb)) / den
     normal = np.cross(P[1] - P[0], P[2] - P[1])
-    x = P[0] - center
+    x = P[0] - centre
     radius = float(np.linalg.norm(x))
-    v2 = P[2] - center
+    v2 = P[2] - centre
     n = normal / np.linalg.norm(normal)
     end = math.degrees(math.atan2(np.cross(x, v2) @ n, x @ v2)) % 360.0
-    return arc_curve(center, radius, 0.0, end if end > 0 else 360.0, n, x)
+    return arc_curve(centre, radius, 0.0, end if end > 0 else 360.0, n, x)
+
+
+__getattr__ = renamed_module_names(globals(), {"REPORT_CIRCLE_CENTER": "REPORT_CIRCLE_CENTRE"})

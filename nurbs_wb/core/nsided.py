@@ -29,6 +29,8 @@ from nurbs_wb.core.bezier import (bernstein_all, bezier_derivatives, bezier_eval
                                   bezier_split)
 from nurbs_wb.core.continuity import (edge_continuity, kahmann_g1_rows, kahmann_residual,
                                       orient_for_join)
+from nurbs_wb.core.records import BuildWarning, as_warnings
+from nurbs_wb.deprecation import renamed_module_names, renamed_options
 from nurbs_wb.errors import InputError, MethodDomainError
 
 # -- validation ---------------------------------------------------------------------
@@ -605,7 +607,7 @@ def default_centre(split_points, normal):
 
 
 @dataclass
-class InitialData:
+class InitialPatchesRecord:
     """What :func:`initial_patches` chose: centre, plane normal, split parameters (loop order),
     split points, spoke control polygons, and notes."""
     nets: np.ndarray
@@ -679,7 +681,7 @@ def initial_patches(sides, centre=None, split=None):
         # boundary rows bitwise equal to the curves (exact (7.11) sharing, exact boundary)
         nets[k][:, 0], nets[k][0, :] = spokes[k], spokes[k1]
         nets[k][3, :], nets[k][:, 3] = right_k, left_k1
-    return InitialData(nets, P00, normal, sig, S, spokes, halves, warnings)
+    return InitialPatchesRecord(nets, P00, normal, sig, S, spokes, halves, warnings)
 
 
 # -- the public fill -------------------------------------------------------------------
@@ -713,7 +715,7 @@ class FillRecord:
     fit_deviation: list
     loop_order: list
     loop_flipped: list
-    warnings: List[str] = field(default_factory=list)
+    warnings: List[BuildWarning] = field(default_factory=list)
 
     @property
     def max_gap(self):
@@ -728,7 +730,8 @@ class FillRecord:
         return max(self.boundary_deviation)
 
 
-def fill_nsided(boundary_curves, centre=None, split=None, samples=33):
+@renamed_options(old_positional=("centre", "split", "samples"))
+def fill_nsided(boundary_curves, *, centre=None, split=None, samples=33):
     """Fill the N-sided hole bounded by ``boundary_curves`` with N G1-joined bicubic patches.
 
     ``boundary_curves``: N cubic Bézier control polygons (4, 3) or sampled curves (M > 4, 3),
@@ -772,14 +775,18 @@ def fill_nsided(boundary_curves, centre=None, split=None, samples=33):
     for p, (i, f) in enumerate(zip(order, flipped)):
         dev_in[i] = dev_loop[p]
         split_in[i] = 1 - init.split[p] if f else init.split[p]
-    warnings = list(init.warnings)
+    warnings = as_warnings(init.warnings)
     if N % 2 == 0:
-        warnings.append("even N = %d: the singular P11 system was consistent%s; the free P11 "
-                        "parameter was set closest to the initial patches"
-                        % (N, " (the C1 special case alpha = 1, beta = 0)"
-                           if info["c1_special_case"] else ""))
+        warnings.append(BuildWarning(
+            "even N = %d: the singular P11 system was consistent%s; the free P11 parameter "
+            "was set closest to the initial patches"
+            % (N, " (the C1 special case alpha = 1, beta = 0)" if info["c1_special_case"]
+               else "")))
     rec = FillRecord(N, info["alphas"], info["betas"], info["gammas"], info["det"],
                      info["normal"], init.centre, split_in, info["angles_deg"],
                      info["c1_special_case"], after, before, kres, dev_in, list(fit_dev),
                      order, flipped, warnings)
     return nets, rec
+
+
+__getattr__ = renamed_module_names(globals(), {"InitialData": "InitialPatchesRecord"})

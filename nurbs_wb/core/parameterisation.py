@@ -1,7 +1,7 @@
 """Data parameterisations (thesis §2.2 and Ch.3; spec §3), all vectorised over segments.
 
-``parameterise(points, method, tangents=None, closed=False, custom=None)`` returns a
-:class:`ParamResult`.  Open data ``Q_0..Q_M`` get ``M + 1`` parameters on [0, 1];
+``parameterise(points, parameterisation=..., tangents=None, closed=False, parameters=None)``
+returns a :class:`ParameterRecord`.  Open data ``Q_0..Q_M`` get ``M + 1`` parameters on [0, 1];
 closed data (``N`` distinct points, the segment ``Q_{N-1} -> Q_0`` included) get
 ``N + 1`` parameters, the last (= 1) for the return to ``Q_0``.
 

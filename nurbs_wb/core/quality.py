@@ -37,6 +37,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.spatial import cKDTree
 
+from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
 from nurbs_wb.errors import InputError
 
 CURVATURE_VARIANTS = ("unsigned-denominator", "signed-denominator", "unsigned-both", "none")
@@ -54,7 +55,7 @@ _VARIANT_TEXT = {
 
 
 @dataclass
-class ErrorResult:
+class PositionalErrorRecord:
     """Positional error (thesis (4.7)).  Arrays are ``(n_spans, T)``."""
     max: float
     per_span: np.ndarray
@@ -68,7 +69,7 @@ class ErrorResult:
 
 
 @dataclass
-class CurvatureErrorResult:
+class CurvatureErrorRecord:
     """Relative curvature error (thesis (4.9)) in percent.  Arrays are ``(n_spans, T)``."""
     max_percent: float
     per_span: np.ndarray
@@ -82,14 +83,15 @@ class CurvatureErrorResult:
 
 
 @dataclass
-class DeviationResult:
+class DeviationRecord:
     """Distances from samples of one geometry to another."""
     max: float
     mean: float
     distances: np.ndarray
     points: np.ndarray
     per_span: np.ndarray = None
-    params: np.ndarray = None
+    parameters: np.ndarray = None
+    params = renamed_field("parameters")
 
 
 # ---------------------------------------------------------------------------------------
@@ -157,14 +159,16 @@ def span_arc_length_parameters(curve, params, samples=129, tol=1e-4, method="ite
     return t, method, 0
 
 
-def positional_error(curve, source, params, data_lengths, samples=129, tol=1e-4,
+@renamed_options(old_positional=("samples", "tol", "method"),
+                 renamed={"params": "parameters", "data_lengths": "lengths"})
+def positional_error(curve, source, parameters, lengths, *, samples=129, tol=1e-4,
                      method="iteration"):
     """Absolute positional error of ``curve`` against ``source`` (thesis (4.1)-(4.7)).
 
-    ``params``: the data parameters s_k (span boundaries of the interpolant);
-    ``data_lengths``: the true arc lengths xi_k of the data points on ``source``.
+    ``parameters``: the data parameters s_k (span boundaries of the interpolant);
+    ``lengths``: the true arc lengths xi_k of the data points on ``source``.
     """
-    s, xi_k = _check_spans(params, data_lengths)
+    s, xi_k = _check_spans(parameters, lengths)
     t, used, its = span_arc_length_parameters(curve, s, samples, tol, method)
     mu = np.linspace(0.0, 1.0, t.shape[1])
     xi = xi_k[:-1, None] + mu[None, :] * np.diff(xi_k)[:, None]
@@ -175,7 +179,7 @@ def positional_error(curve, source, params, data_lengths, samples=129, tol=1e-4,
         g = np.hstack([g, np.zeros((g.shape[0], 3 - g.shape[1]))])
     err = np.linalg.norm(c - g, axis=1).reshape(t.shape)
     per_span = err.max(axis=1)
-    return ErrorResult(max=float(per_span.max()), per_span=per_span, samples=t, xi=xi,
+    return PositionalErrorRecord(max=float(per_span.max()), per_span=per_span, samples=t, xi=xi,
                        errors=err, u=u, method=used, iterations=its, mu=mu)
 
 
@@ -192,19 +196,22 @@ def _signed_curvature(curve, u, normal):
         return np.where(den > 0, num / den, 0.0)
 
 
-def curvature_error(curve, source, params, data_lengths, samples=129,
-                    rho_fraction=0.05, variant="unsigned-denominator", tol=1e-4,
-                    method="iteration", normal=(0.0, 0.0, 1.0), positional=None):
+@renamed_options(old_positional=("samples", "rho_fraction", "variant", "tol", "method",
+                                 "normal", "positional"),
+                 renamed={"params": "parameters", "data_lengths": "lengths"})
+def curvature_error(curve, source, parameters, lengths, *, samples=129, rho_fraction=0.05,
+                    variant="unsigned-denominator", tol=1e-4, method="iteration",
+                    normal=(0.0, 0.0, 1.0), positional=None):
     """Relative curvature error in percent (thesis (4.9)) at the samples of (4.7).
 
-    ``positional`` may pass an :class:`ErrorResult` already computed for the same curve,
+    ``positional`` may pass an :class:`PositionalErrorRecord` already computed for the same curve,
     to reuse its samples.  ``variant`` is one of :data:`CURVATURE_VARIANTS`.
     """
     if variant not in CURVATURE_VARIANTS:
         raise InputError("unknown curvature-error variant %r: choose one of %s"
                          % (variant, ", ".join(CURVATURE_VARIANTS)))
-    pos = positional or positional_error(curve, source, params, data_lengths, samples,
-                                         tol, method)
+    pos = positional or positional_error(curve, source, parameters, lengths, samples=samples,
+                                         tol=tol, method=method)
     shape = pos.xi.shape
     k_true = np.asarray(source.curvature_at_length(pos.xi.ravel()), dtype=float)
     signed = variant == "signed-denominator"
@@ -228,7 +235,7 @@ def curvature_error(curve, source, params, data_lengths, samples=129,
         r = 100.0 * np.where(den > 0, num / den, np.where(num > 0, np.inf, 0.0))
     r = r.reshape(shape)
     per_span = r.max(axis=1)
-    return CurvatureErrorResult(
+    return CurvatureErrorRecord(
         max_percent=float(per_span.max()), per_span=per_span, variant=variant,
         description=_VARIANT_TEXT[variant] % rho_fraction, rho=rho, xi=pos.xi,
         kappa_true=k_true.reshape(shape), kappa_curve=k_act.reshape(shape),
@@ -279,11 +286,11 @@ def project_points_to_curve(points, curve, samples_per_span=32, newton_steps=6):
 
 
 def points_to_curve_distance(points, curve, samples_per_span=32, newton_steps=6):
-    """Distances of ``points`` (N, 3) to ``curve`` as a :class:`DeviationResult`."""
+    """Distances of ``points`` (N, 3) to ``curve`` as a :class:`DeviationRecord`."""
     p = _as_points(points)
     u, d = project_points_to_curve(p, curve, samples_per_span, newton_steps)
-    return DeviationResult(max=float(d.max()), mean=float(d.mean()), distances=d,
-                           points=p, params=u)
+    return DeviationRecord(max=float(d.max()), mean=float(d.mean()), distances=d,
+                           points=p, parameters=u)
 
 
 def curve_to_curve_deviation(c1, c2, samples_per_span=64, symmetric=True):
@@ -304,8 +311,8 @@ def curve_to_curve_deviation(c1, c2, samples_per_span=64, symmetric=True):
         u2, _ = _curve_sample_params(c2, samples_per_span)
         _, d2 = project_points_to_curve(c2.evaluate(u2), c1, samples_per_span)
         mx = max(mx, float(d2.max()))
-    return DeviationResult(max=mx, mean=float(d.mean()), distances=d, points=pts,
-                           per_span=per_span, params=u)
+    return DeviationRecord(max=mx, mean=float(d.mean()), distances=d, points=pts,
+                           per_span=per_span, parameters=u)
 
 
 def _surface_domain(s, domain=None):
@@ -370,8 +377,8 @@ def points_to_surface_distance(points, surface, n=41, newton_steps=6, domain=Non
     """Distances of ``points`` to a duck-typed surface (``evaluate(u, v)``)."""
     p = _as_points(points)
     u, v, d = project_points_to_surface(p, surface, n, newton_steps, domain)
-    return DeviationResult(max=float(d.max()), mean=float(d.mean()), distances=d, points=p,
-                           params=np.column_stack([u, v]))
+    return DeviationRecord(max=float(d.max()), mean=float(d.mean()), distances=d, points=p,
+                           parameters=np.column_stack([u, v]))
 
 
 def surface_to_surface_deviation(s1, s2, n=33, symmetric=True, domain1=None, domain2=None):
@@ -388,6 +395,11 @@ def surface_to_surface_deviation(s1, s2, n=33, symmetric=True, domain1=None, dom
         p2 = _surface_eval(s2, hu.ravel(), hv.ravel())
         _, _, d2 = project_points_to_surface(p2, s1, max(n, 21), domain=domain1)
         mx = max(mx, float(d2.max()))
-    return DeviationResult(max=mx, mean=float(d.mean()), distances=d.reshape(n, n),
+    return DeviationRecord(max=mx, mean=float(d.mean()), distances=d.reshape(n, n),
                            points=pts.reshape(n, n, 3),
-                           params=np.stack([gu, gv], axis=-1))
+                           parameters=np.stack([gu, gv], axis=-1))
+
+
+__getattr__ = renamed_module_names(globals(), {
+    "ErrorResult": "PositionalErrorRecord", "CurvatureErrorResult": "CurvatureErrorRecord",
+    "DeviationResult": "DeviationRecord"})

@@ -55,7 +55,7 @@ def build(doc, out_dir):
         circle.ViewObject.LineColor = (0.1, 0.3, 0.9)
         circle.ViewObject.LineWidth = 3.0
     pts = np.array([[v.x, v.y, v.z] for v in circle.Shape.Edges[0].discretize(400)])
-    err = np.max(np.abs(np.linalg.norm(pts - conics.REPORT_CIRCLE_CENTER, axis=1) - 1.0))
+    err = np.max(np.abs(np.linalg.norm(pts - conics.REPORT_CIRCLE_CENTRE, axis=1) - 1.0))
     lines.append("Report circle (7 poles, degree 2): length %.12f (2 pi = %.12f), max radius "
                  "error %.2e" % (circle.Shape.Length, 2 * np.pi, err))
     poly = [(3, 4, 0), (5, 3, 0), (7, 2, 0), (4, -5, 0), (-3, 3, 0), (1, 1, 0)]

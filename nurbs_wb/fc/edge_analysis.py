@@ -25,9 +25,9 @@ from nurbs_wb.fc.convert import curve_from_part, to_array, to_vectors
 @dataclass
 class EdgeAnalysis:
     """Result of :func:`analyse_edge`."""
-    positional: quality.ErrorResult
-    curvature: quality.CurvatureErrorResult
-    deviation: quality.DeviationResult
+    positional: quality.PositionalErrorRecord
+    curvature: quality.CurvatureErrorRecord
+    deviation: quality.DeviationRecord
     params: np.ndarray
     data_lengths: np.ndarray
     data_points: np.ndarray
@@ -120,9 +120,9 @@ def analyse_edge(edge, reference_edge=None, data_points=None, samples=129,
         ref_u = quality.project_points_to_curve(data_points, ref)[0]
     source = SplineSource(ref)
     lengths = source.length_at_parameter(ref_u)
-    pos = quality.positional_error(curve, source, params, lengths, samples, tol)
-    curv = quality.curvature_error(curve, source, params, lengths, samples, variant=variant,
-                                   positional=pos)
+    pos = quality.positional_error(curve, source, params, lengths, samples=samples, tol=tol)
+    curv = quality.curvature_error(curve, source, params, lengths, samples=samples,
+                                   variant=variant, positional=pos)
     dev = quality.curve_to_curve_deviation(curve, ref)
     return EdgeAnalysis(pos, curv, dev, params, lengths, data_points, ref_name, data_source)
 

@@ -16,6 +16,7 @@ import numpy as np
 
 from nurbs_wb.core import conics
 from nurbs_wb.core.bspline import BSplineCurve
+from nurbs_wb.deprecation import renamed_options
 from nurbs_wb.errors import InputError
 from nurbs_wb.features.base import FeatureProxy, attach_view_provider, add_feature, add_properties
 from nurbs_wb.fc.convert import curve_to_part, to_array, to_vector
@@ -183,11 +184,12 @@ def make_report_conics(doc=None):
             for kind, w in sorted(conics.REPORT_CONIC_WEIGHTS.items(), key=lambda kv: kv[1])]
 
 
-def make_circle(center=(0.0, 0.0, 0.0), radius=1.0, start_deg=0.0, end_deg=360.0,
+@renamed_options(renamed={"center": "centre"})
+def make_circle(centre=(0.0, 0.0, 0.0), radius=1.0, start_deg=0.0, end_deg=360.0,
                 normal=(0.0, 0.0, 1.0), xdir=(1.0, 0.0, 0.0), doc=None, name="NurbsCircle"):
-    """Exact NURBS circle/arc object."""
+    """Exact NURBS circle/arc object (its ``Center`` property follows FreeCAD's naming)."""
     obj = add_feature(doc, NurbsCircle, name)
-    obj.Center = to_vector(center)
+    obj.Center = to_vector(centre)
     obj.Radius = float(radius)
     obj.Normal = to_vector(normal)
     obj.XDirection = to_vector(xdir)

@@ -125,9 +125,9 @@ def run_row(data, parameterisation, magnitudes, samples=129, keep=False):
                    tau0=None, tau1=None, error="%s: %s" % (type(exc).__name__, exc))
         return row
     params = np.asarray(build.parameters, dtype=float)
-    pos = quality.positional_error(curve, data.source, params, data.lengths, samples)
+    pos = quality.positional_error(curve, data.source, params, data.lengths, samples=samples)
     by_variant = {v: quality.curvature_error(curve, data.source, params, data.lengths,
-                                             samples, variant=v, positional=pos)
+                                             samples=samples, variant=v, positional=pos)
                   for v in quality.CURVATURE_VARIANTS if v != "none"}
     curv = by_variant[CURVATURE_VARIANT]
     row.update(

@@ -76,8 +76,8 @@ def circle_errors(samples=2001):
     t = np.linspace(0.0, 1.0, samples)
     exact = conics.report_circle().evaluate(t)
     rounded = conics.report_rounded_bspline().evaluate(t)
-    e = np.abs(np.linalg.norm(exact - conics.REPORT_CIRCLE_CENTER, axis=1) - 1.0)
-    r = np.abs(np.linalg.norm(rounded - conics.REPORT_CIRCLE_CENTER, axis=1) - 1.0)
+    e = np.abs(np.linalg.norm(exact - conics.REPORT_CIRCLE_CENTRE, axis=1) - 1.0)
+    r = np.abs(np.linalg.norm(rounded - conics.REPORT_CIRCLE_CENTRE, axis=1) - 1.0)
     return exact, rounded, float(e.max()), float(r.max())
 
 

@@ -12,7 +12,7 @@ T = np.linspace(0.0, 1.0, 2001)
 
 def test_report_circle_is_exact():
     c = conics.report_circle()
-    d = np.linalg.norm(c.evaluate(T) - conics.REPORT_CIRCLE_CENTER, axis=1)
+    d = np.linalg.norm(c.evaluate(T) - conics.REPORT_CIRCLE_CENTRE, axis=1)
     assert np.max(np.abs(d - 1.0)) <= 1e-12
     np.testing.assert_allclose(c.evaluate(0.0), [1, 2, 0], atol=1e-15)
     np.testing.assert_allclose(c.evaluate(1.0), [1, 2, 0], atol=1e-15)
@@ -20,7 +20,7 @@ def test_report_circle_is_exact():
 
 def test_rounded_bspline_is_not_a_circle():
     c = conics.report_rounded_bspline()
-    d = np.linalg.norm(c.evaluate(T) - conics.REPORT_CIRCLE_CENTER, axis=1)
+    d = np.linalg.norm(c.evaluate(T) - conics.REPORT_CIRCLE_CENTRE, axis=1)
     assert np.max(np.abs(d - 1.0)) > 0.05
 
 

@@ -41,7 +41,7 @@ def rational_circle(radius=1.0):
     return BSplineCurve(2, [0, 0, 0, .5, .5, 1, 1, 1], poles, [1, w, 1, w, 1])
 
 
-HALF = dict(params=[0.0, 0.5, 1.0], data_lengths=[0.0, math.pi / 2, math.pi])
+HALF = dict(parameters=[0.0, 0.5, 1.0], lengths=[0.0, math.pi / 2, math.pi])
 
 
 def bezier_quarter():

@@ -207,7 +207,7 @@ def cases():
                 dict(split=[0.4, 0.5, 0.6, 0.5, 0.45], centre="shifted")))
     for w in (0.0, 0.5, 1.0, 2.0):
         out.append(("conic/%g" % w, "conic", None, dict(weight=w)))
-    out.append(("arc/quarter", "arc", None, dict(center=(1, 2, 3), radius=2.0, start_deg=10,
+    out.append(("arc/quarter", "arc", None, dict(centre=(1, 2, 3), radius=2.0, start_deg=10,
                                                   end_deg=100, normal=(0, 1, 1))))
     out.append(("arc/full-ellipse", "arc", None, dict(radius=3.0, radius2=1.5)))
     for name in ("chapter4", "chapter5", "chapter6", "chapter7_g1", "course_demos"):
