@@ -224,12 +224,21 @@ def curve_system(parameters, *, degree=3, knots="natural", constrained=True, wha
         ab = _natural_cubic_band(s, U)
         if ab is not None:
             return BandedSystem.from_band(1, 1, ab, what), U
+    return BandedSystem(*system_rows(s, p, U, constrained, span), what), U
+
+
+def system_rows(params, degree, knots, constrained, span=None):
+    """The rows ``(first_cols, coeffs)`` of the open interpolation matrix in
+    :func:`assemble_rhs` order: basis values at the data parameters and, if constrained,
+    the derivative rows second and penultimate.  (Also the plain reference of
+    :func:`_natural_cubic_band`: ``band_from_rows(*system_rows(...))``.)"""
+    s, p, U = np.asarray(params, dtype=float), int(degree), np.asarray(knots, dtype=float)
     first, coeffs = basis_functions(p, U, s, span)
     if constrained:
         f_d, c_d = collocation_rows(p, U, s[[0, -1]], np.array([1, 1]))
         first = np.concatenate([first[:1], f_d[:1], first[1:-1], f_d[1:], first[-1:]])
         coeffs = np.concatenate([coeffs[:1], c_d[:1], coeffs[1:-1], c_d[1:], coeffs[-1:]])
-    return BandedSystem(first, coeffs, what), U
+    return first, coeffs
 
 
 @renamed_options(old_positional=("degree", "knots", "end_derivatives"))

@@ -157,6 +157,26 @@ def fo_magnitudes(basis, knots, degree, points, t0, t1, total=None):
     return float(tau0[0]), float(tau1[0])
 
 
+def fo_magnitudes_reference(points, params, knots, degree, t0, t1):
+    """FO (3.31)-(3.37) the plain way, beside the fused :func:`fo_magnitudes_many`: the
+    three auxiliary interpolants ``(tau_0, tau_M) = (c,c), (0,c), (c,0)`` built in full,
+    their ``C''.t`` at both ends, the 2x2 system (3.36)-(3.37) -> ``(tau0, tau1)``."""
+    from nurbs_wb.core.bspline import BSplineCurve
+    from nurbs_wb.core.interpolate import assemble_rhs, curve_system
+    Q = np.asarray(points, dtype=float)
+    c = total_chord(Q)
+    system, U = curve_system(params, degree=degree, knots=knots, constrained=True)
+    ends = np.array([U[degree], U[-degree - 1]])
+    D = {}
+    for phi, psi in ((1, 1), (0, 1), (1, 0)):
+        poles = system.solve(assemble_rhs(Q, np.array([phi * c * t0, psi * c * t1])))
+        dd = BSplineCurve(degree, U, poles).derivatives(ends, 2)[:, 2]
+        D[phi, psi] = (dd[0] @ t0, dd[1] @ t1)
+    A = np.array([[D[1, 1][e] - D[0, 1][e], D[1, 1][e] - D[1, 0][e]] for e in (0, 1)])
+    dphi, dpsi = np.linalg.solve(A, -np.array(D[1, 1]))
+    return (1.0 + dphi) * c, (1.0 + dpsi) * c
+
+
 @dataclass
 class MagnitudeInputs:
     """What a magnitude method may read (``Method.needs`` says which it does)."""

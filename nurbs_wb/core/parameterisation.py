@@ -109,6 +109,18 @@ def segment_cosines(chord_vectors, tangents, closed=False, c2=None):
     return c, x, y, _dot(t0, t1)
 
 
+def segment_cosines_reference(points, tangents, closed=False):
+    """:func:`segment_cosines` the plain way (one curve, ``(M, 3)`` rows, no coordinate
+    rows), kept beside the fused form to test it against."""
+    Q, T = np.asarray(points, dtype=float), np.asarray(tangents, dtype=float)
+    D = chords(Q, closed)
+    t0 = T if closed else T[:-1]
+    t1 = np.roll(T, -1, axis=0) if closed else T[1:]
+    c = np.linalg.norm(D, axis=1)
+    return (c, np.einsum("ij,ij->i", D, t0) / c, np.einsum("ij,ij->i", D, t1) / c,
+            np.einsum("ij,ij->i", t0, t1))
+
+
 def _dot(A, B):
     """Column-wise dot products of two (3, M) arrays."""
     return A[0] * B[0] + A[1] * B[1] + A[2] * B[2]

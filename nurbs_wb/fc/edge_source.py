@@ -48,9 +48,9 @@ def _vec(v):
     return np.array([v.x, v.y, v.z], dtype=float)
 
 
-def _conic(center, X, Y, a, b):
+def _conic(centre, X, Y, a, b):
     def f(t):
-        return center + a * np.cos(t)[:, None] * X + b * np.sin(t)[:, None] * Y
+        return centre + a * np.cos(t)[:, None] * X + b * np.sin(t)[:, None] * Y
 
     def d1(t):
         return -a * np.sin(t)[:, None] * X + b * np.cos(t)[:, None] * Y
@@ -71,13 +71,13 @@ def _functions(edge, kind):
                 lambda t: np.repeat(d[None, :], np.size(t), 0),
                 lambda t: np.zeros((np.size(t), 3))), None
     if kind in ("circle", "ellipse"):
-        center, axis, X = _vec(c.Center), _vec(c.Axis), _vec(c.XAxis)
+        centre, axis, X = _vec(c.Center), _vec(c.Axis), _vec(c.XAxis)
         Y = np.cross(axis, X)
         if kind == "circle":
             a = b = float(c.Radius)
         else:
             a, b = float(c.MajorRadius), float(c.MinorRadius)
-        return _conic(center, X, Y, a, b), None
+        return _conic(centre, X, Y, a, b), None
     if kind in ("bspline", "bezier"):
         bs = c if kind == "bspline" else c.toBSpline()
         core = curve_from_part(bs)

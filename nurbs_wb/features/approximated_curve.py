@@ -16,6 +16,9 @@ from nurbs_wb.errors import InputError
 from nurbs_wb.features.base import FeatureProxy, attach_view_provider, add_feature, add_properties, set_enumeration
 from nurbs_wb.fc.convert import curve_to_part, to_array, to_vector
 
+#: the method enumerations: property -> kind of :mod:`nurbs_wb.core.methods`
+METHOD_PROPERTIES = {"Parameterisation": "param", "KnotMethod": "knots"}
+DEFAULTS = {"Parameterisation": "CL", "KnotMethod": "auto"}
 OUTPUTS = ("MaxResidual", "RMSResidual", "NumberOfDataPoints", "Residuals", "Summary",
            "Warnings")
 
@@ -76,9 +79,9 @@ class ApproximatedCurve(FeatureProxy):
         add_properties(obj, PROPERTIES, OUTPUTS)
         obj.NumberOfPoles = (8, 2, 100000, 1)
         obj.Degree = (3, 1, 25, 1)
-        set_enumeration(obj, "Parameterisation", methods.ids("param", "approx"), "CL")
+        for prop, kind in METHOD_PROPERTIES.items():
+            set_enumeration(obj, prop, methods.ids(kind, "approx"), DEFAULTS[prop])
         obj.InterpolateEnds = True
-        set_enumeration(obj, "KnotMethod", methods.ids("knots", "approx"), "auto")
         obj.Proxy = self
 
     def onDocumentRestored(self, obj):

@@ -11,6 +11,7 @@ edge and the points as vertices.
 """
 import FreeCAD
 
+from nurbs_wb.core import methods
 from nurbs_wb.errors import InputError
 from nurbs_wb.features.base import FeatureProxy, attach_view_provider, add_feature, add_properties, set_enumeration
 
@@ -24,7 +25,6 @@ METHOD_PROPERTIES = {"Spacing": "spacing", "Parameterisation": "param", "Magnitu
 
 
 def _choices(prop):
-    from nurbs_wb.core import methods
     return list(methods.ids(METHOD_PROPERTIES[prop], "resample"))
 
 
@@ -79,8 +79,7 @@ PROPERTIES = (
     ("App::PropertyLinkSub", "Source", "Source",
      "Source edge (object + EdgeN), or an object with a single edge"),
     ("App::PropertyEnumeration", "Spacing", "Spacing",
-     "Spacing method (thesis Ch.5): distance, angle, weighted (5.5), mia "
-     "(strictly convex only), cpd (5.7-5.9, recommended), icpd (inflections)"),
+     "Spacing method (thesis Ch.5): " + methods.choices_text("spacing", "resample")),
     ("App::PropertyEnumeration", "CountMode", "Spacing",
      "fixed = Count points; winding = rule (5.12) per convex section; "
      "tolerance = smallest count meeting the tolerances"),
@@ -96,9 +95,10 @@ PROPERTIES = (
     ("App::PropertyIntegerConstraint", "MaxCount", "Spacing",
      "CountMode = tolerance: largest count tried"),
     ("App::PropertyEnumeration", "Parameterisation", "Interpolation",
-     "Data parameterisation (W1 recommended, thesis Ch.4)"),
+     "Data parameterisation (W1 recommended, thesis Ch.4): "
+     + methods.choices_text("param", "resample")),
     ("App::PropertyEnumeration", "Magnitudes", "Interpolation",
-     "End derivative magnitudes (FO recommended)"),
+     "End derivative magnitudes (FO recommended): " + methods.choices_text("mag", "resample")),
     ("App::PropertyVectorList", "Points", "Result", "The spaced data points"),
     ("App::PropertyInteger", "PointCount", "Result", "Number of points"),
     ("App::PropertyFloat", "MaxPositionalError", "Result",
@@ -166,7 +166,6 @@ def make_resampled_curve(source_edge_link, spacing="cpd", count_mode="fixed", co
     edge.  ``tolerance`` (positional) / ``curvature_tolerance`` (%) are used with
     ``count_mode="tolerance"``.
     """
-    from nurbs_wb.core import methods
     if isinstance(source_edge_link, (tuple, list)):
         src_obj, subs = source_edge_link
         if isinstance(subs, str):

@@ -19,6 +19,20 @@ def panel_is_open():
     return panel is not None and bool(FreeCADGui.Control.activeDialog())
 
 
+def combo_item_texts(obj, prop):
+    """The plain-words text (:mod:`nurbs_wb.core.methods`) of each choice of the method
+    enumeration ``prop`` of ``obj``, in combo order; None for other properties.  The
+    feature module says which properties are methods (``METHOD_PROPERTIES``)."""
+    import importlib
+    proxy = getattr(obj, "Proxy", None)
+    module = importlib.import_module(type(proxy).__module__) if proxy is not None else None
+    kind = getattr(module, "METHOD_PROPERTIES", {}).get(prop)
+    if kind is None:
+        return None
+    from nurbs_wb.core import methods
+    return [methods.get(kind, i).text for i in obj.getEnumerationsOfProperty(prop)]
+
+
 class ObjectTaskPanel:
     """``self.form`` + accept/reject for one object (see the module docstring)."""
 
@@ -42,12 +56,15 @@ class ObjectTaskPanel:
 
     # -- controls ----------------------------------------------------------------------
     def add_combos(self, layout, combos):
-        """One combo box per ``(property, label)`` of an enumeration; returns them by name."""
-        from PySide import QtGui
+        """One combo box per ``(property, label)`` of an enumeration; returns them by name.
+        The choices of a method enumeration show their registry text as item tooltips."""
+        from PySide import QtCore, QtGui
         boxes = {}
         for prop, label in combos:
             box = QtGui.QComboBox()
             box.addItems(list(self.obj.getEnumerationsOfProperty(prop)))
+            for i, tip in enumerate(combo_item_texts(self.obj, prop) or ()):
+                box.setItemData(i, tip, QtCore.Qt.ToolTipRole)
             box.setToolTip(self.obj.getDocumentationOfProperty(prop))
             box.setCurrentIndex(box.findText(str(getattr(self.obj, prop))))
             box.currentIndexChanged.connect(
