@@ -10,7 +10,16 @@ import tempfile
 
 import pytest
 
-_HOME = os.environ.get("NURBS_WB_TEST_HOME") or tempfile.mkdtemp(prefix="nurbswb-fchome-")
+_HOME = os.environ.get("NURBS_WB_TEST_HOME")
+if not _HOME:
+    # as ``run.sh`` does: the workbench installed in the user's Mod folder (FreeCAD 1.0: the
+    # XDG one), so documents restore its proxies like a user's FreeCAD (FreeCAD refuses to
+    # import a proxy module from outside its Mod folders while a document is restored)
+    _HOME = tempfile.mkdtemp(prefix="nurbswb-fchome-")
+    _REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    for _mod in ("Mod", os.path.join(".local", "share", "FreeCAD", "Mod")):
+        os.makedirs(os.path.join(_HOME, _mod))
+        os.symlink(_REPO, os.path.join(_HOME, _mod, "NurbsWB"))
 os.environ["FREECAD_USER_HOME"] = _HOME
 for _lib in filter(None, [os.environ.get("FREECAD_LIB"), "/usr/lib/freecad-python3/lib",
                           "/usr/lib/freecad/lib"]):
