@@ -35,3 +35,11 @@ class FileFormatError(InputError):
         super().__init__(prefix + message)
         self.line = line
         self.path = path
+
+
+def deprecated(message, stacklevel=3):
+    """Warn (``DeprecationWarning``) that a call form of the previous release goes away in
+    the next one; ``message`` says what to write instead."""
+    import warnings
+    warnings.warn(message + " (deprecated: this form goes away in the next release)",
+                  DeprecationWarning, stacklevel=stacklevel)

@@ -26,13 +26,12 @@ distance; ``per_span`` = max on each of our spans).
 """
 import numpy as np
 
-import FreeCAD  # noqa: F401  (Part needs the FreeCAD runtime)
-import Part
-
 from nurbs_wb.core.interpolate import interpolate_curve
 from nurbs_wb.core.quality import curve_to_curve_deviation
 from nurbs_wb.errors import InputError
-from nurbs_wb.fc.convert import curve_from_part, curve_to_part, to_array, to_vectors
+from nurbs_wb.fc.convert import curve_from_part, curve_to_part, to_array
+from nurbs_wb.fc.crosscheck import (CrossCheckRecord, crosscheck_mode,  # noqa: F401
+                                    occ_interpolant, without_closing_point)
 
 #: samples per span of the deviation measurement (at most MAX_SAMPLES per curve)
 CROSSCHECK_SAMPLES = 64
@@ -74,52 +73,25 @@ def bspline_curve_from_points(vectors, **method):
     return interpolate_to_part(vectors, **method)[0]
 
 
-def crosscheck_mode(build):
-    """Which OCC construction is comparable with ``build`` (see module docstring)."""
-    if (build.degree == 3 and build.knot_method == "natural" and not build.closed
-            and build.constrained and build.end_derivatives is not None):
-        return "same-system"
-    return "occ-defaults"
-
-
-def occ_interpolant(points, build, mode=None):
-    """OCC's ``Part.BSplineCurve`` through ``points`` for the given cross-check mode."""
-    Q = points_array(points)
-    mode = mode or crosscheck_mode(build)
-    occ = Part.BSplineCurve()
-    if mode == "same-system":
-        d0, d1 = to_vectors(build.end_derivatives)
-        occ.interpolate(Points=to_vectors(Q), Parameters=[float(s) for s in build.params],
-                        InitialTangent=d0, FinalTangent=d1, Scale=False)
-    else:
-        if build.closed:
-            Q = _without_closing_point(Q)
-        occ.interpolate(Points=to_vectors(Q), PeriodicFlag=bool(build.closed))
-    return occ
-
-
 def occ_crosscheck(points, curve, build, samples_per_span=CROSSCHECK_SAMPLES):
     """Compare our curve with OCC's interpolant through the same ``points``.
 
     ``curve``: our core ``BSplineCurve`` or a ``Part.BSplineCurve``; ``build``: its
-    ``CurveBuild``.  Returns ``dict(max_deviation, relative_deviation, per_span,
-    mode, pole_difference, occ_curve, note)``; ``pole_difference`` (relative to the
-    data size) is None in mode ``occ-defaults``.  If OCC refuses the points the
-    mode is ``"occ-failed"``, the deviations are NaN and ``note`` holds OCC's message.
+    ``CurveBuild``.  Returns a :class:`~nurbs_wb.fc.crosscheck.CrossCheckRecord`;
+    ``pole_difference`` (relative to the data size) is None in mode ``occ-defaults``.  If
+    OCC refuses the points the mode is ``"occ-failed"``, the deviations are NaN and
+    ``note`` holds OCC's message.
     """
     Q = points_array(points)
     if build.closed:
-        Q = _without_closing_point(Q)
+        Q = without_closing_point(Q)
     ours = curve if hasattr(curve, "evaluate") else curve_from_part(curve)
     size = max(float(np.linalg.norm(np.ptp(Q, axis=0))), np.finfo(float).tiny)
     mode = crosscheck_mode(build)
     try:
         occ = occ_interpolant(Q, build, mode)
     except Exception as exc:  # Part.OCCError and friends: report, don't fail the curve
-        nan = float("nan")
-        return dict(max_deviation=nan, relative_deviation=nan, per_span=[], mode="occ-failed",
-                    pole_difference=None, occ_curve=None,
-                    note="OCC interpolation failed: %s" % exc)
+        return CrossCheckRecord.failed(exc)
     theirs = curve_from_part(occ)
     n_spans = max(1, len(ours.span_parameters()) - 1)
     n = max(8, min(int(samples_per_span), MAX_SAMPLES // n_spans))
@@ -135,13 +107,5 @@ def occ_crosscheck(points, curve, build, samples_per_span=CROSSCHECK_SAMPLES):
         else:
             note = "OCC built %d poles, ours %d: shape deviation only" % (theirs.n_poles,
                                                                          ours.n_poles)
-    return dict(max_deviation=dmax, relative_deviation=dmax / size,
-                per_span=[float(x) for x in per_span], mode=mode,
-                pole_difference=pole_diff, occ_curve=occ, note=note)
-
-
-def _without_closing_point(Q, tol=1e-12):
-    scale = max(float(np.ptp(Q, axis=0).max()), np.finfo(float).tiny)
-    if len(Q) > 2 and np.linalg.norm(Q[-1] - Q[0]) <= tol * scale:
-        return Q[:-1]
-    return Q
+    return CrossCheckRecord(dmax, dmax / size, mode, note, occ,
+                            per_span=[float(x) for x in per_span], pole_difference=pole_diff)

@@ -19,7 +19,8 @@ import numpy as np
 from nurbs_wb.core import quality
 from nurbs_wb.core.curve_source import SplineSource
 from nurbs_wb.errors import InputError
-from nurbs_wb.fc.convert import curve_from_part, to_array, to_vectors
+from nurbs_wb.fc.convert import curve_from_part, to_array
+from nurbs_wb.fc.crosscheck import occ_interpolant
 
 
 @dataclass
@@ -73,14 +74,6 @@ def object_data_points(obj, curve, tol=1e-6):
         if quality.points_to_curve_distance(best, curve).max <= tol * scale:
             return best
     return None
-
-
-def occ_interpolant(points):
-    """OCC's interpolant through ``points`` (chord-length parameters, no tangents)."""
-    import Part
-    bs = Part.BSplineCurve()
-    bs.interpolate(Points=to_vectors(points))
-    return bs
 
 
 def analyse_edge(edge, reference_edge=None, data_points=None, samples=129,

@@ -17,6 +17,7 @@ import Part
 from nurbs_wb.core.nsided import fit_cubic_bezier, order_boundary_loop
 from nurbs_wb.errors import InputError
 from nurbs_wb.fc.convert import bezier_curve_to_part, to_array
+from nurbs_wb.fc.links import sub_element_links
 from nurbs_wb.fc.points import edge_from_link
 
 #: number of edge samples used when an edge must be approximated by a cubic
@@ -26,20 +27,16 @@ CHECK_SAMPLES = 25
 
 
 def _normalise(links):
-    """``[(obj, sub)]`` with one sub-element name per entry."""
+    """``[(obj, sub)]`` with one sub-element name per entry (a whole object: its one edge)."""
     out = []
-    for link in links or []:
-        obj, subs = link[0], (link[1] if len(link) > 1 else "")
-        if isinstance(subs, str):
-            subs = [subs] if subs else []
-        subs = list(subs)
-        if not subs:
+    for obj, sub in sub_element_links(links):
+        if not sub:
             edges = obj.Shape.Edges if hasattr(obj, "Shape") else []
             if len(edges) != 1:
                 raise InputError("%s has %d edges: select the boundary edges themselves "
                                  "(EdgeN), not the whole object" % (obj.Label, len(edges)))
-            subs = ["Edge1"]
-        out.extend((obj, s) for s in subs)
+            sub = "Edge1"
+        out.append((obj, sub))
     return out
 
 

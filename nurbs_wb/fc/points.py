@@ -31,6 +31,7 @@ import Part
 
 from nurbs_wb.errors import InputError
 from nurbs_wb.fc.convert import to_array
+from nurbs_wb.fc.links import link_entries
 
 #: two points closer than this (model units) are the same vertex (OCC's Confusion)
 COINCIDENT = 1e-7
@@ -64,7 +65,7 @@ def points_from_object(obj, subelements=None, include_construction=False):
 def points_from_links(links, include_construction=False):
     """Concatenated points of a ``PropertyLinkSubList`` value ``[(obj, [subs]), ...]``."""
     chunks = []
-    for obj, subs in _normalise_links(links):
+    for obj, subs in link_entries(links):
         chunks.append(points_from_object(obj, subs, include_construction))
     if not chunks:
         raise InputError("no source objects: link a sketch, vertices, a Points object or a "
@@ -179,21 +180,6 @@ def drop_closing_duplicate(points, tol=COINCIDENT):
 
 
 # -- helpers --------------------------------------------------------------------
-
-def _normalise_links(links):
-    out = []
-    for item in links or []:
-        if isinstance(item, (list, tuple)):
-            obj = item[0]
-            subs = item[1] if len(item) > 1 else []
-        else:
-            obj, subs = item, []
-        if isinstance(subs, str):
-            subs = [subs]
-        if obj is not None:
-            out.append((obj, list(subs)))
-    return out
-
 
 def _sketch_flags(sketch):
     """[(construction, internal alignment)] per geometry of a sketch."""

@@ -10,18 +10,10 @@ sample is projected onto OCC's surface (``parameter`` + ``value``).
 import numpy as np
 
 import FreeCAD
-import Part
 
-from nurbs_wb.fc.convert import to_vectors
+from nurbs_wb.fc.crosscheck import CrossCheckRecord, occ_interpolant  # noqa: F401
 
 MAX_SAMPLES = 25
-
-
-def occ_interpolant(grid):
-    """``Part.BSplineSurface`` interpolating ``grid`` (R, C, 3) with OCC's defaults."""
-    bs = Part.BSplineSurface()
-    bs.interpolate([to_vectors(row) for row in np.asarray(grid, dtype=float)])
-    return bs
 
 
 def _sample_params(p, limit):
@@ -33,10 +25,9 @@ def _sample_params(p, limit):
 
 
 def surface_crosscheck(grid, surface, build, max_samples=MAX_SAMPLES):
-    """``dict(max_deviation, relative_deviation, mean_deviation, samples, note, occ_surface)``.
-
-    ``surface``: our core ``BSplineSurface``; ``build``: its ``SurfaceBuild``.  If OCC
-    refuses the grid, the deviations are NaN and ``note`` holds its message.
+    """:class:`~nurbs_wb.fc.crosscheck.CrossCheckRecord` (mode ``"occ-defaults"``) of our
+    ``surface`` (core ``BSplineSurface``; ``build``: its ``SurfaceBuild``) against OCC's.
+    If OCC refuses the grid, the deviations are NaN and ``note`` holds its message.
     """
     Q = np.asarray(grid, dtype=float)
     size = max(float(np.linalg.norm(np.ptp(Q.reshape(-1, 3), axis=0))), np.finfo(float).tiny)
@@ -44,8 +35,7 @@ def surface_crosscheck(grid, surface, build, max_samples=MAX_SAMPLES):
     try:
         occ = occ_interpolant(Q)
     except Exception as exc:  # Part.OCCError and friends: report, don't fail the surface
-        return dict(max_deviation=nan, relative_deviation=nan, mean_deviation=nan, samples=0,
-                    note="OCC interpolation failed: %s" % exc, occ_surface=None)
+        return CrossCheckRecord.failed(exc)
     us = _sample_params(np.asarray(build.params_u), max_samples)
     vs = _sample_params(np.asarray(build.params_v), max_samples)
     pts = surface.evaluate_grid(us, vs).reshape(-1, 3)
@@ -59,11 +49,10 @@ def surface_crosscheck(grid, surface, build, max_samples=MAX_SAMPLES):
             dist[i] = nan
     ok = np.isfinite(dist)
     if not ok.any():
-        return dict(max_deviation=nan, relative_deviation=nan, mean_deviation=nan,
-                    samples=int(len(pts)), note="projection onto the OCC surface failed",
-                    occ_surface=occ)
+        return CrossCheckRecord(nan, nan, "occ-failed", "projection onto the OCC surface "
+                                "failed", occ, samples=int(len(pts)))
     dmax = float(dist[ok].max())
-    return dict(max_deviation=dmax, relative_deviation=dmax / size,
-                mean_deviation=float(dist[ok].mean()), samples=int(ok.sum()),
-                note="OCC defaults (its own parameters and end conditions): shape deviation "
-                     "of %d samples" % int(ok.sum()), occ_surface=occ)
+    return CrossCheckRecord(dmax, dmax / size, "occ-defaults",
+                            "OCC defaults (its own parameters and end conditions): shape "
+                            "deviation of %d samples" % int(ok.sum()), occ,
+                            mean_deviation=float(dist[ok].mean()), samples=int(ok.sum()))

@@ -8,13 +8,16 @@ order of precedence.  The fit is :func:`nurbs_wb.core.approximate.approximate_cu
 that need tangents (FSimp, W*) use tangents estimated by the circle method
 (:func:`nurbs_wb.core.tangents.estimate_tangents`).
 """
+import os
+
 import numpy as np
 
 from nurbs_wb.core.approximate import KNOT_METHODS, approximate_curve
 from nurbs_wb.core.parameterisation import PARAMETERISATIONS, TANGENT_METHODS_NEEDED
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, attach_view_provider, add_feature, add_properties, set_enumeration
+from nurbs_wb.features.base import FeatureProxy, factory
 from nurbs_wb.fc.convert import curve_to_part, to_array, to_vector
+from nurbs_wb.fc.links import is_link, link_sub_list
 
 OUTPUTS = ("MaxResidual", "RMSResidual", "NumberOfDataPoints", "Residuals", "Summary",
            "Warnings")
@@ -67,21 +70,22 @@ PROPERTIES = (
 )
 
 
+DEFAULTS = dict(NumberOfPoles=(8, 2, 100000, 1), Degree=(3, 1, 25, 1), Parameterisation="CL",
+                InterpolateEnds=True, KnotMethod="auto")
+ENUMERATIONS = {"Parameterisation": PARAMETERISATIONS, "KnotMethod": KNOT_METHODS}
+KEYWORDS = {"n_poles": "NumberOfPoles", "degree": "Degree",
+            "parameterisation": "Parameterisation", "interpolate_ends": "InterpolateEnds",
+            "knot_method": "KnotMethod"}
+
+
 class ApproximatedCurve(FeatureProxy):
     """Proxy: least-squares B-spline through data points."""
 
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_teaching", "TeachingViewProvider", ("NurbsWB_ApproximateCurve",))
+    PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
+    KEYWORDS = KEYWORDS
 
-    def __init__(self, obj):
-        add_properties(obj, PROPERTIES, OUTPUTS)
-        obj.NumberOfPoles = (8, 2, 100000, 1)
-        obj.Degree = (3, 1, 25, 1)
-        set_enumeration(obj, "Parameterisation", PARAMETERISATIONS, "CL")
-        obj.InterpolateEnds = True
-        set_enumeration(obj, "KnotMethod", KNOT_METHODS, "auto")
-        obj.Proxy = self
-
-    def execute(self, obj):
+    def build(self, obj):
         Q = data_points(obj)
         method = obj.Parameterisation
         params = tangents = None
@@ -98,6 +102,10 @@ class ApproximatedCurve(FeatureProxy):
                                        params=params, tangents=tangents, weights=weights,
                                        interpolate_ends=obj.InterpolateEnds,
                                        knot_method=obj.KnotMethod)
+        return Q, curve, rec
+
+    def assign(self, obj, result):
+        Q, curve, rec = result
         obj.Shape = curve_to_part(curve).toShape()
         obj.MaxResidual = rec.max_residual
         obj.RMSResidual = rec.rms_residual
@@ -106,41 +114,38 @@ class ApproximatedCurve(FeatureProxy):
         obj.Summary = rec.summary()
         obj.Warnings = list(rec.warnings)
 
+    def option_weights(self, obj, value):
+        obj.PointWeights = [float(w) for w in value]
 
-def make_approximated_curve(source, n_poles=None, degree=3, parameterisation="CL",
-                            weights=None, interpolate_ends=True, parameters=None, doc=None,
-                            name="ApproximatedCurve"):
+    def option_parameters(self, obj, value):
+        obj.Parameters = [float(u) for u in value]
+
+
+@factory(legacy=("source", "n_poles", "degree", "parameterisation", "weights",
+                 "interpolate_ends", "parameters", "doc", "name"))
+def make_approximated_curve(source=None, *, doc=None, name="ApproximatedCurve", n_poles=None,
+                            degree=3, parameterisation="CL", interpolate_ends=True,
+                            **options):
     """Least-squares curve object.
 
     ``source``: an (M, 2|3) point array / list of vectors, a document object (sketch,
     Points object, wire), a ``[(obj, subelements)]`` link list, or a path to a points file.
     ``n_poles=None`` picks ``min(8, M)`` (at least ``degree + 1``) from the data.
+    ``options``: ``weights`` (one per point), ``parameters`` (Custom), ``knot_method`` or
+    property names.
     """
-    obj = add_feature(doc, ApproximatedCurve, name)
-    if isinstance(source, str):
-        obj.PointsFile = source
-    elif hasattr(source, "TypeId"):
-        obj.Source = [(source, "")]
-    elif isinstance(source, list) and source and isinstance(source[0], tuple) \
-            and hasattr(source[0][0], "TypeId"):
-        obj.Source = source
-    else:
-        obj.Points = [to_vector(p) for p in np.asarray(
-            [[v[0], v[1], v[2]] if hasattr(v, "x") else v for v in source], dtype=float)]
-    if n_poles is None:
-        try:
-            n_poles = min(8, len(data_points(obj)))
-        except Exception:  # unreadable data: execute reports it
-            n_poles = 8
-        n_poles = max(int(degree) + 1, n_poles)
-    obj.NumberOfPoles = int(n_poles)
-    obj.Degree = int(degree)
-    obj.Parameterisation = parameterisation
-    if parameters is not None:
-        obj.Parameters = [float(u) for u in parameters]
-    if weights is not None:
-        obj.PointWeights = [float(w) for w in weights]
-    obj.InterpolateEnds = bool(interpolate_ends)
-    attach_view_provider(obj)
-    obj.Document.recompute()
-    return obj
+    def inputs(obj):
+        if isinstance(source, (str, os.PathLike)):
+            obj.PointsFile = os.fspath(source)
+        elif is_link(source):
+            obj.Source = link_sub_list(source)
+        else:
+            obj.Points = [to_vector(p) for p in np.asarray(
+                [[v[0], v[1], v[2]] if hasattr(v, "x") else v for v in source], dtype=float)]
+        n = n_poles
+        if n is None:
+            n = max(int(degree) + 1, min(8, len(data_points(obj))))
+        obj.NumberOfPoles = int(n)
+    options.update(degree=int(degree), parameterisation=parameterisation,
+                   interpolate_ends=bool(interpolate_ends))
+    return ApproximatedCurve.create(doc, name, inputs, options)

@@ -1,17 +1,34 @@
-"""What the FeaturePython proxies share: property tables, enumerations, no pickled state.
+"""The skeleton of every parametric object: property tables as class data, one recompute
+path, one factory path, no pickled state.
 
-* :func:`add_properties` adds a ``(type, name, group, tooltip)`` table to an object,
-  skipping the properties it already has, so a document saved by an older version gains
-  the new ones when it is restored; the outputs are made read-only.
-* :func:`setup_properties` does that and sets the defaults (on restore: only of the
-  properties the file lacked; enumerations keep a stored value that is still a choice).
-* :class:`FeatureProxy` is the base of the proxies: all data lives in properties, so
-  ``dumps``/``loads`` save nothing (:class:`NoSavedState`, also used by the view
-  providers); ``execute`` raises a ``NurbsError`` on bad input and assigns nothing:
-  FreeCAD marks the object invalid and keeps its last good shape.
-* :func:`add_feature` creates the document object of a factory ``make_*``;
-  :func:`removed_on_error` takes it out again if setting it up fails.
+A feature is a :class:`FeatureProxy` subclass that declares
+
+* ``PROPERTIES``: ``(type, name, group, tooltip)`` rows; ``OUTPUTS`` (read-only) and
+  ``HIDDEN`` (not shown) name the result properties;
+* ``DEFAULTS``: the value of a new object's property (``(value, min, max, step)`` for a
+  constraint property); ``ENUMERATIONS``: the choices of each enumeration;
+* ``RENAMED_VALUES`` ``{property: {old: new}}`` and ``RENAMED_PROPERTIES`` ``{old: new}``:
+  what :meth:`~FeatureProxy.onDocumentRestored` migrates in a document saved by an
+  older version (a value that is neither a choice nor renamed is reset to the default,
+  with a warning in the report view);
+* ``KEYWORDS``: console keyword -> property (``parameterisation="CL"``); a method
+  ``option_<keyword>(obj, value)`` handles a keyword that sets more than one property;
+* ``build(obj)`` (read the inputs, compute, no side effect; bad input raises a
+  ``NurbsError``) and ``assign(obj, result)`` (write the shape and the outputs).
+
+``execute`` is ``assign(build())``: a failed build assigns nothing, FreeCAD marks the object
+invalid and keeps its last good shape.  All data lives in properties, so ``dumps``/``loads``
+save nothing (:class:`NoSavedState`, also used by the view providers); files store the
+proxy's ``module.Class``, so a proxy class is never renamed or moved without an alias.
+
+A factory ``make_x(source=None, *, doc=None, name="X", **options)`` is one call of
+:meth:`FeatureProxy.create`: the object is set up, built and checked before it is handed
+out, and on bad input it is removed again (the ``NurbsError`` propagates, the document is
+as it was).  :func:`factory` keeps the positional forms of the first release working,
+with a ``DeprecationWarning``.
 """
+import functools
+import inspect
 import os
 from contextlib import contextmanager
 
@@ -19,8 +36,10 @@ import numpy as np
 
 import FreeCAD
 
-from nurbs_wb.errors import InputError
+from nurbs_wb.errors import InputError, NurbsError, deprecated  # noqa: F401 (re-exported)
 
+
+# -- property tables ---------------------------------------------------------------------
 
 def add_properties(obj, table, outputs=()):
     """Add the rows of ``table`` that ``obj`` lacks; make ``outputs`` read-only.
@@ -43,21 +62,54 @@ def set_enumeration(obj, name, choices, value):
     setattr(obj, name, value)
 
 
-def setup_properties(obj, table, outputs, defaults, enumerations, restoring=False):
+def restored_choice(obj, name, choices, default, renamed=None):
+    """The value an enumeration keeps on restore: the stored one if it is still a choice,
+    else its new name (``renamed``: ``{old: new}``), else ``default`` (with a warning)."""
+    old = getattr(obj, name, None)
+    if old in choices:
+        return old
+    new = (renamed or {}).get(old)
+    if new in choices:
+        return new
+    if old not in (None, ""):
+        FreeCAD.Console.PrintWarning(
+            "%s: %s %r is no longer a choice, reset to %r\n"
+            % (getattr(obj, "Label", "?"), name, old, default))
+    return default
+
+
+def setup_properties(obj, table, outputs, defaults, enumerations, restoring=False,
+                     renamed_values=None):
     """:func:`add_properties`, then the defaults.
 
     A new object gets every default; a restored one (``restoring=True``) only those of the
-    properties its file did not have, and each enumeration's choices are refreshed from the
-    core, keeping the stored value if it is still a choice.
+    properties its file did not have, and each enumeration's choices are refreshed,
+    keeping the stored value (or its new name in ``renamed_values``, see
+    :func:`restored_choice`).
     """
     added = add_properties(obj, table, outputs)
     for name, choices in enumerations.items():
-        old = getattr(obj, name, None)
-        set_enumeration(obj, name, choices,
-                        old if restoring and old in choices else defaults[name])
+        value = defaults[name]
+        if restoring and name not in added:
+            value = restored_choice(obj, name, choices, value,
+                                    (renamed_values or {}).get(name))
+        set_enumeration(obj, name, choices, value)
     for name, value in defaults.items():
         if name not in enumerations and (not restoring or name in added):
             setattr(obj, name, value)
+    return added
+
+
+def rename_properties(obj, renamed):
+    """Move the values of renamed properties (``{old: new}``) and remove the old ones."""
+    for old, new in renamed.items():
+        if old in obj.PropertiesList and new in obj.PropertiesList:
+            try:
+                setattr(obj, new, getattr(obj, old))
+            except (ValueError, TypeError) as exc:
+                FreeCAD.Console.PrintWarning("%s: %s not carried over to %s: %s\n"
+                                             % (obj.Label, old, new, exc))
+            obj.removeProperty(old)
 
 
 def set_option(obj, name, value, outputs=(), enumerations=None):
@@ -73,6 +125,8 @@ def set_option(obj, name, value, outputs=(), enumerations=None):
         raise InputError("bad value %s for %s: %s" % (value, name, exc))
 
 
+# -- small shared helpers ------------------------------------------------------------------
+
 def resolve_path(path, doc=None):
     """Absolute path of a data file (relative paths: to the document's folder)."""
     path = os.path.expanduser(str(path))
@@ -86,11 +140,20 @@ def finite_or_minus_one(x):
     return float(x) if np.isfinite(x) else -1.0
 
 
+def has_proxy_type(obj, type_name):
+    """True if ``obj``'s proxy declares ``Type == type_name``."""
+    return getattr(getattr(obj, "Proxy", None), "Type", None) == type_name
+
+
+def target_document(doc=None):
+    """``doc``, else the active document, else a new one."""
+    return doc or FreeCAD.ActiveDocument or FreeCAD.newDocument()
+
+
 def add_feature(doc, proxy_class, name, type_id="Part::FeaturePython"):
     """New object ``name`` with a ``proxy_class`` proxy in ``doc`` (default: the active
     document, or a new one)."""
-    doc = doc or FreeCAD.ActiveDocument or FreeCAD.newDocument()
-    obj = doc.addObject(type_id, name)
+    obj = target_document(doc).addObject(type_id, name)
     proxy_class(obj)
     return obj
 
@@ -105,10 +168,7 @@ def removed_on_error(obj):
         raise
 
 
-def has_proxy_type(obj, type_name):
-    """True if ``obj``'s proxy declares ``Type == type_name``."""
-    return getattr(getattr(obj, "Proxy", None), "Type", None) == type_name
-
+# -- the proxy -------------------------------------------------------------------------------
 
 class NoSavedState:
     """Proxies whose data all lives in properties: nothing to save in the file."""
@@ -124,18 +184,112 @@ class NoSavedState:
 
 
 class FeatureProxy(NoSavedState):
-    """Base of the feature proxies (``obj.Proxy`` re-bound when a document is restored).
+    """Base of the feature proxies (see the module docstring for the class data).
 
     ``VIEW_PROVIDER = ("module", "Class", args)`` names the view provider that
     :func:`attach_view_provider` attaches when the GUI is up; a document made headless
     (no view providers saved) gets it when it is opened in the GUI.
     """
 
+    Type = None
+    TYPE_ID = "Part::FeaturePython"
     VIEW_PROVIDER = None
+    PROPERTIES = ()
+    OUTPUTS = ()
+    HIDDEN = ()
+    DEFAULTS = {}
+    ENUMERATIONS = {}
+    RENAMED_VALUES = {}
+    RENAMED_PROPERTIES = {}
+    KEYWORDS = {}
+
+    def __init__(self, obj):
+        self.set_up(obj, restoring=False)
+        obj.Proxy = self
+
+    # -- properties ----------------------------------------------------------------------
+    def set_up(self, obj, restoring):
+        """Add the missing properties and set the defaults (on restore: migrate, keep the
+        stored values)."""
+        setup_properties(obj, self.PROPERTIES, self.OUTPUTS, self.DEFAULTS,
+                         self.ENUMERATIONS, restoring, self.RENAMED_VALUES)
+        if restoring:
+            rename_properties(obj, self.RENAMED_PROPERTIES)
+        for name in self.HIDDEN:
+            obj.setEditorMode(name, 2)
 
     def onDocumentRestored(self, obj):
+        self.set_up(obj, restoring=True)
         obj.Proxy = self
         attach_view_provider(obj)
+
+    # -- recompute -----------------------------------------------------------------------
+    def build(self, obj):
+        """Everything one recompute produces, from the properties (no side effect)."""
+        raise NotImplementedError
+
+    def assign(self, obj, result):
+        """Write ``result`` (of :meth:`build`) into the shape and the outputs."""
+        raise NotImplementedError
+
+    def execute(self, obj):
+        self.assign(obj, self.build(obj))     # build raises NurbsError: nothing assigned
+
+    # -- console options -----------------------------------------------------------------
+    @classmethod
+    def option_names(cls):
+        """The console keywords: ``KEYWORDS`` and the ``option_*`` handlers."""
+        return list(cls.KEYWORDS) + sorted(n[len("option_"):] for n in dir(cls)
+                                           if n.startswith("option_"))
+
+    def apply_options(self, obj, options):
+        """Set properties from console keywords (``KEYWORDS``, ``option_*``) or names."""
+        for key, value in options.items():
+            handler = getattr(self, "option_" + key, None)
+            if handler is not None:
+                handler(obj, value)
+            elif key in self.KEYWORDS or key in obj.PropertiesList:
+                set_option(obj, self.KEYWORDS.get(key, key), value, self.OUTPUTS,
+                           self.ENUMERATIONS)
+            else:
+                raise InputError("unknown option %r; valid: %s, or a property name"
+                                 % (key, ", ".join(self.option_names())))
+
+    # -- the one factory path --------------------------------------------------------------
+    @classmethod
+    def create(cls, doc=None, name=None, inputs=None, options=None, label=None):
+        """New object of this kind in ``doc``, built and valid.
+
+        ``inputs(obj)`` sets the source properties, then ``options`` are applied (see
+        :meth:`apply_options`) and the object is built from its (recomputed) inputs.  On any
+        error the object is removed again and the error propagates (a failure that is not
+        a ``NurbsError`` is reported as one); the document is left as it was.
+        """
+        obj = add_feature(doc, cls, name or cls.__name__, cls.TYPE_ID)
+        with removed_on_error(obj):
+            try:
+                if inputs is not None:
+                    inputs(obj)
+                obj.Proxy.apply_options(obj, options or {})
+                recompute_inputs(obj)
+                obj.Proxy.execute(obj)
+            except NurbsError:
+                raise
+            except Exception as exc:
+                raise NurbsError("%s cannot be built: %s" % (obj.Name, exc)) from exc
+        obj.purgeTouched()          # built from the current inputs just now
+        if label:
+            obj.Label = label
+        attach_view_provider(obj)
+        return obj
+
+
+def recompute_inputs(obj):
+    """Recompute the objects ``obj`` links to that are out of date (a source made just
+    before the feature has no shape yet)."""
+    inputs = [o for o in obj.OutListRecursive if "Touched" in o.State]
+    if inputs:
+        obj.Document.recompute(inputs)
 
 
 def attach_view_provider(obj, *args):
@@ -156,3 +310,53 @@ def attach_view_provider(obj, *args):
     if default_mode is not None and default_mode() in vobj.listDisplayModes():
         vobj.DisplayMode = default_mode()
     return True
+
+
+# -- the one factory shape -----------------------------------------------------------------
+
+def factory(legacy=(), renamed=None):
+    """Decorator giving a ``make_*`` the shape ``make_x(source=None, *, doc=None, name=...,
+    **options)`` while the calls of the first release keep working for one release.
+
+    ``legacy``: the names of the old positional parameters in order (``"source"`` for the
+    one that is the new ``source``); ``renamed``: ``{old keyword: new keyword}``.  Either
+    form warns with a ``DeprecationWarning``.
+    """
+    renamed = dict(renamed or {})
+
+    def wrap(make):
+        shape = inspect.signature(make)
+
+        @functools.wraps(make)
+        def make_x(*args, **kwargs):
+            names = list(legacy) if legacy else ["source"]
+            if args and names[0] == "source":
+                if "source" in kwargs:
+                    _raise_twice(make, "source")
+                kwargs["source"] = args[0]
+                args, names = args[1:], names[1:]
+            if args:
+                if len(args) > len(names):
+                    raise TypeError("%s() takes at most %d positional arguments"
+                                    % (make.__name__, max(1, len(legacy))))
+                deprecated("%s(): pass %s as keywords" % (
+                    make.__name__, ", ".join(names[:len(args)])))
+                for key, value in zip(names, args):
+                    if key in kwargs:
+                        _raise_twice(make, key)
+                    kwargs[key] = value
+            for old, new in renamed.items():
+                if old in kwargs:
+                    deprecated("%s(): %s= is now %s=" % (make.__name__, old, new))
+                    if new in kwargs:
+                        _raise_twice(make, new)
+                    kwargs[new] = kwargs.pop(old)
+            return make(**kwargs)
+
+        make_x.__signature__ = shape
+        return make_x
+    return wrap
+
+
+def _raise_twice(make, key):
+    raise TypeError("%s() got multiple values for %r" % (make.__name__, key))

@@ -13,7 +13,7 @@ import FreeCAD
 import numpy as np
 
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, attach_view_provider, add_feature, add_properties
+from nurbs_wb.features.base import FeatureProxy, factory
 from nurbs_wb.fc.bpt_import import patches_shape
 from nurbs_wb.io.bpt import read_bpt
 
@@ -85,14 +85,11 @@ class BezierPatches(FeatureProxy):
     """Proxy: the patches of a .bpt file (re-read on recompute)."""
 
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_teaching", "TeachingViewProvider", ("NurbsWB_ImportBPT",))
+    PROPERTIES, OUTPUTS = PROPERTIES, OUTPUTS
+    DEFAULTS = dict(Sew=True, CheckContinuity=True)
+    KEYWORDS = {"sew": "Sew", "check_continuity": "CheckContinuity"}
 
-    def __init__(self, obj):
-        add_properties(obj, PROPERTIES, OUTPUTS)
-        obj.Sew = True
-        obj.CheckContinuity = True
-        obj.Proxy = self
-
-    def execute(self, obj):
+    def build(self, obj):
         if not obj.FileName:
             raise InputError("no .bpt file: set FileName")
         nets = read_bpt(obj.FileName)
@@ -103,6 +100,10 @@ class BezierPatches(FeatureProxy):
             summary, lines = {"shared_edges": 0, "collapsed_edges": 0, "max_c0_gap": 0.0,
                               "max_g1_angle_deg": 0.0, "max_curvature_mismatch": 0.0}, \
                 ["continuity not checked"]
+        return nets, shape, summary, lines
+
+    def assign(self, obj, result):
+        nets, shape, summary, lines = result
         obj.Shape = shape
         obj.NumberOfPatches = len(nets)
         obj.NumberOfShells = len(shape.Shells)
@@ -114,21 +115,25 @@ class BezierPatches(FeatureProxy):
         obj.ContinuityReport = lines
 
 
-def make_bezier_patches(path, doc=None, name="BezierPatches", sew=True, check_continuity=True):
-    """Parametric Bézier-patch object reading ``path``."""
-    obj = add_feature(doc, BezierPatches, name)
-    obj.FileName = os.fspath(path)
-    obj.Sew = bool(sew)
-    obj.CheckContinuity = bool(check_continuity)
-    obj.Label = os.path.splitext(os.path.basename(os.fspath(path)))[0] or name
-    attach_view_provider(obj)
-    obj.Document.recompute()
-    return obj
+@factory(legacy=("source", "doc", "name", "sew", "check_continuity"))
+def make_bezier_patches(source=None, *, doc=None, name="BezierPatches", sew=True,
+                        check_continuity=True):
+    """Parametric Bézier-patch object reading the .bpt file ``source`` (a path)."""
+    if source is None:
+        raise InputError("no .bpt file: give its path")
+    path = os.fspath(source)
+
+    def inputs(obj):
+        obj.FileName = path
+    return BezierPatches.create(doc, name, inputs, dict(sew=bool(sew),
+                                                        check_continuity=bool(check_continuity)),
+                                label=os.path.splitext(os.path.basename(path))[0] or name)
 
 
-def make_teapot(doc=None):
+@factory(legacy=("doc",))
+def make_teapot(source=None, *, doc=None, name="Teapot"):
     """The Utah teapot (32 bicubic patches) with its continuity report."""
-    obj = make_bezier_patches(teapot_path(), doc, name="Teapot")
+    obj = make_bezier_patches(teapot_path(), doc=doc, name=name)
     obj.Label = "Utah teapot"
     if FreeCAD.GuiUp:
         obj.ViewObject.IconName = "NurbsWB_Teapot"

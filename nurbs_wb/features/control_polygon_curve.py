@@ -18,8 +18,9 @@ import numpy as np
 from nurbs_wb.core.bezier import bezier_split, de_boor, de_casteljau
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, attach_view_provider, add_feature, add_properties, set_enumeration
+from nurbs_wb.features.base import FeatureProxy, factory
 from nurbs_wb.fc.convert import bezier_curve_to_part, curve_to_part, to_array, to_vector
+from nurbs_wb.fc.links import is_link, link_sub_list
 
 CURVE_TYPES = ("Bezier", "BSpline", "NURBS")
 #: ClampedUniform: end knots of multiplicity p+1 (the curve touches the end points);
@@ -167,18 +168,20 @@ PROPERTIES = (
 )
 
 
+DEFAULTS = dict(CurveType=CURVE_TYPES[0], KnotStyle=KNOT_STYLES[0], Degree=(3, 1, 25, 1),
+                Parameter=(0.5, 0.0, 1.0, 0.05))
+ENUMERATIONS = {"CurveType": CURVE_TYPES, "KnotStyle": KNOT_STYLES}
+KEYWORDS = {"curve_type": "CurveType", "degree": "Degree", "knot_style": "KnotStyle",
+            "knots": "Knots", "weights": "Weights", "show_de_casteljau": "ShowDeCasteljau",
+            "t": "Parameter", "show_polygon": "ShowPolygon"}
+
+
 class ControlPolygonCurve(FeatureProxy):
     """Proxy: Bézier / B-spline / NURBS curve on editable control points."""
 
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_teaching", "TeachingViewProvider", ("NurbsWB_ControlPolygonCurve",))
-
-    def __init__(self, obj):
-        add_properties(obj, PROPERTIES, OUTPUTS)
-        set_enumeration(obj, "CurveType", CURVE_TYPES, CURVE_TYPES[0])
-        set_enumeration(obj, "KnotStyle", KNOT_STYLES, KNOT_STYLES[0])
-        obj.Degree = (3, 1, 25, 1)
-        obj.Parameter = (0.5, 0.0, 1.0, 0.05)
-        obj.Proxy = self
+    PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
+    KEYWORDS = KEYWORDS
 
     def control_points(self, obj):
         """(n, 3) control points from ``Source`` if linked, else ``Points``."""
@@ -189,78 +192,79 @@ class ControlPolygonCurve(FeatureProxy):
             raise InputError("no control points: fill Points or link a sketch in Source")
         return to_array(obj.Points)
 
-    def execute(self, obj):
+    def build(self, obj):
         P = self.control_points(obj)
         geom = control_polygon_geometry(P, obj.CurveType, obj.Degree, obj.KnotStyle,
                                         list(obj.Knots), list(obj.Weights))
-        edges = [geom.toShape()]
-        notes = ["%s curve of degree %d on %d control points" % (obj.CurveType, geom.Degree,
-                                                                  len(P))]
         t = float(obj.Parameter)
         a, b = geom.FirstParameter, geom.LastParameter
-        point = geom.value(a + t * (b - a))
-        vertex = []
+        extra, vertex, notes = self.construction(obj, P, a + t * (b - a))
+        notes.insert(0, "%s curve of degree %d on %d control points"
+                     % (obj.CurveType, geom.Degree, len(P)))
+        edges = [geom.toShape()] + extra
+        shape = edges[0] if len(edges) == 1 and not vertex else Part.Compound(edges + vertex)
+        left, right = bezier_split(P, t) if obj.CurveType == "Bezier" else \
+            (np.zeros((0, 3)), np.zeros((0, 3)))
+        return shape, left, right, int(geom.Degree), geom.value(a + t * (b - a)), notes
+
+    def construction(self, obj, P, u):
+        """``(edges, vertices, notes)`` the options add to the curve at its parameter ``u``:
+        the de Casteljau / de Boor construction, else the control polygon."""
+        t = float(obj.Parameter)
         if obj.ShowDeCasteljau:
             if obj.CurveType == "Bezier":
                 cons, v = de_casteljau_edges(P, t)
-                notes.append("de Casteljau construction at t = %g" % t)
-            else:
-                _, core = control_polygon_core(P, obj.CurveType, obj.Degree, obj.KnotStyle,
-                                               list(obj.Knots), list(obj.Weights))
-                cons, v = de_boor_edges(core, a + t * (b - a))
-                notes.append("de Boor construction at t = %g (u = %g)" % (t, a + t * (b - a)))
-            edges.extend(cons)
-            vertex.append(v)
-        if obj.ShowPolygon and not obj.ShowDeCasteljau:
-            edges.extend(polyline_edges(P))
-            notes.append("control polygon")
-        shape = edges[0] if len(edges) == 1 and not vertex else Part.Compound(edges + vertex)
-        if obj.CurveType == "Bezier":
-            left, right = bezier_split(P, t)
-        else:
-            left = right = np.zeros((0, 3))
+                return cons, [v], ["de Casteljau construction at t = %g" % t]
+            _, core = control_polygon_core(P, obj.CurveType, obj.Degree, obj.KnotStyle,
+                                           list(obj.Knots), list(obj.Weights))
+            cons, v = de_boor_edges(core, u)
+            return cons, [v], ["de Boor construction at t = %g (u = %g)" % (t, u)]
+        if obj.ShowPolygon:
+            return polyline_edges(P), [], ["control polygon"]
+        return [], [], []
+
+    def assign(self, obj, result):
+        shape, left, right, degree, point, notes = result
         obj.Shape = shape
         obj.LeftPoles = [to_vector(p) for p in left]
         obj.RightPoles = [to_vector(p) for p in right]
-        obj.ActualDegree = int(geom.Degree)
+        obj.ActualDegree = degree
         obj.PointAtParameter = point
         obj.Note = "; ".join(notes)
 
 
-def make_control_polygon_curve(points, curve_type="Bezier", degree=3,
-                               knot_style="ClampedUniform", weights=None,
-                               show_de_casteljau=False, t=0.5, knots=None, doc=None,
-                               name="ControlPolygonCurve"):
-    """Create a control-polygon curve from points (or a document object such as a sketch)."""
-    obj = add_feature(doc, ControlPolygonCurve, name)
-    if hasattr(points, "TypeId"):
-        obj.Source = [(points, "")]
-    elif isinstance(points, (list, tuple)) and points and isinstance(points[0], tuple) \
-            and len(points[0]) == 2 and hasattr(points[0][0], "TypeId"):
-        obj.Source = list(points)
-    else:
-        obj.Points = [to_vector(p) for p in np.asarray(points, dtype=float)]
-    obj.CurveType = curve_type
-    obj.Degree = int(degree)
-    obj.KnotStyle = knot_style
-    if knots is not None:
-        obj.Knots = [float(k) for k in knots]
-    if weights is not None:
-        obj.Weights = [float(w) for w in weights]
-    obj.ShowDeCasteljau = bool(show_de_casteljau)
-    obj.Parameter = float(t)
-    attach_view_provider(obj)
-    obj.Document.recompute()
-    return obj
+@factory(legacy=("source", "curve_type", "degree", "knot_style", "weights",
+                 "show_de_casteljau", "t", "knots", "doc", "name"))
+def make_control_polygon_curve(source=None, *, doc=None, name="ControlPolygonCurve",
+                               curve_type="Bezier", degree=3, knot_style="ClampedUniform",
+                               weights=None, show_de_casteljau=False, t=0.5, knots=None,
+                               **options):
+    """Create a control-polygon curve on the control points ``source``: points, or a link to
+    a document object such as a sketch.  ``options``: ``show_polygon`` or property names."""
+    def inputs(obj):
+        if is_link(source):
+            obj.Source = link_sub_list(source)
+        else:
+            obj.Points = [to_vector(p) for p in np.asarray(source, dtype=float)]
+        if knots is not None:
+            obj.Knots = [float(k) for k in knots]
+        if weights is not None:
+            obj.Weights = [float(w) for w in weights]
+    options.update(curve_type=curve_type, degree=int(degree), knot_style=knot_style,
+                   show_de_casteljau=bool(show_de_casteljau), t=float(t))
+    return ControlPolygonCurve.create(doc, name, inputs, options)
 
 
-def make_subdivided_curves(obj, t=None, doc=None):
-    """Subdivision at ``t`` (default: the object's Parameter) of a Bézier control-polygon
-    curve: two new Bézier control-polygon curves on ``[0, t]`` and ``[t, 1]``."""
+@factory(legacy=("source", "t", "doc"))
+def make_subdivided_curves(source=None, *, doc=None, name=None, t=None):
+    """Subdivision at ``t`` (default: its Parameter) of the Bézier control-polygon curve
+    ``source``: two new Bézier control-polygon curves on ``[0, t]`` and ``[t, 1]``, named
+    ``name + "_left"`` / ``"_right"`` (default name: the source's)."""
+    obj = source
     if obj.CurveType != "Bezier":
         raise InputError("subdivision by de Casteljau needs the Bezier curve type")
     t = float(obj.Parameter if t is None else t)
     left, right = bezier_split(obj.Proxy.control_points(obj), t)
-    doc = doc or obj.Document
-    return (make_control_polygon_curve(left, "Bezier", doc=doc, name=obj.Name + "_left"),
-            make_control_polygon_curve(right, "Bezier", doc=doc, name=obj.Name + "_right"))
+    doc, name = doc or obj.Document, name or obj.Name
+    return (make_control_polygon_curve(left, doc=doc, name=name + "_left"),
+            make_control_polygon_curve(right, doc=doc, name=name + "_right"))

@@ -6,12 +6,11 @@ It links edges or faces of a source object; on recompute it samples them
 (:mod:`nurbs_wb.gui.vp_curvature_comb`) draws with Coin nodes.  The link makes the comb
 recompute whenever its source changes.
 """
-import FreeCAD
-
-from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, attach_view_provider, add_feature, add_properties
+from nurbs_wb.errors import InputError, deprecated
+from nurbs_wb.features.base import FeatureProxy, factory
 from nurbs_wb.fc import comb_data
 from nurbs_wb.fc.convert import to_vectors
+from nurbs_wb.fc.links import link_sub
 
 OUTPUTS = ("MaxCurvature", "CombPoints", "CombTips", "CombCounts")
 
@@ -35,19 +34,17 @@ PROPERTIES = (
 )
 
 
+DEFAULTS = dict(Scale=1.0, Density=(100, 2, 10000, 10), IsoCurves=(5, 1, 100, 1))
+KEYWORDS = {"scale": "Scale", "density": "Density", "iso_curves": "IsoCurves"}
+
+
 class CurvatureComb(FeatureProxy):
     """Proxy of the curvature comb display object."""
 
+    TYPE_ID = "App::FeaturePython"
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_curvature_comb", "ViewProviderCurvatureComb", ())
-
-    def __init__(self, obj):
-        add_properties(obj, PROPERTIES, OUTPUTS)
-        obj.Scale = 1.0
-        obj.Density = (100, 2, 10000, 10)
-        obj.IsoCurves = (5, 1, 100, 1)
-        for name in ("CombPoints", "CombTips", "CombCounts"):
-            obj.setEditorMode(name, 2)
-        obj.Proxy = self
+    PROPERTIES, OUTPUTS, DEFAULTS, KEYWORDS = PROPERTIES, OUTPUTS, DEFAULTS, KEYWORDS
+    HIDDEN = ("CombPoints", "CombTips", "CombCounts")
 
     def source_shapes(self, obj):
         """The linked sub-shapes (global placement applied), or the whole shape."""
@@ -62,39 +59,46 @@ class CurvatureComb(FeatureProxy):
             return [shape]
         return [src.getSubObject(s) for s in subs]
 
-    def execute(self, obj):
-        shapes = self.source_shapes(obj)
-        comb = comb_data.shape_comb(shapes, obj.Density, obj.Scale, obj.IsoCurves)
+    def build(self, obj):
+        return comb_data.shape_comb(self.source_shapes(obj), obj.Density, obj.Scale,
+                                    obj.IsoCurves)
+
+    def assign(self, obj, comb):
         obj.MaxCurvature = comb.max_curvature
         obj.CombPoints = to_vectors(comb.points)
         obj.CombTips = to_vectors(comb.tips)
         obj.CombCounts = [int(n) for n in comb.counts]
 
 
-def make_curvature_comb(source_obj, sub_elements=None, scale=None, density=100,
-                        iso_curves=5, doc=None):
-    """Create a curvature comb on ``source_obj`` (its ``sub_elements``, e.g. ``["Edge1"]``;
-    None = the whole shape).  ``scale=None`` picks one that makes the longest tooth 20 % of
-    the source's size."""
-    doc = doc or FreeCAD.ActiveDocument
-    if doc is None:
-        raise InputError("no active document: open or create one first")
-    if isinstance(sub_elements, str):
-        sub_elements = [sub_elements]
-    subs = list(sub_elements or [])
-    obj = add_feature(doc, CurvatureComb, "CurvatureComb", "App::FeaturePython")
-    obj.Source = (source_obj, subs)
-    obj.Density = max(2, int(density))
-    obj.IsoCurves = max(1, int(iso_curves))
-    if scale is None:
-        shapes = obj.Proxy.source_shapes(obj)
-        unit = comb_data.shape_comb(shapes, obj.Density, 1.0, obj.IsoCurves)
-        scale = comb_data.auto_scale(shapes, unit)
-    obj.Scale = float(scale)
-    obj.Label = "Comb_" + source_obj.Label
-    attach_view_provider(obj)
-    obj.recompute()
-    return obj
+@factory(legacy=("source", "sub_elements", "scale", "density", "iso_curves", "doc"))
+def make_curvature_comb(source=None, *, doc=None, name="CurvatureComb", scale=None,
+                        density=100, iso_curves=5, sub_elements=None):
+    """Create a curvature comb on ``source``: an object (its whole shape) or
+    ``(obj, ["Edge1", ...])``.  ``scale=None`` picks one that makes the longest tooth 20 %
+    of the source's size."""
+    if sub_elements is not None:
+        deprecated("make_curvature_comb(): give source=(obj, %r) instead of sub_elements="
+                   % (sub_elements,))
+        source = (source, sub_elements)
+    link = link_sub(source, "curvature comb")
+    if link is None:
+        raise InputError("the curvature comb has no source: link an edge or a face")
+    source_obj = link[0]
+
+    def inputs(obj):
+        obj.Source = link
+        obj.Density = max(2, int(density))
+        obj.IsoCurves = max(1, int(iso_curves))
+        obj.Scale = float(auto_scale(obj) if scale is None else scale)
+    return CurvatureComb.create(doc or source_obj.Document, name, inputs,
+                                label="Comb_" + source_obj.Label)
+
+
+def auto_scale(obj):
+    """The comb scale that makes the longest tooth of ``obj``'s source 20 % of its size."""
+    shapes = obj.Proxy.source_shapes(obj)
+    unit = comb_data.shape_comb(shapes, obj.Density, 1.0, obj.IsoCurves)
+    return comb_data.auto_scale(shapes, unit)
 
 
 def find_combs(source_obj, sub_elements=None, doc=None):

@@ -7,10 +7,10 @@ tangents, refined until the deviation from the spiral is within ``Tolerance``
 The spiral starts at the origin with tangent +x in the object's Placement.
 Usable as the source of a resampled curve.
 """
-import FreeCAD
+import math
 
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, attach_view_provider, add_feature, add_properties
+from nurbs_wb.features.base import FeatureProxy, factory
 
 OUTPUTS = ("AchievedDeviation", "PoleCount", "Winding", "InflectionLength")
 
@@ -43,48 +43,41 @@ PROPERTIES = (
 )
 
 
+DEFAULTS = dict(S=10.0, r=0.0, Kappa0=0.0, Kappa1=0.5, Tolerance=1e-7)
+KEYWORDS = {"S": "S", "r": "r", "k0": "Kappa0", "k1": "Kappa1", "tolerance": "Tolerance"}
+
+
 class GCSCurve(FeatureProxy):
     """Proxy of the GCS curve object (``Part::FeaturePython``)."""
 
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_spacing", "ViewProviderGCSCurve", ())
+    PROPERTIES, OUTPUTS, DEFAULTS, KEYWORDS = PROPERTIES, OUTPUTS, DEFAULTS, KEYWORDS
 
-    def __init__(self, obj):
-        add_properties(obj, PROPERTIES, OUTPUTS)
-        obj.S = 10.0
-        obj.r = 0.0
-        obj.Kappa0 = 0.0
-        obj.Kappa1 = 0.5
-        obj.Tolerance = 1e-7
-        obj.Proxy = self
-
-    def execute(self, obj):
+    def build(self, obj):
         S = float(obj.S.Value if hasattr(obj.S, "Value") else obj.S)
-        edge, dev, n, g = build_gcs_shape(S, obj.r, obj.Kappa0, obj.Kappa1, obj.Tolerance)
+        return build_gcs_shape(S, obj.r, obj.Kappa0, obj.Kappa1, obj.Tolerance)
+
+    def assign(self, obj, result):
+        edge, dev, n, g = result
         edge.Placement = obj.Placement
         obj.Shape = edge
         obj.AchievedDeviation = float(dev)
         obj.PoleCount = int(n)
-        import math
         obj.Winding = math.degrees(g.winding())
         xi = g.inflection_length()
         obj.InflectionLength = -1.0 if xi is None else float(xi)
 
 
-def make_gcs_curve(S, r, k0, k1, tolerance=1e-7, doc=None):
-    """Create a GCS curve object ``GCS(S, r, k0, k1)`` approximated to ``tolerance``."""
-    doc = doc or FreeCAD.ActiveDocument
-    if doc is None:
-        raise InputError("no active document: open or create one first")
+@factory(legacy=("S", "r", "k0", "k1", "tolerance", "doc"))
+def make_gcs_curve(source=None, *, doc=None, name="GCSCurve", S=10.0, r=0.0, k0=0.0, k1=0.5,
+                   tolerance=1e-7):
+    """Create a GCS curve object ``GCS(S, r, k0, k1)`` approximated to ``tolerance``
+    (``source``: not used, the spiral has no input object)."""
     from nurbs_wb.core.gcs import GCS
+    if source is not None:
+        raise InputError("a GCS curve has no source object: give S, r, k0, k1")
     GCS(S, r, k0, k1)                       # validate before creating anything
     if not tolerance > 0:
         raise InputError("the tolerance must be positive, got %s" % (tolerance,))
-    obj = add_feature(doc, GCSCurve, "GCSCurve")
-    obj.S = float(S)
-    obj.r = float(r)
-    obj.Kappa0 = float(k0)
-    obj.Kappa1 = float(k1)
-    obj.Tolerance = float(tolerance)
-    attach_view_provider(obj)
-    obj.recompute()
-    return obj
+    return GCSCurve.create(doc, name, None, dict(S=float(S), r=float(r), k0=float(k0),
+                                                  k1=float(k1), tolerance=float(tolerance)))

@@ -33,12 +33,11 @@ from nurbs_wb.core.magnitudes import MAGNITUDES
 from nurbs_wb.core.parameterisation import PARAMETERISATIONS
 from nurbs_wb.core.tangents import TANGENT_METHODS
 from nurbs_wb.errors import InputError, NurbsError
-from nurbs_wb.features.base import (FeatureProxy, add_feature, attach_view_provider,
-                                    finite_or_minus_one,
-                                    has_proxy_type, removed_on_error, resolve_path, set_option,
-                                    setup_properties)
+from nurbs_wb.features.base import (FeatureProxy, factory, finite_or_minus_one,
+                                    has_proxy_type, resolve_path)
 from nurbs_wb.fc.convert import curve_to_part, to_vectors
 from nurbs_wb.fc.curves import occ_crosscheck
+from nurbs_wb.fc.links import link_sub_list
 from nurbs_wb.fc.points import (edge_from_link, end_tangents_from_edges,
                                 points_from_links)
 from nurbs_wb.io.points_file import read_points
@@ -78,7 +77,7 @@ def _choices_tip(title, ids, text):
     return "%s: %s" % (title, "; ".join("%s = %s" % (i, text.get(i, i)) for i in ids))
 
 
-# Property table: (type, name, group, tooltip).  Read by _add_properties
+# Property table: (type, name, group, tooltip).  Read by the FeatureProxy base
 # (features.base.setup_properties), so a file saved by an older version gains new
 # properties on restore.
 PROPERTIES = (
@@ -146,27 +145,31 @@ PROPERTIES = (
 
 DEFAULTS = dict(Parameterisation="W1", Magnitudes="FO", Knots="natural", Constrained=True,
                 Closed=False, TangentMethod="circle", EndTangentMode="Estimated",
-                IncludeConstruction=False)
+                IncludeConstruction=False, Degree=(3, 1, 25, 1), CrossCheckPoleDifference=-1.0)
 
 ENUMERATIONS = {"Parameterisation": PARAMETERISATIONS, "Magnitudes": MAGNITUDES,
                 "Knots": KNOT_METHODS, "TangentMethod": TANGENT_METHODS,
                 "EndTangentMode": END_TANGENT_MODES}
 
 
+KEYWORDS = {"parameterisation": "Parameterisation", "magnitudes": "Magnitudes",
+            "knots": "Knots", "degree": "Degree", "constrained": "Constrained",
+            "closed": "Closed", "tangent_method": "TangentMethod",
+            "include_construction": "IncludeConstruction"}
+
+
 class InterpolatedCurve(FeatureProxy):
     """Proxy of the interpolated curve (never rename: files store this class path)."""
 
-    VIEW_PROVIDER = ("nurbs_wb.gui.vp_interpolated_curve", "ViewProviderInterpolatedCurve", ())
-
     Type = TYPE
+    VIEW_PROVIDER = ("nurbs_wb.gui.vp_interpolated_curve", "ViewProviderInterpolatedCurve", ())
+    PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
+    KEYWORDS = KEYWORDS
 
-    def __init__(self, obj):
-        _add_properties(obj, set_defaults=True)
-        obj.Proxy = self
+    def build(self, obj):
+        return build_curve(obj)
 
-    # -- FreeCAD hooks --------------------------------------------------------
-    def execute(self, obj):
-        result = build_curve(obj)          # raises NurbsError: nothing assigned
+    def assign(self, obj, result):
         _assign(obj, result)
         self._file_stamp = file_stamp(obj)
 
@@ -176,20 +179,27 @@ class InterpolatedCurve(FeatureProxy):
             return False
         return file_stamp(obj) != getattr(self, "_file_stamp", None)
 
-    def onDocumentRestored(self, obj):
-        _add_properties(obj, set_defaults=False)
-        super().onDocumentRestored(obj)
+    # -- console options that set more than one property ------------------------------
+    def option_parameters(self, obj, value):
+        obj.CustomParameters = [float(v) for v in value]
+        obj.Parameterisation = "Custom"
 
+    def option_end_magnitudes(self, obj, value):
+        obj.CustomEndMagnitudes = [float(v) for v in value]
+        obj.Magnitudes = "Custom"
 
-# -- property set-up -------------------------------------------------------------------
+    def option_end_tangents(self, obj, value):
+        t = np.asarray(value, dtype=float).reshape(2, 3)
+        obj.StartTangent, obj.EndTangent = to_vectors(np.nan_to_num(t))
+        obj.EndTangentMode = "Typed"
 
-def _add_properties(obj, set_defaults):
-    """Add missing properties (migration-safe) and refresh the enumerations."""
-    setup_properties(obj, PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS,
-                     restoring=not set_defaults)
-    if set_defaults:
-        obj.Degree = (3, 1, 25, 1)
-        obj.CrossCheckPoleDifference = -1.0
+    def option_start_edge(self, obj, value):
+        obj.StartTangentEdge = value
+        obj.EndTangentMode = "FromAdjacentEdges"
+
+    def option_end_edge(self, obj, value):
+        obj.EndTangentEdge = value
+        obj.EndTangentMode = "FromAdjacentEdges"
 
 
 # -- the pure build --------------------------------------------------------------------
@@ -288,68 +298,20 @@ def _assign(obj, r):
     obj.KnotVector = [float(u) for u in b.knots]
     obj.EndMagnitudes = [] if b.tau0 is None else [float(b.tau0), float(b.tau1)]
     obj.TangentSource = b.tangent_source or "none"
-    obj.CrossCheckDeviation = finite_or_minus_one(c["max_deviation"])
-    obj.CrossCheckRelative = finite_or_minus_one(c["relative_deviation"])
-    obj.CrossCheckPoleDifference = -1.0 if c["pole_difference"] is None else \
-        float(c["pole_difference"])
-    obj.CrossCheckMode = "%s (%s)" % (c["mode"], c["note"])
-    obj.CrossCheckPerSpan = list(c["per_span"])
+    obj.CrossCheckDeviation = finite_or_minus_one(c.max_deviation)
+    obj.CrossCheckRelative = finite_or_minus_one(c.relative_deviation)
+    obj.CrossCheckPoleDifference = -1.0 if c.pole_difference is None else \
+        float(c.pole_difference)
+    obj.CrossCheckMode = "%s (%s)" % (c.mode, c.note)
+    obj.CrossCheckPerSpan = list(c.per_span)
     obj.Warnings = [str(w) for w in b.warnings]
 
 
 # -- factory ---------------------------------------------------------------------------
 
-KEYWORDS = {"parameterisation": "Parameterisation", "magnitudes": "Magnitudes",
-            "knots": "Knots", "degree": "Degree", "constrained": "Constrained",
-            "closed": "Closed", "tangent_method": "TangentMethod",
-            "include_construction": "IncludeConstruction"}
-
-
-def links_value(source):
-    """``PropertyLinkSubList`` value from an object, ``(obj, subs)`` or a list of them."""
-    if source is None:
-        return []
-    if not isinstance(source, (list, tuple)) or (len(source) == 2 and isinstance(
-            source[1], (str, list, tuple)) and hasattr(source[0], "TypeId")):
-        source = [source]
-    out = []
-    for item in source:
-        if hasattr(item, "TypeId"):
-            out.append((item, ""))        # a whole object ([] would drop the entry)
-        else:
-            obj, subs = item[0], item[1] if len(item) > 1 else ""
-            subs = [subs] if isinstance(subs, str) else list(subs)
-            out.append((obj, subs if any(subs) else ""))
-    return out
-
-
-def apply_options(obj, options):
-    """Set properties from core keywords (``parameterisation=``...) or property names."""
-    for key, value in options.items():
-        if key == "parameters":
-            obj.CustomParameters = [float(v) for v in value]
-            obj.Parameterisation = "Custom"
-        elif key == "end_magnitudes":
-            obj.CustomEndMagnitudes = [float(v) for v in value]
-            obj.Magnitudes = "Custom"
-        elif key == "end_tangents":
-            t = np.asarray(value, dtype=float).reshape(2, 3)
-            obj.StartTangent, obj.EndTangent = to_vectors(np.nan_to_num(t))
-            obj.EndTangentMode = "Typed"
-        elif key in ("start_edge", "end_edge"):
-            prop = "StartTangentEdge" if key == "start_edge" else "EndTangentEdge"
-            setattr(obj, prop, value)
-            obj.EndTangentMode = "FromAdjacentEdges"
-        elif key in KEYWORDS or key in obj.PropertiesList:
-            set_option(obj, KEYWORDS.get(key, key), value, OUTPUTS, ENUMERATIONS)
-        else:
-            raise InputError("unknown option %r; valid: %s, parameters, end_magnitudes, "
-                             "end_tangents, start_edge, end_edge, or a property name"
-                             % (key, ", ".join(KEYWORDS)))
-
-
-def make_interpolated_curve(source=None, points=None, file=None, doc=None,
-                            name="InterpolatedCurve", **options):
+@factory(legacy=("source", "points", "file", "doc", "name"))
+def make_interpolated_curve(source=None, *, doc=None, name="InterpolatedCurve", points=None,
+                            file=None, **options):
     """Create an interpolated curve object; returns it, built and valid.
 
     ``source``: a document object, ``(obj, ["Vertex1", ...])`` or a list of these;
@@ -360,18 +322,23 @@ def make_interpolated_curve(source=None, points=None, file=None, doc=None,
     ``end_edge``) or property names.  On bad input a ``NurbsError`` is raised and
     no object is left in the document.
     """
-    obj = add_feature(doc, InterpolatedCurve, name)
-    with removed_on_error(obj):
-        obj.Source = links_value(source)
+    def inputs(obj):
+        obj.Source = link_sub_list(source)
         if file is not None:
             obj.PointsFile = os.fspath(file)
         if points is not None:
             obj.TypedPoints = to_vectors(np.asarray(
                 [[p[0], p[1], p[2] if len(p) > 2 else 0.0] for p in points], dtype=float))
-        apply_options(obj, options)
-        obj.Proxy.execute(obj)
-    attach_view_provider(obj)
-    return obj
+    return InterpolatedCurve.create(doc, name, inputs, options)
+
+
+#: the first release's names (console scripts)
+links_value = link_sub_list
+
+
+def apply_options(obj, options):
+    """Set properties from core keywords or property names (see :meth:`InterpolatedCurve.apply_options`)."""
+    obj.Proxy.apply_options(obj, options)
 
 
 def is_interpolated_curve(obj):

@@ -25,12 +25,11 @@ from nurbs_wb.core.parameterisation import PARAMETERISATIONS
 from nurbs_wb.core.surface_interpolate import interpolate_surface
 from nurbs_wb.core.tangents import TANGENT_METHODS
 from nurbs_wb.core.twist import CORNER_LABELS, TWIST_METHODS, twist_method_doc
-from nurbs_wb.errors import InputError, NurbsError
-from nurbs_wb.features.base import (FeatureProxy, add_feature, attach_view_provider,
-                                    finite_or_minus_one,
-                                    has_proxy_type, removed_on_error, resolve_path, set_option,
-                                    setup_properties)
+from nurbs_wb.errors import InputError, NurbsError, deprecated
+from nurbs_wb.features.base import (FeatureProxy, factory, finite_or_minus_one, has_proxy_type,
+                                    resolve_path)
 from nurbs_wb.fc.convert import surface_to_part, to_vectors
+from nurbs_wb.fc.links import link_sub_list
 from nurbs_wb.fc.surface_crosscheck import surface_crosscheck
 from nurbs_wb.fc.surface_sources import (ROW_MODES, grid_from_points_object, grid_from_rows,
                                          is_points_object, read_grid)
@@ -105,40 +104,49 @@ OUTPUTS = ("Rows", "Columns", "GridPoints", "ParametersU", "ParametersV", "Knots
            "CrossCheckRelative", "CrossCheckNote", "Warnings")
 DEFAULTS = dict(Parameterisation="W1", Magnitudes="FO", Knots="natural", Twist="improved",
                 Constrained=True, TangentMethod="circle", RowMode="Resample", PointsPerRow=0,
-                GridColumns=0, Transpose=False, LambdaLimit=False)
+                GridColumns=0, Transpose=False, LambdaLimit=False, DegreeU=(3, 1, 25, 1),
+                DegreeV=(3, 1, 25, 1), Lambda=-1.0)
 ENUMERATIONS = {"Parameterisation": PARAMETERISATIONS, "Magnitudes": SURFACE_MAGNITUDES,
                 "Knots": KNOT_METHODS, "Twist": TWIST_METHODS, "TangentMethod": TANGENT_METHODS,
                 "RowMode": ROW_MODES}
 
 
+KEYWORDS = {"parameterisation": "Parameterisation", "magnitudes": "Magnitudes",
+            "knots": "Knots", "twist": "Twist", "constrained": "Constrained",
+            "tangent_method": "TangentMethod", "lambda_limit": "LambdaLimit",
+            "row_mode": "RowMode", "points_per_row": "PointsPerRow",
+            "grid_columns": "GridColumns", "transpose": "Transpose"}
+
+
 class InterpolatedSurface(FeatureProxy):
     """Proxy of the interpolated surface (never rename: files store this class path)."""
 
-    VIEW_PROVIDER = ("nurbs_wb.gui.vp_interpolated_surface", "ViewProviderInterpolatedSurface", ())
-
     Type = TYPE
+    VIEW_PROVIDER = ("nurbs_wb.gui.vp_interpolated_surface", "ViewProviderInterpolatedSurface", ())
+    PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
+    KEYWORDS = KEYWORDS
 
-    def __init__(self, obj):
-        _add_properties(obj, set_defaults=True)
-        obj.Proxy = self
+    def build(self, obj):
+        return build_surface(obj)
 
-    def execute(self, obj):
-        result = build_surface(obj)       # raises NurbsError: nothing assigned
+    def assign(self, obj, result):
         _assign(obj, result)
 
-    def onDocumentRestored(self, obj):
-        _add_properties(obj, set_defaults=False)
-        super().onDocumentRestored(obj)
+    # -- console options that set more than one property ------------------------------
+    def option_degree(self, obj, value):
+        """``degree=p`` or ``degree=(p, q)``."""
+        p, q = (value, value) if np.ndim(value) == 0 else value
+        obj.DegreeU, obj.DegreeV = int(p), int(q)
 
+    def option_parameters(self, obj, value):
+        """``parameters=(s, t)``: the Custom parameters of the rows and the columns."""
+        obj.CustomParametersU = [float(x) for x in value[0]]
+        obj.CustomParametersV = [float(x) for x in value[1]]
+        obj.Parameterisation = "Custom"
 
-def _add_properties(obj, set_defaults):
-    """Add missing properties (migration-safe) and refresh the enumerations."""
-    setup_properties(obj, PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS,
-                     restoring=not set_defaults)
-    if set_defaults:
-        obj.DegreeU = (3, 1, 25, 1)
-        obj.DegreeV = (3, 1, 25, 1)
-        obj.Lambda = -1.0
+    def option_params(self, obj, value):
+        deprecated("the surface option params= is now parameters=")
+        self.option_parameters(obj, value)
 
 
 # -- the pure build ----------------------------------------------------------------------
@@ -212,45 +220,17 @@ def _assign(obj, r):
     obj.TwistCorners = [] if b.twists is None else list(CORNER_LABELS)
     obj.AdiniTwists = [] if b.adini_twists is None else to_vectors(b.adini_twists)
     obj.Lambda = -1.0 if b.lam is None else float(b.lam)
-    obj.CrossCheckDeviation = finite_or_minus_one(c["max_deviation"])
-    obj.CrossCheckRelative = finite_or_minus_one(c["relative_deviation"])
-    obj.CrossCheckNote = str(c["note"])
+    obj.CrossCheckDeviation = finite_or_minus_one(c.max_deviation)
+    obj.CrossCheckRelative = finite_or_minus_one(c.relative_deviation)
+    obj.CrossCheckNote = str(c.note)
     obj.Warnings = [str(w) for w in r.warnings]
 
 
 # -- factory -----------------------------------------------------------------------------
-KEYWORDS = {"parameterisation": "Parameterisation", "magnitudes": "Magnitudes",
-            "knots": "Knots", "twist": "Twist", "constrained": "Constrained",
-            "tangent_method": "TangentMethod", "lambda_limit": "LambdaLimit",
-            "row_mode": "RowMode", "points_per_row": "PointsPerRow",
-            "grid_columns": "GridColumns", "transpose": "Transpose"}
 
-
-def links_value(source):
-    """``PropertyLinkSubList`` value from an object, ``(obj, subs)`` or a list of them."""
-    from nurbs_wb.features.interpolated_curve import links_value as _lv
-    return _lv(source)
-
-
-def apply_options(obj, options):
-    """Set properties from core keywords (``twist="adini"``, ``degree=(3, 3)``...) or names."""
-    for key, value in options.items():
-        if key == "degree":
-            p, q = (value, value) if np.ndim(value) == 0 else value
-            obj.DegreeU, obj.DegreeV = int(p), int(q)
-        elif key == "params":
-            obj.CustomParametersU = [float(x) for x in value[0]]
-            obj.CustomParametersV = [float(x) for x in value[1]]
-            obj.Parameterisation = "Custom"
-        elif key in KEYWORDS or key in obj.PropertiesList:
-            set_option(obj, KEYWORDS.get(key, key), value, OUTPUTS, ENUMERATIONS)
-        else:
-            raise InputError("unknown option %r; valid: %s, degree, params, or a property name"
-                             % (key, ", ".join(KEYWORDS)))
-
-
-def make_interpolated_surface(source=None, file=None, grid=None, doc=None,
-                              name="InterpolatedSurface", **options):
+@factory(legacy=("source", "file", "grid", "doc", "name"))
+def make_interpolated_surface(source=None, *, doc=None, name="InterpolatedSurface", file=None,
+                              grid=None, **options):
     """Create an interpolated surface object; returns it, built and valid.
 
     ``source``: sketches/wires/edges (one per row) or a Points object (see
@@ -258,13 +238,12 @@ def make_interpolated_surface(source=None, file=None, grid=None, doc=None,
     ``(R, C, 3)`` array (stored in ``TypedGrid``).  ``options``: core keywords of
     :func:`~nurbs_wb.core.surface_interpolate.interpolate_surface` (``parameterisation``,
     ``magnitudes``, ``twist``, ``constrained``, ``degree``, ``knots``,
-    ``tangent_method``, ``lambda_limit``, ``params``) or source options (``row_mode``,
+    ``tangent_method``, ``lambda_limit``, ``parameters``) or source options (``row_mode``,
     ``points_per_row``, ``grid_columns``, ``transpose``) or property names.  On bad
     input a ``NurbsError`` is raised and no object is left in the document.
     """
-    obj = add_feature(doc, InterpolatedSurface, name)
-    with removed_on_error(obj):
-        obj.Source = links_value(source)
+    def inputs(obj):
+        obj.Source = link_sub_list(source)
         if file is not None:
             obj.GridFile = os.fspath(file)
         if grid is not None:
@@ -273,10 +252,16 @@ def make_interpolated_surface(source=None, file=None, grid=None, doc=None,
                 raise InputError("grid must be an (R, C, 3) array, got shape %r" % (g.shape,))
             obj.TypedGrid = to_vectors(g.reshape(-1, 3))
             obj.GridColumns = int(g.shape[1])
-        apply_options(obj, options)
-        obj.Proxy.execute(obj)
-    attach_view_provider(obj)
-    return obj
+    return InterpolatedSurface.create(doc, name, inputs, options)
+
+
+#: the first release's names (console scripts)
+links_value = link_sub_list
+
+
+def apply_options(obj, options):
+    """Set properties from core keywords or property names (see :meth:`InterpolatedSurface.apply_options`)."""
+    obj.Proxy.apply_options(obj, options)
 
 
 def is_interpolated_surface(obj):

@@ -13,10 +13,11 @@ import Part
 
 from nurbs_wb.core.nsided import fill_nsided, g2_diagnostic
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, attach_view_provider, add_feature, add_properties
+from nurbs_wb.features.base import FeatureProxy, factory
 from nurbs_wb.fc.bpt_import import patches_shape
 from nurbs_wb.fc.convert import bezier_curve_to_part, to_array, to_vector
 from nurbs_wb.fc.fill_sources import boundary_sides, edges_from_links
+from nurbs_wb.fc.links import grouped_links, link_entries
 
 OUTPUTS = ("NumberOfSides", "Alphas", "Betas", "Determinant", "InternalC0Gaps",
            "InternalG1AnglesDeg", "InternalCurvatureMismatch", "MaxInternalC0Gap",
@@ -110,21 +111,22 @@ PROPERTIES = (
 )
 
 
+DEFAULTS = dict(Samples=33)
+
+
 class NSidedFill(FeatureProxy):
     """Proxy of the N-sided fill (never rename: files store this class path)."""
 
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_nsided_fill", "ViewProviderNSidedFill", ())
+    PROPERTIES, OUTPUTS, DEFAULTS = PROPERTIES, OUTPUTS, DEFAULTS
 
-    def __init__(self, obj):
-        add_properties(obj, PROPERTIES, OUTPUTS)
-        obj.Samples = 33
-        obj.Proxy = self
-
-    def execute(self, obj):
+    def build(self, obj):
         centre = to_array([obj.Centre])[0] if obj.UseCentre else None
         split = list(obj.SplitParameters) or None
-        samples = max(3, int(obj.Samples))
-        shape, nets, rec, extra = build_fill(obj.Edges, centre, split, samples)
+        return build_fill(obj.Edges, centre, split, max(3, int(obj.Samples)))
+
+    def assign(self, obj, result):
+        shape, nets, rec, extra = result
         obj.Shape = shape
         obj.NumberOfSides = rec.n_sides
         obj.Alphas = [float(a) for a in rec.alphas]
@@ -147,37 +149,22 @@ class NSidedFill(FeatureProxy):
             for n, d, x in zip(extra["names"], extra["fit_deviation"], extra["exact"]) if not x]
 
 
-def _links(edges):
-    """PropertyLinkSubList value from ``[(obj, "EdgeN"), ...]`` (subs grouped per object)."""
-    grouped = []
-    for item in edges:
-        obj, sub = item[0], item[1]
-        subs = [sub] if isinstance(sub, str) else list(sub)
-        for g in grouped:
-            if g[0] is obj:
-                g[1].extend(subs)
-                break
-        else:
-            grouped.append((obj, subs))
-    return [(o, tuple(s)) for o, s in grouped]
-
-
-def make_nsided_fill(edges, centre=None, split=None, doc=None, name="NSidedFill"):
-    """N-sided fill of the hole bounded by ``edges`` = ``[(obj, "EdgeN"), ...]``.
+@factory(legacy=("source", "centre", "split", "doc", "name"))
+def make_nsided_fill(source=None, *, doc=None, name="NSidedFill", centre=None, split=None):
+    """N-sided fill of the hole bounded by the edges ``source`` = ``[(obj, "EdgeN"), ...]``.
 
     ``centre``: optional common corner (3-sequence or ``FreeCAD.Vector``); ``split``: optional
-    list of one parameter per edge in the order given.  Recomputes; check ``obj.isValid()``.
+    list of one parameter per edge in the order given.  A boundary that cannot be filled
+    raises a ``NurbsError`` and leaves no object.
     """
-    obj = add_feature(doc, NSidedFill, name)
-    obj.Edges = _links(edges)
-    if split is not None:
-        # split follows the given edge order; the link list groups per object, so reorder
-        order = [(e[0].Name, e[1] if isinstance(e[1], str) else e[1][0]) for e in edges]
-        stored = [(o.Name, s) for o, subs in obj.Edges for s in subs]
-        obj.SplitParameters = [float(split[order.index(k)]) for k in stored]
-    if centre is not None:
-        obj.UseCentre = True
-        obj.Centre = to_vector(centre)
-    attach_view_provider(obj)
-    obj.Document.recompute()
-    return obj
+    def inputs(obj):
+        obj.Edges = grouped_links(source)
+        if split is not None:
+            # split follows the given edge order; the link list groups per object, so reorder
+            order = [(o.Name, s) for o, subs in link_entries(source) for s in subs]
+            stored = [(o.Name, s) for o, subs in obj.Edges for s in subs]
+            obj.SplitParameters = [float(split[order.index(k)]) for k in stored]
+        if centre is not None:
+            obj.UseCentre = True
+            obj.Centre = to_vector(centre)
+    return NSidedFill.create(doc, name, inputs)

@@ -17,7 +17,7 @@ import numpy as np
 from nurbs_wb.core import conics
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, attach_view_provider, add_feature, add_properties
+from nurbs_wb.features.base import FeatureProxy, factory
 from nurbs_wb.fc.convert import curve_to_part, to_array, to_vector
 
 
@@ -64,15 +64,16 @@ class NurbsCurve(FeatureProxy):
     """Proxy: NURBS curve from poles, weights and a flat knot vector."""
 
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_teaching", "TeachingViewProvider", ("NurbsWB_NurbsCurve",))
+    PROPERTIES = NURBS_CURVE_PROPERTIES
+    OUTPUTS = ("IsRational", "NumberOfPoles")
+    DEFAULTS = dict(Degree=(2, 1, 25, 1))
+    KEYWORDS = {"weights": "Weights", "knots": "Knots", "degree": "Degree"}
 
-    def __init__(self, obj):
-        add_properties(obj, NURBS_CURVE_PROPERTIES, ("IsRational", "NumberOfPoles"))
-        obj.Degree = (2, 1, 25, 1)
-        obj.Proxy = self
+    def build(self, obj):
+        return nurbs_from_data(to_array(obj.Poles), list(obj.Weights), list(obj.Knots),
+                               obj.Degree)
 
-    def execute(self, obj):
-        curve = nurbs_from_data(to_array(obj.Poles), list(obj.Weights), list(obj.Knots),
-                                obj.Degree)
+    def assign(self, obj, curve):
         obj.Shape = curve_to_part(curve).toShape()
         obj.IsRational = curve.is_rational
         obj.NumberOfPoles = curve.n_poles
@@ -90,17 +91,18 @@ class Conic(FeatureProxy):
     """Proxy: quadratic rational segment with weights (1, w, 1)."""
 
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_teaching", "TeachingViewProvider", ("NurbsWB_Conic",))
+    PROPERTIES = CONIC_PROPERTIES
+    OUTPUTS = ("ConicType",)
+    KEYWORDS = {"weight": "Weight"}
 
-    def __init__(self, obj):
-        add_properties(obj, CONIC_PROPERTIES, ("ConicType",))
-        obj.Proxy = self
-
-    def execute(self, obj):
+    def build(self, obj):
         P = to_array(obj.Poles)
         if len(P) != 3:
             raise InputError("a conic segment needs exactly 3 poles P0, P1, P2 (got %d)"
                              % len(P))
-        curve = conics.conic_curve(P, obj.Weight)
+        return conics.conic_curve(P, obj.Weight)
+
+    def assign(self, obj, curve):
         obj.Shape = curve_to_part(curve).toShape()
         obj.ConicType = conics.classify_conic(obj.Weight)
 
@@ -124,75 +126,79 @@ class NurbsCircle(FeatureProxy):
     """Proxy: exact circle or arc as a rational quadratic B-spline."""
 
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_teaching", "TeachingViewProvider", ("NurbsWB_Circle",))
+    PROPERTIES = CIRCLE_PROPERTIES
+    OUTPUTS = ("NumberOfPoles", "MaxRadiusError")
+    DEFAULTS = dict(Radius=1.0, Normal=FreeCAD.Vector(0, 0, 1),
+                    XDirection=FreeCAD.Vector(1, 0, 0), StartAngle=0.0, EndAngle=360.0)
 
-    def __init__(self, obj):
-        add_properties(obj, CIRCLE_PROPERTIES, ("NumberOfPoles", "MaxRadiusError"))
-        obj.Radius = 1.0
-        obj.Normal = FreeCAD.Vector(0, 0, 1)
-        obj.XDirection = FreeCAD.Vector(1, 0, 0)
-        obj.StartAngle = 0.0
-        obj.EndAngle = 360.0
-        obj.Proxy = self
-
-    def execute(self, obj):
+    def build(self, obj):
         c = [obj.Center.x, obj.Center.y, obj.Center.z]
         curve = conics.arc_curve(c, obj.Radius, float(obj.StartAngle), float(obj.EndAngle),
                                  normal=[obj.Normal.x, obj.Normal.y, obj.Normal.z],
                                  xdir=[obj.XDirection.x, obj.XDirection.y, obj.XDirection.z])
-        d = np.linalg.norm(curve.sample(200) - np.array(c), axis=1)
+        return curve, np.linalg.norm(curve.sample(200) - np.array(c), axis=1)
+
+    def assign(self, obj, result):
+        curve, d = result
         obj.Shape = curve_to_part(curve).toShape()
         obj.NumberOfPoles = curve.n_poles
         obj.MaxRadiusError = float(np.max(np.abs(d - obj.Radius)))
 
 
-def make_nurbs_curve(poles, weights=None, knots=None, degree=2, doc=None, name="NurbsCurve"):
-    """NURBS curve object from poles, weights and a flat knot vector."""
-    obj = add_feature(doc, NurbsCurve, name)
-    obj.Poles = [to_vector(p) for p in np.asarray(poles, dtype=float)]
-    obj.Weights = [] if weights is None else [float(w) for w in weights]
-    obj.Knots = [] if knots is None else [float(k) for k in knots]
-    obj.Degree = int(degree)
-    attach_view_provider(obj)
-    obj.Document.recompute()
-    return obj
+@factory(legacy=("source", "weights", "knots", "degree", "doc", "name"))
+def make_nurbs_curve(source=None, *, doc=None, name="NurbsCurve", weights=None, knots=None,
+                     degree=2):
+    """NURBS curve object from poles (``source``), weights and a flat knot vector."""
+    def inputs(obj):
+        obj.Poles = [to_vector(p) for p in np.asarray(source, dtype=float)]
+        obj.Weights = [] if weights is None else [float(w) for w in weights]
+        obj.Knots = [] if knots is None else [float(k) for k in knots]
+        obj.Degree = int(degree)
+    return NurbsCurve.create(doc, name, inputs)
 
 
-def make_report_circle(doc=None):
+@factory(legacy=("doc",))
+def make_report_circle(source=None, *, doc=None, name="ReportCircle"):
     """The report's exact circle (radius 1 about (2, 2)) as a NURBS curve object."""
-    obj = make_nurbs_curve(conics.REPORT_CIRCLE_POLES, conics.REPORT_CIRCLE_WEIGHTS,
-                           conics.REPORT_CIRCLE_KNOTS, 2, doc, name="ReportCircle")
+    obj = make_nurbs_curve(conics.REPORT_CIRCLE_POLES, weights=conics.REPORT_CIRCLE_WEIGHTS,
+                           knots=conics.REPORT_CIRCLE_KNOTS, degree=2, doc=doc, name=name)
     obj.Label = "Report circle (NURBS)"
     return obj
 
 
-def make_conic(poles=None, weight=1.0, doc=None, name="Conic"):
-    """Conic segment object; default poles are the report's (0,1), (2,3), (4,1)."""
-    obj = add_feature(doc, Conic, name)
-    P = conics.REPORT_CONIC_POLES if poles is None else poles
-    obj.Poles = [to_vector(p) for p in np.asarray(P, dtype=float)]
-    obj.Weight = float(weight)
-    attach_view_provider(obj)
-    obj.Document.recompute()
+@factory(legacy=("source", "weight", "doc", "name"))
+def make_conic(source=None, *, doc=None, name="Conic", weight=1.0):
+    """Conic segment object on the poles ``source`` (default: the report's (0,1), (2,3),
+    (4,1)) with middle weight ``weight``."""
+    P = conics.REPORT_CONIC_POLES if source is None else source
+
+    def inputs(obj):
+        obj.Poles = [to_vector(p) for p in np.asarray(P, dtype=float)]
+        obj.Weight = float(weight)
+    obj = Conic.create(doc, name, inputs)
     obj.Label = "Conic (%s, w=%g)" % (obj.ConicType or "?", weight)
     return obj
 
 
-def make_report_conics(doc=None):
-    """The report's four conics (line, ellipse, parabola, hyperbola) on one polygon."""
-    return [make_conic(None, w, doc, name="Conic_" + kind)
+@factory(legacy=("doc",))
+def make_report_conics(source=None, *, doc=None, name="Conic"):
+    """The report's four conics (line, ellipse, parabola, hyperbola) on one polygon, named
+    ``name + "_" + kind``."""
+    return [make_conic(doc=doc, name="%s_%s" % (name, kind), weight=w)
             for kind, w in sorted(conics.REPORT_CONIC_WEIGHTS.items(), key=lambda kv: kv[1])]
 
 
-def make_circle(center=(0.0, 0.0, 0.0), radius=1.0, start_deg=0.0, end_deg=360.0,
-                normal=(0.0, 0.0, 1.0), xdir=(1.0, 0.0, 0.0), doc=None, name="NurbsCircle"):
+@factory(legacy=("centre", "radius", "start_deg", "end_deg", "normal", "xdir", "doc", "name"),
+         renamed={"center": "centre"})
+def make_circle(source=None, *, doc=None, name="NurbsCircle", centre=(0.0, 0.0, 0.0),
+                radius=1.0, start_deg=0.0, end_deg=360.0, normal=(0.0, 0.0, 1.0),
+                xdir=(1.0, 0.0, 0.0)):
     """Exact NURBS circle/arc object."""
-    obj = add_feature(doc, NurbsCircle, name)
-    obj.Center = to_vector(center)
-    obj.Radius = float(radius)
-    obj.Normal = to_vector(normal)
-    obj.XDirection = to_vector(xdir)
-    obj.StartAngle = float(start_deg)
-    obj.EndAngle = float(end_deg)
-    attach_view_provider(obj)
-    obj.Document.recompute()
-    return obj
+    def inputs(obj):
+        obj.Center = to_vector(centre)
+        obj.Radius = float(radius)
+        obj.Normal = to_vector(normal)
+        obj.XDirection = to_vector(xdir)
+        obj.StartAngle = float(start_deg)
+        obj.EndAngle = float(end_deg)
+    return NurbsCircle.create(doc, name, inputs)

@@ -9,10 +9,9 @@ natural knots) and the maximum positional (4.7) and relative curvature (4.9)
 errors against the source are stored.  Shape = compound of the interpolated
 edge and the points as vertices.
 """
-import FreeCAD
-
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, attach_view_provider, add_feature, add_properties, set_enumeration
+from nurbs_wb.features.base import FeatureProxy, factory
+from nurbs_wb.fc.links import link_sub
 
 COUNT_MODES = ("fixed", "winding", "tolerance")
 OUTPUTS = ("Points", "PointCount", "MaxPositionalError", "MaxCurvatureError", "Condition",
@@ -115,22 +114,23 @@ PROPERTIES = (
 )
 
 
+DEFAULTS = dict(Spacing="cpd", CountMode="fixed", Count=(8, 2, 10000, 1),
+                MaxCount=(200, 3, 10000, 1), PositionalTolerance=0.0, CurvatureTolerance=0.0,
+                Parameterisation="W1", Magnitudes="FO")
+ENUMERATIONS = {"Spacing": _spacing_methods(), "CountMode": COUNT_MODES,
+                "Parameterisation": _parameterisations(), "Magnitudes": _magnitudes()}
+KEYWORDS = {"spacing": "Spacing", "count_mode": "CountMode", "count": "Count",
+            "tolerance": "PositionalTolerance", "curvature_tolerance": "CurvatureTolerance",
+            "parameterisation": "Parameterisation", "magnitudes": "Magnitudes",
+            "extra_per_section": "ExtraPerSection", "max_count": "MaxCount"}
+
+
 class ResampledCurve(FeatureProxy):
     """Proxy of the resampled curve (``Part::FeaturePython``)."""
 
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_spacing", "ViewProviderResampledCurve", ())
-
-    def __init__(self, obj):
-        add_properties(obj, PROPERTIES, OUTPUTS)
-        set_enumeration(obj, "Spacing", _spacing_methods(), "cpd")
-        set_enumeration(obj, "CountMode", COUNT_MODES, "fixed")
-        obj.Count = (8, 2, 10000, 1)
-        obj.MaxCount = (200, 3, 10000, 1)
-        obj.PositionalTolerance = 0.0
-        obj.CurvatureTolerance = 0.0
-        set_enumeration(obj, "Parameterisation", _parameterisations(), "W1")
-        set_enumeration(obj, "Magnitudes", _magnitudes(), "FO")
-        obj.Proxy = self
+    PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
+    KEYWORDS = KEYWORDS
 
     def compute(self, obj):
         """``(Resampled, source)`` from the properties (no side effects)."""
@@ -144,11 +144,12 @@ class ResampledCurve(FeatureProxy):
                              obj.Parameterisation, obj.Magnitudes, obj.ExtraPerSection,
                              obj.MaxCount)
 
-    def execute(self, obj):
+    build = compute
+
+    def assign(self, obj, result):
         from nurbs_wb.fc.convert import to_vectors
-        res, src = self.compute(obj)
-        shape = build_shape(res)
-        obj.Shape = shape
+        res, src = result
+        obj.Shape = build_shape(res)
         obj.Points = to_vectors(res.spacing.points)
         obj.PointCount = int(res.n)
         obj.MaxPositionalError = float(res.max_positional_error)
@@ -159,25 +160,24 @@ class ResampledCurve(FeatureProxy):
         obj.Warnings = [str(w) for w in res.warnings]
 
 
-def make_resampled_curve(source_edge_link, spacing="cpd", count_mode="fixed", count=8,
-                         tolerance=None, curvature_tolerance=None, parameterisation="W1",
-                         magnitudes="FO", extra_per_section=False, doc=None):
+@factory(legacy=("source", "spacing", "count_mode", "count", "tolerance",
+                 "curvature_tolerance", "parameterisation", "magnitudes", "extra_per_section",
+                 "doc"))
+def make_resampled_curve(source=None, *, doc=None, name="ResampledCurve", spacing="cpd",
+                         count_mode="fixed", count=8, tolerance=None, curvature_tolerance=None,
+                         parameterisation="W1", magnitudes="FO", extra_per_section=False,
+                         **options):
     """Create a resampled curve.
 
-    ``source_edge_link``: ``(obj, "EdgeN")``, ``(obj, ["EdgeN"])`` or an object with one
-    edge.  ``tolerance`` (positional) / ``curvature_tolerance`` (%) are used with
-    ``count_mode="tolerance"``.
+    ``source``: ``(obj, "EdgeN")``, ``(obj, ["EdgeN"])`` or an object with one edge.
+    ``tolerance`` (positional) / ``curvature_tolerance`` (%) are used with
+    ``count_mode="tolerance"``; ``options``: ``max_count`` or property names.
     """
     from nurbs_wb.core.spacing import SPACING_METHODS
-    if isinstance(source_edge_link, (tuple, list)):
-        src_obj, subs = source_edge_link
-        if isinstance(subs, str):
-            subs = [subs] if subs else []
-    else:
-        src_obj, subs = source_edge_link, []
-    if src_obj is None:
+    link = link_sub(source, "resampled curve")
+    if link is None:
         raise InputError("no source curve: give an object (and its EdgeN)")
-    doc = doc or src_obj.Document or FreeCAD.ActiveDocument
+    src_obj, subs = link
     if spacing not in SPACING_METHODS:
         raise InputError("unknown spacing method %r; valid: %s"
                          % (spacing, ", ".join(SPACING_METHODS)))
@@ -191,19 +191,15 @@ def make_resampled_curve(source_edge_link, spacing="cpd", count_mode="fixed", co
                          % (magnitudes, ", ".join(_magnitudes())))
     from nurbs_wb.fc.edge_source import linked_edge
     linked_edge(src_obj, subs)              # validate the link before creating anything
-    obj = add_feature(doc, ResampledCurve, "ResampledCurve")
-    obj.Source = (src_obj, list(subs))
-    obj.Spacing = spacing
-    obj.CountMode = count_mode
-    obj.Count = max(2, int(count))
-    obj.ExtraPerSection = bool(extra_per_section)
+
+    def inputs(obj):
+        obj.Source = (src_obj, list(subs))
+    options.update(spacing=spacing, count_mode=count_mode, count=max(2, int(count)),
+                   extra_per_section=bool(extra_per_section),
+                   parameterisation=parameterisation, magnitudes=magnitudes)
     if tolerance is not None:
-        obj.PositionalTolerance = float(tolerance)
+        options["tolerance"] = float(tolerance)
     if curvature_tolerance is not None:
-        obj.CurvatureTolerance = float(curvature_tolerance)
-    obj.Parameterisation = parameterisation
-    obj.Magnitudes = magnitudes
-    obj.Label = "Resampled_" + src_obj.Label
-    attach_view_provider(obj)
-    obj.recompute()
-    return obj
+        options["curvature_tolerance"] = float(curvature_tolerance)
+    return ResampledCurve.create(doc or src_obj.Document, name, inputs, options,
+                                 label="Resampled_" + src_obj.Label)

@@ -101,16 +101,20 @@ def test_options_centre_and_split(doc):
 
 
 def test_bad_loops_are_refused(doc):
+    from nurbs_wb.errors import InputError, MethodDomainError, NurbsError
     src = _boundary_feature(doc, 5)
     links = _edge_links(src)
-    open_chain = make_nsided_fill(links[:4], doc=doc, name="Open")
-    assert not open_chain.isValid()
-    two = make_nsided_fill(links[:2], doc=doc, name="Two")
-    assert not two.isValid()
     src4 = _boundary_feature(doc, 4, name="Quad")
-    quad = make_nsided_fill(_edge_links(src4), centre=(1.0, 0.5, 0.0), doc=doc, name="Even")
-    assert not quad.isValid()
-    from nurbs_wb.errors import InputError, MethodDomainError
+    n = len(doc.Objects)
+    for bad, kw in ((links[:4], {}), (links[:2], {}),
+                    (_edge_links(src4), dict(centre=(1.0, 0.5, 0.0)))):
+        with pytest.raises(NurbsError):                   # refused, nothing left behind
+            make_nsided_fill(bad, doc=doc, name="Bad", **kw)
+        assert len(doc.Objects) == n
+    quad = make_nsided_fill(_edge_links(src4), doc=doc, name="Even")
+    quad.UseCentre, quad.Centre = True, FreeCAD.Vector(1.0, 0.5, 0.0)
+    doc.recompute()
+    assert not quad.isValid()                             # an edited fill turns invalid
     from nurbs_wb.features.nsided_fill import build_fill
     with pytest.raises(InputError, match="closed loop"):
         build_fill(links[:4])

@@ -9,7 +9,7 @@ import Part
 from FreeCAD import Vector as V
 
 from conftest import assert_valid
-from nurbs_wb.errors import InputError
+from nurbs_wb.errors import InputError, NurbsError
 from nurbs_wb.fc.edge_source import edge_source
 from nurbs_wb.features.gcs_curve import make_gcs_curve
 from nurbs_wb.features.resampled_curve import make_resampled_curve
@@ -143,9 +143,15 @@ def test_bad_input_gives_invalid_object_or_no_object(doc):
     with pytest.raises(InputError, match="r must be > -1"):
         make_gcs_curve(1.0, -2.0, 0.0, 1.0, doc=doc)
     assert len(doc.Objects) == n1 + 1
-    # MIA on an inflecting source: the object exists but is invalid, with a message
+    # MIA on an inflecting source: refused with a message, nothing left behind
     bs = _feature(doc, _edges()["bspline"], "BS")
-    r = make_resampled_curve((bs, "Edge1"), spacing="mia", count=7, doc=doc)
+    n2 = len(doc.Objects)
+    with pytest.raises(NurbsError, match="strictly convex"):
+        make_resampled_curve((bs, "Edge1"), spacing="mia", count=7, doc=doc)
+    assert len(doc.Objects) == n2
+    # ... and an existing curve switched to MIA turns invalid, with the message
+    r = make_resampled_curve((bs, "Edge1"), spacing="cpd", count=7, doc=doc)
+    r.Spacing = "mia"
     doc.recompute()
     assert not r.isValid()
     assert "Invalid" in r.State

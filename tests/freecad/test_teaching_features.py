@@ -294,8 +294,15 @@ def test_approximated_curve_refuses_bad_data(doc, tmp_path):
     assert not a.isValid()
     bad = tmp_path / "bad.csv"
     bad.write_text("1,2,3\n4,x,6\n")
-    b = make_approximated_curve(str(bad), 2, 1, doc=doc)
-    assert not b.isValid()
+    n = len(doc.Objects)
+    with pytest.raises(InputError):                       # the factory leaves nothing behind
+        make_approximated_curve(str(bad), n_poles=2, degree=1, doc=doc)
+    assert len(doc.Objects) == n
+    a.PointWeights = []
+    a.PointsFile = str(bad)
+    a.Points = []
+    doc.recompute()
+    assert not a.isValid()
 
 
 # -- the teapot ----------------------------------------------------------------------------
@@ -344,7 +351,13 @@ def test_bpt_importer_api(doc, tmp_path):
 def test_bezier_patches_refuses_bad_files(doc, tmp_path):
     bad = tmp_path / "bad.bpt"
     bad.write_text("1\n1,2,3\n")
-    obj = make_bezier_patches(str(bad), doc)
+    n = len(doc.Objects)
+    with pytest.raises(InputError, match="line 2"):       # the factory leaves nothing behind
+        make_bezier_patches(str(bad), doc=doc)
+    assert len(doc.Objects) == n
+    obj = make_bezier_patches(teapot_path(), doc=doc)
+    obj.FileName = str(bad)                                # an edited object turns invalid
+    doc.recompute()
     assert not obj.isValid()
     assert "line 2" in obj.getStatusString()
     obj.FileName = teapot_path()
