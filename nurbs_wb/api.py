@@ -55,11 +55,11 @@ def _load(name):
     return getattr(importlib.import_module(_FUNCTIONS[name]), name)
 
 
-def make_interpolated_curve(source=None, points=None, file=None, doc=None, **options):
-    """Parametric interpolated curve object (see
+def make_interpolated_curve(*args, **kwargs):
+    """Parametric interpolated curve object: ``make_interpolated_curve(source=None, *,
+    doc=None, name="InterpolatedCurve", points=None, file=None, **options)`` (see
     :func:`nurbs_wb.features.interpolated_curve.make_interpolated_curve`)."""
-    return _load("make_interpolated_curve")(source=source, points=points, file=file, doc=doc,
-                                            **options)
+    return _load("make_interpolated_curve")(*args, **kwargs)
 
 
 def bspline_curve_from_points(vectors, **method):

@@ -16,7 +16,7 @@ def build(doc, out_dir):
     obj = doc.addObject("Part::Feature", "QualityGCS_W1_FO")
     obj.Label = "GCS case 4 (W1 + FO)"
     obj.Shape = curve_to_part(curve).toShape()
-    comb = make_curvature_comb(obj, ["Edge1"], density=150, doc=doc)
+    comb = make_curvature_comb((obj, ["Edge1"]), density=150, doc=doc)
     doc.recompute()
     for o in (obj, comb):
         if not o.isValid():

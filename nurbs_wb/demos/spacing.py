@@ -28,7 +28,7 @@ ORIGIN = (0.0, 150.0)
 def _row(doc, group, params, methods, n, offset, scale_label):
     lines = []
     for i, m in enumerate(methods):
-        g = make_gcs_curve(*params, doc=doc)
+        g = make_gcs_curve(doc=doc, **dict(zip(("S", "r", "k0", "k1"), params)))
         g.Placement = FreeCAD.Placement(
             FreeCAD.Vector(ORIGIN[0] + offset[0] * i, ORIGIN[1] + offset[1], 0),
             FreeCAD.Rotation())

@@ -31,7 +31,7 @@ def build(doc, out_dir):
 
     lines = []
     group = doc.addObject("App::DocumentObjectGroup", "Fundamentals")
-    teapot = _check(make_teapot(doc))
+    teapot = _check(make_teapot(doc=doc))
     group.addObject(teapot)
     bb = teapot.Shape.BoundBox
     lines.append("Utah teapot: %d Bezier faces in %d shells, area %.6f, box (%g %g %g)-(%g %g %g)"
@@ -42,14 +42,14 @@ def build(doc, out_dir):
                                          teapot.MaxG1AngleDeg, teapot.CollapsedEdges))
     colours = {"line": (0.3, 0.3, 0.3), "ellipse": (0.9, 0.3, 0.1), "parabola": (0.1, 0.6, 0.2),
                "hyperbola": (0.1, 0.3, 0.9)}
-    for k in make_report_conics(doc):
+    for k in make_report_conics(doc=doc):
         _check(k)
         group.addObject(k)
         if FreeCAD.GuiUp and k.ViewObject is not None:
             k.ViewObject.LineColor = colours.get(k.ConicType, (0, 0, 0))
             k.ViewObject.LineWidth = 3.0
         lines.append("Conic w=%-4g -> %s" % (k.Weight, k.ConicType))
-    circle = _check(make_report_circle(doc))
+    circle = _check(make_report_circle(doc=doc))
     group.addObject(circle)
     if FreeCAD.GuiUp and circle.ViewObject is not None:
         circle.ViewObject.LineColor = (0.1, 0.3, 0.9)
@@ -60,13 +60,15 @@ def build(doc, out_dir):
                  "error %.2e" % (circle.Shape.Length, 2 * np.pi, err))
     poly = [(3, 4, 0), (5, 3, 0), (7, 2, 0), (4, -5, 0), (-3, 3, 0), (1, 1, 0)]
     for kind in ("Bezier", "BSpline"):
-        c = _check(make_control_polygon_curve(poly, kind, 3, show_de_casteljau=True,
-                                              t=0.5, doc=doc, name="Polygon" + kind))
+        c = _check(make_control_polygon_curve(poly, curve_type=kind, degree=3,
+                                              show_de_casteljau=True, t=0.5, doc=doc,
+                                              name="Polygon" + kind))
         group.addObject(c)
         lines.append("Control-polygon curve %-7s: %s" % (kind, c.Note))
     s = np.linspace(0, 2 * np.pi, 40)
     data = np.column_stack([np.cos(s) * (2 + 0.3 * np.sin(4 * s)), np.sin(s) * 2, 0 * s])
-    a = _check(make_approximated_curve(data, 12, 3, "CL", doc=doc))
+    a = _check(make_approximated_curve(data, n_poles=12, degree=3, parameterisation="CL",
+                                       doc=doc))
     group.addObject(a)
     lines.append("Least-squares curve: " + a.Summary)
     doc.recompute()

@@ -14,10 +14,13 @@ def is_object(value):
 
 
 def _is_pair(value):
-    """``(obj, subs)`` (``obj`` may be None: a broken link)."""
-    return (isinstance(value, (list, tuple)) and len(value) == 2
-            and (value[0] is None or is_object(value[0]))
-            and isinstance(value[1], (str, list, tuple)))
+    """``(obj, "Sub")`` or ``(obj, ["Sub", ...])`` (``obj`` may be None: a broken link)."""
+    if not (isinstance(value, (list, tuple)) and len(value) == 2
+            and (value[0] is None or is_object(value[0]))):
+        return False
+    subs = value[1]
+    return isinstance(subs, str) or (isinstance(subs, (list, tuple))
+                                     and all(isinstance(s, str) for s in subs))
 
 
 def is_link(value):

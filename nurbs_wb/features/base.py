@@ -237,7 +237,7 @@ class FeatureProxy(NoSavedState):
 
     # -- console options -----------------------------------------------------------------
     @classmethod
-    def option_names(cls):
+    def keyword_names(cls):
         """The console keywords: ``KEYWORDS`` and the ``option_*`` handlers."""
         return list(cls.KEYWORDS) + sorted(n[len("option_"):] for n in dir(cls)
                                            if n.startswith("option_"))
@@ -253,7 +253,7 @@ class FeatureProxy(NoSavedState):
                            self.ENUMERATIONS)
             else:
                 raise InputError("unknown option %r; valid: %s, or a property name"
-                                 % (key, ", ".join(self.option_names())))
+                                 % (key, ", ".join(self.keyword_names())))
 
     # -- the one factory path --------------------------------------------------------------
     @classmethod

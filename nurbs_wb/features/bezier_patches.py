@@ -117,7 +117,7 @@ class BezierPatches(FeatureProxy):
 
 @factory(legacy=("source", "doc", "name", "sew", "check_continuity"))
 def make_bezier_patches(source=None, *, doc=None, name="BezierPatches", sew=True,
-                        check_continuity=True):
+                        check_continuity=True, **options):
     """Parametric Bézier-patch object reading the .bpt file ``source`` (a path)."""
     if source is None:
         raise InputError("no .bpt file: give its path")
@@ -125,15 +125,15 @@ def make_bezier_patches(source=None, *, doc=None, name="BezierPatches", sew=True
 
     def inputs(obj):
         obj.FileName = path
-    return BezierPatches.create(doc, name, inputs, dict(sew=bool(sew),
-                                                        check_continuity=bool(check_continuity)),
-                                label=os.path.splitext(os.path.basename(path))[0] or name)
+    options.update(sew=bool(sew), check_continuity=bool(check_continuity))
+    label = os.path.splitext(os.path.basename(path))[0] or name
+    return BezierPatches.create(doc, name, inputs, options, label=label)
 
 
 @factory(legacy=("doc",))
-def make_teapot(source=None, *, doc=None, name="Teapot"):
+def make_teapot(source=None, *, doc=None, name="Teapot", **options):
     """The Utah teapot (32 bicubic patches) with its continuity report."""
-    obj = make_bezier_patches(teapot_path(), doc=doc, name=name)
+    obj = make_bezier_patches(teapot_path(), doc=doc, name=name, **options)
     obj.Label = "Utah teapot"
     if FreeCAD.GuiUp:
         obj.ViewObject.IconName = "NurbsWB_Teapot"

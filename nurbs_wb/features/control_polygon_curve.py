@@ -256,7 +256,7 @@ def make_control_polygon_curve(source=None, *, doc=None, name="ControlPolygonCur
 
 
 @factory(legacy=("source", "t", "doc"))
-def make_subdivided_curves(source=None, *, doc=None, name=None, t=None):
+def make_subdivided_curves(source=None, *, doc=None, name=None, t=None, **options):
     """Subdivision at ``t`` (default: its Parameter) of the Bézier control-polygon curve
     ``source``: two new Bézier control-polygon curves on ``[0, t]`` and ``[t, 1]``, named
     ``name + "_left"`` / ``"_right"`` (default name: the source's)."""
@@ -266,5 +266,5 @@ def make_subdivided_curves(source=None, *, doc=None, name=None, t=None):
     t = float(obj.Parameter if t is None else t)
     left, right = bezier_split(obj.Proxy.control_points(obj), t)
     doc, name = doc or obj.Document, name or obj.Name
-    return (make_control_polygon_curve(left, doc=doc, name=name + "_left"),
-            make_control_polygon_curve(right, doc=doc, name=name + "_right"))
+    return (make_control_polygon_curve(left, doc=doc, name=name + "_left", **options),
+            make_control_polygon_curve(right, doc=doc, name=name + "_right", **options))

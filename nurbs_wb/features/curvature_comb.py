@@ -72,13 +72,13 @@ class CurvatureComb(FeatureProxy):
 
 @factory(legacy=("source", "sub_elements", "scale", "density", "iso_curves", "doc"))
 def make_curvature_comb(source=None, *, doc=None, name="CurvatureComb", scale=None,
-                        density=100, iso_curves=5, sub_elements=None):
+                        density=100, iso_curves=5, sub_elements=None, **options):
     """Create a curvature comb on ``source``: an object (its whole shape) or
     ``(obj, ["Edge1", ...])``.  ``scale=None`` picks one that makes the longest tooth 20 %
     of the source's size."""
     if sub_elements is not None:
         deprecated("make_curvature_comb(): give source=(obj, %r) instead of sub_elements="
-                   % (sub_elements,))
+                   % (sub_elements,), stacklevel=4)
         source = (source, sub_elements)
     link = link_sub(source, "curvature comb")
     if link is None:
@@ -90,7 +90,7 @@ def make_curvature_comb(source=None, *, doc=None, name="CurvatureComb", scale=No
         obj.Density = max(2, int(density))
         obj.IsoCurves = max(1, int(iso_curves))
         obj.Scale = float(auto_scale(obj) if scale is None else scale)
-    return CurvatureComb.create(doc or source_obj.Document, name, inputs,
+    return CurvatureComb.create(doc or source_obj.Document, name, inputs, options,
                                 label="Comb_" + source_obj.Label)
 
 

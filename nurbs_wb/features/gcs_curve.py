@@ -70,7 +70,7 @@ class GCSCurve(FeatureProxy):
 
 @factory(legacy=("S", "r", "k0", "k1", "tolerance", "doc"))
 def make_gcs_curve(source=None, *, doc=None, name="GCSCurve", S=10.0, r=0.0, k0=0.0, k1=0.5,
-                   tolerance=1e-7):
+                   tolerance=1e-7, **options):
     """Create a GCS curve object ``GCS(S, r, k0, k1)`` approximated to ``tolerance``
     (``source``: not used, the spiral has no input object)."""
     from nurbs_wb.core.gcs import GCS
@@ -79,5 +79,6 @@ def make_gcs_curve(source=None, *, doc=None, name="GCSCurve", S=10.0, r=0.0, k0=
     GCS(S, r, k0, k1)                       # validate before creating anything
     if not tolerance > 0:
         raise InputError("the tolerance must be positive, got %s" % (tolerance,))
-    return GCSCurve.create(doc, name, None, dict(S=float(S), r=float(r), k0=float(k0),
-                                                  k1=float(k1), tolerance=float(tolerance)))
+    options.update(S=float(S), r=float(r), k0=float(k0), k1=float(k1),
+                   tolerance=float(tolerance))
+    return GCSCurve.create(doc, name, None, options)

@@ -150,7 +150,8 @@ class NSidedFill(FeatureProxy):
 
 
 @factory(legacy=("source", "centre", "split", "doc", "name"))
-def make_nsided_fill(source=None, *, doc=None, name="NSidedFill", centre=None, split=None):
+def make_nsided_fill(source=None, *, doc=None, name="NSidedFill", centre=None, split=None,
+                     **options):
     """N-sided fill of the hole bounded by the edges ``source`` = ``[(obj, "EdgeN"), ...]``.
 
     ``centre``: optional common corner (3-sequence or ``FreeCAD.Vector``); ``split``: optional
@@ -167,4 +168,4 @@ def make_nsided_fill(source=None, *, doc=None, name="NSidedFill", centre=None, s
         if centre is not None:
             obj.UseCentre = True
             obj.Centre = to_vector(centre)
-    return NSidedFill.create(doc, name, inputs)
+    return NSidedFill.create(doc, name, inputs, options)

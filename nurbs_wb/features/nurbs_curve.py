@@ -147,27 +147,28 @@ class NurbsCircle(FeatureProxy):
 
 @factory(legacy=("source", "weights", "knots", "degree", "doc", "name"))
 def make_nurbs_curve(source=None, *, doc=None, name="NurbsCurve", weights=None, knots=None,
-                     degree=2):
+                     degree=2, **options):
     """NURBS curve object from poles (``source``), weights and a flat knot vector."""
     def inputs(obj):
         obj.Poles = [to_vector(p) for p in np.asarray(source, dtype=float)]
         obj.Weights = [] if weights is None else [float(w) for w in weights]
         obj.Knots = [] if knots is None else [float(k) for k in knots]
         obj.Degree = int(degree)
-    return NurbsCurve.create(doc, name, inputs)
+    return NurbsCurve.create(doc, name, inputs, options)
 
 
 @factory(legacy=("doc",))
-def make_report_circle(source=None, *, doc=None, name="ReportCircle"):
+def make_report_circle(source=None, *, doc=None, name="ReportCircle", **options):
     """The report's exact circle (radius 1 about (2, 2)) as a NURBS curve object."""
     obj = make_nurbs_curve(conics.REPORT_CIRCLE_POLES, weights=conics.REPORT_CIRCLE_WEIGHTS,
-                           knots=conics.REPORT_CIRCLE_KNOTS, degree=2, doc=doc, name=name)
+                           knots=conics.REPORT_CIRCLE_KNOTS, degree=2, doc=doc, name=name,
+                           **options)
     obj.Label = "Report circle (NURBS)"
     return obj
 
 
 @factory(legacy=("source", "weight", "doc", "name"))
-def make_conic(source=None, *, doc=None, name="Conic", weight=1.0):
+def make_conic(source=None, *, doc=None, name="Conic", weight=1.0, **options):
     """Conic segment object on the poles ``source`` (default: the report's (0,1), (2,3),
     (4,1)) with middle weight ``weight``."""
     P = conics.REPORT_CONIC_POLES if source is None else source
@@ -175,16 +176,16 @@ def make_conic(source=None, *, doc=None, name="Conic", weight=1.0):
     def inputs(obj):
         obj.Poles = [to_vector(p) for p in np.asarray(P, dtype=float)]
         obj.Weight = float(weight)
-    obj = Conic.create(doc, name, inputs)
+    obj = Conic.create(doc, name, inputs, options)
     obj.Label = "Conic (%s, w=%g)" % (obj.ConicType or "?", weight)
     return obj
 
 
 @factory(legacy=("doc",))
-def make_report_conics(source=None, *, doc=None, name="Conic"):
+def make_report_conics(source=None, *, doc=None, name="Conic", **options):
     """The report's four conics (line, ellipse, parabola, hyperbola) on one polygon, named
     ``name + "_" + kind``."""
-    return [make_conic(doc=doc, name="%s_%s" % (name, kind), weight=w)
+    return [make_conic(doc=doc, name="%s_%s" % (name, kind), weight=w, **options)
             for kind, w in sorted(conics.REPORT_CONIC_WEIGHTS.items(), key=lambda kv: kv[1])]
 
 
@@ -192,7 +193,7 @@ def make_report_conics(source=None, *, doc=None, name="Conic"):
          renamed={"center": "centre"})
 def make_circle(source=None, *, doc=None, name="NurbsCircle", centre=(0.0, 0.0, 0.0),
                 radius=1.0, start_deg=0.0, end_deg=360.0, normal=(0.0, 0.0, 1.0),
-                xdir=(1.0, 0.0, 0.0)):
+                xdir=(1.0, 0.0, 0.0), **options):
     """Exact NURBS circle/arc object."""
     def inputs(obj):
         obj.Center = to_vector(centre)
@@ -201,4 +202,4 @@ def make_circle(source=None, *, doc=None, name="NurbsCircle", centre=(0.0, 0.0, 
         obj.XDirection = to_vector(xdir)
         obj.StartAngle = float(start_deg)
         obj.EndAngle = float(end_deg)
-    return NurbsCircle.create(doc, name, inputs)
+    return NurbsCircle.create(doc, name, inputs, options)

@@ -49,7 +49,7 @@ def toggle_combs(items, doc):
                     removed.append(c.Name)
                     doc.removeObject(c.Name)
             else:
-                created.append(make_curvature_comb(obj, target, doc=doc).Name)
+                created.append(make_curvature_comb((obj, target), doc=doc).Name)
     return created, removed
 
 

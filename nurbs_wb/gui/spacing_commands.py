@@ -8,7 +8,7 @@ from nurbs_wb.gui.command_base import (Command, create_in_transaction, edit_new_
                                       report_error)
 
 #: default spiral of the GCS command: the inflecting GCS of thesis Table 5.2
-DEFAULT_GCS = (24.0, -0.58, 0.16, -0.65)
+DEFAULT_GCS = dict(S=24.0, r=-0.58, k0=0.16, k1=-0.65)
 
 
 def selected_edge_link():
@@ -38,7 +38,7 @@ class GCSCurveCommand(Command):
         from nurbs_wb.features.gcs_curve import make_gcs_curve
         doc = FreeCAD.ActiveDocument
         obj = create_in_transaction(doc, "Cornu spiral",
-                                    lambda: make_gcs_curve(*DEFAULT_GCS, doc=doc))
+                                    lambda: make_gcs_curve(doc=doc, **DEFAULT_GCS))
         if obj is not None:
             doc.commitTransaction()
         return obj

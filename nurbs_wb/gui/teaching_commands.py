@@ -19,7 +19,7 @@ def _run(title, build):
     nothing behind (a document opened for it is closed again) and is reported."""
     new_doc = FreeCAD.ActiveDocument is None
     doc = FreeCAD.ActiveDocument or FreeCAD.newDocument()
-    result = create_in_transaction(doc, title, lambda: build(doc))
+    result = create_in_transaction(doc, title, lambda: build(doc=doc))
     if result is None:
         if new_doc:
             FreeCAD.closeDocument(doc.Name)
@@ -38,96 +38,103 @@ def _selected(title, prefixes):
         return None
 
 
-class ControlPolygonCurveCommand(Command):
+def _factory(module, name):
+    import importlib
+    return getattr(importlib.import_module("nurbs_wb.features." + module), name)
+
+
+class FactoryCommand(Command):
+    """Runs the factory ``make = (module of nurbs_wb.features, function)`` with ``options``
+    on the source :meth:`source` gives (``()``: none; None: cancelled), in one undo step."""
+
+    make = None
+    options = {}
+
+    def source(self):
+        return ()
+
+    def Activated(self):
+        source = self.source()
+        if source is None:
+            return None
+        make = _factory(*self.make)
+        return _run(self.menu, lambda doc: make(*source, doc=doc, **self.options))
+
+
+class ControlPolygonCurveCommand(FactoryCommand):
     name = "NurbsWB_ControlPolygonCurve"
     menu = "Control-polygon curve"
     tip = ("Bézier / B-spline / NURBS curve on control points: select a sketch or vertices "
            "(else the report's example polygon is used); switch CurveType to compare")
+    make = ("control_polygon_curve", "make_control_polygon_curve")
+    options = dict(curve_type="Bezier", show_de_casteljau=True)
 
-    def Activated(self):
-        from nurbs_wb.features.control_polygon_curve import make_control_polygon_curve
+    def source(self):
         links = _selected(self.menu, ("Vertex", "Edge"))
-        if links is None:
-            return
-        src = links if links else DEFAULT_POLYGON
-        _run(self.menu, lambda doc: make_control_polygon_curve(src, "Bezier",
-                                                               show_de_casteljau=True,
-                                                               doc=doc))
+        return None if links is None else (links or DEFAULT_POLYGON,)
 
 
-class NurbsCurveCommand(Command):
+class NurbsCurveCommand(FactoryCommand):
     name = "NurbsWB_NurbsCurve"
     menu = "NURBS curve from data"
     tip = ("NURBS curve from poles, weights and a flat knot vector (starts with the report's "
            "exact circle; edit the data in the property editor)")
-
-    def Activated(self):
-        from nurbs_wb.features.nurbs_curve import make_report_circle
-        _run(self.menu, make_report_circle)
+    make = ("nurbs_curve", "make_report_circle")
 
 
-class ConicCommand(Command):
+class ConicCommand(FactoryCommand):
     name = "NurbsWB_Conic"
     menu = "Conics from one weight"
     tip = ("The report's four conics on P=(0,1),(2,3),(4,1): weight 0 line, 0.5 ellipse, "
            "1 parabola, 2 hyperbola (edit Weight)")
-
-    def Activated(self):
-        from nurbs_wb.features.nurbs_curve import make_report_conics
-        _run(self.menu, make_report_conics)
+    make = ("nurbs_curve", "make_report_conics")
 
 
-class CircleCommand(Command):
+class CircleCommand(FactoryCommand):
     name = "NurbsWB_Circle"
     menu = "Exact NURBS circle"
     tip = "Exact circle or arc as a rational quadratic B-spline (edit centre, radius, angles)"
-
-    def Activated(self):
-        from nurbs_wb.features.nurbs_curve import make_circle
-        _run(self.menu, lambda doc: make_circle(doc=doc))
+    make = ("nurbs_curve", "make_circle")
 
 
-class ApproximateCurveCommand(Command):
+class ApproximateCurveCommand(FactoryCommand):
     name = "NurbsWB_ApproximateCurve"
     menu = "Least-squares curve"
     tip = ("Least-squares B-spline through the selected sketch / vertices / Points object "
            "(nothing selected: choose a CSV/TXT/XYZ points file)")
+    make = ("approximated_curve", "make_approximated_curve")
 
-    def Activated(self):
-        from nurbs_wb.features.approximated_curve import make_approximated_curve
+    def source(self):
         links = _selected(self.menu, ("Vertex", "Edge"))
-        if links is None:
-            return
         if links:
-            _run(self.menu, lambda doc: make_approximated_curve(links, doc=doc))
-            return
+            return (links,)
+        if links is None:
+            return None
         path = ask_open_file("Points file", "Point files (*.csv *.txt *.xyz);;All files (*)")
-        if path:
-            _run(self.menu, lambda doc: make_approximated_curve(str(path), doc=doc))
+        return (str(path),) if path else None
 
 
-class ImportBptCommand(Command):
+class ImportBptCommand(FactoryCommand):
     name = "NurbsWB_ImportBPT"
     menu = "Import Bézier patches (.bpt)"
     tip = "Newell .bpt file as native Bézier faces with a patch-continuity report"
     needs_document = False
+    make = ("bezier_patches", "make_bezier_patches")
 
-    def Activated(self):
-        from nurbs_wb.features.bezier_patches import make_bezier_patches
+    def source(self):
         path = ask_open_file("Bézier patch file", "Bezier patches (*.bpt);;All files (*)")
-        if path:
-            _run(self.menu, lambda doc: make_bezier_patches(str(path), doc))
+        return (str(path),) if path else None
 
 
-class TeapotCommand(Command):
+class TeapotCommand(FactoryCommand):
     name = "NurbsWB_Teapot"
     menu = "Utah teapot"
     tip = "The Utah teapot: 32 bicubic Bézier patches, with the continuity of its patch edges"
     needs_document = False
+    make = ("bezier_patches", "make_teapot")
 
     def Activated(self):
-        from nurbs_wb.features.bezier_patches import make_teapot
-        obj = _run(self.menu, make_teapot)
+        obj = super().Activated()
         if obj is not None and FreeCAD.GuiUp:
             import FreeCADGui
             FreeCADGui.SendMsgToActiveView("ViewFit")

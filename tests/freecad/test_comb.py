@@ -41,7 +41,7 @@ def sketch_bspline(doc):
 def test_comb_data_on_circle_interpolant(doc):
     obj = interpolated_feature(doc, circle_points())
     doc.recompute()
-    comb = make_curvature_comb(obj, ["Edge1"], scale=0.5, density=50, doc=doc)
+    comb = make_curvature_comb((obj, ["Edge1"]), scale=0.5, density=50, doc=doc)
     doc.recompute()
     assert_valid(comb)
     assert comb.TypeId == "App::FeaturePython" and not hasattr(comb, "Shape")
@@ -57,7 +57,7 @@ def test_comb_data_on_circle_interpolant(doc):
 
 def test_comb_on_sketch_bspline_uses_global_placement(doc):
     sk = sketch_bspline(doc)
-    comb = make_curvature_comb(sk, ["Edge1"], doc=doc)       # auto scale
+    comb = make_curvature_comb((sk, ["Edge1"]), doc=doc)       # auto scale
     doc.recompute()
     assert_valid(comb)
     z = [v.z for v in comb.CombPoints]
@@ -72,7 +72,7 @@ def test_comb_on_sketch_bspline_uses_global_placement(doc):
 def test_comb_follows_source_and_properties(doc):
     obj = interpolated_feature(doc, circle_points())
     doc.recompute()
-    comb = make_curvature_comb(obj, ["Edge1"], scale=1.0, density=30, doc=doc)
+    comb = make_curvature_comb((obj, ["Edge1"]), scale=1.0, density=30, doc=doc)
     doc.recompute()
     k_before = comb.MaxCurvature
     bs = Part.BSplineCurve()
@@ -94,7 +94,7 @@ def test_comb_on_face_iso_curves(doc):
     cyl = doc.addObject("Part::Cylinder", "Cyl")
     cyl.Radius = 2.0
     doc.recompute()
-    comb = make_curvature_comb(cyl, ["Face1"], scale=1.0, density=20, iso_curves=3, doc=doc)
+    comb = make_curvature_comb((cyl, ["Face1"]), scale=1.0, density=20, iso_curves=3, doc=doc)
     doc.recompute()
     assert_valid(comb)
     assert list(comb.CombCounts) == [20] * 6        # 3 u-iso circles + 3 v-iso lines
@@ -104,7 +104,7 @@ def test_comb_on_face_iso_curves(doc):
 def test_bad_source_marks_invalid(doc):
     obj = interpolated_feature(doc, circle_points())
     doc.recompute()
-    comb = make_curvature_comb(obj, ["Edge1"], scale=1.0, doc=doc)
+    comb = make_curvature_comb((obj, ["Edge1"]), scale=1.0, doc=doc)
     comb.Density = 1          # constraint clamps to 2: stays valid
     doc.recompute()
     assert_valid(comb)
@@ -117,7 +117,7 @@ def test_bad_source_marks_invalid(doc):
 def test_save_reopen(doc, reopen):
     obj = interpolated_feature(doc, circle_points())
     doc.recompute()
-    comb = make_curvature_comb(obj, ["Edge1"], scale=0.5, density=40, doc=doc)
+    comb = make_curvature_comb((obj, ["Edge1"]), scale=0.5, density=40, doc=doc)
     doc.recompute()
     k, name, src_name = comb.MaxCurvature, comb.Name, obj.Name
     d2 = reopen(doc)
@@ -152,7 +152,7 @@ def test_comb_on_workbench_interpolated_curve(doc):
     pts = [(2 * math.cos(a), 2 * math.sin(a), 0) for a in np.linspace(0, math.pi, 7)]
     curve = make_interpolated_curve(points=pts, doc=doc)
     doc.recompute()
-    comb = make_curvature_comb(curve, ["Edge1"], scale=1.0, density=40, doc=doc)
+    comb = make_curvature_comb((curve, ["Edge1"]), scale=1.0, density=40, doc=doc)
     doc.recompute()
     assert_valid(comb)
     assert comb.MaxCurvature == pytest.approx(0.5, rel=0.05)   # W1 + FO on circle data

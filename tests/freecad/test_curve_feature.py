@@ -386,7 +386,7 @@ def test_api_facade(doc):
     assert isinstance(bs, Part.BSplineCurve) and bs.NbPoles == len(DATA) + 2
     curve, build = api.interpolate_curve(DATA)
     check = api.occ_crosscheck(DATA, curve, build)
-    assert check["mode"] == "same-system" and check["pole_difference"] < 1e-12
+    assert check.mode == "same-system" and check.pole_difference < 1e-12
     obj = api.make_interpolated_curve(points=_vectors(DATA), doc=doc)
     assert obj.Shape.Edges
 
@@ -404,10 +404,10 @@ def test_crosscheck_deviation_agrees_with_bruteforce_quality_measure(options):
         pts = np.c_[30 * np.cos(a), 20 * np.sin(a), 3 * np.sin(2 * a)]
     curve, build = interpolate_curve(pts, **options)
     check = occ_crosscheck(pts, curve, build)
-    ref = curve_to_curve_deviation(curve, curve_from_part(check["occ_curve"]),
+    ref = curve_to_curve_deviation(curve, curve_from_part(check.occ_curve),
                                    samples_per_span=64)
-    assert check["max_deviation"] == pytest.approx(ref.max, rel=1e-3, abs=1e-12)
-    assert len(check["per_span"]) == len(curve.span_parameters()) - 1
+    assert check.max_deviation == pytest.approx(ref.max, rel=1e-3, abs=1e-12)
+    assert len(check.per_span) == len(curve.span_parameters()) - 1
 
 
 def test_sketch_reading_rules(doc):

@@ -62,7 +62,7 @@ def test_edge_source_arc_length_by_part():
 
 
 def test_gcs_object_and_reopen(doc, reopen):
-    g = make_gcs_curve(24.0, -0.58, 0.16, -0.65, tolerance=1e-7, doc=doc)
+    g = make_gcs_curve(S=24.0, r=-0.58, k0=0.16, k1=-0.65, tolerance=1e-7, doc=doc)
     doc.recompute()
     assert_valid(g)
     assert 0 < g.AchievedDeviation <= 1e-7
@@ -141,7 +141,7 @@ def test_bad_input_gives_invalid_object_or_no_object(doc):
         make_resampled_curve(two, doc=doc)
     assert len(doc.Objects) == n1 + 1
     with pytest.raises(InputError, match="r must be > -1"):
-        make_gcs_curve(1.0, -2.0, 0.0, 1.0, doc=doc)
+        make_gcs_curve(S=1.0, r=-2.0, k0=0.0, k1=1.0, doc=doc)
     assert len(doc.Objects) == n1 + 1
     # MIA on an inflecting source: refused with a message, nothing left behind
     bs = _feature(doc, _edges()["bspline"], "BS")
@@ -156,7 +156,7 @@ def test_bad_input_gives_invalid_object_or_no_object(doc):
     assert not r.isValid()
     assert "Invalid" in r.State
     assert "strictly convex" in r.getStatusString()
-    g = make_gcs_curve(2.0, 0.0, 0.0, 1.0, doc=doc)
+    g = make_gcs_curve(S=2.0, r=0.0, k0=0.0, k1=1.0, doc=doc)
     assert_valid(g)
     g.r = -3.0
     doc.recompute()

@@ -190,8 +190,8 @@ def test_crosscheck_small_on_smooth_data(constrained):
     g = wavy_grid(9, 10)
     surf, build = interpolate_surface(g, parameterisation="CL", constrained=constrained)
     chk = surface_crosscheck(g, surf, build)
-    assert chk["samples"] > 100
-    assert chk["relative_deviation"] < 1e-2
+    assert chk.samples > 100
+    assert chk.relative_deviation < 1e-2
     back = surface_from_part(surface_to_part(surf))
     np.testing.assert_allclose(back.poles, surf.poles)
 

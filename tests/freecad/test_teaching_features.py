@@ -120,7 +120,8 @@ def test_lsq_differs_from_occ_where_settings_differ():
 # -- objects ------------------------------------------------------------------------------
 
 def test_control_polygon_curve_types_and_de_casteljau(doc, reopen):
-    objs = {ct: make_control_polygon_curve(LOCAL, ct, 3, weights=[1, 3, 1, 1, 1, 1],
+    objs = {ct: make_control_polygon_curve(LOCAL, curve_type=ct, degree=3,
+                                           weights=[1, 3, 1, 1, 1, 1],
                                            show_de_casteljau=True, t=0.3, doc=doc)
             for ct in ("Bezier", "BSpline", "NURBS")}
     for o in objs.values():
@@ -160,8 +161,8 @@ def test_local_versus_global_control(doc):
     moved = [(3, -1, 0)] + LOCAL[1:]
     shifts = {}
     for ct in ("Bezier", "BSpline"):
-        a = make_control_polygon_curve(LOCAL, ct, 2, doc=doc)
-        b = make_control_polygon_curve(moved, ct, 2, doc=doc)
+        a = make_control_polygon_curve(LOCAL, curve_type=ct, degree=2, doc=doc)
+        b = make_control_polygon_curve(moved, curve_type=ct, degree=2, doc=doc)
         ca, cb = a.Shape.Edges[0].Curve, b.Shape.Edges[0].Curve
         u = np.linspace(ca.FirstParameter, ca.LastParameter, 101)
         shifts[ct] = np.linalg.norm(part_values(ca, u) - part_values(cb, u), axis=1)
@@ -175,14 +176,14 @@ def test_control_polygon_from_sketch(doc):
     for a, b in zip(LOCAL[:-1], LOCAL[1:]):
         sk.addGeometry(Part.LineSegment(FreeCAD.Vector(*a), FreeCAD.Vector(*b)))
     doc.recompute()
-    o = make_control_polygon_curve(sk, "Bezier", doc=doc)
+    o = make_control_polygon_curve(sk, curve_type="Bezier", doc=doc)
     assert_valid(o)
     poles = o.Shape.Edges[0].Curve.getPoles()
     assert len(poles) == 6 and (poles[3] - FreeCAD.Vector(4, -5, 0)).Length < 1e-12
 
 
 def test_control_polygon_refuses_bad_data(doc):
-    o = make_control_polygon_curve(LOCAL, "BSpline", 3, doc=doc)
+    o = make_control_polygon_curve(LOCAL, curve_type="BSpline", degree=3, doc=doc)
     assert_valid(o)
     good = o.Shape.Edges[0].Curve.getPoles()
     o.Degree = 6  # > points - 1
@@ -199,17 +200,18 @@ def test_control_polygon_refuses_bad_data(doc):
 
 
 def test_nurbs_curve_conics_and_circles(doc, reopen):
-    c = make_report_circle(doc)
+    c = make_report_circle(doc=doc)
     assert_valid(c)
     assert c.IsRational and c.NumberOfPoles == 7
     curve = c.Shape.Edges[0].Curve
     pts = part_values(curve, np.linspace(0, 1, 101))
     assert np.max(np.abs(np.linalg.norm(pts - [2, 2, 0], axis=1) - 1)) < 1e-12
-    cons = make_report_conics(doc)
+    cons = make_report_conics(doc=doc)
     assert [k.ConicType for k in cons] == ["line", "ellipse", "parabola", "hyperbola"]
     for k in cons:
         assert_valid(k)
-    arc = make_circle((1, 2, 3), 2.0, 30, 200, normal=(0, 1, 1), xdir=(1, 0, 0), doc=doc)
+    arc = make_circle(centre=(1, 2, 3), radius=2.0, start_deg=30, end_deg=200, normal=(0, 1, 1),
+                      xdir=(1, 0, 0), doc=doc)
     assert_valid(arc)
     assert arc.MaxRadiusError < 1e-12
     assert abs(arc.Shape.Length - 2.0 * math.radians(170)) < 1e-9
@@ -225,8 +227,8 @@ def test_nurbs_curve_conics_and_circles(doc, reopen):
 
 
 def test_nurbs_objects_refuse_bad_data(doc):
-    n = make_nurbs_curve(conics.REPORT_CIRCLE_POLES, conics.REPORT_CIRCLE_WEIGHTS,
-                         conics.REPORT_CIRCLE_KNOTS, 2, doc=doc)
+    n = make_nurbs_curve(conics.REPORT_CIRCLE_POLES, weights=conics.REPORT_CIRCLE_WEIGHTS,
+                         knots=conics.REPORT_CIRCLE_KNOTS, degree=2, doc=doc)
     assert_valid(n)
     n.Knots = [0, 0, 0, 1, 1, 1]  # wrong count
     doc.recompute()
@@ -249,24 +251,24 @@ def test_nurbs_objects_refuse_bad_data(doc):
 
 
 def test_approximated_curve_inputs_and_outputs(doc, reopen, tmp_path):
-    a = make_approximated_curve(DATA, 12, 3, "Cent", doc=doc)
+    a = make_approximated_curve(DATA, n_poles=12, degree=3, parameterisation="Cent", doc=doc)
     assert_valid(a)
     _, rec = approximate_curve(DATA, 12, 3, "Cent")
     assert abs(a.MaxResidual - rec.max_residual) < 1e-14 and a.NumberOfDataPoints == 60
     assert len(a.Residuals) == 60
     csv = tmp_path / "pts.csv"
     csv.write_text("x,y,z\n" + "\n".join("%.17g,%.17g,%.17g" % tuple(p) for p in DATA))
-    b = make_approximated_curve(str(csv), 12, 3, "Cent", doc=doc)
+    b = make_approximated_curve(str(csv), n_poles=12, degree=3, parameterisation="Cent", doc=doc)
     assert_valid(b)
     assert abs(b.RMSResidual - rec.rms_residual) < 1e-12
     import Points
     pts = doc.addObject("Points::Feature", "Cloud")
     pts.Points = Points.Points(to_vectors(DATA))
     doc.recompute()
-    c = make_approximated_curve(pts, 12, 3, "W2b", doc=doc)
+    c = make_approximated_curve(pts, n_poles=12, degree=3, parameterisation="W2b", doc=doc)
     assert_valid(c)
     assert c.MaxResidual < 0.05
-    e = make_approximated_curve(DATA, 60, 3, "CL", doc=doc)
+    e = make_approximated_curve(DATA, n_poles=60, degree=3, parameterisation="CL", doc=doc)
     assert_valid(e)
     assert e.MaxResidual < 1e-9  # as many poles as points: interpolation
     e.NumberOfPoles = 56
@@ -283,7 +285,7 @@ def test_approximated_curve_inputs_and_outputs(doc, reopen, tmp_path):
 
 
 def test_approximated_curve_refuses_bad_data(doc, tmp_path):
-    a = make_approximated_curve(DATA[:10], 8, 3, doc=doc)
+    a = make_approximated_curve(DATA[:10], n_poles=8, degree=3, doc=doc)
     assert_valid(a)
     a.NumberOfPoles = 11  # more poles than points
     doc.recompute()
@@ -308,7 +310,7 @@ def test_approximated_curve_refuses_bad_data(doc, tmp_path):
 # -- the teapot ----------------------------------------------------------------------------
 
 def test_teapot_imports_as_32_faces_with_stable_area_and_box(doc, reopen):
-    tp = make_teapot(doc)
+    tp = make_teapot(doc=doc)
     assert_valid(tp)
     shape = tp.Shape
     assert len(shape.Faces) == 32 and tp.NumberOfPatches == 32
@@ -380,7 +382,7 @@ def test_teaching_demo_builds(doc, tmp_path):
 
 
 def test_subdivision_objects_reproduce_the_curve(doc):
-    o = make_control_polygon_curve(P9, "Bezier", t=0.3, doc=doc)
+    o = make_control_polygon_curve(P9, curve_type="Bezier", t=0.3, doc=doc)
     assert len(o.LeftPoles) == 9 and len(o.RightPoles) == 9
     left, right = make_subdivided_curves(o)
     for part in (left, right):
@@ -391,7 +393,7 @@ def test_subdivision_objects_reproduce_the_curve(doc):
                                part_values(whole, 0.3 * s), atol=1e-12)
     np.testing.assert_allclose(part_values(right.Shape.Edges[0].Curve, s),
                                part_values(whole, 0.3 + 0.7 * s), atol=1e-12)
-    b = make_control_polygon_curve(P9, "BSpline", doc=doc)
+    b = make_control_polygon_curve(P9, curve_type="BSpline", doc=doc)
     assert len(b.LeftPoles) == 0
     with pytest.raises(InputError):
         make_subdivided_curves(b)

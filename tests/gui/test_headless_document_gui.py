@@ -17,7 +17,7 @@ doc = FreeCAD.newDocument("Headless")
 pts = [(0, 0, 0), (10, 5, 0), (20, 7, 0), (30, 5, 0), (40, 0, 0)]
 curve = nurbs_wb.make_interpolated_curve(points=pts, doc=doc)
 comb = nurbs_wb.make_curvature_comb(curve, doc=doc)
-spiral = nurbs_wb.make_gcs_curve(10.0, 2.0, 0.4, -0.4, doc=doc)
+spiral = nurbs_wb.make_gcs_curve(S=10.0, r=2.0, k0=0.4, k1=-0.4, doc=doc)
 doc.recompute()
 assert all(o.isValid() for o in doc.Objects)
 doc.saveAs({path!r})

@@ -49,8 +49,8 @@ class QualityGui(guihelpers.GuiTestCase):
         curve = interpolated_curve(self.doc)
         sk = sketch_bspline(self.doc)
         self.doc.recompute()
-        c1 = make_curvature_comb(curve, ["Edge1"], density=60, doc=self.doc)
-        c2 = make_curvature_comb(sk, ["Edge1"], density=80, doc=self.doc)
+        c1 = make_curvature_comb((curve, ["Edge1"]), density=60, doc=self.doc)
+        c2 = make_curvature_comb((sk, ["Edge1"]), density=80, doc=self.doc)
         self.doc.recompute()
         for comb, n in ((c1, 60), (c2, 80)):
             self.assertTrue(comb.isValid(), comb.State)
