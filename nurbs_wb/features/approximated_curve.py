@@ -15,7 +15,7 @@ import numpy as np
 from nurbs_wb.core.approximate import KNOT_METHODS, approximate_curve
 from nurbs_wb.core.parameterisation import PARAMETERISATIONS, TANGENT_METHODS_NEEDED
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, factory
+from nurbs_wb.features.base import FeatureProxy, factory, teaching_view
 from nurbs_wb.fc.convert import curve_to_part, to_array, to_vector
 from nurbs_wb.fc.links import is_link, link_sub_list
 
@@ -46,7 +46,8 @@ PROPERTIES = (
      "Data points (used when Source and PointsFile are empty)"),
     ("App::PropertyIntegerConstraint", "NumberOfPoles", "Approximation",
      "Number of control points (<= number of data points)"),
-    ("App::PropertyIntegerConstraint", "Degree", "Approximation", "Degree"),
+    ("App::PropertyIntegerConstraint", "Degree", "Approximation",
+     "Degree"),
     ("App::PropertyEnumeration", "Parameterisation", "Approximation",
      "How the data parameters are chosen (Custom: Parameters)"),
     ("App::PropertyFloatList", "Parameters", "Approximation",
@@ -60,11 +61,14 @@ PROPERTIES = (
      "parameters; auto: (9.68) unless ill-conditioned"),
     ("App::PropertyFloat", "MaxResidual", "Result",
      "Largest distance from a data point to its curve point"),
-    ("App::PropertyFloat", "RMSResidual", "Result", "RMS of the distances"),
-    ("App::PropertyInteger", "NumberOfDataPoints", "Result", "Data points"),
+    ("App::PropertyFloat", "RMSResidual", "Result",
+     "RMS of the distances"),
+    ("App::PropertyInteger", "NumberOfDataPoints", "Result",
+     "Data points"),
     ("App::PropertyFloatList", "Residuals", "Result",
      "Distance of each data point to C(u_k)"),
-    ("App::PropertyString", "Summary", "Result", "One-line fit summary"),
+    ("App::PropertyString", "Summary", "Result",
+     "One-line fit summary"),
     ("App::PropertyStringList", "Warnings", "Result",
      "What the fit had to adjust (e.g. the knot rule)"),
 )
@@ -81,7 +85,7 @@ KEYWORDS = {"n_poles": "NumberOfPoles", "degree": "Degree",
 class ApproximatedCurve(FeatureProxy):
     """Proxy: least-squares B-spline through data points."""
 
-    VIEW_PROVIDER = ("nurbs_wb.gui.vp_teaching", "TeachingViewProvider", ("NurbsWB_ApproximateCurve",))
+    VIEW_PROVIDER = teaching_view("NurbsWB_ApproximateCurve")
     PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
     KEYWORDS = KEYWORDS
 

@@ -292,6 +292,12 @@ def recompute_inputs(obj):
         obj.Document.recompute(inputs)
 
 
+def teaching_view(icon):
+    """``VIEW_PROVIDER`` of the fundamentals (teaching) objects: a plain Part view with the
+    command's ``icon``."""
+    return ("nurbs_wb.gui.vp_teaching", "TeachingViewProvider", (icon,))
+
+
 def attach_view_provider(obj, *args):
     """Attach ``obj.Proxy.VIEW_PROVIDER`` if the GUI is up and the object has none yet.
 

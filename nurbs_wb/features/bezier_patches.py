@@ -13,7 +13,7 @@ import FreeCAD
 import numpy as np
 
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, factory
+from nurbs_wb.features.base import FeatureProxy, factory, teaching_view
 from nurbs_wb.fc.bpt_import import patches_shape
 from nurbs_wb.io.bpt import read_bpt
 
@@ -58,12 +58,14 @@ def continuity_report(nets, samples=17, tol=1e-9):
 
 
 PROPERTIES = (
-    ("App::PropertyFile", "FileName", "Patches", "Newell .bpt file"),
+    ("App::PropertyFile", "FileName", "Patches",
+     "Newell .bpt file"),
     ("App::PropertyBool", "Sew", "Patches",
      "Sew the faces along shared edges into shells"),
     ("App::PropertyBool", "CheckContinuity", "Patches",
      "Measure C0/G1 along the shared patch edges"),
-    ("App::PropertyInteger", "NumberOfPatches", "Result", "Faces"),
+    ("App::PropertyInteger", "NumberOfPatches", "Result",
+     "Faces"),
     ("App::PropertyInteger", "NumberOfShells", "Result",
      "Connected sewn parts"),
     ("App::PropertyInteger", "SharedEdges", "Result",
@@ -84,7 +86,7 @@ PROPERTIES = (
 class BezierPatches(FeatureProxy):
     """Proxy: the patches of a .bpt file (re-read on recompute)."""
 
-    VIEW_PROVIDER = ("nurbs_wb.gui.vp_teaching", "TeachingViewProvider", ("NurbsWB_ImportBPT",))
+    VIEW_PROVIDER = teaching_view("NurbsWB_ImportBPT")
     PROPERTIES, OUTPUTS = PROPERTIES, OUTPUTS
     DEFAULTS = dict(Sew=True, CheckContinuity=True)
     KEYWORDS = {"sew": "Sew", "check_continuity": "CheckContinuity"}

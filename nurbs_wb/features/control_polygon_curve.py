@@ -18,7 +18,7 @@ import numpy as np
 from nurbs_wb.core.bezier import bezier_split, de_boor, de_casteljau
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, factory
+from nurbs_wb.features.base import FeatureProxy, factory, teaching_view
 from nurbs_wb.fc.convert import bezier_curve_to_part, curve_to_part, to_array, to_vector
 from nurbs_wb.fc.links import is_link, link_sub_list
 
@@ -157,10 +157,12 @@ PROPERTIES = (
      "Parameter t of the de Casteljau construction"),
     ("App::PropertyBool", "ShowPolygon", "Construction",
      "Add the control polygon edges to the shape"),
-    ("App::PropertyInteger", "ActualDegree", "Result", "Degree of the curve"),
+    ("App::PropertyInteger", "ActualDegree", "Result",
+     "Degree of the curve"),
     ("App::PropertyVector", "PointAtParameter", "Result",
      "Curve point at Parameter"),
-    ("App::PropertyString", "Note", "Result", "What the shape holds"),
+    ("App::PropertyString", "Note", "Result",
+     "What the shape holds"),
     ("App::PropertyVectorList", "LeftPoles", "Result",
      "Bezier type: control points of the part [0, t] (subdivision at t)"),
     ("App::PropertyVectorList", "RightPoles", "Result",
@@ -179,7 +181,7 @@ KEYWORDS = {"curve_type": "CurveType", "degree": "Degree", "knot_style": "KnotSt
 class ControlPolygonCurve(FeatureProxy):
     """Proxy: Bézier / B-spline / NURBS curve on editable control points."""
 
-    VIEW_PROVIDER = ("nurbs_wb.gui.vp_teaching", "TeachingViewProvider", ("NurbsWB_ControlPolygonCurve",))
+    VIEW_PROVIDER = teaching_view("NurbsWB_ControlPolygonCurve")
     PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
     KEYWORDS = KEYWORDS
 

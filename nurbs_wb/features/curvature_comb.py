@@ -28,7 +28,8 @@ PROPERTIES = (
      "Largest curvature found on the source"),
     ("App::PropertyVectorList", "CombPoints", "Result",
      "Sample points on the source (all curves stacked)"),
-    ("App::PropertyVectorList", "CombTips", "Result", "Tooth tips"),
+    ("App::PropertyVectorList", "CombTips", "Result",
+     "Tooth tips"),
     ("App::PropertyIntegerList", "CombCounts", "Result",
      "Number of samples of each combed curve"),
 )

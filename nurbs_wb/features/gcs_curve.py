@@ -25,11 +25,14 @@ def build_gcs_shape(S, r, k0, k1, tolerance):
 
 
 PROPERTIES = (
-    ("App::PropertyLength", "S", "GCS", "Arc length of the spiral"),
+    ("App::PropertyLength", "S", "GCS",
+     "Arc length of the spiral"),
     ("App::PropertyFloat", "r", "GCS",
      "Shape factor r > -1 (0 = clothoid, curvature linear in arc length)"),
-    ("App::PropertyFloat", "Kappa0", "GCS", "Signed curvature at the start"),
-    ("App::PropertyFloat", "Kappa1", "GCS", "Signed curvature at the end"),
+    ("App::PropertyFloat", "Kappa0", "GCS",
+     "Signed curvature at the start"),
+    ("App::PropertyFloat", "Kappa1", "GCS",
+     "Signed curvature at the end"),
     ("App::PropertyFloat", "Tolerance", "GCS",
      "Largest allowed deviation of the B-spline from the exact spiral"),
     ("App::PropertyFloat", "AchievedDeviation", "Result",

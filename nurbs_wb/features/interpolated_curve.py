@@ -115,20 +115,26 @@ PROPERTIES = (
     ("App::PropertyEnumeration", "EndTangentMode", "End tangents",
      "End tangent directions: Estimated (TangentMethod), Typed (StartTangent/EndTangent; "
      "a zero vector is estimated), FromAdjacentEdges (tangent of the linked edges)"),
-    ("App::PropertyVector", "StartTangent", "End tangents", "Typed start tangent direction"),
-    ("App::PropertyVector", "EndTangent", "End tangents", "Typed end tangent direction"),
+    ("App::PropertyVector", "StartTangent", "End tangents",
+     "Typed start tangent direction"),
+    ("App::PropertyVector", "EndTangent", "End tangents",
+     "Typed end tangent direction"),
     ("App::PropertyLinkSub", "StartTangentEdge", "End tangents",
      "Edge whose tangent at the first point continues into the curve"),
     ("App::PropertyLinkSub", "EndTangentEdge", "End tangents",
      "Edge whose tangent at the last point the curve continues into"),
-    ("App::PropertyInteger", "NumberOfPoints", "Results", "Number of data points used"),
-    ("App::PropertyVectorList", "DataPoints", "Results", "The data points used (global)"),
+    ("App::PropertyInteger", "NumberOfPoints", "Results",
+     "Number of data points used"),
+    ("App::PropertyVectorList", "DataPoints", "Results",
+     "The data points used (global)"),
     ("App::PropertyFloatList", "DataParameters", "Results",
      "Data parameters s_k on [0, 1] (closed: one more, for the return to the first point)"),
-    ("App::PropertyFloatList", "KnotVector", "Results", "Flat knot vector"),
+    ("App::PropertyFloatList", "KnotVector", "Results",
+     "Flat knot vector"),
     ("App::PropertyFloatList", "EndMagnitudes", "Results",
      "End derivative magnitudes tau_0, tau_M (empty when unconstrained or closed)"),
-    ("App::PropertyString", "TangentSource", "Results", "Where the tangents came from"),
+    ("App::PropertyString", "TangentSource", "Results",
+     "Where the tangents came from"),
     ("App::PropertyFloat", "CrossCheckDeviation", "Results",
      "Max distance between this curve and OpenCASCADE's interpolant through the same points"),
     ("App::PropertyFloat", "CrossCheckRelative", "Results",
@@ -140,7 +146,8 @@ PROPERTIES = (
      "occ-defaults (OCC's own interpolant: shape deviation only)"),
     ("App::PropertyFloatList", "CrossCheckPerSpan", "Results",
      "Max cross-check deviation on each span"),
-    ("App::PropertyStringList", "Warnings", "Results", "Warnings of the last build"),
+    ("App::PropertyStringList", "Warnings", "Results",
+     "Warnings of the last build"),
 )
 
 DEFAULTS = dict(Parameterisation="W1", Magnitudes="FO", Knots="natural", Constrained=True,
@@ -156,50 +163,6 @@ KEYWORDS = {"parameterisation": "Parameterisation", "magnitudes": "Magnitudes",
             "knots": "Knots", "degree": "Degree", "constrained": "Constrained",
             "closed": "Closed", "tangent_method": "TangentMethod",
             "include_construction": "IncludeConstruction"}
-
-
-class InterpolatedCurve(FeatureProxy):
-    """Proxy of the interpolated curve (never rename: files store this class path)."""
-
-    Type = TYPE
-    VIEW_PROVIDER = ("nurbs_wb.gui.vp_interpolated_curve", "ViewProviderInterpolatedCurve", ())
-    PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
-    KEYWORDS = KEYWORDS
-
-    def build(self, obj):
-        return build_curve(obj)
-
-    def assign(self, obj, result):
-        _assign(obj, result)
-        self._file_stamp = file_stamp(obj)
-
-    def mustExecute(self, obj):
-        """Recompute when the points file changed on disk since the last build."""
-        if not obj.PointsFile or len(obj.Source):
-            return False
-        return file_stamp(obj) != getattr(self, "_file_stamp", None)
-
-    # -- console options that set more than one property ------------------------------
-    def option_parameters(self, obj, value):
-        obj.CustomParameters = [float(v) for v in value]
-        obj.Parameterisation = "Custom"
-
-    def option_end_magnitudes(self, obj, value):
-        obj.CustomEndMagnitudes = [float(v) for v in value]
-        obj.Magnitudes = "Custom"
-
-    def option_end_tangents(self, obj, value):
-        t = np.asarray(value, dtype=float).reshape(2, 3)
-        obj.StartTangent, obj.EndTangent = to_vectors(np.nan_to_num(t))
-        obj.EndTangentMode = "Typed"
-
-    def option_start_edge(self, obj, value):
-        obj.StartTangentEdge = value
-        obj.EndTangentMode = "FromAdjacentEdges"
-
-    def option_end_edge(self, obj, value):
-        obj.EndTangentEdge = value
-        obj.EndTangentMode = "FromAdjacentEdges"
 
 
 # -- the pure build --------------------------------------------------------------------
@@ -307,6 +270,51 @@ def _assign(obj, r):
     obj.Warnings = [str(w) for w in b.warnings]
 
 
+# -- the proxy -------------------------------------------------------------------------
+
+class InterpolatedCurve(FeatureProxy):
+    """Proxy of the interpolated curve (never rename: files store this class path)."""
+
+    Type = TYPE
+    VIEW_PROVIDER = ("nurbs_wb.gui.vp_interpolated_curve", "ViewProviderInterpolatedCurve", ())
+    PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
+    KEYWORDS = KEYWORDS
+
+    build = staticmethod(build_curve)
+
+    def assign(self, obj, result):
+        _assign(obj, result)
+        self._file_stamp = file_stamp(obj)
+
+    def mustExecute(self, obj):
+        """Recompute when the points file changed on disk since the last build."""
+        if not obj.PointsFile or len(obj.Source):
+            return False
+        return file_stamp(obj) != getattr(self, "_file_stamp", None)
+
+    # -- console options that set more than one property ------------------------------
+    def option_parameters(self, obj, value):
+        obj.CustomParameters = [float(v) for v in value]
+        obj.Parameterisation = "Custom"
+
+    def option_end_magnitudes(self, obj, value):
+        obj.CustomEndMagnitudes = [float(v) for v in value]
+        obj.Magnitudes = "Custom"
+
+    def option_end_tangents(self, obj, value):
+        t = np.asarray(value, dtype=float).reshape(2, 3)
+        obj.StartTangent, obj.EndTangent = to_vectors(np.nan_to_num(t))
+        obj.EndTangentMode = "Typed"
+
+    def option_start_edge(self, obj, value):
+        obj.StartTangentEdge = value
+        obj.EndTangentMode = "FromAdjacentEdges"
+
+    def option_end_edge(self, obj, value):
+        obj.EndTangentEdge = value
+        obj.EndTangentMode = "FromAdjacentEdges"
+
+
 # -- factory ---------------------------------------------------------------------------
 
 @factory(legacy=("source", "points", "file", "doc", "name"))
@@ -332,13 +340,7 @@ def make_interpolated_curve(source=None, *, doc=None, name="InterpolatedCurve", 
     return InterpolatedCurve.create(doc, name, inputs, options)
 
 
-#: the first release's names (console scripts)
-links_value = link_sub_list
-
-
-def apply_options(obj, options):
-    """Set properties from core keywords or property names (see :meth:`InterpolatedCurve.apply_options`)."""
-    obj.Proxy.apply_options(obj, options)
+links_value = link_sub_list       # the first release's name
 
 
 def is_interpolated_curve(obj):

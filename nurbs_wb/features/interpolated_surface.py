@@ -54,14 +54,16 @@ PROPERTIES = (
      "Points per row for RowMode Resample (0 = the largest vertex count, at least 4)"),
     ("App::PropertyInteger", "GridColumns", "Source",
      "Points per row of an unstructured Points object or of TypedGrid"),
-    ("App::PropertyBool", "Transpose", "Source", "Swap grid rows and columns (u and v)"),
+    ("App::PropertyBool", "Transpose", "Source",
+     "Swap grid rows and columns (u and v)"),
     ("App::PropertyEnumeration", "Parameterisation", "Interpolation",
      "Per-row and per-column parameterisation, averaged (thesis (2.47)-(2.48)); W methods "
      "use tangents estimated from the grid; Custom = CustomParametersU/V"),
     ("App::PropertyEnumeration", "Magnitudes", "Interpolation",
      "Cross-boundary derivative magnitudes: the curve method applied to each row and "
      "column (thesis §2.7)"),
-    ("App::PropertyEnumeration", "Knots", "Interpolation", "Knot vectors (thesis §2.6)"),
+    ("App::PropertyEnumeration", "Knots", "Interpolation",
+     "Knot vectors (thesis §2.6)"),
     ("App::PropertyEnumeration", "Twist", "Interpolation",
      "Corner twist vectors: " + "; ".join("%s = %s" % (m, twist_method_doc(m))
                                           for m in TWIST_METHODS)),
@@ -70,7 +72,8 @@ PROPERTIES = (
      "unconstrained (2.9)-(2.12), any degree"),
     ("App::PropertyIntegerConstraint", "DegreeU", "Interpolation",
      "Degree across the rows (u, the row index)"),
-    ("App::PropertyIntegerConstraint", "DegreeV", "Interpolation", "Degree along a row (v)"),
+    ("App::PropertyIntegerConstraint", "DegreeV", "Interpolation",
+     "Degree along a row (v)"),
     ("App::PropertyEnumeration", "TangentMethod", "Interpolation",
      "Tangent estimate for the W methods and the cross-boundary directions"),
     ("App::PropertyBool", "LambdaLimit", "Interpolation",
@@ -79,25 +82,36 @@ PROPERTIES = (
      "Row parameters for Parameterisation = Custom (one per row, increasing)"),
     ("App::PropertyFloatList", "CustomParametersV", "Interpolation",
      "Column parameters for Parameterisation = Custom (one per column, increasing)"),
-    ("App::PropertyInteger", "Rows", "Results", "Number of grid rows (u)"),
-    ("App::PropertyInteger", "Columns", "Results", "Number of grid columns (v)"),
-    ("App::PropertyVectorList", "GridPoints", "Results", "The grid used, row by row"),
-    ("App::PropertyFloatList", "ParametersU", "Results", "Row parameters s_k on [0, 1]"),
-    ("App::PropertyFloatList", "ParametersV", "Results", "Column parameters t_l on [0, 1]"),
-    ("App::PropertyFloatList", "KnotsU", "Results", "Flat knot vector in u"),
-    ("App::PropertyFloatList", "KnotsV", "Results", "Flat knot vector in v"),
+    ("App::PropertyInteger", "Rows", "Results",
+     "Number of grid rows (u)"),
+    ("App::PropertyInteger", "Columns", "Results",
+     "Number of grid columns (v)"),
+    ("App::PropertyVectorList", "GridPoints", "Results",
+     "The grid used, row by row"),
+    ("App::PropertyFloatList", "ParametersU", "Results",
+     "Row parameters s_k on [0, 1]"),
+    ("App::PropertyFloatList", "ParametersV", "Results",
+     "Column parameters t_l on [0, 1]"),
+    ("App::PropertyFloatList", "KnotsU", "Results",
+     "Flat knot vector in u"),
+    ("App::PropertyFloatList", "KnotsV", "Results",
+     "Flat knot vector in v"),
     ("App::PropertyVectorList", "Twists", "Results",
      "Corner twists S_uv used, in the order of TwistCorners (empty if unconstrained)"),
     ("App::PropertyStringList", "TwistCorners", "Results",
      "Corner labels of Twists: u0v0, u1v0, u0v1, u1v1 (u1 = last row, v1 = last column)"),
-    ("App::PropertyVectorList", "AdiniTwists", "Results", "Adini twists, for comparison"),
-    ("App::PropertyFloat", "Lambda", "Results", "λ used by the improved twist (-1 if none)"),
+    ("App::PropertyVectorList", "AdiniTwists", "Results",
+     "Adini twists, for comparison"),
+    ("App::PropertyFloat", "Lambda", "Results",
+     "λ used by the improved twist (-1 if none)"),
     ("App::PropertyFloat", "CrossCheckDeviation", "Results",
      "Max distance from this surface to Part.BSplineSurface.interpolate on the same grid"),
     ("App::PropertyFloat", "CrossCheckRelative", "Results",
      "CrossCheckDeviation divided by the grid's bounding-box diagonal"),
-    ("App::PropertyString", "CrossCheckNote", "Results", "How the cross-check was made"),
-    ("App::PropertyStringList", "Warnings", "Results", "Warnings of the last build"),
+    ("App::PropertyString", "CrossCheckNote", "Results",
+     "How the cross-check was made"),
+    ("App::PropertyStringList", "Warnings", "Results",
+     "Warnings of the last build"),
 )
 OUTPUTS = ("Rows", "Columns", "GridPoints", "ParametersU", "ParametersV", "KnotsU", "KnotsV",
            "Twists", "TwistCorners", "AdiniTwists", "Lambda", "CrossCheckDeviation",
@@ -116,37 +130,6 @@ KEYWORDS = {"parameterisation": "Parameterisation", "magnitudes": "Magnitudes",
             "tangent_method": "TangentMethod", "lambda_limit": "LambdaLimit",
             "row_mode": "RowMode", "points_per_row": "PointsPerRow",
             "grid_columns": "GridColumns", "transpose": "Transpose"}
-
-
-class InterpolatedSurface(FeatureProxy):
-    """Proxy of the interpolated surface (never rename: files store this class path)."""
-
-    Type = TYPE
-    VIEW_PROVIDER = ("nurbs_wb.gui.vp_interpolated_surface", "ViewProviderInterpolatedSurface", ())
-    PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
-    KEYWORDS = KEYWORDS
-
-    def build(self, obj):
-        return build_surface(obj)
-
-    def assign(self, obj, result):
-        _assign(obj, result)
-
-    # -- console options that set more than one property ------------------------------
-    def option_degree(self, obj, value):
-        """``degree=p`` or ``degree=(p, q)``."""
-        p, q = (value, value) if np.ndim(value) == 0 else value
-        obj.DegreeU, obj.DegreeV = int(p), int(q)
-
-    def option_parameters(self, obj, value):
-        """``parameters=(s, t)``: the Custom parameters of the rows and the columns."""
-        obj.CustomParametersU = [float(x) for x in value[0]]
-        obj.CustomParametersV = [float(x) for x in value[1]]
-        obj.Parameterisation = "Custom"
-
-    def option_params(self, obj, value):
-        deprecated("the surface option params= is now parameters=")
-        self.option_parameters(obj, value)
 
 
 # -- the pure build ----------------------------------------------------------------------
@@ -226,6 +209,35 @@ def _assign(obj, r):
     obj.Warnings = [str(w) for w in r.warnings]
 
 
+# -- the proxy ---------------------------------------------------------------------------
+
+class InterpolatedSurface(FeatureProxy):
+    """Proxy of the interpolated surface (never rename: files store this class path)."""
+
+    Type = TYPE
+    VIEW_PROVIDER = ("nurbs_wb.gui.vp_interpolated_surface", "ViewProviderInterpolatedSurface", ())
+    PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
+    KEYWORDS = KEYWORDS
+
+    build, assign = staticmethod(build_surface), staticmethod(_assign)
+
+    # -- console options that set more than one property ------------------------------
+    def option_degree(self, obj, value):
+        """``degree=p`` or ``degree=(p, q)``."""
+        p, q = (value, value) if np.ndim(value) == 0 else value
+        obj.DegreeU, obj.DegreeV = int(p), int(q)
+
+    def option_parameters(self, obj, value):
+        """``parameters=(s, t)``: the Custom parameters of the rows and the columns."""
+        obj.CustomParametersU = [float(x) for x in value[0]]
+        obj.CustomParametersV = [float(x) for x in value[1]]
+        obj.Parameterisation = "Custom"
+
+    def option_params(self, obj, value):
+        deprecated("the surface option params= is now parameters=")
+        self.option_parameters(obj, value)
+
+
 # -- factory -----------------------------------------------------------------------------
 
 @factory(legacy=("source", "file", "grid", "doc", "name"))
@@ -255,13 +267,7 @@ def make_interpolated_surface(source=None, *, doc=None, name="InterpolatedSurfac
     return InterpolatedSurface.create(doc, name, inputs, options)
 
 
-#: the first release's names (console scripts)
-links_value = link_sub_list
-
-
-def apply_options(obj, options):
-    """Set properties from core keywords or property names (see :meth:`InterpolatedSurface.apply_options`)."""
-    obj.Proxy.apply_options(obj, options)
+links_value = link_sub_list       # the first release's name
 
 
 def is_interpolated_surface(obj):

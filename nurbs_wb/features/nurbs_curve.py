@@ -17,7 +17,7 @@ import numpy as np
 from nurbs_wb.core import conics
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, factory
+from nurbs_wb.features.base import FeatureProxy, factory, teaching_view
 from nurbs_wb.fc.convert import curve_to_part, to_array, to_vector
 
 
@@ -49,21 +49,25 @@ def nurbs_from_data(poles, weights, knots, degree):
 
 
 NURBS_CURVE_PROPERTIES = (
-    ("App::PropertyVectorList", "Poles", "NURBS", "Control points"),
+    ("App::PropertyVectorList", "Poles", "NURBS",
+     "Control points"),
     ("App::PropertyFloatList", "Weights", "NURBS",
      "One positive weight per pole (empty: all 1)"),
     ("App::PropertyFloatList", "Knots", "NURBS",
      "Flat knot vector: poles + degree + 1 non-decreasing values"),
-    ("App::PropertyIntegerConstraint", "Degree", "NURBS", "Degree"),
-    ("App::PropertyBool", "IsRational", "Result", "Weights not all equal"),
-    ("App::PropertyInteger", "NumberOfPoles", "Result", "Pole count"),
+    ("App::PropertyIntegerConstraint", "Degree", "NURBS",
+     "Degree"),
+    ("App::PropertyBool", "IsRational", "Result",
+     "Weights not all equal"),
+    ("App::PropertyInteger", "NumberOfPoles", "Result",
+     "Pole count"),
 )
 
 
 class NurbsCurve(FeatureProxy):
     """Proxy: NURBS curve from poles, weights and a flat knot vector."""
 
-    VIEW_PROVIDER = ("nurbs_wb.gui.vp_teaching", "TeachingViewProvider", ("NurbsWB_NurbsCurve",))
+    VIEW_PROVIDER = teaching_view("NurbsWB_NurbsCurve")
     PROPERTIES = NURBS_CURVE_PROPERTIES
     OUTPUTS = ("IsRational", "NumberOfPoles")
     DEFAULTS = dict(Degree=(2, 1, 25, 1))
@@ -80,17 +84,19 @@ class NurbsCurve(FeatureProxy):
 
 
 CONIC_PROPERTIES = (
-    ("App::PropertyVectorList", "Poles", "Conic", "P0, P1, P2"),
+    ("App::PropertyVectorList", "Poles", "Conic",
+     "P0, P1, P2"),
     ("App::PropertyFloat", "Weight", "Conic",
      "Middle weight: 0 line, < 1 ellipse, 1 parabola, > 1 hyperbola"),
-    ("App::PropertyString", "ConicType", "Result", "Kind of conic"),
+    ("App::PropertyString", "ConicType", "Result",
+     "Kind of conic"),
 )
 
 
 class Conic(FeatureProxy):
     """Proxy: quadratic rational segment with weights (1, w, 1)."""
 
-    VIEW_PROVIDER = ("nurbs_wb.gui.vp_teaching", "TeachingViewProvider", ("NurbsWB_Conic",))
+    VIEW_PROVIDER = teaching_view("NurbsWB_Conic")
     PROPERTIES = CONIC_PROPERTIES
     OUTPUTS = ("ConicType",)
     KEYWORDS = {"weight": "Weight"}
@@ -108,15 +114,20 @@ class Conic(FeatureProxy):
 
 
 CIRCLE_PROPERTIES = (
-    ("App::PropertyVector", "Center", "Circle", "Centre"),
-    ("App::PropertyFloat", "Radius", "Circle", "Radius (> 0)"),
-    ("App::PropertyVector", "Normal", "Circle", "Plane normal"),
+    ("App::PropertyVector", "Center", "Circle",
+     "Centre"),
+    ("App::PropertyFloat", "Radius", "Circle",
+     "Radius (> 0)"),
+    ("App::PropertyVector", "Normal", "Circle",
+     "Plane normal"),
     ("App::PropertyVector", "XDirection", "Circle",
      "Direction of angle 0 (projected into the plane)"),
-    ("App::PropertyAngle", "StartAngle", "Circle", "Start angle"),
+    ("App::PropertyAngle", "StartAngle", "Circle",
+     "Start angle"),
     ("App::PropertyAngle", "EndAngle", "Circle",
      "End angle (start + 360 for a full circle)"),
-    ("App::PropertyInteger", "NumberOfPoles", "Result", "Pole count"),
+    ("App::PropertyInteger", "NumberOfPoles", "Result",
+     "Pole count"),
     ("App::PropertyFloat", "MaxRadiusError", "Result",
      "Largest | |C(t) - centre| - radius | at 200 samples"),
 )
@@ -125,7 +136,7 @@ CIRCLE_PROPERTIES = (
 class NurbsCircle(FeatureProxy):
     """Proxy: exact circle or arc as a rational quadratic B-spline."""
 
-    VIEW_PROVIDER = ("nurbs_wb.gui.vp_teaching", "TeachingViewProvider", ("NurbsWB_Circle",))
+    VIEW_PROVIDER = teaching_view("NurbsWB_Circle")
     PROPERTIES = CIRCLE_PROPERTIES
     OUTPUTS = ("NumberOfPoles", "MaxRadiusError")
     DEFAULTS = dict(Radius=1.0, Normal=FreeCAD.Vector(0, 0, 1),

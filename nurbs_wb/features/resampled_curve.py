@@ -100,8 +100,10 @@ PROPERTIES = (
      "Data parameterisation (W1 recommended, thesis Ch.4)"),
     ("App::PropertyEnumeration", "Magnitudes", "Interpolation",
      "End derivative magnitudes (FO recommended)"),
-    ("App::PropertyVectorList", "Points", "Result", "The spaced data points"),
-    ("App::PropertyInteger", "PointCount", "Result", "Number of points"),
+    ("App::PropertyVectorList", "Points", "Result",
+     "The spaced data points"),
+    ("App::PropertyInteger", "PointCount", "Result",
+     "Number of points"),
     ("App::PropertyFloat", "MaxPositionalError", "Result",
      "Max positional error against the source (thesis (4.7))"),
     ("App::PropertyFloat", "MaxCurvatureError", "Result",
@@ -110,7 +112,8 @@ PROPERTIES = (
      "How well the spacing condition holds (CPD: spread of d+e)"),
     ("App::PropertyString", "SourceKind", "Result",
      "How the source edge is evaluated"),
-    ("App::PropertyStringList", "Warnings", "Result", "Warnings"),
+    ("App::PropertyStringList", "Warnings", "Result",
+     "Warnings"),
 )
 
 

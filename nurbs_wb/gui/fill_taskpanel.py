@@ -9,7 +9,7 @@ the panel itself when editing an existing object (Cancel restores every property
 """
 import FreeCAD
 
-from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel
+from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
 
 
 def summary_text(obj, pending_error=None):
@@ -17,17 +17,11 @@ def summary_text(obj, pending_error=None):
 
     ``pending_error``: the message of settings the panel refused to apply.
     """
-    lines = []
-    if pending_error:
-        lines.append("ERROR: %s" % pending_error)
-        lines.append("(these settings were not applied; the fill below is the last good one)")
-        lines.append("")
-    if not obj.isValid():
-        lines.append("ERROR: %s" % (obj.getStatusString() or "invalid"))
-        lines.append("(the last good shape is kept)")
-        lines.append("")
+    before = [] if not pending_error else [
+        "ERROR: %s" % pending_error,
+        "(these settings were not applied; the fill below is the last good one)", ""]
     names = ["%s.%s" % (o.Label, s) for o, subs in obj.Edges for s in subs]
-    lines.append("%d boundary edges: %s" % (len(names), ", ".join(names) or "none"))
+    lines = ["%d boundary edges: %s" % (len(names), ", ".join(names) or "none")]
     if obj.NumberOfSides:
         lines.append("alpha: %s" % ", ".join("%.6g" % a for a in obj.Alphas))
         lines.append("beta:  %s" % ", ".join("%.6g" % b for b in obj.Betas))
@@ -42,9 +36,7 @@ def summary_text(obj, pending_error=None):
         c = obj.UsedCentre
         lines.append("centre used: (%.6g, %.6g, %.6g)" % (c.x, c.y, c.z))
         lines.append("G2: %s" % obj.G2Diagnostic)
-    for w in obj.Warnings:
-        lines.append("Warning: %s" % w)
-    return "\n".join(lines)
+    return summary_with_status(obj, lines, "shape", before)
 
 
 def selected_edge_links():
@@ -79,18 +71,20 @@ def parse_splits(text):
 class FillTaskPanel(ObjectTaskPanel):
     """``self.form`` + accept/reject for :class:`NSidedFill` objects."""
 
-    last_instance = None
-    title = "N-sided fill"
-    invalid_message = "The fill cannot be built with these settings:\n%s\nChange the " \
-                      "edges or options, or Cancel."
+    title, subject, fix = "N-sided fill", "fill", "Change the edges or options, or Cancel."
 
     def __init__(self, obj, new=False, via_edit=False):
         from PySide import QtGui
         super().__init__(obj, new, via_edit)
-        FillTaskPanel.last_instance = self
         self.error = None
         layout = QtGui.QVBoxLayout(self.form)
+        layout.addWidget(self._edges_box())
+        layout.addWidget(self._options_box())
+        layout.addWidget(self.add_info(180))
+        self.update_info()
 
+    def _edges_box(self):
+        from PySide import QtGui
         edges_box = QtGui.QGroupBox("Boundary edges")
         el = QtGui.QVBoxLayout(edges_box)
         self.use_selection = QtGui.QPushButton("Use the selected edges")
@@ -98,8 +92,11 @@ class FillTaskPanel(ObjectTaskPanel):
         el.addWidget(QtGui.QLabel("N edges forming a closed loop (odd N; N = 4 only with "
                                   "collinear opposite spokes)"))
         el.addWidget(self.use_selection)
-        layout.addWidget(edges_box)
+        return edges_box
 
+    def _options_box(self):
+        from PySide import QtGui
+        obj = self.obj
         opt = QtGui.QGroupBox("Options")
         form = QtGui.QFormLayout(opt)
         self.custom_centre = QtGui.QCheckBox("Custom centre")
@@ -125,10 +122,7 @@ class FillTaskPanel(ObjectTaskPanel):
         self.splits.setPlaceholderText("0.5 each (one value per edge, comma separated)")
         self.splits.editingFinished.connect(self._splits_changed)
         form.addRow("Split parameters", self.splits)
-        layout.addWidget(opt)
-
-        layout.addWidget(self.add_info(180))
-        self.update_info()
+        return opt
 
     # -- edits ---------------------------------------------------------------------
     def try_apply(self, **props):

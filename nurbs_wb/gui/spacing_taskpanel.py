@@ -11,7 +11,7 @@ applied when tolerance mode is chosen with both tolerances 0 (in tolerance mode 
 fields show the values in use, 0 as "not used").  Recomputes run under a
 busy cursor (the tolerance search tries many point counts).
 """
-from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel
+from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
 
 #: count mode -> the panel fields it uses
 MODE_FIELDS = {"fixed": ("Count",), "winding": ("ExtraPerSection",),
@@ -27,21 +27,13 @@ COMBOS = (("Spacing", "Spacing method"), ("CountMode", "Point count"),
 
 def summary_text(obj):
     """Plain-text report of the last build (or the error of an invalid one)."""
-    lines = []
-    if not obj.isValid():
-        lines.append("ERROR: %s" % (obj.getStatusString() or "invalid"))
-        lines.append("(the last good result is kept)")
-        lines.append("")
-    lines.append("%d points (%s spacing, count: %s)" % (obj.PointCount, obj.Spacing,
-                                                        obj.CountMode))
-    lines.append("Max positional error: %.4g" % obj.MaxPositionalError)
+    lines = ["%d points (%s spacing, count: %s)" % (obj.PointCount, obj.Spacing, obj.CountMode),
+             "Max positional error: %.4g" % obj.MaxPositionalError]
     if obj.MaxCurvatureError >= 0:
         lines.append("Max relative curvature error: %.3f %%" % obj.MaxCurvatureError)
     lines.append("Spacing condition: %.3g" % obj.Condition)
     lines.append("Source evaluated as: %s" % obj.SourceKind)
-    for w in obj.Warnings:
-        lines.append("Warning: %s" % w)
-    return "\n".join(lines)
+    return summary_with_status(obj, lines, "result")
 
 
 def default_tolerances(obj):
@@ -67,22 +59,22 @@ def default_tolerances(obj):
 class ResampleTaskPanel(ObjectTaskPanel):
     """``self.form`` + accept/reject for resampled curves."""
 
-    last_instance = None
-    title = "Resampled curve"
-    invalid_message = "The points cannot be placed with these settings:\n%s\n" \
-                      "Change an option or Cancel."
+    title, subject, fix = "Resampled curve", "resampled curve", "Change an option or Cancel."
+    COMBOS = COMBOS
+    SPINS = (("Count", "Count (fixed)", 2, 10000),)
+    CHECKS = (("ExtraPerSection", "One extra point per convex section (winding)"),)
 
     def __init__(self, obj, new=False, via_edit=False):
-        from PySide import QtGui
         super().__init__(obj, new, via_edit)
-        ResampleTaskPanel.last_instance = self
-        layout = QtGui.QFormLayout(self.form)
-        self.combos = self.add_combos(layout, COMBOS)
-        self.count = self.add_spins(layout, (("Count", "Count (fixed)", 2, 10000),))["Count"]
-        self.extra = QtGui.QCheckBox("One extra point per convex section (winding)")
-        self.extra.setChecked(bool(obj.ExtraPerSection))
-        self.extra.toggled.connect(lambda v: self.set_property("ExtraPerSection", bool(v)))
-        layout.addRow(self.extra)
+        self.build_form()
+        self.count, self.extra = self.spins["Count"], self.checks["ExtraPerSection"]
+        self.fields = dict(self.tols, Count=self.count, ExtraPerSection=self.extra)
+        self.enable_fields()
+
+    def add_controls(self, layout):
+        """The tolerance fields (0 = not used; see the module docstring)."""
+        from PySide import QtGui
+        obj = self.obj
         self.tols = {}
         shown = (default_tolerances(obj) if str(obj.CountMode) != "tolerance" else
                  {p: float(getattr(obj, p)) for p in MODE_FIELDS["tolerance"]})
@@ -98,10 +90,6 @@ class ResampleTaskPanel(ObjectTaskPanel):
             box.editingFinished.connect(lambda p=prop: self._tol_changed(p))
             layout.addRow(label, box)
             self.tols[prop] = box
-        layout.addRow(self.add_info(140))
-        self.fields = dict(self.tols, Count=self.count, ExtraPerSection=self.extra)
-        self.enable_fields()
-        self.update_info()
 
     def enable_fields(self):
         """Enable the fields of the current count mode only (see ``MODE_FIELDS``)."""

@@ -4,7 +4,9 @@ Every edit sets a property and recomputes the object (a failed build keeps the l
 shape); the summary below the controls shows the results or the error.  The transaction is
 opened by the command that created the object (``new=True``: Cancel removes it) or by the
 panel itself when an existing object is edited (Cancel restores every property).
-Subclasses build their controls with the ``add_*`` helpers and define :meth:`summary`.
+A panel declares its controls as class data (``COMBOS``, ``SPINS``, ``CHECKS``, ``OVERLAY``;
+:meth:`~ObjectTaskPanel.build_form` lays them out, :meth:`~ObjectTaskPanel.add_controls` adds
+more) and its report with :meth:`~ObjectTaskPanel.summary` (see :func:`summary_with_status`).
 """
 import weakref
 
@@ -19,14 +21,32 @@ def panel_is_open():
     return panel is not None and bool(FreeCADGui.Control.activeDialog())
 
 
+def summary_with_status(obj, lines, kept="shape", before=()):
+    """The report of a panel: ``before``, the error of an invalid build (the last good
+    ``kept`` stays), ``lines``, then the object's warnings."""
+    head = list(before)
+    if not obj.isValid():
+        head += ["ERROR: %s" % (obj.getStatusString() or "invalid"),
+                 "(the last good %s is kept)" % kept, ""]
+    return "\n".join(head + list(lines) + ["Warning: %s" % w for w in obj.Warnings])
+
+
 class ObjectTaskPanel:
     """``self.form`` + accept/reject for one object (see the module docstring)."""
 
     #: window title, also the title of the warning shown on OK with an invalid build
     title = ""
-    #: that warning, ``%s`` = the object's status string
-    invalid_message = "The object cannot be built with these settings:\n%s\nChange a " \
-                      "method or Cancel."
+    #: what the panel builds, and what to do when it cannot, in that warning
+    subject, fix = "object", "Change a method or Cancel."
+    #: ``(property, label)`` of the combo boxes, ``(property, label, min, max)`` of the spin
+    #: boxes, ``(property, label)`` of the check boxes, in display order
+    COMBOS = SPINS = CHECKS = ()
+    #: ``(label, view properties)``: a check box showing the view provider's overlay
+    OVERLAY = None
+    #: minimum height of the summary text
+    INFO_HEIGHT = 140
+    #: the panel opened last, per class (for scripts and tests)
+    last_instance = None
 
     def __init__(self, obj, new=False, via_edit=False):
         from PySide import QtGui
@@ -39,6 +59,41 @@ class ObjectTaskPanel:
         self.form = QtGui.QWidget()
         self.form.setWindowTitle(self.title)
         _OPEN[:] = [weakref.ref(self)]
+        type(self).last_instance = self
+
+    def build_form(self):
+        """The form from the class data: combos, spins, checks, :meth:`add_controls`, the
+        overlay check box and the summary."""
+        from PySide import QtGui
+        layout = QtGui.QFormLayout(self.form)
+        self.combos = self.add_combos(layout, self.COMBOS)
+        self.spins = self.add_spins(layout, self.SPINS)
+        self.checks = self.add_checks(layout, self.CHECKS)
+        self.add_controls(layout)
+        self.overlay = self.add_overlay(layout) if self.OVERLAY else None
+        layout.addRow(self.add_info(self.INFO_HEIGHT))
+        self.update_info()
+        return layout
+
+    def add_controls(self, layout):
+        """More controls of a subclass, after the check boxes."""
+
+    def add_overlay(self, layout):
+        """The ``OVERLAY`` check box: shows/hides the view properties it names."""
+        from PySide import QtGui
+        label, props = self.OVERLAY
+        box = QtGui.QCheckBox(label)
+        vobj = getattr(self.obj, "ViewObject", None)
+        box.setChecked(bool(getattr(vobj, props[0], False)))
+        box.toggled.connect(self.show_overlay)
+        layout.addRow(box)
+        return box
+
+    def show_overlay(self, value):
+        vobj = getattr(self.obj, "ViewObject", None)
+        for prop in self.OVERLAY[1]:
+            if vobj is not None and prop in vobj.PropertiesList:
+                setattr(vobj, prop, bool(value))
 
     # -- controls ----------------------------------------------------------------------
     def add_combos(self, layout, combos):
@@ -113,6 +168,11 @@ class ObjectTaskPanel:
         from PySide import QtGui
         return int(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
 
+    def invalid_message(self):
+        """Why OK is refused: the object's status and the fix."""
+        return "The %s cannot be built with these settings:\n%s\n%s" % (
+            self.subject, self.obj.getStatusString(), self.fix)
+
     def warn_invalid(self, message):
         """Tell why OK was refused (a warning box over the panel)."""
         from PySide import QtGui
@@ -123,7 +183,7 @@ class ObjectTaskPanel:
         with busy_cursor():
             self.doc.recompute()
         if not self.obj.isValid():
-            self.warn_invalid(self.invalid_message % self.obj.getStatusString())
+            self.warn_invalid(self.invalid_message())
             self.update_info()
             return False
         self.doc.commitTransaction()

@@ -49,9 +49,21 @@ class FactoryCommand(Command):
 
     make = None
     options = {}
+    #: ``(caption, filter)`` of the file the default :meth:`source` asks for (None: none)
+    file_dialog = None
+
+    def __init__(self, name=None, menu=None, tip=None, make=None):
+        for key, value in dict(name=name, menu=menu, tip=tip, make=make).items():
+            if value is not None:
+                setattr(self, key, value)
 
     def source(self):
-        return ()
+        return self.asked_file() if self.file_dialog else ()
+
+    def asked_file(self):
+        """``(path,)`` of the file chosen in ``file_dialog``, None if cancelled."""
+        path = ask_open_file(*self.file_dialog)
+        return (str(path),) if path else None
 
     def Activated(self):
         source = self.source()
@@ -74,44 +86,19 @@ class ControlPolygonCurveCommand(FactoryCommand):
         return None if links is None else (links or DEFAULT_POLYGON,)
 
 
-class NurbsCurveCommand(FactoryCommand):
-    name = "NurbsWB_NurbsCurve"
-    menu = "NURBS curve from data"
-    tip = ("NURBS curve from poles, weights and a flat knot vector (starts with the report's "
-           "exact circle; edit the data in the property editor)")
-    make = ("nurbs_curve", "make_report_circle")
-
-
-class ConicCommand(FactoryCommand):
-    name = "NurbsWB_Conic"
-    menu = "Conics from one weight"
-    tip = ("The report's four conics on P=(0,1),(2,3),(4,1): weight 0 line, 0.5 ellipse, "
-           "1 parabola, 2 hyperbola (edit Weight)")
-    make = ("nurbs_curve", "make_report_conics")
-
-
-class CircleCommand(FactoryCommand):
-    name = "NurbsWB_Circle"
-    menu = "Exact NURBS circle"
-    tip = "Exact circle or arc as a rational quadratic B-spline (edit centre, radius, angles)"
-    make = ("nurbs_curve", "make_circle")
-
-
 class ApproximateCurveCommand(FactoryCommand):
     name = "NurbsWB_ApproximateCurve"
     menu = "Least-squares curve"
     tip = ("Least-squares B-spline through the selected sketch / vertices / Points object "
            "(nothing selected: choose a CSV/TXT/XYZ points file)")
     make = ("approximated_curve", "make_approximated_curve")
+    file_dialog = ("Points file", "Point files (*.csv *.txt *.xyz);;All files (*)")
 
     def source(self):
         links = _selected(self.menu, ("Vertex", "Edge"))
-        if links:
-            return (links,)
         if links is None:
             return None
-        path = ask_open_file("Points file", "Point files (*.csv *.txt *.xyz);;All files (*)")
-        return (str(path),) if path else None
+        return (links,) if links else self.asked_file()
 
 
 class ImportBptCommand(FactoryCommand):
@@ -120,10 +107,7 @@ class ImportBptCommand(FactoryCommand):
     tip = "Newell .bpt file as native Bézier faces with a patch-continuity report"
     needs_document = False
     make = ("bezier_patches", "make_bezier_patches")
-
-    def source(self):
-        path = ask_open_file("Bézier patch file", "Bezier patches (*.bpt);;All files (*)")
-        return (str(path),) if path else None
+    file_dialog = ("Bézier patch file", "Bezier patches (*.bpt);;All files (*)")
 
 
 class TeapotCommand(FactoryCommand):
@@ -140,15 +124,22 @@ class TeapotCommand(FactoryCommand):
             FreeCADGui.SendMsgToActiveView("ViewFit")
 
 
-COMMANDS = {
-    "NurbsWB_ControlPolygonCurve": ControlPolygonCurveCommand(),
-    "NurbsWB_NurbsCurve": NurbsCurveCommand(),
-    "NurbsWB_Conic": ConicCommand(),
-    "NurbsWB_Circle": CircleCommand(),
-    "NurbsWB_ApproximateCurve": ApproximateCurveCommand(),
-    "NurbsWB_ImportBPT": ImportBptCommand(),
-    "NurbsWB_Teapot": TeapotCommand(),
-}
+#: the commands that run a factory without a source: name, menu text, tip, factory
+NO_SOURCE = (
+    ("NurbsWB_NurbsCurve", "NURBS curve from data",
+     "NURBS curve from poles, weights and a flat knot vector (starts with the report's "
+     "exact circle; edit the data in the property editor)", ("nurbs_curve", "make_report_circle")),
+    ("NurbsWB_Conic", "Conics from one weight",
+     "The report's four conics on P=(0,1),(2,3),(4,1): weight 0 line, 0.5 ellipse, "
+     "1 parabola, 2 hyperbola (edit Weight)", ("nurbs_curve", "make_report_conics")),
+    ("NurbsWB_Circle", "Exact NURBS circle",
+     "Exact circle or arc as a rational quadratic B-spline (edit centre, radius, angles)",
+     ("nurbs_curve", "make_circle")),
+)
+
+COMMANDS = {c.name: c for c in [ControlPolygonCurveCommand()]
+            + [FactoryCommand(*row) for row in NO_SOURCE]
+            + [ApproximateCurveCommand(), ImportBptCommand(), TeapotCommand()]}
 
 TOOLBAR = ["NurbsWB_ControlPolygonCurve", "NurbsWB_NurbsCurve", "NurbsWB_Conic",
            "NurbsWB_Circle", "Separator", "NurbsWB_ApproximateCurve", "Separator",

@@ -65,6 +65,23 @@ def reopen(tmp_path):
             pass
 
 
+@pytest.fixture
+def reopen_recompute(reopen):
+    """``reopen_recompute(doc, *objects) -> [restored objects]``: reopen ``doc``, recompute
+    the restored copies of ``objects`` (touched) and check that they are valid."""
+    def _again(d, *objects):
+        names = [o.Name for o in objects]
+        d2 = reopen(d)
+        again = [d2.getObject(n) for n in names]
+        for o in again:
+            o.touch()
+        d2.recompute()
+        for o in again:
+            assert_valid(o)
+        return again
+    return _again
+
+
 def assert_valid(obj):
     """Fail with the object's state and status message unless it recomputed cleanly."""
     assert obj.isValid(), "%s invalid: State=%s %s" % (

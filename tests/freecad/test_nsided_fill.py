@@ -48,7 +48,7 @@ def _edge_links(obj):
 
 
 @pytest.mark.parametrize("N", [3, 5])
-def test_fill_exact_bspline_boundary(doc, reopen, N):
+def test_fill_exact_bspline_boundary(doc, reopen_recompute, N):
     src = _boundary_feature(doc, N, reverse=(1,), shuffle=True)
     fill = make_nsided_fill(_edge_links(src), doc=doc)
     assert_valid(fill)
@@ -66,13 +66,7 @@ def test_fill_exact_bspline_boundary(doc, reopen, N):
     # internal edges are shared by the sewn shell: N spokes
     shared = [e for e in fill.Shape.Edges if len(fill.Shape.ancestorsOfType(e, Part.Face)) == 2]
     assert len(shared) == N
-    # save / reopen
-    name = fill.Name
-    doc2 = reopen(doc)
-    f2 = doc2.getObject(name)
-    f2.touch()
-    doc2.recompute()
-    assert_valid(f2)
+    f2, = reopen_recompute(doc, fill)
     assert f2.MaxInternalG1AngleDeg < 1e-5 and len(f2.Shape.Faces) == N
 
 

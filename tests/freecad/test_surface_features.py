@@ -106,7 +106,7 @@ def make_row_sketch(doc, z, n_segments=4, name="Row"):
     return sk
 
 
-def test_surface_from_sketches_as_rows(doc, reopen):
+def test_surface_from_sketches_as_rows(doc, reopen_recompute):
     sketches = [make_row_sketch(doc, z, name="Row%d" % i) for i, z in enumerate((0, 1, 2.2, 3))]
     doc.recompute()
     obj = make_interpolated_surface(source=sketches, doc=doc, row_mode="Vertices",
@@ -127,12 +127,7 @@ def test_surface_from_sketches_as_rows(doc, reopen):
     doc.recompute()
     assert_valid(obj)
     assert obj.Columns == 9
-    name = obj.Name
-    doc2 = reopen(doc)
-    obj2 = doc2.getObject(name)
-    obj2.touch()
-    doc2.recompute()
-    assert_valid(obj2)
+    obj2, = reopen_recompute(doc, obj)
     assert obj2.Columns == 9
 
 

@@ -119,7 +119,7 @@ def test_lsq_differs_from_occ_where_settings_differ():
 
 # -- objects ------------------------------------------------------------------------------
 
-def test_control_polygon_curve_types_and_de_casteljau(doc, reopen):
+def test_control_polygon_curve_types_and_de_casteljau(doc, reopen_recompute):
     objs = {ct: make_control_polygon_curve(LOCAL, curve_type=ct, degree=3,
                                            weights=[1, 3, 1, 1, 1, 1],
                                            show_de_casteljau=True, t=0.3, doc=doc)
@@ -146,14 +146,8 @@ def test_control_polygon_curve_types_and_de_casteljau(doc, reopen):
     assert (nrb.Shape.Vertexes[-1].Point - on_curve).Length < 1e-12
     assert not bsp.Shape.Edges[0].Curve.isRational()
     assert objs["NURBS"].Shape.Edges[0].Curve.isRational()
-    names = {ct: o.Name for ct, o in objs.items()}
-    d2 = reopen(doc)
-    for ct, name in names.items():
-        o = d2.getObject(name)
-        o.touch()
-        d2.recompute()
-        assert_valid(o)
-    assert d2.getObject(names["Bezier"]).ActualDegree == 5
+    again = dict(zip(objs, reopen_recompute(doc, *objs.values())))
+    assert again["Bezier"].ActualDegree == 5
 
 
 def test_local_versus_global_control(doc):
@@ -199,7 +193,7 @@ def test_control_polygon_refuses_bad_data(doc):
         control_polygon_core(LOCAL, "BSpline", 3, "Custom", knots=[0, 1])
 
 
-def test_nurbs_curve_conics_and_circles(doc, reopen):
+def test_nurbs_curve_conics_and_circles(doc, reopen_recompute):
     c = make_report_circle(doc=doc)
     assert_valid(c)
     assert c.IsRational and c.NumberOfPoles == 7
@@ -215,15 +209,8 @@ def test_nurbs_curve_conics_and_circles(doc, reopen):
     assert_valid(arc)
     assert arc.MaxRadiusError < 1e-12
     assert abs(arc.Shape.Length - 2.0 * math.radians(170)) < 1e-9
-    names = [c.Name, arc.Name] + [k.Name for k in cons]
-    d2 = reopen(doc)
-    for n in names:
-        o = d2.getObject(n)
-        o.touch()
-    d2.recompute()
-    for n in names:
-        assert_valid(d2.getObject(n))
-    assert d2.getObject(names[-1]).ConicType == "hyperbola"
+    again = reopen_recompute(doc, c, arc, *cons)
+    assert again[-1].ConicType == "hyperbola"
 
 
 def test_nurbs_objects_refuse_bad_data(doc):
@@ -250,7 +237,7 @@ def test_nurbs_objects_refuse_bad_data(doc):
     assert not ci.isValid()
 
 
-def test_approximated_curve_inputs_and_outputs(doc, reopen, tmp_path):
+def test_approximated_curve_inputs_and_outputs(doc, reopen_recompute, tmp_path):
     a = make_approximated_curve(DATA, n_poles=12, degree=3, parameterisation="Cent", doc=doc)
     assert_valid(a)
     _, rec = approximate_curve(DATA, 12, 3, "Cent")
@@ -275,13 +262,7 @@ def test_approximated_curve_inputs_and_outputs(doc, reopen, tmp_path):
     doc.recompute()
     assert_valid(e)
     assert any("resampled" in w for w in e.Warnings)
-    names = [a.Name, b.Name, c.Name, e.Name]
-    d2 = reopen(doc)
-    for n in names:
-        d2.getObject(n).touch()
-    d2.recompute()
-    for n in names:
-        assert_valid(d2.getObject(n))
+    reopen_recompute(doc, a, b, c, e)
 
 
 def test_approximated_curve_refuses_bad_data(doc, tmp_path):
@@ -309,7 +290,7 @@ def test_approximated_curve_refuses_bad_data(doc, tmp_path):
 
 # -- the teapot ----------------------------------------------------------------------------
 
-def test_teapot_imports_as_32_faces_with_stable_area_and_box(doc, reopen):
+def test_teapot_imports_as_32_faces_with_stable_area_and_box(doc, reopen_recompute):
     tp = make_teapot(doc=doc)
     assert_valid(tp)
     shape = tp.Shape
@@ -325,12 +306,7 @@ def test_teapot_imports_as_32_faces_with_stable_area_and_box(doc, reopen):
     assert tp.MaxG1AngleDeg < 1e-9     # and the classic data are G1 across them
     assert tp.MaxCurvatureMismatch > 1e-3  # ... but not G2 everywhere
     assert len(tp.ContinuityReport) == 2 + 52
-    name = tp.Name
-    d2 = reopen(doc)
-    t2 = d2.getObject(name)
-    t2.touch()
-    d2.recompute()
-    assert_valid(t2)
+    t2, = reopen_recompute(doc, tp)
     assert abs(t2.Shape.Area - TEAPOT_AREA) < 1e-9 * TEAPOT_AREA
 
 

@@ -69,6 +69,29 @@ class GuiTestCase(__import__("unittest").TestCase):
         self.doc = FreeCAD.newDocument(self.document_name)
         FreeCADGui.Selection.clearSelection()
 
+    def undo_redo(self, name):
+        """One undo step removes the object ``name``, redo brings it back: returns it."""
+        self.doc.undo()
+        self.doc.recompute()
+        self.assertIsNone(self.doc.getObject(name))
+        self.doc.redo()
+        self.doc.recompute()
+        obj = self.doc.getObject(name)
+        self.assertIsNotNone(obj)
+        return obj
+
+    def save_and_reopen(self, name, file_name="reopened.FCStd"):
+        """Save ``self.doc`` in a temporary folder, close it and open it again: returns the
+        restored object ``name``."""
+        import os
+        import tempfile
+        import FreeCAD
+        path = os.path.join(tempfile.mkdtemp(), file_name)
+        self.doc.saveAs(path)
+        FreeCAD.closeDocument(self.doc.Name)
+        self.doc = FreeCAD.openDocument(path)
+        return self.doc.getObject(name)
+
     def tearDown(self):
         import FreeCAD
         import FreeCADGui

@@ -63,15 +63,8 @@ class CurveGui(guihelpers.GuiTestCase):
         self.assertTrue(panel.accept())
         guihelpers.process_events()
         self.assertFalse(FreeCADGui.Control.activeDialog())
-        name = obj.Name
         # one undo step removes the curve, redo brings it back with the panel's choice
-        self.doc.undo()
-        self.doc.recompute()
-        self.assertIsNone(self.doc.getObject(name))
-        self.doc.redo()
-        self.doc.recompute()
-        obj = self.doc.getObject(name)
-        self.assertIsNotNone(obj)
+        obj = self.undo_redo(obj.Name)
         self.assertEqual(obj.Parameterisation, "CL")
         self.assertTrue(obj.isValid(), obj.getStatusString())
         # the control polygon is drawn with the curve's poles
@@ -181,12 +174,7 @@ class CurveGui(guihelpers.GuiTestCase):
                          [("RowA", ["Vertex1", "Vertex2"]), ("RowB", ["Vertex2"]),
                           ("RowA", ["Vertex3"])])
         FreeCADGui.Selection.clearSelection()
-        name = obj.Name
-        path = os.path.join(tempfile.mkdtemp(), "pick_order.FCStd")
-        self.doc.saveAs(path)
-        FreeCAD.closeDocument(self.doc.Name)
-        self.doc = FreeCAD.openDocument(path)
-        obj = self.doc.getObject(name)
+        obj = self.save_and_reopen(obj.Name, "pick_order.FCStd")
         obj.touch()
         self.doc.recompute()
         self.assertTrue(obj.isValid(), obj.getStatusString())
@@ -259,12 +247,7 @@ class CurveGui(guihelpers.GuiTestCase):
         obj = make_interpolated_curve(point_sketch(self.doc), doc=self.doc)
         obj.ViewObject.ShowControlPolygon = False
         self.doc.recompute()
-        name = obj.Name
-        path = os.path.join(tempfile.mkdtemp(), "curve_gui.FCStd")
-        self.doc.saveAs(path)
-        FreeCAD.closeDocument(self.doc.Name)
-        self.doc = FreeCAD.openDocument(path)
-        obj = self.doc.getObject(name)
+        obj = self.save_and_reopen(obj.Name, "curve_gui.FCStd")
         vp = obj.ViewObject.Proxy
         self.assertIsInstance(vp, ViewProviderInterpolatedCurve)
         self.assertFalse(obj.ViewObject.ShowControlPolygon)

@@ -70,15 +70,9 @@ class FillGui(guihelpers.GuiTestCase):
         guihelpers.process_events()
         self.assertFalse(FreeCADGui.Control.activeDialog())
         guihelpers.save_screenshot("nsided_fill.png")
-        name = obj.Name
         # one undo step removes the fill, redo restores it with the split
-        self.doc.undo()
-        self.doc.recompute()
-        self.assertIsNone(self.doc.getObject(name))
-        self.doc.redo()
-        self.doc.recompute()
-        obj = self.doc.getObject(name)
-        self.assertIsNotNone(obj)
+        name = obj.Name
+        obj = self.undo_redo(name)
         self.assertEqual(list(obj.SplitParameters), [0.4, 0.6, 0.5, 0.5, 0.5])
         # edit + cancel restores the properties
         FreeCADGui.ActiveDocument.setEdit(name, 0)
