@@ -84,7 +84,6 @@ def analyse_edge(edge, reference_edge=None, data_points=None, samples=129,
     ``tol`` is the stop criterion of the (4.6) iteration; tighter than the thesis's 1e-4 so
     that nearly identical curves show errors near zero (with 1e-4 the floor is ~1e-5; the
     chord-based (4.5) sampling itself leaves ~1e-7 relative to the span length)."""
-    import Part
     curve = edge_bspline(edge)
     if data_points is None:
         params = curve.span_parameters()
@@ -97,16 +96,7 @@ def analyse_edge(edge, reference_edge=None, data_points=None, samples=129,
     if np.any(np.diff(params) <= 0):
         raise InputError("the data points are not in order along the curve (or repeat): "
                          "cannot form spans for the error measures")
-    if reference_edge is None:
-        ref_geom, ref_name = occ_interpolant(data_points), "OCC interpolant through the data points"
-    elif isinstance(reference_edge, Part.BSplineCurve):
-        ref_geom, ref_name = reference_edge, "given B-spline"
-    else:
-        geom = reference_edge.Curve
-        first, last = reference_edge.ParameterRange
-        ref_geom = geom if isinstance(geom, Part.BSplineCurve) else geom.toBSpline(first, last)
-        ref_name = "reference edge (%s)" % type(geom).__name__
-    ref = curve_from_part(ref_geom)
+    ref, ref_name = reference_curve(reference_edge, data_points)
     ref_u = quality.project_points_to_curve(data_points, ref)[0]
     if ref_u[-1] < ref_u[0]:
         ref = ref.reversed()
@@ -118,6 +108,22 @@ def analyse_edge(edge, reference_edge=None, data_points=None, samples=129,
                                    positional=pos)
     dev = quality.curve_to_curve_deviation(curve, ref)
     return EdgeAnalysis(pos, curv, dev, params, lengths, data_points, ref_name, data_source)
+
+
+def reference_curve(reference_edge, data_points):
+    """``(core BSplineCurve, description)`` of the reference: ``reference_edge`` (a
+    ``Part.Edge`` or ``Part.BSplineCurve``), or OCC's interpolant through ``data_points``."""
+    import Part
+    if reference_edge is None:
+        geom, name = occ_interpolant(data_points), "OCC interpolant through the data points"
+    elif isinstance(reference_edge, Part.BSplineCurve):
+        geom, name = reference_edge, "given B-spline"
+    else:
+        curve = reference_edge.Curve
+        first, last = reference_edge.ParameterRange
+        geom = curve if isinstance(curve, Part.BSplineCurve) else curve.toBSpline(first, last)
+        name = "reference edge (%s)" % type(curve).__name__
+    return curve_from_part(geom), name
 
 
 def analyse_object_edge(obj, sub=None, reference=None, samples=129):

@@ -249,51 +249,58 @@ def grid_from_rows(links, mode="Resample", count=0):
     ``links``: ``[(obj, [subs]), ...]``; ``count``: points per row for ``Resample``
     (0 = the largest vertex count of the rows, at least 4).
     """
-    from nurbs_wb.fc.points import points_from_object
+    from nurbs_wb.fc.links import link_entries
     if mode not in ROW_MODES:
         raise InputError("unknown row mode %r; valid: %s" % (mode, ", ".join(ROW_MODES)))
-    items = []
-    for item in links or []:
-        obj, subs = (item[0], item[1] if len(item) > 1 else []) if isinstance(
-            item, (list, tuple)) else (item, [])
-        subs = [subs] if isinstance(subs, str) else [s for s in subs if s]
-        if obj is not None:
-            items.append((obj, subs))
-    items = _expand_single(items)
+    items = _expand_single(link_entries(links))
     if len(items) < 2:
         raise InputError("a grid needs at least 2 rows: link 2 or more sketches, wires or "
                          "edges (one per row), got %d" % len(items))
     warnings = []
-    if mode == "Vertices":
-        rows = [points_from_object(o, s) for o, s in items]
-        counts = [len(r) for r in rows]
-        if len(set(counts)) != 1:
-            bad = next(i for i, n in enumerate(counts) if n != counts[0])
-            raise InputError("ragged grid: row 0 (%s) has %d vertices but row %d (%s) has %d; "
-                             "use RowMode Resample or give every row the same count"
-                             % (items[0][0].Label, counts[0], bad, items[bad][0].Label,
-                                counts[bad]))
-    else:
-        # rows without edges (e.g. sketches of points) are taken point by point
-        fixed = {i: points_from_object(o, s) for i, (o, s) in enumerate(items)
-                 if not _has_edges(o, s)}
-        n = int(count)
-        if n <= 0:
-            n = (len(next(iter(fixed.values()))) if fixed else
-                 max(4, max(len(points_from_object(o, s)) for o, s in items)))
-        if n < 2:
-            raise InputError("PointsPerRow must be at least 2 (got %d)" % n)
-        for i, pts in fixed.items():
-            if len(pts) != n:
-                raise InputError("ragged grid: %s has no edges, so its %d points are used as "
-                                 "they are, but the rows need %d points each; give every "
-                                 "point row the same count" % (items[i][0].Label, len(pts), n))
-        if fixed:
-            warnings.append("%d row(s) without edges are used point by point (%s)"
-                            % (len(fixed), ", ".join(items[i][0].Label for i in fixed)))
-        rows = [fixed[i] if i in fixed else _resample_row(o, s, n)
-                for i, (o, s) in enumerate(items)]
-    grid = np.array(rows, dtype=float)
+    rows = _vertex_rows(items) if mode == "Vertices" else \
+        _resampled_rows(items, int(count), warnings)
+    return _oriented(np.array(rows, dtype=float), items, warnings), warnings
+
+
+def _vertex_rows(items):
+    """The vertices of each row (RowMode Vertices): all rows must have the same count."""
+    from nurbs_wb.fc.points import points_from_object
+    rows = [points_from_object(o, s) for o, s in items]
+    counts = [len(r) for r in rows]
+    if len(set(counts)) != 1:
+        bad = next(i for i, n in enumerate(counts) if n != counts[0])
+        raise InputError("ragged grid: row 0 (%s) has %d vertices but row %d (%s) has %d; "
+                         "use RowMode Resample or give every row the same count"
+                         % (items[0][0].Label, counts[0], bad, items[bad][0].Label,
+                            counts[bad]))
+    return rows
+
+
+def _resampled_rows(items, n, warnings):
+    """``n`` points per row (RowMode Resample; ``n <= 0``: see :func:`grid_from_rows`);
+    rows without edges (e.g. sketches of points) are taken point by point."""
+    from nurbs_wb.fc.points import points_from_object
+    fixed = {i: points_from_object(o, s) for i, (o, s) in enumerate(items)
+             if not _has_edges(o, s)}
+    if n <= 0:
+        n = (len(next(iter(fixed.values()))) if fixed else
+             max(4, max(len(points_from_object(o, s)) for o, s in items)))
+    if n < 2:
+        raise InputError("PointsPerRow must be at least 2 (got %d)" % n)
+    for i, pts in fixed.items():
+        if len(pts) != n:
+            raise InputError("ragged grid: %s has no edges, so its %d points are used as "
+                             "they are, but the rows need %d points each; give every "
+                             "point row the same count" % (items[i][0].Label, len(pts), n))
+    if fixed:
+        warnings.append("%d row(s) without edges are used point by point (%s)"
+                        % (len(fixed), ", ".join(items[i][0].Label for i in fixed)))
+    return [fixed[i] if i in fixed else _resample_row(o, s, n)
+            for i, (o, s) in enumerate(items)]
+
+
+def _oriented(grid, items, warnings):
+    """``grid`` with each row running the way of the row before it (reversed ones named)."""
     for k in range(1, len(grid)):
         same = np.linalg.norm(grid[k] - grid[k - 1], axis=1).sum()
         flipped = np.linalg.norm(grid[k][::-1] - grid[k - 1], axis=1).sum()
@@ -301,7 +308,7 @@ def grid_from_rows(links, mode="Resample", count=0):
             grid[k] = grid[k][::-1]
             warnings.append("row %d (%s) runs the other way; it was reversed"
                             % (k, items[k][0].Label))
-    return grid, warnings
+    return grid
 
 
 def grid_from_points_object(obj, columns=0):

@@ -328,41 +328,39 @@ def factory(legacy=(), renamed=None):
     one that is the new ``source``); ``renamed``: ``{old keyword: new keyword}``.  Either
     form warns with a ``DeprecationWarning``.
     """
-    renamed = dict(renamed or {})
-
     def wrap(make):
-        shape = inspect.signature(make)
-
         @functools.wraps(make)
         def make_x(*args, **kwargs):
-            names = list(legacy) if legacy else ["source"]
-            if args and names[0] == "source":
-                if "source" in kwargs:
-                    _raise_twice(make, "source")
-                kwargs["source"] = args[0]
-                args, names = args[1:], names[1:]
-            if args:
-                if len(args) > len(names):
-                    raise TypeError("%s() takes at most %d positional arguments"
-                                    % (make.__name__, max(1, len(legacy))))
-                deprecated("%s(): pass %s as keywords" % (
-                    make.__name__, ", ".join(names[:len(args)])))
-                for key, value in zip(names, args):
-                    if key in kwargs:
-                        _raise_twice(make, key)
-                    kwargs[key] = value
-            for old, new in renamed.items():
-                if old in kwargs:
-                    deprecated("%s(): %s= is now %s=" % (make.__name__, old, new))
-                    if new in kwargs:
-                        _raise_twice(make, new)
-                    kwargs[new] = kwargs.pop(old)
-            return make(**kwargs)
-
-        make_x.__signature__ = shape
+            return make(**legacy_keywords(make.__name__, legacy, renamed or {}, args, kwargs))
+        make_x.__signature__ = inspect.signature(make)
         return make_x
     return wrap
 
 
-def _raise_twice(make, key):
-    raise TypeError("%s() got multiple values for %r" % (make.__name__, key))
+def legacy_keywords(function, legacy, renamed, args, kwargs):
+    """The keywords of a call ``function(*args, **kwargs)`` in the first release's form
+    (see :func:`factory`), with a ``DeprecationWarning`` for each old form used."""
+    kwargs = dict(kwargs)
+    names = list(legacy) or ["source"]
+    if args and names[0] == "source":
+        _set_once(function, kwargs, "source", args[0])
+        args, names = args[1:], names[1:]
+    if len(args) > len(names):
+        raise TypeError("%s() takes at most %d positional arguments"
+                        % (function, max(1, len(legacy))))
+    if args:
+        deprecated("%s(): pass %s as keywords" % (function, ", ".join(names[:len(args)])),
+                   stacklevel=4)
+    for key, value in zip(names, args):
+        _set_once(function, kwargs, key, value)
+    for old, new in renamed.items():
+        if old in kwargs:
+            deprecated("%s(): %s= is now %s=" % (function, old, new), stacklevel=4)
+            _set_once(function, kwargs, new, kwargs.pop(old))
+    return kwargs
+
+
+def _set_once(function, kwargs, key, value):
+    if key in kwargs:
+        raise TypeError("%s() got multiple values for %r" % (function, key))
+    kwargs[key] = value

@@ -176,22 +176,11 @@ def make_resampled_curve(source=None, *, doc=None, name="ResampledCurve", spacin
     ``tolerance`` (positional) / ``curvature_tolerance`` (%) are used with
     ``count_mode="tolerance"``; ``options``: ``max_count`` or property names.
     """
-    from nurbs_wb.core.spacing import SPACING_METHODS
     link = link_sub(source, "resampled curve")
     if link is None:
         raise InputError("no source curve: give an object (and its EdgeN)")
     src_obj, subs = link
-    if spacing not in SPACING_METHODS:
-        raise InputError("unknown spacing method %r; valid: %s"
-                         % (spacing, ", ".join(SPACING_METHODS)))
-    if count_mode not in COUNT_MODES:
-        raise InputError("unknown count mode %r; valid: %s" % (count_mode, ", ".join(COUNT_MODES)))
-    if parameterisation not in _parameterisations():
-        raise InputError("unknown parameterisation %r; valid: %s"
-                         % (parameterisation, ", ".join(_parameterisations())))
-    if magnitudes not in _magnitudes():
-        raise InputError("unknown magnitudes %r; valid: %s"
-                         % (magnitudes, ", ".join(_magnitudes())))
+    check_methods(spacing, count_mode, parameterisation, magnitudes)
     from nurbs_wb.fc.edge_source import linked_edge
     linked_edge(src_obj, subs)              # validate the link before creating anything
 
@@ -206,3 +195,19 @@ def make_resampled_curve(source=None, *, doc=None, name="ResampledCurve", spacin
         options["curvature_tolerance"] = float(curvature_tolerance)
     return ResampledCurve.create(doc or src_obj.Document, name, inputs, options,
                                  label="Resampled_" + src_obj.Label)
+
+
+def check_methods(spacing, count_mode, parameterisation, magnitudes):
+    """``InputError`` naming the valid choices for an unknown method name."""
+    from nurbs_wb.core.spacing import SPACING_METHODS
+    if spacing not in SPACING_METHODS:
+        raise InputError("unknown spacing method %r; valid: %s"
+                         % (spacing, ", ".join(SPACING_METHODS)))
+    if count_mode not in COUNT_MODES:
+        raise InputError("unknown count mode %r; valid: %s" % (count_mode, ", ".join(COUNT_MODES)))
+    if parameterisation not in _parameterisations():
+        raise InputError("unknown parameterisation %r; valid: %s"
+                         % (parameterisation, ", ".join(_parameterisations())))
+    if magnitudes not in _magnitudes():
+        raise InputError("unknown magnitudes %r; valid: %s"
+                         % (magnitudes, ", ".join(_magnitudes())))

@@ -55,12 +55,38 @@ def _is_input(obj):
     return any(not u.isDerivedFrom("App::DocumentObjectGroup") for u in obj.InList)
 
 
+def _show_only(doc, shown):
+    """Make ``shown`` the only visible objects of ``doc``."""
+    shown = {o.Name for o in shown}
+    for o in doc.Objects:
+        if o.ViewObject is not None:
+            o.ViewObject.Visibility = o.Name in shown
+
+
+def save_views(doc, view, shots):
+    """One screenshot per entry of ``VIEWS`` found in ``doc``; returns the lines
+    ``file<TAB>caption``."""
+    from PySide import QtGui
+    lines = []
+    for name, caption, direction, keys in VIEWS:
+        objs = _matching(doc, keys)
+        if not objs:
+            continue
+        _show_only(doc, objs)
+        QtGui.QApplication.processEvents()
+        view.viewTop() if direction == "top" else view.viewIsometric()
+        view.fitAll()
+        QtGui.QApplication.processEvents()
+        view.saveImage(os.path.join(shots, name), 900, 600, "White")
+        lines.append("%s\t%s" % (name, caption))
+    return lines
+
+
 class DemoViews(unittest.TestCase):
 
     def test_save_demo_views(self):
         import FreeCAD
         import FreeCADGui
-        from PySide import QtGui
         path = os.environ.get("NURBS_WB_DEMO_DOC")
         shots = os.environ.get("NURBS_WB_SHOTS_DIR")
         if not path or not shots:
@@ -70,24 +96,8 @@ class DemoViews(unittest.TestCase):
         doc = FreeCAD.openDocument(path)
         gdoc = FreeCADGui.getDocument(doc.Name)
         view = gdoc.ActiveView
-        lines = []
         try:
-            for name, caption, direction, keys in VIEWS:
-                objs = _matching(doc, keys)
-                if not objs:
-                    continue
-                for o in doc.Objects:
-                    if o.ViewObject is not None:
-                        o.ViewObject.Visibility = False
-                for o in objs:
-                    if o.ViewObject is not None:
-                        o.ViewObject.Visibility = True
-                QtGui.QApplication.processEvents()
-                view.viewTop() if direction == "top" else view.viewIsometric()
-                view.fitAll()
-                QtGui.QApplication.processEvents()
-                view.saveImage(os.path.join(shots, name), 900, 600, "White")
-                lines.append("%s\t%s" % (name, caption))
+            lines = save_views(doc, view, shots)
             # a document saved headless has no view data (everything opens hidden): save it
             # once more with the results shown and their inputs hidden, as FreeCAD does
             for o in doc.Objects:
