@@ -1,10 +1,10 @@
 """Least-squares B-spline approximation of points (Piegl & Tiller §9.4.1), polyfit.
 
-:func:`approximate_curve` fits a clamped B-spline with a chosen number of poles and
-degree to ``M`` points: minimise ``sum_k w_k |C(u_k) - Q_k|^2`` (teapot spec section 1,
-weighted least squares; Piegl & Tiller (9.63)-(9.67)) with the parameters ``u_k`` from
-any parameterisation of the curve core (:mod:`nurbs_wb.core.parameterisation`) or given
-explicitly, optionally with the end points interpolated (``P_0 = Q_0``, ``P_{n} = Q_M``,
+:func:`approximate_curve` fits a clamped B-spline with a chosen number of poles and degree to
+``M`` points: minimise ``sum_k w_k |C(u_k) - Q_k|^2`` (the course report's weighted least
+squares, docs/methods.md#lsq-approximate; Piegl & Tiller (9.63)-(9.67)) with the parameters
+``u_k`` from any parameterisation of the curve core (:mod:`nurbs_wb.core.parameterisation`) or
+given explicitly, optionally with the end points interpolated (``P_0 = Q_0``, ``P_{n} = Q_M``,
 P&T (9.63)).  Knots by the averaging technique of P&T (9.68)-(9.69) unless given (with a
 well-conditioned fallback as the number of poles approaches the number of points).
 
@@ -16,8 +16,8 @@ to that of a QR solve without forming a dense matrix.  When the Cholesky factori
 breaks down (condition near ``1/eps``) the system is solved by ``numpy.linalg.lstsq``
 instead and reported as ill-conditioned.
 
-:func:`polyfit` is MATLAB's ``polyfit``/``polyval`` (1-D polynomial least squares, report
-section 1), solved by QR on the scaled Vandermonde matrix.
+:func:`polyfit` is MATLAB's ``polyfit``/``polyval`` (1-D polynomial least squares of the
+course report, docs/methods.md#lsq-polyfit), solved by QR on the scaled Vandermonde matrix.
 """
 from dataclasses import dataclass, field
 from typing import List
@@ -178,7 +178,7 @@ def approximate_curve(points, n_poles, degree=3, method="CL", params=None, tange
     poles, cond = _solve_lsq(first, coeffs, Q, w, n, interpolate_ends)
     if cond > ILL_CONDITIONED and knots is None and knot_method == "auto" \
             and n != M:
-        warnings.append("the averaging knots (9.68) are ill-conditioned with %d poles for "
+        warnings.append("the averaging knots are ill-conditioned with %d poles for "
                         "%d points (condition %.2g); used resampled averaging knots"
                         % (n, M, cond))
         U = resampled_averaged_knots(u, n, p)

@@ -1,6 +1,6 @@
 """Bézier curves and tensor-product Bézier surfaces (pure numpy).
 
-Curves (teapot course report, section 2; Piegl & Tiller ch. 1):
+Curves (the course report, docs/methods.md#bezier; Piegl & Tiller ch. 1):
 
 * Bernstein form ``C(t) = sum_i P_i B_{n,i}(t)``, ``B_{n,i} = C(n,i) t^i (1-t)^(n-i)``
   (:func:`bernstein`, :func:`bezier_eval`);
@@ -10,11 +10,11 @@ Curves (teapot course report, section 2; Piegl & Tiller ch. 1):
 * rational Bézier curves ``sum w_i P_i B_i / sum w_i B_i`` (:func:`rational_bezier_eval`);
   weights may be zero (the degenerate "line" conic), not all zero.
 
-Surfaces (report section 6): ``Q(u,v) = sum_i sum_j B_i(u) B_j(v) P_ij`` for a net of shape
-``(m+1, n+1, 3)``; first index along ``u``.  Evaluation, partial derivatives, normals
-(including collapsed edges such as the teapot's lid and bottom), boundary curves,
-subdivision, degree elevation, the bicubic matrix form ``Q = U M P M^T V^T``, and
-rational surfaces.
+Surfaces (the course report's Bézier surfaces): ``Q(u,v) = sum_i sum_j B_i(u) B_j(v) P_ij`` for
+a net of shape ``(m+1, n+1, 3)``; first index along ``u``.  Evaluation, partial derivatives,
+normals (including collapsed edges such as the teapot's lid and bottom), boundary curves,
+subdivision, degree elevation, the bicubic matrix form ``Q = U M P M^T V^T``, and rational
+surfaces.
 
 Everything is vectorised over the parameter values; loops run over the degree only.
 Points may be 2-D or 3-D (any trailing dimension).
@@ -54,7 +54,7 @@ def _net(net):
 
 
 def bernstein(n, i, t):
-    """``B_{n,i}(t) = C(n,i) t^i (1-t)^(n-i)`` (report section 2), vectorised over ``t``."""
+    """``B_{n,i}(t) = C(n,i) t^i (1-t)^(n-i)`` (Bernstein form), vectorised over ``t``."""
     t = np.asarray(t, dtype=float)
     if i < 0 or i > n:
         return np.zeros_like(t)
@@ -103,7 +103,7 @@ def bezier_eval(poles, t):
 
 
 def de_casteljau(poles, t):
-    """De Casteljau evaluation with the intermediate polygons (report section 2).
+    """De Casteljau evaluation with the intermediate polygons.
 
     Returns ``(point, levels)``: ``levels[k]`` is the polygon after ``k`` rounds of linear
     interpolation (``levels[0]`` the control polygon, ``levels[n]`` the single point).
@@ -173,7 +173,7 @@ def bezier_derivatives(poles, t, order=1):
 
 
 def rational_bezier_eval(poles, weights, t):
-    """Rational Bézier curve ``sum w_i P_i B_i(t) / sum w_i B_i(t)`` (report section 5).
+    """Rational Bézier curve ``sum w_i P_i B_i(t) / sum w_i B_i(t)``.
 
     Weights must be finite and non-negative, with the end weights positive (a zero
     inner weight gives the degenerate conic, the straight line).
@@ -250,7 +250,7 @@ def bezier_to_bspline(poles, weights=None):
 
 
 def bezier_matrix(n):
-    """Power-basis matrix ``M`` with ``C(t) = [t^n ... t 1] M P`` (report section 6).
+    """Power-basis matrix ``M`` with ``C(t) = [t^n ... t 1] M P``.
 
     For ``n = 3`` this is the cubic Bézier matrix
     ``[[-1,3,-3,1],[3,-6,3,0],[-3,3,0,0],[1,0,0,0]]``.
@@ -418,7 +418,7 @@ def bezier_surface_elevate(net, du=1, dv=1):
 
 
 def bicubic_matrix_eval(net, u, v):
-    """Bicubic patch in matrix form ``Q(u,v) = U M P M^T V^T`` (report section 6).
+    """Bicubic patch in matrix form ``Q(u,v) = U M P M^T V^T`` (the course report's matrix form).
 
     ``U = [u^3 u^2 u 1]``, ``V = [v^3 v^2 v 1]``, ``M`` = :data:`CUBIC_BEZIER_MATRIX`, one
     product per coordinate; vectorised over broadcast ``u, v``.

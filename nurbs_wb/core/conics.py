@@ -1,4 +1,5 @@
-"""Conics as rational quadratic curves, exact circles and arcs (report section 5).
+"""Conics as rational quadratic curves, exact circles and arcs (the course report;
+docs/methods.md#conics, docs/methods.md#circle).
 
 * One quadratic rational Bézier segment ``P0, P1, P2`` with weights ``(1, w, 1)``
   (knots ``0 0 0 1 1 1``): ``w = 0`` straight line, ``0 < w < 1`` ellipse, ``w = 1``

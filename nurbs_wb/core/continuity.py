@@ -1,15 +1,17 @@
-"""Continuity between Bézier patches along a shared edge (thesis Ch. 7, spec §8.1, §8.6).
+"""Continuity between Bézier patches along a shared edge (thesis Ch. 7;
+docs/methods.md#continuity).
 
 Two jobs, pure numpy:
 
-* **Constraint builders** (spec §8.1): given patch ``A`` and patch ``B`` joined along
-  ``A(1, v) = B(0, v)`` (A's edge ``"u1"``, B's edge ``"u0"``), return a copy of ``B`` whose
-  first rows are moved so that the join is C0 (7.2), C1 (7.3), C2 (7.4), simple G1 (7.5–7.6),
-  simple G2 (7.7), Kahmann G1 (7.8–7.9) or Kahmann G2 (7.10, with the "+" signs of the
-  un-re-oriented form, spec §10 item 29).  :func:`orient_for_join` /
-  :func:`restore_orientation` map any pair of edges onto that standard orientation.
-* **Measurements** (spec §8.6): :func:`shared_edges` finds coincident boundary edges in a
-  list of nets (collapsed edges skipped, see :func:`degenerate_edges`);
+* **Constraint builders** (docs/methods.md#continuity-joins): given patch ``A`` and patch ``B``
+  joined along ``A(1, v) = B(0, v)`` (A's edge ``"u1"``, B's edge ``"u0"``), return a copy of
+  ``B`` whose first rows are moved so that the join is C0 (7.2), C1 (7.3), C2 (7.4), simple G1
+  (7.5–7.6), simple G2 (7.7), Kahmann G1 (7.8–7.9) or Kahmann G2 (7.10, with the "+" signs of
+  the un-re-oriented form, docs/methods.md#decision-kahmann-g2-signs).  :func:`orient_for_join`
+  / :func:`restore_orientation` map any pair of edges onto that standard orientation.
+* **Measurements** (docs/methods.md#continuity-measures): :func:`shared_edges` finds
+  coincident boundary edges in a list of nets (collapsed edges skipped, see
+  :func:`degenerate_edges`);
   :func:`edge_continuity` samples a shared edge and returns the maximum positional gap, the
   maximum angle between unit normals (orientation-independent) and the normal-curvature
   mismatch in several tangent directions; :func:`kahmann_residual` checks the re-oriented
@@ -163,7 +165,8 @@ def _shift(x, k):
 
 
 def kahmann_g1_rows(A, B0, alpha, beta, gamma):
-    """Second row of B from (7.9) in general-degree form ([D] spec §8.1).
+    """Second row of B from (7.9) in general-degree form
+    (docs/methods.md#decision-kahmann-g2-signs).
 
     ``P^B_{1,j} = α ΔA_j + [β (n-j) (A_{m,j+1}-A_{m,j}) + γ j (A_{m,j}-A_{m,j-1})] / m_B + P^B_{0,j}``
     with ``m_B = m_A = m`` in the thesis.  ``A`` is the oriented net of patch A, ``B0`` the
@@ -196,7 +199,8 @@ def join_kahmann_g2(net_a, net_b, alpha, beta=0.0, gamma=0.0, eta=0.0, sigma=0.0
     ``S^B_uu = p² S^A_uu + 2pq S^A_uv + q² S^A_vv + r S^A_u + s S^A_v`` with ``p = α``,
     ``q = β(1-v)+γv``, ``r = η``, ``s = σ(1-v)+νv`` (Kahmann: r = s = 0).
 
-    Signs of the 2αβ and 2αγ terms are "+" for ``p = +α`` (spec §10 item 29; the thesis
+    Signs of the 2αβ and 2αγ terms are "+" for ``p = +α``
+    (docs/thesis_errata.md#erratum-kahmann-g2-signs; the thesis
     prints "−", which belongs to the re-oriented (7.15)).  Equal cross degrees ``m``.
     """
     A, B = _pair(net_a, net_b, need_equal_cross=True)
@@ -227,14 +231,14 @@ def join_kahmann_g2(net_a, net_b, alpha, beta=0.0, gamma=0.0, eta=0.0, sigma=0.0
 def kahmann_residual(net_k, net_c, alpha, beta, gamma=0.0):
     """Max residual of the re-oriented Kahmann G1 identity (7.14) on the control points.
 
-    Patch ``k``'s edge ``v = 0`` is patch ``c``'s edge ``u = 0`` (spec §8.2, (7.11));
+    Patch ``k``'s edge ``v = 0`` is patch ``c``'s edge ``u = 0`` (thesis (7.11));
     (7.14): ``P^k_{j,1} = -α(P^c_{1,j} - P^c_{0,j}) + β (n-j)/m (P^c_{0,j+1} - P^c_{0,j})
     + γ j/m (P^c_{0,j} - P^c_{0,j-1}) + P^c_{0,j}``.  Returns ``max_j ||lhs - rhs||``
     (the C0 identity ``P^k_{j,0} = P^c_{0,j}`` is included).
     """
     K, C = _net(net_k, "net_k"), _net(net_c, "net_c")
     if K.shape[0] != C.shape[1]:
-        raise InputError("patch k's u-degree must equal patch c's v-degree ((7.11): m_k = n_c)")
+        raise InputError("patch k's u-degree must equal patch c's v-degree (m_k = n_c)")
     # (7.14) is (7.9) for A = c flipped in u and B = k transposed (p = -alpha re-orients).
     A = orient_for_join(C, "u0", "a")
     Bk = orient_for_join(K, "v0", "b")
@@ -323,7 +327,7 @@ def _detect_reversed(A, B):
 
 
 def normal_curvature(d, Su, Sv, Suu, Suv, Svv, n):
-    """κ_n in the tangent direction ``d`` (least-squares a S_u + b S_v = d), spec §8.6."""
+    """κ_n in the tangent direction ``d`` (least-squares a S_u + b S_v = d)."""
     E = np.einsum("...i,...i", Su, Su)
     F = np.einsum("...i,...i", Su, Sv)
     G = np.einsum("...i,...i", Sv, Sv)
@@ -344,7 +348,7 @@ def normal_curvature(d, Su, Sv, Suu, Suv, Svv, n):
 
 
 def edge_continuity(net_a, edge_a, net_b, edge_b, samples=33, reversed=None):
-    """Measured continuity along a shared edge (spec §8.6).
+    """Measured continuity along a shared edge (docs/methods.md#continuity-measures).
 
     ``edge_a`` of ``net_a`` is compared with ``edge_b`` of ``net_b`` at ``samples``
     parameters ``w`` in [0, 1] (``reversed`` = the edges run in opposite directions; ``None``

@@ -1,6 +1,6 @@
 """Curve sources for point spacing: curves parameterised by arc length.
 
-The spacing methods of thesis Chapter 5 (spec §6) place data points on a known
+The spacing methods of thesis Chapter 5 (docs/methods.md#spacing) place data points on a known
 curve by arc length ξ ∈ [0, length] and cumulative winding ω(ξ).  A
 :class:`CurveSource` provides, vectorised over ξ:
 
@@ -9,7 +9,7 @@ curve by arc length ξ ∈ [0, length] and cumulative winding ω(ξ).  A
 * ``curvature_at_length(xi)``  curvature ``(...)``, signed about the plane normal
   (``+z`` for curves in the xy-plane); unsigned for non-planar curves
 * ``winding_at_length(xi)``    cumulative *absolute* turning ∫|κ|dξ (monotone through
-  inflections, spec §6 [D])
+  inflections, docs/methods.md#decision-absolute-winding)
 * ``angle_at_length(xi)``      signed tangent angle relative to the start tangent (planar)
 * ``parameter_at_length`` / ``length_at_parameter`` where a native parameter exists.
 
@@ -21,7 +21,8 @@ arc length by composite Gauss–Legendre quadrature, inverted by safeguarded
 Newton), :class:`SplineSource` (a core :class:`~nurbs_wb.core.bspline.BSplineCurve`),
 :class:`CircleArc` (exact) and :class:`PointString` (a dense point string for
 data reduction, see its docstring for how tangents and lengths are obtained —
-spec §10 item 22).  The generalised Cornu spiral lives in :mod:`nurbs_wb.core.gcs`.
+docs/methods.md#decision-point-string).  The generalised Cornu spiral lives in
+:mod:`nurbs_wb.core.gcs`.
 """
 import numpy as np
 
@@ -110,7 +111,8 @@ class CurveSource:
         return self._call(self._curvatures, xi)
 
     def winding_at_length(self, xi):
-        """Cumulative absolute turning ω(ξ) = ∫₀^ξ |κ| (spec §6, [D] |Δθ|)."""
+        """Cumulative absolute turning ω(ξ) = ∫₀^ξ |κ| (the sum of |Δθ|,
+        docs/methods.md#decision-absolute-winding)."""
         return self._call(self._windings, xi)
 
     def angle_at_length(self, xi):
@@ -413,9 +415,9 @@ class CircleArc(CurveSource):
 class PointString(AnalyticCurve):
     """A dense point string (data reduction, thesis §5.4.3) as a source.
 
-    How the continuous geometry is obtained (the thesis does not say, spec §10
-    item 22): the samples are parameterised by cumulative chord length ``t``
-    and joined by a smooth interpolant —
+    How the continuous geometry is obtained (the thesis does not say,
+    docs/methods.md#decision-point-string): the samples are parameterised by
+    cumulative chord length ``t`` and joined by a smooth interpolant —
 
     * without ``tangents``: a C² cubic spline (not-a-knot ends) through the
       points; tangents and curvature are its derivatives;

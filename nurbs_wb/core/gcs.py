@@ -1,7 +1,8 @@
-"""The Generalised Cornu Spiral (Ali 1994; thesis §4.2, spec §5.3) as a curve source.
+"""The Generalised Cornu Spiral (Ali 1994; thesis §4.2, docs/methods.md#gcs) as a curve source.
 
 Planar curve with arc length ξ ∈ [0, S], shape factor r > −1 and end
-curvatures κ0, κ1 (thesis (4.11)/(4.12), renumbered, spec §10 item 12):
+curvatures κ0, κ1 (thesis §4.2; its equation numbers (4.11)/(4.12) are used twice,
+docs/thesis_errata.md#erratum-gcs-numbering):
 
     κ(ξ) = ((κ1 − κ0 + r κ1) ξ + κ0 S) / (r ξ + S)
     θ(ξ) = S/r² [(1+r)(κ0−κ1) ln(1 + rξ/S) + r((1+r)κ1 − κ0) ξ/S]     (r ≠ 0)
@@ -38,7 +39,7 @@ def _f_log(x):
 
 
 class GCS(CurveSource):
-    """Generalised Cornu Spiral ``GCS(S, r, k0, k1)`` (spec §5.3).
+    """Generalised Cornu Spiral ``GCS(S, r, k0, k1)`` (thesis §4.2).
 
     ``S`` total arc length (> 0), ``r`` shape factor (> −1), ``k0``/``k1`` the
     signed curvatures at ξ = 0 and ξ = S.  The native parameter is ξ itself.
@@ -49,7 +50,7 @@ class GCS(CurveSource):
         if not (np.isfinite(S) and S > 0):
             raise InputError("GCS arc length S must be positive, got %r" % S)
         if not (np.isfinite(r) and r > -1):
-            raise InputError("GCS shape factor r must be > -1 (thesis §4.2), got %r" % r)
+            raise InputError("GCS shape factor r must be > -1, got %r" % r)
         if not (np.isfinite(k0) and np.isfinite(k1)):
             raise InputError("GCS end curvatures must be finite")
         self.S, self.r, self.k0, self.k1 = S, r, k0, k1

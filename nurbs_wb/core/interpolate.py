@@ -1,4 +1,6 @@
-"""Global curve interpolation (thesis Ch.2-3, spec §2.1-2.2, §3, §4): the public entry point.
+"""Global curve interpolation (thesis Ch.2-3, (2.1)-(2.8)): the public entry point.
+
+The methods are described in docs/methods.md#interpolation.
 
 >>> import numpy as np
 >>> from nurbs_wb.core.interpolate import interpolate_curve
@@ -13,7 +15,7 @@ Building blocks, reusable by the surface code:
 
 * :func:`curve_system` -> ``(BandedSystem, knots)`` factorised once; its
   right-hand side layout is :func:`assemble_rhs`: constrained rows are
-  ``[Q_0, C_u(0), Q_1 .. Q_{N-2}, C_u(1), Q_{N-1}]`` (spec §2.2, the derivative
+  ``[Q_0, C_u(0), Q_1 .. Q_{N-2}, C_u(1), Q_{N-1}]`` (thesis (2.6)-(2.8), the derivative
   rows second and penultimate), unconstrained rows are the points.  Any trailing
   shape is allowed, e.g. ``(N, 3 * rows)`` to solve many curves at once.
 * :func:`periodic_system` -> ``(PeriodicSystem, knots)`` for closed curves
@@ -234,7 +236,7 @@ def curve_system(params, degree=3, knots="natural", constrained=True, what=None)
 
     ``knots``: a method name of :data:`nurbs_wb.core.knots.KNOT_METHODS` (None =
     natural) or a flat knot vector.  Rows follow :func:`assemble_rhs`; derivative
-    rows are ``N'_{i,p}(s_0)`` and ``N'_{i,p}(s_{N-1})`` (spec §2.2).  The
+    rows are ``N'_{i,p}(s_0)`` and ``N'_{i,p}(s_{N-1})`` (thesis (2.14)).  The
     constrained cubic with natural knots is built directly as a tridiagonal band
     (:func:`_natural_cubic_band`).  ``what`` names the system in error messages.
     """
@@ -400,7 +402,8 @@ def interpolate_curve(points, degree=3, parameterisation="W1", magnitudes="FO",
     tangents : (N, 3) directions; rows of NaN are estimated with ``tangent_method``.
     end_tangents : (2, 3) end directions (override ``tangents`` rows 0 and N-1).
     constrained : impose end derivatives ``tau t`` (thesis (2.6)-(2.8)); else the
-        parameters alone are used ("discard derivative info", spec §4).
+        parameters alone are used ("discard derivative info", thesis Ch. 3;
+        docs/methods.md#interp-unconstrained).
     closed : periodic interpolation through all points, C^{p-1} at the seam
         (point-only methods cyclic, W family with cyclic tangents); ``constrained``
         and the magnitudes are then not used.

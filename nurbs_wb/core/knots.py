@@ -2,7 +2,7 @@
 
 Every open knot vector is clamped on ``[0, 1]``.  ``N`` data parameters
 ``s_0 = 0 < ... < s_{N-1} = 1`` give ``n = N`` poles (unconstrained) or
-``n = N + 2`` poles (constrained: one end-derivative row at each end, spec §2.2),
+``n = N + 2`` poles (constrained: one end-derivative row at each end, thesis (2.6)-(2.8)),
 so ``n - p - 1`` interior knots are needed:
 
 * ``uniform`` (2.43): ``i / (n - p)``.  May violate Schoenberg-Whitney (singular).
@@ -11,8 +11,9 @@ so ``n - p - 1`` interior knots are needed:
   of them, the unconstrained case drops the first and the last.
 * ``natural`` (2.45)/(2.46), the thesis default: interior knots at data parameters.
   Cubic constrained: ``s_1 .. s_{N-2}`` (2.45); cubic unconstrained:
-  ``s_2 .. s_{N-3}`` (2.46).  **Generalisation to degree p** (documented choice,
-  the classic "not-a-knot" family, identical to scipy's for unconstrained data):
+  ``s_2 .. s_{N-3}`` (2.46).  **Generalisation to degree p**
+  (docs/methods.md#decision-natural-knots-degree, the classic "not-a-knot" family, identical to
+  scipy's for unconstrained data):
   odd ``p`` drops ``h`` more parameters at each end (``h = (p-3)/2`` constrained,
   ``(p-1)/2`` unconstrained); even ``p`` uses the midpoints
   ``(s_j + s_{j+1})/2`` of the intervals ``j = h .. N-2-h`` (``h = (p-2)/2``

@@ -1,13 +1,15 @@
-"""End-derivative magnitudes ``tau_0, tau_M`` of a constrained interpolant (spec §4).
+"""End-derivative magnitudes ``tau_0, tau_M`` of a constrained interpolant (thesis §2.3,
+§3.1.5; docs/methods.md#magnitudes, anchors ``mag-<id>``).
 
 ``C_u(0) = tau_0 t_0`` and ``C_u(1) = tau_M t_M`` with the parameter on [0, 1]:
 
 * ``TCL`` (2.36): total chord length at both ends;
 * ``TAL`` (2.37): total CA arc length (2.23)-(2.24) at both ends;
 * ``FSimp`` (2.38)-(2.39): ``1.2 c_0 / Delta_0`` and ``1.2 c_{M-1} / Delta_{M-1}``;
-* ``Own``: the parameterisation's own end values (3.4)-(3.5) (W family, FSimp,
-  CO = W=0 end values, spec §4); for the point-only methods it is their thesis
-  pairing (Table 4.1a): TCL for ES/CL/Cent/Geom/Harm, TAL for CA.  Custom
+* ``Own``: the parameterisation's own end values (3.4)-(3.5) (W family, FSimp;
+  CO = W=0 end values, docs/methods.md#decision-co-magnitudes); for the point-only
+  methods it is their thesis pairing (Table 4.1a): TCL for ES/CL/Cent/Geom/Harm, TAL
+  for CA.  Custom
   parameters have no own magnitudes (:class:`InputError`);
 * ``FO`` (3.31)-(3.37): force ``C''.t = 0`` at both ends, a 2x2 solve over three
   auxiliary splines ``(tau_0, tau_M) = (c,c), (0,c), (c,0)`` (``c`` = total chord);
@@ -15,7 +17,8 @@
   one 5-column solve (:func:`end_derivative_basis`: the constrained interpolant is
   affine in the end derivatives, (3.33)).
   If FO yields a non-positive magnitude (possible on very short or wild data) the
-  Own (else TCL) values are used instead and a warning is recorded;
+  Own (else TCL) values are used instead and a warning is recorded
+  (docs/methods.md#decision-fo-fallback);
 * ``Custom``: user values.
 """
 import numpy as np
@@ -60,7 +63,7 @@ def end_derivative_basis(system, points):
     coordinate rows) and the
     responses ``(n,)`` to a unit value in the ``C_u(0)`` and ``C_u(1)`` rows, so
     that the interpolant with ``C_u(0) = d0``, ``C_u(1) = d1`` has poles
-    ``PQ + G0 d0 + G1 d1`` (the system is linear; spec §4 FO).
+    ``PQ + G0 d0 + G1 d1`` (the system is linear, thesis (3.33); docs/methods.md#mag-fo).
 
     ``points`` may be a stack ``(B, N, 3)`` of curves sharing the parameters (the
     rows of a surface): still one solve, ``PQ`` is then ``(B, 3, n)``.

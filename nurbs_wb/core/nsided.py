@@ -1,22 +1,23 @@
 """N-sided G1 filling with N bicubic Bézier patches around a common centre
-(thesis §7.3–7.6 and Appendix D; spec §8.2–8.5).
+(thesis §7.3–7.6 and Appendix D; docs/methods.md#fill-nsided).
 
-Assembly convention (spec §8.2, (7.11)): every patch ``k`` has its origin ``P^k_00`` at the
-common centre; patch ``k``'s edge ``v = 0`` (``P^k_{i,0}``, "spoke k") is patch
-``c = k-1``'s edge ``u = 0`` (``P^c_{0,i}``); the outer edges are ``u = 1`` and ``v = 1``.
-``E_k = P^k_10 - P_00`` is the first control leg of spoke ``k``.
+Assembly convention (thesis (7.11), docs/methods.md#fill-nsided-assembly): every patch ``k``
+has its origin ``P^k_00`` at the common centre; patch ``k``'s edge ``v = 0`` (``P^k_{i,0}``,
+"spoke k") is patch ``c = k-1``'s edge ``u = 0`` (``P^c_{0,i}``); the outer edges are ``u = 1``
+and ``v = 1``. ``E_k = P^k_10 - P_00`` is the first control leg of spoke ``k``.
 
-* :func:`g1_nsided` — the G1 algorithm of spec §8.3 on given nets: central tangent plane,
+* :func:`g1_nsided` — the G1 algorithm of thesis §7.5 on given nets: central tangent plane,
   α_k, β_k (γ_k = 0), the cyclic N×N solve for the ``P^k_11`` (O(N), vector right-hand
   sides), the remaining second-row points from (7.14).  For even N the system is singular
   (det = 1 − (−1)^N Πα_k = 0): it is solved when its right-hand side is consistent — always
   so in the C1 special case α = 1, β = γ = 0 — and raises :class:`MethodDomainError`
   otherwise.
-* :func:`initial_patches` / :func:`fill_nsided` — the recipe of spec §8.3 for a hole bounded
-  by N cubic sides: split points, centre, cubic spokes whose first legs lie in one plane and
-  are sized so that α_k = (1 − σ_k)/σ_k, i.e. each side is split at σ* = 1/(1+α_k) and the
-  outer boundary is preserved exactly; bicubic Coons patches.
-* :func:`g2_diagnostic` — the 2N×2N G2 system of spec §8.4: its determinant (0 whenever
+* :func:`initial_patches` / :func:`fill_nsided` — the recipe of
+  docs/methods.md#fill-nsided-initial for a hole bounded by N cubic sides: split points,
+  centre, cubic spokes whose first legs lie in one plane and are sized so that
+  α_k = (1 − σ_k)/σ_k, i.e. each side is split at σ* = 1/(1+α_k) and the outer boundary is preserved
+  exactly; bicubic Coons patches.
+* :func:`g2_diagnostic` — the 2N×2N G2 system of thesis §7.6: its determinant (0 whenever
   Πα = 1) and whether the right-hand side is consistent.
 * :func:`order_boundary_loop`, :func:`fit_cubic_bezier` — input normalisation.
 """
@@ -59,12 +60,12 @@ def _check_nets(nets, tol=1e-9):
     for k in range(N):
         if np.linalg.norm(P[k, 0, 0] - centre) > t:
             raise InputError("patch %d does not start at the common centre P_00 (every patch "
-                             "needs its parametric origin at the centre, spec §8.2)" % k)
+                             "needs its parametric origin at the centre)" % k)
         c = (k - 1) % N
         gap = np.max(np.linalg.norm(P[k, :, 0] - P[c, 0, :], axis=-1))
         if gap > t:
             raise InputError("patch %d's edge v=0 is not patch %d's edge u=0 (gap %.3g): the "
-                             "patches must be ordered around the centre with (7.11) "
+                             "patches must be ordered around the centre with "
                              "P^k_{i,0} = P^(k-1)_{0,i}" % (k, c, gap))
     return P
 
@@ -80,7 +81,7 @@ def spoke_legs(nets):
 
 def central_normal(legs):
     """Unit normal of the central tangent plane: the normalised sum of the unit patch
-    normals ``E_k × E_{k+1}`` at the centre ([D] spec §8.3 step 1)."""
+    normals ``E_k × E_{k+1}`` at the centre (docs/methods.md#decision-nsided-normal)."""
     E = np.asarray(legs, dtype=float)
     cr = np.cross(E, np.roll(E, -1, axis=0))
     length = np.linalg.norm(cr, axis=-1)
@@ -110,7 +111,7 @@ def check_corner_angles(legs, normal, margin_deg=1e-6):
         if not margin_deg < a < 180.0 - margin_deg:
             raise MethodDomainError(
                 "patch %d has a corner angle of %.6g° between S_u and S_v at the centre; the "
-                "N-sided algorithm needs every angle strictly inside (0°, 180°) (spec §8.2): "
+                "N-sided algorithm needs every angle strictly inside (0°, 180°): "
                 "move the centre or the split points so that the spokes fan out in order"
                 % (k, a))
     total = float(np.sum(th))
@@ -125,8 +126,8 @@ def alphas_betas(legs, normal):
     """α_k, β_k of (7.12) ``E_{k+1} = -α_k E_{k-1} + β_k E_k`` (bicubic: n_c/m_c = 1).
 
     ``α_k = (E_k × E_{k+1})·n / (E_{k-1} × E_k)·n``,
-    ``β_k = (E_{k-1} × E_{k+1})·n / (E_{k-1} × E_k)·n`` ([D] spec §8.3 step 2).
-    Πα_k = 1 identically (the product telescopes; spec §10 item 32).
+    ``β_k = (E_{k-1} × E_{k+1})·n / (E_{k-1} × E_k)·n`` (the 2-D decomposition of (7.12)).
+    Πα_k = 1 identically (the product telescopes; docs/thesis_errata.md#erratum-prod-alpha).
     """
     E = np.asarray(legs, dtype=float)
     Em, Ep = np.roll(E, 1, axis=0), np.roll(E, -1, axis=0)
@@ -158,7 +159,7 @@ def _cyclic_forward(alpha, rhs):
 
 
 def solve_cyclic(alpha, rhs, initial=None, tol=1e-9):
-    """Solve ``x_k + α_k x_{k-1 mod N} = rhs_k`` (spec §8.3 step 4) in O(N).
+    """Solve ``x_k + α_k x_{k-1 mod N} = rhs_k`` (thesis §7.5, step 4) in O(N).
 
     Returns ``(x, det, free)``.  When ``det`` = 0 (even N) and the right-hand side is
     consistent, the one-parameter family is resolved by the member closest to ``initial``
@@ -211,7 +212,8 @@ def even_n_error(N, alpha, beta, residual=None):
 
 
 def g1_nsided(nets, normal=None, tol=1e-9):
-    """Apply the G1 algorithm of spec §8.3 (steps 1–6) to N bicubic nets around a centre.
+    """Apply the G1 algorithm of thesis §7.5 (docs/methods.md#fill-nsided-g1) to N bicubic nets
+    around a centre.
 
     Even N: the singular cyclic system is solved (the member of its one-parameter family
     closest to the initial ``P^k_11``) when its right-hand side is consistent, as in the C1
@@ -238,7 +240,7 @@ def g1_nsided(nets, normal=None, tol=1e-9):
     gamma = np.zeros(N)
     det = cyclic_determinant(alpha)
     c1 = _is_c1_case(alpha, beta, 1e-7)
-    # step 4: P^k_11 + alpha_k P^c_11 = R_k (spec §8.3, c = k-1; P^c_{0,j} = P^k_{j,0})
+    # step 4: P^k_11 + alpha_k P^c_11 = R_k (c = k-1; P^c_{0,j} = P^k_{j,0})
     S1, S2, S0 = P[:, 1, 0], P[:, 2, 0], P[:, 0, 0]
     rhs = (alpha[:, None] * S1 + beta[:, None] * (2.0 / 3.0) * (S2 - S1)
            + gamma[:, None] / 3.0 * (S1 - S0) + S1)
@@ -267,22 +269,23 @@ def internal_continuity(nets, samples=33):
 
 
 def kahmann_residuals(nets, alphas, betas, gammas=None):
-    """Residual of (7.14) per spoke (spec §8.6 last item)."""
+    """Residual of (7.14) per spoke (docs/methods.md#continuity-measures)."""
     N = len(nets)
     g = np.zeros(N) if gammas is None else gammas
     return [kahmann_residual(nets[k], nets[(k - 1) % N], alphas[k], betas[k], g[k])
             for k in range(N)]
 
 
-# -- G2 diagnostic (spec §8.4) -----------------------------------------------------------
+# -- G2 diagnostic (thesis §7.6) ---------------------------------------------------------
 
 
 def g2_system(nets, alphas, betas, gammas=None, eta=0.0, sigma=0.0):
-    """The 2N×2N matrix and (2N, 3) right-hand side of the G2 equations of spec §8.4.
+    """The 2N×2N matrix and (2N, 3) right-hand side of the G2 equations of thesis §7.6.
 
     Unknowns ``(P^0_11..P^(N-1)_11, P^0_02..P^(N-1)_02)``; bicubic factors
     ``(n-1)/m = 2/3``, ``n/(m-1) = 3/2``, ``n(n-1)/(m(m-1)) = 1``; the ``−β`` sign of the
-    first block follows the equation, not the printed matrix (spec §10 item 30).
+    first block follows the equation, not the printed matrix
+    (docs/thesis_errata.md#erratum-g2-matrix).
     """
     P = np.asarray(nets, dtype=float)
     N = P.shape[0]
@@ -337,7 +340,7 @@ def _consistency(A, b):
 
 
 def g2_diagnostic(nets, alphas=None, betas=None, eta=0.0, sigma=0.0, tol=1e-9):
-    """Report on the G2 system of spec §8.4 for the given (G1) assembly.
+    """Report on the G2 system of thesis §7.6 for the given (G1) assembly.
 
     The square 2N×2N system (unknowns ``P^k_11``, ``P^k_02``; ``η_k = eta``,
     ``σ_k = sigma``) as in the thesis: its determinant (0 for every N, because Πα = 1), its
@@ -374,7 +377,7 @@ def g2_diagnostic(nets, alphas=None, betas=None, eta=0.0, sigma=0.0, tol=1e-9):
     else:
         msg = ("no G2 solution: the G2 system is singular (det = %.3g, rank %d of %d, since "
                "prod(alpha) = 1) and inconsistent (residual %.3g); the thesis finds the same "
-               "for N = 3, 4, 5 (spec §8.4)" % (det, rank, 2 * N, res))
+               "for N = 3, 4, 5" % (det, rank, 2 * N, res))
     if not consistent:
         msg += ("; with eta_k, sigma_k free the centre equations are %s (a necessary "
                 "condition only)" % ("consistent" if consistent_free else "inconsistent too"))
@@ -516,7 +519,7 @@ def order_boundary_loop(curves, tol=1e-7):
     return order, flipped
 
 
-# -- initial patches (spec §8.3, "Building the N initial patches") ------------------------
+# -- initial patches (docs/methods.md#fill-nsided-initial) ------------------------------
 
 
 def coons_bicubic(v0, u1, v1, u0):
@@ -586,7 +589,7 @@ def _leg_lengths(dirs, normal, alpha_target, ref):
 def default_centre(split_points, normal):
     """Centroid of the split points; for N = 4 the point where the diagonals S_0S_2 and
     S_1S_3 cross (seen along ``normal``; height averaged), which makes opposite spokes
-    collinear — the solvable C1 special case (spec §8.3 step 4)."""
+    collinear — the solvable C1 special case (docs/methods.md#decision-nsided-even)."""
     S = np.asarray(split_points, dtype=float)
     if len(S) != 4:
         return S.mean(axis=0)
@@ -622,11 +625,11 @@ def initial_patches(sides, centre=None, split=None):
     """N initial bicubic patches for a hole bounded by ``sides`` (N cubic control polygons
     in loop order, side k running from corner C_k to C_{k+1}).
 
-    Recipe ([D] spec §8.3): split side k at σ_k (default 0.5) → S_k; centre = centroid of the
-    split points unless given; the central plane ⟂ the loop's Newell normal; spoke k =
-    cubic ``[P00, P00 + ℓ_k d_k, S_k - (S_k - P00)/3, S_k]`` with ``d_k`` the in-plane
-    direction towards S_k and ℓ_k chosen so that α_k = (1-σ_k)/σ_k, i.e. σ_k = 1/(1+α_k)
-    (the split that preserves the outer boundary).  Split parameters with
+    Recipe (docs/methods.md#fill-nsided-initial): split side k at σ_k (default 0.5) → S_k;
+    centre = centroid of the split points unless given; the central plane ⟂ the loop's Newell
+    normal; spoke k = cubic ``[P00, P00 + ℓ_k d_k, S_k - (S_k - P00)/3, S_k]`` with ``d_k`` the
+    in-plane direction towards S_k and ℓ_k chosen so that α_k = (1-σ_k)/σ_k, i.e.
+    σ_k = 1/(1+α_k) (the split that preserves the outer boundary).  Split parameters with
     Π(1-σ)/σ ≠ 1 cannot all be honoured; the nearest consistent set is used (warning).
     Patch k = Coons patch on spoke k, the half-side S_k → C_{k+1}, the half-side
     S_{k+1} → C_{k+1} and spoke k+1.

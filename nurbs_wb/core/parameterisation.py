@@ -1,4 +1,7 @@
-"""Data parameterisations (thesis §2.2 and Ch.3; spec §3), all vectorised over segments.
+"""Data parameterisations (thesis §2.2 and Ch.3), all vectorised over segments.
+
+Each method is described in docs/methods.md (anchors ``param-<id>``, e.g.
+docs/methods.md#param-w1).
 
 ``parameterise(points, method, tangents=None, closed=False, custom=None)`` returns a
 :class:`ParamResult`.  Open data ``Q_0..Q_M`` get ``M + 1`` parameters on [0, 1];
@@ -15,18 +18,20 @@ closed data (``N`` distinct points, the segment ``Q_{N-1} -> Q_0`` included) get
   parameters by the C1 rule (2.32)/(3.3) and the own end magnitudes (3.4)-(3.5);
 * ``Custom``: user parameters, affinely normalised to [0, 1].
 
-Caps (spec §3.2, §10 item 7): ``W0`` clamps ``x, y`` to ``>= 0.5`` and keeps ``z``;
+Caps (docs/methods.md#decision-caps-60): ``W0`` clamps ``x, y`` to ``>= 0.5`` and keeps ``z``;
 ``W0RP``, ``W0RC``, ``W2c`` cap ``theta, phi`` at 60 deg; ``W2b`` clamps the dot
 products at 0.5; ``W1`` and ``W2a`` have no cap.
 
-Domain behaviour (documented choice): any method that yields a non-positive or
+Domain behaviour (docs/methods.md#decision-domain-errors): any method that yields a non-positive or
 non-real ``a_k``/``b_k`` raises :class:`MethodDomainError` naming the segment and its
 angles.  In particular ``W2a`` raises where ``25x^2y^2 - 16xyz < 0`` (no real
 solution, e.g. equal tangents beyond 36.9 deg); use ``W2b``, ``W2c`` or ``W1``
-there.  ``W1`` raises if ``phi >= 90 deg`` (``y <= 0``: (3.22) gives no ``b > 0``);
+there.  ``W1`` raises if ``phi >= 90 deg`` (``y <= 0``: (3.22) gives no ``b > 0``,
+docs/methods.md#decision-w1-domain);
 ``CO`` raises where ``d_k.e_k <= 0`` or ``d_{k+1}.e_k <= 0`` (Table 3.2).
 Closed W/CO curves apply the rule (3.3) cyclically from segment 0 (C1 consistency at
-the seam segment is not imposed; the spline itself is C2 there).
+the seam segment is not imposed; the spline itself is C2 there;
+docs/methods.md#decision-closed-curves).
 """
 from dataclasses import dataclass, field
 from typing import List, Optional
@@ -41,7 +46,8 @@ PARAMETERISATIONS = ("ES", "CL", "Cent", "Geom", "Harm", "CA", "FSimp", "W0", "W
 TANGENT_METHODS_NEEDED = ("FSimp", "W0", "W0RP", "W0RC", "W1", "W2a", "W2b", "W2c")
 SEGMENT_METHODS = TANGENT_METHODS_NEEDED
 BLOCK = 16384                           # elements per block of the vectorised kernels
-CA_DELTA = 0.0002                       # rad, collinearity guard of CA (spec §3.1)
+#: rad, CA's collinearity guard (docs/methods.md#decision-ca-collinearity)
+CA_DELTA = 0.0002
 _CAP = np.pi / 3.0                      # the 60 deg cap
 
 
@@ -229,9 +235,9 @@ def segment_magnitudes(method, c, x, y, z):
             a = 8.0 * c / (np.cos(th) * root)
             b = 8.0 * c / (np.cos(ph) * root)
     elif method == "W1":                                        # (3.22)-(3.24)
-        _require(y > 0, "W1", c, x, y, "phi >= 90 deg gives no positive b (3.22): the "
-                 "tangent turns by 90 deg or more along this chord; add points there, or "
-                 "use a point-only parameterisation (CL, Cent, CA)")
+        _require(y > 0, "W1", c, x, y, "phi >= 90 deg: the end tangent makes 90 deg or more "
+                 "with the chord, so no positive magnitude exists; add points there, or use a "
+                 "point-only parameterisation (CL, Cent, CA)")
         alpha = w1_root(x, y)
         a = alpha * c
         b = (2.0 - alpha * alpha) * c / y
@@ -410,7 +416,8 @@ def parameterise(points, method, tangents=None, closed=False, custom=None, chord
     """Parameters of ``points`` ((N, 3), validated by the caller) by ``method``.
 
     ``tangents``: unit tangents (N, 3), required by FSimp/W*; for CO they (or, if
-    None, circle estimates) give the own end magnitudes (W=0 end values, spec §4).
+    None, circle estimates) give the own end magnitudes (W=0 end values,
+    docs/methods.md#decision-co-magnitudes).
     Own end magnitudes are returned for open curves only.
 
     ``points`` may be a stack ``(B, N, 3)`` of curves with the same point count (and
@@ -467,7 +474,9 @@ def _parameterise_each(Q, method, tangents, closed, custom):
 
 
 def _co_own(Q, params, tangents):
-    """CO's own end magnitudes: W=0 end values with circle-derived tangents (spec §4 [D]).
+    """CO's own end magnitudes: W=0 end values with circle-derived tangents.
+
+    The thesis does not define them (docs/methods.md#decision-co-magnitudes).
 
     Uses ``tangents`` (the ones in use) or, if None, the circle tangents of the first
     and last three points.  Only the two end segments are evaluated.

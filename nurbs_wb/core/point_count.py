@@ -1,4 +1,5 @@
-"""Number of data points (thesis §5.5, spec §6.6) and resampling of a curve source.
+"""Number of data points (thesis §5.5; docs/methods.md#point-count) and resampling of a
+curve source.
 
 * :func:`winding_rule_count` — the thesis rule (5.12) ``N = 1 + int(5ω/π)`` (one
   extra point per 36° of winding; ``factor=6`` gives Cripps–Lockyer (5.11)),
@@ -21,7 +22,8 @@ from nurbs_wb.core.spacing import space_points
 from nurbs_wb.errors import InputError, MethodDomainError, NurbsError
 
 #: ω within this many degrees below a multiple of 180°/factor counts as reaching it
-#: (the thesis treats the Table 5.3 winding 179.97° as 180°, spec §10 item 18).
+#: (the thesis treats the Table 5.3 winding 179.97° as 180°,
+#: docs/methods.md#decision-winding-tolerance).
 ANGLE_TOLERANCE_DEG = 0.05
 
 
@@ -43,7 +45,8 @@ def count_for_winding(omega, factor=5, angle_tol_deg=ANGLE_TOLERANCE_DEG):
 
 def winding_rule_count(source, factor=5, extra_per_section=False,
                        angle_tol_deg=ANGLE_TOLERANCE_DEG, minimum=2):
-    """Point count from the winding rule (5.12), per convex section (spec §6.6)."""
+    """Point count from the winding rule (5.12), per convex section
+    (docs/methods.md#point-count-winding)."""
     w = np.abs(np.asarray(source.section_windings(), float))
     counts = [count_for_winding(x, factor, angle_tol_deg) + (1 if extra_per_section else 0)
               for x in w]
@@ -101,7 +104,7 @@ def resample(source, n, spacing="cpd", parameterisation="W1", magnitudes="FO",
                               positional=pos, normal=normal)
         if not cur.rho > 0:
             cur = None
-            warnings.append("the source is straight: the relative curvature error (4.9) "
+            warnings.append("the source is straight: the relative curvature error "
                             "is undefined")
     return Resampled(n=n, spacing=sp, curve=curve, build=build, positional=pos,
                      curvature=cur, warnings=warnings)

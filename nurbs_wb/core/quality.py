@@ -6,7 +6,7 @@ Pure numpy.  The true curve is a *curve source* (duck type): ``length``,
 planar curves).  The interpolant is a core :class:`~nurbs_wb.core.bspline.BSplineCurve`
 (anything with ``evaluate``, ``derivatives(u, order)``, ``domain`` works).
 
-Positional error (spec §5.4, thesis (4.1)-(4.7))
+Positional error (thesis (4.1)-(4.7), docs/methods.md#quality-positional)
     Every span ``[s_k, s_{k+1}]`` of the interpolant gets a table of ``T`` local parameters
     ``t_i`` whose normalised cumulative chord length equals ``mu_i = i/(T-1)`` (a geometric,
     i.e. arc-length, parameterisation of the span).  The default ``method="iteration"`` is
@@ -15,11 +15,11 @@ Positional error (spec §5.4, thesis (4.1)-(4.7))
     If it fails to converge (it can diverge when the speed varies by more than a factor 2
     inside a span) the dense inversion is used instead and ``method`` says so.
     ``method="dense"`` inverts the cumulative chord length of a 16x denser sampling by
-    linear interpolation (spec §5.4 item 4: same numbers).  The error of span ``k`` is
+    linear interpolation (the same maxima as the iteration; tested).  The error of span ``k`` is
     ``max_i || G(xi_k + mu_i (xi_{k+1} - xi_k)) - C(s_k + t_i Delta_k) ||`` (4.7); it is
     zero at the data points by construction.
 
-Curvature error (thesis (4.9), spec §10 item 15)
+Curvature error (thesis (4.9), docs/methods.md#decision-curvature-guard)
     ``r = 100 |kappa_act - kappa_true| / |kappa_true|`` (%) at the same samples, with the
     inflection guard of O'Neill/Ma: where ``|kappa_true| < rho`` the denominator is
     replaced by ``(rho + |kappa_true|)/2``, ``rho = rho_fraction * max |kappa_true|`` (true

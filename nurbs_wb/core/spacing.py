@@ -1,11 +1,12 @@
-"""Spacing of data points on a curve source (thesis Chapter 5, spec §6).
+"""Spacing of data points on a curve source (thesis Chapter 5; docs/methods.md#spacing,
+anchors ``spacing-<id>``).
 
 ``space_points(source, n, method)`` places ``n`` points on a
 :class:`~nurbs_wb.core.curve_source.CurveSource` with fixed end points:
 
 * ``distance`` (5.3): equal arc-length steps ξ_k = k ξ_total/(N−1);
 * ``angle`` (5.4): equal steps of the cumulative *absolute* turning ω (monotone
-  through inflections, spec §6 [D]);
+  through inflections, docs/methods.md#decision-absolute-winding);
 * ``weighted`` (5.5): ξ_k = ⅓ ξ_k^distance + ⅔ ξ_k^angle;
 * ``mia`` (5.6): maximum inscribed area — at every interior point the tangent is
   parallel to the chord of its neighbours; strictly convex planar curves only
@@ -14,20 +15,21 @@
   weighted spacing; fallback: red–black Gauss–Seidel with a bracketed root per
   point, polished by a Newton-type solve of the whole system;
 * ``cpd`` (5.7)–(5.9): constant projected distance — d_k + e_k equal on all N−1
-  spans, with d_k = |c_k × t_{k+1}|, e_k = |c_k × t_k|, c_k = Q_{k+1} − Q_k (spec
-  §10 item 21); Newton on the N−2 equations g_k − g_{k+1} = 0 for all interior
-  points at once (tridiagonal Jacobian from analytic derivatives, dt/du = κ n |C'|;
+  spans, with d_k = |c_k × t_{k+1}|, e_k = |c_k × t_k|, c_k = Q_{k+1} − Q_k
+  (docs/thesis_errata.md#erratum-cpd-range); Newton on the N−2 equations
+  g_k − g_{k+1} = 0 for all interior points at once (tridiagonal Jacobian from analytic derivatives, dt/du = κ n |C'|;
   damped, gaps kept positive) from equal steps of ∫√|κ| (then from the weighted
   spacing); fallback: shooting from ξ_0 = 0 for a trial D (first crossing of
   g(ξ_k, ξ) = D), bisection on D over many trial values at once until the last
   span also equals D.  A Newton solution is used only if it is the shooting one
   (first crossings), unless shooting fails;
 * ``icpd``: CPD where a span containing an inflection uses the end point and
-  tangent reflected in the tangent line at the inflection (spec §6.4); equal to
+  tangent reflected in the tangent line at the inflection (docs/methods.md#spacing-icpd); equal to
   CPD on non-inflecting curves.
 
 For a :class:`~nurbs_wb.core.curve_source.PointString` the continuous solution
-is snapped to the nearest given samples (distinct; spec §6.5 test 3), and the
+is snapped to the nearest given samples (distinct; thesis §5.4.3,
+docs/methods.md#decision-point-string), and the
 points and tangents are those of the samples.
 
 The solvers run on the source's native parameter where it has one (no arc
@@ -227,7 +229,7 @@ def mia_residuals(points, tangents):
 
 
 def _reflections(source, nat):
-    """(u_f, F, b) per inflection: tangent-line reflection data (ICPD, spec §6.4)."""
+    """(u_f, F, b) per inflection: tangent-line reflection data (ICPD)."""
     if source.normal is None:
         return []
     out = []
@@ -249,7 +251,7 @@ def _g(Ps, Ts, us, Pe, Te, ue, refl):
 
 def _reflect_ends(us, ue, vectors, points, refl):
     """ICPD: reflect the span end data in the tangent line of each inflection inside
-    the span (farthest first, spec §6.4).  ``points`` are reflected about ``F``,
+    the span (farthest first, docs/methods.md#spacing-icpd).  ``points`` are reflected about ``F``,
     ``vectors`` (tangents and derivatives) by the linear part only."""
     if not refl:
         return points, vectors
@@ -455,7 +457,7 @@ def _check_convex(source):
     if infl.size:
         raise MethodDomainError(
             "MIA spacing needs a strictly convex curve, but this curve inflects at "
-            "xi = %s (of length %.6g): use 'cpd' or 'icpd' (thesis §5.3.2)"
+            "xi = %s (of length %.6g): use 'cpd' or 'icpd'"
             % (", ".join("%.6g" % x for x in infl), source.length))
     k = source.curvature_at_length(np.linspace(0.0, source.length, 2049))
     kmax = np.max(np.abs(k))

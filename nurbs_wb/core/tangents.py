@@ -1,4 +1,4 @@
-"""Unit tangent estimates for point-only data (spec §3.2 "Tangent directions", [D]).
+"""Unit tangent estimates for point-only data (docs/methods.md#decision-tangent-estimation).
 
 The thesis samples tangents from the true geometry; for point-only input the W and
 Farin methods need one at every point, so two classic estimators are offered:

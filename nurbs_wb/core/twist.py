@@ -14,8 +14,8 @@ Methods (:data:`TWIST_METHODS`):
   ``C_{u'v'} = c_1'(a) - c_0'(a) + d_1'(b) - d_0'(b) - (P00 - P10 - P01 + P11)``
   and ``c'`` = Δu·S_u, ``d'`` = Δv·S_v are the supplied cross-boundary
   derivatives, so ``S_uv[A] = C_{u'v'} / (Δu Δv)``.
-* ``bessel`` (Barnhill et al. 1988).  Reading used here [D]: each bilinear patch
-  of the data grid has the constant twist
+* ``bessel`` (Barnhill et al. 1988).  Reading used here (docs/methods.md#twist-bessel):
+  each bilinear patch of the data grid has the constant twist
   ``τ_ij = (Q_{i+1,j+1} - Q_{i+1,j} - Q_{i,j+1} + Q_ij) / (Δs_i Δt_j)``, attached to
   its parametric centre; the vertex twist is the tensor-product linear
   interpolation of the two nearest centres in each direction - at a corner this
@@ -23,7 +23,7 @@ Methods (:data:`TWIST_METHODS`):
   twist analogue of the Bessel end tangent, the derivative of the parabola through
   three points).  It uses only the points and is exact for biquadratic data.  With
   a single span in a direction, that direction uses the one patch.
-* ``improved`` (thesis §6.1, spec §7.4, **exact option (ii)**).  The corner
+* ``improved`` (thesis §6.1; docs/methods.md#decision-twist-sign).  The corner
   sub-patch mid-point ``B_c`` is affine in the four twists with *scalar*
   coefficients: ``B_c(x) = B0_c + sum_c' G_cc' x_c'`` (``B0`` = zero-twist surface,
   ``G`` = 4×4 scalar influence matrix).  Hypothesis (6.1),
@@ -31,13 +31,15 @@ Methods (:data:`TWIST_METHODS`):
   the Coons mid-point ``C_c`` given the other corners' improved twists, gives for
   each corner ``λ x_c - (1-λ) sum_{c'≠c} (G_cc'/G_cc) x_c' = T_A,c - (1-λ)(C_c - B0_c)/G_cc``
   - a 4×4 system with vector right-hand sides.  The thesis's norm ratio (6.3)
-  loses the sign of ``1/G_cc`` (negative at corners (1,0) and (0,1), typo 25) and
+  loses the sign of ``1/G_cc`` (negative at corners (1,0) and (0,1),
+  docs/thesis_errata.md#erratum-twist-gamma-sign) and
   is not used.  ``λ = λ_s`` (6.18) for ``s`` spans, or the limit (6.21).
 
-``λ`` for ``s_u ≠ s_v`` spans [D]: following the derivation of (6.13)-(6.18),
+``λ`` for ``s_u ≠ s_v`` spans (docs/methods.md#decision-twist-lambda-rectangular):
+following the derivation of (6.13)-(6.18),
 ``λ = 1 - (1+α_u)(1+α_v)/4`` with ``α_s = 1/(4 - f_s)`` (the inner-vertex
 propagation ratio of (6.15)); for ``s_u = s_v`` this is exactly (6.18).  When
-both directions have one span, Improved ≡ Adini (spec §7.4).
+both directions have one span, Improved ≡ Adini.
 """
 from fractions import Fraction
 import math
@@ -106,7 +108,7 @@ def lambda_s(s, exact=False):
 
 
 def _alpha(s):
-    """Propagation ratio ``1/(4 - f_s)`` of (6.15) (0 for a single span [D])."""
+    """Propagation ratio ``1/(4 - f_s)`` of (6.15) (0 for a single span)."""
     if s == math.inf:
         return 1.0 / (4.0 - F_LIMIT)
     if s < 2:
@@ -190,7 +192,8 @@ def coons_midpoints(Q, s, t, iso_point):
     """Mid-points (4, 3) of the bilinearly blended Coons patches on the corner sub-patches.
 
     ``iso_point(u, v)`` evaluates the (any-twist) interpolant on data iso-curves,
-    which do not depend on the twists (spec §2.4): ``C(½,½) = ½ (c_0 + c_1 + d_0 + d_1)(½)
+    which do not depend on the twists (docs/methods.md#twists):
+    ``C(½,½) = ½ (c_0 + c_1 + d_0 + d_1)(½)
     - ¼ (P00 + P10 + P01 + P11)`` (2.49).
     """
     R, C = Q.shape[:2]
@@ -209,7 +212,8 @@ def coons_midpoints(Q, s, t, iso_point):
 
 
 def improved_twists(adini, coons_mid, zero_mid, influence, lam):
-    """Improved twists (4, 3): the exact 4×4 scalar-influence system (spec §7.4 (ii)).
+    """Improved twists (4, 3): the exact 4×4 scalar-influence system
+    (docs/methods.md#decision-twist-sign).
 
     ``adini`` (4, 3) Adini twists; ``coons_mid`` (4, 3) Coons mid-points ``C_c``;
     ``zero_mid`` (4, 3) corner mid-points ``B0_c`` of the zero-twist surface;

@@ -4,7 +4,7 @@ from nurbs_wb.studies.chapter7 import boundary_feature
 
 def build(doc, out_dir):
     from nurbs_wb.features.nsided_fill import make_nsided_fill
-    lines = ["N-sided G1 fills (thesis Ch. 7, Kahmann re-oriented G1, spec 8.3):"]
+    lines = ["N-sided G1 fills (thesis §7.5, Kahmann's re-oriented G1):"]
     group = doc.addObject("App::DocumentObjectGroup", "NSidedFillDemo")
     for i, n in enumerate((3, 5, 7)):
         boundary = boundary_feature(doc, n, name="FillBoundary%d" % n)

@@ -1,4 +1,4 @@
-"""Quality analysis of an interpolated edge against a reference edge (issue 7 item 7).
+"""Quality analysis of an interpolated edge against a reference edge (docs/methods.md#quality).
 
 ``analyse_edge`` measures a B-spline edge with the thesis measures of
 :mod:`nurbs_wb.core.quality` ((4.1)-(4.9)) against a reference curve, which is either a

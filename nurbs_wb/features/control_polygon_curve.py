@@ -1,13 +1,14 @@
 """Control-polygon curve: one set of control points, a Bézier / B-spline / NURBS switch.
 
-The teaching object of the course report (sections 2, 4, 5): the same control points give a
-native ``Part.BezierCurve`` (degree = points - 1, global control), a clamped or unclamped
-``Part.BSplineCurve`` of any degree (local control) or a rational ``Part.BSplineCurve``
-(weights), so editing one point shows local versus global behaviour.  Optionally the de
-Casteljau construction at a parameter ``t`` (Bézier type; de Boor's construction for the
-B-spline and NURBS types, ``t`` scaled to the domain) is added to the shape as extra edges
-(one polyline per level) and a vertex at ``C(t)``; the curve is always the first edge.
-The Bézier type also outputs the subdivision at ``t`` (``LeftPoles``, ``RightPoles``).
+The teaching object of the course report (docs/methods.md#control-polygon): the same control
+points give a native ``Part.BezierCurve`` (degree = points - 1, global control), a clamped or
+unclamped ``Part.BSplineCurve`` of any degree (local control) or a rational
+``Part.BSplineCurve`` (weights), so editing one point shows local versus global behaviour.
+Optionally the de Casteljau construction at a parameter ``t`` (Bézier type; de Boor's
+construction for the B-spline and NURBS types, ``t`` scaled to the domain) is added to the
+shape as extra edges (one polyline per level) and a vertex at ``C(t)``; the curve is always the
+first edge. The Bézier type also outputs the subdivision at ``t`` (``LeftPoles``,
+``RightPoles``).
 
 Control points come from the ``Points`` vector list or, when ``Source`` links objects, from
 those (sketch vertices, Points objects, wires -- :func:`nurbs_wb.fc.points.points_from_links`).

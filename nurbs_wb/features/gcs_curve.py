@@ -1,4 +1,5 @@
-"""Parametric Generalised Cornu Spiral (spec §5.3) as a native B-spline edge.
+"""Parametric Generalised Cornu Spiral (thesis §4.2, docs/methods.md#gcs) as a native B-spline
+edge.
 
 The shape is a cubic ``Part.BSplineCurve`` interpolating the exact spiral
 (:class:`nurbs_wb.core.gcs.GCS`) at equal arc-length steps with the exact end

@@ -1,4 +1,5 @@
-"""Interpolated curve: a parametric ``Part::FeaturePython`` (thesis Ch.2-3, spec §2-§4).
+"""Interpolated curve: a parametric ``Part::FeaturePython`` (thesis Ch.2-3;
+docs/methods.md#interpolation).
 
 Source of the data points (the first non-empty one is used):
 

@@ -1,12 +1,13 @@
 """Parametric N-sided fill: N G1-joined bicubic Bézier patches in an N-sided hole
-(thesis Ch. 7; spec §8.2–8.4; core :func:`nurbs_wb.core.nsided.fill_nsided`).
+(thesis Ch. 7; docs/methods.md#fill-nsided; core :func:`nurbs_wb.core.nsided.fill_nsided`).
 
 Input: N boundary edges forming a closed loop (any order and orientation).  Options: a
 custom centre, split parameters (one per edge, along the edge's own direction; empty = 0.5).
 Output: a sewn shell of N ``Part.BezierSurface`` faces and read-only measurements: α_k, β_k,
 the determinant of the cyclic system, C0 gap / G1 angle / normal-curvature mismatch on every
 internal (spoke) edge, the deviation of every boundary edge of the fill from its source edge
-(cubic approximation + construction, measured by OCC), and the G2 diagnostic of spec §8.4.
+(cubic approximation + construction, measured by OCC), and the G2 diagnostic
+(docs/methods.md#fill-g2-diagnostic).
 """
 import numpy as np
 import Part
@@ -105,7 +106,7 @@ PROPERTIES = (
      "Split parameters used (per edge; sigma = 1/(1+alpha))"),
     ("App::PropertyVector", "UsedCentre", "Result", "Centre used"),
     ("App::PropertyString", "G2Diagnostic", "Result",
-     "Whether a G2 assembly exists (spec §8.4)"),
+     "Whether a G2 assembly exists (thesis §7.6)"),
     ("App::PropertyStringList", "Warnings", "Result", "Notes from the fill"),
 )
 

@@ -1,4 +1,5 @@
-"""NURBS curves from data, conics and exact circles as parametric objects (report section 5).
+"""NURBS curves from data, conics and exact circles as parametric objects (the course
+report's NURBS curves; docs/methods.md#conics, docs/methods.md#circle).
 
 * :class:`NurbsCurve`: poles + weights + flat knot vector + degree, validated by the core
   (:class:`nurbs_wb.core.bspline.BSplineCurve`), shown as a native rational

@@ -10,7 +10,7 @@ from nurbs_wb.errors import NurbsError
 from nurbs_wb.gui.command_base import (Command, ask_open_file, create_in_transaction,
                                       report_error, selection_links)
 
-#: the report's local-control example (section 4)
+#: the course report's local-control example (docs/methods.md#control-polygon)
 DEFAULT_POLYGON = [(3, 4, 0), (5, 3, 0), (7, 2, 0), (4, -5, 0), (-3, 3, 0), (1, 1, 0)]
 
 

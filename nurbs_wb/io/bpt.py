@@ -1,6 +1,6 @@
 """Newell-format Bézier patch files (``.bpt``, the Utah teapot's format).
 
-Layout (teapot spec section 6)::
+Layout (docs/methods.md#bpt-format)::
 
     <patch count>
     i1,i2,...,i16          one line per patch: one-based vertex indices, row-major 4x4

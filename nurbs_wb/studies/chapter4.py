@@ -1,8 +1,9 @@
-"""Thesis Chapter 4: numerical testing of the parameterisations (spec §5).
+"""Thesis Chapter 4: numerical testing of the parameterisations.
 
-Cases (spec §5.2): 1 = 6 points evenly on the unit semicircle (4.10); 2 = 6 points on the
-semicircle with exponentially growing spacing (4.12); 4 = 10 points on the inflecting GCS
-S=10, r=2, κ0=0.4, κ1=−0.4, spaced by CPD (spec §6.4; the thesis does not give the points).
+Cases (docs/methods.md#study-chapter4): 1 = 6 points evenly on the unit semicircle (4.10);
+2 = 6 points on the semicircle with exponentially growing spacing (4.12); 4 = 10 points on
+the inflecting GCS S=10, r=2, κ0=0.4, κ1=−0.4, spaced by CPD (the thesis does not give the
+points, docs/methods.md#decision-study-case4-points).
 Case 3 is not reproducible (its GCS is not given) and is omitted.
 
 Every row of Tables 4.1a/4.1b: each parameterisation with its own magnitude method, each W
@@ -33,7 +34,7 @@ ROWS = (
     + [("CO", "Own")]
 )
 
-#: Parameterisations that use the tangent at every data point (spec §3.2).
+#: Parameterisations that use the tangent at every data point (docs/methods.md#param-c1-rule).
 NEEDS_TANGENTS = ("W0", "W0RP", "W0RC", "W1", "W2a", "W2b", "W2c")
 
 CASES = (1, 2, 4)
@@ -41,21 +42,22 @@ CURVATURE_VARIANT = "unsigned-denominator"
 
 #: Where this study departs from (or has to guess) the thesis's method.
 DEPARTURES = (
-    "Case 3 is omitted: its GCS parameters and points are not in the text (spec §10.16).",
-    "Case 4 points are placed by CPD (spec §5.2 reading); the thesis does not list them, so "
-    "its numbers are reproducible only approximately.",
+    "Case 3 is omitted: its GCS parameters and points are not in the text "
+    "(docs/thesis_errata.md#erratum-missing-case-data).",
+    "Case 4 points are placed by CPD (docs/methods.md#decision-study-case4-points); the thesis "
+    "does not list them, so its numbers are reproducible only approximately.",
     "CO's own end magnitudes are undefined in the thesis (Table 4.1b '(CO)'); the core uses "
-    "the W=0 end values with circle-derived tangents (spec §4 [D]); the interpolated end "
-    "tangent directions are still the exact ones. On circle data this equals W=0.",
+    "the W=0 end values with circle-derived tangents (docs/methods.md#decision-co-magnitudes); "
+    "the interpolated end tangent directions are still the exact ones. On circle data this "
+    "equals W=0.",
     "Curvature error (4.9): unsigned curvature, inflection guard (rho+|k|)/2 on the "
-    "denominator only, rho = 0.05 max|k_true| of the true curve (spec §10.15 leaves this "
-    "open); the JSON also gives the other variants. The spec quotes ~28 % for the "
-    "thesis's case-4 curvature column; no variant reproduces it (here 31-52 %, as the spec "
-    "author found).",
+    "denominator only, rho = 0.05 max|k_true| of the true curve (the thesis leaves this "
+    "open, docs/methods.md#decision-curvature-guard); the JSON also gives the other variants. "
+    "No variant reproduces the thesis's case-4 curvature column of about 28 % (here 31-52 %).",
     "Positional error: the thesis iteration (4.4)-(4.6) with T=129 and tol 1e-4 (chord-based "
     "geometric parameterisation of each span), for all spans at once; the dense inversion "
     "and T=257 change the maxima by < 2e-4 relative.",
-    "The spec gives no numeric values of Tables 4.2-4.5, so the numbers are checked only "
+    "Tables 4.2-4.5 are not compared number by number here: the numbers are checked only "
     "against identities (equal methods give equal rows) and the Chapter 4 conclusion (W=0 "
     "and W=1 beat CL on positional error in every case).",
     "Tangents: exact tangents of the true curve at every data point for the W methods; the "
@@ -74,7 +76,7 @@ class CaseData:
 
 
 def case_data(number):
-    """The data of case 1, 2 or 4 (spec §5.2)."""
+    """The data of case 1, 2 or 4 (docs/methods.md#study-chapter4)."""
     from nurbs_wb.core.curve_source import CircleArc
     k = np.arange(6)
     if number == 1:

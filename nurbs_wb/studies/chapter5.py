@@ -1,4 +1,4 @@
-"""Thesis Chapter 5: spacing and number of data points (spec §6.5, §6.6).
+"""Thesis Chapter 5: spacing and number of data points (docs/methods.md#study-chapter5).
 
 Experiments (all interpolated with W1 + FO, exact unit tangents at the points,
 constrained cubic, natural knots; errors from :mod:`nurbs_wb.core.quality`:
@@ -13,9 +13,11 @@ positional error (4.1)-(4.7), T = 129, and relative curvature error (4.9)):
   string; tangents (1, y') from the analytic derivative); errors against the
   analytic curve, at the analytic arc lengths of the chosen samples;
 * Table 5.3 — GCS S=3.141, r=1, κ0=1, κ1 ∈ {0.1, …, 2.0}: N from the rule (5.12)
-  and N−1 (and the thesis's N where it differs, spec §10 item 18), CPD spacing.
+  and N−1 (and the thesis's N where it differs,
+  docs/thesis_errata.md#erratum-table-5-4), CPD spacing.
 
-The thesis gives the spacing results only as figures (spec §10 item 17), so the
+The thesis gives the spacing results only as figures
+(docs/thesis_errata.md#erratum-ch5-figures-only), so the
 numbers here are measurements, not reproductions.
 
 Run ``/usr/bin/python3 -m nurbs_wb.studies.chapter5 [--json]``.
@@ -33,7 +35,8 @@ from nurbs_wb.errors import NurbsError
 TABLE_5_1 = (1.393465, -0.952602, 0.000002, 20.587628)
 TABLE_5_2 = (24.0, -0.58, 0.16, -0.65)
 TABLE_5_3_K1 = (0.1, 0.3, 0.5, 0.7, 1.0, 1.4, 2.0)
-#: N column of the thesis's table where it differs from (5.12) (spec §10 item 18).
+#: N column of the thesis's table where it differs from (5.12)
+#: (docs/thesis_errata.md#erratum-table-5-4).
 TABLE_5_3_THESIS_N = {0.3: 4, 0.5: 5}
 METHODS = ("distance", "angle", "weighted", "mia", "cpd", "icpd")
 CURVATURE_VARIANT = "unsigned-denominator"
@@ -271,8 +274,9 @@ def report_section(out_dir):
     parts.append("<h3>%s</h3>" % TITLES["table_5_3"])
     parts.append(_html_table_5_3(run_table_5_3()))
     parts.append("<p>(5.12) with the 179.97&deg; winding counted as 180&deg;; the thesis "
-                 "lists N=4 and 5 for &kappa;1=0.3 and 0.5 where (5.12) gives 3 and 4 (spec "
-                 "&sect;10 item 18), so those counts are measured too.</p>")
+                 "lists N=4 and 5 for &kappa;1=0.3 and 0.5 where (5.12) gives 3 and 4 "
+                 "(docs/thesis_errata.md#erratum-table-5-4), so those counts are measured "
+                 "too.</p>")
     return {"title": "Chapter 5: spacing and number of data points",
             "html": "\n".join(parts)}
 

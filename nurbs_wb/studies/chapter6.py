@@ -1,7 +1,7 @@
-"""Thesis Chapter 6: twist-vector estimation on four primitives (spec §7.6).
+"""Thesis Chapter 6: twist-vector estimation on four primitives (docs/methods.md#study-chapter6).
 
 Set-up (thesis §6.4; the dimensions and configurations are only in the missing
-figures 6.6/6.7, so the ones below are this study's own, [D]):
+figures 6.6/6.7, so the ones below are this study's own):
 
 * primitives, metres: cylinder (r = 1, quarter turn, height 2); cone (half-angle
   30°, radii 0.5 .. 1.65, quarter turn); sphere (R = 1, longitude 0..90°,

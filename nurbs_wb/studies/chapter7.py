@@ -1,7 +1,8 @@
-"""Thesis Chapter 7 study: N-sided G1 fills (spec §8.2–8.6), and our fill side by side with
+"""Thesis Chapter 7 study: N-sided G1 fills (docs/methods.md#study-chapter7), and our fill side
+by side with
 FreeCAD's own Surface Filling (``Surface::Filling``, OCC ``BRepFill_Filling`` / GeomPlate).
 
-Part A (core only) reproduces the spec's test of the G1 algorithm: a regular N-gon whose
+Part A (core only) tests the G1 algorithm of thesis §7.5 on a regular N-gon whose
 patches are lifted by ``z = 0.3x² − 0.2y² + 0.15xy + 0.1x`` with random interior
 perturbations and non-planar first spoke legs; maximum normal angle across the internal edges
 before and after, Πα, det, and the G2 diagnostic; even N reports the singular system.
@@ -51,11 +52,11 @@ def _ensure_freecad():
     return FreeCAD
 
 
-# -- part A: the G1 algorithm on the spec's test assembly -------------------------------
+# -- part A: the G1 algorithm on a lifted regular N-gon -----------------------------------
 
 
 def lift(p):
-    """``z = 0.3x² − 0.2y² + 0.15xy + 0.1x`` (spec §8.3 [R])."""
+    """``z = 0.3x² − 0.2y² + 0.15xy + 0.1x``: the lift of the test assembly."""
     x, y = p[..., 0], p[..., 1]
     return np.stack([x, y, 0.3 * x ** 2 - 0.2 * y ** 2 + 0.15 * x * y + 0.1 * x], -1)
 
@@ -383,11 +384,11 @@ def report_section(out_dir):
           "%.1e" % (r["prod_alpha"] - 1), "%.3g" % r["det"], "%.2e" % r["kahmann"],
           r["error"] or r["g2"]] for r in g1])
     parts = [
-        "<p>G1 algorithm of thesis §7.5 (spec §8.3) on a regular N-gon lifted by "
-        "z = 0.3x&sup2; &minus; 0.2y&sup2; + 0.15xy + 0.1x with random interior perturbations "
-        "and non-planar first spoke legs. The spec's re-implementation reports 14&ndash;31&deg; "
-        "before and &le;1.2e-6&deg; after for N = 3, 5, 7, det = 2 for odd N and a singular "
-        "system for even N.</p>", g1_table,
+        "<p>G1 algorithm of thesis §7.5 (docs/methods.md#fill-nsided-g1) on a regular N-gon "
+        "lifted by z = 0.3x&sup2; &minus; 0.2y&sup2; + 0.15xy + 0.1x with random interior "
+        "perturbations and non-planar first spoke legs. Expected: for odd N the normal "
+        "mismatch drops to round-off and det = 2; for even N the system is singular "
+        "(det = 0, docs/thesis_errata.md#erratum-prod-alpha).</p>", g1_table,
         "<p><img src='%s'></p>" % _plot(g1, out_dir)]
     try:
         rows = comparison_rows()
@@ -412,7 +413,7 @@ def report_section(out_dir):
 
 
 def main(argv=None):
-    print("Chapter 7 - G1 algorithm on the spec's test assembly")
+    print("Chapter 7 - G1 algorithm on a lifted regular N-gon")
     print(format_g1_rows(g1_algorithm_rows()))
     print()
     print("Chapter 7 - our N-sided fill vs FreeCAD Surface Filling (same boundaries)")

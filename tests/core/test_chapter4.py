@@ -45,7 +45,7 @@ def test_case1_identities(results):
     r = results[1]
     for p in ("CL", "Cent", "Geom", "Harm"):           # even spacing: all equal ES
         same(r[(p, "TCL")], r[("ES", "TCL")])
-    same(r[("CO", "Own")], r[("W0", "Own")])           # spec §3.1 [R]
+    same(r[("CO", "Own")], r[("W0", "Own")])           # on circles (docs/methods.md#param-co)
     for w in ("W0RP", "W0RC"):
         same(r[(w, "Own")], r[("W0", "Own")])
     for w in ("W0RP", "W0RC", "W1", "W2a", "W2b", "W2c"):   # same parameters -> same FO

@@ -1,4 +1,4 @@
-"""Continuity builders and measurements between Bézier patches (spec §8.1, §8.6)."""
+"""Continuity builders and measurements between Bézier patches (docs/methods.md#continuity)."""
 import os
 
 import numpy as np

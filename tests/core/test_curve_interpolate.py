@@ -162,7 +162,7 @@ def test_curve_system_many_rhs_and_layout():
     assert np.allclose(X[:, 3:], interpolate_with_parameters(2 * Q, s, 3, U, D2).poles)
     assert np.array_equal(assemble_rhs(Q, D1)[[1, -2]], D1)
     dense = sys_.to_dense()
-    assert np.allclose(dense[1, :2], [-3 / U[4], 3 / U[4]])     # spec §2.2 row 2
+    assert np.allclose(dense[1, :2], [-3 / U[4], 3 / U[4]])     # thesis (2.6) row 2
     assert np.allclose(dense[-2, -2:], [-3 / (1 - U[-5]), 3 / (1 - U[-5])])
     psys, PU = periodic_system(np.linspace(0, 1, 10), 3)
     assert psys.n == 9 and len(PU) == 9 + 3 + 4

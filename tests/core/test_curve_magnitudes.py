@@ -1,4 +1,4 @@
-"""End-derivative magnitudes (spec §4): TCL, TAL, FSimp, Own, FO, Custom."""
+"""End-derivative magnitudes (docs/methods.md#magnitudes): TCL, TAL, FSimp, Own, FO, Custom."""
 import numpy as np
 import pytest
 

@@ -1,4 +1,5 @@
-"""Parameterisations (spec §3): reference a/c, b/c table, W1 check values, CO, CA, caps."""
+"""Parameterisations (docs/methods.md#parameterisations): reference a/c, b/c table, W1 check
+values, CO, CA, caps."""
 import numpy as np
 import pytest
 
@@ -9,7 +10,7 @@ from nurbs_wb.errors import InputError, MethodDomainError, NurbsError
 
 
 def config(theta, phi, rho):
-    """Spec §3.2 set-up: chord = x axis, c = 1 -> (c, x, y, z)."""
+    """Chord = x axis, c = 1 -> (c, x, y, z) (docs/methods.md#param-reference-values)."""
     th, ph, rh = np.radians([theta, phi, rho])
     t0 = np.array([np.cos(th), np.sin(th), 0.0])
     t1 = np.array([np.cos(ph), -np.sin(ph), 0.0])
@@ -19,7 +20,7 @@ def config(theta, phi, rho):
 
 
 W_VARIANTS = ("W0", "W0RP", "W0RC", "W1", "W2a", "W2b", "W2c")
-TABLE = {  # spec §3.2 reference a/c, b/c values [R]
+TABLE = {  # reference a/c, b/c values (docs/methods.md#param-reference-values)
     (20, 40, 0): ["1.197090/0.849794", "1.197090/0.849794", "1.019173/1.057270",
                   "1.119956/0.973440", "0.975587/1.196735", "1.064178/1.305407",
                   "0.975587/1.196735"],

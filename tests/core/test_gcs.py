@@ -1,4 +1,4 @@
-"""GCS (spec §5.3) and the curve sources of nurbs_wb.core.curve_source."""
+"""GCS (thesis §4.2, docs/methods.md#gcs) and the curve sources of nurbs_wb.core.curve_source."""
 import mpmath as mp
 import numpy as np
 import pytest
@@ -51,7 +51,7 @@ def test_small_r_is_continuous_with_r_zero():
     assert np.allclose(a.theta(xs), b.theta(xs), atol=1e-8)
 
 
-def test_winding_angles_of_the_spec():
+def test_winding_angles_of_the_chapter5_spirals():
     assert np.degrees(GCS(*TABLE_5_1).winding()) == pytest.approx(180.0, abs=1e-3)
     g = GCS(*TABLE_5_2)
     assert g.inflection_length() == pytest.approx(8.868, abs=1e-3)

@@ -1,4 +1,4 @@
-"""N-sided G1 fill (thesis §7.3–7.6, Appendix D; spec §8.2–8.5)."""
+"""N-sided G1 fill (thesis §7.3–7.6, Appendix D; docs/methods.md#fill-nsided)."""
 import numpy as np
 import pytest
 
@@ -14,7 +14,7 @@ TOL_DEG = 1e-5
 
 
 def lift(p):
-    """The spec's test lift z = 0.3x² − 0.2y² + 0.15xy + 0.1x (spec §8.3 [R])."""
+    """The test lift z = 0.3x² − 0.2y² + 0.15xy + 0.1x (docs/methods.md#study-chapter7)."""
     x, y = p[..., 0], p[..., 1]
     return np.stack([x, y, 0.3 * x ** 2 - 0.2 * y ** 2 + 0.15 * x * y + 0.1 * x], -1)
 

@@ -1,4 +1,4 @@
-"""Number of data points (thesis §5.5, spec §6.6) and resampling."""
+"""Number of data points (thesis §5.5, docs/methods.md#point-count) and resampling."""
 import numpy as np
 import pytest
 
@@ -12,7 +12,8 @@ from nurbs_wb.errors import InputError
 def test_rule_5_12_one_point_per_36_degrees():
     assert count_for_winding(np.radians(35.9)) == 1 + 0
     assert count_for_winding(np.radians(36.0)) == 2
-    assert count_for_winding(np.radians(179.97)) == 6      # treated as 180 (spec §10 item 18)
+    # 179.97° is treated as 180° (docs/methods.md#decision-winding-tolerance)
+    assert count_for_winding(np.radians(179.97)) == 6
     assert count_for_winding(np.pi, factor=6) == 7          # (5.11)/(4.11) on a semicircle
 
 

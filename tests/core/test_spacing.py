@@ -1,4 +1,4 @@
-"""Spacing methods of thesis Chapter 5 (spec §6)."""
+"""Spacing methods of thesis Chapter 5 (docs/methods.md#spacing)."""
 import numpy as np
 import pytest
 

@@ -1,4 +1,5 @@
-"""Twist methods (thesis §2.6, Ch.6; spec §7): constants, exactness, signs, Chapter 6 set-up."""
+"""Twist methods (thesis §2.6, Ch.6; docs/methods.md#twists): constants, exactness, signs,
+Chapter 6 set-up."""
 import math
 from fractions import Fraction
 
@@ -25,7 +26,7 @@ def test_f_s_values_of_table_b1():
         tw.f_s(1)
 
 
-def test_lambda_values_of_spec_7_3():
+def test_lambda_values_of_thesis_6_18():
     assert tw.lambda_s(2, exact=True) == Fraction(39, 64)
     expected = {2: 0.609375, 3: 0.598889, 4: 0.598135, 5: 0.598080, 6: 0.5980765,
                 7: 0.5980762}
@@ -74,7 +75,8 @@ def test_improved_recovers_true_twists_of_biquadratic_data(spans):
 
 @pytest.mark.parametrize("su, sv", [(1, 3), (2, 3), (3, 5), (2, 7)])
 def test_improved_exact_on_rectangular_span_counts(su, sv):
-    """The [D] generalisation λ = 1 - (1+α_u)(1+α_v)/4 is exact too."""
+    """The generalisation λ = 1 - (1+α_u)(1+α_v)/4 is exact too
+    (docs/methods.md#decision-twist-lambda-rectangular)."""
     Q, params, cross, T = biquadratic_data(su, sv, seed=5)
     _, build = interpolate_surface(Q, params=params, cross_derivatives=cross, twist="improved")
     assert np.abs(build.twists - T).max() <= 1e-11 * max(1.0, np.abs(T).max())
@@ -102,7 +104,8 @@ def test_sign_of_each_corner_scalar_response(R, C):
     t = np.linspace(0, 1, C)
     G = ConstrainedLayout(s, t, (3, 3), make_knots(s, 3), make_knots(t, 3)).twist_influence()
     signs = np.sign(np.diag(G))
-    # positive at (0,0) and (1,1), negative at (1,0) and (0,1) (spec §7.4, typo 25)
+    # positive at (0,0) and (1,1), negative at (1,0) and (0,1)
+    # (docs/thesis_errata.md#erratum-twist-gamma-sign)
     assert list(signs) == [1, -1, -1, 1]
 
 

@@ -1,4 +1,4 @@
-"""Interpolated curve feature (issue 4): inputs, recompute, methods, save/reopen,
+"""Interpolated curve feature: inputs, recompute, methods, save/reopen,
 OCC cross-check, bad input."""
 import os
 import subprocess

@@ -1,4 +1,5 @@
-"""Headless FreeCAD: the parametric N-sided fill (spec §8.3) on B-spline boundary edges."""
+"""Headless FreeCAD: the parametric N-sided fill (docs/methods.md#fill-nsided) on B-spline
+boundary edges."""
 import math
 
 import numpy as np
