@@ -3,6 +3,24 @@
 Import-light: importing ``nurbs_wb`` loads neither FreeCAD nor numpy.  The
 console API (``make_interpolated_curve`` and friends) is resolved lazily, so
 ``import nurbs_wb`` works from plain Python as well as inside FreeCAD.
+
+Packages (dependencies point one way, gui -> features -> fc -> core; docs/design.md):
+
+* ``core`` -- the numerical core, pure numpy/scipy.
+* ``io`` -- pure readers/writers of point files and .bpt patches.
+* ``fc`` -- the FreeCAD bridge: Part geometry, inputs from documents, OCC checks.
+* ``features`` -- the parametric objects and their ``make_*`` factories.
+* ``gui`` -- commands, task panels, view providers, the workbench set-up.
+* ``studies`` -- the thesis's studies and the HTML report.
+* ``demos`` -- the parts of the demo document.
+
+Modules:
+
+* ``api`` -- the console API facade (lazy imports).
+* ``demo`` -- the main job of ``./run.sh demo``: the demo document and the report.
+* ``errors`` -- the exception family ``NurbsError`` (docs/design.md#errors).
+* ``gui_test_suite`` -- FreeCAD GUI test entry (``freecad -t nurbs_wb.gui_test_suite``).
+* ``test_suite`` -- FreeCAD headless test entry (``freecadcmd -t nurbs_wb.test_suite``).
 """
 import os
 

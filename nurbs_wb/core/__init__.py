@@ -1,1 +1,38 @@
-"""nurbs_wb.core"""
+"""The numerical core: pure numpy/scipy, never imports FreeCAD or Qt (docs/design.md#layers).
+
+Modules:
+
+* ``approximate`` -- least-squares B-spline approximation with any parameterisation, and
+  polynomial least squares (``polyfit``).
+* ``banded`` -- banded collocation systems, factorised once by LAPACK and solved for many
+  right-hand sides.
+* ``bezier`` -- Bézier curves and surfaces: Bernstein form, de Casteljau, subdivision, degree
+  elevation, rational curves, the bicubic matrix form.
+* ``bspline`` -- knot spans, basis functions and their derivatives, the ``BSplineCurve`` value
+  type.
+* ``bspline_surface`` -- the tensor-product ``BSplineSurface`` value type and its basis
+  matrices.
+* ``conics`` -- conics as rational quadratic segments, exact circles, arcs and ellipses.
+* ``continuity`` -- C0/C1/C2/G1/G2 and Kahmann joins of Bézier patches, and continuity
+  measured along shared edges.
+* ``curve_source`` -- curves parameterised by arc length for spacing (analytic curves,
+  B-splines, circles, dense point strings).
+* ``gcs`` -- the generalised Cornu spiral as a curve source, and its B-spline approximation.
+* ``interpolate`` -- global curve interpolation, open and periodic: ``interpolate_curve``.
+* ``knots`` -- knot vectors for interpolation (natural, averaged, uniform, periodic) and the
+  Schoenberg-Whitney check.
+* ``magnitudes`` -- end-derivative magnitudes (TCL, TAL, FSimp, Own, FO, Custom).
+* ``nsided`` -- N-sided G1 fills with N bicubic Bézier patches, and the G2 diagnostic.
+* ``parameterisation`` -- data parameterisations (ES ... W2c, CO, Custom), vectorised over
+  segments.
+* ``point_count`` -- the winding rule for the number of points, resampling, the smallest count
+  for a tolerance.
+* ``quality`` -- positional and curvature errors against a true curve, deviation helpers.
+* ``spacing`` -- spacing of data points on a curve source (distance ... CPD, ICPD).
+* ``surface_interpolate`` -- tensor-product interpolation of point grids:
+  ``interpolate_surface``.
+* ``tangents`` -- unit tangent estimates for point-only data (circle, Bessel).
+* ``twist`` -- corner twist vectors (zero, Adini, Bessel, Improved) and the λ constants.
+
+The methods are described in docs/methods.md.
+"""

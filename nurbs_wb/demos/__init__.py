@@ -1,1 +1,19 @@
-"""Demo parts: each module has ``build(doc, out_dir) -> list of printable lines``."""
+"""Demo parts of ``./run.sh demo``: each module has ``build(doc, out_dir) -> list of printable
+lines``.
+
+Modules:
+
+* ``curves`` -- interpolated curves from a sample sketch and sample files, several methods side
+  by side.
+* ``fill`` -- N-sided G1 fills of 3-, 5- and 7-sided holes.
+* ``foundation`` -- curves through sample points with FreeCAD's own interpolator (the OCC
+  baseline).
+* ``quality`` -- curvature comb and quality numbers on the inflecting spiral of Chapter 4.
+* ``spacing`` -- a Cornu spiral resampled by every spacing method.
+* ``surfaces`` -- one sample grid interpolated with each twist method, and a surface from
+  sketches.
+* ``teaching`` -- the Utah teapot, the course report's conics and circle, a control-polygon
+  curve, a least-squares curve.
+
+Data: ``data/curve_points.csv``, ``data/closed_loop.txt``.
+"""

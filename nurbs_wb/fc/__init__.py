@@ -1,1 +1,23 @@
-"""nurbs_wb.fc"""
+"""The FreeCAD bridge: core <-> Part geometry, inputs read from document objects, OCC
+checks.  Imports FreeCAD and Part, never FreeCADGui (docs/design.md#layers).
+
+Modules:
+
+* ``bpt_import`` -- .bpt files as sewn ``Part.BezierSurface`` faces; FreeCAD's importer
+  hooks ``open``/``insert``.
+* ``comb_data`` -- curvature-comb teeth of edges and face iso-curves (no GUI).
+* ``convert`` -- core curves and surfaces <-> ``Part.BSpline*``/``Part.Bezier*``, vectors <->
+  arrays.
+* ``curves`` -- interpolated ``Part.BSplineCurve`` from vectors, and the cross-check against
+  OCC's interpolant.
+* ``edge_analysis`` -- positional and curvature errors of an edge against a reference edge or
+  OCC's interpolant.
+* ``edge_source`` -- any FreeCAD edge as a curve source for spacing.
+* ``fill_sources`` -- boundary edges of an N-sided hole as cubic Bézier sides, checked to form
+  one loop.
+* ``points`` -- data points and end tangents read from sketches, shapes, Points objects and
+  Draft wires (global coordinates).
+* ``surface_crosscheck`` -- an interpolated surface against OCC's grid interpolant.
+* ``surface_sources`` -- point grids from CSV grid files, rows of sketches/wires/edges and
+  Points objects.
+"""

@@ -1,1 +1,22 @@
-"""nurbs_wb.features"""
+"""The parametric objects: App-only FeaturePython proxies and their ``make_*`` factories
+(never imports the GUI; docs/design.md#conv-proxies).
+
+Modules:
+
+* ``approximated_curve`` -- least-squares approximated curve through data points.
+* ``base`` -- what the proxies share: property tables, enumerations, no saved state, view
+  provider attachment, factories that leave nothing behind on error.
+* ``bezier_patches`` -- Bézier patches of a .bpt file with a continuity report; the Utah
+  teapot.
+* ``control_polygon_curve`` -- one control polygon as a Bézier, B-spline or NURBS curve, with
+  the de Casteljau / de Boor construction.
+* ``curvature_comb`` -- the curvature comb display object (no shape).
+* ``gcs_curve`` -- the generalised Cornu spiral as a B-spline edge.
+* ``interpolated_curve`` -- the interpolated curve through sketch points, vertices, Points
+  objects, wires or a file.
+* ``interpolated_surface`` -- the interpolated surface through a point grid, with twist
+  control.
+* ``nsided_fill`` -- the N-sided G1 fill of a hole bounded by edges.
+* ``nurbs_curve`` -- NURBS curves from poles/weights/knots, conics and exact circles.
+* ``resampled_curve`` -- points spaced on an edge, interpolated, with their errors.
+"""

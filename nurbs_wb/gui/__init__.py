@@ -1,1 +1,32 @@
-"""nurbs_wb.gui"""
+"""The GUI: commands, task panels and view providers (docs/design.md#freecad-conventions).
+
+Modules:
+
+* ``analysis_panel`` -- task panel "Analyse curve": errors against a reference, curvature plot.
+* ``command_base`` -- what the commands share: the selection as links, errors, file dialogs,
+  one undo step.
+* ``curve_commands`` -- *Interpolate curve* and *Show data parameters*.
+* ``curve_taskpanel`` -- task panel of the interpolated curve.
+* ``demo_views`` -- screenshots of the demo document for the report (a GUI test module).
+* ``fill_commands`` -- *N-sided fill*.
+* ``fill_taskpanel`` -- task panel of the N-sided fill.
+* ``quality_commands`` -- *Toggle curvature comb* and *Analyse curve*.
+* ``spacing_commands`` -- *Cornu spiral (GCS)* and *Resample curve*.
+* ``spacing_taskpanel`` -- task panel of the resampled curve.
+* ``surface_commands`` -- *Interpolate surface*.
+* ``surface_taskpanel`` -- task panel of the interpolated surface.
+* ``taskpanel_base`` -- the one-object task panel: live preview, summary, OK/Cancel as one
+  undo step.
+* ``teaching_commands`` -- the fundamentals toolbar: control-polygon curve, NURBS curve,
+  conics, circle, least squares, .bpt import, the teapot.
+* ``vp_base`` -- what the view providers share: icon, no saved state, editing, Coin overlays.
+* ``vp_curvature_comb`` -- view provider drawing the curvature comb.
+* ``vp_interpolated_curve`` -- view provider of the interpolated curve (control polygon, data
+  points).
+* ``vp_interpolated_surface`` -- view provider of the interpolated surface (control net, data
+  points).
+* ``vp_nsided_fill`` -- view provider of the N-sided fill.
+* ``vp_spacing`` -- view providers of the GCS curve and the resampled curve.
+* ``vp_teaching`` -- view provider of the teaching objects.
+* ``workbench`` -- registers the command modules, builds toolbars, menus and the context menu.
+"""

@@ -1,1 +1,16 @@
-"""nurbs_wb.studies"""
+"""Reproducible studies of the thesis and the course report, collected into the HTML report
+(docs/methods.md#studies).  Each runs on its own: ``python3 -m nurbs_wb.studies.<name>``.
+
+Modules:
+
+* ``chapter4`` -- Chapter 4: every parameterisation/magnitude pair on the test cases.
+* ``chapter5`` -- Chapter 5: spacing methods and point counts on spirals and a damped
+  oscillation.
+* ``chapter6`` -- Chapter 6: twist methods on four primitives in six configurations.
+* ``chapter7`` -- Chapter 7: the G1 algorithm on lifted N-gons, and fills compared with
+  FreeCAD's Surface Filling.
+* ``course_demos`` -- the course report's demonstrations (conics, circle, Runge, local
+  control, de Casteljau, least squares).
+* ``report`` -- writes ``index.html`` from every study's ``report_section``.
+* ``screenshots`` -- report section with the screenshots of the demo document.
+"""

@@ -157,3 +157,21 @@ def test_readme_links_the_docs():
     text = _read(os.path.join(ROOT, "README.md"))
     for name in ("docs/design.md", "docs/methods.md", "docs/thesis_errata.md"):
         assert name in text
+
+
+PACKAGES = ("", "core", "io", "fc", "features", "gui", "studies", "demos")
+
+
+@pytest.mark.parametrize("package", PACKAGES)
+def test_package_docstring_lists_its_modules(package):
+    """Each package's ``__init__`` docstring is its module map: one line per module."""
+    import ast
+    import pkgutil
+    path = os.path.join(nurbs_wb.PACKAGE_DIR, package)
+    doc = ast.get_docstring(ast.parse(_read(os.path.join(path, "__init__.py")))) or ""
+    names = [m.name for m in pkgutil.iter_modules([path])]
+    assert names
+    missing = [n for n in names if "* ``%s`` -- " % n not in doc]
+    assert not missing, "nurbs_wb.%s's docstring does not list %s" % (package, missing)
+    listed = re.findall(r"^\* ``(\w+)`` -- ", doc, re.MULTILINE)
+    assert not set(listed) - set(names), "listed but absent: %s" % (set(listed) - set(names))
