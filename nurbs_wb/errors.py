@@ -35,3 +35,7 @@ class FileFormatError(InputError):
         super().__init__(prefix + message)
         self.line = line
         self.path = path
+
+
+class Cancelled(NurbsError):
+    """The user stopped a long computation; nothing was changed."""
