@@ -27,6 +27,7 @@ Modules:
   segments.
 * ``point_count`` -- the winding rule for the number of points, resampling, the smallest count
   for a tolerance.
+* ``progress`` -- progress reports and cancellation for long computations.
 * ``quality`` -- positional and curvature errors against a true curve, deviation helpers.
 * ``spacing`` -- spacing of data points on a curve source (distance ... CPD, ICPD).
 * ``surface_interpolate`` -- tensor-product interpolation of point grids:
