@@ -37,6 +37,10 @@ class FileFormatError(InputError):
         self.path = path
 
 
+class Cancelled(NurbsError):
+    """The user stopped a long computation; nothing was changed."""
+
+
 def deprecated(message, stacklevel=3):
     """Warn (``DeprecationWarning``) that a call form of the previous release goes away in
     the next one; ``message`` says what to write instead."""
