@@ -45,20 +45,33 @@ def _factory(module, name):
 
 class FactoryCommand(Command):
     """Runs the factory ``make = (module of nurbs_wb.features, function)`` with ``options``
-    on the source :meth:`source` gives (``()``: none; None: cancelled), in one undo step."""
+    on the source :meth:`source` gives (``()``: none; None: cancelled), in one undo step.
+
+    The source is the selection (sub-elements named ``prefixes``), else a file chosen in
+    ``file_dialog = (caption, filter)``, else ``default_source``, else none.
+    """
 
     make = None
     options = {}
-    #: ``(caption, filter)`` of the file the default :meth:`source` asks for (None: none)
+    prefixes = None
     file_dialog = None
+    default_source = None
 
-    def __init__(self, name=None, menu=None, tip=None, make=None):
-        for key, value in dict(name=name, menu=menu, tip=tip, make=make).items():
+    def __init__(self, name=None, menu=None, tip=None, make=None, **attributes):
+        attributes.update(name=name, menu=menu, tip=tip, make=make)
+        for key, value in attributes.items():
             if value is not None:
                 setattr(self, key, value)
 
     def source(self):
-        return self.asked_file() if self.file_dialog else ()
+        links = _selected(self.menu, self.prefixes) if self.prefixes else []
+        if links is None:
+            return None                         # a selection that cannot be used: reported
+        if links:
+            return (links,)
+        if self.file_dialog:
+            return self.asked_file()
+        return () if self.default_source is None else (self.default_source,)
 
     def asked_file(self):
         """``(path,)`` of the file chosen in ``file_dialog``, None if cancelled."""
@@ -71,43 +84,6 @@ class FactoryCommand(Command):
             return None
         make = _factory(*self.make)
         return _run(self.menu, lambda doc: make(*source, doc=doc, **self.options))
-
-
-class ControlPolygonCurveCommand(FactoryCommand):
-    name = "NurbsWB_ControlPolygonCurve"
-    menu = "Control-polygon curve"
-    tip = ("Bézier / B-spline / NURBS curve on control points: select a sketch or vertices "
-           "(else the report's example polygon is used); switch CurveType to compare")
-    make = ("control_polygon_curve", "make_control_polygon_curve")
-    options = dict(curve_type="Bezier", show_de_casteljau=True)
-
-    def source(self):
-        links = _selected(self.menu, ("Vertex", "Edge"))
-        return None if links is None else (links or DEFAULT_POLYGON,)
-
-
-class ApproximateCurveCommand(FactoryCommand):
-    name = "NurbsWB_ApproximateCurve"
-    menu = "Least-squares curve"
-    tip = ("Least-squares B-spline through the selected sketch / vertices / Points object "
-           "(nothing selected: choose a CSV/TXT/XYZ points file)")
-    make = ("approximated_curve", "make_approximated_curve")
-    file_dialog = ("Points file", "Point files (*.csv *.txt *.xyz);;All files (*)")
-
-    def source(self):
-        links = _selected(self.menu, ("Vertex", "Edge"))
-        if links is None:
-            return None
-        return (links,) if links else self.asked_file()
-
-
-class ImportBptCommand(FactoryCommand):
-    name = "NurbsWB_ImportBPT"
-    menu = "Import Bézier patches (.bpt)"
-    tip = "Newell .bpt file as native Bézier faces with a patch-continuity report"
-    needs_document = False
-    make = ("bezier_patches", "make_bezier_patches")
-    file_dialog = ("Bézier patch file", "Bezier patches (*.bpt);;All files (*)")
 
 
 class TeapotCommand(FactoryCommand):
@@ -124,22 +100,44 @@ class TeapotCommand(FactoryCommand):
             FreeCADGui.SendMsgToActiveView("ViewFit")
 
 
-#: the commands that run a factory without a source: name, menu text, tip, factory
-NO_SOURCE = (
-    ("NurbsWB_NurbsCurve", "NURBS curve from data",
-     "NURBS curve from poles, weights and a flat knot vector (starts with the report's "
-     "exact circle; edit the data in the property editor)", ("nurbs_curve", "make_report_circle")),
-    ("NurbsWB_Conic", "Conics from one weight",
-     "The report's four conics on P=(0,1),(2,3),(4,1): weight 0 line, 0.5 ellipse, "
-     "1 parabola, 2 hyperbola (edit Weight)", ("nurbs_curve", "make_report_conics")),
-    ("NurbsWB_Circle", "Exact NURBS circle",
-     "Exact circle or arc as a rational quadratic B-spline (edit centre, radius, angles)",
-     ("nurbs_curve", "make_circle")),
+#: the commands that run a factory: name, menu text, tip, factory, and how each finds its
+#: source (see :class:`FactoryCommand`)
+FACTORY_COMMANDS = (
+    FactoryCommand(
+        "NurbsWB_ControlPolygonCurve", "Control-polygon curve",
+        "Bézier / B-spline / NURBS curve on control points: select a sketch or vertices "
+        "(else the report's example polygon is used); switch CurveType to compare",
+        ("control_polygon_curve", "make_control_polygon_curve"),
+        options=dict(curve_type="Bezier", show_de_casteljau=True), prefixes=("Vertex", "Edge"),
+        default_source=DEFAULT_POLYGON),
+    FactoryCommand(
+        "NurbsWB_NurbsCurve", "NURBS curve from data",
+        "NURBS curve from poles, weights and a flat knot vector (starts with the report's "
+        "exact circle; edit the data in the property editor)",
+        ("nurbs_curve", "make_report_circle")),
+    FactoryCommand(
+        "NurbsWB_Conic", "Conics from one weight",
+        "The report's four conics on P=(0,1),(2,3),(4,1): weight 0 line, 0.5 ellipse, "
+        "1 parabola, 2 hyperbola (edit Weight)", ("nurbs_curve", "make_report_conics")),
+    FactoryCommand(
+        "NurbsWB_Circle", "Exact NURBS circle",
+        "Exact circle or arc as a rational quadratic B-spline (edit centre, radius, angles)",
+        ("nurbs_curve", "make_circle")),
+    FactoryCommand(
+        "NurbsWB_ApproximateCurve", "Least-squares curve",
+        "Least-squares B-spline through the selected sketch / vertices / Points object "
+        "(nothing selected: choose a CSV/TXT/XYZ points file)",
+        ("approximated_curve", "make_approximated_curve"), prefixes=("Vertex", "Edge"),
+        file_dialog=("Points file", "Point files (*.csv *.txt *.xyz);;All files (*)")),
+    FactoryCommand(
+        "NurbsWB_ImportBPT", "Import Bézier patches (.bpt)",
+        "Newell .bpt file as native Bézier faces with a patch-continuity report",
+        ("bezier_patches", "make_bezier_patches"), needs_document=False,
+        file_dialog=("Bézier patch file", "Bezier patches (*.bpt);;All files (*)")),
+    TeapotCommand(),
 )
 
-COMMANDS = {c.name: c for c in [ControlPolygonCurveCommand()]
-            + [FactoryCommand(*row) for row in NO_SOURCE]
-            + [ApproximateCurveCommand(), ImportBptCommand(), TeapotCommand()]}
+COMMANDS = {c.name: c for c in FACTORY_COMMANDS}
 
 TOOLBAR = ["NurbsWB_ControlPolygonCurve", "NurbsWB_NurbsCurve", "NurbsWB_Conic",
            "NurbsWB_Circle", "Separator", "NurbsWB_ApproximateCurve", "Separator",
