@@ -31,7 +31,7 @@ import Part
 
 from nurbs_wb.errors import InputError
 from nurbs_wb.fc.convert import to_array
-from nurbs_wb.fc.links import link_entries
+from nurbs_wb.fc.links import link_entries, link_sub
 
 #: two points closer than this (model units) are the same vertex (OCC's Confusion)
 COINCIDENT = 1e-7
@@ -126,13 +126,10 @@ def end_tangents_from_edges(points, start_edge=None, end_edge=None):
 
 def edge_from_link(link):
     """Global ``Part.Edge`` of a ``PropertyLinkSub`` value ``(obj, ["EdgeN"])``."""
-    if not link:
+    entry = link_sub(link, "adjacent edge") if link else None
+    if entry is None:
         return None
-    obj, subs = link[0], link[1] if len(link) > 1 else []
-    if isinstance(subs, str):
-        subs = [subs]
-    if obj is None:
-        return None
+    obj, subs = entry
     if subs:
         shape = _sub_shape(obj, subs[0])
     else:
