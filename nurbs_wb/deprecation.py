@@ -7,18 +7,21 @@ Saved macros must not break when an option is renamed or becomes keyword-only:
 * :class:`renamed_field` - a record attribute under its old name;
 * :func:`renamed_module_names` - a module ``__getattr__`` for renamed classes/functions.
 
-Every warning starts with ``"nurbs_wb: "`` and names the new spelling.  Pure stdlib.
+Every warning starts with ``"nurbs_wb: "``, names the new spelling and ends with
+:data:`SUFFIX`; :func:`warn` is the one place that issues them (``errors.deprecated`` and
+the factories of :mod:`nurbs_wb.features.base` call it).  Pure stdlib.
 """
 import functools
 import inspect
 import warnings
 
 PREFIX = "nurbs_wb: "
+SUFFIX = " (deprecated: this form goes away in the next release)"
 
 
 def warn(message, stacklevel=3):
     """Issue a :class:`DeprecationWarning` (``stacklevel`` counted from the caller)."""
-    warnings.warn(PREFIX + message, DeprecationWarning, stacklevel=stacklevel)
+    warnings.warn(PREFIX + message + SUFFIX, DeprecationWarning, stacklevel=stacklevel)
 
 
 def renamed_options(old_positional=(), renamed=None):

@@ -35,3 +35,15 @@ class FileFormatError(InputError):
         super().__init__(prefix + message)
         self.line = line
         self.path = path
+
+
+class Cancelled(NurbsError):
+    """The user stopped a long computation; nothing was changed."""
+
+
+def deprecated(message, stacklevel=3):
+    """Warn (``DeprecationWarning``) that a call form of the previous release goes away in
+    the next one; ``message`` says what to write instead (:func:`nurbs_wb.deprecation.warn`,
+    the one place that issues these warnings)."""
+    from nurbs_wb.deprecation import warn
+    warn(message, stacklevel=stacklevel + 1)

@@ -1,8 +1,9 @@
 """Curve sources: the ``CurveSource`` protocol and its implementations.
 
-The spacing methods of thesis Chapter 5 place data points on a known curve by arc length
-ξ ∈ [0, length] and cumulative winding ω(ξ); the solvers iterate on the curve's native
-parameter where it has one.  A source provides (all vectorised):
+The spacing methods of thesis Chapter 5 (docs/methods.md#spacing) place data points on a
+known curve by arc length ξ ∈ [0, length] and cumulative winding ω(ξ); the solvers
+iterate on the curve's native parameter where it has one.  A source provides (all
+vectorised):
 
 **Arc-length queries** - scalar ``xi`` gives a ``(3,)`` point / a float, an array of
 shape ``(N,)`` gives ``(N, 3)`` / ``(N,)``; ``xi`` is clipped to ``[0, length]``:
@@ -12,7 +13,8 @@ shape ``(N,)`` gives ``(N, 3)`` / ``(N,)``; ``xi`` is clipped to ``[0, length]``
   ``curvature_at_length(xi)`` (signed about ``normal`` for planar curves, ``+z`` for the
   xy-plane; unsigned otherwise);
 * ``winding_at_length(xi)``: cumulative *absolute* turning ∫|κ|dξ (monotone through
-  inflections), ``total_winding``; ``angle_at_length(xi)``: signed tangent angle from the
+  inflections, docs/methods.md#decision-absolute-winding), ``total_winding``;
+  ``angle_at_length(xi)``: signed tangent angle from the
   start tangent (planar curves);
 * ``inflection_lengths()``, ``convex_sections()``, ``section_windings()``;
 * ``winding_table()``: the :class:`WindingTable` these come from (nodes that include the
@@ -38,7 +40,7 @@ arrays of arc lengths); :class:`AnalyticCurve` (any parametric curve with deriva
 arc length by composite Gauss–Legendre quadrature, inverted by safeguarded Newton);
 :class:`SplineSource` (a core :class:`~nurbs_wb.core.bspline.BSplineCurve`);
 :class:`CircleArc` (exact) and :class:`PointString` (a dense point string for data
-reduction, see its docstring for how tangents and lengths are obtained).  The
+reduction, see its docstring and docs/methods.md#decision-point-string).  The
 generalised Cornu spiral is :class:`nurbs_wb.core.gcs.GCS`; any FreeCAD edge is
 :func:`nurbs_wb.fc.edge_source.edge_source`.
 """
@@ -143,7 +145,8 @@ class CurveSource:
         return self._call(self._curvatures, xi)
 
     def winding_at_length(self, xi):
-        """Cumulative absolute turning ω(ξ) = ∫₀^ξ |κ| (spec §6, [D] |Δθ|)."""
+        """Cumulative absolute turning ω(ξ) = ∫₀^ξ |κ| (the sum of |Δθ|,
+        docs/methods.md#decision-absolute-winding)."""
         return self._call(self._windings, xi)
 
     def angle_at_length(self, xi):
@@ -495,9 +498,9 @@ class CircleArc(CurveSource):
 class PointString(AnalyticCurve):
     """A dense point string (data reduction, thesis §5.4.3) as a source.
 
-    How the continuous geometry is obtained (the thesis does not say, spec §10
-    item 22): the samples are parameterised by cumulative chord length ``t``
-    and joined by a smooth interpolant —
+    How the continuous geometry is obtained (the thesis does not say,
+    docs/methods.md#decision-point-string): the samples are parameterised by
+    cumulative chord length ``t`` and joined by a smooth interpolant —
 
     * without ``tangents``: a C² cubic spline (not-a-knot ends) through the
       points; tangents and curvature are its derivatives;

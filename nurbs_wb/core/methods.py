@@ -249,9 +249,10 @@ def current_id(kind, ident):
     return m.id if m is not None else ident
 
 
-def renamed_ids():
-    """``{(kind, old identifier): new identifier}`` of every renamed method."""
-    return {key: m.id for key, m in _ALIASES.items()}
+def renamed_ids(kind):
+    """``{old identifier: new identifier}`` of the renamed methods of ``kind`` (the
+    ``RENAMED_VALUES`` of a feature's enumeration of that kind)."""
+    return {old: m.id for (k, old), m in _ALIASES.items() if k == kind}
 
 
 def choices_text(kind, scope=None):

@@ -1,4 +1,7 @@
-"""Data parameterisations (thesis §2.2 and Ch.3; spec §3), all vectorised over segments.
+"""Data parameterisations (thesis §2.2 and Ch.3), all vectorised over segments.
+
+Each method is described in docs/methods.md (anchors ``param-<id>``, e.g.
+docs/methods.md#param-w1).
 
 ``parameterise(points, parameterisation=..., tangents=None, closed=False, parameters=None)``
 returns a :class:`ParameterRecord`.  Open data ``Q_0..Q_M`` get ``M + 1`` parameters on [0, 1];
@@ -15,18 +18,20 @@ closed data (``N`` distinct points, the segment ``Q_{N-1} -> Q_0`` included) get
   parameters by the C1 rule (2.32)/(3.3) and the own end magnitudes (3.4)-(3.5);
 * ``Custom``: user parameters, affinely normalised to [0, 1].
 
-Caps (spec §3.2, §10 item 7): ``W0`` clamps ``x, y`` to ``>= 0.5`` and keeps ``z``;
+Caps (docs/methods.md#decision-caps-60): ``W0`` clamps ``x, y`` to ``>= 0.5`` and keeps ``z``;
 ``W0RP``, ``W0RC``, ``W2c`` cap ``theta, phi`` at 60 deg; ``W2b`` clamps the dot
 products at 0.5; ``W1`` and ``W2a`` have no cap.
 
-Domain behaviour (documented choice): any method that yields a non-positive or
+Domain behaviour (docs/methods.md#decision-domain-errors): any method that yields a non-positive or
 non-real ``a_k``/``b_k`` raises :class:`MethodDomainError` naming the segment and its
 angles.  In particular ``W2a`` raises where ``25x^2y^2 - 16xyz < 0`` (no real
 solution, e.g. equal tangents beyond 36.9 deg); use ``W2b``, ``W2c`` or ``W1``
-there.  ``W1`` raises if ``phi >= 90 deg`` (``y <= 0``: (3.22) gives no ``b > 0``);
+there.  ``W1`` raises if ``phi >= 90 deg`` (``y <= 0``: (3.22) gives no ``b > 0``,
+docs/methods.md#decision-w1-domain);
 ``CO`` raises where ``d_k.e_k <= 0`` or ``d_{k+1}.e_k <= 0`` (Table 3.2).
 Closed W/CO curves apply the rule (3.3) cyclically from segment 0 (C1 consistency at
-the seam segment is not imposed; the spline itself is C2 there).
+the seam segment is not imposed; the spline itself is C2 there;
+docs/methods.md#decision-closed-curves).
 """
 from dataclasses import dataclass, field
 from typing import List, Optional
@@ -44,7 +49,8 @@ PARAMETERISATIONS = _methods.ids("param")
 TANGENT_METHODS_NEEDED = tuple(m.id for m in _methods.records("param") if m.needs_tangents)
 #: methods defined by per-segment magnitudes a_k, b_k (:func:`segment_magnitudes`)
 SEGMENT_METHODS = tuple(m.id for m in _methods.records("param") if m.family == "segment")
-CA_DELTA = 0.0002                       # rad, collinearity guard of CA (spec §3.1)
+#: rad, CA's collinearity guard (docs/methods.md#decision-ca-collinearity)
+CA_DELTA = 0.0002
 _CAP = np.pi / 3.0                      # the 60 deg cap
 
 
@@ -278,9 +284,9 @@ def w2c_magnitudes(c, x, y, z):
 
 def w1_domain(c, x, y, z):
     """W=1 needs ``phi < 90 deg`` on every segment ((3.22) has no ``b > 0`` otherwise)."""
-    _require(y > 0, "W1", c, x, y, "phi >= 90 deg gives no positive b (3.22): the "
-             "tangent turns by 90 deg or more along this chord; add points there, or "
-             "use a point-only parameterisation (CL, Cent, CA)")
+    _require(y > 0, "W1", c, x, y, "phi >= 90 deg: the end tangent makes 90 deg or more "
+             "with the chord, so no positive magnitude exists; add points there, or use a "
+             "point-only parameterisation (CL, Cent, CA)")
 
 
 def w1_magnitudes(c, x, y, z):
@@ -510,7 +516,8 @@ def parameterise(points, *, parameterisation, tangents=None, closed=False, param
     ``parameterisation``: an identifier of :mod:`nurbs_wb.core.methods` (kind ``param``).
     ``tangents``: unit tangents (N, 3), required by the methods that need them (FSimp,
     W*); for CO they (or, if None, circle estimates) give the own end magnitudes (the W=0
-    end values, see ``docs/methods.md#mag-own``).  ``parameters``: the values of Custom.
+    end values, docs/methods.md#decision-co-magnitudes).  ``parameters``: the values of
+    Custom.
     Own end magnitudes are returned for open curves only.
 
     ``points`` may be a stack ``(B, N, 3)`` of curves with the same point count (and
@@ -572,7 +579,9 @@ def _parameterise_each(Q, method, tangents, closed, custom):
 
 
 def _co_own(Q, params, tangents):
-    """CO's own end magnitudes: W=0 end values with circle-derived tangents (spec §4 [D]).
+    """CO's own end magnitudes: W=0 end values with circle-derived tangents.
+
+    The thesis does not define them (docs/methods.md#decision-co-magnitudes).
 
     Uses ``tangents`` (the ones in use) or, if None, the circle tangents of the first
     and last three points.  Only the two end segments are evaluated.

@@ -8,17 +8,17 @@ order of precedence.  The fit is :func:`nurbs_wb.core.approximate.approximate_cu
 that need tangents (FSimp, W*) use tangents estimated by the circle method
 (:func:`nurbs_wb.core.tangents.estimate_tangents`).
 """
+import os
+
 import numpy as np
 
 from nurbs_wb.core import methods
 from nurbs_wb.core.approximate import approximate_curve
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, attach_view_provider, add_feature, add_properties, set_enumeration
+from nurbs_wb.features.base import FeatureProxy, factory, teaching_view
 from nurbs_wb.fc.convert import curve_to_part, to_array, to_vector
+from nurbs_wb.fc.links import is_link, link_sub_list
 
-#: the method enumerations: property -> kind of :mod:`nurbs_wb.core.methods`
-METHOD_PROPERTIES = {"Parameterisation": "param", "KnotMethod": "knots"}
-DEFAULTS = {"Parameterisation": "CL", "KnotMethod": "auto"}
 OUTPUTS = ("MaxResidual", "RMSResidual", "NumberOfDataPoints", "Residuals", "Summary",
            "Warnings")
 
@@ -46,7 +46,8 @@ PROPERTIES = (
      "Data points (used when Source and PointsFile are empty)"),
     ("App::PropertyIntegerConstraint", "NumberOfPoles", "Approximation",
      "Number of control points (<= number of data points)"),
-    ("App::PropertyIntegerConstraint", "Degree", "Approximation", "Degree"),
+    ("App::PropertyIntegerConstraint", "Degree", "Approximation",
+     "Degree"),
     ("App::PropertyEnumeration", "Parameterisation", "Approximation",
      "How the data parameters are chosen (Custom: Parameters): "
      + methods.choices_text("param", "approx")),
@@ -60,39 +61,38 @@ PROPERTIES = (
      "Knot rule: " + methods.choices_text("knots", "approx")),
     ("App::PropertyFloat", "MaxResidual", "Result",
      "Largest distance from a data point to its curve point"),
-    ("App::PropertyFloat", "RMSResidual", "Result", "RMS of the distances"),
-    ("App::PropertyInteger", "NumberOfDataPoints", "Result", "Data points"),
+    ("App::PropertyFloat", "RMSResidual", "Result",
+     "RMS of the distances"),
+    ("App::PropertyInteger", "NumberOfDataPoints", "Result",
+     "Data points"),
     ("App::PropertyFloatList", "Residuals", "Result",
      "Distance of each data point to C(u_k)"),
-    ("App::PropertyString", "Summary", "Result", "One-line fit summary"),
+    ("App::PropertyString", "Summary", "Result",
+     "One-line fit summary"),
     ("App::PropertyStringList", "Warnings", "Result",
      "What the fit had to adjust (e.g. the knot rule)"),
 )
 
 
+DEFAULTS = dict(NumberOfPoles=(8, 2, 100000, 1), Degree=(3, 1, 25, 1), Parameterisation="CL",
+                InterpolateEnds=True, KnotMethod="auto")
+#: the method enumerations: property -> kind of :mod:`nurbs_wb.core.methods`
+METHOD_PROPERTIES = {"Parameterisation": "param", "KnotMethod": "knots"}
+ENUMERATIONS = {prop: methods.ids(kind, "approx") for prop, kind in METHOD_PROPERTIES.items()}
+#: documents saved before a knot rule was renamed ("averaging" is "averaged-ls")
+RENAMED_VALUES = {"KnotMethod": methods.renamed_ids("knots")}
+KEYWORDS = {"n_poles": "NumberOfPoles", "degree": "Degree",
+            "parameterisation": "Parameterisation", "interpolate_ends": "InterpolateEnds"}
+
+
 class ApproximatedCurve(FeatureProxy):
     """Proxy: least-squares B-spline through data points."""
 
-    VIEW_PROVIDER = ("nurbs_wb.gui.vp_teaching", "TeachingViewProvider", ("NurbsWB_ApproximateCurve",))
+    VIEW_PROVIDER = teaching_view("NurbsWB_ApproximateCurve")
+    PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
+    RENAMED_VALUES, KEYWORDS = RENAMED_VALUES, KEYWORDS
 
-    def __init__(self, obj):
-        add_properties(obj, PROPERTIES, OUTPUTS)
-        obj.NumberOfPoles = (8, 2, 100000, 1)
-        obj.Degree = (3, 1, 25, 1)
-        for prop, kind in METHOD_PROPERTIES.items():
-            set_enumeration(obj, prop, methods.ids(kind, "approx"), DEFAULTS[prop])
-        obj.InterpolateEnds = True
-        obj.Proxy = self
-
-    def onDocumentRestored(self, obj):
-        super().onDocumentRestored(obj)
-        # documents saved before a knot rule was renamed ("averaging" is "averaged-ls")
-        choices = methods.ids("knots", "approx")
-        if tuple(obj.getEnumerationsOfProperty("KnotMethod")) != choices:
-            set_enumeration(obj, "KnotMethod", choices,
-                            methods.current_id("knots", str(obj.KnotMethod)))
-
-    def execute(self, obj):
+    def build(self, obj):
         Q = data_points(obj)
         method = obj.Parameterisation
         params = tangents = None
@@ -109,7 +109,11 @@ class ApproximatedCurve(FeatureProxy):
                                        parameterisation=method, parameters=params,
                                        tangents=tangents, weights=weights,
                                        interpolate_ends=obj.InterpolateEnds,
-                                       knots=methods.current_id("knots", obj.KnotMethod))
+                                       knots=obj.KnotMethod)
+        return Q, curve, rec
+
+    def assign(self, obj, result):
+        Q, curve, rec = result
         obj.Shape = curve_to_part(curve).toShape()
         obj.MaxResidual = rec.max_residual
         obj.RMSResidual = rec.rms_residual
@@ -118,41 +122,43 @@ class ApproximatedCurve(FeatureProxy):
         obj.Summary = rec.summary()
         obj.Warnings = list(rec.warnings)
 
+    def option_weights(self, obj, value):
+        obj.PointWeights = [float(w) for w in value]
 
-def make_approximated_curve(source, n_poles=None, degree=3, parameterisation="CL",
-                            weights=None, interpolate_ends=True, parameters=None, doc=None,
-                            name="ApproximatedCurve"):
+    def option_parameters(self, obj, value):
+        obj.Parameters = [float(u) for u in value]
+
+    def option_knots(self, obj, value):
+        """The least-squares knot rule (an old identifier is accepted, with a warning)."""
+        obj.KnotMethod = methods.get("knots", value, "approx").id
+
+
+@factory(legacy=("source", "n_poles", "degree", "parameterisation", "weights",
+                 "interpolate_ends", "parameters", "doc", "name"),
+         renamed={"knot_method": "knots"})
+def make_approximated_curve(source=None, *, doc=None, name="ApproximatedCurve", n_poles=None,
+                            degree=3, parameterisation="CL", interpolate_ends=True,
+                            **options):
     """Least-squares curve object.
 
     ``source``: an (M, 2|3) point array / list of vectors, a document object (sketch,
     Points object, wire), a ``[(obj, subelements)]`` link list, or a path to a points file.
     ``n_poles=None`` picks ``min(8, M)`` (at least ``degree + 1``) from the data.
+    ``options``: ``weights`` (one per point), ``parameters`` (Custom), ``knots`` (the
+    least-squares knot rule) or property names.
     """
-    obj = add_feature(doc, ApproximatedCurve, name)
-    if isinstance(source, str):
-        obj.PointsFile = source
-    elif hasattr(source, "TypeId"):
-        obj.Source = [(source, "")]
-    elif isinstance(source, list) and source and isinstance(source[0], tuple) \
-            and hasattr(source[0][0], "TypeId"):
-        obj.Source = source
-    else:
-        obj.Points = [to_vector(p) for p in np.asarray(
-            [[v[0], v[1], v[2]] if hasattr(v, "x") else v for v in source], dtype=float)]
-    if n_poles is None:
-        try:
-            n_poles = min(8, len(data_points(obj)))
-        except Exception:  # unreadable data: execute reports it
-            n_poles = 8
-        n_poles = max(int(degree) + 1, n_poles)
-    obj.NumberOfPoles = int(n_poles)
-    obj.Degree = int(degree)
-    obj.Parameterisation = parameterisation
-    if parameters is not None:
-        obj.Parameters = [float(u) for u in parameters]
-    if weights is not None:
-        obj.PointWeights = [float(w) for w in weights]
-    obj.InterpolateEnds = bool(interpolate_ends)
-    attach_view_provider(obj)
-    obj.Document.recompute()
-    return obj
+    def inputs(obj):
+        if isinstance(source, (str, os.PathLike)):
+            obj.PointsFile = os.fspath(source)
+        elif is_link(source):
+            obj.Source = link_sub_list(source)
+        else:
+            obj.Points = [to_vector(p) for p in np.asarray(
+                [[v[0], v[1], v[2]] if hasattr(v, "x") else v for v in source], dtype=float)]
+        n = n_poles
+        if n is None:
+            n = max(int(degree) + 1, min(8, len(data_points(obj))))
+        obj.NumberOfPoles = int(n)
+    options.update(degree=int(degree), parameterisation=parameterisation,
+                   interpolate_ends=bool(interpolate_ends))
+    return ApproximatedCurve.create(doc, name, inputs, options)

@@ -13,7 +13,7 @@ import FreeCAD
 import numpy as np
 
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, attach_view_provider, add_feature, add_properties
+from nurbs_wb.features.base import FeatureProxy, factory, teaching_view
 from nurbs_wb.fc.bpt_import import patches_shape
 from nurbs_wb.io.bpt import read_bpt
 
@@ -58,12 +58,14 @@ def continuity_report(nets, samples=17, tol=1e-9):
 
 
 PROPERTIES = (
-    ("App::PropertyFile", "FileName", "Patches", "Newell .bpt file"),
+    ("App::PropertyFile", "FileName", "Patches",
+     "Newell .bpt file"),
     ("App::PropertyBool", "Sew", "Patches",
      "Sew the faces along shared edges into shells"),
     ("App::PropertyBool", "CheckContinuity", "Patches",
      "Measure C0/G1 along the shared patch edges"),
-    ("App::PropertyInteger", "NumberOfPatches", "Result", "Faces"),
+    ("App::PropertyInteger", "NumberOfPatches", "Result",
+     "Faces"),
     ("App::PropertyInteger", "NumberOfShells", "Result",
      "Connected sewn parts"),
     ("App::PropertyInteger", "SharedEdges", "Result",
@@ -84,15 +86,12 @@ PROPERTIES = (
 class BezierPatches(FeatureProxy):
     """Proxy: the patches of a .bpt file (re-read on recompute)."""
 
-    VIEW_PROVIDER = ("nurbs_wb.gui.vp_teaching", "TeachingViewProvider", ("NurbsWB_ImportBPT",))
+    VIEW_PROVIDER = teaching_view("NurbsWB_ImportBPT")
+    PROPERTIES, OUTPUTS = PROPERTIES, OUTPUTS
+    DEFAULTS = dict(Sew=True, CheckContinuity=True)
+    KEYWORDS = {"sew": "Sew", "check_continuity": "CheckContinuity"}
 
-    def __init__(self, obj):
-        add_properties(obj, PROPERTIES, OUTPUTS)
-        obj.Sew = True
-        obj.CheckContinuity = True
-        obj.Proxy = self
-
-    def execute(self, obj):
+    def build(self, obj):
         if not obj.FileName:
             raise InputError("no .bpt file: set FileName")
         nets = read_bpt(obj.FileName)
@@ -103,6 +102,10 @@ class BezierPatches(FeatureProxy):
             summary, lines = {"shared_edges": 0, "collapsed_edges": 0, "max_c0_gap": 0.0,
                               "max_g1_angle_deg": 0.0, "max_curvature_mismatch": 0.0}, \
                 ["continuity not checked"]
+        return nets, shape, summary, lines
+
+    def assign(self, obj, result):
+        nets, shape, summary, lines = result
         obj.Shape = shape
         obj.NumberOfPatches = len(nets)
         obj.NumberOfShells = len(shape.Shells)
@@ -114,21 +117,25 @@ class BezierPatches(FeatureProxy):
         obj.ContinuityReport = lines
 
 
-def make_bezier_patches(path, doc=None, name="BezierPatches", sew=True, check_continuity=True):
-    """Parametric Bézier-patch object reading ``path``."""
-    obj = add_feature(doc, BezierPatches, name)
-    obj.FileName = os.fspath(path)
-    obj.Sew = bool(sew)
-    obj.CheckContinuity = bool(check_continuity)
-    obj.Label = os.path.splitext(os.path.basename(os.fspath(path)))[0] or name
-    attach_view_provider(obj)
-    obj.Document.recompute()
-    return obj
+@factory(legacy=("source", "doc", "name", "sew", "check_continuity"))
+def make_bezier_patches(source=None, *, doc=None, name="BezierPatches", sew=True,
+                        check_continuity=True, **options):
+    """Parametric Bézier-patch object reading the .bpt file ``source`` (a path)."""
+    if source is None:
+        raise InputError("no .bpt file: give its path")
+    path = os.fspath(source)
+
+    def inputs(obj):
+        obj.FileName = path
+    options.update(sew=bool(sew), check_continuity=bool(check_continuity))
+    label = os.path.splitext(os.path.basename(path))[0] or name
+    return BezierPatches.create(doc, name, inputs, options, label=label)
 
 
-def make_teapot(doc=None):
+@factory(legacy=("doc",))
+def make_teapot(source=None, *, doc=None, name="Teapot", **options):
     """The Utah teapot (32 bicubic patches) with its continuity report."""
-    obj = make_bezier_patches(teapot_path(), doc, name="Teapot")
+    obj = make_bezier_patches(teapot_path(), doc=doc, name=name, **options)
     obj.Label = "Utah teapot"
     if FreeCAD.GuiUp:
         obj.ViewObject.IconName = "NurbsWB_Teapot"

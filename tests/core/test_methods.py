@@ -69,7 +69,8 @@ def test_lookup_errors_aliases_and_scopes():
         assert methods.get("knots", "averaging").id == "averaged-ls"
     assert methods.current_id("knots", "averaging") == "averaged-ls"
     assert methods.current_id("knots", "natural") == "natural"
-    assert methods.renamed_ids() == {("knots", "averaging"): "averaged-ls"}
+    assert methods.renamed_ids("knots") == {"averaging": "averaged-ls"}
+    assert methods.renamed_ids("param") == {}
     assert "Custom" not in methods.ids("param", "resample")
     assert "Custom" not in methods.ids("mag", "surface")
     with pytest.raises(KeyError):

@@ -23,8 +23,8 @@ def _objects(doc):
     from nurbs_wb.features.gcs_curve import make_gcs_curve
     curve = interpolated_curve.make_interpolated_curve(points=PTS, doc=doc)
     surface = interpolated_surface.make_interpolated_surface(grid=GRID, doc=doc)
-    approx = approximated_curve.make_approximated_curve(PTS, 4, doc=doc)
-    spiral = make_gcs_curve(10.0, 2.0, 0.4, -0.4, doc=doc)
+    approx = approximated_curve.make_approximated_curve(PTS, n_poles=4, doc=doc)
+    spiral = make_gcs_curve(S=10.0, r=2.0, k0=0.4, k1=-0.4, doc=doc)
     resampled = resampled_curve.make_resampled_curve((spiral, "Edge1"), doc=doc)
     doc.recompute()
     return {"curve": (curve, interpolated_curve), "surface": (surface, interpolated_surface),
@@ -60,7 +60,7 @@ def test_the_panels_show_the_registry_choices_with_their_texts(doc):
 
 
 def test_a_renamed_knot_rule_is_migrated_when_a_document_is_reopened(doc, reopen):
-    obj = approximated_curve.make_approximated_curve(PTS, 4, doc=doc)
+    obj = approximated_curve.make_approximated_curve(PTS, n_poles=4, doc=doc)
     obj.KnotMethod = ["auto", "averaging", "resampled"]          # as saved by 0.1.0
     obj.KnotMethod = "averaging"
     name = obj.Name

@@ -1,4 +1,5 @@
-"""Headless FreeCAD: the parametric N-sided fill (spec §8.3) on B-spline boundary edges."""
+"""Headless FreeCAD: the parametric N-sided fill (docs/methods.md#fill-nsided) on B-spline
+boundary edges."""
 import math
 
 import numpy as np
@@ -48,7 +49,7 @@ def _edge_links(obj):
 
 
 @pytest.mark.parametrize("N", [3, 5])
-def test_fill_exact_bspline_boundary(doc, reopen, N):
+def test_fill_exact_bspline_boundary(doc, reopen_recompute, N):
     src = _boundary_feature(doc, N, reverse=(1,), shuffle=True)
     fill = make_nsided_fill(_edge_links(src), doc=doc)
     assert_valid(fill)
@@ -66,13 +67,7 @@ def test_fill_exact_bspline_boundary(doc, reopen, N):
     # internal edges are shared by the sewn shell: N spokes
     shared = [e for e in fill.Shape.Edges if len(fill.Shape.ancestorsOfType(e, Part.Face)) == 2]
     assert len(shared) == N
-    # save / reopen
-    name = fill.Name
-    doc2 = reopen(doc)
-    f2 = doc2.getObject(name)
-    f2.touch()
-    doc2.recompute()
-    assert_valid(f2)
+    f2, = reopen_recompute(doc, fill)
     assert f2.MaxInternalG1AngleDeg < 1e-5 and len(f2.Shape.Faces) == N
 
 
@@ -101,16 +96,20 @@ def test_options_centre_and_split(doc):
 
 
 def test_bad_loops_are_refused(doc):
+    from nurbs_wb.errors import InputError, MethodDomainError, NurbsError
     src = _boundary_feature(doc, 5)
     links = _edge_links(src)
-    open_chain = make_nsided_fill(links[:4], doc=doc, name="Open")
-    assert not open_chain.isValid()
-    two = make_nsided_fill(links[:2], doc=doc, name="Two")
-    assert not two.isValid()
     src4 = _boundary_feature(doc, 4, name="Quad")
-    quad = make_nsided_fill(_edge_links(src4), centre=(1.0, 0.5, 0.0), doc=doc, name="Even")
-    assert not quad.isValid()
-    from nurbs_wb.errors import InputError, MethodDomainError
+    n = len(doc.Objects)
+    for bad, kw in ((links[:4], {}), (links[:2], {}),
+                    (_edge_links(src4), dict(centre=(1.0, 0.5, 0.0)))):
+        with pytest.raises(NurbsError):                   # refused, nothing left behind
+            make_nsided_fill(bad, doc=doc, name="Bad", **kw)
+        assert len(doc.Objects) == n
+    quad = make_nsided_fill(_edge_links(src4), doc=doc, name="Even")
+    quad.UseCentre, quad.Centre = True, FreeCAD.Vector(1.0, 0.5, 0.0)
+    doc.recompute()
+    assert not quad.isValid()                             # an edited fill turns invalid
     from nurbs_wb.features.nsided_fill import build_fill
     with pytest.raises(InputError, match="closed loop"):
         build_fill(links[:4])
