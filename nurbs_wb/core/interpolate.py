@@ -161,9 +161,10 @@ def _natural_cubic_band(s, U):
     With natural knots (2.45) every interior data parameter ``s_k`` is the knot
     ``U[3+k]``, so its row has 3 non-zeros (columns ``k .. k+2``) and the matrix is
     tridiagonal.  The point rows are Cox-de Boor (Piegl & Tiller A2.2) at ``u = U[i]``
-    with the terms that vanish there (``u - U[i] = 0``) dropped - the same values
-    as :func:`~nurbs_wb.core.basis.basis_functions`, without a search or a (p+1)-wide array.  The 4 end rows
-    come from the general routines.  None if ``U`` is not natural for ``s``.
+    with the terms that vanish there (``u - U[i] = 0``) dropped - the same values as
+    :func:`~nurbs_wb.core.basis.basis_functions`, without a search or a (p+1)-wide array.
+    The 4 end rows come from the general routines.  None if ``U`` is not natural for
+    ``s``.  Its plain reference: ``band_from_rows(*system_rows(s, 3, U, True))``.
     """
     N = len(s)
     n = N + 2

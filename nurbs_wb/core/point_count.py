@@ -139,8 +139,8 @@ def count_for_tolerance(source, *, positional_tol=None, curvature_tol=None, spac
     Search: from ``n_min`` (default: the winding-rule count minus 2, at least 3)
     the count is doubled until the tolerances hold, then bisected between the
     last failing and the first passing count; if ``n_min`` already passes, the
-    count is stepped down while the next lower count also passes.  The errors are not strictly monotone in
-    N, so "smallest" is with respect to this search.  If even ``n_max`` fails,
+    count is stepped down while the next lower count also passes.  The errors are not
+    strictly monotone in N, so "smallest" is with respect to this search.  If even ``n_max`` fails,
     returns ``met=False`` with the ``n_max`` result.
     """
     if positional_tol is None and curvature_tol is None:
