@@ -10,6 +10,7 @@ import FreeCAD
 from conftest import assert_valid
 
 from nurbs_wb.core import methods
+from nurbs_wb.errors import InputError
 from nurbs_wb.features import (approximated_curve, interpolated_curve, interpolated_surface,
                                resampled_curve)
 from nurbs_wb.gui import curve_taskpanel, spacing_taskpanel, surface_taskpanel
@@ -72,6 +73,18 @@ def test_a_renamed_knot_rule_is_migrated_when_a_document_is_reopened(doc, reopen
     obj2.touch()
     doc2.recompute()
     assert_valid(obj2)
+
+
+def test_the_knot_rule_option_of_least_squares_objects(doc):
+    obj = approximated_curve.make_approximated_curve(PTS, n_poles=4, knots="resampled",
+                                                     doc=doc)
+    assert obj.KnotMethod == "resampled"
+    with pytest.warns(DeprecationWarning, match="knots="):
+        old = approximated_curve.make_approximated_curve(PTS, n_poles=4,
+                                                         knot_method="averaging", doc=doc)
+    assert old.KnotMethod == "averaged-ls"
+    with pytest.raises(InputError, match="valid: auto, averaged-ls, resampled"):
+        approximated_curve.make_approximated_curve(PTS, n_poles=4, knots="natural", doc=doc)
 
 
 def test_old_spellings_of_the_document_side():
