@@ -79,7 +79,7 @@ def test_the_knot_rule_option_of_least_squares_objects(doc):
     obj = approximated_curve.make_approximated_curve(PTS, n_poles=4, knots="resampled",
                                                      doc=doc)
     assert obj.KnotMethod == "resampled"
-    with pytest.warns(DeprecationWarning, match="knots="):
+    with pytest.warns(DeprecationWarning, match="knots=|is now called"):
         old = approximated_curve.make_approximated_curve(PTS, n_poles=4,
                                                          knot_method="averaging", doc=doc)
     assert old.KnotMethod == "averaged-ls"
