@@ -22,6 +22,8 @@ Modules:
 * ``interpolate`` -- global curve interpolation, open and periodic: ``interpolate_curve``.
 * ``knots`` -- knot vectors for interpolation (natural, averaged, uniform, periodic) and the
   Schoenberg-Whitney check.
+* ``limits`` -- the documented limits on input sizes and coordinate magnitudes, checked
+  before allocation.
 * ``magnitudes`` -- end-derivative magnitudes (TCL, TAL, FSimp, Own, FO, Custom).
 * ``methods`` -- the method registry: one record per parameterisation, magnitude method,
   knot rule, tangent estimator, twist and spacing method, read by every dispatch, the

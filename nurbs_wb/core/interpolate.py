@@ -32,7 +32,7 @@ from nurbs_wb.core import knots as _knots
 from nurbs_wb.core import magnitudes as _mag
 from nurbs_wb.core import methods as _methods
 from nurbs_wb.core import parameterisation as _par
-from nurbs_wb.core.banded import BandedSystem
+from nurbs_wb.core.banded import BandedSystem, data_size
 from nurbs_wb.core.basis import basis_functions, collocation_rows
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.core.records import BuildWarning
@@ -223,11 +223,12 @@ def curve_system(parameters, *, degree=3, knots="natural", constrained=True, wha
         _knots.check_schoenberg_whitney(s, p, U, constrained)
     what = what or "%s degree-%d interpolation system" % (
         "constrained" if constrained else "unconstrained", p)
+    hint = _knots.ill_conditioning_hint(knots)
     if constrained and p == 3:
         ab = _natural_cubic_band(s, U)
         if ab is not None:
-            return BandedSystem.from_band(1, 1, ab, what), U
-    return BandedSystem(*system_rows(s, p, U, constrained, span), what), U
+            return BandedSystem.from_band(1, 1, ab, what, hint), U
+    return BandedSystem(*system_rows(s, p, U, constrained, span), what, hint), U
 
 
 def system_rows(params, degree, knots, constrained, span=None):
@@ -255,7 +256,7 @@ def interpolate_with_parameters(points, parameters, *, degree=3, knots=None,
     Q = np.asarray(points, dtype=float)
     constrained = end_derivatives is not None
     system, U = curve_system(parameters, degree=degree, knots=knots, constrained=constrained)
-    poles = system.solve(assemble_rhs(Q, end_derivatives))
+    poles = system.solve(assemble_rhs(Q, end_derivatives), size=data_size(Q))
     return BSplineCurve(degree, U, poles)
 
 
@@ -288,14 +289,23 @@ class PeriodicSystem:
         band[self._pos[:, None], cols - lo[:, None]] = coeffs
         first = np.empty(n, dtype=int)
         first[self._pos] = lo
-        self._system = BandedSystem(first, band, what)
+        self._system = BandedSystem(first, band, what,
+                                    "nearly coincident or very unevenly spaced points "
+                                    "cause this; use a chord-length parameterisation or "
+                                    "spread the points more evenly")
 
-    def solve(self, rhs):
-        """Solve for ``rhs`` (n,) or (n, k) in the original row order."""
+    @property
+    def warnings(self):
+        """The ill-conditioning warnings of the checked solves (:class:`BandedSystem`)."""
+        return self._system.warnings
+
+    def solve(self, rhs, *, size=None, check=True):
+        """Solve for ``rhs`` (n,) or (n, k) in the original row order (checked as
+        :meth:`BandedSystem.solve`)."""
         rhs = np.asarray(rhs, dtype=float)
         permuted = np.empty_like(rhs)
         permuted[self._pos] = rhs
-        return self._system.solve(permuted)[self._pos]
+        return self._system.solve(permuted, size=size, check=check)[self._pos]
 
 
 @renamed_options(old_positional=("degree",))
@@ -317,10 +327,15 @@ def periodic_system(parameters, *, degree=3):
 @renamed_options(old_positional=("degree",))
 def interpolate_periodic(points, parameters, *, degree=3):
     """Closed periodic interpolant (C^{p-1} everywhere, also at the seam) -> BSplineCurve."""
+    return _periodic_curve(points, parameters, degree)[0]
+
+
+def _periodic_curve(points, parameters, degree):
+    """:func:`interpolate_periodic` and the warnings of its checked solve."""
     Q = np.asarray(points, dtype=float)
     system, U = periodic_system(parameters, degree=degree)
-    P = system.solve(Q)
-    return BSplineCurve(degree, U, np.vstack([P, P[:degree]]), periodic=True)
+    P = system.solve(Q, size=data_size(Q))
+    return BSplineCurve(degree, U, np.vstack([P, P[:degree]]), periodic=True), system.warnings
 
 
 # ------------------------------------------------------------ entry point
@@ -431,7 +446,8 @@ def interpolate_curve(points, *, degree=3, parameterisation="W1", magnitudes="FO
     warnings.extend(res.warnings)
     s = res.parameters
     if closed:
-        curve = interpolate_periodic(Q, s, degree=p)
+        curve, w = _periodic_curve(Q, s, p)
+        warnings.extend(w)
         return curve, CurveRecord(parameterisation, None, "periodic", p, False, True, s,
                                   curve.knots, tangents=T, tangent_source=source,
                                   warnings=warnings)
@@ -439,7 +455,9 @@ def interpolate_curve(points, *, degree=3, parameterisation="W1", magnitudes="FO
     knot_method = knots if isinstance(knots, str) else "given"
     if not constrained:
         keep = need_all or tangents is not None
-        return BSplineCurve(p, U, system.solve(Q)), CurveRecord(
+        poles = system.solve(Q, size=data_size(Q))
+        warnings.extend(system.warnings)
+        return BSplineCurve(p, U, poles), CurveRecord(
             parameterisation, None, knot_method, p, False, False, s, U,
             tangents=T if keep else None, tangent_source=source if keep else None,
             warnings=warnings)
@@ -482,10 +500,12 @@ def _constrained_curve(Q, s, T, source, system, U, p, parameterisation, magnitud
                                         end_magnitudes=custom, total=total)
     warnings.extend(w)
     D = np.array([tau0 * t0, tau1 * t1])
+    rhs = assemble_rhs(Q, D)
     if basis is not None:
-        poles = _mag.poles_from_basis(basis, D[0], D[1])
+        poles = system.checked(_mag.poles_from_basis(basis, D[0], D[1]), rhs, data_size(Q))
     else:
-        poles = system.solve(assemble_rhs(Q, D))
+        poles = system.solve(rhs, size=data_size(Q))
+    warnings.extend(system.warnings)
     return BSplineCurve(p, U, poles), CurveRecord(
         parameterisation, magnitudes, knot_method, p, True, False, s, U, tau0, tau1, D,
         T, source, warnings)

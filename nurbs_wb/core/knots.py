@@ -184,3 +184,17 @@ def periodic_knots(params, degree):
         k = 0.5 * (s[1:] + s[:-1])
         k = np.concatenate([k, [k[0] + 1.0]])
     return np.concatenate([k[N - p:N] - 1.0, k, k[1:p + 1] + 1.0])
+
+
+def ill_conditioning_hint(knots):
+    """The likely cause and fix of an ill-conditioned interpolation system built with
+    ``knots`` (a method name, None or a flat vector), for error messages and warnings
+    (docs/methods.md#decision-checked-solves)."""
+    if isinstance(knots, str) and knots in ("uniform", "averaged"):
+        return ("%s knots on irregularly spaced points cause this; use natural knots or "
+                "points spread more evenly" % knots)
+    if isinstance(knots, str) or knots is None:
+        return ("nearly coincident points, very uneven spacing or end magnitudes far from "
+                "the data size cause this; use a chord-length parameterisation, remove "
+                "near-duplicate points or use magnitudes comparable to the curve's length")
+    return "the given knots do not suit the parameters; use natural knots"

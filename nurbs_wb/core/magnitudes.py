@@ -84,7 +84,7 @@ def end_derivative_basis(system, points):
     if not local:
         rhs[1, k] = 1.0
         rhs[n - 2, k + 1] = 1.0
-    X = system.solve(rhs, overwrite=True).T      # (k [+ 2], n), contiguous rows
+    X = system.solve(rhs, overwrite=True, check=False).T      # (k [+ 2], n), contiguous rows
     G = system.unit_responses([1, n - 2]).T if local else X[k:]
     PQ = X[:k].reshape(B, 3, n)
     return (PQ[0] if single else PQ), G[0], G[1]

@@ -30,7 +30,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from nurbs_wb.core import methods as _methods
-from nurbs_wb.core.banded import BandedSystem
+from nurbs_wb.core.banded import (GROWTH_TO_ESTIMATE, ILL_CONDITIONED, BandedSystem, data_size,
+                                  residual_tolerance)
+from nurbs_wb.core.knots import ill_conditioning_hint
+from nurbs_wb.core.limits import check_coordinates
 from nurbs_wb.core.basis import basis_matrix, collocation_rows
 from nurbs_wb.core.records import BuildWarning
 from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
@@ -108,6 +111,7 @@ def validate_grid(grid, min_rows=2, min_cols=2):
         k, l = np.argwhere(~np.isfinite(arr).all(axis=2))[0]
         raise InputError("the grid contains NaN or inf (first at row %d, column %d)" % (k, l))
     coords = np.ascontiguousarray(arr.reshape(-1, 3).T)   # fast contiguous reductions
+    check_coordinates(coords.T, "the grid")
     scale = max(float((coords.max(axis=1) - coords.min(axis=1)).max()), 1e-300)
     tol2 = (1e-12 * scale) ** 2
     for axis, what in ((0, "rows %d and %d of column %d"), (1, "columns %d and %d of row %d")):
@@ -265,19 +269,64 @@ def _knots_for(knots, s, t, degree, constrained):
 
 # -- unconstrained (2.9)-(2.12) ---------------------------------------------------------
 def _solve_rows_then_columns(Mu, Mv, S):
-    """``P = [M]^-1 [S] [N]^-1`` by two banded multi-RHS solves."""
+    """``P = [M]^-1 [S] [N]^-1`` by two banded multi-RHS solves (unchecked: the builders
+    check the final poles with :func:`checked_poles`)."""
     a, b = S.shape[:2]
-    X = Mu.solve(S.reshape(a, -1)).reshape(a, b, 3)
-    P = Mv.solve(X.transpose(1, 0, 2).reshape(b, -1)).reshape(b, a, 3)
+    X = Mu.solve(S.reshape(a, -1), check=False).reshape(a, b, 3)
+    P = Mv.solve(X.transpose(1, 0, 2).reshape(b, -1), check=False).reshape(b, a, 3)
     return P.transpose(1, 0, 2)
 
 
-def unconstrained_surface(Q, s, t, degree, knots_u, knots_v):
-    """Surface through every grid point at parameters ``(s_k, t_l)`` (2.9)-(2.12)."""
+def _tensor_product(Mu, Mv, P):
+    """``[M] P [N]^T`` (the left-hand side of (2.9)/(2.13)) by banded products."""
+    a, b = P.shape[:2]
+    X = Mu.matvec(P.reshape(a, -1)).reshape(a, b, 3)
+    return Mv.matvec(X.transpose(1, 0, 2).reshape(b, -1)).reshape(b, a, 3).transpose(1, 0, 2)
+
+
+def checked_poles(Mu, Mv, P, S, size, warnings):
+    """Poles ``P`` of ``[M] P [N]^T = [S]`` after the residual check of every constraint
+    (docs/methods.md#decision-checked-solves): one refinement step when an entry misses
+    by more than its tolerance, :class:`SingularSystemError` when it still does, and
+    the ill-conditioning warnings of both directions appended to ``warnings``."""
+    tol = residual_tolerance(S, size)
+    with np.errstate(all="ignore"):
+        r = S - _tensor_product(Mu, Mv, P)
+        refined = not np.all(np.abs(r) <= tol)
+        if refined:
+            P = P + _solve_rows_then_columns(Mu, Mv, np.where(np.isfinite(r), r, 0.0))
+            r = S - _tensor_product(Mu, Mv, P)
+    if not np.all(np.abs(r) <= tol) or not np.all(np.isfinite(P)):
+        miss = float(np.nanmax(np.abs(r))) / size if np.any(np.isfinite(r)) else float("inf")
+        worse = Mu if Mu.condition() >= Mv.condition() else Mv
+        raise SingularSystemError(
+            "the surface's %s is too ill-conditioned to solve: the result would miss its "
+            "constraints by %.3g of the grid size (condition about %.2g); %s"
+            % (worse.what, miss, worse.condition(), worse.hint))
+    growth = float(np.abs(P).max()) / max(size, float(np.abs(S).max()))
+    if refined or growth > GROWTH_TO_ESTIMATE:
+        for M in (Mu, Mv):
+            if M.condition() > ILL_CONDITIONED:
+                warnings.append(BuildWarning(
+                    "the surface's %s is ill-conditioned (condition about %.2g): the surface "
+                    "passes through its points but is sensitive to small changes of them; %s"
+                    % (M.what, M.condition(), M.hint)))
+    return P
+
+
+def unconstrained_surface(Q, s, t, degree, knots_u, knots_v, warnings=None, knot_method=None):
+    """Surface through every grid point at parameters ``(s_k, t_l)`` (2.9)-(2.12);
+    ill-conditioning warnings go to ``warnings`` (a list) when given; ``knot_method``
+    names the knot rule in their hint."""
     p, q = degree
-    Mu = BandedSystem(*collocation_rows(p, knots_u, s), what="u interpolation system")
-    Mv = BandedSystem(*collocation_rows(q, knots_v, t), what="v interpolation system")
-    return BSplineSurface(p, q, knots_u, knots_v, _solve_rows_then_columns(Mu, Mv, Q))
+    hint = ill_conditioning_hint(knot_method)
+    Mu = BandedSystem(*collocation_rows(p, knots_u, s), what="u interpolation system",
+                      hint=hint)
+    Mv = BandedSystem(*collocation_rows(q, knots_v, t), what="v interpolation system",
+                      hint=hint)
+    P = checked_poles(Mu, Mv, _solve_rows_then_columns(Mu, Mv, Q), Q, data_size(
+        Q.reshape(-1, 3)), [] if warnings is None else warnings)
+    return BSplineSurface(p, q, knots_u, knots_v, P)
 
 
 # -- constrained (2.13)-(2.14) -----------------------------------------------------------
@@ -357,8 +406,10 @@ class ConstrainedLayout:
                     + G1[:, None, None] * Du[1])
         rhs = np.zeros((R + 2, 2, 3))
         rhs[ri] = Dv                                  # zero twists in rows r0, r1
-        X[:, [c0, c1]] = self.Mu.solve(rhs.reshape(R + 2, 6)).reshape(R + 2, 2, 3)
-        P = self.Mv.solve(X.transpose(1, 0, 2).reshape(C + 2, -1)).reshape(C + 2, R + 2, 3)
+        X[:, [c0, c1]] = self.Mu.solve(rhs.reshape(R + 2, 6),
+                                       check=False).reshape(R + 2, 2, 3)
+        P = self.Mv.solve(X.transpose(1, 0, 2).reshape(C + 2, -1),
+                          check=False).reshape(C + 2, R + 2, 3)
         return P.transpose(1, 0, 2)
 
     def twist_responses(self):
@@ -372,7 +423,7 @@ class ConstrainedLayout:
             eu[[r0, r1], [0, 1]] = 1.0
             ev = np.zeros((C + 2, 2))
             ev[[c0, c1], [0, 1]] = 1.0
-            self._responses = self.Mu.solve(eu), self.Mv.solve(ev)
+            self._responses = self.Mu.solve(eu, check=False), self.Mv.solve(ev, check=False)
         return self._responses
 
     def add_twists(self, poles, twists):
@@ -654,7 +705,8 @@ def interpolate_surface(grid, *, parameterisation="W1", magnitudes="FO", twist="
                            parameterisation if parameters is None else "given",
                            warnings=warnings)
     if not constrained:
-        return unconstrained_surface(Q, s, t, (p, q), ku, kv), record
+        return unconstrained_surface(Q, s, t, (p, q), ku, kv, warnings,
+                                     knots if isinstance(knots, str) else None), record
     layout = ConstrainedLayout(s, t, (p, q), ku, kv)
     column_basis = None
     if cross_derivatives is not None:
@@ -678,7 +730,9 @@ def interpolate_surface(grid, *, parameterisation="W1", magnitudes="FO", twist="
         warnings += w
         record.twist_method, record.adini_twists, record.lam = twist, adini, lam
     record.twists = T
-    return layout.surface_from_poles(layout.add_twists(zero_poles, T)), record
+    poles = checked_poles(layout.Mu, layout.Mv, layout.add_twists(zero_poles, T),
+                          layout.assemble(Q, Du, Dv, T), data_size(Q.reshape(-1, 3)), warnings)
+    return layout.surface_from_poles(poles), record
 
 
 def _validated_surface_grid(grid, p, q, constrained, twists, twist):

@@ -19,8 +19,10 @@ import re
 
 import numpy as np
 
-from nurbs_wb.errors import FileFormatError
-from nurbs_wb.io.text_source import load_text
+from nurbs_wb.core.limits import MAX_FILE_POINTS, MAX_PATCHES, check_coordinates
+from nurbs_wb.errors import FileFormatError, InputError
+from nurbs_wb.io.text_source import (is_finite_number, load_text, number_problem, parse_float,
+                                     parse_int, token_excerpt)
 
 _SPLIT = re.compile(r"[,\s]+")
 
@@ -37,19 +39,24 @@ def _lines(source, text, reader):
     return path, out
 
 
-def _count(entry, what, path):
+def _count(entry, what, path, limit):
+    """The count on line ``entry``: a positive integer, at most ``limit`` (checked before
+    anything is allocated; the arrays are sized by the lines actually present)."""
     number, tokens = entry
     if len(tokens) != 1:
         raise FileFormatError("expected the %s (one integer), found %d values"
                               % (what, len(tokens)), line=number, path=path)
     try:
-        value = int(tokens[0])
+        value = parse_int(tokens[0])
     except ValueError:
-        raise FileFormatError("the %s %r is not an integer" % (what, tokens[0]),
+        raise FileFormatError("the %s %s is not an integer" % (what, token_excerpt(tokens[0])),
                               line=number, path=path)
     if value < 1:
         raise FileFormatError("the %s must be positive (got %d)" % (what, value),
                               line=number, path=path)
+    if value > limit:
+        raise FileFormatError("the %s %d exceeds the limit of %d; split the file"
+                              % (what, value, limit), line=number, path=path)
     return value
 
 
@@ -60,10 +67,11 @@ def read_bpt_indexed(source=None, *, text=None):
     if not lines:
         raise FileFormatError("the file is empty; a .bpt file starts with the patch count",
                               line=1, path=path)
-    n_patches = _count(lines[0], "patch count", path)
+    n_patches = _count(lines[0], "patch count", path, MAX_PATCHES)
     pos = 1
-    indices = np.zeros((n_patches, 16), dtype=int)
-    idx_lines = np.zeros(n_patches, dtype=int)
+    present = min(n_patches, len(lines) - 1)         # never more than the file holds
+    indices = np.zeros((present, 16), dtype=int)
+    idx_lines = np.zeros(present, dtype=int)
     for k in range(n_patches):
         if pos >= len(lines):
             raise FileFormatError("the file ends after %d of %d patch lines" % (k, n_patches),
@@ -74,19 +82,25 @@ def read_bpt_indexed(source=None, *, text=None):
                                   "count %d right?)" % (k + 1, len(tokens), n_patches),
                                   line=number, path=path)
         try:
-            indices[k] = [int(t) for t in tokens]
+            row = [parse_int(t) for t in tokens]
         except ValueError:
             bad = next(t for t in tokens if not _is_int(t))
-            raise FileFormatError("patch %d: vertex index %r is not an integer" % (k + 1, bad),
-                                  line=number, path=path)
+            raise FileFormatError("patch %d: vertex index %s is not an integer"
+                                  % (k + 1, token_excerpt(bad)), line=number, path=path)
+        big = next((i for i in row if not 1 <= i <= MAX_FILE_POINTS), None)
+        if big is not None:
+            raise FileFormatError("patch %d: vertex index %d is outside 1..%d (the vertex "
+                                  "limit)" % (k + 1, big, MAX_FILE_POINTS), line=number,
+                                  path=path)
+        indices[k] = row
         idx_lines[k] = number
         pos += 1
     if pos >= len(lines):
         raise FileFormatError("the vertex count is missing after the %d patch lines"
                               % n_patches, line=lines[-1][0], path=path)
-    n_vertices = _count(lines[pos], "vertex count", path)
+    n_vertices = _count(lines[pos], "vertex count", path, MAX_FILE_POINTS)
     pos += 1
-    vertices = np.zeros((n_vertices, 3))
+    vertices = np.zeros((min(n_vertices, len(lines) - pos), 3))
     for k in range(n_vertices):
         if pos >= len(lines):
             raise FileFormatError("the file ends after %d of %d vertices" % (k, n_vertices),
@@ -96,18 +110,19 @@ def read_bpt_indexed(source=None, *, text=None):
             raise FileFormatError("vertex %d needs 3 coordinates x,y,z, found %d"
                                   % (k + 1, len(tokens)), line=number, path=path)
         try:
-            vertices[k] = [float(t) for t in tokens]
+            vertices[k] = [parse_float(t) for t in tokens]
         except ValueError:
             bad = next(t for t in tokens if not _is_float(t))
-            raise FileFormatError("vertex %d: coordinate %r is not a number" % (k + 1, bad),
-                                  line=number, path=path)
-        if not np.all(np.isfinite(vertices[k])):
-            raise FileFormatError("vertex %d has a NaN or infinite coordinate" % (k + 1),
+            raise FileFormatError("vertex %d: coordinate %s" % (k + 1, number_problem(bad)),
                                   line=number, path=path)
         pos += 1
     if pos < len(lines):
         raise FileFormatError("unexpected data after the %d vertices (is the vertex count "
                               "right?)" % n_vertices, line=lines[pos][0], path=path)
+    try:
+        check_coordinates(vertices, "the vertices")
+    except InputError as exc:
+        raise FileFormatError(str(exc), path=path)
     bad = (indices < 1) | (indices > n_vertices)
     if np.any(bad):
         k, j = np.argwhere(bad)[0]
@@ -119,18 +134,13 @@ def read_bpt_indexed(source=None, *, text=None):
 
 def _is_int(t):
     try:
-        int(t)
+        parse_int(t)
         return True
     except ValueError:
         return False
 
 
-def _is_float(t):
-    try:
-        float(t)
-        return True
-    except ValueError:
-        return False
+_is_float = is_finite_number
 
 
 def read_bpt(source=None, *, text=None):

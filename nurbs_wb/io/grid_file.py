@@ -23,8 +23,9 @@ import re
 
 import numpy as np
 
-from nurbs_wb.errors import FileFormatError
-from nurbs_wb.io.text_source import load_text
+from nurbs_wb.core.limits import MAX_FILE_POINTS, check_coordinates
+from nurbs_wb.errors import FileFormatError, InputError
+from nurbs_wb.io.text_source import load_text, number_problem, parse_float
 
 _ROW_NAMES = ("row", "i", "k")
 _COL_NAMES = ("col", "column", "j", "l")
@@ -41,7 +42,7 @@ def _strip(line):
 
 def _floats(fields):
     try:
-        return [float(f) for f in fields]
+        return [parse_float(f) for f in fields]
     except ValueError:
         return None
 
@@ -64,8 +65,9 @@ def read_grid(source=None, *, text=None):
             if header is None and not blocks and not current:
                 header = [f.lower() for f in fields]
                 continue
-            raise FileFormatError("not a row of numbers: %r" % raw.strip(), line=number,
-                                  path=path)
+            bad = next(f for f in fields if _floats([f]) is None)
+            raise FileFormatError("not a row of numbers: %s" % number_problem(bad),
+                                  line=number, path=path)
         current.append((number, vals))
     if current:
         blocks.append(current)
@@ -98,7 +100,16 @@ def read_grid(source=None, *, text=None):
         if len(pts) != n:
             raise FileFormatError("ragged grid: this row has %d points, the first row has %d"
                                   % (len(pts), n), line=first_line, path=path)
-    return np.array([pts for _, pts in grid_rows], dtype=float)
+    return _checked(np.array([pts for _, pts in grid_rows], dtype=float), path)
+
+
+def _checked(grid, path):
+    """The grid after the coordinate range check (a :class:`FileFormatError`)."""
+    try:
+        check_coordinates(grid, "the grid points")
+    except InputError as exc:
+        raise FileFormatError(str(exc), path=path)
+    return grid
 
 
 def _xyz_columns(header, path):
@@ -139,8 +150,18 @@ def _grid_from_indices(rows, cols, path):
     if not (np.all(ri == np.round(ri)) and np.all(ci == np.round(ci))):
         bad = next(n for n, v in rows if v[r] != round(v[r]) or v[c] != round(v[c]))
         raise FileFormatError("row/col indices must be integers", line=bad, path=path)
-    ri, ci = ri.astype(int) - int(ri.min()), ci.astype(int) - int(ci.min())
-    R, C = ri.max() + 1, ci.max() + 1
+    # the grid's size comes from the indices: bounded by the points given, before allocating
+    span_r, span_c = float(ri.max() - ri.min()) + 1, float(ci.max() - ci.min()) + 1
+    if span_r * span_c != len(rows):
+        raise FileFormatError("incomplete grid: the indices span %.6g rows x %.6g columns "
+                              "(%.6g points) but %d points are given; give every (row, col) "
+                              "pair once" % (span_r, span_c, span_r * span_c, len(rows)),
+                              path=path)
+    if len(rows) > MAX_FILE_POINTS:
+        raise FileFormatError("the grid has %d points, the limit is %d; reduce the data"
+                              % (len(rows), MAX_FILE_POINTS), path=path)
+    ri, ci = (ri - ri.min()).astype(int), (ci - ci.min()).astype(int)
+    R, C = int(span_r), int(span_c)
     grid = np.full((R, C, 3), np.nan)
     seen = {}
     for (number, v), k, l in zip(rows, ri, ci):
@@ -154,7 +175,7 @@ def _grid_from_indices(rows, cols, path):
         k, l = np.argwhere(np.isnan(grid[..., 0]))[0]
         raise FileFormatError("incomplete grid: %d x %d needs %d points, %d given (missing "
                               "row %d, col %d)" % (R, C, R * C, len(seen), k, l), path=path)
-    return grid
+    return _checked(grid, path)
 
 
 def write_grid(path, grid, decimals=12):

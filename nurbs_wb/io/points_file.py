@@ -21,8 +21,9 @@ import re
 import numpy as np
 
 from nurbs_wb.deprecation import renamed_options
-from nurbs_wb.errors import FileFormatError
-from nurbs_wb.io.text_source import load_text
+from nurbs_wb.core.limits import MAX_FILE_POINTS, check_coordinates
+from nurbs_wb.errors import FileFormatError, InputError
+from nurbs_wb.io.text_source import load_text, number_problem, parse_float
 
 _COMMENT_PREFIXES = ("#", "//")
 _MAX_LISTED = 8
@@ -127,7 +128,17 @@ def _split(line, sep):
 def _to_float(field, decimal_comma):
     if decimal_comma:
         field = field.replace(",", ".")
-    return float(field)
+    return parse_float(field)
+
+
+def _first_bad(fields, decimal_comma):
+    """What is wrong with the first field that is not a finite number (for a message)."""
+    for f in fields:
+        try:
+            _to_float(f, decimal_comma)
+        except ValueError:
+            return number_problem(f)
+    return "an empty field is not a number"
 
 
 def _all_numbers(fields, decimal_comma):
@@ -148,8 +159,8 @@ def _columns_from_header(fields, line, path):
             cols.append(names.index("z"))
         return cols
     if any(_looks_numeric_start(n) for n in names):
-        raise FileFormatError("first row is neither numbers nor a header: %r"
-                              % ", ".join(fields), line=line, path=path)
+        raise FileFormatError("first row is neither numbers nor a header (%s)"
+                              % _first_bad(fields, False), line=line, path=path)
     return None
 
 
@@ -174,7 +185,7 @@ def _parse_rows(rows, sep, decimal_comma, cols, path):
         try:
             nums = [_to_float(f, decimal_comma) for f in fields]
         except ValueError:
-            bad.append((number, "not a number in %r" % line))
+            bad.append((number, _first_bad(fields, decimal_comma)))
             continue
         if cols is not None:
             if len(nums) <= max(cols):
@@ -183,21 +194,25 @@ def _parse_rows(rows, sep, decimal_comma, cols, path):
                 continue
             nums = [nums[c] for c in cols]
         elif len(nums) not in (2, 3):
-            bad.append((number, "expected 2 or 3 numbers (x y [z]), got %d in %r; add a header "
-                                "naming the x, y, z columns" % (len(nums), line)))
+            bad.append((number, "expected 2 or 3 numbers (x y [z]), got %d; add a header "
+                                "naming the x, y, z columns" % len(nums)))
             continue
         if width is None:
             width = len(nums)
         elif len(nums) != width:
             bad.append((number, "%d numbers where earlier rows have %d" % (len(nums), width)))
             continue
-        if not all(np.isfinite(nums)):
-            bad.append((number, "NaN or infinite coordinate in %r" % line))
-            continue
         values.append(nums)
     if bad:
         _raise_bad_rows(bad, path)
+    if len(values) > MAX_FILE_POINTS:
+        raise FileFormatError("the file has %d points, the limit is %d; reduce the data"
+                              % (len(values), MAX_FILE_POINTS), path=path)
     pts = np.array(values, dtype=float)
+    try:
+        check_coordinates(pts, "the points")
+    except InputError as exc:
+        raise FileFormatError(str(exc), path=path)
     if pts.shape[1] == 2:
         pts = np.hstack([pts, np.zeros((len(pts), 1))])
     return pts
