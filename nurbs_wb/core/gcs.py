@@ -21,6 +21,7 @@ import numpy as np
 
 from nurbs_wb.core.curve_source import CurveSource
 from nurbs_wb.deprecation import renamed_options, warn
+from nurbs_wb.core.limits import MAX_CURVE_POINTS, check_count
 from nurbs_wb.errors import InputError
 
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(20)
@@ -39,6 +40,10 @@ def _f_log(x):
     xl = x[~small]
     out[~small] = (np.log1p(xl) - xl) / (xl * xl)
     return out
+
+
+#: Most quadrature panels of a spiral's position table (bounds its total turning).
+MAX_PANELS = 1 << 16
 
 
 class GCS(CurveSource):
@@ -112,8 +117,12 @@ class GCS(CurveSource):
         # choose the panel count from the total absolute turning
         xs = np.linspace(0.0, self.S, 4097)
         turn = np.sum(np.abs(np.diff(self.theta(xs))))
-        n = int(max(min_panels, np.ceil(turn / max_panel_turn)))
-        n = min(n, 1 << 16)
+        need = turn / max_panel_turn
+        if not need <= MAX_PANELS:
+            raise InputError("the spiral turns by %.4g rad (%.4g windings); the limit is "
+                             "%.4g rad: use smaller end curvatures or a shorter length"
+                             % (turn, turn / (2 * np.pi), MAX_PANELS * max_panel_turn))
+        n = int(max(min_panels, np.ceil(need)))
         self._h = self.S / n
         b = np.linspace(0.0, self.S, n + 1)
         self._breaks = b
@@ -192,8 +201,13 @@ def source_bspline(source, *, tolerance=1e-7, max_points=1 << 15, check_per_span
     tolerance = float(tolerance)
     if not (np.isfinite(tolerance) and tolerance > 0):
         raise InputError("the approximation tolerance must be positive, got %s" % tolerance)
+    max_points = check_count(max_points, MAX_CURVE_POINTS, "max_points",
+                             "give a smaller maximum point count")
     L = float(source.length)
-    n = int(max(9, np.ceil(source.total_winding / 0.1) + 1))
+    n = check_count(max(9, np.ceil(source.total_winding / 0.1) + 1), max_points,
+                    "the starting point count (one point per 0.1 rad of the curve's "
+                    "%.4g rad winding)" % source.total_winding,
+                    "use smaller curvatures, a shorter curve or a larger max_points")
     check = (np.arange(1, check_per_span) / check_per_span)
     while True:
         xi = np.linspace(0.0, L, n)

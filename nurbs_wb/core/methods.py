@@ -29,7 +29,8 @@ signature is the one of its ``family``:
   ``knots``/``least-squares``: ``f(params, n_poles, degree) -> flat knots``;
 * ``tangent``: a :class:`~nurbs_wb.core.tangents.TangentRule`;
 * ``twist``: ``f(inputs: TwistInputs) -> (twists (4, 3), lambda or None, warnings)``;
-* ``spacing``: ``f(source, n) -> (lengths, iterations, warnings)``, domain ``d(source)``.
+* ``spacing``: ``f(source, n, progress=None) -> (lengths, iterations, warnings)``, domain
+  ``d(source)``; ``progress`` (:mod:`nurbs_wb.core.progress`) may cancel the iterative ones.
 """
 import importlib
 from dataclasses import dataclass, field

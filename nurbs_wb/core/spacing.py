@@ -43,6 +43,7 @@ from typing import List, Optional
 import numpy as np
 
 from nurbs_wb.core import methods as _methods
+from nurbs_wb.core.progress import as_progress
 from nurbs_wb.core.records import BuildWarning, Built, as_warnings
 from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
 from nurbs_wb.errors import InputError, MethodDomainError
@@ -166,7 +167,15 @@ def _reflections(source):
         t = source.tangent_at_parameter(np.array([uf]))[0]
         b = np.cross(source.normal, t)
         out.append((uf, F, b / np.linalg.norm(b)))
-    return out
+    return _Reflections(sorted(out, key=lambda r: r[0]))
+
+
+class _Reflections(list):
+    """The ``(u_f, F, b)`` of the inflections in parameter order, with ``uf`` as an array."""
+
+    def __init__(self, items):
+        super().__init__(items)
+        self.uf = np.array([r[0] for r in self])
 
 
 def _g(Ps, Ts, us, Pe, Te, ue, refl):
@@ -179,16 +188,30 @@ def _g(Ps, Ts, us, Pe, Te, ue, refl):
 def _reflect_ends(us, ue, vectors, points, refl):
     """ICPD: reflect the span end data in the tangent line of each inflection inside
     the span (farthest first, docs/methods.md#spacing-icpd).  ``points`` are reflected about ``F``,
-    ``vectors`` (tangents and derivatives) by the linear part only."""
+    ``vectors`` (tangents and derivatives) by the linear part only.  Only the inflections
+    inside some span are visited (the inflections of a span are a run of the sorted
+    list), so a few spans near each other cost a few operations, not one per
+    inflection of the curve."""
     if not refl:
         return points, vectors
+    uf = refl.uf if isinstance(refl, _Reflections) else np.array([r[0] for r in refl])
+    us, ue = np.broadcast_to(us, points.shape[:1]), np.broadcast_to(ue, points.shape[:1])
+    first = np.searchsorted(uf, us, side="right")       # first inflection with uf > us
+    stop = np.searchsorted(uf, ue, side="left")          # past the last with uf < ue
+    has = first < stop
+    if not np.any(has):
+        return points, vectors
+    cover = np.zeros(len(refl) + 1, int)
+    np.add.at(cover, first[has], 1)
+    np.add.at(cover, stop[has], -1)
+    present = np.nonzero(np.cumsum(cover[:-1]) > 0)[0]
     points, vectors = points.copy(), [v.copy() for v in vectors]
-    for uf, F, b in reversed(refl):
-        m = (us < uf) & (uf < ue)
-        if m.any():
-            points[m] -= 2 * ((points[m] - F) @ b)[:, None] * b
-            for v in vectors:
-                v[m] -= 2 * (v[m] @ b)[:, None] * b
+    for j in present[::-1]:
+        u_f, F, b = refl[j]
+        m = (us < u_f) & (u_f < ue)
+        points[m] -= 2 * ((points[m] - F) @ b)[:, None] * b
+        for v in vectors:
+            v[m] -= 2 * (v[m] @ b)[:, None] * b
     return points, vectors
 
 
@@ -218,7 +241,7 @@ def _tridiagonal(lower, diag, upper):
     return ab
 
 
-def _newton_spacing(system, u, span, maxit=60):
+def _newton_spacing(system, u, span, maxit=60, noise=0.0, progress=None):
     """Damped Newton on the interior parameters ``u[1:-1]`` (ends fixed).
 
     ``system(u) -> (F, ab, scale)``: the residuals of the N−2 interior equations,
@@ -228,15 +251,19 @@ def _newton_spacing(system, u, span, maxit=60):
     (ξ stays strictly increasing); a full step is taken unless ‖F‖ grows beyond ten
     times its recent maximum, otherwise it is backtracked until ‖F‖ falls below that
     maximum (non-monotone line search: Newton may climb briefly out of a poor start).
-    Returns ``(u, iterations)`` or ``(None, iterations)`` when it does not converge.
+    ``noise``: the round-off of one residual (the floor below which ‖F‖ is converged is
+    at least that).  Returns ``(u, iterations)`` or ``(None, iterations)`` when it does
+    not converge.  ``progress`` is checked every iteration (it may cancel).
     """
+    progress = as_progress(progress)
     u = np.array(u, float)
     F, ab, scale = system(u)
     fn = np.linalg.norm(F)
     recent = [fn]
-    floor = 1e-12 * scale * np.sqrt(F.size)
+    floor = max(1e-12 * scale, noise) * np.sqrt(F.size)
     best, last_step = (fn, u), np.inf
     for it in range(1, maxit + 1):
+        progress.check()
         step = _newton_step(F, ab)
         if step is None:
             return None, it
@@ -300,7 +327,7 @@ def _line_search(system, u, step, alpha, ref, tiny):
             return None
 
 
-def _cpd_newton(source, n, refl, u_start):
+def _cpd_newton(source, n, refl, u_start, progress=None):
     """CPD (5.7)–(5.9) by Newton on (d_k+e_k) − (d_{k+1}+e_{k+1}) = 0, k = 0..N−3.
 
     Row k involves u_k, u_{k+1}, u_{k+2}: a tridiagonal Jacobian from
@@ -316,19 +343,32 @@ def _cpd_newton(source, n, refl, u_start):
         F = g[:-1] - g[1:]
         lower, diag, upper = a[:-1], b[:-1] - a[1:], -b[1:]
         return F, _tridiagonal(lower, diag, upper), float(np.mean(g))
-    u, it = _newton_spacing(system, u_start, span)
+    u, it = _newton_spacing(system, u_start, span,
+                            noise=2.0 * _sum_noise(source.frame_at_parameter(u_start)[0]),
+                            progress=progress)
     if u is None or not np.all(np.diff(u) > 0):
         return None, it, False
-    g = _g(*_frames_pair(source, u), refl)
+    frames = _frames_pair(source, u)
+    g = _g(*frames, refl)
     D = float(np.mean(g))
-    if not (D > 0 and (g.max() - g.min()) <= 1e-10 * D):
+    noise = _sum_noise(frames[0])
+    if not (D > 0 and (g.max() - g.min()) <= max(1e-10 * D, 4.0 * noise)):
         return None, it, False
     q = np.linspace(0.0, 1.0, 9)[1:-1]
     us = np.repeat(u[:-1], q.size)
     x = us + np.repeat(np.diff(u), q.size) * np.tile(q, n - 1)
     Ps, Ts = source.frame_at_parameter(us)
     gi = _g(Ps, Ts, us, *source.frame_at_parameter(x), x, refl)
-    return u, it, not np.any(gi >= D * (1 + 1e-12))
+    return u, it, not np.any(gi >= D * (1 + 1e-12) + 4.0 * noise)
+
+
+def _sum_noise(points):
+    """Round-off of a span sum ``d + e`` (5.7): chords are differences of positions, so
+    their cross products carry an absolute error of a few ``eps |P|`` whatever the span
+    length - relative to ``D ~ 1/N^2`` it grows with the point count, and tests of
+    equality or of first crossings must allow it (else Newton's converged solution is
+    rejected and the slow shooting fallback runs)."""
+    return 16.0 * np.finfo(float).eps * float(np.abs(points).max())
 
 
 def _frames_pair(source, u):
@@ -337,7 +377,7 @@ def _frames_pair(source, u):
     return P[:-1], T[:-1], u[:-1], P[1:], T[1:], u[1:]
 
 
-def _mia_newton(source, nrm, u_start):
+def _mia_newton(source, nrm, u_start, progress=None):
     """MIA (5.6) by Newton on ((Q_{k+1} − Q_{k−1}) × t_k)·n = 0 (tridiagonal Jacobian).
 
     Returns ``(u, iterations)`` or ``(None, it)``; a solution is accepted only where
@@ -355,7 +395,7 @@ def _mia_newton(source, nrm, u_start):
         diag = np.cross(chord, dT[1:-1]) @ nrm
         upper = np.cross(dP[2:], Tk) @ nrm
         return F, _tridiagonal(lower, diag, upper), float(np.mean(np.linalg.norm(chord, axis=1)))
-    u, it = _newton_spacing(system, u_start, span)
+    u, it = _newton_spacing(system, u_start, span, progress=progress)
     if u is None or not np.all(np.diff(u) > 0):
         return None, it
     P, T = source.frame_at_parameter(u)
@@ -367,12 +407,12 @@ def _mia_newton(source, nrm, u_start):
 
 
 # ----------------------------------------------------------------- methods
-def distance_spacing(source, n):
+def distance_spacing(source, n, progress=None):
     """Distance (5.3): equal arc-length steps."""
     return np.linspace(0.0, source.length, n), 0, []
 
 
-def angle_spacing(source, n):
+def angle_spacing(source, n, progress=None):
     """Angle (5.4): equal steps of the cumulative absolute turning."""
     total = source.total_winding
     if not total > 1e-12:
@@ -384,7 +424,7 @@ def angle_spacing(source, n):
     return xi, 0, []
 
 
-def weighted_spacing(source, n):
+def weighted_spacing(source, n, progress=None):
     """Weighted (5.5): ⅓ distance + ⅔ angle."""
     xa, _, w = angle_spacing(source, n)
     return np.linspace(0.0, source.length, n) / 3.0 + 2.0 * xa / 3.0, 0, w
@@ -421,14 +461,16 @@ def check_convex(source):
                                 "curvature vanishes (a straight part): use 'cpd'")
 
 
-def mia_spacing(source, n):
+def mia_spacing(source, n, progress=None):
     """MIA (5.6) on a source inside :func:`check_convex` (see :func:`_mia`)."""
-    return _mia(source, n)
+    return _mia(source, n, progress=progress)
 
 
-def _mia(source, n, newton=True):
+def _mia(source, n, newton=True, progress=None):
     """MIA arc lengths: Newton (:func:`_mia_newton`) from the weighted spacing, else
-    red–black Gauss–Seidel (``newton=False`` forces it)."""
+    red–black Gauss–Seidel (``newton=False`` forces it); at most 200 sweeps, each
+    reported to ``progress`` (which may cancel)."""
+    progress = as_progress(progress)
     if n < 3:
         return np.array([0.0, source.length]), 0, []
     nrm = source.normal
@@ -445,7 +487,7 @@ def _mia(source, n, newton=True):
         return np.cross(chord, source.tangent_at_parameter(uk)) @ nrm
 
     # convex curve turning left (kappa > 0): chord x t < 0 at Q_{k-1}, > 0 at Q_{k+1}
-    u_new, it = _mia_newton(source, nrm, u) if newton else (None, 0)
+    u_new, it = _mia_newton(source, nrm, u, progress) if newton else (None, 0)
     if u_new is not None:
         return source.length_at_parameter(u_new), it, warn
     # fallback: red-black Gauss-Seidel with a bracketed root per point
@@ -453,6 +495,7 @@ def _mia(source, n, newton=True):
     sign = -1.0 if kmid > 0 else 1.0
     it = 0
     for it in range(1, 201):
+        progress.update(0.2 + 0.8 * it / 200.0, "MIA spacing: sweep %d" % it)
         umax = 0.0
         for parity in (1, 2):
             k = np.arange(parity, n - 1, 2)
@@ -497,15 +540,15 @@ def _mia_polish(source, u, P, nrm):
     return u, P
 
 
-def cpd_spacing(source, n):
+def cpd_spacing(source, n, progress=None):
     """CPD (5.7)–(5.9) (see :func:`_cpd`)."""
-    return _cpd(source, n, False)
+    return _cpd(source, n, False, progress=progress)
 
 
-def icpd_spacing(source, n):
+def icpd_spacing(source, n, progress=None):
     """ICPD: CPD with the end data of spans containing an inflection reflected in the
     tangent line there (see :func:`_cpd`)."""
-    return _cpd(source, n, True)
+    return _cpd(source, n, True, progress=progress)
 
 
 class _CpdEnds:
@@ -532,7 +575,7 @@ class _CpdEnds:
                                np.full(uu.size, self.u0), Pu, Tu, uu, self.refl)))
 
 
-def _cpd(source, n, inflecting=False, trials=12, grid=24, newton=True):
+def _cpd(source, n, inflecting=False, trials=12, grid=24, newton=True, progress=None):
     """CPD/ICPD arc lengths: Newton (:func:`_cpd_by_newton`), else shooting on D
     (:func:`_cpd_by_shooting`; ``newton=False`` forces it).  A Newton solution that is
     not the shooting one (first crossings) is used only when shooting fails."""
@@ -544,17 +587,20 @@ def _cpd(source, n, inflecting=False, trials=12, grid=24, newton=True):
                               "spacing")])
     if n == 2:
         return np.array([0.0, source.length]), 0, []
-    u, it_newton, other = _cpd_by_newton(ends, n) if newton else (None, 0, None)
+    progress = as_progress(progress)
+    u, it_newton, other = (_cpd_by_newton(ends, n, progress.span(0.0, 0.3)) if newton
+                           else (None, 0, None))
     if u is not None:
         return source.length_at_parameter(u), it_newton, []
-    best, rounds = _cpd_by_shooting(ends, n, G, trials, grid)
+    best, rounds = _cpd_by_shooting(ends, n, G, trials, grid, progress.span(0.3, 1.0))
     if (best is None or not np.isfinite(best[1])) and other is not None:
         return source.length_at_parameter(other), rounds + it_newton, []
     if best is None or not np.isfinite(best[1]):
         raise MethodDomainError("CPD shooting found no solution for %d points on this curve" % n)
     u = best[0]
     g = _g(*_frames_pair(source, u), ends.refl)
-    if (g.max() - g.min()) <= 1e-9 * np.mean(g):
+    frames = _frames_pair(source, u)
+    if (g.max() - g.min()) <= max(1e-9 * np.mean(g), 4.0 * _sum_noise(frames[0])):
         return source.length_at_parameter(u), rounds, []
     if other is not None:       # shooting failed; Newton's solution does satisfy (5.9)
         return source.length_at_parameter(other), rounds + it_newton, []
@@ -563,16 +609,22 @@ def _cpd(source, n, inflecting=False, trials=12, grid=24, newton=True):
         "try another number of points or 'weighted'" % (n, (g.max() - g.min()) / np.mean(g)))]
 
 
-def _cpd_by_newton(ends, n):
+def _cpd_by_newton(ends, n, progress=None):
     """Newton on the whole system from the curvature start, then from the weighted spacing
     (5.5) -> ``(u or None, iterations, other)``: ``u`` is a first-crossing solution;
     ``other`` an equal-sums solution that is not (or None)."""
     source = ends.source
     it_newton, other = 0, None
-    for start in (_sqrt_curvature_lengths, weighted_spacing):
-        u_start = source.parameter_at_length(start(source, n)[0])
+    starts = [lambda: source.parameter_at_length(_sqrt_curvature_lengths(source, n)[0]),
+              lambda: source.parameter_at_length(weighted_spacing(source, n)[0])]
+    if n > CONTINUATION_POINTS:
+        starts.insert(0, lambda: _coarse_start(ends, n, progress))
+    for start in starts:
+        u_start = start()
+        if u_start is None:
+            continue
         u_start[0], u_start[-1] = ends.u0, ends.u1
-        u, it, first = _cpd_newton(source, n, ends.refl, u_start)
+        u, it, first = _cpd_newton(source, n, ends.refl, u_start, progress)
         it_newton += it
         if u is not None and first:
             return u, it_newton, other
@@ -581,7 +633,23 @@ def _cpd_by_newton(ends, n):
     return None, it_newton, other
 
 
-def _cpd_march(ends, n, D, q):
+#: Above this point count CPD/ICPD's Newton starts from the solution for a third of the
+#: points (continuation): the iterations stay few, so the cost grows about linearly.
+CONTINUATION_POINTS = 1200
+
+
+def _coarse_start(ends, n, progress=None):
+    """A Newton start for ``n`` points: the first-crossing solution for about ``n/3``
+    points, interpolated in the point index (the spacing tends to a smooth density as
+    the count grows), or None when that solve fails."""
+    m = max(CONTINUATION_POINTS // 3, n // 3)
+    u, _, _ = _cpd_by_newton(ends, m, progress)
+    if u is None:
+        return None
+    return np.interp(np.linspace(0.0, 1.0, n), np.linspace(0.0, 1.0, m), u)
+
+
+def _cpd_march(ends, n, D, q, progress=None):
     """Shoot n−2 interior points for each trial D (first crossing of g = D on the grid
     ``q`` of each remaining span, then Illinois); returns u (m, n) and h = g_last − D."""
     source, refl, u0, u1 = ends.source, ends.refl, ends.u0, ends.u1
@@ -593,7 +661,10 @@ def _cpd_march(ends, n, D, q):
     alive = np.ones(m, bool)
     us = np.full(m, u0)
     Ps, Ts = np.repeat(ends.P0, m, 0), np.repeat(ends.T0, m, 0)
+    progress = as_progress(progress)
     for k in range(1, n - 1):
+        if k % 16 == 0:
+            progress.check()
         span_ends = us[:, None] + (u1 - us)[:, None] * q[None, :]
         E = span_ends.ravel()
         rep = np.repeat(np.arange(m), grid)
@@ -642,7 +713,7 @@ def _cpd_trials(lo, hi, h_lo, h_hi, rounds, trials):
     return np.geomspace(max(lo, hi * 1e-9), hi, trials + 2)[1:-1]
 
 
-def _cpd_by_shooting(ends, n, G, trials, grid):
+def _cpd_by_shooting(ends, n, G, trials, grid, progress=None):
     """Bisection on D over many trial values at once until the last span also equals D
     -> ``(best (u, h, D) or None, rounds)``.  h(D) = g_last − D decreases with D; h(0) > 0,
     h(G) < 0 (or unreachable)."""
@@ -650,12 +721,14 @@ def _cpd_by_shooting(ends, n, G, trials, grid):
     lo, hi, h_lo, h_hi = 0.0, G, G, -np.inf
     rounds = 0
     best = None
+    progress = as_progress(progress)
     while hi - lo > 4e-16 * hi and rounds < 80:
         rounds += 1
+        progress.update(rounds / 80.0, "CPD spacing: shooting round %d" % rounds)
         D = _cpd_trials(lo, hi, h_lo, h_hi, rounds, trials)
         if D.size == 0:
             break
-        U, h = _cpd_march(ends, n, D, q)
+        U, h = _cpd_march(ends, n, D, q, progress)
         pos = np.nonzero(h > 0)[0]
         jl = pos[-1] if pos.size else -1
         if jl >= 0:
@@ -705,19 +778,21 @@ def condition_of(source, lengths, *, spacing, points=None, tangents=None):
 
 
 @renamed_options(old_positional=("method",), renamed={"method": "spacing"})
-def space_points(source, n, *, spacing="cpd"):
+def space_points(source, n, *, spacing="cpd", progress=None):
     """Place ``n`` points on ``source`` (a ``CurveSource``) by ``spacing``
     -> ``(points (n, 3), SpacingRecord)``.
 
     ``spacing``: an identifier of :mod:`nurbs_wb.core.methods` (kind ``spacing``): its
     domain test, then its function.  End points are fixed (ξ_0 = 0, ξ_{N−1} = length).
     Raises :class:`MethodDomainError` for MIA on a curve that is not strictly convex.
+    ``progress``: a :class:`~nurbs_wb.core.progress.Progress` the iterative methods
+    report to and that may cancel them (:class:`~nurbs_wb.errors.Cancelled`).
     """
     rec = _methods.get("spacing", spacing)
     n = _check(source, n)
     if rec.domain is not None:
         rec.domain(source)
-    xi, iters, warnings = rec.function(source, n)
+    xi, iters, warnings = rec.function(source, n, progress=progress)
     xi = np.asarray(xi, float)
     xi[0], xi[-1] = 0.0, source.length
     if np.any(np.diff(xi) <= 0):
