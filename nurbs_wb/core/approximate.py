@@ -26,7 +26,9 @@ import numpy as np
 from scipy.linalg import LinAlgError, cho_solve_banded, cholesky_banded
 
 from nurbs_wb.core import methods as _methods
+from nurbs_wb.core.banded import MISS_TOLERANCE, data_size
 from nurbs_wb.core.basis import collocation_rows
+from nurbs_wb.core.limits import check_coordinates
 from nurbs_wb.core.bspline import BSplineCurve, validate_knots
 from nurbs_wb.core.records import BuildWarning
 from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
@@ -59,11 +61,15 @@ class ApproximationRecord:
 
 
 def _points(points):
-    Q = np.asarray(points, dtype=float)
+    try:
+        Q = np.asarray(points, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise InputError("points must be a numeric (M, 3) array: %s" % exc)
     if Q.ndim != 2 or Q.shape[1] not in (2, 3):
         raise InputError("points must be an (M, 2) or (M, 3) array")
     if not np.all(np.isfinite(Q)):
         raise InputError("points contain NaN or inf")
+    check_coordinates(Q)
     if Q.shape[1] == 2:
         Q = np.hstack([Q, np.zeros((Q.shape[0], 1))])
     return Q
@@ -210,6 +216,12 @@ def approximate_curve(points, n_poles, *, degree=3, parameterisation="CL", param
         if U[p] > u[0] + 1e-12 or U[n] < u[-1] - 1e-12:
             raise InputError("the knot vector's domain [%g, %g] must contain the parameters"
                              % (U[p], U[n]))
+        if interpolate_ends and (abs(U[p] - u[0]) > 1e-12 * max(1.0, abs(u[0])) or
+                                 abs(U[n] - u[-1]) > 1e-12 * max(1.0, abs(u[-1]))):
+            raise InputError("interpolate_ends pins the end poles on the end points, which "
+                             "needs the knot vector's domain [%g, %g] to start and end at the "
+                             "first and last parameters (%g, %g); give such knots or "
+                             "interpolate_ends=False" % (U[p], U[n], u[0], u[-1]))
     else:
         U = rule.function(u, n, p)
     w = _checked_weights(weights, M)
@@ -229,6 +241,11 @@ def approximate_curve(points, n_poles, *, degree=3, parameterisation="CL", param
                                      "fewer poles" % cond))
     curve = BSplineCurve(p, U, poles)
     res = np.linalg.norm(curve.evaluate(u) - Q, axis=1)
+    size = data_size(Q)
+    if interpolate_ends and max(res[0], res[-1]) > MISS_TOLERANCE * size:
+        raise SingularSystemError("the fit misses its pinned end points by %.3g of the data "
+                                  "size; use other knots or interpolate_ends=False"
+                                  % (max(res[0], res[-1]) / size))
     rec = ApproximationRecord(
         parameters=u, knots=U, residuals=res, max_residual=float(res.max()),
         rms_residual=float(np.sqrt(np.mean(res ** 2))), n_poles=n, degree=p,
@@ -261,14 +278,40 @@ def _solve_lsq(first, coeffs, Q, w, n, fix_ends):
     ab = _normal_band(A, loc, nu, lo)
     try:
         x, cond = _cholesky_refined(ab, A, loc, b, nu)
+        ok = np.all(np.isfinite(x)) and _normal_equations_hold(A, loc, b, x, nu)
     except LinAlgError:
-        # the normal matrix is numerically indefinite (condition ~ 1/eps, which squares
-        # that of sqrt(W) N): solve sqrt(W) N x = sqrt(W) Q by QR/SVD instead
+        ok = False
+    if not ok:
+        # the normal matrix is numerically indefinite or too ill-conditioned for the
+        # normal equations (its condition squares that of sqrt(W) N): solve
+        # sqrt(W) N x = sqrt(W) Q by QR/SVD instead
         x, cond = _lstsq_fallback(A, loc, b, nu)
-    if not np.all(np.isfinite(x)):
-        raise SingularSystemError("the least-squares system is numerically singular")
+        if not (np.all(np.isfinite(x)) and _normal_equations_hold(A, loc, b, x, nu)):
+            raise SingularSystemError(
+                "the least-squares system is too ill-conditioned to solve (condition about "
+                "%.2g): its normal equations do not hold; use fewer poles or other knots"
+                % cond)
     P[lo:hi] = x
     return P, cond
+
+
+def _normal_equations_hold(A, loc, b, x, nu):
+    """Whether the least-squares solution ``x`` satisfies its normal equations
+    ``A^T (b - A x) = 0`` to :data:`~nurbs_wb.core.banded.MISS_TOLERANCE` of
+    ``|A|^T (|b| + |A| |x|)`` (docs/methods.md#decision-checked-solves)."""
+    with np.errstate(all="ignore"):
+        r = b - np.einsum("kj,kjd->kd", A, x[loc])
+        g = _transpose_apply(A, loc, r, nu)
+        scale = _transpose_apply(np.abs(A), loc, np.abs(b) + np.einsum(
+            "kj,kjd->kd", np.abs(A), np.abs(x)[loc]), nu)
+    return bool(np.all(np.abs(g) <= MISS_TOLERANCE * scale + np.finfo(float).tiny))
+
+
+def _transpose_apply(A, loc, r, nu):
+    """``A^T r`` for the sparse rows ``A`` at columns ``loc``; ``r`` (M, d)."""
+    out = np.zeros((nu, r.shape[1]))
+    np.add.at(out, loc.ravel(), (A[:, :, None] * r[:, None, :]).reshape(-1, r.shape[1]))
+    return out
 
 
 def _pinned_ends(cols, coeffs, Q, n, fix_ends):
@@ -312,9 +355,7 @@ def _cholesky_refined(ab, A, loc, b, nu):
         return np.einsum("kj,kjd->kd", A, x[loc])
 
     def apply_t(r):                                   # A^T @ r
-        out = np.zeros((nu, r.shape[1]))
-        np.add.at(out, loc.ravel(), (A[:, :, None] * r[:, None, :]).reshape(-1, r.shape[1]))
-        return out
+        return _transpose_apply(A, loc, r, nu)
 
     chol = cholesky_banded(ab, lower=False, check_finite=False)
     x = cho_solve_banded((chol, False), apply_t(b), check_finite=False)
@@ -387,6 +428,7 @@ def polyfit(x, y, degree, weights=None):
         raise InputError("x and y must be non-empty and of equal length")
     if not (np.all(np.isfinite(x)) and np.all(np.isfinite(y))):
         raise InputError("x and y must be finite")
+    check_coordinates(np.stack([x, y], axis=1), "x and y")
     if deg < 0:
         raise InputError("the degree must be >= 0")
     if len(np.unique(x)) < deg + 1:
@@ -399,7 +441,16 @@ def polyfit(x, y, degree, weights=None):
     z = (x - mu) / sigma
     V = np.vander(z, deg + 1)
     sw = np.sqrt(w)
-    cz = np.linalg.lstsq(V * sw[:, None], y * sw, rcond=None)[0]
+    Vw, yw = V * sw[:, None], y * sw
+    cz, _, rank, _ = np.linalg.lstsq(Vw, yw, rcond=None)
+    with np.errstate(all="ignore"):
+        g = Vw.T @ (yw - Vw @ cz)
+        scale = np.abs(Vw).T @ (np.abs(yw) + np.abs(Vw) @ np.abs(cz))
+    if rank < deg + 1 or not np.all(np.abs(g) <= MISS_TOLERANCE * scale):
+        raise SingularSystemError(
+            "polynomial least squares of degree %d is numerically singular on these x "
+            "values (rank %d of %d: some x values are too close together relative to their "
+            "spread); use a lower degree or rescale x" % (deg, rank, deg + 1))
     # expand sum_k cz_k ((x - mu)/sigma)^(deg-k) into powers of x
     poly = np.poly1d([0.0])
     base = np.poly1d([1.0 / sigma, -mu / sigma])

@@ -35,6 +35,7 @@ from nurbs_wb.core import parameterisation as _par
 from nurbs_wb.core.banded import BandedSystem, data_size
 from nurbs_wb.core.basis import basis_functions, collocation_rows
 from nurbs_wb.core.bspline import BSplineCurve
+from nurbs_wb.core.limits import check_coordinates
 from nurbs_wb.core.records import BuildWarning
 from nurbs_wb.core.tangents import estimate_tangents_with_warnings
 from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
@@ -94,7 +95,7 @@ def validate_points(points, closed=False):
 def _validated_points(points, closed):
     """:func:`validate_points` plus ``(chords (3, M), squared lengths)`` and the lengths:
     ``(Q, warnings, chord_data, lengths)``."""
-    Q = _as_points(points, "points")
+    Q = check_coordinates(_as_points(points, "points"), "the points")
     warnings = []
     if Q.shape[0] < 2:
         raise InputError("at least 2 points are needed, got %d" % Q.shape[0])
