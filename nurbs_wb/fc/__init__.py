@@ -12,6 +12,8 @@ Modules:
   ``CrossCheckRecord`` of a comparison with them.
 * ``curves`` -- interpolated ``Part.BSplineCurve`` from vectors, and the cross-check against
   OCC's interpolant.
+* ``data_files`` -- data file paths: the one resolution rule, which saved paths an opened
+  document may read, this user's confirmations, file stamps, relative paths on save.
 * ``edge_analysis`` -- positional and curvature errors of an edge against a reference edge or
   OCC's interpolant.
 * ``edge_source`` -- any FreeCAD edge as a curve source for spacing.

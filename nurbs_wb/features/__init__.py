@@ -13,6 +13,8 @@ Modules:
 * ``control_polygon_curve`` -- one control polygon as a Bézier, B-spline or NURBS curve, with
   the de Casteljau / de Boor construction.
 * ``curvature_comb`` -- the curvature comb display object (no shape).
+* ``data_file`` -- the objects that read a data file: resolution, confirmation of paths
+  outside the document's folder, file stamps, embedded points, relative paths on save.
 * ``gcs_curve`` -- the generalised Cornu spiral as a B-spline edge.
 * ``interpolated_curve`` -- the interpolated curve through sketch points, vertices, Points
   objects, wires or a file.

@@ -16,6 +16,9 @@ from nurbs_wb.core import methods
 from nurbs_wb.core.approximate import approximate_curve
 from nurbs_wb.errors import InputError
 from nurbs_wb.features.base import FeatureProxy, factory, teaching_view
+from nurbs_wb.features.data_file import (DATA_FILE_HIDDEN, DATA_FILE_OUTPUTS, DataFileMixin,
+                                         data_file_properties, file_property_value,
+                                         read_object_file)
 from nurbs_wb.fc.convert import curve_to_part, to_array, to_vector
 from nurbs_wb.fc.links import is_link, link_sub_list
 
@@ -30,7 +33,7 @@ def data_points(obj):
         return points_from_links(obj.Source)
     if obj.PointsFile:
         from nurbs_wb.io.points_file import read_points
-        return read_points(obj.PointsFile)
+        return read_object_file(obj, read_points)
     if obj.Points:
         return to_array(obj.Points)
     raise InputError("no data points: link a sketch/Points object in Source, choose a "
@@ -85,12 +88,20 @@ KEYWORDS = {"n_poles": "NumberOfPoles", "degree": "Degree",
             "parameterisation": "Parameterisation", "interpolate_ends": "InterpolateEnds"}
 
 
-class ApproximatedCurve(FeatureProxy):
+class ApproximatedCurve(DataFileMixin, FeatureProxy):
     """Proxy: least-squares B-spline through data points."""
 
     VIEW_PROVIDER = teaching_view("NurbsWB_ApproximateCurve")
-    PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
-    RENAMED_VALUES, KEYWORDS = RENAMED_VALUES, KEYWORDS
+    PROPERTIES = PROPERTIES + data_file_properties("Data")
+    OUTPUTS = OUTPUTS + DATA_FILE_OUTPUTS
+    HIDDEN = DATA_FILE_HIDDEN
+    DEFAULTS, ENUMERATIONS = DEFAULTS, ENUMERATIONS
+    RENAMED_VALUES, KEYWORDS = RENAMED_VALUES, dict(KEYWORDS, embed_points="EmbedPoints")
+    DATA_FILE, EMBED = "PointsFile", True
+
+    def uses_data_file(self, obj):
+        """The points file is read only when no links are given."""
+        return bool(obj.PointsFile) and not len(obj.Source)
 
     def build(self, obj):
         Q = data_points(obj)
@@ -149,7 +160,7 @@ def make_approximated_curve(source=None, *, doc=None, name="ApproximatedCurve", 
     """
     def inputs(obj):
         if isinstance(source, (str, os.PathLike)):
-            obj.PointsFile = os.fspath(source)
+            obj.PointsFile = file_property_value(source, obj.Document)
         elif is_link(source):
             obj.Source = link_sub_list(source)
         else:

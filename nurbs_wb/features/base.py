@@ -128,11 +128,10 @@ def set_option(obj, name, value, outputs=(), enumerations=None):
 # -- small shared helpers ------------------------------------------------------------------
 
 def resolve_path(path, doc=None):
-    """Absolute path of a data file (relative paths: to the document's folder)."""
-    path = os.path.expanduser(str(path))
-    if not os.path.isabs(path) and doc is not None and doc.FileName:
-        path = os.path.join(os.path.dirname(doc.FileName), path)
-    return path
+    """Absolute path of a data file (relative paths: to the document's folder) - the one
+    rule, :func:`nurbs_wb.fc.data_files.resolve_data_path`."""
+    from nurbs_wb.fc.data_files import resolve_data_path
+    return resolve_data_path(path, doc)
 
 
 def finite_or_minus_one(x):

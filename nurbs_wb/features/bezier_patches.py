@@ -14,6 +14,8 @@ import numpy as np
 
 from nurbs_wb.errors import InputError
 from nurbs_wb.features.base import FeatureProxy, factory, teaching_view
+from nurbs_wb.features.data_file import (DATA_FILE_HIDDEN, DATA_FILE_OUTPUTS, DataFileMixin,
+                                         data_file_properties, file_property_value)
 from nurbs_wb.fc.bpt_import import patches_shape
 from nurbs_wb.io.bpt import read_bpt
 
@@ -83,18 +85,22 @@ PROPERTIES = (
 )
 
 
-class BezierPatches(FeatureProxy):
-    """Proxy: the patches of a .bpt file (re-read on recompute)."""
+class BezierPatches(DataFileMixin, FeatureProxy):
+    """Proxy: the patches of a .bpt file (re-read on recompute; not embedded: the saved
+    shape is what a document keeps when its file may not be read)."""
 
     VIEW_PROVIDER = teaching_view("NurbsWB_ImportBPT")
-    PROPERTIES, OUTPUTS = PROPERTIES, OUTPUTS
+    PROPERTIES = PROPERTIES + data_file_properties("Patches", embed=False)
+    OUTPUTS = OUTPUTS + DATA_FILE_OUTPUTS
+    HIDDEN = ("DataFileStamp",)
+    DATA_FILE = "FileName"
     DEFAULTS = dict(Sew=True, CheckContinuity=True)
     KEYWORDS = {"sew": "Sew", "check_continuity": "CheckContinuity"}
 
     def build(self, obj):
         if not obj.FileName:
             raise InputError("no .bpt file: set FileName")
-        nets = read_bpt(obj.FileName)
+        nets = self.read_data_file(obj, read_bpt)
         shape = patches_shape(nets, sew=obj.Sew)
         if obj.CheckContinuity:
             summary, lines = continuity_report(nets)
@@ -126,7 +132,7 @@ def make_bezier_patches(source=None, *, doc=None, name="BezierPatches", sew=True
     path = os.fspath(source)
 
     def inputs(obj):
-        obj.FileName = path
+        obj.FileName = file_property_value(path, obj.Document)
     options.update(sew=bool(sew), check_continuity=bool(check_continuity))
     label = os.path.splitext(os.path.basename(path))[0] or name
     return BezierPatches.create(doc, name, inputs, options, label=label)

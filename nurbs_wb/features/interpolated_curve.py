@@ -23,7 +23,6 @@ The shape is one edge in global coordinates (``Placement`` is reset by each
 recompute).  ``Part::FeaturePython`` stores its Shape in the file, so a document
 opened without the workbench still shows the last curve.
 """
-import os
 
 import numpy as np
 
@@ -31,8 +30,10 @@ import numpy as np
 from nurbs_wb.core import methods
 from nurbs_wb.core.interpolate import interpolate_curve
 from nurbs_wb.errors import InputError, NurbsError
-from nurbs_wb.features.base import (FeatureProxy, factory, finite_or_minus_one,
-                                    has_proxy_type, resolve_path)
+from nurbs_wb.features.base import FeatureProxy, factory, finite_or_minus_one, has_proxy_type
+from nurbs_wb.features.data_file import (DATA_FILE_HIDDEN, DATA_FILE_OUTPUTS, DataFileMixin,
+                                         data_file_properties, file_property_value,
+                                         read_object_file)
 from nurbs_wb.fc.convert import curve_to_part, to_vectors
 from nurbs_wb.fc.curves import occ_crosscheck
 from nurbs_wb.fc.links import link_sub_list
@@ -157,20 +158,11 @@ def source_points(obj):
     if links:
         return points_from_links(links, include_construction=bool(obj.IncludeConstruction))
     if obj.PointsFile:
-        return read_points(resolve_path(obj.PointsFile, obj.Document))
+        return read_object_file(obj, read_points)
     if len(obj.TypedPoints):
         return np.array([[v.x, v.y, v.z] for v in obj.TypedPoints], dtype=float)
     raise InputError("the curve has no points: link a sketch, vertices, a Points object or a "
                      "wire (Source), or set PointsFile, or type TypedPoints")
-
-
-def file_stamp(obj):
-    """(mtime, size) of the object's points file, or None."""
-    try:
-        st = os.stat(resolve_path(obj.PointsFile, obj.Document))
-    except (OSError, ValueError):
-        return None
-    return (st.st_mtime_ns, st.st_size)
 
 
 def method_keywords(obj, points):
@@ -249,25 +241,26 @@ def _assign(obj, r):
 
 # -- the proxy -------------------------------------------------------------------------
 
-class InterpolatedCurve(FeatureProxy):
+class InterpolatedCurve(DataFileMixin, FeatureProxy):
     """Proxy of the interpolated curve (never rename: files store this class path)."""
 
     Type = TYPE
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_interpolated_curve", "ViewProviderInterpolatedCurve", ())
-    PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
-    KEYWORDS = KEYWORDS
+    PROPERTIES = PROPERTIES + data_file_properties("Source")
+    OUTPUTS = OUTPUTS + DATA_FILE_OUTPUTS
+    HIDDEN = DATA_FILE_HIDDEN
+    DEFAULTS, ENUMERATIONS = DEFAULTS, ENUMERATIONS
+    KEYWORDS = dict(KEYWORDS, embed_points="EmbedPoints")
+    DATA_FILE, EMBED = "PointsFile", True
 
     build = staticmethod(build_curve)
 
     def assign(self, obj, result):
         _assign(obj, result)
-        self._file_stamp = file_stamp(obj)
 
-    def mustExecute(self, obj):
-        """Recompute when the points file changed on disk since the last build."""
-        if not obj.PointsFile or len(obj.Source):
-            return False
-        return file_stamp(obj) != getattr(self, "_file_stamp", None)
+    def uses_data_file(self, obj):
+        """The points file is read only when no links are given."""
+        return bool(obj.PointsFile) and not len(obj.Source)
 
     # -- console options that set more than one property ------------------------------
     def option_parameters(self, obj, value):
@@ -310,7 +303,7 @@ def make_interpolated_curve(source=None, *, doc=None, name="InterpolatedCurve", 
     def inputs(obj):
         obj.Source = link_sub_list(source)
         if file is not None:
-            obj.PointsFile = os.fspath(file)
+            obj.PointsFile = file_property_value(file, obj.Document)
         if points is not None:
             obj.TypedPoints = to_vectors(np.asarray(
                 [[p[0], p[1], p[2] if len(p) > 2 else 0.0] for p in points], dtype=float))

@@ -15,7 +15,6 @@ cross-check deviation against ``Part.BSplineSurface.interpolate`` on the same gr
 warnings.  Bad input raises a ``NurbsError`` in ``execute``: FreeCAD marks the object
 invalid and keeps its last good shape; no output is touched.
 """
-import os
 
 import numpy as np
 
@@ -24,8 +23,10 @@ from nurbs_wb.core import methods
 from nurbs_wb.core.surface_interpolate import interpolate_surface
 from nurbs_wb.core.twist import CORNER_LABELS
 from nurbs_wb.errors import InputError, NurbsError, deprecated
-from nurbs_wb.features.base import (FeatureProxy, factory, finite_or_minus_one, has_proxy_type,
-                                    resolve_path)
+from nurbs_wb.features.base import FeatureProxy, factory, finite_or_minus_one, has_proxy_type
+from nurbs_wb.features.data_file import (DATA_FILE_HIDDEN, DATA_FILE_OUTPUTS, DataFileMixin,
+                                         data_file_properties, file_property_value,
+                                         read_object_file)
 from nurbs_wb.fc.convert import surface_to_part, to_vectors
 from nurbs_wb.fc.links import link_sub_list
 from nurbs_wb.fc.surface_crosscheck import surface_crosscheck
@@ -153,7 +154,7 @@ def source_grid(obj):
         else:
             grid, warnings = grid_from_rows(links, str(obj.RowMode), int(obj.PointsPerRow))
     elif obj.GridFile:
-        grid = read_grid(resolve_path(obj.GridFile, obj.Document))
+        grid = read_object_file(obj, read_grid)
     elif len(obj.TypedGrid):
         cols = int(obj.GridColumns)
         pts = np.array([[v.x, v.y, v.z] for v in obj.TypedGrid], dtype=float)
@@ -213,13 +214,21 @@ def _assign(obj, r):
 
 # -- the proxy ---------------------------------------------------------------------------
 
-class InterpolatedSurface(FeatureProxy):
+class InterpolatedSurface(DataFileMixin, FeatureProxy):
     """Proxy of the interpolated surface (never rename: files store this class path)."""
 
     Type = TYPE
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_interpolated_surface", "ViewProviderInterpolatedSurface", ())
-    PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
-    KEYWORDS = KEYWORDS
+    PROPERTIES = PROPERTIES + data_file_properties("Source")
+    OUTPUTS = OUTPUTS + DATA_FILE_OUTPUTS
+    HIDDEN = DATA_FILE_HIDDEN
+    DEFAULTS, ENUMERATIONS = DEFAULTS, ENUMERATIONS
+    KEYWORDS = dict(KEYWORDS, embed_points="EmbedPoints")
+    DATA_FILE, EMBED = "GridFile", True
+
+    def uses_data_file(self, obj):
+        """The grid file is read only when no links are given."""
+        return bool(obj.GridFile) and not len(obj.Source)
 
     build, assign = staticmethod(build_surface), staticmethod(_assign)
 
@@ -259,7 +268,7 @@ def make_interpolated_surface(source=None, *, doc=None, name="InterpolatedSurfac
     def inputs(obj):
         obj.Source = link_sub_list(source)
         if file is not None:
-            obj.GridFile = os.fspath(file)
+            obj.GridFile = file_property_value(file, obj.Document)
         if grid is not None:
             g = np.asarray(grid, dtype=float)
             if g.ndim != 3 or g.shape[2] != 3:

@@ -152,7 +152,7 @@ def _grid_from_indices(rows, cols, path):
         raise FileFormatError("row/col indices must be integers", line=bad, path=path)
     # the grid's size comes from the indices: bounded by the points given, before allocating
     span_r, span_c = float(ri.max() - ri.min()) + 1, float(ci.max() - ci.min()) + 1
-    if span_r * span_c != len(rows):
+    if span_r * span_c > len(rows):
         raise FileFormatError("incomplete grid: the indices span %.6g rows x %.6g columns "
                               "(%.6g points) but %d points are given; give every (row, col) "
                               "pair once" % (span_r, span_c, span_r * span_c, len(rows)),
