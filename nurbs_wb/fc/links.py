@@ -89,3 +89,38 @@ def grouped_links(source):
         else:
             grouped.append((obj, list(subs)))
     return [(obj, tuple(subs)) for obj, subs in grouped]
+
+
+def depends_on(obj, target):
+    """True if ``obj`` is ``target`` or reaches it through its links (``OutList``), walked
+    with a visited set so that an existing cycle cannot loop."""
+    seen, todo = set(), [obj]
+    while todo:
+        o = todo.pop()
+        if o is None or id(o) in seen:
+            continue
+        if o is target:
+            return True
+        seen.add(id(o))
+        todo.extend(getattr(o, "OutList", []))
+    return False
+
+
+def without_circular_links(owner, value):
+    """``(value without the links to objects that depend on owner, [those objects])`` for a
+    link property value of ``owner`` (``obj``, ``(obj, subs)``, a list of these or None):
+    a link to such an object would make a circular dependency (A <- B <- A, A <- A)."""
+    def bad(o):
+        return o is not None and depends_on(o, owner)
+    if value is None:
+        return value, []
+    if is_object(value):
+        return (None, [value]) if bad(value) else (value, [])
+    if _is_pair(value):
+        return (None, [value[0]]) if bad(value[0]) else (value, [])
+    kept, refused = [], []
+    for item in value:
+        o = item if is_object(item) else (item[0] if isinstance(item, (list, tuple)) and item
+                                          else None)
+        (refused if bad(o) else kept).append(o if bad(o) else item)
+    return kept, refused

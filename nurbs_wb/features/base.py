@@ -222,6 +222,17 @@ class FeatureProxy(NoSavedState):
         obj.Proxy = self
         attach_view_provider(obj)
 
+    def onChanged(self, obj, prop):
+        """Refuse a link that would make a circular dependency (A <- B <- A, A <- A): it is
+        removed again, with a message in the report view."""
+        if prop in self._link_properties() and "Restore" not in obj.State \
+                and not getattr(obj.Document, "Restoring", False):
+            refuse_circular_links(obj, prop)
+
+    @classmethod
+    def _link_properties(cls):
+        return {name for ptype, name, _, _ in cls.PROPERTIES if ptype.startswith("App::PropertyLink")}
+
     # -- recompute -----------------------------------------------------------------------
     def build(self, obj):
         """Everything one recompute produces, from the properties (no side effect)."""
@@ -281,6 +292,29 @@ class FeatureProxy(NoSavedState):
             obj.Label = label
         attach_view_provider(obj)
         return obj
+
+
+def report_error(text):
+    """Show ``text`` in the report view (one place, so tests can capture it)."""
+    FreeCAD.Console.PrintError(text)
+
+
+def refuse_circular_links(obj, prop):
+    """Remove from ``obj.prop`` the links to objects that depend on ``obj`` (a circular
+    dependency FreeCAD cannot recompute); returns the labels refused."""
+    from nurbs_wb.fc.links import without_circular_links
+    value = getattr(obj, prop)
+    kept, refused = without_circular_links(obj, value)
+    if not refused:
+        return []
+    labels = [getattr(o, "Label", "?") for o in refused]
+    setattr(obj, prop, kept)
+    report_error(
+        "%s: %s cannot link %s: %s on %s (a circular link); the link was removed - link an "
+        "object that does not depend on %s\n"
+        % (obj.Label, prop, ", ".join(labels), "it depends" if len(labels) == 1 else "they depend",
+           obj.Label, obj.Label))
+    return labels
 
 
 def recompute_inputs(obj):
