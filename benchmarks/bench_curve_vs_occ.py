@@ -17,10 +17,12 @@ fitted log-log scaling exponents between 10^4 and 10^6.
 """
 import os
 import sys
-import tempfile
 import time
 
-os.environ.setdefault("FREECAD_USER_HOME", tempfile.mkdtemp(prefix="nurbswb-bench-"))
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from nurbs_wb.tempdirs import temporary_folder  # noqa: E402
+
+os.environ.setdefault("FREECAD_USER_HOME", temporary_folder("bench"))
 for _lib in ("/usr/lib/freecad-python3/lib", "/usr/lib/freecad/lib"):
     if os.path.isdir(_lib) and _lib not in sys.path:
         sys.path.append(_lib)

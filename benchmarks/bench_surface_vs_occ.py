@@ -16,14 +16,15 @@ The goal is ratio OCC/ours >= 1 at 200 x 200.
 import argparse
 import os
 import sys
-import tempfile
 import time
 
 import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
-os.environ.setdefault("FREECAD_USER_HOME", tempfile.mkdtemp(prefix="nurbswb-bench-"))
+from nurbs_wb.tempdirs import temporary_folder  # noqa: E402
+
+os.environ.setdefault("FREECAD_USER_HOME", temporary_folder("bench"))
 for lib in ("/usr/lib/freecad-python3/lib", "/usr/lib/freecad/lib"):
     if os.path.isdir(lib) and lib not in sys.path:
         sys.path.append(lib)

@@ -22,6 +22,7 @@ Modules:
   record fields and names), with a ``DeprecationWarning``.
 * ``errors`` -- the exception family ``NurbsError`` (docs/design.md#errors).
 * ``gui_test_suite`` -- FreeCAD GUI test entry (``freecad -t nurbs_wb.gui_test_suite``).
+* ``tempdirs`` -- temporary folders removed when the process exits.
 * ``test_suite`` -- FreeCAD headless test entry (``freecadcmd -t nurbs_wb.test_suite``).
 """
 import os

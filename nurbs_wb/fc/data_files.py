@@ -83,7 +83,7 @@ def _inside(path, folder):
 def workbench_data_folders():
     """The workbench's own data folders (its resources)."""
     import nurbs_wb
-    return [os.path.join(nurbs_wb.RESOURCES_DIR, "data")]
+    return [nurbs_wb.DATA_DIR]
 
 
 def _key(real):

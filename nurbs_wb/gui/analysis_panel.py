@@ -7,7 +7,6 @@ analyse_object_edge`; the plot is a matplotlib figure rendered to PNG (Agg) and 
 ``QLabel`` (no matplotlib Qt backend needed).  The panel changes nothing in the document.
 """
 import os
-import tempfile
 
 from nurbs_wb.errors import NurbsError
 from nurbs_wb.fc.edge_analysis import analyse_object_edge
@@ -60,7 +59,8 @@ class AnalysisPanel:
         from PySide import QtGui
         self.obj, self.sub = obj, sub
         self.result = None
-        self.png = os.path.join(tempfile.mkdtemp(prefix="nurbswb-analysis-"), "curvature.png")
+        from nurbs_wb.tempdirs import temporary_folder
+        self.png = os.path.join(temporary_folder("analysis"), "curvature.png")
         self.form = QtGui.QWidget()
         self.form.setWindowTitle("Analyse curve")
         lay = QtGui.QVBoxLayout(self.form)
@@ -111,6 +111,8 @@ class AnalysisPanel:
 
     def reject(self):
         import FreeCADGui
+        from nurbs_wb.tempdirs import remove_folder
+        remove_folder(os.path.dirname(self.png))
         FreeCADGui.Control.closeDialog()
         return True
 

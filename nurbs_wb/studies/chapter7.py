@@ -24,7 +24,6 @@ Run ``/usr/bin/python3 -m nurbs_wb.studies.chapter7``.
 import math
 import os
 import sys
-import tempfile
 import time
 
 import numpy as np
@@ -33,6 +32,7 @@ from nurbs_wb.core.continuity import continuity_from_derivatives
 from nurbs_wb.core.nsided import (alphas_betas, central_normal, cyclic_determinant,
                                   g1_nsided, g2_diagnostic, initial_patches,
                                   internal_continuity, kahmann_residuals, spoke_legs)
+from nurbs_wb import tempdirs
 from nurbs_wb.errors import MethodDomainError
 
 EDGE_SAMPLES = 33
@@ -43,7 +43,7 @@ def _ensure_freecad():
     try:
         import FreeCAD  # noqa: F401
     except ImportError:
-        os.environ.setdefault("FREECAD_USER_HOME", tempfile.mkdtemp(prefix="nurbswb-ch7-"))
+        os.environ.setdefault("FREECAD_USER_HOME", tempdirs.temporary_folder("ch7"))
         for lib in ("/usr/lib/freecad-python3/lib", "/usr/lib/freecad/lib"):
             if os.path.isdir(lib) and lib not in sys.path:
                 sys.path.append(lib)

@@ -4,7 +4,9 @@ Sets an isolated ``FREECAD_USER_HOME`` *before* FreeCAD is imported, so no
 user's settings or Mod folder are touched, and puts FreeCAD's library folder on
 ``sys.path`` (Debian: /usr/lib/freecad-python3/lib, or $FREECAD_LIB).
 """
+import atexit
 import os
+import shutil
 import sys
 import tempfile
 
@@ -16,6 +18,7 @@ if not _HOME:
     # XDG one), so documents restore its proxies like a user's FreeCAD (FreeCAD refuses to
     # import a proxy module from outside its Mod folders while a document is restored)
     _HOME = tempfile.mkdtemp(prefix="nurbswb-fchome-")
+    atexit.register(shutil.rmtree, _HOME, True)
     _REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     for _mod in ("Mod", os.path.join(".local", "share", "FreeCAD", "Mod")):
         os.makedirs(os.path.join(_HOME, _mod))

@@ -290,8 +290,9 @@ def test_file_opened_without_the_workbench_keeps_its_shape(doc, tmp_path):
     doc.saveAs(path)
     n_poles = obj.Shape.Edges[0].Curve.NbPoles
     script = textwrap.dedent("""
-        import os, sys, tempfile
-        os.environ["FREECAD_USER_HOME"] = tempfile.mkdtemp()
+        import atexit, os, shutil, sys, tempfile
+        os.environ["FREECAD_USER_HOME"] = home = tempfile.mkdtemp(prefix="nurbswb-home-")
+        atexit.register(shutil.rmtree, home, True)
         sys.path = [p for p in sys.path if "nurbs_wb" not in p and p not in ("", %r)]
         sys.path.append("/usr/lib/freecad-python3/lib")
         import FreeCAD

@@ -84,9 +84,9 @@ class GuiTestCase(__import__("unittest").TestCase):
         """Save ``self.doc`` in a temporary folder, close it and open it again: returns the
         restored object ``name``."""
         import os
-        import tempfile
+        from nurbs_wb.tempdirs import temporary_folder
         import FreeCAD
-        path = os.path.join(tempfile.mkdtemp(), file_name)
+        path = os.path.join(temporary_folder("gui"), file_name)
         self.doc.saveAs(path)
         FreeCAD.closeDocument(self.doc.Name)
         self.doc = FreeCAD.openDocument(path)

@@ -2,7 +2,7 @@
 change, accept, undo, redo, edit + cancel), the parameter table, the file path, bad input,
 and a screenshot with the control polygon in out/screenshots/curve.png."""
 import os
-import tempfile
+from nurbs_wb.tempdirs import temporary_folder
 
 import FreeCAD
 import FreeCADGui
@@ -125,7 +125,7 @@ class CurveGui(guihelpers.GuiTestCase):
         dialogs[0].close()
         FreeCADGui.Selection.clearSelection()
         # nothing selected: the command asks for a file; Cancel removes the new curve
-        path = os.path.join(tempfile.mkdtemp(), "pts.csv")
+        path = os.path.join(temporary_folder("gui"), "pts.csv")
         with open(path, "w") as fh:
             fh.write("x,y,z\n0,0,0\n10,5,1\n20,0,2\n30,-4,3\n")
         cmd = self.commands["NurbsWB_InterpolateCurve"]

@@ -1,12 +1,12 @@
 """A document built headless (no view providers saved) gets its view providers in the GUI."""
 import os
 import subprocess
-import tempfile
 import unittest
 
 import FreeCAD
 
 import nurbs_wb
+from nurbs_wb.tempdirs import temporary_folder
 
 SCRIPT = r"""
 import sys
@@ -28,7 +28,7 @@ class HeadlessDocumentGui(unittest.TestCase):
 
     def test_view_providers_attached_on_open(self):
         import FreeCADGui
-        path = os.path.join(tempfile.mkdtemp(prefix="nurbswb-headless-"), "headless.FCStd")
+        path = os.path.join(temporary_folder("headless"), "headless.FCStd")
         lib = "/usr/lib/freecad-python3/lib"
         code = SCRIPT.format(lib=lib, root=nurbs_wb.ROOT_DIR, path=path)
         env = dict(os.environ)
