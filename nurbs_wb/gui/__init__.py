@@ -7,6 +7,8 @@ Modules:
   one undo step.
 * ``curve_commands`` -- *Interpolate curve* and *Show data parameters*.
 * ``curve_taskpanel`` -- task panel of the interpolated curve.
+* ``data_file_commands`` -- *Re-link data file*: confirm or replace a data file a reopened
+  document did not read.
 * ``demo_views`` -- screenshots of the demo document for the report (a GUI test module).
 * ``fill_commands`` -- *N-sided fill*.
 * ``fill_taskpanel`` -- task panel of the N-sided fill.

@@ -18,6 +18,7 @@ COMMAND_MODULES = (
     ("nurbs_wb.gui.fill_commands", "NURBS fill"),
     ("nurbs_wb.gui.quality_commands", "NURBS quality"),
     ("nurbs_wb.gui.teaching_commands", "NURBS fundamentals"),
+    ("nurbs_wb.gui.data_file_commands", "NURBS data files"),
 )
 
 _registered = {}
