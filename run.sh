@@ -9,6 +9,7 @@
 #   ./run.sh fc10          the FreeCAD 1.0 lane (Debian 13 chroot; see scripts/fc10_lane.sh)
 #   ./run.sh gui           start the FreeCAD GUI with the workbench in an isolated user folder
 #   ./run.sh bench         the benchmarks against OCC (slow)
+#   ./run.sh fuzz          the property-based suite at length, with its outcome table
 #
 # Every run uses its own FREECAD_USER_HOME (under out/ for demo and gui, a temporary folder for
 # tests) with the workbench linked into its Mod folder: a user's own FreeCAD settings are never
@@ -26,8 +27,9 @@ install_deps() {
   local missing=()
   command -v freecadcmd >/dev/null 2>&1 || missing+=(freecad)
   command -v xvfb-run >/dev/null 2>&1 || missing+=(xvfb xauth)
-  [ -x "$PY" ] && "$PY" -c "import numpy, scipy, matplotlib, pytest" >/dev/null 2>&1 \
-    || missing+=(python3 python3-numpy python3-scipy python3-matplotlib python3-pytest)
+  [ -x "$PY" ] && "$PY" -c "import numpy, scipy, matplotlib, pytest, hypothesis" >/dev/null 2>&1 \
+    || missing+=(python3 python3-numpy python3-scipy python3-matplotlib python3-pytest
+                 python3-hypothesis)
   if [ ${#missing[@]} -eq 0 ]; then return 0; fi
   say "installing: ${missing[*]}"
   local sudo=""
@@ -142,6 +144,15 @@ case "$cmd" in
     install_deps || exit 1
     home="$OUT/freecad-home"; make_user_home "$home"
     FREECAD_USER_HOME="$home" QTWEBENGINE_DISABLE_SANDBOX=1 exec freecad "${@:2}" ;;
+  fuzz)
+    # the property-based suite at length: NURBS_WB_FUZZ_EXAMPLES per function (default
+    # 20000), new random examples each run (no example database), outcome table at the end
+    install_deps || exit 1
+    mkdir -p "$OUT/logs"
+    NURBS_WB_FUZZ_EXAMPLES=${NURBS_WB_FUZZ_EXAMPLES:-20000} NURBS_WB_FUZZ_RANDOM=1 \
+      NURBS_WB_FUZZ_TABLE="$OUT/logs/fuzz-table.txt" \
+      "$PY" -m pytest -q -p no:cacheprovider tests/core/fuzz "${@:2}" 2>&1 | tee "$OUT/logs/fuzz.log"
+    exit "${PIPESTATUS[0]}" ;;
   bench)
     install_deps || exit 1
     for b in benchmarks/bench_*.py; do say "$b"; "$PY" "$b" || exit 1; done ;;

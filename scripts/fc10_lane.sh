@@ -31,7 +31,7 @@ setup_root() {
   local t1=$SECONDS
   cp /etc/resolv.conf "$ROOTFS/etc/resolv.conf" 2>/dev/null || true
   chroot "$ROOTFS" /usr/bin/env DEBIAN_FRONTEND=noninteractive bash -c \
-    "apt-get update -qq && apt-get install -y -qq --no-install-recommends freecad-python3 python3-numpy python3-scipy python3-pytest python3-matplotlib" \
+    "apt-get update -qq && apt-get install -y -qq --no-install-recommends freecad-python3 python3-numpy python3-scipy python3-pytest python3-matplotlib python3-hypothesis" \
     > "$ROOTFS.apt.log" 2>&1 || { tail -20 "$ROOTFS.apt.log"; umount_all; exit 1; }
   log "package install took $((SECONDS - t1)) s"
   umount_all
@@ -58,6 +58,18 @@ umount_all() {
   done
 }
 
+# ensure_packages: a root cached before a package joined the list gets it now
+ensure_packages() {
+  local missing=()
+  chroot "$ROOTFS" python3 -c "import hypothesis" >/dev/null 2>&1 || missing+=(python3-hypothesis)
+  [ ${#missing[@]} -eq 0 ] && return 0
+  log "installing into the cached root: ${missing[*]}"
+  cp /etc/resolv.conf "$ROOTFS/etc/resolv.conf" 2>/dev/null || true
+  chroot "$ROOTFS" /usr/bin/env DEBIAN_FRONTEND=noninteractive bash -c \
+    "apt-get update -qq && apt-get install -y -qq --no-install-recommends ${missing[*]}" \
+    >> "$ROOTFS.apt.log" 2>&1 || { tail -20 "$ROOTFS.apt.log"; return 1; }
+}
+
 run_tests() {
   # $1 (optional): a shell-quoted pytest argument string; default = the two test levels
   local cmd="rc=0; python3 -m pytest -q -p no:cacheprovider tests/core || rc=1; python3 -m pytest -q -p no:cacheprovider tests/freecad || rc=1; exit \$rc"
@@ -68,6 +80,7 @@ run_tests() {
   flock 9
   mount_all
   trap umount_all EXIT
+  ensure_packages
   local fclib
   fclib=$(chroot "$ROOTFS" bash -c 'ls -d /usr/lib/freecad-python3/lib /usr/lib/freecad/lib 2>/dev/null | head -1')
   log "FreeCAD: $(chroot "$ROOTFS" /usr/bin/env FREECAD_USER_HOME=/tmp/fc10home python3 -c "import sys; sys.path.append('$fclib'); import FreeCAD; print('.'.join(FreeCAD.Version()[:3]))" 2>/dev/null | tail -1)"

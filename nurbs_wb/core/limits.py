@@ -11,12 +11,12 @@ import numpy as np
 
 from nurbs_wb.errors import InputError
 
-#: Largest coordinate magnitude accepted: products and squares of coordinates (lengths,
-#: dot products, residuals) stay finite below it.
-MAX_COORDINATE = 1e150
+#: Largest coordinate magnitude accepted: products of up to three coordinates (lengths,
+#: dot and cross products, circle radii) stay finite below it.
+MAX_COORDINATE = 1e100
 #: Smallest extent (largest spread of a coordinate) of data with more than one point:
-#: squared distances of such data stay normal doubles above it.
-MIN_EXTENT = 1e-140
+#: products of up to three distances stay normal doubles above it.
+MIN_EXTENT = 1e-100
 #: Most data points a curve built from a source or a count rule may have.
 MAX_CURVE_POINTS = 10 ** 6
 #: Most points a file or an index may describe (grid rows x columns, .bpt vertices).
