@@ -27,6 +27,7 @@ from nurbs_wb.io.text_source import load_text, number_problem, parse_float
 
 _COMMENT_PREFIXES = ("#", "//")
 _MAX_LISTED = 8
+_QUOTED = re.compile(r"'(?:[^'\\]|\\.)*'|\"(?:[^\"\\]|\\.)*\"")
 
 
 @renamed_options(old_positional=("columns",))
@@ -220,7 +221,10 @@ def _parse_rows(rows, sep, decimal_comma, cols, path):
 
 def _raise_bad_rows(bad, path):
     numbers = [n for n, _ in bad]
-    listed = "; ".join("line %d: %s" % item for item in bad[:_MAX_LISTED])
+    # the first bad row says what is wrong (quoting at most its offending token); the
+    # others are named by line number only, so a message never carries a file's content
+    listed = "; ".join("line %d: %s" % (n, r if i == 0 else _QUOTED.sub("a field", r))
+                       for i, (n, r) in enumerate(bad[:_MAX_LISTED]))
     more = "" if len(bad) <= _MAX_LISTED else " (and %d more)" % (len(bad) - _MAX_LISTED)
     where = ", ".join(str(n) for n in numbers[:20]) + (" ..." if len(numbers) > 20 else "")
     msg = ("%d malformed row%s at line%s %s: %s%s; fix or comment out (#) these lines"

@@ -35,7 +35,7 @@ _BOMS = ((codecs.BOM_UTF32_LE, "utf-32-le"), (codecs.BOM_UTF32_BE, "utf-32-be"),
          (codecs.BOM_UTF16_BE, "utf-16-be"))
 _FLOAT = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?\Z", re.ASCII)
 _INT = re.compile(r"[+-]?[0-9]+\Z", re.ASCII)
-_MAX_TOKEN = 40
+_MAX_TOKEN = 16
 
 
 def decode(raw):
