@@ -218,3 +218,17 @@ def test_workbench_data_is_stored_installation_independent(doc):
     assert b.FileName == data_files.DATA_PREFIX + "utah_teapot.bpt"
     assert data_files.migrated_value("/elsewhere/nurbs/resources/data/utah_teapot.bpt") \
         == b.FileName
+
+
+def test_ill_conditioned_curve_object_is_invalid_not_valid_with_huge_deviation(doc):
+    irregular = [(0, 0, 0), (1, 1, 0), (2, 0, 0), (3, 1, 0), (4, 0, 0), (4.001, .001, 0),
+                 (4.002, 0, 0), (4.003, .001, 0), (4.004, 0, 0), (4.005, .001, 0)]
+    with pytest.raises(NurbsError, match="ill-conditioned"):
+        make_interpolated_curve(points=irregular, doc=doc, degree=5, knots="uniform",
+                                constrained=False, parameterisation="CL")
+    assert not doc.Objects
+    c = make_interpolated_curve(points=irregular, doc=doc, degree=5, constrained=False,
+                                parameterisation="CL")
+    c.Knots = "uniform"
+    doc.recompute()
+    assert not c.isValid() and "ill-conditioned" in c.getStatusString()
