@@ -171,15 +171,17 @@ def test_blow_up_refused_under_200_mb(case):
         import resource, sys
         sys.path.insert(0, %r)
         import numpy, scipy.linalg, scipy.optimize      # the libraries' own mappings first
-        limit = %d * 2 ** 20
-        base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
-        resource.setrlimit(resource.RLIMIT_AS, (limit + base * 4, limit + base * 4))
+
+        def status(key):                                 # kB; this process's own (ru_maxrss
+            with open("/proc/self/status") as fh:        # survives exec on Linux)
+                return next(int(l.split()[1]) for l in fh if l.startswith(key + ":"))
+        limit = status("VmSize") * 1024 + %d * 2 ** 20   # 200 MB more address space at most
+        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
         from nurbs_wb.errors import NurbsError
         try:
         %s
         except NurbsError as exc:
-            peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-            print("REFUSED %%s %%.1f" %% (type(exc).__name__, peak))
+            print("REFUSED %%s %%.1f" %% (type(exc).__name__, status("VmHWM") / 1024))
         else:
             print("ACCEPTED")
     """) % (ROOT, LIMIT_MB, textwrap.indent(MEMORY_CASES[case], "    "))
