@@ -146,7 +146,7 @@ def cyclic_determinant(alpha):
     return float(1.0 - (-1.0) ** len(a) * np.prod(a))
 
 
-def _cyclic_forward(alpha, rhs):
+def cyclic_forward(alpha, rhs):
     """x_k = p_k + q_k x_{N-1} for k < N-1, and (p, q) of the last equation."""
     N = len(alpha)
     p = np.zeros_like(rhs)
@@ -168,7 +168,7 @@ def solve_cyclic(alpha, rhs, initial=None, tol=1e-9):
     alpha = np.asarray(alpha, dtype=float)
     rhs = np.asarray(rhs, dtype=float)
     det = cyclic_determinant(alpha)
-    p, q = _cyclic_forward(alpha, rhs)
+    p, q = cyclic_forward(alpha, rhs)
     scale = max(1.0, float(np.max(np.abs(rhs))))
     if abs(det) > tol:
         last = p[-1] / det
@@ -191,7 +191,8 @@ def solve_cyclic(alpha, rhs, initial=None, tol=1e-9):
 # -- the G1 algorithm -------------------------------------------------------------------
 
 
-def _is_c1_case(alpha, beta, tol=1e-9):
+def is_c1_case(alpha, beta, tol=1e-9):
+    """True for the C1 special case alpha_k = 1, beta_k = 0 (docs/methods.md#decision-nsided-even)."""
     return bool(np.all(np.abs(alpha - 1.0) <= tol) and np.all(np.abs(beta) <= tol))
 
 
@@ -239,7 +240,7 @@ def g1_nsided(nets, normal=None, tol=1e-9):
     alpha, beta = alphas_betas(E, n)
     gamma = np.zeros(N)
     det = cyclic_determinant(alpha)
-    c1 = _is_c1_case(alpha, beta, 1e-7)
+    c1 = is_c1_case(alpha, beta, 1e-7)
     # step 4: P^k_11 + alpha_k P^c_11 = R_k (c = k-1; P^c_{0,j} = P^k_{j,0})
     S1, S2, S0 = P[:, 1, 0], P[:, 2, 0], P[:, 0, 0]
     rhs = (alpha[:, None] * S1 + beta[:, None] * (2.0 / 3.0) * (S2 - S1)
@@ -247,7 +248,7 @@ def g1_nsided(nets, normal=None, tol=1e-9):
     try:
         x, det, free = solve_cyclic(alpha, rhs, initial=P[:, 1, 1], tol=tol)
     except MethodDomainError:
-        p, _ = _cyclic_forward(alpha, rhs)
+        p, _ = cyclic_forward(alpha, rhs)
         raise even_n_error(N, alpha, beta, float(np.max(np.abs(p[-1])))) from None
     P[:, 1, 1] = x
     # step 5: P^k_21, P^k_31 from (7.14) with patch c's (fixed) second column as data
@@ -564,7 +565,7 @@ def consistent_splits(sigma):
     return 1.0 / (1.0 + np.exp(la))
 
 
-def _leg_lengths(dirs, normal, alpha_target, ref):
+def spoke_leg_lengths(dirs, normal, alpha_target, ref):
     """Leg lengths ℓ_k giving α_k = ℓ_{k+1} sinθ_k / (ℓ_{k-1} sinθ_{k-1}) = target.
 
     log ℓ_{k+1} - log ℓ_{k-1} = log α_k - log sinθ_k + log sinθ_{k-1}; solved in least
@@ -666,7 +667,7 @@ def initial_patches(sides, centre=None, split=None):
                                 "the loop normal): move the centre or the split point" % k)
     dirs = inplane / lens[:, None]
     check_corner_angles(dirs, normal)
-    ell = _leg_lengths(dirs, normal, (1 - sig) / sig, lens / 3.0)
+    ell = spoke_leg_lengths(dirs, normal, (1 - sig) / sig, lens / 3.0)
     if np.any(ell > 0.9 * lens):
         warnings.append("some first spoke legs are long compared with the spokes (max ratio "
                         "%.3g): the centre is far from symmetric; consider moving it"
