@@ -219,12 +219,14 @@ def tangent_field_target(curve, planes, start, end, twist_start, twist_end):
 
 
 def fit_tangent_field(curve, planes, start, end, twist_start, twist_end, knots, *,
-                      angle_tolerance=1e-10, max_spans=MAX_SPANS):
+                      angle_tolerance=1e-10, max_spans=MAX_SPANS, clamp_twists=False):
     """Cross-derivative field along ``curve`` (a half-side on [0, 1]) in the tangent
     planes of the neighbour: a B-spline of ``curve``'s degree whose end values are exactly
     ``start`` and ``end`` and whose inner poles fit :func:`tangent_field_target` in least
     squares; spans where the field leaves the planes by more than ``angle_tolerance``
-    radians are bisected (the space starts from ``knots``).
+    radians are bisected (the space starts from ``knots``).  With ``clamp_twists`` the end
+    derivatives are fixed too, to ``twist_start`` and ``twist_end`` as given (normal parts
+    included: use derivatives of a first, free fit so that they agree with the planes).
 
     Returns ``(knots, poles, info)``, info = dict(angle, spans, converged, end_angles).
     """
@@ -233,7 +235,12 @@ def fit_tangent_field(curve, planes, start, end, twist_start, twist_end, knots, 
     U = np.asarray(knots, dtype=float)
     while True:
         s = span_samples(U, p + 2)
-        P = fit_fixed_ends(G(s), p, U, s, [start], [end])
+        head, tail = [start], [end]
+        if clamp_twists:
+            n = len(U) - p - 1
+            head = [start, np.asarray(start) + np.asarray(twist_start) * U[p + 1] / p]
+            tail = [np.asarray(end) - np.asarray(twist_end) * (1.0 - U[n - 1]) / p, end]
+        P = fit_fixed_ends(G(s), p, U, s, head, tail)
         field = BSplineCurve(p, U, P)
         t, nspans = _check_points(U)
         X = field.evaluate(t.ravel())

@@ -9,15 +9,24 @@ split point ``S_k`` to the corner ``C_{k+1}`` as ``u = 1`` and the other half of
 edges, so polynomial sides of any degree and span count are kept exactly; other sides are
 approximated within a tolerance (:func:`nurbs_wb.core.fill_sides.approximate_side`).
 
-With a neighbour face per side, the cross-boundary derivative of the two patches along the
-side is a B-spline field fitted into the neighbour's tangent planes
-(:func:`nurbs_wb.core.fill_sides.fit_tangent_field`), and the spoke ends lie in those planes;
-the end twists are chosen so that the patch twists at the corners and at the split points
-satisfy the derivative of every G1 condition that meets there.  The internal G1 solve is
-the one of thesis §7.5 in B-spline form: (7.14) row by row with the cross-derivative scale
-factors of each patch's knot vectors, and the cyclic system for the ``P^k_11``
-(:func:`nurbs_wb.core.nsided.solve_cyclic`).  Even N as in
-docs/methods.md#decision-nsided-even.
+Every patch is the bicubically blended (Hermite) Coons patch of its four edges and of a
+cross-derivative field along each edge, exact in the patch's space:
+
+* along a side with a neighbour face, the field is fitted into the neighbour's tangent
+  planes (:func:`nurbs_wb.core.fill_sides.fit_tangent_field`) and the spoke ends lie in
+  those planes, so the fill is G1 to the neighbour to the angle tolerance; along a free
+  side it is the cubic Hermite field of its end data;
+* along spoke ``k`` the two patches' fields obey Kahmann's condition (7.8) with
+  ``p = α_k``, ``q(v) = β_k (1 − v)`` — (7.14) in continuous form — so the fill is G1
+  inside by construction; patch ``k-1``'s field is a cubic Hermite whose twist at the
+  centre solves the cyclic system of thesis §7.5 in derivative form,
+  ``x_k + α_k x_{k−1} = β_k (s_k''(0) − s_k'(0))`` (:func:`nurbs_wb.core.nsided.solve_cyclic`;
+  the ``P^k_11`` system of the bicubic case);
+* twists shared by two conditions are made to agree: at a corner ``C_k`` the two fields'
+  end derivatives (averaged, then clamped), at a split point the derivative of (7.8),
+  ``S^k_uv(1, 0) + α_k S^{k−1}_uv(0, 1) = −β_k s_k'(1)``.
+
+Even N as in docs/methods.md#decision-nsided-even (the twist system is singular).
 """
 from dataclasses import dataclass, field
 from typing import List
@@ -35,8 +44,7 @@ from nurbs_wb.core.nsided import (alphas_betas, check_corner_angles, consistent_
                                   newell_normal, order_boundary_loop, solve_cyclic,
                                   spoke_leg_lengths)
 from nurbs_wb.core.progress import as_progress
-from nurbs_wb.core.spline_spaces import (greville, in_space, merge_knots, represent,
-                                         split_curve)
+from nurbs_wb.core.spline_spaces import in_space, merge_knots, represent, split_curve
 from nurbs_wb.errors import InputError, MethodDomainError
 
 #: the most sides a fill takes
@@ -155,14 +163,42 @@ def coons_twist(B, R, T, L, a, b):
     return _d(R, b) - _d(L, b) + _d(T, a) - _d(B, a) - K
 
 
-def coons_net(B, R, T, L, U, V, p):
-    """Poles of the bilinearly blended Coons patch in the space ``(p, U) × (p, V)`` (the
-    linear blends have the Greville abscissae as coefficients); ``B``, ``T`` are pole rows
-    in ``U``, ``L``, ``R`` in ``V``."""
-    xi, eta = greville(p, U)[:, None, None], greville(p, V)[None, :, None]
-    P = ((1 - xi) * L[None] + xi * R[None] + (1 - eta) * B[:, None] + eta * T[:, None]
-         - ((1 - xi) * (1 - eta) * B[0] + xi * (1 - eta) * B[-1] + (1 - xi) * eta * T[0]
-            + xi * eta * T[-1]))
+def hermite_curve(p0, p1, d0, d1):
+    """Cubic Hermite curve on [0, 1] with end values ``p0``, ``p1`` and end derivatives
+    ``d0``, ``d1``, as a Bézier curve."""
+    p0, p1, d0, d1 = (np.asarray(x, dtype=float) for x in (p0, p1, d0, d1))
+    return BSplineCurve(3, clamped_knots(3, []), np.array([p0, p0 + d0 / 3, p1 - d1 / 3, p1]))
+
+
+#: the cubic Hermite basis h0, h1 (values) and g0, g1 (derivatives) on [0, 1]
+HERMITE = (lambda t: 1 - 3 * t ** 2 + 2 * t ** 3, lambda t: 3 * t ** 2 - 2 * t ** 3,
+           lambda t: t - 2 * t ** 2 + t ** 3, lambda t: t ** 3 - t ** 2)
+
+
+def hermite_coons_net(p, U, V, B, T, L, R, Bv, Tv, Lu, Ru, corner):
+    """Poles in ``(p, U) × (p, V)`` of the bicubically blended Coons patch interpolating
+    the edge curves ``B`` (v = 0), ``T`` (v = 1) (pole rows in ``U``), ``L`` (u = 0), ``R``
+    (u = 1) (in ``V``) and the cross derivatives ``Bv``, ``Tv`` (∂/∂v, in ``U``), ``Lu``,
+    ``Ru`` (∂/∂u, in ``V``).  ``corner[key][a][b]`` for key ``P``, ``Su``, ``Sv``, ``Suv``
+    holds the corner data at ``(u, v) = (a, b)``; it must agree with the edges (the
+    cubic Hermite blends are exact in any space of degree >= 3)."""
+    hu = [represent(lambda t, f=f: f(t)[:, None], p, U)[:, 0] for f in HERMITE]
+    hv = [represent(lambda t, f=f: f(t)[:, None], p, V)[:, 0] for f in HERMITE]
+
+    def ten(a, b, vec):
+        return a[:, None, None] * b[None, :, None] * np.asarray(vec, float)
+
+    P1 = (hu[0][:, None, None] * L[None] + hu[1][:, None, None] * R[None]
+          + hu[2][:, None, None] * Lu[None] + hu[3][:, None, None] * Ru[None])
+    P2 = (B[:, None] * hv[0][None, :, None] + T[:, None] * hv[1][None, :, None]
+          + Bv[:, None] * hv[2][None, :, None] + Tv[:, None] * hv[3][None, :, None])
+    P12 = np.zeros_like(P1)
+    for a in (0, 1):
+        for b in (0, 1):
+            P12 += (ten(hu[a], hv[b], corner["P"][a][b]) + ten(hu[2 + a], hv[b], corner["Su"][a][b])
+                    + ten(hu[a], hv[2 + b], corner["Sv"][a][b])
+                    + ten(hu[2 + a], hv[2 + b], corner["Suv"][a][b]))
+    P = P1 + P2 - P12
     P[:, 0], P[:, -1], P[0, :], P[-1, :] = B, T, L, R
     return P
 
@@ -196,6 +232,29 @@ def _fill_degree(sides, degree):
     if degree < 3 or degree > 12:
         raise InputError("the fill's degree must be between 3 and 12 (got %d)" % degree)
     return degree
+
+
+def neighbour_centre(split_points, normal, planes):
+    """Default centre when neighbours are known (docs/methods.md#decision-fill-centre): the
+    centroid of the split points, raised along ``normal`` by the mean height that parabolas
+    leaving each split point ``S_k`` in its neighbour's tangent plane (normal ``planes[k]``,
+    None for a free side) and arriving level at the centre reach there:
+    ``h_k = (S_k − c)·n + d_k s_k / 2`` with ``d_k`` the in-plane distance and ``s_k`` the
+    plane's slope towards the centre."""
+    S = np.asarray(split_points, dtype=float)
+    n = np.asarray(normal, dtype=float)
+    c = S.mean(axis=0)
+    h = []
+    for Sk, nk in zip(S, planes):
+        if nk is None:
+            continue
+        nk = nk if nk @ n >= 0 else -nk
+        rad = (Sk - c) - ((Sk - c) @ n) * n
+        d = np.linalg.norm(rad)
+        if nk @ n <= 0.1 or d == 0:          # a neighbour steeper than ~84°: no estimate
+            continue
+        h.append((Sk - c) @ n + 0.5 * d * ((nk @ rad) / d) / (nk @ n))
+    return c + (np.mean(h) if h else 0.0) * n
 
 
 # -- the fill -------------------------------------------------------------------------
@@ -299,8 +358,13 @@ def fill_nsided_bspline(sides, *, neighbours=None, centre=None, split=None, degr
     # 3. centre, central plane, spokes (first legs for alpha_k = (1 - sigma_k)/sigma_k)
     loop = np.concatenate([c.evaluate(np.linspace(0, 1, 8, endpoint=False)) for c in curves])
     normal = newell_normal(loop)
-    P00 = (default_centre(S, normal) if centre is None
-           else np.asarray(centre, dtype=float).ravel())
+    nS = [None if pl[k] is None else pl[k].normals(np.array([sig[k]]))[0] for k in range(N)]
+    if centre is not None:
+        P00 = np.asarray(centre, dtype=float).ravel()
+    elif any(n is not None for n in nS):
+        P00 = neighbour_centre(S, normal, nS)
+    else:
+        P00 = default_centre(S, normal)
     if P00.shape != (3,) or not np.all(np.isfinite(P00)):
         raise InputError("the centre must be a finite 3-D point")
     radial = S - P00
@@ -312,7 +376,6 @@ def fill_nsided_bspline(sides, *, neighbours=None, centre=None, split=None, degr
     dirs = inplane / lens[:, None]
     angles = check_corner_angles(dirs, normal)
     ell = spoke_leg_lengths(dirs, normal, (1 - sig) / sig, lens / 3.0)
-    nS = [None if pl[k] is None else pl[k].normals(np.array([sig[k]]))[0] for k in range(N)]
     Tend = []
     for k in range(N):
         T = radial[k].copy()
@@ -333,50 +396,120 @@ def fill_nsided_bspline(sides, *, neighbours=None, centre=None, split=None, degr
         k1 = (k + 1) % N
         return spokes[k], R[k], revL[k1], spokes[k1]
 
-    # 4. tangent fields along the sides with neighbours
-    Xf, Yf = [None] * N, [None] * N          # patch k's u=1 field / v=1 field
-    uknots = [revL[(k + 1) % N].knots for k in range(N)]    # patch k's v=1 edge knots
-    vknots = [R[k].knots for k in range(N)]                  # patch k's u=1 edge knots
+    # 4. cross-derivative fields along the sides: fitted into the neighbour's tangent
+    #    planes, or cubic Hermite on free sides; twists at the split points obey the
+    #    derivative of (7.8) at S_k: S^k_uv(1,0) + alpha_k S^c_uv(0,1) = -beta_k T_k
+    Xf, Yf = [None] * N, [None] * N          # patch k's fields along u = 1 and v = 1
     fits = [[None, None] for _ in range(N)]
+    jobs = {}                                # ("X" | "Y", patch) -> fit arguments
     for k in range(N):
         if pl[k] is None:
             continue
-        c = (k - 1) % N
+        c, k1 = (k - 1) % N, (k + 1) % N
         n = nS[k]
         X0 = _tangential(coons_twist(*bnd(k), 1.0, 0.0), n)
         Y0 = _tangential(coons_twist(*bnd(c), 0.0, 1.0), n)
         r = _tangential(-beta[k] * Tend[k] - X0 - alpha[k] * Y0, n)
-        Xt, Yt = X0 + 0.5 * r, Y0 + 0.5 * r / alpha[k]
-        # X_k on R_k (patch k, u = 1), Y_c on revL_k (patch c, v = 1)
         planes_r, planes_l = pl[k].mapped(sig[k], 1.0), pl[k].mapped(sig[k], 0.0)
-        n1 = planes_r.normals(np.array([1.0]))[0]
-        n0 = planes_l.normals(np.array([1.0]))[0]
-        Zk = _tangential(coons_twist(*bnd(k), 1.0, 1.0), n1)
-        Zc = _tangential(coons_twist(*bnd(c), 1.0, 1.0), n0)
+        Zk = _tangential(coons_twist(*bnd(k), 1.0, 1.0), planes_r.normals(np.array([1.0]))[0])
+        Zc = _tangential(coons_twist(*bnd(c), 1.0, 1.0), planes_l.normals(np.array([1.0]))[0])
         kr = [(x - sig[k]) / (1 - sig[k]) for x in kinks[k] if x > sig[k] + 1e-10]
         kl = [1 - x / sig[k] for x in kinks[k] if x < sig[k] - 1e-10]
-        Ur, Pr, ir = fit_tangent_field(R[k], planes_r, Tend[k], _d(revL[(k + 1) % N], 1.0),
-                                       Xt, Zk, raised_multiplicity(p, R[k].knots, kr),
-                                       angle_tolerance=angle_tolerance)
-        Ul, Pl, il = fit_tangent_field(revL[k], planes_l, Tend[k], _d(R[c], 1.0), Yt, Zc,
-                                       raised_multiplicity(p, revL[k].knots, kl),
-                                       angle_tolerance=angle_tolerance)
-        Xf[k], vknots[k] = BSplineCurve(p, Ur, Pr), Ur
-        Yf[c], uknots[c] = BSplineCurve(p, Ul, Pl), Ul
-        fits[k] = [ir, il]
-        for info, half in ((ir, "S->C%d" % ((k + 1) % N)), (il, "S->C%d" % k)):
-            if not info["converged"]:
-                warnings.append("%s (%s): tangent field within %.3g rad only (%d spans)"
-                                % (labels[k], half, info["angle"], info["spans"]))
-            if np.max(info["end_angles"]) > max(angle_tolerance, 1e-9):
-                warnings.append("%s (%s): the next side leaves the neighbour's tangent plane "
-                                "at the corner by %.3g°: no G1 fill there (the faces around "
-                                "the hole are not tangent at that corner)"
-                                % (labels[k], half, np.degrees(np.max(info["end_angles"]))))
-        prog.update(0.35 + 0.4 * (k + 1) / N, "tangent fields")
+        jobs["X", k] = [R[k], planes_r, Tend[k], _d(revL[k1], 1.0), X0 + 0.5 * r, Zk,
+                        raised_multiplicity(p, R[k].knots, kr)]
+        jobs["Y", c] = [revL[k], planes_l, Tend[k], _d(R[c], 1.0),
+                        Y0 + 0.5 * r / alpha[k], Zc, raised_multiplicity(p, revL[k].knots, kl)]
+    # pass 1: free end derivatives; then make the twists that two conditions share agree
+    first = {key: fit_tangent_field(*args, angle_tolerance=angle_tolerance)
+             for key, args in jobs.items()}
+    prog.update(0.55, "tangent fields")
 
-    # 5. knot vectors: U_k = V_{k-1} (spoke k) contains patch k's v=1 and patch k-1's u=1
-    Uk = [merge_knots(p, [uknots[k], vknots[(k - 1) % N]]) for k in range(N)]
+    def end_derivative(key, t):
+        U, P, _ = first[key]
+        return _d(BSplineCurve(p, U, P), t)
+    for k in range(N):                       # corner C_{k+1} of patch k
+        if ("X", k) in jobs and ("Y", k) in jobs:
+            z = 0.5 * (end_derivative(("X", k), 1.0) + end_derivative(("Y", k), 1.0))
+            jobs["X", k][5] = jobs["Y", k][5] = z
+        elif ("X", k) in jobs:
+            jobs["X", k][5] = end_derivative(("X", k), 1.0)
+        elif ("Y", k) in jobs:
+            jobs["Y", k][5] = end_derivative(("Y", k), 1.0)
+    for k in range(N):                       # split point S_k: X'(0) + alpha Y'(0) = -beta T
+        c = (k - 1) % N
+        if ("X", k) in jobs:
+            xs, ys = end_derivative(("X", k), 0.0), end_derivative(("Y", c), 0.0)
+            r = -beta[k] * Tend[k] - xs - alpha[k] * ys
+            jobs["X", k][4], jobs["Y", c][4] = xs + 0.5 * r, ys + 0.5 * r / alpha[k]
+    for key, args in jobs.items():           # pass 2: twists clamped
+        args[6] = first[key][0]
+        U, P, info = fit_tangent_field(*args, angle_tolerance=angle_tolerance,
+                                       clamp_twists=True)
+        kind, k = key
+        if kind == "X":
+            Xf[k] = BSplineCurve(p, U, P)
+            fits[k][0] = info
+        else:
+            Yf[k] = BSplineCurve(p, U, P)
+            fits[(k + 1) % N][1] = info
+    for (kind, k), args in jobs.items():
+        info = fits[k][0] if kind == "X" else fits[(k + 1) % N][1]
+        side = k if kind == "X" else (k + 1) % N
+        half = "S->C%d" % ((k + 1) % N if kind == "X" else side)
+        if not info["converged"]:
+            warnings.append("%s (%s): tangent field within %.3g rad only (%d spans)"
+                            % (labels[side], half, info["angle"], info["spans"]))
+        if np.max(info["end_angles"]) > max(angle_tolerance, 1e-9):
+            warnings.append("%s (%s): the next side leaves the neighbour's tangent plane at "
+                            "the corner by %.3g°: no G1 fill there (the faces around the hole "
+                            "are not tangent at that corner)"
+                            % (labels[side], half, np.degrees(np.max(info["end_angles"]))))
+    prog.update(0.75, "tangent fields")
+    twist_c = []                             # patch k's twist at C_{k+1}
+    consistency = 0.0
+    for k in range(N):
+        got = [_d(f, 1.0) for f in (Xf[k], Yf[k]) if f is not None]
+        if len(got) == 2:
+            consistency = max(consistency, float(np.linalg.norm(got[0] - got[1])))
+        twist_c.append(np.mean(got, axis=0) if got else coons_twist(*bnd(k), 1.0, 1.0))
+    for k in range(N):                       # free sides: cubic Hermite fields
+        if pl[k] is not None:
+            continue
+        c, k1 = (k - 1) % N, (k + 1) % N
+        X0 = coons_twist(*bnd(k), 1.0, 0.0)
+        Y0 = coons_twist(*bnd(c), 0.0, 1.0)
+        r = -beta[k] * Tend[k] - X0 - alpha[k] * Y0
+        Xf[k] = hermite_curve(Tend[k], _d(revL[k1], 1.0), X0 + 0.5 * r, twist_c[k])
+        Yf[c] = hermite_curve(Tend[k], _d(R[c], 1.0), Y0 + 0.5 * r / alpha[k], twist_c[c])
+
+    # 5. twists at the centre: the cyclic system of thesis §7.5 in derivative form,
+    #    x_k + alpha_k x_{k-1} = beta_k (spoke_k''(0) - spoke_k'(0)), x_k = S^k_uv(0, 0)
+    D0 = [spokes[k].derivatives(np.zeros(1), 2)[0] for k in range(N)]
+    rhs = np.array([beta[k] * (D0[k][2] - D0[k][1]) for k in range(N)])
+    c1 = is_c1_case(alpha, beta, 1e-7)
+    initial = np.array([coons_twist(*bnd(k), 0.0, 0.0) for k in range(N)])
+    try:
+        x00, det, free = solve_cyclic(alpha, rhs, initial=initial)
+    except MethodDomainError:
+        pp, _ = cyclic_forward(alpha, rhs)
+        raise even_n_error(N, alpha, beta, float(np.max(np.abs(pp[-1])))) from None
+    # 6. spoke cross fields: H_k = patch k's d/du along spoke k+1 (cubic Hermite), and
+    #    F_{k+1} = -alpha H_k + beta (1 - t) spoke'(t) for patch k+1 ((7.8), q = beta (1 - v))
+    H = [hermite_curve(D0[k][1], _d(revL[(k + 1) % N], 0.0), x00[k], _d(Yf[k], 0.0))
+         for k in range(N)]
+
+    def F(k):
+        h, s, a_, b_ = H[(k - 1) % N], spokes[k], alpha[k], beta[k]
+        return lambda t: (-a_ * h.derivatives(t, 0)[:, 0]
+                          + b_ * (1 - t)[:, None] * s.derivatives(t, 1)[:, 1])
+    for k in range(N):
+        mis = -alpha[k] * _d(H[(k - 1) % N], 1.0) - beta[k] * Tend[k] - _d(Xf[k], 0.0)
+        consistency = max(consistency, float(np.linalg.norm(mis)))
+    prog.update(0.8, "patches")
+
+    # 7. knot vectors (U_k = V_{k-1} is spoke k's) and the Hermite–Coons patches
+    Uk = [merge_knots(p, [revL[(k + 1) % N].knots, Yf[k].knots, R[(k - 1) % N].knots,
+                          Xf[(k - 1) % N].knots]) for k in range(N)]
     Vk = [Uk[(k + 1) % N] for k in range(N)]
 
     def poles_in(curve, U):
@@ -386,66 +519,21 @@ def fill_nsided_bspline(sides, *, neighbours=None, centre=None, split=None, degr
     nets = []
     for k in range(N):
         k1 = (k + 1) % N
-        Tp = poles_in(revL[k1], Uk[k])
-        Rp = poles_in(R[k], Vk[k])
+        U, V = Uk[k], Vk[k]
+        Tp, Rp = poles_in(revL[k1], U), poles_in(R[k], V)
         Rp[-1] = Tp[-1] = curves[k].poles[-1]
-        Rp[0] = Bp[k][-1] = S[k]
-        Tp[0] = Bp[k1][-1] = S[k1]
-        nets.append(coons_net(Bp[k], Rp, Tp, Bp[k1], Uk[k], Vk[k], p))
-    # 6. rows next to sides with neighbours
-    consistency = 0.0
-    for k in range(N):
-        P = nets[k]
-        nu, nv = P.shape[:2]
-        rho = p / (1.0 - Uk[k][nu - 1])
-        tau = p / (1.0 - Vk[k][nv - 1])
-        corner = []
-        if Xf[k] is not None:
-            x = poles_in(Xf[k], Vk[k])
-            P[nu - 2, 1:nv - 1] = P[nu - 1, 1:nv - 1] - x[1:nv - 1] / rho
-            corner.append(P[nu - 2, nv - 2].copy())
-        if Yf[k] is not None:
-            y = poles_in(Yf[k], Uk[k])
-            P[1:nu - 1, nv - 2] = P[1:nu - 1, nv - 1] - y[1:nu - 1] / tau
-            corner.append(P[nu - 2, nv - 2].copy())
-        if len(corner) == 2:
-            consistency = max(consistency, float(np.linalg.norm(corner[0] - corner[1])))
-            P[nu - 2, nv - 2] = 0.5 * (corner[0] + corner[1])
-    prog.update(0.8, "G1 solve")
-
-    # 7. internal G1 (7.14) per spoke in B-spline form, and the cyclic P11 system
-    lam = np.array([p / Vk[k][p + 1] for k in range(N)])          # patch k, d/dv at v=0
-    mu = np.array([p / Uk[k][p + 1] for k in range(N)])           # patch k, d/du at u=0
-    a = np.array([alpha[k] * mu[(k - 1) % N] / lam[k] for k in range(N)])
-    Q = [represent(lambda t, s=spokes[k]: (1 - t)[:, None] * s.derivatives(t, 1)[:, 1],
-                   p, Uk[k], size) for k in range(N)]
-    rhs = np.array([Bp[k][1] * (1 + a[k]) + beta[k] * Q[k][1] / lam[k] for k in range(N)])
-    c1 = is_c1_case(alpha, beta, 1e-7)
-    try:
-        x11, det, free = solve_cyclic(a, rhs, initial=np.array([nets[k][1, 1] for k in range(N)]))
-    except MethodDomainError:
-        pp, _ = cyclic_forward(a, rhs)
-        raise even_n_error(N, alpha, beta, float(np.max(np.abs(pp[-1])))) from None
-    for k in range(N):
-        nets[k][1, 1] = x11[k]
-    split_dev = 0.0
-    for k in range(N):
-        c = (k - 1) % N
-        P, Pc = nets[k], nets[c]
-        nu = P.shape[0]
-        col = Pc[1, :].copy()                                      # patch c's column 1
-        row = Bp[k] - a[k] * (col - Bp[k]) + beta[k] * Q[k] / lam[k]
-        if pl[k] is not None:
-            consistency = max(consistency, float(np.linalg.norm(row[nu - 2] - P[nu - 2, 1])))
-        split_dev = max(split_dev, float(np.linalg.norm(row[nu - 1] - P[nu - 1, 1])))
-        P[2:nu - 1, 1] = row[2:nu - 1]
-    if split_dev > 1e-9 * size:
-        warnings.append("the spoke G1 condition moves the split-point poles by %.3g; the "
-                        "sides are kept and G1 at the split points is approximate"
-                        % split_dev)
+        Rp[0], Tp[0] = S[k], S[k1]
+        corner = {"P": [[P00, S[k1]], [S[k], curves[k].poles[-1]]],
+                  "Su": [[D0[k][1], _d(revL[k1], 0.0)], [Tend[k], _d(revL[k1], 1.0)]],
+                  "Sv": [[D0[k1][1], Tend[k1]], [_d(R[k], 0.0), _d(R[k], 1.0)]],
+                  "Suv": [[x00[k], _d(Yf[k], 0.0)], [_d(Xf[k], 0.0), twist_c[k]]]}
+        P = hermite_coons_net(p, U, V, Bp[k], Tp, Bp[k1], Rp,
+                              represent(F(k), p, U, size), poles_in(Yf[k], U),
+                              poles_in(H[k], V), poles_in(Xf[k], V), corner)
+        nets.append(P)
     if N % 2 == 0:
-        warnings.append("even N = %d: the singular P11 system was consistent%s; the free P11 "
-                        "parameter was set closest to the Coons patches"
+        warnings.append("even N = %d: the singular twist system was consistent%s; its free "
+                        "parameter was set closest to the Coons twists"
                         % (N, " (the C1 special case alpha = 1, beta = 0)" if c1 else ""))
     patches = [BSplineSurface(p, p, Uk[k], Vk[k], nets[k]) for k in range(N)]
     prog.update(0.9, "measurements")
