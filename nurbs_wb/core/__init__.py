@@ -2,6 +2,7 @@
 
 Modules:
 
+* ``analysis_maps`` -- colour maps, legends and zebra stripes for face analysis.
 * ``approximate`` -- least-squares B-spline approximation with any parameterisation, and
   polynomial least squares (``polyfit``).
 * ``banded`` -- banded collocation systems, factorised once by LAPACK and solved for many
@@ -17,12 +18,16 @@ Modules:
   measured along shared edges.
 * ``curve_source`` -- curves parameterised by arc length for spacing (analytic curves,
   B-splines, circles, dense point strings).
+* ``fill_sides`` -- sides of the multi-span fill: exact, sampled and approximated sides,
+  neighbour tangent planes and the cross-derivative fields fitted into them.
 * ``gcs`` -- the generalised Cornu spiral as a curve source, and its B-spline approximation.
 * ``interpolate`` -- global curve interpolation, open and periodic: ``interpolate_curve``.
 * ``knots`` -- knot vectors for interpolation (natural, averaged, uniform, periodic) and the
   Schoenberg-Whitney check.
 * ``magnitudes`` -- end-derivative magnitudes (TCL, TAL, FSimp, Own, FO, Custom).
 * ``nsided`` -- N-sided G1 fills with N bicubic Bézier patches, and the G2 diagnostic.
+* ``nsided_bspline`` -- multi-span N-sided G1 fills that keep their sides and meet
+  neighbour faces G1.
 * ``parameterisation`` -- data parameterisations (ES ... W2c, CO, Custom), vectorised over
   segments.
 * ``point_count`` -- the winding rule for the number of points, resampling, the smallest count
@@ -30,6 +35,10 @@ Modules:
 * ``progress`` -- progress reports and cancellation for long computations.
 * ``quality`` -- positional and curvature errors against a true curve, deviation helpers.
 * ``spacing`` -- spacing of data points on a curve source (distance ... CPD, ICPD).
+* ``spline_spaces`` -- exact re-representation of B-spline curves (elevation, knot
+  insertion, split, merged knot vectors).
+* ``surface_curvature`` -- Gaussian, mean and principal curvatures from exact partials;
+  elementary surfaces in OCC's parameterisations.
 * ``surface_interpolate`` -- tensor-product interpolation of point grids:
   ``interpolate_surface``.
 * ``tangents`` -- unit tangent estimates for point-only data (circle, Bessel).

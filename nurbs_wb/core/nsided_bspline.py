@@ -235,15 +235,16 @@ def _fill_degree(sides, degree):
 
 
 def neighbour_centre(split_points, normal, planes):
-    """Default centre when neighbours are known (docs/methods.md#decision-fill-centre): the
-    centroid of the split points, raised along ``normal`` by the mean height that parabolas
+    """Default centre when neighbours are known (docs/methods.md#decision-fill-centre):
+    :func:`nurbs_wb.core.nsided.default_centre` (the centroid of the split points; for
+    N = 4 the crossing of the diagonals), raised along ``normal`` by the mean height that parabolas
     leaving each split point ``S_k`` in its neighbour's tangent plane (normal ``planes[k]``,
     None for a free side) and arriving level at the centre reach there:
     ``h_k = (S_k − c)·n + d_k s_k / 2`` with ``d_k`` the in-plane distance and ``s_k`` the
     plane's slope towards the centre."""
     S = np.asarray(split_points, dtype=float)
     n = np.asarray(normal, dtype=float)
-    c = S.mean(axis=0)
+    c = default_centre(S, n)
     h = []
     for Sk, nk in zip(S, planes):
         if nk is None:

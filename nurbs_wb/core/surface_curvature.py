@@ -8,7 +8,8 @@ M = S_uv·n, N = S_vv·n`` with the unit normal ``n = S_u × S_v / |S_u × S_v|`
 * mean curvature ``H = (EN − 2FM + GL) / (2 (EG − F²))`` (positive where the surface bends
   towards ``n``: a sphere with its outward normal has ``H = −1/R``),
 * principal curvatures ``H ± √(H² − K)``, and the largest absolute one
-  ``|H| + √(H² − K)``.
+  ``|H| + √(H² − K)``; the square root is taken of the equal, cancellation-free
+  ``((W11 − W22)/2)² + W12 W21`` of the shape operator ``W = I⁻¹ II``.
 
 Everything is vectorised over points.  The partials come from any exact evaluator:
 :meth:`nurbs_wb.core.bspline_surface.BSplineSurface.derivatives` (rational ones too) or
@@ -64,7 +65,11 @@ def curvatures(derivs, scale=1.0):
         det = E * G - F * F
         K = (L * N - M * M) / det
         H = (E * N - 2 * F * M + G * L) / (2 * det)
-        disc = np.sqrt(np.maximum(H * H - K, 0.0))
+        # (k1 - k2)/2 from the shape operator W = I^-1 II (stable at umbilics, where
+        # H² - K would cancel): ((W11 - W22)/2)² + W12 W21
+        W11, W22 = (G * L - F * M) / det, (E * N - F * M) / det
+        W12, W21 = (G * M - F * N) / det, (E * M - F * L) / det
+        disc = np.sqrt(np.maximum(0.25 * (W11 - W22) ** 2 + W12 * W21, 0.0))
     nan = np.where(regular, 1.0, np.nan)
     K, H, disc = K * nan, H * nan, disc * nan
     return CurvatureRecord(K, H, H + disc, H - disc, np.abs(H) + disc, n * nan[:, None],
