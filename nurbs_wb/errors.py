@@ -39,3 +39,11 @@ class FileFormatError(InputError):
 
 class Cancelled(NurbsError):
     """The user stopped a long computation; nothing was changed."""
+
+
+def deprecated(message, stacklevel=3):
+    """Warn (``DeprecationWarning``) that a call form of the previous release goes away in
+    the next one; ``message`` says what to write instead."""
+    import warnings
+    warnings.warn(message + " (deprecated: this form goes away in the next release)",
+                  DeprecationWarning, stacklevel=stacklevel)

@@ -19,7 +19,7 @@ def _run(title, build):
     nothing behind (a document opened for it is closed again) and is reported."""
     new_doc = FreeCAD.ActiveDocument is None
     doc = FreeCAD.ActiveDocument or FreeCAD.newDocument()
-    result = create_in_transaction(doc, title, lambda: build(doc))
+    result = create_in_transaction(doc, title, lambda: build(doc=doc))
     if result is None:
         if new_doc:
             FreeCAD.closeDocument(doc.Name)
@@ -38,110 +38,106 @@ def _selected(title, prefixes):
         return None
 
 
-class ControlPolygonCurveCommand(Command):
-    name = "NurbsWB_ControlPolygonCurve"
-    menu = "Control-polygon curve"
-    tip = ("Bézier / B-spline / NURBS curve on control points: select a sketch or vertices "
-           "(else the report's example polygon is used); switch CurveType to compare")
+def _factory(module, name):
+    import importlib
+    return getattr(importlib.import_module("nurbs_wb.features." + module), name)
 
-    def Activated(self):
-        from nurbs_wb.features.control_polygon_curve import make_control_polygon_curve
-        links = _selected(self.menu, ("Vertex", "Edge"))
+
+class FactoryCommand(Command):
+    """Runs the factory ``make = (module of nurbs_wb.features, function)`` with ``options``
+    on the source :meth:`source` gives (``()``: none; None: cancelled), in one undo step.
+
+    The source is the selection (sub-elements named ``prefixes``), else a file chosen in
+    ``file_dialog = (caption, filter)``, else ``default_source``, else none.
+    """
+
+    make = None
+    options = {}
+    prefixes = None
+    file_dialog = None
+    default_source = None
+
+    def __init__(self, name=None, menu=None, tip=None, make=None, **attributes):
+        attributes.update(name=name, menu=menu, tip=tip, make=make)
+        for key, value in attributes.items():
+            if value is not None:
+                setattr(self, key, value)
+
+    def source(self):
+        links = _selected(self.menu, self.prefixes) if self.prefixes else []
         if links is None:
-            return
-        src = links if links else DEFAULT_POLYGON
-        _run(self.menu, lambda doc: make_control_polygon_curve(src, "Bezier",
-                                                               show_de_casteljau=True,
-                                                               doc=doc))
-
-
-class NurbsCurveCommand(Command):
-    name = "NurbsWB_NurbsCurve"
-    menu = "NURBS curve from data"
-    tip = ("NURBS curve from poles, weights and a flat knot vector (starts with the report's "
-           "exact circle; edit the data in the property editor)")
-
-    def Activated(self):
-        from nurbs_wb.features.nurbs_curve import make_report_circle
-        _run(self.menu, make_report_circle)
-
-
-class ConicCommand(Command):
-    name = "NurbsWB_Conic"
-    menu = "Conics from one weight"
-    tip = ("The report's four conics on P=(0,1),(2,3),(4,1): weight 0 line, 0.5 ellipse, "
-           "1 parabola, 2 hyperbola (edit Weight)")
-
-    def Activated(self):
-        from nurbs_wb.features.nurbs_curve import make_report_conics
-        _run(self.menu, make_report_conics)
-
-
-class CircleCommand(Command):
-    name = "NurbsWB_Circle"
-    menu = "Exact NURBS circle"
-    tip = "Exact circle or arc as a rational quadratic B-spline (edit centre, radius, angles)"
-
-    def Activated(self):
-        from nurbs_wb.features.nurbs_curve import make_circle
-        _run(self.menu, lambda doc: make_circle(doc=doc))
-
-
-class ApproximateCurveCommand(Command):
-    name = "NurbsWB_ApproximateCurve"
-    menu = "Least-squares curve"
-    tip = ("Least-squares B-spline through the selected sketch / vertices / Points object "
-           "(nothing selected: choose a CSV/TXT/XYZ points file)")
-
-    def Activated(self):
-        from nurbs_wb.features.approximated_curve import make_approximated_curve
-        links = _selected(self.menu, ("Vertex", "Edge"))
-        if links is None:
-            return
+            return None                         # a selection that cannot be used: reported
         if links:
-            _run(self.menu, lambda doc: make_approximated_curve(links, doc=doc))
-            return
-        path = ask_open_file("Points file", "Point files (*.csv *.txt *.xyz);;All files (*)")
-        if path:
-            _run(self.menu, lambda doc: make_approximated_curve(str(path), doc=doc))
+            return (links,)
+        if self.file_dialog:
+            return self.asked_file()
+        return () if self.default_source is None else (self.default_source,)
 
-
-class ImportBptCommand(Command):
-    name = "NurbsWB_ImportBPT"
-    menu = "Import Bézier patches (.bpt)"
-    tip = "Newell .bpt file as native Bézier faces with a patch-continuity report"
-    needs_document = False
+    def asked_file(self):
+        """``(path,)`` of the file chosen in ``file_dialog``, None if cancelled."""
+        path = ask_open_file(*self.file_dialog)
+        return (str(path),) if path else None
 
     def Activated(self):
-        from nurbs_wb.features.bezier_patches import make_bezier_patches
-        path = ask_open_file("Bézier patch file", "Bezier patches (*.bpt);;All files (*)")
-        if path:
-            _run(self.menu, lambda doc: make_bezier_patches(str(path), doc))
+        source = self.source()
+        if source is None:
+            return None
+        make = _factory(*self.make)
+        return _run(self.menu, lambda doc: make(*source, doc=doc, **self.options))
 
 
-class TeapotCommand(Command):
+class TeapotCommand(FactoryCommand):
     name = "NurbsWB_Teapot"
     menu = "Utah teapot"
     tip = "The Utah teapot: 32 bicubic Bézier patches, with the continuity of its patch edges"
     needs_document = False
+    make = ("bezier_patches", "make_teapot")
 
     def Activated(self):
-        from nurbs_wb.features.bezier_patches import make_teapot
-        obj = _run(self.menu, make_teapot)
+        obj = super().Activated()
         if obj is not None and FreeCAD.GuiUp:
             import FreeCADGui
             FreeCADGui.SendMsgToActiveView("ViewFit")
 
 
-COMMANDS = {
-    "NurbsWB_ControlPolygonCurve": ControlPolygonCurveCommand(),
-    "NurbsWB_NurbsCurve": NurbsCurveCommand(),
-    "NurbsWB_Conic": ConicCommand(),
-    "NurbsWB_Circle": CircleCommand(),
-    "NurbsWB_ApproximateCurve": ApproximateCurveCommand(),
-    "NurbsWB_ImportBPT": ImportBptCommand(),
-    "NurbsWB_Teapot": TeapotCommand(),
-}
+#: the commands that run a factory: name, menu text, tip, factory, and how each finds its
+#: source (see :class:`FactoryCommand`)
+FACTORY_COMMANDS = (
+    FactoryCommand(
+        "NurbsWB_ControlPolygonCurve", "Control-polygon curve",
+        "Bézier / B-spline / NURBS curve on control points: select a sketch or vertices "
+        "(else the report's example polygon is used); switch CurveType to compare",
+        ("control_polygon_curve", "make_control_polygon_curve"),
+        options=dict(curve_type="Bezier", show_de_casteljau=True), prefixes=("Vertex", "Edge"),
+        default_source=DEFAULT_POLYGON),
+    FactoryCommand(
+        "NurbsWB_NurbsCurve", "NURBS curve from data",
+        "NURBS curve from poles, weights and a flat knot vector (starts with the report's "
+        "exact circle; edit the data in the property editor)",
+        ("nurbs_curve", "make_report_circle")),
+    FactoryCommand(
+        "NurbsWB_Conic", "Conics from one weight",
+        "The report's four conics on P=(0,1),(2,3),(4,1): weight 0 line, 0.5 ellipse, "
+        "1 parabola, 2 hyperbola (edit Weight)", ("nurbs_curve", "make_report_conics")),
+    FactoryCommand(
+        "NurbsWB_Circle", "Exact NURBS circle",
+        "Exact circle or arc as a rational quadratic B-spline (edit centre, radius, angles)",
+        ("nurbs_curve", "make_circle")),
+    FactoryCommand(
+        "NurbsWB_ApproximateCurve", "Least-squares curve",
+        "Least-squares B-spline through the selected sketch / vertices / Points object "
+        "(nothing selected: choose a CSV/TXT/XYZ points file)",
+        ("approximated_curve", "make_approximated_curve"), prefixes=("Vertex", "Edge"),
+        file_dialog=("Points file", "Point files (*.csv *.txt *.xyz);;All files (*)")),
+    FactoryCommand(
+        "NurbsWB_ImportBPT", "Import Bézier patches (.bpt)",
+        "Newell .bpt file as native Bézier faces with a patch-continuity report",
+        ("bezier_patches", "make_bezier_patches"), needs_document=False,
+        file_dialog=("Bézier patch file", "Bezier patches (*.bpt);;All files (*)")),
+    TeapotCommand(),
+)
+
+COMMANDS = {c.name: c for c in FACTORY_COMMANDS}
 
 TOOLBAR = ["NurbsWB_ControlPolygonCurve", "NurbsWB_NurbsCurve", "NurbsWB_Conic",
            "NurbsWB_Circle", "Separator", "NurbsWB_ApproximateCurve", "Separator",
