@@ -186,13 +186,13 @@ def _hermite(w, a0, a1, d0, d1):
 
 
 def _frame(curve, planes, w):
-    """Unit tangent ``t``, in-plane binormal ``b = n × t``, normal ``n`` and
-    ``κ = t'·b`` (the in-plane turning of the tangent) at ``w``."""
+    """Unit tangent ``t`` (projected into the plane: a side approximated or lying within a
+    tolerance of the face may leave it slightly), in-plane binormal ``b = n × t``, normal
+    ``n`` and ``κ = t'·b`` (the in-plane turning of the tangent) at ``w``."""
     D = curve.derivatives(w, 2)
     speed = np.linalg.norm(D[:, 1], axis=-1)
-    t = D[:, 1] / speed[:, None]
     n = planes.normals(w)
-    n = _unit(n - np.einsum("ij,ij->i", n, t)[:, None] * t)
+    t = _unit(D[:, 1] - np.einsum("ij,ij->i", D[:, 1], n)[:, None] * n)   # in the plane
     b = np.cross(n, t)
     kappa = np.einsum("ij,ij->i", D[:, 2], b) / speed
     return t, b, n, kappa

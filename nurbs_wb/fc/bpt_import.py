@@ -38,7 +38,11 @@ def bezier_faces(nets):
 
 def patches_shape(nets, sew=True, tolerance=SEW_TOLERANCE):
     """Sewn shape of the patches: a ``Shell`` if connected, else a compound of shells."""
-    faces = bezier_faces(nets)
+    return sewn_shape(bezier_faces(nets), sew, tolerance)
+
+
+def sewn_shape(faces, sew=True, tolerance=SEW_TOLERANCE):
+    """Faces sewn into a ``Shell`` if connected, else a compound of shells."""
     if not sew:
         return Part.Compound(faces)
     sewn = Part.Compound(faces)

@@ -144,6 +144,14 @@ def edge_from_link(link):
     return shape
 
 
+def face_from_link(obj, sub):
+    """Global ``Part.Face`` ``sub`` (``"FaceN"``) of ``obj``."""
+    shape = _sub_shape(obj, sub)
+    if shape.ShapeType != "Face":
+        raise InputError("%s.%s is a %s, not a face" % (obj.Label, sub, shape.ShapeType))
+    return shape.Faces[0]
+
+
 def apply_placement(placement, points):
     """Points (N, 3) mapped by a ``FreeCAD.Placement`` (vectorised via its matrix)."""
     pts = np.asarray(points, dtype=float).reshape(-1, 3)

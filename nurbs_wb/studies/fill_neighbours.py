@@ -166,15 +166,16 @@ def sphere_hole(N, R=SPHERE_RADIUS):
 
 
 def torus_hole(N, inner=False, radii=TORUS_RADII):
-    """N-sided hole of radius about 2.4 in the torus (OCC parameterisation), centred at
-    ``u = 2``, ``v = 0.6`` (outer part, K > 0) or ``v = π`` (inner part, K < 0), sides along
-    parameter lines (the parameter polygon is an ellipse that is round in space)."""
+    """N-sided hole of radius about 2 in the torus (OCC parameterisation), centred at
+    ``u = 2``, ``v = 0.75`` (outer part, K > 0) or ``v = π`` (inner part, K < 0), sides along
+    parameter lines (the parameter polygon is an ellipse that is round in space; it crosses
+    neither seam nor the circles K = 0)."""
     R, r = radii
 
     def derivs(u, v):
         return elementary_derivatives("torus", u, v, radius=R, minor_radius=r)
-    v0 = math.pi if inner else 0.6
-    uv = polygon_uv(N, (2.0, v0), (2.4 / (R + r * math.cos(v0)), 2.4 / r))
+    v0 = math.pi if inner else 0.75
+    uv = polygon_uv(N, (2.0, v0), (2.0 / (R + r * math.cos(v0)), 2.0 / r))
     sides, planes = [], []
     for k in range(N):
         jets, normals = _line_jets(derivs, uv[k], uv[(k + 1) % N])
@@ -229,8 +230,159 @@ def format_core_rows(rows):
     return "\n".join(out)
 
 
+# -- part B: FreeCAD, side by side with Surface Filling -----------------------------------
+
+
+def _ensure_freecad():
+    from nurbs_wb.studies.chapter7 import _ensure_freecad as ensure
+    return ensure()
+
+
+def part_edges(h):
+    """``(edges, face, edge_tolerance)``: Part edges of the hole's sides and the untrimmed
+    surface face.  Circles stay circles; other sides that are no polynomial B-splines are
+    replaced by B-splines within 1e-12 of the size (``edge_tolerance``)."""
+    import Part
+    from nurbs_wb.core.fill_sides import approximate_side
+    from nurbs_wb.fc.convert import curve_to_part, surface_to_part, to_vector
+    tol = 0.0
+    if h.kind == "freeform":
+        face = Part.Face(surface_to_part(h.surface))
+        edges = [curve_to_part(s.exact).toShape() for s in h.sides]
+        return edges, face, tol
+    if h.kind == "sphere":
+        face = Part.Sphere()
+        face.Radius = h.params["radius"]
+        face = Part.Face(face)
+        edges = []
+        for s in h.sides:
+            p = s.jets(np.array([0.0, 0.5, 1.0]), 0)[:, 0]
+            edges.append(Part.Arc(*[to_vector(x) for x in p]).toShape())
+        return edges, face, tol
+    tor = Part.Toroid()
+    tor.MajorRadius, tor.MinorRadius = h.params["radius"], h.params["minor_radius"]
+    face = Part.Face(tor)
+    edges = []
+    for s in h.sides:
+        c, info = approximate_side(s, 5, tolerance=1e-12 * 20.0)
+        tol = max(tol, info["deviation"])
+        edges.append(curve_to_part(c).toShape())
+    return edges, face, tol
+
+
+def neighbour_object(doc, h, name):
+    """``(obj, edge_names, "Face1", edge_tolerance)``: a ``Part::Feature`` whose shape is the
+    surface's face with the hole (``generalFuse`` of the face with the boundary wire, so
+    the face owns the hole's edges)."""
+    import Part
+    edges, face, tol = part_edges(h)
+    res, _ = face.generalFuse([Part.Wire(edges)], 0.0)
+    faces = res.Faces
+    holed = [f for f in faces if not all(any(e.isSame(g) for g in edges) or
+                                         _same_edge(e, edges) for e in f.Edges)]
+    if len(holed) != 1:
+        raise RuntimeError("cutting the hole gave %d faces around it" % len(holed))
+    obj = doc.addObject("Part::Feature", name)
+    obj.Shape = holed[0]
+    names = []
+    for e in edges:
+        i = next(i for i, g in enumerate(obj.Shape.Edges) if _same_edge(g, [e]))
+        names.append("Edge%d" % (i + 1))
+    return obj, names, "Face1", tol
+
+
+def _same_edge(e, edges, tol=1e-7):
+    c = e.CenterOfMass
+    return any(abs(e.Length - g.Length) < tol * max(1.0, g.Length)
+               and (c - g.CenterOfMass).Length < tol * max(1.0, g.Length) for g in edges)
+
+
+def compare(doc, surface, N):
+    """Two result dicts (ours, Surface Filling) for one hole, measured alike with OCC."""
+    import Surface  # noqa: F401  (registers Surface::Filling)
+    from nurbs_wb.features.nsided_fill import make_nsided_fill
+    from nurbs_wb.fc.fill_measure import boundary_angles, internal_angles
+    from nurbs_wb.studies.chapter7 import knot_line_continuity
+    h = hole(surface, N)
+    tag = "%s%d" % (surface.replace(" ", ""), N)
+    obj, names, fname, tol = neighbour_object(doc, h, "Around_" + tag)
+    links = [(obj, n) for n in names]
+    nb = obj.Shape.Faces[0]
+    edges = [obj.Shape.getElement(n) for n in names]
+    rows = []
+    t0 = time.perf_counter()
+    ours = make_nsided_fill(links, faces=[(obj, fname)], doc=doc, name="Fill_" + tag)
+    dt = time.perf_counter() - t0
+    angles, gaps = boundary_angles(ours.Shape, edges, [nb] * N)
+    inner = [a for _, a in internal_angles(ours.Shape)]
+    rows.append({"hole": h.name, "method": "ours (multi-span, degree %d)" % ours.Degree,
+                 "ok": True, "boundary_deg": max(angles), "internal_deg": max(inner),
+                 "gap": max(gaps), "edge_tol": tol,
+                 "poles": sum(a * b for a, b in zip(ours.PatchPoles[::2],
+                                                    ours.PatchPoles[1::2])),
+                 "faces": len(ours.Shape.Faces), "time": dt})
+    t0 = time.perf_counter()
+    fill = doc.addObject("Surface::Filling", "SurfaceFilling_" + tag)
+    fill.BoundaryEdges = links
+    fill.BoundaryFaces = [fname] * N
+    fill.BoundaryOrder = [1] * N
+    doc.recompute()
+    dt = time.perf_counter() - t0
+    row = {"hole": h.name, "method": "Surface::Filling (G1)", "edge_tol": tol, "time": dt}
+    if not fill.isValid() or fill.Shape.isNull():
+        row.update(ok=False, boundary_deg=float("nan"), internal_deg=float("nan"),
+                   gap=float("nan"), poles=0, faces=0)
+    else:
+        face = fill.Shape.Faces[0]
+        angles, gaps = boundary_angles(fill.Shape, edges, [nb] * N)
+        lines = knot_line_continuity(face, samples=41)
+        s = face.Surface
+        row.update(ok=True, boundary_deg=max(angles),
+                   internal_deg=max([m["g1_angle_deg"] for m in lines] or [0.0]),
+                   gap=max(gaps), poles=s.NbUPoles * s.NbVPoles, faces=1,
+                   method="Surface::Filling (G1, degree %dx%d)" % (s.UDegree, s.VDegree))
+    rows.append(row)
+    return rows
+
+
+def comparison_rows(surfaces=SURFACES, Ns=(3, 5, 7)):
+    """Rows of :func:`compare` for every surface and N (a fresh document)."""
+    FreeCAD = _ensure_freecad()
+    doc = FreeCAD.newDocument("FillNeighboursStudy")
+    try:
+        rows = []
+        for surface in surfaces:
+            for N in Ns:
+                rows.extend(compare(doc, surface, N))
+        return rows
+    finally:
+        FreeCAD.closeDocument(doc.Name)
+
+
+def format_comparison(rows):
+    head = ("hole | method | max normal angle to the neighbour (deg) | max internal angle "
+            "(deg) | max boundary gap | edges off the true surface | faces | poles | time (s)")
+    out = [head]
+    for r in rows:
+        if not r["ok"]:
+            out.append("%s | %s | failed (no valid shape) | | | | | | %.2f"
+                       % (r["hole"], r["method"], r["time"]))
+            continue
+        out.append("%s | %s | %.2e | %.2e | %.2e | %.1e | %d | %d | %.2f"
+                   % (r["hole"], r["method"], r["boundary_deg"], r["internal_deg"], r["gap"],
+                      r["edge_tol"], r["faces"], r["poles"], r["time"]))
+    return "\n".join(out)
+
+
 def main(argv=None):
+    import argparse
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--core-only", action="store_true", help="part A only (no FreeCAD)")
+    args = ap.parse_args(argv)
     print(format_core_rows(core_rows()))
+    if not args.core_only:
+        print()
+        print(format_comparison(comparison_rows()))
 
 
 if __name__ == "__main__":
