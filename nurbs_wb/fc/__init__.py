@@ -15,6 +15,12 @@ Modules:
 * ``edge_analysis`` -- positional and curvature errors of an edge against a reference edge or
   OCC's interpolant.
 * ``edge_source`` -- any FreeCAD edge as a curve source for spacing.
+* ``face_analysis`` -- triangulated faces with exact curvature, deviation and zebra values
+  at the vertices.
+* ``fill_measure`` -- OCC continuity of a fill: normal angles to neighbour faces and across
+  shared edges.
+* ``fill_neighbours`` -- boundary edges and neighbour faces as sides and tangent planes of
+  the multi-span fill.
 * ``fill_sources`` -- boundary edges of an N-sided hole as cubic Bézier sides, checked to form
   one loop.
 * ``links`` -- the one normaliser of links ``obj`` / ``(obj, subs)`` / lists of them into the
@@ -22,6 +28,8 @@ Modules:
 * ``points`` -- data points and end tangents read from sketches, shapes, Points objects and
   Draft wires (global coordinates).
 * ``surface_crosscheck`` -- an interpolated surface against OCC's grid interpolant.
+* ``surface_projection`` -- fast projection of points onto OCC surfaces (Gauss-Newton on
+  B-splines).
 * ``surface_sources`` -- point grids from CSV grid files, rows of sketches/wires/edges and
   Points objects.
 """

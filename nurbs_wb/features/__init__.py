@@ -13,6 +13,7 @@ Modules:
 * ``control_polygon_curve`` -- one control polygon as a Bézier, B-spline or NURBS curve, with
   the de Casteljau / de Boor construction.
 * ``curvature_comb`` -- the curvature comb display object (no shape).
+* ``face_analysis`` -- curvature, deviation and zebra maps of faces (display object).
 * ``gcs_curve`` -- the generalised Cornu spiral as a B-spline edge.
 * ``interpolated_curve`` -- the interpolated curve through sketch points, vertices, Points
   objects, wires or a file.

@@ -28,7 +28,7 @@ from nurbs_wb.fc.convert import bezier_curve_to_part, surface_to_part, to_array,
 from nurbs_wb.fc.fill_measure import boundary_angles
 from nurbs_wb.fc.fill_neighbours import fill_inputs, linked_faces
 from nurbs_wb.fc.fill_sources import boundary_sides, edges_from_links
-from nurbs_wb.fc.links import grouped_links, link_entries
+from nurbs_wb.fc.links import grouped_links, link_entries, link_sub_list
 
 OUTPUTS = ("NumberOfSides", "Alphas", "Betas", "Determinant", "InternalC0Gaps",
            "InternalG1AnglesDeg", "InternalCurvatureMismatch", "MaxInternalC0Gap",
@@ -275,7 +275,7 @@ def make_nsided_fill(source=None, *, doc=None, name="NSidedFill", centre=None, s
     def inputs(obj):
         obj.Edges = grouped_links(source)
         if faces:
-            obj.Faces = grouped_links(faces)
+            obj.Faces = link_sub_list(grouped_links(faces))
             obj.Scheme = "Multi-span"
         if split is not None:
             # split follows the given edge order; the link list groups per object, so reorder

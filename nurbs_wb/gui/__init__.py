@@ -2,7 +2,9 @@
 
 Modules:
 
+* ``analysis_commands`` -- *Curvature map* and *Zebra stripes* on faces.
 * ``analysis_panel`` -- task panel "Analyse curve": errors against a reference, curvature plot.
+* ``analysis_taskpanel`` -- task panel of the face analysis: map, range, reference, legend.
 * ``command_base`` -- what the commands share: the selection as links, errors, file dialogs,
   one undo step.
 * ``curve_commands`` -- *Interpolate curve* and *Show data parameters*.
@@ -21,6 +23,8 @@ Modules:
   conics, circle, least squares, .bpt import, the teapot.
 * ``vp_base`` -- what the view providers share: icon, no saved state, editing, Coin overlays.
 * ``vp_curvature_comb`` -- view provider drawing the curvature comb.
+* ``vp_face_analysis`` -- view provider drawing the face analysis maps, zebra stripes and
+  legend.
 * ``vp_interpolated_curve`` -- view provider of the interpolated curve (control polygon, data
   points).
 * ``vp_interpolated_surface`` -- view provider of the interpolated surface (control net, data

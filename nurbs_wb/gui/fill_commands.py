@@ -16,8 +16,9 @@ class NSidedFillCommand(Command):
     name = "NurbsWB_NSidedFill"
     menu = "N-sided fill"
     tip = ("Fill the hole bounded by the selected edges (a closed loop of N edges, N odd) with "
-           "N bicubic Bezier patches joined with G1 continuity (Lockyer 2006, ch. 7), and "
-           "report the measured C0/G1 deviations")
+           "N patches joined with G1 continuity (Lockyer 2006, ch. 7), and report the measured "
+           "C0/G1 deviations; with faces selected too, the fill keeps the edges exactly "
+           "(multi-span B-spline patches) and is G1 to those faces")
 
     def Activated(self):
         from nurbs_wb.features.nsided_fill import make_nsided_fill
@@ -30,13 +31,16 @@ class NSidedFillCommand(Command):
                          "a closed loop; %d selected)" % count, self.menu)
             return None
         edges = [(o, s) for o, subs in links for s in subs]
-        from nurbs_wb.features.nsided_fill import build_fill
-        try:
-            build_fill(links)            # validate first: nothing is created for a bad loop
+        from nurbs_wb.features.nsided_fill import build_fill, build_multispan
+        from nurbs_wb.gui.fill_taskpanel import selected_face_links
+        faces = selected_face_links()
+        try:             # validate first: nothing is created for a bad loop
+            build_multispan(links, faces) if faces else build_fill(links)
         except NurbsError as exc:
             report_error(str(exc), self.menu)
             return None
-        obj = create_in_transaction(doc, "N-sided fill", lambda: make_nsided_fill(edges, doc=doc))
+        obj = create_in_transaction(doc, "N-sided fill", lambda: make_nsided_fill(
+            edges, faces=faces or None, doc=doc))
         if obj is None:
             return None
         if not obj.isValid():

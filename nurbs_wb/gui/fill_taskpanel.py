@@ -1,6 +1,8 @@
-"""Task panel of the N-sided fill: boundary edges, centre, split parameters, live results.
+"""Task panel of the N-sided fill: boundary edges, neighbour faces, scheme, centre, split
+parameters, live results.
 
-Every change is first tried with the pure :func:`~nurbs_wb.features.nsided_fill.build_fill`;
+Every change is first tried with the pure :func:`~nurbs_wb.features.nsided_fill.build_fill`
+(or :func:`~nurbs_wb.features.nsided_fill.build_multispan`);
 settings that cannot be filled are shown as an error and not applied (the object stays
 valid), others set the properties and recompute (live preview).  The panel shows α, β, the
 determinant and the measured continuity.  OK / Cancel is ONE
@@ -36,7 +38,26 @@ def summary_text(obj, pending_error=None):
         c = obj.UsedCentre
         lines.append("centre used: (%.6g, %.6g, %.6g)" % (c.x, c.y, c.z))
         lines.append("G2: %s" % obj.G2Diagnostic)
+        if obj.Scheme == "Multi-span":
+            lines.append("multi-span: degree %d, poles per patch %s" % (obj.Degree, ", ".join(
+                "%dx%d" % (a, b) for a, b in zip(obj.PatchPoles[::2], obj.PatchPoles[1::2]))))
+            if obj.MaxNeighbourG1AngleDeg >= 0:
+                lines.append("neighbour faces: max normal angle %.3g deg (OCC); per edge: %s"
+                             % (obj.MaxNeighbourG1AngleDeg, ", ".join(
+                                 "-" if a < 0 else "%.2g" % a
+                                 for a in obj.NeighbourG1AnglesDeg)))
     return summary_with_status(obj, lines, "shape", before)
+
+
+def selected_face_links():
+    """``PropertyLinkSubList`` value of the selected faces."""
+    import FreeCADGui
+    links = []
+    for sel in FreeCADGui.Selection.getSelectionEx():
+        subs = [s for s in sel.SubElementNames if s.startswith("Face")]
+        if subs:
+            links.append((sel.Object, tuple(subs)))
+    return links
 
 
 def selected_edge_links():
@@ -79,6 +100,7 @@ class FillTaskPanel(ObjectTaskPanel):
         self.error = None
         layout = QtGui.QVBoxLayout(self.form)
         layout.addWidget(self._edges_box())
+        layout.addWidget(self._faces_box())
         layout.addWidget(self._options_box())
         layout.addWidget(self.add_info(180))
         self.update_info()
@@ -93,6 +115,35 @@ class FillTaskPanel(ObjectTaskPanel):
                                   "collinear opposite spokes)"))
         el.addWidget(self.use_selection)
         return edges_box
+
+    def _faces_box(self):
+        from PySide import QtGui
+        box = QtGui.QGroupBox("Neighbour faces (G1 to them; Multi-span scheme)")
+        fl = QtGui.QVBoxLayout(box)
+        self.scheme = QtGui.QComboBox()
+        self.scheme.addItems(list(self.obj.getEnumerationsOfProperty("Scheme")))
+        self.scheme.setCurrentIndex(self.scheme.findText(self.obj.Scheme))
+        self.scheme.setToolTip(self.obj.getDocumentationOfProperty("Scheme"))
+        self.scheme.currentIndexChanged.connect(
+            lambda _i: self.try_apply(Scheme=self.scheme.currentText()))
+        fl.addWidget(self.scheme)
+        row = QtGui.QHBoxLayout()
+        self.use_faces = QtGui.QPushButton("Use the selected faces")
+        self.use_faces.clicked.connect(self.take_selected_faces)
+        self.no_faces = QtGui.QPushButton("No faces")
+        self.no_faces.clicked.connect(lambda: self.try_apply(Faces=[]))
+        row.addWidget(self.use_faces)
+        row.addWidget(self.no_faces)
+        fl.addLayout(row)
+        return box
+
+    def take_selected_faces(self):
+        links = selected_face_links()
+        if links:
+            self.scheme.blockSignals(True)
+            self.scheme.setCurrentIndex(self.scheme.findText("Multi-span"))
+            self.scheme.blockSignals(False)
+            self.try_apply(Faces=links, Scheme="Multi-span")
 
     def _options_box(self):
         from PySide import QtGui
@@ -128,16 +179,24 @@ class FillTaskPanel(ObjectTaskPanel):
     def try_apply(self, **props):
         """Set ``props`` on the object if the fill can be built with them; else show why."""
         import numpy as np
-        from nurbs_wb.errors import NurbsError
-        from nurbs_wb.features.nsided_fill import build_fill
+        from nurbs_wb.errors import InputError, NurbsError
+        from nurbs_wb.features.nsided_fill import build_fill, build_multispan
         obj = self.obj
         edges = props.get("Edges", obj.Edges)
+        faces = props.get("Faces", obj.Faces)
+        scheme = props.get("Scheme", obj.Scheme)
         use = props.get("UseCentre", obj.UseCentre)
         c = props.get("Centre", obj.Centre)
+        centre = np.array([c.x, c.y, c.z]) if use else None
         split = props.get("SplitParameters", list(obj.SplitParameters))
         try:
-            build_fill(edges, np.array([c.x, c.y, c.z]) if use else None, split or None,
-                       max(3, int(obj.Samples)))
+            if scheme == "Multi-span":
+                build_multispan(edges, faces, centre, split or None, int(obj.Samples),
+                                float(obj.Tolerance), float(np.radians(obj.AngleToleranceDeg)))
+            elif faces:
+                raise InputError("neighbour faces need the Multi-span scheme")
+            else:
+                build_fill(edges, centre, split or None, max(3, int(obj.Samples)))
         except NurbsError as exc:
             self.error = str(exc)
             self.update_info()

@@ -17,6 +17,7 @@ COMMAND_MODULES = (
     ("nurbs_wb.gui.surface_commands", "NURBS surfaces"),
     ("nurbs_wb.gui.fill_commands", "NURBS fill"),
     ("nurbs_wb.gui.quality_commands", "NURBS quality"),
+    ("nurbs_wb.gui.analysis_commands", "NURBS face analysis"),
     ("nurbs_wb.gui.teaching_commands", "NURBS fundamentals"),
 )
 

@@ -1,0 +1,114 @@
+"""Headless FreeCAD: face analysis (docs/methods.md#analysis-curvature,
+docs/methods.md#analysis-maps, docs/methods.md#analysis-zebra) -- curvature at the vertices of
+any Part face against the analytic values (sphere, cylinder, torus; their own surfaces and
+their NURBS conversions), the deviation and zebra maps, the display object's life cycle."""
+import numpy as np
+import pytest
+from conftest import assert_valid
+
+import FreeCAD
+import Part
+
+from nurbs_wb.errors import NurbsError
+from nurbs_wb.fc.face_analysis import analyse_faces, face_mesh
+from nurbs_wb.features.face_analysis import make_face_analysis
+
+R, r = 10.0, 3.0
+PLACEMENT = FreeCAD.Placement(FreeCAD.Vector(1, 2, 3), FreeCAD.Rotation(FreeCAD.Vector(1, 1, 0), 30))
+
+
+def _shape(kind):
+    s = {"sphere": lambda: Part.makeSphere(R), "cylinder": lambda: Part.makeCylinder(R, 7.0),
+         "torus": lambda: Part.makeTorus(R, r)}[kind]()
+    s.Placement = PLACEMENT
+    return s
+
+
+def _truth(kind, P):
+    """Analytic (K, |H|, max|k|) at global points P."""
+    inv = PLACEMENT.inverse()
+    Q = np.array([list(inv.multVec(FreeCAD.Vector(*p))) for p in P])
+    if kind == "sphere":
+        one = np.ones(len(Q))
+        return one / R ** 2, one / R, one / R
+    if kind == "cylinder":
+        z = np.zeros(len(Q))
+        return z, z + 0.5 / R, z + 1 / R
+    cosv = (np.hypot(Q[:, 0], Q[:, 1]) - R) / r
+    k2 = cosv / (R + r * cosv)
+    return k2 / r, np.abs(0.5 * (1 / r + k2)), np.full(len(Q), 1 / r)
+
+
+@pytest.mark.parametrize("kind", ["sphere", "cylinder", "torus"])
+@pytest.mark.parametrize("nurbs", [False, True])
+def test_curvature_maps_are_analytic(kind, nurbs):
+    face = _shape(kind).Faces[0]
+    if nurbs:
+        face = face.toNurbs().Faces[0]
+    got = [analyse_faces([face], m, deflection=0.1).values for m in
+           ("Gaussian curvature", "Mean curvature", "Max abs curvature")]
+    P = face_mesh(face, 0.1)[0]
+    want = _truth(kind, P)
+    ok = np.isfinite(got[0])
+    if kind == "sphere":          # away from the degenerate poles
+        ok &= np.abs((P - np.array([1, 2, 3])) @ np.array(PLACEMENT.Rotation.multVec(
+            FreeCAD.Vector(0, 0, 1)))) < 0.99 * R
+    assert ok.sum() > 100
+    for g, w, unit in zip((got[0], np.abs(got[1]), got[2]), want, (1 / R ** 2, 1 / R, 1 / R)):
+        g, w = g[ok], w[ok]
+        zero = w == 0
+        assert np.all(np.abs(g[~zero] - w[~zero]) <= 1e-9 * np.abs(w[~zero]))
+        assert np.all(np.abs(g[zero]) <= 1e-9 * unit)
+
+
+def test_deviation_zebra_and_point_set(doc):
+    big = doc.addObject("Part::Feature", "Sphere")
+    big.Shape = Part.makeSphere(R)
+    small = doc.addObject("Part::Feature", "Inner")
+    small.Shape = Part.makeSphere(R - 0.5)
+    dev = make_face_analysis([(small, "Face1")], reference=[(big, "Face1")], mode="Deviation",
+                             SymmetricRange=True, doc=doc)
+    assert_valid(dev)
+    assert dev.Minimum == pytest.approx(-0.5, abs=1e-9)
+    assert dev.Maximum == pytest.approx(-0.5, abs=1e-9)
+    assert dev.UsedMin == pytest.approx(-0.5, abs=1e-6) and dev.UsedMax == pytest.approx(0.5)
+    assert len(dev.VertexColours) == dev.Vertices == len(dev.MeshPoints)
+    zebra = make_face_analysis([big], mode="Zebra", stripes=8, doc=doc)
+    assert_valid(zebra)
+    z = np.array(zebra.ZebraCoordinates)
+    assert len(z) == zebra.Vertices and np.ptp(z) > 4       # several stripes on a sphere
+    pts = doc.addObject("Part::Feature", "Pts")
+    pts.Shape = Part.Compound([Part.Vertex(FreeCAD.Vector(R + d, 0, 0)) for d in (0.1, 0.3)])
+    ps = make_face_analysis([big], reference=[pts], mode="Deviation", doc=doc)
+    assert_valid(ps)
+    assert len(ps.MarkerPoints) == 2 and ps.Maximum == pytest.approx(0.3, abs=1e-9)
+
+
+def test_save_reopen_and_recompute_when_the_face_changes(doc, reopen_recompute):
+    src = doc.addObject("Part::Feature", "Ball")
+    src.Shape = Part.makeSphere(R)
+    ana = make_face_analysis([src], mode="Mean curvature", doc=doc)
+    assert_valid(ana)
+    assert ana.Maximum == pytest.approx(-0.1, rel=1e-9)
+    again, = reopen_recompute(doc, ana)
+    assert again.Mode == "Mean curvature" and again.Maximum == pytest.approx(-0.1, rel=1e-9)
+    d2 = again.Document
+    d2.getObject("Ball").Shape = Part.makeSphere(2 * R)
+    d2.recompute()
+    assert_valid(again)
+    assert again.Maximum == pytest.approx(-0.05, rel=1e-9)
+
+
+def test_bad_input_is_refused_and_leaves_no_object(doc):
+    src = doc.addObject("Part::Feature", "Ball")
+    src.Shape = Part.makeSphere(R)
+    wire = doc.addObject("Part::Feature", "Wire")
+    wire.Shape = Part.makeCircle(2.0)
+    n = len(doc.Objects)
+    for source, kw in (([wire], {}), ([(src, "Edge1")], {}),
+                       ([src], dict(mode="Deviation")),
+                       ([src], dict(AutoRange=False, RangeMin=1.0, RangeMax=0.0)),
+                       ([src], dict(mode="Hue"))):
+        with pytest.raises(NurbsError):
+            make_face_analysis(source, doc=doc, name="Bad", **kw)
+        assert len(doc.Objects) == n
