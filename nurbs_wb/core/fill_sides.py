@@ -13,7 +13,7 @@
 import numpy as np
 
 from nurbs_wb.core.bspline import BSplineCurve, clamped_knots
-from nurbs_wb.core.bspline_surface import basis_matrix
+from nurbs_wb.core.basis import basis_matrix
 from nurbs_wb.core.spline_spaces import (MAX_POLES, bisected, elevated_knots, in_space,
                                          reparametrised, span_samples)
 from nurbs_wb.errors import InputError, MethodDomainError
@@ -121,7 +121,7 @@ def fit_fixed_ends(targets, degree, knots, samples, head, tail):
     h, t = len(head), len(tail)
     if n < h + t:
         raise InputError("a space with %d poles cannot fix %d end poles" % (n, h + t))
-    A = basis_matrix(degree, U, n, samples)[0]
+    A = basis_matrix(degree, U, samples)[0]
     rhs = targets - A[:, :h] @ head - A[:, n - t:] @ tail
     if n == h + t:
         return np.vstack([head, tail])

@@ -44,6 +44,7 @@ from nurbs_wb.core.nsided import (alphas_betas, check_corner_angles, consistent_
                                   newell_normal, order_boundary_loop, solve_cyclic,
                                   spoke_leg_lengths)
 from nurbs_wb.core.progress import as_progress
+from nurbs_wb.core.records import BuildWarning
 from nurbs_wb.core.spline_spaces import in_space, merge_knots, represent, split_curve
 from nurbs_wb.errors import InputError, MethodDomainError
 
@@ -125,7 +126,7 @@ class BSplineFillRecord:
     loop_order: list
     loop_flipped: list
     size: float
-    warnings: List[str] = field(default_factory=list)
+    warnings: List[BuildWarning] = field(default_factory=list)
 
     @property
     def max_gap(self):
@@ -320,18 +321,18 @@ def fill_nsided_bspline(sides, *, neighbours=None, centre=None, split=None, degr
             kinks.append([])
             approx[k] = info
             if not info["converged"]:
-                warnings.append("%s: approximated to %.3g (tangent %.3g rad) with %d spans, "
-                                "not within the tolerance" % (labels[k], info["deviation"],
-                                                              info["tangent_angle"],
-                                                              info["spans"]))
+                warnings.append(BuildWarning(
+                    "approximated to %.3g (tangent %.3g rad) with %d spans, not within the "
+                    "tolerance" % (info["deviation"], info["tangent_angle"], info["spans"]),
+                    labels[k]))
         prog.update(0.3 * (k + 1) / N, "sides")
     for k in range(N):                                  # close the loop exactly
         k1 = (k + 1) % N
         a, b = curves[k].poles[-1], curves[k1].poles[0]
         gap = float(np.linalg.norm(a - b))
         if gap > 1e-9 * size:
-            warnings.append("corner between %s and %s closed (gap %.3g)"
-                            % (labels[k], labels[k1], gap))
+            warnings.append(BuildWarning("corner with %s closed (gap %.3g)"
+                                         % (labels[k1], gap), labels[k]))
         m = 0.5 * (a + b)
         curves[k].poles[-1] = m
         curves[k1].poles[0] = m
@@ -347,8 +348,9 @@ def fill_nsided_bspline(sides, *, neighbours=None, centre=None, split=None, degr
         sig = np.array([1 - s_in[i] if f else s_in[i] for i, f in zip(order, flipped)])
     adj = consistent_splits(sig)
     if split is not None and np.max(np.abs(adj - sig)) > 1e-12:
-        warnings.append("split parameters inconsistent with prod(alpha) = 1; used the "
-                        "nearest consistent set %s" % np.round(adj, 6).tolist())
+        warnings.append(BuildWarning("split parameters inconsistent with prod(alpha) = 1; "
+                                     "used the nearest consistent set %s"
+                                     % np.round(adj, 6).tolist()))
     sig = adj
     halves = [split_curve(c, float(s)) for c, s in zip(curves, sig)]
     L = [h[0] for h in halves]                 # C_k -> S_k, s = sigma w
@@ -458,13 +460,14 @@ def fill_nsided_bspline(sides, *, neighbours=None, centre=None, split=None, degr
         side = k if kind == "X" else (k + 1) % N
         half = "S->C%d" % ((k + 1) % N if kind == "X" else side)
         if not info["converged"]:
-            warnings.append("%s (%s): tangent field within %.3g rad only (%d spans)"
-                            % (labels[side], half, info["angle"], info["spans"]))
+            warnings.append(BuildWarning("tangent field within %.3g rad only (%d spans)"
+                                         % (info["angle"], info["spans"]),
+                                         "%s (%s)" % (labels[side], half)))
         if np.max(info["end_angles"]) > max(angle_tolerance, 1e-9):
-            warnings.append("%s (%s): the next side leaves the neighbour's tangent plane at "
-                            "the corner by %.3g°: no G1 fill there (the faces around the hole "
-                            "are not tangent at that corner)"
-                            % (labels[side], half, np.degrees(np.max(info["end_angles"]))))
+            warnings.append(BuildWarning(
+                "the next side leaves the neighbour's tangent plane at the corner by %.3g°: "
+                "no G1 fill there (the faces around the hole are not tangent at that corner)"
+                % np.degrees(np.max(info["end_angles"])), "%s (%s)" % (labels[side], half)))
     prog.update(0.75, "tangent fields")
     twist_c = []                             # patch k's twist at C_{k+1}
     consistency = 0.0
@@ -533,9 +536,10 @@ def fill_nsided_bspline(sides, *, neighbours=None, centre=None, split=None, degr
                               poles_in(H[k], V), poles_in(Xf[k], V), corner)
         nets.append(P)
     if N % 2 == 0:
-        warnings.append("even N = %d: the singular twist system was consistent%s; its free "
-                        "parameter was set closest to the Coons twists"
-                        % (N, " (the C1 special case alpha = 1, beta = 0)" if c1 else ""))
+        warnings.append(BuildWarning(
+            "even N = %d: the singular twist system was consistent%s; its free parameter was "
+            "set closest to the Coons twists"
+            % (N, " (the C1 special case alpha = 1, beta = 0)" if c1 else "")))
     patches = [BSplineSurface(p, p, Uk[k], Vk[k], nets[k]) for k in range(N)]
     prog.update(0.9, "measurements")
 

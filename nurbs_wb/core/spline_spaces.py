@@ -19,7 +19,7 @@ round-off or it raises.
 import numpy as np
 
 from nurbs_wb.core.bspline import BSplineCurve, clamped_knots
-from nurbs_wb.core.bspline_surface import basis_matrix
+from nurbs_wb.core.basis import basis_matrix
 from nurbs_wb.errors import InputError, SingularSystemError
 
 #: knots closer than this (relative to the domain) are the same knot
@@ -100,7 +100,7 @@ def represent(values, degree, knots, scale=1.0, tol=1e-11):
     n = len(U) - degree - 1
     _check_size(n)
     g = greville(degree, U)
-    A = basis_matrix(degree, U, n, g)[0]
+    A = basis_matrix(degree, U, g)[0]
     try:
         P = np.linalg.solve(A, values(g))
     except np.linalg.LinAlgError:
@@ -108,7 +108,7 @@ def represent(values, degree, knots, scale=1.0, tol=1e-11):
                                   "singular: the knot vector has an empty span") from None
     spans = np.unique(U)
     t = (spans[:-1, None] + np.linspace(0, 1, 8)[None, :] * np.diff(spans)[:, None]).ravel()
-    err = float(np.max(np.abs(basis_matrix(degree, U, n, t)[0] @ P - values(t))))
+    err = float(np.max(np.abs(basis_matrix(degree, U, t)[0] @ P - values(t))))
     if not err <= tol * max(1.0, scale):
         raise SingularSystemError("the curve does not lie in the degree-%d space with these "
                                   "knots (deviation %.3g): a knot of the curve is missing or "

@@ -50,7 +50,7 @@ def occ_interpolant(points, build=None, mode=None):
     curve = Part.BSplineCurve()
     if mode == "same-system":
         d0, d1 = to_vectors(build.end_derivatives)
-        curve.interpolate(Points=to_vectors(Q), Parameters=[float(s) for s in build.params],
+        curve.interpolate(Points=to_vectors(Q), Parameters=[float(s) for s in build.parameters],
                           InitialTangent=d0, FinalTangent=d1, Scale=False)
         return curve
     closed = bool(build is not None and build.closed)

@@ -12,8 +12,8 @@ import os
 
 import numpy as np
 
-from nurbs_wb.core.approximate import KNOT_METHODS, approximate_curve
-from nurbs_wb.core.parameterisation import PARAMETERISATIONS, TANGENT_METHODS_NEEDED
+from nurbs_wb.core import methods
+from nurbs_wb.core.approximate import approximate_curve
 from nurbs_wb.errors import InputError
 from nurbs_wb.features.base import FeatureProxy, factory, teaching_view
 from nurbs_wb.fc.convert import curve_to_part, to_array, to_vector
@@ -49,7 +49,8 @@ PROPERTIES = (
     ("App::PropertyIntegerConstraint", "Degree", "Approximation",
      "Degree"),
     ("App::PropertyEnumeration", "Parameterisation", "Approximation",
-     "How the data parameters are chosen (Custom: Parameters)"),
+     "How the data parameters are chosen (Custom: Parameters): "
+     + methods.choices_text("param", "approx")),
     ("App::PropertyFloatList", "Parameters", "Approximation",
      "One parameter per data point for the Custom parameterisation"),
     ("App::PropertyFloatList", "PointWeights", "Approximation",
@@ -57,8 +58,7 @@ PROPERTIES = (
     ("App::PropertyBool", "InterpolateEnds", "Approximation",
      "Pass exactly through the first and last data point"),
     ("App::PropertyEnumeration", "KnotMethod", "Approximation",
-     "averaging: Piegl-Tiller (9.68); resampled: (9.8) on resampled "
-     "parameters; auto: (9.68) unless ill-conditioned"),
+     "Knot rule: " + methods.choices_text("knots", "approx")),
     ("App::PropertyFloat", "MaxResidual", "Result",
      "Largest distance from a data point to its curve point"),
     ("App::PropertyFloat", "RMSResidual", "Result",
@@ -76,10 +76,13 @@ PROPERTIES = (
 
 DEFAULTS = dict(NumberOfPoles=(8, 2, 100000, 1), Degree=(3, 1, 25, 1), Parameterisation="CL",
                 InterpolateEnds=True, KnotMethod="auto")
-ENUMERATIONS = {"Parameterisation": PARAMETERISATIONS, "KnotMethod": KNOT_METHODS}
+#: the method enumerations: property -> kind of :mod:`nurbs_wb.core.methods`
+METHOD_PROPERTIES = {"Parameterisation": "param", "KnotMethod": "knots"}
+ENUMERATIONS = {prop: methods.ids(kind, "approx") for prop, kind in METHOD_PROPERTIES.items()}
+#: documents saved before a knot rule was renamed ("averaging" is "averaged-ls")
+RENAMED_VALUES = {"KnotMethod": methods.renamed_ids("knots")}
 KEYWORDS = {"n_poles": "NumberOfPoles", "degree": "Degree",
-            "parameterisation": "Parameterisation", "interpolate_ends": "InterpolateEnds",
-            "knot_method": "KnotMethod"}
+            "parameterisation": "Parameterisation", "interpolate_ends": "InterpolateEnds"}
 
 
 class ApproximatedCurve(FeatureProxy):
@@ -87,7 +90,7 @@ class ApproximatedCurve(FeatureProxy):
 
     VIEW_PROVIDER = teaching_view("NurbsWB_ApproximateCurve")
     PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
-    KEYWORDS = KEYWORDS
+    RENAMED_VALUES, KEYWORDS = RENAMED_VALUES, KEYWORDS
 
     def build(self, obj):
         Q = data_points(obj)
@@ -98,14 +101,15 @@ class ApproximatedCurve(FeatureProxy):
             if len(params) != len(Q):
                 raise InputError("the Custom parameterisation needs one parameter per data "
                                  "point (%d), %d given in Parameters" % (len(Q), len(params)))
-        elif method in TANGENT_METHODS_NEEDED:
+        elif methods.get("param", method).needs_tangents:
             from nurbs_wb.core.tangents import estimate_tangents
-            tangents = estimate_tangents(Q, "circle")
+            tangents = estimate_tangents(Q, tangent_method="circle")
         weights = list(obj.PointWeights) or None
-        curve, rec = approximate_curve(Q, obj.NumberOfPoles, obj.Degree, method,
-                                       params=params, tangents=tangents, weights=weights,
+        curve, rec = approximate_curve(Q, obj.NumberOfPoles, degree=obj.Degree,
+                                       parameterisation=method, parameters=params,
+                                       tangents=tangents, weights=weights,
                                        interpolate_ends=obj.InterpolateEnds,
-                                       knot_method=obj.KnotMethod)
+                                       knots=obj.KnotMethod)
         return Q, curve, rec
 
     def assign(self, obj, result):
@@ -124,9 +128,14 @@ class ApproximatedCurve(FeatureProxy):
     def option_parameters(self, obj, value):
         obj.Parameters = [float(u) for u in value]
 
+    def option_knots(self, obj, value):
+        """The least-squares knot rule (an old identifier is accepted, with a warning)."""
+        obj.KnotMethod = methods.get("knots", value, "approx").id
+
 
 @factory(legacy=("source", "n_poles", "degree", "parameterisation", "weights",
-                 "interpolate_ends", "parameters", "doc", "name"))
+                 "interpolate_ends", "parameters", "doc", "name"),
+         renamed={"knot_method": "knots"})
 def make_approximated_curve(source=None, *, doc=None, name="ApproximatedCurve", n_poles=None,
                             degree=3, parameterisation="CL", interpolate_ends=True,
                             **options):
@@ -135,8 +144,8 @@ def make_approximated_curve(source=None, *, doc=None, name="ApproximatedCurve", 
     ``source``: an (M, 2|3) point array / list of vectors, a document object (sketch,
     Points object, wire), a ``[(obj, subelements)]`` link list, or a path to a points file.
     ``n_poles=None`` picks ``min(8, M)`` (at least ``degree + 1``) from the data.
-    ``options``: ``weights`` (one per point), ``parameters`` (Custom), ``knot_method`` or
-    property names.
+    ``options``: ``weights`` (one per point), ``parameters`` (Custom), ``knots`` (the
+    least-squares knot rule) or property names.
     """
     def inputs(obj):
         if isinstance(source, (str, os.PathLike)):

@@ -76,8 +76,11 @@ def test_proxy_class_still_imports(restored, name):
 def test_enumerations_keep_their_saved_values(restored, name):
     doc, on_open = restored
     saved = RECORD[name]["enumerations"]
-    assert on_open[name] == saved
     obj = doc.getObject(name)
+    # a value whose method was renamed since (RENAMED_VALUES) comes back under its new name
+    renamed = obj.Proxy.RENAMED_VALUES
+    saved = {p: renamed.get(p, {}).get(v, v) for p, v in saved.items()}
+    assert on_open[name] == saved
     assert {p: getattr(obj, p) for p in saved} == saved
 
 
