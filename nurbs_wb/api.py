@@ -28,6 +28,8 @@ _FUNCTIONS = {
     "make_resampled_curve": "nurbs_wb.features.resampled_curve",
     "fill_nsided": "nurbs_wb.core.nsided",
     "make_nsided_fill": "nurbs_wb.features.nsided_fill",
+    "fill_nsided_bspline": "nurbs_wb.core.nsided_bspline",
+    "make_face_analysis": "nurbs_wb.features.face_analysis",
     "make_curvature_comb": "nurbs_wb.features.curvature_comb",
     "approximate_curve": "nurbs_wb.core.approximate",
     "make_approximated_curve": "nurbs_wb.features.approximated_curve",

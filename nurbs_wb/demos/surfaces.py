@@ -4,7 +4,6 @@ interpolated with each twist method side by side, plus a surface whose rows are 
 Printed: the twists of each method, the corner mid-point errors against the Chapter 6
 "true" surface of the same data, and the OCC cross-check deviations.
 """
-import math
 import os
 
 import numpy as np
@@ -16,12 +15,35 @@ SPACING = 7.0     # x offset between the side-by-side surfaces
 
 def sample_grid():
     """6 x 6 points on a torus patch (R = 2, r = 0.5), skewed in the parameters."""
-    x = np.linspace(0.0, 1.0, 6)
-    X, Y = np.meshgrid(x, x, indexing="ij")
-    th = 0.5 * math.pi * (0.75 * X + 0.25 * Y)
-    ph = math.pi * Y
-    rr = 2.0 + 0.5 * np.cos(ph)
-    return np.stack([rr * np.cos(th), rr * np.sin(th), 0.5 * np.sin(ph)], axis=-1)
+    from nurbs_wb.studies.chapter6 import demo_torus_grid
+    return demo_torus_grid()
+
+
+def deviation_maps(doc, surfaces):
+    """One deviation map per twist surface against the true torus (shifted with it), all in
+    one symmetric colour range, the legend on the last; returns the report lines."""
+    import FreeCAD
+    import Part
+    from nurbs_wb.features.face_analysis import make_face_analysis
+    group = doc.addObject("App::DocumentObjectGroup", "Surfaces_TwistDeviation")
+    maps = []
+    for i, obj in enumerate(surfaces):
+        ref = doc.addObject("Part::Feature", "TrueTorus_%d" % i)
+        ref.Shape = Part.makeTorus(2.0, 0.5)
+        ref.Placement = FreeCAD.Placement(FreeCAD.Vector(SPACING * i, 0, 0), FreeCAD.Rotation())
+        m = make_face_analysis([obj], reference=[ref], mode="Deviation", doc=doc,
+                               scheme="Diverging", SymmetricRange=True,
+                               name="TwistDeviation_%s" % obj.Twist)
+        maps.append(m)
+        group.addObject(m)
+    top = max(max(abs(m.Minimum), abs(m.Maximum)) for m in maps)
+    for i, m in enumerate(maps):
+        m.AutoRange, m.RangeMin, m.RangeMax = False, -top, top
+        m.ShowLegend = i == len(maps) - 1
+    doc.recompute()
+    return ["  deviation from the true torus (maps Surfaces_TwistDeviation, range +-%.3g): %s"
+            % (top, ", ".join("%s %.3g..%.3g" % (m.Name.split("_")[-1], m.Minimum, m.Maximum)
+                              for m in maps))]
 
 
 def _row_sketches(doc, group):
@@ -55,6 +77,7 @@ def build(doc, out_dir):
     # the Chapter 6 errors of the same configuration (chord-length parameters there)
     errors = chapter6.corner_errors(chapter6.torus, "b")
     group = doc.addObject("App::DocumentObjectGroup", "Surfaces_TwistMethods")
+    surfaces = []
     for i, method in enumerate(TWIST_METHODS):
         shifted = grid + np.array([SPACING * i, 0.0, 0.0])
         if i == 0:
@@ -67,6 +90,7 @@ def build(doc, out_dir):
         if not obj.isValid():
             raise RuntimeError("%s did not recompute: %s" % (obj.Name, obj.getStatusString()))
         group.addObject(obj)
+        surfaces.append(obj)
         lines.append("  %-8s twists: %s" % (method, "; ".join(
             "%s (%.4g, %.4g, %.4g)" % (lab, t.x, t.y, t.z)
             for lab, t in zip(CORNER_LABELS, obj.Twists))))
@@ -74,6 +98,7 @@ def build(doc, out_dir):
                      "corner errors (torus b, CL): %s"
                      % (method, obj.CrossCheckDeviation, obj.CrossCheckRelative,
                         ", ".join("%.2e" % e for e in errors[method])))
+    lines.extend(deviation_maps(doc, surfaces))
     rows_group = doc.addObject("App::DocumentObjectGroup", "Surface_FromSketches")
     sketches = _row_sketches(doc, rows_group)
     doc.recompute()

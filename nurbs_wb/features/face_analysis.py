@@ -50,6 +50,7 @@ PROPERTIES = (
     ("App::PropertyVector", "EyeDirection", "Zebra", "Direction towards the eye"),
     ("App::PropertyFloat", "Deflection", "Display",
      "Triangulation deflection (0: 0.2 % of the faces' size)"),
+    ("App::PropertyBool", "ShowLegend", "Display", "Draw the colour bar beside the faces"),
     ("App::PropertyFloat", "Minimum", "Result", "Smallest value on the faces"),
     ("App::PropertyFloat", "Maximum", "Result", "Largest value on the faces"),
     ("App::PropertyFloat", "UsedMin", "Result", "Lower end of the range shown"),
@@ -68,7 +69,7 @@ PROPERTIES = (
 DEFAULTS = dict(Mode="Gaussian curvature", ColourScheme="Rainbow", AutoRange=True,
                 RangeMin=-1.0, RangeMax=1.0, SymmetricRange=False, ClipPercent=0.0,
                 Stripes=12, StripeAxis=(1.0, 0.0, 0.0), EyeDirection=(0.0, 0.0, 1.0),
-                Deflection=0.0)
+                Deflection=0.0, ShowLegend=True)
 ENUMERATIONS = {"Mode": MODES, "ColourScheme": SCHEMES}
 KEYWORDS = {"mode": "Mode", "scheme": "ColourScheme", "stripes": "Stripes",
             "deflection": "Deflection", "clip": "ClipPercent"}

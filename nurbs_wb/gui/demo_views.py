@@ -21,6 +21,16 @@ VIEWS = (
     ("surface_rows.png", "Surface through four sketches used as rows", "iso",
      ("Surface_FromSketches",)),
     ("fill.png", "N-sided G1 fills (N = 3, 5, 7)", "iso", ("NSidedFillDemo",)),
+    ("fill_neighbours.png", "A multi-span fill of a 5-sided hole in a sphere, G1 to the "
+     "sphere (great-circle sides kept to 1e-10)", (0.3, 0.5, -0.2), ("FillNeighbourDemo",)),
+    ("fill_gaussian.png", "Gaussian curvature of that fill (the sphere: 0.01)",
+     (0.3, 0.5, -0.2), ("FillGaussianMap",)),
+    ("fill_zebra.png", "Zebra stripes on the fill and the sphere around it: continuous "
+     "across the G1 boundary, kinked across it where curvature jumps",
+     (0.3, 0.5, -0.2), ("FillZebra",)),
+    ("twist_deviation.png", "Deviation from the true torus of the four twist methods' "
+     "surfaces (zero, Adini, Bessel, improved; one colour range, mm)", (0.0, -0.3, -1.0),
+     ("Surfaces_TwistDeviation",)),
     ("teapot.png", "The Utah teapot: 32 Bezier patches", "iso", ("Teapot",)),
     ("conics.png", "Conics from one quadratic rational segment (w = 0, 0.5, 1, 2)", "top",
      ("Conic_line", "Conic_ellipse", "Conic_parabola", "Conic_hyperbola")),
@@ -74,7 +84,10 @@ def save_views(doc, view, shots):
             continue
         _show_only(doc, objs)
         QtGui.QApplication.processEvents()
-        view.viewTop() if direction == "top" else view.viewIsometric()
+        if isinstance(direction, tuple):
+            view.setViewDirection(direction)
+        else:
+            view.viewTop() if direction == "top" else view.viewIsometric()
         view.fitAll()
         QtGui.QApplication.processEvents()
         view.saveImage(os.path.join(shots, name), 900, 600, "White")

@@ -36,13 +36,8 @@ class ViewProviderFaceAnalysis(EditableViewProvider):
     icon = "NurbsWB_FaceAnalysis"
     edit_text = "Edit face analysis"
 
-    def __init__(self, vobj):
-        vobj.addProperty("App::PropertyBool", "ShowLegend", "Analysis", "Show the colour bar")
-        vobj.addProperty("App::PropertyFloat", "LegendSize", "Analysis",
-                         "Height of the colour bar relative to the faces' size")
-        vobj.ShowLegend = True
-        vobj.LegendSize = 0.6
-        vobj.Proxy = self
+    #: height of the colour bar relative to the faces' size
+    LEGEND_SIZE = 0.6
 
     def task_panel(self, obj):
         from nurbs_wb.gui.analysis_taskpanel import AnalysisTaskPanel
@@ -75,12 +70,8 @@ class ViewProviderFaceAnalysis(EditableViewProvider):
 
     def updateData(self, obj, prop):
         if prop in ("VertexColours", "ZebraCoordinates", "MeshPoints", "MarkerColours",
-                    "UsedMin", "UsedMax"):
+                    "UsedMin", "UsedMax", "ShowLegend"):
             self._refresh(obj)
-
-    def onChanged(self, vobj, prop):
-        if prop in ("ShowLegend", "LegendSize") and hasattr(self, "legend"):
-            self._refresh(vobj.Object)
 
     # -- nodes ---------------------------------------------------------------------------
     def _refresh(self, obj):
@@ -93,9 +84,8 @@ class ViewProviderFaceAnalysis(EditableViewProvider):
         if not pts:
             return
         self._build_map(obj, pts)
-        vobj = getattr(obj, "ViewObject", None)
-        if obj.Mode != "Zebra" and (vobj is None or getattr(vobj, "ShowLegend", True)):
-            self._build_legend(obj, pts, getattr(vobj, "LegendSize", 0.6) if vobj else 0.6)
+        if obj.Mode != "Zebra" and getattr(obj, "ShowLegend", True):
+            self._build_legend(obj, pts, self.LEGEND_SIZE)
         if obj.MarkerPoints:
             self._build_markers(obj)
 

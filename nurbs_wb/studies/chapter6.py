@@ -218,6 +218,33 @@ def _plot(rows, out_dir):
     return name
 
 
+def demo_torus_grid():
+    """The demo's 6 x 6 points on a torus patch (R = 2, r = 0.5), skewed in the parameters."""
+    x = np.linspace(0.0, 1.0, 6)
+    X, Y = np.meshgrid(x, x, indexing="ij")
+    th = 0.5 * math.pi * (0.75 * X + 0.25 * Y)
+    ph = math.pi * Y
+    rr = 2.0 + 0.5 * np.cos(ph)
+    return np.stack([rr * np.cos(th), rr * np.sin(th), 0.5 * np.sin(ph)], axis=-1)
+
+
+def torus_deviation_rows(samples=101):
+    """Per twist method, the demo's grid interpolated as the workbench does by default (W1,
+    FO, natural knots): largest and RMS distance of the surface from the true torus
+    (docs/methods.md#analysis-maps; the maps are the screenshot ``twist_deviation.png``)."""
+    grid = demo_torus_grid()
+    u = np.linspace(0.0, 1.0, samples)
+    rows = []
+    for m in _methods.ids("twist"):
+        surf, _ = interpolate_surface(grid, twist=m)
+        (a, b), (c, d) = surf.domain
+        P = surf.evaluate_grid(a + (b - a) * u, c + (d - c) * u).reshape(-1, 3)
+        dist = np.abs(np.hypot(np.hypot(P[:, 0], P[:, 1]) - 2.0, P[:, 2]) - 0.5)
+        rows.append({"method": m, "max": float(dist.max()),
+                     "rms": float(np.sqrt(np.mean(dist ** 2)))})
+    return rows
+
+
 def report_section(out_dir):
     """HTML fragment: the error table, ratio summaries and one plot."""
     os.makedirs(out_dir, exist_ok=True)
@@ -249,6 +276,14 @@ def report_section(out_dir):
             % (n, sm["wins"], sm["nonzero_cases"], sm["mean_ratio"], sm["min_ratio"],
                sm["max_ratio"]) for n, sm in per_surface(rows).items()),
         "<p><img src='%s'></p>" % _plot(rows, out_dir),
+        "<p>The demo's skewed 6&times;6 torus grid interpolated with each twist method (W1, "
+        "FO, natural knots): the four surfaces look the same, their distances from the true "
+        "torus do not (deviation maps: <a href='screens/twist_deviation.png'>"
+        "twist_deviation.png</a>, one colour range for all four).</p>",
+        "<table border='1' cellspacing='0'><tr><th>twist</th><th>max distance from the "
+        "torus</th><th>RMS</th></tr>%s</table>" % "".join(
+            "<tr><td>%s</td><td>%.3e</td><td>%.3e</td></tr>" % (r["method"], r["max"], r["rms"])
+            for r in torus_deviation_rows()),
         "<table border='1' cellspacing='0'><tr>%s</tr>%s</table>" % (cells, "".join(body)),
     ])
     return {"title": "Chapter 6: twist vector estimation", "html": html}

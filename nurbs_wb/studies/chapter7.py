@@ -38,7 +38,7 @@ from nurbs_wb.errors import MethodDomainError
 EDGE_SAMPLES = 33
 
 
-def _ensure_freecad():
+def ensure_freecad():
     """Import FreeCAD (Debian layout), with an isolated user home if none is set."""
     try:
         import FreeCAD  # noqa: F401
@@ -316,7 +316,7 @@ def compare(doc, N, multi_span=False):
 
 def comparison_rows():
     """Rows for the 3-sided and 5-sided cubic boundaries and a 5-sided multi-span one."""
-    FreeCAD = _ensure_freecad()
+    FreeCAD = ensure_freecad()
     doc = FreeCAD.newDocument("Chapter7Study")
     try:
         rows = []

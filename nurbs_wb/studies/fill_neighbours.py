@@ -76,7 +76,7 @@ def polygon_uv(N, centre, radius, rotation=0.3):
     return np.stack([centre[0] + ru * np.cos(a), centre[1] + rv * np.sin(a)], -1)
 
 
-def _line_jets(derivs, a, b):
+def line_jets(derivs, a, b):
     """Jets (order <= 2) of ``S(a + s (b - a))`` for a partial-derivative evaluator."""
     d = b - a
 
@@ -118,7 +118,7 @@ def freeform_hole(N, seed=3):
     sides, planes = [], []
     for k in range(N):
         a, b = uv[k], uv[(k + 1) % N]
-        jets, normals = _line_jets(lambda u, v: srf.derivatives(u, v, 2), a, b)
+        jets, normals = line_jets(lambda u, v: srf.derivatives(u, v, 2), a, b)
         U = clamped_knots(6, [x for x in _crossings(a, b, srf.knots_u, srf.knots_v)
                               for _ in range(4)])
         P = represent(lambda s: jets(s, 0)[:, 0], 6, U, 10.0)
@@ -127,7 +127,7 @@ def freeform_hole(N, seed=3):
     return Hole("%d-sided, free-form B-spline" % N, "freeform", sides, planes, srf, {}, uv)
 
 
-def _great_arc(A, B, R):
+def great_arc_jets(A, B, R):
     th = math.acos(max(-1.0, min(1.0, float(A @ B))))
     W = B - (A @ B) * A
     W = W / np.linalg.norm(W)
@@ -158,7 +158,7 @@ def sphere_hole(N, R=SPHERE_RADIUS):
     Vt = sphere_vertices(N, R) / R
     sides, planes = [], []
     for k in range(N):
-        side = SampledSide(_great_arc(Vt[k], Vt[(k + 1) % N], R), "side %d" % k)
+        side = SampledSide(great_arc_jets(Vt[k], Vt[(k + 1) % N], R), "side %d" % k)
         sides.append(side)
         planes.append(TangentPlanes(lambda s, side=side: side.jets(s, 0)[:, 0], "side %d" % k))
     return Hole("%d-sided, sphere" % N, "sphere", sides, planes, None, {"radius": R},
@@ -178,7 +178,7 @@ def torus_hole(N, inner=False, radii=TORUS_RADII):
     uv = polygon_uv(N, (2.0, v0), (2.0 / (R + r * math.cos(v0)), 2.0 / r))
     sides, planes = [], []
     for k in range(N):
-        jets, normals = _line_jets(derivs, uv[k], uv[(k + 1) % N])
+        jets, normals = line_jets(derivs, uv[k], uv[(k + 1) % N])
         sides.append(SampledSide(jets, "side %d" % k))
         planes.append(TangentPlanes(normals, "side %d" % k))
     return Hole("%d-sided, torus %s" % (N, "inner (K<0)" if inner else "outer (K>0)"),
@@ -231,11 +231,6 @@ def format_core_rows(rows):
 
 
 # -- part B: FreeCAD, side by side with Surface Filling -----------------------------------
-
-
-def _ensure_freecad():
-    from nurbs_wb.studies.chapter7 import _ensure_freecad as ensure
-    return ensure()
 
 
 def part_edges(h):
@@ -347,7 +342,8 @@ def compare(doc, surface, N):
 
 def comparison_rows(surfaces=SURFACES, Ns=(3, 5, 7)):
     """Rows of :func:`compare` for every surface and N (a fresh document)."""
-    FreeCAD = _ensure_freecad()
+    from nurbs_wb.studies.chapter7 import ensure_freecad
+    FreeCAD = ensure_freecad()
     doc = FreeCAD.newDocument("FillNeighboursStudy")
     try:
         rows = []
@@ -372,6 +368,32 @@ def format_comparison(rows):
                    % (r["hole"], r["method"], r["boundary_deg"], r["internal_deg"], r["gap"],
                       r["edge_tol"], r["faces"], r["poles"], r["time"]))
     return "\n".join(out)
+
+
+def _html(text):
+    import html
+    lines = text.split("\n")
+    head = "".join("<th>%s</th>" % html.escape(c.strip()) for c in lines[0].split("|"))
+    body = "".join("<tr>%s</tr>" % "".join("<td>%s</td>" % html.escape(c.strip())
+                                           for c in line.split("|")) for line in lines[1:])
+    return "<table border='1' cellspacing='0'><tr>%s</tr>%s</table>" % (head, body)
+
+
+def report_section(out_dir):
+    """HTML fragment: the core table and the comparison with Surface Filling."""
+    parts = ["<p>Holes with 3, 5 and 7 sides in a free-form B-spline surface, a sphere and a "
+             "torus (docs/methods.md#study-fill-neighbours). Part A: our fill, measured "
+             "against the analytic neighbour normals.</p>", _html(format_core_rows(core_rows()))]
+    try:
+        rows = comparison_rows()
+    except ImportError as exc:
+        parts.append("<p>Part B not available: %s</p>" % exc)
+    else:
+        parts.append("<p>Part B: our fill and Surface Filling in G1 mode on the same edges and "
+                     "face, both measured with OCC (41 points per edge, atan2 angles).</p>")
+        parts.append(_html(format_comparison(rows)))
+    return {"title": "Fills that meet their neighbours, and Surface Filling",
+            "html": "\n".join(parts)}
 
 
 def main(argv=None):

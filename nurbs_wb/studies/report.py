@@ -20,6 +20,7 @@ STUDY_MODULES = (
     "nurbs_wb.studies.chapter5",
     "nurbs_wb.studies.chapter6",
     "nurbs_wb.studies.chapter7",
+    "nurbs_wb.studies.fill_neighbours",
     "nurbs_wb.studies.course_demos",
     "nurbs_wb.studies.screenshots",
 )

@@ -5,7 +5,7 @@ import numpy as np
 from nurbs_wb.core.bspline import BSplineCurve, clamped_knots
 from nurbs_wb.core.fill_sides import (ExactSide, SampledSide, TangentPlanes, approximate_side,
                                       fit_tangent_field)
-from nurbs_wb.studies.fill_neighbours import _great_arc
+from nurbs_wb.studies.fill_neighbours import great_arc_jets
 
 R = 10.0
 
@@ -13,7 +13,7 @@ R = 10.0
 def _arc():
     A = np.array([1.0, 0.0, 0.0])
     B = np.array([0.0, 0.6, 0.8])
-    return SampledSide(_great_arc(A, B, R))
+    return SampledSide(great_arc_jets(A, B, R))
 
 
 def test_sampled_side_reversed_flips_odd_derivatives():
