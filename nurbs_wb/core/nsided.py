@@ -691,8 +691,25 @@ def initial_patches(sides, centre=None, split=None):
 # -- the public fill -------------------------------------------------------------------
 
 
+class SpokeMeasures:
+    """The largest measurements of a fill record: ``internal`` (per spoke) and
+    ``boundary_deviation`` (per side)."""
+
+    @property
+    def max_gap(self):
+        return max(m["c0_gap"] for m in self.internal)
+
+    @property
+    def max_angle_deg(self):
+        return max(m["g1_angle_deg"] for m in self.internal)
+
+    @property
+    def max_boundary_deviation(self):
+        return max(self.boundary_deviation)
+
+
 @dataclass
-class FillRecord:
+class FillRecord(SpokeMeasures):
     """Everything measured and chosen by :func:`fill_nsided`.
 
     ``internal`` / ``internal_before``: :func:`edge_continuity` dicts per spoke k (patch k's
@@ -720,18 +737,6 @@ class FillRecord:
     loop_order: list
     loop_flipped: list
     warnings: List[BuildWarning] = field(default_factory=list)
-
-    @property
-    def max_gap(self):
-        return max(m["c0_gap"] for m in self.internal)
-
-    @property
-    def max_angle_deg(self):
-        return max(m["g1_angle_deg"] for m in self.internal)
-
-    @property
-    def max_boundary_deviation(self):
-        return max(self.boundary_deviation)
 
 
 @renamed_options(old_positional=("centre", "split", "samples"))

@@ -42,7 +42,7 @@ from nurbs_wb.core.fill_sides import (ExactSide, SampledSide, TangentPlanes, app
 from nurbs_wb.core.nsided import (alphas_betas, check_corner_angles, consistent_splits,
                                   cyclic_forward, default_centre, even_n_error, is_c1_case,
                                   newell_normal, order_boundary_loop, solve_cyclic,
-                                  spoke_leg_lengths)
+                                  spoke_leg_lengths, SpokeMeasures)
 from nurbs_wb.core.progress import as_progress
 from nurbs_wb.core.records import BuildWarning
 from nurbs_wb.core.spline_spaces import in_space, merge_knots, represent, split_curve
@@ -93,7 +93,7 @@ def _as_planes(item, i):
 
 
 @dataclass
-class BSplineFillRecord:
+class BSplineFillRecord(SpokeMeasures):
     """What :func:`fill_nsided_bspline` chose and measured.
 
     Per-side lists are in the caller's input order.  ``internal``:
@@ -129,21 +129,9 @@ class BSplineFillRecord:
     warnings: List[BuildWarning] = field(default_factory=list)
 
     @property
-    def max_gap(self):
-        return max(m["c0_gap"] for m in self.internal)
-
-    @property
-    def max_angle_deg(self):
-        return max(m["g1_angle_deg"] for m in self.internal)
-
-    @property
     def max_neighbour_angle_deg(self):
         vals = [a for a in self.neighbour_angle_deg if a is not None]
         return max(vals) if vals else None
-
-    @property
-    def max_boundary_deviation(self):
-        return max(self.boundary_deviation)
 
 
 # -- helpers --------------------------------------------------------------------------
@@ -176,6 +164,11 @@ HERMITE = (lambda t: 1 - 3 * t ** 2 + 2 * t ** 3, lambda t: 3 * t ** 2 - 2 * t *
            lambda t: t - 2 * t ** 2 + t ** 3, lambda t: t ** 3 - t ** 2)
 
 
+def hermite_blends(p, U):
+    """Poles of the four cubic Hermite blends in the space ``(p, U)``: ``(4, n)``."""
+    return represent(lambda t: np.stack([f(t) for f in HERMITE], -1), p, U).T
+
+
 def hermite_coons_net(p, U, V, B, T, L, R, Bv, Tv, Lu, Ru, corner):
     """Poles in ``(p, U) × (p, V)`` of the bicubically blended Coons patch interpolating
     the edge curves ``B`` (v = 0), ``T`` (v = 1) (pole rows in ``U``), ``L`` (u = 0), ``R``
@@ -183,8 +176,7 @@ def hermite_coons_net(p, U, V, B, T, L, R, Bv, Tv, Lu, Ru, corner):
     ``Ru`` (∂/∂u, in ``V``).  ``corner[key][a][b]`` for key ``P``, ``Su``, ``Sv``, ``Suv``
     holds the corner data at ``(u, v) = (a, b)``; it must agree with the edges (the
     cubic Hermite blends are exact in any space of degree >= 3)."""
-    hu = [represent(lambda t, f=f: f(t)[:, None], p, U)[:, 0] for f in HERMITE]
-    hv = [represent(lambda t, f=f: f(t)[:, None], p, V)[:, 0] for f in HERMITE]
+    hu, hv = hermite_blends(p, U), hermite_blends(p, V)
 
     def ten(a, b, vec):
         return a[:, None, None] * b[None, :, None] * np.asarray(vec, float)

@@ -5,7 +5,7 @@ A degree-``p`` spline with knots ``U`` lies in every space of degree ``q >= p`` 
 vector contains each knot of ``U`` with multiplicity raised by ``q - p`` (degree elevation,
 thesis §1.3) plus any extra knots (knot insertion).  :func:`represent` finds its poles in
 such a space by collocation at the target's Greville abscissae (Schoenberg–Whitney holds
-there), and checks the result against the original at dense samples, so it is exact to
+there; a banded solve), and checks the result against the original at dense samples, so it is exact to
 round-off or it raises.
 
 * :func:`greville` — Greville abscissae (the coefficients of the identity function).
@@ -19,7 +19,8 @@ round-off or it raises.
 import numpy as np
 
 from nurbs_wb.core.bspline import BSplineCurve, clamped_knots
-from nurbs_wb.core.basis import basis_matrix
+from nurbs_wb.core.banded import BandedSystem
+from nurbs_wb.core.basis import collocation_rows
 from nurbs_wb.errors import InputError, SingularSystemError
 
 #: knots closer than this (relative to the domain) are the same knot
@@ -100,15 +101,14 @@ def represent(values, degree, knots, scale=1.0, tol=1e-11):
     n = len(U) - degree - 1
     _check_size(n)
     g = greville(degree, U)
-    A = basis_matrix(degree, U, g)[0]
-    try:
-        P = np.linalg.solve(A, values(g))
-    except np.linalg.LinAlgError:
-        raise SingularSystemError("the collocation matrix at the Greville abscissae is "
-                                  "singular: the knot vector has an empty span") from None
+    system = BandedSystem(*collocation_rows(degree, U, g),
+                          what="collocation at the Greville abscissae")
+    P = system.solve(np.asarray(values(g), dtype=float))
     spans = np.unique(U)
     t = (spans[:-1, None] + np.linspace(0, 1, 8)[None, :] * np.diff(spans)[:, None]).ravel()
-    err = float(np.max(np.abs(basis_matrix(degree, U, t)[0] @ P - values(t))))
+    first, rows = collocation_rows(degree, U, t)
+    idx = first[:, None] + np.arange(degree + 1)[None, :]
+    err = float(np.max(np.abs(np.einsum("ij,ijk->ik", rows, P[idx]) - values(t))))
     if not err <= tol * max(1.0, scale):
         raise SingularSystemError("the curve does not lie in the degree-%d space with these "
                                   "knots (deviation %.3g): a knot of the curve is missing or "

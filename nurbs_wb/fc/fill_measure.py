@@ -56,7 +56,8 @@ def boundary_angles(result, edges, neighbours, samples=SAMPLES):
         worst, gap = 0.0, 0.0
         for t in np.linspace(edge.FirstParameter, edge.LastParameter, samples):
             p = edge.valueAt(float(t))
-            d, i = min((pr.distance(p), i) for i, pr in enumerate(projs))
+            near = sorted(range(len(projs)), key=lambda i: projs[i].rough_distance(p))[:2]
+            d, i = min((projs[i].distance(p), i) for i in near)
             gap = max(gap, d)
             if nb is not None:
                 worst = max(worst, float(normal_angle_deg(projs[i].normal(p),

@@ -30,6 +30,15 @@ class SurfaceProjector:
         self.bounds = surface.bounds()
         self._grid = None
 
+    def rough_distance(self, point):
+        """Distance to the nearest point of the sampling grid (B-spline surfaces; for
+        choosing among surfaces before projecting), or the exact one otherwise."""
+        p = _vec(point) if isinstance(point, FreeCAD.Vector) else np.asarray(point, float)
+        if not self.spline:
+            return self.distance(p)
+        self._start(p)
+        return float(np.min(np.linalg.norm(self._grid[2] - p, axis=-1)))
+
     def _start(self, p):
         if self._grid is None:
             u0, u1, v0, v1 = self.bounds

@@ -206,16 +206,7 @@ class NSidedFill(FeatureProxy):
         if result[0] == "Multi-span":
             return self.assign_multispan(obj, *result[1:])
         shape, nets, rec, extra = result[1:]
-        obj.Shape = shape
-        obj.NumberOfSides = rec.n_sides
-        obj.Alphas = [float(a) for a in rec.alphas]
-        obj.Betas = [float(b) for b in rec.betas]
-        obj.Determinant = float(rec.det)
-        obj.InternalC0Gaps = [m["c0_gap"] for m in rec.internal]
-        obj.InternalG1AnglesDeg = [m["g1_angle_deg"] for m in rec.internal]
-        obj.InternalCurvatureMismatch = [m["curvature_mismatch"] for m in rec.internal]
-        obj.MaxInternalC0Gap = float(rec.max_gap)
-        obj.MaxInternalG1AngleDeg = float(rec.max_angle_deg)
+        self.assign_common(obj, shape, rec)
         obj.InitialMaxG1AngleDeg = float(max(m["g1_angle_deg"] for m in rec.internal_before))
         obj.BoundaryDeviations = extra["boundary"]
         obj.BoundaryApproximation = [float(d) for d in extra["fit_deviation"]]
@@ -232,7 +223,9 @@ class NSidedFill(FeatureProxy):
         obj.NeighbourG1AnglesDeg = [-1.0] * rec.n_sides
         obj.MaxNeighbourG1AngleDeg = -1.0
 
-    def assign_multispan(self, obj, shape, patches, rec, extra):
+    @staticmethod
+    def assign_common(obj, shape, rec):
+        """The outputs both schemes have: shape, α, β, determinant, spoke continuity."""
         obj.Shape = shape
         obj.NumberOfSides = rec.n_sides
         obj.Alphas = [float(a) for a in rec.alphas]
@@ -243,6 +236,9 @@ class NSidedFill(FeatureProxy):
         obj.InternalCurvatureMismatch = [m["curvature_mismatch"] for m in rec.internal]
         obj.MaxInternalC0Gap = float(rec.max_gap)
         obj.MaxInternalG1AngleDeg = float(rec.max_angle_deg)
+
+    def assign_multispan(self, obj, shape, patches, rec, extra):
+        self.assign_common(obj, shape, rec)
         obj.InitialMaxG1AngleDeg = -1.0
         obj.BoundaryDeviations = [float(g) for g in extra["boundary"]]
         obj.BoundaryApproximation = [0.0 if a is None else float(a["deviation"])
