@@ -118,11 +118,13 @@ class FaceAnalysisRecord:
     warnings: List[str] = field(default_factory=list)
 
 
-def _deviation(points, normals, reference):
+def _deviation(points, normals, reference, progress):
     """Signed distance along ``normals`` from each point to the nearest reference face."""
     projs = [SurfaceProjector(f.Surface) for f in reference]
     out = np.empty(len(points))
     for i, (p, n) in enumerate(zip(points, normals)):
+        if i % 256 == 0:
+            progress.update(i / max(1, len(points)), "deviation")
         best = None
         for pr in projs:
             u, v = pr.uv(p)
@@ -142,13 +144,16 @@ def _point_deviation(markers, faces):
 
 def analyse_faces(faces, mode, *, reference_faces=(), reference_points=None, deflection=None,
                   scheme="rainbow", vmin=None, vmax=None, symmetric=None, clip=0.0,
-                  stripes=12, axis=(1.0, 0.0, 0.0), eye=(0.0, 0.0, 1.0)):
+                  stripes=12, axis=(1.0, 0.0, 0.0), eye=(0.0, 0.0, 1.0), progress=None):
     """:class:`FaceAnalysisRecord` of ``mode`` (one of :data:`MODES`) on ``faces``.
 
     ``deflection``: of the triangulation (default: 0.2 % of the faces' size); the
     deviation needs ``reference_faces`` or ``reference_points`` ((K, 3)); ``symmetric``
-    (default: for the mean curvature and the deviation) centres an automatic range on 0.
+    (default: for the mean curvature and the deviation) centres an automatic range on 0;
+    ``progress``: a :class:`nurbs_wb.core.progress.Progress` (cancellable).
     """
+    from nurbs_wb.core.progress import as_progress
+    prog = as_progress(progress)
     if mode not in MODES:
         raise InputError("unknown analysis %r: choose one of %s" % (mode, ", ".join(MODES)))
     if not faces:
@@ -159,7 +164,8 @@ def analyse_faces(faces, mode, *, reference_faces=(), reference_points=None, def
         raise InputError("the deflection must be positive (got %s)" % deflection)
     pts, tris, nrm, vals, off = [], [], [], [], 0
     warnings = []
-    for f in faces:
+    for count, f in enumerate(faces):
+        prog.update(0.5 * count / len(faces), "curvature")
         P, T, uv = face_mesh(f, defl)
         rec = curvatures(face_partials(f, uv[:, 0], uv[:, 1]), size)
         n = rec.normal
@@ -183,7 +189,7 @@ def analyse_faces(faces, mode, *, reference_faces=(), reference_points=None, def
             mvals = _point_deviation(markers, faces)
             V = np.full(len(P), np.nan)
         elif reference_faces:
-            V = _deviation(P, N, reference_faces)
+            V = _deviation(P, N, reference_faces, prog.span(0.5, 1.0))
         else:
             raise InputError("the deviation map needs a reference: pick a reference face "
                              "or a point set")
@@ -201,11 +207,13 @@ def analyse_faces(faces, mode, *, reference_faces=(), reference_points=None, def
         z = np.zeros(len(P))
         z[good] = zebra_coordinate(N[good], eye=eye, axis=axis, stripes=stripes)
         out.zebra = z
+        prog.done()
         return out
     out.lo, out.hi = value_range(shown, vmin=vmin, vmax=vmax, symmetric=sym, clip=clip)
     out.colours = colours(V, out.lo, out.hi, scheme)
     if markers is not None:
         out.markers, out.marker_values = markers, mvals
+    prog.done()
     return out
 
 

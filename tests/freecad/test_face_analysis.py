@@ -112,3 +112,17 @@ def test_bad_input_is_refused_and_leaves_no_object(doc):
         with pytest.raises(NurbsError):
             make_face_analysis(source, doc=doc, name="Bad", **kw)
         assert len(doc.Objects) == n
+
+
+def test_progress_and_cancel():
+    from nurbs_wb.core.progress import Progress
+    from nurbs_wb.errors import Cancelled
+    faces = [Part.makeSphere(R - 0.5).Faces[0]]
+    ref = [Part.makeSphere(R).Faces[0]]
+    seen = []
+    analyse_faces(faces, "Deviation", reference_faces=ref,
+                  progress=Progress(report=lambda f, t: seen.append(f), interval=0))
+    assert seen[-1] == 1.0 and seen == sorted(seen) and len(seen) > 3
+    with pytest.raises(Cancelled):
+        analyse_faces(faces, "Deviation", reference_faces=ref,
+                      progress=Progress(cancelled=lambda: True))
