@@ -32,18 +32,17 @@ def deviation_maps(doc, surfaces):
         ref.Shape = Part.makeTorus(2.0, 0.5)
         ref.Placement = FreeCAD.Placement(FreeCAD.Vector(SPACING * i, 0, 0), FreeCAD.Rotation())
         m = make_face_analysis([obj], reference=[ref], mode="Deviation", doc=doc,
-                               scheme="Diverging", SymmetricRange=True,
                                name="TwistDeviation_%s" % obj.Twist)
         maps.append(m)
         group.addObject(m)
-    top = max(max(abs(m.Minimum), abs(m.Maximum)) for m in maps)
+    lo, hi = min(m.Minimum for m in maps), max(m.Maximum for m in maps)
     for i, m in enumerate(maps):
-        m.AutoRange, m.RangeMin, m.RangeMax = False, -top, top
+        m.AutoRange, m.RangeMin, m.RangeMax = False, lo, hi
         m.ShowLegend = i == len(maps) - 1
     doc.recompute()
-    return ["  deviation from the true torus (maps Surfaces_TwistDeviation, range +-%.3g): %s"
-            % (top, ", ".join("%s %.3g..%.3g" % (m.Name.split("_")[-1], m.Minimum, m.Maximum)
-                              for m in maps))]
+    return ["  deviation from the true torus (maps Surfaces_TwistDeviation, one range "
+            "%.3g..%.3g): %s" % (lo, hi, ", ".join(
+                "%s %.3g..%.3g" % (m.Name.split("_")[-1], m.Minimum, m.Maximum) for m in maps))]
 
 
 def _row_sketches(doc, group):

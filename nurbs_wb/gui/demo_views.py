@@ -29,7 +29,7 @@ VIEWS = (
      "across the G1 boundary, kinked across it where curvature jumps",
      (0.3, 0.5, -0.2), ("FillZebra",)),
     ("twist_deviation.png", "Deviation from the true torus of the four twist methods' "
-     "surfaces (zero, Adini, Bessel, improved; one colour range, mm)", (0.0, -0.3, -1.0),
+     "surfaces (zero, Adini, Bessel, improved, left to right; one colour range)", "top",
      ("Surfaces_TwistDeviation",)),
     ("teapot.png", "The Utah teapot: 32 Bezier patches", "iso", ("Teapot",)),
     ("conics.png", "Conics from one quadratic rational segment (w = 0, 0.5, 1, 2)", "top",

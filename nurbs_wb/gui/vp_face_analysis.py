@@ -176,9 +176,10 @@ class ViewProviderFaceAnalysis(EditableViewProvider):
         for node in (light, coords, mat, mb, strip, text_col):
             board.addChild(node)
         span = obj.UsedMax - obj.UsedMin
+        labels = legend_labels(obj)
         items = [((x0 + 1.3 * w, y0 + (0.0 if span == 0 else (v - obj.UsedMin) / span) * h),
-                  label) for v, label in legend_labels(obj)]
-        items.append(((x0, y0 + h + 0.06 * size), obj.Mode))
+                  label + ("   " + obj.Mode if i == len(labels) - 1 else ""))
+                 for i, (v, label) in enumerate(labels)]
         for (x, y), label in items:
             sep = coin.SoSeparator()
             tr = coin.SoTranslation()

@@ -70,8 +70,9 @@ class AnalysisGui(guihelpers.GuiTestCase):
                        for i in range(0, ana.Vertices, 7)}
             self.assertGreater(len(colours), 10)                # a map, not one colour
             labels = [t.string.getValues()[0] for t in _nodes(root, "SoText2")]
-            self.assertIn(mode, labels)
-            self.assertIn("%.4g" % ana.UsedMax, labels)
+            self.assertTrue(any(mode in t for t in labels), labels)
+            self.assertTrue(any(t.startswith("%.4g" % ana.UsedMax) for t in labels), labels)
+            self.assertEqual(len(labels), 5)
             self._shot(shot)
         # range controls: a given range clips the colours and the legend follows
         panel.range_edits["RangeMin"].setText("0")
@@ -80,7 +81,8 @@ class AnalysisGui(guihelpers.GuiTestCase):
         panel.set_float("RangeMax", panel.range_edits["RangeMax"])
         self.assertFalse(ana.AutoRange)
         self.assertEqual((ana.UsedMin, ana.UsedMax), (0.0, 0.2))
-        self.assertIn("0.2", [t.string.getValues()[0] for t in _nodes(root, "SoText2")])
+        self.assertTrue(any(t.string.getValues()[0].startswith("0.2")
+                            for t in _nodes(root, "SoText2")))
         self.assertFalse(panel.legend.pixmap().isNull())
         # deviation from the sphere the hole was cut from
         FreeCADGui.Selection.clearSelection()
