@@ -21,7 +21,7 @@ def sample_grid():
 
 def deviation_maps(doc, surfaces):
     """One deviation map per twist surface against the true torus (shifted with it), all in
-    one symmetric colour range, the legend on the last; returns the report lines."""
+    one colour range; returns the report lines."""
     import FreeCAD
     import Part
     from nurbs_wb.features.face_analysis import make_face_analysis
@@ -36,9 +36,8 @@ def deviation_maps(doc, surfaces):
         maps.append(m)
         group.addObject(m)
     lo, hi = min(m.Minimum for m in maps), max(m.Maximum for m in maps)
-    for i, m in enumerate(maps):
+    for m in maps:
         m.AutoRange, m.RangeMin, m.RangeMax = False, lo, hi
-        m.ShowLegend = i == len(maps) - 1
     doc.recompute()
     return ["  deviation from the true torus (maps Surfaces_TwistDeviation, one range "
             "%.3g..%.3g): %s" % (lo, hi, ", ".join(

@@ -31,6 +31,10 @@ VIEWS = (
     ("twist_deviation.png", "Deviation from the true torus of the four twist methods' "
      "surfaces (zero, Adini, Bessel, improved, left to right; one colour range)", "top",
      ("Surfaces_TwistDeviation",)),
+) + tuple(
+    ("twist_deviation_%s.png" % m, "Deviation from the true torus: %s twists (the same "
+     "colour range for the four methods)" % m, "top", ("TwistDeviation_%s" % m,))
+    for m in ("zero", "adini", "bessel", "improved")) + (
     ("teapot.png", "The Utah teapot: 32 Bezier patches", "iso", ("Teapot",)),
     ("conics.png", "Conics from one quadratic rational segment (w = 0, 0.5, 1, 2)", "top",
      ("Conic_line", "Conic_ellipse", "Conic_parabola", "Conic_hyperbola")),

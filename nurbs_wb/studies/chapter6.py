@@ -278,8 +278,12 @@ def report_section(out_dir):
         "<p><img src='%s'></p>" % _plot(rows, out_dir),
         "<p>The demo's skewed 6&times;6 torus grid interpolated with each twist method (W1, "
         "FO, natural knots): the four surfaces look the same, their distances from the true "
-        "torus do not (deviation maps: <a href='screens/twist_deviation.png'>"
-        "twist_deviation.png</a>, one colour range for all four).</p>",
+        "torus do not (deviation maps of the demo, one colour range for all four).</p>",
+        "".join("<figure style='display:inline-block;margin:4px'><img src='screens/%s' "
+                "width='420'><figcaption>%s</figcaption></figure>" % (f, m)
+                for m, f in (("twists: %s" % m, "twist_deviation_%s.png" % m)
+                             for m in _methods.ids("twist"))
+                if os.path.isfile(os.path.join(out_dir, "screens", f))),
         "<table border='1' cellspacing='0'><tr><th>twist</th><th>max distance from the "
         "torus</th><th>RMS</th></tr>%s</table>" % "".join(
             "<tr><td>%s</td><td>%.3e</td><td>%.3e</td></tr>" % (r["method"], r["max"], r["rms"])
