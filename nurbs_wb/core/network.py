@@ -1,0 +1,455 @@
+"""Curve-network (Gordon) surfaces: a surface through a network of u- and v-curves.
+
+docs/methods.md#surface-network.  ``u_curves`` run in the surface's u direction and lie at
+``v = v_i``; ``v_curves`` run in v and lie at ``u = u_j``.  The steps:
+
+1. every u-curve must meet every v-curve once: :func:`network_meetings` finds the closest
+   points of each pair (:mod:`nurbs_wb.core.intersections`) and refuses a pair farther
+   apart than ``tolerance`` or meeting twice, naming the two curves and the gap;
+2. the curves are sorted and turned the same way (by the order of the crossings), closed
+   curves get their seam at the first crossing, open curves are cut at the first and last
+   crossing;
+3. the common parameters ``u_j`` and ``v_i``: the mean over the curves of their own
+   (normalised) crossing parameters (``"curves"``), or any of the core's parameterisations
+   applied to the crossing points along each curve (with the curves' exact tangents) and
+   averaged (as (2.47)), or explicit values;
+4. each curve whose crossings are not at the common parameters is reparameterised
+   piecewise linearly so that they are (exact, but C0 in the parameter there:
+   docs/methods.md#decision-network-compatibility); the curves of each direction are made
+   compatible (:mod:`nurbs_wb.core.compatibility`);
+5. the Boolean sum ``S = P_v + P_u - T`` (Gordon 1969): ``P_v`` interpolates the u-curves
+   across v, ``P_u`` the v-curves across u, ``T`` the crossing points (tensor product), all
+   with the same linear interpolation operators (unconstrained (2.1)-(2.5), or periodic for
+   a closed direction) and the same knots, so that every network curve lies on ``S``.
+"""
+from dataclasses import dataclass, field
+from typing import List, Optional
+
+import numpy as np
+
+from nurbs_wb.core import compatibility as cp
+from nurbs_wb.core.bspline import BSplineCurve
+from nurbs_wb.core.bspline_surface import BSplineSurface
+from nurbs_wb.core.intersections import closest_points, is_closed
+from nurbs_wb.core.progress import as_progress
+from nurbs_wb.core.skinning import interpolate_across
+from nurbs_wb.errors import InputError, NurbsError
+
+#: the parameterisation that keeps the curves' own crossing parameters (averaged)
+CURVES = "curves"
+#: default gap allowed between crossing curves, relative to the network's size
+TOLERANCE = 1e-7
+#: largest number of curves per direction
+MAX_CURVES = 500
+#: crossings closer than this (relative) to the common parameters need no reparameterisation
+SAME_PARAMETER = 1e-12
+
+
+@dataclass
+class NetworkSurfaceRecord:
+    """How a network surface was built."""
+    parameterisation: str
+    knot_method: str
+    degree: tuple                       # across the v-curves (in u), across the u-curves (in v)
+    curve_degrees: tuple                # common degree of the u-curves, of the v-curves
+    parameters_u: np.ndarray            # u_j of the v-curves (n, or n + 1 when closed in u)
+    parameters_v: np.ndarray            # v_i of the u-curves
+    n_poles: tuple
+    closed: tuple                       # (closed in u, closed in v)
+    u_order: list                       # input index of each sorted u-curve
+    v_order: list
+    u_reversed: list                    # per sorted curve
+    v_reversed: list
+    u_reparameterised: list             # per sorted curve: moved to the common parameters
+    v_reparameterised: list
+    speed_jump: float                   # largest ratio of parameter speeds across a crossing
+    gaps: np.ndarray                    # (m, n) distances between the crossing curves
+    tolerance: float
+    u_curves: list = field(default_factory=list)   # the sorted curves on the common
+    v_curves: list = field(default_factory=list)   # parameters (before compatibility)
+    warnings: List[str] = field(default_factory=list)
+
+    @property
+    def max_gap(self):
+        return float(self.gaps.max())
+
+
+def _names(names, m, n):
+    if names is None:
+        return (["u-curve %d" % i for i in range(m)], ["v-curve %d" % j for j in range(n)])
+    u, v = names
+    return list(u), list(v)
+
+
+def _check_curves(curves, what):
+    if not isinstance(curves, (list, tuple)) or not all(isinstance(c, BSplineCurve)
+                                                        for c in curves):
+        raise InputError("the %s must be a list of B-spline curves" % what)
+    if len(curves) < 2:
+        raise InputError("a network needs at least 2 %s, got %d" % (what, len(curves)))
+    if len(curves) > MAX_CURVES:
+        raise InputError("%d %s is more than the limit %d" % (len(curves), what, MAX_CURVES))
+    for k, c in enumerate(curves):
+        if c.is_rational:
+            raise InputError("%s %d is rational (an arc, circle or conic): the Boolean sum "
+                             "needs polynomial curves; use a B-spline through its points "
+                             "instead" % (what[:-1], k))
+    return list(curves)
+
+
+# -- 1. crossings -----------------------------------------------------------------------
+def network_meetings(u_curves, v_curves, tolerance, closed=(False, False), names=None,
+                     progress=None):
+    """Where each u-curve meets each v-curve -> ``(s (m, n), t (m, n), points (m, n, 3),
+    gaps (m, n))``: ``s`` on the u-curves, ``t`` on the v-curves.
+
+    Raises :class:`InputError` naming the first pair farther apart than ``tolerance``
+    (with the gap and where it is) or meeting more than once.
+    """
+    prog = as_progress(progress)
+    un, vn = _names(names, len(u_curves), len(v_curves))
+    m, n = len(u_curves), len(v_curves)
+    s, t, gaps = np.empty((m, n)), np.empty((m, n)), np.empty((m, n))
+    Q = np.empty((m, n, 3))
+    for i, c in enumerate(u_curves):
+        for j, d in enumerate(v_curves):
+            found = closest_points(c, d, closed)
+            near = [f for f in found if f.gap <= tolerance]
+            if not near:
+                f = found[0]
+                raise InputError(
+                    "%s and %s do not meet: they are %.3g apart at best (near (%.6g, %.6g, "
+                    "%.6g)), more than the tolerance %.3g; move them so that they cross, or "
+                    "raise the tolerance" % (un[i], vn[j], f.gap, *f.point, tolerance))
+            if len(near) > 1:
+                raise InputError(
+                    "%s and %s meet %d times (near (%.6g, %.6g, %.6g) and (%.6g, %.6g, "
+                    "%.6g)); each curve must cross each curve of the other direction once"
+                    % (un[i], vn[j], len(near), *near[0].point, *near[1].point))
+            s[i, j], t[i, j], gaps[i, j], Q[i, j] = near[0].s, near[0].t, near[0].gap, \
+                near[0].point
+        prog.update((i + 1) / m, "finding the crossings")
+    return s, t, Q, gaps
+
+
+# -- 2. order and orientation ---------------------------------------------------------------
+def _order(t, domains, closed, names_other, names_self):
+    """Order of the other family along this one and which of this family to reverse.
+
+    ``t[a, b]``: parameter on curve ``b`` (this family) where curve ``a`` (other family)
+    crosses it.  Returns ``(order, reversed flags)``.
+    """
+    A, B = t.shape
+    if closed:
+        L = np.array([d[1] - d[0] for d in domains])
+        rel = np.mod(t - t[:1], L[None, :])
+        key = rel
+    else:
+        key = t
+    order = np.argsort(key[:, 0], kind="stable")
+    flips = []
+    for b in range(B):
+        seq = key[order, b]
+        d = np.diff(seq[1:] if closed else seq)
+        if closed and A >= 3:
+            inc = np.all(d > 0) and seq[1] > 0
+            dec = np.all(d < 0)
+        else:
+            inc, dec = np.all(np.diff(seq) > 0), np.all(np.diff(seq) < 0)
+        if not (inc or dec):
+            expected = ", ".join(names_other[a] for a in order)
+            got = ", ".join(names_other[order[a]] for a in np.argsort(seq, kind="stable"))
+            raise InputError("the curves cross %s in the order %s, not %s as along %s; a "
+                             "network's curves must keep their order"
+                             % (names_self[b], got, expected, names_self[0]))
+        flips.append(bool(dec and not inc))
+    return order, flips
+
+
+def _flip_params(t, domain):
+    a, b = domain
+    return a + b - t
+
+
+# -- 3. common parameters ----------------------------------------------------------------------
+def _common(own, points, tangents, method, closed, names):
+    """Common crossing parameters from the normalised own ones ``own`` (curves, k) or from a
+    parameterisation of the crossing points ``points`` (curves, k, 3) -> (k [+1],)."""
+    from nurbs_wb.core.parameterisation import TANGENT_METHODS_NEEDED, parameterise
+    if method == CURVES:
+        u = own.mean(axis=0)
+        return np.concatenate([u, [1.0]]) if closed else u
+    T = tangents if method in TANGENT_METHODS_NEEDED else None
+    try:
+        if method in ("CA", "CO"):
+            raise NurbsError("one at a time")
+        u = np.mean(parameterise(points, method, tangents=T, closed=closed).params, axis=0)
+    except NurbsError:
+        params = []
+        for i, q in enumerate(points):          # one by one, naming the failing curve
+            try:
+                params.append(parameterise(q, method, None if T is None else T[i],
+                                           closed).params)
+            except NurbsError as exc:
+                raise type(exc)("the crossings along %s: %s" % (names[i], exc)) from exc
+        u = np.mean(params, axis=0)
+    return (u - u[0]) / (u[-1] - u[0])
+
+
+def _unit(v):
+    n = np.linalg.norm(v, axis=-1, keepdims=True)
+    return v / np.where(n > 0, n, 1.0)
+
+
+def _prepared(curves, t, flips, closed, tol):
+    """Curves turned, cut (open) or re-seamed (closed) so that their crossings run from the
+    start to the end -> ``(curves on [0, 1], own normalised crossing params (curves, k))``."""
+    out, own = [], []
+    for b, c in enumerate(curves):
+        tb = t[:, b]
+        if flips[b]:
+            tb = _flip_params(tb, c.domain)
+            c = c.reversed()
+        c = cp.clamped(c)
+        a, e = c.domain
+        if closed:
+            c = cp.seam_rotated(c, tb[0])
+            tb = a + np.mod(tb - tb[0], e - a)
+            lo, hi = a, e
+        else:
+            lo, hi = tb[0], tb[-1]
+            if lo - a > 1e-12 * (e - a) or e - hi > 1e-12 * (e - a):
+                c = cp.segment(c, max(lo, a), min(hi, e))
+            else:
+                lo, hi = a, e
+        o = (tb - lo) / (hi - lo)
+        o[0] = 0.0
+        if not closed:
+            o[-1] = 1.0
+        out.append(cp.rescaled(c))
+        own.append(o)
+    return out, np.array(own)
+
+
+def _speed_jump(own, common):
+    """Largest ratio of the one-sided parameter speeds at a crossing after the piecewise
+    linear reparameterisation (1 when none is needed)."""
+    ds, du = np.diff(own), np.diff(common)
+    slope = du / ds
+    r = slope[1:] / slope[:-1]
+    return float(np.max(np.maximum(r, 1.0 / r), initial=1.0))
+
+
+def _reparameterised(curves, own, common, closed):
+    out, flags, jump = [], [], 1.0
+    full = np.concatenate([own, np.ones((own.shape[0], 1))], axis=1) if closed else own
+    for c, o in zip(curves, full):
+        if np.abs(o - common).max() <= SAME_PARAMETER:
+            out.append(c)
+            flags.append(False)
+            continue
+        if np.any(np.diff(o) <= 0):
+            raise InputError("internal: crossings out of order after sorting")
+        out.append(cp.reparameterised_piecewise(c, o, common))
+        flags.append(True)
+        jump = max(jump, _speed_jump(o, common))
+    return out, flags, jump
+
+
+# -- 5. the Boolean sum --------------------------------------------------------------------
+def _surface_rows_elevated(degree, knots, P, axis, target):
+    """Elevate a pole grid along ``axis`` to degree ``target``."""
+    if target == degree:
+        return knots, P
+    Pm = np.moveaxis(P, axis, 0)
+    V, Q = cp.elevate_rows(degree, knots, Pm, target - degree)
+    return V, np.moveaxis(Q, 0, axis)
+
+
+def _refined(knots, P, axis, target, degree):
+    """Refine a pole grid along ``axis`` to the knot vector ``target`` (a superset)."""
+    vals, tc = np.unique(target, return_counts=True)
+    ov, oc = np.unique(knots, return_counts=True)
+    have = dict(zip(ov.tolist(), oc.tolist()))
+    extra = np.repeat(vals, [max(0, c - have.get(v, 0)) for v, c in zip(vals.tolist(), tc)])
+    Pm = np.moveaxis(P, axis, 0)
+    U, Q = cp.refine_knots(degree, knots, Pm, extra)
+    return np.moveaxis(Q, 0, axis)
+
+
+def _union(p, vectors):
+    vals = np.unique(np.concatenate(vectors))
+    vals = cp._snapped(vals, cp.KNOT_MERGE_TOL)
+    mult = np.zeros(len(vals), dtype=int)
+    for V in vectors:
+        idx = np.argmin(np.abs(V[:, None] - vals[None, :]), axis=1)
+        mult = np.maximum(mult, np.bincount(idx, minlength=len(vals)))
+    return np.repeat(vals, mult)
+
+
+def _snap(V, target):
+    tv = np.unique(target)
+    idx = np.argmin(np.abs(V[:, None] - tv[None, :]), axis=1)
+    out = V.copy()
+    close = np.abs(V - tv[idx]) <= cp.KNOT_MERGE_TOL
+    out[close] = tv[idx[close]]
+    return out
+
+
+def boolean_sum(parts):
+    """``sum(sign * surface)`` of ``(sign, degree_u, degree_v, knots_u, knots_v, poles)``
+    parts brought to common degrees and knots -> :class:`BSplineSurface`."""
+    pu = max(x[1] for x in parts)
+    pv = max(x[2] for x in parts)
+    lifted = []
+    for sign, du, dv, ku, kv, P in parts:
+        ku, P = _surface_rows_elevated(du, ku, P, 0, pu)
+        kv, P = _surface_rows_elevated(dv, kv, P, 1, pv)
+        lifted.append((sign, ku, kv, P))
+    KU = _union(pu, [x[1] for x in lifted])
+    KV = _union(pv, [x[2] for x in lifted])
+    total = 0.0
+    for sign, ku, kv, P in lifted:
+        P = _refined(_snap(ku, KU), P, 0, KU, pu)
+        P = _refined(_snap(kv, KV), P, 1, KV, pv)
+        total = total + sign * P
+    return BSplineSurface(pu, pv, KU, KV, total)
+
+
+def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natural",
+                    degree=3, tolerance=None, parameters=None, names=None, progress=None):
+    """Gordon surface through a curve network -> ``(BSplineSurface, NetworkSurfaceRecord)``.
+
+    ``u_curves``, ``v_curves``: lists of polynomial :class:`BSplineCurve` (any order and
+    orientation; each u-curve must cross each v-curve once).  ``parameterisation``:
+    ``"curves"`` (the curves' own crossing parameters, averaged: no reparameterisation when
+    they already agree) or any of the core's parameterisations of the crossing points;
+    ``parameters``: explicit ``(u, v)`` crossing parameters (in the sorted order).
+    ``knots``, ``degree``: of the interpolation across the curves (unconstrained; the
+    degree is lowered to the number of curves less one).  ``tolerance``: largest gap
+    between crossing curves (default :data:`TOLERANCE` of the network's size).
+    ``names``: ``(u names, v names)`` for the messages.
+    """
+    from nurbs_wb.core import knots as _knots
+    from nurbs_wb.core import parameterisation as _par
+    prog = as_progress(progress)
+    if parameterisation != CURVES:
+        _par.check_method(parameterisation)
+        if parameterisation == "Custom" and parameters is None:
+            raise InputError("the Custom parameterisation needs parameters=(u, v)")
+    if isinstance(knots, str):
+        _knots.check_method(knots)
+    if int(degree) != degree or degree < 1:
+        raise InputError("the degree across the curves must be a positive integer (got %r)"
+                         % (degree,))
+    U_in = _check_curves(u_curves, "u-curves")
+    V_in = _check_curves(v_curves, "v-curves")
+    m, n = len(U_in), len(V_in)
+    un, vn = _names(names, m, n)
+    size = float(np.ptp(np.vstack([c.poles for c in U_in + V_in]), axis=0).max())
+    tol = TOLERANCE * size if tolerance is None else float(tolerance)
+    if not tol > 0:
+        raise InputError("the tolerance must be positive (got %r)" % (tolerance,))
+    close_tol = max(tol, 1e-12 * size)
+    cu = [is_closed(c, close_tol) for c in U_in]
+    cv = [is_closed(c, close_tol) for c in V_in]
+    for flags, what in ((cu, "u-curves"), (cv, "v-curves")):
+        if any(flags) and not all(flags):
+            raise InputError("some %s are closed and some open (%s); make them all closed or "
+                             "all open" % (what, ", ".join(
+                                 (un if what[0] == "u" else vn)[k] for k, f in enumerate(flags)
+                                 if f)))
+    closed_u, closed_v = all(cu), all(cv)
+    if closed_u and n < 3 or closed_v and m < 3:
+        raise InputError("closed curves need at least 3 curves of the other direction to "
+                         "cross them")
+    s, t, Q, gaps = network_meetings(U_in, V_in, tol, (closed_u, closed_v), (un, vn),
+                                     prog.span(0.0, 0.5))
+    # order: u-curves along the v-curves (t), v-curves along the u-curves (s)
+    u_order, v_flips = _order(t, [c.domain for c in V_in], closed_v, un, vn)
+    v_order, u_flips = _order(s.T, [c.domain for c in U_in], closed_u, vn, un)
+    U_s = [U_in[i] for i in u_order]
+    V_s = [V_in[j] for j in v_order]
+    s = s[np.ix_(u_order, v_order)]
+    t = t[np.ix_(u_order, v_order)]
+    Q = Q[np.ix_(u_order, v_order)]
+    gaps = gaps[np.ix_(u_order, v_order)]
+    u_flips = [u_flips[i] for i in u_order]
+    v_flips = [v_flips[j] for j in v_order]
+    U_c, own_u = _prepared(U_s, s.T, u_flips, closed_u, tol)          # own_u (m, n)
+    V_c, own_v = _prepared(V_s, t, v_flips, closed_v, tol)            # own_v (n, m)
+    prog.update(0.6, "choosing the crossing parameters")
+    if parameters is not None:
+        try:
+            pu_, pv_ = parameters
+        except (TypeError, ValueError):
+            raise InputError("parameters must be a pair (u, v) of crossing parameters")
+        uj = _par.custom_params(pu_, n + (1 if closed_u else 0))
+        vi = _par.custom_params(pv_, m + (1 if closed_v else 0))
+        used = "Custom"
+    else:
+        tu = _unit(np.array([c.derivative(o) for c, o in zip(U_c, own_u)]))
+        tv = _unit(np.array([c.derivative(o) for c, o in zip(V_c, own_v)]))
+        uj = _common(own_u, Q, tu, parameterisation, closed_u,
+                     [un[i] for i in u_order])
+        vi = _common(own_v, np.swapaxes(Q, 0, 1), tv, parameterisation, closed_v,
+                     [vn[j] for j in v_order])
+        used = parameterisation
+    U_r, u_rep, jump_u = _reparameterised(U_c, own_u, uj, closed_u)
+    V_r, v_rep, jump_v = _reparameterised(V_c, own_v, vi, closed_v)
+    prog.update(0.7, "making the curves compatible")
+    U_k = cp.make_compatible(U_r)
+    V_k = cp.make_compatible(V_r)
+    pu_c, Ku = U_k[0].degree, U_k[0].knots
+    pv_c, Kv = V_k[0].degree, V_k[0].knots
+    warnings = []
+    du = min(int(degree), n - 1)
+    dv = min(int(degree), m - 1)
+    for d, k, what in ((du, n, "v-curves"), (dv, m, "u-curves")):
+        if d < int(degree):
+            warnings.append("%d %s: the degree across them is %d instead of %d"
+                            % (k, what, d, int(degree)))
+    prog.update(0.8, "building the Boolean sum")
+    # P_v: the u-curves interpolated across v  (poles [v, u] -> [u, v])
+    Pu_rows = np.array([c.poles for c in U_k])                          # (m, nu, 3)
+    dv_, Vs, X = interpolate_across(Pu_rows, vi, dv, knots, closed_v)
+    Pv_part = (1.0, pu_c, dv_, Ku, Vs, np.swapaxes(X, 0, 1))
+    # P_u: the v-curves interpolated across u (poles [u, v])
+    Pv_rows = np.array([c.poles for c in V_k])                          # (n, nv, 3)
+    du_, Us, Y = interpolate_across(Pv_rows, uj, du, knots, closed_u)
+    Pu_part = (1.0, du_, pv_c, Us, Kv, Y)
+    # T: the crossing points, tensor product of the same two operators
+    _, _, Z1 = interpolate_across(np.swapaxes(Q, 0, 1), uj, du, knots, closed_u)  # (nup, m, 3)
+    _, _, Z2 = interpolate_across(np.swapaxes(Z1, 0, 1), vi, dv, knots, closed_v)  # (nvp, nup, 3)
+    T_part = (-1.0, du_, dv_, Us, Vs, np.swapaxes(Z2, 0, 1))
+    surface = boolean_sum([Pv_part, Pu_part, T_part])
+    prog.done("network surface built")
+    knot_method = knots if isinstance(knots, str) else "given"
+    if closed_u or closed_v:
+        knot_method += " (periodic across the closed direction)"
+    if u_rep.count(True) or v_rep.count(True):
+        warnings.append("%d u-curves and %d v-curves were reparameterised to meet at the "
+                        "common parameters (C0 in the parameter at their crossings; largest "
+                        "speed ratio %.4g)" % (u_rep.count(True), v_rep.count(True),
+                                               max(jump_u, jump_v)))
+    return surface, NetworkSurfaceRecord(
+        parameterisation=used, knot_method=knot_method, degree=(du_, dv_),
+        curve_degrees=(pu_c, pv_c), parameters_u=uj, parameters_v=vi,
+        n_poles=surface.n_poles, closed=(closed_u, closed_v), u_order=list(map(int, u_order)),
+        v_order=list(map(int, v_order)), u_reversed=u_flips, v_reversed=v_flips,
+        u_reparameterised=u_rep, v_reparameterised=v_rep, speed_jump=max(jump_u, jump_v),
+        gaps=gaps, tolerance=tol, u_curves=U_r, v_curves=V_r, warnings=warnings)
+
+
+def network_deviation(surface, record, samples=64):
+    """Largest distance of each network curve (``record.u_curves``/``v_curves``: sorted,
+    on the common parameters) from the surface's iso-curve at its parameter, evaluated by
+    the core -> ``(du (m,), dv (n,))``.  Point by point on the common parameter, so this
+    also checks the reparameterisation; the FreeCAD check projects with OCC instead."""
+    u_curves, v_curves = record.u_curves, record.v_curves
+    w = np.linspace(0.0, 1.0, samples)
+    du = [np.abs(surface.evaluate(w, np.full(samples, v)) - c.evaluate(w)).max()
+          for c, v in zip(u_curves, record.parameters_v)]
+    dv = [np.abs(surface.evaluate(np.full(samples, u), w) - c.evaluate(w)).max()
+          for c, u in zip(v_curves, record.parameters_u)]
+    return np.array(du), np.array(dv)

@@ -1,0 +1,113 @@
+"""Test data for section and network surfaces (core only): a wing-like section set and
+network, a car-hood-like curve network, and networks that are hard on purpose.
+
+Every network's curves cross exactly: each curve interpolates points that the curves of
+the other direction also interpolate (or evaluate), so the crossings are exact to
+round-off and a surface through the network can be measured against 1e-9.
+"""
+import numpy as np
+
+from nurbs_wb.core.interpolate import interpolate_curve
+
+
+def _curve(points, parameterisation="CL"):
+    return interpolate_curve(np.asarray(points, float), parameterisation=parameterisation,
+                             magnitudes="TCL")[0]
+
+
+def naca4_points(code="2412", n=41, chord=1.0):
+    """A closed NACA 4-digit profile as points, from the trailing edge along the upper side
+    round the leading edge and back along the lower side (first point = last point, a
+    sharp trailing edge: the closed-trailing-edge thickness coefficient -0.1036)."""
+    m, p, t = int(code[0]) / 100.0, int(code[1]) / 10.0, int(code[2:]) / 100.0
+    beta = np.linspace(0.0, np.pi, n)
+    x = 0.5 * (1.0 - np.cos(beta))                       # cosine spacing, 0 .. 1
+    yt = 5 * t * (0.2969 * np.sqrt(x) - 0.1260 * x - 0.3516 * x ** 2 + 0.2843 * x ** 3
+                  - 0.1036 * x ** 4)
+    if m > 0:
+        yc = np.where(x < p, m / p ** 2 * (2 * p * x - x ** 2),
+                      m / (1 - p) ** 2 * (1 - 2 * p + 2 * p * x - x ** 2))
+        dyc = np.where(x < p, 2 * m / p ** 2 * (p - x), 2 * m / (1 - p) ** 2 * (p - x))
+    else:
+        yc, dyc = np.zeros_like(x), np.zeros_like(x)
+    th = np.arctan(dyc)
+    xu, yu = x - yt * np.sin(th), yc + yt * np.cos(th)
+    xl, yl = x + yt * np.sin(th), yc - yt * np.cos(th)
+    upper = np.stack([xu, yu], axis=1)[::-1]             # TE -> LE
+    lower = np.stack([xl, yl], axis=1)[1:]               # LE -> TE
+    pts = np.vstack([upper, lower]) * chord
+    pts[-1] = pts[0]
+    return pts
+
+
+def _wing_frame(k, n_stations, span=4.0, root=1.6, tip=0.6, sweep=0.5, twist_deg=-4.0,
+                dihedral=0.15):
+    f = k / (n_stations - 1)
+    chord = root + (tip - root) * f
+    y = span * f
+    x0 = sweep * f
+    z0 = dihedral * f
+    tw = np.radians(twist_deg * f)
+    return chord, x0, y, z0, tw
+
+
+def wing_section_points(n_stations=5, code="2412", n=41):
+    """Points of the closed profiles of a tapered, swept, twisted wing (list of (M, 3))."""
+    out = []
+    for k in range(n_stations):
+        chord, x0, y, z0, tw = _wing_frame(k, n_stations)
+        P = naca4_points(code, n, chord)
+        c, s = np.cos(tw), np.sin(tw)
+        xr = 0.25 * chord + (P[:, 0] - 0.25 * chord) * c + P[:, 1] * s
+        zr = -(P[:, 0] - 0.25 * chord) * s + P[:, 1] * c
+        out.append(np.stack([x0 + xr, np.full(len(P), y), z0 + zr], axis=1))
+    return out
+
+
+def wing_sections(n_stations=5):
+    """The wing's closed profiles as B-spline curves (sharp trailing edge)."""
+    return [_curve(P) for P in wing_section_points(n_stations)]
+
+
+def wing_network(n_stations=5, guide_params=(0.0, 0.2, 0.5, 0.8)):
+    """Closed profiles (u-curves) and spanwise guides (v-curves) through the profiles'
+    points at the given profile parameters (trailing edge, upper side, leading edge,
+    lower side): ``(profiles, guides)``."""
+    profiles = wing_sections(n_stations)
+    guides = [_curve([c.evaluate(g) for c in profiles]) for g in guide_params]
+    return profiles, guides
+
+
+def hood(x, y):
+    """A car-hood-like height field on [0, 10] x [0, 6]: a crowned, swept panel."""
+    return (0.9 - 0.04 * (x - 6.0) ** 2 / 3.0 - 0.03 * (y - 3.0) ** 2
+            + 0.15 * np.sin(0.5 * x) * np.cos(0.4 * (y - 3.0)) + 0.05 * x)
+
+
+def hood_network(xs=(0.0, 2.5, 4.0, 6.5, 8.0, 10.0), ys=(0.0, 1.0, 3.0, 5.0, 6.0),
+                 samples=(9, 13)):
+    """A car-hood-like patch: cross sections (u-curves at fixed x, running in y) and
+    lengthwise lines (v-curves at fixed y), each interpolating the height field at its
+    own sample points plus every crossing, so the curves' own parameterisations differ
+    from curve to curve: ``(u_curves, v_curves)``."""
+    xs, ys = np.asarray(xs, float), np.asarray(ys, float)
+    ucs, vcs = [], []
+    for i, x in enumerate(xs):
+        yy = np.unique(np.concatenate([np.linspace(ys[0], ys[-1], samples[0] + i % 3), ys]))
+        ucs.append(_curve([(x + 0.3 * np.sin(y), y, hood(x + 0.3 * np.sin(y), y))
+                           for y in yy]))
+    for j, y in enumerate(ys):
+        xx = np.unique(np.concatenate([np.linspace(xs[0], xs[-1], samples[1] + j % 4), xs]))
+        vcs.append(_curve([(x + 0.3 * np.sin(y), y, hood(x + 0.3 * np.sin(y), y))
+                           for x in xx]))
+    return ucs, vcs
+
+
+def grid_network(f, xs, ys, n=11):
+    """The plain network of ``z = f(x, y)`` on lines ``x = xs`` and ``y = ys`` (each curve
+    interpolating ``n`` points plus the crossings)."""
+    ucs = [_curve([(x, y, f(x, y)) for y in np.unique(np.concatenate(
+        [np.linspace(ys[0], ys[-1], n), ys]))]) for x in xs]
+    vcs = [_curve([(x, y, f(x, y)) for x in np.unique(np.concatenate(
+        [np.linspace(xs[0], xs[-1], n), xs]))]) for y in ys]
+    return ucs, vcs
