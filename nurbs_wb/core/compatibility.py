@@ -172,9 +172,11 @@ def reparameterised_piecewise(curve, own, common):
     parameter* there, while its tangent direction and curvature (its geometric
     continuity) are unchanged (docs/methods.md#decision-network-compatibility).
     """
-    own, common = np.asarray(own, float), np.asarray(common, float)
+    own, common = np.array(own, float), np.asarray(common, float)
     c = clamped(curve)
     p = c.degree
+    lo, hi = c.domain
+    own[1:-1] = [_snap_to(c.knots, x, 1e-12 * (hi - lo)) for x in own[1:-1]]
     inner = own[1:-1]
     extra = [x for x in inner for _ in range(max(0, p - multiplicity(c.knots, x)))]
     U, Pw = refine_knots(p, c.knots, homogeneous(c), extra)

@@ -101,7 +101,7 @@ def polish_pair(c1, c2, s, t, closed=(False, False), iterations=60):
             mu = mu * 10 + 1e-12 * np.trace(JTJ)
         else:
             break
-        moved = abs(s_new - s) + abs(t_new - t)
+        moved = abs(step[0]) + abs(step[1])
         s, t = s_new, t_new
         if moved <= 1e-15 * scale:
             break
@@ -157,11 +157,12 @@ def closest_parameter(curve, point, closed=False):
             h = c[1] @ c[1]
         if h == 0:
             break
-        s_new = _wrap(s - g / h, dom, closed)
+        step = -g / h
+        s_new = _wrap(s + step, dom, closed)
         if np.linalg.norm(curve.evaluate(s_new) - point) > np.linalg.norm(r):
-            s_new = _wrap(s - 0.5 * g / h, dom, closed)
-        if abs(s_new - s) <= 1e-15 * (dom[1] - dom[0]):
-            s = s_new
-            break
+            step *= 0.5
+            s_new = _wrap(s + step, dom, closed)
         s = s_new
+        if abs(step) <= 1e-15 * (dom[1] - dom[0]):
+            break
     return float(s), float(np.linalg.norm(curve.evaluate(s) - point))

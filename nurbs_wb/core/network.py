@@ -41,6 +41,8 @@ CURVES = "curves"
 TOLERANCE = 1e-7
 #: largest number of curves per direction
 MAX_CURVES = 500
+#: how curves are moved to the common parameters (docs/methods.md#decision-network-compatibility)
+REPARAMETERISATIONS = ("smooth", "linear")
 #: crossings closer than this (relative) to the common parameters need no reparameterisation
 SAME_PARAMETER = 1e-12
 
@@ -240,7 +242,8 @@ def _speed_jump(own, common):
     return float(np.max(np.maximum(r, 1.0 / r), initial=1.0))
 
 
-def _reparameterised(curves, own, common, closed):
+def _reparameterised(curves, own, common, closed, method):
+    from nurbs_wb.core.reparameterise import reparameterised_smooth
     out, flags, jump = [], [], 1.0
     full = np.concatenate([own, np.ones((own.shape[0], 1))], axis=1) if closed else own
     for c, o in zip(curves, full):
@@ -250,9 +253,12 @@ def _reparameterised(curves, own, common, closed):
             continue
         if np.any(np.diff(o) <= 0):
             raise InputError("internal: crossings out of order after sorting")
-        out.append(cp.reparameterised_piecewise(c, o, common))
+        if method == "linear":
+            out.append(cp.reparameterised_piecewise(c, o, common))
+            jump = max(jump, _speed_jump(o, common))
+        else:
+            out.append(reparameterised_smooth(c, o, common, periodic=closed))
         flags.append(True)
-        jump = max(jump, _speed_jump(o, common))
     return out, flags, jump
 
 
@@ -317,7 +323,8 @@ def boolean_sum(parts):
 
 
 def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natural",
-                    degree=3, tolerance=None, parameters=None, names=None, progress=None):
+                    degree=3, reparameterisation="smooth", tolerance=None, parameters=None,
+                    names=None, progress=None):
     """Gordon surface through a curve network -> ``(BSplineSurface, NetworkSurfaceRecord)``.
 
     ``u_curves``, ``v_curves``: lists of polynomial :class:`BSplineCurve` (any order and
@@ -339,6 +346,9 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
             raise InputError("the Custom parameterisation needs parameters=(u, v)")
     if isinstance(knots, str):
         _knots.check_method(knots)
+    if reparameterisation not in REPARAMETERISATIONS:
+        raise InputError("unknown reparameterisation %r; valid: %s"
+                         % (reparameterisation, ", ".join(REPARAMETERISATIONS)))
     if int(degree) != degree or degree < 1:
         raise InputError("the degree across the curves must be a positive integer (got %r)"
                          % (degree,))
@@ -395,8 +405,8 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
         vi = _common(own_v, np.swapaxes(Q, 0, 1), tv, parameterisation, closed_v,
                      [vn[j] for j in v_order])
         used = parameterisation
-    U_r, u_rep, jump_u = _reparameterised(U_c, own_u, uj, closed_u)
-    V_r, v_rep, jump_v = _reparameterised(V_c, own_v, vi, closed_v)
+    U_r, u_rep, jump_u = _reparameterised(U_c, own_u, uj, closed_u, reparameterisation)
+    V_r, v_rep, jump_v = _reparameterised(V_c, own_v, vi, closed_v, reparameterisation)
     prog.update(0.7, "making the curves compatible")
     U_k = cp.make_compatible(U_r)
     V_k = cp.make_compatible(V_r)

@@ -52,7 +52,7 @@ class SectionSurfaceRecord:
     knots_u: np.ndarray
     knots_v: np.ndarray
     n_poles: tuple                      # (across, along)
-    closed_sections: bool = False
+    closed_sections: bool = False       # every section is a closed curve
     seam_parameters: list = field(default_factory=list)   # where each closed section was cut
     reversed_sections: list = field(default_factory=list)
     cross_derivatives: Optional[str] = None   # "estimated" | "start" | "end" | "start+end"
@@ -92,15 +92,24 @@ def _area_vector(curve):
 
 def corner_parameters(curve, angle=1e-6):
     """Parameters where a clamped closed curve turns sharply (tangent jump above
-    ``angle`` radians): interior knots of multiplicity ``p`` and the seam."""
-    p, U = curve.degree, curve.knots
-    a, b = curve.domain
-    vals, counts = np.unique(U[p + 1:curve.n_poles], return_counts=True)
-    cand = [a] + [float(x) for x, c in zip(vals, counts) if c >= p]
+    ``angle`` radians): interior knots of multiplicity ``p`` and the seam.  There the curve
+    passes through a pole ``P_j`` and its one-sided tangents point along ``P_j - P_{j-1}``
+    and ``P_{j+1} - P_j`` (also for rational curves)."""
+    p, U, P = curve.degree, curve.knots, curve.poles
+    a = curve.domain[0]
+    n = curve.n_poles
+    vals, counts = np.unique(U[p + 1:n], return_counts=True)
+    cand = [(a, P[-1] - P[-2], P[1] - P[0])]
+    for x, c in zip(vals, counts):
+        if c >= p:
+            j = int(np.flatnonzero(U == x)[0]) - 1          # C(x) = P_j
+            cand.append((float(x), P[j] - P[j - 1], P[j + 1] - P[j]))
+    size = max(np.ptp(P, axis=0).max(), 1e-300)
     out = []
-    for x in cand:
-        left = _one_sided(curve, b if x == a else x, -1)
-        right = _one_sided(curve, x, +1)
+    for x, left, right in cand:
+        if min(np.linalg.norm(left), np.linalg.norm(right)) <= 1e-12 * size:
+            left, right = _one_sided(curve, curve.domain[1] if x == a else x, -1), \
+                _one_sided(curve, x, +1)
         c = np.cross(left, right)
         if np.arctan2(np.linalg.norm(c), left @ right) > angle:
             out.append(x)
@@ -412,7 +421,8 @@ def skin_sections(sections, *, parameterisation="W1", magnitudes="FO", knots="na
         parameterisation=used, magnitudes=magnitudes if constrained else None,
         knot_method=knot_method, degree=p, section_degree=q, closed=closed, ruled=ruled,
         rational=rational, parameters=s, knots_u=U, knots_v=V, n_poles=X.shape[:2],
-        closed_sections=any(x is not None for x in seams[1:]), seam_parameters=seams,
+        closed_sections=all(is_closed(c, 1e-9 * section_size(comp)) for c in comp),
+        seam_parameters=seams,
         reversed_sections=flips,
         cross_derivatives=("+".join(ends) if ends else "estimated") if constrained else None,
         sections=comp, warnings=warnings)

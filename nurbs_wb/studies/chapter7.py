@@ -24,7 +24,6 @@ Run ``/usr/bin/python3 -m nurbs_wb.studies.chapter7``.
 import math
 import os
 import sys
-import tempfile
 import time
 
 import numpy as np
@@ -34,22 +33,9 @@ from nurbs_wb.core.nsided import (alphas_betas, central_normal, cyclic_determina
                                   g1_nsided, g2_diagnostic, initial_patches,
                                   internal_continuity, kahmann_residuals, spoke_legs)
 from nurbs_wb.errors import MethodDomainError
+from nurbs_wb.studies.freecad_env import ensure_freecad
 
 EDGE_SAMPLES = 33
-
-
-def _ensure_freecad():
-    """Import FreeCAD (Debian layout), with an isolated user home if none is set."""
-    try:
-        import FreeCAD  # noqa: F401
-    except ImportError:
-        os.environ.setdefault("FREECAD_USER_HOME", tempfile.mkdtemp(prefix="nurbswb-ch7-"))
-        for lib in ("/usr/lib/freecad-python3/lib", "/usr/lib/freecad/lib"):
-            if os.path.isdir(lib) and lib not in sys.path:
-                sys.path.append(lib)
-        import FreeCAD  # noqa: F401
-    import FreeCAD
-    return FreeCAD
 
 
 # -- part A: the G1 algorithm on a lifted regular N-gon -----------------------------------
@@ -316,7 +302,7 @@ def compare(doc, N, multi_span=False):
 
 def comparison_rows():
     """Rows for the 3-sided and 5-sided cubic boundaries and a 5-sided multi-span one."""
-    FreeCAD = _ensure_freecad()
+    FreeCAD = ensure_freecad()
     doc = FreeCAD.newDocument("Chapter7Study")
     try:
         rows = []

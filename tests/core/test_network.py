@@ -1,0 +1,134 @@
+"""Curve-network surfaces: every curve on the surface, reproduction of a bicubic, order and
+orientation, closed profiles, refusals naming the curves and the gap."""
+import numpy as np
+import pytest
+
+from nurbs_wb.core.bspline import BSplineCurve
+from nurbs_wb.core.bspline_surface import BSplineSurface
+from nurbs_wb.core.conics import circle_curve
+from nurbs_wb.core.intersections import closest_points
+from nurbs_wb.core.interpolate import interpolate_curve
+from nurbs_wb.core.knots import make_knots
+from nurbs_wb.core.network import network_deviation, network_surface
+from nurbs_wb.core.progress import Progress
+from nurbs_wb.errors import Cancelled, InputError, MethodDomainError
+from nurbs_wb.studies.surface_cases import grid_network, hood_network, wing_network
+
+
+def f(x, y):
+    return 2 * np.sin(.3 * x) * np.cos(.25 * y)
+
+
+def _rel(S, rec):
+    for K, p in ((S.knots_u, S.degree_u), (S.knots_v, S.degree_v)):
+        inner = K[p + 1:-p - 1]
+        assert np.unique(inner, return_counts=True)[1].max(initial=0) <= p   # OCC's rule
+    du, dv = network_deviation(S, rec)
+    size = np.ptp(S.poles.reshape(-1, 3), axis=0).max()
+    return max(du.max(), dv.max()) / size
+
+
+@pytest.mark.parametrize("par", ["curves", "CL", "Cent", "W1", "ES"])
+def test_every_curve_lies_on_the_surface(par):
+    u, v = grid_network(f, [0, 3, 5, 10], [0, 4, 7, 10])
+    S, rec = network_surface(u, v, parameterisation=par)
+    assert _rel(S, rec) < 1e-12
+    assert rec.degree == (3, 3) and rec.max_gap < 1e-12
+
+
+def test_hood_and_wing_networks():
+    for (u, v), closed in ((hood_network(), (False, False)), (wing_network(), (True, False))):
+        S, rec = network_surface(u, v)
+        assert rec.closed == closed and _rel(S, rec) < 1e-12
+
+
+def test_closed_profiles_give_a_closed_surface():
+    S, rec = network_surface(*wing_network())
+    v = np.linspace(0, 1, 17)
+    np.testing.assert_allclose(S.evaluate(np.zeros(17), v), S.evaluate(np.ones(17), v),
+                               atol=1e-12)
+
+
+def test_reproduces_a_bicubic_from_its_iso_curves():
+    rng = np.random.default_rng(2)
+    uj, vi = np.array([0, .2, .45, .7, 1.0]), np.array([0, .3, .6, .8, 1.0])
+    ku, kv = (make_knots(x, 3, "natural", constrained=False) for x in (uj, vi))
+    x, y = np.meshgrid(np.linspace(0, 6, 5), np.linspace(0, 5, 5), indexing="ij")
+    S0 = BSplineSurface(3, 3, ku, kv, np.stack([x, y, rng.random((5, 5))], axis=2))
+    u_curves = [S0.iso_curve("v", v) for v in vi]          # run in u, at v = v_i
+    v_curves = [S0.iso_curve("u", u) for u in uj]
+    S, rec = network_surface(u_curves, v_curves)
+    assert rec.u_reparameterised == [False] * 5 and rec.speed_jump == 1.0
+    g = np.linspace(0, 1, 21)
+    uu, vv = np.meshgrid(g, g, indexing="ij")
+    np.testing.assert_allclose(S.evaluate(uu, vv), S0.evaluate(uu, vv), atol=1e-12)
+
+
+def test_shuffled_and_reversed_input_gives_the_same_surface():
+    u, v = grid_network(f, [0, 4, 10], [0, 5, 10])
+    S, rec = network_surface(u, v)
+    S2, rec2 = network_surface([u[2], u[0].reversed(), u[1]], [v[1], v[2], v[0].reversed()])
+    assert rec2.u_order == [1, 2, 0] and rec2.v_order == [2, 0, 1]
+    assert rec2.u_reversed == [True, False, False] and rec2.v_reversed == [True, False, False]
+    g = np.linspace(0, 1, 11)
+    uu, vv = np.meshgrid(g, g, indexing="ij")
+    np.testing.assert_allclose(S2.evaluate(uu, vv), S.evaluate(uu, vv), atol=1e-12)
+
+
+def test_overshooting_curves_are_cut_at_the_outer_crossings():
+    u, v = grid_network(f, [1, 4, 8], [1, 5, 9])
+    longer = interpolate_curve([(x, 5, f(x, 5)) for x in np.linspace(-2, 11, 15)] , parameterisation="CL")[0]
+    u2 = [interpolate_curve([(x, y, f(x, y)) for y in np.unique(np.r_[np.linspace(-1, 11, 13),
+                             1, 5, 9])], parameterisation="CL")[0] for x in (1, 4, 8)]
+    v2 = [v[0], longer, v[2]]
+    # the longer curves pass through the crossings of the others only if they share them
+    meets = [closest_points(a, b)[0].gap for a in u2 for b in v2]
+    S, rec = network_surface(u2, v2, tolerance=max(meets) * 2 + 1e-12)
+    du, dv = network_deviation(S, rec)
+    assert max(du.max(), dv.max()) <= max(meets) * 2 + 1e-12
+    assert S.evaluate(0.0, 0.0)[0] == pytest.approx(1.0, abs=1e-6)
+
+
+def test_curves_that_do_not_meet_are_named_with_the_gap():
+    u, v = grid_network(f, [0, 5, 10], [0, 5, 10])
+    moved = BSplineCurve(v[1].degree, v[1].knots, v[1].poles + [0, 0, 0.25])
+    with pytest.raises(InputError, match=r"u-curve 0 and v-curve 1 do not meet: they are "
+                                         r"0\.25 apart"):
+        network_surface(u, [v[0], moved, v[2]])
+    with pytest.raises(InputError, match=r"Profile A and Guide 2 do not meet"):
+        network_surface(u, [v[0], moved, v[2]], names=(["Profile A", "B", "C"],
+                                                       ["Guide 1", "Guide 2", "Guide 3"]))
+
+
+def test_curves_meeting_twice_are_refused():
+    u, v = grid_network(f, [0, 5, 10], [0, 5, 10])
+    xy = [(0, 4), (2.5, 4.5), (5, 5), (7, 6), (5, 7), (7.5, 6.8), (10, 6)]  # x = 5 twice
+    loop = interpolate_curve([(x, y, f(x, y)) for x, y in xy])[0]
+    with pytest.raises(InputError, match=r"u-curve 1 and v-curve 1 meet 2 times"):
+        network_surface(u, [v[0], loop, v[2]])
+
+
+def test_curves_out_of_order_are_refused():
+    u, v = grid_network(f, [0, 5, 10], [0, 5, 10])
+    # two v-curves that swap places: y = 2 -> 8 and y = 8 -> 2 between x = 0 and x = 10
+    a, b = (interpolate_curve([(x, y0 + (y1 - y0) * x / 10, f(x, y0 + (y1 - y0) * x / 10))
+                               for x in (0, 5, 10)])[0] for y0, y1 in ((2, 8), (8, 2)))
+    with pytest.raises(InputError, match="in the order .*, not "):
+        network_surface(u, [v[0], a, b, v[2]])
+
+
+def test_rational_and_mixed_closed_curves_are_refused():
+    u, v = grid_network(f, [0, 5, 10], [0, 5, 10])
+    with pytest.raises(InputError, match="rational"):
+        network_surface(u, [v[0], circle_curve((5, 5, 0), 1.0), v[2]])
+
+
+def test_parameterisation_domain_errors_name_the_curve():
+    with pytest.raises(MethodDomainError, match="along u-curve 0"):
+        network_surface(*wing_network(), parameterisation="W1")
+
+
+def test_cancel_stops_the_build():
+    with pytest.raises(Cancelled):
+        network_surface(*grid_network(f, [0, 5, 10], [0, 5, 10]),
+                        progress=Progress(cancelled=lambda: True))
