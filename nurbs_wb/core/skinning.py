@@ -274,8 +274,9 @@ def _sites(curve):
     return g, d[:, 0], t
 
 
-def _given_directions(func, curve, what):
-    """Unit cross directions from ``func(points, tangents)`` at a section's sites."""
+def _given_directions(func, curve, neighbour, what):
+    """Unit cross directions from ``func(points, tangents)`` at a section's sites, each
+    turned to point from ``curve`` towards ``neighbour`` (the next section inwards)."""
     g, pts, tan = _sites(curve)
     try:
         T = np.asarray(func(pts, tan), dtype=float)
@@ -287,7 +288,9 @@ def _given_directions(func, curve, what):
     n = np.linalg.norm(T, axis=1)
     if np.any(n <= 1e-300):
         raise InputError("%s tangents: a direction is zero" % what)
-    return g, T / n[:, None]
+    T = T / n[:, None]
+    ahead = neighbour.evaluate(g) - pts
+    return g, np.where(np.einsum("ij,ij->i", T, ahead)[:, None] < 0, -T, T)
 
 
 def _end_derivatives(P, s, degree, knots, magnitudes, parameterisation, tangent_method,
@@ -305,11 +308,12 @@ def _end_derivatives(P, s, degree, knots, magnitudes, parameterisation, tangent_
                                   label="column")
     T = np.array(T)
     given = {}
-    for end, func, sec in ((0, start_tangents, sections[0]), (1, end_tangents, sections[-1])):
+    for end, func, sec, nb in ((0, start_tangents, sections[0], sections[1]),
+                               (1, end_tangents, sections[-1], sections[-2])):
         if func is not None:
-            g, dirs = _given_directions(func, sec, "start" if end == 0 else "end")
+            g, dirs = _given_directions(func, sec, nb, "start" if end == 0 else "end")
             given[end] = g
-            T[:, -end] = dirs[good]
+            T[:, -end] = dirs[good] if end == 0 else -dirs[good]
     if good.any():
         Dg, w = stack_end_derivatives(cols[good], s, degree, knots, magnitudes,
                                       parameterisation, tangent_method, "column",
@@ -352,8 +356,8 @@ def skin_sections(sections, *, parameterisation="W1", magnitudes="FO", knots="na
     first).  ``ruled``: degree 1 across.  ``seam``: how closed sections are lined up
     (:func:`aligned_sections`).  ``start_tangents`` / ``end_tangents``:
     ``f(points (M, 3), tangents (M, 3)) -> (M, 3)`` cross directions at points of the
-    first / last section (e.g. tangent to a neighbouring face); their magnitudes come from
-    ``magnitudes``.  Rational sections whose weights differ (arcs of different angles) are
+    first / last section (e.g. tangent to a neighbouring face; either sign: each is turned
+    to point into the surface); their magnitudes come from ``magnitudes``.  Rational sections whose weights differ (arcs of different angles) are
     interpolated in homogeneous coordinates without end derivatives (a warning says so).
     """
     from nurbs_wb.core import knots as _knots

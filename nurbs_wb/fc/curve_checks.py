@@ -1,9 +1,12 @@
 """OCC checks of surfaces built through curves: how far each curve is from the surface.
 
 Points are taken on the curve by OCC (``Part.Edge.discretize`` or ``Part.BSplineCurve``
-evaluation) and projected onto the Part surface by OCC (``GeomAPI_ProjectPointOnSurf`` via
-``Surface.parameter``), so the measure depends on neither our parameterisation nor our
-evaluation (docs/methods.md#surface-sections).
+evaluation) and projected onto the Part surface (docs/methods.md#surface-sections): either
+by OCC alone (``GeomAPI_ProjectPointOnSurf`` via ``Surface.parameter``; slow on large
+surfaces, ~25 ms a point at 118 x 118 poles), or -- when the core surface is given -- from
+the nearest point of a grid of the core surface, polished by Gauss-Newton steps on OCC's
+own evaluation of the Part surface (``value``, ``getDN``).  Either way the distance is
+OCC's; the core only supplies the starting point.
 """
 import numpy as np
 import Part
@@ -12,6 +15,8 @@ from nurbs_wb.fc.convert import curve_to_part, to_array
 
 #: points per curve for the check
 SAMPLES = 60
+#: core grid (per direction) giving the starting points, and Gauss-Newton steps at most
+GRID, ITERATIONS = 61, 30
 
 
 def edge_samples(edge_or_curve, n=SAMPLES):
@@ -25,22 +30,47 @@ def edge_samples(edge_or_curve, n=SAMPLES):
     return to_array([c.value(float(x)) for x in u])
 
 
-def distances_to_surface(surface, points):
-    """Distance of each point to its OCC projection on ``surface`` (a Part surface)."""
+def distances_to_surface(surface, points, core=None):
+    """Distance of each point to its projection on ``surface`` (a Part surface): OCC's
+    projection, or with ``core`` (the core surface ``surface`` was made from) Gauss-Newton
+    on OCC's evaluation from the nearest point of a core grid."""
     from FreeCAD import Vector
-    out = np.empty(len(points))
-    for k, p in enumerate(np.asarray(points, dtype=float)):
-        v = Vector(*p)
-        u, w = surface.parameter(v)
-        out[k] = (surface.value(u, w) - v).Length
+    P = np.asarray(points, dtype=float)
+    out = np.empty(len(P))
+    if core is None:
+        for k, p in enumerate(P):
+            v = Vector(*p)
+            u, w = surface.parameter(v)
+            out[k] = (surface.value(u, w) - v).Length
+        return out
+    (u0, u1), (v0, v1) = core.domain
+    us, vs = np.linspace(u0, u1, GRID), np.linspace(v0, v1, GRID)
+    G = core.evaluate_grid(us, vs).reshape(-1, 3)
+    idx = np.argmin(((P[:, None, :] - G[None, :, :]) ** 2).sum(axis=2), axis=1)
+    for k, p in enumerate(P):
+        u, w = us[idx[k] // GRID], vs[idx[k] % GRID]
+        for _ in range(ITERATIONS):
+            r = np.array(surface.value(u, w)) - p
+            su, sv = np.array(surface.getDN(u, w, 1, 0)), np.array(surface.getDN(u, w, 0, 1))
+            J = np.stack([su, sv], axis=1)
+            try:
+                du, dw = -np.linalg.solve(J.T @ J, J.T @ r)
+            except np.linalg.LinAlgError:
+                break
+            u, w = min(max(u + du, u0), u1), min(max(w + dw, v0), v1)
+            if abs(du) + abs(dw) <= 1e-15 * (u1 - u0 + v1 - v0):
+                break
+        out[k] = np.linalg.norm(np.array(surface.value(u, w)) - p)
     return out
 
 
-def curve_deviations(surface, curves, n=SAMPLES):
-    """Largest distance of each curve (edges, Part or core curves) to ``surface``."""
+def curve_deviations(surface, curves, n=SAMPLES, core=None):
+    """Largest distance of each curve (edges, Part or core curves) to ``surface``
+    (:func:`distances_to_surface`; ``core``: the core surface, for fast projection)."""
     if isinstance(surface, Part.Shape):
         surface = surface.Faces[0].Surface
-    return np.array([distances_to_surface(surface, edge_samples(c, n)).max() for c in curves])
+    return np.array([distances_to_surface(surface, edge_samples(c, n), core).max()
+                     for c in curves])
 
 
 def size_of(curves):

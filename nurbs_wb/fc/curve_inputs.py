@@ -12,6 +12,8 @@ import Part
 from nurbs_wb.core import compatibility as cp
 from nurbs_wb.errors import InputError
 from nurbs_wb.fc.convert import curve_from_part
+from nurbs_wb.fc.links import link_entries
+from nurbs_wb.fc.points import container_shape
 
 #: edges closer than this (relative to the wire's size) are taken as joined
 JOIN_TOLERANCE = 1e-7
@@ -87,8 +89,6 @@ def curves_from_links(links, what="curve"):
     """``[(BSplineCurve, label)]`` from a link list (see the module docstring).
 
     Raises :class:`InputError` naming the object when it has no usable shape."""
-    from nurbs_wb.fc.links import link_entries
-    from nurbs_wb.fc.points import container_shape
     out = []
     for obj, subs in link_entries(links):
         shape = getattr(obj, "Shape", None)

@@ -137,7 +137,7 @@ def edge_from_link(link):
         if len(shape.Edges) != 1:
             raise InputError("%s has %d edges: pick one edge (EdgeN) as adjacent edge"
                              % (obj.Label, len(shape.Edges)))
-        shape = _container_shape(obj, shape)
+        shape = container_shape(obj, shape)
     if shape.ShapeType != "Edge":
         raise InputError("%s.%s is a %s, not an edge" % (obj.Label, subs[0] if subs else "",
                                                          shape.ShapeType))
@@ -242,7 +242,8 @@ def _container(obj, points):
     return apply_placement(pl, points)
 
 
-def _container_shape(obj, shape):
+def container_shape(obj, shape):
+    """``shape`` of ``obj`` moved by the placements of the containers holding ``obj``."""
     pl = _container_placement(obj)
     if pl.isIdentity():
         return shape
@@ -262,7 +263,7 @@ def _sub_shape(obj, sub):
     if shape is None or not isinstance(shape, Part.Shape) or shape.isNull():
         raise InputError("%s has no sub-element %r (the shape changed?): re-select the "
                          "vertices/edges" % (obj.Label, sub))
-    return _container_shape(obj, shape)
+    return container_shape(obj, shape)
 
 
 def _points_from_subelements(obj, subs):

@@ -121,7 +121,7 @@ def comparison_rows(peer=None, peer_name="peer"):
         for label, opts in methods:
             try:
                 (face, surface, record), ms = _timed(lambda: ours(uc, vc, **opts))
-                dev = curve_deviations(face.Surface, check).max() / size
+                dev = curve_deviations(face.Surface, check, core=surface).max() / size
                 rows.append(dict(network=name, method=label, deviation=float(dev),
                                  poles="%d x %d" % surface.n_poles, ms=ms,
                                  crease=_crease(surface, record), error=""))

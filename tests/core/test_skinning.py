@@ -113,14 +113,18 @@ def test_given_start_tangents_are_met_at_the_section_sites():
     normal = np.array([0.0, 0.3, 1.0]) / np.linalg.norm([0.0, 0.3, 1.0])
 
     def start(points, tangents):                 # tangent plane with this normal
-        d = np.cross(tangents, normal)
-        return d * np.sign(d[:, 1:2])            # towards the next sections (+y)
+        return np.cross(tangents, normal)        # either sign: turned into the surface
     S, rec = skin_sections(secs, start_tangents=start, magnitudes="TCL")
     assert rec.cross_derivatives == "start" and _rel(S, rec) < 1e-12
     g = cp.greville(S.degree_v, S.knots_v)
     Su = S.partial(np.zeros(len(g)), g, 1, 0)
     cosines = (Su @ normal) / np.linalg.norm(Su, axis=1)
     assert np.abs(cosines).max() < 1e-12
+    assert np.all(Su[:, 1] > 0)                  # into the surface (the sections go +y)
+    S2, _ = skin_sections(secs, end_tangents=start, magnitudes="TCL")
+    Su = S2.partial(np.ones(len(g)), g, 1, 0)
+    assert np.abs((Su @ normal) / np.linalg.norm(Su, axis=1)).max() < 1e-12
+    assert np.all(Su[:, 1] > 0)                  # still in the direction of travel
 
 
 def test_bad_input_is_refused():

@@ -1,0 +1,76 @@
+"""Neighbouring faces of a section surface: their tangent planes as cross directions, and
+the normal angle measured across the shared section (docs/methods.md#surface-sections).
+"""
+import numpy as np
+from FreeCAD import Vector
+
+from nurbs_wb.errors import InputError
+from nurbs_wb.fc.links import link_entries
+from nurbs_wb.fc.points import container_shape
+
+
+def linked_face(link, what):
+    """The face named by a link ``(obj, ["FaceN"])`` (or the only face of ``obj``), in
+    global coordinates; None for no link."""
+    entries = link_entries(link)
+    if not entries:
+        return None
+    obj, subs = entries[0]
+    if len(entries) > 1 or len(subs) > 1:
+        raise InputError("the %s face: link one face (object + FaceN)" % what)
+    if subs:
+        if not subs[0].startswith("Face"):
+            raise InputError("%s.%s is not a face: link a FaceN as the %s face"
+                             % (obj.Label, subs[0], what))
+        try:
+            face = obj.getSubObject(subs[0])
+        except Exception:
+            face = None
+        if face is None or face.isNull():
+            raise InputError("%s has no %s (the shape changed?): link the %s face again"
+                             % (obj.Label, subs[0], what))
+    else:
+        faces = getattr(getattr(obj, "Shape", None), "Faces", [])
+        if len(faces) != 1:
+            raise InputError("%s has %d faces: link one of them (object + FaceN) as the %s "
+                             "face" % (obj.Label, len(faces), what))
+        face = faces[0]
+    return container_shape(obj, face)
+
+
+def _normals(face, points):
+    out = np.empty((len(points), 3))
+    for k, p in enumerate(points):
+        u, v = face.Surface.parameter(Vector(*p))
+        n = face.normalAt(u, v)
+        out[k] = (n.x, n.y, n.z)
+    return out
+
+
+def cross_tangents(face):
+    """``f(points, tangents) -> directions``: at each point (projected onto ``face`` by OCC)
+    the direction in the face's tangent plane perpendicular to the section's tangent."""
+    def directions(points, tangents):
+        d = np.cross(np.asarray(tangents, float), _normals(face, points))
+        if np.any(np.linalg.norm(d, axis=1) <= 1e-12):
+            raise InputError("the section is perpendicular to the neighbouring face's tangent "
+                             "plane somewhere: it cannot be continued tangentially")
+        return d
+    return directions
+
+
+def normal_angles(face, neighbour, points):
+    """Angle (deg) between the two faces' normals at each point (unsigned: 0 = tangent),
+    from atan2 of the cross and dot products."""
+    a, b = _normals(face, points), _normals(neighbour, points)
+    cross = np.linalg.norm(np.cross(a, b), axis=1)
+    dot = np.abs(np.einsum("ij,ij->i", a, b))
+    return np.degrees(np.arctan2(cross, dot))
+
+
+def is_face_link(value):
+    """True if the link names a face (for commands that sort a selection)."""
+    entries = link_entries(value)
+    return bool(entries) and all(s.startswith("Face") for _, subs in entries for s in subs) \
+        and any(subs for _, subs in entries)
+

@@ -1,0 +1,106 @@
+"""Headless FreeCAD: the network surface object (curves on the Part surface by OCC
+projection, any order/direction, recompute on change, save/reopen, refusals naming the
+curves)."""
+import math
+
+import numpy as np
+import pytest
+
+import FreeCAD
+import Part
+from conftest import assert_valid
+
+from nurbs_wb.errors import NurbsError
+from nurbs_wb.features.network_surface import is_network_surface, make_network_surface
+from nurbs_wb.fc.curve_checks import curve_deviations
+
+V = FreeCAD.Vector
+
+
+def f(x, y):
+    return 2 * math.sin(.3 * x) * math.cos(.25 * y)
+
+
+def _curve(doc, name, pts):
+    c = Part.BSplineCurve()
+    c.interpolate([V(*p) for p in pts])
+    obj = doc.addObject("Part::Feature", name)
+    obj.Shape = c.toShape()
+    return obj
+
+
+def _network(doc, xs=(0, 5, 10), ys=(0, 4, 10)):
+    u = [_curve(doc, "U%d" % i, [(x, y, f(x, y)) for y in
+                                 sorted(set(np.linspace(0, 10, 11)) | set(ys))])
+         for i, x in enumerate(xs)]
+    v = [_curve(doc, "V%d" % j, [(x, y, f(x, y)) for x in
+                                 sorted(set(np.linspace(0, 10, 11)) | set(xs))])
+         for j, y in enumerate(ys)]
+    doc.recompute()
+    return u, v
+
+
+def _relative(obj, curves):
+    edges = [c.Shape.Edges[0] for c in curves]
+    dev = curve_deviations(obj.Shape.Faces[0].Surface, edges)
+    return dev.max() / max(e.BoundBox.DiagonalLength for e in edges)
+
+
+def test_network_curves_lie_on_the_surface_by_occ_projection(doc):
+    u, v = _network(doc)
+    obj = make_network_surface(u, v_curves=v, doc=doc)
+    assert_valid(obj)
+    assert is_network_surface(obj)
+    occ = _relative(obj, u + v)                  # OCC's own projection, independent
+    assert occ < 1e-9 and obj.MaxGap < 1e-9
+    assert obj.CurveRelative == pytest.approx(occ, abs=1e-13)   # the fast check agrees
+
+
+@pytest.mark.parametrize("options", [dict(reparameterisation="linear"),
+                                     dict(parameterisation="CL"), dict(degree=2)])
+def test_network_options(doc, options):
+    u, v = _network(doc)
+    obj = make_network_surface(u, v_curves=v, doc=doc, **options)
+    assert_valid(obj)
+    assert obj.CurveRelative < 1e-9
+
+
+def test_any_order_and_direction(doc):
+    u, v = _network(doc)
+    rev = doc.addObject("Part::Feature", "Rev")
+    rev.Shape = v[1].Shape.Edges[0].reversed()
+    doc.recompute()
+    obj = make_network_surface([u[2], u[0], u[1]], v_curves=[rev, v[2], v[0]], doc=doc)
+    assert obj.isValid() and obj.CurveRelative < 1e-9
+
+
+def test_recompute_follows_a_changed_curve_and_reopens(doc, reopen_recompute):
+    u, v = _network(doc)
+    obj = make_network_surface(u, v_curves=v, doc=doc, reparameterisation="linear")
+    poles = obj.PolesU
+    # the middle u-curve moved up: the v-curves no longer meet it, the object says so
+    u[1].Placement = FreeCAD.Placement(V(0, 0, 0.5), FreeCAD.Rotation())
+    doc.recompute()
+    assert not obj.isValid()
+    # ... and replaced by one through more points of the same surface: the surface follows
+    u[1].Placement = FreeCAD.Placement()
+    c = Part.BSplineCurve()
+    c.interpolate([V(5, y, f(5, y)) for y in sorted(set(np.linspace(0, 10, 21)) | {4.0})])
+    u[1].Shape = c.toShape()
+    doc.recompute()
+    assert obj.isValid() and obj.PolesU != poles and obj.CurveRelative < 1e-9
+    again, = reopen_recompute(doc, obj)
+    assert is_network_surface(again) and again.Reparameterisation == "linear"
+    assert again.CurveRelative < 1e-9
+
+
+def test_curves_that_miss_are_refused_by_name(doc):
+    u, v = _network(doc)
+    v[1].Placement = FreeCAD.Placement(V(0, 0, 0.3), FreeCAD.Rotation())
+    doc.recompute()
+    n = len(doc.Objects)
+    with pytest.raises(NurbsError, match=r"U0 and V1 do not meet: they are 0\.3 apart"):
+        make_network_surface(u, v_curves=v, doc=doc)
+    with pytest.raises(NurbsError, match="at least 2 u-curves"):
+        make_network_surface(u[:1], v_curves=v, doc=doc)
+    assert len(doc.Objects) == n
