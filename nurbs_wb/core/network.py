@@ -463,3 +463,49 @@ def network_deviation(surface, record, samples=64):
     dv = [np.abs(surface.evaluate(np.full(samples, u), w) - c.evaluate(w)).max()
           for c, u in zip(v_curves, record.parameters_u)]
     return np.array(du), np.array(dv)
+
+
+def split_families(curves, tolerance=None, names=None, progress=None):
+    """Split network curves given in one list into u- and v-curves -> ``(u indices, v
+    indices)``: two curves that meet (within ``tolerance``, default :data:`TOLERANCE` of
+    the size) belong to different directions, so the curves are 2-coloured along their
+    meetings (the first curve is a u-curve).  Refuses curves that meet nothing, and two
+    curves of one direction that meet, naming them."""
+    from collections import deque
+    prog = as_progress(progress)
+    n = len(curves)
+    names = names or ["curve %d" % k for k in range(n)]
+    if n < 4:
+        raise InputError("a network needs at least 4 curves (2 in each direction), got %d" % n)
+    size = float(np.ptp(np.vstack([c.poles for c in curves]), axis=0).max())
+    tol = TOLERANCE * size if tolerance is None else float(tolerance)
+    closed = [is_closed(c, max(tol, 1e-12 * size)) for c in curves]
+    meets = [[] for _ in range(n)]
+    for i in range(n):
+        for j in range(i + 1, n):
+            found = closest_points(curves[i], curves[j], (closed[i], closed[j]))
+            if found and found[0].gap <= tol:
+                meets[i].append(j)
+                meets[j].append(i)
+        prog.update((i + 1) / n, "sorting the curves into two directions")
+    for k in range(n):
+        if not meets[k]:
+            raise InputError("%s meets no other curve (tolerance %.3g): every curve must cross "
+                             "the curves of the other direction" % (names[k], tol))
+    side = [None] * n
+    for start in range(n):
+        if side[start] is not None:
+            continue
+        side[start] = 0
+        queue = deque([start])
+        while queue:
+            a = queue.popleft()
+            for b in meets[a]:
+                if side[b] is None:
+                    side[b] = 1 - side[a]
+                    queue.append(b)
+                elif side[b] == side[a]:
+                    raise InputError("%s and %s meet, but they would both run in one direction "
+                                     "(three curves meeting each other); select the u- and "
+                                     "v-curves separately" % (names[a], names[b]))
+    return [k for k in range(n) if side[k] == 0], [k for k in range(n) if side[k] == 1]

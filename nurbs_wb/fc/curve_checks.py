@@ -5,7 +5,8 @@ evaluation) and projected onto the Part surface (docs/methods.md#surface-section
 by OCC alone (``GeomAPI_ProjectPointOnSurf`` via ``Surface.parameter``; slow on large
 surfaces, ~25 ms a point at 118 x 118 poles), or -- when the core surface is given -- from
 the nearest point of a grid of the core surface, polished by Gauss-Newton steps on OCC's
-own evaluation of the Part surface (``value``, ``getDN``).  Either way the distance is
+own evaluation of the Part surface (``value``, ``getDN``; wrapping round a closed
+direction).  Either way the distance is
 OCC's; the core only supplies the starting point.
 """
 import numpy as np
@@ -45,8 +46,14 @@ def distances_to_surface(surface, points, core=None):
         return out
     (u0, u1), (v0, v1) = core.domain
     us, vs = np.linspace(u0, u1, GRID), np.linspace(v0, v1, GRID)
-    G = core.evaluate_grid(us, vs).reshape(-1, 3)
+    G3 = core.evaluate_grid(us, vs)
+    tol = 1e-9 * max(np.ptp(G3.reshape(-1, 3), axis=0).max(), 1e-300)
+    closed = (np.abs(G3[0] - G3[-1]).max() <= tol, np.abs(G3[:, 0] - G3[:, -1]).max() <= tol)
+    G = G3.reshape(-1, 3)
     idx = np.argmin(((P[:, None, :] - G[None, :, :]) ** 2).sum(axis=2), axis=1)
+
+    def into(x, lo, hi, wrap):
+        return lo + np.mod(x - lo, hi - lo) if wrap else min(max(x, lo), hi)
     for k, p in enumerate(P):
         u, w = us[idx[k] // GRID], vs[idx[k] % GRID]
         for _ in range(ITERATIONS):
@@ -57,7 +64,7 @@ def distances_to_surface(surface, points, core=None):
                 du, dw = -np.linalg.solve(J.T @ J, J.T @ r)
             except np.linalg.LinAlgError:
                 break
-            u, w = min(max(u + du, u0), u1), min(max(w + dw, v0), v1)
+            u, w = into(u + du, u0, u1, closed[0]), into(w + dw, v0, v1, closed[1])
             if abs(du) + abs(dw) <= 1e-15 * (u1 - u0 + v1 - v0):
                 break
         out[k] = np.linalg.norm(np.array(surface.value(u, w)) - p)

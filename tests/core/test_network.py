@@ -132,3 +132,17 @@ def test_cancel_stops_the_build():
     with pytest.raises(Cancelled):
         network_surface(*grid_network(f, [0, 5, 10], [0, 5, 10]),
                         progress=Progress(cancelled=lambda: True))
+
+
+def test_one_list_is_split_into_the_two_directions():
+    from nurbs_wb.core.network import split_families
+    u, v = grid_network(f, [0, 5, 10], [0, 5, 10])
+    mixed = [v[1], u[0], u[2], v[0], u[1], v[2]]
+    a, b = split_families(mixed)
+    assert sorted(a) == [0, 3, 5] and sorted(b) == [1, 2, 4]
+    lonely = interpolate_curve([(20, 0, 0), (21, 1, 0), (22, 0, 1)])[0]
+    with pytest.raises(InputError, match="curve 6 meets no other curve"):
+        split_families(mixed + [lonely])
+    diagonal = interpolate_curve([(0, 0, f(0, 0)), (5, 5, f(5, 5)), (10, 10, f(10, 10))])[0]
+    with pytest.raises(InputError, match="would both run in one direction"):
+        split_families(mixed + [diagonal])

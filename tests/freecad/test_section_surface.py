@@ -77,7 +77,9 @@ def test_rational_sketch_circles_with_seams_and_a_solid(doc):
     assert obj.ReseamedSections == [1, 2]
     loft = Part.makeLoft([s.Shape.Wires[0] for s in sk], True, False, False)
     assert obj.Shape.Volume == pytest.approx(loft.Volume, rel=0.02)
-    assert _relative(obj, sk) < 1e-9
+    occ = _relative(obj, sk)                       # OCC's own projection
+    assert occ < 1e-9
+    assert obj.SectionRelative == pytest.approx(occ, abs=1e-13)   # the fast check agrees
 
 
 def test_closed_across_makes_a_ring_solid(doc):

@@ -1,0 +1,80 @@
+"""Task panels of the section and network surfaces: the methods with a live preview and a
+report of the OCC checks (sections' / curves' distance to the surface, normal angles to
+the neighbouring faces, gaps, reparameterised curves), or the error of an invalid build."""
+from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
+
+
+def _numbers(values, fmt="%.4g"):
+    return ", ".join(fmt % x for x in values)
+
+
+def section_summary(obj):
+    """Plain-text report of a section surface's last build."""
+    lines = ["Sections: %d   poles %d x %d (degree across %d)"
+             % (len(obj.Parameters) - (1 if obj.Closed else 0), obj.PolesU, obj.PolesV,
+                obj.DegreeUsed),
+             "Parameters: %s" % _numbers(obj.Parameters),
+             "Sections to surface (OCC): max %.3g (relative %.3g)"
+             % (obj.SectionDeviation, obj.SectionRelative)]
+    for label, angle in (("start", obj.StartAngle), ("end", obj.EndAngle)):
+        if angle >= 0:
+            lines.append("Normal angle to the %s face: max %.3g deg" % (label, angle))
+    if len(obj.ReversedSections):
+        lines.append("Turned round: sections %s" % _numbers(obj.ReversedSections, "%d"))
+    if len(obj.ReseamedSections):
+        lines.append("Seam moved: sections %s" % _numbers(obj.ReseamedSections, "%d"))
+    return summary_with_status(obj, lines, "surface")
+
+
+def network_summary(obj):
+    """Plain-text report of a network surface's last build."""
+    lines = ["Curves: %d u x %d v   poles %d x %d"
+             % (len(obj.ParametersV), len(obj.ParametersU), obj.PolesU, obj.PolesV),
+             "Crossings along u: %s" % _numbers(obj.ParametersU),
+             "Crossings along v: %s" % _numbers(obj.ParametersV),
+             "Largest gap between crossing curves: %.3g" % obj.MaxGap,
+             "Curves to surface (OCC): max %.3g (relative %.3g)"
+             % (obj.CurveDeviation, obj.CurveRelative),
+             "Curves moved to the common parameters: %d (%s)"
+             % (obj.Reparameterised, obj.Reparameterisation)]
+    return summary_with_status(obj, lines, "surface")
+
+
+class SectionSurfaceTaskPanel(ObjectTaskPanel):
+    """Panel of :class:`~nurbs_wb.features.section_surface.SectionSurface` objects."""
+
+    title, subject = "Section surface", "section surface"
+    COMBOS = (("Parameterisation", "Parameterisation across"), ("Magnitudes", "Magnitudes"),
+              ("Knots", "Knots"), ("TangentMethod", "Tangent estimate"),
+              ("Seam", "Closed sections' seams"))
+    SPINS = (("Degree", "Degree across", 1, 25),)
+    CHECKS = (("Constrained", "End derivatives across the sections"),
+              ("Closed", "Closed (last section joins the first)"), ("Ruled", "Ruled"),
+              ("Solid", "Solid"))
+    OVERLAY = ("Show control net", ("ShowControlNet",))
+    INFO_HEIGHT = 160
+
+    def __init__(self, obj, new=False, via_edit=False):
+        super().__init__(obj, new, via_edit)
+        self.build_form()
+
+    def summary(self):
+        return section_summary(self.obj)
+
+
+class NetworkSurfaceTaskPanel(ObjectTaskPanel):
+    """Panel of :class:`~nurbs_wb.features.network_surface.NetworkSurface` objects."""
+
+    title, subject = "Network surface", "network surface"
+    COMBOS = (("Parameterisation", "Crossing parameters"),
+              ("Reparameterisation", "Moving curves to them"), ("Knots", "Knots"))
+    SPINS = (("Degree", "Degree across the curves", 1, 25),)
+    OVERLAY = ("Show control net", ("ShowControlNet",))
+    INFO_HEIGHT = 160
+
+    def __init__(self, obj, new=False, via_edit=False):
+        super().__init__(obj, new, via_edit)
+        self.build_form()
+
+    def summary(self):
+        return network_summary(self.obj)
