@@ -17,6 +17,7 @@ DEMO_PARTS = (
     "nurbs_wb.demos.spacing",
     "nurbs_wb.demos.quality",
     "nurbs_wb.demos.surfaces",
+    "nurbs_wb.demos.curve_surfaces",
     "nurbs_wb.demos.fill",
     "nurbs_wb.demos.teaching",
 )

@@ -12,6 +12,8 @@ Modules:
   type.
 * ``bspline_surface`` -- the tensor-product ``BSplineSurface`` value type and its basis
   matrices.
+* ``compatibility`` -- exact compatibility of B-splines: knot refinement, degree elevation,
+  clamping, pieces, seams, joins, common knot vectors.
 * ``conics`` -- conics as rational quadratic segments, exact circles, arcs and ellipses.
 * ``continuity`` -- C0/C1/C2/G1/G2 and Kahmann joins of Bézier patches, and continuity
   measured along shared edges.
@@ -19,9 +21,12 @@ Modules:
   B-splines, circles, dense point strings).
 * ``gcs`` -- the generalised Cornu spiral as a curve source, and its B-spline approximation.
 * ``interpolate`` -- global curve interpolation, open and periodic: ``interpolate_curve``.
+* ``intersections`` -- closest points between curves and between a curve and a point.
 * ``knots`` -- knot vectors for interpolation (natural, averaged, uniform, periodic) and the
   Schoenberg-Whitney check.
 * ``magnitudes`` -- end-derivative magnitudes (TCL, TAL, FSimp, Own, FO, Custom).
+* ``network`` -- curve-network (Gordon) surfaces: crossings, order, common parameters,
+  the Boolean sum: ``network_surface``.
 * ``nsided`` -- N-sided G1 fills with N bicubic Bézier patches, and the G2 diagnostic.
 * ``parameterisation`` -- data parameterisations (ES ... W2c, CO, Custom), vectorised over
   segments.
@@ -29,6 +34,8 @@ Modules:
   for a tolerance.
 * ``progress`` -- progress reports and cancellation for long computations.
 * ``quality`` -- positional and curvature errors against a true curve, deviation helpers.
+* ``reparameterise`` -- exact reparameterisation of a curve by a monotone C1 quadratic map.
+* ``skinning`` -- section surfaces through ordered section curves: ``skin_sections``.
 * ``spacing`` -- spacing of data points on a curve source (distance ... CPD, ICPD).
 * ``surface_interpolate`` -- tensor-product interpolation of point grids:
   ``interpolate_surface``.

@@ -3,6 +3,8 @@ lines``.
 
 Modules:
 
+* ``curve_surfaces`` -- a section surface through wing profiles (a solid) and a network surface
+  through a car-hood-like curve network.
 * ``curves`` -- interpolated curves from a sample sketch and sample files, several methods side
   by side.
 * ``fill`` -- N-sided G1 fills of 3-, 5- and 7-sided holes.

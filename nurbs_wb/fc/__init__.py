@@ -10,6 +10,10 @@ Modules:
   arrays.
 * ``crosscheck`` -- OCC's own interpolants (``occ_interpolant``, curves and grids) and the
   ``CrossCheckRecord`` of a comparison with them.
+* ``curve_checks`` -- OCC checks of surfaces through curves: each curve's distance to the
+  surface.
+* ``curve_inputs`` -- curves (exact B-splines, wires joined) read from sketches, wires and
+  edges.
 * ``curves`` -- interpolated ``Part.BSplineCurve`` from vectors, and the cross-check against
   OCC's interpolant.
 * ``edge_analysis`` -- positional and curvature errors of an edge against a reference edge or
@@ -19,9 +23,12 @@ Modules:
   one loop.
 * ``links`` -- the one normaliser of links ``obj`` / ``(obj, subs)`` / lists of them into the
   forms the properties and readers take.
+* ``neighbour_faces`` -- neighbouring faces: tangent planes as cross directions, normal
+  angles.
 * ``points`` -- data points and end tangents read from sketches, shapes, Points objects and
   Draft wires (global coordinates).
 * ``surface_crosscheck`` -- an interpolated surface against OCC's grid interpolant.
+* ``surface_shapes`` -- faces and solids of surfaces through curves.
 * ``surface_sources`` -- point grids from CSV grid files, rows of sketches/wires/edges and
   Points objects.
 """

@@ -18,7 +18,10 @@ Modules:
   objects, wires or a file.
 * ``interpolated_surface`` -- the interpolated surface through a point grid, with twist
   control.
+* ``network_surface`` -- the curve-network (Gordon) surface through u- and v-curves.
 * ``nsided_fill`` -- the N-sided G1 fill of a hole bounded by edges.
 * ``nurbs_curve`` -- NURBS curves from poles/weights/knots, conics and exact circles.
+* ``section_surface`` -- the section surface (skinning) through ordered sections, with
+  Loft's options and neighbouring faces.
 * ``resampled_curve`` -- points spaced on an edge, interpolated, with their errors.
 """

@@ -6,6 +6,7 @@ Modules:
 * ``command_base`` -- what the commands share: the selection as links, errors, file dialogs,
   one undo step.
 * ``curve_commands`` -- *Interpolate curve* and *Show data parameters*.
+* ``curve_surface_taskpanels`` -- task panels of the section and network surfaces.
 * ``curve_taskpanel`` -- task panel of the interpolated curve.
 * ``demo_views`` -- screenshots of the demo document for the report (a GUI test module).
 * ``fill_commands`` -- *N-sided fill*.
@@ -13,7 +14,7 @@ Modules:
 * ``quality_commands`` -- *Toggle curvature comb* and *Analyse curve*.
 * ``spacing_commands`` -- *Cornu spiral (GCS)* and *Resample curve*.
 * ``spacing_taskpanel`` -- task panel of the resampled curve.
-* ``surface_commands`` -- *Interpolate surface*.
+* ``surface_commands`` -- *Interpolate surface*, *Section surface*, *Network surface*.
 * ``surface_taskpanel`` -- task panel of the interpolated surface.
 * ``taskpanel_base`` -- the one-object task panel: live preview, summary, OK/Cancel as one
   undo step.
@@ -21,6 +22,7 @@ Modules:
   conics, circle, least squares, .bpt import, the teapot.
 * ``vp_base`` -- what the view providers share: icon, no saved state, editing, Coin overlays.
 * ``vp_curvature_comb`` -- view provider drawing the curvature comb.
+* ``vp_curve_surfaces`` -- view providers of the section and network surfaces (control net).
 * ``vp_interpolated_curve`` -- view provider of the interpolated curve (control polygon, data
   points).
 * ``vp_interpolated_surface`` -- view provider of the interpolated surface (control net, data

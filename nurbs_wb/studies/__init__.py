@@ -11,6 +11,13 @@ Modules:
   FreeCAD's Surface Filling.
 * ``course_demos`` -- the course report's demonstrations (conics, circle, Runge, local
   control, de Casteljau, least squares).
+* ``freecad_env`` -- FreeCAD for the studies that need it.
+* ``network_surfaces`` -- network surfaces measured (curve deviation, poles, time, creases),
+  with an optional peer Gordon surface.
 * ``report`` -- writes ``index.html`` from every study's ``report_section``.
+* ``section_surfaces`` -- section surfaces side by side with Part Loft and Surface
+  Sections.
 * ``screenshots`` -- report section with the screenshots of the demo document.
+* ``surface_cases`` -- test data: a wing-like section set and network, a car-hood-like
+  network, height-field grids.
 """
