@@ -23,7 +23,7 @@ docs/methods.md#surface-network.  ``u_curves`` run in the surface's u direction 
    a closed direction) and the same knots, so that every network curve lies on ``S``.
 """
 from dataclasses import dataclass, field
-from typing import List, Optional
+from typing import List
 
 import numpy as np
 
@@ -67,6 +67,7 @@ class NetworkSurfaceRecord:
     speed_jump: float                   # largest ratio of parameter speeds across a crossing
     gaps: np.ndarray                    # (m, n) distances between the crossing curves
     tolerance: float
+    face_angles: np.ndarray = None      # v-curves' angle to the start/end face planes (-1: none)
     u_curves: list = field(default_factory=list)   # the sorted curves on the common
     v_curves: list = field(default_factory=list)   # parameters (before compatibility)
     warnings: List[str] = field(default_factory=list)
@@ -262,6 +263,63 @@ def _reparameterised(curves, own, common, closed, method):
     return out, flags, jump
 
 
+# -- cross derivatives along the first / last u-curve ---------------------------------------
+def _boundary_fields(U_k, V_k, uj, closed_u, tangent_funcs, warnings):
+    """Cross derivatives ``S_v`` along the first and last u-curve -> ``(poles (2, nu, 3),
+    values at the crossings (2, n, 3), angles (2,) deg)``.
+
+    Each field is a spline of the u-curves' space: at the crossing ``u_j`` it is the
+    v-curve's own derivative ``D_j'`` there (so that ``P_u`` and ``T`` cancel and the
+    Boolean sum keeps it); at the other Greville abscissae it is the linear interpolation of
+    those derivatives, projected onto the neighbouring face's tangent plane when one is
+    given (``tangent_funcs``: ``f(points, tangents) -> in-plane directions``, None for no
+    face).  The values at the sites become poles by collocation.  ``angles``: how far the
+    v-curves leave the faces' tangent planes at the crossings (0 where no face).
+    """
+    from nurbs_wb.core.banded import BandedSystem, collocation_rows
+    c0 = U_k[0]
+    p, K = c0.degree, c0.knots
+    g = cp.greville(p, K)
+    at = np.array([int(np.argmin(np.abs(g - u))) for u in uj[:len(V_k)]])
+    if len(set(at.tolist())) < len(at):
+        raise InputError("two crossings share one site of the u-curves' space; use fewer "
+                         "v-curves or the linear reparameterisation")
+    g = g.copy()
+    g[at] = uj[:len(V_k)]
+    if np.any(np.diff(g) <= 0):
+        raise InputError("the crossings do not fit the u-curves' knots (sites out of order)")
+    first, coeffs = collocation_rows(p, K, g)
+    system = BandedSystem(first, coeffs, "cross-derivative system")
+    fields, crossing, angles = [], [], []
+    for end, (curve, func) in enumerate(((U_k[0], tangent_funcs[0]),
+                                         (U_k[-1], tangent_funcs[1]))):
+        D = np.array([c.derivative(float(end)) for c in V_k])               # (n, 3)
+        knots_u = np.asarray(uj, float)
+        Dl = np.vstack([D, D[:1]]) if closed_u else D
+        values = np.stack([np.interp(g, knots_u[:len(Dl)], Dl[:, k]) for k in range(3)], 1)
+        worst = 0.0
+        if func is not None:
+            d = curve.derivatives(g, 1)
+            plane = np.asarray(func(d[:, 0], d[:, 1]), float)
+            normal = _unit(np.cross(d[:, 1], plane))
+            values -= np.einsum("ij,ij->i", values, normal)[:, None] * normal
+            nj = normal[at]
+            off = np.abs(np.einsum("ij,ij->i", D, nj))
+            along = np.linalg.norm(D - off[:, None] * nj, axis=1)
+            ang = np.degrees(np.arctan2(off, along))
+            worst = float(ang.max())
+            if worst > 1e-6:
+                j = int(np.argmax(ang))
+                warnings.append("v-curve %d leaves the %s face at %.3g deg from its tangent "
+                                "plane: the surface follows the curve there"
+                                % (j, "start" if end == 0 else "end", ang[j]))
+        values[at] = D
+        fields.append(system.solve(values))
+        crossing.append(D)
+        angles.append(worst)
+    return np.array(fields), np.array(crossing), np.array(angles)
+
+
 # -- 5. the Boolean sum --------------------------------------------------------------------
 def _surface_rows_elevated(degree, knots, P, axis, target):
     """Elevate a pole grid along ``axis`` to degree ``target``."""
@@ -324,7 +382,7 @@ def boolean_sum(parts):
 
 def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natural",
                     degree=3, reparameterisation="smooth", tolerance=None, parameters=None,
-                    names=None, progress=None):
+                    boundary_tangents=None, names=None, progress=None):
     """Gordon surface through a curve network -> ``(BSplineSurface, NetworkSurfaceRecord)``.
 
     ``u_curves``, ``v_curves``: lists of polynomial :class:`BSplineCurve` (any order and
@@ -335,6 +393,11 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
     ``knots``, ``degree``: of the interpolation across the curves (unconstrained; the
     degree is lowered to the number of curves less one).  ``tolerance``: largest gap
     between crossing curves (default :data:`TOLERANCE` of the network's size).
+    ``boundary_tangents``: ``{u-curve index (input order): f(points, tangents) ->
+    directions}`` in the tangent plane of a neighbouring face along that u-curve, which must
+    be the first or the last one across v (:func:`_boundary_fields`); the surface then has,
+    along it, the cross derivatives the v-curves give at the crossings, projected onto the
+    plane in between.
     ``names``: ``(u names, v names)`` for the messages.
     """
     from nurbs_wb.core import knots as _knots
@@ -415,14 +478,35 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
     warnings = []
     du = min(int(degree), n - 1)
     dv = min(int(degree), m - 1)
+    faces = dict(boundary_tangents or {})
+    if faces:
+        if closed_v:
+            raise InputError("start/end faces need open v-curves (the u-curves at both ends "
+                             "are the boundaries they meet)")
+        dv = min(int(degree), m + 1)
+        if dv < 2:
+            raise InputError("start/end faces need a degree of at least 2 across the u-curves")
     for d, k, what in ((du, n, "v-curves"), (dv, m, "u-curves")):
         if d < int(degree):
             warnings.append("%d %s: the degree across them is %d instead of %d"
                             % (k, what, d, int(degree)))
     prog.update(0.8, "building the Boolean sum")
+    fields = crossing = None
+    angles = np.full(2, -1.0)
+    if faces:
+        ends = {int(u_order[0]): 0, int(u_order[-1]): 1}
+        funcs = [None, None]
+        for k, func in faces.items():
+            if k not in ends:
+                raise InputError("a neighbouring face is given along %s, which is not a "
+                                 "boundary of the network (the first or last u-curve across "
+                                 "v: %s, %s)" % (un[k], un[u_order[0]], un[u_order[-1]]))
+            funcs[ends[k]] = func
+        fields, crossing, angles = _boundary_fields(U_k, V_k, uj, closed_u, funcs, warnings)
+        angles = np.where([f is None for f in funcs], -1.0, angles)
     # P_v: the u-curves interpolated across v  (poles [v, u] -> [u, v])
     Pu_rows = np.array([c.poles for c in U_k])                          # (m, nu, 3)
-    dv_, Vs, X = interpolate_across(Pu_rows, vi, dv, knots, closed_v)
+    dv_, Vs, X = interpolate_across(Pu_rows, vi, dv, knots, closed_v, end_derivatives=fields)
     Pv_part = (1.0, pu_c, dv_, Ku, Vs, np.swapaxes(X, 0, 1))
     # P_u: the v-curves interpolated across u (poles [u, v])
     Pv_rows = np.array([c.poles for c in V_k])                          # (n, nv, 3)
@@ -430,7 +514,12 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
     Pu_part = (1.0, du_, pv_c, Us, Kv, Y)
     # T: the crossing points, tensor product of the same two operators
     _, _, Z1 = interpolate_across(np.swapaxes(Q, 0, 1), uj, du, knots, closed_u)  # (nup, m, 3)
-    _, _, Z2 = interpolate_across(np.swapaxes(Z1, 0, 1), vi, dv, knots, closed_v)  # (nvp, nup, 3)
+    Zd = None
+    if crossing is not None:       # the derivative data of T: the fields at the crossings
+        Zd = interpolate_across(np.swapaxes(crossing, 0, 1), uj, du, knots, closed_u)[2]
+        Zd = np.swapaxes(Zd, 0, 1)                                       # (2, nup, 3)
+    _, _, Z2 = interpolate_across(np.swapaxes(Z1, 0, 1), vi, dv, knots, closed_v,
+                                  end_derivatives=Zd)                    # (nvp, nup, 3)
     T_part = (-1.0, du_, dv_, Us, Vs, np.swapaxes(Z2, 0, 1))
     surface = boolean_sum([Pv_part, Pu_part, T_part])
     prog.done("network surface built")
@@ -448,7 +537,8 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
         n_poles=surface.n_poles, closed=(closed_u, closed_v), u_order=list(map(int, u_order)),
         v_order=list(map(int, v_order)), u_reversed=u_flips, v_reversed=v_flips,
         u_reparameterised=u_rep, v_reparameterised=v_rep, speed_jump=max(jump_u, jump_v),
-        gaps=gaps, tolerance=tol, u_curves=U_r, v_curves=V_r, warnings=warnings)
+        gaps=gaps, tolerance=tol, face_angles=angles, u_curves=U_r, v_curves=V_r,
+        warnings=warnings)
 
 
 def network_deviation(surface, record, samples=64):

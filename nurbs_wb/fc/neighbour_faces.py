@@ -68,9 +68,13 @@ def normal_angles(face, neighbour, points):
     return np.degrees(np.arctan2(cross, dot))
 
 
-def is_face_link(value):
-    """True if the link names a face (for commands that sort a selection)."""
-    entries = link_entries(value)
-    return bool(entries) and all(s.startswith("Face") for _, subs in entries for s in subs) \
-        and any(subs for _, subs in entries)
-
+def face_along(face, curves, names, samples=7):
+    """Index of the curve (core curves) that lies on ``face``'s boundary region: the one
+    whose points are nearest to it; refused if none is within 1e-6 of the face's size."""
+    from nurbs_wb.fc.curve_checks import distances_to_surface, edge_samples
+    gaps = [distances_to_surface(face.Surface, edge_samples(c, samples)).max() for c in curves]
+    k = int(np.argmin(gaps))
+    if gaps[k] > 1e-6 * face.BoundBox.DiagonalLength:
+        raise InputError("the boundary face is %.3g away from the nearest u-curve (%s): link a "
+                         "face that has a u-curve on its edge" % (gaps[k], names[k]))
+    return k

@@ -19,12 +19,16 @@ from nurbs_wb.core.network import CURVES, REPARAMETERISATIONS, network_surface
 from nurbs_wb.core.parameterisation import PARAMETERISATIONS
 from nurbs_wb.errors import InputError
 from nurbs_wb.features.base import FeatureProxy, factory, has_proxy_type
-from nurbs_wb.fc.curve_checks import curve_deviations, size_of
+from nurbs_wb.fc.curve_checks import curve_deviations, edge_samples, size_of
 from nurbs_wb.fc.curve_inputs import curves_from_links
-from nurbs_wb.fc.links import link_sub_list
+from nurbs_wb.fc.links import link_entries, link_sub_list
+from nurbs_wb.fc.neighbour_faces import (cross_tangents, face_along, linked_face,
+                                         normal_angles)
 from nurbs_wb.fc.surface_shapes import surface_face
 
 TYPE = "NurbsWB::NetworkSurface"
+#: points along a boundary u-curve at which the normal angle to its face is measured
+ANGLE_SAMPLES = 41
 NETWORK_PARAMETERISATIONS = (CURVES,) + tuple(PARAMETERISATIONS)
 
 PROPERTIES = (
@@ -32,6 +36,9 @@ PROPERTIES = (
      "Curves of one direction (profiles): sketches, wires or edges, any order"),
     ("App::PropertyLinkSubList", "VCurves", "Source",
      "Curves of the other direction (guides), each crossing every u-curve once"),
+    ("App::PropertyLinkSubList", "BoundaryFaces", "Source",
+     "Optional faces (FaceN) along the first and/or last u-curve: the surface meets them "
+     "tangentially (the v-curves must leave them tangentially too)"),
     ("App::PropertyEnumeration", "Parameterisation", "Network",
      "Crossing parameters: curves = the curves' own, averaged (nothing moved if they "
      "agree); or a parameterisation of the crossing points along each curve, averaged; "
@@ -59,12 +66,14 @@ PROPERTIES = (
      "Largest distance from the network curves to the surface (OCC projection, 60 points)"),
     ("App::PropertyFloat", "CurveRelative", "Results",
      "CurveDeviation divided by the network's size"),
+    ("App::PropertyFloatList", "FaceAngles", "Results",
+     "Largest normal angle to each boundary face along its u-curve (deg, OCC)"),
     ("App::PropertyInteger", "Reparameterised", "Results",
      "Curves moved to the common crossing parameters"),
     ("App::PropertyStringList", "Warnings", "Results", "Warnings of the last build"),
 )
 OUTPUTS = ("ParametersU", "ParametersV", "KnotsU", "KnotsV", "PolesU", "PolesV", "MaxGap",
-           "CurveDeviation", "CurveRelative", "Reparameterised", "Warnings")
+           "CurveDeviation", "CurveRelative", "FaceAngles", "Reparameterised", "Warnings")
 DEFAULTS = dict(Parameterisation=CURVES, Reparameterisation="smooth", Knots="natural",
                 Degree=(3, 1, 25, 1), Tolerance=0.0)
 ENUMERATIONS = {"Parameterisation": NETWORK_PARAMETERISATIONS,
@@ -73,12 +82,25 @@ KEYWORDS = {"parameterisation": "Parameterisation", "reparameterisation": "Repar
             "knots": "Knots", "degree": "Degree", "tolerance": "Tolerance"}
 
 
+def boundary_faces(links, u_curves, names):
+    """``[(u-curve index, face)]`` of the linked boundary faces (each along the u-curve it
+    touches)."""
+    out = []
+    for obj, subs in link_entries(links):
+        for sub in subs or [""]:
+            face = linked_face((obj, [sub] if sub else []), "boundary")
+            out.append((face_along(face, u_curves, names), face))
+    if len({k for k, _ in out}) < len(out):
+        raise InputError("two boundary faces lie along one u-curve; link one face per boundary")
+    return out
+
+
 class NetworkResult:
     """Everything one recompute produces (assigned in one go)."""
 
-    def __init__(self, shape, surface, record, deviation, relative):
+    def __init__(self, shape, surface, record, deviation, relative, face_angles):
         self.shape, self.surface, self.record = shape, surface, record
-        self.deviation, self.relative = deviation, relative
+        self.deviation, self.relative, self.face_angles = deviation, relative, face_angles
 
 
 def method_keywords(obj):
@@ -106,12 +128,16 @@ def build_network_surface(obj):
         raise InputError("a network surface needs at least 2 u-curves and 2 v-curves (got %d "
                          "and %d): link them in UCurves and VCurves" % (len(u), len(v)))
     curves = [c for c, _ in u + v]
-    surface, record = network_surface([c for c, _ in u], [c for c, _ in v],
-                                      names=([n for _, n in u], [n for _, n in v]),
-                                      **method_keywords(obj))
+    faces = boundary_faces(obj.BoundaryFaces, [c for c, _ in u], [n for _, n in u])
+    surface, record = network_surface(
+        [c for c, _ in u], [c for c, _ in v], names=([n for _, n in u], [n for _, n in v]),
+        boundary_tangents={k: cross_tangents(f) for k, f in faces}, **method_keywords(obj))
     part, face = surface_face(surface)
     dev = float(curve_deviations(part, curves, core=surface).max())
-    return NetworkResult(face, surface, record, dev, dev / max(size_of(curves), 1e-300))
+    angles = [float(normal_angles(face, f, edge_samples(u[k][0], ANGLE_SAMPLES)).max())
+              for k, f in faces]
+    return NetworkResult(face, surface, record, dev, dev / max(size_of(curves), 1e-300),
+                         angles)
 
 
 def assign_network_surface(obj, r):
@@ -124,6 +150,7 @@ def assign_network_surface(obj, r):
     obj.PolesU, obj.PolesV = (int(n) for n in r.surface.n_poles)
     obj.MaxGap = rec.max_gap
     obj.CurveDeviation, obj.CurveRelative = r.deviation, r.relative
+    obj.FaceAngles = r.face_angles
     obj.Reparameterised = int(sum(rec.u_reparameterised) + sum(rec.v_reparameterised))
     obj.Warnings = [str(w) for w in rec.warnings]
 
@@ -147,10 +174,11 @@ class NetworkSurface(FeatureProxy):
 
 @factory()
 def make_network_surface(source=None, *, doc=None, name="NetworkSurface", v_curves=None,
-                         **options):
+                         boundary_faces=None, **options):
     """Create a network surface; returns it, built and valid.
 
-    ``source``: the u-curves (sketches, wires or edges), ``v_curves``: the v-curves;
+    ``source``: the u-curves (sketches, wires or edges), ``v_curves``: the v-curves,
+    ``boundary_faces``: faces along the first/last u-curve to meet tangentially;
     ``options``: core keywords of :func:`~nurbs_wb.core.network.network_surface`
     (``parameterisation``, ``reparameterisation``, ``knots``, ``degree``, ``tolerance``,
     ``parameters``) or property names.  On bad input a ``NurbsError`` is raised and no
@@ -158,6 +186,7 @@ def make_network_surface(source=None, *, doc=None, name="NetworkSurface", v_curv
     def inputs(obj):
         obj.UCurves = link_sub_list(source)
         obj.VCurves = link_sub_list(v_curves)
+        obj.BoundaryFaces = link_sub_list(boundary_faces)
     return NetworkSurface.create(doc, name, inputs, options)
 
 

@@ -102,7 +102,8 @@ class NetworkSurfaceCommand(Command):
     menu = "Network surface"
     tip = ("Surface through a network of curves (sketches, wires, edges; any order and "
            "direction): the curves are split into two directions by where they cross, and "
-           "every curve lies on the surface exactly (Gordon's Boolean sum)")
+           "every curve lies on the surface exactly (Gordon's Boolean sum). Optional: select "
+           "faces (FaceN) along a boundary curve to meet them tangentially")
     needs_selection = True
 
     def Activated(self):
@@ -112,15 +113,16 @@ class NetworkSurfaceCommand(Command):
         from nurbs_wb.gui.curve_surface_taskpanels import NetworkSurfaceTaskPanel
         doc = FreeCAD.ActiveDocument
         try:
-            links = [(o, s) for o, subs in selection_links(("Edge",))
-                     for s in (subs if subs else [""])]
+            picked, faces = curves_and_faces()
+            links = [(o, s) for o, subs in picked for s in (subs if subs else [""])]
             curves = curves_from_links(links, "curve")
             u, v = split_families([c for c, _ in curves], names=[n for _, n in curves])
         except NurbsError as exc:
             report_error(str(exc), self.menu)
             return None
         obj = create_in_transaction(doc, self.menu, lambda: make_network_surface(
-            [links[k] for k in u], v_curves=[links[k] for k in v], doc=doc))
+            [links[k] for k in u], v_curves=[links[k] for k in v], boundary_faces=faces,
+            doc=doc))
         if obj is not None:
             edit_new_object(doc, obj, NetworkSurfaceTaskPanel)
         return obj

@@ -9,6 +9,7 @@ Modules:
 * ``chapter6`` -- Chapter 6: twist methods on four primitives in six configurations.
 * ``chapter7`` -- Chapter 7: the G1 algorithm on lifted N-gons, and fills compared with
   FreeCAD's Surface Filling.
+* ``comparison`` -- timing and tables shared by the side-by-side comparison studies.
 * ``course_demos`` -- the course report's demonstrations (conics, circle, Runge, local
   control, de Casteljau, least squares).
 * ``freecad_env`` -- FreeCAD for the studies that need it.

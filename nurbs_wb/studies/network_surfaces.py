@@ -20,7 +20,6 @@ of ``Part.BSplineCurve`` -- can be run on the same networks; the benchmark harne
 Run ``/usr/bin/python3 -m nurbs_wb.studies.network_surfaces`` (needs FreeCAD).
 """
 import sys
-import time
 
 import numpy as np
 
@@ -28,6 +27,7 @@ from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.core.interpolate import interpolate_curve
 from nurbs_wb.core.intersections import closest_points
 from nurbs_wb.studies import surface_cases as cases
+from nurbs_wb.studies.comparison import html_table, markdown_table, timed
 from nurbs_wb.studies.freecad_env import ensure_freecad
 
 REPEATS = 3
@@ -72,15 +72,6 @@ def networks():
     }
 
 
-def _timed(build):
-    times, out = [], None
-    for _ in range(REPEATS):
-        t0 = time.perf_counter()
-        out = build()
-        times.append(time.perf_counter() - t0)
-    return out, 1000.0 * float(np.median(times))
-
-
 def _crease(surface, record):
     """Largest normal angle (deg) across the interior iso-lines of reparameterised curves."""
     w = np.linspace(0.02, 0.98, 41)
@@ -120,7 +111,7 @@ def comparison_rows(peer=None, peer_name="peer"):
                    ("ours: CL, smooth", dict(parameterisation="CL"))]
         for label, opts in methods:
             try:
-                (face, surface, record), ms = _timed(lambda: ours(uc, vc, **opts))
+                (face, surface, record), ms = timed(lambda: ours(uc, vc, **opts), REPEATS)
                 dev = curve_deviations(face.Surface, check, core=surface).max() / size
                 rows.append(dict(network=name, method=label, deviation=float(dev),
                                  poles="%d x %d" % surface.n_poles, ms=ms,
@@ -129,7 +120,8 @@ def comparison_rows(peer=None, peer_name="peer"):
                 rows.append(dict(network=name, method=label, error=str(exc)[:160]))
         if peer is not None:
             try:
-                face, ms = _timed(lambda: peer([c.copy() for c in pu], [c.copy() for c in pv]))
+                face, ms = timed(lambda: peer([c.copy() for c in pu], [c.copy() for c in pv]),
+                                 REPEATS)
                 s = face.Surface
                 dev = curve_deviations(s, check).max() / size
                 rows.append(dict(network=name, method=peer_name, deviation=float(dev),
@@ -141,27 +133,26 @@ def comparison_rows(peer=None, peer_name="peer"):
     return rows
 
 
+HEADER = ("network", "method", "curve deviation (rel.)", "poles", "time (ms)",
+          "crease (deg)")
+
+
+def _cells(r):
+    if r["error"]:
+        return [r["network"], r["method"], "refused/failed: " + r["error"], "", "", ""]
+    crease = "-" if r["crease"] is None else "%.3g" % r["crease"]
+    return [r["network"], r["method"], "%.2e" % r["deviation"], r["poles"], "%.1f" % r["ms"],
+            crease]
+
+
 def format_rows(rows):
-    lines = ["| network | method | curve deviation (rel.) | poles | time (ms) | crease (deg) |",
-             "|---|---|---|---|---|---|"]
-    for r in rows:
-        if r["error"]:
-            lines.append("| %s | %s | refused/failed: %s | | | |"
-                         % (r["network"], r["method"], r["error"]))
-        else:
-            crease = "-" if r["crease"] is None else "%.3g" % r["crease"]
-            lines.append("| %s | %s | %.2e | %s | %.1f | %s |" % (
-                r["network"], r["method"], r["deviation"], r["poles"], r["ms"], crease))
-    return "\n".join(lines)
+    return markdown_table(HEADER, [_cells(r) for r in rows])
 
 
 def report_section(out_dir):
-    import html
-    rows = comparison_rows()
-    text = html.escape(format_rows(rows))
     return ("<p>Curve-network surfaces (docs/methods.md#study-network-surfaces); the comparison "
             "with the Curves workbench runs in benchmarks/bench_network_vs_curveswb.py.</p>"
-            "<pre>%s</pre>" % text)
+            + html_table(HEADER, [_cells(r) for r in comparison_rows()]))
 
 
 def main(argv=None):

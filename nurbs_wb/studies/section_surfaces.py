@@ -15,11 +15,11 @@ workbench's *Sections*, OCC ``GeomFill_NSections``).  Measured on every result w
 Run ``/usr/bin/python3 -m nurbs_wb.studies.section_surfaces`` (needs FreeCAD).
 """
 import sys
-import time
 
 import numpy as np
 
 from nurbs_wb.studies import surface_cases as cases
+from nurbs_wb.studies.comparison import html_table, markdown_table, timed
 from nurbs_wb.studies.freecad_env import ensure_freecad
 
 REPEATS = 5
@@ -46,7 +46,7 @@ def case_edges():
         n = 7 + k % 3
         t = np.linspace(0, 1, n)
         beam = 1.0 + 0.6 * np.sin(np.pi * k / 5)
-        hull.append(cases._curve(np.stack([np.full(n, x) + 0.05 * rng.random(n),
+        hull.append(cases.curve_through(np.stack([np.full(n, x) + 0.05 * rng.random(n),
                                            beam * np.sin(np.pi * t - np.pi / 2),
                                            -beam * 0.8 * np.cos(np.pi * t - np.pi / 2) ** 1.5
                                            + 0.1 * k], axis=1)))
@@ -55,6 +55,7 @@ def case_edges():
              for a in np.linspace(0, 2 * np.pi, 9)[:-1]]
     return {
         "wing: 5 closed NACA 2412 profiles": (edges(cases.wing_sections(5)), False),
+        "wing: 12 closed profiles": (edges(cases.wing_sections(12)), False),
         "hull-like: 6 open free-form sections": (edges(hull), False),
         "4 circles (rational)": (edges([circle_curve((0, 0, z), r) for z, r in
                                         ((0, 2), (1, 1.5), (2.5, 2.2), (3, 1))]), False),
@@ -63,15 +64,6 @@ def case_edges():
              False),
         "ring: 8 circles, closed across": (edges(torus), True),
     }
-
-
-def _timed(build):
-    times, out = [], None
-    for _ in range(REPEATS):
-        t0 = time.perf_counter()
-        out = build()
-        times.append(time.perf_counter() - t0)
-    return out, 1000.0 * float(np.median(times))
 
 
 def ours(edges, closed, **options):
@@ -137,7 +129,7 @@ def comparison_rows():
             methods.append(("Surface Sections", lambda: surface_sections(edges, closed)))
         for label, build in methods:
             try:
-                face, ms = _timed(build)
+                face, ms = timed(build, REPEATS)
                 if face is None:
                     rows.append(dict(case=name, method=label, error="not available"))
                     continue
@@ -149,31 +141,24 @@ def comparison_rows():
     return rows
 
 
+HEADER = ("case", "method", "section deviation (rel.)", "poles", "time (ms)")
+
+
+def _cells(r):
+    if r["error"]:
+        return [r["case"], r["method"], "failed: " + r["error"], "", ""]
+    return [r["case"], r["method"], "%.2e" % r["deviation"], r["poles"], "%.2f" % r["ms"]]
+
+
 def format_rows(rows):
-    lines = ["| case | method | section deviation (rel.) | poles | time (ms) |",
-             "|---|---|---|---|---|"]
-    for r in rows:
-        if r["error"]:
-            lines.append("| %s | %s | failed: %s | | |" % (r["case"], r["method"], r["error"]))
-        else:
-            lines.append("| %s | %s | %.2e | %s | %.2f |" % (r["case"], r["method"],
-                                                           r["deviation"], r["poles"], r["ms"]))
-    return "\n".join(lines)
+    return markdown_table(HEADER, [_cells(r) for r in rows])
 
 
 def report_section(out_dir):
-    import html
-    rows = comparison_rows()
-    head = "".join("<th>%s</th>" % h for h in ("case", "method", "section deviation (rel.)",
-                                                "poles", "time (ms)"))
-    body = []
-    for r in rows:
-        cells = ([r["case"], r["method"], "failed: " + r["error"], "", ""] if r["error"] else
-                 [r["case"], r["method"], "%.2e" % r["deviation"], r["poles"], "%.2f" % r["ms"]])
-        body.append("<tr>%s</tr>" % "".join("<td>%s</td>" % html.escape(str(c)) for c in cells))
     return ("<p>Section surfaces (docs/methods.md#study-section-surfaces): the same section "
             "edges to our skinning, Part Loft and Surface Sections; deviation = OCC projection "
-            "of 60 points per section.</p><table><tr>%s</tr>%s</table>" % (head, "".join(body)))
+            "of 60 points per section.</p>" + html_table(HEADER, [_cells(r) for r in
+                                                                 comparison_rows()]))
 
 
 def main(argv=None):

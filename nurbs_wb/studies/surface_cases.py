@@ -10,7 +10,8 @@ import numpy as np
 from nurbs_wb.core.interpolate import interpolate_curve
 
 
-def _curve(points, parameterisation="CL"):
+def curve_through(points, parameterisation="CL"):
+    """The interpolant of ``points`` (TCL end magnitudes)."""
     return interpolate_curve(np.asarray(points, float), parameterisation=parameterisation,
                              magnitudes="TCL")[0]
 
@@ -66,7 +67,7 @@ def wing_section_points(n_stations=5, code="2412", n=41):
 
 def wing_sections(n_stations=5):
     """The wing's closed profiles as B-spline curves (sharp trailing edge)."""
-    return [_curve(P) for P in wing_section_points(n_stations)]
+    return [curve_through(P) for P in wing_section_points(n_stations)]
 
 
 def wing_network(n_stations=5, guide_params=(0.0, 0.2, 0.5, 0.8)):
@@ -74,7 +75,7 @@ def wing_network(n_stations=5, guide_params=(0.0, 0.2, 0.5, 0.8)):
     points at the given profile parameters (trailing edge, upper side, leading edge,
     lower side): ``(profiles, guides)``."""
     profiles = wing_sections(n_stations)
-    guides = [_curve([c.evaluate(g) for c in profiles]) for g in guide_params]
+    guides = [curve_through([c.evaluate(g) for c in profiles]) for g in guide_params]
     return profiles, guides
 
 
@@ -94,11 +95,11 @@ def hood_network(xs=(0.0, 2.5, 4.0, 6.5, 8.0, 10.0), ys=(0.0, 1.0, 3.0, 5.0, 6.0
     ucs, vcs = [], []
     for i, x in enumerate(xs):
         yy = np.unique(np.concatenate([np.linspace(ys[0], ys[-1], samples[0] + i % 3), ys]))
-        ucs.append(_curve([(x + 0.3 * np.sin(y), y, hood(x + 0.3 * np.sin(y), y))
+        ucs.append(curve_through([(x + 0.3 * np.sin(y), y, hood(x + 0.3 * np.sin(y), y))
                            for y in yy]))
     for j, y in enumerate(ys):
         xx = np.unique(np.concatenate([np.linspace(xs[0], xs[-1], samples[1] + j % 4), xs]))
-        vcs.append(_curve([(x + 0.3 * np.sin(y), y, hood(x + 0.3 * np.sin(y), y))
+        vcs.append(curve_through([(x + 0.3 * np.sin(y), y, hood(x + 0.3 * np.sin(y), y))
                            for x in xx]))
     return ucs, vcs
 
@@ -106,8 +107,8 @@ def hood_network(xs=(0.0, 2.5, 4.0, 6.5, 8.0, 10.0), ys=(0.0, 1.0, 3.0, 5.0, 6.0
 def grid_network(f, xs, ys, n=11):
     """The plain network of ``z = f(x, y)`` on lines ``x = xs`` and ``y = ys`` (each curve
     interpolating ``n`` points plus the crossings)."""
-    ucs = [_curve([(x, y, f(x, y)) for y in np.unique(np.concatenate(
+    ucs = [curve_through([(x, y, f(x, y)) for y in np.unique(np.concatenate(
         [np.linspace(ys[0], ys[-1], n), ys]))]) for x in xs]
-    vcs = [_curve([(x, y, f(x, y)) for x in np.unique(np.concatenate(
+    vcs = [curve_through([(x, y, f(x, y)) for x in np.unique(np.concatenate(
         [np.linspace(xs[0], xs[-1], n), xs]))]) for y in ys]
     return ucs, vcs

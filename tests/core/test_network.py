@@ -146,3 +146,42 @@ def test_one_list_is_split_into_the_two_directions():
     diagonal = interpolate_curve([(0, 0, f(0, 0)), (5, 5, f(5, 5)), (10, 10, f(10, 10))])[0]
     with pytest.raises(InputError, match="would both run in one direction"):
         split_families(mixed + [diagonal])
+
+
+def test_a_face_along_a_boundary_u_curve_gives_its_tangent_plane():
+    # the network of z = f(x, y); the neighbour along x = 0: f's own tangent planes there,
+    # and the v-curves (y = const) leave x = 0 along f's x-direction (in those planes)
+    u, _ = grid_network(f, [0, 3, 6, 10], [0, 4, 7, 10])
+    fx = lambda x, y: 0.6 * np.cos(.3 * x) * np.cos(.25 * y)          # noqa: E731
+    v = [interpolate_curve([(x, y, f(x, y)) for x in np.unique(np.r_[np.linspace(0, 10, 11),
+                                                                     3, 6])],
+                           parameterisation="CL", magnitudes="TCL",
+                           end_tangents=[(1, 0, fx(0, y)), (1, 0, fx(10, y))])[0]
+         for y in (0, 4, 7, 10)]
+
+    def normal(p):                               # of z = f(x, y)
+        fx = 0.6 * np.cos(.3 * p[:, 0]) * np.cos(.25 * p[:, 1])
+        fy = -0.5 * np.sin(.3 * p[:, 0]) * np.sin(.25 * p[:, 1])
+        n = np.stack([-fx, -fy, np.ones(len(p))], axis=1)
+        return n / np.linalg.norm(n, axis=1)[:, None]
+
+    def plane(points, tangents):
+        return np.cross(normal(points), tangents)
+
+    def worst(S):
+        w = np.linspace(0, 1, 201)
+        d = S.derivatives(w, np.zeros(201), 1)           # along the u-curve x = 0 (v = 0)
+        n = np.cross(d[:, 1, 0], d[:, 0, 1])
+        n /= np.linalg.norm(n, axis=1)[:, None]
+        m = normal(d[:, 0, 0])
+        return np.degrees(np.arctan2(np.linalg.norm(np.cross(n, m), axis=1),
+                                     np.abs(np.einsum("ij,ij->i", n, m)))).max()
+    S, rec = network_surface(u, v, boundary_tangents={0: plane})
+    assert rec.u_order[0] == 0 and _rel(S, rec) < 1e-12
+    free, _ = network_surface(u, v)
+    # the v-curves (interpolants) leave x = 0 almost, not exactly, in f's planes: that
+    # angle is the floor; in between the crossings the face's planes are followed
+    assert rec.face_angles[0] < 1e-9 and rec.face_angles[1] == -1
+    assert worst(free) > 10 * worst(S), (worst(S), worst(free))
+    with pytest.raises(InputError, match="not a boundary"):
+        network_surface(u, v, boundary_tangents={1: plane})

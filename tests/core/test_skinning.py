@@ -4,7 +4,6 @@ import numpy as np
 import pytest
 
 from nurbs_wb.core import compatibility as cp
-from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.core.bspline_surface import BSplineSurface
 from nurbs_wb.core.conics import arc_curve, circle_curve
 from nurbs_wb.core.interpolate import interpolate_curve

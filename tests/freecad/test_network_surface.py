@@ -104,3 +104,29 @@ def test_curves_that_miss_are_refused_by_name(doc):
     with pytest.raises(NurbsError, match="at least 2 u-curves"):
         make_network_surface(u[:1], v_curves=v, doc=doc)
     assert len(doc.Objects) == n
+
+
+def test_a_boundary_face_is_met_tangentially(doc):
+    # the network on z = 0.3 x + 0.02 y^2; the neighbour: the u-curve x = 0 swept back
+    # along the v-curves' direction (1, 0, 0.3), so they leave it tangentially
+    g = lambda x, y: 0.3 * x + 0.02 * y * y                              # noqa: E731
+    u, v = [], []
+    for i, x in enumerate((0, 5, 10)):
+        u.append(_curve(doc, "U%d" % i, [(x, y, g(x, y)) for y in np.linspace(0, 10, 11)]))
+    for j, y in enumerate((0, 4, 10)):
+        v.append(_curve(doc, "V%d" % j, [(x, y, g(x, y)) for x in np.linspace(0, 10, 11)]))
+    edge = u[0].Shape.Edges[0]
+    sheet = Part.makeRuledSurface(edge, edge.translated(V(-3, 0, -0.9)))
+    face = doc.addObject("Part::Feature", "Neighbour")
+    face.Shape = sheet
+    doc.recompute()
+    obj = make_network_surface(u, v_curves=v, doc=doc, boundary_faces=[(face, "Face1")])
+    assert_valid(obj)
+    assert obj.CurveRelative < 1e-9 and len(obj.FaceAngles) == 1
+    assert obj.FaceAngles[0] < 1e-3, obj.FaceAngles
+    with pytest.raises(NurbsError, match="away from the nearest u-curve"):
+        far = doc.addObject("Part::Feature", "Far")
+        far.Shape = sheet.translated(V(-20, 0, 0))
+        doc.recompute()
+        make_network_surface(u, v_curves=v, doc=doc, boundary_faces=[(far, "Face1")],
+                             name="Bad")
