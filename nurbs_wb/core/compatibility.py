@@ -376,12 +376,13 @@ def onto_knots(curve, target, tol=KNOT_MERGE_TOL):
     return BSplineCurve(p, np.asarray(target, float), out.poles, out.weights)
 
 
-def make_compatible(curves, degree=None, progress=None):
+def make_compatible(curves, degree=None, progress=None, max_poles=None):
     """Curves on ``[0, 1]`` with one degree and one knot vector -> list of curves.
 
     Each curve is clamped, mapped affinely onto ``[0, 1]``, raised to the largest degree
     (or ``degree`` if larger) and refined to the union of all knot vectors (each value
     with its largest multiplicity).  Shapes are unchanged (docs/methods.md#surface-compatibility).
+    ``max_poles``: refuse (before refining) if the curves would hold more poles in all.
     """
     from nurbs_wb.core.progress import as_progress
     prog = as_progress(progress)
@@ -392,6 +393,11 @@ def make_compatible(curves, degree=None, progress=None):
         out.append(elevate_degree(c, p - c.degree))
         prog.update(0.5 * (k + 1) / len(curves), "raising the degree")
     target = common_knots(out)
+    n_common = len(target) - p - 1
+    if max_poles is not None and n_common * len(out) > max_poles:
+        raise InputError("made compatible, the %d curves would have %d poles each (%d in all, "
+                         "more than the limit %d): use fewer curves or curves with fewer knots"
+                         % (len(out), n_common, n_common * len(out), max_poles))
     result = []
     for k, c in enumerate(out):
         result.append(onto_knots(c, target))

@@ -32,7 +32,7 @@ from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.core.bspline_surface import BSplineSurface
 from nurbs_wb.core.intersections import closest_points, is_closed
 from nurbs_wb.core.progress import as_progress
-from nurbs_wb.core.skinning import interpolate_across
+from nurbs_wb.core.skinning import MAX_SURFACE_POLES, interpolate_across
 from nurbs_wb.errors import InputError, NurbsError
 
 #: the parameterisation that keeps the curves' own crossing parameters (averaged)
@@ -372,6 +372,11 @@ def boolean_sum(parts):
         lifted.append((sign, ku, kv, P))
     KU = _union(pu, [x[1] for x in lifted])
     KV = _union(pv, [x[2] for x in lifted])
+    nu, nv = len(KU) - pu - 1, len(KV) - pv - 1
+    if nu * nv > MAX_SURFACE_POLES:
+        raise InputError("the exact network surface would have %d x %d poles, more than the "
+                         "limit %d: use the linear reparameterisation, fewer curves or curves "
+                         "with fewer knots" % (nu, nv, MAX_SURFACE_POLES))
     total = 0.0
     for sign, ku, kv, P in lifted:
         P = _refined(_snap(ku, KU), P, 0, KU, pu)
@@ -471,8 +476,8 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
     U_r, u_rep, jump_u = _reparameterised(U_c, own_u, uj, closed_u, reparameterisation)
     V_r, v_rep, jump_v = _reparameterised(V_c, own_v, vi, closed_v, reparameterisation)
     prog.update(0.7, "making the curves compatible")
-    U_k = cp.make_compatible(U_r)
-    V_k = cp.make_compatible(V_r)
+    U_k = cp.make_compatible(U_r, max_poles=MAX_SURFACE_POLES)
+    V_k = cp.make_compatible(V_r, max_poles=MAX_SURFACE_POLES)
     pu_c, Ku = U_k[0].degree, U_k[0].knots
     pv_c, Kv = V_k[0].degree, V_k[0].knots
     warnings = []

@@ -35,6 +35,8 @@ from nurbs_wb.errors import InputError, NurbsError
 SEAM_MODES = ("nearest", "none")
 #: largest number of sections and of poles per section accepted
 MAX_SECTIONS, MAX_SECTION_POLES = 2000, 20000
+#: largest number of poles of a surface built through curves (memory bound)
+MAX_SURFACE_POLES = 4_000_000
 
 
 @dataclass
@@ -372,7 +374,8 @@ def skin_sections(sections, *, parameterisation="W1", magnitudes="FO", knots="na
     warnings = []
     sections, seams, flips = aligned_sections(sections, seam)
     prog.update(0.1, "lining up the sections")
-    comp = cp.make_compatible(sections, progress=prog.span(0.1, 0.6))
+    comp = cp.make_compatible(sections, progress=prog.span(0.1, 0.6),
+                              max_poles=MAX_SURFACE_POLES // 3)
     N = len(comp)
     q, V = comp[0].degree, comp[0].knots
     weights, W = _common_weights(comp)

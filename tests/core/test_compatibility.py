@@ -169,3 +169,9 @@ def test_elevating_rows_side_by_side_equals_one_by_one():
         e = cp.elevate_degree(c, 2)
         np.testing.assert_array_equal(V, e.knots)
         np.testing.assert_allclose(Q[:, i], e.poles, atol=1e-12)
+
+
+def test_too_many_poles_are_refused_before_refining():
+    curves = [_random_curve(k, 3, 30) for k in range(4)]
+    with pytest.raises(InputError, match="more than the limit 50"):
+        cp.make_compatible(curves, max_poles=50)

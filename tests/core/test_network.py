@@ -185,3 +185,10 @@ def test_a_face_along_a_boundary_u_curve_gives_its_tangent_plane():
     assert worst(free) > 10 * worst(S), (worst(S), worst(free))
     with pytest.raises(InputError, match="not a boundary"):
         network_surface(u, v, boundary_tangents={1: plane})
+
+
+def test_a_surface_too_large_to_hold_is_refused_before_it_is_built(monkeypatch):
+    from nurbs_wb.core import network
+    monkeypatch.setattr(network, "MAX_SURFACE_POLES", 10000)
+    with pytest.raises(InputError, match=r"would have \d+ x \d+ poles, more than the limit"):
+        network_surface(*grid_network(f, [0, 3, 6, 10], [0, 4, 7, 10]))
