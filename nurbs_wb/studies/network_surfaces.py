@@ -150,9 +150,10 @@ def format_rows(rows):
 
 
 def report_section(out_dir):
-    return ("<p>Curve-network surfaces (docs/methods.md#study-network-surfaces); the comparison "
+    html = ("<p>Curve-network surfaces (docs/methods.md#study-network-surfaces); the comparison "
             "with the Curves workbench runs in benchmarks/bench_network_vs_curveswb.py.</p>"
             + html_table(HEADER, [_cells(r) for r in comparison_rows()]))
+    return {"title": "Curve-network surfaces", "html": html}
 
 
 def main(argv=None):

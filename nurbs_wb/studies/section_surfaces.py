@@ -155,10 +155,11 @@ def format_rows(rows):
 
 
 def report_section(out_dir):
-    return ("<p>Section surfaces (docs/methods.md#study-section-surfaces): the same section "
+    html = ("<p>Section surfaces (docs/methods.md#study-section-surfaces): the same section "
             "edges to our skinning, Part Loft and Surface Sections; deviation = OCC projection "
             "of 60 points per section.</p>" + html_table(HEADER, [_cells(r) for r in
                                                                  comparison_rows()]))
+    return {"title": "Section surfaces vs Part Loft and Surface Sections", "html": html}
 
 
 def main(argv=None):

@@ -1,6 +1,8 @@
 """Report generator: collects study sections; a missing study is reported, not fatal."""
 import os
 
+import pytest
+
 from nurbs_wb.studies import report
 
 
@@ -22,3 +24,17 @@ def test_write_report_with_a_missing_study(tmp_path, monkeypatch):
     assert "Chapter 4" in page and "not available: ModuleNotFoundError" in page
     assert "<img src='chapter4_case1_error.png'>" in page
     assert (tmp_path / "rep" / "chapter4_case1_error.png").exists()
+
+
+@pytest.mark.parametrize("name,row", [
+    ("section_surfaces", dict(case="c", method="m", deviation=1e-16, poles="2 x 3", ms=1.0,
+                              error="")),
+    ("network_surfaces", dict(network="n", method="m", deviation=1e-16, poles="2 x 3", ms=1.0,
+                              crease=None, error=""))])
+def test_comparison_studies_give_report_sections(monkeypatch, name, row):
+    import importlib
+    mod = importlib.import_module("nurbs_wb.studies." + name)
+    monkeypatch.setattr(mod, "comparison_rows", lambda *a, **k: [row, dict(row, error="boom")])
+    sec = mod.report_section("unused")
+    assert sec["title"] and "<table>" in sec["html"] and "1.00e-16" in sec["html"]
+    assert "boom" in sec["html"] and "boom" in mod.format_rows(mod.comparison_rows())
