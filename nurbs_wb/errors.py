@@ -43,7 +43,7 @@ class Cancelled(NurbsError):
 
 def deprecated(message, stacklevel=3):
     """Warn (``DeprecationWarning``) that a call form of the previous release goes away in
-    the next one; ``message`` says what to write instead."""
-    import warnings
-    warnings.warn(message + " (deprecated: this form goes away in the next release)",
-                  DeprecationWarning, stacklevel=stacklevel)
+    the next one; ``message`` says what to write instead (:func:`nurbs_wb.deprecation.warn`,
+    the one place that issues these warnings)."""
+    from nurbs_wb.deprecation import warn
+    warn(message, stacklevel=stacklevel + 1)

@@ -259,7 +259,8 @@ def elevate_rows(degree, knots, poles, t):
     """Degree elevation of the spline with these (clamped) knots and poles (any trailing
     shape) by ``t`` -> ``(knots', poles')``: collocation at the elevated space's Greville
     abscissae (one banded factorisation for every trailing column)."""
-    from nurbs_wb.core.banded import BandedSystem, collocation_rows
+    from nurbs_wb.core.banded import BandedSystem
+    from nurbs_wb.core.basis import collocation_rows
     p, t = int(degree), int(t)
     U, P = np.asarray(knots, dtype=float), np.asarray(poles, dtype=float)
     if t == 0:
@@ -341,39 +342,44 @@ def _snapped(values, tol):
     return np.array(out)
 
 
-def common_knots(curves, tol=KNOT_MERGE_TOL):
-    """Flat knot vector holding every curve's knots (same degree, domain ``[0, 1]``):
-    each distinct interior value with the largest multiplicity any curve gives it."""
-    p = curves[0].degree
-    interior = [c.knots[p + 1:c.n_poles] for c in curves]
-    values = _snapped(np.concatenate(interior), tol) if any(len(x) for x in interior) \
-        else np.zeros(0)
+def merged_knots(vectors, tol=KNOT_MERGE_TOL):
+    """Flat knot vector holding every flat vector of ``vectors`` (one degree, one domain):
+    each distinct value (values closer than ``tol`` are one) with the largest multiplicity
+    any vector gives it."""
+    values = _snapped(np.concatenate(vectors), tol)
     mult = np.zeros(len(values), dtype=int)
-    for x in interior:
-        if len(x):
-            idx = np.argmin(np.abs(x[:, None] - values[None, :]), axis=1)
-            mult = np.maximum(mult, np.bincount(idx, minlength=len(values)))
-    return np.concatenate([np.zeros(p + 1), np.repeat(values, mult), np.ones(p + 1)])
+    for V in vectors:
+        idx = np.argmin(np.abs(np.asarray(V)[:, None] - values[None, :]), axis=1)
+        mult = np.maximum(mult, np.bincount(idx, minlength=len(values)))
+    return np.repeat(values, mult)
 
 
-def onto_knots(curve, target, tol=KNOT_MERGE_TOL):
-    """``curve`` (domain [0, 1], same degree) refined to the flat knot vector ``target``,
-    which must contain its knots (values within ``tol`` are snapped to ``target``'s)."""
-    p = curve.degree
-    own = curve.knots.copy()
+def common_knots(curves, tol=KNOT_MERGE_TOL):
+    """Flat knot vector holding every curve's knots (same degree, same domain)."""
+    return merged_knots([c.knots for c in curves], tol)
+
+
+def refined_onto(degree, knots, poles, target, tol=KNOT_MERGE_TOL):
+    """Poles (any trailing shape) of the spline refined to the flat knot vector ``target``,
+    which holds its knots (its values within ``tol`` of ``target``'s are taken as those)."""
+    own = np.array(knots, dtype=float)
     tv = np.unique(target)
     near = np.argmin(np.abs(own[:, None] - tv[None, :]), axis=1)
     close = np.abs(own - tv[near]) <= tol
     own[close] = tv[near[close]]
-    base = BSplineCurve(p, own, curve.poles, curve.weights)
     vals, tc = np.unique(target, return_counts=True)
     ov, oc = np.unique(own, return_counts=True)
     have = dict(zip(ov.tolist(), oc.tolist()))
+    if any(have.get(v, 0) > c for v, c in zip(vals.tolist(), tc)) or not set(ov) <= set(vals):
+        raise InputError("internal: a spline's knots are not contained in the common vector")
     extra = np.repeat(vals, [max(0, c - have.get(v, 0)) for v, c in zip(vals.tolist(), tc)])
-    out = with_knots(base, extra) if extra.size else base
-    if len(out.knots) != len(target):
-        raise InputError("internal: a curve's knots are not contained in the common vector")
-    return BSplineCurve(p, np.asarray(target, float), out.poles, out.weights)
+    return refine_knots(degree, own, poles, extra)[1]
+
+
+def onto_knots(curve, target, tol=KNOT_MERGE_TOL):
+    """``curve`` refined to the flat knot vector ``target`` (see :func:`refined_onto`)."""
+    Pw = refined_onto(curve.degree, curve.knots, homogeneous(curve), target, tol)
+    return from_homogeneous(curve.degree, np.asarray(target, float), Pw, curve.is_rational)
 
 
 def make_compatible(curves, degree=None, progress=None, max_poles=None):

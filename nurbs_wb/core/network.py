@@ -32,6 +32,7 @@ from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.core.bspline_surface import BSplineSurface
 from nurbs_wb.core.intersections import closest_points, is_closed
 from nurbs_wb.core.progress import as_progress
+from nurbs_wb.core.records import BuildWarning
 from nurbs_wb.core.skinning import MAX_SURFACE_POLES, interpolate_across
 from nurbs_wb.errors import InputError, NurbsError
 
@@ -70,7 +71,7 @@ class NetworkSurfaceRecord:
     face_angles: np.ndarray = None      # v-curves' angle to the start/end face planes (-1: none)
     u_curves: list = field(default_factory=list)   # the sorted curves on the common
     v_curves: list = field(default_factory=list)   # parameters (before compatibility)
-    warnings: List[str] = field(default_factory=list)
+    warnings: List[BuildWarning] = field(default_factory=list)
 
     @property
     def max_gap(self):
@@ -178,21 +179,24 @@ def _flip_params(t, domain):
 def _common(own, points, tangents, method, closed, names):
     """Common crossing parameters from the normalised own ones ``own`` (curves, k) or from a
     parameterisation of the crossing points ``points`` (curves, k, 3) -> (k [+1],)."""
-    from nurbs_wb.core.parameterisation import TANGENT_METHODS_NEEDED, parameterise
+    from nurbs_wb.core import methods
+    from nurbs_wb.core.parameterisation import parameterise
     if method == CURVES:
         u = own.mean(axis=0)
         return np.concatenate([u, [1.0]]) if closed else u
-    T = tangents if method in TANGENT_METHODS_NEEDED else None
+    T = tangents if methods.get("param", method).needs_tangents else None
     try:
         if method in ("CA", "CO"):
             raise NurbsError("one at a time")
-        u = np.mean(parameterise(points, method, tangents=T, closed=closed).params, axis=0)
+        u = np.mean(parameterise(points, parameterisation=method, tangents=T,
+                                 closed=closed).parameters, axis=0)
     except NurbsError:
         params = []
         for i, q in enumerate(points):          # one by one, naming the failing curve
             try:
-                params.append(parameterise(q, method, None if T is None else T[i],
-                                           closed).params)
+                params.append(parameterise(q, parameterisation=method,
+                                           tangents=None if T is None else T[i],
+                                           closed=closed).parameters)
             except NurbsError as exc:
                 raise type(exc)("the crossings along %s: %s" % (names[i], exc)) from exc
         u = np.mean(params, axis=0)
@@ -276,7 +280,8 @@ def _boundary_fields(U_k, V_k, uj, closed_u, tangent_funcs, warnings):
     face).  The values at the sites become poles by collocation.  ``angles``: how far the
     v-curves leave the faces' tangent planes at the crossings (0 where no face).
     """
-    from nurbs_wb.core.banded import BandedSystem, collocation_rows
+    from nurbs_wb.core.banded import BandedSystem
+    from nurbs_wb.core.basis import collocation_rows
     c0 = U_k[0]
     p, K = c0.degree, c0.knots
     g = cp.greville(p, K)
@@ -310,9 +315,10 @@ def _boundary_fields(U_k, V_k, uj, closed_u, tangent_funcs, warnings):
             worst = float(ang.max())
             if worst > 1e-6:
                 j = int(np.argmax(ang))
-                warnings.append("v-curve %d leaves the %s face at %.3g deg from its tangent "
-                                "plane: the surface follows the curve there"
-                                % (j, "start" if end == 0 else "end", ang[j]))
+                warnings.append(BuildWarning(
+                    "leaves the %s face at %.3g deg from its tangent plane: the surface "
+                    "follows the curve there" % ("start" if end == 0 else "end", ang[j]),
+                    "v-curve %d" % j))
         values[at] = D
         fields.append(system.solve(values))
         crossing.append(D)
@@ -332,32 +338,8 @@ def _surface_rows_elevated(degree, knots, P, axis, target):
 
 def _refined(knots, P, axis, target, degree):
     """Refine a pole grid along ``axis`` to the knot vector ``target`` (a superset)."""
-    vals, tc = np.unique(target, return_counts=True)
-    ov, oc = np.unique(knots, return_counts=True)
-    have = dict(zip(ov.tolist(), oc.tolist()))
-    extra = np.repeat(vals, [max(0, c - have.get(v, 0)) for v, c in zip(vals.tolist(), tc)])
-    Pm = np.moveaxis(P, axis, 0)
-    U, Q = cp.refine_knots(degree, knots, Pm, extra)
+    Q = cp.refined_onto(degree, knots, np.moveaxis(P, axis, 0), target)
     return np.moveaxis(Q, 0, axis)
-
-
-def _union(p, vectors):
-    vals = np.unique(np.concatenate(vectors))
-    vals = cp._snapped(vals, cp.KNOT_MERGE_TOL)
-    mult = np.zeros(len(vals), dtype=int)
-    for V in vectors:
-        idx = np.argmin(np.abs(V[:, None] - vals[None, :]), axis=1)
-        mult = np.maximum(mult, np.bincount(idx, minlength=len(vals)))
-    return np.repeat(vals, mult)
-
-
-def _snap(V, target):
-    tv = np.unique(target)
-    idx = np.argmin(np.abs(V[:, None] - tv[None, :]), axis=1)
-    out = V.copy()
-    close = np.abs(V - tv[idx]) <= cp.KNOT_MERGE_TOL
-    out[close] = tv[idx[close]]
-    return out
 
 
 def boolean_sum(parts):
@@ -370,8 +352,8 @@ def boolean_sum(parts):
         ku, P = _surface_rows_elevated(du, ku, P, 0, pu)
         kv, P = _surface_rows_elevated(dv, kv, P, 1, pv)
         lifted.append((sign, ku, kv, P))
-    KU = _union(pu, [x[1] for x in lifted])
-    KV = _union(pv, [x[2] for x in lifted])
+    KU = cp.merged_knots([x[1] for x in lifted])
+    KV = cp.merged_knots([x[2] for x in lifted])
     nu, nv = len(KU) - pu - 1, len(KV) - pv - 1
     if nu * nv > MAX_SURFACE_POLES:
         raise InputError("the exact network surface would have %d x %d poles, more than the "
@@ -379,8 +361,8 @@ def boolean_sum(parts):
                          "with fewer knots" % (nu, nv, MAX_SURFACE_POLES))
     total = 0.0
     for sign, ku, kv, P in lifted:
-        P = _refined(_snap(ku, KU), P, 0, KU, pu)
-        P = _refined(_snap(kv, KV), P, 1, KV, pv)
+        P = _refined(ku, P, 0, KU, pu)
+        P = _refined(kv, P, 1, KV, pv)
         total = total + sign * P
     return BSplineSurface(pu, pv, KU, KV, total)
 
@@ -493,8 +475,8 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
             raise InputError("start/end faces need a degree of at least 2 across the u-curves")
     for d, k, what in ((du, n, "v-curves"), (dv, m, "u-curves")):
         if d < int(degree):
-            warnings.append("%d %s: the degree across them is %d instead of %d"
-                            % (k, what, d, int(degree)))
+            warnings.append(BuildWarning("the degree across them is %d instead of %d"
+                                         % (d, int(degree)), "%d %s" % (k, what)))
     prog.update(0.8, "building the Boolean sum")
     fields = crossing = None
     angles = np.full(2, -1.0)
@@ -532,10 +514,15 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
     if closed_u or closed_v:
         knot_method += " (periodic across the closed direction)"
     if u_rep.count(True) or v_rep.count(True):
-        warnings.append("%d u-curves and %d v-curves were reparameterised to meet at the "
-                        "common parameters (C0 in the parameter at their crossings; largest "
-                        "speed ratio %.4g)" % (u_rep.count(True), v_rep.count(True),
-                                               max(jump_u, jump_v)))
+        if reparameterisation == "linear":
+            how = ("C0 in the parameter at their crossings; largest speed ratio %.4g"
+                   % max(jump_u, jump_v))
+        else:
+            how = "C1 quadratic maps: the degree doubles"
+        warnings.append(BuildWarning("%d u-curves and %d v-curves were reparameterised to "
+                                     "meet at the common parameters (%s)"
+                                     % (u_rep.count(True), v_rep.count(True), how),
+                                     "crossings"))
     return surface, NetworkSurfaceRecord(
         parameterisation=used, knot_method=knot_method, degree=(du_, dv_),
         curve_degrees=(pu_c, pv_c), parameters_u=uj, parameters_v=vi,

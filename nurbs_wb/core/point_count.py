@@ -18,7 +18,9 @@ from typing import List
 
 import numpy as np
 
+from nurbs_wb.core.records import BuildWarning, Built
 from nurbs_wb.core.spacing import space_points
+from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
 from nurbs_wb.errors import InputError, MethodDomainError, NurbsError
 
 #: ω within this many degrees below a multiple of 180°/factor counts as reaching it
@@ -28,7 +30,7 @@ ANGLE_TOLERANCE_DEG = 0.05
 
 
 @dataclass
-class WindingCount:
+class WindingCountRecord:
     """Result of the winding rule: total ``n`` and the per-section data (radians)."""
     n: int
     section_windings: np.ndarray
@@ -51,20 +53,22 @@ def winding_rule_count(source, factor=5, extra_per_section=False,
     counts = [count_for_winding(x, factor, angle_tol_deg) + (1 if extra_per_section else 0)
               for x in w]
     n = sum(counts) - (len(counts) - 1)
-    return WindingCount(n=max(int(n), minimum), section_windings=w, section_counts=counts,
+    return WindingCountRecord(n=max(int(n), minimum), section_windings=w, section_counts=counts,
                         factor=factor, extra_per_section=extra_per_section)
 
 
 @dataclass
-class Resampled:
+class ResampleRecord:
     """Points spaced on a source, their interpolant and its errors."""
     n: int
-    spacing: object                 # SpacingResult
-    curve: object                   # BSplineCurve
-    build: object                   # CurveBuild
-    positional: object              # quality.ErrorResult
-    curvature: object               # quality.CurvatureErrorResult or None
-    warnings: List[str] = field(default_factory=list)
+    spacing_record: object          # SpacingRecord
+    curve: object                   # BSplineCurve (also the first element of the result)
+    curve_record: object            # CurveRecord
+    positional: object              # quality.PositionalErrorRecord
+    curvature: object               # quality.CurvatureErrorRecord or None
+    warnings: List[BuildWarning] = field(default_factory=list)
+    spacing = renamed_field("spacing_record")
+    build = renamed_field("curve_record")
 
     @property
     def max_positional_error(self):
@@ -75,10 +79,13 @@ class Resampled:
         return None if self.curvature is None else self.curvature.max_percent
 
 
-def resample(source, n, spacing="cpd", parameterisation="W1", magnitudes="FO",
+@renamed_options(old_positional=("spacing", "parameterisation", "magnitudes", "knots",
+                                 "degree", "samples", "curvature", "truth", "truth_lengths"))
+def resample(source, n, *, spacing="cpd", parameterisation="W1", magnitudes="FO",
              knots="natural", degree=3, samples=129, curvature=True, truth=None,
              truth_lengths=None, **interp_options):
-    """Space ``n`` points by ``spacing``, interpolate, and measure the errors.
+    """Space ``n`` points by ``spacing``, interpolate, and measure the errors
+    -> ``(BSplineCurve, ResampleRecord)``.
 
     The interpolant uses the exact source tangents at the points (thesis Chapter 5
     set-up).  Errors are measured against ``truth`` (default: the source) at the
@@ -87,39 +94,42 @@ def resample(source, n, spacing="cpd", parameterisation="W1", magnitudes="FO",
     """
     from nurbs_wb.core.interpolate import interpolate_curve
     from nurbs_wb.core.quality import curvature_error, positional_error
-    sp = space_points(source, n, spacing)
-    curve, build = interpolate_curve(sp.points, degree=degree,
+    pts, sp = space_points(source, n, spacing=spacing)
+    curve, build = interpolate_curve(pts, degree=degree,
                                      parameterisation=parameterisation,
                                      magnitudes=magnitudes, knots=knots,
                                      tangents=sp.tangents, constrained=True,
                                      **interp_options)
     truth = source if truth is None else truth
     lengths = sp.lengths if truth_lengths is None else np.asarray(truth_lengths, float)
-    pos = positional_error(curve, truth, build.params, lengths, samples=samples)
+    pos = positional_error(curve, truth, build.parameters, lengths, samples=samples)
     cur = None
     warnings = list(sp.warnings) + list(build.warnings)
     if curvature:
         normal = truth.normal if truth.normal is not None else (0.0, 0.0, 1.0)
-        cur = curvature_error(curve, truth, build.params, lengths, samples=samples,
+        cur = curvature_error(curve, truth, build.parameters, lengths, samples=samples,
                               positional=pos, normal=normal)
         if not cur.rho > 0:
             cur = None
-            warnings.append("the source is straight: the relative curvature error "
-                            "is undefined")
-    return Resampled(n=n, spacing=sp, curve=curve, build=build, positional=pos,
-                     curvature=cur, warnings=warnings)
+            warnings.append(BuildWarning("the source is straight: the relative curvature "
+                                         "error is undefined"))
+    return Built(curve, ResampleRecord(n=n, spacing_record=sp, curve=curve,
+                                       curve_record=build, positional=pos, curvature=cur,
+                                       warnings=warnings))
 
 
 @dataclass
-class ToleranceCount:
+class ToleranceCountRecord:
     """Smallest N meeting the tolerances, with its resampling and the trials made."""
     n: int
-    result: Resampled
+    result: ResampleRecord
     trials: dict                    # n -> (positional max, curvature max %)
     met: bool
 
 
-def count_for_tolerance(source, positional_tol=None, curvature_tol=None, spacing="cpd",
+@renamed_options(old_positional=("positional_tol", "curvature_tol", "spacing",
+                                 "parameterisation", "magnitudes", "n_min", "n_max"))
+def count_for_tolerance(source, *, positional_tol=None, curvature_tol=None, spacing="cpd",
                         parameterisation="W1", magnitudes="FO", n_min=None, n_max=200,
                         **options):
     """Smallest N whose interpolant meets ``positional_tol`` (absolute) and/or
@@ -129,8 +139,8 @@ def count_for_tolerance(source, positional_tol=None, curvature_tol=None, spacing
     Search: from ``n_min`` (default: the winding-rule count minus 2, at least 3)
     the count is doubled until the tolerances hold, then bisected between the
     last failing and the first passing count; if ``n_min`` already passes, the
-    count is stepped down while the next lower count also passes.  The errors are not strictly monotone in
-    N, so "smallest" is with respect to this search.  If even ``n_max`` fails,
+    count is stepped down while the next lower count also passes.  The errors are not
+    strictly monotone in N, so "smallest" is with respect to this search.  If even ``n_max`` fails,
     returns ``met=False`` with the ``n_max`` result.
     """
     if positional_tol is None and curvature_tol is None:
@@ -138,50 +148,64 @@ def count_for_tolerance(source, positional_tol=None, curvature_tol=None, spacing
     for name, v in (("positional", positional_tol), ("curvature", curvature_tol)):
         if v is not None and not (np.isfinite(v) and v > 0):
             raise InputError("the %s tolerance must be a positive number, got %s" % (name, v))
-    trials, cache, errors = {}, {}, {}
+    trials = _ToleranceTrials(
+        lambda n: resample(source, n, spacing=spacing, parameterisation=parameterisation,
+                           magnitudes=magnitudes, curvature=curvature_tol is not None,
+                           **options)[1], positional_tol, curvature_tol)
+    if n_min is None:
+        n_min = max(3, winding_rule_count(source).n - 2)
+    n, met = _smallest_passing(trials, max(2, int(n_min)), int(n_max))
+    return ToleranceCountRecord(n=n, result=trials.cache[n], trials=trials.errors, met=met)
 
-    def run(n):
-        if n not in cache:
+
+class _ToleranceTrials:
+    """Resample at a count once, remember its errors, and say whether it passes."""
+
+    def __init__(self, build, positional_tol, curvature_tol):
+        self.build, self.positional_tol, self.curvature_tol = build, positional_tol, curvature_tol
+        self.cache, self.errors, self.first_error = {}, {}, None
+
+    def run(self, n):
+        if n not in self.cache:
             try:
-                r = resample(source, n, spacing, parameterisation, magnitudes,
-                             curvature=curvature_tol is not None, **options)
-                trials[n] = (r.max_positional_error, r.max_curvature_error)
-                cache[n] = r
+                r = self.build(n)
+                self.errors[n] = (r.max_positional_error, r.max_curvature_error)
+                self.cache[n] = r
             except MethodDomainError:
                 raise           # the method can never apply to this source: say so
             except NurbsError as exc:
-                trials[n] = (np.inf, np.inf)
-                cache[n] = None
-                errors.setdefault("first", exc)
-        return cache[n]
+                self.errors[n] = (np.inf, np.inf)
+                self.cache[n] = None
+                self.first_error = self.first_error or exc
+        return self.cache[n]
 
-    def ok(n):
-        r = run(n)
+    def ok(self, n):
+        r = self.run(n)
         if r is None:
             return False
-        if positional_tol is not None and not r.max_positional_error <= positional_tol:
+        if self.positional_tol is not None and not r.max_positional_error <= self.positional_tol:
             return False
-        if curvature_tol is not None and r.max_curvature_error is not None and \
-                not r.max_curvature_error <= curvature_tol:
+        if self.curvature_tol is not None and r.max_curvature_error is not None and \
+                not r.max_curvature_error <= self.curvature_tol:
             return False
         return True
 
-    n_max = int(n_max)
-    if n_min is None:
-        n_min = max(3, winding_rule_count(source).n - 2)
-    lo = max(2, int(n_min))
+
+def _smallest_passing(trials, lo, n_max):
+    """``(n, met)`` by the search of :func:`count_for_tolerance`."""
+    ok = trials.ok
     if ok(lo):
         hi = lo
         while hi > 3 and ok(hi - 1):
             hi -= 1
-        return ToleranceCount(n=hi, result=cache[hi], trials=trials, met=True)
+        return hi, True
     hi = lo
     while True:
         if hi >= n_max:
             met = ok(n_max)
-            if cache[n_max] is None and all(r is None for r in cache.values()):
-                raise errors["first"]     # nothing could be built: report why
-            return ToleranceCount(n=n_max, result=cache[n_max], trials=trials, met=met)
+            if trials.cache[n_max] is None and all(r is None for r in trials.cache.values()):
+                raise trials.first_error     # nothing could be built: report why
+            return n_max, met
         lo, hi = hi, min(2 * hi, n_max)
         if ok(hi):
             break
@@ -191,4 +215,9 @@ def count_for_tolerance(source, positional_tol=None, curvature_tol=None, spacing
             hi = mid
         else:
             lo = mid
-    return ToleranceCount(n=hi, result=cache[hi], trials=trials, met=True)
+    return hi, True
+
+
+__getattr__ = renamed_module_names(globals(), {
+    "WindingCount": "WindingCountRecord", "Resampled": "ResampleRecord",
+    "ToleranceCount": "ToleranceCountRecord"})

@@ -74,7 +74,8 @@ class MonotoneQuadratic:
 
 def composed(curve, phi, tol=1e-12):
     """``curve(phi(u))`` exactly, as a B-spline of degree ``2p`` on ``phi``'s domain."""
-    from nurbs_wb.core.banded import BandedSystem, collocation_rows
+    from nurbs_wb.core.banded import BandedSystem
+    from nurbs_wb.core.basis import collocation_rows
     c = cp.clamped(curve)
     p = c.degree
     q = 2 * p
@@ -108,7 +109,7 @@ def composed(curve, phi, tol=1e-12):
 
 
 def _homogeneous_at(c, Pw, u):
-    from nurbs_wb.core.banded import collocation_rows
+    from nurbs_wb.core.basis import collocation_rows
     first, coeffs = collocation_rows(c.degree, c.knots, u)
     idx = first[:, None] + np.arange(c.degree + 1)[None, :]
     return np.einsum("kj,kjd->kd", coeffs, Pw[idx])

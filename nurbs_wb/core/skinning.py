@@ -29,6 +29,7 @@ from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.core.bspline_surface import BSplineSurface
 from nurbs_wb.core.intersections import closest_parameter, is_closed
 from nurbs_wb.core.progress import as_progress
+from nurbs_wb.core.records import BuildWarning, as_warnings
 from nurbs_wb.errors import InputError, NurbsError
 
 #: how closed sections are lined up (docs/methods.md#decision-section-seams)
@@ -59,7 +60,7 @@ class SectionSurfaceRecord:
     reversed_sections: list = field(default_factory=list)
     cross_derivatives: Optional[str] = None   # "estimated" | "start" | "end" | "start+end"
     sections: list = field(default_factory=list)   # the compatible sections on [0, 1]
-    warnings: List[str] = field(default_factory=list)
+    warnings: List[BuildWarning] = field(default_factory=list)
 
 
 # -- input checks ----------------------------------------------------------------------
@@ -196,7 +197,8 @@ def across_parameters(P, parameterisation, closed=False, tangent_method="circle"
     Columns with coincident consecutive poles (e.g. sections sharing an apex) are left
     out; if every column has one, the sections themselves coincide somewhere.
     """
-    from nurbs_wb.core.parameterisation import TANGENT_METHODS_NEEDED, parameterise
+    from nurbs_wb.core import methods
+    from nurbs_wb.core.parameterisation import parameterise
     from nurbs_wb.core.surface_interpolate import stack_params
     from nurbs_wb.core.tangents import estimate_tangents
     good = _good_columns(P, closed)
@@ -208,10 +210,10 @@ def across_parameters(P, parameterisation, closed=False, tangent_method="circle"
     if not closed:
         params, _, _, warnings = stack_params(Q, parameterisation, tangent_method, "column")
     else:
-        T = (estimate_tangents(Q, tangent_method, closed=True)
-             if parameterisation in TANGENT_METHODS_NEEDED else None)
-        res = parameterise(Q, parameterisation, tangents=T, closed=True)
-        params, warnings = res.params, list(res.warnings)
+        T = (estimate_tangents(Q, tangent_method=tangent_method, closed=True)
+             if methods.get("param", parameterisation).needs_tangents else None)
+        res = parameterise(Q, parameterisation=parameterisation, tangents=T, closed=True)
+        params, warnings = res.parameters, list(res.warnings)
     s = np.mean(params, axis=0)
     return (s - s[0]) / (s[-1] - s[0]), warnings
 
@@ -235,16 +237,16 @@ def interpolate_across(P, s, degree, knots="natural", closed=False, ruled=False,
         U = np.concatenate([[s[0]], s, [s[-1]]])
         return 1, U, rows.reshape((-1,) + tail)
     if closed:
-        system, U = periodic_system(s, degree)
+        system, U = periodic_system(s, degree=degree)
         X = system.solve(flat)
         X = np.vstack([X, X[:degree]])
         U, X = cp.periodic_segment_rows(degree, U, X, s[0], s[-1])
         return degree, U, X.reshape((-1,) + tail)
     if end_derivatives is None:
-        system, U = curve_system(s, degree, knots, constrained=False, what="interpolation "
-                                 "system across the sections")
+        system, U = curve_system(s, degree=degree, knots=knots, constrained=False,
+                                 what="interpolation system across the sections")
         return degree, U, system.solve(flat).reshape((-1,) + tail)
-    system, U = curve_system(s, degree, knots, constrained=True,
+    system, U = curve_system(s, degree=degree, knots=knots, constrained=True,
                              what="interpolation system across the sections")
     D = np.asarray(end_derivatives, dtype=float).reshape(2, -1)
     return degree, U, system.solve(assemble_rhs(flat, D)).reshape((-1,) + tail)
@@ -260,8 +262,8 @@ def _degree_across(degree, N, closed, ruled, constrained, warnings):
     if constrained and not closed and p < 2:
         raise InputError("constrained interpolation across the sections needs degree >= 2")
     if p > most:
-        warnings.append("%d sections: the degree across them is %d instead of %d"
-                        % (N, most, p))
+        warnings.append(BuildWarning("%d sections: the degree across them is %d instead of %d"
+                                     % (N, most, p), "across the sections"))
         p = most
     return p
 
@@ -300,14 +302,15 @@ def _end_derivatives(P, s, degree, knots, magnitudes, parameterisation, tangent_
     """Derivative rows ``(2, n, 3)`` of the constrained interpolation across: for each pole
     column, unit end tangents (estimated from the column, or the given directions at the
     section's Greville sites) times the magnitudes of ``magnitudes``."""
-    from nurbs_wb.core.banded import BandedSystem, collocation_rows
+    from nurbs_wb.core.banded import BandedSystem
+    from nurbs_wb.core.basis import collocation_rows
     from nurbs_wb.core.surface_interpolate import stack_end_derivatives
-    from nurbs_wb.core.tangents import estimate_tangents
+    from nurbs_wb.core.tangents import estimate_tangents_with_warnings
     cols = np.ascontiguousarray(np.swapaxes(P, 0, 1))               # (n, N, 3)
     good = _good_columns(cols, False)
     D = np.zeros((cols.shape[0], 2, 3))
-    T, t_warn = estimate_tangents(cols[good], tangent_method, return_warnings=True,
-                                  label="column")
+    T, t_warn = estimate_tangents_with_warnings(cols[good], tangent_method=tangent_method,
+                                                label="column")
     T = np.array(T)
     given = {}
     for end, func, sec, nb in ((0, start_tangents, sections[0], sections[1]),
@@ -317,14 +320,16 @@ def _end_derivatives(P, s, degree, knots, magnitudes, parameterisation, tangent_
             given[end] = g
             T[:, -end] = dirs[good] if end == 0 else -dirs[good]
     if good.any():
-        Dg, w = stack_end_derivatives(cols[good], s, degree, knots, magnitudes,
-                                      parameterisation, tangent_method, "column",
-                                      tangents=(T, t_warn))
+        Dg, rec = stack_end_derivatives(cols[good], s, degree, knots, magnitudes=magnitudes,
+                                        parameterisation=parameterisation,
+                                        tangent_method=tangent_method, what="column",
+                                        tangents=(T, t_warn))
         D[good] = Dg
-        warnings.extend(w)
+        warnings.extend(rec.warnings)
     if not good.all():
-        warnings.append("%d pole columns have coincident poles on consecutive sections; their "
-                        "end derivatives are the end chords" % int((~good).sum()))
+        warnings.append(BuildWarning("%d pole columns have coincident poles on consecutive "
+                                     "sections; their end derivatives are the end chords"
+                                     % int((~good).sum()), "across the sections"))
         ds = s[[1, -1]] - s[[0, -2]]
         bad = cols[~good]
         D[~good, 0] = (bad[:, 1] - bad[:, 0]) / ds[0]
@@ -388,8 +393,9 @@ def skin_sections(sections, *, parameterisation="W1", magnitudes="FO", knots="na
     if ruled or closed:
         constrained = False
     if homogeneous and constrained:
-        warnings.append("the sections' weights differ, so their homogeneous poles are "
-                        "interpolated across without end derivatives (magnitudes not used)")
+        warnings.append(BuildWarning("the sections' weights differ, so their homogeneous poles "
+                                     "are interpolated across without end derivatives "
+                                     "(magnitudes not used)", "across the sections"))
         constrained = False
     if not constrained and (start_tangents is not None or end_tangents is not None):
         raise InputError("start/end tangents need constrained interpolation across the "
@@ -432,7 +438,7 @@ def skin_sections(sections, *, parameterisation="W1", magnitudes="FO", knots="na
         seam_parameters=seams,
         reversed_sections=flips,
         cross_derivatives=("+".join(ends) if ends else "estimated") if constrained else None,
-        sections=comp, warnings=warnings)
+        sections=comp, warnings=as_warnings(warnings))
 
 
 def section_deviation(surface, record, samples=64):

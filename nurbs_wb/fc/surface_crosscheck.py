@@ -36,8 +36,8 @@ def surface_crosscheck(grid, surface, build, max_samples=MAX_SAMPLES):
         occ = occ_interpolant(Q)
     except Exception as exc:  # Part.OCCError and friends: report, don't fail the surface
         return CrossCheckRecord.failed(exc)
-    us = _sample_params(np.asarray(build.params_u), max_samples)
-    vs = _sample_params(np.asarray(build.params_v), max_samples)
+    us = _sample_params(np.asarray(build.parameters_u), max_samples)
+    vs = _sample_params(np.asarray(build.parameters_v), max_samples)
     pts = surface.evaluate_grid(us, vs).reshape(-1, 3)
     dist = np.empty(len(pts))
     for i, p in enumerate(pts):

@@ -20,11 +20,9 @@ import os
 import numpy as np
 
 
-from nurbs_wb.core.knots import KNOT_METHODS
-from nurbs_wb.core.parameterisation import PARAMETERISATIONS
+from nurbs_wb.core import methods
 from nurbs_wb.core.surface_interpolate import interpolate_surface
-from nurbs_wb.core.tangents import TANGENT_METHODS
-from nurbs_wb.core.twist import CORNER_LABELS, TWIST_METHODS, twist_method_doc
+from nurbs_wb.core.twist import CORNER_LABELS
 from nurbs_wb.errors import InputError, NurbsError, deprecated
 from nurbs_wb.features.base import (FeatureProxy, factory, finite_or_minus_one, has_proxy_type,
                                     resolve_path)
@@ -32,11 +30,12 @@ from nurbs_wb.fc.convert import surface_to_part, to_vectors
 from nurbs_wb.fc.links import link_sub_list
 from nurbs_wb.fc.surface_crosscheck import surface_crosscheck
 from nurbs_wb.fc.surface_sources import (ROW_MODES, grid_from_points_object, grid_from_rows,
-                                         is_points_object, read_grid)
+                                         is_points_object)
+from nurbs_wb.io.grid_file import read_grid
 
 TYPE = "NurbsWB::InterpolatedSurface"
 #: magnitudes usable for surfaces (Custom needs explicit cross derivatives: console API only)
-SURFACE_MAGNITUDES = ("FO", "TCL", "TAL", "FSimp", "Own")
+SURFACE_MAGNITUDES = methods.ids("mag", "surface")
 
 PROPERTIES = (
     ("App::PropertyLinkSubList", "Source", "Source",
@@ -58,15 +57,15 @@ PROPERTIES = (
      "Swap grid rows and columns (u and v)"),
     ("App::PropertyEnumeration", "Parameterisation", "Interpolation",
      "Per-row and per-column parameterisation, averaged (thesis (2.47)-(2.48)); W methods "
-     "use tangents estimated from the grid; Custom = CustomParametersU/V"),
+     "use tangents estimated from the grid; Custom = CustomParametersU/V: "
+     + methods.choices_text("param", "surface")),
     ("App::PropertyEnumeration", "Magnitudes", "Interpolation",
      "Cross-boundary derivative magnitudes: the curve method applied to each row and "
-     "column (thesis §2.7)"),
+     "column (thesis §2.7): " + methods.choices_text("mag", "surface")),
     ("App::PropertyEnumeration", "Knots", "Interpolation",
-     "Knot vectors (thesis §2.6)"),
+     "Knot vectors (thesis §2.6): " + methods.choices_text("knots", "surface")),
     ("App::PropertyEnumeration", "Twist", "Interpolation",
-     "Corner twist vectors: " + "; ".join("%s = %s" % (m, twist_method_doc(m))
-                                          for m in TWIST_METHODS)),
+     "Corner twist vectors: " + methods.choices_text("twist", "surface")),
     ("App::PropertyBool", "Constrained", "Interpolation",
      "Constrained (cross-boundary derivatives and twists, thesis (2.13)-(2.14)); off = "
      "unconstrained (2.9)-(2.12), any degree"),
@@ -75,7 +74,8 @@ PROPERTIES = (
     ("App::PropertyIntegerConstraint", "DegreeV", "Interpolation",
      "Degree along a row (v)"),
     ("App::PropertyEnumeration", "TangentMethod", "Interpolation",
-     "Tangent estimate for the W methods and the cross-boundary directions"),
+     "Tangent estimate for the W methods and the cross-boundary directions: "
+     + methods.choices_text("tangent", "surface")),
     ("App::PropertyBool", "LambdaLimit", "Interpolation",
      "Improved twist: use the limit λ (6.21) instead of λ_s for the span count (6.18)"),
     ("App::PropertyFloatList", "CustomParametersU", "Interpolation",
@@ -120,9 +120,11 @@ DEFAULTS = dict(Parameterisation="W1", Magnitudes="FO", Knots="natural", Twist="
                 Constrained=True, TangentMethod="circle", RowMode="Resample", PointsPerRow=0,
                 GridColumns=0, Transpose=False, LambdaLimit=False, DegreeU=(3, 1, 25, 1),
                 DegreeV=(3, 1, 25, 1), Lambda=-1.0)
-ENUMERATIONS = {"Parameterisation": PARAMETERISATIONS, "Magnitudes": SURFACE_MAGNITUDES,
-                "Knots": KNOT_METHODS, "Twist": TWIST_METHODS, "TangentMethod": TANGENT_METHODS,
-                "RowMode": ROW_MODES}
+#: the method enumerations: property -> kind of :mod:`nurbs_wb.core.methods`
+METHOD_PROPERTIES = {"Parameterisation": "param", "Magnitudes": "mag", "Knots": "knots",
+                     "Twist": "twist", "TangentMethod": "tangent"}
+ENUMERATIONS = dict({prop: methods.ids(kind, "surface")
+                     for prop, kind in METHOD_PROPERTIES.items()}, RowMode=ROW_MODES)
 
 
 KEYWORDS = {"parameterisation": "Parameterisation", "magnitudes": "Magnitudes",
@@ -195,8 +197,8 @@ def _assign(obj, r):
     obj.Shape = r.part_surface.toShape()
     obj.Rows, obj.Columns = int(r.grid.shape[0]), int(r.grid.shape[1])
     obj.GridPoints = to_vectors(r.grid.reshape(-1, 3))
-    obj.ParametersU = [float(x) for x in b.params_u]
-    obj.ParametersV = [float(x) for x in b.params_v]
+    obj.ParametersU = [float(x) for x in b.parameters_u]
+    obj.ParametersV = [float(x) for x in b.parameters_v]
     obj.KnotsU = [float(x) for x in b.knots_u]
     obj.KnotsV = [float(x) for x in b.knots_v]
     obj.Twists = [] if b.twists is None else to_vectors(b.twists)

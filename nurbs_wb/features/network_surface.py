@@ -14,9 +14,8 @@ between crossing curves, the curves' largest distance to the surface measured by
 projection, how many curves were reparameterised, warnings.  Bad input (curves that do not
 meet, meet twice or are out of order) raises a ``NurbsError`` naming the curves.
 """
-from nurbs_wb.core.knots import KNOT_METHODS
+from nurbs_wb.core import methods
 from nurbs_wb.core.network import CURVES, REPARAMETERISATIONS, network_surface
-from nurbs_wb.core.parameterisation import PARAMETERISATIONS
 from nurbs_wb.errors import InputError
 from nurbs_wb.features.base import FeatureProxy, factory, has_proxy_type
 from nurbs_wb.fc.curve_checks import curve_deviations, edge_samples, size_of
@@ -29,7 +28,8 @@ from nurbs_wb.fc.surface_shapes import surface_face
 TYPE = "NurbsWB::NetworkSurface"
 #: points along a boundary u-curve at which the normal angle to its face is measured
 ANGLE_SAMPLES = 41
-NETWORK_PARAMETERISATIONS = (CURVES,) + tuple(PARAMETERISATIONS)
+#: the curves' own crossing parameters, or any surface parameterisation of the registry
+NETWORK_PARAMETERISATIONS = (CURVES,) + methods.ids("param", "surface")
 
 PROPERTIES = (
     ("App::PropertyLinkSubList", "UCurves", "Source",
@@ -42,11 +42,12 @@ PROPERTIES = (
     ("App::PropertyEnumeration", "Parameterisation", "Network",
      "Crossing parameters: curves = the curves' own, averaged (nothing moved if they "
      "agree); or a parameterisation of the crossing points along each curve, averaged; "
-     "Custom = CustomParametersU/V"),
+     "Custom = CustomParametersU/V: " + methods.choices_text("param", "surface")),
     ("App::PropertyEnumeration", "Reparameterisation", "Network",
      "How curves are moved to the common crossing parameters (shape kept): smooth = C1 "
      "quadratic map (degree doubles); linear = piecewise linear (C0: creases possible)"),
-    ("App::PropertyEnumeration", "Knots", "Network", "Knot rule across the curves"),
+    ("App::PropertyEnumeration", "Knots", "Network",
+     "Knot rule across the curves: " + methods.choices_text("knots", "surface")),
     ("App::PropertyIntegerConstraint", "Degree", "Network",
      "Degree across the curves (lowered to the number of curves less one)"),
     ("App::PropertyFloat", "Tolerance", "Network",
@@ -77,7 +78,10 @@ OUTPUTS = ("ParametersU", "ParametersV", "KnotsU", "KnotsV", "PolesU", "PolesV",
 DEFAULTS = dict(Parameterisation=CURVES, Reparameterisation="smooth", Knots="natural",
                 Degree=(3, 1, 25, 1), Tolerance=0.0)
 ENUMERATIONS = {"Parameterisation": NETWORK_PARAMETERISATIONS,
-                "Reparameterisation": REPARAMETERISATIONS, "Knots": KNOT_METHODS}
+                "Reparameterisation": REPARAMETERISATIONS,
+                "Knots": methods.ids("knots", "surface")}
+RENAMED_VALUES = {"Parameterisation": methods.renamed_ids("param"),
+                  "Knots": methods.renamed_ids("knots")}
 KEYWORDS = {"parameterisation": "Parameterisation", "reparameterisation": "Reparameterisation",
             "knots": "Knots", "degree": "Degree", "tolerance": "Tolerance"}
 
@@ -161,7 +165,7 @@ class NetworkSurface(FeatureProxy):
     Type = TYPE
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_curve_surfaces", "ViewProviderNetworkSurface", ())
     PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
-    KEYWORDS = KEYWORDS
+    RENAMED_VALUES, KEYWORDS = RENAMED_VALUES, KEYWORDS
 
     build, assign = staticmethod(build_network_surface), staticmethod(assign_network_surface)
 

@@ -14,10 +14,8 @@ largest distance to the surface measured by OCC projection, the normal angle to 
 neighbouring faces, which sections were reversed or re-seamed, warnings.  Bad input raises
 a ``NurbsError``: the object keeps its last good shape.
 """
-from nurbs_wb.core.knots import KNOT_METHODS
-from nurbs_wb.core.parameterisation import PARAMETERISATIONS
+from nurbs_wb.core import methods
 from nurbs_wb.core.skinning import SEAM_MODES, skin_sections
-from nurbs_wb.core.tangents import TANGENT_METHODS
 from nurbs_wb.errors import InputError
 from nurbs_wb.features.base import FeatureProxy, factory, has_proxy_type
 from nurbs_wb.fc.curve_checks import curve_deviations, edge_samples, size_of
@@ -27,8 +25,9 @@ from nurbs_wb.fc.neighbour_faces import cross_tangents, linked_face, normal_angl
 from nurbs_wb.fc.surface_shapes import solid_shape, surface_face
 
 TYPE = "NurbsWB::SectionSurface"
-#: magnitudes offered across the sections (Custom needs vectors: not a section option)
-SECTION_MAGNITUDES = ("FO", "TCL", "TAL", "FSimp", "Own")
+#: the method enumerations: property -> kind of :mod:`nurbs_wb.core.methods` (scope surface)
+METHOD_KINDS = {"Parameterisation": "param", "Magnitudes": "mag", "Knots": "knots",
+                "TangentMethod": "tangent"}
 #: points per neighbour edge at which the normal angle is measured
 ANGLE_SAMPLES = 41
 
@@ -41,16 +40,19 @@ PROPERTIES = (
      "Optional face along the last section: the surface meets it tangentially"),
     ("App::PropertyEnumeration", "Parameterisation", "Across sections",
      "Parameterisation of the pole columns across the sections, averaged (as (2.47)); "
-     "Custom = CustomParameters"),
+     "Custom = CustomParameters: " + methods.choices_text("param", "surface")),
     ("App::PropertyEnumeration", "Magnitudes", "Across sections",
-     "End-derivative magnitudes across the sections (constrained interpolation)"),
-    ("App::PropertyEnumeration", "Knots", "Across sections", "Knot rule across the sections"),
+     "End-derivative magnitudes across the sections (constrained interpolation): "
+     + methods.choices_text("mag", "surface")),
+    ("App::PropertyEnumeration", "Knots", "Across sections",
+     "Knot rule across the sections: " + methods.choices_text("knots", "surface")),
     ("App::PropertyIntegerConstraint", "Degree", "Across sections",
      "Degree across the sections (lowered to what the number of sections allows)"),
     ("App::PropertyBool", "Constrained", "Across sections",
      "End derivatives across the sections (thesis (2.6)-(2.8)); off = unconstrained"),
     ("App::PropertyEnumeration", "TangentMethod", "Across sections",
-     "Tangent estimate of the pole columns (W methods and end directions)"),
+     "Tangent estimate of the pole columns (W methods and end directions): "
+     + methods.choices_text("tangent", "surface")),
     ("App::PropertyFloatList", "CustomParameters", "Across sections",
      "Parameters for Parameterisation = Custom (one per section, +1 when Closed)"),
     ("App::PropertyBool", "Closed", "Loft options",
@@ -87,8 +89,9 @@ OUTPUTS = ("Parameters", "KnotsU", "KnotsV", "PolesU", "PolesV", "DegreeUsed",
 DEFAULTS = dict(Parameterisation="W1", Magnitudes="FO", Knots="natural", Degree=(3, 1, 25, 1),
                 Constrained=True, TangentMethod="circle", Closed=False, Ruled=False,
                 Solid=False, Seam="nearest", StartAngle=-1.0, EndAngle=-1.0)
-ENUMERATIONS = {"Parameterisation": PARAMETERISATIONS, "Magnitudes": SECTION_MAGNITUDES,
-                "Knots": KNOT_METHODS, "TangentMethod": TANGENT_METHODS, "Seam": SEAM_MODES}
+ENUMERATIONS = dict({prop: methods.ids(kind, "surface") for prop, kind in METHOD_KINDS.items()},
+                    Seam=SEAM_MODES)
+RENAMED_VALUES = {prop: methods.renamed_ids(kind) for prop, kind in METHOD_KINDS.items()}
 KEYWORDS = {"parameterisation": "Parameterisation", "magnitudes": "Magnitudes",
             "knots": "Knots", "degree": "Degree", "constrained": "Constrained",
             "tangent_method": "TangentMethod", "closed": "Closed", "ruled": "Ruled",
@@ -168,7 +171,7 @@ class SectionSurface(FeatureProxy):
     Type = TYPE
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_curve_surfaces", "ViewProviderSectionSurface", ())
     PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
-    KEYWORDS = KEYWORDS
+    RENAMED_VALUES, KEYWORDS = RENAMED_VALUES, KEYWORDS
 
     build, assign = staticmethod(build_section_surface), staticmethod(assign_section_surface)
 

@@ -154,7 +154,7 @@ def test_periodic_piece_on_any_window(degree):
     from nurbs_wb.core.interpolate import interpolate_periodic
     pts = [[np.cos(a), np.sin(2 * a), a * 0] for a in np.linspace(0, 2 * np.pi, 8)[:-1]]
     s = np.linspace(0, 1, 8)
-    per = interpolate_periodic(pts, s, degree)
+    per = interpolate_periodic(pts, s, degree=degree)
     U, P = cp.periodic_segment_rows(degree, per.knots, per.poles, 0.0, 1.0)
     c = BSplineCurve(degree, U, P)
     assert c.domain == (0.0, 1.0)
