@@ -40,7 +40,22 @@ def network_summary(obj):
     return summary_with_status(obj, lines, "surface")
 
 
-class SectionSurfaceTaskPanel(ObjectTaskPanel):
+class _CurveSurfacePanel(ObjectTaskPanel):
+    """The controls from the class data, the report from ``report(obj)``."""
+
+    OVERLAY = ("Show control net", ("ShowControlNet",))
+    INFO_HEIGHT = 160
+    report = None
+
+    def __init__(self, obj, new=False, via_edit=False):
+        super().__init__(obj, new, via_edit)
+        self.build_form()
+
+    def summary(self):
+        return self.report(self.obj)
+
+
+class SectionSurfaceTaskPanel(_CurveSurfacePanel):
     """Panel of :class:`~nurbs_wb.features.section_surface.SectionSurface` objects."""
 
     title, subject = "Section surface", "section surface"
@@ -51,30 +66,14 @@ class SectionSurfaceTaskPanel(ObjectTaskPanel):
     CHECKS = (("Constrained", "End derivatives across the sections"),
               ("Closed", "Closed (last section joins the first)"), ("Ruled", "Ruled"),
               ("Solid", "Solid"))
-    OVERLAY = ("Show control net", ("ShowControlNet",))
-    INFO_HEIGHT = 160
-
-    def __init__(self, obj, new=False, via_edit=False):
-        super().__init__(obj, new, via_edit)
-        self.build_form()
-
-    def summary(self):
-        return section_summary(self.obj)
+    report = staticmethod(section_summary)
 
 
-class NetworkSurfaceTaskPanel(ObjectTaskPanel):
+class NetworkSurfaceTaskPanel(_CurveSurfacePanel):
     """Panel of :class:`~nurbs_wb.features.network_surface.NetworkSurface` objects."""
 
     title, subject = "Network surface", "network surface"
     COMBOS = (("Parameterisation", "Crossing parameters"),
               ("Reparameterisation", "Moving curves to them"), ("Knots", "Knots"))
     SPINS = (("Degree", "Degree across the curves", 1, 25),)
-    OVERLAY = ("Show control net", ("ShowControlNet",))
-    INFO_HEIGHT = 160
-
-    def __init__(self, obj, new=False, via_edit=False):
-        super().__init__(obj, new, via_edit)
-        self.build_form()
-
-    def summary(self):
-        return network_summary(self.obj)
+    report = staticmethod(network_summary)
