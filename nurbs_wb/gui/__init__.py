@@ -8,6 +8,7 @@ Modules:
 * ``command_base`` -- what the commands share: the selection as links, errors, file dialogs,
   one undo step.
 * ``curve_commands`` -- *Interpolate curve* and *Show data parameters*.
+* ``curve_surface_taskpanels`` -- task panels of the section and network surfaces.
 * ``curve_taskpanel`` -- task panel of the interpolated curve.
 * ``demo_views`` -- screenshots of the demo document for the report (a GUI test module).
 * ``fill_commands`` -- *N-sided fill*.
@@ -15,7 +16,7 @@ Modules:
 * ``quality_commands`` -- *Toggle curvature comb* and *Analyse curve*.
 * ``spacing_commands`` -- *Cornu spiral (GCS)* and *Resample curve*.
 * ``spacing_taskpanel`` -- task panel of the resampled curve.
-* ``surface_commands`` -- *Interpolate surface*.
+* ``surface_commands`` -- *Interpolate surface*, *Section surface*, *Network surface*.
 * ``surface_taskpanel`` -- task panel of the interpolated surface.
 * ``taskpanel_base`` -- the one-object task panel: live preview, summary, OK/Cancel as one
   undo step.
@@ -25,6 +26,7 @@ Modules:
 * ``vp_curvature_comb`` -- view provider drawing the curvature comb.
 * ``vp_face_analysis`` -- view provider drawing the face analysis maps, zebra stripes and
   legend.
+* ``vp_curve_surfaces`` -- view providers of the section and network surfaces (control net).
 * ``vp_interpolated_curve`` -- view provider of the interpolated curve (control polygon, data
   points).
 * ``vp_interpolated_surface`` -- view provider of the interpolated surface (control net, data

@@ -20,6 +20,10 @@ VIEWS = (
      "improved)", "iso", ("Surfaces_TwistMethods",)),
     ("surface_rows.png", "Surface through four sketches used as rows", "iso",
      ("Surface_FromSketches",)),
+    ("section_surface.png", "Section surface through five wing profiles (a solid)", "iso",
+     ("SectionSurfaceDemo",)),
+    ("network_surface.png", "Network surface through a car-hood-like curve network", "iso",
+     ("NetworkSurfaceDemo",)),
     ("fill.png", "N-sided G1 fills (N = 3, 5, 7)", "iso", ("NSidedFillDemo",)),
     ("fill_neighbours.png", "A multi-span fill of a 5-sided hole in a sphere, G1 to the "
      "sphere (great-circle sides kept to 1e-10)", (0.3, 0.5, -0.2), ("FillNeighbourDemo",)),

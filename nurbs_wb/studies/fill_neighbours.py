@@ -342,7 +342,7 @@ def compare(doc, surface, N):
 
 def comparison_rows(surfaces=SURFACES, Ns=(3, 5, 7)):
     """Rows of :func:`compare` for every surface and N (a fresh document)."""
-    from nurbs_wb.studies.chapter7 import ensure_freecad
+    from nurbs_wb.studies.freecad_env import ensure_freecad
     FreeCAD = ensure_freecad()
     doc = FreeCAD.newDocument("FillNeighboursStudy")
     try:
@@ -371,12 +371,11 @@ def format_comparison(rows):
 
 
 def _html(text):
-    import html
+    """The ``|``-separated table text of the formatters as an HTML table."""
+    from nurbs_wb.studies.comparison import html_table
     lines = text.split("\n")
-    head = "".join("<th>%s</th>" % html.escape(c.strip()) for c in lines[0].split("|"))
-    body = "".join("<tr>%s</tr>" % "".join("<td>%s</td>" % html.escape(c.strip())
-                                           for c in line.split("|")) for line in lines[1:])
-    return "<table border='1' cellspacing='0'><tr>%s</tr>%s</table>" % (head, body)
+    return html_table([c.strip() for c in lines[0].split("|")],
+                      [[c.strip() for c in line.split("|")] for line in lines[1:]])
 
 
 def report_section(out_dir):
