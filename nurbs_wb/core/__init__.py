@@ -47,8 +47,8 @@ Modules:
 * ``reparameterise`` -- exact reparameterisation of a curve by a monotone C1 quadratic map.
 * ``skinning`` -- section surfaces through ordered section curves: ``skin_sections``.
 * ``spacing`` -- spacing of data points on a curve source (distance ... CPD, ICPD).
-* ``spline_spaces`` -- exact re-representation of B-spline curves (elevation, knot
-  insertion, split, merged knot vectors).
+* ``spline_spaces`` -- functions represented exactly in spline spaces, curves moved into a
+  space, halves, span refinement (on top of ``compatibility``).
 * ``surface_curvature`` -- Gaussian, mean and principal curvatures from exact partials;
   elementary surfaces in OCC's parameterisations.
 * ``surface_interpolate`` -- tensor-product interpolation of point grids:

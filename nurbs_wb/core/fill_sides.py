@@ -14,8 +14,8 @@ import numpy as np
 
 from nurbs_wb.core.bspline import BSplineCurve, clamped_knots
 from nurbs_wb.core.basis import basis_matrix
-from nurbs_wb.core.spline_spaces import (MAX_POLES, bisected, elevated_knots, in_space,
-                                         reparametrised, span_samples)
+from nurbs_wb.core.compatibility import elevated_knots, rescaled
+from nurbs_wb.core.spline_spaces import MAX_POLES, bisected, in_space, span_samples
 from nurbs_wb.errors import InputError, MethodDomainError
 
 #: uniform check points per span for the refinement tests
@@ -44,7 +44,7 @@ class ExactSide:
         if curve.is_rational:
             raise InputError("%s is rational: give it as a SampledSide (it is approximated "
                              "within a tolerance)" % (label or "the side"))
-        self.curve = reparametrised(curve)
+        self.curve = rescaled(curve)
         self.label = label
 
     @property
@@ -175,7 +175,7 @@ def approximate_side(side, degree, *, tolerance, planes=None, angle_tolerance=1e
         if converged or 2 * nspans > max_spans or len(U) + int(bad.sum()) - p - 1 > MAX_POLES:
             return curve, dict(deviation=float(dev.max()), tangent_angle=float(ang.max()),
                                spans=nspans, converged=bool(converged))
-        knots = bisected(U, p, np.nonzero(bad)[0])
+        knots = bisected(U, np.nonzero(bad)[0])
 
 
 def _hermite(w, a0, a1, d0, d1):
@@ -256,7 +256,7 @@ def fit_tangent_field(curve, planes, start, end, twist_start, twist_end, knots, 
                                  np.linalg.norm(np.cross(ends, ne), axis=-1))
             return U, P, dict(angle=float(ang.max()), spans=nspans, converged=bool(converged),
                               end_angles=end_ang)
-        U = bisected(U, p, np.nonzero(bad)[0])
+        U = bisected(U, np.nonzero(bad)[0])
 
 
 def raised_multiplicity(degree, knots, at, tol=1e-10):
@@ -273,7 +273,7 @@ def raised_multiplicity(degree, knots, at, tol=1e-10):
 def side_in_degree(side, degree):
     """The exact curve of an :class:`ExactSide` represented at ``degree`` (elevated)."""
     c = side.exact
-    return in_space(c, degree, elevated_knots(c.degree, c.knots, degree))
+    return in_space(c, degree, elevated_knots(c.degree, c.knots, degree - c.degree))
 
 
 __all__ = ["ExactSide", "SampledSide", "TangentPlanes", "approximate_side",

@@ -45,7 +45,8 @@ from nurbs_wb.core.nsided import (alphas_betas, check_corner_angles, consistent_
                                   spoke_leg_lengths, SpokeMeasures)
 from nurbs_wb.core.progress import as_progress
 from nurbs_wb.core.records import BuildWarning
-from nurbs_wb.core.spline_spaces import in_space, merge_knots, represent, split_curve
+from nurbs_wb.core.compatibility import merged_knots
+from nurbs_wb.core.spline_spaces import KNOT_SNAP, halves as split_halves, in_space, represent
 from nurbs_wb.errors import InputError, MethodDomainError
 
 #: the most sides a fill takes
@@ -344,7 +345,7 @@ def fill_nsided_bspline(sides, *, neighbours=None, centre=None, split=None, degr
                                      "used the nearest consistent set %s"
                                      % np.round(adj, 6).tolist()))
     sig = adj
-    halves = [split_curve(c, float(s)) for c, s in zip(curves, sig)]
+    halves = [split_halves(c, float(s)) for c, s in zip(curves, sig)]
     L = [h[0] for h in halves]                 # C_k -> S_k, s = sigma w
     R = [h[1] for h in halves]                 # S_k -> C_{k+1}, s = sigma + (1-sigma) w
     revL = [h.reversed() for h in L]           # S_k -> C_k, s = sigma (1 - u)
@@ -504,8 +505,8 @@ def fill_nsided_bspline(sides, *, neighbours=None, centre=None, split=None, degr
     prog.update(0.8, "patches")
 
     # 7. knot vectors (U_k = V_{k-1} is spoke k's) and the Hermite–Coons patches
-    Uk = [merge_knots(p, [revL[(k + 1) % N].knots, Yf[k].knots, R[(k - 1) % N].knots,
-                          Xf[(k - 1) % N].knots]) for k in range(N)]
+    Uk = [merged_knots([revL[(k + 1) % N].knots, Yf[k].knots, R[(k - 1) % N].knots,
+                        Xf[(k - 1) % N].knots], KNOT_SNAP) for k in range(N)]
     Vk = [Uk[(k + 1) % N] for k in range(N)]
 
     def poles_in(curve, U):
