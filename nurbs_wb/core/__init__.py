@@ -2,6 +2,7 @@
 
 Modules:
 
+* ``analysis_maps`` -- colour maps, legends and zebra stripes for face analysis.
 * ``approximate`` -- least-squares B-spline approximation with any parameterisation, and
   polynomial least squares (``polyfit``).
 * ``banded`` -- banded collocation systems, factorised once by LAPACK and solved for many
@@ -12,14 +13,19 @@ Modules:
   elevation, rational curves, the bicubic matrix form.
 * ``bspline`` -- knot vectors and the ``BSplineCurve`` value type.
 * ``bspline_surface`` -- the tensor-product ``BSplineSurface`` value type.
+* ``compatibility`` -- exact compatibility of B-splines: knot refinement, degree elevation,
+  clamping, pieces, seams, joins, common knot vectors.
 * ``conics`` -- conics as rational quadratic segments, exact circles, arcs and ellipses.
 * ``continuity`` -- C0/C1/C2/G1/G2 and Kahmann joins of Bézier patches, and continuity
   measured along shared edges.
 * ``curve_source`` -- the ``CurveSource`` protocol (arc-length queries, native-parameter
   frames and jets, winding table) and its sources: analytic curves, B-splines, circles,
   dense point strings.
+* ``fill_sides`` -- sides of the multi-span fill: exact, sampled and approximated sides,
+  neighbour tangent planes and the cross-derivative fields fitted into them.
 * ``gcs`` -- the generalised Cornu spiral as a curve source, and its B-spline approximation.
 * ``interpolate`` -- global curve interpolation, open and periodic: ``interpolate_curve``.
+* ``intersections`` -- closest points between curves and between a curve and a point.
 * ``knots`` -- knot vectors for interpolation (natural, averaged, uniform, periodic) and the
   Schoenberg-Whitney check.
 * ``limits`` -- the documented limits on input sizes and coordinate magnitudes, checked
@@ -28,7 +34,11 @@ Modules:
 * ``methods`` -- the method registry: one record per parameterisation, magnitude method,
   knot rule, tangent estimator, twist and spacing method, read by every dispatch, the
   feature enumerations, the task panels, the studies and the README's list.
+* ``network`` -- curve-network (Gordon) surfaces: crossings, order, common parameters,
+  the Boolean sum: ``network_surface``.
 * ``nsided`` -- N-sided G1 fills with N bicubic Bézier patches, and the G2 diagnostic.
+* ``nsided_bspline`` -- multi-span N-sided G1 fills that keep their sides and meet
+  neighbour faces G1.
 * ``parameterisation`` -- data parameterisations (ES ... W2c, CO, Custom), vectorised over
   segments.
 * ``point_count`` -- the winding rule for the number of points, resampling, the smallest count
@@ -36,7 +46,13 @@ Modules:
 * ``progress`` -- progress reports and cancellation for long computations.
 * ``quality`` -- positional and curvature errors against a true curve, deviation helpers.
 * ``records`` -- what the builders return: ``(geometry, record)`` and ``BuildWarning``.
+* ``reparameterise`` -- exact reparameterisation of a curve by a monotone C1 quadratic map.
+* ``skinning`` -- section surfaces through ordered section curves: ``skin_sections``.
 * ``spacing`` -- spacing of data points on a curve source (distance ... CPD, ICPD).
+* ``spline_spaces`` -- functions represented exactly in spline spaces, curves moved into a
+  space, halves, span refinement (on top of ``compatibility``).
+* ``surface_curvature`` -- Gaussian, mean and principal curvatures from exact partials;
+  elementary surfaces in OCC's parameterisations.
 * ``surface_interpolate`` -- tensor-product interpolation of point grids:
   ``interpolate_surface``.
 * ``tangents`` -- unit tangent estimates for point-only data (circle, Bessel).

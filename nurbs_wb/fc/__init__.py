@@ -10,6 +10,10 @@ Modules:
   arrays.
 * ``crosscheck`` -- OCC's own interpolants (``occ_interpolant``, curves and grids) and the
   ``CrossCheckRecord`` of a comparison with them.
+* ``curve_checks`` -- OCC checks of surfaces through curves: each curve's distance to the
+  surface.
+* ``curve_inputs`` -- curves (exact B-splines, wires joined) read from sketches, wires and
+  edges.
 * ``curves`` -- interpolated ``Part.BSplineCurve`` from vectors, and the cross-check against
   OCC's interpolant.
 * ``data_files`` -- data file paths: the one resolution rule, which saved paths an opened
@@ -17,13 +21,24 @@ Modules:
 * ``edge_analysis`` -- positional and curvature errors of an edge against a reference edge or
   OCC's interpolant.
 * ``edge_source`` -- any FreeCAD edge as a curve source for spacing.
+* ``face_analysis`` -- triangulated faces with exact curvature, deviation and zebra values
+  at the vertices.
+* ``fill_measure`` -- OCC continuity of a fill: normal angles to neighbour faces and across
+  shared edges.
+* ``fill_neighbours`` -- boundary edges and neighbour faces as sides and tangent planes of
+  the multi-span fill.
 * ``fill_sources`` -- boundary edges of an N-sided hole as cubic Bézier sides, checked to form
   one loop.
 * ``links`` -- the one normaliser of links ``obj`` / ``(obj, subs)`` / lists of them into the
   forms the properties and readers take.
+* ``neighbour_faces`` -- neighbouring faces: tangent planes as cross directions, normal
+  angles.
 * ``points`` -- data points and end tangents read from sketches, shapes, Points objects and
   Draft wires (global coordinates).
 * ``surface_crosscheck`` -- an interpolated surface against OCC's grid interpolant.
+* ``surface_projection`` -- fast projection of points onto OCC surfaces (Gauss-Newton on
+  B-splines).
+* ``surface_shapes`` -- faces and solids of surfaces through curves.
 * ``surface_sources`` -- point grids from CSV grid files, rows of sketches/wires/edges and
   Points objects.
 """

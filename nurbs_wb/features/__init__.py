@@ -15,12 +15,16 @@ Modules:
 * ``curvature_comb`` -- the curvature comb display object (no shape).
 * ``data_file`` -- the objects that read a data file: resolution, confirmation of paths
   outside the document's folder, file stamps, embedded points, relative paths on save.
+* ``face_analysis`` -- curvature, deviation and zebra maps of faces (display object).
 * ``gcs_curve`` -- the generalised Cornu spiral as a B-spline edge.
 * ``interpolated_curve`` -- the interpolated curve through sketch points, vertices, Points
   objects, wires or a file.
 * ``interpolated_surface`` -- the interpolated surface through a point grid, with twist
   control.
+* ``network_surface`` -- the curve-network (Gordon) surface through u- and v-curves.
 * ``nsided_fill`` -- the N-sided G1 fill of a hole bounded by edges.
 * ``nurbs_curve`` -- NURBS curves from poles/weights/knots, conics and exact circles.
+* ``section_surface`` -- the section surface (skinning) through ordered sections, with
+  Loft's options and neighbouring faces.
 * ``resampled_curve`` -- points spaced on an edge, interpolated, with their errors.
 """

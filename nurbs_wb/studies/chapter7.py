@@ -32,24 +32,10 @@ from nurbs_wb.core.continuity import continuity_from_derivatives
 from nurbs_wb.core.nsided import (alphas_betas, central_normal, cyclic_determinant,
                                   g1_nsided, g2_diagnostic, initial_patches,
                                   internal_continuity, kahmann_residuals, spoke_legs)
-from nurbs_wb import tempdirs
 from nurbs_wb.errors import MethodDomainError
+from nurbs_wb.studies.freecad_env import ensure_freecad
 
 EDGE_SAMPLES = 33
-
-
-def _ensure_freecad():
-    """Import FreeCAD (Debian layout), with an isolated user home if none is set."""
-    try:
-        import FreeCAD  # noqa: F401
-    except ImportError:
-        os.environ.setdefault("FREECAD_USER_HOME", tempdirs.temporary_folder("ch7"))
-        for lib in ("/usr/lib/freecad-python3/lib", "/usr/lib/freecad/lib"):
-            if os.path.isdir(lib) and lib not in sys.path:
-                sys.path.append(lib)
-        import FreeCAD  # noqa: F401
-    import FreeCAD
-    return FreeCAD
 
 
 # -- part A: the G1 algorithm on a lifted regular N-gon -----------------------------------
@@ -316,7 +302,7 @@ def compare(doc, N, multi_span=False):
 
 def comparison_rows():
     """Rows for the 3-sided and 5-sided cubic boundaries and a 5-sided multi-span one."""
-    FreeCAD = _ensure_freecad()
+    FreeCAD = ensure_freecad()
     doc = FreeCAD.newDocument("Chapter7Study")
     try:
         rows = []
