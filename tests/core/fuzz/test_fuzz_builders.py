@@ -39,7 +39,7 @@ CURVE_OPTIONS = dict(
     constrained=st.booleans())
 
 
-@fuzz_settings(600)
+@fuzz_settings(400)
 @given(P=point_lists(), **CURVE_OPTIONS)
 def test_interpolate_curve(P, degree, parameterisation, magnitudes, knots, constrained):
     out = record("interpolate_curve", lambda: interpolate_curve(

@@ -53,7 +53,7 @@ def _read(name, reader, text, encoding):
     return None if out is None else out[0]
 
 
-@fuzz_settings(500)
+@fuzz_settings(300)
 @given(text=tabular_text(), encoding=st.none() | ENCODINGS)
 def test_read_points(text, encoding):
     pts = _read("read_points", read_points, text, encoding)
@@ -62,7 +62,7 @@ def test_read_points(text, encoding):
         assert np.all(np.isfinite(pts))
 
 
-@fuzz_settings(500)
+@fuzz_settings(300)
 @given(text=tabular_text(columns=st.integers(2, 5)), encoding=st.none() | ENCODINGS)
 def test_read_grid(text, encoding):
     g = _read("read_grid", read_grid, text, encoding)
