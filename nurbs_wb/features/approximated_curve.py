@@ -97,11 +97,8 @@ class ApproximatedCurve(DataFileMixin, FeatureProxy):
     HIDDEN = DATA_FILE_HIDDEN
     DEFAULTS, ENUMERATIONS = DEFAULTS, ENUMERATIONS
     RENAMED_VALUES, KEYWORDS = RENAMED_VALUES, dict(KEYWORDS, embed_points="EmbedPoints")
-    DATA_FILE, EMBED = "PointsFile", True
+    DATA_FILE, EMBED, LINKS = "PointsFile", True, "Source"
 
-    def uses_data_file(self, obj):
-        """The points file is read only when no links are given."""
-        return bool(obj.PointsFile) and not len(obj.Source)
 
     def build(self, obj):
         Q = data_points(obj)

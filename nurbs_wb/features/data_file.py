@@ -58,6 +58,7 @@ class DataFileMixin:
 
     DATA_FILE = None
     EMBED = False
+    LINKS = None            # a link property that takes precedence over the file
 
     def __init__(self, obj):
         super().__init__(obj)
@@ -65,9 +66,9 @@ class DataFileMixin:
 
     # -- which file, and may it be read ----------------------------------------------------
     def uses_data_file(self, obj):
-        """True when the object's data come from its file (the features override this when
-        links take precedence)."""
-        return bool(getattr(obj, self.DATA_FILE, ""))
+        """True when the object's data come from its file (set, and ``LINKS`` empty)."""
+        return bool(getattr(obj, self.DATA_FILE, "")) and not (
+            self.LINKS and len(getattr(obj, self.LINKS) or []))
 
     def data_file_path(self, obj):
         return data_files.resolve_data_path(getattr(obj, self.DATA_FILE), obj.Document)

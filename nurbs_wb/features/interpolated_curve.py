@@ -251,16 +251,13 @@ class InterpolatedCurve(DataFileMixin, FeatureProxy):
     HIDDEN = DATA_FILE_HIDDEN
     DEFAULTS, ENUMERATIONS = DEFAULTS, ENUMERATIONS
     KEYWORDS = dict(KEYWORDS, embed_points="EmbedPoints")
-    DATA_FILE, EMBED = "PointsFile", True
+    DATA_FILE, EMBED, LINKS = "PointsFile", True, "Source"
 
     build = staticmethod(build_curve)
 
     def assign(self, obj, result):
         _assign(obj, result)
 
-    def uses_data_file(self, obj):
-        """The points file is read only when no links are given."""
-        return bool(obj.PointsFile) and not len(obj.Source)
 
     # -- console options that set more than one property ------------------------------
     def option_parameters(self, obj, value):

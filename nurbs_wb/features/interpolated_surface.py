@@ -224,11 +224,8 @@ class InterpolatedSurface(DataFileMixin, FeatureProxy):
     HIDDEN = DATA_FILE_HIDDEN
     DEFAULTS, ENUMERATIONS = DEFAULTS, ENUMERATIONS
     KEYWORDS = dict(KEYWORDS, embed_points="EmbedPoints")
-    DATA_FILE, EMBED = "GridFile", True
+    DATA_FILE, EMBED, LINKS = "GridFile", True, "Source"
 
-    def uses_data_file(self, obj):
-        """The grid file is read only when no links are given."""
-        return bool(obj.GridFile) and not len(obj.Source)
 
     build, assign = staticmethod(build_surface), staticmethod(_assign)
 

@@ -12,6 +12,7 @@
 """
 import os
 import shutil
+from contextlib import contextmanager
 
 import numpy as np
 import pytest
@@ -104,6 +105,16 @@ def _curve_doc(tmp_path, data_path, embed=False):
     return name
 
 
+@contextmanager
+def _opened(path):
+    """The document at ``path`` (closed afterwards) and its curve."""
+    d = FreeCAD.openDocument(str(path))
+    try:
+        yield d, d.getObject("InterpolatedCurve")
+    finally:
+        FreeCAD.closeDocument(d.Name)
+
+
 def _ys(obj):
     return sorted({round(v.y, 6) for v in obj.DataPoints})
 
@@ -123,9 +134,7 @@ def test_outside_path_is_not_read_after_opening(project, monkeypatch):
     name = _curve_doc(project, secret)
     data_files.forget(secret)                 # another user: nothing confirmed
     _write(secret, SENTINEL)                  # what the document must not pick up
-    d = FreeCAD.openDocument(name)
-    try:
-        c = d.getObject("InterpolatedCurve")
+    with _opened(name) as (d, c):
         assert c.PointsFile == os.path.join("..", "secret", "private.csv")  # stored relative
         assert needs_confirmation(c)
         assert not c.Proxy.mustExecute(c)
@@ -138,8 +147,6 @@ def test_outside_path_is_not_read_after_opening(project, monkeypatch):
         d.save()                              # the saved document never carries the secret
         c.Proxy.relink(c)                     # the user confirms: now it is read
         assert c.isValid() and 7.77 in _ys(c)
-    finally:
-        FreeCAD.closeDocument(d.Name)
 
 
 def test_headless_caller_may_allow_outside_files(project):
@@ -148,14 +155,10 @@ def test_headless_caller_may_allow_outside_files(project):
     name = _curve_doc(project, secret)
     _write(secret, SENTINEL)
     with data_files.allow_outside_files([secret]):
-        d = FreeCAD.openDocument(name)
-        try:
-            c = d.getObject("InterpolatedCurve")
+        with _opened(name) as (d, c):
             assert not needs_confirmation(c) and c.Proxy.mustExecute(c)
             d.recompute()
             assert c.isValid() and 7.77 in _ys(c)
-        finally:
-            FreeCAD.closeDocument(d.Name)
 
 
 def test_unchanged_file_is_not_reread_and_moves_with_the_document(project):
@@ -164,9 +167,7 @@ def test_unchanged_file_is_not_reread_and_moves_with_the_document(project):
     name = _curve_doc(project, inside)
     moved = project / "moved"
     shutil.copytree(str(project / "proj"), str(moved))
-    d = FreeCAD.openDocument(str(moved / "doc.FCStd"))
-    try:
-        c = d.getObject("InterpolatedCurve")
+    with _opened(str(moved / "doc.FCStd")) as (d, c):
         assert c.PointsFile == "pts.csv"
         assert not c.Proxy.mustExecute(c)              # same stamp: no recompute
         assert "Touched" not in c.State
@@ -175,8 +176,6 @@ def test_unchanged_file_is_not_reread_and_moves_with_the_document(project):
         c.touch()
         d.recompute()
         assert c.isValid() and 7.77 in _ys(c)
-    finally:
-        FreeCAD.closeDocument(d.Name)
     assert os.path.exists(name)
 
 
@@ -185,16 +184,12 @@ def test_embedded_points_reopen_without_the_file(project):
     _write(inside, PTS)
     name = _curve_doc(project, inside, embed=True)
     os.remove(inside)
-    d = FreeCAD.openDocument(name)
-    try:
-        c = d.getObject("InterpolatedCurve")
+    with _opened(name) as (d, c):
         assert len(c.EmbeddedPoints) == len(PTS)
         c.touch()
         d.recompute()
         assert c.isValid() and c.DataFileStatus == "embedded in the document"
         assert len(c.DataPoints) == len(PTS)
-    finally:
-        FreeCAD.closeDocument(d.Name)
 
 
 def test_every_file_property_resolves_against_the_document(project, monkeypatch):
