@@ -25,7 +25,7 @@ import numpy as np
 
 from nurbs_wb.core.limits import MAX_FILE_POINTS, check_coordinates
 from nurbs_wb.errors import FileFormatError, InputError
-from nurbs_wb.io.text_source import load_text, number_problem, parse_float
+from nurbs_wb.io.text_source import load_text, number_problem, parse_float, token_excerpt
 
 _ROW_NAMES = ("row", "i", "k")
 _COL_NAMES = ("col", "column", "j", "l")
@@ -118,7 +118,8 @@ def _xyz_columns(header, path):
     try:
         cols = [header.index(c) for c in ("x", "y")]
     except ValueError:
-        raise FileFormatError("the header %r names no x, y columns" % ",".join(header),
+        raise FileFormatError("the header (starting %s) names no x, y columns"
+                              % token_excerpt(",".join(header)),
                               line=1, path=path)
     if "z" in header:
         cols.append(header.index("z"))
