@@ -18,6 +18,7 @@ from typing import List
 
 import numpy as np
 
+from nurbs_wb.core.limits import MAX_CURVE_POINTS, check_count
 from nurbs_wb.core.records import BuildWarning, Built
 from nurbs_wb.core.spacing import space_points
 from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
@@ -83,18 +84,19 @@ class ResampleRecord:
                                  "degree", "samples", "curvature", "truth", "truth_lengths"))
 def resample(source, n, *, spacing="cpd", parameterisation="W1", magnitudes="FO",
              knots="natural", degree=3, samples=129, curvature=True, truth=None,
-             truth_lengths=None, **interp_options):
+             truth_lengths=None, progress=None, **interp_options):
     """Space ``n`` points by ``spacing``, interpolate, and measure the errors
     -> ``(BSplineCurve, ResampleRecord)``.
 
     The interpolant uses the exact source tangents at the points (thesis Chapter 5
     set-up).  Errors are measured against ``truth`` (default: the source) at the
     data arc lengths ``truth_lengths`` (default: the spacing's ξ_k) — pass both to
-    compare a data-reduction result with the analytic curve.
+    compare a data-reduction result with the analytic curve.  ``progress``: passed to
+    :func:`~nurbs_wb.core.spacing.space_points` (report and cancel).
     """
     from nurbs_wb.core.interpolate import interpolate_curve
     from nurbs_wb.core.quality import curvature_error, positional_error
-    pts, sp = space_points(source, n, spacing=spacing)
+    pts, sp = space_points(source, n, spacing=spacing, progress=progress)
     curve, build = interpolate_curve(pts, degree=degree,
                                      parameterisation=parameterisation,
                                      magnitudes=magnitudes, knots=knots,
@@ -152,6 +154,7 @@ def count_for_tolerance(source, *, positional_tol=None, curvature_tol=None, spac
         lambda n: resample(source, n, spacing=spacing, parameterisation=parameterisation,
                            magnitudes=magnitudes, curvature=curvature_tol is not None,
                            **options)[1], positional_tol, curvature_tol)
+    n_max = check_count(n_max, MAX_CURVE_POINTS, "n_max", "give a smaller maximum count")
     if n_min is None:
         n_min = max(3, winding_rule_count(source).n - 2)
     n, met = _smallest_passing(trials, max(2, int(n_min)), int(n_max))

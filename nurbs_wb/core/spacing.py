@@ -43,6 +43,7 @@ from typing import List, Optional
 import numpy as np
 
 from nurbs_wb.core import methods as _methods
+from nurbs_wb.core.limits import MAX_CURVE_POINTS, check_count
 from nurbs_wb.core.progress import as_progress
 from nurbs_wb.core.records import BuildWarning, Built, as_warnings
 from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
@@ -113,7 +114,7 @@ def _check(source, n):
         raise InputError("the number of points must be an integer >= 2, got %s" % (n,))
     if not getattr(source, "length", 0) > 0:
         raise InputError("the source curve has zero length")
-    return int(n)
+    return check_count(n, MAX_CURVE_POINTS, "the number of points", "space fewer points")
 
 
 def length_at_winding(source, omega):
