@@ -48,7 +48,7 @@ def grids(draw):
     sv = np.cumsum([0.0] + draw(st.lists(st.sampled_from([1.0, 0.5, 1e-3]), min_size=C - 1,
                                          max_size=C - 1)))
     h = np.array(draw(st.lists(st.floats(-1, 1), min_size=R * C, max_size=R * C)))
-    G = np.stack(np.meshgrid(su, sv, indexing="ij") + [h.reshape(R, C)], axis=2)
+    G = np.stack(list(np.meshgrid(su, sv, indexing="ij")) + [h.reshape(R, C)], axis=2)
     return G * draw(SCALES)
 
 
