@@ -13,6 +13,9 @@ Modules:
 * ``bspline`` -- knot vectors and the ``BSplineCurve`` value type.
 * ``bspline_surface`` -- the tensor-product ``BSplineSurface`` value type.
 * ``conics`` -- conics as rational quadratic segments, exact circles, arcs and ellipses.
+* ``constraints`` -- end conditions (free, tangent, tangent + curvature) and tangent or
+  curvature constraints at data points: the Hermite rows, their knots and values, as pure
+  functions.
 * ``continuity`` -- C0/C1/C2/G1/G2 and Kahmann joins of Bézier patches, and continuity
   measured along shared edges.
 * ``curve_source`` -- the ``CurveSource`` protocol (arc-length queries, native-parameter

@@ -23,18 +23,20 @@ Building blocks, reusable by the surface code:
   no dense inverse); RHS = the ``N`` distinct points.
 * :func:`interpolate_with_parameters` -> :class:`BSplineCurve` for given parameters.
 """
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace as _replace
 from typing import List, Optional
 
 import numpy as np
 
 from nurbs_wb.core import knots as _knots
 from nurbs_wb.core import magnitudes as _mag
+from nurbs_wb.core import constraints as _cons
 from nurbs_wb.core import methods as _methods
 from nurbs_wb.core import parameterisation as _par
 from nurbs_wb.core.banded import BandedSystem
 from nurbs_wb.core.basis import basis_functions, collocation_rows
 from nurbs_wb.core.bspline import BSplineCurve
+from nurbs_wb.core.constraints import ConstraintRecord
 from nurbs_wb.core.records import BuildWarning
 from nurbs_wb.core.tangents import estimate_tangents_with_warnings
 from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
@@ -58,6 +60,10 @@ class CurveRecord:
     tangents: Optional[np.ndarray] = None             # unit tangents used, (N, 3)
     tangent_source: Optional[str] = None              # "given" | "estimated:circle" | ...
     warnings: List[BuildWarning] = field(default_factory=list)
+    #: end conditions and point constraints as imposed (None: the thesis's plain
+    #: constrained/unconstrained curve, docs/methods.md#constraints)
+    constraints: Optional[ConstraintRecord] = None
+    seam: int = 0                                     # closed: data point at parameter 0
     params = renamed_field("parameters")
 
 
@@ -381,7 +387,8 @@ def unit_tangents(points, *, tangents=None, tangent_method="circle", closed=Fals
 def interpolate_curve(points, *, degree=3, parameterisation="W1", magnitudes="FO",
                       knots="natural", tangents=None, end_tangents=None, constrained=True,
                       closed=False, parameters=None, end_magnitudes=None,
-                      tangent_method="circle"):
+                      tangent_method="circle", start_condition=None, end_condition=None,
+                      point_constraints=None, seam=0):
     """Interpolate ``points`` -> ``(BSplineCurve, CurveRecord)``.
 
     Parameters
@@ -404,6 +411,16 @@ def interpolate_curve(points, *, degree=3, parameterisation="W1", magnitudes="FO
         (point-only methods cyclic, W family with cyclic tangents); ``constrained``
         and the magnitudes are then not used.
     tangent_method : circle | bessel (kind ``tangent``, :mod:`nurbs_wb.core.tangents`).
+    start_condition, end_condition : how each end of an open curve is constrained
+        (:class:`~nurbs_wb.core.constraints.EndCondition`, or ``"free"``, ``"tangent"``,
+        ``"curvature"``); None: ``"tangent"`` if ``constrained`` else ``"free"``.  A
+        curvature end also imposes ``C'' = tau^2 kappa`` (docs/methods.md#constraints).
+    point_constraints : tangents (and optionally magnitudes and curvature vectors) imposed
+        at data points: :class:`~nurbs_wb.core.constraints.PointConstraint` or
+        ``(index, tangent[, magnitude[, curvature]])`` (0-based indices of ``points``).
+    seam : closed curves: the index of the data point at parameter 0 (the shape does not
+        depend on it, docs/methods.md#decision-closed-invariant; the record's parameters
+        and the points then run from ``points[seam]``).
     """
     p, par, magnitudes, knots = _checked_options(degree, parameterisation, magnitudes, knots,
                                                  tangent_method, parameters, end_magnitudes)
@@ -411,6 +428,27 @@ def interpolate_curve(points, *, degree=3, parameterisation="W1", magnitudes="FO
     Q, warnings, chord_data, chord_lengths = _validated_points(points, closed)
     if closed and tangents is not None and len(tangents) == Q.shape[0] + 1:
         tangents = np.asarray(tangents, dtype=float)[:-1]   # matches the dropped point
+    seam = _checked_seam(seam, Q.shape[0], closed)
+    conditions = _cons.end_condition(start_condition, "start condition"), \
+        _cons.end_condition(end_condition, "end condition")
+    if closed and any(c is not None for c in conditions):
+        raise InputError("a closed curve has no ends: remove start_condition/end_condition")
+    pcs = _cons.point_constraints(point_constraints, Q.shape[0], closed)
+    if seam:
+        Q = np.roll(Q, -seam, axis=0)
+        chord_data = _par.chord_rows(Q, closed)
+        tangents = None if tangents is None else np.roll(np.asarray(tangents, dtype=float),
+                                                         -seam, axis=0)
+        pcs = sorted((_replace(c, index=(c.index - seam) % Q.shape[0]) for c in pcs),
+                     key=lambda c: c.index)
+    legacy = _legacy_ends(conditions, constrained, pcs)
+    if legacy is None:
+        return _conditioned_curve(Q, p, parameterisation, magnitudes, knots, tangents,
+                                  end_tangents, constrained, closed, parameters,
+                                  end_magnitudes, tangent_method, conditions, pcs, seam,
+                                  chord_data, float(chord_lengths.sum()), warnings)
+    constrained, end_tangents, end_magnitudes, magnitudes = legacy(end_tangents,
+                                                                    end_magnitudes, magnitudes)
     if closed:
         constrained = False
         if end_tangents is not None:
@@ -434,7 +472,7 @@ def interpolate_curve(points, *, degree=3, parameterisation="W1", magnitudes="FO
         curve = interpolate_periodic(Q, s, degree=p)
         return curve, CurveRecord(parameterisation, None, "periodic", p, False, True, s,
                                   curve.knots, tangents=T, tangent_source=source,
-                                  warnings=warnings)
+                                  warnings=warnings, seam=seam)
     system, U = curve_system(s, degree=p, knots=knots, constrained=constrained)
     knot_method = knots if isinstance(knots, str) else "given"
     if not constrained:
@@ -446,6 +484,242 @@ def interpolate_curve(points, *, degree=3, parameterisation="W1", magnitudes="FO
     return _constrained_curve(Q, s, T, source, system, U, p, parameterisation, magnitudes,
                               knot_method, res, end_tangents, end_magnitudes,
                               float(chord_lengths.sum()), warnings)
+
+
+def _checked_seam(seam, n_points, closed):
+    """The seam index (0 .. N-1) of a closed curve; 0 for open curves."""
+    try:
+        k = int(seam)
+    except (TypeError, ValueError):
+        raise InputError("seam must be a point index, got %r" % (seam,))
+    if k != seam or not 0 <= k < n_points:
+        raise InputError("seam must be the index of a data point (0 .. %d), got %r"
+                         % (n_points - 1, seam))
+    if k and not closed:
+        raise InputError("seam applies to closed curves only (an open curve starts at its "
+                         "first point)")
+    return k
+
+
+def _legacy_ends(conditions, constrained, pcs):
+    """The plain (thesis) keywords ``(constrained, end_tangents rows, end_magnitudes)`` that
+    build the curve the conditions describe, or None when only the general constrained
+    interpolant can (a curvature end, a free and a tangent end, point constraints, one
+    typed magnitude): those curves then stay exactly as before."""
+    c0, c1 = conditions
+    if pcs:
+        return None
+    if c0 is None and c1 is None:
+        return lambda et, em, mag: (constrained, et, em, mag)
+    default = _cons.EndCondition(1 if constrained else 0)
+    c0, c1 = c0 or default, c1 or default
+    if c0.order != c1.order or c0.order > 1:
+        return None
+    if c0.order == 0:
+        return lambda et, em, mag: (False, et, em, mag)
+    given = [c.magnitude is not None for c in (c0, c1)]
+    if any(given) and not all(given):
+        return None
+
+    def keywords(end_tangents, end_magnitudes, magnitudes):
+        rows = np.full((2, 3), np.nan)
+        if end_tangents is not None:
+            rows = _as_points(end_tangents, "end_tangents", 2, allow_nan_rows=True)
+        for i, c in enumerate((c0, c1)):
+            if c.tangent is not None:
+                rows[i] = _condition_tangent(c, i)
+        if all(given):
+            end_magnitudes, magnitudes = [c0.magnitude, c1.magnitude], "Custom"
+        if magnitudes == "Custom" and end_magnitudes is None and end_tangents is not None:
+            end_magnitudes = _par.row_norms(_as_points(end_tangents, "end_tangents", 2))
+        return True, (None if np.isnan(rows).all() else rows), end_magnitudes, magnitudes
+    return keywords
+
+
+_END_NAMES = ("start", "end")
+
+
+def _condition_tangent(condition, end):
+    """The direction of an end condition's tangent, or InputError for a zero one."""
+    t = _cons._vector(condition.tangent, "the %s tangent" % _END_NAMES[end])
+    if np.linalg.norm(t) <= 1e-300:
+        raise InputError("the %s tangent is zero: give a direction%s" % (
+            _END_NAMES[end], " (a curvature needs a tangent)" if condition.order == 2 else ""))
+    return t
+
+
+def _conditioned_curve(Q, p, parameterisation, magnitudes, knots, tangents, end_tangents,
+                       constrained, closed, parameters, end_magnitudes, tangent_method,
+                       conditions, pcs, seam, chord_data, total, warnings):
+    """The general constrained interpolant (docs/methods.md#constraints): end conditions
+    free / tangent / tangent + curvature, point constraints; the parameterisation and
+    the magnitude method choose the parameters and the free magnitudes as for the plain
+    curve; :func:`nurbs_wb.core.constraints.hermite_interpolant` builds it."""
+    N = Q.shape[0]
+    if closed:
+        ends = ()
+    else:
+        default = _cons.EndCondition(1 if constrained else 0)
+        ends = tuple(c or default for c in conditions)
+        for i, c in enumerate(ends):
+            if c.order == 2 and p < 2:
+                raise InputError("a curvature condition needs degree >= 2")
+    T_in = np.full((N, 3), np.nan)
+    if tangents is not None:
+        T_in[:] = _as_points(tangents, "tangents", N, allow_nan_rows=True)
+    if end_tangents is not None and not closed:
+        et = _as_points(end_tangents, "end_tangents", 2, allow_nan_rows=True)
+        for row, e in zip((0, N - 1), et):
+            if not np.isnan(e[0]):
+                T_in[row] = e
+    for c in pcs:
+        T_in[c.index] = c.tangent
+    for (row, c), i in zip(zip((0, N - 1), ends), (0, 1)):
+        if c.tangent is not None:
+            T_in[row] = _condition_tangent(c, i)
+    par = _methods.get("param", parameterisation)
+    need_t = par.needs_tangents or any(c.order for c in ends)
+    T, source = None, None
+    if need_t or tangents is not None:
+        T, source = _tangent_field(Q, T_in, None, closed, tangent_method, warnings)
+    elif pcs:
+        T = _unit_rows(T_in, "tangents")[0]
+        source = "given"
+    res = _par.parameterise(Q, parameterisation=parameterisation, tangents=T, closed=closed,
+                            parameters=parameters, chord_data=chord_data)
+    warnings.extend(res.warnings)
+    s = res.parameters
+    seg = res if res.a is not None else None
+    given_tau = _cons.interior_magnitudes(Q, s, [c.index for c in pcs if c.magnitude is None],
+                                          seg, closed)
+    taus = {c.index: (c.magnitude if c.magnitude is not None else given_tau[c.index])
+            for c in pcs}
+    curv = {c.index: (None if c.curvature is None else
+                      _cons.normal_part(c.curvature, T[c.index], "point %d" % (c.index + 1),
+                                        warnings)) for c in pcs}
+    tangent_rows = {c.index: T[c.index] for c in pcs}
+    orders = _cons.site_orders(N, *(c.order for c in ends), pcs) if ends else         _cons.site_orders(N, 0, 0, pcs)
+    resolved = [None, None]
+    if ends:
+        tau_end = _end_condition_magnitudes(Q, s, T, res, ends, orders, p, knots, magnitudes,
+                                            end_tangents, end_magnitudes, parameterisation,
+                                            derivative_rows=_cons.derivative_rows(
+                                                tangent_rows, taus, curv),
+                                            total=total, warnings=warnings)
+        for i, (row, c) in enumerate(zip((0, N - 1), ends)):
+            if not c.order:
+                continue
+            taus[row], tangent_rows[row] = tau_end[i], T[row]
+            kappa = None
+            if c.order == 2:
+                kappa = c.curvature
+                if kappa is None:
+                    kappa = _estimated_end_curvature(Q, i, warnings)
+                kappa = _cons.normal_part(kappa, T[row], _END_NAMES[i], warnings)
+            curv[row] = kappa
+            resolved[i] = _cons.EndCondition(c.order, T[row], float(tau_end[i]), kappa)
+    derivs = _cons.derivative_rows(tangent_rows, taus, curv)
+    if closed:
+        curve = _cons.periodic_hermite_interpolant(Q, s, derivs, degree=p)
+        U, knot_method = curve.knots, "periodic"
+    else:
+        curve, U = _cons.hermite_interpolant(Q, s, derivs, degree=p, knots=knots)
+        knot_method = knots if isinstance(knots, str) else "given"
+    points = tuple(_replace(c, tangent=T[c.index], magnitude=float(taus[c.index]),
+                            curvature=curv[c.index]) for c in pcs)
+    record = ConstraintRecord(resolved[0], resolved[1], points, derivs)
+    tau0, tau1 = (r.magnitude if r is not None else None for r in resolved)
+    D = None
+    if any(r is not None for r in resolved):
+        D = np.array([r.magnitude * r.tangent if r is not None else np.full(3, np.nan)
+                      for r in resolved])
+    mag_used = None
+    if any(c.order for c in ends):
+        mag_used = "Custom" if all(c.magnitude is not None for c in ends if c.order) \
+            else magnitudes
+    return curve, CurveRecord(parameterisation, mag_used, knot_method, p,
+                              any(c.order for c in ends), closed, s, U, tau0, tau1, D, T,
+                              source, warnings, constraints=record, seam=seam)
+
+
+def _estimated_end_curvature(Q, end, warnings):
+    """Curvature vector at an open end from the circle through its three end points."""
+    if len(Q) < 3:
+        warnings.append(BuildWarning("two points give no curvature estimate: zero used",
+                                     _END_NAMES[end]))
+        return np.zeros(3)
+    a, b, c = (Q[:3] if end == 0 else Q[::-1][:3])
+    return _cons.circle_curvature(a, b, c)
+
+
+def _end_condition_magnitudes(Q, s, T, res, ends, orders, p, knots, magnitudes, end_tangents,
+                              end_magnitudes, parameterisation, derivative_rows, total,
+                              warnings):
+    """``[tau0, tau1]`` of the constrained ends (None for a free end): the typed ones, else
+    the magnitude method's, computed as for the tangent-only curve (a curvature end counts
+    as a tangent end; FO forces ``C''.t = 0`` at the constrained ends, (3.31)-(3.37))."""
+    out = [c.magnitude if c.order else None for c in ends]
+    need = [i for i, c in enumerate(ends) if c.order and c.magnitude is None]
+    if not need:
+        return out
+    if magnitudes == "Custom":
+        custom = end_magnitudes
+        if custom is None and end_tangents is not None:
+            custom = _par.row_norms(_as_points(end_tangents, "end_tangents", 2))
+        if custom is None:
+            raise InputError("Custom magnitudes need a typed magnitude at the %s"
+                             % " and ".join(_END_NAMES[i] for i in need))
+        tau = _mag.custom_magnitudes(_mag.MagnitudeInputs(Q, s, end_magnitudes=custom))
+    elif magnitudes == "FO":
+        tau = _fo_condition_magnitudes(Q, s, T, res, ends, orders, p, knots,
+                                       parameterisation, derivative_rows, total, warnings)
+    else:
+        tau = _mag.end_magnitudes(magnitudes, Q, parameters=s, t0=T[0], t1=T[-1],
+                                  parameterisation=parameterisation, parameter_record=res,
+                                  degree=p, total=total)
+        warnings.extend(tau[2])
+    for i in need:
+        out[i] = float(tau[i])
+    return out
+
+
+def _fo_condition_magnitudes(Q, s, T, res, ends, orders, p, knots, parameterisation,
+                             derivative_rows, total, warnings):
+    """FO magnitudes of the tangent-only system (curvature ends as tangent ends, point
+    constraints kept): the 2x2 system (3.36)-(3.37), or its one-end form next to a free
+    end; a non-positive or undefined value falls back like FO does (Own, else TCL)."""
+    N = len(Q)
+    m = orders.copy()
+    m[0], m[-1] = min(ends[0].order, 1), min(ends[1].order, 1)
+    rows = {k: v for k, v in derivative_rows.items() if k[0] not in (0, N - 1)}
+    basis_knots = knots
+    if not rows and m[0] == 1 and m[-1] == 1 and isinstance(knots, str):
+        system, U = curve_system(s, degree=p, knots=knots, constrained=True)
+        basis = _mag.end_derivative_basis(system, Q)
+    else:
+        PQ, G0, G1, U = _cons.end_derivative_responses(Q, s, m, p, basis_knots, rows)
+        basis = (PQ, G0, G1)
+    if m[0] and m[-1]:
+        tau0, tau1, w = _mag.end_magnitudes("FO", Q, parameters=s, t0=T[0], t1=T[-1],
+                                            parameterisation=parameterisation,
+                                            parameter_record=res, basis=basis, knots=U,
+                                            degree=p, total=total)
+        warnings.extend(w)
+        return tau0, tau1
+    end = 0 if m[0] else 1
+    tau = _cons.fo_one_end(basis, U, p, end, T[0] if end == 0 else T[-1])
+    if not tau > 0:
+        try:
+            alt, name = _mag.own_magnitudes(_mag.MagnitudeInputs(
+                Q, s, parameterisation, res, T[0], T[-1], degree=p)), "Own"
+        except InputError:
+            alt, name = (total, total), "TCL"
+        warnings.append(BuildWarning("FO gave a non-positive magnitude (%.4g); %s used "
+                                     "instead" % (tau, name), _END_NAMES[end]))
+        tau = alt[end]
+    out = [None, None]
+    out[end] = tau
+    return out
 
 
 def _checked_options(degree, parameterisation, magnitudes, knots, tangent_method, parameters,

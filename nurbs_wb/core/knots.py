@@ -142,7 +142,13 @@ def check_schoenberg_whitney(params, degree, knots, constrained, method="given")
     (end derivatives count as a repeated end site), with equality allowed at the
     clamped domain ends.
     """
-    t = data_sites(params, constrained)
+    check_sites(data_sites(params, constrained), degree, knots, method)
+
+
+def check_sites(sites, degree, knots, method="given"):
+    """:func:`check_schoenberg_whitney` for any sorted list of row sites (a parameter
+    repeated once per row at that point: its value row and its derivative rows)."""
+    t = np.asarray(sites, dtype=float)
     U = np.asarray(knots, dtype=float)
     p = int(degree)
     n = len(U) - p - 1

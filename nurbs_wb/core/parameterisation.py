@@ -29,8 +29,10 @@ solution, e.g. equal tangents beyond 36.9 deg); use ``W2b``, ``W2c`` or ``W1``
 there.  ``W1`` raises if ``phi >= 90 deg`` (``y <= 0``: (3.22) gives no ``b > 0``,
 docs/methods.md#decision-w1-domain);
 ``CO`` raises where ``d_k.e_k <= 0`` or ``d_{k+1}.e_k <= 0`` (Table 3.2).
-Closed W/CO curves apply the rule (3.3) cyclically from segment 0 (C1 consistency at
-the seam segment is not imposed; the spline itself is C2 there;
+Closed curves do not depend on the first point or the direction: the W family, FSimp
+and CO take the least-squares compromise of the cyclic ratio rule (3.3)
+(:func:`cyclic_log_intervals`), Geom and Harm the means of the intervals
+(docs/methods.md#decision-closed-invariant; the spline itself is C2 at the seam,
 docs/methods.md#decision-closed-curves).
 """
 from dataclasses import dataclass, field
@@ -354,10 +356,34 @@ def intervals_from_ratios(log_ratio):
     return np.exp(L, out=L)
 
 
-def params_from_magnitudes(a, b):
-    """(2.32)/(3.3): ``Delta_k / Delta_{k-1} = a_k / b_{k-1}``; returns normalised ``s``."""
+def params_from_magnitudes(a, b, closed=False):
+    """(2.32)/(3.3): ``Delta_k / Delta_{k-1} = a_k / b_{k-1}``; returns normalised ``s``.
+
+    Open: the rule holds at every joint.  Closed: the ``N`` cyclic joint ratios cannot all
+    hold (their product is not 1), so the least-squares compromise in log-interval space
+    is taken (:func:`cyclic_log_intervals`; docs/methods.md#decision-closed-invariant)."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    if closed:
+        log_r = np.log(a) - np.log(np.roll(b, 1, axis=-1))     # joint k: a_k / b_{k-1}
+        return params_from_intervals(cyclic_log_intervals(log_r))
     return params_from_intervals(intervals_from_ratios(np.log(a[..., 1:])
                                                        - np.log(b[..., :-1])))
+
+
+def cyclic_log_intervals(log_ratio):
+    """Intervals ``Delta_0 .. Delta_{N-1}`` of a loop from the ``N`` joint log ratios
+    ``r_k = log(Delta_k / Delta_{k-1})`` (cyclic, joint ``k`` at point ``Q_k``).
+
+    Least squares in log-interval space: minimise ``sum_k (L_k - L_{k-1} - r_k)^2`` over
+    ``L = log Delta``.  The differences ``e_k = L_k - L_{k-1}`` of a loop sum to zero and
+    any such ``e`` is attainable, so the minimiser is ``e = r - mean(r)``: every joint
+    misses its ratio by the same factor ``exp(-mean r)`` (the geometric mean of the
+    closure error) and the result does not depend on where the loop starts nor on its
+    direction (reversal maps ``r_k`` to ``-r``).  With consistent ratios
+    (``sum r = 0``) the rule holds exactly (docs/methods.md#decision-closed-invariant)."""
+    r = np.asarray(log_ratio, dtype=float)
+    r = r - r.mean(axis=-1, keepdims=True)
+    return intervals_from_ratios(r[..., 1:])
 
 
 # ------------------------------------------------------------ point-only methods
@@ -391,20 +417,22 @@ def ca_arc_lengths(points, closed=False, delta=CA_DELTA):
 
 
 def co_domain(points, closed=False):
-    """CO needs ``d_k.e_k > 0`` and ``d_{k+1}.e_k > 0`` at every interior point (Table 3.2);
-    raises :class:`MethodDomainError` naming the first point where the data turn back."""
-    de0, de1 = _co_dots(chords(points, closed))[3:]
+    """CO needs ``d_k.e_k > 0`` and ``d_{k+1}.e_k > 0`` at every interior point (Table 3.2;
+    closed: at every point); raises :class:`MethodDomainError` naming the first point where
+    the data turn back."""
+    de0, de1 = _co_dots(chords(points, closed), closed)[3:]
     bad = ~((de0 > 0) & (de1 > 0))
     if np.any(bad):
-        k = int(np.flatnonzero(bad)[0]) + 1
+        k = int(np.flatnonzero(bad)[0]) + (0 if closed else 1)
         raise MethodDomainError(
             "CO is unstable/degenerate at point %d (d_k.e_k or d_(k+1).e_k <= 0: the data "
             "turn back sharply there; %d point(s) affected); use CL, CA or W1"
             % (k, int(bad.sum())))
 
 
-def _co_dots(D):
-    dk, dk1 = D[:-1], D[1:]                        # d_k, d_{k+1} around point k
+def _co_dots(D, closed=False):
+    # d_k, d_{k+1} around each interior point (closed: around every point, joint k at Q_k)
+    dk, dk1 = (np.roll(D, 1, axis=0), D) if closed else (D[:-1], D[1:])
     e = dk + dk1
     return dk, dk1, e, np.einsum("ij,ij->i", dk, e), np.einsum("ij,ij->i", dk1, e)
 
@@ -412,11 +440,13 @@ def _co_dots(D):
 def co_params(points, closed=False):
     """Circle-orthogonal parameters (3.19)-(3.21), needing no tangents (inside
     :func:`co_domain`)."""
-    dk, dk1, e, de0, de1 = _co_dots(chords(points, closed))
+    dk, dk1, e, de0, de1 = _co_dots(chords(points, closed), closed)
     e2 = np.einsum("ij,ij->i", e, e)
     phi = 0.5 * np.einsum("ij,ij->i", dk1, dk1) * e2
     psi = 0.5 * np.einsum("ij,ij->i", dk, dk) * e2
     log_r = (np.log(de1 * de1 + phi) + np.log(de0) - np.log(de0 * de0 + psi) - np.log(de1))
+    if closed:      # every joint of the loop, least squares (docs/methods.md#decision-closed-invariant)
+        return params_from_intervals(cyclic_log_intervals(log_r))
     return params_from_intervals(intervals_from_ratios(log_r))
 
 
@@ -448,8 +478,18 @@ def _means_inputs(points, closed):
             centripetal_params(points, closed))
 
 
+def _interval_means(points, mean):
+    """Closed Geom/Harm: ``mean`` of the three normalised *intervals* of ES, CL and Cent (a
+    loop has no origin for the cumulative means (2.21)-(2.22);
+    docs/methods.md#decision-closed-invariant)."""
+    d = np.stack([np.diff(s, axis=-1) for s in _means_inputs(points, True)])
+    return params_from_intervals(mean(d))
+
+
 def geometric_mean_params(points, closed=False):
-    """Geometric mean of ES, CL and Cent (2.21)."""
+    """Geometric mean of ES, CL and Cent (2.21); closed: of their intervals."""
+    if closed:
+        return _interval_means(points, lambda d: np.cbrt(d[0] * d[1] * d[2]))
     es, cl, ce = _means_inputs(points, closed)
     s = np.cbrt(es * cl * ce)
     s[..., -1] = 1.0
@@ -457,7 +497,9 @@ def geometric_mean_params(points, closed=False):
 
 
 def harmonic_mean_params(points, closed=False):
-    """Harmonic mean of ES, CL and Cent (2.22)."""
+    """Harmonic mean of ES, CL and Cent (2.22); closed: of their intervals."""
+    if closed:
+        return _interval_means(points, lambda d: 3.0 / (1.0 / d[0] + 1.0 / d[1] + 1.0 / d[2]))
     es, cl, ce = _means_inputs(points, closed)
     with np.errstate(divide="ignore"):
         s = 3.0 / (1.0 / es + 1.0 / cl + 1.0 / ce)
@@ -552,7 +594,7 @@ def parameterise(points, *, parameterisation, tangents=None, closed=False, param
         chord_data = chord_rows(Q, closed)
     c, x, y, z = segment_cosines(chord_data[0], tangents, closed, chord_data[1])
     a, b = segment_magnitudes(method, c, x, y, z)
-    res.parameters, res.a, res.b = params_from_magnitudes(a, b), a, b
+    res.parameters, res.a, res.b = params_from_magnitudes(a, b, closed), a, b
     if not closed:
         d0 = res.parameters[..., 1] - res.parameters[..., 0]
         d1 = res.parameters[..., -1] - res.parameters[..., -2]

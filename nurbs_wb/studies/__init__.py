@@ -9,6 +9,8 @@ Modules:
 * ``chapter6`` -- Chapter 6: twist methods on four primitives in six configurations.
 * ``chapter7`` -- Chapter 7: the G1 algorithm on lifted N-gons, and fills compared with
   FreeCAD's Surface Filling.
+* ``closed_invariance`` -- closed curves rolled and reversed: the same curve for every
+  parameterisation.
 * ``course_demos`` -- the course report's demonstrations (conics, circle, Runge, local
   control, de Casteljau, least squares).
 * ``report`` -- writes ``index.html`` from every study's ``report_section``.
