@@ -8,6 +8,7 @@ Modules:
   right-hand sides.
 * ``basis`` -- B-spline basis functions and their derivatives, collocation rows and dense
   basis matrices: the one basis module, argument order ``(degree, knots, u)``.
+* ``blend`` -- blend curves: one Bézier between two curve ends with G1, G2 or G3 at each end.
 * ``bezier`` -- Bézier curves and surfaces: Bernstein form, de Casteljau, subdivision, degree
   elevation, rational curves, the bicubic matrix form.
 * ``bspline`` -- knot vectors and the ``BSplineCurve`` value type.
@@ -23,6 +24,7 @@ Modules:
   dense point strings.
 * ``gcs`` -- the generalised Cornu spiral as a curve source, and its B-spline approximation.
 * ``interpolate`` -- global curve interpolation, open and periodic: ``interpolate_curve``.
+* ``join_continuity`` -- arc-length jets and the G0/G1/G2/G3 measures where two curves meet.
 * ``knots`` -- knot vectors for interpolation (natural, averaged, uniform, periodic) and the
   Schoenberg-Whitney check.
 * ``magnitudes`` -- end-derivative magnitudes (TCL, TAL, FSimp, Own, FO, Custom).

@@ -45,7 +45,8 @@ ORDERS = {"free": 0, "tangent": 1, "curvature": 2}
 MAX_ORDER = 2
 
 
-def _vector(v, what):
+def as_vector(v, what):
+    """``v`` as a finite 3-vector (2-vectors get z = 0), None for None; else InputError."""
     if v is None:
         return None
     a = np.asarray(v, dtype=float).ravel()
@@ -128,7 +129,7 @@ def point_constraint(value, n_points):
     if k != value.index or not -n_points <= k < n_points:
         raise InputError("point constraint index %r is not a data point (there are %d)"
                          % (value.index, n_points))
-    t = _vector(value.tangent, "the tangent at point %d" % (k % n_points + 1))
+    t = as_vector(value.tangent, "the tangent at point %d" % (k % n_points + 1))
     if t is None or np.linalg.norm(t) <= 1e-300:
         raise InputError("the tangent at point %d is zero: give a direction (a curvature "
                          "needs a tangent too)" % (k % n_points + 1))
@@ -137,7 +138,7 @@ def point_constraint(value, n_points):
         raise InputError("the magnitude at point %d must be positive, got %r"
                          % (k % n_points + 1, mag))
     return PointConstraint(k % n_points, t, None if mag is None else float(mag),
-                           _vector(value.curvature, "the curvature at point %d" % (k + 1)))
+                           as_vector(value.curvature, "the curvature at point %d" % (k + 1)))
 
 
 def point_constraints(values, n_points, closed):
@@ -178,17 +179,18 @@ def _site_multiset(params, orders, closed):
     return np.repeat(s[:len(reps)], reps)
 
 
-def _spread(knots, lo=0.0, hi=1.0, periodic=False):
+def _spread(knots, lo=0.0, hi=1.0, periodic=False, keep_ends=False):
     """Coincident interior knots (and knots on a clamped end) moved apart so that the curve
     keeps its full continuity: a group of ``r`` equal knots at ``v`` spreads over
     ``[v - (v - a)/3, v + (b - v)/3]`` (``a``, ``b`` the neighbouring distinct values); a
     group on the clamped start goes to ``j (b - lo) / (2r)``, ``j = 1..r`` (mirrored at
-    the end).  A knot vector without coincidences is returned unchanged."""
+    the end; ``keep_ends``: left where they are).  Values without coincidences are returned
+    unchanged."""
     k = np.asarray(knots, dtype=float)
     if not k.size:
         return k
     values, counts = np.unique(k, return_counts=True)
-    clamp = (not periodic) & ((values <= lo) | (values >= hi))
+    clamp = (not periodic and not keep_ends) & ((values <= lo) | (values >= hi))
     if not np.any((counts > 1) | clamp):
         return k
     period = hi - lo
@@ -200,7 +202,9 @@ def _spread(knots, lo=0.0, hi=1.0, periodic=False):
         else:
             a = values[i - 1] if i > 0 else lo
             b = values[i + 1] if i + 1 < len(values) else hi
-        if not periodic and v <= lo:
+        if keep_ends and (v <= lo or v >= hi):
+            out.extend([v] * r)
+        elif not periodic and v <= lo:
             out.extend(lo + (b - lo) * np.arange(1, r + 1) / (2.0 * r))
         elif not periodic and v >= hi:
             out.extend(hi - (hi - a) * np.arange(r, 0, -1) / (2.0 * r))
@@ -233,8 +237,10 @@ def _natural_from_sites(sites, degree, closed):
 def _averaged_from_sites(sites, degree):
     """Averaged knots (2.44), Piegl & Tiller (9.8)/(9.22): means of ``p`` consecutive sites
     (an end derivative repeats its end parameter, as in Piegl & Tiller's end-derivative
-    rule)."""
+    rule; a repeated interior site is first spread to its thirds, as the natural rule's
+    knots are, so that the averages keep every basis function's own site)."""
     p = int(degree)
+    sites = _spread(sites, float(sites[0]), float(sites[-1]), keep_ends=True)
     c = np.concatenate([[0.0], np.cumsum(sites)])
     return (c[p:] - c[:-p]) / p
 

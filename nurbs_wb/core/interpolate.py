@@ -541,7 +541,7 @@ _END_NAMES = ("start", "end")
 
 def _condition_tangent(condition, end):
     """The direction of an end condition's tangent, or InputError for a zero one."""
-    t = _cons._vector(condition.tangent, "the %s tangent" % _END_NAMES[end])
+    t = _cons.as_vector(condition.tangent, "the %s tangent" % _END_NAMES[end])
     if np.linalg.norm(t) <= 1e-300:
         raise InputError("the %s tangent is zero: give a direction%s" % (
             _END_NAMES[end], " (a curvature needs a tangent)" if condition.order == 2 else ""))

@@ -3,7 +3,8 @@
 Kinds (the first part of each docs anchor): ``param`` (data parameterisations),
 ``mag`` (end-derivative magnitudes), ``knots`` (knot rules of interpolation and of least
 squares), ``tangent`` (tangent estimators for point-only data), ``twist`` (corner twists
-of constrained surfaces), ``spacing`` (data-point spacing on a curve).
+of constrained surfaces), ``spacing`` (data-point spacing on a curve), ``blend`` (the end
+speeds of a blend curve).
 
 A :class:`Method` holds the identifier (the same in the API, in object properties and in
 the task panels), a short plain-words ``label`` (tooltips, combo boxes), the thesis
@@ -29,7 +30,8 @@ signature is the one of its ``family``:
   ``knots``/``least-squares``: ``f(params, n_poles, degree) -> flat knots``;
 * ``tangent``: a :class:`~nurbs_wb.core.tangents.TangentRule`;
 * ``twist``: ``f(inputs: TwistInputs) -> (twists (4, 3), lambda or None, warnings)``;
-* ``spacing``: ``f(source, n) -> (lengths, iterations, warnings)``, domain ``d(source)``.
+* ``spacing``: ``f(source, n) -> (lengths, iterations, warnings)``, domain ``d(source)``;
+* ``blend``: ``f(inputs: BlendInputs) -> (tau0, tau1)``.
 """
 import importlib
 from dataclasses import dataclass, field
@@ -39,10 +41,10 @@ from nurbs_wb.errors import InputError
 #: kind -> the noun used in messages
 KINDS = {"param": "parameterisation", "mag": "derivative-magnitude method",
          "knots": "knot method", "tangent": "tangent method", "twist": "twist method",
-         "spacing": "spacing method"}
+         "spacing": "spacing method", "blend": "blend magnitude method"}
 #: where a method can be offered: interpolated curves, surfaces, least-squares curves,
-#: curves resampled from an edge
-SCOPES = ("curve", "surface", "approx", "resample")
+#: curves resampled from an edge, blend curves
+SCOPES = ("curve", "surface", "approx", "resample", "blend")
 #: what a method may need, in plain words (``Method.needs``)
 NEEDS = {
     "tangents": "a unit tangent at every data point (given, or estimated from the points)",
@@ -114,6 +116,7 @@ _A = "nurbs_wb.core.approximate:"
 _T = "nurbs_wb.core.tangents:"
 _W = "nurbs_wb.core.twist:"
 _S = "nurbs_wb.core.spacing:"
+_B = "nurbs_wb.core.blend:"
 _CURVES = ("curve", "surface")
 _TANGENTS = ("tangents",)
 
@@ -209,6 +212,15 @@ METHODS = (
            "(5.7)-(5.9)", scopes=("resample",), impl=_S + "cpd_spacing"),
     Method("spacing", "icpd", "CPD reflected at inflections", "(5.7)-(5.9)",
            scopes=("resample",), impl=_S + "icpd_spacing"),
+    # -- end speeds of blend curves (one segment; docs/methods.md#blend) -----------------
+    Method("blend", "FO", "force orthogonality on the cubic blend (W=0 unclamped), the "
+           "default", "(3.13)-(3.14), (3.31)", scopes=("blend",), impl=_B + "fo_blend_magnitudes"),
+    Method("blend", "Own", "W=1 segment magnitudes of the chord", "(3.22)-(3.24)",
+           scopes=("blend",), impl=_B + "own_blend_magnitudes"),
+    Method("blend", "MinVariation", "least curvature variation, integral of (dk/ds)^2 ds "
+           "(numerical)", scopes=("blend",), impl=_B + "min_variation_magnitudes"),
+    Method("blend", "Custom", "your own end speeds", needs=("end_magnitudes",),
+           scopes=("blend",), impl=_B + "custom_blend_magnitudes"),
 )
 
 _BY_KEY = {(m.kind, m.id): m for m in METHODS}

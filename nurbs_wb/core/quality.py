@@ -242,6 +242,31 @@ def curvature_error(curve, source, parameters, lengths, *, samples=129, rho_frac
         errors_percent=r)
 
 
+def curvature_variation(curve, pieces=32, points=8):
+    """``int (dkappa/ds)^2 ds`` over the curve's domain (docs/methods.md#blend): Gauss-Legendre
+    with ``points`` nodes on ``pieces`` equal parts of every span, ``dkappa/du`` from the
+    first three derivatives ``r1, r2, r3`` (``kappa = |w| / |r1|^3`` with ``w = r1 x r2``):
+    ``dkappa/du = w.(r1 x r3) / (|w| |r1|^3) - 3 |w| (r1.r2) / |r1|^5`` and
+    ``(dkappa/ds)^2 ds = (dkappa/du)^2 / |r1| du``."""
+    brk = curve.span_parameters()
+    edges = np.concatenate([np.linspace(a, b, pieces + 1)[:-1] for a, b in
+                            zip(brk[:-1], brk[1:])] + [brk[-1:]])
+    x, w = np.polynomial.legendre.leggauss(points)
+    lo, hi = edges[:-1], edges[1:]
+    half = 0.5 * (hi - lo)
+    u = ((0.5 * (hi + lo))[:, None] + half[:, None] * x[None, :]).ravel()
+    d = curve.derivatives(u, 3)
+    r1, r2, r3 = d[:, 1], d[:, 2], d[:, 3]
+    cr = np.cross(r1, r2)
+    wn = np.linalg.norm(cr, axis=1)
+    sp = np.linalg.norm(r1, axis=1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        dk = (np.where(wn > 0, np.einsum("ij,ij->i", cr, np.cross(r1, r3)) / wn, 0.0) / sp ** 3
+              - 3.0 * wn * np.einsum("ij,ij->i", r1, r2) / sp ** 5)
+        f = np.where(sp > 0, dk * dk / sp, 0.0)
+    return float(np.sum((half[:, None] * w[None, :]).ravel() * f))
+
+
 # ---------------------------------------------------------------------------------------
 # deviation helpers (projection by Newton steps from the nearest of dense samples,
 # found with a k-d tree)

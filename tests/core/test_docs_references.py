@@ -123,7 +123,8 @@ def test_every_cited_docs_anchor_exists():
 
 
 README_KINDS = (("parameterisation", "param"), ("magnitude", "mag"), ("knots", "knots"),
-                ("tangent", "tangent"), ("twist", "twist"), ("spacing", "spacing"))
+                ("tangent", "tangent"), ("twist", "twist"), ("spacing", "spacing"),
+                ("blend", "blend"))
 
 
 def _readme_methods():

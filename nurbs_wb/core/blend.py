@@ -1,0 +1,262 @@
+"""Blend curves: one Bézier curve between two curve ends with G1, G2 or G3 at each end
+(docs/methods.md#blend).
+
+Each end is given by its point and its arc-length jet (:class:`BlendEnd`: unit tangent
+``T``, curvature vector ``K`` and ``dK/ds``, oriented along the blend: at the start
+continuing the first curve, at the end entering the second).  With the speeds
+``tau_0, tau_1`` at the two ends the blend's derivatives are those of the neighbour under
+the linear reparameterisation ``s = tau u``:
+
+``C'(0) = tau_0 T_0``, ``C''(0) = tau_0^2 K_0``, ``C'''(0) = tau_0^3 K'_0`` (and likewise at
+``u = 1``),
+
+so G``k`` at an end fixes ``k + 1`` poles (the free tangential terms of the higher
+derivatives are zero, which for ``C''`` is FO's condition ``C''.T = 0`` (3.31)).  The
+degree is ``k_0 + k_1 + 1`` (cubic for G1-G1, quintic for G2-G2, degree 7 for G3-G3) or
+higher; the poles a higher degree leaves free minimise ``int |C'''|^2 du`` (the curvature
+variation of a unit-speed curve, linearised).  The speeds come from a method of kind
+``blend`` of :mod:`nurbs_wb.core.methods`: FO (the thesis's force-orthogonality on the
+cubic blend: ``C''.T = 0`` at both ends, which for one segment is Ball's W=0 (3.13)-(3.14)
+without its clamp), Own (the W=1 segment magnitudes (3.22)-(3.24) of the chord), MinVariation
+(numerical minimum of ``int (dkappa/ds)^2 ds``), or Custom.
+"""
+import math
+from dataclasses import dataclass, field
+from typing import List
+
+import numpy as np
+
+from nurbs_wb.core import methods as _methods
+from nurbs_wb.core.bspline import BSplineCurve
+from nurbs_wb.core.records import BuildWarning
+from nurbs_wb.errors import InputError, MethodDomainError
+
+#: highest continuity order of a blend end
+MAX_CONTINUITY = 3
+#: the magnitude methods of blends (registry kind ``blend``)
+BLEND_MAGNITUDES = _methods.ids("blend")
+
+
+@dataclass
+class BlendEnd:
+    """A curve end for a blend: ``point`` and the arc-length jet ``(T, K, K')`` oriented along
+    the blend (``K`` and ``K'`` may be None when the continuity does not need them)."""
+    point: np.ndarray
+    tangent: np.ndarray
+    curvature: np.ndarray = None
+    curvature_derivative: np.ndarray = None
+
+    def derivative(self, order):
+        """The arc-length derivative of ``order`` (1: T, 2: K, 3: K')."""
+        value = (self.tangent, self.curvature, self.curvature_derivative)[order - 1]
+        if value is None:
+            raise InputError("G%d needs the %s at the blend's end" % (
+                order, ("tangent", "curvature", "curvature derivative")[order - 1]))
+        return np.asarray(value, dtype=float)
+
+
+@dataclass
+class BlendRecord:
+    """How a blend was built."""
+    degree: int
+    continuity: tuple                   # (k0, k1)
+    magnitudes: str
+    tau0: float
+    tau1: float
+    free_poles: int = 0                 # poles fixed by the energy, not by the ends
+    warnings: List[BuildWarning] = field(default_factory=list)
+
+
+def minimum_degree(continuity):
+    """``k_0 + k_1 + 1``: the lowest degree whose Bézier holds both ends' conditions."""
+    k0, k1 = continuity
+    return int(k0) + int(k1) + 1
+
+
+def _check_continuity(continuity):
+    try:
+        k0, k1 = (int(k) for k in continuity)
+    except (TypeError, ValueError):
+        raise InputError("continuity must be two orders (1, 2 or 3), got %r" % (continuity,))
+    for k, which in ((k0, "start"), (k1, "end")):
+        if not 1 <= k <= MAX_CONTINUITY:
+            raise InputError("the %s continuity must be G1, G2 or G3, got G%r" % (which, k))
+    return k0, k1
+
+
+def _check_degree(degree, continuity):
+    need = minimum_degree(continuity)
+    if degree is None:
+        return need
+    if isinstance(degree, bool) or int(degree) != degree:
+        raise InputError("degree must be an integer, got %r" % (degree,))
+    if degree < need:
+        k0, k1 = continuity
+        raise InputError("G%d at the start and G%d at the end fix %d poles: a degree-%d "
+                         "Bézier has only %d; raise the degree to %d or more, or lower the "
+                         "continuity" % (k0, k1, need + 1, degree, int(degree) + 1, need))
+    if degree > 25:
+        raise InputError("blend degree %d is above the limit of 25" % degree)
+    return int(degree)
+
+
+def end_poles(start, end, tau0, tau1, continuity, degree):
+    """The poles fixed by the two ends: ``{index: pole}`` (forward differences at the start,
+    backward at the end, ``C^(j) = p!/(p-j)! Delta^j P``)."""
+    p = degree
+    k0, k1 = continuity
+    fixed = {0: np.asarray(start.point, dtype=float), p: np.asarray(end.point, dtype=float)}
+    for j in range(1, k0 + 1):
+        diff = tau0 ** j * start.derivative(j) / math.perm(p, j)
+        fixed[j] = diff - sum((-1) ** (j - i) * math.comb(j, i) * fixed[i] for i in range(j))
+    for j in range(1, k1 + 1):
+        diff = tau1 ** j * end.derivative(j) / math.perm(p, j)
+        rest = sum((-1) ** i * math.comb(j, i) * fixed[p - i] for i in range(j))
+        fixed[p - j] = (-1) ** j * (diff - rest)
+    return fixed
+
+
+def _jerk_energy_matrix(p):
+    """``H`` with ``int_0^1 |C'''|^2 du = trace(P^T H P)`` for a degree-``p`` Bézier."""
+    q = p - 3
+    D = np.zeros((q + 1, p + 1))
+    for i in range(q + 1):
+        D[i, i:i + 4] = (-1.0, 3.0, -3.0, 1.0)
+    G = np.array([[math.comb(q, i) * math.comb(q, j) / ((2 * q + 1) * math.comb(2 * q, i + j))
+                   for j in range(q + 1)] for i in range(q + 1)])
+    c = float(p * (p - 1) * (p - 2))
+    return c * c * D.T @ G @ D
+
+
+def bezier_blend(start, end, tau0, tau1, continuity=(2, 2), degree=None):
+    """The blend for given speeds -> ``(BSplineCurve, free pole count)`` (a Bézier as a
+    clamped B-spline without interior knots)."""
+    k = _check_continuity(continuity)
+    p = _check_degree(degree, k)
+    fixed = end_poles(start, end, tau0, tau1, k, p)
+    free = [i for i in range(p + 1) if i not in fixed]
+    P = np.zeros((p + 1, 3))
+    for i, v in fixed.items():
+        P[i] = v
+    if free:
+        H = _jerk_energy_matrix(p)
+        fix = sorted(fixed)
+        A = H[np.ix_(free, free)]
+        b = -H[np.ix_(free, fix)] @ P[fix]
+        if np.linalg.cond(A) > 1e12:
+            raise InputError("the blend's free poles are not determined (degree %d); lower "
+                             "the degree" % p)
+        P[free] = np.linalg.solve(A, b)
+    knots = np.r_[np.zeros(p + 1), np.ones(p + 1)]
+    return BSplineCurve(p, knots, P), len(free)
+
+
+def _chord_cosines(start, end):
+    """``(c, x, y, z)`` of the blend's chord, as in (3.12)."""
+    d = np.asarray(end.point, dtype=float) - np.asarray(start.point, dtype=float)
+    c = float(np.linalg.norm(d))
+    if c <= 1e-300:
+        raise InputError("the two ends coincide: there is nothing to blend (pick the other "
+                         "end of one edge)")
+    t0, t1 = start.derivative(1), end.derivative(1)
+    return c, float(d @ t0) / c, float(d @ t1) / c, float(t0 @ t1)
+
+
+@dataclass
+class BlendInputs:
+    """What a blend magnitude method reads."""
+    start: BlendEnd
+    end: BlendEnd
+    continuity: tuple
+    degree: int
+    end_magnitudes: object = None
+
+
+def fo_blend_magnitudes(inputs):
+    """FO on the cubic blend: ``C''(0).T_0 = 0`` and ``C''(1).T_1 = 0`` (3.31), a 2x2 linear
+    system whose solution is W=0 (3.13)-(3.14) unclamped:
+    ``tau_0 = 3c (2x - yz)/(4 - z^2)``, ``tau_1 = 3c (2y - xz)/(4 - z^2)``."""
+    c, x, y, z = _chord_cosines(inputs.start, inputs.end)
+    den = 4.0 - z * z
+    return 3.0 * c * (2.0 * x - y * z) / den, 3.0 * c * (2.0 * y - x * z) / den
+
+
+def own_blend_magnitudes(inputs):
+    """Own: the W=1 segment magnitudes (3.22)-(3.24) of the chord (the blend is one
+    segment on [0, 1], so ``tau = a, b``); needs ``phi < 90 deg``."""
+    from nurbs_wb.core.parameterisation import segment_magnitudes
+    c, x, y, z = _chord_cosines(inputs.start, inputs.end)
+    try:
+        a, b = segment_magnitudes("W1", np.array([c]), np.array([x]), np.array([y]),
+                                  np.array([z]))
+    except MethodDomainError:
+        raise MethodDomainError(
+            "Own (W=1) blend speeds need each end's tangent within 90 deg of the chord between "
+            "the ends (here %.1f and %.1f deg); use FO or MinVariation"
+            % tuple(np.degrees(np.arccos(np.clip([x, y], -1, 1)))))
+    return float(a[0]), float(b[0])
+
+
+def custom_blend_magnitudes(inputs):
+    """Custom: two positive speeds."""
+    tau = np.asarray(inputs.end_magnitudes if inputs.end_magnitudes is not None else (),
+                     dtype=float).ravel()
+    if tau.shape != (2,) or not np.all(np.isfinite(tau)) or np.any(tau <= 0):
+        raise InputError("Custom blend magnitudes need two positive numbers, got %r"
+                         % (inputs.end_magnitudes,))
+    return float(tau[0]), float(tau[1])
+
+
+def min_variation_magnitudes(inputs):
+    """The speeds minimising ``int (dkappa/ds)^2 ds`` of the blend (Nelder-Mead in
+    ``log tau`` from the FO speeds, or the chord where FO is not positive)."""
+    from scipy.optimize import minimize
+    from nurbs_wb.core.quality import curvature_variation
+    c = _chord_cosines(inputs.start, inputs.end)[0]
+    t0 = [t if t > 0 else c for t in fo_blend_magnitudes(inputs)]
+
+    def cost(v):
+        tau = np.exp(np.clip(v, -30, 30))
+        curve = bezier_blend(inputs.start, inputs.end, tau[0], tau[1], inputs.continuity,
+                             inputs.degree)[0]
+        return curvature_variation(curve) * c ** 2     # scale-free
+    res = minimize(cost, np.log(t0), method="Nelder-Mead",
+                   options=dict(xatol=1e-8, fatol=1e-12, maxiter=400))
+    tau = np.exp(res.x)
+    return float(tau[0]), float(tau[1])
+
+
+def blend_curve(start, end, *, continuity=(2, 2), degree=None, magnitudes="FO",
+                end_magnitudes=None):
+    """A blend between two curve ends -> ``(BSplineCurve, BlendRecord)``.
+
+    ``start``/``end``: :class:`BlendEnd` (oriented along the blend); ``continuity``:
+    ``(k0, k1)`` in 1..3; ``degree``: None for ``k0 + k1 + 1``, else at least that;
+    ``magnitudes``: an identifier of kind ``blend`` (FO, Own, MinVariation, Custom with
+    ``end_magnitudes``).  A method giving a non-positive speed falls back to Own, then to
+    the chord length, with a warning (docs/methods.md#blend).
+    """
+    k = _check_continuity(continuity)
+    p = _check_degree(degree, k)
+    rec = _methods.get("blend", "Custom" if end_magnitudes is not None and magnitudes is None
+                       else magnitudes)
+    inputs = BlendInputs(start, end, k, p, end_magnitudes)
+    for which, e in (("start", start), ("end", end)):
+        for order in range(1, k[which == "end"] + 1):
+            v = e.derivative(order)
+            if v.shape != (3,) or not np.all(np.isfinite(v)):
+                raise InputError("the %s's order-%d derivative is not a finite 3-vector"
+                                 % (which, order))
+    tau0, tau1 = rec.function(inputs)
+    warnings = []
+    if not (tau0 > 0 and tau1 > 0):
+        c = _chord_cosines(start, end)[0]
+        try:
+            alt, name = own_blend_magnitudes(inputs), "Own"
+        except MethodDomainError:
+            alt, name = (c, c), "the chord length"
+        warnings.append(BuildWarning("%s gave non-positive speeds (%.4g, %.4g); %s used "
+                                     "instead" % (rec.id, tau0, tau1, name)))
+        tau0, tau1 = alt
+    curve, free = bezier_blend(start, end, tau0, tau1, k, p)
+    return curve, BlendRecord(p, k, rec.id, float(tau0), float(tau1), free, warnings)
