@@ -27,7 +27,8 @@ def crosscheck_mode(build):
     """Which OCC construction is comparable with a curve ``build``: ``"same-system"`` for an
     open constrained cubic with natural knots (thesis (2.45)), else ``"occ-defaults"``."""
     if (build.degree == 3 and build.knot_method == "natural" and not build.closed
-            and build.constrained and build.end_derivatives is not None):
+            and build.constrained and build.end_derivatives is not None
+            and getattr(build, "constraints", None) is None):     # not a G2 / Hermite curve
         return "same-system"
     return "occ-defaults"
 

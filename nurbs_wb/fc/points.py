@@ -321,3 +321,14 @@ def _edge_tangent(edge, point, chord, at_start):
     if sign is None:
         sign = 1.0 if float(np.dot(t, chord)) >= 0.0 else -1.0
     return sign * t
+
+
+def sketch_construction_lines(sketch):
+    """``[(a, b)]``: the end points (global) of the construction line segments of a sketch
+    (the tangent handles of docs/methods.md#constraints-edges)."""
+    flags = _sketch_flags(sketch)
+    local = [to_array([geo.StartPoint, geo.EndPoint]) for geo_id, geo in
+             enumerate(sketch.Geometry)
+             if flags[geo_id][0] and not flags[geo_id][1] and isinstance(geo, Part.LineSegment)]
+    pl = sketch.getGlobalPlacement()
+    return [tuple(apply_placement(pl, ab)) for ab in local]

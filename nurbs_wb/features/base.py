@@ -7,7 +7,8 @@ A feature is a :class:`FeatureProxy` subclass that declares
   ``HIDDEN`` (not shown) name the result properties;
 * ``DEFAULTS``: the value of a new object's property (``(value, min, max, step)`` for a
   constraint property); ``ENUMERATIONS``: the choices of each enumeration;
-* ``RENAMED_VALUES`` ``{property: {old: new}}`` and ``RENAMED_PROPERTIES`` ``{old: new}``:
+* ``RENAMED_VALUES`` ``{property: {old: new}}`` and ``RENAMED_PROPERTIES`` ``{old: new}``
+  (and ``REMOVED_PROPERTIES``, turned into new ones by ``migrate(obj)``):
   what :meth:`~FeatureProxy.onDocumentRestored` migrates in a document saved by an
   older version (a value that is neither a choice nor renamed is reset to the default,
   with a warning in the report view);
@@ -201,6 +202,8 @@ class FeatureProxy(NoSavedState):
     ENUMERATIONS = {}
     RENAMED_VALUES = {}
     RENAMED_PROPERTIES = {}
+    #: properties of an older version that :meth:`migrate` replaces and removes
+    REMOVED_PROPERTIES = ()
     KEYWORDS = {}
 
     def __init__(self, obj):
@@ -215,8 +218,13 @@ class FeatureProxy(NoSavedState):
                          self.ENUMERATIONS, restoring, self.RENAMED_VALUES)
         if restoring:
             rename_properties(obj, self.RENAMED_PROPERTIES)
+            self.migrate(obj)
         for name in self.HIDDEN:
             obj.setEditorMode(name, 2)
+
+    def migrate(self, obj):
+        """Turn the properties of an older version (``REMOVED_PROPERTIES``) into the new
+        ones; called on restore after the new properties were added."""
 
     def onDocumentRestored(self, obj):
         self.set_up(obj, restoring=True)

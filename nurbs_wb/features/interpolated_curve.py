@@ -36,16 +36,19 @@ from nurbs_wb.features.base import (FeatureProxy, factory, finite_or_minus_one,
 from nurbs_wb.fc.convert import curve_to_part, to_vectors
 from nurbs_wb.fc.curves import occ_crosscheck
 from nurbs_wb.fc.links import link_sub_list
-from nurbs_wb.fc.points import (edge_from_link, end_tangents_from_edges,
-                                points_from_links)
+from nurbs_wb.fc.points import points_from_links
+from nurbs_wb.features import curve_conditions as _conditions
 from nurbs_wb.io.points_file import read_points
 
 TYPE = "NurbsWB::InterpolatedCurve"
+#: the first release's EndTangentMode values (migrated to Start/End conditions on restore,
+#: :func:`nurbs_wb.features.curve_conditions.migrate`)
 END_TANGENT_MODES = ("Estimated", "Typed", "FromAdjacentEdges")
 
 OUTPUTS = ("NumberOfPoints", "DataPoints", "DataParameters", "KnotVector", "EndMagnitudes",
            "TangentSource", "CrossCheckDeviation", "CrossCheckRelative",
-           "CrossCheckPoleDifference", "CrossCheckMode", "CrossCheckPerSpan", "Warnings")
+           "CrossCheckPoleDifference", "CrossCheckMode", "CrossCheckPerSpan",
+           "Warnings") + _conditions.OUTPUTS
 
 
 def _choices_tip(title, kind):
@@ -86,17 +89,7 @@ PROPERTIES = (
      "Parameters for Parameterisation = Custom (one per point, increasing)"),
     ("App::PropertyFloatList", "CustomEndMagnitudes", "Interpolation",
      "tau_0, tau_M for Magnitudes = Custom"),
-    ("App::PropertyEnumeration", "EndTangentMode", "End tangents",
-     "End tangent directions: Estimated (TangentMethod), Typed (StartTangent/EndTangent; "
-     "a zero vector is estimated), FromAdjacentEdges (tangent of the linked edges)"),
-    ("App::PropertyVector", "StartTangent", "End tangents",
-     "Typed start tangent direction"),
-    ("App::PropertyVector", "EndTangent", "End tangents",
-     "Typed end tangent direction"),
-    ("App::PropertyLinkSub", "StartTangentEdge", "End tangents",
-     "Edge whose tangent at the first point continues into the curve"),
-    ("App::PropertyLinkSub", "EndTangentEdge", "End tangents",
-     "Edge whose tangent at the last point the curve continues into"),
+    ) + _conditions.END_PROPERTIES + _conditions.POINT_PROPERTIES + (
     ("App::PropertyInteger", "NumberOfPoints", "Results",
      "Number of data points used"),
     ("App::PropertyVectorList", "DataPoints", "Results",
@@ -122,24 +115,25 @@ PROPERTIES = (
      "Max cross-check deviation on each span"),
     ("App::PropertyStringList", "Warnings", "Results",
      "Warnings of the last build"),
-)
+) + _conditions.OUTPUT_PROPERTIES
 
 DEFAULTS = dict(Parameterisation="W1", Magnitudes="FO", Knots="natural", Constrained=True,
-                Closed=False, TangentMethod="circle", EndTangentMode="Estimated",
-                IncludeConstruction=False, Degree=(3, 1, 25, 1), CrossCheckPoleDifference=-1.0)
+                Closed=False, TangentMethod="circle", IncludeConstruction=False,
+                Degree=(3, 1, 25, 1), CrossCheckPoleDifference=-1.0, **_conditions.DEFAULTS)
 
 #: the method enumerations: property -> kind of :mod:`nurbs_wb.core.methods`
 METHOD_PROPERTIES = {"Parameterisation": "param", "Magnitudes": "mag", "Knots": "knots",
                      "TangentMethod": "tangent"}
 ENUMERATIONS = dict({prop: methods.ids(kind, "curve")
                      for prop, kind in METHOD_PROPERTIES.items()},
-                    EndTangentMode=END_TANGENT_MODES)
+                    **_conditions.ENUMERATIONS)
 
 
-KEYWORDS = {"parameterisation": "Parameterisation", "magnitudes": "Magnitudes",
-            "knots": "Knots", "degree": "Degree", "constrained": "Constrained",
-            "closed": "Closed", "tangent_method": "TangentMethod",
-            "include_construction": "IncludeConstruction"}
+KEYWORDS = dict({"parameterisation": "Parameterisation", "magnitudes": "Magnitudes",
+                 "knots": "Knots", "degree": "Degree", "constrained": "Constrained",
+                 "closed": "Closed", "tangent_method": "TangentMethod",
+                 "include_construction": "IncludeConstruction", "seam_point": "Seam"},
+                **_conditions.KEYWORDS)
 
 
 # -- the pure build --------------------------------------------------------------------
@@ -147,8 +141,9 @@ KEYWORDS = {"parameterisation": "Parameterisation", "magnitudes": "Magnitudes",
 class CurveResult:
     """Everything one recompute produces (assigned in one go by ``_assign``)."""
 
-    def __init__(self, points, part_curve, build, check):
+    def __init__(self, points, part_curve, build, check, joins=(None, None)):
         self.points, self.part_curve, self.build, self.check = points, part_curve, build, check
+        self.joins = joins
 
 
 def source_points(obj):
@@ -174,7 +169,22 @@ def file_stamp(obj):
 
 
 def method_keywords(obj, points):
-    """The ``interpolate_curve`` keywords described by the object's properties."""
+    """The ``interpolate_curve`` keywords described by the object's properties (the end
+    conditions and point constraints: :func:`condition_inputs`)."""
+    return condition_inputs(obj, points)[1]
+
+
+def condition_inputs(obj, points):
+    """``(points, keywords, adjacent edges)``: the keywords of :func:`method_keywords`
+    and the points with ends matched to an edge moved onto it
+    (:mod:`nurbs_wb.features.curve_conditions`)."""
+    kw = _method_keywords(obj)
+    cond = _conditions.condition_inputs(obj, points, kw["closed"], kw["constrained"])
+    kw.update(cond.keywords)
+    return cond.points, kw, cond.edges
+
+
+def _method_keywords(obj):
     kw = dict(degree=int(obj.Degree), parameterisation=str(obj.Parameterisation),
               magnitudes=str(obj.Magnitudes), knots=str(obj.Knots),
               constrained=bool(obj.Constrained), closed=bool(obj.Closed),
@@ -189,54 +199,41 @@ def method_keywords(obj, points):
             raise InputError("CustomEndMagnitudes needs exactly 2 values (tau_0, tau_M), got %d"
                              % len(obj.CustomEndMagnitudes))
         kw["end_magnitudes"] = list(obj.CustomEndMagnitudes)
-    if not kw["closed"]:
-        ends = end_tangents(obj, points)
-        if ends is not None:
-            kw["end_tangents"] = ends
     return kw
-
-
-def end_tangents(obj, points):
-    """(2, 3) end tangents (NaN row = estimate) for the EndTangentMode, or None."""
-    mode = obj.EndTangentMode
-    if mode == "Estimated":
-        return None
-    if mode == "Typed":
-        rows = [np.array([v.x, v.y, v.z]) for v in (obj.StartTangent, obj.EndTangent)]
-        if not any(np.linalg.norm(r) > 0 for r in rows):
-            raise InputError("EndTangentMode is Typed but StartTangent and EndTangent are both "
-                             "zero: type the end directions (a zero vector is estimated)")
-        return np.array([r if np.linalg.norm(r) > 0 else np.full(3, np.nan) for r in rows])
-    e0, e1 = edge_from_link(obj.StartTangentEdge), edge_from_link(obj.EndTangentEdge)
-    if e0 is None and e1 is None:
-        raise InputError("EndTangentMode is FromAdjacentEdges but neither StartTangentEdge nor "
-                         "EndTangentEdge is linked: link the adjacent edges")
-    if len(points) < 2:
-        raise InputError("at least 2 points are needed, got %d" % len(points))
-    t0, t1 = end_tangents_from_edges(points, e0, e1)
-    return np.array([np.full(3, np.nan) if t is None else t for t in (t0, t1)])
 
 
 def build_curve(obj):
     """Read the source, interpolate, cross-check -> :class:`CurveResult` (no side effect)."""
     points = source_points(obj)
-    curve, build = interpolate_curve(points, **method_keywords(obj, points))
+    if len(points) < 2:
+        raise InputError("at least 2 points are needed, got %d" % len(points))
+    points, kw, joins = condition_inputs(obj, points)
+    curve, build = interpolate_curve(points, **kw)
     part_curve = curve_to_part(curve)
     used = points
     if build.closed and len(points) > len(build.parameters) - 1:
         used = points[:len(build.parameters) - 1]     # the core dropped a closing duplicate
+    if build.seam:
+        used = np.roll(used, -build.seam, axis=0)     # the points from the seam on
     check = occ_crosscheck(used, curve, build)
-    return CurveResult(used, part_curve, build, check)
+    return CurveResult(used, part_curve, build, check, joins)
 
 
 def _assign(obj, r):
     b, c = r.build, r.check
-    obj.Shape = r.part_curve.toShape()
+    edge = r.part_curve.toShape()
+    lines, gaps, angles, curvatures = _conditions.continuity_outputs(edge, r.joins)
+    bases, tips = _conditions.handle_vectors(r.points, b)
+    obj.Shape = edge
     obj.NumberOfPoints = len(r.points)
     obj.DataPoints = to_vectors(r.points)
     obj.DataParameters = [float(s) for s in b.parameters]
     obj.KnotVector = [float(u) for u in b.knots]
-    obj.EndMagnitudes = [] if b.tau0 is None else [float(b.tau0), float(b.tau1)]
+    obj.EndMagnitudes = [] if b.tau0 is None and b.tau1 is None else \
+        [float(t) if t is not None else 0.0 for t in (b.tau0, b.tau1)]
+    obj.Continuity, obj.JoinGaps, obj.JoinAngles = lines, gaps, angles
+    obj.JoinCurvatureDifferences = curvatures
+    obj.HandleBases, obj.HandleTips = to_vectors(bases), to_vectors(tips)
     obj.TangentSource = b.tangent_source or "none"
     obj.CrossCheckDeviation = finite_or_minus_one(c.max_deviation)
     obj.CrossCheckRelative = finite_or_minus_one(c.relative_deviation)
@@ -256,6 +253,12 @@ class InterpolatedCurve(FeatureProxy):
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_interpolated_curve", "ViewProviderInterpolatedCurve", ())
     PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
     KEYWORDS = KEYWORDS
+    HIDDEN = _conditions.HIDDEN
+    RENAMED_PROPERTIES = _conditions.RENAMED_PROPERTIES
+    REMOVED_PROPERTIES = _conditions.REMOVED_PROPERTIES
+
+    def migrate(self, obj):
+        _conditions.migrate(obj)
 
     build = staticmethod(build_curve)
 
@@ -279,17 +282,22 @@ class InterpolatedCurve(FeatureProxy):
         obj.Magnitudes = "Custom"
 
     def option_end_tangents(self, obj, value):
-        t = np.asarray(value, dtype=float).reshape(2, 3)
-        obj.StartTangent, obj.EndTangent = to_vectors(np.nan_to_num(t))
-        obj.EndTangentMode = "Typed"
+        _conditions.set_end_tangents(obj, value)
 
     def option_start_edge(self, obj, value):
-        obj.StartTangentEdge = value
-        obj.EndTangentMode = "FromAdjacentEdges"
+        _conditions.set_end_edge(obj, "Start", value)
 
     def option_end_edge(self, obj, value):
-        obj.EndTangentEdge = value
-        obj.EndTangentMode = "FromAdjacentEdges"
+        _conditions.set_end_edge(obj, "End", value)
+
+    def option_start_curvature(self, obj, value):
+        _conditions.set_end_curvature(obj, "Start", value)
+
+    def option_end_curvature(self, obj, value):
+        _conditions.set_end_curvature(obj, "End", value)
+
+    def option_point_constraints(self, obj, value):
+        _conditions.set_point_constraints(obj, value)
 
 
 # -- factory ---------------------------------------------------------------------------
@@ -304,8 +312,12 @@ def make_interpolated_curve(source=None, *, doc=None, name="InterpolatedCurve", 
     ``options``: core keywords (``parameterisation="CL"``, ``magnitudes="TCL"``,
     ``knots``, ``degree``, ``constrained``, ``closed``, ``tangent_method``,
     ``parameters``, ``end_magnitudes``, ``end_tangents``, ``start_edge``,
-    ``end_edge``) or property names.  On bad input a ``NurbsError`` is raised and
-    no object is left in the document.
+    ``end_edge``, ``start_condition``/``end_condition`` (``"Free"``, ``"Tangent"``,
+    ``"Curvature"``), ``start_curvature``/``end_curvature`` (typed vectors),
+    ``point_constraints`` (the core's ``(index, tangent[, magnitude[, curvature]])``,
+    0-based indices), ``sketch_tangents``, ``seam_point`` (1-based)) or property names
+    (docs/methods.md#constraints).  On bad input a ``NurbsError`` is raised and no object
+    is left in the document.
     """
     def inputs(obj):
         obj.Source = link_sub_list(source)

@@ -209,8 +209,8 @@ def test_every_method_identifier_builds_a_valid_object(doc, case):
     doc.recompute()
     assert_valid(obj)
     assert _max_dist_to_points(obj, pts) < 1e-7
-    if mode is not None:
-        assert obj.EndTangentMode == mode
+    if mode is not None:     # the first release's end-tangent modes, now end conditions
+        assert obj.StartFrom == {"FromAdjacentEdges": "Edge"}.get(mode, mode)
     if "closed" in case:
         assert obj.Shape.Edges[0].Curve.isPeriodic()
     assert obj.CrossCheckDeviation >= 0 and obj.CrossCheckMode
@@ -321,7 +321,7 @@ BAD_FACTORY_INPUTS = [
      MethodDomainError, "W2a"),
     (dict(points=DATA, parameters=[0, 0.5, 1]), NurbsError, "parameter"),
     (dict(points=DATA, end_tangents=[(0, 0, 0), (0, 0, 0)]), InputError, "Typed"),
-    (dict(points=DATA, EndTangentMode="FromAdjacentEdges"), InputError, "neither"),
+    (dict(points=DATA, StartFrom="Edge", EndFrom="Edge"), InputError, "neither"),
     (dict(points=DATA, parameterisation="Nope"), InputError, "Parameterisation"),
     (dict(points=DATA, smoothing=3), InputError, "unknown option"),
     (dict(), InputError, "no points"),
@@ -356,9 +356,9 @@ def test_bad_input_after_a_good_build_keeps_the_last_shape(doc):
         ("CustomParameters", [0.0, 1.0], None),
         ("Parameterisation", "Custom", "parameter"),
         ("Parameterisation", "W1", None),
-        ("EndTangentMode", "FromAdjacentEdges", "neither"),
-        ("StartTangentEdge", (far, ["Edge1"]), None),      # not used while Estimated
-        ("EndTangentMode", "FromAdjacentEdges", "away from the adjacent edge"),
+        ("StartFrom", "Edge", "no StartEdge"),
+        ("StartEdge", (far, ["Edge1"]), None),             # not used while Estimated
+        ("StartFrom", "Edge", "away from the adjacent edge"),
     ]
     obj.TypedPoints = _vectors(DATA)
     for prop, value, fragment in breakers:
@@ -375,7 +375,7 @@ def test_bad_input_after_a_good_build_keeps_the_last_shape(doc):
         assert list(obj.DataParameters) == params        # outputs untouched too
         obj.TypedPoints = _vectors(DATA)
         obj.Parameterisation = "W1"
-        obj.EndTangentMode = "Estimated"
+        obj.StartFrom = "Estimated"
         doc.recompute()
         assert_valid(obj)
 

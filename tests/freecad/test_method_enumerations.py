@@ -57,7 +57,7 @@ def test_the_panels_show_the_registry_choices_with_their_texts(doc):
             items = list(obj.getEnumerationsOfProperty(prop))     # what add_combos shows
             assert items == list(methods.ids(kind, scope))
             assert combo_item_texts(obj, prop) == [methods.get(kind, i).text for i in items]
-    assert combo_item_texts(objs["curve"][0], "EndTangentMode") is None
+    assert combo_item_texts(objs["curve"][0], "StartCondition") is None
 
 
 def test_a_renamed_knot_rule_is_migrated_when_a_document_is_reopened(doc, reopen):

@@ -40,7 +40,9 @@ def restored(tmp_path_factory):
     for f in (DOC_FILE,) + DATA_FILES:
         shutil.copy(os.path.join(FIXTURES, f), str(folder / f))
     doc = FreeCAD.openDocument(str(folder / DOC_FILE))
-    on_open = {name: {p: getattr(doc.getObject(name), p) for p in rec["enumerations"]}
+    on_open = {name: {p: getattr(doc.getObject(name), p) for p in
+                      _kept(doc.getObject(name), rec["enumerations"]) + list(MIGRATED)
+                      if p in doc.getObject(name).PropertiesList}
                for name, rec in RECORD.items()}
     teapot = doc.getObject("Teapot")
     if not os.path.isfile(teapot.FileName):      # saved as an absolute path on another machine
@@ -72,15 +74,43 @@ def test_proxy_class_still_imports(restored, name):
     assert isinstance(doc.getObject(name).Proxy, getattr(importlib.import_module(module), cls))
 
 
+#: the end conditions the first release's EndTangentMode migrated to (per saved object whose
+#: ends were not the default Estimated ones)
+MIGRATED = ("StartCondition", "StartFrom", "EndCondition", "EndFrom")
+MIGRATED_END_TANGENTS = {"Typed": ("Typed", "Typed"), "AdjacentEdge": ("Edge", "Estimated")}
+
+
+def _kept(obj, saved):
+    """The saved enumerations the object still has (a property its proxy migrated into
+    new ones, ``REMOVED_PROPERTIES``, is checked by the migration test)."""
+    removed = getattr(obj.Proxy, "REMOVED_PROPERTIES", ())
+    return [p for p in saved if p not in removed]
+
+
+@pytest.mark.parametrize("name", sorted(n for n, r in RECORD.items()
+                                        if "EndTangentMode" in r["enumerations"]))
+def test_end_tangent_modes_migrate_to_end_conditions(restored, name):
+    doc, on_open = restored
+    obj = doc.getObject(name)
+    start, end = MIGRATED_END_TANGENTS.get(name, ("Estimated", "Estimated"))
+    want = dict(StartCondition="Tangent", StartFrom=start, EndCondition="Tangent", EndFrom=end)
+    assert {p: on_open[name][p] for p in MIGRATED} == want
+    assert "EndTangentMode" not in obj.PropertiesList
+    assert "StartTangentEdge" not in obj.PropertiesList
+    if start == "Edge":
+        assert obj.StartEdge is not None and obj.StartEdge[0].Name == "Lead"
+
+
 @pytest.mark.parametrize("name", sorted(RECORD))
 def test_enumerations_keep_their_saved_values(restored, name):
     doc, on_open = restored
-    saved = RECORD[name]["enumerations"]
     obj = doc.getObject(name)
+    saved = {p: v for p, v in RECORD[name]["enumerations"].items()
+             if p in _kept(obj, RECORD[name]["enumerations"])}
     # a value whose method was renamed since (RENAMED_VALUES) comes back under its new name
     renamed = obj.Proxy.RENAMED_VALUES
     saved = {p: renamed.get(p, {}).get(v, v) for p, v in saved.items()}
-    assert on_open[name] == saved
+    assert {p: on_open[name][p] for p in saved} == saved
     assert {p: getattr(obj, p) for p in saved} == saved
 
 
