@@ -29,6 +29,8 @@ _FUNCTIONS = {
     "fill_nsided": "nurbs_wb.core.nsided",
     "make_nsided_fill": "nurbs_wb.features.nsided_fill",
     "make_curvature_comb": "nurbs_wb.features.curvature_comb",
+    "make_blend_curve": "nurbs_wb.features.blend_curve",
+    "blend_curve": "nurbs_wb.core.blend",
     "approximate_curve": "nurbs_wb.core.approximate",
     "make_approximated_curve": "nurbs_wb.features.approximated_curve",
     "make_control_polygon_curve": "nurbs_wb.features.control_polygon_curve",

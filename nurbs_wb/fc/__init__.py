@@ -17,6 +17,8 @@ Modules:
 * ``edge_source`` -- any FreeCAD edge as a curve source for spacing.
 * ``fill_sources`` -- boundary edges of an N-sided hole as cubic Bézier sides, checked to form
   one loop.
+* ``joins`` -- an edge's end jet (OCC), which end touches a point, and the measured
+  continuity of a join.
 * ``links`` -- the one normaliser of links ``obj`` / ``(obj, subs)`` / lists of them into the
   forms the properties and readers take.
 * ``points`` -- data points and end tangents read from sketches, shapes, Points objects and

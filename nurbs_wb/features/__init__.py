@@ -8,10 +8,14 @@ Modules:
   keywords as class data; ``build``/``assign``; migration on restore; view provider
   attachment), ``FeatureProxy.create`` (factories leave nothing behind on error) and the
   ``factory`` shape ``make_x(source=None, *, doc=None, name=..., **options)``.
+* ``blend_curve`` -- the blend curve between two edge ends, G1/G2/G3 at each end, with its
+  continuity report.
 * ``bezier_patches`` -- Bézier patches of a .bpt file with a continuity report; the Utah
   teapot.
 * ``control_polygon_curve`` -- one control polygon as a Bézier, B-spline or NURBS curve, with
   the de Casteljau / de Boor construction.
+* ``curve_conditions`` -- the interpolated curve's end conditions, point constraints, seam
+  and continuity report: properties, migration, core keywords.
 * ``curvature_comb`` -- the curvature comb display object (no shape).
 * ``gcs_curve`` -- the generalised Cornu spiral as a B-spline edge.
 * ``interpolated_curve`` -- the interpolated curve through sketch points, vertices, Points

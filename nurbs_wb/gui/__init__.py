@@ -3,11 +3,15 @@
 Modules:
 
 * ``analysis_panel`` -- task panel "Analyse curve": errors against a reference, curvature plot.
+* ``blend_commands`` -- *Blend curve* between two selected edges, with its comb.
+* ``blend_taskpanel`` -- task panel of the blend curve.
 * ``command_base`` -- what the commands share: the selection as links, errors, file dialogs,
   one undo step.
 * ``curve_commands`` -- *Interpolate curve* and *Show data parameters*.
 * ``curve_taskpanel`` -- task panel of the interpolated curve.
 * ``demo_views`` -- screenshots of the demo document for the report (a GUI test module).
+* ``end_conditions_section`` -- the end-condition section of the curve panel (conditions,
+  typed vectors, edges picked in the 3D view, seam, point tangents).
 * ``fill_commands`` -- *N-sided fill*.
 * ``fill_taskpanel`` -- task panel of the N-sided fill.
 * ``quality_commands`` -- *Toggle curvature comb* and *Analyse curve*.
@@ -20,9 +24,10 @@ Modules:
 * ``teaching_commands`` -- the fundamentals toolbar: control-polygon curve, NURBS curve,
   conics, circle, least squares, .bpt import, the teapot.
 * ``vp_base`` -- what the view providers share: icon, no saved state, editing, Coin overlays.
+* ``vp_blend_curve`` -- view provider of the blend curve.
 * ``vp_curvature_comb`` -- view provider drawing the curvature comb.
 * ``vp_interpolated_curve`` -- view provider of the interpolated curve (control polygon, data
-  points).
+  points, tangent handles).
 * ``vp_interpolated_surface`` -- view provider of the interpolated surface (control net, data
   points).
 * ``vp_nsided_fill`` -- view provider of the N-sided fill.

@@ -10,8 +10,7 @@ from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
 
 #: (property, label) of the combo boxes, in display order
 COMBOS = (("Parameterisation", "Parameterisation"), ("Magnitudes", "End magnitudes"),
-          ("Knots", "Knots"), ("TangentMethod", "Tangent estimate"),
-          ("EndTangentMode", "End tangents"))
+          ("Knots", "Knots"), ("TangentMethod", "Tangent estimate"))
 CHECKS = (("Constrained", "Constrained (end derivatives)"), ("Closed", "Closed (periodic)"))
 
 
@@ -29,6 +28,7 @@ def summary_text(obj):
                                                           obj.CrossCheckRelative))
     if obj.CrossCheckPoleDifference >= 0:
         lines.append("  pole difference (relative) %.3g" % obj.CrossCheckPoleDifference)
+    lines += ["Join %s" % line for line in obj.Continuity]
     return summary_with_status(obj, lines, "curve")
 
 
@@ -42,9 +42,32 @@ class CurveTaskPanel(ObjectTaskPanel):
     INFO_HEIGHT = 160
 
     def __init__(self, obj, new=False, via_edit=False):
+        self.ends = None
         super().__init__(obj, new, via_edit)
         self.build_form()
         self.degree, self.polygon = self.spins["Degree"], self.overlay
 
+    def add_controls(self, layout):
+        """The end-condition section (:mod:`nurbs_wb.gui.end_conditions_section`)."""
+        from nurbs_wb.gui.end_conditions_section import EndConditionsSection
+        self.ends = EndConditionsSection(self)
+        layout.addRow(self.ends.widget)
+
+    def update_info(self):
+        super().update_info()
+        if self.ends is not None:
+            self.ends.load()
+
     def summary(self):
         return summary_text(self.obj)
+
+    def accept(self):
+        done = super().accept()
+        if done and self.ends is not None:
+            self.ends.close()
+        return done
+
+    def reject(self):
+        if self.ends is not None:
+            self.ends.close()
+        return super().reject()

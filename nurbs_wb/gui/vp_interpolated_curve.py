@@ -2,9 +2,23 @@
 
 The control polygon (poles joined by lines, poles as markers) and the data points are
 overlays driven by the view properties ``ShowControlPolygon`` and ``ShowDataPoints``
-(:class:`nurbs_wb.gui.vp_base.PolesAndPointsViewProvider`).
+(:class:`nurbs_wb.gui.vp_base.PolesAndPointsViewProvider`); the imposed tangents (end
+conditions and point constraints, docs/methods.md#constraints) are drawn as handles from
+the data point to its Hermite control point (``HandleBases`` -> ``HandleTips``), driven by
+``ShowHandles``.
 """
-from nurbs_wb.gui.vp_base import PolesAndPointsViewProvider
+from nurbs_wb.gui.vp_base import (PolesAndPointsViewProvider, polyline_switch, set_polylines,
+                                  show)
+
+HANDLE_STYLE = {"rgb": (0.1, 0.65, 0.2), "line_width": 2.5, "marker": "DIAMOND_FILLED_7_7"}
+
+
+def handle_polylines(obj):
+    """``(points, counts)``: one two-point polyline per handle."""
+    xyz = []
+    for a, b in zip(getattr(obj, "HandleBases", []), getattr(obj, "HandleTips", [])):
+        xyz += [(a.x, a.y, a.z), (b.x, b.y, b.z)]
+    return xyz, [2] * (len(xyz) // 2)
 
 
 def polygon_coordinates(obj):
@@ -35,8 +49,38 @@ class ViewProviderInterpolatedCurve(PolesAndPointsViewProvider):
          "Show the poles and the control polygon"),
         ("App::PropertyBool", "ShowDataPoints", "Interpolated curve",
          "Show the data points the curve interpolates"),
+        ("App::PropertyBool", "ShowHandles", "Interpolated curve",
+         "Show the imposed tangents as handles (to the Hermite control point)"),
     )
-    shown_by_default = ("ShowControlPolygon", "ShowDataPoints")
+    shown_by_default = ("ShowControlPolygon", "ShowDataPoints", "ShowHandles")
+
+    def attach(self, vobj):
+        from pivy import coin
+        self.handles_switch, self.handles_coords, self.handles_lines = polyline_switch(
+            coin, **HANDLE_STYLE)
+        vobj.RootNode.addChild(self.handles_switch)
+        super().attach(vobj)
+
+    def _refresh(self, obj):
+        super()._refresh(obj)
+        if hasattr(self, "handles_coords"):
+            set_polylines(self.handles_coords, self.handles_lines, *handle_polylines(obj))
+
+    def _apply_switches(self, vobj):
+        super()._apply_switches(vobj)
+        if hasattr(self, "handles_switch"):
+            show(self.handles_switch, bool(getattr(vobj, "Visibility", True))
+                 and bool(getattr(vobj, "ShowHandles", False)))
+
+    def updateData(self, obj, prop):
+        super().updateData(obj, prop)
+        if prop in ("HandleBases", "HandleTips"):
+            self._refresh(obj)
+
+    def onChanged(self, vobj, prop):
+        super().onChanged(vobj, prop)
+        if prop == "ShowHandles":
+            self._apply_switches(vobj)
 
     def pole_polylines(self, obj):
         poles = polygon_coordinates(obj)
