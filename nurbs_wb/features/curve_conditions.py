@@ -212,8 +212,14 @@ def condition_inputs(obj, points, closed, constrained):
             out.keywords["seam"] = seam - 1
     elif constrained:
         conditions = []
+        for end in ENDS:
+            if getattr(obj, end + "From") == "Typed" and \
+                    getattr(obj, end + "Condition") == "Curvature" and \
+                    not _nonzero(getattr(obj, end + "Tangent")):
+                raise InputError("%sCondition is Curvature but %sTangent is zero: a curvature "
+                                 "needs a tangent direction; type it" % (end, end))
         typed = [end for end in ENDS if getattr(obj, end + "From") == "Typed"
-                 and getattr(obj, end + "Condition") != "Free"]
+                 and getattr(obj, end + "Condition") == "Tangent"]
         if typed and not any(_nonzero(getattr(obj, e + "Tangent")) for e in typed):
             verb = "are" if len(typed) > 1 else "is"
             raise InputError("%s %s Typed but %s %s zero: type the direction (a zero tangent "
@@ -234,11 +240,7 @@ def condition_inputs(obj, points, closed, constrained):
                 conditions.append(EndCondition(order))
             elif source == "Typed":
                 t = _vec(getattr(obj, end + "Tangent"))
-                if not np.any(t):
-                    if order == 2:
-                        raise InputError("%sCondition is Curvature but %sTangent is zero: a "
-                                         "curvature needs a tangent direction; type it"
-                                         % (end, end))
+                if not np.any(t):             # (a curvature end has one: checked above)
                     conditions.append(EndCondition(1))
                     continue
                 kappa = _vec(getattr(obj, end + "Curvature")) if order == 2 else None
