@@ -207,23 +207,61 @@ def custom_blend_magnitudes(inputs):
     return float(tau[0]), float(tau[1])
 
 
+#: MinVariation keeps each speed within this factor of the chord length (either way)
+SPEED_RANGE = 8.0
+
+
 def min_variation_magnitudes(inputs):
-    """The speeds minimising ``int (dkappa/ds)^2 ds`` of the blend (Nelder-Mead in
-    ``log tau`` from the FO speeds, or the chord where FO is not positive)."""
+    """The speeds minimising the blend's scale-free curvature variation
+    ``L^3 int (dkappa/ds)^2 ds`` (``L`` its length; ``int (dkappa/ds)^2 ds`` alone falls
+    as ``L^-3``, so it would favour ever larger loops), each speed within
+    :data:`SPEED_RANGE` of the chord: Nelder-Mead in ``log(tau/c)`` from the FO speeds (the
+    chord where FO is not positive)."""
     from scipy.optimize import minimize
-    from nurbs_wb.core.quality import curvature_variation
     c = _chord_cosines(inputs.start, inputs.end)[0]
-    t0 = [t if t > 0 else c for t in fo_blend_magnitudes(inputs)]
+    t0 = [t / c if t > 0 else 1.0 for t in fo_blend_magnitudes(inputs)]
+    bound = np.log(SPEED_RANGE)
+    measure = _bezier_variation(inputs.degree)
+
+    def speeds(v):
+        return c * np.exp(np.clip(v, -bound, bound))
 
     def cost(v):
-        tau = np.exp(np.clip(v, -30, 30))
+        tau = speeds(v)
         curve = bezier_blend(inputs.start, inputs.end, tau[0], tau[1], inputs.continuity,
                              inputs.degree)[0]
-        return curvature_variation(curve) * c ** 2     # scale-free
-    res = minimize(cost, np.log(t0), method="Nelder-Mead",
-                   options=dict(xatol=1e-8, fatol=1e-12, maxiter=400))
-    tau = np.exp(res.x)
+        variation, length = measure(curve.poles)
+        return variation * length ** 3
+    res = minimize(cost, np.clip(np.log(t0), -bound, bound), method="Nelder-Mead",
+                   options=dict(xatol=1e-6, fatol=1e-10, maxiter=300))
+    tau = speeds(res.x)
     return float(tau[0]), float(tau[1])
+
+
+def _bezier_variation(degree, pieces=16, points=8):
+    """``f(poles) -> (int (dkappa/ds)^2 ds, length)`` of a degree-``p`` Bézier by
+    Gauss-Legendre on ``pieces`` parts (the Bernstein derivatives at the nodes are formed
+    once; the same formulas as :func:`nurbs_wb.core.quality.curvature_variation`)."""
+    from nurbs_wb.core.bezier import bernstein_derivatives
+    x, w = np.polynomial.legendre.leggauss(points)
+    edges = np.linspace(0.0, 1.0, pieces + 1)
+    half = 0.5 * np.diff(edges)
+    u = ((0.5 * (edges[1:] + edges[:-1]))[:, None] + half[:, None] * x[None, :]).ravel()
+    weights = (half[:, None] * w[None, :]).ravel()
+    B = bernstein_derivatives(int(degree), u, 3)[:, 1:, :]       # (nodes, 3, p+1)
+
+    def measure(poles):
+        d = np.einsum("nkj,jc->knc", B, poles)
+        r1, r2, r3 = d
+        cr = np.cross(r1, r2)
+        wn = np.linalg.norm(cr, axis=1)
+        sp = np.linalg.norm(r1, axis=1)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            dk = (np.where(wn > 0, np.einsum("ij,ij->i", cr, np.cross(r1, r3)) / wn, 0.0)
+                  / sp ** 3 - 3.0 * wn * np.einsum("ij,ij->i", r1, r2) / sp ** 5)
+            f = np.where(sp > 0, dk * dk / sp, 0.0)
+        return float(weights @ f), float(weights @ sp)
+    return measure
 
 
 def blend_curve(start, end, *, continuity=(2, 2), degree=None, magnitudes="FO",

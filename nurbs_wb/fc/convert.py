@@ -85,7 +85,10 @@ def periodic_flat_knots(knots, mults, degree):
 
 
 def curve_from_part(bs):
-    """Core :class:`BSplineCurve` from a ``Part.BSplineCurve`` (periodic unwrapped)."""
+    """Core :class:`BSplineCurve` from a ``Part.BSplineCurve`` (periodic unwrapped); another
+    Part curve (a ``Part.BezierCurve``, say) through its exact ``toBSpline()``."""
+    if not hasattr(bs, "KnotSequence"):
+        bs = bs.toBSpline()
     p = bs.Degree
     poles = to_array(bs.getPoles())
     weights = np.array(bs.getWeights(), dtype=float)
