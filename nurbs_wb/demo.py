@@ -14,6 +14,7 @@ import time
 DEMO_PARTS = (
     "nurbs_wb.demos.foundation",
     "nurbs_wb.demos.curves",
+    "nurbs_wb.demos.joins",
     "nurbs_wb.demos.spacing",
     "nurbs_wb.demos.quality",
     "nurbs_wb.demos.surfaces",

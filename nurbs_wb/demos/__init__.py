@@ -5,6 +5,8 @@ Modules:
 
 * ``curves`` -- interpolated curves from a sample sketch and sample files, several methods side
   by side.
+* ``joins`` -- a closed curve from rotated and reversed inputs, a G2 join to an arc and a
+  G3/G2 blend, with their curvature combs.
 * ``fill`` -- N-sided G1 fills of 3-, 5- and 7-sided holes.
 * ``foundation`` -- curves through sample points with FreeCAD's own interpolator (the OCC
   baseline).

@@ -13,6 +13,8 @@ import unittest
 VIEWS = (
     ("curves.png", "Interpolated curves through a sketch and a CSV file, several methods",
      "top", ("SketchCurve", "FileCurve", "ClosedCurve")),
+    ("joins.png", "The same closed curve from rotated and reversed points (three overlaid), "
+     "a G2 join to an arc and a G3/G2 blend, with curvature combs", "top", ("JoinsDemo",)),
     ("spacing.png", "A Cornu spiral resampled by every spacing method (thesis Ch. 5)",
      "top", ("SpacingDemo",)),
     ("comb.png", "Curvature comb on a W1 + FO interpolant", "top", ("CurvatureComb",)),
