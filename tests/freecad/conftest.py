@@ -4,6 +4,7 @@ Sets an isolated ``FREECAD_USER_HOME`` *before* FreeCAD is imported, so no
 user's settings or Mod folder are touched, and puts FreeCAD's library folder on
 ``sys.path`` (Debian: /usr/lib/freecad-python3/lib, or $FREECAD_LIB).
 """
+import contextlib
 import os
 import sys
 import tempfile
@@ -86,3 +87,26 @@ def assert_valid(obj):
     """Fail with the object's state and status message unless it recomputed cleanly."""
     assert obj.isValid(), "%s invalid: State=%s %s" % (
         obj.Name, obj.State, getattr(obj, "getStatusString", lambda: "")())
+
+
+def part_feature(doc, name, shape):
+    """A ``Part::Feature`` holding ``shape``, recomputed."""
+    obj = doc.addObject("Part::Feature", name)
+    obj.Shape = shape
+    doc.recompute()
+    return obj
+
+
+@contextlib.contextmanager
+def reopened(doc, path):
+    """Save ``doc`` as ``path``, close it and open it again: yields the reopened document,
+    closed afterwards (a new document takes the old name, for the ``doc`` fixture)."""
+    doc.saveAs(str(path))
+    name = doc.Name
+    FreeCAD.closeDocument(name)
+    doc2 = FreeCAD.openDocument(str(path))
+    try:
+        yield doc2
+    finally:
+        FreeCAD.closeDocument(doc2.Name)
+        FreeCAD.newDocument(name)

@@ -10,7 +10,7 @@ import pytest
 import FreeCAD
 import Part
 
-from conftest import assert_valid
+from conftest import assert_valid, part_feature as _feature, reopened
 
 from nurbs_wb.core.join_continuity import arc_length_jet
 from nurbs_wb.errors import InputError
@@ -26,13 +26,6 @@ def _xyz(v):
 def occ_jet(edge, u):
     return (_xyz(edge.valueAt(u)),) + arc_length_jet(
         _xyz(edge.derivative1At(u)), _xyz(edge.derivative2At(u)), _xyz(edge.derivative3At(u)))
-
-
-def _feature(doc, name, shape):
-    obj = doc.addObject("Part::Feature", name)
-    obj.Shape = shape
-    doc.recompute()
-    return obj
 
 
 def edges(doc):
@@ -108,12 +101,7 @@ def test_blend_saves_and_reopens(doc, tmp_path):
     obj = make_blend_curve([(e["arc"], "Edge1"), (b, "Edge1")], doc=doc, name="Blend",
                            continuity=(3, 2), magnitudes="Own", start_vertex="Last")
     poles = [_xyz(p) for p in obj.Shape.Edges[0].Curve.getPoles()]
-    path = str(tmp_path / "blend.FCStd")
-    doc.saveAs(path)
-    name = doc.Name
-    FreeCAD.closeDocument(name)
-    doc2 = FreeCAD.openDocument(path)
-    try:
+    with reopened(doc, tmp_path / "blend.FCStd") as doc2:
         o = doc2.getObject("Blend")
         assert (o.StartContinuity, o.EndContinuity, o.Magnitudes) == ("G3", "G2", "Own")
         assert o.StartEdge[0].Name == "Arc" and o.EndEdge[0].Name == "Second"
@@ -122,9 +110,6 @@ def test_blend_saves_and_reopens(doc, tmp_path):
         assert_valid(o)
         np.testing.assert_allclose([_xyz(p) for p in o.Shape.Edges[0].Curve.getPoles()], poles,
                                    rtol=0, atol=1e-10)
-    finally:
-        FreeCAD.closeDocument(doc2.Name)
-        FreeCAD.newDocument(name)
 
 
 @pytest.mark.parametrize("options, fragment", [

@@ -11,7 +11,7 @@ import FreeCAD
 import Part
 import Sketcher  # noqa: F401
 
-from conftest import assert_valid
+from conftest import assert_valid, part_feature as _feature, reopened
 
 from nurbs_wb.errors import InputError
 from nurbs_wb.features.interpolated_curve import make_interpolated_curve
@@ -46,13 +46,6 @@ def measured_join(curve_edge, at_end, neighbour):
     angle = math.atan2(np.linalg.norm(np.cross(t, s)), float(t @ s))
     scale = max(np.linalg.norm(k), np.linalg.norm(m), 1.0 / curve_edge.Length)
     return (np.linalg.norm(p - q) / curve_edge.Length, angle, np.linalg.norm(k - m) / scale)
-
-
-def _feature(doc, name, shape):
-    obj = doc.addObject("Part::Feature", name)
-    obj.Shape = shape
-    doc.recompute()
-    return obj
 
 
 def neighbours(doc):
@@ -168,12 +161,7 @@ def test_new_properties_save_and_reopen(doc, tmp_path):
     saved = {p: getattr(obj, p) for p in ("StartCondition", "StartFrom", "EndCondition",
                                           "EndFrom", "TangentPoints", "PointMagnitudes",
                                           "CurvaturePoints", "Continuity", "JoinGaps")}
-    path = str(tmp_path / "conditions.FCStd")
-    doc.saveAs(path)
-    name = doc.Name
-    FreeCAD.closeDocument(name)
-    doc2 = FreeCAD.openDocument(path)
-    try:
+    with reopened(doc, tmp_path / "conditions.FCStd") as doc2:
         o2, c2 = doc2.getObject("Joined"), doc2.getObject("Loop")
         assert {p: getattr(o2, p) for p in saved} == saved
         assert o2.StartEdge[0].Name == "ArcIn" and c2.Seam == 2
@@ -186,9 +174,6 @@ def test_new_properties_save_and_reopen(doc, tmp_path):
             assert_valid(o)
             got = [_xyz(p) for p in o.Shape.Edges[0].Curve.getPoles()]
             np.testing.assert_allclose(got, want, rtol=0, atol=1e-12 * 100)
-    finally:
-        FreeCAD.closeDocument(doc2.Name)
-        FreeCAD.newDocument(name)      # the fixture closes its document
 
 
 BAD = [

@@ -69,6 +69,16 @@ class GuiTestCase(__import__("unittest").TestCase):
         self.doc = FreeCAD.newDocument(self.document_name)
         FreeCADGui.Selection.clearSelection()
 
+    def run_command_panel(self, name):
+        """Run the (active) command ``name`` as the toolbar does; returns its task panel."""
+        import FreeCADGui
+        cmd = self.commands[name]
+        self.assertTrue(cmd.IsActive())
+        FreeCADGui.runCommand(name)
+        process_events()
+        self.assertIsNotNone(cmd.last_panel)
+        return cmd.last_panel
+
     def undo_redo(self, name):
         """One undo step removes the object ``name``, redo brings it back: returns it."""
         self.doc.undo()

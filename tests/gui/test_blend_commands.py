@@ -29,12 +29,7 @@ class BlendGui(guihelpers.GuiTestCase):
         arc, spline = two_edges(self.doc)
         FreeCADGui.Selection.addSelection(self.doc.Name, arc.Name, "Edge1")
         FreeCADGui.Selection.addSelection(self.doc.Name, spline.Name, "Edge1")
-        cmd = self.commands["NurbsWB_BlendCurve"]
-        self.assertTrue(cmd.IsActive())
-        FreeCADGui.runCommand("NurbsWB_BlendCurve")
-        guihelpers.process_events()
-        panel = cmd.last_panel
-        self.assertIsNotNone(panel)
+        panel = self.run_command_panel("NurbsWB_BlendCurve")
         obj = panel.obj
         self.assertTrue(obj.isValid(), obj.getStatusString())
         combs = [o for o in self.doc.Objects if o.Name.startswith("CurvatureComb")]
