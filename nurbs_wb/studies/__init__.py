@@ -3,6 +3,8 @@
 
 Modules:
 
+* ``blend_comparison`` -- blend curves compared with the Curves workbench's and FreeCAD's own
+  (continuity, curvature variation, length, time).
 * ``chapter4`` -- Chapter 4: every parameterisation/magnitude pair on the test cases.
 * ``chapter5`` -- Chapter 5: spacing methods and point counts on spirals and a damped
   oscillation.
