@@ -25,9 +25,6 @@ import json
 import math
 import os
 import sys
-import time
-
-import numpy as np
 
 REPEATS = 5
 CONTINUITIES = ((1, 1), (2, 2), (3, 3))
@@ -96,7 +93,8 @@ def curves_wb_module(folder):
     sys.dont_write_bytecode = True
     if folder not in sys.path:
         sys.path.insert(0, folder)
-    import FreeCAD  # noqa: F401 (FreeCAD 1.0 sets up its own ``freecad`` package)
+    from nurbs_wb.studies.freecad_env import ensure_freecad
+    ensure_freecad()                     # (FreeCAD 1.0 sets up its own ``freecad`` package)
     import freecad
     path = os.path.join(folder, "freecad")
     if path not in list(freecad.__path__):
@@ -198,13 +196,10 @@ def _order(name):
 
 def run_case(build, e0, e1, k, repeats=REPEATS):
     """Build ``repeats`` times, measure the last: the measures, or ``{"error": text}``."""
-    times = []
+    from nurbs_wb.studies.comparison import timed
     try:
-        for _ in range(repeats):
-            t = time.perf_counter()
-            curve = build(e0, e1, k)
-            times.append(time.perf_counter() - t)
-        return measure(curve, e0, e1, float(np.median(times)))
+        curve, ms = timed(lambda: build(e0, e1, k), repeats)
+        return measure(curve, e0, e1, ms / 1e3)
     except Exception as exc:             # a tool that fails on a case is a result too
         return {"error": "%s: %s" % (type(exc).__name__, exc)}
 
@@ -247,9 +242,8 @@ def main(argv=None):
     parser.add_argument("--json", action="store_true", help="print the results as JSON")
     parser.add_argument("--repeats", type=int, default=REPEATS)
     args = parser.parse_args(argv)
-    for lib in ("/usr/lib/freecad-python3/lib", "/usr/lib/freecad/lib"):
-        if os.path.isdir(lib) and lib not in sys.path:
-            sys.path.append(lib)
+    from nurbs_wb.studies.freecad_env import ensure_freecad
+    ensure_freecad()
     result = table(args.curves_wb, repeats=args.repeats)
     if args.json:
         print(json.dumps(result, indent=1))
