@@ -236,6 +236,25 @@ def format_table(result):
     return lines
 
 
+HEADER = ["edges", "asked", "tool", "reached", "int (dk/ds)^2 ds", "length", "ms"]
+
+
+def report_section(out_dir):
+    """The comparison table for the HTML report (3 runs per construction)."""
+    from nurbs_wb.studies.comparison import html_table
+    result = table(repeats=3)
+    rows = [[r["case"], r["asked"], r["tool"]] + ([r["error"], "", "", ""] if "error" in r
+                                                   else [r["continuity"], "%.5g" % r["variation"],
+                                                         "%.5g" % r["length"], "%.2f" % r["ms"]])
+            for r in result["rows"]]
+    tools = "; ".join("%s%s" % (n, " (%s)" % note if note else "")
+                      for n, note in result["tools"].items())
+    html = ("<p>Blend curves between the same edge ends (docs/methods.md#blend), judged alike "
+            "on their Part edges: continuity reached (1e-9), curvature variation, length, "
+            "construction time. Tools: %s.</p>" % tools + html_table(HEADER, rows))
+    return {"title": "Blend curves compared", "html": html}
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--curves-wb", help="a Curves workbench checkout to compare with")

@@ -76,6 +76,30 @@ def table(methods=METHODS, degrees=DEGREES):
                 for name, Q in data.items()} for m in methods}
 
 
+def table_rows(result):
+    """``(header, rows)`` of the report: per method and loop, the largest shape and interval
+    differences over the degrees."""
+    names = list(loops())
+    header = ["method"] + ["%s: shape / intervals" % n for n in names]
+    rows = []
+    for m, row in result.items():
+        rows.append([m] + ["%.1e / %.1e" % (max(v[0] for v in row[n].values()),
+                                            max(v[1] for v in row[n].values())) for n in names])
+    return header, rows
+
+
+def report_section(out_dir):
+    """The invariance table for the HTML report."""
+    from nurbs_wb.studies.comparison import html_table
+    header, rows = table_rows(table())
+    anchor = "docs/methods.md#decision-closed-invariant"
+    html = ("<p>Closed curves rolled by every shift and reversed (%s): the largest distance "
+            "between the curves relative to the loop's size, and the largest difference of the "
+            "normalised intervals, over degrees %s.</p>"
+            % (anchor, ", ".join(map(str, DEGREES))) + html_table(header, rows))
+    return {"title": "Closed curves independent of their first point", "html": html}
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true", help="print the table as JSON")
@@ -84,17 +108,12 @@ def main(argv=None):
     if args.json:
         print(json.dumps(result, indent=1))
         return
-    names = list(loops())
+    header, rows = table_rows(result)
     print("largest relative shape difference / interval difference under rolling and "
           "reversal (degrees %s)" % ", ".join(map(str, DEGREES)))
-    print("%-6s " % "method" + " ".join("%-22s" % n for n in names))
-    for m, row in result.items():
-        cells = []
-        for n in names:
-            shape = max(v[0] for v in row[n].values())
-            inter = max(v[1] for v in row[n].values())
-            cells.append("%.1e / %.1e" % (shape, inter))
-        print("%-6s " % m + " ".join("%-22s" % c for c in cells))
+    print("%-6s " % "method" + " ".join("%-22s" % n for n in list(loops())))
+    for row in rows:
+        print("%-6s " % row[0] + " ".join("%-22s" % c for c in row[1:]))
 
 
 if __name__ == "__main__":

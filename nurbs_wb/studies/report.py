@@ -20,6 +20,8 @@ STUDY_MODULES = (
     "nurbs_wb.studies.chapter5",
     "nurbs_wb.studies.chapter6",
     "nurbs_wb.studies.chapter7",
+    "nurbs_wb.studies.closed_invariance",
+    "nurbs_wb.studies.blend_comparison",
     "nurbs_wb.studies.section_surfaces",
     "nurbs_wb.studies.network_surfaces",
     "nurbs_wb.studies.course_demos",

@@ -96,3 +96,9 @@ def test_seam_errors():
             interpolate_curve(Q, closed=True, seam=bad)
     with pytest.raises(InputError, match="closed curves only"):
         interpolate_curve(Q, seam=2)
+
+
+def test_report_section_holds_the_table():
+    from nurbs_wb.studies import closed_invariance
+    sec = closed_invariance.report_section("unused")
+    assert sec["title"] and "<table>" in sec["html"] and "W1" in sec["html"]

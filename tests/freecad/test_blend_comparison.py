@@ -29,3 +29,14 @@ def test_the_comparison_table():
         assert note.startswith("absent")
     else:
         assert [r for r in rows if r["tool"] == "FreeCAD Surface BlendCurve"]
+
+
+def test_report_section(monkeypatch):
+    monkeypatch.setattr(study, "table", lambda **kw: {
+        "tools": {"ours FO": "", "peer": "absent"},
+        "rows": [dict(case="c", asked="G2/G2", tool="ours FO", continuity="G2/G2",
+                      variation=0.5, length=3.0, ms=1.0),
+                 dict(case="c", asked="G2/G2", tool="peer", error="boom")]})
+    sec = study.report_section("unused")
+    assert sec["title"] and "<table>" in sec["html"] and "boom" in sec["html"]
+    assert "G2/G2" in sec["html"] and "absent" in sec["html"]
