@@ -34,7 +34,7 @@ import numpy as np
 
 from nurbs_wb.core import knots as _knots
 from nurbs_wb.core.banded import BandedSystem
-from nurbs_wb.core.basis import collocation_rows
+from nurbs_wb.core.basis import basis_functions, collocation_rows
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.core.records import BuildWarning
 from nurbs_wb.errors import InputError
@@ -191,11 +191,13 @@ def _spread(knots, lo=0.0, hi=1.0, periodic=False, keep_ends=False):
         return k
     values, counts = np.unique(k, return_counts=True)
     clamp = (not periodic and not keep_ends) & ((values <= lo) | (values >= hi))
-    if not np.any((counts > 1) | clamp):
+    special = (counts > 1) | clamp
+    if not np.any(special):
         return k
     period = hi - lo
-    out = []
-    for i, (v, r) in enumerate(zip(values, counts)):
+    out = list(values[~special])                  # single knots stay where they are
+    for i in np.flatnonzero(special):             # (a few groups: one per constrained point)
+        v, r = values[i], counts[i]
         if periodic:
             a = values[i - 1] - (period if i == 0 else 0.0)
             b = values[(i + 1) % len(values)] + (period if i == len(values) - 1 else 0.0)
@@ -211,7 +213,7 @@ def _spread(knots, lo=0.0, hi=1.0, periodic=False, keep_ends=False):
         elif r == 1:
             out.append(v)
         else:
-            o = np.linspace(-1.0, 1.0, r)
+            o = np.linspace(-1.0, 1.0, int(r))
             out.extend(v + np.where(o < 0, o * (v - a), o * (b - v)) / 3.0)
     return np.sort(np.array(out))
 
@@ -337,10 +339,17 @@ def row_layout(orders, reverse_last=True):
 
 
 def _rows(params, orders, degree, knots, sites=None, reverse_last=True):
+    """``(point index, order, first columns, coefficients, row scale)`` of every row; each
+    row is divided by its largest coefficient (``row scale``; a derivative row of order
+    ``j`` grows like ``1/Delta^j``), so that the pivots are compared on one scale."""
     idx, order = row_layout(orders, reverse_last)
     u = np.asarray(params, dtype=float)[idx] if sites is None else np.asarray(sites)[idx]
-    first, coeffs = collocation_rows(degree, knots, u, order)
-    return idx, order, first, coeffs
+    first, coeffs = basis_functions(degree, knots, u)          # value rows (all, fast)
+    d = np.flatnonzero(order > 0)                              # derivative rows (few)
+    if d.size:
+        first[d], coeffs[d] = collocation_rows(degree, knots, u[d], order[d])
+    scale = 1.0 / np.maximum(np.abs(coeffs).max(axis=1), 1e-300)
+    return idx, order, first, coeffs * scale[:, None], scale
 
 
 def _rhs(points, derivatives, idx, order):
@@ -364,10 +373,11 @@ def orders_of(derivatives, n_points):
             raise InputError("derivative (%r, %r) is not (point index, order 1..%d)"
                              % (k, order, MAX_ORDER))
         m[k] = max(m[k], order)
-    for (k, order) in [(k, o) for k in range(n_points) for o in range(1, m[k] + 1)]:
-        if (k, order) not in derivatives:
-            raise InputError("point %d has a derivative of order %d but none of order %d"
-                             % (k + 1, m[k], order))
+    for k in np.flatnonzero(m):
+        for order in range(1, m[k] + 1):
+            if (int(k), order) not in derivatives:
+                raise InputError("point %d has a derivative of order %d but none of order %d"
+                                 % (k + 1, m[k], order))
     return m
 
 
@@ -388,10 +398,11 @@ def hermite_interpolant(points, params, derivatives, *, degree=3, knots="natural
     else:
         U = np.asarray(knots, dtype=float)
         _knots.check_sites(row_sites(s, orders), degree, U, "given")
-    idx, order, first, coeffs = _rows(s, orders, degree, U)
+    idx, order, first, coeffs, scale = _rows(s, orders, degree, U)
     system = BandedSystem(first, coeffs, "degree-%d interpolation system with derivative "
                           "constraints" % degree)
-    return BSplineCurve(degree, U, system.solve(_rhs(Q, derivatives, idx, order))), U
+    rhs = _rhs(Q, derivatives, idx, order) * scale[:, None]
+    return BSplineCurve(degree, U, system.solve(rhs)), U
 
 
 def periodic_hermite_interpolant(points, params, derivatives, *, degree=3):
@@ -408,11 +419,11 @@ def periodic_hermite_interpolant(points, params, derivatives, *, degree=3):
     U = periodic_constrained_knots(s, p, orders)
     sites = s[:-1].copy()
     sites[sites < U[p]] += 1.0                   # even degree: s_0 lies at u = 1
-    idx, order, first, coeffs = _rows(s, orders, p, U, sites, reverse_last=False)
+    idx, order, first, coeffs, scale = _rows(s, orders, p, U, sites, reverse_last=False)
     n = len(idx)
     system = PeriodicSystem(first % n, coeffs, "closed degree-%d interpolation system with "
                             "derivative constraints" % p)
-    P = system.solve(_rhs(Q, derivatives, idx, order))
+    P = system.solve(_rhs(Q, derivatives, idx, order) * scale[:, None])
     return BSplineCurve(p, U, np.vstack([P, P[:p]]), periodic=True)
 
 
@@ -512,7 +523,7 @@ def end_derivative_responses(points, params, orders, degree, knots, derivatives)
     check_counts(len(Q), degree, orders)
     U = constrained_knots(s, degree, orders, knots) if isinstance(knots, str) else \
         np.asarray(knots, dtype=float)
-    idx, order, first, coeffs = _rows(s, orders, degree, U)
+    idx, order, first, coeffs, scale = _rows(s, orders, degree, U)
     system = BandedSystem(first, coeffs, "degree-%d interpolation system" % degree)
     ends = [(k, i) for k, i in ((0, 0), (len(Q) - 1, 1)) if orders[k] >= 1]
     values = dict(derivatives)
@@ -522,7 +533,7 @@ def end_derivative_responses(points, params, orders, degree, knots, derivatives)
     rhs[:, :3] = _rhs(Q, values, idx, order)
     for col, (k, _) in enumerate(ends):
         rhs[np.flatnonzero((idx == k) & (order == 1))[0], 3 + col] = 1.0
-    X = system.solve(rhs)
+    X = system.solve(rhs * scale[:, None])
     G = [None, None]
     for col, (_, i) in enumerate(ends):
         G[i] = X[:, 3 + col]
