@@ -240,3 +240,20 @@ def test_hermite_interpolant_is_usable_on_its_own():
         assert len(U) == len(Q) + 1 + 4
     with pytest.raises(InputError, match="none of order 1"):
         C.hermite_interpolant(Q, s, {(3, 2): t})
+
+
+def test_curvature_rows_on_many_points_are_scaled_not_singular():
+    """With 50 000 points a curvature row's coefficients are ~1e9 times a point row's; the
+    rows are scaled before the pivot test (it used to call such a system singular).  C''
+    evaluates pole differences of ~1e-5 of the poles (Delta^2 ~ 4e-10), so 1e-8 is the
+    honest round-off bound here (1e-12 at modelling sizes, the tests above)."""
+    a = np.linspace(0, 40 * np.pi, 50000)
+    Q = np.c_[np.cos(a) * (1 + 0.1 * a), np.sin(a) * (1 + 0.1 * a), 0.1 * a]
+    curve, rec = interpolate_curve(Q, parameterisation="CL", start_condition="curvature",
+                                   end_condition="curvature",
+                                   point_constraints=[(20000, (0.0, 1.0, 0.0))])
+    d = curve.derivatives(np.array([0.0, 1.0]), 2)
+    for end, c in ((0, rec.constraints.start), (1, rec.constraints.end)):
+        assert _rel(d[end, 1], c.magnitude * c.tangent) < 1e-12
+        assert _rel(d[end, 2], c.magnitude ** 2 * c.curvature) < 1e-8
+    assert _rel(curve.evaluate(rec.parameters), Q) < 1e-12
