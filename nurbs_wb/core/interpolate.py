@@ -429,6 +429,9 @@ def interpolate_curve(points, *, degree=3, parameterisation="W1", magnitudes="FO
     if closed and tangents is not None and len(tangents) == Q.shape[0] + 1:
         tangents = np.asarray(tangents, dtype=float)[:-1]   # matches the dropped point
     seam = _checked_seam(seam, Q.shape[0], closed)
+    if seam and parameterisation == "Custom":
+        raise InputError("a seam with Custom parameters is ambiguous: give the points and "
+                         "their parameters from the seam point on, and seam=0")
     conditions = _cons.end_condition(start_condition, "start condition"), \
         _cons.end_condition(end_condition, "end condition")
     if closed and any(c is not None for c in conditions):

@@ -19,6 +19,11 @@ a sketch point: the curve follows).  Bad input raises a ``NurbsError`` in
 ``execute``: FreeCAD marks the object invalid, shows the message in the report view
 and keeps the last good shape; no output property is touched by a failed recompute.
 
+End conditions (free, tangent, tangent + curvature; estimated, typed or matched to an
+adjacent edge), tangents at data points, the seam of a closed curve and the continuity
+report of the joins are in :mod:`nurbs_wb.features.curve_conditions`
+(docs/methods.md#constraints).
+
 The shape is one edge in global coordinates (``Placement`` is reset by each
 recompute).  ``Part::FeaturePython`` stores its Shape in the file, so a document
 opened without the workbench still shows the last curve.

@@ -96,6 +96,8 @@ def test_seam_errors():
             interpolate_curve(Q, closed=True, seam=bad)
     with pytest.raises(InputError, match="closed curves only"):
         interpolate_curve(Q, seam=2)
+    with pytest.raises(InputError, match="Custom parameters"):
+        interpolate_curve(Q, closed=True, seam=2, parameters=np.arange(13.0))
 
 
 def test_report_section_holds_the_table():
