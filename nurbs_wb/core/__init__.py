@@ -2,6 +2,7 @@
 
 Modules:
 
+* ``analysis_maps`` -- colour maps, legends and zebra stripes for face analysis.
 * ``approximate`` -- least-squares B-spline approximation with any parameterisation, and
   polynomial least squares (``polyfit``).
 * ``banded`` -- banded collocation systems, factorised once by LAPACK and solved for many
@@ -24,6 +25,8 @@ Modules:
 * ``curve_source`` -- the ``CurveSource`` protocol (arc-length queries, native-parameter
   frames and jets, winding table) and its sources: analytic curves, B-splines, circles,
   dense point strings.
+* ``fill_sides`` -- sides of the multi-span fill: exact, sampled and approximated sides,
+  neighbour tangent planes and the cross-derivative fields fitted into them.
 * ``gcs`` -- the generalised Cornu spiral as a curve source, and its B-spline approximation.
 * ``interpolate`` -- global curve interpolation, open and periodic: ``interpolate_curve``.
 * ``intersections`` -- closest points between curves and between a curve and a point.
@@ -37,6 +40,8 @@ Modules:
 * ``network`` -- curve-network (Gordon) surfaces: crossings, order, common parameters,
   the Boolean sum: ``network_surface``.
 * ``nsided`` -- N-sided G1 fills with N bicubic Bézier patches, and the G2 diagnostic.
+* ``nsided_bspline`` -- multi-span N-sided G1 fills that keep their sides and meet
+  neighbour faces G1.
 * ``parameterisation`` -- data parameterisations (ES ... W2c, CO, Custom), vectorised over
   segments.
 * ``point_count`` -- the winding rule for the number of points, resampling, the smallest count
@@ -47,6 +52,10 @@ Modules:
 * ``reparameterise`` -- exact reparameterisation of a curve by a monotone C1 quadratic map.
 * ``skinning`` -- section surfaces through ordered section curves: ``skin_sections``.
 * ``spacing`` -- spacing of data points on a curve source (distance ... CPD, ICPD).
+* ``spline_spaces`` -- functions represented exactly in spline spaces, curves moved into a
+  space, halves, span refinement (on top of ``compatibility``).
+* ``surface_curvature`` -- Gaussian, mean and principal curvatures from exact partials;
+  elementary surfaces in OCC's parameterisations.
 * ``surface_interpolate`` -- tensor-product interpolation of point grids:
   ``interpolate_surface``.
 * ``tangents`` -- unit tangent estimates for point-only data (circle, Bessel).

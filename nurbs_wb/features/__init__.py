@@ -17,6 +17,7 @@ Modules:
 * ``curve_conditions`` -- the interpolated curve's end conditions, point constraints, seam
   and continuity report: properties, migration, core keywords.
 * ``curvature_comb`` -- the curvature comb display object (no shape).
+* ``face_analysis`` -- curvature, deviation and zebra maps of faces (display object).
 * ``gcs_curve`` -- the generalised Cornu spiral as a B-spline edge.
 * ``interpolated_curve`` -- the interpolated curve through sketch points, vertices, Points
   objects, wires or a file.

@@ -13,6 +13,8 @@ Modules:
   FreeCAD's Surface Filling.
 * ``closed_invariance`` -- closed curves rolled and reversed: the same curve for every
   parameterisation.
+* ``fill_neighbours`` -- fills that meet their neighbours on holes in a free-form surface, a
+  sphere and a torus, compared with FreeCAD's Surface Filling.
 * ``comparison`` -- timing and tables shared by the side-by-side comparison studies.
 * ``course_demos`` -- the course report's demonstrations (conics, circle, Runge, local
   control, de Casteljau, least squares).
