@@ -11,19 +11,14 @@ For N = 10^2 .. 10^max (default 5) on a wavy 3-D helix, CL parameters, cubic, na
 * OCC ``interpolate(Points, Parameters, Tangents, TangentFlags)`` with the same tangents at
   the same points (its own knots: a different curve, the same kind of work).
 
-Best of several interleaved repeats; prints ms and the log-log exponent of each between the
+Best of several interleaved repeats (``bench_curve_vs_occ.best_interleaved``); prints ms and the log-log exponent of each between the
 two largest N (1 = linear).
 """
 import os
 import sys
-import tempfile
-import time
 
-os.environ.setdefault("FREECAD_USER_HOME", tempfile.mkdtemp(prefix="nurbswb-bench-"))
-for _lib in ("/usr/lib/freecad-python3/lib", "/usr/lib/freecad/lib"):
-    if os.path.isdir(_lib) and _lib not in sys.path:
-        sys.path.append(_lib)
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from bench_curve_vs_occ import best_interleaved, points  # noqa: E402 (FreeCAD set up there)
 
 import numpy as np  # noqa: E402
 
@@ -31,22 +26,6 @@ import FreeCAD  # noqa: E402
 import Part  # noqa: E402
 
 from nurbs_wb.core.interpolate import interpolate_curve  # noqa: E402
-
-
-def points(n):
-    t = np.linspace(0.0, 40.0, n)
-    return np.c_[np.cos(t) * (1 + 0.1 * np.sin(0.3 * t)), np.sin(t),
-                 0.05 * t + 0.02 * np.sin(5 * t)]
-
-
-def best_interleaved(fns, repeats):
-    times = [[] for _ in fns]
-    for _ in range(repeats):
-        for k, fn in enumerate(fns):
-            t0 = time.perf_counter()
-            fn()
-            times[k].append(time.perf_counter() - t0)
-    return [1e3 * min(t) for t in times]
 
 
 def main(argv=None):
@@ -76,7 +55,7 @@ def main(argv=None):
                lambda: interpolate_curve(Q, parameterisation="CL", magnitudes="TCL",
                                          point_constraints=pcs),
                occ]
-        rows.append(best_interleaved(fns, 5 if n < 10 ** 5 else 2))
+        rows.append([1e3 * t for t in best_interleaved(fns, 5 if n < 10 ** 5 else 2)])
         print("N=%-8d " % n + "  ".join("%s %9.2f ms" % (name, t)
                                         for name, t in zip(names, rows[-1])))
     if len(sizes) > 1:
