@@ -29,6 +29,8 @@ Modules:
   the multi-span fill.
 * ``fill_sources`` -- boundary edges of an N-sided hole as cubic Bézier sides, checked to form
   one loop.
+* ``joins`` -- an edge's end jet (OCC), which end touches a point, and the measured
+  continuity of a join.
 * ``links`` -- the one normaliser of links ``obj`` / ``(obj, subs)`` / lists of them into the
   forms the properties and readers take.
 * ``neighbour_faces`` -- neighbouring faces: tangent planes as cross directions, normal
