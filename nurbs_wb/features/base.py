@@ -25,7 +25,7 @@ proxy's ``module.Class``, so a proxy class is never renamed or moved without an 
 A factory ``make_x(source=None, *, doc=None, name="X", **options)`` is one call of
 :meth:`FeatureProxy.create`: the object is set up, built and checked before it is handed
 out, and on bad input it is removed again (the ``NurbsError`` propagates, the document is
-as it was).  :func:`factory` keeps the positional forms of the first release working,
+as it was); a factory making several objects wraps them in :func:`all_or_nothing`.  :func:`factory` keeps the positional forms of the first release working,
 with a ``DeprecationWarning``.
 """
 import functools
@@ -161,10 +161,25 @@ def add_feature(doc, proxy_class, name, type_id="Part::FeaturePython"):
 @contextmanager
 def removed_on_error(obj):
     """Remove ``obj`` from its document if the block raises (no half-made object is left)."""
-    try:
+    doc = obj.Document
+    with all_or_nothing(doc, keep=[o.Name for o in doc.Objects if o.Name != obj.Name]):
         yield obj
+
+
+@contextmanager
+def all_or_nothing(doc=None, keep=None):
+    """Remove every object the block added to ``doc`` (default: the active document) if
+    the block raises, newest first: a factory that makes several objects leaves all of them
+    or none.  ``keep``: names that existed before the block (default: the document's
+    objects now)."""
+    doc = target_document(doc)
+    before = {o.Name for o in doc.Objects} if keep is None else set(keep)
+    try:
+        yield doc
     except Exception:
-        obj.Document.removeObject(obj.Name)
+        for o in reversed(list(doc.Objects)):
+            if o.Name not in before and doc.getObject(o.Name) is not None:
+                doc.removeObject(o.Name)
         raise
 
 

@@ -19,7 +19,7 @@ import numpy as np
 from nurbs_wb.core.bezier import bezier_split, de_boor, de_casteljau
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, factory, teaching_view
+from nurbs_wb.features.base import FeatureProxy, all_or_nothing, factory, teaching_view
 from nurbs_wb.fc.convert import bezier_curve_to_part, curve_to_part, to_array, to_vector
 from nurbs_wb.fc.links import is_link, link_sub_list
 
@@ -264,10 +264,12 @@ def make_subdivided_curves(source=None, *, doc=None, name=None, t=None, **option
     ``source``: two new Bézier control-polygon curves on ``[0, t]`` and ``[t, 1]``, named
     ``name + "_left"`` / ``"_right"`` (default name: the source's)."""
     obj = source
-    if obj.CurveType != "Bezier":
-        raise InputError("subdivision by de Casteljau needs the Bezier curve type")
+    if getattr(obj, "CurveType", None) != "Bezier":
+        raise InputError("subdivision by de Casteljau needs a control-polygon curve of the "
+                         "Bezier curve type (got %s)" % getattr(obj, "Label", obj))
     t = float(obj.Parameter if t is None else t)
     left, right = bezier_split(obj.Proxy.control_points(obj), t)
     doc, name = doc or obj.Document, name or obj.Name
-    return (make_control_polygon_curve(left, doc=doc, name=name + "_left", **options),
-            make_control_polygon_curve(right, doc=doc, name=name + "_right", **options))
+    with all_or_nothing(doc):
+        return (make_control_polygon_curve(left, doc=doc, name=name + "_left", **options),
+                make_control_polygon_curve(right, doc=doc, name=name + "_right", **options))

@@ -18,7 +18,7 @@ import numpy as np
 from nurbs_wb.core import conics
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, factory, teaching_view
+from nurbs_wb.features.base import FeatureProxy, all_or_nothing, factory, teaching_view
 from nurbs_wb.fc.convert import curve_to_part, to_array, to_vector
 
 
@@ -197,8 +197,10 @@ def make_conic(source=None, *, doc=None, name="Conic", weight=1.0, **options):
 def make_report_conics(source=None, *, doc=None, name="Conic", **options):
     """The report's four conics (line, ellipse, parabola, hyperbola) on one polygon, named
     ``name + "_" + kind``."""
-    return [make_conic(doc=doc, name="%s_%s" % (name, kind), weight=w, **options)
-            for kind, w in sorted(conics.REPORT_CONIC_WEIGHTS.items(), key=lambda kv: kv[1])]
+    with all_or_nothing(doc) as doc:
+        return [make_conic(doc=doc, name="%s_%s" % (name, kind), weight=w, **options)
+                for kind, w in sorted(conics.REPORT_CONIC_WEIGHTS.items(),
+                                      key=lambda kv: kv[1])]
 
 
 @factory(legacy=("centre", "radius", "start_deg", "end_deg", "normal", "xdir", "doc", "name"),

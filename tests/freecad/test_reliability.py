@@ -10,7 +10,10 @@
   relative paths are stored on save so the document and its file can move together;
   EmbedPoints keeps the points in the document.
 """
+import importlib
+import inspect
 import os
+import pkgutil
 import shutil
 from contextlib import contextmanager
 
@@ -20,20 +23,28 @@ import pytest
 import FreeCAD
 import Part
 
-from nurbs_wb.errors import NurbsError
+import nurbs_wb.features
+from nurbs_wb.errors import InputError, NurbsError
 from nurbs_wb.fc import data_files
 from nurbs_wb.features import base
+from nurbs_wb.features import control_polygon_curve as cp_module
 from nurbs_wb.features.approximated_curve import make_approximated_curve
-from nurbs_wb.features.bezier_patches import make_bezier_patches, teapot_path
-from nurbs_wb.features.control_polygon_curve import make_control_polygon_curve
+from nurbs_wb.features.bezier_patches import make_bezier_patches, make_teapot, teapot_path
+from nurbs_wb.features.blend_curve import make_blend_curve
+from nurbs_wb.features.control_polygon_curve import (make_control_polygon_curve,
+                                                     make_subdivided_curves)
 from nurbs_wb.features.curvature_comb import make_curvature_comb
 from nurbs_wb.features.data_file import needs_confirmation
+from nurbs_wb.features.face_analysis import make_face_analysis
 from nurbs_wb.features.gcs_curve import make_gcs_curve
 from nurbs_wb.features.interpolated_curve import make_interpolated_curve
 from nurbs_wb.features.interpolated_surface import make_interpolated_surface
+from nurbs_wb.features.network_surface import make_network_surface
 from nurbs_wb.features.nsided_fill import make_nsided_fill
-from nurbs_wb.features.nurbs_curve import make_circle, make_conic, make_nurbs_curve
+from nurbs_wb.features.nurbs_curve import (make_circle, make_conic, make_nurbs_curve,
+                                           make_report_circle, make_report_conics)
 from nurbs_wb.features.resampled_curve import make_resampled_curve
+from nurbs_wb.features.section_surface import make_section_surface
 
 PTS = [(0, 0, 0), (1, 1, 0), (2, 0, 0), (3, 1, 0)]
 
@@ -41,7 +52,7 @@ PTS = [(0, 0, 0), (1, 1, 0), (2, 0, 0), (3, 1, 0)]
 BAD_INPUTS = {
     "approximated_curve": lambda d, box: make_approximated_curve([(0, 0, 0), (1, 0, 0)],
                                                                  n_poles=9, doc=d),
-    "approximated_curve_file": lambda d, box: make_approximated_curve("/nonexistent/p.csv",
+    "approximated_curve/file": lambda d, box: make_approximated_curve("/nonexistent/p.csv",
                                                                       doc=d),
     "nurbs_curve": lambda d, box: make_nurbs_curve(PTS, weights=[1, -1, 1, 1], doc=d),
     "conic": lambda d, box: make_conic(weight=-2.0, doc=d),
@@ -56,7 +67,33 @@ BAD_INPUTS = {
     "interpolated_surface": lambda d, box: make_interpolated_surface(
         grid=np.zeros((2, 2, 3)), doc=d),
     "gcs_curve": lambda d, box: make_gcs_curve(S=10.0, k0=1e6, k1=-1e6, doc=d),
+    "blend_curve": lambda d, box: make_blend_curve([(box, "Vertex1"), (box, "Edge1")], doc=d),
+    "blend_curve/degree": lambda d, box: make_blend_curve([(box, "Edge1"), (box, "Edge3")],
+                                                          degree=1, doc=d),
+    "network_surface": lambda d, box: make_network_surface([(box, "Edge1")],
+                                                           v_curves=[(box, "Edge2")], doc=d),
+    "section_surface": lambda d, box: make_section_surface([(box, "Edge1")], doc=d),
+    "face_analysis": lambda d, box: make_face_analysis([(box, "Edge1")], doc=d),
+    "report_circle": lambda d, box: make_report_circle(doc=d, no_such_option=1),
+    "report_conics": lambda d, box: make_report_conics(doc=d, no_such_option=1),
+    "subdivided_curves": lambda d, box: make_subdivided_curves(box),
+    "teapot": lambda d, box: make_teapot(doc=d, no_such_option=1),
 }
+
+
+def _factories():
+    """Every ``make_*`` factory of the features package."""
+    names = set()
+    for info in pkgutil.iter_modules(nurbs_wb.features.__path__):
+        module = importlib.import_module("nurbs_wb.features." + info.name)
+        names |= {n for n, f in vars(module).items() if n.startswith("make_")
+                  and inspect.isfunction(f) and f.__module__ == module.__name__}
+    return names
+
+
+def test_every_factory_has_a_bad_input_case():
+    cases = {"make_" + kind.split("/")[0] for kind in BAD_INPUTS}
+    assert _factories() - cases == set()
 
 
 @pytest.mark.parametrize("kind", sorted(BAD_INPUTS))
@@ -67,6 +104,25 @@ def test_bad_input_leaves_the_document_as_it_was(doc, kind):
     with pytest.raises(NurbsError):
         BAD_INPUTS[kind](doc, box)
     assert [o.Name for o in doc.Objects] == before, kind
+
+
+def test_a_factory_of_several_objects_leaves_all_or_none(doc, monkeypatch):
+    source = make_control_polygon_curve(PTS, doc=doc)
+    before = [o.Name for o in doc.Objects]
+    made = []
+    original = cp_module.make_control_polygon_curve
+
+    def second_fails(*args, **kw):                          # the right half is refused
+        if made:
+            raise InputError("refused")
+        made.append(original(*args, **kw))
+        return made[-1]
+    monkeypatch.setattr(cp_module, "make_control_polygon_curve", second_fails)
+    with pytest.raises(InputError):
+        make_subdivided_curves(source, t=2.0)               # t outside [0, 1]
+    with pytest.raises(InputError):
+        make_subdivided_curves(source, t=0.5)
+    assert made and [o.Name for o in doc.Objects] == before
 
 
 def test_circular_links_are_refused(doc, monkeypatch):
