@@ -28,6 +28,7 @@ import numpy as np
 
 from nurbs_wb.core import methods as _methods
 from nurbs_wb.core.bspline import BSplineCurve
+from nurbs_wb.core.limits import check_coordinates
 from nurbs_wb.core.records import BuildWarning
 from nurbs_wb.errors import InputError, MethodDomainError
 
@@ -220,22 +221,36 @@ def min_variation_magnitudes(inputs):
     from scipy.optimize import minimize
     c = _chord_cosines(inputs.start, inputs.end)[0]
     t0 = [t / c if t > 0 else 1.0 for t in fo_blend_magnitudes(inputs)]
+    unit = _unit_chord(inputs, c)               # scale-free: minimised on a unit chord
     bound = np.log(SPEED_RANGE)
     measure = _bezier_variation(inputs.degree)
 
     def speeds(v):
-        return c * np.exp(np.clip(v, -bound, bound))
+        return np.exp(np.clip(v, -bound, bound))
 
     def cost(v):
         tau = speeds(v)
-        curve = bezier_blend(inputs.start, inputs.end, tau[0], tau[1], inputs.continuity,
-                             inputs.degree)[0]
+        curve = bezier_blend(unit.start, unit.end, tau[0], tau[1], unit.continuity,
+                             unit.degree)[0]
         variation, length = measure(curve.poles)
         return variation * length ** 3
     res = minimize(cost, np.clip(np.log(t0), -bound, bound), method="Nelder-Mead",
                    options=dict(xatol=1e-6, fatol=1e-10, maxiter=300))
-    tau = speeds(res.x)
+    tau = c * speeds(res.x)
     return float(tau[0]), float(tau[1])
+
+
+def _unit_chord(inputs, c):
+    """``inputs`` moved to start at the origin and scaled to a unit chord (the jets scale
+    as ``K c``, ``K' c^2``), so the measure neither overflows nor underflows."""
+    def scaled(e):
+        K = None if e.curvature is None else np.asarray(e.curvature, dtype=float) * c
+        dK = None if e.curvature_derivative is None else \
+            np.asarray(e.curvature_derivative, dtype=float) * c * c
+        return BlendEnd((np.asarray(e.point, dtype=float) - origin) / c, e.tangent, K, dK)
+    origin = np.asarray(inputs.start.point, dtype=float)
+    return BlendInputs(scaled(inputs.start), scaled(inputs.end), inputs.continuity,
+                       inputs.degree)
 
 
 def _bezier_variation(degree, pieces=16, points=8):
@@ -278,6 +293,7 @@ def blend_curve(start, end, *, continuity=(2, 2), degree=None, magnitudes="FO",
     p = _check_degree(degree, k)
     rec = _methods.get("blend", "Custom" if end_magnitudes is not None and magnitudes is None
                        else magnitudes)
+    check_coordinates(np.array([start.point, end.point], dtype=float), "the blend's ends")
     inputs = BlendInputs(start, end, k, p, end_magnitudes)
     for which, e in (("start", start), ("end", end)):
         for order in range(1, k[which == "end"] + 1):

@@ -33,7 +33,7 @@ from typing import Optional, Tuple
 import numpy as np
 
 from nurbs_wb.core import knots as _knots
-from nurbs_wb.core.banded import BandedSystem
+from nurbs_wb.core.banded import BandedSystem, data_size
 from nurbs_wb.core.basis import basis_functions, collocation_rows
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.core.records import BuildWarning
@@ -402,7 +402,8 @@ def hermite_interpolant(points, params, derivatives, *, degree=3, knots="natural
     system = BandedSystem(first, coeffs, "degree-%d interpolation system with derivative "
                           "constraints" % degree)
     rhs = _rhs(Q, derivatives, idx, order) * scale[:, None]
-    return BSplineCurve(degree, U, system.solve(rhs)), U
+    # measured against the points' size: large derivative values must not hide a miss
+    return BSplineCurve(degree, U, system.solve(rhs, size=data_size(Q))), U
 
 
 def periodic_hermite_interpolant(points, params, derivatives, *, degree=3):
@@ -423,7 +424,7 @@ def periodic_hermite_interpolant(points, params, derivatives, *, degree=3):
     n = len(idx)
     system = PeriodicSystem(first % n, coeffs, "closed degree-%d interpolation system with "
                             "derivative constraints" % p)
-    P = system.solve(_rhs(Q, derivatives, idx, order) * scale[:, None])
+    P = system.solve(_rhs(Q, derivatives, idx, order) * scale[:, None], size=data_size(Q))
     return BSplineCurve(p, U, np.vstack([P, P[:p]]), periodic=True)
 
 

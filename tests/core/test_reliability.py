@@ -94,6 +94,28 @@ def test_extreme_twists_pass_through_or_refuse():
         assert np.abs(s.evaluate(u, v) - G).max() <= 1e-8 * 4 * 1.5
 
 
+def test_end_conditions_checked_against_the_points_size():
+    """A Hermite system whose derivative values dwarf the points (magnitude 1e94 x the data
+    size) is checked against the points' size: refused, not a curve missing by half."""
+    from nurbs_wb.core.constraints import EndCondition
+    P = np.array([[0, 0, 0], [1e-95, 0, 0], [2e-95, 0, 0]])
+    with pytest.raises(SingularSystemError, match="magnitudes"):
+        interpolate_curve(P, degree=2, parameterisation="CL", knots="natural",
+                          start_condition=EndCondition(0),
+                          end_condition=EndCondition(1, magnitude=0.1))
+
+
+@pytest.mark.parametrize("scale", [1e-80, 1.0, 1e77])
+def test_min_variation_blend_is_scale_free(scale):
+    from nurbs_wb.core.blend import BlendEnd, blend_curve
+    a = BlendEnd(np.zeros(3), np.array([0.0, 1, 0]), np.array([0.1, 0, 0]) / scale)
+    b = BlendEnd(np.array([0.0, 6.9, 0]) * scale, np.array([1.0, 0, 0]))
+    c, r = blend_curve(a, b, continuity=(2, 1), magnitudes="MinVariation")
+    assert np.all(np.isfinite(c.poles))
+    assert r.tau0 / scale == pytest.approx(4.0965, rel=1e-4)
+    assert r.tau1 / scale == pytest.approx(12.8179, rel=1e-4)
+
+
 def test_pinned_ends_need_a_matching_domain():
     x = np.linspace(0, 1, 8)
     P = np.c_[x, x ** 2, 0 * x]

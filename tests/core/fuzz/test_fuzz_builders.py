@@ -5,7 +5,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from conftest import record
-from strategies import data_size, fuzz_settings, grids, point_lists
+from strategies import SCALES, data_size, fuzz_settings, grids, point_lists
 
 from nurbs_wb.core.approximate import approximate_curve, polyfit
 from nurbs_wb.core.basis import basis_matrix
@@ -172,3 +172,112 @@ def test_gcs_source_bspline(S, r, k0, k1, tol):
     curve, rec = out
     _finite(curve.poles)
     assert rec.deviation <= tol
+
+
+@st.composite
+def unit_vectors(draw):
+    v = np.array(draw(st.lists(st.floats(-1, 1), min_size=3, max_size=3)))
+    n = np.linalg.norm(v)
+    return v / n if n > 1e-3 else np.array([1.0, 0.0, 0.0])
+
+
+@st.composite
+def end_conditions(draw):
+    from nurbs_wb.core.constraints import EndCondition
+    order = draw(st.integers(0, 2))
+    tangent = draw(st.none() | unit_vectors())
+    magnitude = draw(st.none() | st.sampled_from([0.1, 1.0, 5.0, 1e-6, 1e6]))
+    curvature = draw(st.none() | unit_vectors().map(lambda v: v * 0.7))
+    return EndCondition(order, tangent, magnitude, curvature if order == 2 else None)
+
+
+def _derivative_misses(curve, s, derivatives, size):
+    """Largest miss of the imposed ``{(index, order): vector}`` derivatives as a multiple
+    of the tolerance: 1e-7 of their size plus the round-off of an order-k derivative of
+    the poles and the data's miss tolerance, both times ``(p/h)^k`` (``h`` the shortest
+    knot span)."""
+    spans = np.diff(np.unique(curve.knots))
+    h = float(spans.min()) if len(spans) else 1.0
+    big = float(np.abs(curve.poles).max())
+    worst = 0.0
+    for (i, k), v in derivatives.items():
+        d = curve.derivative(np.array([s[i]]), k)[0]
+        tol = 1e-7 * float(np.abs(v).max()) + (1e3 * EPS * big + MISS * size) * \
+            (curve.degree / h) ** k
+        worst = max(worst, float(np.abs(d - v).max()) / tol)
+    return worst
+
+
+@fuzz_settings(300)
+@given(P=point_lists(min_points=3, max_points=10), degree=st.integers(2, 5),
+       start=end_conditions(), end=end_conditions(), data=st.data(),
+       parameterisation=st.sampled_from(["CL", "Cent", "W1", "CA"]),
+       knots=st.sampled_from(["natural", "averaged", "uniform"]))
+def test_interpolate_curve_with_conditions(P, degree, start, end, data, parameterisation, knots):
+    """End conditions and interior tangent/curvature constraints (Hermite rows): the curve
+    passes through its points and takes every imposed derivative."""
+    n = len(P)
+    interior = data.draw(st.lists(st.integers(1, max(1, n - 2)), max_size=2, unique=True)) \
+        if n > 2 else []
+    pcs = [(k, data.draw(unit_vectors())) for k in interior if 0 < k < n - 1]
+    out = record("interpolate_curve(conditions)", lambda: interpolate_curve(
+        P, degree=degree, parameterisation=parameterisation, knots=knots,
+        start_condition=start, end_condition=end, point_constraints=pcs))
+    if out is None:
+        return
+    curve, rec = out
+    _finite(curve.poles, curve.knots, rec.parameters)
+    Q = np.asarray(P, dtype=float)
+    miss = np.abs(curve.evaluate(rec.parameters) - Q).max()
+    assert miss <= _tol(Q), "misses its points by %.3g of the size" % (miss / data_size(Q))
+    if rec.constraints is not None:
+        worst = _derivative_misses(curve, rec.parameters, rec.constraints.derivatives,
+                                   data_size(Q))
+        assert worst <= 1.0, "misses an imposed derivative by %.3g x its tolerance" % worst
+
+
+@st.composite
+def blend_ends(draw, order):
+    from nurbs_wb.core.blend import BlendEnd
+    point = np.array(draw(st.lists(st.floats(-10, 10), min_size=3, max_size=3)))
+    T = draw(unit_vectors())
+    K = draw(unit_vectors())
+    K = K - (K @ T) * T                          # a curvature vector is normal to T
+    K *= draw(st.sampled_from([0.0, 0.1, 1.0, 10.0]))
+    dK = np.array(draw(st.lists(st.floats(-1, 1), min_size=3, max_size=3)))
+    return BlendEnd(point * draw(SCALES), T, K if order >= 2 else None,
+                    dK if order >= 3 else None)
+
+
+def _curvature_vector(curve, u):
+    d1, d2 = curve.derivative(np.array([u]), 1)[0], curve.derivative(np.array([u]), 2)[0]
+    s = d1 @ d1
+    return (d2 - (d1 @ d2) / s * d1) / s
+
+
+@fuzz_settings(200)
+@given(k0=st.integers(1, 3), k1=st.integers(1, 3), extra=st.integers(0, 2), data=st.data(),
+       magnitudes=st.sampled_from(["FO", "Own", "MinVariation"]))
+def test_blend_curve(k0, k1, extra, data, magnitudes):
+    """A blend starts and ends at its end points with their tangent directions and (G2)
+    curvature vectors."""
+    from nurbs_wb.core.blend import blend_curve, minimum_degree
+    start, end = data.draw(blend_ends(k0)), data.draw(blend_ends(k1))
+    out = record("blend_curve", lambda: blend_curve(
+        start, end, continuity=(k0, k1), degree=minimum_degree((k0, k1)) + extra,
+        magnitudes=magnitudes))
+    if out is None:
+        return
+    curve, rec = out
+    _finite(curve.poles)
+    a, b = curve.domain
+    size = float(np.linalg.norm(end.point - start.point)) + 1e-300
+    for e, u, k in ((start, a, k0), (end, b, k1)):
+        assert np.abs(curve.evaluate(np.array([u]))[0] - e.point).max() <= 1e-9 * size + \
+            1e3 * EPS * np.abs(e.point).max(), "misses an end point"
+        d1 = curve.derivative(np.array([u]), 1)[0]
+        assert np.abs(d1 / np.linalg.norm(d1) - e.tangent).max() <= 1e-7, "wrong tangent"
+        if k >= 2:
+            K = _curvature_vector(curve, u)
+            assert np.abs(K - e.curvature).max() <= 1e-6 * (np.abs(e.curvature).max()
+                                                            + 1.0 / size), "wrong curvature"
