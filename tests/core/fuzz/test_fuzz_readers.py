@@ -71,6 +71,69 @@ def test_read_grid(text, encoding):
 
 
 @st.composite
+def grid_text(draw):
+    """``(text, grid)``: a grid written in one of the two layouts (blank-line rows or
+    row/col index columns, shuffled), with a damage now and then (``grid`` then None): a
+    line dropped, a token replaced, an index far out."""
+    R, C = draw(st.integers(2, 5)), draw(st.integers(2, 5))     # a grid has 2 x 2 at least
+    values = draw(st.lists(st.floats(-1e6, 1e6), min_size=R * C * 3, max_size=R * C * 3))
+    grid = np.array(values, dtype=float).reshape(R, C, 3)
+    sep = draw(st.sampled_from([",", ";", "\t", " "]))
+    base = draw(st.integers(0, 1))
+    if draw(st.booleans()):
+        blocks = [[sep.join(repr(float(x)) for x in grid[k, l]) for l in range(C)]
+                  for k in range(R)]
+        lines = (["x%sy%sz" % (sep, sep)] if draw(st.booleans()) else []) + \
+            sum(([""] * (k > 0) + b for k, b in enumerate(blocks)), [])
+    else:
+        rows = [sep.join([str(k + base), str(l + base)] + [repr(float(x)) for x in grid[k, l]])
+                for k in range(R) for l in range(C)]
+        order = draw(st.permutations(range(len(rows))))
+        lines = ["row%scol%sx%sy%sz" % ((sep,) * 4)] + [rows[i] for i in order]
+    damage = draw(st.integers(0, 5))
+    if damage == 1 and len(lines) > 1:
+        del lines[draw(st.integers(1, len(lines) - 1))]
+        grid = None
+    elif damage == 2:
+        k = draw(st.integers(0, len(lines) - 1))
+        lines[k] = lines[k] + sep + draw(st.sampled_from(["1_0", "nan", "x", "1e400"]))
+        grid = None
+    elif damage == 3:
+        lines.append(sep.join(draw(st.sampled_from(["20000", "1e300", "-5", "7"]))
+                              for _ in range(2)) + sep + "1%s2%s3" % (sep, sep))
+        grid = None
+    return "\n".join(lines) + "\n", grid
+
+
+@fuzz_settings(300)
+@given(case=grid_text(), encoding=st.none() | ENCODINGS)
+def test_read_grid_round_trip(case, encoding):
+    """A grid as written reads back as itself; a damaged one reads as a grid or is refused
+    with a ``FileFormatError``."""
+    text, grid = case
+    g = _read("read_grid(written)", read_grid, text, encoding)
+    if g is not None:
+        assert g.ndim == 3 and g.shape[2] == 3 and np.all(np.isfinite(g))
+    if grid is not None:
+        assert g is not None, "a well-formed grid was refused"
+        assert g.shape == grid.shape and np.array_equal(g, grid)
+
+
+@fuzz_settings(300)
+@given(values=st.lists(st.floats(-1e6, 1e6), min_size=3, max_size=60).map(
+    lambda v: np.array(v[:len(v) // 3 * 3], dtype=float).reshape(-1, 3)),
+       sep=st.sampled_from([",", ";", "\t", " "]), header=st.booleans(),
+       encoding=st.none() | ENCODINGS)
+def test_read_points_round_trip(values, sep, header, encoding):
+    """Points as written read back as themselves."""
+    lines = (["x%sy%sz" % (sep, sep)] if header else []) + \
+        [sep.join(repr(float(x)) for x in p) for p in values]
+    pts = _read("read_points(written)", read_points, "\n".join(lines) + "\n", encoding)
+    assert pts is not None, "well-formed points were refused"
+    assert np.array_equal(pts, values)
+
+
+@st.composite
 def bpt_text(draw):
     n = draw(st.integers(0, 3))
     nv = draw(st.integers(1, 20))
