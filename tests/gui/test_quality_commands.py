@@ -103,7 +103,9 @@ class QualityGui(guihelpers.GuiTestCase):
         self.assertAlmostEqual(panel.result.positional.max, 0.2, places=4)
         FreeCADGui.Control.showDialog(panel)
         guihelpers.process_events()
+        self.assertTrue(os.path.isfile(panel.png))
         self.assertTrue(panel.reject())
+        self.assertFalse(os.path.exists(os.path.dirname(panel.png)))   # its folder removed
 
 
 if __name__ == "__main__":
