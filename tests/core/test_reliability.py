@@ -159,9 +159,11 @@ def test_grid_file_encodings_and_numbers():
 
 def test_messages_quote_only_the_offending_token():
     secret = "root:x:0:0:root:/root:/bin/bash\n" * 8
-    with pytest.raises(FileFormatError) as err:
-        read_points(text=secret)
-    assert "/bin/bash" not in str(err.value) and "root:/root" not in str(err.value)
+    for reader in (read_points, read_grid, read_bpt):
+        for text in (secret, "x,y,z\n1,2,3\n" + secret):
+            with pytest.raises(FileFormatError) as err:
+                reader(text=text)
+            assert "/bin/bash" not in str(err.value) and "root:/root" not in str(err.value)
 
 
 # -- memory: blow-up inputs refused in a fresh subprocess under an address-space limit --------
