@@ -25,6 +25,7 @@ from typing import List, Optional
 import numpy as np
 
 from nurbs_wb.core import compatibility as cp
+from nurbs_wb.core.banded import data_size
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.core.bspline_surface import BSplineSurface
 from nurbs_wb.core.intersections import closest_parameter, is_closed
@@ -249,7 +250,9 @@ def interpolate_across(P, s, degree, knots="natural", closed=False, ruled=False,
     system, U = curve_system(s, degree=degree, knots=knots, constrained=True,
                              what="interpolation system across the sections")
     D = np.asarray(end_derivatives, dtype=float).reshape(2, -1)
-    return degree, U, system.solve(assemble_rhs(flat, D)).reshape((-1,) + tail)
+    # checked against the sections' size (large end derivatives must not hide a miss)
+    return degree, U, system.solve(assemble_rhs(flat, D), size=data_size(flat)).reshape(
+        (-1,) + tail)
 
 
 def _degree_across(degree, N, closed, ruled, constrained, warnings):
