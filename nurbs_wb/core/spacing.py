@@ -172,11 +172,24 @@ def _reflections(source):
 
 
 class _Reflections(list):
-    """The ``(u_f, F, b)`` of the inflections in parameter order, with ``uf`` as an array."""
+    """The ``(u_f, F, b)`` of the inflections in parameter order, with ``uf`` as an array
+    and the prefix compositions ``M_j = R_0 o ... o R_{j-1}`` of the reflections
+    (``R_j x = A_j x + t_j``, ``A_j = I - 2 b b^T``, ``t_j = 2 (F.b) b``) as ``A`` (J+1, 3, 3)
+    and ``t`` (J+1, 3): the reflections of a span, ``R_i o ... o R_{k-1}``, are then
+    ``M_i^-1 o M_k`` (``M^-1 x = A^T (x - t)``: the linear parts are orthogonal), one
+    product per span whatever the number of inflections inside it."""
 
     def __init__(self, items):
         super().__init__(items)
         self.uf = np.array([r[0] for r in self])
+        self.A = np.empty((len(self) + 1, 3, 3))
+        self.t = np.empty((len(self) + 1, 3))
+        self.A[0], self.t[0] = np.eye(3), 0.0
+        for j, (_, F, b) in enumerate(self):
+            b = np.asarray(b, dtype=float)
+            Aj = np.eye(3) - 2.0 * np.outer(b, b)
+            self.A[j + 1] = self.A[j] @ Aj
+            self.t[j + 1] = self.A[j] @ (2.0 * (np.asarray(F, dtype=float) @ b) * b) + self.t[j]
 
 
 def _g(Ps, Ts, us, Pe, Te, ue, refl):
@@ -195,24 +208,21 @@ def _reflect_ends(us, ue, vectors, points, refl):
     inflection of the curve."""
     if not refl:
         return points, vectors
-    uf = refl.uf if isinstance(refl, _Reflections) else np.array([r[0] for r in refl])
+    if not isinstance(refl, _Reflections):
+        refl = _Reflections(refl)
     us, ue = np.broadcast_to(us, points.shape[:1]), np.broadcast_to(ue, points.shape[:1])
-    first = np.searchsorted(uf, us, side="right")       # first inflection with uf > us
-    stop = np.searchsorted(uf, ue, side="left")          # past the last with uf < ue
-    has = first < stop
-    if not np.any(has):
+    first = np.searchsorted(refl.uf, us, side="right")   # first inflection with uf > us
+    stop = np.searchsorted(refl.uf, ue, side="left")      # past the last with uf < ue
+    has = np.nonzero(first < stop)[0]
+    if not has.size:
         return points, vectors
-    cover = np.zeros(len(refl) + 1, int)
-    np.add.at(cover, first[has], 1)
-    np.add.at(cover, stop[has], -1)
-    present = np.nonzero(np.cumsum(cover[:-1]) > 0)[0]
+    Af, tf = refl.A[first[has]], refl.t[first[has]]
+    L = np.einsum("nji,njk->nik", Af, refl.A[stop[has]])     # A_first^T A_stop
+    shift = np.einsum("nji,nj->ni", Af, refl.t[stop[has]] - tf)
     points, vectors = points.copy(), [v.copy() for v in vectors]
-    for j in present[::-1]:
-        u_f, F, b = refl[j]
-        m = (us < u_f) & (u_f < ue)
-        points[m] -= 2 * ((points[m] - F) @ b)[:, None] * b
-        for v in vectors:
-            v[m] -= 2 * (v[m] @ b)[:, None] * b
+    points[has] = np.einsum("nik,nk->ni", L, points[has]) + shift
+    for v in vectors:
+        v[has] = np.einsum("nik,nk->ni", L, v[has])
     return points, vectors
 
 
