@@ -26,6 +26,7 @@ import numpy as np
 from scipy.linalg import LinAlgError, cho_solve_banded, cholesky_banded
 
 from nurbs_wb.core import methods as _methods
+from nurbs_wb.core.banded import ILL_CONDITIONED as MATRIX_ILL_CONDITIONED
 from nurbs_wb.core.banded import MISS_TOLERANCE, data_size
 from nurbs_wb.core.basis import collocation_rows
 from nurbs_wb.core.limits import check_coordinates
@@ -409,6 +410,8 @@ class PolyFit:
     max_residual: float
     rms_residual: float
     degree: int
+    #: an ill-conditioned fit (Vandermonde condition above 1e8) says so here
+    warnings: List[BuildWarning] = field(default_factory=list)
 
     def __call__(self, x):
         return polyval(self.coefficients, x)
@@ -442,7 +445,7 @@ def polyfit(x, y, degree, weights=None):
     V = np.vander(z, deg + 1)
     sw = np.sqrt(w)
     Vw, yw = V * sw[:, None], y * sw
-    cz, _, rank, _ = np.linalg.lstsq(Vw, yw, rcond=None)
+    cz, _, rank, sv = np.linalg.lstsq(Vw, yw, rcond=None)
     with np.errstate(all="ignore"):
         g = Vw.T @ (yw - Vw @ cz)
         scale = np.abs(Vw).T @ (np.abs(yw) + np.abs(Vw) @ np.abs(cz))
@@ -458,8 +461,17 @@ def polyfit(x, y, degree, weights=None):
         poly = poly + c * base ** (deg - k)
     coef = np.concatenate([np.zeros(deg + 1 - len(poly.coeffs)), poly.coeffs])
     res = np.abs(np.polyval(cz, z) - y)
+    warnings = []
+    cond = float(sv[0] / sv[-1]) if sv[-1] > 0 else float("inf")
+    if cond > MATRIX_ILL_CONDITIONED:
+        warnings.append(BuildWarning(
+            "polynomial least squares of degree %d is ill-conditioned (condition %.1e): the "
+            "x values cluster relative to their spread, so the residuals carry round-off "
+            "of about %.1e of the y values; use a lower degree or fit the clusters "
+            "separately" % (deg, cond, cond * np.finfo(float).eps)))
     return PolyFit(coefficients=coef, residuals=res, max_residual=float(res.max()),
-                   rms_residual=float(np.sqrt(np.mean(res ** 2))), degree=deg)
+                   rms_residual=float(np.sqrt(np.mean(res ** 2))), degree=deg,
+                   warnings=warnings)
 
 
 def polyval(coefficients, x):

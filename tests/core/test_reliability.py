@@ -132,6 +132,14 @@ def test_polyfit_on_nearly_equal_abscissae_refused():
         polyfit([1e-200, 2e-200, 3e-200, 1], [0, 1, 2, 3], 3)
 
 
+def test_ill_conditioned_polyfit_is_warned():
+    """Clustered x (0, ~1, ~1 and 7171): the cubic through the four points misses by ~1e-2
+    from round-off - said by a warning; a well-spread fit has none."""
+    f = polyfit([0.0, 7171.0, 0.9990234375, 1.0], [0, 0, 0, 1], 3)
+    assert f.max_residual > 1e-6 and any("ill-conditioned" in w for w in f.warnings)
+    assert not polyfit([0, 1, 2, 3, 4], [0, 1, 4, 9, 16], 2).warnings
+
+
 @pytest.mark.parametrize("scale", [1e166, 1e200, 1e300, 1e-200])
 def test_overflow_scale_refused_as_too_large_or_small(scale):
     x = np.linspace(0, 1, 8)

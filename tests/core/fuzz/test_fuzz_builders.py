@@ -125,7 +125,7 @@ def test_approximate_curve(P, data, degree, ends, knots, parameterisation):
        degree=st.integers(0, 6), data=st.data())
 def test_polyfit(x, degree, data):
     y = data.draw(st.lists(st.floats(-1e3, 1e3), min_size=len(x), max_size=len(x)))
-    fit = record("polyfit", lambda: (polyfit(x, y, degree), None))
+    fit = record("polyfit", lambda: (lambda f: (f, f))(polyfit(x, y, degree)))
     if fit is None:
         return
     f = fit[0]
@@ -134,8 +134,12 @@ def test_polyfit(x, degree, data):
     mu, sigma = xs.mean(), xs.std() or 1.0
     V = np.vander((xs - mu) / sigma, degree + 1)
     c = np.linalg.lstsq(V, ys, rcond=None)[0]
-    # the same least-squares problem: residual vectors agree
-    assert np.abs(f.residuals - np.abs(V @ c - ys)).max() <= 1e-6 * (np.abs(ys).max() + 1)
+    # the same least-squares problem: residual vectors agree (to the round-off that the
+    # condition amplifies, beyond 1e8 only with a warning)
+    cond = np.linalg.cond(V)
+    assert f.warnings or cond <= 1e8 * 1.01, "ill-conditioned fit without a warning"
+    tol = 1e-6 + (cond * 1e3 * EPS if f.warnings else 0.0)
+    assert np.abs(f.residuals - np.abs(V @ c - ys)).max() <= tol * (np.abs(ys).max() + 1)
 
 
 @fuzz_settings(120)
