@@ -26,6 +26,16 @@ def _tol(P):
     return MISS * data_size(P) + 1e3 * EPS * float(np.abs(P).max())
 
 
+def _passes_through(curve, rec, P):
+    """The points as an array, after checking that the open ``curve`` is finite and passes
+    through them at its parameters."""
+    _finite(curve.poles, curve.knots, rec.parameters)
+    Q = np.asarray(P, dtype=float)
+    miss = np.abs(curve.evaluate(rec.parameters) - Q).max()
+    assert miss <= _tol(Q), "misses its points by %.3g of the size" % (miss / data_size(Q))
+    return Q
+
+
 def _on_domain(curve, s):
     lo = curve.domain[0]
     return np.where(s < lo, s + 1.0, s)          # even-degree closed curves start at s_0 + 1
@@ -48,10 +58,7 @@ def test_interpolate_curve(P, degree, parameterisation, magnitudes, knots, const
     if out is None:
         return
     curve, rec = out
-    _finite(curve.poles, curve.knots, rec.parameters)
-    Q = np.asarray(P, dtype=float)
-    miss = np.abs(curve.evaluate(rec.parameters) - Q).max()
-    assert miss <= _tol(Q), "misses its points by %.3g of the size" % (miss / data_size(Q))
+    Q = _passes_through(curve, rec, P)
     if rec.constrained:
         D = curve.derivative(np.array([curve.domain[0], curve.domain[1]]), 1)
         scale = _tol(Q) + 1e-9 * float(np.abs(rec.end_derivatives).max())
@@ -230,10 +237,7 @@ def test_interpolate_curve_with_conditions(P, degree, start, end, data, paramete
     if out is None:
         return
     curve, rec = out
-    _finite(curve.poles, curve.knots, rec.parameters)
-    Q = np.asarray(P, dtype=float)
-    miss = np.abs(curve.evaluate(rec.parameters) - Q).max()
-    assert miss <= _tol(Q), "misses its points by %.3g of the size" % (miss / data_size(Q))
+    Q = _passes_through(curve, rec, P)
     if rec.constraints is not None:
         worst = _derivative_misses(curve, rec.parameters, rec.constraints.derivatives,
                                    data_size(Q))
