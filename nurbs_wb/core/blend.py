@@ -208,6 +208,9 @@ def custom_blend_magnitudes(inputs):
     return float(tau[0]), float(tau[1])
 
 
+#: speeds below this fraction of the chord give a cusp (curvature of round-off): the
+#: method's speeds are then replaced as non-positive ones are
+MIN_SPEED = 1e-6
 #: MinVariation keeps each speed within this factor of the chord length (either way)
 SPEED_RANGE = 8.0
 
@@ -286,8 +289,9 @@ def blend_curve(start, end, *, continuity=(2, 2), degree=None, magnitudes="FO",
     ``start``/``end``: :class:`BlendEnd` (oriented along the blend); ``continuity``:
     ``(k0, k1)`` in 1..3; ``degree``: None for ``k0 + k1 + 1``, else at least that;
     ``magnitudes``: an identifier of kind ``blend`` (FO, Own, MinVariation, Custom with
-    ``end_magnitudes``).  A method giving a non-positive speed falls back to Own, then to
-    the chord length, with a warning (docs/methods.md#blend).
+    ``end_magnitudes``).  A method giving a non-positive (or nearly zero: below
+    :data:`MIN_SPEED` of the chord) speed falls back to Own, then to the chord length, with
+    a warning (docs/methods.md#blend).
     """
     k = _check_continuity(continuity)
     p = _check_degree(degree, k)
@@ -303,14 +307,19 @@ def blend_curve(start, end, *, continuity=(2, 2), degree=None, magnitudes="FO",
                                  % (which, order))
     tau0, tau1 = rec.function(inputs)
     warnings = []
-    if not (tau0 > 0 and tau1 > 0):
-        c = _chord_cosines(start, end)[0]
+    c = _chord_cosines(start, end)[0]
+    def usable(t0, t1):
+        return t0 > MIN_SPEED * c and t1 > MIN_SPEED * c
+    if not usable(tau0, tau1):
         try:
             alt, name = own_blend_magnitudes(inputs), "Own"
         except MethodDomainError:
+            alt = None
+        if alt is None or not usable(*alt):
             alt, name = (c, c), "the chord length"
-        warnings.append(BuildWarning("%s gave non-positive speeds (%.4g, %.4g); %s used "
-                                     "instead" % (rec.id, tau0, tau1, name)))
+        warnings.append(BuildWarning("%s gave speeds (%.4g, %.4g) that are not positive "
+                                     "or nearly zero (the blend would have a cusp); %s "
+                                     "used instead" % (rec.id, tau0, tau1, name)))
         tau0, tau1 = alt
     curve, free = bezier_blend(start, end, tau0, tau1, k, p)
     return curve, BlendRecord(p, k, rec.id, float(tau0), float(tau1), free, warnings)

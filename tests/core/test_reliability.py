@@ -116,6 +116,19 @@ def test_min_variation_blend_is_scale_free(scale):
     assert r.tau1 / scale == pytest.approx(12.8179, rel=1e-4)
 
 
+def test_blend_with_a_nearly_zero_speed_falls_back_with_a_warning():
+    """FO gives 1.9e-45 x the chord at a start tangent nearly normal to the chord: the G2
+    blend would have a cusp whose curvature is round-off; Own is used, with a warning."""
+    from nurbs_wb.core.blend import BlendEnd, blend_curve
+    a = BlendEnd(np.array([-1.0, 1.40129846e-45, 0]), np.array([0, -0.89442719, 0.4472136]),
+                 np.zeros(3))
+    b = BlendEnd(np.zeros(3), np.array([1.0, 0, 0]))
+    c, r = blend_curve(a, b, continuity=(2, 1), magnitudes="FO")
+    assert r.tau0 > 0.1 and any("nearly zero" in w and "Own" in w for w in r.warnings)
+    d1, d2 = c.derivative(np.array([0.0]), 1)[0], c.derivative(np.array([0.0]), 2)[0]
+    assert np.abs(d2 - (d1 @ d2) / (d1 @ d1) * d1).max() < 1e-9     # K = 0 kept
+
+
 def test_pinned_ends_need_a_matching_domain():
     x = np.linspace(0, 1, 8)
     P = np.c_[x, x ** 2, 0 * x]
