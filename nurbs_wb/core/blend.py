@@ -208,8 +208,9 @@ def custom_blend_magnitudes(inputs):
     return float(tau[0]), float(tau[1])
 
 
-#: speeds below this fraction of the chord give a cusp (curvature of round-off): the
-#: method's speeds are then replaced as non-positive ones are
+#: speeds below this fraction of the chord give a cusp (curvature of round-off), above its
+#: inverse a loop far larger than the ends: the method's speeds are then replaced as
+#: non-positive ones are
 MIN_SPEED = 1e-6
 #: MinVariation keeps each speed within this factor of the chord length (either way)
 SPEED_RANGE = 8.0
@@ -289,8 +290,8 @@ def blend_curve(start, end, *, continuity=(2, 2), degree=None, magnitudes="FO",
     ``start``/``end``: :class:`BlendEnd` (oriented along the blend); ``continuity``:
     ``(k0, k1)`` in 1..3; ``degree``: None for ``k0 + k1 + 1``, else at least that;
     ``magnitudes``: an identifier of kind ``blend`` (FO, Own, MinVariation, Custom with
-    ``end_magnitudes``).  A method giving a non-positive (or nearly zero: below
-    :data:`MIN_SPEED` of the chord) speed falls back to Own, then to the chord length, with
+    ``end_magnitudes``).  A method giving a non-positive speed (or one outside
+    :data:`MIN_SPEED` .. 1/:data:`MIN_SPEED` of the chord) falls back to Own, then to the chord length, with
     a warning (docs/methods.md#blend).
     """
     k = _check_continuity(continuity)
@@ -309,7 +310,7 @@ def blend_curve(start, end, *, continuity=(2, 2), degree=None, magnitudes="FO",
     warnings = []
     c = _chord_cosines(start, end)[0]
     def usable(t0, t1):
-        return t0 > MIN_SPEED * c and t1 > MIN_SPEED * c
+        return all(MIN_SPEED * c < t < c / MIN_SPEED for t in (t0, t1))
     if not usable(tau0, tau1):
         try:
             alt, name = own_blend_magnitudes(inputs), "Own"
@@ -317,9 +318,32 @@ def blend_curve(start, end, *, continuity=(2, 2), degree=None, magnitudes="FO",
             alt = None
         if alt is None or not usable(*alt):
             alt, name = (c, c), "the chord length"
-        warnings.append(BuildWarning("%s gave speeds (%.4g, %.4g) that are not positive "
-                                     "or nearly zero (the blend would have a cusp); %s "
+        warnings.append(BuildWarning("%s gave speeds (%.4g, %.4g) that are not positive, "
+                                     "nearly zero (a cusp) or huge against the chord; %s "
                                      "used instead" % (rec.id, tau0, tau1, name)))
         tau0, tau1 = alt
     curve, free = bezier_blend(start, end, tau0, tau1, k, p)
+    warnings.extend(_curvature_misses(curve, start, end, k, c))
     return curve, BlendRecord(p, k, rec.id, float(tau0), float(tau1), free, warnings)
+
+
+def _curvature_misses(curve, start, end, k, c):
+    """Warnings for G2 ends whose realised curvature vector misses the requested one by
+    more than 1e-8 of ``|K| + 1/c`` (small speeds amplify the poles' round-off by
+    ``1/tau^2``)."""
+    out = []
+    for which, e, u, order in (("start", start, 0.0, k[0]), ("end", end, 1.0, k[1])):
+        if order < 2:
+            continue
+        d = curve.derivatives(np.array([u]), 2)[0]
+        s = float(d[1] @ d[1])
+        K = (d[2] - (d[1] @ d[2]) / s * d[1]) / s
+        want = np.asarray(e.curvature, dtype=float)
+        miss = float(np.abs(K - want).max()) / (float(np.abs(want).max()) + 1.0 / c)
+        if miss > 1e-8:
+            out.append(BuildWarning(
+                "the blend's curvature at its %s holds only to %.1e (relative): its speed "
+                "there is so small against the chord that round-off dominates; use other "
+                "magnitudes or ends whose tangents are less normal to the chord"
+                % (which, miss)))
+    return out

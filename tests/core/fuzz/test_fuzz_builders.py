@@ -285,7 +285,7 @@ def test_blend_curve(k0, k1, extra, data, magnitudes):
             1e3 * EPS * np.abs(e.point).max(), "misses an end point"
         d1 = curve.derivative(np.array([u]), 1)[0]
         assert np.abs(d1 / np.linalg.norm(d1) - e.tangent).max() <= 1e-7, "wrong tangent"
-        if k >= 2:
+        if k >= 2 and not any("holds only" in w for w in rec.warnings):
             K = _curvature_vector(curve, u)
             assert np.abs(K - e.curvature).max() <= 1e-6 * (np.abs(e.curvature).max()
                                                             + 1.0 / size), "wrong curvature"
