@@ -8,7 +8,9 @@ the index of the first non-zero basis function of each ``u`` and the ``p + 1`` v
 * :func:`basis_functions` - ``N_{i,p}(u)`` by a lean Cox-de Boor on ``(p+1, n)`` arrays
   (the fast path of the interpolation systems), with :func:`basis_functions_reference`
   (the textbook triangle, one parameter at a time) beside it;
+* :func:`basis_values_and_slopes` - values and first derivatives by the lean recursion;
 * :func:`basis_derivatives` - values and derivatives up to an order (Piegl & Tiller A2.3);
+  :func:`basis_derivatives_by_order` gives them with the parameters last (evaluation);
 * :func:`collocation_rows` - the rows of a collocation matrix, one derivative order per
   row, ready for :class:`~nurbs_wb.core.banded.BandedSystem`;
 * :func:`basis_matrix` - the dense matrix (tests, small systems, twist influence).
@@ -78,6 +80,31 @@ def _basis_block(p, U, u, span):
     return N
 
 
+def basis_values_and_slopes(degree, knots, u, span=None):
+    """``(first, values (p+1, n), slopes (p+1, n))``: ``N_{first+j,p}(u)`` and their first
+    derivatives, parameters last, by the lean recursion of :func:`basis_functions` at
+    degrees ``p - 1`` and ``p`` and ``N' = p (N_{i,p-1} / (U_{i+p} - U_i) - N_{i+1,p-1} /
+    (U_{i+p+1} - U_{i+1}))`` (thesis (1.5)); for evaluating many points (measurements),
+    equal to :func:`basis_derivatives` to round-off."""
+    p = int(degree)
+    U = np.asarray(knots, dtype=float)
+    u = np.asarray(u, dtype=float).ravel()
+    if span is None:
+        span = find_span(p, U, u)
+    values = _basis_block(p, U, u, span)
+    slopes = np.zeros_like(values)
+    if p == 0:
+        return span - p, values, slopes
+    lower = _basis_block(p - 1, U, u, span)          # N_{span-p+1+m, p-1}, m = 0..p-1
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for m in range(p):
+            i = span - p + 1 + m
+            term = np.where(U[i + p] > U[i], p * lower[m] / (U[i + p] - U[i]), 0.0)
+            slopes[m + 1] += term
+            slopes[m] -= term
+    return span - p, values, slopes
+
+
 def basis_functions_reference(degree, knots, u):
     """:func:`basis_functions` the plain way: for each parameter the triangle of the
     Cox-de Boor recursion (thesis (1.2)) over all basis functions, ``0/0 = 0``; kept beside
@@ -107,69 +134,79 @@ def basis_functions_reference(degree, knots, u):
 def basis_derivatives(degree, knots, u, order, span=None):
     """``(first, ders (len(u), order+1, p+1))``: ``ders[:, k, j]`` is the k-th derivative
     of ``N_{first+j, p}`` at ``u`` (thesis (1.5)-(1.6), vectorised Piegl & Tiller A2.3)."""
+    first, ders = basis_derivatives_by_order(degree, knots, u, order, span)
+    return first, np.ascontiguousarray(ders.transpose(2, 0, 1))
+
+
+def basis_derivatives_by_order(degree, knots, u, order, span=None):
+    """:func:`basis_derivatives` with the parameters last: ``(first, ders (order+1, p+1,
+    len(u)))``, the layout the work is done in (parameters contiguous, cache-sized blocks,
+    the arithmetic of A2.3 value for value)."""
     u = np.atleast_1d(np.asarray(u, dtype=float))
     if span is None:
         span = find_span(degree, knots, u)
-    with np.errstate(divide="ignore", invalid="ignore"):   # once: zero spans are guarded
-        ders = _ders_basis_funs(span, u, degree, knots, order)
-    return np.atleast_1d(span) - degree, ders
-
-
-def _ders_basis_funs(span, u, degree, knots, nders):
-    knots = np.asarray(knots, dtype=float)
-    u = np.atleast_1d(np.asarray(u, dtype=float))
     span = np.atleast_1d(np.asarray(span, dtype=int))
+    knots = np.asarray(knots, dtype=float)
+    p, nders = int(degree), int(order)
+    ders = np.empty((nders + 1, p + 1, u.size))
+    with np.errstate(divide="ignore", invalid="ignore"):   # once: zero spans are guarded
+        for i in range(0, u.size, BLOCK):
+            sl = slice(i, i + BLOCK)
+            ders[:, :, sl] = _ders_block(span[sl], u[sl], p, knots, nders)
+    return span - p, ders
+
+
+def _guarded_quotient(num, den):
+    """``num / den`` where ``den != 0``, else 0 (repeated knots)."""
+    return np.where(den != 0.0, num / den, 0.0)
+
+
+def _ders_block(span, u, p, knots, nders):
+    """A2.3 on one block: ``(nders+1, p+1, n)`` with the parameters last."""
     npts = u.shape[0]
-    p = degree
-    ndu = np.zeros((npts, p + 1, p + 1))
-    ndu[:, 0, 0] = 1.0
-    left = np.zeros((npts, p + 1))
-    right = np.zeros((npts, p + 1))
+    ndu = np.zeros((p + 1, p + 1, npts))
+    ndu[0, 0] = 1.0
+    left = np.zeros((p + 1, npts))
+    right = np.zeros((p + 1, npts))
     for j in range(1, p + 1):
-        left[:, j] = u - knots[span + 1 - j]
-        right[:, j] = knots[span + j] - u
+        left[j] = u - knots[span + 1 - j]
+        right[j] = knots[span + j] - u
         saved = np.zeros(npts)
         for r in range(j):
-            ndu[:, j, r] = right[:, r + 1] + left[:, j - r]
-            denom = ndu[:, j, r]
-            temp = np.where(denom != 0.0, ndu[:, r, j - 1] / denom, 0.0)
-            ndu[:, r, j] = saved + right[:, r + 1] * temp
-            saved = left[:, j - r] * temp
-        ndu[:, j, j] = saved
+            ndu[j, r] = right[r + 1] + left[j - r]
+            temp = _guarded_quotient(ndu[r, j - 1], ndu[j, r])
+            ndu[r, j] = saved + right[r + 1] * temp
+            saved = left[j - r] * temp
+        ndu[j, j] = saved
     nd = min(nders, p)
-    ders = np.zeros((npts, nders + 1, p + 1))
-    ders[:, 0, :] = ndu[:, :, p]
+    ders = np.zeros((nders + 1, p + 1, npts))
+    ders[0] = ndu[:, p]
     if nd == 0:
         return ders
-    a = np.zeros((npts, 2, p + 1))
+    a = np.zeros((2, p + 1, npts))
     for r in range(p + 1):
         s1, s2 = 0, 1
-        a[:, 0, :] = 0.0
-        a[:, 1, :] = 0.0
-        a[:, 0, 0] = 1.0
+        a[:] = 0.0
+        a[0, 0] = 1.0
         for k in range(1, nd + 1):
             d = np.zeros(npts)
             rk, pk = r - k, p - k
             if r >= k:
-                a[:, s2, 0] = np.where(ndu[:, pk + 1, rk] != 0.0,
-                                       a[:, s1, 0] / ndu[:, pk + 1, rk], 0.0)
-                d = a[:, s2, 0] * ndu[:, rk, pk]
+                a[s2, 0] = _guarded_quotient(a[s1, 0], ndu[pk + 1, rk])
+                d = a[s2, 0] * ndu[rk, pk]
             j1 = 1 if rk >= -1 else -rk
             j2 = k - 1 if r - 1 <= pk else p - r
             for j in range(j1, j2 + 1):
-                a[:, s2, j] = np.where(ndu[:, pk + 1, rk + j] != 0.0,
-                                       (a[:, s1, j] - a[:, s1, j - 1])
-                                       / ndu[:, pk + 1, rk + j], 0.0)
-                d = d + a[:, s2, j] * ndu[:, rk + j, pk]
+                a[s2, j] = _guarded_quotient(a[s1, j] - a[s1, j - 1], ndu[pk + 1, rk + j])
+                d = d + a[s2, j] * ndu[rk + j, pk]
             if r <= pk:
-                a[:, s2, k] = np.where(ndu[:, pk + 1, r] != 0.0,
-                                       -a[:, s1, k - 1] / ndu[:, pk + 1, r], 0.0)
-                d = d + a[:, s2, k] * ndu[:, r, pk]
-            ders[:, k, r] = d
+                a[s2, k] = _guarded_quotient(-a[s1, k - 1], ndu[pk + 1, r])
+                d = d + a[s2, k] * ndu[r, pk]
+            ders[k, r] = d
             s1, s2 = s2, s1
     fac = p
     for k in range(1, nd + 1):
-        ders[:, k, :] *= fac
+        ders[k] *= fac
         fac *= (p - k)
     return ders
 

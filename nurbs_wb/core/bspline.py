@@ -17,7 +17,8 @@ import math
 
 import numpy as np
 
-from nurbs_wb.core.basis import basis_derivatives, find_span  # noqa: F401 (re-exported)
+from nurbs_wb.core.basis import (basis_derivatives, basis_derivatives_by_order,  # noqa: F401
+                                 find_span)
 from nurbs_wb.deprecation import warn
 from nurbs_wb.errors import InputError
 
@@ -50,6 +51,21 @@ def validate_knots(degree, knots, n_poles):
     if knots[n_poles] <= knots[degree]:
         raise InputError("knot vector has an empty domain")
     return knots
+
+
+def _combine(ders, first, coefficients):
+    """``sum_j ders[k, j] * coefficients[first + j]``: ``(N, K, D)`` from basis derivatives
+    ``(K, p+1, N)`` (:func:`~nurbs_wb.core.basis.basis_derivatives_by_order`) and ``(n, D)``
+    coefficients, accumulated over ``j`` in order on contiguous parameter arrays (the
+    values of ``einsum("nkj,njd->nkd")``)."""
+    cT = np.ascontiguousarray(np.asarray(coefficients, dtype=float).T)   # (D, n)
+    out = np.empty((ders.shape[0], cT.shape[0], ders.shape[2]))
+    for k in range(ders.shape[0]):
+        acc = ders[k, 0] * cT[:, first]
+        for j in range(1, ders.shape[1]):
+            acc += ders[k, j] * cT[:, first + j]
+        out[k] = acc
+    return np.ascontiguousarray(out.transpose(2, 0, 1))
 
 
 class BSplineCurve:
@@ -115,15 +131,12 @@ class BSplineCurve:
         u = self._in_domain(np.atleast_1d(np.asarray(u, dtype=float)))
         p = self.degree
         span = find_span(p, self.knots, u)
-        ders = basis_derivatives(p, self.knots, u, order, span=span)[1]
-        idx = span[:, None] - p + np.arange(p + 1)[None, :]
+        first, ders = basis_derivatives_by_order(p, self.knots, u, order, span=span)
         if self.weights is None:
-            P = self.poles[idx]  # (N, p+1, 3)
-            return np.einsum("nkj,njd->nkd", ders, P)
-        w = self.weights[idx]
-        Pw = self.poles[idx] * w[:, :, None]
-        A = np.einsum("nkj,njd->nkd", ders, Pw)
-        W = np.einsum("nkj,nj->nk", ders, w)
+            return _combine(ders, first, self.poles)
+        w = self.weights
+        A = _combine(ders, first, self.poles * w[:, None])
+        W = _combine(ders, first, w[:, None])[:, :, 0]
         out = np.zeros_like(A)
         for k in range(order + 1):
             v = A[:, k, :].copy()

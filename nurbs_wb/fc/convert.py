@@ -6,6 +6,8 @@ The only place that translates between ``nurbs_wb.core`` value types and
 poles repeat the first ``p``); OCC stores the ``n`` distinct poles and one period
 of knots.
 """
+import itertools
+
 import numpy as np
 
 import FreeCAD
@@ -23,20 +25,38 @@ def to_vector(p):
 
 
 def to_vectors(points):
-    """``FreeCAD.Vector`` list from an (n, 2|3) array."""
-    return [to_vector(p) for p in np.asarray(points, dtype=float)]
+    """``FreeCAD.Vector`` list from an (n, 2|3) array (one ``map`` over the columns)."""
+    P = np.asarray(points, dtype=float)
+    if P.ndim == 2 and P.shape[1] in (2, 3):
+        cols = P.T.tolist()
+        if len(cols) == 2:
+            cols.append([0.0] * P.shape[0])
+        return list(map(FreeCAD.Vector, *cols))
+    return [to_vector(p) for p in P]
 
 
 def to_array(vectors):
     """(n, 3) float array from a list of ``FreeCAD.Vector`` (or 3-sequences)."""
+    if len(vectors) and isinstance(vectors[0], FreeCAD.Vector):
+        try:    # every item a Vector: one pass over their coordinates
+            flat = np.fromiter(itertools.chain.from_iterable(vectors), float, 3 * len(vectors))
+            return flat.reshape(-1, 3)
+        except (TypeError, ValueError):
+            pass
     return np.array([[v[0], v[1], v[2]] for v in vectors], dtype=float).reshape(-1, 3)
 
 
 def knots_and_mults(flat, tol=1e-12):
-    """Distinct knots and multiplicities of a flat knot vector."""
+    """Distinct knots and multiplicities of a flat knot vector (a knot within ``tol``,
+    relative, of the first of its run repeats it)."""
     flat = np.asarray(flat, dtype=float)
-    knots, mults = [float(flat[0])], [1]
     scale = max(1.0, float(np.max(np.abs(flat))))
+    step = np.diff(flat)
+    starts = np.concatenate([[0], np.nonzero(step > tol * scale)[0] + 1])
+    group = np.repeat(np.arange(len(starts)), np.diff(np.append(starts, len(flat))))
+    if np.all(step >= 0) and np.all(flat - flat[starts][group] <= tol * scale):
+        return flat[starts].tolist(), np.diff(np.append(starts, len(flat))).tolist()
+    knots, mults = [float(flat[0])], [1]       # a run of tiny steps: the reference loop
     for x in flat[1:]:
         if abs(x - knots[-1]) <= tol * scale:
             mults[-1] += 1
@@ -120,7 +140,7 @@ def surface_to_part(surface):
 def surface_from_part(bs):
     """Core ``BSplineSurface`` from a non-periodic ``Part.BSplineSurface``."""
     from nurbs_wb.core.bspline_surface import BSplineSurface
-    poles = np.array([[[v.x, v.y, v.z] for v in row] for row in bs.getPoles()])
+    poles = np.array([to_array(row) for row in bs.getPoles()])
     weights = np.array(bs.getWeights(), dtype=float)
     w = None if np.allclose(weights, 1.0) else weights
     return BSplineSurface(bs.UDegree, bs.VDegree, np.array(bs.UKnotSequence),

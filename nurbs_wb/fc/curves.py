@@ -19,23 +19,29 @@ it is from ours:
   differs from ours too): OCC's interpolant with its own defaults (chord-length
   parameters, ``PeriodicFlag`` for closed curves) -- a shape comparison only.
 
-Deviation: :func:`nurbs_wb.core.quality.curve_to_curve_deviation` (``samples_per_span``
-samples per span of each curve, at most :data:`MAX_SAMPLES` in all, projected onto the other
-by Newton steps from the nearest sample found by a k-d tree: a symmetric, discrete Hausdorff
-distance; ``per_span`` = max on each of our spans).
+Deviation: :func:`nurbs_wb.core.deviation.curve_deviation`: both curves pass through the
+data points, ours at its parameters, OCC's at its own (its knots: cumulative chord lengths),
+so every sample of one curve starts its projection onto the other at the corresponding
+parameter; ``samples_per_span`` interior samples per span (a count linear in the data, at
+most :data:`MAX_SAMPLES` per curve beyond 3 per span), each span's maximum refined
+(``per_span`` = max on each of our spans).  Same-system mode with the same knots measures
+``|C(u) - C_occ(u)|`` at equal parameters (an upper bound of the distance between the
+curves; docs/methods.md#decision-crosscheck-measure).
 """
 import numpy as np
 
 from nurbs_wb.core.interpolate import interpolate_curve
-from nurbs_wb.core.quality import curve_to_curve_deviation
+from nurbs_wb.core.deviation import curve_deviation
+from nurbs_wb.core.quality import project_points_to_curve
 from nurbs_wb.errors import InputError
 from nurbs_wb.fc.convert import curve_from_part, curve_to_part, to_array
 from nurbs_wb.fc.crosscheck import (CrossCheckRecord, crosscheck_mode,  # noqa: F401
                                     occ_interpolant, without_closing_point)
 
-#: samples per span of the deviation measurement (at most MAX_SAMPLES per curve)
-CROSSCHECK_SAMPLES = 64
-MAX_SAMPLES = 16384
+#: interior samples per span of the deviation measurement (at most MAX_SAMPLES per curve,
+#: at least 3 per span)
+CROSSCHECK_SAMPLES = 8
+MAX_SAMPLES = 2 ** 18
 
 
 def points_array(vectors):
@@ -93,19 +99,41 @@ def occ_crosscheck(points, curve, build, samples_per_span=CROSSCHECK_SAMPLES):
     except Exception as exc:  # Part.OCCError and friends: report, don't fail the curve
         return CrossCheckRecord.failed(exc)
     theirs = curve_from_part(occ)
-    n_spans = max(1, len(ours.span_parameters()) - 1)
-    n = max(8, min(int(samples_per_span), MAX_SAMPLES // n_spans))
-    dev = curve_to_curve_deviation(ours, theirs, n)
-    dmax, per_span = dev.max, dev.per_span
+    ours_params = np.asarray(build.parameters, dtype=float)
     pole_diff = None
-    note = "poles compared" if mode == "same-system" else \
+    same = mode == "same-system"
+    note = "poles compared" if same else \
         "OCC defaults (chord-length parameters%s): shape deviation only" % (
             ", periodic" if build.closed else "")
-    if mode == "same-system":
-        if theirs.n_poles == ours.n_poles:
-            pole_diff = float(np.max(np.linalg.norm(theirs.poles - ours.poles, axis=1))) / size
-        else:
-            note = "OCC built %d poles, ours %d: shape deviation only" % (theirs.n_poles,
-                                                                         ours.n_poles)
-    return CrossCheckRecord(dmax, dmax / size, mode, note, occ,
-                            per_span=[float(x) for x in per_span], pole_difference=pole_diff)
+    if same and theirs.n_poles == ours.n_poles:
+        pole_diff = float(np.max(np.linalg.norm(theirs.poles - ours.poles, axis=1))) / size
+    elif same:
+        note = "OCC built %d poles, ours %d: shape deviation only" % (theirs.n_poles,
+                                                                     ours.n_poles)
+    equal = same and theirs.n_poles == ours.n_poles and np.allclose(
+        theirs.knots, ours.knots, rtol=0.0, atol=1e-12 * max(1.0, np.ptp(ours.knots)))
+    theirs_params = ours_params if same else occ_data_parameters(Q, theirs, build.closed,
+                                                                 size)
+    dev = curve_deviation(ours, ours_params, theirs, theirs_params,
+                          samples_per_span=samples_per_span, max_samples=MAX_SAMPLES,
+                          equal_parameters=equal)
+    note += "; %s of %d samples" % ("distance at equal parameters" if equal else
+                                     "projections", dev.samples)
+    return CrossCheckRecord(dev.max, dev.max / size, mode, note, occ,
+                            per_span=dev.per_span.tolist(), pole_difference=pole_diff,
+                            mean_deviation=dev.mean, samples=dev.samples)
+
+
+def occ_data_parameters(Q, occ_curve, closed, size):
+    """The parameters at which OCC's default interpolant passes through the points ``Q``:
+    their cumulative chord lengths (with the closing chord if ``closed``), checked; if
+    they do not reproduce the points, the points' projections onto the curve."""
+    chords = np.linalg.norm(np.diff(np.vstack([Q, Q[:1]]) if closed else Q, axis=0), axis=1)
+    t = np.concatenate([[0.0], np.cumsum(chords)])
+    a, b = occ_curve.domain
+    if abs(t[-1] - b) <= 1e-9 * max(1.0, b) and abs(a) <= 1e-12 * max(1.0, b):
+        gap = np.linalg.norm(occ_curve.evaluate(np.clip(t[:len(Q)], a, b)) - Q, axis=1)
+        if gap.max() <= 1e-9 * size:
+            return t
+    u = project_points_to_curve(Q, occ_curve)[0]
+    return np.append(u, b) if closed else u

@@ -2,26 +2,33 @@
 
 ``Part.BSplineSurface().interpolate(grid_of_vectors)`` (``GeomAPI_PointsToBSplineSurface``,
 bicubic C2 with its own chord-length parameters and end conditions) through the same
-grid is a different construction, so the comparison is a shape deviation: our surface
-is sampled on the data iso-lines and the sub-patch mid-lines (parameters ``s_k`` and
-``(s_k + s_{k+1})/2``, thinned to at most :data:`MAX_SAMPLES` per direction) and each
-sample is projected onto OCC's surface (``parameter`` + ``value``).
+grid is a different construction, so the comparison is a shape deviation
+(:func:`nurbs_wb.core.deviation.surface_deviation`): our surface is sampled inside its
+sub-patches (at most :data:`MAX_SAMPLES` parameters per direction), each sample is
+projected onto OCC's surface converted to the core (Gauss-Newton from the point with the
+corresponding parameters: OCC passes through the grid at its distinct knots), and the
+largest deviations are refined locally; all in numpy (docs/methods.md#decision-crosscheck-measure).
 """
 import numpy as np
 
-import FreeCAD
-
+from nurbs_wb.core.deviation import surface_deviation
+from nurbs_wb.fc.convert import surface_from_part
 from nurbs_wb.fc.crosscheck import CrossCheckRecord, occ_interpolant  # noqa: F401
 
-MAX_SAMPLES = 25
+#: sample parameters per direction (two per sub-patch until thinned to this many)
+MAX_SAMPLES = 128
 
 
-def _sample_params(p, limit):
-    mids = 0.5 * (p[1:] + p[:-1])
-    allp = np.sort(np.concatenate([p, mids]))
-    if len(allp) > limit:
-        allp = allp[np.unique(np.linspace(0, len(allp) - 1, limit).round().astype(int))]
-    return allp
+def occ_grid_parameters(grid, occ_surface, size):
+    """``(u, v)`` at which OCC's grid interpolant passes through ``grid`` (its distinct
+    knots, checked), or None."""
+    R, C = grid.shape[:2]
+    a, b = np.array(occ_surface.knots_u), np.array(occ_surface.knots_v)
+    a, b = np.unique(a), np.unique(b)
+    if len(a) != R or len(b) != C:
+        return None
+    gap = np.linalg.norm(occ_surface.evaluate_grid(a, b) - grid, axis=2)
+    return (a, b) if gap.max() <= 1e-9 * size else None
 
 
 def surface_crosscheck(grid, surface, build, max_samples=MAX_SAMPLES):
@@ -36,23 +43,18 @@ def surface_crosscheck(grid, surface, build, max_samples=MAX_SAMPLES):
         occ = occ_interpolant(Q)
     except Exception as exc:  # Part.OCCError and friends: report, don't fail the surface
         return CrossCheckRecord.failed(exc)
-    us = _sample_params(np.asarray(build.parameters_u), max_samples)
-    vs = _sample_params(np.asarray(build.parameters_v), max_samples)
-    pts = surface.evaluate_grid(us, vs).reshape(-1, 3)
-    dist = np.empty(len(pts))
-    for i, p in enumerate(pts):
-        v = FreeCAD.Vector(*p)
-        try:
-            a, b = occ.parameter(v)
-            dist[i] = (occ.value(a, b) - v).Length
-        except Exception:
-            dist[i] = nan
-    ok = np.isfinite(dist)
-    if not ok.any():
+    theirs = surface_from_part(occ)
+    ours_params = (np.asarray(build.parameters_u), np.asarray(build.parameters_v))
+    theirs_params = occ_grid_parameters(Q, theirs, size)
+    if theirs_params is None:    # start from our parameters mapped onto OCC's domain
+        (u0, u1), (v0, v1) = theirs.domain
+        theirs_params = (u0 + (u1 - u0) * ours_params[0], v0 + (v1 - v0) * ours_params[1])
+    dev = surface_deviation(surface, ours_params, theirs, theirs_params,
+                            max_per_direction=max_samples)
+    if not np.isfinite(dev.max):
         return CrossCheckRecord(nan, nan, "occ-failed", "projection onto the OCC surface "
-                                "failed", occ, samples=int(len(pts)))
-    dmax = float(dist[ok].max())
-    return CrossCheckRecord(dmax, dmax / size, "occ-defaults",
+                                "failed", occ, samples=int(dev.samples))
+    return CrossCheckRecord(dev.max, dev.max / size, "occ-defaults",
                             "OCC defaults (its own parameters and end conditions): shape "
-                            "deviation of %d samples" % int(ok.sum()), occ,
-                            mean_deviation=float(dist[ok].mean()), samples=int(ok.sum()))
+                            "deviation of %d samples" % int(dev.samples), occ,
+                            mean_deviation=dev.mean, samples=int(dev.samples))
