@@ -83,7 +83,7 @@ def finish_crosschecks(doc):
     """Run the cross-checks left for after the recompute; seconds taken (0 if the version
     under test has no deferred cross-checks)."""
     try:
-        from nurbs_wb.features.crosscheck_queue import run_pending
+        from nurbs_wb.features.deferred import run_pending
     except ImportError:
         return 0.0
     t0 = time.perf_counter()

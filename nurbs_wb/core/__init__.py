@@ -18,6 +18,8 @@ Modules:
 * ``curve_source`` -- the ``CurveSource`` protocol (arc-length queries, native-parameter
   frames and jets, winding table) and its sources: analytic curves, B-splines, circles,
   dense point strings.
+* ``deviation`` -- the distance between two interpolants of the same data (the OCC
+  cross-check's measurement).
 * ``gcs`` -- the generalised Cornu spiral as a curve source, and its B-spline approximation.
 * ``interpolate`` -- global curve interpolation, open and periodic: ``interpolate_curve``.
 * ``knots`` -- knot vectors for interpolation (natural, averaged, uniform, periodic) and the

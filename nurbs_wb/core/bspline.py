@@ -53,14 +53,15 @@ def validate_knots(degree, knots, n_poles):
     return knots
 
 
-def _combine(ders, first, coefficients):
+def _combine(ders, first, coefficients, orders=None):
     """``sum_j ders[k, j] * coefficients[first + j]``: ``(N, K, D)`` from basis derivatives
     ``(K, p+1, N)`` (:func:`~nurbs_wb.core.basis.basis_derivatives_by_order`) and ``(n, D)``
     coefficients, accumulated over ``j`` in order on contiguous parameter arrays (the
-    values of ``einsum("nkj,njd->nkd")``)."""
+    values of ``einsum("nkj,njd->nkd")``); only the rows ``orders`` (default all) are
+    combined, the others are zero."""
     cT = np.ascontiguousarray(np.asarray(coefficients, dtype=float).T)   # (D, n)
-    out = np.empty((ders.shape[0], cT.shape[0], ders.shape[2]))
-    for k in range(ders.shape[0]):
+    out = np.zeros((ders.shape[0], cT.shape[0], ders.shape[2]))
+    for k in (range(ders.shape[0]) if orders is None else orders):
         acc = ders[k, 0] * cT[:, first]
         for j in range(1, ders.shape[1]):
             acc += ders[k, j] * cT[:, first + j]
@@ -123,8 +124,9 @@ class BSplineCurve:
         d = self.derivatives(np.atleast_1d(u), 1)
         return d[:, 0, :], d[:, 1, :]
 
-    def derivatives(self, u, order=1):
-        """Points and derivatives up to ``order``: array ``(len(u), order+1, 3)``.
+    def derivatives(self, u, order=1, orders=None):
+        """Points and derivatives up to ``order``: array ``(len(u), order+1, 3)``
+        (``orders``: compute only these rows of a non-rational curve, the others are 0).
 
         Rational curves use the quotient rule (Piegl & Tiller A4.2).
         """
@@ -133,7 +135,7 @@ class BSplineCurve:
         span = find_span(p, self.knots, u)
         first, ders = basis_derivatives_by_order(p, self.knots, u, order, span=span)
         if self.weights is None:
-            return _combine(ders, first, self.poles)
+            return _combine(ders, first, self.poles, orders)
         w = self.weights
         A = _combine(ders, first, self.poles * w[:, None])
         W = _combine(ders, first, w[:, None])[:, :, 0]
@@ -167,7 +169,7 @@ class BSplineCurve:
     def derivative(self, u, k=1):
         """k-th derivative vectors at ``u``."""
         scalar = np.ndim(u) == 0
-        d = self.derivatives(u, k)[:, k, :]
+        d = self.derivatives(u, k, orders=(k,))[:, k, :]
         return d[0] if scalar else d
 
     def curvature(self, u):

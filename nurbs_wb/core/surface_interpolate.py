@@ -32,6 +32,7 @@ import numpy as np
 from nurbs_wb.core import methods as _methods
 from nurbs_wb.core.banded import BandedSystem
 from nurbs_wb.core.basis import basis_matrix, collocation_rows
+from nurbs_wb.core.progress import as_progress
 from nurbs_wb.core.records import BuildWarning
 from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
 from nurbs_wb.core.bspline_surface import BSplineSurface
@@ -622,7 +623,7 @@ def _degree_pair(degree):
 def interpolate_surface(grid, *, parameterisation="W1", magnitudes="FO", twist="improved",
                         constrained=True, degree=(3, 3), knots="natural",
                         cross_derivatives=None, twists=None, parameters=None,
-                        tangent_method="circle", lambda_limit=False):
+                        tangent_method="circle", lambda_limit=False, progress=None):
     """Interpolate a point grid; returns ``(BSplineSurface, SurfaceRecord)``.
 
     ``grid``: ``(R, C, 3)`` array or list of equal-length rows.  ``parameters``:
@@ -632,8 +633,10 @@ def interpolate_surface(grid, *, parameterisation="W1", magnitudes="FO", twist="
     ``cross_derivatives=(Du, Dv)`` supplied or estimated (``magnitudes``), and
     ``twists`` (4, 3) supplied or made by the ``twist`` method (kind ``twist`` of
     :mod:`nurbs_wb.core.methods`); ``lambda_limit`` uses λ (6.21) instead of λ_s (6.18).
-    ``constrained=False``: (2.9)-(2.12), any degree.
+    ``constrained=False``: (2.9)-(2.12), any degree.  ``progress``: a
+    :class:`~nurbs_wb.core.progress.Progress` told after each stage (and that may cancel).
     """
+    progress = as_progress(progress)
     p, q = _degree_pair(degree)
     Q = _validated_surface_grid(grid, p, q, constrained, twists, twist)
     R, C = Q.shape[:2]
@@ -650,11 +653,14 @@ def interpolate_surface(grid, *, parameterisation="W1", magnitudes="FO", twist="
                                        tangent_method=tangent_method, curves=curves)
         warnings += w
     ku, kv = _knots_for(knots, s, t, (p, q), constrained)
+    progress.update(0.2, "parameters")
     record = SurfaceRecord(s, t, ku, kv, (p, q), constrained,
                            parameterisation if parameters is None else "given",
                            warnings=warnings)
     if not constrained:
-        return unconstrained_surface(Q, s, t, (p, q), ku, kv), record
+        surface = unconstrained_surface(Q, s, t, (p, q), ku, kv)
+        progress.done()
+        return surface, record
     layout = ConstrainedLayout(s, t, (p, q), ku, kv)
     column_basis = None
     if cross_derivatives is not None:
@@ -668,17 +674,21 @@ def interpolate_surface(grid, *, parameterisation="W1", magnitudes="FO", twist="
         warnings += w
         record.magnitudes = magnitudes
     record.cross_derivatives = (Du, Dv)
+    progress.update(0.6, "cross-boundary derivatives")
     if twists is not None:
         T = _check_twists(twists)
         record.twist_method = "given"
         record.adini_twists = tw.adini_twists(Q, Du, Dv, s, t)
     zero_poles = layout.zero_twist_poles(Q, Du, Dv, column_basis)   # twists added linearly
+    progress.update(0.85, "poles")
     if twists is None:
         T, adini, lam, w = corner_twists(layout, Q, Du, Dv, twist, lambda_limit, zero_poles)
         warnings += w
         record.twist_method, record.adini_twists, record.lam = twist, adini, lam
     record.twists = T
-    return layout.surface_from_poles(layout.add_twists(zero_poles, T)), record
+    surface = layout.surface_from_poles(layout.add_twists(zero_poles, T))
+    progress.done()
+    return surface, record
 
 
 def _validated_surface_grid(grid, p, q, constrained, twists, twist):

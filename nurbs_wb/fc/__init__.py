@@ -17,10 +17,14 @@ Modules:
 * ``edge_source`` -- any FreeCAD edge as a curve source for spacing.
 * ``fill_sources`` -- boundary edges of an N-sided hole as cubic Bézier sides, checked to form
   one loop.
+* ``jobs`` -- long computations with progress and cancel (``run_job``; console or GUI
+  presenter).
 * ``links`` -- the one normaliser of links ``obj`` / ``(obj, subs)`` / lists of them into the
   forms the properties and readers take.
 * ``points`` -- data points and end tangents read from sketches, shapes, Points objects and
   Draft wires (global coordinates).
+* ``property_io`` -- per-point properties (vector lists, Points objects) read and written in
+  bulk.
 * ``surface_crosscheck`` -- an interpolated surface against OCC's grid interpolant.
 * ``surface_sources`` -- point grids from CSV grid files, rows of sketches/wires/edges and
   Points objects.

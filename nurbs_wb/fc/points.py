@@ -32,6 +32,7 @@ import Part
 from nurbs_wb.errors import InputError
 from nurbs_wb.fc.convert import to_array
 from nurbs_wb.fc.links import link_entries, link_sub
+from nurbs_wb.fc.property_io import points_object_array
 
 #: two points closer than this (model units) are the same vertex (OCC's Confusion)
 COINCIDENT = 1e-7
@@ -274,10 +275,10 @@ def _points_from_subelements(obj, subs):
 
 
 def _points_feature_points(obj):
-    kernel = obj.Points
-    if kernel.CountPoints == 0:
+    pts = points_object_array(obj)            # the kernel's points include obj.Placement
+    if not len(pts):
         raise InputError("Points object %s is empty" % obj.Label)
-    return _container(obj, to_array(kernel.Points))  # kernel points include obj.Placement
+    return _container(obj, pts)
 
 
 def _is_draft_points_object(obj):

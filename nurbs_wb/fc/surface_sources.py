@@ -20,6 +20,7 @@ Points object with the number of columns given.
 import numpy as np
 
 from nurbs_wb.errors import InputError
+from nurbs_wb.fc.property_io import points_object_array
 
 ROW_MODES = ("Resample", "Vertices")
 
@@ -143,7 +144,7 @@ def _oriented(grid, items, warnings):
 
 def grid_from_points_object(obj, columns=0):
     """Grid of a Points object: ``Points::Structured`` (Width × Height) or ``columns`` given."""
-    pts = np.array([[p.x, p.y, p.z] for p in obj.Points.Points], dtype=float)
+    pts = points_object_array(obj)
     if not len(pts):
         raise InputError("Points object %s is empty" % obj.Label)
     width = int(columns) if columns else int(getattr(obj, "Width", 0) or 0)

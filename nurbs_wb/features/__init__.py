@@ -12,7 +12,10 @@ Modules:
   teapot.
 * ``control_polygon_curve`` -- one control polygon as a Bézier, B-spline or NURBS curve, with
   the de Casteljau / de Boor construction.
+* ``crosscheck`` -- when an object's OCC cross-check runs (``CrossCheck``) and its outputs.
 * ``curvature_comb`` -- the curvature comb display object (no shape).
+* ``deferred`` -- work done after a recompute, off its critical path (idle time in the GUI,
+  on request in scripts, before saving).
 * ``gcs_curve`` -- the generalised Cornu spiral as a B-spline edge.
 * ``interpolated_curve`` -- the interpolated curve through sketch points, vertices, Points
   objects, wires or a file.

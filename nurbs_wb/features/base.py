@@ -17,7 +17,14 @@ A feature is a :class:`FeatureProxy` subclass that declares
   ``NurbsError``) and ``assign(obj, result)`` (write the shape and the outputs).
 
 ``execute`` is ``assign(build())``: a failed build assigns nothing, FreeCAD marks the object
-invalid and keeps its last good shape.  All data lives in properties, so ``dumps``/``loads``
+invalid and keeps its last good shape.  A recompute rebuilds only what changed
+(docs/design.md#recompute): when no input property changed and every linked object and
+input file is the same as at the last build, the last result stands (nothing is built
+twice, e.g. a new object recomputed again); a change of ``DISPLAY_PROPERTIES`` only (what
+is shown, not the geometry) calls ``show(obj, result)``; outputs are written only when their
+values change (:meth:`FeatureProxy.write_outputs`, vector lists in bulk).  A build stopped
+by the user (:class:`~nurbs_wb.errors.Cancelled`, see :mod:`nurbs_wb.fc.jobs`) restores the
+input properties changed since the last build and leaves the object as it was.  All data lives in properties, so ``dumps``/``loads``
 save nothing (:class:`NoSavedState`, also used by the view providers); files store the
 proxy's ``module.Class``, so a proxy class is never renamed or moved without an alias.
 
@@ -36,7 +43,9 @@ import numpy as np
 
 import FreeCAD
 
-from nurbs_wb.errors import InputError, NurbsError, deprecated  # noqa: F401 (re-exported)
+from nurbs_wb.errors import (Cancelled, InputError, NurbsError,  # noqa: F401 (re-exported)
+                             deprecated)
+from nurbs_wb.fc.property_io import write_vectors
 
 
 # -- property tables ---------------------------------------------------------------------
@@ -202,6 +211,8 @@ class FeatureProxy(NoSavedState):
     RENAMED_VALUES = {}
     RENAMED_PROPERTIES = {}
     KEYWORDS = {}
+    #: input properties that change only what is shown: see :meth:`show`
+    DISPLAY_PROPERTIES = ()
 
     def __init__(self, obj):
         self.set_up(obj, restoring=False)
@@ -217,6 +228,8 @@ class FeatureProxy(NoSavedState):
             rename_properties(obj, self.RENAMED_PROPERTIES)
         for name in self.HIDDEN:
             obj.setEditorMode(name, 2)
+        for name in self.OUTPUTS:        # results: writing them touches nothing
+            mark_output(obj, name)
 
     def onDocumentRestored(self, obj):
         self.set_up(obj, restoring=True)
@@ -232,8 +245,103 @@ class FeatureProxy(NoSavedState):
         """Write ``result`` (of :meth:`build`) into the shape and the outputs."""
         raise NotImplementedError
 
+    def show(self, obj, result):
+        """Update what ``DISPLAY_PROPERTIES`` change, from the last ``result`` (no build)."""
+
     def execute(self, obj):
-        self.assign(obj, self.build(obj))     # build raises NurbsError: nothing assigned
+        """Rebuild if an input changed (see the module docstring); a build that raises
+        assigns nothing; a cancelled one restores the inputs and keeps the last result."""
+        state = self._state()
+        fingerprint = input_fingerprint(obj)
+        dirty = state["dirty"]
+        if state["result"] is not None and same_inputs(fingerprint, state["fingerprint"]) \
+                and dirty <= set(self.DISPLAY_PROPERTIES):
+            if dirty:
+                self.show(obj, state["result"])
+            self._settle(state, state["result"], fingerprint)
+            return
+        try:
+            result = self.build(obj)
+        except Cancelled:
+            if state["result"] is None or not same_inputs(fingerprint, state["fingerprint"]):
+                raise                    # nothing to go back to: the error says why
+            self.restore_inputs(obj)
+            self._settle(state, state["result"], state["fingerprint"])
+            return
+        self.assign(obj, result)
+        self._settle(state, result, fingerprint)
+
+    # -- change tracking (not saved: a restored document builds once) ---------------------
+    def _state(self):
+        st = self.__dict__.get("_recompute_state")
+        if st is None:
+            st = self.__dict__["_recompute_state"] = dict(
+                result=None, fingerprint=None, dirty=set(), before={}, written={},
+                writing=False)
+        return st
+
+    def _settle(self, state, result, fingerprint):
+        state.update(result=result, fingerprint=fingerprint)
+        state["dirty"].clear()
+        state["before"].clear()
+
+    @classmethod
+    def input_names(cls):
+        """The input properties (the property table without the outputs)."""
+        names = cls.__dict__.get("_input_names")
+        if names is None:
+            outputs = set(cls.OUTPUTS)
+            names = frozenset(row[1] for row in cls.PROPERTIES if row[1] not in outputs)
+            setattr(cls, "_input_names", names)
+        return names
+
+    def onBeforeChange(self, obj, prop):
+        state = self._state()
+        if not state["writing"] and prop not in state["before"] and prop in self.input_names():
+            try:
+                state["before"][prop] = getattr(obj, prop)
+            except Exception:     # not readable yet (being added)
+                pass
+
+    def onChanged(self, obj, prop):
+        state = self._state()
+        if state["writing"]:
+            return
+        if prop in self.OUTPUTS:
+            state["written"].pop(prop, None)     # changed from outside (undo, a script)
+        elif prop in self.input_names():
+            state["dirty"].add(prop)
+
+    def restore_inputs(self, obj):
+        """Set the input properties changed since the last build back to their values."""
+        state = self._state()
+        before, state["before"] = dict(state["before"]), {}
+        for prop, value in before.items():
+            try:
+                setattr(obj, prop, value)
+            except Exception as exc:
+                FreeCAD.Console.PrintWarning("%s: %s not restored: %s\n"
+                                             % (obj.Label, prop, exc))
+        state["dirty"].clear()
+
+    def write_outputs(self, obj, values):
+        """Set the outputs ``{name: value}`` whose value changed since this proxy last wrote
+        them (vector lists given as ``(N, 3)`` arrays are written in bulk)."""
+        state = self._state()
+        state["writing"] = True
+        try:
+            for name, value in values.items():
+                key = _comparable(value)
+                old = state["written"].get(name, _UNSET)
+                if old is not _UNSET and _equal(old, key):
+                    continue
+                if isinstance(value, np.ndarray) and value.ndim == 2:
+                    write_vectors(obj, name, value)
+                else:
+                    setattr(obj, name, value)
+                state["written"][name] = key
+        finally:
+            state["writing"] = False
 
     # -- console options -----------------------------------------------------------------
     @classmethod
@@ -272,7 +380,7 @@ class FeatureProxy(NoSavedState):
                     inputs(obj)
                 obj.Proxy.apply_options(obj, options or {})
                 recompute_inputs(obj)
-                obj.Proxy.execute(obj)
+                obj.Proxy.execute(obj)       # Cancelled propagates: nothing to go back to
             except NurbsError:
                 raise
             except Exception as exc:
@@ -280,6 +388,9 @@ class FeatureProxy(NoSavedState):
         obj.purgeTouched()          # built from the current inputs just now
         if label:
             obj.Label = label
+        if not FreeCAD.GuiUp:       # one action: the new object with its checks (the GUI
+            from nurbs_wb.features import deferred      # runs them when idle)
+            deferred.run_pending(obj=obj)
         attach_view_provider(obj)
         return obj
 
@@ -290,6 +401,83 @@ def recompute_inputs(obj):
     inputs = [o for o in obj.OutListRecursive if "Touched" in o.State]
     if inputs:
         obj.Document.recompute(inputs)
+
+
+def mark_output(obj, name):
+    """Give the property ``name`` FreeCAD's ``Output`` status (setting it does not touch the
+    object: results written after a recompute leave it up to date)."""
+    try:
+        status = obj.getPropertyStatus(name)
+        if "Output" not in status:
+            obj.setPropertyStatus(name, "Output")
+    except Exception:          # a FreeCAD without property status: the default behaviour
+        pass
+
+
+_UNSET = object()
+
+
+def _comparable(value):
+    if isinstance(value, np.ndarray):
+        return value.copy()
+    if isinstance(value, (list, tuple)):
+        return list(value)
+    return value
+
+
+def _equal(a, b):
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        return (isinstance(a, np.ndarray) and isinstance(b, np.ndarray) and a.shape == b.shape
+                and a.dtype == b.dtype and np.array_equal(a, b))
+    try:
+        return type(a) is type(b) and bool(a == b)
+    except Exception:
+        return False
+
+
+def input_fingerprint(obj):
+    """What a build reads besides the object's own properties: for every linked object its
+    shape (identity), its points (Points objects: their data) and its global placement, and
+    the time stamp and size of every input file.  Compared by :func:`same_inputs`."""
+    prints = []
+    for other in obj.OutList:
+        shape = getattr(other, "Shape", None)
+        points = None
+        if other.isDerivedFrom("Points::Feature"):
+            points = hash(bytes(other.dumpPropertyContent("Points", Compression=0)))
+        try:
+            placement = tuple(other.getGlobalPlacement().toMatrix().A)
+        except Exception:
+            placement = None
+        prints.append((other.Name, shape, points, placement))
+    for name in obj.PropertiesList:
+        if obj.getTypeIdOfProperty(name) == "App::PropertyFile" and getattr(obj, name):
+            path = resolve_path(getattr(obj, name), obj.Document)
+            try:
+                st = os.stat(path)
+                prints.append((name, path, st.st_mtime_ns, st.st_size))
+            except OSError:
+                prints.append((name, path, None, None))
+    return prints
+
+
+def same_inputs(a, b):
+    """True if two :func:`input_fingerprint` values describe the same inputs (shapes
+    compared by identity: a recomputed source has a new shape)."""
+    if a is None or b is None or len(a) != len(b):
+        return False
+    for x, y in zip(a, b):
+        if len(x) != len(y) or x[0] != y[0]:
+            return False
+        if len(x) == 4 and not isinstance(x[1], str):          # a linked object
+            sx, sy = x[1], y[1]
+            if (sx is None) != (sy is None) or (sx is not None and not sx.isSame(sy)):
+                return False
+            if x[2:] != y[2:]:
+                return False
+        elif x != y:
+            return False
+    return True
 
 
 def teaching_view(icon):

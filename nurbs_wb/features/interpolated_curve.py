@@ -31,6 +31,7 @@ import numpy as np
 from nurbs_wb.core import methods
 from nurbs_wb.core.interpolate import interpolate_curve
 from nurbs_wb.errors import InputError, NurbsError
+from nurbs_wb.features import crosscheck
 from nurbs_wb.features.base import (FeatureProxy, factory, finite_or_minus_one,
                                     has_proxy_type, resolve_path)
 from nurbs_wb.fc.convert import curve_to_part, to_vectors
@@ -38,6 +39,7 @@ from nurbs_wb.fc.curves import occ_crosscheck
 from nurbs_wb.fc.links import link_sub_list
 from nurbs_wb.fc.points import (edge_from_link, end_tangents_from_edges,
                                 points_from_links)
+from nurbs_wb.fc.property_io import read_vectors
 from nurbs_wb.io.points_file import read_points
 
 TYPE = "NurbsWB::InterpolatedCurve"
@@ -45,7 +47,8 @@ END_TANGENT_MODES = ("Estimated", "Typed", "FromAdjacentEdges")
 
 OUTPUTS = ("NumberOfPoints", "DataPoints", "DataParameters", "KnotVector", "EndMagnitudes",
            "TangentSource", "CrossCheckDeviation", "CrossCheckRelative",
-           "CrossCheckPoleDifference", "CrossCheckMode", "CrossCheckPerSpan", "Warnings")
+           "CrossCheckPoleDifference", "CrossCheckMode", "CrossCheckPerSpan",
+           "Warnings") + crosscheck.OUTPUTS
 
 
 def _choices_tip(title, kind):
@@ -122,33 +125,37 @@ PROPERTIES = (
      "Max cross-check deviation on each span"),
     ("App::PropertyStringList", "Warnings", "Results",
      "Warnings of the last build"),
-)
+) + crosscheck.PROPERTIES
 
 DEFAULTS = dict(Parameterisation="W1", Magnitudes="FO", Knots="natural", Constrained=True,
                 Closed=False, TangentMethod="circle", EndTangentMode="Estimated",
-                IncludeConstruction=False, Degree=(3, 1, 25, 1), CrossCheckPoleDifference=-1.0)
+                IncludeConstruction=False, Degree=(3, 1, 25, 1), CrossCheckPoleDifference=-1.0,
+                **crosscheck.DEFAULTS)
 
 #: the method enumerations: property -> kind of :mod:`nurbs_wb.core.methods`
 METHOD_PROPERTIES = {"Parameterisation": "param", "Magnitudes": "mag", "Knots": "knots",
                      "TangentMethod": "tangent"}
 ENUMERATIONS = dict({prop: methods.ids(kind, "curve")
                      for prop, kind in METHOD_PROPERTIES.items()},
-                    EndTangentMode=END_TANGENT_MODES)
+                    EndTangentMode=END_TANGENT_MODES, **crosscheck.ENUMERATIONS)
 
 
 KEYWORDS = {"parameterisation": "Parameterisation", "magnitudes": "Magnitudes",
             "knots": "Knots", "degree": "Degree", "constrained": "Constrained",
             "closed": "Closed", "tangent_method": "TangentMethod",
-            "include_construction": "IncludeConstruction"}
+            "include_construction": "IncludeConstruction", "crosscheck": "CrossCheck"}
 
 
 # -- the pure build --------------------------------------------------------------------
 
 class CurveResult:
-    """Everything one recompute produces (assigned in one go by ``_assign``)."""
+    """Everything one recompute produces (assigned in one go by ``_assign``); ``check`` is
+    the OCC cross-check once measured (:mod:`nurbs_wb.features.crosscheck`)."""
 
-    def __init__(self, points, part_curve, build, check):
+    def __init__(self, points, part_curve, build, check=None, curve=None):
         self.points, self.part_curve, self.build, self.check = points, part_curve, build, check
+        self.curve = curve
+        self.check_state = ""
 
 
 def source_points(obj):
@@ -158,8 +165,9 @@ def source_points(obj):
         return points_from_links(links, include_construction=bool(obj.IncludeConstruction))
     if obj.PointsFile:
         return read_points(resolve_path(obj.PointsFile, obj.Document))
-    if len(obj.TypedPoints):
-        return np.array([[v.x, v.y, v.z] for v in obj.TypedPoints], dtype=float)
+    typed = read_vectors(obj, "TypedPoints")
+    if len(typed):
+        return typed
     raise InputError("the curve has no points: link a sketch, vertices, a Points object or a "
                      "wire (Source), or set PointsFile, or type TypedPoints")
 
@@ -218,49 +226,71 @@ def end_tangents(obj, points):
 
 
 def build_curve(obj):
-    """Read the source, interpolate, cross-check -> :class:`CurveResult` (no side effect)."""
+    """Read the source and interpolate -> :class:`CurveResult` (no side effect; the
+    cross-check is measured as ``CrossCheck`` says, see :func:`measure_crosscheck`)."""
     points = source_points(obj)
     curve, build = interpolate_curve(points, **method_keywords(obj, points))
     part_curve = curve_to_part(curve)
     used = points
     if build.closed and len(points) > len(build.parameters) - 1:
         used = points[:len(build.parameters) - 1]     # the core dropped a closing duplicate
-    check = occ_crosscheck(used, curve, build)
-    return CurveResult(used, part_curve, build, check)
+    return CurveResult(used, part_curve, build, curve=curve)
 
 
-def _assign(obj, r):
-    b, c = r.build, r.check
+def measure_crosscheck(result):
+    """The OCC cross-check of a :class:`CurveResult`."""
+    return occ_crosscheck(result.points, result.curve, result.build)
+
+
+def crosscheck_outputs(c):
+    """The cross-check outputs of a check record."""
+    return dict(CrossCheckDeviation=finite_or_minus_one(c.max_deviation),
+                CrossCheckRelative=finite_or_minus_one(c.relative_deviation),
+                CrossCheckPoleDifference=-1.0 if c.pole_difference is None else
+                float(c.pole_difference),
+                CrossCheckMode="%s (%s)" % (c.mode, c.note),
+                CrossCheckPerSpan=[float(x) for x in c.per_span])
+
+
+def blank_crosscheck():
+    """The cross-check outputs while the check is not computed (-1: not measured)."""
+    return dict(CrossCheckDeviation=-1.0, CrossCheckRelative=-1.0,
+                CrossCheckPoleDifference=-1.0, CrossCheckMode="not computed",
+                CrossCheckPerSpan=[])
+
+
+def _assign(proxy, obj, r):
+    """Write a :class:`CurveResult`: the shape, the outputs that changed, the check."""
+    b = r.build
     obj.Shape = r.part_curve.toShape()
-    obj.NumberOfPoints = len(r.points)
-    obj.DataPoints = to_vectors(r.points)
-    obj.DataParameters = [float(s) for s in b.parameters]
-    obj.KnotVector = [float(u) for u in b.knots]
-    obj.EndMagnitudes = [] if b.tau0 is None else [float(b.tau0), float(b.tau1)]
-    obj.TangentSource = b.tangent_source or "none"
-    obj.CrossCheckDeviation = finite_or_minus_one(c.max_deviation)
-    obj.CrossCheckRelative = finite_or_minus_one(c.relative_deviation)
-    obj.CrossCheckPoleDifference = -1.0 if c.pole_difference is None else \
-        float(c.pole_difference)
-    obj.CrossCheckMode = "%s (%s)" % (c.mode, c.note)
-    obj.CrossCheckPerSpan = list(c.per_span)
-    obj.Warnings = [str(w) for w in b.warnings]
+    proxy.write_outputs(obj, dict(
+        NumberOfPoints=len(r.points), DataPoints=np.asarray(r.points, dtype=float),
+        DataParameters=np.asarray(b.parameters, dtype=float).tolist(),
+        KnotVector=np.asarray(b.knots, dtype=float).tolist(),
+        EndMagnitudes=[] if b.tau0 is None else [float(b.tau0), float(b.tau1)],
+        TangentSource=b.tangent_source or "none",
+        Warnings=[str(w) for w in b.warnings]))
+    proxy.deliver_crosscheck(obj, r)
 
 
 # -- the proxy -------------------------------------------------------------------------
 
-class InterpolatedCurve(FeatureProxy):
+class InterpolatedCurve(crosscheck.CrossChecked, FeatureProxy):
     """Proxy of the interpolated curve (never rename: files store this class path)."""
 
     Type = TYPE
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_interpolated_curve", "ViewProviderInterpolatedCurve", ())
     PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
     KEYWORDS = KEYWORDS
+    DISPLAY_PROPERTIES = ("CrossCheck",)
 
     build = staticmethod(build_curve)
+    measure_crosscheck = staticmethod(measure_crosscheck)
+    crosscheck_outputs = staticmethod(crosscheck_outputs)
+    blank_crosscheck = staticmethod(blank_crosscheck)
 
     def assign(self, obj, result):
-        _assign(obj, result)
+        _assign(self, obj, result)
         self._file_stamp = file_stamp(obj)
 
     def mustExecute(self, obj):

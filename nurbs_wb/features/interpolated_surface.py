@@ -24,10 +24,13 @@ from nurbs_wb.core import methods
 from nurbs_wb.core.surface_interpolate import interpolate_surface
 from nurbs_wb.core.twist import CORNER_LABELS
 from nurbs_wb.errors import InputError, NurbsError, deprecated
+from nurbs_wb.features import crosscheck
 from nurbs_wb.features.base import (FeatureProxy, factory, finite_or_minus_one, has_proxy_type,
                                     resolve_path)
 from nurbs_wb.fc.convert import surface_to_part, to_vectors
+from nurbs_wb.fc.jobs import run_job
 from nurbs_wb.fc.links import link_sub_list
+from nurbs_wb.fc.property_io import read_vectors
 from nurbs_wb.fc.surface_crosscheck import surface_crosscheck
 from nurbs_wb.fc.surface_sources import (ROW_MODES, grid_from_points_object, grid_from_rows,
                                          is_points_object)
@@ -112,35 +115,39 @@ PROPERTIES = (
      "How the cross-check was made"),
     ("App::PropertyStringList", "Warnings", "Results",
      "Warnings of the last build"),
-)
+) + crosscheck.PROPERTIES
 OUTPUTS = ("Rows", "Columns", "GridPoints", "ParametersU", "ParametersV", "KnotsU", "KnotsV",
            "Twists", "TwistCorners", "AdiniTwists", "Lambda", "CrossCheckDeviation",
-           "CrossCheckRelative", "CrossCheckNote", "Warnings")
+           "CrossCheckRelative", "CrossCheckNote", "Warnings") + crosscheck.OUTPUTS
 DEFAULTS = dict(Parameterisation="W1", Magnitudes="FO", Knots="natural", Twist="improved",
                 Constrained=True, TangentMethod="circle", RowMode="Resample", PointsPerRow=0,
                 GridColumns=0, Transpose=False, LambdaLimit=False, DegreeU=(3, 1, 25, 1),
-                DegreeV=(3, 1, 25, 1), Lambda=-1.0)
+                DegreeV=(3, 1, 25, 1), Lambda=-1.0, **crosscheck.DEFAULTS)
 #: the method enumerations: property -> kind of :mod:`nurbs_wb.core.methods`
 METHOD_PROPERTIES = {"Parameterisation": "param", "Magnitudes": "mag", "Knots": "knots",
                      "Twist": "twist", "TangentMethod": "tangent"}
 ENUMERATIONS = dict({prop: methods.ids(kind, "surface")
-                     for prop, kind in METHOD_PROPERTIES.items()}, RowMode=ROW_MODES)
+                     for prop, kind in METHOD_PROPERTIES.items()}, RowMode=ROW_MODES,
+                    **crosscheck.ENUMERATIONS)
 
 
 KEYWORDS = {"parameterisation": "Parameterisation", "magnitudes": "Magnitudes",
             "knots": "Knots", "twist": "Twist", "constrained": "Constrained",
             "tangent_method": "TangentMethod", "lambda_limit": "LambdaLimit",
             "row_mode": "RowMode", "points_per_row": "PointsPerRow",
-            "grid_columns": "GridColumns", "transpose": "Transpose"}
+            "grid_columns": "GridColumns", "transpose": "Transpose",
+            "crosscheck": "CrossCheck"}
 
 
 # -- the pure build ----------------------------------------------------------------------
 class SurfaceResult:
-    """Everything one recompute produces (assigned in one go by ``_assign``)."""
+    """Everything one recompute produces (assigned in one go by ``_assign``); ``check`` is
+    the OCC cross-check once measured (:mod:`nurbs_wb.features.crosscheck`)."""
 
     def __init__(self, grid, part_surface, surface, build, check, warnings):
         self.grid, self.part_surface, self.surface = grid, part_surface, surface
         self.build, self.check, self.warnings = build, check, warnings
+        self.check_state = ""
 
 
 def source_grid(obj):
@@ -156,7 +163,7 @@ def source_grid(obj):
         grid = read_grid(resolve_path(obj.GridFile, obj.Document))
     elif len(obj.TypedGrid):
         cols = int(obj.GridColumns)
-        pts = np.array([[v.x, v.y, v.z] for v in obj.TypedGrid], dtype=float)
+        pts = read_vectors(obj, "TypedGrid")
         if cols <= 1 or len(pts) % cols:
             raise InputError("TypedGrid has %d points: set GridColumns to the number of points "
                              "per row (a divisor, at least 2)" % len(pts))
@@ -184,36 +191,58 @@ def method_keywords(obj):
 
 
 def build_surface(obj):
-    """Read the grid, interpolate, cross-check -> :class:`SurfaceResult` (no side effect)."""
+    """Read the grid and interpolate -> :class:`SurfaceResult` (no side effect; the
+    cross-check is measured as ``CrossCheck`` says, see :func:`measure_crosscheck`)."""
     grid, warnings = source_grid(obj)
-    surface, build = interpolate_surface(grid, **method_keywords(obj))
+    keywords = method_keywords(obj)
+    surface, build = run_job(lambda progress: interpolate_surface(grid, progress=progress,
+                                                                  **keywords),
+                             "Interpolating %s (%d x %d)" % (obj.Label, grid.shape[0],
+                                                             grid.shape[1]), threadsafe=True)
     part = surface_to_part(surface)
-    check = surface_crosscheck(grid, surface, build)
-    return SurfaceResult(grid, part, surface, build, check, warnings + list(build.warnings))
+    return SurfaceResult(grid, part, surface, build, None, warnings + list(build.warnings))
 
 
-def _assign(obj, r):
-    b, c = r.build, r.check
+def measure_crosscheck(result):
+    """The OCC cross-check of a :class:`SurfaceResult`."""
+    return surface_crosscheck(result.grid, result.surface, result.build)
+
+
+def crosscheck_outputs(c):
+    """The cross-check outputs of a check record."""
+    return dict(CrossCheckDeviation=finite_or_minus_one(c.max_deviation),
+                CrossCheckRelative=finite_or_minus_one(c.relative_deviation),
+                CrossCheckNote=str(c.note))
+
+
+def blank_crosscheck():
+    """The cross-check outputs while the check is not computed (-1: not measured)."""
+    return dict(CrossCheckDeviation=-1.0, CrossCheckRelative=-1.0,
+                CrossCheckNote="not computed")
+
+
+def _assign(proxy, obj, r):
+    """Write a :class:`SurfaceResult`: the shape, the outputs that changed, the check."""
+    b = r.build
     obj.Shape = r.part_surface.toShape()
-    obj.Rows, obj.Columns = int(r.grid.shape[0]), int(r.grid.shape[1])
-    obj.GridPoints = to_vectors(r.grid.reshape(-1, 3))
-    obj.ParametersU = [float(x) for x in b.parameters_u]
-    obj.ParametersV = [float(x) for x in b.parameters_v]
-    obj.KnotsU = [float(x) for x in b.knots_u]
-    obj.KnotsV = [float(x) for x in b.knots_v]
-    obj.Twists = [] if b.twists is None else to_vectors(b.twists)
-    obj.TwistCorners = [] if b.twists is None else list(CORNER_LABELS)
-    obj.AdiniTwists = [] if b.adini_twists is None else to_vectors(b.adini_twists)
-    obj.Lambda = -1.0 if b.lam is None else float(b.lam)
-    obj.CrossCheckDeviation = finite_or_minus_one(c.max_deviation)
-    obj.CrossCheckRelative = finite_or_minus_one(c.relative_deviation)
-    obj.CrossCheckNote = str(c.note)
-    obj.Warnings = [str(w) for w in r.warnings]
+    proxy.write_outputs(obj, dict(
+        Rows=int(r.grid.shape[0]), Columns=int(r.grid.shape[1]),
+        GridPoints=np.asarray(r.grid, dtype=float).reshape(-1, 3),
+        ParametersU=np.asarray(b.parameters_u, dtype=float).tolist(),
+        ParametersV=np.asarray(b.parameters_v, dtype=float).tolist(),
+        KnotsU=np.asarray(b.knots_u, dtype=float).tolist(),
+        KnotsV=np.asarray(b.knots_v, dtype=float).tolist(),
+        Twists=[] if b.twists is None else to_vectors(b.twists),
+        TwistCorners=[] if b.twists is None else list(CORNER_LABELS),
+        AdiniTwists=[] if b.adini_twists is None else to_vectors(b.adini_twists),
+        Lambda=-1.0 if b.lam is None else float(b.lam),
+        Warnings=[str(w) for w in r.warnings]))
+    proxy.deliver_crosscheck(obj, r)
 
 
 # -- the proxy ---------------------------------------------------------------------------
 
-class InterpolatedSurface(FeatureProxy):
+class InterpolatedSurface(crosscheck.CrossChecked, FeatureProxy):
     """Proxy of the interpolated surface (never rename: files store this class path)."""
 
     Type = TYPE
@@ -221,7 +250,15 @@ class InterpolatedSurface(FeatureProxy):
     PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
     KEYWORDS = KEYWORDS
 
-    build, assign = staticmethod(build_surface), staticmethod(_assign)
+    DISPLAY_PROPERTIES = ("CrossCheck",)
+
+    build = staticmethod(build_surface)
+    measure_crosscheck = staticmethod(measure_crosscheck)
+    crosscheck_outputs = staticmethod(crosscheck_outputs)
+    blank_crosscheck = staticmethod(blank_crosscheck)
+
+    def assign(self, obj, result):
+        _assign(self, obj, result)
 
     # -- console options that set more than one property ------------------------------
     def option_degree(self, obj, value):

@@ -5,7 +5,10 @@
 ``release_objects.json`` holds what that release computed.  Reopened with the current code,
 every proxy class still imports under its saved ``module.Class``, every enumeration keeps its
 saved (mostly non-default) value, and every recompute is valid and gives the same poles,
-weights and knots to 1e-12 relative and the same outputs.
+weights and knots to 1e-12 relative and the same outputs.  The OCC cross-check deviations
+are measurements by sampling, now refined (docs/methods.md#decision-crosscheck-measure): a
+saved value is a sampled maximum, so the new one may only be larger (the densely sampled
+reference it must agree with is tested in test_interpolated_curve/_surface).
 """
 import importlib
 import json
@@ -27,6 +30,8 @@ from make_release_fixture import geometry_record, output_record  # noqa: E402
 POLE_RTOL = 1e-12
 #: outputs measured by OCC or by sampling: another OCC version moves them in the last digits
 OUTPUT_RTOL = 1e-9
+#: the cross-check deviations (sampled maxima, see the module docstring)
+CROSSCHECK_MEASURES = ("CrossCheckDeviation", "CrossCheckRelative", "CrossCheckPerSpan")
 
 with open(os.path.join(FIXTURES, JSON_FILE)) as _f:
     RECORD = json.load(_f)
@@ -49,6 +54,8 @@ def restored(tmp_path_factory):
     for obj in doc.Objects:
         obj.touch()
     doc.recompute()
+    from nurbs_wb.features.crosscheck import run_crosschecks
+    run_crosschecks(doc)            # the checks that run after the recompute
     yield doc, on_open
     FreeCAD.closeDocument(doc.Name)
 
@@ -63,6 +70,14 @@ def _close(got, want, tol):
     got, want = np.asarray(got, dtype=float), np.asarray(want, dtype=float)
     assert got.shape == want.shape, (got.shape, want.shape)
     assert np.max(np.abs(got - want), initial=0.0) <= tol, np.max(np.abs(got - want))
+
+
+def _not_below(got, want, rtol, atol):
+    """``got`` (a refined maximum) is at least the sampled maximum ``want``, within ``rtol``
+    relative or ``atol``."""
+    got, want = np.asarray(got, dtype=float), np.asarray(want, dtype=float)
+    assert got.shape == want.shape, (got.shape, want.shape)
+    assert np.all(got >= want * (1.0 - rtol) - atol), (got, want)
 
 
 @pytest.mark.parametrize("name", sorted(RECORD))
@@ -120,5 +135,7 @@ def test_recompute_gives_the_saved_outputs(restored, name):
             assert value.split(" ")[:1] == want.split(" ")[:1], prop
         elif isinstance(want, bool):
             assert value is want, prop
+        elif prop in CROSSCHECK_MEASURES:
+            _not_below(value, want, 0.01, 1e-12 * scale)
         else:
             _close(value, want, OUTPUT_RTOL * max(scale, np.max(np.abs(want), initial=1.0)))
