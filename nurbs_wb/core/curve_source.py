@@ -383,7 +383,24 @@ class AnalyticCurve(CurveSource):
         out = self._param(s)
         return float(out[0]) if arr.ndim == 0 else out.reshape(arr.shape)
 
+    #: arc-length inversions remembered per source (the error measures and the CPD start
+    #: invert the same arc lengths again; docs/design.md#recompute)
+    PARAM_MEMO = 4
+
     def _param(self, s):
+        """Native parameters at arc lengths ``s`` (1-D): remembered for the last
+        :data:`PARAM_MEMO` distinct arrays (the same values as solving again)."""
+        memo = self.__dict__.setdefault("_param_memo", {})
+        key = (s.size, s.tobytes())
+        t = memo.pop(key, None)
+        if t is None:
+            t = self._param_solve(s)
+        memo[key] = t                      # most recent last
+        while len(memo) > self.PARAM_MEMO:
+            memo.pop(next(iter(memo)))
+        return t.copy()
+
+    def _param_solve(self, s):
         b, cum = self._breaks, self._cum
         j = np.clip(np.searchsorted(cum, s, side="right") - 1, 0, len(b) - 2)
         lo, hi = b[j].copy(), b[j + 1].copy()

@@ -18,6 +18,7 @@ from typing import List
 
 import numpy as np
 
+from nurbs_wb.core.progress import as_progress
 from nurbs_wb.core.records import BuildWarning, Built
 from nurbs_wb.core.spacing import space_points
 from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
@@ -131,7 +132,7 @@ class ToleranceCountRecord:
                                  "parameterisation", "magnitudes", "n_min", "n_max"))
 def count_for_tolerance(source, *, positional_tol=None, curvature_tol=None, spacing="cpd",
                         parameterisation="W1", magnitudes="FO", n_min=None, n_max=200,
-                        **options):
+                        progress=None, **options):
     """Smallest N whose interpolant meets ``positional_tol`` (absolute) and/or
     ``curvature_tol`` (relative, percent, thesis (4.9); ignored where it is undefined,
     i.e. on a straight source).
@@ -141,7 +142,10 @@ def count_for_tolerance(source, *, positional_tol=None, curvature_tol=None, spac
     last failing and the first passing count; if ``n_min`` already passes, the
     count is stepped down while the next lower count also passes.  The errors are not
     strictly monotone in N, so "smallest" is with respect to this search.  If even ``n_max`` fails,
-    returns ``met=False`` with the ``n_max`` result.
+    returns ``met=False`` with the ``n_max`` result.  Every count is resampled once (the
+    trials are remembered).  ``progress`` (:class:`~nurbs_wb.core.progress.Progress`) is told
+    after each trial (the search makes at most about ``2 log2(n_max)`` of them) and may
+    cancel.
     """
     if positional_tol is None and curvature_tol is None:
         raise InputError("give a positional and/or a curvature tolerance")
@@ -151,22 +155,27 @@ def count_for_tolerance(source, *, positional_tol=None, curvature_tol=None, spac
     trials = _ToleranceTrials(
         lambda n: resample(source, n, spacing=spacing, parameterisation=parameterisation,
                            magnitudes=magnitudes, curvature=curvature_tol is not None,
-                           **options)[1], positional_tol, curvature_tol)
+                           **options)[1], positional_tol, curvature_tol,
+        as_progress(progress), 2 * max(1, int(np.ceil(np.log2(max(int(n_max), 2))))))
     if n_min is None:
         n_min = max(3, winding_rule_count(source).n - 2)
     n, met = _smallest_passing(trials, max(2, int(n_min)), int(n_max))
+    trials.progress.done()
     return ToleranceCountRecord(n=n, result=trials.cache[n], trials=trials.errors, met=met)
 
 
 class _ToleranceTrials:
     """Resample at a count once, remember its errors, and say whether it passes."""
 
-    def __init__(self, build, positional_tol, curvature_tol):
+    def __init__(self, build, positional_tol, curvature_tol, progress, expected):
         self.build, self.positional_tol, self.curvature_tol = build, positional_tol, curvature_tol
         self.cache, self.errors, self.first_error = {}, {}, None
+        self.progress, self.expected = progress, expected
 
     def run(self, n):
         if n not in self.cache:
+            self.progress.update(min(len(self.cache) / self.expected, 0.95),
+                                 "trying %d points" % n)
             try:
                 r = self.build(n)
                 self.errors[n] = (r.max_positional_error, r.max_curvature_error)

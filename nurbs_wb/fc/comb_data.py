@@ -18,15 +18,21 @@ from nurbs_wb.fc.convert import curve_from_part
 @dataclass
 class CombData:
     """Comb polylines: ``points``/``tips`` ``(N, 3)`` stacked over all curves; ``counts``
-    holds the number of samples of each curve (in order); ``curvature`` is ``|k|``."""
+    holds the number of samples of each curve (in order); ``curvature`` is ``|k|``,
+    ``vectors`` the curvature vectors ``k`` (``tips = points - scale * vectors``)."""
     points: np.ndarray
     tips: np.ndarray
     curvature: np.ndarray
     counts: list = field(default_factory=list)
+    vectors: np.ndarray = None
 
     @property
     def max_curvature(self):
         return float(self.curvature.max()) if self.curvature.size else 0.0
+
+    def rescale(self, scale):
+        """The tips for another ``scale`` (the samples stay)."""
+        self.tips = self.points - float(scale) * self.vectors
 
 
 def _curvature_from_derivatives(p, c1, c2, scale):
@@ -35,7 +41,7 @@ def _curvature_from_derivatives(p, c1, c2, scale):
     with np.errstate(divide="ignore", invalid="ignore"):
         k = np.cross(np.cross(c1, c2), c1) / np.where(s2 > 0, s2 * s2, np.inf)[:, None]
     return CombData(points=p, tips=p - float(scale) * k,
-                    curvature=np.linalg.norm(k, axis=1), counts=[len(p)])
+                    curvature=np.linalg.norm(k, axis=1), counts=[len(p)], vectors=k)
 
 
 def curve_comb(curve, u, scale=1.0):
@@ -90,11 +96,12 @@ def combine(combs):
     """Stack several :class:`CombData` into one."""
     if not combs:
         z = np.zeros((0, 3))
-        return CombData(z, z.copy(), np.zeros(0), [])
+        return CombData(z, z.copy(), np.zeros(0), [], z.copy())
     return CombData(points=np.vstack([c.points for c in combs]),
                     tips=np.vstack([c.tips for c in combs]),
                     curvature=np.concatenate([c.curvature for c in combs]),
-                    counts=[n for c in combs for n in c.counts])
+                    counts=[n for c in combs for n in c.counts],
+                    vectors=np.vstack([c.vectors for c in combs]))
 
 
 def shape_comb(shapes, density=100, scale=1.0, iso_curves=5):

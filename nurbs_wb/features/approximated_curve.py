@@ -115,12 +115,11 @@ class ApproximatedCurve(FeatureProxy):
     def assign(self, obj, result):
         Q, curve, rec = result
         obj.Shape = curve_to_part(curve).toShape()
-        obj.MaxResidual = rec.max_residual
-        obj.RMSResidual = rec.rms_residual
-        obj.NumberOfDataPoints = len(Q)
-        obj.Residuals = [float(r) for r in rec.residuals]
-        obj.Summary = rec.summary()
-        obj.Warnings = list(rec.warnings)
+        self.write_outputs(obj, dict(
+            MaxResidual=rec.max_residual, RMSResidual=rec.rms_residual,
+            NumberOfDataPoints=len(Q),
+            Residuals=np.asarray(rec.residuals, dtype=float).tolist(),
+            Summary=rec.summary(), Warnings=[str(w) for w in rec.warnings]))
 
     def option_weights(self, obj, value):
         obj.PointWeights = [float(w) for w in value]

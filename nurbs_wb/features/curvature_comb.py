@@ -9,7 +9,6 @@ recompute whenever its source changes.
 from nurbs_wb.errors import InputError, deprecated
 from nurbs_wb.features.base import FeatureProxy, factory
 from nurbs_wb.fc import comb_data
-from nurbs_wb.fc.convert import to_vectors
 from nurbs_wb.fc.links import link_sub
 
 OUTPUTS = ("MaxCurvature", "CombPoints", "CombTips", "CombCounts")
@@ -60,15 +59,21 @@ class CurvatureComb(FeatureProxy):
             return [shape]
         return [src.getSubObject(s) for s in subs]
 
+    DISPLAY_PROPERTIES = ("Scale",)
+
     def build(self, obj):
         return comb_data.shape_comb(self.source_shapes(obj), obj.Density, obj.Scale,
                                     obj.IsoCurves)
 
     def assign(self, obj, comb):
-        obj.MaxCurvature = comb.max_curvature
-        obj.CombPoints = to_vectors(comb.points)
-        obj.CombTips = to_vectors(comb.tips)
-        obj.CombCounts = [int(n) for n in comb.counts]
+        self.write_outputs(obj, dict(
+            MaxCurvature=comb.max_curvature, CombPoints=comb.points, CombTips=comb.tips,
+            CombCounts=[int(n) for n in comb.counts]))
+
+    def show(self, obj, comb):
+        """A new ``Scale`` only moves the tooth tips (no sampling)."""
+        comb.rescale(obj.Scale)
+        self.write_outputs(obj, dict(CombTips=comb.tips))
 
 
 @factory(legacy=("source", "sub_elements", "scale", "density", "iso_curves", "doc"))

@@ -17,6 +17,7 @@ import FreeCAD
 
 _PENDING = {}            # (document name, object name) -> job
 _STATE = {"scheduler": None, "observer": None, "scheduled": False}
+_LISTENERS = []          # called with the object after each job
 
 
 def set_scheduler(scheduler):
@@ -42,6 +43,28 @@ def queue(obj, job):
         scheduler(_run_scheduled, 0)
 
 
+def add_listener(listener):
+    """Call ``listener(obj)`` after every job that ran (a task panel refreshes)."""
+    if listener not in _LISTENERS:
+        _LISTENERS.append(listener)
+
+
+def remove_listener(listener):
+    """Stop calling ``listener``."""
+    if listener in _LISTENERS:
+        _LISTENERS.remove(listener)
+
+
+def _ran(obj):
+    for listener in list(_LISTENERS):
+        listener(obj)
+
+
+def has_pending():
+    """True while jobs are queued."""
+    return bool(_PENDING)
+
+
 def cancel(obj):
     """Drop the job queued for ``obj`` (if any)."""
     _PENDING.pop(_key(obj), None)
@@ -64,6 +87,7 @@ def run_pending(doc=None, obj=None):
         if job is None or target is None:
             continue
         job(target)
+        _ran(target)
         done += 1
     return done
 
@@ -90,6 +114,7 @@ def _run_scheduled():
         if target is not None:
             try:
                 job(target)
+                _ran(target)
             except Exception as exc:    # never let an idle callback raise into Qt
                 FreeCAD.Console.PrintError("%s: %s\n" % (key[1], exc))
     if _PENDING and scheduler is not None and not _STATE["scheduled"]:

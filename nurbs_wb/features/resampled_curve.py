@@ -9,6 +9,8 @@ natural knots) and the maximum positional (4.7) and relative curvature (4.9)
 errors against the source are stored.  Shape = compound of the interpolated
 edge and the points as vertices.
 """
+import numpy as np
+
 from nurbs_wb.core import methods
 from nurbs_wb.errors import InputError
 from nurbs_wb.features.base import FeatureProxy, factory
@@ -25,40 +27,49 @@ METHOD_PROPERTIES = {"Spacing": "spacing", "Parameterisation": "param", "Magnitu
 
 def resample_edge(edge, spacing="cpd", count_mode="fixed", count=8, positional_tol=0.0,
                   curvature_tol=0.0, parameterisation="W1", magnitudes="FO",
-                  extra_per_section=False, max_count=200):
-    """Pure function: ``(ResampleRecord, source)`` for a ``Part.Edge`` (see the module doc)."""
-    from nurbs_wb.core import point_count as pc
-    from nurbs_wb.core.records import BuildWarning
+                  extra_per_section=False, max_count=200, progress=None):
+    """Pure function: ``(ResampleRecord, source)`` for a ``Part.Edge`` (see the module doc).
+
+    ``progress``: a :class:`~nurbs_wb.core.progress.Progress` of the tolerance search."""
     from nurbs_wb.fc.edge_source import edge_source
     if count_mode not in COUNT_MODES:
         raise InputError("unknown count mode %r; valid: %s" % (count_mode, ", ".join(COUNT_MODES)))
     src = edge_source(edge)
+    return resample_source(src, spacing, count_mode, count, positional_tol, curvature_tol,
+                           parameterisation, magnitudes, extra_per_section, max_count,
+                           progress), src
+
+
+def resample_source(src, spacing, count_mode, count, positional_tol, curvature_tol,
+                    parameterisation, magnitudes, extra_per_section, max_count, progress=None):
+    """The ``ResampleRecord`` of :func:`resample_edge` on a curve source (core work only)."""
+    from nurbs_wb.core import point_count as pc
+    from nurbs_wb.core.records import BuildWarning
     if count_mode == "fixed":
         n = int(count)
         if n < 2:
             raise InputError("Count must be at least 2, got %d" % n)
-        res = pc.resample(src, n, spacing=spacing, parameterisation=parameterisation,
-                          magnitudes=magnitudes)[1]
-    elif count_mode == "winding":
+        return pc.resample(src, n, spacing=spacing, parameterisation=parameterisation,
+                           magnitudes=magnitudes)[1]
+    if count_mode == "winding":
         n = pc.winding_rule_count(src, extra_per_section=extra_per_section).n
-        res = pc.resample(src, n, spacing=spacing, parameterisation=parameterisation,
-                          magnitudes=magnitudes)[1]
-    else:
-        ptol = positional_tol if positional_tol and positional_tol > 0 else None
-        ctol = curvature_tol if curvature_tol and curvature_tol > 0 else None
-        if ptol is None and ctol is None:
-            raise InputError("count mode 'tolerance' needs PositionalTolerance > 0 and/or "
-                             "CurvatureTolerance > 0")
-        tc = pc.count_for_tolerance(src, positional_tol=ptol, curvature_tol=ctol,
-                                    spacing=spacing, parameterisation=parameterisation,
-                                    magnitudes=magnitudes, n_max=max_count)
-        res = tc.result
-        if res is None:
-            raise InputError("no point count up to %d could be interpolated" % max_count)
-        if not tc.met:
-            res.warnings.append(BuildWarning("the tolerance is not met with the maximum of "
-                                             "%d points" % max_count))
-    return res, src
+        return pc.resample(src, n, spacing=spacing, parameterisation=parameterisation,
+                           magnitudes=magnitudes)[1]
+    ptol = positional_tol if positional_tol and positional_tol > 0 else None
+    ctol = curvature_tol if curvature_tol and curvature_tol > 0 else None
+    if ptol is None and ctol is None:
+        raise InputError("count mode 'tolerance' needs PositionalTolerance > 0 and/or "
+                         "CurvatureTolerance > 0")
+    tc = pc.count_for_tolerance(src, positional_tol=ptol, curvature_tol=ctol,
+                                spacing=spacing, parameterisation=parameterisation,
+                                magnitudes=magnitudes, n_max=max_count, progress=progress)
+    res = tc.result
+    if res is None:
+        raise InputError("no point count up to %d could be interpolated" % max_count)
+    if not tc.met:
+        res.warnings.append(BuildWarning("the tolerance is not met with the maximum of "
+                                         "%d points" % max_count))
+    return res
 
 
 def build_shape(res):
@@ -130,31 +141,38 @@ class ResampledCurve(FeatureProxy):
     KEYWORDS = KEYWORDS
 
     def compute(self, obj):
-        """``(ResampleRecord, source)`` from the properties (no side effects)."""
-        from nurbs_wb.fc.edge_source import linked_edge
+        """``(ResampleRecord, source)`` from the properties (no side effects); a long
+        resampling shows its progress and can be cancelled (:func:`nurbs_wb.fc.jobs.run_job`;
+        pure core work, in a worker thread if the GUI wants, unless the edge is evaluated
+        through OCC)."""
+        from nurbs_wb.fc.edge_source import edge_source, linked_edge
+        from nurbs_wb.fc.jobs import run_job
         if obj.Source is None:
             raise InputError("the resampled curve has no source: link an edge")
         src_obj, subs = obj.Source
-        edge = linked_edge(src_obj, subs)
-        return resample_edge(edge, obj.Spacing, obj.CountMode, obj.Count,
-                             obj.PositionalTolerance, obj.CurvatureTolerance,
-                             obj.Parameterisation, obj.Magnitudes, obj.ExtraPerSection,
-                             obj.MaxCount)
+        src = edge_source(linked_edge(src_obj, subs))
+        options = (obj.Spacing, obj.CountMode, obj.Count, obj.PositionalTolerance,
+                   obj.CurvatureTolerance, obj.Parameterisation, obj.Magnitudes,
+                   obj.ExtraPerSection, obj.MaxCount)
+        res = run_job(lambda progress: resample_source(src, *options, progress=progress),
+                      "Resampling %s (%s spacing, %s count)" % (obj.Label, obj.Spacing,
+                                                                 obj.CountMode),
+                      threadsafe="generic" not in src.kind)
+        return res, src
 
     build = compute
 
     def assign(self, obj, result):
-        from nurbs_wb.fc.convert import to_vectors
         res, src = result
         obj.Shape = build_shape(res)
-        obj.Points = to_vectors(res.spacing_record.points)
-        obj.PointCount = int(res.n)
-        obj.MaxPositionalError = float(res.max_positional_error)
         cur = res.max_curvature_error
-        obj.MaxCurvatureError = float(cur) if cur is not None else -1.0
-        obj.Condition = float(res.spacing_record.condition)
-        obj.SourceKind = str(getattr(src, "kind", ""))
-        obj.Warnings = [str(w) for w in res.warnings]
+        self.write_outputs(obj, dict(
+            Points=np.asarray(res.spacing_record.points, dtype=float),
+            PointCount=int(res.n), MaxPositionalError=float(res.max_positional_error),
+            MaxCurvatureError=float(cur) if cur is not None else -1.0,
+            Condition=float(res.spacing_record.condition),
+            SourceKind=str(getattr(src, "kind", "")),
+            Warnings=[str(w) for w in res.warnings]))
 
 
 @factory(legacy=("source", "spacing", "count_mode", "count", "tolerance",

@@ -10,6 +10,8 @@ Modules:
 * ``demo_views`` -- screenshots of the demo document for the report (a GUI test module).
 * ``fill_commands`` -- *N-sided fill*.
 * ``fill_taskpanel`` -- task panel of the N-sided fill.
+* ``preview`` -- debounced task-panel previews off the keystroke path.
+* ``progress`` -- progress dialog, status bar and cancel of long jobs; the idle scheduler.
 * ``quality_commands`` -- *Toggle curvature comb* and *Analyse curve*.
 * ``spacing_commands`` -- *Cornu spiral (GCS)* and *Resample curve*.
 * ``spacing_taskpanel`` -- task panel of the resampled curve.

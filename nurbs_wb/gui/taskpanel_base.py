@@ -1,7 +1,8 @@
 """The task panel of one object: live preview, summary text, OK / Cancel as ONE undo step.
 
-Every edit sets a property and recomputes the object (a failed build keeps the last good
-shape); the summary below the controls shows the results or the error.  The transaction is
+Every edit sets a property at once and asks for a preview: the object is recomputed once
+the edits pause (:mod:`nurbs_wb.gui.preview`; a failed build keeps the last good shape);
+the summary below the controls shows the results or the error.  The transaction is
 opened by the command that created the object (``new=True``: Cancel removes it) or by the
 panel itself when an existing object is edited (Cancel restores every property).
 A panel declares its controls as class data (``COMBOS``, ``SPINS``, ``CHECKS``, ``OVERLAY``;
@@ -72,6 +73,8 @@ class ObjectTaskPanel:
             self.doc.openTransaction("Edit %s" % obj.Label)
         self.form = QtGui.QWidget()
         self.form.setWindowTitle(self.title)
+        from nurbs_wb.gui.preview import Preview
+        self.preview = Preview(self)
         _OPEN[:] = [weakref.ref(self)]
         type(self).last_instance = self
 
@@ -165,13 +168,34 @@ class ObjectTaskPanel:
 
     # -- live preview ------------------------------------------------------------------
     def set_property(self, prop, value):
-        """Set one property and recompute (a failed build keeps the last good shape)."""
-        from nurbs_wb.gui.command_base import busy_cursor
+        """Set one property now and preview it once the edits pause (see the module
+        docstring); :meth:`flush_preview` previews at once."""
         if getattr(self.obj, prop) != value:
-            with busy_cursor():
-                setattr(self.obj, prop, value)
-                self.obj.recompute()
-        self.update_info()
+            setattr(self.obj, prop, value)
+            self.preview.request()
+
+    def flush_preview(self):
+        """Run the preview the edits asked for now."""
+        self.preview.flush()
+
+    def sync_widgets(self):
+        """Show the properties' values in the combos, spins and checks (a cancelled
+        recompute sets its inputs back)."""
+        for prop, box in getattr(self, "combos", {}).items():
+            if box.currentText() != str(getattr(self.obj, prop)):
+                box.blockSignals(True)
+                box.setCurrentIndex(box.findText(str(getattr(self.obj, prop))))
+                box.blockSignals(False)
+        for prop, spin in getattr(self, "spins", {}).items():
+            if spin.value() != int(getattr(self.obj, prop)):
+                spin.blockSignals(True)
+                spin.setValue(int(getattr(self.obj, prop)))
+                spin.blockSignals(False)
+        for prop, check in getattr(self, "checks", {}).items():
+            if check.isChecked() != bool(getattr(self.obj, prop)):
+                check.blockSignals(True)
+                check.setChecked(bool(getattr(self.obj, prop)))
+                check.blockSignals(False)
 
     def summary(self):
         """Plain-text report of the last build shown below the controls."""
@@ -197,17 +221,21 @@ class ObjectTaskPanel:
 
     def accept(self):
         from nurbs_wb.gui.command_base import busy_cursor
+        self.preview.close()            # the recompute below builds what is pending
         with busy_cursor():
             self.doc.recompute()
         if not self.obj.isValid():
             self.warn_invalid(self.invalid_message())
             self.update_info()
+            from nurbs_wb.gui.preview import Preview
+            self.preview = Preview(self)     # the panel stays open: previews go on
             return False
         self.doc.commitTransaction()
         self._close()
         return True
 
     def reject(self):
+        self.preview.close()
         self.doc.abortTransaction()
         self.doc.recompute()
         self._close()

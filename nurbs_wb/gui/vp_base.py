@@ -25,6 +25,8 @@ class ViewProviderBase(NoSavedState):
         vobj.Proxy = self
 
     def attach(self, vobj):
+        from nurbs_wb.gui.progress import install
+        install()           # a document opened without the workbench: GUI progress too
         self.Object = vobj.Object
         self.ViewObject = vobj
 

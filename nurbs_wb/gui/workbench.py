@@ -51,6 +51,8 @@ def registered_commands():
 def initialize(workbench):
     """Called from ``NurbsWorkbench.Initialize``: commands, toolbars, menus."""
     import nurbs_wb
+    from nurbs_wb.gui.progress import install
+    install()
     FreeCADGui.addIconPath(nurbs_wb.ICONS_DIR)
     for title, names in load_command_modules():
         if not names:

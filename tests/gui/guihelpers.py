@@ -19,9 +19,18 @@ def activate_workbench():
     return FreeCADGui.activeWorkbench()
 
 
-def process_events():
+def process_events(timeout=60.0):
+    """Process the GUI events until no task-panel preview and no check queued after a
+    recompute is left (they run from Qt timers)."""
+    import time
     from PySide import QtGui
+    from nurbs_wb.features import deferred
+    from nurbs_wb.gui import preview
     QtGui.QApplication.processEvents()
+    end = time.monotonic() + timeout
+    while (preview.pending() or deferred.has_pending()) and time.monotonic() < end:
+        time.sleep(0.002)
+        QtGui.QApplication.processEvents()
 
 
 def save_screenshot(name, width=800, height=600):
