@@ -368,9 +368,10 @@ def tolerance_section(args):
 def preview_section(args):
     import nurbs_wb as nw
     from nurbs_wb.gui.curve_taskpanel import summary_text
-    print("\nCurve task-panel preview (headless: set the property, recompute the object, "
-          "refresh the summary):")
-    for n in ([1000] if args.quick else [1000, 100000]):
+    sizes = [1000] if args.quick else [1000, 100000]
+    print("\nCurve task-panel preview, headless (the panel's preview path: set the property, "
+          "recompute the object, refresh the summary):")
+    for n in sizes:
         doc = new_doc("prev%d" % n)
         obj = nw.make_interpolated_curve(points=vectors(spiral(n)), doc=doc)
         finish_crosschecks(doc)
@@ -384,6 +385,31 @@ def preview_section(args):
         t = best(preview, args.repeat, lambda: finish_crosschecks(doc))
         print("  %6d points: %.1f ms per preview" % (n, t * 1e3), flush=True)
         FreeCAD.closeDocument(doc.Name)
+    gui_preview(sizes)
+
+
+def gui_preview(sizes):
+    """The same in FreeCAD's GUI under Xvfb (benchmarks/gui_preview.py), if available."""
+    import shutil
+    import subprocess
+    if not (shutil.which("xvfb-run") and shutil.which("freecad")):
+        print("  GUI preview: not measured (xvfb-run or freecad missing)")
+        return
+    home = tempfile.mkdtemp(prefix="nurbswb-bench-gui-")
+    os.makedirs(os.path.join(home, "Mod"))
+    os.symlink(ROOT, os.path.join(home, "Mod", "NurbsWB"))
+    env = dict(os.environ, FREECAD_USER_HOME=home, QTWEBENGINE_DISABLE_SANDBOX="1",
+               NURBS_WB_PREVIEW_SIZES=",".join(str(n) for n in sizes))
+    try:
+        out = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24", "freecad",
+                              os.path.join(ROOT, "benchmarks", "gui_preview.py")],
+                             env=env, capture_output=True, text=True, timeout=900).stdout
+    except subprocess.TimeoutExpired:
+        out = ""
+    lines = [ln for ln in out.splitlines() if ln.startswith("PREVIEW")]
+    print("Curve task-panel preview in the GUI (xvfb-run freecad benchmarks/gui_preview.py):")
+    for ln in lines or ["PREVIEW: no result"]:
+        print("  " + ln[len("PREVIEW "):])
 
 
 def save_open_section(args):

@@ -200,20 +200,20 @@ def surface_evaluator(surface):
     Ku, Kv = np.asarray(surface.knots_u, float), np.asarray(surface.knots_v, float)
     P = np.asarray(surface.poles, float)
 
+    flat, nv = P.reshape(-1, 3), P.shape[1]
+
     def f(u, v):
         u, v = np.clip(np.ravel(u), u0, u1), np.clip(np.ravel(v), v0, v1)
         fu, Nu, dNu = basis_values_and_slopes(p, Ku, u)
         fv, Nv, dNv = basis_values_and_slopes(q, Kv, v)
+        base = fu * nv + fv
         S, Su, Sv = (np.zeros((u.size, 3)) for _ in range(3))
         for i in range(p + 1):
-            row, drow = 0.0, 0.0          # sum_j N_j(v) P_ij and sum_j N'_j(v) P_ij
             for j in range(q + 1):
-                Pij = P[fu + i, fv + j]
-                row = row + Nv[j][:, None] * Pij
-                drow = drow + dNv[j][:, None] * Pij
-            S += Nu[i][:, None] * row
-            Su += dNu[i][:, None] * row
-            Sv += Nu[i][:, None] * drow
+                Pij = flat[base + (i * nv + j)]
+                S += (Nu[i] * Nv[j])[:, None] * Pij
+                Su += (dNu[i] * Nv[j])[:, None] * Pij
+                Sv += (Nu[i] * dNv[j])[:, None] * Pij
         return S, Su, Sv
     return f
 
@@ -229,13 +229,18 @@ def project_to_surface(jet, domain, points, u, v):
     r = S - points
     dist = np.einsum("ij,ij->i", r, r)
     active = np.ones(u.shape, bool)
+    eps_u, eps_v = 1e-13 * max(u1 - u0, 1e-300), 1e-13 * max(v1 - v0, 1e-300)
     for _ in range(NEWTON_STEPS):
         i = np.nonzero(active)[0]
         if not i.size:
             break
         du, dv = _gauss_newton_step(Su[i], Sv[i], r[i], u[i], v[i], (u0, u1), (v0, v1))
-        active[i[(np.abs(du) <= 1e-15) & (np.abs(dv) <= 1e-15)]] = False
+        tiny = (np.abs(du) <= eps_u) & (np.abs(dv) <= eps_v)     # converged: stop here
+        active[i[tiny]] = False
+        i, du, dv = i[~tiny], du[~tiny], dv[~tiny]
         for _half in range(4):          # backtrack: halve the steps that do not help
+            if not i.size:
+                break
             un, vn = np.clip(u[i] - du, u0, u1), np.clip(v[i] - dv, v0, v1)
             Sn, Sun, Svn = jet(un, vn)
             rn = Sn - points[i]
@@ -245,8 +250,6 @@ def project_to_surface(jet, domain, points, u, v):
             u[k], v[k], r[k], dist[k] = un[ok], vn[ok], rn[ok], dn[ok]
             Su[k], Sv[k] = Sun[ok], Svn[ok]
             i, du, dv = i[~ok], 0.5 * du[~ok], 0.5 * dv[~ok]
-            if not i.size:
-                break
         active[i] = False               # no step brought these closer: converged
     return u, v, np.sqrt(dist)
 
@@ -289,36 +292,37 @@ def project_to_surface_multistart(jet, domain, points, u, v, params):
     return fu[k], fv[k], fd[k]
 
 
-def surface_deviation(S1, params1, S2, params2, *, per_cell=2, max_per_direction=128,
-                      refine=16, zoom_steps=6):
+def surface_deviation(S1, params1, S2, params2, *, per_cell=2, max_per_direction=96,
+                      refine=12, zoom_steps=5):
     """:class:`DeviationMeasureRecord` (``per_span`` empty) of surface ``S1`` against
     ``S2``, two interpolants of the same grid (data parameters ``params1 = (s, t)`` on
     ``S1``, ``params2`` on ``S2``); see the module docstring.  The largest ``refine``
-    samples are measured again with nine starting points each and their maxima sought on
-    ``zoom_steps`` shrinking 3 x 3 grids around them."""
+    samples are measured again with nine starting points each, their maxima sought on
+    ``zoom_steps`` shrinking 3 x 3 grids around them (each point projected from the foot
+    point of the grid's centre and from its mapped parameters; the nearer counts) and the
+    maxima found measured with nine starting points."""
     (s1, t1), (s2, t2) = [tuple(np.asarray(x, float) for x in p) for p in (params1, params2)]
-
     jet1, jet2 = surface_evaluator(S1), surface_evaluator(S2)
+    dom2 = S2.domain
 
-    def distance_at(u, v, robust=False):
+    def robust(u, v):
         P = jet1(u, v)[0]
-        su, sv = np.interp(u, s1, s2), np.interp(v, t1, t2)
-        if robust:
-            return project_to_surface_multistart(jet2, S2.domain, P, su, sv, (s2, t2))[2]
-        return project_to_surface(jet2, S2.domain, P, su, sv)[2]
+        return project_to_surface_multistart(jet2, dom2, P, np.interp(u, s1, s2),
+                                             np.interp(v, t1, t2), (s2, t2))
     us = _cell_samples(s1, per_cell, max_per_direction)
     vs = _cell_samples(t1, per_cell, max_per_direction)
     U, Vv = np.meshgrid(us, vs, indexing="ij")
     U, Vv = U.ravel(), Vv.ravel()
-    d = distance_at(U, Vv)
+    d = project_to_surface(jet2, dom2, jet1(U, Vv)[0], np.interp(U, s1, s2),
+                           np.interp(Vv, t1, t2))[2]
     count = d.size
     k = min(int(refine), d.size)
     if k < 1:
         return DeviationMeasureRecord(float(d.max()), float(d.mean()), count, "projection")
     top = np.argsort(d)[-k:]
-    d[top] = distance_at(U[top], Vv[top], robust=True)
-    best = float(d.max())
-    cu, cv = U[top], Vv[top]
+    fu, fv, d[top] = robust(U[top], Vv[top])
+    count += 9 * k
+    cu, cv, cd = U[top], Vv[top], d[top]
     hu = _local_step(us, cu) if len(us) > 1 else np.zeros(k)
     hv = _local_step(vs, cv) if len(vs) > 1 else np.zeros(k)
     (a0, a1), (b0, b1) = S1.domain
@@ -326,11 +330,26 @@ def surface_deviation(S1, params1, S2, params2, *, per_cell=2, max_per_direction
     for _ in range(int(zoom_steps)):
         gu = np.clip(cu[:, None, None] + hu[:, None, None] * offs[None, :, None], a0, a1)
         gv = np.clip(cv[:, None, None] + hv[:, None, None] * offs[None, None, :], b0, b1)
-        gu, gv = np.broadcast_arrays(gu, gv)
-        dz = distance_at(gu.ravel(), gv.ravel(), robust=True).reshape(k, -1)
+        gu, gv = (np.broadcast_to(x, (k, 3, 3)).reshape(k, 9) for x in (gu, gv))
+        P = jet1(gu.ravel(), gv.ravel())[0]
+        zu, zv, dz = project_to_surface(jet2, dom2, np.vstack([P, P]),    # two starts:
+                                        np.concatenate([np.repeat(fu, 9),  # the centre's foot
+                                                        np.interp(gu.ravel(), s1, s2)]),
+                                        np.concatenate([np.repeat(fv, 9),  # the mapped point
+                                                        np.interp(gv.ravel(), t1, t2)]))
+        nearer = dz[9 * k:] < dz[:9 * k]
+        zu = np.where(nearer, zu[9 * k:], zu[:9 * k])
+        zv = np.where(nearer, zv[9 * k:], zv[:9 * k])
+        dz = np.minimum(dz[:9 * k], dz[9 * k:])
         count += dz.size
+        dz, zu, zv = dz.reshape(k, 9), zu.reshape(k, 9), zv.reshape(k, 9)
         j = np.argmax(dz, axis=1)
-        cu, cv = gu.reshape(k, -1)[np.arange(k), j], gv.reshape(k, -1)[np.arange(k), j]
-        best = max(best, float(dz.max()))
+        rows = np.arange(k)
+        better = dz[rows, j] > cd
+        cu, cv = np.where(better, gu[rows, j], cu), np.where(better, gv[rows, j], cv)
+        fu, fv = np.where(better, zu[rows, j], fu), np.where(better, zv[rows, j], fv)
+        cd = np.where(better, dz[rows, j], cd)
         hu, hv = hu * 0.5, hv * 0.5
+    best = float(max(d.max(), robust(cu, cv)[2].max()))     # the maxima, checked
+    count += 9 * k
     return DeviationMeasureRecord(best, float(d.mean()), count, "projection")

@@ -37,6 +37,7 @@ from nurbs_wb.errors import InputError
 from nurbs_wb.fc.convert import curve_from_part, curve_to_part, to_array
 from nurbs_wb.fc.crosscheck import (CrossCheckRecord, crosscheck_mode,  # noqa: F401
                                     occ_interpolant, without_closing_point)
+from nurbs_wb.fc.jobs import run_job
 
 #: interior samples per span of the deviation measurement (at most MAX_SAMPLES per curve,
 #: at least 3 per span)
@@ -114,9 +115,10 @@ def occ_crosscheck(points, curve, build, samples_per_span=CROSSCHECK_SAMPLES):
         theirs.knots, ours.knots, rtol=0.0, atol=1e-12 * max(1.0, np.ptp(ours.knots)))
     theirs_params = ours_params if same else occ_data_parameters(Q, theirs, build.closed,
                                                                  size)
-    dev = curve_deviation(ours, ours_params, theirs, theirs_params,
-                          samples_per_span=samples_per_span, max_samples=MAX_SAMPLES,
-                          equal_parameters=equal)
+    dev = run_job(lambda progress: curve_deviation(        # numpy only: may run in a thread
+        ours, ours_params, theirs, theirs_params, samples_per_span=samples_per_span,
+        max_samples=MAX_SAMPLES, equal_parameters=equal), "Cross-checking against OCC",
+        threadsafe=True)
     note += "; %s of %d samples" % ("distance at equal parameters" if equal else
                                      "projections", dev.samples)
     return CrossCheckRecord(dev.max, dev.max / size, mode, note, occ,

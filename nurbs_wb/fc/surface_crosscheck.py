@@ -14,6 +14,7 @@ import numpy as np
 from nurbs_wb.core.deviation import surface_deviation
 from nurbs_wb.fc.convert import surface_from_part
 from nurbs_wb.fc.crosscheck import CrossCheckRecord, occ_interpolant  # noqa: F401
+from nurbs_wb.fc.jobs import run_job
 
 #: sample parameters per direction (two per sub-patch until thinned to this many)
 MAX_SAMPLES = 128
@@ -27,7 +28,9 @@ def occ_grid_parameters(grid, occ_surface, size):
     a, b = np.unique(a), np.unique(b)
     if len(a) != R or len(b) != C:
         return None
-    gap = np.linalg.norm(occ_surface.evaluate_grid(a, b) - grid, axis=2)
+    i = np.unique(np.linspace(0, R - 1, min(R, 33)).round().astype(int))   # checked on a
+    j = np.unique(np.linspace(0, C - 1, min(C, 33)).round().astype(int))   # thinned grid
+    gap = np.linalg.norm(occ_surface.evaluate_grid(a[i], b[j]) - grid[np.ix_(i, j)], axis=2)
     return (a, b) if gap.max() <= 1e-9 * size else None
 
 
@@ -49,8 +52,9 @@ def surface_crosscheck(grid, surface, build, max_samples=MAX_SAMPLES):
     if theirs_params is None:    # start from our parameters mapped onto OCC's domain
         (u0, u1), (v0, v1) = theirs.domain
         theirs_params = (u0 + (u1 - u0) * ours_params[0], v0 + (v1 - v0) * ours_params[1])
-    dev = surface_deviation(surface, ours_params, theirs, theirs_params,
-                            max_per_direction=max_samples)
+    dev = run_job(lambda progress: surface_deviation(       # numpy only: may run in a thread
+        surface, ours_params, theirs, theirs_params, max_per_direction=max_samples),
+        "Cross-checking against OCC", threadsafe=True)
     if not np.isfinite(dev.max):
         return CrossCheckRecord(nan, nan, "occ-failed", "projection onto the OCC surface "
                                 "failed", occ, samples=int(dev.samples))

@@ -19,6 +19,7 @@ rebuilds nothing (a display property of the feature base).
 """
 import time
 
+from nurbs_wb.errors import Cancelled
 from nurbs_wb.features import deferred
 
 WHEN = ("AfterRecompute", "WithRecompute", "OnDemand")
@@ -35,6 +36,7 @@ OUTPUTS = ("CrossCheckState",)
 DEFAULTS = dict(CrossCheck="AfterRecompute")
 ENUMERATIONS = dict(CrossCheck=WHEN)
 PENDING = "pending: computed when FreeCAD is idle again (in a script: nurbs_wb.run_crosschecks())"
+STOPPED = "not computed (stopped by the user): run nurbs_wb.run_crosschecks(obj)"
 ON_DEMAND = "not computed (CrossCheck = OnDemand): run nurbs_wb.run_crosschecks(obj)"
 
 
@@ -82,9 +84,13 @@ class CrossChecked:
                                      CrossCheckState=result.check_state))
 
     def _after(self, obj, result):
-        """The queued job: measure unless the object has been rebuilt since."""
+        """The queued job: measure unless the object has been rebuilt since (stopped by the
+        user: the state says so, the values stay "not measured")."""
         if self._state()["result"] is result and getattr(result, "check", None) is None:
-            self._measure(obj, result, "after the recompute")
+            try:
+                self._measure(obj, result, "after the recompute")
+            except Cancelled:
+                self.write_outputs(obj, dict(CrossCheckState=STOPPED))
 
 
 def run_crosschecks(target=None):

@@ -55,6 +55,8 @@ class DialogPresenter:
             self.dialog.canceled.connect(self._cancel)
             self.dialog.show()
         if self.dialog is not None:
+            if self.dialog.wasCanceled() and not self.stop:
+                self._cancel()
             label = self.title + ("\n" + self.text if self.text else "")
             if self.dialog.labelText() != label:
                 self.dialog.setLabelText(label)
