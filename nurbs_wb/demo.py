@@ -14,9 +14,11 @@ import time
 DEMO_PARTS = (
     "nurbs_wb.demos.foundation",
     "nurbs_wb.demos.curves",
+    "nurbs_wb.demos.joins",
     "nurbs_wb.demos.spacing",
     "nurbs_wb.demos.quality",
     "nurbs_wb.demos.surfaces",
+    "nurbs_wb.demos.curve_surfaces",
     "nurbs_wb.demos.fill",
     "nurbs_wb.demos.teaching",
 )

@@ -138,11 +138,19 @@ def edge_from_link(link):
         if len(shape.Edges) != 1:
             raise InputError("%s has %d edges: pick one edge (EdgeN) as adjacent edge"
                              % (obj.Label, len(shape.Edges)))
-        shape = _container_shape(obj, shape)
+        shape = container_shape(obj, shape)
     if shape.ShapeType != "Edge":
         raise InputError("%s.%s is a %s, not an edge" % (obj.Label, subs[0] if subs else "",
                                                          shape.ShapeType))
     return shape
+
+
+def face_from_link(obj, sub):
+    """Global ``Part.Face`` ``sub`` (``"FaceN"``) of ``obj``."""
+    shape = _sub_shape(obj, sub)
+    if shape.ShapeType != "Face":
+        raise InputError("%s.%s is a %s, not a face" % (obj.Label, sub, shape.ShapeType))
+    return shape.Faces[0]
 
 
 def apply_placement(placement, points):
@@ -235,7 +243,8 @@ def _container(obj, points):
     return apply_placement(pl, points)
 
 
-def _container_shape(obj, shape):
+def container_shape(obj, shape):
+    """``shape`` of ``obj`` moved by the placements of the containers holding ``obj``."""
     pl = _container_placement(obj)
     if pl.isIdentity():
         return shape
@@ -255,7 +264,7 @@ def _sub_shape(obj, sub):
     if shape is None or not isinstance(shape, Part.Shape) or shape.isNull():
         raise InputError("%s has no sub-element %r (the shape changed?): re-select the "
                          "vertices/edges" % (obj.Label, sub))
-    return _container_shape(obj, shape)
+    return container_shape(obj, shape)
 
 
 def _points_from_subelements(obj, subs):
@@ -322,3 +331,14 @@ def _edge_tangent(edge, point, chord, at_start):
     if sign is None:
         sign = 1.0 if float(np.dot(t, chord)) >= 0.0 else -1.0
     return sign * t
+
+
+def sketch_construction_lines(sketch):
+    """``[(a, b)]``: the end points (global) of the construction line segments of a sketch
+    (the tangent handles of docs/methods.md#constraints-edges)."""
+    flags = _sketch_flags(sketch)
+    local = [to_array([geo.StartPoint, geo.EndPoint]) for geo_id, geo in
+             enumerate(sketch.Geometry)
+             if flags[geo_id][0] and not flags[geo_id][1] and isinstance(geo, Part.LineSegment)]
+    pl = sketch.getGlobalPlacement()
+    return [tuple(apply_placement(pl, ab)) for ab in local]
