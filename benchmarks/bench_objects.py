@@ -276,6 +276,83 @@ def comb_case(n):
                 "core build", doc)
 
 
+def _curve_feature(doc, name, pts):
+    c = Part.BSplineCurve()
+    c.interpolate(vectors(pts))
+    obj = doc.addObject("Part::Feature", name)
+    obj.Shape = c.toShape()
+    return obj
+
+
+def _wave(x, y):
+    return 2 * np.sin(.3 * x) * np.cos(.25 * y)
+
+
+def section_case(nsec):
+    import nurbs_wb as nw
+    from nurbs_wb.core.skinning import skin_sections
+    from nurbs_wb.fc.curve_inputs import curves_from_links
+    from nurbs_wb.fc.surface_shapes import surface_face
+    doc = new_doc("sec%d" % nsec)
+    y = np.linspace(0, 10, 40)
+    feats = [_curve_feature(doc, "S%d" % k, np.c_[np.full_like(y, x), y, _wave(x, y)])
+             for k, x in enumerate(np.linspace(0, 10, nsec))]
+    doc.recompute()
+    obj = nw.make_section_surface(feats, doc=doc)
+    doc.recompute()
+    curves = [c for c, _ in curves_from_links(obj.Sections, "section")]
+
+    def change(i):
+        obj.Parameterisation = ("CL", "W1")[i % 2]
+
+    def core():
+        surface_face(skin_sections(curves, parameterisation="CL")[0])
+    return Case("section surface (40-point sections)", "%d sections" % nsec, obj, change,
+                core, "core build", doc)
+
+
+def network_case(n):
+    import nurbs_wb as nw
+    from nurbs_wb.core.network import network_surface
+    from nurbs_wb.fc.curve_inputs import curves_from_links
+    from nurbs_wb.fc.surface_shapes import surface_face
+    doc = new_doc("net%d" % n)
+    xs = np.linspace(0, 10, n)
+    t = np.unique(np.r_[np.linspace(0, 10, 21), xs])
+    u = [_curve_feature(doc, "U%d" % i, np.c_[np.full_like(t, x), t, _wave(x, t)])
+         for i, x in enumerate(xs)]
+    v = [_curve_feature(doc, "V%d" % j, np.c_[t, np.full_like(t, y), _wave(t, y)])
+         for j, y in enumerate(xs)]
+    doc.recompute()
+    obj = nw.make_network_surface(u, v_curves=v, doc=doc)
+    doc.recompute()
+    uc = [c for c, _ in curves_from_links(obj.UCurves, "u-curve")]
+    vc = [c for c, _ in curves_from_links(obj.VCurves, "v-curve")]
+
+    def change(i):
+        obj.Parameterisation = ("CL", "W1")[i % 2]
+
+    def core():
+        surface_face(network_surface(uc, vc, parameterisation="CL")[0])
+    return Case("network surface", "%dx%d curves" % (n, n), obj, change, core, "core build",
+                doc)
+
+
+def blend_case(_n):
+    import nurbs_wb as nw
+    doc = new_doc("blend")
+    a = _curve_feature(doc, "A", [(-30, 4, 0), (-20, 1, 1), (-10, 2, 0), (0, 0, 0)])
+    b = _curve_feature(doc, "B", [(20, 10, 3), (30, 14, 2), (40, 12, 0), (50, 16, 1)])
+    doc.recompute()
+    obj = nw.make_blend_curve([(a, "Edge1"), (b, "Edge1")], doc=doc)
+    doc.recompute()
+
+    def change(i):
+        obj.Degree = (6, 7)[i % 2]
+    return Case("blend curve", "G2/G2", obj, change, lambda: obj.Proxy.build(obj),
+                "own build", doc)
+
+
 def teaching_cases():
     import nurbs_wb as nw
     cases = []
@@ -309,7 +386,8 @@ def object_table(args):
               ("resampled", resampled_case, [100, 1000]),
               ("approximated", approximated_case, [1000, 10000]),
               ("gcs", gcs_case, [0]), ("fill", fill_case, [4, 6]),
-              ("comb", comb_case, [1000, 10000])]
+              ("comb", comb_case, [1000, 10000]), ("section", section_case, [5, 20]),
+              ("network", network_case, [3, 6]), ("blend", blend_case, [0])]
     print("%-38s %12s %12s %12s %8s %-10s %12s" % ("object", "size", "recompute ms",
                                                    "reference ms", "ratio", "reference",
                                                    "x-check ms"))

@@ -6,12 +6,14 @@ by OCC alone (``GeomAPI_ProjectPointOnSurf`` via ``Surface.parameter``; slow on 
 surfaces, ~25 ms a point at 118 x 118 poles), or -- when the core surface is given -- from
 the nearest point of a grid of the core surface, polished by Gauss-Newton steps on OCC's
 own evaluation of the Part surface (``value``, ``getDN``; wrapping round a closed
-direction).  Either way the distance is
-OCC's; the core only supplies the starting point.
+direction) after vectorised Gauss-Newton steps on the core surface
+(:func:`nurbs_wb.core.deviation.project_to_surface`) have brought it close.  Either way the
+distance is OCC's; the core only supplies the starting point.
 """
 import numpy as np
 import Part
 
+from nurbs_wb.core.deviation import project_to_surface, surface_evaluator
 from nurbs_wb.fc.convert import curve_to_part, to_array
 
 #: points per curve for the check
@@ -50,12 +52,14 @@ def distances_to_surface(surface, points, core=None):
     tol = 1e-9 * max(np.ptp(G3.reshape(-1, 3), axis=0).max(), 1e-300)
     closed = (np.abs(G3[0] - G3[-1]).max() <= tol, np.abs(G3[:, 0] - G3[:, -1]).max() <= tol)
     G = G3.reshape(-1, 3)
-    idx = np.argmin(((P[:, None, :] - G[None, :, :]) ** 2).sum(axis=2), axis=1)
+    idx = np.argmin((G * G).sum(axis=1)[None, :] - 2.0 * (P @ G.T), axis=1)   # nearest
+    start_u, start_w = project_to_surface(surface_evaluator(core), core.domain, P,
+                                          us[idx // GRID], vs[idx % GRID])[:2]
 
     def into(x, lo, hi, wrap):
         return lo + np.mod(x - lo, hi - lo) if wrap else min(max(x, lo), hi)
     for k, p in enumerate(P):
-        u, w = us[idx[k] // GRID], vs[idx[k] % GRID]
+        u, w = float(start_u[k]), float(start_w[k])
         for _ in range(ITERATIONS):
             r = np.array(surface.value(u, w)) - p
             su, sv = np.array(surface.getDN(u, w, 1, 0)), np.array(surface.getDN(u, w, 0, 1))
@@ -76,8 +80,12 @@ def curve_deviations(surface, curves, n=SAMPLES, core=None):
     (:func:`distances_to_surface`; ``core``: the core surface, for fast projection)."""
     if isinstance(surface, Part.Shape):
         surface = surface.Faces[0].Surface
-    return np.array([distances_to_surface(surface, edge_samples(c, n), core).max()
-                     for c in curves])
+    samples = [edge_samples(c, n) for c in curves]
+    if not samples:
+        return np.zeros(0)
+    d = distances_to_surface(surface, np.vstack(samples), core)    # one grid for all curves
+    ends = np.cumsum([len(p) for p in samples])[:-1]
+    return np.array([part.max() for part in np.split(d, ends)])
 
 
 def size_of(curves):
