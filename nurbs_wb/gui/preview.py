@@ -72,7 +72,8 @@ class Preview:
                     self.obj.recompute()
             self.panel.sync_widgets()
             self.panel.update_info()
-        except ReferenceError:               # the panel is gone
+        except (ReferenceError, RuntimeError):   # the panel or its widgets are gone
+            self.close()
             return
         finally:
             self.running = False
@@ -97,6 +98,6 @@ class Preview:
         """A check queued by a recompute finished: show its values."""
         try:
             if (obj.Document.Name, obj.Name) == (self.obj.Document.Name, self.obj.Name):
-                self.panel.update_info()
-        except ReferenceError:
+                self.panel.update_summary()      # the text only: the widgets are the user's
+        except (ReferenceError, RuntimeError):
             self.close()

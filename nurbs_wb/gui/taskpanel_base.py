@@ -202,6 +202,11 @@ class ObjectTaskPanel:
         raise NotImplementedError
 
     def update_info(self):
+        """Refresh the panel after a build (subclasses also reload their sections)."""
+        self.update_summary()
+
+    def update_summary(self):
+        """Refresh the summary text only (a check queued by the recompute finished)."""
         self.info.setPlainText(self.summary())
 
     # -- buttons -----------------------------------------------------------------------

@@ -79,6 +79,7 @@ class AnalysisGui(guihelpers.GuiTestCase):
         panel.set_float("RangeMin", panel.range_edits["RangeMin"])
         panel.range_edits["RangeMax"].setText("0.2")
         panel.set_float("RangeMax", panel.range_edits["RangeMax"])
+        guihelpers.process_events()                 # the debounced preview
         self.assertFalse(ana.AutoRange)
         self.assertEqual((ana.UsedMin, ana.UsedMax), (0.0, 0.2))
         self.assertTrue(any(t.string.getValues()[0].startswith("0.2")

@@ -76,12 +76,15 @@ class CurveSurfaceGui(guihelpers.GuiTestCase):
         panel = SectionSurfaceTaskPanel.last_instance
         self.assertIn("Sections to surface (OCC)", panel.info.toPlainText())
         panel.checks["Ruled"].setChecked(True)
+        guihelpers.process_events()                 # the debounced preview
         self.assertTrue(obj.Ruled and obj.isValid() and obj.DegreeUsed == 1)
         panel.checks["Ruled"].setChecked(False)
         panel.checks["Solid"].setChecked(True)
+        guihelpers.process_events()
         self.assertEqual(obj.Shape.ShapeType, "Solid")
         panel.combos["Parameterisation"].setCurrentIndex(
             panel.combos["Parameterisation"].findText("CL"))
+        guihelpers.process_events()
         self.assertEqual(obj.Parameterisation, "CL")
         self.assertLess(obj.SectionRelative, 1e-9)
         self.assertTrue(panel.accept())
