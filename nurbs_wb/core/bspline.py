@@ -53,6 +53,10 @@ def validate_knots(degree, knots, n_poles):
     return knots
 
 
+#: parameters evaluated at once (larger arrays are evaluated block by block)
+EVALUATION_BLOCK = 8192
+
+
 def _combine(ders, first, coefficients, orders=None):
     """``sum_j ders[k, j] * coefficients[first + j]``: ``(N, K, D)`` from basis derivatives
     ``(K, p+1, N)`` (:func:`~nurbs_wb.core.basis.basis_derivatives_by_order`) and ``(n, D)``
@@ -131,6 +135,9 @@ class BSplineCurve:
         Rational curves use the quotient rule (Piegl & Tiller A4.2).
         """
         u = self._in_domain(np.atleast_1d(np.asarray(u, dtype=float)))
+        if u.size > EVALUATION_BLOCK:       # in cache-sized blocks: the same values, faster
+            return np.concatenate([self.derivatives(u[i:i + EVALUATION_BLOCK], order, orders)
+                                   for i in range(0, u.size, EVALUATION_BLOCK)])
         p = self.degree
         span = find_span(p, self.knots, u)
         first, ders = basis_derivatives_by_order(p, self.knots, u, order, span=span)

@@ -300,10 +300,9 @@ def test_cancelled_creation_leaves_no_object(doc, presenter):
         make_resampled_curve(edge, doc=doc, spacing="distance", count_mode="tolerance",
                              tolerance=0.01)
     presenter(cancel_after=0)
+    X, Y = np.meshgrid(np.arange(6.0), np.arange(5.0), indexing="ij")
     with pytest.raises(Cancelled):
-        make_interpolated_surface(grid=np.dstack(np.meshgrid(np.arange(6.0), np.arange(5.0),
-                                                             indexing="ij") + [np.zeros((6, 5))]),
-                                  doc=doc)
+        make_interpolated_surface(grid=np.dstack([X, Y, np.zeros((6, 5))]), doc=doc)
     assert sorted(o.Name for o in doc.Objects) == before
     assert not jobs.busy()
 
