@@ -134,6 +134,12 @@ def show(switch, visible):
     switch.whichChild = 0 if visible else -1
 
 
+#: objects with more data points than this start with their point and pole overlays hidden
+#: (thousands of markers make every redraw of the 3D view slow; the view properties turn
+#: them on)
+OVERLAY_LIMIT = 5000
+
+
 class PolesAndPointsViewProvider(EditableViewProvider):
     """Editable view provider that overlays the poles (as polylines) and the data points.
 
@@ -141,7 +147,9 @@ class PolesAndPointsViewProvider(EditableViewProvider):
     ``SoSwitch`` driven by a boolean view property (``poles_property``,
     ``"ShowDataPoints"``) *and* the object's visibility.  Subclasses give
     ``pole_polylines(obj) -> (xyz, counts)``, the name of the object's point list
-    (``points_property``) and the properties (``view_properties``, ``shown_by_default``).
+    (``points_property``) and the properties (``view_properties``, ``shown_by_default``:
+    on for a new object, except the two overlays of one with more than
+    :data:`OVERLAY_LIMIT` points).
     """
 
     poles_property = "ShowControlPolygon"
@@ -155,8 +163,12 @@ class PolesAndPointsViewProvider(EditableViewProvider):
         vobj.Proxy = self
 
     def _add_view_properties(self, vobj):
-        for name in add_properties(vobj, self.view_properties):
-            if name in self.shown_by_default:
+        names = add_properties(vobj, self.view_properties)
+        large = bool(names) and len(getattr(getattr(vobj, "Object", None), self.points_property,
+                                            ())) > OVERLAY_LIMIT
+        for name in names:
+            if name in self.shown_by_default and not (
+                    large and name in (self.poles_property, "ShowDataPoints")):
                 setattr(vobj, name, True)
 
     def pole_polylines(self, obj):

@@ -104,3 +104,17 @@ class ProgressGui(guihelpers.GuiTestCase):
         panel.reject()
         guihelpers.process_events()
         QtCore.QCoreApplication.processEvents()
+
+    def test_large_objects_start_with_their_overlays_hidden(self):
+        import numpy as np
+        import nurbs_wb as nw
+        from nurbs_wb.gui.vp_base import OVERLAY_LIMIT
+        t = np.linspace(0, 6 * np.pi, OVERLAY_LIMIT + 1)
+        big = nw.make_interpolated_curve(points=[V(np.cos(a), np.sin(a), 0.1 * a) for a in t],
+                                         doc=self.doc)
+        small = nw.make_interpolated_curve(points=[V(0, 0, 0), V(1, 2, 0), V(3, 1, 1), V(4, 3, 0)],
+                                           doc=self.doc)
+        guihelpers.process_events()
+        self.assertFalse(big.ViewObject.ShowDataPoints or big.ViewObject.ShowControlPolygon)
+        self.assertTrue(big.ViewObject.ShowHandles)
+        self.assertTrue(small.ViewObject.ShowDataPoints and small.ViewObject.ShowControlPolygon)
