@@ -1,6 +1,6 @@
 """Surface interpolation time: ours vs ``Part.BSplineSurface.interpolate`` (same process).
 
-Grids of n x n points on a smooth doubly curved surface, n = 20 .. 500.  Timed (best of
+Grids of n x n points on a smooth doubly curved surface, n = 20 .. 1000.  Timed (best of
 ``--repeat`` runs, wall clock):
 
 * ``ours unc CL``: ``interpolate_surface(grid, parameterisation="CL", constrained=False)``
@@ -52,7 +52,7 @@ def best(func, repeat):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--sizes", type=int, nargs="+", default=[20, 50, 100, 200, 300, 500])
+    ap.add_argument("--sizes", type=int, nargs="+", default=[20, 50, 100, 200, 300, 500, 1000])
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--no-default", action="store_true", help="skip the W1+FO timing")
     args = ap.parse_args(argv)
