@@ -5,7 +5,8 @@ Installed by :func:`install` (the workbench's set-up and every view provider cal
 :func:`nurbs_wb.fc.jobs.run_job` in the status bar and, once it has taken
 :data:`nurbs_wb.fc.jobs.LONG` seconds, in an application-modal progress dialog with
 *Cancel*.  Pure core work (``threadsafe=True``) runs in a worker thread while the main
-thread keeps the GUI alive (an event loop polled every :data:`POLL_MS`); other work runs on
+thread keeps the GUI alive (after :data:`QUICK_S`, an event loop polled every
+:data:`POLL_MS`); other work runs on
 the main thread and its progress reports process the events.  :func:`schedule` runs a
 callback when FreeCAD is idle (zero-delay Qt timer): the checks done after a recompute
 (:mod:`nurbs_wb.features.deferred`).
@@ -18,6 +19,9 @@ from nurbs_wb.features import deferred
 
 #: milliseconds between two looks at a worker thread
 POLL_MS = 40
+#: seconds a worker thread is waited for before the event loop runs (short jobs finish
+#: without the loop's polling delay)
+QUICK_S = 0.05
 
 
 def _main_window():
@@ -70,7 +74,6 @@ class DialogPresenter:
     def run(self, work, progress, threadsafe):
         if not threadsafe:
             return work(progress)
-        from PySide import QtCore
         out = {}
 
         def target():
@@ -80,6 +83,17 @@ class DialogPresenter:
                 out["error"] = exc
         worker = threading.Thread(target=target, name="nurbs_wb job", daemon=True)
         worker.start()
+        worker.join(QUICK_S)            # a short job ends here, without an event loop
+        if worker.is_alive():
+            self._wait(worker)
+        worker.join()
+        if "error" in out:
+            raise out["error"]
+        return out["result"]
+
+    def _wait(self, worker):
+        """Keep the GUI alive (progress, Cancel) until ``worker`` has finished."""
+        from PySide import QtCore
         loop = QtCore.QEventLoop()
         timer = QtCore.QTimer()
         timer.setInterval(POLL_MS)
@@ -94,10 +108,6 @@ class DialogPresenter:
         if worker.is_alive():
             loop.exec_()
         timer.stop()
-        worker.join()
-        if "error" in out:
-            raise out["error"]
-        return out["result"]
 
     def end(self, ok):
         if self.dialog is not None:
