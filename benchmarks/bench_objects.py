@@ -2,8 +2,8 @@
 object of the workbench, against the plain job it stands for (same process, best of
 ``--repeat``, wall clock).
 
-Run: ``/usr/bin/python3 benchmarks/bench_objects.py [--quick] [--repeat 3] [--only KIND ...]``
-(``./run.sh bench`` runs it with the other benchmarks).
+Run: ``/usr/bin/python3 benchmarks/bench_objects.py [--quick] [--repeat 3] [--clock wall|cpu]
+[--only KIND ...]`` (``./run.sh bench`` runs it with the other benchmarks).
 
 Sections:
 
@@ -47,6 +47,8 @@ import Points  # noqa: E402
 V = FreeCAD.Vector
 #: stop repeating a measurement once one run took this long (seconds)
 SLOW = 3.0
+#: the clock (``--clock cpu``: this process's CPU time, for a loaded machine)
+CLOCK = {"now": time.perf_counter}
 
 
 def best(fn, repeat, between=None):
@@ -54,9 +56,9 @@ def best(fn, repeat, between=None):
     ``between()`` runs untimed after each run."""
     times = []
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0 = CLOCK["now"]()
         fn()
-        times.append(time.perf_counter() - t0)
+        times.append(CLOCK["now"]() - t0)
         if between is not None:
             between()
         if times[-1] > SLOW:
@@ -86,9 +88,9 @@ def finish_crosschecks(doc):
         from nurbs_wb.features.deferred import run_pending
     except ImportError:
         return 0.0
-    t0 = time.perf_counter()
+    t0 = CLOCK["now"]()
     run_pending(doc)
-    return time.perf_counter() - t0
+    return CLOCK["now"]() - t0
 
 
 class Case:
@@ -519,10 +521,14 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="small sizes only")
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--clock", choices=("wall", "cpu"), default="wall",
+                    help="wall clock (default) or this process's CPU time (a loaded machine)")
     ap.add_argument("--only", nargs="*", default=None,
-                    help="curve surface resampled approximated gcs fill comb teaching "
-                         "tolerance preview save")
+                    help="curve surface resampled approximated gcs fill comb section network "
+                         "blend teaching tolerance preview save")
     args = ap.parse_args(argv)
+    if args.clock == "cpu":
+        CLOCK["now"] = time.process_time
     sections = [("objects", object_table), ("tolerance", tolerance_section),
                 ("preview", preview_section), ("save", save_open_section)]
     for key, fn in sections:
