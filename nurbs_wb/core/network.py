@@ -68,7 +68,10 @@ class NetworkSurfaceRecord:
     speed_jump: float                   # largest ratio of parameter speeds across a crossing
     gaps: np.ndarray                    # (m, n) distances between the crossing curves
     tolerance: float
-    face_angles: np.ndarray = None      # v-curves' angle to the start/end face planes (-1: none)
+    # per boundary with a face (first/last u-curve, first/last v-curve; -1: no face), deg:
+    face_angles: np.ndarray = None      # the curves' own angle to its planes (the floor)
+    field_angles: np.ndarray = None     # the surface's largest normal angle to them (fitted)
+    twist_mismatch: float = 0.0         # largest difference of two faces' corner twists
     u_curves: list = field(default_factory=list)   # the sorted curves on the common
     v_curves: list = field(default_factory=list)   # parameters (before compatibility)
     warnings: List[BuildWarning] = field(default_factory=list)
@@ -267,63 +270,25 @@ def _reparameterised(curves, own, common, closed, method):
     return out, flags, jump
 
 
-# -- cross derivatives along the first / last u-curve ---------------------------------------
-def _boundary_fields(U_k, V_k, uj, closed_u, tangent_funcs, warnings):
-    """Cross derivatives ``S_v`` along the first and last u-curve -> ``(poles (2, nu, 3),
-    values at the crossings (2, n, 3), angles (2,) deg)``.
-
-    Each field is a spline of the u-curves' space: at the crossing ``u_j`` it is the
-    v-curve's own derivative ``D_j'`` there (so that ``P_u`` and ``T`` cancel and the
-    Boolean sum keeps it); at the other Greville abscissae it is the linear interpolation of
-    those derivatives, projected onto the neighbouring face's tangent plane when one is
-    given (``tangent_funcs``: ``f(points, tangents) -> in-plane directions``, None for no
-    face).  The values at the sites become poles by collocation.  ``angles``: how far the
-    v-curves leave the faces' tangent planes at the crossings (0 where no face).
-    """
-    from nurbs_wb.core.banded import BandedSystem
-    from nurbs_wb.core.basis import collocation_rows
-    c0 = U_k[0]
-    p, K = c0.degree, c0.knots
-    g = cp.greville(p, K)
-    at = np.array([int(np.argmin(np.abs(g - u))) for u in uj[:len(V_k)]])
-    if len(set(at.tolist())) < len(at):
-        raise InputError("two crossings share one site of the u-curves' space; use fewer "
-                         "v-curves or the linear reparameterisation")
-    g = g.copy()
-    g[at] = uj[:len(V_k)]
-    if np.any(np.diff(g) <= 0):
-        raise InputError("the crossings do not fit the u-curves' knots (sites out of order)")
-    first, coeffs = collocation_rows(p, K, g)
-    system = BandedSystem(first, coeffs, "cross-derivative system")
-    fields, crossing, angles = [], [], []
-    for end, (curve, func) in enumerate(((U_k[0], tangent_funcs[0]),
-                                         (U_k[-1], tangent_funcs[1]))):
-        D = np.array([c.derivative(float(end)) for c in V_k])               # (n, 3)
-        knots_u = np.asarray(uj, float)
-        Dl = np.vstack([D, D[:1]]) if closed_u else D
-        values = np.stack([np.interp(g, knots_u[:len(Dl)], Dl[:, k]) for k in range(3)], 1)
-        worst = 0.0
-        if func is not None:
-            d = curve.derivatives(g, 1)
-            plane = np.asarray(func(d[:, 0], d[:, 1]), float)
-            normal = _unit(np.cross(d[:, 1], plane))
-            values -= np.einsum("ij,ij->i", values, normal)[:, None] * normal
-            nj = normal[at]
-            off = np.abs(np.einsum("ij,ij->i", D, nj))
-            along = np.linalg.norm(D - off[:, None] * nj, axis=1)
-            ang = np.degrees(np.arctan2(off, along))
-            worst = float(ang.max())
-            if worst > 1e-6:
-                j = int(np.argmax(ang))
-                warnings.append(BuildWarning(
-                    "leaves the %s face at %.3g deg from its tangent plane: the surface "
-                    "follows the curve there" % ("start" if end == 0 else "end", ang[j]),
-                    "v-curve %d" % j))
-        values[at] = D
-        fields.append(system.solve(values))
-        crossing.append(D)
-        angles.append(worst)
-    return np.array(fields), np.array(crossing), np.array(angles)
+# -- boundary faces ------------------------------------------------------------------------
+def _boundary_keys(faces, u_order, v_order, un, vn):
+    """``[[f along the first, last u-curve], [f along the first, last v-curve]]`` from the
+    ``boundary_tangents`` keys (``k`` or ``("u", k)``: u-curve ``k``, ``("v", k)``:
+    v-curve ``k``, input order)."""
+    out = [[None, None], [None, None]]
+    for key, func in faces.items():
+        kind, k = ("u", key) if not isinstance(key, tuple) else key
+        if kind not in ("u", "v"):
+            raise InputError("a boundary face key must be a u-curve index or ('u' | 'v', "
+                             "index), got %r" % (key,))
+        order, names = (u_order, un) if kind == "u" else (v_order, vn)
+        ends = {int(order[0]): 0, int(order[-1]): 1}
+        if k not in ends:
+            raise InputError("a neighbouring face is given along %s, which is not a boundary "
+                             "of the network (the first or last %s-curve across: %s, %s)"
+                             % (names[k], kind, names[order[0]], names[order[-1]]))
+        out[0 if kind == "u" else 1][ends[k]] = func
+    return out
 
 
 # -- 5. the Boolean sum --------------------------------------------------------------------
@@ -380,11 +345,12 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
     ``knots``, ``degree``: of the interpolation across the curves (unconstrained; the
     degree is lowered to the number of curves less one).  ``tolerance``: largest gap
     between crossing curves (default :data:`TOLERANCE` of the network's size).
-    ``boundary_tangents``: ``{u-curve index (input order): f(points, tangents) ->
-    directions}`` in the tangent plane of a neighbouring face along that u-curve, which must
-    be the first or the last one across v (:func:`_boundary_fields`); the surface then has,
-    along it, the cross derivatives the v-curves give at the crossings, projected onto the
-    plane in between.
+    ``boundary_tangents``: ``{key: f(points, tangents) -> directions}`` in the tangent
+    plane of a neighbouring face along a boundary curve: ``key`` is a u-curve index (input
+    order) or ``("u", k)`` / ``("v", k)``, the first or last curve of its direction; the
+    surface then takes along it a cross derivative fitted in the face's tangent planes
+    through the other direction's derivatives at the crossings
+    (:mod:`nurbs_wb.core.network_fields`, docs/methods.md#decision-network-faces).
     ``names``: ``(u names, v names)`` for the messages.
     """
     from nurbs_wb.core import knots as _knots
@@ -460,50 +426,73 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
     prog.update(0.7, "making the curves compatible")
     U_k = cp.make_compatible(U_r, max_poles=MAX_SURFACE_POLES)
     V_k = cp.make_compatible(V_r, max_poles=MAX_SURFACE_POLES)
-    pu_c, Ku = U_k[0].degree, U_k[0].knots
-    pv_c, Kv = V_k[0].degree, V_k[0].knots
+    pu_c, pv_c = U_k[0].degree, V_k[0].degree
     warnings = []
     du = min(int(degree), n - 1)
     dv = min(int(degree), m - 1)
-    faces = dict(boundary_tangents or {})
-    if faces:
-        if closed_v:
-            raise InputError("start/end faces need open v-curves (the u-curves at both ends "
-                             "are the boundaries they meet)")
+    faces_u, faces_v = _boundary_keys(dict(boundary_tangents or {}), u_order, v_order, un, vn)
+    cons_v = any(f is not None for f in faces_u)      # derivative data across v
+    cons_u = any(f is not None for f in faces_v)      # and across u
+    for cons, closed_, k, what, other in ((cons_v, closed_v, m, "u", "v"),
+                                          (cons_u, closed_u, n, "v", "u")):
+        if cons and closed_:
+            raise InputError("boundary faces along the %s-curves need open %s-curves (the "
+                             "first and last %s-curves are the boundaries they meet)"
+                             % (what, other, what))
+    if cons_v:
         dv = min(int(degree), m + 1)
-        if dv < 2:
-            raise InputError("start/end faces need a degree of at least 2 across the u-curves")
+    if cons_u:
+        du = min(int(degree), n + 1)
+    if min(du if cons_u else 2, dv if cons_v else 2) < 2:
+        raise InputError("boundary faces need a degree of at least 2 across the curves")
     for d, k, what in ((du, n, "v-curves"), (dv, m, "u-curves")):
         if d < int(degree):
             warnings.append(BuildWarning("the degree across them is %d instead of %d"
                                          % (d, int(degree)), "%d %s" % (k, what)))
     prog.update(0.8, "building the Boolean sum")
-    fields = crossing = None
-    angles = np.full(2, -1.0)
-    if faces:
-        ends = {int(u_order[0]): 0, int(u_order[-1]): 1}
-        funcs = [None, None]
-        for k, func in faces.items():
-            if k not in ends:
-                raise InputError("a neighbouring face is given along %s, which is not a "
-                                 "boundary of the network (the first or last u-curve across "
-                                 "v: %s, %s)" % (un[k], un[u_order[0]], un[u_order[-1]]))
-            funcs[ends[k]] = func
-        fields, crossing, angles = _boundary_fields(U_k, V_k, uj, closed_u, funcs, warnings)
-        angles = np.where([f is None for f in funcs], -1.0, angles)
-    # P_v: the u-curves interpolated across v  (poles [v, u] -> [u, v])
-    Pu_rows = np.array([c.poles for c in U_k])                          # (m, nu, 3)
+    nf = None
+    if cons_u or cons_v:
+        from nurbs_wb.core.network_fields import network_fields
+        nf = network_fields(U_k, V_k, uj, vi, (closed_u, closed_v), faces_u, faces_v,
+                            (du, dv), knots, [un[u_order[0]], un[u_order[-1]],
+                                              vn[v_order[0]], vn[v_order[-1]]])
+        warnings.extend(BuildWarning(text, where) for text, where in nf.warnings)
+        bnames = [un[u_order[0]], un[u_order[-1]], vn[v_order[0]], vn[v_order[-1]]]
+        for k in range(4):
+            if nf.floors[k] > np.radians(1e-6):
+                warnings.append(BuildWarning(
+                    "the curve or those crossing it leave the face at up to %.3g deg from its "
+                    "tangent plane: the surface follows the curves there"
+                    % np.degrees(nf.floors[k]), bnames[k]))
+    # P_v: the u-curves interpolated across v (poles [v, u] -> [u, v]), with the fields
+    # along the first/last u-curve as derivative rows
+    rows_u = U_k if not cons_v else cp.make_compatible(U_k + nf.along_u,
+                                                        max_poles=MAX_SURFACE_POLES)
+    Pu_rows = np.array([c.poles for c in rows_u[:m]])                   # (m, nu, 3)
+    fields = np.array([c.poles for c in rows_u[m:]]) if cons_v else None
     dv_, Vs, X = interpolate_across(Pu_rows, vi, dv, knots, closed_v, end_derivatives=fields)
-    Pv_part = (1.0, pu_c, dv_, Ku, Vs, np.swapaxes(X, 0, 1))
-    # P_u: the v-curves interpolated across u (poles [u, v])
-    Pv_rows = np.array([c.poles for c in V_k])                          # (n, nv, 3)
-    du_, Us, Y = interpolate_across(Pv_rows, uj, du, knots, closed_u)
-    Pu_part = (1.0, du_, pv_c, Us, Kv, Y)
-    # T: the crossing points, tensor product of the same two operators
-    _, _, Z1 = interpolate_across(np.swapaxes(Q, 0, 1), uj, du, knots, closed_u)  # (nup, m, 3)
+    Pv_part = (1.0, rows_u[0].degree, dv_, rows_u[0].knots, Vs, np.swapaxes(X, 0, 1))
+    # P_u: the v-curves interpolated across u (poles [u, v]), likewise
+    rows_v = V_k if not cons_u else cp.make_compatible(V_k + nf.along_v,
+                                                        max_poles=MAX_SURFACE_POLES)
+    Pv_rows = np.array([c.poles for c in rows_v[:n]])                   # (n, nv, 3)
+    fields = np.array([c.poles for c in rows_v[n:]]) if cons_u else None
+    du_, Us, Y = interpolate_across(Pv_rows, uj, du, knots, closed_u, end_derivatives=fields)
+    Pu_part = (1.0, du_, rows_v[0].degree, Us, rows_v[0].knots, Y)
+    # T: the crossing points (with the curves' end derivatives and the corner twists where
+    # derivative data are taken), tensor product of the same two operators
+    Cd = Dd = tw = None
+    if cons_u:
+        Cd = np.array([[c.derivative(float(a)) for c in U_k] for a in (0, 1)])   # (2, m, 3)
+    if cons_v:
+        Dd = np.array([[c.derivative(float(b)) for b in (0, 1)] for c in V_k])   # (n, 2, 3)
+    if cons_u and cons_v:
+        tw = np.array(nf.twists, dtype=float)                           # [a][b] (2, 2, 3)
+    _, _, Z1 = interpolate_across(np.swapaxes(Q, 0, 1), uj, du, knots, closed_u,
+                                  end_derivatives=Cd)                   # (nup, m, 3)
     Zd = None
-    if crossing is not None:       # the derivative data of T: the fields at the crossings
-        Zd = interpolate_across(np.swapaxes(crossing, 0, 1), uj, du, knots, closed_u)[2]
+    if cons_v:
+        Zd = interpolate_across(Dd, uj, du, knots, closed_u, end_derivatives=tw)[2]
         Zd = np.swapaxes(Zd, 0, 1)                                       # (2, nup, 3)
     _, _, Z2 = interpolate_across(np.swapaxes(Z1, 0, 1), vi, dv, knots, closed_v,
                                   end_derivatives=Zd)                    # (nvp, nup, 3)
@@ -529,7 +518,12 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
         n_poles=surface.n_poles, closed=(closed_u, closed_v), u_order=list(map(int, u_order)),
         v_order=list(map(int, v_order)), u_reversed=u_flips, v_reversed=v_flips,
         u_reparameterised=u_rep, v_reparameterised=v_rep, speed_jump=max(jump_u, jump_v),
-        gaps=gaps, tolerance=tol, face_angles=angles, u_curves=U_r, v_curves=V_r,
+        gaps=gaps, tolerance=tol,
+        face_angles=np.full(4, -1.0) if nf is None else np.where(
+            nf.floors < 0, -1.0, np.degrees(nf.floors)),
+        field_angles=np.full(4, -1.0) if nf is None else np.where(
+            nf.angles < 0, -1.0, np.degrees(nf.angles)),
+        twist_mismatch=0.0 if nf is None else nf.twist_mismatch, u_curves=U_r, v_curves=V_r,
         warnings=warnings)
 
 

@@ -192,3 +192,70 @@ def test_a_surface_too_large_to_hold_is_refused_before_it_is_built(monkeypatch):
     monkeypatch.setattr(network, "MAX_SURFACE_POLES", 10000)
     with pytest.raises(InputError, match=r"would have \d+ x \d+ poles, more than the limit"):
         network_surface(*grid_network(f, [0, 3, 6, 10], [0, 4, 7, 10]))
+
+
+def _boundary_angles(S, normals, samples=201):
+    """Largest normal angle (deg, atan2) of ``S`` to ``normals(points)`` along v = 0, v = 1,
+    u = 0, u = 1 (the first/last u-curve, the first/last v-curve)."""
+    w, c = np.linspace(0, 1, samples), np.ones(samples)
+    out = []
+    for uu, vv in ((w, 0 * c), (w, c), (0 * c, w), (c, w)):
+        d = S.derivatives(uu, vv, 1)
+        n = np.cross(d[:, 1, 0], d[:, 0, 1])
+        n /= np.linalg.norm(n, axis=1)[:, None]
+        m = normals(d[:, 0, 0])
+        out.append(np.degrees(np.arctan2(np.linalg.norm(np.cross(n, m), axis=1),
+                                         np.abs(np.einsum("ij,ij->i", n, m)))).max())
+    return np.array(out)
+
+
+def _sheet_plane(twist=0.0):
+    from nurbs_wb.studies.surface_cases import sheet_normals
+    return lambda points, tangents: np.cross(sheet_normals(points, twist), tangents)
+
+
+def test_faces_along_both_directions_are_met_everywhere_along_the_boundaries():
+    # a bumped patch inside a polynomial sheet: the sheet is the neighbour on all four sides
+    from nurbs_wb.studies.surface_cases import sheet_network, sheet_normals
+    u, v = sheet_network()
+    plane = _sheet_plane()
+    free, _ = network_surface(u, v)
+    assert _boundary_angles(free, sheet_normals).min() > 0.1
+    both = {0: plane, 3: plane, ("v", 0): plane, ("v", 3): plane}
+    for faces, sides in (({0: plane, ("u", 3): plane}, [0, 1]), (both, [0, 1, 2, 3]),
+                         ({0: plane, ("v", 0): plane}, [0, 2])):
+        S, rec = network_surface(u, v, boundary_tangents=faces)
+        assert _rel(S, rec) < 1e-12
+        got = _boundary_angles(S, sheet_normals)[sides]
+        assert got.max() < 1e-8, (faces.keys(), got)            # between the crossings too
+        assert np.all(rec.field_angles[sides] < 1e-8)
+        assert np.all(np.delete(rec.field_angles, sides) == -1)
+        assert rec.twist_mismatch < 1e-6
+        assert not any("twist" in str(w) or "tangent planes" in str(w) for w in rec.warnings)
+
+
+def test_faces_with_different_corner_twists_are_met_with_a_warning():
+    # the faces along the v-curves have the sheet's planes at the corners, not its twist
+    from nurbs_wb.studies.surface_cases import sheet_network, sheet_normals
+    u, v = sheet_network(twist=0.02)
+    a, b = _sheet_plane(), _sheet_plane(0.02)
+    S, rec = network_surface(u, v, boundary_tangents={0: a, 3: a, ("v", 0): b, ("v", 3): b})
+    assert _rel(S, rec) < 1e-12
+    assert rec.twist_mismatch > 0.1
+    assert any("different twists" in str(w) for w in rec.warnings), rec.warnings
+    got = np.r_[_boundary_angles(S, sheet_normals)[:2],
+                _boundary_angles(S, lambda p: sheet_normals(p, 0.02))[2:]]
+    assert got.max() < 1e-3 and np.all(got <= rec.field_angles + 1e-9), (got, rec.field_angles)
+
+
+def test_boundary_faces_only_on_boundaries_and_open_directions():
+    from nurbs_wb.studies.surface_cases import sheet_network
+    u, v = sheet_network()
+    plane = _sheet_plane()
+    with pytest.raises(InputError, match="v-curve 1, which is not a boundary"):
+        network_surface(u, v, boundary_tangents={("v", 1): plane})
+    with pytest.raises(InputError, match="u-curve index or"):
+        network_surface(u, v, boundary_tangents={("w", 0): plane})
+    wu, wv = wing_network()                     # closed profiles (u-curves), open guides
+    with pytest.raises(InputError, match="need open u-curves"):
+        network_surface(wu, wv, boundary_tangents={("v", 0): plane})
