@@ -326,7 +326,8 @@ def _check_same(a, b, what):
     ua = u if b.domain == a.domain else np.interp(u, a.domain, b.domain)
     d = np.abs(a.evaluate(u) - b.evaluate(ua)).max()
     size = max(np.ptp(a.poles, axis=0).max(), 1e-300)
-    if d > 1e-11 * size:
+    # plus the round-off of the coordinates themselves (a constant curve has no extent)
+    if d > 1e-11 * size + 64 * np.finfo(float).eps * np.abs(a.poles).max():
         raise SingularSystemError("%s changed the curve by %.3g (size %.3g); the curve is "
                                   "too ill-conditioned for an exact re-representation"
                                   % (what, d, size))

@@ -46,37 +46,28 @@ def boundary_planes(curve, directions, label=""):
     return TangentPlanes(normals, label)
 
 
-def _components(curve, planes, sites, values):
-    t, b, n, kap = _frame(curve, planes, sites)
-    dot = lambda a: np.einsum("ij,ij->i", values, a)            # noqa: E731
-    return dot(t), dot(b), dot(n), kap
-
-
 def _target(curve, planes, sites, values, ends, periodic):
-    """Smooth field ``lam t + mu b + nu n`` in the frame of the planes through ``values``
-    at ``sites`` (cubic splines of the components; end slopes from ``ends`` as in
-    :func:`~nurbs_wb.core.fill_sides.tangent_field_target`; ``nu`` is 0 where the data
-    lie in the planes) -> ``(G(w), normal angle of G(w))``."""
-    lam, mu, nu, kap = _components(curve, planes, sites, values)
+    """Smooth field in the planes through ``values`` at ``sites``: the cubic spline of the
+    values (end derivatives ``ends`` where given, periodic with ``periodic``) with its
+    normal component replaced by the cubic spline of the values' own normal components
+    (0 where the data lie in the planes) -> ``G(w) -> (field, normal angle of the field)``."""
+    values = np.array(values, dtype=float)
+    nu = np.einsum("ij,ij->i", values, planes.normals(sites))
+    free = "not-a-knot" if len(sites) > 3 else "natural"
     if periodic:
-        bc = ["periodic"] * 3
-        lam[-1], mu[-1], nu[-1] = lam[0], mu[0], nu[0]
+        values[-1], nu[-1] = values[0], nu[0]
+        bc = off_bc = "periodic"
     else:
-        bc = [[("not-a-knot" if len(sites) > 3 else "natural")] * 2 for _ in range(3)]
-        tt, bb, _, _ = _frame(curve, planes, sites[[0, -1]])
-        for e, (k, z) in enumerate(zip((0, -1), ends)):
-            if z is not None:
-                z = np.asarray(z, dtype=float)
-                bc[0][e] = (1, float(z @ tt[e] + mu[k] * kap[k]))
-                bc[1][e] = (1, float(z @ bb[e] - lam[k] * kap[k]))
-        bc = [tuple(x) for x in bc]
-    splines = [CubicSpline(sites, y, bc_type=c) for y, c in zip((lam, mu, nu), bc)]
+        bc = tuple(free if z is None else (1, np.asarray(z, dtype=float)) for z in ends)
+        off_bc = (free, free)
+    vec = CubicSpline(sites, values, bc_type=bc, axis=0)
+    off = CubicSpline(sites, nu, bc_type=off_bc)
 
     def G(w):
-        t, b, n, _ = _frame(curve, planes, w)
-        lw, mw, nw = (s(w) for s in splines)
-        return (lw[:, None] * t + mw[:, None] * b + nw[:, None] * n,
-                np.arctan2(np.abs(nw), np.abs(mw)))
+        _, b, n, _ = _frame(curve, planes, w)
+        x, o = vec(w), off(w)
+        g = x - (np.einsum("ij,ij->i", x, n) - o)[:, None] * n
+        return g, np.arctan2(np.abs(o), np.abs(np.einsum("ij,ij->i", g, b)))
     return G
 
 

@@ -2,11 +2,10 @@
 the normal angle measured across the shared section (docs/methods.md#surface-sections).
 """
 import numpy as np
-from FreeCAD import Vector
-
 from nurbs_wb.errors import InputError
 from nurbs_wb.fc.links import link_entries
 from nurbs_wb.fc.points import container_shape
+from nurbs_wb.fc.surface_projection import SurfaceProjector
 
 
 def linked_face(link, what):
@@ -38,20 +37,20 @@ def linked_face(link, what):
     return container_shape(obj, face)
 
 
-def _normals(face, points):
-    out = np.empty((len(points), 3))
-    for k, p in enumerate(points):
-        u, v = face.Surface.parameter(Vector(*p))
-        n = face.normalAt(u, v)
-        out[k] = (n.x, n.y, n.z)
-    return out
+def _normals(face, points, projector=None):
+    """Unit normals of ``face``'s surface at the foot points of ``points`` (sign free),
+    projected by :class:`~nurbs_wb.fc.surface_projection.SurfaceProjector`."""
+    proj = projector or SurfaceProjector(face.Surface)
+    return np.array([proj.normal(p) for p in np.asarray(points, float)]).reshape(-1, 3)
 
 
 def cross_tangents(face):
     """``f(points, tangents) -> directions``: at each point (projected onto ``face`` by OCC)
     the direction in the face's tangent plane perpendicular to the section's tangent."""
+    proj = SurfaceProjector(face.Surface)
+
     def directions(points, tangents):
-        d = np.cross(np.asarray(tangents, float), _normals(face, points))
+        d = np.cross(np.asarray(tangents, float), _normals(face, points, proj))
         if np.any(np.linalg.norm(d, axis=1) <= 1e-12):
             raise InputError("the section is perpendicular to the neighbouring face's tangent "
                              "plane somewhere: it cannot be continued tangentially")
@@ -70,11 +69,13 @@ def normal_angles(face, neighbour, points):
 
 def face_along(face, curves, names, samples=7):
     """Index of the curve (core curves) that lies on ``face``'s boundary region: the one
-    whose points are nearest to it; refused if none is within 1e-6 of the face's size."""
+    whose points are nearest to it; refused if none is within 1e-6 of the face's size
+    (the message names the nearest of ``names``)."""
     from nurbs_wb.fc.curve_checks import distances_to_surface, edge_samples
     gaps = [distances_to_surface(face.Surface, edge_samples(c, samples)).max() for c in curves]
     k = int(np.argmin(gaps))
     if gaps[k] > 1e-6 * face.BoundBox.DiagonalLength:
-        raise InputError("the boundary face is %.3g away from the nearest u-curve (%s): link a "
-                         "face that has a u-curve on its edge" % (gaps[k], names[k]))
+        raise InputError("the boundary face is %.3g away from the nearest u-curve or v-curve "
+                         "(%s): link a face that has a boundary curve of the network on its "
+                         "edge" % (gaps[k], names[k]))
     return k

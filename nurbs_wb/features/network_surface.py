@@ -26,7 +26,7 @@ from nurbs_wb.fc.neighbour_faces import (cross_tangents, face_along, linked_face
 from nurbs_wb.fc.surface_shapes import surface_face
 
 TYPE = "NurbsWB::NetworkSurface"
-#: points along a boundary u-curve at which the normal angle to its face is measured
+#: points along a boundary curve at which the normal angle to its face is measured
 ANGLE_SAMPLES = 41
 #: the curves' own crossing parameters, or any surface parameterisation of the registry
 NETWORK_PARAMETERISATIONS = (CURVES,) + methods.ids("param", "surface")
@@ -37,8 +37,9 @@ PROPERTIES = (
     ("App::PropertyLinkSubList", "VCurves", "Source",
      "Curves of the other direction (guides), each crossing every u-curve once"),
     ("App::PropertyLinkSubList", "BoundaryFaces", "Source",
-     "Optional faces (FaceN) along the first and/or last u-curve: the surface meets them "
-     "tangentially (the v-curves must leave them tangentially too)"),
+     "Optional faces (FaceN) along boundary curves (first/last u- or v-curve): the surface "
+     "meets them tangentially (the curves crossing a boundary must leave its face "
+     "tangentially too)"),
     ("App::PropertyEnumeration", "Parameterisation", "Network",
      "Crossing parameters: curves = the curves' own, averaged (nothing moved if they "
      "agree); or a parameterisation of the crossing points along each curve, averaged; "
@@ -68,7 +69,7 @@ PROPERTIES = (
     ("App::PropertyFloat", "CurveRelative", "Results",
      "CurveDeviation divided by the network's size"),
     ("App::PropertyFloatList", "FaceAngles", "Results",
-     "Largest normal angle to each boundary face along its u-curve (deg, OCC)"),
+     "Largest normal angle to each boundary face along its curve (deg, OCC, 41 points)"),
     ("App::PropertyInteger", "Reparameterised", "Results",
      "Curves moved to the common crossing parameters"),
     ("App::PropertyStringList", "Warnings", "Results", "Warnings of the last build"),
@@ -86,16 +87,20 @@ KEYWORDS = {"parameterisation": "Parameterisation", "reparameterisation": "Repar
             "knots": "Knots", "degree": "Degree", "tolerance": "Tolerance"}
 
 
-def boundary_faces(links, u_curves, names):
-    """``[(u-curve index, face)]`` of the linked boundary faces (each along the u-curve it
-    touches)."""
+def boundary_faces(links, u, v):
+    """``[(("u" | "v", index), face, curve)]`` of the linked boundary faces, each along the
+    network curve it touches (``u``, ``v``: ``[(curve, name)]``)."""
+    curves = [c for c, _ in u + v]
+    names = [n for _, n in u + v]
     out = []
     for obj, subs in link_entries(links):
         for sub in subs or [""]:
             face = linked_face((obj, [sub] if sub else []), "boundary")
-            out.append((face_along(face, u_curves, names), face))
-    if len({k for k, _ in out}) < len(out):
-        raise InputError("two boundary faces lie along one u-curve; link one face per boundary")
+            k = face_along(face, curves, names)
+            key = ("u", k) if k < len(u) else ("v", k - len(u))
+            out.append((key, face, curves[k]))
+    if len({k for k, _, _ in out}) < len(out):
+        raise InputError("two boundary faces lie along one curve; link one face per boundary")
     return out
 
 
@@ -132,14 +137,14 @@ def build_network_surface(obj):
         raise InputError("a network surface needs at least 2 u-curves and 2 v-curves (got %d "
                          "and %d): link them in UCurves and VCurves" % (len(u), len(v)))
     curves = [c for c, _ in u + v]
-    faces = boundary_faces(obj.BoundaryFaces, [c for c, _ in u], [n for _, n in u])
+    faces = boundary_faces(obj.BoundaryFaces, u, v)
     surface, record = network_surface(
         [c for c, _ in u], [c for c, _ in v], names=([n for _, n in u], [n for _, n in v]),
-        boundary_tangents={k: cross_tangents(f) for k, f in faces}, **method_keywords(obj))
+        boundary_tangents={k: cross_tangents(f) for k, f, _ in faces}, **method_keywords(obj))
     part, face = surface_face(surface)
     dev = float(curve_deviations(part, curves, core=surface).max())
-    angles = [float(normal_angles(face, f, edge_samples(u[k][0], ANGLE_SAMPLES)).max())
-              for k, f in faces]
+    angles = [float(normal_angles(face, f, edge_samples(c, ANGLE_SAMPLES)).max())
+              for _, f, c in faces]
     return NetworkResult(face, surface, record, dev, dev / max(size_of(curves), 1e-300),
                          angles)
 
@@ -182,7 +187,7 @@ def make_network_surface(source=None, *, doc=None, name="NetworkSurface", v_curv
     """Create a network surface; returns it, built and valid.
 
     ``source``: the u-curves (sketches, wires or edges), ``v_curves``: the v-curves,
-    ``boundary_faces``: faces along the first/last u-curve to meet tangentially;
+    ``boundary_faces``: faces along the first/last u- or v-curve to meet tangentially;
     ``options``: core keywords of :func:`~nurbs_wb.core.network.network_surface`
     (``parameterisation``, ``reparameterisation``, ``knots``, ``degree``, ``tolerance``,
     ``parameters``) or property names.  On bad input a ``NurbsError`` is raised and no

@@ -15,7 +15,11 @@ of ``Part.BSplineCurve`` -- can be run on the same networks; the benchmark harne
 * the **crease**: the largest normal angle (deg, atan2 of cross and dot products) between
   the two sides (parameter +-1e-9) of every interior iso-line of a network curve, 41 points
   per line -- where curves were reparameterised linearly the surface is only C0 there
-  (docs/methods.md#decision-network-compatibility); the evaluation floor is ~1e-7 deg.
+  (docs/methods.md#decision-network-compatibility); the evaluation floor is ~1e-7 deg;
+* with **boundary faces** (a bumped patch of a polynomial sheet, the sheet around it as
+  four faces, some of them linked): the largest normal angle to each face along its
+  boundary curve, 41 points, atan2 of cross and dot products
+  (docs/methods.md#decision-network-faces).
 
 Run ``/usr/bin/python3 -m nurbs_wb.studies.network_surfaces`` (needs FreeCAD).
 """
@@ -133,6 +137,60 @@ def comparison_rows(peer=None, peer_name="peer"):
     return rows
 
 
+def sheet_neighbours(width=3.0):
+    """The sheet around the patch of :func:`~nurbs_wb.studies.surface_cases.sheet_network`
+    as ``Part.Face`` strips ``width`` wide, along the first/last u-curve (x = 0, x = L) and
+    the first/last v-curve (y = 0, y = W)."""
+    ensure_freecad()
+    from nurbs_wb.fc.surface_shapes import surface_face
+    L, W, d = cases.SHEET_L, cases.SHEET_W, width
+    boxes = [(-d, 0, 0, W), (L, L + d, 0, W), (0, L, -d, 0), (0, L, W, W + d)]
+    return [surface_face(cases.sheet_patch(*b))[1] for b in boxes]
+
+
+#: which of the four boundaries (x = 0, x = L, y = 0, y = W) get their face, per row
+FACE_SETS = (("no faces", ()), ("faces along the u-curves", (0, 1)),
+             ("faces along u- and v-curves", (0, 1, 2, 3)),
+             ("faces along x = 0 and y = 0", (0, 2)))
+#: points per boundary at which the normal angle to its face is measured (OCC)
+ANGLE_POINTS = 41
+
+
+def face_rows():
+    """The sheet patch with faces on some boundaries: per boundary the largest normal angle
+    (deg, OCC, atan2) to the sheet's face there, curve deviation, poles, time."""
+    ensure_freecad()
+    from nurbs_wb.fc.convert import curve_to_part
+    from nurbs_wb.fc.curve_checks import curve_deviations, edge_samples, size_of
+    from nurbs_wb.fc.neighbour_faces import cross_tangents, normal_angles
+    uc, vc = cases.sheet_network()
+    faces = sheet_neighbours()
+    keys = [("u", 0), ("u", len(uc) - 1), ("v", 0), ("v", len(vc) - 1)]
+    bounds = [uc[0], uc[-1], vc[0], vc[-1]]
+    check = [curve_to_part(c) for c in uc + vc]
+    rows = []
+    for label, which in FACE_SETS:
+        tangents = {keys[k]: cross_tangents(faces[k]) for k in which}
+        (face, surface, record), ms = timed(
+            lambda: ours(uc, vc, boundary_tangents=tangents), REPEATS)
+        angles = [float(normal_angles(face, f, edge_samples(c, ANGLE_POINTS)).max())
+                  for f, c in zip(faces, bounds)]
+        dev = curve_deviations(face.Surface, check, core=surface).max() / size_of(check)
+        rows.append(dict(faces=label, which=which, angles=angles, deviation=float(dev),
+                         poles="%d x %d" % surface.n_poles, ms=ms))
+    return rows
+
+
+FACE_HEADER = ("faces", "x = 0 (deg)", "x = L", "y = 0", "y = W", "curve deviation (rel.)",
+               "poles", "time (ms)")
+
+
+def _face_cells(r):
+    ang = ["%.2g%s" % (a, "" if k in r["which"] else " (no face)")
+           for k, a in enumerate(r["angles"])]
+    return [r["faces"]] + ang + ["%.2e" % r["deviation"], r["poles"], "%.0f" % r["ms"]]
+
+
 HEADER = ("network", "method", "curve deviation (rel.)", "poles", "time (ms)",
           "crease (deg)")
 
@@ -152,7 +210,10 @@ def format_rows(rows):
 def report_section(out_dir):
     html = ("<p>Curve-network surfaces (docs/methods.md#study-network-surfaces); the comparison "
             "with the Curves workbench runs in benchmarks/bench_network_vs_curveswb.py.</p>"
-            + html_table(HEADER, [_cells(r) for r in comparison_rows()]))
+            + html_table(HEADER, [_cells(r) for r in comparison_rows()])
+            + "<p>A bumped patch of a polynomial sheet with the sheet around it as boundary "
+              "faces: normal angle to each face along its boundary (OCC, 41 points).</p>"
+            + html_table(FACE_HEADER, [_face_cells(r) for r in face_rows()]))
     return {"title": "Curve-network surfaces", "html": html}
 
 
@@ -160,6 +221,9 @@ def main(argv=None):
     print("Curve-network surfaces (ours; the peer comparison: "
           "benchmarks/bench_network_vs_curveswb.py)")
     print(format_rows(comparison_rows()))
+    print()
+    print("Boundary faces: a bumped patch of a polynomial sheet, the sheet around it as faces")
+    print(markdown_table(FACE_HEADER, [_face_cells(r) for r in face_rows()]))
     return 0
 
 

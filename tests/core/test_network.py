@@ -183,6 +183,8 @@ def test_a_face_along_a_boundary_u_curve_gives_its_tangent_plane():
     # angle is the floor; in between the crossings the face's planes are followed
     assert rec.face_angles[0] < 1e-9 and rec.face_angles[1] == -1
     assert worst(free) > 10 * worst(S), (worst(S), worst(free))
+    # between the crossings too (the u-curve interpolates f's points: its tangent is the floor)
+    assert worst(S) < 1e-6 and rec.field_angles[0] < 1e-8, (worst(S), rec.field_angles)
     with pytest.raises(InputError, match="not a boundary"):
         network_surface(u, v, boundary_tangents={1: plane})
 

@@ -130,3 +130,37 @@ def test_a_boundary_face_is_met_tangentially(doc):
         doc.recompute()
         make_network_surface(u, v_curves=v, doc=doc, boundary_faces=[(far, "Face1")],
                              name="Bad")
+
+
+def test_boundary_faces_along_both_directions_are_met_tangentially(doc):
+    # a bumped patch of a polynomial sheet; the sheet around it as four faces (strips)
+    from nurbs_wb.fc.convert import curve_to_part
+    from nurbs_wb.studies.network_surfaces import sheet_neighbours
+    from nurbs_wb.studies.surface_cases import sheet_network
+    uc, vc = sheet_network()
+
+    def feature(name, shape):
+        obj = doc.addObject("Part::Feature", name)
+        obj.Shape = shape
+        return obj
+    u = [feature("U%d" % i, curve_to_part(c).toShape()) for i, c in enumerate(uc)]
+    v = [feature("V%d" % j, curve_to_part(c).toShape()) for j, c in enumerate(vc)]
+    strips = [feature("Strip%d" % k, f) for k, f in enumerate(sheet_neighbours())]
+    doc.recompute()
+    free = make_network_surface(u, v_curves=v, doc=doc, name="Free")
+    only_u = make_network_surface(u, v_curves=v, doc=doc, name="OnlyU",
+                                  boundary_faces=[(s, "Face1") for s in strips[:2]])
+    every = make_network_surface(u, v_curves=v, doc=doc, name="Every",
+                                 boundary_faces=[(s, "Face1") for s in strips])
+    for obj in (free, only_u, every):
+        assert_valid(obj)
+        assert obj.CurveRelative < 1e-9
+    # measured with OCC at 41 points along each boundary curve, atan2 of cross and dot
+    assert len(only_u.FaceAngles) == 2 and max(only_u.FaceAngles) < 1e-6, only_u.FaceAngles
+    assert len(every.FaceAngles) == 4 and max(every.FaceAngles) < 1e-6, every.FaceAngles
+    from nurbs_wb.fc.curve_checks import edge_samples
+    from nurbs_wb.fc.neighbour_faces import normal_angles
+    face = free.Shape.Faces[0]
+    assert normal_angles(face, strips[2].Shape.Faces[0], edge_samples(vc[0], 41)).max() > 0.1
+    face = only_u.Shape.Faces[0]
+    assert normal_angles(face, strips[2].Shape.Faces[0], edge_samples(vc[0], 41)).max() > 0.1
