@@ -8,7 +8,9 @@ Its ``InterpolateCurveNetwork(profiles, guides, tol3d, tol2d)`` takes ``Part.BSp
 lists in any order and orientation.  Without the checkout only our rows are printed.
 
 Run: ``/usr/bin/python3 benchmarks/bench_network_vs_curveswb.py [--tol3d 1e-4]``; the table
-is :func:`nurbs_wb.studies.network_surfaces.comparison_rows` with the peer added.
+is :func:`nurbs_wb.studies.network_surfaces.comparison_rows` with the peer added, then ours
+with boundary faces (:func:`~nurbs_wb.studies.network_surfaces.face_rows`; the peer has no
+such option).
 """
 import argparse
 import os
@@ -51,6 +53,10 @@ def main(argv=None):
         print("Curves workbench not found at %s: our rows only" % args.curveswb)
     print("Network surfaces: ours vs Curves workbench Gordon (tol3d=%g)" % args.tol3d)
     print(format_rows(comparison_rows(peer, "Curves WB Gordon")))
+    from nurbs_wb.studies.comparison import markdown_table
+    from nurbs_wb.studies.network_surfaces import FACE_HEADER, face_cells, face_rows
+    print("\nOurs with boundary faces (the peer takes none): a bumped patch of a sheet")
+    print(markdown_table(FACE_HEADER, [face_cells(r) for r in face_rows()]))
     return 0
 
 

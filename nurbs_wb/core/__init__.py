@@ -39,6 +39,8 @@ Modules:
   feature enumerations, the task panels, the studies and the README's list.
 * ``network`` -- curve-network (Gordon) surfaces: crossings, order, common parameters,
   the Boolean sum: ``network_surface``.
+* ``network_fields`` -- cross-derivative fields of a network surface along boundaries with a
+  neighbouring face, fitted in its tangent planes, and the corner twists they share.
 * ``nsided`` -- N-sided G1 fills with N bicubic Bézier patches, and the G2 diagnostic.
 * ``nsided_bspline`` -- multi-span N-sided G1 fills that keep their sides and meet
   neighbour faces G1.

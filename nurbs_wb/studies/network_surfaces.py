@@ -185,7 +185,7 @@ FACE_HEADER = ("faces", "x = 0 (deg)", "x = L", "y = 0", "y = W", "curve deviati
                "poles", "time (ms)")
 
 
-def _face_cells(r):
+def face_cells(r):
     ang = ["%.2g%s" % (a, "" if k in r["which"] else " (no face)")
            for k, a in enumerate(r["angles"])]
     return [r["faces"]] + ang + ["%.2e" % r["deviation"], r["poles"], "%.0f" % r["ms"]]
@@ -213,7 +213,7 @@ def report_section(out_dir):
             + html_table(HEADER, [_cells(r) for r in comparison_rows()])
             + "<p>A bumped patch of a polynomial sheet with the sheet around it as boundary "
               "faces: normal angle to each face along its boundary (OCC, 41 points).</p>"
-            + html_table(FACE_HEADER, [_face_cells(r) for r in face_rows()]))
+            + html_table(FACE_HEADER, [face_cells(r) for r in face_rows()]))
     return {"title": "Curve-network surfaces", "html": html}
 
 
@@ -223,7 +223,7 @@ def main(argv=None):
     print(format_rows(comparison_rows()))
     print()
     print("Boundary faces: a bumped patch of a polynomial sheet, the sheet around it as faces")
-    print(markdown_table(FACE_HEADER, [_face_cells(r) for r in face_rows()]))
+    print(markdown_table(FACE_HEADER, [face_cells(r) for r in face_rows()]))
     return 0
 
 
