@@ -261,3 +261,39 @@ def test_boundary_faces_only_on_boundaries_and_open_directions():
     wu, wv = wing_network()                     # closed profiles (u-curves), open guides
     with pytest.raises(InputError, match="need open u-curves"):
         network_surface(wu, wv, boundary_tangents={("v", 0): plane})
+
+
+def test_a_face_along_a_closed_boundary_curve_takes_a_periodic_field():
+    # a tube of closed u-curves; the face along the z = 0 loop: its vertical extrusion
+    # (normal C' x e_z); the v-curves leave the loop vertically
+    ths, zs = np.array([0, 1.3, 2.9, 4.4]), [0, 1, 2.5, 3]
+
+    def X(z, t):
+        r = 1 + 0.2 * z * z + 0.15 * np.cos(2 * t) + 0.05 * z * np.sin(3 * t)
+        return r * np.cos(t), r * np.sin(t), z
+    u = []
+    for z in zs:
+        P = [X(z, t) for t in np.unique(np.r_[np.linspace(0, 2 * np.pi, 17)[:-1], ths])]
+        u.append(interpolate_curve(np.array(P + [P[0]]), parameterisation="CL",
+                                   magnitudes="TCL", closed=True)[0])
+    v = [interpolate_curve(np.array([X(q, t) for q in np.unique(np.r_[np.linspace(0, 3, 7),
+                                                                     zs])]),
+                           parameterisation="CL", magnitudes="TCL",
+                           end_tangents=[(0, 0, 1), (np.nan,) * 3])[0] for t in ths]
+    e = np.array([0.0, 0.0, 1.0])
+    S, rec = network_surface(u, v, boundary_tangents={0: lambda p, t: np.cross(np.cross(t, e),
+                                                                                   t)})
+    free, _ = network_surface(u, v)
+    assert rec.closed == (True, False) and _rel(S, rec) < 1e-12
+
+    def worst(surface):
+        w = np.linspace(0, 1, 401)
+        d = surface.derivatives(w, 0 * w, 1)
+        n, m = np.cross(d[:, 1, 0], d[:, 0, 1]), np.cross(d[:, 1, 0], e)
+        return np.degrees(np.arctan2(np.linalg.norm(np.cross(n, m), axis=1),
+                                     np.abs(np.einsum("ij,ij->i", n, m)))).max()
+    assert worst(S) < 1e-9 and worst(free) > 1.0, (worst(S), worst(free))
+    v_ = np.linspace(0, 1, 41)                  # no crease at the seam
+    a, b = S.normal(np.zeros(41), v_), S.normal(np.ones(41), v_)
+    assert np.degrees(np.arctan2(np.linalg.norm(np.cross(a, b), axis=1),
+                                 np.einsum("ij,ij->i", a, b))).max() < 1e-8
