@@ -36,13 +36,20 @@ CROSSING_TOLERANCE = 1e-11
 def boundary_planes(curve, directions, label=""):
     """Tangent planes of a face along ``curve`` (on [0, 1]): the normal at ``s`` is
     ``C'(s) x f(C(s), C'(s))`` for the face's in-plane cross directions ``f``."""
+    seen = {}                      # the fits ask again for the same points (faces: OCC)
+
     def normals(s):
-        d = curve.derivatives(s, 1)
-        cross = np.asarray(directions(d[:, 0], d[:, 1]), dtype=float)
-        if cross.shape != (len(s), 3) or not np.all(np.isfinite(cross)):
-            raise InputError("the cross directions of the face along %s must be finite (M, 3) "
-                             "arrays" % (label or "a boundary"))
-        return np.cross(d[:, 1], cross)
+        key = np.asarray(s, dtype=float).tobytes()
+        if key not in seen:
+            d = curve.derivatives(s, 1)
+            cross = np.asarray(directions(d[:, 0], d[:, 1]), dtype=float)
+            if cross.shape != (len(s), 3) or not np.all(np.isfinite(cross)):
+                raise InputError("the cross directions of the face along %s must be finite "
+                                 "(M, 3) arrays" % (label or "a boundary"))
+            if len(seen) > 64:
+                seen.clear()
+            seen[key] = np.cross(d[:, 1], cross)
+        return seen[key]
     return TangentPlanes(normals, label)
 
 
@@ -50,7 +57,8 @@ def _target(curve, planes, sites, values, ends, periodic):
     """Smooth field in the planes through ``values`` at ``sites``: the cubic spline of the
     values (end derivatives ``ends`` where given, periodic with ``periodic``) with its
     normal component replaced by the cubic spline of the values' own normal components
-    (0 where the data lie in the planes) -> ``G(w) -> (field, normal angle of the field)``."""
+    (0 where the data lie in the planes) -> ``G(w) -> (field, normal angle of the field,
+    in-plane binormals, normals)``."""
     values = np.array(values, dtype=float)
     nu = np.einsum("ij,ij->i", values, planes.normals(sites))
     free = "not-a-knot" if len(sites) > 3 else "natural"
@@ -67,7 +75,7 @@ def _target(curve, planes, sites, values, ends, periodic):
         _, b, n, _ = _frame(curve, planes, w)
         x, o = vec(w), off(w)
         g = x - (np.einsum("ij,ij->i", x, n) - o)[:, None] * n
-        return g, np.arctan2(np.abs(o), np.abs(np.einsum("ij,ij->i", g, b)))
+        return g, np.arctan2(np.abs(o), np.abs(np.einsum("ij,ij->i", g, b))), b, n
     return G
 
 
@@ -135,10 +143,10 @@ def crossing_field(curve, planes, sites, values, *, ends=(None, None), periodic=
         t, nspans = _check_points(U)
         w = t.ravel()
         X = fld.evaluate(w)
-        _, b, nrm, _ = _frame(curve, planes, w)
+        _, floor_w, b, nrm = G(w)
         ang = np.arctan2(np.abs(np.einsum("ij,ij->i", X, nrm)),
                          np.abs(np.einsum("ij,ij->i", X, b)))
-        excess = (ang - G(w)[1]).reshape(t.shape)
+        excess = (ang - floor_w).reshape(t.shape)
         bad = excess.max(axis=1) > angle_tolerance
         converged = not np.any(bad)
         if converged or 2 * nspans > max_spans or n + int(bad.sum()) > MAX_POLES:
