@@ -35,6 +35,12 @@ def test_comparison_studies_give_report_sections(monkeypatch, name, row):
     import importlib
     mod = importlib.import_module("nurbs_wb.studies." + name)
     monkeypatch.setattr(mod, "comparison_rows", lambda *a, **k: [row, dict(row, error="boom")])
+    if hasattr(mod, "face_rows"):               # the boundary-face table needs FreeCAD
+        monkeypatch.setattr(mod, "face_rows", lambda: [dict(
+            faces="f", which=(0,), angles=[1e-12, 1.0, 1.0, 1.0], deviation=1e-16,
+            poles="2 x 3", ms=1.0)])
     sec = mod.report_section("unused")
     assert sec["title"] and "<table>" in sec["html"] and "1.00e-16" in sec["html"]
     assert "boom" in sec["html"] and "boom" in mod.format_rows(mod.comparison_rows())
+    if hasattr(mod, "face_rows"):
+        assert "1e-12" in sec["html"] and "1 (no face)" in sec["html"]
