@@ -12,12 +12,15 @@ neighbouring face, and the corner twists they share (docs/methods.md#decision-ne
   network whose boundaries have faces in one or both directions, consistent so that the
   Boolean sum keeps every curve and takes every field as its cross derivative.
 """
+import warnings as _warnings
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy import sparse
 from scipy.interpolate import CubicSpline
+from scipy.sparse.linalg import spsolve
 
-from nurbs_wb.core.basis import basis_matrix
+from nurbs_wb.core.basis import collocation_rows
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.core.compatibility import elevated_knots, merged_knots
 from nurbs_wb.core.fill_sides import MAX_SPANS, TangentPlanes, _check_points, _frame, _unit
@@ -79,21 +82,29 @@ def _target(curve, planes, sites, values, ends, periodic):
     return G
 
 
+def _rows(p, U, x, order=0):
+    """Sparse ``(len(x), n)`` matrix of the ``order``-th derivatives of the basis at ``x``."""
+    x = np.atleast_1d(np.asarray(x, dtype=float))
+    first, coeffs = collocation_rows(p, U, x, np.full(len(x), order))
+    cols = first[:, None] + np.arange(p + 1)[None, :]
+    rows = np.broadcast_to(np.arange(len(x))[:, None], cols.shape)
+    return sparse.csr_matrix((coeffs.ravel(), (rows.ravel(), cols.ravel())),
+                             shape=(len(x), len(U) - p - 1))
+
+
 def _constrained_fit(A, g, B, c):
-    """Least squares ``min |A x - g|`` subject to ``B x = c`` (KKT system, checked)."""
-    n, k = A.shape[1], B.shape[0]
-    K = np.zeros((n + k, n + k))
-    K[:n, :n] = A.T @ A
-    K[:n, n:] = B.T
-    K[n:, :n] = B
+    """Least squares ``min |A x - g|`` subject to ``B x = c`` (sparse KKT system, checked)."""
+    n = A.shape[1]
+    K = sparse.bmat([[A.T @ A, B.T], [B, None]], format="csc")
     rhs = np.vstack([A.T @ g, c])
-    try:
-        x = np.linalg.solve(K, rhs)
-    except np.linalg.LinAlgError:
-        x = None
+    with _warnings.catch_warnings():
+        _warnings.simplefilter("ignore")           # a singular system is reported below
+        try:
+            x = np.asarray(spsolve(K, rhs)).reshape(rhs.shape)
+        except RuntimeError:
+            x = np.full(rhs.shape, np.nan)
     scale = max(1.0, float(np.abs(c).max()))
-    if x is None or not np.all(np.isfinite(x)) or \
-            np.abs(B @ x[:n] - c).max() > CROSSING_TOLERANCE * scale:
+    if not np.all(np.isfinite(x)) or np.abs(B @ x[:n] - c).max() > CROSSING_TOLERANCE * scale:
         raise SingularSystemError("the cross-derivative field cannot take the values at the "
                                   "crossings in its space (constraint system singular); use "
                                   "fewer curves or the smooth reparameterisation")
@@ -126,19 +137,19 @@ def crossing_field(curve, planes, sites, values, *, ends=(None, None), periodic=
     derivs = [(e, z) for e, z in enumerate(ends) if z is not None]
     while True:
         n = len(U) - p - 1
-        B = [basis_matrix(p, U, sites)[0]]
+        B = [_rows(p, U, sites)]
         C = [values]
         if derivs or periodic:
-            D = basis_matrix(p, U, np.array([0.0, 1.0]), 1)[1]
+            D = _rows(p, U, np.array([0.0, 1.0]), 1)
             for e, z in derivs:
-                B.append(D[e:e + 1])
+                B.append(D[e])
                 C.append(np.asarray(z, dtype=float)[None, :])
             if periodic:
-                B.append(D[:1] - D[1:])
+                B.append(D[0] - D[1])
                 C.append(np.zeros((1, 3)))
         s = span_samples(U, p + 2)
-        A = basis_matrix(p, U, s)[0]
-        P = _constrained_fit(A, G(s)[0], np.vstack(B), np.vstack(C))
+        P = _constrained_fit(_rows(p, U, s), G(s)[0], sparse.vstack(B, format="csr"),
+                             np.vstack(C))
         fld = BSplineCurve(p, U, P)
         t, nspans = _check_points(U)
         w = t.ravel()
