@@ -129,7 +129,9 @@ def fit_fixed_ends(targets, degree, knots, samples, head, tail):
     return np.vstack([head, inner, tail])
 
 
-def _check_points(knots):
+def span_check_points(knots):
+    """``(t (spans, CHECK_PER_SPAN), number of spans)``: uniform interior points of every
+    non-empty span, where the refinement tests look."""
     spans = np.unique(np.asarray(knots, dtype=float))
     w = np.linspace(0, 1, CHECK_PER_SPAN + 2)[1:-1]
     t = spans[:-1, None] + w[None, :] * np.diff(spans)[:, None]
@@ -159,7 +161,7 @@ def approximate_side(side, degree, *, tolerance, planes=None, angle_tolerance=1e
         s = span_samples(U, p + 2)
         P = fit_fixed_ends(side.jets(s, 0)[:, 0], p, U, s, head, tail)
         curve = BSplineCurve(p, U, P)
-        t, nspans = _check_points(U)
+        t, nspans = span_check_points(U)
         J = side.jets(t.ravel(), 1)
         D = curve.derivatives(t.ravel(), 1)
         dev = np.linalg.norm(D[:, 0] - J[:, 0], axis=-1).reshape(t.shape)
@@ -185,7 +187,7 @@ def _hermite(w, a0, a1, d0, d1):
             + (w3 - w2) * d1)
 
 
-def _frame(curve, planes, w):
+def tangent_frame(curve, planes, w):
     """Unit tangent ``t`` (projected into the plane: a side approximated or lying within a
     tolerance of the face may leave it slightly), in-plane binormal ``b = n × t``, normal
     ``n`` and ``κ = t'·b`` (the in-plane turning of the tangent) at ``w``."""
@@ -202,7 +204,7 @@ def tangent_field_target(curve, planes, start, end, twist_start, twist_end):
     """The target field ``G(w) = μ(w) b(w) + λ(w) t(w)`` in the tangent planes along
     ``curve``: cubic Hermite ``μ``, ``λ`` matching the end values and the tangential parts
     of the end derivatives (``λ' = Z·t + μκ``, ``μ' = Z·b − λκ``)."""
-    t, b, _, kap = _frame(curve, planes, np.array([0.0, 1.0]))
+    t, b, _, kap = tangent_frame(curve, planes, np.array([0.0, 1.0]))
     A, B = np.asarray(start, float), np.asarray(end, float)
     Z0, Z1 = np.asarray(twist_start, float), np.asarray(twist_end, float)
     mu0, lam0, mu1, lam1 = A @ b[0], A @ t[0], B @ b[1], B @ t[1]
@@ -211,7 +213,7 @@ def tangent_field_target(curve, planes, start, end, twist_start, twist_end):
 
     def G(w):
         w = np.atleast_1d(np.asarray(w, dtype=float))
-        tt, bb, _, _ = _frame(curve, planes, w)
+        tt, bb, _, _ = tangent_frame(curve, planes, w)
         mu = _hermite(w, mu0, mu1, dmu0, dmu1)
         lam = _hermite(w, lam0, lam1, dlam0, dlam1)
         return mu[:, None] * bb + lam[:, None] * tt
@@ -242,7 +244,7 @@ def fit_tangent_field(curve, planes, start, end, twist_start, twist_end, knots, 
             tail = [np.asarray(end) - np.asarray(twist_end) * (1.0 - U[n - 1]) / p, end]
         P = fit_fixed_ends(G(s), p, U, s, head, tail)
         field = BSplineCurve(p, U, P)
-        t, nspans = _check_points(U)
+        t, nspans = span_check_points(U)
         X = field.evaluate(t.ravel())
         nrm = planes.normals(t.ravel())
         ang = np.arctan2(np.abs(np.einsum("ij,ij->i", X, nrm)),
@@ -277,5 +279,5 @@ def side_in_degree(side, degree):
 
 
 __all__ = ["ExactSide", "SampledSide", "TangentPlanes", "approximate_side",
-           "fit_tangent_field", "tangent_field_target", "fit_fixed_ends",
+           "span_check_points", "tangent_frame", "fit_tangent_field", "tangent_field_target", "fit_fixed_ends",
            "raised_multiplicity", "side_in_degree", "MAX_POLES"]

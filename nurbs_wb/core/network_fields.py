@@ -23,7 +23,7 @@ from scipy.sparse.linalg import spsolve
 from nurbs_wb.core.basis import collocation_rows
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.core.compatibility import elevated_knots, merged_knots
-from nurbs_wb.core.fill_sides import MAX_SPANS, TangentPlanes, _check_points, _frame, _unit
+from nurbs_wb.core.fill_sides import MAX_SPANS, TangentPlanes, span_check_points, tangent_frame
 from nurbs_wb.core.skinning import interpolate_across
 from nurbs_wb.core.spline_spaces import MAX_POLES, bisected, span_samples
 from nurbs_wb.errors import InputError, SingularSystemError
@@ -75,7 +75,7 @@ def _target(curve, planes, sites, values, ends, periodic):
     off = CubicSpline(sites, nu, bc_type=off_bc)
 
     def G(w):
-        _, b, n, _ = _frame(curve, planes, w)
+        _, b, n, _ = tangent_frame(curve, planes, w)
         x, o = vec(w), off(w)
         g = x - (np.einsum("ij,ij->i", x, n) - o)[:, None] * n
         return g, np.arctan2(np.abs(o), np.abs(np.einsum("ij,ij->i", g, b))), b, n
@@ -151,7 +151,7 @@ def crossing_field(curve, planes, sites, values, *, ends=(None, None), periodic=
         P = _constrained_fit(_rows(p, U, s), G(s)[0], sparse.vstack(B, format="csr"),
                              np.vstack(C))
         fld = BSplineCurve(p, U, P)
-        t, nspans = _check_points(U)
+        t, nspans = span_check_points(U)
         w = t.ravel()
         X = fld.evaluate(w)
         _, floor_w, b, nrm = G(w)
@@ -249,7 +249,8 @@ def network_fields(U_k, V_k, uj, vi, closed, faces_u, faces_v, degrees, knots, n
                            _interpolant(Cd[a], vi, min(dv, m - 1), knots, False)
                            .derivative(float(b))]
                 elif len(got) == 2:           # only the normal parts must agree
-                    nc = _unit(np.cross(Cd[a][-b], Dd[b][-a]))
+                    nc = np.cross(Cd[a][-b], Dd[b][-a])
+                    nc = nc / max(np.linalg.norm(nc), 1e-300)
                     size = max(np.linalg.norm(got[0]), np.linalg.norm(got[1]), 1e-300)
                     out.twist_mismatch = max(out.twist_mismatch,
                                              abs(float((got[0] - got[1]) @ nc)) / size)
