@@ -8,7 +8,7 @@ import pytest
 
 import FreeCAD
 import Part
-from conftest import assert_valid
+from conftest import assert_valid, part_feature
 
 from nurbs_wb.errors import NurbsError
 from nurbs_wb.features.network_surface import is_network_surface, make_network_surface
@@ -132,21 +132,17 @@ def test_a_boundary_face_is_met_tangentially(doc):
                              name="Bad")
 
 
-def test_boundary_faces_along_both_directions_are_met_tangentially(doc):
+def test_boundary_faces_along_both_directions_are_met_tangentially(doc, reopen_recompute):
     # a bumped patch of a polynomial sheet; the sheet around it as four faces (strips)
     from nurbs_wb.fc.convert import curve_to_part
+    from nurbs_wb.fc.curve_checks import edge_samples
+    from nurbs_wb.fc.neighbour_faces import normal_angles
     from nurbs_wb.studies.network_surfaces import sheet_neighbours
     from nurbs_wb.studies.surface_cases import sheet_network
     uc, vc = sheet_network()
-
-    def feature(name, shape):
-        obj = doc.addObject("Part::Feature", name)
-        obj.Shape = shape
-        return obj
-    u = [feature("U%d" % i, curve_to_part(c).toShape()) for i, c in enumerate(uc)]
-    v = [feature("V%d" % j, curve_to_part(c).toShape()) for j, c in enumerate(vc)]
-    strips = [feature("Strip%d" % k, f) for k, f in enumerate(sheet_neighbours())]
-    doc.recompute()
+    u = [part_feature(doc, "U%d" % i, curve_to_part(c).toShape()) for i, c in enumerate(uc)]
+    v = [part_feature(doc, "V%d" % j, curve_to_part(c).toShape()) for j, c in enumerate(vc)]
+    strips = [part_feature(doc, "Strip%d" % k, f) for k, f in enumerate(sheet_neighbours())]
     free = make_network_surface(u, v_curves=v, doc=doc, name="Free")
     only_u = make_network_surface(u, v_curves=v, doc=doc, name="OnlyU",
                                   boundary_faces=[(s, "Face1") for s in strips[:2]])
@@ -158,9 +154,8 @@ def test_boundary_faces_along_both_directions_are_met_tangentially(doc):
     # measured with OCC at 41 points along each boundary curve, atan2 of cross and dot
     assert len(only_u.FaceAngles) == 2 and max(only_u.FaceAngles) < 1e-6, only_u.FaceAngles
     assert len(every.FaceAngles) == 4 and max(every.FaceAngles) < 1e-6, every.FaceAngles
-    from nurbs_wb.fc.curve_checks import edge_samples
-    from nurbs_wb.fc.neighbour_faces import normal_angles
-    face = free.Shape.Faces[0]
-    assert normal_angles(face, strips[2].Shape.Faces[0], edge_samples(vc[0], 41)).max() > 0.1
-    face = only_u.Shape.Faces[0]
-    assert normal_angles(face, strips[2].Shape.Faces[0], edge_samples(vc[0], 41)).max() > 0.1
+    y0 = strips[2].Shape.Faces[0]                # the face along the first v-curve
+    for obj in (free, only_u):
+        assert normal_angles(obj.Shape.Faces[0], y0, edge_samples(vc[0], 41)).max() > 0.1
+    again, = reopen_recompute(doc, every)
+    assert len(again.FaceAngles) == 4 and max(again.FaceAngles) < 1e-6, again.FaceAngles
