@@ -25,6 +25,8 @@ Modules:
 * ``curve_source`` -- the ``CurveSource`` protocol (arc-length queries, native-parameter
   frames and jets, winding table) and its sources: analytic curves, B-splines, circles,
   dense point strings.
+* ``deviation`` -- the distance between two interpolants of the same data (the OCC
+  cross-check's measurement).
 * ``fill_sides`` -- sides of the multi-span fill: exact, sampled and approximated sides,
   neighbour tangent planes and the cross-derivative fields fitted into them.
 * ``gcs`` -- the generalised Cornu spiral as a curve source, and its B-spline approximation.
@@ -41,6 +43,8 @@ Modules:
   feature enumerations, the task panels, the studies and the README's list.
 * ``network`` -- curve-network (Gordon) surfaces: crossings, order, common parameters,
   the Boolean sum: ``network_surface``.
+* ``network_fields`` -- cross-derivative fields of a network surface along boundaries with a
+  neighbouring face, fitted in its tangent planes, and the corner twists they share.
 * ``nsided`` -- N-sided G1 fills with N bicubic Bézier patches, and the G2 diagnostic.
 * ``nsided_bspline`` -- multi-span N-sided G1 fills that keep their sides and meet
   neighbour faces G1.

@@ -14,11 +14,14 @@ Modules:
   teapot.
 * ``control_polygon_curve`` -- one control polygon as a Bézier, B-spline or NURBS curve, with
   the de Casteljau / de Boor construction.
+* ``crosscheck`` -- when an object's OCC cross-check runs (``CrossCheck``) and its outputs.
 * ``curve_conditions`` -- the interpolated curve's end conditions, point constraints, seam
   and continuity report: properties, migration, core keywords.
 * ``curvature_comb`` -- the curvature comb display object (no shape).
 * ``data_file`` -- the objects that read a data file: resolution, confirmation of paths
   outside the document's folder, file stamps, embedded points, relative paths on save.
+* ``deferred`` -- work done after a recompute, off its critical path (idle time in the GUI,
+  on request in scripts, before saving).
 * ``face_analysis`` -- curvature, deviation and zebra maps of faces (display object).
 * ``gcs_curve`` -- the generalised Cornu spiral as a B-spline edge.
 * ``interpolated_curve`` -- the interpolated curve through sketch points, vertices, Points

@@ -121,8 +121,7 @@ class DataFileMixin:
     # -- recompute ---------------------------------------------------------------------------
     def execute(self, obj):
         self._pending = None
-        result = self.build(obj)
-        self.assign(obj, result)
+        super().execute(obj)              # builds unless the inputs are unchanged
         if self._pending is not None:
             stamp, status, data = self._pending
             obj.DataFileStamp, obj.DataFileStatus = stamp, status
@@ -130,7 +129,7 @@ class DataFileMixin:
                 a = np.asarray(data, dtype=float)
                 obj.EmbeddedColumns = int(a.shape[1]) if a.ndim == 3 else 0
                 obj.EmbeddedPoints = [FreeCAD.Vector(*p) for p in a.reshape(-1, 3)]
-        elif obj.DataFileStatus:
+        elif obj.DataFileStatus and not self.uses_data_file(obj):
             obj.DataFileStatus = ""
 
     def mustExecute(self, obj):
