@@ -32,8 +32,9 @@ proxy's ``module.Class``, so a proxy class is never renamed or moved without an 
 A factory ``make_x(source=None, *, doc=None, name="X", **options)`` is one call of
 :meth:`FeatureProxy.create`: the object is set up, built and checked before it is handed
 out, and on bad input it is removed again (the ``NurbsError`` propagates, the document is
-as it was); a factory making several objects wraps them in :func:`all_or_nothing`.  :func:`factory` keeps the positional forms of the first release working,
-with a ``DeprecationWarning``.
+as it was); a factory making several objects wraps them in :func:`all_or_nothing`.
+:func:`factory` keeps the positional forms of the first release working, with a
+``DeprecationWarning``.
 """
 import functools
 import inspect
