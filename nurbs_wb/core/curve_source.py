@@ -261,8 +261,12 @@ class CurveSource:
         def f(s):
             return float(self._curvatures(np.array([s]))[0])
 
-        roots = [brentq(f, xi[idx[j]], xi[idx[j + 1]], xtol=1e-15 * self.length + 1e-300,
-                        rtol=1e-15, maxiter=200) for j in flips]
+        def root(a, b):
+            if np.sign(f(a)) == np.sign(f(b)):
+                return None              # a flip of round-off (a straight piece), no root
+            return brentq(f, a, b, xtol=1e-15 * self.length + 1e-300, rtol=1e-15,
+                          maxiter=200)
+        roots = [r for r in (root(xi[idx[j]], xi[idx[j + 1]]) for j in flips) if r is not None]
         # a zero of curvature at an end point is not an inflection of the curve: roots
         # closer to an end than half the first/last table step are not resolved from it
         lo_tol = max(1e-9 * self.length, 0.5 * (xi[1] - xi[0])) if xi.size > 1 else 0.0

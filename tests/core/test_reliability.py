@@ -129,6 +129,18 @@ def test_blend_with_a_nearly_zero_speed_falls_back_with_a_warning():
     assert np.abs(d2 - (d1 @ d2) / (d1 @ d1) * d1).max() < 1e-9     # K = 0 kept
 
 
+def test_angle_spacing_on_a_far_off_straight_line():
+    """A straight curve at 1e6 from the origin: its curvature is round-off whose sign flips
+    are no inflections (the root search raised ValueError)."""
+    from nurbs_wb.core.curve_source import SplineSource
+    from nurbs_wb.core.spacing import space_points
+    P = np.array([[-1e6, -1e6, -1e6], [-999999.0, -1e6, -1e6], [-999998.0, -1e6, -1e6],
+                  [-999997.0, -1e6, -1e6]])
+    src = SplineSource(interpolate_curve(P, parameterisation="CL")[0])
+    pts, _ = space_points(src, 2, spacing="angle")
+    assert np.allclose(pts, P[[0, -1]], rtol=0, atol=1e-9)
+
+
 def test_pinned_ends_need_a_matching_domain():
     x = np.linspace(0, 1, 8)
     P = np.c_[x, x ** 2, 0 * x]
