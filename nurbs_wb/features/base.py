@@ -259,13 +259,6 @@ class FeatureProxy(NoSavedState):
         obj.Proxy = self
         attach_view_provider(obj)
 
-    def onChanged(self, obj, prop):
-        """Refuse a link that would make a circular dependency (A <- B <- A, A <- A): it is
-        removed again, with a message in the report view."""
-        if prop in self._link_properties() and "Restore" not in obj.State \
-                and not getattr(obj.Document, "Restoring", False):
-            refuse_circular_links(obj, prop)
-
     @classmethod
     def _link_properties(cls):
         return {name for ptype, name, _, _ in cls.PROPERTIES if ptype.startswith("App::PropertyLink")}
@@ -338,6 +331,12 @@ class FeatureProxy(NoSavedState):
                 pass
 
     def onChanged(self, obj, prop):
+        """Track changed inputs and outputs; refuse a link that would make a circular
+        dependency (A <- B <- A, A <- A): it is removed again, with a message in the report
+        view."""
+        if prop in self._link_properties() and "Restore" not in obj.State \
+                and not getattr(obj.Document, "Restoring", False):
+            refuse_circular_links(obj, prop)
         state = self._state()
         if state["writing"]:
             return
