@@ -1,0 +1,339 @@
+"""Spline spaces and banded constrained least-squares systems for fitting and fairing.
+
+A :class:`SplineSpace` is a degree and a set of distinct knots ("breaks") on the parameter
+range [0, 1]: open and clamped (every interior knot simple, so the curve is C^(p-1)), or
+periodic with period 1 (C^(p-1) everywhere, the seam included).  Its unknowns are the
+distinct poles: ``m + p`` for ``m`` spans of an open curve, ``m`` for a periodic one (the
+unwrapped curve repeats the first ``p``; see :mod:`nurbs_wb.core.bspline`).
+
+:class:`QuadraticSystem` minimises ``1/2 x^T H x - g^T x`` subject to linear equalities
+``G x = h`` where ``x`` holds the pole coordinates interleaved (``x[3 i + d]``) and ``H`` is
+symmetric positive definite and banded: least-squares normal matrices ``N^T W N``
+(P&T (9.63)-(9.67)) plus energy Gram matrices ``int N_i^(r) N_j^(r) du``.  Periodic spaces
+are reordered zig-zag (:func:`nurbs_wb.core.interpolate.zigzag_positions`) so that their
+cyclic band becomes an ordinary band.  ``H`` is factorised once by banded Cholesky (LAPACK
+``pbtrf``) and the few equality constraints (end conditions) are eliminated through their
+Schur complement, so the cost stays linear in the number of points and poles
+(docs/methods.md#fit-system).
+"""
+import numpy as np
+from scipy.linalg import LinAlgError, cho_solve_banded, cholesky_banded
+
+from nurbs_wb.core.bspline import BSplineCurve, clamped_knots, ders_basis_funs, find_span
+from nurbs_wb.core.interpolate import zigzag_positions
+from nurbs_wb.errors import InputError, SingularSystemError
+
+DIM = 3
+#: smallest pivot ratio (min/max of the Cholesky diagonal, squared) accepted as regular
+PIVOT_RATIO = 1e-13
+
+
+class SplineSpace:
+    """Degree ``p`` and distinct ``breaks`` on [0, 1] (open: from 0 to 1; periodic: in
+    [0, 1), one period)."""
+
+    def __init__(self, degree, breaks, periodic=False):
+        self.degree = p = int(degree)
+        b = np.asarray(breaks, dtype=float)
+        self.periodic = bool(periodic)
+        if b.ndim != 1 or np.any(np.diff(b) <= 0):
+            raise InputError("the knots must be distinct and increasing")
+        if self.periodic:
+            if b.size < p + 1 or b[0] < 0.0 or b[-1] >= 1.0:
+                raise InputError("a periodic degree-%d space needs at least %d knots in "
+                                 "[0, 1)" % (p, p + 1))
+            self.n_spans = b.size
+            self.n_poles = b.size
+            period = np.concatenate([b, [b[0] + 1.0]])
+            m = b.size
+            self.knots = np.concatenate([period[m - p:m] - 1.0, period,
+                                         period[1:p + 1] + 1.0])
+        else:
+            if b.size < 2 or b[0] != 0.0 or b[-1] != 1.0:
+                raise InputError("an open space's knots run from 0 to 1")
+            self.n_spans = b.size - 1
+            self.n_poles = self.n_spans + p
+            self.knots = clamped_knots(p, b[1:-1])
+        self.breaks = b
+
+    @property
+    def start(self):
+        """Start of the domain: 0 for open spaces, the first knot for periodic ones."""
+        return float(self.breaks[0])
+
+    def wrap(self, u):
+        """Parameters mapped into the domain (periodic: ``[start, start + 1)``)."""
+        u = np.asarray(u, dtype=float)
+        if not self.periodic:
+            return np.clip(u, 0.0, 1.0)
+        return self.start + np.mod(u - self.start, 1.0)
+
+    def span_of(self, u):
+        """Index of the span (0 .. n_spans - 1) holding each parameter."""
+        s = np.searchsorted(self.breaks, self.wrap(u), side="right") - 1
+        return np.clip(s, 0, self.n_spans - 1)
+
+    def rows(self, u, order=0):
+        """Collocation rows at ``u``: ``(pole indices (M, p+1), coefficients (M, p+1))`` of
+        the ``order``-th derivative (unknown-pole indices, periodic ones wrapped)."""
+        p = self.degree
+        w = self.wrap(np.atleast_1d(u))
+        span = find_span(p, self.knots, w)
+        ders = ders_basis_funs(span, w, p, self.knots, order)[:, order, :]
+        idx = span[:, None] - p + np.arange(p + 1)[None, :]
+        if self.periodic:
+            idx = idx % self.n_poles
+        return idx, ders
+
+    def curve(self, poles):
+        """The :class:`BSplineCurve` of the unknown ``poles`` ``(n_poles, 3)``."""
+        P = np.asarray(poles, dtype=float).reshape(self.n_poles, DIM)
+        if self.periodic:
+            P = np.vstack([P, P[:self.degree]])
+        return BSplineCurve(self.degree, self.knots, P, periodic=self.periodic)
+
+    def with_breaks(self, breaks):
+        """The same kind of space on other knots."""
+        return SplineSpace(self.degree, breaks, self.periodic)
+
+    def span_edges(self):
+        """``(lo, hi)`` of every span (periodic: the last ends at ``start + 1``)."""
+        b = np.append(self.breaks, self.breaks[0] + 1.0) if self.periodic else self.breaks
+        return b[:-1], b[1:]
+
+    def gauss_sites(self, order, spans=None):
+        """Gauss-Legendre sites and weights exact for ``int N_i^(r) N_j^(r) du`` (over
+        the given span indices, all by default)."""
+        k = max(1, self.degree - order + 1)
+        x, w = np.polynomial.legendre.leggauss(k)
+        lo, hi = self.span_edges()
+        if spans is not None:
+            lo, hi = lo[spans], hi[spans]
+        half = 0.5 * (hi - lo)
+        u = (0.5 * (hi + lo))[:, None] + half[:, None] * x[None, :]
+        return u.ravel(), (half[:, None] * w[None, :]).ravel()
+
+
+class QuadraticSystem:
+    """``1/2 x^T H x - g^T x`` over the interleaved coordinates of the free poles.
+
+    ``free`` (optional): the unknown-pole indices that may move, a contiguous run (cyclic
+    for periodic spaces) shorter than the whole; the other poles keep the values of
+    ``fixed`` (``(n_poles, 3)``) and their terms go to the right-hand side.  Add terms with
+    :meth:`add_rows` (least squares, energies), :meth:`add_rank_one`; :meth:`solve` returns
+    the minimiser under equality constraints, all poles included.
+    """
+
+    def __init__(self, space, free=None, fixed=None, dim=DIM):
+        self.space = space
+        self.dim = dim
+        n = space.n_poles
+        self.local = np.full(n, -1)
+        if free is None:
+            self.free = np.arange(n)
+            self.pos = zigzag_positions(n) if space.periodic else np.arange(n)
+        else:
+            self.free = np.asarray(free, dtype=int)
+            self.pos = np.arange(self.free.size)
+        self.local[self.free] = np.arange(self.free.size)
+        self.fixed = np.zeros((n, dim)) if fixed is None else np.asarray(fixed, float)
+        nf = self.free.size
+        p = space.degree
+        k = np.arange(n)
+        partner = k[:, None] + np.arange(p + 1)[None, :]
+        partner = partner % n if space.periodic else np.minimum(partner, n - 1)
+        la, lb = self.local[k][:, None], self.local[partner]
+        both = (la >= 0) & (lb >= 0)
+        diff = np.abs(self.pos[np.maximum(lb, 0)] - self.pos[np.maximum(la, 0)])
+        self.bw = int(diff[both].max()) if both.any() else 0
+        self.nf = nf
+        self.n = nf * dim
+        self.B = dim * (self.bw + 1) - 1
+        self._pole_band = np.zeros((self.bw + 1) * nf)   # separable part, pole space
+        self._band = np.zeros((self.B + 1) * self.n)     # coupled part, interleaved
+        self.g = np.zeros((nf, dim))
+
+    # -- assembly ---------------------------------------------------------------------
+    def add_rows(self, idx, coeffs, weights, target=None):
+        """``1/2 sum_k w_k |sum_j coeffs_kj P_{idx_kj} - target_k|^2`` (target 0 if None):
+        least squares on collocation rows, energies on derivative rows at Gauss sites."""
+        nf, bw = self.nf, self.bw
+        L = self.local[idx]
+        isfree = L >= 0
+        w = np.asarray(weights, dtype=float)
+        fixed_part = np.einsum("kj,kjd->kd", np.where(isfree, 0.0, coeffs), self.fixed[idx])
+        T = -fixed_part if target is None else np.asarray(target, float) - fixed_part
+        co = np.where(isfree, coeffs, 0.0)
+        P = self.pos[np.maximum(L, 0)]
+        q = P.shape[1]
+        r = np.repeat(P, q, axis=1)
+        c = np.tile(P, (1, q))
+        wc = co * w[:, None]
+        v = np.repeat(wc, q, axis=1) * np.tile(co, (1, q))
+        keep = (r <= c) & (v != 0.0)
+        flat = (bw + r[keep] - c[keep]) * nf + c[keep]
+        self._pole_band += np.bincount(flat, v[keep], minlength=self._pole_band.size)
+        lf = np.where(isfree, L, 0).ravel()
+        wcf = wc.ravel()
+        for d in range(self.dim):
+            self.g[:, d] += np.bincount(lf, wcf * np.repeat(T[:, d], q), minlength=nf)
+
+    def add_least_squares(self, u, points, weights=None):
+        """``1/2 sum_k w_k |C(u_k) - Q_k|^2``; returns the rows ``(idx, coeffs)``."""
+        idx, co = self.space.rows(u)
+        w = np.ones(len(idx)) if weights is None else weights
+        self.add_rows(idx, co, w, points)
+        return idx, co
+
+    def add_energy(self, order, scale, spans=None):
+        """``scale/2 int |C^(order)(u)|^2 du`` over the domain (or the given spans)."""
+        u, w = self.space.gauss_sites(order, spans)
+        idx, co = self.space.rows(u, order)
+        self.add_rows(idx, co, scale * w)
+
+    def add_rank_one(self, idx, coeffs, vectors, weights, target=None):
+        """``1/2 sum_k w_k (v_k . (sum_j coeffs_kj P_{idx_kj}) - target_k)^2``: the squared
+        component of a residual along ``v_k`` (tangent-distance fits, the barrier Hessian
+        of :mod:`nurbs_wb.core.fair_smoothing`); ``w_k`` may be negative as long as the
+        whole system stays positive definite."""
+        dim, n, Bw = self.dim, self.n, self.B
+        V = np.asarray(vectors, dtype=float)
+        w = np.asarray(weights, dtype=float)
+        L = self.local[idx]
+        isfree = L >= 0
+        co = np.where(isfree, coeffs, 0.0)
+        fixed_part = np.einsum("kj,kjd->kd", np.where(isfree, 0.0, coeffs), self.fixed[idx])
+        t = -np.einsum("kd,kd->k", V, fixed_part)
+        if target is not None:
+            t = t + np.asarray(target, float)
+        dims = [d for d in range(dim) if np.any(V[:, d])]
+        if not dims:
+            return
+        P = self.pos[np.maximum(L, 0)]
+        # entries of the row N_k (x) v_k over (pole a, coordinate d)
+        E = (co[:, :, None] * V[:, None, dims]).reshape(len(co), -1)
+        U = (dim * P[:, :, None] + np.array(dims)[None, None, :]).reshape(len(co), -1)
+        Ug = (dim * np.maximum(L, 0)[:, :, None] + np.array(dims)[None, None, :]).reshape(
+            len(co), -1)
+        q = E.shape[1]
+        a, b = np.triu_indices(q)                # each unordered pair once
+        r, c = U[:, a], U[:, b]
+        v = E[:, a] * E[:, b] * w[:, None]
+        v = np.where((a != b)[None, :] & (r == c), 2.0 * v, v)
+        lo, hi = np.minimum(r, c), np.maximum(r, c)
+        keep = v != 0.0
+        flat = (Bw + lo[keep] - hi[keep]) * n + hi[keep]
+        self._band += np.bincount(flat, v[keep], minlength=self._band.size)
+        self.g += np.bincount(Ug.ravel(), (E * (w * t)[:, None]).ravel(),
+                              minlength=n).reshape(self.nf, dim)
+
+    def add_gradient(self, g):
+        """Add ``g`` ``(n_poles, dim)`` (free poles' rows used) to the linear term."""
+        self.g += np.asarray(g, float)[self.free]
+
+    def band(self):
+        """Upper band storage ``ab[B + i - j, j] = H[i, j]`` of the interleaved matrix."""
+        nf, dim, bw, B = self.nf, self.dim, self.bw, self.B
+        ab = self._band.reshape(B + 1, self.n).copy()
+        pb = self._pole_band.reshape(bw + 1, nf)
+        for o in range(bw + 1):                        # pole offset i - j = -o
+            for d in range(dim):
+                ab[B - dim * o, d::dim] += pb[bw - o]
+        return ab
+
+    # -- solve --------------------------------------------------------------------------
+    def factorise(self):
+        """Banded Cholesky factor of ``H``; :class:`SingularSystemError` if not regular."""
+        ab = self.band()
+        try:
+            chol = cholesky_banded(ab, lower=False, check_finite=False)
+        except LinAlgError:
+            raise SingularSystemError(
+                "the fitting system is singular: some knot span holds too little data "
+                "for its poles; use a larger tolerance or fewer knots") from None
+        d = chol[-1]
+        if d.min() ** 2 < PIVOT_RATIO * d.max() ** 2:
+            raise SingularSystemError(
+                "the fitting system is numerically singular (pivot ratio %.2g): the "
+                "data does not determine every pole; use fewer knots"
+                % ((d.min() / d.max()) ** 2))
+        return chol
+
+    def _order(self):
+        return (self.dim * self.pos[:, None] + np.arange(self.dim)).ravel()
+
+    def solve(self, constraints=None, chol=None):
+        """All poles ``(n_poles, dim)``: the free ones minimise, under ``constraints``
+        (an :class:`EqualityConstraints`), the others keep their fixed values."""
+        chol = self.factorise() if chol is None else chol
+        order = self._order()
+
+        def hsolve(b):
+            pb = np.empty_like(b)
+            pb[order] = b
+            return cho_solve_banded((chol, False), pb, check_finite=False)[order]
+
+        x = hsolve(self.g.ravel())
+        if constraints is not None and constraints.rows:
+            G, h = constraints.matrix(self)
+            if G.shape[0]:
+                Y = hsolve(G.T)
+                S = G @ Y
+                try:
+                    mu = np.linalg.solve(S, G @ x - h)
+                except np.linalg.LinAlgError:
+                    raise InputError("the end conditions contradict each other; give "
+                                     "fewer or consistent end conditions") from None
+                x = x - Y @ mu
+        if not np.all(np.isfinite(x)):
+            raise SingularSystemError("the fitting system is numerically singular")
+        out = self.fixed.copy()
+        out[self.free] = x.reshape(self.nf, self.dim)
+        return out
+
+
+class EqualityConstraints:
+    """Linear equalities on pole coordinates: rows ``sum c * x[3 i + d] = h``."""
+
+    def __init__(self):
+        self.rows = []
+
+    def add(self, poles, coeffs, direction, value):
+        """``direction . sum_j coeffs_j P_{poles_j} = value``."""
+        self.rows.append((np.asarray(poles, int), np.asarray(coeffs, float),
+                          np.asarray(direction, float), float(value)))
+
+    def add_vector(self, poles, coeffs, vector):
+        """``sum_j coeffs_j P_{poles_j} = vector`` (three rows)."""
+        for d, e in enumerate(np.eye(DIM)):
+            self.add(poles, coeffs, e, vector[d])
+
+    def matrix(self, system):
+        """``(G, h)`` over the free unknowns of ``system``; fixed poles move to ``h`` and
+        rows on fixed poles only are dropped (they hold already)."""
+        G, h = [], []
+        for poles, coeffs, direction, value in self.rows:
+            L = system.local[poles]
+            row = np.zeros(system.n)
+            v = value
+            free = (L >= 0) & (coeffs != 0.0)
+            if not free.any():
+                continue
+            fixed_sum = (coeffs[~free, None] * system.fixed[poles[~free]]).sum(axis=0)
+            v -= float(direction @ fixed_sum)
+            for d in range(DIM):
+                np.add.at(row, DIM * L[free] + d, coeffs[free] * direction[d])
+            G.append(row)
+            h.append(v)
+        return np.array(G).reshape(len(G), system.n), np.array(h)
+
+
+def normal_directions(t):
+    """Two unit vectors orthogonal to the unit vector ``t`` and to each other."""
+    t = np.asarray(t, dtype=float)
+    a = np.eye(3)[int(np.argmin(np.abs(t)))]
+    n1 = np.cross(t, a)
+    n1 /= np.linalg.norm(n1)
+    return n1, np.cross(t, n1)
+
+

@@ -1,0 +1,713 @@
+"""Tolerance fitting: few poles, every data point within a tolerance (true distance).
+
+:func:`fit_curve` finds a B-spline of a given degree (simple interior knots: C^(p-1);
+closed data: periodic, C^(p-1) at the seam too) such that every point lies within
+``tolerance`` of the curve, measured as the distance to its foot point
+(:mod:`nurbs_wb.core.foot_points`), with a locally minimal number of poles
+(docs/methods.md#fit-tolerance):
+
+1. *parameters*: any parameterisation of the core gives the start values;
+2. *insertion* (coarse to fine, as in Dierckx's FITPACK): from one span (open) or
+   ``p + 1`` spans (periodic), fit by least squares (P&T (9.63)-(9.67)), correct the
+   parameters to the foot points (Hoschek's intrinsic parameterisation) and refit,
+   ``CORRECTIONS`` times; split every span that holds a point beyond the tolerance at the
+   median parameter of its points; repeat;
+3. *removal* (Lyche & Mørken's data reduction by knot removal): knots ranked by the
+   removal-error estimate ``|jump of C^(p)| h^p`` are removed one at a time when a local
+   least-squares refit (the poles near the knot free, parameter correction included)
+   keeps every point within the tolerance; sweeps repeat until none is removed;
+4. *certification*: each remaining knot is removed in turn with a *global* refit; if one
+   passes it is removed and the pass repeats.  At the end removing any single knot and
+   refitting breaks the tolerance: the pole count is locally minimal.
+
+End conditions per end (open curves): ``free``, ``G0`` (the end point interpolated),
+``G1`` (and the end tangent direction), ``G2`` (and the curvature vector); they are linear
+equalities (docs/methods.md#fit-end-conditions).  A tiny second-derivative energy
+(``REGULARISATION``) keeps the systems regular where a span holds little data; the
+tolerance test always uses the true distances.
+"""
+from dataclasses import dataclass, field
+from typing import List
+
+import numpy as np
+
+from nurbs_wb.core.fit_system import (EqualityConstraints, QuadraticSystem, SplineSpace,
+                                      normal_directions)
+from nurbs_wb.core.foot_points import foot_points, nearest_points
+from nurbs_wb.core.progress import as_progress
+from nurbs_wb.errors import InputError, NurbsError, SingularSystemError
+
+END_CONDITIONS = ("free", "G0", "G1", "G2")
+DEGREES = (2, 3, 4, 5, 6, 7)
+#: least-squares fits with parameter correction per refit
+CORRECTIONS = 3
+#: free poles on each side of a removed knot in the local refit
+WINDOW = 3
+#: free poles on each side in the certification trials, and the margin above the
+#: tolerance within which a trial is repeated with every pole free
+CERTIFY_WINDOW = 8
+CERTIFY_MARGIN = 1.05
+#: weight of the regularising energy relative to the data term
+REGULARISATION = 1e-9
+#: exponents of the knot-density blends tried by the redistribution (0: uniform)
+DENSITY_BLENDS = (1.0, 0.5, 0.0)
+#: points nearer than this many tolerances get free parameter corrections
+CLOSE = 100.0
+#: weight of the tangential error in the tangent-distance fits
+TANGENTIAL = 0.1
+#: points of the polyline whose turning sets the initial number of spans
+TURNING_SAMPLES = 100
+#: most data points accepted (memory: about 1 kB per point)
+MAX_POINTS = 2_000_000
+
+
+@dataclass
+class FitRecord:
+    """What :func:`fit_curve` did, besides the curve."""
+    params: np.ndarray              # (M,) foot-point parameters of the data
+    distances: np.ndarray           # (M,) point-to-curve distances
+    max_deviation: float
+    tolerance: float
+    n_poles: int
+    degree: int
+    closed: bool
+    parameterisation: str
+    ends: tuple
+    insertion_passes: int = 0
+    removed: int = 0
+    certified: bool = False
+    warnings: List[str] = field(default_factory=list)
+
+    def summary(self):
+        return ("%d poles, degree %d%s: max deviation %.3g (tolerance %.3g)"
+                % (self.n_poles, self.degree, ", closed" if self.closed else "",
+                   self.max_deviation, self.tolerance))
+
+
+# -------------------------------------------------------------------- inputs
+def check_tolerance(tolerance):
+    """``tolerance`` as a positive float, else :class:`InputError`."""
+    try:
+        t = float(tolerance)
+    except (TypeError, ValueError):
+        raise InputError("the tolerance must be a number, got %r" % (tolerance,)) from None
+    if not np.isfinite(t) or t <= 0.0:
+        raise InputError("the tolerance must be a positive distance, got %r" % (tolerance,))
+    return t
+
+
+def check_degree(degree):
+    if isinstance(degree, bool) or int(degree) != degree or int(degree) not in DEGREES:
+        raise InputError("the degree must be a whole number from %d to %d, got %r"
+                         % (DEGREES[0], DEGREES[-1], degree))
+    return int(degree)
+
+
+def data_points(points, closed, degree):
+    """Validated ``(M, 3)`` points (core rules) with enough of them for ``degree``."""
+    from nurbs_wb.core.interpolate import validate_points
+    try:
+        count = len(points)
+    except TypeError:
+        raise InputError("points must be an (M, 2) or (M, 3) array") from None
+    if count > MAX_POINTS:
+        raise InputError("%d points are more than the %d this fit accepts; thin the data"
+                         % (count, MAX_POINTS))
+    Q, warnings = validate_points(points, closed)
+    need = degree + 1
+    if Q.shape[0] < need:
+        raise InputError("a degree-%d fit needs at least %d points, got %d; give more "
+                         "points or lower the degree" % (degree, need, Q.shape[0]))
+    return Q, list(warnings)
+
+
+def initial_parameters(Q, parameterisation, closed, parameters=None):
+    """Start parameters on [0, 1] (periodic: [0, 1), the closing chord included)."""
+    from nurbs_wb.core import parameterisation as par
+    from nurbs_wb.core.interpolate import unit_tangents
+    M = Q.shape[0]
+    if parameters is not None:
+        u = np.asarray(parameters, dtype=float).ravel()
+        if u.shape != (M,) or not np.all(np.isfinite(u)):
+            raise InputError("need one finite parameter per point (%d), got %d"
+                             % (M, u.size))
+        if np.any(np.diff(u) <= 0):
+            raise InputError("the parameters must increase strictly")
+        span = (u[-1] - u[0]) * (M / (M - 1.0) if closed else 1.0)
+        return (u - u[0]) / span
+    par.check_method(parameterisation)
+    if parameterisation == "Custom":
+        raise InputError("Custom parameterisation needs the parameters")
+    T = None
+    if parameterisation in par.TANGENT_METHODS_NEEDED:
+        T = unit_tangents(Q, None, closed=closed)[0]
+    s = np.asarray(par.parameterise(Q, parameterisation, T, closed).params, dtype=float)
+    return s[:M] if closed else s
+
+
+class EndCondition:
+    """One end of an open fit: kind, unit tangent, curvature vector (normal part)."""
+
+    def __init__(self, kind, tangent=None, curvature=None, where="start"):
+        if kind not in END_CONDITIONS:
+            raise InputError("unknown end condition %r for the %s; use one of %s"
+                             % (kind, where, ", ".join(END_CONDITIONS)))
+        self.kind = kind
+        self.tangent = self.curvature = None
+        if kind in ("G1", "G2"):
+            if tangent is None:
+                raise InputError("%s at the %s needs an end tangent" % (kind, where))
+            t = np.asarray(tangent, dtype=float).ravel()
+            t = np.concatenate([t, np.zeros(3 - t.size)]) if t.size < 3 else t
+            norm = np.linalg.norm(t)
+            if t.shape != (3,) or not np.isfinite(norm) or norm == 0.0:
+                raise InputError("the %s tangent must be a finite non-zero vector" % where)
+            self.tangent = t / norm
+        if kind == "G2":
+            if curvature is None:
+                raise InputError("G2 at the %s needs an end curvature vector" % where)
+            k = np.asarray(curvature, dtype=float).ravel()
+            k = np.concatenate([k, np.zeros(3 - k.size)]) if k.size < 3 else k
+            if k.shape != (3,) or not np.all(np.isfinite(k)):
+                raise InputError("the %s curvature must be a finite vector" % where)
+            self.curvature = k - (k @ self.tangent) * self.tangent
+
+
+def end_conditions(ends, end_tangents, end_curvatures, closed):
+    """Two :class:`EndCondition` (None for closed curves)."""
+    if closed:
+        if end_tangents is not None or end_curvatures is not None or \
+                ends not in (None, "free", ("free", "free")):
+            raise InputError("a closed fit has no ends: leave the end conditions unset")
+        return None
+    if ends is None:
+        ends = ["G0", "G0"]
+        for k in range(2):
+            if end_tangents is not None and end_tangents[k] is not None:
+                ends[k] = "G1"
+            if end_curvatures is not None and end_curvatures[k] is not None:
+                ends[k] = "G2"
+    elif isinstance(ends, str):
+        ends = (ends, ends)
+    if len(ends) != 2:
+        raise InputError("give one end condition or a pair (start, end)")
+    tan = (None, None) if end_tangents is None else end_tangents
+    cur = (None, None) if end_curvatures is None else end_curvatures
+    return tuple(EndCondition(ends[k], tan[k], cur[k], ("start", "end")[k])
+                 for k in range(2))
+
+
+# -------------------------------------------------------------------- one fit
+class Fitter:
+    """Least-squares fits with parameter correction on spline spaces, for one data set."""
+
+    def __init__(self, Q, ends, degree, closed, tol, weights=None):
+        self.Q = Q
+        self.tol = tol
+        self.ends = ends
+        self.degree = degree
+        self.closed = closed
+        self.weights = weights
+
+    def constraints(self, space, prev=None):
+        """End conditions as equalities; G2 uses the end speed of ``prev`` poles."""
+        if self.ends is None:
+            return None
+        C = EqualityConstraints()
+        for k, (end, u) in enumerate(zip(self.ends, (0.0, 1.0))):
+            if end.kind == "free":
+                continue
+            idx, co = space.rows([u])
+            C.add_vector(idx[0], co[0], self.Q[0 if k == 0 else -1])
+            if end.kind == "free" or end.kind == "G0":
+                continue
+            i1, c1 = space.rows([u], 1)
+            if end.kind == "G1" or prev is None:
+                for n in normal_directions(end.tangent):
+                    C.add(i1[0], c1[0], n, 0.0)
+                continue
+            speed = float((c1[0] @ prev[i1[0]]) @ end.tangent)
+            C.add_vector(i1[0], c1[0], speed * end.tangent)
+            i2, c2 = space.rows([u], 2)
+            for n in normal_directions(end.tangent):
+                C.add(i2[0], c2[0], n, speed ** 2 * float(n @ end.curvature))
+        return C
+
+    def _needs_second_pass(self):
+        return self.ends is not None and any(e.kind == "G2" for e in self.ends)
+
+    def solve(self, space, u, free=None, fixed=None, idx=None, spans=None, tangents=None):
+        """Least-squares poles on ``space`` at ``u`` (only the points ``idx`` if given).
+
+        With unit ``tangents`` at the points (rows of NaN: none) each squared residual
+        ``|r|^2`` becomes ``|r|^2 - (1 - lambda)(r.t)^2``: the squared distance to the
+        tangent line at the foot point plus ``lambda = TANGENTIAL`` times the tangential
+        part (the tangent-distance minimisation of Wang, Pottmann & Liu 2006, blended with
+        the point distance for stability); it converges in far fewer parameter
+        corrections than the point distance alone."""
+        Q = self.Q if idx is None else self.Q[idx]
+        w = None if self.weights is None else (self.weights if idx is None
+                                               else self.weights[idx])
+        system = QuadraticSystem(space, free, fixed)
+        idx_rows, co = system.add_least_squares(u, Q, w)
+        if tangents is not None:                      # minus the tangential part
+            ok = ~np.isnan(tangents[:, 0])
+            t = np.where(ok[:, None], tangents, 0.0)
+            ww = -(1.0 - TANGENTIAL) * (np.ones(len(Q)) if w is None else w) * ok
+            system.add_rank_one(idx_rows, co, t, ww, np.einsum("kd,kd->k", t, Q))
+        system.add_energy(2, self._reg_scale(space, len(Q)), spans)
+        chol = system.factorise()
+        P = system.solve(self.constraints(space), chol)
+        if self._needs_second_pass():
+            P = system.solve(self.constraints(space, P), chol)
+        return P
+
+    def _reg_scale(self, space, m):
+        h = np.diff(space.span_edges(), axis=0).ravel()
+        return REGULARISATION * m / space.n_poles * float(np.min(h)) ** 3
+
+    def refit(self, space, u, rounds=CORRECTIONS, free=None, fixed=None, idx=None,
+              spans=None, start=None):
+        """``rounds`` of least squares + parameter correction -> ``(poles, u, d)``.
+
+        ``u``: the parameters of every point, in data order (periodic: unwrapped,
+        increasing over one period); with ``idx`` only those points are fitted and
+        corrected (``d`` is theirs, ``u`` is returned whole)."""
+        u = np.array(u, dtype=float)
+        sel = slice(None) if idx is None else idx
+        tangents = None if start is None else self.tangents(start, u[sel])
+        for _ in range(rounds):
+            P = self.solve(space, u[sel], free, fixed, idx, spans, tangents)
+            curve = space.curve(P)
+            u, d = self.correct(curve, u, sel)
+            tangents = self.tangents(curve, u[sel], d)
+        return P, u, d
+
+    def tangents(self, curve, u, d=None):
+        """Unit tangents of ``curve`` at ``u`` (NaN rows for points farther than
+        ``CLOSE`` tolerances: they keep the point-distance form)."""
+        a, b = curve.domain
+        w = a + np.mod(u - a, b - a) if self.closed else u
+        t = curve.derivative(w)
+        n = np.linalg.norm(t, axis=1)
+        t = t / np.where(n > 0, n, 1.0)[:, None]
+        bad = n == 0
+        if d is not None:
+            bad |= d > CLOSE * self.tol
+        t[bad] = np.nan
+        return t
+
+    def correct(self, curve, u, sel):
+        """Foot points of the points ``sel`` -> ``(u, d)``.  A point farther than
+        ``CLOSE * tolerance`` from the curve is kept between its neighbours' current
+        parameters, so that a coarse fit never scrambles the data order (a far branch of
+        a spiral cannot capture a point); nearer points move freely."""
+        if self.closed:
+            lo = np.concatenate([[u[-1] - 1.0], u[:-1]])[sel]
+            hi = np.concatenate([u[1:], [u[0] + 1.0]])[sel]
+        else:
+            lo = np.concatenate([[0.0], u[:-1]])[sel]
+            hi = np.concatenate([u[1:], [1.0]])[sel]
+        old = u[sel]
+        a, b = curve.domain
+        new, d = foot_points(self.Q[sel], curve, a + np.mod(old - a, b - a)
+                             if self.closed else old)
+        if self.closed:
+            new = old + (np.mod(new - old + 0.5, 1.0) - 0.5)
+        far = d > CLOSE * self.tol
+        clamped = np.where(far, np.minimum(np.maximum(new, lo), hi), new)
+        moved = clamped != new
+        if np.any(moved):
+            pts = curve.evaluate(a + np.mod(clamped[moved] - a, b - a)
+                                 if self.closed else clamped[moved])
+            d[moved] = np.linalg.norm(pts - self.Q[sel][moved], axis=1)
+        u = u.copy()
+        u[sel] = clamped
+        return u, d
+
+    def end_warnings(self, curve):
+        out = []
+        if self.ends is None:
+            return out
+        for k, (end, u) in enumerate(zip(self.ends, curve.domain)):
+            if end.kind in ("G1", "G2"):
+                t = curve.derivative(u)
+                if float(t @ end.tangent) <= 0.0:
+                    out.append("the %s tangent points against the data; the fitted curve "
+                               "turns back there: check its direction"
+                               % ("start", "end")[k])
+        return out
+
+
+# -------------------------------------------------------------------- knot removal
+def _pole_signatures(space):
+    """The ``p + 2`` knots of each unknown pole's basis function, reduced to one period."""
+    p, U = space.degree, space.knots
+    i = np.arange(space.n_poles)
+    K = U[i[:, None] + np.arange(p + 2)[None, :]]
+    if space.periodic:
+        K = K - np.floor(K[:, :1] + 1e-12)
+    return np.round(K, 13)
+
+
+def pole_map(old, new):
+    """For each pole of ``new`` the old pole with the same basis function, or -1."""
+    so, sn = _pole_signatures(old), _pole_signatures(new)
+    table = {tuple(r): k for k, r in enumerate(so)}
+    return np.array([table.get(tuple(r), -1) for r in sn])
+
+
+def removal_estimates(space, poles):
+    """``|jump of C^(p) at the knot| h^p`` for each removable break (open: interior)."""
+    p = space.degree
+    lo, hi = space.span_edges()
+    mids = 0.5 * (lo + hi)
+    idx, co = space.rows(mids, p)
+    D = np.einsum("kj,kjd->kd", co, poles[idx])           # C^(p) per span (constant)
+    if space.periodic:
+        jump = np.linalg.norm(D - np.roll(D, 1, axis=0), axis=1)
+        h = 0.5 * (hi - lo + np.roll(hi - lo, 1))
+        return jump * h ** p
+    jump = np.linalg.norm(D[1:] - D[:-1], axis=1)
+    h = 0.5 * ((hi - lo)[1:] + (hi - lo)[:-1])
+    return np.concatenate([[np.inf], jump * h ** p, [np.inf]])
+
+
+def removable(space):
+    """Indices of breaks that may be removed."""
+    if space.periodic:
+        return np.arange(space.breaks.size) if space.breaks.size > space.degree + 1 \
+            else np.arange(0)
+    return np.arange(1, space.breaks.size - 1)
+
+
+class FitState:
+    """Current space, poles, parameters and distances of a fit."""
+
+    def __init__(self, space, poles, u, d):
+        self.space, self.poles, self.u, self.d = space, poles, u, d
+
+    @property
+    def curve(self):
+        return self.space.curve(self.poles)
+
+
+def try_remove(fitter, state, j, tol, window=WINDOW, report=False):
+    """Remove break ``j`` with a local refit; the new :class:`FitState` or None (with
+    ``report``: ``(state or None, largest distance of the refitted points)``)."""
+    trial, worst = _removal_trial(fitter, state, j, tol, window)
+    return (trial, worst) if report else trial
+
+
+def _removal_trial(fitter, state, j, tol, window):
+    old = state.space
+    new = old.with_breaks(np.delete(old.breaks, j))
+    pm = pole_map(old, new)
+    changed = np.flatnonzero(pm < 0)
+    n = new.n_poles
+    if changed.size == 0:
+        return None, np.inf
+    if new.periodic:
+        # changed poles form one cyclic run; extend it by the window on both sides
+        start = changed[0]
+        if changed.size > 1 and np.any(np.diff(changed) > 1):
+            start = changed[np.flatnonzero(np.diff(changed) > 1)[0] + 1]
+        length = changed.size + 2 * window
+        if length >= n:
+            free = None
+        else:
+            free = np.mod(start - window + np.arange(length), n)
+    else:
+        lo, hi = max(0, changed.min() - window), min(n - 1, changed.max() + window)
+        free = None if (lo == 0 and hi == n - 1) else np.arange(lo, hi + 1)
+    fixed = np.zeros((n, 3))
+    keep = pm >= 0
+    fixed[keep] = state.poles[pm[keep]]
+    p = new.degree
+    if free is None:
+        idx = None
+        spans = None
+    else:
+        span_ids = np.unique(np.mod(free[:, None] - p + np.arange(p + 1)[None, :],
+                                    new.n_spans)) if new.periodic else \
+            np.unique(np.clip(free[:, None] - p + np.arange(p + 1)[None, :], 0,
+                              new.n_spans - 1))
+        spans = span_ids
+        inside = np.isin(new.span_of(state.u), span_ids)
+        idx = np.flatnonzero(inside)
+        if idx.size == 0:
+            return None, np.inf
+    try:
+        if idx is None:
+            P, u, d = fitter.refit(new, state.u, start=state.curve)
+        else:
+            P, u, d_loc = fitter.refit(new, state.u, free=free, fixed=fixed,
+                                       idx=idx, spans=spans, start=state.curve)
+    except SingularSystemError:
+        return None, np.inf
+    if idx is None:
+        worst = float(d.max())
+        return (FitState(new, P, u, d) if worst <= tol else None), worst
+    worst = float(d_loc.max())
+    if worst > tol:
+        return None, worst
+    d = state.d.copy()
+    d[idx] = d_loc
+    return FitState(new, P, u, d), worst
+
+
+def remove_knots(fitter, state, tol, progress):
+    """Greedy sweeps of local removals, cheapest estimate first (step 3)."""
+    removed = 0
+    while True:
+        cand = removable(state.space)
+        if cand.size == 0:
+            break
+        est = removal_estimates(state.space, state.poles)[cand]
+        order = cand[np.argsort(est, kind="stable")]
+        values = state.space.breaks[order]
+        touched = []                    # break values changed during this sweep
+        gone = 0
+        for k, value in enumerate(values):
+            progress.update(k / max(1, len(values)))
+            if any(abs(value - t) < 1e-15 for t in touched):
+                continue
+            j = int(np.flatnonzero(state.space.breaks == value)[0]) if np.any(
+                state.space.breaks == value) else -1
+            if j < 0 or j not in removable(state.space):
+                continue
+            trial = try_remove(fitter, state, j, tol)
+            if trial is None:
+                continue
+            b = state.space.breaks
+            reach = fitter.degree + 1 + WINDOW
+            touched.extend(b[max(0, j - reach):j + reach + 1].tolist())
+            if state.space.periodic:
+                touched.extend(np.take(b, np.arange(j - reach, j + reach + 1),
+                                       mode="wrap").tolist())
+            state = trial
+            gone += 1
+        removed += gone
+        if gone == 0:
+            break
+    return state, removed
+
+
+def certify(fitter, state, tol, progress):
+    """Removal trials until none passes (step 4) -> ``(state, removed)``.
+
+    Each knot is tried with a local refit of ``CERTIFY_WINDOW`` free poles on each side
+    (the least-squares influence of a pole decays geometrically, by about 0.27 per pole
+    for cubics); a trial that ends within ``CERTIFY_MARGIN`` of the tolerance is repeated
+    with every pole free, so a knot stays only if the global refit breaks the tolerance.
+    """
+    removed = 0
+    again = True
+    while again:
+        again = False
+        cand = removable(state.space)
+        est = removal_estimates(state.space, state.poles)[cand]
+        for k, j in enumerate(cand[np.argsort(est, kind="stable")]):
+            progress.update(k / max(1, len(cand)))
+            trial, worst = try_remove(fitter, state, int(j), tol, window=CERTIFY_WINDOW,
+                                      report=True)
+            if trial is None and worst <= CERTIFY_MARGIN * tol:
+                trial, worst = try_remove(fitter, state, int(j), tol,
+                                          window=state.space.n_poles, report=True)
+            if trial is not None:
+                state = trial
+                removed += 1
+                again = True
+                break
+    return state, removed
+
+
+def knot_density(space, poles):
+    """de Boor's NEWNOT monitor per span: ``|C^(p+1)|^(1/(p+1))`` estimated from the
+    jumps of ``C^(p)`` at the span's ends (*A Practical Guide to Splines*, XII)."""
+    p = space.degree
+    lo, hi = space.span_edges()
+    h = hi - lo
+    idx, co = space.rows(0.5 * (lo + hi), p)
+    D = np.einsum("kj,kjd->kd", co, poles[idx])           # C^(p) per span
+    if space.periodic:
+        left = np.linalg.norm(D - np.roll(D, 1, axis=0), axis=1) / (
+            0.5 * (h + np.roll(h, 1)))
+        right = np.roll(left, -1)
+    else:
+        j = np.linalg.norm(np.diff(D, axis=0), axis=1) / (0.5 * (h[1:] + h[:-1]))
+        left = np.concatenate([j[:1], j]) if j.size else np.zeros(1)
+        right = np.concatenate([j, j[-1:]]) if j.size else np.zeros(1)
+    rho = np.maximum(0.5 * (left + right), 0.0) ** (1.0 / (p + 1))
+    floor = 1e-3 * max(float(rho.max()), 1e-300)
+    return np.maximum(rho, floor)
+
+
+def equidistributed_breaks(space, density, n_spans):
+    """``n_spans`` spans over the domain with equal integrals of the piecewise constant
+    ``density`` (periodic: the first knot kept)."""
+    lo, hi = space.span_edges()
+    cum = np.concatenate([[0.0], np.cumsum(density * (hi - lo))])
+    edges = np.concatenate([lo, hi[-1:]])
+    targets = np.linspace(0.0, cum[-1], n_spans + 1)
+    b = np.interp(targets, cum, edges)
+    if space.periodic:
+        return b[:-1]
+    b[0], b[-1] = 0.0, 1.0
+    return b
+
+
+def redistribute(fitter, state, tol, progress):
+    """Fewest spans meeting ``tol`` with knots equidistributing a blend of the NEWNOT
+    monitor of the current fit and the uniform density (``rho^beta``, ``beta`` in
+    :data:`DENSITY_BLENDS`; bisection on the span count) -> the better
+    :class:`FitState`."""
+    space = state.space
+    rho = knot_density(space, state.poles)
+    least = space.degree + 1 if space.periodic else 1
+    lo, hi = least, space.n_spans            # hi passes (the current fit)
+    best = state
+    step = 0
+    while hi - lo > 0:
+        mid = (lo + hi) // 2
+        step += 1
+        progress.update(min(0.9, step / 12.0))
+        found = None
+        for beta in DENSITY_BLENDS:
+            trial = space.with_breaks(equidistributed_breaks(space, rho ** beta, mid))
+            try:
+                P, u, d = fitter.refit(trial, state.u, start=state.curve)
+            except SingularSystemError:
+                continue
+            if d.max() <= tol:
+                found = FitState(trial, P, u, d)
+                break
+        if found is not None:
+            hi, best = mid, found
+        else:
+            lo = mid + 1
+    return best
+
+
+def turning_spans(Q, closed, samples=TURNING_SAMPLES):
+    """Spans needed to follow the data's turning, a quarter turn each: the total turning
+    of a polyline through about ``samples`` of the points (few enough for noise not to
+    count)."""
+    step = max(1, Q.shape[0] // samples)
+    R = Q[::step]
+    if closed:
+        R = np.vstack([R, R[:1]])
+    if R.shape[0] < 3:
+        return 1
+    d = np.diff(R, axis=0)
+    d = d / np.maximum(np.linalg.norm(d, axis=1), 1e-300)[:, None]
+    pairs = np.vstack([d[:-1], d[:1]]) if closed else d[:-1]
+    nxt = d[1:] if not closed else np.vstack([d[1:], d[:1]])[:pairs.shape[0]]
+    turn = np.arccos(np.clip(np.einsum("ij,ij->i", pairs, nxt), -1.0, 1.0)).sum()
+    return int(np.ceil(turn / (0.5 * np.pi)))
+
+
+def initial_space(Q, u, degree, closed):
+    """The coarse start of the insertion: :func:`turning_spans` spans (at least one, or
+    ``p + 1`` periodic ones), with knots at equal numbers of data points."""
+    M = Q.shape[0]
+    least = degree + 1 if closed else 1
+    m = int(min(max(least, turning_spans(Q, closed)), max(least, M // (degree + 1))))
+    if closed:
+        b = np.quantile(u, np.arange(m) / m)
+        b = np.unique(b - b[0])
+        if b.size >= degree + 1:
+            return SplineSpace(degree, b, True)
+        return SplineSpace(degree, np.arange(least) / least, True)
+    b = np.unique(np.concatenate([[0.0], np.quantile(u, np.arange(1, m) / m), [1.0]]))
+    return SplineSpace(degree, b)
+
+
+def refine(fitter, space, u, tol, progress, max_poles):
+    """Step 2: split spans holding points beyond ``tol`` until every point is within."""
+    passes = 0
+    start = None
+    while True:
+        passes += 1
+        P, u, d = fitter.refit(space, u, start=start)
+        start = space.curve(P)
+        worst = float(d.max())
+        progress.update(min(0.95, np.log1p(space.n_poles) / np.log1p(max_poles)))
+        if worst <= tol:
+            return FitState(space, P, u, d), passes
+        spans = space.span_of(u)
+        lo, hi = space.span_edges()
+        new = []
+        for s in np.unique(spans[d > tol]):
+            us = np.sort(space.wrap(u[spans == s]))
+            if us.size < 2:                   # one point: halve the span itself
+                knot = 0.5 * (lo[s] + hi[s])
+            else:
+                m = us.size // 2
+                knot = 0.5 * (us[m - 1] + us[m]) if us.size % 2 == 0 else us[m]
+            eps = 1e-9 * (hi[s] - lo[s])
+            if lo[s] + eps < knot < hi[s] - eps:
+                new.append(knot - 1.0 if knot >= 1.0 else knot)
+        if not new or space.n_poles + len(new) > max_poles:
+            k = int(np.argmax(d))
+            raise InputError(
+                "the tolerance %.3g cannot be reached with degree %d: point %d stays %.3g "
+                "away (a corner, spike or outlier sharper than the data spacing); use a "
+                "larger tolerance or a lower degree, or split the data there"
+                % (tol, space.degree, k, d[k]))
+        space = space.with_breaks(np.unique(np.concatenate([space.breaks, new])))
+
+
+def fit_curve(points, tolerance, *, degree=3, parameterisation="CL", closed=False,
+              ends=None, end_tangents=None, end_curvatures=None, parameters=None,
+              weights=None, certify_removal=True, progress=None):
+    """Fewest-knot B-spline within ``tolerance`` of every point -> ``(curve, FitRecord)``.
+
+    ``points`` (M, 2|3); ``tolerance`` > 0 (the true point-to-curve distance bound);
+    ``degree`` 2..7; ``parameterisation``: start parameters (any core method, or
+    ``parameters`` given); ``closed``: periodic curve through the closing chord;
+    ``ends``: ``free``/``G0``/``G1``/``G2`` or a (start, end) pair, by default G0, or G1/G2
+    where ``end_tangents``/``end_curvatures`` rows (pairs, None for no row) are given;
+    ``weights`` (M,) > 0 weight the least-squares terms (the tolerance holds for every
+    point whatever its weight); ``certify_removal``: run step 4 (see the module
+    docstring); ``progress``: a :class:`~nurbs_wb.core.progress.Progress`.
+    """
+    p = check_degree(degree)
+    tol = check_tolerance(tolerance)
+    Q, warnings = data_points(points, closed, p)
+    M = Q.shape[0]
+    ec = end_conditions(ends, end_tangents, end_curvatures, closed)
+    if weights is not None:
+        weights = np.asarray(weights, dtype=float).ravel()
+        if weights.shape != (M,) or not np.all(np.isfinite(weights)) or \
+                np.any(weights <= 0):
+            raise InputError("need one finite positive weight per point (%d)" % M)
+    prog = as_progress(progress)
+    u = initial_parameters(Q, parameterisation, closed, parameters)
+    fitter = Fitter(Q, ec, p, closed, tol, weights)
+    space = initial_space(Q, u, p, closed)
+    max_poles = M if closed else max(p + 1, M)
+    state, passes = refine(fitter, space, u, tol, prog.span(0.0, 0.3), max_poles)
+    state = redistribute(fitter, state, tol, prog.span(0.3, 0.45))
+    state, removed = remove_knots(fitter, state, tol, prog.span(0.45, 0.8))
+    certified = False
+    if certify_removal:
+        state, more = certify(fitter, state, tol, prog.span(0.8, 0.98))
+        removed += more
+        certified = True
+    curve = state.space.curve(state.poles)
+    # final distances from global seeds too (never larger than the certificate)
+    u, d = nearest_points(Q, curve, state.u)
+    if d.max() > tol * (1 + 1e-9):
+        raise NurbsError("internal: the fit left point %d at %.3g > tolerance %.3g"
+                         % (int(np.argmax(d)), d.max(), tol))
+    warnings.extend(fitter.end_warnings(curve))
+    prog.done()
+    rec = FitRecord(params=u, distances=d, max_deviation=float(d.max()), tolerance=tol,
+                    n_poles=state.space.n_poles, degree=p, closed=bool(closed),
+                    parameterisation="Custom" if parameters is not None else
+                    parameterisation,
+                    ends=tuple(e.kind for e in ec) if ec else (),
+                    insertion_passes=passes, removed=removed, certified=certified,
+                    warnings=warnings)
+    return curve, rec
