@@ -104,14 +104,23 @@ class SplineSpace:
     def gauss_sites(self, order, spans=None):
         """Gauss-Legendre sites and weights exact for ``int N_i^(r) N_j^(r) du`` (over
         the given span indices, all by default)."""
-        k = max(1, self.degree - order + 1)
-        x, w = np.polynomial.legendre.leggauss(k)
+        x, w = _gauss(max(1, self.degree - order + 1))
         lo, hi = self.span_edges()
         if spans is not None:
             lo, hi = lo[spans], hi[spans]
         half = 0.5 * (hi - lo)
         u = (0.5 * (hi + lo))[:, None] + half[:, None] * x[None, :]
         return u.ravel(), (half[:, None] * w[None, :]).ravel()
+
+
+_GAUSS = {}
+
+
+def _gauss(k):
+    """Gauss-Legendre nodes and weights on [-1, 1] (cached)."""
+    if k not in _GAUSS:
+        _GAUSS[k] = np.polynomial.legendre.leggauss(k)
+    return _GAUSS[k]
 
 
 class QuadraticSystem:
@@ -154,29 +163,77 @@ class QuadraticSystem:
         self.g = np.zeros((nf, dim))
 
     # -- assembly ---------------------------------------------------------------------
+    # A row touches the consecutive poles f, f + 1, .., f + p (cyclic for periodic
+    # spaces).  Its products are summed per first pole f (one bincount per product:
+    # linear in the number of rows) and the sums are scattered into the band in one
+    # vectorised step over the first poles that occur (linear in the number of poles).
+    def _grouped(self, idx, columns):
+        """``(F, S)``: the first poles that occur and the sums of ``columns`` (list of
+        (M,) arrays) over the rows starting at each (``S`` is ``(len(F), ncols)``)."""
+        first = idx[:, 0]
+        n = self.space.n_poles
+        F = np.flatnonzero(np.bincount(first, minlength=n))
+        S = np.stack([np.bincount(first, col, minlength=n)[F] for col in columns], axis=1)
+        return F, S
+
+    def _poles_of(self, F, offsets):
+        """Unknown-pole indices ``F + offset`` (cyclic, or clipped with a validity mask)."""
+        n = self.space.n_poles
+        i = F[:, None] + np.asarray(offsets)[None, :]
+        if self.space.periodic:
+            return i % n, np.ones(i.shape, dtype=bool)
+        return np.minimum(i, n - 1), i < n
+
+    def _scatter(self, band, width, size, rows, cols, vals):
+        """Add ``vals`` at the upper entries ``(rows <= cols)`` of a band array."""
+        up = (rows <= cols) & (vals != 0.0)
+        band += np.bincount((width + rows[up] - cols[up]) * size + cols[up], vals[up],
+                            minlength=band.size)
+
+    def _free_part(self, idx, coeffs, target):
+        """Coefficients on free poles only, and the target minus the fixed poles' part."""
+        L = self.local[idx]
+        isfree = L >= 0
+        co = np.where(isfree, coeffs, 0.0)
+        if np.all(isfree):
+            return co, None if target is None else np.asarray(target, float)
+        fixed_part = np.einsum("kj,kjd->kd", coeffs - co, self.fixed[idx])
+        return co, -fixed_part if target is None else np.asarray(target, float) - fixed_part
+
     def add_rows(self, idx, coeffs, weights, target=None):
         """``1/2 sum_k w_k |sum_j coeffs_kj P_{idx_kj} - target_k|^2`` (target 0 if None):
         least squares on collocation rows, energies on derivative rows at Gauss sites."""
-        nf, bw = self.nf, self.bw
-        L = self.local[idx]
-        isfree = L >= 0
-        w = np.asarray(weights, dtype=float)
-        fixed_part = np.einsum("kj,kjd->kd", np.where(isfree, 0.0, coeffs), self.fixed[idx])
-        T = -fixed_part if target is None else np.asarray(target, float) - fixed_part
-        co = np.where(isfree, coeffs, 0.0)
-        P = self.pos[np.maximum(L, 0)]
-        q = P.shape[1]
-        r = np.repeat(P, q, axis=1)
-        c = np.tile(P, (1, q))
-        wc = co * w[:, None]
-        v = np.repeat(wc, q, axis=1) * np.tile(co, (1, q))
-        keep = (r <= c) & (v != 0.0)
-        flat = (bw + r[keep] - c[keep]) * nf + c[keep]
-        self._pole_band += np.bincount(flat, v[keep], minlength=self._pole_band.size)
-        lf = np.where(isfree, L, 0).ravel()
-        wcf = wc.ravel()
-        for d in range(self.dim):
-            self.g[:, d] += np.bincount(lf, wcf * np.repeat(T[:, d], q), minlength=nf)
+        co, T = self._free_part(idx, coeffs, target)
+        q = co.shape[1]
+        wc = co * np.asarray(weights, dtype=float)[:, None]
+        x, y = np.triu_indices(q)
+        F, S = self._grouped(idx, [wc[:, i] * co[:, j] for i, j in zip(x, y)])
+        col = np.zeros((q, q), dtype=int)
+        col[x, y] = col[y, x] = np.arange(x.size)
+        X, Y = np.indices((q, q)).reshape(2, -1)          # ordered pairs
+        pi, oi = self._poles_of(F, X)
+        pj, oj = self._poles_of(F, Y)
+        li, lj = self.local[pi], self.local[pj]
+        ok = oi & oj & (li >= 0) & (lj >= 0)
+        r, c = self.pos[np.maximum(li, 0)], self.pos[np.maximum(lj, 0)]
+        v = np.where(ok, S[:, col[X, Y]], 0.0)
+        self._scatter(self._pole_band, self.bw, self.nf, r.ravel(), c.ravel(), v.ravel())
+        if T is not None:
+            self._add_gradient_rows(idx, wc, T)
+
+    def _add_gradient_rows(self, idx, wc, T):
+        """``g[f + a] += sum_k wc_ka T_k`` over the rows ``k`` with first pole ``f``."""
+        dims = [d for d in range(self.dim) if np.any(T[:, d])]
+        if not dims:
+            return
+        q = wc.shape[1]
+        F, S = self._grouped(idx, [wc[:, a] * T[:, d] for a in range(q) for d in dims])
+        P, ok = self._poles_of(F, np.arange(q))
+        L = self.local[P]
+        ok &= L >= 0
+        S = S.reshape(len(F), q, len(dims))
+        for k, d in enumerate(dims):
+            self.g[:, d] += np.bincount(L[ok], S[:, :, k][ok], minlength=self.nf)
 
     def add_least_squares(self, u, points, weights=None):
         """``1/2 sum_k w_k |C(u_k) - Q_k|^2``; returns the rows ``(idx, coeffs)``."""
@@ -196,36 +253,38 @@ class QuadraticSystem:
         component of a residual along ``v_k`` (tangent-distance fits, the barrier Hessian
         of :mod:`nurbs_wb.core.fair_smoothing`); ``w_k`` may be negative as long as the
         whole system stays positive definite."""
-        dim, n, Bw = self.dim, self.n, self.B
+        dim = self.dim
         V = np.asarray(vectors, dtype=float)
-        w = np.asarray(weights, dtype=float)
-        L = self.local[idx]
-        isfree = L >= 0
-        co = np.where(isfree, coeffs, 0.0)
-        fixed_part = np.einsum("kj,kjd->kd", np.where(isfree, 0.0, coeffs), self.fixed[idx])
-        t = -np.einsum("kd,kd->k", V, fixed_part)
-        if target is not None:
-            t = t + np.asarray(target, float)
         dims = [d for d in range(dim) if np.any(V[:, d])]
         if not dims:
             return
-        P = self.pos[np.maximum(L, 0)]
-        # entries of the row N_k (x) v_k over (pole a, coordinate d)
-        E = (co[:, :, None] * V[:, None, dims]).reshape(len(co), -1)
-        U = (dim * P[:, :, None] + np.array(dims)[None, None, :]).reshape(len(co), -1)
-        Ug = (dim * np.maximum(L, 0)[:, :, None] + np.array(dims)[None, None, :]).reshape(
-            len(co), -1)
-        q = E.shape[1]
-        a, b = np.triu_indices(q)                # each unordered pair once
-        r, c = U[:, a], U[:, b]
-        v = E[:, a] * E[:, b] * w[:, None]
-        v = np.where((a != b)[None, :] & (r == c), 2.0 * v, v)
-        lo, hi = np.minimum(r, c), np.maximum(r, c)
-        keep = v != 0.0
-        flat = (Bw + lo[keep] - hi[keep]) * n + hi[keep]
-        self._band += np.bincount(flat, v[keep], minlength=self._band.size)
-        self.g += np.bincount(Ug.ravel(), (E * (w * t)[:, None]).ravel(),
-                              minlength=n).reshape(self.nf, dim)
+        co, T = self._free_part(idx, coeffs, None)
+        t = np.zeros(len(co)) if target is None else np.asarray(target, float).copy()
+        if T is not None:
+            t += np.einsum("kd,kd->k", V, T)
+        q, nd = co.shape[1], len(dims)
+        wc = co * np.asarray(weights, dtype=float)[:, None]
+        x, y = np.triu_indices(q)
+        dx, dy = np.triu_indices(nd)
+        Dv = np.array(dims)
+        F, S = self._grouped(idx, [wc[:, i] * co[:, j] * V[:, Dv[a]] * V[:, Dv[b]]
+                                   for i, j in zip(x, y) for a, b in zip(dx, dy)])
+        cp = np.zeros((q, q), dtype=int)
+        cp[x, y] = cp[y, x] = np.arange(x.size)
+        cd = np.zeros((nd, nd), dtype=int)
+        cd[dx, dy] = cd[dy, dx] = np.arange(dx.size)
+        # S is symmetric in the poles and in the coordinates separately: all ordered
+        # combinations, upper entries of the interleaved matrix kept
+        X, Y, A, B = [g.ravel() for g in np.indices((q, q, nd, nd))]
+        pi, oi = self._poles_of(F, X)
+        pj, oj = self._poles_of(F, Y)
+        li, lj = self.local[pi], self.local[pj]
+        ok = oi & oj & (li >= 0) & (lj >= 0)
+        r = dim * self.pos[np.maximum(li, 0)] + Dv[A]
+        c = dim * self.pos[np.maximum(lj, 0)] + Dv[B]
+        v = np.where(ok, S[:, cp[X, Y] * dx.size + cd[A, B]], 0.0)
+        self._scatter(self._band, self.B, self.n, r.ravel(), c.ravel(), v.ravel())
+        self._add_gradient_rows(idx, wc, V * t[:, None])
 
     def add_gradient(self, g):
         """Add ``g`` ``(n_poles, dim)`` (free poles' rows used) to the linear term."""

@@ -33,7 +33,7 @@ import numpy as np
 
 from nurbs_wb.core.fit_system import (EqualityConstraints, QuadraticSystem, SplineSpace,
                                       normal_directions)
-from nurbs_wb.core.foot_points import foot_points, nearest_points
+from nurbs_wb.core.foot_points import SpanPolynomials, foot_points, nearest_points
 from nurbs_wb.core.progress import as_progress
 from nurbs_wb.errors import InputError, NurbsError, SingularSystemError
 
@@ -57,6 +57,8 @@ CLOSE = 100.0
 TANGENTIAL = 0.1
 #: points of the polyline whose turning sets the initial number of spans
 TURNING_SAMPLES = 100
+#: most pieces a span is cut into by one insertion pass
+MAX_SPLIT = 2
 #: most data points accepted (memory: about 1 kB per point)
 MAX_POINTS = 2_000_000
 
@@ -286,9 +288,8 @@ class Fitter:
     def tangents(self, curve, u, d=None):
         """Unit tangents of ``curve`` at ``u`` (NaN rows for points farther than
         ``CLOSE`` tolerances: they keep the point-distance form)."""
-        a, b = curve.domain
-        w = a + np.mod(u - a, b - a) if self.closed else u
-        t = curve.derivative(w)
+        poly = SpanPolynomials(curve)
+        t = poly.jets(poly.wrap(u))[1]
         n = np.linalg.norm(t, axis=1)
         t = t / np.where(n > 0, n, 1.0)[:, None]
         bad = n == 0
@@ -299,9 +300,10 @@ class Fitter:
 
     def correct(self, curve, u, sel):
         """Foot points of the points ``sel`` -> ``(u, d)``.  A point farther than
-        ``CLOSE * tolerance`` from the curve is kept between its neighbours' current
-        parameters, so that a coarse fit never scrambles the data order (a far branch of
-        a spiral cannot capture a point); nearer points move freely."""
+        ``CLOSE * tolerance`` from the curve, or beyond the tolerance with its foot point on
+        an end of an open curve, is kept between its neighbours' current parameters, so
+        that a coarse fit never scrambles the data order (a far branch of a spiral cannot
+        capture a point, points cannot pile up on an end); nearer points move freely."""
         if self.closed:
             lo = np.concatenate([[u[-1] - 1.0], u[:-1]])[sel]
             hi = np.concatenate([u[1:], [u[0] + 1.0]])[sel]
@@ -315,6 +317,12 @@ class Fitter:
         if self.closed:
             new = old + (np.mod(new - old + 0.5, 1.0) - 0.5)
         far = d > CLOSE * self.tol
+        if not self.closed:
+            # a foot point on an end of an open curve is no orthogonal projection: the
+            # curve stops short of the point; keep the point where the data order puts it
+            k = np.arange(len(u))[sel]
+            end = ((new <= a) | (new >= b)) & (k != 0) & (k != len(u) - 1) & (d > self.tol)
+            far |= end
         clamped = np.where(far, np.minimum(np.maximum(new, lo), hi), new)
         moved = clamped != new
         if np.any(moved):
@@ -386,17 +394,27 @@ class FitState:
 
     def __init__(self, space, poles, u, d):
         self.space, self.poles, self.u, self.d = space, poles, u, d
+        #: break values whose removal with every pole free failed on this state
+        self.failed_whole = set()
 
     @property
     def curve(self):
         return self.space.curve(self.poles)
 
 
-def try_remove(fitter, state, j, tol, window=WINDOW, report=False):
-    """Remove break ``j`` with a local refit; the new :class:`FitState` or None (with
-    ``report``: ``(state or None, largest distance of the refitted points)``)."""
-    trial, worst = _removal_trial(fitter, state, j, tol, window)
-    return (trial, worst) if report else trial
+@dataclass
+class RemovalTrial:
+    """Outcome of removing one knot: the new state (None if the tolerance broke), the
+    largest distance of the refitted points, and whether every pole was free."""
+    state: object
+    worst: float
+    whole: bool
+
+
+def try_remove(fitter, state, j, tol, window=WINDOW):
+    """Remove break ``j`` and refit the poles within ``window`` of it (all if the window
+    covers them) -> :class:`RemovalTrial`."""
+    return RemovalTrial(*_removal_trial(fitter, state, j, tol, window))
 
 
 def _removal_trial(fitter, state, j, tol, window):
@@ -406,7 +424,7 @@ def _removal_trial(fitter, state, j, tol, window):
     changed = np.flatnonzero(pm < 0)
     n = new.n_poles
     if changed.size == 0:
-        return None, np.inf
+        return None, np.inf, False
     if new.periodic:
         # changed poles form one cyclic run; extend it by the window on both sides
         start = changed[0]
@@ -436,7 +454,7 @@ def _removal_trial(fitter, state, j, tol, window):
         inside = np.isin(new.span_of(state.u), span_ids)
         idx = np.flatnonzero(inside)
         if idx.size == 0:
-            return None, np.inf
+            return None, np.inf, False
     try:
         if idx is None:
             P, u, d = fitter.refit(new, state.u, start=state.curve)
@@ -444,47 +462,53 @@ def _removal_trial(fitter, state, j, tol, window):
             P, u, d_loc = fitter.refit(new, state.u, free=free, fixed=fixed,
                                        idx=idx, spans=spans, start=state.curve)
     except SingularSystemError:
-        return None, np.inf
+        return None, np.inf, False
     if idx is None:
         worst = float(d.max())
-        return (FitState(new, P, u, d) if worst <= tol else None), worst
+        return (FitState(new, P, u, d) if worst <= tol else None), worst, True
     worst = float(d_loc.max())
     if worst > tol:
-        return None, worst
+        return None, worst, False
     d = state.d.copy()
     d[idx] = d_loc
-    return FitState(new, P, u, d), worst
+    return FitState(new, P, u, d), worst, False
 
 
 def remove_knots(fitter, state, tol, progress):
-    """Greedy sweeps of local removals, cheapest estimate first (step 3)."""
+    """Greedy sweeps of local removals, cheapest estimate first (step 3).  A knot whose
+    trial failed is tried again only after a removal near it changed the curve there."""
     removed = 0
+    failed = set()                      # break values whose trial failed
+    reach = fitter.degree + 1 + WINDOW
     while True:
         cand = removable(state.space)
         if cand.size == 0:
             break
         est = removal_estimates(state.space, state.poles)[cand]
         order = cand[np.argsort(est, kind="stable")]
-        values = state.space.breaks[order]
-        touched = []                    # break values changed during this sweep
+        values = [v for v in state.space.breaks[order] if v not in failed]
+        if not values:
+            break
         gone = 0
         for k, value in enumerate(values):
             progress.update(k / max(1, len(values)))
-            if any(abs(value - t) < 1e-15 for t in touched):
+            hit = np.flatnonzero(state.space.breaks == value)
+            if hit.size == 0 or value in failed:
                 continue
-            j = int(np.flatnonzero(state.space.breaks == value)[0]) if np.any(
-                state.space.breaks == value) else -1
-            if j < 0 or j not in removable(state.space):
+            j = int(hit[0])
+            if j not in removable(state.space):
                 continue
             trial = try_remove(fitter, state, j, tol)
-            if trial is None:
+            if trial.state is None:
+                failed.add(value)
+                if trial.whole:
+                    state.failed_whole.add(value)
                 continue
+            trial = trial.state
             b = state.space.breaks
-            reach = fitter.degree + 1 + WINDOW
-            touched.extend(b[max(0, j - reach):j + reach + 1].tolist())
-            if state.space.periodic:
-                touched.extend(np.take(b, np.arange(j - reach, j + reach + 1),
-                                       mode="wrap").tolist())
+            near = np.take(b, np.arange(j - reach, j + reach + 1), mode="wrap") \
+                if state.space.periodic else b[max(0, j - reach):j + reach + 1]
+            failed.difference_update(near.tolist())
             state = trial
             gone += 1
         removed += gone
@@ -509,13 +533,14 @@ def certify(fitter, state, tol, progress):
         est = removal_estimates(state.space, state.poles)[cand]
         for k, j in enumerate(cand[np.argsort(est, kind="stable")]):
             progress.update(k / max(1, len(cand)))
-            trial, worst = try_remove(fitter, state, int(j), tol, window=CERTIFY_WINDOW,
-                                      report=True)
-            if trial is None and worst <= CERTIFY_MARGIN * tol:
-                trial, worst = try_remove(fitter, state, int(j), tol,
-                                          window=state.space.n_poles, report=True)
-            if trial is not None:
-                state = trial
+            if state.space.breaks[j] in state.failed_whole:
+                continue                      # the same global trial failed already
+            trial = try_remove(fitter, state, int(j), tol, window=CERTIFY_WINDOW)
+            if trial.state is None and not trial.whole and \
+                    trial.worst <= CERTIFY_MARGIN * tol:
+                trial = try_remove(fitter, state, int(j), tol, window=state.space.n_poles)
+            if trial.state is not None:
+                state = trial.state
                 removed += 1
                 again = True
                 break
@@ -623,6 +648,37 @@ def initial_space(Q, u, degree, closed):
     return SplineSpace(degree, b)
 
 
+def split_knots(space, u, d, tol):
+    """New knots for the spans holding points beyond ``tol``: each such span is cut into
+    ``(worst / tol)^(1/(p+1))`` pieces (the error of a span of length ``h`` falls like
+    ``h^(p+1)``; at least 2, at most ``MAX_SPLIT``) at quantiles of its points' parameters
+    (a span with one point is halved)."""
+    w = space.wrap(u)
+    spans = space.span_of(u)
+    order = np.lexsort((w, spans))
+    ss, ws, ds = spans[order], w[order], d[order]
+    lo, hi = space.span_edges()
+    bad = np.unique(ss[ds > tol])
+    first = np.searchsorted(ss, bad, side="left")
+    last = np.searchsorted(ss, bad, side="right")
+    worst = np.maximum.reduceat(ds, first) if bad.size else np.zeros(0)
+    pieces = np.clip(np.ceil((worst / tol) ** (1.0 / (space.degree + 1))), 2, MAX_SPLIT)
+    new = []
+    for s_, a_, b_, k in zip(bad, first, last, pieces.astype(int)):
+        count = b_ - a_
+        if count < 2:
+            cuts = [0.5 * (lo[s_] + hi[s_])]
+        else:
+            k = min(k, count)
+            at = a_ + (count * np.arange(1, k)) // k
+            cuts = 0.5 * (ws[at - 1] + ws[at])
+        eps = 1e-9 * (hi[s_] - lo[s_])
+        for knot in np.atleast_1d(cuts):
+            if lo[s_] + eps < knot < hi[s_] - eps:
+                new.append(knot - 1.0 if knot >= 1.0 else knot)
+    return new
+
+
 def refine(fitter, space, u, tol, progress, max_poles):
     """Step 2: split spans holding points beyond ``tol`` until every point is within."""
     passes = 0
@@ -635,19 +691,7 @@ def refine(fitter, space, u, tol, progress, max_poles):
         progress.update(min(0.95, np.log1p(space.n_poles) / np.log1p(max_poles)))
         if worst <= tol:
             return FitState(space, P, u, d), passes
-        spans = space.span_of(u)
-        lo, hi = space.span_edges()
-        new = []
-        for s in np.unique(spans[d > tol]):
-            us = np.sort(space.wrap(u[spans == s]))
-            if us.size < 2:                   # one point: halve the span itself
-                knot = 0.5 * (lo[s] + hi[s])
-            else:
-                m = us.size // 2
-                knot = 0.5 * (us[m - 1] + us[m]) if us.size % 2 == 0 else us[m]
-            eps = 1e-9 * (hi[s] - lo[s])
-            if lo[s] + eps < knot < hi[s] - eps:
-                new.append(knot - 1.0 if knot >= 1.0 else knot)
+        new = split_knots(space, u, d, tol)
         if not new or space.n_poles + len(new) > max_poles:
             k = int(np.argmax(d))
             raise InputError(

@@ -2,9 +2,10 @@
 
 The foot point of ``Q`` on ``C`` is a parameter ``u`` with ``C'(u) . (C(u) - Q) = 0``
 (Hoschek's parameter correction, docs/methods.md#fit-tolerance).  :func:`foot_points` runs
-safeguarded Newton steps from given start parameters for every point at once (a step that
-does not shorten the distance is halved); the distance found is that of an actual curve
-point, so it bounds the true distance from above.  :func:`nearest_points` adds start values
+safeguarded Newton steps from given start parameters for every point at once (at most one
+knot span per step; a step that does not shorten the distance is halved), so each point
+follows its distance downhill from where it starts; the distance found is that of an
+actual curve point, so it bounds the true distance from above.  :func:`nearest_points` adds start values
 from a k-d tree over dense curve samples and keeps, point by point, the nearer of the two
 results, so a point is not trapped on a far branch of the curve (spirals, outliers).
 """
@@ -41,6 +42,12 @@ class SpanPolynomials:
             return self.a + np.mod(u - self.a, self.b - self.a)
         return np.minimum(np.maximum(u, self.a), self.b)
 
+    def span_width(self, u):
+        """Width of the knot span holding each ``u``."""
+        s = np.minimum(np.maximum(np.searchsorted(self.edges, u, side="right") - 1, 0),
+                       len(self.edges) - 2)
+        return self.edges[s + 1] - self.edges[s]
+
     def jets(self, u):
         """``(C, C', C'')`` at ``u`` (already in the domain), each ``(M, 3)``."""
         s = np.minimum(np.maximum(np.searchsorted(self.edges, u, side="right") - 1, 0),
@@ -76,6 +83,10 @@ def foot_points(points, curve, start, steps=8):
         # Newton where the squared distance is convex, a gradient step elsewhere
         step = np.where(fp > 1e-14 * speed2, f / np.where(fp > 0, fp, 1.0), f / speed2)
         step = np.where(np.isfinite(step), step, 0.0)
+        # trust region: at most one knot span per step, so that a point follows the
+        # distance downhill and never jumps to another branch of the curve
+        h = poly.span_width(u[active])
+        step = np.clip(step, -h, h)
         moving = np.abs(step) > scale
         pending, step = active[moving], step[moving]
         accepted = []
