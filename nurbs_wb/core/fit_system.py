@@ -301,17 +301,27 @@ class QuadraticSystem:
         return ab
 
     # -- solve --------------------------------------------------------------------------
-    def factorise(self):
-        """Banded Cholesky factor of ``H``; :class:`SingularSystemError` if not regular."""
+    def factorise(self, pivot_ratio=PIVOT_RATIO):
+        """Banded Cholesky factor of ``H``; :class:`SingularSystemError` if not regular
+        (a squared pivot ratio below ``pivot_ratio``)."""
         ab = self.band()
         try:
             chol = cholesky_banded(ab, lower=False, check_finite=False)
         except LinAlgError:
-            raise SingularSystemError(
-                "the fitting system is singular: some knot span holds too little data "
-                "for its poles; use a larger tolerance or fewer knots") from None
+            if pivot_ratio >= PIVOT_RATIO:
+                raise SingularSystemError(
+                    "the fitting system is singular: some knot span holds too little data "
+                    "for its poles; use a larger tolerance or fewer knots") from None
+            # a loose caller (barrier Newton steps) accepts a slightly damped matrix
+            ab = ab.copy()
+            ab[-1] += 1e-12 * np.abs(ab[-1]).max()
+            try:
+                chol = cholesky_banded(ab, lower=False, check_finite=False)
+            except LinAlgError:
+                raise SingularSystemError("the smoothing system is not positive definite; "
+                                          "use a larger tolerance") from None
         d = chol[-1]
-        if d.min() ** 2 < PIVOT_RATIO * d.max() ** 2:
+        if d.min() ** 2 < pivot_ratio * d.max() ** 2:
             raise SingularSystemError(
                 "the fitting system is numerically singular (pivot ratio %.2g): the "
                 "data does not determine every pole; use fewer knots"
@@ -321,10 +331,10 @@ class QuadraticSystem:
     def _order(self):
         return (self.dim * self.pos[:, None] + np.arange(self.dim)).ravel()
 
-    def solve(self, constraints=None, chol=None):
+    def solve(self, constraints=None, chol=None, pivot_ratio=PIVOT_RATIO):
         """All poles ``(n_poles, dim)``: the free ones minimise, under ``constraints``
         (an :class:`EqualityConstraints`), the others keep their fixed values."""
-        chol = self.factorise() if chol is None else chol
+        chol = self.factorise(pivot_ratio) if chol is None else chol
         order = self._order()
 
         def hsolve(b):
@@ -366,6 +376,12 @@ class EqualityConstraints:
         """``sum_j coeffs_j P_{poles_j} = vector`` (three rows)."""
         for d, e in enumerate(np.eye(DIM)):
             self.add(poles, coeffs, e, vector[d])
+
+    def homogeneous(self):
+        """The same rows with zero right-hand sides (constraints on a step)."""
+        out = EqualityConstraints()
+        out.rows = [(p, c, d, 0.0) for p, c, d, _ in self.rows]
+        return out
 
     def matrix(self, system):
         """``(G, h)`` over the free unknowns of ``system``; fixed poles move to ``h`` and

@@ -702,6 +702,22 @@ def refine(fitter, space, u, tol, progress, max_poles):
         space = space.with_breaks(np.unique(np.concatenate([space.breaks, new])))
 
 
+def fit_state(fitter, u, progress, certify_removal=True):
+    """Steps 2-4 of the module docstring from start parameters ``u`` ->
+    ``(FitState, insertion passes, knots removed)``; the tolerance is ``fitter.tol``."""
+    Q, p, tol = fitter.Q, fitter.degree, fitter.tol
+    M = Q.shape[0]
+    space = initial_space(Q, u, p, fitter.closed)
+    max_poles = M if fitter.closed else max(p + 1, M)
+    state, passes = refine(fitter, space, u, tol, progress.span(0.0, 0.3), max_poles)
+    state = redistribute(fitter, state, tol, progress.span(0.3, 0.45))
+    state, removed = remove_knots(fitter, state, tol, progress.span(0.45, 0.8))
+    if certify_removal:
+        state, more = certify(fitter, state, tol, progress.span(0.8, 1.0))
+        removed += more
+    return state, passes, removed
+
+
 def fit_curve(points, tolerance, *, degree=3, parameterisation="CL", closed=False,
               ends=None, end_tangents=None, end_curvatures=None, parameters=None,
               weights=None, certify_removal=True, progress=None):
@@ -729,17 +745,9 @@ def fit_curve(points, tolerance, *, degree=3, parameterisation="CL", closed=Fals
     prog = as_progress(progress)
     u = initial_parameters(Q, parameterisation, closed, parameters)
     fitter = Fitter(Q, ec, p, closed, tol, weights)
-    space = initial_space(Q, u, p, closed)
-    max_poles = M if closed else max(p + 1, M)
-    state, passes = refine(fitter, space, u, tol, prog.span(0.0, 0.3), max_poles)
-    state = redistribute(fitter, state, tol, prog.span(0.3, 0.45))
-    state, removed = remove_knots(fitter, state, tol, prog.span(0.45, 0.8))
-    certified = False
-    if certify_removal:
-        state, more = certify(fitter, state, tol, prog.span(0.8, 0.98))
-        removed += more
-        certified = True
-    curve = state.space.curve(state.poles)
+    state, passes, removed = fit_state(fitter, u, prog.span(0.0, 0.98), certify_removal)
+    certified = bool(certify_removal)
+    curve = state.curve
     # final distances from global seeds too (never larger than the certificate)
     u, d = nearest_points(Q, curve, state.u)
     if d.max() > tol * (1 + 1e-9):

@@ -1,0 +1,285 @@
+"""Smoothing within a tolerance: the fairest curve whose distance to every point is at
+most the tolerance (docs/methods.md#fair-smoothing).
+
+For fixed knots and data parameters the problem
+
+    minimise  E(P) = int |C^(r)(u)|^2 du     (r = 2 "curvature", r = 3 "jerk")
+    subject to |C(u_k) - Q_k| <= tolerance for every point, and the end conditions,
+
+is convex (a quadratic objective, second-order cone constraints, linear equalities).  It is
+solved by the log-barrier method (Boyd & Vandenberghe, *Convex Optimization*, §11.3):
+Newton steps on ``tau E(P) - sum_k log(t^2 - |r_k|^2)`` for increasing ``tau``, each step a
+banded constrained least-squares system (:class:`~nurbs_wb.core.fit_system.QuadraticSystem`:
+the barrier's Hessian is ``N_k^T (2/s_k I + 4 r_k r_k^T/s_k^2) N_k`` per point, a scaled
+identity plus a rank-one term), so the cost stays linear in the number of points.  The
+duality gap ``M / tau`` bounds the energy's distance to the optimum; the method stops
+below ``GAP`` times the energy.  Then the parameters move to the foot points (which only
+shortens the residuals, so the curve stays feasible) and the barrier runs again
+(``PARAMETER_ROUNDS`` times): every point ends within the tolerance by its true distance.
+
+Knots: by default those of :func:`~nurbs_wb.core.fit_tolerance.fit_curve` at
+``FIT_FRACTION`` of the tolerance (its fit is the strictly feasible start); or given.
+"""
+from dataclasses import dataclass, field
+from typing import List
+
+import numpy as np
+
+from nurbs_wb.core.fair_energy import EnergyRecord, curve_energies, energy_order
+from nurbs_wb.core.fit_system import QuadraticSystem, SplineSpace
+from nurbs_wb.core.fit_tolerance import (Fitter, check_degree, check_tolerance, data_points,
+                                         end_conditions, fit_state, initial_parameters)
+from nurbs_wb.core.foot_points import nearest_points
+from nurbs_wb.core.progress import as_progress
+from nurbs_wb.errors import InputError, NurbsError, SingularSystemError
+
+#: default knots: those of the tolerance fit at this fraction of the tolerance
+FIT_FRACTION = 0.5
+#: the barrier stops when the duality gap is below this fraction of the energy
+GAP = 1e-3
+#: barrier weight growth per centring
+MU = 20.0
+#: foot-point corrections of the parameters (each followed by a barrier solve)
+PARAMETER_ROUNDS = 3
+MAX_NEWTON = 60
+#: weight of the tangential part of the geometric energy
+TANGENTIAL_ENERGY = 0.05
+#: a centring ends when half the squared Newton decrement is below this
+NEWTON_DECREMENT = 1e-6
+#: barrier Hessians are ill-conditioned by nature near active points: accept any
+#: positive pivots
+BARRIER_PIVOTS = 1e-30
+
+
+@dataclass
+class SmoothRecord:
+    """What :func:`smooth_curve` did, besides the curve."""
+    params: np.ndarray
+    distances: np.ndarray
+    max_deviation: float
+    tolerance: float
+    n_poles: int
+    degree: int
+    closed: bool
+    energy: str
+    objective: float                 # the parametric energy minimised
+    energies: EnergyRecord
+    start_objective: float           # the same energy of the start (the fit)
+    newton_steps: int
+    gap: float                       # duality-gap bound on the objective
+    warnings: List[str] = field(default_factory=list)
+
+    def summary(self):
+        return ("%d poles, degree %d: max deviation %.3g (tolerance %.3g), %s energy %.6g "
+                "(start %.6g)" % (self.n_poles, self.degree, self.max_deviation,
+                                  self.tolerance, self.energy, self.objective,
+                                  self.start_objective))
+
+
+def _breaks(knots, closed):
+    k = np.unique(np.asarray(knots, dtype=float).ravel())
+    if not np.all(np.isfinite(k)):
+        raise InputError("the knots must be finite")
+    if closed:
+        k = k[(k >= 0.0) & (k < 1.0)]
+    else:
+        k = np.unique(np.concatenate([[0.0], k[(k > 0.0) & (k < 1.0)], [1.0]]))
+    return k
+
+
+class Barrier:
+    """The barrier problem on one space, for fixed data parameters.
+
+    ``reference`` (a curve, optional) turns the parametric energy into its geometric
+    form (docs/methods.md#fair-smoothing): at each quadrature node the derivative
+    ``D = C^(r)`` is weighted by ``1 / |C_ref'|^(2r-1)`` and its component along the
+    reference tangent ``T`` by ``TANGENTIAL_ENERGY`` only, so that at ``C = C_ref`` the
+    energy is ``int kappa^2 ds`` (r = 2) or about ``int (d kappa/ds)^2 ds`` (r = 3), plus
+    a small penalty on the speed's variation.
+    """
+
+    def __init__(self, space, Q, u, tol, order, constraints, reference=None):
+        self.space, self.Q, self.t2 = space, Q, tol * tol
+        self.idx, self.co = space.rows(u)
+        gu, gw = space.gauss_sites(order)
+        self.gidx, self.gco = space.rows(gu, order)
+        self.gw = gw
+        self.T = None
+        if reference is not None:
+            d1 = reference.derivative(space.wrap(gu))
+            speed = np.maximum(np.linalg.norm(d1, axis=1), 1e-300)
+            self.gw = gw / speed ** (2 * order - 1)
+            self.T = d1 / speed[:, None]
+        self.C = constraints
+        self.M = Q.shape[0]
+
+    def residuals(self, P):
+        return np.einsum("kj,kjd->kd", self.co, P[self.idx]) - self.Q
+
+    def _derivs(self, P):
+        """Energy derivatives at the nodes and their weighted form ``B D``."""
+        D = np.einsum("kj,kjd->kd", self.gco, P[self.gidx])
+        if self.T is None:
+            return D, D
+        along = np.einsum("kd,kd->k", self.T, D)
+        return D, D - (1.0 - TANGENTIAL_ENERGY) * along[:, None] * self.T
+
+    def energy(self, P):
+        D, BD = self._derivs(P)
+        return float(np.sum(self.gw * np.einsum("kd,kd->k", D, BD)))
+
+    def _scatter(self, idx, co, V):
+        g = np.zeros((self.space.n_poles, 3))
+        for d in range(3):
+            g[:, d] = np.bincount(idx.ravel(), (co * V[:, d:d + 1]).ravel(),
+                                  minlength=self.space.n_poles)
+        return g
+
+    def phi(self, P, tau):
+        r = self.residuals(P)
+        s = self.t2 - np.einsum("kd,kd->k", r, r)
+        if np.any(s <= 0):
+            return np.inf
+        return tau * self.energy(P) - float(np.sum(np.log(s)))
+
+    def newton_step(self, P, tau):
+        """``(step, decrement^2, gradient)`` of the barrier at ``P``."""
+        r = self.residuals(P)
+        rr = np.einsum("kd,kd->k", r, r)
+        s = self.t2 - rr
+        _, BD = self._derivs(P)
+        grad = 2.0 * tau * self._scatter(self.gidx, self.gco, self.gw[:, None] * BD) \
+            + self._scatter(self.idx, self.co, 2.0 * r / s[:, None])
+        system = QuadraticSystem(self.space)
+        system.add_rows(self.gidx, self.gco, 2.0 * tau * self.gw)
+        if self.T is not None:
+            system.add_rank_one(self.gidx, self.gco, self.T,
+                                -2.0 * tau * self.gw * (1.0 - TANGENTIAL_ENERGY))
+        system.add_rows(self.idx, self.co, 2.0 / s)
+        norm = np.sqrt(rr)
+        v = np.where(norm[:, None] > 0, r / np.maximum(norm, 1e-300)[:, None], 0.0)
+        system.add_rank_one(self.idx, self.co, v, 4.0 * rr / s ** 2)
+        system.add_gradient(-grad)
+        step = system.solve(self.C, pivot_ratio=BARRIER_PIVOTS)
+        return step, float(-np.sum(grad * step)), grad
+
+    def max_step(self, P, step):
+        """Largest ``alpha`` keeping every residual strictly inside the tolerance."""
+        r = self.residuals(P)
+        dr = np.einsum("kj,kjd->kd", self.co, step[self.idx])
+        a = np.einsum("kd,kd->k", dr, dr)
+        b = np.einsum("kd,kd->k", r, dr)
+        s0 = self.t2 - np.einsum("kd,kd->k", r, r)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            root = np.where(a > 0, (-b + np.sqrt(b * b + a * s0)) / a, np.inf)
+        return float(np.min(root)) if root.size else np.inf
+
+    def minimise(self, P, tau, progress, gap_target):
+        """Barrier iterations from the strictly feasible ``P`` -> ``(P, tau, steps, gap)``."""
+        steps = 0
+        lo_tau = tau
+        while True:
+            for _ in range(MAX_NEWTON):
+                step, dec2, grad = self.newton_step(P, tau)
+                steps += 1
+                if dec2 <= NEWTON_DECREMENT:
+                    break
+                f0 = self.phi(P, tau)
+                alpha = min(1.0, 0.99 * self.max_step(P, step))
+                slope = float(np.sum(grad * step))
+                while alpha > 1e-12:
+                    if self.phi(P + alpha * step, tau) <= f0 + 0.25 * alpha * slope:
+                        break
+                    alpha *= 0.5
+                if alpha <= 1e-12:
+                    break
+                P = P + alpha * step
+            gap = self.M / tau
+            E = self.energy(P)
+            target = gap_target * max(E, 1e-300)
+            progress.update(min(1.0, np.log(tau / lo_tau)
+                                / max(1e-300, np.log(max(self.M / target / lo_tau, 1.0 + 1e-9)))))
+            if gap <= target or E <= 1e-300:
+                return P, tau, steps, gap
+            tau *= MU
+
+
+def smooth_curve(points, tolerance, *, energy="curvature", degree=3, parameterisation="CL",
+                 closed=False, ends=None, end_tangents=None, end_curvatures=None,
+                 knots=None, parameters=None, geometric=True, progress=None):
+    """Least-energy B-spline within ``tolerance`` of every point -> ``(curve, SmoothRecord)``.
+
+    ``energy``: ``curvature`` (``int |C''|^2 du``) or ``jerk`` (``int |C'''|^2 du``);
+    ``knots``: knot values on [0, 1] (their distinct values are used; closed: one period in
+    [0, 1)), by default those of :func:`~nurbs_wb.core.fit_tolerance.fit_curve` at
+    ``FIT_FRACTION * tolerance``; ``geometric``: the energy in its geometric form (see
+    :class:`Barrier`), else the plain parametric energy; the other options as for
+    ``fit_curve``.
+    """
+    p = check_degree(degree)
+    r_order = energy_order(energy, p)
+    tol = check_tolerance(tolerance)
+    prog = as_progress(progress)
+    Q, warnings = data_points(points, closed, p)
+    ec = end_conditions(ends, end_tangents, end_curvatures, closed)
+    fitter = Fitter(Q, ec, p, closed, tol)
+    if knots is None:
+        u = initial_parameters(Q, parameterisation, closed, parameters)
+        start = fit_state(Fitter(Q, ec, p, closed, FIT_FRACTION * tol), u,
+                          prog.span(0.0, 0.3))[0]
+        space, poles = start.space, start.poles
+        u, d = fitter.correct(start.curve, start.u, slice(None))
+    else:
+        space = SplineSpace(p, _breaks(knots, closed), closed)
+        u = initial_parameters(Q, parameterisation, closed, parameters)
+        try:
+            poles, u, d = fitter.refit(space, u)
+        except SingularSystemError as exc:
+            raise InputError("these knots do not fit the data (%s); give knots with data "
+                             "in every span" % exc) from None
+        if d.max() >= tol:
+            raise InputError("with these knots the least-squares fit stays %.3g from the "
+                             "points, beyond the tolerance %.3g: give more knots or a larger "
+                             "tolerance" % (d.max(), tol))
+    C = fitter.constraints(space, poles)
+    if C is not None:
+        C = C.homogeneous()
+    P = np.array(poles, dtype=float)
+    steps = 0
+    start_E = None
+    gap = np.inf
+    prog_b = prog.span(0.3, 0.97)
+    tau = None
+    for rnd in range(PARAMETER_ROUNDS):
+        barrier = Barrier(space, Q, space.wrap(u), tol, r_order, C,
+                          space.curve(P) if geometric else None)
+        if barrier.phi(P, 1.0) == np.inf:
+            raise NurbsError("internal: the smoothing start is not strictly feasible")
+        E0 = barrier.energy(P)
+        if start_E is None:
+            start_E = E0
+        if E0 <= 1e-300:
+            break
+        if tau is None:
+            tau = Q.shape[0] / E0
+        else:
+            tau = max(Q.shape[0] / E0, tau / MU ** 2)
+        P, tau, n_steps, gap = barrier.minimise(
+            P, tau, prog_b.span(rnd / PARAMETER_ROUNDS, (rnd + 1) / PARAMETER_ROUNDS), GAP)
+        steps += n_steps
+        curve = space.curve(P)
+        u, d = fitter.correct(curve, u, slice(None))
+    curve = space.curve(P)
+    _, d = nearest_points(Q, curve, space.wrap(u))
+    if d.max() > tol * (1 + 1e-9):
+        raise NurbsError("internal: smoothing left point %d at %.3g > tolerance %.3g"
+                         % (int(np.argmax(d)), d.max(), tol))
+    prog.done()
+    obj = Barrier(space, Q, space.wrap(u), tol, r_order, None,
+                  curve if geometric else None).energy(P)
+    rec = SmoothRecord(params=u, distances=d, max_deviation=float(d.max()), tolerance=tol,
+                       n_poles=space.n_poles, degree=p, closed=bool(closed), energy=energy,
+                       objective=obj, energies=curve_energies(curve),
+                       start_objective=float(start_E), newton_steps=steps, gap=float(gap),
+                       warnings=warnings)
+    return curve, rec
