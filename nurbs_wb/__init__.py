@@ -18,6 +18,8 @@ Modules:
 
 * ``api`` -- the console API facade (lazy imports).
 * ``demo`` -- the main job of ``./run.sh demo``: the demo document and the report.
+* ``deprecation`` -- old spellings that keep working for one release (renamed options,
+  record fields and names), with a ``DeprecationWarning``.
 * ``errors`` -- the exception family ``NurbsError`` (docs/design.md#errors).
 * ``gui_test_suite`` -- FreeCAD GUI test entry (``freecad -t nurbs_wb.gui_test_suite``).
 * ``test_suite`` -- FreeCAD headless test entry (``freecadcmd -t nurbs_wb.test_suite``).

@@ -8,7 +8,7 @@ inflecting spiral of Table 5.2 follows with CPD and ICPD (10 points).
 """
 import FreeCAD
 
-from nurbs_wb.core.spacing import SPACING_METHODS
+from nurbs_wb.core.methods import ids as method_ids
 from nurbs_wb.features.gcs_curve import make_gcs_curve
 from nurbs_wb.features.resampled_curve import make_resampled_curve
 
@@ -28,7 +28,7 @@ ORIGIN = (0.0, 150.0)
 def _row(doc, group, params, methods, n, offset, scale_label):
     lines = []
     for i, m in enumerate(methods):
-        g = make_gcs_curve(*params, doc=doc)
+        g = make_gcs_curve(doc=doc, **dict(zip(("S", "r", "k0", "k1"), params)))
         g.Placement = FreeCAD.Placement(
             FreeCAD.Vector(ORIGIN[0] + offset[0] * i, ORIGIN[1] + offset[1], 0),
             FreeCAD.Rotation())
@@ -53,7 +53,7 @@ def build(doc, out_dir):
              "(10 points), W1 + FO:"]
     group = doc.addObject("App::DocumentObjectGroup", "SpacingDemo")
     group.Label = "Spacing demo (thesis Ch.5)"
-    lines += _row(doc, group, TABLE_5_1, SPACING_METHODS, 8, (1.5, 0.0), "T5.1")
+    lines += _row(doc, group, TABLE_5_1, method_ids("spacing"), 8, (1.5, 0.0), "T5.1")
     lines += _row(doc, group, TABLE_5_2, ("distance", "weighted", "cpd", "icpd"), 10,
                   (20.0, -20.0), "T5.2")
     doc.recompute()

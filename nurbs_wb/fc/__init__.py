@@ -8,6 +8,8 @@ Modules:
 * ``comb_data`` -- curvature-comb teeth of edges and face iso-curves (no GUI).
 * ``convert`` -- core curves and surfaces <-> ``Part.BSpline*``/``Part.Bezier*``, vectors <->
   arrays.
+* ``crosscheck`` -- OCC's own interpolants (``occ_interpolant``, curves and grids) and the
+  ``CrossCheckRecord`` of a comparison with them.
 * ``curves`` -- interpolated ``Part.BSplineCurve`` from vectors, and the cross-check against
   OCC's interpolant.
 * ``edge_analysis`` -- positional and curvature errors of an edge against a reference edge or
@@ -15,6 +17,8 @@ Modules:
 * ``edge_source`` -- any FreeCAD edge as a curve source for spacing.
 * ``fill_sources`` -- boundary edges of an N-sided hole as cubic Bézier sides, checked to form
   one loop.
+* ``links`` -- the one normaliser of links ``obj`` / ``(obj, subs)`` / lists of them into the
+  forms the properties and readers take.
 * ``points`` -- data points and end tangents read from sketches, shapes, Points objects and
   Draft wires (global coordinates).
 * ``surface_crosscheck`` -- an interpolated surface against OCC's grid interpolant.

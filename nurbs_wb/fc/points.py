@@ -31,6 +31,7 @@ import Part
 
 from nurbs_wb.errors import InputError
 from nurbs_wb.fc.convert import to_array
+from nurbs_wb.fc.links import link_entries, link_sub
 
 #: two points closer than this (model units) are the same vertex (OCC's Confusion)
 COINCIDENT = 1e-7
@@ -64,7 +65,7 @@ def points_from_object(obj, subelements=None, include_construction=False):
 def points_from_links(links, include_construction=False):
     """Concatenated points of a ``PropertyLinkSubList`` value ``[(obj, [subs]), ...]``."""
     chunks = []
-    for obj, subs in _normalise_links(links):
+    for obj, subs in link_entries(links):
         chunks.append(points_from_object(obj, subs, include_construction))
     if not chunks:
         raise InputError("no source objects: link a sketch, vertices, a Points object or a "
@@ -125,13 +126,10 @@ def end_tangents_from_edges(points, start_edge=None, end_edge=None):
 
 def edge_from_link(link):
     """Global ``Part.Edge`` of a ``PropertyLinkSub`` value ``(obj, ["EdgeN"])``."""
-    if not link:
+    entry = link_sub(link, "adjacent edge") if link else None
+    if entry is None:
         return None
-    obj, subs = link[0], link[1] if len(link) > 1 else []
-    if isinstance(subs, str):
-        subs = [subs]
-    if obj is None:
-        return None
+    obj, subs = entry
     if subs:
         shape = _sub_shape(obj, subs[0])
     else:
@@ -170,30 +168,7 @@ def drop_consecutive_duplicates(points, tol=COINCIDENT):
     return pts[keep]
 
 
-def drop_closing_duplicate(points, tol=COINCIDENT):
-    """(points without a last point equal to the first, True if one was dropped)."""
-    pts = np.asarray(points, dtype=float)
-    if len(pts) > 2 and np.linalg.norm(pts[-1] - pts[0]) <= tol:
-        return pts[:-1], True
-    return pts, False
-
-
 # -- helpers --------------------------------------------------------------------
-
-def _normalise_links(links):
-    out = []
-    for item in links or []:
-        if isinstance(item, (list, tuple)):
-            obj = item[0]
-            subs = item[1] if len(item) > 1 else []
-        else:
-            obj, subs = item, []
-        if isinstance(subs, str):
-            subs = [subs]
-        if obj is not None:
-            out.append((obj, list(subs)))
-    return out
-
 
 def _sketch_flags(sketch):
     """[(construction, internal alignment)] per geometry of a sketch."""

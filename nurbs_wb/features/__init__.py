@@ -4,8 +4,10 @@
 Modules:
 
 * ``approximated_curve`` -- least-squares approximated curve through data points.
-* ``base`` -- what the proxies share: property tables, enumerations, no saved state, view
-  provider attachment, factories that leave nothing behind on error.
+* ``base`` -- the feature skeleton: ``FeatureProxy`` (property table, defaults, enumerations,
+  keywords as class data; ``build``/``assign``; migration on restore; view provider
+  attachment), ``FeatureProxy.create`` (factories leave nothing behind on error) and the
+  ``factory`` shape ``make_x(source=None, *, doc=None, name=..., **options)``.
 * ``bezier_patches`` -- Bézier patches of a .bpt file with a continuity report; the Utah
   teapot.
 * ``control_polygon_curve`` -- one control polygon as a Bézier, B-spline or NURBS curve, with

@@ -28,18 +28,14 @@ import os
 import numpy as np
 
 
+from nurbs_wb.core import methods
 from nurbs_wb.core.interpolate import interpolate_curve
-from nurbs_wb.core.knots import KNOT_METHODS
-from nurbs_wb.core.magnitudes import MAGNITUDES
-from nurbs_wb.core.parameterisation import PARAMETERISATIONS
-from nurbs_wb.core.tangents import TANGENT_METHODS
 from nurbs_wb.errors import InputError, NurbsError
-from nurbs_wb.features.base import (FeatureProxy, add_feature, attach_view_provider,
-                                    finite_or_minus_one,
-                                    has_proxy_type, removed_on_error, resolve_path, set_option,
-                                    setup_properties)
+from nurbs_wb.features.base import (FeatureProxy, factory, finite_or_minus_one,
+                                    has_proxy_type, resolve_path)
 from nurbs_wb.fc.convert import curve_to_part, to_vectors
 from nurbs_wb.fc.curves import occ_crosscheck
+from nurbs_wb.fc.links import link_sub_list
 from nurbs_wb.fc.points import (edge_from_link, end_tangents_from_edges,
                                 points_from_links)
 from nurbs_wb.io.points_file import read_points
@@ -47,39 +43,17 @@ from nurbs_wb.io.points_file import read_points
 TYPE = "NurbsWB::InterpolatedCurve"
 END_TANGENT_MODES = ("Estimated", "Typed", "FromAdjacentEdges")
 
-PARAMETERISATION_TEXT = {
-    "ES": "equally spaced (2.18)", "CL": "chord length (2.19)",
-    "Cent": "centripetal, Lee (2.20)", "Geom": "geometric mean of ES/CL/Cent (2.21)",
-    "Harm": "harmonic mean of ES/CL/Cent (2.22)", "CA": "circular arc (2.23)-(2.25)",
-    "FSimp": "Farin simple, a=b=1.2c (2.29)", "W0": "Ball orthogonal W=0 (3.13)-(3.14)",
-    "W0RP": "W=0 relaxed planar (3.15)-(3.16)", "W0RC": "W=0 relaxed circular (3.17)-(3.18)",
-    "CO": "circle orthogonal, Cripps & Ball (3.19)-(3.21)",
-    "W1": "Ball orthogonal W=1 (3.22)-(3.24), the thesis recommendation",
-    "W2a": "W=2a (3.25)-(3.28), only below 36.9 deg", "W2b": "W=2b = Farin sophisticated "
-    "(2.33)-(2.34)", "W2c": "W=2c (3.29)-(3.30)", "Custom": "the CustomParameters list",
-}
-MAGNITUDE_TEXT = {
-    "TCL": "total chord length (2.36)", "TAL": "total arc length of CA (2.37)",
-    "FSimp": "Farin simple 1.2c/Delta (2.38)-(2.39)",
-    "Own": "the parameterisation's own end values (3.4)-(3.5)",
-    "FO": "force orthogonality at the ends, Ball (3.31)-(3.37), the thesis recommendation",
-    "Custom": "CustomEndMagnitudes (or the lengths of typed end tangents)",
-}
-KNOT_TEXT = {"natural": "data parameters as knots, de Boor (2.45)/(2.46), the thesis default",
-             "averaged": "Piegl-Tiller averaging (2.44)", "uniform": "equally spaced (2.43)"}
-TANGENT_TEXT = {"circle": "tangent of the circle through three consecutive points",
-                "bessel": "Bessel (chord-length parabola) tangents"}
-
 OUTPUTS = ("NumberOfPoints", "DataPoints", "DataParameters", "KnotVector", "EndMagnitudes",
            "TangentSource", "CrossCheckDeviation", "CrossCheckRelative",
            "CrossCheckPoleDifference", "CrossCheckMode", "CrossCheckPerSpan", "Warnings")
 
 
-def _choices_tip(title, ids, text):
-    return "%s: %s" % (title, "; ".join("%s = %s" % (i, text.get(i, i)) for i in ids))
+def _choices_tip(title, kind):
+    """Tooltip of a method enumeration: the registry's plain-words choices."""
+    return "%s: %s" % (title, methods.choices_text(kind, "curve"))
 
 
-# Property table: (type, name, group, tooltip).  Read by _add_properties
+# Property table: (type, name, group, tooltip).  Read by the FeatureProxy base
 # (features.base.setup_properties), so a file saved by an older version gains new
 # properties on restore.
 PROPERTIES = (
@@ -94,13 +68,11 @@ PROPERTIES = (
     ("App::PropertyBool", "IncludeConstruction", "Source",
      "Also read the construction lines/arcs of linked sketches (points always count)"),
     ("App::PropertyEnumeration", "Parameterisation", "Interpolation",
-     _choices_tip("Data parameterisation (thesis Ch.2-3)", PARAMETERISATIONS,
-                  PARAMETERISATION_TEXT)),
+     _choices_tip("Data parameterisation (thesis Ch.2-3)", "param")),
     ("App::PropertyEnumeration", "Magnitudes", "Interpolation",
-     _choices_tip("End derivative magnitudes of a constrained curve (thesis §2.3)",
-                  MAGNITUDES, MAGNITUDE_TEXT)),
+     _choices_tip("End derivative magnitudes of a constrained curve (thesis §2.3)", "mag")),
     ("App::PropertyEnumeration", "Knots", "Interpolation",
-     _choices_tip("Knot vector (thesis §2.6)", KNOT_METHODS, KNOT_TEXT)),
+     _choices_tip("Knot vector (thesis §2.6)", "knots")),
     ("App::PropertyIntegerConstraint", "Degree", "Interpolation",
      "Degree of the B-spline (3 = cubic, the thesis's choice)"),
     ("App::PropertyBool", "Constrained", "Interpolation",
@@ -109,7 +81,7 @@ PROPERTIES = (
      "Closed periodic curve through all points (C2 at the seam for cubics)"),
     ("App::PropertyEnumeration", "TangentMethod", "Interpolation",
      _choices_tip("Tangent estimate for point-only data (needed by the W/Farin methods and "
-                  "estimated end tangents)", TANGENT_METHODS, TANGENT_TEXT)),
+                  "estimated end tangents)", "tangent")),
     ("App::PropertyFloatList", "CustomParameters", "Interpolation",
      "Parameters for Parameterisation = Custom (one per point, increasing)"),
     ("App::PropertyFloatList", "CustomEndMagnitudes", "Interpolation",
@@ -117,20 +89,26 @@ PROPERTIES = (
     ("App::PropertyEnumeration", "EndTangentMode", "End tangents",
      "End tangent directions: Estimated (TangentMethod), Typed (StartTangent/EndTangent; "
      "a zero vector is estimated), FromAdjacentEdges (tangent of the linked edges)"),
-    ("App::PropertyVector", "StartTangent", "End tangents", "Typed start tangent direction"),
-    ("App::PropertyVector", "EndTangent", "End tangents", "Typed end tangent direction"),
+    ("App::PropertyVector", "StartTangent", "End tangents",
+     "Typed start tangent direction"),
+    ("App::PropertyVector", "EndTangent", "End tangents",
+     "Typed end tangent direction"),
     ("App::PropertyLinkSub", "StartTangentEdge", "End tangents",
      "Edge whose tangent at the first point continues into the curve"),
     ("App::PropertyLinkSub", "EndTangentEdge", "End tangents",
      "Edge whose tangent at the last point the curve continues into"),
-    ("App::PropertyInteger", "NumberOfPoints", "Results", "Number of data points used"),
-    ("App::PropertyVectorList", "DataPoints", "Results", "The data points used (global)"),
+    ("App::PropertyInteger", "NumberOfPoints", "Results",
+     "Number of data points used"),
+    ("App::PropertyVectorList", "DataPoints", "Results",
+     "The data points used (global)"),
     ("App::PropertyFloatList", "DataParameters", "Results",
      "Data parameters s_k on [0, 1] (closed: one more, for the return to the first point)"),
-    ("App::PropertyFloatList", "KnotVector", "Results", "Flat knot vector"),
+    ("App::PropertyFloatList", "KnotVector", "Results",
+     "Flat knot vector"),
     ("App::PropertyFloatList", "EndMagnitudes", "Results",
      "End derivative magnitudes tau_0, tau_M (empty when unconstrained or closed)"),
-    ("App::PropertyString", "TangentSource", "Results", "Where the tangents came from"),
+    ("App::PropertyString", "TangentSource", "Results",
+     "Where the tangents came from"),
     ("App::PropertyFloat", "CrossCheckDeviation", "Results",
      "Max distance between this curve and OpenCASCADE's interpolant through the same points"),
     ("App::PropertyFloat", "CrossCheckRelative", "Results",
@@ -142,55 +120,26 @@ PROPERTIES = (
      "occ-defaults (OCC's own interpolant: shape deviation only)"),
     ("App::PropertyFloatList", "CrossCheckPerSpan", "Results",
      "Max cross-check deviation on each span"),
-    ("App::PropertyStringList", "Warnings", "Results", "Warnings of the last build"),
+    ("App::PropertyStringList", "Warnings", "Results",
+     "Warnings of the last build"),
 )
 
 DEFAULTS = dict(Parameterisation="W1", Magnitudes="FO", Knots="natural", Constrained=True,
                 Closed=False, TangentMethod="circle", EndTangentMode="Estimated",
-                IncludeConstruction=False)
+                IncludeConstruction=False, Degree=(3, 1, 25, 1), CrossCheckPoleDifference=-1.0)
 
-ENUMERATIONS = {"Parameterisation": PARAMETERISATIONS, "Magnitudes": MAGNITUDES,
-                "Knots": KNOT_METHODS, "TangentMethod": TANGENT_METHODS,
-                "EndTangentMode": END_TANGENT_MODES}
-
-
-class InterpolatedCurve(FeatureProxy):
-    """Proxy of the interpolated curve (never rename: files store this class path)."""
-
-    VIEW_PROVIDER = ("nurbs_wb.gui.vp_interpolated_curve", "ViewProviderInterpolatedCurve", ())
-
-    Type = TYPE
-
-    def __init__(self, obj):
-        _add_properties(obj, set_defaults=True)
-        obj.Proxy = self
-
-    # -- FreeCAD hooks --------------------------------------------------------
-    def execute(self, obj):
-        result = build_curve(obj)          # raises NurbsError: nothing assigned
-        _assign(obj, result)
-        self._file_stamp = file_stamp(obj)
-
-    def mustExecute(self, obj):
-        """Recompute when the points file changed on disk since the last build."""
-        if not obj.PointsFile or len(obj.Source):
-            return False
-        return file_stamp(obj) != getattr(self, "_file_stamp", None)
-
-    def onDocumentRestored(self, obj):
-        _add_properties(obj, set_defaults=False)
-        super().onDocumentRestored(obj)
+#: the method enumerations: property -> kind of :mod:`nurbs_wb.core.methods`
+METHOD_PROPERTIES = {"Parameterisation": "param", "Magnitudes": "mag", "Knots": "knots",
+                     "TangentMethod": "tangent"}
+ENUMERATIONS = dict({prop: methods.ids(kind, "curve")
+                     for prop, kind in METHOD_PROPERTIES.items()},
+                    EndTangentMode=END_TANGENT_MODES)
 
 
-# -- property set-up -------------------------------------------------------------------
-
-def _add_properties(obj, set_defaults):
-    """Add missing properties (migration-safe) and refresh the enumerations."""
-    setup_properties(obj, PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS,
-                     restoring=not set_defaults)
-    if set_defaults:
-        obj.Degree = (3, 1, 25, 1)
-        obj.CrossCheckPoleDifference = -1.0
+KEYWORDS = {"parameterisation": "Parameterisation", "magnitudes": "Magnitudes",
+            "knots": "Knots", "degree": "Degree", "constrained": "Constrained",
+            "closed": "Closed", "tangent_method": "TangentMethod",
+            "include_construction": "IncludeConstruction"}
 
 
 # -- the pure build --------------------------------------------------------------------
@@ -274,8 +223,8 @@ def build_curve(obj):
     curve, build = interpolate_curve(points, **method_keywords(obj, points))
     part_curve = curve_to_part(curve)
     used = points
-    if build.closed and len(points) > len(build.params) - 1:
-        used = points[:len(build.params) - 1]     # the core dropped a closing duplicate
+    if build.closed and len(points) > len(build.parameters) - 1:
+        used = points[:len(build.parameters) - 1]     # the core dropped a closing duplicate
     check = occ_crosscheck(used, curve, build)
     return CurveResult(used, part_curve, build, check)
 
@@ -285,72 +234,69 @@ def _assign(obj, r):
     obj.Shape = r.part_curve.toShape()
     obj.NumberOfPoints = len(r.points)
     obj.DataPoints = to_vectors(r.points)
-    obj.DataParameters = [float(s) for s in b.params]
+    obj.DataParameters = [float(s) for s in b.parameters]
     obj.KnotVector = [float(u) for u in b.knots]
     obj.EndMagnitudes = [] if b.tau0 is None else [float(b.tau0), float(b.tau1)]
     obj.TangentSource = b.tangent_source or "none"
-    obj.CrossCheckDeviation = finite_or_minus_one(c["max_deviation"])
-    obj.CrossCheckRelative = finite_or_minus_one(c["relative_deviation"])
-    obj.CrossCheckPoleDifference = -1.0 if c["pole_difference"] is None else \
-        float(c["pole_difference"])
-    obj.CrossCheckMode = "%s (%s)" % (c["mode"], c["note"])
-    obj.CrossCheckPerSpan = list(c["per_span"])
+    obj.CrossCheckDeviation = finite_or_minus_one(c.max_deviation)
+    obj.CrossCheckRelative = finite_or_minus_one(c.relative_deviation)
+    obj.CrossCheckPoleDifference = -1.0 if c.pole_difference is None else \
+        float(c.pole_difference)
+    obj.CrossCheckMode = "%s (%s)" % (c.mode, c.note)
+    obj.CrossCheckPerSpan = list(c.per_span)
     obj.Warnings = [str(w) for w in b.warnings]
+
+
+# -- the proxy -------------------------------------------------------------------------
+
+class InterpolatedCurve(FeatureProxy):
+    """Proxy of the interpolated curve (never rename: files store this class path)."""
+
+    Type = TYPE
+    VIEW_PROVIDER = ("nurbs_wb.gui.vp_interpolated_curve", "ViewProviderInterpolatedCurve", ())
+    PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
+    KEYWORDS = KEYWORDS
+
+    build = staticmethod(build_curve)
+
+    def assign(self, obj, result):
+        _assign(obj, result)
+        self._file_stamp = file_stamp(obj)
+
+    def mustExecute(self, obj):
+        """Recompute when the points file changed on disk since the last build."""
+        if not obj.PointsFile or len(obj.Source):
+            return False
+        return file_stamp(obj) != getattr(self, "_file_stamp", None)
+
+    # -- console options that set more than one property ------------------------------
+    def option_parameters(self, obj, value):
+        obj.CustomParameters = [float(v) for v in value]
+        obj.Parameterisation = "Custom"
+
+    def option_end_magnitudes(self, obj, value):
+        obj.CustomEndMagnitudes = [float(v) for v in value]
+        obj.Magnitudes = "Custom"
+
+    def option_end_tangents(self, obj, value):
+        t = np.asarray(value, dtype=float).reshape(2, 3)
+        obj.StartTangent, obj.EndTangent = to_vectors(np.nan_to_num(t))
+        obj.EndTangentMode = "Typed"
+
+    def option_start_edge(self, obj, value):
+        obj.StartTangentEdge = value
+        obj.EndTangentMode = "FromAdjacentEdges"
+
+    def option_end_edge(self, obj, value):
+        obj.EndTangentEdge = value
+        obj.EndTangentMode = "FromAdjacentEdges"
 
 
 # -- factory ---------------------------------------------------------------------------
 
-KEYWORDS = {"parameterisation": "Parameterisation", "magnitudes": "Magnitudes",
-            "knots": "Knots", "degree": "Degree", "constrained": "Constrained",
-            "closed": "Closed", "tangent_method": "TangentMethod",
-            "include_construction": "IncludeConstruction"}
-
-
-def links_value(source):
-    """``PropertyLinkSubList`` value from an object, ``(obj, subs)`` or a list of them."""
-    if source is None:
-        return []
-    if not isinstance(source, (list, tuple)) or (len(source) == 2 and isinstance(
-            source[1], (str, list, tuple)) and hasattr(source[0], "TypeId")):
-        source = [source]
-    out = []
-    for item in source:
-        if hasattr(item, "TypeId"):
-            out.append((item, ""))        # a whole object ([] would drop the entry)
-        else:
-            obj, subs = item[0], item[1] if len(item) > 1 else ""
-            subs = [subs] if isinstance(subs, str) else list(subs)
-            out.append((obj, subs if any(subs) else ""))
-    return out
-
-
-def apply_options(obj, options):
-    """Set properties from core keywords (``parameterisation=``...) or property names."""
-    for key, value in options.items():
-        if key == "parameters":
-            obj.CustomParameters = [float(v) for v in value]
-            obj.Parameterisation = "Custom"
-        elif key == "end_magnitudes":
-            obj.CustomEndMagnitudes = [float(v) for v in value]
-            obj.Magnitudes = "Custom"
-        elif key == "end_tangents":
-            t = np.asarray(value, dtype=float).reshape(2, 3)
-            obj.StartTangent, obj.EndTangent = to_vectors(np.nan_to_num(t))
-            obj.EndTangentMode = "Typed"
-        elif key in ("start_edge", "end_edge"):
-            prop = "StartTangentEdge" if key == "start_edge" else "EndTangentEdge"
-            setattr(obj, prop, value)
-            obj.EndTangentMode = "FromAdjacentEdges"
-        elif key in KEYWORDS or key in obj.PropertiesList:
-            set_option(obj, KEYWORDS.get(key, key), value, OUTPUTS, ENUMERATIONS)
-        else:
-            raise InputError("unknown option %r; valid: %s, parameters, end_magnitudes, "
-                             "end_tangents, start_edge, end_edge, or a property name"
-                             % (key, ", ".join(KEYWORDS)))
-
-
-def make_interpolated_curve(source=None, points=None, file=None, doc=None,
-                            name="InterpolatedCurve", **options):
+@factory(legacy=("source", "points", "file", "doc", "name"))
+def make_interpolated_curve(source=None, *, doc=None, name="InterpolatedCurve", points=None,
+                            file=None, **options):
     """Create an interpolated curve object; returns it, built and valid.
 
     ``source``: a document object, ``(obj, ["Vertex1", ...])`` or a list of these;
@@ -361,18 +307,17 @@ def make_interpolated_curve(source=None, points=None, file=None, doc=None,
     ``end_edge``) or property names.  On bad input a ``NurbsError`` is raised and
     no object is left in the document.
     """
-    obj = add_feature(doc, InterpolatedCurve, name)
-    with removed_on_error(obj):
-        obj.Source = links_value(source)
+    def inputs(obj):
+        obj.Source = link_sub_list(source)
         if file is not None:
             obj.PointsFile = os.fspath(file)
         if points is not None:
             obj.TypedPoints = to_vectors(np.asarray(
                 [[p[0], p[1], p[2] if len(p) > 2 else 0.0] for p in points], dtype=float))
-        apply_options(obj, options)
-        obj.Proxy.execute(obj)
-    attach_view_provider(obj)
-    return obj
+    return InterpolatedCurve.create(doc, name, inputs, options)
+
+
+links_value = link_sub_list       # the first release's name
 
 
 def is_interpolated_curve(obj):

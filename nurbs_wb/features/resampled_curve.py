@@ -9,36 +9,26 @@ natural knots) and the maximum positional (4.7) and relative curvature (4.9)
 errors against the source are stored.  Shape = compound of the interpolated
 edge and the points as vertices.
 """
-import FreeCAD
-
+from nurbs_wb.core import methods
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, attach_view_provider, add_feature, add_properties, set_enumeration
+from nurbs_wb.features.base import FeatureProxy, factory
+from nurbs_wb.fc.links import link_sub
 
 COUNT_MODES = ("fixed", "winding", "tolerance")
 OUTPUTS = ("Points", "PointCount", "MaxPositionalError", "MaxCurvatureError", "Condition",
            "SourceKind", "Warnings")
 
 
-def _spacing_methods():
-    from nurbs_wb.core.spacing import SPACING_METHODS
-    return list(SPACING_METHODS)
-
-
-def _parameterisations():
-    from nurbs_wb.core.parameterisation import PARAMETERISATIONS
-    return [p for p in PARAMETERISATIONS if p != "Custom"]
-
-
-def _magnitudes():
-    from nurbs_wb.core.magnitudes import MAGNITUDES
-    return [m for m in MAGNITUDES if m != "Custom"]
+#: the method enumerations: property -> kind of :mod:`nurbs_wb.core.methods`
+METHOD_PROPERTIES = {"Spacing": "spacing", "Parameterisation": "param", "Magnitudes": "mag"}
 
 
 def resample_edge(edge, spacing="cpd", count_mode="fixed", count=8, positional_tol=0.0,
                   curvature_tol=0.0, parameterisation="W1", magnitudes="FO",
                   extra_per_section=False, max_count=200):
-    """Pure function: ``(Resampled, source)`` for a ``Part.Edge`` (see the module doc)."""
+    """Pure function: ``(ResampleRecord, source)`` for a ``Part.Edge`` (see the module doc)."""
     from nurbs_wb.core import point_count as pc
+    from nurbs_wb.core.records import BuildWarning
     from nurbs_wb.fc.edge_source import edge_source
     if count_mode not in COUNT_MODES:
         raise InputError("unknown count mode %r; valid: %s" % (count_mode, ", ".join(COUNT_MODES)))
@@ -47,24 +37,27 @@ def resample_edge(edge, spacing="cpd", count_mode="fixed", count=8, positional_t
         n = int(count)
         if n < 2:
             raise InputError("Count must be at least 2, got %d" % n)
-        res = pc.resample(src, n, spacing, parameterisation, magnitudes)
+        res = pc.resample(src, n, spacing=spacing, parameterisation=parameterisation,
+                          magnitudes=magnitudes)[1]
     elif count_mode == "winding":
         n = pc.winding_rule_count(src, extra_per_section=extra_per_section).n
-        res = pc.resample(src, n, spacing, parameterisation, magnitudes)
+        res = pc.resample(src, n, spacing=spacing, parameterisation=parameterisation,
+                          magnitudes=magnitudes)[1]
     else:
         ptol = positional_tol if positional_tol and positional_tol > 0 else None
         ctol = curvature_tol if curvature_tol and curvature_tol > 0 else None
         if ptol is None and ctol is None:
             raise InputError("count mode 'tolerance' needs PositionalTolerance > 0 and/or "
                              "CurvatureTolerance > 0")
-        tc = pc.count_for_tolerance(src, ptol, ctol, spacing, parameterisation, magnitudes,
-                                    n_max=max_count)
+        tc = pc.count_for_tolerance(src, positional_tol=ptol, curvature_tol=ctol,
+                                    spacing=spacing, parameterisation=parameterisation,
+                                    magnitudes=magnitudes, n_max=max_count)
         res = tc.result
         if res is None:
             raise InputError("no point count up to %d could be interpolated" % max_count)
         if not tc.met:
-            res.warnings.append("the tolerance is not met with the maximum of %d points"
-                                % max_count)
+            res.warnings.append(BuildWarning("the tolerance is not met with the maximum of "
+                                             "%d points" % max_count))
     return res, src
 
 
@@ -73,7 +66,7 @@ def build_shape(res):
     import Part
     from nurbs_wb.fc.convert import curve_to_part, to_vector
     parts = [curve_to_part(res.curve).toShape()]
-    parts += [Part.Vertex(to_vector(p)) for p in res.spacing.points]
+    parts += [Part.Vertex(to_vector(p)) for p in res.spacing_record.points]
     return Part.Compound(parts)
 
 
@@ -81,8 +74,7 @@ PROPERTIES = (
     ("App::PropertyLinkSub", "Source", "Source",
      "Source edge (object + EdgeN), or an object with a single edge"),
     ("App::PropertyEnumeration", "Spacing", "Spacing",
-     "Spacing method (thesis Ch.5): distance, angle, weighted (5.5), mia "
-     "(strictly convex only), cpd (5.7-5.9, recommended), icpd (inflections)"),
+     "Spacing method (thesis Ch.5): " + methods.choices_text("spacing", "resample")),
     ("App::PropertyEnumeration", "CountMode", "Spacing",
      "fixed = Count points; winding = rule (5.12) per convex section; "
      "tolerance = smallest count meeting the tolerances"),
@@ -98,11 +90,14 @@ PROPERTIES = (
     ("App::PropertyIntegerConstraint", "MaxCount", "Spacing",
      "CountMode = tolerance: largest count tried"),
     ("App::PropertyEnumeration", "Parameterisation", "Interpolation",
-     "Data parameterisation (W1 recommended, thesis Ch.4)"),
+     "Data parameterisation (W1 recommended, thesis Ch.4): "
+     + methods.choices_text("param", "resample")),
     ("App::PropertyEnumeration", "Magnitudes", "Interpolation",
-     "End derivative magnitudes (FO recommended)"),
-    ("App::PropertyVectorList", "Points", "Result", "The spaced data points"),
-    ("App::PropertyInteger", "PointCount", "Result", "Number of points"),
+     "End derivative magnitudes (FO recommended): " + methods.choices_text("mag", "resample")),
+    ("App::PropertyVectorList", "Points", "Result",
+     "The spaced data points"),
+    ("App::PropertyInteger", "PointCount", "Result",
+     "Number of points"),
     ("App::PropertyFloat", "MaxPositionalError", "Result",
      "Max positional error against the source (thesis (4.7))"),
     ("App::PropertyFloat", "MaxCurvatureError", "Result",
@@ -111,29 +106,31 @@ PROPERTIES = (
      "How well the spacing condition holds (CPD: spread of d+e)"),
     ("App::PropertyString", "SourceKind", "Result",
      "How the source edge is evaluated"),
-    ("App::PropertyStringList", "Warnings", "Result", "Warnings"),
+    ("App::PropertyStringList", "Warnings", "Result",
+     "Warnings"),
 )
+
+
+DEFAULTS = dict(Spacing="cpd", CountMode="fixed", Count=(8, 2, 10000, 1),
+                MaxCount=(200, 3, 10000, 1), PositionalTolerance=0.0, CurvatureTolerance=0.0,
+                Parameterisation="W1", Magnitudes="FO")
+ENUMERATIONS = dict({prop: methods.ids(kind, "resample")
+                     for prop, kind in METHOD_PROPERTIES.items()}, CountMode=COUNT_MODES)
+KEYWORDS = {"spacing": "Spacing", "count_mode": "CountMode", "count": "Count",
+            "tolerance": "PositionalTolerance", "curvature_tolerance": "CurvatureTolerance",
+            "parameterisation": "Parameterisation", "magnitudes": "Magnitudes",
+            "extra_per_section": "ExtraPerSection", "max_count": "MaxCount"}
 
 
 class ResampledCurve(FeatureProxy):
     """Proxy of the resampled curve (``Part::FeaturePython``)."""
 
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_spacing", "ViewProviderResampledCurve", ())
-
-    def __init__(self, obj):
-        add_properties(obj, PROPERTIES, OUTPUTS)
-        set_enumeration(obj, "Spacing", _spacing_methods(), "cpd")
-        set_enumeration(obj, "CountMode", COUNT_MODES, "fixed")
-        obj.Count = (8, 2, 10000, 1)
-        obj.MaxCount = (200, 3, 10000, 1)
-        obj.PositionalTolerance = 0.0
-        obj.CurvatureTolerance = 0.0
-        set_enumeration(obj, "Parameterisation", _parameterisations(), "W1")
-        set_enumeration(obj, "Magnitudes", _magnitudes(), "FO")
-        obj.Proxy = self
+    PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
+    KEYWORDS = KEYWORDS
 
     def compute(self, obj):
-        """``(Resampled, source)`` from the properties (no side effects)."""
+        """``(ResampleRecord, source)`` from the properties (no side effects)."""
         from nurbs_wb.fc.edge_source import linked_edge
         if obj.Source is None:
             raise InputError("the resampled curve has no source: link an edge")
@@ -144,66 +141,60 @@ class ResampledCurve(FeatureProxy):
                              obj.Parameterisation, obj.Magnitudes, obj.ExtraPerSection,
                              obj.MaxCount)
 
-    def execute(self, obj):
+    build = compute
+
+    def assign(self, obj, result):
         from nurbs_wb.fc.convert import to_vectors
-        res, src = self.compute(obj)
-        shape = build_shape(res)
-        obj.Shape = shape
-        obj.Points = to_vectors(res.spacing.points)
+        res, src = result
+        obj.Shape = build_shape(res)
+        obj.Points = to_vectors(res.spacing_record.points)
         obj.PointCount = int(res.n)
         obj.MaxPositionalError = float(res.max_positional_error)
         cur = res.max_curvature_error
         obj.MaxCurvatureError = float(cur) if cur is not None else -1.0
-        obj.Condition = float(res.spacing.condition)
+        obj.Condition = float(res.spacing_record.condition)
         obj.SourceKind = str(getattr(src, "kind", ""))
         obj.Warnings = [str(w) for w in res.warnings]
 
 
-def make_resampled_curve(source_edge_link, spacing="cpd", count_mode="fixed", count=8,
-                         tolerance=None, curvature_tolerance=None, parameterisation="W1",
-                         magnitudes="FO", extra_per_section=False, doc=None):
+@factory(legacy=("source", "spacing", "count_mode", "count", "tolerance",
+                 "curvature_tolerance", "parameterisation", "magnitudes", "extra_per_section",
+                 "doc"))
+def make_resampled_curve(source=None, *, doc=None, name="ResampledCurve", spacing="cpd",
+                         count_mode="fixed", count=8, tolerance=None, curvature_tolerance=None,
+                         parameterisation="W1", magnitudes="FO", extra_per_section=False,
+                         **options):
     """Create a resampled curve.
 
-    ``source_edge_link``: ``(obj, "EdgeN")``, ``(obj, ["EdgeN"])`` or an object with one
-    edge.  ``tolerance`` (positional) / ``curvature_tolerance`` (%) are used with
-    ``count_mode="tolerance"``.
+    ``source``: ``(obj, "EdgeN")``, ``(obj, ["EdgeN"])`` or an object with one edge.
+    ``tolerance`` (positional) / ``curvature_tolerance`` (%) are used with
+    ``count_mode="tolerance"``; ``options``: ``max_count`` or property names.
     """
-    from nurbs_wb.core.spacing import SPACING_METHODS
-    if isinstance(source_edge_link, (tuple, list)):
-        src_obj, subs = source_edge_link
-        if isinstance(subs, str):
-            subs = [subs] if subs else []
-    else:
-        src_obj, subs = source_edge_link, []
-    if src_obj is None:
+    link = link_sub(source, "resampled curve")
+    if link is None:
         raise InputError("no source curve: give an object (and its EdgeN)")
-    doc = doc or src_obj.Document or FreeCAD.ActiveDocument
-    if spacing not in SPACING_METHODS:
-        raise InputError("unknown spacing method %r; valid: %s"
-                         % (spacing, ", ".join(SPACING_METHODS)))
-    if count_mode not in COUNT_MODES:
-        raise InputError("unknown count mode %r; valid: %s" % (count_mode, ", ".join(COUNT_MODES)))
-    if parameterisation not in _parameterisations():
-        raise InputError("unknown parameterisation %r; valid: %s"
-                         % (parameterisation, ", ".join(_parameterisations())))
-    if magnitudes not in _magnitudes():
-        raise InputError("unknown magnitudes %r; valid: %s"
-                         % (magnitudes, ", ".join(_magnitudes())))
+    src_obj, subs = link
+    check_methods(spacing, count_mode, parameterisation, magnitudes)
     from nurbs_wb.fc.edge_source import linked_edge
     linked_edge(src_obj, subs)              # validate the link before creating anything
-    obj = add_feature(doc, ResampledCurve, "ResampledCurve")
-    obj.Source = (src_obj, list(subs))
-    obj.Spacing = spacing
-    obj.CountMode = count_mode
-    obj.Count = max(2, int(count))
-    obj.ExtraPerSection = bool(extra_per_section)
+
+    def inputs(obj):
+        obj.Source = (src_obj, list(subs))
+    options.update(spacing=spacing, count_mode=count_mode, count=max(2, int(count)),
+                   extra_per_section=bool(extra_per_section),
+                   parameterisation=parameterisation, magnitudes=magnitudes)
     if tolerance is not None:
-        obj.PositionalTolerance = float(tolerance)
+        options["tolerance"] = float(tolerance)
     if curvature_tolerance is not None:
-        obj.CurvatureTolerance = float(curvature_tolerance)
-    obj.Parameterisation = parameterisation
-    obj.Magnitudes = magnitudes
-    obj.Label = "Resampled_" + src_obj.Label
-    attach_view_provider(obj)
-    obj.recompute()
-    return obj
+        options["curvature_tolerance"] = float(curvature_tolerance)
+    return ResampledCurve.create(doc or src_obj.Document, name, inputs, options,
+                                 label="Resampled_" + src_obj.Label)
+
+
+def check_methods(spacing, count_mode, parameterisation, magnitudes):
+    """``InputError`` naming the valid choices for an unknown method name."""
+    methods.get("spacing", spacing, "resample")
+    if count_mode not in COUNT_MODES:
+        raise InputError("unknown count mode %r; valid: %s" % (count_mode, ", ".join(COUNT_MODES)))
+    methods.get("param", parameterisation, "resample")
+    methods.get("mag", magnitudes, "resample")

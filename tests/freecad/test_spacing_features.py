@@ -9,7 +9,7 @@ import Part
 from FreeCAD import Vector as V
 
 from conftest import assert_valid
-from nurbs_wb.errors import InputError
+from nurbs_wb.errors import InputError, NurbsError
 from nurbs_wb.fc.edge_source import edge_source
 from nurbs_wb.features.gcs_curve import make_gcs_curve
 from nurbs_wb.features.resampled_curve import make_resampled_curve
@@ -62,7 +62,7 @@ def test_edge_source_arc_length_by_part():
 
 
 def test_gcs_object_and_reopen(doc, reopen):
-    g = make_gcs_curve(24.0, -0.58, 0.16, -0.65, tolerance=1e-7, doc=doc)
+    g = make_gcs_curve(S=24.0, r=-0.58, k0=0.16, k1=-0.65, tolerance=1e-7, doc=doc)
     doc.recompute()
     assert_valid(g)
     assert 0 < g.AchievedDeviation <= 1e-7
@@ -141,16 +141,22 @@ def test_bad_input_gives_invalid_object_or_no_object(doc):
         make_resampled_curve(two, doc=doc)
     assert len(doc.Objects) == n1 + 1
     with pytest.raises(InputError, match="r must be > -1"):
-        make_gcs_curve(1.0, -2.0, 0.0, 1.0, doc=doc)
+        make_gcs_curve(S=1.0, r=-2.0, k0=0.0, k1=1.0, doc=doc)
     assert len(doc.Objects) == n1 + 1
-    # MIA on an inflecting source: the object exists but is invalid, with a message
+    # MIA on an inflecting source: refused with a message, nothing left behind
     bs = _feature(doc, _edges()["bspline"], "BS")
-    r = make_resampled_curve((bs, "Edge1"), spacing="mia", count=7, doc=doc)
+    n2 = len(doc.Objects)
+    with pytest.raises(NurbsError, match="strictly convex"):
+        make_resampled_curve((bs, "Edge1"), spacing="mia", count=7, doc=doc)
+    assert len(doc.Objects) == n2
+    # ... and an existing curve switched to MIA turns invalid, with the message
+    r = make_resampled_curve((bs, "Edge1"), spacing="cpd", count=7, doc=doc)
+    r.Spacing = "mia"
     doc.recompute()
     assert not r.isValid()
     assert "Invalid" in r.State
     assert "strictly convex" in r.getStatusString()
-    g = make_gcs_curve(2.0, 0.0, 0.0, 1.0, doc=doc)
+    g = make_gcs_curve(S=2.0, r=0.0, k0=0.0, k1=1.0, doc=doc)
     assert_valid(g)
     g.r = -3.0
     doc.recompute()
@@ -162,7 +168,7 @@ def test_closed_edges_full_circle_and_periodic_bspline():
     s = edge_source(circle)
     assert s.length == pytest.approx(4 * math.pi, rel=1e-12)
     from nurbs_wb.core.spacing import space_points
-    r = space_points(s, 9, "cpd")
+    r = space_points(s, 9, spacing="cpd")[1]
     assert np.allclose(r.lengths, np.linspace(0, s.length, 9), atol=1e-10)
     bs = Part.BSplineCurve()
     bs.interpolate([V(0, 0, 0), V(2, 1, 0), V(3, 3, 0), V(1, 4, 0), V(-1, 2, 0)],
@@ -171,5 +177,5 @@ def test_closed_edges_full_circle_and_periodic_bspline():
     s = edge_source(e)
     assert s.kind == "bspline"
     assert s.length == pytest.approx(e.Length, rel=1e-9)
-    r = space_points(s, 12, "cpd")
+    r = space_points(s, 12, spacing="cpd")[1]
     assert r.condition < 1e-9
