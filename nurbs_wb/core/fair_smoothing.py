@@ -54,7 +54,7 @@ BARRIER_PIVOTS = 1e-30
 @dataclass
 class SmoothRecord:
     """What :func:`smooth_curve` did, besides the curve."""
-    params: np.ndarray
+    parameters: np.ndarray
     distances: np.ndarray
     max_deviation: float
     tolerance: float
@@ -204,6 +204,15 @@ class Barrier:
             tau *= MU
 
 
+def project_on_constraints(space, P, constraints):
+    """The poles nearest to ``P`` that meet ``constraints`` exactly (removes the round-off
+    the Newton steps accumulate on the end conditions)."""
+    system = QuadraticSystem(space)
+    n = space.n_poles
+    system.add_rows(np.arange(n)[:, None], np.ones((n, 1)), np.ones(n), P)
+    return system.solve(constraints)
+
+
 def smooth_curve(points, tolerance, *, energy="curvature", degree=3, parameterisation="CL",
                  closed=False, ends=None, end_tangents=None, end_curvatures=None,
                  knots=None, parameters=None, geometric=True, progress=None):
@@ -269,6 +278,8 @@ def smooth_curve(points, tolerance, *, energy="curvature", degree=3, parameteris
         steps += n_steps
         curve = space.curve(P)
         u, d = fitter.correct(curve, u, slice(None))
+    if C is not None:
+        P = project_on_constraints(space, P, fitter.constraints(space, poles))
     curve = space.curve(P)
     _, d = nearest_points(Q, curve, space.wrap(u))
     if d.max() > tol * (1 + 1e-9):
@@ -277,7 +288,7 @@ def smooth_curve(points, tolerance, *, energy="curvature", degree=3, parameteris
     prog.done()
     obj = Barrier(space, Q, space.wrap(u), tol, r_order, None,
                   curve if geometric else None).energy(P)
-    rec = SmoothRecord(params=u, distances=d, max_deviation=float(d.max()), tolerance=tol,
+    rec = SmoothRecord(parameters=u, distances=d, max_deviation=float(d.max()), tolerance=tol,
                        n_poles=space.n_poles, degree=p, closed=bool(closed), energy=energy,
                        objective=obj, energies=curve_energies(curve),
                        start_objective=float(start_E), newton_steps=steps, gap=float(gap),

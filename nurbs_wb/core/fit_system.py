@@ -19,7 +19,8 @@ Schur complement, so the cost stays linear in the number of points and poles
 import numpy as np
 from scipy.linalg import LinAlgError, cho_solve_banded, cholesky_banded
 
-from nurbs_wb.core.bspline import BSplineCurve, clamped_knots, ders_basis_funs, find_span
+from nurbs_wb.core.basis import basis_derivatives, basis_functions
+from nurbs_wb.core.bspline import BSplineCurve, clamped_knots
 from nurbs_wb.core.interpolate import zigzag_positions
 from nurbs_wb.errors import InputError, SingularSystemError
 
@@ -78,9 +79,12 @@ class SplineSpace:
         the ``order``-th derivative (unknown-pole indices, periodic ones wrapped)."""
         p = self.degree
         w = self.wrap(np.atleast_1d(u))
-        span = find_span(p, self.knots, w)
-        ders = ders_basis_funs(span, w, p, self.knots, order)[:, order, :]
-        idx = span[:, None] - p + np.arange(p + 1)[None, :]
+        if order == 0:
+            first, ders = basis_functions(p, self.knots, w)
+        else:
+            first, ders = basis_derivatives(p, self.knots, w, order)
+            ders = ders[:, order, :]
+        idx = first[:, None] + np.arange(p + 1)[None, :]
         if self.periodic:
             idx = idx % self.n_poles
         return idx, ders

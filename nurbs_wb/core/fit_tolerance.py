@@ -66,7 +66,7 @@ MAX_POINTS = 2_000_000
 @dataclass
 class FitRecord:
     """What :func:`fit_curve` did, besides the curve."""
-    params: np.ndarray              # (M,) foot-point parameters of the data
+    parameters: np.ndarray          # (M,) foot-point parameters of the data
     distances: np.ndarray           # (M,) point-to-curve distances
     max_deviation: float
     tolerance: float
@@ -125,8 +125,9 @@ def data_points(points, closed, degree):
 
 def initial_parameters(Q, parameterisation, closed, parameters=None):
     """Start parameters on [0, 1] (periodic: [0, 1), the closing chord included)."""
-    from nurbs_wb.core import parameterisation as par
+    from nurbs_wb.core import methods
     from nurbs_wb.core.interpolate import unit_tangents
+    from nurbs_wb.core.parameterisation import parameterise
     M = Q.shape[0]
     if parameters is not None:
         u = np.asarray(parameters, dtype=float).ravel()
@@ -137,13 +138,12 @@ def initial_parameters(Q, parameterisation, closed, parameters=None):
             raise InputError("the parameters must increase strictly")
         span = (u[-1] - u[0]) * (M / (M - 1.0) if closed else 1.0)
         return (u - u[0]) / span
-    par.check_method(parameterisation)
-    if parameterisation == "Custom":
-        raise InputError("Custom parameterisation needs the parameters")
-    T = None
-    if parameterisation in par.TANGENT_METHODS_NEEDED:
-        T = unit_tangents(Q, None, closed=closed)[0]
-    s = np.asarray(par.parameterise(Q, parameterisation, T, closed).params, dtype=float)
+    method = methods.get("param", parameterisation, scope="approx")
+    if method.family == "custom":
+        raise InputError("the Custom parameterisation needs the parameters")
+    T = unit_tangents(Q, closed=closed)[0] if method.needs_tangents else None
+    s = np.asarray(parameterise(Q, parameterisation=method.id, tangents=T,
+                                closed=closed).parameters, dtype=float)
     return s[:M] if closed else s
 
 
@@ -755,7 +755,7 @@ def fit_curve(points, tolerance, *, degree=3, parameterisation="CL", closed=Fals
                          % (int(np.argmax(d)), d.max(), tol))
     warnings.extend(fitter.end_warnings(curve))
     prog.done()
-    rec = FitRecord(params=u, distances=d, max_deviation=float(d.max()), tolerance=tol,
+    rec = FitRecord(parameters=u, distances=d, max_deviation=float(d.max()), tolerance=tol,
                     n_poles=state.space.n_poles, degree=p, closed=bool(closed),
                     parameterisation="Custom" if parameters is not None else
                     parameterisation,

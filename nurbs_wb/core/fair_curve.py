@@ -1,0 +1,121 @@
+"""*Fair* an existing B-spline curve: the fairest nearby curve (docs/methods.md#fair-edge).
+
+Fairing trades two objectives, closeness and fairness; the rule here is: **least energy
+subject to a maximum deviation**.  Among the B-splines on the curve's own knots (optionally
+refined: ``refine`` knots inserted in every span, so the original stays one of the
+candidates), find the one minimising the energy (:mod:`nurbs_wb.core.fair_smoothing`, by
+default ``jerk``: ``int |C'''|^2 du`` in its geometric form, which evens out the curvature
+plot) such that every one of ``samples`` points of the original curve lies within
+``tolerance`` of the new curve, and the ends keep the chosen continuity with the original:
+
+* ``G0``: the end points;
+* ``G1``: and the tangent directions;
+* ``G2``: and the curvature vectors.
+
+The original is a strictly feasible start (deviation 0), so the barrier method starts from
+it and the energy can only go down.  Rational curves are not supported (convert or
+approximate them first).
+"""
+from dataclasses import dataclass, field
+from typing import List
+
+import numpy as np
+
+from nurbs_wb.core.fair_energy import EnergyRecord, curve_energies
+from nurbs_wb.core.fair_smoothing import smooth_curve
+from nurbs_wb.core.records import BuildWarning
+from nurbs_wb.errors import InputError
+
+CONTINUITIES = ("G0", "G1", "G2")
+#: samples of the original per knot span (at least ``MIN_SAMPLES`` in all)
+SAMPLES_PER_SPAN = 24
+MIN_SAMPLES = 200
+
+
+@dataclass
+class FairRecord:
+    """What :func:`fair_curve` did."""
+    tolerance: float
+    max_deviation: float              # of the original's samples from the new curve
+    continuity: tuple
+    energy: str
+    before: EnergyRecord
+    after: EnergyRecord
+    n_poles: int
+    warnings: List[BuildWarning] = field(default_factory=list)
+
+    def summary(self):
+        return ("max deviation %.3g (tolerance %.3g); int (dk/ds)^2 ds %.6g -> %.6g, "
+                "int k^2 ds %.6g -> %.6g" % (self.max_deviation, self.tolerance,
+                                              self.before.variation, self.after.variation,
+                                              self.before.bending, self.after.bending))
+
+
+def _end_data(curve, u):
+    d = curve.derivatives(np.array([u]), 2)[0]
+    t = d[1] / np.linalg.norm(d[1])
+    k = (d[2] - (d[2] @ t) * t) / float(d[1] @ d[1])
+    return t, k
+
+
+def fair_curve(curve, tolerance, *, continuity="G2", energy="jerk", refine=0,
+               samples=None, progress=None):
+    """Fairer curve within ``tolerance`` of ``curve`` -> ``(BSplineCurve, FairRecord)``.
+
+    ``curve``: a non-rational :class:`~nurbs_wb.core.bspline.BSplineCurve` (open or
+    periodic) of degree 2..7; ``continuity``: ``G0``/``G1``/``G2`` or a (start, end) pair
+    (ignored for periodic curves); ``energy``: ``curvature`` or ``jerk``; ``refine``: knots
+    inserted per span (0..3); ``samples``: points of the original that must stay within
+    the tolerance (default ``SAMPLES_PER_SPAN`` per span).
+    """
+    from nurbs_wb.core.bspline import BSplineCurve
+    if not isinstance(curve, BSplineCurve):
+        raise InputError("fair_curve needs a B-spline curve")
+    if curve.is_rational:
+        raise InputError("rational curves cannot be faired here; approximate the curve by "
+                         "a non-rational B-spline first")
+    if isinstance(refine, bool) or int(refine) != refine or not 0 <= int(refine) <= 3:
+        raise InputError("refine must be 0, 1, 2 or 3 knots per span, got %r" % (refine,))
+    cont = (continuity, continuity) if isinstance(continuity, str) else tuple(continuity)
+    if len(cont) != 2 or any(c not in CONTINUITIES for c in cont):
+        raise InputError("continuity must be G0, G1 or G2 (or a pair), got %r"
+                         % (continuity,))
+    a, b = curve.domain
+    p = curve.degree
+    breaks = curve.span_parameters()
+    closed = bool(curve.periodic)
+    m = breaks.size - 1
+    count = max(MIN_SAMPLES, SAMPLES_PER_SPAN * m) if samples is None else int(samples)
+    if count < p + 2:
+        raise InputError("need at least %d samples, got %d" % (p + 2, count))
+    if closed:
+        u = np.linspace(a, b, count, endpoint=False)
+    else:
+        u = np.linspace(a, b, count)
+    Q = curve.evaluate(u)
+    s = (u - a) / (b - a)
+    knots = (breaks - a) / (b - a)
+    if refine:
+        lo, hi = knots[:-1], knots[1:]
+        extra = (lo[:, None] + (hi - lo)[:, None] * np.arange(1, int(refine) + 1)[None, :]
+                 / (int(refine) + 1)).ravel()
+        knots = np.sort(np.concatenate([knots, extra]))
+    if closed:
+        knots = knots[:-1]
+        ends = end_t = end_k = None
+    else:
+        t0, k0 = _end_data(curve, a)
+        t1, k1 = _end_data(curve, b)
+        ends = cont
+        end_t = (t0 if cont[0] != "G0" else None, t1 if cont[1] != "G0" else None)
+        end_k = (k0 if cont[0] == "G2" else None, k1 if cont[1] == "G2" else None)
+    new, rec = smooth_curve(Q, tolerance, energy=energy, degree=p, closed=closed,
+                            ends=ends, end_tangents=end_t, end_curvatures=end_k,
+                            knots=knots, parameters=s, progress=progress)
+    # back on the original's domain
+    out = BSplineCurve(p, a + (b - a) * new.knots, new.poles, periodic=closed)
+    return out, FairRecord(tolerance=rec.tolerance, max_deviation=rec.max_deviation,
+                           continuity=cont if not closed else (),
+                           energy=energy, before=curve_energies(curve),
+                           after=curve_energies(out), n_poles=out.n_poles,
+                           warnings=list(rec.warnings))
