@@ -18,6 +18,20 @@ Modules:
 * ``curve_source`` -- the ``CurveSource`` protocol (arc-length queries, native-parameter
   frames and jets, winding table) and its sources: analytic curves, B-splines, circles,
   dense point strings.
+* ``fair_curve`` -- *Fair* an existing B-spline: least energy within a tolerance, ends kept
+  G0/G1/G2.
+* ``fair_energy`` -- fairness energies: parametric (second and third derivative) and
+  geometric (bending, curvature variation).
+* ``fair_interpolation`` -- the interpolant whose intervals and end magnitudes minimise a
+  fairness energy, against the thesis's methods.
+* ``fair_smoothing`` -- the least-energy curve within a tolerance of every point
+  (log-barrier on banded systems).
+* ``fit_samples`` -- test and benchmark data: NACA 4-digit airfoils, a digitised spiral, a
+  noisy ellipse with outliers.
+* ``fit_system`` -- spline spaces and banded constrained least-squares systems for fitting
+  and fairing.
+* ``fit_tolerance`` -- tolerance fitting with a locally minimal pole count: ``fit_curve``.
+* ``foot_points`` -- true point-to-curve distances (vectorised foot points).
 * ``gcs`` -- the generalised Cornu spiral as a curve source, and its B-spline approximation.
 * ``interpolate`` -- global curve interpolation, open and periodic: ``interpolate_curve``.
 * ``knots`` -- knot vectors for interpolation (natural, averaged, uniform, periodic) and the

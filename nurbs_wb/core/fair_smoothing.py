@@ -39,9 +39,13 @@ FIT_FRACTION = 0.5
 GAP = 1e-3
 #: barrier weight growth per centring
 MU = 20.0
+#: least-squares fits with parameter correction for the start on given knots
+START_ROUNDS = 8
 #: foot-point corrections of the parameters (each followed by a barrier solve)
 PARAMETER_ROUNDS = 3
 MAX_NEWTON = 60
+#: quadrature nodes per span of the geometric energy (its weight is not polynomial)
+GEOMETRIC_NODES = 8
 #: weight of the tangential part of the geometric energy
 TANGENTIAL_ENERGY = 0.05
 #: a centring ends when half the squared Newton decrement is below this
@@ -93,23 +97,34 @@ class Barrier:
     ``reference`` (a curve, optional) turns the parametric energy into its geometric
     form (docs/methods.md#fair-smoothing): at each quadrature node the derivative
     ``D = C^(r)`` is weighted by ``1 / |C_ref'|^(2r-1)`` and its component along the
-    reference tangent ``T`` by ``TANGENTIAL_ENERGY`` only, so that at ``C = C_ref`` the
-    energy is ``int kappa^2 ds`` (r = 2) or about ``int (d kappa/ds)^2 ds`` (r = 3), plus
-    a small penalty on the speed's variation.
+    reference tangent ``T`` by ``TANGENTIAL_ENERGY`` only; for r = 3 the reference's
+    ``3 s' s'' kappa N`` (speed change times curvature) is subtracted.  At ``C = C_ref``
+    the energy is then ``int kappa^2 ds`` (r = 2) or ``int (d kappa/ds)^2 ds`` (r = 3),
+    plus a small penalty on the speed's variation.
     """
 
     def __init__(self, space, Q, u, tol, order, constraints, reference=None):
         self.space, self.Q, self.t2 = space, Q, tol * tol
         self.idx, self.co = space.rows(u)
-        gu, gw = space.gauss_sites(order)
+        gu, gw = space.gauss_sites(order, nodes=None if reference is None
+                                   else GEOMETRIC_NODES)
         self.gidx, self.gco = space.rows(gu, order)
         self.gw = gw
         self.T = None
+        self.target = None
         if reference is not None:
-            d1 = reference.derivative(space.wrap(gu))
+            d = reference.derivatives(space.wrap(gu), 2)
+            d1, d2 = d[:, 1], d[:, 2]
             speed = np.maximum(np.linalg.norm(d1, axis=1), 1e-300)
             self.gw = gw / speed ** (2 * order - 1)
             self.T = d1 / speed[:, None]
+            if order == 3:
+                # the normal part of the third derivative is 3 s' s'' kappa N plus
+                # s'^3 (d kappa/ds) N: the first term (speed change times curvature) is
+                # taken from the reference, so that only the curvature variation counts
+                perp = d2 - np.einsum("kd,kd->k", d2, self.T)[:, None] * self.T
+                self.target = 3.0 * (np.einsum("kd,kd->k", d1, d2) / speed ** 2)[:, None] \
+                    * perp
         self.C = constraints
         self.M = Q.shape[0]
 
@@ -117,8 +132,11 @@ class Barrier:
         return np.einsum("kj,kjd->kd", self.co, P[self.idx]) - self.Q
 
     def _derivs(self, P):
-        """Energy derivatives at the nodes and their weighted form ``B D``."""
+        """Energy derivatives at the nodes (less their target) and their weighted form
+        ``B D``."""
         D = np.einsum("kj,kjd->kd", self.gco, P[self.gidx])
+        if self.target is not None:
+            D = D - self.target
         if self.T is None:
             return D, D
         along = np.einsum("kd,kd->k", self.T, D)
@@ -215,15 +233,17 @@ def project_on_constraints(space, P, constraints):
 
 def smooth_curve(points, tolerance, *, energy="curvature", degree=3, parameterisation="CL",
                  closed=False, ends=None, end_tangents=None, end_curvatures=None,
-                 knots=None, parameters=None, geometric=True, progress=None):
+                 knots=None, parameters=None, geometric=True, correct_parameters=True,
+                 progress=None):
     """Least-energy B-spline within ``tolerance`` of every point -> ``(curve, SmoothRecord)``.
 
     ``energy``: ``curvature`` (``int |C''|^2 du``) or ``jerk`` (``int |C'''|^2 du``);
     ``knots``: knot values on [0, 1] (their distinct values are used; closed: one period in
     [0, 1)), by default those of :func:`~nurbs_wb.core.fit_tolerance.fit_curve` at
     ``FIT_FRACTION * tolerance``; ``geometric``: the energy in its geometric form (see
-    :class:`Barrier`), else the plain parametric energy; the other options as for
-    ``fit_curve``.
+    :class:`Barrier`), else the plain parametric energy; ``correct_parameters``: move the
+    parameters to the foot points between barrier solves (else the problem is convex and
+    its optimum is found); the other options as for ``fit_curve``.
     """
     p = check_degree(degree)
     r_order = energy_order(energy, p)
@@ -242,7 +262,13 @@ def smooth_curve(points, tolerance, *, energy="curvature", degree=3, parameteris
         space = SplineSpace(p, _breaks(knots, closed), closed)
         u = initial_parameters(Q, parameterisation, closed, parameters)
         try:
-            poles, u, d = fitter.refit(space, u)
+            poles, u1, d = fitter.refit(space, u, rounds=START_ROUNDS)
+            if d.max() >= tol:
+                # better parameters from a tolerance fit, then the given knots again
+                pilot = fit_state(Fitter(Q, ec, p, closed, tol), u, prog.span(0.0, 0.3),
+                                  certify_removal=False)[0]
+                poles, u1, d = fitter.refit(space, pilot.u, rounds=START_ROUNDS)
+            u = u1
         except SingularSystemError as exc:
             raise InputError("these knots do not fit the data (%s); give knots with data "
                              "in every span" % exc) from None
@@ -259,7 +285,8 @@ def smooth_curve(points, tolerance, *, energy="curvature", degree=3, parameteris
     gap = np.inf
     prog_b = prog.span(0.3, 0.97)
     tau = None
-    for rnd in range(PARAMETER_ROUNDS):
+    rounds = PARAMETER_ROUNDS if correct_parameters else 1
+    for rnd in range(rounds):
         barrier = Barrier(space, Q, space.wrap(u), tol, r_order, C,
                           space.curve(P) if geometric else None)
         if barrier.phi(P, 1.0) == np.inf:
@@ -274,10 +301,11 @@ def smooth_curve(points, tolerance, *, energy="curvature", degree=3, parameteris
         else:
             tau = max(Q.shape[0] / E0, tau / MU ** 2)
         P, tau, n_steps, gap = barrier.minimise(
-            P, tau, prog_b.span(rnd / PARAMETER_ROUNDS, (rnd + 1) / PARAMETER_ROUNDS), GAP)
+            P, tau, prog_b.span(rnd / rounds, (rnd + 1) / rounds), GAP)
         steps += n_steps
         curve = space.curve(P)
-        u, d = fitter.correct(curve, u, slice(None))
+        if correct_parameters:
+            u, d = fitter.correct(curve, u, slice(None))
     if C is not None:
         P = project_on_constraints(space, P, fitter.constraints(space, poles))
     curve = space.curve(P)

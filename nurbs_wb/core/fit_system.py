@@ -105,10 +105,11 @@ class SplineSpace:
         b = np.append(self.breaks, self.breaks[0] + 1.0) if self.periodic else self.breaks
         return b[:-1], b[1:]
 
-    def gauss_sites(self, order, spans=None):
+    def gauss_sites(self, order, spans=None, nodes=None):
         """Gauss-Legendre sites and weights exact for ``int N_i^(r) N_j^(r) du`` (over
-        the given span indices, all by default)."""
-        x, w = _gauss(max(1, self.degree - order + 1))
+        the given span indices, all by default; ``nodes`` per span to integrate a weighted
+        product)."""
+        x, w = _gauss(max(1, self.degree - order + 1) if nodes is None else int(nodes))
         lo, hi = self.span_edges()
         if spans is not None:
             lo, hi = lo[spans], hi[spans]

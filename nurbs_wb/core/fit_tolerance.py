@@ -212,7 +212,9 @@ class Fitter:
         self.weights = weights
 
     def constraints(self, space, prev=None):
-        """End conditions as equalities; G2 uses the end speed of ``prev`` poles."""
+        """End conditions as equalities.  With the poles ``prev`` of a first solve: G2
+        fixes the end speed ``sigma = C'.t`` found there, and a G1 end whose first solve
+        ran against its tangent (``C'.t <= 0``) gets ``C' = |C'| t``."""
         if self.ends is None:
             return None
         C = EqualityConstraints()
@@ -221,22 +223,39 @@ class Fitter:
                 continue
             idx, co = space.rows([u])
             C.add_vector(idx[0], co[0], self.Q[0 if k == 0 else -1])
-            if end.kind == "free" or end.kind == "G0":
+            if end.kind == "G0":
                 continue
             i1, c1 = space.rows([u], 1)
-            if end.kind == "G1" or prev is None:
+            speed = None
+            if prev is not None:
+                d1 = c1[0] @ prev[i1[0]]
+                speed = float(d1 @ end.tangent)
+                if speed <= 0.0:
+                    speed = float(np.linalg.norm(d1))
+                elif end.kind == "G1":
+                    speed = None
+            if speed is None or speed <= 0.0:
                 for n in normal_directions(end.tangent):
                     C.add(i1[0], c1[0], n, 0.0)
                 continue
-            speed = float((c1[0] @ prev[i1[0]]) @ end.tangent)
             C.add_vector(i1[0], c1[0], speed * end.tangent)
-            i2, c2 = space.rows([u], 2)
-            for n in normal_directions(end.tangent):
-                C.add(i2[0], c2[0], n, speed ** 2 * float(n @ end.curvature))
+            if end.kind == "G2":
+                i2, c2 = space.rows([u], 2)
+                for n in normal_directions(end.tangent):
+                    C.add(i2[0], c2[0], n, speed ** 2 * float(n @ end.curvature))
         return C
 
-    def _needs_second_pass(self):
-        return self.ends is not None and any(e.kind == "G2" for e in self.ends)
+    def _needs_second_pass(self, space, P):
+        if self.ends is None:
+            return False
+        for end, u in zip(self.ends, (0.0, 1.0)):
+            if end.kind == "G2":
+                return True
+            if end.kind == "G1":
+                i1, c1 = space.rows([u], 1)
+                if float((c1[0] @ P[i1[0]]) @ end.tangent) <= 0.0:
+                    return True
+        return False
 
     def solve(self, space, u, free=None, fixed=None, idx=None, spans=None, tangents=None):
         """Least-squares poles on ``space`` at ``u`` (only the points ``idx`` if given).
@@ -260,7 +279,7 @@ class Fitter:
         system.add_energy(2, self._reg_scale(space, len(Q)), spans)
         chol = system.factorise()
         P = system.solve(self.constraints(space), chol)
-        if self._needs_second_pass():
+        if self._needs_second_pass(space, P):
             P = system.solve(self.constraints(space, P), chol)
         return P
 
@@ -300,10 +319,11 @@ class Fitter:
 
     def correct(self, curve, u, sel):
         """Foot points of the points ``sel`` -> ``(u, d)``.  A point farther than
-        ``CLOSE * tolerance`` from the curve, or beyond the tolerance with its foot point on
-        an end of an open curve, is kept between its neighbours' current parameters, so
-        that a coarse fit never scrambles the data order (a far branch of a spiral cannot
-        capture a point, points cannot pile up on an end); nearer points move freely."""
+        ``CLOSE * tolerance`` from the curve is kept between its neighbours' current
+        parameters, so that a coarse fit never scrambles the data order (a far branch of a
+        spiral cannot capture a point); on open curves the end points keep the ends and a
+        point beyond the tolerance whose foot falls on an end keeps its parameter (points
+        cannot pile up on an end); the other points move freely."""
         if self.closed:
             lo = np.concatenate([[u[-1] - 1.0], u[:-1]])[sel]
             hi = np.concatenate([u[1:], [u[0] + 1.0]])[sel]
@@ -317,13 +337,15 @@ class Fitter:
         if self.closed:
             new = old + (np.mod(new - old + 0.5, 1.0) - 0.5)
         far = d > CLOSE * self.tol
-        if not self.closed:
-            # a foot point on an end of an open curve is no orthogonal projection: the
-            # curve stops short of the point; keep the point where the data order puts it
-            k = np.arange(len(u))[sel]
-            end = ((new <= a) | (new >= b)) & (k != 0) & (k != len(u) - 1) & (d > self.tol)
-            far |= end
         clamped = np.where(far, np.minimum(np.maximum(new, lo), hi), new)
+        if not self.closed:
+            # the end points stay on the curve's ends; a foot point on an end of an open
+            # curve beyond the tolerance is no orthogonal projection (the curve stops
+            # short of the point): the point keeps its parameter
+            k = np.arange(len(u))[sel]
+            keep = (k == 0) | (k == len(u) - 1) | (
+                ((new <= a) | (new >= b)) & (d > self.tol))
+            clamped = np.where(keep, old, clamped)
         moved = clamped != new
         if np.any(moved):
             pts = curve.evaluate(a + np.mod(clamped[moved] - a, b - a)

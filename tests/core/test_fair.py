@@ -1,0 +1,167 @@
+"""Fairness energies, smoothing within a tolerance, fair interpolation, Fair."""
+import numpy as np
+import pytest
+
+from nurbs_wb.core.fair_curve import fair_curve
+from nurbs_wb.core.fair_energy import curve_energies, parametric_energy
+from nurbs_wb.core.fair_interpolation import fair_interpolate
+from nurbs_wb.core.fair_smoothing import smooth_curve
+from nurbs_wb.core.fit_samples import naca4, noisy_ellipse
+from nurbs_wb.core.fit_tolerance import fit_curve
+from nurbs_wb.core.foot_points import nearest_points
+from nurbs_wb.core.interpolate import interpolate_curve
+from nurbs_wb.errors import InputError
+
+AIRFOIL = naca4("2412", 201, noise=1e-4)
+
+
+def dense_distances(points, curve):
+    a, b = curve.domain
+    u = np.linspace(a, b, 20001)
+    S = curve.evaluate(u)
+    d2 = ((points[:, None, :] - S[None, :, :]) ** 2).sum(axis=2)
+    return nearest_points(points, curve, u[np.argmin(d2, axis=1)])[1]
+
+
+# -- energies -------------------------------------------------------------------------
+def test_circle_energies():
+    """A dense periodic interpolant of a circle of radius R: int k^2 ds = 2 pi / R,
+    int (dk/ds)^2 ds = 0, length 2 pi R."""
+    R = 2.5
+    t = np.linspace(0, 2 * np.pi, 400, endpoint=False)
+    c, _ = interpolate_curve(np.c_[R * np.cos(t), R * np.sin(t), 0 * t], closed=True,
+                             parameterisation="CL")
+    e = curve_energies(c)
+    assert abs(e.bending - 2 * np.pi / R) < 1e-6
+    assert abs(e.length - 2 * np.pi * R) < 1e-6
+    assert e.variation < 1e-4
+
+
+def test_parametric_energy_of_a_parabola():
+    """C(u) = (u, u^2): int |C''|^2 du = 4 exactly; C''' = 0."""
+    from nurbs_wb.core.bspline import BSplineCurve
+    c = BSplineCurve(2, [0, 0, 0, 1, 1, 1], [[0, 0, 0], [0.5, 0, 0], [1, 1, 0]])
+    assert abs(parametric_energy(c, 2) - 4.0) < 1e-12
+    c3 = BSplineCurve(3, [0, 0, 0, 0, 1, 1, 1, 1], [[0, 0, 0], [1, 2, 0], [2, -1, 0], [3, 1, 0]])
+    e = curve_energies(c3)
+    assert e.bending > 0 and e.variation > 0
+
+
+# -- smoothing -----------------------------------------------------------------------
+@pytest.mark.parametrize("geometric", [False, True])
+@pytest.mark.parametrize("energy", ["curvature", "jerk"])
+def test_smoothing_is_within_tolerance(energy, geometric):
+    tol = 1e-3
+    curve, rec = smooth_curve(AIRFOIL, tol, energy=energy, geometric=geometric)
+    assert dense_distances(AIRFOIL, curve).max() <= tol * (1 + 1e-9)
+    assert rec.max_deviation <= tol
+    if not geometric:             # the same functional throughout: it can only go down
+        assert rec.objective <= rec.start_objective
+
+
+@pytest.mark.parametrize("energy", ["curvature", "jerk"])
+def test_energy_falls_as_the_tolerance_grows_with_fixed_knots(energy):
+    """Fixed knots and parameters: a convex problem whose feasible set grows with the
+    tolerance, so its least energy falls."""
+    knots = fit_curve(AIRFOIL, 4e-4)[0].span_parameters()
+    values = []
+    for tol in (2e-3, 3e-3, 4.5e-3, 7e-3):
+        curve, rec = smooth_curve(AIRFOIL, tol, energy=energy, knots=knots, geometric=False,
+                                  correct_parameters=False)
+        assert dense_distances(AIRFOIL, curve).max() <= tol * (1 + 1e-9)
+        assert rec.n_poles == knots.size + 2
+        values.append(rec.objective)
+    assert np.all(np.diff(values) < 0), values
+
+
+def test_smoothing_closed_and_end_conditions():
+    E = noisy_ellipse(200, noise=1e-3)
+    curve, rec = smooth_curve(E, 5e-3, closed=True)
+    assert curve.periodic and dense_distances(E, curve).max() <= 5e-3 * (1 + 1e-9)
+    t0 = np.array([-1.0, 0.0, 0.0])
+    curve, rec = smooth_curve(AIRFOIL, 1e-3, end_tangents=(t0, None))
+    d = curve.derivative(0.0)
+    assert abs(d[1]) <= 1e-9 * abs(d[0]) and d[0] < 0
+    np.testing.assert_allclose(curve.evaluate(1.0), AIRFOIL[-1], atol=1e-12)
+
+
+def test_smoothing_bad_input():
+    with pytest.raises(InputError, match="energy"):
+        smooth_curve(AIRFOIL, 1e-3, energy="nope")
+    with pytest.raises(InputError, match="degree >= 3"):
+        smooth_curve(AIRFOIL, 1e-3, energy="jerk", degree=2)
+    with pytest.raises(InputError, match="tolerance"):
+        smooth_curve(AIRFOIL, 0.0)
+    with pytest.raises(InputError, match="beyond the tolerance"):
+        smooth_curve(AIRFOIL, 1e-4, knots=[0.5])
+
+
+# -- fair interpolation ------------------------------------------------------------------
+@pytest.mark.parametrize("energy", ["bending", "variation"])
+def test_fair_interpolation_interpolates_and_beats_every_thesis_method(energy):
+    Q = naca4("4412", 11)
+    curve, rec = fair_interpolate(Q, energy=energy)
+    np.testing.assert_allclose(curve.evaluate(rec.parameters), Q, atol=1e-10)
+    thesis = [v for v in rec.methods.values() if np.isfinite(v)]
+    assert len(thesis) >= 10 and "W1+FO" in rec.methods and "CL+TCL" in rec.methods
+    assert rec.optimum <= min(thesis) + 1e-12
+    e = curve_energies(curve)
+    assert abs((e.bending if energy == "bending" else e.variation) - rec.optimum) <= \
+        1e-9 * rec.optimum
+
+
+def test_fair_interpolation_closed_and_options():
+    Q = noisy_ellipse(12, noise=0.02)
+    curve, rec = fair_interpolate(Q, closed=True, free="intervals")
+    assert curve.periodic
+    np.testing.assert_allclose(curve.evaluate(rec.parameters[:-1]), Q, atol=1e-10)
+    assert rec.optimum <= min(v for v in rec.methods.values() if np.isfinite(v)) + 1e-12
+    open_q = naca4("0012", 11)
+    _, rmag = fair_interpolate(open_q, free="magnitudes")
+    assert rmag.optimum <= min(v for v in rmag.methods.values() if np.isfinite(v)) + 1e-12
+    with pytest.raises(InputError, match="end magnitudes"):
+        fair_interpolate(Q, closed=True, free="magnitudes")
+    with pytest.raises(InputError, match="at least 4"):
+        fair_interpolate(open_q[:3])
+
+
+# -- Fair an existing curve ------------------------------------------------------------
+@pytest.fixture(scope="module")
+def wiggly():
+    rng = np.random.default_rng(3)
+    t = np.linspace(0, 1, 21)
+    Q = np.c_[t, 0.3 * np.sin(3 * t) + 0.004 * rng.standard_normal(21), 0 * t]
+    return interpolate_curve(Q, parameterisation="CL", magnitudes="TCL")[0]
+
+
+@pytest.mark.parametrize("continuity", ["G0", "G1", "G2"])
+def test_fair_keeps_ends_and_tolerance(wiggly, continuity):
+    tol = 4e-3
+    new, rec = fair_curve(wiggly, tol, continuity=continuity, samples=160)
+    assert rec.after.variation < 0.5 * rec.before.variation
+    a, b = wiggly.domain
+    assert new.domain == (a, b) and new.n_poles == wiggly.n_poles
+    samples = wiggly.evaluate(np.linspace(a, b, 3001))
+    assert dense_distances(samples, new).max() <= tol * 1.01
+    for u in (a, b):
+        d_old = wiggly.derivatives(np.array([u]), 2)[0]
+        d_new = new.derivatives(np.array([u]), 2)[0]
+        np.testing.assert_allclose(d_new[0], d_old[0], atol=1e-12)
+        if continuity != "G0":
+            t_old = d_old[1] / np.linalg.norm(d_old[1])
+            t_new = d_new[1] / np.linalg.norm(d_new[1])
+            np.testing.assert_allclose(t_new, t_old, atol=1e-9)
+        if continuity == "G2":
+            assert abs(new.curvature(u) - wiggly.curvature(u)) <= 1e-7 * (
+                1 + wiggly.curvature(u))
+
+
+def test_fair_closed_and_refined(wiggly):
+    E, _ = interpolate_curve(noisy_ellipse(30, noise=0.01), closed=True, parameterisation="CL")
+    new, rec = fair_curve(E, 0.02, refine=1)
+    assert new.periodic and new.n_poles > E.n_poles
+    assert rec.after.variation < rec.before.variation
+    with pytest.raises(InputError, match="continuity"):
+        fair_curve(wiggly, 1e-3, continuity="G3")
+    with pytest.raises(InputError, match="B-spline"):
+        fair_curve("curve", 1e-3)
