@@ -13,6 +13,7 @@ MENU = "&NURBS"
 
 COMMAND_MODULES = (
     ("nurbs_wb.gui.curve_commands", "NURBS curves"),
+    ("nurbs_wb.gui.fit_commands", "NURBS fitting"),
     ("nurbs_wb.gui.spacing_commands", "NURBS spacing"),
     ("nurbs_wb.gui.surface_commands", "NURBS surfaces"),
     ("nurbs_wb.gui.fill_commands", "NURBS fill"),

@@ -1,0 +1,113 @@
+"""Faired curve: *Fair* applied to an existing B-spline edge (docs/methods.md#fair-edge).
+
+``Source`` links one edge (object + ``EdgeN``, or an object with one edge); its B-spline
+(:func:`nurbs_wb.fc.fitting.bspline_of_edge`) is faired by
+:func:`nurbs_wb.core.fair_curve.fair_curve`: the least energy (``Energy``) on the edge's knots
+(``Refine`` extra knots per span) such that the original stays within ``Tolerance``, the ends
+kept ``StartContinuity``/``EndContinuity`` (G0/G1/G2) with the original.  The energies before
+and after are outputs.
+"""
+import numpy as np
+
+from nurbs_wb.core.fair_curve import CONTINUITIES
+from nurbs_wb.features.base import FeatureProxy, factory, has_proxy_type
+from nurbs_wb.fc.convert import curve_to_part
+from nurbs_wb.fc.links import link_sub
+
+TYPE = "NurbsWB::FairedCurve"
+ENERGIES = ("jerk", "curvature")
+OUTPUTS = ("NumberOfPoles", "MaxDeviation", "BendingBefore", "BendingAfter",
+           "VariationBefore", "VariationAfter", "Summary", "Warnings")
+
+PROPERTIES = (
+    ("App::PropertyLinkSub", "Source", "Source",
+     "The B-spline edge to fair (object + EdgeN, or an object with one edge)"),
+    ("App::PropertyFloat", "Tolerance", "Fair",
+     "Largest distance allowed between the original curve and the faired one"),
+    ("App::PropertyEnumeration", "Energy", "Fair",
+     "jerk = even out the curvature (least int |C'''|^2, geometric form); curvature = "
+     "least bending (int |C''|^2)"),
+    ("App::PropertyEnumeration", "StartContinuity", "Fair",
+     "Kept at the start: G0 = point, G1 = and tangent, G2 = and curvature"),
+    ("App::PropertyEnumeration", "EndContinuity", "Fair",
+     "Kept at the end: G0 = point, G1 = and tangent, G2 = and curvature"),
+    ("App::PropertyIntegerConstraint", "Refine", "Fair",
+     "Knots inserted in every span of the original (more freedom, more poles)"),
+    ("App::PropertyInteger", "NumberOfPoles", "Result", "Poles of the faired curve"),
+    ("App::PropertyFloat", "MaxDeviation", "Result",
+     "Largest distance of the original's samples to the faired curve"),
+    ("App::PropertyFloat", "BendingBefore", "Result", "int kappa^2 ds of the original"),
+    ("App::PropertyFloat", "BendingAfter", "Result", "int kappa^2 ds of the faired curve"),
+    ("App::PropertyFloat", "VariationBefore", "Result",
+     "int (d kappa/ds)^2 ds of the original"),
+    ("App::PropertyFloat", "VariationAfter", "Result",
+     "int (d kappa/ds)^2 ds of the faired curve"),
+    ("App::PropertyString", "Summary", "Result", "One-line summary"),
+    ("App::PropertyStringList", "Warnings", "Result", "What fairing had to adjust"),
+)
+DEFAULTS = dict(Tolerance=0.01, Energy="jerk", StartContinuity="G2", EndContinuity="G2",
+                Refine=(0, 0, 3, 1))
+ENUMERATIONS = {"Energy": ENERGIES, "StartContinuity": CONTINUITIES,
+                "EndContinuity": CONTINUITIES}
+KEYWORDS = {"tolerance": "Tolerance", "energy": "Energy", "refine": "Refine"}
+
+
+def build_fair(obj):
+    """The linked edge's B-spline, faired -> ``(curve, FairRecord)``."""
+    from nurbs_wb.core.fair_curve import fair_curve
+    from nurbs_wb.fc.edge_source import linked_edge
+    from nurbs_wb.fc.fitting import bspline_of_edge
+    src = obj.Source
+    edge = linked_edge(src[0] if src else None, src[1] if src else None)
+    original = bspline_of_edge(edge)
+    return fair_curve(original, obj.Tolerance,
+                      continuity=(str(obj.StartContinuity), str(obj.EndContinuity)),
+                      energy=str(obj.Energy), refine=int(obj.Refine))
+
+
+class FairedCurve(FeatureProxy):
+    """Proxy of the faired curve (never rename: files store this class path)."""
+
+    Type = TYPE
+    VIEW_PROVIDER = ("nurbs_wb.gui.vp_fitted_curve", "ViewProviderFairedCurve", ())
+    PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
+    KEYWORDS = KEYWORDS
+
+    build = staticmethod(build_fair)
+
+    def assign(self, obj, result):
+        curve, rec = result
+        obj.Shape = curve_to_part(curve).toShape()
+        obj.NumberOfPoles = int(rec.n_poles)
+        obj.MaxDeviation = float(rec.max_deviation)
+        obj.BendingBefore, obj.BendingAfter = float(rec.before.bending), float(
+            rec.after.bending)
+        obj.VariationBefore, obj.VariationAfter = float(rec.before.variation), float(
+            rec.after.variation)
+        obj.Summary = rec.summary()
+        obj.Warnings = [str(w) for w in rec.warnings]
+
+    def option_continuity(self, obj, value):
+        start, end = (value, value) if isinstance(value, str) else value
+        obj.StartContinuity, obj.EndContinuity = str(start), str(end)
+
+
+@factory()
+def make_faired_curve(source=None, *, doc=None, name="FairedCurve", **options):
+    """Faired curve of an edge, built and valid (``NurbsError`` and no object on bad input).
+
+    ``source``: an object with one edge, or ``(obj, "EdgeN")``; ``options``:
+    ``tolerance``, ``continuity`` (G0/G1/G2 or a pair), ``energy`` (jerk/curvature),
+    ``refine`` or property names.
+    """
+    def inputs(obj):
+        obj.Source = link_sub(source)
+    return FairedCurve.create(doc, name, inputs, options)
+
+
+def is_faired_curve(obj):
+    """True for an object made by :func:`make_faired_curve`."""
+    return has_proxy_type(obj, TYPE)
+
+
+__all__ = ["FairedCurve", "make_faired_curve", "is_faired_curve", "np"]

@@ -1,0 +1,232 @@
+"""Fitted curve: a B-spline within a tolerance of many (noisy) points
+(docs/methods.md#fit-tolerance, docs/methods.md#fair-smoothing).
+
+The data points come from the sources the interpolated curve takes (``Source`` links,
+``PointsFile``, ``TypedPoints``: :func:`nurbs_wb.features.interpolated_curve.source_points`).
+``Energy = none`` gives the tolerance fit with a locally minimal pole count
+(:func:`nurbs_wb.core.fit_tolerance.fit_curve`); ``curvature``/``jerk`` the fairest curve
+within the tolerance (:func:`nurbs_wb.core.fair_smoothing.smooth_curve`).  The per-point
+deviations are outputs (the view colours the data points by them); ``CrossCheck`` runs
+OCC's ``approximate`` at the same tolerance and degree for comparison (``Auto``: up to
+``CROSSCHECK_POINTS`` points, since OCC's time grows quadratically).
+"""
+import os
+import time
+
+import numpy as np
+
+from nurbs_wb.core import methods
+from nurbs_wb.core.fit_tolerance import END_CONDITIONS
+from nurbs_wb.errors import InputError
+from nurbs_wb.features.base import FeatureProxy, factory, has_proxy_type
+from nurbs_wb.fc.convert import curve_to_part, to_vectors
+from nurbs_wb.fc.links import link_sub_list
+
+TYPE = "NurbsWB::FittedCurve"
+ENERGIES = ("none", "curvature", "jerk")
+CROSSCHECKS = ("Auto", "On", "Off")
+#: ``CrossCheck = Auto`` runs OCC up to this many points
+CROSSCHECK_POINTS = 2000
+
+OUTPUTS = ("NumberOfPoles", "MaxDeviation", "Deviations", "DataPoints", "NumberOfDataPoints",
+           "Bending", "CurvatureVariation", "OCCPoles", "OCCMaxDeviation", "OCCSeconds",
+           "Seconds", "Summary", "Warnings")
+
+_END = "free / G0 = through the end point / G1 = and the tangent / G2 = and the curvature"
+PROPERTIES = (
+    ("App::PropertyLinkSubList", "Source", "Source",
+     "Objects or sub-elements giving the data points, in order: a sketch, vertices or "
+     "edges, a Points object, a Draft wire/B-spline, a wire"),
+    ("App::PropertyFile", "PointsFile", "Source",
+     "CSV/TXT/XYZ points file (used when Source is empty); relative to the document"),
+    ("App::PropertyVectorList", "TypedPoints", "Source",
+     "Points typed in (used when Source and PointsFile are empty)"),
+    ("App::PropertyBool", "IncludeConstruction", "Source",
+     "Also read the construction lines/arcs of linked sketches"),
+    ("App::PropertyFloat", "Tolerance", "Fit",
+     "Largest distance allowed between a data point and the curve (true distance)"),
+    ("App::PropertyIntegerConstraint", "Degree", "Fit", "Degree of the B-spline (2-7)"),
+    ("App::PropertyEnumeration", "Parameterisation", "Fit",
+     "Start parameters, then corrected to the foot points: "
+     + methods.choices_text("param", "approx")),
+    ("App::PropertyFloatList", "CustomParameters", "Fit",
+     "One increasing parameter per point for the Custom parameterisation"),
+    ("App::PropertyBool", "Closed", "Fit", "Closed periodic curve, C^(p-1) at the seam"),
+    ("App::PropertyEnumeration", "Energy", "Fit",
+     "none = fewest poles (locally minimal); curvature / jerk = the fairest curve within "
+     "the tolerance (least int |C''|^2 / int |C'''|^2, geometric form)"),
+    ("App::PropertyEnumeration", "StartCondition", "Ends", "Start of an open curve: " + _END),
+    ("App::PropertyEnumeration", "EndCondition", "Ends", "End of an open curve: " + _END),
+    ("App::PropertyVector", "StartTangent", "Ends", "Start tangent direction (G1, G2)"),
+    ("App::PropertyVector", "EndTangent", "Ends", "End tangent direction (G1, G2)"),
+    ("App::PropertyVector", "StartCurvature", "Ends",
+     "Start curvature vector (G2): its direction is the principal normal, its length "
+     "the curvature"),
+    ("App::PropertyVector", "EndCurvature", "Ends", "End curvature vector (G2)"),
+    ("App::PropertyEnumeration", "CrossCheck", "Fit",
+     "Run OCC's approximate at the same tolerance and degree (Auto: up to %d points; it "
+     "is slow for many points)" % CROSSCHECK_POINTS),
+    ("App::PropertyInteger", "NumberOfPoles", "Result", "Poles of the fitted curve"),
+    ("App::PropertyFloat", "MaxDeviation", "Result",
+     "Largest distance of a data point to the curve"),
+    ("App::PropertyFloatList", "Deviations", "Result", "Distance of each point to the curve"),
+    ("App::PropertyVectorList", "DataPoints", "Result", "The data points used"),
+    ("App::PropertyInteger", "NumberOfDataPoints", "Result", "Data points"),
+    ("App::PropertyFloat", "Bending", "Result", "int kappa^2 ds of the curve"),
+    ("App::PropertyFloat", "CurvatureVariation", "Result", "int (d kappa/ds)^2 ds"),
+    ("App::PropertyInteger", "OCCPoles", "Result",
+     "Poles of OCC's approximate at the same tolerance (-1: not run)"),
+    ("App::PropertyFloat", "OCCMaxDeviation", "Result",
+     "True max deviation of OCC's curve (-1: not run)"),
+    ("App::PropertyFloat", "OCCSeconds", "Result", "Time OCC took (-1: not run)"),
+    ("App::PropertyFloat", "Seconds", "Result", "Time this fit took"),
+    ("App::PropertyString", "Summary", "Result", "One-line summary"),
+    ("App::PropertyStringList", "Warnings", "Result", "What the fit had to adjust"),
+)
+
+DEFAULTS = dict(Tolerance=0.01, Degree=(3, 2, 7, 1), Parameterisation="CL", Energy="none",
+                StartCondition="G0", EndCondition="G0", CrossCheck="Auto")
+METHOD_PROPERTIES = {"Parameterisation": "param"}
+ENUMERATIONS = {"Parameterisation": methods.ids("param", "approx"), "Energy": ENERGIES,
+                "StartCondition": END_CONDITIONS, "EndCondition": END_CONDITIONS,
+                "CrossCheck": CROSSCHECKS}
+KEYWORDS = {"tolerance": "Tolerance", "degree": "Degree",
+            "parameterisation": "Parameterisation", "closed": "Closed", "energy": "Energy",
+            "cross_check": "CrossCheck"}
+
+
+def _vector(v):
+    a = np.array([v.x, v.y, v.z], dtype=float)
+    return a if np.linalg.norm(a) > 0 else None
+
+
+def fit_keywords(obj):
+    """The core keywords described by the object's properties."""
+    kw = dict(degree=int(obj.Degree), parameterisation=str(obj.Parameterisation),
+              closed=bool(obj.Closed))
+    if kw["parameterisation"] == "Custom":
+        if not len(obj.CustomParameters):
+            raise InputError("Parameterisation is Custom but CustomParameters is empty: give "
+                             "one increasing parameter per data point")
+        kw["parameters"] = list(obj.CustomParameters)
+    if not obj.Closed:
+        kw["ends"] = (str(obj.StartCondition), str(obj.EndCondition))
+        kw["end_tangents"] = (_vector(obj.StartTangent), _vector(obj.EndTangent))
+        kw["end_curvatures"] = (_vector(obj.StartCurvature), _vector(obj.EndCurvature))
+        for k, end in enumerate(kw["ends"]):
+            if end != "G2":
+                kw["end_curvatures"] = tuple(None if i == k else c
+                                             for i, c in enumerate(kw["end_curvatures"]))
+            if end in ("free", "G0"):
+                kw["end_tangents"] = tuple(None if i == k else t
+                                           for i, t in enumerate(kw["end_tangents"]))
+    return kw
+
+
+class FitResult:
+    """What one build of a fitted curve produced."""
+
+    def __init__(self, points, curve, record, energies, occ, seconds):
+        self.points, self.curve, self.record = points, curve, record
+        self.energies, self.occ, self.seconds = energies, occ, seconds
+
+
+def build_fit(obj):
+    """Read the points, fit (or smooth), cross-check -> :class:`FitResult`."""
+    from nurbs_wb.core.fair_energy import curve_energies
+    from nurbs_wb.core.fair_smoothing import smooth_curve
+    from nurbs_wb.core.fit_tolerance import fit_curve
+    from nurbs_wb.features.interpolated_curve import source_points
+    Q = source_points(obj)
+    kw = fit_keywords(obj)
+    t0 = time.perf_counter()
+    if obj.Energy == "none":
+        curve, rec = fit_curve(Q, obj.Tolerance, **kw)
+    else:
+        curve, rec = smooth_curve(Q, obj.Tolerance, energy=str(obj.Energy), **kw)
+    seconds = time.perf_counter() - t0
+    occ = None
+    run = obj.CrossCheck == "On" or (obj.CrossCheck == "Auto" and len(Q) <= CROSSCHECK_POINTS)
+    if run and not obj.Closed:
+        from nurbs_wb.fc.fitting import occ_approximate
+        occ = occ_approximate(Q, obj.Tolerance, int(obj.Degree))[1]
+    return FitResult(Q, curve, rec, curve_energies(curve), occ, seconds)
+
+
+class FittedCurve(FeatureProxy):
+    """Proxy of the fitted curve (never rename: files store this class path)."""
+
+    Type = TYPE
+    VIEW_PROVIDER = ("nurbs_wb.gui.vp_fitted_curve", "ViewProviderFittedCurve", ())
+    PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
+    KEYWORDS = KEYWORDS
+
+    build = staticmethod(build_fit)
+
+    def assign(self, obj, result):
+        r = result
+        obj.Shape = curve_to_part(r.curve).toShape()
+        obj.NumberOfPoles = int(r.record.n_poles)
+        obj.MaxDeviation = float(r.record.max_deviation)
+        obj.Deviations = [float(x) for x in r.record.distances]
+        obj.DataPoints = to_vectors(r.points)
+        obj.NumberOfDataPoints = len(r.points)
+        obj.Bending = float(r.energies.bending)
+        obj.CurvatureVariation = float(r.energies.variation)
+        obj.OCCPoles = -1 if r.occ is None else int(r.occ.n_poles)
+        obj.OCCMaxDeviation = -1.0 if r.occ is None else float(r.occ.max_deviation)
+        obj.OCCSeconds = -1.0 if r.occ is None else float(r.occ.seconds)
+        obj.Seconds = float(r.seconds)
+        obj.Summary = r.record.summary()
+        obj.Warnings = [str(w) for w in r.record.warnings]
+
+    def option_parameters(self, obj, value):
+        obj.CustomParameters = [float(v) for v in value]
+        obj.Parameterisation = "Custom"
+
+    def option_ends(self, obj, value):
+        start, end = (value, value) if isinstance(value, str) else value
+        obj.StartCondition, obj.EndCondition = str(start), str(end)
+
+    def option_end_tangents(self, obj, value):
+        rows = [np.zeros(3) if v is None else np.asarray(v, float) for v in value]
+        obj.StartTangent, obj.EndTangent = to_vectors(np.array(rows))
+        self._upgrade_ends(obj, rows, "G1")
+
+    def option_end_curvatures(self, obj, value):
+        rows = [np.zeros(3) if v is None else np.asarray(v, float) for v in value]
+        obj.StartCurvature, obj.EndCurvature = to_vectors(np.array(rows))
+        self._upgrade_ends(obj, rows, "G2")
+
+    @staticmethod
+    def _upgrade_ends(obj, rows, kind):
+        order = {k: i for i, k in enumerate(END_CONDITIONS)}
+        for prop, row in zip(("StartCondition", "EndCondition"), rows):
+            if np.linalg.norm(row) > 0 and order[getattr(obj, prop)] < order[kind]:
+                setattr(obj, prop, kind)
+
+
+@factory()
+def make_fitted_curve(source=None, *, doc=None, name="FittedCurve", points=None, file=None,
+                      **options):
+    """Fitted curve object, built and valid (``NurbsError`` and no object on bad input).
+
+    ``source``: a document object, ``(obj, ["Vertex1", ...])`` or a list of these;
+    ``points``: (x, y, z) triples; ``file``: a CSV/TXT/XYZ path.  ``options``:
+    ``tolerance``, ``degree``, ``parameterisation``, ``closed``, ``energy``
+    (none/curvature/jerk), ``ends``, ``end_tangents``, ``end_curvatures``,
+    ``parameters``, ``cross_check`` or property names.
+    """
+    def inputs(obj):
+        obj.Source = link_sub_list(source)
+        if file is not None:
+            obj.PointsFile = os.fspath(file)
+        if points is not None:
+            obj.TypedPoints = to_vectors(np.asarray(
+                [[p[0], p[1], p[2] if len(p) > 2 else 0.0] for p in points], dtype=float))
+    return FittedCurve.create(doc, name, inputs, options)
+
+
+def is_fitted_curve(obj):
+    """True for an object made by :func:`make_fitted_curve`."""
+    return has_proxy_type(obj, TYPE)

@@ -1,0 +1,153 @@
+"""Task panels of the fitted and the faired curve: tolerance, energy, degree, end
+conditions, with a live preview, the pole count, a deviation plot (one bar per data point,
+the tolerance as a red line; the view colours the points the same way) and, on demand,
+OCC's ``approximate`` at the same tolerance side by side.
+"""
+from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
+
+
+def fit_summary(obj):
+    """Plain-text report of the last fit (or the error of an invalid one)."""
+    lines = ["%d poles, degree %d, %d data points" % (obj.NumberOfPoles, obj.Degree,
+                                                      obj.NumberOfDataPoints),
+             "max deviation %.4g (tolerance %.4g)" % (obj.MaxDeviation, obj.Tolerance),
+             "int k^2 ds = %.6g, int (dk/ds)^2 ds = %.6g" % (obj.Bending,
+                                                            obj.CurvatureVariation),
+             "time %.3g s" % obj.Seconds]
+    if obj.OCCPoles >= 0:
+        lines += ["OCC approximate (same tolerance and degree, C2): %d poles, true max "
+                  "deviation %.4g, %.3g s" % (obj.OCCPoles, obj.OCCMaxDeviation,
+                                              obj.OCCSeconds)]
+    else:
+        lines += ["OCC approximate: not run (CrossCheck %s)" % obj.CrossCheck]
+    return summary_with_status(obj, lines, "curve")
+
+
+def fair_summary(obj):
+    """Plain-text report of the last fairing."""
+    lines = ["%d poles; max deviation %.4g (tolerance %.4g)" % (obj.NumberOfPoles,
+                                                               obj.MaxDeviation,
+                                                               obj.Tolerance),
+             "int (dk/ds)^2 ds: %.6g -> %.6g" % (obj.VariationBefore, obj.VariationAfter),
+             "int k^2 ds: %.6g -> %.6g" % (obj.BendingBefore, obj.BendingAfter)]
+    return summary_with_status(obj, lines, "curve")
+
+
+def deviation_plot():
+    """A widget drawing one bar per data point (its deviation) and the tolerance line."""
+    from PySide import QtCore, QtGui
+
+    class DeviationPlot(QtGui.QWidget):
+        def __init__(self):
+            super().__init__()
+            self.deviations, self.tolerance = [], 0.0
+            self.setMinimumHeight(90)
+            self.setToolTip("Deviation of each data point (bars) and the tolerance (red)")
+
+        def set_data(self, deviations, tolerance):
+            self.deviations, self.tolerance = list(deviations), float(tolerance)
+            self.update()
+
+        def paintEvent(self, _event):
+            painter = QtGui.QPainter(self)
+            w, h = self.width(), self.height()
+            painter.fillRect(0, 0, w, h, QtGui.QColor(255, 255, 255))
+            top = max([self.tolerance] + self.deviations) or 1.0
+            n = len(self.deviations)
+            for i, d in enumerate(self.deviations):
+                x = int(i * (w - 1) / max(1, n - 1))
+                f = min(1.0, d / self.tolerance) if self.tolerance > 0 else 0.0
+                painter.setPen(QtGui.QColor(int(255 * min(1, 2 * f)),
+                                            int(255 * min(1, 2 * (1 - f))), 30))
+                painter.drawLine(x, h - 1, x, h - 1 - int((h - 4) * d / top))
+            y = h - 1 - int((h - 4) * self.tolerance / top)
+            painter.setPen(QtGui.QPen(QtGui.QColor(220, 0, 0), 1, QtCore.Qt.DashLine))
+            painter.drawLine(0, y, w, y)
+            painter.end()
+
+    return DeviationPlot()
+
+
+class ToleranceMixin:
+    """A tolerance field (a line edit that accepts any positive number)."""
+
+    def add_tolerance(self, layout):
+        from PySide import QtGui
+        self.tolerance = QtGui.QLineEdit("%.6g" % self.obj.Tolerance)
+        validator = QtGui.QDoubleValidator(1e-12, 1e12, 12, self.tolerance)
+        self.tolerance.setValidator(validator)
+        self.tolerance.setToolTip(self.obj.getDocumentationOfProperty("Tolerance"))
+        self.tolerance.editingFinished.connect(self.tolerance_changed)
+        layout.addRow("Tolerance", self.tolerance)
+
+    def tolerance_changed(self):
+        try:
+            value = float(self.tolerance.text())
+        except ValueError:
+            return
+        if value > 0:
+            self.set_property("Tolerance", value)
+
+
+class FitTaskPanel(ToleranceMixin, ObjectTaskPanel):
+    """Panel of :class:`~nurbs_wb.features.fitted_curve.FittedCurve` objects."""
+
+    title, subject = "Fitted curve", "fitted curve"
+    fix = "Use a larger tolerance, another degree or other end conditions, or Cancel."
+    COMBOS = (("Energy", "Energy"), ("Parameterisation", "Parameterisation"),
+              ("StartCondition", "Start"), ("EndCondition", "End"),
+              ("CrossCheck", "OCC cross-check"))
+    SPINS = (("Degree", "Degree", 2, 7),)
+    CHECKS = (("Closed", "Closed (periodic)"),)
+    OVERLAY = ("Show control polygon", ("ShowControlPolygon",))
+    INFO_HEIGHT = 120
+
+    def __init__(self, obj, new=False, via_edit=False):
+        super().__init__(obj, new, via_edit)
+        self.build_form()
+
+    def add_controls(self, layout):
+        from PySide import QtGui
+        self.add_tolerance(layout)
+        self.plot = deviation_plot()
+        layout.addRow(self.plot)
+        self.occ_button = QtGui.QPushButton("Compare with OCC approximate now")
+        self.occ_button.setToolTip("Run OCC's approximate at the same tolerance and degree "
+                                   "(slow for many points)")
+        self.occ_button.clicked.connect(lambda: self.set_property("CrossCheck", "On"))
+        layout.addRow(self.occ_button)
+
+    def update_info(self):
+        super().update_info()
+        if hasattr(self, "plot"):
+            self.plot.set_data(self.obj.Deviations, self.obj.Tolerance)
+        box = getattr(self, "combos", {}).get("CrossCheck")
+        if box is not None and box.currentText() != self.obj.CrossCheck:
+            box.blockSignals(True)
+            box.setCurrentIndex(box.findText(self.obj.CrossCheck))
+            box.blockSignals(False)
+
+    def summary(self):
+        return fit_summary(self.obj)
+
+
+class FairTaskPanel(ToleranceMixin, ObjectTaskPanel):
+    """Panel of :class:`~nurbs_wb.features.faired_curve.FairedCurve` objects."""
+
+    title, subject = "Faired curve", "faired curve"
+    fix = "Use a larger tolerance, Refine or a lower end continuity, or Cancel."
+    COMBOS = (("Energy", "Energy"), ("StartContinuity", "Start kept"),
+              ("EndContinuity", "End kept"))
+    SPINS = (("Refine", "Knots added per span", 0, 3),)
+    OVERLAY = ("Show control polygon", ("ShowControlPolygon",))
+    INFO_HEIGHT = 90
+
+    def __init__(self, obj, new=False, via_edit=False):
+        super().__init__(obj, new, via_edit)
+        self.build_form()
+
+    def add_controls(self, layout):
+        self.add_tolerance(layout)
+
+    def summary(self):
+        return fair_summary(self.obj)
