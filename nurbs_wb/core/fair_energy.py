@@ -9,8 +9,9 @@
   nodes).  ``kappa = |C' x C''| / |C'|^3`` (thesis (4.8)); for a planar curve its signed
   value is used, so ``d kappa / ds`` stays smooth through inflections.
 
-``energy_order`` maps the energy names of the API (``curvature``, ``jerk``) to the
-derivative order ``r`` of ``int |C^(r)|^2 du``.
+``energy_order`` maps the energy identifiers of the method registry (``curvature``,
+``jerk``; docs/methods.md#energy-curvature, docs/methods.md#energy-jerk) to the derivative
+order ``r`` of ``int |C^(r)|^2 du``.
 """
 from dataclasses import dataclass
 
@@ -18,15 +19,16 @@ import numpy as np
 
 from nurbs_wb.errors import InputError
 
+#: derivative order of each energy of the registry
 ENERGIES = {"curvature": 2, "jerk": 3}
 GEOMETRIC_NODES = 24
 
 
 def energy_order(energy, degree):
-    """Derivative order of the named energy, checked against ``degree``."""
-    if energy not in ENERGIES:
-        raise InputError("unknown energy %r; use one of %s" % (energy, ", ".join(ENERGIES)))
-    r = ENERGIES[energy]
+    """Derivative order of the named energy (kind ``energy`` of
+    :mod:`nurbs_wb.core.methods`), checked against ``degree``."""
+    from nurbs_wb.core import methods
+    r = ENERGIES[methods.get("energy", energy, "approx").id]
     if degree < r:
         raise InputError("the %s energy (order %d) needs degree >= %d, got %d"
                          % (energy, r, r, degree))

@@ -3,7 +3,8 @@
 Kinds (the first part of each docs anchor): ``param`` (data parameterisations),
 ``mag`` (end-derivative magnitudes), ``knots`` (knot rules of interpolation and of least
 squares), ``tangent`` (tangent estimators for point-only data), ``twist`` (corner twists
-of constrained surfaces), ``spacing`` (data-point spacing on a curve).
+of constrained surfaces), ``spacing`` (data-point spacing on a curve), ``energy``
+(fairness energies of smoothing and fairing).
 
 A :class:`Method` holds the identifier (the same in the API, in object properties and in
 the task panels), a short plain-words ``label`` (tooltips, combo boxes), the thesis
@@ -39,7 +40,7 @@ from nurbs_wb.errors import InputError
 #: kind -> the noun used in messages
 KINDS = {"param": "parameterisation", "mag": "derivative-magnitude method",
          "knots": "knot method", "tangent": "tangent method", "twist": "twist method",
-         "spacing": "spacing method"}
+         "spacing": "spacing method", "energy": "fairness energy"}
 #: where a method can be offered: interpolated curves, surfaces, least-squares curves,
 #: curves resampled from an edge
 SCOPES = ("curve", "surface", "approx", "resample")
@@ -209,6 +210,11 @@ METHODS = (
            "(5.7)-(5.9)", scopes=("resample",), impl=_S + "cpd_spacing"),
     Method("spacing", "icpd", "CPD reflected at inflections", "(5.7)-(5.9)",
            scopes=("resample",), impl=_S + "icpd_spacing"),
+    # -- fairness energies of smoothing and fairing (docs/methods.md#fair-energy) --------
+    Method("energy", "curvature", "least bending: int |C''|^2 du, about int k^2 ds",
+           scopes=("approx",), impl="nurbs_wb.core.fair_energy:parametric_energy"),
+    Method("energy", "jerk", "even curvature: int |C'''|^2 du, about int (dk/ds)^2 ds",
+           scopes=("approx",), impl="nurbs_wb.core.fair_energy:parametric_energy"),
 )
 
 _BY_KEY = {(m.kind, m.id): m for m in METHODS}

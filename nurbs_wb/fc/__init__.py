@@ -15,6 +15,8 @@ Modules:
 * ``edge_analysis`` -- positional and curvature errors of an edge against a reference edge or
   OCC's interpolant.
 * ``edge_source`` -- any FreeCAD edge as a curve source for spacing.
+* ``fitting`` -- the OCC side of fitting and fairing: an edge's B-spline, OCC's
+  ``approximate`` at a tolerance measured by true distance.
 * ``fill_sources`` -- boundary edges of an N-sided hole as cubic Bézier sides, checked to form
   one loop.
 * ``links`` -- the one normaliser of links ``obj`` / ``(obj, subs)`` / lists of them into the

@@ -13,6 +13,10 @@ Modules:
 * ``control_polygon_curve`` -- one control polygon as a Bézier, B-spline or NURBS curve, with
   the de Casteljau / de Boor construction.
 * ``curvature_comb`` -- the curvature comb display object (no shape).
+* ``faired_curve`` -- *Fair* of a B-spline edge: least energy within a tolerance, ends
+  kept G0/G1/G2.
+* ``fitted_curve`` -- B-spline within a tolerance of many points: fewest poles or fairest
+  curve, with OCC's approximate side by side.
 * ``gcs_curve`` -- the generalised Cornu spiral as a B-spline edge.
 * ``interpolated_curve`` -- the interpolated curve through sketch points, vertices, Points
   objects, wires or a file.

@@ -7,15 +7,14 @@
 kept ``StartContinuity``/``EndContinuity`` (G0/G1/G2) with the original.  The energies before
 and after are outputs.
 """
-import numpy as np
-
+from nurbs_wb.core import methods
 from nurbs_wb.core.fair_curve import CONTINUITIES
 from nurbs_wb.features.base import FeatureProxy, factory, has_proxy_type
 from nurbs_wb.fc.convert import curve_to_part
 from nurbs_wb.fc.links import link_sub
 
 TYPE = "NurbsWB::FairedCurve"
-ENERGIES = ("jerk", "curvature")
+ENERGIES = methods.ids("energy", "approx")
 OUTPUTS = ("NumberOfPoles", "MaxDeviation", "BendingBefore", "BendingAfter",
            "VariationBefore", "VariationAfter", "Summary", "Warnings")
 
@@ -25,8 +24,7 @@ PROPERTIES = (
     ("App::PropertyFloat", "Tolerance", "Fair",
      "Largest distance allowed between the original curve and the faired one"),
     ("App::PropertyEnumeration", "Energy", "Fair",
-     "jerk = even out the curvature (least int |C'''|^2, geometric form); curvature = "
-     "least bending (int |C''|^2)"),
+     "Energy made least (geometric form): " + methods.choices_text("energy", "approx")),
     ("App::PropertyEnumeration", "StartContinuity", "Fair",
      "Kept at the start: G0 = point, G1 = and tangent, G2 = and curvature"),
     ("App::PropertyEnumeration", "EndContinuity", "Fair",
@@ -47,6 +45,7 @@ PROPERTIES = (
 )
 DEFAULTS = dict(Tolerance=0.01, Energy="jerk", StartContinuity="G2", EndContinuity="G2",
                 Refine=(0, 0, 3, 1))
+METHOD_PROPERTIES = {"Energy": "energy"}
 ENUMERATIONS = {"Energy": ENERGIES, "StartContinuity": CONTINUITIES,
                 "EndContinuity": CONTINUITIES}
 KEYWORDS = {"tolerance": "Tolerance", "energy": "Energy", "refine": "Refine"}
@@ -110,4 +109,4 @@ def is_faired_curve(obj):
     return has_proxy_type(obj, TYPE)
 
 
-__all__ = ["FairedCurve", "make_faired_curve", "is_faired_curve", "np"]
+__all__ = ["FairedCurve", "make_faired_curve", "is_faired_curve"]

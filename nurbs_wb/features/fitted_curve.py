@@ -23,7 +23,7 @@ from nurbs_wb.fc.convert import curve_to_part, to_vectors
 from nurbs_wb.fc.links import link_sub_list
 
 TYPE = "NurbsWB::FittedCurve"
-ENERGIES = ("none", "curvature", "jerk")
+ENERGIES = ("none",) + methods.ids("energy", "approx")
 CROSSCHECKS = ("Auto", "On", "Off")
 #: ``CrossCheck = Auto`` runs OCC up to this many points
 CROSSCHECK_POINTS = 2000
@@ -110,16 +110,14 @@ def fit_keywords(obj):
                              "one increasing parameter per data point")
         kw["parameters"] = list(obj.CustomParameters)
     if not obj.Closed:
-        kw["ends"] = (str(obj.StartCondition), str(obj.EndCondition))
-        kw["end_tangents"] = (_vector(obj.StartTangent), _vector(obj.EndTangent))
-        kw["end_curvatures"] = (_vector(obj.StartCurvature), _vector(obj.EndCurvature))
-        for k, end in enumerate(kw["ends"]):
-            if end != "G2":
-                kw["end_curvatures"] = tuple(None if i == k else c
-                                             for i, c in enumerate(kw["end_curvatures"]))
-            if end in ("free", "G0"):
-                kw["end_tangents"] = tuple(None if i == k else t
-                                           for i, t in enumerate(kw["end_tangents"]))
+        ends = (str(obj.StartCondition), str(obj.EndCondition))
+        kw["ends"] = ends
+        # a vector counts only for the end conditions that use it
+        kw["end_tangents"] = tuple(_vector(v) if e in ("G1", "G2") else None
+                                   for v, e in zip((obj.StartTangent, obj.EndTangent), ends))
+        kw["end_curvatures"] = tuple(_vector(v) if e == "G2" else None
+                                     for v, e in zip((obj.StartCurvature, obj.EndCurvature),
+                                                     ends))
     return kw
 
 
@@ -189,17 +187,18 @@ class FittedCurve(FeatureProxy):
         obj.StartCondition, obj.EndCondition = str(start), str(end)
 
     def option_end_tangents(self, obj, value):
-        rows = [np.zeros(3) if v is None else np.asarray(v, float) for v in value]
-        obj.StartTangent, obj.EndTangent = to_vectors(np.array(rows))
-        self._upgrade_ends(obj, rows, "G1")
+        self._end_vectors(obj, value, ("StartTangent", "EndTangent"), "G1")
 
     def option_end_curvatures(self, obj, value):
-        rows = [np.zeros(3) if v is None else np.asarray(v, float) for v in value]
-        obj.StartCurvature, obj.EndCurvature = to_vectors(np.array(rows))
-        self._upgrade_ends(obj, rows, "G2")
+        self._end_vectors(obj, value, ("StartCurvature", "EndCurvature"), "G2")
 
     @staticmethod
-    def _upgrade_ends(obj, rows, kind):
+    def _end_vectors(obj, value, props, kind):
+        """Set the two end vectors (None: not given) and raise each end given one to at
+        least ``kind``."""
+        rows = [np.zeros(3) if v is None else np.asarray(v, float) for v in value]
+        for prop, vec in zip(props, to_vectors(np.array(rows))):
+            setattr(obj, prop, vec)
         order = {k: i for i, k in enumerate(END_CONDITIONS)}
         for prop, row in zip(("StartCondition", "EndCondition"), rows):
             if np.linalg.norm(row) > 0 and order[getattr(obj, prop)] < order[kind]:

@@ -8,6 +8,9 @@ Modules:
 * ``curve_commands`` -- *Interpolate curve* and *Show data parameters*.
 * ``curve_taskpanel`` -- task panel of the interpolated curve.
 * ``demo_views`` -- screenshots of the demo document for the report (a GUI test module).
+* ``fit_commands`` -- *Fit curve* and *Fair curve*.
+* ``fit_taskpanel`` -- task panels of the fitted and the faired curve (tolerance, energy,
+  ends, deviation plot, OCC side by side).
 * ``fill_commands`` -- *N-sided fill*.
 * ``fill_taskpanel`` -- task panel of the N-sided fill.
 * ``quality_commands`` -- *Toggle curvature comb* and *Analyse curve*.
@@ -23,6 +26,8 @@ Modules:
 * ``vp_curvature_comb`` -- view provider drawing the curvature comb.
 * ``vp_interpolated_curve`` -- view provider of the interpolated curve (control polygon, data
   points).
+* ``vp_fitted_curve`` -- view providers of the fitted curve (data points coloured by
+  deviation) and the faired curve.
 * ``vp_interpolated_surface`` -- view provider of the interpolated surface (control net, data
   points).
 * ``vp_nsided_fill`` -- view provider of the N-sided fill.

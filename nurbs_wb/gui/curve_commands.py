@@ -41,6 +41,23 @@ def sketch_in_edit_mode(links):
     return None
 
 
+def chosen_points_source(ask_file, title):
+    """``(links, path)`` of the points to use: the selection, or a file chosen with
+    ``ask_file()`` when nothing is selected; None (reported) for a cancelled dialog, an
+    unusable selection or picks inside a sketch in edit mode."""
+    chosen = selection_or_file(ask_file, title)
+    if chosen is None:
+        return None
+    links, path = chosen
+    sketch = sketch_in_edit_mode(links)
+    if sketch is not None:
+        report_error("%s is open in edit mode, where EdgeN/VertexN number the sketch's "
+                     "geometry, not its shape: close the sketch and pick the vertices in "
+                     "the 3D view, or select the whole sketch" % sketch.Label, title)
+        return None
+    return links, path
+
+
 def ask_points_file():
     """Path chosen in a file dialog, or '' if cancelled."""
     return ask_open_file("Points file to interpolate", FILE_FILTER)
@@ -63,16 +80,10 @@ class InterpolateCurveCommand(Command):
         from nurbs_wb.gui.curve_taskpanel import CurveTaskPanel
         doc = FreeCAD.ActiveDocument
         self.last_panel = None
-        chosen = selection_or_file(self.ask_file, self.menu)
+        chosen = chosen_points_source(self.ask_file, self.menu)
         if chosen is None:
             return None
         links, path = chosen
-        sketch = sketch_in_edit_mode(links)
-        if sketch is not None:
-            report_error("%s is open in edit mode, where EdgeN/VertexN number the sketch's "
-                         "geometry, not its shape: close the sketch and pick the vertices in "
-                         "the 3D view, or select the whole sketch" % sketch.Label, self.menu)
-            return None
         obj = create_in_transaction(doc, self.menu, lambda: make_interpolated_curve(
             source=links, file=path, doc=doc))
         if obj is not None:

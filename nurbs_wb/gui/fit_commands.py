@@ -7,9 +7,8 @@ fairer within a tolerance), each opening its task panel.
 import FreeCAD
 
 from nurbs_wb.gui.command_base import (Command, ask_open_file, create_in_transaction,
-                                      edit_new_object, report_error, selection_links,
-                                      selection_or_file)
-from nurbs_wb.gui.curve_commands import FILE_FILTER, sketch_in_edit_mode
+                                      edit_new_object, report_error, selection_links)
+from nurbs_wb.gui.curve_commands import FILE_FILTER, chosen_points_source
 
 
 def ask_points_file():
@@ -51,15 +50,10 @@ class FitCurveCommand(Command):
         from nurbs_wb.gui.fit_taskpanel import FitTaskPanel
         doc = FreeCAD.ActiveDocument
         self.last_panel = None
-        chosen = selection_or_file(self.ask_file, self.menu)
+        chosen = chosen_points_source(self.ask_file, self.menu)
         if chosen is None:
             return None
         links, path = chosen
-        sketch = sketch_in_edit_mode(links)
-        if sketch is not None:
-            report_error("%s is open in edit mode: close the sketch and pick the vertices in "
-                         "the 3D view, or select the whole sketch" % sketch.Label, self.menu)
-            return None
         tol = default_tolerance(links, path)
         obj = create_in_transaction(doc, self.menu, lambda: make_fitted_curve(
             source=links, file=path, doc=doc, tolerance=tol))

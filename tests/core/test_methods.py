@@ -155,6 +155,7 @@ def test_the_readme_lists_the_registry():
         "tangent estimators for point-only data": list(methods.ids("tangent")),
         "twists": list(methods.ids("twist")),
         "spacing": list(methods.ids("spacing")),
+        "fairness energies": list(methods.ids("energy")),
     }
 
 

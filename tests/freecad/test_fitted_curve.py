@@ -1,0 +1,150 @@
+"""Headless FreeCAD: the fitted and the faired curve objects (tolerance measured by OCC on
+the Part geometry, every option, save/reopen, clean errors)."""
+import numpy as np
+import pytest
+
+import FreeCAD
+import Part
+
+from nurbs_wb.core.fit_samples import naca4, noisy_ellipse
+from nurbs_wb.errors import NurbsError
+from nurbs_wb.features.faired_curve import is_faired_curve, make_faired_curve
+from nurbs_wb.features.fitted_curve import is_fitted_curve, make_fitted_curve
+
+AIRFOIL = naca4("2412", 201, noise=1e-4)
+
+
+def occ_distances(obj, points):
+    """True distance of each point to the object's edge, measured by OCC."""
+    edge = obj.Shape.Edges[0]
+    return np.array([edge.distToShape(Part.Vertex(FreeCAD.Vector(*p)))[0] for p in points])
+
+
+@pytest.mark.parametrize("options", [
+    dict(),
+    dict(energy="curvature"),
+    dict(energy="jerk", degree=4),
+    dict(degree=2, parameterisation="Cent"),
+    dict(degree=5, ends=("free", "G0")),
+    dict(end_tangents=((-1.0, 0.05, 0.0), (1.0, 0.02, 0.0))),
+])
+def test_fitted_curve_within_tolerance_by_occ(doc, options):
+    tol = 1e-3
+    obj = make_fitted_curve(points=AIRFOIL, doc=doc, tolerance=tol, **options)
+    assert obj.isValid() and is_fitted_curve(obj)
+    d = occ_distances(obj, AIRFOIL)
+    assert d.max() <= tol * (1 + 1e-7)
+    assert abs(d.max() - obj.MaxDeviation) <= 1e-7
+    assert obj.NumberOfPoles == len(obj.Shape.Edges[0].Curve.getPoles())
+    assert obj.NumberOfDataPoints == len(AIRFOIL) and len(obj.Deviations) == len(AIRFOIL)
+    assert obj.Bending > 0 and obj.CurvatureVariation > 0
+
+
+def test_cross_check_and_fewer_poles_than_occ(doc):
+    obj = make_fitted_curve(points=AIRFOIL, doc=doc, tolerance=5e-4)
+    assert obj.OCCPoles > 0 and obj.OCCMaxDeviation > 0 and obj.OCCSeconds >= 0
+    assert obj.NumberOfPoles < obj.OCCPoles
+    obj.CrossCheck = "Off"
+    doc.recompute()
+    assert obj.isValid() and obj.OCCPoles == -1
+
+
+def test_closed_fitted_curve_is_periodic(doc):
+    E = noisy_ellipse(200, noise=1e-3)
+    obj = make_fitted_curve(points=E, doc=doc, tolerance=5e-3, closed=True)
+    curve = obj.Shape.Edges[0].Curve
+    assert obj.isValid() and curve.isPeriodic() and curve.isClosed()
+    assert occ_distances(obj, E).max() <= 5e-3 * (1 + 1e-7)
+    assert obj.OCCPoles == -1          # OCC's approximate is open only
+
+
+def test_fitted_curve_follows_a_sketch(doc):
+    import Sketcher
+    sk = doc.addObject("Sketcher::SketchObject", "Sketch")
+    for p in AIRFOIL[::8]:
+        sk.addGeometry(Part.Point(FreeCAD.Vector(*p)))
+    doc.recompute()
+    obj = make_fitted_curve(sk, doc=doc, tolerance=1e-3)
+    n = obj.NumberOfDataPoints
+    sk.addGeometry(Part.Point(FreeCAD.Vector(0.5, 0.3, 0)))
+    doc.recompute()
+    assert obj.isValid() and obj.NumberOfDataPoints == n + 1
+    del Sketcher
+
+
+@pytest.mark.parametrize("options, message", [
+    (dict(tolerance=0.0), "tolerance"),
+    (dict(tolerance=1e-3, degree=7, points=AIRFOIL[:5]), "at least 8 points"),
+    (dict(tolerance=1e-3, ends="G1"), "tangent"),
+    (dict(tolerance=1e-3, energy="nope"), "Energy"),
+])
+def test_bad_input_leaves_no_object(doc, options, message):
+    points = options.pop("points", AIRFOIL)
+    before = len(doc.Objects)
+    with pytest.raises(NurbsError, match=message):
+        make_fitted_curve(points=points, doc=doc, **options)
+    assert len(doc.Objects) == before
+
+
+def test_nan_point_is_a_clear_error(doc):
+    bad = AIRFOIL.copy()
+    bad[3, 0] = np.nan
+    with pytest.raises(NurbsError):
+        make_fitted_curve(points=bad, doc=doc, tolerance=1e-3)
+    assert not doc.Objects
+
+
+def test_faired_curve(doc):
+    rng = np.random.default_rng(3)
+    t = np.linspace(0, 1, 21)
+    pts = [FreeCAD.Vector(x, 0.3 * np.sin(3 * x) + 0.004 * rng.standard_normal(), 0)
+           for x in t]
+    bs = Part.BSplineCurve()
+    bs.interpolate(pts)
+    src = doc.addObject("Part::Feature", "Wiggly")
+    src.Shape = bs.toShape()
+    obj = make_faired_curve((src, "Edge1"), doc=doc, tolerance=4e-3, continuity="G2")
+    assert obj.isValid() and is_faired_curve(obj)
+    assert obj.VariationAfter < 0.5 * obj.VariationBefore
+    new = obj.Shape.Edges[0]
+    samples = [bs.value(u) for u in np.linspace(bs.FirstParameter, bs.LastParameter, 400)]
+    d = [new.distToShape(Part.Vertex(p))[0] for p in samples]
+    assert max(d) <= 4e-3 * 1.01
+    for u_old, u_new in ((bs.FirstParameter, new.FirstParameter),
+                         (bs.LastParameter, new.LastParameter)):
+        assert (bs.value(u_old) - new.valueAt(u_new)).Length < 1e-9
+        t_old, t_new = bs.tangent(u_old)[0], new.tangentAt(u_new)
+        assert (t_old - t_new).Length < 1e-7
+        assert abs(bs.curvature(u_old) - new.curvatureAt(u_new)) < 1e-6 * (
+            1 + bs.curvature(u_old))
+
+
+def test_fair_refuses_a_circle(doc):
+    circle = doc.addObject("Part::Circle", "Circle")
+    doc.recompute()
+    with pytest.raises(NurbsError, match="rational"):
+        make_faired_curve(circle, doc=doc, tolerance=1e-3)
+    assert [o.Name for o in doc.Objects] == ["Circle"]
+
+
+def test_save_reopen_recompute(doc, reopen):
+    fit = make_fitted_curve(points=AIRFOIL, doc=doc, tolerance=1e-3, energy="curvature",
+                            cross_check="Off")
+    src = doc.addObject("Part::Feature", "Src")
+    src.Shape = fit.Shape.copy()
+    fair = make_faired_curve(src, doc=doc, tolerance=2e-3, continuity=("G1", "G0"),
+                             energy="curvature", refine=1)
+    before = {o.Name: [tuple(v) for v in o.Shape.Edges[0].Curve.getPoles()]
+              for o in (fit, fair)}
+    doc2 = reopen(doc)
+    for name, poles in before.items():
+        obj = doc2.getObject(name)
+        assert type(obj.Proxy).__name__ in ("FittedCurve", "FairedCurve")
+        obj.touch()
+    doc2.recompute()
+    fit2, fair2 = doc2.getObject("FittedCurve"), doc2.getObject("FairedCurve")
+    assert fit2.isValid() and fair2.isValid()
+    assert fit2.Energy == "curvature" and fair2.StartContinuity == "G1" and fair2.Refine == 1
+    for obj in (fit2, fair2):
+        poles = np.array([tuple(v) for v in obj.Shape.Edges[0].Curve.getPoles()])
+        np.testing.assert_allclose(poles, np.array(before[obj.Name]), atol=1e-9)
