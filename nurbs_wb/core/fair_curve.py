@@ -4,7 +4,7 @@ Fairing trades two objectives, closeness and fairness; the rule here is: **least
 subject to a maximum deviation**.  Among the B-splines on the curve's own knots (optionally
 refined: ``refine`` knots inserted in every span, so the original stays one of the
 candidates), find the one minimising the energy (:mod:`nurbs_wb.core.fair_smoothing`, by
-default ``jerk``: ``int |C'''|^2 du`` in its geometric form, which evens out the curvature
+default ``jerk``: ``int |C'''|^2 du``, which evens out the curvature
 plot) such that every one of ``samples`` points of the original curve lies within
 ``tolerance`` of the new curve, and the ends keep the chosen continuity with the original:
 

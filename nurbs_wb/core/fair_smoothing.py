@@ -18,7 +18,8 @@ shortens the residuals, so the curve stays feasible) and the barrier runs again
 (``PARAMETER_ROUNDS`` times): every point ends within the tolerance by its true distance.
 
 Knots: by default those of :func:`~nurbs_wb.core.fit_tolerance.fit_curve` at
-``FIT_FRACTION`` of the tolerance (its fit is the strictly feasible start); or given.
+``FIT_FRACTION`` of the tolerance with ``REFINE`` more per span (its fit is the strictly
+feasible start); or given.
 """
 from dataclasses import dataclass, field
 from typing import List
@@ -33,8 +34,10 @@ from nurbs_wb.core.foot_points import nearest_points
 from nurbs_wb.core.progress import as_progress
 from nurbs_wb.errors import InputError, NurbsError, SingularSystemError
 
-#: default knots: those of the tolerance fit at this fraction of the tolerance
+#: default knots: those of the tolerance fit at this fraction of the tolerance, with
+#: ``REFINE`` more in every span (midpoints: the fit stays one of the candidates)
 FIT_FRACTION = 0.5
+REFINE = 1
 #: the barrier stops when the duality gap is below this fraction of the energy
 GAP = 1e-3
 #: barrier weight growth per centring
@@ -42,7 +45,7 @@ MU = 20.0
 #: least-squares fits with parameter correction for the start on given knots
 START_ROUNDS = 8
 #: foot-point corrections of the parameters (each followed by a barrier solve)
-PARAMETER_ROUNDS = 3
+PARAMETER_ROUNDS = 4
 MAX_NEWTON = 60
 #: quadrature nodes per span of the geometric energy (its weight is not polynomial)
 GEOMETRIC_NODES = 8
@@ -222,6 +225,28 @@ class Barrier:
             tau *= MU
 
 
+def refined_space(space, refine):
+    """``space`` with ``refine`` knots inserted evenly in every span."""
+    if not refine:
+        return space
+    lo, hi = space.span_edges()
+    extra = (lo[:, None] + (hi - lo)[:, None] * np.arange(1, refine + 1)[None, :]
+             / (refine + 1)).ravel()
+    b = np.concatenate([space.breaks, extra])
+    return space.with_breaks(np.unique(np.mod(b, 1.0)) if space.periodic else np.sort(b))
+
+
+def same_curve_poles(space, curve):
+    """Poles of ``curve`` in a finer ``space`` that contains it (knot insertion done as a
+    least-squares fit to samples of the curve, exact to round-off)."""
+    lo, hi = space.span_edges()
+    u = (lo[:, None] + (hi - lo)[:, None] * np.linspace(0.05, 0.95, 2 * space.degree + 2)
+         [None, :]).ravel()
+    system = QuadraticSystem(space)
+    system.add_least_squares(u, curve.evaluate(space.wrap(u)))
+    return system.solve()
+
+
 def project_on_constraints(space, P, constraints):
     """The poles nearest to ``P`` that meet ``constraints`` exactly (removes the round-off
     the Newton steps accumulate on the end conditions)."""
@@ -233,7 +258,7 @@ def project_on_constraints(space, P, constraints):
 
 def smooth_curve(points, tolerance, *, energy="curvature", degree=3, parameterisation="CL",
                  closed=False, ends=None, end_tangents=None, end_curvatures=None,
-                 knots=None, parameters=None, geometric=True, correct_parameters=True,
+                 knots=None, parameters=None, geometric=None, correct_parameters=True,
                  progress=None):
     """Least-energy B-spline within ``tolerance`` of every point -> ``(curve, SmoothRecord)``.
 
@@ -241,12 +266,16 @@ def smooth_curve(points, tolerance, *, energy="curvature", degree=3, parameteris
     ``knots``: knot values on [0, 1] (their distinct values are used; closed: one period in
     [0, 1)), by default those of :func:`~nurbs_wb.core.fit_tolerance.fit_curve` at
     ``FIT_FRACTION * tolerance``; ``geometric``: the energy in its geometric form (see
-    :class:`Barrier`), else the plain parametric energy; ``correct_parameters``: move the
+    :class:`Barrier`), else the plain parametric energy (default: geometric for
+    ``curvature``, parametric for ``jerk``, whose geometric form is unstable where the
+    speed varies strongly); ``correct_parameters``: move the
     parameters to the foot points between barrier solves (else the problem is convex and
     its optimum is found); the other options as for ``fit_curve``.
     """
     p = check_degree(degree)
     r_order = energy_order(energy, p)
+    if geometric is None:
+        geometric = r_order == 2
     tol = check_tolerance(tolerance)
     prog = as_progress(progress)
     Q, warnings = data_points(points, closed, p)
@@ -256,7 +285,8 @@ def smooth_curve(points, tolerance, *, energy="curvature", degree=3, parameteris
         u = initial_parameters(Q, parameterisation, closed, parameters)
         start = fit_state(Fitter(Q, ec, p, closed, FIT_FRACTION * tol), u,
                           prog.span(0.0, 0.3))[0]
-        space, poles = start.space, start.poles
+        space = refined_space(start.space, REFINE)
+        poles = same_curve_poles(space, start.curve)
         u, d = fitter.correct(start.curve, start.u, slice(None))
     else:
         space = SplineSpace(p, _breaks(knots, closed), closed)
@@ -287,8 +317,10 @@ def smooth_curve(points, tolerance, *, energy="curvature", degree=3, parameteris
     tau = None
     rounds = PARAMETER_ROUNDS if correct_parameters else 1
     for rnd in range(rounds):
+        # the geometric form takes its reference from a smoothed curve: the first round
+        # (from the fit, which follows the noise) is parametric
         barrier = Barrier(space, Q, space.wrap(u), tol, r_order, C,
-                          space.curve(P) if geometric else None)
+                          space.curve(P) if geometric and rnd > 0 else None)
         if barrier.phi(P, 1.0) == np.inf:
             raise NurbsError("internal: the smoothing start is not strictly feasible")
         E0 = barrier.energy(P)

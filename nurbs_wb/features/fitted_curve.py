@@ -54,7 +54,7 @@ PROPERTIES = (
     ("App::PropertyBool", "Closed", "Fit", "Closed periodic curve, C^(p-1) at the seam"),
     ("App::PropertyEnumeration", "Energy", "Fit",
      "none = fewest poles (locally minimal); curvature / jerk = the fairest curve within "
-     "the tolerance (least int |C''|^2 / int |C'''|^2, geometric form)"),
+     "the tolerance (least int |C''|^2 / int |C'''|^2)"),
     ("App::PropertyEnumeration", "StartCondition", "Ends", "Start of an open curve: " + _END),
     ("App::PropertyEnumeration", "EndCondition", "Ends", "End of an open curve: " + _END),
     ("App::PropertyVector", "StartTangent", "Ends", "Start tangent direction (G1, G2)"),
