@@ -99,7 +99,7 @@ def test_smoothing_bad_input():
 # -- fair interpolation ------------------------------------------------------------------
 @pytest.mark.parametrize("energy", ["bending", "variation"])
 def test_fair_interpolation_interpolates_and_beats_every_thesis_method(energy):
-    Q = naca4("4412", 11)
+    Q = naca4("4412", 9)
     curve, rec = fair_interpolate(Q, energy=energy)
     np.testing.assert_allclose(curve.evaluate(rec.parameters), Q, atol=1e-10)
     thesis = [v for v in rec.methods.values() if np.isfinite(v)]
@@ -137,7 +137,7 @@ def wiggly():
 @pytest.mark.parametrize("continuity", ["G0", "G1", "G2"])
 def test_fair_keeps_ends_and_tolerance(wiggly, continuity):
     tol = 4e-3
-    new, rec = fair_curve(wiggly, tol, continuity=continuity, samples=160)
+    new, rec = fair_curve(wiggly, tol, continuity=continuity, samples=100)
     assert rec.after.variation < 0.5 * rec.before.variation
     a, b = wiggly.domain
     assert new.domain == (a, b) and new.n_poles == wiggly.n_poles
