@@ -23,6 +23,7 @@ import numpy as np
 
 from nurbs_wb.core.fair_energy import EnergyRecord, curve_energies
 from nurbs_wb.core.fair_smoothing import smooth_curve
+from nurbs_wb.core.foot_points import nearest_points
 from nurbs_wb.core.records import BuildWarning
 from nurbs_wb.errors import InputError
 
@@ -30,13 +31,15 @@ CONTINUITIES = ("G0", "G1", "G2")
 #: samples of the original per knot span (at least ``MIN_SAMPLES`` in all)
 SAMPLES_PER_SPAN = 24
 MIN_SAMPLES = 200
+#: points of the original (at least; 8 per sample) on which the deviation is measured
+CHECK_POINTS = 4000
 
 
 @dataclass
 class FairRecord:
     """What :func:`fair_curve` did."""
     tolerance: float
-    max_deviation: float              # of the original's samples from the new curve
+    max_deviation: float              # of the original (CHECK_POINTS) from the new curve
     continuity: tuple
     energy: str
     before: EnergyRecord
@@ -114,8 +117,18 @@ def fair_curve(curve, tolerance, *, continuity="G2", energy="jerk", refine=0,
                             knots=knots, parameters=s, progress=progress)
     # back on the original's domain
     out = BSplineCurve(p, a + (b - a) * new.knots, new.poles, periodic=closed)
-    return out, FairRecord(tolerance=rec.tolerance, max_deviation=rec.max_deviation,
+    warnings = list(rec.warnings)
+    # the tolerance holds at the samples; between them, check on CHECK_POINTS points
+    dense = np.linspace(a, b, max(CHECK_POINTS, 8 * count), endpoint=not closed)
+    between = float(nearest_points(curve.evaluate(dense), out)[1].max())
+    if between > rec.tolerance:
+        warnings.append(BuildWarning(
+            "between the %d samples the original is up to %.3g from the faired curve "
+            "(tolerance %.3g); give more samples for a tighter bound"
+            % (count, between, rec.tolerance), "samples"))
+    return out, FairRecord(tolerance=rec.tolerance, max_deviation=max(rec.max_deviation,
+                                                                       between),
                            continuity=cont if not closed else (),
                            energy=energy, before=curve_energies(curve),
                            after=curve_energies(out), n_poles=out.n_poles,
-                           warnings=list(rec.warnings))
+                           warnings=warnings)

@@ -33,7 +33,7 @@ PROPERTIES = (
      "Knots inserted in every span of the original (more freedom, more poles)"),
     ("App::PropertyInteger", "NumberOfPoles", "Result", "Poles of the faired curve"),
     ("App::PropertyFloat", "MaxDeviation", "Result",
-     "Largest distance of the original's samples to the faired curve"),
+     "Largest distance of the original (4000 points or more) to the faired curve"),
     ("App::PropertyFloat", "BendingBefore", "Result", "int kappa^2 ds of the original"),
     ("App::PropertyFloat", "BendingAfter", "Result", "int kappa^2 ds of the faired curve"),
     ("App::PropertyFloat", "VariationBefore", "Result",
