@@ -77,45 +77,57 @@ def true_max(points, curve):
     return float(nearest_points(points, curve)[1].max())
 
 
+class Timer:
+    """Wall and CPU time of a block (the machine may be shared: CPU time is the fairer)."""
+
+    def __enter__(self):
+        self.w, self.c = time.perf_counter(), time.process_time()
+        return self
+
+    def __exit__(self, *exc):
+        self.wall = time.perf_counter() - self.w
+        self.cpu = time.process_time() - self.c
+        return False
+
+
 def occ_fit(P, tol):
     bs = Part.BSplineCurve()
     V = to_vectors(P)
-    t0 = time.perf_counter()
-    bs.approximate(Points=V, DegMin=3, DegMax=3, Tolerance=tol, Continuity="C2",
-                   ParamType="ChordLength")
-    t = time.perf_counter() - t0
+    with Timer() as t:
+        bs.approximate(Points=V, DegMin=3, DegMax=3, Tolerance=tol, Continuity="C2",
+                       ParamType="ChordLength")
     c = curve_from_part(bs)
     return c.n_poles, true_max(P, c), t
 
 
 def fitting_table(quick):
-    print("\n1. Tolerance fitting, degree 3, same tolerance (true max deviation, wall time)")
-    head = ("%-38s %7s %8s | %6s %9s %8s | %6s %9s %8s | %6s %6s"
-            % ("data", "points", "tol", "ours", "max dev", "time", "OCC", "max dev", "time",
-               "poles", "time"))
+    print("\n1. Tolerance fitting, degree 3, same tolerance (true max deviation; time: "
+          "CPU seconds, wall in brackets)")
+    head = ("%-38s %7s %8s | %6s %9s %15s | %6s %9s %15s | %6s %6s"
+            % ("data", "points", "tol", "ours", "max dev", "time [s]", "OCC", "max dev",
+               "time [s]", "poles", "CPU"))
     print(head + "\n" + "-" * len(head))
-    print("%-38s %7s %8s | %6s %9s %8s | %6s %9s %8s | %6s %6s"
-          % ("", "", "", "poles", "", "[s]", "poles", "", "[s]", "ratio", "ratio"))
+    print("%-38s %7s %8s | %6s %9s %15s | %6s %9s %15s | %6s %6s"
+          % ("", "", "", "poles", "", "", "poles", "", "", "ratio", "ratio"))
     rows = []
     for name, gen, tol, sizes, occ_max in FIT_CASES:
         for n in (QUICK_SIZES if quick else sizes):
             P = gen(n)
-            t0 = time.perf_counter()
-            curve, rec = fit_curve(P, tol)
-            t_ours = time.perf_counter() - t0
+            with Timer() as t_ours:
+                curve, rec = fit_curve(P, tol)
             d_ours = true_max(P, curve)
             occ = occ_fit(P, tol) if n <= occ_max else None
-            line = "%-38s %7d %8.1e | %6d %9.3g %8.2f |" % (name, len(P), tol, rec.n_poles,
-                                                           d_ours, t_ours)
+            line = "%-38s %7d %8.1e | %6d %9.3g %6.2f (%6.2f) |" % (
+                name, len(P), tol, rec.n_poles, d_ours, t_ours.cpu, t_ours.wall)
             if occ:
-                line += " %6d %9.3g %8.2f | %6.2f %6.2f" % (occ[0], occ[1], occ[2],
-                                                          rec.n_poles / occ[0],
-                                                          t_ours / occ[2])
+                line += " %6d %9.3g %6.2f (%6.2f) | %6.2f %6.2f" % (
+                    occ[0], occ[1], occ[2].cpu, occ[2].wall, rec.n_poles / occ[0],
+                    t_ours.cpu / max(occ[2].cpu, 1e-9))
             else:
-                line += " %6s %9s %8s | %6s %6s" % ("-", "-", "not run", "", "")
+                line += " %6s %9s %15s | %6s %6s" % ("-", "-", "not run", "", "")
             print(line)
             sys.stdout.flush()
-            rows.append((name, len(P), tol, rec.n_poles, d_ours, t_ours, occ))
+            rows.append((name, len(P), tol, rec.n_poles, d_ours, t_ours.cpu, occ))
     return rows
 
 
@@ -138,13 +150,13 @@ def splprep_at(P, tol, closed):
     t_best = 0.0
     for _ in range(30):
         s = 0.5 * (lo + hi)
-        t0 = time.perf_counter()
         try:
-            c = splprep_curve(P, s, closed)
+            with Timer() as timer:
+                c = splprep_curve(P, s, closed)
         except Exception:
             hi = s
             continue
-        dt = time.perf_counter() - t0
+        dt = timer.cpu
         d = true_max(P, c)
         if d <= tol:
             lo, best, t_best = s, (c, d), dt
@@ -155,12 +167,11 @@ def splprep_at(P, tol, closed):
 
 def occ_smooth(P, tol):
     bs = Part.BSplineCurve()
-    t0 = time.perf_counter()
-    bs.approximate(Points=to_vectors(P), DegMax=3, Continuity="C1", Tolerance=tol,
-                   LengthWeight=1.0, CurvatureWeight=1.0, TorsionWeight=1.0)
-    t = time.perf_counter() - t0
+    with Timer() as t:
+        bs.approximate(Points=to_vectors(P), DegMax=3, Continuity="C1", Tolerance=tol,
+                       LengthWeight=1.0, CurvatureWeight=1.0, TorsionWeight=1.0)
     c = curve_from_part(bs)
-    return c, true_max(P, c), t
+    return c, true_max(P, c), t.cpu
 
 
 SMOOTH_CASES = (
@@ -178,7 +189,7 @@ def smoothing_table(quick):
           "int (dk/ds)^2 ds)")
     head = "%-30s %6s %-22s %9s %6s %11s %11s %8s" % ("data", "points", "method", "max dev",
                                                       "poles", "int k^2", "int dk^2",
-                                                      "time [s]")
+                                                      "CPU [s]")
     print(head + "\n" + "-" * len(head))
     rows = []
     for name, gen, tol, closed, sizes in SMOOTH_CASES:
@@ -192,9 +203,9 @@ def smoothing_table(quick):
                 print("%-30s %6d %-22s %9.3g %6d %11.5g %11.5g %8.2f"
                       % (name, n, label, d, c.n_poles, e.bending, e.variation, t))
                 for energy in ("curvature", "jerk"):
-                    t0 = time.perf_counter()
-                    ours, rec = smooth_curve(P, d, energy=energy, closed=closed)
-                    t1 = time.perf_counter() - t0
+                    with Timer() as timer:
+                        ours, rec = smooth_curve(P, d, energy=energy, closed=closed)
+                    t1 = timer.cpu
                     eo = rec.energies
                     print("%-30s %6s %-22s %9.3g %6d %11.5g %11.5g %8.2f"
                           % ("", "", "  ours, " + energy, rec.max_deviation, rec.n_poles,
