@@ -13,6 +13,7 @@ Modules:
 * ``control_polygon_curve`` -- one control polygon as a Bézier, B-spline or NURBS curve, with
   the de Casteljau / de Boor construction.
 * ``curvature_comb`` -- the curvature comb display object (no shape).
+* ``face_analysis`` -- curvature, deviation and zebra maps of faces (display object).
 * ``faired_curve`` -- *Fair* of a B-spline edge: least energy within a tolerance, ends
   kept G0/G1/G2.
 * ``fitted_curve`` -- B-spline within a tolerance of many points: fewest poles or fairest
@@ -22,7 +23,10 @@ Modules:
   objects, wires or a file.
 * ``interpolated_surface`` -- the interpolated surface through a point grid, with twist
   control.
+* ``network_surface`` -- the curve-network (Gordon) surface through u- and v-curves.
 * ``nsided_fill`` -- the N-sided G1 fill of a hole bounded by edges.
 * ``nurbs_curve`` -- NURBS curves from poles/weights/knots, conics and exact circles.
+* ``section_surface`` -- the section surface (skinning) through ordered sections, with
+  Loft's options and neighbouring faces.
 * ``resampled_curve`` -- points spaced on an edge, interpolated, with their errors.
 """
