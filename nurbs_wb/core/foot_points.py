@@ -5,9 +5,10 @@ The foot point of ``Q`` on ``C`` is a parameter ``u`` with ``C'(u) . (C(u) - Q) 
 safeguarded Newton steps from given start parameters for every point at once (at most one
 knot span per step; a step that does not shorten the distance is halved), so each point
 follows its distance downhill from where it starts; the distance found is that of an
-actual curve point, so it bounds the true distance from above.  :func:`nearest_points` adds start values
-from a k-d tree over dense curve samples and keeps, point by point, the nearer of the two
-results, so a point is not trapped on a far branch of the curve (spirals, outliers).
+actual curve point, so it bounds the true distance from above.  :func:`nearest_points`
+adds start values from a k-d tree over dense curve samples and keeps, point by point, the
+nearer of the two results, so a point is not trapped on a far branch of the curve
+(spirals, outliers).
 """
 import numpy as np
 from scipy.spatial import cKDTree
