@@ -9,6 +9,7 @@ Modules:
   right-hand sides.
 * ``basis`` -- B-spline basis functions and their derivatives, collocation rows and dense
   basis matrices: the one basis module, argument order ``(degree, knots, u)``.
+* ``blend`` -- blend curves: one Bézier between two curve ends with G1, G2 or G3 at each end.
 * ``bezier`` -- Bézier curves and surfaces: Bernstein form, de Casteljau, subdivision, degree
   elevation, rational curves, the bicubic matrix form.
 * ``bspline`` -- knot vectors and the ``BSplineCurve`` value type.
@@ -16,6 +17,9 @@ Modules:
 * ``compatibility`` -- exact compatibility of B-splines: knot refinement, degree elevation,
   clamping, pieces, seams, joins, common knot vectors.
 * ``conics`` -- conics as rational quadratic segments, exact circles, arcs and ellipses.
+* ``constraints`` -- end conditions (free, tangent, tangent + curvature) and tangent or
+  curvature constraints at data points: the Hermite rows, their knots and values, as pure
+  functions.
 * ``continuity`` -- C0/C1/C2/G1/G2 and Kahmann joins of Bézier patches, and continuity
   measured along shared edges.
 * ``curve_source`` -- the ``CurveSource`` protocol (arc-length queries, native-parameter
@@ -40,6 +44,7 @@ Modules:
 * ``gcs`` -- the generalised Cornu spiral as a curve source, and its B-spline approximation.
 * ``interpolate`` -- global curve interpolation, open and periodic: ``interpolate_curve``.
 * ``intersections`` -- closest points between curves and between a curve and a point.
+* ``join_continuity`` -- arc-length jets and the G0/G1/G2/G3 measures where two curves meet.
 * ``knots`` -- knot vectors for interpolation (natural, averaged, uniform, periodic) and the
   Schoenberg-Whitney check.
 * ``magnitudes`` -- end-derivative magnitudes (TCL, TAL, FSimp, Own, FO, Custom).

@@ -5,6 +5,8 @@ Modules:
 * ``analysis_commands`` -- *Curvature map* and *Zebra stripes* on faces.
 * ``analysis_panel`` -- task panel "Analyse curve": errors against a reference, curvature plot.
 * ``analysis_taskpanel`` -- task panel of the face analysis: map, range, reference, legend.
+* ``blend_commands`` -- *Blend curve* between two selected edges, with its comb.
+* ``blend_taskpanel`` -- task panel of the blend curve.
 * ``command_base`` -- what the commands share: the selection as links, errors, file dialogs,
   one undo step.
 * ``curve_commands`` -- *Interpolate curve* and *Show data parameters*.
@@ -14,6 +16,8 @@ Modules:
 * ``fit_commands`` -- *Fit curve* and *Fair curve*.
 * ``fit_taskpanel`` -- task panels of the fitted and the faired curve (tolerance, energy,
   ends, deviation plot, OCC side by side).
+* ``end_conditions_section`` -- the end-condition section of the curve panel (conditions,
+  typed vectors, edges picked in the 3D view, seam, point tangents).
 * ``fill_commands`` -- *N-sided fill*.
 * ``fill_taskpanel`` -- task panel of the N-sided fill.
 * ``quality_commands`` -- *Toggle curvature comb* and *Analyse curve*.
@@ -26,12 +30,13 @@ Modules:
 * ``teaching_commands`` -- the fundamentals toolbar: control-polygon curve, NURBS curve,
   conics, circle, least squares, .bpt import, the teapot.
 * ``vp_base`` -- what the view providers share: icon, no saved state, editing, Coin overlays.
+* ``vp_blend_curve`` -- view provider of the blend curve.
 * ``vp_curvature_comb`` -- view provider drawing the curvature comb.
 * ``vp_face_analysis`` -- view provider drawing the face analysis maps, zebra stripes and
   legend.
 * ``vp_curve_surfaces`` -- view providers of the section and network surfaces (control net).
 * ``vp_interpolated_curve`` -- view provider of the interpolated curve (control polygon, data
-  points).
+  points, tangent handles).
 * ``vp_fitted_curve`` -- view providers of the fitted curve (data points coloured by
   deviation) and the faired curve.
 * ``vp_interpolated_surface`` -- view provider of the interpolated surface (control net, data

@@ -156,6 +156,7 @@ def test_the_readme_lists_the_registry():
         "twists": list(methods.ids("twist")),
         "spacing": list(methods.ids("spacing")),
         "fairness energies": list(methods.ids("energy")),
+        "blend speeds": list(methods.ids("blend")),
     }
 
 
