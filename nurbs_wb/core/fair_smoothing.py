@@ -15,7 +15,12 @@ identity plus a rank-one term), so the cost stays linear in the number of points
 duality gap ``M / tau`` bounds the energy's distance to the optimum; the method stops
 below ``GAP`` times the energy.  Then the parameters move to the foot points (which only
 shortens the residuals, so the curve stays feasible) and the barrier runs again
-(``PARAMETER_ROUNDS`` times): every point ends within the tolerance by its true distance.
+(up to ``PARAMETER_ROUNDS`` times): every point ends within the tolerance by its true
+distance.  Every round's curve is feasible, and the one returned is the round (or the start)
+with the least *measured* energy (``int kappa^2 ds`` for ``curvature``, ``int (d kappa/ds)^2
+ds`` for ``jerk``) when the energy is taken in its geometric form: its rounds linearise about
+the previous curve and need not descend, so they stop after ``STALL_ROUNDS`` rounds without
+a new least.  The parametric form keeps one functional, so its last round is returned.
 
 Knots: by default those of :func:`~nurbs_wb.core.fit_tolerance.fit_curve` at
 ``FIT_FRACTION`` of the tolerance with ``REFINE`` more per span (its fit is the strictly
@@ -35,17 +40,22 @@ from nurbs_wb.core.progress import as_progress
 from nurbs_wb.errors import InputError, NurbsError, SingularSystemError
 
 #: default knots: those of the tolerance fit at this fraction of the tolerance, with
-#: ``REFINE`` more in every span (midpoints: the fit stays one of the candidates)
+#: ``REFINE`` more in every span (evenly: the fit stays one of the candidates; the finer
+#: space lets the optimum bend where the fit's few knots cannot)
 FIT_FRACTION = 0.5
-REFINE = 1
+REFINE = 3
 #: the barrier stops when the duality gap is below this fraction of the energy
 GAP = 1e-3
 #: barrier weight growth per centring
 MU = 20.0
 #: least-squares fits with parameter correction for the start on given knots
 START_ROUNDS = 8
-#: foot-point corrections of the parameters (each followed by a barrier solve)
-PARAMETER_ROUNDS = 4
+#: foot-point corrections of the parameters (each followed by a barrier solve), at most
+PARAMETER_ROUNDS = 8
+#: the rounds stop after this many without a new least measured energy
+STALL_ROUNDS = 2
+#: rounds of the parametric form (one functional, each round lowers it)
+PARAMETRIC_ROUNDS = 4
 MAX_NEWTON = 60
 #: quadrature nodes per span of the geometric energy (its weight is not polynomial)
 GEOMETRIC_NODES = 8
@@ -75,6 +85,9 @@ class SmoothRecord:
     newton_steps: int
     gap: float                       # duality-gap bound on the objective
     warnings: List[str] = field(default_factory=list)
+    #: measured energy (int k^2 ds or int (dk/ds)^2 ds) of the start and of every round
+    round_energies: List[float] = field(default_factory=list)
+    best_round: int = 0              # 0: the start itself was the least
 
     def summary(self):
         return ("%d poles, degree %d: max deviation %.3g (tolerance %.3g), %s energy %.6g "
@@ -266,16 +279,15 @@ def smooth_curve(points, tolerance, *, energy="curvature", degree=3, parameteris
     ``knots``: knot values on [0, 1] (their distinct values are used; closed: one period in
     [0, 1)), by default those of :func:`~nurbs_wb.core.fit_tolerance.fit_curve` at
     ``FIT_FRACTION * tolerance``; ``geometric``: the energy in its geometric form (see
-    :class:`Barrier`), else the plain parametric energy (default: geometric for
-    ``curvature``, parametric for ``jerk``, whose geometric form is unstable where the
-    speed varies strongly); ``correct_parameters``: move the
-    parameters to the foot points between barrier solves (else the problem is convex and
+    :class:`Barrier`; the default: its rounds need not descend, and the round of least
+    measured energy is returned), else the plain parametric energy; ``correct_parameters``:
+    move the parameters to the foot points between barrier solves (else the problem is convex and
     its optimum is found); the other options as for ``fit_curve``.
     """
     p = check_degree(degree)
     r_order = energy_order(energy, p)
     if geometric is None:
-        geometric = r_order == 2
+        geometric = True
     tol = check_tolerance(tolerance)
     prog = as_progress(progress)
     Q, warnings = data_points(points, closed, p)
@@ -315,7 +327,9 @@ def smooth_curve(points, tolerance, *, energy="curvature", degree=3, parameteris
     gap = np.inf
     prog_b = prog.span(0.3, 0.97)
     tau = None
-    rounds = PARAMETER_ROUNDS if correct_parameters else 1
+    rounds = (PARAMETER_ROUNDS if geometric else PARAMETRIC_ROUNDS) if correct_parameters else 1
+    measured = [_measured_energy(space.curve(P), r_order)]
+    best = (measured[0], P, u, 0, np.inf)
     for rnd in range(rounds):
         # the geometric form takes its reference from a smoothed curve: the first round
         # (from the fit, which follows the noise) is parametric
@@ -338,6 +352,13 @@ def smooth_curve(points, tolerance, *, energy="curvature", degree=3, parameteris
         curve = space.curve(P)
         if correct_parameters:
             u, d = fitter.correct(curve, u, slice(None))
+        measured.append(_measured_energy(curve, r_order))
+        if measured[-1] < best[0] or not geometric:
+            # the parametric form descends one functional: its last round is its optimum
+            best = (measured[-1], P, u, rnd + 1, gap)
+        elif rnd + 1 - best[3] >= STALL_ROUNDS:
+            break
+    _, P, u, best_round, gap = best
     if C is not None:
         P = project_on_constraints(space, P, fitter.constraints(space, poles))
     curve = space.curve(P)
@@ -352,5 +373,12 @@ def smooth_curve(points, tolerance, *, energy="curvature", degree=3, parameteris
                        n_poles=space.n_poles, degree=p, closed=bool(closed), energy=energy,
                        objective=obj, energies=curve_energies(curve),
                        start_objective=float(start_E), newton_steps=steps, gap=float(gap),
-                       warnings=warnings)
+                       warnings=warnings, round_energies=[float(m) for m in measured],
+                       best_round=best_round)
     return curve, rec
+
+
+def _measured_energy(curve, order):
+    """The parameter-free energy a smoothing round is judged by (docs/methods.md#fair-energy)."""
+    e = curve_energies(curve)
+    return e.bending if order == 2 else e.variation

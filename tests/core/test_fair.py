@@ -57,6 +57,45 @@ def test_smoothing_is_within_tolerance(energy, geometric):
     assert rec.max_deviation <= tol
     if not geometric:             # the same functional throughout: it can only go down
         assert rec.objective <= rec.start_objective
+    else:                         # the round of least measured energy, never above the start
+        e = rec.energies.bending if energy == "curvature" else rec.energies.variation
+        assert e == pytest.approx(min(rec.round_energies), rel=1e-9)
+        assert e <= rec.round_energies[0]
+        assert rec.round_energies[rec.best_round] == min(rec.round_energies)
+
+
+def splprep_within(points, tol, closed):
+    """scipy's FITPACK ``splprep`` (cubic) with the largest smoothing factor (bisection)
+    whose true max deviation is within ``tol`` -> (curve, max deviation)."""
+    from scipy.interpolate import splprep
+    from nurbs_wb.core.bspline import BSplineCurve
+    X = np.vstack([points, points[:1]]) if closed else points
+    lo, hi, best = 0.0, len(points) * tol ** 2, None
+    for _ in range(25):
+        s = 0.5 * (lo + hi)
+        (t, c, k), _ = splprep(list(X[:, :2].T), s=s, k=3, per=int(closed), quiet=2)
+        n = len(t) - k - 1
+        curve = BSplineCurve(k, t, np.c_[c[0][:n], c[1][:n], np.zeros(n)], periodic=closed)
+        d = nearest_points(points, curve)[1].max()
+        if d <= tol:
+            lo, best = s, (curve, d)
+        else:
+            hi = s
+    return best
+
+
+@pytest.mark.parametrize("data, tol, closed, energy", [
+    (AIRFOIL, 1e-3, False, "curvature"),
+    (noisy_ellipse(200, noise=1e-3), 5e-3, True, "curvature"),
+    (noisy_ellipse(200, noise=1e-3), 5e-3, True, "jerk")])
+def test_fairer_than_fitpack_at_its_max_deviation(data, tol, closed, energy):
+    """At splprep's own max deviation, less int k^2 ds (curvature) or int (dk/ds)^2 ds
+    (jerk) than splprep's curve."""
+    ref, d = splprep_within(data, tol, closed)
+    curve, rec = smooth_curve(data, d, energy=energy, closed=closed)
+    assert dense_distances(data, curve).max() <= d * (1 + 1e-9)
+    key = "bending" if energy == "curvature" else "variation"
+    assert getattr(rec.energies, key) < getattr(curve_energies(ref), key)
 
 
 @pytest.mark.parametrize("energy", ["curvature", "jerk"])
