@@ -10,7 +10,6 @@ deviations are outputs (the view colours the data points by them); ``CrossCheck`
 OCC's ``approximate`` at the same tolerance and degree for comparison (``Auto``: up to
 ``CROSSCHECK_POINTS`` points, since OCC's time grows quadratically).
 """
-import os
 import time
 
 import numpy as np
@@ -20,7 +19,6 @@ from nurbs_wb.core.fit_tolerance import END_CONDITIONS
 from nurbs_wb.errors import InputError
 from nurbs_wb.features.base import FeatureProxy, factory, has_proxy_type
 from nurbs_wb.fc.convert import curve_to_part, to_vectors
-from nurbs_wb.fc.links import link_sub_list
 
 TYPE = "NurbsWB::FittedCurve"
 ENERGIES = ("none",) + methods.ids("energy", "approx")
@@ -216,14 +214,8 @@ def make_fitted_curve(source=None, *, doc=None, name="FittedCurve", points=None,
     (none/curvature/jerk), ``ends``, ``end_tangents``, ``end_curvatures``,
     ``parameters``, ``cross_check`` or property names.
     """
-    def inputs(obj):
-        obj.Source = link_sub_list(source)
-        if file is not None:
-            obj.PointsFile = os.fspath(file)
-        if points is not None:
-            obj.TypedPoints = to_vectors(np.asarray(
-                [[p[0], p[1], p[2] if len(p) > 2 else 0.0] for p in points], dtype=float))
-    return FittedCurve.create(doc, name, inputs, options)
+    from nurbs_wb.features.interpolated_curve import source_inputs
+    return FittedCurve.create(doc, name, source_inputs(source, file, points), options)
 
 
 def is_fitted_curve(obj):

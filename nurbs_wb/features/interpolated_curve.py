@@ -324,6 +324,12 @@ def make_interpolated_curve(source=None, *, doc=None, name="InterpolatedCurve", 
     (docs/methods.md#constraints).  On bad input a ``NurbsError`` is raised and no object
     is left in the document.
     """
+    return InterpolatedCurve.create(doc, name, source_inputs(source, file, points), options)
+
+
+def source_inputs(source, file, points):
+    """The ``inputs`` hook of a factory whose object reads :func:`source_points`: links,
+    a points file or typed points (2-D points get z = 0)."""
     def inputs(obj):
         obj.Source = link_sub_list(source)
         if file is not None:
@@ -331,7 +337,7 @@ def make_interpolated_curve(source=None, *, doc=None, name="InterpolatedCurve", 
         if points is not None:
             obj.TypedPoints = to_vectors(np.asarray(
                 [[p[0], p[1], p[2] if len(p) > 2 else 0.0] for p in points], dtype=float))
-    return InterpolatedCurve.create(doc, name, inputs, options)
+    return inputs
 
 
 links_value = link_sub_list       # the first release's name
