@@ -235,10 +235,13 @@ def fair_interpolation_table():
         for energy in ("bending", "variation"):
             _, rec = fair_interpolate(Q, energy=energy)
             m = rec.methods
-            print("%-22s %-9s %11.5g %11.5g %11.5g %11.5g  %s"
-                  % (name, energy, m.get("W1+FO", np.nan), m.get("CL+TCL", np.nan),
-                     m.get("CA+TAL", np.nan), rec.optimum, rec.start))
+            cells = ["%11.5g" % m[k] if np.isfinite(m.get(k, np.nan)) else "%11s" % "n/a"
+                     for k in ("W1+FO", "CL+TCL", "CA+TAL")]
+            print("%-22s %-9s %s %11.5g  %s" % (name, energy, " ".join(cells), rec.optimum,
+                                                rec.start))
             sys.stdout.flush()
+    print("n/a: outside the method's domain on these points (W1: a tangent at 90 deg "
+          "or more to its segment's chord)")
 
 
 def main(argv):
