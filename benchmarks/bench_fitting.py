@@ -1,6 +1,7 @@
 """Benchmark: tolerance fitting and fairing against OCC and scipy's FITPACK.
 
-Run by hand:  ``/usr/bin/python3 benchmarks/bench_fitting.py [--quick]``
+Run by hand:  ``/usr/bin/python3 benchmarks/bench_fitting.py [--quick]
+[--only fitting,smoothing,fair]``
 (``./run.sh bench`` runs it with the others).
 
 Data (``nurbs_wb.core.fit_samples``, deterministic): NACA 2412 with Gaussian noise, from the
@@ -174,6 +175,10 @@ def occ_smooth(P, tol):
     return c, true_max(P, c), t.cpu
 
 
+#: OCC's smoothing runs up to this many points: at 10^4 on the airfoil its curve loops
+#: (int k^2 ds 1.5e6 at max deviation 4.2e-4), and our fit at half that deviation follows the
+#: noise (about 1700 poles)
+OCC_SMOOTH_POINTS = 1000
 SMOOTH_CASES = (
     ("NACA 2412 noise 1e-4", lambda n: naca4("2412", n + 1, noise=1e-4), 1e-3, False,
      (1000, 10000)),
@@ -196,7 +201,7 @@ def smoothing_table(quick):
         for n in (QUICK_SIZES if quick else sizes):
             P = gen(n)
             refs = [("splprep (FITPACK)",) + splprep_at(P, tol, closed)]
-            if not closed and n <= 10000:
+            if not closed and n <= OCC_SMOOTH_POINTS:
                 refs.append(("OCC smoothing (C1)",) + occ_smooth(P, tol))
             for label, c, d, t in refs:
                 e = curve_energies(c)
@@ -244,13 +249,18 @@ def fair_interpolation_table():
           "or more to its segment's chord)")
 
 
+TABLES = {"fitting": fitting_table, "smoothing": smoothing_table,
+          "fair": lambda quick: fair_interpolation_table()}
+
+
 def main(argv):
+    """``--quick``: 1000 points only; ``--only fitting,smoothing,fair``: some tables."""
     quick = "--quick" in argv
+    only = argv[argv.index("--only") + 1].split(",") if "--only" in argv else list(TABLES)
     print("FreeCAD %s, OCC %s" % (".".join(FreeCAD.Version()[:3]),
                                   getattr(Part, "OCC_VERSION", "?")))
-    fitting_table(quick)
-    smoothing_table(quick)
-    fair_interpolation_table()
+    for name in only:
+        TABLES[name](quick)
 
 
 if __name__ == "__main__":
