@@ -25,6 +25,8 @@ Modules:
 * ``curve_source`` -- the ``CurveSource`` protocol (arc-length queries, native-parameter
   frames and jets, winding table) and its sources: analytic curves, B-splines, circles,
   dense point strings.
+* ``deviation`` -- the distance between two interpolants of the same data (the OCC
+  cross-check's measurement).
 * ``fair_curve`` -- *Fair* an existing B-spline: least energy within a tolerance, ends kept
   G0/G1/G2.
 * ``fair_energy`` -- fairness energies: parametric (second and third derivative) and

@@ -17,7 +17,8 @@ import math
 
 import numpy as np
 
-from nurbs_wb.core.basis import basis_derivatives, find_span  # noqa: F401 (re-exported)
+from nurbs_wb.core.basis import (basis_derivatives, basis_derivatives_by_order,  # noqa: F401
+                                 find_span)
 from nurbs_wb.deprecation import warn
 from nurbs_wb.errors import InputError
 
@@ -50,6 +51,26 @@ def validate_knots(degree, knots, n_poles):
     if knots[n_poles] <= knots[degree]:
         raise InputError("knot vector has an empty domain")
     return knots
+
+
+#: parameters evaluated at once (larger arrays are evaluated block by block)
+EVALUATION_BLOCK = 8192
+
+
+def _combine(ders, first, coefficients, orders=None):
+    """``sum_j ders[k, j] * coefficients[first + j]``: ``(N, K, D)`` from basis derivatives
+    ``(K, p+1, N)`` (:func:`~nurbs_wb.core.basis.basis_derivatives_by_order`) and ``(n, D)``
+    coefficients, accumulated over ``j`` in order on contiguous parameter arrays (the
+    values of ``einsum("nkj,njd->nkd")``); only the rows ``orders`` (default all) are
+    combined, the others are zero."""
+    cT = np.ascontiguousarray(np.asarray(coefficients, dtype=float).T)   # (D, n)
+    out = np.zeros((ders.shape[0], cT.shape[0], ders.shape[2]))
+    for k in (range(ders.shape[0]) if orders is None else orders):
+        acc = ders[k, 0] * cT[:, first]
+        for j in range(1, ders.shape[1]):
+            acc += ders[k, j] * cT[:, first + j]
+        out[k] = acc
+    return np.ascontiguousarray(out.transpose(2, 0, 1))
 
 
 class BSplineCurve:
@@ -107,23 +128,24 @@ class BSplineCurve:
         d = self.derivatives(np.atleast_1d(u), 1)
         return d[:, 0, :], d[:, 1, :]
 
-    def derivatives(self, u, order=1):
-        """Points and derivatives up to ``order``: array ``(len(u), order+1, 3)``.
+    def derivatives(self, u, order=1, orders=None):
+        """Points and derivatives up to ``order``: array ``(len(u), order+1, 3)``
+        (``orders``: compute only these rows of a non-rational curve, the others are 0).
 
         Rational curves use the quotient rule (Piegl & Tiller A4.2).
         """
         u = self._in_domain(np.atleast_1d(np.asarray(u, dtype=float)))
+        if u.size > EVALUATION_BLOCK:       # in cache-sized blocks: the same values, faster
+            return np.concatenate([self.derivatives(u[i:i + EVALUATION_BLOCK], order, orders)
+                                   for i in range(0, u.size, EVALUATION_BLOCK)])
         p = self.degree
         span = find_span(p, self.knots, u)
-        ders = basis_derivatives(p, self.knots, u, order, span=span)[1]
-        idx = span[:, None] - p + np.arange(p + 1)[None, :]
+        first, ders = basis_derivatives_by_order(p, self.knots, u, order, span=span)
         if self.weights is None:
-            P = self.poles[idx]  # (N, p+1, 3)
-            return np.einsum("nkj,njd->nkd", ders, P)
-        w = self.weights[idx]
-        Pw = self.poles[idx] * w[:, :, None]
-        A = np.einsum("nkj,njd->nkd", ders, Pw)
-        W = np.einsum("nkj,nj->nk", ders, w)
+            return _combine(ders, first, self.poles, orders)
+        w = self.weights
+        A = _combine(ders, first, self.poles * w[:, None])
+        W = _combine(ders, first, w[:, None])[:, :, 0]
         out = np.zeros_like(A)
         for k in range(order + 1):
             v = A[:, k, :].copy()
@@ -154,7 +176,7 @@ class BSplineCurve:
     def derivative(self, u, k=1):
         """k-th derivative vectors at ``u``."""
         scalar = np.ndim(u) == 0
-        d = self.derivatives(u, k)[:, k, :]
+        d = self.derivatives(u, k, orders=(k,))[:, k, :]
         return d[0] if scalar else d
 
     def curvature(self, u):

@@ -29,6 +29,8 @@ Modules:
   ``approximate`` at a tolerance measured by true distance.
 * ``fill_sources`` -- boundary edges of an N-sided hole as cubic Bézier sides, checked to form
   one loop.
+* ``jobs`` -- long computations with progress and cancel (``run_job``; console or GUI
+  presenter).
 * ``joins`` -- an edge's end jet (OCC), which end touches a point, and the measured
   continuity of a join.
 * ``links`` -- the one normaliser of links ``obj`` / ``(obj, subs)`` / lists of them into the
@@ -37,6 +39,8 @@ Modules:
   angles.
 * ``points`` -- data points and end tangents read from sketches, shapes, Points objects and
   Draft wires (global coordinates).
+* ``property_io`` -- per-point properties (vector lists, Points objects) read and written in
+  bulk.
 * ``surface_crosscheck`` -- an interpolated surface against OCC's grid interpolant.
 * ``surface_projection`` -- fast projection of points onto OCC surfaces (Gauss-Newton on
   B-splines).
