@@ -27,6 +27,8 @@ Modules:
   shared edges.
 * ``fill_neighbours`` -- boundary edges and neighbour faces as sides and tangent planes of
   the multi-span fill.
+* ``fitting`` -- the OCC side of fitting and fairing: an edge's B-spline, OCC's
+  ``approximate`` at a tolerance measured by true distance.
 * ``fill_sources`` -- boundary edges of an N-sided hole as cubic Bézier sides, checked to form
   one loop.
 * ``jobs`` -- long computations with progress and cancel (``run_job``; console or GUI
