@@ -233,7 +233,15 @@ class FeatureProxy(NoSavedState):
         raise NotImplementedError
 
     def execute(self, obj):
-        self.assign(obj, self.build(obj))     # build raises NurbsError: nothing assigned
+        """FreeCAD's recompute: :meth:`build`, then :meth:`assign`.  A ``NurbsError``
+        assigns nothing and leaves the object invalid with its message, reported as one
+        line without a traceback (:mod:`nurbs_wb.features.user_errors`)."""
+        try:
+            result = self.build(obj)
+        except NurbsError as exc:
+            from nurbs_wb.features.user_errors import raise_user_error
+            raise_user_error(obj, exc)
+        self.assign(obj, result)
 
     # -- console options -----------------------------------------------------------------
     @classmethod
@@ -272,7 +280,7 @@ class FeatureProxy(NoSavedState):
                     inputs(obj)
                 obj.Proxy.apply_options(obj, options or {})
                 recompute_inputs(obj)
-                obj.Proxy.execute(obj)
+                obj.Proxy.assign(obj, obj.Proxy.build(obj))
             except NurbsError:
                 raise
             except Exception as exc:

@@ -5,12 +5,11 @@ import nurbs_wb
 import nurbs_wb.api as api
 
 
-def test_import_is_light():
+def test_import_is_light(python_exe):
     import subprocess
-    import sys
     code = ("import sys; sys.path.insert(0, %r); import nurbs_wb; "
             "assert 'numpy' not in sys.modules and 'FreeCAD' not in sys.modules" % nurbs_wb.ROOT_DIR)
-    assert subprocess.run([sys.executable, "-c", code]).returncode == 0
+    assert subprocess.run([python_exe, "-c", code]).returncode == 0
 
 
 def test_every_api_name_points_at_a_real_function():

@@ -2,7 +2,6 @@
 import os
 import pkgutil
 import subprocess
-import sys
 
 import nurbs_wb
 
@@ -14,7 +13,7 @@ def _modules(package):
     return ["nurbs_wb.%s.%s" % (package, m.name) for m in pkgutil.iter_modules([path])]
 
 
-def test_core_and_io_import_without_freecad():
+def test_core_and_io_import_without_freecad(python_exe):
     mods = _modules("core") + _modules("io")
     code = ("import sys; sys.path.insert(0, %r)\n" % nurbs_wb.ROOT_DIR
             + "".join("import %s\n" % m for m in mods)
@@ -22,5 +21,5 @@ def test_core_and_io_import_without_freecad():
             + "assert not bad, bad\n")
     env = dict(os.environ)
     env.pop("PYTHONPATH", None)
-    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
+    res = subprocess.run([python_exe, "-c", code], capture_output=True, text=True, env=env)
     assert res.returncode == 0, res.stderr[-2000:]

@@ -2,7 +2,6 @@
 OCC cross-check, bad input."""
 import os
 import subprocess
-import sys
 import textwrap
 
 import numpy as np
@@ -282,7 +281,7 @@ def test_save_reopen_recompute_same_poles(doc, reopen, tmp_path):
     np.testing.assert_allclose(_poles(obj2), poles, rtol=0, atol=1e-12)
 
 
-def test_file_opened_without_the_workbench_keeps_its_shape(doc, tmp_path):
+def test_file_opened_without_the_workbench_keeps_its_shape(doc, tmp_path, python_exe):
     obj = make_interpolated_curve(points=_vectors(DATA), doc=doc)
     doc.recompute()
     assert_valid(obj)
@@ -303,7 +302,7 @@ def test_file_opened_without_the_workbench_keeps_its_shape(doc, tmp_path):
             path, obj.Name)
     env = dict(os.environ)
     env.pop("PYTHONPATH", None)
-    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+    out = subprocess.run([python_exe, "-c", script], capture_output=True, text=True,
                          cwd=str(tmp_path), env=env, timeout=120)
     line = [ln for ln in out.stdout.splitlines() if ln.startswith("RESULT")]
     assert line, out.stdout + out.stderr
