@@ -6,6 +6,7 @@
 #
 #   ./run.sh install       only install FreeCAD, xvfb and Debian's python3 packages (apt)
 #   ./run.sh test-core | test-freecad | test-gui     one test level
+#   ./run.sh test-suite    core + headless levels through freecadcmd -t nurbs_wb.test_suite
 #   ./run.sh fc10          the FreeCAD 1.0 lane (Debian 13 chroot; see scripts/fc10_lane.sh)
 #   ./run.sh gui           start the FreeCAD GUI with the workbench in an isolated user folder
 #   ./run.sh bench         the benchmarks against OCC (slow)
@@ -111,6 +112,29 @@ test_gui() {
   return "$rc"
 }
 
+# The core and headless levels through FreeCAD's own test runner, as FreeCAD's Test workbench
+# runs them: freecadcmd -t nurbs_wb.test_suite, the workbench in a fresh user folder.
+test_suite() {
+  local log="$OUT/logs/test-suite.log"
+  mkdir -p "$OUT/logs"
+  local home; home=$(mktemp -d /tmp/nurbswb-suitehome.XXXXXX)
+  make_user_home "$home"
+  say "test suite: freecadcmd -t nurbs_wb.test_suite, FREECAD_USER_HOME=$home"
+  FREECAD_USER_HOME="$home" NURBS_WB_TEST_HOME="$home" FREECAD_LIB=$(fc_lib) \
+    timeout 1800 freecadcmd -t nurbs_wb.test_suite > "$log" 2>&1
+  local rc=$?
+  rm -rf "$home"
+  count_pytest "$log"
+  grep -E "^(=+ )?[0-9]+ (passed|failed|errors?).* in [0-9.]+s" "$log" | tail -1 | sed "s/^/[nurbs_wb] suite: /"
+  grep -qE "^Ran [0-9]+ tests?" "$log" || { say "suite: FreeCAD's runner ran nothing"; rc=1; }
+  grep -qE "^OK$" "$log" || rc=1
+  if [ "$rc" -ne 0 ]; then
+    tail -n 30 "$log" | sed "s/^/[nurbs_wb] suite: /"
+    LEVEL_FAIL+=(suite); [ "$FAILED" -eq 0 ] && FAILED=1
+  fi
+  return "$rc"
+}
+
 finish() {
   echo "$PASSED passed, $FAILED failed"
   if [ ${#LEVEL_FAIL[@]} -gt 0 ]; then say "FAILED levels: ${LEVEL_FAIL[*]}"; return 1; fi
@@ -137,6 +161,7 @@ case "$cmd" in
   test-core) install_deps || exit 1; test_core; finish ;;
   test-freecad) install_deps || exit 1; test_freecad; finish ;;
   test-gui) install_deps || exit 1; test_gui; finish ;;
+  test-suite) install_deps || exit 1; test_suite; finish ;;
   fc10) exec "$REPO/scripts/fc10_lane.sh" "${@:2}" ;;
   gui)
     install_deps || exit 1
@@ -145,5 +170,5 @@ case "$cmd" in
   bench)
     install_deps || exit 1
     for b in benchmarks/bench_*.py; do say "$b"; "$PY" "$b" || exit 1; done ;;
-  *) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
+  *) sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
 esac
