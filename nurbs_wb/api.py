@@ -37,6 +37,9 @@ _FUNCTIONS = {
     "make_circle": "nurbs_wb.features.nurbs_curve",
     "import_bpt": "nurbs_wb.fc.bpt_import",
     "make_teapot": "nurbs_wb.features.bezier_patches",
+    "make_bezier_patches": "nurbs_wb.features.bezier_patches",
+    "make_report_circle": "nurbs_wb.features.nurbs_curve",
+    "make_report_conics": "nurbs_wb.features.nurbs_curve",
     "write_report": "nurbs_wb.studies.report",
 }
 

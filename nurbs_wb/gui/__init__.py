@@ -3,11 +3,12 @@
 Modules:
 
 * ``analysis_panel`` -- task panel "Analyse curve": errors against a reference, curvature plot.
-* ``command_base`` -- what the commands share: the selection as links, errors, file dialogs,
-  one undo step.
+* ``command_base`` -- what the commands share: the selection as links, errors, file dialogs
+  that remember their folder, one undo step, new objects into the active Part.
 * ``curve_commands`` -- *Interpolate curve* and *Show data parameters*.
 * ``curve_taskpanel`` -- task panel of the interpolated curve.
 * ``demo_views`` -- screenshots of the demo document for the report (a GUI test module).
+* ``echo`` -- every command runs its Python equivalent through ``FreeCADGui.doCommand``.
 * ``fill_commands`` -- *N-sided fill*.
 * ``fill_taskpanel`` -- task panel of the N-sided fill.
 * ``quality_commands`` -- *Toggle curvature comb* and *Analyse curve*.

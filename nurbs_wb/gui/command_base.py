@@ -143,13 +143,80 @@ def report_error(message, title="NURBS workbench"):
         OPEN_DIALOGS.append(box)
 
 
+#: the workbench's group in FreeCAD's parameter store (Edit > Preferences, last folders)
+PARAMETERS = "User parameter:BaseApp/Preferences/Mod/NurbsWB"
+
+
+def last_folder(key="LastFolder"):
+    """The folder the workbench's file dialogs opened last (FreeCAD's parameter store), or
+    the user's home folder the first time."""
+    folder = FreeCAD.ParamGet(PARAMETERS).GetString(key, "")
+    import os
+    return folder if folder and os.path.isdir(folder) else os.path.expanduser("~")
+
+
+def remember_folder(path, key="LastFolder"):
+    """Store the folder of ``path`` for the next file dialog."""
+    import os
+    if path:
+        FreeCAD.ParamGet(PARAMETERS).SetString(key, os.path.dirname(os.path.abspath(path)))
+
+
 def ask_open_file(caption, file_filter):
-    """Path chosen in a file dialog, or '' if cancelled."""
+    """Path chosen in a file dialog (opened in the folder used last), or '' if cancelled."""
     from PySide import QtGui
     import FreeCADGui
-    result = QtGui.QFileDialog.getOpenFileName(FreeCADGui.getMainWindow(), caption, "",
-                                               file_filter)
-    return result[0] if isinstance(result, tuple) else result
+    result = QtGui.QFileDialog.getOpenFileName(FreeCADGui.getMainWindow(), caption,
+                                               last_folder(), file_filter)
+    path = result[0] if isinstance(result, tuple) else result
+    remember_folder(path)
+    return path
+
+
+def active_part_and_body():
+    """``(App::Part, PartDesign::Body)`` active in the 3D view (either may be None)."""
+    import FreeCADGui
+    view = getattr(FreeCADGui.ActiveDocument, "ActiveView", None)
+    get = getattr(view, "getActiveObject", None)
+    if get is None:
+        return None, None
+    return get("part"), get("pdbody")
+
+
+def create_by_factory(function, source=None, **keywords):
+    """What a creating command makes: ``nurbs_wb.<function>(source=..., **keywords)`` run
+    through the Python console (echoed, :func:`nurbs_wb.gui.echo.run_factory`), put into
+    the active Part (:func:`add_to_active_part`).  Returns the object (or list)."""
+    from nurbs_wb.gui.echo import run_factory
+    result = run_factory(function, source, **keywords)
+    add_to_active_part(result)
+    return result
+
+
+def add_to_active_part(result):
+    """Put the new object (or list) ``result`` of the factory just run into the active
+    ``App::Part`` (echoed, see
+    :mod:`nurbs_wb.gui.echo`).  A PartDesign Body holds only PartDesign features, so with a
+    Body active they go into the Part around it (or stay at the document's top level) and
+    the Report view says so.  Returns the container used, or None."""
+    from nurbs_wb.gui.echo import RESULT, object_code, run_command
+    many = isinstance(result, (list, tuple))
+    objects = [o for o in (result if many else [result]) if o is not None]
+    part, body = active_part_and_body()
+    if body is not None:
+        outer = body.getParentGeoFeatureGroup()
+        part = outer if outer is not None and outer.isDerivedFrom("App::Part") else None
+        FreeCAD.Console.PrintMessage(
+            "%s: a PartDesign Body holds only PartDesign features, so %s went %s; use %s "
+            "in the body %s through a shape binder (Part Design > Create a shape binder)\n"
+            % (", ".join(o.Label for o in objects), "it" if len(objects) == 1 else "they",
+               "into %s" % part.Label if part is not None else "to the document's top level",
+               "it" if len(objects) == 1 else "them", body.Label))
+    if part is None or not objects:
+        return None
+    method = "addObjects" if many else "addObject"
+    run_command("%s.%s(%s)" % (object_code(part), method, RESULT))
+    return part
 
 
 def create_in_transaction(doc, title, build):

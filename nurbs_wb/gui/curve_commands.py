@@ -6,8 +6,9 @@ show its data parameters as a table.
 import FreeCAD
 
 from nurbs_wb.gui.command_base import (OPEN_DIALOGS, Command, ask_open_file,
-                                      create_in_transaction, edit_new_object, report_error,
-                                      selection_links, selection_or_file)
+                                      create_by_factory, create_in_transaction,
+                                      edit_new_object, report_error, selection_links,
+                                      selection_or_file)
 
 FILE_FILTER = "Points files (*.csv *.txt *.xyz *.asc *.dat);;All files (*)"
 _open_dialogs = OPEN_DIALOGS  # keep non-modal dialogs alive (report_error's too)
@@ -59,7 +60,6 @@ class InterpolateCurveCommand(Command):
     last_panel = None                          # the task panel of the last run
 
     def Activated(self):
-        from nurbs_wb.features.interpolated_curve import make_interpolated_curve
         from nurbs_wb.gui.curve_taskpanel import CurveTaskPanel
         doc = FreeCAD.ActiveDocument
         self.last_panel = None
@@ -73,8 +73,8 @@ class InterpolateCurveCommand(Command):
                          "geometry, not its shape: close the sketch and pick the vertices in "
                          "the 3D view, or select the whole sketch" % sketch.Label, self.menu)
             return None
-        obj = create_in_transaction(doc, self.menu, lambda: make_interpolated_curve(
-            source=links, file=path, doc=doc))
+        obj = create_in_transaction(doc, self.menu, lambda: create_by_factory(
+            "make_interpolated_curve", links, file=path))
         if obj is not None:
             self.last_panel = edit_new_object(doc, obj, CurveTaskPanel)
         return obj

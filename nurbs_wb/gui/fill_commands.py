@@ -6,8 +6,8 @@ G1-joined bicubic patches (thesis Ch. 7), then edit centre/splits in the task pa
 import FreeCAD
 
 from nurbs_wb.errors import NurbsError
-from nurbs_wb.gui.command_base import (Command, create_in_transaction, edit_new_object,
-                                      report_error)
+from nurbs_wb.gui.command_base import (Command, create_by_factory, create_in_transaction,
+                                      edit_new_object, report_error)
 
 
 class NSidedFillCommand(Command):
@@ -20,7 +20,6 @@ class NSidedFillCommand(Command):
            "report the measured C0/G1 deviations")
 
     def Activated(self):
-        from nurbs_wb.features.nsided_fill import make_nsided_fill
         from nurbs_wb.gui.fill_taskpanel import FillTaskPanel, selected_edge_links
         doc = FreeCAD.ActiveDocument
         links = selected_edge_links()
@@ -36,7 +35,8 @@ class NSidedFillCommand(Command):
         except NurbsError as exc:
             report_error(str(exc), self.menu)
             return None
-        obj = create_in_transaction(doc, "N-sided fill", lambda: make_nsided_fill(edges, doc=doc))
+        obj = create_in_transaction(doc, "N-sided fill",
+                                    lambda: create_by_factory("make_nsided_fill", edges))
         if obj is None:
             return None
         if not obj.isValid():

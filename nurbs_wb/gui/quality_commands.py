@@ -5,7 +5,8 @@ Exposes ``COMMANDS`` and ``TOOLBAR`` for :mod:`nurbs_wb.gui.workbench`.
 import FreeCAD
 
 from nurbs_wb.errors import InputError, NurbsError
-from nurbs_wb.gui.command_base import Command, element_kinds, report_error
+from nurbs_wb.gui.command_base import Command, create_by_factory, element_kinds, report_error
+from nurbs_wb.gui.echo import remove_object
 
 
 def _selected_items(kinds=("Edge", "Face")):
@@ -31,13 +32,18 @@ def _is_comb(obj):
 
 def toggle_combs(items, doc):
     """Create a comb for each ``(obj, subs)``, or remove existing ones (also a selected comb
-    itself).  Returns ``(created, removed)`` lists of names."""
-    from nurbs_wb.features.curvature_comb import find_combs, make_curvature_comb
+    itself), through the Python console (echoed).  Returns ``(created, removed)`` lists of
+    names."""
+    from nurbs_wb.features.curvature_comb import find_combs
+
+    def remove(comb):
+        removed.append(comb.Name)
+        remove_object(comb)
+
     created, removed = [], []
     for obj, subs in items:
         if _is_comb(obj):
-            removed.append(obj.Name)
-            doc.removeObject(obj.Name)
+            remove(obj)
             continue
         if not hasattr(obj, "Shape"):
             continue
@@ -46,10 +52,9 @@ def toggle_combs(items, doc):
             existing = find_combs(obj, target, doc)
             if existing:
                 for c in existing:
-                    removed.append(c.Name)
-                    doc.removeObject(c.Name)
+                    remove(c)
             else:
-                created.append(make_curvature_comb((obj, target), doc=doc).Name)
+                created.append(create_by_factory("make_curvature_comb", (obj, target)).Name)
     return created, removed
 
 

@@ -4,8 +4,8 @@
 """
 import FreeCAD
 
-from nurbs_wb.gui.command_base import (Command, create_in_transaction, edit_new_object,
-                                      report_error)
+from nurbs_wb.gui.command_base import (Command, create_by_factory, create_in_transaction,
+                                      edit_new_object, report_error)
 
 #: default spiral of the GCS command: the inflecting GCS of thesis Table 5.2
 DEFAULT_GCS = dict(S=24.0, r=-0.58, k0=0.16, k1=-0.65)
@@ -35,10 +35,9 @@ class GCSCurveCommand(Command):
            "native B-spline within a stated tolerance; use it as a source for resampling")
 
     def Activated(self):
-        from nurbs_wb.features.gcs_curve import make_gcs_curve
         doc = FreeCAD.ActiveDocument
         obj = create_in_transaction(doc, "Cornu spiral",
-                                    lambda: make_gcs_curve(doc=doc, **DEFAULT_GCS))
+                                    lambda: create_by_factory("make_gcs_curve", **DEFAULT_GCS))
         if obj is not None:
             doc.commitTransaction()
         return obj
@@ -56,7 +55,6 @@ class ResampleCurveCommand(Command):
     last_panel = None       # the panel of the last run (scripts and tests)
 
     def Activated(self):
-        from nurbs_wb.features.resampled_curve import make_resampled_curve
         from nurbs_wb.gui.spacing_taskpanel import ResampleTaskPanel
         doc = FreeCAD.ActiveDocument
         self.last_panel = None
@@ -65,7 +63,7 @@ class ResampleCurveCommand(Command):
             report_error("select an edge (or an object with one edge) first", "Resample curve")
             return None
         obj = create_in_transaction(doc, "Resample curve",
-                                    lambda: make_resampled_curve(link, doc=doc))
+                                    lambda: create_by_factory("make_resampled_curve", link))
         if obj is not None:
             self.last_panel = edit_new_object(doc, obj, ResampleTaskPanel)
         return obj

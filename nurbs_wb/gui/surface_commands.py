@@ -5,8 +5,9 @@ edges as rows, or a Points object) or from a CSV grid file, then edit it in the 
 """
 import FreeCAD
 
-from nurbs_wb.gui.command_base import (Command, ask_open_file, create_in_transaction,
-                                      edit_new_object, selection_links, selection_or_file)
+from nurbs_wb.gui.command_base import (Command, ask_open_file, create_by_factory,
+                                      create_in_transaction, edit_new_object, selection_links,
+                                      selection_or_file)
 
 GRID_FILE_FILTER = "Grid files (*.csv *.txt *.xyz *.dat);;All files (*)"
 
@@ -31,15 +32,14 @@ class InterpolateSurfaceCommand(Command):
     ask_file = staticmethod(ask_grid_file)   # replaceable in tests
 
     def Activated(self):
-        from nurbs_wb.features.interpolated_surface import make_interpolated_surface
         from nurbs_wb.gui.surface_taskpanel import SurfaceTaskPanel
         doc = FreeCAD.ActiveDocument
         chosen = selection_or_file(self.ask_file, self.menu)
         if chosen is None:
             return None
         links, path = chosen
-        obj = create_in_transaction(doc, self.menu, lambda: make_interpolated_surface(
-            source=links, file=path, doc=doc))
+        obj = create_in_transaction(doc, self.menu, lambda: create_by_factory(
+            "make_interpolated_surface", links, file=path))
         if obj is not None:
             edit_new_object(doc, obj, SurfaceTaskPanel)
         return obj

@@ -70,6 +70,8 @@ class ObjectTaskPanel:
         self.via_edit = via_edit
         if not new:  # the command opened the transaction of a new object already
             self.doc.openTransaction("Edit %s" % obj.Label)
+        from nurbs_wb.gui.echo import input_values
+        self.inputs_before = input_values(obj)     # OK echoes what the panel changed
         self.form = QtGui.QWidget()
         self.form.setWindowTitle(self.title)
         _OPEN[:] = [weakref.ref(self)]
@@ -203,11 +205,16 @@ class ObjectTaskPanel:
             self.warn_invalid(self.invalid_message())
             self.update_info()
             return False
+        from nurbs_wb.gui.echo import echo_changed_properties
+        echo_changed_properties(self.obj, self.inputs_before)
         self.doc.commitTransaction()
         self._close()
         return True
 
     def reject(self):
+        if self.new:        # a replayed session removes it too (the undo step then drops it)
+            from nurbs_wb.gui.echo import remove_object
+            remove_object(self.obj)
         self.doc.abortTransaction()
         self.doc.recompute()
         self._close()

@@ -7,8 +7,9 @@ error).  Objects are built by the ``make_*`` factories of ``nurbs_wb.features``.
 import FreeCAD
 
 from nurbs_wb.errors import NurbsError
-from nurbs_wb.gui.command_base import (Command, ask_open_file, create_in_transaction,
-                                      report_error, selection_links)
+from nurbs_wb.gui.command_base import (Command, ask_open_file, create_by_factory,
+                                      create_in_transaction, report_error, selection_links)
+from nurbs_wb.gui.echo import run_command
 
 #: the course report's local-control example (docs/methods.md#control-polygon)
 DEFAULT_POLYGON = [(3, 4, 0), (5, 3, 0), (7, 2, 0), (4, -5, 0), (-3, 3, 0), (1, 1, 0)]
@@ -18,8 +19,10 @@ def _run(title, build):
     """Build in one transaction (one undo step); a failure or an invalid result leaves
     nothing behind (a document opened for it is closed again) and is reported."""
     new_doc = FreeCAD.ActiveDocument is None
-    doc = FreeCAD.ActiveDocument or FreeCAD.newDocument()
-    result = create_in_transaction(doc, title, lambda: build(doc=doc))
+    if new_doc:
+        run_command("App.newDocument()")
+    doc = FreeCAD.ActiveDocument
+    result = create_in_transaction(doc, title, build)
     if result is None:
         if new_doc:
             FreeCAD.closeDocument(doc.Name)
@@ -38,14 +41,10 @@ def _selected(title, prefixes):
         return None
 
 
-def _factory(module, name):
-    import importlib
-    return getattr(importlib.import_module("nurbs_wb.features." + module), name)
-
-
 class FactoryCommand(Command):
     """Runs the factory ``make = (module of nurbs_wb.features, function)`` with ``options``
-    on the source :meth:`source` gives (``()``: none; None: cancelled), in one undo step.
+    on the source :meth:`source` gives (``()``: none; None: cancelled), in one undo step,
+    through the Python console as ``nurbs_wb.<function>(...)`` (echoed).
 
     The source is the selection (sub-elements named ``prefixes``), else a file chosen in
     ``file_dialog = (caption, filter)``, else ``default_source``, else none.
@@ -82,8 +81,7 @@ class FactoryCommand(Command):
         source = self.source()
         if source is None:
             return None
-        make = _factory(*self.make)
-        return _run(self.menu, lambda doc: make(*source, doc=doc, **self.options))
+        return _run(self.menu, lambda: create_by_factory(self.make[1], *source, **self.options))
 
 
 class TeapotCommand(FactoryCommand):
