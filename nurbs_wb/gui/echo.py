@@ -88,7 +88,6 @@ def run_command(code):
     """Echo ``code`` to the Python console (and a macro being recorded) and run it there.
     Errors propagate unchanged."""
     import FreeCADGui
-    FreeCADGui.addModule("nurbs_wb")
     FreeCADGui.doCommand(code)
 
 
@@ -96,6 +95,8 @@ def run_factory(function, source=None, **keywords):
     """Run ``nurbs_wb.<function>(...)`` through :func:`run_command` and return its result
     (an object, or a list of objects)."""
     import __main__
+    import FreeCADGui
+    FreeCADGui.addModule("nurbs_wb")        # "import nurbs_wb", once per session
     namespace = vars(__main__)
     namespace.pop(RESULT, None)
     run_command("%s = %s" % (RESULT, factory_call(function, source, **keywords)))

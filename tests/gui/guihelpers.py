@@ -53,7 +53,9 @@ class GuiTestCase(__import__("unittest").TestCase):
 
     ``command_module`` (e.g. ``"nurbs_wb.gui.curve_commands"``) puts that module's
     ``COMMANDS`` in ``self.commands``.  ``tearDown`` closes any task dialog and message box
-    left open, clears the selection and closes the document.
+    left open, clears the selection and closes the document, and fails if a Python
+    traceback appeared in the Report view during the test (bad input is reported as one
+    line; a traceback means a bug).
     """
 
     document_name = "GuiTest"
@@ -68,6 +70,7 @@ class GuiTestCase(__import__("unittest").TestCase):
             self.commands = importlib.import_module(self.command_module).COMMANDS
         self.doc = FreeCAD.newDocument(self.document_name)
         FreeCADGui.Selection.clearSelection()
+        self.report_start = len(report_view_text())
 
     def undo_redo(self, name):
         """One undo step removes the object ``name``, redo brings it back: returns it."""
@@ -100,33 +103,36 @@ class GuiTestCase(__import__("unittest").TestCase):
         close_message_boxes()
         FreeCADGui.Selection.clearSelection()
         FreeCAD.closeDocument(self.doc.Name)
+        shown = tracebacks_since(self.report_start)
+        self.assertFalse(shown, "a traceback in the Report view:\n" + shown)
+
+
+def report_view_text():
+    """The text of FreeCAD's Report view ('' if it is not there)."""
+    from PySide import QtGui
+    import FreeCADGui
+    view = FreeCADGui.getMainWindow().findChild(QtGui.QTextEdit, "Report view")
+    return view.toPlainText() if view is not None else ""
+
+
+def tracebacks_since(start):
+    """The Report view's text after position ``start`` if it holds a Python traceback,
+    else ''."""
+    text = report_view_text()[start:]
+    return text if "Traceback" in text else ""
 
 
 class expected_errors:
-    """Mute FreeCAD's console error channel while a test feeds deliberately bad input.
-
-    FreeCAD prints a Python traceback for every exception raised in a feature's
-    ``execute`` (that is how an object is marked invalid); the GUI level fails on any
-    Traceback in FreeCAD's output, so the tests that provoke such errors on purpose mute
-    the channel around that step only.  Returns the number of observers muted.
-    """
-
-    OBSERVERS = ("Console", "Report", "ReportOutput")
+    """A block that feeds deliberately bad input: the Report view may show the error
+    (one line naming the object and the problem) but never a Python traceback - checked
+    on leaving the block (every :class:`GuiTestCase` checks its whole test the same way)."""
 
     def __enter__(self):
-        import FreeCAD
-        self.muted = []
-        for name in self.OBSERVERS:
-            try:
-                if FreeCAD.Console.GetStatus(name, "Err"):
-                    FreeCAD.Console.SetStatus(name, "Err", False)
-                    self.muted.append(name)
-            except Exception:   # observer not present in this FreeCAD
-                pass
-        return len(self.muted)
+        self.start = len(report_view_text())
+        return self
 
-    def __exit__(self, *exc):
-        import FreeCAD
-        for name in self.muted:
-            FreeCAD.Console.SetStatus(name, "Err", True)
+    def __exit__(self, kind, *exc):
+        if kind is None:
+            shown = tracebacks_since(self.start)
+            assert not shown, "a traceback in the Report view:\n" + shown
         return False
