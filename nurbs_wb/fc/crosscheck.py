@@ -110,3 +110,43 @@ class CrossCheckRecord:
         """The record of a comparison OCC refused (deviations NaN)."""
         nan = float("nan")
         return cls(nan, nan, "occ-failed", "OCC interpolation failed: %s" % message, **extra)
+
+
+#: above this relative deviation the "same system" constructions no longer agree to round-off
+SAME_SYSTEM_TOLERANCE = 1e-8
+
+
+def crosscheck_summary(mode, max_deviation, relative_deviation, pole_difference=None,
+                       note="", kind="curve", tr=None):
+    """What a cross-check means, in plain words (the ``CrossCheckSummary`` output and the
+    task panels' line).
+
+    Mode ``"same-system"``: OpenCASCADE solved our system (our parameters and end
+    derivatives), so the two agree to round-off; anything larger is reported as a fault.
+    Mode ``"occ-defaults"``: OpenCASCADE's own interpolant is another curve or surface (its
+    own parameters and end conditions); the distance says how much our methods change the
+    shape, it is not an error.  Mode ``"occ-failed"``: no comparison.  Numbers are written
+    with three significant digits, so small deviations stay readable (``3.1e-13 mm``).
+    ``tr(text)`` translates the sentences (the GUI passes its ``translate``).
+    """
+    tr = tr or (lambda text: text)
+    values = {"kind": tr(kind), "dev": "%.3g" % max_deviation,
+              "rel": "%.3g" % relative_deviation,
+              "pole": "%.3g" % (pole_difference if pole_difference is not None else 0.0),
+              "note": note}
+    if mode == "occ-failed" or not (max_deviation >= 0):
+        return tr("No comparison: OpenCASCADE could not build its interpolant ({note})."
+                  ).format(**values)
+    if mode == "same-system":
+        if relative_deviation <= SAME_SYSTEM_TOLERANCE:
+            text = tr("Same system as OpenCASCADE's interpolator (given our parameters and end "
+                      "derivatives): agrees to {dev} mm")
+            if pole_difference is not None and pole_difference >= 0:
+                text += tr(", poles to {pole} relative")
+            return (text + tr(" (round-off).")).format(**values)
+        return tr("Same system as OpenCASCADE's interpolator, yet {dev} mm apart ({rel} of "
+                  "the data's size): this should not happen, please report it.").format(**values)
+    return tr("Compared with OpenCASCADE's own interpolant, a different {kind} (its own "
+              "parameters and end conditions): {dev} mm apart at most ({rel} of the data's "
+              "size). A difference is expected: it shows how much the chosen methods change "
+              "the shape.").format(**values)

@@ -10,7 +10,8 @@ A feature is a :class:`FeatureProxy` subclass that declares
 * ``RENAMED_VALUES`` ``{property: {old: new}}`` and ``RENAMED_PROPERTIES`` ``{old: new}``:
   what :meth:`~FeatureProxy.onDocumentRestored` migrates in a document saved by an
   older version (a value that is neither a choice nor renamed is reset to the default,
-  with a warning in the report view);
+  with a warning in the report view; a plain float that is now a length or an angle
+  gets its unit type, :func:`retype_properties`);
 * ``KEYWORDS``: console keyword -> property (``parameterisation="CL"``); a method
   ``option_<keyword>(obj, value)`` handles a keyword that sets more than one property;
 * ``build(obj)`` (read the inputs, compute, no side effect; bad input raises a
@@ -110,6 +111,33 @@ def rename_properties(obj, renamed):
                 FreeCAD.Console.PrintWarning("%s: %s not carried over to %s: %s\n"
                                              % (obj.Label, old, new, exc))
             obj.removeProperty(old)
+
+
+#: property types a plain ``App::PropertyFloat`` of an older document becomes on restore (the
+#: value is kept: FreeCAD's internal units are mm and degrees)
+UNIT_TYPES = ("App::PropertyDistance", "App::PropertyLength", "App::PropertyAngle")
+
+
+def retype_properties(obj, table):
+    """Give a property saved as ``App::PropertyFloat`` the unit type the table now declares
+    (:data:`UNIT_TYPES`), keeping its value, editor mode and expression.  Returns the names
+    changed."""
+    changed = []
+    for ptype, name, group, tip in table:
+        if ptype not in UNIT_TYPES or name not in obj.PropertiesList:
+            continue
+        if obj.getTypeIdOfProperty(name) != "App::PropertyFloat":
+            continue
+        value, mode = float(getattr(obj, name)), obj.getEditorMode(name)
+        expression = dict(obj.ExpressionEngine).get(name)
+        obj.removeProperty(name)
+        obj.addProperty(ptype, name, group, tip)
+        setattr(obj, name, value)
+        obj.setEditorMode(name, mode)
+        if expression:
+            obj.setExpression(name, expression)
+        changed.append(name)
+    return changed
 
 
 def set_option(obj, name, value, outputs=(), enumerations=None):
@@ -215,6 +243,7 @@ class FeatureProxy(NoSavedState):
                          self.ENUMERATIONS, restoring, self.RENAMED_VALUES)
         if restoring:
             rename_properties(obj, self.RENAMED_PROPERTIES)
+            retype_properties(obj, self.PROPERTIES)
         for name in self.HIDDEN:
             obj.setEditorMode(name, 2)
 

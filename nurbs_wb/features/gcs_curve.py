@@ -37,13 +37,13 @@ PROPERTIES = (
      "Signed curvature at the end"),
     ("App::PropertyFloat", "Tolerance", "GCS",
      "Largest allowed deviation of the B-spline from the exact spiral"),
-    ("App::PropertyFloat", "AchievedDeviation", "Result",
+    ("App::PropertyDistance", "AchievedDeviation", "Result",
      "Measured deviation of the B-spline from the exact spiral"),
     ("App::PropertyInteger", "PoleCount", "Result",
      "Number of control points of the B-spline"),
     ("App::PropertyAngle", "Winding", "Result",
      "Signed total winding angle theta(S)"),
-    ("App::PropertyFloat", "InflectionLength", "Result",
+    ("App::PropertyDistance", "InflectionLength", "Result",
      "Arc length of the inflection (-1 if none)"),
 )
 

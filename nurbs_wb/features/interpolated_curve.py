@@ -34,6 +34,7 @@ from nurbs_wb.errors import InputError, NurbsError
 from nurbs_wb.features.base import (FeatureProxy, factory, finite_or_minus_one,
                                     has_proxy_type, resolve_path)
 from nurbs_wb.fc.convert import curve_to_part, to_vectors
+from nurbs_wb.fc.crosscheck import crosscheck_summary
 from nurbs_wb.fc.curves import occ_crosscheck
 from nurbs_wb.fc.links import link_sub_list
 from nurbs_wb.fc.points import (edge_from_link, end_tangents_from_edges,
@@ -45,7 +46,8 @@ END_TANGENT_MODES = ("Estimated", "Typed", "FromAdjacentEdges")
 
 OUTPUTS = ("NumberOfPoints", "DataPoints", "DataParameters", "KnotVector", "EndMagnitudes",
            "TangentSource", "CrossCheckDeviation", "CrossCheckRelative",
-           "CrossCheckPoleDifference", "CrossCheckMode", "CrossCheckPerSpan", "Warnings")
+           "CrossCheckPoleDifference", "CrossCheckMode", "CrossCheckPerSpan",
+           "CrossCheckMeasured", "CrossCheckSummary", "Warnings")
 
 
 def _choices_tip(title, kind):
@@ -109,7 +111,7 @@ PROPERTIES = (
      "End derivative magnitudes tau_0, tau_M (empty when unconstrained or closed)"),
     ("App::PropertyString", "TangentSource", "Results",
      "Where the tangents came from"),
-    ("App::PropertyFloat", "CrossCheckDeviation", "Results",
+    ("App::PropertyDistance", "CrossCheckDeviation", "Results",
      "Max distance between this curve and OpenCASCADE's interpolant through the same points"),
     ("App::PropertyFloat", "CrossCheckRelative", "Results",
      "CrossCheckDeviation divided by the data's bounding-box diagonal"),
@@ -120,6 +122,11 @@ PROPERTIES = (
      "occ-defaults (OCC's own interpolant: shape deviation only)"),
     ("App::PropertyFloatList", "CrossCheckPerSpan", "Results",
      "Max cross-check deviation on each span"),
+    ("App::PropertyBool", "CrossCheckMeasured", "Results",
+     "False when OpenCASCADE could not interpolate the data (the deviations are then -1)"),
+    ("App::PropertyString", "CrossCheckSummary", "Results",
+     "What the cross-check means: agreement with OpenCASCADE on the same system, or the "
+     "distance to its own (different) interpolant"),
     ("App::PropertyStringList", "Warnings", "Results",
      "Warnings of the last build"),
 )
@@ -244,6 +251,9 @@ def _assign(obj, r):
         float(c.pole_difference)
     obj.CrossCheckMode = "%s (%s)" % (c.mode, c.note)
     obj.CrossCheckPerSpan = list(c.per_span)
+    obj.CrossCheckMeasured = bool(np.isfinite(c.max_deviation))
+    obj.CrossCheckSummary = crosscheck_summary(c.mode, c.max_deviation, c.relative_deviation,
+                                               c.pole_difference, c.note, "curve")
     obj.Warnings = [str(w) for w in b.warnings]
 
 

@@ -27,6 +27,7 @@ from nurbs_wb.errors import InputError, NurbsError, deprecated
 from nurbs_wb.features.base import (FeatureProxy, factory, finite_or_minus_one, has_proxy_type,
                                     resolve_path)
 from nurbs_wb.fc.convert import surface_to_part, to_vectors
+from nurbs_wb.fc.crosscheck import crosscheck_summary
 from nurbs_wb.fc.links import link_sub_list
 from nurbs_wb.fc.surface_crosscheck import surface_crosscheck
 from nurbs_wb.fc.surface_sources import (ROW_MODES, grid_from_points_object, grid_from_rows,
@@ -104,18 +105,24 @@ PROPERTIES = (
      "Adini twists, for comparison"),
     ("App::PropertyFloat", "Lambda", "Results",
      "λ used by the improved twist (-1 if none)"),
-    ("App::PropertyFloat", "CrossCheckDeviation", "Results",
+    ("App::PropertyDistance", "CrossCheckDeviation", "Results",
      "Max distance from this surface to Part.BSplineSurface.interpolate on the same grid"),
     ("App::PropertyFloat", "CrossCheckRelative", "Results",
      "CrossCheckDeviation divided by the grid's bounding-box diagonal"),
     ("App::PropertyString", "CrossCheckNote", "Results",
      "How the cross-check was made"),
+    ("App::PropertyBool", "CrossCheckMeasured", "Results",
+     "False when OpenCASCADE could not interpolate the data (the deviations are then -1)"),
+    ("App::PropertyString", "CrossCheckSummary", "Results",
+     "What the cross-check means: agreement with OpenCASCADE on the same system, or the "
+     "distance to its own (different) interpolant"),
     ("App::PropertyStringList", "Warnings", "Results",
      "Warnings of the last build"),
 )
 OUTPUTS = ("Rows", "Columns", "GridPoints", "ParametersU", "ParametersV", "KnotsU", "KnotsV",
            "Twists", "TwistCorners", "AdiniTwists", "Lambda", "CrossCheckDeviation",
-           "CrossCheckRelative", "CrossCheckNote", "Warnings")
+           "CrossCheckRelative", "CrossCheckNote", "CrossCheckMeasured", "CrossCheckSummary",
+           "Warnings")
 DEFAULTS = dict(Parameterisation="W1", Magnitudes="FO", Knots="natural", Twist="improved",
                 Constrained=True, TangentMethod="circle", RowMode="Resample", PointsPerRow=0,
                 GridColumns=0, Transpose=False, LambdaLimit=False, DegreeU=(3, 1, 25, 1),
@@ -208,6 +215,9 @@ def _assign(obj, r):
     obj.CrossCheckDeviation = finite_or_minus_one(c.max_deviation)
     obj.CrossCheckRelative = finite_or_minus_one(c.relative_deviation)
     obj.CrossCheckNote = str(c.note)
+    obj.CrossCheckMeasured = bool(np.isfinite(c.max_deviation))
+    obj.CrossCheckSummary = crosscheck_summary(c.mode, c.max_deviation, c.relative_deviation,
+                                               None, c.note, "surface")
     obj.Warnings = [str(w) for w in r.warnings]
 
 

@@ -117,7 +117,7 @@ class Conic(FeatureProxy):
 CIRCLE_PROPERTIES = (
     ("App::PropertyVector", "Center", "Circle",
      "Centre"),
-    ("App::PropertyFloat", "Radius", "Circle",
+    ("App::PropertyDistance", "Radius", "Circle",
      "Radius (> 0)"),
     ("App::PropertyVector", "Normal", "Circle",
      "Plane normal"),
@@ -129,7 +129,7 @@ CIRCLE_PROPERTIES = (
      "End angle (start + 360 for a full circle)"),
     ("App::PropertyInteger", "NumberOfPoles", "Result",
      "Pole count"),
-    ("App::PropertyFloat", "MaxRadiusError", "Result",
+    ("App::PropertyDistance", "MaxRadiusError", "Result",
      "Largest | |C(t) - centre| - radius | at 200 samples"),
 )
 
@@ -145,7 +145,8 @@ class NurbsCircle(FeatureProxy):
 
     def build(self, obj):
         c = [obj.Center.x, obj.Center.y, obj.Center.z]
-        curve = conics.arc_curve(c, obj.Radius, float(obj.StartAngle), float(obj.EndAngle),
+        curve = conics.arc_curve(c, float(obj.Radius), float(obj.StartAngle),
+                                 float(obj.EndAngle),
                                  normal=[obj.Normal.x, obj.Normal.y, obj.Normal.z],
                                  xdir=[obj.XDirection.x, obj.XDirection.y, obj.XDirection.z])
         return curve, np.linalg.norm(curve.sample(200) - np.array(c), axis=1)
@@ -154,7 +155,7 @@ class NurbsCircle(FeatureProxy):
         curve, d = result
         obj.Shape = curve_to_part(curve).toShape()
         obj.NumberOfPoles = curve.n_poles
-        obj.MaxRadiusError = float(np.max(np.abs(d - obj.Radius)))
+        obj.MaxRadiusError = float(np.max(np.abs(d - float(obj.Radius))))
 
 
 @factory(legacy=("source", "weights", "knots", "degree", "doc", "name"))

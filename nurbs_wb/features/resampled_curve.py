@@ -83,7 +83,7 @@ PROPERTIES = (
     ("App::PropertyBool", "ExtraPerSection", "Spacing",
      "Winding rule: one extra point per convex section (strongly varying "
      "curvature)"),
-    ("App::PropertyFloat", "PositionalTolerance", "Spacing",
+    ("App::PropertyDistance", "PositionalTolerance", "Spacing",
      "CountMode = tolerance: max positional error (0 = not used)"),
     ("App::PropertyFloat", "CurvatureTolerance", "Spacing",
      "CountMode = tolerance: max relative curvature error in % (0 = not used)"),
@@ -98,7 +98,7 @@ PROPERTIES = (
      "The spaced data points"),
     ("App::PropertyInteger", "PointCount", "Result",
      "Number of points"),
-    ("App::PropertyFloat", "MaxPositionalError", "Result",
+    ("App::PropertyDistance", "MaxPositionalError", "Result",
      "Max positional error against the source (thesis (4.7))"),
     ("App::PropertyFloat", "MaxCurvatureError", "Result",
      "Max relative curvature error against the source, % (thesis (4.9))"),
@@ -137,7 +137,7 @@ class ResampledCurve(FeatureProxy):
         src_obj, subs = obj.Source
         edge = linked_edge(src_obj, subs)
         return resample_edge(edge, obj.Spacing, obj.CountMode, obj.Count,
-                             obj.PositionalTolerance, obj.CurvatureTolerance,
+                             float(obj.PositionalTolerance), obj.CurvatureTolerance,
                              obj.Parameterisation, obj.Magnitudes, obj.ExtraPerSection,
                              obj.MaxCount)
 

@@ -20,6 +20,8 @@ Modules:
   undo step.
 * ``teaching_commands`` -- the fundamentals toolbar: control-polygon curve, NURBS curve,
   conics, circle, least squares, .bpt import, the teapot.
+* ``translation`` -- Qt translation of the GUI's texts (``translate``, ``tr``, the .ts
+  template's folder).
 * ``vp_base`` -- what the view providers share: icon, no saved state, editing, Coin overlays.
 * ``vp_curvature_comb`` -- view provider drawing the curvature comb.
 * ``vp_interpolated_curve`` -- view provider of the interpolated curve (control polygon, data

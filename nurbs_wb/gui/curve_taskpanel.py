@@ -6,7 +6,7 @@ the error message of an invalid build.  OK / Cancel is ONE undo step: the panel
 runs inside a document transaction opened by the command (new object: Cancel
 removes it) or by ``setEdit`` (existing object: Cancel restores every property).
 """
-from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
+from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, crosscheck_text, summary_with_status
 
 #: (property, label) of the combo boxes, in display order
 COMBOS = (("Parameterisation", "Parameterisation"), ("Magnitudes", "End magnitudes"),
@@ -24,11 +24,8 @@ def summary_text(obj):
     else:
         lines.append("End magnitudes: none (unconstrained or closed)")
     lines.append("Tangents: %s" % obj.TangentSource)
-    lines.append("OCC cross-check: %s" % obj.CrossCheckMode)
-    lines.append("  max deviation %.3g (relative %.3g)" % (obj.CrossCheckDeviation,
-                                                          obj.CrossCheckRelative))
-    if obj.CrossCheckPoleDifference >= 0:
-        lines.append("  pole difference (relative) %.3g" % obj.CrossCheckPoleDifference)
+    lines.append("OCC cross-check (%s): %s" % (obj.CrossCheckMode.split(" ")[0],
+                                             crosscheck_text(obj, "curve")))
     return summary_with_status(obj, lines, "curve")
 
 

@@ -49,9 +49,7 @@ def summary_text(obj):
             lines.append("  lambda = %.7g" % obj.Lambda)
     else:
         lines.append("Twists: none (unconstrained)")
-    lines.append("OCC cross-check: max deviation %.3g (relative %.3g)"
-                 % (obj.CrossCheckDeviation, obj.CrossCheckRelative))
-    lines.append("  %s" % obj.CrossCheckNote)
+    lines.append("OCC cross-check: %s" % crosscheck_text(obj, "surface"))
     return summary_with_status(obj, lines, "surface")
 
 

@@ -35,6 +35,19 @@ def combo_item_texts(obj, prop):
     return [methods.get(kind, i).text for i in obj.getEnumerationsOfProperty(prop)]
 
 
+def crosscheck_text(obj, kind):
+    """The cross-check of an interpolated curve or surface in plain words
+    (:func:`nurbs_wb.fc.crosscheck.crosscheck_summary`), translated."""
+    from nurbs_wb.fc.crosscheck import crosscheck_summary
+    from nurbs_wb.gui.translation import tr
+    mode = obj.CrossCheckMode.split(" ")[0] if "CrossCheckMode" in obj.PropertiesList \
+        else ("occ-defaults" if obj.CrossCheckMeasured else "occ-failed")
+    pole = getattr(obj, "CrossCheckPoleDifference", None)
+    note = getattr(obj, "CrossCheckNote", "") or obj.CrossCheckMode.partition(" (")[2][:-1]
+    return crosscheck_summary(mode, float(obj.CrossCheckDeviation), obj.CrossCheckRelative,
+                              pole if pole is not None and pole >= 0 else None, note, kind, tr)
+
+
 def summary_with_status(obj, lines, kept="shape", before=()):
     """The report of a panel: ``before``, the error of an invalid build (the last good
     ``kept`` stays), ``lines``, then the object's warnings."""

@@ -67,7 +67,7 @@ def test_gcs_object_and_reopen(doc, reopen):
     assert_valid(g)
     assert 0 < g.AchievedDeviation <= 1e-7
     assert g.Shape.Edges[0].Length == pytest.approx(24.0, abs=1e-6)
-    assert g.InflectionLength == pytest.approx(8.868, abs=1e-3)
+    assert g.InflectionLength.Value == pytest.approx(8.868, abs=1e-3)
     assert "ReadOnly" in g.getEditorMode("AchievedDeviation")
     from nurbs_wb.core.gcs import GCS
     ref = GCS(24.0, -0.58, 0.16, -0.65).point_at_length(24.0)
@@ -76,7 +76,7 @@ def test_gcs_object_and_reopen(doc, reopen):
     r = make_resampled_curve((g, "Edge1"), spacing="icpd", count=10, doc=doc)
     assert_valid(r)
     assert r.PointCount == 10 and len(r.Points) == 10
-    assert r.MaxPositionalError == pytest.approx(6.43e-3, rel=0.05)   # chapter 5 test 2
+    assert r.MaxPositionalError.Value == pytest.approx(6.43e-3, rel=0.05)   # chapter 5 test 2
     g.Kappa1 = -0.5
     g.Placement = FreeCAD.Placement(V(3, 4, 5), FreeCAD.Rotation(V(0, 0, 1), 90))
     doc.recompute()
@@ -84,13 +84,13 @@ def test_gcs_object_and_reopen(doc, reopen):
     assert_valid(r)
     assert np.allclose(list(r.Points[0]), [3, 4, 5], atol=1e-9)      # follows the placement
     assert np.allclose(list(g.Shape.Edges[0].tangentAt(0.0)), [0, 1, 0], atol=1e-9)
-    name_g, name_r, err = g.Name, r.Name, r.MaxPositionalError
+    name_g, name_r, err = g.Name, r.Name, r.MaxPositionalError.Value
     d2 = reopen(doc)
     g2, r2 = d2.getObject(name_g), d2.getObject(name_r)
     d2.recompute()
     assert_valid(g2)
     assert_valid(r2)
-    assert r2.MaxPositionalError == pytest.approx(err, rel=1e-9)
+    assert r2.MaxPositionalError.Value == pytest.approx(err, rel=1e-9)
     assert r2.Spacing == "icpd"
 
 

@@ -241,13 +241,13 @@ def test_approximated_curve_inputs_and_outputs(doc, reopen_recompute, tmp_path):
     a = make_approximated_curve(DATA, n_poles=12, degree=3, parameterisation="Cent", doc=doc)
     assert_valid(a)
     _, rec = approximate_curve(DATA, 12, degree=3, parameterisation="Cent")
-    assert abs(a.MaxResidual - rec.max_residual) < 1e-14 and a.NumberOfDataPoints == 60
+    assert abs(a.MaxResidual.Value - rec.max_residual) < 1e-14 and a.NumberOfDataPoints == 60
     assert len(a.Residuals) == 60
     csv = tmp_path / "pts.csv"
     csv.write_text("x,y,z\n" + "\n".join("%.17g,%.17g,%.17g" % tuple(p) for p in DATA))
     b = make_approximated_curve(str(csv), n_poles=12, degree=3, parameterisation="Cent", doc=doc)
     assert_valid(b)
-    assert abs(b.RMSResidual - rec.rms_residual) < 1e-12
+    assert abs(b.RMSResidual.Value - rec.rms_residual) < 1e-12
     import Points
     pts = doc.addObject("Points::Feature", "Cloud")
     pts.Points = Points.Points(to_vectors(DATA))
