@@ -83,6 +83,32 @@ def _as_points(arr, what, n_rows=None, allow_nan_rows=False):
     return a
 
 
+def drop_repeated_points(points, tol=None):
+    """``(points, warnings)``: the data points without those that repeat the point before
+    them (closer than ``tol``; default: the coincidence tolerance of
+    :func:`validate_points`), and one :class:`BuildWarning` naming the dropped points,
+    counting from 1 in the order given.  All points the same: :class:`InputError`."""
+    Q = _as_points(points, "points")
+    if len(Q) < 2:
+        return Q, []
+    if tol is None:
+        tol = 1e-12 * max(float(Q.max()), -float(Q.min()), np.finfo(float).tiny)
+    repeat = np.zeros(len(Q), dtype=bool)
+    repeat[1:] = np.linalg.norm(np.diff(Q, axis=0), axis=1) <= tol
+    if not repeat.any():
+        return Q, []
+    if repeat[1:].all():
+        raise InputError("all %d points coincide: give at least 2 distinct points"
+                         % len(Q))
+    dropped = np.flatnonzero(repeat) + 1
+    shown = ", ".join(str(int(k)) for k in dropped[:10])
+    more = " and %d more" % (len(dropped) - 10) if len(dropped) > 10 else ""
+    text = ("point %s repeats the point before it and was dropped" % shown
+            if len(dropped) == 1 else
+            "points %s%s repeat the point before them and were dropped" % (shown, more))
+    return Q[~repeat], [BuildWarning(text)]
+
+
 def validate_points(points, closed=False):
     """(N, 3) float array of data points, or :class:`InputError`; returns ``(Q, warnings)``.
 
@@ -108,8 +134,9 @@ def _validated_points(points, closed):
     bad = c <= tol
     if np.any(bad):
         k = int(np.flatnonzero(bad)[0])
-        raise InputError("points %d and %d coincide (%d coincident consecutive pair(s)); "
-                         "remove duplicate points" % (k, (k + 1) % len(Q), int(bad.sum())))
+        raise InputError("points %d and %d coincide (%d coincident consecutive pair(s), "
+                         "counting from 1); remove duplicate points"
+                         % (k + 1, (k + 1) % len(Q) + 1, int(bad.sum())))
     return Q, warnings, chord_data, c
 
 

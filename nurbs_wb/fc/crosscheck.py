@@ -106,6 +106,12 @@ class CrossCheckRecord:
         return getattr(self, _DEPRECATED_KEYS.get(key, key))
 
     @classmethod
+    def not_measured(cls):
+        """The record of a cross-check that was switched off (mode ``"off"``)."""
+        nan = float("nan")
+        return cls(nan, nan, "off", "cross-check off")
+
+    @classmethod
     def failed(cls, message, **extra):
         """The record of a comparison OCC refused (deviations NaN)."""
         nan = float("nan")
@@ -125,11 +131,15 @@ def crosscheck_summary(mode, max_deviation, relative_deviation, pole_difference=
     derivatives), so the two agree to round-off; anything larger is reported as a fault.
     Mode ``"occ-defaults"``: OpenCASCADE's own interpolant is another curve or surface (its
     own parameters and end conditions); the distance says how much our methods change the
-    shape, it is not an error.  Mode ``"occ-failed"``: no comparison.  Numbers are written
+    shape, it is not an error.  Mode ``"occ-failed"``: no comparison; ``"off"``: not
+    measured.  Numbers are written
     with three significant digits, so small deviations stay readable (``3.1e-13 mm``).
     ``tr(text)`` translates the sentences (the GUI passes its ``translate``).
     """
     tr = tr or (lambda text: text)
+    if mode == "off":
+        return tr("Not measured: the cross-check is off (the CrossCheck property, or Edit > "
+                  "Preferences > NURBS for new objects).")
     values = {"kind": tr(kind), "dev": "%.3g" % max_deviation,
               "rel": "%.3g" % relative_deviation,
               "pole": "%.3g" % (pole_difference if pole_difference is not None else 0.0),

@@ -70,7 +70,9 @@ def points_from_links(links, include_construction=False):
     if not chunks:
         raise InputError("no source objects: link a sketch, vertices, a Points object or a "
                          "wire, or give a points file or typed points")
-    return drop_consecutive_duplicates(np.vstack(chunks))
+    # a point repeated across links is a repeated data point: the object drops it with a
+    # warning (nurbs_wb.core.interpolate.drop_repeated_points), as for every other source
+    return np.vstack(chunks)
 
 
 def sketch_points(sketch, include_construction=False):
@@ -152,22 +154,6 @@ def apply_placement(placement, points):
     return pts @ a.T + np.array([m.A14, m.A24, m.A34])
 
 
-def drop_consecutive_duplicates(points, tol=COINCIDENT):
-    """Points without repeats of the previous point (shared segment ends).
-
-    Several points that all coincide are an :class:`InputError` (merging them would
-    leave one point and a misleading "too few points" later)."""
-    pts = np.asarray(points, dtype=float)
-    if len(pts) < 2:
-        return pts
-    keep = np.ones(len(pts), dtype=bool)
-    keep[1:] = np.linalg.norm(np.diff(pts, axis=0), axis=1) > tol
-    if keep.sum() < 2:
-        raise InputError("the %d source points all coincide (repeats of the previous point "
-                         "are merged): give at least 2 distinct points" % len(pts))
-    return pts[keep]
-
-
 # -- helpers --------------------------------------------------------------------
 
 def _sketch_flags(sketch):
@@ -190,7 +176,10 @@ def _chain(pieces):
     """Concatenate points/segments so connected segments share their common point.
 
     A segment whose end (not start) meets the previous point is reversed; the first
-    segment is reversed when only its start meets the second piece.
+    segment is reversed when only its start meets the second piece.  Only the shared end
+    of two pieces where one is a segment is merged; a single point (a vertex, a sketch
+    point) that repeats its neighbour is kept, so that the object reports it like a
+    repeated point of any other source.
     """
     out = [np.array(p, dtype=float) for p in pieces]
     close = lambda a, b: np.linalg.norm(a - b) <= COINCIDENT  # noqa: E731
@@ -204,7 +193,12 @@ def _chain(pieces):
         seg, prev = out[k], out[k - 1][-1]
         if len(seg) == 2 and close(seg[-1], prev) and not close(seg[0], prev):
             out[k] = seg[::-1]
-    return drop_consecutive_duplicates(np.vstack(out))
+    pts = np.vstack(out)
+    joint = np.concatenate([np.full(len(p), len(p) > 1) for p in out])
+    keep = np.ones(len(pts), dtype=bool)
+    keep[1:] = ~((np.linalg.norm(np.diff(pts, axis=0), axis=1) <= COINCIDENT)
+                 & (joint[1:] | joint[:-1]))
+    return pts[keep]
 
 
 def _edge_ends(edge):

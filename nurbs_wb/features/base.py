@@ -7,6 +7,8 @@ A feature is a :class:`FeatureProxy` subclass that declares
   ``HIDDEN`` (not shown) name the result properties;
 * ``DEFAULTS``: the value of a new object's property (``(value, min, max, step)`` for a
   constraint property); ``ENUMERATIONS``: the choices of each enumeration;
+  ``PREFERENCES`` ``{setting: property}``: the user's defaults a new object takes instead
+  (:mod:`nurbs_wb.features.preferences`);
 * ``RENAMED_VALUES`` ``{property: {old: new}}`` and ``RENAMED_PROPERTIES`` ``{old: new}``:
   what :meth:`~FeatureProxy.onDocumentRestored` migrates in a document saved by an
   older version (a value that is neither a choice nor renamed is reset to the default,
@@ -239,7 +241,9 @@ class FeatureProxy(NoSavedState):
     def set_up(self, obj, restoring):
         """Add the missing properties and set the defaults (on restore: migrate, keep the
         stored values)."""
-        setup_properties(obj, self.PROPERTIES, self.OUTPUTS, self.DEFAULTS,
+        from nurbs_wb.features.preferences import new_object_defaults
+        defaults = self.DEFAULTS if restoring else new_object_defaults(self)
+        setup_properties(obj, self.PROPERTIES, self.OUTPUTS, defaults,
                          self.ENUMERATIONS, restoring, self.RENAMED_VALUES)
         if restoring:
             rename_properties(obj, self.RENAMED_PROPERTIES)

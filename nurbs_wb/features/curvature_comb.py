@@ -76,7 +76,7 @@ def make_curvature_comb(source=None, *, doc=None, name="CurvatureComb", scale=No
                         density=100, iso_curves=5, sub_elements=None, **options):
     """Create a curvature comb on ``source``: an object (its whole shape) or
     ``(obj, ["Edge1", ...])``.  ``scale=None`` picks one that makes the longest tooth 20 %
-    of the source's size."""
+    of the source's size (the ``CombScale`` preference)."""
     if sub_elements is not None:
         deprecated("make_curvature_comb(): give source=(obj, %r) instead of sub_elements="
                    % (sub_elements,), stacklevel=4)
@@ -96,10 +96,12 @@ def make_curvature_comb(source=None, *, doc=None, name="CurvatureComb", scale=No
 
 
 def auto_scale(obj):
-    """The comb scale that makes the longest tooth of ``obj``'s source 20 % of its size."""
+    """The comb scale that makes the longest tooth of ``obj``'s source the preferred share
+    of its size (``CombScale``, 20 % unless set in Edit > Preferences > NURBS)."""
+    from nurbs_wb.features.preferences import setting
     shapes = obj.Proxy.source_shapes(obj)
     unit = comb_data.shape_comb(shapes, obj.Density, 1.0, obj.IsoCurves)
-    return comb_data.auto_scale(shapes, unit)
+    return comb_data.auto_scale(shapes, unit, fraction=setting("CombScale") / 100.0)
 
 
 def find_combs(source_obj, sub_elements=None, doc=None):

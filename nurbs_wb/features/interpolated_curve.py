@@ -29,15 +29,15 @@ import numpy as np
 
 
 from nurbs_wb.core import methods
-from nurbs_wb.core.interpolate import interpolate_curve
+from nurbs_wb.core.interpolate import drop_repeated_points, interpolate_curve
 from nurbs_wb.errors import InputError, NurbsError
 from nurbs_wb.features.base import (FeatureProxy, factory, finite_or_minus_one,
                                     has_proxy_type, resolve_path)
 from nurbs_wb.fc.convert import curve_to_part, to_vectors
-from nurbs_wb.fc.crosscheck import crosscheck_summary
+from nurbs_wb.fc.crosscheck import CrossCheckRecord, crosscheck_summary
 from nurbs_wb.fc.curves import occ_crosscheck
 from nurbs_wb.fc.links import link_sub_list
-from nurbs_wb.fc.points import (edge_from_link, end_tangents_from_edges,
+from nurbs_wb.fc.points import (COINCIDENT, edge_from_link, end_tangents_from_edges,
                                 points_from_links)
 from nurbs_wb.io.points_file import read_points
 
@@ -84,6 +84,9 @@ PROPERTIES = (
     ("App::PropertyEnumeration", "TangentMethod", "Interpolation",
      _choices_tip("Tangent estimate for point-only data (needed by the W/Farin methods and "
                   "estimated end tangents)", "tangent")),
+    ("App::PropertyBool", "CrossCheck", "Interpolation",
+     "Compare with OpenCASCADE's interpolant after each recompute (off: faster, the "
+     "cross-check results then say 'not measured')"),
     ("App::PropertyFloatList", "CustomParameters", "Interpolation",
      "Parameters for Parameterisation = Custom (one per point, increasing)"),
     ("App::PropertyFloatList", "CustomEndMagnitudes", "Interpolation",
@@ -133,7 +136,8 @@ PROPERTIES = (
 
 DEFAULTS = dict(Parameterisation="W1", Magnitudes="FO", Knots="natural", Constrained=True,
                 Closed=False, TangentMethod="circle", EndTangentMode="Estimated",
-                IncludeConstruction=False, Degree=(3, 1, 25, 1), CrossCheckPoleDifference=-1.0)
+                IncludeConstruction=False, Degree=(3, 1, 25, 1), CrossCheckPoleDifference=-1.0,
+                CrossCheck=True)
 
 #: the method enumerations: property -> kind of :mod:`nurbs_wb.core.methods`
 METHOD_PROPERTIES = {"Parameterisation": "param", "Magnitudes": "mag", "Knots": "knots",
@@ -226,13 +230,17 @@ def end_tangents(obj, points):
 
 def build_curve(obj):
     """Read the source, interpolate, cross-check -> :class:`CurveResult` (no side effect)."""
-    points = source_points(obj)
+    points, repeated = source_points(obj), []
+    if obj.Parameterisation != "Custom":     # Custom parameters are one per point as given
+        points, repeated = drop_repeated_points(points, COINCIDENT)
     curve, build = interpolate_curve(points, **method_keywords(obj, points))
+    build.warnings[:0] = repeated
     part_curve = curve_to_part(curve)
     used = points
     if build.closed and len(points) > len(build.parameters) - 1:
         used = points[:len(build.parameters) - 1]     # the core dropped a closing duplicate
-    check = occ_crosscheck(used, curve, build)
+    check = occ_crosscheck(used, curve, build) if obj.CrossCheck else \
+        CrossCheckRecord.not_measured()
     return CurveResult(used, part_curve, build, check)
 
 
@@ -266,6 +274,8 @@ class InterpolatedCurve(FeatureProxy):
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_interpolated_curve", "ViewProviderInterpolatedCurve", ())
     PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
     KEYWORDS = KEYWORDS
+    PREFERENCES = {"Parameterisation": "Parameterisation", "Magnitudes": "Magnitudes",
+                   "Knots": "Knots", "CrossCheck": "CrossCheck"}
 
     build = staticmethod(build_curve)
 

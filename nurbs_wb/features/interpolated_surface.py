@@ -27,7 +27,7 @@ from nurbs_wb.errors import InputError, NurbsError, deprecated
 from nurbs_wb.features.base import (FeatureProxy, factory, finite_or_minus_one, has_proxy_type,
                                     resolve_path)
 from nurbs_wb.fc.convert import surface_to_part, to_vectors
-from nurbs_wb.fc.crosscheck import crosscheck_summary
+from nurbs_wb.fc.crosscheck import CrossCheckRecord, crosscheck_summary
 from nurbs_wb.fc.links import link_sub_list
 from nurbs_wb.fc.surface_crosscheck import surface_crosscheck
 from nurbs_wb.fc.surface_sources import (ROW_MODES, grid_from_points_object, grid_from_rows,
@@ -74,6 +74,9 @@ PROPERTIES = (
      "Degree across the rows (u, the row index)"),
     ("App::PropertyIntegerConstraint", "DegreeV", "Interpolation",
      "Degree along a row (v)"),
+    ("App::PropertyBool", "CrossCheck", "Interpolation",
+     "Compare with OpenCASCADE's interpolant after each recompute (off: faster, the "
+     "cross-check results then say 'not measured')"),
     ("App::PropertyEnumeration", "TangentMethod", "Interpolation",
      "Tangent estimate for the W methods and the cross-boundary directions: "
      + methods.choices_text("tangent", "surface")),
@@ -126,7 +129,7 @@ OUTPUTS = ("Rows", "Columns", "GridPoints", "ParametersU", "ParametersV", "Knots
 DEFAULTS = dict(Parameterisation="W1", Magnitudes="FO", Knots="natural", Twist="improved",
                 Constrained=True, TangentMethod="circle", RowMode="Resample", PointsPerRow=0,
                 GridColumns=0, Transpose=False, LambdaLimit=False, DegreeU=(3, 1, 25, 1),
-                DegreeV=(3, 1, 25, 1), Lambda=-1.0)
+                DegreeV=(3, 1, 25, 1), Lambda=-1.0, CrossCheck=True)
 #: the method enumerations: property -> kind of :mod:`nurbs_wb.core.methods`
 METHOD_PROPERTIES = {"Parameterisation": "param", "Magnitudes": "mag", "Knots": "knots",
                      "Twist": "twist", "TangentMethod": "tangent"}
@@ -195,7 +198,8 @@ def build_surface(obj):
     grid, warnings = source_grid(obj)
     surface, build = interpolate_surface(grid, **method_keywords(obj))
     part = surface_to_part(surface)
-    check = surface_crosscheck(grid, surface, build)
+    check = surface_crosscheck(grid, surface, build) if obj.CrossCheck else \
+        CrossCheckRecord.not_measured()
     return SurfaceResult(grid, part, surface, build, check, warnings + list(build.warnings))
 
 
@@ -230,6 +234,8 @@ class InterpolatedSurface(FeatureProxy):
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_interpolated_surface", "ViewProviderInterpolatedSurface", ())
     PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
     KEYWORDS = KEYWORDS
+    PREFERENCES = {"Parameterisation": "Parameterisation", "Magnitudes": "Magnitudes",
+                   "Knots": "Knots", "Twist": "Twist", "CrossCheck": "CrossCheck"}
 
     build, assign = staticmethod(build_surface), staticmethod(_assign)
 

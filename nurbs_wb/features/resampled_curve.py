@@ -128,6 +128,8 @@ class ResampledCurve(FeatureProxy):
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_spacing", "ViewProviderResampledCurve", ())
     PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
     KEYWORDS = KEYWORDS
+    PREFERENCES = {"Spacing": "Spacing", "Parameterisation": "Parameterisation",
+                   "Magnitudes": "Magnitudes"}
 
     def compute(self, obj):
         """``(ResampleRecord, source)`` from the properties (no side effects)."""
@@ -160,29 +162,32 @@ class ResampledCurve(FeatureProxy):
 @factory(legacy=("source", "spacing", "count_mode", "count", "tolerance",
                  "curvature_tolerance", "parameterisation", "magnitudes", "extra_per_section",
                  "doc"))
-def make_resampled_curve(source=None, *, doc=None, name="ResampledCurve", spacing="cpd",
+def make_resampled_curve(source=None, *, doc=None, name="ResampledCurve", spacing=None,
                          count_mode="fixed", count=8, tolerance=None, curvature_tolerance=None,
-                         parameterisation="W1", magnitudes="FO", extra_per_section=False,
+                         parameterisation=None, magnitudes=None, extra_per_section=False,
                          **options):
     """Create a resampled curve.
 
     ``source``: ``(obj, "EdgeN")``, ``(obj, ["EdgeN"])`` or an object with one edge.
     ``tolerance`` (positional) / ``curvature_tolerance`` (%) are used with
-    ``count_mode="tolerance"``; ``options``: ``max_count`` or property names.
+    ``count_mode="tolerance"``; ``options``: ``max_count`` or property names.  ``spacing``,
+    ``parameterisation`` and ``magnitudes`` left out are the preferred ones (``cpd``, ``W1``
+    and ``FO`` unless set in Edit > Preferences > NURBS).
     """
     link = link_sub(source, "resampled curve")
     if link is None:
         raise InputError("no source curve: give an object (and its EdgeN)")
     src_obj, subs = link
-    check_methods(spacing, count_mode, parameterisation, magnitudes)
+    check_methods(spacing or "cpd", count_mode, parameterisation or "W1", magnitudes or "FO")
     from nurbs_wb.fc.edge_source import linked_edge
     linked_edge(src_obj, subs)              # validate the link before creating anything
 
     def inputs(obj):
         obj.Source = (src_obj, list(subs))
-    options.update(spacing=spacing, count_mode=count_mode, count=max(2, int(count)),
-                   extra_per_section=bool(extra_per_section),
-                   parameterisation=parameterisation, magnitudes=magnitudes)
+    options.update(count_mode=count_mode, count=max(2, int(count)),
+                   extra_per_section=bool(extra_per_section))
+    options.update({k: v for k, v in (("spacing", spacing), ("magnitudes", magnitudes),
+                                      ("parameterisation", parameterisation)) if v is not None})
     if tolerance is not None:
         options["tolerance"] = float(tolerance)
     if curvature_tolerance is not None:

@@ -40,8 +40,12 @@ def crosscheck_text(obj, kind):
     (:func:`nurbs_wb.fc.crosscheck.crosscheck_summary`), translated."""
     from nurbs_wb.fc.crosscheck import crosscheck_summary
     from nurbs_wb.gui.translation import tr
-    mode = obj.CrossCheckMode.split(" ")[0] if "CrossCheckMode" in obj.PropertiesList \
-        else ("occ-defaults" if obj.CrossCheckMeasured else "occ-failed")
+    if "CrossCheckMode" in obj.PropertiesList:
+        mode = obj.CrossCheckMode.split(" ")[0]
+    elif not getattr(obj, "CrossCheck", True):
+        mode = "off"
+    else:
+        mode = "occ-defaults" if obj.CrossCheckMeasured else "occ-failed"
     pole = getattr(obj, "CrossCheckPoleDifference", None)
     note = getattr(obj, "CrossCheckNote", "") or obj.CrossCheckMode.partition(" (")[2][:-1]
     return crosscheck_summary(mode, float(obj.CrossCheckDeviation), obj.CrossCheckRelative,

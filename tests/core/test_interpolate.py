@@ -4,8 +4,8 @@ import pytest
 from scipy.interpolate import make_interp_spline
 
 from nurbs_wb.core.interpolate import (
-    CurveRecord, assemble_rhs, curve_system, interpolate_curve, interpolate_with_parameters,
-    periodic_system)
+    CurveRecord, assemble_rhs, curve_system, drop_repeated_points, interpolate_curve,
+    interpolate_with_parameters, periodic_system)
 from nurbs_wb.core.knots import KNOT_METHODS
 from nurbs_wb.core.magnitudes import MAGNITUDES
 from nurbs_wb.core.parameterisation import PARAMETERISATIONS
@@ -179,7 +179,7 @@ def test_singular_knots_are_reported():
 def bad_inputs():
     Q = spiral(6)
     dup = Q.copy()
-    dup[3] = dup[2]
+    dup[2] = dup[1]
     nan = Q.copy()
     nan[2, 1] = np.nan
     inf = Q.copy()
@@ -344,3 +344,12 @@ def test_long_w1_fo_curve_interpolates_and_matches_small_block_basis():
     d2 = curve.derivative(np.array([0.0, 1.0]), 2)
     T = build.tangents[[0, -1]]
     assert np.all(np.abs(np.einsum("ij,ij->i", d2, T)) <= 1e-8 * np.abs(d2).max())
+
+
+def test_drop_repeated_points_names_them_from_1():
+    pts, warnings = drop_repeated_points([(0, 0), (0, 0), (1, 0), (1, 0), (1, 0), (2, 1)])
+    assert len(pts) == 3
+    assert warnings == ["points 2, 4, 5 repeat the point before them and were dropped"]
+    assert drop_repeated_points([(0, 0), (1, 0)])[1] == []
+    with pytest.raises(InputError, match="all 3 points coincide"):
+        drop_repeated_points([(1, 1), (1, 1), (1, 1)])

@@ -314,7 +314,7 @@ def test_file_opened_without_the_workbench_keeps_its_shape(doc, tmp_path, python
 
 BAD_FACTORY_INPUTS = [
     (dict(points=[(0, 0, 0)]), InputError, "at least 2 points"),
-    (dict(points=[(0, 0, 0), (1, 0, 0), (1, 0, 0), (2, 1, 0)]), InputError, "coincide"),
+    (dict(points=[(1, 0, 0), (1, 0, 0), (1, 0, 0)]), InputError, "coincide"),
     (dict(points=[(0, 0, 0), (1, float("nan"), 0), (2, 1, 0)]), InputError, "NaN"),
     (dict(points=[(0, 0, 0), (10, 10, 0), (20, 0, 0), (30, 10, 0)], parameterisation="W2a"),
      MethodDomainError, "W2a"),

@@ -22,7 +22,7 @@ from nurbs_wb.features.interpolated_curve import make_interpolated_curve
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 GOOD = [(0, 0, 0), (1, 0, 0), (2, 1, 0), (3, 0, 0)]
-DUPLICATE = [(0, 0, 0), (1, 0, 0), (1, 0, 0), (3, 0, 0)]
+DUPLICATE = [(1, 0, 0), (1, 0, 0), (1, 0, 0), (1, 0, 0)]       # all the same point
 
 
 def _curve(doc, label="My curve"):
@@ -108,7 +108,7 @@ def test_freecad_reports_one_line_without_a_traceback(tmp_path):
     text = out.stdout + out.stderr
     assert "STATE False False" in text, text
     lines = [ln.strip() for ln in text.splitlines() if "coincide" in ln]
-    assert lines and all(ln.startswith("My curve: points") for ln in lines), text
+    assert lines and all(ln.startswith("My curve: all 4 points") for ln in lines), text
     # the user error printed no traceback; the programming error kept its own
     before_bug = text.split("a programming error")[0]
     assert "Traceback" not in before_bug.split("STATE")[0], text

@@ -1,0 +1,72 @@
+"""Headless FreeCAD: a data point that repeats the one before it is handled the same way
+from every source of an interpolated curve - typed points, a CSV file, a sketch's points,
+a Points object, picked vertices: it is dropped and the warning names it, counting from 1;
+the shared end of two connected segments is one point and no warning."""
+import FreeCAD
+import Part
+import pytest
+
+from conftest import assert_valid
+from nurbs_wb.features.interpolated_curve import make_interpolated_curve
+
+V = FreeCAD.Vector
+PTS = [(0, 0, 0), (10, 6, 0), (10, 6, 0), (20, 8, 0), (30, 5, 0), (40, 0, 0)]
+WARNING = "point 3 repeats the point before it and was dropped"
+
+
+def _typed(doc, tmp_path):
+    return make_interpolated_curve(points=PTS, doc=doc)
+
+
+def _csv(doc, tmp_path):
+    path = tmp_path / "points.csv"
+    path.write_text("x,y,z\n" + "".join("%g,%g,%g\n" % p for p in PTS))
+    return make_interpolated_curve(file=str(path), doc=doc)
+
+
+def _sketch(doc, tmp_path):
+    import Sketcher  # noqa: F401
+    sk = doc.addObject("Sketcher::SketchObject", "Points")
+    for p in PTS:
+        sk.addGeometry(Part.Point(V(*p)))
+    doc.recompute()
+    return make_interpolated_curve(sk, doc=doc)
+
+
+def _points_object(doc, tmp_path):
+    import Points
+    obj = doc.addObject("Points::Feature", "Cloud")
+    obj.Points = Points.Points([V(*p) for p in PTS])
+    doc.recompute()
+    return make_interpolated_curve(obj, doc=doc)
+
+
+def _vertex_picks(doc, tmp_path):
+    obj = doc.addObject("Part::Feature", "Dots")
+    distinct = [p for i, p in enumerate(PTS) if i != 2]
+    obj.Shape = Part.Compound([Part.Vertex(V(*p)) for p in distinct])
+    doc.recompute()
+    subs = ["Vertex1", "Vertex2", "Vertex2", "Vertex3", "Vertex4", "Vertex5"]
+    return make_interpolated_curve((obj, subs), doc=doc)
+
+
+@pytest.mark.parametrize("source", [_typed, _csv, _sketch, _points_object, _vertex_picks])
+def test_a_repeated_point_is_dropped_and_named_from_every_source(doc, tmp_path, source):
+    curve = source(doc, tmp_path)
+    assert_valid(curve)
+    assert curve.NumberOfPoints == len(PTS) - 1
+    assert WARNING in list(curve.Warnings)
+
+
+def test_connected_segments_share_their_end_without_a_warning(doc):
+    import Sketcher  # noqa: F401
+    sk = doc.addObject("Sketcher::SketchObject", "Polyline")
+    corners = [V(0, 0, 0), V(10, 6, 0), V(20, 8, 0), V(30, 5, 0), V(40, 0, 0)]
+    for a, b in zip(corners, corners[1:]):
+        sk.addGeometry(Part.LineSegment(a, b))
+    doc.recompute()
+    curve = make_interpolated_curve(sk, doc=doc)
+    assert_valid(curve)
+    assert curve.NumberOfPoints == 5
+    assert not [w for w in curve.Warnings if "repeat" in w]
+
