@@ -4,4 +4,6 @@
 import FreeCAD
 
 FreeCAD.addImportType("Bezier patches (*.bpt *.BPT)", "nurbs_wb.fc.bpt_import")
+FreeCAD.addImportType("Point files (*.csv *.txt *.xyz *.CSV *.TXT *.XYZ)",
+                      "nurbs_wb.features.points_import")
 FreeCAD.__unit_test__ += ["nurbs_wb.test_suite"]

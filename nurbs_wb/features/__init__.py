@@ -20,6 +20,8 @@ Modules:
   control.
 * ``nsided_fill`` -- the N-sided G1 fill of a hole bounded by edges.
 * ``nurbs_curve`` -- NURBS curves from poles/weights/knots, conics and exact circles.
+* ``points_import`` -- File > Open / Import of CSV/TXT/XYZ point files: a Points object or
+  an interpolated curve.
 * ``preferences`` -- the user's defaults for new objects (Edit > Preferences > NURBS).
 * ``resampled_curve`` -- points spaced on an edge, interpolated, with their errors.
 * ``user_errors`` -- a user error in a recompute reported as one line, without a traceback.

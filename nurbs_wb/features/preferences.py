@@ -21,6 +21,9 @@ SETTINGS = {
     "Spacing": (str, "cpd", "spacing method of new resampled curves"),
     "CombScale": (float, 20.0, "longest tooth of a new curvature comb, % of the shape's size"),
     "CrossCheck": (bool, True, "compare new curves and surfaces with OpenCASCADE's"),
+    "PointFileImport": (str, "Points", "what File > Open/Import makes of a point file: a "
+                        "Points object or an interpolated curve"),
+    "AskPointFileImport": (bool, True, "ask which on each import of a point file"),
 }
 
 

@@ -11,6 +11,9 @@ Modules:
 * ``echo`` -- every command runs its Python equivalent through ``FreeCADGui.doCommand``.
 * ``fill_commands`` -- *N-sided fill*.
 * ``fill_taskpanel`` -- task panel of the N-sided fill.
+* ``help_commands`` -- *NURBS > Help*: the help page in the web browser.
+* ``import_options`` -- the import options of a point file: a Points object or a curve.
+* ``preferences_page`` -- Edit > Preferences > NURBS: the defaults of new objects.
 * ``quality_commands`` -- *Toggle curvature comb* and *Analyse curve*.
 * ``spacing_commands`` -- *Cornu spiral (GCS)* and *Resample curve*.
 * ``spacing_taskpanel`` -- task panel of the resampled curve.

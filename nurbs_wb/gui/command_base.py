@@ -20,11 +20,13 @@ class Command:
     name = ""
     menu = ""
     tip = ""
+    icon = None             # the icon's name when it is not the command's
     needs_document = True
     needs_selection = False
 
     def GetResources(self):
-        return {"Pixmap": nurbs_wb.icon_path(self.name), "MenuText": self.menu,
+        # FreeCAD translates MenuText and ToolTip in the context of the command's name
+        return {"Pixmap": nurbs_wb.icon_path(self.icon or self.name), "MenuText": self.menu,
                 "ToolTip": self.tip}
 
     def IsActive(self):

@@ -57,6 +57,15 @@ class PreferencesPage:
         self.cross_check.setToolTip(tr("Compare each recompute with OpenCASCADE's "
                                        "interpolant (off: faster)"))
         layout.addRow(self.cross_check)
+        from nurbs_wb.gui.import_options import CHOICES
+        self.import_kind = QtGui.QComboBox()
+        for key, text in CHOICES:
+            self.import_kind.addItem(tr(text), key)
+        self.import_kind.setToolTip(tr("What File > Open and File > Import make of a CSV, "
+                                       "TXT or XYZ point file"))
+        layout.addRow(tr("Point files"), self.import_kind)
+        self.ask_import = QtGui.QCheckBox(tr("Ask on each import of a point file"))
+        layout.addRow(self.ask_import)
         self.loadSettings()
 
     def loadSettings(self):  # noqa: N802 (FreeCAD's name)
@@ -65,12 +74,17 @@ class PreferencesPage:
             box.setCurrentIndex(max(index, 0))
         self.comb_scale.setValue(preferences.setting("CombScale"))
         self.cross_check.setChecked(preferences.setting("CrossCheck"))
+        self.import_kind.setCurrentIndex(
+            max(self.import_kind.findData(preferences.setting("PointFileImport")), 0))
+        self.ask_import.setChecked(preferences.setting("AskPointFileImport"))
 
     def saveSettings(self):  # noqa: N802 (FreeCAD's name)
         for name, box in self.combos.items():
             preferences.set_setting(name, box.currentText())
         preferences.set_setting("CombScale", self.comb_scale.value())
         preferences.set_setting("CrossCheck", self.cross_check.isChecked())
+        preferences.set_setting("PointFileImport", self.import_kind.currentData())
+        preferences.set_setting("AskPointFileImport", self.ask_import.isChecked())
 
 
 def register():

@@ -47,4 +47,6 @@ def install():
     translation of the current language if there is one."""
     import FreeCADGui
     FreeCADGui.addLanguagePath(TRANSLATIONS_DIR)
-    FreeCADGui.updateLocale()
+    update = getattr(FreeCADGui, "updateLocale", None)
+    if update is not None:
+        update()

@@ -1,4 +1,5 @@
-"""Workbench set-up: registers every command module, builds toolbars and menus.
+"""Workbench set-up: registers every command module, builds toolbars and menus, the
+preferences page and the translations.
 
 Each command module exposes ``COMMANDS`` (name -> command instance) and
 ``TOOLBAR`` (ordered names; ``"Separator"`` allowed).  ``COMMAND_MODULES`` lists
@@ -18,7 +19,10 @@ COMMAND_MODULES = (
     ("nurbs_wb.gui.fill_commands", "NURBS fill"),
     ("nurbs_wb.gui.quality_commands", "NURBS quality"),
     ("nurbs_wb.gui.teaching_commands", "NURBS fundamentals"),
+    ("nurbs_wb.gui.help_commands", "NURBS help"),
 )
+#: commands in the NURBS menu itself (below the sub-menus), not in a toolbar
+MENU_COMMANDS = ["Separator", "NurbsWB_Help"]
 
 _registered = {}
 
@@ -51,12 +55,17 @@ def registered_commands():
 def initialize(workbench):
     """Called from ``NurbsWorkbench.Initialize``: commands, toolbars, menus."""
     import nurbs_wb
+    from nurbs_wb.gui import preferences_page, translation
     FreeCADGui.addIconPath(nurbs_wb.ICONS_DIR)
+    translation.install()
+    preferences_page.register()
     for title, names in load_command_modules():
         if not names:
             continue
         workbench.appendToolbar(title, names)
         workbench.appendMenu([MENU, title.replace("NURBS ", "").capitalize()], names)
+    workbench.appendMenu(MENU, [n for n in MENU_COMMANDS if n == "Separator"
+                                or n in _registered])
 
 
 def context_menu(workbench, recipient):
