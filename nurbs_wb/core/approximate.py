@@ -301,7 +301,7 @@ def _normal_band(A, loc, nu, lo):
         j = int(np.flatnonzero(diag <= 0.0)[0]) + lo
         raise SingularSystemError(
             "pole %d has no data point in its support: use fewer poles or other knots "
-            "(each knot span needs data)" % j)
+            "(each knot span needs data)" % (j + 1))
     return ab
 
 

@@ -78,7 +78,7 @@ def _as_points(arr, what, n_rows=None, allow_nan_rows=False):
         ok = np.all(finite, axis=1) | (allow_nan_rows & np.all(np.isnan(a), axis=1))
         if not np.all(ok):
             raise InputError("%s row %d contains NaN or inf%s" % (
-                what, int(np.flatnonzero(~ok)[0]),
+                what, int(np.flatnonzero(~ok)[0]) + 1,
                 " (a whole row of NaN means 'estimate')" if allow_nan_rows else ""))
     return a
 
@@ -146,7 +146,7 @@ def _unit_rows(T, what):
     zero = given & ~(n > 1e-300)
     if np.any(zero):
         raise InputError("%s row %d is a zero vector; give a direction or NaN to estimate it"
-                         % (what, int(np.flatnonzero(zero)[0])))
+                         % (what, int(np.flatnonzero(zero)[0]) + 1))
     out = T.copy()
     out[given] /= n[given, None]
     return out, n

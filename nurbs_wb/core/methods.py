@@ -14,7 +14,7 @@ method it is paired with in thesis Table 4.1 (``pairing``), where it is offered
 and imported on first use, so the registry itself imports nothing heavy.
 
 Everything else reads this table: the core's dispatch (:func:`get`), the feature
-enumerations and tooltips (:func:`ids`, :func:`choices_text`), the task panels (through
+enumerations and tooltips (:func:`ids`, :func:`choices_words`), the task panels (through
 the enumerations), the studies and the README's method list (checked by a test).
 
 Adding a method = one record here + its function (+ its tests).  The function's
@@ -95,8 +95,9 @@ class Method:
 
     @property
     def text(self):
-        """``label (equations)`` - the plain-words description of tooltips."""
-        return "%s %s" % (self.label, self.equations) if self.equations else self.label
+        """The plain-words description users see (tooltips, combo items): the label; the
+        equations are in the docs (:func:`choices_text` writes both)."""
+        return self.label
 
     def _resolve(self, key, path):
         if not path:
@@ -256,7 +257,14 @@ def renamed_ids(kind):
 
 
 def choices_text(kind, scope=None):
-    """``"id = label (equations); ..."`` for tooltips."""
+    """``"id = label (equations); ..."`` (the docs and the report)."""
+    return "; ".join("%s = %s" % (m.id, "%s %s" % (m.label, m.equations) if m.equations
+                                  else m.label) for m in records(kind, scope))
+
+
+def choices_words(kind, scope=None):
+    """``"id = label; ..."``: the choices in plain words, for tooltips (users see no
+    equation numbers; those are in the docs)."""
     return "; ".join("%s = %s" % (m.id, m.text) for m in records(kind, scope))
 
 

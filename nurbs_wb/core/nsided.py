@@ -62,13 +62,13 @@ def _check_nets(nets, tol=1e-9):
     for k in range(N):
         if np.linalg.norm(P[k, 0, 0] - centre) > t:
             raise InputError("patch %d does not start at the common centre P_00 (every patch "
-                             "needs its parametric origin at the centre)" % k)
+                             "needs its parametric origin at the centre)" % (k + 1))
         c = (k - 1) % N
         gap = np.max(np.linalg.norm(P[k, :, 0] - P[c, 0, :], axis=-1))
         if gap > t:
             raise InputError("patch %d's edge v=0 is not patch %d's edge u=0 (gap %.3g): the "
                              "patches must be ordered around the centre with "
-                             "P^k_{i,0} = P^(k-1)_{0,i}" % (k, c, gap))
+                             "P^k_{i,0} = P^(k-1)_{0,i}" % (k + 1, c + 1, gap))
     return P
 
 
@@ -90,7 +90,7 @@ def central_normal(legs):
     if np.any(length <= 1e-14 * np.max(np.linalg.norm(E, axis=-1)) ** 2):
         k = int(np.argmin(length))
         raise MethodDomainError("patch %d has parallel (or zero) spoke legs at the centre: its "
-                                "corner angle is 0° or 180°, outside (0°, 180°)" % k)
+                                "corner angle is 0° or 180°, outside (0°, 180°)" % (k + 1))
     s = np.sum(cr / length[:, None], axis=0)
     ns = np.linalg.norm(s)
     if ns <= 1e-9 * len(E):
@@ -115,7 +115,7 @@ def check_corner_angles(legs, normal, margin_deg=1e-6):
                 "patch %d has a corner angle of %.6g° between S_u and S_v at the centre; the "
                 "N-sided algorithm needs every angle strictly inside (0°, 180°): "
                 "move the centre or the split points so that the spokes fan out in order"
-                % (k, a))
+                % (k + 1, a))
     total = float(np.sum(th))
     if abs(total - 360.0) > 1e-6:
         raise MethodDomainError("the spokes wind %.4g times around the centre (angles add to "
@@ -455,9 +455,9 @@ def as_cubic_sides(curves):
         a = np.asarray(c, dtype=float)
         if a.ndim != 2 or a.shape[1] != 3:
             raise InputError("boundary curve %d must be a (4, 3) cubic Bézier control polygon "
-                             "or (M, 3) samples, got shape %r" % (i, a.shape))
+                             "or (M, 3) samples, got shape %r" % (i + 1, a.shape))
         if not np.all(np.isfinite(a)):
-            raise InputError("boundary curve %d contains NaN or inf" % i)
+            raise InputError("boundary curve %d contains NaN or inf" % (i + 1))
         if a.shape[0] == 4:
             sides.append(a)
             devs.append(0.0)
@@ -489,7 +489,7 @@ def order_boundary_loop(curves, tol=1e-7):
     for i in range(N):
         if np.linalg.norm(ends[i, 0] - ends[i, 1]) <= t:
             raise InputError("boundary edge %d is closed or has zero length: every side of the "
-                             "hole must run between two different corners" % i)
+                             "hole must run between two different corners" % (i + 1))
     used = [False] * N
     order, flipped = [0], [False]
     used[0] = True
@@ -503,8 +503,8 @@ def order_boundary_loop(curves, tol=1e-7):
             raise InputError(
                 "the boundary edges do not form a closed loop: no remaining edge starts or "
                 "ends at (%.6g, %.6g, %.6g), the end of edge %d (nearest gap %.3g > tolerance "
-                "%.3g); select edges that meet end to end" % (tuple(current) + (order[-1], near,
-                                                                                t)))
+                "%.3g); select edges that meet end to end" % (tuple(current)
+                                                              + (order[-1] + 1, near, t)))
         if len({i for i, _ in cand}) > 1:
             raise InputError("the boundary edges branch at (%.6g, %.6g, %.6g): edges %s all "
                              "meet there; select exactly one closed loop"
@@ -665,7 +665,8 @@ def initial_patches(sides, centre=None, split=None):
     if np.any(lens <= 1e-9 * _scale(X)):
         k = int(np.argmin(lens))
         raise MethodDomainError("split point %d lies straight above/below the centre (seen along "
-                                "the loop normal): move the centre or the split point" % k)
+                                "the loop normal): move the centre or the split point"
+                                % (k + 1))
     dirs = inplane / lens[:, None]
     check_corner_angles(dirs, normal)
     ell = _leg_lengths(dirs, normal, (1 - sig) / sig, lens / 3.0)

@@ -321,14 +321,15 @@ def _require(ok, method, c, x, y, why):
     flat = int(np.flatnonzero(~ok.ravel())[0])
     th = np.degrees(_angle(np.ravel(x)[flat]))
     ph = np.degrees(_angle(np.ravel(y)[flat]))
-    where = "segment %d" % flat
+    seg = flat % ok.shape[-1] if ok.ndim > 1 else flat
+    where = "segment %d (from point %d)" % (seg + 1, seg + 1)      # counting from 1
     if ok.ndim > 1:                              # a stack of curves
         idx = np.unravel_index(flat, ok.shape)
-        where = "curve %d, segment %d" % (int(np.ravel_multi_index(idx[:-1], ok.shape[:-1])),
-                                          idx[-1])
+        where = "curve %d, %s" % (int(np.ravel_multi_index(idx[:-1], ok.shape[:-1])) + 1,
+                                  where)
     raise MethodDomainError(
-        "%s fails on %s (theta=%.2f deg, phi=%.2f deg; %d segment(s) affected): %s"
-        % (method, where, th, ph, int((~ok).sum()), why))
+        "%s fails on %s (the tangents turn %.1f deg along it and make %.1f deg with its "
+        "chord; %d segment(s) affected): %s" % (method, where, th, ph, int((~ok).sum()), why))
 
 
 def params_from_intervals(delta):
@@ -396,7 +397,7 @@ def co_domain(points, closed=False):
     de0, de1 = _co_dots(chords(points, closed))[3:]
     bad = ~((de0 > 0) & (de1 > 0))
     if np.any(bad):
-        k = int(np.flatnonzero(bad)[0]) + 1
+        k = int(np.flatnonzero(bad)[0]) + 2        # the interior point, counting from 1
         raise MethodDomainError(
             "CO is unstable/degenerate at point %d (d_k.e_k or d_(k+1).e_k <= 0: the data "
             "turn back sharply there; %d point(s) affected); use CL, CA or W1"
@@ -573,7 +574,7 @@ def _parameterise_each(Q, method, tangents, closed, custom):
     if results[0].tau0 is not None and all(r.tau0 is not None for r in results):
         out.tau0 = np.array([r.tau0 for r in results])
         out.tau1 = np.array([r.tau1 for r in results])
-    out.warnings = [w.located("curve %d" % i) for i, r in enumerate(results)
+    out.warnings = [w.located("curve %d" % i) for i, r in enumerate(results, 1)
                     for w in r.warnings]
     return out
 

@@ -90,8 +90,8 @@ def validate_grid(grid, min_rows=2, min_cols=2):
         lens = [len(r) for r in rows]
         if len(set(lens)) != 1:
             bad = next(i for i, n in enumerate(lens) if n != lens[0])
-            raise InputError("ragged grid: row 0 has %d points but row %d has %d; every row "
-                             "needs the same number of points" % (lens[0], bad, lens[bad]))
+            raise InputError("ragged grid: row 1 has %d points but row %d has %d; every row "
+                             "needs the same number of points" % (lens[0], bad + 1, lens[bad]))
         try:
             arr = np.array(rows, dtype=float)
         except ValueError as exc:
@@ -106,7 +106,8 @@ def validate_grid(grid, min_rows=2, min_cols=2):
                          "points" % (R, C, min_rows, min_cols))
     if not np.isfinite(arr.sum()) and not np.all(np.isfinite(arr)):
         k, l = np.argwhere(~np.isfinite(arr).all(axis=2))[0]
-        raise InputError("the grid contains NaN or inf (first at row %d, column %d)" % (k, l))
+        raise InputError("the grid contains NaN or inf (first at row %d, column %d)"
+                         % (k + 1, l + 1))
     coords = np.ascontiguousarray(arr.reshape(-1, 3).T)   # fast contiguous reductions
     scale = max(float((coords.max(axis=1) - coords.min(axis=1)).max()), 1e-300)
     tol2 = (1e-12 * scale) ** 2
@@ -116,7 +117,8 @@ def validate_grid(grid, min_rows=2, min_cols=2):
         bad = np.argwhere(d2 <= tol2)
         if bad.size:
             i, j = bad[0]
-            where = (what % (i, i + 1, j)) if axis == 0 else (what % (j, j + 1, i))
+            where = (what % (i + 1, i + 2, j + 1)) if axis == 0 else \
+                (what % (j + 1, j + 2, i + 1))
             raise InputError("coincident neighbouring grid points (%s); remove duplicates or "
                              "degenerate rows/columns" % where)
     return arr
@@ -146,11 +148,12 @@ def _curve_params(points, method, tangent_method):
 
 
 def _along(what, index, func, *args, **kwargs):
-    """Run ``func(*args, **kwargs)``; re-raise a project error with the row/column named."""
+    """Run ``func(*args, **kwargs)``; re-raise a project error with the row/column named
+    (``index`` counts from 0, the message from 1)."""
     try:
         return func(*args, **kwargs)
     except NurbsError as exc:
-        raise type(exc)("%s %d: %s" % (what, index, exc)) from exc
+        raise type(exc)("%s %d: %s" % (what, index + 1, exc)) from exc
 
 
 class GridCurves:
@@ -207,7 +210,7 @@ def stack_params(P, method, tangent_method="circle", what="curve", tangents=None
         tau = np.array([[np.nan if r.tau0 is None else r.tau0,
                          np.nan if r.tau1 is None else r.tau1] for r in res]).reshape(B, 2)
         return (np.array([r.parameters for r in res]), tau[:, 0], tau[:, 1],
-                [x.located("%s %d" % (what, i)) for i, r in enumerate(res)
+                [x.located("%s %d" % (what, i)) for i, r in enumerate(res, 1)
                  for x in r.warnings])
     T = None
     if rec.needs_tangents:
@@ -475,7 +478,7 @@ def stack_end_derivatives(P, params, degree, knots, *, magnitudes="FO", paramete
     if system is None:                           # (also checks the knots, as the curve core)
         system = _along(what, 0, curve_system, s, degree=degree, knots=knots,
                         constrained=True)
-    labels = ["%s %d" % (what, i) for i in range(B)]
+    labels = ["%s %d" % (what, i + 1) for i in range(B)]
     if magnitudes == "FO":
         tau0, tau1, mag_warn, basis = _stack_fo(P, c, T, system, degree, what, labels)
     else:
@@ -501,7 +504,7 @@ def _stack_fo(P, c, T, system, degree, what, labels):
     basis = _mag.end_derivative_basis(M, P)
     tau0, tau1 = _mag.fo_magnitudes_many(basis, U, degree, totals, T[:, 0], T[:, -1])
     for i in np.flatnonzero(np.isnan(tau0))[:1]:
-        raise SingularSystemError("%s %d: %s" % (what, i, _mag.FO_SINGULAR))
+        raise SingularSystemError("%s %d: %s" % (what, i + 1, _mag.FO_SINGULAR))
     warnings = [[] for _ in labels]
     for i in np.flatnonzero((tau0 <= 0) | (tau1 <= 0)):
         warnings[i].append(BuildWarning("FO gave non-positive end magnitudes (%.4g, %.4g); "
@@ -531,7 +534,7 @@ def _stack_magnitudes(P, s, T, degree, magnitudes, parameterisation, tangent_met
         tau0[i], tau1[i], w = _along(what, i, _mag.end_magnitudes, mag, P[i], parameters=s,
                                      t0=T[i, 0], t1=T[i, -1], parameter_record=custom_res,
                                      degree=degree, end_magnitudes=custom)
-        warnings.append([x.located("%s %d" % (what, i)) for x in w])
+        warnings.append([x.located("%s %d" % (what, i + 1)) for x in w])
     return tau0, tau1, warnings
 
 

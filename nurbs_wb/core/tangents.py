@@ -147,8 +147,8 @@ def _fix_doubled_back(t, bad, D, closed, label):
         kb = k[bi == b]
         warnings.append(BuildWarning(
             "tangent undefined at %d point(s) where the data double back (first: point %d); "
-            "the chord direction was used" % (kb.size, int(kb[0]) + (0 if closed else 1)),
-            "" if label is None else "%s %d" % (label, b)))
+            "the chord direction was used" % (kb.size, int(kb[0]) + (1 if closed else 2)),
+            "" if label is None else "%s %d" % (label, b + 1)))
     return warnings
 
 

@@ -131,7 +131,7 @@ def boundary_sides(links, tol=1e-7):
     try:
         order_boundary_loop(ends, tol)
     except InputError as exc:
-        legend = "; ".join("edge %d = %s" % (i, n) for i, n in enumerate(names))
+        legend = "; ".join("edge %d = %s" % (i, n) for i, n in enumerate(names, 1))
         raise InputError("%s (%s)" % (exc, legend)) from None
     sides, devs, exact = [], [], []
     for name, e in named:

@@ -99,9 +99,9 @@ def _vertex_rows(items):
     counts = [len(r) for r in rows]
     if len(set(counts)) != 1:
         bad = next(i for i, n in enumerate(counts) if n != counts[0])
-        raise InputError("ragged grid: row 0 (%s) has %d vertices but row %d (%s) has %d; "
+        raise InputError("ragged grid: row 1 (%s) has %d vertices but row %d (%s) has %d; "
                          "use RowMode Resample or give every row the same count"
-                         % (items[0][0].Label, counts[0], bad, items[bad][0].Label,
+                         % (items[0][0].Label, counts[0], bad + 1, items[bad][0].Label,
                             counts[bad]))
     return rows
 
@@ -137,7 +137,7 @@ def _oriented(grid, items, warnings):
         if flipped < same:
             grid[k] = grid[k][::-1]
             warnings.append("row %d (%s) runs the other way; it was reversed"
-                            % (k, items[k][0].Label))
+                            % (k + 1, items[k][0].Label))
     return grid
 
 

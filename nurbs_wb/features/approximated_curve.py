@@ -50,7 +50,7 @@ PROPERTIES = (
      "Degree"),
     ("App::PropertyEnumeration", "Parameterisation", "Approximation",
      "How the data parameters are chosen (Custom: Parameters): "
-     + methods.choices_text("param", "approx")),
+     + methods.choices_words("param", "approx")),
     ("App::PropertyFloatList", "Parameters", "Approximation",
      "One parameter per data point for the Custom parameterisation"),
     ("App::PropertyFloatList", "PointWeights", "Approximation",
@@ -58,7 +58,7 @@ PROPERTIES = (
     ("App::PropertyBool", "InterpolateEnds", "Approximation",
      "Pass exactly through the first and last data point"),
     ("App::PropertyEnumeration", "KnotMethod", "Approximation",
-     "Knot rule: " + methods.choices_text("knots", "approx")),
+     "Knot rule: " + methods.choices_words("knots", "approx")),
     ("App::PropertyDistance", "MaxResidual", "Result",
      "Largest distance from a data point to its curve point"),
     ("App::PropertyDistance", "RMSResidual", "Result",

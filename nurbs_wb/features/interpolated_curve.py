@@ -52,7 +52,7 @@ OUTPUTS = ("NumberOfPoints", "DataPoints", "DataParameters", "KnotVector", "EndM
 
 def _choices_tip(title, kind):
     """Tooltip of a method enumeration: the registry's plain-words choices."""
-    return "%s: %s" % (title, methods.choices_text(kind, "curve"))
+    return "%s: %s" % (title, methods.choices_words(kind, "curve"))
 
 
 # Property table: (type, name, group, tooltip).  Read by the FeatureProxy base
@@ -70,15 +70,15 @@ PROPERTIES = (
     ("App::PropertyBool", "IncludeConstruction", "Source",
      "Also read the construction lines/arcs of linked sketches (points always count)"),
     ("App::PropertyEnumeration", "Parameterisation", "Interpolation",
-     _choices_tip("Data parameterisation (thesis Ch.2-3)", "param")),
+     _choices_tip("Data parameterisation", "param")),
     ("App::PropertyEnumeration", "Magnitudes", "Interpolation",
-     _choices_tip("End derivative magnitudes of a constrained curve (thesis §2.3)", "mag")),
+     _choices_tip("End derivative magnitudes of a constrained curve", "mag")),
     ("App::PropertyEnumeration", "Knots", "Interpolation",
-     _choices_tip("Knot vector (thesis §2.6)", "knots")),
+     _choices_tip("Knot vector", "knots")),
     ("App::PropertyIntegerConstraint", "Degree", "Interpolation",
-     "Degree of the B-spline (3 = cubic, the thesis's choice)"),
+     "Degree of the B-spline (3 = cubic, the recommended choice)"),
     ("App::PropertyBool", "Constrained", "Interpolation",
-     "Impose end derivatives (thesis (2.6)-(2.8)); off = unconstrained (2.1)-(2.5)"),
+     "Impose the end derivatives (tangent directions and magnitudes); off = unconstrained"),
     ("App::PropertyBool", "Closed", "Interpolation",
      "Closed periodic curve through all points (C2 at the seam for cubics)"),
     ("App::PropertyEnumeration", "TangentMethod", "Interpolation",

@@ -57,19 +57,19 @@ PROPERTIES = (
     ("App::PropertyBool", "Transpose", "Source",
      "Swap grid rows and columns (u and v)"),
     ("App::PropertyEnumeration", "Parameterisation", "Interpolation",
-     "Per-row and per-column parameterisation, averaged (thesis (2.47)-(2.48)); W methods "
+     "Per-row and per-column parameterisation, averaged; W methods "
      "use tangents estimated from the grid; Custom = CustomParametersU/V: "
-     + methods.choices_text("param", "surface")),
+     + methods.choices_words("param", "surface")),
     ("App::PropertyEnumeration", "Magnitudes", "Interpolation",
      "Cross-boundary derivative magnitudes: the curve method applied to each row and "
-     "column (thesis §2.7): " + methods.choices_text("mag", "surface")),
+     "column: " + methods.choices_words("mag", "surface")),
     ("App::PropertyEnumeration", "Knots", "Interpolation",
-     "Knot vectors (thesis §2.6): " + methods.choices_text("knots", "surface")),
+     "Knot vectors: " + methods.choices_words("knots", "surface")),
     ("App::PropertyEnumeration", "Twist", "Interpolation",
-     "Corner twist vectors: " + methods.choices_text("twist", "surface")),
+     "Corner twist vectors: " + methods.choices_words("twist", "surface")),
     ("App::PropertyBool", "Constrained", "Interpolation",
-     "Constrained (cross-boundary derivatives and twists, thesis (2.13)-(2.14)); off = "
-     "unconstrained (2.9)-(2.12), any degree"),
+     "Constrained (cross-boundary derivatives and corner twists); off = "
+     "unconstrained, any degree"),
     ("App::PropertyIntegerConstraint", "DegreeU", "Interpolation",
      "Degree across the rows (u, the row index)"),
     ("App::PropertyIntegerConstraint", "DegreeV", "Interpolation",
@@ -79,9 +79,9 @@ PROPERTIES = (
      "cross-check results then say 'not measured')"),
     ("App::PropertyEnumeration", "TangentMethod", "Interpolation",
      "Tangent estimate for the W methods and the cross-boundary directions: "
-     + methods.choices_text("tangent", "surface")),
+     + methods.choices_words("tangent", "surface")),
     ("App::PropertyBool", "LambdaLimit", "Interpolation",
-     "Improved twist: use the limit λ (6.21) instead of λ_s for the span count (6.18)"),
+     "Improved twist: use the limit of λ for many spans instead of the value for this span count"),
     ("App::PropertyFloatList", "CustomParametersU", "Interpolation",
      "Row parameters for Parameterisation = Custom (one per row, increasing)"),
     ("App::PropertyFloatList", "CustomParametersV", "Interpolation",

@@ -54,7 +54,7 @@ class InterpolateCurveCommand(Command):
     name = "NurbsWB_InterpolateCurve"
     menu = "Interpolate curve"
     tip = ("B-spline through the selected sketch, vertices, Points object or wire (or a "
-           "CSV/TXT/XYZ file if nothing is selected), with the thesis's parameterisation, "
+           "CSV/TXT/XYZ file if nothing is selected), with the chosen parameterisation, "
            "magnitude and knot methods")
     ask_file = staticmethod(ask_points_file)   # replaceable in tests
     last_panel = None                          # the task panel of the last run

@@ -95,7 +95,7 @@ class AnalyseCurveCommand(Command):
 
     name = "NurbsWB_AnalyseCurve"
     menu = "Analyse curve"
-    tip = ("Positional and curvature error (thesis 4.1-4.9) of the selected B-spline edge "
+    tip = ("Positional and curvature error of the selected B-spline edge "
            "against a reference edge or OCC's interpolant, with a curvature plot and the data "
            "parameters")
     needs_selection = True

@@ -48,8 +48,8 @@ class ResampleCurveCommand(Command):
 
     name = "NurbsWB_ResampleCurve"
     menu = "Resample curve"
-    tip = ("Space points on the selected edge (distance, angle, weighted, MIA, CPD, ICPD — "
-           "thesis Ch.5), choose their number (fixed, winding rule or tolerance), interpolate "
+    tip = ("Space points on the selected edge (distance, angle, weighted, MIA, CPD, ICPD), "
+           "choose their number (fixed, winding rule or tolerance), interpolate "
            "and show the errors")
     needs_selection = True
     last_panel = None       # the panel of the last run (scripts and tests)

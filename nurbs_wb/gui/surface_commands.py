@@ -28,7 +28,7 @@ class InterpolateSurfaceCommand(Command):
     menu = "Interpolate surface"
     tip = ("B-spline surface through a point grid: the selected sketches, wires or edges (one "
            "per row) or a Points object, or a CSV grid file if nothing is selected; twist "
-           "methods zero, Adini, Bessel and the thesis's improved twist")
+           "methods zero, Adini, Bessel and the improved twist")
     ask_file = staticmethod(ask_grid_file)   # replaceable in tests
 
     def Activated(self):

@@ -7,14 +7,14 @@ ONE undo step: the panel runs inside a document transaction opened by the comman
 (new object: Cancel removes it) or by ``setEdit`` (existing object: Cancel restores
 every property).
 """
-from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
+from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, crosscheck_text, summary_with_status
 
 #: (property, label) of the combo boxes, in display order
 COMBOS = (("Parameterisation", "Parameterisation"), ("Magnitudes", "Cross-derivative magnitudes"),
           ("Twist", "Twist vectors"), ("Knots", "Knots"), ("TangentMethod", "Tangent estimate"),
           ("RowMode", "Rows from sketches/wires"))
 CHECKS = (("Constrained", "Constrained (cross-boundary derivatives + twists)"),
-          ("LambdaLimit", "Improved twist: limit λ (6.21)"), ("Transpose", "Swap u and v"))
+          ("LambdaLimit", "Improved twist: limit of λ"), ("Transpose", "Swap u and v"))
 
 
 def active_panel():

@@ -22,9 +22,9 @@ def panel_is_open():
 
 
 def combo_item_texts(obj, prop):
-    """The plain-words text (:mod:`nurbs_wb.core.methods`) of each choice of the method
-    enumeration ``prop`` of ``obj``, in combo order; None for other properties.  The
-    feature module says which properties are methods (``METHOD_PROPERTIES``)."""
+    """The plain-words label (:mod:`nurbs_wb.core.methods`, translated) of each choice of
+    the method enumeration ``prop`` of ``obj``, in combo order; None for other properties.
+    The feature module says which properties are methods (``METHOD_PROPERTIES``)."""
     import importlib
     proxy = getattr(obj, "Proxy", None)
     module = importlib.import_module(type(proxy).__module__) if proxy is not None else None
@@ -32,7 +32,8 @@ def combo_item_texts(obj, prop):
     if kind is None:
         return None
     from nurbs_wb.core import methods
-    return [methods.get(kind, i).text for i in obj.getEnumerationsOfProperty(prop)]
+    from nurbs_wb.gui.translation import tr
+    return [tr(methods.get(kind, i).label) for i in obj.getEnumerationsOfProperty(prop)]
 
 
 def crosscheck_text(obj, kind):

@@ -185,7 +185,7 @@ def bad_inputs():
     inf = Q.copy()
     inf[0, 0] = np.inf
     zero_t = np.tile([1.0, 0, 0], (6, 1))
-    zero_t[2] = 0
+    zero_t[1] = 0                          # the 2nd row, counting from 1
     return [
         (dict(points=Q[:3], degree=3, constrained=False), "at least 4 points"),
         (dict(points=Q[:1]), "at least 2 points"),
@@ -194,7 +194,7 @@ def bad_inputs():
         (dict(points=nan), "NaN or inf"),
         (dict(points=inf), "NaN or inf"),
         (dict(points=Q, tangents=zero_t), "tangents row 2 is a zero vector"),
-        (dict(points=Q, end_tangents=[[0, 0, 0], [1, 0, 0]]), "end_tangents row 0 is a zero"),
+        (dict(points=Q, end_tangents=[[0, 0, 0], [1, 0, 0]]), "end_tangents row 1 is a zero"),
         (dict(points=Q[:, 0]), "shape"),
         (dict(points=np.zeros((5, 4))), "shape"),
         (dict(points=Q, tangents=np.ones((5, 3))), "tangents must have 6 rows"),

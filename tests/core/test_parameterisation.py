@@ -99,7 +99,7 @@ def test_w2a_no_real_solution_raises_naming_segment():
     # equal tangents at 45 deg: x = y = 0.707 < 0.8 and z = 1 -> radicand < 0
     c, x, y, z = config(45, -45, 0)
     with pytest.raises(MethodDomainError, match="W2a fails on segment 1"):
-        segment_magnitudes("W2a", [1.0, c], [0.9, x], [0.9, y], [1.0, z])
+        segment_magnitudes("W2a", [c, 1.0], [x, 0.9], [y, 0.9], [z, 1.0])
     # W2b, W2c and W1 handle the same segment
     for m in ("W2b", "W2c", "W1"):
         a, b = segment_magnitudes(m, c, x, y, z)
@@ -163,9 +163,9 @@ def test_co_on_circle():
 
 
 def test_co_domain_error():
-    # d_2 . e_1 = 0 at point 1 (a 135 deg turn): unstable (Table 3.2)
+    # d_2 . e_1 = 0 at the second point (a 135 deg turn): unstable (Table 3.2)
     Q = np.array([[0, 0, 0], [1, 0, 0], [0.5, 0.5, 0], [0, 2, 0.0]])
-    with pytest.raises(MethodDomainError, match="CO is unstable/degenerate at point 1"):
+    with pytest.raises(MethodDomainError, match="CO is unstable/degenerate at point 2"):
         parameterise(Q, parameterisation="CO")
 
 
@@ -239,7 +239,7 @@ def test_tangents_on_lines_and_degenerate_data():
     hairpin = np.array([[0, 0, 0], [1, 0, 0], [0, 0, 0.0], [0, 1, 0]])
     t, w = estimate_tangents_with_warnings(hairpin[:3], tangent_method="circle")
     assert np.all(np.isfinite(t)) and np.allclose(np.linalg.norm(t, axis=1), 1)
-    assert w and "point 1" in w[0]
+    assert w and "point 2" in w[0]           # the second point, counting from 1
     with pytest.raises(InputError, match="circle, bessel"):
         estimate_tangents(L, tangent_method="spline")
 
@@ -269,8 +269,9 @@ def test_tangents_of_a_stack_equal_curve_by_curve(method, closed):
     for b in range(len(G)):
         Tb, wb = estimate_tangents_with_warnings(G[b], tangent_method=method, closed=closed)
         assert np.allclose(T[b], Tb, rtol=0, atol=1e-15)
-        assert ["row %d: %s" % (b, x) for x in wb] == [x for x in w if x.startswith("row %d:" % b)]
-    assert any(x.startswith("row 2: tangent undefined") for x in w)
+        assert ["row %d: %s" % (b + 1, x) for x in wb] == \
+            [x for x in w if x.startswith("row %d:" % (b + 1))]
+    assert any(x.startswith("row 3: tangent undefined") for x in w)     # counting from 1
 
 
 def test_parameterise_a_stack_equals_curve_by_curve():
@@ -293,7 +294,7 @@ def test_parameterise_a_stack_equals_curve_by_curve():
 def test_domain_error_in_a_stack_names_curve_and_segment():
     G = _wavy_stack()
     T = estimate_tangents(G, tangent_method="circle")
-    T[1, 5] = -T[1, 5]                       # phi > 90 deg on curve 1, segment 4
+    T[0, 4] = -T[0, 4]                       # phi > 90 deg on curve 1, segment 4 (from 1)
     with pytest.raises(MethodDomainError, match="curve 1, segment 4"):
         parameterise(G, parameterisation="W1", tangents=T)
 

@@ -233,7 +233,7 @@ def test_batched_reconciled_parameters_equal_curve_by_curve(par):
 
 def test_batched_errors_name_the_row_or_column():
     Q = wavy_grid(6, 6)
-    Q[2, 4] = Q[2, 3] + [1e-3, 2.0, 0.0]     # a kink: W2a has no solution on column 4
+    Q[1, 3] = Q[1, 3] + [2.0, 1e-3, 0.0]     # a kink: W2a has no solution on column 4
     with pytest.raises(NurbsError, match=r"^column 4: W2a fails on segment 1 "):
         interpolate_surface(Q, parameterisation="W2a")
 
