@@ -11,6 +11,7 @@ import tempfile
 
 from nurbs_wb.errors import NurbsError
 from nurbs_wb.fc.edge_analysis import analyse_object_edge
+from nurbs_wb.gui.translation import tr
 
 OCC_CHOICE = "OCC interpolant through the same points"
 
@@ -62,10 +63,10 @@ class AnalysisPanel:
         self.result = None
         self.png = os.path.join(tempfile.mkdtemp(prefix="nurbswb-analysis-"), "curvature.png")
         self.form = QtGui.QWidget()
-        self.form.setWindowTitle("Analyse curve")
+        self.form.setWindowTitle(tr("Analyse curve"))
         lay = QtGui.QVBoxLayout(self.form)
-        lay.addWidget(QtGui.QLabel("Curve: %s.%s" % (obj.Label, sub or "Edge1")))
-        lay.addWidget(QtGui.QLabel("Reference:"))
+        lay.addWidget(QtGui.QLabel(tr("Curve: %s.%s") % (obj.Label, sub or "Edge1")))
+        lay.addWidget(QtGui.QLabel(tr("Reference:")))
         self.combo = QtGui.QComboBox()
         self.choices = reference_choices(obj.Document, exclude=(obj, sub or "Edge1"))
         for label, _ in self.choices:
@@ -95,7 +96,7 @@ class AnalysisPanel:
             self.result = analyse_object_edge(self.obj, self.sub, self.current_reference())
         except NurbsError as exc:
             self.result = None
-            self.text.setPlainText("Cannot analyse: %s" % exc)
+            self.text.setPlainText(tr("Cannot analyse: %s") % exc)
             self.plot.clear()
             return
         self.text.setPlainText("\n".join(self.result.summary_lines()))

@@ -133,7 +133,11 @@ def busy_cursor():
 
 
 def report_error(message, title="NURBS workbench"):
-    """Report view + a non-modal message box (never blocks a script or a test)."""
+    """Report view + a non-modal message box (never blocks a script or a test).  The title
+    (a command's menu text) is translated; ``message`` comes translated from the GUI or,
+    from the core, in English (docs/design.md#conv-translation)."""
+    from nurbs_wb.gui.translation import tr
+    title = tr(title)
     FreeCAD.Console.PrintError("%s: %s\n" % (title, message))
     if FreeCAD.GuiUp:
         from PySide import QtGui

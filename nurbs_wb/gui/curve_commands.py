@@ -9,6 +9,7 @@ from nurbs_wb.gui.command_base import (OPEN_DIALOGS, Command, ask_open_file,
                                       create_by_factory, create_in_transaction,
                                       edit_new_object, report_error, selection_links,
                                       selection_or_file)
+from nurbs_wb.gui.translation import tr
 
 FILE_FILTER = "Points files (*.csv *.txt *.xyz *.asc *.dat);;All files (*)"
 _open_dialogs = OPEN_DIALOGS  # keep non-modal dialogs alive (report_error's too)
@@ -69,9 +70,9 @@ class InterpolateCurveCommand(Command):
         links, path = chosen
         sketch = sketch_in_edit_mode(links)
         if sketch is not None:
-            report_error("%s is open in edit mode, where EdgeN/VertexN number the sketch's "
-                         "geometry, not its shape: close the sketch and pick the vertices in "
-                         "the 3D view, or select the whole sketch" % sketch.Label, self.menu)
+            report_error(tr("%s is open in edit mode, where EdgeN/VertexN number the sketch's "
+                            "geometry, not its shape: close the sketch and pick the vertices in "
+                            "the 3D view, or select the whole sketch") % sketch.Label, self.menu)
             return None
         obj = create_in_transaction(doc, self.menu, lambda: create_by_factory(
             "make_interpolated_curve", links, file=path))
@@ -109,7 +110,7 @@ class ShowParametersCommand(Command):
     def Activated(self):
         curves = selected_curves()
         if not curves:
-            report_error("select an interpolated curve first", "Show data parameters")
+            report_error(tr("select an interpolated curve first"), tr("Show data parameters"))
             return None
         dialogs = [self.show_table(obj) for obj in curves]
         return dialogs
@@ -121,7 +122,7 @@ class ShowParametersCommand(Command):
         import FreeCADGui
         from nurbs_wb.gui.curve_taskpanel import summary_text
         dlg = QtGui.QDialog(FreeCADGui.getMainWindow())
-        dlg.setWindowTitle("Data parameters: %s" % obj.Label)
+        dlg.setWindowTitle(tr("Data parameters: %s") % obj.Label)
         layout = QtGui.QVBoxLayout(dlg)
         rows = parameter_rows(obj)
         table = QtGui.QTableWidget(len(rows), 5, dlg)

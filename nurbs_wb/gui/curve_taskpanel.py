@@ -7,6 +7,7 @@ runs inside a document transaction opened by the command (new object: Cancel
 removes it) or by ``setEdit`` (existing object: Cancel restores every property).
 """
 from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, crosscheck_text, summary_with_status
+from nurbs_wb.gui.translation import tr
 
 #: (property, label) of the combo boxes, in display order
 COMBOS = (("Parameterisation", "Parameterisation"), ("Magnitudes", "End magnitudes"),
@@ -17,16 +18,33 @@ CHECKS = (("Constrained", "Constrained (end derivatives)"), ("Closed", "Closed (
 
 def summary_text(obj):
     """Plain-text report of the last build (or the error of an invalid one)."""
-    lines = ["%d data points" % obj.NumberOfPoints,
-             "Parameters: %s" % ", ".join("%.6g" % s for s in obj.DataParameters)]
+    lines = [tr("%d data points") % obj.NumberOfPoints,
+             tr("Parameters: %s") % ", ".join("%.6g" % s for s in obj.DataParameters)]
     if len(obj.EndMagnitudes):
-        lines.append("End magnitudes: tau0 = %.6g, tauM = %.6g" % tuple(obj.EndMagnitudes))
+        lines.append(tr("End magnitudes: tau0 = %.6g, tauM = %.6g") % tuple(obj.EndMagnitudes))
     else:
-        lines.append("End magnitudes: none (unconstrained or closed)")
-    lines.append("Tangents: %s" % obj.TangentSource)
-    lines.append("OCC cross-check (%s): %s" % (obj.CrossCheckMode.split(" ")[0],
-                                             crosscheck_text(obj, "curve")))
+        lines.append(tr("End magnitudes: none (unconstrained or closed)"))
+    lines.append(tr("Tangents: %s") % tangent_source_text(obj.TangentSource))
+    lines.append(tr("OCC cross-check (%s): %s") % (obj.CrossCheckMode.split(" ")[0],
+                                                   crosscheck_text(obj, "curve")))
     return summary_with_status(obj, lines, "curve")
+
+
+def tangent_source_text(source):
+    """Where the tangents came from, in words: ``"estimated:circle"`` -> "estimated: tangent
+    of the circle through three consecutive points" (the registry's label)."""
+    from nurbs_wb.core import methods
+    given, _, method = source.partition("estimated:")
+    try:
+        how = tr(methods.get("tangent", method).label) if method else ""
+    except Exception:           # an identifier of another version: show it as it is
+        how = method
+    if given == "given+":
+        return tr("given where typed, else estimated: %s") % how
+    if method:
+        return tr("estimated: %s") % how
+    return {"given": tr("given at every point"), "none": tr("not needed (no end or point "
+                                                            "tangents used)")}.get(source, source)
 
 
 class CurveTaskPanel(ObjectTaskPanel):

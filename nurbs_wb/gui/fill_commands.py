@@ -8,6 +8,7 @@ import FreeCAD
 from nurbs_wb.errors import NurbsError
 from nurbs_wb.gui.command_base import (Command, create_by_factory, create_in_transaction,
                                       edit_new_object, report_error)
+from nurbs_wb.gui.translation import tr
 
 
 class NSidedFillCommand(Command):
@@ -25,8 +26,8 @@ class NSidedFillCommand(Command):
         links = selected_edge_links()
         count = sum(len(s) for _, s in links)
         if count < 3:
-            report_error("Select the boundary edges of the hole first (3 or more edges forming "
-                         "a closed loop; %d selected)" % count, self.menu)
+            report_error(tr("Select the boundary edges of the hole first (3 or more edges forming "
+                            "a closed loop; %d selected)") % count, self.menu)
             return None
         edges = [(o, s) for o, subs in links for s in subs]
         from nurbs_wb.features.nsided_fill import build_fill

@@ -10,6 +10,7 @@ the panel itself when editing an existing object (Cancel restores every property
 import FreeCAD
 
 from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
+from nurbs_wb.gui.translation import tr
 
 
 def summary_text(obj, pending_error=None):
@@ -21,21 +22,21 @@ def summary_text(obj, pending_error=None):
         "ERROR: %s" % pending_error,
         "(these settings were not applied; the fill below is the last good one)", ""]
     names = ["%s.%s" % (o.Label, s) for o, subs in obj.Edges for s in subs]
-    lines = ["%d boundary edges: %s" % (len(names), ", ".join(names) or "none")]
+    lines = [tr("%d boundary edges: %s") % (len(names), ", ".join(names) or "none")]
     if obj.NumberOfSides:
-        lines.append("alpha: %s" % ", ".join("%.6g" % a for a in obj.Alphas))
-        lines.append("beta:  %s" % ", ".join("%.6g" % b for b in obj.Betas))
-        lines.append("det of the P11 system: %.6g" % obj.Determinant)
-        lines.append("internal edges: max gap %.3g, max normal angle %.3g deg "
-                     "(initial patches %.3g deg)" % (obj.MaxInternalC0Gap,
+        lines.append(tr("alpha: %s") % ", ".join("%.6g" % a for a in obj.Alphas))
+        lines.append(tr("beta:  %s") % ", ".join("%.6g" % b for b in obj.Betas))
+        lines.append(tr("det of the P11 system: %.6g") % obj.Determinant)
+        lines.append(tr("internal edges: max gap %.3g, max normal angle %.3g deg "
+                        "(initial patches %.3g deg)") % (obj.MaxInternalC0Gap,
                                                      obj.MaxInternalG1AngleDeg,
                                                      obj.InitialMaxG1AngleDeg))
-        lines.append("boundary: max deviation from the edges %.3g" % obj.MaxBoundaryDeviation)
-        lines.append("split parameters used: %s"
+        lines.append(tr("boundary: max deviation from the edges %.3g") % obj.MaxBoundaryDeviation)
+        lines.append(tr("split parameters used: %s")
                      % ", ".join("%.6g" % s for s in obj.UsedSplitParameters))
         c = obj.UsedCentre
-        lines.append("centre used: (%.6g, %.6g, %.6g)" % (c.x, c.y, c.z))
-        lines.append("G2: %s" % obj.G2Diagnostic)
+        lines.append(tr("centre used: (%.6g, %.6g, %.6g)") % (c.x, c.y, c.z))
+        lines.append(tr("G2: %s") % obj.G2Diagnostic)
     return summary_with_status(obj, lines, "shape", before)
 
 
@@ -85,21 +86,21 @@ class FillTaskPanel(ObjectTaskPanel):
 
     def _edges_box(self):
         from PySide import QtGui
-        edges_box = QtGui.QGroupBox("Boundary edges")
+        edges_box = QtGui.QGroupBox(tr("Boundary edges"))
         el = QtGui.QVBoxLayout(edges_box)
-        self.use_selection = QtGui.QPushButton("Use the selected edges")
+        self.use_selection = QtGui.QPushButton(tr("Use the selected edges"))
         self.use_selection.clicked.connect(self.take_selected_edges)
-        el.addWidget(QtGui.QLabel("N edges forming a closed loop (odd N; N = 4 only with "
-                                  "collinear opposite spokes)"))
+        el.addWidget(QtGui.QLabel(tr("N edges forming a closed loop (odd N; N = 4 only with "
+                                     "collinear opposite spokes)")))
         el.addWidget(self.use_selection)
         return edges_box
 
     def _options_box(self):
         from PySide import QtGui
         obj = self.obj
-        opt = QtGui.QGroupBox("Options")
+        opt = QtGui.QGroupBox(tr("Options"))
         form = QtGui.QFormLayout(opt)
-        self.custom_centre = QtGui.QCheckBox("Custom centre")
+        self.custom_centre = QtGui.QCheckBox(tr("Custom centre"))
         self.custom_centre.setChecked(bool(obj.UseCentre))
         self.custom_centre.toggled.connect(self._centre_changed)
         form.addRow(self.custom_centre)
@@ -115,13 +116,13 @@ class FillTaskPanel(ObjectTaskPanel):
             row.addWidget(QtGui.QLabel(axis))
             row.addWidget(box)
         form.addRow(row)
-        self.centre_from_vertex = QtGui.QPushButton("Centre from the selected vertex")
+        self.centre_from_vertex = QtGui.QPushButton(tr("Centre from the selected vertex"))
         self.centre_from_vertex.clicked.connect(self.take_selected_vertex)
         form.addRow(self.centre_from_vertex)
         self.splits = QtGui.QLineEdit(", ".join("%.6g" % s for s in obj.SplitParameters))
-        self.splits.setPlaceholderText("0.5 each (one value per edge, comma separated)")
+        self.splits.setPlaceholderText(tr("0.5 each (one value per edge, comma separated)"))
         self.splits.editingFinished.connect(self._splits_changed)
-        form.addRow("Split parameters", self.splits)
+        form.addRow(tr("Split parameters"), self.splits)
         return opt
 
     # -- edits ---------------------------------------------------------------------

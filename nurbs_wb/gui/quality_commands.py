@@ -7,6 +7,7 @@ import FreeCAD
 from nurbs_wb.errors import InputError, NurbsError
 from nurbs_wb.gui.command_base import Command, create_by_factory, element_kinds, report_error
 from nurbs_wb.gui.echo import remove_object
+from nurbs_wb.gui.translation import tr
 
 
 def _selected_items(kinds=("Edge", "Face")):
@@ -112,8 +113,8 @@ class AnalyseCurveCommand(Command):
             if hasattr(obj, "Shape") and obj.Shape.Edges:
                 picks.extend((obj, s) for s in (subs or ["Edge1"]))
         if not picks:
-            report_error("select an edge with a B-spline curve (an interpolated curve, a "
-                         "sketch B-spline, ...)", self.menu)
+            report_error(tr("select an edge with a B-spline curve (an interpolated curve, a "
+                            "sketch B-spline, ...)"), self.menu)
             return
         show_panel(picks[0][0], picks[0][1], picks[1] if len(picks) > 1 else None)
 

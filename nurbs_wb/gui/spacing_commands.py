@@ -6,6 +6,7 @@ import FreeCAD
 
 from nurbs_wb.gui.command_base import (Command, create_by_factory, create_in_transaction,
                                       edit_new_object, report_error)
+from nurbs_wb.gui.translation import tr
 
 #: default spiral of the GCS command: the inflecting GCS of thesis Table 5.2
 DEFAULT_GCS = dict(S=24.0, r=-0.58, k0=0.16, k1=-0.65)
@@ -60,7 +61,8 @@ class ResampleCurveCommand(Command):
         self.last_panel = None
         link = selected_edge_link()
         if link is None:
-            report_error("select an edge (or an object with one edge) first", "Resample curve")
+            report_error(tr("select an edge (or an object with one edge) first"),
+                         tr("Resample curve"))
             return None
         obj = create_in_transaction(doc, "Resample curve",
                                     lambda: create_by_factory("make_resampled_curve", link))

@@ -12,6 +12,7 @@ fields show the values in use, 0 as "not used").  Recomputes run under a
 busy cursor (the tolerance search tries many point counts).
 """
 from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
+from nurbs_wb.gui.translation import tr
 
 #: count mode -> the panel fields it uses
 MODE_FIELDS = {"fixed": ("Count",), "winding": ("ExtraPerSection",),
@@ -27,12 +28,12 @@ COMBOS = (("Spacing", "Spacing method"), ("CountMode", "Point count"),
 
 def summary_text(obj):
     """Plain-text report of the last build (or the error of an invalid one)."""
-    lines = ["%d points (%s spacing, count: %s)" % (obj.PointCount, obj.Spacing, obj.CountMode),
-             "Max positional error: %.4g" % obj.MaxPositionalError]
+    lines = [tr("%d points (%s spacing, count: %s)") % (obj.PointCount, obj.Spacing, obj.CountMode),
+             tr("Max positional error: %.4g") % obj.MaxPositionalError]
     if obj.MaxCurvatureError >= 0:
-        lines.append("Max relative curvature error: %.3f %%" % obj.MaxCurvatureError)
-    lines.append("Spacing condition: %.3g" % obj.Condition)
-    lines.append("Source evaluated as: %s" % obj.SourceKind)
+        lines.append(tr("Max relative curvature error: %.3f %%") % obj.MaxCurvatureError)
+    lines.append(tr("Spacing condition: %.3g") % obj.Condition)
+    lines.append(tr("Source evaluated as: %s") % obj.SourceKind)
     return summary_with_status(obj, lines, "result")
 
 

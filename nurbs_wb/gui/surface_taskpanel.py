@@ -8,6 +8,7 @@ ONE undo step: the panel runs inside a document transaction opened by the comman
 every property).
 """
 from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, crosscheck_text, summary_with_status
+from nurbs_wb.gui.translation import tr
 
 #: (property, label) of the combo boxes, in display order
 COMBOS = (("Parameterisation", "Parameterisation"), ("Magnitudes", "Cross-derivative magnitudes"),
@@ -35,21 +36,21 @@ def _vec(v):
 
 def summary_text(obj):
     """Plain-text report of the last build (or the error of an invalid one)."""
-    lines = ["Grid: %d rows x %d columns" % (obj.Rows, obj.Columns),
-             "Parameters u: %s" % ", ".join("%.4g" % s for s in obj.ParametersU),
-             "Parameters v: %s" % ", ".join("%.4g" % s for s in obj.ParametersV)]
+    lines = [tr("Grid: %d rows x %d columns") % (obj.Rows, obj.Columns),
+             tr("Parameters u: %s") % ", ".join("%.4g" % s for s in obj.ParametersU),
+             tr("Parameters v: %s") % ", ".join("%.4g" % s for s in obj.ParametersV)]
     if len(obj.Twists):
-        lines.append("Twists (%s):" % obj.Twist)
+        lines.append(tr("Twists (%s):") % obj.Twist)
         adini = list(obj.AdiniTwists)
         for k, (lab, t) in enumerate(zip(obj.TwistCorners, obj.Twists)):
             extra = "   adini %s" % _vec(adini[k]) if k < len(adini) and obj.Twist != "adini" \
                 else ""
             lines.append("  %s %s%s" % (lab, _vec(t), extra))
         if obj.Lambda >= 0:
-            lines.append("  lambda = %.7g" % obj.Lambda)
+            lines.append(tr("  lambda = %.7g") % obj.Lambda)
     else:
-        lines.append("Twists: none (unconstrained)")
-    lines.append("OCC cross-check: %s" % crosscheck_text(obj, "surface"))
+        lines.append(tr("Twists: none (unconstrained)"))
+    lines.append(tr("OCC cross-check: %s") % crosscheck_text(obj, "surface"))
     return summary_with_status(obj, lines, "surface")
 
 

@@ -10,6 +10,8 @@ more) and its report with :meth:`~ObjectTaskPanel.summary` (see :func:`summary_w
 """
 import weakref
 
+from nurbs_wb.gui.translation import tr
+
 _OPEN = []      # weak reference to the panel shown last, while it is open
 
 
@@ -58,9 +60,9 @@ def summary_with_status(obj, lines, kept="shape", before=()):
     ``kept`` stays), ``lines``, then the object's warnings."""
     head = list(before)
     if not obj.isValid():
-        head += ["ERROR: %s" % (obj.getStatusString() or "invalid"),
-                 "(the last good %s is kept)" % kept, ""]
-    return "\n".join(head + list(lines) + ["Warning: %s" % w for w in obj.Warnings])
+        head += [tr("ERROR: %s") % (obj.getStatusString() or "invalid"),
+                 tr("(the last good %s is kept)") % tr(kept), ""]
+    return "\n".join(head + list(lines) + [tr("Warning: %s") % w for w in obj.Warnings])
 
 
 class ObjectTaskPanel:
@@ -91,7 +93,7 @@ class ObjectTaskPanel:
         from nurbs_wb.gui.echo import input_values
         self.inputs_before = input_values(obj)     # OK echoes what the panel changed
         self.form = QtGui.QWidget()
-        self.form.setWindowTitle(self.title)
+        self.form.setWindowTitle(tr(self.title))
         _OPEN[:] = [weakref.ref(self)]
         type(self).last_instance = self
 
@@ -116,7 +118,7 @@ class ObjectTaskPanel:
         """The ``OVERLAY`` check box: shows/hides the view properties it names."""
         from PySide import QtGui
         label, props = self.OVERLAY
-        box = QtGui.QCheckBox(label)
+        box = QtGui.QCheckBox(tr(label))
         vobj = getattr(self.obj, "ViewObject", None)
         box.setChecked(bool(getattr(vobj, props[0], False)))
         box.toggled.connect(self.show_overlay)
@@ -144,7 +146,7 @@ class ObjectTaskPanel:
             box.setCurrentIndex(box.findText(str(getattr(self.obj, prop))))
             box.currentIndexChanged.connect(
                 lambda _i, p=prop, b=box: self.set_property(p, b.currentText()))
-            layout.addRow(label, box)
+            layout.addRow(tr(label), box)
             boxes[prop] = box
         return boxes
 
@@ -153,7 +155,7 @@ class ObjectTaskPanel:
         from PySide import QtGui
         boxes = {}
         for prop, label in checks:
-            box = QtGui.QCheckBox(label)
+            box = QtGui.QCheckBox(tr(label))
             box.setChecked(bool(getattr(self.obj, prop)))
             box.setToolTip(self.obj.getDocumentationOfProperty(prop))
             box.toggled.connect(lambda v, p=prop: self.set_property(p, bool(v)))
@@ -171,7 +173,7 @@ class ObjectTaskPanel:
             spin.setValue(int(getattr(self.obj, prop)))
             spin.setToolTip(self.obj.getDocumentationOfProperty(prop))
             spin.valueChanged.connect(lambda v, p=prop: self.set_property(p, int(v)))
-            layout.addRow(label, spin)
+            layout.addRow(tr(label), spin)
             boxes[prop] = spin
         return boxes
 
@@ -207,13 +209,13 @@ class ObjectTaskPanel:
 
     def invalid_message(self):
         """Why OK is refused: the object's status and the fix."""
-        return "The %s cannot be built with these settings:\n%s\n%s" % (
-            self.subject, self.obj.getStatusString(), self.fix)
+        return tr("The %s cannot be built with these settings:\n%s\n%s") % (
+            tr(self.subject), self.obj.getStatusString(), tr(self.fix))
 
     def warn_invalid(self, message):
         """Tell why OK was refused (a warning box over the panel)."""
         from PySide import QtGui
-        QtGui.QMessageBox.warning(self.form, self.title, message)
+        QtGui.QMessageBox.warning(self.form, tr(self.title), message)
 
     def accept(self):
         from nurbs_wb.gui.command_base import busy_cursor

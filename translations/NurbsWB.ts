@@ -1,0 +1,1687 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1">
+<context>
+    <name>App::Property</name>
+    <message>
+        <source>Add the construction at Parameter: de Casteljau (Bezier type) or de Boor (BSpline, NURBS)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add the control polygon edges to the shape</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Adini twists, for comparison</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Also read the construction lines/arcs of linked sketches (points always count)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Arc length of the inflection (-1 if none)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Arc length of the spiral</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>B-spline/NURBS degree (ignored by the Bezier type)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bezier (degree = points - 1), BSpline (any degree) or NURBS (weights)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bezier type: control points of the part [0, t] (subdivision at t)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bezier type: control points of the part [t, 1] (subdivision at t)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CSV grid file (rows separated by blank lines, or row,col,x,y,z columns); used when Source is empty; relative to the document</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CSV/TXT/XYZ file of points (used when Source is empty)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CSV/TXT/XYZ points file (used when Source is empty); relative to the document</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Centre</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Centre used</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ClampedUniform (touches the end points), Uniform (unclamped) or Custom (Knots)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Closed periodic curve through all points (C2 at the seam for cubics)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Colour of the line joining the tooth tips</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Colour of the teeth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Column parameters for Parameterisation = Custom (one per column, increasing)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Column parameters t_l on [0, 1]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Common corner of the N patches (when UseCentre)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Compare with OpenCASCADE's interpolant after each recompute (off: faster, the cross-check results then say 'not measured')</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Connected sewn parts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Constrained (cross-boundary derivatives and corner twists); off = unconstrained, any degree</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Control points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Control points (used when Source is empty)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Corner labels of Twists: u0v0, u1v0, u0v1, u1v1 (u1 = last row, v1 = last column)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Corner twist vectors: zero = zero twist (Ferguson); adini = Adini: twist of the corner Coons patch; bessel = Bessel: bilinear extrapolation of the grid's patch twists; improved = improved (thesis Ch.6): exact 4x4 influence system</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Corner twists S_uv used, in the order of TwistCorners (empty if unconstrained)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CountMode = tolerance: largest count tried</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CountMode = tolerance: max positional error (0 = not used)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CountMode = tolerance: max relative curvature error in % (0 = not used)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cross-boundary derivative magnitudes: the curve method applied to each row and column: TCL = total chord length; TAL = total arc length of CA; FSimp = Farin simple, 1.2c/Delta; Own = the parameterisation's own end values; FO = force orthogonality at the ends (Ball), the thesis recommendation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CrossCheckDeviation divided by the data's bounding-box diagonal</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CrossCheckDeviation divided by the grid's bounding-box diagonal</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curve point at Parameter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Data parameterisation (W1 recommended): ES = equally spaced; CL = chord length; Cent = centripetal (Lee); Geom = geometric mean of ES, CL and Cent; Harm = harmonic mean of ES, CL and Cent; CA = circular arc lengths; FSimp = Farin simple, a = b = 1.2c; W0 = Ball orthogonal W=0; W0RP = W=0 relaxed planar; W0RC = W=0 relaxed circular; CO = circle orthogonal (Cripps &amp; Ball); W1 = Ball orthogonal W=1, the thesis recommendation; W2a = W=2a, only where the tangents turn less than 36.9 deg; W2b = W=2b = Farin sophisticated; W2c = W=2c</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Data parameterisation: ES = equally spaced; CL = chord length; Cent = centripetal (Lee); Geom = geometric mean of ES, CL and Cent; Harm = harmonic mean of ES, CL and Cent; CA = circular arc lengths; FSimp = Farin simple, a = b = 1.2c; W0 = Ball orthogonal W=0; W0RP = W=0 relaxed planar; W0RC = W=0 relaxed circular; CO = circle orthogonal (Cripps &amp; Ball); W1 = Ball orthogonal W=1, the thesis recommendation; W2a = W=2a, only where the tangents turn less than 36.9 deg; W2b = W=2b = Farin sophisticated; W2c = W=2c; Custom = your own parameter values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Data parameters s_k on [0, 1] (closed: one more, for the return to the first point)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Data points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Data points (used when Source and PointsFile are empty)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Degree</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Degree across the rows (u, the row index)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Degree along a row (v)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Degree of the B-spline (3 = cubic, the recommended choice)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Degree of the curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Direction of angle 0 (projected into the plane)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Distance of each data point to C(u_k)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edge whose tangent at the first point continues into the curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edge whose tangent at the last point the curve continues into</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edges or faces whose curvature is shown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End angle (start + 360 for a full circle)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End derivative magnitudes (FO recommended): TCL = total chord length; TAL = total arc length of CA; FSimp = Farin simple, 1.2c/Delta; Own = the parameterisation's own end values; FO = force orthogonality at the ends (Ball), the thesis recommendation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End derivative magnitudes of a constrained curve: TCL = total chord length; TAL = total arc length of CA; FSimp = Farin simple, 1.2c/Delta; Own = the parameterisation's own end values; FO = force orthogonality at the ends (Ball), the thesis recommendation; Custom = your own end magnitudes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End derivative magnitudes tau_0, tau_M (empty when unconstrained or closed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End tangent directions: Estimated (TangentMethod), Typed (StartTangent/EndTangent; a zero vector is estimated), FromAdjacentEdges (tangent of the linked edges)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Faces</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>False when OpenCASCADE could not interpolate the data (the deviations are then -1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Flat knot vector</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Flat knot vector for the Custom knot style (points + degree + 1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Flat knot vector in u</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Flat knot vector in v</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Flat knot vector: poles + degree + 1 non-decreasing values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Grid points typed in, row by row (GridColumns points per row); used last</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Grid rows: sketches, wires or edges (one per row, in order), or one Points object (structured, or with GridColumns)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How the cross-check was made</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How the data parameters are chosen (Custom: Parameters): ES = equally spaced; CL = chord length; Cent = centripetal (Lee); Geom = geometric mean of ES, CL and Cent; Harm = harmonic mean of ES, CL and Cent; CA = circular arc lengths; FSimp = Farin simple, a = b = 1.2c; W0 = Ball orthogonal W=0; W0RP = W=0 relaxed planar; W0RC = W=0 relaxed circular; CO = circle orthogonal (Cripps &amp; Ball); W1 = Ball orthogonal W=1, the thesis recommendation; W2a = W=2a, only where the tangents turn less than 36.9 deg; W2b = W=2b = Farin sophisticated; W2c = W=2c; Custom = your own parameter values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How the source edge is evaluated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How well the spacing condition holds (CPD: spread of d+e)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Icon of the object in the tree</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Impose the end derivatives (tangent directions and magnitudes); off = unconstrained</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Improved twist: use the limit of λ for many spans instead of the value for this span count</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Iso-curves per direction for faces</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Kind of conic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Knot rule: auto = least-squares averaging (Piegl &amp; Tiller 9.68), the resampled rule where that is ill-conditioned; averaged-ls = least-squares averaging (Piegl &amp; Tiller 9.68-9.69); resampled = means of p resampled parameters (Piegl &amp; Tiller 9.8)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Knot vector: natural = data parameters as knots (de Boor), the thesis default; averaged = means of p consecutive parameters (Piegl &amp; Tiller 9.8); uniform = equally spaced</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Knot vectors: natural = data parameters as knots (de Boor), the thesis default; averaged = means of p consecutive parameters (Piegl &amp; Tiller 9.8); uniform = equally spaced</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest allowed deviation of the B-spline from the exact spiral</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest angle between the normals across shared edges (deg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest boundary deviation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest curvature found on the source</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest distance from a data point to its curve point</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest gap on the internal edges</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest jump of the normal curvature across shared edges (G2 check)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest normal angle of the initial (Coons) patches, before the G1 step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest normal angle on the internal edges (deg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest positional gap along shared edges</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest | |C(t) - centre| - radius | at 200 samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Line width in pixels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Max angle between the normals across each internal edge (deg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Max cross-check deviation on each span</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Max distance between this curve and OpenCASCADE's interpolant through the same points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Max distance from this surface to Part.BSplineSurface.interpolate on the same grid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Max normal-curvature difference across each internal edge (G2 check)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Max positional error against the source</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Max positional gap along each internal (spoke) edge</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Max relative curvature error against the source, %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measure C0/G1 along the shared patch edges</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measured deviation of the B-spline from the exact spiral</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Middle weight: 0 line, &lt; 1 ellipse, 1 parabola, &gt; 1 hyperbola</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NURBS weights, one per control point (empty: all 1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Newell .bpt file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Notes from the fill</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Number of control points (&lt;= number of data points)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Number of control points of the B-spline</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Number of data points used</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Number of grid columns (v)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Number of grid rows (u)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Number of points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Number of points for CountMode = fixed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Number of samples of each combed curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Objects or sub-elements giving the data points, in order: a sketch (all vertices, or its VertexN/EdgeN), vertices or edges of any shape, a Points object, a Draft wire/B-spline, a wire</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>One line per shared edge</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>One parameter per data point for the Custom parameterisation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>One positive weight per pole (empty: all 1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>One split parameter in (0, 1) per edge, along the edge's direction (empty: 0.5 each)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>One-line fit summary</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Optional positive weight per data point (empty: all 1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>P0, P1, P2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameter t of the de Casteljau construction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameters for Parameterisation = Custom (one per point, increasing)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pass exactly through the first and last data point</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patch edges collapsed to a point</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Patch edges shared by two patches</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Per boundary edge: deviation of its cubic Bézier (0 = exact)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Per boundary edge: max distance from the source edge to the fill (OCC)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Per-row and per-column parameterisation, averaged; W methods use tangents estimated from the grid; Custom = CustomParametersU/V: ES = equally spaced; CL = chord length; Cent = centripetal (Lee); Geom = geometric mean of ES, CL and Cent; Harm = harmonic mean of ES, CL and Cent; CA = circular arc lengths; FSimp = Farin simple, a = b = 1.2c; W0 = Ball orthogonal W=0; W0RP = W=0 relaxed planar; W0RC = W=0 relaxed circular; CO = circle orthogonal (Cripps &amp; Ball); W1 = Ball orthogonal W=1, the thesis recommendation; W2a = W=2a, only where the tangents turn less than 36.9 deg; W2b = W=2b = Farin sophisticated; W2c = W=2c; Custom = your own parameter values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plane normal</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Points per row for RowMode Resample (0 = the largest vertex count, at least 4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Points per row of an unstructured Points object or of TypedGrid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Points typed in (used when Source and PointsFile are empty)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pole count</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>RMS of the distances</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Radius (&gt; 0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Row parameters for Parameterisation = Custom (one per row, increasing)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Row parameters s_k on [0, 1]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rows from sketches/wires: Resample = PointsPerRow points equally spaced by arc length; Vertices = the row's vertices (same count in every row)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Same-system mode: max pole difference / data size (round-off expected); else -1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sample points on the source (all curves stacked)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Samples per edge (or per iso-curve)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Samples per edge for the continuity measurements</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sew the faces along shared edges into shells</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shape factor r &gt; -1 (0 = clothoid, curvature linear in arc length)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Signed curvature at the end</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Signed curvature at the start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Signed total winding angle theta(S)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sketch, vertices or Points object giving the control points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sketch, vertices, Points object or wire giving the data points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Source edge (object + EdgeN), or an object with a single edge</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Spacing method: distance = equal arc-length steps; angle = equal steps of turning; weighted = 1/3 distance + 2/3 angle; mia = maximum inscribed area, strictly convex planar curves only; cpd = constant projected distance, the thesis recommendation; icpd = CPD reflected at inflections</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Split parameters used (per edge; sigma = 1/(1+alpha))</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start angle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Swap grid rows and columns (u and v)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tangent estimate for point-only data (needed by the W/Farin methods and estimated end tangents): circle = tangent of the circle through three consecutive points; bessel = Bessel (chord-length parabola) tangents</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tangent estimate for the W methods and the cross-boundary directions: circle = tangent of the circle through three consecutive points; bessel = Bessel (chord-length parabola) tangents</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The N boundary edges of the hole (a closed loop, any order)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The data points used (global)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The grid used, row by row</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The spaced data points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tooth length per unit curvature (negative flips the teeth)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tooth tips</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Typed end tangent direction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Typed start tangent direction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use Centre as the common corner (else the centroid of the split points; for N = 4 the crossing of the diagonals)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Warnings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Warnings of the last build</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Weights not all equal</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What the cross-check means: agreement with OpenCASCADE on the same system, or the distance to its own (different) interpolant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What the fit had to adjust (e.g. the knot rule)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What the shape holds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Where the tangents came from</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Whether a curvature-continuous (G2) assembly exists</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Winding rule: one extra point per convex section (strongly varying curvature)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>alpha_k of the G1 conditions, per patch (their product is 1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>beta_k of the G1 conditions, per patch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>det of the cyclic P11 system, 1 - (-1)^N prod(alpha)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fixed = Count points; winding = the winding rule per convex section; tolerance = smallest count meeting the tolerances</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>same-system (OCC given our parameters and end derivatives: poles must agree) or occ-defaults (OCC's own interpolant: shape deviation only)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tau_0, tau_M for Magnitudes = Custom</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>λ used by the improved twist (-1 if none)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>NurbsWB</name>
+    <message>
+        <source>  lambda = %.7g</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (round-off).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%d boundary edges: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%d data points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%d points (%s spacing, count: %s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%s is open in edit mode, where EdgeN/VertexN number the sketch's geometry, not its shape: close the sketch and pick the vertices in the 3D view, or select the whole sketch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(the last good %s is kept)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, poles to {pole} relative</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>0.5 each (one value per edge, comma separated)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>1/3 distance + 2/3 angle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A Points object (the file's points, as read now)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Adini: twist of the corner Coons patch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>An interpolated curve through the points (follows the file)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Analyse curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ask on each import (else: Edit &gt; Preferences &gt; NURBS)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ask on each import of a point file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ask which on each import of a point file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ball orthogonal W=0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ball orthogonal W=1, the thesis recommendation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bessel (chord-length parabola) tangents</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bessel: bilinear extrapolation of the grid's patch twists</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Boundary edges</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CPD reflected at inflections</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot analyse: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Centre from the selected vertex</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change a method or Cancel.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change an option or Cancel.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change the edges or options, or Cancel.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Closed (periodic)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Compare each recompute with OpenCASCADE's interpolant (off: faster)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Compare new curves and surfaces with opencascade's</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Compared with OpenCASCADE's own interpolant, a different {kind} (its own parameters and end conditions): {dev} mm apart at most ({rel} of the data's size). A difference is expected: it shows how much the chosen methods change the shape.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Conics from one weight</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Constrained (cross-boundary derivatives + twists)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Constrained (end derivatives)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Control-polygon curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Corner twist (surfaces)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Corner twist of new surfaces</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cornu spiral (GCS)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Count (fixed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cross-check new curves and surfaces with OpenCASCADE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cross-derivative magnitudes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curvature comb scale</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curve: %s.%s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Custom centre</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Data parameters: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Defaults of new objects. Objects already in a document keep their settings; the task panels change them per object.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Degree</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Degree u</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Degree v</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ERROR: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End magnitudes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End magnitudes: none (unconstrained or closed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End magnitudes: tau0 = %.6g, tauM = %.6g</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End tangents</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End-derivative magnitudes of new curves and surfaces</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exact NURBS circle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Farin simple, 1.2c/Delta</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Farin simple, a = b = 1.2c</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>G2: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Grid: %d rows x %d columns</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import Bézier patches (.bpt)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import a point file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import the points as:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Improved twist: limit of λ</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Interpolate curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Interpolate surface</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Interpolated curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Interpolated surface</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Knot vector of new curves and surfaces</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Knots</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Least-squares curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Longest tooth of a new curvature comb, % of the shape's size</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Longest tooth of a new curvature comb, as a share of the size of the shape it is drawn on</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Max positional error: %.4g</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Max relative curvature error: %.3f %%</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>N edges forming a closed loop (odd N; N = 4 only with collinear opposite spokes)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>N-sided fill</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NURBS</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NURBS curve from data</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No comparison: OpenCASCADE could not build its interpolant ({note}).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No web browser could open the help page; it is the file %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not measured: the cross-check is off (the CrossCheck property, or Edit &gt; Preferences &gt; NURBS for new objects).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>OCC cross-check (%s): %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>OCC cross-check: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>One extra point per convex section (winding)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Options</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameterisation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameterisation of new curves and surfaces</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameters u: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameters v: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameters: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Point count</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Point files</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Points per row (0 = auto)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reference:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Resample curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Resampled curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rows from sketches/wires</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Same system as OpenCASCADE's interpolator (given our parameters and end derivatives): agrees to {dev} mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Same system as OpenCASCADE's interpolator, yet {dev} mm apart ({rel} of the data's size): this should not happen, please report it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select the boundary edges of the hole first (3 or more edges forming a closed loop; %d selected)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show control net and data points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show control polygon</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show data parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Source evaluated as: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Spacing (resampled curves)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Spacing condition: %.3g</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Spacing method</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Spacing method of new resampled curves</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Split parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Swap u and v</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tangent estimate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tangents: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The %s cannot be built with these settings:
+%s
+%s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Toggle curvature comb</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Twist vectors</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Twists (%s):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Twists: none (unconstrained)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use the selected edges</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Utah teapot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>W=0 relaxed circular</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>W=0 relaxed planar</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>W=2a, only where the tangents turn less than 36.9 deg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>W=2b = Farin sophisticated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>W=2c</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Warning: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What File &gt; Open and File &gt; Import make of a CSV, TXT or XYZ point file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What file &gt; open/import makes of a point file: a points object or an interpolated curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>alpha: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>beta:  %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>boundary: max deviation from the edges %.3g</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>centre used: (%.6g, %.6g, %.6g)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>centripetal (Lee)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>chord length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>circle orthogonal (Cripps &amp; Ball)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>circular arc lengths</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>constant projected distance, the thesis recommendation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>data parameters as knots (de Boor), the thesis default</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>det of the P11 system: %.6g</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>equal arc-length steps</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>equal steps of turning</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>equally spaced</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>estimated: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fill</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>force orthogonality at the ends (Ball), the thesis recommendation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>geometric mean of ES, CL and Cent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>given at every point</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>given where typed, else estimated: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>harmonic mean of ES, CL and Cent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>improved (thesis Ch.6): exact 4x4 influence system</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>internal edges: max gap %.3g, max normal angle %.3g deg (initial patches %.3g deg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>least-squares averaging (Piegl &amp; Tiller 9.68), the resampled rule where that is ill-conditioned</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>least-squares averaging (Piegl &amp; Tiller 9.68-9.69)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>maximum inscribed area, strictly convex planar curves only</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>means of p consecutive parameters (Piegl &amp; Tiller 9.8)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>means of p resampled parameters (Piegl &amp; Tiller 9.8)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not needed (no end or point tangents used)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>object</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>resampled curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>select an edge (or an object with one edge) first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>select an edge with a B-spline curve (an interpolated curve, a sketch B-spline, ...)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>select an interpolated curve first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>shape</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>split parameters used: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>surface</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tangent of the circle through three consecutive points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the parameterisation's own end values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>total arc length of CA</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>total chord length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>your own end magnitudes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>your own parameter values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>zero twist (Ferguson)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>NurbsWB_AnalyseCurve</name>
+    <message>
+        <source>Analyse curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Positional and curvature error of the selected B-spline edge against a reference edge or OCC's interpolant, with a curvature plot and the data parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>NurbsWB_ApproximateCurve</name>
+    <message>
+        <source>Least-squares B-spline through the selected sketch / vertices / Points object (nothing selected: choose a CSV/TXT/XYZ points file)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Least-squares curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>NurbsWB_Circle</name>
+    <message>
+        <source>Exact NURBS circle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exact circle or arc as a rational quadratic B-spline (edit centre, radius, angles)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>NurbsWB_Conic</name>
+    <message>
+        <source>Conics from one weight</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The report's four conics on P=(0,1),(2,3),(4,1): weight 0 line, 0.5 ellipse, 1 parabola, 2 hyperbola (edit Weight)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>NurbsWB_ControlPolygonCurve</name>
+    <message>
+        <source>Bézier / B-spline / NURBS curve on control points: select a sketch or vertices (else the report's example polygon is used); switch CurveType to compare</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Control-polygon curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>NurbsWB_GCSCurve</name>
+    <message>
+        <source>Cornu spiral (GCS)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Generalised Cornu Spiral (arc length S, shape factor r, end curvatures) as a native B-spline within a stated tolerance; use it as a source for resampling</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>NurbsWB_Help</name>
+    <message>
+        <source>Help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How the NURBS workbench's commands, task panels, preferences and point files work (opens in the web browser)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>NurbsWB_ImportBPT</name>
+    <message>
+        <source>Import Bézier patches (.bpt)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Newell .bpt file as native Bézier faces with a patch-continuity report</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>NurbsWB_InterpolateCurve</name>
+    <message>
+        <source>B-spline through the selected sketch, vertices, Points object or wire (or a CSV/TXT/XYZ file if nothing is selected), with the chosen parameterisation, magnitude and knot methods</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Interpolate curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>NurbsWB_InterpolateSurface</name>
+    <message>
+        <source>B-spline surface through a point grid: the selected sketches, wires or edges (one per row) or a Points object, or a CSV grid file if nothing is selected; twist methods zero, Adini, Bessel and the improved twist</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Interpolate surface</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>NurbsWB_NSidedFill</name>
+    <message>
+        <source>Fill the hole bounded by the selected edges (a closed loop of N edges, N odd) with N bicubic Bezier patches joined with G1 continuity (Lockyer 2006, ch. 7), and report the measured C0/G1 deviations</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>N-sided fill</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>NurbsWB_NurbsCurve</name>
+    <message>
+        <source>NURBS curve from data</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NURBS curve from poles, weights and a flat knot vector (starts with the report's exact circle; edit the data in the property editor)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>NurbsWB_ResampleCurve</name>
+    <message>
+        <source>Resample curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Space points on the selected edge (distance, angle, weighted, MIA, CPD, ICPD), choose their number (fixed, winding rule or tolerance), interpolate and show the errors</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>NurbsWB_ShowParameters</name>
+    <message>
+        <source>Show data parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Table of the data points, their parameters s_k, the end magnitudes and the OCC cross-check of the selected curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>NurbsWB_Teapot</name>
+    <message>
+        <source>The Utah teapot: 32 bicubic Bézier patches, with the continuity of its patch edges</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Utah teapot</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>NurbsWB_ToggleCurvatureComb</name>
+    <message>
+        <source>Show a curvature comb on the selected edges (iso-curves for faces); run again on the same selection to remove it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Toggle curvature comb</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>Workbench</name>
+    <message>
+        <source>&amp;NURBS</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curves</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fill</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fundamentals</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Interpolated B-spline curves and surfaces through points: parameterisation, derivative magnitudes, knots, spacing, twists and continuity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NURBS Interpolation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NURBS curves</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NURBS fill</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NURBS fundamentals</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NURBS help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NURBS quality</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NURBS spacing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NURBS surfaces</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quality</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Spacing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Surfaces</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+</TS>
