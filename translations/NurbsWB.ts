@@ -28,6 +28,14 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Automatic range centred on 0 (-m..m)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Automatic range: percentage of values ignored at each end (spikes at poles)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>B-spline/NURBS degree (ignored by the Bezier type)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -41,6 +49,14 @@
     </message>
     <message>
         <source>Bezier type: control points of the part [t, 1] (subdivision at t)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bicubic: one bicubic Bezier patch per corner, one cubic per side; Multi-span: B-spline patches that keep the sides and meet the Faces G1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Black and white stripe pairs per 180°</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -69,6 +85,22 @@
     </message>
     <message>
         <source>Closed periodic curve through all points (C2 at the seam for cubics)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Closed sections cut again near the previous one's start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Closed sections: nearest = turn them the same way and cut each at its corner/point nearest the previous section's start; none = as given</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Colour of each reference point</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Colour of each vertex</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -148,7 +180,35 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Crossing parameters of the u-curves along v (Custom; sorted order)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Crossing parameters of the v-curves along u (Custom; sorted order)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Crossing parameters: curves = the curves' own, averaged (nothing moved if they agree); or a parameterisation of the crossing points along each curve, averaged; Custom = CustomParametersU/V: ES = equally spaced (2.18); CL = chord length (2.19); Cent = centripetal (Lee) (2.20); Geom = geometric mean of ES, CL and Cent (2.21); Harm = harmonic mean of ES, CL and Cent (2.22); CA = circular arc lengths (2.23)-(2.25); FSimp = Farin simple, a = b = 1.2c (2.29); W0 = Ball orthogonal W=0 (3.13)-(3.14); W0RP = W=0 relaxed planar (3.15)-(3.16); W0RC = W=0 relaxed circular (3.17)-(3.18); CO = circle orthogonal (Cripps &amp; Ball) (3.19)-(3.21); W1 = Ball orthogonal W=1, the thesis recommendation (3.22)-(3.24); W2a = W=2a, only where the tangents turn less than 36.9 deg (3.25)-(3.28); W2b = W=2b = Farin sophisticated (2.33)-(2.34); W2c = W=2c (3.29)-(3.30); Custom = your own parameter values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Curve point at Parameter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CurveDeviation divided by the network's size</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curves moved to the common crossing parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curves of one direction (profiles): sketches, wires or edges, any order</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curves of the other direction (guides), each crossing every u-curve once</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -176,7 +236,19 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Degree across the curves (lowered to the number of curves less one)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Degree across the rows (u, the row index)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Degree across the sections (lowered to what the number of sections allows)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Degree across the sections used</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -192,11 +264,31 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Degree of the patches</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Deviation: reference faces (signed distance along the normal), or vertices / a points object (distance of each point to the faces)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Direction of angle 0 (projected into the plane)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Direction of the light tubes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Direction towards the eye</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Distance of each data point to C(u_k)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Draw the colour bar beside the faces</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -228,11 +320,27 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>End derivatives across the sections (thesis (2.6)-(2.8)); off = unconstrained</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>End tangent directions: Estimated (TangentMethod), Typed (StartTangent/EndTangent; a zero vector is estimated), FromAdjacentEdges (tangent of the linked edges)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>End-derivative magnitudes across the sections (constrained interpolation): TCL = total chord length (2.36); TAL = total arc length of CA (2.37); FSimp = Farin simple, 1.2c/Delta (2.38)-(2.39); Own = the parameterisation's own end values (3.4)-(3.5); FO = force orthogonality at the ends (Ball), the thesis recommendation (3.31)-(3.37)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Faces</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Faces around the hole (optional, Multi-span): the fill is G1 to the face that owns or contains each edge</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Faces to analyse (FaceN, or whole objects: all their faces)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -241,6 +349,14 @@
     </message>
     <message>
         <source>Flat knot vector</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Flat knot vector across the sections</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Flat knot vector along the sections</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -260,11 +376,19 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Gaussian / mean / largest absolute curvature, deviation from the Reference, or zebra stripes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Grid points typed in, row by row (GridColumns points per row); used last</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Grid rows: sketches, wires or edges (one per row, in order), or one Points object (structured, or with GridColumns)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How curves are moved to the common crossing parameters (shape kept): smooth = C1 quadratic map (degree doubles); linear = piecewise linear (C0: creases possible)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -304,6 +428,14 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Knot rule across the curves: natural = data parameters as knots (de Boor), the thesis default (2.45)-(2.46); averaged = means of p consecutive parameters (Piegl &amp; Tiller 9.8) (2.44); uniform = equally spaced (2.43)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Knot rule across the sections: natural = data parameters as knots (de Boor), the thesis default (2.45)-(2.46); averaged = means of p consecutive parameters (Piegl &amp; Tiller 9.8) (2.44); uniform = equally spaced (2.43)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Knot rule: auto = least-squares averaging (Piegl &amp; Tiller 9.68), the resampled rule where that is ill-conditioned; averaged-ls = least-squares averaging (Piegl &amp; Tiller 9.68-9.69); resampled = means of p resampled parameters (Piegl &amp; Tiller 9.8)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -332,7 +464,23 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Largest distance between crossing curves</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Largest distance from a data point to its curve point</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest distance from the network curves to the surface (OCC projection, 60 points)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest distance from the sections to the surface (OCC projection, 60 points each)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest gap allowed between crossing curves (0 = 1e-7 of the network's size)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -352,7 +500,27 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Largest normal angle to EndFace along the last section (deg; -1 without a face)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest normal angle to StartFace along the first section (deg; -1 without a face)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest normal angle to each boundary face along its u-curve (deg, OCC)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest normal angle to the neighbour faces (deg; -1 without neighbours)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Largest positional gap along shared edges</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest value on the faces</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -361,6 +529,18 @@
     </message>
     <message>
         <source>Line width in pixels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lower end of the colour range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lower end of the range shown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Make a solid (closed sections; planar end sections get caps)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -408,6 +588,14 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Multi-span: distance within which a side that is not a polynomial B-spline is approximated, relative to the model size</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Multi-span: largest normal angle to the neighbour faces the fit may leave (deg)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>N</source>
         <translation type="unfinished"></translation>
     </message>
@@ -417,6 +605,10 @@
     </message>
     <message>
         <source>Newell .bpt file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Notes from the analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -480,6 +672,18 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Optional face along the first section: the surface leaves it tangentially</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Optional face along the last section: the surface meets it tangentially</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Optional faces (FaceN) along the first and/or last u-curve: the surface meets them tangentially (the v-curves must leave them tangentially too)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Optional positive weight per data point (empty: all 1)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -492,7 +696,19 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Parameterisation of the pole columns across the sections, averaged (as (2.47)); Custom = CustomParameters: ES = equally spaced (2.18); CL = chord length (2.19); Cent = centripetal (Lee) (2.20); Geom = geometric mean of ES, CL and Cent (2.21); Harm = harmonic mean of ES, CL and Cent (2.22); CA = circular arc lengths (2.23)-(2.25); FSimp = Farin simple, a = b = 1.2c (2.29); W0 = Ball orthogonal W=0 (3.13)-(3.14); W0RP = W=0 relaxed planar (3.15)-(3.16); W0RC = W=0 relaxed circular (3.17)-(3.18); CO = circle orthogonal (Cripps &amp; Ball) (3.19)-(3.21); W1 = Ball orthogonal W=1, the thesis recommendation (3.22)-(3.24); W2a = W=2a, only where the tangents turn less than 36.9 deg (3.25)-(3.28); W2b = W=2b = Farin sophisticated (2.33)-(2.34); W2c = W=2c (3.29)-(3.30); Custom = your own parameter values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Parameters for Parameterisation = Custom (one per point, increasing)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameters for Parameterisation = Custom (one per section, +1 when Closed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameters of the sections (u)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -516,7 +732,19 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Per boundary edge: max normal angle between the fill and its neighbour face (OCC; -1 without a neighbour)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Per boundary edge: the neighbour face used (empty: none)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Per-row and per-column parameterisation, averaged; W methods use tangents estimated from the grid; Custom = CustomParametersU/V: ES = equally spaced; CL = chord length; Cent = centripetal (Lee); Geom = geometric mean of ES, CL and Cent; Harm = harmonic mean of ES, CL and Cent; CA = circular arc lengths; FSimp = Farin simple, a = b = 1.2c; W0 = Ball orthogonal W=0; W0RP = W=0 relaxed planar; W0RC = W=0 relaxed circular; CO = circle orthogonal (Cripps &amp; Ball); W1 = Ball orthogonal W=1, the thesis recommendation; W2a = W=2a, only where the tangents turn less than 36.9 deg; W2b = W=2b = Farin sophisticated; W2c = W=2c; Custom = your own parameter values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Periodic across the sections: the last section joins the first</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -540,11 +768,43 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Poles across the sections</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Poles along the sections</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Poles in u</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Poles in v</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Poles per patch (u x v, flattened: nu0, nv0, nu1, nv1, ...)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>RMS of the distances</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Radius (&gt; 0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rainbow (blue to red) or Diverging (blue, white, red: for signed values)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range from the values (else RangeMin..RangeMax)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reference points (deviation)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -576,6 +836,18 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Section curves in order: sketches, wires (edges joined) or single edges</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SectionDeviation divided by the sections' size</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sections turned round to run like the previous one</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Sew the faces along shared edges into shells</source>
         <translation type="unfinished"></translation>
     </message>
@@ -604,6 +876,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Smallest value on the faces</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Source edge (object + EdgeN), or an object with a single edge</source>
         <translation type="unfinished"></translation>
     </message>
@@ -620,6 +896,14 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Straight (degree 1) between sections</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stripe coordinate per vertex</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Swap grid rows and columns (u and v)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -629,6 +913,10 @@
     </message>
     <message>
         <source>Tangent estimate for the W methods and the cross-boundary directions: circle = tangent of the circle through three consecutive points; bessel = Bessel (chord-length parabola) tangents</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tangent estimate of the pole columns (W methods and end directions): circle = tangent of the circle through three consecutive points; bessel = Bessel (chord-length parabola) tangents</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -656,6 +944,14 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Triangulation deflection (0: 0.2 % of the faces' size)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Triangulation vertices</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Typed end tangent direction</source>
         <translation type="unfinished"></translation>
     </message>
@@ -664,7 +960,27 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Unit normals at the vertices</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Upper end of the colour range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Upper end of the range shown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Use Centre as the common corner (else the centroid of the split points; for N = 4 the crossing of the diagonals)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vertex indices, 3 per triangle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vertices of the triangulation</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -728,6 +1044,14 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>u of the sorted v-curves</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>v of the sorted u-curves</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>λ used by the improved twist (-1 if none)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -755,7 +1079,15 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>%d vertices</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>%s is open in edit mode, where EdgeN/VertexN number the sketch's geometry, not its shape: close the sketch and pick the vertices in the 3D view, or select the whole sketch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%s on %s</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -791,6 +1123,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Analyse the selected faces</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Ask on each import (else: Edit &gt; Preferences &gt; NURBS)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -800,6 +1136,14 @@
     </message>
     <message>
         <source>Ask which on each import of a point file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Automatic range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Automatic range about 0</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -847,7 +1191,23 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Change the map, the range, the faces or the reference, or Cancel.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Closed (last section joins the first)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Closed (periodic)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Closed sections' seams</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Colours</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -903,11 +1263,39 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Crossing parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Crossings along u: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Crossings along v: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Curvature comb scale</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Curvature map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Curve: %s.%s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curves moved to the common parameters: %d (%s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curves to surface (OCC): max %.3g (relative %.3g)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curves: %d u x %d v   poles %d x %d</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -927,6 +1315,14 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Degree across</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Degree across the curves</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Degree u</source>
         <translation type="unfinished"></translation>
     </message>
@@ -935,7 +1331,15 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Deviation from the selection (faces or points)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>ERROR: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End derivatives across the sections</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -960,6 +1364,10 @@
     </message>
     <message>
         <source>Exact NURBS circle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Face analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1023,7 +1431,15 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Largest gap between crossing curves: %.3g</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Least-squares curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Legend</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1035,11 +1451,23 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Magnitudes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Max positional error: %.4g</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Max relative curvature error: %.3f %%</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Moving curves to them</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1059,11 +1487,27 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Neighbour faces (G1 to them; Multi-span scheme)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Network surface</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>No comparison: OpenCASCADE could not build its interpolant ({note}).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>No faces</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>No web browser could open the help page; it is the file %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Normal angle to the %s face: max %.3g deg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1088,6 +1532,10 @@
     </message>
     <message>
         <source>Parameterisation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameterisation across</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1135,6 +1583,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Ruled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Same system as OpenCASCADE's interpolator (given our parameters and end derivatives): agrees to {dev} mm</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1143,7 +1595,35 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Seam moved: sections %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Section surface</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sections to surface (OCC): max %.3g (relative %.3g)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sections: %d   poles %d x %d (degree across %d)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select at least 2 sections (sketches, wires or edges) in order</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Select at most 2 faces: the neighbours along the first and the last section</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Select the boundary edges of the hole first (3 or more edges forming a closed loop; %d selected)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show control net</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1156,6 +1636,10 @@
     </message>
     <message>
         <source>Show data parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Solid</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1205,6 +1689,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Turned round: sections %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Twist vectors</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1218,6 +1706,10 @@
     </message>
     <message>
         <source>Use the selected edges</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use the selected faces</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1257,7 +1749,19 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Zebra stripe pairs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zebra stripes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>alpha: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1286,6 +1790,10 @@
     </message>
     <message>
         <source>circular arc lengths</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>colour range: %.6g .. %.6g (%s)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1373,6 +1881,18 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>multi-span: degree %d, poles per patch %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>neighbour faces: max normal angle %.3g deg (OCC); per edge: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>network surface</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>not needed (no end or point tangents used)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1381,7 +1901,15 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>reference: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>resampled curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>section surface</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1422,6 +1950,10 @@
     </message>
     <message>
         <source>total chord length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>values: %.6g .. %.6g</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1493,6 +2025,17 @@
     </message>
 </context>
 <context>
+    <name>NurbsWB_FaceAnalysis</name>
+    <message>
+        <source>Colour the selected faces by their Gaussian, mean or largest curvature, or by their deviation from a reference, with a legend and range controls</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curvature map</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>NurbsWB_GCSCurve</name>
     <message>
         <source>Cornu spiral (GCS)</source>
@@ -1550,11 +2093,22 @@
 <context>
     <name>NurbsWB_NSidedFill</name>
     <message>
-        <source>Fill the hole bounded by the selected edges (a closed loop of N edges, N odd) with N bicubic Bezier patches joined with G1 continuity (Lockyer 2006, ch. 7), and report the measured C0/G1 deviations</source>
+        <source>Fill the hole bounded by the selected edges (a closed loop of N edges, N odd) with N patches joined with G1 continuity (Lockyer 2006, ch. 7), and report the measured C0/G1 deviations; with faces selected too, the fill keeps the edges exactly (multi-span B-spline patches) and is G1 to those faces</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>N-sided fill</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>NurbsWB_NetworkSurface</name>
+    <message>
+        <source>Network surface</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Surface through a network of curves (sketches, wires, edges; any order and direction): the curves are split into two directions by where they cross, and every curve lies on the surface exactly (Gordon's Boolean sum). Optional: select faces (FaceN) along a boundary curve to meet them tangentially</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1577,6 +2131,17 @@
     </message>
     <message>
         <source>Space points on the selected edge (distance, angle, weighted, MIA, CPD, ICPD), choose their number (fixed, winding rule or tolerance), interpolate and show the errors</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>NurbsWB_SectionSurface</name>
+    <message>
+        <source>Section surface</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Surface through the selected sections in pick order (sketches, wires, edges; open or closed): every section lies on it exactly. Optional: select a face (FaceN) to start tangent to it, a second one to end tangent to it. Loft options (closed, ruled, solid, seams) and the thesis's parameterisations across</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1614,6 +2179,17 @@
     </message>
 </context>
 <context>
+    <name>NurbsWB_Zebra</name>
+    <message>
+        <source>Reflection stripes on the selected faces: continuous across G1 joins, without kinks across G2 joins</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zebra stripes</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>Workbench</name>
     <message>
         <source>&amp;NURBS</source>
@@ -1621,6 +2197,10 @@
     </message>
     <message>
         <source>Curves</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Face analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1645,6 +2225,10 @@
     </message>
     <message>
         <source>NURBS curves</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NURBS face analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

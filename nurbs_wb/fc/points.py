@@ -139,11 +139,19 @@ def edge_from_link(link):
         if len(shape.Edges) != 1:
             raise InputError("%s has %d edges: pick one edge (EdgeN) as adjacent edge"
                              % (obj.Label, len(shape.Edges)))
-        shape = _container_shape(obj, shape)
+        shape = container_shape(obj, shape)
     if shape.ShapeType != "Edge":
         raise InputError("%s.%s is a %s, not an edge" % (obj.Label, subs[0] if subs else "",
                                                          shape.ShapeType))
     return shape
+
+
+def face_from_link(obj, sub):
+    """Global ``Part.Face`` ``sub`` (``"FaceN"``) of ``obj``."""
+    shape = _sub_shape(obj, sub)
+    if shape.ShapeType != "Face":
+        raise InputError("%s.%s is a %s, not a face" % (obj.Label, sub, shape.ShapeType))
+    return shape.Faces[0]
 
 
 def apply_placement(placement, points):
@@ -228,7 +236,8 @@ def _container(obj, points):
     return apply_placement(pl, points)
 
 
-def _container_shape(obj, shape):
+def container_shape(obj, shape):
+    """``shape`` of ``obj`` moved by the placements of the containers holding ``obj``."""
     pl = _container_placement(obj)
     if pl.isIdentity():
         return shape
@@ -248,7 +257,7 @@ def _sub_shape(obj, sub):
     if shape is None or not isinstance(shape, Part.Shape) or shape.isNull():
         raise InputError("%s has no sub-element %r (the shape changed?): re-select the "
                          "vertices/edges" % (obj.Label, sub))
-    return _container_shape(obj, shape)
+    return container_shape(obj, shape)
 
 
 def _points_from_subelements(obj, subs):

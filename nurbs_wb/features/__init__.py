@@ -13,16 +13,20 @@ Modules:
 * ``control_polygon_curve`` -- one control polygon as a Bézier, B-spline or NURBS curve, with
   the de Casteljau / de Boor construction.
 * ``curvature_comb`` -- the curvature comb display object (no shape).
+* ``face_analysis`` -- curvature, deviation and zebra maps of faces (display object).
 * ``gcs_curve`` -- the generalised Cornu spiral as a B-spline edge.
 * ``interpolated_curve`` -- the interpolated curve through sketch points, vertices, Points
   objects, wires or a file.
 * ``interpolated_surface`` -- the interpolated surface through a point grid, with twist
   control.
+* ``network_surface`` -- the curve-network (Gordon) surface through u- and v-curves.
 * ``nsided_fill`` -- the N-sided G1 fill of a hole bounded by edges.
 * ``nurbs_curve`` -- NURBS curves from poles/weights/knots, conics and exact circles.
 * ``points_import`` -- File > Open / Import of CSV/TXT/XYZ point files: a Points object or
   an interpolated curve.
 * ``preferences`` -- the user's defaults for new objects (Edit > Preferences > NURBS).
 * ``resampled_curve`` -- points spaced on an edge, interpolated, with their errors.
+* ``section_surface`` -- the section surface (skinning) through ordered sections, with
+  Loft's options and neighbouring faces.
 * ``user_errors`` -- a user error in a recompute reported as one line, without a traceback.
 """

@@ -2,10 +2,13 @@
 
 Modules:
 
+* ``analysis_commands`` -- *Curvature map* and *Zebra stripes* on faces.
 * ``analysis_panel`` -- task panel "Analyse curve": errors against a reference, curvature plot.
+* ``analysis_taskpanel`` -- task panel of the face analysis: map, range, reference, legend.
 * ``command_base`` -- what the commands share: the selection as links, errors, file dialogs
   that remember their folder, one undo step, new objects into the active Part.
 * ``curve_commands`` -- *Interpolate curve* and *Show data parameters*.
+* ``curve_surface_taskpanels`` -- task panels of the section and network surfaces.
 * ``curve_taskpanel`` -- task panel of the interpolated curve.
 * ``demo_views`` -- screenshots of the demo document for the report (a GUI test module).
 * ``echo`` -- every command runs its Python equivalent through ``FreeCADGui.doCommand``.
@@ -17,7 +20,7 @@ Modules:
 * ``quality_commands`` -- *Toggle curvature comb* and *Analyse curve*.
 * ``spacing_commands`` -- *Cornu spiral (GCS)* and *Resample curve*.
 * ``spacing_taskpanel`` -- task panel of the resampled curve.
-* ``surface_commands`` -- *Interpolate surface*.
+* ``surface_commands`` -- *Interpolate surface*, *Section surface*, *Network surface*.
 * ``surface_taskpanel`` -- task panel of the interpolated surface.
 * ``taskpanel_base`` -- the one-object task panel: live preview, summary, OK/Cancel as one
   undo step.
@@ -27,6 +30,9 @@ Modules:
   template's folder).
 * ``vp_base`` -- what the view providers share: icon, no saved state, editing, Coin overlays.
 * ``vp_curvature_comb`` -- view provider drawing the curvature comb.
+* ``vp_face_analysis`` -- view provider drawing the face analysis maps, zebra stripes and
+  legend.
+* ``vp_curve_surfaces`` -- view providers of the section and network surfaces (control net).
 * ``vp_interpolated_curve`` -- view provider of the interpolated curve (control polygon, data
   points).
 * ``vp_interpolated_surface`` -- view provider of the interpolated surface (control net, data
