@@ -173,7 +173,7 @@ PROPERTIES = (
     ("App::PropertyFloatList", "NeighbourG1AnglesDeg", "Result",
      "Per boundary edge: max normal angle between the fill and its neighbour face "
      "(OCC; -1 without a neighbour)"),
-    ("App::PropertyFloat", "MaxNeighbourG1AngleDeg", "Result",
+    ("App::PropertyAngle", "MaxNeighbourG1AngleDeg", "Result",
      "Largest normal angle to the neighbour faces (deg; -1 without neighbours)"),
 )
 
