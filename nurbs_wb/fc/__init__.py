@@ -27,6 +27,7 @@ Modules:
   the multi-span fill.
 * ``fill_sources`` -- boundary edges of an N-sided hole as cubic Bézier sides, checked to form
   one loop.
+* ``importer_documents`` -- the documents of FreeCAD's importer hooks ``open``/``insert``.
 * ``links`` -- the one normaliser of links ``obj`` / ``(obj, subs)`` / lists of them into the
   forms the properties and readers take.
 * ``neighbour_faces`` -- neighbouring faces: tangent planes as cross directions, normal

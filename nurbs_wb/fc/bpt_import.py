@@ -17,6 +17,7 @@ import Part
 
 from nurbs_wb.errors import InputError
 from nurbs_wb.fc.convert import bezier_surface_to_part
+from nurbs_wb.fc.importer_documents import document_named, new_document_for
 from nurbs_wb.io.bpt import read_bpt
 
 #: sewing tolerance (model units): patch corners of the classic files agree exactly
@@ -77,16 +78,11 @@ def import_bpt(path, doc=None, name=None):
 
 def open(filename):  # noqa: A001  (FreeCAD importer API)
     """FreeCAD importer: a new document holding the patches of ``filename``."""
-    docname = os.path.splitext(os.path.basename(filename))[0] or "BezierPatches"
-    doc = FreeCAD.newDocument(docname)
+    doc = new_document_for(filename, "BezierPatches")
     import_bpt(filename, doc)
     return doc
 
 
 def insert(filename, docname):
     """FreeCAD importer: add the patches of ``filename`` to the document ``docname``."""
-    try:
-        doc = FreeCAD.getDocument(docname)
-    except NameError:
-        doc = FreeCAD.newDocument(docname)
-    return import_bpt(filename, doc)
+    return import_bpt(filename, document_named(docname))

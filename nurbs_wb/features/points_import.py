@@ -22,6 +22,7 @@ import FreeCAD
 from nurbs_wb.errors import NurbsError
 from nurbs_wb.features import preferences
 from nurbs_wb.fc.convert import to_vectors
+from nurbs_wb.fc.importer_documents import document_named, new_document_for
 from nurbs_wb.io.points_file import read_points
 
 #: the filter FreeCAD shows in its Open/Import dialogs
@@ -89,16 +90,11 @@ def _imported(filename, doc):
 
 def open(filename):  # noqa: A001  (FreeCAD importer API)
     """FreeCAD importer: a new document holding the points of ``filename``."""
-    docname = os.path.splitext(os.path.basename(filename))[0] or "Points"
-    doc = FreeCAD.newDocument(docname)
+    doc = new_document_for(filename, "Points")
     _imported(filename, doc)
     return doc
 
 
 def insert(filename, docname):
     """FreeCAD importer: add the points of ``filename`` to the document ``docname``."""
-    try:
-        doc = FreeCAD.getDocument(docname)
-    except NameError:
-        doc = FreeCAD.newDocument(docname)
-    return _imported(filename, doc)
+    return _imported(filename, document_named(docname))
