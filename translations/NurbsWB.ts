@@ -1091,6 +1091,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>%s: a PartDesign Body holds only PartDesign features, so the new object went %s; use it in the body %s through a shape binder (Part Design &gt; Create a shape binder)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>(the last good %s is kept)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1861,6 +1865,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>into %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>least-squares averaging (Piegl &amp; Tiller 9.68), the resampled rule where that is ill-conditioned</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1942,6 +1950,10 @@
     </message>
     <message>
         <source>the parameterisation's own end values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>to the document's top level</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -212,12 +212,14 @@ def add_to_active_part(result):
     if body is not None:
         outer = body.getParentGeoFeatureGroup()
         part = outer if outer is not None and outer.isDerivedFrom("App::Part") else None
+        from nurbs_wb.gui.translation import tr
+        where = (tr("into %s") % part.Label if part is not None
+                 else tr("to the document's top level"))
         FreeCAD.Console.PrintMessage(
-            "%s: a PartDesign Body holds only PartDesign features, so %s went %s; use %s "
-            "in the body %s through a shape binder (Part Design > Create a shape binder)\n"
-            % (", ".join(o.Label for o in objects), "it" if len(objects) == 1 else "they",
-               "into %s" % part.Label if part is not None else "to the document's top level",
-               "it" if len(objects) == 1 else "them", body.Label))
+            tr("%s: a PartDesign Body holds only PartDesign features, so the new object went "
+               "%s; use it in the body %s through a shape binder (Part Design > Create a "
+               "shape binder)") % (", ".join(o.Label for o in objects), where, body.Label)
+            + "\n")
     if part is None or not objects:
         return None
     method = "addObjects" if many else "addObject"
