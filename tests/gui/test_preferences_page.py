@@ -89,7 +89,12 @@ class PreferencesGui(guihelpers.GuiTestCase):
         self.assertEqual(opened, [help_commands.HELP_PAGE])
         with open(help_commands.HELP_PAGE, encoding="utf-8") as f:
             text = re.sub(r"\s+", " ", f.read())
+        from PySide import QtGui
+        nurbs = [m for m in FreeCADGui.getMainWindow().menuBar().findChildren(QtGui.QMenu)
+                 if m.title().replace("&", "") == "NURBS"]
+        self.assertTrue(any("Help" in [a.text() for a in m.actions()] for m in nurbs))
         for name in workbench.registered_commands():
+            self.assertTrue(workbench._registered[name].tip, name)        # every tooltip
             if name != "NurbsWB_Help":
                 self.assertIn(workbench._registered[name].menu.replace("&", "&amp;"), text,
                               name)
