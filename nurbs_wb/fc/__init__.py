@@ -28,6 +28,8 @@ Modules:
 * ``fill_sources`` -- boundary edges of an N-sided hole as cubic Bézier sides, checked to form
   one loop.
 * ``importer_documents`` -- the documents of FreeCAD's importer hooks ``open``/``insert``.
+* ``joins`` -- an edge's end jet (OCC), which end touches a point, and the measured
+  continuity of a join.
 * ``links`` -- the one normaliser of links ``obj`` / ``(obj, subs)`` / lists of them into the
   forms the properties and readers take.
 * ``neighbour_faces`` -- neighbouring faces: tangent planes as cross directions, normal

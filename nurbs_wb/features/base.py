@@ -9,7 +9,8 @@ A feature is a :class:`FeatureProxy` subclass that declares
   constraint property); ``ENUMERATIONS``: the choices of each enumeration;
   ``PREFERENCES`` ``{setting: property}``: the user's defaults a new object takes instead
   (:mod:`nurbs_wb.features.preferences`);
-* ``RENAMED_VALUES`` ``{property: {old: new}}`` and ``RENAMED_PROPERTIES`` ``{old: new}``:
+* ``RENAMED_VALUES`` ``{property: {old: new}}`` and ``RENAMED_PROPERTIES`` ``{old: new}``
+  (and ``REMOVED_PROPERTIES``, turned into new ones by ``migrate(obj)``):
   what :meth:`~FeatureProxy.onDocumentRestored` migrates in a document saved by an
   older version (a value that is neither a choice nor renamed is reset to the default,
   with a warning in the report view; a plain float that is now a length or an angle
@@ -231,6 +232,8 @@ class FeatureProxy(NoSavedState):
     ENUMERATIONS = {}
     RENAMED_VALUES = {}
     RENAMED_PROPERTIES = {}
+    #: properties of an older version that :meth:`migrate` replaces and removes
+    REMOVED_PROPERTIES = ()
     KEYWORDS = {}
 
     def __init__(self, obj):
@@ -248,8 +251,13 @@ class FeatureProxy(NoSavedState):
         if restoring:
             rename_properties(obj, self.RENAMED_PROPERTIES)
             retype_properties(obj, self.PROPERTIES)
+            self.migrate(obj)
         for name in self.HIDDEN:
             obj.setEditorMode(name, 2)
+
+    def migrate(self, obj):
+        """Turn the properties of an older version (``REMOVED_PROPERTIES``) into the new
+        ones; called on restore after the new properties were added."""
 
     def onDocumentRestored(self, obj):
         self.set_up(obj, restoring=True)

@@ -11,8 +11,7 @@ from nurbs_wb.gui.translation import tr
 
 #: (property, label) of the combo boxes, in display order
 COMBOS = (("Parameterisation", "Parameterisation"), ("Magnitudes", "End magnitudes"),
-          ("Knots", "Knots"), ("TangentMethod", "Tangent estimate"),
-          ("EndTangentMode", "End tangents"))
+          ("Knots", "Knots"), ("TangentMethod", "Tangent estimate"))
 CHECKS = (("Constrained", "Constrained (end derivatives)"), ("Closed", "Closed (periodic)"))
 
 
@@ -27,6 +26,7 @@ def summary_text(obj):
     lines.append(tr("Tangents: %s") % tangent_source_text(obj.TangentSource))
     lines.append(tr("OCC cross-check (%s): %s") % (obj.CrossCheckMode.split(" ")[0],
                                                    crosscheck_text(obj, "curve")))
+    lines += [tr("Join %s") % line for line in obj.Continuity]
     return summary_with_status(obj, lines, "curve")
 
 
@@ -57,9 +57,32 @@ class CurveTaskPanel(ObjectTaskPanel):
     INFO_HEIGHT = 160
 
     def __init__(self, obj, new=False, via_edit=False):
+        self.ends = None
         super().__init__(obj, new, via_edit)
         self.build_form()
         self.degree, self.polygon = self.spins["Degree"], self.overlay
 
+    def add_controls(self, layout):
+        """The end-condition section (:mod:`nurbs_wb.gui.end_conditions_section`)."""
+        from nurbs_wb.gui.end_conditions_section import EndConditionsSection
+        self.ends = EndConditionsSection(self)
+        layout.addRow(self.ends.widget)
+
+    def update_info(self):
+        super().update_info()
+        if self.ends is not None:
+            self.ends.load()
+
     def summary(self):
         return summary_text(self.obj)
+
+    def accept(self):
+        done = super().accept()
+        if done and self.ends is not None:
+            self.ends.close()
+        return done
+
+    def reject(self):
+        if self.ends is not None:
+            self.ends.close()
+        return super().reject()

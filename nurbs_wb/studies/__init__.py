@@ -3,12 +3,16 @@
 
 Modules:
 
+* ``blend_comparison`` -- blend curves compared with the Curves workbench's and FreeCAD's own
+  (continuity, curvature variation, length, time).
 * ``chapter4`` -- Chapter 4: every parameterisation/magnitude pair on the test cases.
 * ``chapter5`` -- Chapter 5: spacing methods and point counts on spirals and a damped
   oscillation.
 * ``chapter6`` -- Chapter 6: twist methods on four primitives in six configurations.
 * ``chapter7`` -- Chapter 7: the G1 algorithm on lifted N-gons, and fills compared with
   FreeCAD's Surface Filling.
+* ``closed_invariance`` -- closed curves rolled and reversed: the same curve for every
+  parameterisation.
 * ``fill_neighbours`` -- fills that meet their neighbours on holes in a free-form surface, a
   sphere and a torus, compared with FreeCAD's Surface Filling.
 * ``comparison`` -- timing and tables shared by the side-by-side comparison studies.

@@ -70,3 +70,24 @@ def test_connected_segments_share_their_end_without_a_warning(doc):
     assert curve.NumberOfPoints == 5
     assert not [w for w in curve.Warnings if "repeat" in w]
 
+
+
+def test_point_numbers_count_the_points_as_given_when_a_repeat_is_dropped(doc):
+    """TangentPoints name the 4th point as given, (20, 8, 0), although the repeated 3rd one is
+    dropped before the build; the derivative there follows the typed direction."""
+    import numpy as np
+    curve = make_interpolated_curve(points=PTS, doc=doc, TangentPoints=[4],
+                                    PointTangents=[V(1, -1, 0)])
+    assert_valid(curve)
+    assert WARNING in list(curve.Warnings)
+    k = [tuple(v) for v in curve.DataPoints].index((20.0, 8.0, 0.0))
+    d = curve.Shape.Edges[0].derivative1At(curve.DataParameters[k])
+    want = np.array([1.0, -1.0, 0.0]) / np.sqrt(2.0)
+    assert np.linalg.norm(np.array([d.x, d.y, d.z]) / d.Length - want) < 1e-12
+
+
+def test_seam_counts_the_points_as_given_when_a_repeat_is_dropped(doc):
+    loop = [(0, 0, 0), (10, 0, 0), (10, 0, 0), (14, 8, 0), (5, 12, 0), (-4, 6, 0)]
+    curve = make_interpolated_curve(points=loop, doc=doc, closed=True, seam_point=4)
+    assert_valid(curve)
+    assert tuple(curve.DataPoints[0]) == (14.0, 8.0, 0.0)
