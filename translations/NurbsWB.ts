@@ -16,7 +16,19 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Adjacent edge the end is matched to (From = Edge)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Adjacent edge the start is matched to (From = Edge)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Also read the construction lines/arcs of linked sketches (points always count)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Arc length of the blend</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -84,6 +96,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Closed curves: the data point (1 = the first) at parameter 0 (Loft and Sweep start there); the shape does not depend on it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Closed periodic curve through all points (C2 at the seam for cubics)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -133,6 +149,18 @@
     </message>
     <message>
         <source>Constrained (cross-boundary derivatives and corner twists); off = unconstrained, any degree</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Construction lines of a linked sketch that touch a data point set the tangent direction there</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Continuity with EndEdge</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Continuity with StartEdge: G1 tangent, G2 curvature, G3 curvature derivative</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -188,7 +216,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Crossing parameters: curves = the curves' own, averaged (nothing moved if they agree); or a parameterisation of the crossing points along each curve, averaged; Custom = CustomParametersU/V: ES = equally spaced (2.18); CL = chord length (2.19); Cent = centripetal (Lee) (2.20); Geom = geometric mean of ES, CL and Cent (2.21); Harm = harmonic mean of ES, CL and Cent (2.22); CA = circular arc lengths (2.23)-(2.25); FSimp = Farin simple, a = b = 1.2c (2.29); W0 = Ball orthogonal W=0 (3.13)-(3.14); W0RP = W=0 relaxed planar (3.15)-(3.16); W0RC = W=0 relaxed circular (3.17)-(3.18); CO = circle orthogonal (Cripps &amp; Ball) (3.19)-(3.21); W1 = Ball orthogonal W=1, the thesis recommendation (3.22)-(3.24); W2a = W=2a, only where the tangents turn less than 36.9 deg (3.25)-(3.28); W2b = W=2b = Farin sophisticated (2.33)-(2.34); W2c = W=2c (3.29)-(3.30); Custom = your own parameter values</source>
+        <source>Crossing parameters: curves = the curves' own, averaged (nothing moved if they agree); or a parameterisation of the crossing points along each curve, averaged; Custom = CustomParametersU/V: ES = equally spaced; CL = chord length; Cent = centripetal (Lee); Geom = geometric mean of ES, CL and Cent; Harm = harmonic mean of ES, CL and Cent; CA = circular arc lengths; FSimp = Farin simple, a = b = 1.2c; W0 = Ball orthogonal W=0; W0RP = W=0 relaxed planar; W0RC = W=0 relaxed circular; CO = circle orthogonal (Cripps &amp; Ball); W1 = Ball orthogonal W=1, the thesis recommendation; W2a = W=2a, only where the tangents turn less than 36.9 deg; W2b = W=2b = Farin sophisticated; W2c = W=2c; Custom = your own parameter values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curvature vectors at CurvaturePoints (a zero vector: straight there)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -224,11 +256,19 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Data point numbers (1 = the first) with a typed tangent, one per PointTangents entry</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Data points</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Data points (used when Source and PointsFile are empty)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Data points with an imposed tangent (drawn as handles)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -260,11 +300,23 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Degree of the Bézier (0: the lowest that holds both ends, G1+G1 -&gt; 3 ... G3+G3 -&gt; 7)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Degree of the blend built</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Degree of the curve</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Degree of the patches</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Derivative magnitudes at TangentPoints (empty or 0: chosen by the parameterisation)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -292,15 +344,19 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Edge whose tangent at the first point continues into the curve</source>
+        <source>Edge the blend enters</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Edge whose tangent at the last point the curve continues into</source>
+        <source>Edge the blend leaves (continuing it)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Edges or faces whose curvature is shown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edges through data points: each sets the tangent where it passes through one</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -320,15 +376,15 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>End derivatives across the sections (thesis (2.6)-(2.8)); off = unconstrained</source>
+        <source>End derivatives across the sections (constrained interpolation); off = unconstrained</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>End tangent directions: Estimated (TangentMethod), Typed (StartTangent/EndTangent; a zero vector is estimated), FromAdjacentEdges (tangent of the linked edges)</source>
+        <source>End speeds: FO = force orthogonality on the cubic blend (W=0 unclamped), the default; Own = W=1 segment magnitudes of the chord; MinVariation = least curvature variation, integral of (dk/ds)^2 ds (numerical); Custom = your own end speeds</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>End-derivative magnitudes across the sections (constrained interpolation): TCL = total chord length (2.36); TAL = total arc length of CA (2.37); FSimp = Farin simple, 1.2c/Delta (2.38)-(2.39); Own = the parameterisation's own end values (3.4)-(3.5); FO = force orthogonality at the ends (Ball), the thesis recommendation (3.31)-(3.37)</source>
+        <source>End-derivative magnitudes across the sections (constrained interpolation): TCL = total chord length; TAL = total arc length of CA; FSimp = Farin simple, 1.2c/Delta; Own = the parameterisation's own end values; FO = force orthogonality at the ends (Ball), the thesis recommendation</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -376,6 +432,14 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Gap at the start and end joins, mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gap at the start and end joins, mm (-1: no adjacent edge)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Gaussian / mean / largest absolute curvature, deviation from the Reference, or zebra stripes</source>
         <translation type="unfinished"></translation>
     </message>
@@ -385,6 +449,10 @@
     </message>
     <message>
         <source>Grid rows: sketches, wires or edges (one per row, in order), or one Points object (structured, or with GridColumns)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Handle tips: the Hermite control point, point + tangent x magnitude x interval / 3</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -420,6 +488,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Integral of (dkappa/ds)^2 ds over the blend</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Iso-curves per direction for faces</source>
         <translation type="unfinished"></translation>
     </message>
@@ -428,11 +500,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Knot rule across the curves: natural = data parameters as knots (de Boor), the thesis default (2.45)-(2.46); averaged = means of p consecutive parameters (Piegl &amp; Tiller 9.8) (2.44); uniform = equally spaced (2.43)</source>
+        <source>Knot rule across the curves: natural = data parameters as knots (de Boor), the thesis default; averaged = means of p consecutive parameters (Piegl &amp; Tiller 9.8); uniform = equally spaced</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Knot rule across the sections: natural = data parameters as knots (de Boor), the thesis default (2.45)-(2.46); averaged = means of p consecutive parameters (Piegl &amp; Tiller 9.8) (2.44); uniform = equally spaced (2.43)</source>
+        <source>Knot rule across the sections: natural = data parameters as knots (de Boor), the thesis default; averaged = means of p consecutive parameters (Piegl &amp; Tiller 9.8); uniform = equally spaced</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -580,6 +652,14 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Measured continuity at each join (OCC evaluation of both edges)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measured continuity at each join with an adjacent edge (OCC evaluation of both edges): G0 gap, tangent angle, curvature difference</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Measured deviation of the B-spline from the exact spiral</source>
         <translation type="unfinished"></translation>
     </message>
@@ -696,7 +776,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Parameterisation of the pole columns across the sections, averaged (as (2.47)); Custom = CustomParameters: ES = equally spaced (2.18); CL = chord length (2.19); Cent = centripetal (Lee) (2.20); Geom = geometric mean of ES, CL and Cent (2.21); Harm = harmonic mean of ES, CL and Cent (2.22); CA = circular arc lengths (2.23)-(2.25); FSimp = Farin simple, a = b = 1.2c (2.29); W0 = Ball orthogonal W=0 (3.13)-(3.14); W0RP = W=0 relaxed planar (3.15)-(3.16); W0RC = W=0 relaxed circular (3.17)-(3.18); CO = circle orthogonal (Cripps &amp; Ball) (3.19)-(3.21); W1 = Ball orthogonal W=1, the thesis recommendation (3.22)-(3.24); W2a = W=2a, only where the tangents turn less than 36.9 deg (3.25)-(3.28); W2b = W=2b = Farin sophisticated (2.33)-(2.34); W2c = W=2c (3.29)-(3.30); Custom = your own parameter values</source>
+        <source>Parameterisation of the pole columns across the sections, averaged; Custom = CustomParameters: ES = equally spaced; CL = chord length; Cent = centripetal (Lee); Geom = geometric mean of ES, CL and Cent; Harm = harmonic mean of ES, CL and Cent; CA = circular arc lengths; FSimp = Farin simple, a = b = 1.2c; W0 = Ball orthogonal W=0; W0RP = W=0 relaxed planar; W0RC = W=0 relaxed circular; CO = circle orthogonal (Cripps &amp; Ball); W1 = Ball orthogonal W=1, the thesis recommendation; W2a = W=2a, only where the tangents turn less than 36.9 deg; W2b = W=2b = Farin sophisticated; W2c = W=2c; Custom = your own parameter values</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -808,6 +888,18 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Relative curvature difference at the joins</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Relative curvature difference at the joins (-1: none)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Relative difference of dK/ds at the joins (-1: not measured below G3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Row parameters for Parameterisation = Custom (one per row, increasing)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -908,6 +1000,18 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Tangent angle at the joins, degrees (atan2 of cross and dot)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tangent angle at the joins, degrees, by atan2 of cross and dot (-1: none)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tangent directions at TangentPoints</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Tangent estimate for point-only data (needed by the W/Farin methods and estimated end tangents): circle = tangent of the circle through three consecutive points; bessel = Bessel (chord-length parabola) tangents</source>
         <translation type="unfinished"></translation>
     </message>
@@ -920,7 +1024,19 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>TangentEdges set the curvature there too (G2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>The N boundary edges of the hole (a closed loop, any order)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The curve's end: Free (no derivative imposed), Tangent (G1: a tangent direction), Curvature (G2: tangent and curvature); Constrained off makes both ends free</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The curve's start: Free (no derivative imposed), Tangent (G1: a tangent direction), Curvature (G2: tangent and curvature); Constrained off makes both ends free</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -933,6 +1049,10 @@
     </message>
     <message>
         <source>The spaced data points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Those of TangentPoints that also get a curvature, one per PointCurvatures entry</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -952,11 +1072,19 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Typed end tangent direction</source>
+        <source>Typed curvature vector at the end (towards the centre, length 1/radius; Condition = Curvature, From = Typed)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Typed start tangent direction</source>
+        <source>Typed curvature vector at the start (towards the centre, length 1/radius; Condition = Curvature, From = Typed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Typed tangent direction at the end (From = Typed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Typed tangent direction at the start (From = Typed)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1008,11 +1136,27 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Where the end's tangent and curvature come from: Estimated from the points, Typed (EndTangent, EndCurvature), Edge (EndEdge: matched to that edge where it touches the curve)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Where the start's tangent and curvature come from: Estimated from the points, Typed (StartTangent, StartCurvature), Edge (StartEdge: matched to that edge where it touches the curve)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Where the tangents came from</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Whether a curvature-continuous (G2) assembly exists</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Which end of EndEdge the blend enters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Which end of StartEdge the blend leaves from: Auto (the ends of the two edges nearest each other), First, Last</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1037,6 +1181,14 @@
     </message>
     <message>
         <source>same-system (OCC given our parameters and end derivatives: poles must agree) or occ-defaults (OCC's own interpolant: shape deviation only)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tau_0, tau_1 for Magnitudes = Custom (the lengths of the end derivatives)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>tau_0, tau_1 used</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1167,6 +1319,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Blend curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Boundary edges</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1188,6 +1344,10 @@
     </message>
     <message>
         <source>Change an option or Cancel.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change the continuity, the degree or the edges, or Cancel.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1343,6 +1503,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>End</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>End derivatives across the sections</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1359,7 +1523,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>End tangents</source>
+        <source>End speeds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End vertex</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1424,6 +1592,10 @@
     </message>
     <message>
         <source>Interpolated surface</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Join %s</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1671,6 +1843,14 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start vertex</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Swap u and v</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1729,6 +1909,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>W=1 segment magnitudes of the chord</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>W=2a, only where the tangents turn less than 36.9 deg</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1770,6 +1954,10 @@
     </message>
     <message>
         <source>beta:  %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>blend</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1841,6 +2029,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>force orthogonality on the cubic blend (W=0 unclamped), the default</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>geometric mean of ES, CL and Cent</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1866,6 +2058,10 @@
     </message>
     <message>
         <source>into %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>least curvature variation, integral of (dk/ds)^2 ds (numerical)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1973,6 +2169,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>your own end speeds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>your own parameter values</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2000,6 +2200,17 @@
     </message>
     <message>
         <source>Least-squares curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>NurbsWB_BlendCurve</name>
+    <message>
+        <source>Blend curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curve joining the nearest ends of the two selected edges with G1, G2 or G3 at each end (end speeds by the thesis's FO, Own, least curvature variation or typed), with its curvature comb</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2232,6 +2443,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Joins</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>NURBS Interpolation</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2253,6 +2468,10 @@
     </message>
     <message>
         <source>NURBS help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NURBS joins</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

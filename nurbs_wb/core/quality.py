@@ -43,7 +43,7 @@ from nurbs_wb.errors import InputError
 CURVATURE_VARIANTS = ("unsigned-denominator", "signed-denominator", "unsigned-both", "none")
 
 _VARIANT_TEXT = {
-    "unsigned-denominator": "unsigned curvature (4.8); where |k_true| < rho the denominator "
+    "unsigned-denominator": "unsigned curvature; where |k_true| < rho the denominator "
                             "is (rho + |k_true|)/2, rho = %g * max|k_true| of the true curve",
     "signed-denominator": "signed curvature in the numerator; where |k_true| < rho the "
                           "denominator is (rho + |k_true|)/2, rho = %g * max|k_true| of the "

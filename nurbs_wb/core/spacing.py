@@ -694,14 +694,14 @@ def condition_of(source, lengths, *, spacing, points=None, tangents=None):
     if method == "weighted":
         ref = weighted_spacing(source, xi.size)[0]
         return float(np.max(np.abs(xi - ref)) / source.length), \
-            "max deviation from (5.5), relative to the length"
+            "max deviation from the weighted spacing, relative to the length"
     if method == "mia":
         if points is None:
             points, tangents = source.point_at_length(xi), source.tangent_at_length(xi)
         r = mia_residuals(points, tangents)
-        return (float(r.max()) if r.size else 0.0), "max |chord x tangent| / |chord| (5.6)"
+        return (float(r.max()) if r.size else 0.0), "max |chord x tangent| / |chord|"
     s = cpd_sums(source, xi, inflecting=(method == "icpd"))
-    return spread(s), "relative spread of d_k + e_k (5.7)"
+    return spread(s), "relative spread of d_k + e_k"
 
 
 @renamed_options(old_positional=("method",), renamed={"method": "spacing"})

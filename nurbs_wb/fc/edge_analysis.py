@@ -39,8 +39,8 @@ class EdgeAnalysis:
         return [
             "reference: %s" % self.reference_name,
             "data points: %d (%s)" % (len(self.data_points), self.data_source),
-            "max positional error (4.7): %.6g" % self.positional.max,
-            "max curvature error (4.9): %.4g %%" % self.curvature.max_percent,
+            "max positional error: %.6g" % self.positional.max,
+            "max curvature error: %.4g %%" % self.curvature.max_percent,
             "curvature error variant: %s" % self.curvature.description,
             "max curve-to-curve distance: %.6g" % self.deviation.max,
             "data parameters: " + ", ".join("%.5f" % s for s in self.params),

@@ -35,7 +35,7 @@ PROPERTIES = (
      "Continuity with StartEdge: G1 tangent, G2 curvature, G3 curvature derivative"),
     ("App::PropertyEnumeration", "EndContinuity", "Blend", "Continuity with EndEdge"),
     ("App::PropertyEnumeration", "Magnitudes", "Blend",
-     "End speeds: " + methods.choices_text("blend")),
+     "End speeds: " + methods.choices_words("blend")),
     ("App::PropertyFloatList", "CustomMagnitudes", "Blend",
      "tau_0, tau_1 for Magnitudes = Custom (the lengths of the end derivatives)"),
     ("App::PropertyIntegerConstraint", "Degree", "Blend",

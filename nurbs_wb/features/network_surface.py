@@ -42,12 +42,12 @@ PROPERTIES = (
     ("App::PropertyEnumeration", "Parameterisation", "Network",
      "Crossing parameters: curves = the curves' own, averaged (nothing moved if they "
      "agree); or a parameterisation of the crossing points along each curve, averaged; "
-     "Custom = CustomParametersU/V: " + methods.choices_text("param", "surface")),
+     "Custom = CustomParametersU/V: " + methods.choices_words("param", "surface")),
     ("App::PropertyEnumeration", "Reparameterisation", "Network",
      "How curves are moved to the common crossing parameters (shape kept): smooth = C1 "
      "quadratic map (degree doubles); linear = piecewise linear (C0: creases possible)"),
     ("App::PropertyEnumeration", "Knots", "Network",
-     "Knot rule across the curves: " + methods.choices_text("knots", "surface")),
+     "Knot rule across the curves: " + methods.choices_words("knots", "surface")),
     ("App::PropertyIntegerConstraint", "Degree", "Network",
      "Degree across the curves (lowered to the number of curves less one)"),
     ("App::PropertyFloat", "Tolerance", "Network",

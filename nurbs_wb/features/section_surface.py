@@ -39,20 +39,20 @@ PROPERTIES = (
     ("App::PropertyLinkSub", "EndFace", "Source",
      "Optional face along the last section: the surface meets it tangentially"),
     ("App::PropertyEnumeration", "Parameterisation", "Across sections",
-     "Parameterisation of the pole columns across the sections, averaged (as (2.47)); "
-     "Custom = CustomParameters: " + methods.choices_text("param", "surface")),
+     "Parameterisation of the pole columns across the sections, averaged; "
+     "Custom = CustomParameters: " + methods.choices_words("param", "surface")),
     ("App::PropertyEnumeration", "Magnitudes", "Across sections",
      "End-derivative magnitudes across the sections (constrained interpolation): "
-     + methods.choices_text("mag", "surface")),
+     + methods.choices_words("mag", "surface")),
     ("App::PropertyEnumeration", "Knots", "Across sections",
-     "Knot rule across the sections: " + methods.choices_text("knots", "surface")),
+     "Knot rule across the sections: " + methods.choices_words("knots", "surface")),
     ("App::PropertyIntegerConstraint", "Degree", "Across sections",
      "Degree across the sections (lowered to what the number of sections allows)"),
     ("App::PropertyBool", "Constrained", "Across sections",
-     "End derivatives across the sections (thesis (2.6)-(2.8)); off = unconstrained"),
+     "End derivatives across the sections (constrained interpolation); off = unconstrained"),
     ("App::PropertyEnumeration", "TangentMethod", "Across sections",
      "Tangent estimate of the pole columns (W methods and end directions): "
-     + methods.choices_text("tangent", "surface")),
+     + methods.choices_words("tangent", "surface")),
     ("App::PropertyFloatList", "CustomParameters", "Across sections",
      "Parameters for Parameterisation = Custom (one per section, +1 when Closed)"),
     ("App::PropertyBool", "Closed", "Loft options",
