@@ -1231,6 +1231,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>%d tangent edge(s), %d typed point tangent(s); %d handle(s) shown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>%d vertices</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1244,6 +1248,10 @@
     </message>
     <message>
         <source>%s: a PartDesign Body holds only PartDesign features, so the new object went %s; use it in the body %s through a shape binder (Part Design &gt; Create a shape binder)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(none)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1268,6 +1276,10 @@
     </message>
     <message>
         <source>Adini: twist of the corner Coons patch</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Adjacent edge</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1359,6 +1371,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Clear</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Closed (last section joins the first)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1384,6 +1400,10 @@
     </message>
     <message>
         <source>Compared with OpenCASCADE's own interpolant, a different {kind} (its own parameters and end conditions): {dev} mm apart at most ({rel} of the data's size). A difference is expected: it shows how much the chosen methods change the shape.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Condition</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1439,11 +1459,23 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Curvature</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curvature (G2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Curvature comb scale</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Curvature map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curvature variation %.4g, length %.4g</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1479,6 +1511,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Degree %d, end speeds %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Degree across</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1500,6 +1536,14 @@
     </message>
     <message>
         <source>ERROR: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edge</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edges set the curvature too</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1535,6 +1579,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Estimated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Exact NURBS circle</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1548,6 +1596,18 @@
     </message>
     <message>
         <source>Farin simple, a = b = 1.2c</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Free</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>From sketch construction lines</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1731,6 +1791,26 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Pick</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pick edge</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pick the adjacent edge in the 3D view (it must touch the curve's first point)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pick the adjacent edge in the 3D view (it must touch the curve's last point)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pick the edge in the 3D view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Point count</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1772,6 +1852,10 @@
     </message>
     <message>
         <source>Seam moved: sections %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seam point</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1855,7 +1939,19 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Tangent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tangent (G1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Tangent estimate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tangents at points</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1866,6 +1962,10 @@
         <source>The %s cannot be built with these settings:
 %s
 %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>To</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1886,6 +1986,10 @@
     </message>
     <message>
         <source>Twists: none (unconstrained)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Typed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2129,6 +2233,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>select two edges, in order: the blend leaves the first and enters the second (%d selected)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>shape</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2158,6 +2266,14 @@
     </message>
     <message>
         <source>total chord length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>typed curvature vector (towards the centre, 1/radius)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>typed tangent direction</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

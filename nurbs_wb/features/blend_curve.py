@@ -44,7 +44,7 @@ PROPERTIES = (
     ("App::PropertyFloatList", "EndSpeeds", "Results", "tau_0, tau_1 used"),
     ("App::PropertyFloat", "CurvatureVariation", "Results",
      "Integral of (dkappa/ds)^2 ds over the blend"),
-    ("App::PropertyFloat", "BlendLength", "Results", "Arc length of the blend"),
+    ("App::PropertyDistance", "BlendLength", "Results", "Arc length of the blend"),
     ("App::PropertyStringList", "Continuity", "Results",
      "Measured continuity at each join (OCC evaluation of both edges)"),
     ("App::PropertyFloatList", "JoinGaps", "Results", "Gap at the start and end joins, mm"),

@@ -6,7 +6,7 @@ controls shows the range's colours with its end values; OK / Cancel is one undo 
 (see :mod:`nurbs_wb.gui.taskpanel_base`).
 """
 from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
-from nurbs_wb.gui.translation import tr
+from nurbs_wb.gui.translation import property_tip, tr
 
 
 def summary_text(obj):
@@ -50,7 +50,7 @@ class AnalysisTaskPanel(ObjectTaskPanel):
         for prop, label in (("RangeMin", "Range minimum"), ("RangeMax", "Range maximum"),
                             ("ClipPercent", "Clip % at each end")):
             edit = QtGui.QLineEdit("%.6g" % getattr(self.obj, prop))
-            edit.setToolTip(self.obj.getDocumentationOfProperty(prop))
+            edit.setToolTip(property_tip(self.obj, prop))
             edit.editingFinished.connect(lambda p=prop, e=edit: self.set_float(p, e))
             layout.addRow(label, edit)
             self.range_edits[prop] = edit

@@ -6,8 +6,9 @@ curvature comb, edited in its task panel.
 import FreeCAD
 
 from nurbs_wb.errors import InputError
-from nurbs_wb.gui.command_base import (Command, create_in_transaction, edit_new_object,
-                                      report_error, selection_links)
+from nurbs_wb.gui.command_base import (Command, create_by_factory, create_in_transaction,
+                                      edit_new_object, report_error, selection_links)
+from nurbs_wb.gui.translation import tr
 
 
 def selected_edges():
@@ -16,17 +17,16 @@ def selected_edges():
     from nurbs_wb.fc.links import sub_element_links
     edges = sub_element_links(selection_links(("Edge",)))
     if len(edges) != 2:
-        raise InputError("select two edges, in order: the blend leaves the first and enters "
-                         "the second (%d selected)" % len(edges))
+        raise InputError(tr("select two edges, in order: the blend leaves the first and "
+                            "enters the second (%d selected)") % len(edges))
     return edges
 
 
-def make_blend_with_comb(edges, doc):
-    """The blend of ``edges`` and a curvature comb on it -> ``[blend, comb]``."""
-    from nurbs_wb.features.blend_curve import make_blend_curve
-    from nurbs_wb.features.curvature_comb import make_curvature_comb
-    blend = make_blend_curve(edges, doc=doc)
-    return [blend, make_curvature_comb(blend, doc=doc)]
+def make_blend_with_comb(edges):
+    """The blend of ``edges`` and a curvature comb on it, made through the Python console
+    (echoed) in the active Part -> ``[blend, comb]``."""
+    blend = create_by_factory("make_blend_curve", edges)
+    return [blend, create_by_factory("make_curvature_comb", blend)]
 
 
 class BlendCurveCommand(Command):
@@ -49,7 +49,7 @@ class BlendCurveCommand(Command):
         except InputError as exc:
             report_error(str(exc), self.menu)
             return None
-        made = create_in_transaction(doc, self.menu, lambda: make_blend_with_comb(edges, doc))
+        made = create_in_transaction(doc, self.menu, lambda: make_blend_with_comb(edges))
         if made is None:
             return None
         self.last_panel = edit_new_object(doc, made[0], BlendTaskPanel)

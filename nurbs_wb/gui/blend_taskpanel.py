@@ -4,6 +4,7 @@ curvature variation and length (docs/methods.md#blend).  OK / Cancel is one undo
 (:class:`~nurbs_wb.gui.taskpanel_base.ObjectTaskPanel`)."""
 from nurbs_wb.gui.end_conditions_section import EdgePicker, edge_label, pick_button
 from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
+from nurbs_wb.gui.translation import tr
 
 COMBOS = (("StartContinuity", "Start"), ("EndContinuity", "End"),
           ("StartVertex", "Start vertex"), ("EndVertex", "End vertex"),
@@ -12,9 +13,10 @@ COMBOS = (("StartContinuity", "Start"), ("EndContinuity", "End"),
 
 def summary_text(obj):
     """The report of the last build (or the error of an invalid one)."""
-    lines = ["Degree %d, end speeds %s" % (obj.DegreeUsed, ", ".join(
+    lines = [tr("Degree %d, end speeds %s") % (obj.DegreeUsed, ", ".join(
         "%.4g" % t for t in obj.EndSpeeds)),
-        "Curvature variation %.4g, length %.4g" % (obj.CurvatureVariation, obj.BlendLength)]
+        tr("Curvature variation %.4g, length %.4g") % (obj.CurvatureVariation,
+                                                       float(obj.BlendLength))]
     lines += list(obj.Continuity)
     return summary_with_status(obj, lines, "blend")
 
@@ -36,7 +38,7 @@ class BlendTaskPanel(ObjectTaskPanel):
     def add_controls(self, layout):
         from PySide import QtGui
         self.edge_labels, self.pick_buttons = {}, {}
-        for prop, text in (("StartEdge", "From"), ("EndEdge", "To")):
+        for prop, text in (("StartEdge", tr("From")), ("EndEdge", tr("To"))):
             row = QtGui.QWidget()
             lay = QtGui.QHBoxLayout(row)
             lay.setContentsMargins(0, 0, 0, 0)
@@ -44,7 +46,7 @@ class BlendTaskPanel(ObjectTaskPanel):
             label.setMinimumWidth(40)
             button = pick_button(QtGui)
             button.setCheckable(True)
-            button.setToolTip("Pick the edge in the 3D view")
+            button.setToolTip(tr("Pick the edge in the 3D view"))
             picker = EdgePicker({self.obj.Name}, lambda link, p=prop: self.picked(p, link))
             button.toggled.connect(lambda on, k=picker: k.start() if on else k.stop())
             lay.addWidget(label, 1)

@@ -15,11 +15,15 @@ observer; an edge already selected is taken at once); Esc or a second click on *
 cancels.
 """
 from nurbs_wb.features.curve_conditions import CONDITIONS, SOURCES
+from nurbs_wb.gui.translation import CONTEXT, QT_TRANSLATE_NOOP, property_tip, tr
 
 #: condition -> text of its combo item
-CONDITION_TEXT = {"Free": "Free", "Tangent": "Tangent (G1)",
-                  "Curvature": "Curvature (G2)"}
-SOURCE_TEXT = {"Estimated": "Estimated", "Typed": "Typed", "Edge": "Adjacent edge"}
+CONDITION_TEXT = {"Free": QT_TRANSLATE_NOOP(CONTEXT, "Free"),
+                  "Tangent": QT_TRANSLATE_NOOP(CONTEXT, "Tangent (G1)"),
+                  "Curvature": QT_TRANSLATE_NOOP(CONTEXT, "Curvature (G2)")}
+SOURCE_TEXT = {"Estimated": QT_TRANSLATE_NOOP(CONTEXT, "Estimated"),
+               "Typed": QT_TRANSLATE_NOOP(CONTEXT, "Typed"),
+               "Edge": QT_TRANSLATE_NOOP(CONTEXT, "Adjacent edge")}
 _FIELD_WIDTH = 62
 
 
@@ -50,9 +54,9 @@ def _vector_row(QtGui, tip):
     return row, spins
 
 
-def pick_button(QtGui, text="Pick"):
-    """A narrow checkable *Pick* button."""
-    button = QtGui.QPushButton(text)
+def pick_button(QtGui, text=None):
+    """A narrow checkable *Pick* button (``text``: translated, default *Pick*)."""
+    button = QtGui.QPushButton(text or tr("Pick"))
     button.setCheckable(True)
     button.setMinimumWidth(0)
     button.setMaximumWidth(64)
@@ -66,7 +70,7 @@ def _nonzero(v):
 def edge_label(link):
     """``Label.EdgeN`` of a ``PropertyLinkSub`` value, or ``(none)``."""
     if not link or link[0] is None:
-        return "(none)"
+        return tr("(none)")
     obj, subs = link[0], list(link[1] or [])
     return "%s.%s" % (obj.Label, subs[0]) if subs else obj.Label
 
@@ -131,30 +135,32 @@ class EndControls:
         form.setContentsMargins(4, 4, 4, 4)
         self.condition = compact_combo(QtGui, QtGui.QComboBox())
         for c in CONDITIONS:
-            self.condition.addItem(CONDITION_TEXT[c], c)
-        self.condition.setToolTip(obj.getDocumentationOfProperty(end + "Condition"))
-        form.addRow("Condition", self.condition)
+            self.condition.addItem(tr(CONDITION_TEXT[c]), c)
+        self.condition.setToolTip(property_tip(obj, end + "Condition"))
+        form.addRow(tr("Condition"), self.condition)
         self.source = compact_combo(QtGui, QtGui.QComboBox())
         for s in SOURCES:
-            self.source.addItem(SOURCE_TEXT[s], s)
-        self.source.setToolTip(obj.getDocumentationOfProperty(end + "From"))
-        form.addRow("From", self.source)
-        self.tangent_row, self.tangent = _vector_row(QtGui, "typed tangent direction")
-        form.addRow("Tangent", self.tangent_row)
-        self.curvature_row, self.curvature = _vector_row(QtGui, "typed curvature vector "
-                                                         "(towards the centre, 1/radius)")
-        form.addRow("Curvature", self.curvature_row)
+            self.source.addItem(tr(SOURCE_TEXT[s]), s)
+        self.source.setToolTip(property_tip(obj, end + "From"))
+        form.addRow(tr("From"), self.source)
+        self.tangent_row, self.tangent = _vector_row(QtGui, tr("typed tangent direction"))
+        form.addRow(tr("Tangent"), self.tangent_row)
+        self.curvature_row, self.curvature = _vector_row(QtGui, tr("typed curvature vector "
+                                                            "(towards the centre, 1/radius)"))
+        form.addRow(tr("Curvature"), self.curvature_row)
         edge_row = QtGui.QWidget()
         lay = QtGui.QHBoxLayout(edge_row)
         lay.setContentsMargins(0, 0, 0, 0)
         self.edge = QtGui.QLabel()
         self.edge.setMinimumWidth(40)
         self.pick = pick_button(QtGui)
-        self.pick.setToolTip("Pick the adjacent edge in the 3D view (it must touch the "
-                             "curve's %s point)" % ("first" if end == "Start" else "last"))
+        self.pick.setToolTip(tr("Pick the adjacent edge in the 3D view (it must touch the "
+                                "curve's first point)") if end == "Start" else
+                             tr("Pick the adjacent edge in the 3D view (it must touch the "
+                                "curve's last point)"))
         lay.addWidget(self.edge, 1)
         lay.addWidget(self.pick)
-        form.addRow("Edge", edge_row)
+        form.addRow(tr("Edge"), edge_row)
         self.rows = {"tangent": (form.labelForField(self.tangent_row), self.tangent_row),
                      "curvature": (form.labelForField(self.curvature_row), self.curvature_row),
                      "edge": (form.labelForField(edge_row), edge_row)}
@@ -287,31 +293,31 @@ class EndConditionsSection:
         seam_row = QtGui.QWidget()
         lay = QtGui.QHBoxLayout(seam_row)
         lay.setContentsMargins(0, 0, 0, 0)
-        lay.addWidget(QtGui.QLabel("Seam point"))
+        lay.addWidget(QtGui.QLabel(tr("Seam point")))
         self.seam = QtGui.QSpinBox()
         self.seam.setRange(1, 1000000)
-        self.seam.setToolTip(self.obj.getDocumentationOfProperty("Seam"))
+        self.seam.setToolTip(property_tip(self.obj, "Seam"))
         lay.addWidget(self.seam, 1)
         self.seam_row = seam_row
         outer.addWidget(seam_row)
-        self.points_box = QtGui.QGroupBox("Tangents at points")
+        self.points_box = QtGui.QGroupBox(tr("Tangents at points"))
         form = QtGui.QVBoxLayout(self.points_box)
-        self.sketch_lines = QtGui.QCheckBox("From sketch construction lines")
-        self.sketch_lines.setToolTip(self.obj.getDocumentationOfProperty("SketchTangents"))
+        self.sketch_lines = QtGui.QCheckBox(tr("From sketch construction lines"))
+        self.sketch_lines.setToolTip(property_tip(self.obj, "SketchTangents"))
         form.addWidget(self.sketch_lines)
         row = QtGui.QWidget()
         rl = QtGui.QHBoxLayout(row)
         rl.setContentsMargins(0, 0, 0, 0)
-        self.pick_tangent = QtGui.QPushButton("Pick edge")
+        self.pick_tangent = QtGui.QPushButton(tr("Pick edge"))
         self.pick_tangent.setCheckable(True)
-        self.pick_tangent.setToolTip(self.obj.getDocumentationOfProperty("TangentEdges"))
-        self.clear_tangents = QtGui.QPushButton("Clear")
+        self.pick_tangent.setToolTip(property_tip(self.obj, "TangentEdges"))
+        self.clear_tangents = QtGui.QPushButton(tr("Clear"))
         rl.addWidget(self.pick_tangent)
         rl.addWidget(self.clear_tangents)
         form.addWidget(row)
-        self.with_curvature = QtGui.QCheckBox("Edges set the curvature too")
+        self.with_curvature = QtGui.QCheckBox(tr("Edges set the curvature too"))
         self.with_curvature.setToolTip(
-            self.obj.getDocumentationOfProperty("TangentEdgesCurvature"))
+            property_tip(self.obj, "TangentEdgesCurvature"))
         form.addWidget(self.with_curvature)
         self.points_info = QtGui.QLabel()
         self.points_info.setWordWrap(True)
@@ -344,8 +350,8 @@ class EndConditionsSection:
             box.setChecked(bool(getattr(obj, prop)))
             box.blockSignals(False)
         n_edges = sum(len(subs or [""]) for _o, subs in obj.TangentEdges)
-        self.points_info.setText("%d tangent edge(s), %d typed point tangent(s); %d handle(s) "
-                                 "shown" % (n_edges, len(obj.TangentPoints),
+        self.points_info.setText(tr("%d tangent edge(s), %d typed point tangent(s); %d "
+                                    "handle(s) shown") % (n_edges, len(obj.TangentPoints),
                                             len(obj.HandleBases)))
 
     def tangent_edge_picked(self, link):

@@ -12,7 +12,7 @@ the panel itself when editing an existing object (Cancel restores every property
 import FreeCAD
 
 from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
-from nurbs_wb.gui.translation import tr
+from nurbs_wb.gui.translation import property_tip, tr
 
 
 def summary_text(obj, pending_error=None):
@@ -124,7 +124,7 @@ class FillTaskPanel(ObjectTaskPanel):
         self.scheme = QtGui.QComboBox()
         self.scheme.addItems(list(self.obj.getEnumerationsOfProperty("Scheme")))
         self.scheme.setCurrentIndex(self.scheme.findText(self.obj.Scheme))
-        self.scheme.setToolTip(self.obj.getDocumentationOfProperty("Scheme"))
+        self.scheme.setToolTip(property_tip(self.obj, "Scheme"))
         self.scheme.currentIndexChanged.connect(
             lambda _i: self.try_apply(Scheme=self.scheme.currentText()))
         fl.addWidget(self.scheme)

@@ -12,7 +12,7 @@ fields show the values in use, 0 as "not used").  Recomputes run under a
 busy cursor (the tolerance search tries many point counts).
 """
 from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
-from nurbs_wb.gui.translation import tr
+from nurbs_wb.gui.translation import property_tip, tr
 
 #: count mode -> the panel fields it uses
 MODE_FIELDS = {"fixed": ("Count",), "winding": ("ExtraPerSection",),
@@ -87,7 +87,7 @@ class ResampleTaskPanel(ObjectTaskPanel):
             box.setSpecialValueText("not used")      # 0 = not used by the feature
             box.setSingleStep(1e-4 if prop == "PositionalTolerance" else 0.5)
             box.setValue(shown[prop])
-            box.setToolTip(obj.getDocumentationOfProperty(prop))
+            box.setToolTip(property_tip(obj, prop))
             box.editingFinished.connect(lambda p=prop: self._tol_changed(p))
             layout.addRow(label, box)
             self.tols[prop] = box

@@ -10,7 +10,7 @@ more) and its report with :meth:`~ObjectTaskPanel.summary` (see :func:`summary_w
 """
 import weakref
 
-from nurbs_wb.gui.translation import tr
+from nurbs_wb.gui.translation import property_tip, tr
 
 _OPEN = []      # weak reference to the panel shown last, while it is open
 
@@ -34,7 +34,7 @@ def combo_item_texts(obj, prop):
     if kind is None:
         return None
     from nurbs_wb.core import methods
-    from nurbs_wb.gui.translation import tr
+    from nurbs_wb.gui.translation import property_tip, tr
     return [tr(methods.get(kind, i).label) for i in obj.getEnumerationsOfProperty(prop)]
 
 
@@ -42,7 +42,7 @@ def crosscheck_text(obj, kind):
     """The cross-check of an interpolated curve or surface in plain words
     (:func:`nurbs_wb.fc.crosscheck.crosscheck_summary`), translated."""
     from nurbs_wb.fc.crosscheck import crosscheck_summary
-    from nurbs_wb.gui.translation import tr
+    from nurbs_wb.gui.translation import property_tip, tr
     if "CrossCheckMode" in obj.PropertiesList:
         mode = obj.CrossCheckMode.split(" ")[0]
     elif not getattr(obj, "CrossCheck", True):
@@ -142,7 +142,7 @@ class ObjectTaskPanel:
             box.addItems(list(self.obj.getEnumerationsOfProperty(prop)))
             for i, tip in enumerate(combo_item_texts(self.obj, prop) or ()):
                 box.setItemData(i, tip, QtCore.Qt.ToolTipRole)
-            box.setToolTip(self.obj.getDocumentationOfProperty(prop))
+            box.setToolTip(property_tip(self.obj, prop))
             box.setCurrentIndex(box.findText(str(getattr(self.obj, prop))))
             box.currentIndexChanged.connect(
                 lambda _i, p=prop, b=box: self.set_property(p, b.currentText()))
@@ -157,7 +157,7 @@ class ObjectTaskPanel:
         for prop, label in checks:
             box = QtGui.QCheckBox(tr(label))
             box.setChecked(bool(getattr(self.obj, prop)))
-            box.setToolTip(self.obj.getDocumentationOfProperty(prop))
+            box.setToolTip(property_tip(self.obj, prop))
             box.toggled.connect(lambda v, p=prop: self.set_property(p, bool(v)))
             layout.addRow(box)
             boxes[prop] = box
@@ -171,7 +171,7 @@ class ObjectTaskPanel:
             spin = QtGui.QSpinBox()
             spin.setRange(lo, hi)
             spin.setValue(int(getattr(self.obj, prop)))
-            spin.setToolTip(self.obj.getDocumentationOfProperty(prop))
+            spin.setToolTip(property_tip(self.obj, prop))
             spin.valueChanged.connect(lambda v, p=prop: self.set_property(p, int(v)))
             layout.addRow(tr(label), spin)
             boxes[prop] = spin

@@ -37,6 +37,12 @@ def tr(text):
     return translate(CONTEXT, text)
 
 
+def property_tip(obj, prop):
+    """The tooltip of ``obj``'s property ``prop`` translated as FreeCAD's property editor
+    does (context ``App::Property``)."""
+    return translate("App::Property", obj.getDocumentationOfProperty(prop))
+
+
 def QT_TRANSLATE_NOOP(context, text):  # noqa: N802 (Qt's name, which lupdate knows)
     """Mark ``text`` for the template (context ``context``); FreeCAD translates it later."""
     return text

@@ -74,7 +74,7 @@ def test_blend_continuity_measured_with_occ(doc, first, second, k):
             assert np.linalg.norm(dK - dM) / max(np.linalg.norm(dK), 1 / L ** 2) < 1e-9
     assert obj.Continuity[0].startswith("start: G%d" % k[0])
     assert obj.Continuity[1].startswith("end: G%d" % k[1])
-    assert obj.CurvatureVariation >= 0 and abs(obj.BlendLength - L) < 1e-9 * L
+    assert obj.CurvatureVariation >= 0 and abs(obj.BlendLength.Value - L) < 1e-9 * L
 
 
 def test_vertices_magnitudes_and_degree(doc):

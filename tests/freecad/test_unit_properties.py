@@ -47,7 +47,14 @@ def _objects(doc):
     circle = nurbs_wb.make_circle(radius=2.5, doc=doc)
     fill = nurbs_wb.make_nsided_fill(_ngon(doc), doc=doc)
     teapot = make_teapot(doc=doc)
+    left = doc.addObject("Part::Feature", "Left")
+    left.Shape = Part.makeLine(FreeCAD.Vector(-10, 0, 0), FreeCAD.Vector(0, 0, 0))
+    right = doc.addObject("Part::Feature", "Right")
+    right.Shape = Part.makeLine(FreeCAD.Vector(10, 5, 0), FreeCAD.Vector(20, 5, 0))
+    doc.recompute()
+    blend = nurbs_wb.make_blend_curve([(left, "Edge1"), (right, "Edge1")], doc=doc)
     return {
+        blend: {"BlendLength": LENGTH},
         curve: {"CrossCheckDeviation": LENGTH},
         surface: {"CrossCheckDeviation": LENGTH},
         gcs: {"AchievedDeviation": LENGTH, "InflectionLength": LENGTH, "S": LENGTH,

@@ -41,12 +41,15 @@ class Recorder:
 
 def inputs(doc):
     """The document's fixed inputs (made by the test, not by commands): a point sketch in
-    a Part."""
+    a Part, and two lines to blend."""
     import Sketcher  # noqa: F401
     part = doc.addObject("App::Part", "Part")
     sk = doc.addObject("Sketcher::SketchObject", "PointSketch")
     for x, y in POINTS:
         sk.addGeometry(Part.Point(V(x, y, 0)))
+    for name, a, b in (("Left", V(-20, 30, 0), V(0, 30, 0)), ("Right", V(15, 40, 0),
+                                                             V(35, 40, 0))):
+        doc.addObject("Part::Feature", name).Shape = Part.makeLine(a, b)
     doc.recompute()
     return part, sk
 
@@ -76,7 +79,7 @@ class EchoReplayGui(guihelpers.GuiTestCase):
     document_name = "EchoSession"
 
     def test_a_session_replays_in_a_fresh_document(self):
-        from nurbs_wb.gui import curve_commands
+        from nurbs_wb.gui import blend_commands, curve_commands
         part, sk = inputs(self.doc)
         FreeCADGui.ActiveDocument.ActiveView.setActiveObject("part", part)
         with Recorder() as rec:
@@ -107,13 +110,25 @@ class EchoReplayGui(guihelpers.GuiTestCase):
             FreeCADGui.Selection.addSelection(curve)
             FreeCADGui.runCommand("NurbsWB_ToggleCurvatureComb")
             guihelpers.process_events()
+            # a blend (and its comb) between two picked edges, G3 at the end, OK
+            FreeCADGui.Selection.clearSelection()
+            FreeCADGui.Selection.addSelection(self.doc.getObject("Left"), "Edge1")
+            FreeCADGui.Selection.addSelection(self.doc.getObject("Right"), "Edge1")
+            FreeCADGui.runCommand("NurbsWB_BlendCurve")
+            guihelpers.process_events()
+            blend_panel = blend_commands.COMMANDS["NurbsWB_BlendCurve"].last_panel
+            box = blend_panel.combos["EndContinuity"]
+            box.setCurrentIndex(box.findText("G3"))
+            guihelpers.process_events()
+            self.assertTrue(blend_panel.accept())
         self.assertIsNone(self.doc.getObject(cancelled_name))
         session = {o.Name: description(o) for o in workbench_objects(self.doc)}
-        self.assertEqual(len(session), 5, sorted(session))
+        self.assertEqual(len(session), 7, sorted(session))
         self.assertTrue(all(d[3] == "Part" for d in session.values()), session)
         self.assertTrue(any(ln.startswith("nurbs_obj = nurbs_wb.make_interpolated_curve(")
                             for ln in rec.lines), rec.lines)
         self.assertTrue(any(".Parameterisation = 'CL'" in ln for ln in rec.lines), rec.lines)
+        self.assertTrue(any(".EndContinuity = 'G3'" in ln for ln in rec.lines), rec.lines)
 
         with open(os.path.join(guihelpers.out_dir("logs"), "echo_session.py"), "w") as f:
             f.write("\n".join(rec.lines) + "\n")     # what the session wrote, for reading
