@@ -90,7 +90,8 @@ lock_lane() {
 
 in_root() {  # run a shell command line in the root, in this checkout, with a clean environment
   chroot "$ROOTFS" /usr/bin/env -i HOME=/root PATH=/usr/bin:/bin LANG=C.UTF-8 \
-    FREECAD_LIB="$FCLIB" MPLBACKEND=Agg NURBS_WB_OUT="$MNT/out/fc10" bash -c "cd $MNT && $1"
+    FREECAD_LIB="$FCLIB" MPLBACKEND=Agg NURBS_WB_OUT="$MNT/out/fc10" \
+    NURBS_WB_GUI_TESTS="${NURBS_WB_GUI_TESTS:-}" bash -c "cd $MNT && $1"
 }
 
 run_tests() {

@@ -22,7 +22,9 @@ JOIN_TOLERANCE = 1e-7
 def edge_curve(edge):
     """Exact core :class:`BSplineCurve` of an edge, in the edge's direction."""
     try:
-        nurbs = edge.toNurbs().Edges[0]
+        # of a copy: in FreeCAD 1.0's GUI the curve of ``toNurbs()`` of a document
+        # object's B-spline edge cannot be read ("Unknown exception")
+        nurbs = edge.copy().toNurbs().Edges[0]
     except Exception as exc:                       # OCC refuses some degenerate edges
         raise InputError("an edge could not be converted to a B-spline (%s)" % exc)
     bs = nurbs.Curve
