@@ -66,7 +66,7 @@ def test_translate_gives_the_text_when_no_translation_is_installed():
 
 def test_what_users_read_has_no_equation_numbers(updater):
     """Equation numbers stay in docstrings and docs: no text of the template (tooltips,
-    labels, messages, combo items) cites one, nor a spec section."""
+    labels, messages, combo items) cites one, nor an outside document."""
     import re
     cited = sorted(t for _, t in updater.read_ts() if re.search(r"\(\d+\.\d+\)|§", t))
     assert not cited, cited[:10]
