@@ -166,6 +166,7 @@ class NetworkSurface(FeatureProxy):
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_curve_surfaces", "ViewProviderNetworkSurface", ())
     PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
     RENAMED_VALUES, KEYWORDS = RENAMED_VALUES, KEYWORDS
+    PREFERENCES = {"Knots": "Knots"}    # its parameterisation is the curves' own by default
 
     build, assign = staticmethod(build_network_surface), staticmethod(assign_network_surface)
 

@@ -172,6 +172,8 @@ class SectionSurface(FeatureProxy):
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_curve_surfaces", "ViewProviderSectionSurface", ())
     PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
     RENAMED_VALUES, KEYWORDS = RENAMED_VALUES, KEYWORDS
+    PREFERENCES = {"Parameterisation": "Parameterisation", "Magnitudes": "Magnitudes",
+                   "Knots": "Knots"}
 
     build, assign = staticmethod(build_section_surface), staticmethod(assign_section_surface)
 

@@ -38,6 +38,20 @@ def test_settings_change_new_curves_and_surfaces(doc, prefs):
     assert_valid(surface)
     assert (surface.Parameterisation, surface.Twist, surface.CrossCheck) == ("CL", "bessel",
                                                                               False)
+    import FreeCAD
+    import Part
+    rows = []
+    for y in range(4):
+        row = doc.addObject("Part::Feature", "Row%d" % y)
+        bs = Part.BSplineCurve()
+        bs.interpolate([FreeCAD.Vector(x, y, 0.1 * x * y) for x in range(5)])
+        row.Shape = bs.toShape()
+        rows.append(row)
+    doc.recompute()
+    section = nurbs_wb.make_section_surface(rows, doc=doc)
+    assert_valid(section)
+    assert (section.Parameterisation, section.Magnitudes, section.Knots) == ("CL", "TCL",
+                                                                             "averaged")
     # an option given to the factory wins over the preference
     cent = nurbs_wb.make_interpolated_curve(points=PTS, doc=doc, parameterisation="Cent",
                                             CrossCheck=True)
