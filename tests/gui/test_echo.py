@@ -78,6 +78,18 @@ class EchoReplayGui(guihelpers.GuiTestCase):
 
     document_name = "EchoSession"
 
+    def choose_and_accept(self, module, command, combo, text):
+        """Run ``command`` on the selection, choose ``text`` in the panel's ``combo``, OK:
+        returns the new object."""
+        FreeCADGui.runCommand(command)
+        guihelpers.process_events()
+        panel = module.COMMANDS[command].last_panel
+        box = panel.combos[combo]
+        box.setCurrentIndex(box.findText(text))
+        guihelpers.process_events()
+        self.assertTrue(panel.accept())
+        return panel.obj
+
     def test_a_session_replays_in_a_fresh_document(self):
         from nurbs_wb.gui import blend_commands, curve_commands
         part, sk = inputs(self.doc)
@@ -85,14 +97,8 @@ class EchoReplayGui(guihelpers.GuiTestCase):
         with Recorder() as rec:
             # interpolated curve, a method changed in its panel, OK
             FreeCADGui.Selection.addSelection(sk)
-            FreeCADGui.runCommand("NurbsWB_InterpolateCurve")
-            guihelpers.process_events()
-            panel = curve_commands.COMMANDS["NurbsWB_InterpolateCurve"].last_panel
-            box = panel.combos["Parameterisation"]
-            box.setCurrentIndex(box.findText("CL"))
-            guihelpers.process_events()
-            self.assertTrue(panel.accept())
-            curve = panel.obj
+            curve = self.choose_and_accept(curve_commands, "NurbsWB_InterpolateCurve",
+                                           "Parameterisation", "CL")
             # a second one, cancelled
             FreeCADGui.Selection.clearSelection()
             FreeCADGui.Selection.addSelection(sk)
@@ -114,13 +120,7 @@ class EchoReplayGui(guihelpers.GuiTestCase):
             FreeCADGui.Selection.clearSelection()
             FreeCADGui.Selection.addSelection(self.doc.getObject("Left"), "Edge1")
             FreeCADGui.Selection.addSelection(self.doc.getObject("Right"), "Edge1")
-            FreeCADGui.runCommand("NurbsWB_BlendCurve")
-            guihelpers.process_events()
-            blend_panel = blend_commands.COMMANDS["NurbsWB_BlendCurve"].last_panel
-            box = blend_panel.combos["EndContinuity"]
-            box.setCurrentIndex(box.findText("G3"))
-            guihelpers.process_events()
-            self.assertTrue(blend_panel.accept())
+            self.choose_and_accept(blend_commands, "NurbsWB_BlendCurve", "EndContinuity", "G3")
         self.assertIsNone(self.doc.getObject(cancelled_name))
         session = {o.Name: description(o) for o in workbench_objects(self.doc)}
         self.assertEqual(len(session), 7, sorted(session))
