@@ -580,7 +580,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Largest normal angle to each boundary face along its u-curve (deg, OCC)</source>
+        <source>Largest normal angle to each boundary face along its curve (deg, OCC, 41 points)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -760,7 +760,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Optional faces (FaceN) along the first and/or last u-curve: the surface meets them tangentially (the v-curves must leave them tangentially too)</source>
+        <source>Optional faces (FaceN) along boundary curves (first/last u- or v-curve): the surface meets them tangentially (the curves crossing a boundary must leave its face tangentially too)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
