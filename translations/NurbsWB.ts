@@ -140,10 +140,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Compare with OpenCASCADE's interpolant after each recompute (off: faster, the cross-check results then say 'not measured')</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Connected sewn parts</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1136,6 +1132,14 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>When and how the cross-check values were computed, or that they are pending</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>When the OCC cross-check runs: AfterRecompute (right after the shape is delivered: when FreeCAD is idle again, or nurbs_wb.run_crosschecks() in a script), WithRecompute (as part of the recompute), OnDemand (nurbs_wb.run_crosschecks(obj))</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Where the end's tangent and curvature come from: Estimated from the points, Typed (EndTangent, EndCurvature), Edge (EndEdge: matched to that edge where it touches the curve)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1395,7 +1399,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Compare new curves and surfaces with opencascade's</source>
+        <source>Compare new curves and surfaces with opencascade's (on: crosscheck = afterrecompute; off: ondemand)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1747,7 +1751,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Not measured: the cross-check is off (the CrossCheck property, or Edit &gt; Preferences &gt; NURBS for new objects).</source>
+        <source>Not measured yet: CrossCheckState says when it runs (the CrossCheck property; Edit &gt; Preferences &gt; NURBS for new objects).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -28,6 +28,8 @@ Modules:
 * ``fill_sources`` -- boundary edges of an N-sided hole as cubic Bézier sides, checked to form
   one loop.
 * ``importer_documents`` -- the documents of FreeCAD's importer hooks ``open``/``insert``.
+* ``jobs`` -- long computations with progress and cancel (``run_job``; console or GUI
+  presenter).
 * ``joins`` -- an edge's end jet (OCC), which end touches a point, and the measured
   continuity of a join.
 * ``links`` -- the one normaliser of links ``obj`` / ``(obj, subs)`` / lists of them into the
@@ -36,6 +38,8 @@ Modules:
   angles.
 * ``points`` -- data points and end tangents read from sketches, shapes, Points objects and
   Draft wires (global coordinates).
+* ``property_io`` -- per-point properties (vector lists, Points objects) read and written in
+  bulk.
 * ``surface_crosscheck`` -- an interpolated surface against OCC's grid interpolant.
 * ``surface_projection`` -- fast projection of points onto OCC surfaces (Gauss-Newton on
   B-splines).

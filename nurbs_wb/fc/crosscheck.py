@@ -133,14 +133,14 @@ def crosscheck_summary(mode, max_deviation, relative_deviation, pole_difference=
     Mode ``"occ-defaults"``: OpenCASCADE's own interpolant is another curve or surface (its
     own parameters and end conditions); the distance says how much our methods change the
     shape, it is not an error.  Mode ``"occ-failed"``: no comparison; ``"off"``: not
-    measured.  Numbers are written
+    measured (yet).  Numbers are written
     with three significant digits, so small deviations stay readable (``3.1e-13 mm``).
     ``tr(text)`` translates the sentences (the GUI passes its ``translate``).
     """
     tr = tr or (lambda text: text)
     if mode == "off":
-        return tr("Not measured: the cross-check is off (the CrossCheck property, or Edit > "
-                  "Preferences > NURBS for new objects).")
+        return tr("Not measured yet: CrossCheckState says when it runs (the CrossCheck "
+                  "property; Edit > Preferences > NURBS for new objects).")
     values = {"kind": tr(kind), "dev": "%.3g" % max_deviation,
               "rel": "%.3g" % relative_deviation,
               "pole": "%.3g" % (pole_difference if pole_difference is not None else 0.0),

@@ -20,11 +20,16 @@ SETTINGS = {
     "Twist": (str, "improved", "corner twist of new surfaces"),
     "Spacing": (str, "cpd", "spacing method of new resampled curves"),
     "CombScale": (float, 20.0, "longest tooth of a new curvature comb, % of the shape's size"),
-    "CrossCheck": (bool, True, "compare new curves and surfaces with OpenCASCADE's"),
+    "CrossCheck": (bool, True, "compare new curves and surfaces with OpenCASCADE's (on: "
+                   "CrossCheck = AfterRecompute; off: OnDemand)"),
     "PointFileImport": (str, "Points", "what File > Open/Import makes of a point file: a "
                         "Points object or an interpolated curve"),
     "AskPointFileImport": (bool, True, "ask which on each import of a point file"),
 }
+
+
+#: a setting's value -> the property value it stands for (cross-check on/off -> when)
+SETTING_VALUES = {"CrossCheck": {True: "AfterRecompute", False: "OnDemand"}}
 
 
 def parameters():
@@ -69,6 +74,7 @@ def new_object_defaults(proxy):
     defaults = dict(proxy.DEFAULTS)
     for name, prop in getattr(proxy, "PREFERENCES", {}).items():
         value = setting(name)
+        value = SETTING_VALUES.get(name, {}).get(value, value)
         choices = proxy.ENUMERATIONS.get(prop)
         if choices is not None and value not in choices:
             FreeCAD.Console.PrintLog("NURBS preferences: %s %r is not offered for %s; "

@@ -21,6 +21,8 @@ Modules:
 * ``help_commands`` -- *NURBS > Help*: the help page in the web browser.
 * ``import_options`` -- the import options of a point file: a Points object or a curve.
 * ``preferences_page`` -- Edit > Preferences > NURBS: the defaults of new objects.
+* ``preview`` -- debounced task-panel previews off the keystroke path.
+* ``progress`` -- progress dialog, status bar and cancel of long jobs; the idle scheduler.
 * ``quality_commands`` -- *Toggle curvature comb* and *Analyse curve*.
 * ``spacing_commands`` -- *Cornu spiral (GCS)* and *Resample curve*.
 * ``spacing_taskpanel`` -- task panel of the resampled curve.

@@ -1,7 +1,8 @@
 """The task panel of one object: live preview, summary text, OK / Cancel as ONE undo step.
 
-Every edit sets a property and recomputes the object (a failed build keeps the last good
-shape); the summary below the controls shows the results or the error.  The transaction is
+Every edit sets a property at once and asks for a preview: the object is recomputed once
+the edits pause (:mod:`nurbs_wb.gui.preview`; a failed build keeps the last good shape);
+the summary below the controls shows the results or the error.  The transaction is
 opened by the command that created the object (``new=True``: Cancel removes it) or by the
 panel itself when an existing object is edited (Cancel restores every property).
 A panel declares its controls as class data (``COMBOS``, ``SPINS``, ``CHECKS``, ``OVERLAY``;
@@ -43,10 +44,11 @@ def crosscheck_text(obj, kind):
     (:func:`nurbs_wb.fc.crosscheck.crosscheck_summary`), translated."""
     from nurbs_wb.fc.crosscheck import crosscheck_summary
     from nurbs_wb.gui.translation import property_tip, tr
-    if "CrossCheckMode" in obj.PropertiesList:
+    if "not computed" in "%s %s" % (getattr(obj, "CrossCheckMode", ""),
+                                    getattr(obj, "CrossCheckNote", "")):
+        mode = "off"                    # pending or on demand (CrossCheckState says which)
+    elif "CrossCheckMode" in obj.PropertiesList:
         mode = obj.CrossCheckMode.split(" ")[0]
-    elif not getattr(obj, "CrossCheck", True):
-        mode = "off"
     else:
         mode = "occ-defaults" if obj.CrossCheckMeasured else "occ-failed"
     pole = getattr(obj, "CrossCheckPoleDifference", None)
@@ -94,6 +96,8 @@ class ObjectTaskPanel:
         self.inputs_before = input_values(obj)     # OK echoes what the panel changed
         self.form = QtGui.QWidget()
         self.form.setWindowTitle(tr(self.title))
+        from nurbs_wb.gui.preview import Preview
+        self.preview = Preview(self)
         _OPEN[:] = [weakref.ref(self)]
         type(self).last_instance = self
 
@@ -187,19 +191,45 @@ class ObjectTaskPanel:
 
     # -- live preview ------------------------------------------------------------------
     def set_property(self, prop, value):
-        """Set one property and recompute (a failed build keeps the last good shape)."""
-        from nurbs_wb.gui.command_base import busy_cursor
+        """Set one property now and preview it once the edits pause (see the module
+        docstring); :meth:`flush_preview` previews at once."""
         if getattr(self.obj, prop) != value:
-            with busy_cursor():
-                setattr(self.obj, prop, value)
-                self.obj.recompute()
-        self.update_info()
+            setattr(self.obj, prop, value)
+            self.preview.request()
+
+    def flush_preview(self):
+        """Run the preview the edits asked for now."""
+        self.preview.flush()
+
+    def sync_widgets(self):
+        """Show the properties' values in the combos, spins and checks (a cancelled
+        recompute sets its inputs back)."""
+        for prop, box in getattr(self, "combos", {}).items():
+            if box.currentText() != str(getattr(self.obj, prop)):
+                box.blockSignals(True)
+                box.setCurrentIndex(box.findText(str(getattr(self.obj, prop))))
+                box.blockSignals(False)
+        for prop, spin in getattr(self, "spins", {}).items():
+            if spin.value() != int(getattr(self.obj, prop)):
+                spin.blockSignals(True)
+                spin.setValue(int(getattr(self.obj, prop)))
+                spin.blockSignals(False)
+        for prop, check in getattr(self, "checks", {}).items():
+            if check.isChecked() != bool(getattr(self.obj, prop)):
+                check.blockSignals(True)
+                check.setChecked(bool(getattr(self.obj, prop)))
+                check.blockSignals(False)
 
     def summary(self):
         """Plain-text report of the last build shown below the controls."""
         raise NotImplementedError
 
     def update_info(self):
+        """Refresh the panel after a build (subclasses also reload their sections)."""
+        self.update_summary()
+
+    def update_summary(self):
+        """Refresh the summary text only (a check queued by the recompute finished)."""
         self.info.setPlainText(self.summary())
 
     # -- buttons -----------------------------------------------------------------------
@@ -219,11 +249,14 @@ class ObjectTaskPanel:
 
     def accept(self):
         from nurbs_wb.gui.command_base import busy_cursor
+        self.preview.close()            # the recompute below builds what is pending
         with busy_cursor():
             self.doc.recompute()
         if not self.obj.isValid():
             self.warn_invalid(self.invalid_message())
             self.update_info()
+            from nurbs_wb.gui.preview import Preview
+            self.preview = Preview(self)     # the panel stays open: previews go on
             return False
         from nurbs_wb.gui.echo import echo_changed_properties
         echo_changed_properties(self.obj, self.inputs_before)
@@ -232,6 +265,7 @@ class ObjectTaskPanel:
         return True
 
     def reject(self):
+        self.preview.close()
         if self.new:        # a replayed session removes it too (the undo step then drops it)
             from nurbs_wb.gui.echo import remove_object
             remove_object(self.obj)

@@ -58,6 +58,8 @@ def initialize(workbench):
     """Called from ``NurbsWorkbench.Initialize``: commands, toolbars, menus."""
     import nurbs_wb
     from nurbs_wb.gui import preferences_page, translation
+    from nurbs_wb.gui.progress import install
+    install()
     FreeCADGui.addIconPath(nurbs_wb.ICONS_DIR)
     translation.install()
     preferences_page.register()

@@ -32,12 +32,12 @@ def test_settings_change_new_curves_and_surfaces(doc, prefs):
     curve = nurbs_wb.make_interpolated_curve(points=PTS, doc=doc)
     assert_valid(curve)
     assert (curve.Parameterisation, curve.Magnitudes, curve.Knots) == ("CL", "TCL", "averaged")
-    assert curve.CrossCheck is False and not curve.CrossCheckMeasured
+    assert curve.CrossCheck == "OnDemand" and not curve.CrossCheckMeasured
     assert curve.CrossCheckSummary.startswith("Not measured")
     surface = nurbs_wb.make_interpolated_surface(grid=GRID, doc=doc)
     assert_valid(surface)
     assert (surface.Parameterisation, surface.Twist, surface.CrossCheck) == ("CL", "bessel",
-                                                                              False)
+                                                                              "OnDemand")
     import FreeCAD
     import Part
     rows = []
@@ -54,7 +54,7 @@ def test_settings_change_new_curves_and_surfaces(doc, prefs):
                                                                              "averaged")
     # an option given to the factory wins over the preference
     cent = nurbs_wb.make_interpolated_curve(points=PTS, doc=doc, parameterisation="Cent",
-                                            CrossCheck=True)
+                                            CrossCheck="WithRecompute")
     assert cent.Parameterisation == "Cent" and cent.CrossCheckMeasured
 
 
@@ -86,4 +86,4 @@ def test_restored_objects_keep_their_values(doc, reopen, prefs):
     prefs("CrossCheck", False)
     doc2 = reopen(doc)
     again = doc2.getObject(name)
-    assert again.Parameterisation == "W1" and again.CrossCheck is True
+    assert again.Parameterisation == "W1" and again.CrossCheck == "AfterRecompute"

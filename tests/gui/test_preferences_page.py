@@ -53,7 +53,7 @@ class PreferencesGui(guihelpers.GuiTestCase):
         guihelpers.process_events()
         panel = curve_commands.COMMANDS["NurbsWB_InterpolateCurve"].last_panel
         self.assertEqual(panel.obj.Parameterisation, "CL")
-        self.assertFalse(panel.obj.CrossCheck)
+        self.assertEqual(panel.obj.CrossCheck, "OnDemand")
         self.assertIn("Not measured", panel.info.toPlainText())
         self.assertTrue(panel.accept())
 
