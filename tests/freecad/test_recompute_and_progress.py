@@ -208,7 +208,7 @@ def test_curve_crosscheck_agrees_with_a_ten_times_denser_reference(doc, options)
     ref = curve_to_curve_deviation(ours, curve_from_part(check.occ_curve),
                                    samples_per_span=10 * CROSSCHECK_SAMPLES)
     size = np.linalg.norm(np.ptp(P, axis=0))
-    assert abs(obj.CrossCheckDeviation - ref.max) <= max(0.01 * ref.max, 1e-12 * size)
+    assert abs(obj.CrossCheckDeviation.Value - ref.max) <= max(0.01 * ref.max, 1e-12 * size)
 
 
 @pytest.mark.parametrize("options", [dict(), dict(twist="adini", parameterisation="CL"),
@@ -226,7 +226,7 @@ def test_surface_crosscheck_agrees_with_a_ten_times_denser_reference(doc, option
     ref = surface_to_surface_deviation(ours, surface_from_part(check.occ_surface), n=n,
                                        symmetric=False)
     size = np.linalg.norm(np.ptp(G.reshape(-1, 3), axis=0))
-    assert abs(obj.CrossCheckDeviation - ref.max) <= max(0.01 * ref.max, 1e-12 * size)
+    assert abs(obj.CrossCheckDeviation.Value - ref.max) <= max(0.01 * ref.max, 1e-12 * size)
 
 
 # -- progress and cancel -----------------------------------------------------------------------
