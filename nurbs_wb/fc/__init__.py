@@ -31,6 +31,7 @@ Modules:
   ``approximate`` at a tolerance measured by true distance.
 * ``fill_sources`` -- boundary edges of an N-sided hole as cubic Bézier sides, checked to form
   one loop.
+* ``importer_documents`` -- the documents of FreeCAD's importer hooks ``open``/``insert``.
 * ``jobs`` -- long computations with progress and cancel (``run_job``; console or GUI
   presenter).
 * ``joins`` -- an edge's end jet (OCC), which end touches a point, and the measured

@@ -7,11 +7,14 @@ A feature is a :class:`FeatureProxy` subclass that declares
   ``HIDDEN`` (not shown) name the result properties;
 * ``DEFAULTS``: the value of a new object's property (``(value, min, max, step)`` for a
   constraint property); ``ENUMERATIONS``: the choices of each enumeration;
+  ``PREFERENCES`` ``{setting: property}``: the user's defaults a new object takes instead
+  (:mod:`nurbs_wb.features.preferences`);
 * ``RENAMED_VALUES`` ``{property: {old: new}}`` and ``RENAMED_PROPERTIES`` ``{old: new}``
   (and ``REMOVED_PROPERTIES``, turned into new ones by ``migrate(obj)``):
   what :meth:`~FeatureProxy.onDocumentRestored` migrates in a document saved by an
   older version (a value that is neither a choice nor renamed is reset to the default,
-  with a warning in the report view);
+  with a warning in the report view; a plain float that is now a length or an angle
+  gets its unit type, :func:`retype_properties`);
 * ``KEYWORDS``: console keyword -> property (``parameterisation="CL"``); a method
   ``option_<keyword>(obj, value)`` handles a keyword that sets more than one property;
 * ``build(obj)`` (read the inputs, compute, no side effect; bad input raises a
@@ -121,6 +124,33 @@ def rename_properties(obj, renamed):
                 FreeCAD.Console.PrintWarning("%s: %s not carried over to %s: %s\n"
                                              % (obj.Label, old, new, exc))
             obj.removeProperty(old)
+
+
+#: property types a plain ``App::PropertyFloat`` of an older document becomes on restore (the
+#: value is kept: FreeCAD's internal units are mm and degrees)
+UNIT_TYPES = ("App::PropertyDistance", "App::PropertyLength", "App::PropertyAngle")
+
+
+def retype_properties(obj, table):
+    """Give a property saved as ``App::PropertyFloat`` the unit type the table now declares
+    (:data:`UNIT_TYPES`), keeping its value, editor mode and expression.  Returns the names
+    changed."""
+    changed = []
+    for ptype, name, group, tip in table:
+        if ptype not in UNIT_TYPES or name not in obj.PropertiesList:
+            continue
+        if obj.getTypeIdOfProperty(name) != "App::PropertyFloat":
+            continue
+        value, mode = float(getattr(obj, name)), obj.getEditorMode(name)
+        expression = dict(obj.ExpressionEngine).get(name)
+        obj.removeProperty(name)
+        obj.addProperty(ptype, name, group, tip)
+        setattr(obj, name, value)
+        obj.setEditorMode(name, mode)
+        if expression:
+            obj.setExpression(name, expression)
+        changed.append(name)
+    return changed
 
 
 def set_option(obj, name, value, outputs=(), enumerations=None):
@@ -240,10 +270,13 @@ class FeatureProxy(NoSavedState):
     def set_up(self, obj, restoring):
         """Add the missing properties and set the defaults (on restore: migrate, keep the
         stored values)."""
-        setup_properties(obj, self.PROPERTIES, self.OUTPUTS, self.DEFAULTS,
+        from nurbs_wb.features.preferences import new_object_defaults
+        defaults = self.DEFAULTS if restoring else new_object_defaults(self)
+        setup_properties(obj, self.PROPERTIES, self.OUTPUTS, defaults,
                          self.ENUMERATIONS, restoring, self.RENAMED_VALUES)
         if restoring:
             rename_properties(obj, self.RENAMED_PROPERTIES)
+            retype_properties(obj, self.PROPERTIES)
             self.migrate(obj)
         for name in self.HIDDEN:
             obj.setEditorMode(name, 2)
@@ -276,6 +309,16 @@ class FeatureProxy(NoSavedState):
         """Update what ``DISPLAY_PROPERTIES`` change, from the last ``result`` (no build)."""
 
     def execute(self, obj):
+        """FreeCAD's recompute: :meth:`rebuild`.  A ``NurbsError`` assigns nothing and
+        leaves the object invalid with its message, reported as one line without a
+        traceback (:mod:`nurbs_wb.features.user_errors`)."""
+        try:
+            self.rebuild(obj)
+        except NurbsError as exc:
+            from nurbs_wb.features.user_errors import raise_user_error
+            raise_user_error(obj, exc)
+
+    def rebuild(self, obj):
         """Rebuild if an input changed (see the module docstring); a build that raises
         assigns nothing; a cancelled one restores the inputs and keeps the last result."""
         state = self._state()
@@ -413,7 +456,7 @@ class FeatureProxy(NoSavedState):
                     inputs(obj)
                 obj.Proxy.apply_options(obj, options or {})
                 recompute_inputs(obj)
-                obj.Proxy.execute(obj)       # Cancelled propagates: nothing to go back to
+                obj.Proxy.rebuild(obj)       # Cancelled propagates: nothing to go back to
             except NurbsError:
                 raise
             except Exception as exc:

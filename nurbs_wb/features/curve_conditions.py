@@ -198,13 +198,27 @@ class ConditionInputs:
         self.edges = [None, None]
 
 
-def condition_inputs(obj, points, closed, constrained):
-    """:class:`ConditionInputs` of ``obj``'s condition properties for ``points``."""
+def renumbering(kept):
+    """The point numbers (from 1) of a source -> those of its points once the points where
+    ``kept`` is False are dropped (a dropped point -> the kept one before it, at the same
+    place); numbers outside the source pass unchanged (they are refused later)."""
+    new = np.cumsum(np.asarray(kept, dtype=bool))
+
+    def renumber(k):
+        k = int(k)
+        return int(new[k - 1]) if 1 <= k <= len(new) else k
+    return renumber
+
+
+def condition_inputs(obj, points, closed, constrained, renumber=None):
+    """:class:`ConditionInputs` of ``obj``'s condition properties for ``points``
+    (``renumber``: the source's point numbers -> those of ``points``, :func:`renumbering`)."""
     from nurbs_wb.fc.points import edge_from_link, end_tangents_from_edges
     out = ConditionInputs(points)
     P = out.points
+    renumber = renumber or int
     if closed:
-        seam = int(obj.Seam)
+        seam = renumber(obj.Seam)
         if not 1 <= seam <= len(P):
             raise InputError("Seam is %d but the curve has %d data points: give a point "
                              "number from 1 to %d" % (seam, len(P), len(P)))
@@ -253,7 +267,7 @@ def condition_inputs(obj, points, closed, constrained):
                 out.edges[i] = edge
                 conditions.append(_edge_condition(edge, P, i, order, end_tangents_from_edges))
         out.keywords["start_condition"], out.keywords["end_condition"] = conditions
-    pcs = point_constraints(obj, P, closed)
+    pcs = point_constraints(obj, P, closed, renumber)
     if pcs:
         out.keywords["point_constraints"] = pcs
     return out
@@ -275,13 +289,13 @@ def _edge_condition(edge, P, i, order, tangents_from_edges):
     return EndCondition(2, tangent=jet[0], curvature=jet[1])
 
 
-def point_constraints(obj, points, closed):
+def point_constraints(obj, points, closed, renumber=int):
     """The point constraints of the object's typed rows, sketch construction lines and
     tangent edges -> ``[PointConstraint]`` (0-based indices; a later source replaces an
     earlier one at the same point: typed, then sketch lines, then edges)."""
     n = len(points)
     found = {}
-    for c in _typed_constraints(obj, n):
+    for c in _typed_constraints(obj, n, renumber):
         found[c.index] = c
     if bool(getattr(obj, "SketchTangents", False)):
         for c in _sketch_constraints(obj, points, closed):
@@ -291,8 +305,8 @@ def point_constraints(obj, points, closed):
     return [found[k] for k in sorted(found)]
 
 
-def _typed_constraints(obj, n):
-    idx = list(obj.TangentPoints)
+def _typed_constraints(obj, n, renumber=int):
+    idx = [renumber(k) for k in obj.TangentPoints]
     tangents = list(obj.PointTangents)
     if len(idx) != len(tangents):
         raise InputError("TangentPoints has %d entries but PointTangents %d: give one "
@@ -301,7 +315,7 @@ def _typed_constraints(obj, n):
     if mags and len(mags) != len(idx):
         raise InputError("PointMagnitudes has %d entries for %d TangentPoints: give one per "
                          "point (0 = chosen by the method) or none" % (len(mags), len(idx)))
-    curv_idx, curvs = list(obj.CurvaturePoints), list(obj.PointCurvatures)
+    curv_idx, curvs = [renumber(k) for k in obj.CurvaturePoints], list(obj.PointCurvatures)
     if len(curv_idx) != len(curvs):
         raise InputError("CurvaturePoints has %d entries but PointCurvatures %d"
                          % (len(curv_idx), len(curvs)))

@@ -33,7 +33,8 @@ import numpy as np
 
 
 from nurbs_wb.core import methods
-from nurbs_wb.core.interpolate import interpolate_curve
+from nurbs_wb.core.interpolate import (drop_repeated_points, interpolate_curve,
+                                       repeated_points)
 from nurbs_wb.errors import InputError, NurbsError
 from nurbs_wb.features import crosscheck
 from nurbs_wb.features.base import FeatureProxy, factory, finite_or_minus_one, has_proxy_type
@@ -41,9 +42,10 @@ from nurbs_wb.features.data_file import (DATA_FILE_HIDDEN, DATA_FILE_OUTPUTS, Da
                                          data_file_properties, file_property_value,
                                          read_object_file)
 from nurbs_wb.fc.convert import curve_to_part, to_vectors
+from nurbs_wb.fc.crosscheck import crosscheck_summary
 from nurbs_wb.fc.curves import occ_crosscheck
 from nurbs_wb.fc.links import link_sub_list
-from nurbs_wb.fc.points import points_from_links
+from nurbs_wb.fc.points import COINCIDENT, points_from_links
 from nurbs_wb.fc.property_io import read_vectors
 from nurbs_wb.features import curve_conditions as _conditions
 from nurbs_wb.io.points_file import read_points
@@ -56,12 +58,13 @@ END_TANGENT_MODES = ("Estimated", "Typed", "FromAdjacentEdges")
 OUTPUTS = ("NumberOfPoints", "DataPoints", "DataParameters", "KnotVector", "EndMagnitudes",
            "TangentSource", "CrossCheckDeviation", "CrossCheckRelative",
            "CrossCheckPoleDifference", "CrossCheckMode", "CrossCheckPerSpan",
-           "Warnings") + _conditions.OUTPUTS + crosscheck.OUTPUTS
+           "CrossCheckMeasured", "CrossCheckSummary", "Warnings") + _conditions.OUTPUTS + \
+    crosscheck.OUTPUTS
 
 
 def _choices_tip(title, kind):
     """Tooltip of a method enumeration: the registry's plain-words choices."""
-    return "%s: %s" % (title, methods.choices_text(kind, "curve"))
+    return "%s: %s" % (title, methods.choices_words(kind, "curve"))
 
 
 # Property table: (type, name, group, tooltip).  Read by the FeatureProxy base
@@ -79,15 +82,15 @@ PROPERTIES = (
     ("App::PropertyBool", "IncludeConstruction", "Source",
      "Also read the construction lines/arcs of linked sketches (points always count)"),
     ("App::PropertyEnumeration", "Parameterisation", "Interpolation",
-     _choices_tip("Data parameterisation (thesis Ch.2-3)", "param")),
+     _choices_tip("Data parameterisation", "param")),
     ("App::PropertyEnumeration", "Magnitudes", "Interpolation",
-     _choices_tip("End derivative magnitudes of a constrained curve (thesis §2.3)", "mag")),
+     _choices_tip("End derivative magnitudes of a constrained curve", "mag")),
     ("App::PropertyEnumeration", "Knots", "Interpolation",
-     _choices_tip("Knot vector (thesis §2.6)", "knots")),
+     _choices_tip("Knot vector", "knots")),
     ("App::PropertyIntegerConstraint", "Degree", "Interpolation",
-     "Degree of the B-spline (3 = cubic, the thesis's choice)"),
+     "Degree of the B-spline (3 = cubic, the recommended choice)"),
     ("App::PropertyBool", "Constrained", "Interpolation",
-     "Impose end derivatives (thesis (2.6)-(2.8)); off = unconstrained (2.1)-(2.5)"),
+     "Impose the end derivatives (tangent directions and magnitudes); off = unconstrained"),
     ("App::PropertyBool", "Closed", "Interpolation",
      "Closed periodic curve through all points (C2 at the seam for cubics)"),
     ("App::PropertyEnumeration", "TangentMethod", "Interpolation",
@@ -110,7 +113,7 @@ PROPERTIES = (
      "End derivative magnitudes tau_0, tau_M (empty when unconstrained or closed)"),
     ("App::PropertyString", "TangentSource", "Results",
      "Where the tangents came from"),
-    ("App::PropertyFloat", "CrossCheckDeviation", "Results",
+    ("App::PropertyDistance", "CrossCheckDeviation", "Results",
      "Max distance between this curve and OpenCASCADE's interpolant through the same points"),
     ("App::PropertyFloat", "CrossCheckRelative", "Results",
      "CrossCheckDeviation divided by the data's bounding-box diagonal"),
@@ -121,6 +124,11 @@ PROPERTIES = (
      "occ-defaults (OCC's own interpolant: shape deviation only)"),
     ("App::PropertyFloatList", "CrossCheckPerSpan", "Results",
      "Max cross-check deviation on each span"),
+    ("App::PropertyBool", "CrossCheckMeasured", "Results",
+     "False when OpenCASCADE could not interpolate the data (the deviations are then -1)"),
+    ("App::PropertyString", "CrossCheckSummary", "Results",
+     "What the cross-check means: agreement with OpenCASCADE on the same system, or the "
+     "distance to its own (different) interpolant"),
     ("App::PropertyStringList", "Warnings", "Results",
      "Warnings of the last build"),
 ) + _conditions.OUTPUT_PROPERTIES + crosscheck.PROPERTIES
@@ -178,12 +186,14 @@ def method_keywords(obj, points):
     return condition_inputs(obj, points)[1]
 
 
-def condition_inputs(obj, points):
+def condition_inputs(obj, points, renumber=None):
     """``(points, keywords, adjacent edges)``: the keywords of :func:`method_keywords`
     and the points with ends matched to an edge moved onto it
-    (:mod:`nurbs_wb.features.curve_conditions`)."""
+    (:mod:`nurbs_wb.features.curve_conditions`; ``renumber``: the point numbers of the
+    source -> those of ``points``, when repeated points were dropped)."""
     kw = _method_keywords(obj)
-    cond = _conditions.condition_inputs(obj, points, kw["closed"], kw["constrained"])
+    cond = _conditions.condition_inputs(obj, points, kw["closed"], kw["constrained"],
+                                        renumber)
     kw.update(cond.keywords)
     return cond.points, kw, cond.edges
 
@@ -209,11 +219,16 @@ def _method_keywords(obj):
 def build_curve(obj):
     """Read the source and interpolate -> :class:`CurveResult` (no side effect; the
     cross-check is measured as ``CrossCheck`` says, see :func:`measure_crosscheck`)."""
-    points = source_points(obj)
+    points, repeated, renumber = source_points(obj), [], None
     if len(points) < 2:
         raise InputError("at least 2 points are needed, got %d" % len(points))
-    points, kw, joins = condition_inputs(obj, points)
+    if obj.Parameterisation != "Custom":     # Custom parameters are one per point as given
+        kept = ~repeated_points(points, COINCIDENT)
+        points, repeated = drop_repeated_points(points, COINCIDENT)
+        renumber = _conditions.renumbering(kept)
+    points, kw, joins = condition_inputs(obj, points, renumber)
     curve, build = interpolate_curve(points, **kw)
+    build.warnings[:0] = repeated
     part_curve = curve_to_part(curve)
     used = points
     if build.closed and len(points) > len(build.parameters) - 1:
@@ -235,14 +250,19 @@ def crosscheck_outputs(c):
                 CrossCheckPoleDifference=-1.0 if c.pole_difference is None else
                 float(c.pole_difference),
                 CrossCheckMode="%s (%s)" % (c.mode, c.note),
-                CrossCheckPerSpan=[float(x) for x in c.per_span])
+                CrossCheckPerSpan=[float(x) for x in c.per_span],
+                CrossCheckMeasured=bool(np.isfinite(c.max_deviation)),
+                CrossCheckSummary=crosscheck_summary(c.mode, c.max_deviation,
+                                                     c.relative_deviation, c.pole_difference,
+                                                     c.note, "curve"))
 
 
 def blank_crosscheck():
     """The cross-check outputs while the check is not computed (-1: not measured)."""
     return dict(CrossCheckDeviation=-1.0, CrossCheckRelative=-1.0,
                 CrossCheckPoleDifference=-1.0, CrossCheckMode="not computed",
-                CrossCheckPerSpan=[])
+                CrossCheckPerSpan=[], CrossCheckMeasured=False,
+                CrossCheckSummary=crosscheck_summary("off", -1.0, -1.0))
 
 
 def _assign(proxy, obj, r):
@@ -280,6 +300,8 @@ class InterpolatedCurve(DataFileMixin, crosscheck.CrossChecked, FeatureProxy):
     DEFAULTS, ENUMERATIONS = DEFAULTS, ENUMERATIONS
     KEYWORDS = dict(KEYWORDS, embed_points="EmbedPoints")
     DATA_FILE, EMBED, LINKS = "PointsFile", True, "Source"
+    PREFERENCES = {"Parameterisation": "Parameterisation", "Magnitudes": "Magnitudes",
+                   "Knots": "Knots", "CrossCheck": "CrossCheck"}
     DISPLAY_PROPERTIES = ("CrossCheck",)
     RENAMED_PROPERTIES = _conditions.RENAMED_PROPERTIES
     REMOVED_PROPERTIES = _conditions.REMOVED_PROPERTIES

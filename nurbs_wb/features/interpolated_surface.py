@@ -29,6 +29,7 @@ from nurbs_wb.features.data_file import (DATA_FILE_HIDDEN, DATA_FILE_OUTPUTS, Da
                                          data_file_properties, file_property_value,
                                          read_object_file)
 from nurbs_wb.fc.convert import surface_to_part, to_vectors
+from nurbs_wb.fc.crosscheck import crosscheck_summary
 from nurbs_wb.fc.jobs import run_job
 from nurbs_wb.fc.links import link_sub_list
 from nurbs_wb.fc.property_io import read_vectors
@@ -60,28 +61,28 @@ PROPERTIES = (
     ("App::PropertyBool", "Transpose", "Source",
      "Swap grid rows and columns (u and v)"),
     ("App::PropertyEnumeration", "Parameterisation", "Interpolation",
-     "Per-row and per-column parameterisation, averaged (thesis (2.47)-(2.48)); W methods "
+     "Per-row and per-column parameterisation, averaged; W methods "
      "use tangents estimated from the grid; Custom = CustomParametersU/V: "
-     + methods.choices_text("param", "surface")),
+     + methods.choices_words("param", "surface")),
     ("App::PropertyEnumeration", "Magnitudes", "Interpolation",
      "Cross-boundary derivative magnitudes: the curve method applied to each row and "
-     "column (thesis §2.7): " + methods.choices_text("mag", "surface")),
+     "column: " + methods.choices_words("mag", "surface")),
     ("App::PropertyEnumeration", "Knots", "Interpolation",
-     "Knot vectors (thesis §2.6): " + methods.choices_text("knots", "surface")),
+     "Knot vectors: " + methods.choices_words("knots", "surface")),
     ("App::PropertyEnumeration", "Twist", "Interpolation",
-     "Corner twist vectors: " + methods.choices_text("twist", "surface")),
+     "Corner twist vectors: " + methods.choices_words("twist", "surface")),
     ("App::PropertyBool", "Constrained", "Interpolation",
-     "Constrained (cross-boundary derivatives and twists, thesis (2.13)-(2.14)); off = "
-     "unconstrained (2.9)-(2.12), any degree"),
+     "Constrained (cross-boundary derivatives and corner twists); off = "
+     "unconstrained, any degree"),
     ("App::PropertyIntegerConstraint", "DegreeU", "Interpolation",
      "Degree across the rows (u, the row index)"),
     ("App::PropertyIntegerConstraint", "DegreeV", "Interpolation",
      "Degree along a row (v)"),
     ("App::PropertyEnumeration", "TangentMethod", "Interpolation",
      "Tangent estimate for the W methods and the cross-boundary directions: "
-     + methods.choices_text("tangent", "surface")),
+     + methods.choices_words("tangent", "surface")),
     ("App::PropertyBool", "LambdaLimit", "Interpolation",
-     "Improved twist: use the limit λ (6.21) instead of λ_s for the span count (6.18)"),
+     "Improved twist: use the limit of λ for many spans instead of the value for this span count"),
     ("App::PropertyFloatList", "CustomParametersU", "Interpolation",
      "Row parameters for Parameterisation = Custom (one per row, increasing)"),
     ("App::PropertyFloatList", "CustomParametersV", "Interpolation",
@@ -108,18 +109,24 @@ PROPERTIES = (
      "Adini twists, for comparison"),
     ("App::PropertyFloat", "Lambda", "Results",
      "λ used by the improved twist (-1 if none)"),
-    ("App::PropertyFloat", "CrossCheckDeviation", "Results",
+    ("App::PropertyDistance", "CrossCheckDeviation", "Results",
      "Max distance from this surface to Part.BSplineSurface.interpolate on the same grid"),
     ("App::PropertyFloat", "CrossCheckRelative", "Results",
      "CrossCheckDeviation divided by the grid's bounding-box diagonal"),
     ("App::PropertyString", "CrossCheckNote", "Results",
      "How the cross-check was made"),
+    ("App::PropertyBool", "CrossCheckMeasured", "Results",
+     "False when OpenCASCADE could not interpolate the data (the deviations are then -1)"),
+    ("App::PropertyString", "CrossCheckSummary", "Results",
+     "What the cross-check means: agreement with OpenCASCADE on the same system, or the "
+     "distance to its own (different) interpolant"),
     ("App::PropertyStringList", "Warnings", "Results",
      "Warnings of the last build"),
 ) + crosscheck.PROPERTIES
 OUTPUTS = ("Rows", "Columns", "GridPoints", "ParametersU", "ParametersV", "KnotsU", "KnotsV",
            "Twists", "TwistCorners", "AdiniTwists", "Lambda", "CrossCheckDeviation",
-           "CrossCheckRelative", "CrossCheckNote", "Warnings") + crosscheck.OUTPUTS
+           "CrossCheckRelative", "CrossCheckNote", "CrossCheckMeasured", "CrossCheckSummary",
+           "Warnings") + crosscheck.OUTPUTS
 DEFAULTS = dict(Parameterisation="W1", Magnitudes="FO", Knots="natural", Twist="improved",
                 Constrained=True, TangentMethod="circle", RowMode="Resample", PointsPerRow=0,
                 GridColumns=0, Transpose=False, LambdaLimit=False, DegreeU=(3, 1, 25, 1),
@@ -210,16 +217,21 @@ def measure_crosscheck(result):
 
 
 def crosscheck_outputs(c):
-    """The cross-check outputs of a check record."""
+    """The cross-check outputs of a check record (with its meaning in words)."""
     return dict(CrossCheckDeviation=finite_or_minus_one(c.max_deviation),
                 CrossCheckRelative=finite_or_minus_one(c.relative_deviation),
-                CrossCheckNote=str(c.note))
+                CrossCheckNote=str(c.note),
+                CrossCheckMeasured=bool(np.isfinite(c.max_deviation)),
+                CrossCheckSummary=crosscheck_summary(c.mode, c.max_deviation,
+                                                     c.relative_deviation, None, c.note,
+                                                     "surface"))
 
 
 def blank_crosscheck():
     """The cross-check outputs while the check is not computed (-1: not measured)."""
     return dict(CrossCheckDeviation=-1.0, CrossCheckRelative=-1.0,
-                CrossCheckNote="not computed")
+                CrossCheckNote="not computed", CrossCheckMeasured=False,
+                CrossCheckSummary=crosscheck_summary("off", -1.0, -1.0))
 
 
 def _assign(proxy, obj, r):
@@ -254,6 +266,8 @@ class InterpolatedSurface(DataFileMixin, crosscheck.CrossChecked, FeatureProxy):
     DEFAULTS, ENUMERATIONS = DEFAULTS, ENUMERATIONS
     KEYWORDS = dict(KEYWORDS, embed_points="EmbedPoints")
     DATA_FILE, EMBED, LINKS = "GridFile", True, "Source"
+    PREFERENCES = {"Parameterisation": "Parameterisation", "Magnitudes": "Magnitudes",
+                   "Knots": "Knots", "Twist": "Twist", "CrossCheck": "CrossCheck"}
     DISPLAY_PROPERTIES = ("CrossCheck",)
 
     build = staticmethod(build_surface)

@@ -43,12 +43,12 @@ PROPERTIES = (
     ("App::PropertyEnumeration", "Parameterisation", "Network",
      "Crossing parameters: curves = the curves' own, averaged (nothing moved if they "
      "agree); or a parameterisation of the crossing points along each curve, averaged; "
-     "Custom = CustomParametersU/V: " + methods.choices_text("param", "surface")),
+     "Custom = CustomParametersU/V: " + methods.choices_words("param", "surface")),
     ("App::PropertyEnumeration", "Reparameterisation", "Network",
      "How curves are moved to the common crossing parameters (shape kept): smooth = C1 "
      "quadratic map (degree doubles); linear = piecewise linear (C0: creases possible)"),
     ("App::PropertyEnumeration", "Knots", "Network",
-     "Knot rule across the curves: " + methods.choices_text("knots", "surface")),
+     "Knot rule across the curves: " + methods.choices_words("knots", "surface")),
     ("App::PropertyIntegerConstraint", "Degree", "Network",
      "Degree across the curves (lowered to the number of curves less one)"),
     ("App::PropertyFloat", "Tolerance", "Network",
@@ -63,8 +63,8 @@ PROPERTIES = (
     ("App::PropertyFloatList", "KnotsV", "Results", "Flat knot vector in v"),
     ("App::PropertyInteger", "PolesU", "Results", "Poles in u"),
     ("App::PropertyInteger", "PolesV", "Results", "Poles in v"),
-    ("App::PropertyFloat", "MaxGap", "Results", "Largest distance between crossing curves"),
-    ("App::PropertyFloat", "CurveDeviation", "Results",
+    ("App::PropertyDistance", "MaxGap", "Results", "Largest distance between crossing curves"),
+    ("App::PropertyDistance", "CurveDeviation", "Results",
      "Largest distance from the network curves to the surface (OCC projection, 60 points)"),
     ("App::PropertyFloat", "CurveRelative", "Results",
      "CurveDeviation divided by the network's size"),
@@ -171,6 +171,7 @@ class NetworkSurface(FeatureProxy):
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_curve_surfaces", "ViewProviderNetworkSurface", ())
     PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
     RENAMED_VALUES, KEYWORDS = RENAMED_VALUES, KEYWORDS
+    PREFERENCES = {"Knots": "Knots"}    # its parameterisation is the curves' own by default
 
     build, assign = staticmethod(build_network_surface), staticmethod(assign_network_surface)
 

@@ -85,34 +85,34 @@ PROPERTIES = (
     ("App::PropertyLinkSub", "Source", "Source",
      "Source edge (object + EdgeN), or an object with a single edge"),
     ("App::PropertyEnumeration", "Spacing", "Spacing",
-     "Spacing method (thesis Ch.5): " + methods.choices_text("spacing", "resample")),
+     "Spacing method: " + methods.choices_words("spacing", "resample")),
     ("App::PropertyEnumeration", "CountMode", "Spacing",
-     "fixed = Count points; winding = rule (5.12) per convex section; "
+     "fixed = Count points; winding = the winding rule per convex section; "
      "tolerance = smallest count meeting the tolerances"),
     ("App::PropertyIntegerConstraint", "Count", "Spacing",
      "Number of points for CountMode = fixed"),
     ("App::PropertyBool", "ExtraPerSection", "Spacing",
      "Winding rule: one extra point per convex section (strongly varying "
      "curvature)"),
-    ("App::PropertyFloat", "PositionalTolerance", "Spacing",
+    ("App::PropertyDistance", "PositionalTolerance", "Spacing",
      "CountMode = tolerance: max positional error (0 = not used)"),
     ("App::PropertyFloat", "CurvatureTolerance", "Spacing",
      "CountMode = tolerance: max relative curvature error in % (0 = not used)"),
     ("App::PropertyIntegerConstraint", "MaxCount", "Spacing",
      "CountMode = tolerance: largest count tried"),
     ("App::PropertyEnumeration", "Parameterisation", "Interpolation",
-     "Data parameterisation (W1 recommended, thesis Ch.4): "
-     + methods.choices_text("param", "resample")),
+     "Data parameterisation (W1 recommended): "
+     + methods.choices_words("param", "resample")),
     ("App::PropertyEnumeration", "Magnitudes", "Interpolation",
-     "End derivative magnitudes (FO recommended): " + methods.choices_text("mag", "resample")),
+     "End derivative magnitudes (FO recommended): " + methods.choices_words("mag", "resample")),
     ("App::PropertyVectorList", "Points", "Result",
      "The spaced data points"),
     ("App::PropertyInteger", "PointCount", "Result",
      "Number of points"),
-    ("App::PropertyFloat", "MaxPositionalError", "Result",
-     "Max positional error against the source (thesis (4.7))"),
+    ("App::PropertyDistance", "MaxPositionalError", "Result",
+     "Max positional error against the source"),
     ("App::PropertyFloat", "MaxCurvatureError", "Result",
-     "Max relative curvature error against the source, % (thesis (4.9))"),
+     "Max relative curvature error against the source, %"),
     ("App::PropertyFloat", "Condition", "Result",
      "How well the spacing condition holds (CPD: spread of d+e)"),
     ("App::PropertyString", "SourceKind", "Result",
@@ -139,6 +139,8 @@ class ResampledCurve(FeatureProxy):
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_spacing", "ViewProviderResampledCurve", ())
     PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
     KEYWORDS = KEYWORDS
+    PREFERENCES = {"Spacing": "Spacing", "Parameterisation": "Parameterisation",
+                   "Magnitudes": "Magnitudes"}
 
     def compute(self, obj):
         """``(ResampleRecord, source)`` from the properties (no side effects); a long
@@ -151,7 +153,7 @@ class ResampledCurve(FeatureProxy):
             raise InputError("the resampled curve has no source: link an edge")
         src_obj, subs = obj.Source
         src = edge_source(linked_edge(src_obj, subs))
-        options = (obj.Spacing, obj.CountMode, obj.Count, obj.PositionalTolerance,
+        options = (obj.Spacing, obj.CountMode, obj.Count, float(obj.PositionalTolerance),
                    obj.CurvatureTolerance, obj.Parameterisation, obj.Magnitudes,
                    obj.ExtraPerSection, obj.MaxCount)
         res = run_job(lambda progress: resample_source(src, *options, progress=progress),
@@ -178,29 +180,32 @@ class ResampledCurve(FeatureProxy):
 @factory(legacy=("source", "spacing", "count_mode", "count", "tolerance",
                  "curvature_tolerance", "parameterisation", "magnitudes", "extra_per_section",
                  "doc"))
-def make_resampled_curve(source=None, *, doc=None, name="ResampledCurve", spacing="cpd",
+def make_resampled_curve(source=None, *, doc=None, name="ResampledCurve", spacing=None,
                          count_mode="fixed", count=8, tolerance=None, curvature_tolerance=None,
-                         parameterisation="W1", magnitudes="FO", extra_per_section=False,
+                         parameterisation=None, magnitudes=None, extra_per_section=False,
                          **options):
     """Create a resampled curve.
 
     ``source``: ``(obj, "EdgeN")``, ``(obj, ["EdgeN"])`` or an object with one edge.
     ``tolerance`` (positional) / ``curvature_tolerance`` (%) are used with
-    ``count_mode="tolerance"``; ``options``: ``max_count`` or property names.
+    ``count_mode="tolerance"``; ``options``: ``max_count`` or property names.  ``spacing``,
+    ``parameterisation`` and ``magnitudes`` left out are the preferred ones (``cpd``, ``W1``
+    and ``FO`` unless set in Edit > Preferences > NURBS).
     """
     link = link_sub(source, "resampled curve")
     if link is None:
         raise InputError("no source curve: give an object (and its EdgeN)")
     src_obj, subs = link
-    check_methods(spacing, count_mode, parameterisation, magnitudes)
+    check_methods(spacing or "cpd", count_mode, parameterisation or "W1", magnitudes or "FO")
     from nurbs_wb.fc.edge_source import linked_edge
     linked_edge(src_obj, subs)              # validate the link before creating anything
 
     def inputs(obj):
         obj.Source = (src_obj, list(subs))
-    options.update(spacing=spacing, count_mode=count_mode, count=max(2, int(count)),
-                   extra_per_section=bool(extra_per_section),
-                   parameterisation=parameterisation, magnitudes=magnitudes)
+    options.update(count_mode=count_mode, count=max(2, int(count)),
+                   extra_per_section=bool(extra_per_section))
+    options.update({k: v for k, v in (("spacing", spacing), ("magnitudes", magnitudes),
+                                      ("parameterisation", parameterisation)) if v is not None})
     if tolerance is not None:
         options["tolerance"] = float(tolerance)
     if curvature_tolerance is not None:

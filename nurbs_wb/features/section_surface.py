@@ -39,20 +39,20 @@ PROPERTIES = (
     ("App::PropertyLinkSub", "EndFace", "Source",
      "Optional face along the last section: the surface meets it tangentially"),
     ("App::PropertyEnumeration", "Parameterisation", "Across sections",
-     "Parameterisation of the pole columns across the sections, averaged (as (2.47)); "
-     "Custom = CustomParameters: " + methods.choices_text("param", "surface")),
+     "Parameterisation of the pole columns across the sections, averaged; "
+     "Custom = CustomParameters: " + methods.choices_words("param", "surface")),
     ("App::PropertyEnumeration", "Magnitudes", "Across sections",
      "End-derivative magnitudes across the sections (constrained interpolation): "
-     + methods.choices_text("mag", "surface")),
+     + methods.choices_words("mag", "surface")),
     ("App::PropertyEnumeration", "Knots", "Across sections",
-     "Knot rule across the sections: " + methods.choices_text("knots", "surface")),
+     "Knot rule across the sections: " + methods.choices_words("knots", "surface")),
     ("App::PropertyIntegerConstraint", "Degree", "Across sections",
      "Degree across the sections (lowered to what the number of sections allows)"),
     ("App::PropertyBool", "Constrained", "Across sections",
-     "End derivatives across the sections (thesis (2.6)-(2.8)); off = unconstrained"),
+     "End derivatives across the sections (constrained interpolation); off = unconstrained"),
     ("App::PropertyEnumeration", "TangentMethod", "Across sections",
      "Tangent estimate of the pole columns (W methods and end directions): "
-     + methods.choices_text("tangent", "surface")),
+     + methods.choices_words("tangent", "surface")),
     ("App::PropertyFloatList", "CustomParameters", "Across sections",
      "Parameters for Parameterisation = Custom (one per section, +1 when Closed)"),
     ("App::PropertyBool", "Closed", "Loft options",
@@ -69,13 +69,13 @@ PROPERTIES = (
     ("App::PropertyInteger", "PolesU", "Results", "Poles across the sections"),
     ("App::PropertyInteger", "PolesV", "Results", "Poles along the sections"),
     ("App::PropertyInteger", "DegreeUsed", "Results", "Degree across the sections used"),
-    ("App::PropertyFloat", "SectionDeviation", "Results",
+    ("App::PropertyDistance", "SectionDeviation", "Results",
      "Largest distance from the sections to the surface (OCC projection, 60 points each)"),
     ("App::PropertyFloat", "SectionRelative", "Results",
      "SectionDeviation divided by the sections' size"),
-    ("App::PropertyFloat", "StartAngle", "Results",
+    ("App::PropertyAngle", "StartAngle", "Results",
      "Largest normal angle to StartFace along the first section (deg; -1 without a face)"),
-    ("App::PropertyFloat", "EndAngle", "Results",
+    ("App::PropertyAngle", "EndAngle", "Results",
      "Largest normal angle to EndFace along the last section (deg; -1 without a face)"),
     ("App::PropertyIntegerList", "ReversedSections", "Results",
      "Sections turned round to run like the previous one"),
@@ -172,6 +172,8 @@ class SectionSurface(FeatureProxy):
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_curve_surfaces", "ViewProviderSectionSurface", ())
     PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
     RENAMED_VALUES, KEYWORDS = RENAMED_VALUES, KEYWORDS
+    PREFERENCES = {"Parameterisation": "Parameterisation", "Magnitudes": "Magnitudes",
+                   "Knots": "Knots"}
 
     build, assign = staticmethod(build_section_surface), staticmethod(assign_section_surface)
 

@@ -7,21 +7,25 @@ Modules:
 * ``analysis_taskpanel`` -- task panel of the face analysis: map, range, reference, legend.
 * ``blend_commands`` -- *Blend curve* between two selected edges, with its comb.
 * ``blend_taskpanel`` -- task panel of the blend curve.
-* ``command_base`` -- what the commands share: the selection as links, errors, file dialogs,
-  one undo step.
+* ``command_base`` -- what the commands share: the selection as links, errors, file dialogs
+  that remember their folder, one undo step, new objects into the active Part.
 * ``curve_commands`` -- *Interpolate curve* and *Show data parameters*.
 * ``curve_surface_taskpanels`` -- task panels of the section and network surfaces.
 * ``curve_taskpanel`` -- task panel of the interpolated curve.
 * ``data_file_commands`` -- *Re-link data file*: confirm or replace a data file a reopened
   document did not read.
 * ``demo_views`` -- screenshots of the demo document for the report (a GUI test module).
-* ``fit_commands`` -- *Fit curve* and *Fair curve*.
-* ``fit_taskpanel`` -- task panels of the fitted and the faired curve (tolerance, energy,
-  ends, deviation plot, OCC side by side).
+* ``echo`` -- every command runs its Python equivalent through ``FreeCADGui.doCommand``.
 * ``end_conditions_section`` -- the end-condition section of the curve panel (conditions,
   typed vectors, edges picked in the 3D view, seam, point tangents).
 * ``fill_commands`` -- *N-sided fill*.
 * ``fill_taskpanel`` -- task panel of the N-sided fill.
+* ``fit_commands`` -- *Fit curve* and *Fair curve*.
+* ``fit_taskpanel`` -- task panels of the fitted and the faired curve (tolerance, energy,
+  ends, deviation plot, OCC side by side).
+* ``help_commands`` -- *NURBS > Help*: the help page in the web browser.
+* ``import_options`` -- the import options of a point file: a Points object or a curve.
+* ``preferences_page`` -- Edit > Preferences > NURBS: the defaults of new objects.
 * ``preview`` -- debounced task-panel previews off the keystroke path.
 * ``progress`` -- progress dialog, status bar and cancel of long jobs; the idle scheduler.
 * ``quality_commands`` -- *Toggle curvature comb* and *Analyse curve*.
@@ -33,6 +37,8 @@ Modules:
   undo step.
 * ``teaching_commands`` -- the fundamentals toolbar: control-polygon curve, NURBS curve,
   conics, circle, least squares, .bpt import, the teapot.
+* ``translation`` -- Qt translation of the GUI's texts (``translate``, ``tr``, the .ts
+  template's folder).
 * ``vp_base`` -- what the view providers share: icon, no saved state, editing, Coin overlays.
 * ``vp_blend_curve`` -- view provider of the blend curve.
 * ``vp_curvature_comb`` -- view provider drawing the curvature comb.

@@ -6,7 +6,9 @@ Exposes ``COMMANDS`` and ``TOOLBAR`` for :mod:`nurbs_wb.gui.workbench`.
 import FreeCAD
 
 from nurbs_wb.errors import InputError
-from nurbs_wb.gui.command_base import Command, create_in_transaction, edit_new_object, report_error
+from nurbs_wb.gui.command_base import (Command, create_by_factory, create_in_transaction,
+                                      edit_new_object, report_error)
+from nurbs_wb.gui.echo import run_command
 
 
 class AnalysisCommand(Command):
@@ -16,7 +18,6 @@ class AnalysisCommand(Command):
     needs_selection = True
 
     def Activated(self):
-        from nurbs_wb.features.face_analysis import make_face_analysis
         from nurbs_wb.gui.analysis_taskpanel import AnalysisTaskPanel, selected_links
         doc = FreeCAD.ActiveDocument
         try:
@@ -26,14 +27,13 @@ class AnalysisCommand(Command):
         except InputError as exc:
             report_error(str(exc), self.menu)
             return None
-        obj = create_in_transaction(doc, self.menu, lambda: make_face_analysis(
-            links, doc=doc, mode=self.mode))
+        obj = create_in_transaction(doc, self.menu, lambda: create_by_factory(
+            "make_face_analysis", links, mode=self.mode))
         if obj is None:
             return None
         for src, _ in links:                  # the map is drawn over the source faces
-            vobj = getattr(src, "ViewObject", None)
-            if vobj is not None:
-                vobj.Visibility = False
+            if getattr(src, "ViewObject", None) is not None:
+                run_command("Gui.ActiveDocument.getObject(%r).Visibility = False" % src.Name)
         edit_new_object(doc, obj, AnalysisTaskPanel)
         return obj
 

@@ -6,19 +6,20 @@ controls shows the range's colours with its end values; OK / Cancel is one undo 
 (see :mod:`nurbs_wb.gui.taskpanel_base`).
 """
 from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
+from nurbs_wb.gui.translation import property_tip, tr
 
 
 def summary_text(obj):
     src = ["%s%s" % (o.Label, "." + ",".join(s) if s else "") for o, s in obj.Source]
-    lines = ["%s on %s" % (obj.Mode, ", ".join(src) or "nothing"),
-             "%d vertices" % obj.Vertices]
+    lines = [tr("%s on %s") % (obj.Mode, ", ".join(src) or "nothing"),
+             tr("%d vertices") % obj.Vertices]
     if obj.Mode != "Zebra":
-        lines.append("values: %.6g .. %.6g" % (obj.Minimum, obj.Maximum))
-        lines.append("colour range: %.6g .. %.6g (%s)"
+        lines.append(tr("values: %.6g .. %.6g") % (obj.Minimum, obj.Maximum))
+        lines.append(tr("colour range: %.6g .. %.6g (%s)")
                      % (obj.UsedMin, obj.UsedMax, "automatic" if obj.AutoRange else "given"))
     if obj.Mode == "Deviation":
         ref = ["%s%s" % (o.Label, "." + ",".join(s) if s else "") for o, s in obj.Reference]
-        lines.append("reference: %s" % (", ".join(ref) or "none (pick one)"))
+        lines.append(tr("reference: %s") % (", ".join(ref) or "none (pick one)"))
     return summary_with_status(obj, lines, "map")
 
 
@@ -49,19 +50,19 @@ class AnalysisTaskPanel(ObjectTaskPanel):
         for prop, label in (("RangeMin", "Range minimum"), ("RangeMax", "Range maximum"),
                             ("ClipPercent", "Clip % at each end")):
             edit = QtGui.QLineEdit("%.6g" % getattr(self.obj, prop))
-            edit.setToolTip(self.obj.getDocumentationOfProperty(prop))
+            edit.setToolTip(property_tip(self.obj, prop))
             edit.editingFinished.connect(lambda p=prop, e=edit: self.set_float(p, e))
             layout.addRow(label, edit)
             self.range_edits[prop] = edit
-        self.use_faces = QtGui.QPushButton("Analyse the selected faces")
+        self.use_faces = QtGui.QPushButton(tr("Analyse the selected faces"))
         self.use_faces.clicked.connect(self.take_selected_faces)
         layout.addRow(self.use_faces)
-        self.use_reference = QtGui.QPushButton("Deviation from the selection (faces or points)")
+        self.use_reference = QtGui.QPushButton(tr("Deviation from the selection (faces or points)"))
         self.use_reference.clicked.connect(self.take_selected_reference)
         layout.addRow(self.use_reference)
         self.legend = QtGui.QLabel()
         self.legend.setMinimumHeight(40)
-        layout.addRow("Legend", self.legend)
+        layout.addRow(tr("Legend"), self.legend)
 
     def set_float(self, prop, edit):
         try:

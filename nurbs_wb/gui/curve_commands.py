@@ -6,8 +6,10 @@ show its data parameters as a table.
 import FreeCAD
 
 from nurbs_wb.gui.command_base import (OPEN_DIALOGS, Command, ask_open_file,
-                                      create_in_transaction, edit_new_object, report_error,
-                                      selection_links, selection_or_file)
+                                      create_by_factory, create_in_transaction,
+                                      edit_new_object, report_error, selection_links,
+                                      selection_or_file)
+from nurbs_wb.gui.translation import tr
 
 FILE_FILTER = "Points files (*.csv *.txt *.xyz *.asc *.dat);;All files (*)"
 _open_dialogs = OPEN_DIALOGS  # keep non-modal dialogs alive (report_error's too)
@@ -70,13 +72,12 @@ class InterpolateCurveCommand(Command):
     name = "NurbsWB_InterpolateCurve"
     menu = "Interpolate curve"
     tip = ("B-spline through the selected sketch, vertices, Points object or wire (or a "
-           "CSV/TXT/XYZ file if nothing is selected), with the thesis's parameterisation, "
+           "CSV/TXT/XYZ file if nothing is selected), with the chosen parameterisation, "
            "magnitude and knot methods")
     ask_file = staticmethod(ask_points_file)   # replaceable in tests
     last_panel = None                          # the task panel of the last run
 
     def Activated(self):
-        from nurbs_wb.features.interpolated_curve import make_interpolated_curve
         from nurbs_wb.gui.curve_taskpanel import CurveTaskPanel
         doc = FreeCAD.ActiveDocument
         self.last_panel = None
@@ -84,8 +85,14 @@ class InterpolateCurveCommand(Command):
         if chosen is None:
             return None
         links, path = chosen
-        obj = create_in_transaction(doc, self.menu, lambda: make_interpolated_curve(
-            source=links, file=path, doc=doc))
+        sketch = sketch_in_edit_mode(links)
+        if sketch is not None:
+            report_error(tr("%s is open in edit mode, where EdgeN/VertexN number the sketch's "
+                            "geometry, not its shape: close the sketch and pick the vertices in "
+                            "the 3D view, or select the whole sketch") % sketch.Label, self.menu)
+            return None
+        obj = create_in_transaction(doc, self.menu, lambda: create_by_factory(
+            "make_interpolated_curve", links, file=path))
         if obj is not None:
             self.last_panel = edit_new_object(doc, obj, CurveTaskPanel)
         return obj
@@ -120,7 +127,7 @@ class ShowParametersCommand(Command):
     def Activated(self):
         curves = selected_curves()
         if not curves:
-            report_error("select an interpolated curve first", "Show data parameters")
+            report_error(tr("select an interpolated curve first"), tr("Show data parameters"))
             return None
         dialogs = [self.show_table(obj) for obj in curves]
         return dialogs
@@ -132,7 +139,7 @@ class ShowParametersCommand(Command):
         import FreeCADGui
         from nurbs_wb.gui.curve_taskpanel import summary_text
         dlg = QtGui.QDialog(FreeCADGui.getMainWindow())
-        dlg.setWindowTitle("Data parameters: %s" % obj.Label)
+        dlg.setWindowTitle(tr("Data parameters: %s") % obj.Label)
         layout = QtGui.QVBoxLayout(dlg)
         rows = parameter_rows(obj)
         table = QtGui.QTableWidget(len(rows), 5, dlg)

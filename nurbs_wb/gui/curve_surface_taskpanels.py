@@ -2,6 +2,7 @@
 report of the OCC checks (sections' / curves' distance to the surface, normal angles to
 the neighbouring faces, gaps, reparameterised curves), or the error of an invalid build."""
 from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
+from nurbs_wb.gui.translation import tr
 
 
 def _numbers(values, fmt="%.4g"):
@@ -10,32 +11,32 @@ def _numbers(values, fmt="%.4g"):
 
 def section_summary(obj):
     """Plain-text report of a section surface's last build."""
-    lines = ["Sections: %d   poles %d x %d (degree across %d)"
+    lines = [tr("Sections: %d   poles %d x %d (degree across %d)")
              % (len(obj.Parameters) - (1 if obj.Closed else 0), obj.PolesU, obj.PolesV,
                 obj.DegreeUsed),
-             "Parameters: %s" % _numbers(obj.Parameters),
-             "Sections to surface (OCC): max %.3g (relative %.3g)"
+             tr("Parameters: %s") % _numbers(obj.Parameters),
+             tr("Sections to surface (OCC): max %.3g (relative %.3g)")
              % (obj.SectionDeviation, obj.SectionRelative)]
     for label, angle in (("start", obj.StartAngle), ("end", obj.EndAngle)):
         if angle >= 0:
-            lines.append("Normal angle to the %s face: max %.3g deg" % (label, angle))
+            lines.append(tr("Normal angle to the %s face: max %.3g deg") % (label, angle))
     if len(obj.ReversedSections):
-        lines.append("Turned round: sections %s" % _numbers(obj.ReversedSections, "%d"))
+        lines.append(tr("Turned round: sections %s") % _numbers(obj.ReversedSections, "%d"))
     if len(obj.ReseamedSections):
-        lines.append("Seam moved: sections %s" % _numbers(obj.ReseamedSections, "%d"))
+        lines.append(tr("Seam moved: sections %s") % _numbers(obj.ReseamedSections, "%d"))
     return summary_with_status(obj, lines, "surface")
 
 
 def network_summary(obj):
     """Plain-text report of a network surface's last build."""
-    lines = ["Curves: %d u x %d v   poles %d x %d"
+    lines = [tr("Curves: %d u x %d v   poles %d x %d")
              % (len(obj.ParametersV), len(obj.ParametersU), obj.PolesU, obj.PolesV),
-             "Crossings along u: %s" % _numbers(obj.ParametersU),
-             "Crossings along v: %s" % _numbers(obj.ParametersV),
-             "Largest gap between crossing curves: %.3g" % obj.MaxGap,
-             "Curves to surface (OCC): max %.3g (relative %.3g)"
+             tr("Crossings along u: %s") % _numbers(obj.ParametersU),
+             tr("Crossings along v: %s") % _numbers(obj.ParametersV),
+             tr("Largest gap between crossing curves: %.3g") % obj.MaxGap,
+             tr("Curves to surface (OCC): max %.3g (relative %.3g)")
              % (obj.CurveDeviation, obj.CurveRelative),
-             "Curves moved to the common parameters: %d (%s)"
+             tr("Curves moved to the common parameters: %d (%s)")
              % (obj.Reparameterised, obj.Reparameterisation)]
     return summary_with_status(obj, lines, "surface")
 

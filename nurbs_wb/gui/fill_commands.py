@@ -6,8 +6,9 @@ G1-joined bicubic patches (thesis Ch. 7), then edit centre/splits in the task pa
 import FreeCAD
 
 from nurbs_wb.errors import NurbsError
-from nurbs_wb.gui.command_base import (Command, create_in_transaction, edit_new_object,
-                                      report_error)
+from nurbs_wb.gui.command_base import (Command, create_by_factory, create_in_transaction,
+                                      edit_new_object, report_error)
+from nurbs_wb.gui.translation import tr
 
 
 class NSidedFillCommand(Command):
@@ -21,14 +22,13 @@ class NSidedFillCommand(Command):
            "(multi-span B-spline patches) and is G1 to those faces")
 
     def Activated(self):
-        from nurbs_wb.features.nsided_fill import make_nsided_fill
         from nurbs_wb.gui.fill_taskpanel import FillTaskPanel, selected_edge_links
         doc = FreeCAD.ActiveDocument
         links = selected_edge_links()
         count = sum(len(s) for _, s in links)
         if count < 3:
-            report_error("Select the boundary edges of the hole first (3 or more edges forming "
-                         "a closed loop; %d selected)" % count, self.menu)
+            report_error(tr("Select the boundary edges of the hole first (3 or more edges forming "
+                            "a closed loop; %d selected)") % count, self.menu)
             return None
         edges = [(o, s) for o, subs in links for s in subs]
         from nurbs_wb.features.nsided_fill import build_fill, build_multispan
@@ -39,8 +39,8 @@ class NSidedFillCommand(Command):
         except NurbsError as exc:
             report_error(str(exc), self.menu)
             return None
-        obj = create_in_transaction(doc, "N-sided fill", lambda: make_nsided_fill(
-            edges, faces=faces or None, doc=doc))
+        obj = create_in_transaction(doc, "N-sided fill", lambda: create_by_factory(
+            "make_nsided_fill", edges, faces=faces or None))
         if obj is None:
             return None
         if not obj.isValid():

@@ -5,7 +5,9 @@ Exposes ``COMMANDS`` and ``TOOLBAR`` for :mod:`nurbs_wb.gui.workbench`.
 import FreeCAD
 
 from nurbs_wb.errors import InputError, NurbsError
-from nurbs_wb.gui.command_base import Command, element_kinds, report_error
+from nurbs_wb.gui.command_base import Command, create_by_factory, element_kinds, report_error
+from nurbs_wb.gui.echo import remove_object
+from nurbs_wb.gui.translation import tr
 
 
 def _selected_items(kinds=("Edge", "Face")):
@@ -31,13 +33,18 @@ def _is_comb(obj):
 
 def toggle_combs(items, doc):
     """Create a comb for each ``(obj, subs)``, or remove existing ones (also a selected comb
-    itself).  Returns ``(created, removed)`` lists of names."""
-    from nurbs_wb.features.curvature_comb import find_combs, make_curvature_comb
+    itself), through the Python console (echoed).  Returns ``(created, removed)`` lists of
+    names."""
+    from nurbs_wb.features.curvature_comb import find_combs
+
+    def remove(comb):
+        removed.append(comb.Name)
+        remove_object(comb)
+
     created, removed = [], []
     for obj, subs in items:
         if _is_comb(obj):
-            removed.append(obj.Name)
-            doc.removeObject(obj.Name)
+            remove(obj)
             continue
         if not hasattr(obj, "Shape"):
             continue
@@ -46,10 +53,9 @@ def toggle_combs(items, doc):
             existing = find_combs(obj, target, doc)
             if existing:
                 for c in existing:
-                    removed.append(c.Name)
-                    doc.removeObject(c.Name)
+                    remove(c)
             else:
-                created.append(make_curvature_comb((obj, target), doc=doc).Name)
+                created.append(create_by_factory("make_curvature_comb", (obj, target)).Name)
     return created, removed
 
 
@@ -90,7 +96,7 @@ class AnalyseCurveCommand(Command):
 
     name = "NurbsWB_AnalyseCurve"
     menu = "Analyse curve"
-    tip = ("Positional and curvature error (thesis 4.1-4.9) of the selected B-spline edge "
+    tip = ("Positional and curvature error of the selected B-spline edge "
            "against a reference edge or OCC's interpolant, with a curvature plot and the data "
            "parameters")
     needs_selection = True
@@ -107,8 +113,8 @@ class AnalyseCurveCommand(Command):
             if hasattr(obj, "Shape") and obj.Shape.Edges:
                 picks.extend((obj, s) for s in (subs or ["Edge1"]))
         if not picks:
-            report_error("select an edge with a B-spline curve (an interpolated curve, a "
-                         "sketch B-spline, ...)", self.menu)
+            report_error(tr("select an edge with a B-spline curve (an interpolated curve, a "
+                            "sketch B-spline, ...)"), self.menu)
             return
         show_panel(picks[0][0], picks[0][1], picks[1] if len(picks) > 1 else None)
 

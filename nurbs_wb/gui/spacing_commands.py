@@ -4,8 +4,9 @@
 """
 import FreeCAD
 
-from nurbs_wb.gui.command_base import (Command, create_in_transaction, edit_new_object,
-                                      report_error)
+from nurbs_wb.gui.command_base import (Command, create_by_factory, create_in_transaction,
+                                      edit_new_object, report_error)
+from nurbs_wb.gui.translation import tr
 
 #: default spiral of the GCS command: the inflecting GCS of thesis Table 5.2
 DEFAULT_GCS = dict(S=24.0, r=-0.58, k0=0.16, k1=-0.65)
@@ -35,10 +36,9 @@ class GCSCurveCommand(Command):
            "native B-spline within a stated tolerance; use it as a source for resampling")
 
     def Activated(self):
-        from nurbs_wb.features.gcs_curve import make_gcs_curve
         doc = FreeCAD.ActiveDocument
         obj = create_in_transaction(doc, "Cornu spiral",
-                                    lambda: make_gcs_curve(doc=doc, **DEFAULT_GCS))
+                                    lambda: create_by_factory("make_gcs_curve", **DEFAULT_GCS))
         if obj is not None:
             doc.commitTransaction()
         return obj
@@ -49,23 +49,23 @@ class ResampleCurveCommand(Command):
 
     name = "NurbsWB_ResampleCurve"
     menu = "Resample curve"
-    tip = ("Space points on the selected edge (distance, angle, weighted, MIA, CPD, ICPD — "
-           "thesis Ch.5), choose their number (fixed, winding rule or tolerance), interpolate "
+    tip = ("Space points on the selected edge (distance, angle, weighted, MIA, CPD, ICPD), "
+           "choose their number (fixed, winding rule or tolerance), interpolate "
            "and show the errors")
     needs_selection = True
     last_panel = None       # the panel of the last run (scripts and tests)
 
     def Activated(self):
-        from nurbs_wb.features.resampled_curve import make_resampled_curve
         from nurbs_wb.gui.spacing_taskpanel import ResampleTaskPanel
         doc = FreeCAD.ActiveDocument
         self.last_panel = None
         link = selected_edge_link()
         if link is None:
-            report_error("select an edge (or an object with one edge) first", "Resample curve")
+            report_error(tr("select an edge (or an object with one edge) first"),
+                         tr("Resample curve"))
             return None
         obj = create_in_transaction(doc, "Resample curve",
-                                    lambda: make_resampled_curve(link, doc=doc))
+                                    lambda: create_by_factory("make_resampled_curve", link))
         if obj is not None:
             self.last_panel = edit_new_object(doc, obj, ResampleTaskPanel)
         return obj

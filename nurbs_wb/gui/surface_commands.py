@@ -8,9 +8,10 @@ curves, split into their two directions); each is edited in its task panel.
 import FreeCAD
 
 from nurbs_wb.errors import NurbsError
-from nurbs_wb.gui.command_base import (Command, ask_open_file, create_in_transaction,
-                                      edit_new_object, report_error, selection_links,
-                                      selection_or_file)
+from nurbs_wb.gui.command_base import (Command, ask_open_file, create_by_factory,
+                                      create_in_transaction, edit_new_object, report_error,
+                                      selection_links, selection_or_file)
+from nurbs_wb.gui.translation import tr
 
 GRID_FILE_FILTER = "Grid files (*.csv *.txt *.xyz *.dat);;All files (*)"
 
@@ -31,19 +32,18 @@ class InterpolateSurfaceCommand(Command):
     menu = "Interpolate surface"
     tip = ("B-spline surface through a point grid: the selected sketches, wires or edges (one "
            "per row) or a Points object, or a CSV grid file if nothing is selected; twist "
-           "methods zero, Adini, Bessel and the thesis's improved twist")
+           "methods zero, Adini, Bessel and the improved twist")
     ask_file = staticmethod(ask_grid_file)   # replaceable in tests
 
     def Activated(self):
-        from nurbs_wb.features.interpolated_surface import make_interpolated_surface
         from nurbs_wb.gui.surface_taskpanel import SurfaceTaskPanel
         doc = FreeCAD.ActiveDocument
         chosen = selection_or_file(self.ask_file, self.menu)
         if chosen is None:
             return None
         links, path = chosen
-        obj = create_in_transaction(doc, self.menu, lambda: make_interpolated_surface(
-            source=links, file=path, doc=doc))
+        obj = create_in_transaction(doc, self.menu, lambda: create_by_factory(
+            "make_interpolated_surface", links, file=path))
         if obj is not None:
             edit_new_object(doc, obj, SurfaceTaskPanel)
         return obj
@@ -71,7 +71,6 @@ class SectionSurfaceCommand(Command):
     needs_selection = True
 
     def Activated(self):
-        from nurbs_wb.features.section_surface import make_section_surface
         from nurbs_wb.gui.curve_surface_taskpanels import SectionSurfaceTaskPanel
         doc = FreeCAD.ActiveDocument
         try:
@@ -80,16 +79,16 @@ class SectionSurfaceCommand(Command):
             report_error(str(exc), self.menu)
             return None
         if len(curves) < 2 and sum(len(s) for _, s in curves) < 2:
-            report_error("Select at least 2 sections (sketches, wires or edges) in order",
+            report_error(tr("Select at least 2 sections (sketches, wires or edges) in order"),
                          self.menu)
             return None
         if len(faces) > 2:
-            report_error("Select at most 2 faces: the neighbours along the first and the "
-                         "last section", self.menu)
+            report_error(tr("Select at most 2 faces: the neighbours along the first and the "
+                            "last section"), self.menu)
             return None
         ends = dict(zip(("start_face", "end_face"), faces))
-        obj = create_in_transaction(doc, self.menu, lambda: make_section_surface(
-            curves, doc=doc, **ends))
+        obj = create_in_transaction(doc, self.menu, lambda: create_by_factory(
+            "make_section_surface", curves, **ends))
         if obj is not None:
             edit_new_object(doc, obj, SectionSurfaceTaskPanel)
         return obj
@@ -108,7 +107,6 @@ class NetworkSurfaceCommand(Command):
 
     def Activated(self):
         from nurbs_wb.core.network import split_families
-        from nurbs_wb.features.network_surface import make_network_surface
         from nurbs_wb.fc.curve_inputs import curves_from_links
         from nurbs_wb.gui.curve_surface_taskpanels import NetworkSurfaceTaskPanel
         doc = FreeCAD.ActiveDocument
@@ -120,9 +118,9 @@ class NetworkSurfaceCommand(Command):
         except NurbsError as exc:
             report_error(str(exc), self.menu)
             return None
-        obj = create_in_transaction(doc, self.menu, lambda: make_network_surface(
-            [links[k] for k in u], v_curves=[links[k] for k in v], boundary_faces=faces,
-            doc=doc))
+        obj = create_in_transaction(doc, self.menu, lambda: create_by_factory(
+            "make_network_surface", [links[k] for k in u], v_curves=[links[k] for k in v],
+            boundary_faces=faces))
         if obj is not None:
             edit_new_object(doc, obj, NetworkSurfaceTaskPanel)
         return obj

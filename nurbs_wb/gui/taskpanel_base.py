@@ -11,6 +11,8 @@ more) and its report with :meth:`~ObjectTaskPanel.summary` (see :func:`summary_w
 """
 import weakref
 
+from nurbs_wb.gui.translation import property_tip, tr
+
 _OPEN = []      # weak reference to the panel shown last, while it is open
 
 
@@ -23,9 +25,9 @@ def panel_is_open():
 
 
 def combo_item_texts(obj, prop):
-    """The plain-words text (:mod:`nurbs_wb.core.methods`) of each choice of the method
-    enumeration ``prop`` of ``obj``, in combo order; None for other properties.  The
-    feature module says which properties are methods (``METHOD_PROPERTIES``)."""
+    """The plain-words label (:mod:`nurbs_wb.core.methods`, translated) of each choice of
+    the method enumeration ``prop`` of ``obj``, in combo order; None for other properties.
+    The feature module says which properties are methods (``METHOD_PROPERTIES``)."""
     import importlib
     proxy = getattr(obj, "Proxy", None)
     module = importlib.import_module(type(proxy).__module__) if proxy is not None else None
@@ -33,7 +35,26 @@ def combo_item_texts(obj, prop):
     if kind is None:
         return None
     from nurbs_wb.core import methods
-    return [methods.get(kind, i).text for i in obj.getEnumerationsOfProperty(prop)]
+    from nurbs_wb.gui.translation import property_tip, tr
+    return [tr(methods.get(kind, i).label) for i in obj.getEnumerationsOfProperty(prop)]
+
+
+def crosscheck_text(obj, kind):
+    """The cross-check of an interpolated curve or surface in plain words
+    (:func:`nurbs_wb.fc.crosscheck.crosscheck_summary`), translated."""
+    from nurbs_wb.fc.crosscheck import crosscheck_summary
+    from nurbs_wb.gui.translation import property_tip, tr
+    if "not computed" in "%s %s" % (getattr(obj, "CrossCheckMode", ""),
+                                    getattr(obj, "CrossCheckNote", "")):
+        mode = "off"                    # pending or on demand (CrossCheckState says which)
+    elif "CrossCheckMode" in obj.PropertiesList:
+        mode = obj.CrossCheckMode.split(" ")[0]
+    else:
+        mode = "occ-defaults" if obj.CrossCheckMeasured else "occ-failed"
+    pole = getattr(obj, "CrossCheckPoleDifference", None)
+    note = getattr(obj, "CrossCheckNote", "") or obj.CrossCheckMode.partition(" (")[2][:-1]
+    return crosscheck_summary(mode, float(obj.CrossCheckDeviation), obj.CrossCheckRelative,
+                              pole if pole is not None and pole >= 0 else None, note, kind, tr)
 
 
 def summary_with_status(obj, lines, kept="shape", before=()):
@@ -41,9 +62,9 @@ def summary_with_status(obj, lines, kept="shape", before=()):
     ``kept`` stays), ``lines``, then the object's warnings."""
     head = list(before)
     if not obj.isValid():
-        head += ["ERROR: %s" % (obj.getStatusString() or "invalid"),
-                 "(the last good %s is kept)" % kept, ""]
-    return "\n".join(head + list(lines) + ["Warning: %s" % w for w in obj.Warnings])
+        head += [tr("ERROR: %s") % (obj.getStatusString() or "invalid"),
+                 tr("(the last good %s is kept)") % tr(kept), ""]
+    return "\n".join(head + list(lines) + [tr("Warning: %s") % w for w in obj.Warnings])
 
 
 class ObjectTaskPanel:
@@ -71,8 +92,10 @@ class ObjectTaskPanel:
         self.via_edit = via_edit
         if not new:  # the command opened the transaction of a new object already
             self.doc.openTransaction("Edit %s" % obj.Label)
+        from nurbs_wb.gui.echo import input_values
+        self.inputs_before = input_values(obj)     # OK echoes what the panel changed
         self.form = QtGui.QWidget()
-        self.form.setWindowTitle(self.title)
+        self.form.setWindowTitle(tr(self.title))
         from nurbs_wb.gui.preview import Preview
         self.preview = Preview(self)
         _OPEN[:] = [weakref.ref(self)]
@@ -99,7 +122,7 @@ class ObjectTaskPanel:
         """The ``OVERLAY`` check box: shows/hides the view properties it names."""
         from PySide import QtGui
         label, props = self.OVERLAY
-        box = QtGui.QCheckBox(label)
+        box = QtGui.QCheckBox(tr(label))
         vobj = getattr(self.obj, "ViewObject", None)
         box.setChecked(bool(getattr(vobj, props[0], False)))
         box.toggled.connect(self.show_overlay)
@@ -123,11 +146,11 @@ class ObjectTaskPanel:
             box.addItems(list(self.obj.getEnumerationsOfProperty(prop)))
             for i, tip in enumerate(combo_item_texts(self.obj, prop) or ()):
                 box.setItemData(i, tip, QtCore.Qt.ToolTipRole)
-            box.setToolTip(self.obj.getDocumentationOfProperty(prop))
+            box.setToolTip(property_tip(self.obj, prop))
             box.setCurrentIndex(box.findText(str(getattr(self.obj, prop))))
             box.currentIndexChanged.connect(
                 lambda _i, p=prop, b=box: self.set_property(p, b.currentText()))
-            layout.addRow(label, box)
+            layout.addRow(tr(label), box)
             boxes[prop] = box
         return boxes
 
@@ -136,9 +159,9 @@ class ObjectTaskPanel:
         from PySide import QtGui
         boxes = {}
         for prop, label in checks:
-            box = QtGui.QCheckBox(label)
+            box = QtGui.QCheckBox(tr(label))
             box.setChecked(bool(getattr(self.obj, prop)))
-            box.setToolTip(self.obj.getDocumentationOfProperty(prop))
+            box.setToolTip(property_tip(self.obj, prop))
             box.toggled.connect(lambda v, p=prop: self.set_property(p, bool(v)))
             layout.addRow(box)
             boxes[prop] = box
@@ -152,9 +175,9 @@ class ObjectTaskPanel:
             spin = QtGui.QSpinBox()
             spin.setRange(lo, hi)
             spin.setValue(int(getattr(self.obj, prop)))
-            spin.setToolTip(self.obj.getDocumentationOfProperty(prop))
+            spin.setToolTip(property_tip(self.obj, prop))
             spin.valueChanged.connect(lambda v, p=prop: self.set_property(p, int(v)))
-            layout.addRow(label, spin)
+            layout.addRow(tr(label), spin)
             boxes[prop] = spin
         return boxes
 
@@ -216,13 +239,13 @@ class ObjectTaskPanel:
 
     def invalid_message(self):
         """Why OK is refused: the object's status and the fix."""
-        return "The %s cannot be built with these settings:\n%s\n%s" % (
-            self.subject, self.obj.getStatusString(), self.fix)
+        return tr("The %s cannot be built with these settings:\n%s\n%s") % (
+            tr(self.subject), self.obj.getStatusString(), tr(self.fix))
 
     def warn_invalid(self, message):
         """Tell why OK was refused (a warning box over the panel)."""
         from PySide import QtGui
-        QtGui.QMessageBox.warning(self.form, self.title, message)
+        QtGui.QMessageBox.warning(self.form, tr(self.title), message)
 
     def accept(self):
         from nurbs_wb.gui.command_base import busy_cursor
@@ -235,12 +258,17 @@ class ObjectTaskPanel:
             from nurbs_wb.gui.preview import Preview
             self.preview = Preview(self)     # the panel stays open: previews go on
             return False
+        from nurbs_wb.gui.echo import echo_changed_properties
+        echo_changed_properties(self.obj, self.inputs_before)
         self.doc.commitTransaction()
         self._close()
         return True
 
     def reject(self):
         self.preview.close()
+        if self.new:        # a replayed session removes it too (the undo step then drops it)
+            from nurbs_wb.gui.echo import remove_object
+            remove_object(self.obj)
         self.doc.abortTransaction()
         self.doc.recompute()
         self._close()

@@ -1,4 +1,5 @@
-"""Workbench set-up: registers every command module, builds toolbars and menus.
+"""Workbench set-up: registers every command module, builds toolbars and menus, the
+preferences page and the translations.
 
 Each command module exposes ``COMMANDS`` (name -> command instance) and
 ``TOOLBAR`` (ordered names; ``"Separator"`` allowed).  ``COMMAND_MODULES`` lists
@@ -22,7 +23,10 @@ COMMAND_MODULES = (
     ("nurbs_wb.gui.analysis_commands", "NURBS face analysis"),
     ("nurbs_wb.gui.teaching_commands", "NURBS fundamentals"),
     ("nurbs_wb.gui.data_file_commands", "NURBS data files"),
+    ("nurbs_wb.gui.help_commands", "NURBS help"),
 )
+#: commands in the NURBS menu itself (below the sub-menus), not in a toolbar
+MENU_COMMANDS = ["Separator", "NurbsWB_Help"]
 
 _registered = {}
 
@@ -55,14 +59,19 @@ def registered_commands():
 def initialize(workbench):
     """Called from ``NurbsWorkbench.Initialize``: commands, toolbars, menus."""
     import nurbs_wb
+    from nurbs_wb.gui import preferences_page, translation
     from nurbs_wb.gui.progress import install
     install()
     FreeCADGui.addIconPath(nurbs_wb.ICONS_DIR)
+    translation.install()
+    preferences_page.register()
     for title, names in load_command_modules():
         if not names:
             continue
         workbench.appendToolbar(title, names)
         workbench.appendMenu([MENU, title.replace("NURBS ", "").capitalize()], names)
+    workbench.appendMenu(MENU, [n for n in MENU_COMMANDS if n == "Separator"
+                                or n in _registered])
 
 
 def context_menu(workbench, recipient):

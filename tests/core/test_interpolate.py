@@ -4,8 +4,8 @@ import pytest
 from scipy.interpolate import make_interp_spline
 
 from nurbs_wb.core.interpolate import (
-    CurveRecord, assemble_rhs, curve_system, interpolate_curve, interpolate_with_parameters,
-    periodic_system)
+    CurveRecord, assemble_rhs, curve_system, drop_repeated_points, interpolate_curve,
+    interpolate_with_parameters, periodic_system)
 from nurbs_wb.core.knots import KNOT_METHODS
 from nurbs_wb.core.magnitudes import MAGNITUDES
 from nurbs_wb.core.parameterisation import PARAMETERISATIONS
@@ -179,13 +179,13 @@ def test_singular_knots_are_reported():
 def bad_inputs():
     Q = spiral(6)
     dup = Q.copy()
-    dup[3] = dup[2]
+    dup[2] = dup[1]
     nan = Q.copy()
     nan[2, 1] = np.nan
     inf = Q.copy()
     inf[0, 0] = np.inf
     zero_t = np.tile([1.0, 0, 0], (6, 1))
-    zero_t[2] = 0
+    zero_t[1] = 0                          # the 2nd row, counting from 1
     return [
         (dict(points=Q[:3], degree=3, constrained=False), "at least 4 points"),
         (dict(points=Q[:1]), "at least 2 points"),
@@ -194,7 +194,7 @@ def bad_inputs():
         (dict(points=nan), "NaN or inf"),
         (dict(points=inf), "NaN or inf"),
         (dict(points=Q, tangents=zero_t), "tangents row 2 is a zero vector"),
-        (dict(points=Q, end_tangents=[[0, 0, 0], [1, 0, 0]]), "end_tangents row 0 is a zero"),
+        (dict(points=Q, end_tangents=[[0, 0, 0], [1, 0, 0]]), "end_tangents row 1 is a zero"),
         (dict(points=Q[:, 0]), "shape"),
         (dict(points=np.zeros((5, 4))), "shape"),
         (dict(points=Q, tangents=np.ones((5, 3))), "tangents must have 6 rows"),
@@ -344,3 +344,12 @@ def test_long_w1_fo_curve_interpolates_and_matches_small_block_basis():
     d2 = curve.derivative(np.array([0.0, 1.0]), 2)
     T = build.tangents[[0, -1]]
     assert np.all(np.abs(np.einsum("ij,ij->i", d2, T)) <= 1e-8 * np.abs(d2).max())
+
+
+def test_drop_repeated_points_names_them_from_1():
+    pts, warnings = drop_repeated_points([(0, 0), (0, 0), (1, 0), (1, 0), (1, 0), (2, 1)])
+    assert len(pts) == 3
+    assert warnings == ["points 2, 4, 5 repeat the point before them and were dropped"]
+    assert drop_repeated_points([(0, 0), (1, 0)])[1] == []
+    with pytest.raises(InputError, match="all 3 points coincide"):
+        drop_repeated_points([(1, 1), (1, 1), (1, 1)])

@@ -2,7 +2,6 @@
 OCC cross-check, bad input."""
 import os
 import subprocess
-import sys
 import textwrap
 
 import numpy as np
@@ -282,7 +281,7 @@ def test_save_reopen_recompute_same_poles(doc, reopen, tmp_path):
     np.testing.assert_allclose(_poles(obj2), poles, rtol=0, atol=1e-12)
 
 
-def test_file_opened_without_the_workbench_keeps_its_shape(doc, tmp_path):
+def test_file_opened_without_the_workbench_keeps_its_shape(doc, tmp_path, python_exe):
     obj = make_interpolated_curve(points=_vectors(DATA), doc=doc)
     doc.recompute()
     assert_valid(obj)
@@ -304,7 +303,7 @@ def test_file_opened_without_the_workbench_keeps_its_shape(doc, tmp_path):
             path, obj.Name)
     env = dict(os.environ)
     env.pop("PYTHONPATH", None)
-    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+    out = subprocess.run([python_exe, "-c", script], capture_output=True, text=True,
                          cwd=str(tmp_path), env=env, timeout=120)
     line = [ln for ln in out.stdout.splitlines() if ln.startswith("RESULT")]
     assert line, out.stdout + out.stderr
@@ -316,7 +315,7 @@ def test_file_opened_without_the_workbench_keeps_its_shape(doc, tmp_path):
 
 BAD_FACTORY_INPUTS = [
     (dict(points=[(0, 0, 0)]), InputError, "at least 2 points"),
-    (dict(points=[(0, 0, 0), (1, 0, 0), (1, 0, 0), (2, 1, 0)]), InputError, "coincide"),
+    (dict(points=[(1, 0, 0), (1, 0, 0), (1, 0, 0)]), InputError, "coincide"),
     (dict(points=[(0, 0, 0), (1, float("nan"), 0), (2, 1, 0)]), InputError, "NaN"),
     (dict(points=[(0, 0, 0), (10, 10, 0), (20, 0, 0), (30, 10, 0)], parameterisation="W2a"),
      MethodDomainError, "W2a"),
