@@ -6,8 +6,9 @@ fairer within a tolerance), each opening its task panel.
 """
 import FreeCAD
 
-from nurbs_wb.gui.command_base import (Command, ask_open_file, create_in_transaction,
-                                      edit_new_object, report_error, selection_links)
+from nurbs_wb.gui.command_base import (Command, ask_open_file, create_by_factory,
+                                      create_in_transaction, edit_new_object, report_error,
+                                      selection_links)
 from nurbs_wb.gui.curve_commands import FILE_FILTER, chosen_points_source
 
 
@@ -46,7 +47,6 @@ class FitCurveCommand(Command):
     last_panel = None
 
     def Activated(self):
-        from nurbs_wb.features.fitted_curve import make_fitted_curve
         from nurbs_wb.gui.fit_taskpanel import FitTaskPanel
         doc = FreeCAD.ActiveDocument
         self.last_panel = None
@@ -55,8 +55,8 @@ class FitCurveCommand(Command):
             return None
         links, path = chosen
         tol = default_tolerance(links, path)
-        obj = create_in_transaction(doc, self.menu, lambda: make_fitted_curve(
-            source=links, file=path, doc=doc, tolerance=tol))
+        obj = create_in_transaction(doc, self.menu, lambda: create_by_factory(
+            "make_fitted_curve", links, file=path, tolerance=tol))
         if obj is not None:
             self.last_panel = edit_new_object(doc, obj, FitTaskPanel)
         return obj
@@ -74,7 +74,6 @@ class FairCurveCommand(Command):
 
     def Activated(self):
         from nurbs_wb.errors import NurbsError
-        from nurbs_wb.features.faired_curve import make_faired_curve
         from nurbs_wb.gui.fit_taskpanel import FairTaskPanel
         doc = FreeCAD.ActiveDocument
         self.last_panel = None
@@ -88,8 +87,8 @@ class FairCurveCommand(Command):
         except NurbsError as exc:
             report_error(str(exc), self.menu)
             return None
-        made = create_in_transaction(doc, self.menu, lambda: make_faired_curve(
-            source=source, doc=doc, tolerance=tol))
+        made = create_in_transaction(doc, self.menu, lambda: create_by_factory(
+            "make_faired_curve", source, tolerance=tol))
         if made is not None:
             self.last_panel = edit_new_object(doc, made, FairTaskPanel)
         return made
