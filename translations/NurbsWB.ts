@@ -24,6 +24,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Also read the construction lines/arcs of linked sketches</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Also read the construction lines/arcs of linked sketches (points always count)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -104,6 +108,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Closed periodic curve, C^(p-1) at the seam</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Closed sections cut again near the previous one's start</source>
         <translation type="unfinished"></translation>
     </message>
@@ -133,6 +141,10 @@
     </message>
     <message>
         <source>Column parameters t_l on [0, 1]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Columns of an embedded grid (0: a list of points)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -292,6 +304,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Degree of the B-spline (2-7)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Degree of the B-spline (3 = cubic, the recommended choice)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -336,6 +352,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Distance of each point to the curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Draw the colour bar beside the faces</source>
         <translation type="unfinished"></translation>
     </message>
@@ -360,6 +380,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>End curvature vector (G2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>End derivative magnitudes (FO recommended): TCL = total chord length; TAL = total arc length of CA; FSimp = Farin simple, 1.2c/Delta; Own = the parameterisation's own end values; FO = force orthogonality at the ends (Ball), the thesis recommendation</source>
         <translation type="unfinished"></translation>
     </message>
@@ -376,11 +400,23 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>End of an open curve: free / G0 = through the end point / G1 = and the tangent / G2 = and the curvature</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>End speeds: FO = force orthogonality on the cubic blend (W=0 unclamped), the default; Own = W=1 segment magnitudes of the chord; MinVariation = least curvature variation, integral of (dk/ds)^2 ds (numerical); Custom = your own end speeds</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>End tangent direction (G1, G2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>End-derivative magnitudes across the sections (constrained interpolation): TCL = total chord length; TAL = total arc length of CA; FSimp = Farin simple, 1.2c/Delta; Own = the parameterisation's own end values; FO = force orthogonality at the ends (Ball), the thesis recommendation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Energy made least: curvature = least bending: int |C''|^2 du, about int k^2 ds; jerk = even curvature: int |C'''|^2 du, about int (dk/ds)^2 ds</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -492,6 +528,18 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Keep the file's points in the document: it then reopens without the file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Kept at the end: G0 = point, G1 = and tangent, G2 = and curvature</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Kept at the start: G0 = point, G1 = and tangent, G2 = and curvature</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Kind of conic</source>
         <translation type="unfinished"></translation>
     </message>
@@ -516,6 +564,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Knots inserted in every span of the original (more freedom, more poles)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Largest allowed deviation of the B-spline from the exact spiral</source>
         <translation type="unfinished"></translation>
     </message>
@@ -532,6 +584,14 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Largest distance allowed between a data point and the curve (true distance)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest distance allowed between the original curve and the faired one</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Largest distance between crossing curves</source>
         <translation type="unfinished"></translation>
     </message>
@@ -545,6 +605,14 @@
     </message>
     <message>
         <source>Largest distance from the sections to the surface (OCC projection, 60 points each)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest distance of a data point to the curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest distance of the original (4000 points or more) to the faired curve</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -728,6 +796,14 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Objects or sub-elements giving the data points, in order: a sketch, vertices or edges, a Points object, a Draft wire/B-spline, a wire</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>One increasing parameter per point for the Custom parameterisation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>One line per shared edge</source>
         <translation type="unfinished"></translation>
     </message>
@@ -745,6 +821,10 @@
     </message>
     <message>
         <source>One-line fit summary</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>One-line summary</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -860,6 +940,18 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Poles of OCC's approximate at the same tolerance (-1: not run)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Poles of the faired curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Poles of the fitted curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Poles per patch (u x v, flattened: nu0, nv0, nu1, nv1, ...)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -905,6 +997,10 @@
     </message>
     <message>
         <source>Rows from sketches/wires: Resample = PointsPerRow points equally spaced by arc length; Vertices = the row's vertices (same count in every row)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run OCC's approximate at the same tolerance and degree (Auto: up to 2000 points; it is slow for many points)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -984,6 +1080,22 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Start curvature vector (G2): its direction is the principal normal, its length the curvature</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start of an open curve: free / G0 = through the end point / G1 = and the tangent / G2 = and the curvature</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start parameters, then corrected to the foot points: ES = equally spaced; CL = chord length; Cent = centripetal (Lee); Geom = geometric mean of ES, CL and Cent; Harm = harmonic mean of ES, CL and Cent; CA = circular arc lengths; FSimp = Farin simple, a = b = 1.2c; W0 = Ball orthogonal W=0; W0RP = W=0 relaxed planar; W0RC = W=0 relaxed circular; CO = circle orthogonal (Cripps &amp; Ball); W1 = Ball orthogonal W=1, the thesis recommendation; W2a = W=2a, only where the tangents turn less than 36.9 deg; W2b = W=2b = Farin sophisticated; W2c = W=2c; Custom = your own parameter values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start tangent direction (G1, G2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Straight (degree 1) between sections</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1024,6 +1136,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>The B-spline edge to fair (object + EdgeN, or an object with one edge)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>The N boundary edges of the hole (a closed loop, any order)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1036,7 +1152,15 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>The data points used</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>The data points used (global)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The embedded copy of the file's points</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1049,6 +1173,18 @@
     </message>
     <message>
         <source>Those of TangentPoints that also get a curvature, one per PointCurvatures entry</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time OCC took (-1: not run)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time stamp and size of the data file when it was last read</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time this fit took</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1065,6 +1201,10 @@
     </message>
     <message>
         <source>Triangulation vertices</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>True max deviation of OCC's curve (-1: not run)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1120,7 +1260,15 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>What fairing had to adjust</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>What the cross-check means: agreement with OpenCASCADE on the same system, or the distance to its own (different) interpolant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What the fit had to adjust</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1156,6 +1304,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Whether the data file was read, or why not</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Which end of EndEdge the blend enters</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1181,6 +1333,34 @@
     </message>
     <message>
         <source>fixed = Count points; winding = the winding rule per convex section; tolerance = smallest count meeting the tolerances</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>int (d kappa/ds)^2 ds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>int (d kappa/ds)^2 ds of the faired curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>int (d kappa/ds)^2 ds of the original</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>int kappa^2 ds of the curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>int kappa^2 ds of the faired curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>int kappa^2 ds of the original</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none = fewest poles (locally minimal); curvature / jerk = the fairest curve within the tolerance (least int |C''|^2 / int |C'''|^2)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1559,6 +1739,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>End kept</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>End magnitudes</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1583,6 +1767,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Energy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Estimated</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1595,11 +1783,27 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Fair curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Faired curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Farin simple, 1.2c/Delta</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Farin simple, a = b = 1.2c</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fit curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fitted curve</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1668,6 +1872,10 @@
     </message>
     <message>
         <source>Knots</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Knots added per span</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1755,6 +1963,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>OCC cross-check</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>OCC cross-check (%s): %s</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1824,6 +2036,10 @@
     </message>
     <message>
         <source>Points per row (0 = auto)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Re-link data file</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1935,6 +2151,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Start kept</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Start vertex</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1994,6 +2214,14 @@
     </message>
     <message>
         <source>Typed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use a larger tolerance, Refine or a lower end continuity, or Cancel.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use a larger tolerance, another degree or other end conditions, or Cancel.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2129,7 +2357,19 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>even curvature: int |C'''|^2 du, about int (dk/ds)^2 ds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>faired curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>fill</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fitted curve</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2166,6 +2406,10 @@
     </message>
     <message>
         <source>into %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>least bending: int |C''|^2 du, about int k^2 ds</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2379,6 +2623,28 @@
     </message>
 </context>
 <context>
+    <name>NurbsWB_FairCurve</name>
+    <message>
+        <source>Fair curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Make the selected B-spline edge fairer: the least curvature variation within a tolerance of the original, its ends kept G0, G1 or G2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>NurbsWB_FitCurve</name>
+    <message>
+        <source>B-spline within a tolerance of the selected points (sketch, vertices, Points object, wire, or a CSV/TXT/XYZ file if nothing is selected): few poles, or the fairest curve within the tolerance; OCC's approximate side by side</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fit curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>NurbsWB_GCSCurve</name>
     <message>
         <source>Cornu spiral (GCS)</source>
@@ -2467,6 +2733,17 @@
     </message>
 </context>
 <context>
+    <name>NurbsWB_RelinkDataFile</name>
+    <message>
+        <source>Confirm the points/grid/patch file of the selected objects (or of every object whose file was not read when the document was opened), or choose another file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Re-link data file</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>NurbsWB_ResampleCurve</name>
     <message>
         <source>Resample curve</source>
@@ -2543,11 +2820,19 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Data files</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Face analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Fill</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fitting</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2575,11 +2860,19 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>NURBS data files</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>NURBS face analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>NURBS fill</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NURBS fitting</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -24,7 +24,7 @@ PROPERTIES = (
     ("App::PropertyFloat", "Tolerance", "Fair",
      "Largest distance allowed between the original curve and the faired one"),
     ("App::PropertyEnumeration", "Energy", "Fair",
-     "Energy made least: " + methods.choices_text("energy", "approx")),
+     "Energy made least: " + methods.choices_words("energy", "approx")),
     ("App::PropertyEnumeration", "StartContinuity", "Fair",
      "Kept at the start: G0 = point, G1 = and tangent, G2 = and curvature"),
     ("App::PropertyEnumeration", "EndContinuity", "Fair",

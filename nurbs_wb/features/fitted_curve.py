@@ -46,7 +46,7 @@ PROPERTIES = (
     ("App::PropertyIntegerConstraint", "Degree", "Fit", "Degree of the B-spline (2-7)"),
     ("App::PropertyEnumeration", "Parameterisation", "Fit",
      "Start parameters, then corrected to the foot points: "
-     + methods.choices_text("param", "approx")),
+     + methods.choices_words("param", "approx")),
     ("App::PropertyFloatList", "CustomParameters", "Fit",
      "One increasing parameter per point for the Custom parameterisation"),
     ("App::PropertyBool", "Closed", "Fit", "Closed periodic curve, C^(p-1) at the seam"),
