@@ -119,9 +119,11 @@ class DataFileMixin:
         return data
 
     # -- recompute ---------------------------------------------------------------------------
-    def execute(self, obj):
+    def rebuild(self, obj):
+        """The feature's rebuild (from a recompute or the factory), then the file's stamp
+        and status (and the embedded copy) of what it read."""
         self._pending = None
-        super().execute(obj)              # builds unless the inputs are unchanged
+        super().rebuild(obj)              # builds unless the inputs are unchanged
         if self._pending is not None:
             stamp, status, data = self._pending
             obj.DataFileStamp, obj.DataFileStatus = stamp, status

@@ -36,6 +36,8 @@ from nurbs_wb.features.control_polygon_curve import (make_control_polygon_curve,
 from nurbs_wb.features.curvature_comb import make_curvature_comb
 from nurbs_wb.features.data_file import needs_confirmation
 from nurbs_wb.features.face_analysis import make_face_analysis
+from nurbs_wb.features.faired_curve import make_faired_curve
+from nurbs_wb.features.fitted_curve import make_fitted_curve
 from nurbs_wb.features.gcs_curve import make_gcs_curve
 from nurbs_wb.features.interpolated_curve import make_interpolated_curve
 from nurbs_wb.features.interpolated_surface import make_interpolated_surface
@@ -74,6 +76,9 @@ BAD_INPUTS = {
                                                            v_curves=[(box, "Edge2")], doc=d),
     "section_surface": lambda d, box: make_section_surface([(box, "Edge1")], doc=d),
     "face_analysis": lambda d, box: make_face_analysis([(box, "Edge1")], doc=d),
+    "fitted_curve": lambda d, box: make_fitted_curve(points=PTS, tolerance=0.0, doc=d),
+    "fitted_curve/file": lambda d, box: make_fitted_curve(file="/nonexistent/p.csv", doc=d),
+    "faired_curve": lambda d, box: make_faired_curve((box, "Edge1"), tolerance=-1.0, doc=d),
     "report_circle": lambda d, box: make_report_circle(doc=d, no_such_option=1),
     "report_conics": lambda d, box: make_report_conics(doc=d, no_such_option=1),
     "subdivided_curves": lambda d, box: make_subdivided_curves(box),
