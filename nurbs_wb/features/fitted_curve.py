@@ -18,6 +18,8 @@ from nurbs_wb.core import methods
 from nurbs_wb.core.fit_tolerance import END_CONDITIONS
 from nurbs_wb.errors import InputError
 from nurbs_wb.features.base import FeatureProxy, factory, has_proxy_type
+from nurbs_wb.features.data_file import (DATA_FILE_HIDDEN, DATA_FILE_OUTPUTS, DataFileMixin,
+                                         data_file_properties)
 from nurbs_wb.fc.convert import curve_to_part, to_vectors
 
 TYPE = "NurbsWB::FittedCurve"
@@ -149,13 +151,17 @@ def build_fit(obj):
     return FitResult(Q, curve, rec, curve_energies(curve), occ, seconds)
 
 
-class FittedCurve(FeatureProxy):
+class FittedCurve(DataFileMixin, FeatureProxy):
     """Proxy of the fitted curve (never rename: files store this class path)."""
 
     Type = TYPE
     VIEW_PROVIDER = ("nurbs_wb.gui.vp_fitted_curve", "ViewProviderFittedCurve", ())
-    PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS = PROPERTIES, OUTPUTS, DEFAULTS, ENUMERATIONS
-    KEYWORDS = KEYWORDS
+    PROPERTIES = PROPERTIES + data_file_properties("Source")
+    OUTPUTS = OUTPUTS + DATA_FILE_OUTPUTS
+    HIDDEN = DATA_FILE_HIDDEN
+    DEFAULTS, ENUMERATIONS = DEFAULTS, ENUMERATIONS
+    KEYWORDS = dict(KEYWORDS, embed_points="EmbedPoints")
+    DATA_FILE, EMBED, LINKS = "PointsFile", True, "Source"
 
     build = staticmethod(build_fit)
 
