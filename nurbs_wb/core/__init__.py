@@ -20,6 +20,8 @@ Modules:
 * ``curve_source`` -- the ``CurveSource`` protocol (arc-length queries, native-parameter
   frames and jets, winding table) and its sources: analytic curves, B-splines, circles,
   dense point strings.
+* ``editing`` -- the editing model of the 3D edit mode: drag planes, snapping, inserting
+  and deleting points, the tangent and twist handle scales, grid row/column moves.
 * ``gcs`` -- the generalised Cornu spiral as a curve source, and its B-spline approximation.
 * ``interpolate`` -- global curve interpolation, open and periodic: ``interpolate_curve``.
 * ``intersections`` -- closest points between curves and between a curve and a point.

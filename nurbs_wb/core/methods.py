@@ -51,6 +51,7 @@ NEEDS = {
     "end_derivative_basis": "the constrained system's responses to the end derivatives",
     "planar": "a planar curve",
     "convex": "a strictly convex curve (no inflection, no straight part)",
+    "twists": "the four corner twist vectors",
 }
 DOCS = "docs/methods.md"
 
@@ -195,6 +196,8 @@ METHODS = (
            scopes=("surface",), impl=_W + "bessel_method"),
     Method("twist", "improved", "improved (thesis Ch.6): exact 4x4 influence system",
            "(6.1), (6.18)", scopes=("surface",), impl=_W + "improved_method"),
+    Method("twist", "given", "your own corner twists (typed, or dragged in the 3D view)",
+           needs=("twists",), scopes=("surface",), impl=_W + "given_method"),
     # -- spacing (thesis Ch.5) -----------------------------------------------------------
     Method("spacing", "distance", "equal arc-length steps", "(5.3)", scopes=("resample",),
            impl=_S + "distance_spacing"),

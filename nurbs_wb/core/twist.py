@@ -40,6 +40,9 @@ following the derivation of (6.13)-(6.18),
 ``λ = 1 - (1+α_u)(1+α_v)/4`` with ``α_s = 1/(4 - f_s)`` (the inner-vertex
 propagation ratio of (6.15)); for ``s_u = s_v`` this is exactly (6.18).  When
 both directions have one span, Improved ≡ Adini.
+
+* ``given``: the user's own twists (``twists=`` of the surface builder; dragged in the
+  3D edit mode), docs/methods.md#twist-given.
 """
 from dataclasses import dataclass
 from fractions import Fraction
@@ -52,6 +55,8 @@ from nurbs_wb.core.records import BuildWarning
 from nurbs_wb.errors import InputError, NurbsError, SingularSystemError
 
 TWIST_METHODS = _methods.ids("twist")
+#: the twist methods that compute the twists from the data (all but ``given``)
+COMPUTED_TWIST_METHODS = tuple(m.id for m in _methods.records("twist") if not m.needs)
 CORNERS = ((0, 0), (1, 0), (0, 1), (1, 1))
 CORNER_LABELS = ("u0v0", "u1v0", "u0v1", "u1v1")
 LAMBDA_LIMIT = 0.5 * (3.0 * math.sqrt(3.0) - 4.0)   # (6.21)
@@ -277,6 +282,15 @@ def bessel_method(inputs):
             "vary along it and is taken constant; Adini or improved twists are more accurate "
             "here"))
     return bessel_twists(Q, layout.s, layout.t), None, warnings
+
+
+def given_method(inputs):
+    """The user's own twists (docs/methods.md#twist-given): they are passed to the surface
+    builder as ``twists``, which then calls no twist method; reaching this function means
+    they were not given."""
+    raise InputError("the given twist method needs the four corner twists (%s): pass "
+                     "twists=..., or choose a method that computes them (%s)"
+                     % (", ".join(CORNER_LABELS), ", ".join(COMPUTED_TWIST_METHODS)))
 
 
 def improved_method(inputs):

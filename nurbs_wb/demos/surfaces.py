@@ -9,7 +9,7 @@ import os
 
 import numpy as np
 
-from nurbs_wb.core.twist import CORNER_LABELS, TWIST_METHODS
+from nurbs_wb.core.twist import COMPUTED_TWIST_METHODS, CORNER_LABELS
 
 SPACING = 7.0     # x offset between the side-by-side surfaces
 
@@ -55,7 +55,7 @@ def build(doc, out_dir):
     # the Chapter 6 errors of the same configuration (chord-length parameters there)
     errors = chapter6.corner_errors(chapter6.torus, "b")
     group = doc.addObject("App::DocumentObjectGroup", "Surfaces_TwistMethods")
-    for i, method in enumerate(TWIST_METHODS):
+    for i, method in enumerate(COMPUTED_TWIST_METHODS):
         shifted = grid + np.array([SPACING * i, 0.0, 0.0])
         if i == 0:
             obj = make_interpolated_surface(file=path, doc=doc, twist=method,

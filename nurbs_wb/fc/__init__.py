@@ -19,6 +19,8 @@ Modules:
 * ``edge_analysis`` -- positional and curvature errors of an edge against a reference edge or
   OCC's interpolant.
 * ``edge_source`` -- any FreeCAD edge as a curve source for spacing.
+* ``edit_sources`` -- where the points the 3D edit mode moves come from, and the write-back
+  (typed points in place, sketch vertices through the solver, embedding the rest).
 * ``fill_sources`` -- boundary edges of an N-sided hole as cubic Bézier sides, checked to form
   one loop.
 * ``links`` -- the one normaliser of links ``obj`` / ``(obj, subs)`` / lists of them into the

@@ -76,7 +76,7 @@ def points_from_links(links, include_construction=False):
 def sketch_points(sketch, include_construction=False):
     """Vertices of a sketch's geometry in geometry order (see module docstring)."""
     pieces = []  # each an (k, 3) array: a point, or a segment's (start, end)
-    flags = _sketch_flags(sketch)
+    flags = sketch_flags(sketch)
     for geo_id, geo in enumerate(sketch.Geometry):
         construction, internal = flags[geo_id]
         if internal:
@@ -170,7 +170,7 @@ def drop_consecutive_duplicates(points, tol=COINCIDENT):
 
 # -- helpers --------------------------------------------------------------------
 
-def _sketch_flags(sketch):
+def sketch_flags(sketch):
     """[(construction, internal alignment)] per geometry of a sketch."""
     facades = getattr(sketch, "GeometryFacadeList", None)
     if facades is not None and len(facades) == len(sketch.Geometry):

@@ -76,6 +76,9 @@ PROPERTIES = (
     ("App::PropertyEnumeration", "TangentMethod", "Interpolation",
      "Tangent estimate for the W methods and the cross-boundary directions: "
      + methods.choices_text("tangent", "surface")),
+    ("App::PropertyVectorList", "GivenTwists", "Interpolation",
+     "Corner twists for Twist = given, in the order u0v0, u1v0, u0v1, u1v1 (set to the "
+     "current twists when Twist becomes given; dragged in the 3D edit mode)"),
     ("App::PropertyBool", "LambdaLimit", "Interpolation",
      "Improved twist: use the limit λ (6.21) instead of λ_s for the span count (6.18)"),
     ("App::PropertyFloatList", "CustomParametersU", "Interpolation",
@@ -180,7 +183,19 @@ def method_keywords(obj):
             raise InputError("Parameterisation is Custom: give CustomParametersU (one per row) "
                              "and CustomParametersV (one per column)")
         kw["params"] = (list(obj.CustomParametersU), list(obj.CustomParametersV))
+    if kw["twist"] == "given" and kw["constrained"]:
+        kw["twists"] = given_twists(obj)
     return kw
+
+
+def given_twists(obj):
+    """(4, 3) ``GivenTwists`` of a surface whose Twist is given; else InputError."""
+    twists = list(getattr(obj, "GivenTwists", []))
+    if len(twists) != 4:
+        raise InputError("Twist is given but GivenTwists has %d vectors: give the four corner "
+                         "twists (%s), or choose a method that computes them"
+                         % (len(twists), ", ".join(CORNER_LABELS)))
+    return np.array([[v.x, v.y, v.z] for v in twists], dtype=float)
 
 
 def build_surface(obj):
@@ -223,6 +238,13 @@ class InterpolatedSurface(FeatureProxy):
 
     build, assign = staticmethod(build_surface), staticmethod(_assign)
 
+    def onChanged(self, obj, prop):
+        """Twist becoming given starts from the twists in use, so the surface stays."""
+        if (prop == "Twist" and obj.Twist == "given" and "Restore" not in obj.State
+                and "GivenTwists" in obj.PropertiesList and len(obj.GivenTwists) != 4
+                and len(getattr(obj, "Twists", [])) == 4):
+            obj.GivenTwists = list(obj.Twists)
+
     # -- console options that set more than one property ------------------------------
     def option_degree(self, obj, value):
         """``degree=p`` or ``degree=(p, q)``."""
@@ -234,6 +256,15 @@ class InterpolatedSurface(FeatureProxy):
         obj.CustomParametersU = [float(x) for x in value[0]]
         obj.CustomParametersV = [float(x) for x in value[1]]
         obj.Parameterisation = "Custom"
+
+    def option_twists(self, obj, value):
+        """``twists=`` (4, 3) corner twists: Twist becomes given."""
+        t = np.asarray(value, dtype=float)
+        if t.shape != (4, 3) or not np.all(np.isfinite(t)):
+            raise InputError("twists must be a finite (4, 3) array in corner order %s"
+                             % ", ".join(CORNER_LABELS))
+        obj.GivenTwists = to_vectors(t)
+        obj.Twist = "given"
 
     def option_params(self, obj, value):
         deprecated("the surface option params= is now parameters=")
@@ -252,7 +283,8 @@ def make_interpolated_surface(source=None, *, doc=None, name="InterpolatedSurfac
     ``(R, C, 3)`` array (stored in ``TypedGrid``).  ``options``: core keywords of
     :func:`~nurbs_wb.core.surface_interpolate.interpolate_surface` (``parameterisation``,
     ``magnitudes``, ``twist``, ``constrained``, ``degree``, ``knots``,
-    ``tangent_method``, ``lambda_limit``, ``parameters``) or source options (``row_mode``,
+    ``tangent_method``, ``lambda_limit``, ``parameters``, ``twists``: the corner twists of
+    the given method) or source options (``row_mode``,
     ``points_per_row``, ``grid_columns``, ``transpose``) or property names.  On bad
     input a ``NurbsError`` is raised and no object is left in the document.
     """

@@ -21,7 +21,9 @@ figures 6.6/6.7, so the ones below are this study's own):
   taken from it; the constrained interpolant with its true twists reproduces it.
 * error = distance between the corner sub-patch mid-points of the estimated and the
   true surface, for the twist methods zero, Adini, Bessel and Improved
-  (λ_s (6.18); the thesis's limit λ (6.21) is shown as "improved∞").
+  (λ_s (6.18); the thesis's limit λ (6.21) is shown as "improved∞"); "given" is the
+  interpolant given the true surface's twists, which reproduces the true surface (a check
+  of the set-up: its error is round-off).
 
 Run ``/usr/bin/python3 -m nurbs_wb.studies.chapter6 [--json]``.
 """
@@ -128,8 +130,9 @@ def corner_errors(func, config="a", parameterisation="CL"):
     out = {"true_twists": np.array([true.twist(s[-1] if a else s[0], t[-1] if b else t[0])
                                     for a, b in tw.CORNERS])}
     for m in METHODS:
+        given = out["true_twists"] if m == "given" else None
         surf, _ = interpolate_surface(Qd, parameters=(s, t), cross_derivatives=(Du, Dv),
-                                      twist=m.replace("_limit", ""),
+                                      twist=m.replace("_limit", ""), twists=given,
                                       lambda_limit=m.endswith("_limit"))
         out[m] = np.linalg.norm(surf.evaluate(mid[:, 0], mid[:, 1]) - b_true, axis=1)
     return out

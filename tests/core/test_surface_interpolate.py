@@ -30,7 +30,7 @@ W_FAMILY = ("FSimp", "W0", "W0RP", "W0RC", "W1", "W2a", "W2b", "W2c")
 
 
 @pytest.mark.parametrize("par", POINT_ONLY + W_FAMILY)
-@pytest.mark.parametrize("twist", tw.TWIST_METHODS)
+@pytest.mark.parametrize("twist", tw.COMPUTED_TWIST_METHODS)
 def test_constrained_passes_through_every_point(par, twist):
     Q = wavy_grid()
     for mag in ("FO", "TCL", "FSimp", "Own", "TAL"):

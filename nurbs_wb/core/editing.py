@@ -1,0 +1,303 @@
+"""The editing model of direct manipulation in the 3D view (docs/methods.md#editing).
+
+Pure functions that map a handle move to new source data, so that everything the edit
+mode decides is tested without a GUI:
+
+* **Drag planes** (:func:`drag_plane`, :class:`DragPlane`): a dragged handle stays in a
+  plane through its position -- the view plane, the sketch plane of a sketch's point, or a
+  principal plane (XY, XZ, YZ); the pointer's ray meets it in the new position.
+* **Snapping** (:func:`nearest_within`): the handle or vertex nearest to the pointer within
+  a radius on screen.
+* **Curve data** (:func:`moved_point`, :func:`inserted_point`, :func:`deleted_point`,
+  :func:`insertion_index`, :func:`parameter_near_ray`): the data points after a move, an
+  insertion at a curve parameter (between the data parameters around it) or a deletion.
+* **Tangent handles** (:func:`tangent_handle`, :func:`derivative_from_handle`) and **twist
+  handles** (:func:`twist_handle`, :func:`twist_from_handle`): the scale conventions that
+  turn a handle's length into a derivative magnitude ``|C'(s_k)|`` or a twist ``S_uv``
+  (docs/methods.md#decision-handle-scales; both depend on the parameter domain, which is
+  [0, 1] for the workbench's curves and surfaces).
+* **Grid data** (:func:`grid_selection`, :func:`moved_grid`): a grid point, its row or
+  its column moved by one displacement.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+from nurbs_wb.errors import InputError
+
+#: the planes a handle can be dragged in
+PLANES = ("view", "sketch", "XY", "XZ", "YZ")
+_PRINCIPAL_NORMALS = {"XY": (0.0, 0.0, 1.0), "XZ": (0.0, 1.0, 0.0), "YZ": (1.0, 0.0, 0.0)}
+#: a ray whose direction makes a cosine below this with the plane normal misses the plane
+GRAZING = 1e-6
+#: what a grid handle moves: the point, its whole row (u index) or its column (v index)
+SELECTIONS = ("point", "row", "column")
+#: a tangent handle is this fraction of the derivative times the mean parameter interval
+#: (the inner Bézier point of a cubic span of average parameter length)
+TANGENT_HANDLE_FRACTION = 1.0 / 3.0
+#: a twist handle is this fraction of the twist times the two mean parameter intervals
+#: (how far the twist moves the inner Bézier point of an average bicubic corner patch)
+TWIST_HANDLE_FRACTION = 1.0 / 9.0
+
+
+def _vector(v, what):
+    a = np.asarray(v, dtype=float).reshape(-1)
+    if a.shape != (3,) or not np.all(np.isfinite(a)):
+        raise InputError("%s must be a finite 3-vector, got %r" % (what, v))
+    return a
+
+
+def _unit(v, what):
+    a = _vector(v, what)
+    n = np.linalg.norm(a)
+    if n <= 1e-300:
+        raise InputError("%s is zero: give a direction" % what)
+    return a / n
+
+
+# -- drag planes ------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class DragPlane:
+    """The plane a handle moves in: through ``origin`` with unit ``normal``."""
+    origin: np.ndarray
+    normal: np.ndarray
+
+    def project(self, point):
+        """``point`` moved along the normal into the plane."""
+        p = _vector(point, "the point")
+        return p - np.dot(p - self.origin, self.normal) * self.normal
+
+    def intersect(self, ray_origin, ray_direction):
+        """Where the pointer's line meets the plane, or None when it runs (almost)
+        parallel to it (:data:`GRAZING`): the handle then stays where it is."""
+        o = _vector(ray_origin, "the ray origin")
+        d = _unit(ray_direction, "the ray direction")
+        c = float(np.dot(d, self.normal))
+        if abs(c) < GRAZING:
+            return None
+        return o + (np.dot(self.origin - o, self.normal) / c) * d
+
+
+def drag_plane(mode, anchor, view_direction, sketch_normal=None):
+    """The :class:`DragPlane` of ``mode`` (one of :data:`PLANES`) through ``anchor``.
+
+    ``view``: normal to the view direction; ``sketch``: the plane of the sketch the point
+    belongs to (``sketch_normal``, global); ``XY``/``XZ``/``YZ``: the principal planes.
+    """
+    if mode not in PLANES:
+        raise InputError("unknown drag plane %r; valid: %s" % (mode, ", ".join(PLANES)))
+    if mode == "view":
+        normal = _unit(view_direction, "the view direction")
+    elif mode == "sketch":
+        if sketch_normal is None:
+            raise InputError("this point does not come from a sketch: drag it in the view "
+                             "plane or a principal plane")
+        normal = _unit(sketch_normal, "the sketch normal")
+    else:
+        normal = np.array(_PRINCIPAL_NORMALS[mode])
+    return DragPlane(_vector(anchor, "the handle position"), normal)
+
+
+# -- snapping ---------------------------------------------------------------------------
+
+def nearest_within(target, candidates, radius, exclude=()):
+    """Index of the candidate nearest to ``target`` (screen position ``(2,)``) within
+    ``radius`` (same units, pixels), or None.  ``candidates``: ``(K, 2)``; ``exclude``:
+    indices that are never returned (the dragged handle itself)."""
+    c = np.asarray(candidates, dtype=float).reshape(-1, 2)
+    if not len(c):
+        return None
+    d = np.linalg.norm(c - np.asarray(target, dtype=float).reshape(1, 2), axis=1)
+    if len(exclude):
+        d[np.asarray(list(exclude), dtype=int)] = np.inf
+    k = int(np.argmin(d))
+    return k if d[k] <= radius else None
+
+
+# -- curve data -------------------------------------------------------------------------
+
+def _points(points):
+    p = np.array(points, dtype=float).reshape(-1, 3)
+    if not np.all(np.isfinite(p)):
+        raise InputError("the data points contain NaN or infinity")
+    return p
+
+
+def _index(index, n, what="data point"):
+    k = int(index)
+    if k != index or not 0 <= k < n:
+        raise InputError("%s %r does not exist (there are %d)" % (what, index, n))
+    return k
+
+
+def moved_point(points, index, position):
+    """Copy of ``points`` (N, 3) with point ``index`` at ``position``."""
+    p = _points(points)
+    p[_index(index, len(p))] = _vector(position, "the new position")
+    return p
+
+
+def insertion_index(parameters, u, closed=False, tol=1e-9):
+    """Index a point at curve parameter ``u`` takes among the data points.
+
+    ``parameters``: the data parameters (closed curves: one more, the return to the first
+    point).  The new point goes between the data points whose parameters enclose ``u``;
+    ``u`` on a data parameter (within ``tol``) is an :class:`InputError`.
+    """
+    s = np.asarray(parameters, dtype=float).reshape(-1)
+    if len(s) < 2 or np.any(np.diff(s) <= 0):
+        raise InputError("the data parameters must be increasing (got %d values)" % len(s))
+    u = float(u)
+    if not s[0] - tol <= u <= s[-1] + tol:
+        raise InputError("parameter %.6g is outside the curve's data parameters [%.6g, %.6g]"
+                         % (u, s[0], s[-1]))
+    if np.min(np.abs(s - u)) <= tol * max(1.0, s[-1] - s[0]):
+        raise InputError("there is a data point at parameter %.6g already: insert between "
+                         "two points" % u)
+    return int(np.searchsorted(s, u, side="right"))
+
+
+def inserted_point(points, parameters, u, position, closed=False):
+    """``(new points, index)``: ``position`` (the curve's point at ``u``) inserted among
+    ``points`` at :func:`insertion_index` (a closed curve's last interval returns to the
+    first point: a point there goes last)."""
+    p = _points(points)
+    k = insertion_index(parameters, u, closed)
+    n_expected = len(p) + (1 if closed else 0)
+    if len(np.asarray(parameters).reshape(-1)) != n_expected:
+        raise InputError("%d data parameters do not fit %d points (%s curve)"
+                         % (len(np.asarray(parameters).reshape(-1)), len(p),
+                            "closed" if closed else "open"))
+    return np.insert(p, k, _vector(position, "the new point"), axis=0), k
+
+
+def deleted_point(points, index, min_points=2):
+    """Copy of ``points`` without point ``index``; fewer than ``min_points`` left is an
+    :class:`InputError` (the curve could not be built)."""
+    p = _points(points)
+    k = _index(index, len(p))
+    if len(p) - 1 < min_points:
+        raise InputError("the curve needs at least %d data points: %d would be left"
+                         % (min_points, len(p) - 1))
+    return np.delete(p, k, axis=0)
+
+
+def closest_on_polyline_to_line(samples, origin, direction):
+    """``(segment k, fraction f in [0, 1], distance)`` of the polyline point ``samples``
+    (M, 3) nearest to the line ``origin + t direction`` (vectorised over the segments)."""
+    P = np.asarray(samples, dtype=float).reshape(-1, 3)
+    if len(P) < 2:
+        raise InputError("a polyline needs at least 2 points")
+    o = _vector(origin, "the ray origin")
+    d = _unit(direction, "the ray direction")
+    A, B = P[:-1], P[1:]
+    # project onto the plane normal to d: the line becomes a point, the distance planar
+    def flat(x):
+        return x - np.outer(x @ d, d)
+    a, e = flat(A - o), flat(B - A)
+    ee = np.einsum("ij,ij->i", e, e)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        f = np.where(ee > 0, -np.einsum("ij,ij->i", a, e) / ee, 0.0)
+    f = np.clip(f, 0.0, 1.0)
+    dist = np.linalg.norm(a + f[:, None] * e, axis=1)
+    k = int(np.argmin(dist))
+    return k, float(f[k]), float(dist[k])
+
+
+def parameter_near_ray(curve, origin, direction, per_span=32):
+    """``(u, distance)``: the parameter of ``curve`` (a :class:`~nurbs_wb.core.bspline.BSplineCurve`)
+    whose point is nearest to the pointer's ray, and that distance (model units).
+
+    The curve is sampled ``per_span`` times per knot span; the nearest polyline point's
+    parameter is refined by Newton steps on the ray distance (kept inside the sample
+    interval)."""
+    brk = curve.span_parameters()
+    x = np.linspace(0.0, 1.0, int(per_span) + 1)[:-1]
+    u = np.concatenate([(a + x * (b - a)) for a, b in zip(brk[:-1], brk[1:])] + [brk[-1:]])
+    k, f, _ = closest_on_polyline_to_line(curve.evaluate(u), origin, direction)
+    lo, hi = u[k], u[k + 1]
+    t = lo + f * (hi - lo)
+    o, d = _vector(origin, "the ray origin"), _unit(direction, "the ray direction")
+    for _ in range(4):
+        D = curve.derivatives(t, 2)[0]
+        r = D[0] - o
+        r -= np.dot(r, d) * d
+        c1 = D[1] - np.dot(D[1], d) * d
+        c2 = D[2] - np.dot(D[2], d) * d
+        g, h = np.dot(r, c1), np.dot(c1, c1) + np.dot(r, c2)
+        if h <= 0:
+            break
+        t = float(np.clip(t - g / h, lo, hi))
+    r = curve.evaluate(t) - o
+    return float(t), float(np.linalg.norm(r - np.dot(r, d) * d))
+
+
+# -- handle scales (docs/methods.md#decision-handle-scales) ------------------------------
+
+def mean_interval(parameters):
+    """Mean parameter interval ``(s_last - s_first) / (number of intervals)``."""
+    s = np.asarray(parameters, dtype=float).reshape(-1)
+    if len(s) < 2 or not s[-1] > s[0]:
+        raise InputError("the parameters must span an interval (got %d values)" % len(s))
+    return float((s[-1] - s[0]) / (len(s) - 1))
+
+
+def tangent_handle(derivative, parameters):
+    """The tangent handle (a vector from the data point) of ``C'(s_k) = derivative``:
+    ``derivative * mean interval / 3`` (:data:`TANGENT_HANDLE_FRACTION`)."""
+    return _vector(derivative, "the derivative") * (TANGENT_HANDLE_FRACTION
+                                                    * mean_interval(parameters))
+
+
+def derivative_from_handle(handle, parameters):
+    """``(unit tangent, magnitude)`` of the derivative a tangent handle stands for: the
+    inverse of :func:`tangent_handle` (``|C'| = 3 |handle| / mean interval``)."""
+    h = _vector(handle, "the tangent handle")
+    length = float(np.linalg.norm(h))
+    if length <= 1e-300:
+        raise InputError("the tangent handle has zero length: drag it away from its point")
+    return h / length, length / (TANGENT_HANDLE_FRACTION * mean_interval(parameters))
+
+
+def twist_handle(twist, parameters_u, parameters_v):
+    """The handle (a vector from the corner grid point) of the twist ``S_uv``:
+    ``twist * mean Δu * mean Δv / 9`` (:data:`TWIST_HANDLE_FRACTION`)."""
+    return _vector(twist, "the twist") * (TWIST_HANDLE_FRACTION * mean_interval(parameters_u)
+                                          * mean_interval(parameters_v))
+
+
+def twist_from_handle(handle, parameters_u, parameters_v):
+    """The twist ``S_uv`` a twist handle stands for (the inverse of :func:`twist_handle`)."""
+    return _vector(handle, "the twist handle") / (
+        TWIST_HANDLE_FRACTION * mean_interval(parameters_u) * mean_interval(parameters_v))
+
+
+# -- grid data --------------------------------------------------------------------------
+
+def grid_selection(shape, i, j, mode="point"):
+    """``(K, 2)`` grid indices a handle at ``(i, j)`` moves: the point, its row (all
+    ``(i, *)``) or its column (all ``(*, j)``) of a grid of ``shape`` ``(R, C)``."""
+    R, C = (int(x) for x in shape[:2])
+    i, j = _index(i, R, "grid row"), _index(j, C, "grid column")
+    if mode not in SELECTIONS:
+        raise InputError("unknown selection %r; valid: %s" % (mode, ", ".join(SELECTIONS)))
+    if mode == "row":
+        return np.column_stack([np.full(C, i), np.arange(C)])
+    if mode == "column":
+        return np.column_stack([np.arange(R), np.full(R, j)])
+    return np.array([[i, j]])
+
+
+def moved_grid(grid, selection, delta):
+    """Copy of ``grid`` (R, C, 3) with the points of ``selection`` (K, 2) moved by
+    ``delta``."""
+    g = np.array(grid, dtype=float)
+    if g.ndim != 3 or g.shape[2] != 3:
+        raise InputError("the grid must be an (R, C, 3) array, got shape %r" % (g.shape,))
+    sel = np.asarray(selection, dtype=int).reshape(-1, 2)
+    for i, j in sel:
+        _index(i, g.shape[0], "grid row"), _index(j, g.shape[1], "grid column")
+    g[sel[:, 0], sel[:, 1]] += _vector(delta, "the displacement")
+    return g
+
