@@ -10,7 +10,8 @@ mode decides is tested without a GUI:
   a radius on screen.
 * **Curve data** (:func:`moved_point`, :func:`inserted_point`, :func:`deleted_point`,
   :func:`insertion_index`, :func:`parameter_near_ray`): the data points after a move, an
-  insertion at a curve parameter (between the data parameters around it) or a deletion.
+  insertion at a curve parameter (between the data parameters around it) or a deletion;
+  :func:`span_samples`, the parameters of the preview polylines.
 * **Tangent handles** (:func:`tangent_handle`, :func:`derivative_from_handle`) and **twist
   handles** (:func:`twist_handle`, :func:`twist_from_handle`): the scale conventions that
   turn a handle's length into a derivative magnitude ``|C'(s_k)|`` or a twist ``S_uv``
@@ -231,6 +232,20 @@ def parameter_near_ray(curve, origin, direction, per_span=32):
         t = float(np.clip(t - g / h, lo, hi))
     r = curve.evaluate(t) - o
     return float(t), float(np.linalg.norm(r - np.dot(r, d) * d))
+
+
+def span_samples(breaks, per_span, cap):
+    """Parameters sampling the spans between the increasing ``breaks`` (knot values):
+    ``per_span`` per span (fewer, at least 2, when there would be more than ``cap`` in
+    all), every break included -- the preview polylines of the edit mode."""
+    brk = np.asarray(breaks, dtype=float).reshape(-1)
+    if len(brk) < 2:
+        raise InputError("at least 2 break parameters are needed, got %d" % len(brk))
+    spans = len(brk) - 1
+    per = int(max(2, min(int(per_span), int(cap) // spans)))
+    x = np.linspace(0.0, 1.0, per + 1)[:-1]
+    u = (brk[:-1, None] + x[None, :] * np.diff(brk)[:, None]).ravel()
+    return np.append(u, brk[-1])
 
 
 # -- handle scales (docs/methods.md#decision-handle-scales) ------------------------------

@@ -29,7 +29,7 @@ class CombData:
         return float(self.curvature.max()) if self.curvature.size else 0.0
 
 
-def _curvature_from_derivatives(p, c1, c2, scale):
+def comb_from_derivatives(p, c1, c2, scale):
     """:class:`CombData` from points and first/second derivatives ``(N, 3)``."""
     s2 = np.einsum("ij,ij->i", c1, c1)
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -41,7 +41,7 @@ def _curvature_from_derivatives(p, c1, c2, scale):
 def curve_comb(curve, u, scale=1.0):
     """:class:`CombData` of a core curve sampled at ``u`` (vectorised)."""
     d = curve.derivatives(np.asarray(u, dtype=float), 2)
-    return _curvature_from_derivatives(d[:, 0, :], d[:, 1, :], d[:, 2, :], scale)
+    return comb_from_derivatives(d[:, 0, :], d[:, 1, :], d[:, 2, :], scale)
 
 
 def geom_comb(geom, first, last, density=100, scale=1.0):
@@ -59,7 +59,7 @@ def geom_comb(geom, first, last, density=100, scale=1.0):
         a, b = curve.domain
         return curve_comb(curve, np.clip(u, a, b), scale)
     d = np.array([[[v.x, v.y, v.z] for v in geom.getD2(float(x))] for x in u])
-    return _curvature_from_derivatives(d[:, 0, :], d[:, 1, :], d[:, 2, :], scale)
+    return comb_from_derivatives(d[:, 0, :], d[:, 1, :], d[:, 2, :], scale)
 
 
 def edge_comb(edge, density=100, scale=1.0):
@@ -119,5 +119,10 @@ def shape_comb(shapes, density=100, scale=1.0, iso_curves=5):
 def auto_scale(shapes, comb, fraction=0.2):
     """Scale that makes the longest tooth ``fraction`` of the shapes' bounding-box diagonal."""
     diag = max(sh.BoundBox.DiagonalLength for sh in shapes) if shapes else 1.0
+    return scale_for_size(diag, comb, fraction)
+
+
+def scale_for_size(size, comb, fraction=0.2):
+    """Scale that makes the longest tooth of ``comb`` ``fraction`` of ``size``."""
     kmax = comb.max_curvature
-    return float(fraction * diag / kmax) if kmax > 0 else 1.0
+    return float(fraction * size / kmax) if kmax > 0 else 1.0

@@ -5,16 +5,26 @@ Modules:
 * ``analysis_panel`` -- task panel "Analyse curve": errors against a reference, curvature plot.
 * ``command_base`` -- what the commands share: the selection as links, errors, file dialogs,
   one undo step.
+* ``curve_edit`` -- the 3D edit mode of an interpolated curve: data-point handles, live
+  curve, polygon and comb, insert, delete, typed positions.
 * ``curve_commands`` -- *Interpolate curve* and *Show data parameters*.
 * ``curve_surface_taskpanels`` -- task panels of the section and network surfaces.
 * ``curve_taskpanel`` -- task panel of the interpolated curve.
 * ``demo_views`` -- screenshots of the demo document for the report (a GUI test module).
+* ``edit_commands`` -- *Edit points*: the 3D edit mode of the selected curve or surface.
+* ``edit_scene`` -- the edit mode's Coin nodes (preview, handles that keep their screen size)
+  and the view's projections.
+* ``edit_section`` -- the "Edit in 3D view" section of the curve and surface task panels.
+* ``edit_session`` -- the edit mode's session: picking, dragging in a plane, snapping, Esc,
+  one undo step per edit, per-step timing.
 * ``fill_commands`` -- *N-sided fill*.
 * ``fill_taskpanel`` -- task panel of the N-sided fill.
 * ``quality_commands`` -- *Toggle curvature comb* and *Analyse curve*.
 * ``spacing_commands`` -- *Cornu spiral (GCS)* and *Resample curve*.
 * ``spacing_taskpanel`` -- task panel of the resampled curve.
 * ``surface_commands`` -- *Interpolate surface*, *Section surface*, *Network surface*.
+* ``surface_edit`` -- the 3D edit mode of an interpolated surface: grid points, rows,
+  columns, given corner twists.
 * ``surface_taskpanel`` -- task panel of the interpolated surface.
 * ``taskpanel_base`` -- the one-object task panel: live preview, summary, OK/Cancel as one
   undo step.

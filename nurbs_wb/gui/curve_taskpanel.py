@@ -45,6 +45,9 @@ class CurveTaskPanel(ObjectTaskPanel):
         super().__init__(obj, new, via_edit)
         self.build_form()
         self.degree, self.polygon = self.spins["Degree"], self.overlay
+        from nurbs_wb.gui.curve_edit import CurveEditSession
+        from nurbs_wb.gui.edit_section import add_edit_section
+        self.edit_section = add_edit_section(self, CurveEditSession)
 
     def summary(self):
         return summary_text(self.obj)

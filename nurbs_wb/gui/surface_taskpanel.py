@@ -67,6 +67,9 @@ class SurfaceTaskPanel(ObjectTaskPanel):
         super().__init__(obj, new, via_edit)
         self.build_form()
         self.net = self.overlay
+        from nurbs_wb.gui.edit_section import add_edit_section
+        from nurbs_wb.gui.surface_edit import SurfaceEditSession
+        self.edit_section = add_edit_section(self, SurfaceEditSession)
 
     def summary(self):
         return summary_text(self.obj)

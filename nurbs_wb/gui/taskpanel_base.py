@@ -16,9 +16,14 @@ _OPEN = []      # weak reference to the panel shown last, while it is open
 def panel_is_open():
     """True while one of these object panels is open: its transaction is still pending, so
     the workbench's creating commands wait until it is closed."""
+    return open_panel() is not None
+
+
+def open_panel():
+    """The object panel shown last, while it is open; else None."""
     import FreeCADGui
     panel = _OPEN[0]() if _OPEN else None
-    return panel is not None and bool(FreeCADGui.Control.activeDialog())
+    return panel if panel is not None and FreeCADGui.Control.activeDialog() else None
 
 
 def combo_item_texts(obj, prop):
@@ -215,6 +220,9 @@ class ObjectTaskPanel:
 
     def _close(self):
         import FreeCADGui
+        section = getattr(self, "edit_section", None)
+        if section is not None:
+            section.close()             # the 3D edit mode ends with its panel
         _OPEN[:] = []
         if self.via_edit:
             FreeCADGui.ActiveDocument.resetEdit()

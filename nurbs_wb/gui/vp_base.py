@@ -52,6 +52,8 @@ class EditableViewProvider(ViewProviderBase):
         if mode != 0:
             return None
         import FreeCADGui
+        from nurbs_wb.gui.edit_session import stop_sessions
+        stop_sessions(vobj.Object)      # the 3D edit mode ends with the edit
         FreeCADGui.Control.closeDialog()
         return True
 
@@ -171,9 +173,9 @@ class PolesAndPointsViewProvider(EditableViewProvider):
         vobj.RootNode.addChild(self.poles_switch)
         vobj.RootNode.addChild(self.points_switch)
         self._refresh(vobj.Object)
-        self._apply_switches(vobj)
+        self.apply_switches(vobj)
 
-    def _apply_switches(self, vobj):
+    def apply_switches(self, vobj):
         if not hasattr(self, "poles_switch"):
             return
         # the overlays hang under RootNode, so they follow the object's visibility here
@@ -191,7 +193,10 @@ class PolesAndPointsViewProvider(EditableViewProvider):
     def updateData(self, obj, prop):
         if prop in ("Shape", self.points_property):
             self._refresh(obj)
+        if prop == "Shape":
+            from nurbs_wb.gui.edit_session import object_changed
+            object_changed(obj)         # a running 3D edit mode follows the object
 
     def onChanged(self, vobj, prop):
         if prop in (self.poles_property, "ShowDataPoints", "Visibility"):
-            self._apply_switches(vobj)
+            self.apply_switches(vobj)

@@ -15,6 +15,7 @@ COMMAND_MODULES = (
     ("nurbs_wb.gui.curve_commands", "NURBS curves"),
     ("nurbs_wb.gui.spacing_commands", "NURBS spacing"),
     ("nurbs_wb.gui.surface_commands", "NURBS surfaces"),
+    ("nurbs_wb.gui.edit_commands", "NURBS edit"),
     ("nurbs_wb.gui.fill_commands", "NURBS fill"),
     ("nurbs_wb.gui.quality_commands", "NURBS quality"),
     ("nurbs_wb.gui.teaching_commands", "NURBS fundamentals"),
@@ -61,7 +62,8 @@ def initialize(workbench):
 
 def context_menu(workbench, recipient):
     """Context menu: the curve and quality commands for the current selection."""
-    names = [n for n in ("NurbsWB_InterpolateCurve", "NurbsWB_ToggleCurvatureComb",
-                         "NurbsWB_AnalyseCurve") if n in _registered]
+    names = [n for n in ("NurbsWB_InterpolateCurve", "NurbsWB_EditPoints",
+                         "NurbsWB_ToggleCurvatureComb", "NurbsWB_AnalyseCurve")
+             if n in _registered]
     if names:
         workbench.appendContextMenu("NURBS", names)

@@ -169,3 +169,11 @@ def test_grid_selection_moves_a_point_a_row_or_a_column():
         ed.grid_selection(grid.shape, 0, 0, "diagonal")
     with pytest.raises(InputError, match="grid row"):
         ed.grid_selection(grid.shape, 4, 0)
+
+
+def test_span_samples_cover_every_span_and_respect_the_cap():
+    brk = np.array([0.0, 0.1, 0.5, 1.0])
+    u = ed.span_samples(brk, 4, 1000)
+    assert len(u) == 3 * 4 + 1 and np.all(np.diff(u) > 0)
+    assert set(brk) <= set(u.tolist())
+    assert len(ed.span_samples(np.linspace(0, 1, 501), 12, 1000)) == 500 * 2 + 1
