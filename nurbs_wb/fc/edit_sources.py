@@ -107,9 +107,10 @@ def _source_description(obj):
     return "the points come from the file %s" % obj.PointsFile
 
 
-def curve_edit_source(obj):
-    """:class:`EditSource` of an interpolated curve's data points (``DataPoints``)."""
-    points = to_array(obj.DataPoints)
+def curve_edit_source(obj, points=None):
+    """:class:`EditSource` of an interpolated curve's data points ``points`` (N, 3) as its
+    source gives them now (default: ``DataPoints``, those of the last good build)."""
+    points = to_array(obj.DataPoints) if points is None else np.asarray(points, dtype=float)
     if not len(obj.Source) and not obj.PointsFile:
         return EditSource("typed")
     sketches = _sketches(obj)
@@ -120,11 +121,12 @@ def curve_edit_source(obj):
     return EditSource("embed", reason=_source_description(obj))
 
 
-def embed_curve_points(obj):
-    """Copy the curve's data points into ``TypedPoints`` and clear ``Source`` and
-    ``PointsFile``: the curve no longer follows its source (the shape does not change)."""
-    points = list(obj.DataPoints)
-    obj.TypedPoints = points
+def embed_curve_points(obj, points=None):
+    """Copy the curve's data points (``points``, default ``DataPoints``) into
+    ``TypedPoints`` and clear ``Source`` and ``PointsFile``: the curve no longer follows
+    its source (the shape does not change)."""
+    obj.TypedPoints = (list(obj.DataPoints) if points is None
+                       else to_vectors(np.asarray(points, dtype=float).reshape(-1, 3)))
     obj.Source = []
     obj.PointsFile = ""
 

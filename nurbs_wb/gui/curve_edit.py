@@ -21,7 +21,7 @@ class CurveEditSession(EditSession):
     def __init__(self, obj, **kw):
         super().__init__(obj, **kw)
         from nurbs_wb.fc.edit_sources import curve_edit_source
-        self.source = curve_edit_source(obj)
+        self.source = curve_edit_source(obj, editable_points(obj))
         if self.source.kind == "sketch":
             self.plane_mode = "sketch"
         self.points = np.zeros((0, 3))
@@ -31,10 +31,9 @@ class CurveEditSession(EditSession):
 
     # -- data ---------------------------------------------------------------------------------
     def refresh(self):
-        from nurbs_wb.fc.convert import to_array
         from nurbs_wb.fc.edit_sources import curve_edit_source
-        self.source = curve_edit_source(self.obj)
-        self.points = to_array(self.obj.DataPoints)
+        self.points = editable_points(self.obj)
+        self.source = curve_edit_source(self.obj, self.points)
         self.work = self.points.copy()
         self.comb_scale = None
         t0 = time.perf_counter()
@@ -102,7 +101,7 @@ class CurveEditSession(EditSession):
 
     def _embed(self):
         from nurbs_wb.fc.edit_sources import EditSource, embed_curve_points
-        embed_curve_points(self.obj)
+        embed_curve_points(self.obj, self.points)
         self.source = EditSource("typed")
 
     def drag_to(self, handle, target):
@@ -197,3 +196,18 @@ class CurveEditSession(EditSession):
             return [("Insert a point here", lambda: self.insert_at(u))]
         return []
 
+
+def editable_points(obj):
+    """(N, 3) data points of the curve as its source gives them now (those of the last good
+    build, ``DataPoints``, when the source cannot be read); a closed curve's closing repeat
+    of the first point is left out, as the build leaves it out."""
+    from nurbs_wb.fc.convert import to_array
+    from nurbs_wb.fc.points import COINCIDENT
+    from nurbs_wb.features.interpolated_curve import source_points
+    try:
+        pts = np.asarray(source_points(obj), dtype=float)
+    except NurbsError:
+        pts = to_array(obj.DataPoints)
+    if obj.Closed and len(pts) > 2 and np.linalg.norm(pts[-1] - pts[0]) <= COINCIDENT:
+        pts = pts[:-1]
+    return pts

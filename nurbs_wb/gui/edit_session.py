@@ -36,7 +36,7 @@ STEP_BUDGET = 0.033
 #: vertices of other shapes offered for snapping (the first ones found)
 MAX_SNAP_VERTICES = 20000
 #: curve preview samples per knot span, and in all
-SAMPLES_PER_SPAN, MAX_SAMPLES = 12, 6000
+SAMPLES_PER_SPAN, MAX_SAMPLES = 12, 1200
 #: teeth drawn at most (the envelope uses every sample)
 MAX_TEETH = 600
 #: the longest comb tooth, as a fraction of the data's size

@@ -168,6 +168,24 @@ class CurveEditGui(EditModeBase):
                         obj.Shape.distToShape(shape_before)[0] < 1e-12)
         self.assertLess(distance_to_shape(obj, before[k]), 1e-7)
 
+    def test_a_drag_the_method_cannot_build_is_reported_and_undone(self):
+        obj = self.typed_curve()                          # W1: fails for a sharp turn
+        section, session = self.start(obj)
+        before = arr(obj.TypedPoints)
+        bad = before[1] + np.array([25.0, -30.0, 0.0])
+        with guihelpers.expected_errors():
+            session.drag_handle("point", 1, [bad])
+        self.assertFalse(obj.isValid())
+        self.assertIn("W1", session.error)
+        self.assertIn("W1", section.status.text())
+        from nurbs_wb.gui.taskpanel_base import open_panel
+        self.assertIn("ERROR", open_panel().info.toPlainText())
+        np.testing.assert_allclose(session.handles[1].position, bad)   # where it was put
+        self.undo_once()
+        self.assertTrue(obj.isValid())
+        np.testing.assert_array_equal(arr(obj.TypedPoints), before)
+        self.assertEqual(session.error, "")
+
     def test_escape_puts_a_drag_back_and_keeps_the_panel(self):
         obj = self.typed_curve()
         section, session = self.start(obj)
