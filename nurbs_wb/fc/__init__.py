@@ -21,6 +21,12 @@ Modules:
 * ``edge_source`` -- any FreeCAD edge as a curve source for spacing.
 * ``edit_sources`` -- where the points the 3D edit mode moves come from, and the write-back
   (typed points in place, sketch vertices through the solver, embedding the rest).
+* ``face_analysis`` -- triangulated faces with exact curvature, deviation and zebra values
+  at the vertices.
+* ``fill_measure`` -- OCC continuity of a fill: normal angles to neighbour faces and across
+  shared edges.
+* ``fill_neighbours`` -- boundary edges and neighbour faces as sides and tangent planes of
+  the multi-span fill.
 * ``fill_sources`` -- boundary edges of an N-sided hole as cubic Bézier sides, checked to form
   one loop.
 * ``links`` -- the one normaliser of links ``obj`` / ``(obj, subs)`` / lists of them into the
@@ -30,6 +36,8 @@ Modules:
 * ``points`` -- data points and end tangents read from sketches, shapes, Points objects and
   Draft wires (global coordinates).
 * ``surface_crosscheck`` -- an interpolated surface against OCC's grid interpolant.
+* ``surface_projection`` -- fast projection of points onto OCC surfaces (Gauss-Newton on
+  B-splines).
 * ``surface_shapes`` -- faces and solids of surfaces through curves.
 * ``surface_sources`` -- point grids from CSV grid files, rows of sketches/wires/edges and
   Points objects.
