@@ -238,7 +238,7 @@ def torus_deviation_rows(samples=101):
     grid = demo_torus_grid()
     u = np.linspace(0.0, 1.0, samples)
     rows = []
-    for m in _methods.ids("twist"):
+    for m in tw.COMPUTED_TWIST_METHODS:
         surf, _ = interpolate_surface(grid, twist=m)
         (a, b), (c, d) = surf.domain
         P = surf.evaluate_grid(a + (b - a) * u, c + (d - c) * u).reshape(-1, 3)
@@ -285,7 +285,7 @@ def report_section(out_dir):
         "".join("<figure style='display:inline-block;margin:4px'><img src='screens/%s' "
                 "width='420'><figcaption>%s</figcaption></figure>" % (f, m)
                 for m, f in (("twists: %s" % m, "twist_deviation_%s.png" % m)
-                             for m in _methods.ids("twist"))
+                             for m in tw.COMPUTED_TWIST_METHODS)
                 if os.path.isfile(os.path.join(out_dir, "screens", f))),
         "<table border='1' cellspacing='0'><tr><th>twist</th><th>max distance from the "
         "torus</th><th>RMS</th></tr>%s</table>" % "".join(
