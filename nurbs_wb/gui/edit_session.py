@@ -94,6 +94,7 @@ class Drag:
         self.target = np.array(handle.position, dtype=float)
         self.times = []
         self.forced = False
+        self.pixels = []                # pointer positions (press first), Coin pixels
 
 
 class _EscapeFilter:
@@ -157,6 +158,7 @@ class EditSession:
         self.error = ""
         self.message = ""
         self.step_times = []            # of the last drag, seconds
+        self.last_drag = None
         self.rebuild_time = 0.0
         self.active = False
         self.observer = None            # called after each change (the panel's fields)
@@ -357,6 +359,7 @@ class EditSession:
         self.live = self.live_expected()
         self.drag = Drag(h, plane, h.position if hit is None else hit, snap_xy, snap_xyz,
                          self.live)
+        self.drag.pixels.append(tuple(position))
         self.step_times = self.drag.times
         self._escape = _EscapeFilter(self)
         self._pause_selection(True)
@@ -387,6 +390,7 @@ class EditSession:
         """One drag step to the pixel ``position``: move, rebuild, update the scene."""
         if self.drag is None:
             return False
+        self.drag.pixels.append(tuple(position))
         self.drag_step(self.target_for(position))
         self.notify()
         return True
@@ -442,7 +446,7 @@ class EditSession:
             self._escape.remove()
             self._escape = None
         self._pause_selection(False)
-        self.drag = None
+        self.last_drag, self.drag = self.drag, None
 
     def _pause_selection(self, paused):
         """FreeCAD's selection node handles a button release over another object before

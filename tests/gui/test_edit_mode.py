@@ -153,7 +153,11 @@ class CurveEditGui(EditModeBase):
         self.assertIsNone(session.drag)
         after = arr(obj.TypedPoints)
         moved = after[k] - before[k]
-        expected = self.expected_drag(session, start, end, before[k], np.array([0, 0, 1.0]))
+        pixels = session.last_drag.pixels           # as Coin received them
+        self.assertLess(np.abs(np.subtract(pixels[0], start)).max(), 2)
+        self.assertLess(np.abs(np.subtract(pixels[-1], end)).max(), 2)
+        expected = self.expected_drag(session, pixels[0], pixels[-1], before[k],
+                                      np.array([0, 0, 1.0]))
         # FreeCAD's rays are single precision: 2e-5 of the coordinates
         np.testing.assert_allclose(moved, expected, atol=2e-5 * np.abs(before).max())
         self.assertGreater(np.linalg.norm(moved), 1.0)
