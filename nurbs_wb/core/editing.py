@@ -11,7 +11,8 @@ mode decides is tested without a GUI:
 * **Curve data** (:func:`moved_point`, :func:`inserted_point`, :func:`deleted_point`,
   :func:`insertion_index`, :func:`parameter_near_ray`): the data points after a move, an
   insertion at a curve parameter (between the data parameters around it) or a deletion;
-  :func:`span_samples`, the parameters of the preview polylines.
+  :func:`span_samples`, the parameters of the preview polylines; :func:`surface_preview`,
+  a surface's iso-curves through its data and the jets of one row and column.
 * **Tangent handles** (:func:`tangent_handle`, :func:`derivative_from_handle`) and **twist
   handles** (:func:`twist_handle`, :func:`twist_from_handle`): the scale conventions that
   turn a handle's length into a derivative magnitude ``|C'(s_k)|`` or a twist ``S_uv``
@@ -246,6 +247,32 @@ def span_samples(breaks, per_span, cap):
     x = np.linspace(0.0, 1.0, per + 1)[:-1]
     u = (brk[:-1, None] + x[None, :] * np.diff(brk)[:, None]).ravel()
     return np.append(u, brk[-1])
+
+
+def surface_preview(surface, parameters_u, parameters_v, samples_u, samples_v, row, column):
+    """The preview of a non-rational surface in the edit mode, from one basis evaluation per
+    direction: ``(rows (R, Mv, 3), columns (C, Mu, 3), row_jet (3, Mv, 3),
+    column_jet (3, Mu, 3))`` -- the iso-curves through the data rows (``u = s_i``, sampled
+    at ``samples_v``) and columns (``v = t_j``, at ``samples_u``), and the points, first and
+    second derivatives along the iso-curves of data row ``row`` and column ``column`` (their
+    curvature combs)."""
+    from nurbs_wb.core.basis import basis_matrix
+    if surface.weights is not None:
+        raise InputError("the edit preview is for non-rational surfaces")
+    p, q = surface.degree_u, surface.degree_v
+    P = surface.poles                                             # (nu, nv, 3)
+    nu, nv = P.shape[:2]
+    bs = basis_matrix(p, surface.knots_u, parameters_u)[0]       # (R, nu)
+    bt = basis_matrix(q, surface.knots_v, parameters_v)[0]       # (C, nv)
+    Bu = basis_matrix(p, surface.knots_u, samples_u, 2)          # (3, Mu, nu)
+    Bv = basis_matrix(q, surface.knots_v, samples_v, 2)          # (3, Mv, nv)
+    row_poles = (bs @ P.reshape(nu, -1)).reshape(len(bs), nv, 3)            # (R, nv, 3)
+    col_poles = np.einsum("cj,ijd->cid", bt, P)                              # (C, nu, 3)
+    rows = np.einsum("mj,rjd->rmd", Bv[0], row_poles)
+    cols = np.einsum("mi,cid->cmd", Bu[0], col_poles)
+    row_jet = np.einsum("kmj,jd->kmd", Bv, row_poles[int(row)])
+    col_jet = np.einsum("kmi,id->kmd", Bu, col_poles[int(column)])
+    return rows, cols, row_jet, col_jet
 
 
 # -- handle scales (docs/methods.md#decision-handle-scales) ------------------------------

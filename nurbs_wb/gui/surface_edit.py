@@ -82,17 +82,14 @@ class SurfaceEditSession(EditSession):
         surf, rec = self.surface, self.record
         s, t = np.asarray(rec.parameters_u), np.asarray(rec.parameters_v)
         fu, fv = self._iso_samples(surf.knots_u), self._iso_samples(surf.knots_v)
-        rows = surf.evaluate_grid(s, fv)                 # (R, M, 3)
-        cols = surf.evaluate_grid(fu, t).transpose(1, 0, 2)
+        i, j = self._comb_lines()
+        rows, cols, rj, cj = ed.surface_preview(surf, s, t, fu, fv, i, j)
         self.scene.set_curves(list(rows) + list(cols), failed)
         poles = surf.poles
         self.scene.set_polygon(list(poles) + list(poles.transpose(1, 0, 2)))
-        i, j = self._comb_lines()
         # the combs of the row u = s_i (along v) and the column v = t_j (along u)
-        dr = surf.derivatives(np.full(len(fv), s[i]), fv, 2)
-        dc = surf.derivatives(fu, np.full(len(fu), t[j]), 2)
-        comb = combine([comb_from_derivatives(dr[:, 0, 0], dr[:, 0, 1], dr[:, 0, 2], 1.0),
-                        comb_from_derivatives(dc[:, 0, 0], dc[:, 1, 0], dc[:, 2, 0], 1.0)])
+        comb = combine([comb_from_derivatives(rj[0], rj[1], rj[2], 1.0),
+                        comb_from_derivatives(cj[0], cj[1], cj[2], 1.0)])
         if self.comb_scale is None:
             size = float(np.linalg.norm(np.ptp(self.work.reshape(-1, 3), axis=0)))
             self.comb_scale = scale_for_size(size, comb, COMB_FRACTION)

@@ -177,3 +177,22 @@ def test_span_samples_cover_every_span_and_respect_the_cap():
     assert len(u) == 3 * 4 + 1 and np.all(np.diff(u) > 0)
     assert set(brk) <= set(u.tolist())
     assert len(ed.span_samples(np.linspace(0, 1, 501), 12, 1000)) == 500 * 2 + 1
+
+
+def test_surface_preview_is_the_surface_and_its_iso_curve_derivatives():
+    u = np.linspace(0.0, 1.0, 6)
+    U, V = np.meshgrid(u, np.linspace(0.0, 1.0, 5), indexing="ij")
+    grid = np.dstack([3 * U, 2 * V, 0.3 * np.sin(2 * U) * np.cos(3 * V)])
+    surf, rec = interpolate_surface(grid)
+    s, t = rec.parameters_u, rec.parameters_v
+    fu, fv = np.linspace(0, 1, 17), np.linspace(0, 1, 13)
+    rows, cols, rj, cj = ed.surface_preview(surf, s, t, fu, fv, 2, 3)
+    assert rows.shape == (6, 13, 3) and cols.shape == (5, 17, 3)
+    np.testing.assert_allclose(rows, surf.evaluate_grid(s, fv), atol=1e-12)
+    np.testing.assert_allclose(cols, surf.evaluate_grid(fu, t).transpose(1, 0, 2), atol=1e-12)
+    np.testing.assert_allclose(rows[:, [0, -1]], grid[:, [0, -1]], atol=1e-10)   # the data
+    dr = surf.derivatives(np.full(len(fv), s[2]), fv, 2)
+    dc = surf.derivatives(fu, np.full(len(fu), t[3]), 2)
+    for k, (a, b) in enumerate(((0, 0), (0, 1), (0, 2))):
+        np.testing.assert_allclose(rj[k], dr[:, a, b], atol=1e-9)
+        np.testing.assert_allclose(cj[k], dc[:, b, a], atol=1e-9)

@@ -421,8 +421,9 @@ class CurveEditGui(EditModeBase):
         session.drag_handle("point", k, targets, live=True)
         times = np.array(session.step_times) * 1e3
         print("\nEDIT MODE TIMING curve 200 points: rebuild + scene update per drag step: "
-              "median %.2f ms, max %.2f ms over %d steps (full rebuild after release %.2f ms)"
-              % (np.median(times), times.max(), len(times), 1e3 * session.rebuild_time))
+              "median %.2f ms, min %.2f ms, max %.2f ms over %d steps (full rebuild after "
+              "release %.2f ms)" % (np.median(times), times.min(), times.max(), len(times),
+                                    1e3 * session.rebuild_time))
         self.assertEqual(len(times), 30)
         np.testing.assert_allclose(arr(obj.TypedPoints)[k], targets[-1])
         # screenshot: a smaller curve with a selected handle and its comb
@@ -529,8 +530,9 @@ class SurfaceEditGui(EditModeBase):
         session.drag_handle("grid", (15, 12), targets, live=True)
         times = np.array(session.step_times) * 1e3
         print("\nEDIT MODE TIMING surface 30x30: rebuild + scene update per drag step: "
-              "median %.2f ms, max %.2f ms over %d steps (full rebuild after release %.2f ms)"
-              % (np.median(times), times.max(), len(times), 1e3 * session.rebuild_time))
+              "median %.2f ms, min %.2f ms, max %.2f ms over %d steps (full rebuild after "
+              "release %.2f ms)" % (np.median(times), times.min(), times.max(), len(times),
+                                    1e3 * session.rebuild_time))
         self.assertEqual(len(times), 20)
         np.testing.assert_allclose(arr(obj.TypedGrid).reshape(30, 30, 3)[15, 12], targets[-1])
         # above the budget the drag moves the handles only and rebuilds on release
