@@ -13,7 +13,8 @@ mode decides is tested without a GUI:
   insertion at a curve parameter (between the data parameters around it) or a deletion;
   :func:`span_samples`, the parameters of the preview polylines; :func:`surface_preview`,
   a surface's iso-curves through its data and the jets of one row and column.
-* **Tangent handles** (:func:`tangent_handle`, :func:`derivative_from_handle`) and **twist
+* **Tangent handles** (:func:`tangent_handle`, :func:`derivative_from_handle`,
+  :func:`keywords_with_tangent`: the curve with the dragged derivative) and **twist
   handles** (:func:`twist_handle`, :func:`twist_from_handle`): the scale conventions that
   turn a handle's length into a derivative magnitude ``|C'(s_k)|`` or a twist ``S_uv``
   (docs/methods.md#decision-handle-scales; both depend on the parameter domain, which is
@@ -300,6 +301,46 @@ def derivative_from_handle(handle, parameters):
     if length <= 1e-300:
         raise InputError("the tangent handle has zero length: drag it away from its point")
     return h / length, length / (TANGENT_HANDLE_FRACTION * mean_interval(parameters))
+
+
+def keywords_with_tangent(keywords, index, n_points, tangent, magnitude,
+                          other_magnitude=None):
+    """The :func:`~nurbs_wb.core.interpolate.interpolate_curve` keywords with the derivative
+    at data point ``index`` given, ``C'(s_k) = magnitude * tangent`` (a tangent handle
+    dragged; docs/methods.md#constraints).
+
+    An end of an open curve becomes (at least) a tangent end with that tangent and
+    magnitude; the other end keeps its condition and gets ``other_magnitude`` (its magnitude
+    before the drag), so that it does not move; an unconstrained curve's other end stays
+    free.  Any other point (every point of a closed curve) gets a point constraint, keeping
+    a curvature imposed there."""
+    from dataclasses import replace
+    from nurbs_wb.core.constraints import EndCondition, PointConstraint, point_constraints
+    kw = dict(keywords)
+    closed = bool(kw.get("closed", False))
+    k = _index(index, int(n_points))
+    t = _unit(tangent, "the tangent")
+    tau = float(magnitude)
+    if not (np.isfinite(tau) and tau > 0):
+        raise InputError("the derivative magnitude must be positive, got %r" % (magnitude,))
+    if not closed and k in (0, n_points - 1):
+        names = ("start_condition", "end_condition")
+        i = 0 if k == 0 else 1
+        default = EndCondition(1 if kw.get("constrained", True) else 0)
+        ends = [kw.get(name) or default for name in names]
+        own = ends[i]
+        ends[i] = EndCondition(max(1, own.order), t, tau, own.curvature)
+        other = ends[1 - i]
+        if other.order and other.magnitude is None and other_magnitude:
+            ends[1 - i] = replace(other, magnitude=float(other_magnitude))
+        kw[names[0]], kw[names[1]] = ends
+        kw["constrained"] = True
+        return kw
+    kept = [c for c in point_constraints(kw.get("point_constraints"), n_points, closed)]
+    curvature = next((c.curvature for c in kept if c.index == k), None)
+    kw["point_constraints"] = [c for c in kept if c.index != k] + [
+        PointConstraint(k, t, tau, curvature)]
+    return kw
 
 
 def twist_handle(twist, parameters_u, parameters_v):

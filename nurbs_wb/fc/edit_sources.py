@@ -14,6 +14,9 @@ Curve data points (:func:`curve_edit_source`):
   the data points become its ``TypedPoints``, ``Source`` and ``PointsFile`` are cleared;
   the curve is unchanged).
 
+Tangents (:func:`set_point_tangent`, :func:`clear_point_tangent`) live in the curve object
+(its point constraints and end conditions), whatever the points' source.
+
 Surface grid points (:func:`surface_edit_source`): a typed grid (``TypedGrid``) is edited
 in place (``Transpose`` taken into account); any other grid is embedded first
 (:func:`embed_surface_grid`).  Nothing here recomputes: the caller does, inside its undo
@@ -175,6 +178,88 @@ def move_sketch_point(refs, position):
 def set_typed_points(obj, points):
     """Write ``points`` (N, 3) into the curve's ``TypedPoints``."""
     obj.TypedPoints = to_vectors(np.asarray(points, dtype=float).reshape(-1, 3))
+
+
+def _is_end(obj, index, n_points):
+    return not obj.Closed and index in (0, n_points - 1)
+
+
+def set_point_tangent(obj, index, n_points, tangent, magnitude):
+    """Make the tangent at data point ``index`` given: ``C'(s_k) = magnitude * tangent``
+    (a dragged tangent handle; docs/methods.md#constraints).
+
+    A point inside (every point of a closed curve) is added to or replaced in
+    ``TangentPoints``/``PointTangents``/``PointMagnitudes``; an open curve's end gets
+    ``<End>From = Typed`` with ``<End>Tangent`` (a free end becomes a tangent end) and the
+    end magnitudes become Custom, the other end keeping its current value
+    (``EndMagnitudes``; an unconstrained curve becomes constrained with its other end free).
+    """
+    t = FreeCAD.Vector(*[float(x) for x in tangent])
+    tau = float(magnitude)
+    if _is_end(obj, index, n_points):
+        i = 0 if index == 0 else 1
+        end, other = ("Start", "End") if i == 0 else ("End", "Start")
+        if not obj.Constrained:
+            obj.Constrained = True
+            setattr(obj, end + "Condition", "Tangent")
+            setattr(obj, other + "Condition", "Free")
+        elif getattr(obj, end + "Condition") == "Free":
+            setattr(obj, end + "Condition", "Tangent")
+        setattr(obj, end + "From", "Typed")
+        setattr(obj, end + "Tangent", t)
+        taus = [float(x) for x in obj.EndMagnitudes] if len(obj.EndMagnitudes) == 2 \
+            else [0.0, 0.0]
+        taus[i] = tau
+        if not taus[1 - i] > 0:
+            taus[1 - i] = tau           # a free end's value is not used (Custom needs two)
+        obj.CustomEndMagnitudes = taus
+        obj.Magnitudes = "Custom"
+        return
+    numbers = [int(k) for k in obj.TangentPoints]
+    tangents = list(obj.PointTangents)
+    mags = [float(m) for m in obj.PointMagnitudes] or [0.0] * len(numbers)
+    if index + 1 in numbers:
+        j = numbers.index(index + 1)
+        tangents[j], mags[j] = t, tau
+    else:
+        numbers.append(index + 1)
+        tangents.append(t)
+        mags.append(tau)
+    obj.TangentPoints, obj.PointTangents, obj.PointMagnitudes = numbers, tangents, mags
+
+
+def clear_point_tangent(obj, index, n_points):
+    """The tangent at data point ``index`` is estimated again (an end: ``<End>From =
+    Estimated``; its magnitude stays as the Magnitudes method gives it)."""
+    if _is_end(obj, index, n_points):
+        setattr(obj, ("Start" if index == 0 else "End") + "From", "Estimated")
+        return
+    numbers = [int(k) for k in obj.TangentPoints]
+    if index + 1 not in numbers:
+        return
+    j = numbers.index(index + 1)
+    mags = list(obj.PointMagnitudes)
+    obj.TangentPoints = numbers[:j] + numbers[j + 1:]
+    obj.PointTangents = list(obj.PointTangents)[:j] + list(obj.PointTangents)[j + 1:]
+    if mags:
+        obj.PointMagnitudes = mags[:j] + mags[j + 1:]
+    curved = [int(k) for k in obj.CurvaturePoints]
+    if index + 1 in curved:
+        c = curved.index(index + 1)
+        obj.CurvaturePoints = curved[:c] + curved[c + 1:]
+        obj.PointCurvatures = list(obj.PointCurvatures)[:c] + list(obj.PointCurvatures)[c + 1:]
+
+
+def given_tangents(obj, n_points):
+    """Indices (0-based) of the data points whose tangent is given (typed ends, typed point
+    tangents)."""
+    out = {int(k) - 1 for k in obj.TangentPoints if 1 <= int(k) <= n_points}
+    if not obj.Closed and obj.Constrained:
+        for end, k in (("Start", 0), ("End", n_points - 1)):
+            if getattr(obj, end + "Condition") != "Free" and getattr(obj, end + "From") != \
+                    "Estimated":
+                out.add(k)
+    return sorted(out)
 
 
 # -- surfaces -----------------------------------------------------------------------------

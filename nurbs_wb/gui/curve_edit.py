@@ -2,6 +2,12 @@
 handles dragged in a plane (sketch points through the sketch's solver), the curve, its
 control polygon and its curvature comb rebuilt for every step; a point typed in the panel,
 inserted where the curve is clicked or deleted from its handle's menu.
+
+Tangent handles: the selected point and every point whose tangent is given show a handle
+``C'(s_k) * mean interval / 3`` (docs/methods.md#decision-handle-scales).  Dragging its tip
+sets the direction and the derivative magnitude there and makes the tangent given (a point
+constraint; an open curve's end: a typed end tangent with Custom end magnitudes); the
+handle's menu estimates it again.
 """
 import time
 
@@ -26,8 +32,10 @@ class CurveEditSession(EditSession):
             self.plane_mode = "sketch"
         self.points = np.zeros((0, 3))
         self.work = None
-        self.curve = None
+        self.curve = self.record = None
+        self.built = None               # the points the preview was built through
         self.comb_scale = None
+        self.tangent = None             # (index, unit tangent, magnitude) while dragged
 
     # -- data ---------------------------------------------------------------------------------
     def refresh(self):
@@ -42,13 +50,25 @@ class CurveEditSession(EditSession):
 
     def sketch_normal(self, handle):
         from nurbs_wb.fc.edit_sources import sketch_normal
-        sketch = self.source.sketch_of(handle.key) if handle.kind == "point" else None
+        sketch = self.source.sketch_of(handle.key)
         return None if sketch is None else sketch_normal(sketch)
 
     def _build(self, points):
+        """The core curve through ``points`` with the object's methods and conditions (and
+        the tangent being dragged); the points it passes (an end matched to an edge moves
+        onto it) are kept in ``built``."""
         from nurbs_wb.core.interpolate import interpolate_curve
-        from nurbs_wb.features.interpolated_curve import method_keywords
-        return interpolate_curve(points, **method_keywords(self.obj, points))
+        from nurbs_wb.features.interpolated_curve import condition_inputs
+        pts, kw, _ = condition_inputs(self.obj, points)
+        if self.tangent is not None:
+            k, t, tau = self.tangent
+            other = None
+            if self.record is not None and not kw.get("closed"):
+                other = self.record.tau1 if k == 0 else self.record.tau0
+            kw = ed.keywords_with_tangent(kw, k, len(pts), t, tau, other)
+        curve, record = interpolate_curve(pts, **kw)
+        self.built = pts
+        return curve, record
 
     def rebuild_preview(self):
         from nurbs_wb.fc.comb_data import curve_comb, scale_for_size
@@ -83,15 +103,57 @@ class CurveEditSession(EditSession):
         self._handles = None
         if self.scene is None:
             return
-        sel = [self.selected[1]] if self.selected and self.selected[0] == "point" else []
+        sel = [self.selected[1]] if self.selected and self.selected[0] in ("point", "tangent") \
+            else []
         self.scene.set_handles(self.work, sel)
-        self._handles = None
+        bases, tips = self.tangent_vectors()
+        self.scene.set_vectors(bases, tips)
 
     def make_handles(self):
-        return [Handle("point", k, p) for k, p in enumerate(self.work)]
+        handles = [Handle("point", k, p) for k, p in enumerate(self.work)]
+        return handles + [Handle("tangent", k, tip)
+                          for k, tip in zip(self.tangent_indices(), self.tangent_vectors()[1])]
+
+    # -- tangent handles ------------------------------------------------------------------
+    def tangent_indices(self):
+        """Data points showing a tangent handle: those with a given tangent, the selected
+        one and the one being dragged."""
+        from nurbs_wb.fc.edit_sources import given_tangents
+        n = len(self.work)
+        shown = set(given_tangents(self.obj, n))
+        if self.selected and self.selected[0] in ("point", "tangent"):
+            shown.add(self.selected[1])
+        if self.tangent is not None:
+            shown.add(self.tangent[0])
+        return sorted(k for k in shown if 0 <= k < n)
+
+    def parameter_of(self, index):
+        """Curve parameter of data point ``index`` in the preview (the record's parameters
+        start at the seam of a closed curve)."""
+        s = self.record.parameters
+        seam = int(getattr(self.record, "seam", 0) or 0)
+        return float(s[(index - seam) % (len(s) - 1 if self.record.closed else len(s))])
+
+    def tangent_vectors(self):
+        """``(bases, tips)`` of the tangent handles (:func:`tangent_indices`)."""
+        if self.curve is None or self.record is None or self.built is None \
+                or len(self.built) != len(self.work):
+            return np.zeros((0, 3)), np.zeros((0, 3))
+        ks = self.tangent_indices()
+        s = self.record.parameters
+        u = np.array([self.parameter_of(k) for k in ks])
+        bases = self.built[ks] if ks else np.zeros((0, 3))
+        if not ks:
+            return bases, bases
+        d = self.curve.derivative(u)
+        return bases, bases + np.array([ed.tangent_handle(x, s) for x in d])
 
     # -- a drag -------------------------------------------------------------------------------
     def begin(self, handle):
+        if handle.kind == "tangent":       # tangents live in the curve object itself
+            self.tangent = None
+            self.selected = ("point", handle.key)
+            return self.record is not None
         if self.source.kind == "embed":
             if not self._embedding_allowed(self.source.reason):
                 return False
@@ -107,6 +169,12 @@ class CurveEditSession(EditSession):
     def drag_to(self, handle, target):
         from nurbs_wb.fc.edit_sources import move_sketch_point, read_sketch_points
         k = handle.key
+        if handle.kind == "tangent":
+            base = self.built[k]
+            t, tau = ed.derivative_from_handle(np.asarray(target) - base,
+                                               self.record.parameters)
+            self.tangent = (k, t, tau)
+            return np.asarray(target, dtype=float)
         if self.source.kind == "sketch":
             reached = move_sketch_point(self.source.refs[k], target)
             self.work = read_sketch_points(self.source)
@@ -115,9 +183,23 @@ class CurveEditSession(EditSession):
         return self.work[k]
 
     def write(self):
-        from nurbs_wb.fc.edit_sources import set_typed_points
-        if self.source.kind == "typed":
+        from nurbs_wb.fc.edit_sources import set_point_tangent, set_typed_points
+        if self.tangent is not None:
+            k, t, tau = self.tangent
+            self.tangent = None
+            set_point_tangent(self.obj, k, len(self.work), t, tau)
+        elif self.source.kind == "typed":
             set_typed_points(self.obj, self.work)
+
+    def abort(self):
+        self.tangent = None
+        return super().abort()
+
+    def estimate_tangent(self, index):
+        """The tangent at data point ``index`` is estimated again (one undo step)."""
+        from nurbs_wb.fc.edit_sources import clear_point_tangent
+        return self.edit("Estimate tangent",
+                         lambda: clear_point_tangent(self.obj, index, len(self.points)))
 
     # -- edits of one step -------------------------------------------------------------------
     def set_position(self, index, position):
@@ -186,11 +268,16 @@ class CurveEditSession(EditSession):
         return u if dist <= PICK_RADIUS * px else None
 
     def context_actions(self, position):
+        from nurbs_wb.fc.edit_sources import given_tangents
         h = self.pick(position)
         if h is not None:
-            self.selected = (h.kind, h.key)
+            self.selected = ("point", h.key)
             self.show_handles()
-            return [("Delete point %d" % (h.key + 1), lambda: self.delete(h.key))]
+            actions = [("Delete point %d" % (h.key + 1), lambda: self.delete(h.key))]
+            if h.key in given_tangents(self.obj, len(self.points)):
+                actions.append(("Estimate the tangent at point %d again" % (h.key + 1),
+                                lambda: self.estimate_tangent(h.key)))
+            return actions
         u = self.parameter_at(position)
         if u is not None:
             return [("Insert a point here", lambda: self.insert_at(u))]

@@ -198,7 +198,7 @@ class EditSection:
             if self.surface:
                 self.label.setText("Grid point row %d, column %d" % (key[0] + 1, key[1] + 1))
             else:
-                self.label.setText("Point %d of %d" % (key + 1, len(s.handles)))
+                self.label.setText("Point %d of %d" % (key + 1, len(s.work)))
             for spin, x in zip(self.spins, pos):
                 spin.blockSignals(True)
                 spin.setValue(float(x))

@@ -471,8 +471,9 @@ class EditSession:
         and tests; the same path as the mouse's, without the pointer's plane).
         ``live``: None decides as a mouse drag does; True rebuilds the preview at every
         step whatever it costs (to measure it), False never."""
-        h = self.handle(kind, key)
         self.selected = (kind, key)
+        self._handles = None            # a handle shown for the selection (a tangent's)
+        h = self.handle(kind, key)
         self._open("Move %s" % self.noun)
         if not self.begin(h):
             self._abort()

@@ -196,3 +196,40 @@ def test_surface_preview_is_the_surface_and_its_iso_curve_derivatives():
     for k, (a, b) in enumerate(((0, 0), (0, 1), (0, 2))):
         np.testing.assert_allclose(rj[k], dr[:, a, b], atol=1e-9)
         np.testing.assert_allclose(cj[k], dc[:, b, a], atol=1e-9)
+
+
+@pytest.mark.parametrize("index", [0, 2, 5])
+def test_keywords_with_tangent_impose_the_dragged_derivative(index):
+    """A tangent handle dragged at a point: the rebuilt curve has exactly that derivative
+    there (|C'| = 3 L / mean interval of the handle's length L), the other end does not
+    move, the other data points stay interpolated."""
+    base = dict(parameterisation="CL", magnitudes="FO")
+    curve0, rec0 = interpolate_curve(POINTS, **base)
+    s = rec0.parameters
+    handle = np.array([0.4, 0.9, -0.2])
+    t, tau = ed.derivative_from_handle(handle, s)
+    other = rec0.tau1 if index == 0 else rec0.tau0
+    kw = ed.keywords_with_tangent(base, index, len(POINTS), t, tau, other_magnitude=other)
+    curve, rec = interpolate_curve(POINTS, **kw)
+    s1 = rec.parameters
+    np.testing.assert_allclose(ed.tangent_handle(curve.derivative(s1[index]), s1), handle,
+                               atol=1e-9)
+    np.testing.assert_allclose(curve.evaluate(s1), POINTS, atol=1e-9)
+    if index == 0:
+        np.testing.assert_allclose(curve.derivative(1.0), curve0.derivative(1.0), rtol=1e-9)
+    if index == 5:
+        np.testing.assert_allclose(curve.derivative(0.0), curve0.derivative(0.0), rtol=1e-9)
+
+
+def test_keywords_with_tangent_on_free_ends_closed_curves_and_bad_input():
+    kw = ed.keywords_with_tangent(dict(parameterisation="CL", constrained=False), 0,
+                                  len(POINTS), (1, 0, 0), 7.0)
+    assert kw["constrained"] and kw["end_condition"].order == 0
+    curve, rec = interpolate_curve(POINTS, **kw)
+    np.testing.assert_allclose(curve.derivative(0.0), (7.0, 0, 0), atol=1e-9)
+    kw = ed.keywords_with_tangent(dict(parameterisation="CL", closed=True), 0, len(POINTS),
+                                  (0, 1, 0), 5.0)
+    curve, rec = interpolate_curve(POINTS, **kw)
+    np.testing.assert_allclose(curve.derivative(rec.parameters[0]), (0, 5.0, 0), atol=1e-8)
+    with pytest.raises(InputError, match="positive"):
+        ed.keywords_with_tangent({}, 1, len(POINTS), (1, 0, 0), 0.0)

@@ -190,6 +190,67 @@ class CurveEditGui(EditModeBase):
         np.testing.assert_array_equal(arr(obj.TypedPoints), before)
         self.assertEqual(session.error, "")
 
+    def test_tangent_handles_set_direction_and_magnitude_one_undo(self):
+        from nurbs_wb.core import editing as ed
+        obj = self.typed_curve()
+        section, session = self.start(obj)
+        n = obj.NumberOfPoints
+        edge0 = obj.Shape.Edges[0].copy()
+        # a click on point 4 selects it and shows its tangent handle
+        xy = self.view.getPointOnScreen(V(*PTS[3]))
+        send_mouse(self.view, "press", xy)
+        send_mouse(self.view, "release", xy)
+        self.assertEqual(session.selected, ("point", 3))
+        self.assertEqual(len(obj.TangentPoints), 0)
+        bases, tips = session.tangent_vectors()
+        self.assertEqual(len(tips), 1)
+        s = list(obj.DataParameters)
+        d0 = obj.Shape.Edges[0].Curve.getD1(s[3])[1]
+        np.testing.assert_allclose(tips[0] - bases[0],
+                                   ed.tangent_handle(np.array(d0), s), atol=1e-6)
+        # drag the tip with the mouse: the point's tangent becomes given
+        start = self.view.getPointOnScreen(V(*tips[0]))
+        end = (start[0] + 25, start[1] + 30)
+        send_mouse(self.view, "press", start)
+        self.assertEqual(session.drag.handle.kind, "tangent")
+        send_mouse(self.view, "move", end)
+        send_mouse(self.view, "release", end)
+        self.assertTrue(obj.isValid(), obj.getStatusString())
+        self.assertEqual(list(obj.TangentPoints), [4])
+        handle = session.last_drag.target - bases[0]
+        t, tau = ed.derivative_from_handle(handle, s)
+        np.testing.assert_allclose(arr(obj.PointTangents)[0], t, atol=1e-9)
+        self.assertAlmostEqual(obj.PointMagnitudes[0], 3.0 * np.linalg.norm(handle) * (n - 1))
+        # the object's curve (OCC's evaluation) has that derivative at the point
+        d = np.array(obj.Shape.Edges[0].Curve.getD1(obj.DataParameters[3])[1])
+        np.testing.assert_allclose(d, tau * t, rtol=1e-7, atol=1e-7 * tau)
+        for p in PTS:
+            self.assertLess(distance_to_shape(obj, p), 1e-7)
+        np.testing.assert_allclose(session.tangent_vectors()[1][0], session.last_drag.target,
+                                   atol=1e-7)              # the handle stays where it went
+        # an end: typed tangent and Custom magnitudes, the other end unchanged
+        d_end = np.array(obj.Shape.Edges[0].Curve.getD1(1.0)[1])
+        tip0 = np.array(PTS[0]) + np.array([2.0, 4.0, 0.0])
+        session.drag_handle("tangent", 0, [tip0])
+        self.assertEqual((obj.StartFrom, obj.Magnitudes), ("Typed", "Custom"))
+        t0, tau0 = ed.derivative_from_handle(tip0 - np.array(PTS[0]), s)
+        np.testing.assert_allclose(np.array(obj.Shape.Edges[0].Curve.getD1(0.0)[1]),
+                                   tau0 * t0, rtol=1e-7, atol=1e-7 * tau0)
+        np.testing.assert_allclose(np.array(obj.Shape.Edges[0].Curve.getD1(1.0)[1]), d_end,
+                                   rtol=1e-7, atol=1e-7 * np.linalg.norm(d_end))
+        # estimated again from the handle's menu; one undo per step back to the start
+        hxy = self.view.getPointOnScreen(V(*PTS[3]))
+        actions = dict(session.context_actions(hxy))
+        actions["Estimate the tangent at point 4 again"]()
+        self.assertEqual(len(obj.TangentPoints), 0)
+        for _ in range(3):
+            self.undo_once()
+        self.assertEqual((len(obj.TangentPoints), obj.StartFrom, obj.Magnitudes),
+                         (0, "Estimated", "FO"))
+        self.assertLess(obj.Shape.Edges[0].distToShape(edge0)[0], 1e-12)
+        np.testing.assert_allclose(np.array(obj.Shape.Edges[0].Curve.getD1(s[3])[1]),
+                                   np.array(d0), rtol=1e-9)
+
     def test_escape_puts_a_drag_back_and_keeps_the_panel(self):
         obj = self.typed_curve()
         section, session = self.start(obj)
