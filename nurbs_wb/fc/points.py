@@ -187,6 +187,9 @@ def sketch_flags(sketch):
     return [(bool(sketch.getConstruction(i)), False) for i in range(len(sketch.Geometry))]
 
 
+_sketch_flags = sketch_flags      # its former (module-private) name
+
+
 def _geo_closed(geo):
     try:
         return bool(geo.isClosed())
@@ -335,7 +338,7 @@ def _edge_tangent(edge, point, chord, at_start):
 def sketch_construction_lines(sketch):
     """``[(a, b)]``: the end points (global) of the construction line segments of a sketch
     (the tangent handles of docs/methods.md#constraints-edges)."""
-    flags = _sketch_flags(sketch)
+    flags = sketch_flags(sketch)
     local = [to_array([geo.StartPoint, geo.EndPoint]) for geo_id, geo in
              enumerate(sketch.Geometry)
              if flags[geo_id][0] and not flags[geo_id][1] and isinstance(geo, Part.LineSegment)]

@@ -89,7 +89,8 @@ OUTPUT_PROPERTIES = (
     ("App::PropertyVectorList", "HandleBases", "Results",
      "Data points with an imposed tangent (drawn as handles)"),
     ("App::PropertyVectorList", "HandleTips", "Results",
-     "Handle tips: the Hermite control point, point + tangent x magnitude x interval / 3"),
+     "Handle tips: point + tangent x magnitude x mean parameter interval / 3 (the edit mode's "
+     "tangent handles)"),
 )
 OUTPUTS = ("Continuity", "JoinGaps", "JoinAngles", "JoinCurvatureDifferences",
            "HandleBases", "HandleTips")
@@ -411,13 +412,13 @@ def continuity_outputs(edge, joins):
 
 
 def handle_vectors(points, record):
-    """``(bases, tips)`` of the imposed tangents (ends and points): the data point and its
-    Hermite control point ``Q + C' Delta / 3`` (``Delta`` the mean adjacent interval)."""
+    """``(bases, tips)`` of the imposed tangents (ends and points): the data point and the
+    tip of its tangent handle, ``Q + C' * mean interval / 3`` -- the edit mode's handle
+    (docs/methods.md#decision-handle-scales)."""
+    from nurbs_wb.core.editing import tangent_handle
     cons = getattr(record, "constraints", None)
     if cons is None:
         return [], []
-    s = np.asarray(record.parameters, dtype=float)
-    d = np.diff(s)
     n = len(points)
     items = [(c.index, c) for c in cons.points]
     if cons.start is not None:
@@ -426,8 +427,7 @@ def handle_vectors(points, record):
         items.append((n - 1, cons.end))
     bases, tips = [], []
     for k, c in items:
-        near = [d[j % len(d)] for j in (k - 1, k) if record.closed or 0 <= j < len(d)]
-        step = float(np.mean(near))
         bases.append(points[k])
-        tips.append(points[k] + c.magnitude * np.asarray(c.tangent) * step / 3.0)
+        tips.append(points[k] + tangent_handle(c.magnitude * np.asarray(c.tangent),
+                                               record.parameters))
     return bases, tips

@@ -4,8 +4,8 @@ The control polygon (poles joined by lines, poles as markers) and the data point
 overlays driven by the view properties ``ShowControlPolygon`` and ``ShowDataPoints``
 (:class:`nurbs_wb.gui.vp_base.PolesAndPointsViewProvider`); the imposed tangents (end
 conditions and point constraints, docs/methods.md#constraints) are drawn as handles from
-the data point to its Hermite control point (``HandleBases`` -> ``HandleTips``), driven by
-``ShowHandles``.
+the data point (``HandleBases`` -> ``HandleTips``, the edit mode's tangent handles,
+docs/methods.md#decision-handle-scales), driven by ``ShowHandles``.
 """
 from nurbs_wb.gui.vp_base import (PolesAndPointsViewProvider, polyline_switch, set_polylines,
                                   show)
@@ -50,7 +50,8 @@ class ViewProviderInterpolatedCurve(PolesAndPointsViewProvider):
         ("App::PropertyBool", "ShowDataPoints", "Interpolated curve",
          "Show the data points the curve interpolates"),
         ("App::PropertyBool", "ShowHandles", "Interpolated curve",
-         "Show the imposed tangents as handles (to the Hermite control point)"),
+         "Show the imposed tangents as handles (C' x mean parameter interval / 3, as in the "
+         "edit mode)"),
     )
     shown_by_default = ("ShowControlPolygon", "ShowDataPoints", "ShowHandles")
 
