@@ -129,25 +129,39 @@ class EditSection:
             self._own_transactions(False)
         self.update_fields()
 
+    #: ``(attribute of the panel or None, method)`` of the panel's setters: each call
+    #: is one transaction while the edit mode is on (the panel's own ones and those of its
+    #: end-condition section)
+    SETTERS = ((None, "set_property"), ("ends", "set_properties"))
+
     def _own_transactions(self, on):
         """Edit mode on: commit the panel's transaction, and give each setting changed in
         the panel its own; off: open the panel's transaction again."""
         panel, doc = self.panel, self.panel.doc
+        owners = [(panel if name is None else getattr(panel, name, None), method)
+                  for name, method in self.SETTERS]
+        owners = [(o, m) for o, m in owners if o is not None and hasattr(o, m)]
         if on:
             doc.commitTransaction()
             panel.new = False               # the creation (if any) is an undo step now
-            original = type(panel).set_property
-
-            def set_property(prop, value):
-                doc.openTransaction("Edit %s" % self.obj.Label)
-                try:
-                    original(panel, prop, value)
-                finally:
-                    doc.commitTransaction()
-            panel.set_property = set_property
+            for owner, method in owners:
+                setattr(owner, method, self._one_transaction(getattr(type(owner), method),
+                                                             owner))
         else:
-            panel.__dict__.pop("set_property", None)
+            for owner, method in owners:
+                owner.__dict__.pop(method, None)
             doc.openTransaction("Edit %s" % self.obj.Label)
+
+    def _one_transaction(self, method, owner):
+        doc, label = self.panel.doc, self.obj.Label
+
+        def call(*args, **kwargs):
+            doc.openTransaction("Edit %s" % label)
+            try:
+                return method(owner, *args, **kwargs)
+            finally:
+                doc.commitTransaction()
+        return call
 
     def ask(self, obj, reason):
         from nurbs_wb.gui.edit_session import ask_to_embed
@@ -158,7 +172,10 @@ class EditSection:
         if self.session is not None:
             self.session.stop()
             self.session = None
-            self.panel.__dict__.pop("set_property", None)
+            for name, method in self.SETTERS:
+                owner = self.panel if name is None else getattr(self.panel, name, None)
+                if owner is not None:
+                    owner.__dict__.pop(method, None)
 
     def _options(self, *_):
         s = self.session

@@ -454,6 +454,10 @@ class CurveEditGui(EditModeBase):
         box.setCurrentIndex(box.findText("CL"))
         guihelpers.process_events()
         self.assertEqual(obj.Parameterisation, "CL")
+        panel.ends.set_property("EndCondition", "Free")        # the end section's too
+        self.assertEqual(obj.EndCondition, "Free")
+        self.undo_once()
+        self.assertEqual(obj.EndCondition, "Tangent")
         self.undo_once()                                       # the setting, then the drag
         self.assertEqual(obj.Parameterisation, "W1")
         np.testing.assert_allclose(arr(obj.TypedPoints)[4], before[4] + [0, 3, 0])
