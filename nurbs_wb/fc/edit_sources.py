@@ -106,8 +106,9 @@ def _sketch_refs(sketches, points):
 def _source_description(obj):
     if len(obj.Source):
         names = ", ".join(o.Label for o, _ in link_entries(obj.Source))
-        return "the points come from %s" % names
-    return "the points come from the file %s" % obj.PointsFile
+        return "the points come from %s, which the edit mode cannot move" % names
+    return ("the points come from the file %s, which the edit mode cannot change"
+            % obj.PointsFile)
 
 
 def curve_edit_source(obj, points=None):
@@ -270,9 +271,10 @@ def surface_edit_source(obj):
         return EditSource("typed")
     if len(obj.Source):
         names = ", ".join(o.Label for o, _ in link_entries(obj.Source))
-        reason = "the grid comes from %s" % names
+        reason = "the grid comes from %s, which the edit mode cannot move" % names
     else:
-        reason = "the grid comes from the file %s" % obj.GridFile
+        reason = ("the grid comes from the file %s, which the edit mode cannot change"
+                  % obj.GridFile)
     return EditSource("embed", reason=reason)
 
 

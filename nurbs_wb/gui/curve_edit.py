@@ -46,7 +46,7 @@ class CurveEditSession(EditSession):
         self.comb_scale = None
         t0 = time.perf_counter()
         self.rebuild_preview()
-        self.rebuild_time = time.perf_counter() - t0
+        self.note_rebuild(time.perf_counter() - t0)
 
     def sketch_normal(self, handle):
         from nurbs_wb.fc.edit_sources import sketch_normal
@@ -181,6 +181,12 @@ class CurveEditSession(EditSession):
             return reached
         self.work = ed.moved_point(self.work, k, target)
         return self.work[k]
+
+    def transaction_name(self, handle):
+        return "Set tangent" if handle.kind == "tangent" else "Move point"
+
+    def changed(self):
+        return self.tangent is not None or not np.array_equal(self.work, self.points)
 
     def write(self):
         from nurbs_wb.fc.edit_sources import set_point_tangent, set_typed_points

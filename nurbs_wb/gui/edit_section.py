@@ -76,10 +76,10 @@ class EditSection:
             spin.setToolTip("%s of the selected point; Apply moves it there" % axis)
             form.addRow(axis, spin)
             self.spins.append(spin)
-        buttons = QtGui.QHBoxLayout()
         self.apply = QtGui.QPushButton("Apply")
         self.apply.setToolTip("Move the selected point to the typed position")
-        buttons.addWidget(self.apply)
+        form.addRow(self.apply)
+        buttons = QtGui.QHBoxLayout()           # a row of two fits the task panel's width
         if not self.surface:
             self.insert = QtGui.QPushButton("Insert")
             self.insert.setToolTip("Insert a point on the curve halfway (in parameter) to the "
@@ -88,7 +88,7 @@ class EditSection:
             self.delete.setToolTip("Delete the selected point (or right-click its handle)")
             buttons.addWidget(self.insert)
             buttons.addWidget(self.delete)
-        form.addRow(buttons)
+            form.addRow(buttons)
         self.status = QtGui.QLabel("")
         self.status.setWordWrap(True)
         form.addRow(self.status)

@@ -16,8 +16,9 @@ context menu (:meth:`EditSession.context_actions`).
 
 Undo: each drag, typed position, insertion or deletion is one transaction (whatever was
 pending before is committed first); ``after_edit`` (the panel) is told after each.  A drag
-step whose rebuild takes more than :data:`STEP_BUDGET` seconds (median of the drag's steps so far) switches the rest of the drag
-to moving the handles only; the preview is then built on release.
+step whose rebuild takes more than :data:`STEP_BUDGET` seconds (median of the drag's steps
+so far) switches the rest of the drag to moving the handles only; the preview is then built
+on release.  A drag that changed nothing (a fixed sketch point) leaves no undo step.
 """
 import time
 import weakref
@@ -33,6 +34,8 @@ PICK_RADIUS = 10.0
 SNAP_RADIUS = 10.0
 #: s: the per-step rebuild budget of live previews (30 steps a second)
 STEP_BUDGET = 0.033
+#: preview rebuild times kept for the median that decides live previews
+REBUILDS_KEPT = 5
 #: vertices of other shapes offered for snapping (the first ones found)
 MAX_SNAP_VERTICES = 20000
 #: curve preview samples per knot span, and in all
@@ -69,7 +72,7 @@ def ask_to_embed(obj, reason):
     from PySide import QtGui
     answer = QtGui.QMessageBox.question(
         None, "Edit in the 3D view",
-        "%s: %s, which cannot be moved there.\n\nCopy the points into %s (embedded points) "
+        "%s: %s.\n\nCopy the points into %s (embedded points) "
         "and edit them here? The link to the source is dropped (Undo brings it back)."
         % (obj.Label, reason, obj.Label), QtGui.QMessageBox.Yes | QtGui.QMessageBox.No)
     return answer == QtGui.QMessageBox.Yes
@@ -92,7 +95,8 @@ class Drag:
         self.handle, self.plane, self.start_hit = handle, plane, start_hit
         self.snap_xy, self.snap_xyz, self.live = snap_xy, snap_xyz, live
         self.target = np.array(handle.position, dtype=float)
-        self.times = []
+        self.times = []                 # s per step, wall clock
+        self.cpu_times = []             # s per step, this process's CPU (load-independent)
         self.forced = False
         self.pixels = []                # pointer positions (press first), Coin pixels
 
@@ -159,7 +163,9 @@ class EditSession:
         self.message = ""
         self.step_times = []            # of the last drag, seconds
         self.last_drag = None
-        self.rebuild_time = 0.0
+        self.rebuild_time = 0.0         # s: the preview's rebuild (see note_rebuild)
+        self._rebuilds = []
+        self.release_time = 0.0         # s: write-back + document recompute of the last drag
         self.active = False
         self.observer = None            # called after each change (the panel's fields)
         self._handles = None
@@ -180,6 +186,7 @@ class EditSession:
         self.active = True
         _SESSIONS[:] = [r for r in _SESSIONS if r() is not None] + [weakref.ref(self)]
         self.refresh()                  # the first one imports and builds the nodes
+        self._rebuilds = []             # (and is not timed)
         self.refresh()
         self.live = self.live_expected()
         self.notify()
@@ -231,9 +238,15 @@ class EditSession:
                 apply(vobj)
 
     def live_expected(self):
-        """True when the last full rebuild (measured after every edit) fits the step
+        """True when the preview's rebuild (measured after every change) fits the step
         budget: the next drag rebuilds the preview live."""
         return self.rebuild_time <= STEP_BUDGET
+
+    def note_rebuild(self, seconds):
+        """Record a preview rebuild's time: ``rebuild_time`` is the median of the last
+        few (one slow one, on a busy machine, does not turn live previews off)."""
+        self._rebuilds = (self._rebuilds + [seconds])[-REBUILDS_KEPT:]
+        self.rebuild_time = float(np.median(self._rebuilds))
 
     @property
     def handles(self):
@@ -278,6 +291,14 @@ class EditSession:
     def sketch_normal(self, handle):
         """The sketch normal of a handle that is a sketch point, else None."""
         return None
+
+    def transaction_name(self, handle):
+        """The undo step's name of a drag of ``handle``."""
+        return "Move %s" % self.noun
+
+    def changed(self):
+        """True when the drag so far changed the working data (release writes it)."""
+        return True
 
     def context_actions(self, position):
         """``[(text, callable)]`` of the context menu at a Coin pixel position."""
@@ -344,7 +365,7 @@ class EditSession:
         plane = ed.drag_plane(self._plane_mode_for(h), h.position,
                               self.geometry.view_direction(), self.sketch_normal(h))
         hit = plane.intersect(*self.geometry.ray(position))
-        self._open("Move %s" % self.noun)
+        self._open(self.transaction_name(h))
         try:
             if not self.begin(h):
                 self._abort()
@@ -398,13 +419,14 @@ class EditSession:
     def drag_step(self, target):
         """One drag step to the model position ``target`` (the dragger's API)."""
         d = self.drag
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         d.target = np.asarray(self.drag_to(d.handle, np.asarray(target, dtype=float)))
         if d.live:
             self.rebuild_preview()
         else:
             self.show_handles()
         d.times.append(time.perf_counter() - t0)
+        d.cpu_times.append(time.process_time() - c0)
         if (d.live and not d.forced and len(d.times) >= 3
                 and float(np.median(d.times)) > STEP_BUDGET):
             d.live = False          # too slow for live previews: the rest on release
@@ -417,15 +439,17 @@ class EditSession:
             return False
         if position is not None:
             self.move(position)
-        if not self.drag.times:         # a click, not a drag: nothing to write
+        if not self.drag.times or not self.changed():     # a click, or nothing moved
             return self.abort()
         self._end_drag()
         self.writing = True
+        t0 = time.perf_counter()
         try:
             self.write()
             self.doc.recompute()
         finally:
             self.writing = False
+            self.release_time = time.perf_counter() - t0
         self._commit()
         self.refresh()
         self.notify()
@@ -450,14 +474,19 @@ class EditSession:
 
     def _pause_selection(self, paused):
         """FreeCAD's selection node handles a button release over another object before
-        the event callbacks see it: it is switched off (and its highlighting) while a
-        handle is dragged."""
+        the event callbacks see it: it is switched off (and its highlighting, and the
+        preselection of whatever was under the press is cleared) while a handle is
+        dragged."""
         try:
             root = self.view.getSceneGraph()
             fields = [root.getField(n) for n in ("selectionMode", "highlightMode")]
         except Exception:
             return
         if paused:
+            import FreeCADGui
+            sel = FreeCADGui.Selection              # the name differs between versions
+            clear = getattr(sel, "clearPreselection", None) or getattr(sel, "removePreselection")
+            clear()                                 # else drawn where the press was
             self._selection_fields = [(f, f.getValue()) for f in fields if f is not None]
             for f, _ in self._selection_fields:
                 f.set("OFF")
@@ -474,7 +503,7 @@ class EditSession:
         self.selected = (kind, key)
         self._handles = None            # a handle shown for the selection (a tangent's)
         h = self.handle(kind, key)
-        self._open("Move %s" % self.noun)
+        self._open(self.transaction_name(h))
         if not self.begin(h):
             self._abort()
             return None

@@ -47,7 +47,7 @@ class SurfaceEditSession(EditSession):
         self.comb_scale = None
         t0 = time.perf_counter()
         self.rebuild_preview()
-        self.rebuild_time = time.perf_counter() - t0
+        self.note_rebuild(time.perf_counter() - t0)
 
     def twists_editable(self):
         """True when the corner twists are handles (Twist = given, constrained)."""
@@ -165,6 +165,13 @@ class SurfaceEditSession(EditSession):
         sel = ed.grid_selection(self.grid.shape, i, j, self.selection)
         self.work = ed.moved_grid(self.grid, sel, target - self._drag_start)
         return self.work[i, j]
+
+    def transaction_name(self, handle):
+        return "Move twist" if handle.kind == "twist" else "Move grid point"
+
+    def changed(self):
+        return not np.array_equal(self.work, self.grid) or (
+            self.work_twists is not None and not np.array_equal(self.work_twists, self.twists))
 
     def write(self):
         from nurbs_wb.fc.convert import to_vectors

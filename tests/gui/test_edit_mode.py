@@ -76,6 +76,21 @@ def send_key(view, key):
     guihelpers.process_events()
 
 
+def print_timing(what, session):
+    """Print the last drag's step times (rebuild + scene update, no GL drawing; wall clock
+    and this process's CPU time, which a loaded machine inflates less), the preview's
+    rebuild and the release's write-back + recompute; returns the steps (ms, wall)."""
+    times = np.array(session.step_times) * 1e3
+    cpu = np.array(session.last_drag.cpu_times) * 1e3
+    print("\nEDIT MODE TIMING %s: rebuild + scene update per drag step: median %.2f ms "
+          "(CPU %.2f ms), min %.2f ms, max %.2f ms over %d steps; preview rebuild (median "
+          "of the last few) %.2f ms; release (write-back + document recompute) %.1f ms; load average "
+          "%.1f" % (what, np.median(times), np.median(cpu), times.min(), times.max(),
+                    len(times), 1e3 * session.rebuild_time, 1e3 * session.release_time,
+                    os.getloadavg()[0]))
+    return times
+
+
 class EditModeBase(guihelpers.GuiTestCase):
 
     command_module = "nurbs_wb.gui.edit_commands"
@@ -109,7 +124,10 @@ class EditModeBase(guihelpers.GuiTestCase):
         session.ask = lambda o, reason: self.asked.append(reason) or True
         self.settle(top)
         from nurbs_wb.gui.taskpanel_base import open_panel
-        return open_panel().edit_section, session
+        section = open_panel().edit_section
+        # the section fits a task panel of 264 px (less the panel's margins)
+        self.assertLessEqual(section.box.minimumSizeHint().width(), 264 - 24)
+        return section, session
 
     def undo_once(self):
         self.doc.undo()
@@ -217,6 +235,7 @@ class CurveEditGui(EditModeBase):
         send_mouse(self.view, "release", end)
         self.assertTrue(obj.isValid(), obj.getStatusString())
         self.assertEqual(list(obj.TangentPoints), [4])
+        self.assertEqual(self.doc.UndoNames[0], "Set tangent")
         handle = session.last_drag.target - bases[0]
         t, tau = ed.derivative_from_handle(handle, s)
         np.testing.assert_allclose(arr(obj.PointTangents)[0], t, atol=1e-9)
@@ -329,10 +348,13 @@ class CurveEditGui(EditModeBase):
         np.testing.assert_allclose(np.array(sk.getPoint(0, 2)), (22, 16, 0), atol=1e-9)
         np.testing.assert_allclose(np.array(sk.getPoint(1, 1)), (22, 16, 0), atol=1e-9)
         self.assertLess(distance_to_shape(obj, target), 1e-7)
-        # the fixed start does not move: the handle shows where it stayed
+        # the fixed start does not move: the handle shows where it stayed, no undo step
+        steps = self.doc.UndoCount
         reached = session.drag_handle("point", 0, [np.array(glob.multVec(V(-5, 7, 0)))])
         np.testing.assert_allclose(reached, before[0], atol=1e-9)
         np.testing.assert_allclose(session.handles[0].position, before[0], atol=1e-9)
+        self.assertEqual(self.doc.UndoCount, steps)
+        self.assertEqual(self.doc.UndoNames[0], "Move point")
         # the horizontal segment's end moves only as far as that allows: along x
         reached = session.drag_handle("point", 3, [np.array(glob.multVec(V(70, 9, 0)))])
         local = glob.inverse().multVec(V(*reached))
@@ -343,7 +365,6 @@ class CurveEditGui(EditModeBase):
         # one undo per drag
         self.undo_once()
         np.testing.assert_allclose(np.array(sk.getPoint(2, 2)), solved[3], atol=1e-9)
-        self.undo_once()
         self.undo_once()
         np.testing.assert_allclose(np.array(sk.getPoint(0, 2)), solved[1], atol=1e-9)
         np.testing.assert_allclose(arr(obj.DataPoints), before, atol=1e-9)
@@ -484,13 +505,14 @@ class CurveEditGui(EditModeBase):
         k = 100
         targets = [pts[k] + np.array([0.0, 0.3 * i, 0.1 * i]) for i in range(1, 31)]
         session.drag_handle("point", k, targets, live=True)
-        times = np.array(session.step_times) * 1e3
-        print("\nEDIT MODE TIMING curve 200 points: rebuild + scene update per drag step: "
-              "median %.2f ms, min %.2f ms, max %.2f ms over %d steps (full rebuild after "
-              "release %.2f ms)" % (np.median(times), times.min(), times.max(), len(times),
-                                    1e3 * session.rebuild_time))
-        self.assertEqual(len(times), 30)
+        self.assertEqual(len(print_timing("curve 200 points, point drag", session)), 30)
         np.testing.assert_allclose(arr(obj.TypedPoints)[k], targets[-1])
+        session.selected = ("point", k)                      # its tangent handle
+        tip = session.handle("tangent", k).position
+        session.drag_handle("tangent", k, [tip + [0.0, 0.05 * i, 0.0] for i in range(1, 21)],
+                            live=True)
+        self.assertEqual(len(print_timing("curve 200 points, tangent drag", session)), 20)
+        self.assertEqual(list(obj.TangentPoints), [k + 1])
         # screenshot: a smaller curve with a selected handle and its comb
         FreeCADGui.Control.closeDialog()
         small = self.typed_curve(name="Shown")
@@ -593,12 +615,7 @@ class SurfaceEditGui(EditModeBase):
         g = arr(obj.GridPoints).reshape(30, 30, 3)
         targets = [g[15, 12] + np.array([0.0, 0.0, 0.2 * i]) for i in range(1, 21)]
         session.drag_handle("grid", (15, 12), targets, live=True)
-        times = np.array(session.step_times) * 1e3
-        print("\nEDIT MODE TIMING surface 30x30: rebuild + scene update per drag step: "
-              "median %.2f ms, min %.2f ms, max %.2f ms over %d steps (full rebuild after "
-              "release %.2f ms)" % (np.median(times), times.min(), times.max(), len(times),
-                                    1e3 * session.rebuild_time))
-        self.assertEqual(len(times), 20)
+        self.assertEqual(len(print_timing("surface 30x30, grid point drag", session)), 20)
         np.testing.assert_allclose(arr(obj.TypedGrid).reshape(30, 30, 3)[15, 12], targets[-1])
         # above the budget the drag moves the handles only and rebuilds on release
         FreeCADGui.Control.closeDialog()
@@ -610,9 +627,7 @@ class SurfaceEditGui(EditModeBase):
         session.drag_handle("grid", (30, 30), [g[30, 30] + [0, 0, 0.1 * i] for i in range(1, 11)])
         self.assertFalse(session.live)
         self.assertIn("preview on release", session.step_summary())
-        times = np.array(session.step_times) * 1e3
-        print("EDIT MODE TIMING surface 70x70 (preview on release): per drag step median "
-              "%.2f ms; full rebuild %.2f ms" % (np.median(times), 1e3 * session.rebuild_time))
+        self.assertEqual(len(print_timing("surface 70x70 (preview on release)", session)), 10)
         self.assertLess(self.face_distance(big, g[30, 30] + [0, 0, 1.0]), 1e-7)
         big.ViewObject.Visibility = False
         FreeCADGui.Control.closeDialog()
