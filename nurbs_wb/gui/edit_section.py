@@ -59,7 +59,7 @@ class EditSection:
             self.selection.addItems([m.capitalize() for m in ed.SELECTIONS])
             self.selection.setToolTip("What dragging a grid point moves: the point, its row "
                                       "or its column")
-            form.addRow("Drag moves", self.selection)
+            form.addRow("Moves", self.selection)            # a short label: 240 px
             self.twists = QtGui.QPushButton("Drag corner twists")
             self.twists.setCheckable(True)
             self.twists.setToolTip("Presses grab the four corner twist handles instead of grid "

@@ -598,6 +598,6 @@ class EditSession:
         if not self.step_times:
             return ""
         t = np.array(self.step_times) * 1e3
-        return "median %.1f ms, max %.1f ms over %d steps%s" % (
-            float(np.median(t)), float(t.max()), len(t),
+        return "median %.1f ms, max %.1f ms over %d step%s%s" % (
+            float(np.median(t)), float(t.max()), len(t), "" if len(t) == 1 else "s",
             "" if self.live else " (preview on release)")
