@@ -484,9 +484,7 @@ class EditSession:
             return
         if paused:
             import FreeCADGui
-            sel = FreeCADGui.Selection              # the name differs between versions
-            clear = getattr(sel, "clearPreselection", None) or getattr(sel, "removePreselection")
-            clear()                                 # else drawn where the press was
+            FreeCADGui.Selection.clearPreselection()    # else drawn where the press was
             self._selection_fields = [(f, f.getValue()) for f in fields if f is not None]
             for f, _ in self._selection_fields:
                 f.set("OFF")

@@ -275,8 +275,12 @@ class CurveEditGui(EditModeBase):
         section, session = self.start(obj)
         before = arr(obj.TypedPoints)
         start = self.view.getPointOnScreen(V(*before[2]))
+        other = self.typed_curve([(0, 40, 0), (20, 45, 0), (40, 40, 0)], name="Other")
         undo_count = self.doc.UndoCount
+        FreeCADGui.Selection.setPreselection(other, "Edge1")     # as a hover leaves it
+        self.assertEqual(FreeCADGui.Selection.getPreselection().ObjectName, "Other")
         self.assertTrue(session.press(start))
+        self.assertEqual(FreeCADGui.Selection.getPreselection().ObjectName, "")  # not drawn
         session.move((start[0] + 30, start[1] - 20))
         self.assertFalse(np.allclose(session.work, before))
         send_key(self.view, __import__("PySide").QtCore.Qt.Key_Escape)
