@@ -226,7 +226,7 @@ class EditSession:
         if hidden:
             self._shown_mode = switch.whichChild.getValue()
             switch.whichChild = -1
-            for name in ("poles_switch", "points_switch"):
+            for name in ("poles_switch", "points_switch", "handles_switch"):
                 node = getattr(vobj.Proxy, name, None)
                 if node is not None:
                     node.whichChild = -1

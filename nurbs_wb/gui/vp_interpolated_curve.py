@@ -67,8 +67,8 @@ class ViewProviderInterpolatedCurve(PolesAndPointsViewProvider):
         if hasattr(self, "handles_coords"):
             set_polylines(self.handles_coords, self.handles_lines, *handle_polylines(obj))
 
-    def _apply_switches(self, vobj):
-        super()._apply_switches(vobj)
+    def apply_switches(self, vobj):
+        super().apply_switches(vobj)
         if hasattr(self, "handles_switch"):
             show(self.handles_switch, bool(getattr(vobj, "Visibility", True))
                  and bool(getattr(vobj, "ShowHandles", False)))
@@ -81,7 +81,7 @@ class ViewProviderInterpolatedCurve(PolesAndPointsViewProvider):
     def onChanged(self, vobj, prop):
         super().onChanged(vobj, prop)
         if prop == "ShowHandles":
-            self._apply_switches(vobj)
+            self.apply_switches(vobj)
 
     def pole_polylines(self, obj):
         poles = polygon_coordinates(obj)

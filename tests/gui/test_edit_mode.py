@@ -236,6 +236,8 @@ class CurveEditGui(EditModeBase):
         self.assertTrue(obj.isValid(), obj.getStatusString())
         self.assertEqual(list(obj.TangentPoints), [4])
         self.assertEqual(self.doc.UndoNames[0], "Set tangent")
+        vp = obj.ViewObject.Proxy               # the object's own handles: hidden meanwhile
+        self.assertEqual(vp.handles_switch.whichChild.getValue(), -1)
         handle = session.last_drag.target - bases[0]
         t, tau = ed.derivative_from_handle(handle, s)
         np.testing.assert_allclose(arr(obj.PointTangents)[0], t, atol=1e-9)
