@@ -277,6 +277,7 @@ class InterpolatedSurface(crosscheck.CrossChecked, FeatureProxy):
 
     def onChanged(self, obj, prop):
         """Twist becoming given starts from the twists in use, so the surface stays."""
+        super().onChanged(obj, prop)
         if (prop == "Twist" and obj.Twist == "given" and "Restore" not in obj.State
                 and "GivenTwists" in obj.PropertiesList and len(obj.GivenTwists) != 4
                 and len(getattr(obj, "Twists", [])) == 4):

@@ -544,12 +544,18 @@ class EditSession:
         self.doc.openTransaction(name)
 
     def _commit(self):
+        import FreeCAD
         self.doc.commitTransaction()
+        FreeCAD.closeActiveTransaction(False)       # (see _abort)
         if self.after_edit is not None:
             self.after_edit()
 
     def _abort(self):
+        import FreeCAD
         self.doc.abortTransaction()
+        # and the application's: else the next change made outside a transaction (a
+        # deferred job's) would be recorded under this drag's name
+        FreeCAD.closeActiveTransaction(True)
         self.doc.recompute()
         if self.after_edit is not None:
             self.after_edit()

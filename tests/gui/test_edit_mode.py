@@ -291,7 +291,7 @@ class CurveEditGui(EditModeBase):
         np.testing.assert_array_equal(session.work, before)
         self.assertTrue(FreeCADGui.Control.activeDialog())
         self.assertTrue(session.active)
-        self.assertEqual(self.doc.UndoCount, undo_count)
+        self.assertEqual(self.doc.UndoCount, undo_count, self.doc.UndoNames)
 
     def test_principal_plane_and_snapping(self):
         obj = self.typed_curve([(x, y, 3.0 * np.sin(x / 20.0)) for x, y, _ in PTS],
