@@ -29,8 +29,22 @@ Modules:
   cross-check's measurement).
 * ``editing`` -- the editing model of the 3D edit mode: drag planes, snapping, inserting
   and deleting points, the tangent and twist handle scales, grid row/column moves.
+* ``fair_curve`` -- *Fair* an existing B-spline: least energy within a tolerance, ends kept
+  G0/G1/G2.
+* ``fair_energy`` -- fairness energies: parametric (second and third derivative) and
+  geometric (bending, curvature variation).
+* ``fair_interpolation`` -- the interpolant whose intervals and end magnitudes minimise a
+  fairness energy, against the thesis's methods.
+* ``fair_smoothing`` -- the least-energy curve within a tolerance of every point
+  (log-barrier on banded systems).
 * ``fill_sides`` -- sides of the multi-span fill: exact, sampled and approximated sides,
   neighbour tangent planes and the cross-derivative fields fitted into them.
+* ``fit_samples`` -- test and benchmark data: NACA 4-digit airfoils, a digitised spiral, a
+  noisy ellipse with outliers.
+* ``fit_system`` -- spline spaces and banded constrained least-squares systems for fitting
+  and fairing.
+* ``fit_tolerance`` -- tolerance fitting with a locally minimal pole count: ``fit_curve``.
+* ``foot_points`` -- true point-to-curve distances (vectorised foot points).
 * ``gcs`` -- the generalised Cornu spiral as a curve source, and its B-spline approximation.
 * ``interpolate`` -- global curve interpolation, open and periodic: ``interpolate_curve``.
 * ``intersections`` -- closest points between curves and between a curve and a point.

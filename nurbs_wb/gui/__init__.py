@@ -21,6 +21,9 @@ Modules:
 * ``edit_section`` -- the "Edit in 3D view" section of the curve and surface task panels.
 * ``edit_session`` -- the edit mode's session: picking, dragging in a plane, snapping, Esc,
   one undo step per edit, per-step timing.
+* ``fit_commands`` -- *Fit curve* and *Fair curve*.
+* ``fit_taskpanel`` -- task panels of the fitted and the faired curve (tolerance, energy,
+  ends, deviation plot, OCC side by side).
 * ``end_conditions_section`` -- the end-condition section of the curve panel (conditions,
   typed vectors, edges picked in the 3D view, seam, point tangents).
 * ``fill_commands`` -- *N-sided fill*.
@@ -46,6 +49,8 @@ Modules:
 * ``vp_curve_surfaces`` -- view providers of the section and network surfaces (control net).
 * ``vp_interpolated_curve`` -- view provider of the interpolated curve (control polygon, data
   points, tangent handles).
+* ``vp_fitted_curve`` -- view providers of the fitted curve (data points coloured by
+  deviation) and the faired curve.
 * ``vp_interpolated_surface`` -- view provider of the interpolated surface (control net, data
   points).
 * ``vp_nsided_fill`` -- view provider of the N-sided fill.
