@@ -27,6 +27,8 @@ Modules:
   dense point strings.
 * ``deviation`` -- the distance between two interpolants of the same data (the OCC
   cross-check's measurement).
+* ``editing`` -- the editing model of the 3D edit mode: drag planes, snapping, inserting
+  and deleting points, the tangent and twist handle scales, grid row/column moves.
 * ``fair_curve`` -- *Fair* an existing B-spline: least energy within a tolerance, ends kept
   G0/G1/G2.
 * ``fair_energy`` -- fairness energies: parametric (second and third derivative) and

@@ -21,6 +21,8 @@ Modules:
 * ``edge_analysis`` -- positional and curvature errors of an edge against a reference edge or
   OCC's interpolant.
 * ``edge_source`` -- any FreeCAD edge as a curve source for spacing.
+* ``edit_sources`` -- where the points the 3D edit mode moves come from, and the write-back
+  (typed points in place, sketch vertices through the solver, embedding the rest).
 * ``face_analysis`` -- triangulated faces with exact curvature, deviation and zebra values
   at the vertices.
 * ``fill_measure`` -- OCC continuity of a fill: normal angles to neighbour faces and across

@@ -79,7 +79,7 @@ def points_from_links(links, include_construction=False):
 def sketch_points(sketch, include_construction=False):
     """Vertices of a sketch's geometry in geometry order (see module docstring)."""
     pieces = []  # each an (k, 3) array: a point, or a segment's (start, end)
-    flags = _sketch_flags(sketch)
+    flags = sketch_flags(sketch)
     for geo_id, geo in enumerate(sketch.Geometry):
         construction, internal = flags[geo_id]
         if internal:
@@ -165,13 +165,16 @@ def apply_placement(placement, points):
 
 # -- helpers --------------------------------------------------------------------
 
-def _sketch_flags(sketch):
+def sketch_flags(sketch):
     """[(construction, internal alignment)] per geometry of a sketch."""
     facades = getattr(sketch, "GeometryFacadeList", None)
     if facades is not None and len(facades) == len(sketch.Geometry):
         return [(bool(f.Construction), str(f.InternalType) not in ("None", ""))
                 for f in facades]
     return [(bool(sketch.getConstruction(i)), False) for i in range(len(sketch.Geometry))]
+
+
+_sketch_flags = sketch_flags      # its former (module-private) name
 
 
 def _geo_closed(geo):
@@ -330,7 +333,7 @@ def _edge_tangent(edge, point, chord, at_start):
 def sketch_construction_lines(sketch):
     """``[(a, b)]``: the end points (global) of the construction line segments of a sketch
     (the tangent handles of docs/methods.md#constraints-edges)."""
-    flags = _sketch_flags(sketch)
+    flags = sketch_flags(sketch)
     local = [to_array([geo.StartPoint, geo.EndPoint]) for geo_id, geo in
              enumerate(sketch.Geometry)
              if flags[geo_id][0] and not flags[geo_id][1] and isinstance(geo, Part.LineSegment)]

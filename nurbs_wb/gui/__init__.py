@@ -9,6 +9,8 @@ Modules:
 * ``blend_taskpanel`` -- task panel of the blend curve.
 * ``command_base`` -- what the commands share: the selection as links, errors, file dialogs
   that remember their folder, one undo step, new objects into the active Part.
+* ``curve_edit`` -- the 3D edit mode of an interpolated curve: data-point handles, live
+  curve, polygon and comb, insert, delete, typed positions.
 * ``curve_commands`` -- *Interpolate curve* and *Show data parameters*.
 * ``curve_surface_taskpanels`` -- task panels of the section and network surfaces.
 * ``curve_taskpanel`` -- task panel of the interpolated curve.
@@ -16,6 +18,12 @@ Modules:
   document did not read.
 * ``demo_views`` -- screenshots of the demo document for the report (a GUI test module).
 * ``echo`` -- every command runs its Python equivalent through ``FreeCADGui.doCommand``.
+* ``edit_commands`` -- *Edit points*: the 3D edit mode of the selected curve or surface.
+* ``edit_scene`` -- the edit mode's Coin nodes (preview, handles that keep their screen size)
+  and the view's projections.
+* ``edit_section`` -- the "Edit in 3D view" section of the curve and surface task panels.
+* ``edit_session`` -- the edit mode's session: picking, dragging in a plane, snapping, Esc,
+  one undo step per edit, per-step timing.
 * ``end_conditions_section`` -- the end-condition section of the curve panel (conditions,
   typed vectors, edges picked in the 3D view, seam, point tangents).
 * ``fill_commands`` -- *N-sided fill*.
@@ -32,6 +40,8 @@ Modules:
 * ``spacing_commands`` -- *Cornu spiral (GCS)* and *Resample curve*.
 * ``spacing_taskpanel`` -- task panel of the resampled curve.
 * ``surface_commands`` -- *Interpolate surface*, *Section surface*, *Network surface*.
+* ``surface_edit`` -- the 3D edit mode of an interpolated surface: grid points, rows,
+  columns, given corner twists.
 * ``surface_taskpanel`` -- task panel of the interpolated surface.
 * ``taskpanel_base`` -- the one-object task panel: live preview, summary, OK/Cancel as one
   undo step.

@@ -4,8 +4,8 @@ The control polygon (poles joined by lines, poles as markers) and the data point
 overlays driven by the view properties ``ShowControlPolygon`` and ``ShowDataPoints``
 (:class:`nurbs_wb.gui.vp_base.PolesAndPointsViewProvider`); the imposed tangents (end
 conditions and point constraints, docs/methods.md#constraints) are drawn as handles from
-the data point to its Hermite control point (``HandleBases`` -> ``HandleTips``), driven by
-``ShowHandles``.
+the data point (``HandleBases`` -> ``HandleTips``, the edit mode's tangent handles,
+docs/methods.md#decision-handle-scales), driven by ``ShowHandles``.
 """
 from nurbs_wb.gui.vp_base import (PolesAndPointsViewProvider, polyline_switch, set_polylines,
                                   show)
@@ -50,7 +50,8 @@ class ViewProviderInterpolatedCurve(PolesAndPointsViewProvider):
         ("App::PropertyBool", "ShowDataPoints", "Interpolated curve",
          "Show the data points the curve interpolates"),
         ("App::PropertyBool", "ShowHandles", "Interpolated curve",
-         "Show the imposed tangents as handles (to the Hermite control point)"),
+         "Show the imposed tangents as handles (C' x mean parameter interval / 3, as in the "
+         "edit mode)"),
     )
     shown_by_default = ("ShowControlPolygon", "ShowDataPoints", "ShowHandles")
 
@@ -66,8 +67,8 @@ class ViewProviderInterpolatedCurve(PolesAndPointsViewProvider):
         if hasattr(self, "handles_coords"):
             set_polylines(self.handles_coords, self.handles_lines, *handle_polylines(obj))
 
-    def _apply_switches(self, vobj):
-        super()._apply_switches(vobj)
+    def apply_switches(self, vobj):
+        super().apply_switches(vobj)
         if hasattr(self, "handles_switch"):
             show(self.handles_switch, bool(getattr(vobj, "Visibility", True))
                  and bool(getattr(vobj, "ShowHandles", False)))
@@ -80,7 +81,7 @@ class ViewProviderInterpolatedCurve(PolesAndPointsViewProvider):
     def onChanged(self, vobj, prop):
         super().onChanged(vobj, prop)
         if prop == "ShowHandles":
-            self._apply_switches(vobj)
+            self.apply_switches(vobj)
 
     def pole_polylines(self, obj):
         poles = polygon_coordinates(obj)
