@@ -184,11 +184,15 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Corner twist vectors: zero = zero twist (Ferguson); adini = Adini: twist of the corner Coons patch; bessel = Bessel: bilinear extrapolation of the grid's patch twists; improved = improved (thesis Ch.6): exact 4x4 influence system</source>
+        <source>Corner twist vectors: zero = zero twist (Ferguson); adini = Adini: twist of the corner Coons patch; bessel = Bessel: bilinear extrapolation of the grid's patch twists; improved = improved (thesis Ch.6): exact 4x4 influence system; given = your own corner twists (typed, or dragged in the 3D view)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Corner twists S_uv used, in the order of TwistCorners (empty if unconstrained)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Corner twists for Twist = given, in the order u0v0, u1v0, u0v1, u1v1 (set to the current twists when Twist becomes given; dragged in the 3D edit mode)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -484,7 +488,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Handle tips: the Hermite control point, point + tangent x magnitude x interval / 3</source>
+        <source>Handle tips: point + tangent x magnitude x mean parameter interval / 3 (the edit mode's tangent handles)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1731,6 +1735,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Edit points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>End</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2529,6 +2537,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>your own corner twists (typed, or dragged in the 3D view)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>your own end magnitudes</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2608,6 +2620,17 @@
     </message>
     <message>
         <source>Control-polygon curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>NurbsWB_EditPoints</name>
+    <message>
+        <source>Drag the data points (grid points) of the selected interpolated curve or surface in the 3D view; the curve, its control polygon and its curvature comb follow. Sketch points move through the sketch's solver.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edit points</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2824,6 +2847,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Edit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Face analysis</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2861,6 +2888,10 @@
     </message>
     <message>
         <source>NURBS data files</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>NURBS edit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
