@@ -58,6 +58,9 @@ class CurveRecord:
     tangents: Optional[np.ndarray] = None             # unit tangents used, (N, 3)
     tangent_source: Optional[str] = None              # "given" | "estimated:circle" | ...
     warnings: List[BuildWarning] = field(default_factory=list)
+    #: 0-based segments that took the fallback magnitudes (strict=False,
+    #: docs/methods.md#decision-w-fallback)
+    fallback_segments: List[int] = field(default_factory=list)
     params = renamed_field("parameters")
 
 
@@ -381,7 +384,7 @@ def unit_tangents(points, *, tangents=None, tangent_method="circle", closed=Fals
 def interpolate_curve(points, *, degree=3, parameterisation="W1", magnitudes="FO",
                       knots="natural", tangents=None, end_tangents=None, constrained=True,
                       closed=False, parameters=None, end_magnitudes=None,
-                      tangent_method="circle"):
+                      tangent_method="circle", strict=True):
     """Interpolate ``points`` -> ``(BSplineCurve, CurveRecord)``.
 
     Parameters
@@ -404,6 +407,10 @@ def interpolate_curve(points, *, degree=3, parameterisation="W1", magnitudes="FO
         (point-only methods cyclic, W family with cyclic tangents); ``constrained``
         and the magnitudes are then not used.
     tangent_method : circle | bessel (kind ``tangent``, :mod:`nurbs_wb.core.tangents`).
+    strict : True (default): a W method undefined on some segment raises
+        :class:`~nurbs_wb.errors.MethodDomainError`; False: those segments take the
+        fallback magnitudes, listed in ``record.fallback_segments`` and a warning
+        (docs/methods.md#decision-w-fallback).
     """
     p, par, magnitudes, knots = _checked_options(degree, parameterisation, magnitudes, knots,
                                                  tangent_method, parameters, end_magnitudes)
@@ -427,25 +434,32 @@ def interpolate_curve(points, *, degree=3, parameterisation="W1", magnitudes="FO
         T, source = _tangent_field(Q, tangents, end_tangents, closed, tangent_method, warnings,
                                    chord_data)
     res = _par.parameterise(Q, parameterisation=parameterisation, tangents=T, closed=closed,
-                            parameters=parameters, chord_data=chord_data)
+                            parameters=parameters, chord_data=chord_data, strict=strict)
     warnings.extend(res.warnings)
     s = res.parameters
     if closed:
         curve = interpolate_periodic(Q, s, degree=p)
-        return curve, CurveRecord(parameterisation, None, "periodic", p, False, True, s,
-                                  curve.knots, tangents=T, tangent_source=source,
-                                  warnings=warnings)
+        return curve, _with_fallback(CurveRecord(
+            parameterisation, None, "periodic", p, False, True, s, curve.knots, tangents=T,
+            tangent_source=source, warnings=warnings), res)
     system, U = curve_system(s, degree=p, knots=knots, constrained=constrained)
     knot_method = knots if isinstance(knots, str) else "given"
     if not constrained:
         keep = need_all or tangents is not None
-        return BSplineCurve(p, U, system.solve(Q)), CurveRecord(
+        return BSplineCurve(p, U, system.solve(Q)), _with_fallback(CurveRecord(
             parameterisation, None, knot_method, p, False, False, s, U,
             tangents=T if keep else None, tangent_source=source if keep else None,
-            warnings=warnings)
-    return _constrained_curve(Q, s, T, source, system, U, p, parameterisation, magnitudes,
-                              knot_method, res, end_tangents, end_magnitudes,
-                              float(chord_lengths.sum()), warnings)
+            warnings=warnings), res)
+    curve, record = _constrained_curve(Q, s, T, source, system, U, p, parameterisation,
+                                       magnitudes, knot_method, res, end_tangents,
+                                       end_magnitudes, float(chord_lengths.sum()), warnings)
+    return curve, _with_fallback(record, res)
+
+
+def _with_fallback(record, parameter_record):
+    """``record`` with the fallback segments of ``parameter_record``."""
+    record.fallback_segments = parameter_record.fallback_segments()
+    return record
 
 
 def _checked_options(degree, parameterisation, magnitudes, knots, tangent_method, parameters,

@@ -22,7 +22,9 @@ signature is the one of its ``family``:
 
 * ``param``/``point``: ``f(points (N, 3) or a stack (B, N, 3), closed) -> params``;
   ``param``/``segment``: ``f(c, x, y, z) -> (a, b)`` per segment (chord length and the
-  cosines of (3.12)), domain ``d(c, x, y, z)`` raising :class:`MethodDomainError`;
+  cosines of (3.12)), domain ``d(c, x, y, z)`` raising :class:`MethodDomainError` and
+  ``defined(c, x, y, z)`` -> the mask of the segments inside that domain (the segments
+  outside it take the fallback of docs/methods.md#decision-w-fallback unless strict);
   ``param``/``custom``: ``f(values, n_params) -> params``;
 * ``mag``: ``f(inputs: MagnitudeInputs) -> (tau0, tau1)``;
 * ``knots``/``interpolation``: ``f(params, degree, constrained) -> interior knots``;
@@ -69,6 +71,7 @@ class Method:
     vectorised: bool = True
     impl: str = ""
     domain_impl: str = ""
+    defined_impl: str = ""
     aliases: tuple = ()
     _cache: dict = field(default_factory=dict, compare=False, repr=False)
 
@@ -88,6 +91,12 @@ class Method:
         """The domain test (raises :class:`~nurbs_wb.errors.MethodDomainError`), or None
         when the method applies to any valid input."""
         return self._resolve("domain", self.domain_impl)
+
+    @property
+    def defined(self):
+        """Segment methods with a domain test: ``defined(c, x, y, z)`` -> the mask of the
+        segments where the method is defined; None when it has no domain test."""
+        return self._resolve("defined", self.defined_impl)
 
     @property
     def needs_tangents(self):
@@ -123,9 +132,10 @@ def _param(ident, label, equations, impl, family="point", pairing="TCL", **kw):
                   impl=_P + impl if impl else "", **kw)
 
 
-def _segment(ident, label, equations, impl, domain=""):
+def _segment(ident, label, equations, impl, domain="", defined=""):
     return _param(ident, label, equations, impl, family="segment", pairing="Own",
-                  needs=_TANGENTS, domain_impl=_P + domain if domain else "")
+                  needs=_TANGENTS, domain_impl=_P + domain if domain else "",
+                  defined_impl=_P + defined if defined else "")
 
 
 METHODS = (
@@ -145,9 +155,10 @@ METHODS = (
     _param("CO", "circle orthogonal (Cripps & Ball)", "(3.19)-(3.21)", "co_params",
            pairing="Own", vectorised=False, domain_impl=_P + "co_domain"),
     _segment("W1", "Ball orthogonal W=1, the thesis recommendation", "(3.22)-(3.24)",
-             "w1_magnitudes", "w1_domain"),
+             "w1_magnitudes", "w1_domain", "w1_defined"),
     _segment("W2a", "W=2a, only where the tangents turn less than 36.9 deg",
-             "(3.25)-(3.28)", "w2a_magnitudes", "w2a_domain"),
+             "(3.25)-(3.28)", "w2a_magnitudes",
+             "w2a_domain", "w2a_defined"),
     _segment("W2b", "W=2b = Farin sophisticated", "(2.33)-(2.34)", "w2b_magnitudes"),
     _segment("W2c", "W=2c", "(3.29)-(3.30)", "w2c_magnitudes"),
     _param("Custom", "your own parameter values", "", "custom_params", family="custom",

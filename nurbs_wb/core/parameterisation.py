@@ -22,9 +22,12 @@ Caps (docs/methods.md#decision-caps-60): ``W0`` clamps ``x, y`` to ``>= 0.5`` an
 ``W0RP``, ``W0RC``, ``W2c`` cap ``theta, phi`` at 60 deg; ``W2b`` clamps the dot
 products at 0.5; ``W1`` and ``W2a`` have no cap.
 
-Domain behaviour (docs/methods.md#decision-domain-errors): any method that yields a non-positive or
-non-real ``a_k``/``b_k`` raises :class:`MethodDomainError` naming the segment and its
-angles.  In particular ``W2a`` raises where ``25x^2y^2 - 16xyz < 0`` (no real
+Domain behaviour (docs/methods.md#decision-domain-errors): with ``strict=True`` (the
+default of the core functions) any method that yields a non-positive or non-real
+``a_k``/``b_k`` raises :class:`MethodDomainError` naming the segment and its angles;
+with ``strict=False`` those segments take the magnitudes of :data:`FALLBACK_METHOD`
+(W0RP, docs/methods.md#decision-w-fallback), recorded in ``ParameterRecord.fallback``
+and a warning.  In particular ``W2a`` raises where ``25x^2y^2 - 16xyz < 0`` (no real
 solution, e.g. equal tangents beyond 36.9 deg); use ``W2b``, ``W2c`` or ``W1``
 there.  ``W1`` raises if ``phi >= 90 deg`` (``y <= 0``: (3.22) gives no ``b > 0``,
 docs/methods.md#decision-w1-domain);
@@ -40,7 +43,7 @@ import numpy as np
 
 from nurbs_wb.core import methods as _methods
 from nurbs_wb.core.basis import BLOCK  # noqa: F401 (elements per block of the kernels)
-from nurbs_wb.core.records import BuildWarning
+from nurbs_wb.core.records import BuildWarning, FallbackWarning
 from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
 from nurbs_wb.errors import InputError, MethodDomainError
 
@@ -52,6 +55,9 @@ SEGMENT_METHODS = tuple(m.id for m in _methods.records("param") if m.family == "
 #: rad, CA's collinearity guard (docs/methods.md#decision-ca-collinearity)
 CA_DELTA = 0.0002
 _CAP = np.pi / 3.0                      # the 60 deg cap
+#: the segment method used where the chosen one has no positive magnitudes and the build is
+#: not strict (docs/methods.md#decision-w-fallback)
+FALLBACK_METHOD = "W0RP"
 
 
 @dataclass
@@ -63,7 +69,19 @@ class ParameterRecord:
     tau0: Optional[float] = None        # own end-derivative magnitudes (3.4)-(3.5)
     tau1: Optional[float] = None
     warnings: List[BuildWarning] = field(default_factory=list)
+    #: segment methods: mask (like ``a``) of the segments that took the fallback magnitudes
+    #: (docs/methods.md#decision-w-fallback), or None
+    fallback: Optional[np.ndarray] = None
     params = renamed_field("parameters")
+
+    def fallback_segments(self):
+        """0-based indices of the segments that took the fallback (a stack: ``(curve,
+        segment)`` pairs); empty when none did."""
+        if self.fallback is None:
+            return []
+        idx = np.argwhere(self.fallback)
+        return [int(i[0]) for i in idx] if self.fallback.ndim == 1 else \
+            [(int(i[0]), int(i[1])) for i in idx]
 
 
 def check_method(method):
@@ -231,14 +249,49 @@ def segment_magnitudes(method, c, x, y, z):
     if rec.family != "segment":
         raise InputError("%r has no segment magnitudes; valid: %s"
                          % (method, ", ".join(SEGMENT_METHODS)))
-    c, x, y, z = (np.asarray(v, dtype=float) for v in (c, x, y, z))
-    c, x, y, z = np.broadcast_arrays(c, x, y, z)
+    c, x, y, z = _segment_inputs(c, x, y, z)
     if rec.domain is not None:
         rec.domain(c, x, y, z)
     a, b = rec.function(c, x, y, z)
-    _require(np.isfinite(a) & np.isfinite(b) & (a > 0) & (b > 0), method, c, x, y,
-             "non-positive segment magnitude (degenerate tangents)")
+    _require(_positive(a, b), method, c, x, y, DEGENERATE)
     return a, b
+
+
+DEGENERATE = "non-positive segment magnitude (degenerate tangents)"
+
+
+def _segment_inputs(c, x, y, z):
+    c, x, y, z = (np.asarray(v, dtype=float) for v in (c, x, y, z))
+    return np.broadcast_arrays(c, x, y, z)
+
+
+def _positive(a, b):
+    return np.isfinite(a) & np.isfinite(b) & (a > 0) & (b > 0)
+
+
+def segment_magnitudes_with_fallback(method, c, x, y, z):
+    """``(a, b, fallback)``: :func:`segment_magnitudes`, except that the segments where
+    ``method`` is undefined (outside its domain, or no positive finite magnitude) take the
+    magnitudes of :data:`FALLBACK_METHOD` (docs/methods.md#decision-w-fallback);
+    ``fallback`` is their mask.  A segment the fallback cannot handle either (degenerate
+    tangents) raises :class:`MethodDomainError` as :func:`segment_magnitudes` does."""
+    from nurbs_wb.core import methods
+    rec = methods.get("param", method)
+    if rec.family != "segment":
+        raise InputError("%r has no segment magnitudes; valid: %s"
+                         % (method, ", ".join(SEGMENT_METHODS)))
+    c, x, y, z = _segment_inputs(c, x, y, z)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        a, b = rec.function(c, x, y, z)
+        ok = _positive(a, b)
+        if rec.defined is not None:
+            ok &= rec.defined(c, x, y, z)
+    fallback = ~ok
+    if fallback.any():
+        fa, fb = methods.get("param", FALLBACK_METHOD).function(c, x, y, z)
+        a, b = np.where(ok, a, fa), np.where(ok, b, fb)
+        _require(_positive(a, b), method, c, x, y, DEGENERATE)
+    return a, b, fallback
 
 
 def _capped_angles(x, y):
@@ -282,9 +335,14 @@ def w2c_magnitudes(c, x, y, z):
     return 8.0 * c / (np.cos(th) * root), 8.0 * c / (np.cos(ph) * root)
 
 
+def w1_defined(c, x, y, z):
+    """Mask of the segments where W=1 has a positive ``b``: ``phi < 90 deg`` (3.22)."""
+    return np.asarray(y) > 0
+
+
 def w1_domain(c, x, y, z):
     """W=1 needs ``phi < 90 deg`` on every segment ((3.22) has no ``b > 0`` otherwise)."""
-    _require(y > 0, "W1", c, x, y, "phi >= 90 deg: the end tangent makes 90 deg or more "
+    _require(w1_defined(c, x, y, z), "W1", c, x, y, "phi >= 90 deg: the end tangent makes 90 deg or more "
              "with the chord, so no positive magnitude exists; add points there, or use a "
              "point-only parameterisation (CL, Cent, CA)")
 
@@ -295,9 +353,14 @@ def w1_magnitudes(c, x, y, z):
     return alpha * c, (2.0 - alpha * alpha) * c / y
 
 
+def w2a_defined(c, x, y, z):
+    """Mask of the segments where (3.28) has a real solution: ``25x^2y^2 - 16xyz >= 0``."""
+    return 25.0 * x * x * y * y - 16.0 * x * y * z >= 0
+
+
 def w2a_domain(c, x, y, z):
     """W=2a needs a real solution of (3.28): ``25x^2y^2 - 16xyz >= 0``."""
-    _require(25.0 * x * x * y * y - 16.0 * x * y * z >= 0, "W2a", c, x, y,
+    _require(w2a_defined(c, x, y, z), "W2a", c, x, y,
              "no real solution (25x^2y^2 - 16xyz < 0); use W2b, W2c or W1")
 
 
@@ -510,7 +573,7 @@ def custom_params(custom, n_params):
 @renamed_options(old_positional=("method", "tangents", "closed", "custom", "chord_data"),
                  renamed={"method": "parameterisation", "custom": "parameters"})
 def parameterise(points, *, parameterisation, tangents=None, closed=False, parameters=None,
-                 chord_data=None):
+                 chord_data=None, strict=True, label="curve"):
     """Parameters of ``points`` ((N, 3), validated by the caller) -> :class:`ParameterRecord`.
 
     ``parameterisation``: an identifier of :mod:`nurbs_wb.core.methods` (kind ``param``).
@@ -525,6 +588,9 @@ def parameterise(points, *, parameterisation, tangents=None, closed=False, param
     ``a``/``b`` ``(B, M)``, ``tau0``/``tau1`` arrays ``(B,)`` and each warning names
     its curve.  Custom is not available for stacks; CA and CO loop over the curves.
     ``chord_data``: ``(D, c2)`` of :func:`chord_rows` if already computed.
+    ``strict=False``: a segment method's undefined segments take the fallback magnitudes
+    (:func:`segment_magnitudes_with_fallback`; ``fallback`` mask and one warning per curve,
+    whose ``where`` is ``"<label> <index>"`` in a stack) instead of raising.
     """
     from nurbs_wb.core import methods
     rec = methods.get("param", parameterisation)
@@ -551,7 +617,13 @@ def parameterise(points, *, parameterisation, tangents=None, closed=False, param
     if chord_data is None:
         chord_data = chord_rows(Q, closed)
     c, x, y, z = segment_cosines(chord_data[0], tangents, closed, chord_data[1])
-    a, b = segment_magnitudes(method, c, x, y, z)
+    if strict:
+        a, b = segment_magnitudes(method, c, x, y, z)
+    else:
+        a, b, fallback = segment_magnitudes_with_fallback(method, c, x, y, z)
+        if fallback.any():
+            res.fallback = fallback
+            res.warnings.extend(fallback_warnings(method, fallback, closed, label))
     res.parameters, res.a, res.b = params_from_magnitudes(a, b), a, b
     if not closed:
         d0 = res.parameters[..., 1] - res.parameters[..., 0]
@@ -560,6 +632,30 @@ def parameterise(points, *, parameterisation, tangents=None, closed=False, param
         if Q.ndim == 2:
             res.tau0, res.tau1 = float(res.tau0), float(res.tau1)
     return res
+
+
+def fallback_warnings(method, fallback, closed=False, label="curve"):
+    """One :class:`BuildWarning` per curve of the segments that took the fallback
+    (``fallback``: mask ``(M,)`` or ``(B, M)``); segments and points counted from 1."""
+    fallback = np.asarray(fallback, dtype=bool)
+    rows = fallback[None] if fallback.ndim == 1 else fallback
+    out = []
+    for i, row in enumerate(rows):
+        seg = np.flatnonzero(row)
+        if not seg.size:
+            continue
+        n_points = row.size if closed else row.size + 1
+        names = ", ".join("%d (points %d-%d)" % (k + 1, k + 1, (k + 1) % n_points + 1)
+                          for k in seg[:8]) + (", ..." if seg.size > 8 else "")
+        where = ("segment %s of %d" % (names, row.size) if seg.size == 1 else
+                 "%d of %d segments: %s" % (seg.size, row.size, names))
+        out.append(FallbackWarning(
+            "%s is undefined on %s (a tangent turns too far from its chord there); the %s "
+            "magnitudes were used there instead (docs/methods.md#decision-w-fallback)"
+            % (method, where, FALLBACK_METHOD),
+            "" if fallback.ndim == 1 else "%s %d" % (label, i), seg,
+            None if fallback.ndim == 1 else i, label))
+    return out
 
 
 def _parameterise_each(Q, method, tangents, closed, custom):

@@ -4,6 +4,8 @@
   concerns the whole input) and ``message``.  It *is* the text ``"where: message"`` (a
   ``str``), so it can be shown, stored in a FreeCAD string list or searched as before;
   code that needs the parts reads ``.where`` and ``.message`` - never parses the text.
+* :class:`FallbackWarning` - a warning that names the segments that took a fallback
+  method (``segments``, ``curve``, ``label``), so that records can list them.
 * :class:`Built` - the ``(geometry, record)`` pair.  Builders that used to return a
   single result object (``space_points``, ``resample``) return it; reading the record's
   attributes on the pair still works for one release, with a deprecation warning.
@@ -31,6 +33,25 @@ class BuildWarning(str):
 
     def __repr__(self):
         return "BuildWarning(%r, where=%r)" % (self.message, self.where)
+
+
+class FallbackWarning(BuildWarning):
+    """A warning that some segments of a curve took a fallback method
+    (docs/methods.md#decision-w-fallback): ``segments`` (0-based) of the curve ``curve``
+    (0-based index in a stack of ``label`` curves, e.g. ``"column"``; None for one curve)."""
+
+    def __new__(cls, message, where="", segments=(), curve=None, label=None):
+        self = super().__new__(cls, message, where)
+        self.segments = tuple(int(k) for k in segments)
+        self.curve, self.label = curve, label
+        return self
+
+    def located(self, where):
+        w = BuildWarning.located(self, where)
+        return FallbackWarning(w.message, w.where, self.segments, self.curve, self.label)
+
+    def __getnewargs__(self):
+        return self.message, self.where, self.segments, self.curve, self.label
 
 
 def as_warnings(items, where=""):

@@ -32,7 +32,7 @@ import numpy as np
 from nurbs_wb.core import methods as _methods
 from nurbs_wb.core.banded import BandedSystem
 from nurbs_wb.core.basis import basis_matrix, collocation_rows
-from nurbs_wb.core.records import BuildWarning
+from nurbs_wb.core.records import BuildWarning, FallbackWarning
 from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
 from nurbs_wb.core.bspline_surface import BSplineSurface
 from nurbs_wb.core import twist as tw
@@ -58,6 +58,9 @@ class SurfaceRecord:
     cross_derivatives: tuple = None     # (Du (2, C, 3), Dv (R, 2, 3)) or None
     adini_twists: np.ndarray = None
     warnings: list = field(default_factory=list)
+    #: ``(label, curve, segment)`` (0-based) of the row/column segments that took the
+    #: fallback magnitudes (strict=False, docs/methods.md#decision-w-fallback)
+    fallback_segments: list = field(default_factory=list)
     params_u = renamed_field("parameters_u")
     params_v = renamed_field("parameters_v")
 
@@ -132,7 +135,7 @@ def _check_params(params, n, what):
 
 
 # -- parameters (2.47)-(2.48) -----------------------------------------------------------
-def _curve_params(points, method, tangent_method):
+def _curve_params(points, method, tangent_method, strict=True):
     """``ParameterRecord`` of one row/column (W family: tangents estimated from the grid)."""
     from nurbs_wb.core.parameterisation import parameterise
     rec = _methods.get("param", method)
@@ -142,7 +145,7 @@ def _curve_params(points, method, tangent_method):
     if rec.needs_tangents:
         from nurbs_wb.core.tangents import estimate_tangents
         tangents = estimate_tangents(points, tangent_method=tangent_method)
-    return parameterise(points, parameterisation=method, tangents=tangents)
+    return parameterise(points, parameterisation=method, tangents=tangents, strict=strict)
 
 
 def _along(what, index, func, *args, **kwargs):
@@ -189,7 +192,7 @@ class GridCurves:
 
 
 def stack_params(P, method, tangent_method="circle", what="curve", tangents=None,
-                 chord_data=None):
+                 chord_data=None, strict=True):
     """Parameterisation of every curve of a stack ``P`` (B, N, 3) -> ``(params (B, N),
     tau0 (B,), tau1 (B,), warnings)`` (own end magnitudes NaN where a method has none).
 
@@ -198,12 +201,15 @@ def stack_params(P, method, tangent_method="circle", what="curve", tangents=None
     first failing curve (``"<what> <index>: ..."``).  ``tangents`` (B, N, 3): the
     unit tangents to use (else estimated with ``tangent_method``); ``chord_data``:
     the stack's :func:`~nurbs_wb.core.parameterisation.chord_rows` if known.
+    ``strict=False``: undefined segments of a W method take the fallback
+    (docs/methods.md#decision-w-fallback; a ``FallbackWarning`` per curve).
     """
     from nurbs_wb.core.parameterisation import parameterise
     B = P.shape[0]
     rec = _methods.get("param", method)
     if not rec.vectorised:
-        res = [_along(what, i, _curve_params, P[i], method, tangent_method) for i in range(B)]
+        res = [_along(what, i, _curve_params, P[i], method, tangent_method, strict)
+               for i in range(B)]
         tau = np.array([[np.nan if r.tau0 is None else r.tau0,
                          np.nan if r.tau1 is None else r.tau1] for r in res]).reshape(B, 2)
         return (np.array([r.parameters for r in res]), tau[:, 0], tau[:, 1],
@@ -216,10 +222,11 @@ def stack_params(P, method, tangent_method="circle", what="curve", tangents=None
             tangents = estimate_tangents(P, tangent_method=tangent_method)
         T = tangents
     try:
-        res = parameterise(P, parameterisation=method, tangents=T, chord_data=chord_data)
+        res = parameterise(P, parameterisation=method, tangents=T, chord_data=chord_data,
+                           strict=strict, label=what)
     except NurbsError:
         for i in range(B):          # rare: redo one by one to name the failing curve
-            _along(what, i, _curve_params, P[i], method, tangent_method)
+            _along(what, i, _curve_params, P[i], method, tangent_method, strict)
         raise
     nan = np.full(B, np.nan)
     return (res.parameters, nan if res.tau0 is None else res.tau0,
@@ -228,20 +235,22 @@ def stack_params(P, method, tangent_method="circle", what="curve", tangents=None
 
 @renamed_options(old_positional=("method", "tangent_method", "curves"),
                  renamed={"method": "parameterisation"})
-def reconcile_parameters(Q, *, parameterisation="W1", tangent_method="circle", curves=None):
+def reconcile_parameters(Q, *, parameterisation="W1", tangent_method="circle", curves=None,
+                         strict=True):
     """Row and column parameters by arithmetic averaging (2.47)-(2.48).
 
     ``s_k`` = mean over columns ``l`` of the parameterisation of column ``l``
     (the points ``Q[:, l]``); ``t_l`` = mean over rows of the row parameterisations.
     All columns (rows) are parameterised in one vectorised call (:func:`stack_params`).
     ``curves``: a :class:`GridCurves` of ``Q`` to reuse.  Returns ``(s, t, warnings)``.
+    ``strict=False``: see :func:`stack_params`.
     """
     Q = np.asarray(Q, dtype=float)
     curves = curves or GridCurves(Q, tangent_method)
     need = _methods.get("param", parameterisation).needs_tangents
     cols, rows = (stack_params(curves.stack(what), parameterisation, tangent_method, what,
                                curves.tangents(what)[0] if need else None,
-                               curves.chords(what) if need else None)
+                               curves.chords(what) if need else None, strict)
                   for what in ("column", "row"))
     s = np.mean(cols[0], axis=0)
     t = np.mean(rows[0], axis=0)
@@ -404,7 +413,7 @@ class ConstrainedLayout:
 
 
 # -- cross-boundary derivatives ---------------------------------------------------------
-def _own_magnitudes(points, params, parameterisation, tangent_method, own=None):
+def _own_magnitudes(points, params, parameterisation, tangent_method, own=None, strict=True):
     """``(magnitude method, custom values)`` for "Own" at reconciled parameters.
 
     A W/FSimp/CO method's own end values (3.4)-(3.5) are ``a_0/Δ_0`` and
@@ -414,7 +423,7 @@ def _own_magnitudes(points, params, parameterisation, tangent_method, own=None):
     already known (from :func:`stack_params`).
     """
     if own is None:
-        res = _curve_params(points, parameterisation, tangent_method)
+        res = _curve_params(points, parameterisation, tangent_method, strict)
         own = (res.parameters, res.tau0, res.tau1)
     own_params, tau0, tau1 = own
     if tau0 is not None and np.isfinite(tau0):
@@ -440,7 +449,7 @@ class EndDerivativeRecord:
                                  "tangents", "system", "return_basis", "chord_data"))
 def stack_end_derivatives(P, params, degree, knots, *, magnitudes="FO", parameterisation="W1",
                           tangent_method="circle", what="curve", tangents=None, system=None,
-                          chord_data=None, return_basis=None):
+                          chord_data=None, return_basis=None, strict=True):
     """End derivatives ``(B, 2, 3)`` of the constrained interpolants of a stack of
     curves ``P`` (B, N, 3) sharing ``params`` and ``knots`` -> ``(D, EndDerivativeRecord)``.
 
@@ -450,7 +459,8 @@ def stack_end_derivatives(P, params, degree, knots, *, magnitudes="FO", paramete
     solve for the whole stack (:func:`~nurbs_wb.core.magnitudes.end_derivative_basis`)
     and a vectorised 2x2 solve per curve.  ``tangents``: ``(T (B, N, 3), warnings)``
     if known; ``system``: ``(BandedSystem, flat knots)`` of ``params`` if built.
-    ``chord_data``: the stack's ``chord_rows`` if known.  (``return_basis`` is the old
+    ``chord_data``: the stack's ``chord_rows`` if known; ``strict``: as
+    :func:`stack_params` (Own magnitudes).  (``return_basis`` is the old
     form of reading ``record.basis``: it returns ``(D, warnings[, basis])``.)
     """
     from nurbs_wb.core import knots as _knots
@@ -480,7 +490,7 @@ def stack_end_derivatives(P, params, degree, knots, *, magnitudes="FO", paramete
         tau0, tau1, mag_warn, basis = _stack_fo(P, c, T, system, degree, what, labels)
     else:
         tau0, tau1, mag_warn = _stack_magnitudes(P, s, T, degree, magnitudes,
-                                                 parameterisation, tangent_method, what)
+                                                 parameterisation, tangent_method, what, strict)
         basis = None
     D = np.stack([tau0[:, None] * T[:, 0], tau1[:, None] * T[:, -1]], axis=1)
     warnings = [w for label, ws in zip(labels, mag_warn)
@@ -511,7 +521,8 @@ def _stack_fo(P, c, T, system, degree, what, labels):
     return tau0, tau1, warnings, basis
 
 
-def _stack_magnitudes(P, s, T, degree, magnitudes, parameterisation, tangent_method, what):
+def _stack_magnitudes(P, s, T, degree, magnitudes, parameterisation, tangent_method, what,
+                      strict=True):
     """Non-FO end magnitudes, curve by curve (Own: each curve's own values rescaled to the
     shared parameters, :func:`_own_magnitudes`)."""
     from nurbs_wb.core import magnitudes as _mag
@@ -519,7 +530,7 @@ def _stack_magnitudes(P, s, T, degree, magnitudes, parameterisation, tangent_met
     B = P.shape[0]
     own = None
     if magnitudes == "Own":
-        own = stack_params(P, parameterisation, tangent_method, what, T)
+        own = stack_params(P, parameterisation, tangent_method, what, T, strict=strict)
     tau0, tau1 = np.empty(B), np.empty(B)
     custom_res = ParameterRecord(parameters=s)
     warnings = []
@@ -556,7 +567,7 @@ def estimate_cross_derivatives(Q, s, t, *, degree=(3, 3), parameterisation="W1",
 
 
 def _cross_derivatives(Q, s, t, degree, parameterisation, magnitudes, knots, tangent_method,
-                       curves, systems):
+                       curves, systems, strict=True):
     """:func:`estimate_cross_derivatives` plus the columns' FO basis (or None)."""
     if magnitudes == "Custom":
         raise InputError("Custom magnitudes: supply cross_derivatives=(Du, Dv) instead")
@@ -565,7 +576,7 @@ def _cross_derivatives(Q, s, t, degree, parameterisation, magnitudes, knots, tan
     curves = curves or GridCurves(Q, tangent_method)
     su, sv = systems if systems is not None else (None, None)
     common = dict(magnitudes=magnitudes, parameterisation=parameterisation,
-                  tangent_method=tangent_method)
+                  tangent_method=tangent_method, strict=strict)
     Dc, col = stack_end_derivatives(curves.stack("column"), s, degree[0], ku, what="column",
                                     tangents=curves.tangents("column"), system=su,
                                     chord_data=curves.chords("column"), **common)
@@ -622,7 +633,7 @@ def _degree_pair(degree):
 def interpolate_surface(grid, *, parameterisation="W1", magnitudes="FO", twist="improved",
                         constrained=True, degree=(3, 3), knots="natural",
                         cross_derivatives=None, twists=None, parameters=None,
-                        tangent_method="circle", lambda_limit=False):
+                        tangent_method="circle", lambda_limit=False, strict=True):
     """Interpolate a point grid; returns ``(BSplineSurface, SurfaceRecord)``.
 
     ``grid``: ``(R, C, 3)`` array or list of equal-length rows.  ``parameters``:
@@ -632,7 +643,9 @@ def interpolate_surface(grid, *, parameterisation="W1", magnitudes="FO", twist="
     ``cross_derivatives=(Du, Dv)`` supplied or estimated (``magnitudes``), and
     ``twists`` (4, 3) supplied or made by the ``twist`` method (kind ``twist`` of
     :mod:`nurbs_wb.core.methods`); ``lambda_limit`` uses λ (6.21) instead of λ_s (6.18).
-    ``constrained=False``: (2.9)-(2.12), any degree.
+    ``constrained=False``: (2.9)-(2.12), any degree.  ``strict=False``: a W method's
+    undefined segments take the fallback magnitudes, listed in
+    ``record.fallback_segments`` (docs/methods.md#decision-w-fallback).
     """
     p, q = _degree_pair(degree)
     Q = _validated_surface_grid(grid, p, q, constrained, twists, twist)
@@ -647,12 +660,15 @@ def interpolate_surface(grid, *, parameterisation="W1", magnitudes="FO", twist="
         s, t = _check_params(ps, R, "u (row)"), _check_params(pt, C, "v (column)")
     else:
         s, t, w = reconcile_parameters(Q, parameterisation=parameterisation,
-                                       tangent_method=tangent_method, curves=curves)
+                                       tangent_method=tangent_method, curves=curves,
+                                       strict=strict)
         warnings += w
     ku, kv = _knots_for(knots, s, t, (p, q), constrained)
     record = SurfaceRecord(s, t, ku, kv, (p, q), constrained,
                            parameterisation if parameters is None else "given",
-                           warnings=warnings)
+                           warnings=warnings, fallback_segments=[
+                               (w.label, w.curve, k) for w in warnings
+                               if isinstance(w, FallbackWarning) for k in w.segments])
     if not constrained:
         return unconstrained_surface(Q, s, t, (p, q), ku, kv), record
     layout = ConstrainedLayout(s, t, (p, q), ku, kv)
@@ -664,7 +680,7 @@ def interpolate_surface(grid, *, parameterisation="W1", magnitudes="FO", twist="
         Du, Dv, w, column_basis = _cross_derivatives(
             Q, s, t, (p, q), parameterisation, magnitudes,
             knots if isinstance(knots, str) else (ku, kv), tangent_method, curves,
-            ((layout.Mu, ku), (layout.Mv, kv)))
+            ((layout.Mu, ku), (layout.Mv, kv)), strict)
         warnings += w
         record.magnitudes = magnitudes
     record.cross_derivatives = (Du, Dv)

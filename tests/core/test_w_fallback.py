@@ -1,0 +1,125 @@
+"""The per-segment fallback of the W methods (docs/methods.md#decision-w-fallback): strict builds
+refuse, the others replace the undefined segments' magnitudes by W0RP's and say which."""
+import numpy as np
+import pytest
+
+from nurbs_wb.core.bspline import BSplineCurve  # noqa: F401 (the curve type evaluated)
+from nurbs_wb.core.interpolate import interpolate_curve
+from nurbs_wb.core.parameterisation import (
+    FALLBACK_METHOD, parameterise, segment_cosines_reference, segment_magnitudes,
+    segment_magnitudes_with_fallback)
+from nurbs_wb.core.records import FallbackWarning
+from nurbs_wb.core.surface_interpolate import interpolate_surface
+from nurbs_wb.core.tangents import estimate_tangents
+from nurbs_wb.errors import MethodDomainError
+
+HAIRPIN = np.array([(0, 0, 0), (10, 0, 0), (5, 1, 0)], dtype=float)
+#: a curve with one hairpin in the middle of well-behaved data
+LONG = np.array([(0, 0, 0), (4, 2, 0), (8, 3, 0), (12, 3, 0), (6, 3.5, 0), (10, 6, 0),
+                 (14, 8, 0), (18, 9, 0)], dtype=float)
+
+
+def angles_grid(n=37):
+    """(c, x, y, z) of segments with theta, phi in [0, 180] deg and tangent planes turned by
+    rho in {0, 90, 180} deg about the chord (convex, non-planar, inflecting)."""
+    rows = []
+    for th in np.linspace(0, np.pi, n):
+        for ph in np.linspace(0, np.pi, n):
+            for rho in (0.0, np.pi / 2, np.pi):
+                t0 = np.array([np.cos(th), np.sin(th), 0.0])
+                t1 = np.array([np.cos(ph), -np.sin(ph) * np.cos(rho), -np.sin(ph) * np.sin(rho)])
+                rows.append((1.0, t0[0], t1[0], float(t0 @ t1)))
+    return [np.array(v) for v in zip(*rows)]
+
+
+def test_the_fallback_method_is_positive_for_any_tangents():
+    """The claim of the decision: capped W0RP has a_k, b_k > 0 whatever theta, phi, rho."""
+    assert FALLBACK_METHOD == "W0RP"
+    a, b = segment_magnitudes(FALLBACK_METHOD, *angles_grid())
+    assert np.all(np.isfinite(a)) and np.all(np.isfinite(b))
+    # bounded away from 0: the least value is 0.4 c (theta* = 60 deg, phi* = 0)
+    assert np.isclose(min(a.min(), b.min()), 0.4)
+
+
+@pytest.mark.parametrize("method", ["W1", "W2a"])
+def test_only_the_undefined_segments_change(method):
+    c, x, y, z = angles_grid(19)
+    a, b, fallback = segment_magnitudes_with_fallback(method, c, x, y, z)
+    assert fallback.any() and not fallback.all()
+    ok = ~fallback
+    ra, rb = segment_magnitudes(method, c[ok], x[ok], y[ok], z[ok])   # strict: no error
+    assert np.array_equal(a[ok], ra) and np.array_equal(b[ok], rb)
+    fa, fb = segment_magnitudes(FALLBACK_METHOD, c[fallback], x[fallback], y[fallback],
+                                z[fallback])
+    assert np.array_equal(a[fallback], fa) and np.array_equal(b[fallback], fb)
+    # each fallback segment is one the strict method refuses
+    for k in np.flatnonzero(fallback)[::7]:
+        with pytest.raises(MethodDomainError):
+            segment_magnitudes(method, c[k], x[k], y[k], z[k])
+
+
+def test_strict_parameterisation_refuses_and_the_default_fallback_is_recorded():
+    T = estimate_tangents(LONG)
+    with pytest.raises(MethodDomainError, match="W1 fails on segment"):
+        parameterise(LONG, parameterisation="W1", tangents=T)
+    res = parameterise(LONG, parameterisation="W1", tangents=T, strict=False)
+    segs = res.fallback_segments()
+    D = np.diff(LONG, axis=0)
+    _, _, y, _ = segment_cosines_reference(LONG, T)
+    assert segs == [int(k) for k in np.flatnonzero(y <= 0)]     # W1's domain: phi < 90 deg
+    assert 0 < len(segs) < len(D)
+    assert np.all(np.diff(res.parameters) > 0) and res.parameters[-1] == 1.0
+    (w,) = res.warnings
+    assert isinstance(w, FallbackWarning) and w.segments == tuple(segs) and w.curve is None
+    first = segs[0] + 1
+    assert "segment %d" % first in w.message or "segments" in w.message
+    assert "points %d-%d" % (first, first + 1) in w.message       # counted from 1
+    assert "W0RP" in w.message and "W1" in w.message
+
+
+def test_a_stack_names_each_curve():
+    G = np.array([LONG, LONG * [1, 1.5, 1], LONG + [0, 0, 1]])   # curve 1: no hairpin
+    T = estimate_tangents(G)
+    res = parameterise(G, parameterisation="W1", tangents=T, strict=False, label="column")
+    curves = sorted({c for c, _ in res.fallback_segments()})
+    assert curves == [0, 2]
+    assert [(w.where, w.curve, w.label) for w in res.warnings] == [
+        ("column 0", 0, "column"), ("column 2", 2, "column")]
+    for i in (0, 2):                          # each curve as if alone
+        alone = parameterise(G[i], parameterisation="W1", tangents=T[i], strict=False)
+        assert np.allclose(alone.parameters, res.parameters[i], rtol=0, atol=1e-15)
+
+
+def test_interpolated_curve_through_the_hairpin():
+    with pytest.raises(MethodDomainError):
+        interpolate_curve(HAIRPIN)
+    curve, rec = interpolate_curve(HAIRPIN, strict=False)
+    assert rec.fallback_segments == [0]
+    assert rec.parameterisation == "W1"
+    assert np.allclose(curve.evaluate(rec.parameters), HAIRPIN, atol=1e-12)
+    assert any(isinstance(w, FallbackWarning) for w in rec.warnings)
+    # a curve W1 handles has no fallback, strict or not: the same curve
+    pts = LONG[:4]
+    c1, r1 = interpolate_curve(pts)
+    c2, r2 = interpolate_curve(pts, strict=False)
+    assert r2.fallback_segments == [] and np.array_equal(c1.poles, c2.poles)
+
+
+@pytest.mark.parametrize("closed", [False, True])
+def test_fallback_with_own_magnitudes_and_closed_curves(closed):
+    curve, rec = interpolate_curve(LONG, strict=False, closed=closed, magnitudes="Own")
+    assert rec.fallback_segments
+    n = len(LONG)
+    assert np.allclose(curve.evaluate(rec.parameters[:n]), LONG, atol=1e-9)
+
+
+def test_surface_fallback_lists_rows_and_segments():
+    grid = np.array([[(x, y, z) for x, y, _ in HAIRPIN] for z in (0, 1, 2, 3)], dtype=float)
+    with pytest.raises(MethodDomainError, match="row 0"):
+        interpolate_surface(grid)
+    surface, rec = interpolate_surface(grid, strict=False)
+    assert rec.fallback_segments == [("row", i, 0) for i in range(4)]
+    pts = surface.evaluate(*np.meshgrid(rec.parameters_u, rec.parameters_v, indexing="ij"))
+    assert np.allclose(pts, grid, atol=1e-9)
+    _, own = interpolate_surface(grid, strict=False, magnitudes="Own")
+    assert own.fallback_segments == rec.fallback_segments
