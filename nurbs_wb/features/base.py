@@ -24,7 +24,9 @@ proxy's ``module.Class``, so a proxy class is never renamed or moved without an 
 A factory ``make_x(source=None, *, doc=None, name="X", **options)`` is one call of
 :meth:`FeatureProxy.create`: the object is set up, built and checked before it is handed
 out, and on bad input it is removed again (the ``NurbsError`` propagates, the document is
-as it was).  :func:`factory` keeps the positional forms of the first release working,
+as it was).  ``draft=True`` (for a command that hands the object to its task panel inside
+an open transaction) keeps an object whose build fails, invalid, so that the user can fix
+its options there; Cancel aborts the transaction and removes it.  :func:`factory` keeps the positional forms of the first release working,
 with a ``DeprecationWarning``.
 """
 import functools
@@ -264,20 +266,37 @@ class FeatureProxy(NoSavedState):
         :meth:`apply_options`) and the object is built from its (recomputed) inputs.  On any
         error the object is removed again and the error propagates (a failure that is not
         a ``NurbsError`` is reported as one); the document is left as it was.
+
+        The option ``draft=True`` keeps an object whose *build* raises a ``NurbsError``: it
+        is returned recomputed and invalid (``obj.isValid()`` False, the message in
+        ``getStatusString()``), for a task panel to fix inside the caller's transaction.
+        Bad inputs or options still remove it.
         """
+        options = dict(options or {})
+        draft = bool(options.pop("draft", False))
         obj = add_feature(doc, cls, name or cls.__name__, cls.TYPE_ID)
+        failed = False
         with removed_on_error(obj):
             try:
                 if inputs is not None:
                     inputs(obj)
-                obj.Proxy.apply_options(obj, options or {})
+                obj.Proxy.apply_options(obj, options)
                 recompute_inputs(obj)
-                obj.Proxy.execute(obj)
+                try:
+                    obj.Proxy.execute(obj)
+                except NurbsError:
+                    if not draft:
+                        raise
+                    failed = True
             except NurbsError:
                 raise
             except Exception as exc:
                 raise NurbsError("%s cannot be built: %s" % (obj.Name, exc)) from exc
-        obj.purgeTouched()          # built from the current inputs just now
+        if failed:
+            obj.touch()
+            obj.recompute()         # marks it invalid with the build's message
+        else:
+            obj.purgeTouched()      # built from the current inputs just now
         if label:
             obj.Label = label
         attach_view_provider(obj)

@@ -45,7 +45,8 @@ END_TANGENT_MODES = ("Estimated", "Typed", "FromAdjacentEdges")
 
 OUTPUTS = ("NumberOfPoints", "DataPoints", "DataParameters", "KnotVector", "EndMagnitudes",
            "TangentSource", "CrossCheckDeviation", "CrossCheckRelative",
-           "CrossCheckPoleDifference", "CrossCheckMode", "CrossCheckPerSpan", "Warnings")
+           "CrossCheckPoleDifference", "CrossCheckMode", "CrossCheckPerSpan", "Warnings",
+           "FallbackSegments")
 
 
 def _choices_tip(title, kind):
@@ -82,6 +83,10 @@ PROPERTIES = (
     ("App::PropertyEnumeration", "TangentMethod", "Interpolation",
      _choices_tip("Tangent estimate for point-only data (needed by the W/Farin methods and "
                   "estimated end tangents)", "tangent")),
+    ("App::PropertyBool", "Strict", "Interpolation",
+     "Refuse a W parameterisation that is undefined on some segment; off (default): those "
+     "segments use W0RP magnitudes, listed in FallbackSegments (docs/methods.md"
+     "#decision-w-fallback)"),
     ("App::PropertyFloatList", "CustomParameters", "Interpolation",
      "Parameters for Parameterisation = Custom (one per point, increasing)"),
     ("App::PropertyFloatList", "CustomEndMagnitudes", "Interpolation",
@@ -122,11 +127,15 @@ PROPERTIES = (
      "Max cross-check deviation on each span"),
     ("App::PropertyStringList", "Warnings", "Results",
      "Warnings of the last build"),
+    ("App::PropertyIntegerList", "FallbackSegments", "Results",
+     "Segments (counted from 1: segment k joins points k and k+1) where the parameterisation "
+     "was undefined and W0RP magnitudes were used (empty: none; Strict refuses instead)"),
 )
 
 DEFAULTS = dict(Parameterisation="W1", Magnitudes="FO", Knots="natural", Constrained=True,
                 Closed=False, TangentMethod="circle", EndTangentMode="Estimated",
-                IncludeConstruction=False, Degree=(3, 1, 25, 1), CrossCheckPoleDifference=-1.0)
+                IncludeConstruction=False, Degree=(3, 1, 25, 1), CrossCheckPoleDifference=-1.0,
+                Strict=False)
 
 #: the method enumerations: property -> kind of :mod:`nurbs_wb.core.methods`
 METHOD_PROPERTIES = {"Parameterisation": "param", "Magnitudes": "mag", "Knots": "knots",
@@ -139,7 +148,7 @@ ENUMERATIONS = dict({prop: methods.ids(kind, "curve")
 KEYWORDS = {"parameterisation": "Parameterisation", "magnitudes": "Magnitudes",
             "knots": "Knots", "degree": "Degree", "constrained": "Constrained",
             "closed": "Closed", "tangent_method": "TangentMethod",
-            "include_construction": "IncludeConstruction"}
+            "include_construction": "IncludeConstruction", "strict": "Strict"}
 
 
 # -- the pure build --------------------------------------------------------------------
@@ -178,7 +187,7 @@ def method_keywords(obj, points):
     kw = dict(degree=int(obj.Degree), parameterisation=str(obj.Parameterisation),
               magnitudes=str(obj.Magnitudes), knots=str(obj.Knots),
               constrained=bool(obj.Constrained), closed=bool(obj.Closed),
-              tangent_method=str(obj.TangentMethod))
+              tangent_method=str(obj.TangentMethod), strict=bool(obj.Strict))
     if kw["parameterisation"] == "Custom":
         if not len(obj.CustomParameters):
             raise InputError("Parameterisation is Custom but CustomParameters is empty: give "
@@ -245,6 +254,7 @@ def _assign(obj, r):
     obj.CrossCheckMode = "%s (%s)" % (c.mode, c.note)
     obj.CrossCheckPerSpan = list(c.per_span)
     obj.Warnings = [str(w) for w in b.warnings]
+    obj.FallbackSegments = [int(k) + 1 for k in b.fallback_segments]
 
 
 # -- the proxy -------------------------------------------------------------------------
@@ -304,8 +314,9 @@ def make_interpolated_curve(source=None, *, doc=None, name="InterpolatedCurve", 
     ``options``: core keywords (``parameterisation="CL"``, ``magnitudes="TCL"``,
     ``knots``, ``degree``, ``constrained``, ``closed``, ``tangent_method``,
     ``parameters``, ``end_magnitudes``, ``end_tangents``, ``start_edge``,
-    ``end_edge``) or property names.  On bad input a ``NurbsError`` is raised and
-    no object is left in the document.
+    ``end_edge``, ``strict``) or property names.  On bad input a ``NurbsError`` is
+    raised and no object is left in the document.  A W parameterisation undefined on some
+    segments uses the W0RP fallback there (``FallbackSegments``) unless ``strict=True``.
     """
     def inputs(obj):
         obj.Source = link_sub_list(source)

@@ -78,6 +78,10 @@ PROPERTIES = (
      + methods.choices_text("tangent", "surface")),
     ("App::PropertyBool", "LambdaLimit", "Interpolation",
      "Improved twist: use the limit λ (6.21) instead of λ_s for the span count (6.18)"),
+    ("App::PropertyBool", "Strict", "Interpolation",
+     "Refuse a W parameterisation that is undefined on some row or column segment; off "
+     "(default): those segments use W0RP magnitudes, listed in FallbackSegments "
+     "(docs/methods.md#decision-w-fallback)"),
     ("App::PropertyFloatList", "CustomParametersU", "Interpolation",
      "Row parameters for Parameterisation = Custom (one per row, increasing)"),
     ("App::PropertyFloatList", "CustomParametersV", "Interpolation",
@@ -112,14 +116,17 @@ PROPERTIES = (
      "How the cross-check was made"),
     ("App::PropertyStringList", "Warnings", "Results",
      "Warnings of the last build"),
+    ("App::PropertyStringList", "FallbackSegments", "Results",
+     "Row/column segments (counted from 1) where the parameterisation was undefined and W0RP "
+     "magnitudes were used (empty: none; Strict refuses instead)"),
 )
 OUTPUTS = ("Rows", "Columns", "GridPoints", "ParametersU", "ParametersV", "KnotsU", "KnotsV",
            "Twists", "TwistCorners", "AdiniTwists", "Lambda", "CrossCheckDeviation",
-           "CrossCheckRelative", "CrossCheckNote", "Warnings")
+           "CrossCheckRelative", "CrossCheckNote", "Warnings", "FallbackSegments")
 DEFAULTS = dict(Parameterisation="W1", Magnitudes="FO", Knots="natural", Twist="improved",
                 Constrained=True, TangentMethod="circle", RowMode="Resample", PointsPerRow=0,
                 GridColumns=0, Transpose=False, LambdaLimit=False, DegreeU=(3, 1, 25, 1),
-                DegreeV=(3, 1, 25, 1), Lambda=-1.0)
+                DegreeV=(3, 1, 25, 1), Lambda=-1.0, Strict=False)
 #: the method enumerations: property -> kind of :mod:`nurbs_wb.core.methods`
 METHOD_PROPERTIES = {"Parameterisation": "param", "Magnitudes": "mag", "Knots": "knots",
                      "Twist": "twist", "TangentMethod": "tangent"}
@@ -131,7 +138,7 @@ KEYWORDS = {"parameterisation": "Parameterisation", "magnitudes": "Magnitudes",
             "knots": "Knots", "twist": "Twist", "constrained": "Constrained",
             "tangent_method": "TangentMethod", "lambda_limit": "LambdaLimit",
             "row_mode": "RowMode", "points_per_row": "PointsPerRow",
-            "grid_columns": "GridColumns", "transpose": "Transpose"}
+            "grid_columns": "GridColumns", "transpose": "Transpose", "strict": "Strict"}
 
 
 # -- the pure build ----------------------------------------------------------------------
@@ -174,7 +181,8 @@ def method_keywords(obj):
     kw = dict(parameterisation=str(obj.Parameterisation), magnitudes=str(obj.Magnitudes),
               twist=str(obj.Twist), constrained=bool(obj.Constrained),
               degree=(int(obj.DegreeU), int(obj.DegreeV)), knots=str(obj.Knots),
-              tangent_method=str(obj.TangentMethod), lambda_limit=bool(obj.LambdaLimit))
+              tangent_method=str(obj.TangentMethod), lambda_limit=bool(obj.LambdaLimit),
+              strict=bool(obj.Strict))
     if kw["parameterisation"] == "Custom":
         if not (len(obj.CustomParametersU) and len(obj.CustomParametersV)):
             raise InputError("Parameterisation is Custom: give CustomParametersU (one per row) "
@@ -209,6 +217,8 @@ def _assign(obj, r):
     obj.CrossCheckRelative = finite_or_minus_one(c.relative_deviation)
     obj.CrossCheckNote = str(c.note)
     obj.Warnings = [str(w) for w in r.warnings]
+    obj.FallbackSegments = ["%s %d, segment %d" % (label, curve + 1, k + 1)
+                            for label, curve, k in b.fallback_segments]
 
 
 # -- the proxy ---------------------------------------------------------------------------
@@ -253,8 +263,10 @@ def make_interpolated_surface(source=None, *, doc=None, name="InterpolatedSurfac
     :func:`~nurbs_wb.core.surface_interpolate.interpolate_surface` (``parameterisation``,
     ``magnitudes``, ``twist``, ``constrained``, ``degree``, ``knots``,
     ``tangent_method``, ``lambda_limit``, ``parameters``) or source options (``row_mode``,
-    ``points_per_row``, ``grid_columns``, ``transpose``) or property names.  On bad
-    input a ``NurbsError`` is raised and no object is left in the document.
+    ``points_per_row``, ``grid_columns``, ``transpose``), ``strict`` or property names.
+    On bad input a ``NurbsError`` is raised and no object is left in the document.  A W
+    parameterisation undefined on some segments uses the W0RP fallback there
+    (``FallbackSegments``) unless ``strict=True``.
     """
     def inputs(obj):
         obj.Source = link_sub_list(source)

@@ -317,8 +317,8 @@ BAD_FACTORY_INPUTS = [
     (dict(points=[(0, 0, 0)]), InputError, "at least 2 points"),
     (dict(points=[(0, 0, 0), (1, 0, 0), (1, 0, 0), (2, 1, 0)]), InputError, "coincide"),
     (dict(points=[(0, 0, 0), (1, float("nan"), 0), (2, 1, 0)]), InputError, "NaN"),
-    (dict(points=[(0, 0, 0), (10, 10, 0), (20, 0, 0), (30, 10, 0)], parameterisation="W2a"),
-     MethodDomainError, "W2a"),
+    (dict(points=[(0, 0, 0), (10, 10, 0), (20, 0, 0), (30, 10, 0)], parameterisation="W2a",
+          strict=True), MethodDomainError, "W2a"),
     (dict(points=DATA, parameters=[0, 0.5, 1]), NurbsError, "parameter"),
     (dict(points=DATA, end_tangents=[(0, 0, 0), (0, 0, 0)]), InputError, "Typed"),
     (dict(points=DATA, EndTangentMode="FromAdjacentEdges"), InputError, "neither"),
@@ -342,7 +342,7 @@ def test_bad_input_raises_and_leaves_no_object(doc, kwargs, exc, fragment):
 
 
 def test_bad_input_after_a_good_build_keeps_the_last_shape(doc):
-    obj = make_interpolated_curve(points=_vectors(DATA), doc=doc)
+    obj = make_interpolated_curve(points=_vectors(DATA), doc=doc, strict=True)
     doc.recompute()
     assert_valid(obj)
     poles, params = _poles(obj), list(obj.DataParameters)

@@ -1,0 +1,117 @@
+"""Objects whose W parameterisation is undefined on some segments build with the W0RP
+fallback (docs/methods.md#decision-w-fallback), list the segments in the read-only
+``FallbackSegments`` and a warning, and refuse with ``Strict``; drafts (``draft=True``) keep
+an object that cannot be built, invalid, for a task panel to fix."""
+import numpy as np
+import pytest
+
+import FreeCAD
+import Part
+import Sketcher  # noqa: F401
+
+from conftest import assert_valid
+
+from nurbs_wb.errors import InputError, MethodDomainError
+from nurbs_wb.features.interpolated_curve import make_interpolated_curve
+from nurbs_wb.features.interpolated_surface import make_interpolated_surface
+
+V = FreeCAD.Vector
+HAIRPIN = ((0, 0), (10, 0), (5, 1))
+
+
+def hairpin_sketch(doc):
+    sk = doc.addObject("Sketcher::SketchObject", "Hairpin")
+    for x, y in HAIRPIN:
+        sk.addGeometry(Part.Point(V(x, y, 0)))
+    doc.recompute()
+    return sk
+
+
+def hairpin_grid():
+    return np.array([[(x, y, z) for x, y in HAIRPIN] for z in (0.0, 1.0, 2.0, 3.0)])
+
+
+def _through(obj, pts, tol=1e-7):
+    edge = obj.Shape.Edges[0]
+    return max(edge.distToShape(Part.Vertex(V(*map(float, p))))[0] for p in pts) < tol
+
+
+def test_sketch_hairpin_builds_with_the_fallback_recorded(doc, reopen):
+    sk = hairpin_sketch(doc)
+    obj = make_interpolated_curve(sk, doc=doc)
+    assert_valid(obj)
+    assert obj.Parameterisation == "W1" and obj.Strict is False
+    assert list(obj.FallbackSegments) == [1]               # counted from 1
+    assert obj.getEditorMode("FallbackSegments") == ["ReadOnly"]
+    assert any("W0RP" in w and "segment 1" in w for w in obj.Warnings), obj.Warnings
+    assert _through(obj, [(x, y, 0) for x, y in HAIRPIN])
+    # Strict restores the refusal: invalid, the last good shape and outputs kept
+    poles = [tuple(p) for p in obj.Shape.Edges[0].Curve.getPoles()]
+    obj.Strict = True
+    doc.recompute()
+    assert not obj.isValid()
+    assert "W1" in obj.getStatusString()
+    assert [tuple(p) for p in obj.Shape.Edges[0].Curve.getPoles()] == poles
+    assert list(obj.FallbackSegments) == [1]
+    # a point-only method needs no fallback, Strict or not
+    obj.Parameterisation = "CL"
+    doc.recompute()
+    assert_valid(obj)
+    assert list(obj.FallbackSegments) == []
+    obj.Strict, obj.Parameterisation = False, "W1"
+    doc.recompute()
+    name = obj.Name
+    again = reopen(doc).getObject(name)
+    assert list(again.FallbackSegments) == [1] and again.Strict is False
+
+
+def test_whole_box_builds_a_curve_and_strict_refuses(doc):
+    box = doc.addObject("Part::Box", "Box")
+    doc.recompute()
+    obj = make_interpolated_curve(box, doc=doc)
+    assert_valid(obj)
+    assert len(obj.FallbackSegments) > 0
+    assert all(1 <= k <= obj.NumberOfPoints - 1 for k in obj.FallbackSegments)
+    assert _through(obj, [(v.x, v.y, v.z) for v in obj.DataPoints])
+    n = len(doc.Objects)
+    with pytest.raises(MethodDomainError, match="W1"):
+        make_interpolated_curve(box, doc=doc, strict=True)
+    assert len(doc.Objects) == n                            # nothing left behind
+
+
+def test_surface_fallback_and_strict(doc):
+    obj = make_interpolated_surface(grid=hairpin_grid(), doc=doc)
+    assert_valid(obj)
+    assert list(obj.FallbackSegments) == ["row %d, segment 1" % i for i in range(1, 5)]
+    assert obj.getEditorMode("FallbackSegments") == ["ReadOnly"]
+    obj.Strict = True
+    doc.recompute()
+    assert not obj.isValid() and "W1" in obj.getStatusString()
+    obj.Strict = False
+    doc.recompute()
+    assert_valid(obj)
+
+
+def test_surface_of_a_whole_box(doc):
+    box = doc.addObject("Part::Box", "Box")
+    doc.recompute()
+    obj = make_interpolated_surface(box, doc=doc)
+    assert_valid(obj)
+    assert obj.FallbackSegments, obj.Warnings
+
+
+def test_a_draft_keeps_the_object_invalid_and_bad_options_still_remove_it(doc):
+    sk = hairpin_sketch(doc)
+    draft = make_interpolated_curve(sk, doc=doc, strict=True, draft=True)
+    assert draft in doc.Objects
+    assert not draft.isValid() and "W1" in draft.getStatusString()
+    draft.Parameterisation = "CL"
+    doc.recompute()
+    assert_valid(draft)
+    n = len(doc.Objects)
+    with pytest.raises(InputError, match="unknown option"):
+        make_interpolated_curve(sk, doc=doc, draft=True, smoothing=2)
+    assert len(doc.Objects) == n
+    ok = make_interpolated_curve(sk, doc=doc, draft=True)     # a draft that builds is normal
+    assert_valid(ok)
+    assert "Touched" not in ok.State
