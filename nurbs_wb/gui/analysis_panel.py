@@ -4,7 +4,8 @@ reference (thesis (4.1)-(4.9)), the curvature plot and the data parameters.
 The reference is chosen in a combo box: OCC's interpolant through the same data points,
 or any edge of the document.  The computation is :func:`nurbs_wb.fc.edge_analysis.
 analyse_object_edge`; the plot is a matplotlib figure rendered to PNG (Agg) and shown in a
-``QLabel`` (no matplotlib Qt backend needed).  The panel changes nothing in the document.
+label that scales it to the panel's width, keeping its aspect (no matplotlib Qt backend
+needed).  The panel changes nothing in the document.
 """
 import os
 import tempfile
@@ -30,11 +31,15 @@ def reference_choices(doc, exclude=None):
     return out
 
 
+#: inches and dpi of the plot: drawn for a narrow task pane, scaled to its width
+PLOT_SIZE, PLOT_DPI = (3.6, 4.0), 100
+
+
 def curvature_plot_png(result, path, title="Curvature"):
     """Write the curvature (interpolant vs reference) and error plot to ``path``."""
     from matplotlib.figure import Figure
     from matplotlib.backends.backend_agg import FigureCanvasAgg
-    fig = Figure(figsize=(6.4, 4.2), dpi=80)
+    fig = Figure(figsize=PLOT_SIZE, dpi=PLOT_DPI)
     FigureCanvasAgg(fig)
     ax1, ax2 = fig.add_subplot(211), fig.add_subplot(212)
     xi = result.curvature.xi.ravel()
@@ -42,15 +47,71 @@ def curvature_plot_png(result, path, title="Curvature"):
     ax1.plot(xi, abs(result.curvature.kappa_curve.ravel()), "r", lw=1, label="curve")
     for x in result.data_lengths:
         ax1.axvline(x, color="0.8", lw=0.5)
-    ax1.set_ylabel("|curvature|")
-    ax1.set_title(title)
-    ax1.legend(fontsize=8)
+    ax1.set_ylabel("|curvature|", fontsize=8)
+    ax1.set_title(title, fontsize=9)
+    ax1.legend(fontsize=7)
     ax2.plot(xi, result.positional.errors.ravel(), "b", lw=1)
-    ax2.set_xlabel("arc length along the reference")
-    ax2.set_ylabel("positional error")
+    ax2.set_xlabel("arc length along the reference", fontsize=8)
+    ax2.set_ylabel("positional error", fontsize=8)
+    for ax in (ax1, ax2):
+        ax.tick_params(labelsize=7)
     fig.tight_layout()
     fig.savefig(path)
     return path
+
+
+_SCALED_LABEL = []
+
+
+def scaled_pixmap_label():
+    """A ``QLabel`` that shows its pixmap at its own width, keeping the aspect ratio (so the
+    plot follows the task pane's width); ``set_image(pixmap)`` sets it."""
+    if not _SCALED_LABEL:
+        from PySide import QtCore, QtGui
+
+        class ScaledPixmapLabel(QtGui.QLabel):
+            def __init__(self, parent=None):
+                super().__init__(parent)
+                self.original = None
+                self.setMinimumSize(120, 80)
+                policy = QtGui.QSizePolicy(QtGui.QSizePolicy.Ignored,
+                                           QtGui.QSizePolicy.Preferred)
+                policy.setHeightForWidth(True)
+                self.setSizePolicy(policy)
+                self.setAlignment(QtCore.Qt.AlignCenter)
+
+            def set_image(self, pixmap):
+                self.original = pixmap
+                self.updateGeometry()
+                self._rescale()
+
+            def clear_image(self):
+                self.original = None
+                self.clear()
+
+            def hasHeightForWidth(self):
+                return self.original is not None
+
+            def heightForWidth(self, width):
+                if self.original is None or self.original.width() == 0:
+                    return super().heightForWidth(width)
+                return int(width * self.original.height() / self.original.width())
+
+            def sizeHint(self):
+                return QtCore.QSize(200, self.heightForWidth(200))
+
+            def resizeEvent(self, event):
+                super().resizeEvent(event)
+                self._rescale()
+
+            def _rescale(self):
+                if self.original is not None and self.width() > 0:
+                    self.setPixmap(self.original.scaled(
+                        self.width(), self.heightForWidth(self.width()),
+                        QtCore.Qt.KeepAspectRatio, QtCore.Qt.SmoothTransformation))
+
+        _SCALED_LABEL.append(ScaledPixmapLabel)
+    return _SCALED_LABEL[0]()
 
 
 class AnalysisPanel:
@@ -79,8 +140,7 @@ class AnalysisPanel:
         self.text.setReadOnly(True)
         self.text.setMinimumHeight(140)
         lay.addWidget(self.text)
-        self.plot = QtGui.QLabel()
-        self.plot.setMinimumSize(320, 200)
+        self.plot = scaled_pixmap_label()
         lay.addWidget(self.plot)
         self.combo.currentIndexChanged.connect(self.update)
         self.update()
@@ -96,11 +156,11 @@ class AnalysisPanel:
         except NurbsError as exc:
             self.result = None
             self.text.setPlainText("Cannot analyse: %s" % exc)
-            self.plot.clear()
+            self.plot.clear_image()
             return
         self.text.setPlainText("\n".join(self.result.summary_lines()))
         curvature_plot_png(self.result, self.png, "Curvature of %s" % self.obj.Label)
-        self.plot.setPixmap(QtGui.QPixmap(self.png))
+        self.plot.set_image(QtGui.QPixmap(self.png))
 
     def getStandardButtons(self):
         from PySide import QtGui
@@ -117,8 +177,6 @@ class AnalysisPanel:
 
 def show_panel(obj, sub, reference=None):
     """Open the panel (GUI only); returns it."""
-    import FreeCADGui
-    panel = AnalysisPanel(obj, sub, reference)
-    FreeCADGui.Control.showDialog(panel)
-    return panel
+    from nurbs_wb.gui.taskpanel_base import show_panel
+    return show_panel(AnalysisPanel(obj, sub, reference))
 

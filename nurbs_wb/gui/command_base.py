@@ -182,13 +182,44 @@ def edit_new_object(doc, obj, panel_class):
     """Show ``panel_class(obj, new=True)``, which finishes the open transaction (OK/Cancel).
 
     If another task panel is open the transaction is committed instead (no live editing)
-    and None is returned; else the panel.
+    and None is returned -- unless the object is invalid (a draft): then the transaction is
+    aborted and the error reported, so nothing is left behind.  Else the panel.
     """
     import FreeCADGui
+    from nurbs_wb.gui.taskpanel_base import show_panel
     FreeCADGui.Selection.clearSelection()
     if FreeCADGui.Control.activeDialog():
-        doc.commitTransaction()
+        if obj.isValid():
+            doc.commitTransaction()
+        else:
+            message = obj.getStatusString()
+            doc.abortTransaction()
+            doc.recompute()
+            report_error("%s (close the open task panel to change the options)" % message)
         return None
     panel = panel_class(obj, new=True)
-    FreeCADGui.Control.showDialog(panel)
+    show_panel(panel)
     return panel
+
+
+def create_and_edit(doc, title, make, panel_class):
+    """A creation command with a task panel: in the new transaction ``title``,
+    ``make()`` adds the object (a factory called with ``draft=True``: kept even if it
+    cannot be built with the defaults) and ``panel_class`` opens on it, showing the problem
+    if there is one, so that the user can change the options there; OK commits, Cancel
+    removes it (:func:`edit_new_object`).  Returns ``(obj, panel)``; ``(None, None)`` if
+    ``make`` refused its input (reported, transaction aborted, nothing created).
+    """
+    doc.openTransaction(title)
+    try:
+        obj = make()
+        doc.recompute()
+    except NurbsError as exc:
+        doc.abortTransaction()
+        doc.recompute()
+        report_error(str(exc), title)
+        return None, None
+    except Exception:
+        doc.abortTransaction()
+        raise
+    return obj, edit_new_object(doc, obj, panel_class)

@@ -5,9 +5,8 @@ show its data parameters as a table.
 """
 import FreeCAD
 
-from nurbs_wb.gui.command_base import (OPEN_DIALOGS, Command, ask_open_file,
-                                      create_in_transaction, edit_new_object, report_error,
-                                      selection_links, selection_or_file)
+from nurbs_wb.gui.command_base import (OPEN_DIALOGS, Command, ask_open_file, create_and_edit,
+                                      report_error, selection_links, selection_or_file)
 
 FILE_FILTER = "Points files (*.csv *.txt *.xyz *.asc *.dat);;All files (*)"
 _open_dialogs = OPEN_DIALOGS  # keep non-modal dialogs alive (report_error's too)
@@ -73,10 +72,8 @@ class InterpolateCurveCommand(Command):
                          "geometry, not its shape: close the sketch and pick the vertices in "
                          "the 3D view, or select the whole sketch" % sketch.Label, self.menu)
             return None
-        obj = create_in_transaction(doc, self.menu, lambda: make_interpolated_curve(
-            source=links, file=path, doc=doc))
-        if obj is not None:
-            self.last_panel = edit_new_object(doc, obj, CurveTaskPanel)
+        obj, self.last_panel = create_and_edit(doc, self.menu, lambda: make_interpolated_curve(
+            source=links, file=path, doc=doc, draft=True), CurveTaskPanel)
         return obj
 
 

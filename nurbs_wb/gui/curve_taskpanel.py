@@ -1,18 +1,50 @@
 """Task panel of the interpolated curve: pick the methods with a live preview.
 
 Every change sets the property and recomputes the object (live preview); the panel
-shows the data parameters, end magnitudes, the OCC cross-check and the warnings, or
-the error message of an invalid build.  OK / Cancel is ONE undo step: the panel
-runs inside a document transaction opened by the command (new object: Cancel
-removes it) or by ``setEdit`` (existing object: Cancel restores every property).
-"""
-from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
+shows the data parameters, end magnitudes, the OCC cross-check, the segments that took the
+W0RP fallback (docs/methods.md#decision-w-fallback) and the warnings, or the error message
+of an invalid build.  OK / Cancel is ONE undo step: the panel runs inside a document
+transaction opened by the command (new object: Cancel removes it) or by ``setEdit``
+(existing object: Cancel restores every property).
 
-#: (property, label) of the combo boxes, in display order
+Every choice can be completed here: Custom parameters opens a table of the values (one per
+point, filled with the current parameters), Custom magnitudes the two end values.  Options
+that do not apply are disabled (``APPLIES``): a closed curve has no end derivatives (no
+Constrained, end magnitudes or end section) and periodic knots; Strict only concerns the
+W methods.  The end section (``add_end_section``) holds the end-tangent choice; it is one
+group box, built in one place, so that the end conditions can replace it as a whole.
+"""
+from nurbs_wb.core import methods
+from nurbs_wb.gui.taskpanel_base import (ObjectTaskPanel, fill_values_table, summary_with_status,
+                                         table_values, values_table)
+
+#: (property, label) of the combo boxes, in display order (the end section is separate)
 COMBOS = (("Parameterisation", "Parameterisation"), ("Magnitudes", "End magnitudes"),
-          ("Knots", "Knots"), ("TangentMethod", "Tangent estimate"),
-          ("EndTangentMode", "End tangents"))
-CHECKS = (("Constrained", "Constrained (end derivatives)"), ("Closed", "Closed (periodic)"))
+          ("Knots", "Knots"), ("TangentMethod", "Tangent estimate"))
+CHECKS = (("Constrained", "Constrained (end derivatives)"), ("Closed", "Closed (periodic)"),
+          ("Strict", "Strict (no W0RP fallback)"))
+#: (property, label) of the end section's combo boxes
+END_COMBOS = (("EndTangentMode", "End tangents"),)
+
+
+def _param(obj):
+    return methods.get("param", str(obj.Parameterisation))
+
+
+def _open_constrained(obj):
+    return bool(obj.Constrained) and not bool(obj.Closed)
+
+
+#: when each option applies (the others' controls are disabled)
+APPLIES = {
+    "Constrained": lambda obj: not obj.Closed,
+    "Magnitudes": _open_constrained,
+    "CustomEndMagnitudes": lambda obj: _open_constrained(obj) and obj.Magnitudes == "Custom",
+    "Knots": lambda obj: not obj.Closed,
+    "TangentMethod": lambda obj: _param(obj).needs_tangents or _open_constrained(obj),
+    "Strict": lambda obj: _param(obj).family == "segment",
+    "EndSection": lambda obj: not obj.Closed,
+}
 
 
 def summary_text(obj):
@@ -23,6 +55,11 @@ def summary_text(obj):
         lines.append("End magnitudes: tau0 = %.6g, tauM = %.6g" % tuple(obj.EndMagnitudes))
     else:
         lines.append("End magnitudes: none (unconstrained or closed)")
+    fallback = list(getattr(obj, "FallbackSegments", []))
+    if fallback:
+        lines.append("W0RP used on segment%s %s (%s is undefined there)" % (
+            "s" if len(fallback) > 1 else "", ", ".join(map(str, fallback)),
+            obj.Parameterisation))
     lines.append("Tangents: %s" % obj.TangentSource)
     lines.append("OCC cross-check: %s" % obj.CrossCheckMode)
     lines.append("  max deviation %.3g (relative %.3g)" % (obj.CrossCheckDeviation,
@@ -32,11 +69,20 @@ def summary_text(obj):
     return summary_with_status(obj, lines, "curve")
 
 
+def resized(values, n):
+    """``n`` increasing values spread like ``values`` (linear in the index)."""
+    import numpy as np
+    if len(values) == n:
+        return [float(v) for v in values]
+    x = np.linspace(0.0, 1.0, len(values))
+    return [float(v) for v in np.interp(np.linspace(0.0, 1.0, n), x, values)]
+
+
 class CurveTaskPanel(ObjectTaskPanel):
     """``self.form`` + accept/reject for :class:`InterpolatedCurve` objects."""
 
     title, subject = "Interpolated curve", "curve"
-    COMBOS, CHECKS = COMBOS, CHECKS
+    COMBOS, CHECKS, APPLIES = COMBOS, CHECKS, APPLIES
     SPINS = (("Degree", "Degree", 1, 25),)
     OVERLAY = ("Show control polygon", ("ShowControlPolygon",))
     INFO_HEIGHT = 160
@@ -46,5 +92,92 @@ class CurveTaskPanel(ObjectTaskPanel):
         self.build_form()
         self.degree, self.polygon = self.spins["Degree"], self.overlay
 
+    # -- the extra controls ---------------------------------------------------------------
+    def add_controls(self, layout):
+        """Custom parameters (table), custom end magnitudes, then the end section."""
+        from PySide import QtGui
+        self.parameters_box = QtGui.QGroupBox("Custom parameters (one per point)")
+        box_layout = QtGui.QVBoxLayout(self.parameters_box)
+        self.parameters_table = values_table(self._shown_parameters(), "s")
+        self.parameters_table.itemChanged.connect(self._parameters_edited)
+        box_layout.addWidget(self.parameters_table)
+        layout.addRow(self.parameters_box)
+        self.magnitude_spins = []
+        for i, label in enumerate(("Custom tau0", "Custom tauM")):
+            spin = QtGui.QDoubleSpinBox()
+            spin.setRange(1e-9, 1e9)
+            spin.setDecimals(6)
+            spin.setToolTip(self.obj.getDocumentationOfProperty("CustomEndMagnitudes"))
+            spin.setValue(self._shown_magnitudes()[i])
+            spin.editingFinished.connect(self._magnitudes_edited)
+            layout.addRow(label, spin)
+            self.magnitude_spins.append(spin)
+        self.controls["CustomEndMagnitudes"] = self.magnitude_spins
+        self.end_section = self.add_end_section(layout)
+        self.controls["EndSection"] = self.end_section
+
+    def add_end_section(self, layout):
+        """The end conditions: one group box (returned) holding their controls."""
+        from PySide import QtGui
+        box = QtGui.QGroupBox("Ends")
+        form = QtGui.QFormLayout(box)
+        self.end_combos = self.add_combos(form, END_COMBOS)
+        self.combos.update(self.end_combos)
+        layout.addRow(box)
+        return box
+
+    def _shown_parameters(self):
+        custom = list(self.obj.CustomParameters)
+        return custom if custom else list(self.obj.DataParameters)
+
+    def _shown_magnitudes(self):
+        custom = list(self.obj.CustomEndMagnitudes)
+        if len(custom) == 2:
+            return custom
+        ends = list(self.obj.EndMagnitudes)
+        return ends if len(ends) == 2 else [1.0, 1.0]
+
+    # -- edits --------------------------------------------------------------------------
+    def set_property(self, prop, value):
+        """Choosing Custom parameters or magnitudes first fills in the values in use, so
+        the choice builds at once; the fields then edit them."""
+        if prop == "Parameterisation" and value == "Custom" and not len(self.obj.CustomParameters):
+            self.obj.CustomParameters = [float(s) for s in self.obj.DataParameters]
+        if prop == "Magnitudes" and value == "Custom" and len(self.obj.CustomEndMagnitudes) != 2:
+            self.obj.CustomEndMagnitudes = [float(v) for v in self._shown_magnitudes()]
+        if prop == "Closed" and len(self.obj.CustomParameters) and self.obj.NumberOfPoints:
+            # a closed curve has one parameter more (the return to the first point)
+            n = int(self.obj.NumberOfPoints) + (1 if value else 0)
+            self.obj.CustomParameters = resized(list(self.obj.CustomParameters), n)
+        super().set_property(prop, value)
+
+    def _parameters_edited(self, _item=None):
+        try:
+            values = table_values(self.parameters_table)
+        except ValueError as exc:
+            self.table_error = "Custom parameters: %s" % exc
+            self.update_info()
+            return
+        self.table_error = None
+        self.set_property("CustomParameters", values)
+
+    def _magnitudes_edited(self):
+        self.set_property("CustomEndMagnitudes", [float(s.value()) for s in self.magnitude_spins])
+
+    def update_enabled(self):
+        super().update_enabled()
+        custom = str(self.obj.Parameterisation) == "Custom"
+        if hasattr(self, "parameters_box"):
+            self.parameters_box.setVisible(custom)
+            if custom:
+                fill_values_table(self.parameters_table, self._shown_parameters())
+        for spin, value in zip(getattr(self, "magnitude_spins", ()), self._shown_magnitudes()):
+            if not spin.hasFocus():
+                spin.blockSignals(True)
+                spin.setValue(value)
+                spin.blockSignals(False)
+
     def summary(self):
-        return summary_text(self.obj)
+        text = summary_text(self.obj)
+        error = getattr(self, "table_error", None)
+        return "ERROR: %s\n\n%s" % (error, text) if error else text

@@ -5,9 +5,7 @@ G1-joined bicubic patches (thesis Ch. 7), then edit centre/splits in the task pa
 """
 import FreeCAD
 
-from nurbs_wb.errors import NurbsError
-from nurbs_wb.gui.command_base import (Command, create_in_transaction, edit_new_object,
-                                      report_error)
+from nurbs_wb.gui.command_base import Command, create_and_edit, report_error
 
 
 class NSidedFillCommand(Command):
@@ -18,6 +16,7 @@ class NSidedFillCommand(Command):
     tip = ("Fill the hole bounded by the selected edges (a closed loop of N edges, N odd) with "
            "N bicubic Bezier patches joined with G1 continuity (Lockyer 2006, ch. 7), and "
            "report the measured C0/G1 deviations")
+    last_panel = None       # the task panel of the last run
 
     def Activated(self):
         from nurbs_wb.features.nsided_fill import make_nsided_fill
@@ -30,23 +29,17 @@ class NSidedFillCommand(Command):
                          "a closed loop; %d selected)" % count, self.menu)
             return None
         edges = [(o, s) for o, subs in links for s in subs]
+        from nurbs_wb.errors import InputError, NurbsError
         from nurbs_wb.features.nsided_fill import build_fill
         try:
-            build_fill(links)            # validate first: nothing is created for a bad loop
-        except NurbsError as exc:
+            build_fill(links)
+        except InputError as exc:     # the edges are no boundary loop: nothing to edit
             report_error(str(exc), self.menu)
             return None
-        obj = create_in_transaction(doc, "N-sided fill", lambda: make_nsided_fill(edges, doc=doc))
-        if obj is None:
-            return None
-        if not obj.isValid():
-            # nothing half-created: the message goes to the report view / a message box
-            msg = obj.getStatusString() or "the N-sided fill could not be built"
-            doc.abortTransaction()
-            doc.recompute()
-            report_error(msg, self.menu)
-            return None
-        edit_new_object(doc, obj, FillTaskPanel)
+        except NurbsError:            # a loop the defaults cannot fill: the panel shows why
+            pass
+        obj, self.last_panel = create_and_edit(
+            doc, self.menu, lambda: make_nsided_fill(edges, doc=doc, draft=True), FillTaskPanel)
         return obj
 
 

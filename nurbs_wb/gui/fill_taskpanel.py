@@ -104,7 +104,6 @@ class FillTaskPanel(ObjectTaskPanel):
         self.custom_centre.toggled.connect(self._centre_changed)
         form.addRow(self.custom_centre)
         self.centre = []
-        row = QtGui.QHBoxLayout()
         for axis, value in zip("xyz", (obj.Centre.x, obj.Centre.y, obj.Centre.z)):
             box = QtGui.QDoubleSpinBox()
             box.setRange(-1e9, 1e9)
@@ -112,10 +111,11 @@ class FillTaskPanel(ObjectTaskPanel):
             box.setValue(value)
             box.valueChanged.connect(self._centre_changed)
             self.centre.append(box)
-            row.addWidget(QtGui.QLabel(axis))
-            row.addWidget(box)
-        form.addRow(row)
-        self.centre_from_vertex = QtGui.QPushButton("Centre from the selected vertex")
+            form.addRow("Centre %s" % axis, box)
+        for box in self.centre:
+            box.setEnabled(self.custom_centre.isChecked())
+        self.centre_from_vertex = QtGui.QPushButton("Centre at selected vertex")
+        self.centre_from_vertex.setToolTip("Use the selected vertex as the centre")
         self.centre_from_vertex.clicked.connect(self.take_selected_vertex)
         form.addRow(self.centre_from_vertex)
         self.splits = QtGui.QLineEdit(", ".join("%.6g" % s for s in obj.SplitParameters))
@@ -166,6 +166,8 @@ class FillTaskPanel(ObjectTaskPanel):
             self._centre_changed()
 
     def _centre_changed(self, *args):
+        for box in self.centre:          # the fields apply to a custom centre only
+            box.setEnabled(self.custom_centre.isChecked())
         self.try_apply(UseCentre=self.custom_centre.isChecked(),
                        Centre=FreeCAD.Vector(*[b.value() for b in self.centre]))
 

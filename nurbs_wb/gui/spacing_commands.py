@@ -4,7 +4,7 @@
 """
 import FreeCAD
 
-from nurbs_wb.gui.command_base import (Command, create_in_transaction, edit_new_object,
+from nurbs_wb.gui.command_base import (Command, create_and_edit, create_in_transaction,
                                       report_error)
 
 #: default spiral of the GCS command: the inflecting GCS of thesis Table 5.2
@@ -64,10 +64,9 @@ class ResampleCurveCommand(Command):
         if link is None:
             report_error("select an edge (or an object with one edge) first", "Resample curve")
             return None
-        obj = create_in_transaction(doc, "Resample curve",
-                                    lambda: make_resampled_curve(link, doc=doc))
-        if obj is not None:
-            self.last_panel = edit_new_object(doc, obj, ResampleTaskPanel)
+        obj, self.last_panel = create_and_edit(
+            doc, "Resample curve", lambda: make_resampled_curve(link, doc=doc, draft=True),
+            ResampleTaskPanel)
         return obj
 
 

@@ -5,8 +5,8 @@ edges as rows, or a Points object) or from a CSV grid file, then edit it in the 
 """
 import FreeCAD
 
-from nurbs_wb.gui.command_base import (Command, ask_open_file, create_in_transaction,
-                                      edit_new_object, selection_links, selection_or_file)
+from nurbs_wb.gui.command_base import (Command, ask_open_file, create_and_edit, selection_links,
+                                      selection_or_file)
 
 GRID_FILE_FILTER = "Grid files (*.csv *.txt *.xyz *.dat);;All files (*)"
 
@@ -29,19 +29,20 @@ class InterpolateSurfaceCommand(Command):
            "per row) or a Points object, or a CSV grid file if nothing is selected; twist "
            "methods zero, Adini, Bessel and the thesis's improved twist")
     ask_file = staticmethod(ask_grid_file)   # replaceable in tests
+    last_panel = None                        # the task panel of the last run
 
     def Activated(self):
         from nurbs_wb.features.interpolated_surface import make_interpolated_surface
         from nurbs_wb.gui.surface_taskpanel import SurfaceTaskPanel
         doc = FreeCAD.ActiveDocument
+        self.last_panel = None
         chosen = selection_or_file(self.ask_file, self.menu)
         if chosen is None:
             return None
         links, path = chosen
-        obj = create_in_transaction(doc, self.menu, lambda: make_interpolated_surface(
-            source=links, file=path, doc=doc))
-        if obj is not None:
-            edit_new_object(doc, obj, SurfaceTaskPanel)
+        obj, self.last_panel = create_and_edit(
+            doc, self.menu, lambda: make_interpolated_surface(source=links, file=path, doc=doc,
+                                                              draft=True), SurfaceTaskPanel)
         return obj
 
 

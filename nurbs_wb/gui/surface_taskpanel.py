@@ -6,15 +6,47 @@ OCC cross-check and the warnings, or the error of an invalid build.  OK / Cancel
 ONE undo step: the panel runs inside a document transaction opened by the command
 (new object: Cancel removes it) or by ``setEdit`` (existing object: Cancel restores
 every property).
+
+Every choice can be completed here (Custom parameters: a table of the row and one of the
+column parameters, filled with the values in use); options that do not apply are disabled
+(``APPLIES``): the row options without rows from sketches/wires (a CSV grid, a Points
+object or a typed grid), the magnitudes and twists of an unconstrained surface, λ's limit
+unless the twist is the improved one, Strict unless the parameterisation is a W method.
 """
-from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
+from nurbs_wb.core import methods
+from nurbs_wb.gui.taskpanel_base import (ObjectTaskPanel, fill_values_table, summary_with_status,
+                                         table_values, values_table)
 
 #: (property, label) of the combo boxes, in display order
 COMBOS = (("Parameterisation", "Parameterisation"), ("Magnitudes", "Cross-derivative magnitudes"),
           ("Twist", "Twist vectors"), ("Knots", "Knots"), ("TangentMethod", "Tangent estimate"),
           ("RowMode", "Rows from sketches/wires"))
-CHECKS = (("Constrained", "Constrained (cross-boundary derivatives + twists)"),
-          ("LambdaLimit", "Improved twist: limit λ (6.21)"), ("Transpose", "Swap u and v"))
+CHECKS = (("Constrained", "Constrained"),
+          ("LambdaLimit", "Limit λ (improved twist)"), ("Transpose", "Swap u and v"),
+          ("Strict", "Strict (no W0RP fallback)"))
+
+
+def _rows_linked(obj):
+    """True when the grid comes from linked sketches/wires/edges (the row options apply)."""
+    from nurbs_wb.fc.surface_sources import is_points_object
+    links = [o for o, _ in (obj.Source or []) if o is not None]
+    return bool(links) and not (len(links) == 1 and is_points_object(links[0]))
+
+
+def _param(obj):
+    return methods.get("param", str(obj.Parameterisation))
+
+
+#: when each option applies (the others' controls are disabled)
+APPLIES = {
+    "RowMode": _rows_linked,
+    "PointsPerRow": lambda obj: _rows_linked(obj) and obj.RowMode == "Resample",
+    "Magnitudes": lambda obj: bool(obj.Constrained),
+    "Twist": lambda obj: bool(obj.Constrained),
+    "LambdaLimit": lambda obj: bool(obj.Constrained) and obj.Twist == "improved",
+    "TangentMethod": lambda obj: _param(obj).needs_tangents or bool(obj.Constrained),
+    "Strict": lambda obj: _param(obj).family == "segment",
+}
 
 
 def active_panel():
@@ -49,6 +81,11 @@ def summary_text(obj):
             lines.append("  lambda = %.7g" % obj.Lambda)
     else:
         lines.append("Twists: none (unconstrained)")
+    fallback = list(getattr(obj, "FallbackSegments", []))
+    if fallback:
+        lines.append("W0RP used on %d segment%s (%s is undefined there): %s" % (
+            len(fallback), "s" if len(fallback) > 1 else "", obj.Parameterisation,
+            "; ".join(fallback[:6]) + ("; ..." if len(fallback) > 6 else "")))
     lines.append("OCC cross-check: max deviation %.3g (relative %.3g)"
                  % (obj.CrossCheckDeviation, obj.CrossCheckRelative))
     lines.append("  %s" % obj.CrossCheckNote)
@@ -59,14 +96,71 @@ class SurfaceTaskPanel(ObjectTaskPanel):
     """``self.form`` + accept/reject for :class:`InterpolatedSurface` objects."""
 
     title, subject = "Interpolated surface", "surface"
-    COMBOS, SPINS, CHECKS = COMBOS, SPINS, CHECKS
-    OVERLAY = ("Show control net and data points", ("ShowControlNet", "ShowDataPoints"))
+    COMBOS, SPINS, CHECKS, APPLIES = COMBOS, SPINS, CHECKS, APPLIES
+    OVERLAY = ("Show control net and points", ("ShowControlNet", "ShowDataPoints"))
     INFO_HEIGHT = 180
+    #: (property of the custom values, property of the values in use, table title)
+    CUSTOM = (("CustomParametersU", "ParametersU", "Custom u (one per row)"),
+              ("CustomParametersV", "ParametersV", "Custom v (one per column)"))
 
     def __init__(self, obj, new=False, via_edit=False):
         super().__init__(obj, new, via_edit)
+        self.table_error = None
         self.build_form()
         self.net = self.overlay
 
+    def add_controls(self, layout):
+        """The Custom parameters: one table per direction, shown for Custom."""
+        from PySide import QtGui
+        self.parameters_box = QtGui.QGroupBox("Custom parameters")
+        box_layout = QtGui.QVBoxLayout(self.parameters_box)
+        self.parameter_tables = {}
+        for prop, used, title in self.CUSTOM:
+            box_layout.addWidget(QtGui.QLabel(title))
+            table = values_table(self._shown(prop, used), "s" if prop.endswith("U") else "t")
+            table.itemChanged.connect(lambda _item, p=prop: self._table_edited(p))
+            box_layout.addWidget(table)
+            self.parameter_tables[prop] = table
+        layout.addRow(self.parameters_box)
+
+    def _shown(self, prop, used):
+        custom = list(getattr(self.obj, prop))
+        return custom if custom else list(getattr(self.obj, used))
+
+    def set_property(self, prop, value):
+        """Choosing Custom first fills in the parameters in use (it builds at once);
+        swapping u and v swaps the custom parameters too."""
+        obj = self.obj
+        if prop == "Parameterisation" and value == "Custom" and not (
+                len(obj.CustomParametersU) and len(obj.CustomParametersV)):
+            obj.CustomParametersU = [float(x) for x in obj.ParametersU]
+            obj.CustomParametersV = [float(x) for x in obj.ParametersV]
+        if prop == "Transpose" and bool(value) != bool(obj.Transpose) and (
+                len(obj.CustomParametersU) or len(obj.CustomParametersV)):
+            obj.CustomParametersU, obj.CustomParametersV = (list(obj.CustomParametersV),
+                                                            list(obj.CustomParametersU))
+        super().set_property(prop, value)
+
+    def _table_edited(self, prop):
+        try:
+            values = table_values(self.parameter_tables[prop])
+        except ValueError as exc:
+            self.table_error = "%s: %s" % (prop, exc)
+            self.update_info()
+            return
+        self.table_error = None
+        self.set_property(prop, values)
+
+    def update_enabled(self):
+        super().update_enabled()
+        if not hasattr(self, "parameters_box"):
+            return
+        custom = str(self.obj.Parameterisation) == "Custom"
+        self.parameters_box.setVisible(custom)
+        if custom:
+            for prop, used, _ in self.CUSTOM:
+                fill_values_table(self.parameter_tables[prop], self._shown(prop, used))
+
     def summary(self):
-        return summary_text(self.obj)
+        text = summary_text(self.obj)
+        return "ERROR: %s\n\n%s" % (self.table_error, text) if self.table_error else text

@@ -6,7 +6,11 @@ opened by the command that created the object (``new=True``: Cancel removes it) 
 panel itself when an existing object is edited (Cancel restores every property).
 A panel declares its controls as class data (``COMBOS``, ``SPINS``, ``CHECKS``, ``OVERLAY``;
 :meth:`~ObjectTaskPanel.build_form` lays them out, :meth:`~ObjectTaskPanel.add_controls` adds
-more) and its report with :meth:`~ObjectTaskPanel.summary` (see :func:`summary_with_status`).
+more), when each applies (``APPLIES``: the controls of options that do not apply to the
+current settings are disabled) and its report with :meth:`~ObjectTaskPanel.summary` (see
+:func:`summary_with_status`).  Panels fit the Combo View's default width
+(:data:`COMBO_VIEW_WIDTH`, :func:`compact`); :func:`values_table` is the editable table of
+a list of numbers (custom parameters).
 """
 import weakref
 
@@ -19,6 +23,88 @@ def panel_is_open():
     import FreeCADGui
     panel = _OPEN[0]() if _OPEN else None
     return panel is not None and bool(FreeCADGui.Control.activeDialog())
+
+
+#: px, the width of FreeCAD's Combo View by default: every task panel fits it
+COMBO_VIEW_WIDTH = 264
+#: characters a combo box shows at least (its list shows the full texts)
+COMBO_MIN_CHARS = 8
+
+
+def compact(form):
+    """Make ``form`` fit a narrow task pane (:data:`COMBO_VIEW_WIDTH`): form rows wrap their
+    label above the field when both do not fit, combo boxes no longer ask for their widest
+    item, labels and the summary text wrap.  Idempotent; returns ``form``."""
+    from PySide import QtGui
+    for layout in form.findChildren(QtGui.QFormLayout):
+        layout.setRowWrapPolicy(QtGui.QFormLayout.WrapLongRows)
+        layout.setFieldGrowthPolicy(QtGui.QFormLayout.AllNonFixedFieldsGrow)
+    for box in form.findChildren(QtGui.QComboBox):
+        box.setSizeAdjustPolicy(QtGui.QComboBox.AdjustToMinimumContentsLengthWithIcon)
+        box.setMinimumContentsLength(COMBO_MIN_CHARS)
+        box.view().setMinimumWidth(box.view().sizeHintForColumn(0))
+    for label in form.findChildren(QtGui.QLabel):
+        if label.pixmap() is None or label.pixmap().isNull():
+            label.setWordWrap(True)
+    for text in form.findChildren(QtGui.QPlainTextEdit):
+        text.setLineWrapMode(QtGui.QPlainTextEdit.WidgetWidth)
+        text.setWordWrapMode(QtGui.QTextOption.WrapAtWordBoundaryOrAnywhere)
+    form.setSizePolicy(QtGui.QSizePolicy.Preferred, QtGui.QSizePolicy.Preferred)
+    form.setMinimumWidth(0)
+    return form
+
+
+def values_table(values, header, rows=None):
+    """An editable one-column ``QTableWidget`` of ``values`` (``rows`` rows, default
+    ``len(values)``; missing values empty), rows numbered from 1, column ``header``."""
+    from PySide import QtGui
+    table = QtGui.QTableWidget(0, 1)
+    table.setHorizontalHeaderLabels([header])
+    table.horizontalHeader().setStretchLastSection(True)
+    table.setMinimumHeight(90)
+    table.setMaximumHeight(200)
+    fill_values_table(table, values, rows)
+    return table
+
+
+def fill_values_table(table, values, rows=None):
+    """Show ``values`` in a :func:`values_table` (``rows`` rows, default ``len(values)``),
+    without signalling an edit; nothing changes if it shows them already."""
+    from PySide import QtGui
+    n = len(values) if rows is None else int(rows)
+    texts = ["%.10g" % values[i] if i < len(values) else "" for i in range(n)]
+    shown = [table.item(i, 0).text() if table.item(i, 0) is not None else ""
+             for i in range(table.rowCount())]
+    if shown == texts:
+        return
+    table.blockSignals(True)
+    table.setRowCount(n)
+    table.setVerticalHeaderLabels([str(i + 1) for i in range(n)])
+    for i, text in enumerate(texts):
+        table.setItem(i, 0, QtGui.QTableWidgetItem(text))
+    table.blockSignals(False)
+
+
+def table_values(table):
+    """The numbers of a :func:`values_table`; ``ValueError`` naming the first row (from 1)
+    that is empty or not a number."""
+    out = []
+    for i in range(table.rowCount()):
+        item = table.item(i, 0)
+        text = item.text().strip() if item is not None else ""
+        try:
+            out.append(float(text))
+        except ValueError:
+            raise ValueError("row %d: %r is not a number" % (i + 1, text)) from None
+    return out
+
+
+def show_panel(panel):
+    """:func:`compact` the panel's form and show it in the task pane."""
+    import FreeCADGui
+    compact(panel.form)
+    FreeCADGui.Control.showDialog(panel)
+    return panel
 
 
 def combo_item_texts(obj, prop):
@@ -57,6 +143,9 @@ class ObjectTaskPanel:
     COMBOS = SPINS = CHECKS = ()
     #: ``(label, view properties)``: a check box showing the view provider's overlay
     OVERLAY = None
+    #: ``{property: predicate(obj)}``: the control of ``property`` is enabled only while the
+    #: predicate holds (an option that does not apply to the current settings)
+    APPLIES = {}
     #: minimum height of the summary text
     INFO_HEIGHT = 140
     #: the panel opened last, per class (for scripts and tests)
@@ -83,6 +172,8 @@ class ObjectTaskPanel:
         self.combos = self.add_combos(layout, self.COMBOS)
         self.spins = self.add_spins(layout, self.SPINS)
         self.checks = self.add_checks(layout, self.CHECKS)
+        #: property (or name) -> its control(s), for :meth:`update_enabled`
+        self.controls = dict(self.combos, **self.spins, **self.checks)
         self.add_controls(layout)
         self.overlay = self.add_overlay(layout) if self.OVERLAY else None
         layout.addRow(self.add_info(self.INFO_HEIGHT))
@@ -179,6 +270,17 @@ class ObjectTaskPanel:
 
     def update_info(self):
         self.info.setPlainText(self.summary())
+        self.update_enabled()
+
+    def update_enabled(self):
+        """Enable the controls of the options that apply (``APPLIES``)."""
+        controls = getattr(self, "controls", {})
+        for prop, applies in self.APPLIES.items():
+            widgets = controls.get(prop)
+            if widgets is None:
+                continue
+            for widget in widgets if isinstance(widgets, (list, tuple)) else [widgets]:
+                widget.setEnabled(bool(applies(self.obj)))
 
     # -- buttons -----------------------------------------------------------------------
     def getStandardButtons(self):

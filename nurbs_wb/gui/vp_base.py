@@ -44,8 +44,8 @@ class EditableViewProvider(ViewProviderBase):
     def setEdit(self, vobj, mode=0):
         if mode != 0:
             return None
-        import FreeCADGui
-        FreeCADGui.Control.showDialog(self.task_panel(vobj.Object))
+        from nurbs_wb.gui.taskpanel_base import show_panel
+        show_panel(self.task_panel(vobj.Object))
         return True
 
     def unsetEdit(self, vobj, mode=0):
