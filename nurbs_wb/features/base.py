@@ -25,8 +25,10 @@ A factory ``make_x(source=None, *, doc=None, name="X", **options)`` is one call 
 :meth:`FeatureProxy.create`: the object is set up, built and checked before it is handed
 out, and on bad input it is removed again (the ``NurbsError`` propagates, the document is
 as it was).  ``draft=True`` (for a command that hands the object to its task panel inside
-an open transaction) keeps an object whose build fails, invalid, so that the user can fix
-its options there; Cancel aborts the transaction and removes it.  :func:`factory` keeps the positional forms of the first release working,
+an open transaction) keeps an object whose build fails because of its *method* (a
+``MethodDomainError`` or ``SingularSystemError``: other options can fix it), invalid, so
+that the user can change them there; Cancel aborts the transaction and removes it.  Bad
+input (``InputError``, ``FileFormatError``) is refused as without a draft.  :func:`factory` keeps the positional forms of the first release working,
 with a ``DeprecationWarning``.
 """
 import functools
@@ -38,7 +40,8 @@ import numpy as np
 
 import FreeCAD
 
-from nurbs_wb.errors import InputError, NurbsError, deprecated  # noqa: F401 (re-exported)
+from nurbs_wb.errors import (InputError, MethodDomainError, NurbsError,  # noqa: F401
+                             SingularSystemError, deprecated)
 
 
 # -- property tables ---------------------------------------------------------------------
@@ -267,10 +270,11 @@ class FeatureProxy(NoSavedState):
         error the object is removed again and the error propagates (a failure that is not
         a ``NurbsError`` is reported as one); the document is left as it was.
 
-        The option ``draft=True`` keeps an object whose *build* raises a ``NurbsError``: it
-        is returned recomputed and invalid (``obj.isValid()`` False, the message in
-        ``getStatusString()``), for a task panel to fix inside the caller's transaction.
-        Bad inputs or options still remove it.
+        The option ``draft=True`` keeps an object whose build fails because of its method
+        (``MethodDomainError``, ``SingularSystemError``): it is returned recomputed and
+        invalid (``obj.isValid()`` False, the message in ``getStatusString()``), for a task
+        panel to fix inside the caller's transaction.  Bad input data or options (any other
+        error) still remove it.
         """
         options = dict(options or {})
         draft = bool(options.pop("draft", False))
@@ -284,7 +288,7 @@ class FeatureProxy(NoSavedState):
                 recompute_inputs(obj)
                 try:
                     obj.Proxy.execute(obj)
-                except NurbsError:
+                except (MethodDomainError, SingularSystemError):
                     if not draft:
                         raise
                     failed = True

@@ -204,11 +204,11 @@ def edit_new_object(doc, obj, panel_class):
 
 def create_and_edit(doc, title, make, panel_class):
     """A creation command with a task panel: in the new transaction ``title``,
-    ``make()`` adds the object (a factory called with ``draft=True``: kept even if it
-    cannot be built with the defaults) and ``panel_class`` opens on it, showing the problem
-    if there is one, so that the user can change the options there; OK commits, Cancel
+    ``make()`` adds the object (a factory called with ``draft=True``: kept even if its
+    default methods cannot build it) and ``panel_class`` opens on it, showing the problem
+    if there is one, so that the user can change the methods there; OK commits, Cancel
     removes it (:func:`edit_new_object`).  Returns ``(obj, panel)``; ``(None, None)`` if
-    ``make`` refused its input (reported, transaction aborted, nothing created).
+    ``make`` refused its input (bad data: reported, transaction aborted, nothing created).
     """
     doc.openTransaction(title)
     try:

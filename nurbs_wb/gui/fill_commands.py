@@ -29,15 +29,6 @@ class NSidedFillCommand(Command):
                          "a closed loop; %d selected)" % count, self.menu)
             return None
         edges = [(o, s) for o, subs in links for s in subs]
-        from nurbs_wb.errors import InputError, NurbsError
-        from nurbs_wb.features.nsided_fill import build_fill
-        try:
-            build_fill(links)
-        except InputError as exc:     # the edges are no boundary loop: nothing to edit
-            report_error(str(exc), self.menu)
-            return None
-        except NurbsError:            # a loop the defaults cannot fill: the panel shows why
-            pass
         obj, self.last_panel = create_and_edit(
             doc, self.menu, lambda: make_nsided_fill(edges, doc=doc, draft=True), FillTaskPanel)
         return obj
