@@ -117,9 +117,13 @@ def scaled_pixmap_label():
 class AnalysisPanel:
     """Task panel for one edge ``(obj, sub)``; ``reference`` preselects ``(obj, sub)``."""
 
+    #: the panel opened last (for scripts and tests)
+    last_instance = None
+
     def __init__(self, obj, sub, reference=None):
         from PySide import QtGui
         self.obj, self.sub = obj, sub
+        type(self).last_instance = self
         self.result = None
         self.png = os.path.join(tempfile.mkdtemp(prefix="nurbswb-analysis-"), "curvature.png")
         self.form = QtGui.QWidget()

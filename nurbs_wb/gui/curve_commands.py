@@ -56,6 +56,7 @@ class InterpolateCurveCommand(Command):
            "magnitude and knot methods")
     ask_file = staticmethod(ask_points_file)   # replaceable in tests
     last_panel = None                          # the task panel of the last run
+    options = {}                               # factory options of new curves (strict=...)
 
     def Activated(self):
         from nurbs_wb.features.interpolated_curve import make_interpolated_curve
@@ -73,7 +74,7 @@ class InterpolateCurveCommand(Command):
                          "the 3D view, or select the whole sketch" % sketch.Label, self.menu)
             return None
         obj, self.last_panel = create_and_edit(doc, self.menu, lambda: make_interpolated_curve(
-            source=links, file=path, doc=doc, draft=True), CurveTaskPanel)
+            source=links, file=path, doc=doc, draft=True, **self.options), CurveTaskPanel)
         return obj
 
 

@@ -21,8 +21,8 @@ from nurbs_wb.gui.taskpanel_base import (ObjectTaskPanel, fill_values_table, sum
 #: (property, label) of the combo boxes, in display order (the end section is separate)
 COMBOS = (("Parameterisation", "Parameterisation"), ("Magnitudes", "End magnitudes"),
           ("Knots", "Knots"), ("TangentMethod", "Tangent estimate"))
-CHECKS = (("Constrained", "Constrained (end derivatives)"), ("Closed", "Closed (periodic)"),
-          ("Strict", "Strict (no W0RP fallback)"))
+CHECKS = (("Constrained", "Constrained ends"), ("Closed", "Closed (periodic)"),
+          ("Strict", "Strict (no fallback)"))
 #: (property, label) of the end section's combo boxes
 END_COMBOS = (("EndTangentMode", "End tangents"),)
 
@@ -45,6 +45,16 @@ APPLIES = {
     "Strict": lambda obj: _param(obj).family == "segment",
     "EndSection": lambda obj: not obj.Closed,
 }
+
+
+def end_data_given(obj, mode):
+    """True if the object has what the end-tangent ``mode`` needs (typed directions, a
+    linked edge)."""
+    if mode == "Typed":
+        return obj.StartTangent.Length > 0 or obj.EndTangent.Length > 0
+    if mode == "FromAdjacentEdges":
+        return obj.StartTangentEdge is not None or obj.EndTangentEdge is not None
+    return True
 
 
 def summary_text(obj):
@@ -96,7 +106,9 @@ class CurveTaskPanel(ObjectTaskPanel):
     def add_controls(self, layout):
         """Custom parameters (table), custom end magnitudes, then the end section."""
         from PySide import QtGui
-        self.parameters_box = QtGui.QGroupBox("Custom parameters (one per point)")
+        self.parameters_box = QtGui.QGroupBox("Custom parameters")
+        self.parameters_box.setToolTip("One parameter per data point (closed: one more, for "
+                                       "the return to the first point), increasing")
         box_layout = QtGui.QVBoxLayout(self.parameters_box)
         self.parameters_table = values_table(self._shown_parameters(), "s")
         self.parameters_table.itemChanged.connect(self._parameters_edited)
@@ -117,11 +129,18 @@ class CurveTaskPanel(ObjectTaskPanel):
         self.controls["EndSection"] = self.end_section
 
     def add_end_section(self, layout):
-        """The end conditions: one group box (returned) holding their controls."""
+        """The end conditions: one group box (returned) holding their controls.  It offers
+        the end-tangent modes whose data the object has (typed directions, linked edges:
+        set in the property editor or the console); Estimated always."""
         from PySide import QtGui
         box = QtGui.QGroupBox("Ends")
         form = QtGui.QFormLayout(box)
         self.end_combos = self.add_combos(form, END_COMBOS)
+        combo, current = self.end_combos["EndTangentMode"], str(self.obj.EndTangentMode)
+        for mode in ("Typed", "FromAdjacentEdges"):
+            i = combo.findText(mode)
+            if i >= 0 and mode != current and not end_data_given(self.obj, mode):
+                combo.removeItem(i)
         self.combos.update(self.end_combos)
         layout.addRow(box)
         return box

@@ -62,7 +62,7 @@ class ResampleTaskPanel(ObjectTaskPanel):
     title, subject, fix = "Resampled curve", "resampled curve", "Change an option or Cancel."
     COMBOS = COMBOS
     SPINS = (("Count", "Count (fixed)", 2, 10000),)
-    CHECKS = (("ExtraPerSection", "Extra point per convex section"),)
+    CHECKS = (("ExtraPerSection", "Extra point per section"),)
 
     def __init__(self, obj, new=False, via_edit=False):
         super().__init__(obj, new, via_edit)

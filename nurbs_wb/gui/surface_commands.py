@@ -30,6 +30,7 @@ class InterpolateSurfaceCommand(Command):
            "methods zero, Adini, Bessel and the thesis's improved twist")
     ask_file = staticmethod(ask_grid_file)   # replaceable in tests
     last_panel = None                        # the task panel of the last run
+    options = {}                             # factory options of new surfaces (strict=...)
 
     def Activated(self):
         from nurbs_wb.features.interpolated_surface import make_interpolated_surface
@@ -41,8 +42,8 @@ class InterpolateSurfaceCommand(Command):
             return None
         links, path = chosen
         obj, self.last_panel = create_and_edit(
-            doc, self.menu, lambda: make_interpolated_surface(source=links, file=path, doc=doc,
-                                                              draft=True), SurfaceTaskPanel)
+            doc, self.menu, lambda: make_interpolated_surface(
+                source=links, file=path, doc=doc, draft=True, **self.options), SurfaceTaskPanel)
         return obj
 
 

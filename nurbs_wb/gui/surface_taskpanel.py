@@ -23,7 +23,7 @@ COMBOS = (("Parameterisation", "Parameterisation"), ("Magnitudes", "Cross-deriva
           ("RowMode", "Rows from sketches/wires"))
 CHECKS = (("Constrained", "Constrained"),
           ("LambdaLimit", "Limit λ (improved twist)"), ("Transpose", "Swap u and v"),
-          ("Strict", "Strict (no W0RP fallback)"))
+          ("Strict", "Strict (no fallback)"))
 
 
 def _rows_linked(obj):
@@ -97,7 +97,7 @@ class SurfaceTaskPanel(ObjectTaskPanel):
 
     title, subject = "Interpolated surface", "surface"
     COMBOS, SPINS, CHECKS, APPLIES = COMBOS, SPINS, CHECKS, APPLIES
-    OVERLAY = ("Show control net and points", ("ShowControlNet", "ShowDataPoints"))
+    OVERLAY = ("Show net and points", ("ShowControlNet", "ShowDataPoints"))
     INFO_HEIGHT = 180
     #: (property of the custom values, property of the values in use, table title)
     CUSTOM = (("CustomParametersU", "ParametersU", "Custom u (one per row)"),

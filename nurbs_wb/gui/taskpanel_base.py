@@ -29,23 +29,44 @@ def panel_is_open():
 COMBO_VIEW_WIDTH = 264
 #: characters a combo box shows at least (its list shows the full texts)
 COMBO_MIN_CHARS = 8
+#: px a form row may need with its label beside its field (the pane's width less the task
+#: box's frames, the form's margins and a vertical scroll bar)
+ROW_WIDTH = COMBO_VIEW_WIDTH - 80
+
+
+def _widest_row(layout):
+    """The minimum width of the widest label + field row of a ``QFormLayout``."""
+    from PySide import QtGui
+    widest = 0
+    for row in range(layout.rowCount()):
+        label = layout.itemAt(row, QtGui.QFormLayout.LabelRole)
+        field = layout.itemAt(row, QtGui.QFormLayout.FieldRole)
+        if label is not None and field is not None:
+            widest = max(widest, label.minimumSize().width() + layout.horizontalSpacing()
+                         + field.minimumSize().width())
+    return widest
 
 
 def compact(form):
-    """Make ``form`` fit a narrow task pane (:data:`COMBO_VIEW_WIDTH`): form rows wrap their
-    label above the field when both do not fit, combo boxes no longer ask for their widest
-    item, labels and the summary text wrap.  Idempotent; returns ``form``."""
+    """Make ``form`` fit a narrow task pane (:data:`COMBO_VIEW_WIDTH`, with room for a
+    vertical scroll bar): form rows put a label above its field when the two need more than
+    :data:`ROW_WIDTH` side by side (a form's minimum width counts both), combo boxes no
+    longer ask for their widest item, labels and the summary text wrap.  Idempotent;
+    returns ``form``."""
     from PySide import QtGui
     for layout in form.findChildren(QtGui.QFormLayout):
-        layout.setRowWrapPolicy(QtGui.QFormLayout.WrapLongRows)
         layout.setFieldGrowthPolicy(QtGui.QFormLayout.AllNonFixedFieldsGrow)
     for box in form.findChildren(QtGui.QComboBox):
         box.setSizeAdjustPolicy(QtGui.QComboBox.AdjustToMinimumContentsLengthWithIcon)
         box.setMinimumContentsLength(COMBO_MIN_CHARS)
         box.view().setMinimumWidth(box.view().sizeHintForColumn(0))
     for label in form.findChildren(QtGui.QLabel):
-        if label.pixmap() is None or label.pixmap().isNull():
+        # a form row's label (its buddy is the field) is short and kept whole
+        if label.buddy() is None and (label.pixmap() is None or label.pixmap().isNull()):
             label.setWordWrap(True)
+    for layout in form.findChildren(QtGui.QFormLayout):
+        layout.setRowWrapPolicy(QtGui.QFormLayout.WrapAllRows if _widest_row(layout) > ROW_WIDTH
+                                else QtGui.QFormLayout.DontWrapRows)
     for text in form.findChildren(QtGui.QPlainTextEdit):
         text.setLineWrapMode(QtGui.QPlainTextEdit.WidgetWidth)
         text.setWordWrapMode(QtGui.QTextOption.WrapAtWordBoundaryOrAnywhere)
@@ -61,8 +82,9 @@ def values_table(values, header, rows=None):
     table = QtGui.QTableWidget(0, 1)
     table.setHorizontalHeaderLabels([header])
     table.horizontalHeader().setStretchLastSection(True)
-    table.setMinimumHeight(90)
-    table.setMaximumHeight(200)
+    table.verticalHeader().setDefaultSectionSize(table.fontMetrics().height() + 6)
+    table.setMinimumHeight(150)
+    table.setMaximumHeight(220)
     fill_values_table(table, values, rows)
     return table
 

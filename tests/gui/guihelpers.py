@@ -130,3 +130,94 @@ class expected_errors:
         for name in self.muted:
             FreeCAD.Console.SetStatus(name, "Err", True)
         return False
+
+
+# -- task panels at the Combo View's width ----------------------------------------------------
+
+#: the controls a user fills in or reads (every one must be visible and inside the pane)
+FIELD_TYPES = ("QComboBox", "QAbstractSpinBox", "QCheckBox", "QLineEdit", "QPushButton",
+               "QPlainTextEdit", "QTableWidget", "QLabel", "QGroupBox")
+
+
+def panel_dock(form):
+    """The dock widget (FreeCAD's Combo View, or the Tasks panel) showing ``form``."""
+    from PySide import QtGui
+    w = form
+    while w is not None and not isinstance(w, QtGui.QDockWidget):
+        w = w.parentWidget()
+    return w
+
+
+def set_dock_width(dock, width):
+    """Resize ``dock`` to ``width`` px as a user dragging its edge would."""
+    from PySide import QtCore
+    import FreeCADGui
+    mw = FreeCADGui.getMainWindow()
+    for _ in range(3):
+        mw.resizeDocks([dock], [int(width)], QtCore.Qt.Horizontal)
+        process_events()
+        if dock.width() == int(width):
+            break
+    return dock.width()
+
+
+def _scroll_area(form):
+    from PySide import QtGui
+    w = form.parentWidget()
+    while w is not None and not isinstance(w, QtGui.QScrollArea):
+        w = w.parentWidget()
+    return w
+
+
+def fit_problems(form):
+    """What does not fit the task pane showing ``form``: ``[text]`` naming each visible field
+    cut off at the pane's right edge (or left of it), squeezed below its minimum width, and
+    a horizontal overflow of the pane; empty if everything fits."""
+    from PySide import QtCore, QtGui
+    process_events()
+    area = _scroll_area(form)
+    view = area.viewport() if area is not None else panel_dock(form)
+    problems = []
+    kinds = tuple(getattr(QtGui, name) for name in FIELD_TYPES)
+    if area is not None and area.widget() is not None:
+        need = area.widget().minimumSizeHint().width()
+        if need > view.width():
+            widest = sorted(((w.mapTo(form, QtCore.QPoint(0, 0)).x()
+                              + w.minimumSizeHint().width(), type(w).__name__,
+                              (w.text() if callable(getattr(w, "text", None)) else "")[:30])
+                             for w in form.findChildren(QtGui.QWidget)
+                             if isinstance(w, kinds) and w.isVisible()), reverse=True)[:3]
+            problems.append("the pane needs %d px, has %d (widest: %s)"
+                            % (need, view.width(), widest))
+    for w in form.findChildren(QtGui.QWidget):
+        if not isinstance(w, kinds) or not w.isVisible():
+            continue
+        if isinstance(w, QtGui.QLineEdit) and isinstance(w.parentWidget(), QtGui.QAbstractSpinBox):
+            continue                      # the editor inside a spin box
+        x = w.mapTo(view, QtCore.QPoint(0, 0)).x()
+        text = w.title() if isinstance(w, QtGui.QGroupBox) else (
+            w.text() if callable(getattr(w, "text", None)) else "")
+        name = "%s %r" % (type(w).__name__, text[:30])
+        if x < 0 or x + w.width() > view.width():
+            problems.append("%s cut off: x %d..%d of %d" % (name, x, x + w.width(), view.width()))
+        elif w.width() < min(w.minimumSizeHint().width(), view.width()) - 1:
+            problems.append("%s squeezed to %d px (needs %d)" % (name, w.width(),
+                                                                 w.minimumSizeHint().width()))
+    return problems
+
+
+def dialog_buttons(form):
+    """The visible buttons of the task dialog showing ``form`` (OK, Cancel, Close...)."""
+    from PySide import QtGui
+    dock = panel_dock(form)
+    boxes = [b for b in dock.findChildren(QtGui.QDialogButtonBox) if b.isVisible()]
+    return [btn for b in boxes for btn in b.buttons() if btn.isVisible()]
+
+
+def save_panel_screenshot(form, name):
+    """The pane showing ``form`` as ``out/screenshots/<name>``; returns the path."""
+    process_events()
+    dock = panel_dock(form)
+    path = os.path.join(out_dir("screenshots"), name)
+    dock.grab().save(path)
+    return path

@@ -1,0 +1,345 @@
+"""GUI: every task panel as a new user meets it -- it fits the Combo View's default width
+(264 px: fields and OK/Cancel visible, no overflow; screenshots in out/screenshots/panel_*.png),
+every choice it offers can be completed there, options that do not apply are disabled, the
+default methods never strand a valid selection (the W0RP fallback, docs/methods.md
+#decision-w-fallback; Strict refuses with the panel open) and Cancel leaves nothing behind."""
+import math
+import os
+import tempfile
+
+import FreeCAD
+import FreeCADGui
+import Part
+
+import guihelpers
+from test_fill_commands import boundary
+from test_surface_commands import row_sketch
+
+V = FreeCAD.Vector
+WIDTH = 264
+#: gentle planar data: every curve method (W2a included) is in its domain
+GENTLE = [(40 * math.cos(math.radians(a)), 30 * math.sin(math.radians(a)))
+          for a in (0.0, 12.0, 22.0, 35.0, 44.0, 58.0, 70.0)]
+HAIRPIN = ((0, 0), (10, 0), (5, 1))
+
+
+def point_sketch(doc, pts, name):
+    import Sketcher  # noqa: F401
+    sk = doc.addObject("Sketcher::SketchObject", name)
+    for x, y in pts:
+        sk.addGeometry(Part.Point(V(x, y, 0)))
+    doc.recompute()
+    return sk
+
+
+def commands(module):
+    import importlib
+    return importlib.import_module("nurbs_wb.gui." + module).COMMANDS
+
+
+class TaskPanelsGui(guihelpers.GuiTestCase):
+
+    document_name = "TaskPanels"
+
+    # -- opening each panel as the toolbar does ----------------------------------------
+    def run_command(self, module, name, select=(), options=None, ask_file=None):
+        """Select ``select`` (objects or (object, sub)), run the command; returns its panel
+        (None if it opened none)."""
+        FreeCADGui.Selection.clearSelection()
+        for item in select:
+            if isinstance(item, tuple):
+                FreeCADGui.Selection.addSelection(*item)
+            else:
+                FreeCADGui.Selection.addSelection(item)
+        cmd = commands(module)[name]
+        saved = dict(cmd.__dict__)
+        if options is not None:
+            cmd.options = options
+        if ask_file is not None:
+            cmd.ask_file = ask_file
+        try:
+            self.assertTrue(cmd.IsActive(), name)
+            FreeCADGui.runCommand(name)
+            guihelpers.process_events()
+        finally:
+            for key in ("options", "ask_file"):
+                if key in saved:
+                    setattr(cmd, key, saved[key])
+                elif key in cmd.__dict__:
+                    delattr(cmd, key)
+        panel = getattr(cmd, "last_panel", None)
+        if panel is None and FreeCADGui.Control.activeDialog():
+            from nurbs_wb.gui.analysis_panel import AnalysisPanel
+            panel = AnalysisPanel.last_instance
+        return panel
+
+    def curve_panel(self, pts=GENTLE, **kw):
+        sk = point_sketch(self.doc, pts, "Points")
+        return self.run_command("curve_commands", "NurbsWB_InterpolateCurve", [sk], **kw)
+
+    def surface_panel(self, **kw):
+        rows = [row_sketch(self.doc, z, "Row%d" % i) for i, z in enumerate((0.0, 1.0, 2.0, 3.5))]
+        self.doc.recompute()
+        return self.run_command("surface_commands", "NurbsWB_InterpolateSurface", rows, **kw)
+
+    def grid_file_panel(self):
+        path = os.path.join(tempfile.mkdtemp(), "grid.csv")
+        with open(path, "w") as f:
+            for r in range(4):
+                for c in range(5):
+                    f.write("%g,%g,%g\n" % (c, r, 0.1 * (c - 2) ** 2 + 0.05 * r * c))
+                f.write("\n")
+        return self.run_command("surface_commands", "NurbsWB_InterpolateSurface",
+                                ask_file=lambda: path)
+
+    def fill_panel(self):
+        src = boundary(self.doc)
+        return self.run_command("fill_commands", "NurbsWB_NSidedFill",
+                                [(src, "Edge%d" % (i + 1)) for i in range(5)])
+
+    def resample_panel(self):
+        ellipse = self.doc.addObject("Part::Feature", "Ellipse")
+        ellipse.Shape = Part.Edge(Part.Ellipse(V(0, 0, 0), 20, 10), 0.0, 2.5)
+        self.doc.recompute()
+        return self.run_command("spacing_commands", "NurbsWB_ResampleCurve",
+                                [(ellipse, "Edge1")])
+
+    def analysis_panel(self):
+        from nurbs_wb.features.interpolated_curve import make_interpolated_curve
+        curve = make_interpolated_curve(point_sketch(self.doc, GENTLE, "Data"), doc=self.doc)
+        self.doc.recompute()
+        return self.run_command("quality_commands", "NurbsWB_AnalyseCurve", [(curve, "Edge1")])
+
+    # -- checks ---------------------------------------------------------------------------
+    def assert_fits(self, panel, screenshot):
+        self.assertIsNotNone(panel)
+        self.assertTrue(FreeCADGui.Control.activeDialog())
+        dock = guihelpers.panel_dock(panel.form)
+        self.assertIsNotNone(dock, "the panel is not in a dock")
+        self.assertEqual(guihelpers.set_dock_width(dock, WIDTH), WIDTH)
+        self.assertEqual(guihelpers.fit_problems(panel.form), [], screenshot)
+        buttons = guihelpers.dialog_buttons(panel.form)
+        names = {b.text().replace("&", "") for b in buttons}
+        expect = {"Close"} if "Close" in names else {"OK", "Cancel"}
+        self.assertTrue(expect <= names, names)
+        from PySide import QtCore
+        for b in buttons:
+            x = b.mapTo(dock, QtCore.QPoint(0, 0)).x()
+            self.assertTrue(0 <= x and x + b.width() <= dock.width(), (b.text(), x, b.width()))
+        path = guihelpers.save_panel_screenshot(panel.form, screenshot)
+        self.assertGreater(os.path.getsize(path), 1000)
+
+    def assert_closes_clean(self, panel):
+        """Cancel: the panel closes and its new object is gone, nothing else changed."""
+        name, names = panel.obj.Name, self.names()
+        self.assertTrue(panel.reject())
+        guihelpers.process_events()
+        self.assertFalse(FreeCADGui.Control.activeDialog())
+        self.assertIsNone(self.doc.getObject(name))
+        self.assertEqual(self.names(), [n for n in names if n != name])
+
+    def names(self):
+        return sorted(o.Name for o in self.doc.Objects)
+
+    def sweep_choices(self, panel, combos=None, checks=()):
+        """Every item of every combo box (and each check box ticked), one at a time: the
+        object builds; returns the number of choices tried."""
+        obj, tried = panel.obj, 0
+        for prop, box in (combos or panel.combos).items():
+            start = box.currentIndex()
+            for i in range(box.count()):
+                if not box.isEnabled():
+                    break
+                box.setCurrentIndex(i)
+                guihelpers.process_events()
+                self.assertEqual(str(getattr(obj, prop)), box.itemText(i))
+                self.assertTrue(obj.isValid(), "%s = %s: %s" % (prop, box.itemText(i),
+                                                               obj.getStatusString()))
+                self.assertNotIn("ERROR", panel.info.toPlainText(), (prop, box.itemText(i)))
+                tried += 1
+            box.setCurrentIndex(start)
+        for prop in checks:
+            box = panel.checks[prop]
+            if not box.isEnabled():
+                continue
+            box.setChecked(not box.isChecked())
+            guihelpers.process_events()
+            self.assertTrue(obj.isValid(), "%s: %s" % (prop, obj.getStatusString()))
+            box.setChecked(not box.isChecked())
+            tried += 1
+        return tried
+
+    # -- 264 px ---------------------------------------------------------------------------
+    def test_curve_panel_fits_and_every_choice_completes(self):
+        panel = self.curve_panel()
+        self.assert_fits(panel, "panel_curve.png")
+        tried = self.sweep_choices(panel, checks=("Constrained", "Closed", "Strict"))
+        self.assertGreaterEqual(tried, 20)
+        # Custom parameters: the table appears, filled with the parameters in use; editing it
+        # rebuilds the curve on the typed values
+        box = panel.combos["Parameterisation"]
+        box.setCurrentIndex(box.findText("Custom"))
+        guihelpers.process_events()
+        self.assertTrue(panel.parameters_box.isVisible())
+        table = panel.parameters_table
+        self.assertEqual(table.rowCount(), len(GENTLE))
+        self.assertEqual(table.verticalHeaderItem(0).text(), "1")          # counted from 1
+        self.assert_fits(panel, "panel_curve_custom_parameters.png")
+        table.item(3, 0).setText("0.45")
+        guihelpers.process_events()
+        self.assertTrue(panel.obj.isValid(), panel.obj.getStatusString())
+        self.assertAlmostEqual(panel.obj.DataParameters[3], 0.45, places=12)
+        table.item(3, 0).setText("x")                 # not a number: named, not applied
+        guihelpers.process_events()
+        self.assertIn("row 4", panel.info.toPlainText())
+        self.assertAlmostEqual(panel.obj.DataParameters[3], 0.45, places=12)
+        table.item(3, 0).setText("0.5")
+        # Custom magnitudes: the two fields, filled with the magnitudes in use
+        mags = panel.combos["Magnitudes"]
+        mags.setCurrentIndex(mags.findText("Custom"))
+        guihelpers.process_events()
+        self.assertTrue(all(s.isEnabled() for s in panel.magnitude_spins))
+        panel.magnitude_spins[0].setValue(70.0)
+        panel.magnitude_spins[0].editingFinished.emit()
+        guihelpers.process_events()
+        self.assertTrue(panel.obj.isValid(), panel.obj.getStatusString())
+        self.assertAlmostEqual(panel.obj.EndMagnitudes[0], 70.0, places=9)
+        # Closed: the end options no longer apply
+        panel.checks["Closed"].setChecked(True)
+        guihelpers.process_events()
+        self.assertTrue(panel.obj.isValid(), panel.obj.getStatusString())
+        for prop in ("Constrained", "Magnitudes", "Knots"):
+            self.assertFalse(panel.controls[prop].isEnabled(), prop)
+        self.assertFalse(panel.end_section.isEnabled())
+        self.assertFalse(any(s.isEnabled() for s in panel.magnitude_spins))
+        self.assertEqual(len(panel.obj.CustomParameters), len(GENTLE) + 1)
+        self.assert_fits(panel, "panel_curve_closed.png")
+        self.assert_closes_clean(panel)
+
+    def test_surface_panel_fits_and_every_choice_completes(self):
+        panel = self.surface_panel()
+        self.assert_fits(panel, "panel_surface.png")
+        self.assertTrue(panel.controls["RowMode"].isEnabled())
+        tried = self.sweep_choices(panel, checks=("Constrained", "LambdaLimit", "Transpose",
+                                                  "Strict"))
+        self.assertGreaterEqual(tried, 20)
+        box = panel.combos["Parameterisation"]
+        box.setCurrentIndex(box.findText("Custom"))
+        guihelpers.process_events()
+        self.assertTrue(panel.obj.isValid(), panel.obj.getStatusString())
+        self.assertTrue(panel.parameters_box.isVisible())
+        self.assertEqual([t.rowCount() for t in panel.parameter_tables.values()], [4, 5])
+        panel.parameter_tables["CustomParametersV"].item(2, 0).setText("0.6")
+        guihelpers.process_events()
+        self.assertAlmostEqual(panel.obj.ParametersV[2], 0.6, places=12)
+        self.assert_fits(panel, "panel_surface_custom_parameters.png")
+        panel.checks["Constrained"].setChecked(False)
+        guihelpers.process_events()
+        for prop in ("Magnitudes", "Twist", "LambdaLimit"):
+            self.assertFalse(panel.controls[prop].isEnabled(), prop)
+        self.assert_closes_clean(panel)
+
+    def test_surface_from_a_grid_file_disables_the_row_options(self):
+        panel = self.grid_file_panel()
+        self.assertTrue(panel.obj.isValid(), panel.obj.getStatusString())
+        for prop in ("RowMode", "PointsPerRow"):
+            self.assertFalse(panel.controls[prop].isEnabled(), prop)
+        self.assert_fits(panel, "panel_surface_grid_file.png")
+        self.assert_closes_clean(panel)
+
+    def test_fill_panel_fits(self):
+        panel = self.fill_panel()
+        self.assertFalse(any(b.isEnabled() for b in panel.centre))   # no custom centre yet
+        panel.custom_centre.setChecked(True)
+        guihelpers.process_events()
+        self.assertTrue(all(b.isEnabled() for b in panel.centre))
+        self.assert_fits(panel, "panel_fill.png")
+        self.assert_closes_clean(panel)
+
+    def test_resample_panel_fits_and_every_choice_completes(self):
+        panel = self.resample_panel()
+        self.assert_fits(panel, "panel_resample.png")
+        tried = self.sweep_choices(panel)
+        self.assertGreaterEqual(tried, 10)
+        self.assert_closes_clean(panel)
+
+    def test_analysis_panel_fits_and_every_reference_completes(self):
+        panel = self.analysis_panel()
+        self.assertIsNotNone(panel)
+        self.assert_fits(panel, "panel_analysis.png")
+        plot = panel.plot
+        self.assertLessEqual(plot.width(), guihelpers.panel_dock(panel.form).width())
+        self.assertFalse(plot.pixmap().isNull())
+        self.assertLessEqual(abs(plot.pixmap().width() - plot.width()), 2)   # scaled to it
+        for i in range(panel.combo.count()):
+            panel.combo.setCurrentIndex(i)
+            self.assertNotIn("Cannot analyse", panel.text.toPlainText(), panel.combo.itemText(i))
+        self.assertTrue(panel.reject())
+
+    # -- defaults that never strand ---------------------------------------------------------
+    def test_hairpin_and_box_build_with_the_fallback(self):
+        for make in (lambda: self.curve_panel(HAIRPIN),
+                     lambda: self.box_panel("curve_commands", "NurbsWB_InterpolateCurve"),
+                     lambda: self.box_panel("surface_commands", "NurbsWB_InterpolateSurface")):
+            panel = make()
+            self.assertIsNotNone(panel)
+            obj = panel.obj
+            self.assertTrue(obj.isValid(), obj.getStatusString())
+            self.assertEqual(obj.Parameterisation, "W1")
+            self.assertTrue(len(obj.FallbackSegments) > 0)
+            self.assertIn("W0RP", panel.info.toPlainText())
+            self.assertTrue(panel.accept())
+            guihelpers.process_events()
+            self.assertIn(obj, self.doc.Objects)
+
+    def box_panel(self, module, name):
+        box = self.doc.addObject("Part::Box", "Box")
+        self.doc.recompute()
+        return self.run_command(module, name, [box])
+
+    def test_strict_refuses_with_the_panel_open(self):
+        for make, fix in ((lambda: self.curve_panel(HAIRPIN, options={"strict": True}), "CL"),
+                          (lambda: self.box_panel("surface_commands",
+                                                  "NurbsWB_InterpolateSurface"), None)):
+            with guihelpers.expected_errors():
+                panel = make()
+                if fix is None:                  # tick Strict in the panel itself
+                    panel.checks["Strict"].setChecked(True)
+                    guihelpers.process_events()
+            self.assertIsNotNone(panel, "no panel: the user could not change the method")
+            obj = panel.obj
+            self.assertFalse(obj.isValid())
+            self.assertIn("W1", obj.getStatusString())
+            self.assertIn("ERROR", panel.info.toPlainText())
+            refused = []
+            panel.warn_invalid = refused.append              # (a modal box otherwise)
+            with guihelpers.expected_errors():
+                self.assertFalse(panel.accept())
+            self.assertTrue(refused and "W1" in refused[0])
+            self.assertTrue(FreeCADGui.Control.activeDialog())
+            self.assert_fits(panel, "panel_strict_%s.png" % ("curve" if fix else "surface"))
+            box = panel.combos["Parameterisation"]
+            box.setCurrentIndex(box.findText("CL"))
+            guihelpers.process_events()
+            self.assertTrue(obj.isValid(), obj.getStatusString())
+            if fix is None:                                  # Cancel: nothing left behind
+                self.assert_closes_clean(panel)
+                continue
+            self.assertTrue(panel.accept())
+            guihelpers.process_events()
+            self.assertIn(obj, self.doc.Objects)
+            self.assertTrue(obj.Strict)
+
+    # -- Cancel ---------------------------------------------------------------------------------
+    def test_cancel_leaves_nothing_behind(self):
+        makers = (self.curve_panel, self.surface_panel, self.fill_panel, self.resample_panel,
+                  lambda: self.curve_panel(HAIRPIN), self.grid_file_panel)
+        for make in makers:
+            panel = make()
+            self.assertIsNotNone(panel)
+            self.assert_closes_clean(panel)
+        with guihelpers.expected_errors():           # a draft the defaults cannot build
+            panel = self.curve_panel(HAIRPIN, options={"strict": True})
+        self.assertFalse(panel.obj.isValid())
+        with guihelpers.expected_errors():
+            self.assert_closes_clean(panel)
