@@ -1,13 +1,16 @@
 """Quality analysis of an interpolated edge against a reference edge (docs/methods.md#quality).
 
-``analyse_edge`` measures a B-spline edge with the thesis measures of
+``analyse_edge`` measures any edge with the thesis measures of
 :mod:`nurbs_wb.core.quality` ((4.1)-(4.9)) against a reference curve, which is either a
 chosen edge or, by default, OCC's interpolant through the same data points
-(``Part.BSplineCurve.interpolate``).  No GUI.
+(``Part.BSplineCurve.interpolate``).  Lines, arcs and conics (and Bézier curves) are
+measured on their exact (rational) B-spline form (:func:`edge_bspline`), so their curvature
+is exact; other curves (offsets, ...) on OCC's NURBS form of the edge.  No GUI.
 
 * Data points: the source object's ``DataPoints``/``Points`` property when it has one
   (tried in global and in the object's local coordinates, whichever lies on the edge),
-  else the curve at its knots (natural knots: knots = data parameters, thesis (2.45)).
+  else a B-spline edge at its knots (natural knots: knots = data parameters, thesis
+  (2.45)), else :data:`SAMPLE_POINTS` points equally spaced in the edge's parameter.
 * Data parameters ``s_k``: foot points of the data points on the analysed curve.
 * True arc lengths ``xi_k``: arc length of the foot points on the reference curve
   (the reference is reversed if it runs the other way).
@@ -47,14 +50,36 @@ class EdgeAnalysis:
         ]
 
 
-def edge_bspline(edge):
-    """Core curve of an edge whose geometry is a B-spline (InputError otherwise)."""
+#: data points of an edge that has neither data points nor knots of its own (a line, an arc)
+SAMPLE_POINTS = 9
+
+
+def part_bspline(edge):
+    """``Part.BSplineCurve`` of any edge, on the edge's range: a B-spline as it is; lines,
+    circles, ellipses, parabolas, hyperbolas and Bézier curves exactly (OCC's
+    ``Edge.toNurbs``: rational quadratic conics); other curves as OCC converts them."""
     import Part
+    if not isinstance(edge, Part.Edge) or edge.isNull():
+        raise InputError("select an edge")
     geom = getattr(edge, "Curve", None)
+    if isinstance(geom, Part.BSplineCurve):
+        return geom
+    try:
+        geom = edge.toNurbs().Edges[0].Curve
+        if isinstance(geom, Part.BezierCurve):
+            geom = geom.toBSpline()
+    except Exception as exc:
+        raise InputError("this %s edge cannot be converted to a B-spline (%s): select a "
+                         "curve edge" % (type(edge.Curve).__name__, exc)) from None
     if not isinstance(geom, Part.BSplineCurve):
-        raise InputError("the selected edge is a %s, not a B-spline: select an interpolated "
-                         "curve or a sketch B-spline" % type(geom).__name__)
-    return curve_from_part(geom)
+        raise InputError("this %s edge cannot be analysed: select a curve edge"
+                         % type(edge.Curve).__name__)
+    return geom
+
+
+def edge_bspline(edge):
+    """Core curve of any edge (see :func:`part_bspline`; exact for lines and conics)."""
+    return curve_from_part(part_bspline(edge))
 
 
 def object_data_points(obj, curve, tol=1e-6):
@@ -84,11 +109,17 @@ def analyse_edge(edge, reference_edge=None, data_points=None, samples=129,
     ``tol`` is the stop criterion of the (4.6) iteration; tighter than the thesis's 1e-4 so
     that nearly identical curves show errors near zero (with 1e-4 the floor is ~1e-5; the
     chord-based (4.5) sampling itself leaves ~1e-7 relative to the span length)."""
+    import Part
     curve = edge_bspline(edge)
     if data_points is None:
-        params = curve.span_parameters()
+        if isinstance(getattr(edge, "Curve", None), Part.BSplineCurve):
+            params, data_source = curve.span_parameters(), "curve at its knots"
+        else:
+            lo, hi = curve.domain
+            params = np.linspace(lo, hi, SAMPLE_POINTS)
+            data_source = "%d points along the %s" % (SAMPLE_POINTS,
+                                                      type(edge.Curve).__name__.lower())
         data_points = curve.evaluate(params)
-        data_source = "curve at its knots"
     data_points = np.asarray(data_points, dtype=float)
     if len(data_points) < 2:
         raise InputError("need at least 2 data points to analyse a curve")
@@ -119,10 +150,8 @@ def reference_curve(reference_edge, data_points):
     elif isinstance(reference_edge, Part.BSplineCurve):
         geom, name = reference_edge, "given B-spline"
     else:
-        curve = reference_edge.Curve
-        first, last = reference_edge.ParameterRange
-        geom = curve if isinstance(curve, Part.BSplineCurve) else curve.toBSpline(first, last)
-        name = "reference edge (%s)" % type(curve).__name__
+        geom = part_bspline(reference_edge)
+        name = "reference edge (%s)" % type(reference_edge.Curve).__name__
     return curve_from_part(geom), name
 
 

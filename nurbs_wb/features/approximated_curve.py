@@ -20,7 +20,7 @@ from nurbs_wb.fc.convert import curve_to_part, to_array, to_vector
 from nurbs_wb.fc.links import is_link, link_sub_list
 
 OUTPUTS = ("MaxResidual", "RMSResidual", "NumberOfDataPoints", "Residuals", "Summary",
-           "Warnings")
+           "Warnings", "DataPoints", "DataParameters")
 
 
 def data_points(obj):
@@ -69,6 +69,10 @@ PROPERTIES = (
      "Distance of each data point to C(u_k)"),
     ("App::PropertyString", "Summary", "Result",
      "One-line fit summary"),
+    ("App::PropertyVectorList", "DataPoints", "Result",
+     "The data points used (global)"),
+    ("App::PropertyFloatList", "DataParameters", "Result",
+     "Parameter of each data point on the curve"),
     ("App::PropertyStringList", "Warnings", "Result",
      "What the fit had to adjust (e.g. the knot rule)"),
 )
@@ -119,6 +123,8 @@ class ApproximatedCurve(FeatureProxy):
         obj.RMSResidual = rec.rms_residual
         obj.NumberOfDataPoints = len(Q)
         obj.Residuals = [float(r) for r in rec.residuals]
+        obj.DataPoints = [to_vector(p) for p in Q]
+        obj.DataParameters = [float(u) for u in rec.parameters]
         obj.Summary = rec.summary()
         obj.Warnings = list(rec.warnings)
 

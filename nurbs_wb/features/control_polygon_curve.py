@@ -5,15 +5,16 @@ points give a native ``Part.BezierCurve`` (degree = points - 1, global control),
 unclamped ``Part.BSplineCurve`` of any degree (local control) or a rational
 ``Part.BSplineCurve`` (weights), so editing one point shows local versus global behaviour.
 Optionally the de Casteljau construction at a parameter ``t`` (Bézier type; de Boor's
-construction for the B-spline and NURBS types, ``t`` scaled to the domain) is added to the
-shape as extra edges (one polyline per level) and a vertex at ``C(t)``; the curve is always the
-first edge. The Bézier type also outputs the subdivision at ``t`` (``LeftPoles``,
-``RightPoles``).
+construction for the B-spline and NURBS types, ``t`` scaled to the domain) or the control
+polygon is shown with the curve.  The constructions are display-only: the ``Shape`` is the
+curve alone (Part tools receive just the curve); the construction is stored in the read-only
+``ConstructionPoints`` / ``ConstructionCounts`` (one polyline per level) and
+``PointAtParameter``, which the view provider draws.  The Bézier type also outputs the
+subdivision at ``t`` (``LeftPoles``, ``RightPoles``).
 
 Control points come from the ``Points`` vector list or, when ``Source`` links objects, from
 those (sketch vertices, Points objects, wires -- :func:`nurbs_wb.fc.points.points_from_links`).
 """
-import Part
 import numpy as np
 
 from nurbs_wb.core.bezier import bezier_split, de_boor, de_casteljau
@@ -98,43 +99,29 @@ def control_polygon_geometry(points, curve_type="Bezier", degree=3,
     return curve_to_part(data)
 
 
-def polyline_edges(points, tol=1e-12):
-    """Line-segment edges of a polyline (zero-length legs skipped)."""
-    P = np.asarray(points, dtype=float)
-    edges = []
-    for a, b in zip(P[:-1], P[1:]):
-        if np.linalg.norm(b - a) > tol:
-            edges.append(Part.LineSegment(to_vector(a), to_vector(b)).toShape())
-    return edges
-
-
-def de_casteljau_edges(points, t):
-    """The de Casteljau construction at ``t``: polyline edges of each level and ``C(t)``.
-
-    Returns ``(edges, vertex)``; level 0 (the control polygon) is included.
-    """
+def de_casteljau_polylines(points, t):
+    """The de Casteljau construction at ``t``: ``(polylines, C(t))``, one ``(k, 3)`` polyline
+    per level with two points or more, level 0 (the control polygon) first."""
     P = _check_points(points)
     pt, levels = de_casteljau(P, float(t))
-    return _level_edges(pt, levels)
+    return _levels(pt, levels)
 
 
-def de_boor_edges(curve, u):
-    """De Boor's construction at ``u`` of a core B-spline/NURBS: ``(edges, vertex)``.
+def de_boor_polylines(curve, u):
+    """De Boor's construction at ``u`` of a core B-spline/NURBS: ``(polylines, C(u))``.
 
     Level 0 is the part of the control polygon that acts on ``u`` (``p + 1`` poles).
     """
     pt, levels = de_boor(curve.degree, curve.knots, curve.poles, u, curve.weights)
-    return _level_edges(pt, levels)
+    return _levels(pt, levels)
 
 
-def _level_edges(pt, levels):
-    edges = []
-    for lv in levels[:-1]:
-        edges.extend(polyline_edges(lv))
-    return edges, Part.Vertex(to_vector(pt))
+def _levels(pt, levels):
+    return [np.asarray(lv, dtype=float) for lv in levels[:-1]], np.asarray(pt, dtype=float)
 
 
-OUTPUTS = ("ActualDegree", "PointAtParameter", "Note", "LeftPoles", "RightPoles")
+OUTPUTS = ("ActualDegree", "PointAtParameter", "Note", "LeftPoles", "RightPoles",
+           "ConstructionPoints", "ConstructionCounts")
 PROPERTIES = (
     ("App::PropertyVectorList", "Points", "ControlPolygon",
      "Control points (used when Source is empty)"),
@@ -152,12 +139,12 @@ PROPERTIES = (
     ("App::PropertyFloatList", "Weights", "Curve",
      "NURBS weights, one per control point (empty: all 1)"),
     ("App::PropertyBool", "ShowDeCasteljau", "Construction",
-     "Add the construction at Parameter: de Casteljau (Bezier type) or "
-     "de Boor (BSpline, NURBS)"),
+     "Show the construction at Parameter: de Casteljau (Bezier type) or "
+     "de Boor (BSpline, NURBS); display only, the Shape is the curve alone"),
     ("App::PropertyFloatConstraint", "Parameter", "Construction",
      "Parameter t of the de Casteljau construction"),
     ("App::PropertyBool", "ShowPolygon", "Construction",
-     "Add the control polygon edges to the shape"),
+     "Show the control polygon (display only)"),
     ("App::PropertyInteger", "ActualDegree", "Result",
      "Degree of the curve"),
     ("App::PropertyVector", "PointAtParameter", "Result",
@@ -168,6 +155,11 @@ PROPERTIES = (
      "Bezier type: control points of the part [0, t] (subdivision at t)"),
     ("App::PropertyVectorList", "RightPoles", "Result",
      "Bezier type: control points of the part [t, 1] (subdivision at t)"),
+    ("App::PropertyVectorList", "ConstructionPoints", "Result",
+     "The construction shown (not part of the Shape): its polylines' points, one after "
+     "the other"),
+    ("App::PropertyIntegerList", "ConstructionCounts", "Result",
+     "Number of points of each construction polyline (level 0 first)"),
 )
 
 
@@ -201,34 +193,35 @@ class ControlPolygonCurve(FeatureProxy):
                                         list(obj.Knots), list(obj.Weights))
         t = float(obj.Parameter)
         a, b = geom.FirstParameter, geom.LastParameter
-        extra, vertex, notes = self.construction(obj, P, a + t * (b - a))
+        polylines, notes = self.construction(obj, P, a + t * (b - a))
         notes.insert(0, "%s curve of degree %d on %d control points"
                      % (obj.CurveType, geom.Degree, len(P)))
-        edges = [geom.toShape()] + extra
-        shape = edges[0] if len(edges) == 1 and not vertex else Part.Compound(edges + vertex)
         left, right = bezier_split(P, t) if obj.CurveType == "Bezier" else \
             (np.zeros((0, 3)), np.zeros((0, 3)))
-        return shape, left, right, int(geom.Degree), geom.value(a + t * (b - a)), notes
+        return (geom.toShape(), left, right, int(geom.Degree), geom.value(a + t * (b - a)),
+                notes, polylines)
 
     def construction(self, obj, P, u):
-        """``(edges, vertices, notes)`` the options add to the curve at its parameter ``u``:
-        the de Casteljau / de Boor construction, else the control polygon."""
+        """``(polylines, notes)`` the options show with the curve at its parameter ``u``: the
+        de Casteljau / de Boor construction, else the control polygon (display only)."""
         t = float(obj.Parameter)
         if obj.ShowDeCasteljau:
             if obj.CurveType == "Bezier":
-                cons, v = de_casteljau_edges(P, t)
-                return cons, [v], ["de Casteljau construction at t = %g" % t]
+                levels, _ = de_casteljau_polylines(P, t)
+                return levels, ["de Casteljau construction at t = %g" % t]
             _, core = control_polygon_core(P, obj.CurveType, obj.Degree, obj.KnotStyle,
                                            list(obj.Knots), list(obj.Weights))
-            cons, v = de_boor_edges(core, u)
-            return cons, [v], ["de Boor construction at t = %g (u = %g)" % (t, u)]
+            levels, _ = de_boor_polylines(core, u)
+            return levels, ["de Boor construction at t = %g (u = %g)" % (t, u)]
         if obj.ShowPolygon:
-            return polyline_edges(P), [], ["control polygon"]
-        return [], [], []
+            return [P], ["control polygon"]
+        return [], []
 
     def assign(self, obj, result):
-        shape, left, right, degree, point, notes = result
+        shape, left, right, degree, point, notes, polylines = result
         obj.Shape = shape
+        obj.ConstructionPoints = [to_vector(p) for lv in polylines for p in lv]
+        obj.ConstructionCounts = [len(lv) for lv in polylines]
         obj.LeftPoles = [to_vector(p) for p in left]
         obj.RightPoles = [to_vector(p) for p in right]
         obj.ActualDegree = degree

@@ -16,7 +16,7 @@ from nurbs_wb.fc.links import link_sub
 
 COUNT_MODES = ("fixed", "winding", "tolerance")
 OUTPUTS = ("Points", "PointCount", "MaxPositionalError", "MaxCurvatureError", "Condition",
-           "SourceKind", "Warnings")
+           "SourceKind", "Warnings", "DataParameters")
 
 
 #: the method enumerations: property -> kind of :mod:`nurbs_wb.core.methods`
@@ -108,6 +108,8 @@ PROPERTIES = (
      "How the source edge is evaluated"),
     ("App::PropertyStringList", "Warnings", "Result",
      "Warnings"),
+    ("App::PropertyFloatList", "DataParameters", "Result",
+     "Parameter s_k of each point (Points) on the interpolated curve, on [0, 1]"),
 )
 
 
@@ -148,6 +150,7 @@ class ResampledCurve(FeatureProxy):
         res, src = result
         obj.Shape = build_shape(res)
         obj.Points = to_vectors(res.spacing_record.points)
+        obj.DataParameters = [float(s) for s in res.curve_record.parameters]
         obj.PointCount = int(res.n)
         obj.MaxPositionalError = float(res.max_positional_error)
         cur = res.max_curvature_error

@@ -79,20 +79,52 @@ class InterpolateCurveCommand(Command):
 
 
 def selected_curves():
-    """Selected objects that carry data parameters (interpolated curves)."""
+    """The selected objects that have a curve (an edge), in selection order."""
     import FreeCADGui
     return [o for o in FreeCADGui.Selection.getSelection()
-            if "DataParameters" in o.PropertiesList and "DataPoints" in o.PropertiesList]
+            if getattr(o, "Shape", None) is not None and not o.Shape.isNull()
+            and o.Shape.Edges]
 
 
 def parameter_rows(obj):
-    """``[(k, s_k, x, y, z)]`` of an interpolated curve (closed: the return row too)."""
-    pts = list(obj.DataPoints)
+    """``(rows [(s_k, x, y, z)], note)`` of a curve object: its data points and their
+    parameters (interpolated, least-squares and resampled curves; a closed curve has the
+    return to the first point as its last row), else -- a curve without data points -- its
+    B-spline form at its distinct knots, normalised to [0, 1] (``note`` says which).
+    :class:`InputError` for an object with several edges."""
+    from nurbs_wb.errors import InputError
+    params = list(getattr(obj, "DataParameters", []) or [])
+    pts = list(getattr(obj, "DataPoints", []) or getattr(obj, "Points", []) or [])
+    if params and pts:
+        rows = [(float(s), p.x, p.y, p.z)
+                for s, p in zip(params, (pts[k % len(pts)] for k in range(len(params))))]
+        return rows, "data points and their parameters"
+    edges = obj.Shape.Edges
+    if len(edges) != 1:
+        raise InputError("%s has %d edges and no data points: select a curve object"
+                         % (obj.Label, len(edges)))
+    from nurbs_wb.fc.edge_analysis import part_bspline
+    bs = part_bspline(edges[0])
+    knots = list(bs.getKnots())
+    lo, hi = knots[0], knots[-1]
     rows = []
-    for k, s in enumerate(obj.DataParameters):
-        p = pts[k % len(pts)] if pts else FreeCAD.Vector()
-        rows.append((k, float(s), p.x, p.y, p.z))
-    return rows
+    for u in knots:
+        p = bs.value(u)
+        rows.append(((u - lo) / (hi - lo) if hi > lo else 0.0, p.x, p.y, p.z))
+    return rows, "no data points: the curve's knots (normalised) and the points there"
+
+
+def parameters_info(obj):
+    """The text under the table: the panel's summary of an interpolated curve, else the
+    object's own summary and warnings."""
+    from nurbs_wb.features.interpolated_curve import is_interpolated_curve
+    if is_interpolated_curve(obj):
+        from nurbs_wb.gui.curve_taskpanel import summary_text
+        return "\n".join(line for line in summary_text(obj).split("\n")
+                         if not line.startswith("Parameters:"))
+    lines = [str(getattr(obj, "Summary", "") or "")]
+    lines += ["Warning: %s" % w for w in getattr(obj, "Warnings", []) or []]
+    return "\n".join(line for line in lines if line)
 
 
 class ShowParametersCommand(Command):
@@ -100,16 +132,24 @@ class ShowParametersCommand(Command):
 
     name = "NurbsWB_ShowParameters"
     menu = "Show data parameters"
-    tip = ("Table of the data points, their parameters s_k, the end magnitudes and the OCC "
-           "cross-check of the selected curve")
+    tip = ("Table of the data points of the selected curve and their parameters s_k, counted "
+           "from 1 (curves without data points: the points at the knots), with the end "
+           "magnitudes and the OCC cross-check of interpolated curves")
     needs_selection = True
 
     def Activated(self):
+        from nurbs_wb.errors import NurbsError
         curves = selected_curves()
         if not curves:
-            report_error("select an interpolated curve first", "Show data parameters")
+            report_error("select a curve first (an interpolated, least-squares or resampled "
+                         "curve, or any object with one edge)", self.menu)
             return None
-        dialogs = [self.show_table(obj) for obj in curves]
+        dialogs = []
+        for obj in curves:
+            try:
+                dialogs.append(self.show_table(obj))
+            except NurbsError as exc:
+                report_error(str(exc), self.menu)
         return dialogs
 
     @staticmethod
@@ -117,23 +157,22 @@ class ShowParametersCommand(Command):
         """A non-modal dialog with the parameter table; returns it."""
         from PySide import QtCore, QtGui
         import FreeCADGui
-        from nurbs_wb.gui.curve_taskpanel import summary_text
+        rows, note = parameter_rows(obj)
         dlg = QtGui.QDialog(FreeCADGui.getMainWindow())
         dlg.setWindowTitle("Data parameters: %s" % obj.Label)
         layout = QtGui.QVBoxLayout(dlg)
-        rows = parameter_rows(obj)
-        table = QtGui.QTableWidget(len(rows), 5, dlg)
-        table.setHorizontalHeaderLabels(["k", "s_k", "x", "y", "z"])
+        layout.addWidget(QtGui.QLabel("%s (%s)" % (obj.Label, note)))
+        table = QtGui.QTableWidget(len(rows), 4, dlg)
+        table.setHorizontalHeaderLabels(["s_k", "x", "y", "z"])
+        table.setVerticalHeaderLabels([str(k + 1) for k in range(len(rows))])  # k from 1
         for r, row in enumerate(rows):
             for c, value in enumerate(row):
-                text = str(value) if c == 0 else "%.10g" % value
-                item = QtGui.QTableWidgetItem(text)
+                item = QtGui.QTableWidgetItem("%.10g" % value)
                 item.setFlags(item.flags() & ~QtCore.Qt.ItemIsEditable)
                 table.setItem(r, c, item)
         table.resizeColumnsToContents()
         layout.addWidget(table)
-        info = QtGui.QLabel("\n".join(line for line in summary_text(obj).split("\n")
-                                      if not line.startswith("Parameters:")))
+        info = QtGui.QLabel(parameters_info(obj))
         info.setWordWrap(True)
         layout.addWidget(info)
         buttons = QtGui.QDialogButtonBox(QtGui.QDialogButtonBox.Close)

@@ -84,33 +84,52 @@ class ToggleCurvatureCombCommand(Command):
                                      % (len(created), len(removed)))
 
 
+def analysis_picks(items):
+    """``[(obj, "EdgeN")]`` of the selection for *Analyse curve*: picked edges, or the edge of
+    a whole object that has exactly one; :class:`InputError` naming what cannot be used."""
+    picks = []
+    for obj, subs in items:
+        shape = getattr(obj, "Shape", None)
+        edges = shape.Edges if shape is not None and not shape.isNull() else []
+        if subs:
+            picks.extend((obj, s) for s in subs)
+        elif len(edges) == 1:
+            picks.append((obj, "Edge1"))
+        elif edges:
+            raise InputError("%s has %d edges: select the edge to analyse in the 3D view"
+                             % (obj.Label, len(edges)))
+        else:
+            raise InputError("%s has no edge to analyse: select a curve or an edge" % obj.Label)
+    return picks
+
+
 class AnalyseCurveCommand(Command):
-    """Open the analysis panel for the selected B-spline edge (a second selected edge is
-    preselected as the reference)."""
+    """Open the analysis panel for the selected edge (a second selected edge is preselected
+    as the reference); anything that cannot be analysed is refused with a message."""
 
     name = "NurbsWB_AnalyseCurve"
     menu = "Analyse curve"
-    tip = ("Positional and curvature error (thesis 4.1-4.9) of the selected B-spline edge "
-           "against a reference edge or OCC's interpolant, with a curvature plot and the data "
-           "parameters")
+    tip = ("Positional and curvature error (thesis 4.1-4.9) of the selected edge (any curve: "
+           "B-splines, lines, arcs, conics) against a reference edge or OCC's interpolant, "
+           "with a curvature plot and the data parameters")
     needs_selection = True
 
     def Activated(self):
-        from nurbs_wb.gui.analysis_panel import show_panel
-        picks = []
+        from nurbs_wb.gui.analysis_panel import AnalysisPanel
+        from nurbs_wb.gui.taskpanel_base import show_panel
         try:
-            items = _selected_items(("Edge",))
+            picks = analysis_picks(_selected_items(("Edge",)))
+            if not picks:
+                raise InputError("select the edge to analyse")
+            panel = AnalysisPanel(picks[0][0], picks[0][1], picks[1] if len(picks) > 1
+                                  else None)
         except NurbsError as exc:
             report_error(str(exc), self.menu)
-            return
-        for obj, subs in items:
-            if hasattr(obj, "Shape") and obj.Shape.Edges:
-                picks.extend((obj, s) for s in (subs or ["Edge1"]))
-        if not picks:
-            report_error("select an edge with a B-spline curve (an interpolated curve, a "
-                         "sketch B-spline, ...)", self.menu)
-            return
-        show_panel(picks[0][0], picks[0][1], picks[1] if len(picks) > 1 else None)
+            return None
+        if panel.result is None:            # the chosen reference cannot be used
+            report_error(panel.text.toPlainText(), self.menu)
+            return None
+        return show_panel(panel)
 
 
 COMMANDS = {

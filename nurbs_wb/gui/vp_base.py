@@ -137,7 +137,9 @@ class PolesAndPointsViewProvider(EditableViewProvider):
 
     Both overlays are Coin nodes under the object's ``RootNode``, each behind an
     ``SoSwitch`` driven by a boolean view property (``poles_property``,
-    ``"ShowDataPoints"``) *and* the object's visibility.  Subclasses give
+    ``"ShowDataPoints"``) *and* the object's visibility.  With ``overlays_on_top`` they sit
+    in an ``SoAnnotation`` (drawn after the scene, without depth test), so that a surface
+    does not hide its own control net.  Subclasses give
     ``pole_polylines(obj) -> (xyz, counts)``, the name of the object's point list
     (``points_property``) and the properties (``view_properties``, ``shown_by_default``).
     """
@@ -147,6 +149,7 @@ class PolesAndPointsViewProvider(EditableViewProvider):
     view_properties = ()
     shown_by_default = ()
     poles_style = {"rgb": (0.85, 0.3, 0.1)}
+    overlays_on_top = False
 
     def __init__(self, vobj):
         self._add_view_properties(vobj)
@@ -168,8 +171,12 @@ class PolesAndPointsViewProvider(EditableViewProvider):
         self.poles_switch, self.poles_coords, self.poles_lines = polyline_switch(
             coin, **self.poles_style)
         self.points_switch, self.points_coords = markers_switch(coin, (0.1, 0.2, 0.9))
-        vobj.RootNode.addChild(self.poles_switch)
-        vobj.RootNode.addChild(self.points_switch)
+        parent = vobj.RootNode
+        if self.overlays_on_top:
+            parent = coin.SoAnnotation()
+            vobj.RootNode.addChild(parent)
+        parent.addChild(self.poles_switch)
+        parent.addChild(self.points_switch)
         self._refresh(vobj.Object)
         self._apply_switches(vobj)
 

@@ -1,6 +1,7 @@
 """View provider of the interpolated surface: icon, task panel on edit, control net and
 data points (overlays driven by ``ShowControlNet`` and ``ShowDataPoints``,
-:class:`nurbs_wb.gui.vp_base.PolesAndPointsViewProvider`)."""
+:class:`nurbs_wb.gui.vp_base.PolesAndPointsViewProvider`), drawn on top of the surface so
+that the surface never hides them."""
 from nurbs_wb.gui.vp_base import PolesAndPointsViewProvider
 
 
@@ -37,6 +38,7 @@ class ViewProviderInterpolatedSurface(PolesAndPointsViewProvider):
          "Show the grid points the surface interpolates"),
     )
     shown_by_default = ("ShowDataPoints",)          # the net stays hidden
+    overlays_on_top = True
 
     def pole_polylines(self, obj):
         return control_net(obj)

@@ -52,10 +52,58 @@ def test_object_data_points_with_placement(doc):
     assert np.allclose(res.data_points[:, 2], 2.0)
 
 
-def test_non_bspline_edge_is_refused():
-    line = Part.LineSegment(FreeCAD.Vector(), FreeCAD.Vector(1, 0, 0)).toShape()
-    with pytest.raises(InputError, match="B-spline"):
-        analyse_edge(line)
+def test_what_is_not_an_edge_is_refused():
+    for shape in (Part.Vertex(FreeCAD.Vector()), Part.makePlane(1, 1), Part.Shape()):
+        with pytest.raises(InputError, match="edge"):
+            analyse_edge(shape)
+
+
+def _conic_edges():
+    V = FreeCAD.Vector
+    bezier = Part.BezierCurve()
+    bezier.setPoles([V(0, 0, 0), V(1, 2, 0), V(3, 2, 0), V(4, 0, 0)])
+    return {
+        "line": (Part.LineSegment(V(0, 0, 0), V(10, 2, 0)).toShape(), lambda t: 0.0),
+        "arc": (Part.Edge(Part.Circle(V(1, 2, 0), V(0, 0, 1), 5.0), 0.3, 2.2),
+                lambda t: 1 / 5.0),
+        "ellipse": (Part.Edge(Part.Ellipse(V(0, 0, 0), 20, 10), 0.0, 2.5),
+                    lambda t: 20 * 10 / (20 ** 2 * math.sin(t) ** 2
+                                         + 10 ** 2 * math.cos(t) ** 2) ** 1.5),
+        "parabola": (Part.Edge(Part.Parabola(), -2.0, 2.0), None),
+        "hyperbola": (Part.Edge(Part.Hyperbola(), -1.0, 1.0), None),
+        "bezier": (bezier.toShape(), None),
+    }
+
+
+@pytest.mark.parametrize("kind", sorted(_conic_edges()))
+def test_lines_arcs_and_conics_are_analysed_exactly(kind):
+    """Any edge: its exact (rational) B-spline form, so the curve and its curvature are the
+    edge's own (compared with the analytic curvature where there is one)."""
+    from nurbs_wb.fc.edge_analysis import SAMPLE_POINTS, edge_bspline
+    edge, kappa = _conic_edges()[kind]
+    core = edge_bspline(edge)
+    lo, hi = core.domain
+    s = np.linspace(lo, hi, 41)
+    P = core.evaluate(s)
+    on = np.array([edge.distToShape(Part.Vertex(FreeCAD.Vector(*p)))[0] for p in P])
+    assert on.max() < 1e-9, kind                               # the same curve ...
+    d1, d2 = core.derivative(s, 1), core.derivative(s, 2)
+    k_core = np.linalg.norm(np.cross(d1, d2), axis=1) / np.linalg.norm(d1, axis=1) ** 3
+    u = np.array([edge.Curve.parameter(FreeCAD.Vector(*p)) for p in P])
+    k_occ = np.array([edge.curvatureAt(float(x)) for x in u])
+    assert np.allclose(k_core, k_occ, rtol=1e-9, atol=1e-12), kind   # ... its curvature
+    if kappa is not None:
+        assert np.allclose(k_occ, [kappa(x) for x in u], rtol=1e-9, atol=1e-12)
+    ends = np.array([[p.x, p.y, p.z] for p in (edge.valueAt(edge.FirstParameter),
+                                                edge.valueAt(edge.LastParameter))])
+    res = analyse_edge(edge, edge)                             # against itself: zero
+    # (4.7) matches arc-length fractions along chord-sampled spans: ~1e-7 of their length
+    assert res.positional.max < 1e-6 * edge.Length and res.deviation.max < 1e-9, kind
+    assert res.curvature.max_percent < 1e-4, kind
+    assert len(res.data_points) == SAMPLE_POINTS
+    assert np.allclose(res.data_points[[0, -1]], ends, atol=1e-9)
+    default = analyse_edge(edge)                              # against OCC's interpolant
+    assert np.isfinite(default.positional.max)
 
 
 def test_workbench_interpolated_curve_uses_its_data_points(doc):

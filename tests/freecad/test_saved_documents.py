@@ -59,6 +59,22 @@ def _scale(geometry):
     return max(1.0, float(np.max(np.abs(poles)))) if poles else 1.0
 
 
+def shown_geometry(obj):
+    """What the object shows: its Shape and, for a teaching curve, its construction, which
+    the first release put into the Shape (line edges) and which is display-only now
+    (``ConstructionPoints``/``ConstructionCounts``, docs/design.md#conv-view-providers)."""
+    import Part
+    counts = list(getattr(obj, "ConstructionCounts", []))
+    if not counts:
+        return obj.Shape
+    pts, edges, i = list(obj.ConstructionPoints), list(obj.Shape.Edges), 0
+    for n in counts:
+        poly, i = pts[i:i + n], i + n
+        edges += [Part.LineSegment(a, b).toShape() for a, b in zip(poly[:-1], poly[1:])
+                  if (b - a).Length > 1e-12]
+    return Part.Compound(edges)
+
+
 def _close(got, want, tol):
     got, want = np.asarray(got, dtype=float), np.asarray(want, dtype=float)
     assert got.shape == want.shape, (got.shape, want.shape)
@@ -92,7 +108,7 @@ def test_recompute_gives_the_saved_geometry(restored, name):
     assert obj.TypeId == rec["type_id"]
     if rec["geometry"] is None:
         return
-    got, want = geometry_record(obj.Shape), rec["geometry"]
+    got, want = geometry_record(shown_geometry(obj)), rec["geometry"]
     tol = POLE_RTOL * _scale(want)
     assert len(got["edges"]) == len(want["edges"]) and len(got["faces"]) == len(want["faces"])
     for g, w in zip(got["edges"] + got["faces"], want["edges"] + want["faces"]):

@@ -129,21 +129,25 @@ def test_control_polygon_curve_types_and_de_casteljau(doc, reopen_recompute):
     bez = objs["Bezier"]
     assert isinstance(bez.Shape.Edges[0].Curve, Part.BezierCurve)
     assert bez.ActualDegree == 5
-    assert len(bez.Shape.Edges) == 1 + 5 + 4 + 3 + 2 + 1  # curve + de Casteljau levels
+    assert len(bez.Shape.Edges) == 1                   # the Shape is the curve alone ...
+    segments = sum(n - 1 for n in bez.ConstructionCounts)
+    assert segments == 5 + 4 + 3 + 2 + 1                # ... the de Casteljau levels are shown
+    assert len(bez.ConstructionPoints) == sum(bez.ConstructionCounts)
     assert len(bez.Shape.Vertexes) > 0
     pt, _ = bz.de_casteljau(np.array(LOCAL, float), 0.3)
     assert (bez.PointAtParameter - FreeCAD.Vector(*pt)).Length < 1e-12
     bsp = objs["BSpline"]
     assert isinstance(bsp.Shape.Edges[0].Curve, Part.BSplineCurve)
     assert "de Boor" in bsp.Note
-    assert len(bsp.Shape.Edges) == 1 + 3 + 2 + 1  # curve + de Boor levels (p + 1 poles)
+    assert len(bsp.Shape.Edges) == 1
+    assert sum(n - 1 for n in bsp.ConstructionCounts) == 3 + 2 + 1  # de Boor (p + 1 poles)
     c = bsp.Shape.Edges[0].Curve
     on_curve = c.value(c.FirstParameter + 0.3 * (c.LastParameter - c.FirstParameter))
-    assert (bsp.Shape.Vertexes[-1].Point - on_curve).Length < 1e-12
+    assert (bsp.PointAtParameter - on_curve).Length < 1e-12
     nrb = objs["NURBS"]
     c = nrb.Shape.Edges[0].Curve
     on_curve = c.value(c.FirstParameter + 0.3 * (c.LastParameter - c.FirstParameter))
-    assert (nrb.Shape.Vertexes[-1].Point - on_curve).Length < 1e-12
+    assert (nrb.PointAtParameter - on_curve).Length < 1e-12
     assert not bsp.Shape.Edges[0].Curve.isRational()
     assert objs["NURBS"].Shape.Edges[0].Curve.isRational()
     again = dict(zip(objs, reopen_recompute(doc, *objs.values())))

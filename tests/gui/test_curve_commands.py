@@ -121,7 +121,7 @@ class CurveGui(guihelpers.GuiTestCase):
         self.assertTrue(show.IsActive())
         dialogs = show.Activated()
         self.assertEqual(dialogs[0].table.rowCount(), len(obj.DataParameters))
-        self.assertEqual(float(dialogs[0].table.item(2, 1).text()), 1.0)
+        self.assertEqual(float(dialogs[0].table.item(2, 0).text()), 1.0)     # s_k column
         dialogs[0].close()
         FreeCADGui.Selection.clearSelection()
         # nothing selected: the command asks for a file; Cancel removes the new curve
