@@ -12,6 +12,7 @@ import FreeCADGui
 import Part
 
 import guihelpers
+from test_curve_commands import point_sketch
 from test_fill_commands import boundary
 from test_surface_commands import row_sketch
 
@@ -21,15 +22,6 @@ WIDTH = 264
 GENTLE = [(40 * math.cos(math.radians(a)), 30 * math.sin(math.radians(a)))
           for a in (0.0, 12.0, 22.0, 35.0, 44.0, 58.0, 70.0)]
 HAIRPIN = ((0, 0), (10, 0), (5, 1))
-
-
-def point_sketch(doc, pts, name):
-    import Sketcher  # noqa: F401
-    sk = doc.addObject("Sketcher::SketchObject", name)
-    for x, y in pts:
-        sk.addGeometry(Part.Point(V(x, y, 0)))
-    doc.recompute()
-    return sk
 
 
 def commands(module):
