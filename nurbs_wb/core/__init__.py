@@ -12,6 +12,8 @@ Modules:
   elevation, rational curves, the bicubic matrix form.
 * ``bspline`` -- knot vectors and the ``BSplineCurve`` value type.
 * ``bspline_surface`` -- the tensor-product ``BSplineSurface`` value type.
+* ``compatibility`` -- exact compatibility of B-splines: knot refinement, degree elevation,
+  clamping, pieces, seams, joins, common knot vectors.
 * ``conics`` -- conics as rational quadratic segments, exact circles, arcs and ellipses.
 * ``continuity`` -- C0/C1/C2/G1/G2 and Kahmann joins of Bézier patches, and continuity
   measured along shared edges.
@@ -20,12 +22,15 @@ Modules:
   dense point strings.
 * ``gcs`` -- the generalised Cornu spiral as a curve source, and its B-spline approximation.
 * ``interpolate`` -- global curve interpolation, open and periodic: ``interpolate_curve``.
+* ``intersections`` -- closest points between curves and between a curve and a point.
 * ``knots`` -- knot vectors for interpolation (natural, averaged, uniform, periodic) and the
   Schoenberg-Whitney check.
 * ``magnitudes`` -- end-derivative magnitudes (TCL, TAL, FSimp, Own, FO, Custom).
 * ``methods`` -- the method registry: one record per parameterisation, magnitude method,
   knot rule, tangent estimator, twist and spacing method, read by every dispatch, the
   feature enumerations, the task panels, the studies and the README's list.
+* ``network`` -- curve-network (Gordon) surfaces: crossings, order, common parameters,
+  the Boolean sum: ``network_surface``.
 * ``nsided`` -- N-sided G1 fills with N bicubic Bézier patches, and the G2 diagnostic.
 * ``parameterisation`` -- data parameterisations (ES ... W2c, CO, Custom), vectorised over
   segments.
@@ -34,6 +39,8 @@ Modules:
 * ``progress`` -- progress reports and cancellation for long computations.
 * ``quality`` -- positional and curvature errors against a true curve, deviation helpers.
 * ``records`` -- what the builders return: ``(geometry, record)`` and ``BuildWarning``.
+* ``reparameterise`` -- exact reparameterisation of a curve by a monotone C1 quadratic map.
+* ``skinning`` -- section surfaces through ordered section curves: ``skin_sections``.
 * ``spacing`` -- spacing of data points on a curve source (distance ... CPD, ICPD).
 * ``surface_interpolate`` -- tensor-product interpolation of point grids:
   ``interpolate_surface``.
