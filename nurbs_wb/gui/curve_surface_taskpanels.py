@@ -63,9 +63,11 @@ class SectionSurfaceTaskPanel(_CurveSurfacePanel):
               ("Knots", "Knots"), ("TangentMethod", "Tangent estimate"),
               ("Seam", "Closed sections' seams"))
     SPINS = (("Degree", "Degree across", 1, 25),)
-    CHECKS = (("Constrained", "End derivatives across the sections"),
-              ("Closed", "Closed (last section joins the first)"), ("Ruled", "Ruled"),
+    CHECKS = (("Constrained", "Constrained across"),
+              ("Closed", "Closed (last to first)"), ("Ruled", "Ruled"),
               ("Solid", "Solid"))
+    CUSTOM_TABLES = (("CustomParameters", "Parameters",
+                      "u, one per section (closed: one more)"),)
     report = staticmethod(section_summary)
 
 
@@ -75,5 +77,7 @@ class NetworkSurfaceTaskPanel(_CurveSurfacePanel):
     title, subject = "Network surface", "network surface"
     COMBOS = (("Parameterisation", "Crossing parameters"),
               ("Reparameterisation", "Moving curves to them"), ("Knots", "Knots"))
+    CUSTOM_TABLES = (("CustomParametersU", "ParametersU", "u of the v-curves, sorted"),
+                     ("CustomParametersV", "ParametersV", "v of the u-curves, sorted"))
     SPINS = (("Degree", "Degree across the curves", 1, 25),)
     report = staticmethod(network_summary)

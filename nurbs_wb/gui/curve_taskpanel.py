@@ -15,8 +15,7 @@ W methods.  The end section (``add_end_section``) holds the end-tangent choice; 
 group box, built in one place, so that the end conditions can replace it as a whole.
 """
 from nurbs_wb.core import methods
-from nurbs_wb.gui.taskpanel_base import (ObjectTaskPanel, fill_values_table, summary_with_status,
-                                         table_values, values_table)
+from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
 
 #: (property, label) of the combo boxes, in display order (the end section is separate)
 COMBOS = (("Parameterisation", "Parameterisation"), ("Magnitudes", "End magnitudes"),
@@ -93,6 +92,8 @@ class CurveTaskPanel(ObjectTaskPanel):
 
     title, subject = "Interpolated curve", "curve"
     COMBOS, CHECKS, APPLIES = COMBOS, CHECKS, APPLIES
+    CUSTOM_TABLES = (("CustomParameters", "DataParameters",
+                      "s, one per point (closed: one more, back to the first)"),)
     SPINS = (("Degree", "Degree", 1, 25),)
     OVERLAY = ("Show control polygon", ("ShowControlPolygon",))
     INFO_HEIGHT = 160
@@ -104,16 +105,10 @@ class CurveTaskPanel(ObjectTaskPanel):
 
     # -- the extra controls ---------------------------------------------------------------
     def add_controls(self, layout):
-        """Custom parameters (table), custom end magnitudes, then the end section."""
+        """Custom end magnitudes, then the end section (the Custom parameters' table comes
+        from ``CUSTOM_TABLES``)."""
         from PySide import QtGui
-        self.parameters_box = QtGui.QGroupBox("Custom parameters")
-        self.parameters_box.setToolTip("One parameter per data point (closed: one more, for "
-                                       "the return to the first point), increasing")
-        box_layout = QtGui.QVBoxLayout(self.parameters_box)
-        self.parameters_table = values_table(self._shown_parameters(), "s")
-        self.parameters_table.itemChanged.connect(self._parameters_edited)
-        box_layout.addWidget(self.parameters_table)
-        layout.addRow(self.parameters_box)
+        self.parameters_table = self.parameter_tables["CustomParameters"]
         self.magnitude_spins = []
         for i, label in enumerate(("Custom tau0", "Custom tauM")):
             spin = QtGui.QDoubleSpinBox()
@@ -145,10 +140,6 @@ class CurveTaskPanel(ObjectTaskPanel):
         layout.addRow(box)
         return box
 
-    def _shown_parameters(self):
-        custom = list(self.obj.CustomParameters)
-        return custom if custom else list(self.obj.DataParameters)
-
     def _shown_magnitudes(self):
         custom = list(self.obj.CustomEndMagnitudes)
         if len(custom) == 2:
@@ -158,10 +149,9 @@ class CurveTaskPanel(ObjectTaskPanel):
 
     # -- edits --------------------------------------------------------------------------
     def set_property(self, prop, value):
-        """Choosing Custom parameters or magnitudes first fills in the values in use, so
-        the choice builds at once; the fields then edit them."""
-        if prop == "Parameterisation" and value == "Custom" and not len(self.obj.CustomParameters):
-            self.obj.CustomParameters = [float(s) for s in self.obj.DataParameters]
+        """Choosing Custom magnitudes first fills in the values in use, so the choice builds
+        at once (the base does so for Custom parameters); the fields then edit them.  Closing
+        or opening the curve resizes custom parameters to the new count."""
         if prop == "Magnitudes" and value == "Custom" and len(self.obj.CustomEndMagnitudes) != 2:
             self.obj.CustomEndMagnitudes = [float(v) for v in self._shown_magnitudes()]
         if prop == "Closed" and len(self.obj.CustomParameters) and self.obj.NumberOfPoints:
@@ -170,26 +160,11 @@ class CurveTaskPanel(ObjectTaskPanel):
             self.obj.CustomParameters = resized(list(self.obj.CustomParameters), n)
         super().set_property(prop, value)
 
-    def _parameters_edited(self, _item=None):
-        try:
-            values = table_values(self.parameters_table)
-        except ValueError as exc:
-            self.table_error = "Custom parameters: %s" % exc
-            self.update_info()
-            return
-        self.table_error = None
-        self.set_property("CustomParameters", values)
-
     def _magnitudes_edited(self):
         self.set_property("CustomEndMagnitudes", [float(s.value()) for s in self.magnitude_spins])
 
     def update_enabled(self):
         super().update_enabled()
-        custom = str(self.obj.Parameterisation) == "Custom"
-        if hasattr(self, "parameters_box"):
-            self.parameters_box.setVisible(custom)
-            if custom:
-                fill_values_table(self.parameters_table, self._shown_parameters())
         for spin, value in zip(getattr(self, "magnitude_spins", ()), self._shown_magnitudes()):
             if not spin.hasFocus():
                 spin.blockSignals(True)
@@ -197,6 +172,4 @@ class CurveTaskPanel(ObjectTaskPanel):
                 spin.blockSignals(False)
 
     def summary(self):
-        text = summary_text(self.obj)
-        error = getattr(self, "table_error", None)
-        return "ERROR: %s\n\n%s" % (error, text) if error else text
+        return summary_text(self.obj)

@@ -14,8 +14,7 @@ object or a typed grid), the magnitudes and twists of an unconstrained surface, 
 unless the twist is the improved one, Strict unless the parameterisation is a W method.
 """
 from nurbs_wb.core import methods
-from nurbs_wb.gui.taskpanel_base import (ObjectTaskPanel, fill_values_table, summary_with_status,
-                                         table_values, values_table)
+from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
 
 #: (property, label) of the combo boxes, in display order
 COMBOS = (("Parameterisation", "Parameterisation"), ("Magnitudes", "Cross-derivative magnitudes"),
@@ -99,68 +98,22 @@ class SurfaceTaskPanel(ObjectTaskPanel):
     COMBOS, SPINS, CHECKS, APPLIES = COMBOS, SPINS, CHECKS, APPLIES
     OVERLAY = ("Show net and points", ("ShowControlNet", "ShowDataPoints"))
     INFO_HEIGHT = 180
-    #: (property of the custom values, property of the values in use, table title)
-    CUSTOM = (("CustomParametersU", "ParametersU", "Custom u (one per row)"),
-              ("CustomParametersV", "ParametersV", "Custom v (one per column)"))
+    CUSTOM_TABLES = (("CustomParametersU", "ParametersU", "u, one per row"),
+                     ("CustomParametersV", "ParametersV", "v, one per column"))
 
     def __init__(self, obj, new=False, via_edit=False):
         super().__init__(obj, new, via_edit)
-        self.table_error = None
         self.build_form()
         self.net = self.overlay
 
-    def add_controls(self, layout):
-        """The Custom parameters: one table per direction, shown for Custom."""
-        from PySide import QtGui
-        self.parameters_box = QtGui.QGroupBox("Custom parameters")
-        box_layout = QtGui.QVBoxLayout(self.parameters_box)
-        self.parameter_tables = {}
-        for prop, used, title in self.CUSTOM:
-            box_layout.addWidget(QtGui.QLabel(title))
-            table = values_table(self._shown(prop, used), "s" if prop.endswith("U") else "t")
-            table.itemChanged.connect(lambda _item, p=prop: self._table_edited(p))
-            box_layout.addWidget(table)
-            self.parameter_tables[prop] = table
-        layout.addRow(self.parameters_box)
-
-    def _shown(self, prop, used):
-        custom = list(getattr(self.obj, prop))
-        return custom if custom else list(getattr(self.obj, used))
-
     def set_property(self, prop, value):
-        """Choosing Custom first fills in the parameters in use (it builds at once);
-        swapping u and v swaps the custom parameters too."""
+        """Swapping u and v swaps the custom parameters too."""
         obj = self.obj
-        if prop == "Parameterisation" and value == "Custom" and not (
-                len(obj.CustomParametersU) and len(obj.CustomParametersV)):
-            obj.CustomParametersU = [float(x) for x in obj.ParametersU]
-            obj.CustomParametersV = [float(x) for x in obj.ParametersV]
         if prop == "Transpose" and bool(value) != bool(obj.Transpose) and (
                 len(obj.CustomParametersU) or len(obj.CustomParametersV)):
             obj.CustomParametersU, obj.CustomParametersV = (list(obj.CustomParametersV),
                                                             list(obj.CustomParametersU))
         super().set_property(prop, value)
 
-    def _table_edited(self, prop):
-        try:
-            values = table_values(self.parameter_tables[prop])
-        except ValueError as exc:
-            self.table_error = "%s: %s" % (prop, exc)
-            self.update_info()
-            return
-        self.table_error = None
-        self.set_property(prop, values)
-
-    def update_enabled(self):
-        super().update_enabled()
-        if not hasattr(self, "parameters_box"):
-            return
-        custom = str(self.obj.Parameterisation) == "Custom"
-        self.parameters_box.setVisible(custom)
-        if custom:
-            for prop, used, _ in self.CUSTOM:
-                fill_values_table(self.parameter_tables[prop], self._shown(prop, used))
-
     def summary(self):
-        text = summary_text(self.obj)
-        return "ERROR: %s\n\n%s" % (self.table_error, text) if self.table_error else text
+        return summary_text(self.obj)

@@ -168,6 +168,10 @@ class ObjectTaskPanel:
     #: ``{property: predicate(obj)}``: the control of ``property`` is enabled only while the
     #: predicate holds (an option that does not apply to the current settings)
     APPLIES = {}
+    #: ``(custom property, property of the values in use, title)``: the editable tables of
+    #: a Custom parameterisation, shown while ``Parameterisation`` is Custom and filled with
+    #: the values in use when Custom is chosen (so that it builds at once)
+    CUSTOM_TABLES = ()
     #: minimum height of the summary text
     INFO_HEIGHT = 140
     #: the panel opened last, per class (for scripts and tests)
@@ -196,6 +200,8 @@ class ObjectTaskPanel:
         self.checks = self.add_checks(layout, self.CHECKS)
         #: property (or name) -> its control(s), for :meth:`update_enabled`
         self.controls = dict(self.combos, **self.spins, **self.checks)
+        self.table_error = None
+        self.add_custom_tables(layout)
         self.add_controls(layout)
         self.overlay = self.add_overlay(layout) if self.OVERLAY else None
         layout.addRow(self.add_info(self.INFO_HEIGHT))
@@ -204,6 +210,53 @@ class ObjectTaskPanel:
 
     def add_controls(self, layout):
         """More controls of a subclass, after the check boxes."""
+
+    # -- Custom parameters ------------------------------------------------------------------
+    def add_custom_tables(self, layout):
+        """The ``CUSTOM_TABLES`` in one group box (``self.parameters_box``)."""
+        from PySide import QtGui
+        self.parameter_tables = {}
+        if not self.CUSTOM_TABLES:
+            return
+        self.parameters_box = QtGui.QGroupBox("Custom parameters")
+        box_layout = QtGui.QVBoxLayout(self.parameters_box)
+        for prop, used, title in self.CUSTOM_TABLES:
+            box_layout.addWidget(QtGui.QLabel(title))
+            table = values_table(self._custom_values(prop, used), "value")
+            table.setToolTip(self.obj.getDocumentationOfProperty(prop))
+            table.itemChanged.connect(lambda _item, p=prop: self._table_edited(p))
+            box_layout.addWidget(table)
+            self.parameter_tables[prop] = table
+        layout.addRow(self.parameters_box)
+
+    def _custom_values(self, prop, used):
+        custom = list(getattr(self.obj, prop))
+        return custom if custom else list(getattr(self.obj, used))
+
+    def _table_edited(self, prop):
+        try:
+            values = table_values(self.parameter_tables[prop])
+        except ValueError as exc:
+            self.table_error = "Custom parameters: %s" % exc
+            self.update_info()
+            return
+        self.table_error = None
+        self.set_property(prop, values)
+
+    def fill_custom(self):
+        """Choosing Custom: empty custom parameters take the values in use."""
+        for prop, used, _ in self.CUSTOM_TABLES:
+            if not len(getattr(self.obj, prop)):
+                setattr(self.obj, prop, [float(x) for x in getattr(self.obj, used)])
+
+    def _show_custom(self):
+        if not self.parameter_tables:
+            return
+        custom = str(getattr(self.obj, "Parameterisation", "")) == "Custom"
+        self.parameters_box.setVisible(custom)
+        if custom:
+            for prop, used, _ in self.CUSTOM_TABLES:
+                fill_values_table(self.parameter_tables[prop], self._custom_values(prop, used))
 
     def add_overlay(self, layout):
         """The ``OVERLAY`` check box: shows/hides the view properties it names."""
@@ -280,6 +333,8 @@ class ObjectTaskPanel:
     def set_property(self, prop, value):
         """Set one property and recompute (a failed build keeps the last good shape)."""
         from nurbs_wb.gui.command_base import busy_cursor
+        if prop == "Parameterisation" and value == "Custom":
+            self.fill_custom()
         if getattr(self.obj, prop) != value:
             with busy_cursor():
                 setattr(self.obj, prop, value)
@@ -291,11 +346,15 @@ class ObjectTaskPanel:
         raise NotImplementedError
 
     def update_info(self):
-        self.info.setPlainText(self.summary())
+        error = getattr(self, "table_error", None)
+        text = self.summary()
+        self.info.setPlainText("ERROR: %s\n\n%s" % (error, text) if error else text)
         self.update_enabled()
 
     def update_enabled(self):
         """Enable the controls of the options that apply (``APPLIES``)."""
+        if hasattr(self, "parameter_tables"):
+            self._show_custom()
         controls = getattr(self, "controls", {})
         for prop, applies in self.APPLIES.items():
             widgets = controls.get(prop)

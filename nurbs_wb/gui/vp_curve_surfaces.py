@@ -12,6 +12,7 @@ class _CurveSurfaceViewProvider(PolesAndPointsViewProvider):
     points_property = "NoPoints"          # no data points: the curves are the input
     view_properties = _NET
     source_properties = ()
+    overlays_on_top = True           # the surface never hides its own net
 
     def pole_polylines(self, obj):
         return control_net(obj)

@@ -84,6 +84,19 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
         return self.run_command("surface_commands", "NurbsWB_InterpolateSurface",
                                 ask_file=lambda: path)
 
+    def section_panel(self):
+        """Gently varying circles: every method across them is in its domain."""
+        from test_curve_surface_commands import circle_sketch
+        sections = [circle_sketch(self.doc, "C%d" % k, z, r, 5.0 * k)
+                    for k, (z, r) in enumerate(((0, 2.0), (1.5, 2.1), (3.0, 2.3), (4.5, 2.6)))]
+        self.doc.recompute()
+        return self.run_command("surface_commands", "NurbsWB_SectionSurface", sections)
+
+    def network_panel(self):
+        from test_curve_surface_commands import CurveSurfaceGui
+        u, v = CurveSurfaceGui._network(self)
+        return self.run_command("surface_commands", "NurbsWB_NetworkSurface", u + v)
+
     def fill_panel(self):
         src = boundary(self.doc)
         return self.run_command("fill_commands", "NurbsWB_NSidedFill",
@@ -239,6 +252,15 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
         self.assert_fits(panel, "panel_surface_grid_file.png")
         self.assert_closes_clean(panel)
 
+    def test_section_and_network_panels_fit_and_every_choice_completes(self):
+        for make, name, checks in ((self.section_panel, "section", ("Constrained", "Ruled")),
+                                   (self.network_panel, "network", ())):
+            panel = make()
+            self.assertTrue(panel.obj.isValid(), panel.obj.getStatusString())
+            self.assert_fits(panel, "panel_%s_surface.png" % name)
+            self.assertGreaterEqual(self.sweep_choices(panel, checks=checks), 4)
+            self.assert_closes_clean(panel)
+
     def test_fill_panel_fits(self):
         panel = self.fill_panel()
         self.assertFalse(any(b.isEnabled() for b in panel.centre))   # no custom centre yet
@@ -325,7 +347,8 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
     # -- Cancel ---------------------------------------------------------------------------------
     def test_cancel_leaves_nothing_behind(self):
         makers = (self.curve_panel, self.surface_panel, self.fill_panel, self.resample_panel,
-                  lambda: self.curve_panel(HAIRPIN), self.grid_file_panel)
+                  lambda: self.curve_panel(HAIRPIN), self.grid_file_panel, self.section_panel,
+                  self.network_panel)
         for make in makers:
             panel = make()
             self.assertIsNotNone(panel)
