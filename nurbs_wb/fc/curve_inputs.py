@@ -22,10 +22,11 @@ JOIN_TOLERANCE = 1e-7
 def edge_curve(edge):
     """Exact core :class:`BSplineCurve` of an edge, in the edge's direction."""
     try:
-        nurbs = edge.toNurbs().Edges[0]
+        # a B-spline edge as it is (FreeCAD 1.0 cannot read the Curve of its toNurbs())
+        nurbs = edge if isinstance(edge.Curve, Part.BSplineCurve) else edge.toNurbs().Edges[0]
+        bs = nurbs.Curve
     except Exception as exc:                       # OCC refuses some degenerate edges
         raise InputError("an edge could not be converted to a B-spline (%s)" % exc)
-    bs = nurbs.Curve
     if not isinstance(bs, Part.BSplineCurve):
         raise InputError("an edge of type %s could not be converted to a B-spline"
                          % type(edge.Curve).__name__)

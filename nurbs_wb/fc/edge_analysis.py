@@ -55,26 +55,35 @@ SAMPLE_POINTS = 9
 
 
 def part_bspline(edge):
-    """``Part.BSplineCurve`` of any edge, on the edge's range: a B-spline as it is; lines,
-    circles, ellipses, parabolas, hyperbolas and Bézier curves exactly (OCC's
-    ``Edge.toNurbs``: rational quadratic conics); other curves as OCC converts them."""
+    """``Part.BSplineCurve`` of any edge, on the edge's range: a B-spline as it is, a Bézier
+    curve by its exact B-spline form; lines, circles, ellipses, parabolas and hyperbolas
+    exactly (OCC's ``Edge.toNurbs``: rational quadratic conics); other curves as OCC
+    converts them."""
     import Part
     if not isinstance(edge, Part.Edge) or edge.isNull():
         raise InputError("select an edge")
     geom = getattr(edge, "Curve", None)
     if isinstance(geom, Part.BSplineCurve):
         return geom
-    try:
-        geom = edge.toNurbs().Edges[0].Curve
-        if isinstance(geom, Part.BezierCurve):
-            geom = geom.toBSpline()
-    except Exception as exc:
-        raise InputError("this %s edge cannot be converted to a B-spline (%s): select a "
-                         "curve edge" % (type(edge.Curve).__name__, exc)) from None
-    if not isinstance(geom, Part.BSplineCurve):
-        raise InputError("this %s edge cannot be analysed: select a curve edge"
-                         % type(edge.Curve).__name__)
-    return geom
+    if isinstance(geom, Part.BezierCurve):
+        return geom.toBSpline()
+    first, last = edge.FirstParameter, edge.LastParameter
+    attempts = (lambda: edge.toNurbs().Edges[0].Curve,       # exact conics
+                lambda: geom.toNurbs(first, last),
+                lambda: geom.toBSpline(first, last))
+    failure = None
+    for attempt in attempts:
+        try:
+            out = attempt()
+        except Exception as exc:           # this FreeCAD cannot convert it that way
+            failure = exc
+            continue
+        if isinstance(out, Part.BezierCurve):
+            out = out.toBSpline()
+        if isinstance(out, Part.BSplineCurve):
+            return out
+    raise InputError("this %s edge cannot be converted to a B-spline (%s): select a curve "
+                     "edge" % (type(geom).__name__, failure))
 
 
 def edge_bspline(edge):
