@@ -221,6 +221,26 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
         self.assert_fits(panel, "panel_curve_closed.png")
         self.assert_closes_clean(panel)
 
+    def test_editing_an_existing_curve_fits_and_cancel_restores(self):
+        from nurbs_wb.features.interpolated_curve import make_interpolated_curve
+        from nurbs_wb.gui.curve_taskpanel import CurveTaskPanel
+        obj = make_interpolated_curve(point_sketch(self.doc, GENTLE, "Data"), doc=self.doc)
+        self.doc.recompute()
+        FreeCADGui.ActiveDocument.setEdit(obj.Name, 0)       # as a double click does
+        guihelpers.process_events()
+        panel = CurveTaskPanel.last_instance
+        self.assertIs(panel.obj, obj)
+        self.assert_fits(panel, "panel_curve_edit.png")
+        box = panel.combos["Parameterisation"]
+        box.setCurrentIndex(box.findText("Custom"))
+        guihelpers.process_events()
+        self.assertEqual(obj.Parameterisation, "Custom")
+        self.assertTrue(panel.reject())
+        guihelpers.process_events()
+        self.assertEqual(obj.Parameterisation, "W1")                # restored
+        self.assertEqual(list(obj.CustomParameters), [])
+        self.assertFalse(FreeCADGui.Control.activeDialog())
+
     def test_surface_panel_fits_and_every_choice_completes(self):
         panel = self.surface_panel()
         self.assert_fits(panel, "panel_surface.png")
