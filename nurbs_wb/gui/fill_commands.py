@@ -14,8 +14,9 @@ class NSidedFillCommand(Command):
     name = "NurbsWB_NSidedFill"
     menu = "N-sided fill"
     tip = ("Fill the hole bounded by the selected edges (a closed loop of N edges, N odd) with "
-           "N bicubic Bezier patches joined with G1 continuity (Lockyer 2006, ch. 7), and "
-           "report the measured C0/G1 deviations")
+           "N patches joined with G1 continuity (Lockyer 2006, ch. 7), and report the measured "
+           "C0/G1 deviations; with faces selected too, the fill keeps the edges exactly "
+           "(multi-span B-spline patches) and is G1 to those faces")
     last_panel = None       # the task panel of the last run
 
     def Activated(self):
@@ -29,8 +30,12 @@ class NSidedFillCommand(Command):
                          "a closed loop; %d selected)" % count, self.menu)
             return None
         edges = [(o, s) for o, subs in links for s in subs]
-        obj, self.last_panel = create_and_edit(
-            doc, self.menu, lambda: make_nsided_fill(edges, doc=doc, draft=True), FillTaskPanel)
+        from nurbs_wb.gui.fill_taskpanel import selected_face_links
+        faces = selected_face_links()
+        # a loop that is no boundary is refused (nothing created); one the defaults cannot
+        # fill opens the panel on the problem
+        obj, self.last_panel = create_and_edit(doc, self.menu, lambda: make_nsided_fill(
+            edges, faces=faces or None, doc=doc, draft=True), FillTaskPanel)
         return obj
 
 
