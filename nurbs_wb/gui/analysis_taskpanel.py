@@ -38,6 +38,10 @@ class AnalysisTaskPanel(ObjectTaskPanel):
     CHECKS = (("AutoRange", "Automatic range"), ("SymmetricRange", "Automatic range about 0"))
     SPINS = (("Stripes", "Zebra stripe pairs", 1, 200),)
     INFO_HEIGHT = 110
+    #: options of the other maps are disabled (taskpanel_base.ObjectTaskPanel.APPLIES)
+    APPLIES = {"Stripes": lambda obj: obj.Mode == "Zebra",
+               "ColourScheme": lambda obj: obj.Mode != "Zebra",
+               "SymmetricRange": lambda obj: bool(obj.AutoRange) and obj.Mode != "Zebra"}
 
     def __init__(self, obj, new=False, via_edit=False):
         super().__init__(obj, new, via_edit)
@@ -56,11 +60,13 @@ class AnalysisTaskPanel(ObjectTaskPanel):
         self.use_faces = QtGui.QPushButton("Analyse the selected faces")
         self.use_faces.clicked.connect(self.take_selected_faces)
         layout.addRow(self.use_faces)
-        self.use_reference = QtGui.QPushButton("Deviation from the selection (faces or points)")
+        self.use_reference = QtGui.QPushButton("Deviation from the selection")
+        self.use_reference.setToolTip("Map the distance to the selected faces or points")
         self.use_reference.clicked.connect(self.take_selected_reference)
         layout.addRow(self.use_reference)
-        self.legend = QtGui.QLabel()
-        self.legend.setMinimumHeight(40)
+        from nurbs_wb.gui.analysis_panel import scaled_pixmap_label
+        self.legend = scaled_pixmap_label()       # follows the pane's width
+        self.legend.setMinimumHeight(24)
         layout.addRow("Legend", self.legend)
 
     def set_float(self, prop, edit):
@@ -89,7 +95,7 @@ class AnalysisTaskPanel(ObjectTaskPanel):
     def update_info(self):
         super().update_info()
         if hasattr(self, "legend"):
-            self.legend.setPixmap(legend_pixmap(self.obj))
+            self.legend.set_image(legend_pixmap(self.obj))
 
     def summary(self):
         return summary_text(self.obj)

@@ -118,7 +118,8 @@ class FillTaskPanel(ObjectTaskPanel):
 
     def _faces_box(self):
         from PySide import QtGui
-        box = QtGui.QGroupBox("Neighbour faces (G1 to them; Multi-span scheme)")
+        box = QtGui.QGroupBox("Neighbour faces")
+        box.setToolTip("Faces the fill is G1 to (the Multi-span scheme)")
         fl = QtGui.QVBoxLayout(box)
         self.scheme = QtGui.QComboBox()
         self.scheme.addItems(list(self.obj.getEnumerationsOfProperty("Scheme")))
@@ -127,7 +128,7 @@ class FillTaskPanel(ObjectTaskPanel):
         self.scheme.currentIndexChanged.connect(
             lambda _i: self.try_apply(Scheme=self.scheme.currentText()))
         fl.addWidget(self.scheme)
-        row = QtGui.QHBoxLayout()
+        row = QtGui.QVBoxLayout()          # one above the other: the pane is narrow
         self.use_faces = QtGui.QPushButton("Use the selected faces")
         self.use_faces.clicked.connect(self.take_selected_faces)
         self.no_faces = QtGui.QPushButton("No faces")

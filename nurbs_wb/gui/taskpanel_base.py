@@ -35,16 +35,17 @@ ROW_WIDTH = COMBO_VIEW_WIDTH - 80
 
 
 def _widest_row(layout):
-    """The minimum width of the widest label + field row of a ``QFormLayout``."""
+    """The minimum width of a ``QFormLayout``'s labelled rows side by side: its widest label
+    (the labels share one column) + the spacing + its widest field."""
     from PySide import QtGui
-    widest = 0
+    labels, fields = [0], [0]
     for row in range(layout.rowCount()):
         label = layout.itemAt(row, QtGui.QFormLayout.LabelRole)
         field = layout.itemAt(row, QtGui.QFormLayout.FieldRole)
         if label is not None and field is not None:
-            widest = max(widest, label.minimumSize().width() + layout.horizontalSpacing()
-                         + field.minimumSize().width())
-    return widest
+            labels.append(label.minimumSize().width())
+            fields.append(field.minimumSize().width())
+    return max(labels) + layout.horizontalSpacing() + max(fields)
 
 
 def compact(form):

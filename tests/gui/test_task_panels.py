@@ -102,6 +102,13 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
         return self.run_command("fill_commands", "NurbsWB_NSidedFill",
                                 [(src, "Edge%d" % (i + 1)) for i in range(5)])
 
+    def face_analysis_panel(self):
+        from test_analysis_commands import AnalysisGui
+        around, fill = AnalysisGui._fill(self)
+        around.ViewObject.Visibility = False
+        faces = [(fill, "Face%d" % (i + 1)) for i in range(len(fill.Shape.Faces))]
+        return self.run_command("analysis_commands", "NurbsWB_FaceAnalysis", faces)
+
     def resample_panel(self):
         ellipse = self.doc.addObject("Part::Feature", "Ellipse")
         ellipse.Shape = Part.Edge(Part.Ellipse(V(0, 0, 0), 20, 10), 0.0, 2.5)
@@ -288,6 +295,28 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
         guihelpers.process_events()
         self.assertTrue(all(b.isEnabled() for b in panel.centre))
         self.assert_fits(panel, "panel_fill.png")
+        self.assert_closes_clean(panel)
+
+    def test_face_analysis_panel_fits_and_every_choice_completes(self):
+        from nurbs_wb.gui.analysis_taskpanel import AnalysisTaskPanel
+        self.face_analysis_panel()
+        panel = AnalysisTaskPanel.last_instance
+        self.assertTrue(panel.obj.isValid(), panel.obj.getStatusString())
+        self.assert_fits(panel, "panel_face_analysis.png")
+        self.assertFalse(panel.controls["Stripes"].isEnabled())     # a curvature map: no stripes
+        combos = {p: b for p, b in panel.combos.items() if p != "Mode"}
+        mode = panel.combos["Mode"]                  # Deviation needs a reference: below
+        for i in range(mode.count()):
+            if mode.itemText(i) != "Deviation":
+                mode.setCurrentIndex(i)
+                guihelpers.process_events()
+                self.assertTrue(panel.obj.isValid(), mode.itemText(i))
+        mode.setCurrentIndex(mode.findText("Zebra"))
+        guihelpers.process_events()
+        self.assertTrue(panel.controls["Stripes"].isEnabled())
+        self.assertFalse(panel.controls["ColourScheme"].isEnabled())
+        mode.setCurrentIndex(mode.findText("Gaussian curvature"))
+        self.assertGreaterEqual(self.sweep_choices(panel, combos, ("AutoRange",)), 2)
         self.assert_closes_clean(panel)
 
     def test_resample_panel_fits_and_every_choice_completes(self):
