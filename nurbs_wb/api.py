@@ -35,6 +35,8 @@ _FUNCTIONS = {
     "network_surface": "nurbs_wb.core.network",
     "make_network_surface": "nurbs_wb.features.network_surface",
     "make_curvature_comb": "nurbs_wb.features.curvature_comb",
+    "make_blend_curve": "nurbs_wb.features.blend_curve",
+    "blend_curve": "nurbs_wb.core.blend",
     "approximate_curve": "nurbs_wb.core.approximate",
     "make_approximated_curve": "nurbs_wb.features.approximated_curve",
     "make_control_polygon_curve": "nurbs_wb.features.control_polygon_curve",

@@ -7,53 +7,42 @@ of an invalid build.  OK / Cancel is ONE undo step: the panel runs inside a docu
 transaction opened by the command (new object: Cancel removes it) or by ``setEdit``
 (existing object: Cancel restores every property).
 
-Every choice can be completed here: Custom parameters opens a table of the values (one per
-point, filled with the current parameters), Custom magnitudes the two end values.  Options
-that do not apply are disabled (``APPLIES``): a closed curve has no end derivatives (no
-Constrained, end magnitudes or end section) and periodic knots; Strict only concerns the
-W methods.  The end section (``add_end_section``) holds the end-tangent choice; it is one
-group box, built in one place, so that the end conditions can replace it as a whole.
+Every choice can be completed here: Custom parameters shows a table of the values (one per
+point, filled with the parameters in use), Custom magnitudes the two end values, and the end
+conditions their section (:mod:`nurbs_wb.gui.end_conditions_section`).  Options that do not
+apply are disabled (``APPLIES``): a closed curve has no end derivatives (no Constrained, end
+magnitudes) and periodic knots; the end magnitudes need an end that is not free; Strict
+only concerns the W methods.
 """
 from nurbs_wb.core import methods
 from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
 
-#: (property, label) of the combo boxes, in display order (the end section is separate)
+#: (property, label) of the combo boxes, in display order
 COMBOS = (("Parameterisation", "Parameterisation"), ("Magnitudes", "End magnitudes"),
           ("Knots", "Knots"), ("TangentMethod", "Tangent estimate"))
 CHECKS = (("Constrained", "Constrained ends"), ("Closed", "Closed (periodic)"),
           ("Strict", "Strict (no fallback)"))
-#: (property, label) of the end section's combo boxes
-END_COMBOS = (("EndTangentMode", "End tangents"),)
 
 
 def _param(obj):
     return methods.get("param", str(obj.Parameterisation))
 
 
-def _open_constrained(obj):
-    return bool(obj.Constrained) and not bool(obj.Closed)
+def _end_magnitudes_apply(obj):
+    """An open constrained curve with at least one end that is not free."""
+    ends = (getattr(obj, "StartCondition", "Tangent"), getattr(obj, "EndCondition", "Tangent"))
+    return bool(obj.Constrained) and not bool(obj.Closed) and any(e != "Free" for e in ends)
 
 
 #: when each option applies (the others' controls are disabled)
 APPLIES = {
     "Constrained": lambda obj: not obj.Closed,
-    "Magnitudes": _open_constrained,
-    "CustomEndMagnitudes": lambda obj: _open_constrained(obj) and obj.Magnitudes == "Custom",
+    "Magnitudes": _end_magnitudes_apply,
+    "CustomEndMagnitudes": lambda obj: _end_magnitudes_apply(obj) and obj.Magnitudes == "Custom",
     "Knots": lambda obj: not obj.Closed,
-    "TangentMethod": lambda obj: _param(obj).needs_tangents or _open_constrained(obj),
+    "TangentMethod": lambda obj: _param(obj).needs_tangents or _end_magnitudes_apply(obj),
     "Strict": lambda obj: _param(obj).family == "segment",
-    "EndSection": lambda obj: not obj.Closed,
 }
-
-
-def end_data_given(obj, mode):
-    """True if the object has what the end-tangent ``mode`` needs (typed directions, a
-    linked edge)."""
-    if mode == "Typed":
-        return obj.StartTangent.Length > 0 or obj.EndTangent.Length > 0
-    if mode == "FromAdjacentEdges":
-        return obj.StartTangentEdge is not None or obj.EndTangentEdge is not None
-    return True
 
 
 def summary_text(obj):
@@ -75,6 +64,7 @@ def summary_text(obj):
                                                           obj.CrossCheckRelative))
     if obj.CrossCheckPoleDifference >= 0:
         lines.append("  pole difference (relative) %.3g" % obj.CrossCheckPoleDifference)
+    lines += ["Join %s" % line for line in obj.Continuity]
     return summary_with_status(obj, lines, "curve")
 
 
@@ -99,15 +89,17 @@ class CurveTaskPanel(ObjectTaskPanel):
     INFO_HEIGHT = 160
 
     def __init__(self, obj, new=False, via_edit=False):
+        self.ends = None
         super().__init__(obj, new, via_edit)
         self.build_form()
         self.degree, self.polygon = self.spins["Degree"], self.overlay
 
-    # -- the extra controls ---------------------------------------------------------------
     def add_controls(self, layout):
-        """Custom end magnitudes, then the end section (the Custom parameters' table comes
-        from ``CUSTOM_TABLES``)."""
+        """Custom end magnitudes, then the end-condition section
+        (:mod:`nurbs_wb.gui.end_conditions_section`); the Custom parameters' table comes
+        from ``CUSTOM_TABLES``."""
         from PySide import QtGui
+        from nurbs_wb.gui.end_conditions_section import EndConditionsSection
         self.parameters_table = self.parameter_tables["CustomParameters"]
         self.magnitude_spins = []
         for i, label in enumerate(("Custom tau0", "Custom tauM")):
@@ -120,25 +112,8 @@ class CurveTaskPanel(ObjectTaskPanel):
             layout.addRow(label, spin)
             self.magnitude_spins.append(spin)
         self.controls["CustomEndMagnitudes"] = self.magnitude_spins
-        self.end_section = self.add_end_section(layout)
-        self.controls["EndSection"] = self.end_section
-
-    def add_end_section(self, layout):
-        """The end conditions: one group box (returned) holding their controls.  It offers
-        the end-tangent modes whose data the object has (typed directions, linked edges:
-        set in the property editor or the console); Estimated always."""
-        from PySide import QtGui
-        box = QtGui.QGroupBox("Ends")
-        form = QtGui.QFormLayout(box)
-        self.end_combos = self.add_combos(form, END_COMBOS)
-        combo, current = self.end_combos["EndTangentMode"], str(self.obj.EndTangentMode)
-        for mode in ("Typed", "FromAdjacentEdges"):
-            i = combo.findText(mode)
-            if i >= 0 and mode != current and not end_data_given(self.obj, mode):
-                combo.removeItem(i)
-        self.combos.update(self.end_combos)
-        layout.addRow(box)
-        return box
+        self.ends = EndConditionsSection(self)
+        layout.addRow(self.ends.widget)
 
     def _shown_magnitudes(self):
         custom = list(self.obj.CustomEndMagnitudes)
@@ -163,6 +138,11 @@ class CurveTaskPanel(ObjectTaskPanel):
     def _magnitudes_edited(self):
         self.set_property("CustomEndMagnitudes", [float(s.value()) for s in self.magnitude_spins])
 
+    def update_info(self):
+        super().update_info()
+        if self.ends is not None:
+            self.ends.load()
+
     def update_enabled(self):
         super().update_enabled()
         for spin, value in zip(getattr(self, "magnitude_spins", ()), self._shown_magnitudes()):
@@ -173,3 +153,14 @@ class CurveTaskPanel(ObjectTaskPanel):
 
     def summary(self):
         return summary_text(self.obj)
+
+    def accept(self):
+        done = super().accept()
+        if done and self.ends is not None:
+            self.ends.close()
+        return done
+
+    def reject(self):
+        if self.ends is not None:
+            self.ends.close()
+        return super().reject()

@@ -222,7 +222,6 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
         self.assertTrue(panel.obj.isValid(), panel.obj.getStatusString())
         for prop in ("Constrained", "Magnitudes", "Knots"):
             self.assertFalse(panel.controls[prop].isEnabled(), prop)
-        self.assertFalse(panel.end_section.isEnabled())
         self.assertFalse(any(s.isEnabled() for s in panel.magnitude_spins))
         self.assertEqual(len(panel.obj.CustomParameters), len(GENTLE) + 1)
         self.assert_fits(panel, "panel_curve_closed.png")
