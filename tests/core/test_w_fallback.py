@@ -123,3 +123,13 @@ def test_surface_fallback_lists_rows_and_segments():
     assert np.allclose(pts, grid, atol=1e-9)
     _, own = interpolate_surface(grid, strict=False, magnitudes="Own")
     assert own.fallback_segments == rec.fallback_segments
+
+
+def test_fallback_in_the_conditioned_interpolant():
+    """End conditions (a curvature end) build through the general constrained interpolant:
+    the fallback applies there too."""
+    with pytest.raises(MethodDomainError):
+        interpolate_curve(LONG, end_condition="curvature")
+    curve, rec = interpolate_curve(LONG, end_condition="curvature", strict=False)
+    assert rec.fallback_segments and rec.constraints is not None
+    assert np.allclose(curve.evaluate(rec.parameters), LONG, atol=1e-9)
