@@ -140,10 +140,14 @@ class EndControls:
         self.source.setToolTip(obj.getDocumentationOfProperty(end + "From"))
         form.addRow("From", self.source)
         self.tangent_row, self.tangent = _vector_row(QtGui, "typed tangent direction")
-        form.addRow("Tangent", self.tangent_row)
+        # the row labels are made here (not by addRow): a wrapper of a label the layout made
+        # is invalidated when a wrapper of an ancestor (the task pane's dock) is released
+        self.rows = {"tangent": (QtGui.QLabel("Tangent"), self.tangent_row)}
+        form.addRow(*self.rows["tangent"])
         self.curvature_row, self.curvature = _vector_row(QtGui, "typed curvature vector "
                                                          "(towards the centre, 1/radius)")
-        form.addRow("Curvature", self.curvature_row)
+        self.rows["curvature"] = (QtGui.QLabel("Curvature"), self.curvature_row)
+        form.addRow(*self.rows["curvature"])
         edge_row = QtGui.QWidget()
         lay = QtGui.QHBoxLayout(edge_row)
         lay.setContentsMargins(0, 0, 0, 0)
@@ -154,10 +158,8 @@ class EndControls:
                              "curve's %s point)" % ("first" if end == "Start" else "last"))
         lay.addWidget(self.edge, 1)
         lay.addWidget(self.pick)
-        form.addRow("Edge", edge_row)
-        self.rows = {"tangent": (form.labelForField(self.tangent_row), self.tangent_row),
-                     "curvature": (form.labelForField(self.curvature_row), self.curvature_row),
-                     "edge": (form.labelForField(edge_row), edge_row)}
+        self.rows["edge"] = (QtGui.QLabel("Edge"), edge_row)
+        form.addRow(*self.rows["edge"])
         self.join = QtGui.QLabel()
         self.join.setWordWrap(True)
         form.addRow(self.join)
@@ -296,7 +298,7 @@ class EndConditionsSection:
         outer.addWidget(seam_row)
         self.points_box = QtGui.QGroupBox("Tangents at points")
         form = QtGui.QVBoxLayout(self.points_box)
-        self.sketch_lines = QtGui.QCheckBox("From sketch construction lines")
+        self.sketch_lines = QtGui.QCheckBox("Sketch construction lines")
         self.sketch_lines.setToolTip(self.obj.getDocumentationOfProperty("SketchTangents"))
         form.addWidget(self.sketch_lines)
         row = QtGui.QWidget()
@@ -309,7 +311,7 @@ class EndConditionsSection:
         rl.addWidget(self.pick_tangent)
         rl.addWidget(self.clear_tangents)
         form.addWidget(row)
-        self.with_curvature = QtGui.QCheckBox("Edges set the curvature too")
+        self.with_curvature = QtGui.QCheckBox("Edges set curvature too")
         self.with_curvature.setToolTip(
             self.obj.getDocumentationOfProperty("TangentEdgesCurvature"))
         form.addWidget(self.with_curvature)

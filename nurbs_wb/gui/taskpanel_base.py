@@ -36,15 +36,21 @@ ROW_WIDTH = COMBO_VIEW_WIDTH - 80
 
 def _widest_row(layout):
     """The minimum width of a ``QFormLayout``'s labelled rows side by side: its widest label
-    (the labels share one column) + the spacing + its widest field."""
+    (the labels share one column) + the spacing + its widest field.  Reads the widgets only
+    (``getWidgetPosition``, ``labelForField``): a ``QLayoutItem`` handed to Python may be
+    deleted with its wrapper, which breaks the layout."""
     from PySide import QtGui
+    parent = layout.parentWidget()
     labels, fields = [0], [0]
-    for row in range(layout.rowCount()):
-        label = layout.itemAt(row, QtGui.QFormLayout.LabelRole)
-        field = layout.itemAt(row, QtGui.QFormLayout.FieldRole)
-        if label is not None and field is not None:
-            labels.append(label.minimumSize().width())
-            fields.append(field.minimumSize().width())
+    for w in parent.findChildren(QtGui.QWidget) if parent is not None else ():
+        row, role = layout.getWidgetPosition(w)
+        if row < 0 or role != QtGui.QFormLayout.FieldRole:
+            continue
+        label = layout.labelForField(w)
+        if label is None:
+            continue
+        labels.append(max(label.minimumSizeHint().width(), label.minimumWidth()))
+        fields.append(max(w.minimumSizeHint().width(), w.minimumWidth()))
     return max(labels) + layout.horizontalSpacing() + max(fields)
 
 
