@@ -1,7 +1,8 @@
 """Task panel of the blend curve: the two edges (picked in the 3D view), the continuity at
 each end, the end speeds and the degree, with a live preview and the measured continuity,
-curvature variation and length (docs/methods.md#blend).  OK / Cancel is one undo step
-(:class:`~nurbs_wb.gui.taskpanel_base.ObjectTaskPanel`)."""
+curvature variation and length (docs/methods.md#blend).  Custom end speeds are typed in
+their two fields (enabled for Custom only, filled with the speeds in use when Custom is
+chosen).  OK / Cancel is one undo step (:class:`~nurbs_wb.gui.taskpanel_base.ObjectTaskPanel`)."""
 from nurbs_wb.gui.end_conditions_section import EdgePicker, edge_label, pick_button
 from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
 
@@ -26,12 +27,16 @@ class BlendTaskPanel(ObjectTaskPanel):
     fix = "Change the continuity, the degree or the edges, or Cancel."
     COMBOS = COMBOS
     SPINS = (("Degree", "Degree", 0, 25),)
+    CUSTOM_FIELDS = ("Magnitudes", "CustomMagnitudes", "EndSpeeds",
+                     ("Custom tau0", "Custom tau1"))
+    APPLIES = {"CustomMagnitudes": lambda obj: obj.Magnitudes == "Custom"}
     INFO_HEIGHT = 110
 
     def __init__(self, obj, new=False, via_edit=False):
         self.pickers = []
         super().__init__(obj, new, via_edit)
         self.build_form()
+        self.spins["Degree"].setSpecialValueText("lowest")      # Degree 0
 
     def add_controls(self, layout):
         from PySide import QtGui

@@ -84,6 +84,8 @@ class CurveTaskPanel(ObjectTaskPanel):
     COMBOS, CHECKS, APPLIES = COMBOS, CHECKS, APPLIES
     CUSTOM_TABLES = (("CustomParameters", "DataParameters",
                       "s, one per point (closed: one more, back to the first)"),)
+    CUSTOM_FIELDS = ("Magnitudes", "CustomEndMagnitudes", "EndMagnitudes",
+                     ("Custom tau0", "Custom tauM"))
     SPINS = (("Degree", "Degree", 1, 25),)
     OVERLAY = ("Show control polygon", ("ShowControlPolygon",))
     INFO_HEIGHT = 160
@@ -95,61 +97,28 @@ class CurveTaskPanel(ObjectTaskPanel):
         self.degree, self.polygon = self.spins["Degree"], self.overlay
 
     def add_controls(self, layout):
-        """Custom end magnitudes, then the end-condition section
-        (:mod:`nurbs_wb.gui.end_conditions_section`); the Custom parameters' table comes
-        from ``CUSTOM_TABLES``."""
-        from PySide import QtGui
+        """The end-condition section (:mod:`nurbs_wb.gui.end_conditions_section`); the
+        Custom parameters' table comes from ``CUSTOM_TABLES``, the Custom end magnitudes'
+        fields from ``CUSTOM_FIELDS``."""
         from nurbs_wb.gui.end_conditions_section import EndConditionsSection
         self.parameters_table = self.parameter_tables["CustomParameters"]
-        self.magnitude_spins = []
-        for i, label in enumerate(("Custom tau0", "Custom tauM")):
-            spin = QtGui.QDoubleSpinBox()
-            spin.setRange(1e-9, 1e9)
-            spin.setDecimals(6)
-            spin.setToolTip(self.obj.getDocumentationOfProperty("CustomEndMagnitudes"))
-            spin.setValue(self._shown_magnitudes()[i])
-            spin.editingFinished.connect(self._magnitudes_edited)
-            layout.addRow(label, spin)
-            self.magnitude_spins.append(spin)
-        self.controls["CustomEndMagnitudes"] = self.magnitude_spins
+        self.magnitude_spins = self.custom_spins
         self.ends = EndConditionsSection(self)
         layout.addRow(self.ends.widget)
 
-    def _shown_magnitudes(self):
-        custom = list(self.obj.CustomEndMagnitudes)
-        if len(custom) == 2:
-            return custom
-        ends = list(self.obj.EndMagnitudes)
-        return ends if len(ends) == 2 else [1.0, 1.0]
-
     # -- edits --------------------------------------------------------------------------
     def set_property(self, prop, value):
-        """Choosing Custom magnitudes first fills in the values in use, so the choice builds
-        at once (the base does so for Custom parameters); the fields then edit them.  Closing
-        or opening the curve resizes custom parameters to the new count."""
-        if prop == "Magnitudes" and value == "Custom" and len(self.obj.CustomEndMagnitudes) != 2:
-            self.obj.CustomEndMagnitudes = [float(v) for v in self._shown_magnitudes()]
+        """Closing or opening the curve resizes custom parameters to the new count."""
         if prop == "Closed" and len(self.obj.CustomParameters) and self.obj.NumberOfPoints:
             # a closed curve has one parameter more (the return to the first point)
             n = int(self.obj.NumberOfPoints) + (1 if value else 0)
             self.obj.CustomParameters = resized(list(self.obj.CustomParameters), n)
         super().set_property(prop, value)
 
-    def _magnitudes_edited(self):
-        self.set_property("CustomEndMagnitudes", [float(s.value()) for s in self.magnitude_spins])
-
     def update_info(self):
         super().update_info()
         if self.ends is not None:
             self.ends.load()
-
-    def update_enabled(self):
-        super().update_enabled()
-        for spin, value in zip(getattr(self, "magnitude_spins", ()), self._shown_magnitudes()):
-            if not spin.hasFocus():
-                spin.blockSignals(True)
-                spin.setValue(value)
-                spin.blockSignals(False)
 
     def summary(self):
         return summary_text(self.obj)

@@ -5,7 +5,9 @@ Every change is first tried with the pure :func:`~nurbs_wb.features.nsided_fill.
 (or :func:`~nurbs_wb.features.nsided_fill.build_multispan`);
 settings that cannot be filled are shown as an error and not applied (the object stays
 valid), others set the properties and recompute (live preview).  The panel shows α, β, the
-determinant and the measured continuity.  OK / Cancel is ONE
+determinant and the measured continuity; options that do not apply are disabled (the
+centre fields without a custom centre, the other schemes while there are neighbour faces).
+OK / Cancel is ONE
 undo step: the transaction is opened by the command (new object: Cancel removes it) or by
 the panel itself when editing an existing object (Cancel restores every property).
 """
@@ -247,6 +249,18 @@ class FillTaskPanel(ObjectTaskPanel):
 
     def summary(self):
         return summary_text(self.obj, self.error)
+
+    def update_enabled(self):
+        """Neighbour faces need the Multi-span scheme: while there are faces the other
+        schemes are disabled, and *No faces* while there are none."""
+        super().update_enabled()
+        faces = bool(len(self.obj.Faces))
+        model = self.scheme.model()
+        for i in range(self.scheme.count()):
+            item = model.item(i)
+            if item is not None:
+                item.setEnabled(not faces or self.scheme.itemText(i) == "Multi-span")
+        self.no_faces.setEnabled(faces)
 
     def warn_invalid(self, message):
         from nurbs_wb.gui.command_base import report_error

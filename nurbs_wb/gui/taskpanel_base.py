@@ -10,7 +10,8 @@ more), when each applies (``APPLIES``: the controls of options that do not apply
 current settings are disabled) and its report with :meth:`~ObjectTaskPanel.summary` (see
 :func:`summary_with_status`).  Panels fit the Combo View's default width
 (:data:`COMBO_VIEW_WIDTH`, :func:`compact`); :func:`values_table` is the editable table of
-a list of numbers (custom parameters).
+a list of numbers (custom parameters), ``CUSTOM_FIELDS`` the fields of a Custom choice of a
+fixed count of values (end magnitudes, end speeds).
 """
 import weakref
 
@@ -179,6 +180,11 @@ class ObjectTaskPanel:
     #: a Custom parameterisation, shown while ``Parameterisation`` is Custom and filled with
     #: the values in use when Custom is chosen (so that it builds at once)
     CUSTOM_TABLES = ()
+    #: ``(choice property, custom property, property of the values in use, labels)``: one
+    #: number field per label for a Custom choice of a fixed count of values (end
+    #: magnitudes), filled with the values in use when Custom is chosen (so that it builds at
+    #: once); ``APPLIES[custom property]`` says when the fields are enabled
+    CUSTOM_FIELDS = None
     #: minimum height of the summary text
     INFO_HEIGHT = 140
     #: the panel opened last, per class (for scripts and tests)
@@ -209,6 +215,7 @@ class ObjectTaskPanel:
         self.controls = dict(self.combos, **self.spins, **self.checks)
         self.table_error = None
         self.add_custom_tables(layout)
+        self.add_custom_fields(layout)
         self.add_controls(layout)
         self.overlay = self.add_overlay(layout) if self.OVERLAY else None
         layout.addRow(self.add_info(self.INFO_HEIGHT))
@@ -264,6 +271,45 @@ class ObjectTaskPanel:
         if custom:
             for prop, used, _ in self.CUSTOM_TABLES:
                 fill_values_table(self.parameter_tables[prop], self._custom_values(prop, used))
+
+    # -- Custom values of a fixed count ------------------------------------------------------
+    def add_custom_fields(self, layout):
+        """The ``CUSTOM_FIELDS`` spin boxes (``self.custom_spins``)."""
+        from PySide import QtGui
+        self.custom_spins = []
+        if not self.CUSTOM_FIELDS:
+            return
+        _choice, custom, _used, labels = self.CUSTOM_FIELDS
+        for label, value in zip(labels, self._shown_custom_fields()):
+            spin = QtGui.QDoubleSpinBox()
+            spin.setRange(1e-9, 1e9)
+            spin.setDecimals(6)
+            spin.setToolTip(self.obj.getDocumentationOfProperty(custom))
+            spin.setValue(value)
+            spin.editingFinished.connect(self._custom_fields_edited)
+            layout.addRow(label, spin)
+            self.custom_spins.append(spin)
+        self.controls[custom] = self.custom_spins
+
+    def _shown_custom_fields(self):
+        """The custom values, else the values in use, else ones."""
+        _choice, custom, used, labels = self.CUSTOM_FIELDS
+        for values in (list(getattr(self.obj, custom)), list(getattr(self.obj, used))):
+            if len(values) == len(labels):
+                return [float(v) for v in values]
+        return [1.0] * len(labels)
+
+    def _custom_fields_edited(self):
+        self.set_property(self.CUSTOM_FIELDS[1], [float(s.value()) for s in self.custom_spins])
+
+    def _refresh_custom_fields(self):
+        if not getattr(self, "custom_spins", None):
+            return
+        for spin, value in zip(self.custom_spins, self._shown_custom_fields()):
+            if not spin.hasFocus():
+                spin.blockSignals(True)
+                spin.setValue(value)
+                spin.blockSignals(False)
 
     def add_overlay(self, layout):
         """The ``OVERLAY`` check box: shows/hides the view properties it names."""
@@ -342,6 +388,10 @@ class ObjectTaskPanel:
         from nurbs_wb.gui.command_base import busy_cursor
         if prop == "Parameterisation" and value == "Custom":
             self.fill_custom()
+        if self.CUSTOM_FIELDS and prop == self.CUSTOM_FIELDS[0] and value == "Custom":
+            custom, n = self.CUSTOM_FIELDS[1], len(self.CUSTOM_FIELDS[3])
+            if len(getattr(self.obj, custom)) != n:
+                setattr(self.obj, custom, self._shown_custom_fields())
         if getattr(self.obj, prop) != value:
             with busy_cursor():
                 setattr(self.obj, prop, value)
@@ -362,6 +412,7 @@ class ObjectTaskPanel:
         """Enable the controls of the options that apply (``APPLIES``)."""
         if hasattr(self, "parameter_tables"):
             self._show_custom()
+        self._refresh_custom_fields()
         controls = getattr(self, "controls", {})
         for prop, applies in self.APPLIES.items():
             widgets = controls.get(prop)

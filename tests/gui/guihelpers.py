@@ -199,9 +199,19 @@ def fit_problems(form):
                              if isinstance(w, kinds) and w.isVisible()), reverse=True)[:3]
             problems.append("the pane needs %d px, has %d (widest: %s)"
                             % (need, view.width(), widest))
+    content = area.widget() if area is not None else None
+    if content is not None and content.height() > view.height() and \
+            area.verticalScrollBarPolicy() == QtCore.Qt.ScrollBarAlwaysOff:
+        problems.append("the pane's content is %d px high, %d shown, and it cannot scroll"
+                        % (content.height(), view.height()))
     for w in form.findChildren(QtGui.QWidget):
         if not isinstance(w, kinds) or not w.isVisible():
             continue
+        if content is not None:           # reachable by scrolling: inside the content
+            y = w.mapTo(content, QtCore.QPoint(0, 0)).y()
+            if y < 0 or y + w.height() > content.height():
+                problems.append("%s %r below the scrolled content: y %d..%d of %d" % (
+                    type(w).__name__, w.objectName(), y, y + w.height(), content.height()))
         if isinstance(w, QtGui.QLineEdit) and isinstance(w.parentWidget(), QtGui.QAbstractSpinBox):
             continue                      # the editor inside a spin box
         x = w.mapTo(view, QtCore.QPoint(0, 0)).x()
@@ -210,9 +220,13 @@ def fit_problems(form):
         name = "%s %r" % (type(w).__name__, text[:30])
         if x < 0 or x + w.width() > view.width():
             problems.append("%s cut off: x %d..%d of %d" % (name, x, x + w.width(), view.width()))
-        elif w.width() < min(w.minimumSizeHint().width(), view.width()) - 1:
+        elif w.width() < min(w.minimumSizeHint().width(), w.maximumWidth(), view.width()) - 1:
+            # (a maximum width below the style's minimum is the panel's own choice)
             problems.append("%s squeezed to %d px (needs %d)" % (name, w.width(),
                                                                  w.minimumSizeHint().width()))
+        elif isinstance(w, QtGui.QPushButton) and \
+                w.fontMetrics().boundingRect(w.text()).width() + 6 > w.width():
+            problems.append("%s: its text does not fit its %d px" % (name, w.width()))
     return problems
 
 
@@ -222,6 +236,17 @@ def dialog_buttons(form):
     dock = panel_dock(form)
     boxes = [b for b in dock.findChildren(QtGui.QDialogButtonBox) if b.isVisible()]
     return [btn for b in boxes for btn in b.buttons() if btn.isVisible()]
+
+
+def save_panel_content_screenshot(form, name):
+    """The whole scrolled content of the pane showing ``form`` (what scrolling reaches) as
+    ``out/screenshots/<name>_full.png``; returns the path."""
+    process_events()
+    area = _scroll_area(form)
+    widget = area.widget() if area is not None else form
+    path = os.path.join(out_dir("screenshots"), name.replace(".png", "_full.png"))
+    widget.grab().save(path)
+    return path
 
 
 def save_panel_screenshot(form, name):

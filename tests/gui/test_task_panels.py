@@ -1,5 +1,6 @@
 """GUI: every task panel as a new user meets it -- it fits the Combo View's default width
-(264 px: fields and OK/Cancel visible, no overflow; screenshots in out/screenshots/panel_*.png),
+(264 px: fields and OK/Cancel visible, no overflow, everything below reachable by scrolling;
+screenshots in out/screenshots/panel_*.png, the whole scrolled content in panel_*_full.png),
 every choice it offers can be completed there, options that do not apply are disabled, the
 default methods never strand a valid selection (the W0RP fallback, docs/methods.md
 #decision-w-fallback; Strict refuses with the panel open) and Cancel leaves nothing behind."""
@@ -109,6 +110,19 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
         faces = [(fill, "Face%d" % (i + 1)) for i in range(len(fill.Shape.Faces))]
         return self.run_command("analysis_commands", "NurbsWB_FaceAnalysis", faces)
 
+    def fill_faces_panel(self):
+        """A hole in a torus, its edges and the face around it selected."""
+        from nurbs_wb.studies.fill_neighbours import hole, neighbour_object
+        obj, names, fname, _ = neighbour_object(self.doc, hole("torus outer", 3), "Around")
+        return self.run_command("fill_commands", "NurbsWB_NSidedFill",
+                                [(obj, n) for n in names] + [(obj, fname)])
+
+    def blend_panel(self):
+        from test_blend_commands import two_edges
+        arc, spline = two_edges(self.doc)
+        return self.run_command("blend_commands", "NurbsWB_BlendCurve",
+                                [(arc, "Edge1"), (spline, "Edge1")])
+
     def resample_panel(self):
         ellipse = self.doc.addObject("Part::Feature", "Ellipse")
         ellipse.Shape = Part.Edge(Part.Ellipse(V(0, 0, 0), 20, 10), 0.0, 2.5)
@@ -140,6 +154,8 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
             self.assertTrue(0 <= x and x + b.width() <= dock.width(), (b.text(), x, b.width()))
         path = guihelpers.save_panel_screenshot(panel.form, screenshot)
         self.assertGreater(os.path.getsize(path), 1000)
+        full = guihelpers.save_panel_content_screenshot(panel.form, screenshot)
+        self.assertGreater(os.path.getsize(full), 1000)
 
     def assert_closes_clean(self, panel):
         """Cancel: the panel closes and its new object is gone, nothing else changed."""
@@ -290,11 +306,70 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
     def test_fill_panel_fits(self):
         panel = self.fill_panel()
         self.assertFalse(any(b.isEnabled() for b in panel.centre))   # no custom centre yet
+        self.assertFalse(panel.no_faces.isEnabled())                 # no faces to drop
         panel.custom_centre.setChecked(True)
         guihelpers.process_events()
         self.assertTrue(all(b.isEnabled() for b in panel.centre))
         self.assert_fits(panel, "panel_fill.png")
         self.assert_closes_clean(panel)
+
+    def test_fill_with_neighbour_faces_fits_and_every_scheme_completes(self):
+        panel = self.fill_faces_panel()
+        obj, scheme = panel.obj, panel.scheme
+        self.assertTrue(obj.isValid(), obj.getStatusString())
+        self.assertEqual(obj.Scheme, "Multi-span")
+        def enabled(text):
+            return scheme.model().item(scheme.findText(text)).isEnabled()
+        names = [scheme.itemText(i) for i in range(scheme.count())]
+        self.assertFalse(enabled("Bicubic"))                    # faces need Multi-span
+        self.assertTrue(enabled("Multi-span"))
+        self.assertTrue(panel.no_faces.isEnabled())
+        self.assert_fits(panel, "panel_fill_faces.png")
+        panel.no_faces.click()
+        guihelpers.process_events()
+        self.assertEqual(list(obj.Faces), [])
+        self.assertTrue(all(enabled(n) for n in names))
+        self.assertFalse(panel.no_faces.isEnabled())
+        for i in range(scheme.count()):                        # without faces: every scheme
+            scheme.setCurrentIndex(i)
+            guihelpers.process_events()
+            self.assertEqual(obj.Scheme, scheme.itemText(i))
+            self.assertIsNone(panel.error, scheme.itemText(i))
+            self.assertTrue(obj.isValid(), obj.getStatusString())
+        self.assert_closes_clean(panel)
+
+    def test_blend_panel_fits_and_every_choice_completes(self):
+        panel = self.blend_panel()
+        obj = panel.obj
+        self.assertTrue(obj.isValid(), obj.getStatusString())
+        self.assertEqual(panel.spins["Degree"].text(), "lowest")
+        self.assertFalse(any(s.isEnabled() for s in panel.custom_spins))   # not Custom
+        self.assert_fits(panel, "panel_blend.png")
+        self.assertGreaterEqual(self.sweep_choices(panel), 12)
+        # Custom end speeds: the two fields, filled with the speeds in use, then typed
+        box = panel.combos["Magnitudes"]
+        box.setCurrentIndex(box.findText("Custom"))
+        guihelpers.process_events()
+        self.assertTrue(obj.isValid(), obj.getStatusString())
+        self.assertTrue(all(s.isEnabled() for s in panel.custom_spins))
+        used = list(obj.EndSpeeds)
+        self.assertEqual(len(used), 2)
+        self.assertAlmostEqual(panel.custom_spins[1].value(), used[1], places=5)
+        panel.custom_spins[0].setValue(2.0 * used[0])
+        panel.custom_spins[0].editingFinished.emit()
+        guihelpers.process_events()
+        self.assertTrue(obj.isValid(), obj.getStatusString())
+        self.assertAlmostEqual(obj.EndSpeeds[0], 2.0 * used[0], places=5)
+        self.assert_fits(panel, "panel_blend_custom.png")
+        # Cancel removes the blend and its comb, nothing else
+        names = self.names()
+        made = [obj.Name] + [o.Name for o in obj.InList]
+        self.assertEqual(len(made), 2)                          # the blend and its comb
+        self.assertTrue(panel.reject())
+        guihelpers.process_events()
+        self.assertFalse(FreeCADGui.Control.activeDialog())
+        self.assertEqual(self.names(), [n for n in names if n not in made])
+        self.assertTrue(all(self.doc.getObject(n) is None for n in made))
 
     def test_face_analysis_panel_fits_and_every_choice_completes(self):
         from nurbs_wb.gui.analysis_taskpanel import AnalysisTaskPanel
