@@ -29,7 +29,7 @@ from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.core.bspline_surface import BSplineSurface
 from nurbs_wb.core.intersections import closest_parameter, is_closed
 from nurbs_wb.core.progress import as_progress
-from nurbs_wb.core.records import BuildWarning, as_warnings
+from nurbs_wb.core.records import BuildWarning, FallbackWarning, as_warnings
 from nurbs_wb.errors import InputError, NurbsError
 
 #: how closed sections are lined up (docs/methods.md#decision-section-seams)
@@ -61,6 +61,9 @@ class SectionSurfaceRecord:
     cross_derivatives: Optional[str] = None   # "estimated" | "start" | "end" | "start+end"
     sections: list = field(default_factory=list)   # the compatible sections on [0, 1]
     warnings: List[BuildWarning] = field(default_factory=list)
+    #: 0-based segments across (k: between sections k and k + 1) where some pole column took
+    #: the fallback magnitudes (strict=False, docs/methods.md#decision-w-fallback)
+    fallback_segments: list = field(default_factory=list)
 
 
 # -- input checks ----------------------------------------------------------------------
@@ -190,9 +193,12 @@ def _good_columns(P, closed):
     return np.all(c > 1e-12 * scale, axis=1)
 
 
-def across_parameters(P, parameterisation, closed=False, tangent_method="circle"):
+def across_parameters(P, parameterisation, closed=False, tangent_method="circle",
+                      strict=True):
     """Parameters across the sections from the pole columns ``P`` (B, N, 3): each column
     parameterised by ``parameterisation``, then the mean (as (2.47)) -> ``(s, warnings)``.
+    ``strict=False``: a W method's undefined segments take the fallback
+    (docs/methods.md#decision-w-fallback).
 
     Columns with coincident consecutive poles (e.g. sections sharing an apex) are left
     out; if every column has one, the sections themselves coincide somewhere.
@@ -208,11 +214,13 @@ def across_parameters(P, parameterisation, closed=False, tangent_method="circle"
         raise InputError("sections %d and %d coincide; remove one of them" % (k, k + 1))
     Q = P[good]
     if not closed:
-        params, _, _, warnings = stack_params(Q, parameterisation, tangent_method, "column")
+        params, _, _, warnings = stack_params(Q, parameterisation, tangent_method, "column",
+                                              strict=strict)
     else:
         T = (estimate_tangents(Q, tangent_method=tangent_method, closed=True)
              if methods.get("param", parameterisation).needs_tangents else None)
-        res = parameterise(Q, parameterisation=parameterisation, tangents=T, closed=True)
+        res = parameterise(Q, parameterisation=parameterisation, tangents=T, closed=True,
+                           strict=strict, label="column")
         params, warnings = res.parameters, list(res.warnings)
     s = np.mean(params, axis=0)
     return (s - s[0]) / (s[-1] - s[0]), warnings
@@ -298,7 +306,7 @@ def _given_directions(func, curve, neighbour, what):
 
 
 def _end_derivatives(P, s, degree, knots, magnitudes, parameterisation, tangent_method,
-                     sections, start_tangents, end_tangents, warnings):
+                     sections, start_tangents, end_tangents, warnings, strict=True):
     """Derivative rows ``(2, n, 3)`` of the constrained interpolation across: for each pole
     column, unit end tangents (estimated from the column, or the given directions at the
     section's Greville sites) times the magnitudes of ``magnitudes``."""
@@ -323,7 +331,7 @@ def _end_derivatives(P, s, degree, knots, magnitudes, parameterisation, tangent_
         Dg, rec = stack_end_derivatives(cols[good], s, degree, knots, magnitudes=magnitudes,
                                         parameterisation=parameterisation,
                                         tangent_method=tangent_method, what="column",
-                                        tangents=(T, t_warn))
+                                        tangents=(T, t_warn), strict=strict)
         D[good] = Dg
         warnings.extend(rec.warnings)
     if not good.all():
@@ -342,6 +350,26 @@ def _end_derivatives(P, s, degree, knots, magnitudes, parameterisation, tangent_
     return np.swapaxes(D, 0, 1)
 
 
+def _fallback_across(warnings, method, n_sections):
+    """The pole columns' fallback warnings (one per column) as one warning naming the
+    segments across the sections -> ``(warnings, 0-based segments)``."""
+    from nurbs_wb.core.parameterisation import FALLBACK_METHOD
+    fell = [w for w in warnings if isinstance(w, FallbackWarning)]
+    if not fell:
+        return warnings, []
+    segments = sorted({k for w in fell for k in w.segments})
+    columns = len({(w.where, w.curve) for w in fell})
+    names = ", ".join("%d-%d" % (k + 1, k + 2) for k in segments)
+    keep = [w for w in warnings if not isinstance(w, FallbackWarning)]
+    return keep + [FallbackWarning(
+        "%s is undefined between sections %s (%d pole column%s: a tangent turns too far from "
+        "its chord there); the %s magnitudes were used there instead "
+        "(docs/methods.md#decision-w-fallback)" % (method, names, columns,
+                                                   "" if columns == 1 else "s",
+                                                   FALLBACK_METHOD),
+        "across the sections", segments, None, "across")], segments
+
+
 def _common_weights(sections):
     """The sections' weights scaled to a common row if they agree (else None)."""
     W = np.array([c.weights if c.weights is not None else np.ones(c.n_poles) for c in sections])
@@ -352,7 +380,7 @@ def _common_weights(sections):
 def skin_sections(sections, *, parameterisation="W1", magnitudes="FO", knots="natural",
                   degree=3, constrained=True, closed=False, ruled=False, seam="nearest",
                   start_tangents=None, end_tangents=None, parameters=None,
-                  tangent_method="circle", progress=None):
+                  tangent_method="circle", strict=True, progress=None):
     """Surface through ``sections`` (list of :class:`BSplineCurve`, in order) ->
     ``(BSplineSurface, SectionSurfaceRecord)``.
 
@@ -366,6 +394,9 @@ def skin_sections(sections, *, parameterisation="W1", magnitudes="FO", knots="na
     first / last section (e.g. tangent to a neighbouring face; either sign: each is turned
     to point into the surface); their magnitudes come from ``magnitudes``.  Rational sections whose weights differ (arcs of different angles) are
     interpolated in homogeneous coordinates without end derivatives (a warning says so).
+    ``strict=False``: where a W method is undefined on some pole column's segment the W0RP
+    fallback is used there (docs/methods.md#decision-w-fallback), one warning naming the
+    segments across, ``record.fallback_segments``.
     """
     from nurbs_wb.core import knots as _knots
     from nurbs_wb.core import magnitudes as _mag
@@ -407,14 +438,16 @@ def skin_sections(sections, *, parameterisation="W1", magnitudes="FO", knots="na
         s = _par.custom_params(parameters, N + (1 if closed else 0))
         used = "Custom"
     else:
-        s, w = across_parameters(cols, parameterisation, closed, tangent_method)
+        s, w = across_parameters(cols, parameterisation, closed, tangent_method, strict)
         warnings += w
         used = parameterisation
     prog.update(0.7, "interpolating across the sections")
     D = None
     if constrained:
         D = _end_derivatives(P, s, p, knots, magnitudes, used if used != "Custom" else "CL",
-                             tangent_method, comp, start_tangents, end_tangents, warnings)
+                             tangent_method, comp, start_tangents, end_tangents, warnings,
+                             strict)
+    warnings, fallback = _fallback_across(warnings, used, N)
     p, U, X = interpolate_across(P, s, p, knots, closed, ruled, D)
     if homogeneous:
         Wt = X[..., 3]
@@ -438,6 +471,7 @@ def skin_sections(sections, *, parameterisation="W1", magnitudes="FO", knots="na
         seam_parameters=seams,
         reversed_sections=flips,
         cross_derivatives=("+".join(ends) if ends else "estimated") if constrained else None,
+        fallback_segments=fallback,
         sections=comp, warnings=as_warnings(warnings))
 
 

@@ -7,7 +7,9 @@ object is one section, its edges joined; named edges are one section each).  ``S
 leaves them tangentially (cross directions in their tangent planes, magnitudes by
 ``Magnitudes``).  The options are the core's
 (:func:`nurbs_wb.core.skinning.skin_sections`) plus Loft's: ``Closed`` (periodic across
-the sections), ``Ruled``, ``Solid``, ``Seam`` (lining up closed sections).
+the sections), ``Ruled``, ``Solid``, ``Seam`` (lining up closed sections).  A W
+parameterisation undefined between some sections uses the W0RP fallback there, listed in
+``FallbackSegments`` (docs/methods.md#decision-w-fallback), unless ``Strict`` is set.
 
 Outputs (read-only): the parameters across the sections, knots, pole counts, the sections'
 largest distance to the surface measured by OCC projection, the normal angle to the
@@ -55,6 +57,10 @@ PROPERTIES = (
      + methods.choices_text("tangent", "surface")),
     ("App::PropertyFloatList", "CustomParameters", "Across sections",
      "Parameters for Parameterisation = Custom (one per section, +1 when Closed)"),
+    ("App::PropertyBool", "Strict", "Across sections",
+     "Refuse a W parameterisation that is undefined between some sections; off (default): "
+     "those segments use W0RP magnitudes, listed in FallbackSegments "
+     "(docs/methods.md#decision-w-fallback)"),
     ("App::PropertyBool", "Closed", "Loft options",
      "Periodic across the sections: the last section joins the first"),
     ("App::PropertyBool", "Ruled", "Loft options", "Straight (degree 1) between sections"),
@@ -82,20 +88,23 @@ PROPERTIES = (
     ("App::PropertyIntegerList", "ReseamedSections", "Results",
      "Closed sections cut again near the previous one's start"),
     ("App::PropertyStringList", "Warnings", "Results", "Warnings of the last build"),
+    ("App::PropertyStringList", "FallbackSegments", "Results",
+     "Segments across the sections (counted from 1) where the parameterisation was undefined "
+     "and W0RP magnitudes were used (empty: none; Strict refuses instead)"),
 )
 OUTPUTS = ("Parameters", "KnotsU", "KnotsV", "PolesU", "PolesV", "DegreeUsed",
            "SectionDeviation", "SectionRelative", "StartAngle", "EndAngle", "ReversedSections",
-           "ReseamedSections", "Warnings")
+           "ReseamedSections", "Warnings", "FallbackSegments")
 DEFAULTS = dict(Parameterisation="W1", Magnitudes="FO", Knots="natural", Degree=(3, 1, 25, 1),
                 Constrained=True, TangentMethod="circle", Closed=False, Ruled=False,
-                Solid=False, Seam="nearest", StartAngle=-1.0, EndAngle=-1.0)
+                Solid=False, Seam="nearest", StartAngle=-1.0, EndAngle=-1.0, Strict=False)
 ENUMERATIONS = dict({prop: methods.ids(kind, "surface") for prop, kind in METHOD_KINDS.items()},
                     Seam=SEAM_MODES)
 RENAMED_VALUES = {prop: methods.renamed_ids(kind) for prop, kind in METHOD_KINDS.items()}
 KEYWORDS = {"parameterisation": "Parameterisation", "magnitudes": "Magnitudes",
             "knots": "Knots", "degree": "Degree", "constrained": "Constrained",
             "tangent_method": "TangentMethod", "closed": "Closed", "ruled": "Ruled",
-            "solid": "Solid", "seam": "Seam"}
+            "solid": "Solid", "seam": "Seam", "strict": "Strict"}
 
 
 class SectionResult:
@@ -112,7 +121,7 @@ def method_keywords(obj):
     kw = dict(parameterisation=str(obj.Parameterisation), magnitudes=str(obj.Magnitudes),
               knots=str(obj.Knots), degree=int(obj.Degree), constrained=bool(obj.Constrained),
               closed=bool(obj.Closed), ruled=bool(obj.Ruled), seam=str(obj.Seam),
-              tangent_method=str(obj.TangentMethod))
+              tangent_method=str(obj.TangentMethod), strict=bool(obj.Strict))
     if kw["parameterisation"] == "Custom":
         if not len(obj.CustomParameters):
             raise InputError("Parameterisation is Custom: give CustomParameters (one per "
@@ -163,6 +172,7 @@ def assign_section_surface(obj, r):
     obj.ReversedSections = [k for k, f in enumerate(rec.reversed_sections) if f]
     obj.ReseamedSections = [k for k, s in enumerate(rec.seam_parameters) if s is not None]
     obj.Warnings = [str(w) for w in r.warnings]
+    obj.FallbackSegments = ["sections %d-%d" % (k + 1, k + 2) for k in rec.fallback_segments]
 
 
 class SectionSurface(FeatureProxy):
@@ -195,7 +205,7 @@ def make_section_surface(source=None, *, doc=None, name="SectionSurface", **opti
     returns it, built and valid.  ``options``: core keywords of
     :func:`~nurbs_wb.core.skinning.skin_sections` (``parameterisation``, ``magnitudes``,
     ``knots``, ``degree``, ``constrained``, ``closed``, ``ruled``, ``seam``,
-    ``tangent_method``, ``parameters``), ``solid``, ``start_face``/``end_face`` (links to
+    ``tangent_method``, ``parameters``, ``strict``), ``solid``, ``start_face``/``end_face`` (links to
     neighbouring faces) or property names.  On bad input a ``NurbsError`` is raised and no
     object is left in the document."""
     def inputs(obj):

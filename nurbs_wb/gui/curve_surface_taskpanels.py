@@ -1,6 +1,8 @@
 """Task panels of the section and network surfaces: the methods with a live preview and a
 report of the OCC checks (sections' / curves' distance to the surface, normal angles to
-the neighbouring faces, gaps, reparameterised curves), or the error of an invalid build."""
+the neighbouring faces, gaps, reparameterised curves, the segments that took the W0RP
+fallback), or the error of an invalid build.  Options that do not apply are disabled
+(``APPLIES``: a closed or ruled section surface has no end derivatives across)."""
 from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
 
 
@@ -23,6 +25,10 @@ def section_summary(obj):
         lines.append("Turned round: sections %s" % _numbers(obj.ReversedSections, "%d"))
     if len(obj.ReseamedSections):
         lines.append("Seam moved: sections %s" % _numbers(obj.ReseamedSections, "%d"))
+    fallback = list(getattr(obj, "FallbackSegments", []))
+    if fallback:
+        lines.append("W0RP used between %s (%s is undefined there)"
+                     % (", ".join(fallback), obj.Parameterisation))
     return summary_with_status(obj, lines, "surface")
 
 
@@ -38,6 +44,29 @@ def network_summary(obj):
              "Curves moved to the common parameters: %d (%s)"
              % (obj.Reparameterised, obj.Reparameterisation)]
     return summary_with_status(obj, lines, "surface")
+
+
+def _param(obj):
+    from nurbs_wb.core import methods
+    return methods.get("param", str(obj.Parameterisation))
+
+
+def _section_ends_apply(obj):
+    """End derivatives across: constrained, neither closed nor ruled."""
+    return bool(obj.Constrained) and not obj.Closed and not obj.Ruled
+
+
+#: when each option of the section surface applies (a closed or ruled surface has no end
+#: derivatives across; the knots of a closed one are periodic, of a ruled one linear;
+#: Strict concerns the W methods only)
+SECTION_APPLIES = {
+    "Constrained": lambda obj: not obj.Closed and not obj.Ruled,
+    "Magnitudes": _section_ends_apply,
+    "Knots": lambda obj: not obj.Closed and not obj.Ruled,
+    "Degree": lambda obj: not obj.Ruled,
+    "TangentMethod": lambda obj: _param(obj).needs_tangents or _section_ends_apply(obj),
+    "Strict": lambda obj: _param(obj).family == "segment",
+}
 
 
 class _CurveSurfacePanel(ObjectTaskPanel):
@@ -65,7 +94,8 @@ class SectionSurfaceTaskPanel(_CurveSurfacePanel):
     SPINS = (("Degree", "Degree across", 1, 25),)
     CHECKS = (("Constrained", "Constrained across"),
               ("Closed", "Closed (last to first)"), ("Ruled", "Ruled"),
-              ("Solid", "Solid"))
+              ("Solid", "Solid"), ("Strict", "Strict (no fallback)"))
+    APPLIES = SECTION_APPLIES
     CUSTOM_TABLES = (("CustomParameters", "Parameters",
                       "u, one per section (closed: one more)"),)
     report = staticmethod(section_summary)

@@ -26,6 +26,9 @@ def summary_text(obj, pending_error=None):
         "(these settings were not applied; the fill below is the last good one)", ""]
     names = ["%s.%s" % (o.Label, s) for o, subs in obj.Edges for s in subs]
     lines = ["%d boundary edges: %s" % (len(names), ", ".join(names) or "none")]
+    faces = ["%s.%s" % (o.Label, s) for o, subs in obj.Faces for s in subs]
+    if faces:
+        lines.append("neighbour faces: %s" % ", ".join(faces))
     if obj.NumberOfSides:
         lines.append("alpha: %s" % ", ".join("%.6g" % a for a in obj.Alphas))
         lines.append("beta:  %s" % ", ".join("%.6g" % b for b in obj.Betas))

@@ -133,3 +133,35 @@ def test_fallback_in_the_conditioned_interpolant():
     curve, rec = interpolate_curve(LONG, end_condition="curvature", strict=False)
     assert rec.fallback_segments and rec.constraints is not None
     assert np.allclose(curve.evaluate(rec.parameters), LONG, atol=1e-9)
+
+
+def _hairpin_sections():
+    """Four sections placed at a hairpin across them (each pole column turns back)."""
+    base = np.array([[0, -2, 0], [0, 0, 1.5], [0, 2, 0.3], [0, 3, 1.0]], dtype=float)
+    return [interpolate_curve(base + np.array(t, dtype=float))[0]
+            for t in ((0, 0, 0), (10, 0, 0), (5, 0, 1), (8, 0, 3))]
+
+
+@pytest.mark.parametrize("options", [{}, {"magnitudes": "Own"}, {"closed": True}])
+def test_section_surface_fallback_names_the_segments_across(options):
+    from nurbs_wb.core.skinning import section_deviation, skin_sections
+    sections = _hairpin_sections()
+    with pytest.raises(MethodDomainError, match="W1"):
+        skin_sections(sections, **options)
+    surface, rec = skin_sections(sections, strict=False, **options)
+    assert rec.fallback_segments == [0, 1]
+    fell = [w for w in rec.warnings if isinstance(w, FallbackWarning)]
+    assert len(fell) == 1 and "between sections 1-2, 2-3" in str(fell[0])
+    size = np.ptp(np.vstack([c.poles for c in rec.sections]), axis=0).max()
+    assert section_deviation(surface, rec).max() / size < 1e-9      # through every section
+    assert np.all(np.diff(rec.parameters) > 0)
+
+
+def test_section_surface_without_undefined_segments_is_unchanged_by_strict():
+    from nurbs_wb.core.skinning import skin_sections
+    sections = _hairpin_sections()[:2] + [
+        interpolate_curve(np.array([[20, -2, 2], [20, 0, 3.5], [20, 2, 2.3], [20, 3, 3.0]]))[0]]
+    a, ra = skin_sections(sections)
+    b, rb = skin_sections(sections, strict=False)
+    assert rb.fallback_segments == [] and ra.fallback_segments == []
+    assert np.array_equal(a.poles, b.poles) and np.array_equal(ra.parameters, rb.parameters)

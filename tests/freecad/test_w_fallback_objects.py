@@ -115,3 +115,42 @@ def test_a_draft_keeps_the_object_invalid_and_bad_options_still_remove_it(doc):
     ok = make_interpolated_curve(sk, doc=doc, draft=True)     # a draft that builds is normal
     assert_valid(ok)
     assert "Touched" not in ok.State
+
+
+def hairpin_sections(doc):
+    """Four section edges placed at a hairpin across them."""
+    base = [(0, -2, 0), (0, 0, 1.5), (0, 2, 0.3), (0, 3, 1.0)]
+    out = []
+    for k, t in enumerate(((0, 0, 0), (10, 0, 0), (5, 0, 1), (8, 0, 3))):
+        bs = Part.BSplineCurve()
+        bs.interpolate([V(x + t[0], y + t[1], z + t[2]) for x, y, z in base])
+        obj = doc.addObject("Part::Feature", "Section%d" % k)
+        obj.Shape = bs.toShape()
+        out.append(obj)
+    doc.recompute()
+    return out
+
+
+def test_section_surface_fallback_and_strict(doc):
+    from nurbs_wb.features.section_surface import make_section_surface
+    sections = hairpin_sections(doc)
+    obj = make_section_surface(sections, doc=doc)
+    assert_valid(obj)
+    assert list(obj.FallbackSegments) == ["sections 1-2", "sections 2-3"]
+    assert obj.getEditorMode("FallbackSegments") == ["ReadOnly"]
+    assert any("between sections 1-2, 2-3" in w for w in obj.Warnings)
+    for sec in sections:                                  # still through every section
+        e = sec.Shape.Edges[0]
+        for t in np.linspace(e.FirstParameter, e.LastParameter, 9):
+            assert obj.Shape.distToShape(Part.Vertex(e.valueAt(t)))[0] < 1e-9
+    obj.Strict = True
+    doc.recompute()
+    assert not obj.isValid() and "W1" in obj.getStatusString()
+    obj.Parameterisation = "CL"
+    doc.recompute()
+    assert_valid(obj)
+    assert list(obj.FallbackSegments) == []
+    n = len(doc.Objects)
+    with pytest.raises(MethodDomainError):
+        make_section_surface(sections, doc=doc, strict=True)
+    assert len(doc.Objects) == n

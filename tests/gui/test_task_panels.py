@@ -295,13 +295,46 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
         self.assert_closes_clean(panel)
 
     def test_section_and_network_panels_fit_and_every_choice_completes(self):
-        for make, name, checks in ((self.section_panel, "section", ("Constrained", "Ruled")),
+        for make, name, checks in ((self.section_panel, "section",
+                                    ("Constrained", "Ruled", "Strict")),
                                    (self.network_panel, "network", ())):
             panel = make()
             self.assertTrue(panel.obj.isValid(), panel.obj.getStatusString())
             self.assert_fits(panel, "panel_%s_surface.png" % name)
             self.assertGreaterEqual(self.sweep_choices(panel, checks=checks), 4)
             self.assert_closes_clean(panel)
+
+    def test_section_panel_disables_what_a_closed_or_ruled_surface_ignores(self):
+        panel = self.section_panel()
+        ends = ("Constrained", "Magnitudes", "Knots")
+        self.assertTrue(all(panel.controls[p].isEnabled() for p in ends + ("Degree",)))
+        for tick, off in (("Ruled", ends + ("Degree",)), ("Closed", ends)):
+            panel.checks[tick].setChecked(True)
+            guihelpers.process_events()
+            self.assertTrue(panel.obj.isValid(), panel.obj.getStatusString())
+            for prop in off:
+                self.assertFalse(panel.controls[prop].isEnabled(), (tick, prop))
+            panel.checks[tick].setChecked(False)
+            guihelpers.process_events()
+        panel.checks["Constrained"].setChecked(False)
+        guihelpers.process_events()
+        self.assertFalse(panel.controls["Magnitudes"].isEnabled())
+        box = panel.combos["Parameterisation"]
+        box.setCurrentIndex(box.findText("CL"))
+        guihelpers.process_events()
+        self.assertFalse(panel.checks["Strict"].isEnabled())      # not a W method
+        self.assert_closes_clean(panel)
+
+    def hairpin_section_panel(self):
+        """Sections placed at a hairpin across them: W1 is undefined between them."""
+        sections = []
+        for k, (dx, dz) in enumerate(((0, 0), (10, 0), (5, 1), (8, 3))):
+            bs = Part.BSplineCurve()
+            bs.interpolate([V(dx, y, z + dz) for y, z in ((-2, 0), (0, 1.5), (2, 0.3), (3, 1))])
+            sections.append(self.doc.addObject("Part::Feature", "Hairpin%d" % k))
+            sections[-1].Shape = bs.toShape()
+        self.doc.recompute()
+        return self.run_command("surface_commands", "NurbsWB_SectionSurface", sections)
 
     def test_fill_panel_fits(self):
         panel = self.fill_panel()
@@ -324,6 +357,7 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
         self.assertFalse(enabled("Bicubic"))                    # faces need Multi-span
         self.assertTrue(enabled("Multi-span"))
         self.assertTrue(panel.no_faces.isEnabled())
+        self.assertIn("neighbour faces: Around.Face", panel.info.toPlainText())
         self.assert_fits(panel, "panel_fill_faces.png")
         panel.no_faces.click()
         guihelpers.process_events()
@@ -417,7 +451,8 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
     def test_hairpin_and_box_build_with_the_fallback(self):
         for make in (lambda: self.curve_panel(HAIRPIN),
                      lambda: self.box_panel("curve_commands", "NurbsWB_InterpolateCurve"),
-                     lambda: self.box_panel("surface_commands", "NurbsWB_InterpolateSurface")):
+                     lambda: self.box_panel("surface_commands", "NurbsWB_InterpolateSurface"),
+                     self.hairpin_section_panel):
             panel = make()
             self.assertIsNotNone(panel)
             obj = panel.obj
