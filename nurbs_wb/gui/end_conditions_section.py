@@ -31,9 +31,10 @@ def compact_combo(QtGui, combo, chars=10):
 
 
 def _vector_row(QtGui, tip):
-    """``(widget, [x, y, z] spin boxes)``: three narrow spin boxes in a row."""
+    """``(widget, [x, y, z] spin boxes)``: the three spin boxes one above the other (side by
+    side they would be too narrow to show their values in the 264 px Combo View)."""
     row = QtGui.QWidget()
-    lay = QtGui.QHBoxLayout(row)
+    lay = QtGui.QVBoxLayout(row)
     lay.setContentsMargins(0, 0, 0, 0)
     lay.setSpacing(2)
     spins = []
@@ -41,9 +42,8 @@ def _vector_row(QtGui, tip):
         spin = QtGui.QDoubleSpinBox()
         spin.setRange(-1e6, 1e6)
         spin.setDecimals(4)
+        spin.setPrefix("%s " % axis)
         spin.setButtonSymbols(QtGui.QAbstractSpinBox.NoButtons)
-        spin.setMinimumWidth(36)
-        spin.setMaximumWidth(_FIELD_WIDTH + 20)
         spin.setToolTip("%s (%s)" % (tip, axis))
         lay.addWidget(spin)
         spins.append(spin)

@@ -232,6 +232,20 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
         guihelpers.process_events()
         self.assertTrue(panel.obj.isValid(), panel.obj.getStatusString())
         self.assertAlmostEqual(panel.obj.EndMagnitudes[0], 70.0, places=9)
+        # the end conditions with every row shown: typed curvature, then an edge being picked
+        for source, row in (("Typed", "curvature"), ("Edge", "edge")):
+            for end in panel.ends.ends:
+                end.condition.setCurrentIndex(end.condition.findData("Curvature"))
+                end.source.setCurrentIndex(end.source.findData(source))
+            guihelpers.process_events()
+            self.assertTrue(all(end.rows[row][1].isVisible() for end in panel.ends.ends), row)
+            self.assert_fits(panel, "panel_curve_ends_%s.png" % source.lower())
+        for end in panel.ends.ends:
+            end.pick.setChecked(False)
+            end.source.setCurrentIndex(end.source.findData("Estimated"))
+            end.condition.setCurrentIndex(end.condition.findData("Tangent"))
+        guihelpers.process_events()
+        self.assertTrue(panel.obj.isValid(), panel.obj.getStatusString())
         # Closed: the end options no longer apply
         panel.checks["Closed"].setChecked(True)
         guihelpers.process_events()
