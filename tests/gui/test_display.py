@@ -73,6 +73,29 @@ class DisplayGui(guihelpers.GuiTestCase):
         vobj.ShowControlNet = False
         self.assertEqual(vobj.Proxy.poles_switch.whichChild.getValue(), -1)
 
+    def test_section_and_network_nets_are_drawn_on_top_and_switch(self):
+        from pivy import coin
+        from nurbs_wb.features.network_surface import make_network_surface
+        from nurbs_wb.features.section_surface import make_section_surface
+        from test_curve_surface_commands import CurveSurfaceGui, circle_sketch
+        sections = [circle_sketch(self.doc, "C%d" % k, z, r)
+                    for k, (z, r) in enumerate(((0, 2.0), (1.5, 2.4), (3.0, 2.1)))]
+        self.doc.recompute()
+        u, v = CurveSurfaceGui._network(self)
+        for obj in (make_section_surface(sections, doc=self.doc),
+                    make_network_surface(u, v_curves=v, doc=self.doc)):
+            self.doc.recompute()
+            self.assertTrue(obj.isValid(), obj.getStatusString())
+            vobj, vp = obj.ViewObject, obj.ViewObject.Proxy
+            on_top = [vobj.RootNode.getChild(i) for i in range(vobj.RootNode.getNumChildren())
+                      if isinstance(vobj.RootNode.getChild(i), coin.SoAnnotation)]
+            self.assertTrue(any(a.findChild(vp.poles_switch) >= 0 for a in on_top), obj.Label)
+            self.assertGreater(vp.poles_coords.point.getNum(), 8)
+            vobj.ShowControlNet = True
+            self.assertNotEqual(vp.poles_switch.whichChild.getValue(), -1)
+            vobj.ShowControlNet = False
+            self.assertEqual(vp.poles_switch.whichChild.getValue(), -1)
+
     def test_teaching_construction_is_display_only(self):
         FreeCADGui.runCommand("NurbsWB_ControlPolygonCurve")       # de Casteljau shown
         guihelpers.process_events()
@@ -164,6 +187,10 @@ class DisplayGui(guihelpers.GuiTestCase):
                 self.assertTrue(np.allclose(kappa, 1 / 8.0, rtol=1e-9), kappa.max())
             if name == "Line":
                 self.assertLess(kappa.max(), 1e-12)
+            if name == "Ellipse":                          # exact: a/b^2 at t = 0, b/a^2 least
+                self.assertAlmostEqual(kappa.max(), 20.0 / 10.0 ** 2, places=9)
+                self.assertGreaterEqual(kappa.min(), 10.0 / 20.0 ** 2 * (1 - 1e-9))
+                self.assertLess(kappa.min(), 10.0 / 20.0 ** 2 * 1.01)
             guihelpers.save_panel_screenshot(panel.form, "display_analyse_%s.png" % name.lower())
             panel.reject()
             guihelpers.process_events()
