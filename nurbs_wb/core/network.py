@@ -32,7 +32,7 @@ from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.core.bspline_surface import BSplineSurface
 from nurbs_wb.core.intersections import closest_points, is_closed
 from nurbs_wb.core.progress import as_progress
-from nurbs_wb.core.records import BuildWarning
+from nurbs_wb.core.records import BuildWarning, FallbackWarning
 from nurbs_wb.core.skinning import MAX_SURFACE_POLES, interpolate_across
 from nurbs_wb.errors import InputError, NurbsError
 
@@ -72,6 +72,9 @@ class NetworkSurfaceRecord:
     u_curves: list = field(default_factory=list)   # the sorted curves on the common
     v_curves: list = field(default_factory=list)   # parameters (before compatibility)
     warnings: List[BuildWarning] = field(default_factory=list)
+    #: ``[(direction, k)]``: the crossings along the ``direction``-curves took the W0RP
+    #: fallback between sorted curves k and k + 1 of the other direction (strict=False)
+    fallback_segments: list = field(default_factory=list)
 
     @property
     def max_gap(self):
@@ -176,31 +179,55 @@ def _flip_params(t, domain):
 
 
 # -- 3. common parameters ----------------------------------------------------------------------
-def _common(own, points, tangents, method, closed, names):
+def _common(own, points, tangents, method, closed, names, strict=True):
     """Common crossing parameters from the normalised own ones ``own`` (curves, k) or from a
-    parameterisation of the crossing points ``points`` (curves, k, 3) -> (k [+1],)."""
+    parameterisation of the crossing points ``points`` (curves, k, 3) -> ``((k [+1],),
+    0-based segments where some curve took the W0RP fallback)`` (``strict=False``,
+    docs/methods.md#decision-w-fallback)."""
     from nurbs_wb.core import methods
     from nurbs_wb.core.parameterisation import parameterise
     if method == CURVES:
         u = own.mean(axis=0)
-        return np.concatenate([u, [1.0]]) if closed else u
+        return (np.concatenate([u, [1.0]]) if closed else u), []
     T = tangents if methods.get("param", method).needs_tangents else None
     try:
         if method in ("CA", "CO"):
             raise NurbsError("one at a time")
-        u = np.mean(parameterise(points, parameterisation=method, tangents=T,
-                                 closed=closed).parameters, axis=0)
+        res = [parameterise(points, parameterisation=method, tangents=T, closed=closed,
+                            strict=strict)]
     except NurbsError:
-        params = []
+        res = []
         for i, q in enumerate(points):          # one by one, naming the failing curve
             try:
-                params.append(parameterise(q, parameterisation=method,
-                                           tangents=None if T is None else T[i],
-                                           closed=closed).parameters)
+                res.append(parameterise(q, parameterisation=method,
+                                        tangents=None if T is None else T[i],
+                                        closed=closed, strict=strict))
             except NurbsError as exc:
                 raise type(exc)("the crossings along %s: %s" % (names[i], exc)) from exc
-        u = np.mean(params, axis=0)
-    return (u - u[0]) / (u[-1] - u[0])
+    u = np.mean(np.vstack([r.parameters for r in res]), axis=0)
+    fell = sorted({k for r in res for w in r.warnings if isinstance(w, FallbackWarning)
+                   for k in w.segments})
+    return (u - u[0]) / (u[-1] - u[0]), fell
+
+
+def _fallback_warnings(method, fell_u, fell_v, u_names, v_names):
+    """One warning per direction naming the curves between which the fallback was used ->
+    ``(warnings, [(direction, segment)])``; ``fell_u``: segments of the crossings along
+    the u-curves (between sorted v-curves k and k + 1), ``fell_v`` along the v-curves."""
+    from nurbs_wb.core.parameterisation import FALLBACK_METHOD
+    warnings, segments = [], []
+    for direction, fell, between in (("u", fell_u, v_names), ("v", fell_v, u_names)):
+        if not fell:
+            continue
+        b = len(between)
+        pairs = "; ".join("%s and %s" % (between[k % b], between[(k + 1) % b]) for k in fell)
+        warnings.append(FallbackWarning(
+            "%s is undefined between the curves %s (a tangent turns too far from its chord "
+            "there); the %s magnitudes were used there instead "
+            "(docs/methods.md#decision-w-fallback)" % (method, pairs, FALLBACK_METHOD),
+            "crossings along the %s-curves" % direction, fell, None, direction))
+        segments += [(direction, k) for k in fell]
+    return warnings, segments
 
 
 def _unit(v):
@@ -369,7 +396,7 @@ def boolean_sum(parts):
 
 def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natural",
                     degree=3, reparameterisation="smooth", tolerance=None, parameters=None,
-                    boundary_tangents=None, names=None, progress=None):
+                    boundary_tangents=None, names=None, strict=True, progress=None):
     """Gordon surface through a curve network -> ``(BSplineSurface, NetworkSurfaceRecord)``.
 
     ``u_curves``, ``v_curves``: lists of polynomial :class:`BSplineCurve` (any order and
@@ -385,7 +412,10 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
     be the first or the last one across v (:func:`_boundary_fields`); the surface then has,
     along it, the cross derivatives the v-curves give at the crossings, projected onto the
     plane in between.
-    ``names``: ``(u names, v names)`` for the messages.
+    ``names``: ``(u names, v names)`` for the messages.  ``strict=False``: a W
+    parameterisation undefined between some crossings uses the W0RP fallback there
+    (docs/methods.md#decision-w-fallback), named in a warning and
+    ``record.fallback_segments``.
     """
     from nurbs_wb.core import knots as _knots
     from nurbs_wb.core import parameterisation as _par
@@ -446,14 +476,14 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
             raise InputError("parameters must be a pair (u, v) of crossing parameters")
         uj = _par.custom_params(pu_, n + (1 if closed_u else 0))
         vi = _par.custom_params(pv_, m + (1 if closed_v else 0))
-        used = "Custom"
+        used, fell_u, fell_v = "Custom", [], []
     else:
         tu = _unit(np.array([c.derivative(o) for c, o in zip(U_c, own_u)]))
         tv = _unit(np.array([c.derivative(o) for c, o in zip(V_c, own_v)]))
-        uj = _common(own_u, Q, tu, parameterisation, closed_u,
-                     [un[i] for i in u_order])
-        vi = _common(own_v, np.swapaxes(Q, 0, 1), tv, parameterisation, closed_v,
-                     [vn[j] for j in v_order])
+        uj, fell_u = _common(own_u, Q, tu, parameterisation, closed_u,
+                             [un[i] for i in u_order], strict)
+        vi, fell_v = _common(own_v, np.swapaxes(Q, 0, 1), tv, parameterisation, closed_v,
+                             [vn[j] for j in v_order], strict)
         used = parameterisation
     U_r, u_rep, jump_u = _reparameterised(U_c, own_u, uj, closed_u, reparameterisation)
     V_r, v_rep, jump_v = _reparameterised(V_c, own_v, vi, closed_v, reparameterisation)
@@ -462,7 +492,8 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
     V_k = cp.make_compatible(V_r, max_poles=MAX_SURFACE_POLES)
     pu_c, Ku = U_k[0].degree, U_k[0].knots
     pv_c, Kv = V_k[0].degree, V_k[0].knots
-    warnings = []
+    warnings, fallback = _fallback_warnings(used, fell_u, fell_v, [un[i] for i in u_order],
+                                            [vn[j] for j in v_order])
     du = min(int(degree), n - 1)
     dv = min(int(degree), m - 1)
     faces = dict(boundary_tangents or {})
@@ -530,7 +561,7 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
         v_order=list(map(int, v_order)), u_reversed=u_flips, v_reversed=v_flips,
         u_reparameterised=u_rep, v_reparameterised=v_rep, speed_jump=max(jump_u, jump_v),
         gaps=gaps, tolerance=tol, face_angles=angles, u_curves=U_r, v_curves=V_r,
-        warnings=warnings)
+        warnings=warnings, fallback_segments=fallback)
 
 
 def network_deviation(surface, record, samples=64):

@@ -7,7 +7,9 @@ options are the core's (:func:`nurbs_wb.core.network.network_surface`): how the 
 parameters are chosen (``Parameterisation``: the curves' own or any curve
 parameterisation of the crossing points), how curves are moved to them
 (``Reparameterisation``: smooth C1 or linear C0,
-docs/methods.md#decision-network-compatibility), knots and degree across the curves.
+docs/methods.md#decision-network-compatibility), knots and degree across the curves.  A W
+parameterisation undefined between some crossings uses the W0RP fallback there, listed in
+``FallbackSegments`` (docs/methods.md#decision-w-fallback), unless ``Strict`` is set.
 
 Outputs (read-only): the crossing parameters, knots and pole counts, the largest gap
 between crossing curves, the curves' largest distance to the surface measured by OCC
@@ -56,6 +58,10 @@ PROPERTIES = (
      "Crossing parameters of the v-curves along u (Custom; sorted order)"),
     ("App::PropertyFloatList", "CustomParametersV", "Network",
      "Crossing parameters of the u-curves along v (Custom; sorted order)"),
+    ("App::PropertyBool", "Strict", "Network",
+     "Refuse a W parameterisation that is undefined between some crossings; off (default): "
+     "those segments use W0RP magnitudes, listed in FallbackSegments "
+     "(docs/methods.md#decision-w-fallback)"),
     ("App::PropertyFloatList", "ParametersU", "Results", "u of the sorted v-curves"),
     ("App::PropertyFloatList", "ParametersV", "Results", "v of the sorted u-curves"),
     ("App::PropertyFloatList", "KnotsU", "Results", "Flat knot vector in u"),
@@ -72,18 +78,22 @@ PROPERTIES = (
     ("App::PropertyInteger", "Reparameterised", "Results",
      "Curves moved to the common crossing parameters"),
     ("App::PropertyStringList", "Warnings", "Results", "Warnings of the last build"),
+    ("App::PropertyStringList", "FallbackSegments", "Results",
+     "The curves between whose crossings the parameterisation was undefined and W0RP "
+     "magnitudes were used (empty: none; Strict refuses instead)"),
 )
 OUTPUTS = ("ParametersU", "ParametersV", "KnotsU", "KnotsV", "PolesU", "PolesV", "MaxGap",
-           "CurveDeviation", "CurveRelative", "FaceAngles", "Reparameterised", "Warnings")
+           "CurveDeviation", "CurveRelative", "FaceAngles", "Reparameterised", "Warnings",
+           "FallbackSegments")
 DEFAULTS = dict(Parameterisation=CURVES, Reparameterisation="smooth", Knots="natural",
-                Degree=(3, 1, 25, 1), Tolerance=0.0)
+                Degree=(3, 1, 25, 1), Tolerance=0.0, Strict=False)
 ENUMERATIONS = {"Parameterisation": NETWORK_PARAMETERISATIONS,
                 "Reparameterisation": REPARAMETERISATIONS,
                 "Knots": methods.ids("knots", "surface")}
 RENAMED_VALUES = {"Parameterisation": methods.renamed_ids("param"),
                   "Knots": methods.renamed_ids("knots")}
 KEYWORDS = {"parameterisation": "Parameterisation", "reparameterisation": "Reparameterisation",
-            "knots": "Knots", "degree": "Degree", "tolerance": "Tolerance"}
+            "knots": "Knots", "degree": "Degree", "tolerance": "Tolerance", "strict": "Strict"}
 
 
 def boundary_faces(links, u_curves, names):
@@ -111,7 +121,7 @@ def method_keywords(obj):
     """The ``network_surface`` keywords described by the object's properties."""
     kw = dict(parameterisation=str(obj.Parameterisation),
               reparameterisation=str(obj.Reparameterisation), knots=str(obj.Knots),
-              degree=int(obj.Degree))
+              degree=int(obj.Degree), strict=bool(obj.Strict))
     if obj.Tolerance < 0:
         raise InputError("Tolerance must be positive (or 0 for the default)")
     if obj.Tolerance > 0:
@@ -140,8 +150,21 @@ def build_network_surface(obj):
     dev = float(curve_deviations(part, curves, core=surface).max())
     angles = [float(normal_angles(face, f, edge_samples(u[k][0], ANGLE_SAMPLES)).max())
               for k, f in faces]
-    return NetworkResult(face, surface, record, dev, dev / max(size_of(curves), 1e-300),
-                         angles)
+    result = NetworkResult(face, surface, record, dev, dev / max(size_of(curves), 1e-300),
+                           angles)
+    result.fallback = fallback_pairs(record, [n for _, n in u], [n for _, n in v])
+    return result
+
+
+def fallback_pairs(record, u_names, v_names):
+    """``["A and B"]``: the curves between whose crossings the W0RP fallback was used."""
+    between = {"u": [v_names[j] for j in record.v_order],
+               "v": [u_names[i] for i in record.u_order]}
+    out = []
+    for d, k in record.fallback_segments:
+        names = between[d]
+        out.append("%s and %s" % (names[k % len(names)], names[(k + 1) % len(names)]))
+    return out
 
 
 def assign_network_surface(obj, r):
@@ -157,6 +180,7 @@ def assign_network_surface(obj, r):
     obj.FaceAngles = r.face_angles
     obj.Reparameterised = int(sum(rec.u_reparameterised) + sum(rec.v_reparameterised))
     obj.Warnings = [str(w) for w in rec.warnings]
+    obj.FallbackSegments = list(r.fallback)
 
 
 class NetworkSurface(FeatureProxy):

@@ -205,8 +205,8 @@ def make_section_surface(source=None, *, doc=None, name="SectionSurface", **opti
     returns it, built and valid.  ``options``: core keywords of
     :func:`~nurbs_wb.core.skinning.skin_sections` (``parameterisation``, ``magnitudes``,
     ``knots``, ``degree``, ``constrained``, ``closed``, ``ruled``, ``seam``,
-    ``tangent_method``, ``parameters``, ``strict``), ``solid``, ``start_face``/``end_face`` (links to
-    neighbouring faces) or property names.  On bad input a ``NurbsError`` is raised and no
+    ``tangent_method``, ``parameters``, ``strict``), ``solid``, ``start_face``/``end_face``
+    (links to neighbouring faces) or property names.  On bad input a ``NurbsError`` is raised and no
     object is left in the document."""
     def inputs(obj):
         obj.Sections = link_sub_list(source)

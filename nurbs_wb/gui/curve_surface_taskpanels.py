@@ -43,6 +43,10 @@ def network_summary(obj):
              % (obj.CurveDeviation, obj.CurveRelative),
              "Curves moved to the common parameters: %d (%s)"
              % (obj.Reparameterised, obj.Reparameterisation)]
+    fallback = list(getattr(obj, "FallbackSegments", []))
+    if fallback:
+        lines.append("W0RP used between the crossings with %s (%s is undefined there)"
+                     % ("; ".join(fallback), obj.Parameterisation))
     return summary_with_status(obj, lines, "surface")
 
 
@@ -110,4 +114,7 @@ class NetworkSurfaceTaskPanel(_CurveSurfacePanel):
     CUSTOM_TABLES = (("CustomParametersU", "ParametersU", "u of the v-curves, sorted"),
                      ("CustomParametersV", "ParametersV", "v of the u-curves, sorted"))
     SPINS = (("Degree", "Degree across the curves", 1, 25),)
+    CHECKS = (("Strict", "Strict (no fallback)"),)
+    APPLIES = {"Strict": lambda obj: obj.Parameterisation not in ("curves", "Custom")
+               and _param(obj).family == "segment"}
     report = staticmethod(network_summary)

@@ -165,3 +165,28 @@ def test_section_surface_without_undefined_segments_is_unchanged_by_strict():
     b, rb = skin_sections(sections, strict=False)
     assert rb.fallback_segments == [] and ra.fallback_segments == []
     assert np.array_equal(a.poles, b.poles) and np.array_equal(ra.parameters, rb.parameters)
+
+
+def test_network_fallback_names_the_curves_between_the_crossings():
+    """u-curves that turn 200 deg between two v-curves: W1 has no positive magnitude there."""
+    from nurbs_wb.core.network import network_deviation, network_surface
+
+    def arc(z):
+        a = np.linspace(0.0, np.radians(250.0), 26)
+        return interpolate_curve(np.c_[5 * np.cos(a), 5 * np.sin(a), np.full_like(a, z)],
+                                 parameterisation="CL")[0]
+    zs = (0.0, 1.0, 2.0)
+    u = [arc(z) for z in zs]
+    v = [interpolate_curve([(5 * np.cos(a), 5 * np.sin(a), z) for z in zs],
+                           parameterisation="CL", degree=2)[0]
+         for a in np.radians([0.0, 200.0, 250.0])]
+    with pytest.raises(MethodDomainError, match="W1"):
+        network_surface(u, v, parameterisation="W1")
+    surface, rec = network_surface(u, v, parameterisation="W1", strict=False,
+                                   names=(["U1", "U2", "U3"], ["V1", "V2", "V3"]))
+    assert rec.fallback_segments == [("u", 0)]
+    fell = [w for w in rec.warnings if isinstance(w, FallbackWarning)]
+    assert len(fell) == 1 and "between the curves V1 and V2" in str(fell[0])
+    assert max(d.max() for d in network_deviation(surface, rec)) < 1e-9
+    _, cl = network_surface(u, v, parameterisation="CL", strict=False)
+    assert cl.fallback_segments == []

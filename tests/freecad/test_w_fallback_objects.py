@@ -154,3 +154,33 @@ def test_section_surface_fallback_and_strict(doc):
     with pytest.raises(MethodDomainError):
         make_section_surface(sections, doc=doc, strict=True)
     assert len(doc.Objects) == n
+
+
+def test_network_surface_fallback_and_strict(doc):
+    from nurbs_wb.features.network_surface import make_network_surface
+
+    def edge(name, pts):
+        bs = Part.BSplineCurve()
+        bs.interpolate([V(*p) for p in pts])
+        obj = doc.addObject("Part::Feature", name)
+        obj.Shape = bs.toShape()
+        return obj
+    zs = (0.0, 1.0, 2.0)
+    a = np.radians(np.linspace(0.0, 250.0, 26))
+    u = [edge("U%d" % k, [(5 * np.cos(t), 5 * np.sin(t), z) for t in a])
+         for k, z in enumerate(zs)]
+    v = [edge("V%d" % k, [(5 * np.cos(t), 5 * np.sin(t), z) for z in zs])
+         for k, t in enumerate(np.radians([0.0, 200.0, 250.0]))]
+    doc.recompute()
+    obj = make_network_surface(u, v_curves=v, doc=doc, parameterisation="W1")
+    assert_valid(obj)
+    assert list(obj.FallbackSegments) == ["V0 and V1"]
+    assert obj.getEditorMode("FallbackSegments") == ["ReadOnly"]
+    assert obj.CurveRelative < 1e-7
+    obj.Strict = True
+    doc.recompute()
+    assert not obj.isValid() and "W1" in obj.getStatusString()
+    obj.Parameterisation = "curves"
+    doc.recompute()
+    assert_valid(obj)
+    assert list(obj.FallbackSegments) == []

@@ -311,9 +311,12 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
     def test_section_and_network_panels_fit_and_every_choice_completes(self):
         for make, name, checks in ((self.section_panel, "section",
                                     ("Constrained", "Ruled", "Strict")),
-                                   (self.network_panel, "network", ())):
+                                   (self.network_panel, "network", ("Strict",))):
             panel = make()
             self.assertTrue(panel.obj.isValid(), panel.obj.getStatusString())
+            # Strict concerns the W methods only (the network's default is the curves' own)
+            self.assertEqual(panel.checks["Strict"].isEnabled(),
+                             panel.obj.Parameterisation == "W1")
             self.assert_fits(panel, "panel_%s_surface.png" % name)
             self.assertGreaterEqual(self.sweep_choices(panel, checks=checks), 4)
             self.assert_closes_clean(panel)
