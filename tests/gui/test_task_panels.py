@@ -25,6 +25,21 @@ GENTLE = [(40 * math.cos(math.radians(a)), 30 * math.sin(math.radians(a)))
 HAIRPIN = ((0, 0), (10, 0), (5, 1))
 
 
+#: every task panel of the workbench -> the test that opens it at 264 px (a new panel fails
+#: test_every_task_panel_is_checked until it is added here with its test)
+CHECKED_PANELS = {
+    "CurveTaskPanel": "test_curve_panel_fits_and_every_choice_completes",
+    "SurfaceTaskPanel": "test_surface_panel_fits_and_every_choice_completes",
+    "SectionSurfaceTaskPanel": "test_section_and_network_panels_fit_and_every_choice_completes",
+    "NetworkSurfaceTaskPanel": "test_section_and_network_panels_fit_and_every_choice_completes",
+    "FillTaskPanel": "test_fill_with_neighbour_faces_fits_and_every_scheme_completes",
+    "AnalysisTaskPanel": "test_face_analysis_panel_fits_and_every_choice_completes",
+    "ResampleTaskPanel": "test_resample_panel_fits_and_every_choice_completes",
+    "BlendTaskPanel": "test_blend_panel_fits_and_every_choice_completes",
+    "AnalysisPanel": "test_analysis_panel_fits_and_every_reference_completes",
+}
+
+
 def commands(module):
     import importlib
     return importlib.import_module("nurbs_wb.gui." + module).COMMANDS
@@ -463,6 +478,26 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
             panel.combo.setCurrentIndex(i)
             self.assertNotIn("Cannot analyse", panel.text.toPlainText(), panel.combo.itemText(i))
         self.assertTrue(panel.reject())
+
+    def test_every_task_panel_is_checked(self):
+        import importlib
+        import pkgutil
+        import nurbs_wb.gui
+        from nurbs_wb.gui.analysis_panel import AnalysisPanel
+        from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel
+        for info in pkgutil.iter_modules(nurbs_wb.gui.__path__):
+            importlib.import_module("nurbs_wb.gui." + info.name)
+
+        def subclasses(cls):
+            for sub in cls.__subclasses__():
+                yield sub
+                yield from subclasses(sub)
+        panels = {c.__name__ for c in subclasses(ObjectTaskPanel)
+                  if not c.__name__.startswith("_")} | {AnalysisPanel.__name__}
+        self.assertGreaterEqual(len(panels), 9)
+        self.assertEqual(panels, set(CHECKED_PANELS))
+        for test in CHECKED_PANELS.values():
+            self.assertTrue(callable(getattr(self, test, None)), test)
 
     # -- defaults that never strand ---------------------------------------------------------
     def test_hairpin_and_box_build_with_the_fallback(self):
