@@ -131,6 +131,18 @@ def hairpin_sections(doc):
     return out
 
 
+def strict_refuses_until(obj, method):
+    """Strict: the W1 object is refused; Parameterisation = ``method`` builds it again,
+    without fallback."""
+    obj.Strict = True
+    obj.Document.recompute()
+    assert not obj.isValid() and "W1" in obj.getStatusString()
+    obj.Parameterisation = method
+    obj.Document.recompute()
+    assert_valid(obj)
+    assert list(obj.FallbackSegments) == []
+
+
 def test_section_surface_fallback_and_strict(doc):
     from nurbs_wb.features.section_surface import make_section_surface
     sections = hairpin_sections(doc)
@@ -143,13 +155,7 @@ def test_section_surface_fallback_and_strict(doc):
         e = sec.Shape.Edges[0]
         for t in np.linspace(e.FirstParameter, e.LastParameter, 9):
             assert obj.Shape.distToShape(Part.Vertex(e.valueAt(t)))[0] < 1e-9
-    obj.Strict = True
-    doc.recompute()
-    assert not obj.isValid() and "W1" in obj.getStatusString()
-    obj.Parameterisation = "CL"
-    doc.recompute()
-    assert_valid(obj)
-    assert list(obj.FallbackSegments) == []
+    strict_refuses_until(obj, "CL")
     n = len(doc.Objects)
     with pytest.raises(MethodDomainError):
         make_section_surface(sections, doc=doc, strict=True)
@@ -177,10 +183,4 @@ def test_network_surface_fallback_and_strict(doc):
     assert list(obj.FallbackSegments) == ["V0 and V1"]
     assert obj.getEditorMode("FallbackSegments") == ["ReadOnly"]
     assert obj.CurveRelative < 1e-7
-    obj.Strict = True
-    doc.recompute()
-    assert not obj.isValid() and "W1" in obj.getStatusString()
-    obj.Parameterisation = "curves"
-    doc.recompute()
-    assert_valid(obj)
-    assert list(obj.FallbackSegments) == []
+    strict_refuses_until(obj, "curves")
