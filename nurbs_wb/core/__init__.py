@@ -25,6 +25,8 @@ Modules:
 * ``curve_source`` -- the ``CurveSource`` protocol (arc-length queries, native-parameter
   frames and jets, winding table) and its sources: analytic curves, B-splines, circles,
   dense point strings.
+* ``deviation`` -- the distance between two interpolants of the same data (the OCC
+  cross-check's measurement).
 * ``fill_sides`` -- sides of the multi-span fill: exact, sampled and approximated sides,
   neighbour tangent planes and the cross-derivative fields fitted into them.
 * ``gcs`` -- the generalised Cornu spiral as a curve source, and its B-spline approximation.

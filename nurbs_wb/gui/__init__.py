@@ -17,6 +17,8 @@ Modules:
   typed vectors, edges picked in the 3D view, seam, point tangents).
 * ``fill_commands`` -- *N-sided fill*.
 * ``fill_taskpanel`` -- task panel of the N-sided fill.
+* ``preview`` -- debounced task-panel previews off the keystroke path.
+* ``progress`` -- progress dialog, status bar and cancel of long jobs; the idle scheduler.
 * ``quality_commands`` -- *Toggle curvature comb* and *Analyse curve*.
 * ``spacing_commands`` -- *Cornu spiral (GCS)* and *Resample curve*.
 * ``spacing_taskpanel`` -- task panel of the resampled curve.
