@@ -21,6 +21,10 @@ Modules:
 * ``deferred`` -- work done after a recompute, off its critical path (idle time in the GUI,
   on request in scripts, before saving).
 * ``face_analysis`` -- curvature, deviation and zebra maps of faces (display object).
+* ``faired_curve`` -- *Fair* of a B-spline edge: least energy within a tolerance, ends
+  kept G0/G1/G2.
+* ``fitted_curve`` -- B-spline within a tolerance of many points: fewest poles or fairest
+  curve, with OCC's approximate side by side.
 * ``gcs_curve`` -- the generalised Cornu spiral as a B-spline edge.
 * ``interpolated_curve`` -- the interpolated curve through sketch points, vertices, Points
   objects, wires or a file.
