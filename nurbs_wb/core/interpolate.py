@@ -61,6 +61,9 @@ class CurveRecord:
     tangents: Optional[np.ndarray] = None             # unit tangents used, (N, 3)
     tangent_source: Optional[str] = None              # "given" | "estimated:circle" | ...
     warnings: List[BuildWarning] = field(default_factory=list)
+    #: 0-based segments that took the fallback magnitudes (strict=False,
+    #: docs/methods.md#decision-w-fallback)
+    fallback_segments: List[int] = field(default_factory=list)
     #: end conditions and point constraints as imposed (None: the thesis's plain
     #: constrained/unconstrained curve, docs/methods.md#constraints)
     constraints: Optional[ConstraintRecord] = None
@@ -440,7 +443,7 @@ def interpolate_curve(points, *, degree=3, parameterisation="W1", magnitudes="FO
                       knots="natural", tangents=None, end_tangents=None, constrained=True,
                       closed=False, parameters=None, end_magnitudes=None,
                       tangent_method="circle", start_condition=None, end_condition=None,
-                      point_constraints=None, seam=0):
+                      point_constraints=None, seam=0, strict=True):
     """Interpolate ``points`` -> ``(BSplineCurve, CurveRecord)``.
 
     Parameters
@@ -473,6 +476,10 @@ def interpolate_curve(points, *, degree=3, parameterisation="W1", magnitudes="FO
     seam : closed curves: the index of the data point at parameter 0 (the shape does not
         depend on it, docs/methods.md#decision-closed-invariant; the record's parameters
         and the points then run from ``points[seam]``).
+    strict : True (default): a W method undefined on some segment raises
+        :class:`~nurbs_wb.errors.MethodDomainError`; False: those segments take the
+        fallback magnitudes, listed in ``record.fallback_segments`` and a warning
+        (docs/methods.md#decision-w-fallback).
     """
     p, par, magnitudes, knots = _checked_options(degree, parameterisation, magnitudes, knots,
                                                  tangent_method, parameters, end_magnitudes)
@@ -501,7 +508,7 @@ def interpolate_curve(points, *, degree=3, parameterisation="W1", magnitudes="FO
         return _conditioned_curve(Q, p, parameterisation, magnitudes, knots, tangents,
                                   end_tangents, constrained, closed, parameters,
                                   end_magnitudes, tangent_method, conditions, pcs, seam,
-                                  chord_data, float(chord_lengths.sum()), warnings)
+                                  chord_data, float(chord_lengths.sum()), warnings, strict)
     constrained, end_tangents, end_magnitudes, magnitudes = legacy(end_tangents,
                                                                     end_magnitudes, magnitudes)
     if closed:
@@ -520,28 +527,35 @@ def interpolate_curve(points, *, degree=3, parameterisation="W1", magnitudes="FO
         T, source = _tangent_field(Q, tangents, end_tangents, closed, tangent_method, warnings,
                                    chord_data)
     res = _par.parameterise(Q, parameterisation=parameterisation, tangents=T, closed=closed,
-                            parameters=parameters, chord_data=chord_data)
+                            parameters=parameters, chord_data=chord_data, strict=strict)
     warnings.extend(res.warnings)
     s = res.parameters
     if closed:
         curve, w = _periodic_curve(Q, s, p)
         warnings.extend(w)
-        return curve, CurveRecord(parameterisation, None, "periodic", p, False, True, s,
-                                  curve.knots, tangents=T, tangent_source=source,
-                                  warnings=warnings, seam=seam)
+        return curve, _with_fallback(CurveRecord(
+            parameterisation, None, "periodic", p, False, True, s, curve.knots, tangents=T,
+            tangent_source=source, warnings=warnings, seam=seam), res)
     system, U = curve_system(s, degree=p, knots=knots, constrained=constrained)
     knot_method = knots if isinstance(knots, str) else "given"
     if not constrained:
         keep = need_all or tangents is not None
         poles = system.solve(Q, size=data_size(Q))
         warnings.extend(system.warnings)
-        return BSplineCurve(p, U, poles), CurveRecord(
+        return BSplineCurve(p, U, poles), _with_fallback(CurveRecord(
             parameterisation, None, knot_method, p, False, False, s, U,
             tangents=T if keep else None, tangent_source=source if keep else None,
-            warnings=warnings)
-    return _constrained_curve(Q, s, T, source, system, U, p, parameterisation, magnitudes,
-                              knot_method, res, end_tangents, end_magnitudes,
-                              float(chord_lengths.sum()), warnings)
+            warnings=warnings), res)
+    curve, record = _constrained_curve(Q, s, T, source, system, U, p, parameterisation,
+                                       magnitudes, knot_method, res, end_tangents,
+                                       end_magnitudes, float(chord_lengths.sum()), warnings)
+    return curve, _with_fallback(record, res)
+
+
+def _with_fallback(record, parameter_record):
+    """``record`` with the fallback segments of ``parameter_record``."""
+    record.fallback_segments = parameter_record.fallback_segments()
+    return record
 
 
 def _checked_seam(seam, n_points, closed):
@@ -608,7 +622,7 @@ def _condition_tangent(condition, end):
 
 def _conditioned_curve(Q, p, parameterisation, magnitudes, knots, tangents, end_tangents,
                        constrained, closed, parameters, end_magnitudes, tangent_method,
-                       conditions, pcs, seam, chord_data, total, warnings):
+                       conditions, pcs, seam, chord_data, total, warnings, strict=True):
     """The general constrained interpolant (docs/methods.md#constraints): end conditions
     free / tangent / tangent + curvature, point constraints; the parameterisation and
     the magnitude method choose the parameters and the free magnitudes as for the plain
@@ -644,7 +658,7 @@ def _conditioned_curve(Q, p, parameterisation, magnitudes, knots, tangents, end_
         T = _unit_rows(T_in, "tangents")[0]
         source = "given"
     res = _par.parameterise(Q, parameterisation=parameterisation, tangents=T, closed=closed,
-                            parameters=parameters, chord_data=chord_data)
+                            parameters=parameters, chord_data=chord_data, strict=strict)
     warnings.extend(res.warnings)
     s = res.parameters
     seg = res if res.a is not None else None
@@ -695,9 +709,9 @@ def _conditioned_curve(Q, p, parameterisation, magnitudes, knots, tangents, end_
     if any(c.order for c in ends):
         mag_used = "Custom" if all(c.magnitude is not None for c in ends if c.order) \
             else magnitudes
-    return curve, CurveRecord(parameterisation, mag_used, knot_method, p,
-                              any(c.order for c in ends), closed, s, U, tau0, tau1, D, T,
-                              source, warnings, constraints=record, seam=seam)
+    return curve, _with_fallback(CurveRecord(
+        parameterisation, mag_used, knot_method, p, any(c.order for c in ends), closed, s, U,
+        tau0, tau1, D, T, source, warnings, constraints=record, seam=seam), res)
 
 
 def _estimated_end_curvature(Q, end, warnings):

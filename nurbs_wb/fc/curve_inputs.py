@@ -22,12 +22,13 @@ JOIN_TOLERANCE = 1e-7
 def edge_curve(edge):
     """Exact core :class:`BSplineCurve` of an edge, in the edge's direction."""
     try:
-        # of a copy: in FreeCAD 1.0's GUI the curve of ``toNurbs()`` of a document
-        # object's B-spline edge cannot be read ("Unknown exception")
-        nurbs = edge.copy().toNurbs().Edges[0]
+        # a B-spline edge as it is; others through ``toNurbs()`` of a copy: in FreeCAD 1.0
+        # the curve of ``toNurbs()`` of a document object's edge cannot be read
+        nurbs = edge if isinstance(edge.Curve, Part.BSplineCurve) \
+            else edge.copy().toNurbs().Edges[0]
+        bs = nurbs.Curve
     except Exception as exc:                       # OCC refuses some degenerate edges
         raise InputError("an edge could not be converted to a B-spline (%s)" % exc)
-    bs = nurbs.Curve
     if not isinstance(bs, Part.BSplineCurve):
         raise InputError("an edge of type %s could not be converted to a B-spline"
                          % type(edge.Curve).__name__)

@@ -23,7 +23,7 @@ from nurbs_wb.fc.convert import curve_to_part, to_array, to_vector
 from nurbs_wb.fc.links import is_link, link_sub_list
 
 OUTPUTS = ("MaxResidual", "RMSResidual", "NumberOfDataPoints", "Residuals", "Summary",
-           "Warnings")
+           "Warnings", "DataPoints", "DataParameters")
 
 
 def data_points(obj):
@@ -72,6 +72,10 @@ PROPERTIES = (
      "Distance of each data point to C(u_k)"),
     ("App::PropertyString", "Summary", "Result",
      "One-line fit summary"),
+    ("App::PropertyVectorList", "DataPoints", "Result",
+     "The data points used (global)"),
+    ("App::PropertyFloatList", "DataParameters", "Result",
+     "Parameter of each data point on the curve"),
     ("App::PropertyStringList", "Warnings", "Result",
      "What the fit had to adjust (e.g. the knot rule)"),
 )
@@ -127,6 +131,8 @@ class ApproximatedCurve(DataFileMixin, FeatureProxy):
             MaxResidual=rec.max_residual, RMSResidual=rec.rms_residual,
             NumberOfDataPoints=len(Q),
             Residuals=np.asarray(rec.residuals, dtype=float).tolist(),
+            DataPoints=np.asarray(Q, dtype=float),
+            DataParameters=np.asarray(rec.parameters, dtype=float).tolist(),
             Summary=rec.summary(), Warnings=[str(w) for w in rec.warnings]))
 
     def option_weights(self, obj, value):

@@ -36,6 +36,11 @@ A factory ``make_x(source=None, *, doc=None, name="X", **options)`` is one call 
 :meth:`FeatureProxy.create`: the object is set up, built and checked before it is handed
 out, and on bad input it is removed again (the ``NurbsError`` propagates, the document is
 as it was); a factory making several objects wraps them in :func:`all_or_nothing`.
+``draft=True`` (for a command that hands the object to its task panel inside
+an open transaction) keeps an object whose build fails because of its *method* (a
+``MethodDomainError`` or ``SingularSystemError``: other options can fix it), invalid, so
+that the user can change them there; Cancel aborts the transaction and removes it.  Bad
+input (``InputError``, ``FileFormatError``) is refused as without a draft.
 :func:`factory` keeps the positional forms of the first release working, with a
 ``DeprecationWarning``.
 """
@@ -48,8 +53,8 @@ import numpy as np
 
 import FreeCAD
 
-from nurbs_wb.errors import (Cancelled, InputError, NurbsError,  # noqa: F401 (re-exported)
-                             deprecated)
+from nurbs_wb.errors import (Cancelled, InputError, MethodDomainError,  # noqa: F401
+                             NurbsError, SingularSystemError, deprecated)
 from nurbs_wb.fc.property_io import write_vectors
 
 
@@ -448,20 +453,38 @@ class FeatureProxy(NoSavedState):
         :meth:`apply_options`) and the object is built from its (recomputed) inputs.  On any
         error the object is removed again and the error propagates (a failure that is not
         a ``NurbsError`` is reported as one); the document is left as it was.
+
+        The option ``draft=True`` keeps an object whose build fails because of its method
+        (``MethodDomainError``, ``SingularSystemError``): it is returned recomputed and
+        invalid (``obj.isValid()`` False, the message in ``getStatusString()``), for a task
+        panel to fix inside the caller's transaction.  Bad input data or options (any other
+        error) still remove it.
         """
+        options = dict(options or {})
+        draft = bool(options.pop("draft", False))
         obj = add_feature(doc, cls, name or cls.__name__, cls.TYPE_ID)
+        failed = False
         with removed_on_error(obj):
             try:
                 if inputs is not None:
                     inputs(obj)
-                obj.Proxy.apply_options(obj, options or {})
+                obj.Proxy.apply_options(obj, options)
                 recompute_inputs(obj)
-                obj.Proxy.rebuild(obj)       # Cancelled propagates: nothing to go back to
+                try:
+                    obj.Proxy.rebuild(obj)   # Cancelled propagates: nothing to go back to
+                except (MethodDomainError, SingularSystemError):
+                    if not draft:
+                        raise
+                    failed = True
             except NurbsError:
                 raise
             except Exception as exc:
                 raise NurbsError("%s cannot be built: %s" % (obj.Name, exc)) from exc
-        obj.purgeTouched()          # built from the current inputs just now
+        if failed:
+            obj.touch()
+            obj.recompute()         # marks it invalid with the build's message
+        else:
+            obj.purgeTouched()      # built from the current inputs just now
         if label:
             obj.Label = label
         if not FreeCAD.GuiUp:       # one action: the new object with its checks (the GUI

@@ -58,8 +58,8 @@ END_TANGENT_MODES = ("Estimated", "Typed", "FromAdjacentEdges")
 OUTPUTS = ("NumberOfPoints", "DataPoints", "DataParameters", "KnotVector", "EndMagnitudes",
            "TangentSource", "CrossCheckDeviation", "CrossCheckRelative",
            "CrossCheckPoleDifference", "CrossCheckMode", "CrossCheckPerSpan",
-           "CrossCheckMeasured", "CrossCheckSummary", "Warnings") + _conditions.OUTPUTS + \
-    crosscheck.OUTPUTS
+           "CrossCheckMeasured", "CrossCheckSummary", "Warnings", "FallbackSegments") + \
+    _conditions.OUTPUTS + crosscheck.OUTPUTS
 
 
 def _choices_tip(title, kind):
@@ -96,6 +96,10 @@ PROPERTIES = (
     ("App::PropertyEnumeration", "TangentMethod", "Interpolation",
      _choices_tip("Tangent estimate for point-only data (needed by the W/Farin methods and "
                   "estimated end tangents)", "tangent")),
+    ("App::PropertyBool", "Strict", "Interpolation",
+     "Refuse a W parameterisation that is undefined on some segment; off (default): those "
+     "segments use W0RP magnitudes, listed in FallbackSegments (docs/methods.md"
+     "#decision-w-fallback)"),
     ("App::PropertyFloatList", "CustomParameters", "Interpolation",
      "Parameters for Parameterisation = Custom (one per point, increasing)"),
     ("App::PropertyFloatList", "CustomEndMagnitudes", "Interpolation",
@@ -131,12 +135,15 @@ PROPERTIES = (
      "distance to its own (different) interpolant"),
     ("App::PropertyStringList", "Warnings", "Results",
      "Warnings of the last build"),
+    ("App::PropertyIntegerList", "FallbackSegments", "Results",
+     "Segments (counted from 1: segment k joins points k and k+1) where the parameterisation "
+     "was undefined and W0RP magnitudes were used (empty: none; Strict refuses instead)"),
 ) + _conditions.OUTPUT_PROPERTIES + crosscheck.PROPERTIES
 
 DEFAULTS = dict(Parameterisation="W1", Magnitudes="FO", Knots="natural", Constrained=True,
                 Closed=False, TangentMethod="circle", IncludeConstruction=False,
-                Degree=(3, 1, 25, 1), CrossCheckPoleDifference=-1.0, **_conditions.DEFAULTS,
-                **crosscheck.DEFAULTS)
+                Degree=(3, 1, 25, 1), CrossCheckPoleDifference=-1.0, Strict=False,
+                **_conditions.DEFAULTS, **crosscheck.DEFAULTS)
 
 #: the method enumerations: property -> kind of :mod:`nurbs_wb.core.methods`
 METHOD_PROPERTIES = {"Parameterisation": "param", "Magnitudes": "mag", "Knots": "knots",
@@ -150,7 +157,7 @@ KEYWORDS = dict({"parameterisation": "Parameterisation", "magnitudes": "Magnitud
                  "knots": "Knots", "degree": "Degree", "constrained": "Constrained",
                  "closed": "Closed", "tangent_method": "TangentMethod",
                  "include_construction": "IncludeConstruction", "seam_point": "Seam",
-                 "crosscheck": "CrossCheck"},
+                 "strict": "Strict", "crosscheck": "CrossCheck"},
                 **_conditions.KEYWORDS)
 
 
@@ -202,7 +209,7 @@ def _method_keywords(obj):
     kw = dict(degree=int(obj.Degree), parameterisation=str(obj.Parameterisation),
               magnitudes=str(obj.Magnitudes), knots=str(obj.Knots),
               constrained=bool(obj.Constrained), closed=bool(obj.Closed),
-              tangent_method=str(obj.TangentMethod))
+              tangent_method=str(obj.TangentMethod), strict=bool(obj.Strict))
     if kw["parameterisation"] == "Custom":
         if not len(obj.CustomParameters):
             raise InputError("Parameterisation is Custom but CustomParameters is empty: give "
@@ -283,7 +290,8 @@ def _assign(proxy, obj, r):
         HandleBases=np.asarray(bases, dtype=float).reshape(-1, 3),
         HandleTips=np.asarray(tips, dtype=float).reshape(-1, 3),
         TangentSource=b.tangent_source or "none",
-        Warnings=[str(w) for w in b.warnings]))
+        Warnings=[str(w) for w in b.warnings],
+        FallbackSegments=[int(k) + 1 for k in b.fallback_segments]))
     proxy.deliver_crosscheck(obj, r)
 
 
@@ -361,9 +369,10 @@ def make_interpolated_curve(source=None, *, doc=None, name="InterpolatedCurve", 
     ``end_edge``, ``start_condition``/``end_condition`` (``"Free"``, ``"Tangent"``,
     ``"Curvature"``), ``start_curvature``/``end_curvature`` (typed vectors),
     ``point_constraints`` (the core's ``(index, tangent[, magnitude[, curvature]])``,
-    0-based indices), ``sketch_tangents``, ``seam_point`` (1-based)) or property names
-    (docs/methods.md#constraints).  On bad input a ``NurbsError`` is raised and no object
-    is left in the document.
+    0-based indices), ``sketch_tangents``, ``seam_point`` (1-based), ``strict``) or
+    property names (docs/methods.md#constraints).  On bad input a ``NurbsError`` is raised
+    and no object is left in the document.  A W parameterisation undefined on some
+    segments uses the W0RP fallback there (``FallbackSegments``) unless ``strict=True``.
     """
     return InterpolatedCurve.create(doc, name, source_inputs(source, file, points), options)
 

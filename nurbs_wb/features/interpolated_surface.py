@@ -86,6 +86,10 @@ PROPERTIES = (
      "current twists when Twist becomes given; dragged in the 3D edit mode)"),
     ("App::PropertyBool", "LambdaLimit", "Interpolation",
      "Improved twist: use the limit of λ for many spans instead of the value for this span count"),
+    ("App::PropertyBool", "Strict", "Interpolation",
+     "Refuse a W parameterisation that is undefined on some row or column segment; off "
+     "(default): those segments use W0RP magnitudes, listed in FallbackSegments "
+     "(docs/methods.md#decision-w-fallback)"),
     ("App::PropertyFloatList", "CustomParametersU", "Interpolation",
      "Row parameters for Parameterisation = Custom (one per row, increasing)"),
     ("App::PropertyFloatList", "CustomParametersV", "Interpolation",
@@ -125,15 +129,18 @@ PROPERTIES = (
      "distance to its own (different) interpolant"),
     ("App::PropertyStringList", "Warnings", "Results",
      "Warnings of the last build"),
+    ("App::PropertyStringList", "FallbackSegments", "Results",
+     "Row/column segments (counted from 1) where the parameterisation was undefined and W0RP "
+     "magnitudes were used (empty: none; Strict refuses instead)"),
 ) + crosscheck.PROPERTIES
 OUTPUTS = ("Rows", "Columns", "GridPoints", "ParametersU", "ParametersV", "KnotsU", "KnotsV",
            "Twists", "TwistCorners", "AdiniTwists", "Lambda", "CrossCheckDeviation",
            "CrossCheckRelative", "CrossCheckNote", "CrossCheckMeasured", "CrossCheckSummary",
-           "Warnings") + crosscheck.OUTPUTS
+           "Warnings", "FallbackSegments") + crosscheck.OUTPUTS
 DEFAULTS = dict(Parameterisation="W1", Magnitudes="FO", Knots="natural", Twist="improved",
                 Constrained=True, TangentMethod="circle", RowMode="Resample", PointsPerRow=0,
                 GridColumns=0, Transpose=False, LambdaLimit=False, DegreeU=(3, 1, 25, 1),
-                DegreeV=(3, 1, 25, 1), Lambda=-1.0, **crosscheck.DEFAULTS)
+                DegreeV=(3, 1, 25, 1), Lambda=-1.0, Strict=False, **crosscheck.DEFAULTS)
 #: the method enumerations: property -> kind of :mod:`nurbs_wb.core.methods`
 METHOD_PROPERTIES = {"Parameterisation": "param", "Magnitudes": "mag", "Knots": "knots",
                      "Twist": "twist", "TangentMethod": "tangent"}
@@ -146,7 +153,7 @@ KEYWORDS = {"parameterisation": "Parameterisation", "magnitudes": "Magnitudes",
             "knots": "Knots", "twist": "Twist", "constrained": "Constrained",
             "tangent_method": "TangentMethod", "lambda_limit": "LambdaLimit",
             "row_mode": "RowMode", "points_per_row": "PointsPerRow",
-            "grid_columns": "GridColumns", "transpose": "Transpose",
+            "grid_columns": "GridColumns", "transpose": "Transpose", "strict": "Strict",
             "crosscheck": "CrossCheck"}
 
 
@@ -192,7 +199,8 @@ def method_keywords(obj):
     kw = dict(parameterisation=str(obj.Parameterisation), magnitudes=str(obj.Magnitudes),
               twist=str(obj.Twist), constrained=bool(obj.Constrained),
               degree=(int(obj.DegreeU), int(obj.DegreeV)), knots=str(obj.Knots),
-              tangent_method=str(obj.TangentMethod), lambda_limit=bool(obj.LambdaLimit))
+              tangent_method=str(obj.TangentMethod), lambda_limit=bool(obj.LambdaLimit),
+              strict=bool(obj.Strict))
     if kw["parameterisation"] == "Custom":
         if not (len(obj.CustomParametersU) and len(obj.CustomParametersV)):
             raise InputError("Parameterisation is Custom: give CustomParametersU (one per row) "
@@ -264,7 +272,9 @@ def _assign(proxy, obj, r):
         TwistCorners=[] if b.twists is None else list(CORNER_LABELS),
         AdiniTwists=[] if b.adini_twists is None else to_vectors(b.adini_twists),
         Lambda=-1.0 if b.lam is None else float(b.lam),
-        Warnings=[str(w) for w in r.warnings]))
+        Warnings=[str(w) for w in r.warnings],
+        FallbackSegments=["%s %d, segment %d" % (label, curve + 1, k + 1)
+                          for label, curve, k in b.fallback_segments]))
     proxy.deliver_crosscheck(obj, r)
 
 
@@ -341,8 +351,10 @@ def make_interpolated_surface(source=None, *, doc=None, name="InterpolatedSurfac
     ``magnitudes``, ``twist``, ``constrained``, ``degree``, ``knots``,
     ``tangent_method``, ``lambda_limit``, ``parameters``, ``twists``: the corner twists of
     the given method) or source options (``row_mode``,
-    ``points_per_row``, ``grid_columns``, ``transpose``) or property names.  On bad
-    input a ``NurbsError`` is raised and no object is left in the document.
+    ``points_per_row``, ``grid_columns``, ``transpose``), ``strict`` or property names.
+    On bad input a ``NurbsError`` is raised and no object is left in the document.  A W
+    parameterisation undefined on some segments uses the W0RP fallback there
+    (``FallbackSegments``) unless ``strict=True``.
     """
     def inputs(obj):
         obj.Source = link_sub_list(source)

@@ -18,7 +18,7 @@ from nurbs_wb.fc.links import link_sub
 
 COUNT_MODES = ("fixed", "winding", "tolerance")
 OUTPUTS = ("Points", "PointCount", "MaxPositionalError", "MaxCurvatureError", "Condition",
-           "SourceKind", "Warnings")
+           "SourceKind", "Warnings", "DataParameters")
 
 
 #: the method enumerations: property -> kind of :mod:`nurbs_wb.core.methods`
@@ -119,6 +119,8 @@ PROPERTIES = (
      "How the source edge is evaluated"),
     ("App::PropertyStringList", "Warnings", "Result",
      "Warnings"),
+    ("App::PropertyFloatList", "DataParameters", "Result",
+     "Parameter s_k of each point (Points) on the interpolated curve, on [0, 1]"),
 )
 
 
@@ -170,6 +172,7 @@ class ResampledCurve(FeatureProxy):
         cur = res.max_curvature_error
         self.write_outputs(obj, dict(
             Points=np.asarray(res.spacing_record.points, dtype=float),
+            DataParameters=np.asarray(res.curve_record.parameters, dtype=float).tolist(),
             PointCount=int(res.n), MaxPositionalError=float(res.max_positional_error),
             MaxCurvatureError=float(cur) if cur is not None else -1.0,
             Condition=float(res.spacing_record.condition),

@@ -1,6 +1,8 @@
 """Task panels of the section and network surfaces: the methods with a live preview and a
 report of the OCC checks (sections' / curves' distance to the surface, normal angles to
-the neighbouring faces, gaps, reparameterised curves), or the error of an invalid build."""
+the neighbouring faces, gaps, reparameterised curves, the segments that took the W0RP
+fallback), or the error of an invalid build.  Options that do not apply are disabled
+(``APPLIES``: a closed or ruled section surface has no end derivatives across)."""
 from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
 from nurbs_wb.gui.translation import tr
 
@@ -24,6 +26,10 @@ def section_summary(obj):
         lines.append(tr("Turned round: sections %s") % _numbers(obj.ReversedSections, "%d"))
     if len(obj.ReseamedSections):
         lines.append(tr("Seam moved: sections %s") % _numbers(obj.ReseamedSections, "%d"))
+    fallback = list(getattr(obj, "FallbackSegments", []))
+    if fallback:
+        lines.append(tr("W0RP used between %s (%s is undefined there)")
+                     % (", ".join(fallback), obj.Parameterisation))
     return summary_with_status(obj, lines, "surface")
 
 
@@ -38,7 +44,34 @@ def network_summary(obj):
              % (obj.CurveDeviation, obj.CurveRelative),
              tr("Curves moved to the common parameters: %d (%s)")
              % (obj.Reparameterised, obj.Reparameterisation)]
+    fallback = list(getattr(obj, "FallbackSegments", []))
+    if fallback:
+        lines.append("W0RP used between the crossings with %s (%s is undefined there)"
+                     % ("; ".join(fallback), obj.Parameterisation))
     return summary_with_status(obj, lines, "surface")
+
+
+def _param(obj):
+    from nurbs_wb.core import methods
+    return methods.get("param", str(obj.Parameterisation))
+
+
+def _section_ends_apply(obj):
+    """End derivatives across: constrained, neither closed nor ruled."""
+    return bool(obj.Constrained) and not obj.Closed and not obj.Ruled
+
+
+#: when each option of the section surface applies (a closed or ruled surface has no end
+#: derivatives across; the knots of a closed one are periodic, of a ruled one linear;
+#: Strict concerns the W methods only)
+SECTION_APPLIES = {
+    "Constrained": lambda obj: not obj.Closed and not obj.Ruled,
+    "Magnitudes": _section_ends_apply,
+    "Knots": lambda obj: not obj.Closed and not obj.Ruled,
+    "Degree": lambda obj: not obj.Ruled,
+    "TangentMethod": lambda obj: _param(obj).needs_tangents or _section_ends_apply(obj),
+    "Strict": lambda obj: _param(obj).family == "segment",
+}
 
 
 class _CurveSurfacePanel(ObjectTaskPanel):
@@ -64,9 +97,12 @@ class SectionSurfaceTaskPanel(_CurveSurfacePanel):
               ("Knots", "Knots"), ("TangentMethod", "Tangent estimate"),
               ("Seam", "Closed sections' seams"))
     SPINS = (("Degree", "Degree across", 1, 25),)
-    CHECKS = (("Constrained", "End derivatives across the sections"),
-              ("Closed", "Closed (last section joins the first)"), ("Ruled", "Ruled"),
-              ("Solid", "Solid"))
+    CHECKS = (("Constrained", "Constrained across"),
+              ("Closed", "Closed (last to first)"), ("Ruled", "Ruled"),
+              ("Solid", "Solid"), ("Strict", "Strict (no fallback)"))
+    APPLIES = SECTION_APPLIES
+    CUSTOM_TABLES = (("CustomParameters", "Parameters",
+                      "u, one per section (closed: one more)"),)
     report = staticmethod(section_summary)
 
 
@@ -76,5 +112,10 @@ class NetworkSurfaceTaskPanel(_CurveSurfacePanel):
     title, subject = "Network surface", "network surface"
     COMBOS = (("Parameterisation", "Crossing parameters"),
               ("Reparameterisation", "Moving curves to them"), ("Knots", "Knots"))
+    CUSTOM_TABLES = (("CustomParametersU", "ParametersU", "u of the v-curves, sorted"),
+                     ("CustomParametersV", "ParametersV", "v of the u-curves, sorted"))
     SPINS = (("Degree", "Degree across the curves", 1, 25),)
+    CHECKS = (("Strict", "Strict (no fallback)"),)
+    APPLIES = {"Strict": lambda obj: obj.Parameterisation not in ("curves", "Custom")
+               and _param(obj).family == "segment"}
     report = staticmethod(network_summary)

@@ -35,9 +35,10 @@ def compact_combo(QtGui, combo, chars=10):
 
 
 def _vector_row(QtGui, tip):
-    """``(widget, [x, y, z] spin boxes)``: three narrow spin boxes in a row."""
+    """``(widget, [x, y, z] spin boxes)``: the three spin boxes one above the other (side by
+    side they would be too narrow to show their values in the 264 px Combo View)."""
     row = QtGui.QWidget()
-    lay = QtGui.QHBoxLayout(row)
+    lay = QtGui.QVBoxLayout(row)
     lay.setContentsMargins(0, 0, 0, 0)
     lay.setSpacing(2)
     spins = []
@@ -45,9 +46,8 @@ def _vector_row(QtGui, tip):
         spin = QtGui.QDoubleSpinBox()
         spin.setRange(-1e6, 1e6)
         spin.setDecimals(4)
+        spin.setPrefix("%s " % axis)
         spin.setButtonSymbols(QtGui.QAbstractSpinBox.NoButtons)
-        spin.setMinimumWidth(36)
-        spin.setMaximumWidth(_FIELD_WIDTH + 20)
         spin.setToolTip("%s (%s)" % (tip, axis))
         lay.addWidget(spin)
         spins.append(spin)
@@ -144,10 +144,14 @@ class EndControls:
         self.source.setToolTip(property_tip(obj, end + "From"))
         form.addRow(tr("From"), self.source)
         self.tangent_row, self.tangent = _vector_row(QtGui, tr("typed tangent direction"))
-        form.addRow(tr("Tangent"), self.tangent_row)
+        # the row labels are made here (not by addRow): a wrapper of a label the layout made
+        # is invalidated when a wrapper of an ancestor (the task pane's dock) is released
+        self.rows = {"tangent": (QtGui.QLabel(tr("Tangent")), self.tangent_row)}
+        form.addRow(*self.rows["tangent"])
         self.curvature_row, self.curvature = _vector_row(QtGui, tr("typed curvature vector "
                                                             "(towards the centre, 1/radius)"))
-        form.addRow(tr("Curvature"), self.curvature_row)
+        self.rows["curvature"] = (QtGui.QLabel(tr("Curvature")), self.curvature_row)
+        form.addRow(*self.rows["curvature"])
         edge_row = QtGui.QWidget()
         lay = QtGui.QHBoxLayout(edge_row)
         lay.setContentsMargins(0, 0, 0, 0)
@@ -160,10 +164,8 @@ class EndControls:
                                 "curve's last point)"))
         lay.addWidget(self.edge, 1)
         lay.addWidget(self.pick)
-        form.addRow(tr("Edge"), edge_row)
-        self.rows = {"tangent": (form.labelForField(self.tangent_row), self.tangent_row),
-                     "curvature": (form.labelForField(self.curvature_row), self.curvature_row),
-                     "edge": (form.labelForField(edge_row), edge_row)}
+        self.rows["edge"] = (QtGui.QLabel(tr("Edge")), edge_row)
+        form.addRow(*self.rows["edge"])
         self.join = QtGui.QLabel()
         self.join.setWordWrap(True)
         form.addRow(self.join)
@@ -302,7 +304,7 @@ class EndConditionsSection:
         outer.addWidget(seam_row)
         self.points_box = QtGui.QGroupBox(tr("Tangents at points"))
         form = QtGui.QVBoxLayout(self.points_box)
-        self.sketch_lines = QtGui.QCheckBox(tr("From sketch construction lines"))
+        self.sketch_lines = QtGui.QCheckBox(tr("Sketch construction lines"))
         self.sketch_lines.setToolTip(property_tip(self.obj, "SketchTangents"))
         form.addWidget(self.sketch_lines)
         row = QtGui.QWidget()
@@ -315,7 +317,7 @@ class EndConditionsSection:
         rl.addWidget(self.pick_tangent)
         rl.addWidget(self.clear_tangents)
         form.addWidget(row)
-        self.with_curvature = QtGui.QCheckBox(tr("Edges set the curvature too"))
+        self.with_curvature = QtGui.QCheckBox(tr("Edges set curvature too"))
         self.with_curvature.setToolTip(
             property_tip(self.obj, "TangentEdgesCurvature"))
         form.addWidget(self.with_curvature)

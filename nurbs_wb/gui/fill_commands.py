@@ -5,9 +5,7 @@ G1-joined bicubic patches (thesis Ch. 7), then edit centre/splits in the task pa
 """
 import FreeCAD
 
-from nurbs_wb.errors import NurbsError
-from nurbs_wb.gui.command_base import (Command, create_by_factory, create_in_transaction,
-                                      edit_new_object, report_error)
+from nurbs_wb.gui.command_base import Command, create_and_edit, create_by_factory, report_error
 from nurbs_wb.gui.translation import tr
 
 
@@ -20,6 +18,7 @@ class NSidedFillCommand(Command):
            "N patches joined with G1 continuity (Lockyer 2006, ch. 7), and report the measured "
            "C0/G1 deviations; with faces selected too, the fill keeps the edges exactly "
            "(multi-span B-spline patches) and is G1 to those faces")
+    last_panel = None       # the task panel of the last run
 
     def Activated(self):
         from nurbs_wb.gui.fill_taskpanel import FillTaskPanel, selected_edge_links
@@ -31,26 +30,12 @@ class NSidedFillCommand(Command):
                             "a closed loop; %d selected)") % count, self.menu)
             return None
         edges = [(o, s) for o, subs in links for s in subs]
-        from nurbs_wb.features.nsided_fill import build_fill, build_multispan
         from nurbs_wb.gui.fill_taskpanel import selected_face_links
         faces = selected_face_links()
-        try:             # validate first: nothing is created for a bad loop
-            build_multispan(links, faces) if faces else build_fill(links)
-        except NurbsError as exc:
-            report_error(str(exc), self.menu)
-            return None
-        obj = create_in_transaction(doc, "N-sided fill", lambda: create_by_factory(
-            "make_nsided_fill", edges, faces=faces or None))
-        if obj is None:
-            return None
-        if not obj.isValid():
-            # nothing half-created: the message goes to the report view / a message box
-            msg = obj.getStatusString() or "the N-sided fill could not be built"
-            doc.abortTransaction()
-            doc.recompute()
-            report_error(msg, self.menu)
-            return None
-        edit_new_object(doc, obj, FillTaskPanel)
+        # a loop that is no boundary is refused (nothing created); one the defaults cannot
+        # fill opens the panel on the problem
+        obj, self.last_panel = create_and_edit(doc, self.menu, lambda: create_by_factory(
+            "make_nsided_fill", edges, faces=faces or None, draft=True), FillTaskPanel)
         return obj
 
 

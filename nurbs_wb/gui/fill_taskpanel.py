@@ -5,7 +5,9 @@ Every change is first tried with the pure :func:`~nurbs_wb.features.nsided_fill.
 (or :func:`~nurbs_wb.features.nsided_fill.build_multispan`);
 settings that cannot be filled are shown as an error and not applied (the object stays
 valid), others set the properties and recompute (live preview).  The panel shows α, β, the
-determinant and the measured continuity.  OK / Cancel is ONE
+determinant and the measured continuity; options that do not apply are disabled (the
+centre fields without a custom centre, the other schemes while there are neighbour faces).
+OK / Cancel is ONE
 undo step: the transaction is opened by the command (new object: Cancel removes it) or by
 the panel itself when editing an existing object (Cancel restores every property).
 """
@@ -25,6 +27,9 @@ def summary_text(obj, pending_error=None):
         "(these settings were not applied; the fill below is the last good one)", ""]
     names = ["%s.%s" % (o.Label, s) for o, subs in obj.Edges for s in subs]
     lines = [tr("%d boundary edges: %s") % (len(names), ", ".join(names) or "none")]
+    faces = ["%s.%s" % (o.Label, s) for o, subs in obj.Faces for s in subs]
+    if faces:
+        lines.append(tr("neighbour faces: %s") % ", ".join(faces))
     if obj.NumberOfSides:
         lines.append(tr("alpha: %s") % ", ".join("%.6g" % a for a in obj.Alphas))
         lines.append(tr("beta:  %s") % ", ".join("%.6g" % b for b in obj.Betas))
@@ -119,7 +124,8 @@ class FillTaskPanel(ObjectTaskPanel):
 
     def _faces_box(self):
         from PySide import QtGui
-        box = QtGui.QGroupBox(tr("Neighbour faces (G1 to them; Multi-span scheme)"))
+        box = QtGui.QGroupBox(tr("Neighbour faces"))
+        box.setToolTip(tr("Faces the fill is G1 to (the Multi-span scheme)"))
         fl = QtGui.QVBoxLayout(box)
         self.scheme = QtGui.QComboBox()
         self.scheme.addItems(list(self.obj.getEnumerationsOfProperty("Scheme")))
@@ -128,7 +134,7 @@ class FillTaskPanel(ObjectTaskPanel):
         self.scheme.currentIndexChanged.connect(
             lambda _i: self.try_apply(Scheme=self.scheme.currentText()))
         fl.addWidget(self.scheme)
-        row = QtGui.QHBoxLayout()
+        row = QtGui.QVBoxLayout()          # one above the other: the pane is narrow
         self.use_faces = QtGui.QPushButton(tr("Use the selected faces"))
         self.use_faces.clicked.connect(self.take_selected_faces)
         self.no_faces = QtGui.QPushButton(tr("No faces"))
@@ -156,7 +162,6 @@ class FillTaskPanel(ObjectTaskPanel):
         self.custom_centre.toggled.connect(self._centre_changed)
         form.addRow(self.custom_centre)
         self.centre = []
-        row = QtGui.QHBoxLayout()
         for axis, value in zip("xyz", (obj.Centre.x, obj.Centre.y, obj.Centre.z)):
             box = QtGui.QDoubleSpinBox()
             box.setRange(-1e9, 1e9)
@@ -164,10 +169,11 @@ class FillTaskPanel(ObjectTaskPanel):
             box.setValue(value)
             box.valueChanged.connect(self._centre_changed)
             self.centre.append(box)
-            row.addWidget(QtGui.QLabel(axis))
-            row.addWidget(box)
-        form.addRow(row)
-        self.centre_from_vertex = QtGui.QPushButton(tr("Centre from the selected vertex"))
+            form.addRow(tr("Centre %s") % axis, box)
+        for box in self.centre:
+            box.setEnabled(self.custom_centre.isChecked())
+        self.centre_from_vertex = QtGui.QPushButton(tr("Centre at selected vertex"))
+        self.centre_from_vertex.setToolTip(tr("Use the selected vertex as the centre"))
         self.centre_from_vertex.clicked.connect(self.take_selected_vertex)
         form.addRow(self.centre_from_vertex)
         self.splits = QtGui.QLineEdit(", ".join("%.6g" % s for s in obj.SplitParameters))
@@ -226,6 +232,8 @@ class FillTaskPanel(ObjectTaskPanel):
             self._centre_changed()
 
     def _centre_changed(self, *args):
+        for box in self.centre:          # the fields apply to a custom centre only
+            box.setEnabled(self.custom_centre.isChecked())
         self.try_apply(UseCentre=self.custom_centre.isChecked(),
                        Centre=FreeCAD.Vector(*[b.value() for b in self.centre]))
 
@@ -245,6 +253,18 @@ class FillTaskPanel(ObjectTaskPanel):
 
     def summary(self):
         return summary_text(self.obj, self.error)
+
+    def update_enabled(self):
+        """Neighbour faces need the Multi-span scheme: while there are faces the other
+        schemes are disabled, and *No faces* while there are none."""
+        super().update_enabled()
+        faces = bool(len(self.obj.Faces))
+        model = self.scheme.model()
+        for i in range(self.scheme.count()):
+            item = model.item(i)
+            if item is not None:
+                item.setEnabled(not faces or self.scheme.itemText(i) == "Multi-span")
+        self.no_faces.setEnabled(faces)
 
     def warn_invalid(self, message):
         from nurbs_wb.gui.command_base import report_error

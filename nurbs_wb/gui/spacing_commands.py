@@ -4,8 +4,8 @@
 """
 import FreeCAD
 
-from nurbs_wb.gui.command_base import (Command, create_by_factory, create_in_transaction,
-                                      edit_new_object, report_error)
+from nurbs_wb.gui.command_base import (Command, create_and_edit, create_by_factory,
+                                      create_in_transaction, report_error)
 from nurbs_wb.gui.translation import tr
 
 #: default spiral of the GCS command: the inflecting GCS of thesis Table 5.2
@@ -64,10 +64,10 @@ class ResampleCurveCommand(Command):
             report_error(tr("select an edge (or an object with one edge) first"),
                          tr("Resample curve"))
             return None
-        obj = create_in_transaction(doc, "Resample curve",
-                                    lambda: create_by_factory("make_resampled_curve", link))
-        if obj is not None:
-            self.last_panel = edit_new_object(doc, obj, ResampleTaskPanel)
+        obj, self.last_panel = create_and_edit(
+            doc, "Resample curve", lambda: create_by_factory("make_resampled_curve", link,
+                                                             draft=True),
+            ResampleTaskPanel)
         return obj
 
 

@@ -8,9 +8,9 @@ curves, split into their two directions); each is edited in its task panel.
 import FreeCAD
 
 from nurbs_wb.errors import NurbsError
-from nurbs_wb.gui.command_base import (Command, ask_open_file, create_by_factory,
-                                      create_in_transaction, edit_new_object, report_error,
-                                      selection_links, selection_or_file)
+from nurbs_wb.gui.command_base import (Command, ask_open_file, create_and_edit,
+                                      create_by_factory, report_error, selection_links,
+                                      selection_or_file)
 from nurbs_wb.gui.translation import tr
 
 GRID_FILE_FILTER = "Grid files (*.csv *.txt *.xyz *.dat);;All files (*)"
@@ -34,18 +34,21 @@ class InterpolateSurfaceCommand(Command):
            "per row) or a Points object, or a CSV grid file if nothing is selected; twist "
            "methods zero, Adini, Bessel and the improved twist")
     ask_file = staticmethod(ask_grid_file)   # replaceable in tests
+    last_panel = None                        # the task panel of the last run
+    options = {}                             # factory options of new surfaces (strict=...)
 
     def Activated(self):
         from nurbs_wb.gui.surface_taskpanel import SurfaceTaskPanel
         doc = FreeCAD.ActiveDocument
+        self.last_panel = None
         chosen = selection_or_file(self.ask_file, self.menu)
         if chosen is None:
             return None
         links, path = chosen
-        obj = create_in_transaction(doc, self.menu, lambda: create_by_factory(
-            "make_interpolated_surface", links, file=path))
-        if obj is not None:
-            edit_new_object(doc, obj, SurfaceTaskPanel)
+        obj, self.last_panel = create_and_edit(
+            doc, self.menu, lambda: create_by_factory(
+                "make_interpolated_surface", links, file=path, draft=True, **self.options),
+            SurfaceTaskPanel)
         return obj
 
 
@@ -69,6 +72,7 @@ class SectionSurfaceCommand(Command):
            "(FaceN) to start tangent to it, a second one to end tangent to it. Loft options "
            "(closed, ruled, solid, seams) and the thesis's parameterisations across")
     needs_selection = True
+    last_panel = None       # the task panel of the last run
 
     def Activated(self):
         from nurbs_wb.gui.curve_surface_taskpanels import SectionSurfaceTaskPanel
@@ -87,10 +91,8 @@ class SectionSurfaceCommand(Command):
                             "last section"), self.menu)
             return None
         ends = dict(zip(("start_face", "end_face"), faces))
-        obj = create_in_transaction(doc, self.menu, lambda: create_by_factory(
-            "make_section_surface", curves, **ends))
-        if obj is not None:
-            edit_new_object(doc, obj, SectionSurfaceTaskPanel)
+        obj, self.last_panel = create_and_edit(doc, self.menu, lambda: create_by_factory(
+            "make_section_surface", curves, draft=True, **ends), SectionSurfaceTaskPanel)
         return obj
 
 
@@ -104,6 +106,7 @@ class NetworkSurfaceCommand(Command):
            "every curve lies on the surface exactly (Gordon's Boolean sum). Optional: select "
            "faces (FaceN) along a boundary curve to meet them tangentially")
     needs_selection = True
+    last_panel = None       # the task panel of the last run
 
     def Activated(self):
         from nurbs_wb.core.network import split_families
@@ -118,11 +121,9 @@ class NetworkSurfaceCommand(Command):
         except NurbsError as exc:
             report_error(str(exc), self.menu)
             return None
-        obj = create_in_transaction(doc, self.menu, lambda: create_by_factory(
+        obj, self.last_panel = create_and_edit(doc, self.menu, lambda: create_by_factory(
             "make_network_surface", [links[k] for k in u], v_curves=[links[k] for k in v],
-            boundary_faces=faces))
-        if obj is not None:
-            edit_new_object(doc, obj, NetworkSurfaceTaskPanel)
+            boundary_faces=faces, draft=True), NetworkSurfaceTaskPanel)
         return obj
 
 

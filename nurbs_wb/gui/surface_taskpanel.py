@@ -6,7 +6,14 @@ OCC cross-check and the warnings, or the error of an invalid build.  OK / Cancel
 ONE undo step: the panel runs inside a document transaction opened by the command
 (new object: Cancel removes it) or by ``setEdit`` (existing object: Cancel restores
 every property).
+
+Every choice can be completed here (Custom parameters: a table of the row and one of the
+column parameters, filled with the values in use); options that do not apply are disabled
+(``APPLIES``): the row options without rows from sketches/wires (a CSV grid, a Points
+object or a typed grid), the magnitudes and twists of an unconstrained surface, λ's limit
+unless the twist is the improved one, Strict unless the parameterisation is a W method.
 """
+from nurbs_wb.core import methods
 from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, crosscheck_text, summary_with_status
 from nurbs_wb.gui.translation import tr
 
@@ -14,8 +21,32 @@ from nurbs_wb.gui.translation import tr
 COMBOS = (("Parameterisation", "Parameterisation"), ("Magnitudes", "Cross-derivative magnitudes"),
           ("Twist", "Twist vectors"), ("Knots", "Knots"), ("TangentMethod", "Tangent estimate"),
           ("RowMode", "Rows from sketches/wires"))
-CHECKS = (("Constrained", "Constrained (cross-boundary derivatives + twists)"),
-          ("LambdaLimit", "Improved twist: limit of λ"), ("Transpose", "Swap u and v"))
+CHECKS = (("Constrained", "Constrained"),
+          ("LambdaLimit", "Limit λ (improved twist)"), ("Transpose", "Swap u and v"),
+          ("Strict", "Strict (no fallback)"))
+
+
+def _rows_linked(obj):
+    """True when the grid comes from linked sketches/wires/edges (the row options apply)."""
+    from nurbs_wb.fc.surface_sources import is_points_object
+    links = [o for o, _ in (obj.Source or []) if o is not None]
+    return bool(links) and not (len(links) == 1 and is_points_object(links[0]))
+
+
+def _param(obj):
+    return methods.get("param", str(obj.Parameterisation))
+
+
+#: when each option applies (the others' controls are disabled)
+APPLIES = {
+    "RowMode": _rows_linked,
+    "PointsPerRow": lambda obj: _rows_linked(obj) and obj.RowMode == "Resample",
+    "Magnitudes": lambda obj: bool(obj.Constrained),
+    "Twist": lambda obj: bool(obj.Constrained),
+    "LambdaLimit": lambda obj: bool(obj.Constrained) and obj.Twist == "improved",
+    "TangentMethod": lambda obj: _param(obj).needs_tangents or bool(obj.Constrained),
+    "Strict": lambda obj: _param(obj).family == "segment",
+}
 
 
 def active_panel():
@@ -50,6 +81,11 @@ def summary_text(obj):
             lines.append(tr("  lambda = %.7g") % obj.Lambda)
     else:
         lines.append(tr("Twists: none (unconstrained)"))
+    fallback = list(getattr(obj, "FallbackSegments", []))
+    if fallback:
+        lines.append(tr("W0RP used on %d segments (%s is undefined there): %s") % (
+            len(fallback), obj.Parameterisation,
+            "; ".join(fallback[:6]) + ("; ..." if len(fallback) > 6 else "")))
     lines.append(tr("OCC cross-check: %s") % crosscheck_text(obj, "surface"))
     return summary_with_status(obj, lines, "surface")
 
@@ -58,9 +94,11 @@ class SurfaceTaskPanel(ObjectTaskPanel):
     """``self.form`` + accept/reject for :class:`InterpolatedSurface` objects."""
 
     title, subject = "Interpolated surface", "surface"
-    COMBOS, SPINS, CHECKS = COMBOS, SPINS, CHECKS
-    OVERLAY = ("Show control net and data points", ("ShowControlNet", "ShowDataPoints"))
+    COMBOS, SPINS, CHECKS, APPLIES = COMBOS, SPINS, CHECKS, APPLIES
+    OVERLAY = ("Show net and points", ("ShowControlNet", "ShowDataPoints"))
     INFO_HEIGHT = 180
+    CUSTOM_TABLES = (("CustomParametersU", "ParametersU", "u, one per row"),
+                     ("CustomParametersV", "ParametersV", "v, one per column"))
 
     def __init__(self, obj, new=False, via_edit=False):
         super().__init__(obj, new, via_edit)
@@ -69,6 +107,15 @@ class SurfaceTaskPanel(ObjectTaskPanel):
         from nurbs_wb.gui.edit_section import add_edit_section
         from nurbs_wb.gui.surface_edit import SurfaceEditSession
         self.edit_section = add_edit_section(self, SurfaceEditSession)
+
+    def set_property(self, prop, value):
+        """Swapping u and v swaps the custom parameters too."""
+        obj = self.obj
+        if prop == "Transpose" and bool(value) != bool(obj.Transpose) and (
+                len(obj.CustomParametersU) or len(obj.CustomParametersV)):
+            obj.CustomParametersU, obj.CustomParametersV = (list(obj.CustomParametersV),
+                                                            list(obj.CustomParametersU))
+        super().set_property(prop, value)
 
     def summary(self):
         return summary_text(self.obj)

@@ -7,7 +7,12 @@ opened by the command that created the object (``new=True``: Cancel removes it) 
 panel itself when an existing object is edited (Cancel restores every property).
 A panel declares its controls as class data (``COMBOS``, ``SPINS``, ``CHECKS``, ``OVERLAY``;
 :meth:`~ObjectTaskPanel.build_form` lays them out, :meth:`~ObjectTaskPanel.add_controls` adds
-more) and its report with :meth:`~ObjectTaskPanel.summary` (see :func:`summary_with_status`).
+more), when each applies (``APPLIES``: the controls of options that do not apply to the
+current settings are disabled) and its report with :meth:`~ObjectTaskPanel.summary` (see
+:func:`summary_with_status`).  Panels fit the Combo View's default width
+(:data:`COMBO_VIEW_WIDTH`, :func:`compact`); :func:`values_table` is the editable table of
+a list of numbers (custom parameters), ``CUSTOM_FIELDS`` the fields of a Custom choice of a
+fixed count of values (end magnitudes, end speeds).
 """
 import weakref
 
@@ -27,6 +32,117 @@ def open_panel():
     import FreeCADGui
     panel = _OPEN[0]() if _OPEN else None
     return panel if panel is not None and FreeCADGui.Control.activeDialog() else None
+
+
+#: px, the width of FreeCAD's Combo View by default: every task panel fits it
+COMBO_VIEW_WIDTH = 264
+#: characters a combo box shows at least (its list shows the full texts)
+COMBO_MIN_CHARS = 8
+#: px a form row may need with its label beside its field (the pane's width less the task
+#: box's frames, the form's margins and a vertical scroll bar)
+ROW_WIDTH = COMBO_VIEW_WIDTH - 80
+
+
+def _widest_row(layout):
+    """The minimum width of a ``QFormLayout``'s labelled rows side by side: its widest label
+    (the labels share one column) + the spacing + its widest field.  Reads the widgets only
+    (``getWidgetPosition``, ``labelForField``): a ``QLayoutItem`` handed to Python may be
+    deleted with its wrapper, which breaks the layout."""
+    from PySide import QtGui
+    parent = layout.parentWidget()
+    labels, fields = [0], [0]
+    for w in parent.findChildren(QtGui.QWidget) if parent is not None else ():
+        row, role = layout.getWidgetPosition(w)
+        if row < 0 or role != QtGui.QFormLayout.FieldRole:
+            continue
+        label = layout.labelForField(w)
+        if label is None:
+            continue
+        labels.append(max(label.minimumSizeHint().width(), label.minimumWidth()))
+        fields.append(max(w.minimumSizeHint().width(), w.minimumWidth()))
+    return max(labels) + layout.horizontalSpacing() + max(fields)
+
+
+def compact(form):
+    """Make ``form`` fit a narrow task pane (:data:`COMBO_VIEW_WIDTH`, with room for a
+    vertical scroll bar): form rows put a label above its field when the two need more than
+    :data:`ROW_WIDTH` side by side (a form's minimum width counts both), combo boxes no
+    longer ask for their widest item, labels and the summary text wrap.  Idempotent;
+    returns ``form``."""
+    from PySide import QtGui
+    for layout in form.findChildren(QtGui.QFormLayout):
+        layout.setFieldGrowthPolicy(QtGui.QFormLayout.AllNonFixedFieldsGrow)
+    for box in form.findChildren(QtGui.QComboBox):
+        box.setSizeAdjustPolicy(QtGui.QComboBox.AdjustToMinimumContentsLengthWithIcon)
+        box.setMinimumContentsLength(COMBO_MIN_CHARS)
+        box.view().setMinimumWidth(box.view().sizeHintForColumn(0))
+    for label in form.findChildren(QtGui.QLabel):
+        # a form row's label (its buddy is the field) is short and kept whole
+        if label.buddy() is None and (label.pixmap() is None or label.pixmap().isNull()):
+            label.setWordWrap(True)
+    for layout in form.findChildren(QtGui.QFormLayout):
+        layout.setRowWrapPolicy(QtGui.QFormLayout.WrapAllRows if _widest_row(layout) > ROW_WIDTH
+                                else QtGui.QFormLayout.DontWrapRows)
+    for text in form.findChildren(QtGui.QPlainTextEdit):
+        text.setLineWrapMode(QtGui.QPlainTextEdit.WidgetWidth)
+        text.setWordWrapMode(QtGui.QTextOption.WrapAtWordBoundaryOrAnywhere)
+    form.setSizePolicy(QtGui.QSizePolicy.Preferred, QtGui.QSizePolicy.Preferred)
+    form.setMinimumWidth(0)
+    return form
+
+
+def values_table(values, header, rows=None):
+    """An editable one-column ``QTableWidget`` of ``values`` (``rows`` rows, default
+    ``len(values)``; missing values empty), rows numbered from 1, column ``header``."""
+    from PySide import QtGui
+    table = QtGui.QTableWidget(0, 1)
+    table.setHorizontalHeaderLabels([header])
+    table.horizontalHeader().setStretchLastSection(True)
+    table.verticalHeader().setDefaultSectionSize(table.fontMetrics().height() + 6)
+    table.setMinimumHeight(150)
+    table.setMaximumHeight(220)
+    fill_values_table(table, values, rows)
+    return table
+
+
+def fill_values_table(table, values, rows=None):
+    """Show ``values`` in a :func:`values_table` (``rows`` rows, default ``len(values)``),
+    without signalling an edit; nothing changes if it shows them already."""
+    from PySide import QtGui
+    n = len(values) if rows is None else int(rows)
+    texts = ["%.10g" % values[i] if i < len(values) else "" for i in range(n)]
+    shown = [table.item(i, 0).text() if table.item(i, 0) is not None else ""
+             for i in range(table.rowCount())]
+    if shown == texts:
+        return
+    table.blockSignals(True)
+    table.setRowCount(n)
+    table.setVerticalHeaderLabels([str(i + 1) for i in range(n)])
+    for i, text in enumerate(texts):
+        table.setItem(i, 0, QtGui.QTableWidgetItem(text))
+    table.blockSignals(False)
+
+
+def table_values(table):
+    """The numbers of a :func:`values_table`; ``ValueError`` naming the first row (from 1)
+    that is empty or not a number."""
+    out = []
+    for i in range(table.rowCount()):
+        item = table.item(i, 0)
+        text = item.text().strip() if item is not None else ""
+        try:
+            out.append(float(text))
+        except ValueError:
+            raise ValueError("row %d: %r is not a number" % (i + 1, text)) from None
+    return out
+
+
+def show_panel(panel):
+    """:func:`compact` the panel's form and show it in the task pane."""
+    import FreeCADGui
+    compact(panel.form)
+    FreeCADGui.Control.showDialog(panel)
+    return panel
 
 
 def combo_item_texts(obj, prop):
@@ -84,6 +200,18 @@ class ObjectTaskPanel:
     COMBOS = SPINS = CHECKS = ()
     #: ``(label, view properties)``: a check box showing the view provider's overlay
     OVERLAY = None
+    #: ``{property: predicate(obj)}``: the control of ``property`` is enabled only while the
+    #: predicate holds (an option that does not apply to the current settings)
+    APPLIES = {}
+    #: ``(custom property, property of the values in use, title)``: the editable tables of
+    #: a Custom parameterisation, shown while ``Parameterisation`` is Custom and filled with
+    #: the values in use when Custom is chosen (so that it builds at once)
+    CUSTOM_TABLES = ()
+    #: ``(choice property, custom property, property of the values in use, labels)``: one
+    #: number field per label for a Custom choice of a fixed count of values (end
+    #: magnitudes), filled with the values in use when Custom is chosen (so that it builds at
+    #: once); ``APPLIES[custom property]`` says when the fields are enabled
+    CUSTOM_FIELDS = None
     #: minimum height of the summary text
     INFO_HEIGHT = 140
     #: the panel opened last, per class (for scripts and tests)
@@ -114,6 +242,11 @@ class ObjectTaskPanel:
         self.combos = self.add_combos(layout, self.COMBOS)
         self.spins = self.add_spins(layout, self.SPINS)
         self.checks = self.add_checks(layout, self.CHECKS)
+        #: property (or name) -> its control(s), for :meth:`update_enabled`
+        self.controls = dict(self.combos, **self.spins, **self.checks)
+        self.table_error = None
+        self.add_custom_tables(layout)
+        self.add_custom_fields(layout)
         self.add_controls(layout)
         self.overlay = self.add_overlay(layout) if self.OVERLAY else None
         layout.addRow(self.add_info(self.INFO_HEIGHT))
@@ -122,6 +255,92 @@ class ObjectTaskPanel:
 
     def add_controls(self, layout):
         """More controls of a subclass, after the check boxes."""
+
+    # -- Custom parameters ------------------------------------------------------------------
+    def add_custom_tables(self, layout):
+        """The ``CUSTOM_TABLES`` in one group box (``self.parameters_box``)."""
+        from PySide import QtGui
+        self.parameter_tables = {}
+        if not self.CUSTOM_TABLES:
+            return
+        self.parameters_box = QtGui.QGroupBox("Custom parameters")
+        box_layout = QtGui.QVBoxLayout(self.parameters_box)
+        for prop, used, title in self.CUSTOM_TABLES:
+            box_layout.addWidget(QtGui.QLabel(title))
+            table = values_table(self._custom_values(prop, used), "value")
+            table.setToolTip(self.obj.getDocumentationOfProperty(prop))
+            table.itemChanged.connect(lambda _item, p=prop: self._table_edited(p))
+            box_layout.addWidget(table)
+            self.parameter_tables[prop] = table
+        layout.addRow(self.parameters_box)
+
+    def _custom_values(self, prop, used):
+        custom = list(getattr(self.obj, prop))
+        return custom if custom else list(getattr(self.obj, used))
+
+    def _table_edited(self, prop):
+        try:
+            values = table_values(self.parameter_tables[prop])
+        except ValueError as exc:
+            self.table_error = "Custom parameters: %s" % exc
+            self.update_info()
+            return
+        self.table_error = None
+        self.set_property(prop, values)
+
+    def fill_custom(self):
+        """Choosing Custom: empty custom parameters take the values in use."""
+        for prop, used, _ in self.CUSTOM_TABLES:
+            if not len(getattr(self.obj, prop)):
+                setattr(self.obj, prop, [float(x) for x in getattr(self.obj, used)])
+
+    def _show_custom(self):
+        if not self.parameter_tables:
+            return
+        custom = str(getattr(self.obj, "Parameterisation", "")) == "Custom"
+        self.parameters_box.setVisible(custom)
+        if custom:
+            for prop, used, _ in self.CUSTOM_TABLES:
+                fill_values_table(self.parameter_tables[prop], self._custom_values(prop, used))
+
+    # -- Custom values of a fixed count ------------------------------------------------------
+    def add_custom_fields(self, layout):
+        """The ``CUSTOM_FIELDS`` spin boxes (``self.custom_spins``)."""
+        from PySide import QtGui
+        self.custom_spins = []
+        if not self.CUSTOM_FIELDS:
+            return
+        _choice, custom, _used, labels = self.CUSTOM_FIELDS
+        for label, value in zip(labels, self._shown_custom_fields()):
+            spin = QtGui.QDoubleSpinBox()
+            spin.setRange(1e-9, 1e9)
+            spin.setDecimals(6)
+            spin.setToolTip(self.obj.getDocumentationOfProperty(custom))
+            spin.setValue(value)
+            spin.editingFinished.connect(self._custom_fields_edited)
+            layout.addRow(label, spin)
+            self.custom_spins.append(spin)
+        self.controls[custom] = self.custom_spins
+
+    def _shown_custom_fields(self):
+        """The custom values, else the values in use, else ones."""
+        _choice, custom, used, labels = self.CUSTOM_FIELDS
+        for values in (list(getattr(self.obj, custom)), list(getattr(self.obj, used))):
+            if len(values) == len(labels):
+                return [float(v) for v in values]
+        return [1.0] * len(labels)
+
+    def _custom_fields_edited(self):
+        self.set_property(self.CUSTOM_FIELDS[1], [float(s.value()) for s in self.custom_spins])
+
+    def _refresh_custom_fields(self):
+        if not getattr(self, "custom_spins", None):
+            return
+        for spin, value in zip(self.custom_spins, self._shown_custom_fields()):
+            if not spin.hasFocus():
+                spin.blockSignals(True)
+                spin.setValue(value)
+                spin.blockSignals(False)
 
     def add_overlay(self, layout):
         """The ``OVERLAY`` check box: shows/hides the view properties it names."""
@@ -197,10 +416,19 @@ class ObjectTaskPanel:
     # -- live preview ------------------------------------------------------------------
     def set_property(self, prop, value):
         """Set one property now and preview it once the edits pause (see the module
-        docstring); :meth:`flush_preview` previews at once."""
+        docstring); :meth:`flush_preview` previews at once.  Choosing Custom first fills in
+        the values in use (``CUSTOM_TABLES``, ``CUSTOM_FIELDS``), so that the choice builds
+        at once; the controls of the options that apply follow at once (``APPLIES``)."""
+        if prop == "Parameterisation" and value == "Custom":
+            self.fill_custom()
+        if self.CUSTOM_FIELDS and prop == self.CUSTOM_FIELDS[0] and value == "Custom":
+            custom, n = self.CUSTOM_FIELDS[1], len(self.CUSTOM_FIELDS[3])
+            if len(getattr(self.obj, custom)) != n:
+                setattr(self.obj, custom, self._shown_custom_fields())
         if getattr(self.obj, prop) != value:
             setattr(self.obj, prop, value)
             self.preview.request()
+        self.update_enabled()
 
     def flush_preview(self):
         """Run the preview the edits asked for now."""
@@ -232,10 +460,27 @@ class ObjectTaskPanel:
     def update_info(self):
         """Refresh the panel after a build (subclasses also reload their sections)."""
         self.update_summary()
+        self.update_enabled()
 
     def update_summary(self):
-        """Refresh the summary text only (a check queued by the recompute finished)."""
-        self.info.setPlainText(self.summary())
+        """Refresh the summary text only (a check queued by the recompute finished); an
+        unusable entry of a custom table is named above it."""
+        error = getattr(self, "table_error", None)
+        text = self.summary()
+        self.info.setPlainText("ERROR: %s\n\n%s" % (error, text) if error else text)
+
+    def update_enabled(self):
+        """Enable the controls of the options that apply (``APPLIES``)."""
+        if hasattr(self, "parameter_tables"):
+            self._show_custom()
+        self._refresh_custom_fields()
+        controls = getattr(self, "controls", {})
+        for prop, applies in self.APPLIES.items():
+            widgets = controls.get(prop)
+            if widgets is None:
+                continue
+            for widget in widgets if isinstance(widgets, (list, tuple)) else [widgets]:
+                widget.setEnabled(bool(applies(self.obj)))
 
     # -- buttons -----------------------------------------------------------------------
     def getStandardButtons(self):

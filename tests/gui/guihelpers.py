@@ -155,3 +155,119 @@ class expected_errors:
             shown = tracebacks_since(self.start)
             assert not shown, "a traceback in the Report view:\n" + shown
         return False
+
+
+# -- task panels at the Combo View's width ----------------------------------------------------
+
+#: the controls a user fills in or reads (every one must be visible and inside the pane)
+FIELD_TYPES = ("QComboBox", "QAbstractSpinBox", "QCheckBox", "QLineEdit", "QPushButton",
+               "QPlainTextEdit", "QTableWidget", "QLabel", "QGroupBox")
+
+
+def panel_dock(form):
+    """The dock widget (FreeCAD's Combo View, or the Tasks panel) showing ``form``."""
+    from PySide import QtGui
+    w = form
+    while w is not None and not isinstance(w, QtGui.QDockWidget):
+        w = w.parentWidget()
+    return w
+
+
+def set_dock_width(dock, width):
+    """Resize ``dock`` to ``width`` px as a user dragging its edge would."""
+    from PySide import QtCore
+    import FreeCADGui
+    mw = FreeCADGui.getMainWindow()
+    for _ in range(3):
+        mw.resizeDocks([dock], [int(width)], QtCore.Qt.Horizontal)
+        process_events()
+        if dock.width() == int(width):
+            break
+    return dock.width()
+
+
+def _scroll_area(form):
+    from PySide import QtGui
+    w = form.parentWidget()
+    while w is not None and not isinstance(w, QtGui.QScrollArea):
+        w = w.parentWidget()
+    return w
+
+
+def fit_problems(form):
+    """What does not fit the task pane showing ``form``: ``[text]`` naming each visible field
+    cut off at the pane's right edge (or left of it), squeezed below its minimum width, and
+    a horizontal overflow of the pane; empty if everything fits."""
+    from PySide import QtCore, QtGui
+    process_events()
+    area = _scroll_area(form)
+    view = area.viewport() if area is not None else panel_dock(form)
+    problems = []
+    kinds = tuple(getattr(QtGui, name) for name in FIELD_TYPES)
+    if area is not None and area.widget() is not None:
+        need = area.widget().minimumSizeHint().width()
+        if need > view.width():
+            widest = sorted(((w.mapTo(form, QtCore.QPoint(0, 0)).x()
+                              + w.minimumSizeHint().width(), type(w).__name__,
+                              (w.text() if callable(getattr(w, "text", None)) else "")[:30])
+                             for w in form.findChildren(QtGui.QWidget)
+                             if isinstance(w, kinds) and w.isVisible()), reverse=True)[:3]
+            problems.append("the pane needs %d px, has %d (widest: %s)"
+                            % (need, view.width(), widest))
+    content = area.widget() if area is not None else None
+    if content is not None and content.height() > view.height() and \
+            area.verticalScrollBarPolicy() == QtCore.Qt.ScrollBarAlwaysOff:
+        problems.append("the pane's content is %d px high, %d shown, and it cannot scroll"
+                        % (content.height(), view.height()))
+    for w in form.findChildren(QtGui.QWidget):
+        if not isinstance(w, kinds) or not w.isVisible():
+            continue
+        if content is not None:           # reachable by scrolling: inside the content
+            y = w.mapTo(content, QtCore.QPoint(0, 0)).y()
+            if y < 0 or y + w.height() > content.height():
+                problems.append("%s %r below the scrolled content: y %d..%d of %d" % (
+                    type(w).__name__, w.objectName(), y, y + w.height(), content.height()))
+        if isinstance(w, QtGui.QLineEdit) and isinstance(w.parentWidget(), QtGui.QAbstractSpinBox):
+            continue                      # the editor inside a spin box
+        x = w.mapTo(view, QtCore.QPoint(0, 0)).x()
+        text = w.title() if isinstance(w, QtGui.QGroupBox) else (
+            w.text() if callable(getattr(w, "text", None)) else "")
+        name = "%s %r" % (type(w).__name__, text[:30])
+        if x < 0 or x + w.width() > view.width():
+            problems.append("%s cut off: x %d..%d of %d" % (name, x, x + w.width(), view.width()))
+        elif w.width() < min(w.minimumSizeHint().width(), w.maximumWidth(), view.width()) - 1:
+            # (a maximum width below the style's minimum is the panel's own choice)
+            problems.append("%s squeezed to %d px (needs %d)" % (name, w.width(),
+                                                                 w.minimumSizeHint().width()))
+        elif isinstance(w, QtGui.QPushButton) and \
+                w.fontMetrics().boundingRect(w.text()).width() + 6 > w.width():
+            problems.append("%s: its text does not fit its %d px" % (name, w.width()))
+    return problems
+
+
+def dialog_buttons(form):
+    """The visible buttons of the task dialog showing ``form`` (OK, Cancel, Close...)."""
+    from PySide import QtGui
+    dock = panel_dock(form)
+    boxes = [b for b in dock.findChildren(QtGui.QDialogButtonBox) if b.isVisible()]
+    return [btn for b in boxes for btn in b.buttons() if btn.isVisible()]
+
+
+def save_panel_content_screenshot(form, name):
+    """The whole scrolled content of the pane showing ``form`` (what scrolling reaches) as
+    ``out/screenshots/<name>_full.png``; returns the path."""
+    process_events()
+    area = _scroll_area(form)
+    widget = area.widget() if area is not None else form
+    path = os.path.join(out_dir("screenshots"), name.replace(".png", "_full.png"))
+    widget.grab().save(path)
+    return path
+
+
+def save_panel_screenshot(form, name):
+    """The pane showing ``form`` as ``out/screenshots/<name>``; returns the path."""
+    process_events()
+    dock = panel_dock(form)
+    path = os.path.join(out_dir("screenshots"), name)
+    dock.grab().save(path)
+    return path
