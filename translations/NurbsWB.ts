@@ -4,14 +4,6 @@
 <context>
     <name>App::Property</name>
     <message>
-        <source>Add the construction at Parameter: de Casteljau (Bezier type) or de Boor (BSpline, NURBS)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Add the control polygon edges to the shape</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Adini twists, for comparison</source>
         <translation type="unfinished"></translation>
     </message>
@@ -792,6 +784,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Number of points of each construction polyline (level 0 first)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Number of samples of each combed curve</source>
         <translation type="unfinished"></translation>
     </message>
@@ -849,6 +845,14 @@
     </message>
     <message>
         <source>P0, P1, P2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameter of each data point on the curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parameter s_k of each point (Points) on the interpolated curve, on [0, 1]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -980,6 +984,22 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Refuse a W parameterisation that is undefined between some crossings; off (default): those segments use W0RP magnitudes, listed in FallbackSegments (docs/methods.md#decision-w-fallback)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refuse a W parameterisation that is undefined between some sections; off (default): those segments use W0RP magnitudes, listed in FallbackSegments (docs/methods.md#decision-w-fallback)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refuse a W parameterisation that is undefined on some row or column segment; off (default): those segments use W0RP magnitudes, listed in FallbackSegments (docs/methods.md#decision-w-fallback)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refuse a W parameterisation that is undefined on some segment; off (default): those segments use W0RP magnitudes, listed in FallbackSegments (docs/methods.md#decision-w-fallback)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Relative curvature difference at the joins</source>
         <translation type="unfinished"></translation>
     </message>
@@ -997,6 +1017,10 @@
     </message>
     <message>
         <source>Row parameters s_k on [0, 1]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Row/column segments (counted from 1) where the parameterisation was undefined and W0RP magnitudes were used (empty: none; Strict refuses instead)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1036,11 +1060,27 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Segments (counted from 1: segment k joins points k and k+1) where the parameterisation was undefined and W0RP magnitudes were used (empty: none; Strict refuses instead)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Segments across the sections (counted from 1) where the parameterisation was undefined and W0RP magnitudes were used (empty: none; Strict refuses instead)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Sew the faces along shared edges into shells</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Shape factor r &gt; -1 (0 = clothoid, curvature linear in arc length)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the construction at Parameter: de Casteljau (Bezier type) or de Boor (BSpline, NURBS); display only, the Shape is the curve alone</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the control polygon (display only)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1148,11 +1188,19 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>The construction shown (not part of the Shape): its polylines' points, one after the other</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>The curve's end: Free (no derivative imposed), Tangent (G1: a tangent direction), Curvature (G2: tangent and curvature); Constrained off makes both ends free</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>The curve's start: Free (no derivative imposed), Tangent (G1: a tangent direction), Curvature (G2: tangent and curvature); Constrained off makes both ends free</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The curves between whose crossings the parameterisation was undefined and W0RP magnitudes were used (empty: none; Strict refuses instead)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1535,7 +1583,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Centre from the selected vertex</source>
+        <source>Centre %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Centre at selected vertex</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1563,7 +1615,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Closed (last section joins the first)</source>
+        <source>Closed (last to first)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1599,11 +1651,15 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Constrained (cross-boundary derivatives + twists)</source>
+        <source>Constrained</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Constrained (end derivatives)</source>
+        <source>Constrained across</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Constrained ends</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1719,7 +1775,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Deviation from the selection (faces or points)</source>
+        <source>Deviation from the selection</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1731,7 +1787,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Edges set the curvature too</source>
+        <source>Edges set curvature too</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1740,10 +1796,6 @@
     </message>
     <message>
         <source>End</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>End derivatives across the sections</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1787,7 +1839,15 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Extra point per section</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Face analysis</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Faces the fill is G1 to (the Multi-span scheme)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1823,10 +1883,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>From sketch construction lines</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>G2: %s</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1848,10 +1904,6 @@
     </message>
     <message>
         <source>Import the points as:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Improved twist: limit of λ</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1899,6 +1951,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Limit λ (improved twist)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Longest tooth of a new curvature comb, % of the shape's size</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1912,6 +1968,10 @@
     </message>
     <message>
         <source>Map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Map the distance to the selected faces or points</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1943,7 +2003,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Neighbour faces (G1 to them; Multi-span scheme)</source>
+        <source>Neighbour faces</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1980,10 +2040,6 @@
     </message>
     <message>
         <source>OCC cross-check: %s</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>One extra point per convex section (winding)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2115,15 +2171,19 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Show control net and data points</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Show control polygon</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Show data parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show net and points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sketch construction lines</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2164,6 +2224,10 @@
     </message>
     <message>
         <source>Start vertex</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Strict (no fallback)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2241,7 +2305,23 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Use the selected vertex as the centre</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Utah teapot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>W0RP used between %s (%s is undefined there)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>W0RP used on %d segments (%s is undefined there): %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>W0RP used on segments %s (%s is undefined there)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2449,6 +2529,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>neighbour faces: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>neighbour faces: max normal angle %.3g deg (OCC); per edge: %s</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2477,15 +2561,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>select a curve first (an interpolated, least-squares or resampled curve, or any object with one edge)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>select an edge (or an object with one edge) first</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>select an edge with a B-spline curve (an interpolated curve, a sketch B-spline, ...)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>select an interpolated curve first</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2564,7 +2644,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Positional and curvature error of the selected B-spline edge against a reference edge or OCC's interpolant, with a curvature plot and the data parameters</source>
+        <source>Positional and curvature error of the selected edge (any curve: B-splines, lines, arcs, conics) against a reference edge or OCC's interpolant, with a curvature plot and the data parameters</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2795,7 +2875,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Table of the data points, their parameters s_k, the end magnitudes and the OCC cross-check of the selected curve</source>
+        <source>Table of the data points of the selected curve and their parameters s_k, counted from 1 (curves without data points: the points at the knots), with the end magnitudes and the OCC cross-check of interpolated curves</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
