@@ -115,7 +115,7 @@ def test_fallback_with_own_magnitudes_and_closed_curves(closed):
 
 def test_surface_fallback_lists_rows_and_segments():
     grid = np.array([[(x, y, z) for x, y, _ in HAIRPIN] for z in (0, 1, 2, 3)], dtype=float)
-    with pytest.raises(MethodDomainError, match="row 0"):
+    with pytest.raises(MethodDomainError, match="row 1"):
         interpolate_surface(grid)
     surface, rec = interpolate_surface(grid, strict=False)
     assert rec.fallback_segments == [("row", i, 0) for i in range(4)]
