@@ -191,7 +191,7 @@ class CurveEditGui(EditModeBase):
         self.assertLess(distance_to_shape(obj, before[k]), 1e-7)
 
     def test_a_drag_the_method_cannot_build_is_reported_and_undone(self):
-        obj = self.typed_curve()                          # W1: fails for a sharp turn
+        obj = self.typed_curve(strict=True)               # strict W1: fails for a sharp turn
         section, session = self.start(obj)
         before = arr(obj.TypedPoints)
         bad = before[1] + np.array([25.0, -30.0, 0.0])
