@@ -57,13 +57,15 @@ make_user_home() {
 # summary counters collected over the levels
 PASSED=0; FAILED=0; LEVEL_FAIL=()
 
-count_pytest() {  # parse the last pytest summary in file $1
+count_pytest() {  # parse the last pytest summary in file $1 (every summary with $2 = all)
   local line p f e
-  line=$(grep -E "^(=+ )?[0-9]+ (passed|failed|errors?).* in [0-9.]+s" "$1" | tail -1)
-  p=$(echo "$line" | grep -oE "[0-9]+ passed" | grep -oE "[0-9]+"); p=${p:-0}
-  f=$(echo "$line" | grep -oE "[0-9]+ failed" | grep -oE "[0-9]+"); f=${f:-0}
-  e=$(echo "$line" | grep -oE "[0-9]+ errors?" | grep -oE "[0-9]+"); e=${e:-0}
-  PASSED=$((PASSED + p)); FAILED=$((FAILED + f + e))
+  while IFS= read -r line; do
+    p=$(echo "$line" | grep -oE "[0-9]+ passed" | grep -oE "[0-9]+"); p=${p:-0}
+    f=$(echo "$line" | grep -oE "[0-9]+ failed" | grep -oE "[0-9]+"); f=${f:-0}
+    e=$(echo "$line" | grep -oE "[0-9]+ errors?" | grep -oE "[0-9]+"); e=${e:-0}
+    PASSED=$((PASSED + p)); FAILED=$((FAILED + f + e))
+  done < <(grep -E "^(=+ )?[0-9]+ (passed|failed|errors?).* in [0-9.]+s" "$1" \
+           | if [ "${2:-}" = all ]; then cat; else tail -1; fi)
 }
 
 run_pytest_level() {  # name, paths...
@@ -126,8 +128,8 @@ test_suite() {
     timeout 1800 freecadcmd -t nurbs_wb.test_suite > "$log" 2>&1
   local rc=$?
   rm -rf "$home"
-  count_pytest "$log"
-  grep -E "^(=+ )?[0-9]+ (passed|failed|errors?).* in [0-9.]+s" "$log" | tail -1 | sed "s/^/[nurbs_wb] suite: /"
+  count_pytest "$log" all                 # one pytest run per level (nurbs_wb/test_suite.py)
+  grep -E "^(=+ )?[0-9]+ (passed|failed|errors?).* in [0-9.]+s" "$log" | sed "s/^/[nurbs_wb] suite: /"
   grep -qE "^Ran [0-9]+ tests?" "$log" || { say "suite: FreeCAD's runner ran nothing"; rc=1; }
   grep -qE "^OK$" "$log" || rc=1
   if [ "$rc" -ne 0 ]; then

@@ -13,9 +13,16 @@ class PytestLevels(unittest.TestCase):
     """The pytest levels tests/core and tests/freecad must pass."""
 
     def test_core_and_freecad_levels(self):
+        import sys
         import pytest
         root = nurbs_wb.ROOT_DIR
-        rc = pytest.main(["-q", "-p", "no:cacheprovider",
-                          os.path.join(root, "tests", "core"),
-                          os.path.join(root, "tests", "freecad")])
-        self.assertEqual(int(rc), 0, "pytest levels failed (exit code %s)" % int(rc))
+        codes = {}
+        for level in ("core", "freecad"):
+            # each level's test modules import helpers ``from conftest``: one pytest run per
+            # level, the previous level's ``conftest`` module forgotten in between
+            sys.modules.pop("conftest", None)
+            codes[level] = int(pytest.main(["-q", "-p", "no:cacheprovider",
+                                            os.path.join(root, "tests", level)]))
+        sys.modules.pop("conftest", None)
+        self.assertEqual(codes, {"core": 0, "freecad": 0},
+                         "pytest levels failed (exit codes %s)" % codes)

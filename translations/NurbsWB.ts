@@ -852,6 +852,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Parameter of each data point on the curve (its foot point; Custom starts from these)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Parameter s_k of each point (Points) on the interpolated curve, on [0, 1]</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1639,6 +1643,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Compare with OCC now</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Compared with OpenCASCADE's own interpolant, a different {kind} (its own parameters and end conditions): {dev} mm apart at most ({rel} of the data's size). A difference is expected: it shows how much the chosen methods change the shape.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2124,6 +2132,10 @@
     </message>
     <message>
         <source>Ruled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run OCC's approximate at the same tolerance and degree (slow for many points)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -29,6 +29,7 @@ CROSSCHECKS = ("Auto", "On", "Off")
 CROSSCHECK_POINTS = 2000
 
 OUTPUTS = ("NumberOfPoles", "MaxDeviation", "Deviations", "DataPoints", "NumberOfDataPoints",
+           "DataParameters",
            "Bending", "CurvatureVariation", "OCCPoles", "OCCMaxDeviation", "OCCSeconds",
            "Seconds", "Summary", "Warnings")
 
@@ -72,6 +73,8 @@ PROPERTIES = (
     ("App::PropertyFloatList", "Deviations", "Result", "Distance of each point to the curve"),
     ("App::PropertyVectorList", "DataPoints", "Result", "The data points used"),
     ("App::PropertyInteger", "NumberOfDataPoints", "Result", "Data points"),
+    ("App::PropertyFloatList", "DataParameters", "Result",
+     "Parameter of each data point on the curve (its foot point; Custom starts from these)"),
     ("App::PropertyFloat", "Bending", "Result", "int kappa^2 ds of the curve"),
     ("App::PropertyFloat", "CurvatureVariation", "Result", "int (d kappa/ds)^2 ds"),
     ("App::PropertyInteger", "OCCPoles", "Result",
@@ -173,6 +176,7 @@ class FittedCurve(DataFileMixin, FeatureProxy):
         obj.Deviations = [float(x) for x in r.record.distances]
         obj.DataPoints = to_vectors(r.points)
         obj.NumberOfDataPoints = len(r.points)
+        obj.DataParameters = [float(u) for u in r.record.parameters]
         obj.Bending = float(r.energies.bending)
         obj.CurvatureVariation = float(r.energies.variation)
         obj.OCCPoles = -1 if r.occ is None else int(r.occ.n_poles)

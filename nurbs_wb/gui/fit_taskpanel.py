@@ -99,6 +99,7 @@ class FitTaskPanel(ToleranceMixin, ObjectTaskPanel):
               ("CrossCheck", "OCC cross-check"))
     SPINS = (("Degree", "Degree", 2, 7),)
     CHECKS = (("Closed", "Closed (periodic)"),)
+    CUSTOM_TABLES = (("CustomParameters", "DataParameters", "start parameters, one per point"),)
     OVERLAY = ("Show control polygon", ("ShowControlPolygon",))
     INFO_HEIGHT = 120
 
@@ -111,9 +112,10 @@ class FitTaskPanel(ToleranceMixin, ObjectTaskPanel):
         self.add_tolerance(layout)
         self.plot = deviation_plot()
         layout.addRow(self.plot)
-        self.occ_button = QtGui.QPushButton("Compare with OCC approximate now")
-        self.occ_button.setToolTip("Run OCC's approximate at the same tolerance and degree "
-                                   "(slow for many points)")
+        from nurbs_wb.gui.translation import tr
+        self.occ_button = QtGui.QPushButton(tr("Compare with OCC now"))
+        self.occ_button.setToolTip(tr("Run OCC's approximate at the same tolerance and degree "
+                                      "(slow for many points)"))
         self.occ_button.clicked.connect(lambda: self.set_property("CrossCheck", "On"))
         layout.addRow(self.occ_button)
 

@@ -37,9 +37,11 @@ CHECKED_PANELS = {
     "ResampleTaskPanel": "test_resample_panel_fits_and_every_choice_completes",
     "BlendTaskPanel": "test_blend_panel_fits_and_every_choice_completes",
     "AnalysisPanel": "test_analysis_panel_fits_and_every_reference_completes",
+    "FitTaskPanel": "test_fit_and_fair_panels_fit_and_every_choice_completes",
+    "FairTaskPanel": "test_fit_and_fair_panels_fit_and_every_choice_completes",
 }
 #: panels that landed without a 264 px test yet (named so that any other new panel fails)
-NOT_CHECKED_YET = {"FitTaskPanel", "FairTaskPanel"}
+NOT_CHECKED_YET = set()
 
 
 def commands(module):
@@ -480,6 +482,29 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
             panel.combo.setCurrentIndex(i)
             self.assertNotIn("Cannot analyse", panel.text.toPlainText(), panel.combo.itemText(i))
         self.assertTrue(panel.reject())
+
+    def test_fit_and_fair_panels_fit_and_every_choice_completes(self):
+        sketch = point_sketch(self.doc, GENTLE, "FitData")
+        panel = self.run_command("fit_commands", "NurbsWB_FitCurve", [sketch])
+        self.assertTrue(panel.obj.isValid(), panel.obj.getStatusString())
+        self.assert_fits(panel, "panel_fit.png")
+        # not yet completable in this panel: G1/G2 ends need typed end vectors (no fields)
+        combos = {p: b for p, b in panel.combos.items()
+                  if p not in ("StartCondition", "EndCondition")}
+        self.assertGreaterEqual(self.sweep_choices(panel, combos), 4)
+        self.assert_closes_clean(panel)
+        pts = [FreeCAD.Vector(x, 0.3 * (x - 0.5) ** 2 + 0.004 * ((-1) ** i), 0)
+               for i, x in enumerate([k / 20 for k in range(21)])]
+        bs = Part.BSplineCurve()
+        bs.interpolate(pts)
+        wiggly = self.doc.addObject("Part::Feature", "Wiggly")
+        wiggly.Shape = bs.toShape()
+        self.doc.recompute()
+        panel = self.run_command("fit_commands", "NurbsWB_FairCurve", [(wiggly, "Edge1")])
+        self.assertTrue(panel.obj.isValid(), panel.obj.getStatusString())
+        self.assert_fits(panel, "panel_fair.png")
+        self.assertGreaterEqual(self.sweep_choices(panel), 4)
+        self.assert_closes_clean(panel)
 
     def test_every_task_panel_is_checked(self):
         import importlib
