@@ -114,9 +114,11 @@ def test_read_grid_round_trip(case, encoding):
     g = _read("read_grid(written)", read_grid, text, encoding)
     if g is not None:
         assert g.ndim == 3 and g.shape[2] == 3 and np.all(np.isfinite(g))
-    if grid is not None:
+    if grid is not None and _within_limits(grid):
         assert g is not None, "a well-formed grid was refused"
         assert g.shape == grid.shape and np.array_equal(g, grid)
+    elif grid is not None:
+        assert g is None, "a grid below the documented smallest extent was read"
 
 
 @fuzz_settings(300)
@@ -129,8 +131,20 @@ def test_read_points_round_trip(values, sep, header, encoding):
     lines = (["x%sy%sz" % (sep, sep)] if header else []) + \
         [sep.join(repr(float(x)) for x in p) for p in values]
     pts = _read("read_points(written)", read_points, "\n".join(lines) + "\n", encoding)
+    if not _within_limits(values):
+        assert pts is None, "points below the documented smallest extent were read"
+        return
     assert pts is not None, "well-formed points were refused"
     assert np.array_equal(pts, values)
+
+
+def _within_limits(values):
+    """False for data whose extent is below the documented smallest one (refused by the
+    readers, docs/methods.md#decision-resource-limits)."""
+    from nurbs_wb.core.limits import MIN_EXTENT
+    flat = np.asarray(values, dtype=float).reshape(-1, 3)
+    extent = float(np.max(flat.max(axis=0) - flat.min(axis=0))) if len(flat) > 1 else 0.0
+    return not 0.0 < extent < MIN_EXTENT
 
 
 @st.composite
