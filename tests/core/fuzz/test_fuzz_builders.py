@@ -32,7 +32,9 @@ def _passes_through(curve, rec, P):
     _finite(curve.poles, curve.knots, rec.parameters)
     Q = np.asarray(P, dtype=float)
     miss = np.abs(curve.evaluate(rec.parameters) - Q).max()
-    assert miss <= _tol(Q), "misses its points by %.3g of the size" % (miss / data_size(Q))
+    # evaluation round-off grows with the poles (as in _derivative_misses)
+    tol = _tol(Q) + 1e3 * EPS * float(np.abs(curve.poles).max())
+    assert miss <= tol, "misses its points by %.3g of the size" % (miss / data_size(Q))
     return Q
 
 
