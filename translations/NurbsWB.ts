@@ -376,7 +376,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>End curvature vector (G2)</source>
+        <source>End curvature vector (G2; zero: a straight end)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1128,7 +1128,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Start curvature vector (G2): its direction is the principal normal, its length the curvature</source>
+        <source>Start curvature vector (G2): its direction is the principal normal, its length the curvature (zero: a straight end)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1807,6 +1807,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>End curvature</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>End kept</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1824,6 +1828,10 @@
     </message>
     <message>
         <source>End speeds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End tangent</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2231,7 +2239,15 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Start curvature</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Start kept</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start tangent</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -85,8 +85,11 @@ class NetworkSurfaceRecord:
 
 
 def _names(names, m, n):
+    """The curves' names in messages: ``names`` (u, v), else "u-curve 1", ... counted from
+    1 as a user counts (the keys of the options stay Python indices from 0)."""
     if names is None:
-        return (["u-curve %d" % i for i in range(m)], ["v-curve %d" % j for j in range(n)])
+        return (["u-curve %d" % (i + 1) for i in range(m)],
+                ["v-curve %d" % (j + 1) for j in range(n)])
     u, v = names
     return list(u), list(v)
 
@@ -103,7 +106,7 @@ def _check_curves(curves, what):
         if c.is_rational:
             raise InputError("%s %d is rational (an arc, circle or conic): the Boolean sum "
                              "needs polynomial curves; use a B-spline through its points "
-                             "instead" % (what[:-1], k))
+                             "instead" % (what[:-1], k + 1))
     return list(curves)
 
 
@@ -581,7 +584,7 @@ def split_families(curves, tolerance=None, names=None, progress=None):
     from collections import deque
     prog = as_progress(progress)
     n = len(curves)
-    names = names or ["curve %d" % k for k in range(n)]
+    names = names or ["curve %d" % (k + 1) for k in range(n)]   # counted from 1
     if n < 4:
         raise InputError("a network needs at least 4 curves (2 in each direction), got %d" % n)
     size = float(np.ptp(np.vstack([c.poles for c in curves]), axis=0).max())

@@ -62,8 +62,9 @@ PROPERTIES = (
     ("App::PropertyVector", "EndTangent", "Ends", "End tangent direction (G1, G2)"),
     ("App::PropertyVector", "StartCurvature", "Ends",
      "Start curvature vector (G2): its direction is the principal normal, its length "
-     "the curvature"),
-    ("App::PropertyVector", "EndCurvature", "Ends", "End curvature vector (G2)"),
+     "the curvature (zero: a straight end)"),
+    ("App::PropertyVector", "EndCurvature", "Ends",
+     "End curvature vector (G2; zero: a straight end)"),
     ("App::PropertyEnumeration", "CrossCheck", "Fit",
      "Run OCC's approximate at the same tolerance and degree (Auto: up to %d points; it "
      "is slow for many points)" % CROSSCHECK_POINTS),
@@ -118,7 +119,9 @@ def fit_keywords(obj):
         # a vector counts only for the end conditions that use it
         kw["end_tangents"] = tuple(_vector(v) if e in ("G1", "G2") else None
                                    for v, e in zip((obj.StartTangent, obj.EndTangent), ends))
-        kw["end_curvatures"] = tuple(_vector(v) if e == "G2" else None
+        # a zero curvature vector is a straight end (curvature 0), not a missing one
+        kw["end_curvatures"] = tuple(np.array([v.x, v.y, v.z], dtype=float) if e == "G2"
+                                     else None
                                      for v, e in zip((obj.StartCurvature, obj.EndCurvature),
                                                      ends))
     return kw

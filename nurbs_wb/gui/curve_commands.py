@@ -52,9 +52,9 @@ def chosen_points_source(ask_file, title):
     links, path = chosen
     sketch = sketch_in_edit_mode(links)
     if sketch is not None:
-        report_error("%s is open in edit mode, where EdgeN/VertexN number the sketch's "
-                     "geometry, not its shape: close the sketch and pick the vertices in "
-                     "the 3D view, or select the whole sketch" % sketch.Label, title)
+        report_error(tr("%s is open in edit mode, where EdgeN/VertexN number the sketch's "
+                        "geometry, not its shape: close the sketch and pick the vertices in "
+                        "the 3D view, or select the whole sketch") % sketch.Label, title)
         return None
     return links, path
 
@@ -79,22 +79,27 @@ class InterpolateCurveCommand(Command):
 
     def Activated(self):
         from nurbs_wb.gui.curve_taskpanel import CurveTaskPanel
-        doc = FreeCAD.ActiveDocument
-        self.last_panel = None
-        chosen = chosen_points_source(self.ask_file, self.menu)
-        if chosen is None:
-            return None
-        links, path = chosen
-        sketch = sketch_in_edit_mode(links)
-        if sketch is not None:
-            report_error(tr("%s is open in edit mode, where EdgeN/VertexN number the sketch's "
-                            "geometry, not its shape: close the sketch and pick the vertices in "
-                            "the 3D view, or select the whole sketch") % sketch.Label, self.menu)
-            return None
-        obj, self.last_panel = create_and_edit(doc, self.menu, lambda: create_by_factory(
-            "make_interpolated_curve", links, file=path, draft=True, **self.options),
-            CurveTaskPanel)
-        return obj
+        return create_from_points(self, "make_interpolated_curve", CurveTaskPanel,
+                                  lambda _links, _path: dict(self.options))
+
+
+def create_from_points(command, function, panel_class, options):
+    """What a command making a curve from points does: the selection (or, with nothing
+    selected, a file asked with ``command.ask_file``) as the source of
+    ``nurbs_wb.<function>``, made as a draft in one transaction and handed to
+    ``panel_class`` (:func:`~nurbs_wb.gui.command_base.create_and_edit`).  ``options(links,
+    path)`` gives the factory's options.  Sets ``command.last_panel``; returns the object or
+    None (cancelled, refused, reported)."""
+    doc = FreeCAD.ActiveDocument
+    command.last_panel = None
+    chosen = chosen_points_source(command.ask_file, command.menu)
+    if chosen is None:
+        return None
+    links, path = chosen
+    keywords = options(links, path)
+    obj, command.last_panel = create_and_edit(doc, command.menu, lambda: create_by_factory(
+        function, links, file=path, draft=True, **keywords), panel_class)
+    return obj
 
 
 def selected_curves():

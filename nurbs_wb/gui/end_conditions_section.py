@@ -34,7 +34,12 @@ def compact_combo(QtGui, combo, chars=10):
     return combo
 
 
-def _vector_row(QtGui, tip):
+#: decimals of the typed vectors: a tangent is a direction, a curvature vector 1/radius
+#: (radius 10 m: 1e-4)
+TANGENT_DECIMALS, CURVATURE_DECIMALS = 6, 8
+
+
+def vector_row(QtGui, tip, decimals=TANGENT_DECIMALS):
     """``(widget, [x, y, z] spin boxes)``: the three spin boxes one above the other (side by
     side they would be too narrow to show their values in the 264 px Combo View)."""
     row = QtGui.QWidget()
@@ -45,7 +50,7 @@ def _vector_row(QtGui, tip):
     for axis in "xyz":
         spin = QtGui.QDoubleSpinBox()
         spin.setRange(-1e6, 1e6)
-        spin.setDecimals(4)
+        spin.setDecimals(decimals)
         spin.setPrefix("%s " % axis)
         spin.setButtonSymbols(QtGui.QAbstractSpinBox.NoButtons)
         spin.setToolTip("%s (%s)" % (tip, axis))
@@ -73,6 +78,30 @@ def edge_label(link):
         return tr("(none)")
     obj, subs = link[0], list(link[1] or [])
     return "%s.%s" % (obj.Label, subs[0]) if subs else obj.Label
+
+
+def end_vectors_to_fill(obj, end):
+    """``[(property, vector)]``: the tangent and the curvature vector (the principal normal
+    times the curvature; none at a straight end) of ``obj``'s curve at
+    its ``end`` (``"Start"``/``"End"``) for the properties ``<end>Tangent`` /
+    ``<end>Curvature`` that are still zero, so that a G1/G2 choice builds at once from the
+    curve as it is."""
+    import FreeCAD
+    shape = getattr(obj, "Shape", None)
+    if shape is None or shape.isNull() or not shape.Edges:
+        return []
+    edge = shape.Edges[0]
+    u = edge.LastParameter if end == "End" else edge.FirstParameter
+    out = []
+    if not _nonzero(getattr(obj, end + "Tangent")):
+        out.append((end + "Tangent", edge.tangentAt(u)))
+    if not _nonzero(getattr(obj, end + "Curvature")):
+        try:
+            n, k = edge.normalAt(u), edge.curvatureAt(u)
+            out.append((end + "Curvature", FreeCAD.Vector(n.x * k, n.y * k, n.z * k)))
+        except Exception:      # a straight end has no normal: zero curvature
+            pass
+    return out
 
 
 class EdgePicker:
@@ -143,13 +172,14 @@ class EndControls:
             self.source.addItem(tr(SOURCE_TEXT[s]), s)
         self.source.setToolTip(property_tip(obj, end + "From"))
         form.addRow(tr("From"), self.source)
-        self.tangent_row, self.tangent = _vector_row(QtGui, tr("typed tangent direction"))
+        self.tangent_row, self.tangent = vector_row(QtGui, tr("typed tangent direction"))
         # the row labels are made here (not by addRow): a wrapper of a label the layout made
         # is invalidated when a wrapper of an ancestor (the task pane's dock) is released
         self.rows = {"tangent": (QtGui.QLabel(tr("Tangent")), self.tangent_row)}
         form.addRow(*self.rows["tangent"])
-        self.curvature_row, self.curvature = _vector_row(QtGui, tr("typed curvature vector "
-                                                            "(towards the centre, 1/radius)"))
+        self.curvature_row, self.curvature = vector_row(
+            QtGui, tr("typed curvature vector (towards the centre, 1/radius)"),
+            CURVATURE_DECIMALS)
         self.rows["curvature"] = (QtGui.QLabel(tr("Curvature")), self.curvature_row)
         form.addRow(*self.rows["curvature"])
         edge_row = QtGui.QWidget()
@@ -233,23 +263,7 @@ class EndControls:
     def current_vectors(self):
         """``[(property, vector)]``: the curve's tangent (and curvature) at this end for the
         typed fields that are still zero."""
-        import FreeCAD
-        obj, end = self.section.obj, self.end
-        shape = getattr(obj, "Shape", None)
-        if shape is None or shape.isNull() or not shape.Edges:
-            return []
-        edge = shape.Edges[0]
-        u = edge.LastParameter if end == "End" else edge.FirstParameter
-        out = []
-        if not _nonzero(getattr(obj, end + "Tangent")):
-            out.append((end + "Tangent", edge.tangentAt(u)))
-        if not _nonzero(getattr(obj, end + "Curvature")):
-            try:
-                n, k = edge.normalAt(u), edge.curvatureAt(u)
-                out.append((end + "Curvature", FreeCAD.Vector(n.x * k, n.y * k, n.z * k)))
-            except Exception:      # a straight end has no normal: zero curvature
-                pass
-        return out
+        return end_vectors_to_fill(self.section.obj, self.end)
 
     def vector_changed(self, prop, spins):
         import FreeCAD

@@ -6,10 +6,9 @@ fairer within a tolerance), each opening its task panel.
 """
 import FreeCAD
 
-from nurbs_wb.gui.command_base import (Command, ask_open_file, create_by_factory,
-                                      create_in_transaction, edit_new_object, report_error,
-                                      selection_links)
-from nurbs_wb.gui.curve_commands import FILE_FILTER, chosen_points_source
+from nurbs_wb.gui.command_base import (Command, ask_open_file, create_and_edit,
+                                      create_by_factory, report_error, selection_links)
+from nurbs_wb.gui.curve_commands import FILE_FILTER, create_from_points
 
 
 def ask_points_file():
@@ -17,8 +16,15 @@ def ask_points_file():
     return ask_open_file("Points file to fit", FILE_FILTER)
 
 
-def default_tolerance(links, path):
-    """A starting tolerance: 1/1000 of the data's bounding-box diagonal."""
+#: the degree a fit starts with (lower when there are too few points for it)
+DEFAULT_DEGREE = 3
+
+
+def default_fit_options(links, path):
+    """Options a new fit starts with: a tolerance of 1/1000 of the data's bounding-box
+    diagonal and degree 3, or the highest degree the points allow (``M`` points fit degree
+    ``M - 1`` at most; the panel's range starts at 2), so that a few points still give a
+    curve whose options the panel can change."""
     import numpy as np
     from nurbs_wb.errors import NurbsError
     try:
@@ -28,10 +34,14 @@ def default_tolerance(links, path):
         else:
             from nurbs_wb.io.points_file import read_points
             Q = read_points(path)
-        diag = float(np.linalg.norm(np.ptp(np.asarray(Q, float), axis=0)))
     except NurbsError:
-        return 0.01
-    return diag * 1e-3 if diag > 0 else 0.01
+        return dict(tolerance=0.01)    # the factory reports the problem
+    Q = np.asarray(Q, float)
+    diag = float(np.linalg.norm(np.ptp(Q, axis=0))) if len(Q) else 0.0
+    options = dict(tolerance=diag * 1e-3 if diag > 0 else 0.01)
+    if 3 <= len(Q) <= DEFAULT_DEGREE:
+        options["degree"] = len(Q) - 1
+    return options
 
 
 class FitCurveCommand(Command):
@@ -48,18 +58,8 @@ class FitCurveCommand(Command):
 
     def Activated(self):
         from nurbs_wb.gui.fit_taskpanel import FitTaskPanel
-        doc = FreeCAD.ActiveDocument
-        self.last_panel = None
-        chosen = chosen_points_source(self.ask_file, self.menu)
-        if chosen is None:
-            return None
-        links, path = chosen
-        tol = default_tolerance(links, path)
-        obj = create_in_transaction(doc, self.menu, lambda: create_by_factory(
-            "make_fitted_curve", links, file=path, tolerance=tol))
-        if obj is not None:
-            self.last_panel = edit_new_object(doc, obj, FitTaskPanel)
-        return obj
+        return create_from_points(self, "make_fitted_curve", FitTaskPanel,
+                                  default_fit_options)
 
 
 class FairCurveCommand(Command):
@@ -87,10 +87,8 @@ class FairCurveCommand(Command):
         except NurbsError as exc:
             report_error(str(exc), self.menu)
             return None
-        made = create_in_transaction(doc, self.menu, lambda: create_by_factory(
-            "make_faired_curve", source, tolerance=tol))
-        if made is not None:
-            self.last_panel = edit_new_object(doc, made, FairTaskPanel)
+        made, self.last_panel = create_and_edit(doc, self.menu, lambda: create_by_factory(
+            "make_faired_curve", source, tolerance=tol, draft=True), FairTaskPanel)
         return made
 
 

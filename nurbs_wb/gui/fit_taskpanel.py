@@ -4,6 +4,7 @@ the tolerance as a red line; the view colours the points the same way) and, on d
 OCC's ``approximate`` at the same tolerance side by side.
 """
 from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
+from nurbs_wb.gui.translation import CONTEXT, QT_TRANSLATE_NOOP
 
 
 def fit_summary(obj):
@@ -89,6 +90,19 @@ class ToleranceMixin:
             self.set_property("Tolerance", value)
 
 
+def _open(obj):
+    return not obj.Closed
+
+
+#: ``(property, label, end condition property, the conditions that use it)``: the typed
+#: end vectors of the fitted curve's panel, shown while their end's condition uses them
+END_VECTORS = (
+    ("StartTangent", QT_TRANSLATE_NOOP(CONTEXT, "Start tangent"), "StartCondition", ("G1", "G2")),
+    ("StartCurvature", QT_TRANSLATE_NOOP(CONTEXT, "Start curvature"), "StartCondition", ("G2",)),
+    ("EndTangent", QT_TRANSLATE_NOOP(CONTEXT, "End tangent"), "EndCondition", ("G1", "G2")),
+    ("EndCurvature", QT_TRANSLATE_NOOP(CONTEXT, "End curvature"), "EndCondition", ("G2",)))
+
+
 class FitTaskPanel(ToleranceMixin, ObjectTaskPanel):
     """Panel of :class:`~nurbs_wb.features.fitted_curve.FittedCurve` objects."""
 
@@ -102,6 +116,7 @@ class FitTaskPanel(ToleranceMixin, ObjectTaskPanel):
     CUSTOM_TABLES = (("CustomParameters", "DataParameters", "start parameters, one per point"),)
     OVERLAY = ("Show control polygon", ("ShowControlPolygon",))
     INFO_HEIGHT = 120
+    APPLIES = {"StartCondition": _open, "EndCondition": _open}
 
     def __init__(self, obj, new=False, via_edit=False):
         super().__init__(obj, new, via_edit)
@@ -118,6 +133,59 @@ class FitTaskPanel(ToleranceMixin, ObjectTaskPanel):
                                       "(slow for many points)"))
         self.occ_button.clicked.connect(lambda: self.set_property("CrossCheck", "On"))
         layout.addRow(self.occ_button)
+        self.add_end_vectors(layout)
+
+    # -- typed end vectors (G1, G2 ends) -----------------------------------------------------
+    def add_end_vectors(self, layout):
+        """One vector field (x, y, z) per ``END_VECTORS`` entry (``self.end_vectors``)."""
+        from PySide import QtGui
+        from nurbs_wb.gui.end_conditions_section import (CURVATURE_DECIMALS,
+                                                          TANGENT_DECIMALS, vector_row)
+        from nurbs_wb.gui.translation import property_tip, tr
+        self.end_vectors = {}
+        for prop, label, _cond, _uses in END_VECTORS:
+            row, spins = vector_row(QtGui, property_tip(self.obj, prop),
+                                    CURVATURE_DECIMALS if "Curvature" in prop
+                                    else TANGENT_DECIMALS)
+            # the label is made here, not by addRow (see end_conditions_section.EndControls)
+            text = QtGui.QLabel(tr(label))
+            layout.addRow(text, row)
+            for spin in spins:
+                spin.editingFinished.connect(lambda p=prop, sp=spins: self._vector_edited(p, sp))
+            self.end_vectors[prop] = (text, row, spins)
+        self._show_end_vectors()
+
+    def _vector_edited(self, prop, spins):
+        import FreeCAD
+        self.set_property(prop, FreeCAD.Vector(*[s.value() for s in spins]))
+
+    def _show_end_vectors(self):
+        """Show the vectors the end conditions use, with the object's values."""
+        for prop, _label, cond, uses in END_VECTORS:
+            text, row, spins = self.end_vectors[prop]
+            shown = not self.obj.Closed and str(getattr(self.obj, cond)) in uses
+            text.setVisible(shown)
+            row.setVisible(shown)
+            v = getattr(self.obj, prop)
+            for spin, x in zip(spins, (v.x, v.y, v.z)):
+                if not spin.hasFocus():
+                    spin.blockSignals(True)
+                    spin.setValue(x)
+                    spin.blockSignals(False)
+
+    def set_property(self, prop, value):
+        """Choosing G1 or G2 for an end fills the end's vectors that are still zero with
+        the curve's own tangent and curvature there, so that the choice builds at once."""
+        if prop in ("StartCondition", "EndCondition") and value in ("G1", "G2"):
+            from nurbs_wb.gui.end_conditions_section import end_vectors_to_fill
+            for name, vector in end_vectors_to_fill(self.obj, prop[:-len("Condition")]):
+                setattr(self.obj, name, vector)
+        super().set_property(prop, value)
+
+    def update_enabled(self):
+        super().update_enabled()
+        if getattr(self, "end_vectors", None):
+            self._show_end_vectors()
 
     def update_info(self):
         super().update_info()

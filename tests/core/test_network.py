@@ -77,7 +77,8 @@ def test_shuffled_and_reversed_input_gives_the_same_surface():
 
 def test_overshooting_curves_are_cut_at_the_outer_crossings():
     u, v = grid_network(f, [1, 4, 8], [1, 5, 9])
-    longer = interpolate_curve([(x, 5, f(x, 5)) for x in np.linspace(-2, 11, 15)] , parameterisation="CL")[0]
+    longer = interpolate_curve([(x, 5, f(x, 5)) for x in np.linspace(-2, 11, 15)],
+                               parameterisation="CL")[0]
     u2 = [interpolate_curve([(x, y, f(x, y)) for y in np.unique(np.r_[np.linspace(-1, 11, 13),
                              1, 5, 9])], parameterisation="CL")[0] for x in (1, 4, 8)]
     v2 = [v[0], longer, v[2]]
@@ -92,7 +93,7 @@ def test_overshooting_curves_are_cut_at_the_outer_crossings():
 def test_curves_that_do_not_meet_are_named_with_the_gap():
     u, v = grid_network(f, [0, 5, 10], [0, 5, 10])
     moved = BSplineCurve(v[1].degree, v[1].knots, v[1].poles + [0, 0, 0.25])
-    with pytest.raises(InputError, match=r"u-curve 0 and v-curve 1 do not meet: they are "
+    with pytest.raises(InputError, match=r"u-curve 1 and v-curve 2 do not meet: they are "
                                          r"0\.25 apart"):
         network_surface(u, [v[0], moved, v[2]])
     with pytest.raises(InputError, match=r"Profile A and Guide 2 do not meet"):
@@ -104,7 +105,7 @@ def test_curves_meeting_twice_are_refused():
     u, v = grid_network(f, [0, 5, 10], [0, 5, 10])
     xy = [(0, 4), (2.5, 4.5), (5, 5), (7, 6), (5, 7), (7.5, 6.8), (10, 6)]  # x = 5 twice
     loop = interpolate_curve([(x, y, f(x, y)) for x, y in xy])[0]
-    with pytest.raises(InputError, match=r"u-curve 1 and v-curve 1 meet 2 times"):
+    with pytest.raises(InputError, match=r"u-curve 2 and v-curve 2 meet 2 times"):
         network_surface(u, [v[0], loop, v[2]])
 
 
@@ -119,12 +120,12 @@ def test_curves_out_of_order_are_refused():
 
 def test_rational_and_mixed_closed_curves_are_refused():
     u, v = grid_network(f, [0, 5, 10], [0, 5, 10])
-    with pytest.raises(InputError, match="rational"):
+    with pytest.raises(InputError, match="^v-curve 2 is rational"):    # counted from 1
         network_surface(u, [v[0], circle_curve((5, 5, 0), 1.0), v[2]])
 
 
 def test_parameterisation_domain_errors_name_the_curve():
-    with pytest.raises(MethodDomainError, match="along u-curve 0"):
+    with pytest.raises(MethodDomainError, match="along u-curve 1"):
         network_surface(*wing_network(), parameterisation="W1")
 
 
@@ -141,7 +142,7 @@ def test_one_list_is_split_into_the_two_directions():
     a, b = split_families(mixed)
     assert sorted(a) == [0, 3, 5] and sorted(b) == [1, 2, 4]
     lonely = interpolate_curve([(20, 0, 0), (21, 1, 0), (22, 0, 1)])[0]
-    with pytest.raises(InputError, match="curve 6 meets no other curve"):
+    with pytest.raises(InputError, match="^curve 7 meets no other curve"):
         split_families(mixed + [lonely])
     diagonal = interpolate_curve([(0, 0, f(0, 0)), (5, 5, f(5, 5)), (10, 10, f(10, 10))])[0]
     with pytest.raises(InputError, match="would both run in one direction"):
@@ -254,7 +255,7 @@ def test_boundary_faces_only_on_boundaries_and_open_directions():
     from nurbs_wb.studies.surface_cases import sheet_network
     u, v = sheet_network()
     plane = _sheet_plane()
-    with pytest.raises(InputError, match="v-curve 1, which is not a boundary"):
+    with pytest.raises(InputError, match="v-curve 2, which is not a boundary"):
         network_surface(u, v, boundary_tangents={("v", 1): plane})
     with pytest.raises(InputError, match="u-curve index or"):
         network_surface(u, v, boundary_tangents={("w", 0): plane})

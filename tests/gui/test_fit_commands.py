@@ -98,6 +98,78 @@ class FitGui(guihelpers.GuiTestCase):
         guihelpers.process_events()
         self.assertEqual(obj.Energy, "curvature")
 
+    def test_typed_end_vectors_in_the_panel(self):
+        import math
+        sk = point_sketch(self.doc)
+        FreeCADGui.Selection.addSelection(sk)
+        obj, panel = self._run("NurbsWB_FitCurve")
+        self.assertTrue(obj.isValid(), obj.getStatusString())
+        rows = panel.end_vectors
+        self.assertFalse(any(row.isVisibleTo(panel.form) for _, row, _ in rows.values()))
+        edge = obj.Shape.Edges[0]
+        before = edge.tangentAt(edge.LastParameter)
+        box = panel.combos["EndCondition"]
+        box.setCurrentIndex(box.findText("G1"))        # starts from the curve's own tangent
+        guihelpers.process_events()
+        self.assertTrue(obj.isValid(), obj.getStatusString())
+        self.assertTrue(rows["EndTangent"][1].isVisibleTo(panel.form))
+        self.assertFalse(rows["EndCurvature"][1].isVisibleTo(panel.form))
+        self.assertLess((obj.EndTangent - before).Length, 1e-9)
+        self.assertAlmostEqual(rows["EndTangent"][2][0].value(), round(before.x, 6), places=6)
+        # a typed direction 20 degrees off: the fitted curve ends along it
+        a = math.atan2(before.y, before.x) + math.radians(20)
+        typed = (math.cos(a), math.sin(a), 0.0)
+        spins = rows["EndTangent"][2]
+        for spin, x in zip(spins, typed):
+            spin.setValue(x)
+        spins[0].editingFinished.emit()
+        guihelpers.process_events()
+        self.assertTrue(obj.isValid(), obj.getStatusString())
+        self.assertLessEqual(obj.MaxDeviation, obj.Tolerance)
+        edge = obj.Shape.Edges[0]
+        t = edge.tangentAt(edge.LastParameter)
+        self.assertLess(abs(t.x * typed[1] - t.y * typed[0]), 1e-4)   # parallel (to 4 digits)
+        self.assertGreater(t.x * typed[0] + t.y * typed[1], 0.99)
+        # G2: a typed curvature vector at the end is met
+        box.setCurrentIndex(box.findText("G2"))
+        guihelpers.process_events()
+        self.assertTrue(rows["EndCurvature"][1].isVisibleTo(panel.form))
+        self.assertTrue(obj.isValid(), obj.getStatusString())
+        normal = (-typed[1], typed[0], 0.0)
+        spins = rows["EndCurvature"][2]
+        for spin, x in zip(spins, normal):
+            spin.setValue(0.05 * x)                     # radius 20 mm
+        spins[0].editingFinished.emit()
+        guihelpers.process_events()
+        self.assertTrue(obj.isValid(), obj.getStatusString())
+        edge = obj.Shape.Edges[0]
+        self.assertAlmostEqual(edge.curvatureAt(edge.LastParameter), 0.05, places=5)
+        # a closed curve has no ends: the end choices are disabled, the vectors hidden
+        panel.checks["Closed"].setChecked(True)
+        guihelpers.process_events()
+        self.assertFalse(box.isEnabled())
+        self.assertFalse(any(row.isVisibleTo(panel.form) for _, row, _ in rows.values()))
+        panel.checks["Closed"].setChecked(False)
+        guihelpers.process_events()
+        self.assertTrue(box.isEnabled())
+        self.assertTrue(panel.accept())
+        obj = self.undo_redo(obj.Name)
+        self.assertEqual(obj.EndCondition, "G2")
+        self.assertTrue(obj.isValid(), obj.getStatusString())
+
+    def test_three_points_fit_at_degree_2(self):
+        import Sketcher  # noqa: F401
+        sk = self.doc.addObject("Sketcher::SketchObject", "Three")
+        for p in ((0, 0, 0), (10, 4, 0), (20, 0, 0)):
+            sk.addGeometry(Part.Point(FreeCAD.Vector(*p)))
+        self.doc.recompute()
+        FreeCADGui.Selection.addSelection(sk)
+        obj, panel = self._run("NurbsWB_FitCurve")
+        self.assertIsNotNone(obj, "three points: no curve and no panel")
+        self.assertEqual(obj.Degree, 2)
+        self.assertTrue(obj.isValid(), obj.getStatusString())
+        self.assertTrue(panel.reject())
+
     def test_fit_curve_from_a_file(self):
         path = os.path.join(tempfile.mkdtemp(), "airfoil.csv")
         with open(path, "w") as f:

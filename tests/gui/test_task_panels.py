@@ -488,10 +488,13 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
         panel = self.run_command("fit_commands", "NurbsWB_FitCurve", [sketch])
         self.assertTrue(panel.obj.isValid(), panel.obj.getStatusString())
         self.assert_fits(panel, "panel_fit.png")
-        # not yet completable in this panel: G1/G2 ends need typed end vectors (no fields)
-        combos = {p: b for p, b in panel.combos.items()
-                  if p not in ("StartCondition", "EndCondition")}
-        self.assertGreaterEqual(self.sweep_choices(panel, combos), 4)
+        # G1/G2 ends start from the curve's own end vectors, shown in typed fields
+        self.assertGreaterEqual(self.sweep_choices(panel), 12)
+        box = panel.combos["EndCondition"]
+        box.setCurrentIndex(box.findText("G2"))
+        guihelpers.process_events()
+        self.assertTrue(panel.obj.isValid(), panel.obj.getStatusString())
+        self.assert_fits(panel, "panel_fit_g2_end.png")
         self.assert_closes_clean(panel)
         pts = [FreeCAD.Vector(x, 0.3 * (x - 0.5) ** 2 + 0.004 * ((-1) ** i), 0)
                for i, x in enumerate([k / 20 for k in range(21)])]
