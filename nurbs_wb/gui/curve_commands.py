@@ -84,8 +84,8 @@ class InterpolateCurveCommand(Command):
 
 
 def create_from_points(command, function, panel_class, options):
-    """What a command making a curve from points does: the selection (or, with nothing
-    selected, a file asked with ``command.ask_file``) as the source of
+    """What a command making a curve or a surface from points does: the selection (or,
+    with nothing selected, a file asked with ``command.ask_file``) as the source of
     ``nurbs_wb.<function>``, made as a draft in one transaction and handed to
     ``panel_class`` (:func:`~nurbs_wb.gui.command_base.create_and_edit`).  ``options(links,
     path)`` gives the factory's options.  Sets ``command.last_panel``; returns the object or

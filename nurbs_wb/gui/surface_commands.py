@@ -9,8 +9,7 @@ import FreeCAD
 
 from nurbs_wb.errors import NurbsError
 from nurbs_wb.gui.command_base import (Command, ask_open_file, create_and_edit,
-                                      create_by_factory, report_error, selection_links,
-                                      selection_or_file)
+                                      create_by_factory, report_error, selection_links)
 from nurbs_wb.gui.translation import tr
 
 GRID_FILE_FILTER = "Grid files (*.csv *.txt *.xyz *.dat);;All files (*)"
@@ -38,18 +37,10 @@ class InterpolateSurfaceCommand(Command):
     options = {}                             # factory options of new surfaces (strict=...)
 
     def Activated(self):
+        from nurbs_wb.gui.curve_commands import create_from_points
         from nurbs_wb.gui.surface_taskpanel import SurfaceTaskPanel
-        doc = FreeCAD.ActiveDocument
-        self.last_panel = None
-        chosen = selection_or_file(self.ask_file, self.menu)
-        if chosen is None:
-            return None
-        links, path = chosen
-        obj, self.last_panel = create_and_edit(
-            doc, self.menu, lambda: create_by_factory(
-                "make_interpolated_surface", links, file=path, draft=True, **self.options),
-            SurfaceTaskPanel)
-        return obj
+        return create_from_points(self, "make_interpolated_surface", SurfaceTaskPanel,
+                                  lambda _links, _path: dict(self.options))
 
 
 def curves_and_faces():
