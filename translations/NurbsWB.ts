@@ -1004,6 +1004,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Refuse a W parameterisation where it is undefined; off (default): those segments use W0RP magnitudes, listed in FallbackSegments (docs/methods.md#decision-w-fallback)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Relative curvature difference at the joins</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1061,6 +1065,10 @@
     </message>
     <message>
         <source>Sections turned round to run like the previous one</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Segments (counted from 1: segment k joins points k and k+1) where the W parameterisation was undefined and W0RP magnitudes were used (empty: none)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -51,6 +51,9 @@ class ApproximationRecord:
     weighted: bool
     warnings: List[BuildWarning] = field(default_factory=list)
     knot_method: str = "given"         # the knot rule used, or "given"
+    #: 0-based segments that took the fallback magnitudes (``strict=False``,
+    #: docs/methods.md#decision-w-fallback)
+    fallback_segments: List[int] = field(default_factory=list)
     params = renamed_field("parameters")
     method = renamed_field("parameterisation")
 
@@ -132,7 +135,17 @@ def data_parameters(points, *, parameterisation="CL", tangents=None, parameters=
     """Parameters of the data: explicit ``parameters`` (normalised to [0, 1] unless
     ``normalise`` is False) or those of ``parameterisation`` (tangents estimated with
     ``tangent_method`` where it needs them and none are given)."""
-    Q = _points(points)
+    return _parameter_record(_points(points), parameterisation, tangents, parameters,
+                             normalise, tangent_method, strict=True).parameters
+
+
+def _parameter_record(Q, parameterisation, tangents, parameters, normalise, tangent_method,
+                      strict):
+    """The :class:`~nurbs_wb.core.parameterisation.ParameterRecord` of
+    :func:`data_parameters` (``strict=False``: a W method's undefined segments take the
+    fallback magnitudes, with its warning and ``fallback`` mask,
+    docs/methods.md#decision-w-fallback)."""
+    from nurbs_wb.core.parameterisation import ParameterRecord
     if parameters is not None:
         u = np.asarray(parameters, dtype=float).ravel()
         if u.shape != (Q.shape[0],) or not np.all(np.isfinite(u)):
@@ -140,7 +153,7 @@ def data_parameters(points, *, parameterisation="CL", tangents=None, parameters=
                              % (Q.shape[0], u.size))
         if np.any(np.diff(u) < 0) or u[-1] <= u[0]:
             raise InputError("parameters must be non-decreasing and not all equal")
-        return (u - u[0]) / (u[-1] - u[0]) if normalise else u
+        return ParameterRecord(parameters=(u - u[0]) / (u[-1] - u[0]) if normalise else u)
     from nurbs_wb.core.interpolate import unit_tangents
     from nurbs_wb.core.parameterisation import parameterise
     rec = _methods.get("param", parameterisation)
@@ -149,8 +162,9 @@ def data_parameters(points, *, parameterisation="CL", tangents=None, parameters=
     if tangents is not None or rec.needs_tangents:
         # validated, normalised or estimated
         tangents = unit_tangents(Q, tangents=tangents, tangent_method=tangent_method)[0]
-    return np.asarray(parameterise(Q, parameterisation=rec.id, tangents=tangents).parameters,
-                      dtype=float)
+    res = parameterise(Q, parameterisation=rec.id, tangents=tangents, strict=strict)
+    res.parameters = np.asarray(res.parameters, dtype=float)
+    return res
 
 
 def _whole_number(what, v):
@@ -188,7 +202,7 @@ def _checked_weights(weights, M):
                           "knot_method": "knots"})
 def approximate_curve(points, n_poles, *, degree=3, parameterisation="CL", parameters=None,
                       tangents=None, weights=None, interpolate_ends=True, knots="auto",
-                      tangent_method="circle"):
+                      tangent_method="circle", strict=True):
     """Least-squares B-spline with ``n_poles`` poles of ``degree`` through ``points``
     -> ``(BSplineCurve, ApproximationRecord)``.
 
@@ -202,16 +216,19 @@ def approximate_curve(points, n_poles, *, degree=3, parameterisation="CL", param
     (default) = (9.68), switching to the resampled rule (with a warning in the record)
     when (9.68) makes the system ill-conditioned, which happens as ``n_poles`` approaches
     the number of points, and for ``n_poles = M`` (then the fit is the interpolant with
-    the knots (9.8)).
+    the knots (9.8)).  ``strict``: True (default) -- a W method undefined on some segment
+    raises ``MethodDomainError``; False -- those segments take the fallback magnitudes,
+    listed in ``record.fallback_segments`` with a warning
+    (docs/methods.md#decision-w-fallback), as the interpolated curve does.
     """
     Q = _points(points)
     M, p, n = _checked_sizes(Q, n_poles, degree)
     given = knots is not None and not isinstance(knots, str)
-    u = data_parameters(Q, parameterisation=parameterisation, tangents=tangents,
-                        parameters=parameters, normalise=not given,
-                        tangent_method=tangent_method)
+    par = _parameter_record(Q, parameterisation, tangents, parameters, not given,
+                            tangent_method, bool(strict))
+    u = par.parameters
     rule = None if given else _methods.get("knots", knots or "auto", scope="approx")
-    warnings = []
+    warnings = list(par.warnings)
     if given:
         U = validate_knots(p, knots, n)
         if U[p] > u[0] + 1e-12 or U[n] < u[-1] - 1e-12:
@@ -253,7 +270,8 @@ def approximate_curve(points, n_poles, *, degree=3, parameterisation="CL", param
         parameterisation="given" if parameters is not None else
         _methods.get("param", parameterisation).id,
         interpolate_ends=bool(interpolate_ends), weighted=weights is not None,
-        warnings=warnings, knot_method=knot_method)
+        warnings=warnings, knot_method=knot_method,
+        fallback_segments=par.fallback_segments())
     return curve, rec
 
 

@@ -23,7 +23,7 @@ from nurbs_wb.fc.convert import curve_to_part, to_array, to_vector
 from nurbs_wb.fc.links import is_link, link_sub_list
 
 OUTPUTS = ("MaxResidual", "RMSResidual", "NumberOfDataPoints", "Residuals", "Summary",
-           "Warnings", "DataPoints", "DataParameters")
+           "Warnings", "DataPoints", "DataParameters", "FallbackSegments")
 
 
 def data_points(obj):
@@ -78,18 +78,26 @@ PROPERTIES = (
      "Parameter of each data point on the curve"),
     ("App::PropertyStringList", "Warnings", "Result",
      "What the fit had to adjust (e.g. the knot rule)"),
+    ("App::PropertyBool", "Strict", "Approximation",
+     "Refuse a W parameterisation where it is undefined; off (default): those segments "
+     "use W0RP magnitudes, listed in FallbackSegments (docs/methods.md"
+     "#decision-w-fallback)"),
+    ("App::PropertyIntegerList", "FallbackSegments", "Result",
+     "Segments (counted from 1: segment k joins points k and k+1) where the W "
+     "parameterisation was undefined and W0RP magnitudes were used (empty: none)"),
 )
 
 
 DEFAULTS = dict(NumberOfPoles=(8, 2, 100000, 1), Degree=(3, 1, 25, 1), Parameterisation="CL",
-                InterpolateEnds=True, KnotMethod="auto")
+                InterpolateEnds=True, KnotMethod="auto", Strict=False)
 #: the method enumerations: property -> kind of :mod:`nurbs_wb.core.methods`
 METHOD_PROPERTIES = {"Parameterisation": "param", "KnotMethod": "knots"}
 ENUMERATIONS = {prop: methods.ids(kind, "approx") for prop, kind in METHOD_PROPERTIES.items()}
 #: documents saved before a knot rule was renamed ("averaging" is "averaged-ls")
 RENAMED_VALUES = {"KnotMethod": methods.renamed_ids("knots")}
 KEYWORDS = {"n_poles": "NumberOfPoles", "degree": "Degree",
-            "parameterisation": "Parameterisation", "interpolate_ends": "InterpolateEnds"}
+            "parameterisation": "Parameterisation", "interpolate_ends": "InterpolateEnds",
+            "strict": "Strict"}
 
 
 class ApproximatedCurve(DataFileMixin, FeatureProxy):
@@ -105,9 +113,16 @@ class ApproximatedCurve(DataFileMixin, FeatureProxy):
 
 
     def build(self, obj):
+        from nurbs_wb.features.interpolated_curve import without_repeats
         Q = data_points(obj)
         method = obj.Parameterisation
         params = tangents = None
+        weights = list(obj.PointWeights) or None
+        repeated = []
+        if method != "Custom":   # as the interpolated curve: repeated points dropped, named
+            Q, repeated, kept = without_repeats(Q)
+            if weights is not None and len(weights) == len(kept):
+                weights = [w for w, k in zip(weights, kept) if k]
         if method == "Custom":
             params = list(obj.Parameters)
             if len(params) != len(Q):
@@ -116,12 +131,12 @@ class ApproximatedCurve(DataFileMixin, FeatureProxy):
         elif methods.get("param", method).needs_tangents:
             from nurbs_wb.core.tangents import estimate_tangents
             tangents = estimate_tangents(Q, tangent_method="circle")
-        weights = list(obj.PointWeights) or None
         curve, rec = approximate_curve(Q, obj.NumberOfPoles, degree=obj.Degree,
                                        parameterisation=method, parameters=params,
                                        tangents=tangents, weights=weights,
                                        interpolate_ends=obj.InterpolateEnds,
-                                       knots=obj.KnotMethod)
+                                       knots=obj.KnotMethod, strict=bool(obj.Strict))
+        rec.warnings[:0] = repeated
         return Q, curve, rec
 
     def assign(self, obj, result):
@@ -133,7 +148,8 @@ class ApproximatedCurve(DataFileMixin, FeatureProxy):
             Residuals=np.asarray(rec.residuals, dtype=float).tolist(),
             DataPoints=np.asarray(Q, dtype=float),
             DataParameters=np.asarray(rec.parameters, dtype=float).tolist(),
-            Summary=rec.summary(), Warnings=[str(w) for w in rec.warnings]))
+            Summary=rec.summary(), Warnings=[str(w) for w in rec.warnings],
+            FallbackSegments=[int(k) + 1 for k in rec.fallback_segments]))
 
     def option_weights(self, obj, value):
         obj.PointWeights = [float(w) for w in value]
@@ -149,25 +165,33 @@ class ApproximatedCurve(DataFileMixin, FeatureProxy):
 @factory(legacy=("source", "n_poles", "degree", "parameterisation", "weights",
                  "interpolate_ends", "parameters", "doc", "name"),
          renamed={"knot_method": "knots"})
-def make_approximated_curve(source=None, *, doc=None, name="ApproximatedCurve", n_poles=None,
-                            degree=3, parameterisation="CL", interpolate_ends=True,
-                            **options):
+def make_approximated_curve(source=None, *, doc=None, name="ApproximatedCurve", points=None,
+                            file=None, n_poles=None, degree=3, parameterisation="CL",
+                            interpolate_ends=True, **options):
     """Least-squares curve object.
 
-    ``source``: an (M, 2|3) point array / list of vectors, a document object (sketch,
-    Points object, wire), a ``[(obj, subelements)]`` link list, or a path to a points file.
+    ``source``: a document object (sketch, Points object, wire), a ``[(obj, subelements)]``
+    link list, or (as the first release took them) an (M, 2|3) point array / list of
+    vectors or a path to a points file; ``points``: (x, y, z) triples and ``file``: a
+    CSV/TXT/XYZ path, as the other curve factories take them.
     ``n_poles=None`` picks ``min(8, M)`` (at least ``degree + 1``) from the data.
     ``options``: ``weights`` (one per point), ``parameters`` (Custom), ``knots`` (the
     least-squares knot rule) or property names.
     """
-    def inputs(obj):
+    if points is None and file is None:
         if isinstance(source, (str, os.PathLike)):
-            obj.PointsFile = file_property_value(source, obj.Document)
-        elif is_link(source):
+            source, file = None, source
+        elif source is not None and not is_link(source):
+            source, points = None, source
+
+    def inputs(obj):
+        if source is not None:
             obj.Source = link_sub_list(source)
-        else:
+        if file is not None:
+            obj.PointsFile = file_property_value(file, obj.Document)
+        if points is not None:
             obj.Points = [to_vector(p) for p in np.asarray(
-                [[v[0], v[1], v[2]] if hasattr(v, "x") else v for v in source], dtype=float)]
+                [[v[0], v[1], v[2]] if hasattr(v, "x") else v for v in points], dtype=float)]
         n = n_poles
         if n is None:
             n = max(int(degree) + 1, min(8, len(data_points(obj))))

@@ -187,6 +187,16 @@ def source_points(obj):
                      "wire (Source), or set PointsFile, or type TypedPoints")
 
 
+def without_repeats(points):
+    """``(points, warnings, kept)``: the data points without those that repeat the point
+    before them (within ``COINCIDENT``), the warning naming them (counted from 1) and the
+    mask of the points kept -- what every curve object does with repeated points (not
+    with Custom parameters, which are one per point as given)."""
+    kept = ~repeated_points(points, COINCIDENT)
+    points, repeated = drop_repeated_points(points, COINCIDENT)
+    return points, repeated, kept
+
+
 def method_keywords(obj, points):
     """The ``interpolate_curve`` keywords described by the object's properties (the end
     conditions and point constraints: :func:`condition_inputs`)."""
@@ -230,8 +240,7 @@ def build_curve(obj):
     if len(points) < 2:
         raise InputError("at least 2 points are needed, got %d" % len(points))
     if obj.Parameterisation != "Custom":     # Custom parameters are one per point as given
-        kept = ~repeated_points(points, COINCIDENT)
-        points, repeated = drop_repeated_points(points, COINCIDENT)
+        points, repeated, kept = without_repeats(points)
         renumber = _conditions.renumbering(kept)
     points, kw, joins = condition_inputs(obj, points, renumber)
     curve, build = interpolate_curve(points, **kw)

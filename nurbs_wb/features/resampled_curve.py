@@ -18,7 +18,7 @@ from nurbs_wb.fc.links import link_sub
 
 COUNT_MODES = ("fixed", "winding", "tolerance")
 OUTPUTS = ("Points", "PointCount", "MaxPositionalError", "MaxCurvatureError", "Condition",
-           "SourceKind", "Warnings", "DataParameters")
+           "SourceKind", "Warnings", "DataParameters", "FallbackSegments")
 
 
 #: the method enumerations: property -> kind of :mod:`nurbs_wb.core.methods`
@@ -27,21 +27,24 @@ METHOD_PROPERTIES = {"Spacing": "spacing", "Parameterisation": "param", "Magnitu
 
 def resample_edge(edge, spacing="cpd", count_mode="fixed", count=8, positional_tol=0.0,
                   curvature_tol=0.0, parameterisation="W1", magnitudes="FO",
-                  extra_per_section=False, max_count=200, progress=None):
+                  extra_per_section=False, max_count=200, progress=None, strict=True):
     """Pure function: ``(ResampleRecord, source)`` for a ``Part.Edge`` (see the module doc).
 
-    ``progress``: a :class:`~nurbs_wb.core.progress.Progress` of the tolerance search."""
+    ``progress``: a :class:`~nurbs_wb.core.progress.Progress` of the tolerance search;
+    ``strict=False``: a W method undefined on some segment takes the fallback magnitudes
+    there (docs/methods.md#decision-w-fallback)."""
     from nurbs_wb.fc.edge_source import edge_source
     if count_mode not in COUNT_MODES:
         raise InputError("unknown count mode %r; valid: %s" % (count_mode, ", ".join(COUNT_MODES)))
     src = edge_source(edge)
     return resample_source(src, spacing, count_mode, count, positional_tol, curvature_tol,
                            parameterisation, magnitudes, extra_per_section, max_count,
-                           progress), src
+                           progress, strict), src
 
 
 def resample_source(src, spacing, count_mode, count, positional_tol, curvature_tol,
-                    parameterisation, magnitudes, extra_per_section, max_count, progress=None):
+                    parameterisation, magnitudes, extra_per_section, max_count, progress=None,
+                    strict=True):
     """The ``ResampleRecord`` of :func:`resample_edge` on a curve source (core work only)."""
     from nurbs_wb.core import point_count as pc
     from nurbs_wb.core.records import BuildWarning
@@ -50,11 +53,11 @@ def resample_source(src, spacing, count_mode, count, positional_tol, curvature_t
         if n < 2:
             raise InputError("Count must be at least 2, got %d" % n)
         return pc.resample(src, n, spacing=spacing, parameterisation=parameterisation,
-                           magnitudes=magnitudes)[1]
+                           magnitudes=magnitudes, strict=strict)[1]
     if count_mode == "winding":
         n = pc.winding_rule_count(src, extra_per_section=extra_per_section).n
         return pc.resample(src, n, spacing=spacing, parameterisation=parameterisation,
-                           magnitudes=magnitudes)[1]
+                           magnitudes=magnitudes, strict=strict)[1]
     ptol = positional_tol if positional_tol and positional_tol > 0 else None
     ctol = curvature_tol if curvature_tol and curvature_tol > 0 else None
     if ptol is None and ctol is None:
@@ -62,7 +65,8 @@ def resample_source(src, spacing, count_mode, count, positional_tol, curvature_t
                          "CurvatureTolerance > 0")
     tc = pc.count_for_tolerance(src, positional_tol=ptol, curvature_tol=ctol,
                                 spacing=spacing, parameterisation=parameterisation,
-                                magnitudes=magnitudes, n_max=max_count, progress=progress)
+                                magnitudes=magnitudes, n_max=max_count, progress=progress,
+                                strict=strict)
     res = tc.result
     if res is None:
         raise InputError("no point count up to %d could be interpolated" % max_count)
@@ -105,6 +109,13 @@ PROPERTIES = (
      + methods.choices_words("param", "resample")),
     ("App::PropertyEnumeration", "Magnitudes", "Interpolation",
      "End derivative magnitudes (FO recommended): " + methods.choices_words("mag", "resample")),
+    ("App::PropertyBool", "Strict", "Interpolation",
+     "Refuse a W parameterisation where it is undefined; off (default): those segments "
+     "use W0RP magnitudes, listed in FallbackSegments (docs/methods.md"
+     "#decision-w-fallback)"),
+    ("App::PropertyIntegerList", "FallbackSegments", "Result",
+     "Segments (counted from 1: segment k joins points k and k+1) where the W "
+     "parameterisation was undefined and W0RP magnitudes were used (empty: none)"),
     ("App::PropertyVectorList", "Points", "Result",
      "The spaced data points"),
     ("App::PropertyInteger", "PointCount", "Result",
@@ -126,13 +137,13 @@ PROPERTIES = (
 
 DEFAULTS = dict(Spacing="cpd", CountMode="fixed", Count=(8, 2, 10000, 1),
                 MaxCount=(200, 3, 10000, 1), PositionalTolerance=0.0, CurvatureTolerance=0.0,
-                Parameterisation="W1", Magnitudes="FO")
+                Parameterisation="W1", Magnitudes="FO", Strict=False)
 ENUMERATIONS = dict({prop: methods.ids(kind, "resample")
                      for prop, kind in METHOD_PROPERTIES.items()}, CountMode=COUNT_MODES)
 KEYWORDS = {"spacing": "Spacing", "count_mode": "CountMode", "count": "Count",
             "tolerance": "PositionalTolerance", "curvature_tolerance": "CurvatureTolerance",
             "parameterisation": "Parameterisation", "magnitudes": "Magnitudes",
-            "extra_per_section": "ExtraPerSection", "max_count": "MaxCount"}
+            "extra_per_section": "ExtraPerSection", "max_count": "MaxCount", "strict": "Strict"}
 
 
 class ResampledCurve(FeatureProxy):
@@ -158,7 +169,8 @@ class ResampledCurve(FeatureProxy):
         options = (obj.Spacing, obj.CountMode, obj.Count, float(obj.PositionalTolerance),
                    obj.CurvatureTolerance, obj.Parameterisation, obj.Magnitudes,
                    obj.ExtraPerSection, obj.MaxCount)
-        res = run_job(lambda progress: resample_source(src, *options, progress=progress),
+        res = run_job(lambda progress: resample_source(src, *options, progress=progress,
+                                                       strict=bool(obj.Strict)),
                       "Resampling %s (%s spacing, %s count)" % (obj.Label, obj.Spacing,
                                                                  obj.CountMode),
                       threadsafe="generic" not in src.kind)
@@ -177,7 +189,8 @@ class ResampledCurve(FeatureProxy):
             MaxCurvatureError=float(cur) if cur is not None else -1.0,
             Condition=float(res.spacing_record.condition),
             SourceKind=str(getattr(src, "kind", "")),
-            Warnings=[str(w) for w in res.warnings]))
+            Warnings=[str(w) for w in res.warnings],
+            FallbackSegments=[int(k) + 1 for k in res.curve_record.fallback_segments]))
 
 
 @factory(legacy=("source", "spacing", "count_mode", "count", "tolerance",

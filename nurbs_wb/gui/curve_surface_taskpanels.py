@@ -3,7 +3,8 @@ report of the OCC checks (sections' / curves' distance to the surface, normal an
 the neighbouring faces, gaps, reparameterised curves, the segments that took the W0RP
 fallback), or the error of an invalid build.  Options that do not apply are disabled
 (``APPLIES``: a closed or ruled section surface has no end derivatives across)."""
-from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
+from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, strict_applies, summary_with_status
+from nurbs_wb.gui.taskpanel_base import parameterisation_of as _param
 from nurbs_wb.gui.translation import tr
 
 
@@ -51,10 +52,6 @@ def network_summary(obj):
     return summary_with_status(obj, lines, "surface")
 
 
-def _param(obj):
-    from nurbs_wb.core import methods
-    return methods.get("param", str(obj.Parameterisation))
-
 
 def _section_ends_apply(obj):
     """End derivatives across: constrained, neither closed nor ruled."""
@@ -70,7 +67,7 @@ SECTION_APPLIES = {
     "Knots": lambda obj: not obj.Closed and not obj.Ruled,
     "Degree": lambda obj: not obj.Ruled,
     "TangentMethod": lambda obj: _param(obj).needs_tangents or _section_ends_apply(obj),
-    "Strict": lambda obj: _param(obj).family == "segment",
+    "Strict": strict_applies,
 }
 
 

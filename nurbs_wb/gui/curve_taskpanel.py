@@ -15,7 +15,9 @@ magnitudes) and periodic knots; the end magnitudes need an end that is not free;
 only concerns the W methods.
 """
 from nurbs_wb.core import methods
-from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, crosscheck_text, summary_with_status
+from nurbs_wb.gui.taskpanel_base import (ObjectTaskPanel, crosscheck_text, strict_applies,
+                                         summary_with_status)
+from nurbs_wb.gui.taskpanel_base import parameterisation_of as _param
 from nurbs_wb.gui.translation import tr
 
 #: (property, label) of the combo boxes, in display order
@@ -24,9 +26,6 @@ COMBOS = (("Parameterisation", "Parameterisation"), ("Magnitudes", "End magnitud
 CHECKS = (("Constrained", "Constrained ends"), ("Closed", "Closed (periodic)"),
           ("Strict", "Strict (no fallback)"))
 
-
-def _param(obj):
-    return methods.get("param", str(obj.Parameterisation))
 
 
 def _end_magnitudes_apply(obj):
@@ -42,7 +41,7 @@ APPLIES = {
     "CustomEndMagnitudes": lambda obj: _end_magnitudes_apply(obj) and obj.Magnitudes == "Custom",
     "Knots": lambda obj: not obj.Closed,
     "TangentMethod": lambda obj: _param(obj).needs_tangents or _end_magnitudes_apply(obj),
-    "Strict": lambda obj: _param(obj).family == "segment",
+    "Strict": strict_applies,
 }
 
 

@@ -11,7 +11,7 @@ applied when tolerance mode is chosen with both tolerances 0 (in tolerance mode 
 fields show the values in use, 0 as "not used").  Recomputes run under a
 busy cursor (the tolerance search tries many point counts).
 """
-from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, summary_with_status
+from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, strict_applies, summary_with_status
 from nurbs_wb.gui.translation import property_tip, tr
 
 #: count mode -> the panel fields it uses
@@ -63,7 +63,9 @@ class ResampleTaskPanel(ObjectTaskPanel):
     title, subject, fix = "Resampled curve", "resampled curve", "Change an option or Cancel."
     COMBOS = COMBOS
     SPINS = (("Count", "Count (fixed)", 2, 10000),)
-    CHECKS = (("ExtraPerSection", "Extra point per section"),)
+    CHECKS = (("ExtraPerSection", "Extra point per section"),
+              ("Strict", "Strict (no fallback)"))
+    APPLIES = {"Strict": strict_applies}
 
     def __init__(self, obj, new=False, via_edit=False):
         super().__init__(obj, new, via_edit)

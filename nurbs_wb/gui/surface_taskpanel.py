@@ -13,8 +13,9 @@ column parameters, filled with the values in use); options that do not apply are
 object or a typed grid), the magnitudes and twists of an unconstrained surface, λ's limit
 unless the twist is the improved one, Strict unless the parameterisation is a W method.
 """
-from nurbs_wb.core import methods
-from nurbs_wb.gui.taskpanel_base import ObjectTaskPanel, crosscheck_text, summary_with_status
+from nurbs_wb.gui.taskpanel_base import (ObjectTaskPanel, crosscheck_text, strict_applies,
+                                         summary_with_status)
+from nurbs_wb.gui.taskpanel_base import parameterisation_of as _param
 from nurbs_wb.gui.translation import tr
 
 #: (property, label) of the combo boxes, in display order
@@ -33,9 +34,6 @@ def _rows_linked(obj):
     return bool(links) and not (len(links) == 1 and is_points_object(links[0]))
 
 
-def _param(obj):
-    return methods.get("param", str(obj.Parameterisation))
-
 
 #: when each option applies (the others' controls are disabled)
 APPLIES = {
@@ -45,7 +43,7 @@ APPLIES = {
     "Twist": lambda obj: bool(obj.Constrained),
     "LambdaLimit": lambda obj: bool(obj.Constrained) and obj.Twist == "improved",
     "TangentMethod": lambda obj: _param(obj).needs_tangents or bool(obj.Constrained),
-    "Strict": lambda obj: _param(obj).family == "segment",
+    "Strict": strict_applies,
 }
 
 

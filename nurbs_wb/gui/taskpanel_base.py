@@ -34,6 +34,18 @@ def open_panel():
     return panel if panel is not None and FreeCADGui.Control.activeDialog() else None
 
 
+def parameterisation_of(obj):
+    """The registry record (:mod:`nurbs_wb.core.methods`) of ``obj.Parameterisation``."""
+    from nurbs_wb.core import methods
+    return methods.get("param", str(obj.Parameterisation))
+
+
+def strict_applies(obj):
+    """*Strict* matters for a segment (W) parameterisation only: those are the methods that
+    can be undefined on a segment (docs/methods.md#decision-w-fallback)."""
+    return parameterisation_of(obj).family == "segment"
+
+
 #: px, the width of FreeCAD's Combo View by default: every task panel fits it
 COMBO_VIEW_WIDTH = 264
 #: characters a combo box shows at least (its list shows the full texts)

@@ -182,3 +182,27 @@ def test_tangents_are_validated_normalised_or_estimated():
         approximate_curve(Q, 6, parameterisation="W1", tangents=np.zeros((9, 3)))
     with pytest.raises(InputError, match="whole number"):
         approximate_curve(Q, 4.5)
+
+
+HAIRPIN = np.array([(0, 0, 0), (10, 0, 0), (5, 1, 0), (0, 3, 0), (4, 6, 0), (9, 5, 0),
+                    (12, 8, 0)], dtype=float)
+
+
+def test_w_fallback_as_the_interpolated_curve():
+    from nurbs_wb.core.interpolate import interpolate_curve
+    from nurbs_wb.errors import MethodDomainError
+    with pytest.raises(MethodDomainError, match="W1 fails on segment 1"):
+        approximate_curve(HAIRPIN, 5, parameterisation="W1")
+    curve, rec = approximate_curve(HAIRPIN, 7, parameterisation="W1", strict=False)
+    assert rec.fallback_segments == [0]
+    assert any("W0RP" in w and "segment 1 (points 1-2)" in w for w in rec.warnings)
+    # the same parameters as the interpolated curve's fallback (one parameterisation)
+    _c, build = interpolate_curve(HAIRPIN, parameterisation="W1", strict=False)
+    np.testing.assert_allclose(rec.parameters, build.parameters, atol=1e-12)
+    # with as many poles as points the least-squares curve interpolates
+    assert rec.max_residual < 1e-9 * np.ptp(HAIRPIN, axis=0).max()
+    # a method defined everywhere is unchanged by strict
+    a = approximate_curve(HAIRPIN, 5, parameterisation="W0RP")[1]
+    b = approximate_curve(HAIRPIN, 5, parameterisation="W0RP", strict=False)[1]
+    np.testing.assert_array_equal(a.parameters, b.parameters)
+    assert b.fallback_segments == [] and not b.warnings

@@ -58,6 +58,20 @@ def test_a_repeated_point_is_dropped_and_named_from_every_source(doc, tmp_path, 
     assert WARNING in list(curve.Warnings)
 
 
+@pytest.mark.parametrize("factory", ["make_fitted_curve", "make_approximated_curve"])
+def test_every_curve_object_drops_and_names_a_repeat(doc, tmp_path, factory):
+    """The fitted and least-squares curves treat a repeated point as the interpolated
+    curve does (they refused the data before)."""
+    import nurbs_wb
+    path = tmp_path / "points.csv"
+    path.write_text("x,y,z\n" + "".join("%g,%g,%g\n" % p for p in PTS))
+    options = dict(tolerance=0.05) if factory == "make_fitted_curve" else dict(n_poles=4)
+    curve = getattr(nurbs_wb, factory)(file=str(path), doc=doc, **options)
+    assert_valid(curve)
+    assert curve.NumberOfDataPoints == len(PTS) - 1
+    assert WARNING in list(curve.Warnings)
+
+
 def test_connected_segments_share_their_end_without_a_warning(doc):
     import Sketcher  # noqa: F401
     sk = doc.addObject("Sketcher::SketchObject", "Polyline")

@@ -184,3 +184,52 @@ def test_network_surface_fallback_and_strict(doc):
     assert obj.getEditorMode("FallbackSegments") == ["ReadOnly"]
     assert obj.CurveRelative < 1e-7
     strict_refuses_until(obj, "curves")
+
+
+def test_least_squares_curve_fallback_strict_and_repeated_points(doc):
+    from nurbs_wb.features.approximated_curve import make_approximated_curve
+    pts = [(0, 0, 0), (10, 0, 0), (5, 1, 0), (0, 3, 0), (4, 6, 0), (9, 5, 0), (12, 8, 0)]
+    obj = make_approximated_curve(points=pts, doc=doc, n_poles=5, parameterisation="W1")
+    assert_valid(obj)
+    assert obj.Strict is False and list(obj.FallbackSegments) == [1]
+    assert obj.getEditorMode("FallbackSegments") == ["ReadOnly"]
+    assert any("W0RP" in w and "segment 1" in w for w in obj.Warnings), obj.Warnings
+    obj.Strict = True
+    doc.recompute()
+    assert not obj.isValid() and "W1" in obj.getStatusString()
+    obj.Parameterisation = "CL"
+    doc.recompute()
+    assert_valid(obj)
+    assert list(obj.FallbackSegments) == []
+    # a repeated point is dropped and named, as from the interpolated curve's sources
+    twice = pts[:3] + [pts[2]] + pts[3:]
+    again = make_approximated_curve(points=twice, doc=doc, n_poles=5)
+    assert_valid(again)
+    assert again.NumberOfDataPoints == len(pts)
+    assert any("point 4 repeats the point before it" in w for w in again.Warnings)
+    # the first release's form (points as the source) still works; nothing given: a message
+    assert_valid(make_approximated_curve(pts, doc=doc, n_poles=5))
+    n = len(doc.Objects)
+    with pytest.raises(InputError, match="no data points"):
+        make_approximated_curve(doc=doc)
+    assert len(doc.Objects) == n
+
+
+def test_resampled_curve_fallback_and_strict(doc):
+    import math
+    from nurbs_wb.features.resampled_curve import make_resampled_curve
+    arc = doc.addObject("Part::Feature", "Arc")
+    arc.Shape = Part.Edge(Part.Circle(V(), V(0, 0, 1), 10), 0, math.radians(270))
+    doc.recompute()
+    # two points on a 270 degree arc: the exact tangents turn 135 degrees from the chord
+    obj = make_resampled_curve((arc, "Edge1"), doc=doc, count=2)
+    assert_valid(obj)
+    assert obj.Parameterisation == "W1" and list(obj.FallbackSegments) == [1]
+    assert any("W0RP" in w for w in obj.Warnings), obj.Warnings
+    obj.Strict = True
+    doc.recompute()
+    assert not obj.isValid() and "W1" in obj.getStatusString()
+    obj.Count = 4                  # 90 degrees per segment: W1 is defined everywhere
+    doc.recompute()
+    assert_valid(obj)
+    assert list(obj.FallbackSegments) == []

@@ -468,6 +468,12 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
         self.assert_fits(panel, "panel_resample.png")
         tried = self.sweep_choices(panel)
         self.assertGreaterEqual(tried, 10)
+        strict, box = panel.checks["Strict"], panel.combos["Parameterisation"]
+        self.assertEqual(panel.obj.Parameterisation, "W1")
+        self.assertTrue(strict.isEnabled())             # a W method: Strict applies
+        box.setCurrentIndex(box.findText("CL"))
+        guihelpers.process_events()
+        self.assertFalse(strict.isEnabled())            # a point-only method cannot fail
         self.assert_closes_clean(panel)
 
     def test_analysis_panel_fits_and_every_reference_completes(self):
