@@ -15,7 +15,7 @@ import numpy as np
 from nurbs_wb.core import methods
 from nurbs_wb.core.approximate import approximate_curve
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, factory, teaching_view
+from nurbs_wb.features.base import FeatureProxy, factory, fallback_properties, teaching_view
 from nurbs_wb.features.data_file import (DATA_FILE_HIDDEN, DATA_FILE_OUTPUTS, DataFileMixin,
                                          data_file_properties, file_property_value,
                                          read_object_file)
@@ -78,14 +78,7 @@ PROPERTIES = (
      "Parameter of each data point on the curve"),
     ("App::PropertyStringList", "Warnings", "Result",
      "What the fit had to adjust (e.g. the knot rule)"),
-    ("App::PropertyBool", "Strict", "Approximation",
-     "Refuse a W parameterisation where it is undefined; off (default): those segments "
-     "use W0RP magnitudes, listed in FallbackSegments (docs/methods.md"
-     "#decision-w-fallback)"),
-    ("App::PropertyIntegerList", "FallbackSegments", "Result",
-     "Segments (counted from 1: segment k joins points k and k+1) where the W "
-     "parameterisation was undefined and W0RP magnitudes were used (empty: none)"),
-)
+) + fallback_properties("Approximation")
 
 
 DEFAULTS = dict(NumberOfPoles=(8, 2, 100000, 1), Degree=(3, 1, 25, 1), Parameterisation="CL",

@@ -185,6 +185,19 @@ def finite_or_minus_one(x):
     return float(x) if np.isfinite(x) else -1.0
 
 
+def fallback_properties(group, results="Result"):
+    """The ``Strict`` input (in ``group``) and the ``FallbackSegments`` output (in
+    ``results``) of a curve object whose W parameterisation falls back to W0RP on the
+    segments where it is undefined (docs/methods.md#decision-w-fallback)."""
+    return (("App::PropertyBool", "Strict", group,
+             "Refuse a W parameterisation where it is undefined; off (default): those "
+             "segments use W0RP magnitudes, listed in FallbackSegments (docs/methods.md"
+             "#decision-w-fallback)"),
+            ("App::PropertyIntegerList", "FallbackSegments", results,
+             "Segments (counted from 1: segment k joins points k and k+1) where the W "
+             "parameterisation was undefined and W0RP magnitudes were used (empty: none)"))
+
+
 def has_proxy_type(obj, type_name):
     """True if ``obj``'s proxy declares ``Type == type_name``."""
     return getattr(getattr(obj, "Proxy", None), "Type", None) == type_name

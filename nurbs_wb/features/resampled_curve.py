@@ -13,7 +13,7 @@ import numpy as np
 
 from nurbs_wb.core import methods
 from nurbs_wb.errors import InputError
-from nurbs_wb.features.base import FeatureProxy, factory
+from nurbs_wb.features.base import FeatureProxy, factory, fallback_properties
 from nurbs_wb.fc.links import link_sub
 
 COUNT_MODES = ("fixed", "winding", "tolerance")
@@ -109,13 +109,6 @@ PROPERTIES = (
      + methods.choices_words("param", "resample")),
     ("App::PropertyEnumeration", "Magnitudes", "Interpolation",
      "End derivative magnitudes (FO recommended): " + methods.choices_words("mag", "resample")),
-    ("App::PropertyBool", "Strict", "Interpolation",
-     "Refuse a W parameterisation where it is undefined; off (default): those segments "
-     "use W0RP magnitudes, listed in FallbackSegments (docs/methods.md"
-     "#decision-w-fallback)"),
-    ("App::PropertyIntegerList", "FallbackSegments", "Result",
-     "Segments (counted from 1: segment k joins points k and k+1) where the W "
-     "parameterisation was undefined and W0RP magnitudes were used (empty: none)"),
     ("App::PropertyVectorList", "Points", "Result",
      "The spaced data points"),
     ("App::PropertyInteger", "PointCount", "Result",
@@ -132,7 +125,7 @@ PROPERTIES = (
      "Warnings"),
     ("App::PropertyFloatList", "DataParameters", "Result",
      "Parameter s_k of each point (Points) on the interpolated curve, on [0, 1]"),
-)
+) + fallback_properties("Interpolation")
 
 
 DEFAULTS = dict(Spacing="cpd", CountMode="fixed", Count=(8, 2, 10000, 1),
