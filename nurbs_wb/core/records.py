@@ -54,6 +54,19 @@ class FallbackWarning(BuildWarning):
         return self.message, self.where, self.segments, self.curve, self.label
 
 
+def counted_ranges(numbers):
+    """``[1, 2, 3, 6, 8, 9]`` -> ``"1-3, 6, 8-9"`` (numbers as a user counts them, for
+    messages that name many rows, columns or points at once)."""
+    numbers = sorted({int(k) for k in numbers})
+    runs, start = [], None
+    for a, b in zip(numbers, numbers[1:] + [None]):
+        start = a if start is None else start
+        if b != a + 1:
+            runs.append("%d" % a if start == a else "%d-%d" % (start, a))
+            start = None
+    return ", ".join(runs)
+
+
 def as_warnings(items, where=""):
     """``[BuildWarning]`` from warnings or plain strings (strings get ``where``)."""
     return [w if isinstance(w, BuildWarning) else BuildWarning(w, where) for w in items]

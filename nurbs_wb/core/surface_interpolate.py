@@ -36,7 +36,7 @@ from nurbs_wb.core.knots import ill_conditioning_hint
 from nurbs_wb.core.limits import check_coordinates
 from nurbs_wb.core.basis import basis_matrix, collocation_rows
 from nurbs_wb.core.progress import as_progress
-from nurbs_wb.core.records import BuildWarning, FallbackWarning
+from nurbs_wb.core.records import BuildWarning, FallbackWarning, counted_ranges
 from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
 from nurbs_wb.core.bspline_surface import BSplineSurface
 from nurbs_wb.core import twist as tw
@@ -568,11 +568,20 @@ def _stack_fo(P, c, T, system, degree, what, labels):
     for i in np.flatnonzero(np.isnan(tau0))[:1]:
         raise SingularSystemError("%s %d: %s" % (what, i + 1, _mag.FO_SINGULAR))
     warnings = [[] for _ in labels]
-    for i in np.flatnonzero((tau0 <= 0) | (tau1 <= 0)):
-        warnings[i].append(BuildWarning("FO gave non-positive end magnitudes (%.4g, %.4g); "
-                                        "TCL magnitudes used instead" % (tau0[i], tau1[i]),
-                                        labels[i]))
-        tau0[i] = tau1[i] = totals[i]
+    bad = np.flatnonzero((tau0 <= 0) | (tau1 <= 0))
+    if bad.size:                 # one warning for the stack, not one per curve
+        i = int(bad[0])
+        values = "(%.4g, %.4g)" % (tau0[i], tau1[i])
+        if bad.size == 1:
+            warnings[i].append(BuildWarning("FO gave non-positive end magnitudes %s; TCL "
+                                            "magnitudes used instead" % values, labels[i]))
+        else:
+            warnings[i].append(BuildWarning(
+                "FO gave non-positive end magnitudes on %d of %d %ss (%s on %s); TCL "
+                "magnitudes used there instead" % (bad.size, len(labels), what, values,
+                                                   labels[i]),
+                "%ss %s" % (what, counted_ranges(bad + 1))))
+        tau0[bad] = tau1[bad] = totals[bad]
     return tau0, tau1, warnings, basis
 
 

@@ -190,3 +190,25 @@ def test_network_fallback_names_the_curves_between_the_crossings():
     assert max(d.max() for d in network_deviation(surface, rec)) < 1e-9
     _, cl = network_surface(u, v, parameterisation="CL", strict=False)
     assert cl.fallback_segments == []
+
+
+def test_counted_ranges_name_many_numbers_at_once():
+    from nurbs_wb.core.records import counted_ranges
+    assert counted_ranges([3, 1, 2, 6, 9, 8, 2]) == "1-3, 6, 8-9"
+    assert counted_ranges([4]) == "4"
+    assert counted_ranges([]) == ""
+
+
+def test_fo_failing_on_many_curves_of_a_stack_is_one_warning():
+    from nurbs_wb.core.interpolate import interpolate_curve
+    from nurbs_wb.core.surface_interpolate import stack_end_derivatives
+    hairpin = np.array([(0, 0, 0), (10, 0, 0), (5, 0, 1), (8, 0, 3)], dtype=float)
+    single = interpolate_curve(hairpin, parameterisation="W1", strict=False)[1]
+    assert any("FO gave non-positive" in w for w in single.warnings)   # FO fails here
+    P = np.stack([hairpin + (0, y, 0) for y in range(5)])
+    D, rec = stack_end_derivatives(P, single.parameters, 3, "natural")
+    fo = [w for w in rec.warnings if "FO gave non-positive" in w]
+    assert len(fo) == 1 and fo[0].where == "curves 1-5" and "5 of 5 curves" in fo[0], fo
+    # the TCL magnitudes taken instead: as the single curve's
+    np.testing.assert_allclose(np.linalg.norm(D[:, 0], axis=1),
+                               np.linalg.norm(D[0, 0]), rtol=1e-12)

@@ -151,6 +151,9 @@ def test_section_surface_fallback_and_strict(doc):
     assert list(obj.FallbackSegments) == ["sections 1-2", "sections 2-3"]
     assert obj.getEditorMode("FallbackSegments") == ["ReadOnly"]
     assert any("between sections 1-2, 2-3" in w for w in obj.Warnings)
+    # FO fails on every pole column alike: one warning names them all
+    fo = [w for w in obj.Warnings if "FO gave non-positive" in w]
+    assert len(fo) == 1 and fo[0].startswith("columns 1-6: ") and "6 of 6" in fo[0], fo
     for sec in sections:                                  # still through every section
         e = sec.Shape.Edges[0]
         for t in np.linspace(e.FirstParameter, e.LastParameter, 9):
