@@ -596,11 +596,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Largest distance from the network curves to the surface (OCC projection, 60 points)</source>
+        <source>Largest distance from the network curves to the surface: 60 points of each curve projected by OCC onto the surface's iso-curve at the curve's parameter</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Largest distance from the sections to the surface (OCC projection, 60 points each)</source>
+        <source>Largest distance from the sections to the surface: 60 points of each section projected by OCC onto the surface's iso-curve at the section's parameter</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

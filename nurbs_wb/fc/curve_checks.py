@@ -1,4 +1,6 @@
-"""OCC checks of surfaces built through curves: how far each curve is from the surface.
+"""OCC checks of surfaces built through curves: how far each curve is from the surface,
+or (:func:`iso_curve_deviations`, what the section and network surfaces report) from the
+surface's iso-curve it is meant to lie on.
 
 Points are taken on the curve by OCC (``Part.Edge.discretize`` or ``Part.BSplineCurve``
 evaluation) and projected onto the Part surface (docs/methods.md#surface-sections): either
@@ -86,6 +88,27 @@ def curve_deviations(surface, curves, n=SAMPLES, core=None):
     d = distances_to_surface(surface, np.vstack(samples), core)    # one grid for all curves
     ends = np.cumsum([len(p) for p in samples])[:-1]
     return np.array([part.max() for part in np.split(d, ends)])
+
+
+def iso_curve_deviations(surface, curves, params, fixed, n=SAMPLES):
+    """Largest distance of each curve to the ``surface``'s iso-curve at its parameter:
+    ``fixed`` ``"u"``: curve ``k`` lies on ``surface.uIso(params[k])`` (``u = params[k]``),
+    ``"v"``: on ``surface.vIso(params[k])``.  OCC evaluates that iso-curve and projects the curve's ``n`` points onto
+    it (``Part.Curve.parameter``: the nearest of its extrema), so a surface that folds back
+    near a curve cannot be mistaken for a miss, as a projection onto the whole surface can
+    (docs/methods.md#decision-iso-curve-check)."""
+    from FreeCAD import Vector
+    if isinstance(surface, Part.Shape):
+        surface = surface.Faces[0].Surface
+    out = []
+    for curve, t in zip(curves, params):
+        iso = surface.uIso(float(t)) if fixed == "u" else surface.vIso(float(t))
+        d = 0.0
+        for p in edge_samples(curve, n):
+            v = Vector(*p)
+            d = max(d, (iso.value(iso.parameter(v)) - v).Length)
+        out.append(d)
+    return np.array(out)
 
 
 def size_of(curves):

@@ -13,14 +13,14 @@ parameterisation undefined between some crossings uses the W0RP fallback there, 
 
 Outputs (read-only): the crossing parameters, knots and pole counts, the largest gap
 between crossing curves, the curves' largest distance to the surface measured by OCC
-projection, how many curves were reparameterised, warnings.  Bad input (curves that do not
+on their iso-curves (docs/methods.md#decision-iso-curve-check), how many curves were reparameterised, warnings.  Bad input (curves that do not
 meet, meet twice or are out of order) raises a ``NurbsError`` naming the curves.
 """
 from nurbs_wb.core import methods
 from nurbs_wb.core.network import CURVES, REPARAMETERISATIONS, network_surface
 from nurbs_wb.errors import InputError
 from nurbs_wb.features.base import FeatureProxy, factory, has_proxy_type
-from nurbs_wb.fc.curve_checks import curve_deviations, edge_samples, size_of
+from nurbs_wb.fc.curve_checks import edge_samples, iso_curve_deviations, size_of
 from nurbs_wb.fc.curve_inputs import curves_from_links
 from nurbs_wb.fc.links import link_entries, link_sub_list
 from nurbs_wb.fc.neighbour_faces import (cross_tangents, face_along, linked_face,
@@ -71,7 +71,8 @@ PROPERTIES = (
     ("App::PropertyInteger", "PolesV", "Results", "Poles in v"),
     ("App::PropertyDistance", "MaxGap", "Results", "Largest distance between crossing curves"),
     ("App::PropertyDistance", "CurveDeviation", "Results",
-     "Largest distance from the network curves to the surface (OCC projection, 60 points)"),
+     "Largest distance from the network curves to the surface: 60 points of each curve "
+     "projected by OCC onto the surface's iso-curve at the curve's parameter"),
     ("App::PropertyFloat", "CurveRelative", "Results",
      "CurveDeviation divided by the network's size"),
     ("App::PropertyFloatList", "FaceAngles", "Results",
@@ -152,7 +153,11 @@ def build_network_surface(obj):
         [c for c, _ in u], [c for c, _ in v], names=([n for _, n in u], [n for _, n in v]),
         boundary_tangents={k: cross_tangents(f) for k, f, _ in faces}, **method_keywords(obj))
     part, face = surface_face(surface)
-    dev = float(curve_deviations(part, curves, core=surface).max())
+    # sorted u-curve k (input u_order[k]) lies at v = parameters_v[k], v-curves at u
+    dev = float(max(iso_curve_deviations(part, [u[i][0] for i in record.u_order],
+                                         record.parameters_v, "v").max(),
+                    iso_curve_deviations(part, [v[j][0] for j in record.v_order],
+                                         record.parameters_u, "u").max()))
     angles = [float(normal_angles(face, f, edge_samples(c, ANGLE_SAMPLES)).max())
               for _, f, c in faces]
     result = NetworkResult(face, surface, record, dev, dev / max(size_of(curves), 1e-300),

@@ -12,7 +12,8 @@ parameterisation undefined between some sections uses the W0RP fallback there, l
 ``FallbackSegments`` (docs/methods.md#decision-w-fallback), unless ``Strict`` is set.
 
 Outputs (read-only): the parameters across the sections, knots, pole counts, the sections'
-largest distance to the surface measured by OCC projection, the normal angle to the
+largest distance to the surface measured by OCC on their iso-curves
+(docs/methods.md#decision-iso-curve-check), the normal angle to the
 neighbouring faces, which sections were reversed or re-seamed, warnings.  Bad input raises
 a ``NurbsError``: the object keeps its last good shape.
 """
@@ -20,7 +21,7 @@ from nurbs_wb.core import methods
 from nurbs_wb.core.skinning import SEAM_MODES, skin_sections
 from nurbs_wb.errors import InputError
 from nurbs_wb.features.base import FeatureProxy, factory, has_proxy_type
-from nurbs_wb.fc.curve_checks import curve_deviations, edge_samples, size_of
+from nurbs_wb.fc.curve_checks import edge_samples, iso_curve_deviations, size_of
 from nurbs_wb.fc.curve_inputs import curves_from_links
 from nurbs_wb.fc.links import link_sub, link_sub_list
 from nurbs_wb.fc.neighbour_faces import cross_tangents, linked_face, normal_angles
@@ -76,7 +77,8 @@ PROPERTIES = (
     ("App::PropertyInteger", "PolesV", "Results", "Poles along the sections"),
     ("App::PropertyInteger", "DegreeUsed", "Results", "Degree across the sections used"),
     ("App::PropertyDistance", "SectionDeviation", "Results",
-     "Largest distance from the sections to the surface (OCC projection, 60 points each)"),
+     "Largest distance from the sections to the surface: 60 points of each section "
+     "projected by OCC onto the surface's iso-curve at the section's parameter"),
     ("App::PropertyFloat", "SectionRelative", "Results",
      "SectionDeviation divided by the sections' size"),
     ("App::PropertyAngle", "StartAngle", "Results",
@@ -146,7 +148,7 @@ def build_section_surface(obj):
     part, face = surface_face(surface)
     shape = solid_shape(face, record) if obj.Solid else face
     curves = [c for c, _ in sections]
-    dev = curve_deviations(part, curves, core=surface)
+    dev = iso_curve_deviations(part, curves, record.parameters, "u")   # section k: u = s_k
     size = max(size_of(curves), 1e-300)
     angles = {}
     for end, neighbour in faces.items():

@@ -56,6 +56,21 @@ def test_network_curves_lie_on_the_surface_by_occ_projection(doc):
     assert obj.CurveRelative == pytest.approx(occ, abs=1e-13)   # the fast check agrees
 
 
+def test_the_check_follows_curves_given_out_of_order_and_reversed(doc):
+    """The check measures each curve against the iso-curve at its own parameter: curves
+    given out of order (and one reversed) are matched to theirs."""
+    u, v = _network(doc, xs=(0, 3, 6, 10), ys=(0, 4, 7, 10))
+    rev = u[2].Shape.Edges[0].Curve.copy()
+    rev.reverse()
+    u[2].Shape = rev.toShape()
+    doc.recompute()
+    obj = make_network_surface([u[2], u[0], u[3], u[1]], v_curves=[v[3], v[1], v[0], v[2]],
+                               doc=doc)
+    assert_valid(obj)
+    assert obj.CurveRelative < 1e-9
+    assert _relative(obj, u + v) < 1e-9                  # OCC's projection agrees
+
+
 @pytest.mark.parametrize("options", [dict(reparameterisation="linear"),
                                      dict(parameterisation="CL"), dict(degree=2)])
 def test_network_options(doc, options):

@@ -151,3 +151,27 @@ def test_bad_input_is_refused_and_nothing_is_left(doc):
     with pytest.raises(NurbsError, match="wires"):
         make_section_surface([box, secs[0]], doc=doc)
     assert len(doc.Objects) == n + 1          # only the box
+
+
+def test_the_check_is_not_fooled_by_a_surface_folding_back(doc):
+    """A W1 section surface through a hairpin folds back near its sections: a projection
+    onto the whole surface started from the nearest point of a grid stops on the wrong
+    sheet (about 4e-3 of the size here: what SectionRelative said before), the check
+    against each section's iso-curve finds the sections on the surface (round-off), as
+    OCC's exact distance to the face does."""
+    import sys
+    import os
+    sys.path.insert(0, os.path.dirname(__file__))
+    from test_w_fallback_objects import hairpin_sections
+    sections = hairpin_sections(doc)
+    obj = make_section_surface(sections, doc=doc)
+    assert_valid(obj)
+    exact = max(obj.Shape.distToShape(Part.Vertex(p))[0]
+                for s in sections for p in s.Shape.Edges[0].discretize(60))
+    assert exact < 1e-12
+    assert obj.SectionRelative < 1e-12
+    from nurbs_wb.fc.convert import surface_from_part
+    face = obj.Shape.Faces[0].Surface
+    edges = [s.Shape.Edges[0] for s in sections]
+    grid_started = curve_deviations(face, edges, core=surface_from_part(face)).max()
+    assert grid_started / max(e.BoundBox.DiagonalLength for e in edges) > 1e-3
