@@ -158,10 +158,20 @@ class EndControls:
         from PySide import QtGui
         self.section, self.end = section, end
         obj = section.obj
+        from nurbs_wb.gui.taskpanel_base import StackedRows
         self.box = QtGui.QGroupBox(end)
-        form = QtGui.QFormLayout(self.box)
+        outer = QtGui.QVBoxLayout(self.box)
+        outer.setContentsMargins(4, 4, 4, 4)
+        choices = QtGui.QWidget()
+        form = QtGui.QFormLayout(choices)
         form.setFieldGrowthPolicy(QtGui.QFormLayout.AllNonFixedFieldsGrow)
-        form.setContentsMargins(4, 4, 4, 4)
+        form.setContentsMargins(0, 0, 0, 0)
+        outer.addWidget(choices)
+        # the rows shown for some choices only: hidden, they leave no gap
+        optional = StackedRows()
+        outer.addWidget(optional.widget)
+        #: row -> its widget (shown or hidden as a whole)
+        self.row_widgets = {}
         self.condition = compact_combo(QtGui, QtGui.QComboBox())
         for c in CONDITIONS:
             self.condition.addItem(tr(CONDITION_TEXT[c]), c)
@@ -176,12 +186,12 @@ class EndControls:
         # the row labels are made here (not by addRow): a wrapper of a label the layout made
         # is invalidated when a wrapper of an ancestor (the task pane's dock) is released
         self.rows = {"tangent": (QtGui.QLabel(tr("Tangent")), self.tangent_row)}
-        form.addRow(*self.rows["tangent"])
+        self.row_widgets["tangent"] = optional.add(*self.rows["tangent"])
         self.curvature_row, self.curvature = vector_row(
             QtGui, tr("typed curvature vector (towards the centre, 1/radius)"),
             CURVATURE_DECIMALS)
         self.rows["curvature"] = (QtGui.QLabel(tr("Curvature")), self.curvature_row)
-        form.addRow(*self.rows["curvature"])
+        self.row_widgets["curvature"] = optional.add(*self.rows["curvature"])
         edge_row = QtGui.QWidget()
         lay = QtGui.QHBoxLayout(edge_row)
         lay.setContentsMargins(0, 0, 0, 0)
@@ -195,10 +205,10 @@ class EndControls:
         lay.addWidget(self.edge, 1)
         lay.addWidget(self.pick)
         self.rows["edge"] = (QtGui.QLabel(tr("Edge")), edge_row)
-        form.addRow(*self.rows["edge"])
+        self.row_widgets["edge"] = optional.add(*self.rows["edge"])
         self.join = QtGui.QLabel()
         self.join.setWordWrap(True)
-        form.addRow(self.join)
+        self.join_row = optional.add(None, self.join)
         self.picker = EdgePicker({obj.Name}, self.picked)
         self.load()
         self.condition.currentIndexChanged.connect(lambda _i: self.changed(
@@ -229,7 +239,7 @@ class EndControls:
         self.show_rows()
         lines = [ln for ln in obj.Continuity if ln.startswith(self.end.lower() + ":")]
         self.join.setText(lines[0] if lines else "")
-        self.join.setVisible(bool(lines))
+        self.join_row.setVisible(bool(lines))
 
     def show_rows(self):
         cond = self.condition.itemData(self.condition.currentIndex())
@@ -239,10 +249,8 @@ class EndControls:
         visible = {"tangent": not free and src == "Typed",
                    "curvature": cond == "Curvature" and src == "Typed",
                    "edge": not free and src == "Edge"}
-        for key, (label, field) in self.rows.items():
-            for w in (label, field):
-                if w is not None:
-                    w.setVisible(visible[key])
+        for key, row in self.row_widgets.items():
+            row.setVisible(visible[key])
 
     # -- controls -> object --------------------------------------------------------------
     def changed(self, prop, value):

@@ -141,18 +141,20 @@ class FitTaskPanel(ToleranceMixin, ObjectTaskPanel):
         from PySide import QtGui
         from nurbs_wb.gui.end_conditions_section import (CURVATURE_DECIMALS,
                                                           TANGENT_DECIMALS, vector_row)
+        from nurbs_wb.gui.taskpanel_base import StackedRows
         from nurbs_wb.gui.translation import property_tip, tr
-        self.end_vectors = {}
+        self.end_vectors, self.end_vector_rows = {}, {}
+        rows = StackedRows()            # hidden vectors leave no gap
         for prop, label, _cond, _uses in END_VECTORS:
-            row, spins = vector_row(QtGui, property_tip(self.obj, prop),
-                                    CURVATURE_DECIMALS if "Curvature" in prop
-                                    else TANGENT_DECIMALS)
-            # the label is made here, not by addRow (see end_conditions_section.EndControls)
+            field, spins = vector_row(QtGui, property_tip(self.obj, prop),
+                                      CURVATURE_DECIMALS if "Curvature" in prop
+                                      else TANGENT_DECIMALS)
             text = QtGui.QLabel(tr(label))
-            layout.addRow(text, row)
+            self.end_vector_rows[prop] = rows.add(text, field)
             for spin in spins:
                 spin.editingFinished.connect(lambda p=prop, sp=spins: self._vector_edited(p, sp))
-            self.end_vectors[prop] = (text, row, spins)
+            self.end_vectors[prop] = (text, field, spins)
+        layout.addRow(rows.widget)
         self._show_end_vectors()
 
     def _vector_edited(self, prop, spins):
@@ -162,10 +164,9 @@ class FitTaskPanel(ToleranceMixin, ObjectTaskPanel):
     def _show_end_vectors(self):
         """Show the vectors the end conditions use, with the object's values."""
         for prop, _label, cond, uses in END_VECTORS:
-            text, row, spins = self.end_vectors[prop]
+            _text, _field, spins = self.end_vectors[prop]
             shown = not self.obj.Closed and str(getattr(self.obj, cond)) in uses
-            text.setVisible(shown)
-            row.setVisible(shown)
+            self.end_vector_rows[prop].setVisible(shown)
             v = getattr(self.obj, prop)
             for spin, x in zip(spins, (v.x, v.y, v.z)):
                 if not spin.hasFocus():

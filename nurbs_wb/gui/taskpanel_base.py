@@ -103,6 +103,33 @@ def compact(form):
     return form
 
 
+class StackedRows:
+    """Rows (a label above its field) that take no room while hidden: ``widget`` holds
+    them one below the other (a ``QVBoxLayout`` skips hidden widgets, where Qt 5's
+    ``QFormLayout`` keeps the spacing of a hidden row).  :meth:`add` returns the row's
+    widget: hide it to hide the row."""
+
+    def __init__(self, spacing=4):
+        from PySide import QtGui
+        self.widget = QtGui.QWidget()
+        self.layout = QtGui.QVBoxLayout(self.widget)
+        self.layout.setContentsMargins(0, 0, 0, 0)
+        self.layout.setSpacing(spacing)
+
+    def add(self, label, field):
+        """A row of ``field`` under the ``QLabel`` ``label`` (None: no label)."""
+        from PySide import QtGui
+        row = QtGui.QWidget()
+        lay = QtGui.QVBoxLayout(row)
+        lay.setContentsMargins(0, 0, 0, 0)
+        lay.setSpacing(2)
+        for w in (label, field):
+            if w is not None:
+                lay.addWidget(w)
+        self.layout.addWidget(row)
+        return row
+
+
 def values_table(values, header, rows=None):
     """An editable one-column ``QTableWidget`` of ``values`` (``rows`` rows, default
     ``len(values)``; missing values empty), rows numbered from 1, column ``header``."""
