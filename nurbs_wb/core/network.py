@@ -130,10 +130,13 @@ def network_meetings(u_curves, v_curves, tolerance, closed=(False, False), names
             near = [f for f in found if f.gap <= tolerance]
             if not near:
                 f = found[0]
+                # a gap of a few tolerances may be the drawing's round-off: then raising the
+                # tolerance is a fix; a real gap is not
+                hint = ", or raise the tolerance" if f.gap <= 1e3 * tolerance else ""
                 raise InputError(
                     "%s and %s do not meet: they are %.3g apart at best (near (%.6g, %.6g, "
-                    "%.6g)), more than the tolerance %.3g; move them so that they cross, or "
-                    "raise the tolerance" % (un[i], vn[j], f.gap, *f.point, tolerance))
+                    "%.6g)), more than the tolerance %.3g; move them so that they cross%s"
+                    % (un[i], vn[j], f.gap, *f.point, tolerance, hint))
             if len(near) > 1:
                 raise InputError(
                     "%s and %s meet %d times (near (%.6g, %.6g, %.6g) and (%.6g, %.6g, "

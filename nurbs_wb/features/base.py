@@ -358,6 +358,18 @@ class FeatureProxy(NoSavedState):
             return
         self.assign(obj, result)
         self._settle(state, result, fingerprint)
+        self._report_new_warnings(obj, state)
+
+    def _report_new_warnings(self, obj, state):
+        """The ``Warnings`` a build added go to the Report view too, as one line each
+        naming the object (FreeCAD's way: seen also where no task panel shows them, e.g. an
+        imported file or a script); a rebuild with the same warnings says nothing again."""
+        warnings = [str(w) for w in getattr(obj, "Warnings", None) or []]
+        seen = state.get("reported", [])
+        for w in warnings:
+            if w not in seen:
+                report_warning("%s: %s\n" % (obj.Label, w))
+        state["reported"] = warnings
 
     # -- change tracking (not saved: a restored document builds once) ---------------------
     def _state(self):
@@ -510,6 +522,11 @@ class FeatureProxy(NoSavedState):
 def report_error(text):
     """Show ``text`` in the report view (one place, so tests can capture it)."""
     FreeCAD.Console.PrintError(text)
+
+
+def report_warning(text):
+    """Show ``text`` in the report view as a warning (one place, so tests can capture it)."""
+    FreeCAD.Console.PrintWarning(text)
 
 
 def refuse_circular_links(obj, prop):

@@ -31,6 +31,9 @@ FILE_TYPES = "Point files (*.csv *.txt *.xyz *.CSV *.TXT *.XYZ)"
 IMPORT_KINDS = ("Points", "Curve")
 #: the GUI's options dialog: (module, function) returning a kind or None (cancelled)
 OPTIONS_DIALOG = ("nurbs_wb.gui.import_options", "ask_import_kind")
+#: the GUI's report of a file that cannot be imported: (module, function(message, title)),
+#: the Report view line and a message box
+ERROR_REPORT = ("nurbs_wb.gui.command_base", "report_error")
 
 
 def import_kind():
@@ -84,7 +87,14 @@ def _imported(filename, doc):
     try:
         return import_points_file(filename, doc)
     except NurbsError as exc:
-        FreeCAD.Console.PrintError("%s: %s\n" % (os.path.basename(filename), exc))
+        name, message = os.path.basename(filename), str(exc)
+        if name not in message:          # the reader's messages usually name the file
+            message = "%s: %s" % (name, message)
+        if FreeCAD.GuiUp:
+            module, function = ERROR_REPORT
+            getattr(importlib.import_module(module), function)(message, "Import a point file")
+        else:
+            FreeCAD.Console.PrintError(message + "\n")
         return None
 
 

@@ -10,7 +10,7 @@ from nurbs_wb.gui.command_base import (OPEN_DIALOGS, Command, ask_open_file, cre
                                       selection_or_file)
 from nurbs_wb.gui.translation import tr
 
-FILE_FILTER = "Points files (*.csv *.txt *.xyz *.asc *.dat);;All files (*)"
+FILE_FILTER = "Points files (*.csv *.txt *.xyz);;All files (*)"   # as File > Import offers them
 _open_dialogs = OPEN_DIALOGS  # keep non-modal dialogs alive (report_error's too)
 
 #: ``PropertyLinkSubList`` value of the selection (whole objects, picked vertices/edges)

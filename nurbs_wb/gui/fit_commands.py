@@ -9,6 +9,7 @@ import FreeCAD
 from nurbs_wb.gui.command_base import (Command, ask_open_file, create_and_edit,
                                       create_by_factory, report_error, selection_links)
 from nurbs_wb.gui.curve_commands import FILE_FILTER, create_from_points
+from nurbs_wb.gui.translation import tr
 
 
 def ask_points_file():
@@ -83,7 +84,11 @@ class FairCurveCommand(Command):
                 raise NurbsError("select one B-spline edge (or an object with one edge)")
             obj, subs = links[0]
             source = (obj, subs[0] if subs else "")
-            tol = 1e-3 * max(1e-9, obj.Shape.BoundBox.DiagonalLength)
+            shape = getattr(obj, "Shape", None)
+            if shape is None or shape.isNull() or not shape.Edges:
+                raise NurbsError(tr("%s has no edge: select one B-spline edge (or an object "
+                                    "with one edge)") % obj.Label)
+            tol = 1e-3 * max(1e-9, shape.BoundBox.DiagonalLength)
         except NurbsError as exc:
             report_error(str(exc), self.menu)
             return None

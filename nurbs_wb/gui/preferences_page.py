@@ -87,7 +87,12 @@ class PreferencesPage:
         preferences.set_setting("AskPointFileImport", self.ask_import.isChecked())
 
 
+#: the page's group in Edit > Preferences; FreeCAD shows the icon ``preferences-<group in
+#: lower case>`` of its icon path beside it (``resources/icons/preferences-nurbs.svg``)
+GROUP = "NURBS"
+
+
 def register():
-    """Add the page to Edit > Preferences (group "NURBS")."""
+    """Add the page to Edit > Preferences (group :data:`GROUP`)."""
     import FreeCADGui
-    FreeCADGui.addPreferencePage(PreferencesPage, "NURBS")
+    FreeCADGui.addPreferencePage(PreferencesPage, GROUP)

@@ -96,6 +96,11 @@ def test_curves_that_do_not_meet_are_named_with_the_gap():
     with pytest.raises(InputError, match=r"u-curve 1 and v-curve 2 do not meet: they are "
                                          r"0\.25 apart"):
         network_surface(u, [v[0], moved, v[2]])
+    with pytest.raises(InputError, match=r"move them so that they cross$"):   # a real gap
+        network_surface(u, [v[0], moved, v[2]])
+    with pytest.raises(InputError, match=r"move them so that they cross, or raise the "
+                                         r"tolerance$"):       # a gap of a few tolerances
+        network_surface(u, [v[0], moved, v[2]], tolerance=0.01)
     with pytest.raises(InputError, match=r"Profile A and Guide 2 do not meet"):
         network_surface(u, [v[0], moved, v[2]], names=(["Profile A", "B", "C"],
                                                        ["Guide 1", "Guide 2", "Guide 3"]))

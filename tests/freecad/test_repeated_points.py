@@ -105,3 +105,23 @@ def test_seam_counts_the_points_as_given_when_a_repeat_is_dropped(doc):
     curve = make_interpolated_curve(points=loop, doc=doc, closed=True, seam_point=4)
     assert_valid(curve)
     assert tuple(curve.DataPoints[0]) == (14.0, 8.0, 0.0)
+
+
+def test_a_build_s_new_warnings_reach_the_report_view_once(doc, monkeypatch):
+    """Warnings are also reported (one line naming the object) where no panel shows them
+    -- an imported file, a script -- and not again by a rebuild that has the same ones."""
+    from nurbs_wb.features import base
+    said = []
+    monkeypatch.setattr(base, "report_warning", said.append)
+    curve = make_interpolated_curve(points=PTS, doc=doc)
+    assert said == ["%s: %s\n" % (curve.Label, WARNING)]
+    curve.Degree = 2
+    doc.recompute()
+    assert_valid(curve)
+    assert len(said) == 1                           # the same warning: not repeated
+    curve.TypedPoints = [V(*p) for i, p in enumerate(PTS) if i != 2]
+    doc.recompute()
+    assert list(curve.Warnings) == [] and len(said) == 1
+    curve.TypedPoints = [V(*p) for p in PTS]
+    doc.recompute()
+    assert len(said) == 2                           # back again: said again

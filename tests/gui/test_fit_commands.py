@@ -219,3 +219,16 @@ class FitGui(guihelpers.GuiTestCase):
             obj, panel = self._run("NurbsWB_FairCurve")
         self.assertIsNone(obj)
         self.assertEqual([o.Name for o in self.doc.Objects], ["Circle"])
+
+    def test_fair_curve_on_a_sketch_of_points_says_it_has_no_edge(self):
+        import Sketcher  # noqa: F401
+        sk = self.doc.addObject("Sketcher::SketchObject", "Dots")
+        for p in ((0, 0, 0), (5, 2, 0), (9, 0, 0)):
+            sk.addGeometry(Part.Point(FreeCAD.Vector(*p)))
+        self.doc.recompute()
+        FreeCADGui.Selection.addSelection(sk)
+        with guihelpers.expected_errors():            # before: a traceback (no bounding box)
+            obj, panel = self._run("NurbsWB_FairCurve")
+        self.assertIsNone(obj)
+        self.assertIn("Dots has no edge", guihelpers.report_view_text())
+        self.assertEqual([o.Name for o in self.doc.Objects], ["Dots"])

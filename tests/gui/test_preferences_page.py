@@ -57,6 +57,14 @@ class PreferencesGui(guihelpers.GuiTestCase):
         self.assertIn("Not measured", panel.info.toPlainText())
         self.assertTrue(panel.accept())
 
+    def test_the_page_has_its_icon(self):
+        """Edit > Preferences shows a group's icon ``preferences-<group>`` from the icon
+        path (missing before: FreeCAD said "Cannot find icon: preferences-nurbs")."""
+        import nurbs_wb
+        from nurbs_wb.gui.preferences_page import GROUP
+        icon = os.path.join(nurbs_wb.ICONS_DIR, "preferences-%s.svg" % GROUP.lower())
+        self.assertTrue(os.path.isfile(icon), icon)     # getIcon gives a placeholder if not
+
     def test_import_options_of_a_point_file(self):
         from nurbs_wb.features import points_import
         from nurbs_wb.gui.import_options import ImportOptionsDialog
@@ -75,6 +83,21 @@ class PreferencesGui(guihelpers.GuiTestCase):
         self.assertIn("nurbs_wb.features.points_import", FreeCAD.getImportType("csv"))
         # FreeCAD's own CSV importer is still offered beside it
         self.assertGreater(len(FreeCAD.getImportType("csv")), 1)
+        # a file that cannot be read: a message box naming the file and the line, once
+        bad = os.path.join(os.path.dirname(path), "bad.xyz")
+        with open(bad, "w") as f:
+            f.write("0 0 0\n10 six 0\n")
+        from nurbs_wb.gui.command_base import OPEN_DIALOGS
+        before = len(OPEN_DIALOGS)
+        with guihelpers.expected_errors():
+            self.assertIsNone(points_import.insert(bad, self.doc.Name))
+        guihelpers.process_events()
+        boxes = [d for d in OPEN_DIALOGS[before:] if hasattr(d, "text")]
+        self.assertEqual(len(boxes), 1)
+        text = boxes[0].text()
+        self.assertIn("line 2", text)
+        self.assertEqual(text.count("bad.xyz"), 1, text)
+        boxes[0].close()
 
     def test_help_opens_a_page_describing_every_command(self):
         from nurbs_wb.gui import help_commands, workbench
