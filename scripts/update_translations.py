@@ -10,7 +10,7 @@ The texts, by context:
 * ``NurbsWB``: the literals of ``tr(...)``, ``translate(ctx, ...)`` and
   ``QT_TRANSLATE_NOOP(ctx, ...)`` calls anywhere in the package (their own context), the task
   panels' titles and control labels (``title``, ``COMBOS``, ``SPINS``, ``CHECKS``,
-  ``OVERLAY``), the method labels of the registry (combo items and tooltips), the
+  ``OVERLAY``, ``CUSTOM_FIELDS``), the method labels of the registry (combo items and tooltips), the
   preferences page, the import options, and the commands' menu texts (message box titles);
 * ``<command name>``: each command's menu text and tooltip (FreeCAD translates them there);
 * ``App::Property``: the tooltip of every property of the features and view providers;
@@ -129,6 +129,8 @@ def table_texts():
                     found.add((CONTEXT, row[1]))
                 if cls.OVERLAY:
                     found.add((CONTEXT, cls.OVERLAY[0]))
+                if cls.CUSTOM_FIELDS:
+                    found |= {(CONTEXT, label) for label in cls.CUSTOM_FIELDS[3]}
             if issubclass(cls, FeatureProxy) and cls.__module__ == module.__name__:
                 found |= {("App::Property", row[3]) for row in cls.PROPERTIES}
     return found

@@ -328,6 +328,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Determinant of the system coupling the patches at the centre: 2 for an odd number of sides (always solvable), 0 for an even number (solved where the spokes allow it)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Deviation: reference faces (signed distance along the normal), or vertices / a points object (distance of each point to the faces)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -429,6 +433,10 @@
     </message>
     <message>
         <source>False when OpenCASCADE could not interpolate the data (the deviations are then -1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>First factor of each patch's G1 condition at the centre: how the neighbouring spokes combine (their product is 1; docs/methods.md#fill-nsided-g1)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1056,6 +1064,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Second factor of each patch's G1 condition at the centre (docs/methods.md#fill-nsided-g1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Section curves in order: sketches, wires (edges joined) or single edges</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1384,18 +1396,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>alpha_k of the G1 conditions, per patch (their product is 1)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>beta_k of the G1 conditions, per patch</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>det of the cyclic P11 system, 1 - (-1)^N prod(alpha)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>fixed = Count points; winding = the winding rule per convex section; tolerance = smallest count meeting the tolerances</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1484,6 +1484,10 @@
     </message>
     <message>
         <source>%d vertices</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%s has no edge: select one B-spline edge (or an object with one edge)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1823,6 +1827,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>End magnitude</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>End magnitudes</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1831,7 +1839,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>End magnitudes: tau0 = %.6g, tauM = %.6g</source>
+        <source>End magnitudes: start %.6g, end %.6g</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End speed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1904,6 +1916,10 @@
     </message>
     <message>
         <source>From</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>G1 factors at the centre, per patch: first %s; second %s</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2255,6 +2271,14 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Start magnitude</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Start tangent</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2357,6 +2381,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>W0RP used on segment %s (%s is undefined there)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>W0RP used on segments %s (%s is undefined there)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2405,15 +2433,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>alpha: %s</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>analysis</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>beta:  %s</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2422,6 +2442,10 @@
     </message>
     <message>
         <source>boundary: max deviation from the edges %.3g</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>centre system: %s</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2458,10 +2482,6 @@
     </message>
     <message>
         <source>data parameters as knots (de Boor), the thesis default</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>det of the P11 system: %.6g</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2610,6 +2630,14 @@
     </message>
     <message>
         <source>shape</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>singular (even number of sides): solved where the spokes allow it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>solvable for any fill (odd number of sides)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -317,10 +317,12 @@ def blend_curve(start, end, *, continuity=(2, 2), degree=None, magnitudes="FO",
         except MethodDomainError:
             alt = None
         if alt is None or not usable(*alt):
-            alt, name = (c, c), "the chord length"
-        warnings.append(BuildWarning("%s gave speeds (%.4g, %.4g) that are not positive, "
-                                     "nearly zero (a cusp) or huge against the chord; %s "
-                                     "used instead" % (rec.id, tau0, tau1, name)))
+            alt, name = (c, c), "chord-length"
+        why = ("not positive" if min(tau0, tau1) <= 0 else "nearly zero"
+               if min(tau0, tau1) <= MIN_SPEED * c else "huge against the chord")
+        warnings.append(BuildWarning("%s speeds (%.4g, %.4g) are %s and would make a poor "
+                                     "blend (a cusp or a loop), so the blend uses %s speeds "
+                                     "instead" % (rec.id, tau0, tau1, why, name)))
         tau0, tau1 = alt
     curve, free = bezier_blend(start, end, tau0, tau1, k, p)
     warnings.extend(_curvature_misses(curve, start, end, k, c))

@@ -344,7 +344,7 @@ def w1_defined(c, x, y, z):
 
 def w1_domain(c, x, y, z):
     """W=1 needs ``phi < 90 deg`` on every segment ((3.22) has no ``b > 0`` otherwise)."""
-    _require(w1_defined(c, x, y, z), "W1", c, x, y, "phi >= 90 deg: the end tangent makes 90 deg or more "
+    _require(w1_defined(c, x, y, z), "W1", c, x, y, "a tangent there makes 90 deg or more "
              "with the chord, so no positive magnitude exists; add points there, or use a "
              "point-only parameterisation (CL, Cent, CA)")
 
@@ -489,8 +489,9 @@ def co_domain(points, closed=False):
     if np.any(bad):
         k = int(np.flatnonzero(bad)[0]) + (1 if closed else 2)   # the point, counting from 1
         raise MethodDomainError(
-            "CO is unstable/degenerate at point %d (d_k.e_k or d_(k+1).e_k <= 0: the data "
-            "turn back sharply there; %d point(s) affected); use CL, CA or W1"
+            "CO is unstable at point %d (the data turn back sharply there: a chord "
+            "points backwards against a neighbouring one; %d point(s) affected); use CL, CA "
+            "or W1"
             % (k, int(bad.sum())))
 
 

@@ -133,11 +133,14 @@ PROPERTIES = (
     ("App::PropertyInteger", "NumberOfSides", "Result",
      "N"),
     ("App::PropertyFloatList", "Alphas", "Result",
-     "alpha_k of the G1 conditions, per patch (their product is 1)"),
+     "First factor of each patch's G1 condition at the centre: how the neighbouring spokes "
+     "combine (their product is 1; docs/methods.md#fill-nsided-g1)"),
     ("App::PropertyFloatList", "Betas", "Result",
-     "beta_k of the G1 conditions, per patch"),
+     "Second factor of each patch's G1 condition at the centre "
+     "(docs/methods.md#fill-nsided-g1)"),
     ("App::PropertyFloat", "Determinant", "Result",
-     "det of the cyclic P11 system, 1 - (-1)^N prod(alpha)"),
+     "Determinant of the system coupling the patches at the centre: 2 for an odd number "
+     "of sides (always solvable), 0 for an even number (solved where the spokes allow it)"),
     ("App::PropertyFloatList", "InternalC0Gaps", "Result",
      "Max positional gap along each internal (spoke) edge"),
     ("App::PropertyFloatList", "InternalG1AnglesDeg", "Result",

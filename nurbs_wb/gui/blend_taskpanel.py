@@ -30,7 +30,7 @@ class BlendTaskPanel(ObjectTaskPanel):
     COMBOS = COMBOS
     SPINS = (("Degree", "Degree", 0, 25),)
     CUSTOM_FIELDS = ("Magnitudes", "CustomMagnitudes", "EndSpeeds",
-                     ("Custom tau0", "Custom tau1"))
+                     ("Start speed", "End speed"))
     APPLIES = {"CustomMagnitudes": lambda obj: obj.Magnitudes == "Custom"}
     INFO_HEIGHT = 110
 

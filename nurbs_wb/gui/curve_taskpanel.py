@@ -15,6 +15,7 @@ magnitudes) and periodic knots; the end magnitudes need an end that is not free;
 only concerns the W methods.
 """
 from nurbs_wb.core import methods
+from nurbs_wb.core.records import counted_ranges
 from nurbs_wb.gui.taskpanel_base import (ObjectTaskPanel, crosscheck_text, strict_applies,
                                          summary_with_status)
 from nurbs_wb.gui.taskpanel_base import parameterisation_of as _param
@@ -50,13 +51,14 @@ def summary_text(obj):
     lines = [tr("%d data points") % obj.NumberOfPoints,
              tr("Parameters: %s") % ", ".join("%.6g" % s for s in obj.DataParameters)]
     if len(obj.EndMagnitudes):
-        lines.append(tr("End magnitudes: tau0 = %.6g, tauM = %.6g") % tuple(obj.EndMagnitudes))
+        lines.append(tr("End magnitudes: start %.6g, end %.6g") % tuple(obj.EndMagnitudes))
     else:
         lines.append(tr("End magnitudes: none (unconstrained or closed)"))
     fallback = list(getattr(obj, "FallbackSegments", []))
     if fallback:
-        lines.append(tr("W0RP used on segments %s (%s is undefined there)") % (
-            ", ".join(map(str, fallback)), obj.Parameterisation))
+        lines.append((tr("W0RP used on segment %s (%s is undefined there)") if len(fallback) == 1
+                      else tr("W0RP used on segments %s (%s is undefined there)")) % (
+            counted_ranges(fallback), obj.Parameterisation))
     lines.append(tr("Tangents: %s") % tangent_source_text(obj.TangentSource))
     lines.append(tr("OCC cross-check (%s): %s") % (obj.CrossCheckMode.split(" ")[0],
                                                    crosscheck_text(obj, "curve")))
@@ -97,7 +99,7 @@ class CurveTaskPanel(ObjectTaskPanel):
     CUSTOM_TABLES = (("CustomParameters", "DataParameters",
                       "s, one per point (closed: one more, back to the first)"),)
     CUSTOM_FIELDS = ("Magnitudes", "CustomEndMagnitudes", "EndMagnitudes",
-                     ("Custom tau0", "Custom tauM"))
+                     ("Start magnitude", "End magnitude"))
     SPINS = (("Degree", "Degree", 1, 25),)
     OVERLAY = ("Show control polygon", ("ShowControlPolygon",))
     INFO_HEIGHT = 160

@@ -31,9 +31,12 @@ def summary_text(obj, pending_error=None):
     if faces:
         lines.append(tr("neighbour faces: %s") % ", ".join(faces))
     if obj.NumberOfSides:
-        lines.append(tr("alpha: %s") % ", ".join("%.6g" % a for a in obj.Alphas))
-        lines.append(tr("beta:  %s") % ", ".join("%.6g" % b for b in obj.Betas))
-        lines.append(tr("det of the P11 system: %.6g") % obj.Determinant)
+        lines.append(tr("G1 factors at the centre, per patch: first %s; second %s")
+                     % (", ".join("%.4g" % a for a in obj.Alphas),
+                        ", ".join("%.4g" % b for b in obj.Betas)))
+        lines.append(tr("centre system: %s") % (
+            tr("solvable for any fill (odd number of sides)") if abs(obj.Determinant) > 1e-9
+            else tr("singular (even number of sides): solved where the spokes allow it")))
         lines.append(tr("internal edges: max gap %.3g, max normal angle %.3g deg "
                         "(initial patches %.3g deg)") % (obj.MaxInternalC0Gap,
                                                      obj.MaxInternalG1AngleDeg,

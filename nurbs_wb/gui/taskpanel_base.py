@@ -357,7 +357,7 @@ class ObjectTaskPanel:
             spin.setToolTip(self.obj.getDocumentationOfProperty(custom))
             spin.setValue(value)
             spin.editingFinished.connect(self._custom_fields_edited)
-            layout.addRow(label, spin)
+            layout.addRow(tr(label), spin)
             self.custom_spins.append(spin)
         self.controls[custom] = self.custom_spins
 

@@ -84,9 +84,9 @@ def test_domain_tests_are_the_ones_the_dispatch_applies():
     from nurbs_wb.core.interpolate import interpolate_curve
     from nurbs_wb.core.parameterisation import segment_magnitudes
     w1 = methods.get("param", "W1")
-    with pytest.raises(MethodDomainError, match="phi >= 90"):
+    with pytest.raises(MethodDomainError, match="makes 90 deg or more with the chord"):
         w1.domain(np.ones(1), np.full(1, 0.9), np.full(1, -0.1), np.ones(1))
-    with pytest.raises(MethodDomainError, match="phi >= 90"):
+    with pytest.raises(MethodDomainError, match="makes 90 deg or more with the chord"):
         segment_magnitudes("W1", 1.0, 0.9, -0.1, 0.0)
     hairpin = np.array([[0, 0, 0], [1, 0, 0], [-1, 0.1, 0], [-2, 0.3, 0.0]])   # turns back
     with pytest.raises(MethodDomainError, match="CO is unstable"):

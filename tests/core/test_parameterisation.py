@@ -165,7 +165,7 @@ def test_co_on_circle():
 def test_co_domain_error():
     # d_2 . e_1 = 0 at the second point (a 135 deg turn): unstable (Table 3.2)
     Q = np.array([[0, 0, 0], [1, 0, 0], [0.5, 0.5, 0], [0, 2, 0.0]])
-    with pytest.raises(MethodDomainError, match="CO is unstable/degenerate at point 2"):
+    with pytest.raises(MethodDomainError, match="CO is unstable at point 2"):
         parameterise(Q, parameterisation="CO")
 
 
