@@ -129,6 +129,8 @@ def table_texts():
                     found.add((CONTEXT, row[1]))
                 if cls.OVERLAY:
                     found.add((CONTEXT, cls.OVERLAY[0]))
+                for texts in cls.COMBO_TEXTS.values():
+                    found |= {(CONTEXT, t) for t in texts.values()}
                 if cls.CUSTOM_FIELDS:
                     found |= {(CONTEXT, label) for label in cls.CUSTOM_FIELDS[3]}
             if issubclass(cls, FeatureProxy) and cls.__module__ == module.__name__:

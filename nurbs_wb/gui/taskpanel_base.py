@@ -237,6 +237,9 @@ class ObjectTaskPanel:
     #: ``(property, label)`` of the combo boxes, ``(property, label, min, max)`` of the spin
     #: boxes, ``(property, label)`` of the check boxes, in display order
     COMBOS = SPINS = CHECKS = ()
+    #: ``{property: {value: text}}``: the words a combo shows for some values (the value
+    #: itself otherwise; the item's data is always the value)
+    COMBO_TEXTS = {}
     #: ``(label, view properties)``: a check box showing the view provider's overlay
     OVERLAY = None
     #: ``{property: predicate(obj)}``: the control of ``property`` is enabled only while the
@@ -401,18 +404,22 @@ class ObjectTaskPanel:
     # -- controls ----------------------------------------------------------------------
     def add_combos(self, layout, combos):
         """One combo box per ``(property, label)`` of an enumeration; returns them by name.
-        The choices of a method enumeration show their registry text as item tooltips."""
+        Each item's data is the property's value, its text the value or, where the panel
+        words it (``COMBO_TEXTS``), that text; the choices of a method enumeration show
+        their registry text as item tooltips."""
         from PySide import QtCore, QtGui
         boxes = {}
         for prop, label in combos:
             box = QtGui.QComboBox()
-            box.addItems(list(self.obj.getEnumerationsOfProperty(prop)))
+            texts = self.COMBO_TEXTS.get(prop, {})
+            for value in self.obj.getEnumerationsOfProperty(prop):
+                box.addItem(tr(texts[value]) if value in texts else value, value)
             for i, tip in enumerate(combo_item_texts(self.obj, prop) or ()):
                 box.setItemData(i, tip, QtCore.Qt.ToolTipRole)
             box.setToolTip(property_tip(self.obj, prop))
-            box.setCurrentIndex(box.findText(str(getattr(self.obj, prop))))
+            box.setCurrentIndex(box.findData(str(getattr(self.obj, prop))))
             box.currentIndexChanged.connect(
-                lambda _i, p=prop, b=box: self.set_property(p, b.currentText()))
+                lambda _i, p=prop, b=box: self.set_property(p, b.itemData(b.currentIndex())))
             layout.addRow(tr(label), box)
             boxes[prop] = box
         return boxes
@@ -477,9 +484,9 @@ class ObjectTaskPanel:
         """Show the properties' values in the combos, spins and checks (a cancelled
         recompute sets its inputs back)."""
         for prop, box in getattr(self, "combos", {}).items():
-            if box.currentText() != str(getattr(self.obj, prop)):
+            if box.itemData(box.currentIndex()) != str(getattr(self.obj, prop)):
                 box.blockSignals(True)
-                box.setCurrentIndex(box.findText(str(getattr(self.obj, prop))))
+                box.setCurrentIndex(box.findData(str(getattr(self.obj, prop))))
                 box.blockSignals(False)
         for prop, spin in getattr(self, "spins", {}).items():
             if spin.value() != int(getattr(self.obj, prop)):

@@ -199,8 +199,8 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
                     break
                 box.setCurrentIndex(i)
                 guihelpers.process_events()
-                self.assertEqual(str(getattr(obj, prop)), box.itemText(i))
-                self.assertTrue(obj.isValid(), "%s = %s: %s" % (prop, box.itemText(i),
+                self.assertEqual(str(getattr(obj, prop)), box.itemData(i))
+                self.assertTrue(obj.isValid(), "%s = %s: %s" % (prop, box.itemData(i),
                                                                obj.getStatusString()))
                 self.assertNotIn("ERROR", panel.info.toPlainText(), (prop, box.itemText(i)))
                 tried += 1
