@@ -68,6 +68,8 @@ Modules:
   segments.
 * ``point_count`` -- the winding rule for the number of points, resampling, the smallest count
   for a tolerance.
+* ``pole_spread`` -- the check that an interpolant's poles stay within a few times its data
+  (a warning naming the close points and the fix otherwise).
 * ``progress`` -- progress reports and cancellation for long computations.
 * ``quality`` -- positional and curvature errors against a true curve, deviation helpers.
 * ``records`` -- what the builders return: ``(geometry, record)`` and ``BuildWarning``.

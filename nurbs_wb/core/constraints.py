@@ -381,13 +381,17 @@ def orders_of(derivatives, n_points):
     return m
 
 
-def hermite_interpolant(points, params, derivatives, *, degree=3, knots="natural"):
+def hermite_interpolant(points, params, derivatives, *, degree=3, knots="natural",
+                        warnings=None):
     """The open B-spline through ``points`` at ``params`` with ``C^(j)(s_k) = vector`` for
     every ``(k, j): vector`` of ``derivatives`` -> ``(BSplineCurve, flat knots)``.
 
     ``knots``: a rule of :func:`constrained_knots` or a flat knot vector.  One banded
     solve (Hermite rows beside the point rows, :func:`row_layout`); a singular system
-    raises :class:`~nurbs_wb.errors.SingularSystemError`.
+    raises :class:`~nurbs_wb.errors.SingularSystemError`.  ``warnings`` (a list), when
+    given, receives the solve's ill-conditioning warnings (the poles' spread is checked
+    by :func:`~nurbs_wb.core.interpolate.interpolate_curve`,
+    docs/methods.md#decision-pole-spread).
     """
     Q = np.asarray(points, dtype=float)
     s = np.asarray(params, dtype=float)
@@ -400,16 +404,20 @@ def hermite_interpolant(points, params, derivatives, *, degree=3, knots="natural
         _knots.check_sites(row_sites(s, orders), degree, U, "given")
     idx, order, first, coeffs, scale = _rows(s, orders, degree, U)
     system = BandedSystem(first, coeffs, "degree-%d interpolation system with derivative "
-                          "constraints" % degree)
+                          "constraints" % degree, _knots.ill_conditioning_hint(knots))
     rhs = _rhs(Q, derivatives, idx, order) * scale[:, None]
     # measured against the points' size: large derivative values must not hide a miss
-    return BSplineCurve(degree, U, system.solve(rhs, size=data_size(Q))), U
+    curve = BSplineCurve(degree, U, system.solve(rhs, size=data_size(Q)))
+    if warnings is not None:
+        warnings.extend(system.warnings)
+    return curve, U
 
 
-def periodic_hermite_interpolant(points, params, derivatives, *, degree=3):
+def periodic_hermite_interpolant(points, params, derivatives, *, degree=3, warnings=None):
     """Closed periodic B-spline through the ``N`` distinct ``points`` (``params``: the
     ``N + 1`` closed parameters) with the derivative values of ``derivatives``
-    (``{(k, j): vector}``) -> BSplineCurve (C^{p-1} everywhere, also at the seam)."""
+    (``{(k, j): vector}``) -> BSplineCurve (C^{p-1} everywhere, also at the seam).
+    ``warnings``: as for :func:`hermite_interpolant`."""
     from nurbs_wb.core.interpolate import PeriodicSystem
     Q = np.asarray(points, dtype=float)
     s = np.asarray(params, dtype=float)
@@ -425,6 +433,8 @@ def periodic_hermite_interpolant(points, params, derivatives, *, degree=3):
     system = PeriodicSystem(first % n, coeffs, "closed degree-%d interpolation system with "
                             "derivative constraints" % p)
     P = system.solve(_rhs(Q, derivatives, idx, order) * scale[:, None], size=data_size(Q))
+    if warnings is not None:
+        warnings.extend(system.warnings)
     return BSplineCurve(p, U, np.vstack([P, P[:p]]), periodic=True)
 
 

@@ -38,6 +38,7 @@ from nurbs_wb.core.basis import basis_functions, collocation_rows
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.core.constraints import ConstraintRecord
 from nurbs_wb.core.limits import check_coordinates
+from nurbs_wb.core.pole_spread import spread_warnings
 from nurbs_wb.core.records import BuildWarning
 from nurbs_wb.core.tangents import estimate_tangents_with_warnings
 from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
@@ -505,10 +506,10 @@ def interpolate_curve(points, *, degree=3, parameterisation="W1", magnitudes="FO
                      key=lambda c: c.index)
     legacy = _legacy_ends(conditions, constrained, pcs)
     if legacy is None:
-        return _conditioned_curve(Q, p, parameterisation, magnitudes, knots, tangents,
-                                  end_tangents, constrained, closed, parameters,
-                                  end_magnitudes, tangent_method, conditions, pcs, seam,
-                                  chord_data, float(chord_lengths.sum()), warnings, strict)
+        return _spread_checked(Q, *_conditioned_curve(
+            Q, p, parameterisation, magnitudes, knots, tangents, end_tangents, constrained,
+            closed, parameters, end_magnitudes, tangent_method, conditions, pcs, seam,
+            chord_data, float(chord_lengths.sum()), warnings, strict))
     constrained, end_tangents, end_magnitudes, magnitudes = legacy(end_tangents,
                                                                     end_magnitudes, magnitudes)
     if closed:
@@ -533,23 +534,37 @@ def interpolate_curve(points, *, degree=3, parameterisation="W1", magnitudes="FO
     if closed:
         curve, w = _periodic_curve(Q, s, p)
         warnings.extend(w)
-        return curve, _with_fallback(CurveRecord(
+        return _spread_checked(Q, curve, _with_fallback(CurveRecord(
             parameterisation, None, "periodic", p, False, True, s, curve.knots, tangents=T,
-            tangent_source=source, warnings=warnings, seam=seam), res)
+            tangent_source=source, warnings=warnings, seam=seam), res))
     system, U = curve_system(s, degree=p, knots=knots, constrained=constrained)
     knot_method = knots if isinstance(knots, str) else "given"
     if not constrained:
         keep = need_all or tangents is not None
         poles = system.solve(Q, size=data_size(Q))
         warnings.extend(system.warnings)
-        return BSplineCurve(p, U, poles), _with_fallback(CurveRecord(
+        return _spread_checked(Q, BSplineCurve(p, U, poles), _with_fallback(CurveRecord(
             parameterisation, None, knot_method, p, False, False, s, U,
             tangents=T if keep else None, tangent_source=source if keep else None,
-            warnings=warnings), res)
+            warnings=warnings), res))
     curve, record = _constrained_curve(Q, s, T, source, system, U, p, parameterisation,
                                        magnitudes, knot_method, res, end_tangents,
                                        end_magnitudes, float(chord_lengths.sum()), warnings)
-    return curve, _with_fallback(record, res)
+    return _spread_checked(Q, curve, _with_fallback(record, res))
+
+
+def _spread_checked(Q, curve, record):
+    """``(curve, record)`` with a warning in the record when the poles spread far wider
+    than the points ``Q`` (docs/methods.md#decision-pole-spread); the points with
+    derivative rows are named in it."""
+    if record.constraints is not None:
+        conditioned = [k for k, _ in record.constraints.derivatives]
+    else:
+        conditioned = [0, len(Q) - 1] if record.constrained else []
+    record.warnings.extend(spread_warnings(Q, curve.poles, record.parameters, conditioned,
+                                           closed=record.closed, knots=record.knot_method,
+                                           seam=record.seam))
+    return curve, record
 
 
 def _with_fallback(record, parameter_record):
@@ -692,10 +707,11 @@ def _conditioned_curve(Q, p, parameterisation, magnitudes, knots, tangents, end_
             resolved[i] = _cons.EndCondition(c.order, T[row], float(tau_end[i]), kappa)
     derivs = _cons.derivative_rows(tangent_rows, taus, curv)
     if closed:
-        curve = _cons.periodic_hermite_interpolant(Q, s, derivs, degree=p)
+        curve = _cons.periodic_hermite_interpolant(Q, s, derivs, degree=p, warnings=warnings)
         U, knot_method = curve.knots, "periodic"
     else:
-        curve, U = _cons.hermite_interpolant(Q, s, derivs, degree=p, knots=knots)
+        curve, U = _cons.hermite_interpolant(Q, s, derivs, degree=p, knots=knots,
+                                             warnings=warnings)
         knot_method = knots if isinstance(knots, str) else "given"
     points = tuple(_replace(c, tangent=T[c.index], magnitude=float(taus[c.index]),
                             curvature=curv[c.index]) for c in pcs)

@@ -34,6 +34,7 @@ from nurbs_wb.core.banded import (GROWTH_TO_ESTIMATE, ILL_CONDITIONED, BandedSys
                                   residual_tolerance)
 from nurbs_wb.core.knots import ill_conditioning_hint
 from nurbs_wb.core.limits import check_coordinates
+from nurbs_wb.core.pole_spread import surface_spread_warnings
 from nurbs_wb.core.basis import basis_matrix, collocation_rows
 from nurbs_wb.core.progress import as_progress
 from nurbs_wb.core.records import BuildWarning, FallbackWarning
@@ -731,6 +732,8 @@ def interpolate_surface(grid, *, parameterisation="W1", magnitudes="FO", twist="
     if not constrained:
         surface = unconstrained_surface(Q, s, t, (p, q), ku, kv, warnings,
                                         knots if isinstance(knots, str) else None)
+        warnings += surface_spread_warnings(Q, surface.poles, s, t, constrained=False,
+                                            knots=knots if isinstance(knots, str) else None)
         progress.done()
         return surface, record
     layout = ConstrainedLayout(s, t, (p, q), ku, kv)
@@ -761,6 +764,8 @@ def interpolate_surface(grid, *, parameterisation="W1", magnitudes="FO", twist="
     poles = checked_poles(layout.Mu, layout.Mv, layout.add_twists(zero_poles, T),
                           layout.assemble(Q, Du, Dv, T), data_size(Q.reshape(-1, 3)), warnings)
     surface = layout.surface_from_poles(poles)
+    warnings += surface_spread_warnings(Q, poles, s, t, constrained=True,
+                                        knots=knots if isinstance(knots, str) else None)
     progress.done()
     return surface, record
 

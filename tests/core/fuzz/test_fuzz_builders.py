@@ -10,6 +10,7 @@ from strategies import SCALES, data_size, fuzz_settings, grids, point_lists
 from nurbs_wb.core.approximate import approximate_curve, polyfit
 from nurbs_wb.core.basis import basis_matrix
 from nurbs_wb.core.interpolate import interpolate_curve
+from nurbs_wb.core.pole_spread import POLE_SPREAD_LIMIT
 from nurbs_wb.core.surface_interpolate import interpolate_surface
 
 EPS = np.finfo(float).eps
@@ -24,6 +25,15 @@ def _finite(*arrays):
 
 def _tol(P):
     return MISS * data_size(P) + 1e3 * EPS * float(np.abs(P).max())
+
+
+def _wide_swings_reported(samples, data, rec):
+    """A result that reaches farther than POLE_SPREAD_LIMIT times its data says so: its
+    poles spread at least as wide as its points (convex hull), so the record must hold
+    the warning of docs/methods.md#decision-pole-spread."""
+    if data_size(samples) > POLE_SPREAD_LIMIT * data_size(data):
+        assert any("poles spread" in w for w in rec.warnings), \
+            "reaches %.3g x its data without a warning" % (data_size(samples) / data_size(data))
 
 
 def _passes_through(curve, rec, P):
@@ -61,6 +71,7 @@ def test_interpolate_curve(P, degree, parameterisation, magnitudes, knots, const
         return
     curve, rec = out
     Q = _passes_through(curve, rec, P)
+    _wide_swings_reported(curve.sample(400), Q, rec)
     if rec.constrained:
         D = curve.derivative(np.array([curve.domain[0], curve.domain[1]]), 1)
         scale = _tol(Q) + 1e-9 * float(np.abs(rec.end_derivatives).max())
@@ -82,6 +93,7 @@ def test_interpolate_closed_curve(P, degree, parameterisation):
     Q = Q[:n]
     miss = np.abs(curve.evaluate(_on_domain(curve, rec.parameters[:-1])) - Q).max()
     assert miss <= _tol(Q), "misses its points by %.3g of the size" % (miss / data_size(Q))
+    _wide_swings_reported(curve.sample(400), Q, rec)
 
 
 @fuzz_settings(300)
@@ -101,6 +113,9 @@ def test_interpolate_surface(G, degree, degree_v, knots, constrained, parameteri
     u, v = np.meshgrid(rec.parameters_u, rec.parameters_v, indexing="ij")
     miss = np.abs(surface.evaluate(u, v) - G).max()
     assert miss <= _tol(G), "misses its points by %.3g of the size" % (miss / data_size(G))
+    (u0, u1), (v0, v1) = surface.domain
+    _wide_swings_reported(surface.evaluate_grid(np.linspace(u0, u1, 41),
+                                                np.linspace(v0, v1, 41)), G, rec)
 
 
 @fuzz_settings(500)
@@ -240,6 +255,7 @@ def test_interpolate_curve_with_conditions(P, degree, start, end, data, paramete
         return
     curve, rec = out
     Q = _passes_through(curve, rec, P)
+    _wide_swings_reported(curve.sample(400), Q, rec)
     if rec.constraints is not None:
         worst = _derivative_misses(curve, rec.parameters, rec.constraints.derivatives,
                                    data_size(Q))

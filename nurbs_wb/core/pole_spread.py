@@ -1,0 +1,167 @@
+"""Poles far outside their data: the check of every interpolated curve and surface.
+
+docs/methods.md#decision-pole-spread.  A collocation system can be solved to round-off
+and still give a curve that swings hundreds or millions of times the size of its points:
+two points whose parameters are very close, with a tangent, an end magnitude or a knot
+that does not fit the chord between them, force the curve to turn within that tiny
+parameter step.  The condition estimate of the system does not tell these cases from
+harmless ones (the same close pair with fitting tangents has the same condition and a
+good curve), and the solution-to-right-hand-side growth is hidden when the right-hand
+side holds large derivative values, so the result itself is measured: the spread of the
+poles against the spread of the points (:func:`~nurbs_wb.core.banded.data_size` of each,
+linear in the number of poles).
+
+* :func:`pole_spread` -- that ratio;
+* :func:`close_intervals` -- the parameter intervals far shorter than the median one;
+* :func:`spread_warnings` / :func:`surface_spread_warnings` -- ``[BuildWarning]``:
+  empty, or one naming the cause and the fix (counting points, rows and columns from 1)
+  when the poles spread more than :data:`POLE_SPREAD_LIMIT` times the data.
+"""
+import numpy as np
+
+from nurbs_wb.core.banded import data_size
+from nurbs_wb.core.knots import ill_conditioning_hint
+from nurbs_wb.core.records import BuildWarning
+
+#: Poles spreading wider than this multiple of the data get a warning: the curve then
+#: reaches tens of times beyond its data, which no design asks for; interpolants of
+#: ordinary data stay below a few (docs/methods.md#decision-pole-spread).
+POLE_SPREAD_LIMIT = 1e2
+#: A parameter interval shorter than this fraction of the median interval makes its two
+#: points (rows, columns) "very close compared with their neighbours".
+CLOSE_INTERVAL = 1e-2
+
+
+def pole_spread(poles, points):
+    """The spread of ``poles`` as a multiple of the spread of ``points`` (the largest
+    coordinate range of each, :func:`~nurbs_wb.core.banded.data_size`)."""
+    P, Q = np.asarray(poles, dtype=float), np.asarray(points, dtype=float)
+    return data_size(P.reshape(-1, P.shape[-1])) / data_size(Q.reshape(-1, Q.shape[-1]))
+
+
+def close_intervals(params, most=3):
+    """The intervals ``k`` (``[s_k, s_{k+1}]``) of ``params`` shorter than
+    :data:`CLOSE_INTERVAL` times the median interval, shortest first (at most ``most``);
+    empty for fewer than two intervals."""
+    d = np.diff(np.asarray(params, dtype=float))
+    typical = float(np.median(d)) if d.size >= 2 else 0.0
+    if not typical > 0.0:
+        return []
+    order = np.argsort(d, kind="stable")[:most]
+    return [int(k) for k in order if d[k] < CLOSE_INTERVAL * typical]
+
+
+def _head(ratio, what):
+    return ("the poles spread %.3g x as wide as the %s: the %s swings far outside them; "
+            % (ratio, *what))
+
+
+def _pairs_cause(ks, n, gaps, name, first=0):
+    """``(cause, fixes, items)`` for the close pairs ``k``, ``k + 1`` (mod ``n``) of ``ks``:
+    ``gaps`` are the distances between consecutive items (points, rows, columns: ``name``;
+    item ``i`` is named ``(i + first) % n + 1``); pairs close in space are told apart from
+    pairs with close parameters only."""
+    typical = float(np.median(gaps))
+    near = [k for k in ks if gaps[k] < CLOSE_INTERVAL * typical]
+    param = [k for k in ks if k not in near]
+    pair = lambda k: "%s %d and %d" % (name, (k + first) % n + 1, (k + 1 + first) % n + 1)
+    causes, fixes = [], []
+    if len(near) == 1:
+        causes.append("%s are very close compared with their neighbours (%.3g apart, "
+                      "typically %.3g)" % (pair(near[0]), gaps[near[0]], typical))
+    elif near:
+        causes.append("%s are very close compared with their neighbours (typically %.3g "
+                      "apart)" % (_joined(["%s (%.3g apart)" % (pair(k), gaps[k])
+                                           for k in near], "and"), typical))
+    if near:
+        fixes.append("remove one of %s" % ("them" if len(near) == 1 else "each pair"))
+    if param:
+        causes.append("%s have very close parameters" % _joined([pair(k) for k in param],
+                                                                 "and"))
+        fixes.append("space their parameters further apart")
+    items = sorted({i for k in ks for i in (k, (k + 1) % n)})
+    return "; ".join(causes), fixes, items
+
+
+def _joined(items, word="or"):
+    return items[0] if len(items) == 1 else "%s %s %s" % (", ".join(items[:-1]), word,
+                                                          items[-1])
+
+
+def _condition_name(k, n, closed, first=0):
+    if not closed and k == 0:
+        return "the start condition"
+    if not closed and k == n - 1:
+        return "the end condition"
+    return "the tangent at point %d" % ((k + first) % n + 1)
+
+
+def spread_warnings(points, poles, params, conditioned=(), *, closed=False, knots=None,
+                    seam=0):
+    """``[BuildWarning]`` for a curve through ``points`` at ``params`` whose ``poles``
+    spread more than :data:`POLE_SPREAD_LIMIT` times the points (empty otherwise).
+
+    ``conditioned``: the indices (0-based) of the points with derivative rows (end
+    conditions, tangents); ``closed``: ``params`` are the ``N + 1`` parameters of a
+    closed curve, whose ``points`` run from the data point ``seam`` (0-based, as the
+    user numbers them); ``knots``: the knot rule (named in the fix).  The warning names the
+    pairs of points with close parameters (:func:`close_intervals`) when there are some,
+    else the derivative conditions or the knots."""
+    ratio = pole_spread(poles, points)
+    if not ratio > POLE_SPREAD_LIMIT:
+        return []
+    Q = np.asarray(points, dtype=float)
+    n = len(Q)
+    conditioned = sorted({int(i) for i in conditioned})
+    head = _head(ratio, ("points", "curve"))
+    ks = close_intervals(params)
+    if ks:
+        gaps = np.linalg.norm(np.diff(np.vstack([Q, Q[:1]]) if closed else Q, axis=0), axis=1)
+        cause, fixes, items = _pairs_cause(ks, n, gaps, "points", seam)
+        fixes += ["drop %s" % _condition_name(i, n, closed, seam) for i in items
+                  if i in conditioned]
+        fixes += ["use natural knots"] if knots == "uniform" else []
+        return [BuildWarning(head + cause + ": " + _joined(fixes + [
+            "use the ES parameterisation"]))]
+    if not conditioned or knots == "uniform":
+        return [BuildWarning(head + ill_conditioning_hint(knots))]
+    return [BuildWarning(head + "the derivative conditions (at point%s %s) pull the poles "
+                         "out: give magnitudes comparable to the data size, tangents closer "
+                         "to the directions of the neighbouring chords, or fewer conditions"
+                         % ("s" if len(conditioned) > 1 else "",
+                            _joined([str((i + seam) % n + 1) for i in conditioned],
+                                    "and")))]
+
+
+def surface_spread_warnings(grid, poles, s, t, *, constrained, knots=None):
+    """``[BuildWarning]`` for a surface through the ``(R, C, 3)`` ``grid`` at ``(s, t)``
+    whose ``poles`` spread more than :data:`POLE_SPREAD_LIMIT` times the grid (empty
+    otherwise); the warning names the pairs of rows and columns with close parameters
+    (:func:`close_intervals`) when there are some, else the cross-boundary derivatives or
+    the knots."""
+    ratio = pole_spread(poles, grid)
+    if not ratio > POLE_SPREAD_LIMIT:
+        return []
+    Q = np.asarray(grid, dtype=float)
+    head = _head(ratio, ("grid", "surface"))
+    causes, fixes, edge = [], [], False
+    for axis, params, name in ((0, s, "rows"), (1, t, "columns")):
+        ks = close_intervals(params)
+        if ks:
+            n = Q.shape[axis]
+            gaps = np.linalg.norm(np.diff(Q, axis=axis), axis=-1).max(axis=1 - axis)
+            cause, more, items = _pairs_cause(ks, n, gaps, name)
+            causes.append(cause)
+            fixes += [f for f in more if f not in fixes]
+            edge = edge or items[0] == 0 or items[-1] == n - 1
+    if causes:
+        if constrained and edge:
+            fixes.append("interpolate without cross-boundary derivatives (unconstrained)")
+        fixes += ["use natural knots"] if knots in ("uniform", "averaged") else []
+        return [BuildWarning(head + "; ".join(causes) + ": " + _joined(fixes + [
+            "use the ES parameterisation"]))]
+    if constrained and knots != "uniform":
+        return [BuildWarning(head + "the cross-boundary derivatives or the twists pull the "
+                             "poles out: give magnitudes and twists comparable to the grid "
+                             "size, or interpolate without them (unconstrained)")]
+    return [BuildWarning(head + ill_conditioning_hint(knots))]
