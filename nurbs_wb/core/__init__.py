@@ -74,6 +74,7 @@ Modules:
 * ``quality`` -- positional and curvature errors against a true curve, deviation helpers.
 * ``records`` -- what the builders return: ``(geometry, record)`` and ``BuildWarning``.
 * ``reparameterise`` -- exact reparameterisation of a curve by a monotone C1 quadratic map.
+* ``scale`` -- exact power-of-four rescaling for scale-free computations (no overflow).
 * ``skinning`` -- section surfaces through ordered section curves: ``skin_sections``.
 * ``spacing`` -- spacing of data points on a curve source (distance ... CPD, ICPD).
 * ``spline_spaces`` -- functions represented exactly in spline spaces, curves moved into a

@@ -28,8 +28,9 @@ import numpy as np
 
 from nurbs_wb.core import methods as _methods
 from nurbs_wb.core.bspline import BSplineCurve
-from nurbs_wb.core.limits import check_coordinates
+from nurbs_wb.core.limits import MAX_COORDINATE, check_coordinates
 from nurbs_wb.core.records import BuildWarning
+from nurbs_wb.core.scale import power_scale
 from nurbs_wb.errors import InputError, MethodDomainError
 
 #: highest continuity order of a blend end
@@ -236,8 +237,7 @@ def min_variation_magnitudes(inputs):
         tau = speeds(v)
         curve = bezier_blend(unit.start, unit.end, tau[0], tau[1], unit.continuity,
                              unit.degree)[0]
-        variation, length = measure(curve.poles)
-        return variation * length ** 3
+        return measure(curve.poles)
     res = minimize(cost, np.clip(np.log(t0), -bound, bound), method="Nelder-Mead",
                    options=dict(xatol=1e-6, fatol=1e-10, maxiter=300))
     tau = c * speeds(res.x)
@@ -258,9 +258,11 @@ def _unit_chord(inputs, c):
 
 
 def _bezier_variation(degree, pieces=16, points=8):
-    """``f(poles) -> (int (dkappa/ds)^2 ds, length)`` of a degree-``p`` Bézier by
-    Gauss-Legendre on ``pieces`` parts (the Bernstein derivatives at the nodes are formed
-    once; the same formulas as :func:`nurbs_wb.core.quality.curvature_variation`)."""
+    """``f(poles) -> int (dkappa/ds)^2 ds * length^3`` (free of scale) of a degree-``p``
+    Bézier by Gauss-Legendre on ``pieces`` parts (the Bernstein derivatives at the nodes
+    are formed once; the same formulas as :func:`nurbs_wb.core.quality.curvature_variation`),
+    worked on the poles divided by :func:`~nurbs_wb.core.scale.power_scale` (the formulas
+    hold sixth powers of the derivatives)."""
     from nurbs_wb.core.bezier import bernstein_derivatives
     x, w = np.polynomial.legendre.leggauss(points)
     edges = np.linspace(0.0, 1.0, pieces + 1)
@@ -270,7 +272,7 @@ def _bezier_variation(degree, pieces=16, points=8):
     B = bernstein_derivatives(int(degree), u, 3)[:, 1:, :]       # (nodes, 3, p+1)
 
     def measure(poles):
-        d = np.einsum("nkj,jc->knc", B, poles)
+        d = np.einsum("nkj,jc->knc", B, poles / power_scale(poles))
         r1, r2, r3 = d
         cr = np.cross(r1, r2)
         wn = np.linalg.norm(cr, axis=1)
@@ -279,7 +281,7 @@ def _bezier_variation(degree, pieces=16, points=8):
             dk = (np.where(wn > 0, np.einsum("ij,ij->i", cr, np.cross(r1, r3)) / wn, 0.0)
                   / sp ** 3 - 3.0 * wn * np.einsum("ij,ij->i", r1, r2) / sp ** 5)
             f = np.where(sp > 0, dk * dk / sp, 0.0)
-        return float(weights @ f), float(weights @ sp)
+        return float(weights @ f) * float(weights @ sp) ** 3
     return measure
 
 
@@ -325,8 +327,25 @@ def blend_curve(start, end, *, continuity=(2, 2), degree=None, magnitudes="FO",
                                      "instead" % (rec.id, tau0, tau1, why, name)))
         tau0, tau1 = alt
     curve, free = bezier_blend(start, end, tau0, tau1, k, p)
+    _check_reach(curve, inputs, c)
     warnings.extend(_curvature_misses(curve, start, end, k, c))
     return curve, BlendRecord(p, k, rec.id, float(tau0), float(tau1), free, warnings)
+
+
+def _check_reach(curve, inputs, c):
+    """:class:`InputError` when the blend's poles pass :data:`MAX_COORDINATE` (end jets out
+    of all proportion to the chord ``c``: the poles grow as ``|K| c`` and ``|K'| c^2``)."""
+    reach = float(np.abs(curve.poles).max())
+    if reach <= MAX_COORDINATE:
+        return
+    jets = [float(np.linalg.norm(e.derivative(order))) * c ** (order - 1)
+            for e, k in ((inputs.start, inputs.continuity[0]),
+                         (inputs.end, inputs.continuity[1])) for order in range(2, k + 1)]
+    raise InputError("the blend's poles would reach %.3g, beyond the coordinate limit %.0e: "
+                     "its end curvatures are out of proportion to its chord %.3g (the "
+                     "largest curvature or curvature derivative times a power of the chord "
+                     "is %.3g); give smaller end curvatures or ends farther apart"
+                     % (reach, MAX_COORDINATE, c, max(jets, default=0.0)))
 
 
 def _curvature_misses(curve, start, end, k, c):

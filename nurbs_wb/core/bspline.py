@@ -19,6 +19,7 @@ import numpy as np
 
 from nurbs_wb.core.basis import (basis_derivatives, basis_derivatives_by_order,  # noqa: F401
                                  find_span)
+from nurbs_wb.core.scale import curvatures_from_derivatives
 from nurbs_wb.deprecation import warn
 from nurbs_wb.errors import InputError
 
@@ -183,21 +184,13 @@ class BSplineCurve:
         """Unsigned curvature ``|C' x C''| / |C'|^3`` (thesis (4.8))."""
         scalar = np.ndim(u) == 0
         d = self.derivatives(u, 2)
-        c1, c2 = d[:, 1, :], d[:, 2, :]
-        num = np.linalg.norm(np.cross(c1, c2), axis=1)
-        den = np.linalg.norm(c1, axis=1) ** 3
-        with np.errstate(divide="ignore", invalid="ignore"):
-            k = np.where(den > 0, num / den, 0.0)
+        k = curvatures_from_derivatives(d[:, 1, :], d[:, 2, :])
         return float(k[0]) if scalar else k
 
     def signed_curvature(self, u, normal=(0.0, 0.0, 1.0)):
         """Curvature signed by the turning direction about ``normal`` (planar curves)."""
         d = self.derivatives(np.atleast_1d(u), 2)
-        c1, c2 = d[:, 1, :], d[:, 2, :]
-        num = np.cross(c1, c2) @ np.asarray(normal, dtype=float)
-        den = np.linalg.norm(c1, axis=1) ** 3
-        with np.errstate(divide="ignore", invalid="ignore"):
-            k = np.where(den > 0, num / den, 0.0)
+        k = curvatures_from_derivatives(d[:, 1, :], d[:, 2, :], normal)
         return float(k[0]) if np.ndim(u) == 0 else k
 
     def arc_length(self, u0=None, u1=None, per_span_points=16):

@@ -37,6 +37,7 @@ from nurbs_wb.core.banded import BandedSystem, data_size
 from nurbs_wb.core.basis import basis_functions, collocation_rows
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.core.records import BuildWarning
+from nurbs_wb.core.scale import power_scale
 from nurbs_wb.errors import InputError
 
 #: end-condition orders by name
@@ -463,15 +464,18 @@ def normal_part(kappa, t, what, warnings):
 
 def circle_curvature(a, b, c):
     """Curvature vector at ``a`` of the circle through ``a, b, c`` (zero if collinear):
-    ``(O - a) / R^2`` with the circumcentre ``O``."""
+    ``(O - a) / R^2`` with the circumcentre ``O`` (worked on the two chords divided by
+    :func:`~nurbs_wb.core.scale.power_scale`: the formula holds their fourth powers)."""
     a, b, c = (np.asarray(x, dtype=float) for x in (a, b, c))
     u, v = b - a, c - a
+    k = power_scale(np.concatenate([u, v]))
+    u, v = u / k, v / k
     w = np.cross(u, v)
     w2 = float(w @ w)
     if w2 <= 1e-24 * float(u @ u) * float(v @ v):
         return np.zeros(3)
     to_centre = (float(u @ u) * np.cross(v, w) + float(v @ v) * np.cross(w, u)) / (2.0 * w2)
-    return to_centre / float(to_centre @ to_centre)
+    return to_centre / (float(to_centre @ to_centre) * k)
 
 
 def derivative_rows(tangents, magnitudes, curvatures):

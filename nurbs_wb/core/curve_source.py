@@ -48,6 +48,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from nurbs_wb.core.scale import curvatures_from_derivatives
 from nurbs_wb.deprecation import renamed_field, renamed_options
 from nurbs_wb.errors import InputError
 
@@ -443,12 +444,8 @@ class AnalyticCurve(CurveSource):
 
     def _curvatures(self, xi):
         t = self._param(xi)
-        d1, d2 = as_points3(self._d1(t)), as_points3(self._d2(t))
-        cr = np.cross(d1, d2)
-        sp3 = np.linalg.norm(d1, axis=1) ** 3
-        num = np.linalg.norm(cr, axis=1) if self.normal is None else cr @ self.normal
-        with np.errstate(divide="ignore", invalid="ignore"):
-            return np.where(sp3 > 0, num / sp3, 0.0)
+        return curvatures_from_derivatives(as_points3(self._d1(t)), as_points3(self._d2(t)),
+                                           self.normal)
 
 
 class SplineSource(AnalyticCurve):

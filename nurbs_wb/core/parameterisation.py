@@ -46,6 +46,7 @@ import numpy as np
 from nurbs_wb.core import methods as _methods
 from nurbs_wb.core.basis import BLOCK  # noqa: F401 (elements per block of the kernels)
 from nurbs_wb.core.records import BuildWarning, FallbackWarning
+from nurbs_wb.core.scale import power_scale
 from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
 from nurbs_wb.errors import InputError, MethodDomainError
 
@@ -60,6 +61,9 @@ _CAP = np.pi / 3.0                      # the 60 deg cap
 #: the segment method used where the chosen one has no positive magnitudes and the build is
 #: not strict (docs/methods.md#decision-w-fallback)
 FALLBACK_METHOD = "W0RP"
+#: smallest parameter interval, as a fraction of the whole: below it, parameters near 1
+#: can no longer be told apart (docs/methods.md#decision-scale-safe)
+MIN_INTERVAL = float(np.finfo(float).eps)
 
 
 @dataclass
@@ -350,9 +354,12 @@ def w1_domain(c, x, y, z):
 
 
 def w1_magnitudes(c, x, y, z):
-    """W=1 (3.22)-(3.24): ``a = alpha c`` with ``alpha`` the root of (3.24)."""
+    """W=1 (3.22)-(3.24): ``a = alpha c`` with ``alpha`` the root of (3.24).  A cosine ``y``
+    so small (phi within round-off of 90 deg) that ``b`` passes every double gives
+    ``b = inf``, which the callers' positivity check refuses at once."""
     alpha = w1_root(x, y)
-    return alpha * c, (2.0 - alpha * alpha) * c / y
+    with np.errstate(over="ignore", divide="ignore"):
+        return alpha * c, (2.0 - alpha * alpha) * c / y
 
 
 def w2a_defined(c, x, y, z):
@@ -395,6 +402,26 @@ def _require(ok, method, c, x, y, why):
     raise MethodDomainError(
         "%s fails on %s (the tangents turn %.1f deg along it and make %.1f deg with its "
         "chord; %d segment(s) affected): %s" % (method, where, th, ph, int((~ok).sum()), why))
+
+
+def check_intervals(params, method):
+    """:class:`MethodDomainError` unless every interval of the normalised ``params`` ((M+1,)
+    or a stack) is at least :data:`MIN_INTERVAL` (docs/methods.md#decision-scale-safe)."""
+    d = np.diff(params, axis=-1)
+    ok = d >= MIN_INTERVAL
+    if np.all(ok):
+        return
+    flat = int(np.flatnonzero(~ok.ravel())[0])
+    seg = flat % ok.shape[-1]
+    where = "segment %d (from point %d)" % (seg + 1, seg + 1)      # counting from 1
+    if ok.ndim > 1:
+        where = "curve %d, %s" % (flat // ok.shape[-1] + 1, where)
+    raise MethodDomainError(
+        "%s gives intervals too unequal for a knot vector: %s gets %.3g of the whole, "
+        "below %.1e (%d segment(s)); magnitude ratios that multiply beyond the precision "
+        "of a double (tangents nearly normal to their chords, or data turning almost "
+        "back) cause this: use CL, Cent or CA, or tangents closer to the chords"
+        % (method, where, float(d.ravel()[flat]), MIN_INTERVAL, int((~ok).sum())))
 
 
 def params_from_intervals(delta):
@@ -452,13 +479,15 @@ def cyclic_log_intervals(log_ratio):
 
 # ------------------------------------------------------------ point-only methods
 def ca_arc_lengths(points, closed=False, delta=CA_DELTA):
-    """Span arc lengths ``l_k`` of CA (2.23)-(2.24), with the collinearity guard."""
-    Q = np.asarray(points, dtype=float)
-    D = chords(Q, closed)
+    """Span arc lengths ``l_k`` of CA (2.23)-(2.24), with the collinearity guard (on chords
+    divided by :func:`~nurbs_wb.core.scale.power_scale`: radii are cubes of lengths)."""
+    D = chords(points, closed)
+    k = power_scale(D)
+    D = D / k
     c = row_norms(D)
     M = len(c)
     if M < 2:
-        return c.copy()
+        return c * k
     u = D if closed else D[:-1]                    # Q_{k+1} - Q_k
     v = u + (np.roll(D, -1, axis=0) if closed else D[1:])   # Q_{k+2} - Q_k
     cu, cv = row_norms(u), row_norms(v)
@@ -477,7 +506,7 @@ def ca_arc_lengths(points, closed=False, delta=CA_DELTA):
                                 [collinear[-1]]])
     with np.errstate(divide="ignore", invalid="ignore"):
         arc = r_sum * np.arcsin(np.clip(c / r_sum, 0.0, 1.0))
-    return np.where(guard, c, arc)
+    return np.where(guard, c, arc) * k
 
 
 def co_domain(points, closed=False):
@@ -504,8 +533,10 @@ def _co_dots(D, closed=False):
 
 def co_params(points, closed=False):
     """Circle-orthogonal parameters (3.19)-(3.21), needing no tangents (inside
-    :func:`co_domain`)."""
-    dk, dk1, e, de0, de1 = _co_dots(chords(points, closed), closed)
+    :func:`co_domain`; on chords divided by :func:`~nurbs_wb.core.scale.power_scale`, as
+    the ratios hold fourth powers of lengths)."""
+    D = chords(points, closed)
+    dk, dk1, e, de0, de1 = _co_dots(D / power_scale(D), closed)
     e2 = np.einsum("ij,ij->i", e, e)
     phi = 0.5 * np.einsum("ij,ij->i", dk1, dk1) * e2
     psi = 0.5 * np.einsum("ij,ij->i", dk, dk) * e2
@@ -649,6 +680,7 @@ def parameterise(points, *, parameterisation, tangents=None, closed=False, param
         return res
     if rec.family == "point":
         res.parameters = point_only_params(method, Q, closed)
+        check_intervals(res.parameters, method)
         if rec.pairing == "Own" and not closed:
             try:
                 res.tau0, res.tau1 = _co_own(Q, res.parameters, tangents)
@@ -669,6 +701,7 @@ def parameterise(points, *, parameterisation, tangents=None, closed=False, param
             res.fallback = fallback
             res.warnings.extend(fallback_warnings(method, fallback, closed, label))
     res.parameters, res.a, res.b = params_from_magnitudes(a, b, closed), a, b
+    check_intervals(res.parameters, method)
     if not closed:
         d0 = res.parameters[..., 1] - res.parameters[..., 0]
         d1 = res.parameters[..., -1] - res.parameters[..., -2]

@@ -8,6 +8,9 @@ examples are derandomised (the same few thousand every run) with no deadline and
 example database; ``./run.sh fuzz`` runs many more, new each time
 (``NURBS_WB_FUZZ_EXAMPLES``, ``NURBS_WB_FUZZ_RANDOM``).  Each example's outcome is counted
 per function and printed as a table at the end (and written to ``NURBS_WB_FUZZ_TABLE``).
+Every numpy ``RuntimeWarning`` (overflow, division by zero, invalid value) is an error
+here: in FreeCAD it would be a meaningless red line in the Report view, and it usually
+means a value went to inf or NaN on the way (docs/methods.md#decision-scale-safe).
 """
 import collections
 import os
@@ -17,6 +20,15 @@ import pytest
 from nurbs_wb.errors import NurbsError
 
 OUTCOMES = collections.defaultdict(collections.Counter)
+#: the mark every fuzz test carries (a RuntimeWarning from the code under test fails it)
+RUNTIME_WARNINGS_FAIL = pytest.mark.filterwarnings("error::RuntimeWarning")
+
+
+def pytest_collection_modifyitems(config, items):
+    here = os.path.dirname(os.path.abspath(__file__))
+    for item in items:
+        if os.path.dirname(os.path.abspath(str(item.fspath))) == here:
+            item.add_marker(RUNTIME_WARNINGS_FAIL)
 
 
 def record(function, call):
