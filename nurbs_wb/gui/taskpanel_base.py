@@ -341,7 +341,7 @@ class ObjectTaskPanel:
             return
         custom = str(getattr(self.obj, "Parameterisation", "")) == "Custom"
         self.parameters_box.setVisible(custom)
-        if custom:
+        if custom and self.table_error is None:    # an unusable entry stays to be corrected
             for prop, used, _ in self.CUSTOM_TABLES:
                 fill_values_table(self.parameter_tables[prop], self._custom_values(prop, used))
 
@@ -465,8 +465,10 @@ class ObjectTaskPanel:
         docstring); :meth:`flush_preview` previews at once.  Choosing Custom first fills in
         the values in use (``CUSTOM_TABLES``, ``CUSTOM_FIELDS``), so that the choice builds
         at once; the controls of the options that apply follow at once (``APPLIES``)."""
-        if prop == "Parameterisation" and value == "Custom":
-            self.fill_custom()
+        if prop == "Parameterisation":
+            self.table_error = None          # a table entry left unusable no longer matters
+            if value == "Custom":
+                self.fill_custom()
         if self.CUSTOM_FIELDS and prop == self.CUSTOM_FIELDS[0] and value == "Custom":
             custom, n = self.CUSTOM_FIELDS[1], len(self.CUSTOM_FIELDS[3])
             if len(getattr(self.obj, custom)) != n:

@@ -240,7 +240,10 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
         guihelpers.process_events()
         self.assertIn("row 4", panel.info.toPlainText())
         self.assertAlmostEqual(panel.obj.DataParameters[3], 0.45, places=12)
+        self.assertEqual(table.item(3, 0).text(), "x")     # kept for the user to correct
         table.item(3, 0).setText("0.5")
+        guihelpers.process_events()
+        self.assertNotIn("row 4", panel.info.toPlainText())
         # Custom magnitudes: the two fields, filled with the magnitudes in use
         mags = panel.combos["Magnitudes"]
         mags.setCurrentIndex(mags.findText("Custom"))
