@@ -265,7 +265,7 @@ class BandedSystem:
         """``|A|`` summed down each column, diagonal by diagonal (for ``||A||_1``)."""
         out = np.zeros(self.n)
         for o, i, v in self._diagonals():
-            out[i + o] += np.abs(v)
+            out[i.start + o:i.stop + o] += np.abs(v)
         return [out]
 
     def unit_responses(self, rows):
@@ -314,25 +314,29 @@ class BandedSystem:
         return None
 
     def _diagonals(self):
-        """``(offset o, rows i, values A[i, i+o])`` for every stored diagonal."""
+        """``(offset o, rows i, values A[i, i+o])`` for every stored diagonal (``i`` a
+        slice: the rows of a diagonal are consecutive)."""
         n, ku = self.n, self.ku
         for o in range(-self.kl, ku + 1):
-            i = np.arange(max(0, -o), min(n, n - o))
-            yield o, i, self._ab[ku - o, i + o]
+            lo, hi = max(0, -o), min(n, n - o)
+            if hi > lo:
+                yield o, slice(lo, hi), self._ab[ku - o, lo + o:hi + o]
 
     def matvec(self, x):
         """``A @ x`` (for residual checks)."""
         x = np.asarray(x, dtype=float)
         out = np.zeros((self.n,) + x.shape[1:])
+        shape = (-1,) + (1,) * (x.ndim - 1)
         for o, i, v in self._diagonals():
-            out[i] += v.reshape((-1,) + (1,) * (x.ndim - 1)) * x[i + o]
+            out[i] += v.reshape(shape) * x[i.start + o:i.stop + o]
         return out
 
     def to_dense(self):
         """The matrix as a dense array (tests and diagnostics only)."""
         a = np.zeros((self.n, self.n))
         for o, i, v in self._diagonals():
-            a[i, i + o] = v
+            rows = np.arange(i.start, i.stop)
+            a[rows, rows + o] = v
         return a
 
 
