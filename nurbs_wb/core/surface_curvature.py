@@ -76,7 +76,9 @@ def curvatures(derivs, scale=1.0):
                            regular)
 
 
-def _frame(axis, xdir):
+def _frame(axis, xdir, ydir=None):
+    """Orthonormal ``(X, Y, Z)``: ``Y = Z × X`` (a direct frame) unless ``ydir`` gives its
+    side (OCC's indirect frames: ``Y = −Z × X``)."""
     z = np.asarray(axis, dtype=float)
     z = z / np.linalg.norm(z)
     x = np.asarray(xdir, dtype=float)
@@ -84,19 +86,23 @@ def _frame(axis, xdir):
     if np.linalg.norm(x) < 1e-12:
         raise InputError("the x direction of a surface must not be parallel to its axis")
     x = x / np.linalg.norm(x)
-    return x, np.cross(z, x), z
+    y = np.cross(z, x)
+    if ydir is not None and float(np.asarray(ydir, dtype=float) @ y) < 0:
+        y = -y
+    return x, y, z
 
 
 def elementary_derivatives(kind, u, v, *, centre=(0, 0, 0), axis=(0, 0, 1), xdir=(1, 0, 0),
-                           radius=1.0, minor_radius=0.0, semi_angle=0.0):
+                           ydir=None, radius=1.0, minor_radius=0.0, semi_angle=0.0):
     """Partials ``(M, 3, 3, 3)`` up to order 2 of an elementary surface in OCC's
     parameterisation (``Geom_Plane``, ``Geom_CylindricalSurface``, ``Geom_ConicalSurface``,
     ``Geom_SphericalSurface``, ``Geom_ToroidalSurface``): ``kind`` is ``"plane"``,
     ``"cylinder"``, ``"cone"``, ``"sphere"`` or ``"torus"``; ``(xdir, axis × xdir, axis)``
-    is the surface's frame (OCC's XDirection, YDirection, main direction)."""
+    is the surface's frame (OCC's XDirection, YDirection, main direction); ``ydir`` (its
+    side only) gives an indirect frame's ``YDirection = −axis × xdir``."""
     u, v = np.broadcast_arrays(np.asarray(u, dtype=float), np.asarray(v, dtype=float))
     u, v = u.ravel(), v.ravel()
-    X, Y, Z = _frame(axis, xdir)
+    X, Y, Z = _frame(axis, xdir, ydir)
     C = np.asarray(centre, dtype=float)
     cu, su = np.cos(u)[:, None], np.sin(u)[:, None]
     e = cu * X + su * Y                  # radial direction and its u-derivatives

@@ -37,9 +37,31 @@ def _vec(v):
     return np.array([v.x, v.y, v.z], dtype=float)
 
 
-def _frame(surface):
-    rot = surface.Rotation
-    return (_vec(rot.multVec(FreeCAD.Vector(1, 0, 0))), _vec(rot.multVec(FreeCAD.Vector(0, 0, 1))))
+def _unit(v):
+    return v / np.linalg.norm(v)
+
+
+def _elementary_frame(s, name):
+    """Keyword arguments of :func:`elementary_derivatives` for the elementary surface ``s``
+    (``name``: its type), read from its own evaluation at ``(0, 0)``, not from its
+    ``Rotation``: a face's surface carries the face's location and may have an indirect
+    frame (the lateral face of ``Part::Cylinder``: axis −Z, ``YDirection = −axis × x``),
+    which a rotation cannot represent."""
+    P0 = _vec(s.value(0.0, 0.0))
+    Su, Sv = _vec(s.getDN(0.0, 0.0, 1, 0)), _vec(s.getDN(0.0, 0.0, 0, 1))
+    if name == "Plane":
+        return dict(centre=P0, xdir=Su, ydir=Sv, axis=np.cross(Su, Sv))
+    # surfaces of revolution at u = v = 0: S_u = rho Y, S_uu = -rho X, S_v = (a X +) b Z
+    x = _unit(-_vec(s.getDN(0.0, 0.0, 2, 0)))
+    along = Sv - (Sv @ x) * x
+    kw = dict(centre=P0 - np.linalg.norm(Su) * x, xdir=x, ydir=Su, axis=_unit(along))
+    if name == "Toroid":
+        kw.update(radius=s.MajorRadius, minor_radius=s.MinorRadius)
+    elif name == "Cone":
+        kw.update(radius=s.Radius, semi_angle=float(np.arctan2(Sv @ x, np.linalg.norm(along))))
+    else:
+        kw.update(radius=s.Radius)
+    return kw
 
 
 def face_partials(face, u, v):
@@ -54,19 +76,10 @@ def face_partials(face, u, v):
         if bs.isVPeriodic():
             bs.setVNotPeriodic()
         return surface_from_part(bs).derivatives(u, v, 2)
-    if name in ("Plane", "Cylinder", "Cone", "Sphere", "Toroid"):
-        x, z = _frame(s)
-        kw = dict(xdir=x, axis=z)
-        if name == "Plane":
-            return elementary_derivatives("plane", u, v, centre=_vec(s.Position), **kw)
-        if name == "Toroid":
-            return elementary_derivatives("torus", u, v, centre=_vec(s.Center),
-                                          radius=s.MajorRadius, minor_radius=s.MinorRadius, **kw)
-        if name == "Cone":
-            return elementary_derivatives("cone", u, v, centre=_vec(s.Center), radius=s.Radius,
-                                          semi_angle=s.SemiAngle, **kw)
-        return elementary_derivatives(name.lower(), u, v, centre=_vec(s.Center),
-                                      radius=s.Radius, **kw)
+    kinds = {"Plane": "plane", "Cylinder": "cylinder", "Cone": "cone", "Sphere": "sphere",
+             "Toroid": "torus"}
+    if name in kinds:
+        return elementary_derivatives(kinds[name], u, v, **_elementary_frame(s, name))
     D = np.zeros((len(u), 3, 3, 3))
     for i, (a, b) in enumerate(zip(u, v)):
         a, b = float(a), float(b)

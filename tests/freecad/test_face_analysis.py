@@ -126,3 +126,95 @@ def test_progress_and_cancel():
     with pytest.raises(Cancelled):
         analyse_faces(faces, "Deviation", reference_faces=ref,
                       progress=Progress(cancelled=lambda: True))
+
+
+def _primitive(doc, kind, placement=None):
+    obj = doc.addObject("Part::" + kind, kind)
+    if placement is not None:
+        obj.Placement = placement
+    doc.recompute()
+    return obj
+
+
+def _revolved_bspline():
+    c = Part.BSplineCurve()
+    c.interpolate([FreeCAD.Vector(*p) for p in ((3, 0, 0), (4, 0, 2), (3.5, 0, 4), (5, 0, 6))])
+    return c.toShape().revolve(FreeCAD.Vector(), FreeCAD.Vector(0, 0, 1), 360)
+
+
+def _faces_of_every_kind(doc):
+    """``(label, face, centre)``: faces of the primitives' solids (``centre`` inside, for the
+    outward normals), with a Placement, mirrored (indirect frames), reversed, revolved."""
+    out = []
+    for kind in ("Cylinder", "Box", "Cone", "Sphere", "Torus"):
+        for pl in (None, PLACEMENT):
+            obj = _primitive(doc, kind, pl)
+            centre = np.array(list(obj.Shape.BoundBox.Center)) if kind != "Torus" else None
+            out += [("%s%s.Face%d" % (kind, "" if pl is None else "+placed", i + 1), f, centre)
+                    for i, f in enumerate(obj.Shape.Faces)]
+    cyl = doc.getObject("Cylinder")
+    mirrored = cyl.Shape.mirror(FreeCAD.Vector(), FreeCAD.Vector(1, 0, 0))
+    out += [("mirrored Cylinder.Face%d" % (i + 1), f, np.array(list(mirrored.BoundBox.Center)))
+            for i, f in enumerate(mirrored.Faces)]
+    out += [("reversed Cylinder.Face1", cyl.Shape.Faces[0].reversed(), None)]
+    rev = _revolved_bspline()
+    out += [("revolved B-spline", rev.Faces[0], None),
+            ("revolved B-spline as NURBS", rev.toNurbs().Faces[0], None)]
+    return out
+
+
+def test_every_kind_of_face_matches_occ(doc):
+    """Every face kind (seams, caps, indirect frames of Part::Cylinder and mirrored shapes,
+    Placements, reversed faces, surfaces of revolution): the maps build, the curvatures
+    equal OCC's (GeomLProp, at the same parameters), the normals equal the face's own
+    ``normalAt`` (orientation included) and point out of the solids."""
+    for label, face, centre in _faces_of_every_kind(doc):
+        P, T, uv = face_mesh(face, 0.05)
+        K = analyse_faces([face], "Gaussian curvature", deflection=0.05).values
+        rec = analyse_faces([face], "Mean curvature", deflection=0.05)
+        zebra = analyse_faces([face], "Zebra", deflection=0.05)
+        assert np.allclose(zebra.points, P) and np.all(np.isfinite(zebra.zebra)), label
+        sign = -1.0 if face.Orientation == "Reversed" else 1.0
+        s = face.Surface
+        pick = np.linspace(0, len(P) - 1, 60).astype(int)
+        for i in pick:
+            if not np.isfinite(K[i]):
+                continue
+            a, b = map(float, uv[i])
+            scale = 1.0 / max(1.0, face.BoundBox.DiagonalLength) ** 2
+            assert abs(K[i] - s.curvature(a, b, "Gauss")) <= 1e-7 * scale, label
+            assert abs(rec.values[i] - sign * s.curvature(a, b, "Mean")) <= 1e-7, label
+            assert np.allclose(rec.normals[i], list(face.normalAt(a, b)), atol=1e-9), label
+        if centre is not None:
+            good = np.isfinite(rec.normals[:, 0])
+            assert np.all(np.einsum("ij,ij->i", rec.normals[good], P[good] - centre) > 0), label
+
+
+@pytest.mark.parametrize("pl", [None, PLACEMENT])
+def test_cylinder_and_sphere_primitives_have_the_analytic_curvature(doc, pl):
+    """``Part::Cylinder`` (its lateral face has an indirect frame) and ``Part::Sphere`` as
+    whole objects: K = 0, H = −1/(2r) on the lateral face (outward normal), 0 on the caps;
+    K = 1/r², H = −1/r on the sphere; the display objects recompute."""
+    from nurbs_wb.fc.face_analysis import shape_faces
+    cyl, sph = _primitive(doc, "Cylinder", pl), _primitive(doc, "Sphere", pl)
+    rc, rs = cyl.Radius.Value, sph.Radius.Value
+    faces = shape_faces([(cyl, ())])
+    K = analyse_faces(faces, "Gaussian curvature", deflection=0.02).values
+    H = analyse_faces(faces, "Mean curvature", deflection=0.02).values
+    lateral = np.concatenate([np.full(len(face_mesh(f, 0.02)[0]), i == 0)
+                              for i, f in enumerate(faces)])
+    assert np.allclose(K, 0, atol=1e-12)
+    assert np.allclose(H[lateral], -0.5 / rc, rtol=1e-12) and np.allclose(H[~lateral], 0)
+    faces = shape_faces([(sph, ())])
+    K = analyse_faces(faces, "Gaussian curvature", deflection=0.02).values
+    H = analyse_faces(faces, "Mean curvature", deflection=0.02).values
+    ok = np.isfinite(K)
+    assert ok.sum() > 100
+    assert np.allclose(K[ok], 1 / rs ** 2, rtol=1e-9)
+    assert np.allclose(H[ok], -1 / rs, rtol=1e-9)
+    for obj, sub in ((cyl, ()), (cyl, ("Face1",)), (sph, ())):
+        for mode in ("Gaussian curvature", "Zebra"):
+            fa = make_face_analysis([(obj, sub)], mode=mode)
+            doc.recompute()
+            assert_valid(fa)
+            assert fa.Vertices > 100
