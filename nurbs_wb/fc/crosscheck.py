@@ -33,12 +33,12 @@ def crosscheck_mode(build):
     return "occ-defaults"
 
 
-def occ_interpolant(points, build=None, mode=None):
+def occ_interpolant(points, build=None, mode=None, closed=False):
     """OCC's interpolant through ``points``.
 
     ``(N, 3)`` points give a ``Part.BSplineCurve``: with OCC's defaults (chord-length
-    parameters; periodic if ``build`` is closed, the closing point dropped) or, in mode
-    ``"same-system"`` (the default :func:`crosscheck_mode` of ``build``), with our
+    parameters; periodic if ``build`` or ``closed`` says so, the closing point dropped) or,
+    in mode ``"same-system"`` (the default :func:`crosscheck_mode` of ``build``), with our
     parameters and end derivatives.  An ``(R, C, 3)`` grid gives a ``Part.BSplineSurface``
     with OCC's defaults (bicubic, its own parameters and end conditions).
     """
@@ -54,7 +54,7 @@ def occ_interpolant(points, build=None, mode=None):
         curve.interpolate(Points=to_vectors(Q), Parameters=[float(s) for s in build.parameters],
                           InitialTangent=d0, FinalTangent=d1, Scale=False)
         return curve
-    closed = bool(build is not None and build.closed)
+    closed = bool(closed or (build is not None and build.closed))
     if closed:
         Q = without_closing_point(Q)
     curve.interpolate(Points=to_vectors(Q), PeriodicFlag=closed)

@@ -132,17 +132,27 @@ def analyse_edge(edge, reference_edge=None, data_points=None, samples=129,
     data_points = np.asarray(data_points, dtype=float)
     if len(data_points) < 2:
         raise InputError("need at least 2 data points to analyse a curve")
-    params = quality.project_points_to_curve(data_points, curve)[0]
+    params = foot_parameters(data_points, curve)
+    closed = is_closed(curve)
+    lo, hi = curve.domain
+    if closed and len(params) > 2 and params[0] == lo and params[-1] < hi:
+        # a closed curve through points that do not repeat the first: measure its last span
+        data_points = np.vstack([data_points, data_points[:1]])
+        params = np.append(params, hi)
+        data_source += ", and back to the first"
     if np.any(np.diff(params) <= 0):
         raise InputError("the data points are not in order along the curve (or repeat): "
                          "cannot form spans for the error measures")
-    ref, ref_name = reference_curve(reference_edge, data_points)
-    ref_u = quality.project_points_to_curve(data_points, ref)[0]
-    if ref_u[-1] < ref_u[0]:
+    ref, ref_name = reference_curve(reference_edge, data_points, closed=closed)
+    ref_u = foot_parameters(data_points, ref)
+    if np.sum(np.diff(ref_u) < 0) > np.sum(np.diff(ref_u) > 0):
         ref = ref.reversed()
-        ref_u = quality.project_points_to_curve(data_points, ref)[0]
+        ref_u = foot_parameters(data_points, ref)
     source = SplineSource(ref)
     lengths = source.length_at_parameter(ref_u)
+    if np.any(np.diff(lengths) < 0):
+        raise InputError("the data points are not in order along the reference (%s): choose "
+                         "a reference that runs along the analysed curve" % ref_name)
     pos = quality.positional_error(curve, source, params, lengths, samples=samples, tol=tol)
     curv = quality.curvature_error(curve, source, params, lengths, samples=samples,
                                    variant=variant, positional=pos)
@@ -150,12 +160,38 @@ def analyse_edge(edge, reference_edge=None, data_points=None, samples=129,
     return EdgeAnalysis(pos, curv, dev, params, lengths, data_points, ref_name, data_source)
 
 
-def reference_curve(reference_edge, data_points):
+def is_closed(curve, tol=1e-9):
+    """Whether the core ``curve`` ends where it starts (relative ``tol``)."""
+    ends = curve.evaluate(np.array(curve.domain, dtype=float))
+    scale = max(1.0, float(np.ptp(curve.evaluate(curve.span_parameters()), axis=0).max()))
+    return float(np.linalg.norm(ends[1] - ends[0])) <= tol * scale
+
+
+def foot_parameters(points, curve, tol=1e-7):
+    """Foot-point parameters of ``points`` on ``curve``.  On a closed curve a point whose
+    foot is at the seam has two parameters: the first data point takes the start, the last
+    the end (a full circle sampled from 0 to 360°, a closed interpolant at its knots)."""
+    u, _ = quality.project_points_to_curve(points, curve)
+    if len(u) > 2 and is_closed(curve):
+        lo, hi = curve.domain
+        feet = curve.evaluate(np.array([lo, u[0], u[-1]]))
+        scale = max(1.0, float(np.ptp(points, axis=0).max()))
+        seam = np.linalg.norm(feet[1:] - feet[0], axis=1) <= tol * scale
+        if seam[0]:
+            u[0] = lo
+        if seam[1]:
+            u[-1] = hi
+    return u
+
+
+def reference_curve(reference_edge, data_points, closed=False):
     """``(core BSplineCurve, description)`` of the reference: ``reference_edge`` (a
-    ``Part.Edge`` or ``Part.BSplineCurve``), or OCC's interpolant through ``data_points``."""
+    ``Part.Edge`` or ``Part.BSplineCurve``), or OCC's interpolant through ``data_points``
+    (periodic if ``closed``)."""
     import Part
     if reference_edge is None:
-        geom, name = occ_interpolant(data_points), "OCC interpolant through the data points"
+        geom = occ_interpolant(data_points, closed=closed)
+        name = "OCC interpolant through the data points"
     elif isinstance(reference_edge, Part.BSplineCurve):
         geom, name = reference_edge, "given B-spline"
     else:

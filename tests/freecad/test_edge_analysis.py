@@ -118,3 +118,61 @@ def test_workbench_interpolated_curve_uses_its_data_points(doc):
     arc.Shape = Part.Circle(FreeCAD.Vector(), FreeCAD.Vector(0, 0, 1), 1.0).toShape(0, math.pi)
     exact = analyse_object_edge(curve, "Edge1", reference=(arc, "Edge1"))
     assert 1e-5 < exact.positional.max < 5e-3
+
+
+def _ellipse_curvature(P, a, b):
+    t = np.arctan2(P[:, 1] / b, P[:, 0] / a)
+    return a * b / (a ** 2 * np.sin(t) ** 2 + b ** 2 * np.cos(t) ** 2) ** 1.5
+
+
+def test_full_circle_and_ellipse_primitives_are_analysed(doc):
+    """A full ``Part::Circle`` and ``Part::Ellipse`` (closed: the first and last sample
+    points coincide at the seam): analysed with the exact curvature, against OCC's periodic
+    interpolant, against themselves (zero) and against each other."""
+    circ = doc.addObject("Part::Circle", "Circle")
+    circ.Radius = 5
+    ell = doc.addObject("Part::Ellipse", "Ellipse")
+    ell.MajorRadius, ell.MinorRadius = 6, 4
+    doc.recompute()
+    # against itself the curvature error is the measure's floor (chord-sampled spans,
+    # (4.4)-(4.6)): ~1e-13 % on the circle, more where the ellipse's curvature varies
+    for obj, kappa, floor in ((circ, lambda P: np.full(len(P), 0.2), 1e-4),
+                              (ell, lambda P: _ellipse_curvature(P, 6.0, 4.0), 1e-2)):
+        res = analyse_object_edge(obj)
+        assert res.params[0] == 0 and res.params[-1] == pytest.approx(2 * math.pi)
+        assert np.allclose(res.data_points[0], res.data_points[-1])
+        from nurbs_wb.fc.edge_analysis import edge_bspline
+        P = edge_bspline(obj.Shape.Edges[0]).evaluate(res.positional.u.ravel())
+        assert np.allclose(np.abs(res.curvature.kappa_curve.ravel()), kappa(P), rtol=1e-9)
+        assert 0 < res.positional.max < 0.1 * obj.Shape.Edges[0].Length
+        own = analyse_object_edge(obj, reference=(obj, "Edge1"))
+        assert own.positional.max < 1e-6 * obj.Shape.Edges[0].Length
+        assert own.curvature.max_percent < floor and own.deviation.max < 1e-9
+    both = analyse_object_edge(circ, reference=(ell, "Edge1"))
+    assert both.positional.max == pytest.approx(1.0, abs=1e-6)    # (5, 0)-(6, 0), (0, 5)-(0, 4)
+    assert both.curvature.max_percent > 1
+
+
+def test_closed_interpolant_is_analysed_through_its_closing_span(doc):
+    """A closed interpolated curve stores its data points without repeating the first:
+    the analysis adds the closing span (back to the first point)."""
+    from nurbs_wb.features.interpolated_curve import make_interpolated_curve
+    t = np.linspace(0, 2 * math.pi, 9)[:-1]
+    curve = make_interpolated_curve(points=[(5 * math.cos(a), 3 * math.sin(a), 0) for a in t],
+                                    closed=True, doc=doc)
+    doc.recompute()
+    res = analyse_object_edge(curve)
+    assert len(res.params) == 9 and res.params[-1] == pytest.approx(1.0)
+    assert np.allclose(res.data_points[-1], res.data_points[0])
+    assert res.data_lengths[-1] == pytest.approx(res.data_lengths[-1] - res.data_lengths[0])
+    assert np.all(np.diff(res.data_lengths) > 0)
+    assert res.positional.per_span.shape == (8,) and res.positional.per_span[-1] > 0
+
+
+def test_a_reference_the_points_do_not_follow_is_refused_in_words(doc):
+    line = doc.addObject("Part::Line", "Line")
+    line.X2, line.Y2 = 10, 5
+    circ = doc.addObject("Part::Circle", "Circle")
+    doc.recompute()
+    with pytest.raises(InputError, match="not in order along the reference"):
+        analyse_object_edge(line, reference=(circ, "Edge1"))
