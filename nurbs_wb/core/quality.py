@@ -40,17 +40,25 @@ from scipy.spatial import cKDTree
 from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
 from nurbs_wb.errors import InputError
 
+#: dimensionless curvature ``max |kappa| * length`` below which a curve counts as straight
+STRAIGHT = 1e-9
+
 CURVATURE_VARIANTS = ("unsigned-denominator", "signed-denominator", "unsigned-both", "none")
 
+#: each variant in words (the formulas are in the module docstring); ``{pct}``: the guard's
+#: fraction of the largest true curvature, in percent
 _VARIANT_TEXT = {
-    "unsigned-denominator": "unsigned curvature; where |k_true| < rho the denominator "
-                            "is (rho + |k_true|)/2, rho = %g * max|k_true| of the true curve",
-    "signed-denominator": "signed curvature in the numerator; where |k_true| < rho the "
-                          "denominator is (rho + |k_true|)/2, rho = %g * max|k_true| of the "
-                          "true curve",
-    "unsigned-both": "unsigned curvature; the transform |k| -> (rho + |k|)/2 for |k| < rho "
-                     "applied to both curvatures, rho = %g * max|k_true| of the true curve",
-    "none": "unsigned curvature, no inflection guard (rho_fraction %g ignored)",
+    "unsigned-denominator": "unsigned curvatures; the error is relative to the true "
+                            "curvature, or, where that is below {pct} % of the largest true "
+                            "curvature, to the average of the two (a guard at inflections)",
+    "signed-denominator": "signed curvatures; the error is relative to the true curvature, "
+                          "or, where that is below {pct} % of the largest true curvature, to "
+                          "the average of the two (a guard at inflections)",
+    "unsigned-both": "unsigned curvatures; both are raised towards {pct} % of the largest "
+                     "true curvature where they are below it (to the average of the two, a "
+                     "guard at inflections) before the relative error is taken",
+    "none": "unsigned curvatures; the error is relative to the true curvature, without a "
+            "guard at inflections (infinite where the true curvature is zero)",
 }
 
 
@@ -80,6 +88,9 @@ class CurvatureErrorRecord:
     kappa_true: np.ndarray
     kappa_curve: np.ndarray
     errors_percent: np.ndarray
+    #: the true curve is straight (max |kappa_true| * length <= STRAIGHT): the relative
+    #: error divides round-off by round-off and means nothing
+    straight: bool = False
 
 
 @dataclass
@@ -237,9 +248,9 @@ def curvature_error(curve, source, parameters, lengths, *, samples=129, rho_frac
     per_span = r.max(axis=1)
     return CurvatureErrorRecord(
         max_percent=float(per_span.max()), per_span=per_span, variant=variant,
-        description=_VARIANT_TEXT[variant] % rho_fraction, rho=rho, xi=pos.xi,
-        kappa_true=k_true.reshape(shape), kappa_curve=k_act.reshape(shape),
-        errors_percent=r)
+        description=_VARIANT_TEXT[variant].format(pct="%g" % (100 * rho_fraction)), rho=rho,
+        xi=pos.xi, kappa_true=k_true.reshape(shape), kappa_curve=k_act.reshape(shape),
+        errors_percent=r, straight=bool(a_true.max() * float(source.length) <= STRAIGHT))
 
 
 def curvature_variation(curve, pieces=32, points=8):

@@ -43,11 +43,17 @@ class EdgeAnalysis:
             "reference: %s" % self.reference_name,
             "data points: %d (%s)" % (len(self.data_points), self.data_source),
             "max positional error: %.6g" % self.positional.max,
-            "max curvature error: %.4g %%" % self.curvature.max_percent,
-            "curvature error variant: %s" % self.curvature.description,
+        ] + self.curvature_lines() + [
             "max curve-to-curve distance: %.6g" % self.deviation.max,
             "data parameters: " + ", ".join("%.5f" % s for s in self.params),
         ]
+
+    def curvature_lines(self):
+        """The curvature error in words: undefined against a straight reference."""
+        if self.curvature.straight:
+            return ["the reference is straight: the relative curvature error is undefined"]
+        return ["max curvature error: %.4g %%" % self.curvature.max_percent,
+                "curvature error: %s" % self.curvature.description]
 
 
 #: data points of an edge that has neither data points nor knots of its own (a line, an arc)

@@ -9,6 +9,8 @@ needed).  The panel changes nothing in the document.
 """
 import os
 
+import numpy as np
+
 from nurbs_wb.errors import NurbsError
 from nurbs_wb.fc.edge_analysis import analyse_object_edge
 from nurbs_wb.gui.translation import tr
@@ -35,28 +37,61 @@ def reference_choices(doc, exclude=None):
 PLOT_SIZE, PLOT_DPI = (3.6, 4.0), 100
 
 
-def curvature_plot_png(result, path, title="Curvature"):
-    """Write the curvature (interpolant vs reference) and error plot to ``path``."""
+#: values below this fraction of the plot's natural scale are round-off, drawn as zero
+ROUND_OFF = 1e-9
+
+
+def _plotted(values, unit):
+    """``values`` with round-off (below ``ROUND_OFF * unit``) set to zero."""
+    v = np.abs(np.asarray(values, dtype=float).ravel())
+    return np.where(v <= ROUND_OFF * unit, 0.0, v)
+
+
+def _zero_floor(ax, values, top):
+    """Axis from 0; up to ``top`` when every value is zero (not a round-off scale)."""
+    if not values.max() > 0:
+        ax.set_ylim(0.0, top)
+    else:
+        ax.set_ylim(bottom=0.0)
+
+
+def curvature_figure(result, title="Curvature"):
+    """Matplotlib figure (Agg) of the curvature (curve vs reference) and the positional
+    error; round-off (a straight reference's curvature, the error of an exact match) is
+    drawn as zero."""
     from matplotlib.figure import Figure
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     fig = Figure(figsize=PLOT_SIZE, dpi=PLOT_DPI)
     FigureCanvasAgg(fig)
     ax1, ax2 = fig.add_subplot(211), fig.add_subplot(212)
     xi = result.curvature.xi.ravel()
-    ax1.plot(xi, abs(result.curvature.kappa_true.ravel()), "k", lw=2, label="reference")
-    ax1.plot(xi, abs(result.curvature.kappa_curve.ravel()), "r", lw=1, label="curve")
+    length = max(float(xi.max()), 1e-300)
+    k_ref = _plotted(result.curvature.kappa_true, 1.0 / length)
+    k_cur = _plotted(result.curvature.kappa_curve, 1.0 / length)
+    ax1.plot(xi, k_ref, "k", lw=2, label="reference")
+    ax1.plot(xi, k_cur, "r", lw=1, label="curve")
     for x in result.data_lengths:
         ax1.axvline(x, color="0.8", lw=0.5)
+    _zero_floor(ax1, np.maximum(k_ref, k_cur), 1.0 / length)
+    if result.curvature.straight:
+        title += " (straight reference)"
     ax1.set_ylabel("|curvature|", fontsize=8)
     ax1.set_title(title, fontsize=9)
     ax1.legend(fontsize=7)
-    ax2.plot(xi, result.positional.errors.ravel(), "b", lw=1)
+    err = _plotted(result.positional.errors, length)
+    ax2.plot(xi, err, "b", lw=1)
+    _zero_floor(ax2, err, 1e-3 * length)
     ax2.set_xlabel("arc length along the reference", fontsize=8)
     ax2.set_ylabel("positional error", fontsize=8)
     for ax in (ax1, ax2):
         ax.tick_params(labelsize=7)
     fig.tight_layout()
-    fig.savefig(path)
+    return fig
+
+
+def curvature_plot_png(result, path, title="Curvature"):
+    """Write :func:`curvature_figure` to ``path``."""
+    curvature_figure(result, title).savefig(path)
     return path
 
 

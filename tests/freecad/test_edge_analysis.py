@@ -176,3 +176,32 @@ def test_a_reference_the_points_do_not_follow_is_refused_in_words(doc):
     doc.recompute()
     with pytest.raises(InputError, match="not in order along the reference"):
         analyse_object_edge(line, reference=(circ, "Edge1"))
+
+
+def test_a_straight_reference_has_no_relative_curvature_error_and_plots_zero(doc):
+    """A line (against OCC's interpolant, also straight): the summary says in words that the
+    relative curvature error is undefined (no "100 %"), the plot draws zero curvature on a
+    readable axis (not a 1e-32 round-off scale); a curved reference still gives a number."""
+    from nurbs_wb.gui.analysis_panel import curvature_figure
+    line = doc.addObject("Part::Line", "Line")
+    line.X2, line.Y2 = 10, 5
+    arc = doc.addObject("Part::Circle", "Arc")
+    arc.Radius, arc.Angle2 = 5, 120
+    doc.recompute()
+    res = analyse_object_edge(line)
+    assert res.curvature.straight
+    text = "\n".join(res.summary_lines())
+    assert "the reference is straight: the relative curvature error is undefined" in text
+    assert "%" not in text and "rho" not in text
+    fig = curvature_figure(res)
+    curv, pos = fig.axes[:2]
+    for ax, top, drawn in ((curv, 1 / line.Shape.Length, 2), (pos, 1e-3 * line.Shape.Length, 1)):
+        assert all(not np.any(ln.get_ydata()) for ln in ax.get_lines()[:drawn])
+        assert ax.get_ylim() == pytest.approx((0.0, top))
+    curved = analyse_object_edge(arc)
+    assert not curved.curvature.straight
+    text = "\n".join(curved.summary_lines())
+    assert "max curvature error: " in text and "5 % of the largest true curvature" in text
+    assert "rho" not in text and "|k" not in text
+    ylim = curvature_figure(curved).axes[0].get_ylim()
+    assert ylim[0] == 0 and ylim[1] > 0.2
