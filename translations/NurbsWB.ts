@@ -36,7 +36,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Automatic range centred on 0 (-m..m)</source>
+        <source>Automatic range centred on 0 (as far below 0 as above)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -980,7 +980,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Range from the values (else RangeMin..RangeMax)</source>
+        <source>Range from the values (else from RangeMin to RangeMax)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1260,7 +1260,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Triangulation deflection (0: 0.2 % of the faces' size)</source>
+        <source>Triangulation deflection (0 means 0.2 % of the faces' size)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2067,6 +2067,14 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>OCC interpolant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>OCC's interpolant through the same data points (Part.BSplineCurve.interpolate)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Options</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2445,7 +2453,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>colour range: %.6g .. %.6g (%s)</source>
+        <source>colour range from %.6g to %.6g (%s)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2649,7 +2657,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>values: %.6g .. %.6g</source>
+        <source>values from %.6g to %.6g</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

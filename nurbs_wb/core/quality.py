@@ -45,9 +45,20 @@ STRAIGHT = 1e-9
 
 CURVATURE_VARIANTS = ("unsigned-denominator", "signed-denominator", "unsigned-both", "none")
 
+_VARIANT_TEXT = {
+    "unsigned-denominator": "unsigned curvature; where |k_true| < rho the denominator "
+                            "is (rho + |k_true|)/2, rho = %g * max|k_true| of the true curve",
+    "signed-denominator": "signed curvature in the numerator; where |k_true| < rho the "
+                          "denominator is (rho + |k_true|)/2, rho = %g * max|k_true| of the "
+                          "true curve",
+    "unsigned-both": "unsigned curvature; the transform |k| -> (rho + |k|)/2 for |k| < rho "
+                     "applied to both curvatures, rho = %g * max|k_true| of the true curve",
+    "none": "unsigned curvature, no inflection guard (rho_fraction %g ignored)",
+}
+
 #: each variant in words (the formulas are in the module docstring); ``{pct}``: the guard's
 #: fraction of the largest true curvature, in percent
-_VARIANT_TEXT = {
+_VARIANT_WORDS = {
     "unsigned-denominator": "unsigned curvatures; the error is relative to the true "
                             "curvature, or, where that is below {pct} % of the largest true "
                             "curvature, to the average of the two (a guard at inflections)",
@@ -119,7 +130,8 @@ def _check_spans(params, data_lengths):
                          "given)")
     if np.any(np.diff(s) <= 0) or np.any(np.diff(xi) < 0):
         raise InputError("data parameters must increase strictly and arc lengths must not "
-                         "decrease; pass the interpolant's data parameters s_k in order")
+                         "decrease: pass the interpolant's data parameters in order along "
+                         "the curve")
     return s, xi
 
 
@@ -248,9 +260,17 @@ def curvature_error(curve, source, parameters, lengths, *, samples=129, rho_frac
     per_span = r.max(axis=1)
     return CurvatureErrorRecord(
         max_percent=float(per_span.max()), per_span=per_span, variant=variant,
-        description=_VARIANT_TEXT[variant].format(pct="%g" % (100 * rho_fraction)), rho=rho,
+        description=_VARIANT_TEXT[variant] % rho_fraction, rho=rho,
         xi=pos.xi, kappa_true=k_true.reshape(shape), kappa_curve=k_act.reshape(shape),
         errors_percent=r, straight=bool(a_true.max() * float(source.length) <= STRAIGHT))
+
+
+def curvature_error_in_words(record):
+    """The curvature-error variant of ``record`` (a :class:`CurvatureErrorRecord`) in plain
+    words, for panels (``record.description`` keeps the formulas)."""
+    top = float(np.max(np.abs(record.kappa_true)))
+    pct = 100.0 * record.rho / top if top > 0 else 5.0
+    return _VARIANT_WORDS[record.variant].format(pct="%.3g" % pct)
 
 
 def curvature_variation(curve, pieces=32, points=8):

@@ -53,7 +53,7 @@ class EdgeAnalysis:
         if self.curvature.straight:
             return ["the reference is straight: the relative curvature error is undefined"]
         return ["max curvature error: %.4g %%" % self.curvature.max_percent,
-                "curvature error: %s" % self.curvature.description]
+                "curvature error: %s" % quality.curvature_error_in_words(self.curvature)]
 
 
 #: data points of an edge that has neither data points nor knots of its own (a line, an arc)

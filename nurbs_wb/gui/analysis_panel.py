@@ -13,9 +13,12 @@ import numpy as np
 
 from nurbs_wb.errors import NurbsError
 from nurbs_wb.fc.edge_analysis import analyse_object_edge
-from nurbs_wb.gui.translation import tr
+from nurbs_wb.gui.translation import CONTEXT, QT_TRANSLATE_NOOP, tr
 
-OCC_CHOICE = "OCC interpolant through the same points"
+#: the default reference: its combo text (short enough for the 264 px Combo View) and tooltip
+OCC_CHOICE = QT_TRANSLATE_NOOP(CONTEXT, "OCC interpolant")
+OCC_TIP = QT_TRANSLATE_NOOP(CONTEXT, "OCC's interpolant through the same data points "
+                                     "(Part.BSplineCurve.interpolate)")
 
 
 def reference_choices(doc, exclude=None):
@@ -75,7 +78,7 @@ def curvature_figure(result, title="Curvature"):
     _zero_floor(ax1, np.maximum(k_ref, k_cur), 1.0 / length)
     if result.curvature.straight:
         title += " (straight reference)"
-    ax1.set_ylabel("|curvature|", fontsize=8)
+    ax1.set_ylabel("absolute curvature", fontsize=8)
     ax1.set_title(title, fontsize=9)
     ax1.legend(fontsize=7)
     err = _plotted(result.positional.errors, length)
@@ -167,10 +170,13 @@ class AnalysisPanel:
         lay = QtGui.QVBoxLayout(self.form)
         lay.addWidget(QtGui.QLabel(tr("Curve: %s.%s") % (obj.Label, sub or "Edge1")))
         lay.addWidget(QtGui.QLabel(tr("Reference:")))
+        from PySide import QtCore
         self.combo = QtGui.QComboBox()
         self.choices = reference_choices(obj.Document, exclude=(obj, sub or "Edge1"))
-        for label, _ in self.choices:
-            self.combo.addItem(label)
+        for i, (label, ref) in enumerate(self.choices):
+            self.combo.addItem(tr(label) if ref is None else label)
+            self.combo.setItemData(i, tr(OCC_TIP) if ref is None else label,
+                                   QtCore.Qt.ToolTipRole)
         if reference is not None:
             for i, (_, ref) in enumerate(self.choices):
                 if ref is not None and ref[0] == reference[0] and ref[1] == reference[1]:
@@ -190,7 +196,9 @@ class AnalysisPanel:
 
     def update(self, *args):
         """Recompute the analysis for the chosen reference and refresh the widgets."""
-        from PySide import QtGui
+        from PySide import QtCore, QtGui
+        self.combo.setToolTip(self.combo.itemData(max(0, self.combo.currentIndex()),
+                                                  QtCore.Qt.ToolTipRole) or "")
         try:
             self.result = analyse_object_edge(self.obj, self.sub, self.current_reference())
         except NurbsError as exc:

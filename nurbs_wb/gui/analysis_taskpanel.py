@@ -14,8 +14,8 @@ def summary_text(obj):
     lines = [tr("%s on %s") % (obj.Mode, ", ".join(src) or "nothing"),
              tr("%d vertices") % obj.Vertices]
     if obj.Mode != "Zebra":
-        lines.append(tr("values: %.6g .. %.6g") % (obj.Minimum, obj.Maximum))
-        lines.append(tr("colour range: %.6g .. %.6g (%s)")
+        lines.append(tr("values from %.6g to %.6g") % (obj.Minimum, obj.Maximum))
+        lines.append(tr("colour range from %.6g to %.6g (%s)")
                      % (obj.UsedMin, obj.UsedMax, "automatic" if obj.AutoRange else "given"))
     if obj.Mode == "Deviation":
         ref = ["%s%s" % (o.Label, "." + ",".join(s) if s else "") for o, s in obj.Reference]

@@ -92,6 +92,25 @@ def test_curvature_error_of_exact_circle_is_zero_and_of_offset_is_known():
     assert c.max_percent == pytest.approx(50.0)     # |1/2 - 1| / 1
 
 
+def test_curvature_error_in_words_and_straight_true_curves():
+    """Panels describe the variant in words (no rho, |k|); a straight true curve (a line,
+    curvature zero or round-off) is flagged, a circle is not."""
+    for variant in q.CURVATURE_VARIANTS:
+        c = q.curvature_error(rational_circle(), Circle(), variant=variant, rho_fraction=0.1,
+                              **HALF)
+        words = q.curvature_error_in_words(c)
+        assert not c.straight and "rho" not in words and "|k" not in words
+        assert ("10 % of the largest true curvature" in words) == (variant != "none")
+    poles = np.array([[0, 0, 0], [1, 4 / 3, 0], [2, 8 / 3, 0], [3.0, 4.0, 0]])
+    line = BSplineCurve(3, [0, 0, 0, 0, 1, 1, 1, 1], poles)
+
+    class Noisy(Line):
+        def curvature_at_length(self, xi):
+            return 1e-30 * np.ones_like(np.asarray(xi, dtype=float))
+    assert q.curvature_error(line, Line(), [0, 1], [0, 5]).straight
+    assert q.curvature_error(line, Noisy(), [0, 1], [0, 5]).straight
+
+
 def test_curvature_guard_near_inflection():
     class Flat(Line):
         def curvature_at_length(self, xi):

@@ -245,6 +245,17 @@ def fit_problems(form):
     return problems
 
 
+def combo_text_clipped(combo):
+    """Whether ``combo``'s current text is wider than the field it is drawn in (Qt then
+    cuts it off at the right edge)."""
+    from PySide import QtGui
+    opt = QtGui.QStyleOptionComboBox()
+    combo.initStyleOption(opt)
+    field = combo.style().subControlRect(QtGui.QStyle.CC_ComboBox, opt,
+                                         QtGui.QStyle.SC_ComboBoxEditField, combo)
+    return combo.fontMetrics().boundingRect(combo.currentText()).width() > field.width()
+
+
 def dialog_buttons(form):
     """The visible buttons of the task dialog showing ``form`` (OK, Cancel, Close...)."""
     from PySide import QtGui

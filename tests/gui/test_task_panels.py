@@ -484,9 +484,20 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
         self.assertLessEqual(plot.width(), guihelpers.panel_dock(panel.form).width())
         self.assertFalse(plot.pixmap().isNull())
         self.assertLessEqual(abs(plot.pixmap().width() - plot.width()), 2)   # scaled to it
-        for i in range(panel.combo.count()):
-            panel.combo.setCurrentIndex(i)
-            self.assertNotIn("Cannot analyse", panel.text.toPlainText(), panel.combo.itemText(i))
+        from PySide import QtCore
+        from nurbs_wb.gui.analysis_panel import OCC_TIP
+        box = panel.combo
+        # the list shows whole items; the shown item is not cut off; tooltips keep the text
+        self.assertGreaterEqual(box.view().minimumWidth(), box.view().sizeHintForColumn(0))
+        self.assertEqual(box.itemData(0, QtCore.Qt.ToolTipRole), OCC_TIP)
+        for i in range(box.count()):
+            box.setCurrentIndex(i)
+            guihelpers.process_events()
+            self.assertNotIn("Cannot analyse", panel.text.toPlainText(), box.itemText(i))
+            self.assertFalse(guihelpers.combo_text_clipped(box), box.itemText(i))
+            if i:
+                self.assertEqual(box.itemData(i, QtCore.Qt.ToolTipRole), box.itemText(i))
+            self.assertEqual(box.toolTip(), box.itemData(i, QtCore.Qt.ToolTipRole))
         self.assertTrue(panel.reject())
 
     def test_fit_and_fair_panels_fit_and_every_choice_completes(self):
