@@ -116,6 +116,31 @@ class AnalysisGui(guihelpers.GuiTestCase):
                          "NurbsWB_FaceAnalysis.svg")
         self.undo_redo(zebra.Name)
 
+    def test_commands_on_a_part_cylinder(self):
+        """Zebra on the side of a ``Part::Cylinder`` (an indirect frame), then the curvature
+        map on the whole object: both build, no message box; K = 0, H = -1/(2r) on the side."""
+        from nurbs_wb.gui.analysis_taskpanel import AnalysisTaskPanel
+        cyl = self.doc.addObject("Part::Cylinder", "Cylinder")
+        self.doc.recompute()
+        for sub, command in (("Face1", "NurbsWB_Zebra"), (None, "NurbsWB_FaceAnalysis")):
+            FreeCADGui.Selection.clearSelection()
+            if sub:
+                FreeCADGui.Selection.addSelection(cyl, sub)
+            else:
+                FreeCADGui.Selection.addSelection(cyl)
+            FreeCADGui.runCommand(command)
+            guihelpers.process_events()
+            self.assertEqual(guihelpers.close_message_boxes(), 0, command)
+            obj = analyses(self.doc)[-1]
+            self.assertTrue(obj.isValid(), obj.getStatusString())
+            self.assertGreater(obj.Vertices, 50)
+            AnalysisTaskPanel.last_instance.accept()
+            guihelpers.process_events()
+        obj.Mode = "Mean curvature"
+        self.doc.recompute()
+        self.assertAlmostEqual(obj.Minimum, -0.5 / cyl.Radius.Value, places=12)
+        self.assertAlmostEqual(obj.Maximum, 0.0, places=12)
+
     def test_refused_selection_creates_nothing(self):
         around, fill = self._fill()
         FreeCADGui.Selection.clearSelection()
