@@ -199,8 +199,8 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
                     break
                 box.setCurrentIndex(i)
                 guihelpers.process_events()
-                self.assertEqual(str(getattr(obj, prop)), box.itemText(i))
-                self.assertTrue(obj.isValid(), "%s = %s: %s" % (prop, box.itemText(i),
+                self.assertEqual(str(getattr(obj, prop)), box.itemData(i))
+                self.assertTrue(obj.isValid(), "%s = %s: %s" % (prop, box.itemData(i),
                                                                obj.getStatusString()))
                 self.assertNotIn("ERROR", panel.info.toPlainText(), (prop, box.itemText(i)))
                 tried += 1
@@ -240,7 +240,10 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
         guihelpers.process_events()
         self.assertIn("row 4", panel.info.toPlainText())
         self.assertAlmostEqual(panel.obj.DataParameters[3], 0.45, places=12)
+        self.assertEqual(table.item(3, 0).text(), "x")     # kept for the user to correct
         table.item(3, 0).setText("0.5")
+        guihelpers.process_events()
+        self.assertNotIn("row 4", panel.info.toPlainText())
         # Custom magnitudes: the two fields, filled with the magnitudes in use
         mags = panel.combos["Magnitudes"]
         mags.setCurrentIndex(mags.findText("Custom"))
