@@ -23,7 +23,9 @@ import numpy as np
 
 from nurbs_wb.core.fair_energy import EnergyRecord, curve_energies
 from nurbs_wb.core.fair_smoothing import smooth_curve
+from nurbs_wb.core.fit_tolerance import check_tolerance
 from nurbs_wb.core.foot_points import nearest_points
+from nurbs_wb.core.progress import as_progress
 from nurbs_wb.core.records import BuildWarning
 from nurbs_wb.errors import InputError
 
@@ -33,6 +35,8 @@ SAMPLES_PER_SPAN = 24
 MIN_SAMPLES = 200
 #: points of the original (at least; 8 per sample) on which the deviation is measured
 CHECK_POINTS = 4000
+#: smoothing runs, at most, to bring the measured deviation within the tolerance
+TOLERANCE_ROUNDS = 4
 
 
 @dataclass
@@ -52,6 +56,20 @@ class FairRecord:
                 "int k^2 ds %.6g -> %.6g" % (self.max_deviation, self.tolerance,
                                               self.before.variation, self.after.variation,
                                               self.before.bending, self.after.bending))
+
+
+def _peaks_above(d, tol):
+    """Indices of the local maxima of ``d`` above ``tol``."""
+    left = np.concatenate([[-np.inf], d[:-1]])
+    right = np.concatenate([d[1:], [-np.inf]])
+    return np.flatnonzero((d > tol) & (d >= left) & (d >= right))
+
+
+def _multiple_interior_knot(curve):
+    """True if an interior knot of the clamped ``curve`` repeats."""
+    vals, counts = np.unique(curve.knots[curve.degree + 1:-curve.degree - 1],
+                             return_counts=True)
+    return bool(np.any(counts > 1))
 
 
 def _end_data(curve, u):
@@ -83,9 +101,16 @@ def fair_curve(curve, tolerance, *, continuity="G2", energy="jerk", refine=0,
     if len(cont) != 2 or any(c not in CONTINUITIES for c in cont):
         raise InputError("continuity must be G0, G1 or G2 (or a pair), got %r"
                          % (continuity,))
+    if curve.degree == 1:
+        # a line or a polyline: the same curve as a cubic (exact elevation)
+        from nurbs_wb.core.compatibility import elevate_degree
+        curve = elevate_degree(curve, 2)
     a, b = curve.domain
     p = curve.degree
     breaks = curve.span_parameters()
+    # an original with a corner or a reduced continuity (a multiple interior knot) is not
+    # in the C^(p-1) space on its knots: fair it on the knots of a tolerance fit instead
+    own_knots = bool(curve.periodic) or not _multiple_interior_knot(curve)
     closed = bool(curve.periodic)
     m = breaks.size - 1
     count = max(MIN_SAMPLES, SAMPLES_PER_SPAN * m) if samples is None else int(samples)
@@ -112,22 +137,40 @@ def fair_curve(curve, tolerance, *, continuity="G2", energy="jerk", refine=0,
         ends = cont
         end_t = (t0 if cont[0] != "G0" else None, t1 if cont[1] != "G0" else None)
         end_k = (k0 if cont[0] == "G2" else None, k1 if cont[1] == "G2" else None)
-    new, rec = smooth_curve(Q, tolerance, energy=energy, degree=p, closed=closed,
-                            ends=ends, end_tangents=end_t, end_curvatures=end_k,
-                            knots=knots, parameters=s, progress=progress)
-    # back on the original's domain
-    out = BSplineCurve(p, a + (b - a) * new.knots, new.poles, periodic=closed)
-    warnings = list(rec.warnings)
-    # the tolerance holds at the samples; between them, check on CHECK_POINTS points
+    tol = check_tolerance(tolerance)
+    prog = as_progress(progress)
     dense = np.linspace(a, b, max(CHECK_POINTS, 8 * count), endpoint=not closed)
-    between = float(nearest_points(curve.evaluate(dense), out)[1].max())
-    if between > rec.tolerance:
+    original = curve.evaluate(dense)
+    # the barrier holds the samples within the tolerance; between them the original may
+    # be a little farther.  Each round adds the farthest points between the samples as
+    # samples, and from the second on also narrows the tolerance at the samples by the
+    # excess ratio
+    target = tol
+    for rnd in range(TOLERANCE_ROUNDS):
+        new, rec = smooth_curve(Q, target, energy=energy, degree=p, closed=closed,
+                                ends=ends, end_tangents=end_t, end_curvatures=end_k,
+                                knots=knots if own_knots else None, parameters=s,
+                                progress=prog.span(rnd / TOLERANCE_ROUNDS,
+                                                   (rnd + 1) / TOLERANCE_ROUNDS))
+        # back on the original's domain
+        out = BSplineCurve(p, a + (b - a) * new.knots, new.poles, periodic=closed)
+        d = nearest_points(original, out)[1]
+        between = float(d.max())
+        if between <= tol:
+            break
+        u = np.union1d(u, dense[_peaks_above(d, tol)])
+        Q = curve.evaluate(u)
+        s = (u - a) / (b - a)
+        if rnd:
+            target *= tol / between
+    prog.done()
+    warnings = list(rec.warnings)
+    if between > tol:
         warnings.append(BuildWarning(
-            "between the %d samples the original is up to %.3g from the faired curve "
-            "(tolerance %.3g); give more samples for a tighter bound"
-            % (count, between, rec.tolerance), "samples"))
-    return out, FairRecord(tolerance=rec.tolerance, max_deviation=max(rec.max_deviation,
-                                                                       between),
+            "the faired curve misses its tolerance: the original is up to %.3g from it "
+            "(tolerance %.3g); use a larger tolerance or insert knots (Refine)"
+            % (between, tol), "tolerance"))
+    return out, FairRecord(tolerance=tol, max_deviation=between,
                            continuity=cont if not closed else (),
                            energy=energy, before=curve_energies(curve),
                            after=curve_energies(out), n_poles=out.n_poles,

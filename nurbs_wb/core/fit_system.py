@@ -22,7 +22,7 @@ from scipy.linalg import LinAlgError, cho_solve_banded, cholesky_banded
 from nurbs_wb.core.basis import basis_derivatives, basis_functions
 from nurbs_wb.core.bspline import BSplineCurve, clamped_knots
 from nurbs_wb.core.interpolate import zigzag_positions
-from nurbs_wb.errors import InputError, SingularSystemError
+from nurbs_wb.errors import InputError, NurbsError, SingularSystemError
 
 DIM = 3
 #: smallest pivot ratio (min/max of the Cholesky diagonal, squared) accepted as regular
@@ -306,17 +306,26 @@ class QuadraticSystem:
         return ab
 
     # -- solve --------------------------------------------------------------------------
-    def factorise(self, pivot_ratio=PIVOT_RATIO):
+    def factorise(self, pivot_ratio=PIVOT_RATIO, constraints=None):
         """Banded Cholesky factor of ``H``; :class:`SingularSystemError` if not regular
-        (a squared pivot ratio below ``pivot_ratio``)."""
+        (a squared pivot ratio below ``pivot_ratio``).
+
+        With ``constraints`` the factor is of ``H + rho G^T G`` (unit rows of ``G``,
+        ``rho`` the largest diagonal entry of ``H``): on the constraint set the added term
+        is the constant ``rho |h|^2 / 2``, so the constrained minimiser is the same, but
+        poles that the equalities fix and the data does not reach (an end condition on a
+        span with few points) no longer make the matrix singular."""
         ab = self.band()
+        if constraints is not None and constraints.rows:
+            self._add_constraint_rows(ab, constraints)
         try:
             chol = cholesky_banded(ab, lower=False, check_finite=False)
         except LinAlgError:
             if pivot_ratio >= PIVOT_RATIO:
                 raise SingularSystemError(
-                    "the fitting system is singular: some knot span holds too little data "
-                    "for its poles; use a larger tolerance or fewer knots") from None
+                    "the fitting system is singular: part of the curve holds too little "
+                    "data for its control points; use a larger tolerance or a lower "
+                    "degree") from None
             # a loose caller (barrier Newton steps) accepts a slightly damped matrix
             ab = ab.copy()
             ab[-1] += 1e-12 * np.abs(ab[-1]).max()
@@ -328,10 +337,29 @@ class QuadraticSystem:
         d = chol[-1]
         if d.min() ** 2 < pivot_ratio * d.max() ** 2:
             raise SingularSystemError(
-                "the fitting system is numerically singular (pivot ratio %.2g): the "
-                "data does not determine every pole; use fewer knots"
-                % ((d.min() / d.max()) ** 2))
+                "the fitting system is numerically singular: the data does not determine "
+                "every control point; use a larger tolerance or a lower degree")
         return chol
+
+    def _add_constraint_rows(self, ab, constraints):
+        """``ab += rho g g^T`` for each unit row ``g`` of ``constraints`` (see
+        :meth:`factorise`)."""
+        B, dim = self.B, self.dim
+        rho = float(np.abs(ab[B]).max())
+        for poles, coeffs, direction, _ in constraints.rows:
+            L = self.local[poles]
+            free = (L >= 0) & (coeffs != 0.0)
+            cols = (dim * self.pos[L[free]][:, None] + np.arange(dim)).ravel()
+            vals = (coeffs[free][:, None] * direction[None, :]).ravel()
+            norm = np.linalg.norm(vals)
+            if norm == 0.0:
+                continue
+            vals = vals / norm
+            r, c = np.meshgrid(cols, cols, indexing="ij")
+            up = r <= c
+            if np.any(c[up] - r[up] > B):
+                raise NurbsError("internal: an end condition row is wider than the band")
+            np.add.at(ab, (B + r[up] - c[up], c[up]), rho * np.outer(vals, vals)[up])
 
     def _order(self):
         return (self.dim * self.pos[:, None] + np.arange(self.dim)).ravel()
@@ -339,7 +367,8 @@ class QuadraticSystem:
     def solve(self, constraints=None, chol=None, pivot_ratio=PIVOT_RATIO):
         """All poles ``(n_poles, dim)``: the free ones minimise, under ``constraints``
         (an :class:`EqualityConstraints`), the others keep their fixed values."""
-        chol = self.factorise(pivot_ratio) if chol is None else chol
+        if chol is None:
+            chol = self.factorise(pivot_ratio, constraints)
         order = self._order()
 
         def hsolve(b):
@@ -351,16 +380,23 @@ class QuadraticSystem:
         if constraints is not None and constraints.rows:
             G, h = constraints.matrix(self)
             if G.shape[0]:
+                # unit rows; dependent but consistent rows (both ends of a single span
+                # fixed to second order) are solved in the least-squares sense
+                norm = np.linalg.norm(G, axis=1)
+                norm[norm == 0.0] = 1.0
+                G, h = G / norm[:, None], h / norm
                 Y = hsolve(G.T)
                 S = G @ Y
-                try:
-                    mu = np.linalg.solve(S, G @ x - h)
-                except np.linalg.LinAlgError:
-                    raise InputError("the end conditions contradict each other; give "
-                                     "fewer or consistent end conditions") from None
+                mu = np.linalg.lstsq(S, G @ x - h, rcond=1e-12)[0]
                 x = x - Y @ mu
+                scale = max(1.0, float(np.abs(x).max()), float(np.abs(h).max()))
+                if not np.all(np.isfinite(x)) or \
+                        float(np.abs(G @ x - h).max()) > 1e-8 * scale:
+                    raise InputError("the end conditions contradict each other; give "
+                                     "fewer or consistent end conditions")
         if not np.all(np.isfinite(x)):
-            raise SingularSystemError("the fitting system is numerically singular")
+            raise SingularSystemError("the fitting system is numerically singular; use a "
+                                      "larger tolerance or a lower degree")
         out = self.fixed.copy()
         out[self.free] = x.reshape(self.nf, self.dim)
         return out

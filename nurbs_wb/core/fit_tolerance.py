@@ -35,7 +35,7 @@ from nurbs_wb.core.fit_system import (EqualityConstraints, QuadraticSystem, Spli
                                       normal_directions)
 from nurbs_wb.core.foot_points import SpanPolynomials, foot_points, nearest_points
 from nurbs_wb.core.progress import as_progress
-from nurbs_wb.errors import InputError, NurbsError, SingularSystemError
+from nurbs_wb.errors import InputError, MethodDomainError, NurbsError, SingularSystemError
 
 END_CONDITIONS = ("free", "G0", "G1", "G2")
 DEGREES = (2, 3, 4, 5, 6, 7)
@@ -59,6 +59,8 @@ TANGENTIAL = 0.1
 TURNING_SAMPLES = 100
 #: most pieces a span is cut into by one insertion pass
 MAX_SPLIT = 2
+#: most insertion passes of one refinement
+MAX_PASSES = 60
 #: most data points accepted (memory: about 1 kB per point)
 MAX_POINTS = 2_000_000
 
@@ -116,7 +118,10 @@ def data_points(points, closed, degree):
         raise InputError("%d points are more than the %d this fit accepts; thin the data"
                          % (count, MAX_POINTS))
     Q, warnings = validate_points(points, closed)
-    need = degree + 1
+    need, least = degree + 1, DEGREES[0] + 1
+    if Q.shape[0] < least:
+        raise InputError("a fit needs at least %d points, got %d; give more points"
+                         % (least, Q.shape[0]))
     if Q.shape[0] < need:
         raise InputError("a degree-%d fit needs at least %d points, got %d; give more "
                          "points or lower the degree" % (degree, need, Q.shape[0]))
@@ -211,6 +216,19 @@ class Fitter:
         self.closed = closed
         self.weights = weights
 
+    def derivative_conditions(self):
+        """Number of end derivatives the end conditions fix (G1: one, G2: two)."""
+        return sum(("G0", "G1", "G2").index(e.kind) for e in self.ends or ()
+                   if e.kind != "free")
+
+    def positions_only(self):
+        """This fitter with its G1/G2 ends relaxed to G0 (itself if it has none)."""
+        if not self.derivative_conditions():
+            return self
+        ends = tuple(EndCondition("G0") if e.kind in ("G1", "G2") else e
+                     for e in self.ends)
+        return Fitter(self.Q, ends, self.degree, self.closed, self.tol, self.weights)
+
     def constraints(self, space, prev=None):
         """End conditions as equalities.  With the poles ``prev`` of a first solve: G2
         fixes the end speed ``sigma = C'.t`` found there, and a G1 end whose first solve
@@ -277,15 +295,13 @@ class Fitter:
             ww = -(1.0 - TANGENTIAL) * (np.ones(len(Q)) if w is None else w) * ok
             system.add_rank_one(idx_rows, co, t, ww, np.einsum("kd,kd->k", t, Q))
         system.add_energy(2, self._reg_scale(space, len(Q)), spans)
-        chol = system.factorise()
-        P = system.solve(self.constraints(space), chol)
+        P = system.solve(self.constraints(space))
         if self._needs_second_pass(space, P):
-            P = system.solve(self.constraints(space, P), chol)
+            P = system.solve(self.constraints(space, P))
         return P
 
     def _reg_scale(self, space, m):
-        h = np.diff(space.span_edges(), axis=0).ravel()
-        return REGULARISATION * m / space.n_poles * float(np.min(h)) ** 3
+        return REGULARISATION * m / space.n_poles / space.n_spans ** 3
 
     def refit(self, space, u, rounds=CORRECTIONS, free=None, fixed=None, idx=None,
               spans=None, start=None):
@@ -674,7 +690,7 @@ def split_knots(space, u, d, tol):
     """New knots for the spans holding points beyond ``tol``: each such span is cut into
     ``(worst / tol)^(1/(p+1))`` pieces (the error of a span of length ``h`` falls like
     ``h^(p+1)``; at least 2, at most ``MAX_SPLIT``) at quantiles of its points' parameters
-    (a span with one point is halved)."""
+    (a span with one point is halved); the spans with the farthest points come first."""
     w = space.wrap(u)
     spans = space.span_of(u)
     order = np.lexsort((w, spans))
@@ -686,7 +702,9 @@ def split_knots(space, u, d, tol):
     worst = np.maximum.reduceat(ds, first) if bad.size else np.zeros(0)
     pieces = np.clip(np.ceil((worst / tol) ** (1.0 / (space.degree + 1))), 2, MAX_SPLIT)
     new = []
-    for s_, a_, b_, k in zip(bad, first, last, pieces.astype(int)):
+    order = np.argsort(-worst, kind="stable")
+    for s_, a_, b_, k in zip(bad[order], first[order], last[order],
+                             pieces.astype(int)[order]):
         count = b_ - a_
         if count < 2:
             cuts = [0.5 * (lo[s_] + hi[s_])]
@@ -701,26 +719,45 @@ def split_knots(space, u, d, tol):
     return new
 
 
-def refine(fitter, space, u, tol, progress, max_poles):
-    """Step 2: split spans holding points beyond ``tol`` until every point is within."""
+def empty_span_knots(space, u):
+    """Indices of interior breaks of an open ``space`` to remove so that no span is left
+    without a data parameter in ``u`` (the right end of each empty span, the left one for
+    the last span)."""
+    if space.periodic:
+        return np.arange(0)
+    count = np.bincount(space.span_of(u), minlength=space.n_spans)
+    spans = np.flatnonzero(count == 0)
+    j = np.unique(np.where(spans + 1 < space.n_spans, spans + 1, spans))
+    return j[(j > 0) & (j < space.breaks.size - 1)]
+
+
+def refine(fitter, space, u, tol, progress, max_poles, start=None):
+    """Step 2: split spans holding points beyond ``tol`` until every point is within
+    (``start``: the curve of the parameters ``u``, if known)."""
     passes = 0
-    start = None
     while True:
         passes += 1
         P, u, d = fitter.refit(space, u, start=start)
         start = space.curve(P)
         worst = float(d.max())
         progress.update(min(0.95, np.log1p(space.n_poles) / np.log1p(max_poles)))
+        empty = empty_span_knots(space, u)
+        if empty.size and passes < MAX_PASSES:
+            # the parameter correction left spans without data: only the tiny
+            # regularisation shapes them (the curve can loop there); merge them
+            space = space.with_breaks(np.delete(space.breaks, empty))
+            continue
         if worst <= tol:
             return FitState(space, P, u, d), passes
-        new = split_knots(space, u, d, tol)
-        if not new or space.n_poles + len(new) > max_poles:
+        new = split_knots(space, u, d, tol)[:max(0, max_poles - space.n_poles)]
+        if not new or passes >= MAX_PASSES:
             k = int(np.argmax(d))
-            raise InputError(
+            raise MethodDomainError(
                 "the tolerance %.3g cannot be reached with degree %d: point %d stays %.3g "
                 "away (a corner, spike or outlier sharper than the data spacing); use a "
-                "larger tolerance or a lower degree, or split the data there"
-                % (tol, space.degree, k, d[k]))
+                "larger tolerance or a lower degree%s, or split the data there"
+                % (tol, space.degree, k + 1, d[k],
+                   " or a looser end condition" if fitter.derivative_conditions() else ""))
         space = space.with_breaks(np.unique(np.concatenate([space.breaks, new])))
 
 
@@ -730,8 +767,28 @@ def fit_state(fitter, u, progress, certify_removal=True):
     Q, p, tol = fitter.Q, fitter.degree, fitter.tol
     M = Q.shape[0]
     space = initial_space(Q, u, p, fitter.closed)
-    max_poles = M if fitter.closed else max(p + 1, M)
-    state, passes = refine(fitter, space, u, tol, progress.span(0.0, 0.3), max_poles)
+    max_poles = M if fitter.closed else max(p + 1, M) + fitter.derivative_conditions()
+    start, u0 = None, u
+    plain = fitter.positions_only()
+    if plain is not fitter:
+        # tangent and curvature ends constrain a coarse fit too hard (it loops and the
+        # foot points collapse): reach the tolerance with the end points only, then
+        # impose the end derivatives on that space and parameters
+        pre, passes = refine(plain, space, u, tol, progress.span(0.0, 0.15), max_poles)
+        space, u, start = pre.space, pre.u, pre.curve
+        progress = progress.span(0.15, 1.0)
+    try:
+        state, more = refine(fitter, space, u, tol, progress.span(0.0, 0.3), max_poles,
+                             start)
+    except MethodDomainError:
+        if start is None:
+            raise
+        # a second start: the finished fit with the end points only (fewer, better
+        # placed knots), then the end derivatives imposed on it
+        pre = fit_state(plain, u0, progress.span(0.0, 0.15), certify_removal)[0]
+        state, more = refine(fitter, pre.space, pre.u, tol, progress.span(0.15, 0.3),
+                             max_poles, pre.curve)
+    passes = more if start is None else passes + more
     state = redistribute(fitter, state, tol, progress.span(0.3, 0.45))
     state, removed = remove_knots(fitter, state, tol, progress.span(0.45, 0.8))
     if certify_removal:

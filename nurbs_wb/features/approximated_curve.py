@@ -159,7 +159,7 @@ class ApproximatedCurve(DataFileMixin, FeatureProxy):
                  "interpolate_ends", "parameters", "doc", "name"),
          renamed={"knot_method": "knots"})
 def make_approximated_curve(source=None, *, doc=None, name="ApproximatedCurve", points=None,
-                            file=None, n_poles=None, degree=3, parameterisation="CL",
+                            file=None, n_poles=None, degree=None, parameterisation="CL",
                             interpolate_ends=True, **options):
     """Least-squares curve object.
 
@@ -167,7 +167,8 @@ def make_approximated_curve(source=None, *, doc=None, name="ApproximatedCurve", 
     link list, or (as the first release took them) an (M, 2|3) point array / list of
     vectors or a path to a points file; ``points``: (x, y, z) triples and ``file``: a
     CSV/TXT/XYZ path, as the other curve factories take them.
-    ``n_poles=None`` picks ``min(8, M)`` (at least ``degree + 1``) from the data.
+    ``degree=None`` picks ``min(3, M - 1)`` for the ``M`` data points (two points: the
+    line through them), ``n_poles=None`` ``min(8, M)`` (at least ``degree + 1``).
     ``options``: ``weights`` (one per point), ``parameters`` (Custom), ``knots`` (the
     least-squares knot rule) or property names.
     """
@@ -185,10 +186,11 @@ def make_approximated_curve(source=None, *, doc=None, name="ApproximatedCurve", 
         if points is not None:
             obj.Points = [to_vector(p) for p in np.asarray(
                 [[v[0], v[1], v[2]] if hasattr(v, "x") else v for v in points], dtype=float)]
-        n = n_poles
-        if n is None:
-            n = max(int(degree) + 1, min(8, len(data_points(obj))))
-        obj.NumberOfPoles = int(n)
-    options.update(degree=int(degree), parameterisation=parameterisation,
-                   interpolate_ends=bool(interpolate_ends))
+        count = len(data_points(obj)) if n_poles is None or degree is None else 0
+        p = max(1, min(3, count - 1)) if degree is None else int(degree)
+        obj.Degree = p
+        obj.NumberOfPoles = int(max(p + 1, min(8, count)) if n_poles is None else n_poles)
+    options.update(parameterisation=parameterisation, interpolate_ends=bool(interpolate_ends))
+    if degree is not None:
+        options.update(degree=int(degree))
     return ApproximatedCurve.create(doc, name, inputs, options)
