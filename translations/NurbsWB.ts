@@ -48,6 +48,18 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Bending energy of the curve: the squared curvature integrated over the length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bending energy of the faired curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bending energy of the original</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Bezier (degree = points - 1), BSpline (any degree) or NURBS (weights)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -100,7 +112,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Closed periodic curve, C^(p-1) at the seam</source>
+        <source>Closed periodic curve, as smooth at the seam as elsewhere</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -224,6 +236,18 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Curvature variation of the curve: the squared rate of change of the curvature integrated over the length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curvature variation of the faired curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curvature variation of the original</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Curvature vectors at CurvaturePoints (a zero vector: straight there)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -344,7 +368,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Distance of each data point to C(u_k)</source>
+        <source>Distance of each data point to its curve point</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1400,31 +1424,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>int (d kappa/ds)^2 ds</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>int (d kappa/ds)^2 ds of the faired curve</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>int (d kappa/ds)^2 ds of the original</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>int kappa^2 ds of the curve</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>int kappa^2 ds of the faired curve</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>int kappa^2 ds of the original</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>none = fewest poles (locally minimal); curvature / jerk = the fairest curve within the tolerance (least int |C''|^2 / int |C'''|^2)</source>
+        <source>none = fewest poles (locally minimal); curvature / jerk = the fairest curve within the tolerance (least second / third derivative energy)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

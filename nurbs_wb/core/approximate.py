@@ -179,6 +179,9 @@ def _checked_sizes(Q, n_poles, degree):
     M, p, n = Q.shape[0], int(degree), int(n_poles)
     if p < 1:
         raise InputError("degree must be at least 1 (got %d)" % p)
+    if M < p + 1:
+        raise InputError("a degree-%d curve needs at least %d data points, got %d; lower "
+                         "the degree or give more points" % (p, p + 1, M))
     if n < p + 1:
         raise InputError("a degree-%d curve needs at least %d poles (got %d)" % (p, p + 1, n))
     if n > M:

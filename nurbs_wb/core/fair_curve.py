@@ -37,6 +37,9 @@ MIN_SAMPLES = 200
 CHECK_POINTS = 4000
 #: smoothing runs, at most, to bring the measured deviation within the tolerance
 TOLERANCE_ROUNDS = 4
+#: the samples are held within this fraction less than the tolerance, and the measured
+#: deviation within a tenth of it less (so that a denser check stays within too)
+MARGIN = 1e-3
 
 
 @dataclass
@@ -52,8 +55,8 @@ class FairRecord:
     warnings: List[BuildWarning] = field(default_factory=list)
 
     def summary(self):
-        return ("max deviation %.3g (tolerance %.3g); int (dk/ds)^2 ds %.6g -> %.6g, "
-                "int k^2 ds %.6g -> %.6g" % (self.max_deviation, self.tolerance,
+        return ("max deviation %.3g (tolerance %.3g); curvature variation %.6g -> %.6g, "
+                "bending energy %.6g -> %.6g" % (self.max_deviation, self.tolerance,
                                               self.before.variation, self.after.variation,
                                               self.before.bending, self.after.bending))
 
@@ -145,7 +148,7 @@ def fair_curve(curve, tolerance, *, continuity="G2", energy="jerk", refine=0,
     # be a little farther.  Each round adds the farthest points between the samples as
     # samples, and from the second on also narrows the tolerance at the samples by the
     # excess ratio
-    target = tol
+    target = tol * (1.0 - MARGIN)
     for rnd in range(TOLERANCE_ROUNDS):
         new, rec = smooth_curve(Q, target, energy=energy, degree=p, closed=closed,
                                 ends=ends, end_tangents=end_t, end_curvatures=end_k,
@@ -156,7 +159,7 @@ def fair_curve(curve, tolerance, *, continuity="G2", energy="jerk", refine=0,
         out = BSplineCurve(p, a + (b - a) * new.knots, new.poles, periodic=closed)
         d = nearest_points(original, out)[1]
         between = float(d.max())
-        if between <= tol:
+        if between <= tol * (1.0 - 0.1 * MARGIN):
             break
         u = np.union1d(u, dense[_peaks_above(d, tol)])
         Q = curve.evaluate(u)

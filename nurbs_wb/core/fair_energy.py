@@ -92,9 +92,9 @@ class EnergyRecord:
     length: float
 
     def summary(self):
-        return ("int k^2 ds %.6g, int (dk/ds)^2 ds %.6g (int |C''|^2 du %.6g, "
-                "int |C'''|^2 du %.6g)" % (self.bending, self.variation, self.curvature,
-                                           self.jerk))
+        return ("bending energy %.6g, curvature variation %.6g (parametric second "
+                "derivative energy %.6g, third derivative energy %.6g)"
+                % (self.bending, self.variation, self.curvature, self.jerk))
 
 
 def curve_energies(curve, nodes=GEOMETRIC_NODES):

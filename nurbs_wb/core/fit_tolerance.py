@@ -59,8 +59,8 @@ TANGENTIAL = 0.1
 TURNING_SAMPLES = 100
 #: most pieces a span is cut into by one insertion pass
 MAX_SPLIT = 2
-#: most insertion passes of one refinement
-MAX_PASSES = 60
+#: most merges of spans left without data in one refinement
+MAX_MERGES = 30
 #: most data points accepted (memory: about 1 kB per point)
 MAX_POINTS = 2_000_000
 
@@ -734,7 +734,7 @@ def empty_span_knots(space, u):
 def refine(fitter, space, u, tol, progress, max_poles, start=None):
     """Step 2: split spans holding points beyond ``tol`` until every point is within
     (``start``: the curve of the parameters ``u``, if known)."""
-    passes = 0
+    passes = merges = 0
     while True:
         passes += 1
         P, u, d = fitter.refit(space, u, start=start)
@@ -742,7 +742,8 @@ def refine(fitter, space, u, tol, progress, max_poles, start=None):
         worst = float(d.max())
         progress.update(min(0.95, np.log1p(space.n_poles) / np.log1p(max_poles)))
         empty = empty_span_knots(space, u)
-        if empty.size and passes < MAX_PASSES:
+        if empty.size and merges < MAX_MERGES:
+            merges += 1
             # the parameter correction left spans without data: only the tiny
             # regularisation shapes them (the curve can loop there); merge them
             space = space.with_breaks(np.delete(space.breaks, empty))
@@ -750,7 +751,7 @@ def refine(fitter, space, u, tol, progress, max_poles, start=None):
         if worst <= tol:
             return FitState(space, P, u, d), passes
         new = split_knots(space, u, d, tol)[:max(0, max_poles - space.n_poles)]
-        if not new or passes >= MAX_PASSES:
+        if not new:
             k = int(np.argmax(d))
             raise MethodDomainError(
                 "the tolerance %.3g cannot be reached with degree %d: point %d stays %.3g "

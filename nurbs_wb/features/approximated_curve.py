@@ -69,7 +69,7 @@ PROPERTIES = (
     ("App::PropertyInteger", "NumberOfDataPoints", "Result",
      "Data points"),
     ("App::PropertyFloatList", "Residuals", "Result",
-     "Distance of each data point to C(u_k)"),
+     "Distance of each data point to its curve point"),
     ("App::PropertyString", "Summary", "Result",
      "One-line fit summary"),
     ("App::PropertyVectorList", "DataPoints", "Result",

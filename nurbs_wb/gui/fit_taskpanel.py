@@ -12,8 +12,8 @@ def fit_summary(obj):
     lines = ["%d poles, degree %d, %d data points" % (obj.NumberOfPoles, obj.Degree,
                                                       obj.NumberOfDataPoints),
              "max deviation %.4g (tolerance %.4g)" % (obj.MaxDeviation, obj.Tolerance),
-             "int k^2 ds = %.6g, int (dk/ds)^2 ds = %.6g" % (obj.Bending,
-                                                            obj.CurvatureVariation),
+             "bending energy %.6g, curvature variation %.6g" % (obj.Bending,
+                                                               obj.CurvatureVariation),
              "time %.3g s" % obj.Seconds]
     if obj.OCCPoles >= 0:
         lines += ["OCC approximate (same tolerance and degree, C2): %d poles, true max "
@@ -29,8 +29,9 @@ def fair_summary(obj):
     lines = ["%d poles; max deviation %.4g (tolerance %.4g)" % (obj.NumberOfPoles,
                                                                obj.MaxDeviation,
                                                                obj.Tolerance),
-             "int (dk/ds)^2 ds: %.6g -> %.6g" % (obj.VariationBefore, obj.VariationAfter),
-             "int k^2 ds: %.6g -> %.6g" % (obj.BendingBefore, obj.BendingAfter)]
+             "curvature variation %.6g -> %.6g" % (obj.VariationBefore,
+                                                   obj.VariationAfter),
+             "bending energy %.6g -> %.6g" % (obj.BendingBefore, obj.BendingAfter)]
     return summary_with_status(obj, lines, "curve")
 
 

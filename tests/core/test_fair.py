@@ -206,3 +206,35 @@ def test_fair_closed_and_refined(wiggly):
         fair_curve(wiggly, 1e-3, continuity="G3")
     with pytest.raises(InputError, match="B-spline"):
         fair_curve("curve", 1e-3)
+
+
+@pytest.mark.parametrize("continuity", ["G0", "G1", "G2"])
+def test_fair_meets_its_tolerance_between_the_samples(wiggly, continuity):
+    """The deviation reported is measured densely, and it is within the tolerance."""
+    tol = 4e-3
+    new, rec = fair_curve(wiggly, tol, continuity=continuity, samples=100)
+    assert rec.max_deviation <= tol
+    a, b = wiggly.domain
+    assert dense_distances(wiggly.evaluate(np.linspace(a, b, 20001)), new).max() <= \
+        tol * (1 + 1e-6)
+    assert not rec.warnings
+
+
+def test_fair_a_polyline_and_a_line():
+    """Degree-1 sources are elevated exactly and faired; a line stays straight."""
+    from nurbs_wb.core.bspline import BSplineCurve
+    P = np.array([[0, 0, 0], [10, 0, 0], [10, 10, 0], [20, 10, 0], [30, 0, 0]], float)
+    polyline = BSplineCurve(1, np.array([0, 0, 1, 2, 3, 4, 4], float), P)
+    tol = 0.05
+    new, rec = fair_curve(polyline, tol)
+    assert new.degree == 3 and rec.max_deviation <= tol
+    samples = polyline.evaluate(np.linspace(0, 4, 20001))
+    assert dense_distances(samples, new).max() <= tol * (1 + 1e-6)
+    for u, point in ((0.0, P[0]), (4.0, P[-1])):
+        np.testing.assert_allclose(new.evaluate(np.array([u]))[0], point, atol=1e-9)
+    line = BSplineCurve(1, np.array([0, 0, 1, 1], float), np.array([[0, 0, 0], [10, 5, 0.]]))
+    new, rec = fair_curve(line, 0.01)
+    S = new.evaluate(np.linspace(*new.domain, 201))
+    off = np.cross(S, [10, 5, 0]) / np.linalg.norm([10, 5, 0])
+    assert new.degree == 3 and np.abs(off).max() < 1e-9
+    np.testing.assert_allclose(S[[0, -1]], line.poles, atol=1e-9)
