@@ -148,3 +148,90 @@ def test_save_reopen_recompute(doc, reopen):
     for obj in (fit2, fair2):
         poles = np.array([tuple(v) for v in obj.Shape.Edges[0].Curve.getPoles()])
         np.testing.assert_allclose(poles, np.array(before[obj.Name]), atol=1e-9)
+
+
+def test_unreachable_tolerance_keeps_a_draft(doc):
+    """An unreachable tolerance is an option the Fit panel can change: the command's
+    draft stays, invalid, with the message; without a draft the factory refuses and
+    leaves nothing.  The whole Box (8 vertices) fits at the command's tolerance."""
+    t = np.linspace(0, 1, 12)
+    spike = np.c_[t, np.where(np.arange(12) == 6, 1.0, 0.0), 0 * t].tolist()
+    obj = make_fitted_curve(points=spike, doc=doc, tolerance=1e-6, draft=True)
+    assert not obj.isValid() and "cannot be reached" in obj.getStatusString()
+    obj.Tolerance = 0.5
+    doc.recompute()
+    assert obj.isValid(), obj.getStatusString()
+    with pytest.raises(NurbsError, match="larger tolerance"):
+        make_fitted_curve(points=spike, doc=doc, tolerance=1e-6, name="Again")
+    assert doc.getObject("Again") is None
+    box = doc.addObject("Part::Box", "Box")
+    doc.recompute()
+    fit = make_fitted_curve(box, doc=doc, tolerance=1e-3 * box.Shape.BoundBox.DiagonalLength)
+    assert fit.isValid() and fit.MaxDeviation <= fit.Tolerance
+
+
+def test_fit_of_two_points_says_what_is_needed(doc):
+    line = doc.addObject("Part::Line", "Line")
+    doc.recompute()
+    with pytest.raises(NurbsError, match="at least 3 points, got 2; give more points$"):
+        make_fitted_curve(line, doc=doc, tolerance=0.01)
+
+
+def test_least_squares_defaults_fit_the_data(doc):
+    from nurbs_wb.features.approximated_curve import make_approximated_curve
+    line = doc.addObject("Part::Line", "Line")
+    line.X2, line.Y2, line.Z2 = 10.0, 5.0, 0.0
+    doc.recompute()
+    obj = make_approximated_curve(line, doc=doc)
+    assert obj.isValid() and obj.Degree == 1 and obj.NumberOfPoles == 2
+    c = obj.Shape.Edges[0].Curve
+    assert c.StartPoint.distanceToPoint(FreeCAD.Vector()) < 1e-9
+    assert c.EndPoint.distanceToPoint(FreeCAD.Vector(10, 5, 0)) < 1e-9
+    three = make_approximated_curve(points=[(0, 0, 0), (1, 1, 0), (2, 0, 0)], doc=doc)
+    assert three.isValid() and three.Degree == 2 and three.NumberOfPoles == 3
+    many = make_approximated_curve(points=[(x, x * x, 0) for x in range(20)], doc=doc)
+    assert many.Degree == 3 and many.NumberOfPoles == 8
+    with pytest.raises(NurbsError, match="lower the degree"):
+        make_approximated_curve(line, doc=doc, degree=3, name="Cubic")
+
+
+@pytest.mark.parametrize("kind", ["line", "box"])
+def test_fair_a_straight_edge(doc, kind):
+    if kind == "line":
+        src = doc.addObject("Part::Line", "Line")
+        src.X2, src.Y2 = 10.0, 3.0
+        doc.recompute()
+        source = src
+    else:
+        src = doc.addObject("Part::Box", "Box")
+        doc.recompute()
+        source = (src, "Edge1")
+    obj = make_faired_curve(source, doc=doc, tolerance=0.01)
+    assert obj.isValid(), obj.getStatusString()
+    edge = obj.Shape.Edges[0]
+    original = src.Shape.Edges[0]
+    assert edge.Curve.Degree == 3
+    for k in range(11):
+        p = edge.valueAt(edge.FirstParameter + k / 10 * (edge.LastParameter
+                                                         - edge.FirstParameter))
+        assert original.Curve.toShape().distToShape(Part.Vertex(p))[0] < 1e-9
+
+
+def test_fair_of_a_wiggly_edge_meets_its_tolerance(doc):
+    """The Fair command's default tolerance on a wiggly interpolant: the deviation it
+    reports (measured densely) is within the tolerance, and OCC agrees."""
+    pts = [FreeCAD.Vector(i * 5, (3 if i % 2 else -3) + 0.1 * i, 0) for i in range(10)]
+    bs = Part.BSplineCurve()
+    bs.interpolate(pts)
+    src = doc.addObject("Part::Feature", "Wiggly")
+    src.Shape = bs.toShape()
+    doc.recompute()
+    tol = 1e-3 * src.Shape.BoundBox.DiagonalLength
+    obj = make_faired_curve((src, "Edge1"), doc=doc, tolerance=tol)
+    assert obj.isValid() and obj.MaxDeviation <= tol and not obj.Warnings
+    edge = src.Shape.Edges[0]
+    a, b = edge.FirstParameter, edge.LastParameter
+    new = obj.Shape.Edges[0]
+    worst = max(new.distToShape(Part.Vertex(edge.valueAt(a + (b - a) * k / 2000)))[0]
+                for k in range(2001))
+    assert worst <= tol * (1 + 1e-6)
