@@ -13,7 +13,11 @@ plot) such that every one of ``samples`` points of the original curve lies withi
 * ``G2``: and the curvature vectors.
 
 The original is a strictly feasible start (deviation 0), so the barrier method starts from
-it and the energy can only go down.  Rational curves are not supported (convert or
+it and the energy can only go down.  The deviation is then measured densely; where the
+original is beyond the tolerance between the samples, those points become samples and the
+smoothing runs again (``TOLERANCE_ROUNDS``).  A degree-1 curve is elevated exactly to degree
+3 first; an original with a multiple interior knot is faired on the knots of a tolerance fit
+(it is not in the C^(p-1) space on its own knots).  Rational curves are not supported (convert or
 approximate them first).
 """
 from dataclasses import dataclass, field
@@ -87,7 +91,7 @@ def fair_curve(curve, tolerance, *, continuity="G2", energy="jerk", refine=0,
     """Fairer curve within ``tolerance`` of ``curve`` -> ``(BSplineCurve, FairRecord)``.
 
     ``curve``: a non-rational :class:`~nurbs_wb.core.bspline.BSplineCurve` (open or
-    periodic) of degree 2..7; ``continuity``: ``G0``/``G1``/``G2`` or a (start, end) pair
+    periodic) of degree 1..7; ``continuity``: ``G0``/``G1``/``G2`` or a (start, end) pair
     (ignored for periodic curves); ``energy``: ``curvature`` or ``jerk``; ``refine``: knots
     inserted per span (0..3); ``samples``: points of the original that must stay within
     the tolerance (default ``SAMPLES_PER_SPAN`` per span).
