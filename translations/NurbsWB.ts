@@ -36,7 +36,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Automatic range centred on 0 (-m..m)</source>
+        <source>Automatic range centred on 0 (as far below 0 as above)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -352,6 +352,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Determinant of the system coupling the patches at the centre: 2 for an odd number of sides (always solvable), 0 for an even number (solved where the spokes allow it)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Deviation: reference faces (signed distance along the normal), or vertices / a points object (distance of each point to the faces)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -453,6 +457,10 @@
     </message>
     <message>
         <source>False when OpenCASCADE could not interpolate the data (the deviations are then -1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>First factor of each patch's G1 condition at the centre: how the neighbouring spokes combine (their product is 1; docs/methods.md#fill-nsided-g1)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1004,7 +1012,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Range from the values (else RangeMin..RangeMax)</source>
+        <source>Range from the values (else from RangeMin to RangeMax)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1077,6 +1085,10 @@
     </message>
     <message>
         <source>Samples per edge for the continuity measurements</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Second factor of each patch's G1 condition at the centre (docs/methods.md#fill-nsided-g1)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1284,7 +1296,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Triangulation deflection (0: 0.2 % of the faces' size)</source>
+        <source>Triangulation deflection (0 means 0.2 % of the faces' size)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1408,18 +1420,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>alpha_k of the G1 conditions, per patch (their product is 1)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>beta_k of the G1 conditions, per patch</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>det of the cyclic P11 system, 1 - (-1)^N prod(alpha)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>fixed = Count points; winding = the winding rule per convex section; tolerance = smallest count meeting the tolerances</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1484,6 +1484,10 @@
     </message>
     <message>
         <source>%d vertices</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%s has no edge: select one B-spline edge (or an object with one edge)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1823,6 +1827,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>End magnitude</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>End magnitudes</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1831,7 +1839,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>End magnitudes: tau0 = %.6g, tauM = %.6g</source>
+        <source>End magnitudes: start %.6g, end %.6g</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End speed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1904,6 +1916,10 @@
     </message>
     <message>
         <source>From</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>G1 factors at the centre, per patch: first %s; second %s</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2064,6 +2080,14 @@
     </message>
     <message>
         <source>OCC cross-check: %s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>OCC interpolant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>OCC's interpolant through the same data points (Part.BSplineCurve.interpolate)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2255,6 +2279,14 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Start magnitude</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Start tangent</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2357,6 +2389,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>W0RP used on segment %s (%s is undefined there)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>W0RP used on segments %s (%s is undefined there)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2405,15 +2441,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>alpha: %s</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>analysis</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>beta:  %s</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2422,6 +2450,10 @@
     </message>
     <message>
         <source>boundary: max deviation from the edges %.3g</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>centre system: %s</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2445,7 +2477,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>colour range: %.6g .. %.6g (%s)</source>
+        <source>colour range from %.6g to %.6g (%s)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2458,10 +2490,6 @@
     </message>
     <message>
         <source>data parameters as knots (de Boor), the thesis default</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>det of the P11 system: %.6g</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -2613,6 +2641,14 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>singular (even number of sides): solved where the spokes allow it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>solvable for any fill (odd number of sides)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>split parameters used: %s</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2649,7 +2685,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>values: %.6g .. %.6g</source>
+        <source>values from %.6g to %.6g</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

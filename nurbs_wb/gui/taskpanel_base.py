@@ -237,6 +237,9 @@ class ObjectTaskPanel:
     #: ``(property, label)`` of the combo boxes, ``(property, label, min, max)`` of the spin
     #: boxes, ``(property, label)`` of the check boxes, in display order
     COMBOS = SPINS = CHECKS = ()
+    #: ``{property: {value: text}}``: the words a combo shows for some values (the value
+    #: itself otherwise; the item's data is always the value)
+    COMBO_TEXTS = {}
     #: ``(label, view properties)``: a check box showing the view provider's overlay
     OVERLAY = None
     #: ``{property: predicate(obj)}``: the control of ``property`` is enabled only while the
@@ -338,7 +341,7 @@ class ObjectTaskPanel:
             return
         custom = str(getattr(self.obj, "Parameterisation", "")) == "Custom"
         self.parameters_box.setVisible(custom)
-        if custom:
+        if custom and self.table_error is None:    # an unusable entry stays to be corrected
             for prop, used, _ in self.CUSTOM_TABLES:
                 fill_values_table(self.parameter_tables[prop], self._custom_values(prop, used))
 
@@ -357,7 +360,7 @@ class ObjectTaskPanel:
             spin.setToolTip(self.obj.getDocumentationOfProperty(custom))
             spin.setValue(value)
             spin.editingFinished.connect(self._custom_fields_edited)
-            layout.addRow(label, spin)
+            layout.addRow(tr(label), spin)
             self.custom_spins.append(spin)
         self.controls[custom] = self.custom_spins
 
@@ -401,18 +404,22 @@ class ObjectTaskPanel:
     # -- controls ----------------------------------------------------------------------
     def add_combos(self, layout, combos):
         """One combo box per ``(property, label)`` of an enumeration; returns them by name.
-        The choices of a method enumeration show their registry text as item tooltips."""
+        Each item's data is the property's value, its text the value or, where the panel
+        words it (``COMBO_TEXTS``), that text; the choices of a method enumeration show
+        their registry text as item tooltips."""
         from PySide import QtCore, QtGui
         boxes = {}
         for prop, label in combos:
             box = QtGui.QComboBox()
-            box.addItems(list(self.obj.getEnumerationsOfProperty(prop)))
+            texts = self.COMBO_TEXTS.get(prop, {})
+            for value in self.obj.getEnumerationsOfProperty(prop):
+                box.addItem(tr(texts[value]) if value in texts else value, value)
             for i, tip in enumerate(combo_item_texts(self.obj, prop) or ()):
                 box.setItemData(i, tip, QtCore.Qt.ToolTipRole)
             box.setToolTip(property_tip(self.obj, prop))
-            box.setCurrentIndex(box.findText(str(getattr(self.obj, prop))))
+            box.setCurrentIndex(box.findData(str(getattr(self.obj, prop))))
             box.currentIndexChanged.connect(
-                lambda _i, p=prop, b=box: self.set_property(p, b.currentText()))
+                lambda _i, p=prop, b=box: self.set_property(p, b.itemData(b.currentIndex())))
             layout.addRow(tr(label), box)
             boxes[prop] = box
         return boxes
@@ -458,8 +465,10 @@ class ObjectTaskPanel:
         docstring); :meth:`flush_preview` previews at once.  Choosing Custom first fills in
         the values in use (``CUSTOM_TABLES``, ``CUSTOM_FIELDS``), so that the choice builds
         at once; the controls of the options that apply follow at once (``APPLIES``)."""
-        if prop == "Parameterisation" and value == "Custom":
-            self.fill_custom()
+        if prop == "Parameterisation":
+            self.table_error = None          # a table entry left unusable no longer matters
+            if value == "Custom":
+                self.fill_custom()
         if self.CUSTOM_FIELDS and prop == self.CUSTOM_FIELDS[0] and value == "Custom":
             custom, n = self.CUSTOM_FIELDS[1], len(self.CUSTOM_FIELDS[3])
             if len(getattr(self.obj, custom)) != n:
@@ -477,9 +486,9 @@ class ObjectTaskPanel:
         """Show the properties' values in the combos, spins and checks (a cancelled
         recompute sets its inputs back)."""
         for prop, box in getattr(self, "combos", {}).items():
-            if box.currentText() != str(getattr(self.obj, prop)):
+            if box.itemData(box.currentIndex()) != str(getattr(self.obj, prop)):
                 box.blockSignals(True)
-                box.setCurrentIndex(box.findText(str(getattr(self.obj, prop))))
+                box.setCurrentIndex(box.findData(str(getattr(self.obj, prop))))
                 box.blockSignals(False)
         for prop, spin in getattr(self, "spins", {}).items():
             if spin.value() != int(getattr(self.obj, prop)):

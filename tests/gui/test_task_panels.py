@@ -199,8 +199,8 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
                     break
                 box.setCurrentIndex(i)
                 guihelpers.process_events()
-                self.assertEqual(str(getattr(obj, prop)), box.itemText(i))
-                self.assertTrue(obj.isValid(), "%s = %s: %s" % (prop, box.itemText(i),
+                self.assertEqual(str(getattr(obj, prop)), box.itemData(i))
+                self.assertTrue(obj.isValid(), "%s = %s: %s" % (prop, box.itemData(i),
                                                                obj.getStatusString()))
                 self.assertNotIn("ERROR", panel.info.toPlainText(), (prop, box.itemText(i)))
                 tried += 1
@@ -240,7 +240,10 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
         guihelpers.process_events()
         self.assertIn("row 4", panel.info.toPlainText())
         self.assertAlmostEqual(panel.obj.DataParameters[3], 0.45, places=12)
+        self.assertEqual(table.item(3, 0).text(), "x")     # kept for the user to correct
         table.item(3, 0).setText("0.5")
+        guihelpers.process_events()
+        self.assertNotIn("row 4", panel.info.toPlainText())
         # Custom magnitudes: the two fields, filled with the magnitudes in use
         mags = panel.combos["Magnitudes"]
         mags.setCurrentIndex(mags.findText("Custom"))
@@ -484,9 +487,20 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
         self.assertLessEqual(plot.width(), guihelpers.panel_dock(panel.form).width())
         self.assertFalse(plot.pixmap().isNull())
         self.assertLessEqual(abs(plot.pixmap().width() - plot.width()), 2)   # scaled to it
-        for i in range(panel.combo.count()):
-            panel.combo.setCurrentIndex(i)
-            self.assertNotIn("Cannot analyse", panel.text.toPlainText(), panel.combo.itemText(i))
+        from PySide import QtCore
+        from nurbs_wb.gui.analysis_panel import OCC_TIP
+        box = panel.combo
+        # the list shows whole items; the shown item is not cut off; tooltips keep the text
+        self.assertGreaterEqual(box.view().minimumWidth(), box.view().sizeHintForColumn(0))
+        self.assertEqual(box.itemData(0, QtCore.Qt.ToolTipRole), OCC_TIP)
+        for i in range(box.count()):
+            box.setCurrentIndex(i)
+            guihelpers.process_events()
+            self.assertNotIn("Cannot analyse", panel.text.toPlainText(), box.itemText(i))
+            self.assertFalse(guihelpers.combo_text_clipped(box), box.itemText(i))
+            if i:
+                self.assertEqual(box.itemData(i, QtCore.Qt.ToolTipRole), box.itemText(i))
+            self.assertEqual(box.toolTip(), box.itemData(i, QtCore.Qt.ToolTipRole))
         self.assertTrue(panel.reject())
 
     def test_fit_and_fair_panels_fit_and_every_choice_completes(self):
