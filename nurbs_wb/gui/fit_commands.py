@@ -83,10 +83,6 @@ class FairCurveCommand(Command):
             if len(links) != 1:
                 raise NurbsError("select one B-spline edge (or an object with one edge)")
             obj, subs = links[0]
-            shape = getattr(obj, "Shape", None)
-            if not subs and (shape is None or shape.isNull() or len(shape.Edges) != 1):
-                raise NurbsError("%s has no single edge to fair: select one B-spline edge "
-                                 "(or an object with one edge)" % obj.Label)
             source = (obj, subs[0] if subs else "")
             shape = getattr(obj, "Shape", None)
             if shape is None or shape.isNull() or not shape.Edges:
