@@ -48,6 +48,18 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Bending energy of the curve: the squared curvature integrated over the length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bending energy of the faired curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bending energy of the original</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Bezier (degree = points - 1), BSpline (any degree) or NURBS (weights)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -100,7 +112,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Closed periodic curve, C^(p-1) at the seam</source>
+        <source>Closed periodic curve, as smooth at the seam as elsewhere</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -221,6 +233,18 @@
     </message>
     <message>
         <source>Crossing parameters: curves = the curves' own, averaged (nothing moved if they agree); or a parameterisation of the crossing points along each curve, averaged; Custom = CustomParametersU/V: ES = equally spaced; CL = chord length; Cent = centripetal (Lee); Geom = geometric mean of ES, CL and Cent; Harm = harmonic mean of ES, CL and Cent; CA = circular arc lengths; FSimp = Farin simple, a = b = 1.2c; W0 = Ball orthogonal W=0; W0RP = W=0 relaxed planar; W0RC = W=0 relaxed circular; CO = circle orthogonal (Cripps &amp; Ball); W1 = Ball orthogonal W=1, the thesis recommendation; W2a = W=2a, only where the tangents turn less than 36.9 deg; W2b = W=2b = Farin sophisticated; W2c = W=2c; Custom = your own parameter values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curvature variation of the curve: the squared rate of change of the curvature integrated over the length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curvature variation of the faired curve</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Curvature variation of the original</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -348,7 +372,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Distance of each data point to C(u_k)</source>
+        <source>Distance of each data point to its curve point</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -1400,31 +1424,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>int (d kappa/ds)^2 ds</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>int (d kappa/ds)^2 ds of the faired curve</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>int (d kappa/ds)^2 ds of the original</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>int kappa^2 ds of the curve</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>int kappa^2 ds of the faired curve</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>int kappa^2 ds of the original</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>none = fewest poles (locally minimal); curvature / jerk = the fairest curve within the tolerance (least int |C''|^2 / int |C'''|^2)</source>
+        <source>none = fewest poles (locally minimal); curvature / jerk = the fairest curve within the tolerance (least second / third derivative energy)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
