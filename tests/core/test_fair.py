@@ -8,6 +8,7 @@ from nurbs_wb.core.fair_interpolation import fair_interpolate
 from nurbs_wb.core.fair_smoothing import smooth_curve
 from nurbs_wb.core.fit_samples import naca4, noisy_ellipse
 from nurbs_wb.core.fit_tolerance import fit_curve
+from dense_checks import dense_distances
 from nurbs_wb.core.foot_points import nearest_points
 from nurbs_wb.core.interpolate import interpolate_curve
 from nurbs_wb.errors import InputError
@@ -15,12 +16,6 @@ from nurbs_wb.errors import InputError
 AIRFOIL = naca4("2412", 201, noise=1e-4)
 
 
-def dense_distances(points, curve):
-    a, b = curve.domain
-    u = np.linspace(a, b, 20001)
-    S = curve.evaluate(u)
-    d2 = ((points[:, None, :] - S[None, :, :]) ** 2).sum(axis=2)
-    return nearest_points(points, curve, u[np.argmin(d2, axis=1)])[1]
 
 
 # -- energies -------------------------------------------------------------------------

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from nurbs_wb.core.fit_tolerance import fit_curve
-from nurbs_wb.core.foot_points import nearest_points
+from dense_checks import dense_distances
 
 SIZE = 60.0
 TOL = 1e-3 * SIZE
@@ -32,12 +32,6 @@ def end_vectors(curve, which):
     return t, (d[2] - (d[2] @ t) * t) / float(d[1] @ d[1])
 
 
-def dense_distances(points, curve):
-    a, b = curve.domain
-    u = np.linspace(a, b, 40001)
-    S = curve.evaluate(u)
-    d2 = ((points[:, None, :] - S[None, :, :]) ** 2).sum(axis=2)
-    return nearest_points(points, curve, u[np.argmin(d2, axis=1)])[1]
 
 
 @pytest.mark.parametrize("noise,count", [(0.3, 15), (0.3, 30), (0.3, 60), (0.0, 30)])
@@ -54,7 +48,7 @@ def test_g1_g2_end_from_the_curve_on_noisy_data(noise, count, which, kind):
     curve, rec = fit_curve(Q, TOL, ends=tuple(ends), end_tangents=tangents,
                            end_curvatures=curvatures)
     assert rec.max_deviation <= TOL
-    assert dense_distances(Q, curve).max() <= TOL * (1 + 1e-6)
+    assert dense_distances(Q, curve, 40001).max() <= TOL * (1 + 1e-6)
     t1, k1 = end_vectors(curve, which)
     assert np.linalg.norm(t1 - t) < 1e-9
     if kind == "G2":

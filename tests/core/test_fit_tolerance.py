@@ -8,6 +8,7 @@ from nurbs_wb.core.fit_samples import digitised_spiral, naca4, noisy_ellipse
 from nurbs_wb.core.fit_system import SplineSpace
 from nurbs_wb.core.fit_tolerance import (FitState, Fitter, end_conditions, fit_curve,
                                          initial_parameters, try_remove)
+from dense_checks import dense_distances
 from nurbs_wb.core.foot_points import nearest_points
 from nurbs_wb.core.progress import Progress
 from nurbs_wb.errors import Cancelled, InputError, NurbsError
@@ -16,14 +17,6 @@ AIRFOIL = naca4("2412", 301, noise=1e-4)
 ELLIPSE = noisy_ellipse(160, noise=1e-3, outliers=3, outlier_size=0.01)
 
 
-def dense_distances(points, curve):
-    """Distances by brute force: every point against 20000 curve samples, refined."""
-    a, b = curve.domain
-    u = np.linspace(a, b, 20001)
-    S = curve.evaluate(u)
-    d2 = ((points[:, None, :] - S[None, :, :]) ** 2).sum(axis=2)
-    start = u[np.argmin(d2, axis=1)]
-    return nearest_points(points, curve, start)[1]
 
 
 def test_every_point_within_tolerance_by_true_distance():
