@@ -2329,6 +2329,10 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>Through the point (G0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>To</source>
         <translation type="unfinished"></translation>
     </message>

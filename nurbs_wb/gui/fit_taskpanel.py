@@ -104,6 +104,14 @@ END_VECTORS = (
     ("EndCurvature", QT_TRANSLATE_NOOP(CONTEXT, "End curvature"), "EndCondition", ("G2",)))
 
 
+#: the end conditions in the words of the interpolated curve's panel (Free, Tangent (G1),
+#: Curvature (G2)); G0 is the fit's own "through the end point"
+END_TEXTS = {"free": QT_TRANSLATE_NOOP(CONTEXT, "Free"),
+             "G0": QT_TRANSLATE_NOOP(CONTEXT, "Through the point (G0)"),
+             "G1": QT_TRANSLATE_NOOP(CONTEXT, "Tangent (G1)"),
+             "G2": QT_TRANSLATE_NOOP(CONTEXT, "Curvature (G2)")}
+
+
 class FitTaskPanel(ToleranceMixin, ObjectTaskPanel):
     """Panel of :class:`~nurbs_wb.features.fitted_curve.FittedCurve` objects."""
 
@@ -118,6 +126,7 @@ class FitTaskPanel(ToleranceMixin, ObjectTaskPanel):
     OVERLAY = ("Show control polygon", ("ShowControlPolygon",))
     INFO_HEIGHT = 120
     APPLIES = {"StartCondition": _open, "EndCondition": _open}
+    COMBO_TEXTS = {"StartCondition": END_TEXTS, "EndCondition": END_TEXTS}
 
     def __init__(self, obj, new=False, via_edit=False):
         super().__init__(obj, new, via_edit)
@@ -194,9 +203,9 @@ class FitTaskPanel(ToleranceMixin, ObjectTaskPanel):
         if hasattr(self, "plot"):
             self.plot.set_data(self.obj.Deviations, self.obj.Tolerance)
         box = getattr(self, "combos", {}).get("CrossCheck")
-        if box is not None and box.currentText() != self.obj.CrossCheck:
+        if box is not None and box.itemData(box.currentIndex()) != self.obj.CrossCheck:
             box.blockSignals(True)
-            box.setCurrentIndex(box.findText(self.obj.CrossCheck))
+            box.setCurrentIndex(box.findData(self.obj.CrossCheck))
             box.blockSignals(False)
 
     def summary(self):
@@ -210,6 +219,7 @@ class FairTaskPanel(ToleranceMixin, ObjectTaskPanel):
     fix = "Use a larger tolerance, Refine or a lower end continuity, or Cancel."
     COMBOS = (("Energy", "Energy"), ("StartContinuity", "Start kept"),
               ("EndContinuity", "End kept"))
+    COMBO_TEXTS = {"StartContinuity": END_TEXTS, "EndContinuity": END_TEXTS}
     SPINS = (("Refine", "Knots added per span", 0, 3),)
     OVERLAY = ("Show control polygon", ("ShowControlPolygon",))
     INFO_HEIGHT = 90

@@ -109,7 +109,8 @@ class FitGui(guihelpers.GuiTestCase):
         edge = obj.Shape.Edges[0]
         before = edge.tangentAt(edge.LastParameter)
         box = panel.combos["EndCondition"]
-        box.setCurrentIndex(box.findText("G1"))        # starts from the curve's own tangent
+        self.assertEqual(box.itemText(box.findData("G1")), "Tangent (G1)")   # as Interpolate
+        box.setCurrentIndex(box.findData("G1"))        # starts from the curve's own tangent
         guihelpers.process_events()
         self.assertTrue(obj.isValid(), obj.getStatusString())
         self.assertTrue(rows["EndTangent"][1].isVisibleTo(panel.form))
@@ -131,7 +132,7 @@ class FitGui(guihelpers.GuiTestCase):
         self.assertLess(abs(t.x * typed[1] - t.y * typed[0]), 1e-4)   # parallel (to 4 digits)
         self.assertGreater(t.x * typed[0] + t.y * typed[1], 0.99)
         # G2: a typed curvature vector at the end is met
-        box.setCurrentIndex(box.findText("G2"))
+        box.setCurrentIndex(box.findData("G2"))
         guihelpers.process_events()
         self.assertTrue(rows["EndCurvature"][1].isVisibleTo(panel.form))
         self.assertTrue(obj.isValid(), obj.getStatusString())
@@ -200,7 +201,7 @@ class FitGui(guihelpers.GuiTestCase):
         panel.tolerance.setText("0.01")
         panel.tolerance_changed()
         box = panel.combos["StartContinuity"]
-        box.setCurrentIndex(box.findText("G1"))
+        box.setCurrentIndex(box.findData("G1"))
         guihelpers.process_events()
         self.assertEqual(obj.StartContinuity, "G1")
         self.assertTrue(obj.isValid(), obj.getStatusString())

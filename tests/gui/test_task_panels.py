@@ -511,7 +511,7 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
         # G1/G2 ends start from the curve's own end vectors, shown in typed fields
         self.assertGreaterEqual(self.sweep_choices(panel), 12)
         box = panel.combos["EndCondition"]
-        box.setCurrentIndex(box.findText("G2"))
+        box.setCurrentIndex(box.findData("G2"))
         guihelpers.process_events()
         self.assertTrue(panel.obj.isValid(), panel.obj.getStatusString())
         self.assert_fits(panel, "panel_fit_g2_end.png")
