@@ -16,10 +16,10 @@ from nurbs_wb.core.fit_samples import naca4
 POINTS = naca4("2412", 121, noise=1e-4)
 
 
-def point_sketch(doc, name="AirfoilPoints"):
+def point_sketch(doc, name="AirfoilPoints", points=POINTS):
     import Sketcher  # noqa: F401
     sk = doc.addObject("Sketcher::SketchObject", name)
-    for p in POINTS:
+    for p in points:
         sk.addGeometry(Part.Point(FreeCAD.Vector(*p)))
     doc.recompute()
     return sk
@@ -159,11 +159,7 @@ class FitGui(guihelpers.GuiTestCase):
         self.assertTrue(obj.isValid(), obj.getStatusString())
 
     def test_three_points_fit_at_degree_2(self):
-        import Sketcher  # noqa: F401
-        sk = self.doc.addObject("Sketcher::SketchObject", "Three")
-        for p in ((0, 0, 0), (10, 4, 0), (20, 0, 0)):
-            sk.addGeometry(Part.Point(FreeCAD.Vector(*p)))
-        self.doc.recompute()
+        sk = point_sketch(self.doc, "Three", ((0, 0, 0), (10, 4, 0), (20, 0, 0)))
         FreeCADGui.Selection.addSelection(sk)
         obj, panel = self._run("NurbsWB_FitCurve")
         self.assertIsNotNone(obj, "three points: no curve and no panel")
@@ -222,11 +218,7 @@ class FitGui(guihelpers.GuiTestCase):
         self.assertEqual([o.Name for o in self.doc.Objects], ["Circle"])
 
     def test_fair_curve_on_a_sketch_of_points_says_it_has_no_edge(self):
-        import Sketcher  # noqa: F401
-        sk = self.doc.addObject("Sketcher::SketchObject", "Dots")
-        for p in ((0, 0, 0), (5, 2, 0), (9, 0, 0)):
-            sk.addGeometry(Part.Point(FreeCAD.Vector(*p)))
-        self.doc.recompute()
+        sk = point_sketch(self.doc, "Dots", ((0, 0, 0), (5, 2, 0), (9, 0, 0)))
         FreeCADGui.Selection.addSelection(sk)
         with guihelpers.expected_errors():            # before: a traceback (no bounding box)
             obj, panel = self._run("NurbsWB_FairCurve")
