@@ -25,6 +25,18 @@ def point_sketch(doc, name="AirfoilPoints", points=POINTS):
     return sk
 
 
+def wiggly_edge(doc):
+    """A Part feature whose B-spline edge wiggles about a parabola (to be faired)."""
+    pts = [FreeCAD.Vector(x, 0.3 * (x - 0.5) ** 2 + 0.004 * ((-1) ** i), 0)
+           for i, x in enumerate([k / 20 for k in range(21)])]
+    bs = Part.BSplineCurve()
+    bs.interpolate(pts)
+    obj = doc.addObject("Part::Feature", "Wiggly")
+    obj.Shape = bs.toShape()
+    doc.recompute()
+    return obj
+
+
 class FitGui(guihelpers.GuiTestCase):
 
     document_name = "FitGui"
@@ -182,13 +194,7 @@ class FitGui(guihelpers.GuiTestCase):
         self.assertTrue(panel.accept())
 
     def test_fair_curve_panel(self):
-        pts = [FreeCAD.Vector(x, 0.3 * (x - 0.5) ** 2 + 0.004 * ((-1) ** i), 0)
-               for i, x in enumerate([k / 20 for k in range(21)])]
-        bs = Part.BSplineCurve()
-        bs.interpolate(pts)
-        src = self.doc.addObject("Part::Feature", "Wiggly")
-        src.Shape = bs.toShape()
-        self.doc.recompute()
+        src = wiggly_edge(self.doc)
         FreeCADGui.Selection.addSelection(src, "Edge1")
         obj, panel = self._run("NurbsWB_FairCurve")
         self.assertIsNotNone(obj)

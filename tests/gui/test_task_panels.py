@@ -14,6 +14,7 @@ import Part
 
 import guihelpers
 from test_curve_commands import point_sketch
+from test_fit_commands import wiggly_edge
 from test_fill_commands import boundary
 from test_surface_commands import row_sketch
 
@@ -516,13 +517,7 @@ class TaskPanelsGui(guihelpers.GuiTestCase):
         self.assertTrue(panel.obj.isValid(), panel.obj.getStatusString())
         self.assert_fits(panel, "panel_fit_g2_end.png")
         self.assert_closes_clean(panel)
-        pts = [FreeCAD.Vector(x, 0.3 * (x - 0.5) ** 2 + 0.004 * ((-1) ** i), 0)
-               for i, x in enumerate([k / 20 for k in range(21)])]
-        bs = Part.BSplineCurve()
-        bs.interpolate(pts)
-        wiggly = self.doc.addObject("Part::Feature", "Wiggly")
-        wiggly.Shape = bs.toShape()
-        self.doc.recompute()
+        wiggly = wiggly_edge(self.doc)
         panel = self.run_command("fit_commands", "NurbsWB_FairCurve", [(wiggly, "Edge1")])
         self.assertTrue(panel.obj.isValid(), panel.obj.getStatusString())
         self.assert_fits(panel, "panel_fair.png")
