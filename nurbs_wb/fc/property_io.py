@@ -31,6 +31,14 @@ def _entries(blob):
     return files.pop(_XML, b"").decode("utf-8", "replace"), files
 
 
+def property_digest(obj, name):
+    """A hash of the content of ``obj.<name>`` as FreeCAD serialises it (the zip's entries,
+    not the zip itself: its entries carry the time of the dump), to tell whether the property
+    changed without reading it point by point."""
+    xml, files = _entries(obj.dumpPropertyContent(name, Compression=0))
+    return hash((xml, tuple(sorted(files.items()))))
+
+
 def _counted(data, itemsize):
     """``(count, coordinates (count, 3))`` of ``uint32 count + coordinates``, or None."""
     if len(data) < 4:

@@ -55,7 +55,7 @@ import FreeCAD
 
 from nurbs_wb.errors import (Cancelled, InputError, MethodDomainError,  # noqa: F401
                              NurbsError, SingularSystemError, deprecated)
-from nurbs_wb.fc.property_io import write_vectors
+from nurbs_wb.fc.property_io import property_digest, write_vectors
 
 
 # -- property tables ---------------------------------------------------------------------
@@ -596,7 +596,7 @@ def input_fingerprint(obj):
         shape = getattr(other, "Shape", None)
         points = None
         if other.isDerivedFrom("Points::Feature"):
-            points = hash(bytes(other.dumpPropertyContent("Points", Compression=0)))
+            points = property_digest(other, "Points")
         try:
             placement = tuple(other.getGlobalPlacement().toMatrix().A)
         except Exception:

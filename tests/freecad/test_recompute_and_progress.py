@@ -82,6 +82,25 @@ def test_a_new_object_is_built_once_and_an_untouched_input_rebuilds_nothing(doc)
     assert_valid(obj)
 
 
+def test_an_unchanged_points_object_reads_the_same_seconds_later(doc):
+    """FreeCAD's dump of a Points property is a zip whose entries carry the time of the dump
+    (2 s resolution): the input fingerprint hashes the entries' content, so a recompute in
+    another second rebuilds nothing (it rebuilt once every two seconds)."""
+    import time
+    from nurbs_wb.features.base import input_fingerprint, same_inputs
+    pts = points_object(doc, spiral(40))
+    obj = make_interpolated_curve(pts, doc=doc)
+    builds = Counting(obj)
+    first_dump = bytes(pts.dumpPropertyContent("Points", Compression=0))
+    first = input_fingerprint(obj)
+    time.sleep(2.1)
+    assert bytes(pts.dumpPropertyContent("Points", Compression=0)) != first_dump
+    assert same_inputs(input_fingerprint(obj), first)
+    obj.touch()
+    doc.recompute()
+    assert builds.n == 0 and obj.isValid()
+
+
 def test_a_changed_linked_source_placement_or_file_rebuilds(doc, tmp_path):
     pts = points_object(doc, spiral(30))
     obj = make_interpolated_curve(pts, doc=doc)
