@@ -26,6 +26,7 @@ import numpy as np
 from scipy.linalg import lapack
 
 from nurbs_wb.core.records import BuildWarning
+from nurbs_wb.core.scale import column_ranges
 from nurbs_wb.errors import SingularSystemError
 
 #: A result may miss its own constraints by this fraction of the data size.
@@ -48,7 +49,7 @@ def data_size(values):
     if v.size == 0:
         return 1.0
     v = v.reshape(v.shape[0], -1)
-    spread = float(np.max(np.ptp(v, axis=0))) if v.shape[0] > 1 else 0.0
+    spread = float(np.max(column_ranges(v))) if v.shape[0] > 1 else 0.0
     if not np.isfinite(spread):
         return float("inf")
     return spread if spread > 0.0 else (float(np.abs(v).max()) or 1.0)

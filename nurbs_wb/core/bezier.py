@@ -23,6 +23,7 @@ import math
 
 import numpy as np
 
+from nurbs_wb.core.scale import column_ranges
 from nurbs_wb.errors import InputError
 
 # -- helpers -------------------------------------------------------------------------
@@ -330,7 +331,7 @@ def bezier_surface_normal(net, u, v, unit=True, tol=1e-12):
     u, v = _uv(u, v)
     S, Su, Sv, Suu, Suv, Svv = bezier_surface_derivatives(P, u, v, 2)
     n = np.cross(Su, Sv)
-    scale = float(np.max(np.ptp(P.reshape(-1, P.shape[2]), axis=0))) or 1.0
+    scale = float(np.max(column_ranges(P.reshape(-1, P.shape[2])))) or 1.0
     small = np.linalg.norm(n, axis=-1) <= tol * scale ** 2
     if np.any(small):
         su_small = np.linalg.norm(Su, axis=-1) <= tol * scale

@@ -21,6 +21,7 @@ Rational curves are handled in homogeneous coordinates ``(w x, w y, w z, w)``.
 import numpy as np
 
 from nurbs_wb.core.bspline import BSplineCurve
+from nurbs_wb.core.scale import column_ranges
 from nurbs_wb.errors import InputError, SingularSystemError
 
 #: knots of different curves closer than this (on [0, 1]) are taken as one value
@@ -325,7 +326,7 @@ def _check_same(a, b, what):
     u = check_points(a)
     ua = u if b.domain == a.domain else np.interp(u, a.domain, b.domain)
     d = np.abs(a.evaluate(u) - b.evaluate(ua)).max()
-    size = max(np.ptp(a.poles, axis=0).max(), 1e-300)
+    size = max(column_ranges(a.poles).max(), 1e-300)
     # plus the round-off of the coordinates themselves (a constant curve has no extent)
     if d > 1e-11 * size + 64 * np.finfo(float).eps * np.abs(a.poles).max():
         raise SingularSystemError("%s changed the curve by %.3g (size %.3g); the curve is "

@@ -25,6 +25,7 @@ import numpy as np
 
 from nurbs_wb.core.bezier import (EDGES, bezier_elevate, bezier_surface_boundary,
                                   bezier_surface_derivatives)
+from nurbs_wb.core.scale import column_ranges
 from nurbs_wb.errors import InputError
 
 # -- orientation ------------------------------------------------------------------------
@@ -253,7 +254,7 @@ def kahmann_residual(net_k, net_c, alpha, beta, gamma=0.0):
 
 def _scale(nets):
     pts = np.concatenate([np.asarray(n, dtype=float).reshape(-1, 3) for n in nets])
-    return max(1.0, float(np.max(np.ptp(pts, axis=0))))
+    return max(1.0, float(np.max(column_ranges(pts))))
 
 
 def degenerate_edges(nets, tol=1e-9):

@@ -103,7 +103,7 @@ def repeated_points(points, tol=None):
         return repeat
     if tol is None:
         tol = 1e-12 * max(float(Q.max()), -float(Q.min()), np.finfo(float).tiny)
-    repeat[1:] = np.linalg.norm(np.diff(Q, axis=0), axis=1) <= tol
+    repeat[1:] = _par.row_norms(np.diff(Q, axis=0)) <= tol
     return repeat
 
 

@@ -9,6 +9,7 @@ Python + numpy.
 """
 import numpy as np
 
+from nurbs_wb.core.scale import column_ranges
 from nurbs_wb.errors import InputError
 
 #: Largest coordinate magnitude accepted: products of up to three coordinates (lengths,
@@ -53,7 +54,7 @@ def check_coordinates(points, what="the points"):
                          "rescale the data (e.g. other units)" % (what, big, MAX_COORDINATE))
     flat = a.reshape(-1, a.shape[-1])
     if flat.shape[0] > 1:
-        extent = float(np.max(flat.max(axis=0) - flat.min(axis=0)))
+        extent = float(np.max(column_ranges(flat)))
         if 0.0 < extent < MIN_EXTENT:
             raise InputError("coordinates too small: %s span only %.3g, the limit is %.0e; "
                              "rescale the data (e.g. other units)"

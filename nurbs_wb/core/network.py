@@ -33,6 +33,7 @@ from nurbs_wb.core.bspline_surface import BSplineSurface
 from nurbs_wb.core.intersections import closest_points, is_closed
 from nurbs_wb.core.progress import as_progress
 from nurbs_wb.core.records import BuildWarning, FallbackWarning
+from nurbs_wb.core.scale import column_ranges
 from nurbs_wb.core.skinning import MAX_SURFACE_POLES, interpolate_across
 from nurbs_wb.errors import InputError, NurbsError
 
@@ -408,7 +409,7 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
     V_in = _check_curves(v_curves, "v-curves")
     m, n = len(U_in), len(V_in)
     un, vn = _names(names, m, n)
-    size = float(np.ptp(np.vstack([c.poles for c in U_in + V_in]), axis=0).max())
+    size = float(column_ranges(np.vstack([c.poles for c in U_in + V_in])).max())
     tol = TOLERANCE * size if tolerance is None else float(tolerance)
     if not tol > 0:
         raise InputError("the tolerance must be positive (got %r)" % (tolerance,))
@@ -590,7 +591,7 @@ def split_families(curves, tolerance=None, names=None, progress=None):
     names = names or ["curve %d" % (k + 1) for k in range(n)]   # counted from 1
     if n < 4:
         raise InputError("a network needs at least 4 curves (2 in each direction), got %d" % n)
-    size = float(np.ptp(np.vstack([c.poles for c in curves]), axis=0).max())
+    size = float(column_ranges(np.vstack([c.poles for c in curves])).max())
     tol = TOLERANCE * size if tolerance is None else float(tolerance)
     closed = [is_closed(c, max(tol, 1e-12 * size)) for c in curves]
     meets = [[] for _ in range(n)]

@@ -31,6 +31,7 @@ from nurbs_wb.core.bezier import (bernstein_all, bezier_derivatives, bezier_eval
 from nurbs_wb.core.continuity import (edge_continuity, kahmann_g1_rows, kahmann_residual,
                                       orient_for_join)
 from nurbs_wb.core.records import BuildWarning, as_warnings
+from nurbs_wb.core.scale import column_ranges
 from nurbs_wb.deprecation import renamed_module_names, renamed_options
 from nurbs_wb.errors import InputError, MethodDomainError
 
@@ -39,7 +40,7 @@ from nurbs_wb.errors import InputError, MethodDomainError
 
 def _scale(points):
     pts = np.asarray(points, dtype=float).reshape(-1, 3)
-    return max(1.0, float(np.max(np.ptp(pts, axis=0))))
+    return max(1.0, float(np.max(column_ranges(pts))))
 
 
 def _check_nets(nets, tol=1e-9):

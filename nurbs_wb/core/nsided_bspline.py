@@ -46,6 +46,7 @@ from nurbs_wb.core.nsided import (alphas_betas, check_corner_angles, consistent_
 from nurbs_wb.core.progress import as_progress
 from nurbs_wb.core.records import BuildWarning
 from nurbs_wb.core.compatibility import merged_knots
+from nurbs_wb.core.scale import box_diagonal
 from nurbs_wb.core.spline_spaces import KNOT_SNAP, halves as split_halves, in_space, represent
 from nurbs_wb.errors import InputError, MethodDomainError
 
@@ -297,7 +298,7 @@ def fill_nsided_bspline(sides, *, neighbours=None, centre=None, split=None, degr
           for i, f in zip(order, flipped)]
     labels = ["side %d" % i for i in order]
     sample_pts = np.concatenate([s.jets(np.linspace(0, 1, 17), 0)[:, 0] for s in sd])
-    size = max(1e-300, float(np.linalg.norm(np.ptp(sample_pts, axis=0))))
+    size = max(1e-300, box_diagonal(sample_pts))
     p = _fill_degree(sd, degree)
     warnings = []
 

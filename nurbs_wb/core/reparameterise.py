@@ -17,6 +17,7 @@ shape (docs/methods.md#decision-network-compatibility):
 import numpy as np
 
 from nurbs_wb.core import compatibility as cp
+from nurbs_wb.core.scale import column_ranges
 from nurbs_wb.errors import InputError, SingularSystemError
 
 
@@ -101,7 +102,7 @@ def composed(curve, phi, tol=1e-12):
     out = cp.from_homogeneous(q, V, Q, c.is_rational)
     u = cp.check_points(out)
     d = np.abs(out.evaluate(u) - c.evaluate(phi(u))).max()
-    size = max(np.ptp(c.poles, axis=0).max(), 1e-300)
+    size = max(column_ranges(c.poles).max(), 1e-300)
     if d > 1e-10 * size:
         raise SingularSystemError("the smooth reparameterisation changed a curve by %.3g "
                                   "(size %.3g); use the linear reparameterisation" % (d, size))

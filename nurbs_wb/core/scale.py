@@ -27,6 +27,22 @@ def power_scale(values):
     return float(np.ldexp(1.0, 2 * (exponent // 2)))
 
 
+def column_ranges(values):
+    """``max - min`` of each column of ``values`` (rows = points; ``np.ptp(values,
+    axis=0)``), reduced along contiguous rows of a transposed copy: numpy reduces an
+    ``(n, 3)`` array over its first axis about ten times slower."""
+    v = np.asarray(values, dtype=float)
+    v = v.reshape(v.shape[0], int(np.prod(v.shape[1:]))) if v.ndim > 1 else v.reshape(-1, 1)
+    if v.shape[0] == 0:
+        return np.zeros(v.shape[1])
+    return np.ptp(np.ascontiguousarray(v.T), axis=1)
+
+
+def box_diagonal(points):
+    """Length of the diagonal of the bounding box of ``points`` (rows), 0 for none."""
+    return float(np.linalg.norm(column_ranges(points)))
+
+
 def row_power_scales(rows):
     """Per row of ``rows`` (..., n): :func:`power_scale` of that row, as an array (...,)."""
     big = np.abs(np.asarray(rows, dtype=float)).max(axis=-1)

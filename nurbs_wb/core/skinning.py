@@ -31,6 +31,7 @@ from nurbs_wb.core.bspline_surface import BSplineSurface
 from nurbs_wb.core.intersections import closest_parameter, is_closed
 from nurbs_wb.core.progress import as_progress
 from nurbs_wb.core.records import BuildWarning, FallbackWarning, as_warnings
+from nurbs_wb.core.scale import column_ranges
 from nurbs_wb.errors import InputError, NurbsError
 
 #: how closed sections are lined up (docs/methods.md#decision-section-seams)
@@ -88,7 +89,7 @@ def _check_sections(sections, closed):
 def section_size(sections):
     """The size of a set of sections (largest extent of all their poles)."""
     P = np.vstack([c.poles for c in sections])
-    return float(np.ptp(P, axis=0).max())
+    return float(column_ranges(P).max())
 
 
 # -- closed sections: orientation and seams ---------------------------------------------
@@ -111,7 +112,7 @@ def corner_parameters(curve, angle=1e-6):
         if c >= p:
             j = int(np.flatnonzero(U == x)[0]) - 1          # C(x) = P_j
             cand.append((float(x), P[j] - P[j - 1], P[j + 1] - P[j]))
-    size = max(np.ptp(P, axis=0).max(), 1e-300)
+    size = max(column_ranges(P).max(), 1e-300)
     out = []
     for x, left, right in cand:
         if min(np.linalg.norm(left), np.linalg.norm(right)) <= 1e-12 * size:
@@ -134,7 +135,7 @@ def _shape(curve):
     """Points of a closed section relative to its centroid, in units of its size."""
     P = curve.sample(64)[:-1]
     c = P.mean(axis=0)
-    return c, max(np.ptp(P, axis=0).max(), 1e-300)
+    return c, max(column_ranges(P).max(), 1e-300)
 
 
 def seam_parameter(curve, target):

@@ -19,6 +19,7 @@ import numpy as np
 import FreeCAD  # noqa: F401  (Part needs the FreeCAD runtime)
 import Part
 
+from nurbs_wb.core.scale import column_ranges
 from nurbs_wb.errors import deprecated
 from nurbs_wb.fc.convert import to_vectors
 
@@ -63,7 +64,7 @@ def occ_interpolant(points, build=None, mode=None, closed=False):
 
 def without_closing_point(Q, tol=1e-12):
     """``Q`` without its last point if that repeats the first (relative ``tol``)."""
-    scale = max(float(np.ptp(Q, axis=0).max()), np.finfo(float).tiny)
+    scale = max(float(column_ranges(Q).max()), np.finfo(float).tiny)
     if len(Q) > 2 and np.linalg.norm(Q[-1] - Q[0]) <= tol * scale:
         return Q[:-1]
     return Q

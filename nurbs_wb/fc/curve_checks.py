@@ -16,6 +16,7 @@ import numpy as np
 import Part
 
 from nurbs_wb.core.deviation import project_to_surface, surface_evaluator
+from nurbs_wb.core.scale import column_ranges
 from nurbs_wb.fc.convert import curve_to_part, to_array
 
 #: points per curve for the check
@@ -51,7 +52,7 @@ def distances_to_surface(surface, points, core=None):
     (u0, u1), (v0, v1) = core.domain
     us, vs = np.linspace(u0, u1, GRID), np.linspace(v0, v1, GRID)
     G3 = core.evaluate_grid(us, vs)
-    tol = 1e-9 * max(np.ptp(G3.reshape(-1, 3), axis=0).max(), 1e-300)
+    tol = 1e-9 * max(column_ranges(G3.reshape(-1, 3)).max(), 1e-300)
     closed = (np.abs(G3[0] - G3[-1]).max() <= tol, np.abs(G3[:, 0] - G3[:, -1]).max() <= tol)
     G = G3.reshape(-1, 3)
     idx = np.argmin((G * G).sum(axis=1)[None, :] - 2.0 * (P @ G.T), axis=1)   # nearest
@@ -114,4 +115,4 @@ def iso_curve_deviations(surface, curves, params, fixed, n=SAMPLES):
 def size_of(curves):
     """Largest bounding-box extent of the curves' sample points (the scale of 'relative')."""
     P = np.vstack([edge_samples(c, 20) for c in curves])
-    return float(np.ptp(P, axis=0).max())
+    return float(column_ranges(P).max())

@@ -10,6 +10,7 @@ import numpy as np
 import Part
 
 from nurbs_wb.core import compatibility as cp
+from nurbs_wb.core.scale import column_ranges
 from nurbs_wb.errors import InputError
 from nurbs_wb.fc.convert import curve_from_part
 from nurbs_wb.fc.links import link_entries
@@ -52,7 +53,7 @@ def wire_curve(edges, label):
     curves = [edge_curve(e) for e in edges]
     if len(curves) == 1:
         return curves[0]
-    size = max(np.ptp(np.vstack([c.poles for c in curves]), axis=0).max(), 1e-300)
+    size = max(column_ranges(np.vstack([c.poles for c in curves])).max(), 1e-300)
     tol = JOIN_TOLERANCE * size
     chain = [curves.pop(0)]
     while curves:

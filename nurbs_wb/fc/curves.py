@@ -33,6 +33,7 @@ import numpy as np
 from nurbs_wb.core.interpolate import interpolate_curve
 from nurbs_wb.core.deviation import curve_deviation
 from nurbs_wb.core.quality import project_points_to_curve
+from nurbs_wb.core.scale import box_diagonal
 from nurbs_wb.errors import InputError
 from nurbs_wb.fc.convert import curve_from_part, curve_to_part, to_array
 from nurbs_wb.fc.crosscheck import (CrossCheckRecord, crosscheck_mode,  # noqa: F401
@@ -93,7 +94,7 @@ def occ_crosscheck(points, curve, build, samples_per_span=CROSSCHECK_SAMPLES):
     if build.closed:
         Q = without_closing_point(Q)
     ours = curve if hasattr(curve, "evaluate") else curve_from_part(curve)
-    size = max(float(np.linalg.norm(np.ptp(Q, axis=0))), np.finfo(float).tiny)
+    size = max(box_diagonal(Q), np.finfo(float).tiny)
     mode = crosscheck_mode(build)
     try:
         occ = occ_interpolant(Q, build, mode)

@@ -21,6 +21,7 @@ import numpy as np
 
 from nurbs_wb.core import quality
 from nurbs_wb.core.curve_source import SplineSource
+from nurbs_wb.core.scale import column_ranges
 from nurbs_wb.errors import InputError
 from nurbs_wb.fc.convert import curve_from_part, to_array
 from nurbs_wb.fc.crosscheck import occ_interpolant
@@ -110,7 +111,7 @@ def object_data_points(obj, curve, tol=1e-6):
             candidates.append(to_array([pl.multVec(v) for v in vals]))
         best = min(candidates,
                    key=lambda p: quality.points_to_curve_distance(p, curve).max)
-        scale = max(1.0, float(np.ptp(best, axis=0).max()))
+        scale = max(1.0, float(column_ranges(best).max()))
         if quality.points_to_curve_distance(best, curve).max <= tol * scale:
             return best
     return None
@@ -169,7 +170,7 @@ def analyse_edge(edge, reference_edge=None, data_points=None, samples=129,
 def is_closed(curve, tol=1e-9):
     """Whether the core ``curve`` ends where it starts (relative ``tol``)."""
     ends = curve.evaluate(np.array(curve.domain, dtype=float))
-    scale = max(1.0, float(np.ptp(curve.evaluate(curve.span_parameters()), axis=0).max()))
+    scale = max(1.0, float(column_ranges(curve.evaluate(curve.span_parameters())).max()))
     return float(np.linalg.norm(ends[1] - ends[0])) <= tol * scale
 
 
@@ -181,7 +182,7 @@ def foot_parameters(points, curve, tol=1e-7):
     if len(u) > 2 and is_closed(curve):
         lo, hi = curve.domain
         feet = curve.evaluate(np.array([lo, u[0], u[-1]]))
-        scale = max(1.0, float(np.ptp(points, axis=0).max()))
+        scale = max(1.0, float(column_ranges(points).max()))
         seam = np.linalg.norm(feet[1:] - feet[0], axis=1) <= tol * scale
         if seam[0]:
             u[0] = lo

@@ -29,6 +29,7 @@ import numpy as np
 import FreeCAD
 import Part
 
+from nurbs_wb.core.scale import box_diagonal
 from nurbs_wb.fc.convert import to_array, to_vectors
 from nurbs_wb.fc.links import link_entries
 from nurbs_wb.fc.points import COINCIDENT, apply_placement, sketch_flags
@@ -85,7 +86,7 @@ def _sketches(obj):
 
 
 def _tolerance(points):
-    diag = float(np.linalg.norm(np.ptp(points, axis=0))) if len(points) else 0.0
+    diag = box_diagonal(points) if len(points) else 0.0
     return max(COINCIDENT, 1e-9 * diag)
 
 

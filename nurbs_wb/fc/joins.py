@@ -13,9 +13,11 @@ report of a join (docs/methods.md#constraints-edges, docs/methods.md#continuity-
 import numpy as np
 
 import FreeCAD
+import Part
 
 from nurbs_wb.core.join_continuity import arc_length_jet, join_measures, reversed_jet
 from nurbs_wb.errors import InputError
+from nurbs_wb.fc.convert import to_array
 from nurbs_wb.fc.points import COINCIDENT
 
 END_NAMES = ("start", "end")
@@ -45,6 +47,24 @@ def touch_limit(edge, size=0.0):
     """How close a point must be to an edge end to touch it: ``1e-9`` of the larger of the
     edge's and the data's size (at least OCC's confusion distance)."""
     return max(1e-9 * max(edge.BoundBox.DiagonalLength, float(size)), COINCIDENT)
+
+
+def points_near_edge(edge, points, limit, samples=2001):
+    """Indices of the rows of ``points`` (``(n, 3)``) within ``limit`` of ``edge``.
+
+    Candidates are the points within ``limit + h`` of ``samples`` points spaced ``h`` along
+    the edge (a point within ``limit`` of the edge is within ``limit + h/2`` of a sample);
+    each candidate is confirmed by OCC's distance, so there is one OCC call per point near
+    the edge, not per data point."""
+    from scipy.spatial import cKDTree
+    P = np.asarray(points, dtype=float).reshape(-1, 3)
+    if not len(P):
+        return []
+    at = to_array(edge.discretize(Number=int(samples)))
+    h = edge.Length / (int(samples) - 1)
+    d, _ = cKDTree(at).query(P, distance_upper_bound=float(limit) + h)
+    return [int(k) for k in np.nonzero(np.isfinite(d))[0]
+            if edge.distToShape(Part.Vertex(FreeCAD.Vector(*P[k])))[0] <= limit]
 
 
 def touching_end(edge, point, what, size=0.0):

@@ -12,6 +12,7 @@ largest deviations are refined locally; all in numpy (docs/methods.md#decision-c
 import numpy as np
 
 from nurbs_wb.core.deviation import surface_deviation
+from nurbs_wb.core.scale import box_diagonal
 from nurbs_wb.fc.convert import surface_from_part
 from nurbs_wb.fc.crosscheck import CrossCheckRecord, occ_interpolant  # noqa: F401
 from nurbs_wb.fc.jobs import run_job
@@ -40,7 +41,7 @@ def surface_crosscheck(grid, surface, build, max_samples=MAX_SAMPLES):
     If OCC refuses the grid, the deviations are NaN and ``note`` holds its message.
     """
     Q = np.asarray(grid, dtype=float)
-    size = max(float(np.linalg.norm(np.ptp(Q.reshape(-1, 3), axis=0))), np.finfo(float).tiny)
+    size = max(box_diagonal(Q.reshape(-1, 3)), np.finfo(float).tiny)
     nan = float("nan")
     try:
         occ = occ_interpolant(Q)

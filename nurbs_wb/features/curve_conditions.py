@@ -20,6 +20,7 @@ curve is the same.
 import numpy as np
 
 from nurbs_wb.core.constraints import EndCondition, PointConstraint
+from nurbs_wb.core.scale import box_diagonal
 from nurbs_wb.errors import InputError
 from nurbs_wb.fc.convert import to_vectors
 
@@ -281,7 +282,7 @@ def _edge_condition(edge, P, i, order, tangents_from_edges):
         t = tangents_from_edges(P, edge if i == 0 else None, edge if i == 1 else None)[i]
         return EndCondition(1, tangent=t)
     from nurbs_wb.fc.joins import continuing_jet
-    size = float(np.linalg.norm(np.ptp(P, axis=0)))
+    size = box_diagonal(P)
     row = 0 if i == 0 else len(P) - 1
     end, jet = continuing_jet(edge, P[row], leaving=(i == 0),
                               what="curve's %s point" % ("first", "last")[i], order=2,
@@ -352,8 +353,7 @@ def _interior(k, n, closed):
 def _sketch_constraints(obj, points, closed):
     from nurbs_wb.fc.points import COINCIDENT, sketch_construction_lines
     n = len(points)
-    size = max(float(np.linalg.norm(np.ptp(points, axis=0))), 1.0)
-    tol = max(1e-9 * size, COINCIDENT)
+    tol = max(1e-9 * max(box_diagonal(points), 1.0), COINCIDENT)
     out = []
     for src, _subs in (obj.Source or []):
         if src is None or not src.isDerivedFrom("Sketcher::SketchObject"):
@@ -370,20 +370,21 @@ def _sketch_constraints(obj, points, closed):
 def _edge_constraints(obj, points, closed):
     """Tangent (and curvature) of each ``TangentEdges`` edge at the data points on it."""
     import FreeCAD
-    import Part
-    from nurbs_wb.fc.joins import edge_jet, touch_limit
+    from nurbs_wb.fc.joins import edge_jet, points_near_edge, touch_limit
     from nurbs_wb.fc.links import link_entries
     from nurbs_wb.fc.points import edge_from_link
+    entries = link_entries(obj.TangentEdges)
+    if not entries:
+        return []
     n = len(points)
-    size = float(np.linalg.norm(np.ptp(points, axis=0)))
+    size = box_diagonal(points)
     curvature = bool(getattr(obj, "TangentEdgesCurvature", False))
     out = []
-    for src, subs in link_entries(obj.TangentEdges):
+    for src, subs in entries:
         for sub in subs or [""]:
             edge = edge_from_link((src, [sub] if sub else []))
             limit = touch_limit(edge, size)
-            hits = [k for k in range(n) if _interior(k, n, closed) and edge.distToShape(
-                Part.Vertex(FreeCAD.Vector(*points[k])))[0] <= limit]
+            hits = [k for k in points_near_edge(edge, points, limit) if _interior(k, n, closed)]
             if not hits:
                 raise InputError("the tangent edge %s%s passes through no data point inside "
                                  "the curve: pick an edge through one of its points"

@@ -14,6 +14,7 @@ import time
 import numpy as np
 
 from nurbs_wb.core import editing as ed
+from nurbs_wb.core.scale import box_diagonal
 from nurbs_wb.errors import InputError, NurbsError
 from nurbs_wb.gui.edit_session import (COMB_FRACTION, MAX_SAMPLES, MAX_TEETH, PICK_RADIUS,
                                        SAMPLES_PER_SPAN, EditSession, Handle)
@@ -86,7 +87,7 @@ class CurveEditSession(EditSession):
             u = ed.span_samples(self.curve.span_parameters(), SAMPLES_PER_SPAN, MAX_SAMPLES)
             comb = curve_comb(self.curve, u, 1.0)
             if self.comb_scale is None:
-                size = float(np.linalg.norm(np.ptp(pts, axis=0))) if len(pts) else 1.0
+                size = box_diagonal(pts) if len(pts) else 1.0
                 self.comb_scale = scale_for_size(size, comb, COMB_FRACTION)
             tips = comb.points - self.comb_scale * (comb.points - comb.tips)
             self.scene.set_curves([comb.points], failed)

@@ -6,6 +6,7 @@ fairer within a tolerance), each opening its task panel.
 """
 import FreeCAD
 
+from nurbs_wb.core.scale import box_diagonal
 from nurbs_wb.gui.command_base import (Command, ask_open_file, create_and_edit,
                                       create_by_factory, report_error, selection_links)
 from nurbs_wb.gui.curve_commands import FILE_FILTER, create_from_points
@@ -38,7 +39,7 @@ def default_fit_options(links, path):
     except NurbsError:
         return dict(tolerance=0.01)    # the factory reports the problem
     Q = np.asarray(Q, float)
-    diag = float(np.linalg.norm(np.ptp(Q, axis=0))) if len(Q) else 0.0
+    diag = box_diagonal(Q) if len(Q) else 0.0
     options = dict(tolerance=diag * 1e-3 if diag > 0 else 0.01)
     if 3 <= len(Q) <= DEFAULT_DEGREE:
         options["degree"] = len(Q) - 1

@@ -9,6 +9,7 @@ import time
 import numpy as np
 
 from nurbs_wb.core import editing as ed
+from nurbs_wb.core.scale import box_diagonal
 from nurbs_wb.core.twist import CORNERS
 from nurbs_wb.errors import NurbsError
 from nurbs_wb.gui.edit_session import COMB_FRACTION, EditSession, Handle
@@ -91,7 +92,7 @@ class SurfaceEditSession(EditSession):
         comb = combine([comb_from_derivatives(rj[0], rj[1], rj[2], 1.0),
                         comb_from_derivatives(cj[0], cj[1], cj[2], 1.0)])
         if self.comb_scale is None:
-            size = float(np.linalg.norm(np.ptp(self.work.reshape(-1, 3), axis=0)))
+            size = box_diagonal(self.work.reshape(-1, 3))
             self.comb_scale = scale_for_size(size, comb, COMB_FRACTION)
         tips = comb.points - self.comb_scale * (comb.points - comb.tips)
         self.scene.set_comb(comb.points, tips, comb.counts, stride=2)

@@ -15,6 +15,7 @@ import json
 import numpy as np
 
 from nurbs_wb.core import methods as _methods
+from nurbs_wb.core.scale import box_diagonal
 
 METHODS = tuple(m for m in _methods.ids("param", "curve") if m != "Custom")
 DEGREES = (2, 3, 4, 5)
@@ -52,7 +53,7 @@ def loop_differences(points, parameterisation, degree, samples=SAMPLES):
                                   parameterisation=parameterisation)
     s = rec.parameters
     d = np.diff(s)
-    size = float(np.linalg.norm(np.ptp(Q, axis=0)))
+    size = box_diagonal(Q)
     u = np.linspace(0.0, 1.0, samples)
     shape = interval = 0.0
     for k in range(1, N):

@@ -9,7 +9,7 @@ from nurbs_wb.core import parameterisation as par
 from nurbs_wb.core.blend import BlendEnd, blend_curve
 from nurbs_wb.core.constraints import EndCondition, circle_curvature
 from nurbs_wb.core.interpolate import interpolate_curve
-from nurbs_wb.core.scale import SAFE_RANGE, power_scale
+from nurbs_wb.core.scale import SAFE_RANGE, box_diagonal, column_ranges, power_scale
 from nurbs_wb.errors import InputError, MethodDomainError
 
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")
@@ -151,3 +151,13 @@ def test_own_blend_speeds_with_a_tangent_normal_to_the_chord_to_round_off():
         own_blend_magnitudes(BlendInputs(start, end, (1, 1), 3))
     curve, rec = blend_curve(start, end, continuity=(1, 1), magnitudes="FO")
     assert (rec.tau0, rec.tau1) == (7.0, 7.0) and any("chord-length" in w for w in rec.warnings)
+
+
+@pytest.mark.parametrize("shape", [(1, 3), (7, 3), (1000, 2), (50, 4, 3)])
+def test_column_ranges_equal_numpys_peak_to_peak_bit_for_bit(shape):
+    v = np.random.default_rng(5).normal(size=shape) * 10.0 ** np.arange(shape[-1])
+    flat = v.reshape(shape[0], -1)
+    assert np.array_equal(column_ranges(v), np.ptp(flat, axis=0))
+    assert box_diagonal(v[..., :]) == float(np.linalg.norm(np.ptp(flat, axis=0)))
+    assert np.array_equal(column_ranges(np.zeros((0, 3))), np.zeros(3))
+    assert np.array_equal(column_ranges(np.array([3.0, -1.0, 2.5])), [4.0])

@@ -208,3 +208,31 @@ def test_a_point_constraint_on_an_end_is_refused(doc):
     with pytest.raises(InputError, match="end conditions"):
         make_interpolated_curve(points=DATA, doc=doc, point_constraints=[(0, (1, 0, 0))])
     assert not [o for o in doc.Objects if o.Name.startswith("Interpolated")]
+
+
+@pytest.mark.parametrize("make", ["circle", "bspline", "line"])
+def test_points_near_an_edge_are_those_occ_finds_near_it(make):
+    """The sampled candidates + OCC confirmation pick exactly the points the per-point OCC
+    distance picks (points on, just inside and just outside the limit, and far away)."""
+    from nurbs_wb.fc.joins import points_near_edge
+    if make == "circle":
+        edge = Part.makeCircle(10, V(0, 0, 0), V(0, 0, 1), 0, 270)
+    elif make == "line":
+        edge = Part.makeLine(V(0, 0, 0), V(40, 3, 1))
+    else:
+        bs = Part.BSplineCurve()
+        bs.interpolate([V(0, 0, 0), V(5, 8, 1), V(12, -3, 0), V(20, 4, 2), V(30, 0, 0)])
+        edge = bs.toShape()
+    rng = np.random.default_rng(3)
+    limit = 1e-3
+    us = rng.uniform(edge.FirstParameter, edge.LastParameter, 300)
+    on = np.array([_xyz(edge.valueAt(u)) for u in us])
+    offsets = rng.normal(size=on.shape)
+    offsets /= np.linalg.norm(offsets, axis=1)[:, None]
+    scale = np.r_[np.zeros(60), rng.uniform(0, 0.9, 60), rng.uniform(1.1, 3, 60),
+                  rng.uniform(10, 1e4, 120)] * limit
+    P = on + offsets * scale[:, None]
+    want = [k for k in range(len(P))
+            if edge.distToShape(Part.Vertex(V(*P[k])))[0] <= limit]
+    assert 60 <= len(want) < 240
+    assert points_near_edge(edge, P, limit) == want
