@@ -30,7 +30,7 @@ from nurbs_wb.core import methods as _methods
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.core.limits import MAX_COORDINATE, check_coordinates
 from nurbs_wb.core.records import BuildWarning
-from nurbs_wb.core.scale import power_scale
+from nurbs_wb.core.scale import curvature_variation_integrand, power_scale
 from nurbs_wb.errors import InputError, MethodDomainError
 
 #: highest continuity order of a blend end
@@ -260,7 +260,7 @@ def _unit_chord(inputs, c):
 def _bezier_variation(degree, pieces=16, points=8):
     """``f(poles) -> int (dkappa/ds)^2 ds * length^3`` (free of scale) of a degree-``p``
     Bézier by Gauss-Legendre on ``pieces`` parts (the Bernstein derivatives at the nodes
-    are formed once; the same formulas as :func:`nurbs_wb.core.quality.curvature_variation`),
+    are formed once; :func:`~nurbs_wb.core.scale.curvature_variation_integrand`),
     worked on the poles divided by :func:`~nurbs_wb.core.scale.power_scale` (the formulas
     hold sixth powers of the derivatives)."""
     from nurbs_wb.core.bezier import bernstein_derivatives
@@ -272,15 +272,8 @@ def _bezier_variation(degree, pieces=16, points=8):
     B = bernstein_derivatives(int(degree), u, 3)[:, 1:, :]       # (nodes, 3, p+1)
 
     def measure(poles):
-        d = np.einsum("nkj,jc->knc", B, poles / power_scale(poles))
-        r1, r2, r3 = d
-        cr = np.cross(r1, r2)
-        wn = np.linalg.norm(cr, axis=1)
-        sp = np.linalg.norm(r1, axis=1)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            dk = (np.where(wn > 0, np.einsum("ij,ij->i", cr, np.cross(r1, r3)) / wn, 0.0)
-                  / sp ** 3 - 3.0 * wn * np.einsum("ij,ij->i", r1, r2) / sp ** 5)
-            f = np.where(sp > 0, dk * dk / sp, 0.0)
+        f, sp = curvature_variation_integrand(
+            *np.einsum("nkj,jc->knc", B, poles / power_scale(poles)))
         return float(weights @ f) * float(weights @ sp) ** 3
     return measure
 

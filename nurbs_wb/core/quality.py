@@ -37,6 +37,9 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.spatial import cKDTree
 
+from nurbs_wb.core.bspline import BSplineCurve
+from nurbs_wb.core.scale import (curvature_variation_integrand, curvatures_from_derivatives,
+                                 power_scale)
 from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
 from nurbs_wb.errors import InputError
 
@@ -211,12 +214,7 @@ def positional_error(curve, source, parameters, lengths, *, samples=129, tol=1e-
 
 def _signed_curvature(curve, u, normal):
     d = curve.derivatives(u, 2)
-    c1, c2 = d[:, 1, :], d[:, 2, :]
-    den = np.linalg.norm(c1, axis=1) ** 3
-    cr = np.cross(c1, c2)
-    num = cr @ np.asarray(normal, dtype=float) if normal is not None else np.linalg.norm(cr, axis=1)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(den > 0, num / den, 0.0)
+    return curvatures_from_derivatives(d[:, 1, :], d[:, 2, :], normal)
 
 
 @renamed_options(old_positional=("samples", "rho_fraction", "variant", "tol", "method",
@@ -286,16 +284,13 @@ def curvature_variation(curve, pieces=32, points=8):
     lo, hi = edges[:-1], edges[1:]
     half = 0.5 * (hi - lo)
     u = ((0.5 * (hi + lo))[:, None] + half[:, None] * x[None, :]).ravel()
+    k = power_scale(curve.poles)      # the integrand holds sixth powers: work in range
+    if k != 1.0:
+        curve = BSplineCurve(curve.degree, curve.knots, curve.poles / k, curve.weights,
+                             curve.periodic)
     d = curve.derivatives(u, 3)
-    r1, r2, r3 = d[:, 1], d[:, 2], d[:, 3]
-    cr = np.cross(r1, r2)
-    wn = np.linalg.norm(cr, axis=1)
-    sp = np.linalg.norm(r1, axis=1)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        dk = (np.where(wn > 0, np.einsum("ij,ij->i", cr, np.cross(r1, r3)) / wn, 0.0) / sp ** 3
-              - 3.0 * wn * np.einsum("ij,ij->i", r1, r2) / sp ** 5)
-        f = np.where(sp > 0, dk * dk / sp, 0.0)
-    return float(np.sum((half[:, None] * w[None, :]).ravel() * f))
+    f, _ = curvature_variation_integrand(d[:, 1], d[:, 2], d[:, 3])
+    return float(np.sum((half[:, None] * w[None, :]).ravel() * f)) / k ** 3
 
 
 # ---------------------------------------------------------------------------------------

@@ -66,3 +66,35 @@ def curvatures_from_derivatives(d1, d2, normal=None):
     with np.errstate(divide="ignore", invalid="ignore"):    # C' = 0: no curvature, 0
         kappa = np.where(den > 0, num / den, 0.0)
     return kappa * (k2 / k1) / k1
+
+
+def curvature_vectors_from_derivatives(d1, d2):
+    """Curvature vectors ``(C' x C'') x C' / |C'|^4`` (thesis (4.8) with its direction,
+    towards the centre of curvature) per row of ``d1``, ``d2`` (n, 3); 0 where ``C' = 0``.
+    Worked on the rows divided by :func:`row_power_scales` and multiplied back by
+    ``k2 / k1^2``, as :func:`curvatures_from_derivatives`."""
+    d1, d2 = np.asarray(d1, dtype=float), np.asarray(d2, dtype=float)
+    k1, k2 = row_power_scales(d1), row_power_scales(d2)
+    a, b = d1 / k1[:, None], d2 / k2[:, None]
+    s2 = np.einsum("ij,ij->i", a, a)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        K = np.cross(np.cross(a, b), a) / np.where(s2 > 0, s2 * s2, np.inf)[:, None]
+    return K * ((k2 / k1) / k1)[:, None]
+
+
+def curvature_variation_integrand(d1, d2, d3):
+    """``(f, speed)`` per row of the first three derivatives ``r1, r2, r3`` (n, 3) of a
+    curve: ``f = (dkappa/du)^2 / |r1|``, so that ``int f du = int (dkappa/ds)^2 ds``, with
+    ``kappa = |w| / |r1|^3``, ``w = r1 x r2`` and
+    ``dkappa/du = w.(r1 x r3) / (|w| |r1|^3) - 3 |w| (r1.r2) / |r1|^5``
+    (docs/methods.md#blend); 0 where ``r1 = 0``.  The formulas hold sixth powers of the
+    derivatives: the caller scales the curve into :data:`SAFE_RANGE` (:func:`power_scale`)."""
+    r1, r2, r3 = (np.asarray(d, dtype=float) for d in (d1, d2, d3))
+    cr = np.cross(r1, r2)
+    wn = np.linalg.norm(cr, axis=1)
+    sp = np.linalg.norm(r1, axis=1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        dk = (np.where(wn > 0, np.einsum("ij,ij->i", cr, np.cross(r1, r3)) / wn, 0.0) / sp ** 3
+              - 3.0 * wn * np.einsum("ij,ij->i", r1, r2) / sp ** 5)
+        f = np.where(sp > 0, dk * dk / sp, 0.0)
+    return f, sp

@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from nurbs_wb.core.scale import curvature_vectors_from_derivatives
 from nurbs_wb.errors import InputError
 from nurbs_wb.fc.convert import curve_from_part
 
@@ -37,9 +38,7 @@ class CombData:
 
 def comb_from_derivatives(p, c1, c2, scale):
     """:class:`CombData` from points and first/second derivatives ``(N, 3)``."""
-    s2 = np.einsum("ij,ij->i", c1, c1)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        k = np.cross(np.cross(c1, c2), c1) / np.where(s2 > 0, s2 * s2, np.inf)[:, None]
+    k = curvature_vectors_from_derivatives(c1, c2)
     return CombData(points=p, tips=p - float(scale) * k,
                     curvature=np.linalg.norm(k, axis=1), counts=[len(p)], vectors=k)
 

@@ -161,3 +161,41 @@ def test_column_ranges_equal_numpys_peak_to_peak_bit_for_bit(shape):
     assert box_diagonal(v[..., :]) == float(np.linalg.norm(np.ptp(flat, axis=0)))
     assert np.array_equal(column_ranges(np.zeros((0, 3))), np.zeros(3))
     assert np.array_equal(column_ranges(np.array([3.0, -1.0, 2.5])), [4.0])
+
+
+def _wavy_curve(scale=1.0):
+    from nurbs_wb.core.bspline import BSplineCurve
+    P = np.array([[0, 0, 0], [1, 2, 0], [3, -1, 1], [4, 1, 0.5], [6, 0, 0], [7, 2, 1]]) * scale
+    return BSplineCurve(3, [0, 0, 0, 0, 0.3, 0.6, 1, 1, 1, 1], P)
+
+
+@pytest.mark.parametrize("scale", [BIG, 1e-95])
+def test_curvature_vectors_and_variation_at_extreme_sizes(scale):
+    """The comb's curvature vectors hold fourth powers of the first derivative and the
+    curvature variation sixth powers: at 1e95 they overflowed to NaN/0."""
+    from nurbs_wb.core.quality import curvature_variation
+    from nurbs_wb.core.scale import (curvature_vectors_from_derivatives,
+                                     curvatures_from_derivatives)
+    u = np.linspace(0, 1, 41)
+    small, big = _wavy_curve().derivatives(u, 2), _wavy_curve(scale).derivatives(u, 2)
+    K1 = curvature_vectors_from_derivatives(small[:, 1], small[:, 2])
+    Kb = curvature_vectors_from_derivatives(big[:, 1], big[:, 2])
+    np.testing.assert_allclose(Kb * scale, K1, rtol=1e-12, atol=1e-14 * np.abs(K1).max())
+    np.testing.assert_allclose(np.linalg.norm(K1, axis=1),
+                               curvatures_from_derivatives(small[:, 1], small[:, 2]), rtol=1e-13)
+    v1 = curvature_variation(_wavy_curve())
+    assert v1 > 0
+    np.testing.assert_allclose(curvature_variation(_wavy_curve(scale)) * scale ** 3, v1,
+                               rtol=1e-12)
+
+
+def test_curvature_vector_is_the_circle_centre_direction_over_the_radius():
+    t = np.linspace(0.1, 6, 30)
+    r = 2.5
+    d1 = np.c_[-r * np.sin(t), r * np.cos(t), 0 * t] * 3.0          # speed 3 r
+    d2 = np.c_[-r * np.cos(t), -r * np.sin(t), 0 * t] * 9.0
+    from nurbs_wb.core.scale import curvature_vectors_from_derivatives
+    K = curvature_vectors_from_derivatives(d1, d2)
+    np.testing.assert_allclose(K, -np.c_[np.cos(t), np.sin(t), 0 * t] / r, atol=1e-15)
+    assert np.array_equal(curvature_vectors_from_derivatives(np.zeros((1, 3)), np.ones((1, 3))),
+                          np.zeros((1, 3)))
