@@ -112,7 +112,7 @@ def resample(source, n, *, spacing="cpd", parameterisation="W1", magnitudes="FO"
         normal = truth.normal if truth.normal is not None else (0.0, 0.0, 1.0)
         cur = curvature_error(curve, truth, build.parameters, lengths, samples=samples,
                               positional=pos, normal=normal)
-        if not cur.rho > 0:
+        if cur.straight or not cur.rho > 0:       # the one rule of quality.STRAIGHT
             cur = None
             warnings.append(BuildWarning("the source is straight: the relative curvature "
                                          "error is undefined"))

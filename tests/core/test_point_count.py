@@ -89,6 +89,19 @@ def test_straight_source_has_no_relative_curvature_error():
     assert tc.met
 
 
+def test_a_source_straight_to_round_off_has_no_relative_curvature_error():
+    """Curvature 1e-13 over a length of 2 is straight (``quality.STRAIGHT``, the rule of
+    Analyse curve): its relative error would compare round-off with round-off."""
+    from nurbs_wb.core.curve_source import AnalyticCurve
+    e = 5e-14
+    line = AnalyticCurve(lambda t: np.stack([t, 2 * t + e * t * t], 1),
+                         lambda t: np.stack([1 + 0 * t, 2 + 2 * e * t], 1),
+                         lambda t: np.stack([0 * t, 2 * e + 0 * t], 1), 0.0, 1.0)
+    r = resample(line, 4)[1]
+    assert r.max_curvature_error is None
+    assert any("straight" in w and "undefined" in w for w in r.warnings)
+
+
 def test_tolerance_search_reports_a_method_that_cannot_apply():
     """MIA on an inflecting spiral is refused with the reason, not 'tolerance not met'."""
     import pytest
