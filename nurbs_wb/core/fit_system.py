@@ -27,6 +27,8 @@ from nurbs_wb.errors import InputError, NurbsError, SingularSystemError
 DIM = 3
 #: smallest pivot ratio (min/max of the Cholesky diagonal, squared) accepted as regular
 PIVOT_RATIO = 1e-13
+#: most sweeps over two coupled free speeds
+SPEED_SWEEPS = 60
 
 
 class SplineSpace:
@@ -364,6 +366,56 @@ class QuadraticSystem:
     def _order(self):
         return (self.dim * self.pos[:, None] + np.arange(self.dim)).ravel()
 
+    def matvec(self, X):
+        """``H X`` for ``X`` ``(n,)`` or ``(n, k)`` in the interleaved order of the free
+        unknowns (``H`` without the constraint rows of :meth:`factorise`)."""
+        ab, B, order = self.band(), self.B, self._order()
+        Xp = np.empty_like(X)
+        Xp[order] = X
+        Y = ab[B][:, None] * Xp if Xp.ndim == 2 else ab[B] * Xp
+        for k in range(1, B + 1):                    # ab[B - k, j] = H[j - k, j]
+            d = ab[B - k, k:]
+            if Xp.ndim == 2:
+                d = d[:, None]
+            Y[:-k] += d * Xp[k:]
+            Y[k:] += d * Xp[:-k]
+        return Y[order]
+
+    def _best_speeds(self, constraints, x0, G, h, E, Y, S):
+        """The monomials ``m`` of the speeds minimising the objective on ``G x = h + E m``
+        (each speed at least its bound): ``x(m) = xc + X m`` is affine in ``m``, so the
+        objective is ``q(m) = r.X m + 1/2 m.X^T H X m`` (``r = H xc - g``), a quartic in
+        the speeds, minimised exactly speed by speed (:func:`least_quartic`)."""
+        Z = np.linalg.lstsq(S, np.column_stack([G @ x0 - h, E]), rcond=1e-12)[0]
+        xc = x0 - Y @ Z[:, 0]
+        X = Y @ Z[:, 1:]
+        HX = self.matvec(np.column_stack([xc, X]))
+        A = X.T @ HX[:, 1:]
+        A = 0.5 * (A + A.T)
+        b = X.T @ (HX[:, 0] - self.g.ravel())
+        columns = constraints.speed_columns()
+        keys = sorted(constraints.least_speed)
+        used = [key for key in keys if np.any(E[:, [j for j, c in enumerate(columns)
+                                                    if c[0] == key]])]
+        s = {key: constraints.least_speed[key] for key in keys}
+
+        def monomials():
+            return np.array([s[key] ** k for key, k in columns])
+
+        for _ in range(SPEED_SWEEPS if len(used) > 1 else 1):
+            before = dict(s)
+            for key in used:
+                j1, j2 = columns.index((key, 1)), columns.index((key, 2))
+                a = monomials()
+                a[[j1, j2]] = 0.0
+                e1, e2 = np.eye(len(columns))[j1], np.eye(len(columns))[j2]
+                c = [0.5 * a @ A @ a + b @ a, e1 @ A @ a + b @ e1,
+                     0.5 * e1 @ A @ e1 + e2 @ A @ a + b @ e2, e1 @ A @ e2, 0.5 * e2 @ A @ e2]
+                s[key] = least_quartic(c, constraints.least_speed[key])
+            if all(abs(s[k] - before[k]) <= 1e-12 * max(s[k], 1.0) for k in used):
+                break
+        return monomials()
+
     def solve(self, constraints=None, chol=None, pivot_ratio=PIVOT_RATIO):
         """All poles ``(n_poles, dim)``: the free ones minimise, under ``constraints``
         (an :class:`EqualityConstraints`), the others keep their fixed values."""
@@ -378,15 +430,17 @@ class QuadraticSystem:
 
         x = hsolve(self.g.ravel())
         if constraints is not None and constraints.rows:
-            G, h = constraints.matrix(self)
+            G, h, E = constraints.matrix(self, speeds=True)
             if G.shape[0]:
                 # unit rows; dependent but consistent rows (both ends of a single span
                 # fixed to second order) are solved in the least-squares sense
                 norm = np.linalg.norm(G, axis=1)
                 norm[norm == 0.0] = 1.0
-                G, h = G / norm[:, None], h / norm
+                G, h, E = G / norm[:, None], h / norm, E / norm[:, None]
                 Y = hsolve(G.T)
                 S = G @ Y
+                if np.any(E):
+                    h = h + E @ self._best_speeds(constraints, x, G, h, E, Y, S)
                 mu = np.linalg.lstsq(S, G @ x - h, rcond=1e-12)[0]
                 x = x - Y @ mu
                 scale = max(1.0, float(np.abs(x).max()), float(np.abs(h).max()))
@@ -403,45 +457,100 @@ class QuadraticSystem:
 
 
 class EqualityConstraints:
-    """Linear equalities on pole coordinates: rows ``sum c * x[3 i + d] = h``."""
+    """Linear equalities on pole coordinates: rows ``sum c * x[3 i + d] = h``.
+
+    A right-hand side may also hold a term ``a s_e^k`` (``k`` = 1 or 2) of a free *speed*
+    ``s_e >= least_e`` (:meth:`free_speed`): :meth:`QuadraticSystem.solve` then minimises
+    over the speeds too (the end speed of a G1/G2 end, ``C' = s t``,
+    ``n . C'' = s^2 n . k``)."""
 
     def __init__(self):
         self.rows = []
+        #: row index -> (speed key, power, coefficient)
+        self.speed_terms = {}
+        #: speed key -> least speed
+        self.least_speed = {}
 
-    def add(self, poles, coeffs, direction, value):
-        """``direction . sum_j coeffs_j P_{poles_j} = value``."""
+    def add(self, poles, coeffs, direction, value, speed=None):
+        """``direction . sum_j coeffs_j P_{poles_j} = value`` (``+ a s_e^k`` with
+        ``speed = (e, k, a)``)."""
+        if speed is not None:
+            if speed[0] not in self.least_speed:
+                raise NurbsError("internal: declare a speed with free_speed first")
+            self.speed_terms[len(self.rows)] = (speed[0], int(speed[1]), float(speed[2]))
         self.rows.append((np.asarray(poles, int), np.asarray(coeffs, float),
                           np.asarray(direction, float), float(value)))
 
-    def add_vector(self, poles, coeffs, vector):
-        """``sum_j coeffs_j P_{poles_j} = vector`` (three rows)."""
+    def add_vector(self, poles, coeffs, vector, speed=None):
+        """``sum_j coeffs_j P_{poles_j} = vector`` (three rows; with ``speed = (e, k)``:
+        ``= vector * s_e^k``, ``vector`` then the coefficients)."""
         for d, e in enumerate(np.eye(DIM)):
-            self.add(poles, coeffs, e, vector[d])
+            if speed is None:
+                self.add(poles, coeffs, e, vector[d])
+            else:
+                self.add(poles, coeffs, e, 0.0, (speed[0], speed[1], vector[d]))
+
+    def free_speed(self, key, least):
+        """Declare the free speed ``key`` with its lower bound ``least > 0``."""
+        self.least_speed[key] = float(least)
 
     def homogeneous(self):
         """The same rows with zero right-hand sides (constraints on a step)."""
+        if self.speed_terms:
+            raise NurbsError("internal: constraints with free speeds have no step form")
         out = EqualityConstraints()
         out.rows = [(p, c, d, 0.0) for p, c, d, _ in self.rows]
         return out
 
-    def matrix(self, system):
+    def speed_columns(self):
+        """``[(key, power)]``: the columns of the speed matrix of :meth:`matrix`."""
+        return [(key, k) for key in sorted(self.least_speed) for k in (1, 2)]
+
+    def matrix(self, system, speeds=False):
         """``(G, h)`` over the free unknowns of ``system``; fixed poles move to ``h`` and
-        rows on fixed poles only are dropped (they hold already)."""
-        G, h = [], []
-        for poles, coeffs, direction, value in self.rows:
+        rows on fixed poles only are dropped (they hold already).  ``speeds``: also
+        ``E`` with ``h + E m`` the right-hand side for the monomials
+        ``m = (s_e, s_e^2, ..)`` of :meth:`speed_columns`."""
+        G, h, E, terms = [], [], [], []
+        cols = {c: j for j, c in enumerate(self.speed_columns())}
+        fixed_speed = {}                  # key -> rows (a, value) of C' on fixed poles
+        for r, (poles, coeffs, direction, value) in enumerate(self.rows):
             L = system.local[poles]
-            row = np.zeros(system.n)
-            v = value
             free = (L >= 0) & (coeffs != 0.0)
+            term = self.speed_terms.get(r)
             if not free.any():
+                if term is not None and term[1] == 1:
+                    fixed = float(direction @ (coeffs[:, None] * system.fixed[poles]).sum(0))
+                    fixed_speed.setdefault(term[0], []).append((term[2], fixed - value))
                 continue
+            row = np.zeros(system.n)
             fixed_sum = (coeffs[~free, None] * system.fixed[poles[~free]]).sum(axis=0)
-            v -= float(direction @ fixed_sum)
             for d in range(DIM):
                 np.add.at(row, DIM * L[free] + d, coeffs[free] * direction[d])
             G.append(row)
-            h.append(v)
-        return np.array(G).reshape(len(G), system.n), np.array(h)
+            h.append(value - float(direction @ fixed_sum))
+            terms.append(term)
+        # a speed whose first-derivative rows lie on fixed poles only is theirs
+        known = {}
+        for key, pairs in fixed_speed.items():
+            a, v = np.array(pairs).T
+            known[key] = float(a @ v / max(float(a @ a), 1e-300))
+        for r, term in enumerate(terms):
+            e = np.zeros(len(cols))
+            if term is not None:
+                key, k, a = term
+                if key in known:
+                    h[r] += a * known[key] ** k
+                else:
+                    e[cols[(key, k)]] = a
+            E.append(e)
+        G, h = np.array(G).reshape(len(G), system.n), np.array(h)
+        E = np.array(E).reshape(len(E), len(cols))
+        if speeds:
+            return G, h, E
+        if np.any(E):
+            raise NurbsError("internal: constraints with free speeds need matrix(speeds=True)")
+        return G, h
 
 
 def normal_directions(t):
@@ -453,3 +562,18 @@ def normal_directions(t):
     return n1, np.cross(t, n1)
 
 
+
+
+def least_quartic(c, least):
+    """The ``s >= least`` minimising ``c[0] + c[1] s + .. + c[4] s^4``: the bound or a real
+    root of the derivative beyond it."""
+    c = np.asarray(c, dtype=float)
+    q = np.polynomial.Polynomial(c)
+    cand = [float(least)]
+    d = q.deriv()
+    if np.any(d.coef):
+        r = d.roots()
+        cand += [float(v.real) for v in r if abs(v.imag) <= 1e-9 * max(1.0, abs(v))
+                 and v.real > least]
+    vals = [q(v) for v in cand]
+    return cand[int(np.argmin(vals))]

@@ -61,6 +61,8 @@ TURNING_SAMPLES = 100
 MAX_SPLIT = 2
 #: most merges of spans left without data in one refinement
 MAX_MERGES = 30
+#: least free end speed of a G1/G2 end, in data polyline lengths (the mean speed)
+LEAST_SPEED = 0.05
 #: most data points accepted (memory: about 1 kB per point)
 MAX_POINTS = 2_000_000
 
@@ -229,10 +231,27 @@ class Fitter:
                      for e in self.ends)
         return Fitter(self.Q, ends, self.degree, self.closed, self.tol, self.weights)
 
+    def least_poles(self):
+        """Fewest poles that carry the end conditions independently (G0: one per end,
+        G1: two, G2: three)."""
+        if self.ends is None:
+            return self.degree + 1
+        need = sum(("free", "G0", "G1", "G2").index(e.kind) for e in self.ends)
+        return max(self.degree + 1, need)
+
+    def least_speed(self):
+        """Lower bound of a free end speed: ``LEAST_SPEED`` times the length of the data
+        polyline (the mean speed of a curve on [0, 1] through the data)."""
+        length = float(np.linalg.norm(np.diff(self.Q, axis=0), axis=1).sum())
+        return LEAST_SPEED * max(length, 1e-300)
+
     def constraints(self, space, prev=None):
-        """End conditions as equalities.  With the poles ``prev`` of a first solve: G2
-        fixes the end speed ``sigma = C'.t`` found there, and a G1 end whose first solve
-        ran against its tangent (``C'.t <= 0``) gets ``C' = |C'| t``."""
+        """End conditions as equalities.  Without ``prev`` a G1/G2 end has a free speed
+        ``sigma >= least_speed()``: ``C' = sigma t`` (and ``n . C'' = sigma^2 n . k`` for
+        the normals ``n`` of G2), the speed the one that fits the data best
+        (:meth:`QuadraticSystem.solve`).  With the poles ``prev`` of an earlier solve the
+        speeds are those of ``prev``: G2 fixes ``sigma = C'.t`` found there, a G1 end keeps
+        only the direction (``C' = |C'| t`` where ``prev`` ran against it)."""
         if self.ends is None:
             return None
         C = EqualityConstraints()
@@ -244,14 +263,20 @@ class Fitter:
             if end.kind == "G0":
                 continue
             i1, c1 = space.rows([u], 1)
-            speed = None
-            if prev is not None:
-                d1 = c1[0] @ prev[i1[0]]
-                speed = float(d1 @ end.tangent)
-                if speed <= 0.0:
-                    speed = float(np.linalg.norm(d1))
-                elif end.kind == "G1":
-                    speed = None
+            if prev is None:
+                C.free_speed(k, self.least_speed())
+                C.add_vector(i1[0], c1[0], end.tangent, speed=(k, 1))
+                if end.kind == "G2":
+                    i2, c2 = space.rows([u], 2)
+                    for n in normal_directions(end.tangent):
+                        C.add(i2[0], c2[0], n, 0.0, (k, 2, float(n @ end.curvature)))
+                continue
+            d1 = c1[0] @ prev[i1[0]]
+            speed = float(d1 @ end.tangent)
+            if speed <= 0.0:
+                speed = float(np.linalg.norm(d1))
+            elif end.kind == "G1":
+                speed = None
             if speed is None or speed <= 0.0:
                 for n in normal_directions(end.tangent):
                     C.add(i1[0], c1[0], n, 0.0)
@@ -262,18 +287,6 @@ class Fitter:
                 for n in normal_directions(end.tangent):
                     C.add(i2[0], c2[0], n, speed ** 2 * float(n @ end.curvature))
         return C
-
-    def _needs_second_pass(self, space, P):
-        if self.ends is None:
-            return False
-        for end, u in zip(self.ends, (0.0, 1.0)):
-            if end.kind == "G2":
-                return True
-            if end.kind == "G1":
-                i1, c1 = space.rows([u], 1)
-                if float((c1[0] @ P[i1[0]]) @ end.tangent) <= 0.0:
-                    return True
-        return False
 
     def solve(self, space, u, free=None, fixed=None, idx=None, spans=None, tangents=None):
         """Least-squares poles on ``space`` at ``u`` (only the points ``idx`` if given).
@@ -295,10 +308,7 @@ class Fitter:
             ww = -(1.0 - TANGENTIAL) * (np.ones(len(Q)) if w is None else w) * ok
             system.add_rank_one(idx_rows, co, t, ww, np.einsum("kd,kd->k", t, Q))
         system.add_energy(2, self._reg_scale(space, len(Q)), spans)
-        P = system.solve(self.constraints(space))
-        if self._needs_second_pass(space, P):
-            P = system.solve(self.constraints(space, P))
-        return P
+        return system.solve(self.constraints(space))
 
     def _reg_scale(self, space, m):
         return REGULARISATION * m / space.n_poles / space.n_spans ** 3
@@ -370,6 +380,39 @@ class Fitter:
         u = u.copy()
         u[sel] = clamped
         return u, d
+
+    def end_errors(self, curve):
+        """How far ``curve`` misses each end condition -> ``[(what, error, bound)]`` of the
+        misses (empty: every condition holds): the end point to ``1e-9`` of the data size,
+        the unit tangent to ``1e-8``, the curvature vector to ``1e-6`` of its length (at
+        least of ``1 / size``)."""
+        out = []
+        if self.ends is None:
+            return out
+        size = max(float(np.ptp(self.Q, axis=0).max()), 1e-300)
+        a, b = curve.domain
+        D = curve.derivatives(np.array([a, b]), 2)
+        for k, end in enumerate(self.ends):
+            where = ("start", "end")[k]
+            if end.kind == "free":
+                continue
+            err = float(np.linalg.norm(D[k, 0] - self.Q[-k]))
+            if err > 1e-9 * size:
+                out.append(("%s point" % where, err, 1e-9 * size))
+            if end.kind == "G0":
+                continue
+            speed = float(np.linalg.norm(D[k, 1]))
+            t = D[k, 1] / max(speed, 1e-300)
+            err = float(np.linalg.norm(t - end.tangent))
+            if err > 1e-8:
+                out.append(("%s tangent" % where, err, 1e-8))
+            if end.kind == "G2":
+                kv = (D[k, 2] - (D[k, 2] @ t) * t) / max(speed, 1e-300) ** 2
+                bound = 1e-6 * max(float(np.linalg.norm(end.curvature)), 1.0 / size)
+                err = float(np.linalg.norm(kv - end.curvature))
+                if err > bound:
+                    out.append(("%s curvature" % where, err, bound))
+        return out
 
     def end_warnings(self, curve):
         out = []
@@ -458,6 +501,8 @@ def try_remove(fitter, state, j, tol, window=WINDOW):
 def _removal_trial(fitter, state, j, tol, window):
     old = state.space
     new = old.with_breaks(np.delete(old.breaks, j))
+    if new.n_poles < fitter.least_poles():
+        return None, np.inf, False
     pm = pole_map(old, new)
     changed = np.flatnonzero(pm < 0)
     n = new.n_poles
@@ -627,7 +672,8 @@ def redistribute(fitter, state, tol, progress):
     :class:`FitState`."""
     space = state.space
     rho = knot_density(space, state.poles)
-    least = space.degree + 1 if space.periodic else 1
+    least = space.degree + 1 if space.periodic else \
+        max(1, fitter.least_poles() - space.degree)
     lo, hi = least, space.n_spans            # hi passes (the current fit)
     best = state
     step = 0
@@ -731,6 +777,26 @@ def empty_span_knots(space, u):
     return j[(j > 0) & (j < space.breaks.size - 1)]
 
 
+def with_least_poles(space, u, least):
+    """``space`` with spans split until it has ``least`` poles (an end condition of order
+    ``r`` takes ``r + 1`` poles at its end): the span holding the most parameters ``u``
+    is halved at their median (an empty one at its middle)."""
+    while space.n_poles < least:
+        lo, hi = space.span_edges()
+        spans = space.span_of(u)
+        count = np.bincount(spans, minlength=space.n_spans)
+        s_ = int(np.argmax(count + (hi - lo) * 1e-9))
+        inside = np.sort(space.wrap(u)[spans == s_])
+        knot = 0.5 * (lo[s_] + hi[s_])
+        if inside.size >= 2:
+            k = inside.size // 2
+            knot = 0.5 * (inside[k - 1] + inside[k])
+        if not lo[s_] < knot < hi[s_]:
+            knot = 0.5 * (lo[s_] + hi[s_])
+        space = space.with_breaks(np.unique(np.concatenate([space.breaks, [knot]])))
+    return space
+
+
 def refine(fitter, space, u, tol, progress, max_poles, start=None):
     """Step 2: split spans holding points beyond ``tol`` until every point is within
     (``start``: the curve of the parameters ``u``, if known)."""
@@ -742,7 +808,8 @@ def refine(fitter, space, u, tol, progress, max_poles, start=None):
         worst = float(d.max())
         progress.update(min(0.95, np.log1p(space.n_poles) / np.log1p(max_poles)))
         empty = empty_span_knots(space, u)
-        if empty.size and merges < MAX_MERGES:
+        if empty.size and merges < MAX_MERGES and \
+                space.n_poles - empty.size >= fitter.least_poles():
             merges += 1
             # the parameter correction left spans without data: only the tiny
             # regularisation shapes them (the curve can loop there); merge them
@@ -777,6 +844,7 @@ def fit_state(fitter, u, progress, certify_removal=True):
         # impose the end derivatives on that space and parameters
         pre, passes = refine(plain, space, u, tol, progress.span(0.0, 0.15), max_poles)
         space, u, start = pre.space, pre.u, pre.curve
+        space = with_least_poles(space, u, fitter.least_poles())
         progress = progress.span(0.15, 1.0)
     try:
         state, more = refine(fitter, space, u, tol, progress.span(0.0, 0.3), max_poles,
@@ -787,8 +855,8 @@ def fit_state(fitter, u, progress, certify_removal=True):
         # a second start: the finished fit with the end points only (fewer, better
         # placed knots), then the end derivatives imposed on it
         pre = fit_state(plain, u0, progress.span(0.0, 0.15), certify_removal)[0]
-        state, more = refine(fitter, pre.space, pre.u, tol, progress.span(0.15, 0.3),
-                             max_poles, pre.curve)
+        state, more = refine(fitter, with_least_poles(pre.space, pre.u, fitter.least_poles()),
+                             pre.u, tol, progress.span(0.15, 0.3), max_poles, pre.curve)
     passes = more if start is None else passes + more
     state = redistribute(fitter, state, tol, progress.span(0.3, 0.45))
     state, removed = remove_knots(fitter, state, tol, progress.span(0.45, 0.8))
@@ -833,6 +901,9 @@ def fit_curve(points, tolerance, *, degree=3, parameterisation="CL", closed=Fals
     if d.max() > tol * (1 + 1e-9):
         raise NurbsError("internal: the fit left point %d at %.3g > tolerance %.3g"
                          % (int(np.argmax(d)), d.max(), tol))
+    missed = fitter.end_errors(curve)
+    if missed:
+        raise NurbsError("internal: the fit misses its %s by %.3g (bound %.3g)" % missed[0])
     warnings.extend(fitter.end_warnings(curve))
     prog.done()
     rec = FitRecord(parameters=u, distances=d, max_deviation=float(d.max()), tolerance=tol,
