@@ -19,8 +19,8 @@ Each fit is one category: ``ok``; ``domain`` (a MethodDomainError, its message c
 ``tolerance`` (a point farther than the tolerance on 40,001 samples,
 tests/core/dense_checks.py), ``ends`` (end point 1e-9, unit tangent 1e-9, curvature vector
 1e-6 relative), ``loop`` (the curve crosses itself, or the data's nearest curve samples run
-back: a fold), ``long`` (no loop, but longer than 1.2 x the data polyline and 1.2 x the G0 fit).  A
-``loop`` or ``long`` whose data set's G0 fit (no end vectors) is as bad is counted as
+back: a fold), ``long`` (no loop, but longer than 1.2 x the data polyline and than
+1.2 x the G0 fit).  A ``loop`` or ``long`` whose data set's G0 fit (no end vectors) is as bad is counted as
 ``... (G0 too)``: the data and tolerance make it, not the end condition; one with a typed
 tangent more than 30 degrees off the G0 fit's end tangent as ``... (typed off)``: the data
 does not follow the typed vector (the shape is sampled too sparsely), the curve has to
@@ -39,7 +39,8 @@ sys.path.insert(0, os.path.join(os.path.dirname(HERE), "tests", "core"))
 
 import numpy as np  # noqa: E402
 
-from dense_checks import dense_distances  # noqa: E402
+from dense_checks import curve_length, dense_distances, loops  # noqa: E402
+from nurbs_wb.core.fit_samples import END_SHAPES, end_shape  # noqa: E402
 from nurbs_wb.core.fit_tolerance import fit_curve  # noqa: E402
 from nurbs_wb.errors import MethodDomainError, NurbsError  # noqa: E402
 
@@ -53,56 +54,15 @@ SOURCES = ("typed", "data")
 SAMPLES = 40001
 
 
-# -- shapes: position, first and second derivative in the shape's own parameter ------------
-def arc(t):
-    r = 0.5 * SIZE
-    c, s = np.cos(t), np.sin(t)
-    return (np.c_[r * c, r * s], np.c_[-r * s, r * c], np.c_[-r * c, -r * s])
-
-
-def s_curve(t):
-    a, w, phi = 0.15 * SIZE, 2 * np.pi / SIZE, 0.3
-    y = a * np.sin(w * t + phi)
-    return (np.c_[t, y], np.c_[np.ones_like(t), a * w * np.cos(w * t + phi)],
-            np.c_[np.zeros_like(t), -a * w * w * np.sin(w * t + phi)])
-
-
-def spiral(t):
-    a, b = 0.1 * SIZE, 0.1 * SIZE / np.pi
-    r = a + b * t
-    c, s = np.cos(t), np.sin(t)
-    return (np.c_[r * c, r * s], np.c_[b * c - r * s, b * s + r * c],
-            np.c_[-2 * b * s - r * c, 2 * b * c - r * s])
-
-
-def hairpin(t):
-    L, w = 0.5 * SIZE, 0.1 * SIZE          # tip radius w^2 / (2 L) = SIZE / 200
-    return (np.c_[L * t * t, w * t], np.c_[2 * L * t, w + 0 * t],
-            np.c_[2 * L + 0 * t, 0 * t])
-
-
-SHAPES = {"arc": (arc, 0.0, 2 * np.pi / 3), "S": (s_curve, 0.0, SIZE),
-          "spiral": (spiral, 0.0, 3 * np.pi), "hairpin": (hairpin, -1.0, 1.0)}
-
-
 def counts(degree):
     return sorted({degree + 1, degree + 2, degree + 4, 12, 30, 60})
 
 
 def shape_points(name, count, data):
     """``count`` points at equal arc length, exact end tangents and curvature vectors."""
-    f, a, b = SHAPES[name]
-    t = np.linspace(a, b, 20001)
-    P = f(t)[0]
-    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(P, axis=0), axis=1))])
-    tt = np.interp(np.linspace(0, s[-1], count), s, t)
-    Q = np.c_[f(tt)[0], np.zeros(count)]
-    if data != "clean":
-        rng = np.random.default_rng(data)
-        Q[:, :2] += NOISE * rng.standard_normal((count, 2))
-    _, d1, d2 = f(np.array([a, b]))
-    d1, d2 = np.c_[d1, np.zeros(2)], np.c_[d2, np.zeros(2)]
-    return Q, vectors(d1, d2)
+    noisy = data != "clean"
+    Q, T, K = end_shape(name, count, NOISE if noisy else 0.0, data if noisy else 0, SIZE)
+    return Q, (T, K)
 
 
 def vectors(d1, d2):
@@ -117,45 +77,6 @@ def curve_ends(curve):
     a, b = curve.domain
     d = curve.derivatives(np.array([a, b]), 2)
     return vectors(d[:, 1], d[:, 2])
-
-
-def folds(curve, Q):
-    """The curve crosses itself (its planar samples), or the data's nearest samples run
-    back along it: a loop or a fold."""
-    a, b = curve.domain
-    u = np.linspace(a, b, 4001)
-    S = curve.evaluate(u)
-    k = np.argmin(((Q[:, None, :] - S[None, :, :]) ** 2).sum(axis=2), axis=1)
-    if np.any(np.diff(u[k]) < -2.0 * (b - a) / 4000):
-        return True
-    return crosses_itself(curve.evaluate(np.linspace(a, b, 2001))[:, :2])
-
-
-def crosses_itself(P, block=200):
-    """Two non-adjacent segments of the planar polyline ``P`` cross."""
-    A, B = P[:-1], P[1:]
-    n = len(A)
-    for s in range(0, n, block):
-        a, b = A[s:s + block, None, :], B[s:s + block, None, :]
-        c, d = A[None, :, :], B[None, :, :]
-
-        def orient(p, q, r):
-            return (q[..., 0] - p[..., 0]) * (r[..., 1] - p[..., 1]) - \
-                (q[..., 1] - p[..., 1]) * (r[..., 0] - p[..., 0])
-        o1, o2 = orient(a, b, c), orient(a, b, d)
-        o3, o4 = orient(c, d, a), orient(c, d, b)
-        hit = (o1 * o2 < 0) & (o3 * o4 < 0)
-        i = np.arange(s, min(n, s + block))[:, None]
-        j = np.arange(n)[None, :]
-        if np.any(hit & (j > i + 1)):
-            return True
-    return False
-
-
-def length(curve):
-    a, b = curve.domain
-    S = curve.evaluate(np.linspace(a, b, 20001))
-    return float(np.linalg.norm(np.diff(S, axis=0), axis=1).sum())
 
 
 def check(curve, Q, tol, ends, T, K, reference=0.0):
@@ -179,9 +100,9 @@ def check(curve, Q, tol, ends, T, K, reference=0.0):
     if not end_ok:
         bad.append("ends")
     polyline = np.linalg.norm(np.diff(Q, axis=0), axis=1).sum()
-    if folds(curve, Q):
+    if loops(Q, curve):
         bad.append("loop")
-    elif length(curve) > 1.2 * max(polyline, reference):
+    elif curve_length(curve) > 1.2 * max(polyline, reference):
         bad.append("long")
     return bad
 
@@ -206,7 +127,7 @@ def run_one(Q, tol, degree, kind, where, T, K, reference=0.0):
 
 def datasets():
     out = []
-    for shape, degree, data, tol in itertools.product(SHAPES, DEGREES, DATA, TOLERANCES):
+    for shape, degree, data, tol in itertools.product(END_SHAPES, DEGREES, DATA, TOLERANCES):
         for count in counts(degree):
             out.append((shape, degree, count, data, tol))
     return out
@@ -220,7 +141,7 @@ def run_dataset(ds):
     try:
         g0, _ = fit_curve(Q, tol, degree=degree)
         data_vectors = curve_ends(g0)
-        reference = length(g0)
+        reference = curve_length(g0)
         # typed tangents more than 30 degrees off the G0 fit's: the data does not
         # follow them (a shape sampled too sparsely), the curve must turn to meet them
         off = np.einsum("kd,kd->k", T, data_vectors[0]) < np.cos(np.radians(30))

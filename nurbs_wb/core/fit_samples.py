@@ -7,7 +7,9 @@
   -0.1015), so the trailing edge is a corner where the two surfaces meet;
 * :func:`digitised_spiral`: an Archimedean spiral ``r = a + b theta`` sampled at equal arc
   length and rounded to a digitiser grid, plus noise;
-* :func:`noisy_ellipse`: a closed ellipse with Gaussian noise and a few outliers.
+* :func:`noisy_ellipse`: a closed ellipse with Gaussian noise and a few outliers;
+* :func:`end_shape`: an arc, an S-curve, a spiral or a hairpin at equal arc length, with
+  the exact unit tangents and curvature vectors at its ends (G1/G2 end conditions).
 
 Every generator is deterministic (``seed``) and returns ``(M, 3)`` points (z = 0).
 """
@@ -85,6 +87,61 @@ def noisy_ellipse(n=1000, a=2.0, b=1.0, noise=0.0, outliers=0, outlier_size=0.0,
         sign = np.where(np.arange(idx.size) % 2 == 0, 1.0, -1.0)
         P[idx] += sign[:, None] * outlier_size * nrm
     return P
+
+
+def _arc(t, size):
+    r = 0.5 * size
+    c, s = np.cos(t), np.sin(t)
+    return np.c_[r * c, r * s], np.c_[-r * s, r * c], np.c_[-r * c, -r * s]
+
+
+def _s_curve(t, size):
+    a, w, phi = 0.15 * size, 2 * np.pi / size, 0.3
+    x = t * size
+    return (np.c_[x, a * np.sin(w * x + phi)],
+            np.c_[size + 0 * t, a * w * size * np.cos(w * x + phi)],
+            np.c_[0 * t, -a * (w * size) ** 2 * np.sin(w * x + phi)])
+
+
+def _spiral(t, size):
+    a, b = 0.1 * size, 0.1 * size / np.pi
+    r = a + b * t
+    c, s = np.cos(t), np.sin(t)
+    return (np.c_[r * c, r * s], np.c_[b * c - r * s, b * s + r * c],
+            np.c_[-2 * b * s - r * c, 2 * b * c - r * s])
+
+
+def _hairpin(t, size):
+    L, w = 0.5 * size, 0.1 * size          # tip radius w^2 / (2 L) = size / 200
+    return (np.c_[L * t * t, w * t], np.c_[2 * L * t, w + 0 * t],
+            np.c_[2 * L + 0 * t, 0 * t])
+
+
+#: name -> (position and derivatives of the shape parameter, parameter range)
+END_SHAPES = {"arc": (_arc, 0.0, 2 * np.pi / 3), "S": (_s_curve, 0.0, 1.0),
+              "spiral": (_spiral, 0.0, 3 * np.pi), "hairpin": (_hairpin, -1.0, 1.0)}
+
+
+def end_shape(name, n, noise=0.0, seed=0, size=50.0):
+    """``(points, tangents, curvatures)``: ``n`` points at equal arc length of a shape of
+    about ``size`` -- ``arc`` (120 degrees, radius ``size / 2``), ``S`` (one period of a
+    sine, amplitude ``0.15 size``, phase 0.3), ``spiral`` (Archimedean, 1.5 turns),
+    ``hairpin`` (a parabola, tip radius ``size / 200``) -- plus Gaussian ``noise``; the
+    exact unit tangents and curvature vectors of the shape at its two ends (rows)."""
+    if name not in END_SHAPES:
+        raise InputError("unknown shape %r; use one of %s" % (name, ", ".join(END_SHAPES)))
+    n = _count(n, 2)
+    f, a, b = END_SHAPES[name]
+    t = np.linspace(a, b, 20001)
+    P = f(t, size)[0]
+    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(P, axis=0), axis=1))])
+    at = np.interp(np.linspace(0.0, s[-1], n), s, t)
+    Q = _noisy(np.c_[f(at, size)[0], np.zeros(n)], noise, seed)
+    _, d1, d2 = (np.c_[v, np.zeros(2)] for v in f(np.array([a, b]), size))
+    T = d1 / np.linalg.norm(d1, axis=1)[:, None]
+    K = (d2 - np.einsum("kd,kd->k", d2, T)[:, None] * T) / \
+        np.einsum("kd,kd->k", d1, d1)[:, None]
+    return Q, T, K
 
 
 def _noisy(P, noise, seed):
