@@ -14,7 +14,8 @@ are reordered zig-zag (:func:`nurbs_wb.core.interpolate.zigzag_positions`) so th
 cyclic band becomes an ordinary band.  ``H`` is factorised once by banded Cholesky (LAPACK
 ``pbtrf``) and the few equality constraints (end conditions) are eliminated through their
 Schur complement, so the cost stays linear in the number of points and poles
-(docs/methods.md#fit-system).
+(docs/methods.md#fit-system); a constraint's right-hand side may hold a free end speed,
+found with the poles (docs/methods.md#fit-end-conditions).
 """
 import numpy as np
 from scipy.linalg import LinAlgError, cho_solve_banded, cholesky_banded

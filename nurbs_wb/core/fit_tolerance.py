@@ -21,8 +21,9 @@ closed data: periodic, C^(p-1) at the seam too) such that every point lies withi
    refitting breaks the tolerance: the pole count is locally minimal.
 
 End conditions per end (open curves): ``free``, ``G0`` (the end point interpolated),
-``G1`` (and the end tangent direction), ``G2`` (and the curvature vector); they are linear
-equalities (docs/methods.md#fit-end-conditions).  A tiny second-derivative energy
+``G1`` (and the end tangent direction), ``G2`` (and the curvature vector); equalities
+linear in the poles for a given end speed, the speed chosen by the solve
+(docs/methods.md#fit-end-conditions).  A tiny second-derivative energy
 (``REGULARISATION``) keeps the systems regular where a span holds little data; the
 tolerance test always uses the true distances.
 """
