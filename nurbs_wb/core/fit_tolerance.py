@@ -850,14 +850,22 @@ def fit_state(fitter, u, progress, certify_removal=True):
     try:
         state, more = refine(fitter, space, u, tol, progress.span(0.0, 0.3), max_poles,
                              start)
-    except MethodDomainError:
+    except (MethodDomainError, SingularSystemError):
         if start is None:
             raise
         # a second start: the finished fit with the end points only (fewer, better
         # placed knots), then the end derivatives imposed on it
         pre = fit_state(plain, u0, progress.span(0.0, 0.15), certify_removal)[0]
-        state, more = refine(fitter, with_least_poles(pre.space, pre.u, fitter.least_poles()),
-                             pre.u, tol, progress.span(0.15, 0.3), max_poles, pre.curve)
+        try:
+            state, more = refine(fitter, with_least_poles(pre.space, pre.u,
+                                                          fitter.least_poles()),
+                                 pre.u, tol, progress.span(0.15, 0.3), max_poles, pre.curve)
+        except SingularSystemError:
+            raise MethodDomainError(
+                "the end tangents or curvatures cannot be met within the tolerance %.3g at "
+                "degree %d: the data near the ends does not determine the curve; use a "
+                "larger tolerance, a lower degree or a looser end condition" % (tol, p)) \
+                from None
     passes = more if start is None else passes + more
     state = redistribute(fitter, state, tol, progress.span(0.3, 0.45))
     state, removed = remove_knots(fitter, state, tol, progress.span(0.45, 0.8))
