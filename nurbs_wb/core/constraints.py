@@ -36,6 +36,7 @@ from nurbs_wb.core import knots as _knots
 from nurbs_wb.core.banded import BandedSystem, data_size
 from nurbs_wb.core.basis import basis_functions, collocation_rows
 from nurbs_wb.core.bspline import BSplineCurve
+from nurbs_wb.core.point_numbers import point_number
 from nurbs_wb.core.records import BuildWarning
 from nurbs_wb.core.scale import power_scale
 from nurbs_wb.errors import InputError
@@ -130,16 +131,17 @@ def point_constraint(value, n_points):
     if k != value.index or not -n_points <= k < n_points:
         raise InputError("point constraint index %r is not a data point (there are %d)"
                          % (value.index, n_points))
-    t = as_vector(value.tangent, "the tangent at point %d" % (k % n_points + 1))
+    shown = point_number(k % n_points)                     # counting from 1
+    t = as_vector(value.tangent, "the tangent at point %d" % shown)
     if t is None or np.linalg.norm(t) <= 1e-300:
         raise InputError("the tangent at point %d is zero: give a direction (a curvature "
-                         "needs a tangent too)" % (k % n_points + 1))
+                         "needs a tangent too)" % shown)
     mag = value.magnitude
     if mag is not None and not (np.isfinite(mag) and mag > 0):
         raise InputError("the magnitude at point %d must be positive, got %r"
-                         % (k % n_points + 1, mag))
+                         % (shown, mag))
     return PointConstraint(k % n_points, t, None if mag is None else float(mag),
-                           as_vector(value.curvature, "the curvature at point %d" % (k + 1)))
+                           as_vector(value.curvature, "the curvature at point %d" % shown))
 
 
 def point_constraints(values, n_points, closed):
@@ -149,7 +151,7 @@ def point_constraints(values, n_points, closed):
     seen = [c.index for c in out]
     if len(set(seen)) != len(seen):
         k = next(i for i in seen if seen.count(i) > 1)
-        raise InputError("point %d has two constraints; give one" % (k + 1))
+        raise InputError("point %d has two constraints; give one" % point_number(k))
     if not closed and any(k in (0, n_points - 1) for k in seen):
         raise InputError("the first and last points take end conditions "
                          "(start_condition/end_condition), not point constraints")
@@ -360,7 +362,7 @@ def _rhs(points, derivatives, idx, order):
         key = (int(idx[i]), int(order[i]))
         if key not in derivatives:
             raise InputError("no value for the order-%d derivative at point %d"
-                             % (key[1], key[0] + 1))
+                             % (key[1], point_number(key[0])))
         rhs[i] = derivatives[key]
     return rhs
 
@@ -378,7 +380,7 @@ def orders_of(derivatives, n_points):
         for order in range(1, m[k] + 1):
             if (int(k), order) not in derivatives:
                 raise InputError("point %d has a derivative of order %d but none of order %d"
-                                 % (k + 1, m[k], order))
+                                 % (point_number(k), m[k], order))
     return m
 
 

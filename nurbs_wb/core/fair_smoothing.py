@@ -36,6 +36,7 @@ from nurbs_wb.core.fit_system import QuadraticSystem, SplineSpace
 from nurbs_wb.core.fit_tolerance import (Fitter, check_degree, check_tolerance, data_points,
                                          end_conditions, fit_state, initial_parameters)
 from nurbs_wb.core.foot_points import nearest_points
+from nurbs_wb.core.point_numbers import point_number
 from nurbs_wb.core.progress import as_progress
 from nurbs_wb.errors import InputError, NurbsError, SingularSystemError
 
@@ -365,7 +366,7 @@ def smooth_curve(points, tolerance, *, energy="curvature", degree=3, parameteris
     _, d = nearest_points(Q, curve, space.wrap(u))
     if d.max() > tol * (1 + 1e-9):
         raise NurbsError("internal: smoothing left point %d at %.3g > tolerance %.3g"
-                         % (int(np.argmax(d)), d.max(), tol))
+                         % (point_number(np.argmax(d)), d.max(), tol))
     prog.done()
     obj = Barrier(space, Q, space.wrap(u), tol, r_order, None,
                   curve if geometric else None).energy(P)

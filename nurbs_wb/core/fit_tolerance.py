@@ -34,6 +34,7 @@ import numpy as np
 from nurbs_wb.core.fit_system import (EqualityConstraints, QuadraticSystem, SplineSpace,
                                       normal_directions)
 from nurbs_wb.core.foot_points import SpanPolynomials, foot_points, nearest_points
+from nurbs_wb.core.point_numbers import point_number
 from nurbs_wb.core.progress import as_progress
 from nurbs_wb.errors import InputError, MethodDomainError, NurbsError, SingularSystemError
 
@@ -757,7 +758,7 @@ def refine(fitter, space, u, tol, progress, max_poles, start=None):
                 "the tolerance %.3g cannot be reached with degree %d: point %d stays %.3g "
                 "away (a corner, spike or outlier sharper than the data spacing); use a "
                 "larger tolerance or a lower degree%s, or split the data there"
-                % (tol, space.degree, k + 1, d[k],
+                % (tol, space.degree, point_number(k), d[k],
                    " or a looser end condition" if fitter.derivative_conditions() else ""))
         space = space.with_breaks(np.unique(np.concatenate([space.breaks, new])))
 
@@ -832,7 +833,7 @@ def fit_curve(points, tolerance, *, degree=3, parameterisation="CL", closed=Fals
     u, d = nearest_points(Q, curve, state.u)
     if d.max() > tol * (1 + 1e-9):
         raise NurbsError("internal: the fit left point %d at %.3g > tolerance %.3g"
-                         % (int(np.argmax(d)), d.max(), tol))
+                         % (point_number(np.argmax(d)), d.max(), tol))
     warnings.extend(fitter.end_warnings(curve))
     prog.done()
     rec = FitRecord(parameters=u, distances=d, max_deviation=float(d.max()), tolerance=tol,

@@ -38,6 +38,8 @@ from nurbs_wb.core.basis import basis_functions, collocation_rows
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.core.constraints import ConstraintRecord
 from nurbs_wb.core.limits import check_coordinates
+from nurbs_wb.core.point_numbers import from_seam, numbered_as_given, point_number, \
+    segment_points
 from nurbs_wb.core.pole_spread import spread_warnings
 from nurbs_wb.core.records import BuildWarning
 from nurbs_wb.core.tangents import estimate_tangents_with_warnings
@@ -156,7 +158,7 @@ def _validated_points(points, closed):
         k = int(np.flatnonzero(bad)[0])
         raise InputError("points %d and %d coincide (%d coincident consecutive pair(s), "
                          "counting from 1); remove duplicate points"
-                         % (k + 1, (k + 1) % len(Q) + 1, int(bad.sum())))
+                         % (segment_points(k, len(Q)) + (int(bad.sum()),)))
     return Q, warnings, chord_data, c
 
 
@@ -504,66 +506,67 @@ def interpolate_curve(points, *, degree=3, parameterisation="W1", magnitudes="FO
                                                          -seam, axis=0)
         pcs = sorted((_replace(c, index=(c.index - seam) % Q.shape[0]) for c in pcs),
                      key=lambda c: c.index)
-    legacy = _legacy_ends(conditions, constrained, pcs)
-    if legacy is None:
-        return _spread_checked(Q, *_conditioned_curve(
-            Q, p, parameterisation, magnitudes, knots, tangents, end_tangents, constrained,
-            closed, parameters, end_magnitudes, tangent_method, conditions, pcs, seam,
-            chord_data, float(chord_lengths.sum()), warnings, strict))
-    constrained, end_tangents, end_magnitudes, magnitudes = legacy(end_tangents,
-                                                                    end_magnitudes, magnitudes)
-    if closed:
-        constrained = False
-        if end_tangents is not None:
-            warnings.append(BuildWarning("end_tangents are ignored for a closed curve"))
-        if Q.shape[0] < max(3, p + 1):
-            raise InputError("a closed degree-%d curve needs at least %d distinct points, "
-                             "got %d" % (p, max(3, p + 1), Q.shape[0]))
-    else:
-        _knots.check_point_count(Q.shape[0], p, constrained)
+    with numbered_as_given(from_seam(seam, Q.shape[0])):    # messages: points as given
+        legacy = _legacy_ends(conditions, constrained, pcs)
+        if legacy is None:
+            return _spread_checked(Q, *_conditioned_curve(
+                Q, p, parameterisation, magnitudes, knots, tangents, end_tangents, constrained,
+                closed, parameters, end_magnitudes, tangent_method, conditions, pcs, seam,
+                chord_data, float(chord_lengths.sum()), warnings, strict))
+        constrained, end_tangents, end_magnitudes, magnitudes = legacy(end_tangents,
+                                                                        end_magnitudes, magnitudes)
+        if closed:
+            constrained = False
+            if end_tangents is not None:
+                warnings.append(BuildWarning("end_tangents are ignored for a closed curve"))
+            if Q.shape[0] < max(3, p + 1):
+                raise InputError("a closed degree-%d curve needs at least %d distinct points, "
+                                 "got %d" % (p, max(3, p + 1), Q.shape[0]))
+        else:
+            _knots.check_point_count(Q.shape[0], p, constrained)
 
-    need_all = par.needs_tangents
-    T, source = None, None
-    if need_all or constrained or tangents is not None:
-        T, source = _tangent_field(Q, tangents, end_tangents, closed, tangent_method, warnings,
-                                   chord_data)
-    res = _par.parameterise(Q, parameterisation=parameterisation, tangents=T, closed=closed,
-                            parameters=parameters, chord_data=chord_data, strict=strict)
-    warnings.extend(res.warnings)
-    s = res.parameters
-    if closed:
-        curve, w = _periodic_curve(Q, s, p)
-        warnings.extend(w)
-        return _spread_checked(Q, curve, _with_fallback(CurveRecord(
-            parameterisation, None, "periodic", p, False, True, s, curve.knots, tangents=T,
-            tangent_source=source, warnings=warnings, seam=seam), res))
-    system, U = curve_system(s, degree=p, knots=knots, constrained=constrained)
-    knot_method = knots if isinstance(knots, str) else "given"
-    if not constrained:
-        keep = need_all or tangents is not None
-        poles = system.solve(Q, size=data_size(Q))
-        warnings.extend(system.warnings)
-        return _spread_checked(Q, BSplineCurve(p, U, poles), _with_fallback(CurveRecord(
-            parameterisation, None, knot_method, p, False, False, s, U,
-            tangents=T if keep else None, tangent_source=source if keep else None,
-            warnings=warnings), res))
-    curve, record = _constrained_curve(Q, s, T, source, system, U, p, parameterisation,
-                                       magnitudes, knot_method, res, end_tangents,
-                                       end_magnitudes, float(chord_lengths.sum()), warnings)
-    return _spread_checked(Q, curve, _with_fallback(record, res))
+        need_all = par.needs_tangents
+        T, source = None, None
+        if need_all or constrained or tangents is not None:
+            T, source = _tangent_field(Q, tangents, end_tangents, closed, tangent_method, warnings,
+                                       chord_data)
+        res = _par.parameterise(Q, parameterisation=parameterisation, tangents=T, closed=closed,
+                                parameters=parameters, chord_data=chord_data, strict=strict)
+        warnings.extend(res.warnings)
+        s = res.parameters
+        if closed:
+            curve, w = _periodic_curve(Q, s, p)
+            warnings.extend(w)
+            return _spread_checked(Q, curve, _with_fallback(CurveRecord(
+                parameterisation, None, "periodic", p, False, True, s, curve.knots, tangents=T,
+                tangent_source=source, warnings=warnings, seam=seam), res))
+        system, U = curve_system(s, degree=p, knots=knots, constrained=constrained)
+        knot_method = knots if isinstance(knots, str) else "given"
+        if not constrained:
+            keep = need_all or tangents is not None
+            poles = system.solve(Q, size=data_size(Q))
+            warnings.extend(system.warnings)
+            return _spread_checked(Q, BSplineCurve(p, U, poles), _with_fallback(CurveRecord(
+                parameterisation, None, knot_method, p, False, False, s, U,
+                tangents=T if keep else None, tangent_source=source if keep else None,
+                warnings=warnings), res))
+        curve, record = _constrained_curve(Q, s, T, source, system, U, p, parameterisation,
+                                           magnitudes, knot_method, res, end_tangents,
+                                           end_magnitudes, float(chord_lengths.sum()), warnings)
+        return _spread_checked(Q, curve, _with_fallback(record, res))
 
 
 def _spread_checked(Q, curve, record):
     """``(curve, record)`` with a warning in the record when the poles spread far wider
     than the points ``Q`` (docs/methods.md#decision-pole-spread); the points with
-    derivative rows are named in it."""
+    derivative rows are named in it (called inside :func:`interpolate_curve`'s numbering,
+    which has the seam in it: :func:`nurbs_wb.core.point_numbers.from_seam`)."""
     if record.constraints is not None:
         conditioned = [k for k, _ in record.constraints.derivatives]
     else:
         conditioned = [0, len(Q) - 1] if record.constrained else []
     record.warnings.extend(spread_warnings(Q, curve.poles, record.parameters, conditioned,
-                                           closed=record.closed, knots=record.knot_method,
-                                           seam=record.seam))
+                                           closed=record.closed, knots=record.knot_method))
     return curve, record
 
 
@@ -682,7 +685,7 @@ def _conditioned_curve(Q, p, parameterisation, magnitudes, knots, tangents, end_
     taus = {c.index: (c.magnitude if c.magnitude is not None else given_tau[c.index])
             for c in pcs}
     curv = {c.index: (None if c.curvature is None else
-                      _cons.normal_part(c.curvature, T[c.index], "point %d" % (c.index + 1),
+                      _cons.normal_part(c.curvature, T[c.index], "point %d" % point_number(c.index),
                                         warnings)) for c in pcs}
     tangent_rows = {c.index: T[c.index] for c in pcs}
     orders = _cons.site_orders(N, *(c.order for c in ends), pcs) if ends else         _cons.site_orders(N, 0, 0, pcs)

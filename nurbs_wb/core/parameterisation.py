@@ -45,6 +45,7 @@ import numpy as np
 
 from nurbs_wb.core import methods as _methods
 from nurbs_wb.core.basis import BLOCK  # noqa: F401 (elements per block of the kernels)
+from nurbs_wb.core.point_numbers import point_number, segment_count, segment_points
 from nurbs_wb.core.records import BuildWarning, FallbackWarning
 from nurbs_wb.core.scale import power_scale
 from nurbs_wb.deprecation import renamed_field, renamed_module_names, renamed_options
@@ -394,7 +395,7 @@ def _require(ok, method, c, x, y, why):
     th = np.degrees(_angle(np.ravel(x)[flat]))
     ph = np.degrees(_angle(np.ravel(y)[flat]))
     seg = flat % ok.shape[-1] if ok.ndim > 1 else flat
-    where = "segment %d (from point %d)" % (seg + 1, seg + 1)      # counting from 1
+    where = "segment %d (from point %d)" % ((point_number(seg),) * 2)     # counting from 1
     if ok.ndim > 1:                              # a stack of curves
         idx = np.unravel_index(flat, ok.shape)
         where = "curve %d, %s" % (int(np.ravel_multi_index(idx[:-1], ok.shape[:-1])) + 1,
@@ -413,7 +414,7 @@ def check_intervals(params, method):
         return
     flat = int(np.flatnonzero(~ok.ravel())[0])
     seg = flat % ok.shape[-1]
-    where = "segment %d (from point %d)" % (seg + 1, seg + 1)      # counting from 1
+    where = "segment %d (from point %d)" % ((point_number(seg),) * 2)     # counting from 1
     if ok.ndim > 1:
         where = "curve %d, %s" % (flat // ok.shape[-1] + 1, where)
     raise MethodDomainError(
@@ -516,7 +517,7 @@ def co_domain(points, closed=False):
     de0, de1 = _co_dots(chords(points, closed), closed)[3:]
     bad = ~((de0 > 0) & (de1 > 0))
     if np.any(bad):
-        k = int(np.flatnonzero(bad)[0]) + (1 if closed else 2)   # the point, counting from 1
+        k = point_number(np.flatnonzero(bad)[0] + (0 if closed else 1))   # counting from 1
         raise MethodDomainError(
             "CO is unstable at point %d (the data turn back sharply there: a chord "
             "points backwards against a neighbouring one; %d point(s) affected); use CL, CA "
@@ -722,15 +723,17 @@ def fallback_warnings(method, fallback, closed=False, label="curve"):
         if not seg.size:
             continue
         n_points = row.size if closed else row.size + 1
-        names = ", ".join("%d (points %d-%d)" % (k + 1, k + 1, (k + 1) % n_points + 1)
+        names = ", ".join("%d (points %d-%d)" % ((segment_points(k, n_points)[0],)
+                                                 + segment_points(k, n_points))
                           for k in seg[:8]) + (", ..." if seg.size > 8 else "")
-        where = ("segment %s of %d" % (names, row.size) if seg.size == 1 else
-                 "%d of %d segments: %s" % (seg.size, row.size, names))
+        where = ("segment %s of %d" % (names, segment_count(row.size)) if seg.size == 1 else
+                 "%d of %d segments: %s" % (seg.size, segment_count(row.size), names))
         out.append(FallbackWarning(
             "%s is undefined on %s (a tangent turns too far from its chord there); the %s "
             "magnitudes were used there instead (docs/methods.md#decision-w-fallback)"
             % (method, where, FALLBACK_METHOD),
-            "" if fallback.ndim == 1 else "%s %d" % (label, i), seg,
+            "" if fallback.ndim == 1 else "%s %d" % (label, i),
+            [point_number(k) - 1 for k in seg],
             None if fallback.ndim == 1 else i, label))
     return out
 

@@ -21,6 +21,7 @@ import numpy as np
 
 from nurbs_wb.core.banded import data_size
 from nurbs_wb.core.knots import ill_conditioning_hint
+from nurbs_wb.core.point_numbers import point_number
 from nurbs_wb.core.records import BuildWarning
 
 #: Poles spreading wider than this multiple of the data get a warning: the curve then
@@ -56,15 +57,16 @@ def _head(ratio, what):
             % (ratio, *what))
 
 
-def _pairs_cause(ks, n, gaps, name, first=0):
+def _pairs_cause(ks, n, gaps, name, first=0, number=lambda i: i + 1):
     """``(cause, fixes, items)`` for the close pairs ``k``, ``k + 1`` (mod ``n``) of ``ks``:
     ``gaps`` are the distances between consecutive items (points, rows, columns: ``name``;
-    item ``i`` is named ``(i + first) % n + 1``); pairs close in space are told apart from
-    pairs with close parameters only."""
+    item ``i`` is named ``number((i + first) % n)``); pairs close in space are told apart
+    from pairs with close parameters only."""
     typical = float(np.median(gaps))
     near = [k for k in ks if gaps[k] < CLOSE_INTERVAL * typical]
     param = [k for k in ks if k not in near]
-    pair = lambda k: "%s %d and %d" % (name, (k + first) % n + 1, (k + 1 + first) % n + 1)
+    pair = lambda k: "%s %d and %d" % (name, number((k + first) % n),
+                                       number((k + 1 + first) % n))
     causes, fixes = [], []
     if len(near) == 1:
         causes.append("%s are very close compared with their neighbours (%.3g apart, "
@@ -93,7 +95,7 @@ def _condition_name(k, n, closed, first=0):
         return "the start condition"
     if not closed and k == n - 1:
         return "the end condition"
-    return "the tangent at point %d" % ((k + first) % n + 1)
+    return "the tangent at point %d" % point_number((k + first) % n)
 
 
 def spread_warnings(points, poles, params, conditioned=(), *, closed=False, knots=None,
@@ -117,7 +119,7 @@ def spread_warnings(points, poles, params, conditioned=(), *, closed=False, knot
     ks = close_intervals(params)
     if ks:
         gaps = np.linalg.norm(np.diff(np.vstack([Q, Q[:1]]) if closed else Q, axis=0), axis=1)
-        cause, fixes, items = _pairs_cause(ks, n, gaps, "points", seam)
+        cause, fixes, items = _pairs_cause(ks, n, gaps, "points", seam, point_number)
         fixes += ["drop %s" % _condition_name(i, n, closed, seam) for i in items
                   if i in conditioned]
         fixes += ["use natural knots"] if knots == "uniform" else []
@@ -129,7 +131,7 @@ def spread_warnings(points, poles, params, conditioned=(), *, closed=False, knot
                          "out: give magnitudes comparable to the data size, tangents closer "
                          "to the directions of the neighbouring chords, or fewer conditions"
                          % ("s" if len(conditioned) > 1 else "",
-                            _joined([str((i + seam) % n + 1) for i in conditioned],
+                            _joined([str(point_number((i + seam) % n)) for i in conditioned],
                                     "and")))]
 
 

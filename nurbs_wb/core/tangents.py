@@ -22,6 +22,7 @@ from typing import Callable, NamedTuple
 import numpy as np
 
 from nurbs_wb.core import methods as _methods
+from nurbs_wb.core.point_numbers import point_number
 from nurbs_wb.core.records import BuildWarning
 from nurbs_wb.deprecation import renamed_options, warn
 from nurbs_wb.errors import InputError
@@ -147,7 +148,7 @@ def _fix_doubled_back(t, bad, D, closed, label):
         kb = k[bi == b]
         warnings.append(BuildWarning(
             "tangent undefined at %d point(s) where the data double back (first: point %d); "
-            "the chord direction was used" % (kb.size, int(kb[0]) + (1 if closed else 2)),
+            "the chord direction was used" % (kb.size, point_number(kb[0] + (0 if closed else 1))),
             "" if label is None else "%s %d" % (label, b + 1)))
     return warnings
 

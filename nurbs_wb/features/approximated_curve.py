@@ -14,6 +14,7 @@ import numpy as np
 
 from nurbs_wb.core import methods
 from nurbs_wb.core.approximate import approximate_curve
+from nurbs_wb.core.point_numbers import numbered_as_given, shown_numbers
 from nurbs_wb.errors import InputError
 from nurbs_wb.features.base import FeatureProxy, factory, fallback_properties, teaching_view
 from nurbs_wb.features.data_file import (DATA_FILE_HIDDEN, DATA_FILE_OUTPUTS, DataFileMixin,
@@ -109,31 +110,33 @@ class ApproximatedCurve(DataFileMixin, FeatureProxy):
         from nurbs_wb.features.interpolated_curve import without_repeats
         Q = data_points(obj)
         method = obj.Parameterisation
-        params = tangents = None
+        params = tangents = numbering = None
         weights = list(obj.PointWeights) or None
         repeated = []
         if method != "Custom":   # as the interpolated curve: repeated points dropped, named
-            Q, repeated, kept = without_repeats(Q)
-            if weights is not None and len(weights) == len(kept):
-                weights = [w for w, k in zip(weights, kept) if k]
+            given = len(Q)
+            Q, repeated, numbering = without_repeats(Q)
+            if weights is not None and len(weights) == given:
+                weights = [weights[numbering.number(k) - 1] for k in range(len(Q))]
         if method == "Custom":
             params = list(obj.Parameters)
             if len(params) != len(Q):
                 raise InputError("the Custom parameterisation needs one parameter per data "
                                  "point (%d), %d given in Parameters" % (len(Q), len(params)))
-        elif methods.get("param", method).needs_tangents:
-            from nurbs_wb.core.tangents import estimate_tangents
-            tangents = estimate_tangents(Q, tangent_method="circle")
-        curve, rec = approximate_curve(Q, obj.NumberOfPoles, degree=obj.Degree,
-                                       parameterisation=method, parameters=params,
-                                       tangents=tangents, weights=weights,
-                                       interpolate_ends=obj.InterpolateEnds,
-                                       knots=obj.KnotMethod, strict=bool(obj.Strict))
+        with numbered_as_given(numbering):      # messages count the points as given
+            if method != "Custom" and methods.get("param", method).needs_tangents:
+                from nurbs_wb.core.tangents import estimate_tangents
+                tangents = estimate_tangents(Q, tangent_method="circle")
+            curve, rec = approximate_curve(Q, obj.NumberOfPoles, degree=obj.Degree,
+                                           parameterisation=method, parameters=params,
+                                           tangents=tangents, weights=weights,
+                                           interpolate_ends=obj.InterpolateEnds,
+                                           knots=obj.KnotMethod, strict=bool(obj.Strict))
         rec.warnings[:0] = repeated
-        return Q, curve, rec
+        return Q, curve, rec, numbering
 
     def assign(self, obj, result):
-        Q, curve, rec = result
+        Q, curve, rec, numbering = result
         obj.Shape = curve_to_part(curve).toShape()
         self.write_outputs(obj, dict(
             MaxResidual=rec.max_residual, RMSResidual=rec.rms_residual,
@@ -142,7 +145,7 @@ class ApproximatedCurve(DataFileMixin, FeatureProxy):
             DataPoints=np.asarray(Q, dtype=float),
             DataParameters=np.asarray(rec.parameters, dtype=float).tolist(),
             Summary=rec.summary(), Warnings=[str(w) for w in rec.warnings],
-            FallbackSegments=[int(k) + 1 for k in rec.fallback_segments]))
+            FallbackSegments=shown_numbers(rec.fallback_segments, numbering)))
 
     def option_weights(self, obj, value):
         obj.PointWeights = [float(w) for w in value]

@@ -20,6 +20,7 @@ curve is the same.
 import numpy as np
 
 from nurbs_wb.core.constraints import EndCondition, PointConstraint
+from nurbs_wb.core.point_numbers import PointNumbering
 from nurbs_wb.core.scale import box_diagonal
 from nurbs_wb.errors import InputError
 from nurbs_wb.fc.convert import to_vectors
@@ -200,30 +201,21 @@ class ConditionInputs:
         self.edges = [None, None]
 
 
-def renumbering(kept):
-    """The point numbers (from 1) of a source -> those of its points once the points where
-    ``kept`` is False are dropped (a dropped point -> the kept one before it, at the same
-    place); numbers outside the source pass unchanged (they are refused later)."""
-    new = np.cumsum(np.asarray(kept, dtype=bool))
-
-    def renumber(k):
-        k = int(k)
-        return int(new[k - 1]) if 1 <= k <= len(new) else k
-    return renumber
-
-
-def condition_inputs(obj, points, closed, constrained, renumber=None):
+def condition_inputs(obj, points, closed, constrained, numbering=None):
     """:class:`ConditionInputs` of ``obj``'s condition properties for ``points``
-    (``renumber``: the source's point numbers -> those of ``points``, :func:`renumbering`)."""
+    (``numbering``: the :class:`~nurbs_wb.core.point_numbers.PointNumbering` of ``points``
+    among the source's points when repeated points were dropped; the properties count the
+    source's points)."""
     from nurbs_wb.fc.points import edge_from_link, end_tangents_from_edges
     out = ConditionInputs(points)
     P = out.points
-    renumber = renumber or int
+    numbering = numbering or PointNumbering.unchanged(len(P))
     if closed:
-        seam = renumber(obj.Seam)
+        seam = numbering.kept_number(obj.Seam)
         if not 1 <= seam <= len(P):
             raise InputError("Seam is %d but the curve has %d data points: give a point "
-                             "number from 1 to %d" % (seam, len(P), len(P)))
+                             "number from 1 to %d" % (obj.Seam, numbering.given,
+                                                      numbering.given))
         if seam > 1:
             out.keywords["seam"] = seam - 1
     elif constrained:
@@ -269,7 +261,7 @@ def condition_inputs(obj, points, closed, constrained, renumber=None):
                 out.edges[i] = edge
                 conditions.append(_edge_condition(edge, P, i, order, end_tangents_from_edges))
         out.keywords["start_condition"], out.keywords["end_condition"] = conditions
-    pcs = point_constraints(obj, P, closed, renumber)
+    pcs = point_constraints(obj, P, closed, numbering)
     if pcs:
         out.keywords["point_constraints"] = pcs
     return out
@@ -291,13 +283,14 @@ def _edge_condition(edge, P, i, order, tangents_from_edges):
     return EndCondition(2, tangent=jet[0], curvature=jet[1])
 
 
-def point_constraints(obj, points, closed, renumber=int):
+def point_constraints(obj, points, closed, numbering=None):
     """The point constraints of the object's typed rows, sketch construction lines and
-    tangent edges -> ``[PointConstraint]`` (0-based indices; a later source replaces an
-    earlier one at the same point: typed, then sketch lines, then edges)."""
+    tangent edges -> ``[PointConstraint]`` (0-based indices among ``points``; a later source
+    replaces an earlier one at the same point: typed, then sketch lines, then edges;
+    ``numbering``: as for :func:`condition_inputs`)."""
     n = len(points)
     found = {}
-    for c in _typed_constraints(obj, n, renumber):
+    for c in _typed_constraints(obj, numbering or PointNumbering.unchanged(n)):
         found[c.index] = c
     if bool(getattr(obj, "SketchTangents", False)):
         for c in _sketch_constraints(obj, points, closed):
@@ -307,8 +300,10 @@ def point_constraints(obj, points, closed, renumber=int):
     return [found[k] for k in sorted(found)]
 
 
-def _typed_constraints(obj, n, renumber=int):
-    idx = [renumber(k) for k in obj.TangentPoints]
+def _typed_constraints(obj, numbering):
+    """The typed point constraints; the properties count the points as given."""
+    n = numbering.given - numbering.dropped
+    idx = [numbering.kept_number(k) for k in obj.TangentPoints]
     tangents = list(obj.PointTangents)
     if len(idx) != len(tangents):
         raise InputError("TangentPoints has %d entries but PointTangents %d: give one "
@@ -317,11 +312,12 @@ def _typed_constraints(obj, n, renumber=int):
     if mags and len(mags) != len(idx):
         raise InputError("PointMagnitudes has %d entries for %d TangentPoints: give one per "
                          "point (0 = chosen by the method) or none" % (len(mags), len(idx)))
-    curv_idx, curvs = [renumber(k) for k in obj.CurvaturePoints], list(obj.PointCurvatures)
+    curv_idx, curvs = [numbering.kept_number(k) for k in obj.CurvaturePoints], \
+        list(obj.PointCurvatures)
     if len(curv_idx) != len(curvs):
         raise InputError("CurvaturePoints has %d entries but PointCurvatures %d"
                          % (len(curv_idx), len(curvs)))
-    extra = sorted(set(curv_idx) - set(idx))
+    extra = sorted({int(g) for g, k in zip(obj.CurvaturePoints, curv_idx) if k not in idx})
     if extra:
         raise InputError("CurvaturePoints %s have no tangent: add them to TangentPoints (a "
                          "curvature needs a tangent direction)" % extra)
@@ -330,7 +326,7 @@ def _typed_constraints(obj, n, renumber=int):
     for j, (k, t) in enumerate(zip(idx, tangents)):
         if not 1 <= k <= n:
             raise InputError("TangentPoints has point %d but the curve has %d data points"
-                             % (k, n))
+                             % (obj.TangentPoints[j], numbering.given))
         m = float(mags[j]) if mags else 0.0
         kappa = curvature.get(k)
         out.append(PointConstraint(k - 1, _vec(t), m if m > 0 else None,

@@ -144,16 +144,18 @@ def build_fit(obj):
     from nurbs_wb.core.fair_energy import curve_energies
     from nurbs_wb.core.fair_smoothing import smooth_curve
     from nurbs_wb.core.fit_tolerance import fit_curve
+    from nurbs_wb.core.point_numbers import numbered_as_given
     from nurbs_wb.features.interpolated_curve import source_points, without_repeats
-    Q, repeated = source_points(obj), []
+    Q, repeated, numbering = source_points(obj), [], None
     kw = fit_keywords(obj)
     if "parameters" not in kw:      # as the interpolated curve: repeated points dropped
-        Q, repeated, _kept = without_repeats(Q)
+        Q, repeated, numbering = without_repeats(Q)
     t0 = time.perf_counter()
-    if obj.Energy == "none":
-        curve, rec = fit_curve(Q, obj.Tolerance, **kw)
-    else:
-        curve, rec = smooth_curve(Q, obj.Tolerance, energy=str(obj.Energy), **kw)
+    with numbered_as_given(numbering):      # messages count the points as given
+        if obj.Energy == "none":
+            curve, rec = fit_curve(Q, obj.Tolerance, **kw)
+        else:
+            curve, rec = smooth_curve(Q, obj.Tolerance, energy=str(obj.Energy), **kw)
     seconds = time.perf_counter() - t0
     rec.warnings[:0] = repeated
     occ = None

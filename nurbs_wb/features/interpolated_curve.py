@@ -35,6 +35,7 @@ import numpy as np
 from nurbs_wb.core import methods
 from nurbs_wb.core.interpolate import (drop_repeated_points, interpolate_curve,
                                        repeated_points)
+from nurbs_wb.core.point_numbers import PointNumbering, numbered_as_given, shown_numbers
 from nurbs_wb.errors import InputError, NurbsError
 from nurbs_wb.features import crosscheck
 from nurbs_wb.features.base import FeatureProxy, factory, finite_or_minus_one, has_proxy_type
@@ -167,9 +168,10 @@ class CurveResult:
     """Everything one recompute produces (assigned in one go by ``_assign``); ``check`` is
     the OCC cross-check once measured (:mod:`nurbs_wb.features.crosscheck`)."""
 
-    def __init__(self, points, part_curve, build, check=None, curve=None, joins=(None, None)):
+    def __init__(self, points, part_curve, build, check=None, curve=None, joins=(None, None),
+                 numbering=None):
         self.points, self.part_curve, self.build, self.check = points, part_curve, build, check
-        self.curve, self.joins = curve, joins
+        self.curve, self.joins, self.numbering = curve, joins, numbering
         self.check_state = ""
 
 
@@ -188,13 +190,15 @@ def source_points(obj):
 
 
 def without_repeats(points):
-    """``(points, warnings, kept)``: the data points without those that repeat the point
-    before them (within ``COINCIDENT``), the warning naming them (counted from 1) and the
-    mask of the points kept -- what every curve object does with repeated points (not
-    with Custom parameters, which are one per point as given)."""
-    kept = ~repeated_points(points, COINCIDENT)
+    """``(points, warnings, numbering)``: the data points without those that repeat the
+    point before them (within ``COINCIDENT``), the warning naming them (counted from 1) and
+    the :class:`~nurbs_wb.core.point_numbers.PointNumbering` of the points kept -- what
+    every curve object does with repeated points (not with Custom parameters, which are
+    one per point as given).  The object builds inside ``numbered_as_given(numbering)``,
+    so that the messages of the build count the points as given."""
+    numbering = PointNumbering(~repeated_points(points, COINCIDENT))
     points, repeated = drop_repeated_points(points, COINCIDENT)
-    return points, repeated, kept
+    return points, repeated, numbering
 
 
 def method_keywords(obj, points):
@@ -203,14 +207,14 @@ def method_keywords(obj, points):
     return condition_inputs(obj, points)[1]
 
 
-def condition_inputs(obj, points, renumber=None):
+def condition_inputs(obj, points, numbering=None):
     """``(points, keywords, adjacent edges)``: the keywords of :func:`method_keywords`
     and the points with ends matched to an edge moved onto it
-    (:mod:`nurbs_wb.features.curve_conditions`; ``renumber``: the point numbers of the
-    source -> those of ``points``, when repeated points were dropped)."""
+    (:mod:`nurbs_wb.features.curve_conditions`; ``numbering``: the points' numbers among
+    the source's, when repeated points were dropped: :func:`without_repeats`)."""
     kw = _method_keywords(obj)
     cond = _conditions.condition_inputs(obj, points, kw["closed"], kw["constrained"],
-                                        renumber)
+                                        numbering)
     kw.update(cond.keywords)
     return cond.points, kw, cond.edges
 
@@ -236,14 +240,14 @@ def _method_keywords(obj):
 def build_curve(obj):
     """Read the source and interpolate -> :class:`CurveResult` (no side effect; the
     cross-check is measured as ``CrossCheck`` says, see :func:`measure_crosscheck`)."""
-    points, repeated, renumber = source_points(obj), [], None
+    points, repeated, numbering = source_points(obj), [], None
     if len(points) < 2:
         raise InputError("at least 2 points are needed, got %d" % len(points))
     if obj.Parameterisation != "Custom":     # Custom parameters are one per point as given
-        points, repeated, kept = without_repeats(points)
-        renumber = _conditions.renumbering(kept)
-    points, kw, joins = condition_inputs(obj, points, renumber)
-    curve, build = interpolate_curve(points, **kw)
+        points, repeated, numbering = without_repeats(points)
+    with numbered_as_given(numbering):      # messages count the points as given
+        points, kw, joins = condition_inputs(obj, points, numbering)
+        curve, build = interpolate_curve(points, **kw)
     build.warnings[:0] = repeated
     part_curve = curve_to_part(curve)
     used = points
@@ -251,7 +255,7 @@ def build_curve(obj):
         used = points[:len(build.parameters) - 1]     # the core dropped a closing duplicate
     if build.seam:
         used = np.roll(used, -build.seam, axis=0)     # the points from the seam on
-    return CurveResult(used, part_curve, build, curve=curve, joins=joins)
+    return CurveResult(used, part_curve, build, curve=curve, joins=joins, numbering=numbering)
 
 
 def measure_crosscheck(result):
@@ -300,7 +304,7 @@ def _assign(proxy, obj, r):
         HandleTips=np.asarray(tips, dtype=float).reshape(-1, 3),
         TangentSource=b.tangent_source or "none",
         Warnings=[str(w) for w in b.warnings],
-        FallbackSegments=[int(k) + 1 for k in b.fallback_segments]))
+        FallbackSegments=shown_numbers(b.fallback_segments, r.numbering)))
     proxy.deliver_crosscheck(obj, r)
 
 
