@@ -38,8 +38,8 @@ from nurbs_wb.core.basis import basis_functions, collocation_rows
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.core.constraints import ConstraintRecord
 from nurbs_wb.core.limits import check_coordinates
-from nurbs_wb.core.point_numbers import from_seam, numbered_as_given, point_number, \
-    segment_points
+from nurbs_wb.core.point_numbers import current_numbering, numbered_as_given, \
+    point_number, seam_numbering, segment_points
 from nurbs_wb.core.pole_spread import spread_warnings
 from nurbs_wb.core.records import BuildWarning
 from nurbs_wb.core.tangents import estimate_tangents_with_warnings
@@ -506,7 +506,8 @@ def interpolate_curve(points, *, degree=3, parameterisation="W1", magnitudes="FO
                                                          -seam, axis=0)
         pcs = sorted((_replace(c, index=(c.index - seam) % Q.shape[0]) for c in pcs),
                      key=lambda c: c.index)
-    with numbered_as_given(from_seam(seam, Q.shape[0])):    # messages: points as given
+    # messages about the rolled points name them as given (docs/design.md#point-numbers)
+    with numbered_as_given(seam_numbering(current_numbering(), seam, Q.shape[0])):
         legacy = _legacy_ends(conditions, constrained, pcs)
         if legacy is None:
             return _spread_checked(Q, *_conditioned_curve(
@@ -560,7 +561,7 @@ def _spread_checked(Q, curve, record):
     """``(curve, record)`` with a warning in the record when the poles spread far wider
     than the points ``Q`` (docs/methods.md#decision-pole-spread); the points with
     derivative rows are named in it (called inside :func:`interpolate_curve`'s numbering,
-    which has the seam in it: :func:`nurbs_wb.core.point_numbers.from_seam`)."""
+    which has the seam in it: :func:`nurbs_wb.core.point_numbers.seam_numbering`)."""
     if record.constraints is not None:
         conditioned = [k for k, _ in record.constraints.derivatives]
     else:

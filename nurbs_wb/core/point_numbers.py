@@ -59,8 +59,8 @@ class PointNumbering:
 
 
 class _FromSeam:
-    """The numbering of a closed curve's points rotated to start at point ``seam`` of
-    ``outer`` (None: as the core got them) - :func:`from_seam`."""
+    """The numbering of a closed curve's points rolled to start at point ``seam`` of
+    ``outer`` (None: as the core got them) - :func:`seam_numbering`."""
 
     def __init__(self, outer, seam, n_points):
         self.outer, self.seam, self.n = outer, int(seam), int(n_points)
@@ -71,12 +71,16 @@ class _FromSeam:
         return k + 1 if self.outer is None else self.outer.number(k)
 
 
-def from_seam(seam, n_points):
-    """The current numbering for the ``n_points`` points of a closed curve rolled to start
-    at its point ``seam`` (0-based): messages about the rolled points still name the
-    points as given (use with :func:`numbered_as_given`)."""
-    outer = _CURRENT.get()
-    return outer if not seam else _FromSeam(outer, seam, n_points)
+def seam_numbering(numbering, seam, n_points):
+    """``numbering`` (None: as the core got them) for the ``n_points`` points of a closed
+    curve rolled to start at its point ``seam`` (0-based): what names the rolled points
+    (messages, a record's ``fallback_segments``) still names the points as given."""
+    return numbering if not seam else _FromSeam(numbering, seam, n_points)
+
+
+def current_numbering():
+    """The numbering messages are built with now (None: as the core got the points)."""
+    return _CURRENT.get()
 
 
 @contextmanager

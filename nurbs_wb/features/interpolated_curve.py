@@ -35,7 +35,8 @@ import numpy as np
 from nurbs_wb.core import methods
 from nurbs_wb.core.interpolate import (drop_repeated_points, interpolate_curve,
                                        repeated_points)
-from nurbs_wb.core.point_numbers import PointNumbering, numbered_as_given, shown_numbers
+from nurbs_wb.core.point_numbers import (PointNumbering, numbered_as_given, seam_numbering,
+                                         shown_numbers)
 from nurbs_wb.errors import InputError, NurbsError
 from nurbs_wb.features import crosscheck
 from nurbs_wb.features.base import FeatureProxy, factory, finite_or_minus_one, has_proxy_type
@@ -304,7 +305,8 @@ def _assign(proxy, obj, r):
         HandleTips=np.asarray(tips, dtype=float).reshape(-1, 3),
         TangentSource=b.tangent_source or "none",
         Warnings=[str(w) for w in b.warnings],
-        FallbackSegments=shown_numbers(b.fallback_segments, r.numbering)))
+        FallbackSegments=shown_numbers(b.fallback_segments,
+                                       seam_numbering(r.numbering, b.seam, len(r.points)))))
     proxy.deliver_crosscheck(obj, r)
 
 
