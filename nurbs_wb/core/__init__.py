@@ -68,6 +68,8 @@ Modules:
   segments.
 * ``point_count`` -- the winding rule for the number of points, resampling, the smallest count
   for a tolerance.
+* ``point_numbers`` -- the numbers messages give data points and segments: as the user gave
+  them, also when a curve object dropped repeated points before the build.
 * ``pole_spread`` -- the check that an interpolant's poles stay within a few times its data
   (a warning naming the close points and the fix otherwise).
 * ``progress`` -- progress reports and cancellation for long computations.
