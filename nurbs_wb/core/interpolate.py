@@ -686,8 +686,9 @@ def _conditioned_curve(Q, p, parameterisation, magnitudes, knots, tangents, end_
     taus = {c.index: (c.magnitude if c.magnitude is not None else given_tau[c.index])
             for c in pcs}
     curv = {c.index: (None if c.curvature is None else
-                      _cons.normal_part(c.curvature, T[c.index], "point %d" % point_number(c.index),
-                                        warnings)) for c in pcs}
+                      _cons.normal_part(c.curvature, T[c.index],
+                                        "point %d" % point_number(c.index), warnings))
+            for c in pcs}
     tangent_rows = {c.index: T[c.index] for c in pcs}
     orders = _cons.site_orders(N, *(c.order for c in ends), pcs) if ends else         _cons.site_orders(N, 0, 0, pcs)
     resolved = [None, None]
