@@ -132,3 +132,22 @@ def scale_for_size(size, comb, fraction=0.2):
     """Scale that makes the longest tooth of ``comb`` ``fraction`` of ``size``."""
     kmax = comb.max_curvature
     return float(fraction * size / kmax) if kmax > 0 else 1.0
+
+
+#: during an edit, the comb is rescaled once its longest tooth passes this many times the
+#: share of the data size it was scaled to
+COMB_GROWTH = 3.0
+
+
+def edit_comb_scale(scale, size, comb, fraction, growth=COMB_GROWTH):
+    """The comb scale for the next frame of an edit: ``scale`` kept while the longest tooth
+    of ``comb`` stays within ``growth * fraction`` of ``size`` (teeth compare from frame to
+    frame: a straightening curve shows shorter teeth), else :func:`scale_for_size` (a bend
+    dragged tight would grow the teeth out of the view).  None while the comb has no
+    curvature and ``scale`` is None (a straight start sets no scale)."""
+    kmax = comb.max_curvature
+    if not kmax > 0:
+        return scale
+    if scale is None or scale * kmax > growth * fraction * size:
+        return scale_for_size(size, comb, fraction)
+    return scale

@@ -72,7 +72,7 @@ class CurveEditSession(EditSession):
         return curve, record
 
     def rebuild_preview(self):
-        from nurbs_wb.fc.comb_data import curve_comb, scale_for_size
+        from nurbs_wb.fc.comb_data import curve_comb, edit_comb_scale
         pts = self.work
         failed = False
         try:
@@ -86,10 +86,9 @@ class CurveEditSession(EditSession):
         if self.curve is not None:
             u = ed.span_samples(self.curve.span_parameters(), SAMPLES_PER_SPAN, MAX_SAMPLES)
             comb = curve_comb(self.curve, u, 1.0)
-            if self.comb_scale is None:
-                size = box_diagonal(pts) if len(pts) else 1.0
-                self.comb_scale = scale_for_size(size, comb, COMB_FRACTION)
-            tips = comb.points - self.comb_scale * (comb.points - comb.tips)
+            size = box_diagonal(pts) if len(pts) else 1.0
+            self.comb_scale = edit_comb_scale(self.comb_scale, size, comb, COMB_FRACTION)
+            tips = comb.points - (self.comb_scale or 1.0) * (comb.points - comb.tips)
             self.scene.set_curves([comb.points], failed)
             self.scene.set_comb(comb.points, tips, [len(tips)],
                                 stride=max(1, int(np.ceil(len(u) / MAX_TEETH))))

@@ -79,7 +79,7 @@ class SurfaceEditSession(EditSession):
         return ed.span_samples(np.unique(knots), SAMPLES_PER_SPAN, MAX_SAMPLES)
 
     def _show_surface(self, failed):
-        from nurbs_wb.fc.comb_data import combine, comb_from_derivatives, scale_for_size
+        from nurbs_wb.fc.comb_data import combine, comb_from_derivatives, edit_comb_scale
         surf, rec = self.surface, self.record
         s, t = np.asarray(rec.parameters_u), np.asarray(rec.parameters_v)
         fu, fv = self._iso_samples(surf.knots_u), self._iso_samples(surf.knots_v)
@@ -91,10 +91,9 @@ class SurfaceEditSession(EditSession):
         # the combs of the row u = s_i (along v) and the column v = t_j (along u)
         comb = combine([comb_from_derivatives(rj[0], rj[1], rj[2], 1.0),
                         comb_from_derivatives(cj[0], cj[1], cj[2], 1.0)])
-        if self.comb_scale is None:
-            size = box_diagonal(self.work.reshape(-1, 3))
-            self.comb_scale = scale_for_size(size, comb, COMB_FRACTION)
-        tips = comb.points - self.comb_scale * (comb.points - comb.tips)
+        size = box_diagonal(self.work.reshape(-1, 3))
+        self.comb_scale = edit_comb_scale(self.comb_scale, size, comb, COMB_FRACTION)
+        tips = comb.points - (self.comb_scale or 1.0) * (comb.points - comb.tips)
         self.scene.set_comb(comb.points, tips, comb.counts, stride=2)
         self.scene.show_comb(self.show_comb)
 

@@ -162,3 +162,21 @@ def test_comb_on_workbench_interpolated_curve(doc):
     doc.recompute()
     assert_valid(comb)
     assert abs(comb.MaxCurvature - before) > 1e-3               # the comb followed
+
+
+def test_edit_comb_scale_is_kept_until_the_teeth_outgrow_the_view():
+    from nurbs_wb.fc.comb_data import COMB_GROWTH, CombData, edit_comb_scale, scale_for_size
+
+    def comb(kmax):
+        k = np.array([0.0, kmax / 2, kmax])
+        return CombData(points=np.zeros((3, 3)), tips=np.zeros((3, 3)), curvature=k)
+    size, fraction = 50.0, 0.15
+    s0 = edit_comb_scale(None, size, comb(0.2), fraction)
+    assert s0 == scale_for_size(size, comb(0.2), fraction) and s0 * 0.2 == fraction * size
+    assert edit_comb_scale(s0, size, comb(0.01), fraction) == s0          # straighter: kept
+    grown = 0.2 * COMB_GROWTH
+    assert edit_comb_scale(s0, size, comb(grown * 0.999), fraction) == s0
+    s1 = edit_comb_scale(s0, size, comb(grown * 1.01), fraction)
+    assert s1 < s0 and s1 * grown * 1.01 == pytest.approx(fraction * size)
+    assert edit_comb_scale(None, size, comb(0.0), fraction) is None       # straight: none yet
+    assert edit_comb_scale(s0, size, comb(0.0), fraction) == s0

@@ -502,6 +502,41 @@ class CurveEditGui(EditModeBase):
         self.assertEqual(live_sessions(obj), [])
         self.assertTrue(obj.ViewObject.SwitchNode.whichChild.getValue() >= 0)
 
+    def test_the_comb_stays_in_view_when_a_drag_bends_the_curve_tight(self):
+        from nurbs_wb.fc.comb_data import COMB_GROWTH
+        from nurbs_wb.gui.edit_session import COMB_FRACTION
+        obj = self.typed_curve(parameterisation="CL")
+        section, session = self.start(obj)
+        session.show_comb = True
+
+        def longest_tooth():
+            teeth = np.array([tuple(v) for v in session.scene.teeth.points.getValues()])
+            return float(np.linalg.norm(teeth[1::2] - teeth[0::2], axis=1).max())
+
+        def size():
+            return float(np.linalg.norm(np.ptp(session.work, axis=0)))
+        session.rebuild_preview()
+        first_scale, first = session.comb_scale, longest_tooth()
+        self.assertLess(first, 1.01 * COMB_FRACTION * size())
+        at_release = []          # the comb of the last drag step (a release rebuilds it)
+        release = session.release
+
+        def noted_release():
+            at_release.append((session.comb_scale, longest_tooth(), size()))
+            return release()
+        session.release = noted_release
+        p = arr(obj.TypedPoints)
+        session.drag_handle("point", 3, [p[3] + [0.0, 0.5, 0.0]], live=True)
+        self.assertEqual(at_release[-1][0], first_scale)     # a small change: teeth compare
+        session.rebuild_preview()
+        first_scale = session.comb_scale
+        p = arr(obj.TypedPoints)
+        bend = [p[3] + (p[4] - p[3]) * f + [0.0, 25.0 * f, 0.0] for f in np.linspace(0, 0.8, 12)]
+        session.drag_handle("point", 3, bend, live=True)
+        scale, tooth, extent = at_release[-1]
+        self.assertNotEqual(scale, first_scale)               # the tight bend rescaled it
+        self.assertLessEqual(tooth, COMB_GROWTH * COMB_FRACTION * extent * (1 + 1e-6))
+
     def test_timing_200_points_and_screenshot(self):
         t = np.linspace(0.0, 4.0 * np.pi, 200)
         pts = np.c_[t * 6.0, 15.0 * np.sin(t) * (1 + t / 10.0), 2.0 * np.cos(t / 2.0)]
