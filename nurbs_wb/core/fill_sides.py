@@ -6,6 +6,8 @@
   rational curve, an OCC edge); :func:`approximate_side` replaces it by a clamped B-spline
   of the fill's degree within a tolerance, refining spans where needed.
 * :class:`TangentPlanes` — unit normals of the neighbour face along a side.
+* :func:`polynomial_stand_in` — a rational curve replaced by a polynomial B-spline within a
+  tolerance (the curve-network surface's rational curves).
 * :func:`fit_tangent_field` — a B-spline cross-derivative field along one half-side that lies
   in the neighbour's tangent planes (to ``angle_tolerance``) with given end values and end
   twists (tangential parts).
@@ -67,6 +69,14 @@ class SampledSide:
     def __init__(self, jets, label=""):
         self._jets = jets
         self.label = label
+
+    @classmethod
+    def of_curve(cls, curve, label=""):
+        """The side along ``curve`` (any :class:`BSplineCurve`, e.g. a rational one) with
+        its domain mapped to [0, 1]."""
+        a, b = curve.domain
+        return cls(lambda s, k: curve.derivatives(a + (b - a) * s, k)
+                   * ((b - a) ** np.arange(k + 1))[None, :, None], label)
 
     def jets(self, s, order=1):
         s = np.atleast_1d(np.asarray(s, dtype=float))
@@ -139,7 +149,7 @@ def span_check_points(knots):
 
 
 def approximate_side(side, degree, *, tolerance, planes=None, angle_tolerance=1e-10,
-                     max_spans=MAX_SPANS):
+                     max_spans=MAX_SPANS, interior=()):
     """Clamped degree-``degree`` B-spline for a :class:`SampledSide` on [0, 1].
 
     End points and end first derivatives are interpolated exactly (so corners and corner
@@ -148,11 +158,14 @@ def approximate_side(side, degree, *, tolerance, planes=None, angle_tolerance=1e
     neighbour's ``planes``, whose tangent leaves the tangent plane by more than
     ``angle_tolerance`` radians — are bisected, until ``max_spans``.
 
+    ``interior``: the first space's interior knots on (0, 1) (e.g. where the side itself is
+    only C1), none by default.
+
     Returns ``(curve, info)`` with ``info`` = dict(deviation, tangent_angle, spans, converged).
     """
     p = int(degree)
     ends = side.jets(np.array([0.0, 1.0]), 1)
-    knots = clamped_knots(p, [])
+    knots = clamped_knots(p, sorted(interior))
     while True:
         U = knots
         n = len(U) - p - 1
@@ -178,6 +191,32 @@ def approximate_side(side, degree, *, tolerance, planes=None, angle_tolerance=1e
             return curve, dict(deviation=float(dev.max()), tangent_angle=float(ang.max()),
                                spans=nspans, converged=bool(converged))
         knots = bisected(U, np.nonzero(bad)[0])
+
+
+def polynomial_stand_in(curve, tolerance, label="the curve", degree=5):
+    """A non-rational clamped B-spline within ``tolerance`` of ``curve`` (rational) on its
+    own domain and parameter: :func:`approximate_side` of degree ``max(degree, curve's)``
+    (the error of a polynomial following a rational parameterisation falls as ``h^(p+1)``
+    with the span length ``h``: degree 5 needs 8 spans where 3 needs 32 for a quarter
+    circle to 1e-7 of its radius), starting from the curve's own knots, so the end points
+    and end first derivatives are the curve's own -> ``(curve, deviation)`` (measured at
+    the refinement's check points).  :class:`MethodDomainError` when the tolerance is not
+    reached within :data:`MAX_SPANS` spans."""
+    a, b = curve.domain
+    p = max(int(degree), curve.degree)
+    side = SampledSide.of_curve(curve, label)
+    knots, mults = np.unique(curve.knots, return_counts=True)
+    inner = (knots > a) & (knots < b)
+    # the curve's own knots, as smooth as it is there (C^(q-m)) but at most C1 and at least C0
+    cont = np.clip(curve.degree - mults[inner], 0, p - 1)
+    interior = np.repeat((knots[inner] - a) / (b - a), np.maximum(p - np.maximum(cont, 1), 1))
+    approx, info = approximate_side(side, p, tolerance=float(tolerance), interior=interior)
+    if not info["converged"]:
+        raise MethodDomainError(
+            "%s is rational and no polynomial B-spline of %d spans comes within %.3g of it "
+            "(%.3g): give it as a B-spline through its points" % (
+                label, info["spans"], tolerance, info["deviation"]))
+    return rescaled(approx, a, b), info["deviation"]
 
 
 def _hermite(w, a0, a1, d0, d1):

@@ -30,6 +30,7 @@ import numpy as np
 from nurbs_wb.core import compatibility as cp
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.core.bspline_surface import BSplineSurface
+from nurbs_wb.core.fill_sides import polynomial_stand_in
 from nurbs_wb.core.intersections import closest_points, is_closed
 from nurbs_wb.core.progress import as_progress
 from nurbs_wb.core.records import BuildWarning, FallbackWarning
@@ -41,6 +42,9 @@ from nurbs_wb.errors import InputError, NurbsError
 CURVES = "curves"
 #: default gap allowed between crossing curves, relative to the network's size
 TOLERANCE = 1e-7
+#: a rational curve's polynomial stand-in stays within this share of the tolerance (the gap
+#: allowed between crossing curves)
+STAND_IN_FRACTION = 0.5
 #: largest number of curves per direction
 MAX_CURVES = 500
 #: how curves are moved to the common parameters (docs/methods.md#decision-network-compatibility)
@@ -103,12 +107,25 @@ def _check_curves(curves, what):
         raise InputError("a network needs at least 2 %s, got %d" % (what, len(curves)))
     if len(curves) > MAX_CURVES:
         raise InputError("%d %s is more than the limit %d" % (len(curves), what, MAX_CURVES))
-    for k, c in enumerate(curves):
-        if c.is_rational:
-            raise InputError("%s %d is rational (an arc, circle or conic): the Boolean sum "
-                             "needs polynomial curves; use a B-spline through its points "
-                             "instead" % (what[:-1], k + 1))
     return list(curves)
+
+
+def _polynomial_curves(curves, names, tolerance):
+    """``(curves, warnings)``: the rational curves (arcs, circles, conics) replaced by
+    polynomial B-splines within ``tolerance`` (the Boolean sum needs polynomial curves:
+    docs/methods.md#decision-network-rational), each named in a warning."""
+    out, warnings = [], []
+    for c, name in zip(curves, names):
+        if not c.is_rational:
+            out.append(c)
+            continue
+        poly, deviation = polynomial_stand_in(c, tolerance, name)
+        out.append(poly)
+        warnings.append(BuildWarning(
+            "%s is rational (an arc, circle or conic) and the Boolean sum needs polynomial "
+            "curves: it was replaced by a B-spline within %.2g of it (%d spans)"
+            % (name, deviation, len(np.unique(poly.knots)) - 1)))
+    return out, warnings
 
 
 # -- 1. crossings -----------------------------------------------------------------------
@@ -371,8 +388,9 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
                     boundary_tangents=None, names=None, strict=True, progress=None):
     """Gordon surface through a curve network -> ``(BSplineSurface, NetworkSurfaceRecord)``.
 
-    ``u_curves``, ``v_curves``: lists of polynomial :class:`BSplineCurve` (any order and
-    orientation; each u-curve must cross each v-curve once).  ``parameterisation``:
+    ``u_curves``, ``v_curves``: lists of :class:`BSplineCurve` (any order and orientation;
+    each u-curve must cross each v-curve once; rational ones are replaced by polynomial
+    B-splines within ``STAND_IN_FRACTION * tolerance``, with a warning).  ``parameterisation``:
     ``"curves"`` (the curves' own crossing parameters, averaged: no reparameterisation when
     they already agree) or any of the core's parameterisations of the crossing points;
     ``parameters``: explicit ``(u, v)`` crossing parameters (in the sorted order).
@@ -413,6 +431,8 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
     tol = TOLERANCE * size if tolerance is None else float(tolerance)
     if not tol > 0:
         raise InputError("the tolerance must be positive (got %r)" % (tolerance,))
+    U_in, rational_u = _polynomial_curves(U_in, un, STAND_IN_FRACTION * tol)
+    V_in, rational_v = _polynomial_curves(V_in, vn, STAND_IN_FRACTION * tol)
     close_tol = max(tol, 1e-12 * size)
     cu = [is_closed(c, close_tol) for c in U_in]
     cv = [is_closed(c, close_tol) for c in V_in]
@@ -466,6 +486,7 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
     pu_c, pv_c = U_k[0].degree, V_k[0].degree
     warnings, fallback = _fallback_warnings(used, fell_u, fell_v, [un[i] for i in u_order],
                                             [vn[j] for j in v_order])
+    warnings = rational_u + rational_v + warnings
     du = min(int(degree), n - 1)
     dv = min(int(degree), m - 1)
     faces_u, faces_v = _boundary_keys(dict(boundary_tangents or {}), u_order, v_order, un, vn)

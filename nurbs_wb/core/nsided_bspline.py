@@ -71,9 +71,7 @@ def as_fill_side(item, i=0):
         return item
     if isinstance(item, BSplineCurve):
         if item.is_rational:
-            a, b = item.domain
-            return SampledSide(lambda s, k: item.derivatives(a + (b - a) * s, k)
-                               * ((b - a) ** np.arange(k + 1))[None, :, None], label)
+            return SampledSide.of_curve(item, label)
         return ExactSide(item, label)
     arr = np.asarray(item, dtype=float)
     if arr.ndim != 2 or arr.shape[1] != 3 or arr.shape[0] < 2 or not np.all(np.isfinite(arr)):

@@ -123,10 +123,40 @@ def test_curves_out_of_order_are_refused():
         network_surface(u, [v[0], a, b, v[2]])
 
 
-def test_rational_and_mixed_closed_curves_are_refused():
+def test_a_rational_curve_that_meets_no_curve_is_refused_for_that():
     u, v = grid_network(f, [0, 5, 10], [0, 5, 10])
-    with pytest.raises(InputError, match="^v-curve 2 is rational"):    # counted from 1
+    with pytest.raises(InputError, match="v-curve 2") as exc:    # counted from 1
         network_surface(u, [v[0], circle_curve((5, 5, 0), 1.0), v[2]])
+    assert "rational" not in str(exc.value)
+
+
+@pytest.mark.parametrize("span_deg", [90.0, 200.0])
+def test_arcs_in_a_network_are_replaced_within_the_tolerance_and_named(span_deg):
+    """A cylinder strip through three arcs (rational, exact) and straight lines: the
+    surface is the cylinder to the stand-ins' accuracy (independent: the distance from the
+    axis), the arcs lie on it, and a warning names each replaced curve."""
+    from nurbs_wb.core.conics import arc_curve
+    R = 7.0
+    arcs = [arc_curve((0, 0, z), R, 0.0, span_deg) for z in (0.0, 4.0, 10.0)]
+    assert all(a.is_rational for a in arcs)
+    lines = [BSplineCurve(1, [0, 0, 1, 1], [(R * np.cos(a), R * np.sin(a), 0.0),
+                                            (R * np.cos(a), R * np.sin(a), 10.0)])
+             for a in np.radians(np.linspace(0.0, span_deg, 4))]
+    S, rec = network_surface(arcs, lines)
+    size = 2 * R + 10.0
+    w = np.linspace(0, 1, 61)
+    uu, vv = (x.ravel() for x in np.meshgrid(w, w))
+    P = S.evaluate(S.knots_u[0] + uu * (S.knots_u[-1] - S.knots_u[0]),
+                   S.knots_v[0] + vv * (S.knots_v[-1] - S.knots_v[0]))
+    assert np.abs(np.hypot(P[:, 0], P[:, 1]) - R).max() < 1e-7 * size
+    du, dv = network_deviation(S, rec)      # the stand-ins cross the lines within their gap
+    assert rec.max_gap <= 0.5e-7 * size
+    assert max(du.max(), dv.max()) <= 2 * rec.max_gap + 1e-12 * size
+    named = [w for w in rec.warnings if "rational" in w]
+    assert len(named) == 3 and all("u-curve %d" % k in " ".join(named) for k in (1, 2, 3))
+    dev = [float(w.split("within ")[1].split(" of")[0]) for w in named]
+    assert max(dev) <= 0.5e-7 * size
+    assert S.degree_u == 5
 
 
 def test_parameterisation_domain_errors_name_the_curve():

@@ -174,3 +174,34 @@ def test_boundary_faces_along_both_directions_are_met_tangentially(doc, reopen_r
         assert normal_angles(obj.Shape.Faces[0], y0, edge_samples(vc[0], 41)).max() > 0.1
     again, = reopen_recompute(doc, every)
     assert len(again.FaceAngles) == 4 and max(again.FaceAngles) < 1e-6, again.FaceAngles
+
+
+def test_arcs_from_the_document_make_a_network_with_a_warning(doc):
+    """Part arcs (rational B-splines once converted) among the u-curves: the surface passes
+    within the network tolerance of each arc as OCC projects them, and the warnings name
+    the arcs replaced by polynomial B-splines."""
+    R = 7.0
+    arcs = []
+    for i, z in enumerate((0.0, 4.0, 10.0)):
+        a = doc.addObject("Part::Feature", "Arc%d" % i)
+        a.Shape = Part.makeCircle(R, V(0, 0, z), V(0, 0, 1), 0, 120)
+        arcs.append(a)
+    lines = []
+    for j, t in enumerate(np.radians([0.0, 40.0, 80.0, 120.0])):
+        p = V(R * math.cos(t), R * math.sin(t), 0)
+        line = doc.addObject("Part::Feature", "Line%d" % j)
+        line.Shape = Part.makeLine(p, p + V(0, 0, 10))
+        lines.append(line)
+    doc.recompute()
+    obj = make_network_surface(arcs, v_curves=lines, doc=doc)
+    assert_valid(obj)
+    face = obj.Shape.Faces[0]
+    size = max(a.Shape.BoundBox.DiagonalLength for a in arcs + lines)
+    for a in arcs + lines:
+        assert face.distToShape(a.Shape)[0] < 1e-7 * size
+        for k in range(0, 21):
+            q = a.Shape.Edges[0].valueAt(a.Shape.Edges[0].FirstParameter + k / 20 * (
+                a.Shape.Edges[0].LastParameter - a.Shape.Edges[0].FirstParameter))
+            assert face.distToShape(Part.Vertex(q))[0] < 1e-7 * size
+    text = " ".join(obj.Warnings)
+    assert all("Arc%d is rational" % i in text for i in range(3)), text
