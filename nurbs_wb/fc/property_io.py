@@ -21,7 +21,7 @@ import numpy as np
 from nurbs_wb.fc.convert import to_array, to_vectors
 
 _XML = "Persistence.xml"
-_STATE = {"bulk": True}     # bulk access usable (and, per list kind, its first write verified)
+_STATE = {"bulk": True, "checked": False}     # bulk access usable; first write verified
 
 
 def _entries(blob):
@@ -67,41 +67,23 @@ def read_vectors(obj, name):
 def write_vectors(obj, name, points):
     """Set the vector list ``obj.<name>`` to ``points`` (``(N, 3)``)."""
     P = np.ascontiguousarray(np.asarray(points, dtype="<f8").reshape(-1, 3))
-    if not _bulk_write(obj, name, "VectorList", P, lambda v: to_array(v).reshape(-1, 3)):
-        setattr(obj, name, to_vectors(P))
-
-
-def write_floats(obj, name, values):
-    """Set the float list ``obj.<name>`` to ``values`` (1-D)."""
-    x = np.ascontiguousarray(np.asarray(values, dtype="<f8").reshape(-1))
-    if not _bulk_write(obj, name, "FloatList", x, lambda v: np.asarray(v, dtype=float)):
-        setattr(obj, name, x.tolist())
-
-
-def _bulk_write(obj, name, tag, data, read_back):
-    """Write ``data`` (little-endian doubles) into the list property ``obj.<name>`` as
-    FreeCAD restores a saved ``tag`` list (a 32-bit count, then the values); False when
-    bulk access is off.  The first bulk write of a session is read back through
-    ``read_back(property value)``: a mismatch (another FreeCAD version) turns it off."""
-    key = "checked_" + tag
-    if not (_STATE["bulk"] and len(data)):
-        return False
-    try:
-        blob = io.BytesIO()
-        with zipfile.ZipFile(blob, "w", zipfile.ZIP_STORED) as z:
-            z.writestr(_XML, '<?xml version="1.0" encoding="utf-8" ?>\n<Content>\n'
-                             '<%s file="data"/>\n</Content>\n' % tag)
-            z.writestr("data", np.uint32(len(data)).tobytes() + data.tobytes())
-        obj.restorePropertyContent(name, bytearray(blob.getvalue()))
-        if _STATE.get(key):
-            return True
-        _STATE[key] = True
-        if np.array_equal(read_back(getattr(obj, name)), data):
-            return True
-    except Exception:
-        pass
-    _STATE["bulk"] = False       # this FreeCAD reads the data otherwise
-    return False
+    if _STATE["bulk"] and len(P):
+        try:
+            blob = io.BytesIO()
+            with zipfile.ZipFile(blob, "w", zipfile.ZIP_STORED) as z:
+                z.writestr(_XML, '<?xml version="1.0" encoding="utf-8" ?>\n<Content>\n'
+                                 '<VectorList file="data"/>\n</Content>\n')
+                z.writestr("data", np.uint32(len(P)).tobytes() + P.tobytes())
+            obj.restorePropertyContent(name, bytearray(blob.getvalue()))
+            if _STATE["checked"]:
+                return
+            _STATE["checked"] = True
+            if np.array_equal(to_array(getattr(obj, name)).reshape(-1, 3), P):
+                return
+        except Exception:
+            pass
+        _STATE["bulk"] = False       # this FreeCAD reads the data otherwise
+    setattr(obj, name, to_vectors(P))
 
 
 def points_object_array(obj):

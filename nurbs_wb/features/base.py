@@ -55,7 +55,7 @@ import FreeCAD
 
 from nurbs_wb.errors import (Cancelled, InputError, MethodDomainError,  # noqa: F401
                              NurbsError, SingularSystemError, deprecated)
-from nurbs_wb.fc.property_io import property_digest, write_floats, write_vectors
+from nurbs_wb.fc.property_io import property_digest, write_vectors
 
 
 # -- property tables ---------------------------------------------------------------------
@@ -432,8 +432,7 @@ class FeatureProxy(NoSavedState):
 
     def write_outputs(self, obj, values):
         """Set the outputs ``{name: value}`` whose value changed since this proxy last wrote
-        them (vector lists given as ``(N, 3)`` arrays and float lists given as 1-D arrays
-        are written in bulk)."""
+        them (vector lists given as ``(N, 3)`` arrays are written in bulk)."""
         state = self._state()
         state["writing"] = True
         try:
@@ -444,9 +443,6 @@ class FeatureProxy(NoSavedState):
                     continue
                 if isinstance(value, np.ndarray) and value.ndim == 2:
                     write_vectors(obj, name, value)
-                elif isinstance(value, np.ndarray) and value.ndim == 1 \
-                        and obj.getTypeIdOfProperty(name) == "App::PropertyFloatList":
-                    write_floats(obj, name, value)
                 else:
                     setattr(obj, name, value)
                 state["written"][name] = key

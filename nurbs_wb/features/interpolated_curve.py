@@ -290,8 +290,8 @@ def _assign(proxy, obj, r):
     obj.Shape = edge
     proxy.write_outputs(obj, dict(
         NumberOfPoints=len(r.points), DataPoints=np.asarray(r.points, dtype=float),
-        DataParameters=np.array(b.parameters, dtype=float),
-        KnotVector=np.array(b.knots, dtype=float),
+        DataParameters=np.asarray(b.parameters, dtype=float).tolist(),
+        KnotVector=np.asarray(b.knots, dtype=float).tolist(),
         EndMagnitudes=[] if b.tau0 is None and b.tau1 is None else
         [float(t) if t is not None else 0.0 for t in (b.tau0, b.tau1)],
         Continuity=lines, JoinGaps=gaps, JoinAngles=angles,
