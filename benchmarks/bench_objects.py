@@ -383,7 +383,7 @@ def teaching_cases():
 
 def object_table(args):
     curve_sizes = [1000, 10000] if args.quick else [1000, 10000, 100000]
-    surf_sizes = [50, 100] if args.quick else [50, 100, 200, 500]
+    surf_sizes = [50, 100] if args.quick else [50, 100, 200, 500, 1000]
     makers = [("curve", curve_case, curve_sizes), ("surface", surface_case, surf_sizes),
               ("resampled", resampled_case, [100, 1000]),
               ("approximated", approximated_case, [1000, 10000]),
