@@ -238,16 +238,28 @@ def _method_keywords(obj):
     return kw
 
 
+def interpolation_inputs(obj, points):
+    """``(points, keywords, adjacent edges, warnings, numbering)`` of an interpolation
+    through ``points`` (the source's, or those of an edit) with the object's methods and
+    conditions: repeated points dropped (:func:`without_repeats`; not with Custom
+    parameters, which are one per point as given) and :func:`condition_inputs`.  The
+    caller interpolates inside ``numbered_as_given(numbering)``."""
+    repeated, numbering = [], None
+    if obj.Parameterisation != "Custom":
+        points, repeated, numbering = without_repeats(points)
+    with numbered_as_given(numbering):
+        points, kw, joins = condition_inputs(obj, points, numbering)
+    return points, kw, joins, repeated, numbering
+
+
 def build_curve(obj):
     """Read the source and interpolate -> :class:`CurveResult` (no side effect; the
     cross-check is measured as ``CrossCheck`` says, see :func:`measure_crosscheck`)."""
-    points, repeated, numbering = source_points(obj), [], None
+    points = source_points(obj)
     if len(points) < 2:
         raise InputError("at least 2 points are needed, got %d" % len(points))
-    if obj.Parameterisation != "Custom":     # Custom parameters are one per point as given
-        points, repeated, numbering = without_repeats(points)
+    points, kw, joins, repeated, numbering = interpolation_inputs(obj, points)
     with numbered_as_given(numbering):      # messages count the points as given
-        points, kw, joins = condition_inputs(obj, points, numbering)
         curve, build = interpolate_curve(points, **kw)
     build.warnings[:0] = repeated
     part_curve = curve_to_part(curve)

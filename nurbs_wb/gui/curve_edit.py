@@ -59,15 +59,19 @@ class CurveEditSession(EditSession):
         the tangent being dragged); the points it passes (an end matched to an edge moves
         onto it) are kept in ``built``."""
         from nurbs_wb.core.interpolate import interpolate_curve
-        from nurbs_wb.features.interpolated_curve import condition_inputs
-        pts, kw, _ = condition_inputs(self.obj, points)
+        from nurbs_wb.core.point_numbers import numbered_as_given
+        from nurbs_wb.features.interpolated_curve import interpolation_inputs
+        pts, kw, _, _, numbering = interpolation_inputs(self.obj, points)
         if self.tangent is not None:
             k, t, tau = self.tangent
+            if numbering is not None:               # repeated points dropped as the object does
+                k = numbering.kept_number(k + 1) - 1
             other = None
             if self.record is not None and not kw.get("closed"):
                 other = self.record.tau1 if k == 0 else self.record.tau0
             kw = ed.keywords_with_tangent(kw, k, len(pts), t, tau, other)
-        curve, record = interpolate_curve(pts, **kw)
+        with numbered_as_given(numbering):
+            curve, record = interpolate_curve(pts, **kw)
         self.built = pts
         return curve, record
 

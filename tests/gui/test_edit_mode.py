@@ -502,6 +502,22 @@ class CurveEditGui(EditModeBase):
         self.assertEqual(live_sessions(obj), [])
         self.assertTrue(obj.ViewObject.SwitchNode.whichChild.getValue() >= 0)
 
+    def test_a_repeated_point_is_dropped_by_the_preview_as_by_the_object(self):
+        pts = list(PTS[:4]) + [PTS[3]] + list(PTS[4:])           # point 5 repeats point 4
+        obj = self.typed_curve(pts)
+        self.assertTrue(obj.isValid())
+        section, session = self.start(obj)
+        self.assertEqual(session.error, "")
+        self.assertIsNotNone(session.curve)
+        p = arr(obj.TypedPoints)
+        session.drag_handle("point", 6, [p[6] + [0.0, 2.0 * i, 0.0] for i in range(1, 4)],
+                            live=True)
+        self.assertEqual(session.error, "")
+        self.assertTrue(obj.isValid())
+        np.testing.assert_allclose(arr(obj.TypedPoints)[6], p[6] + [0.0, 6.0, 0.0])
+        self.assertLess(distance_to_shape(obj, p[6] + [0.0, 6.0, 0.0]), 1e-7)
+        self.assertTrue(any("point 5 repeats" in w for w in obj.Warnings), obj.Warnings)
+
     def test_the_comb_stays_in_view_when_a_drag_bends_the_curve_tight(self):
         from nurbs_wb.fc.comb_data import COMB_GROWTH
         from nurbs_wb.gui.edit_session import COMB_FRACTION
