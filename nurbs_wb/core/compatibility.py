@@ -14,6 +14,8 @@ knot vector (docs/methods.md#surface-compatibility).  Everything here changes th
   :func:`seam_rotated`, :func:`joined` -- clamping an unwrapped periodic curve, cutting a
   piece, affine and piecewise-linear reparameterisation, moving the seam of a closed
   curve, joining curves end to end (a wire);
+* :func:`one_sided_derivatives`, :func:`tangent_breaks` -- the derivatives either side of
+  a knot, the corners;
 * :func:`make_compatible` -- curves on ``[0, 1]`` with a common degree and knot vector.
 
 Rational curves are handled in homogeneous coordinates ``(w x, w y, w z, w)``.
@@ -137,6 +139,42 @@ def segment(curve, a, b):
     """The piece of ``curve`` on ``[a, b]`` as a clamped curve on ``[a, b]``."""
     knots, Pw = segment_rows(curve.degree, curve.knots, homogeneous(curve), a, b)
     return from_homogeneous(curve.degree, knots, Pw, curve.is_rational)
+
+
+def one_sided_derivatives(curve, x, side, order=1):
+    """Derivatives ``0..order`` (rows) of ``curve`` at ``x`` from the span on ``side``
+    (-1 left, +1 right): at a knot of reduced continuity they differ."""
+    a, b = curve.domain
+    seg = segment(curve, a, x) if side < 0 else segment(curve, x, b)
+    return seg.derivatives(np.array([float(x)]), order)[0]
+
+
+def tangent_breaks(curve, angle=1e-6, seam=False):
+    """Parameters where the clamped ``curve`` turns sharply (tangent jump above ``angle``
+    radians): interior knots of multiplicity ``p`` or more and, with ``seam``, the seam of
+    a closed curve.  There the curve passes through a pole ``P_j`` and its one-sided
+    tangents point along ``P_j - P_{j-1}`` and ``P_{j+1} - P_j`` (also for rational
+    curves); where such a pole coincides with its neighbour the spans' own derivatives
+    are used."""
+    p, U, P = curve.degree, curve.knots, curve.poles
+    a = curve.domain[0]
+    n = curve.n_poles
+    vals, counts = np.unique(U[p + 1:n], return_counts=True)
+    cand = [(a, P[-1] - P[-2], P[1] - P[0])] if seam else []
+    for x, c in zip(vals, counts):
+        if c >= p:
+            j = int(np.flatnonzero(U == x)[0]) - 1          # C(x) = P_j
+            cand.append((float(x), P[j] - P[j - 1], P[j + 1] - P[j]))
+    size = max(column_ranges(P).max(), 1e-300)
+    out = []
+    for x, left, right in cand:
+        if min(np.linalg.norm(left), np.linalg.norm(right)) <= 1e-12 * size:
+            left = one_sided_derivatives(curve, curve.domain[1] if x == a else x, -1)[1]
+            right = one_sided_derivatives(curve, x, +1)[1]
+        c = np.cross(left, right)
+        if np.arctan2(np.linalg.norm(c), left @ right) > angle:
+            out.append(x)
+    return out
 
 
 def _snap_to(knots, x, tol):

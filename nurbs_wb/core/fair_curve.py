@@ -17,8 +17,11 @@ it and the energy can only go down.  The deviation is then measured densely; whe
 original is beyond the tolerance between the samples, those points become samples and the
 smoothing runs again (``TOLERANCE_ROUNDS``).  A degree-1 curve is elevated exactly to degree
 3 first; an original with a multiple interior knot is faired on the knots of a tolerance fit
-(it is not in the C^(p-1) space on its own knots).  Rational curves are not supported (convert or
-approximate them first).
+(it is not in the C^(p-1) space on its own knots) with ``REFINE`` knots in every span of
+the fit, and ``refine`` divides every span of that space again into ``refine + 1``.  The
+energies "before" are those of the original: for an original with corners (a polyline) they
+are not defined (``inf``, :mod:`nurbs_wb.core.fair_energy`), and the summary says so.
+Rational curves are not supported (convert or approximate them first).
 """
 from dataclasses import dataclass, field
 from typing import List
@@ -26,7 +29,7 @@ from typing import List
 import numpy as np
 
 from nurbs_wb.core.fair_energy import EnergyRecord, curve_energies
-from nurbs_wb.core.fair_smoothing import smooth_curve
+from nurbs_wb.core.fair_smoothing import REFINE, smooth_curve
 from nurbs_wb.core.fit_tolerance import check_tolerance
 from nurbs_wb.core.foot_points import nearest_points
 from nurbs_wb.core.progress import as_progress
@@ -59,10 +62,14 @@ class FairRecord:
     warnings: List[BuildWarning] = field(default_factory=list)
 
     def summary(self):
-        return ("max deviation %.3g (tolerance %.3g); curvature variation %.6g -> %.6g, "
-                "bending energy %.6g -> %.6g" % (self.max_deviation, self.tolerance,
-                                              self.before.variation, self.after.variation,
-                                              self.before.bending, self.after.bending))
+        head = "max deviation %.3g (tolerance %.3g); " % (self.max_deviation, self.tolerance)
+        if self.before.corners:
+            return head + ("curvature variation %.6g, bending energy %.6g; before: %s"
+                           % (self.after.variation, self.after.bending,
+                              self.before.summary()))
+        return head + ("curvature variation %.6g -> %.6g, bending energy %.6g -> %.6g"
+                       % (self.before.variation, self.after.variation,
+                          self.before.bending, self.after.bending))
 
 
 def _peaks_above(d, tol):
@@ -93,7 +100,8 @@ def fair_curve(curve, tolerance, *, continuity="G2", energy="jerk", refine=0,
     ``curve``: a non-rational :class:`~nurbs_wb.core.bspline.BSplineCurve` (open or
     periodic) of degree 1..7; ``continuity``: ``G0``/``G1``/``G2`` or a (start, end) pair
     (ignored for periodic curves); ``energy``: ``curvature`` or ``jerk``; ``refine``: knots
-    inserted per span (0..3); ``samples``: points of the original that must stay within
+    inserted per span (0..3) of the original's knots, or, for an original with a multiple
+    interior knot, of the tolerance fit's knots refined by ``REFINE``; ``samples``: points of the original that must stay within
     the tolerance (default ``SAMPLES_PER_SPAN`` per span).
     """
     from nurbs_wb.core.bspline import BSplineCurve
@@ -123,10 +131,9 @@ def fair_curve(curve, tolerance, *, continuity="G2", energy="jerk", refine=0,
     count = max(MIN_SAMPLES, SAMPLES_PER_SPAN * m) if samples is None else int(samples)
     if count < p + 2:
         raise InputError("need at least %d samples, got %d" % (p + 2, count))
-    if closed:
-        u = np.linspace(a, b, count, endpoint=False)
-    else:
-        u = np.linspace(a, b, count)
+    # the knots are samples too: at a corner the distance to a rounded curve peaks sharply
+    knots_in = breaks[:-1] if closed else breaks
+    u = np.union1d(np.linspace(a, b, count, endpoint=not closed), knots_in)
     Q = curve.evaluate(u)
     s = (u - a) / (b - a)
     knots = (breaks - a) / (b - a)
@@ -146,7 +153,8 @@ def fair_curve(curve, tolerance, *, continuity="G2", energy="jerk", refine=0,
         end_k = (k0 if cont[0] == "G2" else None, k1 if cont[1] == "G2" else None)
     tol = check_tolerance(tolerance)
     prog = as_progress(progress)
-    dense = np.linspace(a, b, max(CHECK_POINTS, 8 * count), endpoint=not closed)
+    dense = np.union1d(np.linspace(a, b, max(CHECK_POINTS, 8 * count), endpoint=not closed),
+                       knots_in)
     original = curve.evaluate(dense)
     # the barrier holds the samples within the tolerance; between them the original may
     # be a little farther.  Each round adds the farthest points between the samples as
@@ -157,6 +165,7 @@ def fair_curve(curve, tolerance, *, continuity="G2", energy="jerk", refine=0,
         new, rec = smooth_curve(Q, target, energy=energy, degree=p, closed=closed,
                                 ends=ends, end_tangents=end_t, end_curvatures=end_k,
                                 knots=knots if own_knots else None, parameters=s,
+                                refine=(REFINE + 1) * (int(refine) + 1) - 1,
                                 progress=prog.span(rnd / TOLERANCE_ROUNDS,
                                                    (rnd + 1) / TOLERANCE_ROUNDS))
         # back on the original's domain

@@ -271,14 +271,15 @@ def project_on_constraints(space, P, constraints):
 
 def smooth_curve(points, tolerance, *, energy="curvature", degree=3, parameterisation="CL",
                  closed=False, ends=None, end_tangents=None, end_curvatures=None,
-                 knots=None, parameters=None, geometric=None, correct_parameters=True,
-                 progress=None):
+                 knots=None, refine=REFINE, parameters=None, geometric=None,
+                 correct_parameters=True, progress=None):
     """Least-energy B-spline within ``tolerance`` of every point -> ``(curve, SmoothRecord)``.
 
     ``energy``: ``curvature`` (``int |C''|^2 du``) or ``jerk`` (``int |C'''|^2 du``);
     ``knots``: knot values on [0, 1] (their distinct values are used; closed: one period in
     [0, 1)), by default those of :func:`~nurbs_wb.core.fit_tolerance.fit_curve` at
-    ``FIT_FRACTION * tolerance``; ``geometric``: the energy in its geometric form (see
+    ``FIT_FRACTION * tolerance`` with ``refine`` (default :data:`REFINE`) more evenly in
+    every span; ``geometric``: the energy in its geometric form (see
     :class:`Barrier`; the default: its rounds need not descend, and the round of least
     measured energy is returned), else the plain parametric energy; ``correct_parameters``:
     move the parameters to the foot points between barrier solves (else the problem is convex and
@@ -297,7 +298,7 @@ def smooth_curve(points, tolerance, *, energy="curvature", degree=3, parameteris
         u = initial_parameters(Q, parameterisation, closed, parameters)
         start = fit_state(Fitter(Q, ec, p, closed, FIT_FRACTION * tol), u,
                           prog.span(0.0, 0.3))[0]
-        space = refined_space(start.space, REFINE)
+        space = refined_space(start.space, int(refine))
         poles = same_curve_poles(space, start.curve)
         u, d = fitter.correct(start.curve, start.u, slice(None))
     else:

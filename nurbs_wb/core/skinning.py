@@ -100,35 +100,9 @@ def _area_vector(curve):
 
 def corner_parameters(curve, angle=1e-6):
     """Parameters where a clamped closed curve turns sharply (tangent jump above
-    ``angle`` radians): interior knots of multiplicity ``p`` and the seam.  There the curve
-    passes through a pole ``P_j`` and its one-sided tangents point along ``P_j - P_{j-1}``
-    and ``P_{j+1} - P_j`` (also for rational curves)."""
-    p, U, P = curve.degree, curve.knots, curve.poles
-    a = curve.domain[0]
-    n = curve.n_poles
-    vals, counts = np.unique(U[p + 1:n], return_counts=True)
-    cand = [(a, P[-1] - P[-2], P[1] - P[0])]
-    for x, c in zip(vals, counts):
-        if c >= p:
-            j = int(np.flatnonzero(U == x)[0]) - 1          # C(x) = P_j
-            cand.append((float(x), P[j] - P[j - 1], P[j + 1] - P[j]))
-    size = max(column_ranges(P).max(), 1e-300)
-    out = []
-    for x, left, right in cand:
-        if min(np.linalg.norm(left), np.linalg.norm(right)) <= 1e-12 * size:
-            left, right = _one_sided(curve, curve.domain[1] if x == a else x, -1), \
-                _one_sided(curve, x, +1)
-        c = np.cross(left, right)
-        if np.arctan2(np.linalg.norm(c), left @ right) > angle:
-            out.append(x)
-    return out
-
-
-def _one_sided(curve, x, side):
-    """Derivative at ``x`` from the span on ``side`` (-1 left, +1 right)."""
-    a, b = curve.domain
-    seg = cp.segment(curve, a, x) if side < 0 else cp.segment(curve, x, b)
-    return seg.derivative(x)
+    ``angle`` radians): its corners and the seam
+    (:func:`~nurbs_wb.core.compatibility.tangent_breaks`)."""
+    return cp.tangent_breaks(curve, angle, seam=True)
 
 
 def _shape(curve):

@@ -233,3 +233,60 @@ def test_fair_a_polyline_and_a_line():
     off = np.cross(S, [10, 5, 0]) / np.linalg.norm([10, 5, 0])
     assert new.degree == 3 and np.abs(off).max() < 1e-9
     np.testing.assert_allclose(S[[0, -1]], line.poles, atol=1e-9)
+
+
+def _l_polyline():
+    from nurbs_wb.core.bspline import BSplineCurve
+    return BSplineCurve(1, np.array([0, 0, 1, 2, 2], float),
+                        np.array([[0, 0, 0], [10, 0, 0], [10, 10, 0]], float))
+
+
+def test_energies_of_a_polyline_are_not_defined():
+    """A corner's curvature is a Dirac delta, so int k^2 ds is unbounded: a fillet of
+    radius r through the corner's angle theta alone has K2 = theta / r.  The polyline and
+    its exact cubic elevation have corners counted and infinite energies; collinear
+    vertices are no corners (energies 0)."""
+    from nurbs_wb.core.bspline import BSplineCurve
+    from nurbs_wb.core.compatibility import elevate_degree
+    from nurbs_wb.core.fair_energy import energy_text
+    poly = _l_polyline()
+    for c in (poly, elevate_degree(poly, 2)):
+        e = curve_energies(c)
+        assert e.corners == 1 and e.bending == np.inf and e.variation == np.inf
+        assert "not defined (1 corner" in e.summary()
+    straight = BSplineCurve(1, np.array([0, 0, 1, 3, 3], float),
+                            np.array([[0, 0, 0], [1, 1, 0], [3, 3, 0]], float))
+    e = curve_energies(elevate_degree(straight, 2))
+    assert e.corners == 0 and e.bending == 0.0 and e.variation == 0.0
+    assert energy_text(np.inf).startswith("not defined") and energy_text(2.5) == "2.5"
+    # the rounding argument behind the decision: the faired curve's K2 grows as the
+    # tolerance (the room to round the corner) shrinks
+    k2 = [fair_curve(poly, tol)[1].after.bending for tol in (0.4, 0.1)]
+    assert k2[1] > 1.5 * k2[0]          # measured: 4.38 against 2.36
+
+
+def test_fair_a_polyline_reports_no_energy_before():
+    """Fairing a polyline: the energies before are not defined (not 0), the summary says
+    so, and the energies after are finite."""
+    new, rec = fair_curve(_l_polyline(), 0.1)
+    assert rec.before.corners == 1 and np.isinf(rec.before.bending)
+    assert np.isfinite(rec.after.bending) and np.isfinite(rec.after.variation)
+    assert rec.after.corners == 0
+    assert "before: bending energy and curvature variation not defined (1 corner" in \
+        rec.summary()
+
+
+def test_refine_takes_effect_on_a_polyline():
+    """A source with corners is faired on a tolerance fit's knots: Refine divides their
+    spans again (more knots) and the result still meets the tolerance, measured densely
+    (the corner, where the distance peaks, among the points)."""
+    poly = _l_polyline()
+    tol = 0.1
+    samples = poly.evaluate(np.union1d(np.linspace(0, 2, 20001), [1.0]))
+    spans = []
+    for refine in (0, 1):
+        new, rec = fair_curve(poly, tol, refine=refine)
+        spans.append(len(np.unique(new.knots)) - 1)
+        assert dense_distances(samples, new).max() <= tol * (1 + 1e-6)
+        assert rec.max_deviation <= tol and not rec.warnings
+    assert spans[1] > spans[0]
