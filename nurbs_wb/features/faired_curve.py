@@ -5,7 +5,8 @@
 :func:`nurbs_wb.core.fair_curve.fair_curve`: the least energy (``Energy``) on the edge's knots
 (``Refine`` extra knots per span) such that the original stays within ``Tolerance``, the ends
 kept ``StartContinuity``/``EndContinuity`` (G0/G1/G2) with the original.  The energies before
-and after are outputs.
+and after are outputs; an original with corners (a polyline) has none before (``inf``: its
+curvature is concentrated in the corners), which ``Summary`` says.
 """
 from nurbs_wb.core import methods
 from nurbs_wb.core.fair_curve import CONTINUITIES
@@ -30,14 +31,18 @@ PROPERTIES = (
     ("App::PropertyEnumeration", "EndContinuity", "Fair",
      "Kept at the end: G0 = point, G1 = and tangent, G2 = and curvature"),
     ("App::PropertyIntegerConstraint", "Refine", "Fair",
-     "Knots inserted in every span of the original (more freedom, more poles)"),
+     "Knots inserted in every span of the original (more freedom, more poles); for an "
+     "original with corners (a polyline), in every span of the tolerance fit it is faired "
+     "on"),
     ("App::PropertyInteger", "NumberOfPoles", "Result", "Poles of the faired curve"),
     ("App::PropertyFloat", "MaxDeviation", "Result",
      "Largest distance of the original (4000 points or more) to the faired curve"),
-    ("App::PropertyFloat", "BendingBefore", "Result", "Bending energy of the original"),
+    ("App::PropertyFloat", "BendingBefore", "Result",
+     "Bending energy of the original (inf for an original with corners, e.g. a polyline: "
+     "its curvature is concentrated there)"),
     ("App::PropertyFloat", "BendingAfter", "Result", "Bending energy of the faired curve"),
     ("App::PropertyFloat", "VariationBefore", "Result",
-     "Curvature variation of the original"),
+     "Curvature variation of the original (inf for an original with corners)"),
     ("App::PropertyFloat", "VariationAfter", "Result",
      "Curvature variation of the faired curve"),
     ("App::PropertyString", "Summary", "Result", "One-line summary"),

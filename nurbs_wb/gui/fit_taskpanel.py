@@ -25,13 +25,16 @@ def fit_summary(obj):
 
 
 def fair_summary(obj):
-    """Plain-text report of the last fairing."""
+    """Plain-text report of the last fairing (an original with corners has no energies
+    before: the lines say why instead of a number)."""
+    from nurbs_wb.core.fair_energy import energy_text
     lines = ["%d poles; max deviation %.4g (tolerance %.4g)" % (obj.NumberOfPoles,
                                                                obj.MaxDeviation,
                                                                obj.Tolerance),
-             "curvature variation %.6g -> %.6g" % (obj.VariationBefore,
-                                                   obj.VariationAfter),
-             "bending energy %.6g -> %.6g" % (obj.BendingBefore, obj.BendingAfter)]
+             "curvature variation %s -> %s" % (energy_text(obj.VariationBefore),
+                                               energy_text(obj.VariationAfter)),
+             "bending energy %s -> %s" % (energy_text(obj.BendingBefore),
+                                          energy_text(obj.BendingAfter))]
     return summary_with_status(obj, lines, "curve")
 
 

@@ -215,6 +215,35 @@ def test_fair_a_straight_edge(doc, kind):
         p = edge.valueAt(edge.FirstParameter + k / 10 * (edge.LastParameter
                                                          - edge.FirstParameter))
         assert original.Curve.toShape().distToShape(Part.Vertex(p))[0] < 1e-9
+    # no corner: the energies before are defined, and 0 like those after
+    assert abs(obj.BendingBefore) < 1e-20 and abs(obj.VariationBefore) < 1e-20
+    assert "not defined" not in obj.Summary
+
+
+def test_fair_a_polyline_edge(doc, reopen):
+    """One degree-1 edge with a corner: no energies before (inf, the Summary says why),
+    Refine adds knots, and OCC finds the corner within the tolerance."""
+    poles = [FreeCAD.Vector(0, 0, 0), FreeCAD.Vector(10, 0, 0), FreeCAD.Vector(10, 10, 0)]
+    bs = Part.BSplineCurve()
+    bs.buildFromPolesMultsKnots(poles, [2, 1, 2], [0.0, 1.0, 2.0], False, 1)
+    src = doc.addObject("Part::Feature", "Polyline")
+    src.Shape = bs.toShape()
+    tol = 0.1
+    obj = make_faired_curve(src, doc=doc, tolerance=tol)
+    assert obj.isValid(), obj.getStatusString()
+    assert np.isinf(obj.BendingBefore) and np.isinf(obj.VariationBefore)
+    assert np.isfinite(obj.BendingAfter) and obj.BendingAfter > 0
+    assert "not defined (1 corner" in obj.Summary and not obj.Warnings
+    poles0 = obj.NumberOfPoles
+    corner = obj.Shape.Edges[0].distToShape(Part.Vertex(poles[1]))[0]
+    assert corner <= tol * (1 + 1e-6)
+    obj.Refine = 1
+    doc.recompute()
+    assert obj.isValid() and obj.NumberOfPoles > poles0 and obj.MaxDeviation <= tol
+    assert obj.Shape.Edges[0].distToShape(Part.Vertex(poles[1]))[0] <= tol * (1 + 1e-6)
+    name = obj.Name
+    doc2 = reopen(doc)
+    assert np.isinf(doc2.getObject(name).BendingBefore)
 
 
 def test_fair_of_a_wiggly_edge_meets_its_tolerance(doc):

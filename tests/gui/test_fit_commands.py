@@ -214,6 +214,25 @@ class FitGui(guihelpers.GuiTestCase):
         restored = self.save_and_reopen(obj.Name, "fair.FCStd")
         self.assertEqual(type(restored.Proxy).__name__, "FairedCurve")
 
+    def test_fair_curve_panel_of_a_polyline(self):
+        """A polyline edge has no energies before (its corner): the panel says why
+        instead of showing 0."""
+        bs = Part.BSplineCurve()
+        bs.buildFromPolesMultsKnots([FreeCAD.Vector(0, 0, 0), FreeCAD.Vector(10, 0, 0),
+                                     FreeCAD.Vector(10, 10, 0)], [2, 1, 2], [0.0, 1.0, 2.0],
+                                    False, 1)
+        src = self.doc.addObject("Part::Feature", "Polyline")
+        src.Shape = bs.toShape()
+        self.doc.recompute()
+        FreeCADGui.Selection.addSelection(src, "Edge1")
+        obj, panel = self._run("NurbsWB_FairCurve")
+        self.assertTrue(obj.isValid(), obj.getStatusString())
+        text = panel.info.toPlainText()
+        self.assertIn("bending energy not defined (corners: the curvature is concentrated "
+                      "there) -> ", text)
+        self.assertNotIn("inf", text)
+        self.assertTrue(panel.accept())
+
     def test_fair_curve_needs_one_edge(self):
         circle = self.doc.addObject("Part::Circle", "Circle")
         self.doc.recompute()
