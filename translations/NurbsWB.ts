@@ -56,7 +56,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Bending energy of the original</source>
+        <source>Bending energy of the original (inf for an original with corners, e.g. a polyline: its curvature is concentrated there)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -244,7 +244,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Curvature variation of the original</source>
+        <source>Curvature variation of the original (inf for an original with corners)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -592,7 +592,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Knots inserted in every span of the original (more freedom, more poles)</source>
+        <source>Knots inserted in every span of the original (more freedom, more poles); for an original with corners (a polyline), in every span of the tolerance fit it is faired on</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -79,11 +79,24 @@ def _peaks_above(d, tol):
     return np.flatnonzero((d > tol) & (d >= left) & (d >= right))
 
 
-def _multiple_interior_knot(curve):
-    """True if an interior knot of the clamped ``curve`` repeats."""
+def _reduced_knots(curve):
+    """The interior knots of ``curve`` that repeat (where it may have a corner)."""
     vals, counts = np.unique(curve.knots[curve.degree + 1:-curve.degree - 1],
                              return_counts=True)
-    return bool(np.any(counts > 1))
+    a, b = curve.domain
+    return vals[(counts > 1) & (vals > a) & (vals < b)]
+
+
+def _with_values(u, values):
+    """The sorted parameters ``u`` with ``values`` among them (those of ``u`` within
+    round-off of one replaced by it)."""
+    if not len(values):
+        return u
+    keep = np.ones(u.size, dtype=bool)
+    i = np.searchsorted(u, values)
+    for j in (np.clip(i - 1, 0, u.size - 1), np.clip(i, 0, u.size - 1)):
+        keep[j[np.abs(u[j] - values) <= 1e-12 * (u[-1] - u[0])]] = False
+    return np.union1d(u[keep], values)
 
 
 def _end_data(curve, u):
@@ -125,15 +138,16 @@ def fair_curve(curve, tolerance, *, continuity="G2", energy="jerk", refine=0,
     breaks = curve.span_parameters()
     # an original with a corner or a reduced continuity (a multiple interior knot) is not
     # in the C^(p-1) space on its knots: fair it on the knots of a tolerance fit instead
-    own_knots = bool(curve.periodic) or not _multiple_interior_knot(curve)
+    own_knots = bool(curve.periodic) or not _reduced_knots(curve).size
     closed = bool(curve.periodic)
     m = breaks.size - 1
     count = max(MIN_SAMPLES, SAMPLES_PER_SPAN * m) if samples is None else int(samples)
     if count < p + 2:
         raise InputError("need at least %d samples, got %d" % (p + 2, count))
-    # the knots are samples too: at a corner the distance to a rounded curve peaks sharply
-    knots_in = breaks[:-1] if closed else breaks
-    u = np.union1d(np.linspace(a, b, count, endpoint=not closed), knots_in)
+    # the knots of reduced continuity are samples too: at a corner the distance to a
+    # rounded curve peaks sharply
+    kinks = _reduced_knots(curve)
+    u = _with_values(np.linspace(a, b, count, endpoint=not closed), kinks)
     Q = curve.evaluate(u)
     s = (u - a) / (b - a)
     knots = (breaks - a) / (b - a)
@@ -153,8 +167,8 @@ def fair_curve(curve, tolerance, *, continuity="G2", energy="jerk", refine=0,
         end_k = (k0 if cont[0] == "G2" else None, k1 if cont[1] == "G2" else None)
     tol = check_tolerance(tolerance)
     prog = as_progress(progress)
-    dense = np.union1d(np.linspace(a, b, max(CHECK_POINTS, 8 * count), endpoint=not closed),
-                       knots_in)
+    dense = _with_values(np.linspace(a, b, max(CHECK_POINTS, 8 * count), endpoint=not closed),
+                         kinks)
     original = curve.evaluate(dense)
     # the barrier holds the samples within the tolerance; between them the original may
     # be a little farther.  Each round adds the farthest points between the samples as

@@ -31,6 +31,7 @@ from nurbs_wb.core import compatibility as cp
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.core.bspline_surface import BSplineSurface
 from nurbs_wb.core.intersections import closest_points, is_closed
+from nurbs_wb.core.pole_spread import Across, across_spread_warnings, item_gaps
 from nurbs_wb.core.progress import as_progress
 from nurbs_wb.core.records import BuildWarning, FallbackWarning
 from nurbs_wb.core.scale import column_ranges
@@ -536,6 +537,9 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
                                   end_derivatives=Zd)                    # (nvp, nup, 3)
     T_part = (-1.0, du_, dv_, Us, Vs, np.swapaxes(Z2, 0, 1))
     surface = boolean_sum([Pv_part, Pu_part, T_part])
+    warnings += network_spread_warnings(U_k, V_k, Q, surface, (uj, vi), (closed_u, closed_v),
+                                        ([un[i] for i in u_order], [vn[j] for j in v_order]),
+                                        knots, cons_u or cons_v)
     prog.done("network surface built")
     knot_method = knots if isinstance(knots, str) else "given"
     if closed_u or closed_v:
@@ -563,6 +567,28 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
             nf.angles < 0, -1.0, np.degrees(nf.angles)),
         twist_mismatch=0.0 if nf is None else nf.twist_mismatch, u_curves=U_r, v_curves=V_r,
         warnings=warnings, fallback_segments=fallback)
+
+
+def network_spread_warnings(u_curves, v_curves, crossings, surface, params, closed, labels,
+                            knots, faces):
+    """The pole-spread check (docs/methods.md#decision-pole-spread) of a network surface:
+    ``[BuildWarning]``, empty unless its poles spread more than ``POLE_SPREAD_LIMIT`` times
+    the (sorted, compatible) curves' poles.  ``crossings`` ``(m, n, 3)``: u-curve ``i``
+    meets v-curve ``j`` at ``[i, j]``; ``params``: ``(u, v)`` crossing parameters (along the
+    u-curves, along the v-curves); ``closed``, ``labels``: ``(u, v)``; ``faces``: boundary
+    faces were given."""
+    data = np.concatenate([c.poles for c in list(u_curves) + list(v_curves)])
+    uj, vi = params
+    drop = "build without the boundary faces"
+    return across_spread_warnings(
+        data, surface.poles,
+        [Across(vi, item_gaps(crossings, 0, closed[1]), "u-curves", labels[0], closed[1]),
+         Across(uj, item_gaps(crossings, 1, closed[0]), "v-curves", labels[1], closed[0])],
+        ("curves' poles", "surface"), knots=knots if isinstance(knots, str) else None,
+        edge_fix=drop if faces else None,
+        derivative_cause="the cross derivatives fitted to the boundary faces pull the poles "
+        "out: %s, or use faces whose tangent planes follow the curves" % drop
+        if faces else None)
 
 
 def network_deviation(surface, record, samples=64):

@@ -15,7 +15,10 @@ linear in the number of poles).
 * :func:`close_intervals` -- the parameter intervals far shorter than the median one;
 * :func:`spread_warnings` / :func:`surface_spread_warnings` -- ``[BuildWarning]``:
   empty, or one naming the cause and the fix (counting points, rows and columns from 1)
-  when the poles spread more than :data:`POLE_SPREAD_LIMIT` times the data.
+  when the poles spread more than :data:`POLE_SPREAD_LIMIT` times the data;
+* :func:`across_spread_warnings` -- the same for any surface interpolated across items
+  (:class:`Across`: grid rows and columns, sections, the curves of a network), used by
+  :func:`surface_spread_warnings`, skinning and network surfaces.
 """
 import numpy as np
 
@@ -56,15 +59,18 @@ def _head(ratio, what):
             % (ratio, *what))
 
 
-def _pairs_cause(ks, n, gaps, name, first=0):
+def _pairs_cause(ks, n, gaps, name, first=0, labels=None):
     """``(cause, fixes, items)`` for the close pairs ``k``, ``k + 1`` (mod ``n``) of ``ks``:
     ``gaps`` are the distances between consecutive items (points, rows, columns: ``name``;
-    item ``i`` is named ``(i + first) % n + 1``); pairs close in space are told apart from
-    pairs with close parameters only."""
+    item ``i`` is named ``(i + first) % n + 1``, or ``labels[i]`` when given); pairs close
+    in space are told apart from pairs with close parameters only."""
     typical = float(np.median(gaps))
     near = [k for k in ks if gaps[k] < CLOSE_INTERVAL * typical]
     param = [k for k in ks if k not in near]
-    pair = lambda k: "%s %d and %d" % (name, (k + first) % n + 1, (k + 1 + first) % n + 1)
+    if labels is None:
+        pair = lambda k: "%s %d and %d" % (name, (k + first) % n + 1, (k + 1 + first) % n + 1)
+    else:
+        pair = lambda k: "%s and %s" % (labels[k], labels[(k + 1) % n])
     causes, fixes = [], []
     if len(near) == 1:
         causes.append("%s are very close compared with their neighbours (%.3g apart, "
@@ -139,29 +145,66 @@ def surface_spread_warnings(grid, poles, s, t, *, constrained, knots=None):
     otherwise); the warning names the pairs of rows and columns with close parameters
     (:func:`close_intervals`) when there are some, else the cross-boundary derivatives or
     the knots."""
-    ratio = pole_spread(poles, grid)
+    Q = np.asarray(grid, dtype=float)
+    return across_spread_warnings(
+        Q, poles, [Across(s, item_gaps(Q, 0), "rows"), Across(t, item_gaps(Q, 1), "columns")],
+        ("grid", "surface"), knots=knots,
+        edge_fix="interpolate without cross-boundary derivatives (unconstrained)"
+        if constrained else None,
+        derivative_cause="the cross-boundary derivatives or the twists pull the poles out: "
+        "give magnitudes and twists comparable to the grid size, or interpolate without "
+        "them (unconstrained)" if constrained else None)
+
+
+class Across:
+    """One direction a surface interpolates across: the ``params`` of its items (grid
+    rows, sections, curves of a network; ``N + 1`` values when ``closed``), the ``gaps``
+    between consecutive items (:func:`item_gaps`), their plural ``name`` and, optionally,
+    their ``labels`` for the messages (else counted from 1)."""
+
+    def __init__(self, params, gaps, name, labels=None, closed=False):
+        self.params, self.gaps, self.name = params, np.asarray(gaps, dtype=float), name
+        self.labels, self.closed = labels, bool(closed)
+
+
+def item_gaps(values, axis, closed=False):
+    """Largest distance between consecutive items of ``values`` (``(..., 3)``, items along
+    ``axis`` of a 3-d array) -> ``N - 1`` gaps (``N`` when ``closed``: the last item to the
+    first)."""
+    V = np.moveaxis(np.asarray(values, dtype=float), axis, 0)
+    if closed:
+        V = np.concatenate([V, V[:1]])
+    return np.linalg.norm(np.diff(V, axis=0), axis=-1).reshape(V.shape[0] - 1, -1).max(axis=1)
+
+
+def across_spread_warnings(data, poles, directions, what, *, knots=None, edge_fix=None,
+                           derivative_cause=None):
+    """``[BuildWarning]`` for a surface interpolated across ``directions``
+    (:class:`Across`) whose ``poles`` spread more than :data:`POLE_SPREAD_LIMIT` times its
+    ``data`` (empty otherwise): the pairs of items with close parameters
+    (:func:`close_intervals`), with the fixes (remove one, ``edge_fix`` when a pair is at
+    an open edge, natural knots, the ES parameterisation), else ``derivative_cause`` (the
+    derivative data pulling the poles out) unless the knots are uniform, else the knots.
+    ``what``: ``(data, result)`` words of the head, e.g. ``("sections", "surface")``."""
+    ratio = pole_spread(poles, data)
     if not ratio > POLE_SPREAD_LIMIT:
         return []
-    Q = np.asarray(grid, dtype=float)
-    head = _head(ratio, ("grid", "surface"))
+    head = _head(ratio, what)
     causes, fixes, edge = [], [], False
-    for axis, params, name in ((0, s, "rows"), (1, t, "columns")):
-        ks = close_intervals(params)
+    for d in directions:
+        ks = close_intervals(d.params)
         if ks:
-            n = Q.shape[axis]
-            gaps = np.linalg.norm(np.diff(Q, axis=axis), axis=-1).max(axis=1 - axis)
-            cause, more, items = _pairs_cause(ks, n, gaps, name)
+            n = d.gaps.size + (0 if d.closed else 1)
+            cause, more, items = _pairs_cause(ks, n, d.gaps, d.name, labels=d.labels)
             causes.append(cause)
             fixes += [f for f in more if f not in fixes]
-            edge = edge or items[0] == 0 or items[-1] == n - 1
+            edge = edge or not d.closed and (items[0] == 0 or items[-1] == n - 1)
     if causes:
-        if constrained and edge:
-            fixes.append("interpolate without cross-boundary derivatives (unconstrained)")
+        if edge_fix and edge:
+            fixes.append(edge_fix)
         fixes += ["use natural knots"] if knots in ("uniform", "averaged") else []
         return [BuildWarning(head + "; ".join(causes) + ": " + _joined(fixes + [
             "use the ES parameterisation"]))]
-    if constrained and knots != "uniform":
-        return [BuildWarning(head + "the cross-boundary derivatives or the twists pull the "
-                             "poles out: give magnitudes and twists comparable to the grid "
-                             "size, or interpolate without them (unconstrained)")]
+    if derivative_cause and knots != "uniform":
+        return [BuildWarning(head + derivative_cause)]
     return [BuildWarning(head + ill_conditioning_hint(knots))]

@@ -29,6 +29,7 @@ from nurbs_wb.core.banded import data_size
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.core.bspline_surface import BSplineSurface
 from nurbs_wb.core.intersections import closest_parameter, is_closed
+from nurbs_wb.core.pole_spread import Across, across_spread_warnings, item_gaps
 from nurbs_wb.core.progress import as_progress
 from nurbs_wb.core.records import BuildWarning, FallbackWarning, as_warnings
 from nurbs_wb.core.scale import column_ranges
@@ -437,6 +438,8 @@ def skin_sections(sections, *, parameterisation="W1", magnitudes="FO", knots="na
     else:
         wt = None if weights is None else np.broadcast_to(weights, X.shape[:2]).copy()
         surface = BSplineSurface(p, q, U, V, X, wt)
+    warnings += section_spread_warnings(comp, surface, s, closed, constrained, knots,
+                                        start_tangents, end_tangents)
     prog.done("section surface built")
     ends = [name for name, f in (("start", start_tangents), ("end", end_tangents)) if f]
     knot_method = ("ruled" if ruled else "periodic" if closed else
@@ -451,6 +454,25 @@ def skin_sections(sections, *, parameterisation="W1", magnitudes="FO", knots="na
         cross_derivatives=("+".join(ends) if ends else "estimated") if constrained else None,
         fallback_segments=fallback,
         sections=comp, warnings=as_warnings(warnings))
+
+
+def section_spread_warnings(sections, surface, s, closed, constrained, knots,
+                            start_tangents=None, end_tangents=None):
+    """The pole-spread check (docs/methods.md#decision-pole-spread) of a surface skinned
+    across the compatible ``sections`` at ``s``: ``[BuildWarning]``, empty unless its poles
+    spread more than ``POLE_SPREAD_LIMIT`` times the sections' poles."""
+    P = np.array([c.poles for c in sections])                          # (N, n, 3)
+    faces = start_tangents is not None or end_tangents is not None
+    off = "interpolate across the sections without end derivatives (Constrained off)"
+    return across_spread_warnings(
+        P, surface.poles, [Across(s, item_gaps(P, 0, closed), "sections", closed=closed)],
+        ("sections' poles", "surface"), knots=knots if isinstance(knots, str) else None,
+        edge_fix=off if constrained else None,
+        derivative_cause="the end derivatives across the sections (their %s) pull the "
+        "poles out: %s, or %s" % (
+            "directions from the start/end faces and magnitudes" if faces else "magnitudes",
+            "drop the start/end faces" if faces else "choose other Magnitudes", off)
+        if constrained else None)
 
 
 def section_deviation(surface, record, samples=64):

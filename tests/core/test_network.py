@@ -303,3 +303,38 @@ def test_a_face_along_a_closed_boundary_curve_takes_a_periodic_field():
     a, b = S.normal(np.zeros(41), v_), S.normal(np.ones(41), v_)
     assert np.degrees(np.arctan2(np.linalg.norm(np.cross(a, b), axis=1),
                                  np.einsum("ij,ij->i", a, b))).max() < 1e-8
+
+
+def _sine_network():
+    xs, ys = np.arange(4.0), np.arange(5.0)
+    G = np.array([[[x, y, 0.2 * np.sin(x + y)] for x in xs] for y in ys])
+    return ([interpolate_curve(G[i])[0] for i in range(len(ys))],
+            [interpolate_curve(G[:, j])[0] for j in range(len(xs))])
+
+
+def test_close_crossing_parameters_that_spread_are_reported():
+    """Two u-curves 1 apart given parameters 10^-6 apart: the poles spread about 1.7e3
+    times the curves' poles and the warning names the curves and the fix; spacing the
+    parameters (or the ES parameterisation) brings the spread back to about 1."""
+    from nurbs_wb.core.pole_spread import POLE_SPREAD_LIMIT, pole_spread
+    U, V = _sine_network()
+    u = [0, 1 / 3, 2 / 3, 1]
+
+    def spread(out):
+        S, rec = out
+        data = np.concatenate([c.poles for c in rec.u_curves + rec.v_curves])
+        return pole_spread(S.poles, data), [str(w) for w in rec.warnings
+                                            if "poles spread" in str(w)]
+
+    ratio, warned = spread(network_surface(U, V, parameters=(u, [0, .25, .5, .5 + 1e-6, 1])))
+    assert ratio > 10 * POLE_SPREAD_LIMIT and len(warned) == 1
+    assert "u-curve 3 and u-curve 4 have very close parameters: space their parameters " \
+        "further apart or use the ES parameterisation" in warned[0]
+    names = (["A", "B", "C", "D", "E"], ["p", "q", "r", "s"])
+    _, warned = spread(network_surface(U, V, parameters=(u, [0, .25, .5, .5 + 1e-6, 1]),
+                                       names=names))
+    assert "C and D have very close parameters" in warned[0]
+    for out in (network_surface(U, V, parameters=(u, [0, .25, .5, .75, 1])),
+                network_surface(U, V, parameterisation="ES"), network_surface(U, V)):
+        ratio, warned = spread(out)
+        assert ratio < 2 and not warned

@@ -151,3 +151,54 @@ def test_wing_sections_with_a_sharp_trailing_edge():
     secs = wing_sections(5)
     S, rec = skin_sections(secs)
     assert _rel(S, rec) < 1e-12 and rec.seam_parameters == [None] * 5
+
+
+def _near_sections(gap=1e-5):
+    """Five straight sections; the second lies ``gap`` beside the first, the others are
+    about 1 apart along z (skinning across z)."""
+    from nurbs_wb.core.bspline import BSplineCurve
+    zx = [(0, 0), (0, gap), (1, 0.3), (2, 0), (3, 0)]
+    return [BSplineCurve(1, [0, 0, 1, 1], np.array([[x, 0, z], [x, 1, z]], float))
+            for z, x in zx]
+
+
+def _spread(surface, record):
+    from nurbs_wb.core.pole_spread import pole_spread
+    return pole_spread(surface.poles, np.array([c.poles for c in record.sections]))
+
+
+def test_nearly_coincident_sections_that_spread_are_reported():
+    """Sections 1 and 2 10^-5 apart beside chords of about 1, W1, averaged knots, TCL
+    magnitudes: the poles spread about 1.5e3 times the sections' poles, and the warning
+    names the pair and the fixes; each fix brings the spread back to about 1."""
+    from nurbs_wb.core.pole_spread import POLE_SPREAD_LIMIT
+    secs = _near_sections()
+    opts = dict(parameterisation="W1", knots="averaged", magnitudes="TCL")
+    surface, rec = skin_sections(secs, **opts)
+    assert _spread(surface, rec) > 10 * POLE_SPREAD_LIMIT
+    spread = [str(w) for w in rec.warnings if "poles spread" in str(w)]
+    assert len(spread) == 1
+    for words in ("sections 1 and 2 are very close compared with their neighbours",
+                  "remove one of them", "without end derivatives (Constrained off)",
+                  "use natural knots", "use the ES parameterisation"):
+        assert words in spread[0]
+    for fixed in (skin_sections(secs[:1] + secs[2:], **opts),
+                  skin_sections(secs, **dict(opts, constrained=False)),
+                  skin_sections(secs, **dict(opts, knots="natural")),
+                  skin_sections(secs, **dict(opts, parameterisation="ES"))):
+        assert _spread(*fixed) < 2
+        assert not any("poles spread" in str(w) for w in fixed[1].warnings)
+
+
+def test_ordinary_sections_do_not_warn_of_spread():
+    """Free-form, closed (rational rings), ruled and the near pair with natural knots:
+    below 2."""
+    rings = [circle_curve((3 * np.cos(a), 3 * np.sin(a), 0.2 * np.sin(2 * a)),
+                          1 + 0.2 * np.cos(a), normal=(-np.sin(a), np.cos(a), 0))
+             for a in np.linspace(0, 2 * np.pi, 8)[:-1]]
+    cases = [skin_sections(_free_sections()), skin_sections(rings, closed=True),
+             skin_sections(_free_sections(), ruled=True),
+             skin_sections(_near_sections(), parameterisation="W1")]
+    for surface, rec in cases:
+        assert _spread(surface, rec) < 2
+        assert not any("poles spread" in str(w) for w in rec.warnings)

@@ -174,3 +174,19 @@ def test_boundary_faces_along_both_directions_are_met_tangentially(doc, reopen_r
         assert normal_angles(obj.Shape.Faces[0], y0, edge_samples(vc[0], 41)).max() > 0.1
     again, = reopen_recompute(doc, every)
     assert len(again.FaceAngles) == 4 and max(again.FaceAngles) < 1e-6, again.FaceAngles
+
+
+def test_close_crossing_parameters_warn_of_spread(doc):
+    """Custom parameters 10^-6 apart for two u-curves 1 apart: the object's Warnings say
+    the poles spread and name the curves; spaced parameters build without it."""
+    u, v = _network(doc, xs=(0, 4, 5, 10))
+    obj = make_network_surface(u, v_curves=v, doc=doc,
+                               parameters=([0, 0.4, 1], [0, 0.4, 0.4 + 1e-6, 1]))
+    assert obj.isValid(), obj.getStatusString()
+    spread = [w for w in obj.Warnings if "poles spread" in w]
+    assert len(spread) == 1, obj.Warnings
+    assert "U1 and U2 have very close parameters: space their parameters further apart" \
+        in spread[0]
+    obj.CustomParametersV = [0, 0.4, 0.5, 1]
+    doc.recompute()
+    assert obj.isValid() and not any("poles spread" in w for w in obj.Warnings)

@@ -175,3 +175,24 @@ def test_the_check_is_not_fooled_by_a_surface_folding_back(doc):
     edges = [s.Shape.Edges[0] for s in sections]
     grid_started = curve_deviations(face, edges, core=surface_from_part(face)).max()
     assert grid_started / max(e.BoundBox.DiagonalLength for e in edges) > 1e-3
+
+
+def test_nearly_coincident_sections_warn_of_spread(doc):
+    """Sections 1 and 2 10^-5 apart (W1, averaged knots, TCL): the object's Warnings say
+    the poles spread, name the pair and the fixes; natural knots build without it."""
+    zx = [(0, 0), (0, 1e-5), (1, 0.3), (2, 0), (3, 0)]
+    secs = []
+    for k, (z, x) in enumerate(zx):
+        obj = doc.addObject("Part::Feature", "S%d" % k)
+        obj.Shape = Part.LineSegment(V(x, 0, z), V(x, 1, z)).toShape()
+        secs.append(obj)
+    doc.recompute()
+    obj = make_section_surface(secs, doc=doc, parameterisation="W1", knots="averaged",
+                               magnitudes="TCL")
+    assert obj.isValid(), obj.getStatusString()
+    spread = [w for w in obj.Warnings if "poles spread" in w]
+    assert len(spread) == 1 and "sections 1 and 2 are very close" in spread[0]
+    assert "Constrained off" in spread[0] and "use natural knots" in spread[0]
+    obj.Knots = "natural"
+    doc.recompute()
+    assert obj.isValid() and not any("poles spread" in w for w in obj.Warnings)
