@@ -35,6 +35,7 @@ import numpy as np
 from nurbs_wb.core.fit_system import (EqualityConstraints, QuadraticSystem, SplineSpace,
                                       normal_directions)
 from nurbs_wb.core.foot_points import SpanPolynomials, foot_points, nearest_points
+from nurbs_wb.core.point_numbers import point_number
 from nurbs_wb.core.progress import as_progress
 from nurbs_wb.errors import InputError, MethodDomainError, NurbsError, SingularSystemError
 
@@ -825,7 +826,7 @@ def refine(fitter, space, u, tol, progress, max_poles, start=None):
                 "the tolerance %.3g cannot be reached with degree %d: point %d stays %.3g "
                 "away (a corner, spike or outlier sharper than the data spacing); use a "
                 "larger tolerance or a lower degree%s, or split the data there"
-                % (tol, space.degree, k + 1, d[k],
+                % (tol, space.degree, point_number(k), d[k],
                    " or a looser end condition" if fitter.derivative_conditions() else ""))
         space = space.with_breaks(np.unique(np.concatenate([space.breaks, new])))
 
@@ -909,7 +910,7 @@ def fit_curve(points, tolerance, *, degree=3, parameterisation="CL", closed=Fals
     u, d = nearest_points(Q, curve, state.u)
     if d.max() > tol * (1 + 1e-9):
         raise NurbsError("internal: the fit left point %d at %.3g > tolerance %.3g"
-                         % (int(np.argmax(d)), d.max(), tol))
+                         % (point_number(np.argmax(d)), d.max(), tol))
     missed = fitter.end_errors(curve)
     if missed:
         raise NurbsError("internal: the fit misses its %s by %.3g (bound %.3g)" % missed[0])

@@ -30,7 +30,9 @@ import numpy as np
 from nurbs_wb.core import compatibility as cp
 from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.core.bspline_surface import BSplineSurface
+from nurbs_wb.core.fill_sides import polynomial_stand_in
 from nurbs_wb.core.intersections import closest_points, is_closed
+from nurbs_wb.core.pole_spread import Across, across_spread_warnings, item_gaps
 from nurbs_wb.core.progress import as_progress
 from nurbs_wb.core.records import BuildWarning, FallbackWarning
 from nurbs_wb.core.scale import column_ranges
@@ -41,6 +43,9 @@ from nurbs_wb.errors import InputError, NurbsError
 CURVES = "curves"
 #: default gap allowed between crossing curves, relative to the network's size
 TOLERANCE = 1e-7
+#: a rational curve's polynomial stand-in stays within this share of the tolerance (the gap
+#: allowed between crossing curves)
+STAND_IN_FRACTION = 0.5
 #: largest number of curves per direction
 MAX_CURVES = 500
 #: how curves are moved to the common parameters (docs/methods.md#decision-network-compatibility)
@@ -103,12 +108,25 @@ def _check_curves(curves, what):
         raise InputError("a network needs at least 2 %s, got %d" % (what, len(curves)))
     if len(curves) > MAX_CURVES:
         raise InputError("%d %s is more than the limit %d" % (len(curves), what, MAX_CURVES))
-    for k, c in enumerate(curves):
-        if c.is_rational:
-            raise InputError("%s %d is rational (an arc, circle or conic): the Boolean sum "
-                             "needs polynomial curves; use a B-spline through its points "
-                             "instead" % (what[:-1], k + 1))
     return list(curves)
+
+
+def _polynomial_curves(curves, names, tolerance):
+    """``(curves, warnings)``: the rational curves (arcs, circles, conics) replaced by
+    polynomial B-splines within ``tolerance`` (the Boolean sum needs polynomial curves:
+    docs/methods.md#decision-network-rational), each named in a warning."""
+    out, warnings = [], []
+    for c, name in zip(curves, names):
+        if not c.is_rational:
+            out.append(c)
+            continue
+        poly, deviation = polynomial_stand_in(c, tolerance, name)
+        out.append(poly)
+        warnings.append(BuildWarning(
+            "%s is rational (an arc, circle or conic) and the Boolean sum needs polynomial "
+            "curves: it was replaced by a B-spline within %.2g of it (%d spans)"
+            % (name, deviation, len(np.unique(poly.knots)) - 1)))
+    return out, warnings
 
 
 # -- 1. crossings -----------------------------------------------------------------------
@@ -371,8 +389,9 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
                     boundary_tangents=None, names=None, strict=True, progress=None):
     """Gordon surface through a curve network -> ``(BSplineSurface, NetworkSurfaceRecord)``.
 
-    ``u_curves``, ``v_curves``: lists of polynomial :class:`BSplineCurve` (any order and
-    orientation; each u-curve must cross each v-curve once).  ``parameterisation``:
+    ``u_curves``, ``v_curves``: lists of :class:`BSplineCurve` (any order and orientation;
+    each u-curve must cross each v-curve once; rational ones are replaced by polynomial
+    B-splines within ``STAND_IN_FRACTION * tolerance``, with a warning).  ``parameterisation``:
     ``"curves"`` (the curves' own crossing parameters, averaged: no reparameterisation when
     they already agree) or any of the core's parameterisations of the crossing points;
     ``parameters``: explicit ``(u, v)`` crossing parameters (in the sorted order).
@@ -413,6 +432,8 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
     tol = TOLERANCE * size if tolerance is None else float(tolerance)
     if not tol > 0:
         raise InputError("the tolerance must be positive (got %r)" % (tolerance,))
+    U_in, rational_u = _polynomial_curves(U_in, un, STAND_IN_FRACTION * tol)
+    V_in, rational_v = _polynomial_curves(V_in, vn, STAND_IN_FRACTION * tol)
     close_tol = max(tol, 1e-12 * size)
     cu = [is_closed(c, close_tol) for c in U_in]
     cv = [is_closed(c, close_tol) for c in V_in]
@@ -466,6 +487,7 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
     pu_c, pv_c = U_k[0].degree, V_k[0].degree
     warnings, fallback = _fallback_warnings(used, fell_u, fell_v, [un[i] for i in u_order],
                                             [vn[j] for j in v_order])
+    warnings = rational_u + rational_v + warnings
     du = min(int(degree), n - 1)
     dv = min(int(degree), m - 1)
     faces_u, faces_v = _boundary_keys(dict(boundary_tangents or {}), u_order, v_order, un, vn)
@@ -536,6 +558,9 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
                                   end_derivatives=Zd)                    # (nvp, nup, 3)
     T_part = (-1.0, du_, dv_, Us, Vs, np.swapaxes(Z2, 0, 1))
     surface = boolean_sum([Pv_part, Pu_part, T_part])
+    warnings += network_spread_warnings(U_k, V_k, Q, surface, (uj, vi), (closed_u, closed_v),
+                                        ([un[i] for i in u_order], [vn[j] for j in v_order]),
+                                        knots, cons_u or cons_v)
     prog.done("network surface built")
     knot_method = knots if isinstance(knots, str) else "given"
     if closed_u or closed_v:
@@ -563,6 +588,28 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
             nf.angles < 0, -1.0, np.degrees(nf.angles)),
         twist_mismatch=0.0 if nf is None else nf.twist_mismatch, u_curves=U_r, v_curves=V_r,
         warnings=warnings, fallback_segments=fallback)
+
+
+def network_spread_warnings(u_curves, v_curves, crossings, surface, params, closed, labels,
+                            knots, faces):
+    """The pole-spread check (docs/methods.md#decision-pole-spread) of a network surface:
+    ``[BuildWarning]``, empty unless its poles spread more than ``POLE_SPREAD_LIMIT`` times
+    the (sorted, compatible) curves' poles.  ``crossings`` ``(m, n, 3)``: u-curve ``i``
+    meets v-curve ``j`` at ``[i, j]``; ``params``: ``(u, v)`` crossing parameters (along the
+    u-curves, along the v-curves); ``closed``, ``labels``: ``(u, v)``; ``faces``: boundary
+    faces were given."""
+    data = np.concatenate([c.poles for c in list(u_curves) + list(v_curves)])
+    uj, vi = params
+    drop = "build without the boundary faces"
+    return across_spread_warnings(
+        data, surface.poles,
+        [Across(vi, item_gaps(crossings, 0, closed[1]), "u-curves", labels[0], closed[1]),
+         Across(uj, item_gaps(crossings, 1, closed[0]), "v-curves", labels[1], closed[0])],
+        ("curves' poles", "surface"), knots=knots if isinstance(knots, str) else None,
+        edge_fix=drop if faces else None,
+        derivative_cause="the cross derivatives fitted to the boundary faces pull the poles "
+        "out: %s, or use faces whose tangent planes follow the curves" % drop
+        if faces else None)
 
 
 def network_deviation(surface, record, samples=64):

@@ -59,20 +59,24 @@ class CurveEditSession(EditSession):
         the tangent being dragged); the points it passes (an end matched to an edge moves
         onto it) are kept in ``built``."""
         from nurbs_wb.core.interpolate import interpolate_curve
-        from nurbs_wb.features.interpolated_curve import condition_inputs
-        pts, kw, _ = condition_inputs(self.obj, points)
+        from nurbs_wb.core.point_numbers import numbered_as_given
+        from nurbs_wb.features.interpolated_curve import interpolation_inputs
+        pts, kw, _, _, numbering = interpolation_inputs(self.obj, points)
         if self.tangent is not None:
             k, t, tau = self.tangent
+            if numbering is not None:               # repeated points dropped as the object does
+                k = numbering.kept_number(k + 1) - 1
             other = None
             if self.record is not None and not kw.get("closed"):
                 other = self.record.tau1 if k == 0 else self.record.tau0
             kw = ed.keywords_with_tangent(kw, k, len(pts), t, tau, other)
-        curve, record = interpolate_curve(pts, **kw)
+        with numbered_as_given(numbering):
+            curve, record = interpolate_curve(pts, **kw)
         self.built = pts
         return curve, record
 
     def rebuild_preview(self):
-        from nurbs_wb.fc.comb_data import curve_comb, scale_for_size
+        from nurbs_wb.fc.comb_data import curve_comb, edit_comb_scale
         pts = self.work
         failed = False
         try:
@@ -86,10 +90,9 @@ class CurveEditSession(EditSession):
         if self.curve is not None:
             u = ed.span_samples(self.curve.span_parameters(), SAMPLES_PER_SPAN, MAX_SAMPLES)
             comb = curve_comb(self.curve, u, 1.0)
-            if self.comb_scale is None:
-                size = box_diagonal(pts) if len(pts) else 1.0
-                self.comb_scale = scale_for_size(size, comb, COMB_FRACTION)
-            tips = comb.points - self.comb_scale * (comb.points - comb.tips)
+            size = box_diagonal(pts) if len(pts) else 1.0
+            self.comb_scale = edit_comb_scale(self.comb_scale, size, comb, COMB_FRACTION)
+            tips = comb.points - (self.comb_scale or 1.0) * (comb.points - comb.tips)
             self.scene.set_curves([comb.points], failed)
             self.scene.set_comb(comb.points, tips, [len(tips)],
                                 stride=max(1, int(np.ceil(len(u) / MAX_TEETH))))
