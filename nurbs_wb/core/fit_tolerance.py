@@ -247,13 +247,16 @@ class Fitter:
         length = float(np.linalg.norm(np.diff(self.Q, axis=0), axis=1).sum())
         return LEAST_SPEED * max(length, 1e-300)
 
-    def constraints(self, space, prev=None):
+    def constraints(self, space, prev=None, bounded=()):
         """End conditions as equalities.  Without ``prev`` a G1/G2 end has a free speed
         ``sigma >= least_speed()``: ``C' = sigma t`` (and ``n . C'' = sigma^2 n . k`` for
         the normals ``n`` of G2), the speed the one that fits the data best
         (:meth:`QuadraticSystem.solve`).  With the poles ``prev`` of an earlier solve the
         speeds are those of ``prev``: G2 fixes ``sigma = C'.t`` found there, a G1 end keeps
-        only the direction (``C' = |C'| t`` where ``prev`` ran against it)."""
+        only the direction (``C' = |C'| t`` where ``prev`` ran against it).  A G1 end
+        without ``prev`` keeps only the direction too (two rows ``n . C' = 0``: the best
+        speed of a convex problem, found exactly) unless its index is in ``bounded``
+        (its free speed then held at its bound)."""
         if self.ends is None:
             return None
         C = EqualityConstraints()
@@ -265,6 +268,10 @@ class Fitter:
             if end.kind == "G0":
                 continue
             i1, c1 = space.rows([u], 1)
+            if prev is None and end.kind == "G1" and k not in bounded:
+                for n in normal_directions(end.tangent):
+                    C.add(i1[0], c1[0], n, 0.0)
+                continue
             if prev is None:
                 C.free_speed(k, self.least_speed())
                 C.add_vector(i1[0], c1[0], end.tangent, speed=(k, 1))
@@ -310,7 +317,22 @@ class Fitter:
             ww = -(1.0 - TANGENTIAL) * (np.ones(len(Q)) if w is None else w) * ok
             system.add_rank_one(idx_rows, co, t, ww, np.einsum("kd,kd->k", t, Q))
         system.add_energy(2, self._reg_scale(space, len(Q)), spans)
-        return system.solve(self.constraints(space))
+        P = system.solve(self.constraints(space))
+        slow = self.slow_g1_ends(space, P)
+        if slow:
+            P = system.solve(self.constraints(space, bounded=slow))
+        return P
+
+    def slow_g1_ends(self, space, P):
+        """Indices of the G1 ends of the poles ``P`` slower than ``least_speed()`` along
+        their tangent (or running against it)."""
+        out = []
+        for k, (end, u) in enumerate(zip(self.ends or (), (0.0, 1.0))):
+            if end.kind == "G1":
+                i1, c1 = space.rows([u], 1)
+                if float((c1[0] @ P[i1[0]]) @ end.tangent) < self.least_speed():
+                    out.append(k)
+        return tuple(out)
 
     def _reg_scale(self, space, m):
         return REGULARISATION * m / space.n_poles / space.n_spans ** 3
