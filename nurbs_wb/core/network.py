@@ -32,7 +32,7 @@ from nurbs_wb.core.bspline import BSplineCurve
 from nurbs_wb.core.bspline_surface import BSplineSurface
 from nurbs_wb.core.fill_sides import polynomial_stand_in
 from nurbs_wb.core.intersections import closest_points, is_closed
-from nurbs_wb.core.pole_spread import Across, across_spread_warnings, item_gaps
+from nurbs_wb.core.pole_spread import Across, across_spread_warnings, item_gaps, joined_words
 from nurbs_wb.core.progress import as_progress
 from nurbs_wb.core.records import BuildWarning, FallbackWarning
 from nurbs_wb.core.scale import column_ranges
@@ -112,21 +112,36 @@ def _check_curves(curves, what):
 
 
 def _polynomial_curves(curves, names, tolerance):
-    """``(curves, warnings)``: the rational curves (arcs, circles, conics) replaced by
+    """``(curves, replaced)``: the rational curves (arcs, circles, conics) replaced by
     polynomial B-splines within ``tolerance`` (the Boolean sum needs polynomial curves:
-    docs/methods.md#decision-network-rational), each named in a warning."""
-    out, warnings = [], []
+    docs/methods.md#decision-network-rational); ``replaced``: ``(name, deviation, spans)``
+    of each (:func:`_replaced_warning` says it in one line)."""
+    out, replaced = [], []
     for c, name in zip(curves, names):
         if not c.is_rational:
             out.append(c)
             continue
         poly, deviation = polynomial_stand_in(c, tolerance, name)
         out.append(poly)
-        warnings.append(BuildWarning(
-            "%s is rational (an arc, circle or conic) and the Boolean sum needs polynomial "
-            "curves: it was replaced by a B-spline within %.2g of it (%d spans)"
-            % (name, deviation, len(np.unique(poly.knots)) - 1)))
-    return out, warnings
+        replaced.append((name, deviation, len(np.unique(poly.knots)) - 1))
+    return out, replaced
+
+
+def _replaced_warning(replaced):
+    """One warning for every curve :func:`_polynomial_curves` replaced (none: empty)."""
+    if not replaced:
+        return []
+    names = [r[0] for r in replaced]
+    worst = max(r[1] for r in replaced)
+    lo, hi = min(r[2] for r in replaced), max(r[2] for r in replaced)
+    spans = "%d spans" % lo if lo == hi else "%d-%d spans" % (lo, hi)
+    if len(names) == 1:
+        return [BuildWarning("%s is an arc or conic, which a network surface cannot hold "
+                             "exactly: it was converted to a B-spline within %.2g (%s)"
+                             % (names[0], worst, spans))]
+    return [BuildWarning("%s are arcs or conics, which a network surface cannot hold "
+                         "exactly: they were converted to B-splines within %.2g (%s each)"
+                         % (joined_words(names, "and"), worst, spans))]
 
 
 # -- 1. crossings -----------------------------------------------------------------------
@@ -487,7 +502,7 @@ def network_surface(u_curves, v_curves, *, parameterisation=CURVES, knots="natur
     pu_c, pv_c = U_k[0].degree, V_k[0].degree
     warnings, fallback = _fallback_warnings(used, fell_u, fell_v, [un[i] for i in u_order],
                                             [vn[j] for j in v_order])
-    warnings = rational_u + rational_v + warnings
+    warnings = _replaced_warning(rational_u + rational_v) + warnings
     du = min(int(degree), n - 1)
     dv = min(int(degree), m - 1)
     faces_u, faces_v = _boundary_keys(dict(boundary_tangents or {}), u_order, v_order, un, vn)

@@ -79,19 +79,20 @@ def _pairs_cause(ks, n, gaps, name, first=0, number=lambda i: i + 1, labels=None
                       "typically %.3g)" % (pair(near[0]), gaps[near[0]], typical))
     elif near:
         causes.append("%s are very close compared with their neighbours (typically %.3g "
-                      "apart)" % (_joined(["%s (%.3g apart)" % (pair(k), gaps[k])
+                      "apart)" % (joined_words(["%s (%.3g apart)" % (pair(k), gaps[k])
                                            for k in near], "and"), typical))
     if near:
         fixes.append("remove one of %s" % ("them" if len(near) == 1 else "each pair"))
     if param:
-        causes.append("%s have very close parameters" % _joined([pair(k) for k in param],
+        causes.append("%s have very close parameters" % joined_words([pair(k) for k in param],
                                                                  "and"))
         fixes.append("space their parameters further apart")
     items = sorted({i for k in ks for i in (k, (k + 1) % n)})
     return "; ".join(causes), fixes, items
 
 
-def _joined(items, word="or"):
+def joined_words(items, word="or"):
+    """``"a, b or c"`` (``word`` before the last item) of a list of texts."""
     return items[0] if len(items) == 1 else "%s %s %s" % (", ".join(items[:-1]), word,
                                                           items[-1])
 
@@ -129,7 +130,7 @@ def spread_warnings(points, poles, params, conditioned=(), *, closed=False, knot
         fixes += ["drop %s" % _condition_name(i, n, closed, seam) for i in items
                   if i in conditioned]
         fixes += ["use natural knots"] if knots == "uniform" else []
-        return [BuildWarning(head + cause + ": " + _joined(fixes + [
+        return [BuildWarning(head + cause + ": " + joined_words(fixes + [
             "use the ES parameterisation"]))]
     if not conditioned or knots == "uniform":
         return [BuildWarning(head + ill_conditioning_hint(knots))]
@@ -137,7 +138,7 @@ def spread_warnings(points, poles, params, conditioned=(), *, closed=False, knot
                          "out: give magnitudes comparable to the data size, tangents closer "
                          "to the directions of the neighbouring chords, or fewer conditions"
                          % ("s" if len(conditioned) > 1 else "",
-                            _joined([str(point_number((i + seam) % n)) for i in conditioned],
+                            joined_words([str(point_number((i + seam) % n)) for i in conditioned],
                                     "and")))]
 
 
@@ -205,7 +206,7 @@ def across_spread_warnings(data, poles, directions, what, *, knots=None, edge_fi
         if edge_fix and edge:
             fixes.append(edge_fix)
         fixes += ["use natural knots"] if knots in ("uniform", "averaged") else []
-        return [BuildWarning(head + "; ".join(causes) + ": " + _joined(fixes + [
+        return [BuildWarning(head + "; ".join(causes) + ": " + joined_words(fixes + [
             "use the ES parameterisation"]))]
     if derivative_cause and knots != "uniform":
         return [BuildWarning(head + derivative_cause)]

@@ -158,7 +158,7 @@ def linked_edge(obj, subs=None):
         raise InputError("the source %s has no shape" % obj.Label)
     edges = shape.Edges
     if len(edges) != 1:
-        raise InputError("the source %s has %d edges: link one of them (object + EdgeN)"
-                         % (obj.Label, len(edges)))
+        raise InputError("the source %s has %d edges: select one of them (link object + "
+                         "EdgeN)" % (obj.Label, len(edges)))
     return edges[0]
 

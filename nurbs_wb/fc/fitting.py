@@ -45,6 +45,26 @@ def occ_approximate(points, tolerance, degree=3):
                                       seconds=seconds, degree=bs.Degree)
 
 
+def bspline_to_fair(obj, subs=None):
+    """The core B-spline *Fair* works on, from its link ``(obj, subs)``: the linked edge
+    (:func:`bspline_of_edge`), or, for an object whose shape is one wire of several edges
+    (a Draft wire, a polygon, a sketch), those edges joined end to end
+    (:func:`nurbs_wb.fc.curve_inputs.wire_curve`: a polyline is a degree-1 B-spline with
+    its corners)."""
+    from nurbs_wb.fc.edge_source import linked_edge
+    subs = [s for s in (subs or []) if s]
+    shape = getattr(obj, "Shape", None) if obj is not None else None
+    if not subs and shape is not None and not shape.isNull() and len(shape.Edges) > 1 \
+            and len(shape.Wires) == 1:
+        from nurbs_wb.fc.curve_inputs import wire_curve
+        curve = wire_curve(shape.Wires[0].OrderedEdges, obj.Label)
+        if curve.is_rational:
+            raise InputError("%s has arcs or conics (rational curves); Fair needs a "
+                             "non-rational B-spline: make one with Fit curve first" % obj.Label)
+        return curve
+    return bspline_of_edge(linked_edge(obj, subs))
+
+
 def bspline_of_edge(edge):
     """The core :class:`~nurbs_wb.core.bspline.BSplineCurve` of ``edge`` (its trimmed
     range), for *Fair*; a rational curve (circle, ellipse, NURBS) is an :class:`InputError`

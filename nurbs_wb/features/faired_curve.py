@@ -21,7 +21,8 @@ OUTPUTS = ("NumberOfPoles", "MaxDeviation", "BendingBefore", "BendingAfter",
 
 PROPERTIES = (
     ("App::PropertyLinkSub", "Source", "Source",
-     "The B-spline edge to fair (object + EdgeN, or an object with one edge)"),
+     "The B-spline edge to fair (object + EdgeN, an object with one edge, or a wire of "
+     "several edges, joined)"),
     ("App::PropertyFloat", "Tolerance", "Fair",
      "Largest distance allowed between the original curve and the faired one"),
     ("App::PropertyEnumeration", "Energy", "Fair",
@@ -59,11 +60,9 @@ KEYWORDS = {"tolerance": "Tolerance", "energy": "Energy", "refine": "Refine"}
 def build_fair(obj):
     """The linked edge's B-spline, faired -> ``(curve, FairRecord)``."""
     from nurbs_wb.core.fair_curve import fair_curve
-    from nurbs_wb.fc.edge_source import linked_edge
-    from nurbs_wb.fc.fitting import bspline_of_edge
+    from nurbs_wb.fc.fitting import bspline_to_fair
     src = obj.Source
-    edge = linked_edge(src[0] if src else None, src[1] if src else None)
-    original = bspline_of_edge(edge)
+    original = bspline_to_fair(src[0] if src else None, src[1] if src else None)
     return fair_curve(original, obj.Tolerance,
                       continuity=(str(obj.StartContinuity), str(obj.EndContinuity)),
                       energy=str(obj.Energy), refine=int(obj.Refine))

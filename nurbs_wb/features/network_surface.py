@@ -146,7 +146,8 @@ def build_network_surface(obj):
     v = curves_from_links(obj.VCurves, "v-curve")
     if len(u) < 2 or len(v) < 2:
         raise InputError("a network surface needs at least 2 u-curves and 2 v-curves (got %d "
-                         "and %d): link them in UCurves and VCurves" % (len(u), len(v)))
+                         "and %d): select at least 2 curves in each direction, each crossing "
+                         "the curves of the other" % (len(u), len(v)))
     curves = [c for c, _ in u + v]
     faces = boundary_faces(obj.BoundaryFaces, u, v)
     surface, record = network_surface(

@@ -152,10 +152,10 @@ def test_arcs_in_a_network_are_replaced_within_the_tolerance_and_named(span_deg)
     du, dv = network_deviation(S, rec)      # the stand-ins cross the lines within their gap
     assert rec.max_gap <= 0.5e-7 * size
     assert max(du.max(), dv.max()) <= 2 * rec.max_gap + 1e-12 * size
-    named = [w for w in rec.warnings if "rational" in w]
-    assert len(named) == 3 and all("u-curve %d" % k in " ".join(named) for k in (1, 2, 3))
-    dev = [float(w.split("within ")[1].split(" of")[0]) for w in named]
-    assert max(dev) <= 0.5e-7 * size
+    named = [w for w in rec.warnings if "arcs or conics" in w]
+    assert len(named) == 1 and named[0].startswith("u-curve 1, u-curve 2 and u-curve 3 are")
+    dev = float(named[0].split("within ")[1].split(" (")[0])
+    assert dev <= 0.5e-7 * size
     assert S.degree_u == 5
 
 

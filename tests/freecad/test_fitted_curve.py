@@ -246,6 +246,32 @@ def test_fair_a_polyline_edge(doc, reopen):
     assert np.isinf(doc2.getObject(name).BendingBefore)
 
 
+def test_fair_a_polygon_wire_of_several_edges(doc):
+    """A polygon as a user makes one (Part.makePolygon: one wire of three line edges, and
+    a closed one): its edges are joined into one degree-1 B-spline with two corners and
+    faired within the tolerance of every vertex; a wire with an arc is refused by name."""
+    V = FreeCAD.Vector
+    pts = [V(0, 0, 0), V(10, 0, 0), V(10, 10, 0), V(20, 12, 0)]
+    src = doc.addObject("Part::Feature", "Polygon")
+    src.Shape = Part.makePolygon(pts)
+    assert len(src.Shape.Edges) == 3
+    tol = 0.2
+    obj = make_faired_curve(src, doc=doc, tolerance=tol)
+    assert obj.isValid(), obj.getStatusString()
+    assert "not defined (2 corners" in obj.Summary
+    edge = obj.Shape.Edges[0]
+    for p in pts:
+        assert edge.distToShape(Part.Vertex(p))[0] <= tol * (1 + 1e-6)
+    assert src.Shape.distToShape(edge)[0] <= tol
+    mixed = doc.addObject("Part::Feature", "Mixed")
+    mixed.Shape = Part.Wire([Part.makeLine(V(0, 0, 0), V(10, 0, 0)),
+                             Part.makeCircle(5, V(10, 5, 0), V(0, 0, 1), 270, 360)])
+    n = len(doc.Objects)
+    with pytest.raises(NurbsError, match="Mixed has arcs or conics"):
+        make_faired_curve(mixed, doc=doc, tolerance=tol)
+    assert len(doc.Objects) == n
+
+
 def test_fair_of_a_wiggly_edge_meets_its_tolerance(doc):
     """The Fair command's default tolerance on a wiggly interpolant: the deviation it
     reports (measured densely) is within the tolerance, and OCC agrees."""

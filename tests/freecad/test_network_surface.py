@@ -220,4 +220,4 @@ def test_arcs_from_the_document_make_a_network_with_a_warning(doc):
                 a.Shape.Edges[0].LastParameter - a.Shape.Edges[0].FirstParameter))
             assert face.distToShape(Part.Vertex(q))[0] < 1e-7 * size
     text = " ".join(obj.Warnings)
-    assert all("Arc%d is rational" % i in text for i in range(3)), text
+    assert "Arc0, Arc1 and Arc2 are arcs or conics" in text and "converted" in text, text
