@@ -198,8 +198,9 @@ def fair_curve(curve, tolerance, *, continuity="G2", energy="jerk", refine=0,
     if between > tol:
         warnings.append(BuildWarning(
             "the faired curve misses its tolerance: the original is up to %.3g from it "
-            "(tolerance %.3g); use a larger tolerance or insert knots (Refine)"
-            % (between, tol), "tolerance"))
+            "(tolerance %.3g); use a larger tolerance or %s" % (
+                between, tol, "another number of knots added per span (Refine)" if refine
+                else "add knots per span (Refine)"), "tolerance"))
     return out, FairRecord(tolerance=tol, max_deviation=between,
                            continuity=cont if not closed else (),
                            energy=energy, before=curve_energies(curve),
