@@ -1228,7 +1228,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The B-spline edge to fair (object + EdgeN, or an object with one edge)</source>
+        <source>The B-spline edge to fair (object + EdgeN, an object with one edge, or a wire of several edges, joined)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
