@@ -207,9 +207,9 @@ def polynomial_stand_in(curve, tolerance, label="the curve", degree=5):
     side = SampledSide.of_curve(curve, label)
     knots, mults = np.unique(curve.knots, return_counts=True)
     inner = (knots > a) & (knots < b)
-    # the curve's own knots, as smooth as it is there (C^(q-m)) but at most C1 and at least C0
-    cont = np.clip(curve.degree - mults[inner], 0, p - 1)
-    interior = np.repeat((knots[inner] - a) / (b - a), np.maximum(p - np.maximum(cont, 1), 1))
+    # the curve's own knots, as smooth as it is there (C^(q-m)) and at least C1
+    smooth = np.clip(curve.degree - mults[inner], 1, p - 1)
+    interior = np.repeat((knots[inner] - a) / (b - a), p - smooth)
     approx, info = approximate_side(side, p, tolerance=float(tolerance), interior=interior)
     if not info["converged"]:
         raise MethodDomainError(

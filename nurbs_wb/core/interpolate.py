@@ -109,14 +109,15 @@ def repeated_points(points, tol=None):
     return repeat
 
 
-def drop_repeated_points(points, tol=None):
+def drop_repeated_points(points, tol=None, repeat=None):
     """``(points, warnings)``: the data points without those that repeat the point before
-    them (:func:`repeated_points`), and one :class:`BuildWarning` naming the dropped points,
-    counting from 1 in the order given.  All points the same: :class:`InputError`."""
+    them (:func:`repeated_points`, or the mask ``repeat`` already found), and one
+    :class:`BuildWarning` naming the dropped points, counting from 1 in the order given.
+    All points the same: :class:`InputError`."""
     Q = _as_points(points, "points")
     if len(Q) < 2:
         return Q, []
-    repeat = repeated_points(Q, tol)
+    repeat = repeated_points(Q, tol) if repeat is None else np.asarray(repeat, dtype=bool)
     if not repeat.any():
         return Q, []
     if repeat[1:].all():

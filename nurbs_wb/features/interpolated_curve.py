@@ -197,9 +197,9 @@ def without_repeats(points):
     every curve object does with repeated points (not with Custom parameters, which are
     one per point as given).  The object builds inside ``numbered_as_given(numbering)``,
     so that the messages of the build count the points as given."""
-    numbering = PointNumbering(~repeated_points(points, COINCIDENT))
-    points, repeated = drop_repeated_points(points, COINCIDENT)
-    return points, repeated, numbering
+    repeat = repeated_points(points, COINCIDENT)
+    points, repeated = drop_repeated_points(points, repeat=repeat)
+    return points, repeated, PointNumbering(~repeat)
 
 
 def method_keywords(obj, points):
